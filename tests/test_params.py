@@ -24,16 +24,30 @@ def test_shipped_aircraft_loads_with_source():
 
 def test_unknown_key_is_an_error():
     with pytest.raises(InputError, match="unknown key"):
-        from_mapping(_Mass, {"oew_kg": 1, "mtow_kg": 2, "max_payload_kg": 1, "max_fuel_kg": 1,
-                             "taxi_mass_kg": 1, "oew": 3, "source": "x"}, where="t")
+        from_mapping(
+            _Mass,
+            {
+                "oew_kg": 1,
+                "mtow_kg": 2,
+                "max_payload_kg": 1,
+                "max_fuel_kg": 1,
+                "taxi_mass_kg": 1,
+                "oew": 3,
+                "source": "x",
+            },
+            where="t",
+        )
 
 
 def test_missing_key_and_missing_source_are_errors():
     with pytest.raises(InputError, match="missing required key"):
         from_mapping(_Mass, {"oew_kg": 1, "source": "x"}, where="t")
     with pytest.raises(InputError, match="source"):
-        from_mapping(_Mass, {"oew_kg": 1, "mtow_kg": 2, "max_payload_kg": 1, "max_fuel_kg": 1,
-                             "taxi_mass_kg": 1}, where="t")
+        from_mapping(
+            _Mass,
+            {"oew_kg": 1, "mtow_kg": 2, "max_payload_kg": 1, "max_fuel_kg": 1, "taxi_mass_kg": 1},
+            where="t",
+        )
 
 
 def test_unknown_aircraft_names_the_known_ones():

@@ -1,0 +1,108 @@
+"""Run independent tasks serially, in a local process pool, or on a Dask cluster.
+
+One user command, no special code paths: the day run and scenario sweeps hand their tasks to
+:func:`run_tasks`, which yields each task's outcome as it finishes. A task that raises does not
+stop the others: its exception comes back as the outcome, for the caller to record.
+
+Backends
+--------
+``workers=1``                 in this process (deterministic order, easiest to debug);
+``workers=N``                 a local ``concurrent.futures`` process pool of N processes;
+``scheduler="tcp://host:p"``  an existing Dask cluster (``distributed.Client(address)``);
+``scheduler="local"``         a local Dask cluster of ``workers`` processes.
+
+Tasks must be picklable top-level functions with picklable arguments; results must be
+plain data (dicts of numbers/lists), so that they can be stored as JSON as they arrive.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import os
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What came of one task: its id and either a result or the exception it raised."""
+
+    task_id: str
+    result: Any = None
+    error: BaseException | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+
+def default_workers() -> int:
+    """Worker processes to use by default: the machine's cores."""
+    return max(1, os.cpu_count() or 1)
+
+
+def _call(fn: Callable[..., Any], task_id: str, args: tuple) -> Outcome:
+    try:
+        return Outcome(task_id, result=fn(*args))
+    except Exception as exc:  # one bad task never kills the batch
+        return Outcome(task_id, error=exc)
+
+
+def run_tasks(
+    fn: Callable[..., Any],
+    tasks: Iterable[tuple[str, tuple]],
+    *,
+    workers: int = 1,
+    scheduler: str | None = None,
+) -> Iterator[Outcome]:
+    """Run ``fn(*args)`` for each ``(task_id, args)``; yield :class:`Outcome` as they finish.
+
+    Parameters
+    ----------
+    fn : callable
+        Top-level (picklable) function.
+    tasks : iterable of (str, tuple)
+        Task id and positional arguments.
+    workers : int
+        Number of worker processes (1 = in this process).
+    scheduler : str, optional
+        Dask scheduler address, or ``"local"`` for a local Dask cluster.
+    """
+    tasks = list(tasks)
+    if scheduler:
+        yield from _run_dask(fn, tasks, workers, scheduler)
+    elif workers <= 1 or len(tasks) <= 1:
+        for task_id, args in tasks:
+            yield _call(fn, task_id, args)
+    else:
+        with cf.ProcessPoolExecutor(max_workers=workers) as pool:
+            futures = [pool.submit(_call, fn, tid, args) for tid, args in tasks]
+            for fut in cf.as_completed(futures):
+                yield fut.result()
+
+
+def _run_dask(
+    fn: Callable[..., Any], tasks: list[tuple[str, tuple]], workers: int, scheduler: str
+) -> Iterator[Outcome]:
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler == "local":
+        cluster = LocalCluster(
+            n_workers=max(1, workers), threads_per_worker=1, processes=True, dashboard_address=None
+        )
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+    try:
+        futures = [
+            client.submit(_call, fn, tid, args, key=f"etaxi-{tid}", pure=False)
+            for tid, args in tasks
+        ]
+        for fut in as_completed(futures):
+            yield fut.result()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,83 @@
+import json
+
+import pytest
+
+from etaxi_cosim.executor import run_tasks
+from etaxi_cosim.runstore import RunStore, input_key, safe_name
+
+
+def test_result_is_reused_only_for_identical_inputs(tmp_path):
+    store = RunStore(tmp_path / "run")
+    k1 = input_key({"flight": "LH1", "release_s": [10.0, 20.0]})
+    k2 = input_key({"flight": "LH1", "release_s": [10.0, 21.0]})
+    store.put("onboard", "LH1", k1, {"fuel_kg": 12.5})
+    assert store.get("onboard", "LH1", k1) == {"fuel_kg": 12.5}
+    assert store.get("onboard", "LH1", k2) is None  # changed inputs: recompute
+    # a new store object on the same folder (a restarted run) sees the result
+    assert RunStore(tmp_path / "run").get("onboard", "LH1", k1) == {"fuel_kg": 12.5}
+
+
+def test_key_is_order_independent_and_deterministic():
+    assert input_key({"a": 1, "b": [1, 2]}) == input_key({"b": [1, 2], "a": 1})
+    assert input_key({"a": 1}) != input_key({"a": 1.5})
+
+
+def test_half_written_result_is_not_taken_for_a_finished_one(tmp_path):
+    store = RunStore(tmp_path)
+    p = store.result_path("profile", "X1")
+    p.parent.mkdir(parents=True)
+    p.write_text('{"key": "abc", "result": {"fuel')  # interrupted write
+    assert store.get("profile", "X1", "abc") is None
+
+
+def test_failures_are_recorded_per_flight_and_stage(tmp_path):
+    store = RunStore(tmp_path)
+    store.record_failure("profile", "AB12", "infeasible: curve too tight")
+    store.record_failure("profile", "AB12", "infeasible again")
+    store.record_failure("onboard", "CD34", "NaN in trace")
+    f = {(d["flight"], d["stage"]): d["reason"] for d in store.failures()}
+    assert f == {("AB12", "profile"): "infeasible again", ("CD34", "onboard"): "NaN in trace"}
+    assert (tmp_path / "failures.jsonl").read_text().count("\n") == 3
+
+
+def test_store_refuses_paths_outside_its_folder(tmp_path):
+    store = RunStore(tmp_path / "out")
+    with pytest.raises(ValueError):
+        store.path("..", "evil.txt")
+    assert safe_name("../../etc/passwd") == "_.._etc_passwd"
+    assert store.result_path("x", "../../a").parent == store.path("results", "x")
+
+
+def test_inputs_are_recorded(tmp_path):
+    store = RunStore(tmp_path)
+    store.record_inputs({"seed": 3, "schedule_sha256": "ab"})
+    doc = json.loads((tmp_path / "inputs.json").read_text())
+    assert doc["seed"] == 3 and "recorded_utc" in doc
+
+
+def _square_or_fail(x):
+    if x == 3:
+        raise ValueError("bad movement 3")
+    return x * x
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_one_failing_task_does_not_stop_the_batch(workers):
+    outcomes = {
+        o.task_id: o
+        for o in run_tasks(_square_or_fail, [(str(i), (i,)) for i in range(6)], workers=workers)
+    }
+    assert set(outcomes) == {str(i) for i in range(6)}
+    assert not outcomes["3"].ok and "bad movement 3" in str(outcomes["3"].error)
+    assert [outcomes[str(i)].result for i in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
+
+
+@pytest.mark.slow
+def test_local_dask_cluster_gives_the_same_outcomes():
+    outcomes = {
+        o.task_id: o
+        for o in run_tasks(
+            _square_or_fail, [(str(i), (i,)) for i in range(5)], workers=2, scheduler="local"
+        )
+    }
+    assert outcomes["4"].result == 16 and not outcomes["3"].ok
