@@ -1,0 +1,239 @@
+"""Directional reservation of two-way taxiway segments, and a standstill watchdog.
+
+SUMO alone cannot run two-way taxiways: with ``bidi`` edges opposing aircraft meet nose to nose
+and deadlock (then teleport); with two plain opposite edges they pass through each other. The
+project's own rule: a *segment* is a taxiway stretch used in both directions (an edge and its
+reverse). An aircraft may enter a segment only in a direction it holds; any number of aircraft
+may hold the same direction (they follow each other, SUMO keeps the gaps), none may hold the
+opposite direction meanwhile. Each aircraft requests all segments of its route at once before it
+moves (pushback, or taxi-in from the runway exit) and releases each segment behind it as it
+leaves it.
+
+Requests are granted first come, first served with overtaking: a request is granted when none of
+its segments is held *or claimed by an earlier waiting request* in the opposite direction. A
+waiting request holds nothing, so there is no hold-and-wait cycle and no deadlock among
+reservations; the claims keep a stream of one direction from starving the other.
+
+Optional one-way standard flows (``one_way``: segment -> allowed direction) reject routes
+against the flow before they start.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+from ..errors import InputError
+
+
+@dataclass(frozen=True)
+class SegmentUse:
+    """Use of a segment by a route: segment id and direction (+1 or -1)."""
+
+    segment: str
+    direction: int
+
+
+def two_way_segments(edge_nodes: Mapping[str, tuple[str, str]]) -> dict[str, SegmentUse]:
+    """Segments of a network: every edge whose reverse edge exists.
+
+    Parameters
+    ----------
+    edge_nodes : mapping edge -> (from node, to node)
+
+    Returns
+    -------
+    dict edge -> SegmentUse
+        The segment id is ``"a|b"`` with ``a < b``; direction +1 for ``a -> b``. Parallel edges
+        between the same nodes share the segment.
+    """
+    pairs = {}
+    for e, (a, b) in edge_nodes.items():
+        pairs.setdefault((a, b), []).append(e)
+    out = {}
+    for (a, b), edges in pairs.items():
+        if (b, a) not in pairs or a == b:
+            continue
+        lo, hi = (a, b) if a < b else (b, a)
+        for e in edges:
+            out[e] = SegmentUse(f"{lo}|{hi}", 1 if (a, b) == (lo, hi) else -1)
+    return out
+
+
+@dataclass
+class _Request:
+    holder: str
+    uses: list[SegmentUse]
+    time_s: float
+
+
+@dataclass
+class DirectionalReservation:
+    """Reservation book of the two-way segments.
+
+    Parameters
+    ----------
+    segment_of : mapping edge -> SegmentUse
+        From :func:`two_way_segments`; edges not in it are one-way and need no reservation.
+    one_way : mapping segment -> direction, optional
+        Standard flows: routes using a segment against it are rejected.
+    """
+
+    segment_of: Mapping[str, SegmentUse]
+    one_way: Mapping[str, int] = field(default_factory=dict)
+    _held: dict[str, dict[int, dict[str, int]]] = field(default_factory=dict, init=False)
+    _pending: list[_Request] = field(default_factory=list, init=False)
+    _route_uses: dict[str, list[tuple[int, SegmentUse]]] = field(default_factory=dict, init=False)
+
+    def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
+        """(route index, segment use) of every two-way edge of a route."""
+        return [(i, self.segment_of[e]) for i, e in enumerate(edges) if e in self.segment_of]
+
+    def check_flow(self, holder: str, edges: Sequence[str]) -> None:
+        """Raise :class:`InputError` if the route runs against a one-way standard flow."""
+        for _, u in self.uses(edges):
+            want = self.one_way.get(u.segment)
+            if want is not None and want != u.direction:
+                raise InputError(
+                    f"route against the one-way flow on segment {u.segment}", flight=holder
+                )
+
+    def request(self, holder: str, edges: Sequence[str], time_s: float) -> None:
+        """Queue ``holder``'s request for all two-way segments of ``edges`` (a route)."""
+        if holder in self._route_uses or any(r.holder == holder for r in self._pending):
+            raise ValueError(f"{holder} already has a reservation or request")
+        self.check_flow(holder, edges)
+        uses = self.uses(edges)
+        self._route_uses[holder] = uses
+        self._pending.append(_Request(holder, [u for _, u in uses], time_s))
+
+    def cancel(self, holder: str) -> None:
+        """Drop a holder's request and everything it holds (a movement that failed)."""
+        self._pending = [r for r in self._pending if r.holder != holder]
+        for seg in list(self._held):
+            for d in (1, -1):
+                self._held[seg][d].pop(holder, None)
+        self._route_uses.pop(holder, None)
+
+    def waiting(self) -> list[str]:
+        return [r.holder for r in self._pending]
+
+    def is_waiting(self, holder: str) -> bool:
+        return any(r.holder == holder for r in self._pending)
+
+    def _others(self, seg: str, direction: int, holder: str) -> bool:
+        h = self._held.get(seg, {}).get(direction, {})
+        return any(k != holder for k in h)
+
+    def grant(self) -> list[str]:
+        """Grant every waiting request that may go now (FIFO with overtaking); return holders."""
+        granted = []
+        claimed: dict[str, set[int]] = {}
+        still = []
+        for r in self._pending:
+            ok = all(
+                not self._others(u.segment, -u.direction, r.holder)
+                and -u.direction not in claimed.get(u.segment, ())
+                for u in r.uses
+            )
+            if ok:
+                for u in r.uses:
+                    d = self._held.setdefault(u.segment, {1: {}, -1: {}})[u.direction]
+                    d[r.holder] = d.get(r.holder, 0) + 1
+                granted.append(r.holder)
+            else:
+                for u in r.uses:
+                    claimed.setdefault(u.segment, set()).add(u.direction)
+                still.append(r)
+        self._pending = still
+        return granted
+
+    def passed(self, holder: str, route_index: int) -> None:
+        """``holder`` is on route edge ``route_index``: release every segment behind it."""
+        uses = self._route_uses.get(holder)
+        if not uses:
+            return
+        while uses and uses[0][0] < route_index:
+            _, u = uses.pop(0)
+            self._release(holder, u)
+
+    def release_all(self, holder: str) -> None:
+        """``holder`` left the network: release what it still holds."""
+        for _, u in self._route_uses.pop(holder, []):
+            self._release(holder, u)
+
+    def _release(self, holder: str, u: SegmentUse) -> None:
+        d = self._held.get(u.segment, {}).get(u.direction)
+        if d and holder in d:
+            d[holder] -= 1
+            if d[holder] <= 0:
+                del d[holder]
+
+    def holders(self, segment: str) -> dict[int, set[str]]:
+        """Current holders of a segment by direction."""
+        h = self._held.get(segment, {1: {}, -1: {}})
+        return {1: set(h.get(1, {})), -1: set(h.get(-1, {}))}
+
+    def conflicts(self) -> list[str]:
+        """Segments held in both directions by different holders (must always be empty)."""
+        bad = []
+        for seg, h in self._held.items():
+            a, b = set(h.get(1, {})), set(h.get(-1, {}))
+            if any(x != y for x in a for y in b):
+                bad.append(seg)
+        return bad
+
+
+@dataclass(frozen=True)
+class Standstill:
+    """A vehicle stopped longer than the watchdog allows without a hold explaining it."""
+
+    vehicle: str
+    edge: str
+    since_s: float
+    reported_s: float
+    blocked_by: str = ""
+
+
+@dataclass
+class Watchdog:
+    """Reports vehicles standing still for longer than ``limit_s`` without a reason.
+
+    A vehicle waits *legitimately* while it is at a project hold (holding point, disconnect
+    stop) or queues behind one (its leader chain ends at such a vehicle). Everything else --
+    a junction gridlock, a nose-to-nose standoff -- is a standstill.
+    """
+
+    limit_s: float = 300.0
+    _since: dict[str, float] = field(default_factory=dict, init=False)
+    reported: list[Standstill] = field(default_factory=list, init=False)
+    _flagged: set[str] = field(default_factory=set, init=False)
+
+    def update(
+        self,
+        time_s: float,
+        moving: Iterable[str],
+        stopped: Iterable[str],
+        legitimate,
+    ) -> list[str]:
+        """Update with this step's vehicles; return vehicles newly found standing still.
+
+        ``legitimate(vehicle) -> bool`` decides (lazily, only for long stops) whether a stop
+        is explained by a hold.
+        """
+        for v in moving:
+            self._since.pop(v, None)
+        new = []
+        for v in stopped:
+            t0 = self._since.setdefault(v, time_s)
+            if time_s - t0 >= self.limit_s and v not in self._flagged:
+                if legitimate(v):
+                    self._since[v] = time_s  # re-arm: check again one limit later
+                    continue
+                self._flagged.add(v)
+                new.append(v)
+        return new
+
+    def forget(self, vehicle: str) -> None:
+        self._since.pop(vehicle, None)
+        self._flagged.discard(vehicle)

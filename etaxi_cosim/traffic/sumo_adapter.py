@@ -1,0 +1,412 @@
+"""The one module that talks to SUMO (through ``libsumo``).
+
+Everything SUMO returns leaves here as SI numbers, numpy arrays or plain tuples; every SUMO
+failure leaves as :class:`~etaxi_cosim.errors.SimulationError` (no ``-1`` sentinels, no
+``sys.exit``). ``libsumo`` is a single global instance per process: a :class:`Sumo` session is
+a context manager, and only one may be open at a time in a process (a day run that wants
+parallel simulations uses processes).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import SimulationError
+from .vehicle_types import AircraftVehicle
+
+os.environ.setdefault("LIBSUMO_AS_TRACI", "0")
+
+_LOCK = threading.Lock()
+_OPEN = False
+
+
+def _libsumo():
+    try:
+        import libsumo
+    except ImportError as exc:  # pragma: no cover - dependency of the package
+        raise SimulationError(f"libsumo is not installed: {exc}") from exc
+    return libsumo
+
+
+@contextmanager
+def _sumo_errors(what: str) -> Iterator[None]:
+    """Turn libsumo's exceptions into :class:`SimulationError` naming ``what``."""
+    ls = _libsumo()
+    try:
+        yield
+    except ls.TraCIException as exc:
+        raise SimulationError(f"SUMO: {what}: {exc}") from None
+    except ls.FatalTraCIError as exc:
+        raise SimulationError(f"SUMO fatal error: {what}: {exc}") from None
+
+
+@dataclass(frozen=True)
+class SumoOptions:
+    """Options of a SUMO session.
+
+    Attributes
+    ----------
+    step_length_s : float
+        Simulation step [s].
+    seed : int
+        SUMO's random seed (the model is deterministic for a seed).
+    fcd_file : Path, optional
+        Write SUMO's floating-car-data output here (``.xml.gz`` compresses) for replay.
+    fcd_period_s : float
+        Sampling period of the fcd output [s].
+    collision_check_junctions : bool
+        Also detect collisions on junction (internal) lanes.
+    extra : tuple of str
+        Further SUMO command-line options.
+    """
+
+    step_length_s: float = 1.0
+    seed: int = 0
+    fcd_file: Path | None = None
+    fcd_period_s: float = 5.0
+    collision_check_junctions: bool = True
+    extra: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class VehicleState:
+    """State of one vehicle after a step (SI units; angle as math heading [rad], x east)."""
+
+    edge: str
+    lane_pos_m: float
+    speed_mps: float
+    distance_m: float
+    x_m: float
+    y_m: float
+    heading_rad: float
+    stopped: bool
+    route_index: int
+
+
+@dataclass(frozen=True)
+class Collision:
+    """A collision SUMO detected (``kind``: SUMO's collision type)."""
+
+    time_s: float
+    collider: str
+    victim: str
+    kind: str
+    lane: str
+    pos_m: float
+
+
+@dataclass
+class StepEvents:
+    """What happened in the last step(s)."""
+
+    departed: list[str] = field(default_factory=list)
+    arrived: list[str] = field(default_factory=list)
+    teleports: list[str] = field(default_factory=list)
+    collisions: list[Collision] = field(default_factory=list)
+
+
+def _sumo_binary() -> str:
+    try:
+        import sumo  # the eclipse-sumo wheel
+
+        return str(Path(sumo.SUMO_HOME) / "bin" / "sumo")
+    except ImportError:  # pragma: no cover
+        return "sumo"
+
+
+class Sumo:
+    """A libsumo session over one network.
+
+    Parameters
+    ----------
+    net_file : Path
+        SUMO ``.net.xml``.
+    options : SumoOptions
+
+    Examples
+    --------
+    >>> with Sumo(net) as sumo:  # doctest: +SKIP
+    ...     sumo.add_route("r", ["e1", "e2"])
+    """
+
+    def __init__(self, net_file: str | Path, options: SumoOptions | None = None) -> None:
+        self.net_file = Path(net_file)
+        self.options = options or SumoOptions()
+        self._ls = None
+        self._vars: tuple[int, ...] = ()
+        self.teleports = 0
+        self.collisions: list[Collision] = []
+
+    # -- session -------------------------------------------------------------------------
+    def command(self) -> list[str]:
+        """The SUMO command line of this session."""
+        o = self.options
+        cmd = [
+            _sumo_binary(),
+            "-n",
+            str(self.net_file),
+            "--step-length",
+            f"{o.step_length_s:g}",
+            "--seed",
+            str(int(o.seed)),
+            "--time-to-teleport",
+            "-1",  # never teleport a waiting aircraft: a standstill is reported instead
+            "--time-to-teleport.highways",
+            "-1",
+            "--collision.action",
+            "warn",
+            "--collision.check-junctions",
+            "true" if o.collision_check_junctions else "false",
+            "--collision.mingap-factor",
+            "0",  # a collision is physical overlap, not a min-gap violation
+            "--ignore-route-errors",
+            "false",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--default.speeddev",
+            "0",
+            "--default.action-step-length",
+            f"{o.step_length_s:g}",
+            "--begin",
+            "0",
+        ]
+        if o.fcd_file is not None:
+            cmd += ["--fcd-output", str(o.fcd_file), "--device.fcd.period", f"{o.fcd_period_s:g}"]
+        return cmd + list(o.extra)
+
+    def start(self) -> Sumo:
+        global _OPEN
+        if not self.net_file.is_file():
+            raise SimulationError(f"SUMO network not found: {self.net_file}")
+        with _LOCK:
+            if _OPEN:
+                raise SimulationError("a SUMO session is already open in this process (libsumo)")
+            ls = _libsumo()
+            with _sumo_errors(f"start on {self.net_file.name}"):
+                ls.start(self.command())
+            _OPEN = True
+        self._ls = ls
+        c = ls.constants
+        self._vars = (
+            c.VAR_ROAD_ID,
+            c.VAR_LANEPOSITION,
+            c.VAR_SPEED,
+            c.VAR_DISTANCE,
+            c.VAR_POSITION,
+            c.VAR_ANGLE,
+            c.VAR_STOPSTATE,
+            c.VAR_ROUTE_INDEX,
+        )
+        return self
+
+    def close(self) -> None:
+        global _OPEN
+        if self._ls is None:
+            return
+        with _LOCK:
+            try:
+                self._ls.close()
+            except Exception:  # noqa: BLE001 - closing a broken session must not mask the error
+                pass
+            _OPEN = False
+            self._ls = None
+
+    def __enter__(self) -> Sumo:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    @property
+    def ls(self):
+        if self._ls is None:
+            raise SimulationError("SUMO session is not started")
+        return self._ls
+
+    # -- time ----------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        return float(self.ls.simulation.getTime())
+
+    def step(self, until_s: float | None = None) -> StepEvents:
+        """Advance one step, or to ``until_s``; return departures, arrivals, teleports, collisions.
+
+        When advancing several steps at once, events of the intermediate steps are not reported
+        except SUMO's own counters (teleports); use it only when no vehicle is in the network.
+        """
+        ls = self.ls
+        with _sumo_errors("simulation step"):
+            ls.simulationStep(0.0 if until_s is None else float(until_s))
+            ev = StepEvents(
+                departed=list(ls.simulation.getDepartedIDList()),
+                arrived=list(ls.simulation.getArrivedIDList()),
+                teleports=list(ls.simulation.getStartingTeleportIDList()),
+            )
+            cols = ls.simulation.getCollisions()
+        t = self.time_s
+        for c in cols:
+            ev.collisions.append(Collision(t, c.collider, c.victim, c.type, c.lane, float(c.pos)))
+        self.teleports += len(ev.teleports)
+        self.collisions.extend(ev.collisions)
+        return ev
+
+    # -- network -------------------------------------------------------------------------
+    def edge_ids(self) -> list[str]:
+        """Normal (non-internal) edges."""
+        with _sumo_errors("edge list"):
+            return [e for e in self.ls.edge.getIDList() if not e.startswith(":")]
+
+    def lane_ids(self) -> list[str]:
+        with _sumo_errors("lane list"):
+            return list(self.ls.lane.getIDList())
+
+    def lane_shape(self, lane: str) -> np.ndarray:
+        """Lane centre line, shape (n, 2) [m]."""
+        with _sumo_errors(f"shape of lane {lane}"):
+            return np.asarray(self.ls.lane.getShape(lane), dtype=float).reshape(-1, 2)
+
+    def lane_length_m(self, lane: str) -> float:
+        with _sumo_errors(f"length of lane {lane}"):
+            return float(self.ls.lane.getLength(lane))
+
+    def lane_links(self, lane: str) -> list[tuple[str, str]]:
+        """Connections leaving ``lane``: (next lane, internal via lane or "")."""
+        with _sumo_errors(f"links of lane {lane}"):
+            return [(lk[0], lk[4]) for lk in self.ls.lane.getLinks(lane)]
+
+    def set_lane_max_speed(self, lane: str, speed_mps: float) -> None:
+        with _sumo_errors(f"speed of lane {lane}"):
+            self.ls.lane.setMaxSpeed(lane, float(speed_mps))
+
+    def edge_nodes(self, edge: str) -> tuple[str, str]:
+        """(from junction, to junction) of an edge."""
+        with _sumo_errors(f"junctions of edge {edge}"):
+            return self.ls.edge.getFromJunction(edge), self.ls.edge.getToJunction(edge)
+
+    # -- vehicles ------------------------------------------------------------------------
+    def add_vehicle_type(self, vt: AircraftVehicle) -> None:
+        """Create the SUMO vehicle type of class ``aircraft`` for ``vt``."""
+        ls = self.ls
+        t = vt.type_id
+        with _sumo_errors(f"vehicle type {t}"):
+            ls.vehicletype.copy("DEFAULT_VEHTYPE", t)
+            ls.vehicletype.setVehicleClass(t, "aircraft")
+            ls.vehicletype.setShapeClass(t, "aircraft")
+            ls.vehicletype.setLength(t, vt.length_m)
+            ls.vehicletype.setWidth(t, vt.width_m)
+            ls.vehicletype.setAccel(t, vt.accel_mps2)
+            ls.vehicletype.setDecel(t, vt.decel_mps2)
+            ls.vehicletype.setEmergencyDecel(t, vt.emergency_decel_mps2)
+            ls.vehicletype.setApparentDecel(t, vt.decel_mps2)
+            ls.vehicletype.setMaxSpeed(t, vt.max_speed_mps)
+            ls.vehicletype.setMinGap(t, vt.min_gap_m)
+            ls.vehicletype.setImperfection(t, 0.0)
+            ls.vehicletype.setTau(t, 1.0)
+            ls.vehicletype.setSpeedFactor(t, 1.0)
+            ls.vehicletype.setSpeedDeviation(t, 0.0)
+
+    def add_route(self, route_id: str, edges: Sequence[str]) -> None:
+        with _sumo_errors(f"route {route_id}"):
+            self.ls.route.add(route_id, list(edges))
+
+    def add_vehicle(
+        self,
+        veh_id: str,
+        route_id: str,
+        type_id: str,
+        *,
+        depart_pos_m: float = 0.0,
+        depart_speed_mps: float = 0.0,
+        arrival_pos_m: float | None = None,
+    ) -> None:
+        """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position)."""
+        kw = {}
+        if arrival_pos_m is not None:
+            kw["arrivalPos"] = f"{arrival_pos_m:.2f}"
+        with _sumo_errors(f"add vehicle {veh_id}"):
+            self.ls.vehicle.add(
+                veh_id,
+                route_id,
+                typeID=type_id,
+                depart="now",
+                departLane="first",
+                departPos=f"{depart_pos_m:.2f}",
+                departSpeed=f"{depart_speed_mps:.2f}",
+                **kw,
+            )
+            self.ls.vehicle.subscribe(veh_id, self._vars)
+
+    def set_hold(self, veh_id: str, edge: str, pos_m: float, until_s: float | None = None) -> None:
+        """Stop ``veh_id`` at ``pos_m`` of ``edge`` until :meth:`release` (or ``until_s``)."""
+        with _sumo_errors(f"stop of {veh_id} on {edge} at {pos_m:.1f} m"):
+            if until_s is None:
+                self.ls.vehicle.setStop(veh_id, edge, pos=float(pos_m), laneIndex=0, duration=1e7)
+            else:
+                self.ls.vehicle.setStop(
+                    veh_id, edge, pos=float(pos_m), laneIndex=0, duration=-1, until=float(until_s)
+                )
+
+    def release(self, veh_id: str) -> None:
+        """Let a vehicle that is stopped at a hold go on."""
+        with _sumo_errors(f"resume {veh_id}"):
+            self.ls.vehicle.resume(veh_id)
+
+    def set_speed(self, veh_id: str, speed_mps: float) -> None:
+        """Impose a speed (keeps SUMO's safe-gap checks); a negative value hands back control."""
+        with _sumo_errors(f"speed of {veh_id}"):
+            self.ls.vehicle.setSpeed(veh_id, float(speed_mps))
+
+    def remove(self, veh_id: str) -> None:
+        with _sumo_errors(f"remove {veh_id}"):
+            self.ls.vehicle.remove(veh_id)
+
+    def vehicle_ids(self) -> list[str]:
+        with _sumo_errors("vehicle list"):
+            return list(self.ls.vehicle.getIDList())
+
+    def pending_ids(self) -> list[str]:
+        """Vehicles added but not yet inserted (their place was not free)."""
+        with _sumo_errors("pending vehicles"):
+            return list(self.ls.simulation.getPendingVehicles())
+
+    def states(self) -> dict[str, VehicleState]:
+        """States of all vehicles in the network after the last step (from subscriptions)."""
+        with _sumo_errors("vehicle states"):
+            raw = self.ls.vehicle.getAllSubscriptionResults()
+        c = self.ls.constants
+        out = {}
+        for vid, r in raw.items():
+            x, y = r[c.VAR_POSITION]
+            out[vid] = VehicleState(
+                edge=r[c.VAR_ROAD_ID],
+                lane_pos_m=float(r[c.VAR_LANEPOSITION]),
+                speed_mps=float(r[c.VAR_SPEED]),
+                distance_m=float(r[c.VAR_DISTANCE]),
+                x_m=float(x),
+                y_m=float(y),
+                heading_rad=sumo_angle_to_heading_rad(float(r[c.VAR_ANGLE])),
+                stopped=bool(int(r[c.VAR_STOPSTATE]) & 1),
+                route_index=int(r[c.VAR_ROUTE_INDEX]),
+            )
+        return out
+
+
+def sumo_angle_to_heading_rad(angle_deg: float) -> float:
+    """SUMO angle (degrees clockwise from north) to a math heading (radians from east, CCW).
+
+    >>> round(sumo_angle_to_heading_rad(90.0), 6)
+    0.0
+    """
+    return math.radians(90.0 - angle_deg)
