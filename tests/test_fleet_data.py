@@ -32,3 +32,35 @@ def test_ets_family_is_complete_and_differs_only_in_lambda():
         data["scaling"]["lambda_a"] = 1.0
         assert data == ref, f"{path.name} drifted from ETS-1.0.toml: regenerate the variants"
         assert path.read_text(encoding="utf-8") == variant_text(ref_text, lam)
+
+
+def test_airline_fleets_assign_known_variants():
+    from etaxi_cosim.fleet.airline import airlines, load_airline
+
+    names = airlines()
+    assert "HubAir" in names
+    for n in names:
+        a = load_airline(n)
+        assert a.types, n
+    hub = load_airline("HubAir")
+    assert hub.ets_for("A320") == "ETS-1.0"
+    assert hub.ets_for("A320", tail="D-AHBA") == "ETS-1.3"  # tail overrides type
+    assert hub.ets_for("B738") == ""  # conventional
+    assert hub.ets_for("E190") == ""  # not in the fleet
+
+
+def test_airline_with_unknown_variant_is_rejected(tmp_path):
+    import shutil
+
+    from etaxi_cosim.errors import UnknownNameError
+    from etaxi_cosim.fleet.airline import load_airline
+
+    root = tmp_path / "fleets"
+    for kind in ("ets", "aircraft"):
+        shutil.copytree(FLEETS_DIR / kind, root / kind)
+    (root / "airlines").mkdir()
+    (root / "airlines" / "Bad.toml").write_text(
+        '[airline]\nsource = "test"\nname = "Bad"\n\n[types]\nsource = "test"\nA320 = "ETS-9"\n'
+    )
+    with pytest.raises(UnknownNameError, match="ETS-9"):
+        load_airline("Bad", root=root)
