@@ -1,0 +1,718 @@
+"""Fast path of the convex profile optimiser: the conic problem of eq. (5.37) assembled for Clarabel.
+
+The readable reference is the cvxpy model (:mod:`.model`); this module builds the SAME problem
+(:class:`~.problem.ProblemData`, module docstring of :mod:`.problem`) directly as Clarabel's
+
+    minimise q' x   subject to   A x + s = b,  s in K
+
+with :mod:`scipy.sparse`, skipping cvxpy's canonicalisation (~0.2 s for Table 5.1). What makes it
+small and quick:
+
+* **Controls eliminated.** The three equations of motion fix (T_l, T_r, F_yf) of every segment as
+  affine functions of (b_k, b_{k+1}, F_m,k) (:func:`control_map`); in the ``thesis`` formulation
+  F_m is fixed too, so b is the only physical variable left.
+* **Nose-force window as rows on b.** ``|F_yf| <= F_yf,max`` becomes two rows in (b_k, b_{k+1})
+  (and F_m in the ``sideslip`` formulation).
+* **Redundant rows dropped.** Rows that cannot bind anywhere in the box of the bounds of b and F_m
+  (:func:`box_redundant`), torque rows implied by the power rows (and vice versa) where the
+  speed range decides it, and rows duplicated between the motors on straights.
+* **Scaled variables** (b / v_ref^2, v / v_ref, times in units of ds / v_ref, torques per T_max),
+  which keeps Clarabel at ~20 interior-point iterations.
+* **Iterative refinement off** (:data:`SETTINGS`): with it on, the same objective to 1e-9 relative
+  in about twice the time (see ``benchmarks/bench_profile.py``).
+
+Conic epigraphs (all 3-dimensional second-order cones, rotated form ``x y >= z^2`` written as
+``||(2z, x - y)|| <= x + y``):
+
+* speed: ``v_k^2 <= b_k`` (v_k <= sqrt(b_k); tight at the optimum since every cost falls with v);
+* segment time (5.41): ``tau_k (v_k + v_{k+1}) >= 2 ds_k``;
+* heating integral (5.32): ``(T_i,k / T_ref)^2 <= h_i,k (v_k + v_{k+1}) / (2 ds_k)``, i.e.
+  ``h_i,k >= (T_i,k / T_ref)^2 t_k``, with ``sum_k h_i,k <= E_h,max``;
+* driving torque ``p_i,k >= max(T_i,k, 0)`` (two linear rows) for the power fuel (5.40).
+
+Minimum passing times use a cumulative-time chain ``c_{k+1} <= c_k + tau_k`` (sparse, unlike the
+dense rows ``sum_{k<j} tau_k``), with ``c_j >= t_min,j - stops before j``. Because ``tau_k`` is an
+epigraph variable this is a RELAXATION of the reverse-convex passing-time constraint (exact where
+``tau_k`` is tight); :mod:`.mintime_fast` makes it exact by replacing ``tau_k`` of the few slack
+segments with the tangent of the convex segment time (5.41) in b (a conservative restriction).
+The chain rows carry structural entries for that tangent from the start, so a re-solve only
+updates numbers (:meth:`FastModel.update`), never the sparsity pattern.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..errors import InfeasibleError, SolverError
+from .problem import ProblemData, Solution
+
+#: Clarabel settings of the fast path (set on a fresh ``clarabel.DefaultSettings``).
+SETTINGS = {
+    "verbose": False,
+    "iterative_refinement_enable": False,
+    "presolve_enable": False,  # data updates need it off; the problem has no free rows anyway
+    "input_sparse_dropzeros": False,
+    "max_iter": 200,
+}
+#: tolerance of the redundancy tests [same units as the scaled rows]
+_REDUNDANCY_TOL = 1e-9
+
+
+# ------------------------------------------------------------------------------ control map
+@dataclass(frozen=True)
+class ControlMap:
+    """Controls of every segment as affine functions of its free variables.
+
+    ``q_k = b0[:, k] b_k + b1[:, k] b_{k+1} + fm[:, k] F_m,k + const[:, k]`` for the three
+    controls ``q = (T_l [N m], T_r [N m], F_yf [N])``. In the thesis formulation F_m is fixed:
+    ``fm`` is zero and its value is folded into ``const``.
+    """
+
+    b0: np.ndarray
+    b1: np.ndarray
+    fm: np.ndarray
+    const: np.ndarray
+    main_force_free: bool
+    main_force_fixed_n: np.ndarray
+
+    def controls(self, b: np.ndarray, main_force_n: np.ndarray) -> np.ndarray:
+        """(3, N) controls (T_l, T_r, F_yf) for node values ``b`` and segment forces F_m."""
+        f = main_force_n if self.main_force_free else 0.0
+        return self.b0 * b[:-1] + self.b1 * b[1:] + self.fm * f + self.const
+
+
+def control_map(data: ProblemData) -> ControlMap:
+    """Solve the equations of motion of :mod:`.problem` for (T_l, T_r, F_yf).
+
+    ``eom_b0 b_k + eom_b1 b_{k+1} + eom_u[:, :3] (T_l, T_r, F_yf) + eom_u[:, 3] F_m = eom_rhs``
+    (eqs. 5.20, 5.25-5.27); ``eom_u[:, :3]`` is constant and invertible (R_R, a_r > 0).
+    """
+    minv = np.linalg.inv(data.eom_u[:, :3])
+    b0 = -minv @ data.eom_b0
+    b1 = -minv @ data.eom_b1
+    col_f = -minv @ data.eom_u[:, 3]
+    const = minv @ data.eom_rhs
+    free = bool(np.any(data.main_force_upper > data.main_force_lower))
+    n = data.n_segments
+    if free:
+        fm = np.repeat(col_f[:, None], n, axis=1)
+        fixed = np.zeros(n)
+    else:
+        fixed = np.asarray(data.main_force_lower, dtype=float)
+        const = const + col_f[:, None] * fixed
+        fm = np.zeros((3, n))
+    return ControlMap(b0, b1, fm, const, free, fixed)
+
+
+# ------------------------------------------------------------------------------ row building
+class _Triplets:
+    """COO triplets of one constraint block, appended blockwise."""
+
+    def __init__(self) -> None:
+        self.rows: list[np.ndarray] = []
+        self.cols: list[np.ndarray] = []
+        self.vals: list[np.ndarray] = []
+        self.rhs: list[np.ndarray] = []
+        self.n_rows = 0
+
+    def add(self, local_rows, cols, vals) -> None:
+        self.rows.append(np.asarray(local_rows, dtype=np.int64) + self.n_rows)
+        self.cols.append(np.asarray(cols, dtype=np.int64))
+        self.vals.append(np.asarray(vals, dtype=float))
+
+    def close(self, n_new_rows: int, rhs) -> None:
+        self.rhs.append(np.broadcast_to(np.asarray(rhs, dtype=float), (n_new_rows,)).copy())
+        self.n_rows += n_new_rows
+
+
+def box_redundant(coef_lo_hi: list[tuple[np.ndarray, np.ndarray, np.ndarray]], rhs) -> np.ndarray:
+    """Rows ``sum_j c_j x_j <= rhs`` that hold for every x in a box.
+
+    Parameters
+    ----------
+    coef_lo_hi : list of (c, lo, hi)
+        Per variable of the row: coefficients and box bounds (arrays over the rows).
+    rhs : array
+
+    Returns
+    -------
+    ndarray of bool
+        True where ``max over the box <= rhs`` (the row can be dropped).
+    """
+    worst = np.zeros_like(np.asarray(rhs, dtype=float))
+    for c, lo, hi in coef_lo_hi:
+        worst = worst + np.where(c > 0, c * hi, c * lo)
+    return worst <= rhs + _REDUNDANCY_TOL
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Variable slices of the fast conic problem (scaled variables)."""
+
+    n_var: int
+    b: slice
+    v: slice
+    tau: slice
+    fm: slice | None
+    p: tuple[slice, slice] | None
+    h: tuple[slice, slice] | None
+    c: slice | None
+
+
+@dataclass(frozen=True)
+class Scales:
+    """Reference values of the scaled variables."""
+
+    v_ref_mps: float
+    b_ref: float
+    f_ref_n: float
+    tau_ref_s: np.ndarray  # per segment: ds / v_ref
+    c_ref_s: float
+
+
+@dataclass
+class Assembly:
+    """A conic problem in Clarabel's form plus what is needed to read its solution."""
+
+    P: sp.csc_matrix
+    q: np.ndarray
+    A: sp.csc_matrix
+    b: np.ndarray
+    cones: list
+    layout: Layout
+    scales: Scales
+    cmap: ControlMap
+    n_linear_rows: int
+    n_dropped_rows: int
+    #: CSC positions of the chain rows' structural entries (segment k): tau, b_k, b_{k+1}
+    chain_pos: dict[str, np.ndarray] = field(default_factory=dict)
+    #: positions in ``b`` of the min-time bounds and of the chain rows
+    min_time_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    chain_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    build_time_s: float = 0.0
+
+
+def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
+    """Assemble the conic problem of ``data`` for Clarabel.
+
+    Parameters
+    ----------
+    data : ProblemData
+    with_min_times : bool
+        Include the minimum passing times (relaxed, see module notes).
+
+    Returns
+    -------
+    Assembly
+    """
+    import clarabel
+
+    t0 = time.perf_counter()
+    n = data.n_nodes
+    N = data.n_segments
+    ds = data.ds_m
+    cmap = control_map(data)
+    tmax = data.torque_max_nm
+    fit = data.power
+    v_ref = float(max(np.sqrt(data.b_upper.max()), 1.0))
+    b_ref = v_ref**2
+    f_ref = float(
+        max(np.abs(data.main_force_upper).max(), np.abs(data.main_force_lower).max(), 1.0)
+    )
+    tau_ref = ds / v_ref
+    fuel = data.fuel_weight > 0
+    heat = data.heat_limit is not None
+    mt_nodes = np.asarray(data.min_time_nodes, dtype=int) if with_min_times else np.zeros(0, int)
+    mt_nodes_pos = mt_nodes[mt_nodes > 0]
+    n_chain = int(mt_nodes_pos.max()) if mt_nodes_pos.size else 0  # chain segments 0..n_chain-1
+    length = float(ds.sum())
+    c_ref = length / v_ref
+
+    # ---- variable layout
+    i = 0
+
+    def take(k: int) -> slice:
+        nonlocal i
+        s = slice(i, i + k)
+        i += k
+        return s
+
+    sb, sv, stau = take(n), take(n), take(N)
+    sfm = take(N) if cmap.main_force_free else None
+    sp_ = (take(N), take(N)) if fuel else None
+    sh = (take(N), take(N)) if heat else None
+    sc = take(n_chain + 1) if n_chain else None
+    layout = Layout(i, sb, sv, stau, sfm, sp_, sh, sc)
+    ib, iv, itau = sb.start, sv.start, stau.start
+    kk = np.arange(N)
+
+    lb_b, ub_b = data.b_lower, data.b_upper
+    lo0, hi0 = lb_b[:-1] / b_ref, ub_b[:-1] / b_ref
+    lo1, hi1 = lb_b[1:] / b_ref, ub_b[1:] / b_ref
+    if cmap.main_force_free:
+        flo, fhi = data.main_force_lower / f_ref, data.main_force_upper / f_ref
+    else:
+        flo = fhi = np.zeros(N)
+
+    # ---- zero cone: fixed b (start, end)
+    zero = _Triplets()
+    fixed = np.flatnonzero(lb_b >= ub_b)
+    zero.add(np.arange(fixed.size), ib + fixed, np.ones(fixed.size))
+    zero.close(fixed.size, ub_b[fixed] / b_ref)
+    chain_rows_local = None
+    if n_chain:
+        # c_0 = 0
+        zero.add([0], [sc.start], [1.0])
+        zero.close(1, 0.0)
+
+    # ---- nonnegative cone
+    lin = _Triplets()
+    dropped = 0
+
+    def add_rows(coef_b0, coef_b1, coef_f, rhs, extra=None, *, droppable=True):
+        """Rows over segments: coef_b0 b~_k + coef_b1 b~_{k+1} + coef_f F~_k (+extra) <= rhs."""
+        nonlocal dropped
+        keep = np.ones(N, dtype=bool)
+        if droppable and extra is None:
+            keep = ~box_redundant(
+                [(coef_b0, lo0, hi0), (coef_b1, lo1, hi1), (coef_f, flo, fhi)], rhs
+            )
+            dropped += int(N - keep.sum())
+        k = kk[keep]
+        m = k.size
+        if m == 0:
+            return keep
+        r = np.arange(m)
+        lin.add(r, ib + k, coef_b0[keep])
+        lin.add(r, ib + k + 1, coef_b1[keep])
+        if sfm is not None:
+            lin.add(r, sfm.start + k, coef_f[keep])
+        if extra is not None:
+            col, val = extra
+            lin.add(r, col + k, np.broadcast_to(val, (N,))[keep])
+        lin.close(m, np.broadcast_to(rhs, (N,))[keep])
+        return keep
+
+    fm_coef = cmap.fm * f_ref
+    for side in (0, 1):
+        c0 = cmap.b0[side] * b_ref / tmax
+        c1 = cmap.b1[side] * b_ref / tmax
+        cf = fm_coef[side] / tmax
+        cc = cmap.const[side] / tmax
+        if side == 1:
+            same = (
+                np.isclose(c0, cmap.b0[0] * b_ref / tmax, rtol=0, atol=1e-12)
+                & np.isclose(c1, cmap.b1[0] * b_ref / tmax, rtol=0, atol=1e-12)
+                & np.isclose(cf, fm_coef[0] / tmax, rtol=0, atol=1e-12)
+                & np.isclose(cc, cmap.const[0] / tmax, rtol=0, atol=1e-12)
+            )
+        else:
+            same = np.zeros(N, dtype=bool)
+        kp = fit.k_p * b_ref / tmax
+        off = fit.offset_nm / tmax
+        for sign in (1.0, -1.0):
+            # torque limit (5.10): drop where a power row implies it (b >= b_P over the box)
+            implied = (lb_b[:-1] >= fit.b_p) | (lb_b[1:] >= fit.b_p) if fit.k_p > 0 else same
+            rhs = np.where(implied | same, np.inf, 1.0 - sign * cc)
+            add_rows(sign * c0, sign * c1, sign * cf, rhs)
+            if fit.k_p > 0:
+                # power limit (5.30) at both ends of the segment; implied by the torque limit
+                # where b <= b_P over the box
+                for end in (0, 1):
+                    ub_end = ub_b[:-1] if end == 0 else ub_b[1:]
+                    skip = (ub_end <= fit.b_p) | same
+                    rhs = np.where(skip, np.inf, off - sign * cc)
+                    add_rows(
+                        sign * c0 + (kp if end == 0 else 0.0),
+                        sign * c1 + (kp if end == 1 else 0.0),
+                        sign * cf,
+                        rhs,
+                    )
+    # nose-gear force window
+    fy = data.nose_force_max_n
+    for sign in (1.0, -1.0):
+        add_rows(
+            sign * cmap.b0[2] * b_ref / fy,
+            sign * cmap.b1[2] * b_ref / fy,
+            sign * fm_coef[2] / fy,
+            1.0 - sign * cmap.const[2] / fy,
+        )
+    # main-gear force bounds (sideslip)
+    if sfm is not None:
+        lin.add(np.arange(N), sfm.start + kk, np.ones(N))
+        lin.close(N, fhi)
+        lin.add(np.arange(N), sfm.start + kk, -np.ones(N))
+        lin.close(N, -flo)
+    # bounds of b (fixed nodes are in the zero cone)
+    free = lb_b < ub_b
+    idx = np.flatnonzero(free)
+    lin.add(np.arange(idx.size), ib + idx, np.ones(idx.size))
+    lin.close(idx.size, ub_b[idx] / b_ref)
+    idx = np.flatnonzero(free & (lb_b > 0))
+    lin.add(np.arange(idx.size), ib + idx, -np.ones(idx.size))
+    lin.close(idx.size, -lb_b[idx] / b_ref)
+    # driving torque epigraph p >= T, p >= 0
+    if sp_ is not None:
+        for side in (0, 1):
+            ps = sp_[side].start
+            r = np.arange(N)
+            lin.add(r, ib + kk, cmap.b0[side] * b_ref / tmax)
+            lin.add(r, ib + kk + 1, cmap.b1[side] * b_ref / tmax)
+            if sfm is not None:
+                lin.add(r, sfm.start + kk, fm_coef[side] / tmax)
+            lin.add(r, ps + kk, -np.ones(N))
+            lin.close(N, -cmap.const[side] / tmax)
+            lin.add(r, ps + kk, -np.ones(N))
+            lin.close(N, 0.0)
+    # heating integral rows: sum_k (ds_k / L) h~_k <= E v_ref / L
+    if sh is not None:
+        for side in (0, 1):
+            lin.add(np.zeros(N), sh[side].start + kk, ds / length)
+            lin.close(1, data.heat_limit * v_ref / length)
+    # minimum-time chain and bounds
+    mt_rows = np.zeros(0, dtype=int)
+    if n_chain:
+        kc = np.arange(n_chain)
+        r = np.arange(n_chain)
+        base = lin.n_rows
+        # c~_{k+1} - c~_k - (tau_ref_k / c_ref) tau~_k + 0 b_k + 0 b_{k+1} <= 0
+        lin.add(r, sc.start + kc + 1, np.ones(n_chain))
+        lin.add(r, sc.start + kc, -np.ones(n_chain))
+        lin.add(r, itau + kc, -tau_ref[kc] / c_ref)
+        lin.add(r, ib + kc, np.zeros(n_chain))
+        lin.add(r, ib + kc + 1, np.zeros(n_chain))
+        lin.close(n_chain, 0.0)
+        chain_rows_local = base + r
+        base = lin.n_rows
+        m = mt_nodes_pos.size
+        lin.add(np.arange(m), sc.start + mt_nodes_pos, -np.ones(m))
+        t_req = data.min_time_s[mt_nodes > 0] - data.stop_offset_s[mt_nodes_pos]
+        lin.close(m, -t_req / c_ref)
+        mt_rows = base + np.arange(m)
+    n_lin = lin.n_rows
+
+    # ---- second-order cones (3-dim each)
+    soc = _Triplets()
+    # v~^2 <= b~ : s = [b~ + 1, b~ - 1, 2 v~]  (s = rhs - A x)
+    j = np.arange(n)
+    soc.add(3 * j, ib + j, -np.ones(n))
+    soc.add(3 * j + 1, ib + j, -np.ones(n))
+    soc.add(3 * j + 2, iv + j, -2.0 * np.ones(n))
+    soc.close(3 * n, np.ravel(np.column_stack([np.ones(n), -np.ones(n), np.zeros(n)])))
+    # tau~ (v~_k + v~_{k+1}) >= 2 : s = [tau~ + w, tau~ - w, 2 sqrt 2], w = v~_k + v~_{k+1}
+    r3 = 3 * kk
+    soc.add(r3, itau + kk, -np.ones(N))
+    soc.add(r3, iv + kk, -np.ones(N))
+    soc.add(r3, iv + kk + 1, -np.ones(N))
+    soc.add(r3 + 1, itau + kk, -np.ones(N))
+    soc.add(r3 + 1, iv + kk, np.ones(N))
+    soc.add(r3 + 1, iv + kk + 1, np.ones(N))
+    soc.close(
+        3 * N, np.ravel(np.column_stack([np.zeros(N), np.zeros(N), np.full(N, 2 * math.sqrt(2))]))
+    )
+    n_soc = n + N
+    if sh is not None:
+        # (T/T_ref)^2 <= h~ (v~_k + v~_{k+1}) / 2 : s = [h~ + w, h~ - w, 2 T/T_ref], w = (v~k+v~k1)/2
+        tref = data.heat_torque_reference_nm
+        for side in (0, 1):
+            ih = sh[side].start
+            soc.add(r3, ih + kk, -np.ones(N))
+            soc.add(r3, iv + kk, -0.5 * np.ones(N))
+            soc.add(r3, iv + kk + 1, -0.5 * np.ones(N))
+            soc.add(r3 + 1, ih + kk, -np.ones(N))
+            soc.add(r3 + 1, iv + kk, 0.5 * np.ones(N))
+            soc.add(r3 + 1, iv + kk + 1, 0.5 * np.ones(N))
+            soc.add(r3 + 2, ib + kk, -2.0 * cmap.b0[side] * b_ref / tref)
+            soc.add(r3 + 2, ib + kk + 1, -2.0 * cmap.b1[side] * b_ref / tref)
+            if sfm is not None:
+                soc.add(r3 + 2, sfm.start + kk, -2.0 * fm_coef[side] / tref)
+            soc.close(
+                3 * N,
+                np.ravel(
+                    np.column_stack([np.zeros(N), np.zeros(N), 2.0 * cmap.const[side] / tref])
+                ),
+            )
+        n_soc += 2 * N
+
+    # ---- stack blocks: zero, nonnegative, SOC
+    rows, cols, vals, rhs = [], [], [], []
+    offset = 0
+    for blk in (zero, lin, soc):
+        for r_, c_, v_ in zip(blk.rows, blk.cols, blk.vals, strict=True):
+            rows.append(r_ + offset)
+            cols.append(c_)
+            vals.append(v_)
+        rhs.extend(blk.rhs)
+        offset += blk.n_rows
+    rows_a = np.concatenate(rows)
+    cols_a = np.concatenate(cols)
+    vals_a = np.concatenate(vals)
+    bvec = np.concatenate(rhs)
+    # drop rows whose rhs is +inf (marked redundant above)
+    keep_rows = np.isfinite(bvec)
+    if not keep_rows.all():
+        newidx = np.cumsum(keep_rows) - 1
+        sel = keep_rows[rows_a]
+        rows_a, cols_a, vals_a = newidx[rows_a[sel]], cols_a[sel], vals_a[sel]
+        n_removed_lin = int((~keep_rows).sum())
+        bvec = bvec[keep_rows]
+        shift = newidx
+    else:
+        n_removed_lin = 0
+        shift = np.arange(bvec.size)
+    m_total = bvec.size
+    # CSC with entry ids to locate structural entries for updates
+    ids = np.arange(vals_a.size, dtype=float) + 1.0
+    A_ids = sp.csc_matrix((ids, (rows_a, cols_a)), shape=(m_total, layout.n_var))
+    A_ids.sort_indices()
+    order = A_ids.data.astype(np.int64) - 1
+    A = sp.csc_matrix((vals_a[order], A_ids.indices.copy(), A_ids.indptr.copy()), shape=A_ids.shape)
+    chain_pos: dict[str, np.ndarray] = {}
+    chain_rows = np.zeros(0, dtype=int)
+    if n_chain:
+        inv = np.empty_like(order)
+        inv[order] = np.arange(order.size)
+        # the chain block's entries were appended in order: c_{k+1}, c_k, tau, b_k, b_{k+1}
+        first = zero.n_rows
+        chain_rows = shift[first + chain_rows_local]
+        mt_rows = shift[first + mt_rows]
+        # locate entries by (row, col)
+        rmap = {}
+        for name, col in (
+            ("tau", itau + np.arange(n_chain)),
+            ("b0", ib + np.arange(n_chain)),
+            ("b1", ib + np.arange(n_chain) + 1),
+        ):
+            pos = _csc_positions(A, chain_rows, col)
+            rmap[name] = pos
+        chain_pos = rmap
+    q = np.zeros(layout.n_var)
+    w_time = data.epsilon + data.fuel_weight * data.idle_fuel_kgps
+    q[stau] = w_time * tau_ref
+    if sp_ is not None:
+        w_pow = data.fuel_weight * data.fuel_per_power_kgpj / data.wheel_radius_m * tmax
+        q[sp_[0]] = w_pow * ds
+        q[sp_[1]] = w_pow * ds
+    cones = []
+    if zero.n_rows:
+        cones.append(clarabel.ZeroConeT(zero.n_rows))
+    cones.append(clarabel.NonnegativeConeT(n_lin - n_removed_lin))
+    cones.extend([clarabel.SecondOrderConeT(3)] * n_soc)
+    P = sp.csc_matrix((layout.n_var, layout.n_var))
+    scales = Scales(v_ref, b_ref, f_ref, tau_ref, c_ref)
+    return Assembly(
+        P=P,
+        q=q,
+        A=A,
+        b=bvec,
+        cones=cones,
+        layout=layout,
+        scales=scales,
+        cmap=cmap,
+        n_linear_rows=n_lin - n_removed_lin,
+        n_dropped_rows=dropped,
+        chain_pos=chain_pos,
+        min_time_rows=mt_rows,
+        chain_rows=chain_rows,
+        build_time_s=time.perf_counter() - t0,
+    )
+
+
+def _csc_positions(A: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """Index into ``A.data`` of the (structural) entries at ``(rows[i], cols[i])``."""
+    out = np.empty(rows.size, dtype=np.int64)
+    for i, (r, c) in enumerate(zip(rows, cols, strict=True)):
+        lo, hi = A.indptr[c], A.indptr[c + 1]
+        k = lo + np.searchsorted(A.indices[lo:hi], r)
+        if k >= hi or A.indices[k] != r:
+            raise RuntimeError("structural entry missing")  # pragma: no cover - assembly bug
+        out[i] = k
+    return out
+
+
+# ------------------------------------------------------------------------------ solving
+@dataclass(frozen=True)
+class SolveInfo:
+    """Timings and counts of one fast solve.
+
+    Attributes
+    ----------
+    status : str
+        Clarabel's status.
+    iterations : int
+    solver_time_s : float
+        Clarabel's own solve time (setup + iterations) [s].
+    build_time_s : float
+        Assembly with scipy.sparse [s] (0 for a re-solve by data update).
+    wall_time_s : float
+        Build + solver set-up + solve + reading the solution [s].
+    n_var, n_rows : int
+        Size of the conic problem.
+    """
+
+    status: str
+    iterations: int
+    solver_time_s: float
+    build_time_s: float
+    wall_time_s: float
+    n_var: int
+    n_rows: int
+
+
+def _settings(**overrides):
+    import clarabel
+
+    st = clarabel.DefaultSettings()
+    for k, v in {**SETTINGS, **overrides}.items():
+        setattr(st, k, v)
+    return st
+
+
+def _check_status(sol, data: ProblemData) -> None:
+    status = str(sol.status)
+    if status == "Solved":
+        return
+    if "Infeasible" in status:
+        raise InfeasibleError(
+            f"{data.path.source}: the fast solver finds the profile problem infeasible ({status})"
+        )
+    raise SolverError(f"{data.path.source}: fast solver did not converge: status {status}")
+
+
+class FastModel:
+    """A persistent fast model of one :class:`ProblemData` (Clarabel solver kept for re-solves).
+
+    Parameters
+    ----------
+    data : ProblemData
+    settings : dict, optional
+        Overrides of :data:`SETTINGS`.
+
+    Examples
+    --------
+    >>> model = FastModel(data)                                  # doctest: +SKIP
+    >>> sol, info = model.solve()                                # doctest: +SKIP
+    >>> sol2, info2 = model.update_min_times([300.0]).solve()    # doctest: +SKIP
+    """
+
+    def __init__(self, data: ProblemData, settings: dict | None = None) -> None:
+        import clarabel
+
+        t0 = time.perf_counter()
+        self.data = data
+        self.asm = assemble(data)
+        self._settings = settings or {}
+        self._a_data = self.asm.A.data.copy()
+        self._b = self.asm.b.copy()
+        self.solver = clarabel.DefaultSolver(
+            self.asm.P,
+            self.asm.q,
+            self.asm.A,
+            self.asm.b,
+            self.asm.cones,
+            _settings(**self._settings),
+        )
+        self._pending_build = time.perf_counter() - t0
+        self.linearised = np.zeros(len(self.asm.chain_rows), dtype=bool)
+
+    # -- data updates (same sparsity)
+    def update_min_times(self, times_s) -> FastModel:
+        """Change the minimum passing times (same nodes) without rebuilding [s]."""
+        data = self.data
+        nodes = np.asarray(data.min_time_nodes, dtype=int)
+        times = np.asarray(times_s, dtype=float)
+        if times.shape != nodes.shape:
+            raise ValueError("update_min_times needs one time per existing minimum-time node")
+        self.data = data.with_min_times(nodes, times)
+        pos = nodes > 0
+        t_req = times[pos] - data.stop_offset_s[nodes[pos]]
+        self._b[self.asm.min_time_rows] = -t_req / self.asm.scales.c_ref
+        self.solver.update(b=self._b)
+        return self
+
+    def set_tangents(self, mask: np.ndarray, b_ref: np.ndarray) -> FastModel:
+        """Replace tau_k in the chain rows of segments ``mask`` by the tangent of (5.41) at b_ref.
+
+        The segment time ``t_k(b) = 2 ds / (sqrt b_k + sqrt b_{k+1})`` is convex, so its tangent
+        is a global under-estimator: ``c_{k+1} - c_k <= tangent_k(b)`` implies the true segment
+        time is at least the chain increment (a conservative restriction).
+        """
+        asm = self.asm
+        sc = asm.scales
+        nch = asm.chain_rows.size
+        mask = np.asarray(mask, dtype=bool)[:nch]
+        ds = self.data.ds_m[:nch]
+        b0 = np.maximum(b_ref[:nch], 1e-12)
+        b1 = np.maximum(b_ref[1 : nch + 1], 1e-12)
+        r0, r1 = np.sqrt(b0), np.sqrt(b1)
+        t = 2 * ds / (r0 + r1)
+        g0 = -2 * ds / (r0 + r1) ** 2 / (2 * r0)  # d t / d b_k [s per (m/s)^2]
+        g1 = -2 * ds / (r0 + r1) ** 2 / (2 * r1)
+        const = t - g0 * b0 - g1 * b1
+        a = self._a_data
+        a[asm.chain_pos["tau"]] = np.where(mask, 0.0, -sc.tau_ref_s[:nch] / sc.c_ref)
+        a[asm.chain_pos["b0"]] = np.where(mask, -g0 * sc.b_ref / sc.c_ref, 0.0)
+        a[asm.chain_pos["b1"]] = np.where(mask, -g1 * sc.b_ref / sc.c_ref, 0.0)
+        self._b[asm.chain_rows] = np.where(mask, const / sc.c_ref, 0.0)
+        self.solver.update(A=a, b=self._b)
+        self.linearised = mask.copy()
+        return self
+
+    # -- solve
+    def solve(self) -> tuple[Solution, SolveInfo]:
+        """Solve; return the :class:`Solution` (physical units) and :class:`SolveInfo`.
+
+        Raises
+        ------
+        InfeasibleError, SolverError
+            For any status other than ``Solved``.
+        """
+        t0 = time.perf_counter()
+        sol = self.solver.solve()
+        _check_status(sol, self.data)
+        out = self.read(np.asarray(sol.x), float(sol.obj_val))
+        wall = time.perf_counter() - t0 + self._pending_build
+        build = self.asm.build_time_s if self._pending_build else 0.0
+        self._pending_build = 0.0
+        info = SolveInfo(
+            status=str(sol.status),
+            iterations=int(sol.iterations),
+            solver_time_s=float(sol.solve_time),
+            build_time_s=build,
+            wall_time_s=wall,
+            n_var=self.asm.layout.n_var,
+            n_rows=int(self.asm.A.shape[0]),
+        )
+        return out, info
+
+    def read(self, x: np.ndarray, objective: float) -> Solution:
+        """Physical :class:`Solution` from the scaled solution vector."""
+        asm = self.asm
+        lay, sc = asm.layout, asm.scales
+        b = np.clip(x[lay.b] * sc.b_ref, self.data.b_lower, self.data.b_upper)
+        if lay.fm is not None:
+            fm = x[lay.fm] * sc.f_ref
+            fm = np.clip(fm, self.data.main_force_lower, self.data.main_force_upper)
+        else:
+            fm = asm.cmap.main_force_fixed_n.copy()
+        u = asm.cmap.controls(b, fm)
+        return Solution(
+            b=b,
+            torque_left_nm=u[0],
+            torque_right_nm=u[1],
+            nose_force_n=u[2],
+            main_force_n=fm,
+            objective=objective
+            + self.data.epsilon * self.data.stop_time_s
+            + self.data.fuel_weight * self.data.idle_fuel_kgps * self.data.stop_time_s,
+        )
+
+
+def solve_fast(data: ProblemData, **settings) -> tuple[Solution, SolveInfo]:
+    """Build and solve ``data`` once with the fast path (relaxed minimum times, see module notes)."""
+    return FastModel(data, settings or None).solve()
