@@ -4,7 +4,10 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test test-all lint format bench clean
+.PHONY: setup browser demo test test-all lint format bench clean
+
+# The report test opens index.html in Debian's headless chromium; as root, 'make test' installs it.
+BROWSER_DEP := $(if $(filter 0,$(shell id -u)),browser,)
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -14,13 +17,18 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)  ## create .venv and install the package with its dependencies
 
+browser:  ## install Debian's chromium (headless browser of the report test) if missing; needs root
+	@if [ ! -x /usr/bin/chromium ]; then \
+		DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+		DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; fi
+
 demo: setup  ## the main job on the embedded default
 	$(BIN)/etaxi reproduce ch5 --out reports/ch5
 
-test: setup  ## install everything and run the test suite
+test: setup $(BROWSER_DEP)  ## install everything and run the test suite
 	$(BIN)/python -m pytest -q
 
-test-all: setup  ## also the slow tests
+test-all: setup $(BROWSER_DEP)  ## also the slow tests
 	$(BIN)/python -m pytest -q -m "slow or not slow"
 
 lint: setup

@@ -448,3 +448,42 @@ __all__ = [
 
 # keep dataclass field order importable for writers
 COST_FIELDS = tuple(f.name for f in fields(CostItems) if f.name != "case")
+
+
+def economic_break_even_nm(
+    prices: Prices,
+    fit,
+    *,
+    ets_mass_kg: np.ndarray,
+    case: str = CASES[0],
+    max_flight_length_nm: float | None = None,
+    **ground,
+) -> np.ndarray:
+    """Flight length at which the operating-cost balance of a mission is zero [NM].
+
+    The economic break-even of Figure 7.19: with ``ground`` the per-ETS-size mission ground
+    differences of :func:`cost_items` (``delta_ground_fuel_kg``, ``delta_nox_kg``, times and
+    warm-up times; no ``flight_length_nm``/``flight_time_s``), the balance is evaluated over the
+    flight length with the fit's block-fuel penalty and generic-mission flight time, and its
+    zero found by bisection (the balance grows with flight length). ``nan``: no length
+    breaks even (costlier at any length); ``inf``: cheaper up to ``max_flight_length_nm``.
+    """
+    from .flight_penalty import bisect_increasing
+
+    mass = np.asarray(ets_mass_kg, dtype=float)
+    hi = max_flight_length_nm or 2.0 * fit.flight_length_range_nm[1]
+
+    def balance(fl: np.ndarray) -> np.ndarray:
+        penalty = fit.penalty_kg(fl, mass) if case == CASES[0] else 0.0
+        c = cost_items(
+            prices,
+            flight_penalty_fuel_kg=penalty,
+            payload_reduction_kg=mass if case == CASES[1] else 0.0,
+            flight_length_nm=fl,
+            flight_time_s=fit.flight_time_s(fl),
+            case=case,
+            **ground,
+        )
+        return c.balance_usd
+
+    return bisect_increasing(balance, 1.0, hi, mass.shape)

@@ -421,7 +421,25 @@ class PenaltyFit:
     rms_residual_kg: float
     max_residual_kg: float
     max_relative_residual: float
+    mf0_flight_time_s: tuple[float, ...] = ()
     source: str = ""
+
+    def flight_time_s(self, flight_length_nm: np.ndarray | float) -> np.ndarray:
+        """Airborne time of the generic mission [s] (table of the fit, linear beyond it)."""
+        if len(self.mf0_flight_time_s) != len(self.mf0_flight_length_nm):
+            raise InputError(
+                "fit has no flight-time table; refit it", source=self.aircraft, field="time"
+            )
+        fl = np.asarray(flight_length_nm, dtype=float)
+        x = np.asarray(self.mf0_flight_length_nm)
+        y = np.asarray(self.mf0_flight_time_s)
+        slope_lo = (y[1] - y[0]) / (x[1] - x[0])
+        slope_hi = (y[-1] - y[-2]) / (x[-1] - x[-2])
+        return np.where(
+            fl < x[0],
+            y[0] + (fl - x[0]) * slope_lo,
+            np.where(fl > x[-1], y[-1] + (fl - x[-1]) * slope_hi, np.interp(fl, x, y)),
+        )
 
     def delta_smf_kg_per_nm(
         self, added_mass_kg: np.ndarray | float, flight_length_nm: np.ndarray | float
@@ -509,6 +527,57 @@ class PenaltyFit:
         return np.where(saving > 0, out, np.nan)
 
 
+def fuel_balance_map_kg(
+    fit: PenaltyFit,
+    lambda_a: np.ndarray,
+    flight_length_nm: np.ndarray,
+    ground_fuel_saving_kg: np.ndarray,
+    *,
+    motor_kg_per_lambda: float = 150.0,
+    fixed_kg: float = 300.0,
+    payload_kg: float | None = None,
+) -> np.ndarray:
+    """Mission block-fuel difference ETS minus conventional over (lambda_A, FL) [kg].
+
+    The fuel balance maps of Figures 7.5/7.6: ``penalty(FL, m(lambda_A)) - saving(lambda_A)``
+    with the ETS mass of Table 4.6. Negative = the ETS aircraft burns less over the mission.
+
+    Parameters
+    ----------
+    lambda_a : array (n,)
+    flight_length_nm : array (k,) [NM]
+    ground_fuel_saving_kg : array (n,) [kg]
+        Ground (taxi-out + taxi-in) fuel saved by each ETS size against conventional taxi.
+
+    Returns
+    -------
+    array (n, k) [kg]
+    """
+    lam = np.asarray(lambda_a, dtype=float)[:, None]
+    fl = np.asarray(flight_length_nm, dtype=float)[None, :]
+    mass = ets_mass_kg(lam, motor_kg_per_lambda, fixed_kg)
+    saving = np.asarray(ground_fuel_saving_kg, dtype=float)[:, None]
+    return fit.penalty_kg(fl, mass, payload_kg) - saving
+
+
+def bisect_increasing(func, lo: float, hi: float, shape, iterations: int = 60) -> np.ndarray:
+    """Vectorised root of an increasing function ``func(x) -> array(shape)`` on [lo, hi].
+
+    Returns ``nan`` where ``func(lo) > 0`` (no root: positive everywhere) and ``inf`` where
+    ``func(hi) < 0`` (negative up to ``hi``).
+    """
+    a = np.full(shape, float(lo))
+    b = np.full(shape, float(hi))
+    for _ in range(iterations):
+        mid = 0.5 * (a + b)
+        pos = func(mid) > 0
+        b = np.where(pos, mid, b)
+        a = np.where(pos, a, mid)
+    x = 0.5 * (a + b)
+    x = np.where(func(np.full(shape, float(hi))) < 0, np.inf, x)
+    return np.where(func(np.full(shape, float(lo))) > 0, np.nan, x)
+
+
 def _design_matrix(aw: np.ndarray, fl: np.ndarray) -> np.ndarray:
     """Columns ``AW^i FL^j`` (i = 1, 2; j = 0, 1, 2) of eq. (7.1), FL in NM."""
     return np.stack([aw**i * fl**j for i in (1, 2) for j in (0, 1, 2)], axis=-1)
@@ -579,6 +648,10 @@ def fit_penalty(
         rms_residual_kg=float(np.sqrt(np.mean(res**2))),
         max_residual_kg=float(np.max(np.abs(res))),
         max_relative_residual=float(np.max(np.abs(res[big] / pen_sim[big]))) if big.any() else 0.0,
+        mf0_flight_time_s=tuple(
+            float(round(mission_profile(ident.openap_type, fl, spec).flight_time_s, 1))
+            for fl in fls
+        ),
         source=(
             f"fitted by etaxi_cosim.fleet.flight_penalty.fit_penalty: openap "
             f"{version('openap')} FlightGenerator "
