@@ -36,8 +36,10 @@ from .geometry import heading_deg, turn_deg
 SPEED_MPS = {"taxiway": 25 * 0.514444, "stand": 10 * 0.514444, "runway": 80.0}
 #: Lane widths [m]: ICAO code C/D taxiway 23 m, runway 45 m.
 WIDTH_M = {"taxiway": 23.0, "stand": 23.0, "runway": 45.0}
-#: Heading change above which a junction connection is removed [deg].
-MAX_TURN_DEG = 135.0
+#: Heading change above which a junction connection is removed [deg]. The schematic
+#: polylines meet at junctions more sharply than the real fillets (EDDF N7 joins N westbound
+#: at 147 deg in the file), so only near-U-turns are removed.
+MAX_TURN_DEG = 150.0
 #: Turning radius of junction corners [m] (aircraft fillets are wider than road corners).
 JUNCTION_RADIUS_M = 15.0
 

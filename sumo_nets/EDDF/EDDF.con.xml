@@ -442,7 +442,6 @@
     <delete from="-N.13" to="N.13" fromLane="0" toLane="0" />
     <delete from="-N.14" to="N.14" fromLane="0" toLane="0" />
     <delete from="-N.15" to="N.15" fromLane="0" toLane="0" />
-    <delete from="-N.16" to="-N7.4" fromLane="0" toLane="0" />
     <delete from="-N.16" to="N.16" fromLane="0" toLane="0" />
     <delete from="-N.17" to="N.17" fromLane="0" toLane="0" />
     <delete from="-N.18" to="N.18" fromLane="0" toLane="0" />
@@ -746,7 +745,6 @@
     <delete from="N.13" to="-N.13" fromLane="0" toLane="0" />
     <delete from="N.14" to="-N.14" fromLane="0" toLane="0" />
     <delete from="N.15" to="-N.15" fromLane="0" toLane="0" />
-    <delete from="N.15" to="-N7.1" fromLane="0" toLane="0" />
     <delete from="N.16" to="-N.16" fromLane="0" toLane="0" />
     <delete from="N.17" to="-N.17" fromLane="0" toLane="0" />
     <delete from="N.18" to="-N.18" fromLane="0" toLane="0" />
@@ -783,12 +781,10 @@
     <delete from="N5.3" to="-N5.3" fromLane="0" toLane="0" />
     <delete from="N5.4" to="-N5.4" fromLane="0" toLane="0" />
     <delete from="N5.5" to="-N5.5" fromLane="0" toLane="0" />
-    <delete from="N7.1" to="-N.15" fromLane="0" toLane="0" />
     <delete from="N7.1" to="-N7.1" fromLane="0" toLane="0" />
     <delete from="N7.2" to="-N7.2" fromLane="0" toLane="0" />
     <delete from="N7.3" to="-N7.3" fromLane="0" toLane="0" />
     <delete from="N7.4" to="-N7.4" fromLane="0" toLane="0" />
-    <delete from="N7.4" to="N.16" fromLane="0" toLane="0" />
     <delete from="N8.1" to="-N8.1" fromLane="0" toLane="0" />
     <delete from="N8.2" to="-N8.2" fromLane="0" toLane="0" />
     <delete from="N8.3" to="-N8.3" fromLane="0" toLane="0" />

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T12:42:47.276752+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T12:45:16.204896+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -2887,22 +2887,40 @@
         <lane id=":323_1_0" index="0" allow="aircraft" speed="12.86" length="118.83" width="23.00" shape="1549.94,1173.88 1438.55,1132.51"/>
     </edge>
     <edge id=":323_2" function="internal">
-        <lane id=":323_2_0" index="0" allow="aircraft" speed="12.86" length="82.22" width="23.00" shape="1547.91,1119.77 1538.20,1134.29 1523.30,1144.81 1503.21,1151.33 1477.94,1153.85"/>
+        <lane id=":323_2_0" index="0" allow="aircraft" speed="12.13" length="20.06" width="23.00" shape="1549.94,1173.88 1537.78,1157.92"/>
+    </edge>
+    <edge id=":323_12" function="internal">
+        <lane id=":323_12_0" index="0" allow="aircraft" speed="12.13" length="33.30" width="23.00" shape="1537.78,1157.92 1517.61,1131.43"/>
     </edge>
     <edge id=":323_3" function="internal">
-        <lane id=":323_3_0" index="0" allow="aircraft" speed="12.86" length="110.49" width="23.00" shape="1547.91,1119.77 1530.98,1124.54 1495.45,1129.38 1458.81,1132.60 1438.55,1132.51"/>
+        <lane id=":323_3_0" index="0" allow="aircraft" speed="12.86" length="39.17" width="23.00" shape="1547.91,1119.77 1544.52,1131.13 1545.07,1140.33 1549.54,1147.40 1557.94,1152.32"/>
     </edge>
     <edge id=":323_4" function="internal">
-        <lane id=":323_4_0" index="0" allow="aircraft" speed="12.86" length="73.97" width="23.00" shape="1446.53,1111.00 1458.91,1114.91 1481.95,1121.83 1505.05,1128.44 1517.61,1131.43"/>
+        <lane id=":323_4_0" index="0" allow="aircraft" speed="12.86" length="82.22" width="23.00" shape="1547.91,1119.77 1538.20,1134.29 1523.30,1144.81 1503.21,1151.33 1477.94,1153.85"/>
     </edge>
     <edge id=":323_5" function="internal">
-        <lane id=":323_5_0" index="0" allow="aircraft" speed="12.86" length="118.82" width="23.00" shape="1446.53,1111.00 1557.94,1152.32"/>
+        <lane id=":323_5_0" index="0" allow="aircraft" speed="12.86" length="110.49" width="23.00" shape="1547.91,1119.77 1530.98,1124.54 1495.45,1129.38 1458.81,1132.60 1438.55,1132.51"/>
     </edge>
     <edge id=":323_6" function="internal">
-        <lane id=":323_6_0" index="0" allow="aircraft" speed="12.86" length="85.39" width="23.00" shape="1442.47,1160.10 1450.80,1147.10 1466.10,1137.99 1488.37,1132.76 1517.61,1131.43"/>
+        <lane id=":323_6_0" index="0" allow="aircraft" speed="12.86" length="73.97" width="23.00" shape="1446.53,1111.00 1458.91,1114.91 1481.95,1121.83 1505.05,1128.44 1517.61,1131.43"/>
     </edge>
     <edge id=":323_7" function="internal">
-        <lane id=":323_7_0" index="0" allow="aircraft" speed="12.86" length="115.74" width="23.00" shape="1442.47,1160.10 1557.94,1152.32"/>
+        <lane id=":323_7_0" index="0" allow="aircraft" speed="12.86" length="118.82" width="23.00" shape="1446.53,1111.00 1557.94,1152.32"/>
+    </edge>
+    <edge id=":323_8" function="internal">
+        <lane id=":323_8_0" index="0" allow="aircraft" speed="12.18" length="19.43" width="23.00" shape="1446.53,1111.00 1458.02,1126.67"/>
+    </edge>
+    <edge id=":323_13" function="internal">
+        <lane id=":323_13_0" index="0" allow="aircraft" speed="12.18" length="33.70" width="23.00" shape="1458.02,1126.67 1477.94,1153.85"/>
+    </edge>
+    <edge id=":323_9" function="internal">
+        <lane id=":323_9_0" index="0" allow="aircraft" speed="12.83" length="30.63" width="23.00" shape="1442.47,1160.10 1445.06,1149.63 1445.27,1141.53 1443.10,1135.83 1438.55,1132.51"/>
+    </edge>
+    <edge id=":323_10" function="internal">
+        <lane id=":323_10_0" index="0" allow="aircraft" speed="12.86" length="85.39" width="23.00" shape="1442.47,1160.10 1450.80,1147.10 1466.10,1137.99 1488.37,1132.76 1517.61,1131.43"/>
+    </edge>
+    <edge id=":323_11" function="internal">
+        <lane id=":323_11_0" index="0" allow="aircraft" speed="12.86" length="115.74" width="23.00" shape="1442.47,1160.10 1557.94,1152.32"/>
     </edge>
     <edge id=":324_0" function="internal">
         <lane id=":324_0_0" index="0" allow="aircraft" speed="12.86" length="66.25" width="23.00" shape="1983.34,1375.74 1980.77,1356.85 1974.50,1341.70 1964.53,1330.31 1950.86,1322.68"/>
@@ -7106,15 +7124,19 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="323" type="priority" x="1497.69" y="1142.22" incLanes="-N.16_0 N7.4_0 N.15_0 N7.1_0" intLanes=":323_0_0 :323_1_0 :323_2_0 :323_3_0 :323_4_0 :323_5_0 :323_6_0 :323_7_0" shape="1545.94,1184.66 1561.94,1141.54 1558.97,1136.52 1540.33,1108.30 1517.39,1142.92 1517.82,1119.93 1450.54,1100.22 1434.54,1143.29 1435.83,1145.72 1445.47,1166.60 1477.72,1142.35 1478.15,1165.35" radius="15.00">
-        <request index="0" response="00000000" foes="00000100" cont="0"/>
-        <request index="1" response="00000000" foes="11001100" cont="0"/>
-        <request index="2" response="00100011" foes="10100011" cont="0"/>
-        <request index="3" response="01100010" foes="01100010" cont="0"/>
-        <request index="4" response="00000000" foes="01000000" cont="0"/>
-        <request index="5" response="00000000" foes="11001100" cont="0"/>
-        <request index="6" response="00110010" foes="00111010" cont="0"/>
-        <request index="7" response="00100110" foes="00100110" cont="0"/>
+    <junction id="323" type="priority" x="1497.69" y="1142.22" incLanes="-N.16_0 N7.4_0 N.15_0 N7.1_0" intLanes=":323_0_0 :323_1_0 :323_12_0 :323_3_0 :323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_13_0 :323_9_0 :323_10_0 :323_11_0" shape="1545.94,1184.66 1561.94,1141.54 1558.97,1136.52 1540.33,1108.30 1517.39,1142.92 1517.82,1119.93 1450.54,1100.22 1434.54,1143.29 1435.83,1145.72 1445.47,1166.60 1477.72,1142.35 1478.15,1165.35" radius="15.00">
+        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="324" type="priority" x="1993.04" y="1326.06" incLanes="N5.2_0 N.12_0 N5.5_0 N.16_0" intLanes=":324_0_0 :324_1_0 :324_2_0 :324_3_0 :324_4_0 :324_12_0 :324_6_0 :324_7_0 :324_8_0 :324_9_0 :324_10_0 :324_13_0" shape="1971.85,1376.16 2017.73,1374.49 2031.24,1364.73 2047.19,1321.66 2009.24,1294.17 1986.78,1299.14 1988.96,1306.62 1991.34,1310.25 1993.90,1310.03 1996.66,1305.96 1999.62,1298.04 2002.77,1286.26 1980.39,1280.96 1978.94,1285.27 1976.90,1288.49 1974.28,1290.60 1971.06,1291.61 1967.26,1291.52 1962.87,1290.34 1946.86,1333.46" radius="15.00">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
@@ -7764,6 +7786,8 @@
     <junction id=":321_15_0" type="internal" x="1343.78" y="1085.93" incLanes=":321_3_0 -N.14_0" intLanes=":321_5_0 :321_6_0 :321_8_0 :321_11_0 :321_12_0"/>
     <junction id=":322_12_0" type="internal" x="1411.70" y="1111.39" incLanes=":322_2_0 N.13_0" intLanes=":322_4_0 :322_5_0 :322_6_0 :322_7_0 :322_10_0 :322_11_0"/>
     <junction id=":322_13_0" type="internal" x="1368.78" y="1093.25" incLanes=":322_8_0 -N.15_0" intLanes=":322_0_0 :322_1_0 :322_4_0 :322_5_0 :322_10_0 :322_11_0"/>
+    <junction id=":323_12_0" type="internal" x="1537.78" y="1157.92" incLanes=":323_2_0 N.15_0" intLanes=":323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_10_0 :323_11_0"/>
+    <junction id=":323_13_0" type="internal" x="1458.02" y="1126.67" incLanes=":323_8_0 -N.16_0" intLanes=":323_0_0 :323_1_0 :323_4_0 :323_5_0 :323_10_0 :323_11_0"/>
     <junction id=":324_12_0" type="internal" x="2020.13" y="1336.15" incLanes=":324_5_0 N.16_0" intLanes=":324_1_0 :324_2_0 :324_7_0 :324_8_0 :324_9_0 :324_10_0"/>
     <junction id=":324_13_0" type="internal" x="1973.41" y="1318.77" incLanes=":324_11_0 N.12_0" intLanes=":324_1_0 :324_2_0 :324_3_0 :324_4_0 :324_7_0 :324_8_0"/>
     <junction id=":325_18_0" type="internal" x="280.73" y="699.27" incLanes=":325_8_0 -N.18_0 :325_13_0" intLanes=":325_19_0 :325_1_0 :325_3_0 :325_10_0 :325_11_0 :325_12_0 :325_13_0 :325_17_0"/>
@@ -7889,6 +7913,7 @@
     <connection from="-N.15" to="-N8.5" fromLane="0" toLane="0" via=":322_2_0" dir="l" state="m"/>
     <connection from="-N.16" to="-N7.1" fromLane="0" toLane="0" via=":323_0_0" dir="R" state="M"/>
     <connection from="-N.16" to="-N.15" fromLane="0" toLane="0" via=":323_1_0" dir="s" state="M"/>
+    <connection from="-N.16" to="-N7.4" fromLane="0" toLane="0" via=":323_2_0" dir="l" state="m"/>
     <connection from="-N.17" to="-S_F213.1" fromLane="0" toLane="0" via=":325_4_0" dir="r" state="M"/>
     <connection from="-N.17" to="-S_F214.1" fromLane="0" toLane="0" via=":325_5_0" dir="r" state="M"/>
     <connection from="-N.17" to="-S_F211.1" fromLane="0" toLane="0" via=":325_6_0" dir="R" state="M"/>
@@ -8233,8 +8258,9 @@
     <connection from="N.14" to="-S_V166.1" fromLane="0" toLane="0" via=":326_14_0" dir="L" state="m"/>
     <connection from="N.14" to="-N11.2" fromLane="0" toLane="0" via=":326_15_0" dir="L" state="m"/>
     <connection from="N.14" to="-S_V164.1" fromLane="0" toLane="0" via=":326_16_0" dir="l" state="m"/>
-    <connection from="N.15" to="-N7.4" fromLane="0" toLane="0" via=":323_4_0" dir="R" state="M"/>
-    <connection from="N.15" to="N.16" fromLane="0" toLane="0" via=":323_5_0" dir="s" state="M"/>
+    <connection from="N.15" to="-N7.4" fromLane="0" toLane="0" via=":323_6_0" dir="R" state="M"/>
+    <connection from="N.15" to="N.16" fromLane="0" toLane="0" via=":323_7_0" dir="s" state="M"/>
+    <connection from="N.15" to="-N7.1" fromLane="0" toLane="0" via=":323_8_0" dir="l" state="m"/>
     <connection from="N.16" to="-N5.5" fromLane="0" toLane="0" via=":324_9_0" dir="r" state="M"/>
     <connection from="N.16" to="-N.12" fromLane="0" toLane="0" via=":324_10_0" dir="s" state="M"/>
     <connection from="N.16" to="-N5.2" fromLane="0" toLane="0" via=":324_11_0" dir="l" state="m"/>
@@ -8378,8 +8404,9 @@
     <connection from="N5.5" to="-N.12" fromLane="0" toLane="0" via=":324_6_0" dir="r" state="m"/>
     <connection from="N5.5" to="-N5.2" fromLane="0" toLane="0" via=":324_7_0" dir="s" state="m"/>
     <connection from="N5.5" to="-N.16" fromLane="0" toLane="0" via=":324_8_0" dir="l" state="m"/>
-    <connection from="N7.1" to="-N7.4" fromLane="0" toLane="0" via=":323_6_0" dir="s" state="m"/>
-    <connection from="N7.1" to="N.16" fromLane="0" toLane="0" via=":323_7_0" dir="l" state="m"/>
+    <connection from="N7.1" to="-N.15" fromLane="0" toLane="0" via=":323_9_0" dir="r" state="m"/>
+    <connection from="N7.1" to="-N7.4" fromLane="0" toLane="0" via=":323_10_0" dir="s" state="m"/>
+    <connection from="N7.1" to="N.16" fromLane="0" toLane="0" via=":323_11_0" dir="l" state="m"/>
     <connection from="N7.2" to="-S_A34.1" fromLane="0" toLane="0" via=":259_12_0" dir="r" state="m"/>
     <connection from="N7.2" to="-S_A30.1" fromLane="0" toLane="0" via=":259_13_0" dir="r" state="M"/>
     <connection from="N7.2" to="-S_A28.1" fromLane="0" toLane="0" via=":259_14_0" dir="R" state="M"/>
@@ -8395,8 +8422,9 @@
     <connection from="N7.3" to="-S_A50.1" fromLane="0" toLane="0" via=":260_18_0" dir="s" state="M"/>
     <connection from="N7.3" to="-S_A52.1" fromLane="0" toLane="0" via=":260_19_0" dir="L" state="M"/>
     <connection from="N7.3" to="-N8.4" fromLane="0" toLane="0" via=":260_20_0" dir="l" state="M"/>
-    <connection from="N7.4" to="-N7.1" fromLane="0" toLane="0" via=":323_2_0" dir="s" state="m"/>
-    <connection from="N7.4" to="-N.15" fromLane="0" toLane="0" via=":323_3_0" dir="l" state="m"/>
+    <connection from="N7.4" to="N.16" fromLane="0" toLane="0" via=":323_3_0" dir="r" state="m"/>
+    <connection from="N7.4" to="-N7.1" fromLane="0" toLane="0" via=":323_4_0" dir="s" state="m"/>
+    <connection from="N7.4" to="-N.15" fromLane="0" toLane="0" via=":323_5_0" dir="l" state="m"/>
     <connection from="N8.1" to="-N.13" fromLane="0" toLane="0" via=":322_9_0" dir="r" state="m"/>
     <connection from="N8.1" to="-N8.5" fromLane="0" toLane="0" via=":322_10_0" dir="L" state="m"/>
     <connection from="N8.1" to="N.15" fromLane="0" toLane="0" via=":322_11_0" dir="l" state="m"/>
@@ -9949,12 +9977,18 @@
     <connection from=":322_11" to="N.15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":323_0" to="-N7.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":323_1" to="-N.15" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_2" to="-N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_3" to="-N.15" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":323_4" to="-N7.4" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":323_5" to="N.16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_6" to="-N7.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_7" to="N.16" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_2" to="-N7.4" fromLane="0" toLane="0" via=":323_12_0" dir="l" state="m"/>
+    <connection from=":323_12" to="-N7.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_3" to="N.16" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":323_4" to="-N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":323_5" to="-N.15" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_6" to="-N7.4" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":323_7" to="N.16" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":323_8" to="-N7.1" fromLane="0" toLane="0" via=":323_13_0" dir="l" state="m"/>
+    <connection from=":323_13" to="-N7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_9" to="-N.15" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":323_10" to="-N7.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":323_11" to="N.16" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":324_0" to="-N.16" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":324_1" to="-N5.5" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":324_2" to="-N.12" fromLane="0" toLane="0" dir="l" state="M"/>
