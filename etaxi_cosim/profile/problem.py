@@ -624,3 +624,40 @@ def cost_terms(data: ProblemData, sol: Solution) -> dict[str, float]:
         "drive_energy_j": energy_j,
         "objective": data.epsilon * travel + (1 - data.epsilon) * (idle + power),
     }
+
+
+@dataclass(frozen=True, eq=False)
+class SolveOutcome:
+    """What a backend returns for one :class:`ProblemData`: the final solution of a solve sequence.
+
+    Attributes
+    ----------
+    solution : Solution
+        The last (accepted) solve's solution.
+    solves : int
+        Number of solver calls in the sequence.
+    solver_time_s : float
+        The solver's own time, summed over the solves [s].
+    build_time_s, compile_time_s : float
+        Model construction and problem compilation/canonicalisation (summed) [s].
+    iterations : int
+        Solver iterations, summed.
+    min_time_method : str
+        ``"none"``, ``"exact"`` or ``"thesis"``.
+    min_time_parameters : tuple of float
+        Thesis method: the final surrogate parameters t* [s] (1 = inactive, section 5.5.2).
+    history : tuple of tuple of float
+        Passing-time errors t_j - t_min_j [s] after each solve (Figures 5.13/5.16).
+    backend : str
+    """
+
+    solution: Solution
+    solves: int
+    solver_time_s: float
+    build_time_s: float = 0.0
+    compile_time_s: float = 0.0
+    iterations: int = 0
+    min_time_method: str = "none"
+    min_time_parameters: tuple[float, ...] = ()
+    history: tuple[tuple[float, ...], ...] = ()
+    backend: str = ""
