@@ -59,6 +59,8 @@ SETTINGS = {
     "input_sparse_dropzeros": False,
     "max_iter": 200,
 }
+#: ways the minimum passing times can enter the fast problem (see :func:`assemble`)
+MIN_TIME_MODES = ("relaxed", "exact", "thesis", "none")
 #: tolerance of the redundancy tests [same units as the scaled rows]
 _REDUNDANCY_TOL = 1e-9
 
@@ -150,6 +152,19 @@ def box_redundant(coef_lo_hi: list[tuple[np.ndarray, np.ndarray, np.ndarray]], r
     return worst <= rhs + _REDUNDANCY_TOL
 
 
+def _half_box_max(c0, c1, lo0, hi0, lo1, hi1, *, start_larger: bool) -> np.ndarray:
+    """Max of ``c0 x + c1 y`` over the box ``[lo0, hi0] x [lo1, hi1]`` cut by ``x >= y``
+    (``start_larger``) or ``x <= y``; -inf where that part of the box is empty."""
+    xs = [lo0, hi0, lo0, hi0, lo0, hi0, lo1, hi1]
+    ys = [lo1, lo1, hi1, hi1, lo0, hi0, lo1, hi1]  # corners, then points on the diagonal
+    best = np.full(np.shape(c0), -np.inf)
+    for x, y in zip(xs, ys, strict=True):
+        ok = (x >= lo0 - 1e-12) & (x <= hi0 + 1e-12) & (y >= lo1 - 1e-12) & (y <= hi1 + 1e-12)
+        ok &= (x >= y) if start_larger else (x <= y)
+        best = np.where(ok, np.maximum(best, c0 * x + c1 * y), best)
+    return best
+
+
 @dataclass(frozen=True)
 class Layout:
     """Variable slices of the fast conic problem (scaled variables)."""
@@ -194,17 +209,25 @@ class Assembly:
     #: positions in ``b`` of the min-time bounds and of the chain rows
     min_time_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     chain_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    #: rows, CSC positions (per row, nodes 0..node_j) and nodes of the exact/thesis min-time rows
+    dense_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    dense_pos: list = field(default_factory=list)
+    dense_nodes: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     build_time_s: float = 0.0
 
 
-def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
+def assemble(data: ProblemData, *, min_time_mode: str = "relaxed") -> Assembly:
     """Assemble the conic problem of ``data`` for Clarabel.
 
     Parameters
     ----------
     data : ProblemData
-    with_min_times : bool
-        Include the minimum passing times (relaxed, see module notes).
+    min_time_mode : {"relaxed", "exact", "thesis", "none"}
+        How the minimum passing times enter: ``"relaxed"`` -- the cumulative-time chain on the
+        segment-time epigraphs (module notes); ``"exact"`` -- rows ``G b >= g`` whose numbers
+        are set later (:meth:`FastModel.set_linearised_min_times`, the tangent rows of
+        :class:`~.model.CvxpyModel`); ``"thesis"`` -- the surrogate rows (5.43) ``W b <= q``
+        (:meth:`FastModel.set_surrogate`); ``"none"`` -- ignored.
 
     Returns
     -------
@@ -227,9 +250,15 @@ def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
     tau_ref = ds / v_ref
     fuel = data.fuel_weight > 0
     heat = data.heat_limit is not None
-    mt_nodes = np.asarray(data.min_time_nodes, dtype=int) if with_min_times else np.zeros(0, int)
-    mt_nodes_pos = mt_nodes[mt_nodes > 0]
+    if min_time_mode not in MIN_TIME_MODES:
+        raise ValueError(f"unknown min_time_mode {min_time_mode!r}")
+    mt_nodes = np.asarray(data.min_time_nodes, dtype=int)
+    if min_time_mode != "relaxed":
+        mt_nodes_pos = np.zeros(0, dtype=int)
+    else:
+        mt_nodes_pos = mt_nodes[mt_nodes > 0]
     n_chain = int(mt_nodes_pos.max()) if mt_nodes_pos.size else 0  # chain segments 0..n_chain-1
+    n_dense = mt_nodes.size if min_time_mode in ("exact", "thesis") else 0
     length = float(ds.sum())
     c_ref = length / v_ref
 
@@ -325,14 +354,16 @@ def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
                 # where b <= b_P over the box
                 for end in (0, 1):
                     ub_end = ub_b[:-1] if end == 0 else ub_b[1:]
-                    skip = (ub_end <= fit.b_p) | same
-                    rhs = np.where(skip, np.inf, off - sign * cc)
-                    add_rows(
-                        sign * c0 + (kp if end == 0 else 0.0),
-                        sign * c1 + (kp if end == 1 else 0.0),
-                        sign * cf,
-                        rhs,
-                    )
+                    r0 = sign * c0 + (kp if end == 0 else 0.0)
+                    r1 = sign * c1 + (kp if end == 1 else 0.0)
+                    rhs = off - sign * cc
+                    # the row at the start end is implied by the one at the far end where
+                    # b_k <= b_{k+1}, and vice versa: drop it if it holds on its own half box
+                    half = _half_box_max(r0, r1, lo0, hi0, lo1, hi1, start_larger=end == 0)
+                    half = half + np.where(sign * cf > 0, sign * cf * fhi, sign * cf * flo)
+                    skip = (ub_end <= fit.b_p) | same | (half <= rhs + _REDUNDANCY_TOL)
+                    dropped += int(np.sum(skip))
+                    add_rows(r0, r1, sign * cf, np.where(skip, np.inf, rhs))
     # nose-gear force window
     fy = data.nose_force_max_n
     for sign in (1.0, -1.0):
@@ -394,6 +425,16 @@ def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
         t_req = data.min_time_s[mt_nodes > 0] - data.stop_offset_s[mt_nodes_pos]
         lin.close(m, -t_req / c_ref)
         mt_rows = base + np.arange(m)
+    dense_local = np.zeros(0, dtype=int)
+    dense_entries: list[tuple[np.ndarray, np.ndarray]] = []
+    if n_dense:
+        base = lin.n_rows
+        for j, node in enumerate(mt_nodes):
+            cols_j = ib + np.arange(node + 1)
+            lin.add(np.zeros(node + 1, dtype=int) + j, cols_j, np.zeros(node + 1))
+            dense_entries.append((np.full(node + 1, j), cols_j))
+        lin.close(n_dense, 0.0)
+        dense_local = base + np.arange(n_dense)
     n_lin = lin.n_rows
 
     # ---- second-order cones (3-dim each)
@@ -474,23 +515,18 @@ def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
     A = sp.csc_matrix((vals_a[order], A_ids.indices.copy(), A_ids.indptr.copy()), shape=A_ids.shape)
     chain_pos: dict[str, np.ndarray] = {}
     chain_rows = np.zeros(0, dtype=int)
+    first = zero.n_rows
     if n_chain:
-        inv = np.empty_like(order)
-        inv[order] = np.arange(order.size)
-        # the chain block's entries were appended in order: c_{k+1}, c_k, tau, b_k, b_{k+1}
-        first = zero.n_rows
         chain_rows = shift[first + chain_rows_local]
         mt_rows = shift[first + mt_rows]
-        # locate entries by (row, col)
-        rmap = {}
         for name, col in (
             ("tau", itau + np.arange(n_chain)),
             ("b0", ib + np.arange(n_chain)),
             ("b1", ib + np.arange(n_chain) + 1),
         ):
-            pos = _csc_positions(A, chain_rows, col)
-            rmap[name] = pos
-        chain_pos = rmap
+            chain_pos[name] = _csc_positions(A, chain_rows, col)
+    dense_rows = shift[first + dense_local] if n_dense else np.zeros(0, dtype=int)
+    dense_pos = [_csc_positions(A, dense_rows[jj], cc) for jj, cc in dense_entries]
     q = np.zeros(layout.n_var)
     w_time = data.epsilon + data.fuel_weight * data.idle_fuel_kgps
     q[stau] = w_time * tau_ref
@@ -519,49 +555,58 @@ def assemble(data: ProblemData, *, with_min_times: bool = True) -> Assembly:
         chain_pos=chain_pos,
         min_time_rows=mt_rows,
         chain_rows=chain_rows,
+        dense_rows=dense_rows,
+        dense_pos=dense_pos,
+        dense_nodes=mt_nodes.copy() if n_dense else np.zeros(0, dtype=int),
         build_time_s=time.perf_counter() - t0,
     )
 
 
-def _csc_positions(A: sp.csc_matrix, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-    """Index into ``A.data`` of the (structural) entries at ``(rows[i], cols[i])``."""
-    out = np.empty(rows.size, dtype=np.int64)
-    for i, (r, c) in enumerate(zip(rows, cols, strict=True)):
-        lo, hi = A.indptr[c], A.indptr[c + 1]
-        k = lo + np.searchsorted(A.indices[lo:hi], r)
-        if k >= hi or A.indices[k] != r:
-            raise RuntimeError("structural entry missing")  # pragma: no cover - assembly bug
-        out[i] = k
-    return out
+def _csc_positions(A: sp.csc_matrix, rows, cols) -> np.ndarray:
+    """Index into ``A.data`` of the structural entries at ``(rows[i], cols[i])`` (sorted CSC)."""
+    rows = np.broadcast_to(np.asarray(rows, dtype=np.int64), np.shape(cols))
+    cols = np.asarray(cols, dtype=np.int64)
+    m = A.shape[0]
+    col_of = np.repeat(np.arange(A.shape[1], dtype=np.int64), np.diff(A.indptr))
+    keys = col_of * m + A.indices
+    want = cols * m + rows
+    pos = np.searchsorted(keys, want)
+    if np.any(pos >= keys.size) or np.any(keys[np.minimum(pos, keys.size - 1)] != want):
+        raise RuntimeError("structural entry missing")  # pragma: no cover - assembly bug
+    return pos
 
 
 # ------------------------------------------------------------------------------ solving
 @dataclass(frozen=True)
-class SolveInfo:
-    """Timings and counts of one fast solve.
+class FastSolveStats:
+    """Timings [s] and counts of one fast solve (field names as :class:`~.model.SolveStats`).
 
     Attributes
     ----------
+    build_s : float
+        Assembly of the conic problem with scipy.sparse (0 for a re-solve after a data update).
+    compile_s : float
+        Clarabel set-up outside its own timer plus reading the solution back.
+    solver_s : float
+        Clarabel's own solve time (its set-up: equilibration, KKT symbolic factorisation; and the
+        interior-point iterations).
+    wall_s : float
+        Everything: build + solver creation or update + solve + reading + checks.
+    iterations : int
     status : str
         Clarabel's status.
-    iterations : int
-    solver_time_s : float
-        Clarabel's own solve time (setup + iterations) [s].
-    build_time_s : float
-        Assembly with scipy.sparse [s] (0 for a re-solve by data update).
-    wall_time_s : float
-        Build + solver set-up + solve + reading the solution [s].
     n_var, n_rows : int
         Size of the conic problem.
     """
 
-    status: str
+    build_s: float
+    compile_s: float
+    solver_s: float
+    wall_s: float
     iterations: int
-    solver_time_s: float
-    build_time_s: float
-    wall_time_s: float
-    n_var: int
-    n_rows: int
+    status: str = ""
+    n_var: int = 0
+    n_rows: int = 0
 
 
 def _settings(**overrides):
@@ -573,146 +618,221 @@ def _settings(**overrides):
     return st
 
 
-def _check_status(sol, data: ProblemData) -> None:
+def _raise_for_status(sol, data: ProblemData) -> None:
+    from .problem import Status
+
     status = str(sol.status)
     if status == "Solved":
         return
-    if "Infeasible" in status:
-        raise InfeasibleError(
-            f"{data.path.source}: the fast solver finds the profile problem infeasible ({status})"
+    if status in ("PrimalInfeasible", "AlmostPrimalInfeasible"):
+        err: Exception = InfeasibleError(
+            f"{data.path.source}: no admissible profile ({data.formulation} formulation; "
+            f"fast path, Clarabel status {status})"
         )
-    raise SolverError(f"{data.path.source}: fast solver did not converge: status {status}")
+        err.status = Status.INFEASIBLE
+        raise err
+    err = SolverError(f"{data.path.source}: Clarabel returned status '{status}' (not optimal)")
+    err.status = Status.INACCURATE if status.startswith("Almost") else Status.SOLVER_ERROR
+    raise err
 
 
 class FastModel:
-    """A persistent fast model of one :class:`ProblemData` (Clarabel solver kept for re-solves).
+    """A persistent fast model of one :class:`ProblemData`; mirrors :class:`~.model.CvxpyModel`.
+
+    The Clarabel solver is created at the first :meth:`solve` and then kept: later changes of
+    the minimum-time data (:meth:`update_min_times`, :meth:`set_tangents`,
+    :meth:`set_linearised_min_times`, :meth:`set_surrogate`) only update numbers, so a re-solve
+    skips assembly and the symbolic factorisation.
 
     Parameters
     ----------
     data : ProblemData
+    min_time_mode : {"relaxed", "exact", "thesis", "none"}
+        See :func:`assemble`. Default ``"relaxed"`` (the first step of :mod:`.mintime_fast`).
+    check : bool
+        Check the returned solution against the constraints of ``data``
+        (:func:`~.model.check_solution`); a violation raises :class:`SolverError`.
     settings : dict, optional
         Overrides of :data:`SETTINGS`.
-
-    Examples
-    --------
-    >>> model = FastModel(data)                                  # doctest: +SKIP
-    >>> sol, info = model.solve()                                # doctest: +SKIP
-    >>> sol2, info2 = model.update_min_times([300.0]).solve()    # doctest: +SKIP
     """
 
-    def __init__(self, data: ProblemData, settings: dict | None = None) -> None:
-        import clarabel
-
-        t0 = time.perf_counter()
+    def __init__(
+        self,
+        data: ProblemData,
+        *,
+        min_time_mode: str = "relaxed",
+        check: bool = True,
+        settings: dict | None = None,
+    ) -> None:
         self.data = data
-        self.asm = assemble(data)
+        self.mode = min_time_mode
+        self.check = check
+        self.asm = assemble(data, min_time_mode=min_time_mode)
         self._settings = settings or {}
         self._a_data = self.asm.A.data.copy()
         self._b = self.asm.b.copy()
-        self.solver = clarabel.DefaultSolver(
-            self.asm.P,
-            self.asm.q,
-            self.asm.A,
-            self.asm.b,
-            self.asm.cones,
-            _settings(**self._settings),
-        )
-        self._pending_build = time.perf_counter() - t0
-        self.linearised = np.zeros(len(self.asm.chain_rows), dtype=bool)
+        self.solver = None
+        self.last_x: np.ndarray | None = None
+        self._dirty_a = self._dirty_b = False
+        self._pending_build = self.asm.build_time_s
+        self.linearised = np.zeros(self.asm.chain_rows.size, dtype=bool)
+        if min_time_mode == "thesis" and self.asm.dense_nodes.size:
+            self._set_surrogate_matrix()
 
-    # -- data updates (same sparsity)
+    # -- data updates (same sparsity) ---------------------------------------------------------
     def update_min_times(self, times_s) -> FastModel:
-        """Change the minimum passing times (same nodes) without rebuilding [s]."""
-        data = self.data
-        nodes = np.asarray(data.min_time_nodes, dtype=int)
+        """New minimum passing times at the same nodes (relaxed mode) [s]."""
+        nodes = np.asarray(self.data.min_time_nodes, dtype=int)
         times = np.asarray(times_s, dtype=float)
         if times.shape != nodes.shape:
             raise ValueError("update_min_times needs one time per existing minimum-time node")
-        self.data = data.with_min_times(nodes, times)
-        pos = nodes > 0
-        t_req = times[pos] - data.stop_offset_s[nodes[pos]]
-        self._b[self.asm.min_time_rows] = -t_req / self.asm.scales.c_ref
-        self.solver.update(b=self._b)
+        self.data = self.data.with_min_times(nodes, times)
+        if self.mode == "relaxed":
+            pos = nodes > 0
+            t_req = times[pos] - self.data.stop_offset_s[nodes[pos]]
+            self._b[self.asm.min_time_rows] = -t_req / self.asm.scales.c_ref
+            self._dirty_b = True
         return self
 
-    def set_tangents(self, mask: np.ndarray, b_ref: np.ndarray) -> FastModel:
-        """Replace tau_k in the chain rows of segments ``mask`` by the tangent of (5.41) at b_ref.
+    def set_tangents(self, mask, b_ref) -> FastModel:
+        """Relaxed mode: use the tangent of (5.41) at ``b_ref`` instead of tau_k on ``mask``.
 
-        The segment time ``t_k(b) = 2 ds / (sqrt b_k + sqrt b_{k+1})`` is convex, so its tangent
-        is a global under-estimator: ``c_{k+1} - c_k <= tangent_k(b)`` implies the true segment
-        time is at least the chain increment (a conservative restriction).
+        The segment time ``t_k(b) = 2 ds_k / (sqrt b_k + sqrt b_{k+1})`` is convex, so its tangent
+        under-estimates it everywhere: the chain row ``c_{k+1} - c_k <= tangent_k(b)`` then
+        guarantees the true segment time at least the chain increment (a conservative
+        restriction, exact at ``b_ref``).
         """
         asm = self.asm
         sc = asm.scales
         nch = asm.chain_rows.size
         mask = np.asarray(mask, dtype=bool)[:nch]
+        b_ref = np.asarray(b_ref, dtype=float)
         ds = self.data.ds_m[:nch]
         b0 = np.maximum(b_ref[:nch], 1e-12)
         b1 = np.maximum(b_ref[1 : nch + 1], 1e-12)
         r0, r1 = np.sqrt(b0), np.sqrt(b1)
         t = 2 * ds / (r0 + r1)
-        g0 = -2 * ds / (r0 + r1) ** 2 / (2 * r0)  # d t / d b_k [s per (m/s)^2]
-        g1 = -2 * ds / (r0 + r1) ** 2 / (2 * r1)
+        g0 = -ds / ((r0 + r1) ** 2 * r0)  # d t_k / d b_k [s / (m/s)^2]
+        g1 = -ds / ((r0 + r1) ** 2 * r1)
         const = t - g0 * b0 - g1 * b1
         a = self._a_data
         a[asm.chain_pos["tau"]] = np.where(mask, 0.0, -sc.tau_ref_s[:nch] / sc.c_ref)
         a[asm.chain_pos["b0"]] = np.where(mask, -g0 * sc.b_ref / sc.c_ref, 0.0)
         a[asm.chain_pos["b1"]] = np.where(mask, -g1 * sc.b_ref / sc.c_ref, 0.0)
         self._b[asm.chain_rows] = np.where(mask, const / sc.c_ref, 0.0)
-        self.solver.update(A=a, b=self._b)
         self.linearised = mask.copy()
+        self._dirty_a = self._dirty_b = True
         return self
 
-    # -- solve
-    def solve(self) -> tuple[Solution, SolveInfo]:
-        """Solve; return the :class:`Solution` (physical units) and :class:`SolveInfo`.
+    def set_linearised_min_times(self, gradient, rhs) -> None:
+        """Exact mode: rows ``gradient @ b >= rhs`` (as :class:`~.model.CvxpyModel`)."""
+        asm, sc = self.asm, self.asm.scales
+        g = np.asarray(gradient, dtype=float)
+        r = np.asarray(rhs, dtype=float)
+        for j, node in enumerate(asm.dense_nodes):
+            self._a_data[asm.dense_pos[j]] = -g[j, : node + 1] * sc.b_ref / sc.c_ref
+        self._b[asm.dense_rows] = -r / sc.c_ref
+        self._dirty_a = self._dirty_b = True
+
+    def _set_surrogate_matrix(self) -> None:
+        asm, data = self.asm, self.data
+        ds = data.ds_m
+        for j, node in enumerate(asm.dense_nodes):
+            w = np.zeros(node + 1)
+            seg = np.arange(node)
+            length = ds[seg].sum()
+            np.add.at(w, seg, 0.5 * ds[seg] / length)
+            np.add.at(w, seg + 1, 0.5 * ds[seg] / length)
+            self._a_data[asm.dense_pos[j]] = w
+        self._dirty_a = True
+
+    def set_surrogate(self, t_star_s) -> None:
+        """Thesis mode: parameters t* of the surrogate (5.43), ``W b <= (S_j / t*_j)^2``."""
+        lengths = self.data.s_m[self.asm.dense_nodes]
+        q = (lengths / np.asarray(t_star_s, dtype=float)) ** 2
+        self._b[self.asm.dense_rows] = q / self.asm.scales.b_ref
+        self._dirty_b = True
+
+    # -- solve ---------------------------------------------------------------------------------
+    def solve(self) -> tuple[Solution, FastSolveStats]:
+        """Solve; return the :class:`Solution` (physical units) and :class:`FastSolveStats`.
 
         Raises
         ------
-        InfeasibleError, SolverError
-            For any status other than ``Solved``.
+        InfeasibleError
+            Clarabel proved the problem infeasible.
+        SolverError
+            Any other status than ``Solved``, or (``check``) a constraint violated beyond
+            :data:`~.model.RESIDUAL_TOLERANCE`.
         """
+        import clarabel
+
         t0 = time.perf_counter()
+        asm = self.asm
+        if self.solver is None:
+            asm.A.data[:] = self._a_data
+            self.solver = clarabel.DefaultSolver(
+                asm.P, asm.q, asm.A, self._b, asm.cones, _settings(**self._settings)
+            )
+        elif self._dirty_a or self._dirty_b:
+            kw = {}
+            if self._dirty_a:
+                kw["A"] = self._a_data
+            if self._dirty_b:
+                kw["b"] = self._b
+            self.solver.update(**kw)
+        self._dirty_a = self._dirty_b = False
         sol = self.solver.solve()
-        _check_status(sol, self.data)
-        out = self.read(np.asarray(sol.x), float(sol.obj_val))
+        solver_s = float(sol.solve_time)
+        _raise_for_status(sol, self.data)
+        self.last_x = np.asarray(sol.x)
+        out = self.read(self.last_x, float(sol.obj_val))
+        if self.check:
+            from .model import check_solution
+
+            check_solution(self.data, out)
         wall = time.perf_counter() - t0 + self._pending_build
-        build = self.asm.build_time_s if self._pending_build else 0.0
+        build = self._pending_build
         self._pending_build = 0.0
-        info = SolveInfo(
-            status=str(sol.status),
+        stats = FastSolveStats(
+            build_s=build,
+            compile_s=max(wall - build - solver_s, 0.0),
+            solver_s=solver_s,
+            wall_s=wall,
             iterations=int(sol.iterations),
-            solver_time_s=float(sol.solve_time),
-            build_time_s=build,
-            wall_time_s=wall,
-            n_var=self.asm.layout.n_var,
-            n_rows=int(self.asm.A.shape[0]),
+            status=str(sol.status),
+            n_var=asm.layout.n_var,
+            n_rows=int(asm.A.shape[0]),
         )
-        return out, info
+        return out, stats
 
     def read(self, x: np.ndarray, objective: float) -> Solution:
         """Physical :class:`Solution` from the scaled solution vector."""
-        asm = self.asm
+        asm, data = self.asm, self.data
         lay, sc = asm.layout, asm.scales
-        b = np.clip(x[lay.b] * sc.b_ref, self.data.b_lower, self.data.b_upper)
+        b = np.clip(x[lay.b] * sc.b_ref, data.b_lower, data.b_upper)
         if lay.fm is not None:
-            fm = x[lay.fm] * sc.f_ref
-            fm = np.clip(fm, self.data.main_force_lower, self.data.main_force_upper)
+            fm = np.clip(x[lay.fm] * sc.f_ref_n, data.main_force_lower, data.main_force_upper)
         else:
             fm = asm.cmap.main_force_fixed_n.copy()
         u = asm.cmap.controls(b, fm)
+        stop_cost = (data.epsilon + data.fuel_weight * data.idle_fuel_kgps) * data.stop_time_s
         return Solution(
             b=b,
             torque_left_nm=u[0],
             torque_right_nm=u[1],
             nose_force_n=u[2],
             main_force_n=fm,
-            objective=objective
-            + self.data.epsilon * self.data.stop_time_s
-            + self.data.fuel_weight * self.data.idle_fuel_kgps * self.data.stop_time_s,
+            objective=objective + stop_cost,
         )
 
+    def epigraph_segment_times_s(self) -> np.ndarray:
+        """Segment-time epigraph values tau_k of the last solve [s] (>= the true times 5.41)."""
+        if self.last_x is None:
+            raise RuntimeError("solve() first")
+        return self.last_x[self.asm.layout.tau] * self.asm.scales.tau_ref_s
 
-def solve_fast(data: ProblemData, **settings) -> tuple[Solution, SolveInfo]:
-    """Build and solve ``data`` once with the fast path (relaxed minimum times, see module notes)."""
-    return FastModel(data, settings or None).solve()
+
+def solve_fast(data: ProblemData, **settings) -> tuple[Solution, FastSolveStats]:
+    """Build and solve ``data`` once with the fast path (minimum times relaxed, module notes)."""
+    return FastModel(data, settings=settings or None).solve()
