@@ -540,6 +540,7 @@ def _kernel_cases(tyre_p, roll_p, mot_p, conv_p, th_p, apu_p, eng_p, brk_p):
         yield tyre.lateral_force, (a, 4e5, 1e5)
         yield tyre.slip_angles, (5 * a, b, 0.1 * c, 0.3 * d, 3.795, 2.51, 10.19, 0.3)
         yield tyre.longitudinal_force, (abs(a), 2e5, tyre_p)
+        yield tyre.lateral_force_limit, (2e5, 1.5e5 * b, 0.5)
         yield rolling.resistance_force, (10 * a, 600 * abs(b), 6e4, 0.01 * c, roll_p)
         yield motor.operating_point, (1e4 * a, 30 * b, 100 * c, mot_p)
         yield converter.converter_power, (1e5 * a, conv_p)
@@ -567,3 +568,46 @@ def test_numba_and_interpreted_kernels_agree(tyre_p, roll, motor_ref, therm, apu
         got = np.atleast_1d(np.asarray(fn(*args), dtype=float))
         ref = np.atleast_1d(np.asarray(fn.py_func(*args), dtype=float))
         np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12, err_msg=fn.__name__)
+
+
+def test_docstring_examples_hold():
+    """The hand-checkable numbers in the model docstrings (numpydoc Examples) are right."""
+    import doctest
+
+    for mod in (tyre, rolling, motor, converter, thermal, apu, engine, brakes, ets):
+        result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
+        assert result.failed == 0, mod.__name__
+
+
+def test_friction_circle_reduces_lateral_capacity_under_braking():
+    f_n, mu = 2.6e5, 0.5
+    assert tyre.lateral_force_limit(f_n, 0.0, mu) == pytest.approx(mu * f_n)
+    assert tyre.lateral_force_limit(f_n, 0.6 * mu * f_n, mu) == pytest.approx(0.8 * mu * f_n)
+    assert tyre.lateral_force_limit(f_n, -2.0 * mu * f_n, mu) == 0.0
+
+
+@pytest.mark.parametrize(
+    "loader",
+    [tyre.load_tyre, rolling.load_rolling, engine.load_engine, brakes.load_brakes],
+)
+def test_unknown_aircraft_is_a_clear_error(loader):
+    with pytest.raises(UnknownNameError, match="unknown aircraft 'A999'; known: .*A320"):
+        loader("A999")
+
+
+def test_missing_model_section_is_a_clear_error(tmp_path, monkeypatch):
+    """An aircraft file without the dynamic-model sections names the missing section."""
+    import shutil
+
+    from etaxi_cosim import params
+
+    (tmp_path / "aircraft").mkdir()
+    text = (params.FLEETS_DIR / "aircraft" / "A320.toml").read_text(encoding="utf-8")
+    cut = text.index("\n[rolling]")
+    rest = text[cut + 1 :]
+    nxt = rest.find("\n[")
+    (tmp_path / "aircraft" / "X1.toml").write_text(text[:cut] + rest[nxt:], encoding="utf-8")
+    shutil.copy(params.FLEETS_DIR / "aircraft" / "A320.toml", tmp_path / "aircraft" / "A320.toml")
+    monkeypatch.setattr(params, "FLEETS_DIR", tmp_path)
+    with pytest.raises(InputError, match=r"section \[rolling\] missing"):
+        rolling.load_rolling("X1")

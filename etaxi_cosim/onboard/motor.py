@@ -37,7 +37,9 @@ MO_POLE_PAIRS = 6  #: pole pairs p [-]
 MO_J_ROTOR = 7  #: rotor inertia [kg m^2]
 MO_LAMBDA = 8  #: sizing parameter lambda_A [-]
 MO_OMEGA_RATED = 9  #: rated speed omega_hat = P_hat / T_hat [rad/s] (4.5, 4.15)
-MO_N = 10
+MO_KT = 10  #: torque constant 3/2 p psi_PM [N m/A] (4.2)
+MO_INV_KT = 11  #: its inverse [A/(N m)] (saves a division per call)
+MO_N = 12
 
 
 @dataclass(frozen=True)
@@ -135,6 +137,8 @@ class Motor:
         a[MO_J_ROTOR] = lam * r.rotor_inertia_kgm2
         a[MO_LAMBDA] = lam
         a[MO_OMEGA_RATED] = r.rated_power_w / (lam * r.rated_torque_nm)
+        a[MO_KT] = 1.5 * r.pole_pairs * lam * r.pm_flux_wb
+        a[MO_INV_KT] = 1.0 / a[MO_KT]
         return a
 
 
@@ -148,7 +152,7 @@ def load_motor(variant: str = "ETS-1.0", lambda_a: float | None = None) -> Motor
 @njit(cache=True)
 def torque_constant_nm_per_a(p: np.ndarray) -> float:
     """``dT/di_q = 3/2 p psi_PM`` [N m/A] (eq. 4.2)."""
-    return 1.5 * p[MO_POLE_PAIRS] * p[MO_PSI_WB]
+    return p[MO_KT]
 
 
 @njit(cache=True)
@@ -172,7 +176,7 @@ def torque_limit_nm(omega_radps: float, p: np.ndarray) -> float:
 @njit(cache=True)
 def quadrature_current_a(torque_cmd_nm: float, omega_radps: float, p: np.ndarray) -> float:
     """Quadrature current for a torque command, clipped to the limit (4.2, 4.9) [A]."""
-    i_cmd = torque_cmd_nm / torque_constant_nm_per_a(p)
+    i_cmd = torque_cmd_nm * p[MO_INV_KT]
     i_lim = current_limit_a(omega_radps, p)
     return min(max(i_cmd, -i_lim), i_lim)
 

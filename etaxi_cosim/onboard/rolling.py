@@ -153,8 +153,9 @@ def breakaway_coefficient(standing_time_s: float, p: np.ndarray) -> float:
     float
         mu_b [-], increasing in the standing time towards mu_b,max.
     """
-    t_min = max(standing_time_s, 0.0) / 60.0
-    x = p[RO_M_B] * (p[RO_A_B] - t_min ** p[RO_P_B])
+    t_min = max(standing_time_s, 0.0) * (1.0 / 60.0)
+    t_p = t_min if p[RO_P_B] == 1.0 else t_min ** p[RO_P_B]
+    x = p[RO_M_B] * (p[RO_A_B] - t_p)
     return p[RO_MU_B_MIN] + (p[RO_MU_B_MAX] - p[RO_MU_B_MIN]) / (1.0 + math.exp(x))
 
 

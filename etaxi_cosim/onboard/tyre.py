@@ -142,7 +142,7 @@ def lateral_force(alpha_rad: float, cornering_stiffness_npr: float, force_limit_
     Examples
     --------
     >>> round(lateral_force(0.001, 4.0e5, 1.0e5), 3)  # linear range: c * alpha
-    399.995
+    399.998
     """
     if force_limit_n <= 0.0:
         return 0.0
@@ -266,3 +266,16 @@ def longitudinal_force(slip_ratio: float, normal_force_n: float, tyre: np.ndarra
     if normal_force_n <= 0.0 or mu <= 0.0:
         return 0.0
     return mu * normal_force_n * math.tanh(tyre[TY_CX_PER_LOAD] * slip_ratio / mu)
+
+
+@njit(cache=True)
+def lateral_force_limit(normal_force_n: float, longitudinal_force_n: float, mu: float) -> float:
+    """Lateral friction limit left beside a longitudinal force (friction circle) [N].
+
+    ``sqrt((mu f_n)^2 - F_x^2)``, 0 when the longitudinal force alone uses the whole friction:
+    combined slip saturates earlier (thesis section 3.3.1, vector addition of eqs. 3.7/3.8).
+    Pass the result as ``force_limit_n`` of :func:`lateral_force` for a braked or driven wheel.
+    """
+    f_max = mu * normal_force_n
+    rest = f_max * f_max - longitudinal_force_n * longitudinal_force_n
+    return math.sqrt(rest) if rest > 0.0 else 0.0
