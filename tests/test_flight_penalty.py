@@ -135,3 +135,19 @@ def test_bad_flight_length_is_an_input_error():
         fp.mission_profile("a320", -3.0, spec)
     with pytest.raises(InputError, match="no flight-penalty fit"):
         fp.load_fit("A999")
+
+
+def test_openap_needs_no_network(monkeypatch):
+    # every OpenAP model used here is file-shipped: a mission must run with sockets forbidden
+    import socket
+
+    fp._generator.cache_clear()
+    fp._fuel_flow.cache_clear()
+
+    def no_network(*args, **kwargs):
+        raise AssertionError("network access attempted")
+
+    monkeypatch.setattr(socket, "socket", no_network)
+    monkeypatch.setattr(socket, "create_connection", no_network)
+    mf = fp.mission_block_fuel_kg("B738", 600.0, np.array([0.0, 600.0]))
+    assert 3000 < mf[0] < mf[1]
