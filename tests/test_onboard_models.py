@@ -611,3 +611,78 @@ def test_missing_model_section_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setattr(params, "FLEETS_DIR", tmp_path)
     with pytest.raises(InputError, match=r"section \[rolling\] missing"):
         rolling.load_rolling("X1")
+
+
+def _patched_fleet(tmp_path, monkeypatch, kind, name, old, new):
+    """A copy of ``fleets/`` where one line of ``<kind>/<name>.toml`` is replaced."""
+    import shutil
+
+    from etaxi_cosim import params
+
+    shutil.copytree(params.FLEETS_DIR, tmp_path / "fleets")
+    path = tmp_path / "fleets" / kind / f"{name}.toml"
+    text = path.read_text(encoding="utf-8")
+    assert old in text
+    path.write_text(text.replace(old, new, 1), encoding="utf-8")
+    monkeypatch.setattr(params, "FLEETS_DIR", tmp_path / "fleets")
+
+
+@pytest.mark.parametrize(
+    ("kind", "name", "old", "new", "loader", "field"),
+    [
+        (
+            "aircraft",
+            "A320",
+            "breakaway_max = 0.009",
+            "breakaway_max = nan",
+            rolling.load_rolling,
+            "breakaway_max",
+        ),
+        (
+            "aircraft",
+            "A320",
+            "rolling_min = 0.006",
+            "rolling_min = -0.006",
+            rolling.load_rolling,
+            "rolling_min",
+        ),
+        (
+            "aircraft",
+            "A320",
+            "thrust_time_constant_s = 2.0",
+            "thrust_time_constant_s = 0.0",
+            engine.load_engine,
+            "thrust_time_constant_s",
+        ),
+        (
+            "ets",
+            "ETS-1.0",
+            "phase_resistance_ohm = 0.225",
+            "phase_resistance_ohm = -0.225",
+            ets.load_ets,
+            "phase_resistance_ohm",
+        ),
+        (
+            "ets",
+            "ETS-1.0",
+            "copper_mass_kg = 22.594",
+            "copper_mass_kg = inf",
+            ets.load_ets,
+            "copper_mass_kg",
+        ),
+        (
+            "apu",
+            "APU-131-9A",
+            "ei_nox_gpkg = 6.8",
+            "ei_nox_gpkg = -6.8",
+            apu.load_apu,
+            "ei_nox_gpkg",
+        ),
+    ],
+)
+def test_unphysical_parameters_are_rejected(
+    tmp_path, monkeypatch, kind, name, old, new, loader, field
+):
+    _patched_fleet(tmp_path, monkeypatch, kind, name, old, new)
+    with pytest.raises(InputError, match=f"field '{field}'"):
+        loader(name)

@@ -43,3 +43,40 @@ def borrow_float(kind: str, name: str, section: str, key: str) -> float:
         where = f"{kind}/{name}.toml [{section}]"
         raise InputError(f"expected a number, got {value!r}", source=where, field=key)
     return float(value)
+
+
+def check_numbers(
+    obj: Any,
+    where: str,
+    *,
+    positive: tuple[str, ...] = (),
+    nonnegative: tuple[str, ...] = (),
+) -> None:
+    """Reject non-finite numbers in a parameter record, and signs that make no physical sense.
+
+    Parameters
+    ----------
+    obj : dataclass instance
+        Loaded parameter record.
+    where : str
+        Origin for the message (``"aircraft/A320.toml [rolling]"``).
+    positive, nonnegative : tuple of str
+        Fields that must be > 0 respectively >= 0.
+    """
+    import dataclasses
+    import math
+
+    for f in dataclasses.fields(obj):
+        v = getattr(obj, f.name)
+        if isinstance(v, float) and not math.isfinite(v):
+            raise InputError(f"must be a finite number, got {v!r}", source=where, field=f.name)
+    for name in positive:
+        if not getattr(obj, name) > 0:
+            raise InputError(
+                f"must be positive, got {getattr(obj, name)!r}", source=where, field=name
+            )
+    for name in nonnegative:
+        if not getattr(obj, name) >= 0:
+            raise InputError(
+                f"must not be negative, got {getattr(obj, name)!r}", source=where, field=name
+            )

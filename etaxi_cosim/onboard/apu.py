@@ -23,6 +23,7 @@ import numpy as np
 from numba import njit
 
 from ..params import load_section
+from ._fleetdata import check_numbers
 
 AP_C0_KGPH = 0  #: constant term [kg/h]
 AP_C1_KGPH_PER_KW = 1  #: linear term [kg/h per kW]
@@ -87,10 +88,20 @@ class Apu:
 
 def load_apu(name: str = "APU-131-9A") -> Apu:
     """Load ``fleets/apu/<name>.toml``."""
-    return Apu(
-        fuel=load_section("apu", name, "fuel", ApuFuelSection),
-        emissions=load_section("apu", name, "emissions", ApuEmissionsSection),
+    fuel = load_section("apu", name, "fuel", ApuFuelSection)
+    emissions = load_section("apu", name, "emissions", ApuEmissionsSection)
+    check_numbers(
+        fuel,
+        f"apu/{name}.toml [fuel]",
+        positive=("fuel_flow_c0_kgph",),
+        nonnegative=("systems_load_w", "engine_start_load_w", "engine_start_duration_s"),
     )
+    check_numbers(
+        emissions,
+        f"apu/{name}.toml [emissions]",
+        nonnegative=("ei_co_gpkg", "ei_hc_gpkg", "ei_nox_gpkg", "ei_co2_kgpkg"),
+    )
+    return Apu(fuel=fuel, emissions=emissions)
 
 
 @njit(cache=True)

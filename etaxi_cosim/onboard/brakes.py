@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit
 
 from ..params import load_section
+from ._fleetdata import check_numbers
 from .tyre import TY_CX_PER_LOAD, TY_MU, longitudinal_force
 
 BR_HOLD_TORQUE_NM = 0  #: preset holding torque, total over all braked wheels [N m]
@@ -94,7 +95,18 @@ class BrakesSection:
 
 def load_brakes(aircraft: str = "A320") -> BrakesSection:
     """Load ``[brakes]`` of an aircraft type."""
-    return load_section("aircraft", aircraft, "brakes", BrakesSection)
+    b = load_section("aircraft", aircraft, "brakes", BrakesSection)
+    check_numbers(
+        b,
+        f"aircraft/{aircraft}.toml [brakes]",
+        positive=("direction_smoothing_mps", "antiskid_gain"),
+        nonnegative=tuple(
+            f
+            for f in BrakesSection.__annotations__
+            if f not in ("source", "direction_smoothing_mps", "antiskid_gain")
+        ),
+    )
+    return b
 
 
 @njit(cache=True)

@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 
 from ..params import load_section
+from ._fleetdata import check_numbers
 
 CV_P0_W = 0  #: constant losses P_loss,0 per converter [W] (Table 4.4)
 CV_GAMMA1 = 1  #: linear loss coefficient gamma_1 [-]
@@ -58,7 +59,13 @@ class ConverterSection:
 
 def load_converter(variant: str = "ETS-1.0") -> ConverterSection:
     """Load ``[converter]`` of an ETS variant."""
-    return load_section("ets", variant, "converter", ConverterSection)
+    c = load_section("ets", variant, "converter", ConverterSection)
+    check_numbers(
+        c,
+        f"ets/{variant}.toml [converter]",
+        nonnegative=("loss_constant_w", "loss_linear", "loss_quadratic_per_w"),
+    )
+    return c
 
 
 @njit(cache=True)

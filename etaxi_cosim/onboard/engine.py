@@ -33,7 +33,7 @@ from numba import njit
 
 from ..errors import InputError, UnknownNameError
 from ..params import load_section
-from ._fleetdata import borrow
+from ._fleetdata import borrow, check_numbers
 
 #: Engine modes (float-coded in the simulation state).
 ENGINE_OFF = 0
@@ -164,6 +164,12 @@ def load_engine(aircraft: str = "A320", engine_type: str | None = None) -> Engin
     ``[identity]``, databank values from ``openap``; ``engine_type`` overrides the type."""
     ident = borrow("aircraft", aircraft, "identity", ("engine_type", "engine_count"))
     ground = load_section("aircraft", aircraft, "engines", EnginesSection)
+    check_numbers(
+        ground,
+        f"aircraft/{aircraft}.toml [engines]",
+        positive=("thrust_time_constant_s", "start_duration_s"),
+        nonnegative=("co2_per_fuel_kgpkg",),
+    )
     if not 0.0 < ground.idle_thrust_fraction < ICAO_THRUST_FRACTIONS[0]:
         raise InputError(
             "idle_thrust_fraction must lie between 0 and the approach fraction 0.30",

@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from ..params import load_section
+from ._fleetdata import check_numbers
 from .converter import ConverterSection, converter_power, load_converter
 from .motor import Motor, load_motor, operating_point
 from .thermal import Thermal, load_thermal
@@ -107,12 +108,16 @@ def load_ets(variant: str = "ETS-1.0", lambda_a: float | None = None) -> Ets:
         For a malformed file or a non-positive lambda_A.
     """
     motor = load_motor(variant, lambda_a)
+    mass = load_section("ets", variant, "mass", EtsMassSection)
+    check_numbers(
+        mass, f"ets/{variant}.toml [mass]", nonnegative=("motor_kg_per_lambda", "fixed_kg")
+    )
     return Ets(
         name=variant,
         motor=motor,
         converter=load_converter(variant),
         thermal=load_thermal(variant, motor.lambda_a),
-        mass=load_section("ets", variant, "mass", EtsMassSection),
+        mass=mass,
     )
 
 

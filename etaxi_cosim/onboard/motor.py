@@ -25,6 +25,7 @@ from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
+from ._fleetdata import check_numbers
 
 # Index constants of the flat (scaled) motor parameter array.
 MO_TORQUE_MAX_NM = 0  #: rated torque T_hat = lambda_A T_hat0 [N m] (4.14)
@@ -145,6 +146,11 @@ class Motor:
 def load_motor(variant: str = "ETS-1.0", lambda_a: float | None = None) -> Motor:
     """Load the motor of ETS variant ``variant``; ``lambda_a`` overrides its ``[scaling]``."""
     ref = load_section("ets", variant, "motor", MotorSection)
+    check_numbers(
+        ref,
+        f"ets/{variant}.toml [motor]",
+        positive=tuple(f for f in MotorSection.__annotations__ if f != "source"),
+    )
     lam = load_section("ets", variant, "scaling", ScalingSection).lambda_a
     return Motor(reference=ref, lambda_a=lam if lambda_a is None else float(lambda_a))
 

@@ -23,8 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..errors import InputError
 from ..params import load_section
-from ._fleetdata import borrow_float
+from ._fleetdata import borrow_float, check_numbers
 from .tyre import G0_MPS2
 
 # Index constants of the flat rolling-resistance parameter array.
@@ -125,13 +126,31 @@ class Rolling:
 
 def load_rolling(aircraft: str = "A320") -> Rolling:
     """Load ``[rolling]`` (strict) plus k_aero and the wheel radius (borrowed) of a type."""
-    return Rolling(
-        rolling=load_section("aircraft", aircraft, "rolling", RollingSection),
+    where = f"aircraft/{aircraft}.toml"
+    sec = load_section("aircraft", aircraft, "rolling", RollingSection)
+    check_numbers(
+        sec,
+        f"{where} [rolling]",
+        positive=("regularisation_wheel_speed_radps", "stopped_speed_mps", "breakaway_exponent"),
+        nonnegative=("breakaway_min", "breakaway_max", "rolling_min"),
+    )
+    if sec.breakaway_max < sec.breakaway_min:
+        raise InputError(
+            "breakaway_max must not be below breakaway_min",
+            source=f"{where} [rolling]",
+            field="breakaway_max",
+        )
+    out = Rolling(
+        rolling=sec,
         aero_drag_coefficient_ns2pm2=borrow_float(
             "aircraft", aircraft, "resistance", "aero_drag_coefficient_ns2pm2"
         ),
         wheel_radius_m=borrow_float("aircraft", aircraft, "geometry", "main_wheel_radius_m"),
     )
+    check_numbers(
+        out, where, positive=("wheel_radius_m",), nonnegative=("aero_drag_coefficient_ns2pm2",)
+    )
+    return out
 
 
 @njit(cache=True)

@@ -38,6 +38,7 @@ from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
+from ._fleetdata import check_numbers
 
 #: Stefan-Boltzmann constant [W/(m^2 K^4)].
 STEFAN_BOLTZMANN = 5.670374419e-8
@@ -238,6 +239,16 @@ def load_thermal(variant: str = "ETS-1.0", lambda_a: float | None = None) -> The
 
     motor = load_motor(variant, lambda_a)
     g = load_section("ets", variant, "thermal", ThermalSection)
+    names = tuple(
+        f for f in ThermalSection.__annotations__ if f not in ("source", "ambient_temp_c")
+    )
+    check_numbers(g, f"ets/{variant}.toml [thermal]", positive=names)
+    if g.inner_stator_radius_m >= g.outer_stator_radius_m or g.airgap_m >= g.inner_stator_radius_m:
+        raise InputError(
+            "need airgap < inner radius < outer radius",
+            source=f"ets/{variant}.toml [thermal]",
+            field="inner_stator_radius_m",
+        )
     return thermal_from_geometry(g, motor.lambda_a, motor.reference.axial_length_m)
 
 

@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit
 
 from ..params import load_section
-from ._fleetdata import borrow
+from ._fleetdata import borrow, check_numbers
 
 #: Standard gravity [m/s^2].
 G0_MPS2 = 9.80665
@@ -114,7 +114,13 @@ def load_tyre(aircraft: str = "A320") -> Tyre:
     )
     values = {k: float(v) for k, v in borrow("aircraft", aircraft, "tyres", keys).items()}
     model = load_section("aircraft", aircraft, "tyre_model", TyreModelSection)
-    return Tyre(**values, model=model)
+    where = f"aircraft/{aircraft}.toml"
+    check_numbers(
+        model, f"{where} [tyre_model]", positive=tuple(TyreModelSection.__annotations__)[:2]
+    )
+    out = Tyre(**values, model=model)
+    check_numbers(out, f"{where} [tyres]", positive=keys)
+    return out
 
 
 @njit(cache=True)
