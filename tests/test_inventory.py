@@ -166,3 +166,25 @@ def test_bad_records_are_input_errors(day):
 def test_empty_inventory(tmp_path):
     paths = inv.write_inventory([], tmp_path)
     assert pd.read_parquet(paths["day_parquet"])["movements"].iloc[0] == 0
+
+
+def test_day_summary_matches_movements(day):
+    df = inv.to_frame(day)
+    s = inv.day_summary(df)
+    ets = [m for m in day if m.ets is not None]
+    assert s["movements"] == len(day) and s["ets_movements"] == len(ets)
+    assert s["ground_fuel_kg"]["ets"] == pytest.approx(sum(m.ets.fuel_kg for m in ets))
+    assert s["ground_fuel_kg"]["conventional_twin"] == pytest.approx(
+        sum(m.conventional.fuel_kg for m in ets)
+    )
+    assert s["emissions_kg"]["nox"]["ets"] == pytest.approx(sum(m.ets.nox_kg for m in ets))
+    assert s["block_fuel_balance_kg"] == pytest.approx(
+        s["ground_fuel_kg"]["ets"]
+        - s["ground_fuel_kg"]["conventional_twin"]
+        + s["flight_penalty_fuel_kg"]
+    )
+    flown = s["all_movements_ground_fuel_kg"]
+    assert flown["all_conventional"] - flown["as_flown"] == pytest.approx(
+        s["ground_fuel_kg"]["conventional_twin"] - s["ground_fuel_kg"]["ets"]
+    )
+    assert s["cost_balance_usd"] == pytest.approx(sum(m.costs.balance_usd for m in day))

@@ -404,3 +404,38 @@ def read_movements(path: str | Path) -> list[MovementResult]:
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(f"bad movement record: {exc}", source=str(path), row=row) from exc
     return out
+
+
+def day_summary(df: pd.DataFrame) -> dict:
+    """The fleet fields of the day's ``summary.json`` (sums over the movements of ``df``).
+
+    Ground fuel and emissions are summed over the ETS movements and over their conventional
+    twins (like-for-like); ``all_movements_ground_fuel_kg`` adds the conventional-only
+    movements to both sides (the airport's day as flown vs the day with no ETS at all).
+    Cost balances are given for both cases of section 7.4.2 [US$].
+    """
+    e = df[df["has_ets"]] if len(df) else df
+    conv_only = df[~df["has_ets"]] if len(df) else df
+
+    def s(frame, col) -> float:
+        return float(frame[col].fillna(0).sum()) if len(frame) else 0.0
+
+    return {
+        "movements": int(len(df)),
+        "ets_movements": int(len(e)),
+        "ground_fuel_kg": {"ets": s(e, "ets_fuel_kg"), "conventional_twin": s(e, "conv_fuel_kg")},
+        "all_movements_ground_fuel_kg": {
+            "as_flown": s(e, "ets_fuel_kg") + s(conv_only, "conv_fuel_kg"),
+            "all_conventional": s(df, "conv_fuel_kg"),
+        },
+        "flight_penalty_fuel_kg": s(df, "flight_penalty_fuel_kg"),
+        "block_fuel_balance_kg": s(df, "block_fuel_balance_kg"),
+        "emissions_kg": {
+            gas: {"ets": s(e, f"ets_{gas}_kg"), "conventional_twin": s(e, f"conv_{gas}_kg")}
+            for gas in ("co2", "co", "hc", "nox")
+        },
+        "cost_balance_usd": s(df, "cost_balance_usd"),
+        "cost_balance_payload_reduction_usd": s(df, "costpr_balance_usd"),
+        "overheat_events": int(e["ets_overheat"].sum()) if len(e) else 0,
+        "max_coil_temp_c": float(e["ets_max_coil_temp_c"].max()) if len(e) else math.nan,
+    }
