@@ -686,3 +686,46 @@ def test_unphysical_parameters_are_rejected(
     _patched_fleet(tmp_path, monkeypatch, kind, name, old, new)
     with pytest.raises(InputError, match=f"field '{field}'"):
         loader(name)
+
+
+def test_current_transient_stores_magnetic_energy(motor_ref):
+    """With di_q/dt != 0, eq. (4.1)/(4.4) add d/dt(3/4 L i_q^2) to the copper losses."""
+    p = motor_ref.to_array()
+    i_q, w, didt = 150.0, 4.0, 800.0
+    _, v_q = motor.dq_voltages(i_q, w, didt, p)
+    p_e = 1.5 * i_q * v_q
+    p_m = p[motor.MO_KT] * i_q * w
+    magnetic = 1.5 * p[motor.MO_L_H] * i_q * didt
+    assert p_e - p_m == pytest.approx(motor.copper_loss_w(i_q, p) + magnetic, rel=1e-12)
+
+
+def test_thermal_network_scales_with_axial_length():
+    """Surfaces, conductances and masses scale with lambda_A; the airgap flow section does not."""
+    a, b = thermal.load_thermal("ETS-1.0", 1.0), thermal.load_thermal("ETS-1.0", 1.5)
+    for name in (
+        "coil_heat_capacity_jpk",
+        "stator_heat_capacity_jpk",
+        "coil_stator_conductance_wpk",
+        "airgap_conductance_wpk",
+        "outer_surface_m2",
+    ):
+        assert getattr(b, name) == pytest.approx(1.5 * getattr(a, name)), name
+    assert b.airgap_flow_capacity_rate_wpk == pytest.approx(a.airgap_flow_capacity_rate_wpk)
+    # natural convection: R_se ~ S^-1.039, so G_se grows slightly faster than the surface
+    assert b.natural_convection_conductance_wpk == pytest.approx(
+        1.5**1.039 * a.natural_convection_conductance_wpk
+    )
+
+
+@pytest.mark.parametrize("aircraft", ["A319", "A320", "A321", "B738"])
+def test_every_type_idles_at_its_icao_fuel_flow(aircraft):
+    from openap import prop
+
+    eng_t = engine.load_engine(aircraft)
+    from etaxi_cosim.onboard._fleetdata import borrow
+
+    ref = prop.engine(borrow("aircraft", aircraft, "identity", ("engine_type",))["engine_type"])
+    e = eng_t.to_array()
+    ff = engine.fuel_flow_kgps(engine.ENGINE_RUNNING, 0.0, engine.idle_thrust_n(e), e)
+    assert ff == pytest.approx(ref["ff_idl"], rel=1e-12)
+    assert eng_t.icao.max_thrust_n == pytest.approx(ref["max_thrust"])
