@@ -47,8 +47,19 @@ MAX_SOLVES = {"exact": 30, "thesis": 40}
 INACTIVE_S = 1.0
 
 
+def segment_time_slopes(data: ProblemData, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Derivatives of the segment times (5.41) with respect to b at each segment's ends.
+
+    ``d t_k / d b_k = -ds_k / ((v_k + v_{k+1})^2 v_k)`` and likewise for ``b_{k+1}``, evaluated
+    at ``b~ = max(b, B_FLOOR)`` [s / (m^2/s^2)].
+    """
+    v = np.sqrt(np.maximum(np.asarray(b, dtype=float), B_FLOOR))
+    vs = v[:-1] + v[1:]
+    return -data.ds_m / (vs**2 * v[:-1]), -data.ds_m / (vs**2 * v[1:])
+
+
 def passing_time_tangents(data: ProblemData, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Passing times of the minimum-time nodes and their gradient in b.
+    """Passing times of the minimum-time nodes and their gradient in b (dense, for analysis).
 
     Returns
     -------
@@ -58,22 +69,14 @@ def passing_time_tangents(data: ProblemData, b: np.ndarray) -> tuple[np.ndarray,
         ``d t_j / d b_i`` at ``b~`` (eq. 5.41 differentiated).
     """
     bt = np.maximum(np.asarray(b, dtype=float), B_FLOOR)
-    v = np.sqrt(bt)
-    vs = v[:-1] + v[1:]
-    seg_t = 2.0 * data.ds_m / vs
-    # d t_k / d b_k = d t_k / d b_{k+1} * (v_{k+1}/v_k) ... = -ds_k / (vs_k^2 v_i)
-    d_left = -data.ds_m / (vs**2 * v[:-1])
-    d_right = -data.ds_m / (vs**2 * v[1:])
+    d_left, d_right = segment_time_slopes(data, bt)
     nodes = data.min_time_nodes
-    r = nodes.size
-    grad = np.zeros((r, data.n_nodes))
-    times = np.zeros(r)
-    cum = np.concatenate([[0.0], np.cumsum(seg_t)])
+    grad = np.zeros((nodes.size, data.n_nodes))
+    times = data.passing_times_s(bt)[nodes]
     for j, node in enumerate(nodes):
         seg = np.arange(node)
         np.add.at(grad[j], seg, d_left[seg])
         np.add.at(grad[j], seg + 1, d_right[seg])
-        times[j] = cum[node] + data.stop_offset_s[node]
     return times, grad
 
 
@@ -84,9 +87,12 @@ def _errors(data: ProblemData, b: np.ndarray) -> np.ndarray:
 class _Run:
     """Bookkeeping of one solve sequence."""
 
-    def __init__(self, model: CvxpyModel, method: str) -> None:
+    def __init__(self, model: CvxpyModel, method: str, data: ProblemData | None = None) -> None:
         self.model = model
+        self.data = data if data is not None else model.data
         self.method = method
+        self.build_s = 0.0
+        self._counted: set[int] = set()
         self.solves = 0
         self.solver_s = 0.0
         self.compile_s = 0.0
@@ -102,12 +108,15 @@ class _Run:
             err.status = Status.NOT_CONVERGED
             raise err
         sol, st = self.model.solve()
+        if id(self.model) not in self._counted:  # each model's build counts once
+            self._counted.add(id(self.model))
+            self.build_s += self.model.build_s
         self.solves += 1
         self.solver_s += st.solver_s
         self.compile_s += st.compile_s
         self.iterations += st.iterations
-        if self.model.data.min_time_nodes.size:
-            self.history.append(tuple(float(e) for e in _errors(self.model.data, sol.b)))
+        if self.data.min_time_nodes.size:
+            self.history.append(tuple(float(e) for e in _errors(self.data, sol.b)))
         return sol
 
     def outcome(self, sol: Solution, params: tuple[float, ...] = ()) -> SolveOutcome:
@@ -115,7 +124,7 @@ class _Run:
             solution=sol,
             solves=self.solves,
             solver_time_s=self.solver_s,
-            build_time_s=self.model.build_s,
+            build_time_s=self.build_s,
             compile_time_s=self.compile_s,
             iterations=self.iterations,
             min_time_method=self.method,
@@ -127,22 +136,23 @@ class _Run:
 
 def solve_exact(data: ProblemData) -> SolveOutcome:
     """Minimum times met within 0.1 s by sequential conservative linearisation (module notes)."""
-    model = CvxpyModel(data, min_time_mode="exact")
-    run = _Run(model, "exact")
-    r = data.min_time_nodes.size
-    if r == 0:
-        return run.outcome(run.solve())
-    model.set_linearised_min_times(np.zeros((r, data.n_nodes)), np.zeros(r))
+    model = CvxpyModel(data.with_min_times([], []))
+    run = _Run(model, "exact", data)
     sol = run.solve()
+    if data.min_time_nodes.size == 0:
+        return run.outcome(sol)
     err = _errors(data, sol.b)
     if np.all(err >= -1e-6):
         return run.outcome(sol)
     prev_obj = None
+    point = _slowed(data, sol.b)
     while True:
-        times, grad = passing_time_tangents(data, sol.b)
-        bt = np.maximum(sol.b, B_FLOOR)
+        bt = np.maximum(point, B_FLOOR)
+        times, grad = passing_time_tangents(data, bt)
         rhs = data.min_time_s - times + grad @ bt
-        model.set_linearised_min_times(grad, rhs)
+        run.model = CvxpyModel(
+            data, min_time_mode="exact", linearisation=(*segment_time_slopes(data, bt), rhs)
+        )
         sol = run.solve()
         err = _errors(data, sol.b)
         slack = grad @ sol.b - rhs
@@ -155,6 +165,31 @@ def solve_exact(data: ProblemData) -> SolveOutcome:
         if met and tight and (cost_ok or np.all(err <= EXACT_TOLERANCE_S)):
             return run.outcome(sol)
         prev_obj = sol.objective
+        point = sol.b
+
+
+def _slowed(data: ProblemData, b: np.ndarray) -> np.ndarray:
+    """First linearisation point: ``b`` with the speeds between consecutive minimum-time
+    waypoints scaled down uniformly so that each early waypoint would be passed on time.
+
+    Linearising at the unconstrained (fast) profile makes the first tangent very conservative
+    and costs solves; this guess lies close to the constrained optimum. It only chooses where the
+    tangent is taken, so every iterate stays feasible for the true constraints.
+    """
+    b = np.asarray(b, dtype=float).copy()
+    t = data.passing_times_s(b)
+    start_node, start_time = 0, 0.0
+    for node, t_min in zip(data.min_time_nodes, data.min_time_s, strict=True):
+        travel = t[node] - t[start_node]
+        need = max(
+            t_min - start_time - (data.stop_offset_s[node] - data.stop_offset_s[start_node]), 0.0
+        )
+        moving = travel - (data.stop_offset_s[node] - data.stop_offset_s[start_node])
+        if need > moving > 0:
+            f = moving / need
+            b[start_node + 1 : node + 1] *= f * f
+        start_node, start_time = int(node), max(float(t_min), start_time + travel)
+    return b
 
 
 def solve_thesis(data: ProblemData) -> SolveOutcome:

@@ -1,8 +1,10 @@
 """The readable reference model: problem (5.37) of :mod:`.problem` written in cvxpy, solved by Clarabel.
 
 :class:`CvxpyModel` builds the problem ONCE for a :class:`~.problem.ProblemData`; only the
-minimum-time data are :class:`cvxpy.Parameter` s (DPP), so the repeated solves of a minimum-time
-sequence (:mod:`.mintime`) re-use the compiled problem and skip the canonicalisation.
+surrogate parameters of the thesis minimum-time method are :class:`cvxpy.Parameter` s (DPP), so
+the repeated solves of that search (:mod:`.mintime`) re-use the compiled problem. The exact
+method's tangent rows change their coefficients of b; compiling those as parameters costs more
+than compiling each linearised problem afresh (measured), so that sequence builds a model per step.
 
 Variables (scaled for the solver: torques in kN m, forces in kN)
 -----------------------------------------------------------------
@@ -15,7 +17,7 @@ and is tight at the optimum because time is costly; ``h`` (2, N) heating terms w
 
 Minimum-time constraints are written in ``b`` itself (never in the relaxed ``t``):
 
-* exact method: ``G @ b >= g`` -- a first-order (tangent) under-estimate of the convex passing
+* exact method: ``sum_{k<j} (dl_k b_k + dr_k b_{k+1}) >= h_j`` -- a first-order (tangent) under-estimate of the convex passing
   time (5.41) at the current iterate, a conservative restriction;
 * thesis method: ``W @ b <= q`` -- the surrogate (5.43), ``q_j = (S_j / t*_j)^2``.
 """
@@ -74,6 +76,8 @@ class SolveStats:
 def check_solution(data: ProblemData, sol: Solution) -> dict[str, float]:
     """Residuals of ``sol``; :class:`SolverError` if any exceeds :data:`RESIDUAL_TOLERANCE`."""
     res = constraint_residuals(data, sol)
+    # minimum times are the business of the solve sequence (mintime), not of one solve
+    res.pop("min_time_s", None)
     bad = {k: v for k, v in res.items() if v > RESIDUAL_TOLERANCE.get(k, 1e-3)}
     if bad:
         raise SolverError(
@@ -91,9 +95,19 @@ class CvxpyModel:
     data : ProblemData
     min_time_mode : {"none", "exact", "thesis"}
         Which form of minimum-time rows to include (one row per minimum time of ``data``).
+    linearisation : (dl, dr, rhs), exact mode only
+        Rows ``sum_{k<j} (dl_k b_k + dr_k b_{k+1}) >= rhs_j``: ``dl``/``dr`` are the derivatives
+        of each segment time (5.41) with respect to the b at its ends
+        (:func:`.mintime.segment_time_slopes`).
     """
 
-    def __init__(self, data: ProblemData, *, min_time_mode: str = "none") -> None:
+    def __init__(
+        self,
+        data: ProblemData,
+        *,
+        min_time_mode: str = "none",
+        linearisation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+    ) -> None:
         t0 = time.perf_counter()
         self.data = data
         self.mode = min_time_mode if data.min_time_nodes.size else "none"
@@ -154,11 +168,20 @@ class CvxpyModel:
             self._heat = h
         # minimum-time rows (Parameters: only their data change between solves)
         r = data.min_time_nodes.size
-        self.g_param = self.h_param = self.q_param = None
+        self.q_param = None
         if self.mode == "exact":
-            self.g_param = cp.Parameter((r, n_nodes), name="min_time_gradient")
-            self.h_param = cp.Parameter(r, name="min_time_rhs")
-            cons.append(self.g_param @ b >= self.h_param)
+            # tangent of each segment time: t_k ~ c_k + dl_k b_k + dr_k b_{k+1}; the rows sum the
+            # segments before each waypoint. Constants, not Parameters: the DPP compilation of a
+            # parameter-times-variable product costs ~1.4 s here against ~0.04 s for compiling
+            # the problem afresh, so the exact sequence builds one model per linearisation.
+            if linearisation is None:
+                raise ValueError("exact min-time mode needs a linearisation")
+            dl, dr, rhs = (np.asarray(x, dtype=float) for x in linearisation)
+            before = np.zeros((r, n_seg))
+            for j, node in enumerate(data.min_time_nodes):
+                before[j, :node] = 1.0
+            lin = cp.multiply(dl, b[:-1]) + cp.multiply(dr, b[1:])
+            cons.append(before @ lin >= rhs)
         elif self.mode == "thesis":
             wmat = np.zeros((r, n_nodes))
             for j, node in enumerate(data.min_time_nodes):
@@ -181,15 +204,13 @@ class CvxpyModel:
         self._compiled = False
 
     # -------------------------------------------------------------------------------- data
-    def set_linearised_min_times(self, gradient: np.ndarray, rhs: np.ndarray) -> None:
-        """Exact method: rows ``gradient @ b >= rhs`` (tangents of the passing times)."""
-        self.g_param.value = np.asarray(gradient, dtype=float)
-        self.h_param.value = np.asarray(rhs, dtype=float)
-
     def set_surrogate(self, t_star_s: np.ndarray) -> None:
         """Thesis method: parameters t* of the surrogate (5.43), ``q_j = (S_j / t*_j)^2``."""
         lengths = self.data.s_m[self.data.min_time_nodes]
-        self.q_param.value = (lengths / np.asarray(t_star_s, dtype=float)) ** 2
+        q = (lengths / np.asarray(t_star_s, dtype=float)) ** 2
+        # a mean of b never exceeds the largest b allowed: cap the (inactive) rows there, which
+        # leaves the feasible set unchanged and keeps the rows well scaled for the solver
+        self.q_param.value = np.minimum(q, 1.01 * float(self.data.b_upper.max()))
 
     # -------------------------------------------------------------------------------- solve
     def solve(self) -> tuple[Solution, SolveStats]:
