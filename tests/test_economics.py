@@ -149,3 +149,12 @@ def test_unknown_case_and_bad_price_file(prices, tmp_path):
     bad.write_text(text)
     with pytest.raises(InputError, match="chrg"):
         ec.load_prices(bad)
+
+
+def test_leg_share_halves_leg_items_but_not_the_departure_warmup(prices):
+    g = _ground(payload_reduction_kg=600.0)
+    whole = ec.cost_items(prices, flight_penalty_fuel_kg=0.0, leg_share=1.0, **g)
+    half = ec.cost_items(prices, flight_penalty_fuel_kg=0.0, leg_share=0.5, **g)
+    assert half.payload_revenue_usd[0] == pytest.approx(0.5 * whole.payload_revenue_usd[0])
+    # engine maintenance (running hours + warm-up of this departure) is the movement's own
+    assert half.engine_maintenance_usd[0] == pytest.approx(whole.engine_maintenance_usd[0])

@@ -259,7 +259,8 @@ def engine_maintenance_usd(
 
     ``n_eng r SF(t_f) Δt_eng / 3600`` for the running hours on the ground (``Δt_eng`` per
     engine, negative on ETS aircraft) plus, for the warm-up before take-off,
-    ``f_cold c_EGT (G(t_w,twin) - G(t_w,ETS)) n_eng r SF(t_f) t_f / 3600 x leg_share``:
+    ``f_cold c_EGT (G(t_w,twin) - G(t_w,ETS)) n_eng r SF(t_f) t_f / 3600 x leg_share``
+    (``leg_share`` = 1 by default: the warm-up happens once per flight, at its departure):
     the EGT-margin gain ``G`` lost by the shorter warm-up raises the flight's engine maintenance
     cost by ``c_EGT`` = 0.29 %/degC (eq. 7.3). ``SF`` is the severity factor at the flight time.
     Pass ``ets_warmup_s == twin_warmup_s`` (e.g. on arrivals) for no warm-up effect.
@@ -307,7 +308,9 @@ def cost_items(
     is unchanged). ``payload_reduction_kg`` is the payload left behind; its revenue loss over
     ``flight_length_nm`` is multiplied by ``leg_share`` (the fraction of the leg this movement
     carries: 1 for a whole mission as in section 7.5, 0.5 when a day at one airport holds only
-    one of the leg's two movements). Everything broadcasts.
+    one of the leg's two movements). The warm-up effect on engine maintenance is not shared:
+    it belongs to the departure (arrivals pass equal warm-up times, hence none). Everything
+    broadcasts.
     """
     if case not in CASES:
         raise InputError(f"unknown cost case {case!r}; expected one of {', '.join(CASES)}")
@@ -326,7 +329,6 @@ def cost_items(
             ets_warmup_s=ets_warmup_s,
             twin_warmup_s=twin_warmup_s,
             engine_count=engine_count,
-            leg_share=share,
         ),
         tug_usd=prices.tug.rate_usd_per_h * np.asarray(delta_tug_time_s, float) / 3600.0,
         payload_revenue_usd=prices.payload.yield_usd_per_kg_km

@@ -93,6 +93,7 @@ class ReportInputs:
     speed_profiles: Sequence[Trace] = ()
     airport_map: AirportMap | None = None
     run_facts: dict = field(default_factory=dict)
+    trace_x_label: str = "time since off-block [s]"  # x axis of temperature and speed traces
 
 
 # --------------------------------------------------------------------------------------------
@@ -438,7 +439,7 @@ def render_html(inputs: ReportInputs) -> str:
         fig(
             fig_traces(
                 inputs.temperature_traces,
-                "time since off-block [s]",
+                inputs.trace_x_label,
                 "coil temperature [degC]",
                 "ETS motor coil temperature",
                 limit=COIL_LIMIT_C,
@@ -453,7 +454,7 @@ def render_html(inputs: ReportInputs) -> str:
         fig(
             fig_traces(
                 inputs.speed_profiles,
-                "time since off-block [s]",
+                inputs.trace_x_label,
                 "speed [m/s]",
                 "ETS speed (solid) and SUMO trace (dashed)",
             ),
@@ -539,6 +540,7 @@ def thesis_style_inputs(
     from .flight_penalty import ets_mass_kg, fuel_balance_map_kg
 
     lam = np.asarray(lambda_a, dtype=float)
+    default_ground = mission_ground is None
     if mission_ground is None:
         e = movements[movements["has_ets"]]
         g = {}
@@ -561,7 +563,10 @@ def thesis_style_inputs(
         else np.linspace(fit.flight_length_range_nm[0], fit.flight_length_range_nm[1], 40)
     )
     saving = -np.asarray(mission_ground["delta_ground_fuel_kg"], dtype=float)
-    bmap = BalanceMap(lam, fl, fuel_balance_map_kg(fit, lam, fl, saving), label=fit.aircraft)
+    label = fit.aircraft
+    if default_ground:
+        label += f", ground saving {float(np.mean(saving)):.0f} kg/mission (day mean, all sizes)"
+    bmap = BalanceMap(lam, fl, fuel_balance_map_kg(fit, lam, fl, saving), label=label)
     mass = ets_mass_kg(lam)
     be = BreakEven(
         lambda_a=lam,
