@@ -729,3 +729,23 @@ def test_every_type_idles_at_its_icao_fuel_flow(aircraft):
     ff = engine.fuel_flow_kgps(engine.ENGINE_RUNNING, 0.0, engine.idle_thrust_n(e), e)
     assert ff == pytest.approx(ref["ff_idl"], rel=1e-12)
     assert eng_t.icao.max_thrust_n == pytest.approx(ref["max_thrust"])
+
+
+def test_thermal_linearisation_matches_the_nonlinear_steady_state(therm):
+    """The linearised network's DC gain equals the slope of the nonlinear steady state."""
+    import control as ct
+
+    sys = thermal.thermal_io_system(therm)
+    p0, dp = 800.0, 1.0
+    tc, ts = thermal.steady_state_c(p0, therm)
+    lin = ct.linearize(sys, [tc, ts], [p0, 0.0])
+    assert np.all(np.linalg.eigvals(lin.A).real < 0.0)  # stable network
+    gain = np.asarray(ct.dcgain(lin))[0, 0]  # p_copper -> theta_coil
+    slope = thermal.steady_state_c(p0 + dp, therm)[0] - thermal.steady_state_c(p0 - dp, therm)[0]
+    # central difference of a smooth function, dp = 1 W: error ~ dp^2, far below 1e-6 relative
+    assert gain == pytest.approx(slope / (2 * dp), rel=1e-6)
+    # radiation grows with temperature: the incremental resistance is below the secant one
+    assert gain < (tc - therm.ambient_temp_c) / p0
+    # at steady state the heat rejected equals the copper loss
+    y = sys.output(0.0, [tc, ts], [p0, 0.0])
+    assert y[2] == pytest.approx(p0, rel=1e-9)

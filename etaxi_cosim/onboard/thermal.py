@@ -26,6 +26,17 @@ Eq. (4.21) writes ``Re = t v rho / mu`` with the value of Table 4.3 labelled *ki
 viscosity (1.8e-5, which is the kinematic viscosity of air at 50 deg C in m^2/s). The formula
 is implemented as printed (Re = 1472 for the reference machine, Ta = 236 > 100: turbulent); with
 the kinematic reading Re would be 6 % lower and the airgap conductance 3 % lower.
+
+The slots are taken on the airgap (inner) side of the stator, since the outer surface faces the
+ambient (4.18). This layout reproduces the steel mass of Table 4.2 (67.78 kg) with a steel
+density of 7950 kg/m^3, but the slot volume it implies (1.61 l) holds only 14.4 kg of copper,
+not the 22.594 kg of the table (perhaps end windings are included there). The heat capacities use
+the masses of Table 4.2 as printed; the insulation surface uses the slot geometry.
+
+The reference machine's conductances: G_cs = 109 W/K, G_se = 1.04 W/K, G_se,r = 2.1-3.4 W/K
+(50-150 deg C), G_sa = 9.64 W/K (8.41 W/K effective); so the coil reaches 150 deg C from 30 deg C
+at a continuous copper loss of about 1.4 kW per motor, against 25.5 kW at the rated current:
+the motor is thermally a short-time machine, as section 7.3 finds.
 """
 
 from __future__ import annotations
@@ -346,3 +357,37 @@ def steady_state_c(p_copper_w: float, thermal: Thermal) -> tuple[float, float]:
     hi = t_amb + p_copper_w / g_lin  # upper bound: radiation only helps
     ts = brentq(residual, t_amb, hi, xtol=1e-10, rtol=1e-14)
     return float(ts + p_copper_w / p[TH_G_CS]), float(ts)
+
+
+#: State, input and output names of :func:`thermal_io_system`.
+THERMAL_STATES = ("theta_coil_c", "theta_stator_c")
+THERMAL_INPUTS = ("p_copper_w", "omega_radps")
+THERMAL_OUTPUTS = ("theta_coil_c", "theta_stator_c", "q_out_w")
+
+
+def thermal_io_system(thermal: Thermal, name: str = "motor_thermal"):
+    """The network as a ``control.NonlinearIOSystem`` (for linearisation and analysis).
+
+    States ``theta_coil_c, theta_stator_c`` [deg C]; inputs ``p_copper_w`` [W] and
+    ``omega_radps`` [rad/s]; outputs both temperatures and the heat rejected to the ambient and
+    the airgap air ``q_out_w`` [W]. Same right-hand side as :func:`thermal_rhs`.
+    """
+    import control as ct
+
+    p = thermal.to_array()
+
+    def updfcn(t, x, u, params):
+        return np.array(thermal_rhs(x[0], x[1], u[0], u[1], p))
+
+    def outfcn(t, x, u, params):
+        _, q_conv, q_rad, q_sa, _ = heat_flows(x[0], x[1], p)
+        return np.array([x[0], x[1], q_conv + q_rad + q_sa])
+
+    return ct.nlsys(
+        updfcn,
+        outfcn,
+        inputs=THERMAL_INPUTS,
+        outputs=THERMAL_OUTPUTS,
+        states=THERMAL_STATES,
+        name=name,
+    )
