@@ -188,3 +188,47 @@ def test_day_summary_matches_movements(day):
         s["ground_fuel_kg"]["conventional_twin"] - s["ground_fuel_kg"]["ets"]
     )
     assert s["cost_balance_usd"] == pytest.approx(sum(m.costs.balance_usd for m in day))
+
+
+def test_ground_run_from_onboard_result():
+    result_mod = pytest.importorskip("etaxi_cosim.onboard.result")
+    t = np.arange(0.0, 601.0, 1.0)
+    eng = np.where(t >= 420, 2 * 0.107, 0.0)  # engines for the last 180 s (warm-up)
+    apu = np.where(t < 420, 0.03, 0.0)
+    res = result_mod.OnboardResult(
+        taxi_time_s=600.0,
+        fuel_kg=float(np.sum(eng[:-1] + apu[:-1])),
+        fuel_by_source_kg={"apu": float(np.sum(apu[:-1])), "engines": float(np.sum(eng[:-1]))},
+        emissions_kg={"co2": 130.0, "co": 1.3, "hc": 0.15, "nox": 0.25},
+        emissions_by_source_kg={},
+        coil_temp_max_c=(121.0, 124.5),
+        overheated=False,
+        engine_start_s=420.0,
+        engines_running_s=450.0,
+        warmup_achieved_s=180.0,
+        max_lateral_error_m=0.1,
+        max_longitudinal_error_m=0.5,
+        energy_balance_error=0.0,
+        energy_j={},
+        heat_balance_error=0.0,
+        events=(),
+        mode="ets",
+        phase="out",
+        aircraft="A320",
+        ets="ETS-1.0",
+        lambda_a=1.0,
+        mass_kg=67250.0,
+        status="ok",
+        dt_s=1.0,
+        wall_time_s=0.1,
+        series={"t_s": t, "fuel_flow_engines_kgps": eng, "fuel_flow_apu_kgps": apu},
+    )
+    run = inv.ground_run_from_onboard(res, holding_delay_s=40.0)
+    assert run.engine_time_s == pytest.approx(180.0)
+    assert run.apu_time_s == pytest.approx(420.0)
+    assert run.fuel_kg == pytest.approx(res.fuel_kg)
+    assert run.warmup_s == 180.0 and run.max_coil_temp_c == 124.5 and run.holding_delay_s == 40
+    with pytest.raises(InputError, match="series"):
+        import dataclasses
+
+        inv.ground_run_from_onboard(dataclasses.replace(res, series={}), flight="LH1")

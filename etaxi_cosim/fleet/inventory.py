@@ -439,3 +439,55 @@ def day_summary(df: pd.DataFrame) -> dict:
         "overheat_events": int(e["ets_overheat"].sum()) if len(e) else 0,
         "max_coil_temp_c": float(e["ets_max_coil_temp_c"].max()) if len(e) else math.nan,
     }
+
+
+def _on_time_s(t_s: np.ndarray, flow: np.ndarray) -> float:
+    """Time [s] during which a logged fuel flow is positive (left-rectangle rule)."""
+    t = np.asarray(t_s, dtype=float)
+    f = np.asarray(flow, dtype=float)
+    if t.size < 2:
+        return 0.0
+    dt = np.diff(t)
+    return float(np.sum(dt[f[:-1] > 0.0]))
+
+
+def ground_run_from_onboard(
+    result, *, holding_delay_s: float = 0.0, tug_time_s: float = 0.0, flight: str | None = None
+) -> GroundRun:
+    """A :class:`GroundRun` from an onboard-layer ``OnboardResult`` (duck-typed).
+
+    Reads ``taxi_time_s``, ``fuel_by_source_kg`` (``apu``, ``engines``), ``emissions_kg``
+    (``co2``, ``co``, ``hc``, ``nox``), ``coil_temp_max_c``, ``overheated``,
+    ``warmup_achieved_s``, ``mode`` ("ets"/"conventional"), ``phase`` ("out"/"in") and the
+    logged series ``t_s``,
+    ``fuel_flow_engines_kgps``, ``fuel_flow_apu_kgps`` (engine and APU running times are the
+    times with positive fuel flow). Holding delay and tug time come from the traffic layer.
+    """
+    series = getattr(result, "series", None) or {}
+    for key in ("t_s", "fuel_flow_engines_kgps", "fuel_flow_apu_kgps"):
+        if key not in series:
+            raise InputError(
+                f"onboard result lacks the logged series '{key}'", flight=flight, field=key
+            )
+    fuel = result.fuel_by_source_kg
+    em = result.emissions_kg
+    is_ets = str(getattr(result, "mode", "")) == "ets"
+    coil = [float(c) for c in (result.coil_temp_max_c or ()) if c is not None]
+    departure = str(getattr(result, "phase", "")) in ("out", "departure")
+    warm = result.warmup_achieved_s if departure else 0.0
+    return GroundRun(
+        taxi_time_s=float(result.taxi_time_s),
+        holding_delay_s=float(holding_delay_s),
+        fuel_engine_kg=float(fuel["engines"]),
+        fuel_apu_kg=float(fuel["apu"]),
+        co2_kg=float(em["co2"]),
+        co_kg=float(em["co"]),
+        hc_kg=float(em["hc"]),
+        nox_kg=float(em["nox"]),
+        engine_time_s=_on_time_s(series["t_s"], series["fuel_flow_engines_kgps"]),
+        apu_time_s=_on_time_s(series["t_s"], series["fuel_flow_apu_kgps"]),
+        tug_time_s=float(tug_time_s),
+        warmup_s=float(warm or 0.0),
+        max_coil_temp_c=max(coil) if (is_ets and coil) else math.nan,
+        overheat=bool(result.overheated),
+    )
