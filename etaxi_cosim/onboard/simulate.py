@@ -1,0 +1,813 @@
+"""The fast onboard simulation: a fixed-step loop compiled with numba, one or many movements.
+
+Each step of ``dt`` (default 0.025 s, 40 Hz):
+
+1. *measure*: project the centre of gravity on the path (path position ``s``, lateral error),
+   read the body states;
+2. *reference* (section 6.3.1): advance the desired path position ``s_des`` with the profile
+   speed at ``s_des`` (or the SUMO trace at ``t``), through the stop block (hold for the planned
+   stop, then restart) and the minimum-time enforcing block;
+3. *operations* (:mod:`.operations`): power sources, engine start/stop, APU, overheating;
+4. *control* (chapter 6): feed-forward torques and steering of the profile at ``s`` plus the
+   longitudinal PID and the gain-scheduled lateral state feedback
+   (:mod:`.controller`), mapped on motors, engines (``k_eng``), brakes (6.3.3) or the tug;
+5. *integrate* the plant (:func:`.plant.plant_rhs`: body, motors, thermal network, APU, engines,
+   energy accumulators) over the step with RK4 and the inputs held (zero-order hold).
+
+A batch of movements is a set of flat arrays with offsets (the same model for every aircraft);
+:func:`_run_batch` runs them in parallel with ``numba.prange``. Steps 1-4 live in
+:func:`step_logic`, shared with the plain ``solve_ivp`` reference of :mod:`.reference`.
+
+Stiffness and step size: the lateral tyre damping at standstill is ``sum(c) / (m v_eps)`` (about
+50 1/s at OEW with v_eps = 0.3 m/s) and the locked-brake direction smoothing ``mu g / v_eps``
+(about 100 1/s, only when a wheel locks below the anti-skid speed); RK4 is stable for
+``|lambda| dt < 2.78``: 0.025 s covers the taxi masses (68 1/s at 67.8 t).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from . import apu as _ap
+from . import brakes as _br
+from . import controller as _ct
+from . import dynamics as _dy
+from . import engine as _en
+from . import operations as _op
+from . import plant as _pl
+from . import rolling as _ro
+
+# ---- controller state
+CS_S_DES, CS_V_CMD, CS_PID_Z, CS_SIGMA, CS_SEG, CS_S, CS_E_LONG, CS_E_LAT = range(8)
+CS_E_PSI, CS_STOP_K, CS_HOLD_T0, CS_CREEP_UNTIL, CS_STANDING, CS_SAT, CS_T_CMD = range(8, 15)
+CS_LIMITING, CS_HOLDING, CS_DIR, CS_DONE, CS_CUSP_K, CS_TRACE_I, CS_STEER, CS_BRAKE = range(15, 23)
+CS_T_GO, CS_T_DONE, CS_HINT_DES, CS_HINT_NOW = 23, 24, 25, 26
+CS_N = 27
+
+# ---- controller parameters
+(
+    CP_KP,
+    CP_KI,
+    CP_KD,
+    CP_KW,
+    CP_STEER_LIM,
+    CP_V_FREEZE,
+    CP_MT_THRESH,
+    CP_MT_STOP,
+    CP_CREEP_V,
+    CP_CREEP_DS,
+    CP_HOLD_TOL,
+    CP_WHEELBASE,
+    CP_K_ENG,
+    CP_TUG_MAX,
+    CP_FF_MASS,
+    CP_FF_MU,
+    CP_REF_MODE,
+    CP_DT,
+) = range(18)
+CP_N = 18
+REF_PROFILE, REF_TRACE = 0, 1
+
+# ---- options of a run
+OPT_DT, OPT_T_MAX, OPT_LOG_EVERY = 0, 1, 2
+OPT_N = 3
+
+# ---- log channels
+LOG_CHANNELS = (
+    "t_s",
+    "s_m",
+    "x_m",
+    "y_m",
+    "psi_rad",
+    "vx_mps",
+    "vy_mps",
+    "yaw_rate_radps",
+    "s_des_m",
+    "v_cmd_mps",
+    "e_long_m",
+    "e_lat_m",
+    "torque_left_nm",
+    "torque_right_nm",
+    "brake_nm",
+    "thrust_n",
+    "steer_rad",
+    "iq_left_a",
+    "iq_right_a",
+    "coil_left_c",
+    "stator_left_c",
+    "coil_right_c",
+    "stator_right_c",
+    "p_ets_w",
+    "p_apu_w",
+    "fuel_flow_apu_kgps",
+    "fuel_flow_engines_kgps",
+    "fuel_apu_kg",
+    "fuel_engines_kg",
+    "propulsion",
+    "apu_on",
+    "engines_running",
+    "tug_force_n",
+)
+N_LOG = len(LOG_CHANNELS)
+
+# ---- run summary
+SM_STATUS, SM_T_END, SM_MAX_ELAT, SM_MAX_ELONG, SM_COIL_MAX_L, SM_COIL_MAX_R, SM_N_LOG = range(7)
+SM_N = 7
+STATUS_OK, STATUS_TIMEOUT, STATUS_DIVERGED = 0, 1, 2
+
+
+@njit(cache=True)
+def _interp_seg(xs, ys, x, i):
+    """Interpolate ``ys`` at ``x`` within segment ``i`` (clamped)."""
+    return _ct.interp_at(xs, ys, x, i)
+
+
+@njit(cache=True)
+def _interp_speed(xs, vs, x, i):
+    """Profile speed at ``x``: ``b = v^2`` is linear in s within a segment (constant acceleration)."""
+    x0 = xs[i]
+    x1 = xs[i + 1]
+    w = min(max((x - x0) / (x1 - x0), 0.0), 1.0)
+    b = vs[i] * vs[i] + w * (vs[i + 1] * vs[i + 1] - vs[i] * vs[i])
+    return math.sqrt(max(b, 0.0))
+
+
+@njit(cache=True)
+def _remaining_stop_time(st_s, st_d, s_from, k0, held_s):
+    """Planned stop time at stops ``k >= k0`` beyond ``s_from`` minus what is already held [s]."""
+    tot = 0.0
+    for k in range(k0, st_s.size):
+        if st_s[k] >= s_from - 1e-9:
+            tot += st_d[k]
+    return max(tot - held_s, 0.0)
+
+
+@njit(cache=True)
+def step_logic(
+    t,
+    x,
+    cs,
+    os,
+    events,
+    u,
+    ymeas,
+    P,
+    CP,
+    OPS,
+    ps,
+    px,
+    py,
+    pyaw,
+    pkb,
+    psr,
+    fs,
+    fv,
+    ftl,
+    ftr,
+    fd,
+    ftt,
+    tt,
+    ts,
+    tv,
+    ta,
+    st_s,
+    st_d,
+    mt_s,
+    mt_t,
+    cusps,
+    grid,
+    gains,
+    kvec,
+):
+    """Measurement, reference, operations and control for one step: fills the plant inputs ``u``.
+
+    ``ymeas`` are the plant outputs of the previous step (torque limits at the current speed).
+    Returns nothing; updates ``cs`` (controller state), ``os`` (operations) and ``events``.
+    """
+    pd = P[_pl.OFF_DYN : _pl.OFF_DYN + _dy.N_PARAMS]
+    br = pd[_dy.OFF_BRAKE : _dy.OFF_BRAKE + _br.BR_N]
+    en = P[_pl.OFF_EN : _pl.OFF_EN + _en.EN_N]
+    ap = P[_pl.OFF_AP : _pl.OFF_AP + _ap.AP_N]
+    dt = CP[CP_DT]
+    rad = pd[_dy.DY_RADIUS]
+    s_end = ps[ps.size - 1]
+    xm = x[_dy.X_M]
+    ym = x[_dy.Y_M]
+    psi = x[_dy.PSI]
+    vx = x[_dy.VX]
+    vy = x[_dy.VY]
+    r = x[_dy.R]
+    # ---------------- 1. measurement: projection within the current leg
+    s_prev = cs[CS_S]
+    ck = int(cs[CS_CUSP_K])
+    lo = s_prev - 5.0
+    hi = s_prev + 10.0 + 2.0 * abs(vx) * dt
+    if ck > 0:
+        lo = max(lo, cusps[ck - 1])
+    if ck < cusps.size:
+        hi = min(hi, cusps[ck])
+    seg, s_now, d_left = _ct.project_on_path(px, py, ps, xm, ym, int(cs[CS_SEG]), lo, hi)
+    cs[CS_SEG] = seg
+    cs[CS_S] = s_now
+    rev = psr[seg] > 0.5
+    d = -1.0 if rev else 1.0
+    cs[CS_DIR] = d
+    # ---------------- 2. reference
+    ref_mode = int(CP[CP_REF_MODE])
+    k = int(cs[CS_STOP_K])
+    s_des = cs[CS_S_DES]
+    prop = int(os[_op.OS_PROP])
+    next_stop = st_s[k] if k < st_s.size else s_end
+    at_stop = s_des >= next_stop - 1e-9
+    limiting = False
+    if ref_mode == REF_PROFILE:
+        jf = _ct.interp_index(fs, s_des, int(cs[CS_HINT_DES]))
+        cs[CS_HINT_DES] = jf
+        v_cmd = _interp_speed(fs, fv, s_des, jf)
+        if s_des < cs[CS_CREEP_UNTIL]:
+            v_cmd = max(v_cmd, CP[CP_CREEP_V])
+        lim = _ct.min_time_speed_limit(s_des, t, mt_s, mt_t, CP[CP_MT_THRESH], CP[CP_MT_STOP])
+        if lim < v_cmd:
+            v_cmd = lim
+            limiting = True
+    else:
+        i_tr = _ct.interp_index(tt, t, int(cs[CS_TRACE_I]))
+        cs[CS_TRACE_I] = i_tr
+        v_cmd = max(_interp_seg(tt, tv, t, i_tr), 0.0)
+    if prop == _op.PROP_NONE:
+        v_cmd = 0.0
+    if at_stop:
+        v_cmd = 0.0
+    e_long = s_now - s_des
+    standing = abs(vx) < br[_br.BR_HOLD_SPEED_MPS]
+    holding = v_cmd <= 0.0 and standing and e_long > -CP[CP_HOLD_TOL]
+    if ref_mode == REF_PROFILE:
+        s_new = s_des + v_cmd * dt
+        if s_new >= next_stop:
+            s_new = next_stop
+        if at_stop:
+            if holding and cs[CS_HOLD_T0] < 0.0:
+                cs[CS_HOLD_T0] = t
+                if k < st_s.size:
+                    _op.log_event(os, events, t, _op.EV_STOP_HOLD, s_des)
+            if k < st_s.size:
+                if (
+                    cs[CS_HOLD_T0] >= 0.0
+                    and t - cs[CS_HOLD_T0] >= st_d[k]
+                    and prop != _op.PROP_NONE
+                ):
+                    cs[CS_STOP_K] = k + 1
+                    cs[CS_HOLD_T0] = -1.0
+                    cs[CS_CREEP_UNTIL] = s_des + CP[CP_CREEP_DS]
+                    if ck < cusps.size and abs(cusps[ck] - s_des) < 1e-6:
+                        cs[CS_CUSP_K] = ck + 1
+            elif cs[CS_HOLD_T0] >= 0.0 and cs[CS_DONE] < 0.5:
+                cs[CS_DONE] = 1.0
+                cs[CS_T_DONE] = t
+                _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
+        cs[CS_S_DES] = s_new
+    else:
+        s_tr = _interp_seg(tt, ts, t, int(cs[CS_TRACE_I]))
+        cs[CS_S_DES] = min(s_tr, next_stop)
+        if t >= tt[tt.size - 1] and holding and cs[CS_DONE] < 0.5:
+            cs[CS_DONE] = 1.0
+            cs[CS_T_DONE] = t
+            _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
+        # stops of a trace are in the trace itself; cusps are released when the trace passes
+        if at_stop and k < st_s.size and s_tr > next_stop + 1e-6:
+            cs[CS_STOP_K] = k + 1
+            if ck < cusps.size and abs(cusps[ck] - next_stop) < 1e-6:
+                cs[CS_CUSP_K] = ck + 1
+    cs[CS_V_CMD] = v_cmd
+    cs[CS_E_LONG] = e_long
+    cs[CS_LIMITING] = 1.0 if limiting else 0.0
+    cs[CS_HOLDING] = 1.0 if holding else 0.0
+    # time to go (engine warm-up trigger)
+    if ref_mode == REF_PROFILE:
+        jd = _ct.interp_index(fs, s_des, int(cs[CS_HINT_DES]))
+        tt_des = _interp_seg(fs, ftt, s_des, jd)
+        tt_end = ftt[ftt.size - 1]
+        held = t - cs[CS_HOLD_T0] if cs[CS_HOLD_T0] >= 0.0 else 0.0
+        t_go = tt_end - tt_des + _remaining_stop_time(st_s, st_d, s_des, int(cs[CS_STOP_K]), held)
+        for j in range(mt_s.size):
+            if mt_s[j] > s_des:
+                jm = _ct.interp_index(fs, mt_s[j], 0)
+                cand = (mt_t[j] - t) + tt_end - _interp_seg(fs, ftt, mt_s[j], jm)
+                cand += _remaining_stop_time(st_s, st_d, mt_s[j] + 1e-6, 0, 0.0)
+                if cand > t_go:
+                    t_go = cand
+    else:
+        t_go = max(tt[tt.size - 1] - t, 0.0)
+    cs[CS_T_GO] = t_go
+    # ---------------- 3. operations
+    coil_max = max(x[_pl.X_COIL_L], x[_pl.X_COIL_R])
+    _op.update(os, events, t, dt, OPS, en, ap, t_go, coil_max, rev, s_now)
+    prop = int(os[_op.OS_PROP])
+    # ---------------- 4a. longitudinal control
+    v_travel = d * vx
+    de = v_travel - v_cmd
+    if holding:
+        u_fb = 0.0
+    else:
+        u_fb, z = _ct.pid_update(
+            e_long, de, cs[CS_PID_Z], dt, CP[CP_KP], CP[CP_KI], CP[CP_KD], CP[CP_KW], cs[CS_SAT]
+        )
+        cs[CS_PID_Z] = z
+    tff_l = 0.0
+    tff_r = 0.0
+    if not holding and not limiting and v_cmd > 0.0 and s_now >= cs[CS_CREEP_UNTIL]:
+        if ref_mode == REF_PROFILE:
+            jn = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
+            tff_l = ftl[jn]  # controls are constant over each profile segment
+            tff_r = ftr[jn]
+        else:
+            a_des = _interp_seg(tt, ta, t, int(cs[CS_TRACE_I]))
+            f_ff = CP[CP_FF_MASS] * (a_des + CP[CP_FF_MU] * 9.80665)
+            tff_l = 0.5 * d * f_ff * rad
+            tff_r = tff_l
+    t_cmd = tff_l + tff_r + d * u_fb
+    cs[CS_T_CMD] = t_cmd
+    v_target_body = d * v_cmd
+    tlim = ymeas[_pl.Y_TLIM_L] + ymeas[_pl.Y_TLIM_R]
+    n_eng = en[_en.EN_COUNT]
+    u[_pl.U_TCMD_L] = 0.0
+    u[_pl.U_TCMD_R] = 0.0
+    u[_pl.U_EXT] = 0.0
+    u[_pl.U_THRUST_CMD] = 0.0
+    brake_max = br[_br.BR_MAX_TORQUE_NM]
+    if prop == _op.PROP_ETS:
+        if not holding:
+            u[_pl.U_TCMD_L] = tff_l + 0.5 * d * u_fb
+            u[_pl.U_TCMD_R] = tff_r + 0.5 * d * u_fb
+        brake = _br.brake_command(t_cmd, vx, v_target_body, False, tlim, br)
+        drive_cap = tlim
+        brake_cap = tlim + brake_max
+    elif prop == _op.PROP_ENGINES:
+        if not holding:
+            u[_pl.U_THRUST_CMD] = CP[CP_K_ENG] * max(t_cmd, 0.0) / rad / n_eng
+        brake = _br.brake_command(t_cmd, vx, v_target_body, True, 0.0, br)
+        drive_cap = n_eng * en[_en.EN_MAX_THRUST_N] * rad / CP[CP_K_ENG]
+        brake_cap = brake_max
+    elif prop == _op.PROP_TUG:
+        f_tug = t_cmd / rad
+        if holding:
+            f_tug = 0.0
+        u[_pl.U_EXT] = min(max(f_tug, -CP[CP_TUG_MAX]), CP[CP_TUG_MAX])
+        brake = _br.brake_command(t_cmd, vx, v_target_body, False, CP[CP_TUG_MAX] * rad, br)
+        drive_cap = CP[CP_TUG_MAX] * rad
+        brake_cap = drive_cap + brake_max
+    else:
+        brake = _br.brake_command(t_cmd, vx, v_target_body, True, 0.0, br)
+        drive_cap = 0.0
+        brake_cap = brake_max
+    if holding:
+        brake = max(brake, _br.hold_torque(vx, v_target_body, br))
+    u[_pl.U_BRAKE_L] = 0.5 * brake
+    u[_pl.U_BRAKE_R] = 0.5 * brake
+    cs[CS_BRAKE] = brake
+    u_travel = d * t_cmd
+    cs[CS_SAT] = 0.0 if holding else min(max(u_travel, -brake_cap), drive_cap) - u_travel
+    # ---------------- 4b. lateral control
+    yaw_des = _interp_seg(ps, pyaw, s_now, seg)
+    kb = _interp_seg(ps, pkb, s_now, seg)
+    pxs = px[seg] + (px[seg + 1] - px[seg]) * (s_now - ps[seg]) / (ps[seg + 1] - ps[seg])
+    pys = py[seg] + (py[seg + 1] - py[seg]) * (s_now - ps[seg]) / (ps[seg + 1] - ps[seg])
+    de_lat, e_lat, de_psi, e_psi, sig = _ct.lateral_errors(
+        xm, ym, psi, vx, vy, r, pxs, pys, yaw_des, kb * vx, cs[CS_SIGMA]
+    )
+    cs[CS_E_LAT] = e_lat
+    cs[CS_E_PSI] = e_psi
+    _ct.lateral_gain(grid, gains, vx, kvec)
+    d_fb = -(
+        kvec[0] * de_lat + kvec[1] * e_lat + kvec[2] * de_psi + kvec[3] * e_psi + kvec[4] * sig
+    )
+    if ref_mode == REF_PROFILE:
+        jn = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
+        cs[CS_HINT_NOW] = jn
+        d_ff = _interp_seg(fs, fd, s_now, jn)
+    else:
+        d_ff = math.atan(CP[CP_WHEELBASE] * kb)
+    lim_d = CP[CP_STEER_LIM]
+    delta = d_ff + d_fb
+    sat_d = delta > lim_d or delta < -lim_d
+    delta = min(max(delta, -lim_d), lim_d)
+    if abs(vx) > CP[CP_V_FREEZE] and not sat_d and not holding:
+        cs[CS_SIGMA] = sig + e_lat * dt
+    cs[CS_STEER] = delta
+    u[_pl.U_STEER] = delta
+    # ---------------- plant flags
+    u[_pl.U_STANDING] = cs[CS_STANDING]
+    u[_pl.U_ETS_ON] = 1.0 if prop == _op.PROP_ETS else 0.0
+    u[_pl.U_APU_ON] = os[_op.OS_APU_ON]
+    u[_pl.U_STARTS] = _op.bleed_starts(os, en, ap)
+    for j in range(_pl.N_ENG_MAX):
+        u[_pl.U_ENG_MODE + j] = os[_op.OS_ENG_MODE + j]
+        u[_pl.U_ENG_TIME + j] = os[_op.OS_ENG_TIME + j]
+
+
+@njit(cache=True)
+def post_step(x, cs, P, dt):
+    """Discrete updates after a step: the standing-time counter of the breakaway model (3.9)."""
+    ro = P[_pl.OFF_DYN + _dy.OFF_ROLL : _pl.OFF_DYN + _dy.OFF_ROLL + _ro.RO_N]
+    cs[CS_STANDING] = _ro.standing_time_update(cs[CS_STANDING], x[_dy.VX], dt, ro)
+
+
+@njit(cache=True)
+def write_log(row, t, x, cs, os, u, y, en):
+    """Fill one row of the time series (``LOG_CHANNELS``)."""
+    row[0] = t
+    row[1] = cs[CS_S]
+    row[2] = x[_dy.X_M]
+    row[3] = x[_dy.Y_M]
+    row[4] = x[_dy.PSI]
+    row[5] = x[_dy.VX]
+    row[6] = x[_dy.VY]
+    row[7] = x[_dy.R]
+    row[8] = cs[CS_S_DES]
+    row[9] = cs[CS_V_CMD]
+    row[10] = cs[CS_E_LONG]
+    row[11] = cs[CS_E_LAT]
+    row[12] = y[_pl.Y_TORQUE_L]
+    row[13] = y[_pl.Y_TORQUE_R]
+    row[14] = cs[CS_BRAKE]
+    row[15] = y[_pl.Y_THRUST]
+    row[16] = u[_pl.U_STEER]
+    row[17] = y[_pl.Y_IQ_L]
+    row[18] = y[_pl.Y_IQ_R]
+    row[19] = x[_pl.X_COIL_L]
+    row[20] = x[_pl.X_STATOR_L]
+    row[21] = x[_pl.X_COIL_R]
+    row[22] = x[_pl.X_STATOR_R]
+    row[23] = y[_pl.Y_P_SUPPLY]
+    row[24] = y[_pl.Y_P_APU]
+    row[25] = y[_pl.Y_FF_APU]
+    row[26] = y[_pl.Y_FF_ENG]
+    row[27] = x[_pl.X_FUEL_APU]
+    row[28] = x[_pl.X_FUEL_ENG]
+    row[29] = os[_op.OS_PROP]
+    row[30] = os[_op.OS_APU_ON]
+    n = 0
+    for k in range(int(en[_en.EN_COUNT])):
+        if int(os[_op.OS_ENG_MODE + k]) == _en.ENGINE_RUNNING:
+            n += 1
+    row[31] = n
+    row[32] = u[_pl.U_EXT]
+
+
+@njit(cache=True)
+def init_controller(cs, x, ps, px, py):
+    """Initial controller state: projection of the start position, nothing held."""
+    cs[:] = 0.0
+    seg, s0, _ = _ct.project_on_path(px, py, ps, x[_dy.X_M], x[_dy.Y_M], 0, -1.0, 20.0)
+    cs[CS_SEG] = seg
+    cs[CS_S] = s0
+    cs[CS_S_DES] = s0
+    cs[CS_HOLD_T0] = -1.0
+    cs[CS_CREEP_UNTIL] = -1.0
+    cs[CS_DIR] = 1.0
+    cs[CS_T_DONE] = -1.0
+
+
+@njit(cache=True)
+def run_one(
+    x,
+    P,
+    CP,
+    OPS,
+    OPT,
+    ps,
+    px,
+    py,
+    pyaw,
+    pkb,
+    psr,
+    fs,
+    fv,
+    ftl,
+    ftr,
+    fd,
+    ftt,
+    tt,
+    ts,
+    tv,
+    ta,
+    st_s,
+    st_d,
+    mt_s,
+    mt_t,
+    cusps,
+    grid,
+    gains,
+    log,
+    events,
+    x_final,
+    summary,
+):
+    """Simulate one movement from state ``x`` (modified) until arrival or ``t_max``.
+
+    Writes the time series into ``log`` (rows every ``OPT_LOG_EVERY`` steps), events into
+    ``events``, the final plant state into ``x_final`` and the ``SM_*`` summary.
+    """
+    dt = OPT[OPT_DT]
+    t_max = OPT[OPT_T_MAX]
+    every = int(OPT[OPT_LOG_EVERY])
+    en = P[_pl.OFF_EN : _pl.OFF_EN + _en.EN_N]
+    cs = np.zeros(CS_N)
+    os = np.zeros(_op.OS_N)
+    u = np.zeros(_pl.N_U)
+    y = np.zeros(_pl.N_Y)
+    y2 = np.zeros(_pl.N_Y)
+    aux = np.zeros(_dy.N_AUX)
+    aux2 = np.zeros(_dy.N_AUX)
+    udyn = np.zeros(_dy.N_INPUTS)
+    k1 = np.zeros(_pl.N_X)
+    k2 = np.zeros(_pl.N_X)
+    k3 = np.zeros(_pl.N_X)
+    k4 = np.zeros(_pl.N_X)
+    xt = np.zeros(_pl.N_X)
+    kvec = np.zeros(5)
+    init_controller(cs, x, ps, px, py)
+    has_rev = False
+    for i in range(psr.size):
+        if psr[i] > 0.5:
+            has_rev = True
+    _op.init_state(os, OPS, en, has_rev)
+    # torque limits at the start speed
+    _pl.plant_rhs(x, u, P, k1, aux, y, udyn)
+    n_log = 0
+    max_elat = 0.0
+    max_elong = 0.0
+    coil_l = x[_pl.X_COIL_L]
+    coil_r = x[_pl.X_COIL_R]
+    status = STATUS_TIMEOUT
+    n_steps = int(math.ceil(t_max / dt))
+    t = 0.0
+    for step in range(n_steps + 1):
+        t = step * dt
+        step_logic(
+            t, x, cs, os, events, u, y, P, CP, OPS, ps, px, py, pyaw, pkb, psr, fs, fv, ftl,
+            ftr, fd, ftt, tt, ts, tv, ta, st_s, st_d, mt_s, mt_t, cusps, grid, gains, kvec,
+        )  # fmt: skip
+        if abs(cs[CS_E_LAT]) > max_elat:
+            max_elat = abs(cs[CS_E_LAT])
+        if abs(cs[CS_E_LONG]) > max_elong:
+            max_elong = abs(cs[CS_E_LONG])
+        done = cs[CS_DONE] > 0.5
+        if done or step == n_steps:
+            _pl.plant_rhs(x, u, P, k1, aux, y, udyn)
+            if n_log < log.shape[0]:
+                write_log(log[n_log], t, x, cs, os, u, y, en)
+                n_log += 1
+            if done:
+                status = STATUS_OK
+            break
+        _pl.rk4_step(x, u, P, dt, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn)
+        if step % every == 0 and n_log < log.shape[0]:
+            write_log(log[n_log], t, x, cs, os, u, y, en)
+            n_log += 1
+        post_step(x, cs, P, dt)
+        if x[_pl.X_COIL_L] > coil_l:
+            coil_l = x[_pl.X_COIL_L]
+        if x[_pl.X_COIL_R] > coil_r:
+            coil_r = x[_pl.X_COIL_R]
+        if not (math.isfinite(x[_dy.VX]) and math.isfinite(x[_dy.X_M])):
+            status = STATUS_DIVERGED
+            break
+    if status == STATUS_TIMEOUT:
+        _op.log_event(os, events, t, _op.EV_TIMEOUT, cs[CS_S])
+    x_final[:] = x
+    summary[SM_STATUS] = status
+    summary[SM_T_END] = t
+    summary[SM_MAX_ELAT] = max_elat
+    summary[SM_MAX_ELONG] = max_elong
+    summary[SM_COIL_MAX_L] = coil_l
+    summary[SM_COIL_MAX_R] = coil_r
+    summary[SM_N_LOG] = n_log
+
+
+def _run_batch_py(
+    X0,
+    PP,
+    CPP,
+    OPSS,
+    OPTS,
+    path_off,
+    ps,
+    px,
+    py,
+    pyaw,
+    pkb,
+    psr,
+    prof_off,
+    fs,
+    fv,
+    ftl,
+    ftr,
+    fd,
+    ftt,
+    tr_off,
+    tt,
+    ts,
+    tv,
+    ta,
+    st_off,
+    st_s,
+    st_d,
+    mt_off,
+    mt_s,
+    mt_t,
+    cu_off,
+    cusps,
+    grid,
+    gains,
+    log_off,
+    logs,
+    events,
+    x_final,
+    summaries,
+):
+    """Run many movements in parallel (``prange``); every input is a flat array with offsets.
+
+    Movement ``m`` uses rows ``X0[m]``, ``PP[m]``, ``CPP[m]``, ``OPSS[m]``, ``OPTS[m]`` and the
+    slices ``[off[m], off[m + 1])`` of the path, profile, trace, stop, minimum-time and cusp
+    arrays and the gain table ``gains[m]``; its log is ``logs[log_off[m]:log_off[m + 1]]``,
+    events ``events[m]``.
+    """
+    n = X0.shape[0]
+    for m in prange(n):
+        a, b = path_off[m], path_off[m + 1]
+        c, e = prof_off[m], prof_off[m + 1]
+        g, h = tr_off[m], tr_off[m + 1]
+        i, j = st_off[m], st_off[m + 1]
+        k, q = mt_off[m], mt_off[m + 1]
+        v, w = cu_off[m], cu_off[m + 1]
+        x = X0[m].copy()
+        run_one(
+            x, PP[m], CPP[m], OPSS[m], OPTS[m], ps[a:b], px[a:b], py[a:b], pyaw[a:b], pkb[a:b],
+            psr[a:b], fs[c:e], fv[c:e], ftl[c:e], ftr[c:e], fd[c:e], ftt[c:e], tt[g:h], ts[g:h],
+            tv[g:h], ta[g:h], st_s[i:j], st_d[i:j], mt_s[k:q], mt_t[k:q], cusps[v:w], grid,
+            gains[m], logs[log_off[m] : log_off[m + 1]], events[m], x_final[m], summaries[m],
+        )  # fmt: skip
+
+
+#: the batch loop, parallel over movements (``prange``) and serial
+run_batch = njit(cache=True, parallel=True)(_run_batch_py)
+run_batch_serial = njit(cache=True)(_run_batch_py)
+
+
+# --------------------------------------------------------------------------------------------
+# Python API
+# --------------------------------------------------------------------------------------------
+
+
+def _args_one(pr):
+    """Positional arguments of :func:`run_one` for a prepared movement (log buffers included)."""
+    log = np.zeros((pr.n_log, N_LOG))
+    events = np.zeros((_op.N_EVENTS_MAX, 3))
+    x_final = np.zeros(_pl.N_X)
+    summary = np.zeros(SM_N)
+    return (
+        pr.x0.copy(),
+        pr.P,
+        pr.CP,
+        pr.OPS,
+        pr.OPT,
+        *pr.path_arrays,
+        *pr.prof_arrays,
+        *pr.trace_arrays,
+        *pr.stop_arrays,
+        *pr.mt_arrays,
+        pr.cusps,
+        pr.grid,
+        pr.gains,
+        log,
+        events,
+        x_final,
+        summary,
+    ), (log, events, x_final, summary)
+
+
+def simulate(movement, *, raise_on_failure: bool = True):
+    """Simulate one movement with the compiled fixed-step loop.
+
+    Parameters
+    ----------
+    movement : etaxi_cosim.onboard.inputs.Movement
+    raise_on_failure : bool
+        Raise :class:`~etaxi_cosim.errors.SimulationError` when the aircraft does not arrive
+        (time limit) or the integration diverges; otherwise return the result with its status.
+
+    Returns
+    -------
+    etaxi_cosim.onboard.result.OnboardResult
+    """
+    import time
+
+    from .inputs import prepare
+    from .summary import build_result
+
+    pr = prepare(movement)
+    t0 = time.perf_counter()
+    args, (log, events, x_final, summary) = _args_one(pr)
+    run_one(*args)
+    wall = time.perf_counter() - t0
+    return build_result(pr, log, events, x_final, summary, wall, raise_on_failure)
+
+
+def simulate_batch(movements, *, parallel: bool = True):
+    """Simulate many movements at once (flat arrays, ``numba.prange``).
+
+    A movement whose input is bad, or that fails to arrive, does not stop the batch: its entry
+    in the returned list is the :class:`~etaxi_cosim.errors.EtaxiError` that describes it.
+
+    Returns
+    -------
+    list of OnboardResult or EtaxiError, in the order of ``movements``
+    """
+    import time
+
+    from ..errors import EtaxiError
+    from .inputs import prepare
+    from .summary import build_result
+
+    out: list = [None] * len(movements)
+    prepared = []
+    for i, m in enumerate(movements):
+        try:
+            prepared.append((i, prepare(m)))
+        except EtaxiError as exc:
+            out[i] = exc
+    if not prepared:
+        return out
+    prs = [p for _, p in prepared]
+
+    def cat(getter, k):
+        parts = [np.asarray(getter(p)[k], dtype=float) for p in prs]
+        off = np.zeros(len(parts) + 1, dtype=np.int64)
+        off[1:] = np.cumsum([a.size for a in parts])
+        return off, np.concatenate(parts)
+
+    def group(getter, n):
+        offs = None
+        arrs = []
+        for k in range(n):
+            off, a = cat(getter, k)
+            offs = off
+            arrs.append(a)
+        return offs, arrs
+
+    path_off, path_a = group(lambda p: p.path_arrays, 6)
+    prof_off, prof_a = group(lambda p: p.prof_arrays, 6)
+    tr_off, tr_a = group(lambda p: p.trace_arrays, 4)
+    st_off, st_a = group(lambda p: p.stop_arrays, 2)
+    mt_off, mt_a = group(lambda p: p.mt_arrays, 2)
+    cu_off, cu_a = group(lambda p: (p.cusps,), 1)
+    grids = {p.grid.tobytes() for p in prs}
+    if len(grids) != 1:
+        raise ValueError("all movements of a batch must share the lateral speed grid")
+    gains = np.stack([p.gains for p in prs])
+    log_off = np.zeros(len(prs) + 1, dtype=np.int64)
+    log_off[1:] = np.cumsum([p.n_log for p in prs])
+    logs = np.zeros((int(log_off[-1]), N_LOG))
+    events = np.zeros((len(prs), _op.N_EVENTS_MAX, 3))
+    x_final = np.zeros((len(prs), _pl.N_X))
+    summaries = np.zeros((len(prs), SM_N))
+    t0 = time.perf_counter()
+    fn = run_batch if parallel else run_batch_serial
+    fn(
+        np.stack([p.x0 for p in prs]),
+        np.stack([p.P for p in prs]),
+        np.stack([p.CP for p in prs]),
+        np.stack([p.OPS for p in prs]),
+        np.stack([p.OPT for p in prs]),
+        path_off,
+        *path_a,
+        prof_off,
+        *prof_a,
+        tr_off,
+        *tr_a,
+        st_off,
+        *st_a,
+        mt_off,
+        *mt_a,
+        cu_off,
+        *cu_a,
+        prs[0].grid,
+        gains,
+        log_off,
+        logs,
+        events,
+        x_final,
+        summaries,
+    )
+    wall = (time.perf_counter() - t0) / len(prs)
+    for j, (i, p) in enumerate(prepared):
+        log = logs[log_off[j] : log_off[j + 1]]
+        try:
+            out[i] = build_result(p, log, events[j], x_final[j], summaries[j], wall, True)
+        except EtaxiError as exc:
+            out[i] = exc
+    return out
