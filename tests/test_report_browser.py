@@ -217,3 +217,21 @@ def test_checker_sees_broken_figures_and_errors(browser, tmp_path):
     res = browser.evaluate(FIGURE_CHECK)
     assert res["broken"] == ["x"]
     assert any("deliberate" in e for e in browser.errors())
+
+
+def test_report_command_rebuilds_from_inventory(tmp_path):
+    import argparse
+    import re
+
+    from test_inventory import synthetic_day
+
+    paths = inv.write_inventory(synthetic_day(12), tmp_path / "day")
+    parser = argparse.ArgumentParser()
+    rp.configure(parser)
+    args = parser.parse_args([str(paths["movements_parquet"]), "--out", str(tmp_path / "day")])
+    assert rp.run(args) == 0
+    text = (tmp_path / "day" / "index.html").read_text()
+    srcs = re.findall(r'<img [^>]*src="([^"]+)"', text)
+    assert len(srcs) == 4  # day totals, costs, balance map, break-even
+    assert all(s.startswith("data:image/png;base64,") for s in srcs)
+    assert "No temperature traces." in text  # absent inputs are said, not silently dropped

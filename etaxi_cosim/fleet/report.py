@@ -580,3 +580,59 @@ def thesis_style_inputs(
         search_max_nm=2.0 * float(fit.flight_length_range_nm[1]),
     )
     return bmap, be
+
+
+# --------------------------------------------------------------------------------------------
+# command line: rebuild index.html from a written inventory
+# --------------------------------------------------------------------------------------------
+def configure(parser) -> None:
+    """Options of the report command."""
+    parser.add_argument("movements", type=Path, help="movements.parquet (or .csv) of a day run")
+    parser.add_argument("--out", type=Path, required=True, help="folder that receives index.html")
+    parser.add_argument(
+        "--aircraft",
+        default="A320",
+        help="aircraft type whose penalty fit draws the balance map and break-even curves",
+    )
+    parser.add_argument("--title", default="Electric taxi day report", help="report title")
+    parser.add_argument("--basis", default="", help="one line saying what the day is")
+
+
+def run(args) -> int:
+    """Rebuild the report from an inventory file; prints the written path."""
+    from .economics import load_prices
+    from .flight_penalty import load_fit
+    from .inventory import read_movements, to_frame
+
+    df = to_frame(read_movements(args.movements))
+    maps: list[BalanceMap] = []
+    be = None
+    if len(df) and df["has_ets"].any():
+        bmap, be = thesis_style_inputs(df, fit=load_fit(args.aircraft), prices=load_prices())
+        maps.append(bmap)
+    inputs = ReportInputs(
+        movements=df,
+        title=args.title,
+        basis=args.basis or f"inventory {args.movements.name}",
+        balance_maps=maps,
+        break_even=be,
+    )
+    print(write_report(inputs, args.out))
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    import argparse
+    import sys
+
+    from ..errors import EtaxiError
+
+    _p = argparse.ArgumentParser(
+        prog="python -m etaxi_cosim.fleet.report", description="HTML report of a day inventory"
+    )
+    configure(_p)
+    try:
+        sys.exit(run(_p.parse_args()))
+    except EtaxiError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
