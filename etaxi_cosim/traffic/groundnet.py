@@ -101,6 +101,7 @@ def parse_groundnet(root: ET.Element, source: str = "<groundnet>") -> SourceNetw
             parse_coordinate(_attr(n, "lat", source, what), source=source, field=f"{what} lat"),
             parse_coordinate(_attr(n, "lon", source, what), source=source, field=f"{what} lon"),
             (n.get("isOnRunway") or "0").strip() == "1",
+            (n.get("holdPointType") or "").strip().lower() == "pushback",
         )
     arcs = []
     for a in root.iter("arc"):

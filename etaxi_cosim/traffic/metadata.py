@@ -45,6 +45,8 @@ Schema (``schema = "etaxi-airport-meta/1"``)::
                                runway (runway name or null)}}
     repairs         [{kind, detail, reason, origin}]  what was changed in the source data
     notes           [str]   findings of the import
+    dead_ends       [{node, kind (pushback_stub | stub), x_m, y_m}]  dead-end nodes that
+                            are neither stands nor runway ends
 
 traffic-sim reads it with :func:`load_metadata`.
 """
@@ -145,6 +147,14 @@ class EdgeMeta:
 
 
 @dataclass(frozen=True)
+class DeadEndMeta:
+    node: str
+    kind: str  # pushback_stub | stub
+    x_m: float
+    y_m: float
+
+
+@dataclass(frozen=True)
 class RepairMeta:
     kind: str
     detail: str
@@ -191,6 +201,7 @@ class AirportMeta:
     edges: dict[str, EdgeMeta]
     repairs: tuple[RepairMeta, ...] = ()
     notes: tuple[str, ...] = ()
+    dead_ends: tuple[DeadEndMeta, ...] = ()
     folder: Path | None = field(default=None, compare=False)
 
     @property
@@ -304,6 +315,7 @@ def metadata_from_dict(doc: dict, where: str = "<metadata>", folder: Path | None
             edges=edges,
             repairs=tuple(RepairMeta(**r) for r in doc.get("repairs", [])),
             notes=tuple(doc.get("notes", [])),
+            dead_ends=tuple(DeadEndMeta(**d) for d in doc.get("dead_ends", [])),
             folder=folder,
         )
     except (KeyError, TypeError) as exc:
@@ -379,16 +391,8 @@ def metadata_from_graph(
     segs = g.segments
     stands = {}
     for st in g.stands.values():
-        dep = (
-            st.pushback[0]
-            if st.pushback
-            else next(s.id for s in segs.values() if s.from_node == st.node)
-        )
-        arr = (
-            st.taxi_in[-1]
-            if st.taxi_in
-            else next(s.id for s in segs.values() if s.to_node == st.node)
-        )
+        dep = st.departure
+        arr = st.arrival
         end = g.nodes[st.pushback_end]
         stands[st.name] = StandMeta(
             name=st.name,
@@ -475,6 +479,22 @@ def metadata_from_graph(
     edges = {
         s.id: EdgeMeta(s.taxiway, s.kind, length(s.id), s.twin, s.runway) for s in segs.values()
     }
+    nbrs: dict[str, set[str]] = {}
+    kinds_at: dict[str, set[str]] = {}
+    for s in segs.values():
+        for a, b in ((s.from_node, s.to_node), (s.to_node, s.from_node)):
+            nbrs.setdefault(a, set()).add(b)
+            kinds_at.setdefault(a, set()).add(s.kind)
+    pb_ends = {st.pushback_end for st in g.stands.values()}
+    dead_ends = []
+    for nid, nb in sorted(nbrs.items()):
+        node = g.nodes[nid]
+        if len(nb) != 1 or node.kind in ("stand", "threshold"):
+            continue
+        stub = nid in g.pushback_holds or nid in pb_ends or "stand" in kinds_at[nid]
+        dead_ends.append(
+            DeadEndMeta(nid, "pushback_stub" if stub else "stub", node.x_m, node.y_m)
+        )
     return AirportMeta(
         icao=g.icao,
         net_file=net_path.name,
@@ -492,5 +512,6 @@ def metadata_from_graph(
         edges=edges,
         repairs=tuple(RepairMeta(r.kind, r.detail, r.reason, r.origin) for r in g.repairs),
         notes=tuple(g.notes),
+        dead_ends=tuple(dead_ends),
         folder=net_path.parent,
     )

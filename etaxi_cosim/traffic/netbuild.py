@@ -13,12 +13,16 @@ format) and runs ``netconvert`` from the ``eclipse-sumo`` wheel on them:
   given explicitly in the connection file, as netconvert drops them otherwise;
 - connections that turn by more than ``max_turn_deg`` (an aircraft cannot turn that
   sharply at a junction) are deleted explicitly;
+- ``--geometry.avoid-overlap false``: by default netconvert pushes the end points of the two
+  directions of a two-way segment apart by half a lane width even with ``spreadType
+  center``, moving straight taxiways and runways ~11-22 m off their centreline;
 - coordinates are not re-normalised (``--offset.disable-normalization``): SUMO x, y equal the
   airport graph's local metres, and ``<location>`` carries the projection.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import subprocess
@@ -34,14 +38,16 @@ from .geometry import heading_deg, turn_deg
 #: Speed limits written to the SUMO edges [m/s]: taxiway straights 25 kn (thesis 2.1.3:
 #: 15-25 kn on straights), stand access 10 kn, runways 80 m/s (landing/take-off rolls).
 SPEED_MPS = {"taxiway": 25 * 0.514444, "stand": 10 * 0.514444, "runway": 80.0}
-#: Lane widths [m]: ICAO code C/D taxiway 23 m, runway 45 m.
-WIDTH_M = {"taxiway": 23.0, "stand": 23.0, "runway": 45.0}
+#: Lane widths [m]: ICAO code C taxiway 15 m (A320 family), runway 45 m. Wider lanes make
+#: netconvert's junctions eat the short segments of dense groundnets.
+WIDTH_M = {"taxiway": 15.0, "stand": 15.0, "runway": 45.0}
 #: Heading change above which a junction connection is removed [deg]. The schematic
 #: polylines meet at junctions more sharply than the real fillets (EDDF N7 joins N westbound
 #: at 147 deg in the file), so only near-U-turns are removed.
 MAX_TURN_DEG = 150.0
-#: Turning radius of junction corners [m] (aircraft fillets are wider than road corners).
-JUNCTION_RADIUS_M = 15.0
+#: Radius of the circular junction shapes [m]: lanes are cut back by this much at a junction
+#: and the turn curve lies inside the circle.
+JUNCTION_RADIUS_M = 12.0
 
 
 @dataclass(frozen=True)
@@ -79,6 +85,27 @@ def netconvert_binary() -> str:
     raise SimulationError("netconvert not found: install the 'eclipse-sumo' package")
 
 
+def junction_radius(shortest_segment_m: float, kind: str) -> float:
+    """Radius of the circular junction shape of a node [m].
+
+    netconvert's own junction shapes grow without bound where segments meet at small
+    angles (stand fans, parallel taxiways): 15 m wide lanes at 10 deg need ~90 m to
+    separate, which swallows whole segments. A fixed circle cuts every lane back by the
+    same radius and leaves the turn curve (internal lane) inside it:
+    ``JUNCTION_RADIUS_M``, at most 40 % of the shortest segment at the node, at least 1 m.
+    """
+    r = min(JUNCTION_RADIUS_M, 0.4 * shortest_segment_m)
+    return max(r, 1.0)
+
+
+def _circle(x: float, y: float, r: float, n: int = 12) -> str:
+    pts = []
+    for k in range(n):
+        a = 2.0 * math.pi * k / n
+        pts.append(f"{_fmt(x + r * math.cos(a))},{_fmt(y + r * math.sin(a))}")
+    return " ".join(pts)
+
+
 def _fmt(v: float) -> str:
     return f"{v:.2f}"
 
@@ -101,8 +128,8 @@ def connection_plan(
     """(explicit connections, deleted connections) as (from edge, to edge) pairs.
 
     Explicit: at every stand's pushback end, from the last pushback segment into every
-    segment leaving that node except the way back into the stand (the cusp of a reverse
-    leg). Deleted: U-turns onto the twin segment (``--no-turnarounds`` misses those netconvert
+    segment leaving that node except those into a stand (the cusp of a reverse leg; where
+    the pushback ends in a dead-end stub, the way out is the pushback segment's twin). Deleted: U-turns onto the twin segment (``--no-turnarounds`` misses those netconvert
     does not classify as the turning direction) and turns between taxiway or runway segments
     sharper than ``max_turn_deg``; stand lead-ins are exempt (schematic stand links meet the
     taxiway at any angle).
@@ -117,10 +144,8 @@ def connection_plan(
         if not st.pushback:
             continue
         last = g.segments[st.pushback[-1]]
-        first_in = g.segments[st.taxi_in[0]] if st.taxi_in else None
         for nxt in out_of.get(last.to_node, []):
-            if nxt.id == last.twin or (first_in is not None and nxt.id == first_in.id):
-                continue
+            # the twin is the forward way out of a pushback ending in a dead-end stub
             if g.nodes[nxt.to_node].kind == "stand":
                 continue  # not from one stand's pushback straight into another stand
             explicit.add((last.id, nxt.id))
@@ -166,10 +191,18 @@ def write_plain(g: AirportGraph, out_dir: Path, junction_type: str = "priority")
         origBoundary=f"{float(lon_lo):.6f},{float(lat_lo):.6f},{float(lon_hi):.6f},{float(lat_hi):.6f}",
         projParameter=g.projection.proj_string,
     )
+    shortest: dict[str, float] = {}
+    degree: dict[str, set[str]] = {}
+    for s in g.segments.values():
+        for end in (s.from_node, s.to_node):
+            shortest[end] = min(shortest.get(end, math.inf), s.length_m)
+        degree.setdefault(s.from_node, set()).add(s.to_node)
+        degree.setdefault(s.to_node, set()).add(s.from_node)
     for n in g.nodes.values():
         attrs = {"id": n.id, "x": _fmt(n.x_m), "y": _fmt(n.y_m), "type": junction_type}
-        if n.kind in ("taxi", "hold", "runway"):
-            attrs["radius"] = _fmt(JUNCTION_RADIUS_M)
+        if len(degree.get(n.id, ())) > 1:
+            r = junction_radius(shortest.get(n.id, math.inf), n.kind)
+            attrs["shape"] = _circle(n.x_m, n.y_m, r)
         ET.SubElement(nodes, "node", attrs)
     edges = ET.Element("edges", version="1.20")
     for s in g.segments.values():
@@ -227,6 +260,8 @@ def run_netconvert(files: NetFiles, corner_detail: int = 5, timeout_s: float = 3
         "true",
         "--geometry.remove",
         "false",
+        "--geometry.avoid-overlap",
+        "false",  # else the two directions of a taxiway are pushed apart by half a width
         "--junctions.join",
         "false",
         "--tls.guess",

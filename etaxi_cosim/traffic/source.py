@@ -19,6 +19,7 @@ class SourceNode:
     lat_deg: float
     lon_deg: float
     on_runway: bool = False
+    pushback_hold: bool = False  # FlightGear holdPointType="PushBack"
 
 
 @dataclass(frozen=True)

@@ -10,9 +10,13 @@ Checks, each reported with what it found:
 - **arrivals**: from the exits of every arrival runway in use, every stand is reachable;
 - **holding points**: every taxiway edge that enters a runway ends at a holding point
   (entries and crossings), and the kinds found (EHAM has crossings);
-- **dangling nodes**: dead-end junctions that are neither stands nor runway ends;
-- **gaps**: dead ends within ``gap_m`` of another part of the network that they do not
-  connect to (the kind of gap a schematic groundnet has before a runway entry).
+- **dangling nodes** (warning): dead-end junctions that are neither stands nor runway ends,
+  telling pushback stubs (the source's ``PushBack`` nodes, stand access ends) from others;
+- **gaps** (warning): dead ends within ``GAP_M`` of another part of the network that they
+  do not connect to (the kind of gap a schematic groundnet has before a runway entry).
+
+Errors fail the network (``etaxi net check`` exits 1); warnings are findings about the
+source data that do not stop traffic.
 
 Repairs applied on import (from the metadata) are listed with their reasons.
 """
@@ -33,10 +37,19 @@ GAP_M = 40.0
 
 @dataclass
 class Check:
+    """One check; ``severity`` ``error`` fails the network, ``warning`` only reports."""
+
     name: str
     ok: bool
     detail: str
     findings: list[str] = field(default_factory=list)
+    severity: str = "error"
+
+    @property
+    def status(self) -> str:
+        if self.ok:
+            return "ok"
+        return "FAIL" if self.severity == "error" else "warn"
 
 
 @dataclass
@@ -47,7 +60,8 @@ class ValidationReport:
 
     @property
     def ok(self) -> bool:
-        return all(c.ok for c in self.checks)
+        """No error-level check failed (warnings are data findings, not failures)."""
+        return all(c.ok or c.severity != "error" for c in self.checks)
 
     def check(self, name: str) -> Check:
         return next(c for c in self.checks if c.name == name)
@@ -55,7 +69,7 @@ class ValidationReport:
     def format(self, max_findings: int = 12) -> str:
         lines = [f"{self.icao}: {'OK' if self.ok else 'PROBLEMS'}"]
         for c in self.checks:
-            lines.append(f"  [{'ok' if c.ok else 'FAIL'}] {c.name}: {c.detail}")
+            lines.append(f"  [{c.status}] {c.name}: {c.detail}")
             for f in c.findings[:max_findings]:
                 lines.append(f"        - {f}")
             if len(c.findings) > max_findings:
@@ -227,12 +241,20 @@ def _dangling(meta: AirportMeta, rn: RouteNetwork) -> tuple[Check, Check]:
         for edges in rw.edges.values():
             ends.add(net.edges[edges[0]].from_node)
             ends.add(net.edges[edges[-1]].to_node)
+    stubs = {d.node: d.kind for d in meta.dead_ends}
     dangling = sorted(n for n, nb in deg.items() if len(nb) == 1 and n not in stand_nodes | ends)
+    pushback_stubs = [n for n in dangling if stubs.get(n) == "pushback_stub"]
     dcheck = Check(
         "dangling nodes",
         not dangling,
-        f"{len(dangling)} dead ends that are neither stands nor runway ends",
-        [f"node {n} at ({net.junctions[n][1]:.0f}, {net.junctions[n][2]:.0f})" for n in dangling],
+        f"{len(dangling)} dead ends that are neither stands nor runway ends "
+        f"({len(pushback_stubs)} of them pushback stubs)",
+        [
+            f"node {n} at ({net.junctions[n][1]:.0f}, {net.junctions[n][2]:.0f})"
+            + (" (pushback stub)" if stubs.get(n) == "pushback_stub" else "")
+            for n in dangling
+        ],
+        severity="warning",
     )
     # gaps: a dead end (not a stand) close to a node it is not linked with
     ug = nx.Graph()
@@ -256,7 +278,13 @@ def _dangling(meta: AirportMeta, rn: RouteNetwork) -> tuple[Check, Check]:
                     gaps.append(
                         f"dead end {n} is {d:.1f} m from node {m} ({via:.0f} m via network)"
                     )
-    gcheck = Check("gaps", not gaps, f"{len(gaps)} unconnected dead ends within {GAP_M:g} m", gaps)
+    gcheck = Check(
+        "gaps",
+        not gaps,
+        f"{len(gaps)} unconnected dead ends within {GAP_M:g} m",
+        gaps,
+        severity="warning",
+    )
     return dcheck, gcheck
 
 
