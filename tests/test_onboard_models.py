@@ -394,8 +394,12 @@ def test_idle_thrust_exceeds_rolling_resistance(eng):
     r = rolling.load_rolling("A320")
     f_res = rolling.resistance_force(8.0, 0.0, 67250.0, 0.0, r.to_array())
     assert eng.count * eng.idle_thrust_n > f_res
-    # ... but far from accelerating like take-off: below 10 % of the static thrust
-    assert eng.idle_thrust_n < 0.1 * eng.icao.max_thrust_n
+    # ... "without slopes": on the ICAO maximum taxiway slope of 1.5 % (section 2.2.2) idle
+    # thrust no longer holds the speed, the engines must be spooled up
+    f_slope = rolling.resistance_force(8.0, 0.0, 67250.0, 0.015, r.to_array())
+    assert eng.count * eng.idle_thrust_n < f_slope
+    # and it sets the aircraft in motion after a long stop (breakaway, section 2.2.2)
+    assert eng.count * eng.idle_thrust_n > rolling.breakaway_force_n(67250.0, 3600.0, r)
 
 
 def test_thrust_follows_first_order_lag(eng):
