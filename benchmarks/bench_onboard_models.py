@@ -73,6 +73,14 @@ def _loop_apu_engine(n, ap, en):
 
 
 @njit(cache=True)
+def _loop_brake_command(n, br):
+    acc = 0.0
+    for i in range(n):
+        acc += brakes.brake_command(-2e4 - 1e-3 * i, 5.0, 5.0, False, 16500.0, br)
+    return acc
+
+
+@njit(cache=True)
 def _loop_brakes(n, ty, br):
     acc = 0.0
     for i in range(n):
@@ -108,13 +116,16 @@ def main() -> None:
         ),
         ("thermal: thermal_rhs (one motor)", _time(_loop_thermal, e.thermal_array())),
         ("apu + engine: fuel and emissions", _time(_loop_apu_engine, ap, en)),
+        ("brakes: brake_command (6.3.3)", _time(_loop_brake_command, br)),
         ("brakes: command + braked wheel (anti-skid)", _time(_loop_brakes, ty, br)),
     ]
-    total = sum(ns for _, ns in rows) + rows[3][1]  # two thermal networks
+    # one plant right-hand side: all kernels once, the thermal network twice (two motors), the
+    # brake command but not the quasi-static anti-skid wheel (only needed when braking hard)
+    total = sum(ns for _, ns in rows[:6]) + rows[3][1]
     print(f"onboard model kernels, {N_CALLS:,} calls, best of {REPEATS}")
     for name, ns in rows:
         print(f"  {name:46s} {ns:8.1f} ns/call")
-    print(f"  {'one plant evaluation (all of the above)':46s} {total:8.1f} ns")
+    print(f"  {'one plant evaluation (models only)':46s} {total:8.1f} ns")
     for dt in (0.01, 0.005):
         steps = 600.0 / dt
         print(

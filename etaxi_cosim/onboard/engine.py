@@ -187,18 +187,33 @@ def load_engine(aircraft: str = "A320", engine_type: str | None = None) -> Engin
 
 
 @njit(cache=True)
-def _interp4(frac: float, e: np.ndarray, base: int) -> float:
-    """Piecewise-linear value at thrust fraction ``frac`` of the 4 nodes at ``e[base:base+4]``,
-    held constant outside the node range."""
+def _segment(frac: float, e: np.ndarray) -> tuple[int, float]:
+    """Node ``k`` and weight ``w`` of thrust fraction ``frac`` in the 4 thrust nodes: the value
+    is ``v[k] + w (v[k+1] - v[k])``; ``w = 0`` below the first and at/after the last node."""
     if frac <= e[EN_FRAC]:
-        return e[base]
+        return 0, 0.0
     for k in range(1, 4):
         x1 = e[EN_FRAC + k]
         if frac <= x1:
             x0 = e[EN_FRAC + k - 1]
-            w = (frac - x0) / (x1 - x0)
-            return e[base + k - 1] + w * (e[base + k] - e[base + k - 1])
-    return e[base + 3]
+            return k - 1, (frac - x0) / (x1 - x0)
+    return 3, 0.0
+
+
+@njit(cache=True)
+def _at(k: int, w: float, e: np.ndarray, base: int) -> float:
+    """Interpolated node value of the block ``e[base:base+4]`` (see :func:`_segment`)."""
+    if w == 0.0:
+        return e[base + k]
+    return e[base + k] + w * (e[base + k + 1] - e[base + k])
+
+
+@njit(cache=True)
+def _interp4(frac: float, e: np.ndarray, base: int) -> float:
+    """Piecewise-linear value at thrust fraction ``frac`` of the 4 nodes at ``e[base:base+4]``,
+    held constant outside the node range."""
+    k, w = _segment(frac, e)
+    return _at(k, w, e, base)
 
 
 @njit(cache=True)
@@ -276,10 +291,10 @@ def emission_rates_kgps(
     The indices are interpolated at the thrust fraction like the fuel flow (idle indices at and
     below ground idle and during the start).
     """
-    frac = thrust_n / e[EN_MAX_THRUST_N]
+    k, w = _segment(thrust_n / e[EN_MAX_THRUST_N], e)
     return (
         fuel_flow * e[EN_EI_CO2],
-        fuel_flow * _interp4(frac, e, EN_EI_CO),
-        fuel_flow * _interp4(frac, e, EN_EI_HC),
-        fuel_flow * _interp4(frac, e, EN_EI_NOX),
+        fuel_flow * _at(k, w, e, EN_EI_CO),
+        fuel_flow * _at(k, w, e, EN_EI_HC),
+        fuel_flow * _at(k, w, e, EN_EI_NOX),
     )

@@ -194,6 +194,8 @@ def rolling_coefficient(wheel_speed_radps: float, mu_b: float, p: np.ndarray) ->
         Rolling parameter array.
     """
     x = p[RO_M_R] * abs(wheel_speed_radps) - p[RO_A_R]
+    if x > 40.0:  # exp(-40) = 4e-18: the logistic term is below double rounding of mu_r,min
+        return p[RO_MU_R_MIN]
     return p[RO_MU_R_MIN] + (mu_b - p[RO_MU_R_MIN]) / (1.0 + math.exp(x))
 
 
