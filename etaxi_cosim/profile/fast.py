@@ -187,7 +187,7 @@ class Scales:
     b_ref: float
     f_ref_n: float
     tau_ref_s: np.ndarray  # per segment: ds / v_ref
-    c_ref_s: float
+    c_ref: float  # [s]: route length / v_ref
 
 
 @dataclass
@@ -673,11 +673,20 @@ class FastModel:
         self._b = self.asm.b.copy()
         self.solver = None
         self.last_x: np.ndarray | None = None
+        #: solves repeated with iterative refinement after an "AlmostSolved" status
+        self.refinement_retries = 0
         self._dirty_a = self._dirty_b = False
         self._pending_build = self.asm.build_time_s
         self.linearised = np.zeros(self.asm.chain_rows.size, dtype=bool)
+        #: b at which the tangents of :meth:`set_tangents` were taken (nodes 0..n_chain)
+        self.tangent_point: np.ndarray | None = None
         if min_time_mode == "thesis" and self.asm.dense_nodes.size:
             self._set_surrogate_matrix()
+
+    @property
+    def build_s(self) -> float:
+        """Assembly time of the conic problem [s] (as ``CvxpyModel.build_s``)."""
+        return self.asm.build_time_s
 
     # -- data updates (same sparsity) ---------------------------------------------------------
     def update_min_times(self, times_s) -> FastModel:
@@ -721,6 +730,7 @@ class FastModel:
         a[asm.chain_pos["b1"]] = np.where(mask, -g1 * sc.b_ref / sc.c_ref, 0.0)
         self._b[asm.chain_rows] = np.where(mask, const / sc.c_ref, 0.0)
         self.linearised = mask.copy()
+        self.tangent_point = np.concatenate([b0, b1[-1:]]) if nch else None
         self._dirty_a = self._dirty_b = True
         return self
 
@@ -784,6 +794,18 @@ class FastModel:
         self._dirty_a = self._dirty_b = False
         sol = self.solver.solve()
         solver_s = float(sol.solve_time)
+        if str(sol.status) == "AlmostSolved" and not self._settings.get(
+            "iterative_refinement_enable", False
+        ):
+            # reduced accuracy without refinement: solve again with it (rare; same data)
+            asm.A.data[:] = self._a_data
+            self._settings = {**self._settings, "iterative_refinement_enable": True}
+            self.solver = clarabel.DefaultSolver(
+                asm.P, asm.q, asm.A, self._b, asm.cones, _settings(**self._settings)
+            )
+            sol = self.solver.solve()
+            solver_s += float(sol.solve_time)
+            self.refinement_retries += 1
         _raise_for_status(sol, self.data)
         self.last_x = np.asarray(sol.x)
         out = self.read(self.last_x, float(sol.obj_val))
