@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 
 import numpy as np
+from scipy.integrate import cumulative_simpson
 
 from .errors import InputError
 
@@ -250,16 +251,20 @@ class Path:
         are kept so that results can be mapped back (speed and torques change sign, steering does
         not; section 5.6.4). A path without reverse nodes is returned unchanged.
 
-        The geometry is rebuilt by integrating the equivalent curvature from the first reversal
-        point (exact for the piecewise-linear curvature between nodes, up to the trapezoidal
-        integration of the coordinates), so several reverse legs are handled alike.
+        The geometry is rebuilt from the heading increments of the travelled track (sign flipped on
+        pushback segments), anchored at the first reversal point; coordinates are integrated with
+        the mid-segment heading, so several reverse legs are handled alike.
         """
         if not np.any(self.reverse):
             return self
         kappa = self.forward_curvature_1pm()
         ds = self.ds_m
-        # heading increments: exact for piecewise-linear curvature between nodes
-        dpsi = 0.5 * (kappa[:-1] + kappa[1:]) * ds
+        # heading increments of the travelled track without the pi turns at cusps (a segment
+        # never turns by more than pi/2), sign flipped on pushback segments (mirror image)
+        dpsi = np.diff(self.heading_rad)
+        dpsi = dpsi - np.pi * np.round(dpsi / np.pi)
+        seg_rev = self.reverse[:-1] | self.reverse[1:]
+        dpsi = np.where(seg_rev, -dpsi, dpsi)
         psi = np.concatenate([[0.0], np.cumsum(dpsi)])
         # anchor: first node after a reverse leg that is driven forward (the reversal point)
         changes = np.flatnonzero(self.reverse[:-1] & ~self.reverse[1:])
@@ -507,7 +512,7 @@ def path_from_route_table(csv_path: str | FsPath, *, start_heading_rad: float = 
             )
             if rec.get("stop_s", "")
             else None,
-            "name": rec.get("name", "") or f"row {row} end",
+            "name": rec.get("name", "") or f"end of row {row}",
             "reverse": reverse,
         }
         if info["stop"] is not None and info["stop"] < 0:
@@ -601,10 +606,9 @@ def _discretise(pieces: list[_Piece], heading0: float) -> dict[str, np.ndarray]:
         u = np.linspace(0.0, p.length_m, w * sub + 1)
         dk = (p.k1_1pm - p.k0_1pm) / p.length_m
         psi = psi0 + p.k0_1pm * u + 0.5 * dk * u**2  # eq. 5.47 / 5.51
-        c, sn = np.cos(psi), np.sin(psi)
-        du = np.diff(u)
-        x = x0 + np.concatenate([[0.0], np.cumsum(0.5 * (c[:-1] + c[1:]) * du)])
-        y = y0 + np.concatenate([[0.0], np.cumsum(0.5 * (sn[:-1] + sn[1:]) * du)])
+        # Simpson's rule on the sub-grid: error ~ (sub-step)^4, far below a millimetre
+        x = x0 + cumulative_simpson(np.cos(psi), x=u, initial=0.0)
+        y = y0 + cumulative_simpson(np.sin(psi), x=u, initial=0.0)
         idx = np.arange(1, w + 1) * sub
         s_nodes.extend((s0 + u[idx]).tolist())
         k_nodes.extend((p.k0_1pm + dk * u[idx]).tolist())

@@ -24,7 +24,8 @@ is weighted by its segment length (or time), so results do not depend on the dis
 
 Equations of motion per segment (5.20 with 5.25-5.27, beta = 0, v_x = sqrt(b), yaw rate = kappa v),
 with ``b_bar = (b_k + b_{k+1})/2`` and curvature ``kappa`` and ``kappa'`` of the segment
-(mid-point value and slope; exact for the piecewise-linear clothoid curvature)::
+(mean curvature = heading change / length, and the slope of the node curvatures; exact for the
+piecewise-linear clothoid curvature)::
 
     longitudinal  m a                          = (T_l + T_r) / R_R - F_res
     lateral       m kappa b_bar                = F_yf + F_m
@@ -418,7 +419,9 @@ def build_problem(
     s = fwd.s_m
     ds = fwd.ds_m
     kn = fwd.curvature_1pm
-    kappa = 0.5 * (kn[:-1] + kn[1:])
+    # segment curvature = heading change over the segment / its length: the exact mean curvature,
+    # also where the curvature steps (an arc without transition)
+    kappa = np.diff(fwd.heading_rad) / ds
     dkappa = np.diff(kn) / ds
     n_seg = ds.size
 
@@ -523,7 +526,7 @@ def _check_geometry(path: Path, veh: Vehicle, kappa: np.ndarray) -> None:
     if bad.size:
         k = int(bad[0])
         raise InfeasibleError(
-            f"{path.source}: curve of radius {1 / ak[k]:.1f} m at {path.describe_position(k)} is "
+            f"{path.source}: curve of radius {1 / ak[k]:.1f} m at {path.describe_position(k + 1)} is "
             f"tighter than the main-gear half track {veh.half_track_m:.2f} m: the inner wheel would "
             "roll backwards at any speed"
         )
@@ -534,7 +537,7 @@ def _check_geometry(path: Path, veh: Vehicle, kappa: np.ndarray) -> None:
     if bad.size:
         k = int(bad[0])
         raise InfeasibleError(
-            f"{path.source}: curve of radius {1 / ak[k]:.1f} m at {path.describe_position(k)} needs "
+            f"{path.source}: curve of radius {1 / ak[k]:.1f} m at {path.describe_position(k + 1)} needs "
             f"a nose-wheel angle of {math.degrees(steer[k]):.0f} deg at any speed; the limit is "
             f"{math.degrees(veh.nose_steer_limit_rad):.0f} deg"
         )
@@ -551,7 +554,17 @@ def _check_thesis_window(
     with np.errstate(divide="ignore", invalid="ignore"):
         lo = np.where(curved, np.minimum((fm - fy) / (m * kappa), (fm + fy) / (m * kappa)), -np.inf)
         hi = np.where(curved, np.maximum((fm - fy) / (m * kappa), (fm + fy) / (m * kappa)), np.inf)
-    seg_cap = 0.5 * (b_upper[:-1] + b_upper[1:])
+    # the largest b the torque limit lets the aircraft reach from the speed limits and stops
+    # around (forward: accelerating at full torque; backward: braking at full torque)
+    f_drive = 2.0 * veh.motor_torque_max_nm / veh.wheel_radius_m
+    acc, dec = (f_drive - veh.rolling_force_n) / m, (f_drive + veh.rolling_force_n) / m
+    ds = np.diff(path.s_m)
+    cap = b_upper.copy()
+    for k in range(ds.size):
+        cap[k + 1] = min(cap[k + 1], cap[k] + 2.0 * ds[k] * acc)
+    for k in range(ds.size - 1, -1, -1):
+        cap[k] = min(cap[k], cap[k + 1] + 2.0 * ds[k] * dec)
+    seg_cap = 0.5 * (cap[:-1] + cap[1:])
     bad = np.flatnonzero((lo > seg_cap + 1e-9) | (hi < 0))
     if bad.size:
         k = int(bad[0])
@@ -559,7 +572,7 @@ def _check_thesis_window(
         vhi = math.sqrt(max(hi[k], 0.0))
         raise InfeasibleError(
             f"{path.source}: thesis formulation (beta = 0, main-gear forces fixed by the path): the "
-            f"curve of radius {1 / abs(kappa[k]):.1f} m at {path.describe_position(k)} admits only "
+            f"curve of radius {1 / abs(kappa[k]):.1f} m at {path.describe_position(k + 1)} admits only "
             f"speeds of {vlo:.1f}-{vhi:.1f} m/s (nose-gear force limit {fy:.0f} N), but the speed "
             f"limit or a stop allows at most {math.sqrt(seg_cap[k]):.1f} m/s there; use the "
             "'sideslip' formulation"
