@@ -126,7 +126,7 @@ def main() -> None:
     for name, ns in rows:
         print(f"  {name:46s} {ns:8.1f} ns/call")
     print(f"  {'one plant evaluation (models only)':46s} {total:8.1f} ns")
-    for dt in (0.01, 0.005):
+    for dt in (0.025, 0.01):
         steps = 600.0 / dt
         print(
             f"  10-min taxi at dt = {dt * 1e3:g} ms, RK4: {4 * steps * total * 1e-6:6.1f} ms in "
