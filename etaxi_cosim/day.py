@@ -1,0 +1,786 @@
+"""The airport-day co-simulation (thesis chapter 7): traffic, profiles, onboard, feedback, fleet.
+
+One :class:`DayConfig` names the airport, the schedule, which aircraft carry which ETS and the
+options; :func:`run_day` composes the layers, each of which can also be run alone:
+
+1. **traffic** -- the day in SUMO (:func:`etaxi_cosim.traffic.simulation.simulate_day`) gives
+   every movement its path, SUMO trace and holding-point release times;
+2. **profile** -- every ETS movement gets its optimal profile along its own path
+   (:func:`etaxi_cosim.profile.solve.optimise`) with the holding-point release times as minimum
+   passing times (thesis 5.5, method 3b of 7.3), pushback legs mirrored;
+3. **onboard** -- every ETS movement is simulated on its profile
+   (:func:`etaxi_cosim.onboard.simulate.simulate`), engines warmed up before take-off and cooled
+   down after landing, overheating handled by method 1;
+4. **feedback** -- the ETS movements' simulated motion s(t) goes back into SUMO and the day is
+   re-run, until the release times move by less than ``feedback_tol_s`` or ``feedback_rounds``
+   rounds are done; the rounds and the residual are reported;
+5. **twins** -- every movement is simulated conventionally on its final SUMO trace (engines at
+   idle, tug pushback); an ETS movement's twin uses the same path and schedule slot, so every
+   balance is a like-for-like difference;
+6. **fleet** -- the flight-phase penalty of the ETS mass (eqs. 7.1-7.2, OpenAP fit), the cost
+   items of 7.4 (both payload cases), the inventory, per-aircraft and per-day totals, the report.
+
+Everything is written into the output folder the user names (see :mod:`etaxi_cosim.runstore`):
+per-movement results as they finish, keyed by their inputs, so that an interrupted run restarted
+with the same arguments recomputes nothing already done. A movement that fails at any stage is
+recorded (flight, stage, reason) and the day goes on.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import multiprocessing
+import random
+import time
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import EtaxiError, InputError
+from .executor import run_tasks
+from .runstore import RunStore, atomic_write_text, input_key
+
+#: stages in the order they run; ``stage_wall_time_s`` of the summary uses these names
+STAGES = ("schedule", "traffic", "profile_onboard", "twins", "fleet", "report")
+
+#: step of the discretised path handed to the optimiser [m]
+PATH_STEP_M = 5.0
+#: sampling of the time series kept per movement for feedback and plots [s]
+KEEP_DT_S = 2.0
+
+
+@dataclass(frozen=True)
+class DayConfig:
+    """Everything that defines an airport-day run (recorded in ``inputs.json``).
+
+    Attributes
+    ----------
+    airport : str
+        ICAO code of a network in ``sumo_nets/`` (or a path to its folder).
+    schedule : Path
+        Schedule CSV (:mod:`etaxi_cosim.traffic.schedule`).
+    out_dir : Path
+        Output folder; nothing is written outside it.
+    fleet : str, optional
+        Airline fleet of ``fleets/airlines/`` saying which type/tail carries which ETS; used for
+        rows whose ``ets`` column is empty.
+    ets_share : float, optional
+        Instead of the per-row ``ets`` column: this fraction of the movements (chosen with the
+        seed) carries ``ets_variant``; the other movements are conventional.
+    ets_variant : str
+        ETS variant given by ``ets_share``.
+    limit : int, optional
+        Only the first ``limit`` movements of the schedule (by time), for quick looks.
+    seed : int
+        Seed of SUMO and of the ETS-share draw.
+    workers : int
+        Worker processes for the per-movement stages.
+    scheduler : str, optional
+        Dask scheduler address (``tcp://host:port``) or ``"local"``.
+    feedback_rounds : int
+        Maximum number of traffic re-runs with the ETS motion imposed (0: no feedback).
+    feedback_tol_s : float
+        Convergence: largest change of a holding-point release time between rounds [s].
+    cost, heat_limit, min_time_method, backend, formulation :
+        Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
+    warmup_s, cooldown_s : float
+        Engine warm-up before take-off and cool-down after landing on ETS aircraft [s]
+        (thesis 7.2.4 and Table 7.7: 3 min).
+    prices : str, optional
+        Economics file (default ``fleets/economics.toml``).
+    report : bool
+        Write ``index.html``.
+    """
+
+    airport: str
+    schedule: Path
+    out_dir: Path
+    fleet: str | None = None
+    ets_share: float | None = None
+    ets_variant: str = "ETS-1.0"
+    limit: int | None = None
+    seed: int = 0
+    workers: int = 1
+    scheduler: str | None = None
+    feedback_rounds: int = 2
+    feedback_tol_s: float = 2.0
+    cost: str = "fuel"
+    heat_limit: float | None = None
+    min_time_method: str = "exact"
+    backend: str = "fast"
+    formulation: str = "sideslip"
+    warmup_s: float = 180.0
+    cooldown_s: float = 180.0
+    prices: str | None = None
+    report: bool = True
+
+    def __post_init__(self) -> None:
+        if self.ets_share is not None and not (0.0 <= self.ets_share <= 1.0):
+            raise InputError(f"must be in [0, 1], got {self.ets_share}", field="ets_share")
+        if self.feedback_rounds < 0:
+            raise InputError("must be >= 0", field="feedback_rounds")
+        if not (self.feedback_tol_s > 0):
+            raise InputError("must be > 0", field="feedback_tol_s")
+        if self.workers < 1:
+            raise InputError("must be >= 1", field="workers")
+
+    def movement_settings(self) -> dict:
+        """The options every per-movement task sees (part of each result's input key)."""
+        return {
+            "cost": self.cost,
+            "heat_limit": self.heat_limit,
+            "min_time_method": self.min_time_method,
+            "backend": self.backend,
+            "formulation": self.formulation,
+            "warmup_s": self.warmup_s,
+            "cooldown_s": self.cooldown_s,
+        }
+
+
+# ---------------------------------------------------------------------------------------
+# ETS assignment and masses
+# ---------------------------------------------------------------------------------------
+def assign_ets(movements: Sequence, config: DayConfig) -> list:
+    """The schedule's movements with their ETS variant decided.
+
+    Precedence: ``ets_share`` (if given) replaces the per-row column -- a seeded, deterministic
+    draw of ``round(share * n)`` movements gets ``ets_variant``; otherwise a row's ``ets`` column,
+    and for empty rows the airline ``fleet`` by aircraft type.
+    """
+    out = list(movements)
+    if config.ets_share is not None:
+        n = len(out)
+        k = int(round(config.ets_share * n))
+        order = sorted(range(n), key=lambda i: out[i].key)
+        chosen = set(random.Random(config.seed).sample(order, k)) if k else set()
+        return [
+            dataclasses.replace(m, ets=config.ets_variant if i in chosen else None)
+            for i, m in enumerate(out)
+        ]
+    if config.fleet:
+        from .fleet.airline import load_airline
+
+        airline = load_airline(config.fleet)
+        out = [
+            m if m.ets else dataclasses.replace(m, ets=airline.ets_for(m.aircraft_type) or None)
+            for m in out
+        ]
+    return out
+
+
+def taxi_mass_kg(movement, *, fit=None) -> float:
+    """Aircraft mass on the ground without ETS [kg].
+
+    OEW + payload + fuel on board: for a departure the block fuel of its flight length at that
+    payload (eq. 7.2) plus reserve and alternate fuel (section 7.2.2), for an arrival the reserve
+    and alternate fuel only (assumption 3 of 7.2.4); capped at MTOW.
+    """
+    from .fleet.flight_penalty import default_mission_spec, load_aircraft, load_fit
+
+    _, mass = load_aircraft(movement.aircraft_type)
+    spec = default_mission_spec(movement.aircraft_type)
+    fit = fit or load_fit(movement.aircraft_type)
+    extra = movement.payload_kg - spec.baseline_payload_kg
+    block = float(fit.block_fuel_kg(movement.flight_length_nm, extra))
+    if movement.kind == "departure":
+        fuel = (1.0 + spec.reserve_fraction) * block + spec.alternate_fuel_kg
+    else:
+        fuel = spec.reserve_fraction * block + spec.alternate_fuel_kg
+    return float(min(mass.mtow_kg, mass.oew_kg + movement.payload_kg + fuel))
+
+
+# ---------------------------------------------------------------------------------------
+# traffic rounds (one SUMO session per child process: libsumo is a process-wide singleton)
+# ---------------------------------------------------------------------------------------
+def _traffic_round_worker(
+    airport: str, movements: list, seed: int, imposed: dict, folder: str
+) -> dict:
+    from .traffic.metadata import load_metadata
+    from .traffic.simulation import SimulationOptions, simulate_day
+
+    traces_dir = Path(folder) / "traces"
+    traces_dir.mkdir(parents=True, exist_ok=True)
+    meta = load_metadata(airport)
+
+    def keep(trace) -> None:
+        trace.to_parquet(traces_dir / f"{trace.key}.parquet")
+
+    options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz")
+    result = simulate_day(meta, movements, options, imposed=imposed, on_trace=keep)
+    return result.summary()
+
+
+def run_traffic_round(
+    airport: str, movements: Sequence, seed: int, imposed: Mapping, folder: Path
+) -> dict:
+    """One day in SUMO in a fresh child process; traces land in ``folder/traces``."""
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
+        fut = pool.submit(
+            _traffic_round_worker, airport, list(movements), seed, dict(imposed), str(folder)
+        )
+        return fut.result()
+
+
+# ---------------------------------------------------------------------------------------
+# per-movement tasks (top-level functions: they run in worker processes or on Dask)
+# ---------------------------------------------------------------------------------------
+def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
+    """The optimiser's :class:`~etaxi_cosim.path.Path` along a SUMO movement's path geometry.
+
+    Speed limits follow the traffic layer's rule (straights faster than turns,
+    :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
+    the profile and SUMO share the same limits; pushback legs keep their reverse flag.
+    """
+    from .path import _replace, path_from_polyline
+    from .traffic.speed_limits import LATERAL_ACCEL_MPS2, MIN_TURN_SPEED_MPS
+    from .traffic.vehicle_types import PUSHBACK_SPEED_MPS, STRAIGHT_SPEED_MPS
+
+    x = np.asarray(trace.path_x_m, dtype=float)
+    y = np.asarray(trace.path_y_m, dtype=float)
+    rev = np.asarray(trace.path_reverse, dtype=bool)
+    path = path_from_polyline(
+        x,
+        y,
+        STRAIGHT_SPEED_MPS,
+        step_m=PATH_STEP_M,
+        reverse=rev,
+        min_times=tuple(min_times),
+        source=f"movement {trace.key}",
+    )
+    # curvature-based limit, taken as the minimum over +-20 m (anticipates the bend)
+    kappa = np.abs(path.curvature_1pm)
+    half = max(1, int(round(20.0 / PATH_STEP_M)))
+    pad = np.pad(kappa, half, mode="edge")
+    kmax = np.lib.stride_tricks.sliding_window_view(pad, 2 * half + 1).max(axis=1)
+    with np.errstate(divide="ignore"):
+        v_turn = np.sqrt(LATERAL_ACCEL_MPS2 / np.maximum(kmax, 1e-9))
+    limit = np.clip(v_turn, MIN_TURN_SPEED_MPS, STRAIGHT_SPEED_MPS)
+    limit = np.where(path.reverse, np.minimum(limit, PUSHBACK_SPEED_MPS), limit)
+    return _replace(path, speed_limit_mps=limit)
+
+
+def _sampled(series: Mapping, names: Sequence[str], dt_s: float) -> dict:
+    t = np.asarray(series["t_s"], dtype=float)
+    if t.size < 2:
+        return {n: np.asarray(series[n], dtype=float).tolist() for n in ("t_s", *names)}
+    grid = np.arange(t[0], t[-1] + 1e-9, dt_s)
+    if grid[-1] < t[-1]:
+        grid = np.append(grid, t[-1])
+    out = {"t_s": grid.tolist()}
+    for n in names:
+        out[n] = np.interp(grid, t, np.asarray(series[n], dtype=float)).tolist()
+    return out
+
+
+def _onboard_record(result, trace, *, tug: bool) -> dict:
+    from .fleet.inventory import ground_run_from_onboard
+
+    hold = sum(h.delay_s for h in trace.holding_points)
+    tug_s = 0.0
+    if tug:
+        tug_s = float(sum(s.end_s - s.start_s for s in trace.stops if s.kind == "disconnect"))
+        rev = np.asarray(trace.path_reverse, dtype=bool)
+        if rev.any():
+            s_rev = float(np.max(np.asarray(trace.path_s_m)[rev]))
+            t_rev = np.interp(s_rev, trace.s_m, trace.t_s) - trace.start_s
+            tug_s += float(t_rev)
+    run = ground_run_from_onboard(result, holding_delay_s=hold, tug_time_s=tug_s, flight=trace.key)
+    series = result.series
+    names = [n for n in ("s_m", "vx_mps", "coil_left_c", "coil_right_c") if n in series]
+    return {
+        "summary": result.to_dict(),
+        "ground_run": dataclasses.asdict(run),
+        "series": _sampled(series, names, KEEP_DT_S),
+    }
+
+
+def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
+    """Profile and onboard simulation of one ETS movement along its SUMO path.
+
+    Returns a JSON-ready dict: ``profile`` (scalars of the Profile), ``onboard`` (summary,
+    ground run, sampled series) and ``min_times`` used.
+    """
+    from .onboard.inputs import Movement
+    from .onboard.simulate import simulate
+    from .profile.solve import optimise
+    from .profile.vehicle import load_vehicle
+
+    s_mt, t_mt = trace.min_times()
+    min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
+    path = movement_path(trace, min_times=min_times)
+    from .fleet.flight_penalty import load_ets_mass_kg
+
+    # the optimiser flies the same mass as the onboard model: taxi mass + ETS (Table 4.6)
+    ets_mass = load_ets_mass_kg(trace.ets)[1]
+    veh = dataclasses.replace(
+        load_vehicle(trace.aircraft_type, trace.ets), mass_kg=mass_kg + ets_mass
+    )
+    try:
+        profile = optimise(
+            path,
+            veh,
+            cost=settings["cost"],
+            heat_limit=settings["heat_limit"],
+            formulation=settings["formulation"],
+            min_time_method=settings["min_time_method"],
+            backend=settings["backend"],
+        )
+    except EtaxiError as exc:
+        raise StageError("profile", str(exc)) from exc
+    phase = "out" if trace.kind == "departure" else "in"
+    try:
+        result = simulate(
+            Movement(
+                path=path,
+                profile=profile,
+                mode="ets",
+                phase=phase,
+                aircraft=trace.aircraft_type,
+                ets=trace.ets,
+                mass_kg=mass_kg,
+                warmup_s=settings["warmup_s"],
+                cooldown_s=settings["cooldown_s"],
+                flight=trace.key,
+            )
+        )
+    except EtaxiError as exc:
+        raise StageError("onboard", str(exc)) from exc
+    prof = profile.to_dict() if hasattr(profile, "to_dict") else {}
+    prof.pop("profile", None)
+    keep = {
+        k: prof.get(k)
+        for k in (
+            "travel_time_s",
+            "fuel_kg",
+            "fuel_idle_kg",
+            "fuel_power_kg",
+            "heat_integral",
+            "passing_times_s",
+            "min_times_s",
+            "passing_time_errors_s",
+            "solves",
+            "solver_time_s",
+            "wall_time_s",
+            "status",
+        )
+    }
+    keep["profile_s_m"] = np.asarray(profile.s_m)[:: max(1, len(profile.s_m) // 400)].tolist()
+    keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
+        :: max(1, len(profile.s_m) // 400)
+    ].tolist()
+    return {"profile": keep, "onboard": _onboard_record(result, trace, tug=False)}
+
+
+def conventional_task(trace, settings: dict, mass_kg: float) -> dict:
+    """Conventional taxi of one movement along its SUMO trace: engines at idle, tug pushback."""
+    from .onboard.inputs import Movement
+    from .onboard.simulate import simulate
+
+    path = movement_path(trace)
+    t = np.asarray(trace.t_s, dtype=float) - float(trace.start_s)
+    phase = "out" if trace.kind == "departure" else "in"
+    try:
+        result = simulate(
+            Movement(
+                path=path,
+                trace=(t, np.asarray(trace.s_m, dtype=float), np.asarray(trace.v_mps, float)),
+                mode="conventional",
+                phase=phase,
+                aircraft=trace.aircraft_type,
+                mass_kg=mass_kg,
+                flight=trace.key,
+            )
+        )
+    except EtaxiError as exc:
+        raise StageError("twin", str(exc)) from exc
+    return _onboard_record(result, trace, tug=True)
+
+
+class StageError(EtaxiError):
+    """A per-movement stage failed; carries the stage name for the failure record."""
+
+    def __init__(self, stage: str, reason: str) -> None:
+        self.stage = stage
+        self.reason = reason
+        super().__init__(f"{stage}: {reason}")
+
+
+# ---------------------------------------------------------------------------------------
+# feedback
+# ---------------------------------------------------------------------------------------
+def release_times(traces: Mapping) -> dict[str, float]:
+    """``"<movement key>|<holding point>|<k>"`` -> release time [s of day] of every hold."""
+    out: dict[str, float] = {}
+    for key, tr in traces.items():
+        for k, h in enumerate(tr.holding_points):
+            out[f"{key}|{h.name}|{k}"] = float(h.release_s)
+    return out
+
+
+def feedback_residual_s(previous: Mapping[str, float], current: Mapping[str, float]) -> float:
+    """Largest change of a release time between two rounds [s] (inf if holds appear/vanish)."""
+    if set(previous) != set(current):
+        return math.inf
+    if not current:
+        return 0.0
+    return float(max(abs(current[k] - previous[k]) for k in current))
+
+
+def imposed_motion(record: Mapping) -> object:
+    """The :class:`~etaxi_cosim.traffic.simulation.ImposedMotion` of a simulated ETS movement."""
+    from .traffic.simulation import ImposedMotion
+
+    series = record["onboard"]["series"]
+    return ImposedMotion.from_time_trace(np.asarray(series["t_s"]), np.asarray(series["s_m"]))
+
+
+# ---------------------------------------------------------------------------------------
+# the run
+# ---------------------------------------------------------------------------------------
+@dataclass
+class _Clock:
+    stages: dict[str, float] = field(default_factory=dict)
+
+    def add(self, stage: str, seconds: float) -> None:
+        self.stages[stage] = self.stages.get(stage, 0.0) + seconds
+
+
+def _trace_digest(trace) -> dict:
+    """What of a trace an ETS task depends on (geometry, holds relative to start)."""
+    s_mt, t_mt = trace.min_times()
+    return {
+        "key": trace.key,
+        "type": trace.aircraft_type,
+        "ets": trace.ets,
+        "geometry": input_key(
+            [
+                np.round(np.asarray(trace.path_x_m), 3).tolist(),
+                np.round(np.asarray(trace.path_y_m), 3).tolist(),
+                np.asarray(trace.path_reverse, dtype=bool).tolist(),
+            ]
+        ),
+        "min_times": [
+            [round(float(s), 3), round(float(t), 3)] for s, t in zip(s_mt, t_mt, strict=True)
+        ],
+    }
+
+
+def _twin_digest(trace) -> dict:
+    return {
+        **_trace_digest(trace),
+        "trace": input_key(
+            [
+                np.round(np.asarray(trace.t_s) - trace.start_s, 3).tolist(),
+                np.round(np.asarray(trace.s_m), 3).tolist(),
+            ]
+        ),
+        "stops": [[s.kind, round(s.end_s - s.start_s, 3)] for s in trace.stops],
+    }
+
+
+def _progress(total: int, desc: str, enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="mvt", disable=not enabled, leave=False)
+
+
+def _run_movement_stage(
+    store: RunStore,
+    stage: str,
+    fn: Callable,
+    items: Mapping[str, tuple],
+    keys: Mapping[str, str],
+    config: DayConfig,
+    progress: bool,
+    counters: dict,
+) -> dict[str, dict]:
+    """Run ``fn`` for every item not stored under its key; store results as they arrive."""
+    results: dict[str, dict] = {}
+    todo = {}
+    for item_id, args in items.items():
+        got = store.get(stage, item_id, keys[item_id])
+        if got is not None:
+            results[item_id] = got
+            counters["reused"].add(item_id)
+        else:
+            todo[item_id] = args
+    bar = _progress(len(todo), stage, progress)
+    for outcome in run_tasks(
+        fn, sorted(todo.items()), workers=config.workers, scheduler=config.scheduler
+    ):
+        bar.update(1)
+        if outcome.ok:
+            store.put(stage, outcome.task_id, keys[outcome.task_id], outcome.result)
+            results[outcome.task_id] = outcome.result
+            counters["computed"].add(outcome.task_id)
+        else:
+            err = outcome.error
+            where = getattr(err, "stage", stage)
+            reason = getattr(err, "reason", None) or f"{type(err).__name__}: {err}"
+            store.record_failure(where, outcome.task_id, reason)
+    bar.close()
+    return results
+
+
+def run_day(config: DayConfig, *, progress: bool = True) -> dict:
+    """Run the airport day of ``config``; returns the ``summary.json`` document."""
+    from .traffic.schedule import read_schedule
+    from .traffic.trace import read_traces
+
+    t_start = time.perf_counter()
+    clock = _Clock()
+    store = RunStore(config.out_dir)
+    store.clear_failures()
+    from .provenance import describe_inputs
+
+    store.record_inputs(
+        describe_inputs(
+            {k: getattr(config, k) for k in config.__dataclass_fields__},
+            {"schedule": config.schedule},
+        )
+    )
+    store.log.info("day run started: %s", config)
+
+    # -- schedule --------------------------------------------------------------------------
+    t0 = time.perf_counter()
+    schedule = read_schedule(config.schedule)
+    for err in schedule.errors:
+        store.record_failure("schedule", err.flight or f"line {err.row}", str(err))
+    movements = assign_ets(schedule.sorted(), config)
+    if config.limit is not None:
+        movements = movements[: config.limit]
+    by_key = {m.key: m for m in movements}
+    masses: dict[str, float] = {}
+    for m in movements:
+        try:
+            masses[m.key] = taxi_mass_kg(m)
+        except EtaxiError as exc:
+            store.record_failure("schedule", m.key, str(exc))
+    movements = [m for m in movements if m.key in masses]
+    clock.add("schedule", time.perf_counter() - t0)
+    settings = config.movement_settings()
+    counters = {"reused": set(), "computed": set()}
+
+    # -- traffic + profiles + onboard, with feedback ---------------------------------------
+    imposed: dict = {}
+    previous_release: dict[str, float] | None = None
+    residual = math.inf
+    ets_results: dict[str, dict] = {}
+    traces: dict = {}
+    rounds_run = 0
+    traffic_summary: dict = {}
+    for rnd in range(config.feedback_rounds + 1):
+        t0 = time.perf_counter()
+        folder = store.path("traffic", f"round_{rnd}")
+        round_key = input_key(
+            {
+                "airport": config.airport,
+                "seed": config.seed,
+                "movements": [dataclasses.asdict(m) for m in movements],
+                "imposed": {
+                    k: [np.round(v.s_m, 2).tolist(), np.round(v.v_mps, 3).tolist()]
+                    for k, v in sorted(imposed.items())
+                },
+            }
+        )
+        done_file = folder / "summary.json"
+        cached = None
+        if done_file.is_file():
+            try:
+                cached = json.loads(done_file.read_text())
+            except json.JSONDecodeError:
+                cached = None
+        if cached is not None and cached.get("key") == round_key:
+            traffic_summary = cached["summary"]
+            store.log.info("traffic round %d reused", rnd)
+        else:
+            if folder.exists():
+                for p in (folder / "traces").glob("*.parquet"):
+                    p.unlink()
+            if progress:
+                print(f"traffic round {rnd}: {len(movements)} movements in SUMO ...", flush=True)
+            traffic_summary = run_traffic_round(
+                config.airport, movements, config.seed, imposed, folder
+            )
+            atomic_write_text(
+                done_file, json.dumps({"key": round_key, "summary": traffic_summary}, indent=1)
+            )
+        traces = read_traces(folder / "traces")
+        for f in traffic_summary.get("failed", []):
+            store.record_failure("traffic", f.get("key") or f["flight"], f["reason"])
+        clock.add("traffic", time.perf_counter() - t0)
+        rounds_run = rnd + 1
+
+        release = release_times(traces)
+        if previous_release is not None:
+            residual = feedback_residual_s(previous_release, release)
+            store.log.info("feedback round %d: residual %.2f s", rnd, residual)
+            if residual < config.feedback_tol_s:
+                # the ETS results of the previous round were computed from release times within
+                # tolerance of these: the loop has converged
+                break
+        previous_release = release
+
+        t0 = time.perf_counter()
+        ets_traces = {k: tr for k, tr in traces.items() if tr.ets}
+        items = {k: (tr, settings, masses[k]) for k, tr in ets_traces.items()}
+        keys = {
+            k: input_key({"trace": _trace_digest(tr), "settings": settings, "mass": masses[k]})
+            for k, tr in ets_traces.items()
+        }
+        ets_results = _run_movement_stage(
+            store, "ets", ets_movement_task, items, keys, config, progress, counters
+        )
+        clock.add("profile_onboard", time.perf_counter() - t0)
+        if rnd == config.feedback_rounds:
+            break
+        imposed = {}
+        for k, rec in ets_results.items():
+            try:
+                imposed[k] = imposed_motion(rec)
+            except EtaxiError as exc:
+                store.log.warning("no feedback motion for %s: %s", k, exc)
+
+    # -- conventional runs and twins on the final traces -----------------------------------
+    t0 = time.perf_counter()
+    items = {k: (tr, settings, masses[k]) for k, tr in traces.items()}
+    keys = {k: input_key({"twin": _twin_digest(tr), "mass": masses[k]}) for k, tr in traces.items()}
+    twin_results = _run_movement_stage(
+        store, "conventional", conventional_task, items, keys, config, progress, counters
+    )
+    clock.add("twins", time.perf_counter() - t0)
+
+    # -- fleet: inventory, penalty, costs --------------------------------------------------
+    t0 = time.perf_counter()
+    inventory = build_inventory(traces, by_key, ets_results, twin_results, store, config)
+    clock.add("fleet", time.perf_counter() - t0)
+
+    # -- report ----------------------------------------------------------------------------
+    t0 = time.perf_counter()
+    summary = _summary(
+        config,
+        movements,
+        schedule,
+        traffic_summary,
+        inventory,
+        store,
+        counters,
+        rounds_run,
+        residual,
+        clock,
+    )
+    if config.report:
+        try:
+            write_day_report(store, inventory, traces, ets_results, twin_results, summary)
+        except Exception as exc:  # the numbers are written; a report failure is reported
+            store.record_failure("report", "day", f"{type(exc).__name__}: {exc}")
+    clock.add("report", time.perf_counter() - t0)
+    summary["failed"] = store.failures()
+    summary["stage_wall_time_s"] = dict(clock.stages)
+    summary["wall_time_s"] = time.perf_counter() - t_start
+    atomic_write_text(store.path("summary.json"), json.dumps(summary, indent=2, default=str))
+    store.log.info("day run finished in %.1f s", summary["wall_time_s"])
+    return summary
+
+
+def build_inventory(traces, by_key, ets_results, twin_results, store, config):
+    """The day's :class:`~etaxi_cosim.fleet.inventory.MovementResult` list (with costs)."""
+    from .fleet.economics import load_prices
+    from .fleet.flight_penalty import load_ets_mass_kg, load_fit
+    from .fleet.inventory import GroundRun, MovementResult, with_costs
+
+    fits: dict = {}
+
+    def fit_for(actype: str):
+        if actype not in fits:
+            fits[actype] = load_fit(actype)
+        return fits[actype]
+
+    results = []
+    for key in sorted(traces):
+        tr = traces[key]
+        m = by_key[key]
+        twin = twin_results.get(key)
+        if twin is None:
+            continue  # failure already recorded
+        ets_rec = ets_results.get(key) if tr.ets else None
+        if tr.ets and ets_rec is None:
+            continue  # failed ETS movement: recorded; no like-for-like balance
+        ets_run = GroundRun(**ets_rec["onboard"]["ground_run"]) if ets_rec else None
+        ets_mass = load_ets_mass_kg(tr.ets)[1] if tr.ets else 0.0
+        results.append(
+            MovementResult(
+                flight=key,
+                aircraft_type=tr.aircraft_type,
+                kind=tr.kind,
+                conventional=GroundRun(**twin["ground_run"]),
+                ets=ets_run,
+                ets_variant=tr.ets or "",
+                flight_length_nm=m.flight_length_nm,
+                flight_time_s=float(fit_for(tr.aircraft_type).flight_time_s(m.flight_length_nm)),
+                ets_mass_kg=ets_mass,
+            )
+        )
+    prices = load_prices(config.prices) if config.prices else load_prices()
+    try:
+        return with_costs(results, prices, fit_for)
+    except EtaxiError as exc:
+        store.record_failure("fleet", "day", str(exc))
+        return results
+
+
+def _summary(
+    config, movements, schedule, traffic, inventory, store, counters, rounds, residual, clock
+):
+    from .fleet.inventory import day_summary, to_frame, write_inventory
+
+    df = to_frame(inventory)
+    files = write_inventory(inventory, store.path("inventory"))
+    fleet = day_summary(df)
+    return {
+        "airport": config.airport,
+        "schedule": str(config.schedule),
+        "movements": len(movements),
+        "schedule_rows_skipped": len(schedule.errors),
+        "ets_movements": sum(1 for m in movements if m.ets),
+        "completed": len(inventory),
+        "reused_movements": len(counters["reused"] - counters["computed"]),
+        "traffic": {
+            k: traffic.get(k)
+            for k in (
+                "completed",
+                "teleports",
+                "collisions",
+                "standstills",
+                "taxi_time_median_s",
+                "taxi_time_p95_s",
+                "hold_delay_mean_s",
+            )
+        },
+        "ground_fuel_kg": fleet["ground_fuel_kg"],
+        "all_movements_ground_fuel_kg": fleet["all_movements_ground_fuel_kg"],
+        "flight_penalty_fuel_kg": fleet["flight_penalty_fuel_kg"],
+        "block_fuel_balance_kg": fleet["block_fuel_balance_kg"],
+        "emissions_kg": fleet["emissions_kg"],
+        "cost_balance_usd": fleet["cost_balance_usd"],
+        "cost_balance_payload_reduction_usd": fleet["cost_balance_payload_reduction_usd"],
+        "feedback_rounds": rounds,
+        "feedback_residual_s": None if not math.isfinite(residual) else residual,
+        "feedback_converged": bool(math.isfinite(residual) and residual < config.feedback_tol_s),
+        "overheat_events": fleet["overheat_events"],
+        "max_coil_temp_c": fleet["max_coil_temp_c"],
+        "inventory_files": {k: str(Path(v).relative_to(store.root)) for k, v in files.items()},
+    }
+
+
+def write_day_report(store, inventory, traces, ets_results, twin_results, summary) -> Path:
+    """``index.html`` of the day (see :mod:`etaxi_cosim.day_report`)."""
+    from .day_report import write_day_report as _write
+
+    return _write(store.root, inventory, traces, ets_results, twin_results, summary)

@@ -1,0 +1,167 @@
+"""``etaxi day``: the airport-day co-simulation (see :mod:`etaxi_cosim.day`)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from .params import FLEETS_DIR
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--airport", default="EDDF", help="ICAO code of a network in sumo_nets/ (default EDDF)"
+    )
+    parser.add_argument(
+        "--schedule",
+        type=Path,
+        default=FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv",
+        help="schedule CSV, one row per movement (default: the shipped synthetic EDDF day)",
+    )
+    parser.add_argument(
+        "--fleet",
+        default=None,
+        help="airline fleet of fleets/airlines/ (e.g. HubAir) giving the ETS variant per type "
+        "or tail for rows whose 'ets' column is empty",
+    )
+    parser.add_argument(
+        "--ets-share",
+        type=float,
+        default=None,
+        metavar="X",
+        help="instead of the per-row 'ets' column: this fraction (0-1) of the movements, drawn "
+        "with the seed, carries --ets-variant; the rest taxi conventionally",
+    )
+    parser.add_argument(
+        "--ets-variant",
+        default="ETS-1.0",
+        help="ETS variant of fleets/ets/ used with --ets-share (default ETS-1.0)",
+    )
+    parser.add_argument(
+        "--out", type=Path, default=Path("runs/day"), help="output folder (default runs/day)"
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="worker processes for the per-movement stages (default: number of cores)",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run the per-movement stages on an existing Dask cluster (tcp://host:port), "
+        "or 'local' for a local Dask cluster of --workers processes",
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed of SUMO and of --ets-share")
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="simulate only the first N movements of the schedule (by time)",
+    )
+    parser.add_argument(
+        "--feedback-rounds",
+        type=int,
+        default=2,
+        help="maximum traffic re-runs with the ETS aircraft's simulated motion imposed "
+        "(0: no feedback; default 2)",
+    )
+    parser.add_argument(
+        "--feedback-tol",
+        type=float,
+        default=2.0,
+        metavar="S",
+        help="stop the feedback when no holding-point release time moves by more than S "
+        "seconds between rounds (default 2)",
+    )
+    parser.add_argument(
+        "--cost",
+        default="fuel",
+        help="profile cost: fuel, time or an epsilon in [0, 1] (thesis eq. 5.36)",
+    )
+    parser.add_argument(
+        "--heat-limit",
+        type=float,
+        default=None,
+        help="heating-energy limit E_h,max of each motor (eq. 5.32); default none",
+    )
+    parser.add_argument(
+        "--min-time-method",
+        choices=("exact", "thesis"),
+        default="exact",
+        help="how the profiles meet the holding-point release times (default exact)",
+    )
+    parser.add_argument(
+        "--backend",
+        default="fast",
+        help="profile solver backend: fast (direct Clarabel) or cvxpy (reference model)",
+    )
+    parser.add_argument(
+        "--warmup-s",
+        type=float,
+        default=180.0,
+        help="engine warm-up before take-off on ETS aircraft [s] (Table 7.7: 180)",
+    )
+    parser.add_argument(
+        "--cooldown-s",
+        type=float,
+        default=180.0,
+        help="engine cool-down after landing on ETS aircraft [s] (Table 7.7: 180)",
+    )
+    parser.add_argument(
+        "--prices",
+        default=None,
+        help="economics file (default fleets/economics.toml, Table 7.7 prices)",
+    )
+    parser.add_argument("--no-report", action="store_true", help="skip index.html")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def run(args: argparse.Namespace) -> int:
+    from .day import DayConfig, run_day
+    from .executor import default_workers
+
+    config = DayConfig(
+        airport=args.airport,
+        schedule=args.schedule,
+        out_dir=args.out,
+        fleet=args.fleet,
+        ets_share=args.ets_share,
+        ets_variant=args.ets_variant,
+        limit=args.limit,
+        seed=args.seed,
+        workers=args.workers or default_workers(),
+        scheduler=args.scheduler,
+        feedback_rounds=args.feedback_rounds,
+        feedback_tol_s=args.feedback_tol,
+        cost=args.cost,
+        heat_limit=args.heat_limit,
+        min_time_method=args.min_time_method,
+        backend=args.backend,
+        warmup_s=args.warmup_s,
+        cooldown_s=args.cooldown_s,
+        prices=args.prices,
+        report=not args.no_report,
+    )
+    summary = run_day(config, progress=not args.quiet)
+    keys = (
+        "movements",
+        "ets_movements",
+        "completed",
+        "reused_movements",
+        "ground_fuel_kg",
+        "flight_penalty_fuel_kg",
+        "block_fuel_balance_kg",
+        "cost_balance_usd",
+        "feedback_rounds",
+        "feedback_residual_s",
+        "overheat_events",
+        "wall_time_s",
+    )
+    print(json.dumps({k: summary.get(k) for k in keys}, indent=1, default=str))
+    print(f"failed: {len(summary['failed'])} (see {args.out}/failures.jsonl)")
+    print(f"wrote {args.out}/ (summary.json, inventory/, index.html)")
+    return 0

@@ -1,0 +1,70 @@
+"""Pure parts of the day co-simulation: ETS assignment, feedback residual, configuration."""
+
+import math
+
+import pytest
+
+from etaxi_cosim.day import DayConfig, assign_ets, feedback_residual_s, taxi_mass_kg
+from etaxi_cosim.errors import InputError
+from etaxi_cosim.traffic.schedule import Movement
+
+
+def _movements(n=40):
+    return [
+        Movement(
+            flight_id=f"XY{i:03d}",
+            aircraft_type="A320",
+            ets=None,
+            kind="departure" if i % 2 else "arrival",
+            time_s=3600.0 + 60 * i,
+            stand="A16",
+            runway="18",
+            flight_length_nm=500.0,
+            payload_kg=12000.0,
+        )
+        for i in range(n)
+    ]
+
+
+def _cfg(tmp_path, **kw):
+    return DayConfig(airport="EDDF", schedule=tmp_path / "s.csv", out_dir=tmp_path, **kw)
+
+
+def test_ets_share_is_seeded_and_exact(tmp_path):
+    mv = _movements()
+    a = assign_ets(mv, _cfg(tmp_path, ets_share=0.25, seed=3))
+    b = assign_ets(mv, _cfg(tmp_path, ets_share=0.25, seed=3))
+    c = assign_ets(mv, _cfg(tmp_path, ets_share=0.25, seed=4))
+    assert [m.ets for m in a] == [m.ets for m in b]  # deterministic
+    assert sum(m.ets == "ETS-1.0" for m in a) == 10  # exactly round(0.25 * 40)
+    assert [m.ets for m in a] != [m.ets for m in c]  # the seed matters
+
+
+def test_airline_fleet_fills_empty_rows_only(tmp_path):
+    mv = _movements(4)
+    mv[0] = Movement(**{**mv[0].__dict__, "ets": "ETS-1.5"})
+    out = assign_ets(mv, _cfg(tmp_path, fleet="HubAir"))
+    assert out[0].ets == "ETS-1.5"  # a row's own variant wins
+    assert all(m.ets == "ETS-1.0" for m in out[1:])  # HubAir: A320 -> ETS-1.0
+
+
+def test_feedback_residual():
+    assert feedback_residual_s({"a": 10.0, "b": 20.0}, {"a": 11.5, "b": 19.0}) == 1.5
+    assert feedback_residual_s({}, {}) == 0.0
+    assert math.isinf(feedback_residual_s({"a": 1.0}, {"b": 1.0}))  # holds changed
+
+
+def test_taxi_mass_between_oew_and_mtow_and_departures_heavier():
+    dep, arr = _movements(2)[1], _movements(2)[0]
+    m_dep, m_arr = taxi_mass_kg(dep), taxi_mass_kg(arr)
+    assert 41100 + 12000 < m_arr < m_dep <= 73500
+    # a longer flight carries more fuel
+    longer = Movement(**{**dep.__dict__, "flight_length_nm": 1500.0})
+    assert taxi_mass_kg(longer) > m_dep
+
+
+def test_bad_config_is_an_input_error(tmp_path):
+    with pytest.raises(InputError, match="ets_share"):
+        _cfg(tmp_path, ets_share=1.5)
+    with pytest.raises(InputError, match="workers"):
+        _cfg(tmp_path, workers=0)
