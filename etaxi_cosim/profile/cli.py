@@ -57,7 +57,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "--ets", default="ETS-1.0", help="ETS variant in fleets/ets (default ETS-1.0)"
     )
     parser.add_argument(
-        "--backend", default="cvxpy", help="solver backend (cvxpy: the reference model; default)"
+        "--backend",
+        default="cvxpy",
+        help="solver backend: cvxpy (the readable reference model, default) or fast (direct "
+        "sparse assembly for Clarabel)",
     )
     parser.add_argument(
         "--json", type=Path, default=None, metavar="OUT.json", help="write the profile as JSON"
@@ -69,7 +72,6 @@ def run(args: argparse.Namespace) -> int:
     from . import solve as solve_mod
     from .vehicle import load_vehicle
 
-    _load_optional_backends()
     path = path_from_route_table(args.route)
     vehicle = load_vehicle(args.aircraft, args.ets)
     cost = args.epsilon if args.epsilon is not None else (args.cost or "fuel")
@@ -104,15 +106,3 @@ def run(args: argparse.Namespace) -> int:
         prof.to_json(args.json)
         print(f"  written {args.json}")
     return 0
-
-
-def _load_optional_backends() -> None:
-    """Import backend modules that register themselves (e.g. a fast direct assembly)."""
-    import importlib
-
-    for name in ("etaxi_cosim.profile.fast",):
-        try:
-            importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name != name:
-                raise

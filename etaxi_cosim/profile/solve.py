@@ -43,6 +43,8 @@ def _cvxpy_backend(data: ProblemData, min_time_method: str) -> SolveOutcome:
 
 #: backend name -> function(problem data, min-time method) -> SolveOutcome
 BACKENDS: dict[str, Backend] = {"cvxpy": _cvxpy_backend}
+#: backends that register themselves when their module is imported (imported on first use)
+OPTIONAL_BACKENDS: dict[str, str] = {"fast": "etaxi_cosim.profile.mintime_fast"}
 #: min-time method names
 MIN_TIME_METHODS = ("exact", "thesis")
 #: cost names -> epsilon of (5.36)
@@ -52,6 +54,20 @@ COSTS = {"fuel": 0.0, "time": 1.0}
 def register_backend(name: str, function: Backend) -> None:
     """Add (or replace) a backend under ``name``."""
     BACKENDS[name] = function
+
+
+def get_backend(name: str) -> Backend:
+    """The backend called ``name``, importing a self-registering module if needed."""
+    if name not in BACKENDS and name in OPTIONAL_BACKENDS:
+        import importlib
+
+        importlib.import_module(OPTIONAL_BACKENDS[name])
+    if name not in BACKENDS:
+        known = sorted(set(BACKENDS) | set(OPTIONAL_BACKENDS))
+        raise UnknownNameError(
+            f"unknown backend {name!r}; known: {', '.join(known)}", field="backend"
+        )
+    return BACKENDS[name]
 
 
 def epsilon_of(cost: str | float) -> float:
@@ -107,10 +123,7 @@ def optimise(
         No admissible profile, or the solver did not return an optimal, accurate solution.
     """
     t0 = time.perf_counter()
-    if backend not in BACKENDS:
-        raise UnknownNameError(
-            f"unknown backend {backend!r}; known: {', '.join(sorted(BACKENDS))}", field="backend"
-        )
+    solve_backend = get_backend(backend)
     if min_time_method not in MIN_TIME_METHODS:
         raise InputError(
             f"unknown minimum-time method {min_time_method!r}; expected exact or thesis",
@@ -120,7 +133,7 @@ def optimise(
     data = build_problem(
         path, veh, epsilon=epsilon_of(cost), heat_limit=heat_limit, formulation=formulation
     )
-    outcome = BACKENDS[backend](data, min_time_method)
+    outcome = solve_backend(data, min_time_method)
     return make_profile(path, data, outcome, wall_time_s=time.perf_counter() - t0)
 
 

@@ -12,8 +12,9 @@ mu, nose-force fraction), ``[resistance]`` (mu_R), optional ``[profile]`` (APU c
 nose-wheel steering limit). An aircraft without ``[profile]`` takes c0/c1 from the APU file
 (``fleets/apu/APU-131-9A.toml``) linearised at its systems load (see :func:`apu_linear_fuel`).
 ETS: ``[motor]`` (T_0, P_m0), ``[scaling]`` (lambda_A: T = lambda_A T_0, P = P_m0, eqs. 4.14-4.15),
-optional ``[profile]`` (reference torque of the heating integral). Without it the reference is the
-reference machine's rated torque T_0, so heat integrals of different variants stay comparable.
+optional ``[profile]`` (reference torque of the heating integral). Without it the reference is
+:data:`HEAT_TORQUE_REFERENCE_NM`, that of the reference system ETS-1.0, so a heat limit means the
+same for every variant.
 """
 
 from __future__ import annotations
@@ -24,6 +25,9 @@ from dataclasses import dataclass
 from ..errors import InputError
 from ..params import data_file, load_section, read_toml
 
+#: reference torque of the heating integral of the reference system (fleets/ets/ETS-1.0.toml
+#: [profile]); used for ETS variants whose file has no [profile] section [N m]
+HEAT_TORQUE_REFERENCE_NM = 26600.0
 #: gravity used by the thesis [m/s^2]: 0.01 * mu * m * g = 3298.6 N of Table 5.2 needs g = 9.81
 G_MPS2 = 9.81
 
@@ -307,7 +311,7 @@ def load_vehicle(aircraft: str = "A320", ets: str = "ETS-1.0") -> Vehicle:
     if "profile" in read_toml(data_file("ets", ets)):
         heat_ref = load_section("ets", ets, "profile", _EtsProfile).heat_torque_reference_nm
     else:
-        heat_ref = motor.rated_torque_nm
+        heat_ref = HEAT_TORQUE_REFERENCE_NM
     return Vehicle(
         name=f"{aircraft}+{ets}",
         mass_kg=mass.taxi_mass_kg,
