@@ -779,6 +779,7 @@ class FastModel:
 
         t0 = time.perf_counter()
         asm = self.asm
+        t_call = time.perf_counter()
         if self.solver is None:
             asm.A.data[:] = self._a_data
             self.solver = clarabel.DefaultSolver(
@@ -793,18 +794,21 @@ class FastModel:
             self.solver.update(**kw)
         self._dirty_a = self._dirty_b = False
         sol = self.solver.solve()
-        solver_s = float(sol.solve_time)
+        # Clarabel's solve_time also counts the set-up done when the solver was created, so on a
+        # re-solve it over-counts: take the smaller of it and this call's own duration
+        solver_s = min(float(sol.solve_time), time.perf_counter() - t_call)
         if str(sol.status) == "AlmostSolved" and not self._settings.get(
             "iterative_refinement_enable", False
         ):
             # reduced accuracy without refinement: solve again with it (rare; same data)
+            t_retry = time.perf_counter()
             asm.A.data[:] = self._a_data
             self._settings = {**self._settings, "iterative_refinement_enable": True}
             self.solver = clarabel.DefaultSolver(
                 asm.P, asm.q, asm.A, self._b, asm.cones, _settings(**self._settings)
             )
             sol = self.solver.solve()
-            solver_s += float(sol.solve_time)
+            solver_s += min(float(sol.solve_time), time.perf_counter() - t_retry)
             self.refinement_retries += 1
         _raise_for_status(sol, self.data)
         self.last_x = np.asarray(sol.x)
