@@ -206,3 +206,33 @@ def test_profile_json_round_trip(heat_limited, tmp_path):
     assert back.travel_time_s == prof.travel_time_s
     np.testing.assert_array_equal(back.v_mps, prof.v_mps)
     assert back.to_frame().shape[0] == len(prof.s_m)
+
+
+def test_stops_survive_replaced_speed_limits(tmp_path, vehicle):
+    import dataclasses
+
+    route = write(
+        tmp_path,
+        ["straight,30,,,2,1.5,,true", "straight,150,,,10,8,,false"],
+    )
+    path = path_from_route_table(route)
+    # a caller (e.g. the day run) may overwrite the limits: the cusp stays a stop
+    path = dataclasses.replace(path, speed_limit_mps=np.full(path.n_nodes, 6.0))
+    prof = optimise(path, vehicle)
+    k = int(np.flatnonzero(prof.stop)[0])
+    assert abs(prof.v_mps[k]) <= STOP_SPEED_MPS + 1e-6
+
+
+def test_polyline_route_with_slow_turn_and_stop(vehicle):
+    from etaxi_cosim.path import path_from_polyline
+
+    # an L-shaped taxiway polyline (as from a SUMO lane shape) with a 3 m/s limit in the bend
+    x = np.array([0.0, 150.0, 200.0, 200.0])
+    y = np.array([0.0, 0.0, 50.0, 200.0])
+    path = path_from_polyline(
+        x, y, [8.0, 3.0, 3.0, 8.0], step_m=2.0, stops=[(170.0, 20.0)], smoothing_m=8.0
+    )
+    prof = optimise(path, vehicle)
+    assert prof.stop.sum() == 1
+    assert np.all(np.abs(prof.v_mps) <= prof.speed_limit_mps + 1e-4)
+    assert prof.travel_time_s > 20.0 + path.length_m / 8.0

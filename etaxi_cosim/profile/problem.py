@@ -428,6 +428,11 @@ def build_problem(
     b_upper = fwd.speed_limit_mps.astype(float) ** 2
     b_lower = np.zeros_like(b_upper)
     b_end = STOP_SPEED_MPS**2
+    # stops (and changes of direction) get the quasi-zero limit of section 5.6.1 even when a
+    # caller replaced the path's speed limits
+    for s_stop, _ in fwd.stops:
+        k = fwd.node_index(s_stop)
+        b_upper[k] = min(b_upper[k], b_end)
     b_upper[0] = b_upper[-1] = b_end
     b_lower[0] = b_lower[-1] = b_end
 
