@@ -88,8 +88,23 @@ def main_gear_force_n(curvature_1pm: np.ndarray, vehicle: Vehicle) -> np.ndarray
     return np.clip(cr * alpha_l, -fmax, fmax) + np.clip(cr * alpha_r, -fmax, fmax)
 
 
-def actuator_coefficients(path: Path, vehicle: Vehicle) -> dict[str, tuple[np.ndarray, ...]]:
-    """Affine maps ``q = A a + B b + C`` of the actuator forces at each node.
+def actuator_coefficients(
+    path: Path, vehicle: Vehicle, *, discretisation: str = "segment"
+) -> dict[str, tuple[np.ndarray, ...]]:
+    """Affine maps ``q = A u + B x + C`` of the actuator forces at each TOPP-RA grid point.
+
+    ``u`` = path acceleration a, ``x`` = b at the grid point (TOPP-RA's canonical variables).
+
+    Parameters
+    ----------
+    path : Path
+    vehicle : Vehicle
+    discretisation : {"segment", "node"}
+        ``"segment"``: controls constant on the segment from node k to k+1, lateral and yaw
+        balance on the segment mean ``b_bar = x + ds u`` with the segment's mean curvature
+        (heading change / length) and curvature slope -- the discretisation of
+        :mod:`.problem`. ``"node"``: everything collocated at node k with ``b_k = x`` and the
+        node curvature, as printed in thesis eq. (5.37).
 
     Returns
     -------
@@ -97,25 +112,38 @@ def actuator_coefficients(path: Path, vehicle: Vehicle) -> dict[str, tuple[np.nd
         ``"torque_left"``, ``"torque_right"`` [N m] and ``"nose_force"`` [N], each a tuple
         ``(A, B, C)`` of arrays with units [N m / (m/s^2)], [N m / (m/s)^2], [N m] (resp. N).
     """
-    k = path.forward_curvature_1pm()
-    dk = path.forward_dcurvature_1pm2()
     m, jz = vehicle.mass_kg, vehicle.yaw_inertia_kgm2
     rr, ar = vehicle.wheel_radius_m, vehicle.half_track_m
     bf, br = vehicle.nose_gear_ahead_cg_m, vehicle.main_gear_behind_cg_m
+    ds = np.diff(path.s_m)
+    if discretisation == "node":
+        k = path.forward_curvature_1pm()
+        dk = path.forward_dcurvature_1pm2()
+        shift = np.zeros_like(k)  # b at the node: x
+    elif discretisation == "segment":
+        seg_k = np.diff(path.heading_rad) / ds
+        seg_dk = np.diff(path.forward_curvature_1pm()) / ds
+        k = np.append(seg_k, seg_k[-1])
+        dk = np.append(seg_dk, seg_dk[-1])
+        shift = np.append(ds, ds[-1])  # segment mean b_bar = x + ds u
+    else:
+        raise ValueError(f"unknown discretisation {discretisation!r}")
     fym = main_gear_force_n(k, vehicle)
     zero = np.zeros_like(k)
-    # sum and difference of the torques
+    # b-dependent terms act on b_bar = x + shift u
+    lat = m * k
+    yaw_b = jz * dk - bf * m * k
     sum_abc = (np.full_like(k, rr * m), zero, np.full_like(k, rr * vehicle.rolling_force_n))
     # T_r - T_l = R/a_r [J_z k' b + J_z k a - b_f (m k b - F_ym) + b_r F_ym]
     diff_abc = (
-        rr / ar * jz * k,
-        rr / ar * (jz * dk - bf * m * k),
+        rr / ar * (jz * k + yaw_b * shift),
+        rr / ar * yaw_b,
         rr / ar * (bf + br) * fym,
     )
-    left = tuple(0.5 * (s - d) for s, d in zip(sum_abc, diff_abc, strict=True))
-    right = tuple(0.5 * (s + d) for s, d in zip(sum_abc, diff_abc, strict=True))
-    nose = (zero, m * k, -fym)
-    return {"torque_left": left, "torque_right": right, "nose_force": nose}
+    left = tuple(0.5 * (s_ - d) for s_, d in zip(sum_abc, diff_abc, strict=True))
+    right = tuple(0.5 * (s_ + d) for s_, d in zip(sum_abc, diff_abc, strict=True))
+    nose = (lat * shift, lat, -fym)
+    return {"torque_left": left, "torque_right": right, "nose_force": nose, "step_m": (shift,)}
 
 
 def toppra_time_optimal(
@@ -126,6 +154,7 @@ def toppra_time_optimal(
     power_k_p_nmspm2: float,
     start_speed_mps: float | None = None,
     end_speed_mps: float | None = None,
+    discretisation: str = "segment",
 ) -> ToppResult:
     """Time-optimal speed profile with TOPP-RA under torque, power and nose-force limits.
 
@@ -141,6 +170,9 @@ def toppra_time_optimal(
     start_speed_mps, end_speed_mps : float, optional
         Boundary speeds [m/s]; default: the path's speed limit at the first / last node (the
         quasi-zero 0.1 m/s of section 5.4.2).
+    discretisation : {"segment", "node"}
+        See :func:`actuator_coefficients`. With ``"segment"`` the power limit also holds at the
+        segment's far end, ``b_{k+1} = x + 2 ds u`` (as in :mod:`.problem`).
 
     Returns
     -------
@@ -156,8 +188,8 @@ def toppra_time_optimal(
     Notes
     -----
     The constraint vector of the canonical form ``v = a_k u + b_k x + c_k, F v <= g`` is
-    ``v = (T_l/T_max, T_r/T_max, F_yf/F_yf,max, x)``; the last component lets the power limit
-    ``|T_i| <= T_max - k_P (x - b_P)`` be written with a constant ``F``. Speed limits are bounds
+    ``v = (T_l/T_max, T_r/T_max, F_yf/F_yf,max, b_k, b_{k+1})``; the last two let the power
+    limit ``|T_i| <= T_max - k_P (b - b_P)`` be written with a constant ``F``. Speed limits are bounds
     on ``x``. The seidel solver wrapper (exact 2-variable LPs) is used.
     """
     import toppra
@@ -165,33 +197,39 @@ def toppra_time_optimal(
     from toppra.constraint import LinearConstraint
 
     t0 = time.perf_counter()
-    coef = actuator_coefficients(path, vehicle)
+    coef = actuator_coefficients(path, vehicle, discretisation=discretisation)
+    step = coef["step_m"][0]
     tmax = vehicle.motor_torque_max_nm
     fmax = vehicle.nose_force_max_n
     n = path.n_nodes
-    a = np.zeros((n, 4))
-    b = np.zeros((n, 4))
-    c = np.zeros((n, 4))
+    # v = (T_l/T_max, T_r/T_max, F_yf/F_yf,max, b at the near end, b at the far end)
+    a = np.zeros((n, 5))
+    b = np.zeros((n, 5))
+    c = np.zeros((n, 5))
     for j, (key, scale) in enumerate(
         (("torque_left", tmax), ("torque_right", tmax), ("nose_force", fmax))
     ):
         a[:, j], b[:, j], c[:, j] = (arr / scale for arr in coef[key])
     b[:, 3] = 1.0
+    b[:, 4] = 1.0
+    a[:, 4] = 2.0 * step if discretisation == "segment" else 0.0
     kp = power_k_p_nmspm2 / tmax
     cap = 1.0 + kp * power_b_p_m2ps2
     rows = []
     rhs = []
-    for j in range(2):  # torque and power limit of each motor, both signs
+    for j in range(2):  # torque and power limit of each motor, both signs, both ends
         for sign in (1.0, -1.0):
-            e = np.zeros(4)
+            e = np.zeros(5)
             e[j] = sign
             rows.append(e.copy())
             rhs.append(1.0)
-            e[3] = kp
-            rows.append(e)
-            rhs.append(cap)
+            for end in (3, 4):
+                e2 = e.copy()
+                e2[end] = kp
+                rows.append(e2)
+                rhs.append(cap)
     for sign in (1.0, -1.0):
-        e = np.zeros(4)
+        e = np.zeros(5)
         e[2] = sign
         rows.append(e)
         rhs.append(1.0)
