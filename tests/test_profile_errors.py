@@ -132,3 +132,12 @@ def test_table_5_1_route_has_no_problem():
     # the shipped route is valid (guards the data file)
     path = path_from_route_table(FLEETS_DIR / "routes" / "thesis_table_5_1.csv")
     assert path.n_nodes > 700
+
+
+def test_infeasible_thesis_balance_is_named(vehicle):
+    path = path_from_route_table(FLEETS_DIR / "routes" / "thesis_table_5_1.csv")
+    weak_nose = vehicle.replace(nose_force_limit_n=500.0)
+    # the speed window passes the pre-check; the yaw balance cannot: the solver proves
+    # infeasibility and the relaxation names the fixed main-gear forces
+    with pytest.raises(InfeasibleError, match="main-gear lateral forces fixed by the path"):
+        optimise(path, weak_nose, formulation="thesis")

@@ -260,17 +260,37 @@ class CvxpyModel:
         return sol, SolveStats(self.build_s, compile_s, solver_s, wall, iters)
 
 
+def _feasible(data: ProblemData) -> bool:
+    """Whether a relaxed variant of the problem solves (for the diagnosis of infeasibility)."""
+    try:
+        CvxpyModel(data).solve()
+    except (InfeasibleError, SolverError):
+        return False
+    return True
+
+
 def _infeasibility_hint(data: ProblemData) -> str:
-    hints = []
-    if data.heat_limit is not None:
-        hints.append(
-            f"the heat limit E_h,max = {data.heat_limit:g} may be too tight for this route"
+    """Name the constraint group that makes ``data`` infeasible, by relaxing one at a time."""
+    import dataclasses
+
+    if data.min_time_nodes.size:
+        return "the linearised minimum-time rows cannot be met"
+    if data.heat_limit is not None and _feasible(dataclasses.replace(data, heat_limit=None)):
+        return (
+            f"the heat limit E_h,max = {data.heat_limit:g} cannot be met on this route (without it "
+            "a profile exists): every profile heats the motors more"
         )
     if data.formulation == "thesis":
-        hints.append(
-            "with beta = 0 the fixed main-gear forces need the nose gear and differential torque "
-            "to balance every curve; try the 'sideslip' formulation"
+        relaxed = dataclasses.replace(
+            data,
+            main_force_lower=np.full(data.n_segments, -2.0 * data.vehicle.main_force_max_n),
+            main_force_upper=np.full(data.n_segments, 2.0 * data.vehicle.main_force_max_n),
+            heat_limit=None,
         )
-    if data.min_time_nodes.size:
-        hints.append("the linearised minimum-time rows may be unreachable")
-    return "; ".join(hints) or "the torque, power and speed limits cannot all be met"
+        if _feasible(relaxed):
+            return (
+                "with beta = 0 the main-gear lateral forces fixed by the path cannot be balanced by "
+                "the nose gear and differential torque within their limits; the 'sideslip' "
+                "formulation solves this route"
+            )
+    return "the torque, power, nose-force and speed limits cannot all be met"
