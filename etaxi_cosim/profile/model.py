@@ -25,6 +25,7 @@ Minimum-time constraints are written in ``b`` itself (never in the relaxed ``t``
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 
 import cvxpy as cp
@@ -226,7 +227,10 @@ class CvxpyModel:
         """
         t0 = time.perf_counter()
         try:
-            self.problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
+            with warnings.catch_warnings():
+                # an inaccurate status is raised below as SolverError, not printed as a warning
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                self.problem.solve(solver=cp.CLARABEL, **CLARABEL_OPTIONS)
         except cp.error.SolverError as exc:
             raise SolverError(f"Clarabel failed: {exc}") from exc
         wall = time.perf_counter() - t0
