@@ -718,14 +718,10 @@ def path_from_polyline(
     # legs split at changes of direction; the cusp vertex belongs to both legs
     change = np.flatnonzero(rev[1:] != rev[:-1])
     bounds = [0, *(change + 1).tolist(), x.size - 1]
-    # a vertex where the flag changes: legs are [b_i .. b_{i+1}] with the cusp at the start of the
-    # next leg; the segment leading to the cusp belongs to the previous leg's direction
-    legs = []
-    for i in range(len(bounds) - 1):
-        a, b = bounds[i], bounds[i + 1]
-        if i > 0:
-            a = a - 1 if a > 0 else a
-        legs.append((a, b))
+    # a vertex's flag is the direction of the segment leaving it, so the cusp is the first vertex
+    # with the new flag: legs are [b_i .. b_{i+1}] and share exactly that vertex (each segment
+    # belongs to one leg only)
+    legs = [(bounds[i], bounds[i + 1]) for i in range(len(bounds) - 1)]
     s_parts, x_parts, y_parts, psi_parts, k_parts, dk_parts, v_parts, r_parts = (
         [] for _ in range(8)
     )

@@ -156,6 +156,10 @@ def test_polyline_pushback_flags_and_cusp_stop():
     assert path.reverse[0] and not path.reverse[-1]
     k = int(np.flatnonzero(~path.reverse)[0])
     assert path.stop_flags[k] and path.speed_limit_mps[k] == STOP_SPEED_MPS
+    # each polyline segment is driven once: 40 m backwards, then 100 m forwards (the smoothing
+    # cuts the corner only where a leg bends; both legs here are straight)
+    assert path.length_m == pytest.approx(140.0, abs=1.0)
+    assert path.s_m[k] == pytest.approx(40.0, abs=1.0)
 
 
 def test_to_frame_columns():
