@@ -17,7 +17,10 @@
 5. **Holding points** at ``hold_distance_m`` (ICAO: 90 m from the centreline of a code-4
    precision runway, thesis section 2.2.2) before the runway on every taxiway segment that
    enters or crosses a runway. The segment is split there, so a holding point is the end
-   of a segment (a SUMO stop at the lane end). Kind ``crossing`` where taxiways leave the
+   of a segment (a SUMO stop at the lane end). Where the taxiway branches closer to the
+   runway than that, every branch gets its own holding point at the distance; where there
+   is no room (a link between two runways, a stand beside the runway), the hold is half-way
+   along the segment and ``distance_m`` says how far it is. Kind ``crossing`` where taxiways leave the
    runway on the other side within ``crossing_window_m``, else ``entry``.
 6. **Stands** with their pushback leg (segments from the stand to the pushback end, driven
    backwards, thesis section 2.1.3) and their taxi-in leg.
@@ -51,6 +54,9 @@ from .thresholds import RunwayEnds, Threshold
 HOLD_DISTANCE_M = 90.0
 #: An on-runway node farther than this from every runway centreline is not on a runway [m].
 RUNWAY_SNAP_MAX_M = 120.0
+#: Unflagged nodes closer than this to a centreline lie on the runway pavement [m]
+#: (half a 45 m runway plus a margin; taxiway centrelines keep >= 90 m, ICAO).
+RUNWAY_PAVEMENT_HALF_M = 25.0
 #: Runway nodes closer than this along the centreline are merged [m].
 RUNWAY_MERGE_M = 3.0
 
@@ -333,7 +339,7 @@ def _integrate_runways(w: _Work, rws: list[_RunwayWork], on_runway: set[str]) ->
                 Repair(
                     "snap",
                     f"node {nid} -> runway end {end_id} ({moved:.1f} m)",
-                    f"on-runway node at the end of runway {rw.ends.name} (threshold file)",
+                    f"on-runway node at the end of runway {rw.ends.name}",
                 )
             )
             continue
@@ -500,6 +506,20 @@ def build_airport(
     net = _apply_stand_repairs(net, repairs, repairs_origin, w)
     rws = _runway_defs(net, thresholds, proj)
     on_runway = {nid for nid, n in net.nodes.items() if n.on_runway and nid not in stand_nodes}
+    # nodes on the runway pavement that the source does not flag (paths along the runway)
+    for nid in sorted(set(w.xy) - on_runway - stand_nodes, key=_natural):
+        for rw in rws:
+            t, off, length = project_on_line(w.xy[nid], rw.a, rw.b)
+            if abs(off) <= RUNWAY_PAVEMENT_HALF_M and -60.0 <= t <= length + 60.0:
+                on_runway.add(nid)
+                w.repairs.append(
+                    Repair(
+                        "on_runway",
+                        f"node {nid} ({abs(off):.1f} m from the {rw.ends.name} centreline)",
+                        "node on the runway pavement not flagged on-runway by the source",
+                    )
+                )
+                break
     _integrate_runways(w, rws, on_runway)
     pushback_ends = {s.pushback_end for s in net.stands if s.pushback_end in w.xy}
 
@@ -646,91 +666,136 @@ def _place_holds(
             sides[rw.name].append((t_n, math.copysign(1.0, off)))
     holds: dict[str, HoldingPoint] = {}
     counter = 0
-    for sid in sorted(segments, key=_natural):
-        s = segments.get(sid)
-        if s is None or s.kind == "runway" or s.to_node not in node_runway:
-            continue
-        if w.kind.get(s.from_node) == "hold":
-            continue
-        rw = node_runway[s.to_node]
-        shape = list(s.shape)
-        # walk from the runway end back until the centreline distance reaches dist_m
+    min_piece = 5.0
+
+    def split_at(seg: Segment, rw: Runway) -> float | None:
+        """Arc length from ``seg``'s start where the centreline distance reaches dist_m."""
+        shape = seg.shape
         cum = [0.0]
-        for a, b in zip(shape[:-1], shape[1:], strict=True):
+        for a, b in itertools.pairwise(shape):
             cum.append(cum[-1] + math.dist(a, b))
-        total = cum[-1]
-        s_split = None
         for i in range(len(shape) - 1, 0, -1):
-            a, b = shape[i - 1], shape[i]
-            da = abs(_runway_side(rw, a)[1])
-            db = abs(_runway_side(rw, b)[1])
+            da = abs(_runway_side(rw, shape[i - 1])[1])
+            db = abs(_runway_side(rw, shape[i])[1])
             if da >= dist_m > db:
                 f = (dist_m - db) / (da - db) if da != db else 0.0
-                f = min(max(f, 0.0), 1.0)
-                s_split = cum[i] - f * (cum[i] - cum[i - 1])
-                break
-        counter += 1
-        hid = f"hp{counter}"
+                s_split = cum[i] - min(max(f, 0.0), 1.0) * (cum[i] - cum[i - 1])
+                if cum[-1] < 2 * min_piece:
+                    return None
+                # keep both pieces at least min_piece long (moves the hold by < 5 m)
+                return min(max(s_split, min_piece), cum[-1] - min_piece)
+        return None
+
+    def plan(seg: Segment, rw: Runway, depth: int, seen: set[str]) -> list[tuple[str, float]]:
+        """(segment id, split arc length) for every branch that leads into ``seg``."""
+        seen.add(seg.id)
+        at = split_at(seg, rw)
+        if at is not None:
+            return [(seg.id, at)]
+        start = seg.from_node
+        ups = [
+            x
+            for x in segments.values()
+            if x.to_node == start and x.id != seg.twin and x.kind != "runway" and x.id not in seen
+        ]
+        stop = w.kind.get(start) in ("runway", "threshold", "stand", "hold") or depth >= 4
+        if ups and not stop:
+            out: list[tuple[str, float]] = []
+            for up in sorted(ups, key=lambda x: _natural(x.id)):
+                out += plan(up, rw, depth + 1, seen)
+            if out:
+                return out
+        # no room before the runway (a segment between two runways, a stand beside the
+        # runway): hold half-way along the segment, its distance reported
+        if seg.length_m >= 2 * min_piece:
+            return [(seg.id, seg.length_m / 2.0)]
+        return []
+
+    def entering() -> list[str]:
+        return sorted(
+            (
+                x.id
+                for x in segments.values()
+                if x.kind != "runway" and x.to_node in node_runway and x.id not in processed
+            ),
+            key=_natural,
+        )
+
+    processed: set[str] = set()
+    while True:
+        todo = entering()
+        if not todo:
+            break
+        sid = todo[0]
+        processed.add(sid)
+        s = segments[sid]
+        rw = node_runway[s.to_node]
         t_n, _ = _runway_side(rw, w.xy[s.to_node])
-        far_t, far_off = _runway_side(rw, shape[0])
+        _, far_off = _runway_side(rw, s.shape[0])
         side = math.copysign(1.0, far_off)
         crossing = any(
             sd != side and abs(tn - t_n) <= window_m for tn, sd in sides.get(rw.name, [])
         )
-        min_piece = 5.0
-        if s_split is None or s_split < min_piece or s_split > total - min_piece:
-            # segment too short: hold at its start node (reported by the distance)
-            if w.kind.get(s.from_node) in ("runway", "threshold", "stand"):
-                s_split = total / 2.0
-            else:
-                s_split = None
-        if s_split is None:
-            hold_node = s.from_node
-            hold_seg = _upstream_hold_segment(segments, s)
-            if hold_seg is None:
-                w.notes.append(f"no holding point possible before {rw.name} on segment {sid}")
-                continue
-        else:
-            head, tail = split_polyline(shape, s_split)
-            hold_node = hid
+        splits = plan(s, rw, 0, set())
+        if not splits:
+            w.notes.append(f"no holding point possible before {rw.name} on segment {sid}")
+        for seg_id, at in splits:
+            seg = segments[seg_id]
+            counter += 1
+            hid = f"hp{counter}"
+            head, tail = split_polyline(list(seg.shape), at)
             w.xy[hid] = head[-1]
             w.kind[hid] = "hold"
-            hold_seg = sid
-            _split(segments, s, head, tail, hid)
-        p = w.xy[hold_node]
-        holds[hid] = HoldingPoint(
-            id=hid,
-            runway=rw.name,
-            taxiway=s.taxiway,
-            kind="crossing" if crossing else "entry",
-            node=hold_node,
-            segment=hold_seg,
-            runway_node=s.to_node,
-            x_m=p[0],
-            y_m=p[1],
-            distance_m=abs(_runway_side(rw, p)[1]),
-        )
+            old_twin = seg.twin
+            tail_id, twin_tail_id = _split(segments, seg, head, tail, hid)
+            if seg_id == sid:
+                processed.add(tail_id)  # the piece from the hold into the runway
+            # holds at the old ends of the split segments now end the tail pieces
+            for hk, hv in list(holds.items()):
+                if hv.segment == seg_id:
+                    holds[hk] = replace(hv, segment=tail_id)
+                elif old_twin is not None and hv.segment == old_twin and twin_tail_id:
+                    holds[hk] = replace(hv, segment=twin_tail_id)
+            p = w.xy[hid]
+            holds[hid] = HoldingPoint(
+                id=hid,
+                runway=rw.name,
+                taxiway=s.taxiway,
+                kind="crossing" if crossing else "entry",
+                node=hid,
+                segment=seg_id,
+                runway_node=s.to_node,
+                x_m=p[0],
+                y_m=p[1],
+                distance_m=abs(_runway_side(rw, p)[1]),
+            )
     return holds
 
 
-def _upstream_hold_segment(segments: dict[str, Segment], s: Segment) -> str | None:
-    """A segment ending at ``s``'s start (the hold then lies at that junction)."""
-    cands = sorted(
-        (x for x in segments.values() if x.to_node == s.from_node and x.id != s.twin),
-        key=lambda x: _natural(x.id),
-    )
-    return cands[0].id if cands else None
+def _split(
+    segments: dict[str, Segment], s: Segment, head: list, tail: list, hid: str
+) -> tuple[str, str | None]:
+    """Split ``s`` (and its twin) at node ``hid``: s -> s (to hid) + tail (hid onwards).
 
+    The twin keeps its id for the piece ending at ``hid``. Returns the ids of the tail
+    piece and of the twin's tail piece (None without a twin).
+    """
 
-def _split(segments: dict[str, Segment], s: Segment, head: list, tail: list, hid: str) -> None:
-    """Split ``s`` (and its twin) at node ``hid``: s -> s (to hid) + s' (hid to runway)."""
-    tail_id = f"{s.id}h"
+    def fresh(base: str) -> str:
+        k, cand = 1, f"{base}h"
+        while cand in segments:
+            k += 1
+            cand = f"{base}h{k}"
+        return cand
+
+    tail_id = fresh(s.id)
+    twin_tail_id = None
     seg_head = replace(s, to_node=hid, shape=tuple(head))
     seg_tail = replace(s, id=tail_id, from_node=hid, shape=tuple(tail))
     if s.twin and s.twin in segments:
         t = segments[s.twin]
         twin_head_id = t.id  # runway -> hold keeps the twin's id
-        twin_tail_id = f"{t.id}h"
+        twin_tail_id = fresh(t.id)
         t_head = replace(t, to_node=hid, shape=tuple(reversed(tail)), twin=tail_id)
         t_tail = replace(t, id=twin_tail_id, from_node=hid, shape=tuple(reversed(head)), twin=s.id)
         seg_head = replace(seg_head, twin=twin_tail_id)
@@ -739,6 +804,7 @@ def _split(segments: dict[str, Segment], s: Segment, head: list, tail: list, hid
         segments[twin_tail_id] = t_tail
     segments[s.id] = seg_head
     segments[tail_id] = seg_tail
+    return tail_id, twin_tail_id
 
 
 def _stands(
@@ -757,9 +823,10 @@ def _stands(
     g = nx.DiGraph()
     for s in segments.values():
         weight = s.length_m if s.kind == "stand" else s.length_m + 1e4
-        if not g.has_edge(s.from_node, s.to_node) or g.edges[s.from_node, s.to_node][
-            "weight"
-        ] > weight:
+        if (
+            not g.has_edge(s.from_node, s.to_node)
+            or g.edges[s.from_node, s.to_node]["weight"] > weight
+        ):
             g.add_edge(s.from_node, s.to_node, id=s.id, weight=weight)
     into: dict[str, list[Segment]] = defaultdict(list)
     out_of: dict[str, list[Segment]] = defaultdict(list)
@@ -780,9 +847,7 @@ def _stands(
             w.notes.append(f"stand {st.name} is not connected to the network")
             continue
         leaving = sorted(out_of[st.node], key=lambda x: (x.kind != "stand", _natural(x.id)))
-        entering = sorted(
-            into[st.node], key=lambda x: (-fed(x), x.kind != "stand", _natural(x.id))
-        )
+        entering = sorted(into[st.node], key=lambda x: (-fed(x), x.kind != "stand", _natural(x.id)))
         if not leaving or not entering:
             w.notes.append(f"stand {st.name} cannot be both left and reached")
             continue

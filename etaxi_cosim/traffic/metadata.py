@@ -239,13 +239,14 @@ class AirportMeta:
 # ---------------------------------------------------------------------------------------
 
 
-def _to_jsonable(obj: Any) -> Any:
+def _to_jsonable(obj: Any, key: str = "") -> Any:
+    """Plain JSON types; metres rounded to mm, geographic degrees to 1e-9 (0.1 mm)."""
     if isinstance(obj, dict):
-        return {k: _to_jsonable(v) for k, v in obj.items()}
+        return {k: _to_jsonable(v, k) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
-        return [_to_jsonable(v) for v in obj]
+        return [_to_jsonable(v, key) for v in obj]
     if isinstance(obj, float):
-        return round(obj, 3)
+        return round(obj, 9 if key.startswith(("lat", "lon")) else 3)
     return obj
 
 
@@ -492,9 +493,7 @@ def metadata_from_graph(
         if len(nb) != 1 or node.kind in ("stand", "threshold"):
             continue
         stub = nid in g.pushback_holds or nid in pb_ends or "stand" in kinds_at[nid]
-        dead_ends.append(
-            DeadEndMeta(nid, "pushback_stub" if stub else "stub", node.x_m, node.y_m)
-        )
+        dead_ends.append(DeadEndMeta(nid, "pushback_stub" if stub else "stub", node.x_m, node.y_m))
     return AirportMeta(
         icao=g.icao,
         net_file=net_path.name,

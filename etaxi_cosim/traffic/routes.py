@@ -2,7 +2,8 @@
 
 The routing graph is the SUMO network itself (read by :mod:`.sumonet`): one graph node per
 SUMO edge, one arc per SUMO connection, weighted by the length of the internal (junction)
-lanes plus the next edge's lane. Route lengths therefore include the junction curves that
+lanes plus the next edge's lane (plus ``RUNWAY_PENALTY_M`` for runway edges, so that taxi
+routes do not use runways as taxiways where a taxiway exists). Route lengths therefore include the junction curves that
 netconvert builds -- plain edge lengths alone would understate them.
 
 Endpoints (``FROM``/``TO``):
@@ -37,6 +38,11 @@ from .metadata import AirportMeta
 from .sumonet import SumoNet, read_sumo_net
 
 Point = tuple[float, float]
+
+#: Routing cost added per runway edge entered [m]: taxi routes keep off runways unless
+#: there is no other way (crossings over a runway node cost nothing extra). Lengths are
+#: reported without it.
+RUNWAY_PENALTY_M = 2000.0
 
 
 @dataclass(frozen=True)
@@ -86,13 +92,15 @@ class RouteNetwork:
         g = nx.DiGraph()
         for e in self.net.edges.values():
             g.add_node(e.id)
+        runway_edges = {k for k, v in meta.edges.items() if v.kind == "runway"}
         for c in self.net.connections:
-            w = c.via_length_m + self.net.edges[c.to_edge].length_m
+            length = c.via_length_m + self.net.edges[c.to_edge].length_m
+            cost = length + (RUNWAY_PENALTY_M if c.to_edge in runway_edges else 0.0)
             if (
                 not g.has_edge(c.from_edge, c.to_edge)
-                or g.edges[c.from_edge, c.to_edge]["weight"] > w
+                or g.edges[c.from_edge, c.to_edge]["length"] > length
             ):
-                g.add_edge(c.from_edge, c.to_edge, weight=w, via=c.via)
+                g.add_edge(c.from_edge, c.to_edge, weight=cost, length=length, via=c.via)
         self.graph = g
         self.hold_by_edge = {h.edge: h.id for h in meta.holding_points.values()}
         self.taxiway_names = {e.taxiway for e in meta.edges.values() if e.taxiway}
@@ -141,7 +149,7 @@ class RouteNetwork:
             length = (first.length_m - start) + end
             for a, b in itertools.pairwise(edges):
                 data = self.graph.edges[a, b]
-                length += data["weight"] - net.edges[b].length_m
+                length += data["length"] - net.edges[b].length_m
             for e in edges[1:-1]:
                 length += net.edges[e].length_m
         poly: list[Point] = []

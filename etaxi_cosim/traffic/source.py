@@ -24,17 +24,16 @@ class SourceNode:
 
 @dataclass(frozen=True)
 class SourceArc:
-    """A directed segment ``begin -> end``; two-way taxiways are two opposite arcs.
+    """A directed straight segment ``begin -> end``; two-way taxiways are two opposite arcs.
 
-    ``via`` holds intermediate (lat, lon) shape points, ``pushback`` marks stand access
-    arcs (used backwards by a pushback and forwards by a taxi-in).
+    ``pushback`` marks stand access arcs (used backwards by a pushback and forwards by a
+    taxi-in). Curved ways are given as chains of arcs through shape nodes.
     """
 
     begin: str
     end: str
     taxiway: str = ""
     pushback: bool = False
-    via: tuple[tuple[float, float], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -196,16 +196,22 @@ def _holds(meta: AirportMeta, rn: RouteNetwork) -> Check:
                 runway_nodes[net.edges[e].from_node] = rw.name
                 runway_nodes[net.edges[e].to_node] = rw.name
     hold_edges = {h.edge for h in meta.holding_points.values()}
-    hold_nodes = {net.edges[e].to_node for e in hold_edges if e in net.edges}
+    preds: dict[str, list[str]] = {}
+    for a, b in rn.graph.edges:
+        preds.setdefault(b, []).append(a)
     bad = []
     for eid, em in meta.edges.items():
         if em.kind == "runway":
             continue
         ne = net.edges[eid]
-        if ne.to_node in runway_nodes and ne.from_node not in hold_nodes:
+        if ne.to_node not in runway_nodes:
+            continue
+        # every way into this runway entry passes a holding point within a few segments
+        unheld = _unheld_paths(eid, preds, hold_edges, meta)
+        if unheld:
             bad.append(
                 f"edge {eid} ({em.taxiway or 'unnamed'}) enters runway "
-                f"{runway_nodes[ne.to_node]} without a holding point"
+                f"{runway_nodes[ne.to_node]} from {unheld[0]} without a holding point"
             )
     kinds: dict[str, int] = {}
     for h in meta.holding_points.values():
@@ -224,6 +230,37 @@ def _holds(meta: AirportMeta, rn: RouteNetwork) -> Check:
         f"{detail} at {meta.hold_distance_m:g} m from the centreline ({runways})",
         bad,
     )
+
+
+def _unheld_paths(
+    edge: str, preds: dict[str, list[str]], hold_edges: set[str], meta: AirportMeta
+) -> list[str]:
+    """Upstream edges from which ``edge`` is reached without passing a holding point.
+
+    Searches backwards (at most 6 edges deep) and stops at hold edges and runway edges
+    (leaving one runway for another is that runway's exit, held on its own).
+    """
+    if edge in hold_edges:
+        return []
+    frontier = [(edge, 0)]
+    seen = {edge}
+    found = []
+    while frontier:
+        e, depth = frontier.pop()
+        ps = [p for p in preds.get(e, []) if meta.edges[p].kind != "runway"]
+        if not ps:
+            if e != edge or not preds.get(e):
+                found.append(e)
+            continue
+        for p in ps:
+            if p in hold_edges or p in seen:
+                continue
+            if depth >= 6:
+                found.append(p)
+                continue
+            seen.add(p)
+            frontier.append((p, depth + 1))
+    return found
 
 
 def _dangling(meta: AirportMeta, rn: RouteNetwork) -> tuple[Check, Check]:

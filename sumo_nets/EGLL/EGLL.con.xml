@@ -621,9 +621,6 @@
     <delete from="-A12.1h" to="A12.1" fromLane="0" toLane="0" />
     <delete from="-A13.1" to="A13.1h" fromLane="0" toLane="0" />
     <delete from="-A13.1h" to="A13.1" fromLane="0" toLane="0" />
-    <delete from="-A13.2" to="A13.2h" fromLane="0" toLane="0" />
-    <delete from="-A13.2h" to="A13.2" fromLane="0" toLane="0" />
-    <delete from="-A13.2h" to="RWY27R.2" fromLane="0" toLane="0" />
     <delete from="-A2.1" to="A2.1h" fromLane="0" toLane="0" />
     <delete from="-A2.1h" to="A2.1" fromLane="0" toLane="0" />
     <delete from="-A3.1" to="A3.1h" fromLane="0" toLane="0" />
@@ -1301,10 +1298,6 @@
     <delete from="A12.1h" to="-A12.1" fromLane="0" toLane="0" />
     <delete from="A13.1" to="-A13.1h" fromLane="0" toLane="0" />
     <delete from="A13.1h" to="-A13.1" fromLane="0" toLane="0" />
-    <delete from="A13.1h" to="RWY27R.1" fromLane="0" toLane="0" />
-    <delete from="A13.2" to="-A13.2h" fromLane="0" toLane="0" />
-    <delete from="A13.2h" to="-A13.2" fromLane="0" toLane="0" />
-    <delete from="A13.2h" to="RWY09L.2" fromLane="0" toLane="0" />
     <delete from="A2.1" to="-A2.1h" fromLane="0" toLane="0" />
     <delete from="A2.1h" to="-A2.1" fromLane="0" toLane="0" />
     <delete from="A3.1" to="-A3.1h" fromLane="0" toLane="0" />
@@ -1527,8 +1520,6 @@
     <delete from="N10.1h" to="-N10.1" fromLane="0" toLane="0" />
     <delete from="N11.1" to="-N11.1h" fromLane="0" toLane="0" />
     <delete from="N11.1h" to="-N11.1" fromLane="0" toLane="0" />
-    <delete from="N11.1h" to="-S11.1" fromLane="0" toLane="0" />
-    <delete from="N11.1h" to="RWY27L.1" fromLane="0" toLane="0" />
     <delete from="N2E.1" to="-N2E.1h" fromLane="0" toLane="0" />
     <delete from="N2E.1h" to="-N2E.1" fromLane="0" toLane="0" />
     <delete from="N2W.1" to="-N2W.1h" fromLane="0" toLane="0" />
@@ -1552,7 +1543,6 @@
     <delete from="R.2" to="-R.2" fromLane="0" toLane="0" />
     <delete from="R.3" to="-R.3" fromLane="0" toLane="0" />
     <delete from="R.4" to="-R.4" fromLane="0" toLane="0" />
-    <delete from="RWY09L.1" to="-A13.1" fromLane="0" toLane="0" />
     <delete from="RWY09L.1" to="RWY27R.1" fromLane="0" toLane="0" />
     <delete from="RWY09L.10" to="RWY27R.10" fromLane="0" toLane="0" />
     <delete from="RWY09L.11" to="RWY27R.11" fromLane="0" toLane="0" />
@@ -1562,7 +1552,6 @@
     <delete from="RWY09L.15" to="RWY27R.15" fromLane="0" toLane="0" />
     <delete from="RWY09L.16" to="RWY27R.16" fromLane="0" toLane="0" />
     <delete from="RWY09L.17" to="RWY27R.17" fromLane="0" toLane="0" />
-    <delete from="RWY09L.2" to="A13.2" fromLane="0" toLane="0" />
     <delete from="RWY09L.2" to="RWY27R.2" fromLane="0" toLane="0" />
     <delete from="RWY09L.3" to="RWY27R.3" fromLane="0" toLane="0" />
     <delete from="RWY09L.4" to="RWY27R.4" fromLane="0" toLane="0" />
@@ -1573,8 +1562,6 @@
     <delete from="RWY09L.8" to="-A9E.1" fromLane="0" toLane="0" />
     <delete from="RWY09L.8" to="RWY27R.8" fromLane="0" toLane="0" />
     <delete from="RWY09L.9" to="RWY27R.9" fromLane="0" toLane="0" />
-    <delete from="RWY09R.1" to="-N11.1" fromLane="0" toLane="0" />
-    <delete from="RWY09R.1" to="-S11.1" fromLane="0" toLane="0" />
     <delete from="RWY09R.1" to="RWY27L.1" fromLane="0" toLane="0" />
     <delete from="RWY09R.10" to="RWY27L.10" fromLane="0" toLane="0" />
     <delete from="RWY09R.11" to="RWY27L.11" fromLane="0" toLane="0" />
@@ -1617,7 +1604,6 @@
     <delete from="RWY27R.15" to="RWY09L.15" fromLane="0" toLane="0" />
     <delete from="RWY27R.16" to="RWY09L.16" fromLane="0" toLane="0" />
     <delete from="RWY27R.17" to="RWY09L.17" fromLane="0" toLane="0" />
-    <delete from="RWY27R.2" to="-A13.2" fromLane="0" toLane="0" />
     <delete from="RWY27R.2" to="RWY09L.2" fromLane="0" toLane="0" />
     <delete from="RWY27R.3" to="RWY09L.3" fromLane="0" toLane="0" />
     <delete from="RWY27R.4" to="RWY09L.4" fromLane="0" toLane="0" />
@@ -1645,9 +1631,7 @@
     <delete from="S.8" to="-S.8" fromLane="0" toLane="0" />
     <delete from="S.9" to="-S.9" fromLane="0" toLane="0" />
     <delete from="S11.1" to="-S11.1h" fromLane="0" toLane="0" />
-    <delete from="S11.1h" to="-N11.1" fromLane="0" toLane="0" />
     <delete from="S11.1h" to="-S11.1" fromLane="0" toLane="0" />
-    <delete from="S11.1h" to="RWY27L.1" fromLane="0" toLane="0" />
     <delete from="S3.1" to="-S3.1h" fromLane="0" toLane="0" />
     <delete from="S3.1h" to="-S3.1" fromLane="0" toLane="0" />
     <delete from="S4W.1" to="-S4W.1h" fromLane="0" toLane="0" />

@@ -704,8 +704,8 @@
     <edge id="-S.1" from="661" to="379" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1820.85,-900.16 -1807.03,-920.02 -1773.65,-948.85 -1742.91,-964.06 -1697.74,-971.70 -1233.80,-969.00 -1064.41,-872.83 -968.03,-872.74" />
     <edge id="S.2" from="379" to="393" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.03,-872.74 -923.44,-872.32 -859.82,-890.50 -846.98,-892.49 -810.55,-892.34" />
     <edge id="-S.2" from="393" to="379" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-810.55,-892.34 -846.98,-892.49 -859.82,-890.50 -923.44,-872.32 -968.03,-872.74" />
-    <edge id="S7.1" from="379" to="hp33" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.03,-872.74 -968.42,-834.49 -968.74,-802.34" />
-    <edge id="-S7.1" from="678" to="hp33" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-969.61,-712.34 -968.74,-802.34" />
+    <edge id="S7.1" from="379" to="hp32" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.03,-872.74 -968.42,-834.49 -968.74,-802.34" />
+    <edge id="-S7.1" from="678" to="hp32" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-969.61,-712.34 -968.74,-802.34" />
     <edge id="S.3" from="382" to="383" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="324.45,-885.66 166.41,-886.77" />
     <edge id="-S.3" from="383" to="382" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="166.41,-886.77 324.45,-885.66" />
     <edge id="S.4" from="382" to="394" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="324.45,-885.66 346.08,-887.82" />
@@ -730,8 +730,8 @@
     <edge id="-S.13" from="392" to="391" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-466.61,-890.38 -420.42,-889.50" />
     <edge id="S.14" from="392" to="393" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-466.61,-890.38 -810.55,-892.34" />
     <edge id="-S.14" from="393" to="392" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-810.55,-892.34 -466.61,-890.38" />
-    <edge id="S6.1" from="392" to="hp32" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-466.61,-890.38 -469.76,-857.74 -461.60,-820.84 -417.24,-799.36" />
-    <edge id="-S6.1" from="680" to="hp32" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-191.97,-708.14 -320.82,-752.68 -417.24,-799.36" />
+    <edge id="S6.1" from="392" to="hp31" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-466.61,-890.38 -469.76,-857.74 -461.60,-820.84 -417.24,-799.36" />
+    <edge id="-S6.1" from="680" to="hp31" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-191.97,-708.14 -320.82,-752.68 -417.24,-799.36" />
     <edge id="S.15" from="394" to="399" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="346.08,-887.82 370.27,-889.50 672.18,-887.95" />
     <edge id="-S.15" from="399" to="394" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="672.18,-887.95 370.27,-889.50 346.08,-887.82" />
     <edge id="W.9" from="394" to="643" name="W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="346.08,-887.82 320.23,-850.10" />
@@ -740,8 +740,8 @@
     <edge id="-S.16" from="397" to="396" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1325.26,-884.72 1377.20,-884.57" />
     <edge id="S.17" from="397" to="398" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1325.26,-884.72 1008.25,-886.36" />
     <edge id="-S.17" from="398" to="397" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1008.25,-886.36 1325.26,-884.72" />
-    <edge id="S3.1" from="397" to="hp29" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1325.26,-884.72 1332.48,-876.86 1344.11,-856.81 1365.21,-819.62 1382.38,-789.65" />
-    <edge id="-S3.1" from="685" to="hp29" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1416.07,-699.46 1398.66,-761.20 1382.38,-789.65" />
+    <edge id="S3.1" from="397" to="hp28" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1325.26,-884.72 1332.48,-876.86 1344.11,-856.81 1365.21,-819.62 1382.38,-789.65" />
+    <edge id="-S3.1" from="685" to="hp28" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1416.07,-699.46 1398.66,-761.20 1382.38,-789.65" />
     <edge id="S.18" from="398" to="399" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1008.25,-886.36 672.18,-887.95" />
     <edge id="-S.18" from="399" to="398" name="S" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="672.18,-887.95 1008.25,-886.36" />
     <edge id="LINK43.3" from="399" to="641" name="LINK43" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="672.18,-887.95 703.20,-853.21" />
@@ -1082,8 +1082,8 @@
     <edge id="-A.1" from="560" to="559" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.84,-423.87 -1647.31,-524.19" />
     <edge id="A.2" from="559" to="592" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.31,-524.19 -1470.45,-523.21" />
     <edge id="-A.2" from="592" to="559" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1470.45,-523.21 -1647.31,-524.19" />
-    <edge id="N10.1" from="559" to="hp27" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.31,-524.19 -1647.09,-570.46 -1646.83,-600.53 -1646.92,-625.99" />
-    <edge id="-N10.1" from="676" to="hp27" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.26,-716.00 -1646.92,-625.99" />
+    <edge id="N10.1" from="559" to="hp26" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.31,-524.19 -1647.09,-570.46 -1646.83,-600.53 -1646.92,-625.99" />
+    <edge id="-N10.1" from="676" to="hp26" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.26,-716.00 -1646.92,-625.99" />
     <edge id="A.3" from="560" to="561" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1647.84,-423.87 -1648.62,-272.74" />
     <edge id="-A.3" from="561" to="560" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1648.62,-272.74 -1647.84,-423.87" />
     <edge id="A.4" from="561" to="562" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1648.62,-272.74 -1650.57,-139.81" />
@@ -1114,8 +1114,8 @@
     <edge id="-A.15" from="574" to="573" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.41,-506.78 1731.52,-505.85" />
     <edge id="A.16" from="573" to="594" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1731.52,-505.85 1731.44,-390.43" />
     <edge id="-A.16" from="594" to="573" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1731.44,-390.43 1731.52,-505.85" />
-    <edge id="N2E.1" from="573" to="hp18" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1731.52,-505.85 1731.81,-555.68 1732.14,-583.27 1732.23,-607.76" />
-    <edge id="-N2E.1" from="687" to="hp18" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.57,-697.76 1732.23,-607.76" />
+    <edge id="N2E.1" from="573" to="hp17" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1731.52,-505.85 1731.81,-555.68 1732.14,-583.27 1732.23,-607.76" />
+    <edge id="-N2E.1" from="687" to="hp17" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.57,-697.76 1732.23,-607.76" />
     <edge id="LINK29.2" from="574" to="633" name="LINK29" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.41,-506.78 1576.49,-555.91 1576.50,-581.81" />
     <edge id="-LINK29.2" from="633" to="574" name="LINK29" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.50,-581.81 1576.49,-555.91 1576.41,-506.78" />
     <edge id="A.17" from="574" to="576" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.41,-506.78 1420.01,-507.72" />
@@ -1128,8 +1128,8 @@
     <edge id="-A.19" from="579" to="578" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="985.41,-510.22 1072.39,-509.90" />
     <edge id="A.20" from="579" to="580" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="985.41,-510.22 874.17,-510.56" />
     <edge id="-A.20" from="580" to="579" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="874.17,-510.56 985.41,-510.22" />
-    <edge id="N4E.1" from="579" to="hp21" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="985.41,-510.22 971.92,-552.69 918.45,-612.15" />
-    <edge id="-N4E.1" from="684" to="hp21" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="837.13,-702.59 918.45,-612.15" />
+    <edge id="N4E.1" from="579" to="hp20" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="985.41,-510.22 971.92,-552.69 918.45,-612.15" />
+    <edge id="-N4E.1" from="684" to="hp20" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="837.13,-702.59 918.45,-612.15" />
     <edge id="A.21" from="580" to="581" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="874.17,-510.56 712.82,-511.72" />
     <edge id="-A.21" from="581" to="580" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="712.82,-511.72 874.17,-510.56" />
     <edge id="A.22" from="581" to="582" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="712.82,-511.72 492.40,-512.60" />
@@ -1140,8 +1140,8 @@
     <edge id="-A.24" from="584" to="583" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="314.04,-513.97 365.99,-513.74" />
     <edge id="A.25" from="584" to="585" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="314.04,-513.97 223.74,-514.33" />
     <edge id="-A.25" from="585" to="584" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="223.74,-514.33 314.04,-513.97" />
-    <edge id="N5E.1" from="584" to="hp22" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="314.04,-513.97 313.15,-559.38 273.75,-610.86 274.04,-615.63" />
-    <edge id="-N5E.1" from="683" to="hp22" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="279.53,-705.60 274.04,-615.63" />
+    <edge id="N5E.1" from="584" to="hp21" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="314.04,-513.97 313.15,-559.38 273.75,-610.86 274.04,-615.63" />
+    <edge id="-N5E.1" from="683" to="hp21" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="279.53,-705.60 274.04,-615.63" />
     <edge id="A.26" from="585" to="586" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="223.74,-514.33 100.68,-514.99" />
     <edge id="-A.26" from="586" to="585" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="100.68,-514.99 223.74,-514.33" />
     <edge id="A.27" from="586" to="587" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="100.68,-514.99 -223.96,-516.65" />
@@ -1176,8 +1176,8 @@
     <edge id="-A.37" from="603" to="602" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1737.75,27.07 1742.64,40.49" />
     <edge id="A.38" from="602" to="606" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1742.64,40.49 1741.93,174.50" />
     <edge id="-A.38" from="606" to="602" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1741.93,174.50 1742.64,40.49" />
-    <edge id="A3.1" from="604" to="hp4" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1740.00,524.66 1749.32,526.49 1783.71,553.06 1799.10,568.78 1839.09,598.80 1858.20,621.93 1858.07,628.16" />
-    <edge id="-A3.1" from="747" to="hp4" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1838.34,718.04 1856.93,684.77 1858.07,628.16" />
+    <edge id="A3.1" from="604" to="hp3" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1740.00,524.66 1749.32,526.49 1783.71,553.06 1799.10,568.78 1839.09,598.80 1858.20,621.93 1858.07,628.16" />
+    <edge id="-A3.1" from="747" to="hp3" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1838.34,718.04 1856.93,684.77 1858.07,628.16" />
     <edge id="A.39" from="604" to="605" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1740.00,524.66 1740.85,368.76" />
     <edge id="-A.39" from="605" to="604" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1740.85,368.76 1740.00,524.66" />
     <edge id="A.40" from="604" to="609" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1740.00,524.66 1626.27,523.82" />
@@ -1190,42 +1190,42 @@
     <edge id="-A.42" from="608" to="607" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1415.34,522.73 1278.95,521.71" />
     <edge id="A.43" from="607" to="620" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1278.95,521.71 1248.64,528.10 1210.80,531.64 1000.44,530.45" />
     <edge id="-A.43" from="620" to="607" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1000.44,530.45 1210.80,531.64 1248.64,528.10 1278.95,521.71" />
-    <edge id="A5.1" from="607" to="hp6" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1278.95,521.71 1291.55,534.02 1297.80,565.96 1295.65,582.41 1282.37,598.42 1227.49,624.49" />
-    <edge id="-A5.1" from="745" to="hp6" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1025.38,713.32 1149.80,661.40 1227.49,624.49" />
+    <edge id="A5.1" from="607" to="hp5" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1278.95,521.71 1291.55,534.02 1297.80,565.96 1295.65,582.41 1282.37,598.42 1227.49,624.49" />
+    <edge id="-A5.1" from="745" to="hp5" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1025.38,713.32 1149.80,661.40 1227.49,624.49" />
     <edge id="A.44" from="608" to="609" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1415.34,522.73 1626.27,523.82" />
     <edge id="-A.44" from="609" to="608" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1626.27,523.82 1415.34,522.73" />
-    <edge id="A4.1" from="609" to="hp5" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1626.27,523.82 1623.66,571.20 1591.08,626.61" />
-    <edge id="-A4.1" from="746" to="hp5" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1536.01,716.29 1588.07,631.73 1591.08,626.61" />
+    <edge id="A4.1" from="609" to="hp4" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1626.27,523.82 1623.66,571.20 1591.08,626.61" />
+    <edge id="-A4.1" from="746" to="hp4" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1536.01,716.29 1588.07,631.73 1591.08,626.61" />
     <edge id="A.45" from="613" to="621" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="11.43,524.33 -495.23,521.42 -540.48,511.63" />
     <edge id="-A.45" from="621" to="613" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-540.48,511.63 -495.23,521.42 11.43,524.33" />
     <edge id="A.46" from="613" to="614" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="11.43,524.33 27.92,524.40" />
     <edge id="-A.46" from="614" to="613" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="27.92,524.40 11.43,524.33" />
     <edge id="A.47" from="614" to="615" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="27.92,524.40 67.69,524.40" />
     <edge id="-A.47" from="615" to="614" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="67.69,524.40 27.92,524.40" />
-    <edge id="A9W.1" from="614" to="hp11" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="27.92,524.40 24.48,564.18 -12.72,617.28" />
-    <edge id="-A9W.1" from="740" to="hp11" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-63.59,706.99 -35.66,650.04 -12.72,617.28" />
+    <edge id="A9W.1" from="614" to="hp10" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="27.92,524.40 24.48,564.18 -12.72,617.28" />
+    <edge id="-A9W.1" from="740" to="hp10" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-63.59,706.99 -35.66,650.04 -12.72,617.28" />
     <edge id="A.48" from="615" to="616" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="67.69,524.40 247.44,525.85" />
     <edge id="-A.48" from="616" to="615" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="247.44,525.85 67.69,524.40" />
-    <edge id="A9E.1" from="615" to="hp10" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="67.69,524.40 69.51,563.90 117.00,618.04" />
-    <edge id="-A9E.1" from="741" to="hp10" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="237.95,708.74 182.95,681.60 143.33,648.05 117.00,618.04" />
+    <edge id="A9E.1" from="615" to="hp9" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="67.69,524.40 69.51,563.90 117.00,618.04" />
+    <edge id="-A9E.1" from="741" to="hp9" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="237.95,708.74 182.95,681.60 143.33,648.05 117.00,618.04" />
     <edge id="A.49" from="616" to="617" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="247.44,525.85 437.92,526.84" />
     <edge id="-A.49" from="617" to="616" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.92,526.84 247.44,525.85" />
     <edge id="A.50" from="617" to="618" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.92,526.84 640.79,528.14" />
     <edge id="-A.50" from="618" to="617" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.79,528.14 437.92,526.84" />
-    <edge id="A8.1" from="617" to="hp9" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.92,526.84 437.62,563.48 437.49,619.90" />
-    <edge id="-A8.1" from="742" to="hp9" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="439.37,709.91 437.45,636.02 437.49,619.90" />
+    <edge id="A8.1" from="617" to="hp8" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.92,526.84 437.62,563.48 437.49,619.90" />
+    <edge id="-A8.1" from="742" to="hp8" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="439.37,709.91 437.45,636.02 437.49,619.90" />
     <edge id="A.51" from="618" to="619" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.79,528.14 911.46,529.95" />
     <edge id="-A.51" from="619" to="618" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="911.46,529.95 640.79,528.14" />
     <edge id="LINK13.2" from="618" to="711" name="LINK13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.79,528.14 640.53,566.57" />
     <edge id="-LINK13.2" from="711" to="618" name="LINK13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.53,566.57 640.79,528.14" />
     <edge id="A.52" from="619" to="620" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="911.46,529.95 1000.44,530.45" />
     <edge id="-A.52" from="620" to="619" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1000.44,530.45 911.46,529.95" />
-    <edge id="A6.1" from="619" to="hp7" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="911.46,529.95 911.69,566.77 911.22,581.10 883.39,622.49" />
-    <edge id="-A6.1" from="744" to="hp7" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="849.72,712.30 882.94,623.15 883.39,622.49" />
+    <edge id="A6.1" from="619" to="hp6" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="911.46,529.95 911.69,566.77 911.22,581.10 883.39,622.49" />
+    <edge id="-A6.1" from="744" to="hp6" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="849.72,712.30 882.94,623.15 883.39,622.49" />
     <edge id="A.53" from="621" to="628" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-540.48,511.63 -585.59,511.45" />
     <edge id="-A.53" from="628" to="621" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-585.59,511.45 -540.48,511.63" />
-    <edge id="A10E.1" from="621" to="hp12" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-540.48,511.63 -540.77,555.09 -525.58,595.28 -488.22,614.52" />
-    <edge id="-A10E.1" from="739" to="hp12" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-270.55,705.78 -406.82,656.43 -488.22,614.52" />
+    <edge id="A10E.1" from="621" to="hp11" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-540.48,511.63 -540.77,555.09 -525.58,595.28 -488.22,614.52" />
+    <edge id="-A10E.1" from="739" to="hp11" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-270.55,705.78 -406.82,656.43 -488.22,614.52" />
     <edge id="A.54" from="622" to="623" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1652.67,505.74 -1572.56,506.39" />
     <edge id="-A.54" from="623" to="622" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1572.56,506.39 -1652.67,505.74" />
     <edge id="A.55" from="623" to="624" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1572.56,506.39 -1427.15,507.21" />
@@ -1242,50 +1242,48 @@
     <edge id="-A.58" from="627" to="626" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-637.31,511.13 -885.13,509.87" />
     <edge id="A.59" from="627" to="628" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-637.31,511.13 -585.59,511.45" />
     <edge id="-A.59" from="628" to="627" name="A" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-585.59,511.45 -637.31,511.13" />
-    <edge id="A10W.1" from="627" to="hp13" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-637.31,511.13 -642.39,556.65 -681.52,613.39" />
-    <edge id="-A10W.1" from="738" to="hp13" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-721.99,703.16 -688.33,623.26 -681.52,613.39" />
-    <edge id="N1.1" from="629" to="hp17" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.39,-580.38 1849.47,-607.12" />
-    <edge id="-N1.1" from="674" to="hp17" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.81,-697.12 1849.65,-665.91 1849.47,-607.12" />
-    <edge id="N2W.1" from="633" to="hp19" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.50,-581.81 1576.60,-608.60" />
-    <edge id="-N2W.1" from="686" to="hp19" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1564.51,-698.66 1576.75,-650.81 1576.60,-608.60" />
-    <edge id="N3.1" from="639" to="hp20" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.48,-584.97 1420.57,-609.44" />
-    <edge id="-N3.1" from="685" to="hp20" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1416.07,-699.46 1420.73,-648.19 1420.57,-609.44" />
-    <edge id="S4W.1" from="641" to="hp30" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="703.20,-853.21 756.72,-793.02" />
-    <edge id="-S4W.1" from="684" to="hp30" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="837.13,-702.59 756.72,-793.02" />
-    <edge id="S5W.1" from="643" to="hp31" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="320.23,-850.10 283.36,-795.58" />
-    <edge id="-S5W.1" from="682" to="hp31" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="222.71,-705.91 283.36,-795.58" />
-    <edge id="N5W.1" from="646" to="hp23" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="123.85,-560.67 156.83,-614.50 157.22,-616.26" />
-    <edge id="-N5W.1" from="681" to="hp23" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="177.38,-706.15 157.22,-616.26" />
-    <edge id="N6.1" from="651" to="hp24" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-530.51,-564.19 -528.81,-593.65 -518.18,-609.68 -496.59,-619.79" />
-    <edge id="-N6.1" from="679" to="hp24" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-254.94,-708.48 -385.42,-671.83 -496.59,-619.79" />
-    <edge id="N7.1" from="656" to="hp25" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.56,-568.88 -970.20,-622.34" />
-    <edge id="-N7.1" from="678" to="hp25" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-969.61,-712.34 -970.20,-622.34" />
-    <edge id="N8.1" from="657" to="hp26" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.98,-599.50 -1469.70,-625.04" />
-    <edge id="-N8.1" from="677" to="hp26" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1468.70,-715.03 -1469.70,-625.04" />
-    <edge id="S11.1" from="661" to="hp34" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1820.85,-900.16 -1833.19,-875.88 -1841.62,-845.44 -1843.70,-818.26 -1843.79,-807.06" />
-    <edge id="-S11.1" from="675" to="hp34" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1783.80,-716.73 -1824.41,-726.06 -1840.41,-745.16 -1844.14,-763.01 -1843.79,-807.06" />
-    <edge id="N11.1" from="668" to="hp28" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1860.98,-598.28 -1868.12,-619.26 -1869.70,-627.20" />
-    <edge id="-N11.1" from="675" to="hp28" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1783.80,-716.73 -1828.27,-711.02 -1854.49,-691.84 -1868.74,-665.92 -1871.76,-637.58 -1869.70,-627.20" />
-    <edge id="A1.1" from="688" to="hp2" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1975.21,572.18 1970.18,594.22 1936.92,628.62" />
-    <edge id="-A1.1" from="734" to="hp2" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1893.22,718.36 1899.36,667.46 1936.92,628.62" />
+    <edge id="A10W.1" from="627" to="hp12" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-637.31,511.13 -642.39,556.65 -681.52,613.39" />
+    <edge id="-A10W.1" from="738" to="hp12" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-721.99,703.16 -688.33,623.26 -681.52,613.39" />
+    <edge id="N1.1" from="629" to="hp16" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.39,-580.38 1849.47,-607.12" />
+    <edge id="-N1.1" from="674" to="hp16" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.81,-697.12 1849.65,-665.91 1849.47,-607.12" />
+    <edge id="N2W.1" from="633" to="hp18" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.50,-581.81 1576.60,-608.60" />
+    <edge id="-N2W.1" from="686" to="hp18" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1564.51,-698.66 1576.75,-650.81 1576.60,-608.60" />
+    <edge id="N3.1" from="639" to="hp19" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.48,-584.97 1420.57,-609.44" />
+    <edge id="-N3.1" from="685" to="hp19" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1416.07,-699.46 1420.73,-648.19 1420.57,-609.44" />
+    <edge id="S4W.1" from="641" to="hp29" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="703.20,-853.21 756.72,-793.02" />
+    <edge id="-S4W.1" from="684" to="hp29" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="837.13,-702.59 756.72,-793.02" />
+    <edge id="S5W.1" from="643" to="hp30" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="320.23,-850.10 283.36,-795.58" />
+    <edge id="-S5W.1" from="682" to="hp30" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="222.71,-705.91 283.36,-795.58" />
+    <edge id="N5W.1" from="646" to="hp22" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="123.85,-560.67 156.83,-614.50 157.22,-616.26" />
+    <edge id="-N5W.1" from="681" to="hp22" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="177.38,-706.15 157.22,-616.26" />
+    <edge id="N6.1" from="651" to="hp23" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-530.51,-564.19 -528.81,-593.65 -518.18,-609.68 -496.59,-619.79" />
+    <edge id="-N6.1" from="679" to="hp23" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-254.94,-708.48 -385.42,-671.83 -496.59,-619.79" />
+    <edge id="N7.1" from="656" to="hp24" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.56,-568.88 -970.20,-622.34" />
+    <edge id="-N7.1" from="678" to="hp24" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-969.61,-712.34 -970.20,-622.34" />
+    <edge id="N8.1" from="657" to="hp25" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.98,-599.50 -1469.70,-625.04" />
+    <edge id="-N8.1" from="677" to="hp25" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1468.70,-715.03 -1469.70,-625.04" />
+    <edge id="S11.1" from="661" to="hp33" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1820.85,-900.16 -1833.19,-875.88 -1841.62,-845.44 -1843.70,-818.26 -1843.79,-807.06" />
+    <edge id="-S11.1" from="thr09R" to="hp33" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1804.49,-716.85 -1840.41,-745.16 -1844.14,-763.01 -1843.79,-807.06" />
+    <edge id="N11.1" from="668" to="hp27" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1860.98,-598.28 -1868.12,-619.26 -1869.70,-627.20" />
+    <edge id="-N11.1" from="thr09R" to="hp27" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1804.49,-716.85 -1854.49,-691.84 -1868.74,-665.92 -1871.76,-637.58 -1869.70,-627.20" />
+    <edge id="A1.1" from="688" to="hp1" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1975.21,572.18 1970.18,594.22 1936.92,628.62" />
+    <edge id="-A1.1" from="734" to="hp1" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1893.22,718.36 1899.36,667.46 1936.92,628.62" />
     <edge id="LINK22.2" from="691" to="692" name="LINK22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.53,524.63 1859.15,369.95" />
     <edge id="-LINK22.2" from="692" to="691" name="LINK22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1859.15,369.95 1858.53,524.63" />
-    <edge id="A2.1" from="691" to="hp3" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.53,524.63 1858.04,569.86 1865.27,618.23 1870.44,628.23" />
-    <edge id="-A2.1" from="748" to="hp3" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.87,718.16 1888.62,663.43 1870.44,628.23" />
-    <edge id="A7.1" from="711" to="hp8" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.53,566.57 640.89,621.08" />
-    <edge id="-A7.1" from="743" to="hp8" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="641.49,711.09 640.89,621.08" />
-    <edge id="A11.1" from="724" to="hp14" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.61,587.37 -897.51,612.14" />
-    <edge id="-A11.1" from="737" to="hp14" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-885.71,702.21 -897.41,638.24 -897.51,612.14" />
-    <edge id="A12.1" from="726" to="hp15" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1426.90,588.78 -1427.16,609.06" />
-    <edge id="-A12.1" from="736" to="hp15" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1428.28,699.05 -1427.16,609.06" />
-    <edge id="A13.1" from="728" to="hp16" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2045.88,582.72 -2047.14,605.45" />
-    <edge id="-A13.1" from="x1" to="hp16" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1986.25,695.81 -2011.84,689.62 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.14,605.45" />
-    <edge id="A13.2" from="735" to="hp1" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1965.75,695.93 -1976.01,695.99" />
-    <edge id="-A13.2" from="x1" to="hp1" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1986.25,695.81 -1985.28,696.04 -1976.01,695.99" />
-    <edge id="RWY09L.1" from="thr09L" to="x1" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1990.17,695.79 -1986.25,695.81" />
-    <edge id="RWY27R.1" from="x1" to="thr09L" name="27R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1986.25,695.81 -1990.17,695.79" />
-    <edge id="RWY09L.2" from="x1" to="735" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1986.25,695.81 -1965.75,695.93" />
-    <edge id="RWY27R.2" from="735" to="x1" name="27R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1965.75,695.93 -1986.25,695.81" />
+    <edge id="A2.1" from="691" to="hp2" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.53,524.63 1858.04,569.86 1865.27,618.23 1870.44,628.23" />
+    <edge id="-A2.1" from="748" to="hp2" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.87,718.16 1888.62,663.43 1870.44,628.23" />
+    <edge id="A7.1" from="711" to="hp7" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.53,566.57 640.89,621.08" />
+    <edge id="-A7.1" from="743" to="hp7" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="641.49,711.09 640.89,621.08" />
+    <edge id="A11.1" from="724" to="hp13" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.61,587.37 -897.51,612.14" />
+    <edge id="-A11.1" from="737" to="hp13" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-885.71,702.21 -897.41,638.24 -897.51,612.14" />
+    <edge id="A12.1" from="726" to="hp14" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1426.90,588.78 -1427.16,609.06" />
+    <edge id="-A12.1" from="736" to="hp14" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1428.28,699.05 -1427.16,609.06" />
+    <edge id="A13.1" from="728" to="hp15" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2045.88,582.72 -2047.14,605.45" />
+    <edge id="-A13.1" from="thr09L" to="hp15" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1990.17,695.79 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.14,605.45" />
+    <edge id="RWY09L.1" from="thr09L" to="733" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1990.17,695.79 -1985.28,695.81" />
+    <edge id="RWY27R.1" from="733" to="thr09L" name="27R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1985.28,695.81 -1990.17,695.79" />
+    <edge id="RWY09L.2" from="733" to="735" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1985.28,695.81 -1965.75,695.93" />
+    <edge id="RWY27R.2" from="735" to="733" name="27R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1965.75,695.93 -1985.28,695.81" />
     <edge id="RWY09L.3" from="735" to="736" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1965.75,695.93 -1428.28,699.05" />
     <edge id="RWY27R.3" from="736" to="735" name="27R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1428.28,699.05 -1965.75,695.93" />
     <edge id="RWY09L.4" from="736" to="737" name="09L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1428.28,699.05 -885.71,702.21" />
@@ -1346,72 +1344,70 @@
     <edge id="RWY27L.14" from="674" to="687" name="27L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1849.81,-697.12 1732.57,-697.76" />
     <edge id="RWY09R.15" from="674" to="thr27L" name="09R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1849.81,-697.12 1869.52,-697.02" />
     <edge id="RWY27L.15" from="thr27L" to="674" name="27L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1869.52,-697.02 1849.81,-697.12" />
-    <edge id="A13.2h" from="hp1" to="x1" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1976.01,695.99 -1985.28,696.04 -1986.25,695.81" />
-    <edge id="-A13.2h" from="hp1" to="735" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1976.01,695.99 -1965.75,695.93" />
-    <edge id="-A1.1h" from="hp2" to="688" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1936.92,628.62 1970.18,594.22 1975.21,572.18" />
-    <edge id="A1.1h" from="hp2" to="734" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1936.92,628.62 1899.36,667.46 1893.22,718.36" />
-    <edge id="-A2.1h" from="hp3" to="691" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1870.44,628.23 1865.27,618.23 1858.04,569.86 1858.53,524.63" />
-    <edge id="A2.1h" from="hp3" to="748" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1870.44,628.23 1888.62,663.43 1858.87,718.16" />
-    <edge id="-A3.1h" from="hp4" to="604" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.07,628.16 1858.20,621.93 1839.09,598.80 1799.10,568.78 1783.71,553.06 1749.32,526.49 1740.00,524.66" />
-    <edge id="A3.1h" from="hp4" to="747" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.07,628.16 1856.93,684.77 1838.34,718.04" />
-    <edge id="-A4.1h" from="hp5" to="609" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1591.08,626.61 1623.66,571.20 1626.27,523.82" />
-    <edge id="A4.1h" from="hp5" to="746" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1591.08,626.61 1588.07,631.73 1536.01,716.29" />
-    <edge id="-A5.1h" from="hp6" to="607" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1227.49,624.49 1282.37,598.42 1295.65,582.41 1297.80,565.96 1291.55,534.02 1278.95,521.71" />
-    <edge id="A5.1h" from="hp6" to="745" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1227.49,624.49 1149.80,661.40 1025.38,713.32" />
-    <edge id="-A6.1h" from="hp7" to="619" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="883.39,622.49 911.22,581.10 911.69,566.77 911.46,529.95" />
-    <edge id="A6.1h" from="hp7" to="744" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="883.39,622.49 882.94,623.15 849.72,712.30" />
-    <edge id="-A7.1h" from="hp8" to="711" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.89,621.08 640.53,566.57" />
-    <edge id="A7.1h" from="hp8" to="743" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.89,621.08 641.49,711.09" />
-    <edge id="-A8.1h" from="hp9" to="617" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.49,619.90 437.62,563.48 437.92,526.84" />
-    <edge id="A8.1h" from="hp9" to="742" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.49,619.90 437.45,636.02 439.37,709.91" />
-    <edge id="-A9E.1h" from="hp10" to="615" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="117.00,618.04 69.51,563.90 67.69,524.40" />
-    <edge id="A9E.1h" from="hp10" to="741" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="117.00,618.04 143.33,648.05 182.95,681.60 237.95,708.74" />
-    <edge id="-A9W.1h" from="hp11" to="614" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-12.72,617.28 24.48,564.18 27.92,524.40" />
-    <edge id="A9W.1h" from="hp11" to="740" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-12.72,617.28 -35.66,650.04 -63.59,706.99" />
-    <edge id="-A10E.1h" from="hp12" to="621" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-488.22,614.52 -525.58,595.28 -540.77,555.09 -540.48,511.63" />
-    <edge id="A10E.1h" from="hp12" to="739" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-488.22,614.52 -406.82,656.43 -270.55,705.78" />
-    <edge id="-A10W.1h" from="hp13" to="627" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-681.52,613.39 -642.39,556.65 -637.31,511.13" />
-    <edge id="A10W.1h" from="hp13" to="738" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-681.52,613.39 -688.33,623.26 -721.99,703.16" />
-    <edge id="-A11.1h" from="hp14" to="724" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.51,612.14 -897.61,587.37" />
-    <edge id="A11.1h" from="hp14" to="737" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.51,612.14 -897.41,638.24 -885.71,702.21" />
-    <edge id="-A12.1h" from="hp15" to="726" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1427.16,609.06 -1426.90,588.78" />
-    <edge id="A12.1h" from="hp15" to="736" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1427.16,609.06 -1428.28,699.05" />
-    <edge id="-A13.1h" from="hp16" to="728" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2047.14,605.45 -2045.88,582.72" />
-    <edge id="A13.1h" from="hp16" to="x1" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2047.14,605.45 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -2011.84,689.62 -1986.25,695.81" />
-    <edge id="-N1.1h" from="hp17" to="629" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.47,-607.12 1849.39,-580.38" />
-    <edge id="N1.1h" from="hp17" to="674" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.47,-607.12 1849.65,-665.91 1849.81,-697.12" />
-    <edge id="-N2E.1h" from="hp18" to="573" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.23,-607.76 1732.14,-583.27 1731.81,-555.68 1731.52,-505.85" />
-    <edge id="N2E.1h" from="hp18" to="687" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.23,-607.76 1732.57,-697.76" />
-    <edge id="-N2W.1h" from="hp19" to="633" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.60,-608.60 1576.50,-581.81" />
-    <edge id="N2W.1h" from="hp19" to="686" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.60,-608.60 1576.75,-650.81 1564.51,-698.66" />
-    <edge id="-N3.1h" from="hp20" to="639" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.57,-609.44 1420.48,-584.97" />
-    <edge id="N3.1h" from="hp20" to="685" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.57,-609.44 1420.73,-648.19 1416.07,-699.46" />
-    <edge id="-N4E.1h" from="hp21" to="579" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="918.45,-612.15 971.92,-552.69 985.41,-510.22" />
-    <edge id="N4E.1h" from="hp21" to="684" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="918.45,-612.15 837.13,-702.59" />
-    <edge id="-N5E.1h" from="hp22" to="584" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="274.04,-615.63 273.75,-610.86 313.15,-559.38 314.04,-513.97" />
-    <edge id="N5E.1h" from="hp22" to="683" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="274.04,-615.63 279.53,-705.60" />
-    <edge id="-N5W.1h" from="hp23" to="646" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="157.22,-616.26 156.83,-614.50 123.85,-560.67" />
-    <edge id="N5W.1h" from="hp23" to="681" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="157.22,-616.26 177.38,-706.15" />
-    <edge id="-N6.1h" from="hp24" to="651" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-496.59,-619.79 -518.18,-609.68 -528.81,-593.65 -530.51,-564.19" />
-    <edge id="N6.1h" from="hp24" to="679" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-496.59,-619.79 -385.42,-671.83 -254.94,-708.48" />
-    <edge id="-N7.1h" from="hp25" to="656" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.20,-622.34 -970.56,-568.88" />
-    <edge id="N7.1h" from="hp25" to="678" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.20,-622.34 -969.61,-712.34" />
-    <edge id="-N8.1h" from="hp26" to="657" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.70,-625.04 -1469.98,-599.50" />
-    <edge id="N8.1h" from="hp26" to="677" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.70,-625.04 -1468.70,-715.03" />
-    <edge id="-N10.1h" from="hp27" to="559" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1646.92,-625.99 -1646.83,-600.53 -1647.09,-570.46 -1647.31,-524.19" />
-    <edge id="N10.1h" from="hp27" to="676" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1646.92,-625.99 -1647.26,-716.00" />
-    <edge id="-N11.1h" from="hp28" to="668" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1869.70,-627.20 -1868.12,-619.26 -1860.98,-598.28" />
-    <edge id="N11.1h" from="hp28" to="675" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1869.70,-627.20 -1871.76,-637.58 -1868.74,-665.92 -1854.49,-691.84 -1828.27,-711.02 -1783.80,-716.73" />
-    <edge id="-S3.1h" from="hp29" to="397" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1382.38,-789.65 1365.21,-819.62 1344.11,-856.81 1332.48,-876.86 1325.26,-884.72" />
-    <edge id="S3.1h" from="hp29" to="685" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1382.38,-789.65 1398.66,-761.20 1416.07,-699.46" />
-    <edge id="-S4W.1h" from="hp30" to="641" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="756.72,-793.02 703.20,-853.21" />
-    <edge id="S4W.1h" from="hp30" to="684" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="756.72,-793.02 837.13,-702.59" />
-    <edge id="-S5W.1h" from="hp31" to="643" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="283.36,-795.58 320.23,-850.10" />
-    <edge id="S5W.1h" from="hp31" to="682" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="283.36,-795.58 222.71,-705.91" />
-    <edge id="-S6.1h" from="hp32" to="392" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-417.24,-799.36 -461.60,-820.84 -469.76,-857.74 -466.61,-890.38" />
-    <edge id="S6.1h" from="hp32" to="680" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-417.24,-799.36 -320.82,-752.68 -191.97,-708.14" />
-    <edge id="-S7.1h" from="hp33" to="379" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.74,-802.34 -968.42,-834.49 -968.03,-872.74" />
-    <edge id="S7.1h" from="hp33" to="678" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.74,-802.34 -969.61,-712.34" />
-    <edge id="-S11.1h" from="hp34" to="661" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1843.79,-807.06 -1843.70,-818.26 -1841.62,-845.44 -1833.19,-875.88 -1820.85,-900.16" />
-    <edge id="S11.1h" from="hp34" to="675" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1843.79,-807.06 -1844.14,-763.01 -1840.41,-745.16 -1824.41,-726.06 -1783.80,-716.73" />
+    <edge id="-A1.1h" from="hp1" to="688" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1936.92,628.62 1970.18,594.22 1975.21,572.18" />
+    <edge id="A1.1h" from="hp1" to="734" name="A1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1936.92,628.62 1899.36,667.46 1893.22,718.36" />
+    <edge id="-A2.1h" from="hp2" to="691" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1870.44,628.23 1865.27,618.23 1858.04,569.86 1858.53,524.63" />
+    <edge id="A2.1h" from="hp2" to="748" name="A2" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1870.44,628.23 1888.62,663.43 1858.87,718.16" />
+    <edge id="-A3.1h" from="hp3" to="604" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.07,628.16 1858.20,621.93 1839.09,598.80 1799.10,568.78 1783.71,553.06 1749.32,526.49 1740.00,524.66" />
+    <edge id="A3.1h" from="hp3" to="747" name="A3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1858.07,628.16 1856.93,684.77 1838.34,718.04" />
+    <edge id="-A4.1h" from="hp4" to="609" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1591.08,626.61 1623.66,571.20 1626.27,523.82" />
+    <edge id="A4.1h" from="hp4" to="746" name="A4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1591.08,626.61 1588.07,631.73 1536.01,716.29" />
+    <edge id="-A5.1h" from="hp5" to="607" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1227.49,624.49 1282.37,598.42 1295.65,582.41 1297.80,565.96 1291.55,534.02 1278.95,521.71" />
+    <edge id="A5.1h" from="hp5" to="745" name="A5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1227.49,624.49 1149.80,661.40 1025.38,713.32" />
+    <edge id="-A6.1h" from="hp6" to="619" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="883.39,622.49 911.22,581.10 911.69,566.77 911.46,529.95" />
+    <edge id="A6.1h" from="hp6" to="744" name="A6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="883.39,622.49 882.94,623.15 849.72,712.30" />
+    <edge id="-A7.1h" from="hp7" to="711" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.89,621.08 640.53,566.57" />
+    <edge id="A7.1h" from="hp7" to="743" name="A7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="640.89,621.08 641.49,711.09" />
+    <edge id="-A8.1h" from="hp8" to="617" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.49,619.90 437.62,563.48 437.92,526.84" />
+    <edge id="A8.1h" from="hp8" to="742" name="A8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="437.49,619.90 437.45,636.02 439.37,709.91" />
+    <edge id="-A9E.1h" from="hp9" to="615" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="117.00,618.04 69.51,563.90 67.69,524.40" />
+    <edge id="A9E.1h" from="hp9" to="741" name="A9E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="117.00,618.04 143.33,648.05 182.95,681.60 237.95,708.74" />
+    <edge id="-A9W.1h" from="hp10" to="614" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-12.72,617.28 24.48,564.18 27.92,524.40" />
+    <edge id="A9W.1h" from="hp10" to="740" name="A9W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-12.72,617.28 -35.66,650.04 -63.59,706.99" />
+    <edge id="-A10E.1h" from="hp11" to="621" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-488.22,614.52 -525.58,595.28 -540.77,555.09 -540.48,511.63" />
+    <edge id="A10E.1h" from="hp11" to="739" name="A10E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-488.22,614.52 -406.82,656.43 -270.55,705.78" />
+    <edge id="-A10W.1h" from="hp12" to="627" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-681.52,613.39 -642.39,556.65 -637.31,511.13" />
+    <edge id="A10W.1h" from="hp12" to="738" name="A10W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-681.52,613.39 -688.33,623.26 -721.99,703.16" />
+    <edge id="-A11.1h" from="hp13" to="724" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.51,612.14 -897.61,587.37" />
+    <edge id="A11.1h" from="hp13" to="737" name="A11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-897.51,612.14 -897.41,638.24 -885.71,702.21" />
+    <edge id="-A12.1h" from="hp14" to="726" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1427.16,609.06 -1426.90,588.78" />
+    <edge id="A12.1h" from="hp14" to="736" name="A12" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1427.16,609.06 -1428.28,699.05" />
+    <edge id="-A13.1h" from="hp15" to="728" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2047.14,605.45 -2045.88,582.72" />
+    <edge id="A13.1h" from="hp15" to="thr09L" name="A13" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2047.14,605.45 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -1990.17,695.79" />
+    <edge id="-N1.1h" from="hp16" to="629" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.47,-607.12 1849.39,-580.38" />
+    <edge id="N1.1h" from="hp16" to="674" name="N1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1849.47,-607.12 1849.65,-665.91 1849.81,-697.12" />
+    <edge id="-N2E.1h" from="hp17" to="573" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.23,-607.76 1732.14,-583.27 1731.81,-555.68 1731.52,-505.85" />
+    <edge id="N2E.1h" from="hp17" to="687" name="N2E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1732.23,-607.76 1732.57,-697.76" />
+    <edge id="-N2W.1h" from="hp18" to="633" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.60,-608.60 1576.50,-581.81" />
+    <edge id="N2W.1h" from="hp18" to="686" name="N2W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1576.60,-608.60 1576.75,-650.81 1564.51,-698.66" />
+    <edge id="-N3.1h" from="hp19" to="639" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.57,-609.44 1420.48,-584.97" />
+    <edge id="N3.1h" from="hp19" to="685" name="N3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.57,-609.44 1420.73,-648.19 1416.07,-699.46" />
+    <edge id="-N4E.1h" from="hp20" to="579" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="918.45,-612.15 971.92,-552.69 985.41,-510.22" />
+    <edge id="N4E.1h" from="hp20" to="684" name="N4E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="918.45,-612.15 837.13,-702.59" />
+    <edge id="-N5E.1h" from="hp21" to="584" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="274.04,-615.63 273.75,-610.86 313.15,-559.38 314.04,-513.97" />
+    <edge id="N5E.1h" from="hp21" to="683" name="N5E" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="274.04,-615.63 279.53,-705.60" />
+    <edge id="-N5W.1h" from="hp22" to="646" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="157.22,-616.26 156.83,-614.50 123.85,-560.67" />
+    <edge id="N5W.1h" from="hp22" to="681" name="N5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="157.22,-616.26 177.38,-706.15" />
+    <edge id="-N6.1h" from="hp23" to="651" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-496.59,-619.79 -518.18,-609.68 -528.81,-593.65 -530.51,-564.19" />
+    <edge id="N6.1h" from="hp23" to="679" name="N6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-496.59,-619.79 -385.42,-671.83 -254.94,-708.48" />
+    <edge id="-N7.1h" from="hp24" to="656" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.20,-622.34 -970.56,-568.88" />
+    <edge id="N7.1h" from="hp24" to="678" name="N7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-970.20,-622.34 -969.61,-712.34" />
+    <edge id="-N8.1h" from="hp25" to="657" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.70,-625.04 -1469.98,-599.50" />
+    <edge id="N8.1h" from="hp25" to="677" name="N8" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1469.70,-625.04 -1468.70,-715.03" />
+    <edge id="-N10.1h" from="hp26" to="559" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1646.92,-625.99 -1646.83,-600.53 -1647.09,-570.46 -1647.31,-524.19" />
+    <edge id="N10.1h" from="hp26" to="676" name="N10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1646.92,-625.99 -1647.26,-716.00" />
+    <edge id="-N11.1h" from="hp27" to="668" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1869.70,-627.20 -1868.12,-619.26 -1860.98,-598.28" />
+    <edge id="N11.1h" from="hp27" to="thr09R" name="N11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1869.70,-627.20 -1871.76,-637.58 -1868.74,-665.92 -1854.49,-691.84 -1804.49,-716.85" />
+    <edge id="-S3.1h" from="hp28" to="397" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1382.38,-789.65 1365.21,-819.62 1344.11,-856.81 1332.48,-876.86 1325.26,-884.72" />
+    <edge id="S3.1h" from="hp28" to="685" name="S3" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1382.38,-789.65 1398.66,-761.20 1416.07,-699.46" />
+    <edge id="-S4W.1h" from="hp29" to="641" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="756.72,-793.02 703.20,-853.21" />
+    <edge id="S4W.1h" from="hp29" to="684" name="S4W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="756.72,-793.02 837.13,-702.59" />
+    <edge id="-S5W.1h" from="hp30" to="643" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="283.36,-795.58 320.23,-850.10" />
+    <edge id="S5W.1h" from="hp30" to="682" name="S5W" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="283.36,-795.58 222.71,-705.91" />
+    <edge id="-S6.1h" from="hp31" to="392" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-417.24,-799.36 -461.60,-820.84 -469.76,-857.74 -466.61,-890.38" />
+    <edge id="S6.1h" from="hp31" to="680" name="S6" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-417.24,-799.36 -320.82,-752.68 -191.97,-708.14" />
+    <edge id="-S7.1h" from="hp32" to="379" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.74,-802.34 -968.42,-834.49 -968.03,-872.74" />
+    <edge id="S7.1h" from="hp32" to="678" name="S7" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-968.74,-802.34 -969.61,-712.34" />
+    <edge id="-S11.1h" from="hp33" to="661" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1843.79,-807.06 -1843.70,-818.26 -1841.62,-845.44 -1833.19,-875.88 -1820.85,-900.16" />
+    <edge id="S11.1h" from="hp33" to="thr09R" name="S11" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1843.79,-807.06 -1844.14,-763.01 -1840.41,-745.16 -1804.49,-716.85" />
 </edges>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T12:49:37.548068+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T12:56:28.163382+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -8102,22 +8102,10 @@
         <lane id=":674_5_0" index="0" allow="aircraft" speed="8.60" length="12.70" width="45.00" shape="1849.77,-689.25 1850.28,-692.69 1851.77,-695.14 1854.24,-696.61 1857.69,-697.08"/>
     </edge>
     <edge id=":675_0" function="internal">
-        <lane id=":675_0_0" index="0" allow="aircraft" speed="46.43" length="16.30" width="15.00" shape="-1775.54,-716.69 -1779.49,-716.63 -1783.69,-716.44 -1787.87,-716.13 -1791.80,-715.70"/>
+        <lane id=":675_0_0" index="0" allow="aircraft" speed="80.00" length="16.53" width="45.00" shape="-1775.54,-716.69 -1792.07,-716.78"/>
     </edge>
     <edge id=":675_1" function="internal">
-        <lane id=":675_1_0" index="0" allow="aircraft" speed="80.00" length="16.53" width="45.00" shape="-1775.54,-716.69 -1792.07,-716.78"/>
-    </edge>
-    <edge id=":675_2" function="internal">
-        <lane id=":675_2_0" index="0" allow="aircraft" speed="46.43" length="16.19" width="15.00" shape="-1775.54,-716.69 -1779.47,-716.83 -1783.62,-717.19 -1787.74,-717.77 -1791.60,-718.52"/>
-    </edge>
-    <edge id=":675_3" function="internal">
-        <lane id=":675_3_0" index="0" allow="aircraft" speed="46.43" length="16.19" width="45.00" shape="-1791.60,-718.52 -1787.74,-717.77 -1783.62,-717.19 -1779.47,-716.83 -1775.54,-716.69"/>
-    </edge>
-    <edge id=":675_4" function="internal">
-        <lane id=":675_4_0" index="0" allow="aircraft" speed="80.00" length="16.53" width="45.00" shape="-1792.07,-716.78 -1775.54,-716.69"/>
-    </edge>
-    <edge id=":675_5" function="internal">
-        <lane id=":675_5_0" index="0" allow="aircraft" speed="46.43" length="16.30" width="45.00" shape="-1791.80,-715.70 -1787.87,-716.13 -1783.69,-716.44 -1779.49,-716.63 -1775.54,-716.69"/>
+        <lane id=":675_1_0" index="0" allow="aircraft" speed="80.00" length="16.53" width="45.00" shape="-1792.07,-716.78 -1775.54,-716.69"/>
     </edge>
     <edge id=":676_0" function="internal">
         <lane id=":676_0_0" index="0" allow="aircraft" speed="10.13" length="19.38" width="45.00" shape="-1647.21,-704.01 -1647.98,-709.26 -1650.24,-713.02 -1654.00,-715.29 -1659.24,-716.06"/>
@@ -8494,6 +8482,12 @@
     <edge id=":728_1" function="internal">
         <lane id=":728_1_0" index="0" allow="aircraft" speed="12.86" length="17.81" width="15.00" shape="-2046.38,591.70 -2046.08,587.52 -2045.63,582.82 -2045.08,578.14 -2044.50,573.99"/>
     </edge>
+    <edge id=":733_0" function="internal">
+        <lane id=":733_0_0" index="0" allow="aircraft" speed="80.00" length="3.90" width="45.00" shape="-1983.33,695.82 -1987.24,695.80"/>
+    </edge>
+    <edge id=":733_1" function="internal">
+        <lane id=":733_1_0" index="0" allow="aircraft" speed="80.00" length="3.90" width="45.00" shape="-1987.24,695.80 -1983.33,695.82"/>
+    </edge>
     <edge id=":734_0" function="internal">
         <lane id=":734_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="1905.20,718.43 1881.24,718.29"/>
     </edge>
@@ -8516,16 +8510,10 @@
         <lane id=":734_5_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="1881.24,718.29 1905.20,718.43"/>
     </edge>
     <edge id=":735_0" function="internal">
-        <lane id=":735_0_0" index="0" allow="aircraft" speed="46.43" length="8.20" width="15.00" shape="-1961.66,695.95 -1969.85,695.95"/>
+        <lane id=":735_0_0" index="0" allow="aircraft" speed="80.00" length="15.60" width="45.00" shape="-1957.95,695.98 -1973.55,695.88"/>
     </edge>
     <edge id=":735_1" function="internal">
-        <lane id=":735_1_0" index="0" allow="aircraft" speed="80.00" length="8.20" width="45.00" shape="-1961.66,695.95 -1969.85,695.91"/>
-    </edge>
-    <edge id=":735_2" function="internal">
-        <lane id=":735_2_0" index="0" allow="aircraft" speed="46.43" length="8.20" width="45.00" shape="-1969.85,695.95 -1961.66,695.95"/>
-    </edge>
-    <edge id=":735_3" function="internal">
-        <lane id=":735_3_0" index="0" allow="aircraft" speed="80.00" length="8.20" width="45.00" shape="-1969.85,695.91 -1961.66,695.95"/>
+        <lane id=":735_1_0" index="0" allow="aircraft" speed="80.00" length="15.60" width="45.00" shape="-1973.55,695.88 -1957.95,695.98"/>
     </edge>
     <edge id=":736_0" function="internal">
         <lane id=":736_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="-1416.30,699.12 -1440.26,698.98"/>
@@ -8774,232 +8762,229 @@
         <lane id=":748_5_0" index="0" allow="aircraft" speed="80.00" length="16.40" width="45.00" shape="1850.66,718.11 1867.07,718.21"/>
     </edge>
     <edge id=":hp1_0" function="internal">
-        <lane id=":hp1_0_0" index="0" allow="aircraft" speed="12.86" length="8.20" width="15.00" shape="-1971.92,695.97 -1980.11,696.01"/>
+        <lane id=":hp1_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="1944.98,620.28 1928.86,636.95"/>
     </edge>
     <edge id=":hp1_1" function="internal">
-        <lane id=":hp1_1_0" index="0" allow="aircraft" speed="12.86" length="8.20" width="15.00" shape="-1980.11,696.01 -1971.92,695.97"/>
+        <lane id=":hp1_1_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="1928.86,636.95 1944.98,620.28"/>
     </edge>
     <edge id=":hp10_0" function="internal">
-        <lane id=":hp10_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="124.66,626.77 109.34,609.31"/>
+        <lane id=":hp10_0_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-5.97,607.64 -19.47,626.92"/>
     </edge>
     <edge id=":hp10_1" function="internal">
-        <lane id=":hp10_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="109.34,609.31 124.66,626.77"/>
+        <lane id=":hp10_1_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-19.47,626.92 -5.97,607.64"/>
     </edge>
     <edge id=":hp11_0" function="internal">
-        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-5.97,607.64 -19.47,626.92"/>
+        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-477.68,619.95 -498.76,609.09"/>
     </edge>
     <edge id=":hp11_1" function="internal">
-        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-19.47,626.92 -5.97,607.64"/>
+        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-498.76,609.09 -477.68,619.95"/>
     </edge>
     <edge id=":hp12_0" function="internal">
-        <lane id=":hp12_0_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-477.68,619.95 -498.76,609.09"/>
+        <lane id=":hp12_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-674.83,603.69 -688.22,623.09"/>
     </edge>
     <edge id=":hp12_1" function="internal">
-        <lane id=":hp12_1_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-498.76,609.09 -477.68,619.95"/>
+        <lane id=":hp12_1_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-688.22,623.09 -674.83,603.69"/>
     </edge>
     <edge id=":hp13_0" function="internal">
-        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-674.83,603.69 -688.22,623.09"/>
+        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="12.86" length="19.79" width="15.00" shape="-897.47,622.03 -897.55,602.24"/>
     </edge>
     <edge id=":hp13_1" function="internal">
-        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-688.22,623.09 -674.83,603.69"/>
+        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="12.86" length="19.79" width="15.00" shape="-897.55,602.24 -897.47,622.03"/>
     </edge>
     <edge id=":hp14_0" function="internal">
-        <lane id=":hp14_0_0" index="0" allow="aircraft" speed="12.86" length="19.79" width="15.00" shape="-897.47,622.03 -897.55,602.24"/>
+        <lane id=":hp14_0_0" index="0" allow="aircraft" speed="12.86" length="16.18" width="15.00" shape="-1427.06,600.97 -1427.26,617.14"/>
     </edge>
     <edge id=":hp14_1" function="internal">
-        <lane id=":hp14_1_0" index="0" allow="aircraft" speed="12.86" length="19.79" width="15.00" shape="-897.55,602.24 -897.47,622.03"/>
+        <lane id=":hp14_1_0" index="0" allow="aircraft" speed="12.86" length="16.18" width="15.00" shape="-1427.26,617.14 -1427.06,600.97"/>
     </edge>
     <edge id=":hp15_0" function="internal">
-        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="12.86" length="16.18" width="15.00" shape="-1427.06,600.97 -1427.26,617.14"/>
+        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="12.86" length="17.97" width="15.00" shape="-2046.64,596.48 -2047.64,614.43"/>
     </edge>
     <edge id=":hp15_1" function="internal">
-        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="12.86" length="16.18" width="15.00" shape="-1427.26,617.14 -1427.06,600.97"/>
+        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="12.86" length="17.97" width="15.00" shape="-2047.64,614.43 -2046.64,596.48"/>
     </edge>
     <edge id=":hp16_0" function="internal">
-        <lane id=":hp16_0_0" index="0" allow="aircraft" speed="12.86" length="17.97" width="15.00" shape="-2046.64,596.48 -2047.64,614.43"/>
+        <lane id=":hp16_0_0" index="0" allow="aircraft" speed="12.86" length="21.37" width="15.00" shape="1849.50,-617.81 1849.44,-596.44"/>
     </edge>
     <edge id=":hp16_1" function="internal">
-        <lane id=":hp16_1_0" index="0" allow="aircraft" speed="12.86" length="17.97" width="15.00" shape="-2047.64,614.43 -2046.64,596.48"/>
+        <lane id=":hp16_1_0" index="0" allow="aircraft" speed="12.86" length="21.37" width="15.00" shape="1849.44,-596.44 1849.50,-617.81"/>
     </edge>
     <edge id=":hp17_0" function="internal">
-        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="12.86" length="21.37" width="15.00" shape="1849.50,-617.81 1849.44,-596.44"/>
+        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1732.28,-619.75 1732.19,-595.77"/>
     </edge>
     <edge id=":hp17_1" function="internal">
-        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="12.86" length="21.37" width="15.00" shape="1849.44,-596.44 1849.50,-617.81"/>
+        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1732.19,-595.77 1732.28,-619.75"/>
     </edge>
     <edge id=":hp18_0" function="internal">
-        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1732.28,-619.75 1732.19,-595.77"/>
+        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="12.86" length="21.41" width="15.00" shape="1576.64,-619.30 1576.56,-597.89"/>
     </edge>
     <edge id=":hp18_1" function="internal">
-        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1732.19,-595.77 1732.28,-619.75"/>
+        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="12.86" length="21.41" width="15.00" shape="1576.56,-597.89 1576.64,-619.30"/>
     </edge>
     <edge id=":hp19_0" function="internal">
-        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="12.86" length="21.41" width="15.00" shape="1576.64,-619.30 1576.56,-597.89"/>
+        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="12.86" length="19.56" width="15.00" shape="1420.61,-619.22 1420.53,-599.66"/>
     </edge>
     <edge id=":hp19_1" function="internal">
-        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="12.86" length="21.41" width="15.00" shape="1576.56,-597.89 1576.64,-619.30"/>
+        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="12.86" length="19.56" width="15.00" shape="1420.53,-599.66 1420.61,-619.22"/>
     </edge>
     <edge id=":hp2_0" function="internal">
-        <lane id=":hp2_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="1944.98,620.28 1928.86,636.95"/>
+        <lane id=":hp2_0_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="1875.88,638.77 1873.35,634.29 1869.95,628.39 1866.84,622.40 1865.18,617.64"/>
     </edge>
     <edge id=":hp2_1" function="internal">
-        <lane id=":hp2_1_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="1928.86,636.95 1944.98,620.28"/>
+        <lane id=":hp2_1_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="1865.18,617.64 1866.84,622.40 1869.95,628.39 1873.35,634.29 1875.88,638.77"/>
     </edge>
     <edge id=":hp20_0" function="internal">
-        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="12.86" length="19.56" width="15.00" shape="1420.61,-619.22 1420.53,-599.66"/>
+        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="926.21,-603.52 910.69,-620.78"/>
     </edge>
     <edge id=":hp20_1" function="internal">
-        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="12.86" length="19.56" width="15.00" shape="1420.53,-599.66 1420.61,-619.22"/>
+        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="910.69,-620.78 926.21,-603.52"/>
     </edge>
     <edge id=":hp21_0" function="internal">
-        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="926.21,-603.52 910.69,-620.78"/>
+        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="274.76,-627.44 274.77,-622.35 275.32,-615.73 276.50,-609.30 278.39,-604.79"/>
     </edge>
     <edge id=":hp21_1" function="internal">
-        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="910.69,-620.78 926.21,-603.52"/>
+        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="278.39,-604.79 276.50,-609.30 275.32,-615.73 274.77,-622.35 274.76,-627.44"/>
     </edge>
     <edge id=":hp22_0" function="internal">
-        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="274.76,-627.44 274.77,-622.35 275.32,-615.73 276.50,-609.30 278.39,-604.79"/>
+        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="159.76,-627.58 158.37,-622.72 156.20,-616.46 153.74,-610.31 151.50,-605.80"/>
     </edge>
     <edge id=":hp22_1" function="internal">
-        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="278.39,-604.79 276.50,-609.30 275.32,-615.73 274.77,-622.35 274.76,-627.44"/>
+        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="151.50,-605.80 153.74,-610.31 156.20,-616.46 158.37,-622.72 159.76,-627.58"/>
     </edge>
     <edge id=":hp23_0" function="internal">
-        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="159.76,-627.58 158.37,-622.72 156.20,-616.46 153.74,-610.31 151.50,-605.80"/>
+        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-485.93,-624.78 -507.25,-614.80"/>
     </edge>
     <edge id=":hp23_1" function="internal">
-        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="151.50,-605.80 153.74,-610.31 156.20,-616.46 158.37,-622.72 159.76,-627.58"/>
+        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-507.25,-614.80 -485.93,-624.78"/>
     </edge>
     <edge id=":hp24_0" function="internal">
-        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-485.93,-624.78 -507.25,-614.80"/>
+        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-970.12,-634.32 -970.28,-610.36"/>
     </edge>
     <edge id=":hp24_1" function="internal">
-        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="-507.25,-614.80 -485.93,-624.78"/>
+        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-970.28,-610.36 -970.12,-634.32"/>
     </edge>
     <edge id=":hp25_0" function="internal">
-        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-970.12,-634.32 -970.28,-610.36"/>
+        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="12.86" length="20.37" width="15.00" shape="-1469.59,-635.22 -1469.81,-614.85"/>
     </edge>
     <edge id=":hp25_1" function="internal">
-        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-970.28,-610.36 -970.12,-634.32"/>
+        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="12.86" length="20.37" width="15.00" shape="-1469.81,-614.85 -1469.59,-635.22"/>
     </edge>
     <edge id=":hp26_0" function="internal">
-        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="12.86" length="20.37" width="15.00" shape="-1469.59,-635.22 -1469.81,-614.85"/>
+        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1646.88,-614.00 -1646.97,-637.98"/>
     </edge>
     <edge id=":hp26_1" function="internal">
-        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="12.86" length="20.37" width="15.00" shape="-1469.81,-614.85 -1469.59,-635.22"/>
+        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1646.97,-637.98 -1646.88,-614.00"/>
     </edge>
     <edge id=":hp27_0" function="internal">
-        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1646.88,-614.00 -1646.97,-637.98"/>
+        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="-1866.98,-615.92 -1868.47,-620.78 -1870.12,-627.21 -1871.37,-633.69 -1871.64,-638.68"/>
     </edge>
     <edge id=":hp27_1" function="internal">
-        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1646.97,-637.98 -1646.88,-614.00"/>
+        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="-1871.64,-638.68 -1871.37,-633.69 -1870.12,-627.21 -1868.47,-620.78 -1866.98,-615.92"/>
     </edge>
     <edge id=":hp28_0" function="internal">
-        <lane id=":hp28_0_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="-1866.98,-615.92 -1868.47,-620.78 -1870.12,-627.21 -1871.37,-633.69 -1871.64,-638.68"/>
+        <lane id=":hp28_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1388.33,-779.25 1376.42,-800.05"/>
     </edge>
     <edge id=":hp28_1" function="internal">
-        <lane id=":hp28_1_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="-1871.64,-638.68 -1871.37,-633.69 -1870.12,-627.21 -1868.47,-620.78 -1866.98,-615.92"/>
+        <lane id=":hp28_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1376.42,-800.05 1388.33,-779.25"/>
     </edge>
     <edge id=":hp29_0" function="internal">
-        <lane id=":hp29_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1388.33,-779.25 1376.42,-800.05"/>
+        <lane id=":hp29_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="764.43,-784.34 749.00,-801.70"/>
     </edge>
     <edge id=":hp29_1" function="internal">
-        <lane id=":hp29_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1376.42,-800.05 1388.33,-779.25"/>
+        <lane id=":hp29_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="749.00,-801.70 764.43,-784.34"/>
     </edge>
     <edge id=":hp3_0" function="internal">
-        <lane id=":hp3_0_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="1875.88,638.77 1873.35,634.29 1869.95,628.39 1866.84,622.40 1865.18,617.64"/>
+        <lane id=":hp3_0_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1854.27,617.18 1856.19,621.68 1857.28,628.21 1857.76,634.95 1857.83,640.10"/>
     </edge>
     <edge id=":hp3_1" function="internal">
-        <lane id=":hp3_1_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="1865.18,617.64 1866.84,622.40 1869.95,628.39 1873.35,634.29 1875.88,638.77"/>
+        <lane id=":hp3_1_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1857.83,640.10 1857.76,634.95 1857.28,628.21 1856.19,621.68 1854.27,617.18"/>
     </edge>
     <edge id=":hp30_0" function="internal">
-        <lane id=":hp30_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="764.43,-784.34 749.00,-801.70"/>
+        <lane id=":hp30_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="289.97,-805.36 276.75,-785.80"/>
     </edge>
     <edge id=":hp30_1" function="internal">
-        <lane id=":hp30_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="749.00,-801.70 764.43,-784.34"/>
+        <lane id=":hp30_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="276.75,-785.80 289.97,-805.36"/>
     </edge>
     <edge id=":hp31_0" function="internal">
-        <lane id=":hp31_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="289.97,-805.36 276.75,-785.80"/>
+        <lane id=":hp31_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-406.61,-794.21 -427.86,-804.50"/>
     </edge>
     <edge id=":hp31_1" function="internal">
-        <lane id=":hp31_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="276.75,-785.80 289.97,-805.36"/>
+        <lane id=":hp31_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-427.86,-804.50 -406.61,-794.21"/>
     </edge>
     <edge id=":hp32_0" function="internal">
-        <lane id=":hp32_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-406.61,-794.21 -427.86,-804.50"/>
+        <lane id=":hp32_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-968.62,-814.31 -968.86,-790.37"/>
     </edge>
     <edge id=":hp32_1" function="internal">
-        <lane id=":hp32_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-427.86,-804.50 -406.61,-794.21"/>
+        <lane id=":hp32_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-968.86,-790.37 -968.62,-814.31"/>
     </edge>
     <edge id=":hp33_0" function="internal">
-        <lane id=":hp33_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-968.62,-814.31 -968.86,-790.37"/>
+        <lane id=":hp33_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-1843.64,-819.02 -1843.89,-795.09"/>
     </edge>
     <edge id=":hp33_1" function="internal">
-        <lane id=":hp33_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-968.86,-790.37 -968.62,-814.31"/>
-    </edge>
-    <edge id=":hp34_0" function="internal">
-        <lane id=":hp34_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-1843.64,-819.02 -1843.89,-795.09"/>
-    </edge>
-    <edge id=":hp34_1" function="internal">
-        <lane id=":hp34_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-1843.89,-795.09 -1843.64,-819.02"/>
+        <lane id=":hp33_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-1843.89,-795.09 -1843.64,-819.02"/>
     </edge>
     <edge id=":hp4_0" function="internal">
-        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1854.27,617.18 1856.19,621.68 1857.28,628.21 1857.76,634.95 1857.83,640.10"/>
+        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1597.15,616.28 1584.92,636.84"/>
     </edge>
     <edge id=":hp4_1" function="internal">
-        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1857.83,640.10 1857.76,634.95 1857.28,628.21 1856.19,621.68 1854.27,617.18"/>
+        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1584.92,636.84 1597.15,616.28"/>
     </edge>
     <edge id=":hp5_0" function="internal">
-        <lane id=":hp5_0_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1597.15,616.28 1584.92,636.84"/>
+        <lane id=":hp5_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="1238.14,619.43 1216.85,629.55"/>
     </edge>
     <edge id=":hp5_1" function="internal">
-        <lane id=":hp5_1_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1584.92,636.84 1597.15,616.28"/>
+        <lane id=":hp5_1_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="1216.85,629.55 1238.14,619.43"/>
     </edge>
     <edge id=":hp6_0" function="internal">
-        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="1238.14,619.43 1216.85,629.55"/>
+        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="889.98,612.69 887.35,617.01 884.17,622.82 881.18,628.73 879.14,633.35"/>
     </edge>
     <edge id=":hp6_1" function="internal">
-        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="1216.85,629.55 1238.14,619.43"/>
+        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="879.14,633.35 881.18,628.73 884.17,622.82 887.35,617.01 889.98,612.69"/>
     </edge>
     <edge id=":hp7_0" function="internal">
-        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="889.98,612.69 887.35,617.01 884.17,622.82 881.18,628.73 879.14,633.35"/>
+        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.97,633.06 640.81,609.10"/>
     </edge>
     <edge id=":hp7_1" function="internal">
-        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="879.14,633.35 881.18,628.73 884.17,622.82 887.35,617.01 889.98,612.69"/>
+        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.81,609.10 640.97,633.06"/>
     </edge>
     <edge id=":hp8_0" function="internal">
-        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.97,633.06 640.81,609.10"/>
+        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="437.52,607.91 437.46,631.89"/>
     </edge>
     <edge id=":hp8_1" function="internal">
-        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.81,609.10 640.97,633.06"/>
+        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="437.46,631.89 437.52,607.91"/>
     </edge>
     <edge id=":hp9_0" function="internal">
-        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="437.52,607.91 437.46,631.89"/>
+        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="124.66,626.77 109.34,609.31"/>
     </edge>
     <edge id=":hp9_1" function="internal">
-        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="437.46,631.89 437.52,607.91"/>
+        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="109.34,609.31 124.66,626.77"/>
     </edge>
-    <edge id=":x1_0" function="internal">
-        <lane id=":x1_0_0" index="0" allow="aircraft" speed="46.43" length="3.08" width="45.00" shape="-1984.74,696.04 -1987.81,695.80"/>
+    <edge id=":thr09L_0" function="internal">
+        <lane id=":thr09L_0_0" index="0" allow="aircraft" speed="11.58" length="3.83" width="15.00" shape="-1988.21,695.80 -1989.34,695.77 -1990.12,695.65 -1990.84,695.34 -1991.81,694.76"/>
     </edge>
-    <edge id=":x1_1" function="internal">
-        <lane id=":x1_1_0" index="0" allow="aircraft" speed="12.86" length="3.05" width="15.00" shape="-1984.74,696.04 -1985.64,696.00 -1986.24,695.88 -1986.84,695.70 -1987.71,695.46"/>
+    <edge id=":thr09L_1" function="internal">
+        <lane id=":thr09L_1_0" index="0" allow="aircraft" speed="9.64" length="3.83" width="45.00" shape="-1991.81,694.76 -1990.84,695.34 -1990.12,695.65 -1989.34,695.77 -1988.21,695.80"/>
     </edge>
-    <edge id=":x1_2" function="internal">
-        <lane id=":x1_2_0" index="0" allow="aircraft" speed="80.00" length="3.13" width="45.00" shape="-1984.68,695.82 -1987.81,695.80"/>
+    <edge id=":thr09R_0" function="internal">
+        <lane id=":thr09R_0_0" index="0" allow="aircraft" speed="22.09" length="16.09" width="15.00" shape="-1796.23,-716.80 -1800.14,-716.57 -1804.21,-715.85 -1808.18,-714.71 -1811.79,-713.20"/>
     </edge>
-    <edge id=":x1_3" function="internal">
-        <lane id=":x1_3_0" index="0" allow="aircraft" speed="46.43" length="3.07" width="15.00" shape="-1984.68,695.82 -1985.59,695.81 -1986.21,695.77 -1986.83,695.66 -1987.71,695.46"/>
+    <edge id=":thr09R_1" function="internal">
+        <lane id=":thr09R_1_0" index="0" allow="aircraft" speed="16.65" length="3.61" width="15.00" shape="-1796.23,-716.80 -1799.82,-717.14"/>
     </edge>
-    <edge id=":x1_4" function="internal">
-        <lane id=":x1_4_0" index="0" allow="aircraft" speed="46.43" length="3.07" width="45.00" shape="-1987.71,695.46 -1986.83,695.66 -1986.21,695.77 -1985.59,695.81 -1984.68,695.82"/>
+    <edge id=":thr09R_6" function="internal">
+        <lane id=":thr09R_6_0" index="0" allow="aircraft" speed="16.65" length="12.06" width="15.00" shape="-1799.82,-717.14 -1800.07,-717.16 -1803.92,-718.17 -1807.58,-719.74 -1810.81,-721.83"/>
     </edge>
-    <edge id=":x1_5" function="internal">
-        <lane id=":x1_5_0" index="0" allow="aircraft" speed="12.86" length="3.05" width="15.00" shape="-1987.71,695.46 -1986.84,695.70 -1986.24,695.88 -1985.64,696.00 -1984.74,696.04"/>
+    <edge id=":thr09R_2" function="internal">
+        <lane id=":thr09R_2_0" index="0" allow="aircraft" speed="15.36" length="15.66" width="45.00" shape="-1810.81,-721.83 -1807.58,-719.74 -1803.92,-718.17 -1800.07,-717.16 -1796.23,-716.80"/>
     </edge>
-    <edge id=":x1_6" function="internal">
-        <lane id=":x1_6_0" index="0" allow="aircraft" speed="80.00" length="3.13" width="45.00" shape="-1987.81,695.80 -1984.68,695.82"/>
+    <edge id=":thr09R_3" function="internal">
+        <lane id=":thr09R_3_0" index="0" allow="aircraft" speed="7.51" length="11.39" width="15.00" shape="-1810.81,-721.83 -1808.50,-719.42 -1807.90,-717.18 -1808.99,-715.11 -1811.79,-713.20"/>
     </edge>
-    <edge id=":x1_7" function="internal">
-        <lane id=":x1_7_0" index="0" allow="aircraft" speed="46.43" length="3.08" width="15.00" shape="-1987.81,695.80 -1984.74,696.04"/>
+    <edge id=":thr09R_4" function="internal">
+        <lane id=":thr09R_4_0" index="0" allow="aircraft" speed="7.51" length="11.39" width="15.00" shape="-1811.79,-713.20 -1808.99,-715.11 -1807.90,-717.18 -1808.50,-719.42 -1810.81,-721.83"/>
+    </edge>
+    <edge id=":thr09R_5" function="internal">
+        <lane id=":thr09R_5_0" index="0" allow="aircraft" speed="21.13" length="16.09" width="45.00" shape="-1811.79,-713.20 -1808.18,-714.71 -1804.21,-715.85 -1800.14,-716.57 -1796.23,-716.80"/>
     </edge>
 
     <edge id="-A.1" from="560" to="559" name="A" priority="2" spreadType="center">
@@ -9179,100 +9164,94 @@
     <edge id="-A.9" from="567" to="566" name="A" priority="2" spreadType="center">
         <lane id="-A.9_0" index="0" allow="aircraft" speed="12.86" length="44.13" width="15.00" shape="-1651.06,151.51 -1651.14,107.38"/>
     </edge>
-    <edge id="-A1.1" from="734" to="hp2" name="A1" priority="2" spreadType="center" shape="1893.22,718.36 1899.36,667.46 1936.92,628.62">
+    <edge id="-A1.1" from="734" to="hp1" name="A1" priority="2" spreadType="center" shape="1893.22,718.36 1899.36,667.46 1936.92,628.62">
         <lane id="-A1.1_0" index="0" allow="aircraft" speed="12.86" length="82.00" width="15.00" shape="1894.62,706.74 1899.36,667.46 1928.86,636.95"/>
     </edge>
-    <edge id="-A1.1h" from="hp2" to="688" name="A1" priority="2" spreadType="center" shape="1936.92,628.62 1970.18,594.22 1975.21,572.18">
+    <edge id="-A1.1h" from="hp1" to="688" name="A1" priority="2" spreadType="center" shape="1936.92,628.62 1970.18,594.22 1975.21,572.18">
         <lane id="-A1.1h_0" index="0" allow="aircraft" speed="12.86" length="48.39" width="15.00" shape="1944.98,620.28 1970.18,594.22 1972.88,582.39"/>
     </edge>
-    <edge id="-A10E.1" from="739" to="hp12" name="A10E" priority="2" spreadType="center" shape="-270.55,705.78 -406.82,656.43 -488.22,614.52">
+    <edge id="-A10E.1" from="739" to="hp11" name="A10E" priority="2" spreadType="center" shape="-270.55,705.78 -406.82,656.43 -488.22,614.52">
         <lane id="-A10E.1_0" index="0" allow="aircraft" speed="12.86" length="213.00" width="15.00" shape="-281.49,701.82 -406.82,656.43 -477.68,619.95"/>
     </edge>
-    <edge id="-A10E.1h" from="hp12" to="621" name="A10E" priority="2" spreadType="center" shape="-488.22,614.52 -525.58,595.28 -540.77,555.09 -540.48,511.63">
+    <edge id="-A10E.1h" from="hp11" to="621" name="A10E" priority="2" spreadType="center" shape="-488.22,614.52 -525.58,595.28 -540.77,555.09 -540.48,511.63">
         <lane id="-A10E.1h_0" index="0" allow="aircraft" speed="12.86" length="104.61" width="15.00" shape="-498.76,609.09 -525.58,595.28 -540.77,555.09 -540.56,523.61"/>
     </edge>
-    <edge id="-A10W.1" from="738" to="hp13" name="A10W" priority="2" spreadType="center" shape="-721.99,703.16 -688.33,623.26 -681.52,613.39">
+    <edge id="-A10W.1" from="738" to="hp12" name="A10W" priority="2" spreadType="center" shape="-721.99,703.16 -688.33,623.26 -681.52,613.39">
         <lane id="-A10W.1_0" index="0" allow="aircraft" speed="12.86" length="75.20" width="15.00" shape="-717.45,692.38 -688.33,623.26 -688.22,623.09"/>
     </edge>
-    <edge id="-A10W.1h" from="hp13" to="627" name="A10W" priority="2" spreadType="center" shape="-681.52,613.39 -642.39,556.65 -637.31,511.13">
+    <edge id="-A10W.1h" from="hp12" to="627" name="A10W" priority="2" spreadType="center" shape="-681.52,613.39 -642.39,556.65 -637.31,511.13">
         <lane id="-A10W.1h_0" index="0" allow="aircraft" speed="12.86" length="91.22" width="15.00" shape="-674.83,603.69 -642.39,556.65 -638.61,522.78"/>
     </edge>
-    <edge id="-A11.1" from="737" to="hp14" name="A11" priority="2" spreadType="center" shape="-885.71,702.21 -897.41,638.24 -897.51,612.14">
+    <edge id="-A11.1" from="737" to="hp13" name="A11" priority="2" spreadType="center" shape="-885.71,702.21 -897.41,638.24 -897.51,612.14">
         <lane id="-A11.1_0" index="0" allow="aircraft" speed="12.86" length="69.61" width="15.00" shape="-887.80,690.77 -897.41,638.24 -897.47,622.03"/>
     </edge>
-    <edge id="-A11.1h" from="hp14" to="724" name="A11" priority="2" spreadType="center">
+    <edge id="-A11.1h" from="hp13" to="724" name="A11" priority="2" spreadType="center">
         <lane id="-A11.1h_0" index="0" allow="aircraft" speed="12.86" length="4.97" width="15.00" shape="-897.55,602.24 -897.57,597.27"/>
     </edge>
-    <edge id="-A12.1" from="736" to="hp15" name="A12" priority="2" spreadType="center">
+    <edge id="-A12.1" from="736" to="hp14" name="A12" priority="2" spreadType="center">
         <lane id="-A12.1_0" index="0" allow="aircraft" speed="12.86" length="69.95" width="15.00" shape="-1428.13,687.09 -1427.26,617.14"/>
     </edge>
-    <edge id="-A12.1h" from="hp15" to="726" name="A12" priority="2" spreadType="center">
+    <edge id="-A12.1h" from="hp14" to="726" name="A12" priority="2" spreadType="center">
         <lane id="-A12.1h_0" index="0" allow="aircraft" speed="12.86" length="4.11" width="15.00" shape="-1427.06,600.97 -1427.00,596.86"/>
     </edge>
-    <edge id="-A13.1" from="x1" to="hp16" name="A13" priority="2" spreadType="center" shape="-1986.25,695.81 -2011.84,689.62 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.14,605.45">
-        <lane id="-A13.1_0" index="0" allow="aircraft" speed="12.86" length="112.14" width="15.00" shape="-1987.71,695.46 -2011.84,689.62 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.64,614.43"/>
+    <edge id="-A13.1" from="thr09L" to="hp15" name="A13" priority="2" spreadType="center" shape="-1990.17,695.79 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.14,605.45">
+        <lane id="-A13.1_0" index="0" allow="aircraft" speed="12.86" length="106.40" width="15.00" shape="-1991.81,694.76 -2034.61,668.06 -2045.24,643.09 -2047.91,619.26 -2047.64,614.43"/>
     </edge>
-    <edge id="-A13.1h" from="hp16" to="728" name="A13" priority="2" spreadType="center">
+    <edge id="-A13.1h" from="hp15" to="728" name="A13" priority="2" spreadType="center">
         <lane id="-A13.1h_0" index="0" allow="aircraft" speed="12.86" length="4.79" width="15.00" shape="-2046.64,596.48 -2046.38,591.70"/>
     </edge>
-    <edge id="-A13.2" from="x1" to="hp1" name="A13" priority="2" spreadType="center" shape="-1986.25,695.81 -1985.28,696.04 -1976.01,695.99">
-        <lane id="-A13.2_0" index="0" allow="aircraft" speed="12.86" length="4.63" width="15.00" shape="-1984.74,696.04 -1980.11,696.01"/>
-    </edge>
-    <edge id="-A13.2h" from="hp1" to="735" name="A13" priority="2" spreadType="center">
-        <lane id="-A13.2h_0" index="0" allow="aircraft" speed="12.86" length="2.06" width="15.00" shape="-1971.92,695.97 -1969.85,695.95"/>
-    </edge>
-    <edge id="-A2.1" from="748" to="hp3" name="A2" priority="2" spreadType="center" shape="1858.87,718.16 1888.62,663.43 1870.44,628.23">
+    <edge id="-A2.1" from="748" to="hp2" name="A2" priority="2" spreadType="center" shape="1858.87,718.16 1888.62,663.43 1870.44,628.23">
         <lane id="-A2.1_0" index="0" allow="aircraft" speed="12.86" length="81.89" width="15.00" shape="1862.76,710.99 1888.62,663.43 1875.88,638.77"/>
     </edge>
-    <edge id="-A2.1h" from="hp3" to="691" name="A2" priority="2" spreadType="center" shape="1870.44,628.23 1865.27,618.23 1858.04,569.86 1858.53,524.63">
+    <edge id="-A2.1h" from="hp2" to="691" name="A2" priority="2" spreadType="center" shape="1870.44,628.23 1865.27,618.23 1858.04,569.86 1858.53,524.63">
         <lane id="-A2.1h_0" index="0" allow="aircraft" speed="12.86" length="81.58" width="15.00" shape="1865.18,617.64 1858.04,569.86 1858.40,536.60"/>
     </edge>
-    <edge id="-A3.1" from="747" to="hp4" name="A3" priority="2" spreadType="center" shape="1838.34,718.04 1856.93,684.77 1858.07,628.16">
+    <edge id="-A3.1" from="747" to="hp3" name="A3" priority="2" spreadType="center" shape="1838.34,718.04 1856.93,684.77 1858.07,628.16">
         <lane id="-A3.1_0" index="0" allow="aircraft" speed="12.86" length="74.62" width="15.00" shape="1842.33,710.90 1856.93,684.77 1857.83,640.10"/>
     </edge>
-    <edge id="-A3.1h" from="hp4" to="604" name="A3" priority="2" spreadType="center" shape="1858.07,628.16 1858.20,621.93 1839.09,598.80 1799.10,568.78 1783.71,553.06 1749.32,526.49 1740.00,524.66">
+    <edge id="-A3.1h" from="hp3" to="604" name="A3" priority="2" spreadType="center" shape="1858.07,628.16 1858.20,621.93 1839.09,598.80 1799.10,568.78 1783.71,553.06 1749.32,526.49 1740.00,524.66">
         <lane id="-A3.1h_0" index="0" allow="aircraft" speed="12.86" length="137.01" width="15.00" shape="1854.27,617.18 1839.09,598.80 1799.10,568.78 1783.71,553.06 1751.13,527.89"/>
     </edge>
-    <edge id="-A4.1" from="746" to="hp5" name="A4" priority="2" spreadType="center" shape="1536.01,716.29 1588.07,631.73 1591.08,626.61">
+    <edge id="-A4.1" from="746" to="hp4" name="A4" priority="2" spreadType="center" shape="1536.01,716.29 1588.07,631.73 1591.08,626.61">
         <lane id="-A4.1_0" index="0" allow="aircraft" speed="12.86" length="81.38" width="15.00" shape="1542.26,706.14 1584.92,636.84"/>
     </edge>
-    <edge id="-A4.1h" from="hp5" to="609" name="A4" priority="2" spreadType="center" shape="1591.08,626.61 1623.66,571.20 1626.27,523.82">
+    <edge id="-A4.1h" from="hp4" to="609" name="A4" priority="2" spreadType="center" shape="1591.08,626.61 1623.66,571.20 1626.27,523.82">
         <lane id="-A4.1h_0" index="0" allow="aircraft" speed="12.86" length="87.91" width="15.00" shape="1597.15,616.28 1623.66,571.20 1625.62,535.65"/>
     </edge>
-    <edge id="-A5.1" from="745" to="hp6" name="A5" priority="2" spreadType="center" shape="1025.38,713.32 1149.80,661.40 1227.49,624.49">
+    <edge id="-A5.1" from="745" to="hp5" name="A5" priority="2" spreadType="center" shape="1025.38,713.32 1149.80,661.40 1227.49,624.49">
         <lane id="-A5.1_0" index="0" allow="aircraft" speed="12.86" length="197.35" width="15.00" shape="1036.17,708.82 1149.80,661.40 1216.85,629.55"/>
     </edge>
-    <edge id="-A5.1h" from="hp6" to="607" name="A5" priority="2" spreadType="center" shape="1227.49,624.49 1282.37,598.42 1295.65,582.41 1297.80,565.96 1291.55,534.02 1278.95,521.71">
+    <edge id="-A5.1h" from="hp5" to="607" name="A5" priority="2" spreadType="center" shape="1227.49,624.49 1282.37,598.42 1295.65,582.41 1297.80,565.96 1291.55,534.02 1278.95,521.71">
         <lane id="-A5.1h_0" index="0" allow="aircraft" speed="12.86" length="124.93" width="15.00" shape="1238.14,619.43 1282.37,598.42 1295.65,582.41 1297.80,565.96 1291.55,534.02 1287.24,529.81"/>
     </edge>
-    <edge id="-A6.1" from="744" to="hp7" name="A6" priority="2" spreadType="center" shape="849.72,712.30 882.94,623.15 883.39,622.49">
+    <edge id="-A6.1" from="744" to="hp6" name="A6" priority="2" spreadType="center" shape="849.72,712.30 882.94,623.15 883.39,622.49">
         <lane id="-A6.1_0" index="0" allow="aircraft" speed="12.86" length="72.61" width="15.00" shape="853.79,701.38 879.14,633.35"/>
     </edge>
-    <edge id="-A6.1h" from="hp7" to="619" name="A6" priority="2" spreadType="center" shape="883.39,622.49 911.22,581.10 911.69,566.77 911.46,529.95">
+    <edge id="-A6.1h" from="hp6" to="619" name="A6" priority="2" spreadType="center" shape="883.39,622.49 911.22,581.10 911.69,566.77 911.46,529.95">
         <lane id="-A6.1h_0" index="0" allow="aircraft" speed="12.86" length="77.24" width="15.00" shape="889.98,612.69 911.22,581.10 911.69,566.77 911.53,541.93"/>
     </edge>
-    <edge id="-A7.1" from="743" to="hp8" name="A7" priority="2" spreadType="center">
+    <edge id="-A7.1" from="743" to="hp7" name="A7" priority="2" spreadType="center">
         <lane id="-A7.1_0" index="0" allow="aircraft" speed="12.86" length="66.05" width="15.00" shape="641.41,699.11 640.97,633.06"/>
     </edge>
-    <edge id="-A7.1h" from="hp8" to="711" name="A7" priority="2" spreadType="center">
+    <edge id="-A7.1h" from="hp7" to="711" name="A7" priority="2" spreadType="center">
         <lane id="-A7.1h_0" index="0" allow="aircraft" speed="12.86" length="30.55" width="15.00" shape="640.81,609.10 640.61,578.55"/>
     </edge>
-    <edge id="-A8.1" from="742" to="hp9" name="A8" priority="2" spreadType="center" shape="439.37,709.91 437.45,636.02 437.49,619.90">
+    <edge id="-A8.1" from="742" to="hp8" name="A8" priority="2" spreadType="center" shape="439.37,709.91 437.45,636.02 437.49,619.90">
         <lane id="-A8.1_0" index="0" allow="aircraft" speed="12.86" length="66.12" width="15.00" shape="439.06,697.99 437.45,636.02 437.46,631.89"/>
     </edge>
-    <edge id="-A8.1h" from="hp9" to="617" name="A8" priority="2" spreadType="center" shape="437.49,619.90 437.62,563.48 437.92,526.84">
+    <edge id="-A8.1h" from="hp8" to="617" name="A8" priority="2" spreadType="center" shape="437.49,619.90 437.62,563.48 437.92,526.84">
         <lane id="-A8.1h_0" index="0" allow="aircraft" speed="12.86" length="69.09" width="15.00" shape="437.52,607.91 437.62,563.48 437.82,538.81"/>
     </edge>
-    <edge id="-A9E.1" from="741" to="hp10" name="A9E" priority="2" spreadType="center" shape="237.95,708.74 182.95,681.60 143.33,648.05 117.00,618.04">
+    <edge id="-A9E.1" from="741" to="hp9" name="A9E" priority="2" spreadType="center" shape="237.95,708.74 182.95,681.60 143.33,648.05 117.00,618.04">
         <lane id="-A9E.1_0" index="0" allow="aircraft" speed="12.86" length="129.74" width="15.00" shape="227.35,703.51 182.95,681.60 143.33,648.05 124.66,626.77"/>
     </edge>
-    <edge id="-A9E.1h" from="hp10" to="615" name="A9E" priority="2" spreadType="center" shape="117.00,618.04 69.51,563.90 67.69,524.40">
+    <edge id="-A9E.1h" from="hp9" to="615" name="A9E" priority="2" spreadType="center" shape="117.00,618.04 69.51,563.90 67.69,524.40">
         <lane id="-A9E.1h_0" index="0" allow="aircraft" speed="12.86" length="88.07" width="15.00" shape="109.34,609.31 69.51,563.90 68.24,536.25"/>
     </edge>
-    <edge id="-A9W.1" from="740" to="hp11" name="A9W" priority="2" spreadType="center" shape="-63.59,706.99 -35.66,650.04 -12.72,617.28">
+    <edge id="-A9W.1" from="740" to="hp10" name="A9W" priority="2" spreadType="center" shape="-63.59,706.99 -35.66,650.04 -12.72,617.28">
         <lane id="-A9W.1_0" index="0" allow="aircraft" speed="12.86" length="79.84" width="15.00" shape="-58.39,696.38 -35.66,650.04 -19.47,626.92"/>
     </edge>
-    <edge id="-A9W.1h" from="hp11" to="614" name="A9W" priority="2" spreadType="center" shape="-12.72,617.28 24.48,564.18 27.92,524.40">
+    <edge id="-A9W.1h" from="hp10" to="614" name="A9W" priority="2" spreadType="center" shape="-12.72,617.28 24.48,564.18 27.92,524.40">
         <lane id="-A9W.1h_0" index="0" allow="aircraft" speed="12.86" length="86.53" width="15.00" shape="-5.97,607.64 24.48,564.18 27.36,530.84"/>
     </edge>
     <edge id="-B.1" from="470" to="469" name="B" priority="2" spreadType="center">
@@ -9854,76 +9833,76 @@
     <edge id="-M.4" from="602" to="414" name="M" priority="2" spreadType="center" shape="1742.64,40.49 1752.47,40.00 1785.69,77.15">
         <lane id="-M.4_0" index="0" allow="aircraft" speed="12.86" length="42.43" width="15.00" shape="1748.28,40.21 1752.47,40.00 1777.95,68.50"/>
     </edge>
-    <edge id="-N1.1" from="674" to="hp17" name="N1" priority="2" spreadType="center" shape="1849.81,-697.12 1849.65,-665.91 1849.47,-607.12">
+    <edge id="-N1.1" from="674" to="hp16" name="N1" priority="2" spreadType="center" shape="1849.81,-697.12 1849.65,-665.91 1849.47,-607.12">
         <lane id="-N1.1_0" index="0" allow="aircraft" speed="12.86" length="71.44" width="15.00" shape="1849.77,-689.25 1849.65,-665.91 1849.50,-617.81"/>
     </edge>
-    <edge id="-N1.1h" from="hp17" to="629" name="N1" priority="2" spreadType="center">
+    <edge id="-N1.1h" from="hp16" to="629" name="N1" priority="2" spreadType="center">
         <lane id="-N1.1h_0" index="0" allow="aircraft" speed="12.86" length="5.37" width="15.00" shape="1849.44,-596.44 1849.42,-591.07"/>
     </edge>
-    <edge id="-N10.1" from="676" to="hp27" name="N10" priority="2" spreadType="center">
+    <edge id="-N10.1" from="676" to="hp26" name="N10" priority="2" spreadType="center">
         <lane id="-N10.1_0" index="0" allow="aircraft" speed="12.86" length="66.03" width="15.00" shape="-1647.21,-704.01 -1646.97,-637.98"/>
     </edge>
-    <edge id="-N10.1h" from="hp27" to="559" name="N10" priority="2" spreadType="center" shape="-1646.92,-625.99 -1646.83,-600.53 -1647.09,-570.46 -1647.31,-524.19">
+    <edge id="-N10.1h" from="hp26" to="559" name="N10" priority="2" spreadType="center" shape="-1646.92,-625.99 -1646.83,-600.53 -1647.09,-570.46 -1647.31,-524.19">
         <lane id="-N10.1h_0" index="0" allow="aircraft" speed="12.86" length="77.83" width="15.00" shape="-1646.88,-614.00 -1646.83,-600.53 -1647.09,-570.46 -1647.25,-536.17"/>
     </edge>
-    <edge id="-N11.1" from="675" to="hp28" name="N11" priority="2" spreadType="center" shape="-1783.80,-716.73 -1828.27,-711.02 -1854.49,-691.84 -1868.74,-665.92 -1871.76,-637.58 -1869.70,-627.20">
-        <lane id="-N11.1_0" index="0" allow="aircraft" speed="12.86" length="126.23" width="15.00" shape="-1791.80,-715.70 -1828.27,-711.02 -1854.49,-691.84 -1868.74,-665.92 -1871.64,-638.68"/>
+    <edge id="-N11.1" from="thr09R" to="hp27" name="N11" priority="2" spreadType="center" shape="-1804.49,-716.85 -1854.49,-691.84 -1868.74,-665.92 -1871.76,-637.58 -1869.70,-627.20">
+        <lane id="-N11.1_0" index="0" allow="aircraft" speed="12.86" length="104.72" width="15.00" shape="-1811.79,-713.20 -1854.49,-691.84 -1868.74,-665.92 -1871.64,-638.68"/>
     </edge>
-    <edge id="-N11.1h" from="hp28" to="668" name="N11" priority="2" spreadType="center" shape="-1869.70,-627.20 -1868.12,-619.26 -1860.98,-598.28">
+    <edge id="-N11.1h" from="hp27" to="668" name="N11" priority="2" spreadType="center" shape="-1869.70,-627.20 -1868.12,-619.26 -1860.98,-598.28">
         <lane id="-N11.1h_0" index="0" allow="aircraft" speed="12.86" length="7.02" width="15.00" shape="-1866.98,-615.92 -1864.72,-609.28"/>
     </edge>
-    <edge id="-N2E.1" from="687" to="hp18" name="N2E" priority="2" spreadType="center">
+    <edge id="-N2E.1" from="687" to="hp17" name="N2E" priority="2" spreadType="center">
         <lane id="-N2E.1_0" index="0" allow="aircraft" speed="12.86" length="66.02" width="15.00" shape="1732.52,-685.77 1732.28,-619.75"/>
     </edge>
-    <edge id="-N2E.1h" from="hp18" to="573" name="N2E" priority="2" spreadType="center" shape="1732.23,-607.76 1732.14,-583.27 1731.81,-555.68 1731.52,-505.85">
+    <edge id="-N2E.1h" from="hp17" to="573" name="N2E" priority="2" spreadType="center" shape="1732.23,-607.76 1732.14,-583.27 1731.81,-555.68 1731.52,-505.85">
         <lane id="-N2E.1h_0" index="0" allow="aircraft" speed="12.86" length="77.94" width="15.00" shape="1732.19,-595.77 1732.14,-583.27 1731.81,-555.68 1731.59,-517.83"/>
     </edge>
-    <edge id="-N2W.1" from="686" to="hp19" name="N2W" priority="2" spreadType="center" shape="1564.51,-698.66 1576.75,-650.81 1576.60,-608.60">
+    <edge id="-N2W.1" from="686" to="hp18" name="N2W" priority="2" spreadType="center" shape="1564.51,-698.66 1576.75,-650.81 1576.60,-608.60">
         <lane id="-N2W.1_0" index="0" allow="aircraft" speed="12.86" length="69.31" width="15.00" shape="1567.38,-687.43 1576.75,-650.81 1576.64,-619.30"/>
     </edge>
-    <edge id="-N2W.1h" from="hp19" to="633" name="N2W" priority="2" spreadType="center">
+    <edge id="-N2W.1h" from="hp18" to="633" name="N2W" priority="2" spreadType="center">
         <lane id="-N2W.1h_0" index="0" allow="aircraft" speed="12.86" length="5.38" width="15.00" shape="1576.56,-597.89 1576.54,-592.51"/>
     </edge>
-    <edge id="-N3.1" from="685" to="hp20" name="N3" priority="2" spreadType="center" shape="1416.07,-699.46 1420.73,-648.19 1420.57,-609.44">
+    <edge id="-N3.1" from="685" to="hp19" name="N3" priority="2" spreadType="center" shape="1416.07,-699.46 1420.73,-648.19 1420.57,-609.44">
         <lane id="-N3.1_0" index="0" allow="aircraft" speed="12.86" length="68.69" width="15.00" shape="1417.13,-687.75 1420.73,-648.19 1420.61,-619.22"/>
     </edge>
-    <edge id="-N3.1h" from="hp20" to="639" name="N3" priority="2" spreadType="center">
+    <edge id="-N3.1h" from="hp19" to="639" name="N3" priority="2" spreadType="center">
         <lane id="-N3.1h_0" index="0" allow="aircraft" speed="12.86" length="4.91" width="15.00" shape="1420.53,-599.66 1420.52,-594.75"/>
     </edge>
-    <edge id="-N4E.1" from="684" to="hp21" name="N4E" priority="2" spreadType="center">
+    <edge id="-N4E.1" from="684" to="hp20" name="N4E" priority="2" spreadType="center">
         <lane id="-N4E.1_0" index="0" allow="aircraft" speed="12.86" length="98.41" width="15.00" shape="844.89,-693.96 910.69,-620.78"/>
     </edge>
-    <edge id="-N4E.1h" from="hp21" to="579" name="N4E" priority="2" spreadType="center" shape="918.45,-612.15 971.92,-552.69 985.41,-510.22">
+    <edge id="-N4E.1h" from="hp20" to="579" name="N4E" priority="2" spreadType="center" shape="918.45,-612.15 971.92,-552.69 985.41,-510.22">
         <lane id="-N4E.1h_0" index="0" allow="aircraft" speed="12.86" length="101.32" width="15.00" shape="926.21,-603.52 971.92,-552.69 981.90,-521.28"/>
     </edge>
-    <edge id="-N5E.1" from="683" to="hp22" name="N5E" priority="2" spreadType="center">
+    <edge id="-N5E.1" from="683" to="hp21" name="N5E" priority="2" spreadType="center">
         <lane id="-N5E.1_0" index="0" allow="aircraft" speed="12.86" length="66.48" width="15.00" shape="278.81,-693.79 274.76,-627.44"/>
     </edge>
-    <edge id="-N5E.1h" from="hp22" to="584" name="N5E" priority="2" spreadType="center" shape="274.04,-615.63 273.75,-610.86 313.15,-559.38 314.04,-513.97">
+    <edge id="-N5E.1h" from="hp21" to="584" name="N5E" priority="2" spreadType="center" shape="274.04,-615.63 273.75,-610.86 313.15,-559.38 314.04,-513.97">
         <lane id="-N5E.1h_0" index="0" allow="aircraft" speed="12.86" length="90.66" width="15.00" shape="278.39,-604.79 313.15,-559.38 313.81,-525.91"/>
     </edge>
-    <edge id="-N5W.1" from="681" to="hp23" name="N5W" priority="2" spreadType="center">
+    <edge id="-N5W.1" from="681" to="hp22" name="N5W" priority="2" spreadType="center">
         <lane id="-N5W.1_0" index="0" allow="aircraft" speed="12.86" length="68.92" width="15.00" shape="174.84,-694.83 159.76,-627.58"/>
     </edge>
-    <edge id="-N5W.1h" from="hp23" to="646" name="N5W" priority="2" spreadType="center" shape="157.22,-616.26 156.83,-614.50 123.85,-560.67">
+    <edge id="-N5W.1h" from="hp22" to="646" name="N5W" priority="2" spreadType="center" shape="157.22,-616.26 156.83,-614.50 123.85,-560.67">
         <lane id="-N5W.1h_0" index="0" allow="aircraft" speed="12.86" length="41.00" width="15.00" shape="151.50,-605.80 130.08,-570.83"/>
     </edge>
-    <edge id="-N6.1" from="679" to="hp24" name="N6" priority="2" spreadType="center" shape="-254.94,-708.48 -385.42,-671.83 -496.59,-619.79">
+    <edge id="-N6.1" from="679" to="hp23" name="N6" priority="2" spreadType="center" shape="-254.94,-708.48 -385.42,-671.83 -496.59,-619.79">
         <lane id="-N6.1_0" index="0" allow="aircraft" speed="12.86" length="234.92" width="15.00" shape="-266.10,-705.35 -385.42,-671.83 -485.93,-624.78"/>
     </edge>
-    <edge id="-N6.1h" from="hp24" to="651" name="N6" priority="2" spreadType="center" shape="-496.59,-619.79 -518.18,-609.68 -528.81,-593.65 -530.51,-564.19">
+    <edge id="-N6.1h" from="hp23" to="651" name="N6" priority="2" spreadType="center" shape="-496.59,-619.79 -518.18,-609.68 -528.81,-593.65 -530.51,-564.19">
         <lane id="-N6.1h_0" index="0" allow="aircraft" speed="12.86" length="48.98" width="15.00" shape="-507.25,-614.80 -518.18,-609.68 -528.81,-593.65 -529.83,-576.01"/>
     </edge>
-    <edge id="-N7.1" from="678" to="hp25" name="N7" priority="2" spreadType="center">
+    <edge id="-N7.1" from="678" to="hp24" name="N7" priority="2" spreadType="center">
         <lane id="-N7.1_0" index="0" allow="aircraft" speed="12.86" length="66.04" width="15.00" shape="-969.69,-700.36 -970.12,-634.32"/>
     </edge>
-    <edge id="-N7.1h" from="hp25" to="656" name="N7" priority="2" spreadType="center">
+    <edge id="-N7.1h" from="hp24" to="656" name="N7" priority="2" spreadType="center">
         <lane id="-N7.1h_0" index="0" allow="aircraft" speed="12.86" length="29.50" width="15.00" shape="-970.28,-610.36 -970.48,-580.86"/>
     </edge>
-    <edge id="-N8.1" from="677" to="hp26" name="N8" priority="2" spreadType="center">
+    <edge id="-N8.1" from="677" to="hp25" name="N8" priority="2" spreadType="center">
         <lane id="-N8.1_0" index="0" allow="aircraft" speed="12.86" length="67.85" width="15.00" shape="-1468.83,-703.07 -1469.59,-635.22"/>
     </edge>
-    <edge id="-N8.1h" from="hp26" to="657" name="N8" priority="2" spreadType="center">
+    <edge id="-N8.1h" from="hp25" to="657" name="N8" priority="2" spreadType="center">
         <lane id="-N8.1h_0" index="0" allow="aircraft" speed="12.86" length="5.16" width="15.00" shape="-1469.81,-614.85 -1469.87,-609.69"/>
     </edge>
     <edge id="-R.1" from="402" to="401" name="R" priority="2" spreadType="center">
@@ -9992,40 +9971,40 @@
     <edge id="-S.9" from="388" to="387" name="S" priority="2" spreadType="center">
         <lane id="-S.9_0" index="0" allow="aircraft" speed="12.86" length="45.34" width="15.00" shape="-193.00,-889.56 -147.67,-889.11"/>
     </edge>
-    <edge id="-S11.1" from="675" to="hp34" name="S11" priority="2" spreadType="center" shape="-1783.80,-716.73 -1824.41,-726.06 -1840.41,-745.16 -1844.14,-763.01 -1843.79,-807.06">
-        <lane id="-S11.1_0" index="0" allow="aircraft" speed="12.86" length="108.89" width="15.00" shape="-1791.60,-718.52 -1824.41,-726.06 -1840.41,-745.16 -1844.14,-763.01 -1843.89,-795.09"/>
+    <edge id="-S11.1" from="thr09R" to="hp33" name="S11" priority="2" spreadType="center" shape="-1804.49,-716.85 -1840.41,-745.16 -1844.14,-763.01 -1843.79,-807.06">
+        <lane id="-S11.1_0" index="0" allow="aircraft" speed="12.86" length="88.00" width="15.00" shape="-1810.81,-721.83 -1840.41,-745.16 -1844.14,-763.01 -1843.89,-795.09"/>
     </edge>
-    <edge id="-S11.1h" from="hp34" to="661" name="S11" priority="2" spreadType="center" shape="-1843.79,-807.06 -1843.70,-818.26 -1841.62,-845.44 -1833.19,-875.88 -1820.85,-900.16">
+    <edge id="-S11.1h" from="hp33" to="661" name="S11" priority="2" spreadType="center" shape="-1843.79,-807.06 -1843.70,-818.26 -1841.62,-845.44 -1833.19,-875.88 -1820.85,-900.16">
         <lane id="-S11.1h_0" index="0" allow="aircraft" speed="12.86" length="73.47" width="15.00" shape="-1843.64,-819.02 -1841.62,-845.44 -1833.19,-875.88 -1826.22,-889.60"/>
     </edge>
-    <edge id="-S3.1" from="685" to="hp29" name="S3" priority="2" spreadType="center" shape="1416.07,-699.46 1398.66,-761.20 1382.38,-789.65">
+    <edge id="-S3.1" from="685" to="hp28" name="S3" priority="2" spreadType="center" shape="1416.07,-699.46 1398.66,-761.20 1382.38,-789.65">
         <lane id="-S3.1_0" index="0" allow="aircraft" speed="12.86" length="73.34" width="15.00" shape="1412.92,-710.62 1398.66,-761.20 1388.33,-779.25"/>
     </edge>
-    <edge id="-S3.1h" from="hp29" to="397" name="S3" priority="2" spreadType="center" shape="1382.38,-789.65 1365.21,-819.62 1344.11,-856.81 1332.48,-876.86 1325.26,-884.72">
+    <edge id="-S3.1h" from="hp28" to="397" name="S3" priority="2" spreadType="center" shape="1382.38,-789.65 1365.21,-819.62 1344.11,-856.81 1332.48,-876.86 1325.26,-884.72">
         <lane id="-S3.1h_0" index="0" allow="aircraft" speed="12.86" length="87.53" width="15.00" shape="1376.42,-800.05 1365.21,-819.62 1344.11,-856.81 1332.96,-876.03"/>
     </edge>
-    <edge id="-S4W.1" from="684" to="hp30" name="S4W" priority="2" spreadType="center">
+    <edge id="-S4W.1" from="684" to="hp29" name="S4W" priority="2" spreadType="center">
         <lane id="-S4W.1_0" index="0" allow="aircraft" speed="12.86" length="97.79" width="15.00" shape="829.41,-711.27 764.43,-784.34"/>
     </edge>
-    <edge id="-S4W.1h" from="hp30" to="641" name="S4W" priority="2" spreadType="center">
+    <edge id="-S4W.1h" from="hp29" to="641" name="S4W" priority="2" spreadType="center">
         <lane id="-S4W.1h_0" index="0" allow="aircraft" speed="12.86" length="57.32" width="15.00" shape="749.00,-801.70 710.91,-844.53"/>
     </edge>
-    <edge id="-S5W.1" from="682" to="hp31" name="S5W" priority="2" spreadType="center">
+    <edge id="-S5W.1" from="682" to="hp30" name="S5W" priority="2" spreadType="center">
         <lane id="-S5W.1_0" index="0" allow="aircraft" speed="12.86" length="84.65" width="15.00" shape="229.32,-715.69 276.75,-785.80"/>
     </edge>
-    <edge id="-S5W.1h" from="hp31" to="643" name="S5W" priority="2" spreadType="center">
+    <edge id="-S5W.1h" from="hp30" to="643" name="S5W" priority="2" spreadType="center">
         <lane id="-S5W.1h_0" index="0" allow="aircraft" speed="12.86" length="42.21" width="15.00" shape="289.97,-805.36 313.62,-840.32"/>
     </edge>
-    <edge id="-S6.1" from="680" to="hp32" name="S6" priority="2" spreadType="center" shape="-191.97,-708.14 -320.82,-752.68 -417.24,-799.36">
+    <edge id="-S6.1" from="680" to="hp31" name="S6" priority="2" spreadType="center" shape="-191.97,-708.14 -320.82,-752.68 -417.24,-799.36">
         <lane id="-S6.1_0" index="0" allow="aircraft" speed="12.86" length="220.03" width="15.00" shape="-202.95,-711.94 -320.82,-752.68 -406.61,-794.21"/>
     </edge>
-    <edge id="-S6.1h" from="hp32" to="392" name="S6" priority="2" spreadType="center" shape="-417.24,-799.36 -461.60,-820.84 -469.76,-857.74 -466.61,-890.38">
+    <edge id="-S6.1h" from="hp31" to="392" name="S6" priority="2" spreadType="center" shape="-417.24,-799.36 -461.60,-820.84 -469.76,-857.74 -466.61,-890.38">
         <lane id="-S6.1h_0" index="0" allow="aircraft" speed="12.86" length="96.32" width="15.00" shape="-427.86,-804.50 -461.60,-820.84 -469.76,-857.74 -467.74,-878.68"/>
     </edge>
-    <edge id="-S7.1" from="678" to="hp33" name="S7" priority="2" spreadType="center">
+    <edge id="-S7.1" from="678" to="hp32" name="S7" priority="2" spreadType="center">
         <lane id="-S7.1_0" index="0" allow="aircraft" speed="12.86" length="66.06" width="15.00" shape="-969.49,-724.31 -968.86,-790.37"/>
     </edge>
-    <edge id="-S7.1h" from="hp33" to="379" name="S7" priority="2" spreadType="center" shape="-968.74,-802.34 -968.42,-834.49 -968.03,-872.74">
+    <edge id="-S7.1h" from="hp32" to="379" name="S7" priority="2" spreadType="center" shape="-968.74,-802.34 -968.42,-834.49 -968.03,-872.74">
         <lane id="-S7.1h_0" index="0" allow="aircraft" speed="12.86" length="46.47" width="15.00" shape="-968.62,-814.31 -968.42,-834.49 -968.15,-860.77"/>
     </edge>
     <edge id="-S7.2" from="656" to="590" name="S7" priority="2" spreadType="center">
@@ -11204,100 +11183,94 @@
     <edge id="A.9" from="566" to="567" name="A" priority="2" spreadType="center">
         <lane id="A.9_0" index="0" allow="aircraft" speed="12.86" length="44.13" width="15.00" shape="-1651.14,107.38 -1651.06,151.51"/>
     </edge>
-    <edge id="A1.1" from="688" to="hp2" name="A1" priority="2" spreadType="center" shape="1975.21,572.18 1970.18,594.22 1936.92,628.62">
+    <edge id="A1.1" from="688" to="hp1" name="A1" priority="2" spreadType="center" shape="1975.21,572.18 1970.18,594.22 1936.92,628.62">
         <lane id="A1.1_0" index="0" allow="aircraft" speed="12.86" length="48.39" width="15.00" shape="1972.88,582.39 1970.18,594.22 1944.98,620.28"/>
     </edge>
-    <edge id="A1.1h" from="hp2" to="734" name="A1" priority="2" spreadType="center" shape="1936.92,628.62 1899.36,667.46 1893.22,718.36">
+    <edge id="A1.1h" from="hp1" to="734" name="A1" priority="2" spreadType="center" shape="1936.92,628.62 1899.36,667.46 1893.22,718.36">
         <lane id="A1.1h_0" index="0" allow="aircraft" speed="12.86" length="82.00" width="15.00" shape="1928.86,636.95 1899.36,667.46 1894.62,706.74"/>
     </edge>
-    <edge id="A10E.1" from="621" to="hp12" name="A10E" priority="2" spreadType="center" shape="-540.48,511.63 -540.77,555.09 -525.58,595.28 -488.22,614.52">
+    <edge id="A10E.1" from="621" to="hp11" name="A10E" priority="2" spreadType="center" shape="-540.48,511.63 -540.77,555.09 -525.58,595.28 -488.22,614.52">
         <lane id="A10E.1_0" index="0" allow="aircraft" speed="12.86" length="104.61" width="15.00" shape="-540.56,523.61 -540.77,555.09 -525.58,595.28 -498.76,609.09"/>
     </edge>
-    <edge id="A10E.1h" from="hp12" to="739" name="A10E" priority="2" spreadType="center" shape="-488.22,614.52 -406.82,656.43 -270.55,705.78">
+    <edge id="A10E.1h" from="hp11" to="739" name="A10E" priority="2" spreadType="center" shape="-488.22,614.52 -406.82,656.43 -270.55,705.78">
         <lane id="A10E.1h_0" index="0" allow="aircraft" speed="12.86" length="213.00" width="15.00" shape="-477.68,619.95 -406.82,656.43 -281.49,701.82"/>
     </edge>
-    <edge id="A10W.1" from="627" to="hp13" name="A10W" priority="2" spreadType="center" shape="-637.31,511.13 -642.39,556.65 -681.52,613.39">
+    <edge id="A10W.1" from="627" to="hp12" name="A10W" priority="2" spreadType="center" shape="-637.31,511.13 -642.39,556.65 -681.52,613.39">
         <lane id="A10W.1_0" index="0" allow="aircraft" speed="12.86" length="91.22" width="15.00" shape="-638.61,522.78 -642.39,556.65 -674.83,603.69"/>
     </edge>
-    <edge id="A10W.1h" from="hp13" to="738" name="A10W" priority="2" spreadType="center" shape="-681.52,613.39 -688.33,623.26 -721.99,703.16">
+    <edge id="A10W.1h" from="hp12" to="738" name="A10W" priority="2" spreadType="center" shape="-681.52,613.39 -688.33,623.26 -721.99,703.16">
         <lane id="A10W.1h_0" index="0" allow="aircraft" speed="12.86" length="75.20" width="15.00" shape="-688.22,623.09 -688.33,623.26 -717.45,692.38"/>
     </edge>
-    <edge id="A11.1" from="724" to="hp14" name="A11" priority="2" spreadType="center">
+    <edge id="A11.1" from="724" to="hp13" name="A11" priority="2" spreadType="center">
         <lane id="A11.1_0" index="0" allow="aircraft" speed="12.86" length="4.97" width="15.00" shape="-897.57,597.27 -897.55,602.24"/>
     </edge>
-    <edge id="A11.1h" from="hp14" to="737" name="A11" priority="2" spreadType="center" shape="-897.51,612.14 -897.41,638.24 -885.71,702.21">
+    <edge id="A11.1h" from="hp13" to="737" name="A11" priority="2" spreadType="center" shape="-897.51,612.14 -897.41,638.24 -885.71,702.21">
         <lane id="A11.1h_0" index="0" allow="aircraft" speed="12.86" length="69.61" width="15.00" shape="-897.47,622.03 -897.41,638.24 -887.80,690.77"/>
     </edge>
-    <edge id="A12.1" from="726" to="hp15" name="A12" priority="2" spreadType="center">
+    <edge id="A12.1" from="726" to="hp14" name="A12" priority="2" spreadType="center">
         <lane id="A12.1_0" index="0" allow="aircraft" speed="12.86" length="4.11" width="15.00" shape="-1427.00,596.86 -1427.06,600.97"/>
     </edge>
-    <edge id="A12.1h" from="hp15" to="736" name="A12" priority="2" spreadType="center">
+    <edge id="A12.1h" from="hp14" to="736" name="A12" priority="2" spreadType="center">
         <lane id="A12.1h_0" index="0" allow="aircraft" speed="12.86" length="69.95" width="15.00" shape="-1427.26,617.14 -1428.13,687.09"/>
     </edge>
-    <edge id="A13.1" from="728" to="hp16" name="A13" priority="2" spreadType="center">
+    <edge id="A13.1" from="728" to="hp15" name="A13" priority="2" spreadType="center">
         <lane id="A13.1_0" index="0" allow="aircraft" speed="12.86" length="4.79" width="15.00" shape="-2046.38,591.70 -2046.64,596.48"/>
     </edge>
-    <edge id="A13.1h" from="hp16" to="x1" name="A13" priority="2" spreadType="center" shape="-2047.14,605.45 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -2011.84,689.62 -1986.25,695.81">
-        <lane id="A13.1h_0" index="0" allow="aircraft" speed="12.86" length="112.14" width="15.00" shape="-2047.64,614.43 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -2011.84,689.62 -1987.71,695.46"/>
+    <edge id="A13.1h" from="hp15" to="thr09L" name="A13" priority="2" spreadType="center" shape="-2047.14,605.45 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -1990.17,695.79">
+        <lane id="A13.1h_0" index="0" allow="aircraft" speed="12.86" length="106.40" width="15.00" shape="-2047.64,614.43 -2047.91,619.26 -2045.24,643.09 -2034.61,668.06 -1991.81,694.76"/>
     </edge>
-    <edge id="A13.2" from="735" to="hp1" name="A13" priority="2" spreadType="center">
-        <lane id="A13.2_0" index="0" allow="aircraft" speed="12.86" length="2.06" width="15.00" shape="-1969.85,695.95 -1971.92,695.97"/>
-    </edge>
-    <edge id="A13.2h" from="hp1" to="x1" name="A13" priority="2" spreadType="center" shape="-1976.01,695.99 -1985.28,696.04 -1986.25,695.81">
-        <lane id="A13.2h_0" index="0" allow="aircraft" speed="12.86" length="4.63" width="15.00" shape="-1980.11,696.01 -1984.74,696.04"/>
-    </edge>
-    <edge id="A2.1" from="691" to="hp3" name="A2" priority="2" spreadType="center" shape="1858.53,524.63 1858.04,569.86 1865.27,618.23 1870.44,628.23">
+    <edge id="A2.1" from="691" to="hp2" name="A2" priority="2" spreadType="center" shape="1858.53,524.63 1858.04,569.86 1865.27,618.23 1870.44,628.23">
         <lane id="A2.1_0" index="0" allow="aircraft" speed="12.86" length="81.58" width="15.00" shape="1858.40,536.60 1858.04,569.86 1865.18,617.64"/>
     </edge>
-    <edge id="A2.1h" from="hp3" to="748" name="A2" priority="2" spreadType="center" shape="1870.44,628.23 1888.62,663.43 1858.87,718.16">
+    <edge id="A2.1h" from="hp2" to="748" name="A2" priority="2" spreadType="center" shape="1870.44,628.23 1888.62,663.43 1858.87,718.16">
         <lane id="A2.1h_0" index="0" allow="aircraft" speed="12.86" length="81.89" width="15.00" shape="1875.88,638.77 1888.62,663.43 1862.76,710.99"/>
     </edge>
-    <edge id="A3.1" from="604" to="hp4" name="A3" priority="2" spreadType="center" shape="1740.00,524.66 1749.32,526.49 1783.71,553.06 1799.10,568.78 1839.09,598.80 1858.20,621.93 1858.07,628.16">
+    <edge id="A3.1" from="604" to="hp3" name="A3" priority="2" spreadType="center" shape="1740.00,524.66 1749.32,526.49 1783.71,553.06 1799.10,568.78 1839.09,598.80 1858.20,621.93 1858.07,628.16">
         <lane id="A3.1_0" index="0" allow="aircraft" speed="12.86" length="137.01" width="15.00" shape="1751.13,527.89 1783.71,553.06 1799.10,568.78 1839.09,598.80 1854.27,617.18"/>
     </edge>
-    <edge id="A3.1h" from="hp4" to="747" name="A3" priority="2" spreadType="center" shape="1858.07,628.16 1856.93,684.77 1838.34,718.04">
+    <edge id="A3.1h" from="hp3" to="747" name="A3" priority="2" spreadType="center" shape="1858.07,628.16 1856.93,684.77 1838.34,718.04">
         <lane id="A3.1h_0" index="0" allow="aircraft" speed="12.86" length="74.62" width="15.00" shape="1857.83,640.10 1856.93,684.77 1842.33,710.90"/>
     </edge>
-    <edge id="A4.1" from="609" to="hp5" name="A4" priority="2" spreadType="center" shape="1626.27,523.82 1623.66,571.20 1591.08,626.61">
+    <edge id="A4.1" from="609" to="hp4" name="A4" priority="2" spreadType="center" shape="1626.27,523.82 1623.66,571.20 1591.08,626.61">
         <lane id="A4.1_0" index="0" allow="aircraft" speed="12.86" length="87.91" width="15.00" shape="1625.62,535.65 1623.66,571.20 1597.15,616.28"/>
     </edge>
-    <edge id="A4.1h" from="hp5" to="746" name="A4" priority="2" spreadType="center" shape="1591.08,626.61 1588.07,631.73 1536.01,716.29">
+    <edge id="A4.1h" from="hp4" to="746" name="A4" priority="2" spreadType="center" shape="1591.08,626.61 1588.07,631.73 1536.01,716.29">
         <lane id="A4.1h_0" index="0" allow="aircraft" speed="12.86" length="81.38" width="15.00" shape="1584.92,636.84 1542.26,706.14"/>
     </edge>
-    <edge id="A5.1" from="607" to="hp6" name="A5" priority="2" spreadType="center" shape="1278.95,521.71 1291.55,534.02 1297.80,565.96 1295.65,582.41 1282.37,598.42 1227.49,624.49">
+    <edge id="A5.1" from="607" to="hp5" name="A5" priority="2" spreadType="center" shape="1278.95,521.71 1291.55,534.02 1297.80,565.96 1295.65,582.41 1282.37,598.42 1227.49,624.49">
         <lane id="A5.1_0" index="0" allow="aircraft" speed="12.86" length="124.93" width="15.00" shape="1287.24,529.81 1291.55,534.02 1297.80,565.96 1295.65,582.41 1282.37,598.42 1238.14,619.43"/>
     </edge>
-    <edge id="A5.1h" from="hp6" to="745" name="A5" priority="2" spreadType="center" shape="1227.49,624.49 1149.80,661.40 1025.38,713.32">
+    <edge id="A5.1h" from="hp5" to="745" name="A5" priority="2" spreadType="center" shape="1227.49,624.49 1149.80,661.40 1025.38,713.32">
         <lane id="A5.1h_0" index="0" allow="aircraft" speed="12.86" length="197.35" width="15.00" shape="1216.85,629.55 1149.80,661.40 1036.17,708.82"/>
     </edge>
-    <edge id="A6.1" from="619" to="hp7" name="A6" priority="2" spreadType="center" shape="911.46,529.95 911.69,566.77 911.22,581.10 883.39,622.49">
+    <edge id="A6.1" from="619" to="hp6" name="A6" priority="2" spreadType="center" shape="911.46,529.95 911.69,566.77 911.22,581.10 883.39,622.49">
         <lane id="A6.1_0" index="0" allow="aircraft" speed="12.86" length="77.24" width="15.00" shape="911.53,541.93 911.69,566.77 911.22,581.10 889.98,612.69"/>
     </edge>
-    <edge id="A6.1h" from="hp7" to="744" name="A6" priority="2" spreadType="center" shape="883.39,622.49 882.94,623.15 849.72,712.30">
+    <edge id="A6.1h" from="hp6" to="744" name="A6" priority="2" spreadType="center" shape="883.39,622.49 882.94,623.15 849.72,712.30">
         <lane id="A6.1h_0" index="0" allow="aircraft" speed="12.86" length="72.61" width="15.00" shape="879.14,633.35 853.79,701.38"/>
     </edge>
-    <edge id="A7.1" from="711" to="hp8" name="A7" priority="2" spreadType="center">
+    <edge id="A7.1" from="711" to="hp7" name="A7" priority="2" spreadType="center">
         <lane id="A7.1_0" index="0" allow="aircraft" speed="12.86" length="30.55" width="15.00" shape="640.61,578.55 640.81,609.10"/>
     </edge>
-    <edge id="A7.1h" from="hp8" to="743" name="A7" priority="2" spreadType="center">
+    <edge id="A7.1h" from="hp7" to="743" name="A7" priority="2" spreadType="center">
         <lane id="A7.1h_0" index="0" allow="aircraft" speed="12.86" length="66.05" width="15.00" shape="640.97,633.06 641.41,699.11"/>
     </edge>
-    <edge id="A8.1" from="617" to="hp9" name="A8" priority="2" spreadType="center" shape="437.92,526.84 437.62,563.48 437.49,619.90">
+    <edge id="A8.1" from="617" to="hp8" name="A8" priority="2" spreadType="center" shape="437.92,526.84 437.62,563.48 437.49,619.90">
         <lane id="A8.1_0" index="0" allow="aircraft" speed="12.86" length="69.09" width="15.00" shape="437.82,538.81 437.62,563.48 437.52,607.91"/>
     </edge>
-    <edge id="A8.1h" from="hp9" to="742" name="A8" priority="2" spreadType="center" shape="437.49,619.90 437.45,636.02 439.37,709.91">
+    <edge id="A8.1h" from="hp8" to="742" name="A8" priority="2" spreadType="center" shape="437.49,619.90 437.45,636.02 439.37,709.91">
         <lane id="A8.1h_0" index="0" allow="aircraft" speed="12.86" length="66.12" width="15.00" shape="437.46,631.89 437.45,636.02 439.06,697.99"/>
     </edge>
-    <edge id="A9E.1" from="615" to="hp10" name="A9E" priority="2" spreadType="center" shape="67.69,524.40 69.51,563.90 117.00,618.04">
+    <edge id="A9E.1" from="615" to="hp9" name="A9E" priority="2" spreadType="center" shape="67.69,524.40 69.51,563.90 117.00,618.04">
         <lane id="A9E.1_0" index="0" allow="aircraft" speed="12.86" length="88.07" width="15.00" shape="68.24,536.25 69.51,563.90 109.34,609.31"/>
     </edge>
-    <edge id="A9E.1h" from="hp10" to="741" name="A9E" priority="2" spreadType="center" shape="117.00,618.04 143.33,648.05 182.95,681.60 237.95,708.74">
+    <edge id="A9E.1h" from="hp9" to="741" name="A9E" priority="2" spreadType="center" shape="117.00,618.04 143.33,648.05 182.95,681.60 237.95,708.74">
         <lane id="A9E.1h_0" index="0" allow="aircraft" speed="12.86" length="129.74" width="15.00" shape="124.66,626.77 143.33,648.05 182.95,681.60 227.35,703.51"/>
     </edge>
-    <edge id="A9W.1" from="614" to="hp11" name="A9W" priority="2" spreadType="center" shape="27.92,524.40 24.48,564.18 -12.72,617.28">
+    <edge id="A9W.1" from="614" to="hp10" name="A9W" priority="2" spreadType="center" shape="27.92,524.40 24.48,564.18 -12.72,617.28">
         <lane id="A9W.1_0" index="0" allow="aircraft" speed="12.86" length="86.53" width="15.00" shape="27.36,530.84 24.48,564.18 -5.97,607.64"/>
     </edge>
-    <edge id="A9W.1h" from="hp11" to="740" name="A9W" priority="2" spreadType="center" shape="-12.72,617.28 -35.66,650.04 -63.59,706.99">
+    <edge id="A9W.1h" from="hp10" to="740" name="A9W" priority="2" spreadType="center" shape="-12.72,617.28 -35.66,650.04 -63.59,706.99">
         <lane id="A9W.1h_0" index="0" allow="aircraft" speed="12.86" length="79.84" width="15.00" shape="-19.47,626.92 -35.66,650.04 -58.39,696.38"/>
     </edge>
     <edge id="B.1" from="469" to="470" name="B" priority="2" spreadType="center">
@@ -11879,76 +11852,76 @@
     <edge id="M.4" from="414" to="602" name="M" priority="2" spreadType="center" shape="1785.69,77.15 1752.47,40.00 1742.64,40.49">
         <lane id="M.4_0" index="0" allow="aircraft" speed="12.86" length="42.43" width="15.00" shape="1777.95,68.50 1752.47,40.00 1748.28,40.21"/>
     </edge>
-    <edge id="N1.1" from="629" to="hp17" name="N1" priority="2" spreadType="center">
+    <edge id="N1.1" from="629" to="hp16" name="N1" priority="2" spreadType="center">
         <lane id="N1.1_0" index="0" allow="aircraft" speed="12.86" length="5.37" width="15.00" shape="1849.42,-591.07 1849.44,-596.44"/>
     </edge>
-    <edge id="N1.1h" from="hp17" to="674" name="N1" priority="2" spreadType="center" shape="1849.47,-607.12 1849.65,-665.91 1849.81,-697.12">
+    <edge id="N1.1h" from="hp16" to="674" name="N1" priority="2" spreadType="center" shape="1849.47,-607.12 1849.65,-665.91 1849.81,-697.12">
         <lane id="N1.1h_0" index="0" allow="aircraft" speed="12.86" length="71.44" width="15.00" shape="1849.50,-617.81 1849.65,-665.91 1849.77,-689.25"/>
     </edge>
-    <edge id="N10.1" from="559" to="hp27" name="N10" priority="2" spreadType="center" shape="-1647.31,-524.19 -1647.09,-570.46 -1646.83,-600.53 -1646.92,-625.99">
+    <edge id="N10.1" from="559" to="hp26" name="N10" priority="2" spreadType="center" shape="-1647.31,-524.19 -1647.09,-570.46 -1646.83,-600.53 -1646.92,-625.99">
         <lane id="N10.1_0" index="0" allow="aircraft" speed="12.86" length="77.83" width="15.00" shape="-1647.25,-536.17 -1647.09,-570.46 -1646.83,-600.53 -1646.88,-614.00"/>
     </edge>
-    <edge id="N10.1h" from="hp27" to="676" name="N10" priority="2" spreadType="center">
+    <edge id="N10.1h" from="hp26" to="676" name="N10" priority="2" spreadType="center">
         <lane id="N10.1h_0" index="0" allow="aircraft" speed="12.86" length="66.03" width="15.00" shape="-1646.97,-637.98 -1647.21,-704.01"/>
     </edge>
-    <edge id="N11.1" from="668" to="hp28" name="N11" priority="2" spreadType="center" shape="-1860.98,-598.28 -1868.12,-619.26 -1869.70,-627.20">
+    <edge id="N11.1" from="668" to="hp27" name="N11" priority="2" spreadType="center" shape="-1860.98,-598.28 -1868.12,-619.26 -1869.70,-627.20">
         <lane id="N11.1_0" index="0" allow="aircraft" speed="12.86" length="7.02" width="15.00" shape="-1864.72,-609.28 -1866.98,-615.92"/>
     </edge>
-    <edge id="N11.1h" from="hp28" to="675" name="N11" priority="2" spreadType="center" shape="-1869.70,-627.20 -1871.76,-637.58 -1868.74,-665.92 -1854.49,-691.84 -1828.27,-711.02 -1783.80,-716.73">
-        <lane id="N11.1h_0" index="0" allow="aircraft" speed="12.86" length="126.23" width="15.00" shape="-1871.64,-638.68 -1868.74,-665.92 -1854.49,-691.84 -1828.27,-711.02 -1791.80,-715.70"/>
+    <edge id="N11.1h" from="hp27" to="thr09R" name="N11" priority="2" spreadType="center" shape="-1869.70,-627.20 -1871.76,-637.58 -1868.74,-665.92 -1854.49,-691.84 -1804.49,-716.85">
+        <lane id="N11.1h_0" index="0" allow="aircraft" speed="12.86" length="104.72" width="15.00" shape="-1871.64,-638.68 -1868.74,-665.92 -1854.49,-691.84 -1811.79,-713.20"/>
     </edge>
-    <edge id="N2E.1" from="573" to="hp18" name="N2E" priority="2" spreadType="center" shape="1731.52,-505.85 1731.81,-555.68 1732.14,-583.27 1732.23,-607.76">
+    <edge id="N2E.1" from="573" to="hp17" name="N2E" priority="2" spreadType="center" shape="1731.52,-505.85 1731.81,-555.68 1732.14,-583.27 1732.23,-607.76">
         <lane id="N2E.1_0" index="0" allow="aircraft" speed="12.86" length="77.94" width="15.00" shape="1731.59,-517.83 1731.81,-555.68 1732.14,-583.27 1732.19,-595.77"/>
     </edge>
-    <edge id="N2E.1h" from="hp18" to="687" name="N2E" priority="2" spreadType="center">
+    <edge id="N2E.1h" from="hp17" to="687" name="N2E" priority="2" spreadType="center">
         <lane id="N2E.1h_0" index="0" allow="aircraft" speed="12.86" length="66.02" width="15.00" shape="1732.28,-619.75 1732.52,-685.77"/>
     </edge>
-    <edge id="N2W.1" from="633" to="hp19" name="N2W" priority="2" spreadType="center">
+    <edge id="N2W.1" from="633" to="hp18" name="N2W" priority="2" spreadType="center">
         <lane id="N2W.1_0" index="0" allow="aircraft" speed="12.86" length="5.38" width="15.00" shape="1576.54,-592.51 1576.56,-597.89"/>
     </edge>
-    <edge id="N2W.1h" from="hp19" to="686" name="N2W" priority="2" spreadType="center" shape="1576.60,-608.60 1576.75,-650.81 1564.51,-698.66">
+    <edge id="N2W.1h" from="hp18" to="686" name="N2W" priority="2" spreadType="center" shape="1576.60,-608.60 1576.75,-650.81 1564.51,-698.66">
         <lane id="N2W.1h_0" index="0" allow="aircraft" speed="12.86" length="69.31" width="15.00" shape="1576.64,-619.30 1576.75,-650.81 1567.38,-687.43"/>
     </edge>
-    <edge id="N3.1" from="639" to="hp20" name="N3" priority="2" spreadType="center">
+    <edge id="N3.1" from="639" to="hp19" name="N3" priority="2" spreadType="center">
         <lane id="N3.1_0" index="0" allow="aircraft" speed="12.86" length="4.91" width="15.00" shape="1420.52,-594.75 1420.53,-599.66"/>
     </edge>
-    <edge id="N3.1h" from="hp20" to="685" name="N3" priority="2" spreadType="center" shape="1420.57,-609.44 1420.73,-648.19 1416.07,-699.46">
+    <edge id="N3.1h" from="hp19" to="685" name="N3" priority="2" spreadType="center" shape="1420.57,-609.44 1420.73,-648.19 1416.07,-699.46">
         <lane id="N3.1h_0" index="0" allow="aircraft" speed="12.86" length="68.69" width="15.00" shape="1420.61,-619.22 1420.73,-648.19 1417.13,-687.75"/>
     </edge>
-    <edge id="N4E.1" from="579" to="hp21" name="N4E" priority="2" spreadType="center" shape="985.41,-510.22 971.92,-552.69 918.45,-612.15">
+    <edge id="N4E.1" from="579" to="hp20" name="N4E" priority="2" spreadType="center" shape="985.41,-510.22 971.92,-552.69 918.45,-612.15">
         <lane id="N4E.1_0" index="0" allow="aircraft" speed="12.86" length="101.32" width="15.00" shape="981.90,-521.28 971.92,-552.69 926.21,-603.52"/>
     </edge>
-    <edge id="N4E.1h" from="hp21" to="684" name="N4E" priority="2" spreadType="center">
+    <edge id="N4E.1h" from="hp20" to="684" name="N4E" priority="2" spreadType="center">
         <lane id="N4E.1h_0" index="0" allow="aircraft" speed="12.86" length="98.41" width="15.00" shape="910.69,-620.78 844.89,-693.96"/>
     </edge>
-    <edge id="N5E.1" from="584" to="hp22" name="N5E" priority="2" spreadType="center" shape="314.04,-513.97 313.15,-559.38 273.75,-610.86 274.04,-615.63">
+    <edge id="N5E.1" from="584" to="hp21" name="N5E" priority="2" spreadType="center" shape="314.04,-513.97 313.15,-559.38 273.75,-610.86 274.04,-615.63">
         <lane id="N5E.1_0" index="0" allow="aircraft" speed="12.86" length="90.66" width="15.00" shape="313.81,-525.91 313.15,-559.38 278.39,-604.79"/>
     </edge>
-    <edge id="N5E.1h" from="hp22" to="683" name="N5E" priority="2" spreadType="center">
+    <edge id="N5E.1h" from="hp21" to="683" name="N5E" priority="2" spreadType="center">
         <lane id="N5E.1h_0" index="0" allow="aircraft" speed="12.86" length="66.48" width="15.00" shape="274.76,-627.44 278.81,-693.79"/>
     </edge>
-    <edge id="N5W.1" from="646" to="hp23" name="N5W" priority="2" spreadType="center" shape="123.85,-560.67 156.83,-614.50 157.22,-616.26">
+    <edge id="N5W.1" from="646" to="hp22" name="N5W" priority="2" spreadType="center" shape="123.85,-560.67 156.83,-614.50 157.22,-616.26">
         <lane id="N5W.1_0" index="0" allow="aircraft" speed="12.86" length="41.00" width="15.00" shape="130.08,-570.83 151.50,-605.80"/>
     </edge>
-    <edge id="N5W.1h" from="hp23" to="681" name="N5W" priority="2" spreadType="center">
+    <edge id="N5W.1h" from="hp22" to="681" name="N5W" priority="2" spreadType="center">
         <lane id="N5W.1h_0" index="0" allow="aircraft" speed="12.86" length="68.92" width="15.00" shape="159.76,-627.58 174.84,-694.83"/>
     </edge>
-    <edge id="N6.1" from="651" to="hp24" name="N6" priority="2" spreadType="center" shape="-530.51,-564.19 -528.81,-593.65 -518.18,-609.68 -496.59,-619.79">
+    <edge id="N6.1" from="651" to="hp23" name="N6" priority="2" spreadType="center" shape="-530.51,-564.19 -528.81,-593.65 -518.18,-609.68 -496.59,-619.79">
         <lane id="N6.1_0" index="0" allow="aircraft" speed="12.86" length="48.98" width="15.00" shape="-529.83,-576.01 -528.81,-593.65 -518.18,-609.68 -507.25,-614.80"/>
     </edge>
-    <edge id="N6.1h" from="hp24" to="679" name="N6" priority="2" spreadType="center" shape="-496.59,-619.79 -385.42,-671.83 -254.94,-708.48">
+    <edge id="N6.1h" from="hp23" to="679" name="N6" priority="2" spreadType="center" shape="-496.59,-619.79 -385.42,-671.83 -254.94,-708.48">
         <lane id="N6.1h_0" index="0" allow="aircraft" speed="12.86" length="234.92" width="15.00" shape="-485.93,-624.78 -385.42,-671.83 -266.10,-705.35"/>
     </edge>
-    <edge id="N7.1" from="656" to="hp25" name="N7" priority="2" spreadType="center">
+    <edge id="N7.1" from="656" to="hp24" name="N7" priority="2" spreadType="center">
         <lane id="N7.1_0" index="0" allow="aircraft" speed="12.86" length="29.50" width="15.00" shape="-970.48,-580.86 -970.28,-610.36"/>
     </edge>
-    <edge id="N7.1h" from="hp25" to="678" name="N7" priority="2" spreadType="center">
+    <edge id="N7.1h" from="hp24" to="678" name="N7" priority="2" spreadType="center">
         <lane id="N7.1h_0" index="0" allow="aircraft" speed="12.86" length="66.04" width="15.00" shape="-970.12,-634.32 -969.69,-700.36"/>
     </edge>
-    <edge id="N8.1" from="657" to="hp26" name="N8" priority="2" spreadType="center">
+    <edge id="N8.1" from="657" to="hp25" name="N8" priority="2" spreadType="center">
         <lane id="N8.1_0" index="0" allow="aircraft" speed="12.86" length="5.16" width="15.00" shape="-1469.87,-609.69 -1469.81,-614.85"/>
     </edge>
-    <edge id="N8.1h" from="hp26" to="677" name="N8" priority="2" spreadType="center">
+    <edge id="N8.1h" from="hp25" to="677" name="N8" priority="2" spreadType="center">
         <lane id="N8.1h_0" index="0" allow="aircraft" speed="12.86" length="67.85" width="15.00" shape="-1469.59,-635.22 -1468.83,-703.07"/>
     </edge>
     <edge id="R.1" from="401" to="402" name="R" priority="2" spreadType="center">
@@ -11963,8 +11936,8 @@
     <edge id="R.4" from="586" to="646" name="R" priority="2" spreadType="center">
         <lane id="R.4_0" index="0" allow="aircraft" speed="12.86" length="27.53" width="15.00" shape="106.04,-525.55 118.49,-550.11"/>
     </edge>
-    <edge id="RWY09L.1" from="thr09L" to="x1" name="09L" priority="3" spreadType="center">
-        <lane id="RWY09L.1_0" index="0" allow="aircraft" speed="80.00" length="2.36" width="45.00" shape="-1990.17,695.79 -1987.81,695.80"/>
+    <edge id="RWY09L.1" from="thr09L" to="733" name="09L" priority="3" spreadType="center">
+        <lane id="RWY09L.1_0" index="0" allow="aircraft" speed="80.00" length="0.97" width="45.00" shape="-1988.21,695.80 -1987.24,695.80"/>
     </edge>
     <edge id="RWY09L.10" from="742" to="743" name="09L" priority="3" spreadType="center">
         <lane id="RWY09L.10_0" index="0" allow="aircraft" speed="80.00" length="178.16" width="45.00" shape="451.35,709.98 629.51,711.02"/>
@@ -11990,11 +11963,11 @@
     <edge id="RWY09L.17" from="734" to="thr27R" name="09L" priority="3" spreadType="center">
         <lane id="RWY09L.17_0" index="0" allow="aircraft" speed="80.00" length="20.56" width="45.00" shape="1905.20,718.43 1925.76,718.55"/>
     </edge>
-    <edge id="RWY09L.2" from="x1" to="735" name="09L" priority="3" spreadType="center">
-        <lane id="RWY09L.2_0" index="0" allow="aircraft" speed="80.00" length="14.83" width="45.00" shape="-1984.68,695.82 -1969.85,695.91"/>
+    <edge id="RWY09L.2" from="733" to="735" name="09L" priority="3" spreadType="center">
+        <lane id="RWY09L.2_0" index="0" allow="aircraft" speed="80.00" length="9.79" width="45.00" shape="-1983.33,695.82 -1973.55,695.88"/>
     </edge>
     <edge id="RWY09L.3" from="735" to="736" name="09L" priority="3" spreadType="center">
-        <lane id="RWY09L.3_0" index="0" allow="aircraft" speed="80.00" length="521.40" width="45.00" shape="-1961.66,695.95 -1440.26,698.98"/>
+        <lane id="RWY09L.3_0" index="0" allow="aircraft" speed="80.00" length="517.70" width="45.00" shape="-1957.95,695.98 -1440.26,698.98"/>
     </edge>
     <edge id="RWY09L.4" from="736" to="737" name="09L" priority="3" spreadType="center">
         <lane id="RWY09L.4_0" index="0" allow="aircraft" speed="80.00" length="518.62" width="45.00" shape="-1416.30,699.12 -897.69,702.14"/>
@@ -12015,7 +11988,7 @@
         <lane id="RWY09L.9_0" index="0" allow="aircraft" speed="80.00" length="177.46" width="45.00" shape="249.93,708.81 427.39,709.84"/>
     </edge>
     <edge id="RWY09R.1" from="thr09R" to="675" name="09R" priority="3" spreadType="center">
-        <lane id="RWY09R.1_0" index="0" allow="aircraft" speed="80.00" length="12.42" width="45.00" shape="-1804.49,-716.85 -1792.07,-716.78"/>
+        <lane id="RWY09R.1_0" index="0" allow="aircraft" speed="80.00" length="4.17" width="45.00" shape="-1796.23,-716.80 -1792.07,-716.78"/>
     </edge>
     <edge id="RWY09R.10" from="683" to="684" name="09R" priority="3" spreadType="center">
         <lane id="RWY09R.10_0" index="0" allow="aircraft" speed="80.00" length="533.64" width="45.00" shape="291.51,-705.54 825.15,-702.65"/>
@@ -12060,7 +12033,7 @@
         <lane id="RWY09R.9_0" index="0" allow="aircraft" speed="80.00" length="32.86" width="45.00" shape="234.69,-705.84 267.55,-705.67"/>
     </edge>
     <edge id="RWY27L.1" from="675" to="thr09R" name="27L" priority="3" spreadType="center">
-        <lane id="RWY27L.1_0" index="0" allow="aircraft" speed="80.00" length="12.42" width="45.00" shape="-1792.07,-716.78 -1804.49,-716.85"/>
+        <lane id="RWY27L.1_0" index="0" allow="aircraft" speed="80.00" length="4.17" width="45.00" shape="-1792.07,-716.78 -1796.23,-716.80"/>
     </edge>
     <edge id="RWY27L.10" from="684" to="683" name="27L" priority="3" spreadType="center">
         <lane id="RWY27L.10_0" index="0" allow="aircraft" speed="80.00" length="533.64" width="45.00" shape="825.15,-702.65 291.51,-705.54"/>
@@ -12104,8 +12077,8 @@
     <edge id="RWY27L.9" from="683" to="682" name="27L" priority="3" spreadType="center">
         <lane id="RWY27L.9_0" index="0" allow="aircraft" speed="80.00" length="32.86" width="45.00" shape="267.55,-705.67 234.69,-705.84"/>
     </edge>
-    <edge id="RWY27R.1" from="x1" to="thr09L" name="27R" priority="3" spreadType="center">
-        <lane id="RWY27R.1_0" index="0" allow="aircraft" speed="80.00" length="2.36" width="45.00" shape="-1987.81,695.80 -1990.17,695.79"/>
+    <edge id="RWY27R.1" from="733" to="thr09L" name="27R" priority="3" spreadType="center">
+        <lane id="RWY27R.1_0" index="0" allow="aircraft" speed="80.00" length="0.97" width="45.00" shape="-1987.24,695.80 -1988.21,695.80"/>
     </edge>
     <edge id="RWY27R.10" from="743" to="742" name="27R" priority="3" spreadType="center">
         <lane id="RWY27R.10_0" index="0" allow="aircraft" speed="80.00" length="178.16" width="45.00" shape="629.51,711.02 451.35,709.98"/>
@@ -12131,11 +12104,11 @@
     <edge id="RWY27R.17" from="thr27R" to="734" name="27R" priority="3" spreadType="center">
         <lane id="RWY27R.17_0" index="0" allow="aircraft" speed="80.00" length="20.56" width="45.00" shape="1925.76,718.55 1905.20,718.43"/>
     </edge>
-    <edge id="RWY27R.2" from="735" to="x1" name="27R" priority="3" spreadType="center">
-        <lane id="RWY27R.2_0" index="0" allow="aircraft" speed="80.00" length="14.83" width="45.00" shape="-1969.85,695.91 -1984.68,695.82"/>
+    <edge id="RWY27R.2" from="735" to="733" name="27R" priority="3" spreadType="center">
+        <lane id="RWY27R.2_0" index="0" allow="aircraft" speed="80.00" length="9.79" width="45.00" shape="-1973.55,695.88 -1983.33,695.82"/>
     </edge>
     <edge id="RWY27R.3" from="736" to="735" name="27R" priority="3" spreadType="center">
-        <lane id="RWY27R.3_0" index="0" allow="aircraft" speed="80.00" length="521.40" width="45.00" shape="-1440.26,698.98 -1961.66,695.95"/>
+        <lane id="RWY27R.3_0" index="0" allow="aircraft" speed="80.00" length="517.70" width="45.00" shape="-1440.26,698.98 -1957.95,695.98"/>
     </edge>
     <edge id="RWY27R.4" from="737" to="736" name="27R" priority="3" spreadType="center">
         <lane id="RWY27R.4_0" index="0" allow="aircraft" speed="80.00" length="518.62" width="45.00" shape="-897.69,702.14 -1416.30,699.12"/>
@@ -12209,40 +12182,40 @@
     <edge id="S.9" from="387" to="388" name="S" priority="2" spreadType="center">
         <lane id="S.9_0" index="0" allow="aircraft" speed="12.86" length="45.34" width="15.00" shape="-147.67,-889.11 -193.00,-889.56"/>
     </edge>
-    <edge id="S11.1" from="661" to="hp34" name="S11" priority="2" spreadType="center" shape="-1820.85,-900.16 -1833.19,-875.88 -1841.62,-845.44 -1843.70,-818.26 -1843.79,-807.06">
+    <edge id="S11.1" from="661" to="hp33" name="S11" priority="2" spreadType="center" shape="-1820.85,-900.16 -1833.19,-875.88 -1841.62,-845.44 -1843.70,-818.26 -1843.79,-807.06">
         <lane id="S11.1_0" index="0" allow="aircraft" speed="12.86" length="73.47" width="15.00" shape="-1826.22,-889.60 -1833.19,-875.88 -1841.62,-845.44 -1843.64,-819.02"/>
     </edge>
-    <edge id="S11.1h" from="hp34" to="675" name="S11" priority="2" spreadType="center" shape="-1843.79,-807.06 -1844.14,-763.01 -1840.41,-745.16 -1824.41,-726.06 -1783.80,-716.73">
-        <lane id="S11.1h_0" index="0" allow="aircraft" speed="12.86" length="108.89" width="15.00" shape="-1843.89,-795.09 -1844.14,-763.01 -1840.41,-745.16 -1824.41,-726.06 -1791.60,-718.52"/>
+    <edge id="S11.1h" from="hp33" to="thr09R" name="S11" priority="2" spreadType="center" shape="-1843.79,-807.06 -1844.14,-763.01 -1840.41,-745.16 -1804.49,-716.85">
+        <lane id="S11.1h_0" index="0" allow="aircraft" speed="12.86" length="88.00" width="15.00" shape="-1843.89,-795.09 -1844.14,-763.01 -1840.41,-745.16 -1810.81,-721.83"/>
     </edge>
-    <edge id="S3.1" from="397" to="hp29" name="S3" priority="2" spreadType="center" shape="1325.26,-884.72 1332.48,-876.86 1344.11,-856.81 1365.21,-819.62 1382.38,-789.65">
+    <edge id="S3.1" from="397" to="hp28" name="S3" priority="2" spreadType="center" shape="1325.26,-884.72 1332.48,-876.86 1344.11,-856.81 1365.21,-819.62 1382.38,-789.65">
         <lane id="S3.1_0" index="0" allow="aircraft" speed="12.86" length="87.53" width="15.00" shape="1332.96,-876.03 1344.11,-856.81 1365.21,-819.62 1376.42,-800.05"/>
     </edge>
-    <edge id="S3.1h" from="hp29" to="685" name="S3" priority="2" spreadType="center" shape="1382.38,-789.65 1398.66,-761.20 1416.07,-699.46">
+    <edge id="S3.1h" from="hp28" to="685" name="S3" priority="2" spreadType="center" shape="1382.38,-789.65 1398.66,-761.20 1416.07,-699.46">
         <lane id="S3.1h_0" index="0" allow="aircraft" speed="12.86" length="73.34" width="15.00" shape="1388.33,-779.25 1398.66,-761.20 1412.92,-710.62"/>
     </edge>
-    <edge id="S4W.1" from="641" to="hp30" name="S4W" priority="2" spreadType="center">
+    <edge id="S4W.1" from="641" to="hp29" name="S4W" priority="2" spreadType="center">
         <lane id="S4W.1_0" index="0" allow="aircraft" speed="12.86" length="57.32" width="15.00" shape="710.91,-844.53 749.00,-801.70"/>
     </edge>
-    <edge id="S4W.1h" from="hp30" to="684" name="S4W" priority="2" spreadType="center">
+    <edge id="S4W.1h" from="hp29" to="684" name="S4W" priority="2" spreadType="center">
         <lane id="S4W.1h_0" index="0" allow="aircraft" speed="12.86" length="97.79" width="15.00" shape="764.43,-784.34 829.41,-711.27"/>
     </edge>
-    <edge id="S5W.1" from="643" to="hp31" name="S5W" priority="2" spreadType="center">
+    <edge id="S5W.1" from="643" to="hp30" name="S5W" priority="2" spreadType="center">
         <lane id="S5W.1_0" index="0" allow="aircraft" speed="12.86" length="42.21" width="15.00" shape="313.62,-840.32 289.97,-805.36"/>
     </edge>
-    <edge id="S5W.1h" from="hp31" to="682" name="S5W" priority="2" spreadType="center">
+    <edge id="S5W.1h" from="hp30" to="682" name="S5W" priority="2" spreadType="center">
         <lane id="S5W.1h_0" index="0" allow="aircraft" speed="12.86" length="84.65" width="15.00" shape="276.75,-785.80 229.32,-715.69"/>
     </edge>
-    <edge id="S6.1" from="392" to="hp32" name="S6" priority="2" spreadType="center" shape="-466.61,-890.38 -469.76,-857.74 -461.60,-820.84 -417.24,-799.36">
+    <edge id="S6.1" from="392" to="hp31" name="S6" priority="2" spreadType="center" shape="-466.61,-890.38 -469.76,-857.74 -461.60,-820.84 -417.24,-799.36">
         <lane id="S6.1_0" index="0" allow="aircraft" speed="12.86" length="96.32" width="15.00" shape="-467.74,-878.68 -469.76,-857.74 -461.60,-820.84 -427.86,-804.50"/>
     </edge>
-    <edge id="S6.1h" from="hp32" to="680" name="S6" priority="2" spreadType="center" shape="-417.24,-799.36 -320.82,-752.68 -191.97,-708.14">
+    <edge id="S6.1h" from="hp31" to="680" name="S6" priority="2" spreadType="center" shape="-417.24,-799.36 -320.82,-752.68 -191.97,-708.14">
         <lane id="S6.1h_0" index="0" allow="aircraft" speed="12.86" length="220.03" width="15.00" shape="-406.61,-794.21 -320.82,-752.68 -202.95,-711.94"/>
     </edge>
-    <edge id="S7.1" from="379" to="hp33" name="S7" priority="2" spreadType="center" shape="-968.03,-872.74 -968.42,-834.49 -968.74,-802.34">
+    <edge id="S7.1" from="379" to="hp32" name="S7" priority="2" spreadType="center" shape="-968.03,-872.74 -968.42,-834.49 -968.74,-802.34">
         <lane id="S7.1_0" index="0" allow="aircraft" speed="12.86" length="46.47" width="15.00" shape="-968.15,-860.77 -968.42,-834.49 -968.62,-814.31"/>
     </edge>
-    <edge id="S7.1h" from="hp33" to="678" name="S7" priority="2" spreadType="center">
+    <edge id="S7.1h" from="hp32" to="678" name="S7" priority="2" spreadType="center">
         <lane id="S7.1h_0" index="0" allow="aircraft" speed="12.86" length="66.06" width="15.00" shape="-968.86,-790.37 -969.49,-724.31"/>
     </edge>
     <edge id="S7.2" from="590" to="656" name="S7" priority="2" spreadType="center">
@@ -16330,13 +16303,9 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="675" type="priority" x="-1783.80" y="-716.73" incLanes="RWY27L.2_0 S11.1h_0 RWY09R.1_0 N11.1h_0" intLanes=":675_0_0 :675_1_0 :675_2_0 :675_3_0 :675_4_0 :675_5_0" shape="-1775.53,-716.73 -1776.64,-712.60 -1779.67,-709.57 -1783.80,-708.46 -1787.94,-709.57 -1790.97,-712.60 -1792.08,-716.73 -1790.97,-720.87 -1787.94,-723.90 -1783.80,-725.01 -1779.67,-723.90 -1776.64,-720.87" customShape="1">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="100000" cont="0"/>
-        <request index="2" response="010000" foes="110000" cont="0"/>
-        <request index="3" response="010000" foes="110000" cont="0"/>
-        <request index="4" response="000000" foes="101100" cont="0"/>
-        <request index="5" response="011110" foes="011110" cont="0"/>
+    <junction id="675" type="priority" x="-1783.80" y="-716.73" incLanes="RWY27L.2_0 RWY09R.1_0" intLanes=":675_0_0 :675_1_0" shape="-1775.53,-716.73 -1776.64,-712.60 -1779.67,-709.57 -1783.80,-708.46 -1787.94,-709.57 -1790.97,-712.60 -1792.08,-716.73 -1790.97,-720.87 -1787.94,-723.90 -1783.80,-725.01 -1779.67,-723.90 -1776.64,-720.87" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="676" type="priority" x="-1647.26" y="-716.00" incLanes="N10.1h_0 RWY27L.3_0 RWY09R.2_0" intLanes=":676_0_0 :676_1_0 :676_2_0 :676_3_0 :676_4_0 :676_6_0" shape="-1635.26,-716.00 -1636.87,-710.00 -1641.26,-705.61 -1647.26,-704.00 -1653.26,-705.61 -1657.65,-710.00 -1659.26,-716.00 -1657.65,-722.00 -1653.26,-726.39 -1647.26,-728.00 -1641.26,-726.39 -1636.87,-722.00" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -16493,6 +16462,10 @@
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="73" type="dead_end" x="274.93" y="-292.78" incLanes="-S_305.1_0" intLanes="" shape="282.43,-292.74 267.43,-292.82 282.43,-292.74 267.43,-292.82"/>
+    <junction id="733" type="priority" x="-1985.28" y="695.81" incLanes="RWY27R.2_0 RWY09L.1_0" intLanes=":733_0_0 :733_1_0" shape="-1983.33,695.81 -1983.59,696.79 -1984.30,697.51 -1985.28,697.77 -1986.26,697.51 -1986.97,696.79 -1987.24,695.81 -1986.97,694.84 -1986.26,694.12 -1985.28,693.86 -1984.30,694.12 -1983.59,694.84" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
     <junction id="734" type="priority" x="1893.22" y="718.36" incLanes="RWY27R.17_0 A1.1h_0 RWY09L.16_0" intLanes=":734_0_0 :734_6_0 :734_2_0 :734_3_0 :734_4_0 :734_5_0" shape="1905.22,718.36 1903.61,724.36 1899.22,728.76 1893.22,730.36 1887.22,728.76 1882.83,724.36 1881.22,718.36 1882.83,712.36 1887.22,707.97 1893.22,706.36 1899.22,707.97 1903.61,712.36" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="110000" foes="111000" cont="1"/>
@@ -16501,11 +16474,9 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="735" type="priority" x="-1965.75" y="695.93" incLanes="RWY27R.3_0 -A13.2h_0 RWY09L.2_0" intLanes=":735_0_0 :735_1_0 :735_2_0 :735_3_0" shape="-1961.65,695.93 -1962.20,697.98 -1963.70,699.48 -1965.75,700.03 -1967.80,699.48 -1969.31,697.98 -1969.86,695.93 -1969.31,693.88 -1967.80,692.37 -1965.75,691.82 -1963.70,692.37 -1962.20,693.88" customShape="1">
-        <request index="0" response="1000" foes="1000" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="1000" foes="1000" cont="0"/>
-        <request index="3" response="0000" foes="0101" cont="0"/>
+    <junction id="735" type="priority" x="-1965.75" y="695.93" incLanes="RWY27R.3_0 RWY09L.2_0" intLanes=":735_0_0 :735_1_0" shape="-1957.94,695.93 -1958.99,699.83 -1961.85,702.69 -1965.75,703.74 -1969.66,702.69 -1972.52,699.83 -1973.56,695.93 -1972.52,692.02 -1969.66,689.16 -1965.75,688.12 -1961.85,689.16 -1958.99,692.02" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="736" type="priority" x="-1428.28" y="699.05" incLanes="RWY27R.4_0 A12.1h_0 RWY09L.3_0" intLanes=":736_0_0 :736_6_0 :736_2_0 :736_3_0 :736_4_0 :736_5_0" shape="-1416.28,699.05 -1417.89,705.05 -1422.28,709.45 -1428.28,711.05 -1434.28,709.45 -1438.67,705.05 -1440.28,699.05 -1438.67,693.05 -1434.28,688.66 -1428.28,687.05 -1422.28,688.66 -1417.89,693.05" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -16633,156 +16604,152 @@
     <junction id="97" type="dead_end" x="-348.76" y="334.62" incLanes="-S_340.1_0" intLanes="" shape="-354.54,329.83 -342.98,339.41 -354.54,329.83 -342.98,339.41"/>
     <junction id="98" type="dead_end" x="-314.11" y="282.63" incLanes="-S_340R.1_0" intLanes="" shape="-313.95,275.13 -314.27,290.13 -313.95,275.13 -314.27,290.13"/>
     <junction id="99" type="dead_end" x="141.25" y="286.49" incLanes="-S_351.1_0" intLanes="" shape="146.82,281.47 135.68,291.51 146.82,281.47 135.68,291.51"/>
-    <junction id="hp1" type="priority" x="-1976.01" y="695.99" incLanes="A13.2_0 -A13.2_0" intLanes=":hp1_0_0 :hp1_1_0" shape="-1971.91,695.99 -1972.46,698.04 -1973.96,699.54 -1976.01,700.09 -1978.07,699.54 -1979.57,698.04 -1980.12,695.99 -1979.57,693.94 -1978.07,692.43 -1976.01,691.88 -1973.96,692.43 -1972.46,693.94" customShape="1">
+    <junction id="hp1" type="priority" x="1936.92" y="628.62" incLanes="A1.1_0 -A1.1_0" intLanes=":hp1_0_0 :hp1_1_0" shape="1948.92,628.62 1947.31,634.62 1942.92,639.01 1936.92,640.62 1930.92,639.01 1926.53,634.62 1924.92,628.62 1926.53,622.62 1930.92,618.22 1936.92,616.62 1942.92,618.22 1947.31,622.62" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp10" type="priority" x="117.00" y="618.04" incLanes="-A9E.1_0 A9E.1_0" intLanes=":hp10_0_0 :hp10_1_0" shape="129.00,618.04 127.39,624.04 123.00,628.43 117.00,630.04 111.00,628.43 106.61,624.04 105.00,618.04 106.61,612.04 111.00,607.64 117.00,606.04 123.00,607.64 127.39,612.04" customShape="1">
+    <junction id="hp10" type="priority" x="-12.72" y="617.28" incLanes="A9W.1_0 -A9W.1_0" intLanes=":hp10_0_0 :hp10_1_0" shape="-0.72,617.28 -2.32,623.28 -6.72,627.67 -12.72,629.28 -18.72,627.67 -23.11,623.28 -24.72,617.28 -23.11,611.28 -18.72,606.89 -12.72,605.28 -6.72,606.89 -2.32,611.28" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp11" type="priority" x="-12.72" y="617.28" incLanes="A9W.1_0 -A9W.1_0" intLanes=":hp11_0_0 :hp11_1_0" shape="-0.72,617.28 -2.32,623.28 -6.72,627.67 -12.72,629.28 -18.72,627.67 -23.11,623.28 -24.72,617.28 -23.11,611.28 -18.72,606.89 -12.72,605.28 -6.72,606.89 -2.32,611.28" customShape="1">
+    <junction id="hp11" type="priority" x="-488.22" y="614.52" incLanes="-A10E.1_0 A10E.1_0" intLanes=":hp11_0_0 :hp11_1_0" shape="-476.22,614.52 -477.83,620.52 -482.22,624.91 -488.22,626.52 -494.22,624.91 -498.61,620.52 -500.22,614.52 -498.61,608.52 -494.22,604.12 -488.22,602.52 -482.22,604.12 -477.83,608.52" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp12" type="priority" x="-488.22" y="614.52" incLanes="-A10E.1_0 A10E.1_0" intLanes=":hp12_0_0 :hp12_1_0" shape="-476.22,614.52 -477.83,620.52 -482.22,624.91 -488.22,626.52 -494.22,624.91 -498.61,620.52 -500.22,614.52 -498.61,608.52 -494.22,604.12 -488.22,602.52 -482.22,604.12 -477.83,608.52" customShape="1">
+    <junction id="hp12" type="priority" x="-681.52" y="613.39" incLanes="A10W.1_0 -A10W.1_0" intLanes=":hp12_0_0 :hp12_1_0" shape="-669.52,613.39 -671.13,619.39 -675.52,623.79 -681.52,625.39 -687.52,623.79 -691.91,619.39 -693.52,613.39 -691.91,607.39 -687.52,603.00 -681.52,601.39 -675.52,603.00 -671.13,607.39" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp13" type="priority" x="-681.52" y="613.39" incLanes="A10W.1_0 -A10W.1_0" intLanes=":hp13_0_0 :hp13_1_0" shape="-669.52,613.39 -671.13,619.39 -675.52,623.79 -681.52,625.39 -687.52,623.79 -691.91,619.39 -693.52,613.39 -691.91,607.39 -687.52,603.00 -681.52,601.39 -675.52,603.00 -671.13,607.39" customShape="1">
+    <junction id="hp13" type="priority" x="-897.51" y="612.14" incLanes="-A11.1_0 A11.1_0" intLanes=":hp13_0_0 :hp13_1_0" shape="-887.60,612.14 -888.93,617.09 -892.56,620.72 -897.51,622.04 -902.46,620.72 -906.09,617.09 -907.42,612.14 -906.09,607.18 -902.46,603.56 -897.51,602.23 -892.56,603.56 -888.93,607.18" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp14" type="priority" x="-897.51" y="612.14" incLanes="-A11.1_0 A11.1_0" intLanes=":hp14_0_0 :hp14_1_0" shape="-887.60,612.14 -888.93,617.09 -892.56,620.72 -897.51,622.04 -902.46,620.72 -906.09,617.09 -907.42,612.14 -906.09,607.18 -902.46,603.56 -897.51,602.23 -892.56,603.56 -888.93,607.18" customShape="1">
+    <junction id="hp14" type="priority" x="-1427.16" y="609.06" incLanes="A12.1_0 -A12.1_0" intLanes=":hp14_0_0 :hp14_1_0" shape="-1419.04,609.06 -1420.13,613.12 -1423.10,616.08 -1427.16,617.17 -1431.21,616.08 -1434.18,613.12 -1435.27,609.06 -1434.18,605.00 -1431.21,602.03 -1427.16,600.94 -1423.10,602.03 -1420.13,605.00" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp15" type="priority" x="-1427.16" y="609.06" incLanes="A12.1_0 -A12.1_0" intLanes=":hp15_0_0 :hp15_1_0" shape="-1419.04,609.06 -1420.13,613.12 -1423.10,616.08 -1427.16,617.17 -1431.21,616.08 -1434.18,613.12 -1435.27,609.06 -1434.18,605.00 -1431.21,602.03 -1427.16,600.94 -1423.10,602.03 -1420.13,605.00" customShape="1">
+    <junction id="hp15" type="priority" x="-2047.14" y="605.45" incLanes="A13.1_0 -A13.1_0" intLanes=":hp15_0_0 :hp15_1_0" shape="-2038.04,605.45 -2039.26,610.01 -2042.59,613.34 -2047.14,614.56 -2051.70,613.34 -2055.03,610.01 -2056.25,605.45 -2055.03,600.90 -2051.70,597.57 -2047.14,596.35 -2042.59,597.57 -2039.26,600.90" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp16" type="priority" x="-2047.14" y="605.45" incLanes="A13.1_0 -A13.1_0" intLanes=":hp16_0_0 :hp16_1_0" shape="-2038.04,605.45 -2039.26,610.01 -2042.59,613.34 -2047.14,614.56 -2051.70,613.34 -2055.03,610.01 -2056.25,605.45 -2055.03,600.90 -2051.70,597.57 -2047.14,596.35 -2042.59,597.57 -2039.26,600.90" customShape="1">
+    <junction id="hp16" type="priority" x="1849.47" y="-607.12" incLanes="-N1.1_0 N1.1_0" intLanes=":hp16_0_0 :hp16_1_0" shape="1860.17,-607.12 1858.73,-601.78 1854.82,-597.86 1849.47,-596.43 1844.12,-597.86 1840.21,-601.78 1838.78,-607.12 1840.21,-612.47 1844.12,-616.39 1849.47,-617.82 1854.82,-616.39 1858.73,-612.47" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp17" type="priority" x="1849.47" y="-607.12" incLanes="-N1.1_0 N1.1_0" intLanes=":hp17_0_0 :hp17_1_0" shape="1860.17,-607.12 1858.73,-601.78 1854.82,-597.86 1849.47,-596.43 1844.12,-597.86 1840.21,-601.78 1838.78,-607.12 1840.21,-612.47 1844.12,-616.39 1849.47,-617.82 1854.82,-616.39 1858.73,-612.47" customShape="1">
+    <junction id="hp17" type="priority" x="1732.23" y="-607.76" incLanes="-N2E.1_0 N2E.1_0" intLanes=":hp17_0_0 :hp17_1_0" shape="1744.23,-607.76 1742.62,-601.76 1738.23,-597.36 1732.23,-595.76 1726.23,-597.36 1721.84,-601.76 1720.23,-607.76 1721.84,-613.76 1726.23,-618.15 1732.23,-619.76 1738.23,-618.15 1742.62,-613.76" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp18" type="priority" x="1732.23" y="-607.76" incLanes="-N2E.1_0 N2E.1_0" intLanes=":hp18_0_0 :hp18_1_0" shape="1744.23,-607.76 1742.62,-601.76 1738.23,-597.36 1732.23,-595.76 1726.23,-597.36 1721.84,-601.76 1720.23,-607.76 1721.84,-613.76 1726.23,-618.15 1732.23,-619.76 1738.23,-618.15 1742.62,-613.76" customShape="1">
+    <junction id="hp18" type="priority" x="1576.60" y="-608.60" incLanes="-N2W.1_0 N2W.1_0" intLanes=":hp18_0_0 :hp18_1_0" shape="1587.31,-608.60 1585.88,-603.24 1581.96,-599.32 1576.60,-597.88 1571.24,-599.32 1567.32,-603.24 1565.88,-608.60 1567.32,-613.95 1571.24,-617.88 1576.60,-619.31 1581.96,-617.88 1585.88,-613.95" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp19" type="priority" x="1576.60" y="-608.60" incLanes="-N2W.1_0 N2W.1_0" intLanes=":hp19_0_0 :hp19_1_0" shape="1587.31,-608.60 1585.88,-603.24 1581.96,-599.32 1576.60,-597.88 1571.24,-599.32 1567.32,-603.24 1565.88,-608.60 1567.32,-613.95 1571.24,-617.88 1576.60,-619.31 1581.96,-617.88 1585.88,-613.95" customShape="1">
+    <junction id="hp19" type="priority" x="1420.57" y="-609.44" incLanes="-N3.1_0 N3.1_0" intLanes=":hp19_0_0 :hp19_1_0" shape="1430.36,-609.44 1429.05,-604.54 1425.47,-600.96 1420.57,-599.65 1415.68,-600.96 1412.10,-604.54 1410.79,-609.44 1412.10,-614.33 1415.68,-617.92 1420.57,-619.23 1425.47,-617.92 1429.05,-614.33" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp2" type="priority" x="1936.92" y="628.62" incLanes="A1.1_0 -A1.1_0" intLanes=":hp2_0_0 :hp2_1_0" shape="1948.92,628.62 1947.31,634.62 1942.92,639.01 1936.92,640.62 1930.92,639.01 1926.53,634.62 1924.92,628.62 1926.53,622.62 1930.92,618.22 1936.92,616.62 1942.92,618.22 1947.31,622.62" customShape="1">
+    <junction id="hp2" type="priority" x="1870.44" y="628.23" incLanes="-A2.1_0 A2.1_0" intLanes=":hp2_0_0 :hp2_1_0" shape="1882.44,628.23 1880.83,634.23 1876.44,638.62 1870.44,640.23 1864.44,638.62 1860.05,634.23 1858.44,628.23 1860.05,622.23 1864.44,617.84 1870.44,616.23 1876.44,617.84 1880.83,622.23" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp20" type="priority" x="1420.57" y="-609.44" incLanes="-N3.1_0 N3.1_0" intLanes=":hp20_0_0 :hp20_1_0" shape="1430.36,-609.44 1429.05,-604.54 1425.47,-600.96 1420.57,-599.65 1415.68,-600.96 1412.10,-604.54 1410.79,-609.44 1412.10,-614.33 1415.68,-617.92 1420.57,-619.23 1425.47,-617.92 1429.05,-614.33" customShape="1">
+    <junction id="hp20" type="priority" x="918.45" y="-612.15" incLanes="N4E.1_0 -N4E.1_0" intLanes=":hp20_0_0 :hp20_1_0" shape="930.45,-612.15 928.84,-606.15 924.45,-601.76 918.45,-600.15 912.45,-601.76 908.06,-606.15 906.45,-612.15 908.06,-618.15 912.45,-622.54 918.45,-624.15 924.45,-622.54 928.84,-618.15" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp21" type="priority" x="918.45" y="-612.15" incLanes="N4E.1_0 -N4E.1_0" intLanes=":hp21_0_0 :hp21_1_0" shape="930.45,-612.15 928.84,-606.15 924.45,-601.76 918.45,-600.15 912.45,-601.76 908.06,-606.15 906.45,-612.15 908.06,-618.15 912.45,-622.54 918.45,-624.15 924.45,-622.54 928.84,-618.15" customShape="1">
+    <junction id="hp21" type="priority" x="274.04" y="-615.63" incLanes="-N5E.1_0 N5E.1_0" intLanes=":hp21_0_0 :hp21_1_0" shape="286.04,-615.63 284.43,-609.63 280.04,-605.23 274.04,-603.63 268.04,-605.23 263.65,-609.63 262.04,-615.63 263.65,-621.63 268.04,-626.02 274.04,-627.63 280.04,-626.02 284.43,-621.63" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp22" type="priority" x="274.04" y="-615.63" incLanes="-N5E.1_0 N5E.1_0" intLanes=":hp22_0_0 :hp22_1_0" shape="286.04,-615.63 284.43,-609.63 280.04,-605.23 274.04,-603.63 268.04,-605.23 263.65,-609.63 262.04,-615.63 263.65,-621.63 268.04,-626.02 274.04,-627.63 280.04,-626.02 284.43,-621.63" customShape="1">
+    <junction id="hp22" type="priority" x="157.22" y="-616.26" incLanes="-N5W.1_0 N5W.1_0" intLanes=":hp22_0_0 :hp22_1_0" shape="169.22,-616.26 167.62,-610.26 163.22,-605.87 157.22,-604.26 151.22,-605.87 146.83,-610.26 145.22,-616.26 146.83,-622.26 151.22,-626.65 157.22,-628.26 163.22,-626.65 167.62,-622.26" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp23" type="priority" x="157.22" y="-616.26" incLanes="-N5W.1_0 N5W.1_0" intLanes=":hp23_0_0 :hp23_1_0" shape="169.22,-616.26 167.62,-610.26 163.22,-605.87 157.22,-604.26 151.22,-605.87 146.83,-610.26 145.22,-616.26 146.83,-622.26 151.22,-626.65 157.22,-628.26 163.22,-626.65 167.62,-622.26" customShape="1">
+    <junction id="hp23" type="priority" x="-496.59" y="-619.79" incLanes="-N6.1_0 N6.1_0" intLanes=":hp23_0_0 :hp23_1_0" shape="-484.59,-619.79 -486.20,-613.79 -490.59,-609.39 -496.59,-607.79 -502.59,-609.39 -506.98,-613.79 -508.59,-619.79 -506.98,-625.79 -502.59,-630.18 -496.59,-631.79 -490.59,-630.18 -486.20,-625.79" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp24" type="priority" x="-496.59" y="-619.79" incLanes="-N6.1_0 N6.1_0" intLanes=":hp24_0_0 :hp24_1_0" shape="-484.59,-619.79 -486.20,-613.79 -490.59,-609.39 -496.59,-607.79 -502.59,-609.39 -506.98,-613.79 -508.59,-619.79 -506.98,-625.79 -502.59,-630.18 -496.59,-631.79 -490.59,-630.18 -486.20,-625.79" customShape="1">
+    <junction id="hp24" type="priority" x="-970.20" y="-622.34" incLanes="-N7.1_0 N7.1_0" intLanes=":hp24_0_0 :hp24_1_0" shape="-958.20,-622.34 -959.81,-616.34 -964.20,-611.95 -970.20,-610.34 -976.20,-611.95 -980.60,-616.34 -982.20,-622.34 -980.60,-628.34 -976.20,-632.73 -970.20,-634.34 -964.20,-632.73 -959.81,-628.34" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp25" type="priority" x="-970.20" y="-622.34" incLanes="-N7.1_0 N7.1_0" intLanes=":hp25_0_0 :hp25_1_0" shape="-958.20,-622.34 -959.81,-616.34 -964.20,-611.95 -970.20,-610.34 -976.20,-611.95 -980.60,-616.34 -982.20,-622.34 -980.60,-628.34 -976.20,-632.73 -970.20,-634.34 -964.20,-632.73 -959.81,-628.34" customShape="1">
+    <junction id="hp25" type="priority" x="-1469.70" y="-625.04" incLanes="-N8.1_0 N8.1_0" intLanes=":hp25_0_0 :hp25_1_0" shape="-1459.48,-625.04 -1460.85,-619.93 -1464.59,-616.19 -1469.70,-614.82 -1474.80,-616.19 -1478.54,-619.93 -1479.91,-625.04 -1478.54,-630.15 -1474.80,-633.88 -1469.70,-635.25 -1464.59,-633.88 -1460.85,-630.15" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp26" type="priority" x="-1469.70" y="-625.04" incLanes="-N8.1_0 N8.1_0" intLanes=":hp26_0_0 :hp26_1_0" shape="-1459.48,-625.04 -1460.85,-619.93 -1464.59,-616.19 -1469.70,-614.82 -1474.80,-616.19 -1478.54,-619.93 -1479.91,-625.04 -1478.54,-630.15 -1474.80,-633.88 -1469.70,-635.25 -1464.59,-633.88 -1460.85,-630.15" customShape="1">
+    <junction id="hp26" type="priority" x="-1646.92" y="-625.99" incLanes="N10.1_0 -N10.1_0" intLanes=":hp26_0_0 :hp26_1_0" shape="-1634.92,-625.99 -1636.53,-619.99 -1640.92,-615.60 -1646.92,-613.99 -1652.92,-615.60 -1657.31,-619.99 -1658.92,-625.99 -1657.31,-631.99 -1652.92,-636.39 -1646.92,-637.99 -1640.92,-636.39 -1636.53,-631.99" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp27" type="priority" x="-1646.92" y="-625.99" incLanes="N10.1_0 -N10.1_0" intLanes=":hp27_0_0 :hp27_1_0" shape="-1634.92,-625.99 -1636.53,-619.99 -1640.92,-615.60 -1646.92,-613.99 -1652.92,-615.60 -1657.31,-619.99 -1658.92,-625.99 -1657.31,-631.99 -1652.92,-636.39 -1646.92,-637.99 -1640.92,-636.39 -1636.53,-631.99" customShape="1">
+    <junction id="hp27" type="priority" x="-1869.70" y="-627.20" incLanes="N11.1_0 -N11.1_0" intLanes=":hp27_0_0 :hp27_1_0" shape="-1857.70,-627.20 -1859.30,-621.20 -1863.70,-616.80 -1869.70,-615.20 -1875.70,-616.80 -1880.09,-621.20 -1881.70,-627.20 -1880.09,-633.20 -1875.70,-637.59 -1869.70,-639.20 -1863.70,-637.59 -1859.30,-633.20" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp28" type="priority" x="-1869.70" y="-627.20" incLanes="N11.1_0 -N11.1_0" intLanes=":hp28_0_0 :hp28_1_0" shape="-1857.70,-627.20 -1859.30,-621.20 -1863.70,-616.80 -1869.70,-615.20 -1875.70,-616.80 -1880.09,-621.20 -1881.70,-627.20 -1880.09,-633.20 -1875.70,-637.59 -1869.70,-639.20 -1863.70,-637.59 -1859.30,-633.20" customShape="1">
+    <junction id="hp28" type="priority" x="1382.38" y="-789.65" incLanes="-S3.1_0 S3.1_0" intLanes=":hp28_0_0 :hp28_1_0" shape="1394.38,-789.65 1392.77,-783.65 1388.38,-779.26 1382.38,-777.65 1376.38,-779.26 1371.99,-783.65 1370.38,-789.65 1371.99,-795.65 1376.38,-800.04 1382.38,-801.65 1388.38,-800.04 1392.77,-795.65" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp29" type="priority" x="1382.38" y="-789.65" incLanes="-S3.1_0 S3.1_0" intLanes=":hp29_0_0 :hp29_1_0" shape="1394.38,-789.65 1392.77,-783.65 1388.38,-779.26 1382.38,-777.65 1376.38,-779.26 1371.99,-783.65 1370.38,-789.65 1371.99,-795.65 1376.38,-800.04 1382.38,-801.65 1388.38,-800.04 1392.77,-795.65" customShape="1">
+    <junction id="hp29" type="priority" x="756.72" y="-793.02" incLanes="-S4W.1_0 S4W.1_0" intLanes=":hp29_0_0 :hp29_1_0" shape="768.72,-793.02 767.11,-787.02 762.72,-782.63 756.72,-781.02 750.72,-782.63 746.33,-787.02 744.72,-793.02 746.33,-799.02 750.72,-803.42 756.72,-805.02 762.72,-803.42 767.11,-799.02" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp3" type="priority" x="1870.44" y="628.23" incLanes="-A2.1_0 A2.1_0" intLanes=":hp3_0_0 :hp3_1_0" shape="1882.44,628.23 1880.83,634.23 1876.44,638.62 1870.44,640.23 1864.44,638.62 1860.05,634.23 1858.44,628.23 1860.05,622.23 1864.44,617.84 1870.44,616.23 1876.44,617.84 1880.83,622.23" customShape="1">
+    <junction id="hp3" type="priority" x="1858.07" y="628.16" incLanes="A3.1_0 -A3.1_0" intLanes=":hp3_0_0 :hp3_1_0" shape="1870.07,628.16 1868.46,634.16 1864.07,638.55 1858.07,640.16 1852.07,638.55 1847.68,634.16 1846.07,628.16 1847.68,622.16 1852.07,617.77 1858.07,616.16 1864.07,617.77 1868.46,622.16" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp30" type="priority" x="756.72" y="-793.02" incLanes="-S4W.1_0 S4W.1_0" intLanes=":hp30_0_0 :hp30_1_0" shape="768.72,-793.02 767.11,-787.02 762.72,-782.63 756.72,-781.02 750.72,-782.63 746.33,-787.02 744.72,-793.02 746.33,-799.02 750.72,-803.42 756.72,-805.02 762.72,-803.42 767.11,-799.02" customShape="1">
+    <junction id="hp30" type="priority" x="283.36" y="-795.58" incLanes="S5W.1_0 -S5W.1_0" intLanes=":hp30_0_0 :hp30_1_0" shape="295.36,-795.58 293.75,-789.58 289.36,-785.19 283.36,-783.58 277.36,-785.19 272.96,-789.58 271.36,-795.58 272.96,-801.58 277.36,-805.97 283.36,-807.58 289.36,-805.97 293.75,-801.58" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp31" type="priority" x="283.36" y="-795.58" incLanes="S5W.1_0 -S5W.1_0" intLanes=":hp31_0_0 :hp31_1_0" shape="295.36,-795.58 293.75,-789.58 289.36,-785.19 283.36,-783.58 277.36,-785.19 272.96,-789.58 271.36,-795.58 272.96,-801.58 277.36,-805.97 283.36,-807.58 289.36,-805.97 293.75,-801.58" customShape="1">
+    <junction id="hp31" type="priority" x="-417.24" y="-799.36" incLanes="-S6.1_0 S6.1_0" intLanes=":hp31_0_0 :hp31_1_0" shape="-405.24,-799.36 -406.84,-793.36 -411.24,-788.97 -417.24,-787.36 -423.24,-788.97 -427.63,-793.36 -429.24,-799.36 -427.63,-805.36 -423.24,-809.75 -417.24,-811.36 -411.24,-809.75 -406.84,-805.36" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp32" type="priority" x="-417.24" y="-799.36" incLanes="-S6.1_0 S6.1_0" intLanes=":hp32_0_0 :hp32_1_0" shape="-405.24,-799.36 -406.84,-793.36 -411.24,-788.97 -417.24,-787.36 -423.24,-788.97 -427.63,-793.36 -429.24,-799.36 -427.63,-805.36 -423.24,-809.75 -417.24,-811.36 -411.24,-809.75 -406.84,-805.36" customShape="1">
+    <junction id="hp32" type="priority" x="-968.74" y="-802.34" incLanes="S7.1_0 -S7.1_0" intLanes=":hp32_0_0 :hp32_1_0" shape="-956.74,-802.34 -958.34,-796.34 -962.74,-791.94 -968.74,-790.34 -974.74,-791.94 -979.13,-796.34 -980.74,-802.34 -979.13,-808.34 -974.74,-812.73 -968.74,-814.34 -962.74,-812.73 -958.34,-808.34" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp33" type="priority" x="-968.74" y="-802.34" incLanes="S7.1_0 -S7.1_0" intLanes=":hp33_0_0 :hp33_1_0" shape="-956.74,-802.34 -958.34,-796.34 -962.74,-791.94 -968.74,-790.34 -974.74,-791.94 -979.13,-796.34 -980.74,-802.34 -979.13,-808.34 -974.74,-812.73 -968.74,-814.34 -962.74,-812.73 -958.34,-808.34" customShape="1">
+    <junction id="hp33" type="priority" x="-1843.79" y="-807.06" incLanes="S11.1_0 -S11.1_0" intLanes=":hp33_0_0 :hp33_1_0" shape="-1831.79,-807.06 -1833.40,-801.06 -1837.79,-796.67 -1843.79,-795.06 -1849.79,-796.67 -1854.18,-801.06 -1855.79,-807.06 -1854.18,-813.06 -1849.79,-817.45 -1843.79,-819.06 -1837.79,-817.45 -1833.40,-813.06" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp34" type="priority" x="-1843.79" y="-807.06" incLanes="S11.1_0 -S11.1_0" intLanes=":hp34_0_0 :hp34_1_0" shape="-1831.79,-807.06 -1833.40,-801.06 -1837.79,-796.67 -1843.79,-795.06 -1849.79,-796.67 -1854.18,-801.06 -1855.79,-807.06 -1854.18,-813.06 -1849.79,-817.45 -1843.79,-819.06 -1837.79,-817.45 -1833.40,-813.06" customShape="1">
+    <junction id="hp4" type="priority" x="1591.08" y="626.61" incLanes="A4.1_0 -A4.1_0" intLanes=":hp4_0_0 :hp4_1_0" shape="1603.08,626.61 1601.47,632.61 1597.08,637.00 1591.08,638.61 1585.08,637.00 1580.69,632.61 1579.08,626.61 1580.69,620.61 1585.08,616.21 1591.08,614.61 1597.08,616.21 1601.47,620.61" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp4" type="priority" x="1858.07" y="628.16" incLanes="A3.1_0 -A3.1_0" intLanes=":hp4_0_0 :hp4_1_0" shape="1870.07,628.16 1868.46,634.16 1864.07,638.55 1858.07,640.16 1852.07,638.55 1847.68,634.16 1846.07,628.16 1847.68,622.16 1852.07,617.77 1858.07,616.16 1864.07,617.77 1868.46,622.16" customShape="1">
+    <junction id="hp5" type="priority" x="1227.49" y="624.49" incLanes="A5.1_0 -A5.1_0" intLanes=":hp5_0_0 :hp5_1_0" shape="1239.49,624.49 1237.89,630.49 1233.49,634.88 1227.49,636.49 1221.49,634.88 1217.10,630.49 1215.49,624.49 1217.10,618.49 1221.49,614.10 1227.49,612.49 1233.49,614.10 1237.89,618.49" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp5" type="priority" x="1591.08" y="626.61" incLanes="A4.1_0 -A4.1_0" intLanes=":hp5_0_0 :hp5_1_0" shape="1603.08,626.61 1601.47,632.61 1597.08,637.00 1591.08,638.61 1585.08,637.00 1580.69,632.61 1579.08,626.61 1580.69,620.61 1585.08,616.21 1591.08,614.61 1597.08,616.21 1601.47,620.61" customShape="1">
+    <junction id="hp6" type="priority" x="883.39" y="622.49" incLanes="A6.1_0 -A6.1_0" intLanes=":hp6_0_0 :hp6_1_0" shape="895.39,622.49 893.78,628.49 889.39,632.88 883.39,634.49 877.39,632.88 872.99,628.49 871.39,622.49 872.99,616.49 877.39,612.10 883.39,610.49 889.39,612.10 893.78,616.49" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp6" type="priority" x="1227.49" y="624.49" incLanes="A5.1_0 -A5.1_0" intLanes=":hp6_0_0 :hp6_1_0" shape="1239.49,624.49 1237.89,630.49 1233.49,634.88 1227.49,636.49 1221.49,634.88 1217.10,630.49 1215.49,624.49 1217.10,618.49 1221.49,614.10 1227.49,612.49 1233.49,614.10 1237.89,618.49" customShape="1">
+    <junction id="hp7" type="priority" x="640.89" y="621.08" incLanes="-A7.1_0 A7.1_0" intLanes=":hp7_0_0 :hp7_1_0" shape="652.89,621.08 651.28,627.08 646.89,631.47 640.89,633.08 634.89,631.47 630.50,627.08 628.89,621.08 630.50,615.08 634.89,610.69 640.89,609.08 646.89,610.69 651.28,615.08" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp7" type="priority" x="883.39" y="622.49" incLanes="A6.1_0 -A6.1_0" intLanes=":hp7_0_0 :hp7_1_0" shape="895.39,622.49 893.78,628.49 889.39,632.88 883.39,634.49 877.39,632.88 872.99,628.49 871.39,622.49 872.99,616.49 877.39,612.10 883.39,610.49 889.39,612.10 893.78,616.49" customShape="1">
+    <junction id="hp8" type="priority" x="437.49" y="619.90" incLanes="A8.1_0 -A8.1_0" intLanes=":hp8_0_0 :hp8_1_0" shape="449.49,619.90 447.88,625.90 443.49,630.29 437.49,631.90 431.49,630.29 427.10,625.90 425.49,619.90 427.10,613.90 431.49,609.51 437.49,607.90 443.49,609.51 447.88,613.90" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp8" type="priority" x="640.89" y="621.08" incLanes="-A7.1_0 A7.1_0" intLanes=":hp8_0_0 :hp8_1_0" shape="652.89,621.08 651.28,627.08 646.89,631.47 640.89,633.08 634.89,631.47 630.50,627.08 628.89,621.08 630.50,615.08 634.89,610.69 640.89,609.08 646.89,610.69 651.28,615.08" customShape="1">
+    <junction id="hp9" type="priority" x="117.00" y="618.04" incLanes="-A9E.1_0 A9E.1_0" intLanes=":hp9_0_0 :hp9_1_0" shape="129.00,618.04 127.39,624.04 123.00,628.43 117.00,630.04 111.00,628.43 106.61,624.04 105.00,618.04 106.61,612.04 111.00,607.64 117.00,606.04 123.00,607.64 127.39,612.04" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp9" type="priority" x="437.49" y="619.90" incLanes="A8.1_0 -A8.1_0" intLanes=":hp9_0_0 :hp9_1_0" shape="449.49,619.90 447.88,625.90 443.49,630.29 437.49,631.90 431.49,630.29 427.10,625.90 425.49,619.90 427.10,613.90 431.49,609.51 437.49,607.90 443.49,609.51 447.88,613.90" customShape="1">
+    <junction id="thr09L" type="priority" x="-1990.17" y="695.79" incLanes="RWY27R.1_0 A13.1h_0" intLanes=":thr09L_0_0 :thr09L_1_0" shape="-1988.21,695.79 -1988.47,696.76 -1989.19,697.48 -1990.17,697.74 -1991.14,697.48 -1991.86,696.76 -1992.12,695.79 -1991.86,694.81 -1991.14,694.09 -1990.17,693.83 -1989.19,694.09 -1988.47,694.81" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="thr09L" type="dead_end" x="-1990.17" y="695.79" incLanes="RWY27R.1_0" intLanes="" shape="-1990.28,718.29 -1990.06,673.29 -1990.28,718.29 -1990.06,673.29"/>
-    <junction id="thr09R" type="dead_end" x="-1804.49" y="-716.85" incLanes="RWY27L.1_0" intLanes="" shape="-1804.62,-694.35 -1804.36,-739.35 -1804.62,-694.35 -1804.36,-739.35"/>
+    <junction id="thr09R" type="priority" x="-1804.49" y="-716.85" incLanes="RWY27L.1_0 S11.1h_0 N11.1h_0" intLanes=":thr09R_0_0 :thr09R_6_0 :thr09R_2_0 :thr09R_3_0 :thr09R_4_0 :thr09R_5_0" shape="-1796.22,-716.85 -1797.33,-712.71 -1800.35,-709.68 -1804.49,-708.57 -1808.63,-709.68 -1811.66,-712.71 -1812.77,-716.85 -1811.66,-720.98 -1808.63,-724.01 -1804.49,-725.12 -1800.35,-724.01 -1797.33,-720.98" customShape="1">
+        <request index="0" response="000000" foes="001000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="2" response="100000" foes="100000" cont="0"/>
+        <request index="3" response="100011" foes="100011" cont="0"/>
+        <request index="4" response="000000" foes="000010" cont="0"/>
+        <request index="5" response="000000" foes="001110" cont="0"/>
+    </junction>
     <junction id="thr27L" type="dead_end" x="1869.52" y="-697.02" incLanes="RWY09R.15_0" intLanes="" shape="1869.63,-719.52 1869.41,-674.52 1869.63,-719.52 1869.41,-674.52"/>
     <junction id="thr27R" type="dead_end" x="1925.76" y="718.55" incLanes="RWY09L.17_0" intLanes="" shape="1925.89,696.05 1925.63,741.05 1925.89,696.05 1925.63,741.05"/>
-    <junction id="x1" type="priority" x="-1986.25" y="695.81" incLanes="A13.2h_0 RWY27R.2_0 A13.1h_0 RWY09L.1_0" intLanes=":x1_0_0 :x1_1_0 :x1_2_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0" shape="-1984.68,695.81 -1984.89,696.59 -1985.46,697.17 -1986.25,697.38 -1987.03,697.17 -1987.60,696.59 -1987.81,695.81 -1987.60,695.03 -1987.03,694.45 -1986.25,694.24 -1985.46,694.45 -1984.89,695.03" customShape="1">
-        <request index="0" response="00000100" foes="00000100" cont="0"/>
-        <request index="1" response="11001100" foes="11001100" cont="0"/>
-        <request index="2" response="00000000" foes="10100011" cont="0"/>
-        <request index="3" response="01000000" foes="01100010" cont="0"/>
-        <request index="4" response="01000000" foes="01000000" cont="0"/>
-        <request index="5" response="11001100" foes="11001100" cont="0"/>
-        <request index="6" response="00000000" foes="00111010" cont="0"/>
-        <request index="7" response="00000100" foes="00100110" cont="0"/>
-    </junction>
 
     <junction id=":271_10_0" type="internal" x="1842.69" y="-382.55" incLanes=":271_8_0 -TW.2_0" intLanes=":271_1_0 :271_3_0 :271_4_0 :271_5_0 :271_6_0"/>
     <junction id=":271_11_0" type="internal" x="1843.63" y="-381.93" incLanes=":271_9_0 -TW.2_0" intLanes=":271_1_0 :271_2_0 :271_3_0 :271_5_0 :271_6_0"/>
@@ -17200,6 +17167,7 @@
     <junction id=":746_6_0" type="internal" x="1544.70" y="715.91" incLanes=":746_1_0 RWY09L.13_0" intLanes=":746_3_0 :746_4_0 :746_5_0"/>
     <junction id=":747_6_0" type="internal" x="1845.93" y="718.00" incLanes=":747_1_0 RWY09L.14_0" intLanes=":747_3_0 :747_4_0 :747_5_0"/>
     <junction id=":748_6_0" type="internal" x="1866.41" y="718.12" incLanes=":748_1_0 RWY09L.15_0" intLanes=":748_3_0 :748_4_0 :748_5_0"/>
+    <junction id=":thr09R_6_0" type="internal" x="-1799.82" y="-717.14" incLanes=":thr09R_1_0 N11.1h_0" intLanes=":thr09R_3_0 :thr09R_4_0 :thr09R_5_0"/>
 
     <connection from="-A.1" to="-LINK52.1" fromLane="0" toLane="0" via=":559_9_0" dir="r" state="M"/>
     <connection from="-A.1" to="N10.1" fromLane="0" toLane="0" via=":559_10_0" dir="s" state="M"/>
@@ -17338,46 +17306,44 @@
     <connection from="-A.8" to="-A.7" fromLane="0" toLane="0" via=":565_5_0" dir="s" state="M"/>
     <connection from="-A.9" to="-S_511.1" fromLane="0" toLane="0" via=":566_0_0" dir="r" state="M"/>
     <connection from="-A.9" to="-A.8" fromLane="0" toLane="0" via=":566_1_0" dir="s" state="M"/>
-    <connection from="-A1.1" to="-A1.1h" fromLane="0" toLane="0" via=":hp2_1_0" dir="s" state="M"/>
+    <connection from="-A1.1" to="-A1.1h" fromLane="0" toLane="0" via=":hp1_1_0" dir="s" state="M"/>
     <connection from="-A1.1h" to="-M.2" fromLane="0" toLane="0" via=":688_1_0" dir="s" state="M"/>
-    <connection from="-A10E.1" to="-A10E.1h" fromLane="0" toLane="0" via=":hp12_0_0" dir="s" state="M"/>
+    <connection from="-A10E.1" to="-A10E.1h" fromLane="0" toLane="0" via=":hp11_0_0" dir="s" state="M"/>
     <connection from="-A10E.1h" to="A.53" fromLane="0" toLane="0" via=":621_4_0" dir="r" state="m"/>
     <connection from="-A10E.1h" to="-A.45" fromLane="0" toLane="0" via=":621_5_0" dir="l" state="m"/>
-    <connection from="-A10W.1" to="-A10W.1h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
+    <connection from="-A10W.1" to="-A10W.1h" fromLane="0" toLane="0" via=":hp12_1_0" dir="s" state="M"/>
     <connection from="-A10W.1h" to="-A.58" fromLane="0" toLane="0" via=":627_4_0" dir="r" state="m"/>
     <connection from="-A10W.1h" to="A.59" fromLane="0" toLane="0" via=":627_5_0" dir="l" state="m"/>
-    <connection from="-A11.1" to="-A11.1h" fromLane="0" toLane="0" via=":hp14_0_0" dir="s" state="M"/>
+    <connection from="-A11.1" to="-A11.1h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
     <connection from="-A11.1h" to="-D.13" fromLane="0" toLane="0" via=":724_0_0" dir="s" state="M"/>
-    <connection from="-A12.1" to="-A12.1h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
+    <connection from="-A12.1" to="-A12.1h" fromLane="0" toLane="0" via=":hp14_1_0" dir="s" state="M"/>
     <connection from="-A12.1h" to="-LINK60.1" fromLane="0" toLane="0" via=":726_1_0" dir="s" state="M"/>
-    <connection from="-A13.1" to="-A13.1h" fromLane="0" toLane="0" via=":hp16_1_0" dir="s" state="M"/>
+    <connection from="-A13.1" to="-A13.1h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
     <connection from="-A13.1h" to="-LINK56.1" fromLane="0" toLane="0" via=":728_1_0" dir="s" state="M"/>
-    <connection from="-A13.2" to="-A13.2h" fromLane="0" toLane="0" via=":hp1_1_0" dir="s" state="M"/>
-    <connection from="-A13.2h" to="RWY09L.3" fromLane="0" toLane="0" via=":735_2_0" dir="s" state="m"/>
-    <connection from="-A2.1" to="-A2.1h" fromLane="0" toLane="0" via=":hp3_0_0" dir="s" state="M"/>
+    <connection from="-A2.1" to="-A2.1h" fromLane="0" toLane="0" via=":hp2_0_0" dir="s" state="M"/>
     <connection from="-A2.1h" to="LINK22.2" fromLane="0" toLane="0" via=":691_1_0" dir="s" state="M"/>
-    <connection from="-A3.1" to="-A3.1h" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
+    <connection from="-A3.1" to="-A3.1h" fromLane="0" toLane="0" via=":hp3_1_0" dir="s" state="M"/>
     <connection from="-A3.1h" to="A.40" fromLane="0" toLane="0" via=":604_0_0" dir="s" state="M"/>
     <connection from="-A3.1h" to="A.39" fromLane="0" toLane="0" via=":604_1_0" dir="l" state="m"/>
-    <connection from="-A4.1" to="-A4.1h" fromLane="0" toLane="0" via=":hp5_1_0" dir="s" state="M"/>
+    <connection from="-A4.1" to="-A4.1h" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
     <connection from="-A4.1h" to="-A.44" fromLane="0" toLane="0" via=":609_4_0" dir="r" state="m"/>
     <connection from="-A4.1h" to="-A.40" fromLane="0" toLane="0" via=":609_5_0" dir="l" state="m"/>
-    <connection from="-A5.1" to="-A5.1h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
+    <connection from="-A5.1" to="-A5.1h" fromLane="0" toLane="0" via=":hp5_1_0" dir="s" state="M"/>
     <connection from="-A5.1h" to="A.43" fromLane="0" toLane="0" via=":607_0_0" dir="r" state="m"/>
     <connection from="-A5.1h" to="A.42" fromLane="0" toLane="0" via=":607_1_0" dir="l" state="m"/>
-    <connection from="-A6.1" to="-A6.1h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
+    <connection from="-A6.1" to="-A6.1h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
     <connection from="-A6.1h" to="-A.51" fromLane="0" toLane="0" via=":619_0_0" dir="r" state="m"/>
     <connection from="-A6.1h" to="A.52" fromLane="0" toLane="0" via=":619_1_0" dir="l" state="m"/>
-    <connection from="-A7.1" to="-A7.1h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
+    <connection from="-A7.1" to="-A7.1h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
     <connection from="-A7.1h" to="-LINK13.2" fromLane="0" toLane="0" via=":711_0_0" dir="s" state="M"/>
-    <connection from="-A8.1" to="-A8.1h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
+    <connection from="-A8.1" to="-A8.1h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
     <connection from="-A8.1h" to="-A.49" fromLane="0" toLane="0" via=":617_9_0" dir="r" state="m"/>
     <connection from="-A8.1h" to="-LINK12.1" fromLane="0" toLane="0" via=":617_10_0" dir="s" state="m"/>
     <connection from="-A8.1h" to="A.50" fromLane="0" toLane="0" via=":617_11_0" dir="l" state="m"/>
-    <connection from="-A9E.1" to="-A9E.1h" fromLane="0" toLane="0" via=":hp10_0_0" dir="s" state="M"/>
+    <connection from="-A9E.1" to="-A9E.1h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
     <connection from="-A9E.1h" to="-A.47" fromLane="0" toLane="0" via=":615_0_0" dir="r" state="m"/>
     <connection from="-A9E.1h" to="A.48" fromLane="0" toLane="0" via=":615_1_0" dir="l" state="m"/>
-    <connection from="-A9W.1" to="-A9W.1h" fromLane="0" toLane="0" via=":hp11_1_0" dir="s" state="M"/>
+    <connection from="-A9W.1" to="-A9W.1h" fromLane="0" toLane="0" via=":hp10_1_0" dir="s" state="M"/>
     <connection from="-A9W.1h" to="-A.46" fromLane="0" toLane="0" via=":614_4_0" dir="r" state="m"/>
     <connection from="-A9W.1h" to="A.47" fromLane="0" toLane="0" via=":614_5_0" dir="l" state="m"/>
     <connection from="-B.1" to="LINK53.2" fromLane="0" toLane="0" via=":469_4_0" dir="r" state="m"/>
@@ -17903,34 +17869,34 @@
     <connection from="-M.3" to="-M.1" fromLane="0" toLane="0" via=":410_3_0" dir="l" state="m"/>
     <connection from="-M.4" to="-TW.6" fromLane="0" toLane="0" via=":414_4_0" dir="r" state="M"/>
     <connection from="-M.4" to="-M.3" fromLane="0" toLane="0" via=":414_5_0" dir="s" state="M"/>
-    <connection from="-N1.1" to="-N1.1h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
+    <connection from="-N1.1" to="-N1.1h" fromLane="0" toLane="0" via=":hp16_0_0" dir="s" state="M"/>
     <connection from="-N1.1h" to="-LINK28.1" fromLane="0" toLane="0" via=":629_0_0" dir="s" state="M"/>
-    <connection from="-N10.1" to="-N10.1h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
+    <connection from="-N10.1" to="-N10.1h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
     <connection from="-N10.1h" to="A.2" fromLane="0" toLane="0" via=":559_3_0" dir="r" state="M"/>
     <connection from="-N10.1h" to="A.1" fromLane="0" toLane="0" via=":559_4_0" dir="s" state="M"/>
     <connection from="-N10.1h" to="-LINK52.1" fromLane="0" toLane="0" via=":559_5_0" dir="l" state="m"/>
-    <connection from="-N11.1" to="-N11.1h" fromLane="0" toLane="0" via=":hp28_1_0" dir="s" state="M"/>
+    <connection from="-N11.1" to="-N11.1h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
     <connection from="-N11.1h" to="-Y.1" fromLane="0" toLane="0" via=":668_1_0" dir="s" state="M"/>
-    <connection from="-N2E.1" to="-N2E.1h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
+    <connection from="-N2E.1" to="-N2E.1h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
     <connection from="-N2E.1h" to="A.16" fromLane="0" toLane="0" via=":573_0_0" dir="s" state="M"/>
     <connection from="-N2E.1h" to="A.15" fromLane="0" toLane="0" via=":573_1_0" dir="l" state="m"/>
-    <connection from="-N2W.1" to="-N2W.1h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
+    <connection from="-N2W.1" to="-N2W.1h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
     <connection from="-N2W.1h" to="-LINK29.2" fromLane="0" toLane="0" via=":633_0_0" dir="s" state="M"/>
-    <connection from="-N3.1" to="-N3.1h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
+    <connection from="-N3.1" to="-N3.1h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
     <connection from="-N3.1h" to="-L.13" fromLane="0" toLane="0" via=":639_0_0" dir="s" state="M"/>
-    <connection from="-N4E.1" to="-N4E.1h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
+    <connection from="-N4E.1" to="-N4E.1h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
     <connection from="-N4E.1h" to="-A.19" fromLane="0" toLane="0" via=":579_2_0" dir="r" state="m"/>
     <connection from="-N4E.1h" to="A.20" fromLane="0" toLane="0" via=":579_3_0" dir="l" state="m"/>
-    <connection from="-N5E.1" to="-N5E.1h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
+    <connection from="-N5E.1" to="-N5E.1h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
     <connection from="-N5E.1h" to="-A.24" fromLane="0" toLane="0" via=":584_2_0" dir="r" state="m"/>
     <connection from="-N5E.1h" to="A.25" fromLane="0" toLane="0" via=":584_3_0" dir="l" state="m"/>
-    <connection from="-N5W.1" to="-N5W.1h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
+    <connection from="-N5W.1" to="-N5W.1h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
     <connection from="-N5W.1h" to="-R.4" fromLane="0" toLane="0" via=":646_0_0" dir="s" state="M"/>
-    <connection from="-N6.1" to="-N6.1h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
+    <connection from="-N6.1" to="-N6.1h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
     <connection from="-N6.1h" to="-E.10" fromLane="0" toLane="0" via=":651_0_0" dir="s" state="M"/>
-    <connection from="-N7.1" to="-N7.1h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
+    <connection from="-N7.1" to="-N7.1h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
     <connection from="-N7.1h" to="-S7.2" fromLane="0" toLane="0" via=":656_0_0" dir="s" state="M"/>
-    <connection from="-N8.1" to="-N8.1h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
+    <connection from="-N8.1" to="-N8.1h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
     <connection from="-N8.1h" to="-LINK51.2" fromLane="0" toLane="0" via=":657_0_0" dir="s" state="M"/>
     <connection from="-R.1" to="R.2" fromLane="0" toLane="0" via=":401_4_0" dir="s" state="M"/>
     <connection from="-R.1" to="-S_309.1" fromLane="0" toLane="0" via=":401_5_0" dir="l" state="m"/>
@@ -17983,20 +17949,20 @@
     <connection from="-S.8" to="-S.7" fromLane="0" toLane="0" via=":386_5_0" dir="s" state="M"/>
     <connection from="-S.9" to="-S_605.1" fromLane="0" toLane="0" via=":387_4_0" dir="r" state="M"/>
     <connection from="-S.9" to="-S.8" fromLane="0" toLane="0" via=":387_5_0" dir="s" state="M"/>
-    <connection from="-S11.1" to="-S11.1h" fromLane="0" toLane="0" via=":hp34_1_0" dir="s" state="M"/>
+    <connection from="-S11.1" to="-S11.1h" fromLane="0" toLane="0" via=":hp33_1_0" dir="s" state="M"/>
     <connection from="-S11.1h" to="-S.1" fromLane="0" toLane="0" via=":661_1_0" dir="s" state="M"/>
-    <connection from="-S3.1" to="-S3.1h" fromLane="0" toLane="0" via=":hp29_0_0" dir="s" state="M"/>
+    <connection from="-S3.1" to="-S3.1h" fromLane="0" toLane="0" via=":hp28_0_0" dir="s" state="M"/>
     <connection from="-S3.1h" to="S.17" fromLane="0" toLane="0" via=":397_0_0" dir="r" state="m"/>
     <connection from="-S3.1h" to="-V.4" fromLane="0" toLane="0" via=":397_1_0" dir="s" state="m"/>
     <connection from="-S3.1h" to="-S.16" fromLane="0" toLane="0" via=":397_2_0" dir="l" state="m"/>
-    <connection from="-S4W.1" to="-S4W.1h" fromLane="0" toLane="0" via=":hp30_0_0" dir="s" state="M"/>
+    <connection from="-S4W.1" to="-S4W.1h" fromLane="0" toLane="0" via=":hp29_0_0" dir="s" state="M"/>
     <connection from="-S4W.1h" to="-LINK43.3" fromLane="0" toLane="0" via=":641_0_0" dir="s" state="M"/>
-    <connection from="-S5W.1" to="-S5W.1h" fromLane="0" toLane="0" via=":hp31_1_0" dir="s" state="M"/>
+    <connection from="-S5W.1" to="-S5W.1h" fromLane="0" toLane="0" via=":hp30_1_0" dir="s" state="M"/>
     <connection from="-S5W.1h" to="-W.9" fromLane="0" toLane="0" via=":643_1_0" dir="s" state="M"/>
-    <connection from="-S6.1" to="-S6.1h" fromLane="0" toLane="0" via=":hp32_0_0" dir="s" state="M"/>
+    <connection from="-S6.1" to="-S6.1h" fromLane="0" toLane="0" via=":hp31_0_0" dir="s" state="M"/>
     <connection from="-S6.1h" to="S.14" fromLane="0" toLane="0" via=":392_4_0" dir="r" state="m"/>
     <connection from="-S6.1h" to="-S.13" fromLane="0" toLane="0" via=":392_5_0" dir="l" state="m"/>
-    <connection from="-S7.1" to="-S7.1h" fromLane="0" toLane="0" via=":hp33_1_0" dir="s" state="M"/>
+    <connection from="-S7.1" to="-S7.1h" fromLane="0" toLane="0" via=":hp32_1_0" dir="s" state="M"/>
     <connection from="-S7.1h" to="S.1" fromLane="0" toLane="0" via=":379_4_0" dir="r" state="m"/>
     <connection from="-S7.1h" to="S.2" fromLane="0" toLane="0" via=":379_5_0" dir="l" state="m"/>
     <connection from="-S7.2" to="-A.30" fromLane="0" toLane="0" via=":590_2_0" dir="r" state="m"/>
@@ -18291,49 +18257,45 @@
     <connection from="A.9" to="-LINK55.1" fromLane="0" toLane="0" via=":567_3_0" dir="r" state="M"/>
     <connection from="A.9" to="A.10" fromLane="0" toLane="0" via=":567_4_0" dir="s" state="M"/>
     <connection from="A.9" to="-S_509.1" fromLane="0" toLane="0" via=":567_5_0" dir="l" state="m"/>
-    <connection from="A1.1" to="A1.1h" fromLane="0" toLane="0" via=":hp2_0_0" dir="s" state="M"/>
+    <connection from="A1.1" to="A1.1h" fromLane="0" toLane="0" via=":hp1_0_0" dir="s" state="M"/>
     <connection from="A1.1h" to="RWY09L.17" fromLane="0" toLane="0" via=":734_2_0" dir="r" state="m"/>
     <connection from="A1.1h" to="RWY27R.16" fromLane="0" toLane="0" via=":734_3_0" dir="l" state="m"/>
-    <connection from="A10E.1" to="A10E.1h" fromLane="0" toLane="0" via=":hp12_1_0" dir="s" state="M"/>
+    <connection from="A10E.1" to="A10E.1h" fromLane="0" toLane="0" via=":hp11_1_0" dir="s" state="M"/>
     <connection from="A10E.1h" to="RWY09L.7" fromLane="0" toLane="0" via=":739_2_0" dir="s" state="m"/>
-    <connection from="A10W.1" to="A10W.1h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
+    <connection from="A10W.1" to="A10W.1h" fromLane="0" toLane="0" via=":hp12_0_0" dir="s" state="M"/>
     <connection from="A10W.1h" to="RWY09L.6" fromLane="0" toLane="0" via=":738_2_0" dir="r" state="m"/>
     <connection from="A10W.1h" to="RWY27R.5" fromLane="0" toLane="0" via=":738_3_0" dir="l" state="m"/>
-    <connection from="A11.1" to="A11.1h" fromLane="0" toLane="0" via=":hp14_1_0" dir="s" state="M"/>
+    <connection from="A11.1" to="A11.1h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
     <connection from="A11.1h" to="RWY09L.5" fromLane="0" toLane="0" via=":737_2_0" dir="r" state="m"/>
     <connection from="A11.1h" to="RWY27R.4" fromLane="0" toLane="0" via=":737_3_0" dir="l" state="m"/>
-    <connection from="A12.1" to="A12.1h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
+    <connection from="A12.1" to="A12.1h" fromLane="0" toLane="0" via=":hp14_0_0" dir="s" state="M"/>
     <connection from="A12.1h" to="RWY09L.4" fromLane="0" toLane="0" via=":736_2_0" dir="r" state="m"/>
     <connection from="A12.1h" to="RWY27R.3" fromLane="0" toLane="0" via=":736_3_0" dir="l" state="m"/>
-    <connection from="A13.1" to="A13.1h" fromLane="0" toLane="0" via=":hp16_0_0" dir="s" state="M"/>
-    <connection from="A13.1h" to="RWY09L.2" fromLane="0" toLane="0" via=":x1_4_0" dir="R" state="m"/>
-    <connection from="A13.1h" to="-A13.2" fromLane="0" toLane="0" via=":x1_5_0" dir="s" state="m"/>
-    <connection from="A13.2" to="A13.2h" fromLane="0" toLane="0" via=":hp1_0_0" dir="s" state="M"/>
-    <connection from="A13.2h" to="RWY27R.1" fromLane="0" toLane="0" via=":x1_0_0" dir="R" state="m"/>
-    <connection from="A13.2h" to="-A13.1" fromLane="0" toLane="0" via=":x1_1_0" dir="s" state="m"/>
-    <connection from="A2.1" to="A2.1h" fromLane="0" toLane="0" via=":hp3_1_0" dir="s" state="M"/>
+    <connection from="A13.1" to="A13.1h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
+    <connection from="A13.1h" to="RWY09L.1" fromLane="0" toLane="0" via=":thr09L_1_0" dir="s" state="M"/>
+    <connection from="A2.1" to="A2.1h" fromLane="0" toLane="0" via=":hp2_1_0" dir="s" state="M"/>
     <connection from="A2.1h" to="RWY09L.16" fromLane="0" toLane="0" via=":748_2_0" dir="r" state="m"/>
     <connection from="A2.1h" to="RWY27R.15" fromLane="0" toLane="0" via=":748_3_0" dir="l" state="m"/>
-    <connection from="A3.1" to="A3.1h" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
+    <connection from="A3.1" to="A3.1h" fromLane="0" toLane="0" via=":hp3_0_0" dir="s" state="M"/>
     <connection from="A3.1h" to="RWY09L.15" fromLane="0" toLane="0" via=":747_2_0" dir="r" state="m"/>
     <connection from="A3.1h" to="RWY27R.14" fromLane="0" toLane="0" via=":747_3_0" dir="l" state="m"/>
-    <connection from="A4.1" to="A4.1h" fromLane="0" toLane="0" via=":hp5_0_0" dir="s" state="M"/>
+    <connection from="A4.1" to="A4.1h" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
     <connection from="A4.1h" to="RWY09L.14" fromLane="0" toLane="0" via=":746_2_0" dir="r" state="m"/>
     <connection from="A4.1h" to="RWY27R.13" fromLane="0" toLane="0" via=":746_3_0" dir="l" state="m"/>
-    <connection from="A5.1" to="A5.1h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
+    <connection from="A5.1" to="A5.1h" fromLane="0" toLane="0" via=":hp5_0_0" dir="s" state="M"/>
     <connection from="A5.1h" to="RWY27R.12" fromLane="0" toLane="0" via=":745_1_0" dir="s" state="m"/>
-    <connection from="A6.1" to="A6.1h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
+    <connection from="A6.1" to="A6.1h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
     <connection from="A6.1h" to="RWY09L.12" fromLane="0" toLane="0" via=":744_2_0" dir="r" state="m"/>
     <connection from="A6.1h" to="RWY27R.11" fromLane="0" toLane="0" via=":744_3_0" dir="l" state="m"/>
-    <connection from="A7.1" to="A7.1h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
+    <connection from="A7.1" to="A7.1h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
     <connection from="A7.1h" to="RWY09L.11" fromLane="0" toLane="0" via=":743_2_0" dir="r" state="m"/>
     <connection from="A7.1h" to="RWY27R.10" fromLane="0" toLane="0" via=":743_3_0" dir="l" state="m"/>
-    <connection from="A8.1" to="A8.1h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
+    <connection from="A8.1" to="A8.1h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
     <connection from="A8.1h" to="RWY09L.10" fromLane="0" toLane="0" via=":742_2_0" dir="r" state="m"/>
     <connection from="A8.1h" to="RWY27R.9" fromLane="0" toLane="0" via=":742_3_0" dir="l" state="m"/>
-    <connection from="A9E.1" to="A9E.1h" fromLane="0" toLane="0" via=":hp10_1_0" dir="s" state="M"/>
+    <connection from="A9E.1" to="A9E.1h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
     <connection from="A9E.1h" to="RWY09L.9" fromLane="0" toLane="0" via=":741_2_0" dir="s" state="m"/>
-    <connection from="A9W.1" to="A9W.1h" fromLane="0" toLane="0" via=":hp11_0_0" dir="s" state="M"/>
+    <connection from="A9W.1" to="A9W.1h" fromLane="0" toLane="0" via=":hp10_0_0" dir="s" state="M"/>
     <connection from="A9W.1h" to="RWY09L.8" fromLane="0" toLane="0" via=":740_2_0" dir="r" state="m"/>
     <connection from="A9W.1h" to="RWY27R.7" fromLane="0" toLane="0" via=":740_3_0" dir="l" state="m"/>
     <connection from="B.1" to="-S_538.1" fromLane="0" toLane="0" via=":470_3_0" dir="r" state="M"/>
@@ -18845,41 +18807,42 @@
     <connection from="M.3" to="-TW.6" fromLane="0" toLane="0" via=":414_1_0" dir="l" state="m"/>
     <connection from="M.4" to="A.38" fromLane="0" toLane="0" via=":602_0_0" dir="r" state="m"/>
     <connection from="M.4" to="A.37" fromLane="0" toLane="0" via=":602_1_0" dir="l" state="m"/>
-    <connection from="N1.1" to="N1.1h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
+    <connection from="N1.1" to="N1.1h" fromLane="0" toLane="0" via=":hp16_1_0" dir="s" state="M"/>
     <connection from="N1.1h" to="RWY27L.14" fromLane="0" toLane="0" via=":674_4_0" dir="r" state="m"/>
     <connection from="N1.1h" to="RWY09R.15" fromLane="0" toLane="0" via=":674_5_0" dir="l" state="m"/>
-    <connection from="N10.1" to="N10.1h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
+    <connection from="N10.1" to="N10.1h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
     <connection from="N10.1h" to="RWY27L.2" fromLane="0" toLane="0" via=":676_0_0" dir="r" state="m"/>
     <connection from="N10.1h" to="RWY09R.3" fromLane="0" toLane="0" via=":676_1_0" dir="l" state="m"/>
-    <connection from="N11.1" to="N11.1h" fromLane="0" toLane="0" via=":hp28_0_0" dir="s" state="M"/>
-    <connection from="N11.1h" to="RWY09R.2" fromLane="0" toLane="0" via=":675_5_0" dir="s" state="m"/>
-    <connection from="N2E.1" to="N2E.1h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
+    <connection from="N11.1" to="N11.1h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
+    <connection from="N11.1h" to="-S11.1" fromLane="0" toLane="0" via=":thr09R_4_0" dir="r" state="M"/>
+    <connection from="N11.1h" to="RWY09R.1" fromLane="0" toLane="0" via=":thr09R_5_0" dir="s" state="M"/>
+    <connection from="N2E.1" to="N2E.1h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
     <connection from="N2E.1h" to="RWY27L.13" fromLane="0" toLane="0" via=":687_4_0" dir="r" state="m"/>
     <connection from="N2E.1h" to="RWY09R.14" fromLane="0" toLane="0" via=":687_5_0" dir="l" state="m"/>
-    <connection from="N2W.1" to="N2W.1h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
+    <connection from="N2W.1" to="N2W.1h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
     <connection from="N2W.1h" to="RWY27L.12" fromLane="0" toLane="0" via=":686_0_0" dir="r" state="m"/>
     <connection from="N2W.1h" to="RWY09R.13" fromLane="0" toLane="0" via=":686_1_0" dir="l" state="m"/>
-    <connection from="N3.1" to="N3.1h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
+    <connection from="N3.1" to="N3.1h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
     <connection from="N3.1h" to="RWY27L.11" fromLane="0" toLane="0" via=":685_0_0" dir="r" state="m"/>
     <connection from="N3.1h" to="-S3.1" fromLane="0" toLane="0" via=":685_1_0" dir="s" state="m"/>
     <connection from="N3.1h" to="RWY09R.12" fromLane="0" toLane="0" via=":685_2_0" dir="l" state="m"/>
-    <connection from="N4E.1" to="N4E.1h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
+    <connection from="N4E.1" to="N4E.1h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
     <connection from="N4E.1h" to="RWY27L.10" fromLane="0" toLane="0" via=":684_0_0" dir="r" state="m"/>
     <connection from="N4E.1h" to="-S4W.1" fromLane="0" toLane="0" via=":684_1_0" dir="s" state="m"/>
     <connection from="N4E.1h" to="RWY09R.11" fromLane="0" toLane="0" via=":684_2_0" dir="l" state="m"/>
-    <connection from="N5E.1" to="N5E.1h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
+    <connection from="N5E.1" to="N5E.1h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
     <connection from="N5E.1h" to="RWY27L.9" fromLane="0" toLane="0" via=":683_4_0" dir="r" state="m"/>
     <connection from="N5E.1h" to="RWY09R.10" fromLane="0" toLane="0" via=":683_5_0" dir="l" state="m"/>
-    <connection from="N5W.1" to="N5W.1h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
+    <connection from="N5W.1" to="N5W.1h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
     <connection from="N5W.1h" to="RWY27L.7" fromLane="0" toLane="0" via=":681_4_0" dir="r" state="m"/>
     <connection from="N5W.1h" to="RWY09R.8" fromLane="0" toLane="0" via=":681_5_0" dir="l" state="m"/>
-    <connection from="N6.1" to="N6.1h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
+    <connection from="N6.1" to="N6.1h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
     <connection from="N6.1h" to="RWY09R.6" fromLane="0" toLane="0" via=":679_3_0" dir="s" state="m"/>
-    <connection from="N7.1" to="N7.1h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
+    <connection from="N7.1" to="N7.1h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
     <connection from="N7.1h" to="RWY27L.4" fromLane="0" toLane="0" via=":678_9_0" dir="r" state="m"/>
     <connection from="N7.1h" to="-S7.1" fromLane="0" toLane="0" via=":678_10_0" dir="s" state="m"/>
     <connection from="N7.1h" to="RWY09R.5" fromLane="0" toLane="0" via=":678_11_0" dir="l" state="m"/>
-    <connection from="N8.1" to="N8.1h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
+    <connection from="N8.1" to="N8.1h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
     <connection from="N8.1h" to="RWY27L.3" fromLane="0" toLane="0" via=":677_4_0" dir="r" state="m"/>
     <connection from="N8.1h" to="RWY09R.4" fromLane="0" toLane="0" via=":677_5_0" dir="l" state="m"/>
     <connection from="R.1" to="-S_311.1" fromLane="0" toLane="0" via=":402_1_0" dir="r" state="M"/>
@@ -18891,8 +18854,7 @@
     <connection from="R.3" to="R.4" fromLane="0" toLane="0" via=":586_10_0" dir="s" state="m"/>
     <connection from="R.3" to="-A.26" fromLane="0" toLane="0" via=":586_11_0" dir="l" state="m"/>
     <connection from="R.4" to="N5W.1" fromLane="0" toLane="0" via=":646_1_0" dir="s" state="M"/>
-    <connection from="RWY09L.1" to="RWY09L.2" fromLane="0" toLane="0" via=":x1_6_0" dir="s" state="M"/>
-    <connection from="RWY09L.1" to="-A13.2" fromLane="0" toLane="0" via=":x1_7_0" dir="L" state="m"/>
+    <connection from="RWY09L.1" to="RWY09L.2" fromLane="0" toLane="0" via=":733_1_0" dir="s" state="M"/>
     <connection from="RWY09L.10" to="-A7.1" fromLane="0" toLane="0" via=":743_4_0" dir="r" state="M"/>
     <connection from="RWY09L.10" to="RWY09L.11" fromLane="0" toLane="0" via=":743_5_0" dir="s" state="M"/>
     <connection from="RWY09L.11" to="-A6.1" fromLane="0" toLane="0" via=":744_4_0" dir="r" state="M"/>
@@ -18907,7 +18869,7 @@
     <connection from="RWY09L.15" to="RWY09L.16" fromLane="0" toLane="0" via=":748_5_0" dir="s" state="M"/>
     <connection from="RWY09L.16" to="-A1.1" fromLane="0" toLane="0" via=":734_4_0" dir="r" state="M"/>
     <connection from="RWY09L.16" to="RWY09L.17" fromLane="0" toLane="0" via=":734_5_0" dir="s" state="M"/>
-    <connection from="RWY09L.2" to="RWY09L.3" fromLane="0" toLane="0" via=":735_3_0" dir="s" state="M"/>
+    <connection from="RWY09L.2" to="RWY09L.3" fromLane="0" toLane="0" via=":735_1_0" dir="s" state="M"/>
     <connection from="RWY09L.3" to="-A12.1" fromLane="0" toLane="0" via=":736_4_0" dir="r" state="M"/>
     <connection from="RWY09L.3" to="RWY09L.4" fromLane="0" toLane="0" via=":736_5_0" dir="s" state="M"/>
     <connection from="RWY09L.4" to="-A11.1" fromLane="0" toLane="0" via=":737_4_0" dir="r" state="M"/>
@@ -18920,7 +18882,7 @@
     <connection from="RWY09L.8" to="RWY09L.9" fromLane="0" toLane="0" via=":741_3_0" dir="s" state="M"/>
     <connection from="RWY09L.9" to="-A8.1" fromLane="0" toLane="0" via=":742_4_0" dir="r" state="M"/>
     <connection from="RWY09L.9" to="RWY09L.10" fromLane="0" toLane="0" via=":742_5_0" dir="s" state="M"/>
-    <connection from="RWY09R.1" to="RWY09R.2" fromLane="0" toLane="0" via=":675_4_0" dir="s" state="M"/>
+    <connection from="RWY09R.1" to="RWY09R.2" fromLane="0" toLane="0" via=":675_1_0" dir="s" state="M"/>
     <connection from="RWY09R.10" to="-S4W.1" fromLane="0" toLane="0" via=":684_9_0" dir="r" state="M"/>
     <connection from="RWY09R.10" to="RWY09R.11" fromLane="0" toLane="0" via=":684_10_0" dir="s" state="M"/>
     <connection from="RWY09R.10" to="-N4E.1" fromLane="0" toLane="0" via=":684_11_0" dir="l" state="m"/>
@@ -18948,6 +18910,8 @@
     <connection from="RWY09R.8" to="RWY09R.9" fromLane="0" toLane="0" via=":682_5_0" dir="s" state="M"/>
     <connection from="RWY09R.9" to="RWY09R.10" fromLane="0" toLane="0" via=":683_2_0" dir="s" state="M"/>
     <connection from="RWY09R.9" to="-N5E.1" fromLane="0" toLane="0" via=":683_3_0" dir="l" state="m"/>
+    <connection from="RWY27L.1" to="-N11.1" fromLane="0" toLane="0" via=":thr09R_0_0" dir="s" state="M"/>
+    <connection from="RWY27L.1" to="-S11.1" fromLane="0" toLane="0" via=":thr09R_1_0" dir="L" state="m"/>
     <connection from="RWY27L.10" to="-N5E.1" fromLane="0" toLane="0" via=":683_0_0" dir="r" state="M"/>
     <connection from="RWY27L.10" to="RWY27L.9" fromLane="0" toLane="0" via=":683_1_0" dir="s" state="M"/>
     <connection from="RWY27L.11" to="-N4E.1" fromLane="0" toLane="0" via=":684_3_0" dir="r" state="M"/>
@@ -18962,9 +18926,7 @@
     <connection from="RWY27L.14" to="RWY27L.13" fromLane="0" toLane="0" via=":687_1_0" dir="s" state="M"/>
     <connection from="RWY27L.15" to="-N1.1" fromLane="0" toLane="0" via=":674_0_0" dir="r" state="M"/>
     <connection from="RWY27L.15" to="RWY27L.14" fromLane="0" toLane="0" via=":674_1_0" dir="s" state="M"/>
-    <connection from="RWY27L.2" to="-N11.1" fromLane="0" toLane="0" via=":675_0_0" dir="R" state="M"/>
-    <connection from="RWY27L.2" to="RWY27L.1" fromLane="0" toLane="0" via=":675_1_0" dir="s" state="M"/>
-    <connection from="RWY27L.2" to="-S11.1" fromLane="0" toLane="0" via=":675_2_0" dir="L" state="m"/>
+    <connection from="RWY27L.2" to="RWY27L.1" fromLane="0" toLane="0" via=":675_0_0" dir="s" state="M"/>
     <connection from="RWY27L.3" to="-N10.1" fromLane="0" toLane="0" via=":676_2_0" dir="r" state="M"/>
     <connection from="RWY27L.3" to="RWY27L.2" fromLane="0" toLane="0" via=":676_3_0" dir="s" state="M"/>
     <connection from="RWY27L.4" to="-N8.1" fromLane="0" toLane="0" via=":677_0_0" dir="r" state="M"/>
@@ -18980,6 +18942,7 @@
     <connection from="RWY27L.8" to="RWY27L.7" fromLane="0" toLane="0" via=":681_1_0" dir="s" state="M"/>
     <connection from="RWY27L.9" to="RWY27L.8" fromLane="0" toLane="0" via=":682_0_0" dir="s" state="M"/>
     <connection from="RWY27L.9" to="-S5W.1" fromLane="0" toLane="0" via=":682_1_0" dir="l" state="m"/>
+    <connection from="RWY27R.1" to="-A13.1" fromLane="0" toLane="0" via=":thr09L_0_0" dir="s" state="M"/>
     <connection from="RWY27R.10" to="RWY27R.9" fromLane="0" toLane="0" via=":742_0_0" dir="s" state="M"/>
     <connection from="RWY27R.10" to="-A8.1" fromLane="0" toLane="0" via=":742_1_0" dir="l" state="m"/>
     <connection from="RWY27R.11" to="RWY27R.10" fromLane="0" toLane="0" via=":743_0_0" dir="s" state="M"/>
@@ -18995,10 +18958,8 @@
     <connection from="RWY27R.16" to="-A2.1" fromLane="0" toLane="0" via=":748_1_0" dir="l" state="m"/>
     <connection from="RWY27R.17" to="RWY27R.16" fromLane="0" toLane="0" via=":734_0_0" dir="s" state="M"/>
     <connection from="RWY27R.17" to="-A1.1" fromLane="0" toLane="0" via=":734_1_0" dir="l" state="m"/>
-    <connection from="RWY27R.2" to="RWY27R.1" fromLane="0" toLane="0" via=":x1_2_0" dir="s" state="M"/>
-    <connection from="RWY27R.2" to="-A13.1" fromLane="0" toLane="0" via=":x1_3_0" dir="L" state="m"/>
-    <connection from="RWY27R.3" to="A13.2" fromLane="0" toLane="0" via=":735_0_0" dir="s" state="m"/>
-    <connection from="RWY27R.3" to="RWY27R.2" fromLane="0" toLane="0" via=":735_1_0" dir="s" state="M"/>
+    <connection from="RWY27R.2" to="RWY27R.1" fromLane="0" toLane="0" via=":733_0_0" dir="s" state="M"/>
+    <connection from="RWY27R.3" to="RWY27R.2" fromLane="0" toLane="0" via=":735_0_0" dir="s" state="M"/>
     <connection from="RWY27R.4" to="RWY27R.3" fromLane="0" toLane="0" via=":736_0_0" dir="s" state="M"/>
     <connection from="RWY27R.4" to="-A12.1" fromLane="0" toLane="0" via=":736_1_0" dir="l" state="m"/>
     <connection from="RWY27R.5" to="RWY27R.4" fromLane="0" toLane="0" via=":737_0_0" dir="s" state="M"/>
@@ -19051,22 +19012,23 @@
     <connection from="S.8" to="-S_605.1" fromLane="0" toLane="0" via=":387_1_0" dir="l" state="m"/>
     <connection from="S.9" to="S.10" fromLane="0" toLane="0" via=":388_0_0" dir="s" state="M"/>
     <connection from="S.9" to="-S_606.1" fromLane="0" toLane="0" via=":388_1_0" dir="l" state="m"/>
-    <connection from="S11.1" to="S11.1h" fromLane="0" toLane="0" via=":hp34_0_0" dir="s" state="M"/>
-    <connection from="S11.1h" to="RWY09R.2" fromLane="0" toLane="0" via=":675_3_0" dir="s" state="m"/>
-    <connection from="S3.1" to="S3.1h" fromLane="0" toLane="0" via=":hp29_1_0" dir="s" state="M"/>
+    <connection from="S11.1" to="S11.1h" fromLane="0" toLane="0" via=":hp33_0_0" dir="s" state="M"/>
+    <connection from="S11.1h" to="RWY09R.1" fromLane="0" toLane="0" via=":thr09R_2_0" dir="s" state="m"/>
+    <connection from="S11.1h" to="-N11.1" fromLane="0" toLane="0" via=":thr09R_3_0" dir="l" state="m"/>
+    <connection from="S3.1" to="S3.1h" fromLane="0" toLane="0" via=":hp28_1_0" dir="s" state="M"/>
     <connection from="S3.1h" to="RWY09R.12" fromLane="0" toLane="0" via=":685_6_0" dir="r" state="m"/>
     <connection from="S3.1h" to="-N3.1" fromLane="0" toLane="0" via=":685_7_0" dir="s" state="m"/>
     <connection from="S3.1h" to="RWY27L.11" fromLane="0" toLane="0" via=":685_8_0" dir="l" state="m"/>
-    <connection from="S4W.1" to="S4W.1h" fromLane="0" toLane="0" via=":hp30_1_0" dir="s" state="M"/>
+    <connection from="S4W.1" to="S4W.1h" fromLane="0" toLane="0" via=":hp29_1_0" dir="s" state="M"/>
     <connection from="S4W.1h" to="RWY09R.11" fromLane="0" toLane="0" via=":684_6_0" dir="r" state="m"/>
     <connection from="S4W.1h" to="-N4E.1" fromLane="0" toLane="0" via=":684_7_0" dir="s" state="m"/>
     <connection from="S4W.1h" to="RWY27L.10" fromLane="0" toLane="0" via=":684_8_0" dir="l" state="m"/>
-    <connection from="S5W.1" to="S5W.1h" fromLane="0" toLane="0" via=":hp31_0_0" dir="s" state="M"/>
+    <connection from="S5W.1" to="S5W.1h" fromLane="0" toLane="0" via=":hp30_0_0" dir="s" state="M"/>
     <connection from="S5W.1h" to="RWY09R.9" fromLane="0" toLane="0" via=":682_2_0" dir="r" state="m"/>
     <connection from="S5W.1h" to="RWY27L.8" fromLane="0" toLane="0" via=":682_3_0" dir="l" state="m"/>
-    <connection from="S6.1" to="S6.1h" fromLane="0" toLane="0" via=":hp32_1_0" dir="s" state="M"/>
+    <connection from="S6.1" to="S6.1h" fromLane="0" toLane="0" via=":hp31_1_0" dir="s" state="M"/>
     <connection from="S6.1h" to="RWY09R.7" fromLane="0" toLane="0" via=":680_2_0" dir="s" state="m"/>
-    <connection from="S7.1" to="S7.1h" fromLane="0" toLane="0" via=":hp33_0_0" dir="s" state="M"/>
+    <connection from="S7.1" to="S7.1h" fromLane="0" toLane="0" via=":hp32_0_0" dir="s" state="M"/>
     <connection from="S7.1h" to="RWY09R.5" fromLane="0" toLane="0" via=":678_3_0" dir="r" state="m"/>
     <connection from="S7.1h" to="-N7.1" fromLane="0" toLane="0" via=":678_4_0" dir="s" state="m"/>
     <connection from="S7.1h" to="RWY27L.4" fromLane="0" toLane="0" via=":678_5_0" dir="l" state="m"/>
@@ -22458,12 +22420,8 @@
     <connection from=":674_6" to="-N1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":674_4" to="RWY27L.14" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":674_5" to="RWY09R.15" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":675_0" to="-N11.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":675_1" to="RWY27L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":675_2" to="-S11.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":675_3" to="RWY09R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":675_4" to="RWY09R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":675_5" to="RWY09R.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":675_0" to="RWY27L.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":675_1" to="RWY09R.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":676_0" to="RWY27L.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":676_1" to="RWY09R.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":676_2" to="-N10.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22589,6 +22547,8 @@
     <connection from=":726_1" to="-LINK60.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":728_0" to="A13.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":728_1" to="-LINK56.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":733_0" to="RWY27R.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":733_1" to="RWY09L.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":734_0" to="RWY27R.16" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":734_1" to="-A1.1" fromLane="0" toLane="0" via=":734_6_0" dir="l" state="m"/>
     <connection from=":734_6" to="-A1.1" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -22596,10 +22556,8 @@
     <connection from=":734_3" to="RWY27R.16" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":734_4" to="-A1.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":734_5" to="RWY09L.17" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":735_0" to="A13.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":735_1" to="RWY27R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":735_2" to="RWY09L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":735_3" to="RWY09L.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":735_0" to="RWY27R.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":735_1" to="RWY09L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":736_0" to="RWY27R.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":736_1" to="-A12.1" fromLane="0" toLane="0" via=":736_6_0" dir="l" state="m"/>
     <connection from=":736_6" to="-A12.1" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -22682,81 +22640,80 @@
     <connection from=":748_3" to="RWY27R.15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":748_4" to="-A2.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":748_5" to="RWY09L.16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp1_0" to="A13.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp1_1" to="-A13.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp10_0" to="-A9E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp10_1" to="A9E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp11_0" to="A9W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp11_1" to="-A9W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp12_0" to="-A10E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp12_1" to="A10E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_0" to="A10W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_1" to="-A10W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp14_0" to="-A11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp14_1" to="A11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_0" to="A12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_1" to="-A12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp16_0" to="A13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp16_1" to="-A13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_0" to="-N1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_1" to="N1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_0" to="-N2E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_1" to="N2E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_0" to="-N2W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_1" to="N2W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp2_0" to="A1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp2_1" to="-A1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_0" to="-N3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_1" to="N3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_0" to="N4E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_1" to="-N4E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_0" to="-N5E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_1" to="N5E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_0" to="-N5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_1" to="N5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_0" to="-N6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_1" to="N6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_0" to="-N7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_1" to="N7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_0" to="-N8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_1" to="N8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_0" to="N10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_1" to="-N10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_0" to="N11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_1" to="-N11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp29_0" to="-S3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp29_1" to="S3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp3_0" to="-A2.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp3_1" to="A2.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp30_0" to="-S4W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp30_1" to="S4W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp31_0" to="S5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp31_1" to="-S5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp32_0" to="-S6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp32_1" to="S6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp33_0" to="S7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp33_1" to="-S7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp34_0" to="S11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp34_1" to="-S11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_0" to="A3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_1" to="-A3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp5_0" to="A4.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp5_1" to="-A4.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_0" to="A5.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_1" to="-A5.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_0" to="A6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_1" to="-A6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_0" to="-A7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_1" to="A7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_0" to="A8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_1" to="-A8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_0" to="RWY27R.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":x1_1" to="-A13.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_2" to="RWY27R.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_3" to="-A13.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":x1_4" to="RWY09L.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":x1_5" to="-A13.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_6" to="RWY09L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_7" to="-A13.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":hp1_0" to="A1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp1_1" to="-A1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_0" to="A9W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_1" to="-A9W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp11_0" to="-A10E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp11_1" to="A10E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp12_0" to="A10W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp12_1" to="-A10W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_0" to="-A11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_1" to="A11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_0" to="A12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_1" to="-A12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_0" to="A13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_1" to="-A13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_0" to="-N1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_1" to="N1.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_0" to="-N2E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_1" to="N2E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_0" to="-N2W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_1" to="N2W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_0" to="-N3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_1" to="N3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp2_0" to="-A2.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp2_1" to="A2.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_0" to="N4E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_1" to="-N4E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_0" to="-N5E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_1" to="N5E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_0" to="-N5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_1" to="N5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_0" to="-N6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_1" to="N6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_0" to="-N7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_1" to="N7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_0" to="-N8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_1" to="N8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_0" to="N10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_1" to="-N10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_0" to="N11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_1" to="-N11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp28_0" to="-S3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp28_1" to="S3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp29_0" to="-S4W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp29_1" to="S4W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp3_0" to="A3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp3_1" to="-A3.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp30_0" to="S5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp30_1" to="-S5W.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp31_0" to="-S6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp31_1" to="S6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp32_0" to="S7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp32_1" to="-S7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp33_0" to="S11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp33_1" to="-S11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_0" to="A4.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_1" to="-A4.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_0" to="A5.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_1" to="-A5.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_0" to="A6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_1" to="-A6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_0" to="-A7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_1" to="A7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_0" to="A8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_1" to="-A8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_0" to="-A9E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_1" to="A9E.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr09L_0" to="-A13.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr09L_1" to="RWY09L.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr09R_0" to="-N11.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr09R_1" to="-S11.1" fromLane="0" toLane="0" via=":thr09R_6_0" dir="L" state="m"/>
+    <connection from=":thr09R_6" to="-S11.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":thr09R_2" to="RWY09R.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr09R_3" to="-N11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":thr09R_4" to="-S11.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":thr09R_5" to="RWY09R.1" fromLane="0" toLane="0" dir="s" state="M"/>
 
 </net>

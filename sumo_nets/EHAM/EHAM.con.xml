@@ -145,10 +145,14 @@
     <connection from="S_TW.98" to="-S_TW.98" fromLane="0" toLane="0" />
     <connection from="S_TW.98" to="S_TW.131" fromLane="0" toLane="0" />
     <delete from="-Route.1" to="Route.1" fromLane="0" toLane="0" />
-    <delete from="-Route.103" to="Route.103h" fromLane="0" toLane="0" />
+    <delete from="-Route.102" to="Route.102h" fromLane="0" toLane="0" />
+    <delete from="-Route.102h" to="Route.102" fromLane="0" toLane="0" />
+    <delete from="-Route.103" to="Route.103hh" fromLane="0" toLane="0" />
     <delete from="-Route.103h" to="Route.103" fromLane="0" toLane="0" />
-    <delete from="-Route.104" to="Route.104h" fromLane="0" toLane="0" />
+    <delete from="-Route.103h2" to="Route.103h" fromLane="0" toLane="0" />
+    <delete from="-Route.104" to="Route.104hh" fromLane="0" toLane="0" />
     <delete from="-Route.104h" to="Route.104" fromLane="0" toLane="0" />
+    <delete from="-Route.104h2" to="Route.104h" fromLane="0" toLane="0" />
     <delete from="-Route.105" to="Route.105h" fromLane="0" toLane="0" />
     <delete from="-Route.105h" to="Route.105" fromLane="0" toLane="0" />
     <delete from="-Route.106" to="Route.106" fromLane="0" toLane="0" />
@@ -161,16 +165,20 @@
     <delete from="-Route.119" to="Route.119" fromLane="0" toLane="0" />
     <delete from="-Route.122" to="Route.122" fromLane="0" toLane="0" />
     <delete from="-Route.126" to="Route.126" fromLane="0" toLane="0" />
-    <delete from="-Route.127" to="Route.124" fromLane="0" toLane="0" />
-    <delete from="-Route.127" to="Route.127" fromLane="0" toLane="0" />
+    <delete from="-Route.127" to="Route.127h" fromLane="0" toLane="0" />
+    <delete from="-Route.127h" to="Route.124" fromLane="0" toLane="0" />
+    <delete from="-Route.127h" to="Route.127" fromLane="0" toLane="0" />
     <delete from="-Route.129" to="Route.129" fromLane="0" toLane="0" />
     <delete from="-Route.132" to="Route.132" fromLane="0" toLane="0" />
     <delete from="-Route.136" to="Route.136" fromLane="0" toLane="0" />
     <delete from="-Route.139" to="Route.139" fromLane="0" toLane="0" />
     <delete from="-Route.140" to="Route.140" fromLane="0" toLane="0" />
-    <delete from="-Route.141" to="Route.141" fromLane="0" toLane="0" />
-    <delete from="-Route.142" to="Route.142h" fromLane="0" toLane="0" />
+    <delete from="-Route.141" to="Route.141h" fromLane="0" toLane="0" />
+    <delete from="-Route.141h" to="Route.141h2" fromLane="0" toLane="0" />
+    <delete from="-Route.141hh" to="Route.141" fromLane="0" toLane="0" />
+    <delete from="-Route.142" to="Route.142hh" fromLane="0" toLane="0" />
     <delete from="-Route.142h" to="Route.142" fromLane="0" toLane="0" />
+    <delete from="-Route.142h2" to="Route.142h" fromLane="0" toLane="0" />
     <delete from="-Route.143" to="Route.143" fromLane="0" toLane="0" />
     <delete from="-Route.144" to="Route.144h" fromLane="0" toLane="0" />
     <delete from="-Route.144h" to="Route.144" fromLane="0" toLane="0" />
@@ -266,7 +274,7 @@
     <delete from="-Route.238" to="Route.238" fromLane="0" toLane="0" />
     <delete from="-Route.239" to="Route.239" fromLane="0" toLane="0" />
     <delete from="-Route.23h" to="Route.23" fromLane="0" toLane="0" />
-    <delete from="-Route.24" to="Route.24" fromLane="0" toLane="0" />
+    <delete from="-Route.24" to="Route.24h" fromLane="0" toLane="0" />
     <delete from="-Route.240" to="Route.240" fromLane="0" toLane="0" />
     <delete from="-Route.241" to="Route.241" fromLane="0" toLane="0" />
     <delete from="-Route.242" to="Route.242" fromLane="0" toLane="0" />
@@ -277,6 +285,7 @@
     <delete from="-Route.247" to="Route.247" fromLane="0" toLane="0" />
     <delete from="-Route.248" to="Route.248" fromLane="0" toLane="0" />
     <delete from="-Route.249" to="Route.249" fromLane="0" toLane="0" />
+    <delete from="-Route.24h" to="Route.24" fromLane="0" toLane="0" />
     <delete from="-Route.25" to="Route.25h" fromLane="0" toLane="0" />
     <delete from="-Route.250" to="Route.250" fromLane="0" toLane="0" />
     <delete from="-Route.251" to="Route.251" fromLane="0" toLane="0" />
@@ -327,7 +336,8 @@
     <delete from="-Route.295" to="Route.295" fromLane="0" toLane="0" />
     <delete from="-Route.296" to="Route.296" fromLane="0" toLane="0" />
     <delete from="-Route.297" to="Route.297" fromLane="0" toLane="0" />
-    <delete from="-Route.299" to="Route.299" fromLane="0" toLane="0" />
+    <delete from="-Route.299" to="Route.299h" fromLane="0" toLane="0" />
+    <delete from="-Route.299h" to="Route.299" fromLane="0" toLane="0" />
     <delete from="-Route.300" to="Route.300h" fromLane="0" toLane="0" />
     <delete from="-Route.300h" to="Route.300" fromLane="0" toLane="0" />
     <delete from="-Route.301" to="Route.301" fromLane="0" toLane="0" />
@@ -342,11 +352,14 @@
     <delete from="-Route.311" to="Route.311" fromLane="0" toLane="0" />
     <delete from="-Route.315" to="Route.315" fromLane="0" toLane="0" />
     <delete from="-Route.316" to="Route.316" fromLane="0" toLane="0" />
-    <delete from="-Route.317" to="Route.317" fromLane="0" toLane="0" />
+    <delete from="-Route.317" to="Route.317h" fromLane="0" toLane="0" />
+    <delete from="-Route.317h" to="Route.317" fromLane="0" toLane="0" />
     <delete from="-Route.319" to="Route.319" fromLane="0" toLane="0" />
     <delete from="-Route.32" to="Route.32h" fromLane="0" toLane="0" />
     <delete from="-Route.320" to="Route.320" fromLane="0" toLane="0" />
-    <delete from="-Route.321" to="Route.321" fromLane="0" toLane="0" />
+    <delete from="-Route.321" to="Route.321h" fromLane="0" toLane="0" />
+    <delete from="-Route.321h" to="Route.321" fromLane="0" toLane="0" />
+    <delete from="-Route.322" to="Route.322" fromLane="0" toLane="0" />
     <delete from="-Route.32h" to="Route.32" fromLane="0" toLane="0" />
     <delete from="-Route.33" to="Route.33h" fromLane="0" toLane="0" />
     <delete from="-Route.33h" to="Route.33" fromLane="0" toLane="0" />
@@ -364,7 +377,8 @@
     <delete from="-Route.51" to="Route.51" fromLane="0" toLane="0" />
     <delete from="-Route.51" to="TW.102" fromLane="0" toLane="0" />
     <delete from="-Route.51" to="TW.103" fromLane="0" toLane="0" />
-    <delete from="-Route.52" to="Route.52" fromLane="0" toLane="0" />
+    <delete from="-Route.52" to="Route.52h" fromLane="0" toLane="0" />
+    <delete from="-Route.52h" to="Route.52" fromLane="0" toLane="0" />
     <delete from="-Route.53" to="Route.53" fromLane="0" toLane="0" />
     <delete from="-Route.54" to="Route.54" fromLane="0" toLane="0" />
     <delete from="-Route.55" to="Route.55" fromLane="0" toLane="0" />
@@ -381,30 +395,29 @@
     <delete from="-Route.64" to="Route.66" fromLane="0" toLane="0" />
     <delete from="-Route.65" to="Route.65" fromLane="0" toLane="0" />
     <delete from="-Route.66" to="Route.66" fromLane="0" toLane="0" />
-    <delete from="-Route.67" to="Route.67h" fromLane="0" toLane="0" />
-    <delete from="-Route.67h" to="RWY18C.12" fromLane="0" toLane="0" />
-    <delete from="-Route.67h" to="Route.67" fromLane="0" toLane="0" />
+    <delete from="-Route.67" to="Route.67" fromLane="0" toLane="0" />
     <delete from="-Route.68" to="Route.68" fromLane="0" toLane="0" />
     <delete from="-Route.69" to="Route.69" fromLane="0" toLane="0" />
-    <delete from="-Route.70" to="Route.70" fromLane="0" toLane="0" />
+    <delete from="-Route.72" to="Route.72" fromLane="0" toLane="0" />
     <delete from="-Route.73" to="Route.73" fromLane="0" toLane="0" />
     <delete from="-Route.74" to="Route.74" fromLane="0" toLane="0" />
     <delete from="-Route.75" to="Route.75" fromLane="0" toLane="0" />
-    <delete from="-Route.76" to="Route.76" fromLane="0" toLane="0" />
+    <delete from="-Route.77" to="Route.77" fromLane="0" toLane="0" />
     <delete from="-Route.78" to="Route.78" fromLane="0" toLane="0" />
-    <delete from="-Route.79" to="Route.79" fromLane="0" toLane="0" />
-    <delete from="-Route.84" to="Route.84h" fromLane="0" toLane="0" />
-    <delete from="-Route.84h" to="Route.84" fromLane="0" toLane="0" />
-    <delete from="-Route.86" to="Route.86" fromLane="0" toLane="0" />
-    <delete from="-Route.89" to="Route.89" fromLane="0" toLane="0" />
+    <delete from="-Route.83" to="Route.83h" fromLane="0" toLane="0" />
+    <delete from="-Route.83h" to="Route.83" fromLane="0" toLane="0" />
+    <delete from="-Route.85" to="Route.85" fromLane="0" toLane="0" />
+    <delete from="-Route.88" to="Route.88" fromLane="0" toLane="0" />
+    <delete from="-Route.89" to="Route.89h" fromLane="0" toLane="0" />
+    <delete from="-Route.89h" to="Route.89" fromLane="0" toLane="0" />
     <delete from="-Route.90" to="Route.90" fromLane="0" toLane="0" />
-    <delete from="-Route.91" to="Route.91" fromLane="0" toLane="0" />
-    <delete from="-Route.92" to="Route.92" fromLane="0" toLane="0" />
+    <delete from="-Route.91" to="Route.91h" fromLane="0" toLane="0" />
+    <delete from="-Route.91h" to="Route.91" fromLane="0" toLane="0" />
+    <delete from="-Route.93" to="Route.93" fromLane="0" toLane="0" />
+    <delete from="-Route.94" to="-Route.79" fromLane="0" toLane="0" />
     <delete from="-Route.94" to="Route.94" fromLane="0" toLane="0" />
-    <delete from="-Route.95" to="-Route.80" fromLane="0" toLane="0" />
-    <delete from="-Route.95" to="Route.95" fromLane="0" toLane="0" />
-    <delete from="-Route.99" to="Route.99h" fromLane="0" toLane="0" />
-    <delete from="-Route.99h" to="Route.99" fromLane="0" toLane="0" />
+    <delete from="-Route.98" to="Route.98h" fromLane="0" toLane="0" />
+    <delete from="-Route.98h" to="Route.98" fromLane="0" toLane="0" />
     <delete from="-S_Route.1" to="S_Route.1" fromLane="0" toLane="0" />
     <delete from="-S_Route.10" to="S_Route.10" fromLane="0" toLane="0" />
     <delete from="-S_Route.100" to="S_Route.100" fromLane="0" toLane="0" />
@@ -748,13 +761,15 @@
     <delete from="-TW.173" to="TW.173h" fromLane="0" toLane="0" />
     <delete from="-TW.173h" to="TW.173" fromLane="0" toLane="0" />
     <delete from="-TW.174" to="TW.174" fromLane="0" toLane="0" />
-    <delete from="-TW.175" to="TW.175" fromLane="0" toLane="0" />
+    <delete from="-TW.175" to="TW.175h" fromLane="0" toLane="0" />
+    <delete from="-TW.175h" to="TW.175" fromLane="0" toLane="0" />
     <delete from="-TW.176" to="TW.176" fromLane="0" toLane="0" />
     <delete from="-TW.177" to="TW.177" fromLane="0" toLane="0" />
     <delete from="-TW.188" to="TW.188" fromLane="0" toLane="0" />
     <delete from="-TW.189" to="TW.189" fromLane="0" toLane="0" />
     <delete from="-TW.190" to="TW.190" fromLane="0" toLane="0" />
-    <delete from="-TW.191" to="TW.191" fromLane="0" toLane="0" />
+    <delete from="-TW.191" to="TW.191h" fromLane="0" toLane="0" />
+    <delete from="-TW.191h" to="TW.191" fromLane="0" toLane="0" />
     <delete from="-TW.192" to="TW.192" fromLane="0" toLane="0" />
     <delete from="-TW.194" to="TW.194" fromLane="0" toLane="0" />
     <delete from="-TW.196" to="TW.196" fromLane="0" toLane="0" />
@@ -811,9 +826,12 @@
     <delete from="-TW.246" to="TW.246" fromLane="0" toLane="0" />
     <delete from="-TW.247" to="TW.247h" fromLane="0" toLane="0" />
     <delete from="-TW.247h" to="TW.247" fromLane="0" toLane="0" />
-    <delete from="-TW.248" to="-Route.36" fromLane="0" toLane="0" />
-    <delete from="-TW.248" to="TW.248" fromLane="0" toLane="0" />
-    <delete from="-TW.251" to="TW.251" fromLane="0" toLane="0" />
+    <delete from="-TW.248" to="TW.248hh" fromLane="0" toLane="0" />
+    <delete from="-TW.248h" to="-Route.36" fromLane="0" toLane="0" />
+    <delete from="-TW.248h" to="TW.248" fromLane="0" toLane="0" />
+    <delete from="-TW.248h2" to="TW.248h" fromLane="0" toLane="0" />
+    <delete from="-TW.251" to="TW.251h" fromLane="0" toLane="0" />
+    <delete from="-TW.251h" to="TW.251" fromLane="0" toLane="0" />
     <delete from="-TW.254" to="-Route.31" fromLane="0" toLane="0" />
     <delete from="-TW.254" to="TW.254" fromLane="0" toLane="0" />
     <delete from="-TW.260" to="TW.260" fromLane="0" toLane="0" />
@@ -868,10 +886,14 @@
     <delete from="-TW.305" to="-TW.303" fromLane="0" toLane="0" />
     <delete from="-TW.305" to="TW.305" fromLane="0" toLane="0" />
     <delete from="-TW.306" to="TW.306" fromLane="0" toLane="0" />
-    <delete from="-TW.315" to="TW.315" fromLane="0" toLane="0" />
+    <delete from="-TW.315" to="TW.315h" fromLane="0" toLane="0" />
+    <delete from="-TW.315h" to="TW.315" fromLane="0" toLane="0" />
     <delete from="-TW.316" to="TW.316" fromLane="0" toLane="0" />
-    <delete from="-TW.317" to="TW.317" fromLane="0" toLane="0" />
-    <delete from="-TW.318" to="TW.318" fromLane="0" toLane="0" />
+    <delete from="-TW.317" to="TW.317hh" fromLane="0" toLane="0" />
+    <delete from="-TW.317h" to="TW.317" fromLane="0" toLane="0" />
+    <delete from="-TW.317h2" to="TW.317h" fromLane="0" toLane="0" />
+    <delete from="-TW.318" to="TW.318h" fromLane="0" toLane="0" />
+    <delete from="-TW.318h" to="TW.318" fromLane="0" toLane="0" />
     <delete from="-TW.319" to="TW.319" fromLane="0" toLane="0" />
     <delete from="-TW.319" to="TW.320" fromLane="0" toLane="0" />
     <delete from="-TW.320" to="TW.319" fromLane="0" toLane="0" />
@@ -934,6 +956,7 @@
     <delete from="RWY18C.11" to="RWY36C.11" fromLane="0" toLane="0" />
     <delete from="RWY18C.12" to="RWY36C.12" fromLane="0" toLane="0" />
     <delete from="RWY18C.13" to="RWY36C.13" fromLane="0" toLane="0" />
+    <delete from="RWY18C.14" to="RWY36C.14" fromLane="0" toLane="0" />
     <delete from="RWY18C.2" to="RWY36C.2" fromLane="0" toLane="0" />
     <delete from="RWY18C.3" to="-Route.33" fromLane="0" toLane="0" />
     <delete from="RWY18C.3" to="RWY36C.3" fromLane="0" toLane="0" />
@@ -986,8 +1009,8 @@
     <delete from="RWY36C.10" to="RWY18C.10" fromLane="0" toLane="0" />
     <delete from="RWY36C.11" to="RWY18C.11" fromLane="0" toLane="0" />
     <delete from="RWY36C.12" to="RWY18C.12" fromLane="0" toLane="0" />
-    <delete from="RWY36C.12" to="Route.67" fromLane="0" toLane="0" />
     <delete from="RWY36C.13" to="RWY18C.13" fromLane="0" toLane="0" />
+    <delete from="RWY36C.14" to="RWY18C.14" fromLane="0" toLane="0" />
     <delete from="RWY36C.2" to="RWY18C.2" fromLane="0" toLane="0" />
     <delete from="RWY36C.3" to="RWY18C.3" fromLane="0" toLane="0" />
     <delete from="RWY36C.4" to="RWY18C.4" fromLane="0" toLane="0" />
@@ -1015,10 +1038,14 @@
     <delete from="RWY36R.8" to="RWY18L.8" fromLane="0" toLane="0" />
     <delete from="RWY36R.9" to="RWY18L.9" fromLane="0" toLane="0" />
     <delete from="Route.1" to="-Route.1" fromLane="0" toLane="0" />
+    <delete from="Route.102" to="-Route.102h" fromLane="0" toLane="0" />
+    <delete from="Route.102h" to="-Route.102" fromLane="0" toLane="0" />
     <delete from="Route.103" to="-Route.103h" fromLane="0" toLane="0" />
-    <delete from="Route.103h" to="-Route.103" fromLane="0" toLane="0" />
+    <delete from="Route.103h" to="-Route.103h2" fromLane="0" toLane="0" />
+    <delete from="Route.103hh" to="-Route.103" fromLane="0" toLane="0" />
     <delete from="Route.104" to="-Route.104h" fromLane="0" toLane="0" />
-    <delete from="Route.104h" to="-Route.104" fromLane="0" toLane="0" />
+    <delete from="Route.104h" to="-Route.104h2" fromLane="0" toLane="0" />
+    <delete from="Route.104hh" to="-Route.104" fromLane="0" toLane="0" />
     <delete from="Route.105" to="-Route.105h" fromLane="0" toLane="0" />
     <delete from="Route.105h" to="-Route.105" fromLane="0" toLane="0" />
     <delete from="Route.106" to="-Route.106" fromLane="0" toLane="0" />
@@ -1032,16 +1059,20 @@
     <delete from="Route.119" to="-Route.119" fromLane="0" toLane="0" />
     <delete from="Route.122" to="-Route.122" fromLane="0" toLane="0" />
     <delete from="Route.126" to="-Route.126" fromLane="0" toLane="0" />
-    <delete from="Route.127" to="-Route.127" fromLane="0" toLane="0" />
+    <delete from="Route.127" to="-Route.127h" fromLane="0" toLane="0" />
+    <delete from="Route.127h" to="-Route.127" fromLane="0" toLane="0" />
     <delete from="Route.128" to="Route.136" fromLane="0" toLane="0" />
     <delete from="Route.129" to="-Route.129" fromLane="0" toLane="0" />
     <delete from="Route.132" to="-Route.132" fromLane="0" toLane="0" />
     <delete from="Route.136" to="-Route.136" fromLane="0" toLane="0" />
     <delete from="Route.139" to="-Route.139" fromLane="0" toLane="0" />
     <delete from="Route.140" to="-Route.140" fromLane="0" toLane="0" />
-    <delete from="Route.141" to="-Route.141" fromLane="0" toLane="0" />
+    <delete from="Route.141" to="-Route.141hh" fromLane="0" toLane="0" />
+    <delete from="Route.141h" to="-Route.141" fromLane="0" toLane="0" />
+    <delete from="Route.141h2" to="-Route.141h" fromLane="0" toLane="0" />
     <delete from="Route.142" to="-Route.142h" fromLane="0" toLane="0" />
-    <delete from="Route.142h" to="-Route.142" fromLane="0" toLane="0" />
+    <delete from="Route.142h" to="-Route.142h2" fromLane="0" toLane="0" />
+    <delete from="Route.142hh" to="-Route.142" fromLane="0" toLane="0" />
     <delete from="Route.143" to="-Route.143" fromLane="0" toLane="0" />
     <delete from="Route.144" to="-Route.144h" fromLane="0" toLane="0" />
     <delete from="Route.144h" to="-Route.144" fromLane="0" toLane="0" />
@@ -1136,7 +1167,7 @@
     <delete from="Route.238" to="-Route.238" fromLane="0" toLane="0" />
     <delete from="Route.239" to="-Route.239" fromLane="0" toLane="0" />
     <delete from="Route.23h" to="-Route.23" fromLane="0" toLane="0" />
-    <delete from="Route.24" to="-Route.24" fromLane="0" toLane="0" />
+    <delete from="Route.24" to="-Route.24h" fromLane="0" toLane="0" />
     <delete from="Route.240" to="-Route.240" fromLane="0" toLane="0" />
     <delete from="Route.241" to="-Route.241" fromLane="0" toLane="0" />
     <delete from="Route.242" to="-Route.242" fromLane="0" toLane="0" />
@@ -1148,6 +1179,7 @@
     <delete from="Route.248" to="-Route.248" fromLane="0" toLane="0" />
     <delete from="Route.248" to="Route.292" fromLane="0" toLane="0" />
     <delete from="Route.249" to="-Route.249" fromLane="0" toLane="0" />
+    <delete from="Route.24h" to="-Route.24" fromLane="0" toLane="0" />
     <delete from="Route.25" to="-Route.25h" fromLane="0" toLane="0" />
     <delete from="Route.250" to="-Route.250" fromLane="0" toLane="0" />
     <delete from="Route.251" to="-Route.251" fromLane="0" toLane="0" />
@@ -1199,7 +1231,8 @@
     <delete from="Route.296" to="TW.197" fromLane="0" toLane="0" />
     <delete from="Route.297" to="-Route.297" fromLane="0" toLane="0" />
     <delete from="Route.298" to="TW.196" fromLane="0" toLane="0" />
-    <delete from="Route.299" to="-Route.299" fromLane="0" toLane="0" />
+    <delete from="Route.299" to="-Route.299h" fromLane="0" toLane="0" />
+    <delete from="Route.299h" to="-Route.299" fromLane="0" toLane="0" />
     <delete from="Route.300" to="-Route.300h" fromLane="0" toLane="0" />
     <delete from="Route.300h" to="-Route.300" fromLane="0" toLane="0" />
     <delete from="Route.301" to="-Route.301" fromLane="0" toLane="0" />
@@ -1215,11 +1248,14 @@
     <delete from="Route.311" to="-Route.311" fromLane="0" toLane="0" />
     <delete from="Route.315" to="-Route.315" fromLane="0" toLane="0" />
     <delete from="Route.316" to="-Route.316" fromLane="0" toLane="0" />
-    <delete from="Route.317" to="-Route.317" fromLane="0" toLane="0" />
+    <delete from="Route.317" to="-Route.317h" fromLane="0" toLane="0" />
+    <delete from="Route.317h" to="-Route.317" fromLane="0" toLane="0" />
     <delete from="Route.319" to="-Route.319" fromLane="0" toLane="0" />
     <delete from="Route.32" to="-Route.32h" fromLane="0" toLane="0" />
     <delete from="Route.320" to="-Route.320" fromLane="0" toLane="0" />
-    <delete from="Route.321" to="-Route.321" fromLane="0" toLane="0" />
+    <delete from="Route.321" to="-Route.321h" fromLane="0" toLane="0" />
+    <delete from="Route.321h" to="-Route.321" fromLane="0" toLane="0" />
+    <delete from="Route.322" to="-Route.322" fromLane="0" toLane="0" />
     <delete from="Route.32h" to="-Route.32" fromLane="0" toLane="0" />
     <delete from="Route.33" to="-Route.33h" fromLane="0" toLane="0" />
     <delete from="Route.33h" to="-Route.33" fromLane="0" toLane="0" />
@@ -1235,7 +1271,8 @@
     <delete from="Route.41" to="-Route.41h" fromLane="0" toLane="0" />
     <delete from="Route.41h" to="-Route.41" fromLane="0" toLane="0" />
     <delete from="Route.51" to="-Route.51" fromLane="0" toLane="0" />
-    <delete from="Route.52" to="-Route.52" fromLane="0" toLane="0" />
+    <delete from="Route.52" to="-Route.52h" fromLane="0" toLane="0" />
+    <delete from="Route.52h" to="-Route.52" fromLane="0" toLane="0" />
     <delete from="Route.53" to="-Route.53" fromLane="0" toLane="0" />
     <delete from="Route.54" to="-Route.54" fromLane="0" toLane="0" />
     <delete from="Route.55" to="-Route.55" fromLane="0" toLane="0" />
@@ -1253,28 +1290,28 @@
     <delete from="Route.65" to="-TW.303" fromLane="0" toLane="0" />
     <delete from="Route.66" to="-Route.66" fromLane="0" toLane="0" />
     <delete from="Route.66" to="TW.303" fromLane="0" toLane="0" />
-    <delete from="Route.67" to="-Route.67h" fromLane="0" toLane="0" />
-    <delete from="Route.67h" to="-Route.67" fromLane="0" toLane="0" />
+    <delete from="Route.67" to="-Route.67" fromLane="0" toLane="0" />
     <delete from="Route.68" to="-Route.68" fromLane="0" toLane="0" />
     <delete from="Route.69" to="-Route.69" fromLane="0" toLane="0" />
-    <delete from="Route.70" to="-Route.70" fromLane="0" toLane="0" />
+    <delete from="Route.72" to="-Route.72" fromLane="0" toLane="0" />
     <delete from="Route.73" to="-Route.73" fromLane="0" toLane="0" />
     <delete from="Route.74" to="-Route.74" fromLane="0" toLane="0" />
     <delete from="Route.75" to="-Route.75" fromLane="0" toLane="0" />
-    <delete from="Route.76" to="-Route.76" fromLane="0" toLane="0" />
+    <delete from="Route.77" to="-Route.77" fromLane="0" toLane="0" />
     <delete from="Route.78" to="-Route.78" fromLane="0" toLane="0" />
-    <delete from="Route.79" to="-Route.79" fromLane="0" toLane="0" />
-    <delete from="Route.84" to="-Route.84h" fromLane="0" toLane="0" />
-    <delete from="Route.84h" to="-Route.84" fromLane="0" toLane="0" />
-    <delete from="Route.86" to="-Route.86" fromLane="0" toLane="0" />
-    <delete from="Route.89" to="-Route.89" fromLane="0" toLane="0" />
+    <delete from="Route.83" to="-Route.83h" fromLane="0" toLane="0" />
+    <delete from="Route.83h" to="-Route.83" fromLane="0" toLane="0" />
+    <delete from="Route.85" to="-Route.85" fromLane="0" toLane="0" />
+    <delete from="Route.88" to="-Route.88" fromLane="0" toLane="0" />
+    <delete from="Route.89" to="-Route.89h" fromLane="0" toLane="0" />
+    <delete from="Route.89h" to="-Route.89" fromLane="0" toLane="0" />
     <delete from="Route.90" to="-Route.90" fromLane="0" toLane="0" />
-    <delete from="Route.91" to="-Route.91" fromLane="0" toLane="0" />
-    <delete from="Route.92" to="-Route.92" fromLane="0" toLane="0" />
+    <delete from="Route.91" to="-Route.91h" fromLane="0" toLane="0" />
+    <delete from="Route.91h" to="-Route.91" fromLane="0" toLane="0" />
+    <delete from="Route.93" to="-Route.93" fromLane="0" toLane="0" />
     <delete from="Route.94" to="-Route.94" fromLane="0" toLane="0" />
-    <delete from="Route.95" to="-Route.95" fromLane="0" toLane="0" />
-    <delete from="Route.99" to="-Route.99h" fromLane="0" toLane="0" />
-    <delete from="Route.99h" to="-Route.99" fromLane="0" toLane="0" />
+    <delete from="Route.98" to="-Route.98h" fromLane="0" toLane="0" />
+    <delete from="Route.98h" to="-Route.98" fromLane="0" toLane="0" />
     <delete from="S_Route.1" to="-S_Route.1" fromLane="0" toLane="0" />
     <delete from="S_Route.10" to="-S_Route.10" fromLane="0" toLane="0" />
     <delete from="S_Route.100" to="-S_Route.100" fromLane="0" toLane="0" />
@@ -1464,7 +1501,7 @@
     <delete from="TW.128" to="-TW.313" fromLane="0" toLane="0" />
     <delete from="TW.129" to="-TW.129" fromLane="0" toLane="0" />
     <delete from="TW.130" to="-TW.130" fromLane="0" toLane="0" />
-    <delete from="TW.132" to="Route.138" fromLane="0" toLane="0" />
+    <delete from="TW.132h" to="Route.138" fromLane="0" toLane="0" />
     <delete from="TW.133" to="-TW.133" fromLane="0" toLane="0" />
     <delete from="TW.134" to="-TW.134" fromLane="0" toLane="0" />
     <delete from="TW.136" to="-TW.136" fromLane="0" toLane="0" />
@@ -1508,8 +1545,9 @@
     <delete from="TW.173" to="-TW.173h" fromLane="0" toLane="0" />
     <delete from="TW.173h" to="-TW.173" fromLane="0" toLane="0" />
     <delete from="TW.174" to="-TW.174" fromLane="0" toLane="0" />
-    <delete from="TW.175" to="-Route.290" fromLane="0" toLane="0" />
-    <delete from="TW.175" to="-TW.175" fromLane="0" toLane="0" />
+    <delete from="TW.175" to="-TW.175h" fromLane="0" toLane="0" />
+    <delete from="TW.175h" to="-Route.290" fromLane="0" toLane="0" />
+    <delete from="TW.175h" to="-TW.175" fromLane="0" toLane="0" />
     <delete from="TW.176" to="-TW.176" fromLane="0" toLane="0" />
     <delete from="TW.177" to="-Route.286" fromLane="0" toLane="0" />
     <delete from="TW.177" to="-TW.177" fromLane="0" toLane="0" />
@@ -1517,7 +1555,8 @@
     <delete from="TW.188" to="-TW.188" fromLane="0" toLane="0" />
     <delete from="TW.189" to="-TW.189" fromLane="0" toLane="0" />
     <delete from="TW.190" to="-TW.190" fromLane="0" toLane="0" />
-    <delete from="TW.191" to="-TW.191" fromLane="0" toLane="0" />
+    <delete from="TW.191" to="-TW.191h" fromLane="0" toLane="0" />
+    <delete from="TW.191h" to="-TW.191" fromLane="0" toLane="0" />
     <delete from="TW.192" to="-TW.192" fromLane="0" toLane="0" />
     <delete from="TW.194" to="-TW.194" fromLane="0" toLane="0" />
     <delete from="TW.196" to="-TW.196" fromLane="0" toLane="0" />
@@ -1573,8 +1612,11 @@
     <delete from="TW.246" to="-TW.246" fromLane="0" toLane="0" />
     <delete from="TW.247" to="-TW.247h" fromLane="0" toLane="0" />
     <delete from="TW.247h" to="-TW.247" fromLane="0" toLane="0" />
-    <delete from="TW.248" to="-TW.248" fromLane="0" toLane="0" />
-    <delete from="TW.251" to="-TW.251" fromLane="0" toLane="0" />
+    <delete from="TW.248" to="-TW.248h" fromLane="0" toLane="0" />
+    <delete from="TW.248h" to="-TW.248h2" fromLane="0" toLane="0" />
+    <delete from="TW.248hh" to="-TW.248" fromLane="0" toLane="0" />
+    <delete from="TW.251" to="-TW.251h" fromLane="0" toLane="0" />
+    <delete from="TW.251h" to="-TW.251" fromLane="0" toLane="0" />
     <delete from="TW.252" to="TW.289" fromLane="0" toLane="0" />
     <delete from="TW.253" to="-TW.290" fromLane="0" toLane="0" />
     <delete from="TW.254" to="-TW.254" fromLane="0" toLane="0" />
@@ -1625,10 +1667,14 @@
     <delete from="TW.305" to="-Route.64" fromLane="0" toLane="0" />
     <delete from="TW.305" to="-TW.305" fromLane="0" toLane="0" />
     <delete from="TW.306" to="-TW.306" fromLane="0" toLane="0" />
-    <delete from="TW.315" to="-TW.315" fromLane="0" toLane="0" />
+    <delete from="TW.315" to="-TW.315h" fromLane="0" toLane="0" />
+    <delete from="TW.315h" to="-TW.315" fromLane="0" toLane="0" />
     <delete from="TW.316" to="-TW.316" fromLane="0" toLane="0" />
-    <delete from="TW.317" to="-TW.317" fromLane="0" toLane="0" />
-    <delete from="TW.318" to="-TW.318" fromLane="0" toLane="0" />
+    <delete from="TW.317" to="-TW.317h" fromLane="0" toLane="0" />
+    <delete from="TW.317h" to="-TW.317h2" fromLane="0" toLane="0" />
+    <delete from="TW.317hh" to="-TW.317" fromLane="0" toLane="0" />
+    <delete from="TW.318" to="-TW.318h" fromLane="0" toLane="0" />
+    <delete from="TW.318h" to="-TW.318" fromLane="0" toLane="0" />
     <delete from="TW.319" to="-TW.319" fromLane="0" toLane="0" />
     <delete from="TW.320" to="-TW.320" fromLane="0" toLane="0" />
     <delete from="TW.322" to="-TW.322" fromLane="0" toLane="0" />

@@ -1,17 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <connections version="1.20">
-    <connection from="-S_New_Ramp_Start_10.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_10.2" to="RW_03R_21L.3" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="RW_03R_21L.3" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" />
     <connection from="-S_New_Ramp_Start_16.2h" to="-TW.2" fromLane="0" toLane="0" />
     <connection from="-S_New_Ramp_Start_16.2h" to="RA.10" fromLane="0" toLane="0" />
     <connection from="-S_New_Ramp_Start_16.2h" to="S_New_Ramp_Start_16.2" fromLane="0" toLane="0" />
@@ -20,12 +8,6 @@
     <connection from="-S_New_Ramp_Start_20.2h" to="RA.5" fromLane="0" toLane="0" />
     <connection from="-S_New_Ramp_Start_20.2h" to="S_New_Ramp_Start_20.2" fromLane="0" toLane="0" />
     <connection from="-S_New_Ramp_Start_20.2h" to="TW.8" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="RW_03R_21L.3" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" />
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" />
     <connection from="S_AG_L-10.1" to="-RA.12" fromLane="0" toLane="0" />
     <connection from="S_AG_L-11.1" to="-RA.11" fromLane="0" toLane="0" />
     <connection from="S_AG_L-9.1" to="-RA.13" fromLane="0" toLane="0" />
@@ -39,100 +21,117 @@
     <connection from="S_L-7.1" to="-RA.10" fromLane="0" toLane="0" />
     <connection from="S_L-8.1" to="-RA.10" fromLane="0" toLane="0" />
     <connection from="S_L12.1" to="-RA.10" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="RWY03R.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="RWY21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_10.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="RWY03R.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="RWY21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_11.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="RWY03R.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="RWY21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_12.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_13.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_13.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_13.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_13.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_13.1h" to="RWY21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_14.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_14.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_14.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_14.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_14.1h" to="RWY21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_15.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_15.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_15.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_15.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_15.1h" to="RWY21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_17.1h" to="RWY03R.6" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_17.1h" to="RWY21L.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_17.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_17.1h" to="RWY03R.4" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_17.1h" to="RWY21L.3" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_18.1h" to="RWY03R.6" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_18.1h" to="RWY21L.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_18.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_18.1h" to="RWY03R.4" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_18.1h" to="RWY21L.3" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_19.1h" to="RWY03R.6" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_19.1h" to="RWY21L.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_19.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_19.1h" to="RWY03R.4" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_19.1h" to="RWY21L.3" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_21.1h" to="RWY03R.6" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_21.1h" to="RWY21L.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_21.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_21.1h" to="RWY03R.4" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_21.1h" to="RWY21L.3" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_22.1h" to="RWY03R.6" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_22.1h" to="RWY21L.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_22.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_22.1h" to="RWY03R.4" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_22.1h" to="RWY21L.3" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_6.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_6.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_6.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_6.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_6.1h" to="RWY21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_7.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_7.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_7.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_7.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_7.1h" to="RWY21L.2" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" />
     <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_8.1h" to="RWY03R.5" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_8.1h" to="RWY21L.4" fromLane="0" toLane="0" />
-    <connection from="S_New_Ramp_Start_8.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_8.1h" to="RWY03R.3" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_8.1h" to="RWY21L.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="RWY03R.2" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="RWY21L.1" fromLane="0" toLane="0" />
+    <connection from="S_New_Ramp_Start_9.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
     <connection from="S_P-00.1" to="-RA.9" fromLane="0" toLane="0" />
     <connection from="S_P-02.1" to="-RA.8" fromLane="0" toLane="0" />
     <connection from="S_P-04.1" to="-RA.8" fromLane="0" toLane="0" />
@@ -237,14 +236,17 @@
     <delete from="-RA.7" to="RA.7" fromLane="0" toLane="0" />
     <delete from="-RA.8" to="RA.8" fromLane="0" toLane="0" />
     <delete from="-RA.9" to="RA.9" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.1" to="RW_03R_21L.1h" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.1h" to="RWY03R.6" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.1" to="RW_03R_21L.1hh" fromLane="0" toLane="0" />
     <delete from="-RW_03R_21L.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.2" to="RWY21L.4" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.2" to="RW_03R_21L.2" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.3" to="RW_03R_21L.3" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.4" to="-TS.1" fromLane="0" toLane="0" />
-    <delete from="-RW_03R_21L.4" to="RW_03R_21L.4" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.1h2" to="RW_03R_21L.1h" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.2" to="RW_03R_21L.2hh" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.2h" to="RW_03R_21L.2" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.2h2" to="RW_03R_21L.2h" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.3" to="RW_03R_21L.3h" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.3h" to="RW_03R_21L.3" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.3h" to="TS.2" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.4" to="RW_03R_21L.4h" fromLane="0" toLane="0" />
+    <delete from="-RW_03R_21L.4h" to="RW_03R_21L.4" fromLane="0" toLane="0" />
     <delete from="-S_AG_L-10.1" to="S_AG_L-10.1" fromLane="0" toLane="0" />
     <delete from="-S_AG_L-11.1" to="S_AG_L-11.1" fromLane="0" toLane="0" />
     <delete from="-S_AG_L-9.1" to="S_AG_L-9.1" fromLane="0" toLane="0" />
@@ -262,7 +264,6 @@
     <delete from="-S_New_Ramp_Start_10.1h" to="S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
     <delete from="-S_New_Ramp_Start_11.1" to="S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" />
     <delete from="-S_New_Ramp_Start_11.1h" to="S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
-    <delete from="-S_New_Ramp_Start_11.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" />
     <delete from="-S_New_Ramp_Start_12.1" to="S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" />
     <delete from="-S_New_Ramp_Start_12.1h" to="S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
     <delete from="-S_New_Ramp_Start_13.1" to="S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" />
@@ -356,11 +357,11 @@
     <delete from="-S_T-27.1" to="S_T-27.1" fromLane="0" toLane="0" />
     <delete from="-S_T-28.1" to="S_T-28.1" fromLane="0" toLane="0" />
     <delete from="-S_T-29.1" to="S_T-29.1" fromLane="0" toLane="0" />
-    <delete from="-TS.1" to="RWY03L.5" fromLane="0" toLane="0" />
     <delete from="-TS.1" to="TS.1" fromLane="0" toLane="0" />
-    <delete from="-TS.2" to="TS.2" fromLane="0" toLane="0" />
+    <delete from="-TS.2" to="TS.2h" fromLane="0" toLane="0" />
+    <delete from="-TS.2h" to="RW_03R_21L.3" fromLane="0" toLane="0" />
+    <delete from="-TS.2h" to="TS.2" fromLane="0" toLane="0" />
     <delete from="-TS.3" to="TS.3h" fromLane="0" toLane="0" />
-    <delete from="-TS.3h" to="RWY21R.1" fromLane="0" toLane="0" />
     <delete from="-TS.3h" to="TS.3" fromLane="0" toLane="0" />
     <delete from="-TW.1" to="TW.1" fromLane="0" toLane="0" />
     <delete from="-TW.10" to="TW.10" fromLane="0" toLane="0" />
@@ -402,47 +403,44 @@
     <delete from="RA.8" to="-RA.8" fromLane="0" toLane="0" />
     <delete from="RA.9" to="-RA.9" fromLane="0" toLane="0" />
     <delete from="RWY03L.1" to="RWY21R.1" fromLane="0" toLane="0" />
-    <delete from="RWY03L.1" to="TS.3" fromLane="0" toLane="0" />
     <delete from="RWY03L.2" to="RWY21R.2" fromLane="0" toLane="0" />
     <delete from="RWY03L.3" to="RWY21R.3" fromLane="0" toLane="0" />
     <delete from="RWY03L.4" to="RWY21R.4" fromLane="0" toLane="0" />
     <delete from="RWY03L.5" to="RWY21R.5" fromLane="0" toLane="0" />
     <delete from="RWY03L.6" to="RWY21R.6" fromLane="0" toLane="0" />
+    <delete from="RWY03L.7" to="RWY21R.7" fromLane="0" toLane="0" />
+    <delete from="RWY03L.8" to="RWY21R.8" fromLane="0" toLane="0" />
     <delete from="RWY03R.1" to="RWY21L.1" fromLane="0" toLane="0" />
     <delete from="RWY03R.2" to="RWY21L.2" fromLane="0" toLane="0" />
     <delete from="RWY03R.3" to="RWY21L.3" fromLane="0" toLane="0" />
     <delete from="RWY03R.4" to="RWY21L.4" fromLane="0" toLane="0" />
-    <delete from="RWY03R.4" to="RW_03R_21L.2" fromLane="0" toLane="0" />
     <delete from="RWY03R.5" to="RWY21L.5" fromLane="0" toLane="0" />
-    <delete from="RWY03R.6" to="RWY21L.6" fromLane="0" toLane="0" />
     <delete from="RWY21L.1" to="RWY03R.1" fromLane="0" toLane="0" />
     <delete from="RWY21L.2" to="RWY03R.2" fromLane="0" toLane="0" />
     <delete from="RWY21L.3" to="RWY03R.3" fromLane="0" toLane="0" />
     <delete from="RWY21L.4" to="RWY03R.4" fromLane="0" toLane="0" />
     <delete from="RWY21L.5" to="RWY03R.5" fromLane="0" toLane="0" />
-    <delete from="RWY21L.6" to="RWY03R.6" fromLane="0" toLane="0" />
-    <delete from="RWY21L.6" to="RW_03R_21L.1" fromLane="0" toLane="0" />
     <delete from="RWY21R.1" to="RWY03L.1" fromLane="0" toLane="0" />
     <delete from="RWY21R.2" to="RWY03L.2" fromLane="0" toLane="0" />
     <delete from="RWY21R.3" to="RWY03L.3" fromLane="0" toLane="0" />
     <delete from="RWY21R.4" to="RWY03L.4" fromLane="0" toLane="0" />
     <delete from="RWY21R.5" to="RWY03L.5" fromLane="0" toLane="0" />
-    <delete from="RWY21R.5" to="TS.1" fromLane="0" toLane="0" />
     <delete from="RWY21R.6" to="RWY03L.6" fromLane="0" toLane="0" />
+    <delete from="RWY21R.7" to="RWY03L.7" fromLane="0" toLane="0" />
+    <delete from="RWY21R.8" to="RWY03L.8" fromLane="0" toLane="0" />
     <delete from="RW_03R_21L.1" to="-RW_03R_21L.1h" fromLane="0" toLane="0" />
-    <delete from="RW_03R_21L.1h" to="-RW_03R_21L.1" fromLane="0" toLane="0" />
-    <delete from="RW_03R_21L.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" />
-    <delete from="RW_03R_21L.3" to="-RW_03R_21L.3" fromLane="0" toLane="0" />
-    <delete from="RW_03R_21L.4" to="-RW_03R_21L.4" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.1h" to="-RW_03R_21L.1h2" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.1hh" to="-RW_03R_21L.1" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.2" to="-RW_03R_21L.2h" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.2h" to="-RW_03R_21L.2h2" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.2hh" to="-RW_03R_21L.2" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.3" to="-RW_03R_21L.3h" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.3h" to="-RW_03R_21L.3" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.4" to="-RW_03R_21L.4h" fromLane="0" toLane="0" />
+    <delete from="RW_03R_21L.4h" to="-RW_03R_21L.4" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_10.1" to="-S_New_Ramp_Start_10.1h" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_10.2" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_11.1" to="-S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_11.2" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_12.1" to="-S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_12.2" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_13.1" to="-S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_14.1" to="-S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_15.1" to="-S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" />
@@ -463,11 +461,9 @@
     <delete from="S_New_Ramp_Start_7.1" to="-S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_8.1" to="-S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" />
     <delete from="S_New_Ramp_Start_9.1" to="-S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" />
-    <delete from="S_New_Ramp_Start_9.2" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" />
     <delete from="TS.1" to="-TS.1" fromLane="0" toLane="0" />
-    <delete from="TS.1" to="RW_03R_21L.4" fromLane="0" toLane="0" />
-    <delete from="TS.2" to="-TS.2" fromLane="0" toLane="0" />
+    <delete from="TS.2" to="-TS.2h" fromLane="0" toLane="0" />
+    <delete from="TS.2h" to="-TS.2" fromLane="0" toLane="0" />
     <delete from="TS.3" to="-TS.3h" fromLane="0" toLane="0" />
     <delete from="TS.3h" to="-TS.3" fromLane="0" toLane="0" />
     <delete from="TW.1" to="-TW.1" fromLane="0" toLane="0" />

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T12:49:38.214305+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T12:56:23.978286+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -44,115 +44,163 @@
     <location netOffset="0.00,0.00" convBoundary="-837.17,-1720.41,711.03,1552.19" origBoundary="-15.393859,27.916031,-15.378365,27.945508" projParameter="+proj=tmerc +lat_0=27.9315400 +lon_0=-15.3855900 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"/>
 
     <edge id=":102_0" function="internal">
-        <lane id=":102_0_0" index="0" allow="aircraft" speed="11.67" length="7.45" width="15.00" shape="-457.32,-1426.91 -458.50,-1428.76 -459.50,-1429.92 -460.78,-1430.77 -462.77,-1431.69"/>
+        <lane id=":102_0_0" index="0" allow="aircraft" speed="15.62" length="21.63" width="15.00" shape="-446.07,-1422.85 -448.63,-1427.80 -452.05,-1431.80 -456.33,-1434.85 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_1" function="internal">
-        <lane id=":102_1_0" index="0" allow="aircraft" speed="7.13" length="6.36" width="15.00" shape="-457.32,-1426.91 -458.01,-1428.50 -458.10,-1429.97 -457.58,-1431.34 -456.45,-1432.60"/>
+        <lane id=":102_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-446.07,-1422.85 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_2" function="internal">
-        <lane id=":102_2_0" index="0" allow="aircraft" speed="7.12" length="6.35" width="15.00" shape="-457.32,-1426.91 -458.01,-1428.49 -458.09,-1429.97 -457.56,-1431.33 -456.43,-1432.58"/>
+        <lane id=":102_2_0" index="0" allow="aircraft" speed="13.31" length="4.54" width="15.00" shape="-446.07,-1422.85 -447.17,-1427.25"/>
     </edge>
     <edge id=":102_3" function="internal">
-        <lane id=":102_3_0" index="0" allow="aircraft" speed="6.52" length="5.84" width="15.00" shape="-457.32,-1426.91 -457.97,-1428.43 -457.94,-1429.72 -457.23,-1430.78 -455.83,-1431.60"/>
+        <lane id=":102_3_0" index="0" allow="aircraft" speed="13.25" length="4.53" width="15.00" shape="-446.07,-1422.85 -447.17,-1427.25"/>
     </edge>
     <edge id=":102_4" function="internal">
-        <lane id=":102_4_0" index="0" allow="aircraft" speed="6.05" length="5.26" width="15.00" shape="-457.32,-1426.91 -457.95,-1428.35 -457.86,-1429.41 -457.04,-1430.07 -455.49,-1430.34"/>
+        <lane id=":102_4_0" index="0" allow="aircraft" speed="11.92" length="4.50" width="15.00" shape="-446.07,-1422.85 -447.10,-1427.23"/>
     </edge>
     <edge id=":102_5" function="internal">
-        <lane id=":102_5_0" index="0" allow="aircraft" speed="6.05" length="5.26" width="15.00" shape="-455.49,-1430.34 -457.04,-1430.07 -457.86,-1429.41 -457.95,-1428.35 -457.32,-1426.91"/>
+        <lane id=":102_5_0" index="0" allow="aircraft" speed="10.58" length="4.37" width="15.00" shape="-446.07,-1422.85 -446.21,-1426.37 -445.86,-1427.14"/>
+    </edge>
+    <edge id=":102_46" function="internal">
+        <lane id=":102_46_0" index="0" allow="aircraft" speed="13.31" length="15.86" width="15.00" shape="-447.17,-1427.25 -447.38,-1428.08 -447.06,-1432.89 -445.10,-1437.29 -441.51,-1441.28"/>
+    </edge>
+    <edge id=":102_47" function="internal">
+        <lane id=":102_47_0" index="0" allow="aircraft" speed="13.25" length="15.82" width="15.00" shape="-447.17,-1427.25 -447.38,-1428.07 -447.04,-1432.87 -445.05,-1437.24 -441.42,-1441.19"/>
+    </edge>
+    <edge id=":102_48" function="internal">
+        <lane id=":102_48_0" index="0" allow="aircraft" speed="11.92" length="14.39" width="15.00" shape="-447.10,-1427.23 -447.26,-1427.88 -446.56,-1432.10 -443.98,-1435.51 -439.51,-1438.11"/>
+    </edge>
+    <edge id=":102_49" function="internal">
+        <lane id=":102_49_0" index="0" allow="aircraft" speed="10.58" length="10.70" width="15.00" shape="-445.86,-1427.14 -444.57,-1430.00 -441.77,-1432.86 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_6" function="internal">
-        <lane id=":102_6_0" index="0" allow="aircraft" speed="9.00" length="7.51" width="15.00" shape="-455.49,-1430.34 -457.71,-1430.28 -459.24,-1430.41 -460.72,-1430.84 -462.77,-1431.69"/>
+        <lane id=":102_6_0" index="0" allow="aircraft" speed="8.81" length="17.12" width="45.00" shape="-438.43,-1434.09 -443.37,-1433.24 -446.29,-1431.09 -447.19,-1427.63 -446.07,-1422.85"/>
     </edge>
     <edge id=":102_7" function="internal">
-        <lane id=":102_7_0" index="0" allow="aircraft" speed="5.14" length="4.47" width="15.00" shape="-455.49,-1430.34 -456.98,-1430.42 -457.64,-1430.83 -457.46,-1431.55 -456.45,-1432.60"/>
+        <lane id=":102_7_0" index="0" allow="aircraft" speed="9.00" length="23.25" width="15.00" shape="-438.43,-1434.09 -443.46,-1434.27 -450.02,-1434.93 -456.54,-1435.88 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_8" function="internal">
-        <lane id=":102_8_0" index="0" allow="aircraft" speed="5.14" length="4.46" width="15.00" shape="-455.49,-1430.34 -456.98,-1430.42 -457.63,-1430.82 -457.45,-1431.54 -456.43,-1432.58"/>
+        <lane id=":102_8_0" index="0" allow="aircraft" speed="11.76" length="20.68" width="45.00" shape="-438.43,-1434.09 -443.90,-1434.60 -448.42,-1436.52 -451.98,-1439.84 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_9" function="internal">
-        <lane id=":102_9_0" index="0" allow="aircraft" speed="5.14" length="4.01" width="15.00" shape="-455.49,-1430.34 -456.94,-1430.36 -457.49,-1430.58 -457.11,-1430.99 -455.83,-1431.60"/>
+        <lane id=":102_9_0" index="0" allow="aircraft" speed="5.14" length="9.01" width="15.00" shape="-438.43,-1434.09 -440.29,-1434.94 -441.69,-1437.02 -442.23,-1439.43 -441.51,-1441.28"/>
     </edge>
     <edge id=":102_10" function="internal">
-        <lane id=":102_10_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-455.49,-1430.34 -455.49,-1430.34"/>
+        <lane id=":102_10_0" index="0" allow="aircraft" speed="5.14" length="13.94" width="15.00" shape="-438.43,-1434.09 -443.08,-1434.39 -445.13,-1435.67 -444.57,-1437.94 -441.42,-1441.19"/>
     </edge>
     <edge id=":102_11" function="internal">
-        <lane id=":102_11_0" index="0" allow="aircraft" speed="5.14" length="4.01" width="15.00" shape="-455.83,-1431.60 -457.11,-1430.99 -457.49,-1430.58 -456.94,-1430.36 -455.49,-1430.34"/>
+        <lane id=":102_11_0" index="0" allow="aircraft" speed="5.14" length="4.88" width="15.00" shape="-438.43,-1434.09 -439.37,-1434.62 -439.97,-1435.89 -440.08,-1437.26 -439.51,-1438.11"/>
     </edge>
     <edge id=":102_12" function="internal">
-        <lane id=":102_12_0" index="0" allow="aircraft" speed="6.52" length="5.84" width="15.00" shape="-455.83,-1431.60 -457.23,-1430.78 -457.94,-1429.72 -457.97,-1428.43 -457.32,-1426.91"/>
+        <lane id=":102_12_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-438.43,-1434.09 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_13" function="internal">
-        <lane id=":102_13_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="-455.83,-1431.60 -457.57,-1431.08 -459.30,-1430.92 -461.04,-1431.12 -462.77,-1431.69"/>
+        <lane id=":102_13_0" index="0" allow="aircraft" speed="5.14" length="12.52" width="15.00" shape="-439.51,-1438.11 -443.50,-1436.21 -444.65,-1434.90 -442.96,-1434.20 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_14" function="internal">
-        <lane id=":102_14_0" index="0" allow="aircraft" speed="5.14" length="3.93" width="15.00" shape="-455.83,-1431.60 -457.17,-1431.14 -457.72,-1431.14 -457.48,-1431.63 -456.45,-1432.60"/>
+        <lane id=":102_14_0" index="0" allow="aircraft" speed="10.04" length="18.89" width="45.00" shape="-439.51,-1438.11 -443.98,-1435.51 -446.56,-1432.10 -447.26,-1427.88 -446.07,-1422.85"/>
     </edge>
     <edge id=":102_15" function="internal">
-        <lane id=":102_15_0" index="0" allow="aircraft" speed="5.14" length="3.93" width="15.00" shape="-455.83,-1431.60 -457.17,-1431.13 -457.72,-1431.14 -457.47,-1431.62 -456.43,-1432.58"/>
+        <lane id=":102_15_0" index="0" allow="aircraft" speed="9.00" length="22.18" width="15.00" shape="-439.51,-1438.11 -444.22,-1436.94 -450.42,-1436.30 -456.66,-1436.27 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_16" function="internal">
-        <lane id=":102_16_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-455.83,-1431.60 -455.83,-1431.60"/>
+        <lane id=":102_16_0" index="0" allow="aircraft" speed="9.72" length="17.74" width="45.00" shape="-439.51,-1438.11 -443.72,-1437.54 -448.20,-1438.66 -452.11,-1441.13 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_17" function="internal">
-        <lane id=":102_17_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-456.45,-1432.60 -456.43,-1432.58"/>
+        <lane id=":102_17_0" index="0" allow="aircraft" speed="5.14" length="4.40" width="15.00" shape="-439.51,-1438.11 -440.44,-1438.29 -441.30,-1439.22 -441.76,-1440.38 -441.51,-1441.28"/>
     </edge>
     <edge id=":102_18" function="internal">
-        <lane id=":102_18_0" index="0" allow="aircraft" speed="5.14" length="3.93" width="15.00" shape="-456.45,-1432.60 -457.48,-1431.63 -457.72,-1431.14 -457.17,-1431.14 -455.83,-1431.60"/>
+        <lane id=":102_18_0" index="0" allow="aircraft" speed="5.14" length="12.23" width="15.00" shape="-439.51,-1438.11 -443.69,-1436.65 -445.40,-1436.68 -444.64,-1438.19 -441.42,-1441.19"/>
     </edge>
     <edge id=":102_19" function="internal">
-        <lane id=":102_19_0" index="0" allow="aircraft" speed="5.14" length="4.47" width="15.00" shape="-456.45,-1432.60 -457.46,-1431.55 -457.64,-1430.83 -456.98,-1430.42 -455.49,-1430.34"/>
+        <lane id=":102_19_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-439.51,-1438.11 -439.51,-1438.11"/>
     </edge>
     <edge id=":102_20" function="internal">
-        <lane id=":102_20_0" index="0" allow="aircraft" speed="7.13" length="6.36" width="15.00" shape="-456.45,-1432.60 -457.58,-1431.34 -458.10,-1429.97 -458.01,-1428.50 -457.32,-1426.91"/>
+        <lane id=":102_20_0" index="0" allow="aircraft" speed="5.14" length="11.63" width="15.00" shape="-441.51,-1441.28 -444.81,-1438.44 -445.90,-1437.47 -444.77,-1438.39 -441.42,-1441.19"/>
     </edge>
     <edge id=":102_21" function="internal">
-        <lane id=":102_21_0" index="0" allow="aircraft" speed="8.03" length="6.75" width="15.00" shape="-456.45,-1432.60 -457.92,-1431.64 -459.46,-1431.17 -461.08,-1431.18 -462.77,-1431.69"/>
+        <lane id=":102_21_0" index="0" allow="aircraft" speed="5.14" length="12.26" width="15.00" shape="-441.51,-1441.28 -444.69,-1438.24 -445.42,-1436.70 -443.69,-1436.66 -439.51,-1438.11"/>
     </edge>
     <edge id=":102_22" function="internal">
-        <lane id=":102_22_0" index="0" allow="aircraft" speed="5.14" length="3.93" width="15.00" shape="-456.43,-1432.58 -457.47,-1431.62 -457.72,-1431.14 -457.17,-1431.13 -455.83,-1431.60"/>
+        <lane id=":102_22_0" index="0" allow="aircraft" speed="5.14" length="13.99" width="15.00" shape="-441.51,-1441.28 -444.62,-1437.99 -445.15,-1435.70 -443.09,-1434.39 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_23" function="internal">
-        <lane id=":102_23_0" index="0" allow="aircraft" speed="5.14" length="4.46" width="15.00" shape="-456.43,-1432.58 -457.45,-1431.54 -457.63,-1430.82 -456.98,-1430.42 -455.49,-1430.34"/>
+        <lane id=":102_23_0" index="0" allow="aircraft" speed="11.66" length="20.40" width="45.00" shape="-441.51,-1441.28 -445.10,-1437.29 -447.06,-1432.89 -447.38,-1428.08 -446.07,-1422.85"/>
     </edge>
     <edge id=":102_24" function="internal">
-        <lane id=":102_24_0" index="0" allow="aircraft" speed="7.12" length="6.35" width="15.00" shape="-456.43,-1432.58 -457.56,-1431.33 -458.09,-1429.97 -458.01,-1428.49 -457.32,-1426.91"/>
+        <lane id=":102_24_0" index="0" allow="aircraft" speed="9.00" length="21.32" width="15.00" shape="-441.51,-1441.28 -446.06,-1438.17 -450.91,-1436.41 -456.04,-1436.00 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_25" function="internal">
-        <lane id=":102_25_0" index="0" allow="aircraft" speed="8.06" length="6.76" width="15.00" shape="-456.43,-1432.58 -457.90,-1431.63 -459.45,-1431.16 -461.07,-1431.18 -462.77,-1431.69"/>
+        <lane id=":102_25_0" index="0" allow="aircraft" speed="8.40" length="14.95" width="45.00" shape="-441.51,-1441.28 -444.76,-1439.97 -448.71,-1440.26 -452.33,-1441.88 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_26" function="internal">
-        <lane id=":102_26_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-456.43,-1432.58 -456.45,-1432.60"/>
+        <lane id=":102_26_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-441.51,-1441.28 -441.51,-1441.28"/>
     </edge>
     <edge id=":102_27" function="internal">
-        <lane id=":102_27_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-456.43,-1432.58 -456.43,-1432.58"/>
+        <lane id=":102_27_0" index="0" allow="aircraft" speed="5.14" length="12.23" width="15.00" shape="-441.42,-1441.19 -444.64,-1438.19 -445.40,-1436.68 -443.69,-1436.65 -439.51,-1438.11"/>
     </edge>
     <edge id=":102_28" function="internal">
-        <lane id=":102_28_0" index="0" allow="aircraft" speed="8.03" length="6.75" width="15.00" shape="-462.77,-1431.69 -461.08,-1431.18 -459.46,-1431.17 -457.92,-1431.64 -456.45,-1432.60"/>
+        <lane id=":102_28_0" index="0" allow="aircraft" speed="5.14" length="13.94" width="15.00" shape="-441.42,-1441.19 -444.57,-1437.94 -445.13,-1435.67 -443.08,-1434.39 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_29" function="internal">
-        <lane id=":102_29_0" index="0" allow="aircraft" speed="8.06" length="6.76" width="15.00" shape="-462.77,-1431.69 -461.07,-1431.18 -459.45,-1431.16 -457.90,-1431.63 -456.43,-1432.58"/>
+        <lane id=":102_29_0" index="0" allow="aircraft" speed="11.59" length="20.36" width="45.00" shape="-441.42,-1441.19 -445.05,-1437.24 -447.04,-1432.87 -447.38,-1428.07 -446.07,-1422.85"/>
     </edge>
     <edge id=":102_30" function="internal">
-        <lane id=":102_30_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="-462.77,-1431.69 -461.04,-1431.12 -459.30,-1430.92 -457.57,-1431.08 -455.83,-1431.60"/>
+        <lane id=":102_30_0" index="0" allow="aircraft" speed="9.00" length="21.37" width="15.00" shape="-441.42,-1441.19 -446.01,-1438.12 -450.89,-1436.39 -456.04,-1435.99 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_31" function="internal">
-        <lane id=":102_31_0" index="0" allow="aircraft" speed="9.00" length="7.51" width="15.00" shape="-462.77,-1431.69 -460.72,-1430.84 -459.24,-1430.41 -457.71,-1430.28 -455.49,-1430.34"/>
+        <lane id=":102_31_0" index="0" allow="aircraft" speed="8.45" length="15.06" width="45.00" shape="-441.42,-1441.19 -444.71,-1439.90 -448.69,-1440.21 -452.32,-1441.85 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_32" function="internal">
-        <lane id=":102_32_0" index="0" allow="aircraft" speed="11.67" length="7.45" width="15.00" shape="-462.77,-1431.69 -460.78,-1430.77 -459.50,-1429.92 -458.50,-1428.76 -457.32,-1426.91"/>
+        <lane id=":102_32_0" index="0" allow="aircraft" speed="5.14" length="11.63" width="15.00" shape="-441.42,-1441.19 -444.77,-1438.39 -445.90,-1437.47 -444.81,-1438.44 -441.51,-1441.28"/>
+    </edge>
+    <edge id=":102_33" function="internal">
+        <lane id=":102_33_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-441.42,-1441.19 -441.42,-1441.19"/>
+    </edge>
+    <edge id=":102_34" function="internal">
+        <lane id=":102_34_0" index="0" allow="aircraft" speed="10.89" length="16.96" width="15.00" shape="-454.59,-1444.57 -452.18,-1440.29 -449.19,-1438.32 -445.63,-1438.65 -441.51,-1441.28"/>
+    </edge>
+    <edge id=":102_35" function="internal">
+        <lane id=":102_35_0" index="0" allow="aircraft" speed="10.92" length="17.03" width="15.00" shape="-454.59,-1444.57 -452.17,-1440.29 -449.17,-1438.30 -445.58,-1438.60 -441.42,-1441.19"/>
+    </edge>
+    <edge id=":102_36" function="internal">
+        <lane id=":102_36_0" index="0" allow="aircraft" speed="11.83" length="18.76" width="15.00" shape="-454.59,-1444.57 -452.05,-1440.10 -448.69,-1437.53 -444.51,-1436.86 -439.51,-1438.11"/>
+    </edge>
+    <edge id=":102_37" function="internal">
+        <lane id=":102_37_0" index="0" allow="aircraft" speed="13.40" length="20.68" width="15.00" shape="-454.59,-1444.57 -451.98,-1439.84 -448.42,-1436.52 -443.90,-1434.60 -438.43,-1434.09"/>
+    </edge>
+    <edge id=":102_38" function="internal">
+        <lane id=":102_38_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-454.59,-1444.57 -446.07,-1422.85"/>
+    </edge>
+    <edge id=":102_39" function="internal">
+        <lane id=":102_39_0" index="0" allow="aircraft" speed="10.21" length="2.02" width="15.00" shape="-454.59,-1444.57 -454.09,-1442.61"/>
+    </edge>
+    <edge id=":102_50" function="internal">
+        <lane id=":102_50_0" index="0" allow="aircraft" speed="10.21" length="13.10" width="15.00" shape="-454.09,-1442.61 -453.42,-1440.02 -454.18,-1437.23 -456.86,-1436.20 -461.46,-1436.94"/>
+    </edge>
+    <edge id=":102_40" function="internal">
+        <lane id=":102_40_0" index="0" allow="aircraft" speed="7.93" length="15.12" width="45.00" shape="-461.46,-1436.94 -456.86,-1436.20 -454.18,-1437.23 -453.42,-1440.02 -454.59,-1444.57"/>
+    </edge>
+    <edge id=":102_41" function="internal">
+        <lane id=":102_41_0" index="0" allow="aircraft" speed="9.00" length="21.32" width="15.00" shape="-461.46,-1436.94 -456.04,-1436.00 -450.91,-1436.41 -446.06,-1438.17 -441.51,-1441.28"/>
+    </edge>
+    <edge id=":102_42" function="internal">
+        <lane id=":102_42_0" index="0" allow="aircraft" speed="9.00" length="21.37" width="15.00" shape="-461.46,-1436.94 -456.04,-1435.99 -450.89,-1436.39 -446.01,-1438.12 -441.42,-1441.19"/>
+    </edge>
+    <edge id=":102_43" function="internal">
+        <lane id=":102_43_0" index="0" allow="aircraft" speed="9.00" length="22.18" width="15.00" shape="-461.46,-1436.94 -456.66,-1436.27 -450.42,-1436.30 -444.22,-1436.94 -439.51,-1438.11"/>
+    </edge>
+    <edge id=":102_44" function="internal">
+        <lane id=":102_44_0" index="0" allow="aircraft" speed="9.00" length="23.25" width="15.00" shape="-461.46,-1436.94 -456.54,-1435.88 -450.02,-1434.93 -443.46,-1434.27 -438.43,-1434.09"/>
+    </edge>
+    <edge id=":102_45" function="internal">
+        <lane id=":102_45_0" index="0" allow="aircraft" speed="14.16" length="21.34" width="45.00" shape="-461.46,-1436.94 -457.01,-1434.82 -452.48,-1431.33 -448.59,-1427.12 -446.07,-1422.85"/>
     </edge>
     <edge id=":103_0" function="internal">
-        <lane id=":103_0_0" index="0" allow="aircraft" speed="39.42" length="23.28" width="45.00" shape="434.35,1405.85 433.83,1400.84 432.68,1394.34 431.22,1387.90 429.75,1383.08"/>
+        <lane id=":103_0_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="438.27,1404.80 429.75,1383.08"/>
     </edge>
     <edge id=":103_1" function="internal">
-        <lane id=":103_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="438.27,1404.80 429.75,1383.08"/>
-    </edge>
-    <edge id=":103_2" function="internal">
-        <lane id=":103_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="429.75,1383.08 438.27,1404.80"/>
-    </edge>
-    <edge id=":103_3" function="internal">
-        <lane id=":103_3_0" index="0" allow="aircraft" speed="39.94" length="23.28" width="15.00" shape="429.75,1383.08 431.22,1387.90 432.68,1394.34 433.83,1400.84 434.35,1405.85"/>
+        <lane id=":103_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="429.75,1383.08 438.27,1404.80"/>
     </edge>
     <edge id=":104_0" function="internal">
         <lane id=":104_0_0" index="0" allow="aircraft" speed="12.86" length="22.88" width="15.00" shape="373.53,1541.13 369.20,1543.58 363.29,1546.20 357.22,1548.42 352.40,1549.66"/>
@@ -161,28 +209,43 @@
         <lane id=":104_1_0" index="0" allow="aircraft" speed="12.86" length="22.88" width="15.00" shape="352.40,1549.66 357.22,1548.42 363.29,1546.20 369.20,1543.58 373.53,1541.13"/>
     </edge>
     <edge id=":105_0" function="internal">
-        <lane id=":105_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="395.46,1521.00 392.21,1524.84 387.63,1529.57 382.84,1534.08 378.95,1537.27"/>
+        <lane id=":105_0_0" index="0" allow="aircraft" speed="12.86" length="3.89" width="15.00" shape="389.69,1528.89 389.00,1529.82 388.48,1530.41 387.88,1530.93 386.94,1531.60"/>
     </edge>
     <edge id=":105_1" function="internal">
-        <lane id=":105_1_0" index="0" allow="aircraft" speed="12.86" length="23.13" width="15.00" shape="394.19,1519.99 391.39,1524.14 387.21,1529.20 382.72,1533.97 378.95,1537.27"/>
+        <lane id=":105_1_0" index="0" allow="aircraft" speed="12.86" length="3.90" width="15.00" shape="389.64,1528.84 388.98,1529.79 388.48,1530.40 387.88,1530.93 386.94,1531.60"/>
     </edge>
     <edge id=":105_2" function="internal">
-        <lane id=":105_2_0" index="0" allow="aircraft" speed="12.86" length="23.13" width="15.00" shape="378.95,1537.27 382.72,1533.97 387.21,1529.20 391.39,1524.14 394.19,1519.99"/>
+        <lane id=":105_2_0" index="0" allow="aircraft" speed="12.86" length="3.90" width="15.00" shape="386.94,1531.60 387.88,1530.93 388.48,1530.40 388.98,1529.79 389.64,1528.84"/>
     </edge>
     <edge id=":105_3" function="internal">
-        <lane id=":105_3_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="378.95,1537.27 382.84,1534.08 387.63,1529.57 392.21,1524.84 395.46,1521.00"/>
+        <lane id=":105_3_0" index="0" allow="aircraft" speed="12.86" length="3.89" width="15.00" shape="386.94,1531.60 387.88,1530.93 388.48,1530.41 389.00,1529.82 389.69,1528.89"/>
+    </edge>
+    <edge id=":106_0" function="internal">
+        <lane id=":106_0_0" index="0" allow="aircraft" speed="10.32" length="15.55" width="15.00" shape="455.32,1448.25 453.05,1444.11 450.48,1442.56 447.62,1443.58 444.47,1447.19"/>
+    </edge>
+    <edge id=":106_1" function="internal">
+        <lane id=":106_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="455.32,1448.25 446.80,1426.53"/>
+    </edge>
+    <edge id=":106_2" function="internal">
+        <lane id=":106_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="446.80,1426.53 455.32,1448.25"/>
+    </edge>
+    <edge id=":106_3" function="internal">
+        <lane id=":106_3_0" index="0" allow="aircraft" speed="15.20" length="8.94" width="15.00" shape="446.80,1426.53 448.25,1431.90 448.31,1435.28"/>
+    </edge>
+    <edge id=":106_6" function="internal">
+        <lane id=":106_6_0" index="0" allow="aircraft" speed="15.20" length="12.71" width="15.00" shape="448.31,1435.28 448.35,1437.13 447.09,1442.23 444.47,1447.19"/>
+    </edge>
+    <edge id=":106_4" function="internal">
+        <lane id=":106_4_0" index="0" allow="aircraft" speed="13.78" length="21.65" width="45.00" shape="444.47,1447.19 447.09,1442.23 448.35,1437.13 448.25,1431.90 446.80,1426.53"/>
+    </edge>
+    <edge id=":106_5" function="internal">
+        <lane id=":106_5_0" index="0" allow="aircraft" speed="8.08" length="15.55" width="45.00" shape="444.47,1447.19 447.62,1443.58 450.48,1442.56 453.05,1444.11 455.32,1448.25"/>
     </edge>
     <edge id=":107_0" function="internal">
-        <lane id=":107_0_0" index="0" allow="aircraft" speed="26.20" length="22.75" width="15.00" shape="-630.56,-1317.69 -632.82,-1322.10 -636.29,-1327.50 -640.12,-1332.66 -643.44,-1336.33"/>
+        <lane id=":107_0_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-630.56,-1317.69 -639.08,-1339.41"/>
     </edge>
     <edge id=":107_1" function="internal">
-        <lane id=":107_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-630.56,-1317.69 -639.09,-1339.41"/>
-    </edge>
-    <edge id=":107_2" function="internal">
-        <lane id=":107_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-639.09,-1339.41 -630.56,-1317.69"/>
-    </edge>
-    <edge id=":107_3" function="internal">
-        <lane id=":107_3_0" index="0" allow="aircraft" speed="25.40" length="22.75" width="45.00" shape="-643.44,-1336.33 -640.12,-1332.66 -636.29,-1327.50 -632.82,-1322.10 -630.56,-1317.69"/>
+        <lane id=":107_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-639.08,-1339.41 -630.56,-1317.69"/>
     </edge>
     <edge id=":108_0" function="internal">
         <lane id=":108_0_0" index="0" allow="aircraft" speed="12.86" length="22.42" width="15.00" shape="-772.88,-1385.55 -777.60,-1384.22 -783.47,-1381.92 -789.18,-1379.23 -793.39,-1376.72"/>
@@ -194,16 +257,37 @@
         <lane id=":108_2_0" index="0" allow="aircraft" speed="7.29" length="13.30" width="15.00" shape="-776.22,-1391.74 -778.98,-1388.28 -779.34,-1386.10 -777.31,-1385.19 -772.88,-1385.55"/>
     </edge>
     <edge id=":108_3" function="internal">
-        <lane id=":108_3_0" index="0" allow="aircraft" speed="12.86" length="22.82" width="15.00" shape="-776.22,-1391.74 -779.81,-1388.29 -784.60,-1383.99 -789.50,-1379.81 -793.39,-1376.72"/>
+        <lane id=":108_3_0" index="0" allow="aircraft" speed="12.86" length="22.82" width="15.00" shape="-776.22,-1391.74 -779.80,-1388.29 -784.60,-1383.99 -789.50,-1379.81 -793.39,-1376.72"/>
     </edge>
     <edge id=":108_4" function="internal">
-        <lane id=":108_4_0" index="0" allow="aircraft" speed="12.86" length="22.82" width="15.00" shape="-793.39,-1376.72 -789.50,-1379.81 -784.60,-1383.99 -779.81,-1388.29 -776.22,-1391.74"/>
+        <lane id=":108_4_0" index="0" allow="aircraft" speed="12.86" length="22.82" width="15.00" shape="-793.39,-1376.72 -789.50,-1379.81 -784.60,-1383.99 -779.80,-1388.29 -776.22,-1391.74"/>
     </edge>
     <edge id=":108_5" function="internal">
-        <lane id=":108_5_0" index="0" allow="aircraft" speed="12.86" length="7.89" width="15.00" shape="-793.39,-1376.72 -789.18,-1379.23 -786.47,-1380.50"/>
+        <lane id=":108_5_0" index="0" allow="aircraft" speed="12.86" length="7.89" width="15.00" shape="-793.39,-1376.72 -789.18,-1379.23 -786.48,-1380.50"/>
     </edge>
     <edge id=":108_6" function="internal">
-        <lane id=":108_6_0" index="0" allow="aircraft" speed="12.86" length="14.53" width="15.00" shape="-786.47,-1380.50 -783.47,-1381.92 -777.60,-1384.22 -772.88,-1385.55"/>
+        <lane id=":108_6_0" index="0" allow="aircraft" speed="12.86" length="14.53" width="15.00" shape="-786.48,-1380.50 -783.47,-1381.92 -777.60,-1384.22 -772.88,-1385.55"/>
+    </edge>
+    <edge id=":110_0" function="internal">
+        <lane id=":110_0_0" index="0" allow="aircraft" speed="15.45" length="21.57" width="15.00" shape="-644.52,-1353.25 -647.08,-1358.19 -650.51,-1362.15 -654.81,-1365.14 -659.97,-1367.14"/>
+    </edge>
+    <edge id=":110_1" function="internal">
+        <lane id=":110_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-644.52,-1353.25 -653.04,-1374.97"/>
+    </edge>
+    <edge id=":110_2" function="internal">
+        <lane id=":110_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-653.04,-1374.97 -644.52,-1353.25"/>
+    </edge>
+    <edge id=":110_3" function="internal">
+        <lane id=":110_3_0" index="0" allow="aircraft" speed="10.24" length="2.19" width="15.00" shape="-653.04,-1374.97 -652.50,-1372.85"/>
+    </edge>
+    <edge id=":110_6" function="internal">
+        <lane id=":110_6_0" index="0" allow="aircraft" speed="10.24" length="13.03" width="15.00" shape="-652.50,-1372.85 -651.88,-1370.41 -652.64,-1367.58 -655.34,-1366.49 -659.97,-1367.14"/>
+    </edge>
+    <edge id=":110_4" function="internal">
+        <lane id=":110_4_0" index="0" allow="aircraft" speed="7.98" length="15.22" width="45.00" shape="-659.97,-1367.14 -655.34,-1366.49 -652.64,-1367.58 -651.88,-1370.41 -653.04,-1374.97"/>
+    </edge>
+    <edge id=":110_5" function="internal">
+        <lane id=":110_5_0" index="0" allow="aircraft" speed="14.06" length="21.57" width="45.00" shape="-659.97,-1367.14 -654.81,-1365.14 -650.51,-1362.15 -647.08,-1358.19 -644.52,-1353.25"/>
     </edge>
     <edge id=":116_0" function="internal">
         <lane id=":116_0_0" index="0" allow="aircraft" speed="9.12" length="15.81" width="15.00" shape="-275.27,69.26 -277.42,65.47 -280.25,63.40 -283.77,63.04 -287.96,64.39"/>
@@ -1283,832 +1367,667 @@
         <lane id=":91_0_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="644.79,1356.93 636.27,1335.21"/>
     </edge>
     <edge id=":91_1" function="internal">
-        <lane id=":91_1_0" index="0" allow="aircraft" speed="34.15" length="23.29" width="15.00" shape="644.79,1356.93 643.36,1352.10 641.99,1345.63 640.97,1339.11 640.58,1334.08"/>
+        <lane id=":91_1_0" index="0" allow="aircraft" speed="34.13" length="23.29" width="15.00" shape="644.79,1356.93 643.36,1352.10 641.99,1345.63 640.97,1339.11 640.58,1334.08"/>
     </edge>
     <edge id=":91_2" function="internal">
-        <lane id=":91_2_0" index="0" allow="aircraft" speed="32.29" length="5.68" width="15.00" shape="644.79,1356.93 643.38,1352.10 643.24,1351.46"/>
+        <lane id=":91_2_0" index="0" allow="aircraft" speed="32.28" length="5.68" width="15.00" shape="644.79,1356.93 643.38,1352.10 643.24,1351.46"/>
     </edge>
     <edge id=":91_3" function="internal">
-        <lane id=":91_3_0" index="0" allow="aircraft" speed="29.19" length="23.08" width="15.00" shape="644.79,1356.93 643.41,1352.12 642.17,1345.70 641.32,1339.22 641.10,1334.22"/>
+        <lane id=":91_3_0" index="0" allow="aircraft" speed="29.18" length="23.08" width="15.00" shape="644.79,1356.93 643.41,1352.12 642.17,1345.70 641.32,1339.22 641.10,1334.22"/>
     </edge>
     <edge id=":91_4" function="internal">
-        <lane id=":91_4_0" index="0" allow="aircraft" speed="28.36" length="23.03" width="15.00" shape="644.79,1356.93 643.42,1352.12 642.21,1345.72 641.40,1339.25 641.22,1334.25"/>
+        <lane id=":91_4_0" index="0" allow="aircraft" speed="28.34" length="23.03" width="15.00" shape="644.79,1356.93 643.42,1352.12 642.21,1345.72 641.40,1339.25 641.22,1334.25"/>
     </edge>
     <edge id=":91_5" function="internal">
-        <lane id=":91_5_0" index="0" allow="aircraft" speed="26.01" length="22.88" width="15.00" shape="644.79,1356.93 643.46,1352.14 642.35,1345.76 641.66,1339.33 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_59" function="internal">
-        <lane id=":91_59_0" index="0" allow="aircraft" speed="32.29" length="17.54" width="15.00" shape="643.24,1351.46 642.05,1345.66 641.08,1339.14 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_6" function="internal">
-        <lane id=":91_6_0" index="0" allow="aircraft" speed="25.21" length="22.88" width="45.00" shape="641.62,1334.36 641.66,1339.33 642.35,1345.76 643.46,1352.14 644.79,1356.93"/>
-    </edge>
-    <edge id=":91_7" function="internal">
-        <lane id=":91_7_0" index="0" allow="aircraft" speed="9.00" length="23.55" width="15.00" shape="641.62,1334.36 639.64,1357.83"/>
-    </edge>
-    <edge id=":91_8" function="internal">
-        <lane id=":91_8_0" index="0" allow="aircraft" speed="5.92" length="6.31" width="45.00" shape="641.62,1334.36 640.80,1335.49 639.13,1336.09 637.36,1336.04 636.27,1335.21"/>
-    </edge>
-    <edge id=":91_9" function="internal">
-        <lane id=":91_9_0" index="0" allow="aircraft" speed="5.14" length="11.92" width="15.00" shape="641.62,1334.36 641.14,1338.73 640.81,1340.15 640.62,1338.59 640.58,1334.08"/>
-    </edge>
-    <edge id=":91_10" function="internal">
-        <lane id=":91_10_0" index="0" allow="aircraft" speed="5.14" length="11.89" width="15.00" shape="641.62,1334.36 641.16,1338.74 640.86,1340.16 640.72,1338.62 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_11" function="internal">
-        <lane id=":91_11_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.62,1334.36 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_12" function="internal">
-        <lane id=":91_12_0" index="0" allow="aircraft" speed="5.14" length="11.82" width="15.00" shape="641.62,1334.36 641.18,1338.74 640.95,1340.18 640.92,1338.67 641.10,1334.22"/>
-    </edge>
-    <edge id=":91_13" function="internal">
-        <lane id=":91_13_0" index="0" allow="aircraft" speed="5.14" length="11.81" width="15.00" shape="641.62,1334.36 641.18,1338.74 640.97,1340.19 640.99,1338.69 641.22,1334.25"/>
-    </edge>
-    <edge id=":91_14" function="internal">
-        <lane id=":91_14_0" index="0" allow="aircraft" speed="5.14" length="11.85" width="15.00" shape="641.10,1334.22 640.90,1338.67 640.85,1340.15 640.96,1338.68 641.22,1334.25"/>
-    </edge>
-    <edge id=":91_15" function="internal">
-        <lane id=":91_15_0" index="0" allow="aircraft" speed="5.14" length="11.82" width="15.00" shape="641.10,1334.22 640.92,1338.67 640.95,1340.18 641.18,1338.74 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_16" function="internal">
-        <lane id=":91_16_0" index="0" allow="aircraft" speed="28.47" length="23.08" width="45.00" shape="641.10,1334.22 641.32,1339.22 642.17,1345.70 643.41,1352.12 644.79,1356.93"/>
-    </edge>
-    <edge id=":91_17" function="internal">
-        <lane id=":91_17_0" index="0" allow="aircraft" speed="9.00" length="23.65" width="15.00" shape="641.10,1334.22 639.64,1357.83"/>
-    </edge>
-    <edge id=":91_18" function="internal">
-        <lane id=":91_18_0" index="0" allow="aircraft" speed="5.79" length="5.76" width="45.00" shape="641.10,1334.22 640.40,1335.29 638.88,1335.91 637.27,1335.93 636.27,1335.21"/>
-    </edge>
-    <edge id=":91_19" function="internal">
-        <lane id=":91_19_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.10,1334.22 641.10,1334.22"/>
-    </edge>
-    <edge id=":91_20" function="internal">
-        <lane id=":91_20_0" index="0" allow="aircraft" speed="5.14" length="11.94" width="15.00" shape="641.10,1334.22 640.86,1338.66 640.69,1340.11 640.59,1338.59 640.58,1334.08"/>
-    </edge>
-    <edge id=":91_21" function="internal">
-        <lane id=":91_21_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="641.10,1334.22 640.87,1338.66 640.73,1340.12 640.69,1338.61 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_22" function="internal">
-        <lane id=":91_22_0" index="0" allow="aircraft" speed="5.14" length="11.81" width="15.00" shape="641.22,1334.25 640.99,1338.69 640.97,1340.19 641.18,1338.74 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_23" function="internal">
-        <lane id=":91_23_0" index="0" allow="aircraft" speed="27.62" length="23.03" width="45.00" shape="641.22,1334.25 641.40,1339.25 642.21,1345.72 643.42,1352.12 644.79,1356.93"/>
-    </edge>
-    <edge id=":91_24" function="internal">
-        <lane id=":91_24_0" index="0" allow="aircraft" speed="9.00" length="23.63" width="15.00" shape="641.22,1334.25 639.64,1357.83"/>
-    </edge>
-    <edge id=":91_25" function="internal">
-        <lane id=":91_25_0" index="0" allow="aircraft" speed="5.82" length="5.89" width="45.00" shape="641.22,1334.25 640.49,1335.33 638.94,1335.95 637.29,1335.95 636.27,1335.21"/>
-    </edge>
-    <edge id=":91_26" function="internal">
-        <lane id=":91_26_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="641.22,1334.25 640.92,1338.67 640.71,1340.12 640.60,1338.59 640.58,1334.08"/>
-    </edge>
-    <edge id=":91_27" function="internal">
-        <lane id=":91_27_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.22,1334.25 641.22,1334.25"/>
-    </edge>
-    <edge id=":91_28" function="internal">
-        <lane id=":91_28_0" index="0" allow="aircraft" speed="5.14" length="11.90" width="15.00" shape="641.22,1334.25 640.93,1338.68 640.76,1340.13 640.69,1338.61 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_29" function="internal">
-        <lane id=":91_29_0" index="0" allow="aircraft" speed="5.14" length="11.85" width="15.00" shape="641.22,1334.25 640.96,1338.68 640.85,1340.15 640.90,1338.67 641.10,1334.22"/>
-    </edge>
-    <edge id=":91_30" function="internal">
-        <lane id=":91_30_0" index="0" allow="aircraft" speed="5.14" length="11.97" width="15.00" shape="640.58,1334.08 640.57,1338.58 640.60,1340.09 640.65,1338.60 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_31" function="internal">
-        <lane id=":91_31_0" index="0" allow="aircraft" speed="5.14" length="11.94" width="15.00" shape="640.58,1334.08 640.59,1338.59 640.69,1340.11 640.86,1338.66 641.10,1334.22"/>
-    </edge>
-    <edge id=":91_32" function="internal">
-        <lane id=":91_32_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="640.58,1334.08 640.60,1338.59 640.71,1340.12 640.92,1338.67 641.22,1334.25"/>
-    </edge>
-    <edge id=":91_33" function="internal">
-        <lane id=":91_33_0" index="0" allow="aircraft" speed="5.14" length="11.92" width="15.00" shape="640.58,1334.08 640.62,1338.59 640.81,1340.15 641.14,1338.73 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_34" function="internal">
-        <lane id=":91_34_0" index="0" allow="aircraft" speed="33.55" length="23.29" width="45.00" shape="640.58,1334.08 640.97,1339.11 641.99,1345.63 643.36,1352.10 644.79,1356.93"/>
-    </edge>
-    <edge id=":91_35" function="internal">
-        <lane id=":91_35_0" index="0" allow="aircraft" speed="9.00" length="23.77" width="15.00" shape="640.58,1334.08 639.64,1357.83"/>
-    </edge>
-    <edge id=":91_36" function="internal">
-        <lane id=":91_36_0" index="0" allow="aircraft" speed="5.66" length="5.21" width="45.00" shape="640.58,1334.08 639.98,1335.08 638.62,1335.72 637.17,1335.82 636.27,1335.21"/>
-    </edge>
-    <edge id=":91_37" function="internal">
-        <lane id=":91_37_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="640.58,1334.08 640.58,1334.08"/>
-    </edge>
-    <edge id=":91_38" function="internal">
-        <lane id=":91_38_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="640.75,1334.13 640.69,1338.61 640.73,1340.12 640.87,1338.66 641.10,1334.22"/>
-    </edge>
-    <edge id=":91_39" function="internal">
-        <lane id=":91_39_0" index="0" allow="aircraft" speed="5.14" length="11.90" width="15.00" shape="640.75,1334.13 640.69,1338.61 640.76,1340.13 640.93,1338.68 641.22,1334.25"/>
-    </edge>
-    <edge id=":91_40" function="internal">
-        <lane id=":91_40_0" index="0" allow="aircraft" speed="5.14" length="11.89" width="15.00" shape="640.75,1334.13 640.72,1338.62 640.86,1340.16 641.16,1338.74 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_41" function="internal">
-        <lane id=":91_41_0" index="0" allow="aircraft" speed="31.65" length="23.22" width="45.00" shape="640.75,1334.13 641.08,1339.14 642.05,1345.66 643.38,1352.10 644.79,1356.93"/>
-    </edge>
-    <edge id=":91_42" function="internal">
-        <lane id=":91_42_0" index="0" allow="aircraft" speed="9.00" length="23.73" width="15.00" shape="640.75,1334.13 639.64,1357.83"/>
-    </edge>
-    <edge id=":91_43" function="internal">
-        <lane id=":91_43_0" index="0" allow="aircraft" speed="5.70" length="5.39" width="45.00" shape="640.75,1334.13 640.11,1335.14 638.71,1335.78 637.20,1335.86 636.27,1335.21"/>
-    </edge>
-    <edge id=":91_44" function="internal">
-        <lane id=":91_44_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="640.75,1334.13 640.75,1334.13"/>
-    </edge>
-    <edge id=":91_45" function="internal">
-        <lane id=":91_45_0" index="0" allow="aircraft" speed="5.14" length="11.97" width="15.00" shape="640.75,1334.13 640.65,1338.60 640.60,1340.09 640.57,1338.58 640.58,1334.08"/>
-    </edge>
-    <edge id=":91_46" function="internal">
-        <lane id=":91_46_0" index="0" allow="aircraft" speed="9.47" length="12.65" width="15.00" shape="636.27,1335.21 638.13,1339.21 639.48,1340.36 640.29,1338.65 640.58,1334.08"/>
+        <lane id=":91_5_0" index="0" allow="aircraft" speed="26.00" length="22.88" width="15.00" shape="644.79,1356.93 643.46,1352.14 642.35,1345.76 641.66,1339.33 641.62,1334.36"/>
     </edge>
     <edge id=":91_47" function="internal">
-        <lane id=":91_47_0" index="0" allow="aircraft" speed="9.48" length="12.68" width="15.00" shape="636.27,1335.21 638.15,1339.21 639.52,1340.37 640.38,1338.67 640.75,1334.13"/>
+        <lane id=":91_47_0" index="0" allow="aircraft" speed="32.28" length="17.54" width="15.00" shape="643.24,1351.46 642.05,1345.66 641.08,1339.14 640.75,1334.13"/>
     </edge>
-    <edge id=":91_48" function="internal">
-        <lane id=":91_48_0" index="0" allow="aircraft" speed="9.51" length="12.76" width="15.00" shape="636.27,1335.21 638.17,1339.22 639.61,1340.39 640.59,1338.73 641.10,1334.22"/>
+    <edge id=":91_6" function="internal">
+        <lane id=":91_6_0" index="0" allow="aircraft" speed="25.20" length="22.88" width="45.00" shape="641.62,1334.36 641.66,1339.33 642.35,1345.76 643.46,1352.14 644.79,1356.93"/>
     </edge>
-    <edge id=":91_49" function="internal">
-        <lane id=":91_49_0" index="0" allow="aircraft" speed="9.52" length="12.79" width="15.00" shape="636.27,1335.21 638.18,1339.22 639.64,1340.40 640.65,1338.74 641.22,1334.25"/>
+    <edge id=":91_7" function="internal">
+        <lane id=":91_7_0" index="0" allow="aircraft" speed="5.92" length="6.31" width="45.00" shape="641.62,1334.36 640.80,1335.49 639.13,1336.09 637.36,1336.04 636.27,1335.21"/>
     </edge>
-    <edge id=":91_50" function="internal">
-        <lane id=":91_50_0" index="0" allow="aircraft" speed="9.55" length="12.90" width="15.00" shape="636.27,1335.21 638.20,1339.23 639.74,1340.43 640.88,1338.80 641.62,1334.36"/>
+    <edge id=":91_8" function="internal">
+        <lane id=":91_8_0" index="0" allow="aircraft" speed="5.14" length="11.92" width="15.00" shape="641.62,1334.36 641.14,1338.73 640.81,1340.15 640.62,1338.59 640.58,1334.08"/>
     </edge>
-    <edge id=":91_51" function="internal">
-        <lane id=":91_51_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="636.27,1335.21 644.79,1356.93"/>
+    <edge id=":91_9" function="internal">
+        <lane id=":91_9_0" index="0" allow="aircraft" speed="5.14" length="11.89" width="15.00" shape="641.62,1334.36 641.16,1338.74 640.86,1340.16 640.72,1338.62 640.75,1334.13"/>
     </edge>
-    <edge id=":91_52" function="internal">
-        <lane id=":91_52_0" index="0" allow="aircraft" speed="27.12" length="22.96" width="15.00" shape="636.27,1335.21 637.62,1340.00 638.78,1346.40 639.53,1352.85 639.64,1357.83"/>
+    <edge id=":91_10" function="internal">
+        <lane id=":91_10_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.62,1334.36 641.62,1334.36"/>
     </edge>
-    <edge id=":91_53" function="internal">
-        <lane id=":91_53_0" index="0" allow="aircraft" speed="26.35" length="22.96" width="45.00" shape="639.64,1357.83 639.53,1352.85 638.78,1346.40 637.62,1340.00 636.27,1335.21"/>
+    <edge id=":91_11" function="internal">
+        <lane id=":91_11_0" index="0" allow="aircraft" speed="5.14" length="11.82" width="15.00" shape="641.62,1334.36 641.18,1338.74 640.95,1340.18 640.92,1338.67 641.10,1334.22"/>
     </edge>
-    <edge id=":91_54" function="internal">
-        <lane id=":91_54_0" index="0" allow="aircraft" speed="9.00" length="23.77" width="15.00" shape="639.64,1357.83 640.58,1334.08"/>
+    <edge id=":91_12" function="internal">
+        <lane id=":91_12_0" index="0" allow="aircraft" speed="5.14" length="11.81" width="15.00" shape="641.62,1334.36 641.18,1338.74 640.97,1340.19 640.99,1338.69 641.22,1334.25"/>
     </edge>
-    <edge id=":91_55" function="internal">
-        <lane id=":91_55_0" index="0" allow="aircraft" speed="9.00" length="23.73" width="15.00" shape="639.64,1357.83 640.75,1334.13"/>
+    <edge id=":91_13" function="internal">
+        <lane id=":91_13_0" index="0" allow="aircraft" speed="5.14" length="11.85" width="15.00" shape="641.10,1334.22 640.90,1338.67 640.85,1340.15 640.96,1338.68 641.22,1334.25"/>
     </edge>
-    <edge id=":91_56" function="internal">
-        <lane id=":91_56_0" index="0" allow="aircraft" speed="9.00" length="23.65" width="15.00" shape="639.64,1357.83 641.10,1334.22"/>
+    <edge id=":91_14" function="internal">
+        <lane id=":91_14_0" index="0" allow="aircraft" speed="5.14" length="11.82" width="15.00" shape="641.10,1334.22 640.92,1338.67 640.95,1340.18 641.18,1338.74 641.62,1334.36"/>
     </edge>
-    <edge id=":91_57" function="internal">
-        <lane id=":91_57_0" index="0" allow="aircraft" speed="9.00" length="23.63" width="15.00" shape="639.64,1357.83 641.22,1334.25"/>
+    <edge id=":91_15" function="internal">
+        <lane id=":91_15_0" index="0" allow="aircraft" speed="28.46" length="23.08" width="45.00" shape="641.10,1334.22 641.32,1339.22 642.17,1345.70 643.41,1352.12 644.79,1356.93"/>
     </edge>
-    <edge id=":91_58" function="internal">
-        <lane id=":91_58_0" index="0" allow="aircraft" speed="9.00" length="23.55" width="15.00" shape="639.64,1357.83 641.62,1334.36"/>
+    <edge id=":91_16" function="internal">
+        <lane id=":91_16_0" index="0" allow="aircraft" speed="5.79" length="5.76" width="45.00" shape="641.10,1334.22 640.40,1335.29 638.88,1335.91 637.27,1335.93 636.27,1335.21"/>
+    </edge>
+    <edge id=":91_17" function="internal">
+        <lane id=":91_17_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.10,1334.22 641.10,1334.22"/>
+    </edge>
+    <edge id=":91_18" function="internal">
+        <lane id=":91_18_0" index="0" allow="aircraft" speed="5.14" length="11.94" width="15.00" shape="641.10,1334.22 640.86,1338.66 640.69,1340.11 640.59,1338.59 640.58,1334.08"/>
+    </edge>
+    <edge id=":91_19" function="internal">
+        <lane id=":91_19_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="641.10,1334.22 640.87,1338.66 640.73,1340.12 640.69,1338.61 640.75,1334.13"/>
+    </edge>
+    <edge id=":91_20" function="internal">
+        <lane id=":91_20_0" index="0" allow="aircraft" speed="5.14" length="11.81" width="15.00" shape="641.22,1334.25 640.99,1338.69 640.97,1340.19 641.18,1338.74 641.62,1334.36"/>
+    </edge>
+    <edge id=":91_21" function="internal">
+        <lane id=":91_21_0" index="0" allow="aircraft" speed="27.61" length="23.03" width="45.00" shape="641.22,1334.25 641.40,1339.25 642.21,1345.72 643.42,1352.12 644.79,1356.93"/>
+    </edge>
+    <edge id=":91_22" function="internal">
+        <lane id=":91_22_0" index="0" allow="aircraft" speed="5.82" length="5.89" width="45.00" shape="641.22,1334.25 640.49,1335.33 638.94,1335.95 637.29,1335.95 636.27,1335.21"/>
+    </edge>
+    <edge id=":91_23" function="internal">
+        <lane id=":91_23_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="641.22,1334.25 640.92,1338.67 640.71,1340.12 640.60,1338.59 640.58,1334.08"/>
+    </edge>
+    <edge id=":91_24" function="internal">
+        <lane id=":91_24_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="641.22,1334.25 641.22,1334.25"/>
+    </edge>
+    <edge id=":91_25" function="internal">
+        <lane id=":91_25_0" index="0" allow="aircraft" speed="5.14" length="11.90" width="15.00" shape="641.22,1334.25 640.93,1338.68 640.76,1340.13 640.69,1338.61 640.75,1334.13"/>
+    </edge>
+    <edge id=":91_26" function="internal">
+        <lane id=":91_26_0" index="0" allow="aircraft" speed="5.14" length="11.85" width="15.00" shape="641.22,1334.25 640.96,1338.68 640.85,1340.15 640.90,1338.67 641.10,1334.22"/>
+    </edge>
+    <edge id=":91_27" function="internal">
+        <lane id=":91_27_0" index="0" allow="aircraft" speed="5.14" length="11.97" width="15.00" shape="640.58,1334.08 640.57,1338.58 640.60,1340.09 640.65,1338.60 640.75,1334.13"/>
+    </edge>
+    <edge id=":91_28" function="internal">
+        <lane id=":91_28_0" index="0" allow="aircraft" speed="5.14" length="11.94" width="15.00" shape="640.58,1334.08 640.59,1338.59 640.69,1340.11 640.86,1338.66 641.10,1334.22"/>
+    </edge>
+    <edge id=":91_29" function="internal">
+        <lane id=":91_29_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="640.58,1334.08 640.60,1338.59 640.71,1340.12 640.92,1338.67 641.22,1334.25"/>
+    </edge>
+    <edge id=":91_30" function="internal">
+        <lane id=":91_30_0" index="0" allow="aircraft" speed="5.14" length="11.92" width="15.00" shape="640.58,1334.08 640.62,1338.59 640.81,1340.15 641.14,1338.73 641.62,1334.36"/>
+    </edge>
+    <edge id=":91_31" function="internal">
+        <lane id=":91_31_0" index="0" allow="aircraft" speed="33.52" length="23.29" width="45.00" shape="640.58,1334.08 640.97,1339.11 641.99,1345.63 643.36,1352.10 644.79,1356.93"/>
+    </edge>
+    <edge id=":91_32" function="internal">
+        <lane id=":91_32_0" index="0" allow="aircraft" speed="5.66" length="5.21" width="45.00" shape="640.58,1334.08 639.98,1335.08 638.62,1335.72 637.17,1335.82 636.27,1335.21"/>
+    </edge>
+    <edge id=":91_33" function="internal">
+        <lane id=":91_33_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="640.58,1334.08 640.58,1334.08"/>
+    </edge>
+    <edge id=":91_34" function="internal">
+        <lane id=":91_34_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="640.75,1334.13 640.69,1338.61 640.73,1340.12 640.87,1338.66 641.10,1334.22"/>
+    </edge>
+    <edge id=":91_35" function="internal">
+        <lane id=":91_35_0" index="0" allow="aircraft" speed="5.14" length="11.90" width="15.00" shape="640.75,1334.13 640.69,1338.61 640.76,1340.13 640.93,1338.68 641.22,1334.25"/>
+    </edge>
+    <edge id=":91_36" function="internal">
+        <lane id=":91_36_0" index="0" allow="aircraft" speed="5.14" length="11.89" width="15.00" shape="640.75,1334.13 640.72,1338.62 640.86,1340.16 641.16,1338.74 641.62,1334.36"/>
+    </edge>
+    <edge id=":91_37" function="internal">
+        <lane id=":91_37_0" index="0" allow="aircraft" speed="31.63" length="23.22" width="45.00" shape="640.75,1334.13 641.08,1339.14 642.05,1345.66 643.38,1352.10 644.79,1356.93"/>
+    </edge>
+    <edge id=":91_38" function="internal">
+        <lane id=":91_38_0" index="0" allow="aircraft" speed="5.70" length="5.39" width="45.00" shape="640.75,1334.13 640.11,1335.14 638.71,1335.78 637.20,1335.86 636.27,1335.21"/>
+    </edge>
+    <edge id=":91_39" function="internal">
+        <lane id=":91_39_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="640.75,1334.13 640.75,1334.13"/>
+    </edge>
+    <edge id=":91_40" function="internal">
+        <lane id=":91_40_0" index="0" allow="aircraft" speed="5.14" length="11.97" width="15.00" shape="640.75,1334.13 640.65,1338.60 640.60,1340.09 640.57,1338.58 640.58,1334.08"/>
+    </edge>
+    <edge id=":91_41" function="internal">
+        <lane id=":91_41_0" index="0" allow="aircraft" speed="9.47" length="12.65" width="15.00" shape="636.27,1335.21 638.13,1339.21 639.48,1340.36 640.29,1338.65 640.58,1334.08"/>
+    </edge>
+    <edge id=":91_42" function="internal">
+        <lane id=":91_42_0" index="0" allow="aircraft" speed="9.48" length="12.68" width="15.00" shape="636.27,1335.21 638.15,1339.21 639.52,1340.37 640.38,1338.67 640.75,1334.13"/>
+    </edge>
+    <edge id=":91_43" function="internal">
+        <lane id=":91_43_0" index="0" allow="aircraft" speed="9.51" length="12.76" width="15.00" shape="636.27,1335.21 638.17,1339.22 639.61,1340.39 640.59,1338.73 641.10,1334.22"/>
+    </edge>
+    <edge id=":91_44" function="internal">
+        <lane id=":91_44_0" index="0" allow="aircraft" speed="9.52" length="12.79" width="15.00" shape="636.27,1335.21 638.18,1339.22 639.64,1340.40 640.65,1338.74 641.22,1334.25"/>
+    </edge>
+    <edge id=":91_45" function="internal">
+        <lane id=":91_45_0" index="0" allow="aircraft" speed="9.55" length="12.90" width="15.00" shape="636.27,1335.21 638.20,1339.23 639.74,1340.43 640.88,1338.80 641.62,1334.36"/>
+    </edge>
+    <edge id=":91_46" function="internal">
+        <lane id=":91_46_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="636.27,1335.21 644.79,1356.93"/>
     </edge>
     <edge id=":92_0" function="internal">
-        <lane id=":92_0_0" index="0" allow="aircraft" speed="46.43" length="23.53" width="15.00" shape="-425.75,-1371.07 -427.79,-1375.72 -430.69,-1381.74 -433.73,-1387.69 -436.20,-1392.13"/>
+        <lane id=":92_0_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-425.75,-1371.07 -434.27,-1392.79"/>
     </edge>
     <edge id=":92_1" function="internal">
-        <lane id=":92_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-425.75,-1371.07 -434.27,-1392.79"/>
+        <lane id=":92_1_0" index="0" allow="aircraft" speed="10.52" length="0.94" width="15.00" shape="-425.75,-1371.07 -425.78,-1372.01"/>
     </edge>
     <edge id=":92_2" function="internal">
-        <lane id=":92_2_0" index="0" allow="aircraft" speed="10.52" length="0.94" width="15.00" shape="-425.75,-1371.07 -425.78,-1372.01"/>
+        <lane id=":92_2_0" index="0" allow="aircraft" speed="10.20" length="0.91" width="15.00" shape="-425.75,-1371.07 -425.76,-1371.98"/>
     </edge>
     <edge id=":92_3" function="internal">
-        <lane id=":92_3_0" index="0" allow="aircraft" speed="10.20" length="0.91" width="15.00" shape="-425.75,-1371.07 -425.76,-1371.98"/>
+        <lane id=":92_3_0" index="0" allow="aircraft" speed="9.69" length="0.84" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.91"/>
     </edge>
     <edge id=":92_4" function="internal">
-        <lane id=":92_4_0" index="0" allow="aircraft" speed="9.69" length="0.84" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.91"/>
+        <lane id=":92_4_0" index="0" allow="aircraft" speed="9.67" length="0.83" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.90"/>
     </edge>
     <edge id=":92_5" function="internal">
-        <lane id=":92_5_0" index="0" allow="aircraft" speed="9.67" length="0.83" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.90"/>
+        <lane id=":92_5_0" index="0" allow="aircraft" speed="9.19" length="0.72" width="15.00" shape="-425.75,-1371.07 -425.66,-1371.78"/>
     </edge>
     <edge id=":92_6" function="internal">
-        <lane id=":92_6_0" index="0" allow="aircraft" speed="9.19" length="0.72" width="15.00" shape="-425.75,-1371.07 -425.66,-1371.78"/>
-    </edge>
-    <edge id=":92_7" function="internal">
-        <lane id=":92_7_0" index="0" allow="aircraft" speed="8.93" length="7.52" width="15.00" shape="-425.75,-1371.07 -425.52,-1372.71 -424.11,-1374.26 -422.22,-1375.19 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_76" function="internal">
-        <lane id=":92_76_0" index="0" allow="aircraft" speed="10.52" length="13.93" width="15.00" shape="-425.78,-1372.01 -425.86,-1374.52 -424.17,-1378.08 -421.35,-1380.87 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_77" function="internal">
-        <lane id=":92_77_0" index="0" allow="aircraft" speed="10.20" length="12.78" width="15.00" shape="-425.76,-1371.98 -425.78,-1374.24 -424.11,-1377.49 -421.40,-1379.96 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_78" function="internal">
-        <lane id=":92_78_0" index="0" allow="aircraft" speed="9.69" length="10.69" width="15.00" shape="-425.72,-1371.91 -425.66,-1373.71 -424.01,-1376.37 -421.52,-1378.26 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_79" function="internal">
-        <lane id=":92_79_0" index="0" allow="aircraft" speed="9.67" length="10.59" width="15.00" shape="-425.72,-1371.90 -425.65,-1373.68 -424.00,-1376.31 -421.52,-1378.17 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_80" function="internal">
-        <lane id=":92_80_0" index="0" allow="aircraft" speed="9.19" length="8.34" width="15.00" shape="-425.66,-1371.78 -425.51,-1373.05 -423.89,-1374.92 -421.65,-1376.10 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_8" function="internal">
-        <lane id=":92_8_0" index="0" allow="aircraft" speed="7.23" length="13.33" width="45.00" shape="-420.57,-1374.97 -424.43,-1377.34 -426.58,-1377.48 -427.02,-1375.38 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_9" function="internal">
-        <lane id=":92_9_0" index="0" allow="aircraft" speed="9.00" length="23.28" width="15.00" shape="-420.57,-1374.97 -424.34,-1378.30 -428.92,-1383.06 -433.23,-1388.06 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_10" function="internal">
-        <lane id=":92_10_0" index="0" allow="aircraft" speed="20.85" length="22.61" width="45.00" shape="-420.57,-1374.97 -424.15,-1378.35 -428.24,-1383.25 -431.92,-1388.46 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_11" function="internal">
-        <lane id=":92_11_0" index="0" allow="aircraft" speed="5.14" length="13.91" width="15.00" shape="-420.57,-1374.97 -423.95,-1378.02 -424.65,-1380.21 -422.68,-1381.54 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_12" function="internal">
-        <lane id=":92_12_0" index="0" allow="aircraft" speed="5.14" length="13.25" width="15.00" shape="-420.57,-1374.97 -423.97,-1377.94 -424.73,-1379.90 -422.84,-1380.85 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_13" function="internal">
-        <lane id=":92_13_0" index="0" allow="aircraft" speed="5.14" length="4.65" width="15.00" shape="-420.57,-1374.97 -420.93,-1375.92 -420.61,-1377.21 -419.85,-1378.28 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_14" function="internal">
-        <lane id=":92_14_0" index="0" allow="aircraft" speed="5.14" length="4.52" width="15.00" shape="-420.57,-1374.97 -420.92,-1375.90 -420.60,-1377.15 -419.85,-1378.19 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_15" function="internal">
-        <lane id=":92_15_0" index="0" allow="aircraft" speed="4.89" length="1.64" width="15.00" shape="-420.57,-1374.97 -420.63,-1375.28 -420.37,-1375.66 -419.97,-1375.95 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_16" function="internal">
-        <lane id=":92_16_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-420.57,-1374.97 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_17" function="internal">
-        <lane id=":92_17_0" index="0" allow="aircraft" speed="5.14" length="11.95" width="15.00" shape="-419.60,-1375.97 -423.56,-1378.14 -425.05,-1378.70 -424.05,-1377.64 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_18" function="internal">
-        <lane id=":92_18_0" index="0" allow="aircraft" speed="7.47" length="14.07" width="45.00" shape="-419.60,-1375.97 -423.89,-1377.90 -426.34,-1377.72 -426.96,-1375.45 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_19" function="internal">
-        <lane id=":92_19_0" index="0" allow="aircraft" speed="9.00" length="23.27" width="15.00" shape="-419.60,-1375.97 -423.66,-1378.94 -428.55,-1383.38 -433.12,-1388.15 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_20" function="internal">
-        <lane id=":92_20_0" index="0" allow="aircraft" speed="17.85" length="22.51" width="45.00" shape="-419.60,-1375.97 -423.47,-1378.99 -427.88,-1383.56 -431.82,-1388.55 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_21" function="internal">
-        <lane id=":92_21_0" index="0" allow="aircraft" speed="5.14" length="13.48" width="15.00" shape="-419.60,-1375.97 -423.41,-1378.58 -424.41,-1380.46 -422.62,-1381.60 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_22" function="internal">
-        <lane id=":92_22_0" index="0" allow="aircraft" speed="5.14" length="12.88" width="15.00" shape="-419.60,-1375.97 -423.42,-1378.51 -424.48,-1380.15 -422.78,-1380.91 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_23" function="internal">
-        <lane id=":92_23_0" index="0" allow="aircraft" speed="5.14" length="3.17" width="15.00" shape="-419.60,-1375.97 -419.94,-1376.60 -419.87,-1377.54 -419.49,-1378.34 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_24" function="internal">
-        <lane id=":92_24_0" index="0" allow="aircraft" speed="5.14" length="3.04" width="15.00" shape="-419.60,-1375.97 -419.93,-1376.58 -419.85,-1377.48 -419.49,-1378.25 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_25" function="internal">
-        <lane id=":92_25_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-419.60,-1375.97 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_26" function="internal">
-        <lane id=":92_26_0" index="0" allow="aircraft" speed="5.14" length="11.60" width="15.00" shape="-418.90,-1378.57 -423.07,-1379.83 -424.46,-1380.23 -423.09,-1379.77 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_27" function="internal">
-        <lane id=":92_27_0" index="0" allow="aircraft" speed="5.14" length="12.11" width="15.00" shape="-418.90,-1378.57 -423.11,-1379.67 -424.63,-1379.60 -423.46,-1378.37 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_28" function="internal">
-        <lane id=":92_28_0" index="0" allow="aircraft" speed="5.14" length="12.34" width="15.00" shape="-418.90,-1378.57 -423.17,-1379.61 -424.87,-1379.35 -424.00,-1377.81 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_29" function="internal">
-        <lane id=":92_29_0" index="0" allow="aircraft" speed="7.91" length="15.06" width="45.00" shape="-418.90,-1378.57 -423.50,-1379.36 -426.17,-1378.38 -426.92,-1375.61 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_30" function="internal">
-        <lane id=":92_30_0" index="0" allow="aircraft" speed="9.00" length="22.20" width="15.00" shape="-418.90,-1378.57 -423.26,-1380.70 -428.38,-1384.29 -433.08,-1388.41 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_31" function="internal">
-        <lane id=":92_31_0" index="0" allow="aircraft" speed="14.37" length="21.68" width="45.00" shape="-418.90,-1378.57 -424.03,-1380.72 -428.30,-1383.81 -431.71,-1387.83 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_32" function="internal">
-        <lane id=":92_32_0" index="0" allow="aircraft" speed="5.14" length="4.16" width="15.00" shape="-418.90,-1378.57 -419.41,-1379.25 -419.33,-1380.42 -418.82,-1381.52 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_33" function="internal">
-        <lane id=":92_33_0" index="0" allow="aircraft" speed="5.11" length="2.69" width="15.00" shape="-418.90,-1378.57 -419.23,-1379.02 -419.17,-1379.79 -418.83,-1380.49 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_34" function="internal">
-        <lane id=":92_34_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.90,-1378.57 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_35" function="internal">
-        <lane id=":92_35_0" index="0" allow="aircraft" speed="5.14" length="12.09" width="15.00" shape="-418.93,-1378.47 -423.13,-1379.61 -424.64,-1379.57 -423.46,-1378.36 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_36" function="internal">
-        <lane id=":92_36_0" index="0" allow="aircraft" speed="5.14" length="12.31" width="15.00" shape="-418.93,-1378.47 -423.19,-1379.55 -424.88,-1379.33 -424.01,-1377.80 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_37" function="internal">
-        <lane id=":92_37_0" index="0" allow="aircraft" speed="7.89" length="15.01" width="45.00" shape="-418.93,-1378.47 -423.51,-1379.30 -426.18,-1378.35 -426.92,-1375.60 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_38" function="internal">
-        <lane id=":92_38_0" index="0" allow="aircraft" speed="9.00" length="22.24" width="15.00" shape="-418.93,-1378.47 -423.28,-1380.63 -428.38,-1384.25 -433.08,-1388.40 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_39" function="internal">
-        <lane id=":92_39_0" index="0" allow="aircraft" speed="14.47" length="21.71" width="45.00" shape="-418.93,-1378.47 -424.05,-1380.66 -428.31,-1383.78 -431.71,-1387.82 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_40" function="internal">
-        <lane id=":92_40_0" index="0" allow="aircraft" speed="5.14" length="4.29" width="15.00" shape="-418.93,-1378.47 -419.45,-1379.17 -419.37,-1380.37 -418.85,-1381.50 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_41" function="internal">
-        <lane id=":92_41_0" index="0" allow="aircraft" speed="5.14" length="2.82" width="15.00" shape="-418.93,-1378.47 -419.27,-1378.94 -419.21,-1379.74 -418.85,-1380.48 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_42" function="internal">
-        <lane id=":92_42_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.93,-1378.47 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_43" function="internal">
-        <lane id=":92_43_0" index="0" allow="aircraft" speed="5.14" length="0.13" width="15.00" shape="-418.93,-1378.47 -418.95,-1378.49 -418.95,-1378.53 -418.93,-1378.56 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_44" function="internal">
-        <lane id=":92_44_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="-418.32,-1380.78 -422.74,-1381.07 -424.31,-1380.80 -423.03,-1379.97 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_45" function="internal">
-        <lane id=":92_45_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="-418.32,-1380.78 -422.74,-1381.06 -424.32,-1380.78 -423.05,-1379.91 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_46" function="internal">
-        <lane id=":92_46_0" index="0" allow="aircraft" speed="5.14" length="12.88" width="15.00" shape="-418.32,-1380.78 -422.78,-1380.91 -424.48,-1380.15 -423.42,-1378.51 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_47" function="internal">
-        <lane id=":92_47_0" index="0" allow="aircraft" speed="5.14" length="13.25" width="15.00" shape="-418.32,-1380.78 -422.84,-1380.85 -424.73,-1379.90 -423.97,-1377.94 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_48" function="internal">
-        <lane id=":92_48_0" index="0" allow="aircraft" speed="8.42" length="16.27" width="45.00" shape="-418.32,-1380.78 -423.17,-1380.60 -426.02,-1378.93 -426.88,-1375.75 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_49" function="internal">
-        <lane id=":92_49_0" index="0" allow="aircraft" speed="9.00" length="21.98" width="15.00" shape="-418.32,-1380.78 -423.82,-1381.92 -428.63,-1384.19 -432.76,-1387.59 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_50" function="internal">
-        <lane id=":92_50_0" index="0" allow="aircraft" speed="12.62" length="21.09" width="45.00" shape="-418.32,-1380.78 -423.70,-1381.96 -428.15,-1384.36 -431.68,-1387.97 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_51" function="internal">
-        <lane id=":92_51_0" index="0" allow="aircraft" speed="4.86" length="1.49" width="15.00" shape="-418.32,-1380.78 -418.51,-1380.99 -418.49,-1381.41 -418.31,-1381.82 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_52" function="internal">
-        <lane id=":92_52_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.32,-1380.78 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_53" function="internal">
-        <lane id=":92_53_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="-418.03,-1382.01 -422.54,-1381.90 -424.09,-1381.66 -422.68,-1381.29 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_54" function="internal">
-        <lane id=":92_54_0" index="0" allow="aircraft" speed="5.14" length="12.33" width="15.00" shape="-418.03,-1382.01 -422.58,-1381.76 -424.24,-1381.11 -423.01,-1380.05 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_55" function="internal">
-        <lane id=":92_55_0" index="0" allow="aircraft" speed="5.14" length="12.36" width="15.00" shape="-418.03,-1382.01 -422.58,-1381.76 -424.25,-1381.08 -423.03,-1379.99 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_56" function="internal">
-        <lane id=":92_56_0" index="0" allow="aircraft" speed="5.14" length="13.48" width="15.00" shape="-418.03,-1382.01 -422.62,-1381.60 -424.41,-1380.46 -423.41,-1378.58 -419.60,-1375.97"/>
-    </edge>
-    <edge id=":92_57" function="internal">
-        <lane id=":92_57_0" index="0" allow="aircraft" speed="5.14" length="13.91" width="15.00" shape="-418.03,-1382.01 -422.68,-1381.54 -424.65,-1380.21 -423.95,-1378.02 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_58" function="internal">
-        <lane id=":92_58_0" index="0" allow="aircraft" speed="8.75" length="17.04" width="45.00" shape="-418.03,-1382.01 -423.01,-1381.30 -425.95,-1379.23 -426.86,-1375.82 -425.75,-1371.07"/>
-    </edge>
-    <edge id=":92_59" function="internal">
-        <lane id=":92_59_0" index="0" allow="aircraft" speed="9.00" length="21.80" width="15.00" shape="-418.03,-1382.01 -423.66,-1382.61 -428.56,-1384.50 -432.74,-1387.67 -436.20,-1392.13"/>
-    </edge>
-    <edge id=":92_60" function="internal">
-        <lane id=":92_60_0" index="0" allow="aircraft" speed="11.81" length="20.33" width="45.00" shape="-418.03,-1382.01 -422.80,-1382.91 -427.60,-1385.35 -431.68,-1388.81 -434.27,-1392.79"/>
-    </edge>
-    <edge id=":92_61" function="internal">
-        <lane id=":92_61_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.03,-1382.01 -418.03,-1382.01"/>
+        <lane id=":92_6_0" index="0" allow="aircraft" speed="8.93" length="7.52" width="15.00" shape="-425.75,-1371.07 -425.52,-1372.71 -424.11,-1374.26 -422.22,-1375.19 -420.57,-1374.97"/>
     </edge>
     <edge id=":92_62" function="internal">
-        <lane id=":92_62_0" index="0" allow="aircraft" speed="13.55" length="20.85" width="15.00" shape="-434.27,-1392.79 -431.66,-1388.04 -428.08,-1384.66 -423.54,-1382.65 -418.03,-1382.01"/>
+        <lane id=":92_62_0" index="0" allow="aircraft" speed="10.52" length="13.93" width="15.00" shape="-425.78,-1372.01 -425.86,-1374.52 -424.17,-1378.08 -421.35,-1380.87 -418.03,-1382.01"/>
     </edge>
     <edge id=":92_63" function="internal">
-        <lane id=":92_63_0" index="0" allow="aircraft" speed="14.16" length="21.09" width="15.00" shape="-434.27,-1392.79 -431.68,-1387.97 -428.15,-1384.36 -423.70,-1381.96 -418.32,-1380.78"/>
+        <lane id=":92_63_0" index="0" allow="aircraft" speed="10.20" length="12.78" width="15.00" shape="-425.76,-1371.98 -425.78,-1374.24 -424.11,-1377.49 -421.40,-1379.96 -418.32,-1380.78"/>
     </edge>
     <edge id=":92_64" function="internal">
-        <lane id=":92_64_0" index="0" allow="aircraft" speed="15.74" length="21.68" width="15.00" shape="-434.27,-1392.79 -431.71,-1387.83 -428.30,-1383.81 -424.03,-1380.72 -418.90,-1378.57"/>
+        <lane id=":92_64_0" index="0" allow="aircraft" speed="9.69" length="10.69" width="15.00" shape="-425.72,-1371.91 -425.66,-1373.71 -424.01,-1376.37 -421.52,-1378.26 -418.90,-1378.57"/>
     </edge>
     <edge id=":92_65" function="internal">
-        <lane id=":92_65_0" index="0" allow="aircraft" speed="15.84" length="21.71" width="15.00" shape="-434.27,-1392.79 -431.71,-1387.82 -428.31,-1383.78 -424.05,-1380.66 -418.93,-1378.47"/>
+        <lane id=":92_65_0" index="0" allow="aircraft" speed="9.67" length="10.59" width="15.00" shape="-425.72,-1371.90 -425.65,-1373.68 -424.00,-1376.31 -421.52,-1378.17 -418.93,-1378.47"/>
     </edge>
     <edge id=":92_66" function="internal">
-        <lane id=":92_66_0" index="0" allow="aircraft" speed="18.97" length="22.51" width="15.00" shape="-434.27,-1392.79 -431.82,-1388.55 -427.88,-1383.56 -423.47,-1378.99 -419.60,-1375.97"/>
+        <lane id=":92_66_0" index="0" allow="aircraft" speed="9.19" length="8.34" width="15.00" shape="-425.66,-1371.78 -425.51,-1373.05 -423.89,-1374.92 -421.65,-1376.10 -419.60,-1375.97"/>
     </edge>
-    <edge id=":92_67" function="internal">
-        <lane id=":92_67_0" index="0" allow="aircraft" speed="21.82" length="22.61" width="15.00" shape="-434.27,-1392.79 -431.92,-1388.46 -428.24,-1383.25 -424.15,-1378.35 -420.57,-1374.97"/>
+    <edge id=":92_7" function="internal">
+        <lane id=":92_7_0" index="0" allow="aircraft" speed="7.23" length="13.33" width="45.00" shape="-420.57,-1374.97 -424.43,-1377.34 -426.58,-1377.48 -427.02,-1375.38 -425.75,-1371.07"/>
     </edge>
-    <edge id=":92_68" function="internal">
-        <lane id=":92_68_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-434.27,-1392.79 -425.75,-1371.07"/>
+    <edge id=":92_8" function="internal">
+        <lane id=":92_8_0" index="0" allow="aircraft" speed="20.85" length="22.61" width="45.00" shape="-420.57,-1374.97 -424.15,-1378.35 -428.24,-1383.25 -431.92,-1388.46 -434.27,-1392.79"/>
     </edge>
-    <edge id=":92_69" function="internal">
-        <lane id=":92_69_0" index="0" allow="aircraft" speed="9.00" length="21.80" width="15.00" shape="-436.20,-1392.13 -432.74,-1387.67 -428.56,-1384.50 -423.66,-1382.61 -418.03,-1382.01"/>
+    <edge id=":92_9" function="internal">
+        <lane id=":92_9_0" index="0" allow="aircraft" speed="5.14" length="13.91" width="15.00" shape="-420.57,-1374.97 -423.95,-1378.02 -424.65,-1380.21 -422.68,-1381.54 -418.03,-1382.01"/>
     </edge>
-    <edge id=":92_70" function="internal">
-        <lane id=":92_70_0" index="0" allow="aircraft" speed="9.00" length="21.98" width="15.00" shape="-436.20,-1392.13 -432.76,-1387.59 -428.63,-1384.19 -423.82,-1381.92 -418.32,-1380.78"/>
+    <edge id=":92_10" function="internal">
+        <lane id=":92_10_0" index="0" allow="aircraft" speed="5.14" length="13.25" width="15.00" shape="-420.57,-1374.97 -423.97,-1377.94 -424.73,-1379.90 -422.84,-1380.85 -418.32,-1380.78"/>
     </edge>
-    <edge id=":92_71" function="internal">
-        <lane id=":92_71_0" index="0" allow="aircraft" speed="9.00" length="22.20" width="15.00" shape="-436.20,-1392.13 -433.08,-1388.41 -428.38,-1384.29 -423.26,-1380.70 -418.90,-1378.57"/>
+    <edge id=":92_11" function="internal">
+        <lane id=":92_11_0" index="0" allow="aircraft" speed="5.14" length="4.65" width="15.00" shape="-420.57,-1374.97 -420.93,-1375.92 -420.61,-1377.21 -419.85,-1378.28 -418.90,-1378.57"/>
     </edge>
-    <edge id=":92_72" function="internal">
-        <lane id=":92_72_0" index="0" allow="aircraft" speed="9.00" length="22.24" width="15.00" shape="-436.20,-1392.13 -433.08,-1388.40 -428.38,-1384.25 -423.28,-1380.63 -418.93,-1378.47"/>
+    <edge id=":92_12" function="internal">
+        <lane id=":92_12_0" index="0" allow="aircraft" speed="5.14" length="4.52" width="15.00" shape="-420.57,-1374.97 -420.92,-1375.90 -420.60,-1377.15 -419.85,-1378.19 -418.93,-1378.47"/>
     </edge>
-    <edge id=":92_73" function="internal">
-        <lane id=":92_73_0" index="0" allow="aircraft" speed="9.00" length="23.27" width="15.00" shape="-436.20,-1392.13 -433.12,-1388.15 -428.55,-1383.38 -423.66,-1378.94 -419.60,-1375.97"/>
+    <edge id=":92_13" function="internal">
+        <lane id=":92_13_0" index="0" allow="aircraft" speed="4.89" length="1.64" width="15.00" shape="-420.57,-1374.97 -420.63,-1375.28 -420.37,-1375.66 -419.97,-1375.95 -419.60,-1375.97"/>
     </edge>
-    <edge id=":92_74" function="internal">
-        <lane id=":92_74_0" index="0" allow="aircraft" speed="9.00" length="23.28" width="15.00" shape="-436.20,-1392.13 -433.23,-1388.06 -428.92,-1383.06 -424.34,-1378.30 -420.57,-1374.97"/>
+    <edge id=":92_14" function="internal">
+        <lane id=":92_14_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-420.57,-1374.97 -420.57,-1374.97"/>
     </edge>
-    <edge id=":92_75" function="internal">
-        <lane id=":92_75_0" index="0" allow="aircraft" speed="46.43" length="23.53" width="45.00" shape="-436.20,-1392.13 -433.73,-1387.69 -430.69,-1381.74 -427.79,-1375.72 -425.75,-1371.07"/>
+    <edge id=":92_15" function="internal">
+        <lane id=":92_15_0" index="0" allow="aircraft" speed="5.14" length="11.95" width="15.00" shape="-419.60,-1375.97 -423.56,-1378.14 -425.05,-1378.70 -424.05,-1377.64 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_16" function="internal">
+        <lane id=":92_16_0" index="0" allow="aircraft" speed="7.47" length="14.07" width="45.00" shape="-419.60,-1375.97 -423.89,-1377.90 -426.34,-1377.72 -426.96,-1375.45 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":92_17" function="internal">
+        <lane id=":92_17_0" index="0" allow="aircraft" speed="17.86" length="22.51" width="45.00" shape="-419.60,-1375.97 -423.47,-1378.99 -427.88,-1383.56 -431.82,-1388.54 -434.27,-1392.79"/>
+    </edge>
+    <edge id=":92_18" function="internal">
+        <lane id=":92_18_0" index="0" allow="aircraft" speed="5.14" length="13.48" width="15.00" shape="-419.60,-1375.97 -423.41,-1378.58 -424.41,-1380.46 -422.62,-1381.60 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_19" function="internal">
+        <lane id=":92_19_0" index="0" allow="aircraft" speed="5.14" length="12.88" width="15.00" shape="-419.60,-1375.97 -423.42,-1378.51 -424.48,-1380.15 -422.78,-1380.91 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_20" function="internal">
+        <lane id=":92_20_0" index="0" allow="aircraft" speed="5.14" length="3.17" width="15.00" shape="-419.60,-1375.97 -419.94,-1376.60 -419.87,-1377.54 -419.49,-1378.34 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_21" function="internal">
+        <lane id=":92_21_0" index="0" allow="aircraft" speed="5.14" length="3.04" width="15.00" shape="-419.60,-1375.97 -419.93,-1376.58 -419.85,-1377.48 -419.49,-1378.25 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_22" function="internal">
+        <lane id=":92_22_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-419.60,-1375.97 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_23" function="internal">
+        <lane id=":92_23_0" index="0" allow="aircraft" speed="5.14" length="11.60" width="15.00" shape="-418.90,-1378.57 -423.07,-1379.83 -424.46,-1380.23 -423.09,-1379.77 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_24" function="internal">
+        <lane id=":92_24_0" index="0" allow="aircraft" speed="5.14" length="12.11" width="15.00" shape="-418.90,-1378.57 -423.11,-1379.67 -424.63,-1379.60 -423.46,-1378.37 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_25" function="internal">
+        <lane id=":92_25_0" index="0" allow="aircraft" speed="5.14" length="12.34" width="15.00" shape="-418.90,-1378.57 -423.17,-1379.61 -424.87,-1379.35 -424.00,-1377.81 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_26" function="internal">
+        <lane id=":92_26_0" index="0" allow="aircraft" speed="7.91" length="15.06" width="45.00" shape="-418.90,-1378.57 -423.50,-1379.36 -426.17,-1378.38 -426.92,-1375.61 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":92_27" function="internal">
+        <lane id=":92_27_0" index="0" allow="aircraft" speed="14.37" length="21.68" width="45.00" shape="-418.90,-1378.57 -424.03,-1380.72 -428.30,-1383.81 -431.71,-1387.83 -434.27,-1392.79"/>
+    </edge>
+    <edge id=":92_28" function="internal">
+        <lane id=":92_28_0" index="0" allow="aircraft" speed="5.14" length="4.16" width="15.00" shape="-418.90,-1378.57 -419.41,-1379.25 -419.33,-1380.42 -418.82,-1381.52 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_29" function="internal">
+        <lane id=":92_29_0" index="0" allow="aircraft" speed="5.11" length="2.69" width="15.00" shape="-418.90,-1378.57 -419.23,-1379.02 -419.17,-1379.79 -418.83,-1380.49 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_30" function="internal">
+        <lane id=":92_30_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.90,-1378.57 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_31" function="internal">
+        <lane id=":92_31_0" index="0" allow="aircraft" speed="5.14" length="12.09" width="15.00" shape="-418.93,-1378.47 -423.13,-1379.61 -424.64,-1379.57 -423.46,-1378.36 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_32" function="internal">
+        <lane id=":92_32_0" index="0" allow="aircraft" speed="5.14" length="12.31" width="15.00" shape="-418.93,-1378.47 -423.19,-1379.55 -424.88,-1379.33 -424.01,-1377.80 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_33" function="internal">
+        <lane id=":92_33_0" index="0" allow="aircraft" speed="7.89" length="15.01" width="45.00" shape="-418.93,-1378.47 -423.51,-1379.30 -426.18,-1378.35 -426.92,-1375.60 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":92_34" function="internal">
+        <lane id=":92_34_0" index="0" allow="aircraft" speed="14.48" length="21.71" width="45.00" shape="-418.93,-1378.47 -424.05,-1380.66 -428.31,-1383.78 -431.71,-1387.82 -434.27,-1392.79"/>
+    </edge>
+    <edge id=":92_35" function="internal">
+        <lane id=":92_35_0" index="0" allow="aircraft" speed="5.14" length="4.29" width="15.00" shape="-418.93,-1378.47 -419.45,-1379.17 -419.37,-1380.37 -418.85,-1381.50 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_36" function="internal">
+        <lane id=":92_36_0" index="0" allow="aircraft" speed="5.14" length="2.82" width="15.00" shape="-418.93,-1378.47 -419.27,-1378.94 -419.21,-1379.74 -418.85,-1380.48 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_37" function="internal">
+        <lane id=":92_37_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.93,-1378.47 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_38" function="internal">
+        <lane id=":92_38_0" index="0" allow="aircraft" speed="5.14" length="0.13" width="15.00" shape="-418.93,-1378.47 -418.95,-1378.49 -418.95,-1378.53 -418.93,-1378.56 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_39" function="internal">
+        <lane id=":92_39_0" index="0" allow="aircraft" speed="5.14" length="11.91" width="15.00" shape="-418.32,-1380.78 -422.74,-1381.07 -424.31,-1380.80 -423.03,-1379.97 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_40" function="internal">
+        <lane id=":92_40_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="-418.32,-1380.78 -422.74,-1381.06 -424.32,-1380.78 -423.05,-1379.91 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_41" function="internal">
+        <lane id=":92_41_0" index="0" allow="aircraft" speed="5.14" length="12.88" width="15.00" shape="-418.32,-1380.78 -422.78,-1380.91 -424.48,-1380.15 -423.42,-1378.51 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_42" function="internal">
+        <lane id=":92_42_0" index="0" allow="aircraft" speed="5.14" length="13.25" width="15.00" shape="-418.32,-1380.78 -422.84,-1380.85 -424.73,-1379.90 -423.97,-1377.94 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_43" function="internal">
+        <lane id=":92_43_0" index="0" allow="aircraft" speed="8.42" length="16.27" width="45.00" shape="-418.32,-1380.78 -423.17,-1380.60 -426.02,-1378.93 -426.88,-1375.75 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":92_44" function="internal">
+        <lane id=":92_44_0" index="0" allow="aircraft" speed="12.62" length="21.09" width="45.00" shape="-418.32,-1380.78 -423.70,-1381.96 -428.15,-1384.36 -431.68,-1387.96 -434.27,-1392.79"/>
+    </edge>
+    <edge id=":92_45" function="internal">
+        <lane id=":92_45_0" index="0" allow="aircraft" speed="4.86" length="1.49" width="15.00" shape="-418.32,-1380.78 -418.51,-1380.99 -418.49,-1381.41 -418.31,-1381.82 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_46" function="internal">
+        <lane id=":92_46_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.32,-1380.78 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_47" function="internal">
+        <lane id=":92_47_0" index="0" allow="aircraft" speed="5.14" length="11.93" width="15.00" shape="-418.03,-1382.01 -422.54,-1381.90 -424.09,-1381.66 -422.68,-1381.29 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_48" function="internal">
+        <lane id=":92_48_0" index="0" allow="aircraft" speed="5.14" length="12.33" width="15.00" shape="-418.03,-1382.01 -422.58,-1381.76 -424.24,-1381.11 -423.01,-1380.05 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_49" function="internal">
+        <lane id=":92_49_0" index="0" allow="aircraft" speed="5.14" length="12.36" width="15.00" shape="-418.03,-1382.01 -422.58,-1381.76 -424.25,-1381.08 -423.03,-1379.99 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_50" function="internal">
+        <lane id=":92_50_0" index="0" allow="aircraft" speed="5.14" length="13.48" width="15.00" shape="-418.03,-1382.01 -422.62,-1381.60 -424.41,-1380.46 -423.41,-1378.58 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_51" function="internal">
+        <lane id=":92_51_0" index="0" allow="aircraft" speed="5.14" length="13.91" width="15.00" shape="-418.03,-1382.01 -422.68,-1381.54 -424.65,-1380.21 -423.95,-1378.02 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_52" function="internal">
+        <lane id=":92_52_0" index="0" allow="aircraft" speed="8.75" length="17.04" width="45.00" shape="-418.03,-1382.01 -423.01,-1381.30 -425.95,-1379.23 -426.86,-1375.82 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":92_53" function="internal">
+        <lane id=":92_53_0" index="0" allow="aircraft" speed="11.81" length="20.33" width="45.00" shape="-418.03,-1382.01 -422.80,-1382.91 -427.60,-1385.35 -431.68,-1388.81 -434.27,-1392.79"/>
+    </edge>
+    <edge id=":92_54" function="internal">
+        <lane id=":92_54_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-418.03,-1382.01 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_55" function="internal">
+        <lane id=":92_55_0" index="0" allow="aircraft" speed="13.55" length="20.85" width="15.00" shape="-434.27,-1392.79 -431.66,-1388.04 -428.08,-1384.66 -423.54,-1382.65 -418.03,-1382.01"/>
+    </edge>
+    <edge id=":92_56" function="internal">
+        <lane id=":92_56_0" index="0" allow="aircraft" speed="14.16" length="21.09" width="15.00" shape="-434.27,-1392.79 -431.68,-1387.96 -428.15,-1384.36 -423.70,-1381.96 -418.32,-1380.78"/>
+    </edge>
+    <edge id=":92_57" function="internal">
+        <lane id=":92_57_0" index="0" allow="aircraft" speed="15.74" length="21.68" width="15.00" shape="-434.27,-1392.79 -431.71,-1387.83 -428.30,-1383.81 -424.03,-1380.72 -418.90,-1378.57"/>
+    </edge>
+    <edge id=":92_58" function="internal">
+        <lane id=":92_58_0" index="0" allow="aircraft" speed="15.84" length="21.71" width="15.00" shape="-434.27,-1392.79 -431.71,-1387.82 -428.31,-1383.78 -424.05,-1380.66 -418.93,-1378.47"/>
+    </edge>
+    <edge id=":92_59" function="internal">
+        <lane id=":92_59_0" index="0" allow="aircraft" speed="18.98" length="22.51" width="15.00" shape="-434.27,-1392.79 -431.82,-1388.54 -427.88,-1383.56 -423.47,-1378.99 -419.60,-1375.97"/>
+    </edge>
+    <edge id=":92_60" function="internal">
+        <lane id=":92_60_0" index="0" allow="aircraft" speed="21.82" length="22.61" width="15.00" shape="-434.27,-1392.79 -431.92,-1388.46 -428.24,-1383.25 -424.15,-1378.35 -420.57,-1374.97"/>
+    </edge>
+    <edge id=":92_61" function="internal">
+        <lane id=":92_61_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-434.27,-1392.79 -425.75,-1371.07"/>
+    </edge>
+    <edge id=":96_0" function="internal">
+        <lane id=":96_0_0" index="0" allow="aircraft" speed="10.61" length="16.27" width="15.00" shape="655.90,1385.23 653.55,1381.01 650.74,1379.22 647.49,1379.85 643.79,1382.91"/>
+    </edge>
+    <edge id=":96_1" function="internal">
+        <lane id=":96_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="655.90,1385.23 647.38,1363.51"/>
+    </edge>
+    <edge id=":96_2" function="internal">
+        <lane id=":96_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="647.38,1363.51 655.90,1385.23"/>
+    </edge>
+    <edge id=":96_3" function="internal">
+        <lane id=":96_3_0" index="0" allow="aircraft" speed="14.00" length="8.59" width="15.00" shape="647.38,1363.51 648.75,1368.80 648.66,1371.93"/>
+    </edge>
+    <edge id=":96_6" function="internal">
+        <lane id=":96_6_0" index="0" allow="aircraft" speed="14.00" length="12.28" width="15.00" shape="648.66,1371.93 648.61,1373.79 646.96,1378.50 643.79,1382.91"/>
+    </edge>
+    <edge id=":96_4" function="internal">
+        <lane id=":96_4_0" index="0" allow="aircraft" speed="12.44" length="20.88" width="45.00" shape="643.79,1382.91 646.96,1378.50 648.61,1373.79 648.75,1368.80 647.38,1363.51"/>
+    </edge>
+    <edge id=":96_5" function="internal">
+        <lane id=":96_5_0" index="0" allow="aircraft" speed="8.45" length="16.27" width="45.00" shape="643.79,1382.91 647.49,1379.85 650.74,1379.22 653.55,1381.01 655.90,1385.23"/>
     </edge>
     <edge id=":hp1_0" function="internal">
-        <lane id=":hp1_0_0" index="0" allow="aircraft" speed="12.86" length="23.32" width="15.00" shape="587.47,1425.31 565.71,1433.69"/>
+        <lane id=":hp1_0_0" index="0" allow="aircraft" speed="12.86" length="23.11" width="15.00" shape="587.37,1425.35 565.81,1433.65"/>
     </edge>
     <edge id=":hp1_1" function="internal">
-        <lane id=":hp1_1_0" index="0" allow="aircraft" speed="12.86" length="23.32" width="15.00" shape="565.71,1433.69 587.47,1425.31"/>
+        <lane id=":hp1_1_0" index="0" allow="aircraft" speed="12.86" length="23.11" width="15.00" shape="565.81,1433.65 587.37,1425.35"/>
+    </edge>
+    <edge id=":hp10_0" function="internal">
+        <lane id=":hp10_0_0" index="0" allow="aircraft" speed="5.14" length="23.81" width="15.00" shape="-342.93,-1437.11 -366.73,-1436.35"/>
+    </edge>
+    <edge id=":hp10_1" function="internal">
+        <lane id=":hp10_1_0" index="0" allow="aircraft" speed="5.14" length="23.81" width="15.00" shape="-366.73,-1436.35 -342.93,-1437.11"/>
     </edge>
     <edge id=":hp11_0" function="internal">
-        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="5.14" length="23.36" width="15.00" shape="-356.17,-1472.11 -377.81,-1463.31"/>
+        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="5.14" length="23.37" width="15.00" shape="-356.13,-1472.03 -377.78,-1463.23"/>
     </edge>
     <edge id=":hp11_1" function="internal">
-        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="5.14" length="23.36" width="15.00" shape="-377.81,-1463.31 -356.17,-1472.11"/>
+        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="5.14" length="23.37" width="15.00" shape="-377.78,-1463.23 -356.13,-1472.03"/>
+    </edge>
+    <edge id=":hp12_0" function="internal">
+        <lane id=":hp12_0_0" index="0" allow="aircraft" speed="5.14" length="23.25" width="15.00" shape="-369.19,-1503.37 -386.83,-1488.23"/>
+    </edge>
+    <edge id=":hp12_1" function="internal">
+        <lane id=":hp12_1_0" index="0" allow="aircraft" speed="5.14" length="23.25" width="15.00" shape="-386.83,-1488.23 -369.19,-1503.37"/>
     </edge>
     <edge id=":hp13_0" function="internal">
-        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="5.14" length="23.27" width="15.00" shape="-369.92,-1505.35 -387.72,-1490.37"/>
+        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="5.14" length="23.27" width="15.00" shape="-368.69,-1502.23 -386.51,-1487.27"/>
     </edge>
     <edge id=":hp13_1" function="internal">
-        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="5.14" length="23.27" width="15.00" shape="-387.72,-1490.37 -369.92,-1505.35"/>
+        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="5.14" length="23.27" width="15.00" shape="-386.51,-1487.27 -368.69,-1502.23"/>
+    </edge>
+    <edge id=":hp14_0" function="internal">
+        <lane id=":hp14_0_0" index="0" allow="aircraft" speed="5.14" length="23.19" width="15.00" shape="-309.22,-1345.43 -331.42,-1352.13"/>
+    </edge>
+    <edge id=":hp14_1" function="internal">
+        <lane id=":hp14_1_0" index="0" allow="aircraft" speed="5.14" length="23.19" width="15.00" shape="-331.42,-1352.13 -309.22,-1345.43"/>
     </edge>
     <edge id=":hp15_0" function="internal">
-        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="5.14" length="23.28" width="15.00" shape="-369.54,-1504.49 -387.48,-1489.65"/>
+        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="5.14" length="23.97" width="15.00" shape="-294.91,-1304.60 -315.71,-1316.50"/>
     </edge>
     <edge id=":hp15_1" function="internal">
-        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="5.14" length="23.28" width="15.00" shape="-387.48,-1489.65 -369.54,-1504.49"/>
+        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="5.14" length="23.97" width="15.00" shape="-315.71,-1316.50 -294.91,-1304.60"/>
+    </edge>
+    <edge id=":hp16_0" function="internal">
+        <lane id=":hp16_0_0" index="0" allow="aircraft" speed="5.14" length="23.45" width="15.00" shape="-284.57,-1274.80 -303.45,-1288.71"/>
+    </edge>
+    <edge id=":hp16_1" function="internal">
+        <lane id=":hp16_1_0" index="0" allow="aircraft" speed="5.14" length="23.45" width="15.00" shape="-303.45,-1288.71 -284.57,-1274.80"/>
     </edge>
     <edge id=":hp17_0" function="internal">
-        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="5.14" length="23.19" width="15.00" shape="-309.22,-1345.43 -331.42,-1352.13"/>
+        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-314.53,-790.16 -337.52,-786.38"/>
     </edge>
     <edge id=":hp17_1" function="internal">
-        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="5.14" length="23.19" width="15.00" shape="-331.42,-1352.13 -309.22,-1345.43"/>
+        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-337.52,-786.38 -314.53,-790.16"/>
     </edge>
     <edge id=":hp18_0" function="internal">
-        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="5.14" length="23.97" width="15.00" shape="-294.91,-1304.60 -315.71,-1316.50"/>
+        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-496.21,-760.36 -519.19,-756.59"/>
     </edge>
     <edge id=":hp18_1" function="internal">
-        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="5.14" length="23.97" width="15.00" shape="-315.71,-1316.50 -294.91,-1304.60"/>
+        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-519.19,-756.59 -496.21,-760.36"/>
     </edge>
     <edge id=":hp19_0" function="internal">
-        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="5.14" length="23.45" width="15.00" shape="-284.57,-1274.80 -303.45,-1288.71"/>
+        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="5.14" length="23.52" width="15.00" shape="660.12,1135.13 657.94,1158.55"/>
     </edge>
     <edge id=":hp19_1" function="internal">
-        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="5.14" length="23.45" width="15.00" shape="-303.45,-1288.71 -284.57,-1274.80"/>
+        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="5.14" length="23.52" width="15.00" shape="657.94,1158.55 660.12,1135.13"/>
+    </edge>
+    <edge id=":hp2_0" function="internal">
+        <lane id=":hp2_0_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="-535.70,-1436.71 -557.61,-1428.89"/>
+    </edge>
+    <edge id=":hp2_1" function="internal">
+        <lane id=":hp2_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="-557.61,-1428.89 -535.70,-1436.71"/>
     </edge>
     <edge id=":hp20_0" function="internal">
-        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-314.53,-790.16 -337.52,-786.38"/>
+        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="5.14" length="23.72" width="15.00" shape="651.74,1114.96 650.60,1138.66"/>
     </edge>
     <edge id=":hp20_1" function="internal">
-        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-337.52,-786.38 -314.53,-790.16"/>
+        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="5.14" length="23.72" width="15.00" shape="650.60,1138.66 651.74,1114.96"/>
     </edge>
     <edge id=":hp21_0" function="internal">
-        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-496.21,-760.36 -519.19,-756.59"/>
+        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="5.14" length="23.98" width="15.00" shape="641.51,1090.08 641.41,1114.06"/>
     </edge>
     <edge id=":hp21_1" function="internal">
-        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-519.19,-756.59 -496.21,-760.36"/>
+        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="5.14" length="23.98" width="15.00" shape="641.41,1114.06 641.51,1090.08"/>
     </edge>
     <edge id=":hp22_0" function="internal">
-        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="5.14" length="23.52" width="15.00" shape="660.12,1135.13 657.94,1158.55"/>
+        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="215.44,560.30 191.54,560.70"/>
     </edge>
     <edge id=":hp22_1" function="internal">
-        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="5.14" length="23.52" width="15.00" shape="657.94,1158.55 660.12,1135.13"/>
+        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="191.54,560.70 215.44,560.30"/>
     </edge>
     <edge id=":hp23_0" function="internal">
-        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="5.14" length="23.72" width="15.00" shape="651.74,1114.96 650.60,1138.66"/>
+        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="23.33,563.53 -0.57,563.93"/>
     </edge>
     <edge id=":hp23_1" function="internal">
-        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="5.14" length="23.72" width="15.00" shape="650.60,1138.66 651.74,1114.96"/>
+        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="-0.57,563.93 23.33,563.53"/>
     </edge>
     <edge id=":hp24_0" function="internal">
-        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="5.14" length="23.98" width="15.00" shape="641.51,1090.08 641.41,1114.06"/>
+        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="5.14" length="23.89" width="15.00" shape="645.00,1098.57 644.56,1122.45"/>
     </edge>
     <edge id=":hp24_1" function="internal">
-        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="5.14" length="23.98" width="15.00" shape="641.41,1114.06 641.51,1090.08"/>
+        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="5.14" length="23.89" width="15.00" shape="644.56,1122.45 645.00,1098.57"/>
     </edge>
     <edge id=":hp25_0" function="internal">
-        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="215.44,560.30 191.54,560.70"/>
+        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="5.14" length="23.67" width="15.00" shape="653.78,1119.88 652.40,1143.51"/>
     </edge>
     <edge id=":hp25_1" function="internal">
-        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="191.54,560.70 215.44,560.30"/>
+        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="5.14" length="23.67" width="15.00" shape="652.40,1143.51 653.78,1119.88"/>
     </edge>
     <edge id=":hp26_0" function="internal">
-        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="23.33,563.53 -0.57,563.93"/>
+        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="12.86" length="3.93" width="15.00" shape="392.43,1524.69 390.23,1527.95"/>
     </edge>
     <edge id=":hp26_1" function="internal">
-        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="-0.57,563.93 23.33,563.53"/>
+        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="12.86" length="3.93" width="15.00" shape="390.23,1527.95 392.43,1524.69"/>
     </edge>
     <edge id=":hp27_0" function="internal">
-        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="5.14" length="23.89" width="15.00" shape="645.00,1098.57 644.56,1122.45"/>
+        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="12.86" length="23.05" width="15.00" shape="-743.64,-1389.78 -748.53,-1389.98 -754.97,-1389.06 -761.42,-1387.74 -766.37,-1386.71"/>
     </edge>
     <edge id=":hp27_1" function="internal">
-        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="5.14" length="23.89" width="15.00" shape="644.56,1122.45 645.00,1098.57"/>
+        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="12.86" length="23.05" width="15.00" shape="-766.37,-1386.71 -761.42,-1387.74 -754.97,-1389.06 -748.53,-1389.98 -743.64,-1389.78"/>
     </edge>
-    <edge id=":hp28_0" function="internal">
-        <lane id=":hp28_0_0" index="0" allow="aircraft" speed="5.14" length="23.67" width="15.00" shape="653.78,1119.88 652.40,1143.51"/>
+    <edge id=":hp3_0" function="internal">
+        <lane id=":hp3_0_0" index="0" allow="aircraft" speed="12.86" length="23.11" width="15.00" shape="559.63,1436.04 538.07,1444.34"/>
     </edge>
-    <edge id=":hp28_1" function="internal">
-        <lane id=":hp28_1_0" index="0" allow="aircraft" speed="5.14" length="23.67" width="15.00" shape="652.40,1143.51 653.78,1119.88"/>
+    <edge id=":hp3_1" function="internal">
+        <lane id=":hp3_1_0" index="0" allow="aircraft" speed="12.86" length="23.11" width="15.00" shape="538.07,1444.34 559.63,1436.04"/>
     </edge>
     <edge id=":hp4_0" function="internal">
-        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="-743.54,-1389.42 -748.36,-1389.93 -754.84,-1389.12 -761.38,-1387.77 -766.37,-1386.71"/>
+        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="-568.94,-1430.32 -590.63,-1438.95"/>
     </edge>
     <edge id=":hp4_1" function="internal">
-        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="23.16" width="15.00" shape="-766.37,-1386.71 -761.38,-1387.77 -754.84,-1389.12 -748.36,-1389.93 -743.54,-1389.42"/>
+        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="-590.63,-1438.95 -568.94,-1430.32"/>
+    </edge>
+    <edge id=":hp5_0" function="internal">
+        <lane id=":hp5_0_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="392.65,1524.86 390.34,1528.02"/>
+    </edge>
+    <edge id=":hp5_1" function="internal">
+        <lane id=":hp5_1_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="390.34,1528.02 392.65,1524.86"/>
     </edge>
     <edge id=":hp6_0" function="internal">
-        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="5.14" length="23.20" width="15.00" shape="-308.74,-1344.03 -330.88,-1350.95"/>
+        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-754.02,-1414.73 -770.12,-1398.05"/>
     </edge>
     <edge id=":hp6_1" function="internal">
-        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="5.14" length="23.20" width="15.00" shape="-330.88,-1350.95 -308.74,-1344.03"/>
+        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-770.12,-1398.05 -754.02,-1414.73"/>
     </edge>
     <edge id=":hp7_0" function="internal">
-        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="5.14" length="23.50" width="15.00" shape="-317.74,-1370.86 -341.12,-1373.16"/>
+        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="5.14" length="23.20" width="15.00" shape="-308.74,-1344.03 -330.88,-1350.95"/>
     </edge>
     <edge id=":hp7_1" function="internal">
-        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="5.14" length="23.50" width="15.00" shape="-341.12,-1373.16 -317.74,-1370.86"/>
+        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="5.14" length="23.20" width="15.00" shape="-330.88,-1350.95 -308.74,-1344.03"/>
     </edge>
     <edge id=":hp8_0" function="internal">
-        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="5.14" length="23.96" width="15.00" shape="-321.59,-1382.64 -345.55,-1382.48"/>
+        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="5.14" length="23.50" width="15.00" shape="-317.74,-1370.86 -341.12,-1373.16"/>
     </edge>
     <edge id=":hp8_1" function="internal">
-        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="5.14" length="23.96" width="15.00" shape="-345.55,-1382.48 -321.59,-1382.64"/>
+        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="5.14" length="23.50" width="15.00" shape="-341.12,-1373.16 -317.74,-1370.86"/>
     </edge>
     <edge id=":hp9_0" function="internal">
-        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="5.14" length="23.77" width="15.00" shape="-342.03,-1434.82 -365.77,-1433.88"/>
+        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="5.14" length="23.96" width="15.00" shape="-321.59,-1382.64 -345.55,-1382.48"/>
     </edge>
     <edge id=":hp9_1" function="internal">
-        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="5.14" length="23.77" width="15.00" shape="-365.77,-1433.88 -342.03,-1434.82"/>
+        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="5.14" length="23.96" width="15.00" shape="-345.55,-1382.48 -321.59,-1382.64"/>
+    </edge>
+    <edge id=":thr03L_0" function="internal">
+        <lane id=":thr03L_0_0" index="0" allow="aircraft" speed="16.70" length="22.01" width="15.00" shape="-660.38,-1393.63 -662.92,-1398.65 -666.29,-1402.85 -670.48,-1406.23 -675.49,-1408.78"/>
+    </edge>
+    <edge id=":thr03L_1" function="internal">
+        <lane id=":thr03L_1_0" index="0" allow="aircraft" speed="14.04" length="20.91" width="15.00" shape="-660.38,-1393.63 -661.75,-1398.92 -661.62,-1403.92 -659.99,-1408.65 -656.84,-1413.08"/>
+    </edge>
+    <edge id=":thr03L_2" function="internal">
+        <lane id=":thr03L_2_0" index="0" allow="aircraft" speed="12.49" length="20.91" width="45.00" shape="-656.84,-1413.08 -659.99,-1408.65 -661.62,-1403.92 -661.75,-1398.92 -660.38,-1393.63"/>
+    </edge>
+    <edge id=":thr03L_3" function="internal">
+        <lane id=":thr03L_3_0" index="0" allow="aircraft" speed="11.81" length="20.49" width="15.00" shape="-656.84,-1413.08 -660.93,-1409.59 -665.40,-1407.71 -670.25,-1407.44 -675.49,-1408.78"/>
+    </edge>
+    <edge id=":thr03L_4" function="internal">
+        <lane id=":thr03L_4_0" index="0" allow="aircraft" speed="11.81" length="20.49" width="15.00" shape="-675.49,-1408.78 -670.25,-1407.44 -665.40,-1407.71 -660.93,-1409.59 -656.84,-1413.08"/>
+    </edge>
+    <edge id=":thr03L_5" function="internal">
+        <lane id=":thr03L_5_0" index="0" allow="aircraft" speed="15.42" length="22.01" width="45.00" shape="-675.49,-1408.78 -670.48,-1406.23 -666.29,-1402.85 -662.92,-1398.65 -660.38,-1393.63"/>
+    </edge>
+    <edge id=":x1_0" function="internal">
+        <lane id=":x1_0_0" index="0" allow="aircraft" speed="13.49" length="20.78" width="15.00" shape="111.70,572.97 109.09,568.23 105.52,564.88 100.99,562.90 95.49,562.31"/>
+    </edge>
+    <edge id=":x1_1" function="internal">
+        <lane id=":x1_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="111.70,572.97 103.18,551.25"/>
+    </edge>
+    <edge id=":x1_2" function="internal">
+        <lane id=":x1_2_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="111.70,572.97 110.70,568.70"/>
+    </edge>
+    <edge id=":x1_12" function="internal">
+        <lane id=":x1_12_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="110.70,568.70 110.59,568.21 111.49,564.78 114.43,562.68 119.39,561.91"/>
+    </edge>
+    <edge id=":x1_3" function="internal">
+        <lane id=":x1_3_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="119.39,561.91 114.43,562.68 111.49,564.78 110.59,568.21 111.70,572.97"/>
+    </edge>
+    <edge id=":x1_4" function="internal">
+        <lane id=":x1_4_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="119.39,561.91 95.49,562.31"/>
+    </edge>
+    <edge id=":x1_5" function="internal">
+        <lane id=":x1_5_0" index="0" allow="aircraft" speed="11.86" length="20.78" width="45.00" shape="119.39,561.91 113.89,561.32 109.36,559.35 105.79,555.99 103.18,551.25"/>
+    </edge>
+    <edge id=":x1_6" function="internal">
+        <lane id=":x1_6_0" index="0" allow="aircraft" speed="13.49" length="20.78" width="15.00" shape="103.18,551.25 105.79,555.99 109.36,559.35 113.89,561.32 119.39,561.91"/>
+    </edge>
+    <edge id=":x1_7" function="internal">
+        <lane id=":x1_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="103.18,551.25 111.70,572.97"/>
+    </edge>
+    <edge id=":x1_8" function="internal">
+        <lane id=":x1_8_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="103.18,551.25 104.18,555.53"/>
+    </edge>
+    <edge id=":x1_13" function="internal">
+        <lane id=":x1_13_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="104.18,555.53 104.30,556.02 103.39,559.45 100.45,561.54 95.49,562.31"/>
+    </edge>
+    <edge id=":x1_9" function="internal">
+        <lane id=":x1_9_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="95.49,562.31 100.45,561.54 103.39,559.45 104.30,556.02 103.18,551.25"/>
+    </edge>
+    <edge id=":x1_10" function="internal">
+        <lane id=":x1_10_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="95.49,562.31 119.39,561.91"/>
+    </edge>
+    <edge id=":x1_11" function="internal">
+        <lane id=":x1_11_0" index="0" allow="aircraft" speed="11.86" length="20.78" width="45.00" shape="95.49,562.31 100.99,562.90 105.52,564.88 109.09,568.23 111.70,572.97"/>
     </edge>
     <edge id=":x2_0" function="internal">
-        <lane id=":x2_0_0" index="0" allow="aircraft" speed="8.22" length="1.70" width="15.00" shape="-451.07,-1435.61 -451.31,-1436.03 -451.61,-1436.22 -451.98,-1436.18 -452.40,-1435.92"/>
+        <lane id=":x2_0_0" index="0" allow="aircraft" speed="12.70" length="19.85" width="15.00" shape="-412.60,-762.51 -415.18,-767.15 -418.67,-770.18 -423.06,-771.63 -428.36,-771.48"/>
     </edge>
     <edge id=":x2_1" function="internal">
-        <lane id=":x2_1_0" index="0" allow="aircraft" speed="8.24" length="1.77" width="15.00" shape="-451.07,-1435.61 -451.33,-1436.06 -451.64,-1436.26 -452.01,-1436.23 -452.45,-1435.96"/>
+        <lane id=":x2_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-412.60,-762.51 -421.12,-784.23"/>
     </edge>
     <edge id=":x2_2" function="internal">
-        <lane id=":x2_2_0" index="0" allow="aircraft" speed="80.00" length="2.44" width="45.00" shape="-451.07,-1435.61 -451.97,-1437.88"/>
-    </edge>
-    <edge id=":x2_3" function="internal">
-        <lane id=":x2_3_0" index="0" allow="aircraft" speed="8.59" length="2.13" width="15.00" shape="-451.07,-1435.61 -451.21,-1436.15 -451.18,-1436.65 -450.97,-1437.11 -450.59,-1437.53"/>
-    </edge>
-    <edge id=":x2_4" function="internal">
-        <lane id=":x2_4_0" index="0" allow="aircraft" speed="8.57" length="2.09" width="15.00" shape="-451.07,-1435.61 -451.20,-1436.12 -451.15,-1436.60 -450.92,-1437.05 -450.53,-1437.47"/>
-    </edge>
-    <edge id=":x2_5" function="internal">
-        <lane id=":x2_5_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-450.59,-1437.53 -450.53,-1437.47"/>
-    </edge>
-    <edge id=":x2_6" function="internal">
-        <lane id=":x2_6_0" index="0" allow="aircraft" speed="5.70" length="2.13" width="45.00" shape="-450.59,-1437.53 -450.97,-1437.11 -451.18,-1436.65 -451.21,-1436.15 -451.07,-1435.61"/>
-    </edge>
-    <edge id=":x2_7" function="internal">
-        <lane id=":x2_7_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-450.59,-1437.53 -452.40,-1435.92"/>
-    </edge>
-    <edge id=":x2_8" function="internal">
-        <lane id=":x2_8_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-450.59,-1437.53 -452.45,-1435.96"/>
-    </edge>
-    <edge id=":x2_9" function="internal">
-        <lane id=":x2_9_0" index="0" allow="aircraft" speed="5.16" length="1.78" width="45.00" shape="-450.59,-1437.53 -451.02,-1437.25 -451.40,-1437.22 -451.71,-1437.43 -451.97,-1437.88"/>
-    </edge>
-    <edge id=":x2_10" function="internal">
-        <lane id=":x2_10_0" index="0" allow="aircraft" speed="5.67" length="2.09" width="45.00" shape="-450.53,-1437.47 -450.92,-1437.05 -451.15,-1436.60 -451.20,-1436.12 -451.07,-1435.61"/>
-    </edge>
-    <edge id=":x2_11" function="internal">
-        <lane id=":x2_11_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-450.53,-1437.47 -452.40,-1435.92"/>
+        <lane id=":x2_2_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-412.60,-762.51 -413.74,-767.38 -413.68,-767.68"/>
     </edge>
     <edge id=":x2_12" function="internal">
-        <lane id=":x2_12_0" index="0" allow="aircraft" speed="5.14" length="2.44" width="15.00" shape="-450.53,-1437.47 -452.45,-1435.96"/>
+        <lane id=":x2_12_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-413.68,-767.68 -412.92,-771.13 -410.13,-773.75 -405.37,-775.26"/>
+    </edge>
+    <edge id=":x2_3" function="internal">
+        <lane id=":x2_3_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-405.37,-775.26 -410.13,-773.75 -412.92,-771.13 -413.74,-767.38 -412.60,-762.51"/>
+    </edge>
+    <edge id=":x2_4" function="internal">
+        <lane id=":x2_4_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-405.37,-775.26 -428.36,-771.48"/>
+    </edge>
+    <edge id=":x2_5" function="internal">
+        <lane id=":x2_5_0" index="0" allow="aircraft" speed="10.96" length="19.85" width="45.00" shape="-405.37,-775.26 -410.66,-775.11 -415.05,-776.56 -418.54,-779.59 -421.12,-784.23"/>
+    </edge>
+    <edge id=":x2_6" function="internal">
+        <lane id=":x2_6_0" index="0" allow="aircraft" speed="12.70" length="19.85" width="15.00" shape="-421.12,-784.23 -418.54,-779.59 -415.05,-776.56 -410.66,-775.11 -405.37,-775.26"/>
+    </edge>
+    <edge id=":x2_7" function="internal">
+        <lane id=":x2_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-421.12,-784.23 -412.60,-762.51"/>
+    </edge>
+    <edge id=":x2_8" function="internal">
+        <lane id=":x2_8_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-421.12,-784.23 -419.98,-779.36 -420.04,-779.06"/>
     </edge>
     <edge id=":x2_13" function="internal">
-        <lane id=":x2_13_0" index="0" allow="aircraft" speed="5.19" length="1.87" width="45.00" shape="-450.53,-1437.47 -450.98,-1437.19 -451.37,-1437.17 -451.70,-1437.40 -451.97,-1437.88"/>
+        <lane id=":x2_13_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-420.04,-779.06 -420.80,-775.61 -423.59,-772.99 -428.36,-771.48"/>
     </edge>
-    <edge id=":x2_14" function="internal">
-        <lane id=":x2_14_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-450.53,-1437.47 -450.59,-1437.53"/>
+    <edge id=":x2_9" function="internal">
+        <lane id=":x2_9_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-428.36,-771.48 -423.59,-772.99 -420.80,-775.61 -419.98,-779.36 -421.12,-784.23"/>
     </edge>
-    <edge id=":x2_15" function="internal">
-        <lane id=":x2_15_0" index="0" allow="aircraft" speed="8.24" length="1.78" width="15.00" shape="-451.97,-1437.88 -451.71,-1437.43 -451.40,-1437.22 -451.02,-1437.25 -450.59,-1437.53"/>
+    <edge id=":x2_10" function="internal">
+        <lane id=":x2_10_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-428.36,-771.48 -405.37,-775.26"/>
     </edge>
-    <edge id=":x2_16" function="internal">
-        <lane id=":x2_16_0" index="0" allow="aircraft" speed="8.26" length="1.87" width="15.00" shape="-451.97,-1437.88 -451.70,-1437.40 -451.37,-1437.17 -450.98,-1437.19 -450.53,-1437.47"/>
-    </edge>
-    <edge id=":x2_17" function="internal">
-        <lane id=":x2_17_0" index="0" allow="aircraft" speed="80.00" length="2.44" width="45.00" shape="-451.97,-1437.88 -451.07,-1435.61"/>
-    </edge>
-    <edge id=":x2_18" function="internal">
-        <lane id=":x2_18_0" index="0" allow="aircraft" speed="8.60" length="2.16" width="15.00" shape="-451.97,-1437.88 -451.82,-1437.30 -451.84,-1436.78 -452.03,-1436.32 -452.40,-1435.92"/>
-    </edge>
-    <edge id=":x2_19" function="internal">
-        <lane id=":x2_19_0" index="0" allow="aircraft" speed="8.59" length="2.13" width="15.00" shape="-451.97,-1437.88 -451.83,-1437.33 -451.86,-1436.83 -452.07,-1436.37 -452.45,-1435.96"/>
-    </edge>
-    <edge id=":x2_20" function="internal">
-        <lane id=":x2_20_0" index="0" allow="aircraft" speed="5.70" length="2.13" width="45.00" shape="-452.45,-1435.96 -452.07,-1436.37 -451.86,-1436.83 -451.83,-1437.33 -451.97,-1437.88"/>
-    </edge>
-    <edge id=":x2_21" function="internal">
-        <lane id=":x2_21_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-452.45,-1435.96 -450.59,-1437.53"/>
-    </edge>
-    <edge id=":x2_22" function="internal">
-        <lane id=":x2_22_0" index="0" allow="aircraft" speed="5.14" length="2.44" width="15.00" shape="-452.45,-1435.96 -450.53,-1437.47"/>
-    </edge>
-    <edge id=":x2_23" function="internal">
-        <lane id=":x2_23_0" index="0" allow="aircraft" speed="5.16" length="1.77" width="45.00" shape="-452.45,-1435.96 -452.01,-1436.23 -451.64,-1436.26 -451.33,-1436.06 -451.07,-1435.61"/>
-    </edge>
-    <edge id=":x2_24" function="internal">
-        <lane id=":x2_24_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-452.45,-1435.96 -452.40,-1435.92"/>
-    </edge>
-    <edge id=":x2_25" function="internal">
-        <lane id=":x2_25_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="-452.40,-1435.92 -452.45,-1435.96"/>
-    </edge>
-    <edge id=":x2_26" function="internal">
-        <lane id=":x2_26_0" index="0" allow="aircraft" speed="5.71" length="2.16" width="45.00" shape="-452.40,-1435.92 -452.03,-1436.32 -451.84,-1436.78 -451.82,-1437.30 -451.97,-1437.88"/>
-    </edge>
-    <edge id=":x2_27" function="internal">
-        <lane id=":x2_27_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-452.40,-1435.92 -450.59,-1437.53"/>
-    </edge>
-    <edge id=":x2_28" function="internal">
-        <lane id=":x2_28_0" index="0" allow="aircraft" speed="5.14" length="2.43" width="15.00" shape="-452.40,-1435.92 -450.53,-1437.47"/>
-    </edge>
-    <edge id=":x2_29" function="internal">
-        <lane id=":x2_29_0" index="0" allow="aircraft" speed="5.14" length="1.70" width="45.00" shape="-452.40,-1435.92 -451.98,-1436.18 -451.61,-1436.22 -451.31,-1436.03 -451.07,-1435.61"/>
+    <edge id=":x2_11" function="internal">
+        <lane id=":x2_11_0" index="0" allow="aircraft" speed="10.96" length="19.85" width="45.00" shape="-428.36,-771.48 -423.06,-771.63 -418.67,-770.18 -415.18,-767.15 -412.60,-762.51"/>
     </edge>
     <edge id=":x3_0" function="internal">
-        <lane id=":x3_0_0" index="0" allow="aircraft" speed="8.37" length="1.96" width="15.00" shape="-449.93,-1432.69 -450.19,-1433.16 -450.54,-1433.42 -450.98,-1433.49 -451.50,-1433.36"/>
+        <lane id=":x3_0_0" index="0" allow="aircraft" speed="9.37" length="6.14" width="15.00" shape="466.26,1476.08 465.43,1474.62 464.33,1473.77 462.96,1473.54 461.32,1473.92"/>
     </edge>
     <edge id=":x3_1" function="internal">
-        <lane id=":x3_1_0" index="0" allow="aircraft" speed="80.00" length="2.44" width="45.00" shape="-449.93,-1432.69 -450.82,-1434.96"/>
+        <lane id=":x3_1_0" index="0" allow="aircraft" speed="80.00" length="7.60" width="45.00" shape="466.26,1476.08 463.48,1469.01"/>
     </edge>
     <edge id=":x3_2" function="internal">
-        <lane id=":x3_2_0" index="0" allow="aircraft" speed="8.38" length="1.97" width="15.00" shape="-449.93,-1432.69 -450.05,-1433.21 -449.98,-1433.65 -449.70,-1434.01 -449.24,-1434.28"/>
+        <lane id=":x3_2_0" index="0" allow="aircraft" speed="9.35" length="6.11" width="15.00" shape="466.26,1476.08 465.87,1474.45 466.10,1473.09 466.95,1472.00 468.41,1471.19"/>
     </edge>
     <edge id=":x3_3" function="internal">
-        <lane id=":x3_3_0" index="0" allow="aircraft" speed="5.38" length="1.97" width="45.00" shape="-449.24,-1434.28 -449.70,-1434.01 -449.98,-1433.65 -450.05,-1433.21 -449.93,-1432.69"/>
+        <lane id=":x3_3_0" index="0" allow="aircraft" speed="6.80" length="6.11" width="45.00" shape="468.41,1471.19 466.95,1472.00 466.10,1473.09 465.87,1474.45 466.26,1476.08"/>
     </edge>
     <edge id=":x3_4" function="internal">
-        <lane id=":x3_4_0" index="0" allow="aircraft" speed="5.14" length="2.45" width="15.00" shape="-449.24,-1434.28 -451.50,-1433.36"/>
+        <lane id=":x3_4_0" index="0" allow="aircraft" speed="12.86" length="7.60" width="15.00" shape="468.41,1471.19 461.32,1473.92"/>
     </edge>
     <edge id=":x3_5" function="internal">
-        <lane id=":x3_5_0" index="0" allow="aircraft" speed="5.37" length="1.97" width="45.00" shape="-449.24,-1434.28 -449.76,-1434.15 -450.20,-1434.22 -450.55,-1434.49 -450.82,-1434.96"/>
+        <lane id=":x3_5_0" index="0" allow="aircraft" speed="6.82" length="6.14" width="45.00" shape="468.41,1471.19 466.77,1471.56 465.41,1471.32 464.31,1470.47 463.48,1469.01"/>
     </edge>
     <edge id=":x3_6" function="internal">
-        <lane id=":x3_6_0" index="0" allow="aircraft" speed="8.37" length="1.97" width="15.00" shape="-450.82,-1434.96 -450.55,-1434.49 -450.20,-1434.22 -449.76,-1434.15 -449.24,-1434.28"/>
+        <lane id=":x3_6_0" index="0" allow="aircraft" speed="9.37" length="6.14" width="15.00" shape="463.48,1469.01 464.31,1470.47 465.41,1471.32 466.77,1471.56 468.41,1471.19"/>
     </edge>
     <edge id=":x3_7" function="internal">
-        <lane id=":x3_7_0" index="0" allow="aircraft" speed="80.00" length="2.44" width="45.00" shape="-450.82,-1434.96 -449.93,-1432.69"/>
+        <lane id=":x3_7_0" index="0" allow="aircraft" speed="80.00" length="7.60" width="45.00" shape="463.48,1469.01 466.26,1476.08"/>
     </edge>
     <edge id=":x3_8" function="internal">
-        <lane id=":x3_8_0" index="0" allow="aircraft" speed="8.38" length="1.98" width="15.00" shape="-450.82,-1434.96 -450.69,-1434.43 -450.77,-1433.99 -451.04,-1433.63 -451.50,-1433.36"/>
+        <lane id=":x3_8_0" index="0" allow="aircraft" speed="9.35" length="6.12" width="15.00" shape="463.48,1469.01 463.87,1470.64 463.63,1472.01 462.79,1473.10 461.32,1473.92"/>
     </edge>
     <edge id=":x3_9" function="internal">
-        <lane id=":x3_9_0" index="0" allow="aircraft" speed="5.39" length="1.98" width="45.00" shape="-451.50,-1433.36 -451.04,-1433.63 -450.77,-1433.99 -450.69,-1434.43 -450.82,-1434.96"/>
+        <lane id=":x3_9_0" index="0" allow="aircraft" speed="6.80" length="6.12" width="45.00" shape="461.32,1473.92 462.79,1473.10 463.63,1472.01 463.87,1470.64 463.48,1469.01"/>
     </edge>
     <edge id=":x3_10" function="internal">
-        <lane id=":x3_10_0" index="0" allow="aircraft" speed="5.14" length="2.45" width="15.00" shape="-451.50,-1433.36 -449.24,-1434.28"/>
+        <lane id=":x3_10_0" index="0" allow="aircraft" speed="12.86" length="7.60" width="15.00" shape="461.32,1473.92 468.41,1471.19"/>
     </edge>
     <edge id=":x3_11" function="internal">
-        <lane id=":x3_11_0" index="0" allow="aircraft" speed="5.37" length="1.96" width="45.00" shape="-451.50,-1433.36 -450.98,-1433.49 -450.54,-1433.42 -450.19,-1433.16 -449.93,-1432.69"/>
-    </edge>
-    <edge id=":x4_0" function="internal">
-        <lane id=":x4_0_0" index="0" allow="aircraft" speed="8.68" length="2.39" width="15.00" shape="-448.61,-1429.34 -448.91,-1429.88 -449.32,-1430.26 -449.84,-1430.48 -450.48,-1430.54"/>
-    </edge>
-    <edge id=":x4_1" function="internal">
-        <lane id=":x4_1_0" index="0" allow="aircraft" speed="80.00" length="2.70" width="45.00" shape="-448.61,-1429.34 -449.59,-1431.85"/>
-    </edge>
-    <edge id=":x4_2" function="internal">
-        <lane id=":x4_2_0" index="0" allow="aircraft" speed="8.28" length="1.98" width="15.00" shape="-448.61,-1429.34 -448.74,-1429.89 -448.64,-1430.29 -448.30,-1430.54 -447.73,-1430.64"/>
-    </edge>
-    <edge id=":x4_3" function="internal">
-        <lane id=":x4_3_0" index="0" allow="aircraft" speed="5.22" length="1.98" width="45.00" shape="-447.73,-1430.64 -448.30,-1430.54 -448.64,-1430.29 -448.74,-1429.89 -448.61,-1429.34"/>
-    </edge>
-    <edge id=":x4_4" function="internal">
-        <lane id=":x4_4_0" index="0" allow="aircraft" speed="5.14" length="2.74" width="15.00" shape="-447.73,-1430.64 -450.48,-1430.54"/>
-    </edge>
-    <edge id=":x4_5" function="internal">
-        <lane id=":x4_5_0" index="0" allow="aircraft" speed="5.84" length="2.38" width="45.00" shape="-447.73,-1430.64 -448.36,-1430.70 -448.88,-1430.92 -449.29,-1431.30 -449.59,-1431.85"/>
-    </edge>
-    <edge id=":x4_6" function="internal">
-        <lane id=":x4_6_0" index="0" allow="aircraft" speed="8.68" length="2.38" width="15.00" shape="-449.59,-1431.85 -449.29,-1431.30 -448.88,-1430.92 -448.36,-1430.70 -447.73,-1430.64"/>
-    </edge>
-    <edge id=":x4_7" function="internal">
-        <lane id=":x4_7_0" index="0" allow="aircraft" speed="80.00" length="2.70" width="45.00" shape="-449.59,-1431.85 -448.61,-1429.34"/>
-    </edge>
-    <edge id=":x4_8" function="internal">
-        <lane id=":x4_8_0" index="0" allow="aircraft" speed="8.28" length="1.99" width="15.00" shape="-449.59,-1431.85 -449.46,-1431.29 -449.57,-1430.89 -449.90,-1430.64 -450.48,-1430.54"/>
-    </edge>
-    <edge id=":x4_9" function="internal">
-        <lane id=":x4_9_0" index="0" allow="aircraft" speed="5.22" length="1.99" width="45.00" shape="-450.48,-1430.54 -449.90,-1430.64 -449.57,-1430.89 -449.46,-1431.29 -449.59,-1431.85"/>
-    </edge>
-    <edge id=":x4_10" function="internal">
-        <lane id=":x4_10_0" index="0" allow="aircraft" speed="5.14" length="2.74" width="15.00" shape="-450.48,-1430.54 -447.73,-1430.64"/>
-    </edge>
-    <edge id=":x4_11" function="internal">
-        <lane id=":x4_11_0" index="0" allow="aircraft" speed="5.84" length="2.39" width="45.00" shape="-450.48,-1430.54 -449.84,-1430.48 -449.32,-1430.26 -448.91,-1429.88 -448.61,-1429.34"/>
-    </edge>
-    <edge id=":x5_0" function="internal">
-        <lane id=":x5_0_0" index="0" allow="aircraft" speed="13.49" length="20.78" width="15.00" shape="111.70,572.97 109.09,568.23 105.52,564.88 100.99,562.90 95.49,562.31"/>
-    </edge>
-    <edge id=":x5_1" function="internal">
-        <lane id=":x5_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="111.70,572.97 103.18,551.25"/>
-    </edge>
-    <edge id=":x5_2" function="internal">
-        <lane id=":x5_2_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="111.70,572.97 110.70,568.70"/>
-    </edge>
-    <edge id=":x5_12" function="internal">
-        <lane id=":x5_12_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="110.70,568.70 110.59,568.21 111.49,564.78 114.43,562.68 119.39,561.91"/>
-    </edge>
-    <edge id=":x5_3" function="internal">
-        <lane id=":x5_3_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="119.39,561.91 114.43,562.68 111.49,564.78 110.59,568.21 111.70,572.97"/>
-    </edge>
-    <edge id=":x5_4" function="internal">
-        <lane id=":x5_4_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="119.39,561.91 95.49,562.31"/>
-    </edge>
-    <edge id=":x5_5" function="internal">
-        <lane id=":x5_5_0" index="0" allow="aircraft" speed="11.86" length="20.78" width="45.00" shape="119.39,561.91 113.89,561.32 109.36,559.35 105.79,555.99 103.18,551.25"/>
-    </edge>
-    <edge id=":x5_6" function="internal">
-        <lane id=":x5_6_0" index="0" allow="aircraft" speed="13.49" length="20.78" width="15.00" shape="103.18,551.25 105.79,555.99 109.36,559.35 113.89,561.32 119.39,561.91"/>
-    </edge>
-    <edge id=":x5_7" function="internal">
-        <lane id=":x5_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="103.18,551.25 111.70,572.97"/>
-    </edge>
-    <edge id=":x5_8" function="internal">
-        <lane id=":x5_8_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="103.18,551.25 104.18,555.53"/>
-    </edge>
-    <edge id=":x5_13" function="internal">
-        <lane id=":x5_13_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="104.18,555.53 104.30,556.02 103.39,559.45 100.45,561.54 95.49,562.31"/>
-    </edge>
-    <edge id=":x5_9" function="internal">
-        <lane id=":x5_9_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="95.49,562.31 100.45,561.54 103.39,559.45 104.30,556.02 103.18,551.25"/>
-    </edge>
-    <edge id=":x5_10" function="internal">
-        <lane id=":x5_10_0" index="0" allow="aircraft" speed="5.14" length="23.90" width="15.00" shape="95.49,562.31 119.39,561.91"/>
-    </edge>
-    <edge id=":x5_11" function="internal">
-        <lane id=":x5_11_0" index="0" allow="aircraft" speed="11.86" length="20.78" width="45.00" shape="95.49,562.31 100.99,562.90 105.52,564.88 109.09,568.23 111.70,572.97"/>
-    </edge>
-    <edge id=":x6_0" function="internal">
-        <lane id=":x6_0_0" index="0" allow="aircraft" speed="12.70" length="19.85" width="15.00" shape="-412.60,-762.51 -415.18,-767.15 -418.67,-770.18 -423.06,-771.63 -428.36,-771.48"/>
-    </edge>
-    <edge id=":x6_1" function="internal">
-        <lane id=":x6_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-412.60,-762.51 -421.12,-784.23"/>
-    </edge>
-    <edge id=":x6_2" function="internal">
-        <lane id=":x6_2_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-412.60,-762.51 -413.74,-767.38 -413.68,-767.68"/>
-    </edge>
-    <edge id=":x6_12" function="internal">
-        <lane id=":x6_12_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-413.68,-767.68 -412.92,-771.13 -410.13,-773.75 -405.37,-775.26"/>
-    </edge>
-    <edge id=":x6_3" function="internal">
-        <lane id=":x6_3_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-405.37,-775.26 -410.13,-773.75 -412.92,-771.13 -413.74,-767.38 -412.60,-762.51"/>
-    </edge>
-    <edge id=":x6_4" function="internal">
-        <lane id=":x6_4_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-405.37,-775.26 -428.36,-771.48"/>
-    </edge>
-    <edge id=":x6_5" function="internal">
-        <lane id=":x6_5_0" index="0" allow="aircraft" speed="10.96" length="19.85" width="45.00" shape="-405.37,-775.26 -410.66,-775.11 -415.05,-776.56 -418.54,-779.59 -421.12,-784.23"/>
-    </edge>
-    <edge id=":x6_6" function="internal">
-        <lane id=":x6_6_0" index="0" allow="aircraft" speed="12.70" length="19.85" width="15.00" shape="-421.12,-784.23 -418.54,-779.59 -415.05,-776.56 -410.66,-775.11 -405.37,-775.26"/>
-    </edge>
-    <edge id=":x6_7" function="internal">
-        <lane id=":x6_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-421.12,-784.23 -412.60,-762.51"/>
-    </edge>
-    <edge id=":x6_8" function="internal">
-        <lane id=":x6_8_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-421.12,-784.23 -419.98,-779.36 -420.04,-779.06"/>
-    </edge>
-    <edge id=":x6_13" function="internal">
-        <lane id=":x6_13_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-420.04,-779.06 -420.80,-775.61 -423.59,-772.99 -428.36,-771.48"/>
-    </edge>
-    <edge id=":x6_9" function="internal">
-        <lane id=":x6_9_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-428.36,-771.48 -423.59,-772.99 -420.80,-775.61 -419.98,-779.36 -421.12,-784.23"/>
-    </edge>
-    <edge id=":x6_10" function="internal">
-        <lane id=":x6_10_0" index="0" allow="aircraft" speed="5.14" length="23.30" width="15.00" shape="-428.36,-771.48 -405.37,-775.26"/>
-    </edge>
-    <edge id=":x6_11" function="internal">
-        <lane id=":x6_11_0" index="0" allow="aircraft" speed="10.96" length="19.85" width="45.00" shape="-428.36,-771.48 -423.06,-771.63 -418.67,-770.18 -415.18,-767.15 -412.60,-762.51"/>
-    </edge>
-    <edge id=":x7_0" function="internal">
-        <lane id=":x7_0_0" index="0" allow="aircraft" speed="9.37" length="6.14" width="15.00" shape="466.26,1476.08 465.43,1474.62 464.33,1473.77 462.96,1473.54 461.32,1473.92"/>
-    </edge>
-    <edge id=":x7_1" function="internal">
-        <lane id=":x7_1_0" index="0" allow="aircraft" speed="80.00" length="7.60" width="45.00" shape="466.26,1476.08 463.48,1469.01"/>
-    </edge>
-    <edge id=":x7_2" function="internal">
-        <lane id=":x7_2_0" index="0" allow="aircraft" speed="9.35" length="6.11" width="15.00" shape="466.26,1476.08 465.87,1474.45 466.10,1473.09 466.95,1472.00 468.41,1471.19"/>
-    </edge>
-    <edge id=":x7_3" function="internal">
-        <lane id=":x7_3_0" index="0" allow="aircraft" speed="6.80" length="6.11" width="45.00" shape="468.41,1471.19 466.95,1472.00 466.10,1473.09 465.87,1474.45 466.26,1476.08"/>
-    </edge>
-    <edge id=":x7_4" function="internal">
-        <lane id=":x7_4_0" index="0" allow="aircraft" speed="12.86" length="7.60" width="15.00" shape="468.41,1471.19 461.32,1473.92"/>
-    </edge>
-    <edge id=":x7_5" function="internal">
-        <lane id=":x7_5_0" index="0" allow="aircraft" speed="6.82" length="6.14" width="45.00" shape="468.41,1471.19 466.77,1471.56 465.41,1471.32 464.31,1470.47 463.48,1469.01"/>
-    </edge>
-    <edge id=":x7_6" function="internal">
-        <lane id=":x7_6_0" index="0" allow="aircraft" speed="9.37" length="6.14" width="15.00" shape="463.48,1469.01 464.31,1470.47 465.41,1471.32 466.77,1471.56 468.41,1471.19"/>
-    </edge>
-    <edge id=":x7_7" function="internal">
-        <lane id=":x7_7_0" index="0" allow="aircraft" speed="80.00" length="7.60" width="45.00" shape="463.48,1469.01 466.26,1476.08"/>
-    </edge>
-    <edge id=":x7_8" function="internal">
-        <lane id=":x7_8_0" index="0" allow="aircraft" speed="9.35" length="6.13" width="15.00" shape="463.48,1469.01 463.87,1470.64 463.64,1472.01 462.79,1473.10 461.32,1473.92"/>
-    </edge>
-    <edge id=":x7_9" function="internal">
-        <lane id=":x7_9_0" index="0" allow="aircraft" speed="6.80" length="6.13" width="45.00" shape="461.32,1473.92 462.79,1473.10 463.64,1472.01 463.87,1470.64 463.48,1469.01"/>
-    </edge>
-    <edge id=":x7_10" function="internal">
-        <lane id=":x7_10_0" index="0" allow="aircraft" speed="12.86" length="7.60" width="15.00" shape="461.32,1473.92 468.41,1471.19"/>
-    </edge>
-    <edge id=":x7_11" function="internal">
-        <lane id=":x7_11_0" index="0" allow="aircraft" speed="6.82" length="6.14" width="45.00" shape="461.32,1473.92 462.96,1473.54 464.33,1473.77 465.43,1474.62 466.26,1476.08"/>
+        <lane id=":x3_11_0" index="0" allow="aircraft" speed="6.82" length="6.14" width="45.00" shape="461.32,1473.92 462.96,1473.54 464.33,1473.77 465.43,1474.62 466.26,1476.08"/>
     </edge>
 
     <edge id="-RA.1" from="148" to="116" name="RA" priority="2" spreadType="center">
@@ -2168,20 +2087,35 @@
     <edge id="-RA.9" from="156" to="124" name="RA" priority="2" spreadType="center">
         <lane id="-RA.9_0" index="0" allow="aircraft" speed="12.86" length="11.91" width="15.00" shape="32.54,916.61 43.92,913.09"/>
     </edge>
-    <edge id="-RW_03R_21L.1" from="x7" to="hp1" name="RW 03R 21L" priority="2" spreadType="center">
-        <lane id="-RW_03R_21L.1_0" index="0" allow="aircraft" speed="12.86" length="104.28" width="15.00" shape="468.41,1471.19 565.71,1433.69"/>
+    <edge id="-RW_03R_21L.1" from="x3" to="hp3" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="-RW_03R_21L.1_0" index="0" allow="aircraft" speed="12.86" length="74.65" width="15.00" shape="468.41,1471.19 538.07,1444.34"/>
     </edge>
-    <edge id="-RW_03R_21L.1h" from="hp1" to="91" name="RW 03R 21L" priority="2" spreadType="center" shape="576.59,1429.50 601.47,1419.92 621.15,1407.55 637.99,1379.73 640.53,1346.07">
-        <lane id="-RW_03R_21L.1h_0" index="0" allow="aircraft" speed="12.86" length="92.72" width="15.00" shape="587.47,1425.31 601.47,1419.92 621.15,1407.55 637.99,1379.73 639.64,1357.83"/>
+    <edge id="-RW_03R_21L.1h" from="hp1" to="96" name="RW 03R 21L" priority="2" spreadType="center" shape="576.59,1429.50 601.47,1419.92 621.15,1407.55 651.64,1374.37">
+        <lane id="-RW_03R_21L.1h_0" index="0" allow="aircraft" speed="12.86" length="71.81" width="15.00" shape="587.37,1425.35 601.47,1419.92 621.15,1407.55 643.79,1382.91"/>
     </edge>
-    <edge id="-RW_03R_21L.2" from="102" to="92" name="RW 03R 21L" priority="2" spreadType="center">
-        <lane id="-RW_03R_21L.2_0" index="0" allow="aircraft" speed="12.86" length="40.69" width="15.00" shape="-457.32,-1426.91 -436.20,-1392.13"/>
+    <edge id="-RW_03R_21L.1h2" from="hp3" to="hp1" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="-RW_03R_21L.1h2_0" index="0" allow="aircraft" speed="12.86" length="6.62" width="15.00" shape="559.63,1436.04 565.81,1433.65"/>
     </edge>
-    <edge id="-RW_03R_21L.3" from="108" to="102" name="RW 03R 21L" priority="2" spreadType="center" shape="-784.13,-1383.55 -736.46,-1432.92 -686.82,-1455.90 -622.02,-1451.44 -561.69,-1427.44 -502.06,-1448.71 -459.31,-1430.19">
-        <lane id="-RW_03R_21L.3_0" index="0" allow="aircraft" speed="12.86" length="347.96" width="15.00" shape="-776.22,-1391.74 -736.46,-1432.92 -686.82,-1455.90 -622.02,-1451.44 -561.69,-1427.44 -502.06,-1448.71 -462.77,-1431.69"/>
+    <edge id="-RW_03R_21L.2" from="thr03L" to="hp4" name="RW 03R 21L" priority="2" spreadType="center" shape="-664.64,-1404.49 -622.02,-1451.44 -579.79,-1434.64">
+        <lane id="-RW_03R_21L.2_0" index="0" allow="aircraft" speed="12.86" length="85.58" width="15.00" shape="-656.84,-1413.08 -622.02,-1451.44 -590.63,-1438.95"/>
     </edge>
-    <edge id="-RW_03R_21L.4" from="x7" to="105" name="RW 03R 21L" priority="2" spreadType="center" shape="464.87,1472.55 417.58,1490.76 388.54,1530.47">
-        <lane id="-RW_03R_21L.4_0" index="0" allow="aircraft" speed="12.86" length="84.34" width="15.00" shape="461.32,1473.92 417.58,1490.76 395.46,1521.00"/>
+    <edge id="-RW_03R_21L.2h" from="hp2" to="102" name="RW 03R 21L" priority="2" spreadType="center" shape="-546.65,-1432.80 -502.06,-1448.71 -450.33,-1433.71">
+        <lane id="-RW_03R_21L.2h_0" index="0" allow="aircraft" speed="12.86" length="77.98" width="15.00" shape="-535.70,-1436.71 -502.06,-1448.71 -461.46,-1436.94"/>
+    </edge>
+    <edge id="-RW_03R_21L.2h2" from="hp4" to="hp2" name="RW 03R 21L" priority="2" spreadType="center" shape="-579.79,-1434.64 -561.69,-1427.44 -546.65,-1432.80">
+        <lane id="-RW_03R_21L.2h2_0" index="0" allow="aircraft" speed="12.86" length="12.14" width="15.00" shape="-568.94,-1430.32 -561.69,-1427.44 -557.61,-1428.89"/>
+    </edge>
+    <edge id="-RW_03R_21L.3" from="x3" to="hp5" name="RW 03R 21L" priority="2" spreadType="center" shape="464.87,1472.55 417.58,1490.76 391.49,1526.44">
+        <lane id="-RW_03R_21L.3_0" index="0" allow="aircraft" speed="12.86" length="89.11" width="15.00" shape="461.32,1473.92 417.58,1490.76 392.65,1524.86"/>
+    </edge>
+    <edge id="-RW_03R_21L.3h" from="hp5" to="105" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="-RW_03R_21L.3h_0" index="0" allow="aircraft" speed="12.86" length="1.09" width="15.00" shape="390.34,1528.02 389.69,1528.89"/>
+    </edge>
+    <edge id="-RW_03R_21L.4" from="thr03L" to="hp6" name="RW 03R 21L" priority="2" spreadType="center" shape="-664.64,-1404.49 -736.46,-1432.92 -762.07,-1406.39">
+        <lane id="-RW_03R_21L.4_0" index="0" allow="aircraft" speed="12.86" length="90.85" width="15.00" shape="-675.49,-1408.78 -736.46,-1432.92 -754.02,-1414.73"/>
+    </edge>
+    <edge id="-RW_03R_21L.4h" from="hp6" to="108" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="-RW_03R_21L.4h_0" index="0" allow="aircraft" speed="12.86" length="8.78" width="15.00" shape="-770.12,-1398.05 -776.22,-1391.74"/>
     </edge>
     <edge id="-S_AG_L-10.1" from="140" to="72" name="AG_L-10" priority="1" spreadType="center" shape="-567.16,-593.02 -803.81,-589.62 -778.70,-548.26">
         <lane id="-S_AG_L-10.1_0" index="0" allow="aircraft" speed="5.14" length="276.44" width="15.00" shape="-575.78,-592.90 -803.81,-589.62 -778.70,-548.26"/>
@@ -2222,131 +2156,119 @@
     <edge id="-S_L12.1" from="138" to="8" name="L12" priority="1" spreadType="center" shape="-619.48,-734.94 -837.17,-694.67 -813.96,-651.92">
         <lane id="-S_L12.1_0" index="0" allow="aircraft" speed="5.14" length="262.73" width="15.00" shape="-626.65,-733.61 -837.17,-694.67 -813.96,-651.92"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_10.1" from="x3" to="hp11" name="New_Ramp_Start_10" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_10.1_0" index="0" allow="aircraft" speed="5.14" length="77.10" width="15.00" shape="-449.24,-1434.28 -377.81,-1463.31"/>
+    <edge id="-S_New_Ramp_Start_10.1" from="102" to="hp11" name="New_Ramp_Start_10" priority="1" spreadType="center">
+        <lane id="-S_New_Ramp_Start_10.1_0" index="0" allow="aircraft" speed="5.14" length="66.65" width="15.00" shape="-439.51,-1438.11 -377.78,-1463.23"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_10.1h" from="hp11" to="76" name="New_Ramp_Start_10" priority="1" spreadType="center" shape="-366.99,-1467.71 -113.85,-1570.59 -154.68,-1550.67">
-        <lane id="-S_New_Ramp_Start_10.1h_0" index="0" allow="aircraft" speed="5.14" length="216.28" width="15.00" shape="-356.17,-1472.11 -155.80,-1553.54"/>
+    <edge id="-S_New_Ramp_Start_10.1h" from="hp11" to="76" name="New_Ramp_Start_10" priority="1" spreadType="center" shape="-366.96,-1467.63 -113.85,-1570.59 -154.68,-1550.67">
+        <lane id="-S_New_Ramp_Start_10.1h_0" index="0" allow="aircraft" speed="5.14" length="216.28" width="15.00" shape="-356.13,-1472.03 -155.80,-1553.53"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_10.2" from="x3" to="102" name="New_Ramp_Start_10" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_10.2_0" index="0" allow="aircraft" speed="5.14" length="4.67" width="15.00" shape="-451.50,-1433.36 -455.83,-1431.60"/>
+    <edge id="-S_New_Ramp_Start_11.1" from="102" to="hp12" name="New_Ramp_Start_11" priority="1" spreadType="center">
+        <lane id="-S_New_Ramp_Start_11.1_0" index="0" allow="aircraft" speed="5.14" length="72.07" width="15.00" shape="-441.51,-1441.28 -386.83,-1488.23"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_11.1" from="x2" to="hp13" name="New_Ramp_Start_11" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_11.1_0" index="0" allow="aircraft" speed="5.14" length="82.13" width="15.00" shape="-450.59,-1437.53 -387.72,-1490.37"/>
+    <edge id="-S_New_Ramp_Start_11.1h" from="hp12" to="75" name="New_Ramp_Start_11" priority="1" spreadType="center" shape="-378.01,-1495.80 -224.42,-1627.66 -263.55,-1651.54">
+        <lane id="-S_New_Ramp_Start_11.1h_0" index="0" allow="aircraft" speed="5.14" length="236.65" width="15.00" shape="-369.19,-1503.37 -224.42,-1627.66 -263.55,-1651.54"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_11.1h" from="hp13" to="75" name="New_Ramp_Start_11" priority="1" spreadType="center" shape="-378.82,-1497.86 -224.42,-1627.66 -263.55,-1651.54">
-        <lane id="-S_New_Ramp_Start_11.1h_0" index="0" allow="aircraft" speed="5.14" length="235.92" width="15.00" shape="-369.92,-1505.35 -224.42,-1627.66 -263.55,-1651.54"/>
+    <edge id="-S_New_Ramp_Start_12.1" from="102" to="hp13" name="New_Ramp_Start_12" priority="1" spreadType="center">
+        <lane id="-S_New_Ramp_Start_12.1_0" index="0" allow="aircraft" speed="5.14" length="71.68" width="15.00" shape="-441.42,-1441.19 -386.51,-1487.27"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_11.2" from="x2" to="102" name="New_Ramp_Start_11" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_11.2_0" index="0" allow="aircraft" speed="5.14" length="5.23" width="15.00" shape="-452.45,-1435.96 -456.45,-1432.60"/>
+    <edge id="-S_New_Ramp_Start_12.1h" from="hp13" to="74" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-377.60,-1494.75 -108.69,-1720.41 -153.16,-1718.62">
+        <lane id="-S_New_Ramp_Start_12.1h_0" index="0" allow="aircraft" speed="5.14" length="383.92" width="15.00" shape="-368.69,-1502.23 -108.69,-1720.41 -153.16,-1718.62"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_12.1" from="x2" to="hp15" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-451.49,-1436.67 -378.51,-1497.07">
-        <lane id="-S_New_Ramp_Start_12.1_0" index="0" allow="aircraft" speed="5.14" length="81.84" width="15.00" shape="-450.53,-1437.47 -387.48,-1489.65"/>
-    </edge>
-    <edge id="-S_New_Ramp_Start_12.1h" from="hp15" to="74" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-378.51,-1497.07 -108.69,-1720.41 -153.16,-1718.62">
-        <lane id="-S_New_Ramp_Start_12.1h_0" index="0" allow="aircraft" speed="5.14" length="383.13" width="15.00" shape="-369.54,-1504.49 -108.69,-1720.41 -153.16,-1718.62"/>
-    </edge>
-    <edge id="-S_New_Ramp_Start_12.2" from="x2" to="102" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-451.49,-1436.67 -459.31,-1430.19">
-        <lane id="-S_New_Ramp_Start_12.2_0" index="0" allow="aircraft" speed="5.14" length="5.23" width="15.00" shape="-452.40,-1435.92 -456.43,-1432.58"/>
-    </edge>
-    <edge id="-S_New_Ramp_Start_13.1" from="92" to="hp17" name="New_Ramp_Start_13" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_13.1" from="92" to="hp14" name="New_Ramp_Start_13" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_13.1_0" index="0" allow="aircraft" speed="5.14" length="91.39" width="15.00" shape="-418.90,-1378.57 -331.42,-1352.13"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_13.1h" from="hp17" to="89" name="New_Ramp_Start_13" priority="1" spreadType="center" shape="-320.32,-1348.78 57.37,-1234.66 15.89,-1216.50">
+    <edge id="-S_New_Ramp_Start_13.1h" from="hp14" to="89" name="New_Ramp_Start_13" priority="1" spreadType="center" shape="-320.32,-1348.78 57.37,-1234.66 15.89,-1216.50">
         <lane id="-S_New_Ramp_Start_13.1h_0" index="0" allow="aircraft" speed="5.14" length="428.24" width="15.00" shape="-309.22,-1345.43 57.37,-1234.66 15.89,-1216.50"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_14.1" from="92" to="hp18" name="New_Ramp_Start_14" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_14.1" from="92" to="hp15" name="New_Ramp_Start_14" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_14.1_0" index="0" allow="aircraft" speed="5.14" length="119.70" width="15.00" shape="-419.60,-1375.97 -315.71,-1316.50"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_14.1h" from="hp18" to="88" name="New_Ramp_Start_14" priority="1" spreadType="center" shape="-305.31,-1310.55 41.33,-1112.11 -0.49,-1129.22">
+    <edge id="-S_New_Ramp_Start_14.1h" from="hp15" to="88" name="New_Ramp_Start_14" priority="1" spreadType="center" shape="-305.31,-1310.55 41.33,-1112.11 -0.49,-1129.22">
         <lane id="-S_New_Ramp_Start_14.1h_0" index="0" allow="aircraft" speed="5.14" length="342.74" width="15.00" shape="-294.91,-1304.60 2.54,-1134.32"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_15.1" from="92" to="hp19" name="New_Ramp_Start_15" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_15.1" from="92" to="hp16" name="New_Ramp_Start_15" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_15.1_0" index="0" allow="aircraft" speed="5.14" length="145.46" width="15.00" shape="-420.57,-1374.97 -303.45,-1288.71"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_15.1h" from="hp19" to="80" name="New_Ramp_Start_15" priority="1" spreadType="center" shape="-294.01,-1281.75 -19.73,-1079.71 -61.76,-1063.25">
+    <edge id="-S_New_Ramp_Start_15.1h" from="hp16" to="80" name="New_Ramp_Start_15" priority="1" spreadType="center" shape="-294.01,-1281.75 -19.73,-1079.71 -61.76,-1063.25">
         <lane id="-S_New_Ramp_Start_15.1h_0" index="0" allow="aircraft" speed="5.14" length="374.08" width="15.00" shape="-284.57,-1274.80 -19.73,-1079.71 -61.76,-1063.25"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_16.1" from="x6" to="hp20" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_16.1" from="x2" to="hp17" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_16.1_0" index="0" allow="aircraft" speed="5.14" length="68.76" width="15.00" shape="-405.37,-775.26 -337.52,-786.38"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_16.1h" from="hp20" to="87" name="New_Ramp_Start_16" priority="1" spreadType="center" shape="-326.02,-788.27 0.69,-841.85 13.96,-794.03">
+    <edge id="-S_New_Ramp_Start_16.1h" from="hp17" to="87" name="New_Ramp_Start_16" priority="1" spreadType="center" shape="-326.02,-788.27 0.69,-841.85 13.96,-794.03">
         <lane id="-S_New_Ramp_Start_16.1h_0" index="0" allow="aircraft" speed="5.14" length="369.05" width="15.00" shape="-314.53,-790.16 0.69,-841.85 13.96,-794.03"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_16.2" from="x6" to="hp21" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_16.2" from="x2" to="hp18" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_16.2_0" index="0" allow="aircraft" speed="5.14" length="68.76" width="15.00" shape="-428.36,-771.48 -496.21,-760.36"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_16.2h" from="hp21" to="127" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_16.2h" from="hp18" to="127" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_16.2h_0" index="0" allow="aircraft" speed="5.14" length="77.03" width="15.00" shape="-519.19,-756.59 -595.21,-744.12"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_17.1" from="91" to="hp22" name="New_Ramp_Start_17" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_17.1" from="91" to="hp19" name="New_Ramp_Start_17" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_17.1_0" index="0" allow="aircraft" speed="5.14" length="176.57" width="15.00" shape="641.62,1334.36 657.94,1158.55"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_17.1h" from="hp22" to="86" name="New_Ramp_Start_17" priority="1" spreadType="center" shape="659.03,1146.84 711.03,586.79 711.03,636.89">
+    <edge id="-S_New_Ramp_Start_17.1h" from="hp19" to="86" name="New_Ramp_Start_17" priority="1" spreadType="center" shape="659.03,1146.84 711.03,586.79 711.03,636.89">
         <lane id="-S_New_Ramp_Start_17.1h_0" index="0" allow="aircraft" speed="5.14" length="500.85" width="15.00" shape="660.12,1135.13 706.42,636.42"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_18.1" from="91" to="hp23" name="New_Ramp_Start_18" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_18.1" from="91" to="hp20" name="New_Ramp_Start_18" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_18.1_0" index="0" allow="aircraft" speed="5.14" length="195.80" width="15.00" shape="641.10,1334.22 650.60,1138.66"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_18.1h" from="hp23" to="85" name="New_Ramp_Start_18" priority="1" spreadType="center" shape="651.17,1126.81 676.75,599.73 676.74,649.83">
+    <edge id="-S_New_Ramp_Start_18.1h" from="hp20" to="85" name="New_Ramp_Start_18" priority="1" spreadType="center" shape="651.17,1126.81 676.75,599.73 676.74,649.83">
         <lane id="-S_New_Ramp_Start_18.1h_0" index="0" allow="aircraft" speed="5.14" length="465.81" width="15.00" shape="651.74,1114.96 674.32,649.70"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_19.1" from="91" to="hp24" name="New_Ramp_Start_19" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_19.1" from="91" to="hp21" name="New_Ramp_Start_19" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_19.1_0" index="0" allow="aircraft" speed="5.14" length="220.03" width="15.00" shape="640.58,1334.08 641.41,1114.06"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_19.1h" from="hp24" to="84" name="New_Ramp_Start_19" priority="1" spreadType="center" shape="641.46,1102.07 643.33,613.98 643.33,664.08">
+    <edge id="-S_New_Ramp_Start_19.1h" from="hp21" to="84" name="New_Ramp_Start_19" priority="1" spreadType="center" shape="641.46,1102.07 643.33,613.98 643.33,664.08">
         <lane id="-S_New_Ramp_Start_19.1h_0" index="0" allow="aircraft" speed="5.14" length="426.01" width="15.00" shape="641.51,1090.08 643.14,664.08"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_20.1" from="x5" to="hp25" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_20.1" from="x1" to="hp22" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_20.1_0" index="0" allow="aircraft" speed="5.14" length="72.17" width="15.00" shape="119.39,561.91 191.54,560.70"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_20.1h" from="hp25" to="83" name="New_Ramp_Start_20" priority="1" spreadType="center" shape="203.49,560.50 618.16,553.54 618.16,603.64">
+    <edge id="-S_New_Ramp_Start_20.1h" from="hp22" to="83" name="New_Ramp_Start_20" priority="1" spreadType="center" shape="203.49,560.50 618.16,553.54 618.16,603.64">
         <lane id="-S_New_Ramp_Start_20.1h_0" index="0" allow="aircraft" speed="5.14" length="452.88" width="15.00" shape="215.44,560.30 618.16,553.54 618.16,603.64"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_20.2" from="x5" to="hp26" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_20.2" from="x1" to="hp23" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_20.2_0" index="0" allow="aircraft" speed="5.14" length="72.18" width="15.00" shape="95.49,562.31 23.33,563.53"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_20.2h" from="hp26" to="120" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_20.2h" from="hp23" to="120" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_20.2h_0" index="0" allow="aircraft" speed="5.14" length="67.85" width="15.00" shape="-0.57,563.93 -68.40,565.07"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_21.1" from="91" to="hp27" name="New_Ramp_Start_21" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_21.1" from="91" to="hp24" name="New_Ramp_Start_21" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_21.1_0" index="0" allow="aircraft" speed="5.14" length="211.71" width="15.00" shape="640.75,1334.13 644.56,1122.45"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_21.1h" from="hp27" to="82" name="New_Ramp_Start_21" priority="1" spreadType="center" shape="644.78,1110.51 655.05,540.16 655.05,590.26">
+    <edge id="-S_New_Ramp_Start_21.1h" from="hp24" to="82" name="New_Ramp_Start_21" priority="1" spreadType="center" shape="644.78,1110.51 655.05,540.16 655.05,590.26">
         <lane id="-S_New_Ramp_Start_21.1h_0" index="0" allow="aircraft" speed="5.14" length="508.41" width="15.00" shape="645.00,1098.57 654.15,590.24"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_22.1" from="91" to="hp28" name="New_Ramp_Start_22" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_22.1" from="91" to="hp25" name="New_Ramp_Start_22" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_22.1_0" index="0" allow="aircraft" speed="5.14" length="191.08" width="15.00" shape="641.22,1334.25 652.40,1143.51"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_22.1h" from="hp28" to="81" name="New_Ramp_Start_22" priority="1" spreadType="center" shape="653.09,1131.69 688.47,527.64 688.47,577.74">
+    <edge id="-S_New_Ramp_Start_22.1h" from="hp25" to="81" name="New_Ramp_Start_22" priority="1" spreadType="center" shape="653.09,1131.69 688.47,527.64 688.47,577.74">
         <lane id="-S_New_Ramp_Start_22.1h_0" index="0" allow="aircraft" speed="5.14" length="543.25" width="15.00" shape="653.78,1119.88 685.55,577.55"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_6.1" from="92" to="hp6" name="New_Ramp_Start_6" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_6.1" from="92" to="hp7" name="New_Ramp_Start_6" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_6.1_0" index="0" allow="aircraft" speed="5.14" length="92.25" width="15.00" shape="-418.93,-1378.47 -330.88,-1350.95"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_6.1h" from="hp6" to="90" name="New_Ramp_Start_6" priority="1" spreadType="center" shape="-319.81,-1347.49 -55.55,-1264.90 -99.79,-1259.51">
+    <edge id="-S_New_Ramp_Start_6.1h" from="hp7" to="90" name="New_Ramp_Start_6" priority="1" spreadType="center" shape="-319.81,-1347.49 -55.55,-1264.90 -99.79,-1259.51">
         <lane id="-S_New_Ramp_Start_6.1h_0" index="0" allow="aircraft" speed="5.14" length="309.83" width="15.00" shape="-308.74,-1344.03 -55.55,-1264.90 -99.79,-1259.51"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_7.1" from="92" to="hp7" name="New_Ramp_Start_7" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_7.1" from="92" to="hp8" name="New_Ramp_Start_7" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_7.1_0" index="0" allow="aircraft" speed="5.14" length="77.57" width="15.00" shape="-418.32,-1380.78 -341.12,-1373.16"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_7.1h" from="hp7" to="79" name="New_Ramp_Start_7" priority="1" spreadType="center" shape="-329.43,-1372.01 -123.33,-1351.70 -164.32,-1332.18">
+    <edge id="-S_New_Ramp_Start_7.1h" from="hp8" to="79" name="New_Ramp_Start_7" priority="1" spreadType="center" shape="-329.43,-1372.01 -123.33,-1351.70 -164.32,-1332.18">
         <lane id="-S_New_Ramp_Start_7.1h_0" index="0" allow="aircraft" speed="5.14" length="240.75" width="15.00" shape="-317.74,-1370.86 -123.33,-1351.70 -164.32,-1332.18"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_8.1" from="92" to="hp8" name="New_Ramp_Start_8" priority="1" spreadType="center">
+    <edge id="-S_New_Ramp_Start_8.1" from="92" to="hp9" name="New_Ramp_Start_8" priority="1" spreadType="center">
         <lane id="-S_New_Ramp_Start_8.1_0" index="0" allow="aircraft" speed="5.14" length="72.48" width="15.00" shape="-418.03,-1382.01 -345.55,-1382.48"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_8.1h" from="hp8" to="78" name="New_Ramp_Start_8" priority="1" spreadType="center" shape="-333.57,-1382.56 -179.22,-1383.57 -195.53,-1430.19">
+    <edge id="-S_New_Ramp_Start_8.1h" from="hp9" to="78" name="New_Ramp_Start_8" priority="1" spreadType="center" shape="-333.57,-1382.56 -179.22,-1383.57 -195.53,-1430.19">
         <lane id="-S_New_Ramp_Start_8.1h_0" index="0" allow="aircraft" speed="5.14" length="191.76" width="15.00" shape="-321.59,-1382.64 -179.22,-1383.57 -195.53,-1430.19"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_9.1" from="x4" to="hp9" name="New_Ramp_Start_9" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_9.1_0" index="0" allow="aircraft" speed="5.14" length="82.02" width="15.00" shape="-447.73,-1430.64 -365.77,-1433.88"/>
+    <edge id="-S_New_Ramp_Start_9.1" from="102" to="hp10" name="New_Ramp_Start_9" priority="1" spreadType="center">
+        <lane id="-S_New_Ramp_Start_9.1_0" index="0" allow="aircraft" speed="5.14" length="71.74" width="15.00" shape="-438.43,-1434.09 -366.73,-1436.35"/>
     </edge>
-    <edge id="-S_New_Ramp_Start_9.1h" from="hp9" to="77" name="New_Ramp_Start_9" priority="1" spreadType="center" shape="-353.90,-1434.35 -50.69,-1446.32 -92.91,-1462.16">
-        <lane id="-S_New_Ramp_Start_9.1h_0" index="0" allow="aircraft" speed="5.14" length="336.66" width="15.00" shape="-342.03,-1434.82 -50.69,-1446.32 -92.91,-1462.16"/>
-    </edge>
-    <edge id="-S_New_Ramp_Start_9.2" from="x4" to="102" name="New_Ramp_Start_9" priority="1" spreadType="center">
-        <lane id="-S_New_Ramp_Start_9.2_0" index="0" allow="aircraft" speed="5.14" length="5.02" width="15.00" shape="-450.48,-1430.54 -455.49,-1430.34"/>
+    <edge id="-S_New_Ramp_Start_9.1h" from="hp10" to="77" name="New_Ramp_Start_9" priority="1" spreadType="center" shape="-354.83,-1436.73 -50.69,-1446.32 -92.91,-1462.16">
+        <lane id="-S_New_Ramp_Start_9.1h_0" index="0" allow="aircraft" speed="5.14" length="337.48" width="15.00" shape="-342.93,-1437.11 -50.69,-1446.32 -92.91,-1462.16"/>
     </edge>
     <edge id="-S_P-00.1" from="156" to="9" name="P-00" priority="1" spreadType="center" shape="21.46,920.04 12.91,921.67 -28.54,939.87">
         <lane id="-S_P-00.1_0" index="0" allow="aircraft" speed="5.14" length="42.32" width="15.00" shape="10.21,922.86 -28.54,939.87"/>
@@ -2531,17 +2453,20 @@
     <edge id="-S_T-29.1" from="143" to="68" name="T-29" priority="1" spreadType="center" shape="-492.29,-373.16 -613.93,-360.42 -656.14,-344.58">
         <lane id="-S_T-29.1_0" index="0" allow="aircraft" speed="5.14" length="155.65" width="15.00" shape="-503.96,-371.94 -613.93,-360.42 -656.14,-344.58"/>
     </edge>
-    <edge id="-TS.1" from="105" to="103" name="TS" priority="2" spreadType="center" shape="388.54,1530.47 435.44,1443.53 434.01,1393.94">
-        <lane id="-TS.1_0" index="0" allow="aircraft" speed="12.86" length="124.57" width="15.00" shape="394.19,1519.99 435.44,1443.53 434.35,1405.85"/>
+    <edge id="-TS.1" from="105" to="104" name="TS" priority="2" spreadType="center">
+        <lane id="-TS.1_0" index="0" allow="aircraft" speed="12.86" length="16.45" width="15.00" shape="386.94,1531.60 373.53,1541.13"/>
     </edge>
-    <edge id="-TS.2" from="105" to="104" name="TS" priority="2" spreadType="center">
-        <lane id="-TS.2_0" index="0" allow="aircraft" speed="12.86" length="6.65" width="15.00" shape="378.95,1537.27 373.53,1541.13"/>
+    <edge id="-TS.2" from="106" to="hp26" name="TS" priority="2" spreadType="center">
+        <lane id="-TS.2_0" index="0" allow="aircraft" speed="12.86" length="93.35" width="15.00" shape="444.47,1447.19 392.43,1524.69"/>
     </edge>
-    <edge id="-TS.3" from="108" to="hp4" name="TS" priority="2" spreadType="center">
-        <lane id="-TS.3_0" index="0" allow="aircraft" speed="12.86" length="6.61" width="15.00" shape="-772.88,-1385.55 -766.37,-1386.71"/>
+    <edge id="-TS.2h" from="hp26" to="105" name="TS" priority="2" spreadType="center">
+        <lane id="-TS.2h_0" index="0" allow="aircraft" speed="12.86" length="1.07" width="15.00" shape="390.23,1527.95 389.64,1528.84"/>
     </edge>
-    <edge id="-TS.3h" from="hp4" to="107" name="TS" priority="2" spreadType="center" shape="-755.13,-1388.71 -745.81,-1390.37 -666.50,-1357.16 -634.82,-1328.55">
-        <lane id="-TS.3h_0" index="0" allow="aircraft" speed="12.86" length="114.60" width="15.00" shape="-743.54,-1389.42 -666.50,-1357.16 -643.44,-1336.33"/>
+    <edge id="-TS.3" from="110" to="hp27" name="TS" priority="2" spreadType="center" shape="-648.78,-1364.11 -745.81,-1390.37 -755.13,-1388.71">
+        <lane id="-TS.3_0" index="0" allow="aircraft" speed="12.86" length="86.67" width="15.00" shape="-659.97,-1367.14 -743.64,-1389.78"/>
+    </edge>
+    <edge id="-TS.3h" from="hp27" to="108" name="TS" priority="2" spreadType="center">
+        <lane id="-TS.3h_0" index="0" allow="aircraft" speed="12.86" length="6.61" width="15.00" shape="-766.37,-1386.71 -772.88,-1385.55"/>
     </edge>
     <edge id="-TW.1" from="124" to="104" name="TW" priority="2" spreadType="center" shape="55.00,909.66 63.20,932.15 95.95,1011.50 296.92,1524.08 335.48,1552.19 363.94,1547.93">
         <lane id="-TW.1_0" index="0" allow="aircraft" speed="12.86" length="713.55" width="15.00" shape="58.99,920.59 63.20,932.15 95.95,1011.50 296.92,1524.08 335.48,1552.19 352.40,1549.66"/>
@@ -2660,92 +2585,113 @@
     <edge id="RA.9" from="124" to="156" name="RA" priority="2" spreadType="center">
         <lane id="RA.9_0" index="0" allow="aircraft" speed="12.86" length="11.91" width="15.00" shape="43.92,913.09 32.54,916.61"/>
     </edge>
-    <edge id="RWY03L.1" from="thr03L" to="107" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.1_0" index="0" allow="aircraft" speed="80.00" length="69.92" width="45.00" shape="-664.64,-1404.49 -639.09,-1339.41"/>
+    <edge id="RWY03L.1" from="thr03L" to="110" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.1_0" index="0" allow="aircraft" speed="80.00" length="20.06" width="45.00" shape="-660.38,-1393.63 -653.04,-1374.97"/>
     </edge>
-    <edge id="RWY03L.2" from="107" to="x6" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.2_0" index="0" allow="aircraft" speed="80.00" length="573.11" width="45.00" shape="-630.56,-1317.69 -421.12,-784.23"/>
+    <edge id="RWY03L.2" from="110" to="107" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.2_0" index="0" allow="aircraft" speed="80.00" length="14.87" width="45.00" shape="-644.52,-1353.25 -639.08,-1339.41"/>
     </edge>
-    <edge id="RWY03L.3" from="x6" to="x5" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.3_0" index="0" allow="aircraft" speed="80.00" length="1411.39" width="45.00" shape="-412.60,-762.51 103.18,551.25"/>
+    <edge id="RWY03L.3" from="107" to="x2" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.3_0" index="0" allow="aircraft" speed="80.00" length="573.11" width="45.00" shape="-630.56,-1317.69 -421.12,-784.23"/>
     </edge>
-    <edge id="RWY03L.4" from="x5" to="103" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.4_0" index="0" allow="aircraft" speed="80.00" length="870.31" width="45.00" shape="111.70,572.97 429.75,1383.08"/>
+    <edge id="RWY03L.4" from="x2" to="x1" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.4_0" index="0" allow="aircraft" speed="80.00" length="1411.39" width="45.00" shape="-412.60,-762.51 103.18,551.25"/>
     </edge>
-    <edge id="RWY03L.5" from="103" to="x7" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.5_0" index="0" allow="aircraft" speed="80.00" length="68.98" width="45.00" shape="438.27,1404.80 463.48,1469.01"/>
+    <edge id="RWY03L.5" from="x1" to="103" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.5_0" index="0" allow="aircraft" speed="80.00" length="870.31" width="45.00" shape="111.70,572.97 429.75,1383.08"/>
     </edge>
-    <edge id="RWY03L.6" from="x7" to="thr21R" name="03L" priority="3" spreadType="center">
-        <lane id="RWY03L.6_0" index="0" allow="aircraft" speed="80.00" length="5.98" width="45.00" shape="466.26,1476.08 468.44,1481.65"/>
+    <edge id="RWY03L.6" from="103" to="106" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.6_0" index="0" allow="aircraft" speed="80.00" length="23.35" width="45.00" shape="438.27,1404.80 446.80,1426.53"/>
     </edge>
-    <edge id="RWY03R.1" from="thr03R" to="x2" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.1_0" index="0" allow="aircraft" speed="80.00" length="45.69" width="45.00" shape="-468.65,-1480.41 -451.97,-1437.88"/>
+    <edge id="RWY03L.7" from="106" to="x3" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.7_0" index="0" allow="aircraft" speed="80.00" length="22.30" width="45.00" shape="455.32,1448.25 463.48,1469.01"/>
     </edge>
-    <edge id="RWY03R.2" from="x2" to="x3" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.2_0" index="0" allow="aircraft" speed="80.00" length="0.70" width="45.00" shape="-451.07,-1435.61 -450.82,-1434.96"/>
+    <edge id="RWY03L.8" from="x3" to="thr21R" name="03L" priority="3" spreadType="center">
+        <lane id="RWY03L.8_0" index="0" allow="aircraft" speed="80.00" length="5.98" width="45.00" shape="466.26,1476.08 468.44,1481.65"/>
     </edge>
-    <edge id="RWY03R.3" from="x3" to="x4" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.3_0" index="0" allow="aircraft" speed="80.00" length="0.91" width="45.00" shape="-449.93,-1432.69 -449.59,-1431.85"/>
+    <edge id="RWY03R.1" from="thr03R" to="102" name="03R" priority="3" spreadType="center">
+        <lane id="RWY03R.1_0" index="0" allow="aircraft" speed="80.00" length="38.50" width="45.00" shape="-468.65,-1480.41 -454.59,-1444.57"/>
     </edge>
-    <edge id="RWY03R.4" from="x4" to="92" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.4_0" index="0" allow="aircraft" speed="80.00" length="39.26" width="45.00" shape="-448.61,-1429.34 -434.27,-1392.79"/>
+    <edge id="RWY03R.2" from="102" to="92" name="03R" priority="3" spreadType="center">
+        <lane id="RWY03R.2_0" index="0" allow="aircraft" speed="80.00" length="32.30" width="45.00" shape="-446.07,-1422.85 -434.27,-1392.79"/>
     </edge>
-    <edge id="RWY03R.5" from="92" to="91" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.5_0" index="0" allow="aircraft" speed="80.00" length="2907.20" width="45.00" shape="-425.75,-1371.07 636.27,1335.21"/>
+    <edge id="RWY03R.3" from="92" to="91" name="03R" priority="3" spreadType="center">
+        <lane id="RWY03R.3_0" index="0" allow="aircraft" speed="80.00" length="2907.20" width="45.00" shape="-425.75,-1371.07 636.27,1335.21"/>
     </edge>
-    <edge id="RWY03R.6" from="91" to="thr21L" name="03R" priority="3" spreadType="center">
-        <lane id="RWY03R.6_0" index="0" allow="aircraft" speed="80.00" length="51.74" width="45.00" shape="644.79,1356.93 663.69,1405.09"/>
+    <edge id="RWY03R.4" from="91" to="96" name="03R" priority="3" spreadType="center">
+        <lane id="RWY03R.4_0" index="0" allow="aircraft" speed="80.00" length="7.08" width="45.00" shape="644.79,1356.93 647.38,1363.51"/>
     </edge>
-    <edge id="RWY21L.1" from="x2" to="thr03R" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.1_0" index="0" allow="aircraft" speed="80.00" length="45.69" width="45.00" shape="-451.97,-1437.88 -468.65,-1480.41"/>
+    <edge id="RWY03R.5" from="96" to="thr21L" name="03R" priority="3" spreadType="center">
+        <lane id="RWY03R.5_0" index="0" allow="aircraft" speed="80.00" length="21.34" width="45.00" shape="655.90,1385.23 663.69,1405.09"/>
     </edge>
-    <edge id="RWY21L.2" from="x3" to="x2" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.2_0" index="0" allow="aircraft" speed="80.00" length="0.70" width="45.00" shape="-450.82,-1434.96 -451.07,-1435.61"/>
+    <edge id="RWY21L.1" from="102" to="thr03R" name="21L" priority="3" spreadType="center">
+        <lane id="RWY21L.1_0" index="0" allow="aircraft" speed="80.00" length="38.50" width="45.00" shape="-454.59,-1444.57 -468.65,-1480.41"/>
     </edge>
-    <edge id="RWY21L.3" from="x4" to="x3" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.3_0" index="0" allow="aircraft" speed="80.00" length="0.91" width="45.00" shape="-449.59,-1431.85 -449.93,-1432.69"/>
+    <edge id="RWY21L.2" from="92" to="102" name="21L" priority="3" spreadType="center">
+        <lane id="RWY21L.2_0" index="0" allow="aircraft" speed="80.00" length="32.30" width="45.00" shape="-434.27,-1392.79 -446.07,-1422.85"/>
     </edge>
-    <edge id="RWY21L.4" from="92" to="x4" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.4_0" index="0" allow="aircraft" speed="80.00" length="39.26" width="45.00" shape="-434.27,-1392.79 -448.61,-1429.34"/>
+    <edge id="RWY21L.3" from="91" to="92" name="21L" priority="3" spreadType="center">
+        <lane id="RWY21L.3_0" index="0" allow="aircraft" speed="80.00" length="2907.20" width="45.00" shape="636.27,1335.21 -425.75,-1371.07"/>
     </edge>
-    <edge id="RWY21L.5" from="91" to="92" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.5_0" index="0" allow="aircraft" speed="80.00" length="2907.20" width="45.00" shape="636.27,1335.21 -425.75,-1371.07"/>
+    <edge id="RWY21L.4" from="96" to="91" name="21L" priority="3" spreadType="center">
+        <lane id="RWY21L.4_0" index="0" allow="aircraft" speed="80.00" length="7.08" width="45.00" shape="647.38,1363.51 644.79,1356.93"/>
     </edge>
-    <edge id="RWY21L.6" from="thr21L" to="91" name="21L" priority="3" spreadType="center">
-        <lane id="RWY21L.6_0" index="0" allow="aircraft" speed="80.00" length="51.74" width="45.00" shape="663.69,1405.09 644.79,1356.93"/>
+    <edge id="RWY21L.5" from="thr21L" to="96" name="21L" priority="3" spreadType="center">
+        <lane id="RWY21L.5_0" index="0" allow="aircraft" speed="80.00" length="21.34" width="45.00" shape="663.69,1405.09 655.90,1385.23"/>
     </edge>
-    <edge id="RWY21R.1" from="107" to="thr03L" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.1_0" index="0" allow="aircraft" speed="80.00" length="69.92" width="45.00" shape="-639.09,-1339.41 -664.64,-1404.49"/>
+    <edge id="RWY21R.1" from="110" to="thr03L" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.1_0" index="0" allow="aircraft" speed="80.00" length="20.06" width="45.00" shape="-653.04,-1374.97 -660.38,-1393.63"/>
     </edge>
-    <edge id="RWY21R.2" from="x6" to="107" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.2_0" index="0" allow="aircraft" speed="80.00" length="573.11" width="45.00" shape="-421.12,-784.23 -630.56,-1317.69"/>
+    <edge id="RWY21R.2" from="107" to="110" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.2_0" index="0" allow="aircraft" speed="80.00" length="14.87" width="45.00" shape="-639.08,-1339.41 -644.52,-1353.25"/>
     </edge>
-    <edge id="RWY21R.3" from="x5" to="x6" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.3_0" index="0" allow="aircraft" speed="80.00" length="1411.39" width="45.00" shape="103.18,551.25 -412.60,-762.51"/>
+    <edge id="RWY21R.3" from="x2" to="107" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.3_0" index="0" allow="aircraft" speed="80.00" length="573.11" width="45.00" shape="-421.12,-784.23 -630.56,-1317.69"/>
     </edge>
-    <edge id="RWY21R.4" from="103" to="x5" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.4_0" index="0" allow="aircraft" speed="80.00" length="870.31" width="45.00" shape="429.75,1383.08 111.70,572.97"/>
+    <edge id="RWY21R.4" from="x1" to="x2" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.4_0" index="0" allow="aircraft" speed="80.00" length="1411.39" width="45.00" shape="103.18,551.25 -412.60,-762.51"/>
     </edge>
-    <edge id="RWY21R.5" from="x7" to="103" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.5_0" index="0" allow="aircraft" speed="80.00" length="68.98" width="45.00" shape="463.48,1469.01 438.27,1404.80"/>
+    <edge id="RWY21R.5" from="103" to="x1" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.5_0" index="0" allow="aircraft" speed="80.00" length="870.31" width="45.00" shape="429.75,1383.08 111.70,572.97"/>
     </edge>
-    <edge id="RWY21R.6" from="thr21R" to="x7" name="21R" priority="3" spreadType="center">
-        <lane id="RWY21R.6_0" index="0" allow="aircraft" speed="80.00" length="5.98" width="45.00" shape="468.44,1481.65 466.26,1476.08"/>
+    <edge id="RWY21R.6" from="106" to="103" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.6_0" index="0" allow="aircraft" speed="80.00" length="23.35" width="45.00" shape="446.80,1426.53 438.27,1404.80"/>
     </edge>
-    <edge id="RW_03R_21L.1" from="91" to="hp1" name="RW 03R 21L" priority="2" spreadType="center" shape="640.53,1346.07 637.99,1379.73 621.15,1407.55 601.47,1419.92 576.59,1429.50">
-        <lane id="RW_03R_21L.1_0" index="0" allow="aircraft" speed="12.86" length="92.72" width="15.00" shape="639.64,1357.83 637.99,1379.73 621.15,1407.55 601.47,1419.92 587.47,1425.31"/>
+    <edge id="RWY21R.7" from="x3" to="106" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.7_0" index="0" allow="aircraft" speed="80.00" length="22.30" width="45.00" shape="463.48,1469.01 455.32,1448.25"/>
     </edge>
-    <edge id="RW_03R_21L.1h" from="hp1" to="x7" name="RW 03R 21L" priority="2" spreadType="center">
-        <lane id="RW_03R_21L.1h_0" index="0" allow="aircraft" speed="12.86" length="104.28" width="15.00" shape="565.71,1433.69 468.41,1471.19"/>
+    <edge id="RWY21R.8" from="thr21R" to="x3" name="21R" priority="3" spreadType="center">
+        <lane id="RWY21R.8_0" index="0" allow="aircraft" speed="80.00" length="5.98" width="45.00" shape="468.44,1481.65 466.26,1476.08"/>
     </edge>
-    <edge id="RW_03R_21L.2" from="92" to="102" name="RW 03R 21L" priority="2" spreadType="center">
-        <lane id="RW_03R_21L.2_0" index="0" allow="aircraft" speed="12.86" length="40.69" width="15.00" shape="-436.20,-1392.13 -457.32,-1426.91"/>
+    <edge id="RW_03R_21L.1" from="96" to="hp1" name="RW 03R 21L" priority="2" spreadType="center" shape="651.64,1374.37 621.15,1407.55 601.47,1419.92 576.59,1429.50">
+        <lane id="RW_03R_21L.1_0" index="0" allow="aircraft" speed="12.86" length="71.81" width="15.00" shape="643.79,1382.91 621.15,1407.55 601.47,1419.92 587.37,1425.35"/>
     </edge>
-    <edge id="RW_03R_21L.3" from="102" to="108" name="RW 03R 21L" priority="2" spreadType="center" shape="-459.31,-1430.19 -502.06,-1448.71 -561.69,-1427.44 -622.02,-1451.44 -686.82,-1455.90 -736.46,-1432.92 -784.13,-1383.55">
-        <lane id="RW_03R_21L.3_0" index="0" allow="aircraft" speed="12.86" length="347.96" width="15.00" shape="-462.77,-1431.69 -502.06,-1448.71 -561.69,-1427.44 -622.02,-1451.44 -686.82,-1455.90 -736.46,-1432.92 -776.22,-1391.74"/>
+    <edge id="RW_03R_21L.1h" from="hp1" to="hp3" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="RW_03R_21L.1h_0" index="0" allow="aircraft" speed="12.86" length="6.62" width="15.00" shape="565.81,1433.65 559.63,1436.04"/>
     </edge>
-    <edge id="RW_03R_21L.4" from="105" to="x7" name="RW 03R 21L" priority="2" spreadType="center" shape="388.54,1530.47 417.58,1490.76 464.87,1472.55">
-        <lane id="RW_03R_21L.4_0" index="0" allow="aircraft" speed="12.86" length="84.34" width="15.00" shape="395.46,1521.00 417.58,1490.76 461.32,1473.92"/>
+    <edge id="RW_03R_21L.1hh" from="hp3" to="x3" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="RW_03R_21L.1hh_0" index="0" allow="aircraft" speed="12.86" length="74.65" width="15.00" shape="538.07,1444.34 468.41,1471.19"/>
+    </edge>
+    <edge id="RW_03R_21L.2" from="102" to="hp2" name="RW 03R 21L" priority="2" spreadType="center" shape="-450.33,-1433.71 -502.06,-1448.71 -546.65,-1432.80">
+        <lane id="RW_03R_21L.2_0" index="0" allow="aircraft" speed="12.86" length="77.98" width="15.00" shape="-461.46,-1436.94 -502.06,-1448.71 -535.70,-1436.71"/>
+    </edge>
+    <edge id="RW_03R_21L.2h" from="hp2" to="hp4" name="RW 03R 21L" priority="2" spreadType="center" shape="-546.65,-1432.80 -561.69,-1427.44 -579.79,-1434.64">
+        <lane id="RW_03R_21L.2h_0" index="0" allow="aircraft" speed="12.86" length="12.14" width="15.00" shape="-557.61,-1428.89 -561.69,-1427.44 -568.94,-1430.32"/>
+    </edge>
+    <edge id="RW_03R_21L.2hh" from="hp4" to="thr03L" name="RW 03R 21L" priority="2" spreadType="center" shape="-579.79,-1434.64 -622.02,-1451.44 -664.64,-1404.49">
+        <lane id="RW_03R_21L.2hh_0" index="0" allow="aircraft" speed="12.86" length="85.58" width="15.00" shape="-590.63,-1438.95 -622.02,-1451.44 -656.84,-1413.08"/>
+    </edge>
+    <edge id="RW_03R_21L.3" from="105" to="hp5" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="RW_03R_21L.3_0" index="0" allow="aircraft" speed="12.86" length="1.09" width="15.00" shape="389.69,1528.89 390.34,1528.02"/>
+    </edge>
+    <edge id="RW_03R_21L.3h" from="hp5" to="x3" name="RW 03R 21L" priority="2" spreadType="center" shape="391.49,1526.44 417.58,1490.76 464.87,1472.55">
+        <lane id="RW_03R_21L.3h_0" index="0" allow="aircraft" speed="12.86" length="89.11" width="15.00" shape="392.65,1524.86 417.58,1490.76 461.32,1473.92"/>
+    </edge>
+    <edge id="RW_03R_21L.4" from="108" to="hp6" name="RW 03R 21L" priority="2" spreadType="center">
+        <lane id="RW_03R_21L.4_0" index="0" allow="aircraft" speed="12.86" length="8.78" width="15.00" shape="-776.22,-1391.74 -770.12,-1398.05"/>
+    </edge>
+    <edge id="RW_03R_21L.4h" from="hp6" to="thr03L" name="RW 03R 21L" priority="2" spreadType="center" shape="-762.07,-1406.39 -736.46,-1432.92 -664.64,-1404.49">
+        <lane id="RW_03R_21L.4h_0" index="0" allow="aircraft" speed="12.86" length="90.85" width="15.00" shape="-754.02,-1414.73 -736.46,-1432.92 -675.49,-1408.78"/>
     </edge>
     <edge id="S_AG_L-10.1" from="72" to="140" name="AG_L-10" priority="1" spreadType="center" shape="-778.70,-548.26 -803.81,-589.62 -567.16,-593.02">
         <lane id="S_AG_L-10.1_0" index="0" allow="aircraft" speed="5.14" length="276.44" width="15.00" shape="-778.70,-548.26 -803.81,-589.62 -575.78,-592.90"/>
@@ -2786,131 +2732,119 @@
     <edge id="S_L12.1" from="8" to="138" name="L12" priority="1" spreadType="center" shape="-813.96,-651.92 -837.17,-694.67 -619.48,-734.94">
         <lane id="S_L12.1_0" index="0" allow="aircraft" speed="5.14" length="262.73" width="15.00" shape="-813.96,-651.92 -837.17,-694.67 -626.65,-733.61"/>
     </edge>
-    <edge id="S_New_Ramp_Start_10.1" from="76" to="hp11" name="New_Ramp_Start_10" priority="1" spreadType="center" shape="-154.68,-1550.67 -113.85,-1570.59 -366.99,-1467.71">
-        <lane id="S_New_Ramp_Start_10.1_0" index="0" allow="aircraft" speed="5.14" length="216.28" width="15.00" shape="-155.80,-1553.54 -356.17,-1472.11"/>
+    <edge id="S_New_Ramp_Start_10.1" from="76" to="hp11" name="New_Ramp_Start_10" priority="1" spreadType="center" shape="-154.68,-1550.67 -113.85,-1570.59 -366.96,-1467.63">
+        <lane id="S_New_Ramp_Start_10.1_0" index="0" allow="aircraft" speed="5.14" length="216.28" width="15.00" shape="-155.80,-1553.53 -356.13,-1472.03"/>
     </edge>
-    <edge id="S_New_Ramp_Start_10.1h" from="hp11" to="x3" name="New_Ramp_Start_10" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_10.1h_0" index="0" allow="aircraft" speed="5.14" length="77.10" width="15.00" shape="-377.81,-1463.31 -449.24,-1434.28"/>
+    <edge id="S_New_Ramp_Start_10.1h" from="hp11" to="102" name="New_Ramp_Start_10" priority="1" spreadType="center">
+        <lane id="S_New_Ramp_Start_10.1h_0" index="0" allow="aircraft" speed="5.14" length="66.65" width="15.00" shape="-377.78,-1463.23 -439.51,-1438.11"/>
     </edge>
-    <edge id="S_New_Ramp_Start_10.2" from="102" to="x3" name="New_Ramp_Start_10" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_10.2_0" index="0" allow="aircraft" speed="5.14" length="4.67" width="15.00" shape="-455.83,-1431.60 -451.50,-1433.36"/>
+    <edge id="S_New_Ramp_Start_11.1" from="75" to="hp12" name="New_Ramp_Start_11" priority="1" spreadType="center" shape="-263.55,-1651.54 -224.42,-1627.66 -378.01,-1495.80">
+        <lane id="S_New_Ramp_Start_11.1_0" index="0" allow="aircraft" speed="5.14" length="236.65" width="15.00" shape="-263.55,-1651.54 -224.42,-1627.66 -369.19,-1503.37"/>
     </edge>
-    <edge id="S_New_Ramp_Start_11.1" from="75" to="hp13" name="New_Ramp_Start_11" priority="1" spreadType="center" shape="-263.55,-1651.54 -224.42,-1627.66 -378.82,-1497.86">
-        <lane id="S_New_Ramp_Start_11.1_0" index="0" allow="aircraft" speed="5.14" length="235.92" width="15.00" shape="-263.55,-1651.54 -224.42,-1627.66 -369.92,-1505.35"/>
+    <edge id="S_New_Ramp_Start_11.1h" from="hp12" to="102" name="New_Ramp_Start_11" priority="1" spreadType="center">
+        <lane id="S_New_Ramp_Start_11.1h_0" index="0" allow="aircraft" speed="5.14" length="72.07" width="15.00" shape="-386.83,-1488.23 -441.51,-1441.28"/>
     </edge>
-    <edge id="S_New_Ramp_Start_11.1h" from="hp13" to="x2" name="New_Ramp_Start_11" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_11.1h_0" index="0" allow="aircraft" speed="5.14" length="82.13" width="15.00" shape="-387.72,-1490.37 -450.59,-1437.53"/>
+    <edge id="S_New_Ramp_Start_12.1" from="74" to="hp13" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-153.16,-1718.62 -108.69,-1720.41 -377.60,-1494.75">
+        <lane id="S_New_Ramp_Start_12.1_0" index="0" allow="aircraft" speed="5.14" length="383.92" width="15.00" shape="-153.16,-1718.62 -108.69,-1720.41 -368.69,-1502.23"/>
     </edge>
-    <edge id="S_New_Ramp_Start_11.2" from="102" to="x2" name="New_Ramp_Start_11" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_11.2_0" index="0" allow="aircraft" speed="5.14" length="5.23" width="15.00" shape="-456.45,-1432.60 -452.45,-1435.96"/>
+    <edge id="S_New_Ramp_Start_12.1h" from="hp13" to="102" name="New_Ramp_Start_12" priority="1" spreadType="center">
+        <lane id="S_New_Ramp_Start_12.1h_0" index="0" allow="aircraft" speed="5.14" length="71.68" width="15.00" shape="-386.51,-1487.27 -441.42,-1441.19"/>
     </edge>
-    <edge id="S_New_Ramp_Start_12.1" from="74" to="hp15" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-153.16,-1718.62 -108.69,-1720.41 -378.51,-1497.07">
-        <lane id="S_New_Ramp_Start_12.1_0" index="0" allow="aircraft" speed="5.14" length="383.13" width="15.00" shape="-153.16,-1718.62 -108.69,-1720.41 -369.54,-1504.49"/>
-    </edge>
-    <edge id="S_New_Ramp_Start_12.1h" from="hp15" to="x2" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-378.51,-1497.07 -451.49,-1436.67">
-        <lane id="S_New_Ramp_Start_12.1h_0" index="0" allow="aircraft" speed="5.14" length="81.84" width="15.00" shape="-387.48,-1489.65 -450.53,-1437.47"/>
-    </edge>
-    <edge id="S_New_Ramp_Start_12.2" from="102" to="x2" name="New_Ramp_Start_12" priority="1" spreadType="center" shape="-459.31,-1430.19 -451.49,-1436.67">
-        <lane id="S_New_Ramp_Start_12.2_0" index="0" allow="aircraft" speed="5.14" length="5.23" width="15.00" shape="-456.43,-1432.58 -452.40,-1435.92"/>
-    </edge>
-    <edge id="S_New_Ramp_Start_13.1" from="89" to="hp17" name="New_Ramp_Start_13" priority="1" spreadType="center" shape="15.89,-1216.50 57.37,-1234.66 -320.32,-1348.78">
+    <edge id="S_New_Ramp_Start_13.1" from="89" to="hp14" name="New_Ramp_Start_13" priority="1" spreadType="center" shape="15.89,-1216.50 57.37,-1234.66 -320.32,-1348.78">
         <lane id="S_New_Ramp_Start_13.1_0" index="0" allow="aircraft" speed="5.14" length="428.24" width="15.00" shape="15.89,-1216.50 57.37,-1234.66 -309.22,-1345.43"/>
     </edge>
-    <edge id="S_New_Ramp_Start_13.1h" from="hp17" to="92" name="New_Ramp_Start_13" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_13.1h" from="hp14" to="92" name="New_Ramp_Start_13" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_13.1h_0" index="0" allow="aircraft" speed="5.14" length="91.39" width="15.00" shape="-331.42,-1352.13 -418.90,-1378.57"/>
     </edge>
-    <edge id="S_New_Ramp_Start_14.1" from="88" to="hp18" name="New_Ramp_Start_14" priority="1" spreadType="center" shape="-0.49,-1129.22 41.33,-1112.11 -305.31,-1310.55">
+    <edge id="S_New_Ramp_Start_14.1" from="88" to="hp15" name="New_Ramp_Start_14" priority="1" spreadType="center" shape="-0.49,-1129.22 41.33,-1112.11 -305.31,-1310.55">
         <lane id="S_New_Ramp_Start_14.1_0" index="0" allow="aircraft" speed="5.14" length="342.74" width="15.00" shape="2.54,-1134.32 -294.91,-1304.60"/>
     </edge>
-    <edge id="S_New_Ramp_Start_14.1h" from="hp18" to="92" name="New_Ramp_Start_14" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_14.1h" from="hp15" to="92" name="New_Ramp_Start_14" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_14.1h_0" index="0" allow="aircraft" speed="5.14" length="119.70" width="15.00" shape="-315.71,-1316.50 -419.60,-1375.97"/>
     </edge>
-    <edge id="S_New_Ramp_Start_15.1" from="80" to="hp19" name="New_Ramp_Start_15" priority="1" spreadType="center" shape="-61.76,-1063.25 -19.73,-1079.71 -294.01,-1281.75">
+    <edge id="S_New_Ramp_Start_15.1" from="80" to="hp16" name="New_Ramp_Start_15" priority="1" spreadType="center" shape="-61.76,-1063.25 -19.73,-1079.71 -294.01,-1281.75">
         <lane id="S_New_Ramp_Start_15.1_0" index="0" allow="aircraft" speed="5.14" length="374.08" width="15.00" shape="-61.76,-1063.25 -19.73,-1079.71 -284.57,-1274.80"/>
     </edge>
-    <edge id="S_New_Ramp_Start_15.1h" from="hp19" to="92" name="New_Ramp_Start_15" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_15.1h" from="hp16" to="92" name="New_Ramp_Start_15" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_15.1h_0" index="0" allow="aircraft" speed="5.14" length="145.46" width="15.00" shape="-303.45,-1288.71 -420.57,-1374.97"/>
     </edge>
-    <edge id="S_New_Ramp_Start_16.1" from="87" to="hp20" name="New_Ramp_Start_16" priority="1" spreadType="center" shape="13.96,-794.03 0.69,-841.85 -326.02,-788.27">
+    <edge id="S_New_Ramp_Start_16.1" from="87" to="hp17" name="New_Ramp_Start_16" priority="1" spreadType="center" shape="13.96,-794.03 0.69,-841.85 -326.02,-788.27">
         <lane id="S_New_Ramp_Start_16.1_0" index="0" allow="aircraft" speed="5.14" length="369.05" width="15.00" shape="13.96,-794.03 0.69,-841.85 -314.53,-790.16"/>
     </edge>
-    <edge id="S_New_Ramp_Start_16.1h" from="hp20" to="x6" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_16.1h" from="hp17" to="x2" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_16.1h_0" index="0" allow="aircraft" speed="5.14" length="68.76" width="15.00" shape="-337.52,-786.38 -405.37,-775.26"/>
     </edge>
-    <edge id="S_New_Ramp_Start_16.2" from="127" to="hp21" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_16.2" from="127" to="hp18" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_16.2_0" index="0" allow="aircraft" speed="5.14" length="77.03" width="15.00" shape="-595.21,-744.12 -519.19,-756.59"/>
     </edge>
-    <edge id="S_New_Ramp_Start_16.2h" from="hp21" to="x6" name="New_Ramp_Start_16" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_16.2h" from="hp18" to="x2" name="New_Ramp_Start_16" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_16.2h_0" index="0" allow="aircraft" speed="5.14" length="68.76" width="15.00" shape="-496.21,-760.36 -428.36,-771.48"/>
     </edge>
-    <edge id="S_New_Ramp_Start_17.1" from="86" to="hp22" name="New_Ramp_Start_17" priority="1" spreadType="center" shape="711.03,636.89 711.03,586.79 659.03,1146.84">
+    <edge id="S_New_Ramp_Start_17.1" from="86" to="hp19" name="New_Ramp_Start_17" priority="1" spreadType="center" shape="711.03,636.89 711.03,586.79 659.03,1146.84">
         <lane id="S_New_Ramp_Start_17.1_0" index="0" allow="aircraft" speed="5.14" length="500.85" width="15.00" shape="706.42,636.42 660.12,1135.13"/>
     </edge>
-    <edge id="S_New_Ramp_Start_17.1h" from="hp22" to="91" name="New_Ramp_Start_17" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_17.1h" from="hp19" to="91" name="New_Ramp_Start_17" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_17.1h_0" index="0" allow="aircraft" speed="5.14" length="176.57" width="15.00" shape="657.94,1158.55 641.62,1334.36"/>
     </edge>
-    <edge id="S_New_Ramp_Start_18.1" from="85" to="hp23" name="New_Ramp_Start_18" priority="1" spreadType="center" shape="676.74,649.83 676.75,599.73 651.17,1126.81">
+    <edge id="S_New_Ramp_Start_18.1" from="85" to="hp20" name="New_Ramp_Start_18" priority="1" spreadType="center" shape="676.74,649.83 676.75,599.73 651.17,1126.81">
         <lane id="S_New_Ramp_Start_18.1_0" index="0" allow="aircraft" speed="5.14" length="465.81" width="15.00" shape="674.32,649.70 651.74,1114.96"/>
     </edge>
-    <edge id="S_New_Ramp_Start_18.1h" from="hp23" to="91" name="New_Ramp_Start_18" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_18.1h" from="hp20" to="91" name="New_Ramp_Start_18" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_18.1h_0" index="0" allow="aircraft" speed="5.14" length="195.80" width="15.00" shape="650.60,1138.66 641.10,1334.22"/>
     </edge>
-    <edge id="S_New_Ramp_Start_19.1" from="84" to="hp24" name="New_Ramp_Start_19" priority="1" spreadType="center" shape="643.33,664.08 643.33,613.98 641.46,1102.07">
+    <edge id="S_New_Ramp_Start_19.1" from="84" to="hp21" name="New_Ramp_Start_19" priority="1" spreadType="center" shape="643.33,664.08 643.33,613.98 641.46,1102.07">
         <lane id="S_New_Ramp_Start_19.1_0" index="0" allow="aircraft" speed="5.14" length="426.01" width="15.00" shape="643.14,664.08 641.51,1090.08"/>
     </edge>
-    <edge id="S_New_Ramp_Start_19.1h" from="hp24" to="91" name="New_Ramp_Start_19" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_19.1h" from="hp21" to="91" name="New_Ramp_Start_19" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_19.1h_0" index="0" allow="aircraft" speed="5.14" length="220.03" width="15.00" shape="641.41,1114.06 640.58,1334.08"/>
     </edge>
-    <edge id="S_New_Ramp_Start_20.1" from="83" to="hp25" name="New_Ramp_Start_20" priority="1" spreadType="center" shape="618.16,603.64 618.16,553.54 203.49,560.50">
+    <edge id="S_New_Ramp_Start_20.1" from="83" to="hp22" name="New_Ramp_Start_20" priority="1" spreadType="center" shape="618.16,603.64 618.16,553.54 203.49,560.50">
         <lane id="S_New_Ramp_Start_20.1_0" index="0" allow="aircraft" speed="5.14" length="452.88" width="15.00" shape="618.16,603.64 618.16,553.54 215.44,560.30"/>
     </edge>
-    <edge id="S_New_Ramp_Start_20.1h" from="hp25" to="x5" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_20.1h" from="hp22" to="x1" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_20.1h_0" index="0" allow="aircraft" speed="5.14" length="72.17" width="15.00" shape="191.54,560.70 119.39,561.91"/>
     </edge>
-    <edge id="S_New_Ramp_Start_20.2" from="120" to="hp26" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_20.2" from="120" to="hp23" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_20.2_0" index="0" allow="aircraft" speed="5.14" length="67.85" width="15.00" shape="-68.40,565.07 -0.57,563.93"/>
     </edge>
-    <edge id="S_New_Ramp_Start_20.2h" from="hp26" to="x5" name="New_Ramp_Start_20" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_20.2h" from="hp23" to="x1" name="New_Ramp_Start_20" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_20.2h_0" index="0" allow="aircraft" speed="5.14" length="72.18" width="15.00" shape="23.33,563.53 95.49,562.31"/>
     </edge>
-    <edge id="S_New_Ramp_Start_21.1" from="82" to="hp27" name="New_Ramp_Start_21" priority="1" spreadType="center" shape="655.05,590.26 655.05,540.16 644.78,1110.51">
+    <edge id="S_New_Ramp_Start_21.1" from="82" to="hp24" name="New_Ramp_Start_21" priority="1" spreadType="center" shape="655.05,590.26 655.05,540.16 644.78,1110.51">
         <lane id="S_New_Ramp_Start_21.1_0" index="0" allow="aircraft" speed="5.14" length="508.41" width="15.00" shape="654.15,590.24 645.00,1098.57"/>
     </edge>
-    <edge id="S_New_Ramp_Start_21.1h" from="hp27" to="91" name="New_Ramp_Start_21" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_21.1h" from="hp24" to="91" name="New_Ramp_Start_21" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_21.1h_0" index="0" allow="aircraft" speed="5.14" length="211.71" width="15.00" shape="644.56,1122.45 640.75,1334.13"/>
     </edge>
-    <edge id="S_New_Ramp_Start_22.1" from="81" to="hp28" name="New_Ramp_Start_22" priority="1" spreadType="center" shape="688.47,577.74 688.47,527.64 653.09,1131.69">
+    <edge id="S_New_Ramp_Start_22.1" from="81" to="hp25" name="New_Ramp_Start_22" priority="1" spreadType="center" shape="688.47,577.74 688.47,527.64 653.09,1131.69">
         <lane id="S_New_Ramp_Start_22.1_0" index="0" allow="aircraft" speed="5.14" length="543.25" width="15.00" shape="685.55,577.55 653.78,1119.88"/>
     </edge>
-    <edge id="S_New_Ramp_Start_22.1h" from="hp28" to="91" name="New_Ramp_Start_22" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_22.1h" from="hp25" to="91" name="New_Ramp_Start_22" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_22.1h_0" index="0" allow="aircraft" speed="5.14" length="191.08" width="15.00" shape="652.40,1143.51 641.22,1334.25"/>
     </edge>
-    <edge id="S_New_Ramp_Start_6.1" from="90" to="hp6" name="New_Ramp_Start_6" priority="1" spreadType="center" shape="-99.79,-1259.51 -55.55,-1264.90 -319.81,-1347.49">
+    <edge id="S_New_Ramp_Start_6.1" from="90" to="hp7" name="New_Ramp_Start_6" priority="1" spreadType="center" shape="-99.79,-1259.51 -55.55,-1264.90 -319.81,-1347.49">
         <lane id="S_New_Ramp_Start_6.1_0" index="0" allow="aircraft" speed="5.14" length="309.83" width="15.00" shape="-99.79,-1259.51 -55.55,-1264.90 -308.74,-1344.03"/>
     </edge>
-    <edge id="S_New_Ramp_Start_6.1h" from="hp6" to="92" name="New_Ramp_Start_6" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_6.1h" from="hp7" to="92" name="New_Ramp_Start_6" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_6.1h_0" index="0" allow="aircraft" speed="5.14" length="92.25" width="15.00" shape="-330.88,-1350.95 -418.93,-1378.47"/>
     </edge>
-    <edge id="S_New_Ramp_Start_7.1" from="79" to="hp7" name="New_Ramp_Start_7" priority="1" spreadType="center" shape="-164.32,-1332.18 -123.33,-1351.70 -329.43,-1372.01">
+    <edge id="S_New_Ramp_Start_7.1" from="79" to="hp8" name="New_Ramp_Start_7" priority="1" spreadType="center" shape="-164.32,-1332.18 -123.33,-1351.70 -329.43,-1372.01">
         <lane id="S_New_Ramp_Start_7.1_0" index="0" allow="aircraft" speed="5.14" length="240.75" width="15.00" shape="-164.32,-1332.18 -123.33,-1351.70 -317.74,-1370.86"/>
     </edge>
-    <edge id="S_New_Ramp_Start_7.1h" from="hp7" to="92" name="New_Ramp_Start_7" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_7.1h" from="hp8" to="92" name="New_Ramp_Start_7" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_7.1h_0" index="0" allow="aircraft" speed="5.14" length="77.57" width="15.00" shape="-341.12,-1373.16 -418.32,-1380.78"/>
     </edge>
-    <edge id="S_New_Ramp_Start_8.1" from="78" to="hp8" name="New_Ramp_Start_8" priority="1" spreadType="center" shape="-195.53,-1430.19 -179.22,-1383.57 -333.57,-1382.56">
+    <edge id="S_New_Ramp_Start_8.1" from="78" to="hp9" name="New_Ramp_Start_8" priority="1" spreadType="center" shape="-195.53,-1430.19 -179.22,-1383.57 -333.57,-1382.56">
         <lane id="S_New_Ramp_Start_8.1_0" index="0" allow="aircraft" speed="5.14" length="191.76" width="15.00" shape="-195.53,-1430.19 -179.22,-1383.57 -321.59,-1382.64"/>
     </edge>
-    <edge id="S_New_Ramp_Start_8.1h" from="hp8" to="92" name="New_Ramp_Start_8" priority="1" spreadType="center">
+    <edge id="S_New_Ramp_Start_8.1h" from="hp9" to="92" name="New_Ramp_Start_8" priority="1" spreadType="center">
         <lane id="S_New_Ramp_Start_8.1h_0" index="0" allow="aircraft" speed="5.14" length="72.48" width="15.00" shape="-345.55,-1382.48 -418.03,-1382.01"/>
     </edge>
-    <edge id="S_New_Ramp_Start_9.1" from="77" to="hp9" name="New_Ramp_Start_9" priority="1" spreadType="center" shape="-92.91,-1462.16 -50.69,-1446.32 -353.90,-1434.35">
-        <lane id="S_New_Ramp_Start_9.1_0" index="0" allow="aircraft" speed="5.14" length="336.66" width="15.00" shape="-92.91,-1462.16 -50.69,-1446.32 -342.03,-1434.82"/>
+    <edge id="S_New_Ramp_Start_9.1" from="77" to="hp10" name="New_Ramp_Start_9" priority="1" spreadType="center" shape="-92.91,-1462.16 -50.69,-1446.32 -354.83,-1436.73">
+        <lane id="S_New_Ramp_Start_9.1_0" index="0" allow="aircraft" speed="5.14" length="337.48" width="15.00" shape="-92.91,-1462.16 -50.69,-1446.32 -342.93,-1437.11"/>
     </edge>
-    <edge id="S_New_Ramp_Start_9.1h" from="hp9" to="x4" name="New_Ramp_Start_9" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_9.1h_0" index="0" allow="aircraft" speed="5.14" length="82.02" width="15.00" shape="-365.77,-1433.88 -447.73,-1430.64"/>
-    </edge>
-    <edge id="S_New_Ramp_Start_9.2" from="102" to="x4" name="New_Ramp_Start_9" priority="1" spreadType="center">
-        <lane id="S_New_Ramp_Start_9.2_0" index="0" allow="aircraft" speed="5.14" length="5.02" width="15.00" shape="-455.49,-1430.34 -450.48,-1430.54"/>
+    <edge id="S_New_Ramp_Start_9.1h" from="hp10" to="102" name="New_Ramp_Start_9" priority="1" spreadType="center">
+        <lane id="S_New_Ramp_Start_9.1h_0" index="0" allow="aircraft" speed="5.14" length="71.74" width="15.00" shape="-366.73,-1436.35 -438.43,-1434.09"/>
     </edge>
     <edge id="S_P-00.1" from="9" to="156" name="P-00" priority="1" spreadType="center" shape="-28.54,939.87 12.91,921.67 21.46,920.04">
         <lane id="S_P-00.1_0" index="0" allow="aircraft" speed="5.14" length="42.32" width="15.00" shape="-28.54,939.87 10.21,922.86"/>
@@ -3095,17 +3029,20 @@
     <edge id="S_T-29.1" from="68" to="143" name="T-29" priority="1" spreadType="center" shape="-656.14,-344.58 -613.93,-360.42 -492.29,-373.16">
         <lane id="S_T-29.1_0" index="0" allow="aircraft" speed="5.14" length="155.65" width="15.00" shape="-656.14,-344.58 -613.93,-360.42 -503.96,-371.94"/>
     </edge>
-    <edge id="TS.1" from="103" to="105" name="TS" priority="2" spreadType="center" shape="434.01,1393.94 435.44,1443.53 388.54,1530.47">
-        <lane id="TS.1_0" index="0" allow="aircraft" speed="12.86" length="124.57" width="15.00" shape="434.35,1405.85 435.44,1443.53 394.19,1519.99"/>
+    <edge id="TS.1" from="104" to="105" name="TS" priority="2" spreadType="center">
+        <lane id="TS.1_0" index="0" allow="aircraft" speed="12.86" length="16.45" width="15.00" shape="373.53,1541.13 386.94,1531.60"/>
     </edge>
-    <edge id="TS.2" from="104" to="105" name="TS" priority="2" spreadType="center">
-        <lane id="TS.2_0" index="0" allow="aircraft" speed="12.86" length="6.65" width="15.00" shape="373.53,1541.13 378.95,1537.27"/>
+    <edge id="TS.2" from="105" to="hp26" name="TS" priority="2" spreadType="center">
+        <lane id="TS.2_0" index="0" allow="aircraft" speed="12.86" length="1.07" width="15.00" shape="389.64,1528.84 390.23,1527.95"/>
     </edge>
-    <edge id="TS.3" from="107" to="hp4" name="TS" priority="2" spreadType="center" shape="-634.82,-1328.55 -666.50,-1357.16 -745.81,-1390.37 -755.13,-1388.71">
-        <lane id="TS.3_0" index="0" allow="aircraft" speed="12.86" length="114.60" width="15.00" shape="-643.44,-1336.33 -666.50,-1357.16 -743.54,-1389.42"/>
+    <edge id="TS.2h" from="hp26" to="106" name="TS" priority="2" spreadType="center">
+        <lane id="TS.2h_0" index="0" allow="aircraft" speed="12.86" length="93.35" width="15.00" shape="392.43,1524.69 444.47,1447.19"/>
     </edge>
-    <edge id="TS.3h" from="hp4" to="108" name="TS" priority="2" spreadType="center">
-        <lane id="TS.3h_0" index="0" allow="aircraft" speed="12.86" length="6.61" width="15.00" shape="-766.37,-1386.71 -772.88,-1385.55"/>
+    <edge id="TS.3" from="108" to="hp27" name="TS" priority="2" spreadType="center">
+        <lane id="TS.3_0" index="0" allow="aircraft" speed="12.86" length="6.61" width="15.00" shape="-772.88,-1385.55 -766.37,-1386.71"/>
+    </edge>
+    <edge id="TS.3h" from="hp27" to="110" name="TS" priority="2" spreadType="center" shape="-755.13,-1388.71 -745.81,-1390.37 -648.78,-1364.11">
+        <lane id="TS.3h_0" index="0" allow="aircraft" speed="12.86" length="86.67" width="15.00" shape="-743.64,-1389.78 -659.97,-1367.14"/>
     </edge>
     <edge id="TW.1" from="104" to="124" name="TW" priority="2" spreadType="center" shape="363.94,1547.93 335.48,1552.19 296.92,1524.08 95.95,1011.50 63.20,932.15 55.00,909.66">
         <lane id="TW.1_0" index="0" allow="aircraft" speed="12.86" length="713.55" width="15.00" shape="352.40,1549.66 335.48,1552.19 296.92,1524.08 95.95,1011.50 63.20,932.15 58.99,920.59"/>
@@ -3171,64 +3108,81 @@
     <junction id="0" type="dead_end" x="-612.64" y="-496.96" incLanes="-S_L-1.1_0" intLanes="" shape="-605.55,-499.41 -619.73,-494.51 -605.55,-499.41 -619.73,-494.51"/>
     <junction id="1" type="dead_end" x="-578.28" y="-508.32" incLanes="-S_L-2.1_0" intLanes="" shape="-571.19,-510.77 -585.37,-505.87 -571.19,-510.77 -585.37,-505.87"/>
     <junction id="10" type="dead_end" x="-45.28" y="897.43" incLanes="-S_P-02.1_0" intLanes="" shape="-42.27,904.30 -48.29,890.56 -42.27,904.30 -48.29,890.56"/>
-    <junction id="102" type="priority" x="-459.31" y="-1430.19" incLanes="RW_03R_21L.2_0 -S_New_Ramp_Start_9.2_0 -S_New_Ramp_Start_10.2_0 -S_New_Ramp_Start_11.2_0 -S_New_Ramp_Start_12.2_0 -RW_03R_21L.3_0" intLanes=":102_0_0 :102_1_0 :102_2_0 :102_3_0 :102_4_0 :102_5_0 :102_6_0 :102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_20_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_31_0 :102_32_0" shape="-455.45,-1430.19 -455.97,-1428.26 -457.38,-1426.85 -459.31,-1426.33 -461.24,-1426.85 -462.65,-1428.26 -463.17,-1430.19 -462.65,-1432.12 -461.24,-1433.53 -459.31,-1434.05 -457.38,-1433.53 -455.97,-1432.12" customShape="1">
-        <request index="0"  response="000000000000000000000000000000000" foes="000000010001000000010000001000000" cont="0"/>
-        <request index="1"  response="111010000000000000000000000000000" foes="111010101111000101110000111000000" cont="0"/>
-        <request index="2"  response="111110000000000000000000000000000" foes="111111010001000101010000101000000" cont="0"/>
-        <request index="3"  response="111000000000000000000000000000000" foes="111000001110111011110001111000000" cont="0"/>
-        <request index="4"  response="110000000000000000000000000000000" foes="110000001100110000001111111000000" cont="0"/>
-        <request index="5"  response="100000000000000000000000000000000" foes="100000001000100000001000000000000" cont="0"/>
-        <request index="6"  response="100000000000000000000000000011111" foes="100000011001100000011000000011111" cont="0"/>
-        <request index="7"  response="011010100110000000000000000011010" foes="011010100111100101111000000011010" cont="0"/>
-        <request index="8"  response="011110000000000000000000000011110" foes="011111011001100101011000000011110" cont="0"/>
-        <request index="9"  response="011000000110011000000000000011000" foes="011000000110011011111000000011000" cont="0"/>
-        <request index="10" response="010000000100010000000100000010000" foes="010000000100010000000100000010000" cont="0"/>
-        <request index="11" response="010000000000000000000000000010000" foes="010000000100010000000010000010000" cont="0"/>
-        <request index="12" response="110000000000000000000001111110000" foes="110000001100110000000001111110000" cont="0"/>
-        <request index="13" response="110000000000000000000001111001111" foes="110000011101110000000001111001111" cont="0"/>
-        <request index="14" response="001010100010000000000001010001010" foes="001010100011110100000001010001010" cont="0"/>
-        <request index="15" response="001110000000000000000001110001110" foes="001111011101110100000001110001110" cont="0"/>
-        <request index="16" response="001000000010001000000001000001000" foes="001000000010001000000001000001000" cont="0"/>
-        <request index="17" response="000110000000000001100000110000110" foes="000111011110000001100000110000110" cont="0"/>
-        <request index="18" response="001000000000000000000000000001000" foes="001000000010000010000001000001000" cont="0"/>
-        <request index="19" response="011000000000000001111100000011000" foes="011000000110000001111111000011000" cont="0"/>
-        <request index="20" response="111000000000000001111000111111000" foes="111000001110000001111000111111000" cont="0"/>
-        <request index="21" response="111000000000000001110000111000111" foes="111000011110000001110000111000111" cont="0"/>
-        <request index="22" response="001010000001111100000000000001010" foes="001010000001111110100001010001010" cont="0"/>
-        <request index="23" response="011010000001110101011100000011010" foes="011010000001110101011111010011010" cont="0"/>
-        <request index="24" response="111010000001100101011000101111010" foes="111010000001100101011000101111010" cont="0"/>
-        <request index="25" response="111010000001000101010000101000101" foes="111010000001000101010000101000101" cont="0"/>
-        <request index="26" response="000010000000000000000000000000010" foes="000010000000000000100000010000010" cont="0"/>
-        <request index="27" response="000100000000000101000000100000100" foes="000100000000000101000000100000100" cont="0"/>
-        <request index="28" response="000000000000000000000000000000000" foes="000000111110000101100000110000110" cont="0"/>
-        <request index="29" response="000000000000000000000000000000000" foes="000001000000000101000000100000100" cont="0"/>
-        <request index="30" response="000000000000000000000000000000000" foes="000000011111111011100001110001110" cont="0"/>
-        <request index="31" response="000000000000000000000000000000000" foes="000000011101110000011111110011110" cont="0"/>
-        <request index="32" response="000000000000000000000000000000000" foes="000000011001100000011000001111110" cont="0"/>
+    <junction id="102" type="priority" x="-450.33" y="-1433.71" incLanes="RWY21L.2_0 S_New_Ramp_Start_9.1h_0 S_New_Ramp_Start_10.1h_0 S_New_Ramp_Start_11.1h_0 S_New_Ramp_Start_12.1h_0 RWY03R.1_0 -RW_03R_21L.2h_0" intLanes=":102_0_0 :102_1_0 :102_46_0 :102_47_0 :102_48_0 :102_49_0 :102_6_0 :102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_20_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_31_0 :102_32_0 :102_33_0 :102_34_0 :102_35_0 :102_36_0 :102_37_0 :102_38_0 :102_50_0 :102_40_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0" shape="-438.33,-1433.71 -439.94,-1427.71 -444.33,-1423.32 -450.33,-1421.71 -456.33,-1423.32 -460.72,-1427.71 -462.33,-1433.71 -460.72,-1439.71 -456.33,-1444.11 -450.33,-1445.71 -444.33,-1444.11 -439.94,-1439.71" customShape="1">
+        <request index="0"  response="0000000000000000000000000000000000000000000000" foes="0000001000000001000001000000001000000010000000" cont="0"/>
+        <request index="1"  response="0000000000000000000000000000000000000000000000" foes="1111111000000011000011000000011000000110000000" cont="0"/>
+        <request index="2"  response="0000000111010001000000000000000000100000000000" foes="1110101111010101111111000101111000111110000000" cont="1"/>
+        <request index="3"  response="0000000111110000000000000000100000101000000000" foes="1111101111111011000011000101111000111110000000" cont="1"/>
+        <request index="4"  response="0000000111000001000001000000000000000000000000" foes="1110000111000001111001111011111000111110000000" cont="1"/>
+        <request index="5"  response="0000000110000001000001000001100000000000000000" foes="1100000110000001110001110001100111111110000000" cont="1"/>
+        <request index="6"  response="0000000100000000000000000000000000000000000000" foes="1000000100000000100000100000000100000000000000" cont="0"/>
+        <request index="7"  response="0000001100000000000000000000000000000000111111" foes="1000001100000001100001100000001100000000111111" cont="0"/>
+        <request index="8"  response="0111111100000000000000000000001000000000111110" foes="0111111100000011100011100001111100000000111110" cont="0"/>
+        <request index="9"  response="0110100011010100011000000000001000000000110100" foes="0110100011010101011111100101111100000000110100" cont="0"/>
+        <request index="10" response="0111100011110000000000000000001000000000111100" foes="0111100011111011100011100101011100000000111100" cont="0"/>
+        <request index="11" response="0110000011000000011000011000001000000000110000" foes="0110000011000001011001011011111100000000110000" cont="0"/>
+        <request index="12" response="0100000010000000010000010000000010000000100000" foes="0100000010000000010000010000000010000000100000" cont="0"/>
+        <request index="13" response="0100000010000000000000000000000000000000100000" foes="0100000010000000010000010000000001000000100000" cont="0"/>
+        <request index="14" response="0100000110000000000000000000000000111111100000" foes="1100000110000000110000110000000000111111100000" cont="0"/>
+        <request index="15" response="0000001110000000000000000000000000000010011111" foes="1100001110000001110001110000000000111110011111" cont="0"/>
+        <request index="16" response="0011111110000000000000000000000000111100011110" foes="0011111110000011110011110000000000111100111110" cont="0"/>
+        <request index="17" response="0010100001010100001000000000000000101000010100" foes="0010100001010100001111110100000000101000010100" cont="0"/>
+        <request index="18" response="0011100001110100000000000000000000111000011100" foes="0011101001111111110011110100000000111000011100" cont="0"/>
+        <request index="19" response="0010000001000000001000001000000000100000010000" foes="0010000001000000001000001000000000100000010000" cont="0"/>
+        <request index="20" response="0001100000110000000000000001100000011000001100" foes="0001100000111011111000000001100000011000001100" cont="0"/>
+        <request index="21" response="0000000001000000000000000000000000000000010000" foes="0010000001000000001000000010000000100000010000" cont="0"/>
+        <request index="22" response="0100000011000000000000000001111110000000110000" foes="0110000011000000011000000001111111100000110000" cont="0"/>
+        <request index="23" response="0100000111000000000000000001111100011111110000" foes="1110000111000000111000000001111100011111110000" cont="0"/>
+        <request index="24" response="0100001111000000000000000001111000111110001111" foes="1110001111000001111000000001111000111110111111" cont="0"/>
+        <request index="25" response="0001111111000000000000000001110000111100001110" foes="0001111111000011111000000001110000111100111110" cont="0"/>
+        <request index="26" response="0000100000010100000000000000100000001000000100" foes="0000100000010100000000000000100000001000000100" cont="0"/>
+        <request index="27" response="0000000001010000000011111100000000000000010100" foes="0010100001010000000011111110100000101000010100" cont="0"/>
+        <request index="28" response="0100000011010000000011110101011110000000110100" foes="0110100011010000000011110101011111101000110100" cont="0"/>
+        <request index="29" response="0100000111010000000011100101011100010111110100" foes="1110100111010000000011100101011100010111110100" cont="0"/>
+        <request index="30" response="0100001111010000000011000101011000111110001011" foes="1110101111010000000011000101111000111110111111" cont="0"/>
+        <request index="31" response="0001011111010000000010000101010000111100001010" foes="0001011111010000000011000101110000111100111110" cont="0"/>
+        <request index="32" response="0000000000010000000000000000000000000000000100" foes="0000100000010000000100000000100000001000000100" cont="0"/>
+        <request index="33" response="0001000000100000000000000101000000010000001000" foes="0001000000100000000000000101000000010000001000" cont="0"/>
+        <request index="34" response="0000000000000000000000000000000000000000000000" foes="0001100000000111111100000101100000011000001100" cont="0"/>
+        <request index="35" response="0000000000000000000000000000000000000000000000" foes="0001000000001000000000000101000000010000001000" cont="0"/>
+        <request index="36" response="0000000000000000000000000000000000000000000000" foes="0011100000000011111011111011100000111000011100" cont="0"/>
+        <request index="37" response="0000000000000000000000000000000000000000000000" foes="0111100000000011110011110000011111111000111100" cont="0"/>
+        <request index="38" response="0000000000000000000000000000000000000000000000" foes="1111100000000011100011100000011100000111111100" cont="0"/>
+        <request index="39" response="0000000000000000000000000001000000000000001111" foes="1111100000000011000011000001011000000110001111" cont="1"/>
+        <request index="40" response="0000000000000000000000000000000000000000000010" foes="0000000000000010000010000000010000000100000010" cont="0"/>
+        <request index="41" response="0000001111010101111000000000000000000000001110" foes="0000001111010101111110000101110000011100001110" cont="0"/>
+        <request index="42" response="0000001111110000000000000000000000000000001010" foes="0000001111111010000010000101010000010100001010" cont="0"/>
+        <request index="43" response="0000001111000001111001111000000000000000011110" foes="0000001111000001111001111011110000111100011110" cont="0"/>
+        <request index="44" response="0000001110000000000000000000001000000000111110" foes="0000001110000001110001110000001111111100111110" cont="0"/>
+        <request index="45" response="0000001100000001100001100001001100010011111110" foes="0000001100000001100001100001001100010011111110" cont="0"/>
     </junction>
-    <junction id="103" type="priority" x="434.01" y="1393.94" incLanes="-TS.1_0 RWY21R.5_0 RWY03L.4_0" intLanes=":103_0_0 :103_1_0 :103_2_0 :103_3_0" shape="446.01,1393.94 444.40,1399.94 440.01,1404.33 434.01,1405.94 428.01,1404.33 423.61,1399.94 422.01,1393.94 423.61,1387.94 428.01,1383.55 434.01,1381.94 440.01,1383.55 444.40,1387.94" customShape="1">
-        <request index="0" response="0010" foes="0010" cont="0"/>
-        <request index="1" response="0000" foes="1001" cont="0"/>
-        <request index="2" response="0000" foes="0000" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
-    </junction>
-    <junction id="104" type="priority" x="363.94" y="1547.93" incLanes="-TS.2_0 -TW.1_0" intLanes=":104_0_0 :104_1_0" shape="375.94,1547.93 374.33,1553.93 369.94,1558.32 363.94,1559.93 357.94,1558.32 353.55,1553.93 351.94,1547.93 353.55,1541.93 357.94,1537.53 363.94,1535.93 369.94,1537.53 374.33,1541.93" customShape="1">
+    <junction id="103" type="priority" x="434.01" y="1393.94" incLanes="RWY21R.6_0 RWY03L.5_0" intLanes=":103_0_0 :103_1_0" shape="446.01,1393.94 444.40,1399.94 440.01,1404.33 434.01,1405.94 428.01,1404.33 423.61,1399.94 422.01,1393.94 423.61,1387.94 428.01,1383.55 434.01,1381.94 440.01,1383.55 444.40,1387.94" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="105" type="priority" x="388.54" y="1530.47" incLanes="-RW_03R_21L.4_0 TS.1_0 TS.2_0" intLanes=":105_0_0 :105_1_0 :105_2_0 :105_3_0" shape="400.54,1530.47 398.93,1536.47 394.54,1540.86 388.54,1542.47 382.54,1540.86 378.15,1536.47 376.54,1530.47 378.15,1524.47 382.54,1520.08 388.54,1518.47 394.54,1520.08 398.93,1524.47" customShape="1">
+    <junction id="104" type="priority" x="363.94" y="1547.93" incLanes="-TS.1_0 -TW.1_0" intLanes=":104_0_0 :104_1_0" shape="375.94,1547.93 374.33,1553.93 369.94,1558.32 363.94,1559.93 357.94,1558.32 353.55,1553.93 351.94,1547.93 353.55,1541.93 357.94,1537.53 363.94,1535.93 369.94,1537.53 374.33,1541.93" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="105" type="priority" x="388.54" y="1530.47" incLanes="-RW_03R_21L.3h_0 -TS.2h_0 TS.1_0" intLanes=":105_0_0 :105_1_0 :105_2_0 :105_3_0" shape="390.54,1530.47 390.27,1531.47 389.54,1532.20 388.54,1532.47 387.54,1532.20 386.81,1531.47 386.54,1530.47 386.81,1529.47 387.54,1528.74 388.54,1528.47 389.54,1528.74 390.27,1529.47" customShape="1">
         <request index="0" response="0000" foes="0010" cont="0"/>
         <request index="1" response="1001" foes="1001" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="107" type="priority" x="-634.82" y="-1328.55" incLanes="RWY21R.2_0 RWY03L.1_0 -TS.3h_0" intLanes=":107_0_0 :107_1_0 :107_2_0 :107_3_0" shape="-622.82,-1328.55 -624.43,-1322.55 -628.82,-1318.16 -634.82,-1316.55 -640.82,-1318.16 -645.22,-1322.55 -646.82,-1328.55 -645.22,-1334.55 -640.82,-1338.95 -634.82,-1340.55 -628.82,-1338.95 -624.43,-1334.55" customShape="1">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="1000" cont="0"/>
-        <request index="3" response="0110" foes="0110" cont="0"/>
+    <junction id="106" type="priority" x="451.06" y="1437.39" incLanes="RWY21R.7_0 RWY03L.6_0 TS.2h_0" intLanes=":106_0_0 :106_1_0 :106_2_0 :106_6_0 :106_4_0 :106_5_0" shape="463.06,1437.39 461.46,1443.39 457.06,1447.78 451.06,1449.39 445.06,1447.78 440.67,1443.39 439.06,1437.39 440.67,1431.39 445.06,1427.00 451.06,1425.39 457.06,1427.00 461.46,1431.39" customShape="1">
+        <request index="0" response="000000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="111000" cont="0"/>
+        <request index="2" response="000000" foes="100000" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="108" type="priority" x="-784.13" y="-1383.55" incLanes="TS.3h_0 RW_03R_21L.3_0 -TW.2_0" intLanes=":108_0_0 :108_1_0 :108_2_0 :108_3_0 :108_4_0 :108_6_0" shape="-772.35,-1383.55 -773.92,-1377.66 -778.24,-1373.34 -784.13,-1371.77 -790.02,-1373.34 -794.33,-1377.66 -795.91,-1383.55 -794.33,-1389.44 -790.02,-1393.75 -784.13,-1395.33 -778.24,-1393.75 -773.92,-1389.44" customShape="1">
+    <junction id="107" type="priority" x="-634.82" y="-1328.55" incLanes="RWY21R.3_0 RWY03L.2_0" intLanes=":107_0_0 :107_1_0" shape="-622.82,-1328.55 -624.43,-1322.55 -628.82,-1318.16 -634.82,-1316.55 -640.82,-1318.16 -645.22,-1322.55 -646.82,-1328.55 -645.22,-1334.55 -640.82,-1338.95 -634.82,-1340.55 -628.82,-1338.95 -624.43,-1334.55" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="108" type="priority" x="-784.13" y="-1383.55" incLanes="-TS.3h_0 -RW_03R_21L.4h_0 -TW.2_0" intLanes=":108_0_0 :108_1_0 :108_2_0 :108_3_0 :108_4_0 :108_6_0" shape="-772.35,-1383.55 -773.92,-1377.66 -778.24,-1373.34 -784.13,-1371.77 -790.02,-1373.34 -794.33,-1377.66 -795.91,-1383.55 -794.33,-1389.44 -790.02,-1393.75 -784.13,-1395.33 -778.24,-1393.75 -773.92,-1389.44" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
@@ -3237,6 +3191,14 @@
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
     <junction id="11" type="dead_end" x="-60.33" y="853.11" incLanes="-S_P-04.1_0" intLanes="" shape="-57.32,859.98 -63.34,846.24 -57.32,859.98 -63.34,846.24"/>
+    <junction id="110" type="priority" x="-648.78" y="-1364.11" incLanes="RWY21R.2_0 RWY03L.1_0 TS.3h_0" intLanes=":110_0_0 :110_1_0 :110_2_0 :110_6_0 :110_4_0 :110_5_0" shape="-636.78,-1364.11 -638.39,-1358.11 -642.78,-1353.72 -648.78,-1352.11 -654.78,-1353.72 -659.18,-1358.11 -660.78,-1364.11 -659.18,-1370.11 -654.78,-1374.50 -648.78,-1376.11 -642.78,-1374.50 -638.39,-1370.11" customShape="1">
+        <request index="0" response="000000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="111000" cont="0"/>
+        <request index="2" response="000000" foes="100000" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
+    </junction>
     <junction id="116" type="priority" x="-278.89" y="59.97" incLanes="-TW.4_0 -TW.3_0 -RA.1_0" intLanes=":116_0_0 :116_1_0 :116_2_0 :116_6_0 :116_4_0 :116_5_0" shape="-268.63,59.97 -270.01,65.10 -273.76,68.86 -278.89,70.23 -284.01,68.86 -287.77,65.10 -289.14,59.97 -287.77,54.85 -284.01,51.09 -278.89,49.72 -273.76,51.09 -270.01,54.85" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
@@ -3707,7 +3669,7 @@
     <junction id="73" type="dead_end" x="-797.99" y="-596.54" incLanes="-S_AG_L-11.1_0" intLanes="" shape="-792.12,-601.21 -803.86,-591.87 -792.12,-601.21 -803.86,-591.87"/>
     <junction id="74" type="dead_end" x="-153.16" y="-1718.62" incLanes="-S_New_Ramp_Start_12.1h_0" intLanes="" shape="-152.86,-1711.13 -153.46,-1726.11 -152.86,-1711.13 -153.46,-1726.11"/>
     <junction id="75" type="dead_end" x="-263.55" y="-1651.54" incLanes="-S_New_Ramp_Start_11.1h_0" intLanes="" shape="-267.46,-1645.14 -259.64,-1657.94 -267.46,-1645.14 -259.64,-1657.94"/>
-    <junction id="76" type="dead_end" x="-154.68" y="-1550.67" incLanes="-S_New_Ramp_Start_10.1h_0" intLanes="" shape="-157.41,-1557.66 -151.95,-1543.68 -157.41,-1557.66 -151.95,-1543.68"/>
+    <junction id="76" type="dead_end" x="-154.68" y="-1550.67" incLanes="-S_New_Ramp_Start_10.1h_0" intLanes="" shape="-157.41,-1557.65 -151.95,-1543.69 -157.41,-1557.65 -151.95,-1543.69"/>
     <junction id="77" type="dead_end" x="-92.91" y="-1462.16" incLanes="-S_New_Ramp_Start_9.1h_0" intLanes="" shape="-95.54,-1455.14 -90.28,-1469.18 -95.54,-1455.14 -90.28,-1469.18"/>
     <junction id="78" type="dead_end" x="-195.53" y="-1430.19" incLanes="-S_New_Ramp_Start_8.1h_0" intLanes="" shape="-202.61,-1427.71 -188.45,-1432.67 -202.61,-1427.71 -188.45,-1432.67"/>
     <junction id="79" type="dead_end" x="-164.32" y="-1332.18" incLanes="-S_New_Ramp_Start_7.1h_0" intLanes="" shape="-161.10,-1325.41 -167.54,-1338.95 -161.10,-1325.41 -167.54,-1338.95"/>
@@ -3724,294 +3686,247 @@
     <junction id="89" type="dead_end" x="15.89" y="-1216.50" incLanes="-S_New_Ramp_Start_13.1h_0" intLanes="" shape="18.90,-1209.63 12.88,-1223.37 18.90,-1209.63 12.88,-1223.37"/>
     <junction id="9" type="dead_end" x="-28.54" y="939.87" incLanes="-S_P-00.1_0" intLanes="" shape="-25.52,946.74 -31.56,933.00 -25.52,946.74 -31.56,933.00"/>
     <junction id="90" type="dead_end" x="-99.79" y="-1259.51" incLanes="-S_New_Ramp_Start_6.1h_0" intLanes="" shape="-98.88,-1252.07 -100.70,-1266.95 -98.88,-1252.07 -100.70,-1266.95"/>
-    <junction id="91" type="priority" x="640.53" y="1346.07" incLanes="RWY21L.6_0 S_New_Ramp_Start_17.1h_0 S_New_Ramp_Start_18.1h_0 S_New_Ramp_Start_22.1h_0 S_New_Ramp_Start_19.1h_0 S_New_Ramp_Start_21.1h_0 RWY03R.5_0 -RW_03R_21L.1h_0" intLanes=":91_0_0 :91_1_0 :91_59_0 :91_3_0 :91_4_0 :91_5_0 :91_6_0 :91_7_0 :91_8_0 :91_9_0 :91_10_0 :91_11_0 :91_12_0 :91_13_0 :91_14_0 :91_15_0 :91_16_0 :91_17_0 :91_18_0 :91_19_0 :91_20_0 :91_21_0 :91_22_0 :91_23_0 :91_24_0 :91_25_0 :91_26_0 :91_27_0 :91_28_0 :91_29_0 :91_30_0 :91_31_0 :91_32_0 :91_33_0 :91_34_0 :91_35_0 :91_36_0 :91_37_0 :91_38_0 :91_39_0 :91_40_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0 :91_47_0 :91_48_0 :91_49_0 :91_50_0 :91_51_0 :91_52_0 :91_53_0 :91_54_0 :91_55_0 :91_56_0 :91_57_0 :91_58_0" shape="652.53,1346.07 650.93,1352.07 646.53,1356.46 640.53,1358.07 634.53,1356.46 630.14,1352.07 628.53,1346.07 630.14,1340.07 634.53,1335.67 640.53,1334.07 646.53,1335.67 650.93,1340.07" customShape="1">
-        <request index="0"  response="00000000000000000000000000000000000000000000000000000000000" foes="11111110000000011000001100000000011000001100000000110000000" cont="0"/>
-        <request index="1"  response="00000001000000000000000000000000000000000000000000000000000" foes="11101001111011000111111100001010111001101100000011110000000" cont="0"/>
-        <request index="2"  response="00000001111110000000000000000000100000100000011001000000000" foes="11111001111110111000001100001010111001101100011011110000000" cont="1"/>
-        <request index="3"  response="00000001000000000000000000000000000000000000000000000000000" foes="10100001101000000110100011010100000111111100111011110000000" cont="0"/>
-        <request index="4"  response="00000001000000000000000000000000000000000000000000000000000" foes="11100001111000000111100011110011111001101100110011110000000" cont="0"/>
-        <request index="5"  response="00000001000000000000000000000000000000000000000000000000000" foes="10000001100000000110000011000000000110000011011111110000000" cont="0"/>
-        <request index="6"  response="00000001000000000000000000000000000000000000000000000000000" foes="00000001000000000100000010000000000100000010000000000000000" cont="0"/>
-        <request index="7"  response="00000011000000000000000000000000000000000000000000000111111" foes="00000011000000001100000110000000001100000110000000000111111" cont="0"/>
-        <request index="8"  response="11111111000000001000000100000000101000100100000000000111111" foes="11111111000000011100001110000000111100101110000000000111111" cont="0"/>
-        <request index="9"  response="11101000111011000011100100000000001000000100000000000111010" foes="11101000111011000011111110001010111101101110000000000111010" cont="0"/>
-        <request index="10" response="11111000111110001000000100000000001000000100000000000111110" foes="11111000111110111100001110001010011101001110000000000111110" cont="0"/>
-        <request index="11" response="10000000100000000010000001000000000010000001000000000100000" foes="10000000100000000010000001000000000010000001000000000100000" cont="0"/>
-        <request index="12" response="10100000101000000010100001010100000010000100000000000101000" foes="10100000101000000010100001010100000011111110100000000101000" cont="0"/>
-        <request index="13" response="11100000111000000011100001110000001000000100000000000111000" foes="11100000111000000011100001110011111101101110100000000111000" cont="0"/>
-        <request index="14" response="01100000011000000001100000110000001000000000011000000011000" foes="01100000011000000001100000110011111110000000011000000011000" cont="0"/>
-        <request index="15" response="10000000100000000000000000000000000000000000000000000100000" foes="10000000100000000010000001000000000010000000000100000100000" cont="0"/>
-        <request index="16" response="10000001100000000000000000000000000000000000011011111100000" foes="10000001100000000110000011000000000110000000011011111100000" cont="0"/>
-        <request index="17" response="00000011100000000000000000000000000000000000000000010011111" foes="10000011100000001110000111000000001110000000011011110011111" cont="0"/>
-        <request index="18" response="01111111100000001000000100000000101000000000011011100011111" foes="01111111100000011110001111000000111110000000011011100011111" cont="0"/>
-        <request index="19" response="00100000001000000000100000010100000000000000001000000001000" foes="00100000001000000000100000010100000000000000001000000001000" cont="0"/>
-        <request index="20" response="01101000011011000001100100000000001000000000011001000011010" foes="01101000011011000001111111001010111110000000011001000011010" cont="0"/>
-        <request index="21" response="01111000011110001000000100000000001000000000011011000011110" foes="01111000011110111110001111001010011110000000011011000011110" cont="0"/>
-        <request index="22" response="10100000101000000000000000000000000001101111100000000101000" foes="10100000101000000010100001010000000001101111101100000101000" cont="0"/>
-        <request index="23" response="10100001101000000000000000000000000001101110110011111101000" foes="10100001101000000110100011010000000001101110110011111101000" cont="0"/>
-        <request index="24" response="00000011101000000000000000000000000000000100000000010010111" foes="10100011101000001110100111010000000001101100110011110010111" cont="0"/>
-        <request index="25" response="01011111101000001000000100000000000001101000110011100010111" foes="01011111101000011110101111010000000001101000110011100010111" cont="0"/>
-        <request index="26" response="01001000010011000001000100000000000000100000110001000010010" foes="01001000010011000001011111011000000000100000110001000010010" cont="0"/>
-        <request index="27" response="01000000010000000001000000100000000000000000110000000010000" foes="01000000010000000001000000100000000000000000110000000010000" cont="0"/>
-        <request index="28" response="01011000010110001000000100000000000001100000110011000010110" foes="01011000010110111110101111011000000001100000110011000010110" cont="0"/>
-        <request index="29" response="00100000001000000000000000000000000000000000000000000001000" foes="00100000001000000000100000010000000000010000001000000001000" cont="0"/>
-        <request index="30" response="00011000000110001000000000000010100001100000000011000000110" foes="00011000000110111111100000000010100001100000000011000000110" cont="0"/>
-        <request index="31" response="01100000011000000000000000000110111110000000000000000011000" foes="01100000011000000001100000000110111110010000111000000011000" cont="0"/>
-        <request index="32" response="01000000010000000000000000000000000000000000000000000010000" foes="01000000010000000001000000000001000000000000110000000010000" cont="0"/>
-        <request index="33" response="11100000111000000000000000000010111111101111000000000111000" foes="11100000111000000011100000000010111111101111011100000111000" cont="0"/>
-        <request index="34" response="11100001111000000000000000000010111101101110000011111111000" foes="11100001111000000111100000000010111101101110000011111111000" cont="0"/>
-        <request index="35" response="00000011111000000000000000000000001000000100000000010000111" foes="11100011111000001111100000000010111001101100000011110000111" cont="0"/>
-        <request index="36" response="00011111111000001000000000000010110001101000000011100000111" foes="00011111111000011111100000000010110001101000000011100000111" cont="0"/>
-        <request index="37" response="00001000000011000000000000000000100000100000000001000000010" foes="00001000000011000000000000000000100000100000000001000000010" cont="0"/>
-        <request index="38" response="01101000011010000000001111011110011110000000000000000011010" foes="01101000011010000000001111011110011110110000111001000011010" cont="0"/>
-        <request index="39" response="01001000010010000000001111111000000000000000000000000010010" foes="01001000010010000000001111111001100000100000110001000010010" cont="0"/>
-        <request index="40" response="11101000111010000000001111001010011111001111000000000111010" foes="11101000111010000000001111001010011111001111011101000111010" cont="0"/>
-        <request index="41" response="11101001111010000000001110001010011101001110000010111111010" foes="11101001111010000000001110001010011101001110000010111111010" cont="0"/>
-        <request index="42" response="00000011111010000000000100000000001000000100000000010000101" foes="11101011111010000000001100001010011001001100000010110000101" cont="0"/>
-        <request index="43" response="00010111111010000000001000001010110001001000000010100000101" foes="00010111111010000000001000001010110001101000001010100000101" cont="0"/>
-        <request index="44" response="00010000000100000000000000001010000001000000000010000000100" foes="00010000000100000000000000001010000001000000000010000000100" cont="0"/>
-        <request index="45" response="00001000000010000000000000000000000000000000000000000000010" foes="00001000000010000000010000000000100000100000000001000000010" cont="0"/>
-        <request index="46" response="00000000000000000000000000000000000000000000000000000000010" foes="00011000000001011111110000001010100001100000000011000000110" cont="0"/>
-        <request index="47" response="00000000000000000000000000000000000000000000000000000000000" foes="00010000000000100000000000001010000001000000000010000000100" cont="0"/>
-        <request index="48" response="00000000000000000000000000000000000000000000000000000011010" foes="01111000000000011110101111010100011111110000111011000011110" cont="0"/>
-        <request index="49" response="00000000000000000000000000000000000000000000000000000010010" foes="01011000000000011111101111110011100001100000110011000010110" cont="0"/>
-        <request index="50" response="00000000000000000000000000000000000000000000000000000111010" foes="11111000000000011110001111000000011110001111011111000111110" cont="0"/>
-        <request index="51" response="00000000000000000000000000000000000000000000000000000000000" foes="11111000000000011100001110000000011100001110000000111111110" cont="0"/>
-        <request index="52" response="00000000000001000000000000000010100001100000011011000000001" foes="11111000000001011000001100000010111001101100011011110000001" cont="0"/>
-        <request index="53" response="00000000000000000000000000000000000000000000000000000000001" foes="00000000000000010000001000000000010000001000000000100000001" cont="0"/>
-        <request index="54" response="00000011111010001000000000000000000000000000000000000000111" foes="00000011111011001111111000001010110001101000000011100000111" cont="0"/>
-        <request index="55" response="00000011111110000000000000000000000000000000000000000000101" foes="00000011111110110000001000001010010001001000000010100000101" cont="0"/>
-        <request index="56" response="00000011101000001000000100000000001000000000000000000011111" foes="00000011101000001110100111010100001111111000111011100011111" cont="0"/>
-        <request index="57" response="00000011111000001000000100000000000000000000000000000010111" foes="00000011111000001111100111110011110001101000110011100010111" cont="0"/>
-        <request index="58" response="00000011100000001000000100000000001000000100000000000111111" foes="00000011100000001110000111000000001110000111011111100111111" cont="0"/>
+    <junction id="91" type="priority" x="640.53" y="1346.07" incLanes="RWY21L.4_0 S_New_Ramp_Start_17.1h_0 S_New_Ramp_Start_18.1h_0 S_New_Ramp_Start_22.1h_0 S_New_Ramp_Start_19.1h_0 S_New_Ramp_Start_21.1h_0 RWY03R.3_0" intLanes=":91_0_0 :91_1_0 :91_47_0 :91_3_0 :91_4_0 :91_5_0 :91_6_0 :91_7_0 :91_8_0 :91_9_0 :91_10_0 :91_11_0 :91_12_0 :91_13_0 :91_14_0 :91_15_0 :91_16_0 :91_17_0 :91_18_0 :91_19_0 :91_20_0 :91_21_0 :91_22_0 :91_23_0 :91_24_0 :91_25_0 :91_26_0 :91_27_0 :91_28_0 :91_29_0 :91_30_0 :91_31_0 :91_32_0 :91_33_0 :91_34_0 :91_35_0 :91_36_0 :91_37_0 :91_38_0 :91_39_0 :91_40_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0" shape="652.53,1346.07 650.93,1352.07 646.53,1356.46 640.53,1358.07 634.53,1356.46 630.14,1352.07 628.53,1346.07 630.14,1340.07 634.53,1335.67 640.53,1334.07 646.53,1335.67 650.93,1340.07" customShape="1">
+        <request index="0"  response="00000000000000000000000000000000000000000000000" foes="00000000100000100000000010000010000000010000000" cont="0"/>
+        <request index="1"  response="10000000000000000000000000000000000000000000000" foes="11110110011111100001010110011010000001110000000" cont="0"/>
+        <request index="2"  response="11111100000000000000000100001000001100100000000" foes="11111101100000100001010110011010001101110000000" cont="1"/>
+        <request index="3"  response="10000000000000000000000000000000000000000000000" foes="11010000011010011010100001111110011101110000000" cont="0"/>
+        <request index="4"  response="10000000000000000000000000000000000000000000000" foes="11110000011110011110011110011010011001110000000" cont="0"/>
+        <request index="5"  response="10000000000000000000000000000000000000000000000" foes="11000000011000011000000001100001101111110000000" cont="0"/>
+        <request index="6"  response="10000000000000000000000000000000000000000000000" foes="10000000010000010000000001000001000000000000000" cont="0"/>
+        <request index="7"  response="10000000010000010000000101001001000000000111111" foes="10000000110000110000000111001011000000000111111" cont="0"/>
+        <request index="8"  response="01110110001110010000000001000001000000000111010" foes="01110110001111110001010111011011000000000111010" cont="0"/>
+        <request index="9"  response="01111100010000010000000001000001000000000111110" foes="01111101110000110001010011010011000000000111110" cont="0"/>
+        <request index="10" response="01000000001000001000000000100000100000000100000" foes="01000000001000001000000000100000100000000100000" cont="0"/>
+        <request index="11" response="01010000001010001010100000100001000000000101000" foes="01010000001010001010100000111111010000000101000" cont="0"/>
+        <request index="12" response="01110000001110001110000001000001000000000111000" foes="01110000001110001110011111011011010000000111000" cont="0"/>
+        <request index="13" response="00110000000110000110000001000000001100000011000" foes="00110000000110000110011111100000001100000011000" cont="0"/>
+        <request index="14" response="01000000000000000000000000000000000000000100000" foes="01000000001000001000000000100000000010000100000" cont="0"/>
+        <request index="15" response="11000000000000000000000000000000000000001100000" foes="11000000011000011000000001100000001101111100000" cont="0"/>
+        <request index="16" response="11000000010000010000000101000000001101110011111" foes="11000000111000111000000111100000001101110011111" cont="0"/>
+        <request index="17" response="00010000000010000010100000000000000100000001000" foes="00010000000010000010100000000000000100000001000" cont="0"/>
+        <request index="18" response="00110110000110010000000001000000001100100011010" foes="00110110000111111001010111100000001100100011010" cont="0"/>
+        <request index="19" response="00111100010000010000000001000000001101100011110" foes="00111101111000111001010011100000001101100011110" cont="0"/>
+        <request index="20" response="01010000000000000000000000011011110000000101000" foes="01010000001010001010000000011011110110000101000" cont="0"/>
+        <request index="21" response="11010000000000000000000000000001000000001101000" foes="11010000011010011010000000011011011001111101000" cont="0"/>
+        <request index="22" response="11010000010000010000000000011010011001110010111" foes="11010000111010111010000000011010011001110010111" cont="0"/>
+        <request index="23" response="00100110000100010000000000001000011000100010010" foes="00100110000101111011000000001000011000100010010" cont="0"/>
+        <request index="24" response="00100000000100000100000000000000011000000010000" foes="00100000000100000100000000000000011000000010000" cont="0"/>
+        <request index="25" response="00101100010000010000000000011000011001100010110" foes="00101101111010111011000000011000011001100010110" cont="0"/>
+        <request index="26" response="00010000000000000000000000000000000000000001000" foes="00010000000010000010000000000100000100000001000" cont="0"/>
+        <request index="27" response="00001100010000000000010100011000000001100000110" foes="00001101111110000000010100011000000001100000110" cont="0"/>
+        <request index="28" response="00110000000000000000110111100000000000000011000" foes="00110000000110000000110111100100011100000011000" cont="0"/>
+        <request index="29" response="00100000000000000000000000000000000000000010000" foes="00100000000100000000001000000000011000000010000" cont="0"/>
+        <request index="30" response="01110000000000000000010111111011100000000111000" foes="01110000001110000000010111111011101110000111000" cont="0"/>
+        <request index="31" response="11110000000000000000000001000001000000001111000" foes="11110000011110000000010111011011000001111111000" cont="0"/>
+        <request index="32" response="11110000010000000000010110011010000001110000111" foes="11110000111110000000010110011010000001110000111" cont="0"/>
+        <request index="33" response="00000110000000000000000100001000000000100000010" foes="00000110000000000000000100001000000000100000010" cont="0"/>
+        <request index="34" response="00110100000000111011110011100000000000000011010" foes="00110100000000111011110011101100011100100011010" cont="0"/>
+        <request index="35" response="00100100000000111111000000000000000000000010010" foes="00100100000000111111001100001000011000100010010" cont="0"/>
+        <request index="36" response="01110100000000111001010011110011100000000111010" foes="01110100000000111001010011110011101110100111010" cont="0"/>
+        <request index="37" response="11110100000000010000000001000001000000001111010" foes="11110100000000110001010011010011000001011111010" cont="0"/>
+        <request index="38" response="11110100000000100001010110010010000001010000101" foes="11110100000000100001010110011010000101010000101" cont="0"/>
+        <request index="39" response="00001000000000000001010000010000000001000000100" foes="00001000000000000001010000010000000001000000100" cont="0"/>
+        <request index="40" response="00000100000000000000000000000000000000000000010" foes="00000100000001000000000100001000000000100000010" cont="0"/>
+        <request index="41" response="00000000000000000000000000000000000000000000010" foes="00000010111111000001010100011000000001100000110" cont="0"/>
+        <request index="42" response="00000000000000000000000000000000000000000000000" foes="00000001000000000001010000010000000001000000100" cont="0"/>
+        <request index="43" response="00000000000000000000000000000000000000000011010" foes="00000000111010111010100011111100011101100011110" cont="0"/>
+        <request index="44" response="00000000000000000000000000000000000000000010010" foes="00000000111110111110011100011000011001100010110" cont="0"/>
+        <request index="45" response="00000000000000000000000000000000000000000111010" foes="00000000111000111000000011100011101111100111110" cont="0"/>
+        <request index="46" response="00000000000000000000000000000000000000000000000" foes="00000000110000110000000011000011000000011111110" cont="0"/>
     </junction>
-    <junction id="92" type="priority" x="-430.01" y="-1381.93" incLanes="RWY21L.5_0 S_New_Ramp_Start_15.1h_0 S_New_Ramp_Start_14.1h_0 S_New_Ramp_Start_13.1h_0 S_New_Ramp_Start_6.1h_0 S_New_Ramp_Start_7.1h_0 S_New_Ramp_Start_8.1h_0 RWY03R.4_0 -RW_03R_21L.2_0" intLanes=":92_0_0 :92_1_0 :92_76_0 :92_77_0 :92_78_0 :92_79_0 :92_80_0 :92_7_0 :92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_15_0 :92_16_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_25_0 :92_26_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0 :92_62_0 :92_63_0 :92_64_0 :92_65_0 :92_66_0 :92_67_0 :92_68_0 :92_69_0 :92_70_0 :92_71_0 :92_72_0 :92_73_0 :92_74_0 :92_75_0" shape="-418.01,-1381.93 -419.61,-1375.93 -424.01,-1371.53 -430.01,-1369.93 -436.01,-1371.53 -440.40,-1375.93 -442.01,-1381.93 -440.40,-1387.93 -436.01,-1392.32 -430.01,-1393.93 -424.01,-1392.32 -419.61,-1387.93" customShape="1">
-        <request index="0"  response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000100000000010000000000100000001000000000010000000001000000000" cont="0"/>
-        <request index="1"  response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="1111111000000001100000000110000000001100000011000000000110000000011000000000" cont="0"/>
-        <request index="2"  response="0000000111111100000000000000000000100000001000000001110000000000000000000000" foes="1111111111111111100000001110000000111100001111000001111110000000111000000000" cont="1"/>
-        <request index="3"  response="0000000111111000100000000000000000000000000000000001100000000000000000000000" foes="1111110111111000111111111110000000111100001111000001111110000001111000000000" cont="1"/>
-        <request index="4"  response="0000000111010000100000001010000000110000000000000000000000000000000000000000" foes="1110100111010000111101001011110110110011111111000101111110000111111000000000" cont="1"/>
-        <request index="5"  response="0000000111110000100000001010000000000000000000000000100000000000000000000000" foes="1111100111110000111111001011111101111100001111000101111110000101111000000000" cont="1"/>
-        <request index="6"  response="0000000111000000100000001010000000110000001100000000000000000000000000000000" foes="1110000111000000111100001011110000110011101100111011111110001111111000000000" cont="1"/>
-        <request index="7"  response="0000000110000000100000000010000000110000001100000001111000000000000000000000" foes="1100000110000000111000000011100000110011001100110001111001111111111000000000" cont="0"/>
-        <request index="8"  response="1000000100000000000000000000000000000000000000000000000000000000000000000000" foes="1000000100000000010000000001000000000010000000100000000001000000000000000000" cont="0"/>
-        <request index="9"  response="0000000100000000000000000000000000000000000000000000000000000000000011111111" foes="1000000100000000110000000011000000000110000001100000000011000000000011111111" cont="0"/>
-        <request index="10" response="0111111100000000000000001000000000110100000001000000000010000000000011111110" foes="0111111100000001110000001111000000111110001111100001111111000000000011111110" cont="0"/>
-        <request index="11" response="0111111011111100000000000000000000000100000001000000000010000000000011111100" foes="0111111011111111110000001111000000011110000111100000001111000000000011111100" cont="0"/>
-        <request index="12" response="0111110011111000101111100000000000000100000001000000000010000000000011111000" foes="0111110011111000101111111111000000111110001111100000011111000000000011111000" cont="0"/>
-        <request index="13" response="0110100011010000101101000000110110000001100001000000000010000000000011010000" foes="0110100011010000101101000000110110000001111111100101111111000000000011010000" cont="0"/>
-        <request index="14" response="0111100011110000101111000000111100000100000001000000000010000000000011110000" foes="0111100011110000101111000000111101111110001111100101011111000000000011110000" cont="0"/>
-        <request index="15" response="0110000011000000001100000000110000000001100000011000000010000000000011000000" foes="0110000011000000001100000000110000000001100000011011111111000000000011000000" cont="0"/>
-        <request index="16" response="0100000010000000001000000000100000000001000000010000000000100000000010000000" foes="0100000010000000001000000000100000000001000000010000000000100000000010000000" cont="0"/>
-        <request index="17" response="0000000010000000000000000000000000000000000000000000000000000000000010000000" foes="0100000010000000001000000000100000000001000000010000000000010000000010000000" cont="0"/>
-        <request index="18" response="1000000110000000000000000000000000000000000000000000000000001111111110000000" foes="1100000110000000011000000001100000000011000000110000000000001111111110000000" cont="0"/>
-        <request index="19" response="0000000110000000000000000000000000000000000000000000000000000000001001111111" foes="1100000110000000111000000011100000000111000001110000000000001111111001111111" cont="0"/>
-        <request index="20" response="0011111110000000000000001000000010110100000001000000000000001111110001111110" foes="0011111110000001111000001111100010111111001111110000000000001111110011111110" cont="0"/>
-        <request index="21" response="0011111001111100000000000000000000000100000001000000000000001111100001111100" foes="0011111001111111111000001111100000011111000111110000000000001111100011111100" cont="0"/>
-        <request index="22" response="0011110001111000000111100000000000000100000001000000000000001111000001111000" foes="0011110001111000000111111111100000111111001111110000000000001111000001111000" cont="0"/>
-        <request index="23" response="0010100001010000000101000000010110000000100001000000000000001010000001010000" foes="0010100001010000000101000000010110000000111111110100000000001010000001010000" cont="0"/>
-        <request index="24" response="0011100001110000000111000000011100000100000001000000000000001110000001110000" foes="0011100001110000000111000000011101111111001111110100000000001110000001110000" cont="0"/>
-        <request index="25" response="0010000001000000000100000000010000000000100000001000000000001000000001000000" foes="0010000001000000000100000000010000000000100000001000000000001000000001000000" cont="0"/>
-        <request index="26" response="0001100000110000000011000000001100000100000000000001100000000110000000110000" foes="0001100000110000000011000000001101111111100000000001100000000110000000110000" cont="0"/>
-        <request index="27" response="0000000001000000000000000000000000000000000000000000000000000000000001000000" foes="0010000001000000000100000000010000000000100000000010000000001000000001000000" cont="0"/>
-        <request index="28" response="0000000011000000000000000000000000000000000000000001111111100000000011000000" foes="0110000011000000001100000000110000000001100000000001111111111000000011000000" cont="0"/>
-        <request index="29" response="1000000111000000000000000000000000000000000000000001111111000111111111000000" foes="1110000111000000011100000001110000000011100000000001111111000111111111000000" cont="0"/>
-        <request index="30" response="0000000111000000000000000000000000000000000000000000000010000000001000111111" foes="1110000111000000111100000011110000000111100000000001111110000111111000111111" cont="0"/>
-        <request index="31" response="0001111111000000000000001000000000110100000000000001111100001111110000111110" foes="0001111111000001111100001111110000111111100000000001111100001111110011111110" cont="0"/>
-        <request index="32" response="0001111000111100000000000000000000000100000000000001111000000111100000111100" foes="0001111000111111111100001111110000011111100000000001111000000111100000111100" cont="0"/>
-        <request index="33" response="0001110000111000000011100000000000000100000000000001110000000111000000111000" foes="0001110000111000000011111111110000111111100000000001110000000111000000111000" cont="0"/>
-        <request index="34" response="0000100000010000000001000000000110000000000000000000100000000010000000010000" foes="0000100000010000000001000000000110000000000000000000100000000010000000010000" cont="0"/>
-        <request index="35" response="0000000001010000000000000000000000000000001111111100000000000000000001010000" foes="0010100001010000000101000000010100000000001111111110100000001010000001010000" cont="0"/>
-        <request index="36" response="0000000011010000000000000000000000000000001111110101011111100000000011010000" foes="0110100011010000001101000000110100000000001111110101011111111010000011010000" cont="0"/>
-        <request index="37" response="1000000111010000000000000000000000000000001111100101011111000101111111010000" foes="1110100111010000011101000001110100000000001111100101011111000101111111010000" cont="0"/>
-        <request index="38" response="0000000111010000000000000000000000000000000001000000000010000000001000101111" foes="1110100111010000111101000011110100000000001111000101011110000101111000101111" cont="0"/>
-        <request index="39" response="0001011111010000000000001000000000000000001110000101011100000101110000101110" foes="0001011111010001111101001111110100000000001110000101111100001111110011111110" cont="0"/>
-        <request index="40" response="0001011000101100000000000000000000000000001100000101011000000101100000101100" foes="0001011000101111111101001111110100000000001100000101011000000101100000101100" cont="0"/>
-        <request index="41" response="0001010000101000000010100000000000000000001000000101010000000101000000101000" foes="0001010000101000000010111111110100000000001000000101010000000101000000101000" cont="0"/>
-        <request index="42" response="0001000000100000000010000000001000000000000000000101000000000100000000100000" foes="0001000000100000000010000000001000000000000000000101000000000100000000100000" cont="0"/>
-        <request index="43" response="0000000000010000000000000000000000000000000000000000000000000000000000010000" foes="0000100000010000000001000000000100000000010000000000100000000010000000010000" cont="0"/>
-        <request index="44" response="0001000000110000000000000000000010111111100000000000000000000000000000110000" foes="0001100000110000000011000000000010111111110000000101100000000110000000110000" cont="0"/>
-        <request index="45" response="0001000000100000000000000000000000000000000000000000000000000000000000100000" foes="0001000000100000000010000000000001000000000000000101000000000100000000100000" cont="0"/>
-        <request index="46" response="0001000001110000000000000000000000111111101111111000000000000000000001110000" foes="0011100001110000000111000000000000111111101111111011100000001110000001110000" cont="0"/>
-        <request index="47" response="0001000011110000000000000000000000111111001111110000011111100000000011110000" foes="0111100011110000001111000000000000111111001111110000011111111110000011110000" cont="0"/>
-        <request index="48" response="1001000111110000000000000000000000111110001111100000011111000001111111110000" foes="1111100111110000011111000000000000111110001111100000011111000001111111110000" cont="0"/>
-        <request index="49" response="1001000111110000000000000000000000111100001111000000011110000001111000001111" foes="1111100111110000111111000000000000111100001111000001111110001111111011111111" cont="0"/>
-        <request index="50" response="0000011111110000000000000000000000111000001110000000011100000001110000001110" foes="0000011111110001111111000000000000111000001110000001111100001111110011111110" cont="0"/>
-        <request index="51" response="0000011000001100000000000000000000110000001100000000011000000001100000001100" foes="0000011000001111111111000000000000110000001100000000011000000001100000001100" cont="0"/>
-        <request index="52" response="0000010000001000000000100000000000100000001000000000010000000001000000001000" foes="0000010000001000000000100000000000100000001000000000010000000001000000001000" cont="0"/>
-        <request index="53" response="0000000000001000000000000000000000000000000000000000000000000000000000001000" foes="0000010000001000000000010000000000100000001000000000010000000001000000001000" cont="0"/>
-        <request index="54" response="0001000000111000000000001111110110011111100000000000000000000000000000111000" foes="0001110000111000000000001111110110011111111000000101110000000111000000111000" cont="0"/>
-        <request index="55" response="0001000000101000000000001111111100000000000000000000000000000000000000101000" foes="0001010000101000000000001111111101100000001000000101010000000101000000101000" cont="0"/>
-        <request index="56" response="0001000001111000000000001111110000011111100111111000000000000000000001111000" foes="0011110001111000000000001111110000011111100111111011110000001111000001111000" cont="0"/>
-        <request index="57" response="0001000011111000000000001111100000011111000111110000001111100000000011111000" foes="0111110011111000000000001111100000011111000111110000001111111111000011111000" cont="0"/>
-        <request index="58" response="1001000111111000000000001111000000011110000111100000001111000000111111111000" foes="1111110111111000000000001111000000011110000111100000001111000000111111111000" cont="0"/>
-        <request index="59" response="1001000111111000000000001110000000011100000111000000001110000000111000000111" foes="1111110111111000000000001110000000111100001111000001111110001111111011111111" cont="0"/>
-        <request index="60" response="0000001111111000000000001100000000011000000110000000001100000000110000000110" foes="0000001111111000000000001100000000111000001110000001111100001111110011111110" cont="0"/>
-        <request index="61" response="0000001000000100000000001000000000010000000100000000001000000000100000000100" foes="0000001000000100000000001000000000010000000100000000001000000000100000000100" cont="0"/>
-        <request index="62" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0000001000000010000000001000000000010000000100000000001000000000100000000100" cont="0"/>
-        <request index="63" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0000011000000001111111111000000000110000001100000000011000000001100000001100" cont="0"/>
-        <request index="64" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0001111000000001111101000111110110001111111100000101111000000111100000111100" cont="0"/>
-        <request index="65" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0001011000000001111111000111111101110000001100000101011000000101100000101100" cont="0"/>
-        <request index="66" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0011111000000001111100000111110000001111100011111011111000001111100001111100" cont="0"/>
-        <request index="67" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="0111111000000001111000000111100000001111000011110000000111111111100011111100" cont="0"/>
-        <request index="68" response="0000000000000000000000000000000000000000000000000000000000000000000000000000" foes="1111111000000001110000000111000000001110000011100000000111000000011111111100" cont="0"/>
-        <request index="69" response="0000000111111100000000000000000000000000000000000000000000000000000000000110" foes="0000000111111111000000001100000000011000000110000000001100000000110000000110" cont="0"/>
-        <request index="70" response="0000000111111000111111100000000000000000000000000000000000000000000000001110" foes="0000000111111000111111111100000000111000001110000000011100000001110000001110" cont="0"/>
-        <request index="71" response="0000000111010000111101000011110110000111100000000000000000000000000000111110" foes="0000000111010000111101000011110110000111111110000101111100000111110000111110" cont="0"/>
-        <request index="72" response="0000000111110000000000000000000000000000000000000000000000000000000000101110" foes="0000000111110000111111000011111101111000001110000101011100000101110000101110" cont="0"/>
-        <request index="73" response="0000000111000000111100000011110000000111100001111000000000000000000001111110" foes="0000000111000000111100000011110000000111100001111011111100001111110001111110" cont="0"/>
-        <request index="74" response="0000000110000000111000000011100000000111000001110000000011100000000011111110" foes="0000000110000000111000000011100000000111000001110000000011111111110011111110" cont="0"/>
-        <request index="75" response="0000000100000000000000000000000000000100000001000000000010000000001011111110" foes="0000000100000000110000000011000000000110000001100000000011000000001111111110" cont="0"/>
+    <junction id="92" type="priority" x="-430.01" y="-1381.93" incLanes="RWY21L.3_0 S_New_Ramp_Start_15.1h_0 S_New_Ramp_Start_14.1h_0 S_New_Ramp_Start_13.1h_0 S_New_Ramp_Start_6.1h_0 S_New_Ramp_Start_7.1h_0 S_New_Ramp_Start_8.1h_0 RWY03R.2_0" intLanes=":92_0_0 :92_62_0 :92_63_0 :92_64_0 :92_65_0 :92_66_0 :92_6_0 :92_7_0 :92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_15_0 :92_16_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_25_0 :92_26_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0" shape="-418.01,-1381.93 -419.61,-1375.93 -424.01,-1371.53 -430.01,-1369.93 -436.01,-1371.53 -440.40,-1375.93 -442.01,-1381.93 -440.40,-1387.93 -436.01,-1392.32 -430.01,-1393.93 -424.01,-1392.32 -419.61,-1387.93" customShape="1">
+        <request index="0"  response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000100000000100000000010000001000000000100000000100000000" cont="0"/>
+        <request index="1"  response="11111110000000000000000001000000100000001110000000000000000000" foes="11111111100000001100000001110000111000001111100000001100000000" cont="1"/>
+        <request index="2"  response="11111100000000000000000000000000000000001100000000000000000000" foes="11111100011111111100000001110000111000001111100000011100000000" cont="1"/>
+        <request index="3"  response="11101000000000001000000001100000000000000000000000000000000000" foes="11101000011101001011101101101111111000101111100001111100000000" cont="1"/>
+        <request index="4"  response="11111000000000001000000000000000000000000100000000000000000000" foes="11111000011111001011111011110000111000101111100001011100000000" cont="1"/>
+        <request index="5"  response="11100000000000001000000001100000110000000000000000000000000000" foes="11100000011100001011100001101110110111011111100011111100000000" cont="1"/>
+        <request index="6"  response="11000000000000000000000001100000110000001111000000000000000000" foes="11000000011000000011000001101100110110001111011111111100000000" cont="0"/>
+        <request index="7"  response="10000000000000000000000000000000000000000000000000000000000000" foes="10000000010000000010000000001000000100000000010000000000000000" cont="0"/>
+        <request index="8"  response="10000000000000000000000000000000000000000000000000000001111111" foes="10000000110000000110000000011000001100000000110000000001111111" cont="0"/>
+        <request index="9"  response="01111110000000000000000000000000000000000000100000000001111110" foes="01111111110000001110000000111000011100000001110000000001111110" cont="0"/>
+        <request index="10" response="01111100001111100000000000000000000000000000100000000001111100" foes="01111100001111111110000001111000111100000011110000000001111100" cont="0"/>
+        <request index="11" response="01101000001101000001101100000110000000000000100000000001101000" foes="01101000001101000001101100000111111100101111110000000001101000" cont="0"/>
+        <request index="12" response="01111000001111000001111000000000000000000000100000000001111000" foes="01111000001111000001111011111000111100101011110000000001111000" cont="0"/>
+        <request index="13" response="01100000001100000001100000000110000011000000100000000001100000" foes="01100000001100000001100000000110000011011111110000000001100000" cont="0"/>
+        <request index="14" response="01000000001000000001000000000100000010000000001000000001000000" foes="01000000001000000001000000000100000010000000001000000001000000" cont="0"/>
+        <request index="15" response="01000000000000000000000000000000000000000000000000000001000000" foes="01000000001000000001000000000100000010000000000100000001000000" cont="0"/>
+        <request index="16" response="11000000000000000000000000000000000000000000000011111111000000" foes="11000000011000000011000000001100000110000000000011111111000000" cont="0"/>
+        <request index="17" response="11000000000000000000000000000000000000000000000000000100111111" foes="11000000111000000111000000011100001110000000000011111100111111" cont="0"/>
+        <request index="18" response="00111110000000000000000000000000000000000000000011111000111110" foes="00111111111000001111000000111100011110000000000011111001111110" cont="0"/>
+        <request index="19" response="00111100000111100000000000000000000000000000000011110000111100" foes="00111100000111111111000001111100111110000000000011110000111100" cont="0"/>
+        <request index="20" response="00101000000101000000101100000010000000000000000010100000101000" foes="00101000000101000000101100000011111110100000000010100000101000" cont="0"/>
+        <request index="21" response="00111000000111000000111000000000000000000000000011100000111000" foes="00111000000111000000111011111100111110100000000011100000111000" cont="0"/>
+        <request index="22" response="00100000000100000000100000000010000001000000000010000000100000" foes="00100000000100000000100000000010000001000000000010000000100000" cont="0"/>
+        <request index="23" response="00011000000011000000011000000000000000001100000001100000011000" foes="00011000000011000000011011111110000000001100000001100000011000" cont="0"/>
+        <request index="24" response="00100000000000000000000000000000000000000000000000000000100000" foes="00100000000100000000100000000010000000010000000010000000100000" cont="0"/>
+        <request index="25" response="01100000000000000000000000000000000000001111111000000001100000" foes="01100000001100000001100000000110000000001111111110000001100000" cont="0"/>
+        <request index="26" response="11100000000000000000000000000000000000001111110001111111100000" foes="11100000011100000011100000001110000000001111110001111111100000" cont="0"/>
+        <request index="27" response="11100000000000001000000001100000000000001111100011111100011111" foes="11100000111100001111100001111110000000001111100011111101111111" cont="0"/>
+        <request index="28" response="00011110000000000000000000000000000000001111000001111000011110" foes="00011111111100001111100000111110000000001111000001111000011110" cont="0"/>
+        <request index="29" response="00011100000011100000000000000000000000001110000001110000011100" foes="00011100000011111111100001111110000000001110000001110000011100" cont="0"/>
+        <request index="30" response="00001000000001000000001100000000000000000100000000100000001000" foes="00001000000001000000001100000000000000000100000000100000001000" cont="0"/>
+        <request index="31" response="00101000000000000000000000000000111111100000000000000000101000" foes="00101000000101000000101000000000111111110100000010100000101000" cont="0"/>
+        <request index="32" response="01101000000000000000000000000000111110101011111000000001101000" foes="01101000001101000001101000000000111110101011111110100001101000" cont="0"/>
+        <request index="33" response="11101000000000000000000000000000111100101011110001011111101000" foes="11101000011101000011101000000000111100101011110001011111101000" cont="0"/>
+        <request index="34" response="11101000000000001000000000000000111000101011100001011100010111" foes="11101000111101001111101000000000111000101111100011111101111111" cont="0"/>
+        <request index="35" response="00010110000000000000000000000000110000101011000001011000010110" foes="00010111111101001111101000000000110000101011000001011000010110" cont="0"/>
+        <request index="36" response="00010100000010100000000000000000100000101010000001010000010100" foes="00010100000010111111101000000000100000101010000001010000010100" cont="0"/>
+        <request index="37" response="00010000000010000000010000000000000000101000000001000000010000" foes="00010000000010000000010000000000000000101000000001000000010000" cont="0"/>
+        <request index="38" response="00001000000000000000000000000000000000000000000000000000001000" foes="00001000000001000000001000000001000000000100000000100000001000" cont="0"/>
+        <request index="39" response="00011000000000000000000101111110000000000000000000000000011000" foes="00011000000011000000000101111111000000101100000001100000011000" cont="0"/>
+        <request index="40" response="00010000000000000000000000000000000000000000000000000000010000" foes="00010000000010000000000010000000000000101000000001000000010000" cont="0"/>
+        <request index="41" response="00111000000000000000000001111110111111000000000000000000111000" foes="00111000000111000000000001111110111111011100000011100000111000" cont="0"/>
+        <request index="42" response="01111000000000000000000001111100111110000011111000000001111000" foes="01111000001111000000000001111100111110000011111111100001111000" cont="0"/>
+        <request index="43" response="11111000000000000000000001111000111100000011110000011111111000" foes="11111000011111000000000001111000111100000011110000011111111000" cont="0"/>
+        <request index="44" response="11111000000000000000000001110000111000000011100000011100000111" foes="11111000111111000000000001110000111000001111100011111101111111" cont="0"/>
+        <request index="45" response="00000110000000000000000001100000110000000011000000011000000110" foes="00000111111111000000000001100000110000000011000000011000000110" cont="0"/>
+        <request index="46" response="00000100000000100000000001000000100000000010000000010000000100" foes="00000100000000100000000001000000100000000010000000010000000100" cont="0"/>
+        <request index="47" response="00000100000000000000000000000000000000000000000000000000000100" foes="00000100000000010000000001000000100000000010000000010000000100" cont="0"/>
+        <request index="48" response="00011100000000001111101100111110000000000000000000000000011100" foes="00011100000000001111101100111111100000101110000001110000011100" cont="0"/>
+        <request index="49" response="00010100000000001111111000000000000000000000000000000000010100" foes="00010100000000001111111011000000100000101010000001010000010100" cont="0"/>
+        <request index="50" response="00111100000000001111100000111110011111000000000000000000111100" foes="00111100000000001111100000111110011111011110000011110000111100" cont="0"/>
+        <request index="51" response="01111100000000001111000000111100011110000001111000000001111100" foes="01111100000000001111000000111100011110000001111111110001111100" cont="0"/>
+        <request index="52" response="11111100000000001110000000111000011100000001110000001111111100" foes="11111100000000001110000000111000011100000001110000001111111100" cont="0"/>
+        <request index="53" response="11111100000000001100000000110000011000000001100000001100000011" foes="11111100000000001100000001110000111000001111100011111101111111" cont="0"/>
+        <request index="54" response="00000010000000001000000000100000010000000001000000001000000010" foes="00000010000000001000000000100000010000000001000000001000000010" cont="0"/>
+        <request index="55" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000001000000001000000000100000010000000001000000001000000010" cont="0"/>
+        <request index="56" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111111111000000001100000110000000011000000011000000110" cont="0"/>
+        <request index="57" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111101000111101100011111110000101111000001111000011110" cont="0"/>
+        <request index="58" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111111000111111011100000110000101011000001011000010110" cont="0"/>
+        <request index="59" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111100000111100000011110001111011111000011111000111110" cont="0"/>
+        <request index="60" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111000000111000000011100001110000000111111111001111110" cont="0"/>
+        <request index="61" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000110000000110000000011000001100000000110000000111111110" cont="0"/>
     </junction>
-    <junction id="hp1" type="priority" x="576.59" y="1429.50" incLanes="RW_03R_21L.1_0 -RW_03R_21L.1_0" intLanes=":hp1_0_0 :hp1_1_0" shape="588.59,1429.50 586.99,1435.50 582.59,1439.89 576.59,1441.50 570.59,1439.89 566.20,1435.50 564.59,1429.50 566.20,1423.50 570.59,1419.11 576.59,1417.50 582.59,1419.11 586.99,1423.50" customShape="1">
+    <junction id="96" type="priority" x="651.64" y="1374.37" incLanes="RWY21L.5_0 RWY03R.4_0 -RW_03R_21L.1h_0" intLanes=":96_0_0 :96_1_0 :96_2_0 :96_6_0 :96_4_0 :96_5_0" shape="663.64,1374.37 662.03,1380.37 657.64,1384.76 651.64,1386.37 645.64,1384.76 641.25,1380.37 639.64,1374.37 641.25,1368.37 645.64,1363.98 651.64,1362.37 657.64,1363.98 662.03,1368.37" customShape="1">
+        <request index="0" response="000000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="111000" cont="0"/>
+        <request index="2" response="000000" foes="100000" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
+    </junction>
+    <junction id="hp1" type="priority" x="576.59" y="1429.50" incLanes="RW_03R_21L.1_0 -RW_03R_21L.1h2_0" intLanes=":hp1_0_0 :hp1_1_0" shape="588.49,1429.50 586.89,1435.45 582.54,1439.80 576.59,1441.39 570.65,1439.80 566.29,1435.45 564.70,1429.50 566.29,1423.55 570.65,1419.20 576.59,1417.61 582.54,1419.20 586.89,1423.55" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp11" type="priority" x="-366.99" y="-1467.71" incLanes="S_New_Ramp_Start_10.1_0 -S_New_Ramp_Start_10.1_0" intLanes=":hp11_0_0 :hp11_1_0" shape="-354.99,-1467.71 -356.60,-1461.71 -360.99,-1457.32 -366.99,-1455.71 -372.99,-1457.32 -377.38,-1461.71 -378.99,-1467.71 -377.38,-1473.71 -372.99,-1478.10 -366.99,-1479.71 -360.99,-1478.10 -356.60,-1473.71" customShape="1">
+    <junction id="hp10" type="priority" x="-354.83" y="-1436.73" incLanes="S_New_Ramp_Start_9.1_0 -S_New_Ramp_Start_9.1_0" intLanes=":hp10_0_0 :hp10_1_0" shape="-342.83,-1436.73 -344.44,-1430.73 -348.83,-1426.33 -354.83,-1424.73 -360.83,-1426.33 -365.22,-1430.73 -366.83,-1436.73 -365.22,-1442.73 -360.83,-1447.12 -354.83,-1448.73 -348.83,-1447.12 -344.44,-1442.73" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp13" type="priority" x="-378.82" y="-1497.86" incLanes="S_New_Ramp_Start_11.1_0 -S_New_Ramp_Start_11.1_0" intLanes=":hp13_0_0 :hp13_1_0" shape="-366.82,-1497.86 -368.43,-1491.86 -372.82,-1487.47 -378.82,-1485.86 -384.82,-1487.47 -389.21,-1491.86 -390.82,-1497.86 -389.21,-1503.86 -384.82,-1508.25 -378.82,-1509.86 -372.82,-1508.25 -368.43,-1503.86" customShape="1">
+    <junction id="hp11" type="priority" x="-366.96" y="-1467.63" incLanes="S_New_Ramp_Start_10.1_0 -S_New_Ramp_Start_10.1_0" intLanes=":hp11_0_0 :hp11_1_0" shape="-354.96,-1467.63 -356.56,-1461.63 -360.96,-1457.24 -366.96,-1455.63 -372.96,-1457.24 -377.35,-1461.63 -378.96,-1467.63 -377.35,-1473.63 -372.96,-1478.02 -366.96,-1479.63 -360.96,-1478.02 -356.56,-1473.63" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp15" type="priority" x="-378.51" y="-1497.07" incLanes="S_New_Ramp_Start_12.1_0 -S_New_Ramp_Start_12.1_0" intLanes=":hp15_0_0 :hp15_1_0" shape="-366.51,-1497.07 -368.12,-1491.07 -372.51,-1486.68 -378.51,-1485.07 -384.51,-1486.68 -388.90,-1491.07 -390.51,-1497.07 -388.90,-1503.07 -384.51,-1507.46 -378.51,-1509.07 -372.51,-1507.46 -368.12,-1503.07" customShape="1">
+    <junction id="hp12" type="priority" x="-378.01" y="-1495.80" incLanes="S_New_Ramp_Start_11.1_0 -S_New_Ramp_Start_11.1_0" intLanes=":hp12_0_0 :hp12_1_0" shape="-366.01,-1495.80 -367.62,-1489.80 -372.01,-1485.41 -378.01,-1483.80 -384.01,-1485.41 -388.40,-1489.80 -390.01,-1495.80 -388.40,-1501.80 -384.01,-1506.19 -378.01,-1507.80 -372.01,-1506.19 -367.62,-1501.80" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp17" type="priority" x="-320.32" y="-1348.78" incLanes="S_New_Ramp_Start_13.1_0 -S_New_Ramp_Start_13.1_0" intLanes=":hp17_0_0 :hp17_1_0" shape="-308.32,-1348.78 -309.93,-1342.78 -314.32,-1338.39 -320.32,-1336.78 -326.32,-1338.39 -330.71,-1342.78 -332.32,-1348.78 -330.71,-1354.78 -326.32,-1359.18 -320.32,-1360.78 -314.32,-1359.18 -309.93,-1354.78" customShape="1">
+    <junction id="hp13" type="priority" x="-377.60" y="-1494.75" incLanes="S_New_Ramp_Start_12.1_0 -S_New_Ramp_Start_12.1_0" intLanes=":hp13_0_0 :hp13_1_0" shape="-365.60,-1494.75 -367.21,-1488.75 -371.60,-1484.36 -377.60,-1482.75 -383.60,-1484.36 -387.99,-1488.75 -389.60,-1494.75 -387.99,-1500.75 -383.60,-1505.14 -377.60,-1506.75 -371.60,-1505.14 -367.21,-1500.75" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp18" type="priority" x="-305.31" y="-1310.55" incLanes="S_New_Ramp_Start_14.1_0 -S_New_Ramp_Start_14.1_0" intLanes=":hp18_0_0 :hp18_1_0" shape="-293.31,-1310.55 -294.92,-1304.55 -299.31,-1300.15 -305.31,-1298.55 -311.31,-1300.15 -315.70,-1304.55 -317.31,-1310.55 -315.70,-1316.55 -311.31,-1320.94 -305.31,-1322.55 -299.31,-1320.94 -294.92,-1316.55" customShape="1">
+    <junction id="hp14" type="priority" x="-320.32" y="-1348.78" incLanes="S_New_Ramp_Start_13.1_0 -S_New_Ramp_Start_13.1_0" intLanes=":hp14_0_0 :hp14_1_0" shape="-308.32,-1348.78 -309.93,-1342.78 -314.32,-1338.39 -320.32,-1336.78 -326.32,-1338.39 -330.71,-1342.78 -332.32,-1348.78 -330.71,-1354.78 -326.32,-1359.18 -320.32,-1360.78 -314.32,-1359.18 -309.93,-1354.78" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp19" type="priority" x="-294.01" y="-1281.75" incLanes="S_New_Ramp_Start_15.1_0 -S_New_Ramp_Start_15.1_0" intLanes=":hp19_0_0 :hp19_1_0" shape="-282.01,-1281.75 -283.62,-1275.75 -288.01,-1271.36 -294.01,-1269.75 -300.01,-1271.36 -304.41,-1275.75 -306.01,-1281.75 -304.41,-1287.75 -300.01,-1292.15 -294.01,-1293.75 -288.01,-1292.15 -283.62,-1287.75" customShape="1">
+    <junction id="hp15" type="priority" x="-305.31" y="-1310.55" incLanes="S_New_Ramp_Start_14.1_0 -S_New_Ramp_Start_14.1_0" intLanes=":hp15_0_0 :hp15_1_0" shape="-293.31,-1310.55 -294.92,-1304.55 -299.31,-1300.15 -305.31,-1298.55 -311.31,-1300.15 -315.70,-1304.55 -317.31,-1310.55 -315.70,-1316.55 -311.31,-1320.94 -305.31,-1322.55 -299.31,-1320.94 -294.92,-1316.55" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp20" type="priority" x="-326.02" y="-788.27" incLanes="S_New_Ramp_Start_16.1_0 -S_New_Ramp_Start_16.1_0" intLanes=":hp20_0_0 :hp20_1_0" shape="-314.02,-788.27 -315.63,-782.27 -320.02,-777.88 -326.02,-776.27 -332.02,-777.88 -336.42,-782.27 -338.02,-788.27 -336.42,-794.27 -332.02,-798.66 -326.02,-800.27 -320.02,-798.66 -315.63,-794.27" customShape="1">
+    <junction id="hp16" type="priority" x="-294.01" y="-1281.75" incLanes="S_New_Ramp_Start_15.1_0 -S_New_Ramp_Start_15.1_0" intLanes=":hp16_0_0 :hp16_1_0" shape="-282.01,-1281.75 -283.62,-1275.75 -288.01,-1271.36 -294.01,-1269.75 -300.01,-1271.36 -304.41,-1275.75 -306.01,-1281.75 -304.41,-1287.75 -300.01,-1292.15 -294.01,-1293.75 -288.01,-1292.15 -283.62,-1287.75" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp21" type="priority" x="-507.70" y="-758.47" incLanes="-S_New_Ramp_Start_16.2_0 S_New_Ramp_Start_16.2_0" intLanes=":hp21_0_0 :hp21_1_0" shape="-495.70,-758.47 -497.31,-752.47 -501.70,-748.08 -507.70,-746.47 -513.70,-748.08 -518.09,-752.47 -519.70,-758.47 -518.09,-764.47 -513.70,-768.87 -507.70,-770.47 -501.70,-768.87 -497.31,-764.47" customShape="1">
+    <junction id="hp17" type="priority" x="-326.02" y="-788.27" incLanes="S_New_Ramp_Start_16.1_0 -S_New_Ramp_Start_16.1_0" intLanes=":hp17_0_0 :hp17_1_0" shape="-314.02,-788.27 -315.63,-782.27 -320.02,-777.88 -326.02,-776.27 -332.02,-777.88 -336.42,-782.27 -338.02,-788.27 -336.42,-794.27 -332.02,-798.66 -326.02,-800.27 -320.02,-798.66 -315.63,-794.27" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp22" type="priority" x="659.03" y="1146.84" incLanes="S_New_Ramp_Start_17.1_0 -S_New_Ramp_Start_17.1_0" intLanes=":hp22_0_0 :hp22_1_0" shape="671.03,1146.84 669.42,1152.84 665.03,1157.23 659.03,1158.84 653.03,1157.23 648.64,1152.84 647.03,1146.84 648.64,1140.84 653.03,1136.44 659.03,1134.84 665.03,1136.44 669.42,1140.84" customShape="1">
+    <junction id="hp18" type="priority" x="-507.70" y="-758.47" incLanes="-S_New_Ramp_Start_16.2_0 S_New_Ramp_Start_16.2_0" intLanes=":hp18_0_0 :hp18_1_0" shape="-495.70,-758.47 -497.31,-752.47 -501.70,-748.08 -507.70,-746.47 -513.70,-748.08 -518.09,-752.47 -519.70,-758.47 -518.09,-764.47 -513.70,-768.87 -507.70,-770.47 -501.70,-768.87 -497.31,-764.47" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp23" type="priority" x="651.17" y="1126.81" incLanes="S_New_Ramp_Start_18.1_0 -S_New_Ramp_Start_18.1_0" intLanes=":hp23_0_0 :hp23_1_0" shape="663.17,1126.81 661.56,1132.81 657.17,1137.20 651.17,1138.81 645.17,1137.20 640.78,1132.81 639.17,1126.81 640.78,1120.81 645.17,1116.42 651.17,1114.81 657.17,1116.42 661.56,1120.81" customShape="1">
+    <junction id="hp19" type="priority" x="659.03" y="1146.84" incLanes="S_New_Ramp_Start_17.1_0 -S_New_Ramp_Start_17.1_0" intLanes=":hp19_0_0 :hp19_1_0" shape="671.03,1146.84 669.42,1152.84 665.03,1157.23 659.03,1158.84 653.03,1157.23 648.64,1152.84 647.03,1146.84 648.64,1140.84 653.03,1136.44 659.03,1134.84 665.03,1136.44 669.42,1140.84" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp24" type="priority" x="641.46" y="1102.07" incLanes="S_New_Ramp_Start_19.1_0 -S_New_Ramp_Start_19.1_0" intLanes=":hp24_0_0 :hp24_1_0" shape="653.46,1102.07 651.86,1108.07 647.46,1112.46 641.46,1114.07 635.46,1112.46 631.07,1108.07 629.46,1102.07 631.07,1096.07 635.46,1091.68 641.46,1090.07 647.46,1091.68 651.86,1096.07" customShape="1">
+    <junction id="hp2" type="priority" x="-546.65" y="-1432.80" incLanes="RW_03R_21L.2_0 -RW_03R_21L.2h2_0" intLanes=":hp2_0_0 :hp2_1_0" shape="-534.65,-1432.80 -536.26,-1426.80 -540.65,-1422.41 -546.65,-1420.80 -552.65,-1422.41 -557.05,-1426.80 -558.65,-1432.80 -557.05,-1438.80 -552.65,-1443.20 -546.65,-1444.80 -540.65,-1443.20 -536.26,-1438.80" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp25" type="priority" x="203.49" y="560.50" incLanes="S_New_Ramp_Start_20.1_0 -S_New_Ramp_Start_20.1_0" intLanes=":hp25_0_0 :hp25_1_0" shape="215.49,560.50 213.88,566.50 209.49,570.89 203.49,572.50 197.49,570.89 193.10,566.50 191.49,560.50 193.10,554.50 197.49,550.11 203.49,548.50 209.49,550.11 213.88,554.50" customShape="1">
+    <junction id="hp20" type="priority" x="651.17" y="1126.81" incLanes="S_New_Ramp_Start_18.1_0 -S_New_Ramp_Start_18.1_0" intLanes=":hp20_0_0 :hp20_1_0" shape="663.17,1126.81 661.56,1132.81 657.17,1137.20 651.17,1138.81 645.17,1137.20 640.78,1132.81 639.17,1126.81 640.78,1120.81 645.17,1116.42 651.17,1114.81 657.17,1116.42 661.56,1120.81" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp26" type="priority" x="11.38" y="563.73" incLanes="-S_New_Ramp_Start_20.2_0 S_New_Ramp_Start_20.2_0" intLanes=":hp26_0_0 :hp26_1_0" shape="23.38,563.73 21.78,569.73 17.38,574.12 11.38,575.73 5.38,574.12 0.99,569.73 -0.62,563.73 0.99,557.73 5.38,553.33 11.38,551.73 17.38,553.33 21.78,557.73" customShape="1">
+    <junction id="hp21" type="priority" x="641.46" y="1102.07" incLanes="S_New_Ramp_Start_19.1_0 -S_New_Ramp_Start_19.1_0" intLanes=":hp21_0_0 :hp21_1_0" shape="653.46,1102.07 651.86,1108.07 647.46,1112.46 641.46,1114.07 635.46,1112.46 631.07,1108.07 629.46,1102.07 631.07,1096.07 635.46,1091.68 641.46,1090.07 647.46,1091.68 651.86,1096.07" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp27" type="priority" x="644.78" y="1110.51" incLanes="S_New_Ramp_Start_21.1_0 -S_New_Ramp_Start_21.1_0" intLanes=":hp27_0_0 :hp27_1_0" shape="656.78,1110.51 655.17,1116.51 650.78,1120.90 644.78,1122.51 638.78,1120.90 634.38,1116.51 632.78,1110.51 634.38,1104.51 638.78,1100.12 644.78,1098.51 650.78,1100.12 655.17,1104.51" customShape="1">
+    <junction id="hp22" type="priority" x="203.49" y="560.50" incLanes="S_New_Ramp_Start_20.1_0 -S_New_Ramp_Start_20.1_0" intLanes=":hp22_0_0 :hp22_1_0" shape="215.49,560.50 213.88,566.50 209.49,570.89 203.49,572.50 197.49,570.89 193.10,566.50 191.49,560.50 193.10,554.50 197.49,550.11 203.49,548.50 209.49,550.11 213.88,554.50" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp28" type="priority" x="653.09" y="1131.69" incLanes="S_New_Ramp_Start_22.1_0 -S_New_Ramp_Start_22.1_0" intLanes=":hp28_0_0 :hp28_1_0" shape="665.09,1131.69 663.48,1137.69 659.09,1142.09 653.09,1143.69 647.09,1142.09 642.70,1137.69 641.09,1131.69 642.70,1125.69 647.09,1121.30 653.09,1119.69 659.09,1121.30 663.48,1125.69" customShape="1">
+    <junction id="hp23" type="priority" x="11.38" y="563.73" incLanes="-S_New_Ramp_Start_20.2_0 S_New_Ramp_Start_20.2_0" intLanes=":hp23_0_0 :hp23_1_0" shape="23.38,563.73 21.78,569.73 17.38,574.12 11.38,575.73 5.38,574.12 0.99,569.73 -0.62,563.73 0.99,557.73 5.38,553.33 11.38,551.73 17.38,553.33 21.78,557.73" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp4" type="priority" x="-755.13" y="-1388.71" incLanes="TS.3_0 -TS.3_0" intLanes=":hp4_0_0 :hp4_1_0" shape="-743.35,-1388.71 -744.92,-1382.82 -749.24,-1378.51 -755.13,-1376.93 -761.02,-1378.51 -765.33,-1382.82 -766.91,-1388.71 -765.33,-1394.60 -761.02,-1398.92 -755.13,-1400.49 -749.24,-1398.92 -744.92,-1394.60" customShape="1">
+    <junction id="hp24" type="priority" x="644.78" y="1110.51" incLanes="S_New_Ramp_Start_21.1_0 -S_New_Ramp_Start_21.1_0" intLanes=":hp24_0_0 :hp24_1_0" shape="656.78,1110.51 655.17,1116.51 650.78,1120.90 644.78,1122.51 638.78,1120.90 634.38,1116.51 632.78,1110.51 634.38,1104.51 638.78,1100.12 644.78,1098.51 650.78,1100.12 655.17,1104.51" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp6" type="priority" x="-319.81" y="-1347.49" incLanes="S_New_Ramp_Start_6.1_0 -S_New_Ramp_Start_6.1_0" intLanes=":hp6_0_0 :hp6_1_0" shape="-307.81,-1347.49 -309.42,-1341.49 -313.81,-1337.09 -319.81,-1335.49 -325.81,-1337.09 -330.20,-1341.49 -331.81,-1347.49 -330.20,-1353.49 -325.81,-1357.88 -319.81,-1359.49 -313.81,-1357.88 -309.42,-1353.49" customShape="1">
+    <junction id="hp25" type="priority" x="653.09" y="1131.69" incLanes="S_New_Ramp_Start_22.1_0 -S_New_Ramp_Start_22.1_0" intLanes=":hp25_0_0 :hp25_1_0" shape="665.09,1131.69 663.48,1137.69 659.09,1142.09 653.09,1143.69 647.09,1142.09 642.70,1137.69 641.09,1131.69 642.70,1125.69 647.09,1121.30 653.09,1119.69 659.09,1121.30 663.48,1125.69" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp7" type="priority" x="-329.43" y="-1372.01" incLanes="S_New_Ramp_Start_7.1_0 -S_New_Ramp_Start_7.1_0" intLanes=":hp7_0_0 :hp7_1_0" shape="-317.43,-1372.01 -319.04,-1366.01 -323.43,-1361.62 -329.43,-1360.01 -335.43,-1361.62 -339.83,-1366.01 -341.43,-1372.01 -339.83,-1378.01 -335.43,-1382.41 -329.43,-1384.01 -323.43,-1382.41 -319.04,-1378.01" customShape="1">
+    <junction id="hp26" type="priority" x="391.33" y="1526.32" incLanes="-TS.2_0 TS.2_0" intLanes=":hp26_0_0 :hp26_1_0" shape="393.33,1526.32 393.06,1527.32 392.33,1528.05 391.33,1528.32 390.33,1528.05 389.60,1527.32 389.33,1526.32 389.60,1525.32 390.33,1524.59 391.33,1524.32 392.33,1524.59 393.06,1525.32" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp8" type="priority" x="-333.57" y="-1382.56" incLanes="S_New_Ramp_Start_8.1_0 -S_New_Ramp_Start_8.1_0" intLanes=":hp8_0_0 :hp8_1_0" shape="-321.57,-1382.56 -323.18,-1376.56 -327.57,-1372.17 -333.57,-1370.56 -339.57,-1372.17 -343.96,-1376.56 -345.57,-1382.56 -343.96,-1388.56 -339.57,-1392.95 -333.57,-1394.56 -327.57,-1392.95 -323.18,-1388.56" customShape="1">
+    <junction id="hp27" type="priority" x="-755.13" y="-1388.71" incLanes="-TS.3_0 TS.3_0" intLanes=":hp27_0_0 :hp27_1_0" shape="-743.35,-1388.71 -744.92,-1382.82 -749.24,-1378.51 -755.13,-1376.93 -761.02,-1378.51 -765.33,-1382.82 -766.91,-1388.71 -765.33,-1394.60 -761.02,-1398.92 -755.13,-1400.49 -749.24,-1398.92 -744.92,-1394.60" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp9" type="priority" x="-353.90" y="-1434.35" incLanes="S_New_Ramp_Start_9.1_0 -S_New_Ramp_Start_9.1_0" intLanes=":hp9_0_0 :hp9_1_0" shape="-341.90,-1434.35 -343.50,-1428.35 -347.90,-1423.96 -353.90,-1422.35 -359.90,-1423.96 -364.29,-1428.35 -365.90,-1434.35 -364.29,-1440.35 -359.90,-1444.74 -353.90,-1446.35 -347.90,-1444.74 -343.50,-1440.35" customShape="1">
+    <junction id="hp3" type="priority" x="548.85" y="1440.19" incLanes="RW_03R_21L.1h_0 -RW_03R_21L.1_0" intLanes=":hp3_0_0 :hp3_1_0" shape="560.74,1440.19 559.15,1446.14 554.80,1450.49 548.85,1452.08 542.90,1450.49 538.55,1446.14 536.96,1440.19 538.55,1434.24 542.90,1429.89 548.85,1428.30 554.80,1429.89 559.15,1434.24" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="thr03L" type="dead_end" x="-664.64" y="-1404.49" incLanes="RWY21R.1_0" intLanes="" shape="-685.58,-1396.27 -643.70,-1412.71 -685.58,-1396.27 -643.70,-1412.71"/>
+    <junction id="hp4" type="priority" x="-579.79" y="-1434.64" incLanes="RW_03R_21L.2h_0 -RW_03R_21L.2_0" intLanes=":hp4_0_0 :hp4_1_0" shape="-567.79,-1434.64 -569.39,-1428.64 -573.79,-1424.25 -579.79,-1422.64 -585.79,-1424.25 -590.18,-1428.64 -591.79,-1434.64 -590.18,-1440.64 -585.79,-1445.03 -579.79,-1446.64 -573.79,-1445.03 -569.39,-1440.64" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="hp5" type="priority" x="391.49" y="1526.44" incLanes="-RW_03R_21L.3_0 RW_03R_21L.3_0" intLanes=":hp5_0_0 :hp5_1_0" shape="393.49,1526.44 393.22,1527.44 392.49,1528.17 391.49,1528.44 390.49,1528.17 389.76,1527.44 389.49,1526.44 389.76,1525.44 390.49,1524.70 391.49,1524.44 392.49,1524.70 393.22,1525.44" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="hp6" type="priority" x="-762.07" y="-1406.39" incLanes="-RW_03R_21L.4_0 RW_03R_21L.4_0" intLanes=":hp6_0_0 :hp6_1_0" shape="-750.07,-1406.39 -751.68,-1400.39 -756.07,-1396.00 -762.07,-1394.39 -768.07,-1396.00 -772.46,-1400.39 -774.07,-1406.39 -772.46,-1412.39 -768.07,-1416.79 -762.07,-1418.39 -756.07,-1416.79 -751.68,-1412.39" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="hp7" type="priority" x="-319.81" y="-1347.49" incLanes="S_New_Ramp_Start_6.1_0 -S_New_Ramp_Start_6.1_0" intLanes=":hp7_0_0 :hp7_1_0" shape="-307.81,-1347.49 -309.42,-1341.49 -313.81,-1337.09 -319.81,-1335.49 -325.81,-1337.09 -330.20,-1341.49 -331.81,-1347.49 -330.20,-1353.49 -325.81,-1357.88 -319.81,-1359.49 -313.81,-1357.88 -309.42,-1353.49" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="hp8" type="priority" x="-329.43" y="-1372.01" incLanes="S_New_Ramp_Start_7.1_0 -S_New_Ramp_Start_7.1_0" intLanes=":hp8_0_0 :hp8_1_0" shape="-317.43,-1372.01 -319.04,-1366.01 -323.43,-1361.62 -329.43,-1360.01 -335.43,-1361.62 -339.83,-1366.01 -341.43,-1372.01 -339.83,-1378.01 -335.43,-1382.41 -329.43,-1384.01 -323.43,-1382.41 -319.04,-1378.01" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="hp9" type="priority" x="-333.57" y="-1382.56" incLanes="S_New_Ramp_Start_8.1_0 -S_New_Ramp_Start_8.1_0" intLanes=":hp9_0_0 :hp9_1_0" shape="-321.57,-1382.56 -323.18,-1376.56 -327.57,-1372.17 -333.57,-1370.56 -339.57,-1372.17 -343.96,-1376.56 -345.57,-1382.56 -343.96,-1388.56 -339.57,-1392.95 -333.57,-1394.56 -327.57,-1392.95 -323.18,-1388.56" customShape="1">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="thr03L" type="priority" x="-664.64" y="-1404.49" incLanes="RWY21R.1_0 RW_03R_21L.2hh_0 RW_03R_21L.4h_0" intLanes=":thr03L_0_0 :thr03L_1_0 :thr03L_2_0 :thr03L_3_0 :thr03L_4_0 :thr03L_5_0" shape="-652.64,-1404.49 -654.24,-1398.49 -658.64,-1394.10 -664.64,-1392.49 -670.64,-1394.10 -675.03,-1398.49 -676.64,-1404.49 -675.03,-1410.49 -670.64,-1414.88 -664.64,-1416.49 -658.64,-1414.88 -654.24,-1410.49" customShape="1">
+        <request index="0" response="000000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="111000" cont="0"/>
+        <request index="2" response="000000" foes="100000" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001110" foes="001110" cont="0"/>
+    </junction>
     <junction id="thr03R" type="dead_end" x="-468.65" y="-1480.41" incLanes="RWY21L.1_0" intLanes="" shape="-489.60,-1472.19 -447.70,-1488.63 -489.60,-1472.19 -447.70,-1488.63"/>
-    <junction id="thr21L" type="dead_end" x="663.69" y="1405.09" incLanes="RWY03R.6_0" intLanes="" shape="684.64,1396.87 642.74,1413.31 684.64,1396.87 642.74,1413.31"/>
-    <junction id="thr21R" type="dead_end" x="468.44" y="1481.65" incLanes="RWY03L.6_0" intLanes="" shape="489.39,1473.43 447.49,1489.87 489.39,1473.43 447.49,1489.87"/>
-    <junction id="x2" type="priority" x="-451.52" y="-1436.74" incLanes="RWY21L.2_0 S_New_Ramp_Start_11.1h_0 S_New_Ramp_Start_12.1h_0 RWY03R.1_0 S_New_Ramp_Start_11.2_0 S_New_Ramp_Start_12.2_0" intLanes=":x2_0_0 :x2_1_0 :x2_2_0 :x2_3_0 :x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_8_0 :x2_9_0 :x2_10_0 :x2_11_0 :x2_12_0 :x2_13_0 :x2_14_0 :x2_15_0 :x2_16_0 :x2_17_0 :x2_18_0 :x2_19_0 :x2_20_0 :x2_21_0 :x2_22_0 :x2_23_0 :x2_24_0 :x2_25_0 :x2_26_0 :x2_27_0 :x2_28_0 :x2_29_0" shape="-450.26,-1436.74 -450.43,-1436.11 -450.89,-1435.66 -451.52,-1435.49 -452.14,-1435.66 -452.60,-1436.11 -452.77,-1436.74 -452.60,-1437.37 -452.14,-1437.83 -451.52,-1438.00 -450.89,-1437.83 -450.43,-1437.37" customShape="1">
-        <request index="0"  response="000000000000000000000000000000" foes="000001000001000000100010000000" cont="0"/>
-        <request index="1"  response="000000000000000000000000000000" foes="111111000011000001100110000000" cont="0"/>
-        <request index="2"  response="000000000000000000000000000000" foes="111100111111000011101110000000" cont="0"/>
-        <request index="3"  response="000000000000101000000000000000" foes="101000101000101100011110100000" cont="0"/>
-        <request index="4"  response="000000000000111000000000000000" foes="111000111000111011101110100000" cont="0"/>
-        <request index="5"  response="011000011000011001100000011000" foes="011000011000011011110000011000" cont="0"/>
-        <request index="6"  response="000000000000100000000000000000" foes="100000100000100000010000000000" cont="0"/>
-        <request index="7"  response="000000000001100000000000011111" foes="100001100001100000110000011111" cont="0"/>
-        <request index="8"  response="011000000011100000000000011110" foes="011111100011100001110000011110" cont="0"/>
-        <request index="9"  response="011100011111100001100000011100" foes="011100011111100011110000011100" cont="0"/>
-        <request index="10" response="001000001000101000001111101000" foes="101000101000101000001111101000" cont="0"/>
-        <request index="11" response="000000000001101000000110010111" foes="101001101001101000001110110111" cont="0"/>
-        <request index="12" response="010000000011101000000100010110" foes="010111101011101000001100110110" cont="0"/>
-        <request index="13" response="010100010111101000001000110100" foes="010100010111101000001000110100" cont="0"/>
-        <request index="14" response="001000001000001000000000001000" foes="001000001000001000000000001000" cont="0"/>
-        <request index="15" response="000000000000000000000000000000" foes="011000011000000111110000111000" cont="0"/>
-        <request index="16" response="000000000000000000000000000000" foes="010000010000000000000000110000" cont="0"/>
-        <request index="17" response="000000000000000000000000000000" foes="111000111000000011111111011000" cont="0"/>
-        <request index="18" response="000000000000000000000000000111" foes="111001111000000011101110000111" cont="0"/>
-        <request index="19" response="000000000000000000000000000110" foes="000111111000000011001100000110" cont="0"/>
-        <request index="20" response="000000000000000000000000000100" foes="000100000000000010001000000100" cont="0"/>
-        <request index="21" response="000000000011101001100000011100" foes="011100000011101101111000111100" cont="0"/>
-        <request index="22" response="000000000011111000000000010100" foes="010100000011111010001000110100" cont="0"/>
-        <request index="23" response="011000000011100001110111011100" foes="111100000011100001110111011100" cont="0"/>
-        <request index="24" response="011000000011000001100110000011" foes="111100000011000001100110000011" cont="0"/>
-        <request index="25" response="000000000010000001000100000010" foes="000000000010000001000100000010" cont="0"/>
-        <request index="26" response="000001111110000001000100000110" foes="000001111110000011001100000110" cont="0"/>
-        <request index="27" response="000000001001101000100000011110" foes="000001101001101100111100111110" cont="0"/>
-        <request index="28" response="000000011001111000000000010110" foes="000001111001111011001100110110" cont="0"/>
-        <request index="29" response="000001100001100000110011011110" foes="000001100001100000110011011110" cont="0"/>
-    </junction>
-    <junction id="x3" type="priority" x="-450.37" y="-1433.82" incLanes="RWY21L.3_0 S_New_Ramp_Start_10.1h_0 RWY03R.2_0 S_New_Ramp_Start_10.2_0" intLanes=":x3_0_0 :x3_1_0 :x3_2_0 :x3_3_0 :x3_4_0 :x3_5_0 :x3_6_0 :x3_7_0 :x3_8_0 :x3_9_0 :x3_10_0 :x3_11_0" shape="-449.12,-1433.82 -449.28,-1433.20 -449.74,-1432.74 -450.37,-1432.57 -451.00,-1432.74 -451.46,-1433.20 -451.63,-1433.82 -451.46,-1434.45 -451.00,-1434.91 -450.37,-1435.08 -449.74,-1434.91 -449.28,-1434.45" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
-    </junction>
-    <junction id="x4" type="priority" x="-449.10" y="-1430.59" incLanes="RWY21L.4_0 S_New_Ramp_Start_9.1h_0 RWY03R.3_0 S_New_Ramp_Start_9.2_0" intLanes=":x4_0_0 :x4_1_0 :x4_2_0 :x4_3_0 :x4_4_0 :x4_5_0 :x4_6_0 :x4_7_0 :x4_8_0 :x4_9_0 :x4_10_0 :x4_11_0" shape="-447.72,-1430.59 -447.90,-1429.90 -448.41,-1429.39 -449.10,-1429.20 -449.80,-1429.39 -450.31,-1429.90 -450.49,-1430.59 -450.31,-1431.29 -449.80,-1431.79 -449.10,-1431.98 -448.41,-1431.79 -447.90,-1431.29" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
-    </junction>
-    <junction id="x5" type="priority" x="107.44" y="562.11" incLanes="RWY21R.4_0 S_New_Ramp_Start_20.1h_0 RWY03L.3_0 S_New_Ramp_Start_20.2h_0" intLanes=":x5_0_0 :x5_1_0 :x5_12_0 :x5_3_0 :x5_4_0 :x5_5_0 :x5_6_0 :x5_7_0 :x5_13_0 :x5_9_0 :x5_10_0 :x5_11_0" shape="119.44,562.11 117.83,568.11 113.44,572.51 107.44,574.11 101.44,572.51 97.04,568.11 95.44,562.11 97.04,556.11 101.44,551.72 107.44,550.11 113.44,551.72 117.83,556.11" customShape="1">
+    <junction id="thr21L" type="dead_end" x="663.69" y="1405.09" incLanes="RWY03R.5_0" intLanes="" shape="684.64,1396.87 642.74,1413.31 684.64,1396.87 642.74,1413.31"/>
+    <junction id="thr21R" type="dead_end" x="468.44" y="1481.65" incLanes="RWY03L.8_0" intLanes="" shape="489.39,1473.43 447.49,1489.87 489.39,1473.43 447.49,1489.87"/>
+    <junction id="x1" type="priority" x="107.44" y="562.11" incLanes="RWY21R.5_0 S_New_Ramp_Start_20.1h_0 RWY03L.4_0 S_New_Ramp_Start_20.2h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="119.44,562.11 117.83,568.11 113.44,572.51 107.44,574.11 101.44,572.51 97.04,568.11 95.44,562.11 97.04,556.11 101.44,551.72 107.44,550.11 113.44,551.72 117.83,556.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
@@ -4025,7 +3940,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="x6" type="priority" x="-416.86" y="-773.37" incLanes="RWY21R.3_0 S_New_Ramp_Start_16.1h_0 RWY03L.2_0 S_New_Ramp_Start_16.2h_0" intLanes=":x6_0_0 :x6_1_0 :x6_12_0 :x6_3_0 :x6_4_0 :x6_5_0 :x6_6_0 :x6_7_0 :x6_13_0 :x6_9_0 :x6_10_0 :x6_11_0" shape="-404.86,-773.37 -406.47,-767.37 -410.86,-762.98 -416.86,-761.37 -422.86,-762.98 -427.26,-767.37 -428.86,-773.37 -427.26,-779.37 -422.86,-783.76 -416.86,-785.37 -410.86,-783.76 -406.47,-779.37" customShape="1">
+    <junction id="x2" type="priority" x="-416.86" y="-773.37" incLanes="RWY21R.4_0 S_New_Ramp_Start_16.1h_0 RWY03L.3_0 S_New_Ramp_Start_16.2h_0" intLanes=":x2_0_0 :x2_1_0 :x2_12_0 :x2_3_0 :x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_13_0 :x2_9_0 :x2_10_0 :x2_11_0" shape="-404.86,-773.37 -406.47,-767.37 -410.86,-762.98 -416.86,-761.37 -422.86,-762.98 -427.26,-767.37 -428.86,-773.37 -427.26,-779.37 -422.86,-783.76 -416.86,-785.37 -410.86,-783.76 -406.47,-779.37" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
@@ -4039,7 +3954,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="x7" type="priority" x="464.87" y="1472.55" incLanes="RWY21R.6_0 RW_03R_21L.1h_0 RWY03L.5_0 RW_03R_21L.4_0" intLanes=":x7_0_0 :x7_1_0 :x7_2_0 :x7_3_0 :x7_4_0 :x7_5_0 :x7_6_0 :x7_7_0 :x7_8_0 :x7_9_0 :x7_10_0 :x7_11_0" shape="468.78,1472.55 468.25,1474.50 466.82,1475.93 464.87,1476.46 462.91,1475.93 461.48,1474.50 460.95,1472.55 461.48,1470.59 462.91,1469.16 464.87,1468.63 466.82,1469.16 468.25,1470.59" customShape="1">
+    <junction id="x3" type="priority" x="464.87" y="1472.55" incLanes="RWY21R.8_0 RW_03R_21L.1hh_0 RWY03L.7_0 RW_03R_21L.3h_0" intLanes=":x3_0_0 :x3_1_0 :x3_2_0 :x3_3_0 :x3_4_0 :x3_5_0 :x3_6_0 :x3_7_0 :x3_8_0 :x3_9_0 :x3_10_0 :x3_11_0" shape="468.78,1472.55 468.25,1474.50 466.82,1475.93 464.87,1476.46 462.91,1475.93 461.48,1474.50 460.95,1472.55 461.48,1470.59 462.91,1469.16 464.87,1468.63 466.82,1469.16 468.25,1470.59" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
@@ -4054,7 +3969,14 @@
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
 
-    <junction id=":108_6_0" type="internal" x="-786.47" y="-1380.50" incLanes=":108_5_0 RW_03R_21L.3_0" intLanes=":108_1_0 :108_2_0 :108_3_0"/>
+    <junction id=":102_46_0" type="internal" x="-447.17" y="-1427.25" incLanes=":102_2_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_20_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_32_0 :102_34_0 :102_36_0 :102_37_0 :102_38_0 :102_41_0 :102_43_0 :102_44_0 :102_45_0"/>
+    <junction id=":102_47_0" type="internal" x="-447.17" y="-1427.25" incLanes=":102_3_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_20_0 :102_24_0 :102_25_0 :102_30_0 :102_31_0 :102_33_0 :102_34_0 :102_35_0 :102_36_0 :102_37_0 :102_38_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0"/>
+    <junction id=":102_48_0" type="internal" x="-447.10" y="-1427.23" incLanes=":102_4_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_36_0 :102_37_0 :102_38_0 :102_43_0 :102_44_0 :102_45_0"/>
+    <junction id=":102_49_0" type="internal" x="-445.86" y="-1427.14" incLanes=":102_5_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_17_0 :102_18_0 :102_22_0 :102_23_0 :102_24_0 :102_28_0 :102_29_0 :102_30_0 :102_37_0 :102_38_0 :102_44_0 :102_45_0"/>
+    <junction id=":102_50_0" type="internal" x="-454.09" y="-1442.61" incLanes=":102_39_0 RWY21L.2_0" intLanes=":102_0_0 :102_1_0 :102_7_0 :102_8_0 :102_15_0 :102_16_0 :102_24_0 :102_25_0 :102_30_0 :102_31_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0"/>
+    <junction id=":106_6_0" type="internal" x="448.31" y="1435.28" incLanes=":106_3_0 RWY21R.7_0" intLanes=":106_0_0 :106_1_0 :106_5_0"/>
+    <junction id=":108_6_0" type="internal" x="-786.48" y="-1380.50" incLanes=":108_5_0 -RW_03R_21L.4h_0" intLanes=":108_1_0 :108_2_0 :108_3_0"/>
+    <junction id=":110_6_0" type="internal" x="-652.50" y="-1372.85" incLanes=":110_3_0 RWY21R.2_0" intLanes=":110_0_0 :110_1_0 :110_5_0"/>
     <junction id=":116_6_0" type="internal" x="-281.51" y="55.43" incLanes=":116_3_0 -TW.4_0" intLanes=":116_0_0 :116_1_0 :116_5_0"/>
     <junction id=":117_6_0" type="internal" x="-240.29" y="161.71" incLanes=":117_3_0 -TW.5_0" intLanes=":117_0_0 :117_1_0 :117_5_0"/>
     <junction id=":118_6_0" type="internal" x="-150.12" y="390.28" incLanes=":118_3_0 -TW.6_0" intLanes=":118_0_0 :118_1_0 :118_5_0"/>
@@ -4089,16 +4011,17 @@
     <junction id=":136_12_0" type="internal" x="-348.64" y="-93.41" incLanes=":136_4_0 TW.3_0" intLanes=":136_0_0 :136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_11_0"/>
     <junction id=":136_13_0" type="internal" x="-348.87" y="-93.39" incLanes=":136_5_0 TW.3_0" intLanes=":136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_9_0 :136_10_0"/>
     <junction id=":150_12_0" type="internal" x="-177.01" y="398.42" incLanes=":150_6_0 S_T-11.1_0" intLanes=":150_0_0 :150_8_0 :150_9_0 :150_10_0 :150_11_0"/>
-    <junction id=":91_59_0" type="internal" x="643.24" y="1351.46" incLanes=":91_2_0 RWY03R.5_0" intLanes=":91_7_0 :91_8_0 :91_9_0 :91_10_0 :91_12_0 :91_13_0 :91_17_0 :91_18_0 :91_20_0 :91_21_0 :91_24_0 :91_25_0 :91_26_0 :91_28_0 :91_30_0 :91_35_0 :91_36_0 :91_42_0 :91_43_0 :91_44_0 :91_46_0 :91_47_0 :91_48_0 :91_49_0 :91_50_0 :91_51_0 :91_54_0 :91_55_0 :91_56_0 :91_57_0 :91_58_0"/>
-    <junction id=":92_76_0" type="internal" x="-425.78" y="-1372.01" incLanes=":92_2_0 RWY03R.4_0" intLanes=":92_9_0 :92_10_0 :92_11_0 :92_19_0 :92_20_0 :92_21_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_49_0 :92_50_0 :92_51_0 :92_59_0 :92_60_0 :92_61_0 :92_62_0 :92_63_0 :92_64_0 :92_65_0 :92_66_0 :92_67_0 :92_68_0 :92_69_0 :92_70_0 :92_71_0 :92_72_0 :92_73_0 :92_74_0 :92_75_0"/>
-    <junction id=":92_77_0" type="internal" x="-425.76" y="-1371.98" incLanes=":92_3_0 RWY03R.4_0" intLanes=":92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_63_0 :92_64_0 :92_65_0 :92_66_0 :92_67_0 :92_68_0 :92_70_0 :92_71_0 :92_72_0 :92_73_0 :92_74_0 :92_75_0"/>
-    <junction id=":92_78_0" type="internal" x="-425.72" y="-1371.91" incLanes=":92_4_0 RWY03R.4_0" intLanes=":92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_26_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_40_0 :92_41_0 :92_43_0 :92_44_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_51_0 :92_54_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_64_0 :92_66_0 :92_67_0 :92_68_0 :92_71_0 :92_73_0 :92_74_0 :92_75_0"/>
-    <junction id=":92_79_0" type="internal" x="-425.72" y="-1371.90" incLanes=":92_5_0 RWY03R.4_0" intLanes=":92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_14_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_24_0 :92_26_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_51_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_64_0 :92_65_0 :92_66_0 :92_67_0 :92_68_0 :92_71_0 :92_72_0 :92_73_0 :92_74_0 :92_75_0"/>
-    <junction id=":92_80_0" type="internal" x="-425.66" y="-1371.78" incLanes=":92_6_0 RWY03R.4_0" intLanes=":92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_15_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_25_0 :92_27_0 :92_28_0 :92_29_0 :92_35_0 :92_36_0 :92_37_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_66_0 :92_67_0 :92_68_0 :92_73_0 :92_74_0 :92_75_0"/>
-    <junction id=":x5_12_0" type="internal" x="110.70" y="568.70" incLanes=":x5_2_0 RWY03L.3_0" intLanes=":x5_4_0 :x5_5_0 :x5_6_0 :x5_7_0 :x5_10_0 :x5_11_0"/>
-    <junction id=":x5_13_0" type="internal" x="104.18" y="555.53" incLanes=":x5_8_0 RWY21R.4_0" intLanes=":x5_0_0 :x5_1_0 :x5_4_0 :x5_5_0 :x5_10_0 :x5_11_0"/>
-    <junction id=":x6_12_0" type="internal" x="-413.68" y="-767.68" incLanes=":x6_2_0 RWY03L.2_0" intLanes=":x6_4_0 :x6_5_0 :x6_6_0 :x6_7_0 :x6_10_0 :x6_11_0"/>
-    <junction id=":x6_13_0" type="internal" x="-420.04" y="-779.06" incLanes=":x6_8_0 RWY21R.3_0" intLanes=":x6_0_0 :x6_1_0 :x6_4_0 :x6_5_0 :x6_10_0 :x6_11_0"/>
+    <junction id=":91_47_0" type="internal" x="643.24" y="1351.46" incLanes=":91_2_0 RWY03R.3_0" intLanes=":91_7_0 :91_8_0 :91_9_0 :91_11_0 :91_12_0 :91_16_0 :91_18_0 :91_19_0 :91_22_0 :91_23_0 :91_25_0 :91_27_0 :91_32_0 :91_38_0 :91_39_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0"/>
+    <junction id=":92_62_0" type="internal" x="-425.78" y="-1372.01" incLanes=":92_1_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_17_0 :92_18_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_44_0 :92_45_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
+    <junction id=":92_63_0" type="internal" x="-425.76" y="-1371.98" incLanes=":92_2_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_17_0 :92_18_0 :92_19_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
+    <junction id=":92_64_0" type="internal" x="-425.72" y="-1371.91" incLanes=":92_3_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_23_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_35_0 :92_36_0 :92_38_0 :92_39_0 :92_41_0 :92_42_0 :92_43_0 :92_45_0 :92_48_0 :92_50_0 :92_51_0 :92_52_0 :92_57_0 :92_59_0 :92_60_0 :92_61_0"/>
+    <junction id=":92_65_0" type="internal" x="-425.72" y="-1371.90" incLanes=":92_4_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_12_0 :92_17_0 :92_18_0 :92_19_0 :92_21_0 :92_23_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_45_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
+    <junction id=":92_66_0" type="internal" x="-425.66" y="-1371.78" incLanes=":92_5_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_24_0 :92_25_0 :92_26_0 :92_31_0 :92_32_0 :92_33_0 :92_41_0 :92_42_0 :92_43_0 :92_50_0 :92_51_0 :92_52_0 :92_59_0 :92_60_0 :92_61_0"/>
+    <junction id=":96_6_0" type="internal" x="648.66" y="1371.93" incLanes=":96_3_0 RWY21L.5_0" intLanes=":96_0_0 :96_1_0 :96_5_0"/>
+    <junction id=":x1_12_0" type="internal" x="110.70" y="568.70" incLanes=":x1_2_0 RWY03L.4_0" intLanes=":x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_10_0 :x1_11_0"/>
+    <junction id=":x1_13_0" type="internal" x="104.18" y="555.53" incLanes=":x1_8_0 RWY21R.5_0" intLanes=":x1_0_0 :x1_1_0 :x1_4_0 :x1_5_0 :x1_10_0 :x1_11_0"/>
+    <junction id=":x2_12_0" type="internal" x="-413.68" y="-767.68" incLanes=":x2_2_0 RWY03L.3_0" intLanes=":x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_10_0 :x2_11_0"/>
+    <junction id=":x2_13_0" type="internal" x="-420.04" y="-779.06" incLanes=":x2_8_0 RWY21R.4_0" intLanes=":x2_0_0 :x2_1_0 :x2_4_0 :x2_5_0 :x2_10_0 :x2_11_0"/>
 
     <connection from="-RA.1" to="TW.3" fromLane="0" toLane="0" via=":116_4_0" dir="r" state="m"/>
     <connection from="-RA.1" to="TW.4" fromLane="0" toLane="0" via=":116_5_0" dir="l" state="m"/>
@@ -4152,81 +4075,57 @@
     <connection from="-RA.8" to="TW.11" fromLane="0" toLane="0" via=":123_5_0" dir="l" state="m"/>
     <connection from="-RA.9" to="-TW.11" fromLane="0" toLane="0" via=":124_4_0" dir="r" state="m"/>
     <connection from="-RA.9" to="-TW.1" fromLane="0" toLane="0" via=":124_5_0" dir="l" state="m"/>
-    <connection from="-RW_03R_21L.1" to="-RW_03R_21L.1h" fromLane="0" toLane="0" via=":hp1_1_0" dir="s" state="M"/>
-    <connection from="-RW_03R_21L.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_53_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_54_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_55_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_56_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_57_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_58_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_69_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_70_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_71_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_72_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_73_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.2" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_74_0" dir="R" state="m"/>
-    <connection from="-RW_03R_21L.2" to="RWY03R.5" fromLane="0" toLane="0" via=":92_75_0" dir="s" state="m"/>
-    <connection from="-RW_03R_21L.3" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":102_28_0" dir="R" state="M"/>
-    <connection from="-RW_03R_21L.3" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_29_0" dir="r" state="M"/>
-    <connection from="-RW_03R_21L.3" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_30_0" dir="R" state="M"/>
-    <connection from="-RW_03R_21L.3" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_31_0" dir="s" state="M"/>
-    <connection from="-RW_03R_21L.3" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":102_32_0" dir="L" state="M"/>
-    <connection from="-RW_03R_21L.4" to="-TS.2" fromLane="0" toLane="0" via=":105_0_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.1" to="-RW_03R_21L.1h2" fromLane="0" toLane="0" via=":hp3_1_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":96_4_0" dir="r" state="m"/>
+    <connection from="-RW_03R_21L.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":96_5_0" dir="l" state="m"/>
+    <connection from="-RW_03R_21L.1h2" to="-RW_03R_21L.1h" fromLane="0" toLane="0" via=":hp1_1_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.2" to="-RW_03R_21L.2h2" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.2h" to="RWY21L.1" fromLane="0" toLane="0" via=":102_40_0" dir="r" state="m"/>
+    <connection from="-RW_03R_21L.2h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_41_0" dir="R" state="m"/>
+    <connection from="-RW_03R_21L.2h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_42_0" dir="R" state="m"/>
+    <connection from="-RW_03R_21L.2h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_43_0" dir="R" state="m"/>
+    <connection from="-RW_03R_21L.2h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_44_0" dir="s" state="m"/>
+    <connection from="-RW_03R_21L.2h" to="RWY03R.2" fromLane="0" toLane="0" via=":102_45_0" dir="l" state="m"/>
+    <connection from="-RW_03R_21L.2h2" to="-RW_03R_21L.2h" fromLane="0" toLane="0" via=":hp2_1_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.3" to="-RW_03R_21L.3h" fromLane="0" toLane="0" via=":hp5_0_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.3h" to="-TS.1" fromLane="0" toLane="0" via=":105_0_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.4" to="-RW_03R_21L.4h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
+    <connection from="-RW_03R_21L.4h" to="TS.3" fromLane="0" toLane="0" via=":108_2_0" dir="r" state="M"/>
+    <connection from="-RW_03R_21L.4h" to="TW.2" fromLane="0" toLane="0" via=":108_3_0" dir="s" state="M"/>
     <connection from="-S_New_Ramp_Start_10.1" to="-S_New_Ramp_Start_10.1h" fromLane="0" toLane="0" via=":hp11_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_11_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":102_12_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":102_13_0" dir="L" state="m"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":102_14_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_15_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_10.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_16_0" dir="t" state="m"/>
-    <connection from="-S_New_Ramp_Start_11.1" to="-S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_11.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_17_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_11.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_18_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_11.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_19_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_11.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":102_20_0" dir="R" state="m"/>
-    <connection from="-S_New_Ramp_Start_11.2" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":102_21_0" dir="L" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.1" to="-S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_22_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_23_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":102_24_0" dir="R" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":102_25_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":102_26_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_12.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_27_0" dir="t" state="m"/>
-    <connection from="-S_New_Ramp_Start_13.1" to="-S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_14.1" to="-S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_15.1" to="-S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_16.1" to="-S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_16.2" to="-S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_11.1" to="-S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" via=":hp12_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_12.1" to="-S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_13.1" to="-S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" via=":hp14_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_14.1" to="-S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_15.1" to="-S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" via=":hp16_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_16.1" to="-S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_16.2" to="-S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
     <connection from="-S_New_Ramp_Start_16.2h" to="TW.12" fromLane="0" toLane="0" via=":127_3_0" dir="r" state="m"/>
     <connection from="-S_New_Ramp_Start_16.2h" to="RA.10" fromLane="0" toLane="0" via=":127_4_0" dir="s" state="m"/>
     <connection from="-S_New_Ramp_Start_16.2h" to="-TW.2" fromLane="0" toLane="0" via=":127_5_0" dir="l" state="m"/>
     <connection from="-S_New_Ramp_Start_16.2h" to="S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":127_6_0" dir="t" state="m"/>
-    <connection from="-S_New_Ramp_Start_17.1" to="-S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_18.1" to="-S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_19.1" to="-S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_20.1" to="-S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_20.2" to="-S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_17.1" to="-S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_18.1" to="-S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_19.1" to="-S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_20.1" to="-S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_20.2" to="-S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
     <connection from="-S_New_Ramp_Start_20.2h" to="TW.8" fromLane="0" toLane="0" via=":120_3_0" dir="r" state="m"/>
     <connection from="-S_New_Ramp_Start_20.2h" to="RA.5" fromLane="0" toLane="0" via=":120_4_0" dir="s" state="m"/>
     <connection from="-S_New_Ramp_Start_20.2h" to="-TW.7" fromLane="0" toLane="0" via=":120_5_0" dir="l" state="m"/>
     <connection from="-S_New_Ramp_Start_20.2h" to="S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":120_6_0" dir="t" state="m"/>
-    <connection from="-S_New_Ramp_Start_21.1" to="-S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_22.1" to="-S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" via=":hp28_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_6.1" to="-S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_7.1" to="-S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_8.1" to="-S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_9.1" to="-S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":102_5_0" dir="r" state="m"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":102_6_0" dir="s" state="m"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":102_7_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_8_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_9_0" dir="l" state="m"/>
-    <connection from="-S_New_Ramp_Start_9.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_10_0" dir="t" state="m"/>
-    <connection from="-TS.1" to="RWY21R.4" fromLane="0" toLane="0" via=":103_0_0" dir="s" state="m"/>
-    <connection from="-TS.2" to="TW.1" fromLane="0" toLane="0" via=":104_0_0" dir="s" state="M"/>
-    <connection from="-TS.3" to="-TS.3h" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
-    <connection from="-TS.3h" to="RWY03L.2" fromLane="0" toLane="0" via=":107_3_0" dir="s" state="m"/>
-    <connection from="-TW.1" to="TS.2" fromLane="0" toLane="0" via=":104_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_21.1" to="-S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_22.1" to="-S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_6.1" to="-S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_7.1" to="-S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_8.1" to="-S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
+    <connection from="-S_New_Ramp_Start_9.1" to="-S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" via=":hp10_1_0" dir="s" state="M"/>
+    <connection from="-TS.1" to="TW.1" fromLane="0" toLane="0" via=":104_0_0" dir="s" state="M"/>
+    <connection from="-TS.2" to="-TS.2h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
+    <connection from="-TS.2h" to="-TS.1" fromLane="0" toLane="0" via=":105_1_0" dir="s" state="m"/>
+    <connection from="-TS.3" to="-TS.3h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
+    <connection from="-TS.3h" to="TW.2" fromLane="0" toLane="0" via=":108_0_0" dir="s" state="m"/>
+    <connection from="-TS.3h" to="RW_03R_21L.4" fromLane="0" toLane="0" via=":108_1_0" dir="l" state="m"/>
+    <connection from="-TW.1" to="TS.1" fromLane="0" toLane="0" via=":104_1_0" dir="s" state="M"/>
     <connection from="-TW.10" to="RA.7" fromLane="0" toLane="0" via=":122_0_0" dir="r" state="M"/>
     <connection from="-TW.10" to="-TW.9" fromLane="0" toLane="0" via=":122_1_0" dir="s" state="M"/>
     <connection from="-TW.11" to="RA.8" fromLane="0" toLane="0" via=":123_0_0" dir="r" state="M"/>
@@ -4257,8 +4156,8 @@
     <connection from="-TW.19" to="RA.17" fromLane="0" toLane="0" via=":134_4_0" dir="R" state="M"/>
     <connection from="-TW.19" to="-S_P-44.1" fromLane="0" toLane="0" via=":134_5_0" dir="R" state="M"/>
     <connection from="-TW.19" to="-TW.18" fromLane="0" toLane="0" via=":134_6_0" dir="s" state="M"/>
-    <connection from="-TW.2" to="-RW_03R_21L.3" fromLane="0" toLane="0" via=":108_4_0" dir="s" state="M"/>
-    <connection from="-TW.2" to="-TS.3" fromLane="0" toLane="0" via=":108_5_0" dir="L" state="m"/>
+    <connection from="-TW.2" to="RW_03R_21L.4" fromLane="0" toLane="0" via=":108_4_0" dir="s" state="M"/>
+    <connection from="-TW.2" to="TS.3" fromLane="0" toLane="0" via=":108_5_0" dir="L" state="m"/>
     <connection from="-TW.20" to="-S_P-38.1" fromLane="0" toLane="0" via=":135_0_0" dir="r" state="M"/>
     <connection from="-TW.20" to="RA.18" fromLane="0" toLane="0" via=":135_1_0" dir="R" state="M"/>
     <connection from="-TW.20" to="-S_P-40.1" fromLane="0" toLane="0" via=":135_2_0" dir="R" state="M"/>
@@ -4340,94 +4239,96 @@
     <connection from="RA.8" to="-S_T-02.1" fromLane="0" toLane="0" via=":155_4_0" dir="s" state="m"/>
     <connection from="RA.8" to="-S_T-03.1" fromLane="0" toLane="0" via=":155_5_0" dir="L" state="m"/>
     <connection from="RA.9" to="-S_P-00.1" fromLane="0" toLane="0" via=":156_0_0" dir="s" state="M"/>
-    <connection from="RWY03L.1" to="RWY03L.2" fromLane="0" toLane="0" via=":107_2_0" dir="s" state="M"/>
-    <connection from="RWY03L.2" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x6_6_0" dir="r" state="M"/>
-    <connection from="RWY03L.2" to="RWY03L.3" fromLane="0" toLane="0" via=":x6_7_0" dir="s" state="M"/>
-    <connection from="RWY03L.2" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x6_8_0" dir="l" state="m"/>
-    <connection from="RWY03L.3" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x5_6_0" dir="r" state="M"/>
-    <connection from="RWY03L.3" to="RWY03L.4" fromLane="0" toLane="0" via=":x5_7_0" dir="s" state="M"/>
-    <connection from="RWY03L.3" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x5_8_0" dir="l" state="m"/>
-    <connection from="RWY03L.4" to="RWY03L.5" fromLane="0" toLane="0" via=":103_2_0" dir="s" state="M"/>
-    <connection from="RWY03L.4" to="TS.1" fromLane="0" toLane="0" via=":103_3_0" dir="L" state="m"/>
-    <connection from="RWY03L.5" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x7_6_0" dir="r" state="M"/>
-    <connection from="RWY03L.5" to="RWY03L.6" fromLane="0" toLane="0" via=":x7_7_0" dir="s" state="M"/>
-    <connection from="RWY03L.5" to="-RW_03R_21L.4" fromLane="0" toLane="0" via=":x7_8_0" dir="l" state="m"/>
-    <connection from="RWY03R.1" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":x2_15_0" dir="r" state="M"/>
-    <connection from="RWY03R.1" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":x2_16_0" dir="r" state="M"/>
-    <connection from="RWY03R.1" to="RWY03R.2" fromLane="0" toLane="0" via=":x2_17_0" dir="s" state="M"/>
-    <connection from="RWY03R.1" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":x2_18_0" dir="L" state="m"/>
-    <connection from="RWY03R.1" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":x2_19_0" dir="l" state="m"/>
-    <connection from="RWY03R.2" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":x3_6_0" dir="r" state="M"/>
-    <connection from="RWY03R.2" to="RWY03R.3" fromLane="0" toLane="0" via=":x3_7_0" dir="s" state="M"/>
-    <connection from="RWY03R.2" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":x3_8_0" dir="l" state="m"/>
-    <connection from="RWY03R.3" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":x4_6_0" dir="r" state="M"/>
-    <connection from="RWY03R.3" to="RWY03R.4" fromLane="0" toLane="0" via=":x4_7_0" dir="s" state="M"/>
-    <connection from="RWY03R.3" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":x4_8_0" dir="l" state="m"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_62_0" dir="r" state="M"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_63_0" dir="R" state="M"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_64_0" dir="R" state="M"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_65_0" dir="R" state="M"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_66_0" dir="R" state="M"/>
-    <connection from="RWY03R.4" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_67_0" dir="R" state="M"/>
-    <connection from="RWY03R.4" to="RWY03R.5" fromLane="0" toLane="0" via=":92_68_0" dir="s" state="M"/>
-    <connection from="RWY03R.5" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_46_0" dir="r" state="m"/>
-    <connection from="RWY03R.5" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_47_0" dir="r" state="M"/>
-    <connection from="RWY03R.5" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_48_0" dir="r" state="m"/>
-    <connection from="RWY03R.5" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_49_0" dir="r" state="m"/>
-    <connection from="RWY03R.5" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_50_0" dir="r" state="m"/>
-    <connection from="RWY03R.5" to="RWY03R.6" fromLane="0" toLane="0" via=":91_51_0" dir="s" state="M"/>
-    <connection from="RWY03R.5" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_52_0" dir="L" state="m"/>
-    <connection from="RWY21L.2" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":x2_0_0" dir="r" state="M"/>
-    <connection from="RWY21L.2" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":x2_1_0" dir="r" state="M"/>
-    <connection from="RWY21L.2" to="RWY21L.1" fromLane="0" toLane="0" via=":x2_2_0" dir="s" state="M"/>
-    <connection from="RWY21L.2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":x2_3_0" dir="l" state="m"/>
-    <connection from="RWY21L.2" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":x2_4_0" dir="L" state="m"/>
-    <connection from="RWY21L.3" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":x3_0_0" dir="r" state="M"/>
-    <connection from="RWY21L.3" to="RWY21L.2" fromLane="0" toLane="0" via=":x3_1_0" dir="s" state="M"/>
-    <connection from="RWY21L.3" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":x3_2_0" dir="l" state="m"/>
-    <connection from="RWY21L.4" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":x4_0_0" dir="r" state="M"/>
-    <connection from="RWY21L.4" to="RWY21L.3" fromLane="0" toLane="0" via=":x4_1_0" dir="s" state="M"/>
-    <connection from="RWY21L.4" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":x4_2_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_0_0" dir="R" state="M"/>
-    <connection from="RWY21L.5" to="RWY21L.4" fromLane="0" toLane="0" via=":92_1_0" dir="s" state="M"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_2_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_3_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_4_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_5_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_6_0" dir="l" state="m"/>
-    <connection from="RWY21L.5" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_7_0" dir="l" state="m"/>
-    <connection from="RWY21L.6" to="RWY21L.5" fromLane="0" toLane="0" via=":91_0_0" dir="s" state="M"/>
-    <connection from="RWY21L.6" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_1_0" dir="s" state="m"/>
-    <connection from="RWY21L.6" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_2_0" dir="L" state="m"/>
-    <connection from="RWY21L.6" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_3_0" dir="s" state="m"/>
-    <connection from="RWY21L.6" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_4_0" dir="s" state="m"/>
-    <connection from="RWY21L.6" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_5_0" dir="s" state="m"/>
-    <connection from="RWY21R.2" to="TS.3" fromLane="0" toLane="0" via=":107_0_0" dir="R" state="M"/>
-    <connection from="RWY21R.2" to="RWY21R.1" fromLane="0" toLane="0" via=":107_1_0" dir="s" state="M"/>
-    <connection from="RWY21R.3" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x6_0_0" dir="r" state="M"/>
-    <connection from="RWY21R.3" to="RWY21R.2" fromLane="0" toLane="0" via=":x6_1_0" dir="s" state="M"/>
-    <connection from="RWY21R.3" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x6_2_0" dir="l" state="m"/>
-    <connection from="RWY21R.4" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x5_0_0" dir="r" state="M"/>
-    <connection from="RWY21R.4" to="RWY21R.3" fromLane="0" toLane="0" via=":x5_1_0" dir="s" state="M"/>
-    <connection from="RWY21R.4" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x5_2_0" dir="l" state="m"/>
-    <connection from="RWY21R.5" to="RWY21R.4" fromLane="0" toLane="0" via=":103_1_0" dir="s" state="M"/>
-    <connection from="RWY21R.6" to="-RW_03R_21L.4" fromLane="0" toLane="0" via=":x7_0_0" dir="r" state="M"/>
-    <connection from="RWY21R.6" to="RWY21R.5" fromLane="0" toLane="0" via=":x7_1_0" dir="s" state="M"/>
-    <connection from="RWY21R.6" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x7_2_0" dir="l" state="m"/>
+    <connection from="RWY03L.1" to="RWY03L.2" fromLane="0" toLane="0" via=":110_2_0" dir="s" state="M"/>
+    <connection from="RWY03L.1" to="-TS.3" fromLane="0" toLane="0" via=":110_3_0" dir="l" state="m"/>
+    <connection from="RWY03L.2" to="RWY03L.3" fromLane="0" toLane="0" via=":107_1_0" dir="s" state="M"/>
+    <connection from="RWY03L.3" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x2_6_0" dir="r" state="M"/>
+    <connection from="RWY03L.3" to="RWY03L.4" fromLane="0" toLane="0" via=":x2_7_0" dir="s" state="M"/>
+    <connection from="RWY03L.3" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x2_8_0" dir="l" state="m"/>
+    <connection from="RWY03L.4" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x1_6_0" dir="r" state="M"/>
+    <connection from="RWY03L.4" to="RWY03L.5" fromLane="0" toLane="0" via=":x1_7_0" dir="s" state="M"/>
+    <connection from="RWY03L.4" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x1_8_0" dir="l" state="m"/>
+    <connection from="RWY03L.5" to="RWY03L.6" fromLane="0" toLane="0" via=":103_1_0" dir="s" state="M"/>
+    <connection from="RWY03L.6" to="RWY03L.7" fromLane="0" toLane="0" via=":106_2_0" dir="s" state="M"/>
+    <connection from="RWY03L.6" to="-TS.2" fromLane="0" toLane="0" via=":106_3_0" dir="l" state="m"/>
+    <connection from="RWY03L.7" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x3_6_0" dir="r" state="M"/>
+    <connection from="RWY03L.7" to="RWY03L.8" fromLane="0" toLane="0" via=":x3_7_0" dir="s" state="M"/>
+    <connection from="RWY03L.7" to="-RW_03R_21L.3" fromLane="0" toLane="0" via=":x3_8_0" dir="l" state="m"/>
+    <connection from="RWY03R.1" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_34_0" dir="r" state="M"/>
+    <connection from="RWY03R.1" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_35_0" dir="r" state="M"/>
+    <connection from="RWY03R.1" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_36_0" dir="r" state="M"/>
+    <connection from="RWY03R.1" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_37_0" dir="R" state="M"/>
+    <connection from="RWY03R.1" to="RWY03R.2" fromLane="0" toLane="0" via=":102_38_0" dir="s" state="M"/>
+    <connection from="RWY03R.1" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_39_0" dir="l" state="m"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_55_0" dir="r" state="M"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_56_0" dir="R" state="M"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_57_0" dir="R" state="M"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_58_0" dir="R" state="M"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_59_0" dir="R" state="M"/>
+    <connection from="RWY03R.2" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_60_0" dir="R" state="M"/>
+    <connection from="RWY03R.2" to="RWY03R.3" fromLane="0" toLane="0" via=":92_61_0" dir="s" state="M"/>
+    <connection from="RWY03R.3" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_41_0" dir="r" state="m"/>
+    <connection from="RWY03R.3" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_42_0" dir="r" state="M"/>
+    <connection from="RWY03R.3" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_43_0" dir="r" state="m"/>
+    <connection from="RWY03R.3" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_44_0" dir="r" state="m"/>
+    <connection from="RWY03R.3" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_45_0" dir="r" state="m"/>
+    <connection from="RWY03R.3" to="RWY03R.4" fromLane="0" toLane="0" via=":91_46_0" dir="s" state="M"/>
+    <connection from="RWY03R.4" to="RWY03R.5" fromLane="0" toLane="0" via=":96_2_0" dir="s" state="M"/>
+    <connection from="RWY03R.4" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":96_3_0" dir="l" state="m"/>
+    <connection from="RWY21L.2" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_0_0" dir="r" state="M"/>
+    <connection from="RWY21L.2" to="RWY21L.1" fromLane="0" toLane="0" via=":102_1_0" dir="s" state="M"/>
+    <connection from="RWY21L.2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_2_0" dir="L" state="m"/>
+    <connection from="RWY21L.2" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_3_0" dir="L" state="m"/>
+    <connection from="RWY21L.2" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_4_0" dir="L" state="m"/>
+    <connection from="RWY21L.2" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_5_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="RWY21L.2" fromLane="0" toLane="0" via=":92_0_0" dir="s" state="M"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_1_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_2_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_3_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_4_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_5_0" dir="l" state="m"/>
+    <connection from="RWY21L.3" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_6_0" dir="l" state="m"/>
+    <connection from="RWY21L.4" to="RWY21L.3" fromLane="0" toLane="0" via=":91_0_0" dir="s" state="M"/>
+    <connection from="RWY21L.4" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_1_0" dir="s" state="m"/>
+    <connection from="RWY21L.4" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_2_0" dir="L" state="m"/>
+    <connection from="RWY21L.4" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_3_0" dir="s" state="m"/>
+    <connection from="RWY21L.4" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_4_0" dir="s" state="m"/>
+    <connection from="RWY21L.4" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_5_0" dir="s" state="m"/>
+    <connection from="RWY21L.5" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":96_0_0" dir="r" state="M"/>
+    <connection from="RWY21L.5" to="RWY21L.4" fromLane="0" toLane="0" via=":96_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.1" to="-RW_03R_21L.4" fromLane="0" toLane="0" via=":thr03L_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.1" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":thr03L_1_0" dir="l" state="M"/>
+    <connection from="RWY21R.2" to="-TS.3" fromLane="0" toLane="0" via=":110_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.2" to="RWY21R.1" fromLane="0" toLane="0" via=":110_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.3" to="RWY21R.2" fromLane="0" toLane="0" via=":107_0_0" dir="s" state="M"/>
+    <connection from="RWY21R.4" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x2_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.4" to="RWY21R.3" fromLane="0" toLane="0" via=":x2_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.4" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x2_2_0" dir="l" state="m"/>
+    <connection from="RWY21R.5" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x1_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.5" to="RWY21R.4" fromLane="0" toLane="0" via=":x1_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.5" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x1_2_0" dir="l" state="m"/>
+    <connection from="RWY21R.6" to="RWY21R.5" fromLane="0" toLane="0" via=":103_0_0" dir="s" state="M"/>
+    <connection from="RWY21R.7" to="-TS.2" fromLane="0" toLane="0" via=":106_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.7" to="RWY21R.6" fromLane="0" toLane="0" via=":106_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.8" to="-RW_03R_21L.3" fromLane="0" toLane="0" via=":x3_0_0" dir="r" state="M"/>
+    <connection from="RWY21R.8" to="RWY21R.7" fromLane="0" toLane="0" via=":x3_1_0" dir="s" state="M"/>
+    <connection from="RWY21R.8" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x3_2_0" dir="l" state="m"/>
     <connection from="RW_03R_21L.1" to="RW_03R_21L.1h" fromLane="0" toLane="0" via=":hp1_0_0" dir="s" state="M"/>
-    <connection from="RW_03R_21L.1h" to="RWY03L.6" fromLane="0" toLane="0" via=":x7_3_0" dir="r" state="m"/>
-    <connection from="RW_03R_21L.1h" to="-RW_03R_21L.4" fromLane="0" toLane="0" via=":x7_4_0" dir="s" state="m"/>
-    <connection from="RW_03R_21L.1h" to="RWY21R.5" fromLane="0" toLane="0" via=":x7_5_0" dir="l" state="m"/>
-    <connection from="RW_03R_21L.2" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":102_0_0" dir="s" state="M"/>
-    <connection from="RW_03R_21L.2" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":102_1_0" dir="L" state="m"/>
-    <connection from="RW_03R_21L.2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":102_2_0" dir="L" state="m"/>
-    <connection from="RW_03R_21L.2" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":102_3_0" dir="l" state="m"/>
-    <connection from="RW_03R_21L.2" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":102_4_0" dir="l" state="m"/>
-    <connection from="RW_03R_21L.3" to="-TS.3" fromLane="0" toLane="0" via=":108_2_0" dir="r" state="M"/>
-    <connection from="RW_03R_21L.3" to="TW.2" fromLane="0" toLane="0" via=":108_3_0" dir="s" state="M"/>
-    <connection from="RW_03R_21L.4" to="RWY21R.5" fromLane="0" toLane="0" via=":x7_9_0" dir="r" state="m"/>
-    <connection from="RW_03R_21L.4" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x7_10_0" dir="s" state="m"/>
-    <connection from="RW_03R_21L.4" to="RWY03L.6" fromLane="0" toLane="0" via=":x7_11_0" dir="l" state="m"/>
+    <connection from="RW_03R_21L.1h" to="RW_03R_21L.1hh" fromLane="0" toLane="0" via=":hp3_0_0" dir="s" state="M"/>
+    <connection from="RW_03R_21L.1hh" to="RWY03L.8" fromLane="0" toLane="0" via=":x3_3_0" dir="r" state="m"/>
+    <connection from="RW_03R_21L.1hh" to="-RW_03R_21L.3" fromLane="0" toLane="0" via=":x3_4_0" dir="s" state="m"/>
+    <connection from="RW_03R_21L.1hh" to="RWY21R.7" fromLane="0" toLane="0" via=":x3_5_0" dir="l" state="m"/>
+    <connection from="RW_03R_21L.2" to="RW_03R_21L.2h" fromLane="0" toLane="0" via=":hp2_0_0" dir="s" state="M"/>
+    <connection from="RW_03R_21L.2h" to="RW_03R_21L.2hh" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
+    <connection from="RW_03R_21L.2hh" to="RWY03L.1" fromLane="0" toLane="0" via=":thr03L_2_0" dir="r" state="M"/>
+    <connection from="RW_03R_21L.2hh" to="-RW_03R_21L.4" fromLane="0" toLane="0" via=":thr03L_3_0" dir="l" state="m"/>
+    <connection from="RW_03R_21L.3" to="RW_03R_21L.3h" fromLane="0" toLane="0" via=":hp5_1_0" dir="s" state="M"/>
+    <connection from="RW_03R_21L.3h" to="RWY21R.7" fromLane="0" toLane="0" via=":x3_9_0" dir="r" state="m"/>
+    <connection from="RW_03R_21L.3h" to="-RW_03R_21L.1" fromLane="0" toLane="0" via=":x3_10_0" dir="s" state="m"/>
+    <connection from="RW_03R_21L.3h" to="RWY03L.8" fromLane="0" toLane="0" via=":x3_11_0" dir="l" state="m"/>
+    <connection from="RW_03R_21L.4" to="RW_03R_21L.4h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
+    <connection from="RW_03R_21L.4h" to="-RW_03R_21L.2" fromLane="0" toLane="0" via=":thr03L_4_0" dir="r" state="m"/>
+    <connection from="RW_03R_21L.4h" to="RWY03L.1" fromLane="0" toLane="0" via=":thr03L_5_0" dir="l" state="m"/>
     <connection from="S_AG_L-10.1" to="-RA.12" fromLane="0" toLane="0" via=":140_4_0" dir="s" state="M"/>
     <connection from="S_AG_L-11.1" to="-RA.11" fromLane="0" toLane="0" via=":139_4_0" dir="s" state="M"/>
     <connection from="S_AG_L-9.1" to="-RA.13" fromLane="0" toLane="0" via=":141_3_0" dir="s" state="M"/>
@@ -4442,162 +4343,147 @@
     <connection from="S_L-8.1" to="-RA.10" fromLane="0" toLane="0" via=":138_4_0" dir="r" state="m"/>
     <connection from="S_L12.1" to="-RA.10" fromLane="0" toLane="0" via=":138_6_0" dir="s" state="M"/>
     <connection from="S_New_Ramp_Start_10.1" to="S_New_Ramp_Start_10.1h" fromLane="0" toLane="0" via=":hp11_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_10.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":x3_3_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" via=":x3_4_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_10.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":x3_5_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_10.2" to="RWY21L.2" fromLane="0" toLane="0" via=":x3_9_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_10.2" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":x3_10_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_10.2" to="RWY03R.3" fromLane="0" toLane="0" via=":x3_11_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_11.1" to="S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":x2_5_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_11.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":x2_6_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":x2_7_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":x2_8_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_11.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":x2_9_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_11.2" to="RWY21L.1" fromLane="0" toLane="0" via=":x2_20_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_11.2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":x2_21_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_11.2" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":x2_22_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_11.2" to="RWY03R.2" fromLane="0" toLane="0" via=":x2_23_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_11.2" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":x2_24_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_12.1" to="S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_12.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":x2_10_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" via=":x2_11_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":x2_12_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_12.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":x2_13_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":x2_14_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_12.2" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" via=":x2_25_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_12.2" to="RWY21L.1" fromLane="0" toLane="0" via=":x2_26_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_12.2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":x2_27_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_12.2" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":x2_28_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_12.2" to="RWY03R.2" fromLane="0" toLane="0" via=":x2_29_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1" to="S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_26_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_27_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_28_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_29_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_30_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_31_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_32_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_33_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_34_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1" to="S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_17_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_18_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_19_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_20_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_21_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_22_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_23_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_24_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_25_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1" to="S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_8_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_9_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_10_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_11_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_12_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_13_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_14_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_15_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_16_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_16.1" to="S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_16.1h" to="RWY03L.3" fromLane="0" toLane="0" via=":x6_3_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_16.1h" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x6_4_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_16.1h" to="RWY21R.2" fromLane="0" toLane="0" via=":x6_5_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_16.2" to="S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_16.2h" to="RWY21R.2" fromLane="0" toLane="0" via=":x6_9_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_16.2h" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x6_10_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_16.2h" to="RWY03L.3" fromLane="0" toLane="0" via=":x6_11_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1" to="S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="RWY03R.6" fromLane="0" toLane="0" via=":91_6_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_7_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_8_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_9_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_10_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_11_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_12_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_13_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1" to="S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_14_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_15_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="RWY03R.6" fromLane="0" toLane="0" via=":91_16_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_17_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_18_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_19_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_20_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_21_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1" to="S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_30_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_31_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_32_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_33_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="RWY03R.6" fromLane="0" toLane="0" via=":91_34_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_35_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_36_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_37_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_20.1" to="S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_20.1h" to="RWY03L.4" fromLane="0" toLane="0" via=":x5_3_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_20.1h" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x5_4_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_20.1h" to="RWY21R.3" fromLane="0" toLane="0" via=":x5_5_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_20.2" to="S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_20.2h" to="RWY21R.3" fromLane="0" toLane="0" via=":x5_9_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_20.2h" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x5_10_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_20.2h" to="RWY03L.4" fromLane="0" toLane="0" via=":x5_11_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1" to="S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_38_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_39_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_40_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="RWY03R.6" fromLane="0" toLane="0" via=":91_41_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_42_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_43_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_44_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_45_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1" to="S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" via=":hp28_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_22_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="RWY03R.6" fromLane="0" toLane="0" via=":91_23_0" dir="R" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":91_24_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="RWY21L.5" fromLane="0" toLane="0" via=":91_25_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_26_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_27_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_28_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_29_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1" to="S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_35_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_36_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_37_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_38_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_39_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_40_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_41_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_42_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_43_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1" to="S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_44_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_45_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_46_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_47_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_48_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_49_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_50_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_51_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_52_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1" to="S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_53_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_54_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_55_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_56_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_57_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="RWY03R.5" fromLane="0" toLane="0" via=":92_58_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":92_59_0" dir="L" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="RWY21L.4" fromLane="0" toLane="0" via=":92_60_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_61_0" dir="t" state="m"/>
-    <connection from="S_New_Ramp_Start_9.1" to="S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
-    <connection from="S_New_Ramp_Start_9.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":x4_3_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" via=":x4_4_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_9.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":x4_5_0" dir="l" state="m"/>
-    <connection from="S_New_Ramp_Start_9.2" to="RWY21L.3" fromLane="0" toLane="0" via=":x4_9_0" dir="r" state="m"/>
-    <connection from="S_New_Ramp_Start_9.2" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":x4_10_0" dir="s" state="m"/>
-    <connection from="S_New_Ramp_Start_9.2" to="RWY03R.4" fromLane="0" toLane="0" via=":x4_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_13_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":102_14_0" dir="R" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_15_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":102_16_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_17_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_18_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_10.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_19_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1" to="S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" via=":hp12_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_20_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_21_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_22_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":102_23_0" dir="R" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_24_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":102_25_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_11.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_26_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1" to="S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_27_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_28_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":102_29_0" dir="R" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_30_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":102_31_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_32_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_12.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_33_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1" to="S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" via=":hp14_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_23_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_24_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_25_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_26_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_27_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_28_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_29_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_13.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_30_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1" to="S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_15_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_16_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_17_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_18_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_19_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_20_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_21_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_14.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_22_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1" to="S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" via=":hp16_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_7_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_8_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_9_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_10_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_12_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_13_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_15.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_14_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_16.1" to="S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_16.1h" to="RWY03L.4" fromLane="0" toLane="0" via=":x2_3_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_16.1h" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x2_4_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_16.1h" to="RWY21R.3" fromLane="0" toLane="0" via=":x2_5_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_16.2" to="S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_16.2h" to="RWY21R.3" fromLane="0" toLane="0" via=":x2_9_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_16.2h" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x2_10_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_16.2h" to="RWY03L.4" fromLane="0" toLane="0" via=":x2_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1" to="S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":91_6_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":91_7_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_8_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_9_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_10_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_17.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_12_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1" to="S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_13_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_14_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":91_15_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":91_16_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_17_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_18_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_18.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_19_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1" to="S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_27_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_28_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_29_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_30_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":91_31_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":91_32_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_19.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_33_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_20.1" to="S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_20.1h" to="RWY03L.5" fromLane="0" toLane="0" via=":x1_3_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_20.1h" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x1_4_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_20.1h" to="RWY21R.4" fromLane="0" toLane="0" via=":x1_5_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_20.2" to="S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_20.2h" to="RWY21R.4" fromLane="0" toLane="0" via=":x1_9_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_20.2h" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x1_10_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_20.2h" to="RWY03L.5" fromLane="0" toLane="0" via=":x1_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1" to="S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_34_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_35_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_36_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":91_37_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":91_38_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_39_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_21.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_40_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1" to="S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" via=":91_20_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="RWY03R.4" fromLane="0" toLane="0" via=":91_21_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="RWY21L.3" fromLane="0" toLane="0" via=":91_22_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" via=":91_23_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" via=":91_24_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_25_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_22.1h" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" via=":91_26_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1" to="S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_31_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_32_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_33_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_34_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_35_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_36_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_37_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_6.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_38_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1" to="S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_39_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_40_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_41_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_42_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_43_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_44_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_45_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_7.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_46_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1" to="S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_47_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_48_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_49_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_50_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" via=":92_51_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="RWY03R.3" fromLane="0" toLane="0" via=":92_52_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="RWY21L.2" fromLane="0" toLane="0" via=":92_53_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_8.1h" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_54_0" dir="t" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1" to="S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" via=":hp10_0_0" dir="s" state="M"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="RWY03R.2" fromLane="0" toLane="0" via=":102_6_0" dir="r" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_7_0" dir="s" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="RWY21L.1" fromLane="0" toLane="0" via=":102_8_0" dir="L" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_9_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_10_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_11_0" dir="l" state="m"/>
+    <connection from="S_New_Ramp_Start_9.1h" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_12_0" dir="t" state="m"/>
     <connection from="S_P-00.1" to="-RA.9" fromLane="0" toLane="0" via=":156_1_0" dir="s" state="M"/>
     <connection from="S_P-02.1" to="-RA.8" fromLane="0" toLane="0" via=":155_0_0" dir="l" state="m"/>
     <connection from="S_P-04.1" to="-RA.8" fromLane="0" toLane="0" via=":155_8_0" dir="s" state="M"/>
@@ -4683,12 +4569,14 @@
     <connection from="S_T-27.1" to="-RA.16" fromLane="0" toLane="0" via=":144_5_0" dir="s" state="m"/>
     <connection from="S_T-28.1" to="-RA.15" fromLane="0" toLane="0" via=":143_5_0" dir="s" state="M"/>
     <connection from="S_T-29.1" to="-RA.15" fromLane="0" toLane="0" via=":143_3_0" dir="s" state="m"/>
-    <connection from="TS.1" to="-TS.2" fromLane="0" toLane="0" via=":105_1_0" dir="s" state="m"/>
-    <connection from="TS.2" to="-TS.1" fromLane="0" toLane="0" via=":105_2_0" dir="R" state="M"/>
-    <connection from="TS.2" to="RW_03R_21L.4" fromLane="0" toLane="0" via=":105_3_0" dir="s" state="M"/>
-    <connection from="TS.3" to="TS.3h" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
-    <connection from="TS.3h" to="TW.2" fromLane="0" toLane="0" via=":108_0_0" dir="s" state="m"/>
-    <connection from="TS.3h" to="-RW_03R_21L.3" fromLane="0" toLane="0" via=":108_1_0" dir="l" state="m"/>
+    <connection from="TS.1" to="TS.2" fromLane="0" toLane="0" via=":105_2_0" dir="s" state="M"/>
+    <connection from="TS.1" to="RW_03R_21L.3" fromLane="0" toLane="0" via=":105_3_0" dir="s" state="M"/>
+    <connection from="TS.2" to="TS.2h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
+    <connection from="TS.2h" to="RWY21R.6" fromLane="0" toLane="0" via=":106_4_0" dir="r" state="m"/>
+    <connection from="TS.2h" to="RWY03L.7" fromLane="0" toLane="0" via=":106_5_0" dir="l" state="m"/>
+    <connection from="TS.3" to="TS.3h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
+    <connection from="TS.3h" to="RWY21R.1" fromLane="0" toLane="0" via=":110_4_0" dir="r" state="m"/>
+    <connection from="TS.3h" to="RWY03L.2" fromLane="0" toLane="0" via=":110_5_0" dir="l" state="m"/>
     <connection from="TW.1" to="RA.9" fromLane="0" toLane="0" via=":124_0_0" dir="r" state="M"/>
     <connection from="TW.1" to="-TW.11" fromLane="0" toLane="0" via=":124_1_0" dir="s" state="M"/>
     <connection from="TW.10" to="TW.11" fromLane="0" toLane="0" via=":123_2_0" dir="s" state="M"/>
@@ -4745,60 +4633,88 @@
     <connection from="TW.9" to="TW.10" fromLane="0" toLane="0" via=":122_2_0" dir="s" state="M"/>
     <connection from="TW.9" to="RA.7" fromLane="0" toLane="0" via=":122_3_0" dir="l" state="m"/>
 
-    <connection from=":102_0" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":102_1" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_2" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_3" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_4" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_5" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_6" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":102_7" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_8" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_9" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_10" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":102_11" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_12" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_13" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_14" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_15" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_16" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":102_17" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_18" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_19" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_20" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":102_21" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_22" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_23" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_24" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":102_25" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_26" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":102_27" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":102_28" to="S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":102_29" to="S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":102_30" to="S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":102_31" to="S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":102_32" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":103_0" to="RWY21R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":103_1" to="RWY21R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":103_2" to="RWY03L.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":103_3" to="TS.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_0" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_1" to="RWY21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":102_2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_46_0" dir="L" state="m"/>
+    <connection from=":102_46" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_3" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_47_0" dir="L" state="m"/>
+    <connection from=":102_47" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_4" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_48_0" dir="L" state="m"/>
+    <connection from=":102_48" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_5" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_49_0" dir="l" state="m"/>
+    <connection from=":102_49" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_6" to="RWY03R.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_7" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":102_8" to="RWY21L.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_9" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_10" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_11" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_12" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":102_13" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_14" to="RWY03R.2" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_15" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":102_16" to="RWY21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_17" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_18" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_19" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":102_20" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_21" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_22" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_23" to="RWY03R.2" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_24" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_25" to="RWY21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_26" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":102_27" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_28" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_29" to="RWY03R.2" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_30" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_31" to="RWY21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_32" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_33" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":102_34" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_35" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_36" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_37" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_38" to="RWY03R.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":102_39" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_50_0" dir="l" state="m"/>
+    <connection from=":102_50" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_40" to="RWY21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":102_41" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_42" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_43" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":102_44" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":102_45" to="RWY03R.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":103_0" to="RWY21R.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":103_1" to="RWY03L.6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":104_0" to="TW.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":104_1" to="TS.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":105_0" to="-TS.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":105_1" to="-TS.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":105_2" to="-TS.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":105_3" to="RW_03R_21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":107_0" to="TS.3" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":107_1" to="RWY21R.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":107_2" to="RWY03L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":107_3" to="RWY03L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":104_1" to="TS.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":105_0" to="-TS.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":105_1" to="-TS.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":105_2" to="TS.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":105_3" to="RW_03R_21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":106_0" to="-TS.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":106_1" to="RWY21R.6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":106_2" to="RWY03L.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":106_3" to="-TS.2" fromLane="0" toLane="0" via=":106_6_0" dir="l" state="m"/>
+    <connection from=":106_6" to="-TS.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":106_4" to="RWY21R.6" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":106_5" to="RWY03L.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":107_0" to="RWY21R.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":107_1" to="RWY03L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":108_0" to="TW.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":108_1" to="-RW_03R_21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":108_2" to="-TS.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":108_1" to="RW_03R_21L.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":108_2" to="TS.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":108_3" to="TW.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":108_4" to="-RW_03R_21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":108_5" to="-TS.3" fromLane="0" toLane="0" via=":108_6_0" dir="L" state="m"/>
-    <connection from=":108_6" to="-TS.3" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":108_4" to="RW_03R_21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":108_5" to="TS.3" fromLane="0" toLane="0" via=":108_6_0" dir="L" state="m"/>
+    <connection from=":108_6" to="TS.3" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":110_0" to="-TS.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":110_1" to="RWY21R.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":110_2" to="RWY03L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":110_3" to="-TS.3" fromLane="0" toLane="0" via=":110_6_0" dir="l" state="m"/>
+    <connection from=":110_6" to="-TS.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":110_4" to="RWY21R.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":110_5" to="RWY03L.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":116_0" to="RA.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":116_1" to="TW.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":116_2" to="TW.4" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -5157,282 +5073,227 @@
     <connection from=":155_9" to="-RA.8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":156_0" to="-S_P-00.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":156_1" to="-RA.9" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_0" to="RWY21L.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_0" to="RWY21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_1" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_2" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_59_0" dir="L" state="m"/>
-    <connection from=":91_59" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":91_2" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_47_0" dir="L" state="m"/>
+    <connection from=":91_47" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":91_3" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_4" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_5" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_6" to="RWY03R.6" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_7" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_8" to="RWY21L.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_9" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_10" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_11" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":91_12" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_13" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_14" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_15" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_16" to="RWY03R.6" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_17" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_18" to="RWY21L.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_19" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":91_20" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_21" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_22" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_23" to="RWY03R.6" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_24" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_25" to="RWY21L.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_26" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_27" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":91_28" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_29" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_30" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_31" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_32" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_33" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_34" to="RWY03R.6" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_35" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_36" to="RWY21L.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_37" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":91_38" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_39" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_40" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_41" to="RWY03R.6" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_42" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_43" to="RWY21L.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_44" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":91_45" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":91_46" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_47" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_48" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_49" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_50" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":91_51" to="RWY03R.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_52" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":91_53" to="RWY21L.5" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":91_54" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_55" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_56" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_57" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_58" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_0" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_1" to="RWY21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_2" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_76_0" dir="l" state="m"/>
-    <connection from=":92_76" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_3" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_77_0" dir="l" state="m"/>
-    <connection from=":92_77" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_4" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_78_0" dir="l" state="m"/>
-    <connection from=":92_78" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_5" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_79_0" dir="l" state="m"/>
-    <connection from=":92_79" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_6" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_80_0" dir="l" state="m"/>
-    <connection from=":92_80" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_7" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_8" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_9" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_10" to="RWY21L.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_11" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_12" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_13" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_14" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_15" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_16" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_17" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_18" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_19" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_20" to="RWY21L.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_21" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_22" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_23" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_24" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_25" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_26" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_27" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_28" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_29" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_30" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_31" to="RWY21L.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_32" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_33" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_34" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_35" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_36" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_37" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_38" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_39" to="RWY21L.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_40" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_41" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_42" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_43" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_44" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_45" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_46" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_47" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_48" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_49" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_50" to="RWY21L.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_51" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_52" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_53" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_54" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_55" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_56" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_57" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_58" to="RWY03R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_59" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":92_60" to="RWY21L.4" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_61" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":92_62" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":92_63" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_64" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_65" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_66" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_67" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_68" to="RWY03R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_69" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_70" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_71" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_72" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_73" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_74" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":92_75" to="RWY03R.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_6" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_7" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_8" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_9" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_10" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":91_11" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_12" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_13" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_14" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_15" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_16" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_17" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":91_18" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_19" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_20" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_21" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_22" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_23" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_24" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":91_25" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_26" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_27" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_28" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_29" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_30" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_31" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_32" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_33" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":91_34" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_35" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_36" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_37" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":91_38" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_39" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":91_40" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":91_41" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_42" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_43" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_44" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_45" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":91_46" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":92_0" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":92_1" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_62_0" dir="l" state="m"/>
+    <connection from=":92_62" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_2" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_63_0" dir="l" state="m"/>
+    <connection from=":92_63" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_3" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_64_0" dir="l" state="m"/>
+    <connection from=":92_64" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_4" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_65_0" dir="l" state="m"/>
+    <connection from=":92_65" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_5" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_66_0" dir="l" state="m"/>
+    <connection from=":92_66" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_6" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_7" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_8" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":92_9" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_10" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_11" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_12" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_13" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_14" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_15" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_16" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_17" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":92_18" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_19" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_20" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_21" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_22" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_23" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_24" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_25" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_26" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_27" to="RWY21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":92_28" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_29" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_30" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_31" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_32" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_33" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_34" to="RWY21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":92_35" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_36" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_37" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_38" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_39" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_40" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_41" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_42" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_43" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_44" to="RWY21L.2" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":92_45" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_46" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_47" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_48" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_49" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_50" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_51" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_52" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_53" to="RWY21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_54" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":92_55" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":92_56" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":92_57" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":92_58" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":92_59" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":92_60" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":92_61" to="RWY03R.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":96_0" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":96_1" to="RWY21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":96_2" to="RWY03R.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":96_3" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":96_6_0" dir="l" state="m"/>
+    <connection from=":96_6" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":96_4" to="RWY21L.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":96_5" to="RWY03R.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":hp1_0" to="RW_03R_21L.1h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp1_1" to="-RW_03R_21L.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_0" to="S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_1" to="-S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp11_0" to="S_New_Ramp_Start_10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp11_1" to="-S_New_Ramp_Start_10.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_0" to="S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_1" to="-S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_0" to="S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_1" to="-S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_0" to="S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_1" to="-S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_0" to="S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_1" to="-S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_0" to="S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_1" to="-S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_0" to="S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_1" to="-S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_0" to="-S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_1" to="S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_0" to="S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_1" to="-S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_0" to="S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_1" to="-S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_0" to="S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_1" to="-S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_0" to="S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_1" to="-S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_0" to="-S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_1" to="S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_0" to="S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_1" to="-S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_0" to="S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_1" to="-S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_0" to="TS.3h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_1" to="-TS.3h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_0" to="S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_1" to="-S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_0" to="S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_1" to="-S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_0" to="S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_1" to="-S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_0" to="S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_1" to="-S_New_Ramp_Start_9.1h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_0" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_1" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_2" to="RWY21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_3" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_4" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":x2_5" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_6" to="RWY03R.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_7" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_8" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_9" to="RWY21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_10" to="RWY03R.2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":x2_11" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_12" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_13" to="RWY21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_14" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_15" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_16" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_17" to="RWY03R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_18" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":x2_19" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_20" to="RWY21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_21" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_22" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_23" to="RWY03R.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_24" to="-S_New_Ramp_Start_12.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x2_25" to="-S_New_Ramp_Start_11.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x2_26" to="RWY21L.1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":x2_27" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_28" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_29" to="RWY03R.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x3_0" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x3_1" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x3_2" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x3_3" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x3_4" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x3_5" to="RWY21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x3_6" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x3_7" to="RWY03R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x3_8" to="-S_New_Ramp_Start_10.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x3_9" to="RWY21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x3_10" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x3_11" to="RWY03R.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x4_0" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x4_1" to="RWY21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x4_2" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x4_3" to="RWY03R.4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x4_4" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x4_5" to="RWY21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x4_6" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x4_7" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x4_8" to="-S_New_Ramp_Start_9.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x4_9" to="RWY21L.3" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x4_10" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x4_11" to="RWY03R.4" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x5_0" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x5_1" to="RWY21R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x5_2" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x5_12_0" dir="l" state="m"/>
-    <connection from=":x5_12" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x5_3" to="RWY03L.4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x5_4" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x5_5" to="RWY21R.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x5_6" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x5_7" to="RWY03L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x5_8" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x5_13_0" dir="l" state="m"/>
-    <connection from=":x5_13" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x5_9" to="RWY21R.3" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x5_10" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x5_11" to="RWY03L.4" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x6_0" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x6_1" to="RWY21R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x6_2" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x6_12_0" dir="l" state="m"/>
-    <connection from=":x6_12" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x6_3" to="RWY03L.3" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x6_4" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x6_5" to="RWY21R.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x6_6" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x6_7" to="RWY03L.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x6_8" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x6_13_0" dir="l" state="m"/>
-    <connection from=":x6_13" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x6_9" to="RWY21R.2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x6_10" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x6_11" to="RWY03L.3" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x7_0" to="-RW_03R_21L.4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x7_1" to="RWY21R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x7_2" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x7_3" to="RWY03L.6" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x7_4" to="-RW_03R_21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x7_5" to="RWY21R.5" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x7_6" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x7_7" to="RWY03L.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x7_8" to="-RW_03R_21L.4" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":x7_9" to="RWY21R.5" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":x7_10" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x7_11" to="RWY03L.6" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":hp12_0" to="S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp12_1" to="-S_New_Ramp_Start_11.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_0" to="S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_1" to="-S_New_Ramp_Start_12.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_0" to="S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_1" to="-S_New_Ramp_Start_13.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_0" to="S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_1" to="-S_New_Ramp_Start_14.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_0" to="S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_1" to="-S_New_Ramp_Start_15.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_0" to="S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_1" to="-S_New_Ramp_Start_16.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_0" to="-S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_1" to="S_New_Ramp_Start_16.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_0" to="S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_1" to="-S_New_Ramp_Start_17.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp2_0" to="RW_03R_21L.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp2_1" to="-RW_03R_21L.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_0" to="S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_1" to="-S_New_Ramp_Start_18.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_0" to="S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_1" to="-S_New_Ramp_Start_19.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_0" to="S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_1" to="-S_New_Ramp_Start_20.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_0" to="-S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_1" to="S_New_Ramp_Start_20.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_0" to="S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_1" to="-S_New_Ramp_Start_21.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_0" to="S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_1" to="-S_New_Ramp_Start_22.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_0" to="-TS.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_1" to="TS.2h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_0" to="-TS.3h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_1" to="TS.3h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp3_0" to="RW_03R_21L.1hh" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp3_1" to="-RW_03R_21L.1h2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_0" to="RW_03R_21L.2hh" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_1" to="-RW_03R_21L.2h2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_0" to="-RW_03R_21L.3h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_1" to="RW_03R_21L.3h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_0" to="-RW_03R_21L.4h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_1" to="RW_03R_21L.4h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_0" to="S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_1" to="-S_New_Ramp_Start_6.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_0" to="S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_1" to="-S_New_Ramp_Start_7.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_0" to="S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_1" to="-S_New_Ramp_Start_8.1h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":thr03L_0" to="-RW_03R_21L.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":thr03L_1" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":thr03L_2" to="RWY03L.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":thr03L_3" to="-RW_03R_21L.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":thr03L_4" to="-RW_03R_21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":thr03L_5" to="RWY03L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_0" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x1_1" to="RWY21R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1_2" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x1_12_0" dir="l" state="m"/>
+    <connection from=":x1_12" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_3" to="RWY03L.5" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x1_4" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1_5" to="RWY21R.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_6" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x1_7" to="RWY03L.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1_8" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x1_13_0" dir="l" state="m"/>
+    <connection from=":x1_13" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_9" to="RWY21R.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x1_10" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1_11" to="RWY03L.5" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_0" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x2_1" to="RWY21R.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x2_2" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x2_12_0" dir="l" state="m"/>
+    <connection from=":x2_12" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_3" to="RWY03L.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x2_4" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x2_5" to="RWY21R.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_6" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x2_7" to="RWY03L.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x2_8" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x2_13_0" dir="l" state="m"/>
+    <connection from=":x2_13" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_9" to="RWY21R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x2_10" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x2_11" to="RWY03L.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x3_0" to="-RW_03R_21L.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x3_1" to="RWY21R.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x3_2" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x3_3" to="RWY03L.8" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x3_4" to="-RW_03R_21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x3_5" to="RWY21R.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x3_6" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x3_7" to="RWY03L.8" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x3_8" to="-RW_03R_21L.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x3_9" to="RWY21R.7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":x3_10" to="-RW_03R_21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x3_11" to="RWY03L.8" fromLane="0" toLane="0" dir="l" state="M"/>
 
 </net>
