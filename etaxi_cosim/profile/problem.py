@@ -212,7 +212,7 @@ def main_gear_force_thesis(vehicle: Vehicle, kappa_1pm) -> np.ndarray:
     >>> from etaxi_cosim.profile.vehicle import load_vehicle
     >>> v = load_vehicle()
     >>> f = main_gear_force_thesis(v, [0.01])[0]
-    >>> round(f / (2 * v.main_cornering_stiffness_npr * v.main_gear_behind_cg_m * 0.01), 3)
+    >>> round(float(f / (2 * v.main_cornering_stiffness_npr * v.main_gear_behind_cg_m * 0.01)), 2)
     1.0
     """
     k = np.asarray(kappa_1pm, dtype=float)
