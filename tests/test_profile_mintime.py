@@ -100,3 +100,16 @@ def test_stop_time_counts_towards_later_minimum_times(tmp_path, vehicle):
     assert prof.passing_times_s[0] >= 160 - 1e-3
     assert prof.passing_times_s[0] <= 160 + EXACT_TOLERANCE_S
     assert prof.t_s[k] == pytest.approx(prof.passing_times_s[0])
+
+
+def test_exact_stopping_rule_is_within_0_1_percent_of_converged(two_points, vehicle, monkeypatch):
+    from etaxi_cosim.profile import mintime
+
+    # iterate much further: errors within 1 ms and objective changes below 1e-7
+    monkeypatch.setattr(mintime, "EXACT_TOLERANCE_S", 1e-3)
+    monkeypatch.setattr(mintime, "COST_RTOL", 1e-7)
+    converged = optimise(two_points["path"], vehicle, min_time_method="exact")
+    assert converged.solves >= two_points["exact"].solves
+    # issue 2 goal: the default stopping rule costs at most 0.1 % against the converged optimum
+    assert two_points["exact"].fuel_kg <= converged.fuel_kg * (1 + 1e-3)
+    assert np.all(np.array(converged.passing_time_errors_s) >= -1e-3)
