@@ -5,10 +5,11 @@ indexed by the path position ``s_m`` (eq. 5.53). Every array has one value per n
 
 Conventions
 -----------
-* ``x_m``, ``y_m``: planar coordinates [m] of a right-handed frame (x, y); ``heading_rad`` is the
-  **direction of travel** (course), measured from the x axis towards the y axis. With the thesis's
-  x = north, y = east this is the compass course; with SUMO's x = east, y = north it is the
-  mathematical angle. Either way left turns have positive curvature.
+* ``x_m``, ``y_m``: planar coordinates [m] of a right-handed frame seen from above (y is x turned
+  90 deg counter-clockwise, e.g. SUMO's x = east, y = north); ``heading_rad`` is the **direction of
+  travel** (course), the angle from the x axis, counter-clockwise positive, so left turns have
+  positive curvature as in Table 5.1. (The thesis draws x = north, y = east, the mirror image of
+  this frame; its sign rule for curves -- R > 0 is a left turn -- is the one kept here.)
 * ``curvature_1pm`` = d(heading)/ds [1/m] of the travelled track (positive = left turn as seen in
   the direction of travel), ``dcurvature_1pm2`` = d(curvature)/ds [1/m^2].
 * ``reverse``: True on nodes of pushback legs. There the aircraft moves tail first: its body yaw

@@ -237,9 +237,10 @@ def _plots(out_dir: FsPath, tables, mintime) -> None:
     hc = tables[TABLE_FORMULATION]["HC"]
     # Figure 5.4: kinematics of HC
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=False)
-    ax[0].plot(hc.y_m, hc.x_m)
-    ax[0].set_xlabel("y [m]")
-    ax[0].set_ylabel("x [m]")
+    ax[0].plot(hc.x_m, hc.y_m)
+    ax[0].plot(hc.x_m[:1], hc.y_m[:1], "go")
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
     ax[0].set_aspect("equal", adjustable="datalim")
     ax[0].set_title("Table 5.1 trajectory, case HC (thesis formulation)")
     ax[1].plot(hc.s_m, hc.v_mps, label="speed")
