@@ -135,3 +135,15 @@ def test_route_between_holding_points(eddf):
     back = eddf.shortest(hold.id, "A16")
     assert back.start_pos_m == pytest.approx(eddf.net.edges[back.edges[0]].length_m)
     assert back.length_m > 0
+
+
+def test_cli_route_and_net_check(capsys):
+    from etaxi_cosim.cli import main
+
+    assert main(["route", "--airport", "EDDF", "--named", "A16 N7 N 18"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("A16 -> 18:") and "via A16 N7 N" in out
+    assert main(["route", "--airport", "EDDF", "--named", "A16 N7 M23 18"]) == 2
+    assert "'M23'" in capsys.readouterr().err
+    assert main(["net", "check", "EDDF"]) == 0
+    assert "[ok] departures" in capsys.readouterr().out

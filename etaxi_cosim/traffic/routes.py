@@ -198,11 +198,11 @@ class RouteNetwork:
         d = self.endpoint(destination, as_origin=False)
         best: tuple[float, list[str]] | None = None
         targets = set(d.edges)
-        for src in o.edges:
-            lengths, paths = nx.single_source_dijkstra(self.graph, src, weight="weight")
-            for t in targets:
-                if t in lengths and (best is None or lengths[t] < best[0]):
-                    best = (lengths[t], paths[t])
+        # one Dijkstra from all candidate origins (runway exits) at once
+        costs, paths = nx.multi_source_dijkstra(self.graph, set(o.edges), weight="weight")
+        for t in sorted(targets):
+            if t in costs and (best is None or costs[t] < best[0]):
+                best = (costs[t], paths[t])
         if best is None:
             raise InputError(
                 f"no route from {origin} to {destination} at {self.meta.icao}", field="route"
