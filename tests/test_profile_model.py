@@ -236,3 +236,13 @@ def test_polyline_route_with_slow_turn_and_stop(vehicle):
     assert prof.stop.sum() == 1
     assert np.all(np.abs(prof.v_mps) <= prof.speed_limit_mps + 1e-4)
     assert prof.travel_time_s > 20.0 + path.length_m / 8.0
+
+
+def test_deterministic(tmp_path, vehicle):
+    route = write(tmp_path, ["straight,200,,,10,8,,", "curve,60,-80,10,2,6,,"])
+    path = path_from_route_table(route)
+    a = optimise(path, vehicle, heat_limit=2.0)
+    b = optimise(path, vehicle, heat_limit=2.0)
+    np.testing.assert_array_equal(a.v_mps, b.v_mps)
+    np.testing.assert_array_equal(a.torque_left_nm, b.torque_left_nm)
+    assert a.fuel_kg == b.fuel_kg
