@@ -584,6 +584,22 @@ def build_airport(
             if w.kind[nid] != "threshold":
                 w.kind[nid] = "runway"
 
+    attached = {
+        rw.name
+        for rw in runways.values()
+        if any(
+            seg.kind != "runway" and (seg.to_node in rw.nodes or seg.from_node in rw.nodes)
+            for seg in segments.values()
+        )
+    }
+    if not attached:
+        raise InputError(
+            "no taxiway of the network reaches any runway"
+            + (" of the threshold file (thresholds of another airport?)" if thresholds else ""),
+            source=net.source,
+        )
+    for name in sorted(set(runways) - attached):
+        w.notes.append(f"runway {name} is not connected to any taxiway")
     holds = _place_holds(w, segments, runways, hold_distance_m, crossing_window_m)
     nodes = {nid: Node(nid, p[0], p[1], w.kind.get(nid, "taxi")) for nid, p in w.xy.items()}
     used = {s.from_node for s in segments.values()} | {s.to_node for s in segments.values()}
