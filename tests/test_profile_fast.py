@@ -161,6 +161,21 @@ def test_time_optimal_lp_is_the_conic_optimum(short_route, stop_route, vehicle, 
     _compare(data, sol, ref)
 
 
+def test_time_optimal_lp_fallback_equals_propagation(short_route, vehicle, monkeypatch):
+    # the bound propagation finds the greatest element; with no sweeps allowed the LP must
+    # return the same profile
+    from etaxi_cosim.profile import timeopt
+
+    data = build_problem(short_route, vehicle, formulation="sideslip", epsilon=1.0)
+    prop, st = solve_time_optimal_lp(data)
+    assert st.status == "Solved (propagation)"
+    monkeypatch.setattr(timeopt, "MAX_SWEEPS", 0)
+    lp, st_lp = solve_time_optimal_lp(data)
+    assert st_lp.status == "Solved"
+    assert lp.objective == pytest.approx(prop.objective, rel=OBJ_RTOL)
+    assert np.abs(np.sqrt(lp.b) - np.sqrt(prop.b)).max() < V_ATOL_MPS
+
+
 def test_time_optimal_lp_refuses_rows_with_two_positive_coefficients(short_route, vehicle):
     # thesis formulation, 100 m curve with a 10 m/s limit: the nose-force window bounds the
     # segment MEAN of b at about 65 (m/s)^2 < 100 -- a row with two positive coefficients that

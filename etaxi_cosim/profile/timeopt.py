@@ -19,8 +19,14 @@ nose-force window of a curve bounds the segment MEAN ``(b_k + b_{k+1}) / 2`` fro
 lateral balance uses the segment mean of b, :mod:`.problem`) -- two positive coefficients -- so
 curved routes fall back there.
 
-This is the same greatest-element argument TOPP-RA's greedy forward pass relies on; the LP finds
-b* in one interior-point solve.
+How b* is found: every upper row reads ``b_{k+1} <= a + s b_k`` or ``b_k <= a + s b_{k+1}`` with
+``s >= 0``, so repeated forward/backward sweeps ``U <- min(U, a + s U)`` from the speed limits
+only lower valid upper bounds of b*; once a sweep changes nothing, U satisfies every row and
+hence IS b* (``U >= b*`` and U feasible). Each forward/backward row pair of a segment is first
+closed at its fixed point (a curve's steady-state limit, which sweeps would approach only
+geometrically); the sweeps then typically stop after two passes (:func:`_propagate`, numba).
+If they do not settle within :data:`MAX_SWEEPS`, the LP ``max sum b`` is solved with Clarabel.
+This is the greatest-element argument TOPP-RA's greedy pass relies on, without its stage-wise LPs.
 """
 
 from __future__ import annotations
@@ -30,12 +36,53 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
+from numba import njit
 
 from .fast import SETTINGS, FastSolveStats, _raise_for_status, box_redundant, control_map
 from .problem import ProblemData, Solution
 
 #: a coefficient counts as positive above this (rows are normalised to unit max coefficient)
 _POSITIVE_TOL = 1e-9
+#: bound propagation: most forward/backward sweep pairs before falling back to the LP
+MAX_SWEEPS = 60
+#: relative change of an upper bound that still counts as "changed" in the propagation
+_SWEEP_RTOL = 1e-13
+
+
+@njit(cache=True)
+def _propagate(upper, a1, s1, a0, s0, max_sweeps, rtol):  # pragma: no cover - numba kernel
+    """Greatest fixed point of the upper rows by forward/backward sweeps (in place).
+
+    Rows ``b_{k+1} <= a1[r, k] + s1[r, k] b_k`` (forward, s1 >= 0) and
+    ``b_k <= a0[r, k] + s0[r, k] b_{k+1}`` (backward, s0 >= 0); inactive rows have a = +inf.
+    Returns the number of sweep pairs to the fixed point, or -1 if not reached.
+    """
+    n = upper.size
+    r1 = a1.shape[0]
+    r0 = a0.shape[0]
+    for it in range(max_sweeps):
+        changed = False
+        for k in range(n - 1):
+            best = upper[k + 1]
+            for r in range(r1):
+                v = a1[r, k] + s1[r, k] * upper[k]
+                if v < best:
+                    best = v
+            if best < upper[k + 1] - rtol * (1.0 + abs(upper[k + 1])):
+                changed = True
+            upper[k + 1] = best
+        for k in range(n - 2, -1, -1):
+            best = upper[k]
+            for r in range(r0):
+                v = a0[r, k] + s0[r, k] * upper[k + 1]
+                if v < best:
+                    best = v
+            if best < upper[k] - rtol * (1.0 + abs(upper[k])):
+                changed = True
+            upper[k] = best
+        if not changed:
+            return it + 1
+    return -1
 
 
 @dataclass(frozen=True)
@@ -45,6 +92,25 @@ class PairRows:
     c0: np.ndarray
     c1: np.ndarray
     d: np.ndarray
+
+    def lines(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Forward (c1 > 0) and backward (c0 > 0) rows as ``y <= a + s x`` (+inf if inactive)."""
+        act = np.isfinite(self.d)
+        fwd = act & (self.c1 > _POSITIVE_TOL)
+        bwd = act & (self.c0 > _POSITIVE_TOL)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a1 = np.where(fwd, self.d / np.where(fwd, self.c1, 1.0), np.inf)
+            s1 = np.where(fwd, -self.c0 / np.where(fwd, self.c1, 1.0), 0.0)
+            a0 = np.where(bwd, self.d / np.where(bwd, self.c0, 1.0), np.inf)
+            s0 = np.where(bwd, -self.c1 / np.where(bwd, self.c0, 1.0), 0.0)
+        keep1 = np.isfinite(a1).any(axis=1)
+        keep0 = np.isfinite(a0).any(axis=1)
+        return (
+            np.ascontiguousarray(a1[keep1]),
+            np.ascontiguousarray(s1[keep1]),
+            np.ascontiguousarray(a0[keep0]),
+            np.ascontiguousarray(s0[keep0]),
+        )
 
 
 def segment_rows(data: ProblemData):
@@ -156,7 +222,9 @@ def _prune_dominated(a: np.ndarray, beta: np.ndarray, lo: np.ndarray, hi: np.nda
     return out
 
 
-def lattice_rows(data: ProblemData) -> tuple[PairRows, PairRows, bool]:
+def lattice_rows(
+    data: ProblemData, *, prune: bool = True, seg=None
+) -> tuple[PairRows, PairRows, bool]:
     """Rows of the time-optimal problem in (b_k, b_{k+1}) and whether they are max-closed.
 
     Returns
@@ -171,8 +239,11 @@ def lattice_rows(data: ProblemData) -> tuple[PairRows, PairRows, bool]:
         are only checked afterwards.
     max_closed : bool
         False iff some non-redundant row has two positive coefficients (module notes).
+
+    ``prune=False`` skips the dominance pruning (not needed by the bound propagation); ``seg``
+    passes precomputed :func:`segment_rows`.
     """
-    cmap, c0, c1, cf, d = segment_rows(data)
+    cmap, c0, c1, cf, d = segment_rows(data) if seg is None else seg
     if cmap.main_force_free:
         rows = project_main_force(c0, c1, cf, d)
     else:
@@ -196,9 +267,12 @@ def lattice_rows(data: ProblemData) -> tuple[PairRows, PairRows, bool]:
         s1 = np.where(u1, -rows.c0 / np.where(u1, rows.c1, 1.0), 0.0)
         a0 = np.where(u0, rows.d / np.where(u0, rows.c0, 1.0), inf)
         s0 = np.where(u0, -rows.c1 / np.where(u0, rows.c0, 1.0), 0.0)
-    keep1 = _prune_dominated(a1, s1, lo[:-1], hi[:-1]) & u1
-    keep0 = _prune_dominated(a0, s0, lo[1:], hi[1:]) & u0
-    keep = keep0 | keep1
+    if prune:
+        keep1 = _prune_dominated(a1, s1, lo[:-1], hi[:-1]) & u1
+        keep0 = _prune_dominated(a0, s0, lo[1:], hi[1:]) & u0
+        keep = keep0 | keep1
+    else:
+        keep = u0 | u1
     scale = np.maximum(np.maximum(np.abs(rows.c0), np.abs(rows.c1)), 1e-300)
     upper = PairRows(rows.c0 / scale, rows.c1 / scale, np.where(keep, rows.d / scale, inf))
     low = active & ~p0 & ~p1
@@ -207,7 +281,9 @@ def lattice_rows(data: ProblemData) -> tuple[PairRows, PairRows, bool]:
 
 
 def solve_time_optimal_lp(data: ProblemData) -> tuple[Solution, FastSolveStats] | None:
-    """The time-optimal profile as the greatest feasible b (one LP), or None if not applicable.
+    """The time-optimal profile as the greatest feasible b, or None if not applicable.
+
+    Bound propagation to the greatest element, or the LP if it does not settle (module notes).
 
     Applicable when ``epsilon == 1``, there is no heat limit and no minimum passing time, and the
     rows are max-closed (:func:`lattice_rows`). Otherwise returns ``None`` (use the conic path).
@@ -222,10 +298,36 @@ def solve_time_optimal_lp(data: ProblemData) -> tuple[Solution, FastSolveStats] 
     if data.epsilon != 1.0 or data.heat_limit is not None or data.min_time_nodes.size:
         return None
     t0 = time.perf_counter()
-    rows, lower_rows, closed = lattice_rows(data)
+    seg = segment_rows(data)
+    rows, lower_rows, closed = lattice_rows(data, prune=False, seg=seg)
     if not closed:
         return None
     n = data.n_nodes
+    # exact greatest element by bound propagation (the LP's unique solution) when the sweeps
+    # reach their fixed point; else the LP
+    upper = data.b_upper.astype(float).copy()
+    a1, s1, a0, s0 = rows.lines()
+    build = time.perf_counter() - t0
+    _close_two_cycles(upper, a1, s1, a0, s0)
+    sweeps = _propagate(upper, a1, s1, a0, s0, MAX_SWEEPS, _SWEEP_RTOL)
+    if sweeps > 0:
+        solve_s = time.perf_counter() - t0 - build
+        b = upper
+        _check_lower(data, lower_rows, b)
+        b = np.maximum(b, data.b_lower)
+        sol = _solution_from_b(data, b, seg)
+        wall = time.perf_counter() - t0
+        return sol, FastSolveStats(
+            build_s=build,
+            compile_s=max(wall - build - solve_s, 0.0),
+            solver_s=solve_s,
+            wall_s=wall,
+            iterations=sweeps,
+            status="Solved (propagation)",
+            n_var=n,
+            n_rows=int(np.isfinite(rows.d).sum()),
+        )
+    rows, lower_rows, _ = lattice_rows(data, prune=True, seg=seg)  # fewer LP rows
     act = np.isfinite(rows.d)
     r_idx, k_idx = np.nonzero(act)
     m = r_idx.size
@@ -253,7 +355,7 @@ def solve_time_optimal_lp(data: ProblemData) -> tuple[Solution, FastSolveStats] 
     b = np.minimum(np.asarray(res.x) * b_ref, data.b_upper)
     _check_lower(data, lower_rows, b)
     b = np.maximum(b, data.b_lower)
-    sol = _solution_from_b(data, b)
+    sol = _solution_from_b(data, b, seg)
     wall = time.perf_counter() - t0
     solver_s = float(res.solve_time)
     stats = FastSolveStats(
@@ -267,6 +369,33 @@ def solve_time_optimal_lp(data: ProblemData) -> tuple[Solution, FastSolveStats] 
         n_rows=int(rhs.size),
     )
     return sol, stats
+
+
+@njit(cache=True)
+def _close_two_cycles(upper, a1, s1, a0, s0):  # pragma: no cover - numba kernel
+    """Tighten node bounds with the fixed point of each forward/backward row pair of a segment.
+
+    ``b_k <= a0 + s0 b_{k+1}`` and ``b_{k+1} <= a1 + s1 b_k`` imply (if ``s0 s1 < 1``)
+    ``b_k <= (a0 + s0 a1) / (1 - s0 s1)`` and ``b_{k+1} <= (a1 + s1 a0) / (1 - s0 s1)``: the
+    steady-state limit of a curve, which plain sweeps approach only geometrically.
+    """
+    n_seg = a1.shape[1]
+    for k in range(n_seg):
+        for r in range(a1.shape[0]):
+            if not np.isfinite(a1[r, k]):
+                continue
+            for q in range(a0.shape[0]):
+                if not np.isfinite(a0[q, k]):
+                    continue
+                den = 1.0 - s0[q, k] * s1[r, k]
+                if den <= 1e-9:
+                    continue
+                bk = (a0[q, k] + s0[q, k] * a1[r, k]) / den
+                bk1 = (a1[r, k] + s1[r, k] * a0[q, k]) / den
+                if bk < upper[k]:
+                    upper[k] = bk
+                if bk1 < upper[k + 1]:
+                    upper[k + 1] = bk1
 
 
 def _check_lower(data: ProblemData, lower: PairRows, b: np.ndarray) -> None:
@@ -290,11 +419,11 @@ def _check_lower(data: ProblemData, lower: PairRows, b: np.ndarray) -> None:
         )
 
 
-def _solution_from_b(data: ProblemData, b: np.ndarray) -> Solution:
+def _solution_from_b(data: ProblemData, b: np.ndarray, seg=None) -> Solution:
     """Controls for a time-optimal ``b``: unique in the thesis formulation; in the sideslip
     formulation the main-gear force of each segment is the admissible value closest to the one
     that leaves the nose gear unloaded (F_yf = 0)."""
-    cmap, c0, c1, cf, d = segment_rows(data)
+    cmap, c0, c1, cf, d = segment_rows(data) if seg is None else seg
     if cmap.main_force_free:
         slack = d - c0 * b[:-1] - c1 * b[1:]  # cf F <= slack
         with np.errstate(divide="ignore", invalid="ignore"):
