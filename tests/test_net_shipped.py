@@ -201,3 +201,54 @@ def test_credit_and_licence_beside_every_network(airport):
     assert meta.licence == "GPL-2.0-or-later"
     root = ET.parse(meta.net_path).getroot()
     assert root.find("location").get("projParameter").startswith("+proj=tmerc")
+
+
+@pytest.mark.parametrize(
+    ("icao", "origin", "destination"),
+    [("EDDF", "A16", "18"), ("EDDF", "25L", "V166"), ("EHAM", "18R", "D07")],
+)
+def test_router_routes_are_drivable_in_sumo(tmp_path, icao, origin, destination):
+    """SUMO itself (the sumo binary of the eclipse-sumo wheel) drives a route of the router
+    to its end: the connections the router used exist, no teleport, arrival at the end."""
+    import os
+    import subprocess
+
+    import sumo
+
+    rn = route_network(icao)
+    if destination not in rn.meta.stands:
+        destination = sorted(rn.meta.stands)[0]
+    r = rn.shortest(origin, destination)
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text(
+        '<routes><vType id="a320" vClass="aircraft" length="37.6" width="34.1" '
+        'maxSpeed="15" accel="0.5" decel="1.5"/>'
+        f'<vehicle id="ac" type="a320" depart="0" departPos="{r.start_pos_m:.2f}" '
+        f'arrivalPos="{max(r.end_pos_m - 0.5, 0.1):.2f}"><route edges="{" ".join(r.edges)}"/>'
+        "</vehicle></routes>"
+    )
+    tripinfo = tmp_path / "trip.xml"
+    proc = subprocess.run(
+        [
+            os.path.join(sumo.SUMO_HOME, "bin", "sumo"),
+            "-n",
+            str(rn.meta.net_path),
+            "-r",
+            str(routes),
+            "--tripinfo-output",
+            str(tripinfo),
+            "--no-step-log",
+            "--time-to-teleport",
+            "-1",
+            "-e",
+            "3600",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-500:]
+    trip = ET.parse(tripinfo).getroot().find("tripinfo")
+    assert trip is not None, "the aircraft did not arrive"
+    # the driven length equals the router's length (arrival 0.5 m before the end)
+    assert float(trip.get("routeLength")) == pytest.approx(r.length_m - 0.5, abs=1.0)
