@@ -36,7 +36,6 @@ import numpy as np
 from ..errors import SolverError
 from .fast import FastModel, FastSolveStats
 from .problem import ProblemData, Solution, SolveOutcome, Status
-from .timeopt import solve_time_optimal_lp
 
 #: a minimum time counts as met when passed no later than this after it (binding rows) [s]
 TOLERANCE_S = 0.1
@@ -267,6 +266,8 @@ def solve_thesis_fast(data: ProblemData) -> SolveOutcome:
 
 def solve_once_fast(data: ProblemData) -> SolveOutcome:
     """One fast solve without minimum times: the exact LP when it applies, else the cone program."""
+    from .timeopt import solve_time_optimal_lp  # numba: imported only where needed
+
     t0 = time.perf_counter()
     lp = solve_time_optimal_lp(data)
     if lp is not None:
