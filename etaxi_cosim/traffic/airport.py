@@ -368,6 +368,24 @@ def _integrate_runways(w: _Work, rws: list[_RunwayWork], on_runway: set[str]) ->
     for k, rw in enumerate(rws):
         for end in (f"thr{safe_id(rw.ends.a.designator)}", f"thr{safe_id(rw.ends.b.designator)}"):
             node_rw[end] = k
+    # intersecting runways share a node where their centrelines cross
+    for i, ra in enumerate(rws):
+        for rb in rws[i + 1 :]:
+            hit = segment_intersection(ra.a, ra.b, rb.a, rb.b)
+            if hit is None:
+                continue
+            nid = f"xr{safe_id(ra.ends.a.designator)}_{safe_id(rb.ends.a.designator)}"
+            w.xy[nid] = point_at(ra.a, ra.b, hit[0] * ra.length)
+            w.kind[nid] = "runway"
+            ra.nodes[nid] = hit[0] * ra.length
+            rb.nodes[nid] = hit[1] * rb.length
+            w.repairs.append(
+                Repair(
+                    "runway_intersection",
+                    f"{nid}: {ra.ends.name} x {rb.ends.name}",
+                    "intersecting runways share a node where their centrelines cross",
+                )
+            )
     # arcs along a runway are replaced by the runway's own segments
     along = [p for p in w.arcs if p[0] in node_rw and node_rw.get(p[0]) == node_rw.get(p[1])]
     for p in along:

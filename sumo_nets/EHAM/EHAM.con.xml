@@ -951,6 +951,7 @@
     <delete from="RWY09.5" to="RWY27.5" fromLane="0" toLane="0" />
     <delete from="RWY09.6" to="RWY27.6" fromLane="0" toLane="0" />
     <delete from="RWY09.7" to="RWY27.7" fromLane="0" toLane="0" />
+    <delete from="RWY09.8" to="RWY27.8" fromLane="0" toLane="0" />
     <delete from="RWY18C.1" to="RWY36C.1" fromLane="0" toLane="0" />
     <delete from="RWY18C.10" to="RWY36C.10" fromLane="0" toLane="0" />
     <delete from="RWY18C.11" to="RWY36C.11" fromLane="0" toLane="0" />
@@ -971,6 +972,7 @@
     <delete from="RWY18L.1" to="RWY36R.1" fromLane="0" toLane="0" />
     <delete from="RWY18L.10" to="RWY36R.10" fromLane="0" toLane="0" />
     <delete from="RWY18L.11" to="RWY36R.11" fromLane="0" toLane="0" />
+    <delete from="RWY18L.12" to="RWY36R.12" fromLane="0" toLane="0" />
     <delete from="RWY18L.2" to="RWY36R.2" fromLane="0" toLane="0" />
     <delete from="RWY18L.3" to="RWY36R.3" fromLane="0" toLane="0" />
     <delete from="RWY18L.4" to="RWY36R.4" fromLane="0" toLane="0" />
@@ -1004,6 +1006,7 @@
     <delete from="RWY27.5" to="RWY09.5" fromLane="0" toLane="0" />
     <delete from="RWY27.6" to="RWY09.6" fromLane="0" toLane="0" />
     <delete from="RWY27.7" to="RWY09.7" fromLane="0" toLane="0" />
+    <delete from="RWY27.8" to="RWY09.8" fromLane="0" toLane="0" />
     <delete from="RWY36C.1" to="RWY18C.1" fromLane="0" toLane="0" />
     <delete from="RWY36C.10" to="-TW.106" fromLane="0" toLane="0" />
     <delete from="RWY36C.10" to="RWY18C.10" fromLane="0" toLane="0" />
@@ -1029,6 +1032,7 @@
     <delete from="RWY36R.1" to="RWY18L.1" fromLane="0" toLane="0" />
     <delete from="RWY36R.10" to="RWY18L.10" fromLane="0" toLane="0" />
     <delete from="RWY36R.11" to="RWY18L.11" fromLane="0" toLane="0" />
+    <delete from="RWY36R.12" to="RWY18L.12" fromLane="0" toLane="0" />
     <delete from="RWY36R.2" to="RWY18L.2" fromLane="0" toLane="0" />
     <delete from="RWY36R.3" to="RWY18L.3" fromLane="0" toLane="0" />
     <delete from="RWY36R.4" to="RWY18L.4" fromLane="0" toLane="0" />

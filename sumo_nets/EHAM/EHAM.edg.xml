@@ -1638,10 +1638,12 @@
     <edge id="RWY27.4" from="292" to="291" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="827.08,288.98 614.70,277.06" />
     <edge id="RWY09.5" from="292" to="293" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="827.08,288.98 1280.68,314.44" />
     <edge id="RWY27.5" from="293" to="292" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 827.08,288.98" />
-    <edge id="RWY09.6" from="293" to="505" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 2630.86,390.23" />
-    <edge id="RWY27.6" from="505" to="293" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 1280.68,314.44" />
-    <edge id="RWY09.7" from="505" to="thr27" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 2645.99,391.08" />
-    <edge id="RWY27.7" from="thr27" to="505" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2645.99,391.08 2630.86,390.23" />
+    <edge id="RWY09.6" from="293" to="xr09_18L" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 1483.11,325.80" />
+    <edge id="RWY27.6" from="xr09_18L" to="293" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1483.11,325.80 1280.68,314.44" />
+    <edge id="RWY09.7" from="xr09_18L" to="505" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1483.11,325.80 2630.86,390.23" />
+    <edge id="RWY27.7" from="505" to="xr09_18L" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 1483.11,325.80" />
+    <edge id="RWY09.8" from="505" to="thr27" name="09" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 2645.99,391.08" />
+    <edge id="RWY27.8" from="thr27" to="505" name="27" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="2645.99,391.08 2630.86,390.23" />
     <edge id="RWY18C.1" from="thr18C" to="215" name="18C" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1227.43,1841.40 -1230.03,1795.20" />
     <edge id="RWY36C.1" from="215" to="thr18C" name="36C" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1230.03,1795.20 -1227.43,1841.40" />
     <edge id="RWY18C.2" from="215" to="783" name="18C" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-1230.03,1795.20 -1243.92,1548.24" />
@@ -1674,24 +1676,26 @@
     <edge id="RWY36R.1" from="911" to="thr18L" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1504.24,708.64 1504.87,720.21" />
     <edge id="RWY18L.2" from="911" to="294" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1504.24,708.64 1502.49,677.06" />
     <edge id="RWY36R.2" from="294" to="911" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1502.49,677.06 1504.24,708.64" />
-    <edge id="RWY18L.3" from="294" to="484" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1502.49,677.06 1472.07,125.61" />
-    <edge id="RWY36R.3" from="484" to="294" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1502.49,677.06" />
-    <edge id="RWY18L.4" from="484" to="917" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1457.09,-145.77" />
-    <edge id="RWY36R.4" from="917" to="484" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1472.07,125.61" />
-    <edge id="RWY18L.5" from="917" to="918" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1454.29,-196.54" />
-    <edge id="RWY36R.5" from="918" to="917" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1457.09,-145.77" />
-    <edge id="RWY18L.6" from="918" to="647" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1450.36,-267.68" />
-    <edge id="RWY36R.6" from="647" to="918" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1454.29,-196.54" />
-    <edge id="RWY18L.7" from="647" to="275" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1427.24,-686.78" />
-    <edge id="RWY36R.7" from="275" to="647" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1427.24,-686.78 1450.36,-267.68" />
-    <edge id="RWY18L.8" from="275" to="259" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1427.24,-686.78 1399.01,-1198.40" />
-    <edge id="RWY36R.8" from="259" to="275" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1427.24,-686.78" />
-    <edge id="RWY18L.9" from="259" to="264" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1354.50,-2004.99" />
-    <edge id="RWY36R.9" from="264" to="259" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1399.01,-1198.40" />
-    <edge id="RWY18L.10" from="264" to="301" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1318.59,-2655.90" />
-    <edge id="RWY36R.10" from="301" to="264" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1354.50,-2004.99" />
-    <edge id="RWY18L.11" from="301" to="thr36R" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1317.62,-2673.33" />
-    <edge id="RWY36R.11" from="thr36R" to="301" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1317.62,-2673.33 1318.59,-2655.90" />
+    <edge id="RWY18L.3" from="294" to="xr09_18L" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1502.49,677.06 1483.11,325.80" />
+    <edge id="RWY36R.3" from="xr09_18L" to="294" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1483.11,325.80 1502.49,677.06" />
+    <edge id="RWY18L.4" from="xr09_18L" to="484" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1483.11,325.80 1472.07,125.61" />
+    <edge id="RWY36R.4" from="484" to="xr09_18L" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1483.11,325.80" />
+    <edge id="RWY18L.5" from="484" to="917" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1457.09,-145.77" />
+    <edge id="RWY36R.5" from="917" to="484" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1472.07,125.61" />
+    <edge id="RWY18L.6" from="917" to="918" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1454.29,-196.54" />
+    <edge id="RWY36R.6" from="918" to="917" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1457.09,-145.77" />
+    <edge id="RWY18L.7" from="918" to="647" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1450.36,-267.68" />
+    <edge id="RWY36R.7" from="647" to="918" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1454.29,-196.54" />
+    <edge id="RWY18L.8" from="647" to="275" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1427.24,-686.78" />
+    <edge id="RWY36R.8" from="275" to="647" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1427.24,-686.78 1450.36,-267.68" />
+    <edge id="RWY18L.9" from="275" to="259" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1427.24,-686.78 1399.01,-1198.40" />
+    <edge id="RWY36R.9" from="259" to="275" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1427.24,-686.78" />
+    <edge id="RWY18L.10" from="259" to="264" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1354.50,-2004.99" />
+    <edge id="RWY36R.10" from="264" to="259" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1399.01,-1198.40" />
+    <edge id="RWY18L.11" from="264" to="301" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1318.59,-2655.90" />
+    <edge id="RWY36R.11" from="301" to="264" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1354.50,-2004.99" />
+    <edge id="RWY18L.12" from="301" to="thr36R" name="18L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1317.62,-2673.33" />
+    <edge id="RWY36R.12" from="thr36R" to="301" name="36R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="1317.62,-2673.33 1318.59,-2655.90" />
     <edge id="RWY18R.1" from="thr18R" to="199" name="18R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-3142.16,5320.14 -3256.81,3272.59" />
     <edge id="RWY36L.1" from="199" to="thr18R" name="36L" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-3256.81,3272.59 -3142.16,5320.14" />
     <edge id="RWY18R.2" from="199" to="204" name="18R" priority="3" numLanes="1" speed="80.00" width="45.00" allow="aircraft" spreadType="center" shape="-3256.81,3272.59 -3290.55,2670.03" />

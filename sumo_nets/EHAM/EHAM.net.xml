@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T12:56:26.163398+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T13:02:45.995375+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -6788,13 +6788,13 @@
         <lane id=":482_13_0" index="0" allow="aircraft" speed="12.65" length="11.94" width="15.00" shape="724.26,222.77 725.76,222.71 731.24,223.61 735.70,225.60"/>
     </edge>
     <edge id=":484_0" function="internal">
-        <lane id=":484_0_0" index="0" allow="aircraft" speed="12.24" length="19.59" width="15.00" shape="1472.72,137.43 1471.69,132.24 1469.25,128.48 1465.41,126.16 1460.16,125.28"/>
+        <lane id=":484_0_0" index="0" allow="aircraft" speed="12.24" length="19.59" width="15.00" shape="1472.72,137.44 1471.69,132.24 1469.25,128.48 1465.41,126.16 1460.16,125.28"/>
     </edge>
     <edge id=":484_1" function="internal">
-        <lane id=":484_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1472.72,137.43 1471.42,113.79"/>
+        <lane id=":484_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1472.72,137.44 1471.42,113.79"/>
     </edge>
     <edge id=":484_2" function="internal">
-        <lane id=":484_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1471.42,113.79 1472.72,137.43"/>
+        <lane id=":484_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1471.42,113.79 1472.72,137.44"/>
     </edge>
     <edge id=":484_3" function="internal">
         <lane id=":484_3_0" index="0" allow="aircraft" speed="11.65" length="6.31" width="15.00" shape="1471.42,113.79 1470.96,118.94 1470.40,119.93"/>
@@ -6806,7 +6806,7 @@
         <lane id=":484_4_0" index="0" allow="aircraft" speed="9.73" length="18.72" width="45.00" shape="1460.16,125.28 1465.33,124.69 1468.93,122.57 1470.96,118.94 1471.42,113.79"/>
     </edge>
     <edge id=":484_5" function="internal">
-        <lane id=":484_5_0" index="0" allow="aircraft" speed="10.42" length="19.59" width="45.00" shape="1460.16,125.28 1465.41,126.16 1469.25,128.48 1471.69,132.24 1472.72,137.43"/>
+        <lane id=":484_5_0" index="0" allow="aircraft" speed="10.42" length="19.59" width="45.00" shape="1460.16,125.28 1465.41,126.16 1469.25,128.48 1471.69,132.24 1472.72,137.44"/>
     </edge>
     <edge id=":489_0" function="internal">
         <lane id=":489_0_0" index="0" allow="aircraft" speed="10.08" length="19.25" width="15.00" shape="900.13,-1065.68 895.27,-1067.74 890.92,-1067.75 887.07,-1065.72 883.73,-1061.64"/>
@@ -11629,6 +11629,42 @@
     <edge id=":x1_11" function="internal">
         <lane id=":x1_11_0" index="0" allow="aircraft" speed="8.63" length="12.89" width="45.00" shape="-1304.08,621.36 -1300.56,621.65 -1297.98,622.99 -1296.35,625.40 -1295.65,628.87"/>
     </edge>
+    <edge id=":xr09_18L_0" function="internal">
+        <lane id=":xr09_18L_0_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1483.76,337.63 1482.74,332.41 1480.32,328.59 1476.50,326.17 1471.29,325.14"/>
+    </edge>
+    <edge id=":xr09_18L_1" function="internal">
+        <lane id=":xr09_18L_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1483.76,337.63 1482.46,313.97"/>
+    </edge>
+    <edge id=":xr09_18L_2" function="internal">
+        <lane id=":xr09_18L_2_0" index="0" allow="aircraft" speed="11.56" length="18.50" width="45.00" shape="1483.76,337.63 1484.22,332.49 1486.23,328.92 1489.80,326.91 1494.93,326.46"/>
+    </edge>
+    <edge id=":xr09_18L_3" function="internal">
+        <lane id=":xr09_18L_3_0" index="0" allow="aircraft" speed="11.56" length="18.50" width="45.00" shape="1494.93,326.46 1489.80,326.91 1486.23,328.92 1484.22,332.49 1483.76,337.63"/>
+    </edge>
+    <edge id=":xr09_18L_4" function="internal">
+        <lane id=":xr09_18L_4_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1494.93,326.46 1471.29,325.14"/>
+    </edge>
+    <edge id=":xr09_18L_5" function="internal">
+        <lane id=":xr09_18L_5_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1494.93,326.46 1489.72,325.43 1485.90,323.01 1483.48,319.19 1482.46,313.97"/>
+    </edge>
+    <edge id=":xr09_18L_6" function="internal">
+        <lane id=":xr09_18L_6_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1482.46,313.97 1483.48,319.19 1485.90,323.01 1489.72,325.43 1494.93,326.46"/>
+    </edge>
+    <edge id=":xr09_18L_7" function="internal">
+        <lane id=":xr09_18L_7_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1482.46,313.97 1483.76,337.63"/>
+    </edge>
+    <edge id=":xr09_18L_8" function="internal">
+        <lane id=":xr09_18L_8_0" index="0" allow="aircraft" speed="11.56" length="18.50" width="45.00" shape="1482.46,313.97 1482.00,319.11 1479.99,322.68 1476.42,324.69 1471.29,325.14"/>
+    </edge>
+    <edge id=":xr09_18L_9" function="internal">
+        <lane id=":xr09_18L_9_0" index="0" allow="aircraft" speed="11.56" length="18.50" width="45.00" shape="1471.29,325.14 1476.42,324.69 1479.99,322.68 1482.00,319.11 1482.46,313.97"/>
+    </edge>
+    <edge id=":xr09_18L_10" function="internal">
+        <lane id=":xr09_18L_10_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1471.29,325.14 1494.93,326.46"/>
+    </edge>
+    <edge id=":xr09_18L_11" function="internal">
+        <lane id=":xr09_18L_11_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1471.29,325.14 1476.50,326.17 1480.32,328.59 1482.74,332.41 1483.76,337.63"/>
+    </edge>
 
     <edge id="-Route.1" from="330" to="24" name="Route" priority="2" spreadType="center">
         <lane id="-Route.1_0" index="0" allow="aircraft" speed="12.86" length="9.01" width="15.00" shape="-230.03,-1637.02 -222.11,-1632.71"/>
@@ -14246,11 +14282,14 @@
     <edge id="RWY09.5" from="292" to="293" name="09" priority="3" spreadType="center">
         <lane id="RWY09.5_0" index="0" allow="aircraft" speed="80.00" length="430.63" width="45.00" shape="838.90,289.64 1268.86,313.78"/>
     </edge>
-    <edge id="RWY09.6" from="293" to="505" name="09" priority="3" spreadType="center">
-        <lane id="RWY09.6_0" index="0" allow="aircraft" speed="80.00" length="1334.49" width="45.00" shape="1292.50,315.10 2624.89,389.89"/>
+    <edge id="RWY09.6" from="293" to="xr09_18L" name="09" priority="3" spreadType="center">
+        <lane id="RWY09.6_0" index="0" allow="aircraft" speed="80.00" length="179.07" width="45.00" shape="1292.50,315.10 1471.29,325.14"/>
     </edge>
-    <edge id="RWY09.7" from="505" to="thr27" name="09" priority="3" spreadType="center">
-        <lane id="RWY09.7_0" index="0" allow="aircraft" speed="80.00" length="9.17" width="45.00" shape="2636.83,390.57 2645.99,391.08"/>
+    <edge id="RWY09.7" from="xr09_18L" to="505" name="09" priority="3" spreadType="center">
+        <lane id="RWY09.7_0" index="0" allow="aircraft" speed="80.00" length="1131.74" width="45.00" shape="1494.93,326.46 2624.89,389.89"/>
+    </edge>
+    <edge id="RWY09.8" from="505" to="thr27" name="09" priority="3" spreadType="center">
+        <lane id="RWY09.8_0" index="0" allow="aircraft" speed="80.00" length="9.17" width="45.00" shape="2636.83,390.57 2645.99,391.08"/>
     </edge>
     <edge id="RWY18C.1" from="thr18C" to="215" name="18C" priority="3" spreadType="center">
         <lane id="RWY18C.1_0" index="0" allow="aircraft" speed="80.00" length="34.43" width="45.00" shape="-1227.43,1841.40 -1229.36,1807.02"/>
@@ -14297,35 +14336,38 @@
     <edge id="RWY18L.1" from="thr18L" to="911" name="18L" priority="3" spreadType="center">
         <lane id="RWY18L.1_0" index="0" allow="aircraft" speed="80.00" length="7.01" width="45.00" shape="1504.87,720.21 1504.49,713.21"/>
     </edge>
-    <edge id="RWY18L.10" from="264" to="301" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.10_0" index="0" allow="aircraft" speed="80.00" length="633.17" width="45.00" shape="1353.85,-2016.81 1318.97,-2649.02"/>
+    <edge id="RWY18L.10" from="259" to="264" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.10_0" index="0" allow="aircraft" speed="80.00" length="784.13" width="45.00" shape="1398.36,-1210.22 1355.15,-1993.17"/>
     </edge>
-    <edge id="RWY18L.11" from="301" to="thr36R" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.11_0" index="0" allow="aircraft" speed="80.00" length="10.57" width="45.00" shape="1318.21,-2662.78 1317.62,-2673.33"/>
+    <edge id="RWY18L.11" from="264" to="301" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.11_0" index="0" allow="aircraft" speed="80.00" length="633.17" width="45.00" shape="1353.85,-2016.81 1318.97,-2649.02"/>
+    </edge>
+    <edge id="RWY18L.12" from="301" to="thr36R" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.12_0" index="0" allow="aircraft" speed="80.00" length="10.57" width="45.00" shape="1318.21,-2662.78 1317.62,-2673.33"/>
     </edge>
     <edge id="RWY18L.2" from="911" to="294" name="18L" priority="3" spreadType="center">
         <lane id="RWY18L.2_0" index="0" allow="aircraft" speed="80.00" length="15.22" width="45.00" shape="1503.99,704.08 1503.15,688.88"/>
     </edge>
-    <edge id="RWY18L.3" from="294" to="484" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.3_0" index="0" allow="aircraft" speed="80.00" length="528.60" width="45.00" shape="1501.84,665.24 1472.72,137.43"/>
+    <edge id="RWY18L.3" from="294" to="xr09_18L" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.3_0" index="0" allow="aircraft" speed="80.00" length="328.11" width="45.00" shape="1501.84,665.24 1483.76,337.63"/>
     </edge>
-    <edge id="RWY18L.4" from="484" to="917" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.4_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1471.42,113.79 1457.74,-133.95"/>
+    <edge id="RWY18L.4" from="xr09_18L" to="484" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.4_0" index="0" allow="aircraft" speed="80.00" length="176.81" width="45.00" shape="1482.46,313.97 1472.72,137.44"/>
     </edge>
-    <edge id="RWY18L.5" from="917" to="918" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.5_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1456.44,-157.60 1454.70,-189.10"/>
+    <edge id="RWY18L.5" from="484" to="917" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.5_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1471.42,113.79 1457.74,-133.95"/>
     </edge>
-    <edge id="RWY18L.6" from="918" to="647" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.6_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1453.88,-203.98 1451.01,-255.85"/>
+    <edge id="RWY18L.6" from="917" to="918" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.6_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1456.44,-157.60 1454.70,-189.10"/>
     </edge>
-    <edge id="RWY18L.7" from="647" to="275" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.7_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1449.71,-279.50 1427.89,-674.96"/>
+    <edge id="RWY18L.7" from="918" to="647" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.7_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1453.88,-203.98 1451.01,-255.85"/>
     </edge>
-    <edge id="RWY18L.8" from="275" to="259" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.8_0" index="0" allow="aircraft" speed="80.00" length="488.71" width="45.00" shape="1426.59,-698.61 1399.66,-1186.58"/>
+    <edge id="RWY18L.8" from="647" to="275" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.8_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1449.71,-279.50 1427.89,-674.96"/>
     </edge>
-    <edge id="RWY18L.9" from="259" to="264" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.9_0" index="0" allow="aircraft" speed="80.00" length="784.13" width="45.00" shape="1398.36,-1210.22 1355.15,-1993.17"/>
+    <edge id="RWY18L.9" from="275" to="259" name="18L" priority="3" spreadType="center">
+        <lane id="RWY18L.9_0" index="0" allow="aircraft" speed="80.00" length="488.71" width="45.00" shape="1426.59,-698.61 1399.66,-1186.58"/>
     </edge>
     <edge id="RWY18R.1" from="thr18R" to="199" name="18R" priority="3" spreadType="center">
         <lane id="RWY18R.1_0" index="0" allow="aircraft" speed="80.00" length="2038.92" width="45.00" shape="-3142.16,5320.14 -3256.15,3284.41"/>
@@ -14396,11 +14438,14 @@
     <edge id="RWY27.5" from="293" to="292" name="27" priority="3" spreadType="center">
         <lane id="RWY27.5_0" index="0" allow="aircraft" speed="80.00" length="430.63" width="45.00" shape="1268.86,313.78 838.90,289.64"/>
     </edge>
-    <edge id="RWY27.6" from="505" to="293" name="27" priority="3" spreadType="center">
-        <lane id="RWY27.6_0" index="0" allow="aircraft" speed="80.00" length="1334.49" width="45.00" shape="2624.89,389.89 1292.50,315.10"/>
+    <edge id="RWY27.6" from="xr09_18L" to="293" name="27" priority="3" spreadType="center">
+        <lane id="RWY27.6_0" index="0" allow="aircraft" speed="80.00" length="179.07" width="45.00" shape="1471.29,325.14 1292.50,315.10"/>
     </edge>
-    <edge id="RWY27.7" from="thr27" to="505" name="27" priority="3" spreadType="center">
-        <lane id="RWY27.7_0" index="0" allow="aircraft" speed="80.00" length="9.17" width="45.00" shape="2645.99,391.08 2636.83,390.57"/>
+    <edge id="RWY27.7" from="505" to="xr09_18L" name="27" priority="3" spreadType="center">
+        <lane id="RWY27.7_0" index="0" allow="aircraft" speed="80.00" length="1131.74" width="45.00" shape="2624.89,389.89 1494.93,326.46"/>
+    </edge>
+    <edge id="RWY27.8" from="thr27" to="505" name="27" priority="3" spreadType="center">
+        <lane id="RWY27.8_0" index="0" allow="aircraft" speed="80.00" length="9.17" width="45.00" shape="2645.99,391.08 2636.83,390.57"/>
     </edge>
     <edge id="RWY36C.1" from="215" to="thr18C" name="36C" priority="3" spreadType="center">
         <lane id="RWY36C.1_0" index="0" allow="aircraft" speed="80.00" length="34.43" width="45.00" shape="-1229.36,1807.02 -1227.43,1841.40"/>
@@ -14465,35 +14510,38 @@
     <edge id="RWY36R.1" from="911" to="thr18L" name="36R" priority="3" spreadType="center">
         <lane id="RWY36R.1_0" index="0" allow="aircraft" speed="80.00" length="7.01" width="45.00" shape="1504.49,713.21 1504.87,720.21"/>
     </edge>
-    <edge id="RWY36R.10" from="301" to="264" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.10_0" index="0" allow="aircraft" speed="80.00" length="633.17" width="45.00" shape="1318.97,-2649.02 1353.85,-2016.81"/>
+    <edge id="RWY36R.10" from="264" to="259" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.10_0" index="0" allow="aircraft" speed="80.00" length="784.13" width="45.00" shape="1355.15,-1993.17 1398.36,-1210.22"/>
     </edge>
-    <edge id="RWY36R.11" from="thr36R" to="301" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.11_0" index="0" allow="aircraft" speed="80.00" length="10.57" width="45.00" shape="1317.62,-2673.33 1318.21,-2662.78"/>
+    <edge id="RWY36R.11" from="301" to="264" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.11_0" index="0" allow="aircraft" speed="80.00" length="633.17" width="45.00" shape="1318.97,-2649.02 1353.85,-2016.81"/>
+    </edge>
+    <edge id="RWY36R.12" from="thr36R" to="301" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.12_0" index="0" allow="aircraft" speed="80.00" length="10.57" width="45.00" shape="1317.62,-2673.33 1318.21,-2662.78"/>
     </edge>
     <edge id="RWY36R.2" from="294" to="911" name="36R" priority="3" spreadType="center">
         <lane id="RWY36R.2_0" index="0" allow="aircraft" speed="80.00" length="15.22" width="45.00" shape="1503.15,688.88 1503.99,704.08"/>
     </edge>
-    <edge id="RWY36R.3" from="484" to="294" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.3_0" index="0" allow="aircraft" speed="80.00" length="528.60" width="45.00" shape="1472.72,137.43 1501.84,665.24"/>
+    <edge id="RWY36R.3" from="xr09_18L" to="294" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.3_0" index="0" allow="aircraft" speed="80.00" length="328.11" width="45.00" shape="1483.76,337.63 1501.84,665.24"/>
     </edge>
-    <edge id="RWY36R.4" from="917" to="484" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.4_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1457.74,-133.95 1471.42,113.79"/>
+    <edge id="RWY36R.4" from="484" to="xr09_18L" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.4_0" index="0" allow="aircraft" speed="80.00" length="176.81" width="45.00" shape="1472.72,137.44 1482.46,313.97"/>
     </edge>
-    <edge id="RWY36R.5" from="918" to="917" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.5_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1454.70,-189.10 1456.44,-157.60"/>
+    <edge id="RWY36R.5" from="917" to="484" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.5_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1457.74,-133.95 1471.42,113.79"/>
     </edge>
-    <edge id="RWY36R.6" from="647" to="918" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.6_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1451.01,-255.85 1453.88,-203.98"/>
+    <edge id="RWY36R.6" from="918" to="917" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.6_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1454.70,-189.10 1456.44,-157.60"/>
     </edge>
-    <edge id="RWY36R.7" from="275" to="647" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.7_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1427.89,-674.96 1449.71,-279.50"/>
+    <edge id="RWY36R.7" from="647" to="918" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.7_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1451.01,-255.85 1453.88,-203.98"/>
     </edge>
-    <edge id="RWY36R.8" from="259" to="275" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.8_0" index="0" allow="aircraft" speed="80.00" length="488.71" width="45.00" shape="1399.66,-1186.58 1426.59,-698.61"/>
+    <edge id="RWY36R.8" from="275" to="647" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.8_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1427.89,-674.96 1449.71,-279.50"/>
     </edge>
-    <edge id="RWY36R.9" from="264" to="259" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.9_0" index="0" allow="aircraft" speed="80.00" length="784.13" width="45.00" shape="1355.15,-1993.17 1398.36,-1210.22"/>
+    <edge id="RWY36R.9" from="259" to="275" name="36R" priority="3" spreadType="center">
+        <lane id="RWY36R.9_0" index="0" allow="aircraft" speed="80.00" length="488.71" width="45.00" shape="1399.66,-1186.58 1426.59,-698.61"/>
     </edge>
     <edge id="Route.1" from="24" to="330" name="Route" priority="2" spreadType="center">
         <lane id="Route.1_0" index="0" allow="aircraft" speed="12.86" length="9.01" width="15.00" shape="-222.11,-1632.71 -230.03,-1637.02"/>
@@ -17633,7 +17681,7 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="259" type="priority" x="1399.01" y="-1198.40" incLanes="RWY18L.8_0 -Route.103h_0 RWY36R.9_0 -Route.104h_0" intLanes=":259_0_0 :259_1_0 :259_12_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_13_0 :259_9_0 :259_10_0 :259_11_0" shape="1411.01,-1198.40 1409.40,-1192.40 1405.01,-1188.01 1399.01,-1186.40 1393.01,-1188.01 1388.62,-1192.40 1387.01,-1198.40 1388.62,-1204.40 1393.01,-1208.79 1399.01,-1210.40 1405.01,-1208.79 1409.40,-1204.40" customShape="1">
+    <junction id="259" type="priority" x="1399.01" y="-1198.40" incLanes="RWY18L.9_0 -Route.103h_0 RWY36R.10_0 -Route.104h_0" intLanes=":259_0_0 :259_1_0 :259_12_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_13_0 :259_9_0 :259_10_0 :259_11_0" shape="1411.01,-1198.40 1409.40,-1192.40 1405.01,-1188.01 1399.01,-1186.40 1393.01,-1188.01 1388.62,-1192.40 1387.01,-1198.40 1388.62,-1204.40 1393.01,-1208.79 1399.01,-1210.40 1405.01,-1208.79 1409.40,-1204.40" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -17674,7 +17722,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="264" type="priority" x="1354.50" y="-2004.99" incLanes="RWY18L.9_0 -Route.105h_0 RWY36R.10_0" intLanes=":264_0_0 :264_6_0 :264_2_0 :264_3_0 :264_4_0 :264_5_0" shape="1366.50,-2004.99 1364.89,-1998.99 1360.50,-1994.60 1354.50,-1992.99 1348.50,-1994.60 1344.11,-1998.99 1342.50,-2004.99 1344.11,-2010.99 1348.50,-2015.38 1354.50,-2016.99 1360.50,-2015.38 1364.89,-2010.99" customShape="1">
+    <junction id="264" type="priority" x="1354.50" y="-2004.99" incLanes="RWY18L.10_0 -Route.105h_0 RWY36R.11_0" intLanes=":264_0_0 :264_6_0 :264_2_0 :264_3_0 :264_4_0 :264_5_0" shape="1366.50,-2004.99 1364.89,-1998.99 1360.50,-1994.60 1354.50,-1992.99 1348.50,-1994.60 1344.11,-1998.99 1342.50,-2004.99 1344.11,-2010.99 1348.50,-2015.38 1354.50,-2016.99 1360.50,-2015.38 1364.89,-2010.99" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
@@ -17727,7 +17775,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="275" type="priority" x="1427.24" y="-686.78" incLanes="RWY18L.7_0 RWY36R.8_0 -Route.115_0" intLanes=":275_0_0 :275_1_0 :275_2_0 :275_6_0 :275_4_0 :275_5_0" shape="1439.24,-686.78 1437.63,-680.78 1433.24,-676.39 1427.24,-674.78 1421.24,-676.39 1416.85,-680.78 1415.24,-686.78 1416.85,-692.78 1421.24,-697.18 1427.24,-698.78 1433.24,-697.18 1437.63,-692.78" customShape="1">
+    <junction id="275" type="priority" x="1427.24" y="-686.78" incLanes="RWY18L.8_0 RWY36R.9_0 -Route.115_0" intLanes=":275_0_0 :275_1_0 :275_2_0 :275_6_0 :275_4_0 :275_5_0" shape="1439.24,-686.78 1437.63,-680.78 1433.24,-676.39 1427.24,-674.78 1421.24,-676.39 1416.85,-680.78 1415.24,-686.78 1416.85,-692.78 1421.24,-697.18 1427.24,-698.78 1433.24,-697.18 1437.63,-692.78" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
@@ -17935,7 +17983,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="301" type="priority" x="1318.59" y="-2655.90" incLanes="RWY18L.10_0 TW.121h_0 RWY36R.11_0" intLanes=":301_0_0 :301_6_0 :301_2_0 :301_3_0 :301_4_0 :301_5_0" shape="1325.57,-2655.90 1324.63,-2652.41 1322.08,-2649.85 1318.59,-2648.92 1315.09,-2649.85 1312.54,-2652.41 1311.60,-2655.90 1312.54,-2659.39 1315.09,-2661.95 1318.59,-2662.88 1322.08,-2661.95 1324.63,-2659.39" customShape="1">
+    <junction id="301" type="priority" x="1318.59" y="-2655.90" incLanes="RWY18L.11_0 TW.121h_0 RWY36R.12_0" intLanes=":301_0_0 :301_6_0 :301_2_0 :301_3_0 :301_4_0 :301_5_0" shape="1325.57,-2655.90 1324.63,-2652.41 1322.08,-2649.85 1318.59,-2648.92 1315.09,-2649.85 1312.54,-2652.41 1311.60,-2655.90 1312.54,-2659.39 1315.09,-2661.95 1318.59,-2662.88 1322.08,-2661.95 1324.63,-2659.39" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
@@ -19812,7 +19860,7 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="484" type="priority" x="1472.07" y="125.61" incLanes="RWY18L.3_0 RWY36R.4_0 -Route.300h_0" intLanes=":484_0_0 :484_1_0 :484_2_0 :484_6_0 :484_4_0 :484_5_0" shape="1484.07,125.61 1482.46,131.61 1478.07,136.00 1472.07,137.61 1466.07,136.00 1461.67,131.61 1460.07,125.61 1461.67,119.61 1466.07,115.22 1472.07,113.61 1478.07,115.22 1482.46,119.61" customShape="1">
+    <junction id="484" type="priority" x="1472.07" y="125.61" incLanes="RWY18L.4_0 RWY36R.5_0 -Route.300h_0" intLanes=":484_0_0 :484_1_0 :484_2_0 :484_6_0 :484_4_0 :484_5_0" shape="1484.07,125.61 1482.46,131.61 1478.07,136.00 1472.07,137.61 1466.07,136.00 1461.67,131.61 1460.07,125.61 1461.67,119.61 1466.07,115.22 1472.07,113.61 1478.07,115.22 1482.46,119.61" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
@@ -19902,7 +19950,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="505" type="priority" x="2630.86" y="390.23" incLanes="RWY27.7_0 Route.144h_0 RWY09.6_0" intLanes=":505_0_0 :505_1_0 :505_2_0 :505_3_0 :505_4_0 :505_5_0" shape="2636.92,390.23 2636.11,393.26 2633.89,395.48 2630.86,396.29 2627.83,395.48 2625.61,393.26 2624.80,390.23 2625.61,387.20 2627.83,384.98 2630.86,384.17 2633.89,384.98 2636.11,387.20" customShape="1">
+    <junction id="505" type="priority" x="2630.86" y="390.23" incLanes="RWY27.8_0 Route.144h_0 RWY09.7_0" intLanes=":505_0_0 :505_1_0 :505_2_0 :505_3_0 :505_4_0 :505_5_0" shape="2636.92,390.23 2636.11,393.26 2633.89,395.48 2630.86,396.29 2627.83,395.48 2625.61,393.26 2624.80,390.23 2625.61,387.20 2627.83,384.98 2630.86,384.17 2633.89,384.98 2636.11,387.20" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
@@ -20606,7 +20654,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="647" type="priority" x="1450.36" y="-267.68" incLanes="RWY18L.6_0 -TW.218h_0 RWY36R.7_0 -TW.217h_0" intLanes=":647_0_0 :647_1_0 :647_12_0 :647_3_0 :647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_13_0 :647_9_0 :647_10_0 :647_11_0" shape="1462.36,-267.68 1460.76,-261.68 1456.36,-257.28 1450.36,-255.68 1444.36,-257.28 1439.97,-261.68 1438.36,-267.68 1439.97,-273.68 1444.36,-278.07 1450.36,-279.68 1456.36,-278.07 1460.76,-273.68" customShape="1">
+    <junction id="647" type="priority" x="1450.36" y="-267.68" incLanes="RWY18L.7_0 -TW.218h_0 RWY36R.8_0 -TW.217h_0" intLanes=":647_0_0 :647_1_0 :647_12_0 :647_3_0 :647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_13_0 :647_9_0 :647_10_0 :647_11_0" shape="1462.36,-267.68 1460.76,-261.68 1456.36,-257.28 1450.36,-255.68 1444.36,-257.28 1439.97,-261.68 1438.36,-267.68 1439.97,-273.68 1444.36,-278.07 1450.36,-279.68 1456.36,-278.07 1460.76,-273.68" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
@@ -21648,7 +21696,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="917" type="priority" x="1457.09" y="-145.77" incLanes="RWY18L.4_0 TW.318h_0 RWY36R.5_0 TW.316_0" intLanes=":917_0_0 :917_1_0 :917_12_0 :917_3_0 :917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_13_0 :917_9_0 :917_10_0 :917_11_0" shape="1469.09,-145.77 1467.48,-139.77 1463.09,-135.38 1457.09,-133.77 1451.09,-135.38 1446.70,-139.77 1445.09,-145.77 1446.70,-151.77 1451.09,-156.17 1457.09,-157.77 1463.09,-156.17 1467.48,-151.77" customShape="1">
+    <junction id="917" type="priority" x="1457.09" y="-145.77" incLanes="RWY18L.5_0 TW.318h_0 RWY36R.6_0 TW.316_0" intLanes=":917_0_0 :917_1_0 :917_12_0 :917_3_0 :917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_13_0 :917_9_0 :917_10_0 :917_11_0" shape="1469.09,-145.77 1467.48,-139.77 1463.09,-135.38 1457.09,-133.77 1451.09,-135.38 1446.70,-139.77 1445.09,-145.77 1446.70,-151.77 1451.09,-156.17 1457.09,-157.77 1463.09,-156.17 1467.48,-151.77" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
@@ -21662,7 +21710,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.5_0 RWY36R.6_0 TW.317hh_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_6_0 :918_4_0 :918_5_0" shape="1461.84,-196.54 1460.83,-192.76 1458.06,-190.00 1454.29,-188.99 1450.51,-190.00 1447.75,-192.76 1446.74,-196.54 1447.75,-200.31 1450.51,-203.08 1454.29,-204.09 1458.06,-203.08 1460.83,-200.31" customShape="1">
+    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.6_0 RWY36R.7_0 TW.317hh_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_6_0 :918_4_0 :918_5_0" shape="1461.84,-196.54 1460.83,-192.76 1458.06,-190.00 1454.29,-188.99 1450.51,-190.00 1447.75,-192.76 1446.74,-196.54 1447.75,-200.31 1450.51,-203.08 1454.29,-204.09 1458.06,-203.08 1460.83,-200.31" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
@@ -22033,10 +22081,10 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="thr27" type="dead_end" x="2645.99" y="391.08" incLanes="RWY09.7_0" intLanes="" shape="2647.25,368.62 2644.73,413.54 2647.25,368.62 2644.73,413.54"/>
+    <junction id="thr27" type="dead_end" x="2645.99" y="391.08" incLanes="RWY09.8_0" intLanes="" shape="2647.25,368.62 2644.73,413.54 2647.25,368.62 2644.73,413.54"/>
     <junction id="thr36C" type="dead_end" x="-1413.15" y="-1459.57" incLanes="RWY18C.14_0" intLanes="" shape="-1435.61,-1458.30 -1390.69,-1460.84 -1435.61,-1458.30 -1390.69,-1460.84"/>
     <junction id="thr36L" type="dead_end" x="-3355.20" y="1515.35" incLanes="RWY18R.6_0" intLanes="" shape="-3377.66,1516.61 -3332.74,1514.09 -3377.66,1516.61 -3332.74,1514.09"/>
-    <junction id="thr36R" type="dead_end" x="1317.62" y="-2673.33" incLanes="RWY18L.11_0" intLanes="" shape="1295.15,-2672.08 1340.09,-2674.58 1295.15,-2672.08 1340.09,-2674.58"/>
+    <junction id="thr36R" type="dead_end" x="1317.62" y="-2673.33" incLanes="RWY18L.12_0" intLanes="" shape="1295.15,-2672.08 1340.09,-2674.58 1295.15,-2672.08 1340.09,-2674.58"/>
     <junction id="x1" type="priority" x="-1296.10" y="620.87" incLanes="RWY18C.5_0 TW.248hh_0 RWY36C.6_0 TW.247h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="-1287.98,620.87 -1289.07,624.93 -1292.04,627.90 -1296.10,628.99 -1300.16,627.90 -1303.13,624.93 -1304.21,620.87 -1303.13,616.81 -1300.16,613.84 -1296.10,612.76 -1292.04,613.84 -1289.07,616.81" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
@@ -22050,6 +22098,20 @@
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+    </junction>
+    <junction id="xr09_18L" type="priority" x="1483.11" y="325.80" incLanes="RWY18L.3_0 RWY27.7_0 RWY36R.4_0 RWY09.6_0" intLanes=":xr09_18L_0_0 :xr09_18L_1_0 :xr09_18L_2_0 :xr09_18L_3_0 :xr09_18L_4_0 :xr09_18L_5_0 :xr09_18L_6_0 :xr09_18L_7_0 :xr09_18L_8_0 :xr09_18L_9_0 :xr09_18L_10_0 :xr09_18L_11_0" shape="1495.11,325.80 1493.50,331.80 1489.11,336.20 1483.11,337.80 1477.11,336.20 1472.72,331.80 1471.11,325.80 1472.72,319.80 1477.11,315.41 1483.11,313.80 1489.11,315.41 1493.50,319.80" customShape="1">
+        <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
+        <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="0"/>
+        <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
+        <request index="10" response="000000000000" foes="000111100110" cont="0"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="0"/>
     </junction>
 
     <junction id=":199_6_0" type="internal" x="-3255.23" y="3276.04" incLanes=":199_1_0 RWY36L.2_0" intLanes=":199_3_0 :199_4_0 :199_5_0"/>
@@ -22091,17 +22153,17 @@
     <junction id=":257_5_0" type="internal" x="1233.57" y="-943.38" incLanes=":257_3_0 -Route.102h_0" intLanes=":257_0_0 :257_1_0"/>
     <junction id=":257_6_0" type="internal" x="1233.57" y="-943.38" incLanes=":257_4_0 -Route.102h_0" intLanes=":257_1_0"/>
     <junction id=":258_6_0" type="internal" x="1262.54" y="-1181.10" incLanes=":258_3_0 RWY24.7_0" intLanes=":258_0_0 :258_1_0 :258_5_0"/>
-    <junction id=":259_12_0" type="internal" x="1399.97" y="-1190.47" incLanes=":259_2_0 RWY36R.9_0" intLanes=":259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_10_0 :259_11_0"/>
-    <junction id=":259_13_0" type="internal" x="1396.86" y="-1201.80" incLanes=":259_8_0 RWY18L.8_0" intLanes=":259_0_0 :259_1_0 :259_4_0 :259_5_0 :259_10_0 :259_11_0"/>
+    <junction id=":259_12_0" type="internal" x="1399.97" y="-1190.47" incLanes=":259_2_0 RWY36R.10_0" intLanes=":259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_10_0 :259_11_0"/>
+    <junction id=":259_13_0" type="internal" x="1396.86" y="-1201.80" incLanes=":259_8_0 RWY18L.9_0" intLanes=":259_0_0 :259_1_0 :259_4_0 :259_5_0 :259_10_0 :259_11_0"/>
     <junction id=":261_6_0" type="internal" x="501.53" y="-1658.29" incLanes=":261_5_0 RWY24.5_0" intLanes=":261_1_0 :261_2_0 :261_3_0"/>
     <junction id=":262_6_0" type="internal" x="1002.98" y="-1344.23" incLanes=":262_5_0 RWY24.6_0" intLanes=":262_1_0 :262_2_0 :262_3_0"/>
     <junction id=":263_6_0" type="internal" x="-17.38" y="-1984.37" incLanes=":263_5_0 RWY24.4_0" intLanes=":263_1_0 :263_2_0 :263_3_0"/>
-    <junction id=":264_6_0" type="internal" x="1356.36" y="-2002.24" incLanes=":264_1_0 RWY36R.10_0" intLanes=":264_3_0 :264_4_0 :264_5_0"/>
+    <junction id=":264_6_0" type="internal" x="1356.36" y="-2002.24" incLanes=":264_1_0 RWY36R.11_0" intLanes=":264_3_0 :264_4_0 :264_5_0"/>
     <junction id=":265_6_0" type="internal" x="1550.21" y="-2173.15" incLanes=":265_3_0 -Route.106_0" intLanes=":265_0_0 :265_1_0 :265_5_0"/>
     <junction id=":270_6_0" type="internal" x="1950.95" y="-1630.65" incLanes=":270_5_0 Route.106_0" intLanes=":270_1_0 :270_2_0 :270_3_0"/>
     <junction id=":271_12_0" type="internal" x="1820.17" y="-1509.98" incLanes=":271_2_0 RWY04.1_0" intLanes=":271_4_0 :271_5_0 :271_6_0 :271_7_0 :271_10_0 :271_11_0"/>
     <junction id=":271_13_0" type="internal" x="1810.94" y="-1516.19" incLanes=":271_8_0 RWY22.2_0" intLanes=":271_0_0 :271_1_0 :271_4_0 :271_5_0 :271_10_0 :271_11_0"/>
-    <junction id=":275_6_0" type="internal" x="1425.00" y="-689.48" incLanes=":275_3_0 RWY18L.7_0" intLanes=":275_0_0 :275_1_0 :275_5_0"/>
+    <junction id=":275_6_0" type="internal" x="1425.00" y="-689.48" incLanes=":275_3_0 RWY18L.8_0" intLanes=":275_0_0 :275_1_0 :275_5_0"/>
     <junction id=":277_6_0" type="internal" x="1640.13" y="-134.00" incLanes=":277_1_0 -Route.117_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
     <junction id=":278_7_0" type="internal" x="1246.18" y="-268.50" incLanes=":278_4_0 -TW.125_0" intLanes=":278_1_0 :278_5_0 :278_6_0"/>
     <junction id=":279_6_0" type="internal" x="1274.06" y="-235.15" incLanes=":279_3_0 -TW.128_0" intLanes=":279_0_0 :279_1_0 :279_5_0"/>
@@ -22123,7 +22185,7 @@
     <junction id=":298_13_0" type="internal" x="2848.36" y="-332.55" incLanes=":298_8_0 RWY22.4_0" intLanes=":298_0_0 :298_1_0 :298_4_0 :298_5_0 :298_10_0 :298_11_0"/>
     <junction id=":299_12_0" type="internal" x="2995.05" y="-442.71" incLanes=":299_2_0 -TW.142_0" intLanes=":299_4_0 :299_5_0 :299_6_0 :299_7_0 :299_10_0 :299_11_0"/>
     <junction id=":299_13_0" type="internal" x="2985.81" y="-449.22" incLanes=":299_8_0 -TW.143_0" intLanes=":299_0_0 :299_1_0 :299_4_0 :299_5_0 :299_10_0 :299_11_0"/>
-    <junction id=":301_6_0" type="internal" x="1319.01" y="-2649.45" incLanes=":301_1_0 RWY36R.11_0" intLanes=":301_3_0 :301_4_0 :301_5_0"/>
+    <junction id=":301_6_0" type="internal" x="1319.01" y="-2649.45" incLanes=":301_1_0 RWY36R.12_0" intLanes=":301_3_0 :301_4_0 :301_5_0"/>
     <junction id=":302_7_0" type="internal" x="73.99" y="-37.07" incLanes=":302_1_0 -Route.149_0" intLanes=":302_2_0 :302_3_0 :302_5_0 :302_6_0"/>
     <junction id=":303_3_0" type="internal" x="-14.71" y="-42.25" incLanes=":303_2_0 -Route.151_0" intLanes=":303_0_0 :303_1_0"/>
     <junction id=":304_7_0" type="internal" x="-253.37" y="-57.43" incLanes=":304_1_0 -Route.155_0" intLanes=":304_2_0 :304_3_0 :304_5_0 :304_6_0"/>
@@ -22281,7 +22343,7 @@
     <junction id=":480_7_0" type="internal" x="1131.04" y="-763.38" incLanes=":480_4_0 -Route.297_0" intLanes=":480_1_0 :480_2_0 :480_5_0 :480_6_0"/>
     <junction id=":482_12_0" type="internal" x="727.73" y="215.12" incLanes=":482_5_0 Route.140_0" intLanes=":482_1_0 :482_2_0 :482_7_0 :482_8_0 :482_9_0 :482_10_0"/>
     <junction id=":482_13_0" type="internal" x="724.26" y="222.77" incLanes=":482_11_0 Route.127h_0" intLanes=":482_1_0 :482_2_0 :482_3_0 :482_4_0 :482_7_0 :482_8_0"/>
-    <junction id=":484_6_0" type="internal" x="1470.40" y="119.93" incLanes=":484_3_0 RWY18L.3_0" intLanes=":484_0_0 :484_1_0 :484_5_0"/>
+    <junction id=":484_6_0" type="internal" x="1470.40" y="119.93" incLanes=":484_3_0 RWY18L.4_0" intLanes=":484_0_0 :484_1_0 :484_5_0"/>
     <junction id=":489_7_0" type="internal" x="891.55" y="-1077.01" incLanes=":489_4_0 -TW.188_0" intLanes=":489_1_0 :489_2_0 :489_5_0 :489_6_0"/>
     <junction id=":490_6_0" type="internal" x="756.87" y="-925.37" incLanes=":490_1_0 TW.163_0" intLanes=":490_3_0 :490_4_0 :490_5_0"/>
     <junction id=":494_9_0" type="internal" x="295.68" y="-1449.92" incLanes=":494_4_0 TW.160_0" intLanes=":494_1_0 :494_2_0 :494_6_0 :494_7_0 :494_8_0"/>
@@ -22316,8 +22378,8 @@
     <junction id=":644_6_0" type="internal" x="1671.10" y="-240.77" incLanes=":644_1_0 -TW.214_0" intLanes=":644_3_0 :644_4_0 :644_5_0"/>
     <junction id=":645_6_0" type="internal" x="1646.32" y="-148.86" incLanes=":645_5_0 TW.214_0" intLanes=":645_1_0 :645_2_0 :645_3_0"/>
     <junction id=":646_6_0" type="internal" x="1666.45" y="-132.23" incLanes=":646_1_0 Route.116_0" intLanes=":646_3_0 :646_4_0 :646_5_0"/>
-    <junction id=":647_12_0" type="internal" x="1451.91" y="-261.76" incLanes=":647_2_0 RWY36R.7_0" intLanes=":647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_10_0 :647_11_0"/>
-    <junction id=":647_13_0" type="internal" x="1449.29" y="-274.50" incLanes=":647_8_0 RWY18L.6_0" intLanes=":647_0_0 :647_1_0 :647_4_0 :647_5_0 :647_10_0 :647_11_0"/>
+    <junction id=":647_12_0" type="internal" x="1451.91" y="-261.76" incLanes=":647_2_0 RWY36R.8_0" intLanes=":647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_10_0 :647_11_0"/>
+    <junction id=":647_13_0" type="internal" x="1449.29" y="-274.50" incLanes=":647_8_0 RWY18L.7_0" intLanes=":647_0_0 :647_1_0 :647_4_0 :647_5_0 :647_10_0 :647_11_0"/>
     <junction id=":648_6_0" type="internal" x="1645.85" y="-252.02" incLanes=":648_5_0 TW.213_0" intLanes=":648_1_0 :648_2_0 :648_3_0"/>
     <junction id=":654_6_0" type="internal" x="3276.86" y="-257.17" incLanes=":654_1_0 -TW.219_0" intLanes=":654_3_0 :654_4_0 :654_5_0"/>
     <junction id=":655_9_0" type="internal" x="3255.14" y="-276.16" incLanes=":655_4_0 TW.70_0" intLanes=":655_1_0 :655_5_0 :655_6_0 :655_7_0"/>
@@ -22411,9 +22473,9 @@
     <junction id=":903_6_0" type="internal" x="1238.53" y="113.76" incLanes=":903_1_0 Route.122_0" intLanes=":903_3_0 :903_4_0 :903_5_0"/>
     <junction id=":912_3_0" type="internal" x="1247.96" y="-184.21" incLanes=":912_2_0 -TW.313_0" intLanes=":912_0_0 :912_1_0"/>
     <junction id=":915_6_0" type="internal" x="1397.38" y="-159.15" incLanes=":915_1_0 TW.315h_0" intLanes=":915_3_0 :915_4_0 :915_5_0"/>
-    <junction id=":917_12_0" type="internal" x="1458.56" y="-139.69" incLanes=":917_2_0 RWY36R.5_0" intLanes=":917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_10_0 :917_11_0"/>
-    <junction id=":917_13_0" type="internal" x="1456.02" y="-152.58" incLanes=":917_8_0 RWY18L.4_0" intLanes=":917_0_0 :917_1_0 :917_4_0 :917_5_0 :917_10_0 :917_11_0"/>
-    <junction id=":918_6_0" type="internal" x="1453.70" y="-201.31" incLanes=":918_3_0 RWY18L.5_0" intLanes=":918_0_0 :918_1_0 :918_5_0"/>
+    <junction id=":917_12_0" type="internal" x="1458.56" y="-139.69" incLanes=":917_2_0 RWY36R.6_0" intLanes=":917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_10_0 :917_11_0"/>
+    <junction id=":917_13_0" type="internal" x="1456.02" y="-152.58" incLanes=":917_8_0 RWY18L.5_0" intLanes=":917_0_0 :917_1_0 :917_4_0 :917_5_0 :917_10_0 :917_11_0"/>
+    <junction id=":918_6_0" type="internal" x="1453.70" y="-201.31" incLanes=":918_3_0 RWY18L.6_0" intLanes=":918_0_0 :918_1_0 :918_5_0"/>
     <junction id=":919_9_0" type="internal" x="1214.86" y="-225.02" incLanes=":919_2_0 TW.130_0" intLanes=":919_4_0 :919_5_0 :919_6_0 :919_7_0"/>
     <junction id=":919_10_0" type="internal" x="1200.63" y="-222.39" incLanes=":919_8_0 TW.129_0" intLanes=":919_0_0 :919_1_0 :919_4_0 :919_5_0"/>
     <junction id=":920_6_0" type="internal" x="-3350.92" y="1560.47" incLanes=":920_1_0 RWY36L.6_0" intLanes=":920_3_0 :920_4_0 :920_5_0"/>
@@ -22431,18 +22493,18 @@
     <connection from="-Route.102h" to="-Route.99" fromLane="0" toLane="0" via=":257_0_0" dir="s" state="M"/>
     <connection from="-Route.102h" to="TW.119" fromLane="0" toLane="0" via=":257_1_0" dir="l" state="M"/>
     <connection from="-Route.103" to="-Route.103h2" fromLane="0" toLane="0" via=":hp34_0_0" dir="s" state="M"/>
-    <connection from="-Route.103h" to="RWY36R.8" fromLane="0" toLane="0" via=":259_3_0" dir="r" state="m"/>
+    <connection from="-Route.103h" to="RWY36R.9" fromLane="0" toLane="0" via=":259_3_0" dir="r" state="m"/>
     <connection from="-Route.103h" to="Route.104" fromLane="0" toLane="0" via=":259_4_0" dir="R" state="m"/>
-    <connection from="-Route.103h" to="RWY18L.9" fromLane="0" toLane="0" via=":259_5_0" dir="l" state="m"/>
+    <connection from="-Route.103h" to="RWY18L.10" fromLane="0" toLane="0" via=":259_5_0" dir="l" state="m"/>
     <connection from="-Route.103h2" to="-Route.103h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
     <connection from="-Route.104" to="-Route.104h2" fromLane="0" toLane="0" via=":hp35_1_0" dir="s" state="M"/>
-    <connection from="-Route.104h" to="RWY18L.9" fromLane="0" toLane="0" via=":259_9_0" dir="r" state="m"/>
+    <connection from="-Route.104h" to="RWY18L.10" fromLane="0" toLane="0" via=":259_9_0" dir="r" state="m"/>
     <connection from="-Route.104h" to="Route.103" fromLane="0" toLane="0" via=":259_10_0" dir="L" state="m"/>
-    <connection from="-Route.104h" to="RWY36R.8" fromLane="0" toLane="0" via=":259_11_0" dir="l" state="m"/>
+    <connection from="-Route.104h" to="RWY36R.9" fromLane="0" toLane="0" via=":259_11_0" dir="l" state="m"/>
     <connection from="-Route.104h2" to="-Route.104h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
     <connection from="-Route.105" to="-Route.105h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
-    <connection from="-Route.105h" to="RWY36R.9" fromLane="0" toLane="0" via=":264_2_0" dir="r" state="m"/>
-    <connection from="-Route.105h" to="RWY18L.10" fromLane="0" toLane="0" via=":264_3_0" dir="l" state="m"/>
+    <connection from="-Route.105h" to="RWY36R.10" fromLane="0" toLane="0" via=":264_2_0" dir="r" state="m"/>
+    <connection from="-Route.105h" to="RWY18L.11" fromLane="0" toLane="0" via=":264_3_0" dir="l" state="m"/>
     <connection from="-Route.106" to="-Route.105" fromLane="0" toLane="0" via=":265_0_0" dir="r" state="M"/>
     <connection from="-Route.106" to="TW.121" fromLane="0" toLane="0" via=":265_1_0" dir="s" state="M"/>
     <connection from="-Route.107" to="-Route.107h" fromLane="0" toLane="0" via=":hp36_1_0" dir="s" state="M"/>
@@ -22453,8 +22515,8 @@
     <connection from="-Route.110" to="Route.109" fromLane="0" toLane="0" via=":272_0_0" dir="s" state="m" visibility="9.00"/>
     <connection from="-Route.114" to="Route.113" fromLane="0" toLane="0" via=":274_0_0" dir="s" state="M"/>
     <connection from="-Route.114" to="TW.123" fromLane="0" toLane="0" via=":274_1_0" dir="l" state="M"/>
-    <connection from="-Route.115" to="RWY18L.8" fromLane="0" toLane="0" via=":275_4_0" dir="s" state="m"/>
-    <connection from="-Route.115" to="RWY36R.7" fromLane="0" toLane="0" via=":275_5_0" dir="l" state="m"/>
+    <connection from="-Route.115" to="RWY18L.9" fromLane="0" toLane="0" via=":275_4_0" dir="s" state="m"/>
+    <connection from="-Route.115" to="RWY36R.8" fromLane="0" toLane="0" via=":275_5_0" dir="l" state="m"/>
     <connection from="-Route.116" to="Route.117" fromLane="0" toLane="0" via=":277_0_0" dir="s" state="M"/>
     <connection from="-Route.116" to="TW.124" fromLane="0" toLane="0" via=":277_1_0" dir="l" state="m"/>
     <connection from="-Route.117" to="TW.124" fromLane="0" toLane="0" via=":277_4_0" dir="R" state="M"/>
@@ -22894,8 +22956,8 @@
     <connection from="-Route.30" to="-Route.26" fromLane="0" toLane="0" via=":210_0_0" dir="s" state="M"/>
     <connection from="-Route.30" to="-Route.28" fromLane="0" toLane="0" via=":210_1_0" dir="l" state="M"/>
     <connection from="-Route.300" to="-Route.300h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
-    <connection from="-Route.300h" to="RWY18L.4" fromLane="0" toLane="0" via=":484_4_0" dir="r" state="m"/>
-    <connection from="-Route.300h" to="RWY36R.3" fromLane="0" toLane="0" via=":484_5_0" dir="l" state="m"/>
+    <connection from="-Route.300h" to="RWY18L.5" fromLane="0" toLane="0" via=":484_4_0" dir="r" state="m"/>
+    <connection from="-Route.300h" to="RWY36R.4" fromLane="0" toLane="0" via=":484_5_0" dir="l" state="m"/>
     <connection from="-Route.301" to="-TW.163" fromLane="0" toLane="0" via=":490_0_0" dir="s" state="M"/>
     <connection from="-Route.301" to="TW.189" fromLane="0" toLane="0" via=":490_1_0" dir="l" state="m"/>
     <connection from="-Route.302" to="-TW.160" fromLane="0" toLane="0" via=":494_0_0" dir="r" state="m"/>
@@ -23676,13 +23738,13 @@
     <connection from="-TW.216" to="-TW.124" fromLane="0" toLane="0" via=":645_0_0" dir="r" state="m"/>
     <connection from="-TW.216" to="-TW.214" fromLane="0" toLane="0" via=":645_1_0" dir="s" state="m"/>
     <connection from="-TW.217" to="-TW.217h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
-    <connection from="-TW.217h" to="RWY18L.7" fromLane="0" toLane="0" via=":647_9_0" dir="r" state="m"/>
+    <connection from="-TW.217h" to="RWY18L.8" fromLane="0" toLane="0" via=":647_9_0" dir="r" state="m"/>
     <connection from="-TW.217h" to="TW.218" fromLane="0" toLane="0" via=":647_10_0" dir="s" state="m"/>
-    <connection from="-TW.217h" to="RWY36R.6" fromLane="0" toLane="0" via=":647_11_0" dir="l" state="m"/>
+    <connection from="-TW.217h" to="RWY36R.7" fromLane="0" toLane="0" via=":647_11_0" dir="l" state="m"/>
     <connection from="-TW.218" to="-TW.218h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
-    <connection from="-TW.218h" to="RWY36R.6" fromLane="0" toLane="0" via=":647_3_0" dir="r" state="m"/>
+    <connection from="-TW.218h" to="RWY36R.7" fromLane="0" toLane="0" via=":647_3_0" dir="r" state="m"/>
     <connection from="-TW.218h" to="TW.217" fromLane="0" toLane="0" via=":647_4_0" dir="s" state="m"/>
-    <connection from="-TW.218h" to="RWY18L.7" fromLane="0" toLane="0" via=":647_5_0" dir="l" state="m"/>
+    <connection from="-TW.218h" to="RWY18L.8" fromLane="0" toLane="0" via=":647_5_0" dir="l" state="m"/>
     <connection from="-TW.219" to="TW.220" fromLane="0" toLane="0" via=":654_4_0" dir="r" state="M"/>
     <connection from="-TW.219" to="TW.221" fromLane="0" toLane="0" via=":654_5_0" dir="s" state="M"/>
     <connection from="-TW.22" to="Route.20" fromLane="0" toLane="0" via=":44_0_0" dir="s" state="M"/>
@@ -23957,8 +24019,11 @@
     <connection from="RWY09.5" to="-Route.139" fromLane="0" toLane="0" via=":293_9_0" dir="r" state="M"/>
     <connection from="RWY09.5" to="RWY09.6" fromLane="0" toLane="0" via=":293_10_0" dir="s" state="M"/>
     <connection from="RWY09.5" to="Route.142" fromLane="0" toLane="0" via=":293_11_0" dir="l" state="m"/>
-    <connection from="RWY09.6" to="-Route.144" fromLane="0" toLane="0" via=":505_4_0" dir="r" state="M"/>
-    <connection from="RWY09.6" to="RWY09.7" fromLane="0" toLane="0" via=":505_5_0" dir="s" state="M"/>
+    <connection from="RWY09.6" to="RWY18L.4" fromLane="0" toLane="0" via=":xr09_18L_9_0" dir="r" state="M"/>
+    <connection from="RWY09.6" to="RWY09.7" fromLane="0" toLane="0" via=":xr09_18L_10_0" dir="s" state="M"/>
+    <connection from="RWY09.6" to="RWY36R.3" fromLane="0" toLane="0" via=":xr09_18L_11_0" dir="l" state="m"/>
+    <connection from="RWY09.7" to="-Route.144" fromLane="0" toLane="0" via=":505_4_0" dir="r" state="M"/>
+    <connection from="RWY09.7" to="RWY09.8" fromLane="0" toLane="0" via=":505_5_0" dir="s" state="M"/>
     <connection from="RWY18C.1" to="RWY18C.2" fromLane="0" toLane="0" via=":215_0_0" dir="s" state="M"/>
     <connection from="RWY18C.1" to="Route.32" fromLane="0" toLane="0" via=":215_1_0" dir="l" state="m"/>
     <connection from="RWY18C.10" to="-Route.284" fromLane="0" toLane="0" via=":467_0_0" dir="r" state="M"/>
@@ -23985,26 +24050,29 @@
     <connection from="RWY18C.9" to="-TW.106" fromLane="0" toLane="0" via=":749_1_0" dir="L" state="m"/>
     <connection from="RWY18L.1" to="-Route.142" fromLane="0" toLane="0" via=":911_0_0" dir="r" state="M"/>
     <connection from="RWY18L.1" to="RWY18L.2" fromLane="0" toLane="0" via=":911_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.10" to="RWY18L.11" fromLane="0" toLane="0" via=":301_0_0" dir="s" state="M"/>
-    <connection from="RWY18L.10" to="-TW.121" fromLane="0" toLane="0" via=":301_1_0" dir="l" state="m"/>
+    <connection from="RWY18L.10" to="RWY18L.11" fromLane="0" toLane="0" via=":264_0_0" dir="s" state="M"/>
+    <connection from="RWY18L.10" to="Route.105" fromLane="0" toLane="0" via=":264_1_0" dir="l" state="m"/>
+    <connection from="RWY18L.11" to="RWY18L.12" fromLane="0" toLane="0" via=":301_0_0" dir="s" state="M"/>
+    <connection from="RWY18L.11" to="-TW.121" fromLane="0" toLane="0" via=":301_1_0" dir="l" state="m"/>
     <connection from="RWY18L.2" to="RWY18L.3" fromLane="0" toLane="0" via=":294_0_0" dir="s" state="M"/>
-    <connection from="RWY18L.3" to="Route.300" fromLane="0" toLane="0" via=":484_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.3" to="RWY18L.4" fromLane="0" toLane="0" via=":484_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.4" to="-TW.316" fromLane="0" toLane="0" via=":917_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.4" to="RWY18L.5" fromLane="0" toLane="0" via=":917_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.4" to="-TW.318" fromLane="0" toLane="0" via=":917_2_0" dir="l" state="m"/>
-    <connection from="RWY18L.5" to="-TW.317" fromLane="0" toLane="0" via=":918_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.5" to="RWY18L.6" fromLane="0" toLane="0" via=":918_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.6" to="TW.217" fromLane="0" toLane="0" via=":647_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.6" to="RWY18L.7" fromLane="0" toLane="0" via=":647_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.6" to="TW.218" fromLane="0" toLane="0" via=":647_2_0" dir="l" state="m"/>
-    <connection from="RWY18L.7" to="Route.115" fromLane="0" toLane="0" via=":275_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.7" to="RWY18L.8" fromLane="0" toLane="0" via=":275_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.8" to="Route.104" fromLane="0" toLane="0" via=":259_0_0" dir="r" state="M"/>
-    <connection from="RWY18L.8" to="RWY18L.9" fromLane="0" toLane="0" via=":259_1_0" dir="s" state="M"/>
-    <connection from="RWY18L.8" to="Route.103" fromLane="0" toLane="0" via=":259_2_0" dir="l" state="m"/>
-    <connection from="RWY18L.9" to="RWY18L.10" fromLane="0" toLane="0" via=":264_0_0" dir="s" state="M"/>
-    <connection from="RWY18L.9" to="Route.105" fromLane="0" toLane="0" via=":264_1_0" dir="l" state="m"/>
+    <connection from="RWY18L.3" to="RWY27.6" fromLane="0" toLane="0" via=":xr09_18L_0_0" dir="r" state="m"/>
+    <connection from="RWY18L.3" to="RWY18L.4" fromLane="0" toLane="0" via=":xr09_18L_1_0" dir="s" state="m"/>
+    <connection from="RWY18L.3" to="RWY09.7" fromLane="0" toLane="0" via=":xr09_18L_2_0" dir="l" state="m"/>
+    <connection from="RWY18L.4" to="Route.300" fromLane="0" toLane="0" via=":484_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.4" to="RWY18L.5" fromLane="0" toLane="0" via=":484_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.5" to="-TW.316" fromLane="0" toLane="0" via=":917_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.5" to="RWY18L.6" fromLane="0" toLane="0" via=":917_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.5" to="-TW.318" fromLane="0" toLane="0" via=":917_2_0" dir="l" state="m"/>
+    <connection from="RWY18L.6" to="-TW.317" fromLane="0" toLane="0" via=":918_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.6" to="RWY18L.7" fromLane="0" toLane="0" via=":918_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.7" to="TW.217" fromLane="0" toLane="0" via=":647_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.7" to="RWY18L.8" fromLane="0" toLane="0" via=":647_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.7" to="TW.218" fromLane="0" toLane="0" via=":647_2_0" dir="l" state="m"/>
+    <connection from="RWY18L.8" to="Route.115" fromLane="0" toLane="0" via=":275_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.8" to="RWY18L.9" fromLane="0" toLane="0" via=":275_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.9" to="Route.104" fromLane="0" toLane="0" via=":259_0_0" dir="r" state="M"/>
+    <connection from="RWY18L.9" to="RWY18L.10" fromLane="0" toLane="0" via=":259_1_0" dir="s" state="M"/>
+    <connection from="RWY18L.9" to="Route.103" fromLane="0" toLane="0" via=":259_2_0" dir="l" state="m"/>
     <connection from="RWY18R.1" to="RWY18R.2" fromLane="0" toLane="0" via=":199_0_0" dir="s" state="M"/>
     <connection from="RWY18R.1" to="Route.23" fromLane="0" toLane="0" via=":199_1_0" dir="L" state="m"/>
     <connection from="RWY18R.2" to="RWY18R.3" fromLane="0" toLane="0" via=":204_0_0" dir="s" state="M"/>
@@ -24049,8 +24117,11 @@
     <connection from="RWY27.6" to="Route.142" fromLane="0" toLane="0" via=":293_3_0" dir="r" state="M"/>
     <connection from="RWY27.6" to="RWY27.5" fromLane="0" toLane="0" via=":293_4_0" dir="s" state="M"/>
     <connection from="RWY27.6" to="-Route.139" fromLane="0" toLane="0" via=":293_5_0" dir="l" state="m"/>
-    <connection from="RWY27.7" to="RWY27.6" fromLane="0" toLane="0" via=":505_0_0" dir="s" state="M"/>
-    <connection from="RWY27.7" to="-Route.144" fromLane="0" toLane="0" via=":505_1_0" dir="l" state="m"/>
+    <connection from="RWY27.7" to="RWY36R.3" fromLane="0" toLane="0" via=":xr09_18L_3_0" dir="r" state="M"/>
+    <connection from="RWY27.7" to="RWY27.6" fromLane="0" toLane="0" via=":xr09_18L_4_0" dir="s" state="M"/>
+    <connection from="RWY27.7" to="RWY18L.4" fromLane="0" toLane="0" via=":xr09_18L_5_0" dir="l" state="m"/>
+    <connection from="RWY27.8" to="RWY27.7" fromLane="0" toLane="0" via=":505_0_0" dir="s" state="M"/>
+    <connection from="RWY27.8" to="-Route.144" fromLane="0" toLane="0" via=":505_1_0" dir="l" state="m"/>
     <connection from="RWY36C.10" to="RWY36C.9" fromLane="0" toLane="0" via=":749_3_0" dir="s" state="M"/>
     <connection from="RWY36C.11" to="TW.173" fromLane="0" toLane="0" via=":467_6_0" dir="r" state="M"/>
     <connection from="RWY36C.11" to="RWY36C.10" fromLane="0" toLane="0" via=":467_7_0" dir="s" state="M"/>
@@ -24085,28 +24156,31 @@
     <connection from="RWY36L.5" to="RWY36L.4" fromLane="0" toLane="0" via=":205_1_0" dir="s" state="M"/>
     <connection from="RWY36L.6" to="-Route.25" fromLane="0" toLane="0" via=":920_4_0" dir="r" state="M"/>
     <connection from="RWY36L.6" to="RWY36L.5" fromLane="0" toLane="0" via=":920_5_0" dir="s" state="M"/>
-    <connection from="RWY36R.10" to="Route.105" fromLane="0" toLane="0" via=":264_4_0" dir="r" state="M"/>
-    <connection from="RWY36R.10" to="RWY36R.9" fromLane="0" toLane="0" via=":264_5_0" dir="s" state="M"/>
-    <connection from="RWY36R.11" to="-TW.121" fromLane="0" toLane="0" via=":301_4_0" dir="r" state="M"/>
-    <connection from="RWY36R.11" to="RWY36R.10" fromLane="0" toLane="0" via=":301_5_0" dir="s" state="M"/>
+    <connection from="RWY36R.10" to="Route.103" fromLane="0" toLane="0" via=":259_6_0" dir="r" state="M"/>
+    <connection from="RWY36R.10" to="RWY36R.9" fromLane="0" toLane="0" via=":259_7_0" dir="s" state="M"/>
+    <connection from="RWY36R.10" to="Route.104" fromLane="0" toLane="0" via=":259_8_0" dir="l" state="m"/>
+    <connection from="RWY36R.11" to="Route.105" fromLane="0" toLane="0" via=":264_4_0" dir="r" state="M"/>
+    <connection from="RWY36R.11" to="RWY36R.10" fromLane="0" toLane="0" via=":264_5_0" dir="s" state="M"/>
+    <connection from="RWY36R.12" to="-TW.121" fromLane="0" toLane="0" via=":301_4_0" dir="r" state="M"/>
+    <connection from="RWY36R.12" to="RWY36R.11" fromLane="0" toLane="0" via=":301_5_0" dir="s" state="M"/>
     <connection from="RWY36R.2" to="RWY36R.1" fromLane="0" toLane="0" via=":911_2_0" dir="s" state="M"/>
     <connection from="RWY36R.2" to="-Route.142" fromLane="0" toLane="0" via=":911_3_0" dir="l" state="m"/>
     <connection from="RWY36R.3" to="RWY36R.2" fromLane="0" toLane="0" via=":294_1_0" dir="s" state="M"/>
-    <connection from="RWY36R.4" to="RWY36R.3" fromLane="0" toLane="0" via=":484_2_0" dir="s" state="M"/>
-    <connection from="RWY36R.4" to="Route.300" fromLane="0" toLane="0" via=":484_3_0" dir="l" state="m"/>
-    <connection from="RWY36R.5" to="-TW.318" fromLane="0" toLane="0" via=":917_6_0" dir="r" state="M"/>
-    <connection from="RWY36R.5" to="RWY36R.4" fromLane="0" toLane="0" via=":917_7_0" dir="s" state="M"/>
-    <connection from="RWY36R.5" to="-TW.316" fromLane="0" toLane="0" via=":917_8_0" dir="l" state="m"/>
-    <connection from="RWY36R.6" to="RWY36R.5" fromLane="0" toLane="0" via=":918_2_0" dir="s" state="M"/>
-    <connection from="RWY36R.6" to="-TW.317" fromLane="0" toLane="0" via=":918_3_0" dir="l" state="m"/>
-    <connection from="RWY36R.7" to="TW.218" fromLane="0" toLane="0" via=":647_6_0" dir="r" state="M"/>
-    <connection from="RWY36R.7" to="RWY36R.6" fromLane="0" toLane="0" via=":647_7_0" dir="s" state="M"/>
-    <connection from="RWY36R.7" to="TW.217" fromLane="0" toLane="0" via=":647_8_0" dir="l" state="m"/>
-    <connection from="RWY36R.8" to="RWY36R.7" fromLane="0" toLane="0" via=":275_2_0" dir="s" state="M"/>
-    <connection from="RWY36R.8" to="Route.115" fromLane="0" toLane="0" via=":275_3_0" dir="L" state="m"/>
-    <connection from="RWY36R.9" to="Route.103" fromLane="0" toLane="0" via=":259_6_0" dir="r" state="M"/>
-    <connection from="RWY36R.9" to="RWY36R.8" fromLane="0" toLane="0" via=":259_7_0" dir="s" state="M"/>
-    <connection from="RWY36R.9" to="Route.104" fromLane="0" toLane="0" via=":259_8_0" dir="l" state="m"/>
+    <connection from="RWY36R.4" to="RWY09.7" fromLane="0" toLane="0" via=":xr09_18L_6_0" dir="r" state="m"/>
+    <connection from="RWY36R.4" to="RWY36R.3" fromLane="0" toLane="0" via=":xr09_18L_7_0" dir="s" state="m"/>
+    <connection from="RWY36R.4" to="RWY27.6" fromLane="0" toLane="0" via=":xr09_18L_8_0" dir="l" state="m"/>
+    <connection from="RWY36R.5" to="RWY36R.4" fromLane="0" toLane="0" via=":484_2_0" dir="s" state="M"/>
+    <connection from="RWY36R.5" to="Route.300" fromLane="0" toLane="0" via=":484_3_0" dir="l" state="m"/>
+    <connection from="RWY36R.6" to="-TW.318" fromLane="0" toLane="0" via=":917_6_0" dir="r" state="M"/>
+    <connection from="RWY36R.6" to="RWY36R.5" fromLane="0" toLane="0" via=":917_7_0" dir="s" state="M"/>
+    <connection from="RWY36R.6" to="-TW.316" fromLane="0" toLane="0" via=":917_8_0" dir="l" state="m"/>
+    <connection from="RWY36R.7" to="RWY36R.6" fromLane="0" toLane="0" via=":918_2_0" dir="s" state="M"/>
+    <connection from="RWY36R.7" to="-TW.317" fromLane="0" toLane="0" via=":918_3_0" dir="l" state="m"/>
+    <connection from="RWY36R.8" to="TW.218" fromLane="0" toLane="0" via=":647_6_0" dir="r" state="M"/>
+    <connection from="RWY36R.8" to="RWY36R.7" fromLane="0" toLane="0" via=":647_7_0" dir="s" state="M"/>
+    <connection from="RWY36R.8" to="TW.217" fromLane="0" toLane="0" via=":647_8_0" dir="l" state="m"/>
+    <connection from="RWY36R.9" to="RWY36R.8" fromLane="0" toLane="0" via=":275_2_0" dir="s" state="M"/>
+    <connection from="RWY36R.9" to="Route.115" fromLane="0" toLane="0" via=":275_3_0" dir="L" state="m"/>
     <connection from="Route.1" to="-TW.153" fromLane="0" toLane="0" via=":330_0_0" dir="s" state="M"/>
     <connection from="Route.10" to="-Route.187" fromLane="0" toLane="0" via=":340_0_0" dir="r" state="m"/>
     <connection from="Route.10" to="-TW.7" fromLane="0" toLane="0" via=":340_1_0" dir="s" state="m"/>
@@ -24211,8 +24285,8 @@
     <connection from="Route.143" to="-Route.116" fromLane="0" toLane="0" via=":646_0_0" dir="s" state="M"/>
     <connection from="Route.143" to="-TW.216" fromLane="0" toLane="0" via=":646_1_0" dir="l" state="m"/>
     <connection from="Route.144" to="Route.144h" fromLane="0" toLane="0" via=":hp39_0_0" dir="s" state="M"/>
-    <connection from="Route.144h" to="RWY09.7" fromLane="0" toLane="0" via=":505_2_0" dir="r" state="m"/>
-    <connection from="Route.144h" to="RWY27.6" fromLane="0" toLane="0" via=":505_3_0" dir="l" state="m"/>
+    <connection from="Route.144h" to="RWY09.8" fromLane="0" toLane="0" via=":505_2_0" dir="r" state="m"/>
+    <connection from="Route.144h" to="RWY27.7" fromLane="0" toLane="0" via=":505_3_0" dir="l" state="m"/>
     <connection from="Route.145" to="Route.145h" fromLane="0" toLane="0" via=":hp40_1_0" dir="s" state="M"/>
     <connection from="Route.145h" to="RWY22.3" fromLane="0" toLane="0" via=":298_9_0" dir="r" state="m"/>
     <connection from="Route.145h" to="Route.146" fromLane="0" toLane="0" via=":298_10_0" dir="s" state="m"/>
@@ -25428,8 +25502,8 @@
     <connection from="TW.120" to="TW.120h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
     <connection from="TW.120h" to="-Route.220" fromLane="0" toLane="0" via=":492_0_0" dir="s" state="M"/>
     <connection from="TW.121" to="TW.121h" fromLane="0" toLane="0" via=":hp48_0_0" dir="s" state="M"/>
-    <connection from="TW.121h" to="RWY36R.10" fromLane="0" toLane="0" via=":301_2_0" dir="r" state="m"/>
-    <connection from="TW.121h" to="RWY18L.11" fromLane="0" toLane="0" via=":301_3_0" dir="l" state="m"/>
+    <connection from="TW.121h" to="RWY36R.11" fromLane="0" toLane="0" via=":301_2_0" dir="r" state="m"/>
+    <connection from="TW.121h" to="RWY18L.12" fromLane="0" toLane="0" via=":301_3_0" dir="l" state="m"/>
     <connection from="TW.123" to="TW.319" fromLane="0" toLane="0" via=":921_2_0" dir="r" state="m"/>
     <connection from="TW.123" to="TW.321" fromLane="0" toLane="0" via=":921_3_0" dir="l" state="m"/>
     <connection from="TW.124" to="-TW.214" fromLane="0" toLane="0" via=":645_4_0" dir="s" state="M"/>
@@ -25786,17 +25860,17 @@
     <connection from="TW.315" to="TW.315h" fromLane="0" toLane="0" via=":hp56_1_0" dir="s" state="M"/>
     <connection from="TW.315h" to="TW.317" fromLane="0" toLane="0" via=":915_4_0" dir="r" state="M"/>
     <connection from="TW.315h" to="TW.316" fromLane="0" toLane="0" via=":915_5_0" dir="s" state="M"/>
-    <connection from="TW.316" to="RWY18L.5" fromLane="0" toLane="0" via=":917_9_0" dir="r" state="m"/>
+    <connection from="TW.316" to="RWY18L.6" fromLane="0" toLane="0" via=":917_9_0" dir="r" state="m"/>
     <connection from="TW.316" to="-TW.318" fromLane="0" toLane="0" via=":917_10_0" dir="s" state="m"/>
-    <connection from="TW.316" to="RWY36R.4" fromLane="0" toLane="0" via=":917_11_0" dir="l" state="m"/>
+    <connection from="TW.316" to="RWY36R.5" fromLane="0" toLane="0" via=":917_11_0" dir="l" state="m"/>
     <connection from="TW.317" to="TW.317h" fromLane="0" toLane="0" via=":hp55_1_0" dir="s" state="M"/>
     <connection from="TW.317h" to="TW.317hh" fromLane="0" toLane="0" via=":hp57_1_0" dir="s" state="M"/>
-    <connection from="TW.317hh" to="RWY18L.6" fromLane="0" toLane="0" via=":918_4_0" dir="r" state="m"/>
-    <connection from="TW.317hh" to="RWY36R.5" fromLane="0" toLane="0" via=":918_5_0" dir="l" state="m"/>
+    <connection from="TW.317hh" to="RWY18L.7" fromLane="0" toLane="0" via=":918_4_0" dir="r" state="m"/>
+    <connection from="TW.317hh" to="RWY36R.6" fromLane="0" toLane="0" via=":918_5_0" dir="l" state="m"/>
     <connection from="TW.318" to="TW.318h" fromLane="0" toLane="0" via=":hp58_0_0" dir="s" state="M"/>
-    <connection from="TW.318h" to="RWY36R.4" fromLane="0" toLane="0" via=":917_3_0" dir="r" state="m"/>
+    <connection from="TW.318h" to="RWY36R.5" fromLane="0" toLane="0" via=":917_3_0" dir="r" state="m"/>
     <connection from="TW.318h" to="-TW.316" fromLane="0" toLane="0" via=":917_4_0" dir="s" state="m"/>
-    <connection from="TW.318h" to="RWY18L.5" fromLane="0" toLane="0" via=":917_5_0" dir="l" state="m"/>
+    <connection from="TW.318h" to="RWY18L.6" fromLane="0" toLane="0" via=":917_5_0" dir="l" state="m"/>
     <connection from="TW.319" to="-TW.217" fromLane="0" toLane="0" via=":922_2_0" dir="s" state="M"/>
     <connection from="TW.319" to="TW.322" fromLane="0" toLane="0" via=":922_3_0" dir="l" state="m"/>
     <connection from="TW.320" to="-TW.251" fromLane="0" toLane="0" via=":924_2_0" dir="s" state="m"/>
@@ -26252,19 +26326,19 @@
     <connection from=":258_4" to="RWY24.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":258_5" to="RWY06.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_0" to="Route.104" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":259_1" to="RWY18L.9" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":259_1" to="RWY18L.10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":259_2" to="Route.103" fromLane="0" toLane="0" via=":259_12_0" dir="l" state="m"/>
     <connection from=":259_12" to="Route.103" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":259_3" to="RWY36R.8" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":259_3" to="RWY36R.9" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_4" to="Route.104" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":259_5" to="RWY18L.9" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":259_5" to="RWY18L.10" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_6" to="Route.103" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":259_7" to="RWY36R.8" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":259_7" to="RWY36R.9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":259_8" to="Route.104" fromLane="0" toLane="0" via=":259_13_0" dir="l" state="m"/>
     <connection from=":259_13" to="Route.104" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":259_9" to="RWY18L.9" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":259_9" to="RWY18L.10" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_10" to="Route.103" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":259_11" to="RWY36R.8" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":259_11" to="RWY36R.9" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":26_0" to="Route.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":261_0" to="RWY24.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":261_1" to="RWY06.5" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26287,13 +26361,13 @@
     <connection from=":263_4" to="RWY06.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":263_5" to="-Route.83" fromLane="0" toLane="0" via=":263_6_0" dir="L" state="m"/>
     <connection from=":263_6" to="-Route.83" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":264_0" to="RWY18L.10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":264_0" to="RWY18L.11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":264_1" to="Route.105" fromLane="0" toLane="0" via=":264_6_0" dir="l" state="m"/>
     <connection from=":264_6" to="Route.105" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":264_2" to="RWY36R.9" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":264_3" to="RWY18L.10" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":264_2" to="RWY36R.10" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":264_3" to="RWY18L.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":264_4" to="Route.105" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":264_5" to="RWY36R.9" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":264_5" to="RWY36R.10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":265_0" to="-Route.105" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":265_1" to="TW.121" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":265_2" to="Route.106" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -26330,12 +26404,12 @@
     <connection from=":274_0" to="Route.113" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":274_1" to="TW.123" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":275_0" to="Route.115" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":275_1" to="RWY18L.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":275_2" to="RWY36R.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":275_1" to="RWY18L.9" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":275_2" to="RWY36R.8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":275_3" to="Route.115" fromLane="0" toLane="0" via=":275_6_0" dir="L" state="m"/>
     <connection from=":275_6" to="Route.115" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":275_4" to="RWY18L.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":275_5" to="RWY36R.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":275_4" to="RWY18L.9" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":275_5" to="RWY36R.8" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":277_0" to="Route.117" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":277_1" to="TW.124" fromLane="0" toLane="0" via=":277_6_0" dir="l" state="m"/>
     <connection from=":277_6" to="TW.124" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26506,13 +26580,13 @@
     <connection from=":300_3" to="RWY22.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":300_4" to="TW.145" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":300_5" to="RWY04.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":301_0" to="RWY18L.11" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":301_0" to="RWY18L.12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":301_1" to="-TW.121" fromLane="0" toLane="0" via=":301_6_0" dir="l" state="m"/>
     <connection from=":301_6" to="-TW.121" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":301_2" to="RWY36R.10" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":301_3" to="RWY18L.11" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":301_2" to="RWY36R.11" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":301_3" to="RWY18L.12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":301_4" to="-TW.121" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":301_5" to="RWY36R.10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":301_5" to="RWY36R.11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":302_0" to="Route.149" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":302_1" to="Route.150" fromLane="0" toLane="0" via=":302_7_0" dir="l" state="m"/>
     <connection from=":302_7" to="Route.150" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28165,12 +28239,12 @@
     <connection from=":482_11" to="-Route.141" fromLane="0" toLane="0" via=":482_13_0" dir="l" state="m"/>
     <connection from=":482_13" to="-Route.141" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":484_0" to="Route.300" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":484_1" to="RWY18L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":484_2" to="RWY36R.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":484_1" to="RWY18L.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":484_2" to="RWY36R.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":484_3" to="Route.300" fromLane="0" toLane="0" via=":484_6_0" dir="l" state="m"/>
     <connection from=":484_6" to="Route.300" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":484_4" to="RWY18L.4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":484_5" to="RWY36R.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":484_4" to="RWY18L.5" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":484_5" to="RWY36R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":489_0" to="TW.188" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":489_1" to="-Route.218" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":489_2" to="-Route.88" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28237,12 +28311,12 @@
     <connection from=":503_3" to="-Route.165" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":503_4" to="-Route.164" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":503_5" to="-TW.151" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":505_0" to="RWY27.6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":505_0" to="RWY27.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":505_1" to="-Route.144" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":505_2" to="RWY09.7" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":505_3" to="RWY27.6" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":505_2" to="RWY09.8" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":505_3" to="RWY27.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":505_4" to="-Route.144" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":505_5" to="RWY09.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":505_5" to="RWY09.8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":506_0" to="-S_TW.50" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":507_0" to="-S_TW.49" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":507_1" to="-S_TW.49" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -28707,19 +28781,19 @@
     <connection from=":646_4" to="-TW.216" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":646_5" to="-Route.143" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_0" to="TW.217" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":647_1" to="RWY18L.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":647_1" to="RWY18L.8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_2" to="TW.218" fromLane="0" toLane="0" via=":647_12_0" dir="l" state="m"/>
     <connection from=":647_12" to="TW.218" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":647_3" to="RWY36R.6" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":647_3" to="RWY36R.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_4" to="TW.217" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":647_5" to="RWY18L.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":647_5" to="RWY18L.8" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":647_6" to="TW.218" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":647_7" to="RWY36R.6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":647_7" to="RWY36R.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_8" to="TW.217" fromLane="0" toLane="0" via=":647_13_0" dir="l" state="m"/>
     <connection from=":647_13" to="TW.217" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":647_9" to="RWY18L.7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":647_9" to="RWY18L.8" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_10" to="TW.218" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":647_11" to="RWY36R.6" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":647_11" to="RWY36R.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":648_0" to="-TW.218" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":648_1" to="-TW.213" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":648_2" to="-TW.215" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -29534,26 +29608,26 @@
     <connection from=":916_0" to="TW.318" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":916_1" to="-Route.117" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_0" to="-TW.316" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":917_1" to="RWY18L.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":917_1" to="RWY18L.6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_2" to="-TW.318" fromLane="0" toLane="0" via=":917_12_0" dir="l" state="m"/>
     <connection from=":917_12" to="-TW.318" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":917_3" to="RWY36R.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":917_3" to="RWY36R.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_4" to="-TW.316" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":917_5" to="RWY18L.5" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":917_5" to="RWY18L.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":917_6" to="-TW.318" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":917_7" to="RWY36R.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":917_7" to="RWY36R.5" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_8" to="-TW.316" fromLane="0" toLane="0" via=":917_13_0" dir="l" state="m"/>
     <connection from=":917_13" to="-TW.316" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":917_9" to="RWY18L.5" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":917_9" to="RWY18L.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_10" to="-TW.318" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":917_11" to="RWY36R.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":917_11" to="RWY36R.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":918_0" to="-TW.317" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":918_1" to="RWY18L.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":918_2" to="RWY36R.5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":918_1" to="RWY18L.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":918_2" to="RWY36R.6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":918_3" to="-TW.317" fromLane="0" toLane="0" via=":918_6_0" dir="l" state="m"/>
     <connection from=":918_6" to="-TW.317" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":918_4" to="RWY18L.6" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":918_5" to="RWY36R.5" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":918_4" to="RWY18L.7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":918_5" to="RWY36R.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":919_0" to="-TW.314" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":919_1" to="-TW.130" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":919_2" to="-TW.127" fromLane="0" toLane="0" via=":919_9_0" dir="l" state="m"/>
@@ -29778,6 +29852,18 @@
     <connection from=":x1_9" to="RWY18C.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_10" to="-TW.248" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_11" to="RWY36C.5" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_0" to="RWY27.6" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":xr09_18L_1" to="RWY18L.4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":xr09_18L_2" to="RWY09.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_3" to="RWY36R.3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":xr09_18L_4" to="RWY27.6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":xr09_18L_5" to="RWY18L.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_6" to="RWY09.7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":xr09_18L_7" to="RWY36R.3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":xr09_18L_8" to="RWY27.6" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_9" to="RWY18L.4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":xr09_18L_10" to="RWY09.7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":xr09_18L_11" to="RWY36R.3" fromLane="0" toLane="0" dir="l" state="M"/>
 
     <roundabout nodes="272 273 481 539 564 928" edges="-TW.122 -TW.185 Route.109 Route.111 Route.298 TW.204"/>
 
