@@ -62,7 +62,7 @@ def _k_at(design, v):
     return k
 
 
-@pytest.mark.parametrize("speed", design_speeds := (-2.0, -1.0, -0.5, 0.5, 1.0, 2.0, 8.0, 16.0))
+@pytest.mark.parametrize("speed", (-2.0, -1.0, -0.5, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0))
 def test_lateral_poles_placed_at_design_point(design, speed):
     dp = design.config.design_point
     k = _k_at(design, speed)
@@ -75,7 +75,12 @@ def test_lateral_poles_placed_at_design_point(design, speed):
         dp.main_cornering_stiffness_npr,
         GEOM,
     )
-    want = design.config.lateral.poles
+    # the thesis poles from about 4 m/s on; at low speed the slow poles scaled with |v|/2 and
+    # the faster natural tyre damping kept (LateralSpec.poles_at, fleets/controller/default.toml)
+    i = int(np.flatnonzero(design.lateral.speed_grid_mps == speed)[0])
+    want = design.lateral.poles[i]
+    if abs(speed) >= 4.0:
+        assert np.allclose(np.sort_complex(want), np.sort_complex(design.config.lateral.poles))
     assert np.allclose(np.sort_complex(poles), np.sort_complex(want), atol=1e-6)
 
 

@@ -101,17 +101,48 @@ class LateralSpec:
         Speeds at which gains are placed [m/s]; linear interpolation in between (6.25).
     integrator_freeze_speed_mps : float
         Below this ``|v_x|`` the lateral-error integrator is frozen [m/s] (section 6.3.3).
+    full_pole_speed_mps : float
+        Below this ``|v_x|`` the poles are scaled by ``|v_x| / full_pole_speed_mps`` [m/s]: the
+        convergence per metre travelled stays that of the design, instead of the time-domain
+        poles, which near standstill need gains growing like ``1/v_x^2`` and steering far
+        beyond the nose-wheel limit. 0 places the thesis poles at every speed.
     """
 
     poles_real: tuple[float, ...]
     poles_imag: tuple[float, ...]
     speed_grid_mps: tuple[float, ...]
     integrator_freeze_speed_mps: float
+    full_pole_speed_mps: float = 0.0
     source: str = ""
 
     @property
     def poles(self) -> np.ndarray:
+        """The design poles [1/s] (section 6.2.2)."""
         return np.asarray(self.poles_real) + 1j * np.asarray(self.poles_imag)
+
+    def poles_at(self, speed_mps: float, open_loop: np.ndarray | None = None) -> np.ndarray:
+        """The poles placed at ``speed_mps`` [1/s].
+
+        The three slow design poles are scaled by ``|v_x| / full_pole_speed_mps`` below that
+        speed (constant convergence per metre travelled). The two fast design poles (-3, -4)
+        replace the two damped open-loop modes of the tyres; where those are already faster
+        (below about 4 m/s, where the tyre damping ``sum(c)/(m |v_x|)`` grows), they are kept:
+        slowing them down would need steering gains far beyond the nose-wheel limit.
+        """
+        p = self.poles.copy()
+        v_full = self.full_pole_speed_mps
+        if v_full > 0.0 and abs(speed_mps) < v_full:
+            order = np.argsort(-p.real)
+            p[order[:3]] *= abs(speed_mps) / v_full
+        if open_loop is not None and v_full > 0.0:
+            fast_ol = np.sort(np.asarray(open_loop).real)[:2]
+            order = np.argsort(p.real)[:2]  # the two fastest design poles
+            for j, lam in zip(order, fast_ol, strict=True):
+                if lam < p[j].real:
+                    p[j] = lam
+            if abs(p[order[0]] - p[order[1]]) < 1e-3:
+                p[order[0]] -= 0.01
+        return p
 
 
 @dataclass(frozen=True)
@@ -393,10 +424,13 @@ class LateralGains:
     gains : numpy.ndarray, shape (n, 5)
         ``K`` for the state ``[de_lat, e_lat, de_psi, e_psi, sigma_lat]`` [rad/(m/s), rad/m,
         rad/(rad/s), rad/rad, rad/(m s)].
+    poles : numpy.ndarray, shape (n, 5), complex
+        The closed-loop poles placed at each speed (:meth:`LateralSpec.poles_at`).
     """
 
     speed_grid_mps: np.ndarray
     gains: np.ndarray
+    poles: np.ndarray | None = None
 
 
 def design_lateral_gains(
@@ -412,6 +446,7 @@ def design_lateral_gains(
     if np.any(grid == 0.0):
         raise InputError("the lateral speed grid must not contain 0 m/s", field="speed_grid_mps")
     ks = np.zeros((grid.size, 5))
+    placed = np.zeros((grid.size, 5), dtype=complex)
     for i, v in enumerate(grid):
         a, b1, _ = lateral_error_model(
             v,
@@ -423,8 +458,9 @@ def design_lateral_gains(
             slip_speed_floor_mps,
         )
         abar, bbar = augmented_lateral_model(a, b1)
-        ks[i] = np.asarray(ct.place(abar, bbar, spec.poles)).ravel()
-    return LateralGains(grid, ks)
+        placed[i] = spec.poles_at(v, np.linalg.eigvals(a))
+        ks[i] = np.asarray(ct.place(abar, bbar, placed[i])).ravel()
+    return LateralGains(grid, ks, placed)
 
 
 def lateral_closed_loop_poles(
@@ -524,7 +560,11 @@ def interp_at(xs, ys, x, i):
 
 @njit(cache=True)
 def lateral_gain(grid, gains, speed, out):
-    """Interpolated gain vector ``K(v_x)`` of eq. (6.25), clamped outside the grid."""
+    """Interpolated gain vector ``K(v_x)`` of eq. (6.25), clamped outside the grid.
+
+    Between the smallest reverse and forward grid speeds the gains fade linearly to zero at
+    standstill instead of interpolating between the two (opposite-signed) sets.
+    """
     n = grid.size
     if speed <= grid[0]:
         for j in range(out.size):
@@ -537,6 +577,18 @@ def lateral_gain(grid, gains, speed, out):
     i = 0
     while speed >= grid[i + 1]:
         i += 1
+    if grid[i] < 0.0 < grid[i + 1]:
+        # across standstill the gains of forward and reverse travel differ in sign; the
+        # steering has no authority at v_x = 0, so the gains fade to zero there
+        if speed >= 0.0:
+            w = speed / grid[i + 1]
+            for j in range(out.size):
+                out[j] = w * gains[i + 1, j]
+        else:
+            w = speed / grid[i]
+            for j in range(out.size):
+                out[j] = w * gains[i, j]
+        return
     w = (speed - grid[i]) / (grid[i + 1] - grid[i])
     for j in range(out.size):
         out[j] = gains[i, j] + w * (gains[i + 1, j] - gains[i, j])
@@ -575,7 +627,7 @@ def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
 
     Only segments whose start lies in ``[s_lo, s_hi]`` are searched (a window around the
     previous position), so that a pushback leg and the forward leg laid over it are never
-    confused.
+    confused: after a change of direction ``s_lo`` is the reversal point.
 
     Returns
     -------
@@ -592,8 +644,10 @@ def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     best_s = ps[best_i]
     best_left = 0.0
     i0 = best_i
-    while i0 > 0 and ps[i0] > s_lo:
+    while i0 > 0 and ps[i0 - 1] >= s_lo:
         i0 -= 1
+    while i0 < n - 2 and ps[i0] < s_lo:
+        i0 += 1
     i = i0
     while i < n - 1 and ps[i] <= s_hi:
         dxs = px[i + 1] - px[i]

@@ -57,6 +57,21 @@ from . import brakes as _br
 from . import rolling as _ro
 from . import tyre as _ty
 
+
+def _inline(kernel):
+    """The same kernel source compiled for inlining into the callers of this module (numba
+    ``inline="always"``): the component models stay in their modules, the hot loop avoids the
+    call and reference-count overhead of passing parameter arrays between compiled functions."""
+    return njit(inline="always", cache=True)(kernel.py_func)
+
+
+_slip_angles = _inline(_ty.slip_angles)
+_lateral_force = _inline(_ty.lateral_force)
+_static_normal_loads = _inline(_ty.static_normal_loads)
+_rolling_force = _inline(_ro.rolling_force)
+_aero_drag_force = _inline(_ro.aero_drag_force)
+_grade_force = _inline(_ro.grade_force)
+
 # ---- states
 X_M, Y_M, PSI, VX, VY, R = 0, 1, 2, 3, 4, 5
 N_STATES = 6
@@ -164,7 +179,7 @@ def pack_parameters(
     return p
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def forces(x, u, p, aux):
     """Tyre, resistance and brake forces of the state ``x`` under inputs ``u``.
 
@@ -183,19 +198,19 @@ def forces(x, u, p, aux):
     r = x[R]
     delta = u[U_STEER]
     # slip angles (5.5) and saturating lateral forces (5.4, smooth)
-    alpha_f, alpha_l, alpha_r = _ty.slip_angles(vx, vy, r, delta, a_r, b_r, b_f, ty[_ty.TY_V_EPS])
-    f_nose, f_main = _ty.static_normal_loads(m, b_r, b_f)
+    alpha_f, alpha_l, alpha_r = _slip_angles(vx, vy, r, delta, a_r, b_r, b_f, ty[_ty.TY_V_EPS])
+    f_nose, f_main = _static_normal_loads(m, b_r, b_f)
     mu = ty[_ty.TY_MU]
-    fcf = _ty.lateral_force(alpha_f, ty[_ty.TY_C_NOSE], mu * f_nose)
-    fyl = _ty.lateral_force(alpha_l, ty[_ty.TY_C_MAIN], mu * f_main)
-    fyr = _ty.lateral_force(alpha_r, ty[_ty.TY_C_MAIN], mu * f_main)
+    fcf = _lateral_force(alpha_f, ty[_ty.TY_C_NOSE], mu * f_nose)
+    fyl = _lateral_force(alpha_l, ty[_ty.TY_C_MAIN], mu * f_main)
+    fyr = _lateral_force(alpha_r, ty[_ty.TY_C_MAIN], mu * f_main)
     # resistances along body x (3.9-3.11, 6.5, slope)
     grade = p[DY_GRADE]
     cos_t = 1.0 / math.sqrt(1.0 + grade * grade)
     f_n = m * _ty.G0_MPS2 * cos_t
-    f_roll = _ro.rolling_force(vx, u[U_STANDING], f_n, ro)
-    f_aero = _ro.aero_drag_force(vx, ro)
-    f_grade = _ro.grade_force(m, grade)
+    f_roll = _rolling_force(vx, u[U_STANDING], f_n, ro)
+    f_aero = _aero_drag_force(vx, ro)
+    f_grade = _grade_force(m, grade)
     # brakes with anti-skid (3.15, 3.16), quasi-static braked wheel (brakes.braked_wheel_force);
     # its force is negative when rolling forwards, stored here as a resisting force
     om_l = (vx - a_r * r) / rad

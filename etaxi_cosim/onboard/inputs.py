@@ -27,7 +27,8 @@ from .brakes import load_brakes
 from .dynamics import BodyParameters, pack_parameters
 from .engine import load_engine
 from .ets import load_ets
-from .rolling import RO_MU_R_MIN, load_rolling
+from .motor import MO_TORQUE_MAX_NM
+from .rolling import RO_MU_B_MAX, RO_MU_R_MIN, load_rolling
 from .thermal import TH_T_AMB_C, TH_T_LIMIT_C
 from .tyre import load_tyre
 
@@ -37,9 +38,12 @@ MIN_TIME_STOP_M = 10.0  #: thesis section 6.3.1: stop completely closer than 10 
 CREEP_SPEED_MPS = 0.5  #: restart speed after a stop (section 6.3.1 "small non-zero speed")
 CREEP_DISTANCE_M = 2.0
 HOLD_TOLERANCE_M = 3.0  #: a stop is accepted this far short of its position
-K_ENG = 1.0  #: torque signal -> thrust gain (section 6.3.3); 1 keeps the designed loop gain
+K_ENG = 0.3  #: torque signal -> thrust gain (section 6.3.3, "heuristically determined"): below 1
+#: because the 2 s thrust lag (fleets engines) eats the phase margin of the designed loop
 TUG_MAX_FORCE_N = 150e3  #: assumed drawbar pull of a narrow-body tug
 TORQUE_TOLERANCE = 1.02  #: a profile may exceed the motor limits by 2 % (rounding)
+REFERENCE_ACCEL_ENGINES_MPS2 = 0.5  #: reference acceleration limit on engine thrust (assumed)
+REFERENCE_DECEL_MPS2 = 1.0  #: reference deceleration into a minimum-time limit (assumed)
 
 
 @dataclass(frozen=True)
@@ -78,7 +82,7 @@ class Movement:
     grade : float
         Constant slope along the body axis (rise/run) [-].
     dt_s, log_dt_s : float
-        Integration step and logging interval [s].
+        Control step (the plant is integrated in stable substeps of it) and logging interval [s].
     t_max_s : float, optional
         Time limit [s] (default: generous multiple of the planned time).
     flight : str, optional
@@ -100,7 +104,7 @@ class Movement:
     cooldown_s: float = 180.0
     overheat_method: int = 1
     grade: float = 0.0
-    dt_s: float = 0.025
+    dt_s: float = 0.05
     log_dt_s: float = 0.5
     t_max_s: float | None = None
     flight: str | None = None
@@ -172,6 +176,18 @@ def aircraft_models(aircraft: str) -> AircraftModels:
     )
 
 
+@functools.lru_cache(maxsize=64)
+def _ets(variant: str, lambda_a: float | None):
+    return load_ets(variant, lambda_a)
+
+
+@functools.lru_cache(maxsize=8)
+def _apu_array(name: str = "APU-131-9A") -> np.ndarray:
+    a = load_apu(name).to_array()
+    a.setflags(write=False)
+    return a
+
+
 @dataclass(frozen=True, eq=False)
 class Prepared:
     """Flat arrays of one movement for :func:`etaxi_cosim.onboard.simulate.run_one`."""
@@ -212,7 +228,7 @@ def _finite(name: str, a: np.ndarray, m: Movement) -> np.ndarray:
 
 def _profile_arrays(m: Movement, motor_arr: np.ndarray, radius_m: float):
     """Speeds, torques, steering and cumulative running time of the profile (checked)."""
-    from .motor import MO_LAMBDA, MO_OMEGA_RATED, MO_POWER_MAX_W, MO_TORQUE_MAX_NM
+    from .motor import MO_LAMBDA, MO_POWER_MAX_W
 
     pr = m.profile
     s = _finite("s_m", pr.s_m, m)
@@ -229,24 +245,38 @@ def _profile_arrays(m: Movement, motor_arr: np.ndarray, radius_m: float):
             **_where(m),
         )
     if m.mode == "ets":
+        # the rated torque (5.10) is a hard limit of the optimiser; the power limit is planned
+        # with the affine approximation (5.30), which may exceed the hyperbola (4.9) by the
+        # profile's own max_power_excess (the motors then clip and the feedback makes up)
         t_max = motor_arr[MO_TORQUE_MAX_NM]
         p_max = motor_arr[MO_POWER_MAX_W]
-        omega = v / radius_m
+        excess = 0.15
+        pl = getattr(pr, "power_limit", None)
+        if isinstance(pl, dict) and pl.get("max_power_excess") is not None:
+            excess = float(pl["max_power_excess"])
+        v_seg = np.maximum(v, np.r_[v[1:], v[-1]])  # controls hold over [s_k, s_k+1)
+        omega = v_seg / radius_m
         for name, tq in (("torque_left_nm", tl), ("torque_right_nm", tr)):
-            lim = np.where(
-                omega <= motor_arr[MO_OMEGA_RATED], t_max, p_max / np.maximum(omega, 1e-9)
+            checks = (
+                (np.abs(tq), TORQUE_TOLERANCE * t_max, "rated torque (5.10)"),
+                (
+                    np.abs(tq) * omega,
+                    (TORQUE_TOLERANCE + excess) * p_max,
+                    f"rated power (4.9, with the profile's {excess:.0%} planning excess)",
+                ),
             )
-            over = np.abs(tq) > TORQUE_TOLERANCE * lim
-            if over.any():
-                k = int(np.flatnonzero(over)[0])
-                raise InputError(
-                    f"torque {tq[k]:.0f} N m at s = {s[k]:.1f} m exceeds the motor limit "
-                    f"{lim[k]:.0f} N m (eq. 4.9, lambda_A = {motor_arr[MO_LAMBDA]:g}) -- was the profile "
-                    "made for another ETS?",
-                    field=name,
-                    row=k + 1,
-                    **_where(m),
-                )
+            for value, lim, what in checks:
+                over = value > lim
+                if over.any():
+                    k = int(np.flatnonzero(over)[0])
+                    raise InputError(
+                        f"torque {tq[k]:.0f} N m at s = {s[k]:.1f} m exceeds the motor's {what} "
+                        f"for lambda_A = {motor_arr[MO_LAMBDA]:g} -- was the profile made for "
+                        "another ETS?",
+                        field=name,
+                        row=k + 1,
+                        **_where(m),
+                    )
     # running time without stops: b = v^2 linear in s (constant acceleration per segment)
     ds = np.diff(s)
     vv = np.maximum(v, 0.05)
@@ -279,8 +309,7 @@ def prepare(m: Movement) -> Prepared:
     if not (m.dt_s > 0 and m.log_dt_s >= m.dt_s):
         raise InputError("need 0 < dt_s <= log_dt_s", field="dt_s", **_where(m))
     ac = aircraft_models(m.aircraft)
-    ets = load_ets(m.ets, m.lambda_a)
-    apu = load_apu()
+    ets = _ets(m.ets, None if m.lambda_a is None else float(m.lambda_a))
     path = m.path
     # ---- body and plant parameters
     base_mass = ac.taxi_mass_kg if m.mass_kg is None else float(m.mass_kg)
@@ -303,7 +332,7 @@ def prepare(m: Movement) -> Prepared:
     pdyn = pack_parameters(body, ac.tyre, ac.rolling, ac.brakes)
     motor_arr = ets.motor_array()
     th = ets.thermal_array()
-    P = _pl.pack_plant(pdyn, motor_arr, ets.converter_array(), th, apu.to_array(), ac.engine)
+    P = _pl.pack_plant(pdyn, motor_arr, ets.converter_array(), th, _apu_array(), ac.engine)
     # ---- reference
     if m.profile is not None:
         prof = _profile_arrays(m, motor_arr, g.wheel_radius_m)
@@ -375,6 +404,15 @@ def prepare(m: Movement) -> Prepared:
     CP[_sim.CP_FF_MU] = float(ac.rolling[RO_MU_R_MIN])  # high-speed rolling coefficient (3.10)
     CP[_sim.CP_REF_MODE] = ref_mode
     CP[_sim.CP_DT] = m.dt_s
+    # reference acceleration limit: what the drive can do on level ground (+10 %: the profile
+    # plans with the affine power limit), engines: REFERENCE_ACCEL_ENGINES_MPS2
+    if has_ets:
+        f_drive = 2.0 * motor_arr[MO_TORQUE_MAX_NM] / g.wheel_radius_m
+        f_res = float(ac.rolling[RO_MU_B_MAX]) * mass * 9.80665
+        CP[_sim.CP_A_UP] = max(1.1 * (f_drive - f_res) / mass, 0.05)
+    else:
+        CP[_sim.CP_A_UP] = REFERENCE_ACCEL_ENGINES_MPS2
+    CP[_sim.CP_A_DOWN] = REFERENCE_DECEL_MPS2
     op_mode = _op.OPERATION_NAMES[(m.mode, m.phase)]
     OPS = _op.make_settings(op_mode, m.warmup_s, m.cooldown_s, m.overheat_method, th[TH_T_LIMIT_C])
     t_max = m.t_max_s

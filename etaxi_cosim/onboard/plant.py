@@ -22,11 +22,14 @@ import numpy as np
 from numba import njit
 
 from . import apu as _ap
+from . import brakes as _br
 from . import converter as _cv
 from . import dynamics as _dy
 from . import engine as _en
 from . import motor as _mo
+from . import rolling as _ro
 from . import thermal as _th
+from . import tyre as _ty
 
 N_ENG_MAX = 4
 
@@ -242,3 +245,48 @@ def rk4_step(x, u, P, dt, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn):
     plant_rhs(xt, u, P, k4, aux2, y2, udyn)
     for i in range(n):
         x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
+#: RK4 is stable for real eigenvalues with |lambda| h < 2.78; substeps keep |lambda| h below this
+RK4_STABLE_LAMBDA_H = 2.0
+
+
+@njit(cache=True)
+def stiffness_estimate(x, u, P):
+    """Largest decay rate of the fast plant modes at the current state [1/s].
+
+    The modes that limit an explicit step are all dampers that stiffen near standstill:
+    lateral tyre damping ``(c_f + 2 c_r) / (m w)`` and yaw damping
+    ``(b_f^2 c_f + 2 b_r^2 c_r) / (J_z w)`` with ``w = sqrt(v_x^2 + v_eps^2)`` (the slip-angle
+    regularisation of :mod:`.tyre`), the smoothed brake-force direction
+    ``F_b v_eps^2 / (m (v^2 + v_eps^2)^1.5)`` of :mod:`.brakes`, and the linear zone of the
+    rolling resistance (3.11) ``mu_b g / (omega_r R)``.
+    """
+    pd = P[OFF_DYN : OFF_DYN + _dy.N_PARAMS]
+    m = pd[_dy.DY_MASS]
+    ty = pd[_dy.OFF_TYRE : _dy.OFF_TYRE + _ty.TY_N]
+    ro = pd[_dy.OFF_ROLL : _dy.OFF_ROLL + _ro.RO_N]
+    br = pd[_dy.OFF_BRAKE : _dy.OFF_BRAKE + _br.BR_N]
+    vx = x[_dy.VX]
+    eps = ty[_ty.TY_V_EPS]
+    w = np.sqrt(vx * vx + eps * eps)
+    cf = ty[_ty.TY_C_NOSE]
+    cr = 2.0 * ty[_ty.TY_C_MAIN]
+    bf = pd[_dy.DY_B_F]
+    brr = pd[_dy.DY_B_R]
+    lam = max((cf + cr) / (m * w), (bf * bf * cf + brr * brr * cr) / (pd[_dy.DY_JZ] * w))
+    veps_b = br[_br.BR_V_EPS_MPS]
+    f_b = (u[U_BRAKE_L] + u[U_BRAKE_R]) / pd[_dy.DY_RADIUS]
+    q = vx * vx + veps_b * veps_b
+    lam = max(lam, f_b * veps_b * veps_b / (m * q * np.sqrt(q)))
+    v_r = ro[_ro.RO_OMEGA_R] * pd[_dy.DY_RADIUS]
+    if abs(vx) < 2.0 * v_r:
+        lam = max(lam, ro[_ro.RO_MU_B_MAX] * _ty.G0_MPS2 / v_r)
+    return lam
+
+
+@njit(cache=True)
+def substeps(x, u, P, dt):
+    """Number of RK4 substeps for a control step ``dt`` (1 ... 16)."""
+    n = int(stiffness_estimate(x, u, P) * dt / RK4_STABLE_LAMBDA_H) + 1
+    return min(n, 16)

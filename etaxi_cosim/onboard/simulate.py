@@ -1,6 +1,6 @@
 """The fast onboard simulation: a fixed-step loop compiled with numba, one or many movements.
 
-Each step of ``dt`` (default 0.025 s, 40 Hz):
+Each control step of ``dt`` (default 0.05 s, 20 Hz):
 
 1. *measure*: project the centre of gravity on the path (path position ``s``, lateral error),
    read the body states;
@@ -12,16 +12,18 @@ Each step of ``dt`` (default 0.025 s, 40 Hz):
    longitudinal PID and the gain-scheduled lateral state feedback
    (:mod:`.controller`), mapped on motors, engines (``k_eng``), brakes (6.3.3) or the tug;
 5. *integrate* the plant (:func:`.plant.plant_rhs`: body, motors, thermal network, APU, engines,
-   energy accumulators) over the step with RK4 and the inputs held (zero-order hold).
+   energy accumulators) over the step with RK4 and the inputs held (zero-order hold), in as
+   many equal substeps as the stiffness of the moment needs (:func:`.plant.substeps`).
 
 A batch of movements is a set of flat arrays with offsets (the same model for every aircraft);
 :func:`_run_batch` runs them in parallel with ``numba.prange``. Steps 1-4 live in
 :func:`step_logic`, shared with the plain ``solve_ivp`` reference of :mod:`.reference`.
 
-Stiffness and step size: the lateral tyre damping at standstill is ``sum(c) / (m v_eps)`` (about
-50 1/s at OEW with v_eps = 0.3 m/s) and the locked-brake direction smoothing ``mu g / v_eps``
-(about 100 1/s, only when a wheel locks below the anti-skid speed); RK4 is stable for
-``|lambda| dt < 2.78``: 0.025 s covers the taxi masses (68 1/s at 67.8 t).
+Stiffness and step size: the lateral tyre damping near standstill is ``sum(c) / (m v_eps)``
+(about 70 1/s at 67.8 t with v_eps = 0.3 m/s) and the brake-force direction smoothing stiffens
+similarly; while rolling at taxi speeds the fastest mode is about 10 1/s. RK4 is stable for
+``|lambda| h < 2.78``; :func:`.plant.substeps` picks ``h = dt / n`` with ``|lambda| h <= 2``
+from the current state, so one substep suffices at speed and two to four near standstill.
 """
 
 from __future__ import annotations
@@ -44,8 +46,8 @@ from . import rolling as _ro
 CS_S_DES, CS_V_CMD, CS_PID_Z, CS_SIGMA, CS_SEG, CS_S, CS_E_LONG, CS_E_LAT = range(8)
 CS_E_PSI, CS_STOP_K, CS_HOLD_T0, CS_CREEP_UNTIL, CS_STANDING, CS_SAT, CS_T_CMD = range(8, 15)
 CS_LIMITING, CS_HOLDING, CS_DIR, CS_DONE, CS_CUSP_K, CS_TRACE_I, CS_STEER, CS_BRAKE = range(15, 23)
-CS_T_GO, CS_T_DONE, CS_HINT_DES, CS_HINT_NOW = 23, 24, 25, 26
-CS_N = 27
+CS_T_GO, CS_T_DONE, CS_HINT_DES, CS_HINT_NOW, CS_V_PREV = 23, 24, 25, 26, 27
+CS_N = 28
 
 # ---- controller parameters
 (
@@ -67,9 +69,13 @@ CS_N = 27
     CP_FF_MU,
     CP_REF_MODE,
     CP_DT,
-) = range(18)
-CP_N = 18
+    CP_A_UP,
+    CP_A_DOWN,
+) = range(20)
+CP_N = 20
 REF_PROFILE, REF_TRACE = 0, 1
+#: tolerated speed above the profile's speed at the aircraft's position before the drive cuts out
+OVERSPEED_MPS = 0.5
 
 # ---- options of a run
 OPT_DT, OPT_T_MAX, OPT_LOG_EVERY = 0, 1, 2
@@ -237,10 +243,18 @@ def step_logic(
         i_tr = _ct.interp_index(tt, t, int(cs[CS_TRACE_I]))
         cs[CS_TRACE_I] = i_tr
         v_cmd = max(_interp_seg(tt, tv, t, i_tr), 0.0)
+    # the reference accelerates no faster than the aircraft can (after a hold the profile's
+    # speed at s_des may be far above the standing aircraft's); it slows down from a
+    # minimum-time limit at a braking rate, not in one step
+    v_prev = cs[CS_V_PREV]
+    v_cmd = min(v_cmd, v_prev + CP[CP_A_UP] * dt)
+    if limiting:
+        v_cmd = max(v_cmd, v_prev - CP[CP_A_DOWN] * dt)
     if prop == _op.PROP_NONE:
         v_cmd = 0.0
     if at_stop:
         v_cmd = 0.0
+    cs[CS_V_PREV] = v_cmd
     e_long = s_now - s_des
     standing = abs(vx) < br[_br.BR_HOLD_SPEED_MPS]
     holding = v_cmd <= 0.0 and standing and e_long > -CP[CP_HOLD_TOL]
@@ -338,33 +352,55 @@ def step_logic(
     u[_pl.U_EXT] = 0.0
     u[_pl.U_THRUST_CMD] = 0.0
     brake_max = br[_br.BR_MAX_TORQUE_NM]
+    # near standstill the brakes take the direction of the target, not of a creeping speed
+    vx_b = vx if abs(vx) > br[_br.BR_HOLD_SPEED_MPS] else 0.0
+    # never drive against the direction of travel: once (nearly) stopped, a command to go
+    # back is a command to hold, and goes to the brakes (strategy 2 of section 6.3.3)
+    no_reverse = d * t_cmd < 0.0 and d * vx < CP[CP_CREEP_V]
     if prop == _op.PROP_ETS:
-        if not holding:
+        if not holding and not no_reverse:
             u[_pl.U_TCMD_L] = tff_l + 0.5 * d * u_fb
             u[_pl.U_TCMD_R] = tff_r + 0.5 * d * u_fb
-        brake = _br.brake_command(t_cmd, vx, v_target_body, False, tlim, br)
+        if no_reverse:
+            brake = _br.brake_command(t_cmd, vx_b, v_target_body, True, 0.0, br)
+        else:
+            brake = _br.brake_command(t_cmd, vx_b, v_target_body, False, tlim, br)
         drive_cap = tlim
         brake_cap = tlim + brake_max
     elif prop == _op.PROP_ENGINES:
         if not holding:
             u[_pl.U_THRUST_CMD] = CP[CP_K_ENG] * max(t_cmd, 0.0) / rad / n_eng
-        brake = _br.brake_command(t_cmd, vx, v_target_body, True, 0.0, br)
+        brake = _br.brake_command(t_cmd, vx_b, v_target_body, True, 0.0, br)
         drive_cap = n_eng * en[_en.EN_MAX_THRUST_N] * rad / CP[CP_K_ENG]
         brake_cap = brake_max
     elif prop == _op.PROP_TUG:
         f_tug = t_cmd / rad
-        if holding:
+        if holding or no_reverse:
             f_tug = 0.0
         u[_pl.U_EXT] = min(max(f_tug, -CP[CP_TUG_MAX]), CP[CP_TUG_MAX])
-        brake = _br.brake_command(t_cmd, vx, v_target_body, False, CP[CP_TUG_MAX] * rad, br)
+        brake = _br.brake_command(
+            t_cmd, vx_b, v_target_body, no_reverse, 0.0 if no_reverse else CP[CP_TUG_MAX] * rad, br
+        )
         drive_cap = CP[CP_TUG_MAX] * rad
         brake_cap = drive_cap + brake_max
     else:
-        brake = _br.brake_command(t_cmd, vx, v_target_body, True, 0.0, br)
+        brake = _br.brake_command(t_cmd, vx_b, v_target_body, True, 0.0, br)
         drive_cap = 0.0
         brake_cap = brake_max
     if holding:
         brake = max(brake, _br.hold_torque(vx, v_target_body, br))
+    if no_reverse:
+        drive_cap = 0.0
+    # never faster than planned at the present position: catching up a position error must
+    # not carry the aircraft into a curve above its speed (profile mode)
+    if ref_mode == REF_PROFILE and d * t_cmd > 0.0:
+        jo = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
+        if d * vx > _interp_speed(fs, fv, s_now, jo) + OVERSPEED_MPS:
+            drive_cap = 0.0
+            u[_pl.U_TCMD_L] = 0.0
+            u[_pl.U_TCMD_R] = 0.0
+            u[_pl.U_THRUST_CMD] = 0.0
+            u[_pl.U_EXT] = 0.0
     u[_pl.U_BRAKE_L] = 0.5 * brake
     u[_pl.U_BRAKE_R] = 0.5 * brake
     cs[CS_BRAKE] = brake
@@ -528,6 +564,7 @@ def run_one(
     k3 = np.zeros(_pl.N_X)
     k4 = np.zeros(_pl.N_X)
     xt = np.zeros(_pl.N_X)
+    xt0 = np.zeros(_pl.N_X)
     kvec = np.zeros(5)
     init_controller(cs, x, ps, px, py)
     has_rev = False
@@ -556,6 +593,7 @@ def run_one(
         if abs(cs[CS_E_LONG]) > max_elong:
             max_elong = abs(cs[CS_E_LONG])
         done = cs[CS_DONE] > 0.5
+        xt0[:] = x
         if done or step == n_steps:
             _pl.plant_rhs(x, u, P, k1, aux, y, udyn)
             if n_log < log.shape[0]:
@@ -564,10 +602,15 @@ def run_one(
             if done:
                 status = STATUS_OK
             break
-        _pl.rk4_step(x, u, P, dt, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn)
+        n_sub = _pl.substeps(x, u, P, dt)
+        h = dt / n_sub
+        _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn)
+        # y now holds the outputs at the step start; the log row is the state at t
         if step % every == 0 and n_log < log.shape[0]:
-            write_log(log[n_log], t, x, cs, os, u, y, en)
+            write_log(log[n_log], t, xt0, cs, os, u, y, en)
             n_log += 1
+        for _ in range(n_sub - 1):
+            _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux2, y2, aux2, y2, udyn)
         post_step(x, cs, P, dt)
         if x[_pl.X_COIL_L] > coil_l:
             coil_l = x[_pl.X_COIL_L]
