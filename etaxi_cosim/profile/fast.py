@@ -174,8 +174,8 @@ class Layout:
     v: slice
     tau: slice
     fm: slice | None
-    p: tuple[slice, slice] | None
-    h: tuple[slice, slice] | None
+    p: tuple[np.ndarray, np.ndarray] | None  # per segment: left, right (shared where equal)
+    h: tuple[np.ndarray, np.ndarray] | None
     c: slice | None
 
 
@@ -271,10 +271,26 @@ def assemble(data: ProblemData, *, min_time_mode: str = "relaxed") -> Assembly:
         i += k
         return s
 
+    # segments where both motors have the same torque map (straights in the thesis formulation):
+    # one driving-torque and one heat variable serve both motors there
+    same_motors = (
+        np.isclose(cmap.b0[0], cmap.b0[1], rtol=1e-12, atol=1e-12)
+        & np.isclose(cmap.b1[0], cmap.b1[1], rtol=1e-12, atol=1e-12)
+        & np.isclose(cmap.fm[0], cmap.fm[1], rtol=1e-12, atol=1e-12)
+        & np.isclose(cmap.const[0], cmap.const[1], rtol=1e-12, atol=1e-9)
+    )
+    n_own = int((~same_motors).sum())
+
+    def take_pair() -> tuple[np.ndarray, np.ndarray]:
+        left = np.arange(take(N).start, i)
+        right = left.copy()
+        right[~same_motors] = np.arange(take(n_own).start, i)
+        return left, right
+
     sb, sv, stau = take(n), take(n), take(N)
     sfm = take(N) if cmap.main_force_free else None
-    sp_ = (take(N), take(N)) if fuel else None
-    sh = (take(N), take(N)) if heat else None
+    sp_ = take_pair() if fuel else None
+    sh = take_pair() if heat else None
     sc = take(n_chain + 1) if n_chain else None
     layout = Layout(i, sb, sv, stau, sfm, sp_, sh, sc)
     ib, iv, itau = sb.start, sv.start, stau.start
@@ -390,20 +406,22 @@ def assemble(data: ProblemData, *, min_time_mode: str = "relaxed") -> Assembly:
     # driving torque epigraph p >= T, p >= 0
     if sp_ is not None:
         for side in (0, 1):
-            ps = sp_[side].start
-            r = np.arange(N)
-            lin.add(r, ib + kk, cmap.b0[side] * b_ref / tmax)
-            lin.add(r, ib + kk + 1, cmap.b1[side] * b_ref / tmax)
+            ks = kk if side == 0 else kk[~same_motors]
+            pcol = sp_[side][ks]
+            m_ = ks.size
+            r = np.arange(m_)
+            lin.add(r, ib + ks, cmap.b0[side][ks] * b_ref / tmax)
+            lin.add(r, ib + ks + 1, cmap.b1[side][ks] * b_ref / tmax)
             if sfm is not None:
-                lin.add(r, sfm.start + kk, fm_coef[side] / tmax)
-            lin.add(r, ps + kk, -np.ones(N))
-            lin.close(N, -cmap.const[side] / tmax)
-            lin.add(r, ps + kk, -np.ones(N))
-            lin.close(N, 0.0)
+                lin.add(r, sfm.start + ks, fm_coef[side][ks] / tmax)
+            lin.add(r, pcol, -np.ones(m_))
+            lin.close(m_, -cmap.const[side][ks] / tmax)
+            lin.add(r, pcol, -np.ones(m_))
+            lin.close(m_, 0.0)
     # heating integral rows: sum_k (ds_k / L) h~_k <= E v_ref / L
     if sh is not None:
         for side in (0, 1):
-            lin.add(np.zeros(N), sh[side].start + kk, ds / length)
+            lin.add(np.zeros(N), sh[side], ds / length)
             lin.close(1, data.heat_limit * v_ref / length)
     # minimum-time chain and bounds
     mt_rows = np.zeros(0, dtype=int)
@@ -461,24 +479,28 @@ def assemble(data: ProblemData, *, min_time_mode: str = "relaxed") -> Assembly:
         # (T/T_ref)^2 <= h~ (v~_k + v~_{k+1}) / 2 : s = [h~ + w, h~ - w, 2 T/T_ref], w = (v~k+v~k1)/2
         tref = data.heat_torque_reference_nm
         for side in (0, 1):
-            ih = sh[side].start
-            soc.add(r3, ih + kk, -np.ones(N))
-            soc.add(r3, iv + kk, -0.5 * np.ones(N))
-            soc.add(r3, iv + kk + 1, -0.5 * np.ones(N))
-            soc.add(r3 + 1, ih + kk, -np.ones(N))
-            soc.add(r3 + 1, iv + kk, 0.5 * np.ones(N))
-            soc.add(r3 + 1, iv + kk + 1, 0.5 * np.ones(N))
-            soc.add(r3 + 2, ib + kk, -2.0 * cmap.b0[side] * b_ref / tref)
-            soc.add(r3 + 2, ib + kk + 1, -2.0 * cmap.b1[side] * b_ref / tref)
+            ks = kk if side == 0 else kk[~same_motors]
+            m_ = ks.size
+            hcol = sh[side][ks]
+            q3 = 3 * np.arange(m_)
+            one = np.ones(m_)
+            soc.add(q3, hcol, -one)
+            soc.add(q3, iv + ks, -0.5 * one)
+            soc.add(q3, iv + ks + 1, -0.5 * one)
+            soc.add(q3 + 1, hcol, -one)
+            soc.add(q3 + 1, iv + ks, 0.5 * one)
+            soc.add(q3 + 1, iv + ks + 1, 0.5 * one)
+            soc.add(q3 + 2, ib + ks, -2.0 * cmap.b0[side][ks] * b_ref / tref)
+            soc.add(q3 + 2, ib + ks + 1, -2.0 * cmap.b1[side][ks] * b_ref / tref)
             if sfm is not None:
-                soc.add(r3 + 2, sfm.start + kk, -2.0 * fm_coef[side] / tref)
+                soc.add(q3 + 2, sfm.start + ks, -2.0 * fm_coef[side][ks] / tref)
             soc.close(
-                3 * N,
+                3 * m_,
                 np.ravel(
-                    np.column_stack([np.zeros(N), np.zeros(N), 2.0 * cmap.const[side] / tref])
+                    np.column_stack([np.zeros(m_), np.zeros(m_), 2.0 * cmap.const[side][ks] / tref])
                 ),
             )
-        n_soc += 2 * N
+            n_soc += m_
 
     # ---- stack blocks: zero, nonnegative, SOC
     rows, cols, vals, rhs = [], [], [], []
@@ -532,8 +554,8 @@ def assemble(data: ProblemData, *, min_time_mode: str = "relaxed") -> Assembly:
     q[stau] = w_time * tau_ref
     if sp_ is not None:
         w_pow = data.fuel_weight * data.fuel_per_power_kgpj / data.wheel_radius_m * tmax
-        q[sp_[0]] = w_pow * ds
-        q[sp_[1]] = w_pow * ds
+        np.add.at(q, sp_[0], w_pow * ds)
+        np.add.at(q, sp_[1], w_pow * ds)  # doubles the shared variable where motors coincide
     cones = []
     if zero.n_rows:
         cones.append(clarabel.ZeroConeT(zero.n_rows))
