@@ -14,206 +14,47 @@
 4. **Chains**: runs of arcs between decision nodes (junctions, stands, runway nodes,
    pushback ends, designator changes) are merged into one segment with a polyline, so the
    SUMO network has few, long edges and junctions only where there is a choice.
-5. **Holding points** at ``hold_distance_m`` (ICAO: 90 m from the centreline of a code-4
-   precision runway, thesis section 2.2.2) before the runway on every taxiway segment that
-   enters or crosses a runway. The segment is split there, so a holding point is the end
-   of a segment (a SUMO stop at the lane end). Where the taxiway branches closer to the
-   runway than that, every branch gets its own holding point at the distance; where there
-   is no room (a link between two runways, a stand beside the runway), the hold is half-way
-   along the segment and ``distance_m`` says how far it is. Kind ``crossing`` where taxiways leave the
-   runway on the other side within ``crossing_window_m``, else ``entry``.
+5. **Holding points** before every runway entry and crossing (:mod:`.holds`).
 6. **Stands** with their pushback leg (segments from the stand to the pushback end, driven
-   backwards, thesis section 2.1.3) and their taxi-in leg.
+   backwards, thesis section 2.1.3) and their taxi-in leg (:mod:`.stands`).
+
+The data model is in :mod:`.airport_model`.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
-import re
 from collections import defaultdict
 from dataclasses import dataclass, field, replace
 
 from ..errors import InputError
 from .airport_config import RepairEntry
-from .geometry import (
-    Point,
-    heading_deg,
-    point_at,
-    polyline_length,
-    project_on_line,
-    segment_intersection,
-    split_polyline,
+from .airport_model import (
+    HOLD_DISTANCE_M,
+    RUNWAY_MERGE_M,
+    RUNWAY_PAVEMENT_HALF_M,
+    RUNWAY_SNAP_MAX_M,
+    AirportGraph,
+    BuildState,
+    HoldingPoint,
+    Node,
+    Repair,
+    Runway,
+    Segment,
+    Stand,
+    natural_key,
+    safe_id,
 )
+from .geometry import Point, heading_deg, point_at, project_on_line, segment_intersection
+from .holds import place_holds
 from .projection import LocalProjection
-from .source import SourceArc, SourceNetwork, SourceNode
+from .source import SourceArc, SourceNetwork
+from .stands import stand_legs
 from .thresholds import RunwayEnds, Threshold
-
-#: ICAO distance of a holding position from a code-4 precision runway centreline [m]
-#: (thesis section 2.2.2, [40]).
-HOLD_DISTANCE_M = 90.0
-#: An on-runway node farther than this from every runway centreline is not on a runway [m].
-RUNWAY_SNAP_MAX_M = 120.0
-#: Unflagged nodes closer than this to a centreline lie on the runway pavement [m]
-#: (half a 45 m runway plus a margin; taxiway centrelines keep >= 90 m, ICAO).
-RUNWAY_PAVEMENT_HALF_M = 25.0
-#: Runway nodes closer than this along the centreline are merged [m].
-RUNWAY_MERGE_M = 3.0
-
-
-@dataclass(frozen=True)
-class Node:
-    """A network node in local metres; ``kind`` is taxi|stand|runway|threshold|hold."""
-
-    id: str
-    x_m: float
-    y_m: float
-    kind: str = "taxi"
-
-    @property
-    def xy(self) -> Point:
-        return (self.x_m, self.y_m)
-
-
-@dataclass(frozen=True)
-class Segment:
-    """A directed segment (a future SUMO edge).
-
-    ``kind`` is ``taxiway``, ``stand`` (stand access, pushback and taxi-in) or ``runway``;
-    ``taxiway`` is the designator (runway segments: the direction's designator, e.g.
-    ``"18"``); ``shape`` runs from ``from_node`` to ``to_node`` inclusive; ``twin`` is the
-    opposite segment of a two-way taxiway.
-    """
-
-    id: str
-    from_node: str
-    to_node: str
-    taxiway: str
-    kind: str
-    shape: tuple[Point, ...]
-    twin: str | None = None
-    runway: str | None = None  # runway name ("18/36") for runway segments
-
-    @property
-    def length_m(self) -> float:
-        return polyline_length(self.shape)
-
-
-@dataclass(frozen=True)
-class Stand:
-    """A parking position.
-
-    ``pushback`` lists the segments of the reverse leg from the stand to ``pushback_end``
-    (empty if the stand is left forwards: then ``pushback_end`` is the stand's own node);
-    ``taxi_in`` the segments from the pushback end into the stand.
-    """
-
-    name: str
-    node: str
-    x_m: float
-    y_m: float
-    heading_deg: float | None
-    pushback_end: str
-    pushback: tuple[str, ...]
-    taxi_in: tuple[str, ...]
-    departure: str  # segment a departure starts on (at the stand)
-    arrival: str  # segment an arrival ends on (at the stand)
-
-
-@dataclass(frozen=True)
-class Runway:
-    """A physical runway with both ends and the segments on it per direction.
-
-    ``directions[d]`` lists the segment ids from threshold ``d`` to the opposite end.
-    """
-
-    name: str
-    designators: tuple[str, str]
-    thresholds: tuple[Threshold, Threshold]
-    end_nodes: tuple[str, str]
-    ends_xy: tuple[Point, Point]
-    length_m: float
-    nodes: tuple[str, ...]  # runway nodes from end a to end b
-    directions: dict[str, tuple[str, ...]]
-
-
-@dataclass(frozen=True)
-class HoldingPoint:
-    """A runway holding position at the end of ``segment`` (a segment into the runway).
-
-    ``runway_node`` is where the taxiway reaches the runway; ``distance_m`` the actual
-    perpendicular distance of the holding point from the centreline.
-    """
-
-    id: str
-    runway: str
-    taxiway: str
-    kind: str  # "entry" | "crossing"
-    node: str
-    segment: str
-    runway_node: str
-    x_m: float
-    y_m: float
-    distance_m: float
-
-
-@dataclass(frozen=True)
-class Repair:
-    """A change to the source data: ``kind`` (add_arc, remove_arc, snap, crossing_node,
-    runway_arcs_replaced, ...), what it touched and why."""
-
-    kind: str
-    detail: str
-    reason: str
-    origin: str = "auto"  # "auto" (runway integration) or the repairs file
-
-
-@dataclass(frozen=True)
-class AirportGraph:
-    """The projected airport network."""
-
-    icao: str
-    source: str
-    source_kind: str
-    projection: LocalProjection
-    nodes: dict[str, Node]
-    segments: dict[str, Segment]
-    stands: dict[str, Stand]
-    runways: dict[str, Runway]
-    holds: dict[str, HoldingPoint]
-    repairs: tuple[Repair, ...] = ()
-    notes: tuple[str, ...] = field(default=())
-    pushback_holds: frozenset[str] = frozenset()  # source nodes marked as pushback holds
-
-    def runway_of_designator(self, designator: str) -> Runway:
-        for rw in self.runways.values():
-            if designator in rw.designators:
-                return rw
-        raise InputError(f"unknown runway {designator!r}", field="runway")
-
-
-_SAFE = re.compile(r"[^A-Za-z0-9_.+-]")
-
-
-def safe_id(text: str) -> str:
-    """A SUMO-safe id fragment (no spaces, commas, slashes, ...)."""
-    return _SAFE.sub("_", text) or "TW"
-
 
 # ---------------------------------------------------------------------------------------
 # build steps
 # ---------------------------------------------------------------------------------------
-
-
-@dataclass
-class _Work:
-    """Mutable state of the build (private)."""
-
-    xy: dict[str, Point]
-    kind: dict[str, str]
-    arcs: dict[tuple[str, str], SourceArc]
-    repairs: list[Repair]
-    notes: list[str]
 
 
 def _origin(net: SourceNetwork, runways: tuple[RunwayEnds, ...]) -> LocalProjection:
@@ -226,7 +67,7 @@ def _origin(net: SourceNetwork, runways: tuple[RunwayEnds, ...]) -> LocalProject
     return LocalProjection(round(sum(lats) / len(lats), 5), round(sum(lons) / len(lons), 5))
 
 
-def _apply_manual(w: _Work, repairs: tuple[RepairEntry, ...], origin: str) -> None:
+def _apply_manual(w: BuildState, repairs: tuple[RepairEntry, ...], origin: str) -> None:
     for r in repairs:
         if r.action == "pushback_end":
             continue  # applied to the stands
@@ -299,7 +140,7 @@ def _runway_defs(
     return out
 
 
-def _integrate_runways(w: _Work, rws: list[_RunwayWork], on_runway: set[str]) -> None:
+def _integrate_runways(w: BuildState, rws: list[_RunwayWork], on_runway: set[str]) -> None:
     """Snap on-runway nodes, replace along-runway arcs, insert crossing nodes."""
     node_rw: dict[str, int] = {}
     for rw in rws:
@@ -310,7 +151,7 @@ def _integrate_runways(w: _Work, rws: list[_RunwayWork], on_runway: set[str]) ->
         rw.nodes[f"thr{safe_id(rw.ends.a.designator)}"] = 0.0
         rw.nodes[f"thr{safe_id(rw.ends.b.designator)}"] = rw.length
     merged: dict[str, str] = {}
-    for nid in sorted(on_runway, key=_natural):
+    for nid in sorted(on_runway, key=natural_key):
         best = None
         for k, rw in enumerate(rws):
             t, off, length = project_on_line(w.xy[nid], rw.a, rw.b)
@@ -433,11 +274,9 @@ def _integrate_runways(w: _Work, rws: list[_RunwayWork], on_runway: set[str]) ->
             break
 
 
-def _natural(s: str) -> tuple:
-    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", s))
-
-
-def _chains(w: _Work, stand_nodes: set[str], keep: set[str]) -> list[tuple[list[str], SourceArc]]:
+def _chains(
+    w: BuildState, stand_nodes: set[str], keep: set[str]
+) -> list[tuple[list[str], SourceArc]]:
     """Maximal node chains between decision nodes; one entry per undirected chain."""
     nbrs: dict[str, set[str]] = defaultdict(set)
     for b, e in w.arcs:
@@ -460,10 +299,10 @@ def _chains(w: _Work, stand_nodes: set[str], keep: set[str]) -> list[tuple[list[
 
     visited: set[frozenset[str]] = set()
     chains = []
-    for start in sorted(nbrs, key=_natural):
+    for start in sorted(nbrs, key=natural_key):
         if not is_break(start):
             continue
-        for nxt in sorted(nbrs[start], key=_natural):
+        for nxt in sorted(nbrs[start], key=natural_key):
             if frozenset((start, nxt)) in visited:
                 continue
             path = [start, nxt]
@@ -519,13 +358,13 @@ def build_airport(
     arcs: dict[tuple[str, str], SourceArc] = {}
     for a in net.arcs:
         arcs.setdefault((a.begin, a.end), a)
-    w = _Work(xy, kind, arcs, [], list(net.notes))
+    w = BuildState(xy, kind, arcs, [], list(net.notes))
     _apply_manual(w, repairs, repairs_origin)
     net = _apply_stand_repairs(net, repairs, repairs_origin, w)
     rws = _runway_defs(net, thresholds, proj)
     on_runway = {nid for nid, n in net.nodes.items() if n.on_runway and nid not in stand_nodes}
     # nodes on the runway pavement that the source does not flag (paths along the runway)
-    for nid in sorted(set(w.xy) - on_runway - stand_nodes, key=_natural):
+    for nid in sorted(set(w.xy) - on_runway - stand_nodes, key=natural_key):
         for rw in rws:
             t, off, length = project_on_line(w.xy[nid], rw.a, rw.b)
             if abs(off) <= RUNWAY_PAVEMENT_HALF_M and -60.0 <= t <= length + 60.0:
@@ -618,11 +457,11 @@ def build_airport(
         )
     for name in sorted(set(runways) - attached):
         w.notes.append(f"runway {name} is not connected to any taxiway")
-    holds = _place_holds(w, segments, runways, hold_distance_m, crossing_window_m)
+    holds = place_holds(w, segments, runways, hold_distance_m, crossing_window_m)
     nodes = {nid: Node(nid, p[0], p[1], w.kind.get(nid, "taxi")) for nid, p in w.xy.items()}
     used = {s.from_node for s in segments.values()} | {s.to_node for s in segments.values()}
     nodes = {nid: n for nid, n in nodes.items() if nid in used}
-    stands = _stands(net, nodes, segments, w)
+    stands = stand_legs(net, nodes, segments, w)
     return AirportGraph(
         icao=icao,
         source=net.source,
@@ -640,7 +479,7 @@ def build_airport(
 
 
 def _apply_stand_repairs(
-    net: SourceNetwork, repairs: tuple[RepairEntry, ...], origin: str, w: _Work
+    net: SourceNetwork, repairs: tuple[RepairEntry, ...], origin: str, w: BuildState
 ) -> SourceNetwork:
     by_name = {s.name: s for s in net.stands}
     changed = dict(by_name)
@@ -673,261 +512,14 @@ def _merge_node(segments: dict[str, Segment], old: str, new: str) -> None:
             )
 
 
-def _runway_side(rw: Runway, p: Point) -> tuple[float, float]:
-    t, off, _ = project_on_line(p, rw.ends_xy[0], rw.ends_xy[1])
-    return t, off
-
-
-def _place_holds(
-    w: _Work,
-    segments: dict[str, Segment],
-    runways: dict[str, Runway],
-    dist_m: float,
-    window_m: float,
-) -> dict[str, HoldingPoint]:
-    node_runway = {n: rw for rw in runways.values() for n in rw.nodes}
-    # which sides of each runway node have taxiways (for entry/crossing)
-    sides: dict[str, list[tuple[float, float]]] = defaultdict(list)
-    for s in segments.values():
-        if s.kind == "runway":
-            continue
-        for end, far in ((s.to_node, s.shape[0]), (s.from_node, s.shape[-1])):
-            rw = node_runway.get(end)
-            if rw is None:
-                continue
-            t, off = _runway_side(rw, far)
-            t_n, _ = _runway_side(rw, w.xy[end])
-            sides[rw.name].append((t_n, math.copysign(1.0, off)))
-    holds: dict[str, HoldingPoint] = {}
-    counter = 0
-    min_piece = 5.0
-
-    def split_at(seg: Segment, rw: Runway) -> float | None:
-        """Arc length from ``seg``'s start where the centreline distance reaches dist_m."""
-        shape = seg.shape
-        cum = [0.0]
-        for a, b in itertools.pairwise(shape):
-            cum.append(cum[-1] + math.dist(a, b))
-        for i in range(len(shape) - 1, 0, -1):
-            da = abs(_runway_side(rw, shape[i - 1])[1])
-            db = abs(_runway_side(rw, shape[i])[1])
-            if da >= dist_m > db:
-                f = (dist_m - db) / (da - db) if da != db else 0.0
-                s_split = cum[i] - min(max(f, 0.0), 1.0) * (cum[i] - cum[i - 1])
-                if cum[-1] < 2 * min_piece:
-                    return None
-                # keep both pieces at least min_piece long (moves the hold by < 5 m)
-                return min(max(s_split, min_piece), cum[-1] - min_piece)
-        return None
-
-    def plan(seg: Segment, rw: Runway, depth: int, seen: set[str]) -> list[tuple[str, float]]:
-        """(segment id, split arc length) for every branch that leads into ``seg``."""
-        seen.add(seg.id)
-        at = split_at(seg, rw)
-        if at is not None:
-            return [(seg.id, at)]
-        start = seg.from_node
-        ups = [
-            x
-            for x in segments.values()
-            if x.to_node == start and x.id != seg.twin and x.kind != "runway" and x.id not in seen
-        ]
-        stop = w.kind.get(start) in ("runway", "threshold", "stand", "hold") or depth >= 4
-        if ups and not stop:
-            out: list[tuple[str, float]] = []
-            for up in sorted(ups, key=lambda x: _natural(x.id)):
-                out += plan(up, rw, depth + 1, seen)
-            if out:
-                return out
-        # no room before the runway (a segment between two runways, a stand beside the
-        # runway): hold half-way along the segment, its distance reported
-        if seg.length_m >= 2 * min_piece:
-            return [(seg.id, seg.length_m / 2.0)]
-        return []
-
-    def entering() -> list[str]:
-        return sorted(
-            (
-                x.id
-                for x in segments.values()
-                if x.kind != "runway" and x.to_node in node_runway and x.id not in processed
-            ),
-            key=_natural,
-        )
-
-    processed: set[str] = set()
-    while True:
-        todo = entering()
-        if not todo:
-            break
-        sid = todo[0]
-        processed.add(sid)
-        s = segments[sid]
-        rw = node_runway[s.to_node]
-        t_n, _ = _runway_side(rw, w.xy[s.to_node])
-        _, far_off = _runway_side(rw, s.shape[0])
-        side = math.copysign(1.0, far_off)
-        crossing = any(
-            sd != side and abs(tn - t_n) <= window_m for tn, sd in sides.get(rw.name, [])
-        )
-        splits = plan(s, rw, 0, set())
-        if not splits:
-            w.notes.append(f"no holding point possible before {rw.name} on segment {sid}")
-        for seg_id, at in splits:
-            seg = segments[seg_id]
-            counter += 1
-            hid = f"hp{counter}"
-            head, tail = split_polyline(list(seg.shape), at)
-            w.xy[hid] = head[-1]
-            w.kind[hid] = "hold"
-            old_twin = seg.twin
-            tail_id, twin_tail_id = _split(segments, seg, head, tail, hid)
-            if seg_id == sid:
-                processed.add(tail_id)  # the piece from the hold into the runway
-            # holds at the old ends of the split segments now end the tail pieces
-            for hk, hv in list(holds.items()):
-                if hv.segment == seg_id:
-                    holds[hk] = replace(hv, segment=tail_id)
-                elif old_twin is not None and hv.segment == old_twin and twin_tail_id:
-                    holds[hk] = replace(hv, segment=twin_tail_id)
-            p = w.xy[hid]
-            holds[hid] = HoldingPoint(
-                id=hid,
-                runway=rw.name,
-                taxiway=s.taxiway,
-                kind="crossing" if crossing else "entry",
-                node=hid,
-                segment=seg_id,
-                runway_node=s.to_node,
-                x_m=p[0],
-                y_m=p[1],
-                distance_m=abs(_runway_side(rw, p)[1]),
-            )
-    return holds
-
-
-def _split(
-    segments: dict[str, Segment], s: Segment, head: list, tail: list, hid: str
-) -> tuple[str, str | None]:
-    """Split ``s`` (and its twin) at node ``hid``: s -> s (to hid) + tail (hid onwards).
-
-    The twin keeps its id for the piece ending at ``hid``. Returns the ids of the tail
-    piece and of the twin's tail piece (None without a twin).
-    """
-
-    def fresh(base: str) -> str:
-        k, cand = 1, f"{base}h"
-        while cand in segments:
-            k += 1
-            cand = f"{base}h{k}"
-        return cand
-
-    tail_id = fresh(s.id)
-    twin_tail_id = None
-    seg_head = replace(s, to_node=hid, shape=tuple(head))
-    seg_tail = replace(s, id=tail_id, from_node=hid, shape=tuple(tail))
-    if s.twin and s.twin in segments:
-        t = segments[s.twin]
-        twin_head_id = t.id  # runway -> hold keeps the twin's id
-        twin_tail_id = fresh(t.id)
-        t_head = replace(t, to_node=hid, shape=tuple(reversed(tail)), twin=tail_id)
-        t_tail = replace(t, id=twin_tail_id, from_node=hid, shape=tuple(reversed(head)), twin=s.id)
-        seg_head = replace(seg_head, twin=twin_tail_id)
-        seg_tail = replace(seg_tail, twin=twin_head_id)
-        segments[twin_head_id] = t_head
-        segments[twin_tail_id] = t_tail
-    segments[s.id] = seg_head
-    segments[tail_id] = seg_tail
-    return tail_id, twin_tail_id
-
-
-def _stands(
-    net: SourceNetwork, nodes: dict[str, Node], segments: dict[str, Segment], w: _Work
-) -> dict[str, Stand]:
-    """Pushback and taxi-in legs of every stand.
-
-    With a pushback end from the source, the pushback leg is the shortest path from the
-    stand to it over stand access segments (others only if needed) and the taxi-in leg the
-    twins of that path (or the shortest path back). Without one the stand is left
-    forwards: both legs are empty, the departure starts on a segment leaving the stand and
-    the arrival ends on a segment entering it that the network feeds.
-    """
-    import networkx as nx
-
-    g = nx.DiGraph()
-    for s in segments.values():
-        weight = s.length_m if s.kind == "stand" else s.length_m + 1e4
-        if (
-            not g.has_edge(s.from_node, s.to_node)
-            or g.edges[s.from_node, s.to_node]["weight"] > weight
-        ):
-            g.add_edge(s.from_node, s.to_node, id=s.id, weight=weight)
-    into: dict[str, list[Segment]] = defaultdict(list)
-    out_of: dict[str, list[Segment]] = defaultdict(list)
-    for s in segments.values():
-        into[s.to_node].append(s)
-        out_of[s.from_node].append(s)
-
-    def fed(seg: Segment) -> int:
-        """How many segments other than its twin lead into ``seg``."""
-        return sum(1 for x in into[seg.from_node] if x.id != seg.twin)
-
-    def ids(path: list[str]) -> tuple[str, ...]:
-        return tuple(g.edges[p, q]["id"] for p, q in itertools.pairwise(path))
-
-    out: dict[str, Stand] = {}
-    for st in net.stands:
-        if st.node not in nodes:
-            w.notes.append(f"stand {st.name} is not connected to the network")
-            continue
-        leaving = sorted(out_of[st.node], key=lambda x: (x.kind != "stand", _natural(x.id)))
-        entering = sorted(into[st.node], key=lambda x: (-fed(x), x.kind != "stand", _natural(x.id)))
-        if not leaving or not entering:
-            w.notes.append(f"stand {st.name} cannot be both left and reached")
-            continue
-        end = st.pushback_end if st.pushback_end in nodes else None
-        pb: tuple[str, ...] = ()
-        ti: tuple[str, ...] = ()
-        if end is not None:
-            try:
-                pb = ids(nx.shortest_path(g, st.node, end, weight="weight"))
-            except nx.NetworkXNoPath:
-                w.notes.append(f"stand {st.name}: pushback end {end} not reachable")
-                end = None
-        if end is not None:
-            twins = [segments[x].twin for x in reversed(pb)]
-            if all(t is not None and t in segments for t in twins):
-                ti = tuple(t for t in twins if t is not None)
-            else:
-                try:
-                    ti = ids(nx.shortest_path(g, end, st.node, weight="weight"))
-                except nx.NetworkXNoPath:
-                    w.notes.append(f"stand {st.name}: not reachable from pushback end {end}")
-                    continue
-        x, y = w.xy[st.node]
-        out[st.name] = Stand(
-            name=st.name,
-            node=st.node,
-            x_m=x,
-            y_m=y,
-            heading_deg=st.heading_deg,
-            pushback_end=end if end is not None else st.node,
-            pushback=pb,
-            taxi_in=ti,
-            departure=pb[0] if pb else leaving[0].id,
-            arrival=ti[-1] if ti else entering[0].id,
-        )
-    return out
-
-
 __all__ = [
+    "HOLD_DISTANCE_M",
     "AirportGraph",
     "HoldingPoint",
     "Node",
     "Repair",
     "Runway",
     "Segment",
-    "SourceNode",
     "Stand",
     "build_airport",
     "safe_id",
