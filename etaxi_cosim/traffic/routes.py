@@ -12,7 +12,8 @@ Endpoints (``FROM``/``TO``):
   arrival ends at the stand on its taxi-in edge;
 - a **runway designator** (``18``): as destination, the holding point before that runway
   (thesis section 7.2.1 ends taxi-out there); as origin, a runway exit of the landing
-  direction (the one giving the shortest route);
+  direction at least ``MIN_EXIT_DISTANCE_M`` down the runway (the one giving the shortest
+  route);
 - a **holding point** id (``hp6``): ends at, or starts from, the holding position;
 - a SUMO **edge** id.
 
@@ -43,6 +44,10 @@ Point = tuple[float, float]
 #: there is no other way (crossings over a runway node cost nothing extra). Lengths are
 #: reported without it.
 RUNWAY_PENALTY_M = 2000.0
+#: A landing aircraft vacates no earlier than this far from the landing threshold [m]
+#: (assumed: A320 landing distance to taxi speed ~1,000-1,500 m); where a runway has no exit
+#: that far, all its exits are used.
+MIN_EXIT_DISTANCE_M = 1000.0
 
 
 @dataclass(frozen=True)
@@ -126,7 +131,11 @@ class RouteNetwork:
         for rw in m.runways.values():
             if token in rw.designators:
                 if as_origin:
-                    edges = tuple(e.edge for e in rw.exits[token])
+                    exits = rw.exits[token]
+                    usable = [e for e in exits if e.distance_m >= MIN_EXIT_DISTANCE_M] or list(
+                        exits
+                    )
+                    edges = tuple(e.edge for e in usable)
                     return Endpoint(token, "runway", edges, at_end=False)
                 holds = [h for h in m.holding_points.values() if h.runway == rw.name]
                 return Endpoint(token, "runway", tuple(h.edge for h in holds), at_end=True)
