@@ -77,11 +77,13 @@ def stop_route(tmp_path_factory):
     )
 
 
-def _compare(data, fast_sol, ref_sol):
+def _compare(data, fast_sol, ref_sol, v_atol=V_ATOL_MPS):
     check_solution(data, fast_sol)
     assert fast_sol.objective == pytest.approx(ref_sol.objective, rel=OBJ_RTOL)
     dv = np.abs(np.sqrt(fast_sol.b) - np.sqrt(ref_sol.b))
-    assert dv.max() < V_ATOL_MPS
+    assert dv.max() < v_atol
+    if v_atol > V_ATOL_MPS:
+        return  # flat optimum: torques follow the (non-unique) speed profile
     # the torque sum is fixed by b (longitudinal balance); individual torques are unique in the
     # thesis formulation only (sideslip: F_m trades against differential torque)
     tsum = fast_sol.torque_left_nm + fast_sol.torque_right_nm
@@ -234,3 +236,38 @@ def test_optimise_with_fast_backend(vehicle):
     assert prof.solves <= 3
     assert all(e >= -1e-3 for e in prof.passing_time_errors_s)
     assert prof.solver_time_s <= prof.wall_time_s
+
+
+def test_fast_tangent_and_surrogate_rows_match_cvxpy(vehicle):
+    # the min-time row forms of the cvxpy model, on the fast model: same data, same optimum
+    from etaxi_cosim.profile.mintime import passing_time_tangents, segment_time_slopes
+
+    path = _min_time_path("thesis_5_5_3_two_points.csv")
+    data = build_problem(path, vehicle, formulation="sideslip", epsilon=0.0)
+    free, _ = FastModel(data, min_time_mode="none").solve()
+    point = np.maximum(free.b * 0.8, 1e-4)
+    times, grad = passing_time_tangents(data, point)
+    rhs = data.min_time_s - times + grad @ point
+    ref, _ = CvxpyModel(
+        data, min_time_mode="exact", linearisation=(*segment_time_slopes(data, point), rhs)
+    ).solve()
+    # with minimum-time rows the fuel optimum is nearly flat in where the slowdown happens
+    # (idle fuel dominates): objectives agree to 1e-6, speeds only to a few cm/s
+    v_atol = 0.05
+    fast = FastModel(data, min_time_mode="exact")
+    fast.set_linearised_min_times(grad, rhs)
+    sol, _ = fast.solve()
+    _compare(data, sol, ref, v_atol)
+    # thesis surrogate (5.43) with the same parameters t*
+    t_star = data.min_time_s * 0.97
+    cm = CvxpyModel(data, min_time_mode="thesis")
+    cm.set_surrogate(t_star)
+    ref2, _ = cm.solve()
+    fm = FastModel(data, min_time_mode="thesis")
+    fm.set_surrogate(t_star)
+    sol2, _ = fm.solve()
+    _compare(data, sol2, ref2, v_atol)
+    # and a re-solve with other parameters by data update
+    cm.set_surrogate(t_star * 1.02)
+    fm.set_surrogate(t_star * 1.02)
+    _compare(data, fm.solve()[0], cm.solve()[0], v_atol)
