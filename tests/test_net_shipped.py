@@ -7,6 +7,7 @@ the metadata agrees with the .net.xml as read by sumolib (an independent reader)
 
 from __future__ import annotations
 
+import itertools
 import math
 import xml.etree.ElementTree as ET
 
@@ -56,17 +57,23 @@ def test_departure_routes_end_at_a_holding_point_of_the_runway(airport):
 
 
 def test_holding_points_before_every_runway_entry(airport):
-    """Every taxiway edge that ends on a runway node starts at a holding point, read from the
-    SUMO net with sumolib; holds lie at the set distance from the threshold centreline."""
+    """Every way into a runway passes a holding point (walked backwards over sumolib's
+    connections, an independent reader); holds lie at the set distance from the threshold
+    centreline, or say why not."""
     meta, rn = airport
     net = sumolib.net.readNet(str(meta.net_path))
-    runway_nodes = set()
+    node_runway = {}
     for rw in meta.runways.values():
         for edges in rw.edges.values():
             for e in edges:
-                runway_nodes.add(net.getEdge(e).getFromNode().getID())
-                runway_nodes.add(net.getEdge(e).getToNode().getID())
+                node_runway[net.getEdge(e).getFromNode().getID()] = rw.name
+                node_runway[net.getEdge(e).getToNode().getID()] = rw.name
+    runway_nodes = set(node_runway)
     hold_edges = {h.edge for h in meta.holding_points.values()}
+    plain = {}
+    for edge in ET.parse(meta.folder / f"{meta.icao}.edg.xml").getroot().iter("edge"):
+        pts = [tuple(map(float, p.split(","))) for p in edge.get("shape").split()]
+        plain[edge.get("id")] = sum(math.dist(a, b) for a, b in itertools.pairwise(pts))
     entering = [
         e
         for e in net.getEdges()
@@ -74,15 +81,22 @@ def test_holding_points_before_every_runway_entry(airport):
     ]
     assert entering
     for e in entering:
-        # walk every way back from the runway entry (sumolib's incoming connections): each
-        # meets a holding point before it leaves the last few segments
+        target = node_runway[e.getToNode().getID()]
         frontier, seen = [(e, 0)], {e.getID()}
         while frontier:
             cur, depth = frontier.pop()
             if cur.getID() in hold_edges:
                 continue
-            preds = [p for p in cur.getIncoming() if meta.edges[p.getID()].kind != "runway"]
-            assert preds or cur is e, f"{e.getID()}: way from {cur.getID()} is unheld"
+            incoming = list(cur.getIncoming())
+            off_runway = {
+                meta.edges[x.getID()].runway
+                for x in incoming
+                if meta.edges[x.getID()].kind == "runway"
+            }
+            # a way may come off the same runway (a link on its strip), never off another
+            assert off_runway <= {target}, f"{e.getID()}: way off {off_runway} unheld"
+            preds = [p for p in incoming if meta.edges[p.getID()].kind != "runway"]
+            assert incoming, f"{e.getID()}: way from {cur.getID()} (a stand/dead end) unheld"
             assert depth < 6, f"{e.getID()}: no holding point within 6 segments"
             for p in preds:
                 if p.getID() not in seen:
@@ -105,7 +119,14 @@ def test_holding_points_before_every_runway_entry(airport):
         }
         before = net.getEdge(h.edge).getFromNode().getID()
         hold_nodes = {net.getEdge(x.edge).getToNode().getID() for x in meta.holding_points.values()}
-        assert len(nbrs) >= 3 or before in runway_nodes | hold_nodes, (h.id, h.distance_m)
+        if len(nbrs) >= 3 or before in runway_nodes | hold_nodes:
+            continue
+        # or no branch upstream had room: the hold halves its segment (node-to-node lengths)
+        onward = [x.getID() for x in node.getOutgoing() if x.getToNode().getID() != before]
+        assert any(plain[h.edge] == pytest.approx(plain[x], abs=0.5) for x in onward), (
+            h.id,
+            h.distance_m,
+        )
 
 
 def test_metadata_consistent_with_net_read_by_sumolib(airport):

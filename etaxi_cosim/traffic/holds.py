@@ -6,8 +6,10 @@ split there, so the holding point is the end of a segment -- a SUMO stop at the 
 Where the taxiway branches closer to the runway, every branch gets its own holding point at
 the distance; where there is no room (a link between two runways, a stand beside a runway)
 the hold is half-way along the segment and ``distance_m`` says how far from the runway it
-is. Kind ``crossing`` where taxiways leave the runway on the other side within
-``window_m`` along it, else ``entry``.
+is. A link that leaves a runway and rejoins the same runway (on the runway strip) and a
+way already held for the runway upstream get no second holding point. Kind ``crossing``
+where taxiways leave the runway on the other side within ``window_m`` along it, else
+``entry``.
 """
 
 from __future__ import annotations
@@ -63,6 +65,8 @@ def place_holds(
                 return min(max(s_split, min_piece), cum[-1] - min_piece)
         return None
 
+    hold_runway: dict[str, str] = {}  # hold node -> runway it holds for
+
     def plan(seg: Segment, rw: Runway, depth: int, seen: set[str]) -> list[tuple[str, float]]:
         """(segment id, split arc length) for every branch that leads into ``seg``."""
         seen.add(seg.id)
@@ -70,6 +74,10 @@ def place_holds(
         if at is not None:
             return [(seg.id, at)]
         start = seg.from_node
+        if node_runway.get(start) is rw or hold_runway.get(start) == rw.name:
+            # a link that leaves this runway and rejoins it, or a way already held for this
+            # runway upstream: no second holding point
+            return []
         ups = [
             x
             for x in segments.values()
@@ -123,6 +131,7 @@ def place_holds(
             head, tail = split_polyline(list(seg.shape), at)
             w.xy[hid] = head[-1]
             w.kind[hid] = "hold"
+            hold_runway[hid] = rw.name
             old_twin = seg.twin
             tail_id, twin_tail_id = split_segment(segments, seg, head, tail, hid)
             if seg_id == sid:

@@ -207,7 +207,7 @@ def _holds(meta: AirportMeta, rn: RouteNetwork) -> Check:
         if ne.to_node not in runway_nodes:
             continue
         # every way into this runway entry passes a holding point within a few segments
-        unheld = _unheld_paths(eid, preds, hold_edges, meta)
+        unheld = _unheld_paths(eid, preds, hold_edges, meta, runway_nodes[ne.to_node])
         if unheld:
             bad.append(
                 f"edge {eid} ({em.taxiway or 'unnamed'}) enters runway "
@@ -233,12 +233,17 @@ def _holds(meta: AirportMeta, rn: RouteNetwork) -> Check:
 
 
 def _unheld_paths(
-    edge: str, preds: dict[str, list[str]], hold_edges: set[str], meta: AirportMeta
+    edge: str,
+    preds: dict[str, list[str]],
+    hold_edges: set[str],
+    meta: AirportMeta,
+    runway: str,
 ) -> list[str]:
-    """Upstream edges from which ``edge`` is reached without passing a holding point.
+    """Upstream edges from which ``edge`` (into ``runway``) is reached unheld.
 
-    Searches backwards (at most 6 edges deep) and stops at hold edges and runway edges
-    (leaving one runway for another is that runway's exit, held on its own).
+    Searches backwards (at most 6 edges deep) and stops at hold edges. A way that comes
+    off the same runway (a link on the runway strip) needs no hold; one that comes off
+    another runway, or starts at a stand or dead end, does.
     """
     if edge in hold_edges:
         return []
@@ -247,9 +252,14 @@ def _unheld_paths(
     found = []
     while frontier:
         e, depth = frontier.pop()
-        ps = [p for p in preds.get(e, []) if meta.edges[p].kind != "runway"]
+        all_preds = preds.get(e, [])
+        ps = [p for p in all_preds if meta.edges[p].kind != "runway"]
+        if any(
+            meta.edges[p].kind == "runway" and meta.edges[p].runway != runway for p in all_preds
+        ):
+            found.append(e)
         if not ps:
-            if e != edge or not preds.get(e):
+            if not all_preds:
                 found.append(e)
             continue
         for p in ps:

@@ -174,8 +174,7 @@
     <delete from="-Route.139" to="Route.139" fromLane="0" toLane="0" />
     <delete from="-Route.140" to="Route.140" fromLane="0" toLane="0" />
     <delete from="-Route.141" to="Route.141h" fromLane="0" toLane="0" />
-    <delete from="-Route.141h" to="Route.141h2" fromLane="0" toLane="0" />
-    <delete from="-Route.141hh" to="Route.141" fromLane="0" toLane="0" />
+    <delete from="-Route.141h" to="Route.141" fromLane="0" toLane="0" />
     <delete from="-Route.142" to="Route.142hh" fromLane="0" toLane="0" />
     <delete from="-Route.142h" to="Route.142" fromLane="0" toLane="0" />
     <delete from="-Route.142h2" to="Route.142h" fromLane="0" toLane="0" />
@@ -826,10 +825,9 @@
     <delete from="-TW.246" to="TW.246" fromLane="0" toLane="0" />
     <delete from="-TW.247" to="TW.247h" fromLane="0" toLane="0" />
     <delete from="-TW.247h" to="TW.247" fromLane="0" toLane="0" />
-    <delete from="-TW.248" to="TW.248hh" fromLane="0" toLane="0" />
+    <delete from="-TW.248" to="TW.248h" fromLane="0" toLane="0" />
     <delete from="-TW.248h" to="-Route.36" fromLane="0" toLane="0" />
     <delete from="-TW.248h" to="TW.248" fromLane="0" toLane="0" />
-    <delete from="-TW.248h2" to="TW.248h" fromLane="0" toLane="0" />
     <delete from="-TW.251" to="TW.251h" fromLane="0" toLane="0" />
     <delete from="-TW.251h" to="TW.251" fromLane="0" toLane="0" />
     <delete from="-TW.254" to="-Route.31" fromLane="0" toLane="0" />
@@ -889,9 +887,8 @@
     <delete from="-TW.315" to="TW.315h" fromLane="0" toLane="0" />
     <delete from="-TW.315h" to="TW.315" fromLane="0" toLane="0" />
     <delete from="-TW.316" to="TW.316" fromLane="0" toLane="0" />
-    <delete from="-TW.317" to="TW.317hh" fromLane="0" toLane="0" />
+    <delete from="-TW.317" to="TW.317h" fromLane="0" toLane="0" />
     <delete from="-TW.317h" to="TW.317" fromLane="0" toLane="0" />
-    <delete from="-TW.317h2" to="TW.317h" fromLane="0" toLane="0" />
     <delete from="-TW.318" to="TW.318h" fromLane="0" toLane="0" />
     <delete from="-TW.318h" to="TW.318" fromLane="0" toLane="0" />
     <delete from="-TW.319" to="TW.319" fromLane="0" toLane="0" />
@@ -1071,9 +1068,8 @@
     <delete from="Route.136" to="-Route.136" fromLane="0" toLane="0" />
     <delete from="Route.139" to="-Route.139" fromLane="0" toLane="0" />
     <delete from="Route.140" to="-Route.140" fromLane="0" toLane="0" />
-    <delete from="Route.141" to="-Route.141hh" fromLane="0" toLane="0" />
+    <delete from="Route.141" to="-Route.141h" fromLane="0" toLane="0" />
     <delete from="Route.141h" to="-Route.141" fromLane="0" toLane="0" />
-    <delete from="Route.141h2" to="-Route.141h" fromLane="0" toLane="0" />
     <delete from="Route.142" to="-Route.142h" fromLane="0" toLane="0" />
     <delete from="Route.142h" to="-Route.142h2" fromLane="0" toLane="0" />
     <delete from="Route.142hh" to="-Route.142" fromLane="0" toLane="0" />
@@ -1617,8 +1613,7 @@
     <delete from="TW.247" to="-TW.247h" fromLane="0" toLane="0" />
     <delete from="TW.247h" to="-TW.247" fromLane="0" toLane="0" />
     <delete from="TW.248" to="-TW.248h" fromLane="0" toLane="0" />
-    <delete from="TW.248h" to="-TW.248h2" fromLane="0" toLane="0" />
-    <delete from="TW.248hh" to="-TW.248" fromLane="0" toLane="0" />
+    <delete from="TW.248h" to="-TW.248" fromLane="0" toLane="0" />
     <delete from="TW.251" to="-TW.251h" fromLane="0" toLane="0" />
     <delete from="TW.251h" to="-TW.251" fromLane="0" toLane="0" />
     <delete from="TW.252" to="TW.289" fromLane="0" toLane="0" />
@@ -1675,8 +1670,7 @@
     <delete from="TW.315h" to="-TW.315" fromLane="0" toLane="0" />
     <delete from="TW.316" to="-TW.316" fromLane="0" toLane="0" />
     <delete from="TW.317" to="-TW.317h" fromLane="0" toLane="0" />
-    <delete from="TW.317h" to="-TW.317h2" fromLane="0" toLane="0" />
-    <delete from="TW.317hh" to="-TW.317" fromLane="0" toLane="0" />
+    <delete from="TW.317h" to="-TW.317" fromLane="0" toLane="0" />
     <delete from="TW.318" to="-TW.318h" fromLane="0" toLane="0" />
     <delete from="TW.318h" to="-TW.318" fromLane="0" toLane="0" />
     <delete from="TW.319" to="-TW.319" fromLane="0" toLane="0" />

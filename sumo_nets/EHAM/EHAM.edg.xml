@@ -411,14 +411,14 @@
     <edge id="-TW.88" from="902" to="198" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1186.38,-46.22 1160.24,-75.90" />
     <edge id="Route.23" from="199" to="hp1" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3256.81,3272.59 -3209.01,3181.61 -3175.50,3114.76" />
     <edge id="-Route.23" from="203" to="hp1" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3119.82,2332.17 -3085.39,2881.10 -3095.57,2955.28 -3175.50,3114.76" />
-    <edge id="Route.24" from="201" to="hp46" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3227.60,2547.37 -3209.32,2510.86" />
-    <edge id="-Route.24" from="203" to="hp46" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3119.82,2332.17 -3209.32,2510.86" />
+    <edge id="Route.24" from="201" to="hp44" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3227.60,2547.37 -3209.32,2510.86" />
+    <edge id="-Route.24" from="203" to="hp44" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3119.82,2332.17 -3209.32,2510.86" />
     <edge id="TW.89" from="201" to="204" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3227.60,2547.37 -3290.55,2670.03" />
     <edge id="-TW.89" from="204" to="201" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3290.55,2670.03 -3227.60,2547.37" />
     <edge id="TW.90" from="203" to="745" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3119.82,2332.17 -3134.79,2011.34" />
     <edge id="-TW.90" from="745" to="203" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3134.79,2011.34 -3119.82,2332.17" />
-    <edge id="Route.25" from="207" to="hp26" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3186.20,1566.28 -3225.99,1540.34 -3263.85,1537.02" />
-    <edge id="-Route.25" from="920" to="hp26" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3352.92,1556.00 -3268.03,1536.66 -3263.85,1537.02" />
+    <edge id="Route.25" from="207" to="hp24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3186.20,1566.28 -3225.99,1540.34 -3263.85,1537.02" />
+    <edge id="-Route.25" from="920" to="hp24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3352.92,1556.00 -3268.03,1536.66 -3263.85,1537.02" />
     <edge id="TW.91" from="207" to="843" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3186.20,1566.28 -3002.01,1772.02" />
     <edge id="-TW.91" from="843" to="207" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3002.01,1772.02 -3186.20,1566.28" />
     <edge id="-Route.26" from="210" to="208" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2643.03,1680.94 -2761.13,1784.86" />
@@ -438,8 +438,8 @@
     <edge id="-TW.95" from="835" to="212" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1659.39,738.39 -1743.49,749.55" />
     <edge id="Route.32" from="215" to="hp2" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1230.03,1795.20 -1140.08,1791.69" />
     <edge id="-Route.32" from="461" to="hp2" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1036.42,1786.05 -1138.67,1791.63 -1140.08,1791.69" />
-    <edge id="Route.33" from="216" to="hp27" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1063.79,1311.29 -1136.51,1313.16 -1161.51,1300.18 -1168.33,1289.64" />
-    <edge id="-Route.33" from="217" to="hp27" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1267.06,1136.93 -1168.33,1289.64" />
+    <edge id="Route.33" from="216" to="hp25" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1063.79,1311.29 -1136.51,1313.16 -1161.51,1300.18 -1168.33,1289.64" />
+    <edge id="-Route.33" from="217" to="hp25" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1267.06,1136.93 -1168.33,1289.64" />
     <edge id="Route.34" from="216" to="780" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1063.79,1311.29 -1051.24,1535.69" />
     <edge id="-Route.34" from="780" to="216" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1051.24,1535.69 -1063.79,1311.29" />
     <edge id="Route.35" from="216" to="784" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1063.79,1311.29 -1083.19,932.96" />
@@ -458,8 +458,8 @@
     <edge id="-TW.97" from="850" to="219" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1008.27,552.76 -1053.71,606.55" />
     <edge id="Route.40" from="220" to="469" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1312.34,332.24 -1256.10,224.56" />
     <edge id="-Route.40" from="469" to="220" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1256.10,224.56 -1312.34,332.24" />
-    <edge id="Route.41" from="221" to="hp6" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1338.76,-137.40 -1314.20,-292.84 -1263.11,-394.98" />
-    <edge id="-Route.41" from="224" to="hp6" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1258.53,-404.13 -1263.11,-394.98" />
+    <edge id="Route.41" from="221" to="hp5" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1338.76,-137.40 -1314.20,-292.84 -1263.11,-394.98" />
+    <edge id="-Route.41" from="224" to="hp5" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1258.53,-404.13 -1263.11,-394.98" />
     <edge id="Route.42" from="222" to="225" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1158.50,-380.05 -1172.19,-602.59" />
     <edge id="-Route.43" from="816" to="222" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1145.94,-146.38 -1158.50,-380.05" />
     <edge id="Route.44" from="222" to="224" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1158.50,-380.05 -1207.39,-426.40 -1258.53,-404.13" />
@@ -483,8 +483,8 @@
     <edge id="-TW.104" from="869" to="229" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1149.55,-995.76 -1241.63,-988.32" />
     <edge id="TW.105" from="229" to="870" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1241.63,-988.32 -1212.07,-1005.02 -1196.17,-1029.13" />
     <edge id="-TW.105" from="870" to="229" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1196.17,-1029.13 -1212.07,-1005.02 -1241.63,-988.32" />
-    <edge id="Route.52" from="229" to="hp47" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1241.63,-988.32 -1289.37,-966.05 -1294.65,-955.54" />
-    <edge id="-Route.52" from="230" to="hp47" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1346.18,-852.91 -1294.65,-955.54" />
+    <edge id="Route.52" from="229" to="hp45" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1241.63,-988.32 -1289.37,-966.05 -1294.65,-955.54" />
+    <edge id="-Route.52" from="230" to="hp45" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1346.18,-852.91 -1294.65,-955.54" />
     <edge id="TW.106" from="230" to="749" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1346.18,-852.91 -1370.89,-708.58" />
     <edge id="-TW.106" from="749" to="230" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1370.89,-708.58 -1346.18,-852.91" />
     <edge id="Route.53" from="231" to="530" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1023.42,-1301.79 -394.77,-1850.83" />
@@ -507,8 +507,8 @@
     <edge id="-TW.111" from="829" to="233" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1221.21,-1186.76 -1192.78,-1147.82" />
     <edge id="Route.57" from="233" to="870" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1192.78,-1147.82 -1196.17,-1029.13" />
     <edge id="-Route.57" from="870" to="233" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1196.17,-1029.13 -1192.78,-1147.82" />
-    <edge id="Route.58" from="234" to="hp28" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1234.89,-1329.56 -1299.72,-1418.56 -1321.24,-1428.19" />
-    <edge id="-Route.58" from="832" to="hp28" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1411.32,-1427.16 -1357.71,-1444.51 -1321.24,-1428.19" />
+    <edge id="Route.58" from="234" to="hp26" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1234.89,-1329.56 -1299.72,-1418.56 -1321.24,-1428.19" />
+    <edge id="-Route.58" from="832" to="hp26" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1411.32,-1427.16 -1357.71,-1444.51 -1321.24,-1428.19" />
     <edge id="TW.112" from="234" to="818" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1234.89,-1329.56 -1155.30,-1275.80" />
     <edge id="-TW.112" from="818" to="234" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1155.30,-1275.80 -1234.89,-1329.56" />
     <edge id="Route.59" from="234" to="826" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1234.89,-1329.56 -1206.44,-1214.59" />
@@ -561,8 +561,8 @@
     <edge id="-TW.118" from="731" to="248" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-387.96,-1937.99 -327.69,-1930.58" />
     <edge id="Route.81" from="248" to="249" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-327.69,-1930.58 -217.40,-1869.38 115.74,-1659.82" />
     <edge id="Route.82" from="249" to="250" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="115.74,-1659.82 341.99,-1518.87" />
-    <edge id="Route.83" from="249" to="hp29" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="115.74,-1659.82 42.77,-1842.43" />
-    <edge id="-Route.83" from="263" to="hp29" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-13.91,-1984.27 42.77,-1842.43" />
+    <edge id="Route.83" from="249" to="hp27" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="115.74,-1659.82 42.77,-1842.43" />
+    <edge id="-Route.83" from="263" to="hp27" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-13.91,-1984.27 42.77,-1842.43" />
     <edge id="Route.84" from="250" to="492" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="341.99,-1518.87 654.62,-1324.11" />
     <edge id="Route.85" from="250" to="494" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="341.99,-1518.87 294.23,-1444.69" />
     <edge id="-Route.85" from="494" to="250" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="294.23,-1444.69 341.99,-1518.87" />
@@ -570,12 +570,12 @@
     <edge id="-Route.87" from="381" to="251" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="859.24,-1197.97 941.08,-1146.02" />
     <edge id="Route.88" from="251" to="489" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="941.08,-1146.02 889.91,-1071.85" />
     <edge id="-Route.88" from="489" to="251" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="889.91,-1071.85 941.08,-1146.02" />
-    <edge id="Route.89" from="251" to="hp31" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="941.08,-1146.02 995.67,-1223.91 1013.94,-1232.84" />
-    <edge id="-Route.89" from="252" to="hp31" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1052.52,-1251.71 1013.94,-1232.84" />
+    <edge id="Route.89" from="251" to="hp29" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="941.08,-1146.02 995.67,-1223.91 1013.94,-1232.84" />
+    <edge id="-Route.89" from="252" to="hp29" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1052.52,-1251.71 1013.94,-1232.84" />
     <edge id="Route.90" from="252" to="262" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1052.52,-1251.71 1037.74,-1279.53 1006.60,-1343.71" />
     <edge id="-Route.90" from="262" to="252" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1006.60,-1343.71 1037.74,-1279.53 1052.52,-1251.71" />
-    <edge id="Route.91" from="252" to="hp30" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1052.52,-1251.71 1083.02,-1189.48" />
-    <edge id="-Route.91" from="253" to="hp30" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1058.16,-1073.67 1096.83,-1136.72 1093.43,-1168.25 1083.02,-1189.48" />
+    <edge id="Route.91" from="252" to="hp28" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1052.52,-1251.71 1083.02,-1189.48" />
+    <edge id="-Route.91" from="253" to="hp28" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1058.16,-1073.67 1096.83,-1136.72 1093.43,-1168.25 1083.02,-1189.48" />
     <edge id="Route.92" from="253" to="255" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1058.16,-1073.67 1126.36,-1029.15 1172.97,-1001.32" />
     <edge id="Route.93" from="254" to="255" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1132.02,-923.44 1172.97,-1001.32" />
     <edge id="-Route.93" from="255" to="254" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1172.97,-1001.32 1132.02,-923.44" />
@@ -584,28 +584,28 @@
     <edge id="-Route.95" from="480" to="254" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1126.30,-765.80 1132.02,-923.44" />
     <edge id="-Route.96" from="727" to="254" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1185.45,-921.57 1132.02,-923.44" />
     <edge id="Route.97" from="255" to="257" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1172.97,-1001.32 1241.16,-936.39" />
-    <edge id="Route.98" from="255" to="hp32" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1172.97,-1001.32 1224.30,-1100.80" />
-    <edge id="-Route.98" from="258" to="hp32" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1267.72,-1179.81 1233.25,-1118.14 1224.30,-1100.80" />
+    <edge id="Route.98" from="255" to="hp30" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1172.97,-1001.32 1224.30,-1100.80" />
+    <edge id="-Route.98" from="258" to="hp30" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1267.72,-1179.81 1233.25,-1118.14 1224.30,-1100.80" />
     <edge id="-Route.99" from="257" to="256" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1241.16,-936.39 1220.69,-899.31" />
     <edge id="Route.100" from="256" to="727" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1220.69,-899.31 1185.45,-921.57" />
     <edge id="Route.101" from="256" to="931" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1220.69,-899.31 1219.52,-769.49" />
     <edge id="TW.119" from="257" to="727" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1241.16,-936.39 1185.45,-921.57" />
-    <edge id="Route.102" from="257" to="hp33" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1241.16,-936.39 1299.29,-1053.73" />
-    <edge id="-Route.102" from="thr24" to="hp33" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1324.33,-1144.28 1312.82,-1081.03 1299.29,-1053.73" />
-    <edge id="Route.103" from="259" to="hp7" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1436.76,-1183.00 1487.55,-1227.26" />
-    <edge id="-Route.103" from="271" to="hp34" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1815.56,-1513.07 1747.70,-1453.94" />
-    <edge id="Route.104" from="259" to="hp8" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1356.90,-1177.87" />
-    <edge id="-Route.104" from="thr24" to="hp35" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1324.33,-1144.28 1340.51,-1161.21" />
-    <edge id="TW.120" from="261" to="hp20" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="505.00,-1658.56 522.77,-1598.60 562.28,-1516.34" />
-    <edge id="-TW.120" from="492" to="hp20" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="654.62,-1324.11 562.28,-1516.34" />
-    <edge id="Route.105" from="264" to="hp9" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1381.29,-2028.69 1440.63,-2077.69" />
-    <edge id="-Route.105" from="265" to="hp9" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1551.89,-2169.58 1440.63,-2077.69" />
+    <edge id="Route.102" from="257" to="hp31" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1241.16,-936.39 1299.29,-1053.73" />
+    <edge id="-Route.102" from="thr24" to="hp31" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1324.33,-1144.28 1312.82,-1081.03 1299.29,-1053.73" />
+    <edge id="Route.103" from="259" to="hp6" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1436.76,-1183.00 1487.55,-1227.26" />
+    <edge id="-Route.103" from="271" to="hp32" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1815.56,-1513.07 1747.70,-1453.94" />
+    <edge id="Route.104" from="259" to="hp7" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1399.01,-1198.40 1356.90,-1177.87" />
+    <edge id="-Route.104" from="thr24" to="hp33" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1324.33,-1144.28 1340.51,-1161.21" />
+    <edge id="TW.120" from="261" to="hp18" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="505.00,-1658.56 522.77,-1598.60 562.28,-1516.34" />
+    <edge id="-TW.120" from="492" to="hp18" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="654.62,-1324.11 562.28,-1516.34" />
+    <edge id="Route.105" from="264" to="hp8" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1354.50,-2004.99 1381.29,-2028.69 1440.63,-2077.69" />
+    <edge id="-Route.105" from="265" to="hp8" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1551.89,-2169.58 1440.63,-2077.69" />
     <edge id="Route.106" from="265" to="270" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1551.89,-2169.58 1713.30,-1991.49 1775.81,-1921.00 1934.93,-1744.76 1998.57,-1674.26 1954.21,-1635.33" />
     <edge id="-Route.106" from="270" to="265" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1954.21,-1635.33 1998.57,-1674.26 1934.93,-1744.76 1775.81,-1921.00 1713.30,-1991.49 1551.89,-2169.58" />
-    <edge id="TW.121" from="265" to="hp48" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1551.89,-2169.58 1529.28,-2596.14 1507.69,-2648.07 1462.21,-2666.63 1440.60,-2662.93 1408.76,-2661.08 1408.44,-2661.06" />
-    <edge id="-TW.121" from="301" to="hp48" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1349.63,-2657.39 1408.44,-2661.06" />
-    <edge id="Route.107" from="270" to="hp36" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1954.21,-1635.33 1883.06,-1572.59" />
-    <edge id="-Route.107" from="271" to="hp36" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1815.56,-1513.07 1883.06,-1572.59" />
+    <edge id="TW.121" from="265" to="hp46" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1551.89,-2169.58 1529.28,-2596.14 1507.69,-2648.07 1462.21,-2666.63 1440.60,-2662.93 1408.76,-2661.08 1408.44,-2661.06" />
+    <edge id="-TW.121" from="301" to="hp46" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1318.59,-2655.90 1349.63,-2657.39 1408.44,-2661.06" />
+    <edge id="Route.107" from="270" to="hp34" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1954.21,-1635.33 1883.06,-1572.59" />
+    <edge id="-Route.107" from="271" to="hp34" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1815.56,-1513.07 1883.06,-1572.59" />
     <edge id="Route.108" from="270" to="440" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1954.21,-1635.33 1998.53,-1581.53" />
     <edge id="-Route.108" from="440" to="270" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1998.53,-1581.53 1954.21,-1635.33" />
     <edge id="Route.109" from="272" to="273" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1224.05,-689.74 1237.65,-550.65" />
@@ -644,13 +644,13 @@
     <edge id="Route.122" from="281" to="903" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1149.97,109.55 1235.21,115.14" />
     <edge id="-Route.122" from="903" to="281" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1235.21,115.14 1149.97,109.55" />
     <edge id="Route.123" from="281" to="905" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1149.97,109.55 1061.32,103.97" />
-    <edge id="TW.132" from="281" to="hp37" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1149.97,109.55 1156.78,167.05 1194.05,219.44" />
+    <edge id="TW.132" from="281" to="hp35" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1149.97,109.55 1156.78,167.05 1194.05,219.44" />
     <edge id="Route.124" from="282" to="283" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="969.26,96.53 588.52,76.07" />
     <edge id="-Route.125" from="289" to="282" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="998.81,102.10 969.26,96.53" />
     <edge id="Route.126" from="282" to="476" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="969.26,96.53 946.55,-5.47" />
     <edge id="-Route.126" from="476" to="282" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="946.55,-5.47 969.26,96.53" />
-    <edge id="Route.127" from="282" to="hp12" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="969.26,96.53 772.02,195.75" />
-    <edge id="-Route.127" from="482" to="hp12" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 772.02,195.75" />
+    <edge id="Route.127" from="282" to="hp11" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="969.26,96.53 772.02,195.75" />
+    <edge id="-Route.127" from="482" to="hp11" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 772.02,195.75" />
     <edge id="TW.133" from="283" to="284" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="588.52,76.07 591.94,-18.51" />
     <edge id="-TW.133" from="284" to="283" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="591.94,-18.51 588.52,76.07" />
     <edge id="Route.128" from="283" to="288" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="588.52,76.07 499.86,72.35" />
@@ -685,26 +685,26 @@
     <edge id="-Route.139" from="293" to="290" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 1262.45,265.36 1197.68,224.55" />
     <edge id="Route.140" from="291" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="614.70,277.06 726.02,218.89" />
     <edge id="-Route.140" from="482" to="291" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 614.70,277.06" />
-    <edge id="Route.141" from="292" to="hp14" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="827.08,288.98 801.81,271.46" />
-    <edge id="-Route.141" from="482" to="hp13" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 776.55,253.94" />
-    <edge id="Route.142" from="293" to="hp15" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 1286.94,404.93" />
-    <edge id="-Route.142" from="911" to="hp38" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1504.24,708.64 1431.66,712.36 1413.58,699.23" />
+    <edge id="Route.141" from="292" to="hp12" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="827.08,288.98 776.55,253.94" />
+    <edge id="-Route.141" from="482" to="hp12" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 776.55,253.94" />
+    <edge id="Route.142" from="293" to="hp13" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1280.68,314.44 1286.94,404.93" />
+    <edge id="-Route.142" from="911" to="hp36" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1504.24,708.64 1431.66,712.36 1413.58,699.23" />
     <edge id="Route.143" from="296" to="646" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2517.35,-71.69 1978.61,-109.02 1662.64,-131.39" />
     <edge id="-Route.143" from="646" to="296" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1662.64,-131.39 1978.61,-109.02 2517.35,-71.69" />
-    <edge id="Route.144" from="296" to="hp39" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2517.35,-71.69 2615.04,24.80 2647.96,102.71 2649.08,147.22 2642.13,300.72" />
-    <edge id="-Route.144" from="505" to="hp39" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 2641.02,325.25 2642.13,300.72" />
-    <edge id="Route.145" from="296" to="hp40" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2517.35,-71.69 2569.64,-80.93 2785.31,-270.10" />
-    <edge id="-Route.145" from="298" to="hp40" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2852.97,-329.44 2785.31,-270.10" />
-    <edge id="Route.146" from="298" to="hp16" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2852.97,-329.44 2921.61,-387.68" />
-    <edge id="-Route.146" from="299" to="hp16" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2990.40,-446.04 2921.61,-387.68" />
+    <edge id="Route.144" from="296" to="hp37" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2517.35,-71.69 2615.04,24.80 2647.96,102.71 2649.08,147.22 2642.13,300.72" />
+    <edge id="-Route.144" from="505" to="hp37" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2630.86,390.23 2641.02,325.25 2642.13,300.72" />
+    <edge id="Route.145" from="296" to="hp38" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2517.35,-71.69 2569.64,-80.93 2785.31,-270.10" />
+    <edge id="-Route.145" from="298" to="hp38" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2852.97,-329.44 2785.31,-270.10" />
+    <edge id="Route.146" from="298" to="hp14" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2852.97,-329.44 2921.61,-387.68" />
+    <edge id="-Route.146" from="299" to="hp14" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2990.40,-446.04 2921.61,-387.68" />
     <edge id="TW.142" from="299" to="435" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2990.40,-446.04 2859.77,-598.19 2718.90,-755.91 2676.87,-806.01 2629.15,-859.81 2343.98,-1186.36" />
     <edge id="-TW.142" from="435" to="299" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2343.98,-1186.36 2629.15,-859.81 2676.87,-806.01 2718.90,-755.91 2859.77,-598.19 2990.40,-446.04" />
     <edge id="TW.143" from="299" to="663" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2990.40,-446.04 3017.66,-414.50" />
     <edge id="-TW.143" from="663" to="299" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3017.66,-414.50 2990.40,-446.04" />
     <edge id="TW.144" from="299" to="671" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2990.40,-446.04 3048.40,-492.37" />
     <edge id="-TW.144" from="671" to="299" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3048.40,-492.37 2990.40,-446.04" />
-    <edge id="TW.145" from="300" to="hp21" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3052.04,-102.32 3080.00,-125.15 3120.95,-160.24" />
-    <edge id="-TW.145" from="670" to="hp21" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3190.31,-219.66 3120.95,-160.24" />
+    <edge id="TW.145" from="300" to="hp19" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3052.04,-102.32 3080.00,-125.15 3120.95,-160.24" />
+    <edge id="-TW.145" from="670" to="hp19" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3190.31,-219.66 3120.95,-160.24" />
     <edge id="-Route.147" from="303" to="302" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-15.00,-50.07 72.51,-42.65" />
     <edge id="Route.148" from="302" to="309" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="72.51,-42.65 72.51,48.22" />
     <edge id="-Route.148" from="309" to="302" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="72.51,48.22 72.51,-42.65" />
@@ -725,8 +725,8 @@
     <edge id="-TW.146" from="798" to="305" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-834.51,-152.00 -773.12,-94.52" />
     <edge id="-Route.157" from="799" to="305" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-887.92,-98.21 -773.12,-94.52" />
     <edge id="-Route.158" from="307" to="306" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-254.82,29.68 -777.65,-1.79" />
-    <edge id="Route.159" from="306" to="hp41" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-777.65,-1.79 -783.62,108.43" />
-    <edge id="-Route.159" from="474" to="hp41" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-772.80,199.18 -785.59,144.72 -783.62,108.43" />
+    <edge id="Route.159" from="306" to="hp39" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-777.65,-1.79 -783.62,108.43" />
+    <edge id="-Route.159" from="474" to="hp39" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-772.80,199.18 -785.59,144.72 -783.62,108.43" />
     <edge id="Route.160" from="306" to="852" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-777.65,-1.79 -985.65,-9.17" />
     <edge id="-Route.161" from="308" to="307" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-18.41,40.80 -254.82,29.68" />
     <edge id="-Route.162" from="309" to="308" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="72.51,48.22 -18.41,40.80" />
@@ -735,10 +735,10 @@
     <edge id="-Route.163" from="310" to="309" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="161.17,51.93 72.51,48.22" />
     <edge id="TW.148" from="310" to="311" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="161.17,51.93 131.61,94.58 130.48,139.09" />
     <edge id="-TW.148" from="311" to="310" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="130.48,139.09 131.61,94.58 161.17,51.93" />
-    <edge id="TW.149" from="311" to="hp49" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="130.48,139.09 164.36,161.64" />
-    <edge id="-TW.149" from="312" to="hp49" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="312.29,260.09 164.36,161.64" />
-    <edge id="Route.164" from="313" to="hp17" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-880.98,-2528.51 -923.60,-2462.76 -929.75,-2452.86" />
-    <edge id="-Route.164" from="503" to="hp17" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1000.90,-2338.49 -929.75,-2452.86" />
+    <edge id="TW.149" from="311" to="hp47" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="130.48,139.09 164.36,161.64" />
+    <edge id="-TW.149" from="312" to="hp47" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="312.29,260.09 164.36,161.64" />
+    <edge id="Route.164" from="313" to="hp15" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-880.98,-2528.51 -923.60,-2462.76 -929.75,-2452.86" />
+    <edge id="-Route.164" from="503" to="hp15" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1000.90,-2338.49 -929.75,-2452.86" />
     <edge id="S_TW.37" from="314" to="315" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="-1081.64,-2358.87 -1095.28,-2366.29" />
     <edge id="-S_TW.37" from="315" to="314" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="-1095.28,-2366.29 -1081.64,-2358.87" />
     <edge id="TW.150" from="314" to="316" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1081.64,-2358.87 -1024.78,-2332.92" />
@@ -1149,8 +1149,8 @@
     <edge id="-S_TW.109" from="606" to="434" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="-240.06,-267.05 -243.47,-228.10" />
     <edge id="Route.261" from="435" to="436" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2343.98,-1186.36 2204.21,-1345.91" />
     <edge id="-Route.261" from="436" to="435" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.21,-1345.91 2343.98,-1186.36" />
-    <edge id="TW.166" from="435" to="hp50" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2343.98,-1186.36 2273.64,-1126.97" />
-    <edge id="-TW.166" from="639" to="hp50" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.68,-1069.11 2249.58,-1106.66 2273.64,-1126.97" />
+    <edge id="TW.166" from="435" to="hp48" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2343.98,-1186.36 2273.64,-1126.97" />
+    <edge id="-TW.166" from="639" to="hp48" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.68,-1069.11 2249.58,-1106.66 2273.64,-1126.97" />
     <edge id="Route.262" from="436" to="437" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.21,-1345.91 2153.08,-1403.43" />
     <edge id="-Route.262" from="437" to="436" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2153.08,-1403.43 2204.21,-1345.91" />
     <edge id="Route.263" from="437" to="438" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2153.08,-1403.43 2104.22,-1459.09" />
@@ -1183,8 +1183,8 @@
     <edge id="-Route.271" from="449" to="448" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="15.69,-2216.19 93.01,-2180.95" />
     <edge id="S_TW.115" from="448" to="627" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="93.01,-2180.95 132.81,-2156.84" />
     <edge id="-S_TW.115" from="627" to="448" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="132.81,-2156.84 93.01,-2180.95" />
-    <edge id="Route.272" from="449" to="hp42" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="15.69,-2216.19 -3.64,-2221.75 -41.16,-2231.03 -111.66,-2273.68 -157.15,-2281.10 -192.40,-2253.28 -214.85,-2216.65" />
-    <edge id="-Route.272" from="500" to="hp42" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-261.86,-2139.90 -227.65,-2195.78 -214.85,-2216.65" />
+    <edge id="Route.272" from="449" to="hp40" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="15.69,-2216.19 -3.64,-2221.75 -41.16,-2231.03 -111.66,-2273.68 -157.15,-2281.10 -192.40,-2253.28 -214.85,-2216.65" />
+    <edge id="-Route.272" from="500" to="hp40" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-261.86,-2139.90 -227.65,-2195.78 -214.85,-2216.65" />
     <edge id="S_TW.116" from="449" to="626" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="15.69,-2216.19 77.09,-2186.52" />
     <edge id="-S_TW.116" from="626" to="449" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="77.09,-2186.52 15.69,-2216.19" />
     <edge id="Route.273" from="450" to="451" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1077.30,-218.72 1003.42,-216.88" />
@@ -1201,8 +1201,8 @@
     <edge id="-S_TW.119" from="576" to="452" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="896.58,-213.19 930.68,-211.33" />
     <edge id="S_TW.120" from="453" to="576" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="898.85,-213.19 896.58,-213.19" />
     <edge id="-S_TW.120" from="576" to="453" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="896.58,-213.19 898.85,-213.19" />
-    <edge id="Route.274" from="456" to="hp43" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3128.01,1951.99 -3235.19,2048.86" />
-    <edge id="-Route.274" from="457" to="hp43" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3320.99,2126.25 -3277.89,2087.47 -3235.19,2048.86" />
+    <edge id="Route.274" from="456" to="hp41" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3128.01,1951.99 -3235.19,2048.86" />
+    <edge id="-Route.274" from="457" to="hp41" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3320.99,2126.25 -3277.89,2087.47 -3235.19,2048.86" />
     <edge id="Route.275" from="456" to="745" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3128.01,1951.99 -3134.79,2011.34" />
     <edge id="-Route.275" from="745" to="456" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3134.79,2011.34 -3128.01,1951.99" />
     <edge id="TW.169" from="456" to="840" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3128.01,1951.99 -3001.97,1840.63" />
@@ -1225,16 +1225,16 @@
     <edge id="Route.282" from="465" to="886" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1585.02,-1229.31 -1593.03,-1372.11" />
     <edge id="Route.283" from="465" to="893" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1585.02,-1229.31 -1632.75,-1179.23" />
     <edge id="-Route.283" from="893" to="465" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1632.75,-1179.23 -1585.02,-1229.31" />
-    <edge id="Route.284" from="466" to="hp44" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1528.17,-1186.68 -1488.03,-1188.36" />
-    <edge id="-Route.284" from="467" to="hp44" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1398.10,-1192.12 -1488.03,-1188.36" />
+    <edge id="Route.284" from="466" to="hp42" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1528.17,-1186.68 -1488.03,-1188.36" />
+    <edge id="-Route.284" from="467" to="hp42" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1398.10,-1192.12 -1488.03,-1188.36" />
     <edge id="TW.172" from="466" to="893" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1528.17,-1186.68 -1632.75,-1179.23" />
     <edge id="-TW.172" from="893" to="466" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1632.75,-1179.23 -1528.17,-1186.68" />
-    <edge id="TW.173" from="467" to="hp22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1398.10,-1192.12 -1308.22,-1196.88" />
-    <edge id="-TW.173" from="829" to="hp22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1221.21,-1186.76 -1254.19,-1199.74 -1308.22,-1196.88" />
+    <edge id="TW.173" from="467" to="hp20" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1398.10,-1192.12 -1308.22,-1196.88" />
+    <edge id="-TW.173" from="829" to="hp20" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1221.21,-1186.76 -1254.19,-1199.74 -1308.22,-1196.88" />
     <edge id="TW.174" from="468" to="881" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1626.08,-1628.03 -1681.79,-1635.43 -1718.16,-1594.62" />
     <edge id="-TW.174" from="881" to="468" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1718.16,-1594.62 -1681.79,-1635.43 -1626.08,-1628.03" />
-    <edge id="TW.175" from="469" to="hp5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1256.10,224.56 -1231.15,172.98" />
-    <edge id="-TW.175" from="813" to="hp5" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1140.24,-92.60 -1153.86,13.12 -1231.15,172.98" />
+    <edge id="TW.175" from="469" to="hp4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1256.10,224.56 -1231.15,172.98" />
+    <edge id="-TW.175" from="813" to="hp4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1140.24,-92.60 -1153.86,13.12 -1231.15,172.98" />
     <edge id="TW.176" from="470" to="611" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1056.34,-1040.29 -1018.82,-1042.15" />
     <edge id="-TW.176" from="611" to="470" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1018.82,-1042.15 -1056.34,-1040.29" />
     <edge id="Route.285" from="470" to="872" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1056.34,-1040.29 -1084.76,-1027.30" />
@@ -1271,10 +1271,10 @@
     <edge id="-TW.185" from="928" to="481" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1138.76,-558.09 1131.97,-684.20" />
     <edge id="TW.186" from="481" to="932" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1131.97,-684.20 1112.65,-702.75" />
     <edge id="TW.187" from="481" to="934" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1131.97,-684.20 1128.57,-723.15" />
-    <edge id="Route.299" from="482" to="hp11" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 683.83,190.80" />
-    <edge id="-Route.299" from="764" to="hp11" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="583.96,124.29 683.83,190.80" />
-    <edge id="Route.300" from="484" to="hp18" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1381.79,123.12" />
-    <edge id="-Route.300" from="903" to="hp18" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1235.21,115.14 1362.51,122.59 1381.79,123.12" />
+    <edge id="Route.299" from="482" to="hp10" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="726.02,218.89 683.83,190.80" />
+    <edge id="-Route.299" from="764" to="hp10" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="583.96,124.29 683.83,190.80" />
+    <edge id="Route.300" from="484" to="hp16" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1472.07,125.61 1381.79,123.12" />
+    <edge id="-Route.300" from="903" to="hp16" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1235.21,115.14 1362.51,122.59 1381.79,123.12" />
     <edge id="TW.188" from="489" to="710" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="889.91,-1071.85 801.22,-925.36" />
     <edge id="-TW.188" from="710" to="489" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="801.22,-925.36 889.91,-1071.85" />
     <edge id="TW.189" from="490" to="560" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="753.47,-923.51 727.33,-962.46" />
@@ -1293,8 +1293,8 @@
     <edge id="-Route.306" from="699" to="498" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-213.98,-1696.91 -186.69,-1741.42" />
     <edge id="Route.307" from="499" to="500" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-291.32,-2093.78 -261.86,-2139.90" />
     <edge id="-Route.307" from="500" to="499" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-261.86,-2139.90 -291.32,-2093.78" />
-    <edge id="TW.191" from="499" to="hp45" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-291.32,-2093.78 -309.91,-2063.80" />
-    <edge id="-TW.191" from="731" to="hp45" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-387.96,-1937.99 -309.91,-2063.80" />
+    <edge id="TW.191" from="499" to="hp43" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-291.32,-2093.78 -309.91,-2063.80" />
+    <edge id="-TW.191" from="731" to="hp43" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-387.96,-1937.99 -309.91,-2063.80" />
     <edge id="TW.192" from="508" to="509" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-270.82,-1607.89 -262.86,-1604.18" />
     <edge id="-TW.192" from="509" to="508" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-262.86,-1604.18 -270.82,-1607.89" />
     <edge id="Route.308" from="521" to="703" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="520.47,-1301.87 556.84,-1281.47" />
@@ -1372,8 +1372,8 @@
     <edge id="TW.210" from="600" to="806" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-308.27,-482.17 -344.65,-504.43" />
     <edge id="-TW.210" from="806" to="600" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-344.65,-504.43 -308.27,-482.17" />
     <edge id="Route.314" from="609" to="857" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1051.61,-209.45 -1049.33,-153.82" />
-    <edge id="TW.211" from="639" to="hp23" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.68,-1069.11 2159.74,-1030.66 2136.66,-1010.17" />
-    <edge id="-TW.211" from="643" to="hp23" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1676.33,-264.92 1751.47,-607.98 1765.12,-645.07 1782.19,-680.30 1804.93,-711.82 1829.95,-737.77 2136.66,-1010.17" />
+    <edge id="TW.211" from="639" to="hp21" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2204.68,-1069.11 2159.74,-1030.66 2136.66,-1010.17" />
+    <edge id="-TW.211" from="643" to="hp21" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1676.33,-264.92 1751.47,-607.98 1765.12,-645.07 1782.19,-680.30 1804.93,-711.82 1829.95,-737.77 2136.66,-1010.17" />
     <edge id="TW.212" from="643" to="644" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1676.33,-264.92 1669.50,-231.54" />
     <edge id="-TW.212" from="644" to="643" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1669.50,-231.54 1676.33,-264.92" />
     <edge id="TW.213" from="643" to="648" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1676.33,-264.92 1649.04,-253.80" />
@@ -1384,10 +1384,10 @@
     <edge id="-TW.215" from="648" to="644" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1649.04,-253.80 1669.50,-231.54" />
     <edge id="TW.216" from="645" to="646" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1651.28,-153.65 1662.64,-131.39" />
     <edge id="-TW.216" from="646" to="645" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1662.64,-131.39 1651.28,-153.65" />
-    <edge id="TW.217" from="647" to="hp24" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1397.85,-279.84 1357.73,-312.99" />
-    <edge id="-TW.217" from="922" to="hp24" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1267.16,-372.60 1303.53,-357.76 1357.73,-312.99" />
-    <edge id="TW.218" from="647" to="hp25" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1540.85,-261.36" />
-    <edge id="-TW.218" from="648" to="hp25" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1649.04,-253.80 1540.85,-261.36" />
+    <edge id="TW.217" from="647" to="hp22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1397.85,-279.84 1357.73,-312.99" />
+    <edge id="-TW.217" from="922" to="hp22" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1267.16,-372.60 1303.53,-357.76 1357.73,-312.99" />
+    <edge id="TW.218" from="647" to="hp23" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1450.36,-267.68 1540.85,-261.36" />
+    <edge id="-TW.218" from="648" to="hp23" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1649.04,-253.80 1540.85,-261.36" />
     <edge id="TW.219" from="654" to="670" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3274.45,-252.99 3208.48,-199.25 3190.31,-219.66" />
     <edge id="-TW.219" from="670" to="654" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3190.31,-219.66 3208.48,-199.25 3274.45,-252.99" />
     <edge id="TW.220" from="654" to="655" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3274.45,-252.99 3251.72,-271.55" />
@@ -1454,16 +1454,16 @@
     <edge id="-S_TW.140" from="718" to="717" priority="1" numLanes="1" speed="5.14" width="15.00" allow="aircraft" spreadType="center" shape="844.33,-454.29 859.11,-450.58" />
     <edge id="Route.316" from="733" to="746" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1456.01,630.76 -1587.83,638.22 -1678.74,675.34" />
     <edge id="-Route.316" from="746" to="733" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1678.74,675.34 -1587.83,638.22 -1456.01,630.76" />
-    <edge id="TW.247" from="733" to="hp51" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1456.01,630.76 -1385.93,626.43" />
-    <edge id="-TW.247" from="x1" to="hp51" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1296.10,620.87 -1385.93,626.43" />
+    <edge id="TW.247" from="733" to="hp49" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1456.01,630.76 -1385.93,626.43" />
+    <edge id="-TW.247" from="x1" to="hp49" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1296.10,620.87 -1385.93,626.43" />
     <edge id="Route.317" from="734" to="hp3" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1215.09,615.86 -1206.25,615.60" />
     <edge id="-Route.317" from="847" to="hp3" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1151.45,613.99 -1206.25,615.60" />
-    <edge id="TW.248" from="734" to="hp4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1215.09,615.86 -1255.59,618.37" />
-    <edge id="-TW.248" from="x1" to="hp52" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1296.10,620.87 -1275.84,619.62" />
+    <edge id="TW.248" from="734" to="hp50" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1215.09,615.86 -1255.59,618.37" />
+    <edge id="-TW.248" from="x1" to="hp50" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1296.10,620.87 -1255.59,618.37" />
     <edge id="TW.249" from="738" to="900" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1088.61,40.92 1160.21,61.34" />
     <edge id="TW.250" from="738" to="905" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1088.61,40.92 1094.29,81.72 1061.32,103.97" />
-    <edge id="TW.251" from="741" to="hp10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1386.59,-635.92 1344.45,-553.61" />
-    <edge id="-TW.251" from="924" to="hp10" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1271.72,-411.55 1344.45,-553.61" />
+    <edge id="TW.251" from="741" to="hp9" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1386.59,-635.92 1344.45,-553.61" />
+    <edge id="-TW.251" from="924" to="hp9" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1271.72,-411.55 1344.45,-553.61" />
     <edge id="TW.252" from="744" to="840" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2944.03,1836.89 -2971.30,1831.34 -3001.97,1840.63" />
     <edge id="TW.253" from="744" to="843" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2944.03,1836.89 -3002.01,1772.02" />
     <edge id="TW.254" from="746" to="835" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1678.74,675.34 -1687.81,716.15 -1659.39,738.39" />
@@ -1482,10 +1482,10 @@
     <edge id="-TW.262" from="778" to="776" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1002.56,654.76 -966.07,1303.85 -938.71,1782.32" />
     <edge id="TW.263" from="778" to="850" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1002.56,654.76 -1008.27,552.76" />
     <edge id="-TW.263" from="850" to="778" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1008.27,552.76 -1002.56,654.76" />
-    <edge id="TW.264" from="780" to="hp53" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1051.24,1535.69 -1102.37,1541.26 -1154.10,1542.48" />
-    <edge id="-TW.264" from="783" to="hp53" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1243.92,1548.24 -1181.91,1543.13 -1154.10,1542.48" />
-    <edge id="TW.265" from="784" to="hp54" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1083.19,932.96 -1119.55,966.35 -1159.32,970.07 -1184.32,957.09 -1187.30,952.39" />
-    <edge id="-TW.265" from="789" to="hp54" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1286.17,797.35 -1253.67,847.69 -1187.30,952.39" />
+    <edge id="TW.264" from="780" to="hp51" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1051.24,1535.69 -1102.37,1541.26 -1154.10,1542.48" />
+    <edge id="-TW.264" from="783" to="hp51" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1243.92,1548.24 -1181.91,1543.13 -1154.10,1542.48" />
+    <edge id="TW.265" from="784" to="hp52" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1083.19,932.96 -1119.55,966.35 -1159.32,970.07 -1184.32,957.09 -1187.30,952.39" />
+    <edge id="-TW.265" from="789" to="hp52" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1286.17,797.35 -1253.67,847.69 -1187.30,952.39" />
     <edge id="Route.319" from="784" to="848" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1083.19,932.96 -1100.29,662.20" />
     <edge id="-Route.319" from="848" to="784" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1100.29,662.20 -1083.19,932.96" />
     <edge id="TW.266" from="791" to="865" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1125.59,-639.69 -1160.84,-652.67 -1175.62,-674.92" />
@@ -1538,8 +1538,8 @@
     <edge id="-TW.287" from="826" to="823" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1206.44,-1214.59 -1182.58,-1281.35 -1147.35,-1344.42 -1149.65,-1435.29" />
     <edge id="TW.288" from="827" to="829" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1163.23,-1177.50 -1221.21,-1186.76" />
     <edge id="-TW.288" from="829" to="827" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1221.21,-1186.76 -1163.23,-1177.50" />
-    <edge id="Route.321" from="833" to="hp19" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1411.01,-1421.60 -1470.26,-1435.21 -1501.83,-1433.66" />
-    <edge id="-Route.321" from="885" to="hp19" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1546.43,-1431.47 -1501.83,-1433.66" />
+    <edge id="Route.321" from="833" to="hp17" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1411.01,-1421.60 -1470.26,-1435.21 -1501.83,-1433.66" />
+    <edge id="-Route.321" from="885" to="hp17" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1546.43,-1431.47 -1501.83,-1433.66" />
     <edge id="TW.289" from="840" to="842" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3001.97,1840.63 -2931.56,1779.39" />
     <edge id="-TW.289" from="842" to="840" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-2931.56,1779.39 -3001.97,1840.63" />
     <edge id="-TW.290" from="843" to="842" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3002.01,1772.02 -2964.51,1788.68 -2931.56,1779.39" />
@@ -1580,14 +1580,14 @@
     <edge id="TW.312" from="900" to="905" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1160.21,61.34 1123.84,87.29 1061.32,103.97" />
     <edge id="-TW.313" from="913" to="912" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1342.14,-200.11 1286.44,-207.54 1252.34,-181.59" />
     <edge id="-TW.314" from="919" to="912" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1203.47,-224.25 1252.34,-181.59" />
-    <edge id="TW.315" from="913" to="hp56" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1342.14,-200.11 1365.04,-180.48" />
-    <edge id="-TW.315" from="915" to="hp56" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1387.59,-161.15 1365.04,-180.48" />
+    <edge id="TW.315" from="913" to="hp53" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1342.14,-200.11 1365.04,-180.48" />
+    <edge id="-TW.315" from="915" to="hp53" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1387.59,-161.15 1365.04,-180.48" />
     <edge id="TW.316" from="915" to="917" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1387.59,-161.15 1457.09,-145.77" />
     <edge id="-TW.316" from="917" to="915" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1387.59,-161.15" />
-    <edge id="TW.317" from="915" to="hp55" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1387.59,-161.15 1420.94,-178.84" />
-    <edge id="-TW.317" from="918" to="hp57" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1437.61,-187.69" />
-    <edge id="TW.318" from="916" to="hp58" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1547.85,-136.99 1542.87,-137.48" />
-    <edge id="-TW.318" from="917" to="hp58" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1542.87,-137.48" />
+    <edge id="TW.317" from="915" to="hp54" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1387.59,-161.15 1420.94,-178.84" />
+    <edge id="-TW.317" from="918" to="hp54" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1454.29,-196.54 1420.94,-178.84" />
+    <edge id="TW.318" from="916" to="hp55" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1547.85,-136.99 1542.87,-137.48" />
+    <edge id="-TW.318" from="917" to="hp55" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1457.09,-145.77 1542.87,-137.48" />
     <edge id="TW.319" from="921" to="922" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1197.82,-368.91 1267.16,-372.60" />
     <edge id="-TW.319" from="922" to="921" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1267.16,-372.60 1197.82,-368.91" />
     <edge id="TW.320" from="921" to="924" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1197.82,-368.91 1271.72,-411.55" />
@@ -1714,113 +1714,107 @@
     <edge id="-Route.32h" from="hp2" to="215" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1140.08,1791.69 -1230.03,1795.20" />
     <edge id="Route.317h" from="hp3" to="847" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1206.25,615.60 -1151.45,613.99" />
     <edge id="-Route.317h" from="hp3" to="734" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1206.25,615.60 -1215.09,615.86" />
-    <edge id="TW.248h" from="hp4" to="hp52" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1255.59,618.37 -1275.84,619.62" />
-    <edge id="-TW.248h" from="hp4" to="734" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1255.59,618.37 -1215.09,615.86" />
-    <edge id="TW.175h" from="hp5" to="813" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1231.15,172.98 -1153.86,13.12 -1140.24,-92.60" />
-    <edge id="-TW.175h" from="hp5" to="469" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1231.15,172.98 -1256.10,224.56" />
-    <edge id="Route.41h" from="hp6" to="224" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1263.11,-394.98 -1258.53,-404.13" />
-    <edge id="-Route.41h" from="hp6" to="221" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1263.11,-394.98 -1314.20,-292.84 -1338.76,-137.40" />
-    <edge id="Route.103h" from="hp7" to="hp34" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1487.55,-1227.26 1747.70,-1453.94" />
-    <edge id="-Route.103h" from="hp7" to="259" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1487.55,-1227.26 1436.76,-1183.00 1399.01,-1198.40" />
-    <edge id="Route.104h" from="hp8" to="hp35" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1356.90,-1177.87 1356.04,-1177.46 1340.51,-1161.21" />
-    <edge id="-Route.104h" from="hp8" to="259" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1356.90,-1177.87 1399.01,-1198.40" />
-    <edge id="Route.105h" from="hp9" to="265" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1440.63,-2077.69 1551.89,-2169.58" />
-    <edge id="-Route.105h" from="hp9" to="264" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1440.63,-2077.69 1381.29,-2028.69 1354.50,-2004.99" />
-    <edge id="TW.251h" from="hp10" to="924" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1344.45,-553.61 1271.72,-411.55" />
-    <edge id="-TW.251h" from="hp10" to="741" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1344.45,-553.61 1386.59,-635.92" />
-    <edge id="Route.299h" from="hp11" to="764" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="683.83,190.80 583.96,124.29" />
-    <edge id="-Route.299h" from="hp11" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="683.83,190.80 726.02,218.89" />
-    <edge id="-Route.127h" from="hp12" to="282" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="772.02,195.75 969.26,96.53" />
-    <edge id="Route.127h" from="hp12" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="772.02,195.75 726.02,218.89" />
-    <edge id="-Route.141h" from="hp13" to="hp14" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="776.55,253.94 801.81,271.46" />
-    <edge id="Route.141h" from="hp13" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="776.55,253.94 726.02,218.89" />
-    <edge id="Route.141h2" from="hp14" to="hp13" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="801.81,271.46 776.55,253.94" />
-    <edge id="-Route.141hh" from="hp14" to="292" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="801.81,271.46 827.08,288.98" />
-    <edge id="Route.142h" from="hp15" to="hp38" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1286.94,404.93 1287.42,411.88 1295.34,541.70 1302.15,569.52 1318.05,595.49 1400.99,690.09 1413.58,699.23" />
-    <edge id="-Route.142h" from="hp15" to="293" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1286.94,404.93 1280.68,314.44" />
-    <edge id="Route.146h" from="hp16" to="299" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2921.61,-387.68 2990.40,-446.04" />
-    <edge id="-Route.146h" from="hp16" to="298" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2921.61,-387.68 2852.97,-329.44" />
-    <edge id="Route.164h" from="hp17" to="503" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-929.75,-2452.86 -1000.90,-2338.49" />
-    <edge id="-Route.164h" from="hp17" to="313" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-929.75,-2452.86 -923.60,-2462.76 -880.98,-2528.51" />
-    <edge id="Route.300h" from="hp18" to="903" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1381.79,123.12 1362.51,122.59 1235.21,115.14" />
-    <edge id="-Route.300h" from="hp18" to="484" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1381.79,123.12 1472.07,125.61" />
-    <edge id="Route.321h" from="hp19" to="885" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1501.83,-1433.66 -1546.43,-1431.47" />
-    <edge id="-Route.321h" from="hp19" to="833" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1501.83,-1433.66 -1470.26,-1435.21 -1411.01,-1421.60" />
-    <edge id="TW.120h" from="hp20" to="492" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="562.28,-1516.34 654.62,-1324.11" />
-    <edge id="-TW.120h" from="hp20" to="261" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="562.28,-1516.34 522.77,-1598.60 505.00,-1658.56" />
-    <edge id="TW.145h" from="hp21" to="670" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3120.95,-160.24 3190.31,-219.66" />
-    <edge id="-TW.145h" from="hp21" to="300" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3120.95,-160.24 3080.00,-125.15 3052.04,-102.32" />
-    <edge id="TW.173h" from="hp22" to="829" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1308.22,-1196.88 -1254.19,-1199.74 -1221.21,-1186.76" />
-    <edge id="-TW.173h" from="hp22" to="467" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1308.22,-1196.88 -1398.10,-1192.12" />
-    <edge id="TW.211h" from="hp23" to="643" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2136.66,-1010.17 1829.95,-737.77 1804.93,-711.82 1782.19,-680.30 1765.12,-645.07 1751.47,-607.98 1676.33,-264.92" />
-    <edge id="-TW.211h" from="hp23" to="639" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2136.66,-1010.17 2159.74,-1030.66 2204.68,-1069.11" />
-    <edge id="TW.217h" from="hp24" to="922" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1357.73,-312.99 1303.53,-357.76 1267.16,-372.60" />
-    <edge id="-TW.217h" from="hp24" to="647" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1357.73,-312.99 1397.85,-279.84 1450.36,-267.68" />
-    <edge id="TW.218h" from="hp25" to="648" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1540.85,-261.36 1649.04,-253.80" />
-    <edge id="-TW.218h" from="hp25" to="647" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1540.85,-261.36 1450.36,-267.68" />
-    <edge id="-Route.25h" from="hp26" to="207" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3263.85,1537.02 -3225.99,1540.34 -3186.20,1566.28" />
-    <edge id="Route.25h" from="hp26" to="920" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3263.85,1537.02 -3268.03,1536.66 -3352.92,1556.00" />
-    <edge id="-Route.33h" from="hp27" to="216" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1168.33,1289.64 -1161.51,1300.18 -1136.51,1313.16 -1063.79,1311.29" />
-    <edge id="Route.33h" from="hp27" to="217" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1168.33,1289.64 -1267.06,1136.93" />
-    <edge id="-Route.58h" from="hp28" to="234" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1321.24,-1428.19 -1299.72,-1418.56 -1234.89,-1329.56" />
-    <edge id="Route.58h" from="hp28" to="832" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1321.24,-1428.19 -1357.71,-1444.51 -1411.32,-1427.16" />
-    <edge id="-Route.83h" from="hp29" to="249" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="42.77,-1842.43 115.74,-1659.82" />
-    <edge id="Route.83h" from="hp29" to="263" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="42.77,-1842.43 -13.91,-1984.27" />
-    <edge id="Route.91h" from="hp30" to="253" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1083.02,-1189.48 1093.43,-1168.25 1096.83,-1136.72 1058.16,-1073.67" />
-    <edge id="-Route.91h" from="hp30" to="252" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1083.02,-1189.48 1052.52,-1251.71" />
-    <edge id="-Route.89h" from="hp31" to="251" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1013.94,-1232.84 995.67,-1223.91 941.08,-1146.02" />
-    <edge id="Route.89h" from="hp31" to="252" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1013.94,-1232.84 1052.52,-1251.71" />
-    <edge id="-Route.98h" from="hp32" to="255" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1224.30,-1100.80 1172.97,-1001.32" />
-    <edge id="Route.98h" from="hp32" to="258" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1224.30,-1100.80 1233.25,-1118.14 1267.72,-1179.81" />
-    <edge id="-Route.102h" from="hp33" to="257" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1299.29,-1053.73 1241.16,-936.39" />
-    <edge id="Route.102h" from="hp33" to="thr24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1299.29,-1053.73 1312.82,-1081.03 1324.33,-1144.28" />
-    <edge id="-Route.103h2" from="hp34" to="hp7" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1747.70,-1453.94 1487.55,-1227.26" />
-    <edge id="Route.103hh" from="hp34" to="271" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1747.70,-1453.94 1815.56,-1513.07" />
-    <edge id="-Route.104h2" from="hp35" to="hp8" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1340.51,-1161.21 1356.04,-1177.46 1356.90,-1177.87" />
-    <edge id="Route.104hh" from="hp35" to="thr24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1340.51,-1161.21 1324.33,-1144.28" />
-    <edge id="-Route.107h" from="hp36" to="270" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1883.06,-1572.59 1954.21,-1635.33" />
-    <edge id="Route.107h" from="hp36" to="271" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1883.06,-1572.59 1815.56,-1513.07" />
-    <edge id="TW.132h" from="hp37" to="290" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1194.05,219.44 1197.68,224.55" />
-    <edge id="-Route.142h2" from="hp38" to="hp15" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1413.58,699.23 1400.99,690.09 1318.05,595.49 1302.15,569.52 1295.34,541.70 1287.42,411.88 1286.94,404.93" />
-    <edge id="Route.142hh" from="hp38" to="911" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1413.58,699.23 1431.66,712.36 1504.24,708.64" />
-    <edge id="-Route.144h" from="hp39" to="296" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2642.13,300.72 2649.08,147.22 2647.96,102.71 2615.04,24.80 2517.35,-71.69" />
-    <edge id="Route.144h" from="hp39" to="505" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2642.13,300.72 2641.02,325.25 2630.86,390.23" />
-    <edge id="-Route.145h" from="hp40" to="296" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2785.31,-270.10 2569.64,-80.93 2517.35,-71.69" />
-    <edge id="Route.145h" from="hp40" to="298" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2785.31,-270.10 2852.97,-329.44" />
-    <edge id="-Route.159h" from="hp41" to="306" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-783.62,108.43 -777.65,-1.79" />
-    <edge id="Route.159h" from="hp41" to="474" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-783.62,108.43 -785.59,144.72 -772.80,199.18" />
-    <edge id="-Route.272h" from="hp42" to="449" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-214.85,-2216.65 -192.40,-2253.28 -157.15,-2281.10 -111.66,-2273.68 -41.16,-2231.03 -3.64,-2221.75 15.69,-2216.19" />
-    <edge id="Route.272h" from="hp42" to="500" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-214.85,-2216.65 -227.65,-2195.78 -261.86,-2139.90" />
-    <edge id="-Route.274h" from="hp43" to="456" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3235.19,2048.86 -3128.01,1951.99" />
-    <edge id="Route.274h" from="hp43" to="457" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3235.19,2048.86 -3277.89,2087.47 -3320.99,2126.25" />
-    <edge id="-Route.284h" from="hp44" to="466" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1488.03,-1188.36 -1528.17,-1186.68" />
-    <edge id="Route.284h" from="hp44" to="467" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1488.03,-1188.36 -1398.10,-1192.12" />
-    <edge id="TW.191h" from="hp45" to="731" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-309.91,-2063.80 -387.96,-1937.99" />
-    <edge id="-TW.191h" from="hp45" to="499" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-309.91,-2063.80 -291.32,-2093.78" />
-    <edge id="Route.24h" from="hp46" to="203" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3209.32,2510.86 -3119.82,2332.17" />
-    <edge id="-Route.24h" from="hp46" to="201" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3209.32,2510.86 -3227.60,2547.37" />
-    <edge id="-Route.52h" from="hp47" to="229" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1294.65,-955.54 -1289.37,-966.05 -1241.63,-988.32" />
-    <edge id="Route.52h" from="hp47" to="230" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1294.65,-955.54 -1346.18,-852.91" />
-    <edge id="-TW.121h" from="hp48" to="265" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1408.44,-2661.06 1408.76,-2661.08 1440.60,-2662.93 1462.21,-2666.63 1507.69,-2648.07 1529.28,-2596.14 1551.89,-2169.58" />
-    <edge id="TW.121h" from="hp48" to="301" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1408.44,-2661.06 1349.63,-2657.39 1318.59,-2655.90" />
-    <edge id="-TW.149h" from="hp49" to="311" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="164.36,161.64 130.48,139.09" />
-    <edge id="TW.149h" from="hp49" to="312" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="164.36,161.64 312.29,260.09" />
-    <edge id="-TW.166h" from="hp50" to="435" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2273.64,-1126.97 2343.98,-1186.36" />
-    <edge id="TW.166h" from="hp50" to="639" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2273.64,-1126.97 2249.58,-1106.66 2204.68,-1069.11" />
-    <edge id="-TW.247h" from="hp51" to="733" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1385.93,626.43 -1456.01,630.76" />
-    <edge id="TW.247h" from="hp51" to="x1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1385.93,626.43 -1296.10,620.87" />
-    <edge id="-TW.248h2" from="hp52" to="hp4" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1275.84,619.62 -1255.59,618.37" />
-    <edge id="TW.248hh" from="hp52" to="x1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1275.84,619.62 -1296.10,620.87" />
-    <edge id="-TW.264h" from="hp53" to="780" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1154.10,1542.48 -1102.37,1541.26 -1051.24,1535.69" />
-    <edge id="TW.264h" from="hp53" to="783" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1154.10,1542.48 -1181.91,1543.13 -1243.92,1548.24" />
-    <edge id="-TW.265h" from="hp54" to="784" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1187.30,952.39 -1184.32,957.09 -1159.32,970.07 -1119.55,966.35 -1083.19,932.96" />
-    <edge id="TW.265h" from="hp54" to="789" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1187.30,952.39 -1253.67,847.69 -1286.17,797.35" />
-    <edge id="TW.317h" from="hp55" to="hp57" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.94,-178.84 1437.61,-187.69" />
-    <edge id="-TW.317h" from="hp55" to="915" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.94,-178.84 1387.59,-161.15" />
-    <edge id="-TW.315h" from="hp56" to="913" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1365.04,-180.48 1342.14,-200.11" />
-    <edge id="TW.315h" from="hp56" to="915" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1365.04,-180.48 1387.59,-161.15" />
-    <edge id="-TW.317h2" from="hp57" to="hp55" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1437.61,-187.69 1420.94,-178.84" />
-    <edge id="TW.317hh" from="hp57" to="918" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1437.61,-187.69 1454.29,-196.54" />
-    <edge id="-TW.318h" from="hp58" to="916" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1542.87,-137.48 1547.85,-136.99" />
-    <edge id="TW.318h" from="hp58" to="917" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1542.87,-137.48 1457.09,-145.77" />
+    <edge id="TW.175h" from="hp4" to="813" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1231.15,172.98 -1153.86,13.12 -1140.24,-92.60" />
+    <edge id="-TW.175h" from="hp4" to="469" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1231.15,172.98 -1256.10,224.56" />
+    <edge id="Route.41h" from="hp5" to="224" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1263.11,-394.98 -1258.53,-404.13" />
+    <edge id="-Route.41h" from="hp5" to="221" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1263.11,-394.98 -1314.20,-292.84 -1338.76,-137.40" />
+    <edge id="Route.103h" from="hp6" to="hp32" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1487.55,-1227.26 1747.70,-1453.94" />
+    <edge id="-Route.103h" from="hp6" to="259" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1487.55,-1227.26 1436.76,-1183.00 1399.01,-1198.40" />
+    <edge id="Route.104h" from="hp7" to="hp33" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1356.90,-1177.87 1356.04,-1177.46 1340.51,-1161.21" />
+    <edge id="-Route.104h" from="hp7" to="259" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1356.90,-1177.87 1399.01,-1198.40" />
+    <edge id="Route.105h" from="hp8" to="265" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1440.63,-2077.69 1551.89,-2169.58" />
+    <edge id="-Route.105h" from="hp8" to="264" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1440.63,-2077.69 1381.29,-2028.69 1354.50,-2004.99" />
+    <edge id="TW.251h" from="hp9" to="924" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1344.45,-553.61 1271.72,-411.55" />
+    <edge id="-TW.251h" from="hp9" to="741" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1344.45,-553.61 1386.59,-635.92" />
+    <edge id="Route.299h" from="hp10" to="764" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="683.83,190.80 583.96,124.29" />
+    <edge id="-Route.299h" from="hp10" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="683.83,190.80 726.02,218.89" />
+    <edge id="-Route.127h" from="hp11" to="282" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="772.02,195.75 969.26,96.53" />
+    <edge id="Route.127h" from="hp11" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="772.02,195.75 726.02,218.89" />
+    <edge id="Route.141h" from="hp12" to="482" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="776.55,253.94 726.02,218.89" />
+    <edge id="-Route.141h" from="hp12" to="292" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="776.55,253.94 827.08,288.98" />
+    <edge id="Route.142h" from="hp13" to="hp36" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1286.94,404.93 1287.42,411.88 1295.34,541.70 1302.15,569.52 1318.05,595.49 1400.99,690.09 1413.58,699.23" />
+    <edge id="-Route.142h" from="hp13" to="293" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1286.94,404.93 1280.68,314.44" />
+    <edge id="Route.146h" from="hp14" to="299" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2921.61,-387.68 2990.40,-446.04" />
+    <edge id="-Route.146h" from="hp14" to="298" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2921.61,-387.68 2852.97,-329.44" />
+    <edge id="Route.164h" from="hp15" to="503" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-929.75,-2452.86 -1000.90,-2338.49" />
+    <edge id="-Route.164h" from="hp15" to="313" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-929.75,-2452.86 -923.60,-2462.76 -880.98,-2528.51" />
+    <edge id="Route.300h" from="hp16" to="903" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1381.79,123.12 1362.51,122.59 1235.21,115.14" />
+    <edge id="-Route.300h" from="hp16" to="484" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1381.79,123.12 1472.07,125.61" />
+    <edge id="Route.321h" from="hp17" to="885" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1501.83,-1433.66 -1546.43,-1431.47" />
+    <edge id="-Route.321h" from="hp17" to="833" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1501.83,-1433.66 -1470.26,-1435.21 -1411.01,-1421.60" />
+    <edge id="TW.120h" from="hp18" to="492" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="562.28,-1516.34 654.62,-1324.11" />
+    <edge id="-TW.120h" from="hp18" to="261" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="562.28,-1516.34 522.77,-1598.60 505.00,-1658.56" />
+    <edge id="TW.145h" from="hp19" to="670" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3120.95,-160.24 3190.31,-219.66" />
+    <edge id="-TW.145h" from="hp19" to="300" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="3120.95,-160.24 3080.00,-125.15 3052.04,-102.32" />
+    <edge id="TW.173h" from="hp20" to="829" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1308.22,-1196.88 -1254.19,-1199.74 -1221.21,-1186.76" />
+    <edge id="-TW.173h" from="hp20" to="467" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1308.22,-1196.88 -1398.10,-1192.12" />
+    <edge id="TW.211h" from="hp21" to="643" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2136.66,-1010.17 1829.95,-737.77 1804.93,-711.82 1782.19,-680.30 1765.12,-645.07 1751.47,-607.98 1676.33,-264.92" />
+    <edge id="-TW.211h" from="hp21" to="639" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2136.66,-1010.17 2159.74,-1030.66 2204.68,-1069.11" />
+    <edge id="TW.217h" from="hp22" to="922" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1357.73,-312.99 1303.53,-357.76 1267.16,-372.60" />
+    <edge id="-TW.217h" from="hp22" to="647" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1357.73,-312.99 1397.85,-279.84 1450.36,-267.68" />
+    <edge id="TW.218h" from="hp23" to="648" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1540.85,-261.36 1649.04,-253.80" />
+    <edge id="-TW.218h" from="hp23" to="647" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1540.85,-261.36 1450.36,-267.68" />
+    <edge id="-Route.25h" from="hp24" to="207" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3263.85,1537.02 -3225.99,1540.34 -3186.20,1566.28" />
+    <edge id="Route.25h" from="hp24" to="920" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3263.85,1537.02 -3268.03,1536.66 -3352.92,1556.00" />
+    <edge id="-Route.33h" from="hp25" to="216" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1168.33,1289.64 -1161.51,1300.18 -1136.51,1313.16 -1063.79,1311.29" />
+    <edge id="Route.33h" from="hp25" to="217" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1168.33,1289.64 -1267.06,1136.93" />
+    <edge id="-Route.58h" from="hp26" to="234" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1321.24,-1428.19 -1299.72,-1418.56 -1234.89,-1329.56" />
+    <edge id="Route.58h" from="hp26" to="832" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1321.24,-1428.19 -1357.71,-1444.51 -1411.32,-1427.16" />
+    <edge id="-Route.83h" from="hp27" to="249" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="42.77,-1842.43 115.74,-1659.82" />
+    <edge id="Route.83h" from="hp27" to="263" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="42.77,-1842.43 -13.91,-1984.27" />
+    <edge id="Route.91h" from="hp28" to="253" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1083.02,-1189.48 1093.43,-1168.25 1096.83,-1136.72 1058.16,-1073.67" />
+    <edge id="-Route.91h" from="hp28" to="252" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1083.02,-1189.48 1052.52,-1251.71" />
+    <edge id="-Route.89h" from="hp29" to="251" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1013.94,-1232.84 995.67,-1223.91 941.08,-1146.02" />
+    <edge id="Route.89h" from="hp29" to="252" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1013.94,-1232.84 1052.52,-1251.71" />
+    <edge id="-Route.98h" from="hp30" to="255" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1224.30,-1100.80 1172.97,-1001.32" />
+    <edge id="Route.98h" from="hp30" to="258" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1224.30,-1100.80 1233.25,-1118.14 1267.72,-1179.81" />
+    <edge id="-Route.102h" from="hp31" to="257" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1299.29,-1053.73 1241.16,-936.39" />
+    <edge id="Route.102h" from="hp31" to="thr24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1299.29,-1053.73 1312.82,-1081.03 1324.33,-1144.28" />
+    <edge id="-Route.103h2" from="hp32" to="hp6" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1747.70,-1453.94 1487.55,-1227.26" />
+    <edge id="Route.103hh" from="hp32" to="271" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1747.70,-1453.94 1815.56,-1513.07" />
+    <edge id="-Route.104h2" from="hp33" to="hp7" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1340.51,-1161.21 1356.04,-1177.46 1356.90,-1177.87" />
+    <edge id="Route.104hh" from="hp33" to="thr24" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1340.51,-1161.21 1324.33,-1144.28" />
+    <edge id="-Route.107h" from="hp34" to="270" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1883.06,-1572.59 1954.21,-1635.33" />
+    <edge id="Route.107h" from="hp34" to="271" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1883.06,-1572.59 1815.56,-1513.07" />
+    <edge id="TW.132h" from="hp35" to="290" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1194.05,219.44 1197.68,224.55" />
+    <edge id="-Route.142h2" from="hp36" to="hp13" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1413.58,699.23 1400.99,690.09 1318.05,595.49 1302.15,569.52 1295.34,541.70 1287.42,411.88 1286.94,404.93" />
+    <edge id="Route.142hh" from="hp36" to="911" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1413.58,699.23 1431.66,712.36 1504.24,708.64" />
+    <edge id="-Route.144h" from="hp37" to="296" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2642.13,300.72 2649.08,147.22 2647.96,102.71 2615.04,24.80 2517.35,-71.69" />
+    <edge id="Route.144h" from="hp37" to="505" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2642.13,300.72 2641.02,325.25 2630.86,390.23" />
+    <edge id="-Route.145h" from="hp38" to="296" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2785.31,-270.10 2569.64,-80.93 2517.35,-71.69" />
+    <edge id="Route.145h" from="hp38" to="298" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2785.31,-270.10 2852.97,-329.44" />
+    <edge id="-Route.159h" from="hp39" to="306" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-783.62,108.43 -777.65,-1.79" />
+    <edge id="Route.159h" from="hp39" to="474" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-783.62,108.43 -785.59,144.72 -772.80,199.18" />
+    <edge id="-Route.272h" from="hp40" to="449" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-214.85,-2216.65 -192.40,-2253.28 -157.15,-2281.10 -111.66,-2273.68 -41.16,-2231.03 -3.64,-2221.75 15.69,-2216.19" />
+    <edge id="Route.272h" from="hp40" to="500" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-214.85,-2216.65 -227.65,-2195.78 -261.86,-2139.90" />
+    <edge id="-Route.274h" from="hp41" to="456" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3235.19,2048.86 -3128.01,1951.99" />
+    <edge id="Route.274h" from="hp41" to="457" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3235.19,2048.86 -3277.89,2087.47 -3320.99,2126.25" />
+    <edge id="-Route.284h" from="hp42" to="466" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1488.03,-1188.36 -1528.17,-1186.68" />
+    <edge id="Route.284h" from="hp42" to="467" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1488.03,-1188.36 -1398.10,-1192.12" />
+    <edge id="TW.191h" from="hp43" to="731" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-309.91,-2063.80 -387.96,-1937.99" />
+    <edge id="-TW.191h" from="hp43" to="499" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-309.91,-2063.80 -291.32,-2093.78" />
+    <edge id="Route.24h" from="hp44" to="203" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3209.32,2510.86 -3119.82,2332.17" />
+    <edge id="-Route.24h" from="hp44" to="201" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-3209.32,2510.86 -3227.60,2547.37" />
+    <edge id="-Route.52h" from="hp45" to="229" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1294.65,-955.54 -1289.37,-966.05 -1241.63,-988.32" />
+    <edge id="Route.52h" from="hp45" to="230" name="Route" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1294.65,-955.54 -1346.18,-852.91" />
+    <edge id="-TW.121h" from="hp46" to="265" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1408.44,-2661.06 1408.76,-2661.08 1440.60,-2662.93 1462.21,-2666.63 1507.69,-2648.07 1529.28,-2596.14 1551.89,-2169.58" />
+    <edge id="TW.121h" from="hp46" to="301" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1408.44,-2661.06 1349.63,-2657.39 1318.59,-2655.90" />
+    <edge id="-TW.149h" from="hp47" to="311" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="164.36,161.64 130.48,139.09" />
+    <edge id="TW.149h" from="hp47" to="312" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="164.36,161.64 312.29,260.09" />
+    <edge id="-TW.166h" from="hp48" to="435" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2273.64,-1126.97 2343.98,-1186.36" />
+    <edge id="TW.166h" from="hp48" to="639" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="2273.64,-1126.97 2249.58,-1106.66 2204.68,-1069.11" />
+    <edge id="-TW.247h" from="hp49" to="733" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1385.93,626.43 -1456.01,630.76" />
+    <edge id="TW.247h" from="hp49" to="x1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1385.93,626.43 -1296.10,620.87" />
+    <edge id="-TW.248h" from="hp50" to="734" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1255.59,618.37 -1215.09,615.86" />
+    <edge id="TW.248h" from="hp50" to="x1" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1255.59,618.37 -1296.10,620.87" />
+    <edge id="-TW.264h" from="hp51" to="780" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1154.10,1542.48 -1102.37,1541.26 -1051.24,1535.69" />
+    <edge id="TW.264h" from="hp51" to="783" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1154.10,1542.48 -1181.91,1543.13 -1243.92,1548.24" />
+    <edge id="-TW.265h" from="hp52" to="784" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1187.30,952.39 -1184.32,957.09 -1159.32,970.07 -1119.55,966.35 -1083.19,932.96" />
+    <edge id="TW.265h" from="hp52" to="789" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="-1187.30,952.39 -1253.67,847.69 -1286.17,797.35" />
+    <edge id="-TW.315h" from="hp53" to="913" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1365.04,-180.48 1342.14,-200.11" />
+    <edge id="TW.315h" from="hp53" to="915" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1365.04,-180.48 1387.59,-161.15" />
+    <edge id="-TW.317h" from="hp54" to="915" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.94,-178.84 1387.59,-161.15" />
+    <edge id="TW.317h" from="hp54" to="918" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1420.94,-178.84 1454.29,-196.54" />
+    <edge id="-TW.318h" from="hp55" to="916" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1542.87,-137.48 1547.85,-136.99" />
+    <edge id="TW.318h" from="hp55" to="917" priority="2" numLanes="1" speed="12.86" width="15.00" allow="aircraft" spreadType="center" shape="1542.87,-137.48 1457.09,-145.77" />
 </edges>

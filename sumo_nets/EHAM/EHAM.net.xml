@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T13:02:45.995375+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T13:04:38.934890+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -1622,7 +1622,7 @@
         <lane id=":292_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="838.90,289.64 815.26,288.32"/>
     </edge>
     <edge id=":292_1" function="internal">
-        <lane id=":292_1_0" index="0" allow="aircraft" speed="22.31" length="8.54" width="15.00" shape="838.90,289.64 834.01,288.77 830.58,287.75"/>
+        <lane id=":292_1_0" index="0" allow="aircraft" speed="22.31" length="8.55" width="15.00" shape="838.90,289.64 834.01,288.77 830.58,287.75"/>
     </edge>
     <edge id=":292_6" function="internal">
         <lane id=":292_6_0" index="0" allow="aircraft" speed="22.31" length="14.31" width="15.00" shape="830.58,287.75 827.82,286.92 821.79,284.58 817.40,282.27"/>
@@ -10937,25 +10937,25 @@
         <lane id=":917_11_0" index="0" allow="aircraft" speed="11.32" length="20.25" width="45.00" shape="1445.76,-148.28 1450.76,-146.44 1454.42,-143.44 1456.75,-139.28 1457.74,-133.95"/>
     </edge>
     <edge id=":918_0" function="internal">
-        <lane id=":918_0_0" index="0" allow="aircraft" speed="9.75" length="10.52" width="15.00" shape="1454.70,-189.10 1454.11,-192.14 1452.74,-193.80 1450.60,-194.10 1447.68,-193.03"/>
+        <lane id=":918_0_0" index="0" allow="aircraft" speed="10.71" length="16.72" width="15.00" shape="1454.94,-184.71 1454.00,-189.54 1451.83,-192.19 1448.42,-192.67 1443.79,-190.97"/>
     </edge>
     <edge id=":918_1" function="internal">
-        <lane id=":918_1_0" index="0" allow="aircraft" speed="80.00" length="14.90" width="45.00" shape="1454.70,-189.10 1453.88,-203.98"/>
+        <lane id=":918_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1454.94,-184.71 1453.64,-208.36"/>
     </edge>
     <edge id=":918_2" function="internal">
-        <lane id=":918_2_0" index="0" allow="aircraft" speed="80.00" length="14.90" width="45.00" shape="1453.88,-203.98 1454.70,-189.10"/>
+        <lane id=":918_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1453.64,-208.36 1454.94,-184.71"/>
     </edge>
     <edge id=":918_3" function="internal">
-        <lane id=":918_3_0" index="0" allow="aircraft" speed="12.07" length="2.68" width="15.00" shape="1453.88,-203.98 1453.70,-201.31"/>
+        <lane id=":918_3_0" index="0" allow="aircraft" speed="13.96" length="8.80" width="15.00" shape="1453.64,-208.36 1453.27,-202.84 1452.13,-199.78"/>
     </edge>
     <edge id=":918_6" function="internal">
-        <lane id=":918_6_0" index="0" allow="aircraft" speed="12.07" length="10.67" width="15.00" shape="1453.70,-201.31 1453.65,-200.51 1452.53,-197.52 1450.54,-195.03 1447.68,-193.03"/>
+        <lane id=":918_6_0" index="0" allow="aircraft" speed="13.96" length="12.41" width="15.00" shape="1452.13,-199.78 1451.50,-198.10 1448.34,-194.14 1443.79,-190.97"/>
     </edge>
     <edge id=":918_4" function="internal">
-        <lane id=":918_4_0" index="0" allow="aircraft" speed="10.22" length="13.35" width="45.00" shape="1447.68,-193.03 1450.54,-195.03 1452.53,-197.52 1453.65,-200.51 1453.88,-203.98"/>
+        <lane id=":918_4_0" index="0" allow="aircraft" speed="12.40" length="21.21" width="45.00" shape="1443.79,-190.97 1448.34,-194.14 1451.50,-198.10 1453.27,-202.84 1453.64,-208.36"/>
     </edge>
     <edge id=":918_5" function="internal">
-        <lane id=":918_5_0" index="0" allow="aircraft" speed="7.34" length="10.52" width="45.00" shape="1447.68,-193.03 1450.60,-194.10 1452.74,-193.80 1454.11,-192.14 1454.70,-189.10"/>
+        <lane id=":918_5_0" index="0" allow="aircraft" speed="8.57" length="16.72" width="45.00" shape="1443.79,-190.97 1448.42,-192.67 1451.83,-192.19 1454.00,-189.54 1454.94,-184.71"/>
     </edge>
     <edge id=":919_0" function="internal">
         <lane id=":919_0_0" index="0" allow="aircraft" speed="7.63" length="14.43" width="15.00" shape="1215.32,-224.82 1210.68,-224.09 1208.62,-222.48 1209.13,-219.99 1212.22,-216.61"/>
@@ -11231,64 +11231,64 @@
         <lane id=":hp1_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-3180.80,3125.34 -3170.20,3104.18"/>
     </edge>
     <edge id=":hp10_0" function="internal">
-        <lane id=":hp10_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="1349.86,-564.17 1339.05,-543.06"/>
+        <lane id=":hp10_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="693.67,197.35 673.99,184.25"/>
     </edge>
     <edge id=":hp10_1" function="internal">
-        <lane id=":hp10_1_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="1339.05,-543.06 1349.86,-564.17"/>
+        <lane id=":hp10_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="673.99,184.25 693.67,197.35"/>
     </edge>
     <edge id=":hp11_0" function="internal">
-        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="693.67,197.35 673.99,184.25"/>
+        <lane id=":hp11_0_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="782.60,190.43 761.45,201.07"/>
     </edge>
     <edge id=":hp11_1" function="internal">
-        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="673.99,184.25 693.67,197.35"/>
+        <lane id=":hp11_1_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="761.45,201.07 782.60,190.43"/>
     </edge>
     <edge id=":hp12_0" function="internal">
-        <lane id=":hp12_0_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="782.60,190.43 761.45,201.07"/>
+        <lane id=":hp12_0_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="786.23,260.65 766.87,247.23"/>
     </edge>
     <edge id=":hp12_1" function="internal">
-        <lane id=":hp12_1_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="761.45,201.07 782.60,190.43"/>
+        <lane id=":hp12_1_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="766.87,247.23 786.23,260.65"/>
     </edge>
     <edge id=":hp13_0" function="internal">
-        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="786.23,260.65 766.87,247.23"/>
+        <lane id=":hp13_0_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1287.72,416.72 1286.12,393.15"/>
     </edge>
     <edge id=":hp13_1" function="internal">
-        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="766.87,247.23 786.23,260.65"/>
+        <lane id=":hp13_1_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1286.12,393.15 1287.72,416.72"/>
     </edge>
     <edge id=":hp14_0" function="internal">
-        <lane id=":hp14_0_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="811.49,278.17 792.13,264.75"/>
+        <lane id=":hp14_0_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2930.48,-395.20 2912.74,-380.16"/>
     </edge>
     <edge id=":hp14_1" function="internal">
-        <lane id=":hp14_1_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="792.13,264.75 811.49,278.17"/>
+        <lane id=":hp14_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2912.74,-380.16 2930.48,-395.20"/>
     </edge>
     <edge id=":hp15_0" function="internal">
-        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1287.72,416.72 1286.12,393.15"/>
+        <lane id=":hp15_0_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-923.47,-2462.97 -936.04,-2442.76"/>
     </edge>
     <edge id=":hp15_1" function="internal">
-        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1286.12,393.15 1287.72,416.72"/>
+        <lane id=":hp15_1_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-936.04,-2442.76 -923.47,-2462.97"/>
     </edge>
     <edge id=":hp16_0" function="internal">
-        <lane id=":hp16_0_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2930.48,-395.20 2912.74,-380.16"/>
+        <lane id=":hp16_0_0" index="0" allow="aircraft" speed="12.86" length="23.83" width="15.00" shape="1393.70,123.45 1369.88,122.79"/>
     </edge>
     <edge id=":hp16_1" function="internal">
-        <lane id=":hp16_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2912.74,-380.16 2930.48,-395.20"/>
+        <lane id=":hp16_1_0" index="0" allow="aircraft" speed="12.86" length="23.83" width="15.00" shape="1369.88,122.79 1393.70,123.45"/>
     </edge>
     <edge id=":hp17_0" function="internal">
-        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-923.47,-2462.97 -936.04,-2442.76"/>
+        <lane id=":hp17_0_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-1489.99,-1434.24 -1513.67,-1433.08"/>
     </edge>
     <edge id=":hp17_1" function="internal">
-        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-936.04,-2442.76 -923.47,-2462.97"/>
+        <lane id=":hp17_1_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-1513.67,-1433.08 -1489.99,-1434.24"/>
     </edge>
     <edge id=":hp18_0" function="internal">
-        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="12.86" length="23.83" width="15.00" shape="1393.70,123.45 1369.88,122.79"/>
+        <lane id=":hp18_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="567.39,-1505.71 557.17,-1526.97"/>
     </edge>
     <edge id=":hp18_1" function="internal">
-        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="12.86" length="23.83" width="15.00" shape="1369.88,122.79 1393.70,123.45"/>
+        <lane id=":hp18_1_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="557.17,-1526.97 567.39,-1505.71"/>
     </edge>
     <edge id=":hp19_0" function="internal">
-        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-1489.99,-1434.24 -1513.67,-1433.08"/>
+        <lane id=":hp19_0_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3129.78,-167.81 3112.12,-152.68"/>
     </edge>
     <edge id=":hp19_1" function="internal">
-        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-1513.67,-1433.08 -1489.99,-1434.24"/>
+        <lane id=":hp19_1_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3112.12,-152.68 3129.78,-167.81"/>
     </edge>
     <edge id=":hp2_0" function="internal">
         <lane id=":hp2_0_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="-1128.25,1791.06 -1151.96,1792.15"/>
@@ -11297,64 +11297,64 @@
         <lane id=":hp2_1_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="-1151.96,1792.15 -1128.25,1791.06"/>
     </edge>
     <edge id=":hp20_0" function="internal">
-        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="567.39,-1505.71 557.17,-1526.97"/>
+        <lane id=":hp20_0_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1296.39,-1197.51 -1320.05,-1196.25"/>
     </edge>
     <edge id=":hp20_1" function="internal">
-        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="557.17,-1526.97 567.39,-1505.71"/>
+        <lane id=":hp20_1_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1320.05,-1196.25 -1296.39,-1197.51"/>
     </edge>
     <edge id=":hp21_0" function="internal">
-        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3129.78,-167.81 3112.12,-152.68"/>
+        <lane id=":hp21_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="2145.34,-1017.88 2127.98,-1002.46"/>
     </edge>
     <edge id=":hp21_1" function="internal">
-        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3112.12,-152.68 3129.78,-167.81"/>
+        <lane id=":hp21_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="2127.98,-1002.46 2145.34,-1017.88"/>
     </edge>
     <edge id=":hp22_0" function="internal">
-        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1296.39,-1197.51 -1320.05,-1196.25"/>
+        <lane id=":hp22_0_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1366.71,-305.57 1348.75,-320.41"/>
     </edge>
     <edge id=":hp22_1" function="internal">
-        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1320.05,-1196.25 -1296.39,-1197.51"/>
+        <lane id=":hp22_1_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1348.75,-320.41 1366.71,-305.57"/>
     </edge>
     <edge id=":hp23_0" function="internal">
-        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="2145.34,-1017.88 2127.98,-1002.46"/>
+        <lane id=":hp23_0_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1552.63,-260.54 1529.07,-262.18"/>
     </edge>
     <edge id=":hp23_1" function="internal">
-        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="2127.98,-1002.46 2145.34,-1017.88"/>
+        <lane id=":hp23_1_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1529.07,-262.18 1552.63,-260.54"/>
     </edge>
     <edge id=":hp24_0" function="internal">
-        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1366.71,-305.57 1348.75,-320.41"/>
+        <lane id=":hp24_0_0" index="0" allow="aircraft" speed="12.86" length="23.41" width="15.00" shape="-3252.12,1538.05 -3257.19,1537.76 -3263.85,1537.62 -3270.48,1537.78 -3275.49,1538.36"/>
     </edge>
     <edge id=":hp24_1" function="internal">
-        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1348.75,-320.41 1366.71,-305.57"/>
+        <lane id=":hp24_1_0" index="0" allow="aircraft" speed="12.86" length="23.41" width="15.00" shape="-3275.49,1538.36 -3270.48,1537.78 -3263.85,1537.62 -3257.19,1537.76 -3252.12,1538.05"/>
     </edge>
     <edge id=":hp25_0" function="internal">
-        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1552.63,-260.54 1529.07,-262.18"/>
+        <lane id=":hp25_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-1161.89,1299.59 -1174.77,1279.68"/>
     </edge>
     <edge id=":hp25_1" function="internal">
-        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1529.07,-262.18 1552.63,-260.54"/>
+        <lane id=":hp25_1_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-1174.77,1279.68 -1161.89,1299.59"/>
     </edge>
     <edge id=":hp26_0" function="internal">
-        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="12.86" length="23.41" width="15.00" shape="-3252.12,1538.05 -3257.19,1537.76 -3263.85,1537.62 -3270.48,1537.78 -3275.49,1538.36"/>
+        <lane id=":hp26_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-1310.53,-1423.40 -1331.95,-1432.98"/>
     </edge>
     <edge id=":hp26_1" function="internal">
-        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="12.86" length="23.41" width="15.00" shape="-3275.49,1538.36 -3270.48,1537.78 -3263.85,1537.62 -3257.19,1537.76 -3252.12,1538.05"/>
+        <lane id=":hp26_1_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-1331.95,-1432.98 -1310.53,-1423.40"/>
     </edge>
     <edge id=":hp27_0" function="internal">
-        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-1161.89,1299.59 -1174.77,1279.68"/>
+        <lane id=":hp27_0_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="47.10,-1831.59 38.44,-1853.27"/>
     </edge>
     <edge id=":hp27_1" function="internal">
-        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-1174.77,1279.68 -1161.89,1299.59"/>
+        <lane id=":hp27_1_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="38.44,-1853.27 47.10,-1831.59"/>
     </edge>
     <edge id=":hp28_0" function="internal">
-        <lane id=":hp28_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-1310.53,-1423.40 -1331.95,-1432.98"/>
+        <lane id=":hp28_0_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1088.22,-1178.88 1077.82,-1200.09"/>
     </edge>
     <edge id=":hp28_1" function="internal">
-        <lane id=":hp28_1_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-1331.95,-1432.98 -1310.53,-1423.40"/>
+        <lane id=":hp28_1_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1077.82,-1200.09 1088.22,-1178.88"/>
     </edge>
     <edge id=":hp29_0" function="internal">
-        <lane id=":hp29_0_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="47.10,-1831.59 38.44,-1853.27"/>
+        <lane id=":hp29_0_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1024.55,-1238.03 1003.33,-1227.65"/>
     </edge>
     <edge id=":hp29_1" function="internal">
-        <lane id=":hp29_1_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="38.44,-1853.27 47.10,-1831.59"/>
+        <lane id=":hp29_1_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1003.33,-1227.65 1024.55,-1238.03"/>
     </edge>
     <edge id=":hp3_0" function="internal">
         <lane id=":hp3_0_0" index="0" allow="aircraft" speed="12.86" length="7.02" width="15.00" shape="-1202.75,615.50 -1209.76,615.70"/>
@@ -11363,211 +11363,193 @@
         <lane id=":hp3_1_0" index="0" allow="aircraft" speed="12.86" length="7.02" width="15.00" shape="-1209.76,615.70 -1202.75,615.50"/>
     </edge>
     <edge id=":hp30_0" function="internal">
-        <lane id=":hp30_0_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1088.22,-1178.88 1077.82,-1200.09"/>
+        <lane id=":hp30_0_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="1229.74,-1111.35 1218.86,-1090.26"/>
     </edge>
     <edge id=":hp30_1" function="internal">
-        <lane id=":hp30_1_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1077.82,-1200.09 1088.22,-1178.88"/>
+        <lane id=":hp30_1_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="1218.86,-1090.26 1229.74,-1111.35"/>
     </edge>
     <edge id=":hp31_0" function="internal">
-        <lane id=":hp31_0_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1024.55,-1238.03 1003.33,-1227.65"/>
+        <lane id=":hp31_0_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="1304.54,-1064.32 1294.04,-1043.14"/>
     </edge>
     <edge id=":hp31_1" function="internal">
-        <lane id=":hp31_1_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="1003.33,-1227.65 1024.55,-1238.03"/>
+        <lane id=":hp31_1_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="1294.04,-1043.14 1304.54,-1064.32"/>
     </edge>
     <edge id=":hp32_0" function="internal">
-        <lane id=":hp32_0_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="1229.74,-1111.35 1218.86,-1090.26"/>
+        <lane id=":hp32_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1756.46,-1461.58 1738.94,-1446.31"/>
     </edge>
     <edge id=":hp32_1" function="internal">
-        <lane id=":hp32_1_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="1218.86,-1090.26 1229.74,-1111.35"/>
+        <lane id=":hp32_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1738.94,-1446.31 1756.46,-1461.58"/>
     </edge>
     <edge id=":hp33_0" function="internal">
-        <lane id=":hp33_0_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="1304.54,-1064.32 1294.04,-1043.14"/>
+        <lane id=":hp33_0_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1346.77,-1167.76 1334.26,-1154.67"/>
     </edge>
     <edge id=":hp33_1" function="internal">
-        <lane id=":hp33_1_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="1294.04,-1043.14 1304.54,-1064.32"/>
+        <lane id=":hp33_1_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1334.26,-1154.67 1346.77,-1167.76"/>
     </edge>
     <edge id=":hp34_0" function="internal">
-        <lane id=":hp34_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1756.46,-1461.58 1738.94,-1446.31"/>
+        <lane id=":hp34_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1891.78,-1580.27 1874.35,-1564.91"/>
     </edge>
     <edge id=":hp34_1" function="internal">
-        <lane id=":hp34_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1738.94,-1446.31 1756.46,-1461.58"/>
+        <lane id=":hp34_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1874.35,-1564.91 1891.78,-1580.27"/>
     </edge>
     <edge id=":hp35_0" function="internal">
-        <lane id=":hp35_0_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1346.77,-1167.76 1334.26,-1154.67"/>
-    </edge>
-    <edge id=":hp35_1" function="internal">
-        <lane id=":hp35_1_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1334.26,-1154.67 1346.77,-1167.76"/>
+        <lane id=":hp35_0_0" index="0" allow="aircraft" speed="12.86" length="4.92" width="15.00" shape="1192.62,217.43 1195.47,221.44"/>
     </edge>
     <edge id=":hp36_0" function="internal">
-        <lane id=":hp36_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1891.78,-1580.27 1874.35,-1564.91"/>
+        <lane id=":hp36_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="1423.07,706.13 1404.08,692.34"/>
     </edge>
     <edge id=":hp36_1" function="internal">
-        <lane id=":hp36_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1874.35,-1564.91 1891.78,-1580.27"/>
+        <lane id=":hp36_1_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="1404.08,692.34 1423.07,706.13"/>
     </edge>
     <edge id=":hp37_0" function="internal">
-        <lane id=":hp37_0_0" index="0" allow="aircraft" speed="12.86" length="4.92" width="15.00" shape="1192.62,217.43 1195.47,221.44"/>
+        <lane id=":hp37_0_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="2642.67,288.86 2641.59,312.58"/>
+    </edge>
+    <edge id=":hp37_1" function="internal">
+        <lane id=":hp37_1_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="2641.59,312.58 2642.67,288.86"/>
     </edge>
     <edge id=":hp38_0" function="internal">
-        <lane id=":hp38_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="1423.07,706.13 1404.08,692.34"/>
+        <lane id=":hp38_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2794.04,-277.76 2776.58,-262.44"/>
     </edge>
     <edge id=":hp38_1" function="internal">
-        <lane id=":hp38_1_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="1404.08,692.34 1423.07,706.13"/>
+        <lane id=":hp38_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2776.58,-262.44 2794.04,-277.76"/>
     </edge>
     <edge id=":hp39_0" function="internal">
-        <lane id=":hp39_0_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="2642.67,288.86 2641.59,312.58"/>
+        <lane id=":hp39_0_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-782.98,96.60 -784.26,120.26"/>
     </edge>
     <edge id=":hp39_1" function="internal">
-        <lane id=":hp39_1_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="2641.59,312.58 2642.67,288.86"/>
+        <lane id=":hp39_1_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-784.26,120.26 -782.98,96.60"/>
     </edge>
     <edge id=":hp4_0" function="internal">
-        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1247.61,617.88 -1263.58,618.86"/>
+        <lane id=":hp4_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-1226.01,162.35 -1236.29,183.60"/>
     </edge>
     <edge id=":hp4_1" function="internal">
-        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1263.58,618.86 -1247.61,617.88"/>
+        <lane id=":hp4_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-1236.29,183.60 -1226.01,162.35"/>
     </edge>
     <edge id=":hp40_0" function="internal">
-        <lane id=":hp40_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2794.04,-277.76 2776.58,-262.44"/>
+        <lane id=":hp40_0_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-208.62,-2226.82 -221.08,-2206.49"/>
     </edge>
     <edge id=":hp40_1" function="internal">
-        <lane id=":hp40_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2776.58,-262.44 2794.04,-277.76"/>
+        <lane id=":hp40_1_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-221.08,-2206.49 -208.62,-2226.82"/>
     </edge>
     <edge id=":hp41_0" function="internal">
-        <lane id=":hp41_0_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-782.98,96.60 -784.26,120.26"/>
+        <lane id=":hp41_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-3226.58,2041.08 -3243.80,2056.64"/>
     </edge>
     <edge id=":hp41_1" function="internal">
-        <lane id=":hp41_1_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-784.26,120.26 -782.98,96.60"/>
+        <lane id=":hp41_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-3243.80,2056.64 -3226.58,2041.08"/>
     </edge>
     <edge id=":hp42_0" function="internal">
-        <lane id=":hp42_0_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-208.62,-2226.82 -221.08,-2206.49"/>
+        <lane id=":hp42_0_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-1476.16,-1188.86 -1499.90,-1187.86"/>
     </edge>
     <edge id=":hp42_1" function="internal">
-        <lane id=":hp42_1_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-221.08,-2206.49 -208.62,-2226.82"/>
+        <lane id=":hp42_1_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-1499.90,-1187.86 -1476.16,-1188.86"/>
     </edge>
     <edge id=":hp43_0" function="internal">
-        <lane id=":hp43_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-3226.58,2041.08 -3243.80,2056.64"/>
+        <lane id=":hp43_0_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="-303.64,-2073.92 -316.19,-2053.68"/>
     </edge>
     <edge id=":hp43_1" function="internal">
-        <lane id=":hp43_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-3243.80,2056.64 -3226.58,2041.08"/>
+        <lane id=":hp43_1_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="-316.19,-2053.68 -303.64,-2073.92"/>
     </edge>
     <edge id=":hp44_0" function="internal">
-        <lane id=":hp44_0_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-1476.16,-1188.86 -1499.90,-1187.86"/>
+        <lane id=":hp44_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-3204.02,2500.28 -3214.62,2521.44"/>
     </edge>
     <edge id=":hp44_1" function="internal">
-        <lane id=":hp44_1_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-1499.90,-1187.86 -1476.16,-1188.86"/>
+        <lane id=":hp44_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-3214.62,2521.44 -3204.02,2500.28"/>
     </edge>
     <edge id=":hp45_0" function="internal">
-        <lane id=":hp45_0_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="-303.64,-2073.92 -316.19,-2053.68"/>
+        <lane id=":hp45_0_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-1289.27,-966.10 -1292.54,-962.53 -1295.47,-956.41 -1297.98,-949.85 -1299.96,-944.96"/>
     </edge>
     <edge id=":hp45_1" function="internal">
-        <lane id=":hp45_1_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="-316.19,-2053.68 -303.64,-2073.92"/>
+        <lane id=":hp45_1_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-1299.96,-944.96 -1297.98,-949.85 -1295.47,-956.41 -1292.54,-962.53 -1289.27,-966.10"/>
     </edge>
     <edge id=":hp46_0" function="internal">
-        <lane id=":hp46_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-3204.02,2500.28 -3214.62,2521.44"/>
+        <lane id=":hp46_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1420.26,-2661.75 1396.64,-2660.32"/>
     </edge>
     <edge id=":hp46_1" function="internal">
-        <lane id=":hp46_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-3214.62,2521.44 -3204.02,2500.28"/>
+        <lane id=":hp46_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1396.64,-2660.32 1420.26,-2661.75"/>
     </edge>
     <edge id=":hp47_0" function="internal">
-        <lane id=":hp47_0_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-1289.27,-966.10 -1292.54,-962.53 -1295.47,-956.41 -1297.98,-949.85 -1299.96,-944.96"/>
+        <lane id=":hp47_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="174.20,168.19 154.51,155.09"/>
     </edge>
     <edge id=":hp47_1" function="internal">
-        <lane id=":hp47_1_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-1299.96,-944.96 -1297.98,-949.85 -1295.47,-956.41 -1292.54,-962.53 -1289.27,-966.10"/>
+        <lane id=":hp47_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="154.51,155.09 174.20,168.19"/>
     </edge>
     <edge id=":hp48_0" function="internal">
-        <lane id=":hp48_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1420.26,-2661.75 1396.64,-2660.32"/>
+        <lane id=":hp48_0_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2282.53,-1134.47 2264.75,-1119.47"/>
     </edge>
     <edge id=":hp48_1" function="internal">
-        <lane id=":hp48_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1396.64,-2660.32 1420.26,-2661.75"/>
+        <lane id=":hp48_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2264.75,-1119.47 2282.53,-1134.47"/>
     </edge>
     <edge id=":hp49_0" function="internal">
-        <lane id=":hp49_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="174.20,168.19 154.51,155.09"/>
+        <lane id=":hp49_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1374.13,625.70 -1397.73,627.16"/>
     </edge>
     <edge id=":hp49_1" function="internal">
-        <lane id=":hp49_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="154.51,155.09 174.20,168.19"/>
+        <lane id=":hp49_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1397.73,627.16 -1374.13,625.70"/>
     </edge>
     <edge id=":hp5_0" function="internal">
-        <lane id=":hp5_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-1226.01,162.35 -1236.29,183.60"/>
+        <lane id=":hp5_0_0" index="0" allow="aircraft" speed="12.86" length="8.07" width="15.00" shape="-1261.30,-398.59 -1264.91,-391.37"/>
     </edge>
     <edge id=":hp5_1" function="internal">
-        <lane id=":hp5_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-1236.29,183.60 -1226.01,162.35"/>
+        <lane id=":hp5_1_0" index="0" allow="aircraft" speed="12.86" length="8.07" width="15.00" shape="-1264.91,-391.37 -1261.30,-398.59"/>
     </edge>
     <edge id=":hp50_0" function="internal">
-        <lane id=":hp50_0_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2282.53,-1134.47 2264.75,-1119.47"/>
+        <lane id=":hp50_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1243.79,617.64 -1267.39,619.10"/>
     </edge>
     <edge id=":hp50_1" function="internal">
-        <lane id=":hp50_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="2264.75,-1119.47 2282.53,-1134.47"/>
+        <lane id=":hp50_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1267.39,619.10 -1243.79,617.64"/>
     </edge>
     <edge id=":hp51_0" function="internal">
-        <lane id=":hp51_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1374.13,625.70 -1397.73,627.16"/>
+        <lane id=":hp51_0_0" index="0" allow="aircraft" speed="12.86" length="23.86" width="15.00" shape="-1142.18,1542.20 -1166.03,1542.76"/>
     </edge>
     <edge id=":hp51_1" function="internal">
-        <lane id=":hp51_1_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1397.73,627.16 -1374.13,625.70"/>
+        <lane id=":hp51_1_0" index="0" allow="aircraft" speed="12.86" length="23.86" width="15.00" shape="-1166.03,1542.76 -1142.18,1542.20"/>
     </edge>
     <edge id=":hp52_0" function="internal">
-        <lane id=":hp52_0_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1267.86,619.13 -1283.83,620.11"/>
+        <lane id=":hp52_0_0" index="0" allow="aircraft" speed="12.86" length="23.39" width="15.00" shape="-1178.59,960.07 -1182.44,956.92 -1186.78,951.93 -1190.80,946.58 -1193.66,942.35"/>
     </edge>
     <edge id=":hp52_1" function="internal">
-        <lane id=":hp52_1_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1283.83,620.11 -1267.86,619.13"/>
+        <lane id=":hp52_1_0" index="0" allow="aircraft" speed="12.86" length="23.39" width="15.00" shape="-1193.66,942.35 -1190.80,946.58 -1186.78,951.93 -1182.44,956.92 -1178.59,960.07"/>
     </edge>
     <edge id=":hp53_0" function="internal">
-        <lane id=":hp53_0_0" index="0" allow="aircraft" speed="12.86" length="23.86" width="15.00" shape="-1142.18,1542.20 -1166.03,1542.76"/>
+        <lane id=":hp53_0_0" index="0" allow="aircraft" speed="12.86" length="23.02" width="15.00" shape="1373.78,-172.99 1356.30,-187.97"/>
     </edge>
     <edge id=":hp53_1" function="internal">
-        <lane id=":hp53_1_0" index="0" allow="aircraft" speed="12.86" length="23.86" width="15.00" shape="-1166.03,1542.76 -1142.18,1542.20"/>
+        <lane id=":hp53_1_0" index="0" allow="aircraft" speed="12.86" length="23.02" width="15.00" shape="1356.30,-187.97 1373.78,-172.99"/>
     </edge>
     <edge id=":hp54_0" function="internal">
-        <lane id=":hp54_0_0" index="0" allow="aircraft" speed="12.86" length="23.39" width="15.00" shape="-1178.59,960.07 -1182.44,956.92 -1186.78,951.93 -1190.80,946.58 -1193.66,942.35"/>
+        <lane id=":hp54_0_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="1431.44,-184.41 1410.44,-173.27"/>
     </edge>
     <edge id=":hp54_1" function="internal">
-        <lane id=":hp54_1_0" index="0" allow="aircraft" speed="12.86" length="23.39" width="15.00" shape="-1193.66,942.35 -1190.80,946.58 -1186.78,951.93 -1182.44,956.92 -1178.59,960.07"/>
+        <lane id=":hp54_1_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="1410.44,-173.27 1431.44,-184.41"/>
     </edge>
     <edge id=":hp55_0" function="internal">
-        <lane id=":hp55_0_0" index="0" allow="aircraft" speed="12.86" length="14.97" width="15.00" shape="1427.55,-182.35 1414.33,-175.33"/>
+        <lane id=":hp55_0_0" index="0" allow="aircraft" speed="12.86" length="3.92" width="15.00" shape="1544.82,-137.29 1540.92,-137.67"/>
     </edge>
     <edge id=":hp55_1" function="internal">
-        <lane id=":hp55_1_0" index="0" allow="aircraft" speed="12.86" length="14.97" width="15.00" shape="1414.33,-175.33 1427.55,-182.35"/>
-    </edge>
-    <edge id=":hp56_0" function="internal">
-        <lane id=":hp56_0_0" index="0" allow="aircraft" speed="12.86" length="23.02" width="15.00" shape="1373.78,-172.99 1356.30,-187.97"/>
-    </edge>
-    <edge id=":hp56_1" function="internal">
-        <lane id=":hp56_1_0" index="0" allow="aircraft" speed="12.86" length="23.02" width="15.00" shape="1356.30,-187.97 1373.78,-172.99"/>
-    </edge>
-    <edge id=":hp57_0" function="internal">
-        <lane id=":hp57_0_0" index="0" allow="aircraft" speed="12.86" length="14.96" width="15.00" shape="1444.22,-191.20 1431.01,-184.19"/>
-    </edge>
-    <edge id=":hp57_1" function="internal">
-        <lane id=":hp57_1_0" index="0" allow="aircraft" speed="12.86" length="14.96" width="15.00" shape="1431.01,-184.19 1444.22,-191.20"/>
-    </edge>
-    <edge id=":hp58_0" function="internal">
-        <lane id=":hp58_0_0" index="0" allow="aircraft" speed="12.86" length="3.92" width="15.00" shape="1544.82,-137.29 1540.92,-137.67"/>
-    </edge>
-    <edge id=":hp58_1" function="internal">
-        <lane id=":hp58_1_0" index="0" allow="aircraft" speed="12.86" length="3.92" width="15.00" shape="1540.92,-137.67 1544.82,-137.29"/>
+        <lane id=":hp55_1_0" index="0" allow="aircraft" speed="12.86" length="3.92" width="15.00" shape="1540.92,-137.67 1544.82,-137.29"/>
     </edge>
     <edge id=":hp6_0" function="internal">
-        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="12.86" length="8.07" width="15.00" shape="-1261.30,-398.59 -1264.91,-391.37"/>
+        <lane id=":hp6_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1496.31,-1234.89 1478.79,-1219.63"/>
     </edge>
     <edge id=":hp6_1" function="internal">
-        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="12.86" length="8.07" width="15.00" shape="-1264.91,-391.37 -1261.30,-398.59"/>
+        <lane id=":hp6_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1478.79,-1219.63 1496.31,-1234.89"/>
     </edge>
     <edge id=":hp7_0" function="internal">
-        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1496.31,-1234.89 1478.79,-1219.63"/>
+        <lane id=":hp7_0_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1365.18,-1181.91 1361.47,-1179.88 1357.41,-1177.27 1353.54,-1174.40 1350.41,-1171.56"/>
     </edge>
     <edge id=":hp7_1" function="internal">
-        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1478.79,-1219.63 1496.31,-1234.89"/>
+        <lane id=":hp7_1_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1350.41,-1171.56 1353.54,-1174.40 1357.41,-1177.27 1361.47,-1179.88 1365.18,-1181.91"/>
     </edge>
     <edge id=":hp8_0" function="internal">
-        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1365.18,-1181.91 1361.47,-1179.88 1357.41,-1177.27 1353.54,-1174.40 1350.41,-1171.56"/>
+        <lane id=":hp8_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1449.61,-2085.10 1431.65,-2070.28"/>
     </edge>
     <edge id=":hp8_1" function="internal">
-        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="12.86" length="18.10" width="15.00" shape="1350.41,-1171.56 1353.54,-1174.40 1357.41,-1177.27 1361.47,-1179.88 1365.18,-1181.91"/>
+        <lane id=":hp8_1_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1431.65,-2070.28 1449.61,-2085.10"/>
     </edge>
     <edge id=":hp9_0" function="internal">
-        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1449.61,-2085.10 1431.65,-2070.28"/>
+        <lane id=":hp9_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="1349.86,-564.17 1339.05,-543.06"/>
     </edge>
     <edge id=":hp9_1" function="internal">
-        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1431.65,-2070.28 1449.61,-2085.10"/>
+        <lane id=":hp9_1_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="1339.05,-543.06 1349.86,-564.17"/>
     </edge>
     <edge id=":thr24_0" function="internal">
         <lane id=":thr24_0_0" index="0" allow="aircraft" speed="12.86" length="17.54" width="15.00" shape="1330.58,-1150.82 1328.02,-1147.57 1325.68,-1143.57 1323.83,-1139.33 1322.70,-1135.34"/>
@@ -11588,46 +11570,46 @@
         <lane id=":thr24_5_0" index="0" allow="aircraft" speed="12.86" length="17.54" width="15.00" shape="1322.70,-1135.34 1323.83,-1139.33 1325.68,-1143.57 1328.02,-1147.57 1330.58,-1150.82"/>
     </edge>
     <edge id=":x1_0" function="internal">
-        <lane id=":x1_0_0" index="0" allow="aircraft" speed="10.76" length="12.89" width="15.00" shape="-1295.65,628.87 -1296.35,625.40 -1297.98,622.99 -1300.56,621.65 -1304.08,621.36"/>
+        <lane id=":x1_0_0" index="0" allow="aircraft" speed="11.90" length="19.06" width="15.00" shape="-1295.43,632.69 -1296.46,627.57 -1298.88,624.01 -1302.70,622.02 -1307.90,621.60"/>
     </edge>
     <edge id=":x1_1" function="internal">
-        <lane id=":x1_1_0" index="0" allow="aircraft" speed="80.00" length="16.01" width="45.00" shape="-1295.65,628.87 -1296.55,612.88"/>
+        <lane id=":x1_1_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1295.43,632.69 -1296.77,609.05"/>
     </edge>
     <edge id=":x1_2" function="internal">
-        <lane id=":x1_2_0" index="0" allow="aircraft" speed="10.66" length="1.94" width="15.00" shape="-1295.65,628.87 -1295.28,626.96"/>
+        <lane id=":x1_2_0" index="0" allow="aircraft" speed="11.94" length="6.79" width="15.00" shape="-1295.43,632.69 -1294.99,627.47 -1294.27,626.10"/>
     </edge>
     <edge id=":x1_12" function="internal">
-        <lane id=":x1_12_0" index="0" allow="aircraft" speed="10.66" length="10.32" width="15.00" shape="-1295.28,626.96 -1295.09,625.98 -1293.38,623.29 -1290.91,621.27 -1288.11,620.38"/>
+        <lane id=":x1_12_0" index="0" allow="aircraft" speed="11.94" length="12.33" width="15.00" shape="-1294.27,626.10 -1292.98,623.64 -1289.42,621.20 -1284.30,620.14"/>
     </edge>
     <edge id=":x1_3" function="internal">
-        <lane id=":x1_3_0" index="0" allow="aircraft" speed="8.67" length="12.93" width="45.00" shape="-1288.11,620.38 -1291.58,621.09 -1293.99,622.75 -1295.35,625.34 -1295.65,628.87"/>
+        <lane id=":x1_3_0" index="0" allow="aircraft" speed="10.06" length="19.11" width="45.00" shape="-1284.30,620.14 -1289.42,621.20 -1292.98,623.64 -1294.99,627.47 -1295.43,632.69"/>
     </edge>
     <edge id=":x1_4" function="internal">
-        <lane id=":x1_4_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1288.11,620.38 -1304.08,621.36"/>
+        <lane id=":x1_4_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1284.30,620.14 -1307.90,621.60"/>
     </edge>
     <edge id=":x1_5" function="internal">
-        <lane id=":x1_5_0" index="0" allow="aircraft" speed="8.63" length="12.89" width="45.00" shape="-1288.11,620.38 -1291.64,620.09 -1294.22,618.75 -1295.85,616.34 -1296.55,612.88"/>
+        <lane id=":x1_5_0" index="0" allow="aircraft" speed="10.02" length="19.06" width="45.00" shape="-1284.30,620.14 -1289.50,619.72 -1293.32,617.73 -1295.74,614.17 -1296.77,609.05"/>
     </edge>
     <edge id=":x1_6" function="internal">
-        <lane id=":x1_6_0" index="0" allow="aircraft" speed="10.76" length="12.89" width="15.00" shape="-1296.55,612.88 -1295.85,616.34 -1294.22,618.75 -1291.64,620.09 -1288.11,620.38"/>
+        <lane id=":x1_6_0" index="0" allow="aircraft" speed="11.90" length="19.06" width="15.00" shape="-1296.77,609.05 -1295.74,614.17 -1293.32,617.73 -1289.50,619.72 -1284.30,620.14"/>
     </edge>
     <edge id=":x1_7" function="internal">
-        <lane id=":x1_7_0" index="0" allow="aircraft" speed="80.00" length="16.01" width="45.00" shape="-1296.55,612.88 -1295.65,628.87"/>
+        <lane id=":x1_7_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1296.77,609.05 -1295.43,632.69"/>
     </edge>
     <edge id=":x1_8" function="internal">
-        <lane id=":x1_8_0" index="0" allow="aircraft" speed="10.66" length="1.93" width="15.00" shape="-1296.55,612.88 -1296.91,614.78"/>
+        <lane id=":x1_8_0" index="0" allow="aircraft" speed="11.94" length="6.79" width="15.00" shape="-1296.77,609.05 -1297.21,614.27 -1297.93,615.64"/>
     </edge>
     <edge id=":x1_13" function="internal">
-        <lane id=":x1_13_0" index="0" allow="aircraft" speed="10.66" length="10.31" width="15.00" shape="-1296.91,614.78 -1297.11,615.77 -1298.82,618.45 -1301.28,620.47 -1304.08,621.36"/>
+        <lane id=":x1_13_0" index="0" allow="aircraft" speed="11.94" length="12.33" width="15.00" shape="-1297.93,615.64 -1299.22,618.10 -1302.78,620.54 -1307.90,621.60"/>
     </edge>
     <edge id=":x1_9" function="internal">
-        <lane id=":x1_9_0" index="0" allow="aircraft" speed="8.67" length="12.92" width="45.00" shape="-1304.08,621.36 -1300.62,620.65 -1298.21,619.00 -1296.85,616.41 -1296.55,612.88"/>
+        <lane id=":x1_9_0" index="0" allow="aircraft" speed="10.06" length="19.11" width="45.00" shape="-1307.90,621.60 -1302.78,620.54 -1299.22,618.10 -1297.21,614.27 -1296.77,609.05"/>
     </edge>
     <edge id=":x1_10" function="internal">
-        <lane id=":x1_10_0" index="0" allow="aircraft" speed="12.86" length="16.00" width="15.00" shape="-1304.08,621.36 -1288.11,620.38"/>
+        <lane id=":x1_10_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1307.90,621.60 -1284.30,620.14"/>
     </edge>
     <edge id=":x1_11" function="internal">
-        <lane id=":x1_11_0" index="0" allow="aircraft" speed="8.63" length="12.89" width="45.00" shape="-1304.08,621.36 -1300.56,621.65 -1297.98,622.99 -1296.35,625.40 -1295.65,628.87"/>
+        <lane id=":x1_11_0" index="0" allow="aircraft" speed="10.02" length="19.06" width="45.00" shape="-1307.90,621.60 -1302.70,622.02 -1298.88,624.01 -1296.46,627.57 -1295.43,632.69"/>
     </edge>
     <edge id=":xr09_18L_0" function="internal">
         <lane id=":xr09_18L_0_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1483.76,337.63 1482.74,332.41 1480.32,328.59 1476.50,326.17 1471.29,325.14"/>
@@ -11669,43 +11651,43 @@
     <edge id="-Route.1" from="330" to="24" name="Route" priority="2" spreadType="center">
         <lane id="-Route.1_0" index="0" allow="aircraft" speed="12.86" length="9.01" width="15.00" shape="-230.03,-1637.02 -222.11,-1632.71"/>
     </edge>
-    <edge id="-Route.102" from="thr24" to="hp33" name="Route" priority="2" spreadType="center" shape="1324.33,-1144.28 1312.82,-1081.03 1299.29,-1053.73">
+    <edge id="-Route.102" from="thr24" to="hp31" name="Route" priority="2" spreadType="center" shape="1324.33,-1144.28 1312.82,-1081.03 1299.29,-1053.73">
         <lane id="-Route.102_0" index="0" allow="aircraft" speed="12.86" length="73.85" width="15.00" shape="1322.70,-1135.34 1312.82,-1081.03 1304.54,-1064.32"/>
     </edge>
-    <edge id="-Route.102h" from="hp33" to="257" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.102h" from="hp31" to="257" name="Route" priority="2" spreadType="center">
         <lane id="-Route.102h_0" index="0" allow="aircraft" speed="12.86" length="107.30" width="15.00" shape="1294.04,-1043.14 1246.41,-946.99"/>
     </edge>
-    <edge id="-Route.103" from="271" to="hp34" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.103" from="271" to="hp32" name="Route" priority="2" spreadType="center">
         <lane id="-Route.103_0" index="0" allow="aircraft" speed="12.86" length="66.76" width="15.00" shape="1806.80,-1505.44 1756.46,-1461.58"/>
     </edge>
-    <edge id="-Route.103h" from="hp7" to="259" name="Route" priority="2" spreadType="center" shape="1487.55,-1227.26 1436.76,-1183.00 1399.01,-1198.40">
+    <edge id="-Route.103h" from="hp6" to="259" name="Route" priority="2" spreadType="center" shape="1487.55,-1227.26 1436.76,-1183.00 1399.01,-1198.40">
         <lane id="-Route.103h_0" index="0" allow="aircraft" speed="12.86" length="84.84" width="15.00" shape="1478.79,-1219.63 1436.76,-1183.00 1409.83,-1193.99"/>
     </edge>
-    <edge id="-Route.103h2" from="hp34" to="hp7" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.103h2" from="hp32" to="hp6" name="Route" priority="2" spreadType="center">
         <lane id="-Route.103h2_0" index="0" allow="aircraft" speed="12.86" length="321.82" width="15.00" shape="1738.94,-1446.31 1496.31,-1234.89"/>
     </edge>
-    <edge id="-Route.104" from="thr24" to="hp35" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.104" from="thr24" to="hp33" name="Route" priority="2" spreadType="center">
         <lane id="-Route.104_0" index="0" allow="aircraft" speed="12.86" length="5.33" width="15.00" shape="1330.58,-1150.82 1334.26,-1154.67"/>
     </edge>
-    <edge id="-Route.104h" from="hp8" to="259" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.104h" from="hp7" to="259" name="Route" priority="2" spreadType="center">
         <lane id="-Route.104h_0" index="0" allow="aircraft" speed="12.86" length="25.83" width="15.00" shape="1365.18,-1181.91 1388.40,-1193.23"/>
     </edge>
-    <edge id="-Route.104h2" from="hp35" to="hp8" name="Route" priority="2" spreadType="center" shape="1340.51,-1161.21 1356.04,-1177.46 1356.90,-1177.87">
+    <edge id="-Route.104h2" from="hp33" to="hp7" name="Route" priority="2" spreadType="center" shape="1340.51,-1161.21 1356.04,-1177.46 1356.90,-1177.87">
         <lane id="-Route.104h2_0" index="0" allow="aircraft" speed="12.86" length="5.27" width="15.00" shape="1346.77,-1167.76 1350.41,-1171.56"/>
     </edge>
-    <edge id="-Route.105" from="265" to="hp9" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.105" from="265" to="hp8" name="Route" priority="2" spreadType="center">
         <lane id="-Route.105_0" index="0" allow="aircraft" speed="12.86" length="121.02" width="15.00" shape="1542.91,-2162.17 1449.61,-2085.10"/>
     </edge>
-    <edge id="-Route.105h" from="hp9" to="264" name="Route" priority="2" spreadType="center" shape="1440.63,-2077.69 1381.29,-2028.69 1354.50,-2004.99">
+    <edge id="-Route.105h" from="hp8" to="264" name="Route" priority="2" spreadType="center" shape="1440.63,-2077.69 1381.29,-2028.69 1354.50,-2004.99">
         <lane id="-Route.105h_0" index="0" allow="aircraft" speed="12.86" length="89.47" width="15.00" shape="1431.65,-2070.28 1381.29,-2028.69 1363.20,-2012.68"/>
     </edge>
     <edge id="-Route.106" from="270" to="265" name="Route" priority="2" spreadType="center" shape="1954.21,-1635.33 1998.57,-1674.26 1934.93,-1744.76 1775.81,-1921.00 1713.30,-1991.49 1551.89,-2169.58">
         <lane id="-Route.106_0" index="0" allow="aircraft" speed="12.86" length="702.79" width="15.00" shape="1962.94,-1642.99 1998.57,-1674.26 1934.93,-1744.76 1775.81,-1921.00 1713.30,-1991.49 1559.68,-2160.98"/>
     </edge>
-    <edge id="-Route.107" from="271" to="hp36" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.107" from="271" to="hp34" name="Route" priority="2" spreadType="center">
         <lane id="-Route.107_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="1824.27,-1520.75 1874.35,-1564.91"/>
     </edge>
-    <edge id="-Route.107h" from="hp36" to="270" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.107h" from="hp34" to="270" name="Route" priority="2" spreadType="center">
         <lane id="-Route.107h_0" index="0" allow="aircraft" speed="12.86" length="71.63" width="15.00" shape="1891.78,-1580.27 1945.50,-1627.65"/>
     </edge>
     <edge id="-Route.108" from="440" to="270" name="Route" priority="2" spreadType="center">
@@ -11744,10 +11726,10 @@
     <edge id="-Route.126" from="476" to="282" name="Route" priority="2" spreadType="center">
         <lane id="-Route.126_0" index="0" allow="aircraft" speed="12.86" length="81.30" width="15.00" shape="949.07,5.85 966.74,85.21"/>
     </edge>
-    <edge id="-Route.127" from="482" to="hp12" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.127" from="482" to="hp11" name="Route" priority="2" spreadType="center">
         <lane id="-Route.127_0" index="0" allow="aircraft" speed="12.86" length="27.82" width="15.00" shape="736.59,213.57 761.45,201.07"/>
     </edge>
-    <edge id="-Route.127h" from="hp12" to="282" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.127h" from="hp11" to="282" name="Route" priority="2" spreadType="center">
         <lane id="-Route.127h_0" index="0" allow="aircraft" speed="12.86" length="197.11" width="15.00" shape="782.60,190.43 958.69,101.85"/>
     </edge>
     <edge id="-Route.129" from="419" to="284" name="Route" priority="2" spreadType="center">
@@ -11777,43 +11759,40 @@
     <edge id="-Route.140" from="482" to="291" name="Route" priority="2" spreadType="center">
         <lane id="-Route.140_0" index="0" allow="aircraft" speed="12.86" length="101.85" width="15.00" shape="715.50,224.39 625.22,271.56"/>
     </edge>
-    <edge id="-Route.141" from="482" to="hp13" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.141" from="482" to="hp12" name="Route" priority="2" spreadType="center">
         <lane id="-Route.141_0" index="0" allow="aircraft" speed="12.86" length="37.94" width="15.00" shape="735.70,225.60 766.87,247.23"/>
     </edge>
-    <edge id="-Route.141h" from="hp13" to="hp14" name="Route" priority="2" spreadType="center">
-        <lane id="-Route.141h_0" index="0" allow="aircraft" speed="12.86" length="7.19" width="15.00" shape="786.23,260.65 792.13,264.75"/>
+    <edge id="-Route.141h" from="hp12" to="292" name="Route" priority="2" spreadType="center">
+        <lane id="-Route.141h_0" index="0" allow="aircraft" speed="12.86" length="37.93" width="15.00" shape="786.23,260.65 817.40,282.27"/>
     </edge>
-    <edge id="-Route.141hh" from="hp14" to="292" name="Route" priority="2" spreadType="center">
-        <lane id="-Route.141hh_0" index="0" allow="aircraft" speed="12.86" length="7.19" width="15.00" shape="811.49,278.17 817.40,282.27"/>
-    </edge>
-    <edge id="-Route.142" from="911" to="hp38" name="Route" priority="2" spreadType="center" shape="1504.24,708.64 1431.66,712.36 1413.58,699.23">
+    <edge id="-Route.142" from="911" to="hp36" name="Route" priority="2" spreadType="center" shape="1504.24,708.64 1431.66,712.36 1413.58,699.23">
         <lane id="-Route.142_0" index="0" allow="aircraft" speed="12.86" length="78.70" width="15.00" shape="1499.66,708.87 1431.66,712.36 1423.07,706.13"/>
     </edge>
-    <edge id="-Route.142h" from="hp15" to="293" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.142h" from="hp13" to="293" name="Route" priority="2" spreadType="center">
         <lane id="-Route.142h_0" index="0" allow="aircraft" speed="12.86" length="67.09" width="15.00" shape="1286.12,393.15 1281.50,326.22"/>
     </edge>
-    <edge id="-Route.142h2" from="hp38" to="hp15" name="Route" priority="2" spreadType="center" shape="1413.58,699.23 1400.99,690.09 1318.05,595.49 1302.15,569.52 1295.34,541.70 1287.42,411.88 1286.94,404.93">
+    <edge id="-Route.142h2" from="hp36" to="hp13" name="Route" priority="2" spreadType="center" shape="1413.58,699.23 1400.99,690.09 1318.05,595.49 1302.15,569.52 1295.34,541.70 1287.42,411.88 1286.94,404.93">
         <lane id="-Route.142h2_0" index="0" allow="aircraft" speed="12.86" length="313.93" width="15.00" shape="1404.08,692.34 1400.99,690.09 1318.05,595.49 1302.15,569.52 1295.34,541.70 1287.72,416.72"/>
     </edge>
     <edge id="-Route.143" from="646" to="296" name="Route" priority="2" spreadType="center" shape="1662.64,-131.39 1978.61,-109.02 2517.35,-71.69">
         <lane id="-Route.143_0" index="0" allow="aircraft" speed="12.86" length="835.15" width="15.00" shape="1672.45,-130.70 1978.61,-109.02 2505.57,-72.51"/>
     </edge>
-    <edge id="-Route.144" from="505" to="hp39" name="Route" priority="2" spreadType="center" shape="2630.86,390.23 2641.02,325.25 2642.13,300.72">
+    <edge id="-Route.144" from="505" to="hp37" name="Route" priority="2" spreadType="center" shape="2630.86,390.23 2641.02,325.25 2642.13,300.72">
         <lane id="-Route.144_0" index="0" allow="aircraft" speed="12.86" length="72.57" width="15.00" shape="2631.77,384.41 2641.02,325.25 2641.59,312.58"/>
     </edge>
-    <edge id="-Route.144h" from="hp39" to="296" name="Route" priority="2" spreadType="center" shape="2642.13,300.72 2649.08,147.22 2647.96,102.71 2615.04,24.80 2517.35,-71.69">
+    <edge id="-Route.144h" from="hp37" to="296" name="Route" priority="2" spreadType="center" shape="2642.13,300.72 2649.08,147.22 2647.96,102.71 2615.04,24.80 2517.35,-71.69">
         <lane id="-Route.144h_0" index="0" allow="aircraft" speed="12.86" length="396.61" width="15.00" shape="2642.67,288.86 2649.08,147.22 2647.96,102.71 2615.04,24.80 2525.60,-63.54"/>
     </edge>
-    <edge id="-Route.145" from="298" to="hp40" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.145" from="298" to="hp38" name="Route" priority="2" spreadType="center">
         <lane id="-Route.145_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="2844.24,-321.78 2794.04,-277.76"/>
     </edge>
-    <edge id="-Route.145h" from="hp40" to="296" name="Route" priority="2" spreadType="center" shape="2785.31,-270.10 2569.64,-80.93 2517.35,-71.69">
+    <edge id="-Route.145h" from="hp38" to="296" name="Route" priority="2" spreadType="center" shape="2785.31,-270.10 2569.64,-80.93 2517.35,-71.69">
         <lane id="-Route.145h_0" index="0" allow="aircraft" speed="12.86" length="316.73" width="15.00" shape="2776.58,-262.44 2569.64,-80.93 2528.81,-73.71"/>
     </edge>
-    <edge id="-Route.146" from="299" to="hp16" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.146" from="299" to="hp14" name="Route" priority="2" spreadType="center">
         <lane id="-Route.146_0" index="0" allow="aircraft" speed="12.86" length="66.95" width="15.00" shape="2981.53,-438.52 2930.48,-395.20"/>
     </edge>
-    <edge id="-Route.146h" from="hp16" to="298" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.146h" from="hp14" to="298" name="Route" priority="2" spreadType="center">
         <lane id="-Route.146h_0" index="0" allow="aircraft" speed="12.86" length="66.76" width="15.00" shape="2912.74,-380.16 2861.84,-336.96"/>
     </edge>
     <edge id="-Route.147" from="303" to="302" name="Route" priority="2" spreadType="center">
@@ -11849,10 +11828,10 @@
     <edge id="-Route.158" from="307" to="306" name="Route" priority="2" spreadType="center">
         <lane id="-Route.158_0" index="0" allow="aircraft" speed="12.86" length="500.11" width="15.00" shape="-266.63,28.97 -765.84,-1.08"/>
     </edge>
-    <edge id="-Route.159" from="474" to="hp41" name="Route" priority="2" spreadType="center" shape="-772.80,199.18 -785.59,144.72 -783.62,108.43">
+    <edge id="-Route.159" from="474" to="hp39" name="Route" priority="2" spreadType="center" shape="-772.80,199.18 -785.59,144.72 -783.62,108.43">
         <lane id="-Route.159_0" index="0" allow="aircraft" speed="12.86" length="68.84" width="15.00" shape="-775.45,187.89 -785.59,144.72 -784.26,120.26"/>
     </edge>
-    <edge id="-Route.159h" from="hp41" to="306" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.159h" from="hp39" to="306" name="Route" priority="2" spreadType="center">
         <lane id="-Route.159h_0" index="0" allow="aircraft" speed="12.86" length="86.69" width="15.00" shape="-782.98,96.60 -778.29,10.04"/>
     </edge>
     <edge id="-Route.161" from="308" to="307" name="Route" priority="2" spreadType="center">
@@ -11864,10 +11843,10 @@
     <edge id="-Route.163" from="310" to="309" name="Route" priority="2" spreadType="center">
         <lane id="-Route.163_0" index="0" allow="aircraft" speed="12.86" length="64.98" width="15.00" shape="149.30,51.43 84.38,48.72"/>
     </edge>
-    <edge id="-Route.164" from="503" to="hp17" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.164" from="503" to="hp15" name="Route" priority="2" spreadType="center">
         <lane id="-Route.164_0" index="0" allow="aircraft" speed="12.86" length="110.90" width="15.00" shape="-994.61,-2348.59 -936.04,-2442.76"/>
     </edge>
-    <edge id="-Route.164h" from="hp17" to="313" name="Route" priority="2" spreadType="center" shape="-929.75,-2452.86 -923.60,-2462.76 -880.98,-2528.51">
+    <edge id="-Route.164h" from="hp15" to="313" name="Route" priority="2" spreadType="center" shape="-929.75,-2452.86 -923.60,-2462.76 -880.98,-2528.51">
         <lane id="-Route.164h_0" index="0" allow="aircraft" speed="12.86" length="66.26" width="15.00" shape="-923.47,-2462.97 -887.43,-2518.57"/>
     </edge>
     <edge id="-Route.165" from="503" to="314" name="Route" priority="2" spreadType="center">
@@ -12104,7 +12083,7 @@
     <edge id="-Route.23h" from="hp1" to="199" name="Route" priority="2" spreadType="center" shape="-3175.50,3114.76 -3209.01,3181.61 -3256.81,3272.59">
         <lane id="-Route.23h_0" index="0" allow="aircraft" speed="12.86" length="153.84" width="15.00" shape="-3180.80,3125.34 -3209.01,3181.61 -3251.28,3262.07"/>
     </edge>
-    <edge id="-Route.24" from="203" to="hp46" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.24" from="203" to="hp44" name="Route" priority="2" spreadType="center">
         <lane id="-Route.24_0" index="0" allow="aircraft" speed="12.86" length="176.19" width="15.00" shape="-3125.12,2342.75 -3204.02,2500.28"/>
     </edge>
     <edge id="-Route.240" from="716" to="406" name="Route" priority="2" spreadType="center">
@@ -12137,10 +12116,10 @@
     <edge id="-Route.249" from="412" to="411" name="Route" priority="2" spreadType="center">
         <lane id="-Route.249_0" index="0" allow="aircraft" speed="12.86" length="64.64" width="15.00" shape="839.66,-270.30 876.57,-217.23"/>
     </edge>
-    <edge id="-Route.24h" from="hp46" to="201" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.24h" from="hp44" to="201" name="Route" priority="2" spreadType="center">
         <lane id="-Route.24h_0" index="0" allow="aircraft" speed="12.86" length="17.16" width="15.00" shape="-3214.62,2521.44 -3222.30,2536.78"/>
     </edge>
-    <edge id="-Route.25" from="920" to="hp26" name="Route" priority="2" spreadType="center" shape="-3352.92,1556.00 -3268.03,1536.66 -3263.85,1537.02">
+    <edge id="-Route.25" from="920" to="hp24" name="Route" priority="2" spreadType="center" shape="-3352.92,1556.00 -3268.03,1536.66 -3263.85,1537.02">
         <lane id="-Route.25_0" index="0" allow="aircraft" speed="12.86" length="67.82" width="15.00" shape="-3341.61,1553.42 -3275.49,1538.36"/>
     </edge>
     <edge id="-Route.250" from="531" to="414" name="Route" priority="2" spreadType="center">
@@ -12173,7 +12152,7 @@
     <edge id="-Route.259" from="434" to="433" name="Route" priority="2" spreadType="center">
         <lane id="-Route.259_0" index="0" allow="aircraft" speed="12.86" length="49.10" width="15.00" shape="-242.55,-239.85 -238.70,-288.80"/>
     </edge>
-    <edge id="-Route.25h" from="hp26" to="207" name="Route" priority="2" spreadType="center" shape="-3263.85,1537.02 -3225.99,1540.34 -3186.20,1566.28">
+    <edge id="-Route.25h" from="hp24" to="207" name="Route" priority="2" spreadType="center" shape="-3263.85,1537.02 -3225.99,1540.34 -3186.20,1566.28">
         <lane id="-Route.25h_0" index="0" allow="aircraft" speed="12.86" length="61.88" width="15.00" shape="-3252.12,1538.05 -3225.99,1540.34 -3196.13,1559.81"/>
     </edge>
     <edge id="-Route.26" from="210" to="208" name="Route" priority="2" spreadType="center">
@@ -12215,19 +12194,19 @@
     <edge id="-Route.271" from="449" to="448" name="Route" priority="2" spreadType="center">
         <lane id="-Route.271_0" index="0" allow="aircraft" speed="12.86" length="61.47" width="15.00" shape="26.38,-2211.32 82.32,-2185.82"/>
     </edge>
-    <edge id="-Route.272" from="500" to="hp42" name="Route" priority="2" spreadType="center" shape="-261.86,-2139.90 -227.65,-2195.78 -214.85,-2216.65">
+    <edge id="-Route.272" from="500" to="hp40" name="Route" priority="2" spreadType="center" shape="-261.86,-2139.90 -227.65,-2195.78 -214.85,-2216.65">
         <lane id="-Route.272_0" index="0" allow="aircraft" speed="12.86" length="66.17" width="15.00" shape="-255.64,-2150.07 -227.65,-2195.78 -221.08,-2206.49"/>
     </edge>
-    <edge id="-Route.272h" from="hp42" to="449" name="Route" priority="2" spreadType="center" shape="-214.85,-2216.65 -192.40,-2253.28 -157.15,-2281.10 -111.66,-2273.68 -41.16,-2231.03 -3.64,-2221.75 15.69,-2216.19">
+    <edge id="-Route.272h" from="hp40" to="449" name="Route" priority="2" spreadType="center" shape="-214.85,-2216.65 -192.40,-2253.28 -157.15,-2281.10 -111.66,-2273.68 -41.16,-2231.03 -3.64,-2221.75 15.69,-2216.19">
         <lane id="-Route.272h_0" index="0" allow="aircraft" speed="12.86" length="251.60" width="15.00" shape="-208.62,-2226.82 -192.40,-2253.28 -157.15,-2281.10 -111.66,-2273.68 -41.16,-2231.03 -3.64,-2221.75 4.55,-2219.39"/>
     </edge>
     <edge id="-Route.273" from="451" to="450" name="Route" priority="2" spreadType="center">
         <lane id="-Route.273_0" index="0" allow="aircraft" speed="12.86" length="50.05" width="15.00" shape="1015.34,-217.18 1065.38,-218.42"/>
     </edge>
-    <edge id="-Route.274" from="457" to="hp43" name="Route" priority="2" spreadType="center" shape="-3320.99,2126.25 -3277.89,2087.47 -3235.19,2048.86">
+    <edge id="-Route.274" from="457" to="hp41" name="Route" priority="2" spreadType="center" shape="-3320.99,2126.25 -3277.89,2087.47 -3235.19,2048.86">
         <lane id="-Route.274_0" index="0" allow="aircraft" speed="12.86" length="92.33" width="15.00" shape="-3312.36,2118.49 -3277.89,2087.47 -3243.80,2056.64"/>
     </edge>
-    <edge id="-Route.274h" from="hp43" to="456" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.274h" from="hp41" to="456" name="Route" priority="2" spreadType="center">
         <lane id="-Route.274h_0" index="0" allow="aircraft" speed="12.86" length="121.26" width="15.00" shape="-3226.58,2041.08 -3136.62,1959.77"/>
     </edge>
     <edge id="-Route.275" from="745" to="456" name="Route" priority="2" spreadType="center">
@@ -12257,10 +12236,10 @@
     <edge id="-Route.283" from="893" to="465" name="Route" priority="2" spreadType="center">
         <lane id="-Route.283_0" index="0" allow="aircraft" speed="12.86" length="46.00" width="15.00" shape="-1624.75,-1187.62 -1593.02,-1220.92"/>
     </edge>
-    <edge id="-Route.284" from="467" to="hp44" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.284" from="467" to="hp42" name="Route" priority="2" spreadType="center">
         <lane id="-Route.284_0" index="0" allow="aircraft" speed="12.86" length="66.25" width="15.00" shape="-1409.97,-1191.62 -1476.16,-1188.86"/>
     </edge>
-    <edge id="-Route.284h" from="hp44" to="466" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.284h" from="hp42" to="466" name="Route" priority="2" spreadType="center">
         <lane id="-Route.284h_0" index="0" allow="aircraft" speed="12.86" length="16.42" width="15.00" shape="-1499.90,-1187.86 -1516.30,-1187.18"/>
     </edge>
     <edge id="-Route.285" from="872" to="470" name="Route" priority="2" spreadType="center">
@@ -12293,19 +12272,19 @@
     <edge id="-Route.297" from="933" to="480" name="Route" priority="2" spreadType="center">
         <lane id="-Route.297_0" index="0" allow="aircraft" speed="12.86" length="8.17" width="15.00" shape="1113.90,-750.33 1119.01,-756.70"/>
     </edge>
-    <edge id="-Route.299" from="764" to="hp11" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.299" from="764" to="hp10" name="Route" priority="2" spreadType="center">
         <lane id="-Route.299_0" index="0" allow="aircraft" speed="12.86" length="96.34" width="15.00" shape="593.80,130.85 673.99,184.25"/>
     </edge>
-    <edge id="-Route.299h" from="hp11" to="482" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.299h" from="hp10" to="482" name="Route" priority="2" spreadType="center">
         <lane id="-Route.299h_0" index="0" allow="aircraft" speed="12.86" length="27.04" width="15.00" shape="693.67,197.35 716.18,212.34"/>
     </edge>
     <edge id="-Route.30" from="458" to="210" name="Route" priority="2" spreadType="center">
         <lane id="-Route.30_0" index="0" allow="aircraft" speed="12.86" length="231.96" width="15.00" shape="-2462.00,1517.98 -2634.40,1673.17"/>
     </edge>
-    <edge id="-Route.300" from="903" to="hp18" name="Route" priority="2" spreadType="center" shape="1235.21,115.14 1362.51,122.59 1381.79,123.12">
+    <edge id="-Route.300" from="903" to="hp16" name="Route" priority="2" spreadType="center" shape="1235.21,115.14 1362.51,122.59 1381.79,123.12">
         <lane id="-Route.300_0" index="0" allow="aircraft" speed="12.86" length="123.05" width="15.00" shape="1247.03,115.83 1362.51,122.59 1369.88,122.79"/>
     </edge>
-    <edge id="-Route.300h" from="hp18" to="484" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.300h" from="hp16" to="484" name="Route" priority="2" spreadType="center">
         <lane id="-Route.300h_0" index="0" allow="aircraft" speed="12.86" length="66.48" width="15.00" shape="1393.70,123.45 1460.16,125.28"/>
     </edge>
     <edge id="-Route.301" from="710" to="490" name="Route" priority="2" spreadType="center">
@@ -12362,10 +12341,10 @@
     <edge id="-Route.320" from="871" to="819" name="Route" priority="2" spreadType="center">
         <lane id="-Route.320_0" index="0" allow="aircraft" speed="12.86" length="56.20" width="15.00" shape="-1101.36,-1085.48 -1104.57,-1141.59"/>
     </edge>
-    <edge id="-Route.321" from="885" to="hp19" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.321" from="885" to="hp17" name="Route" priority="2" spreadType="center">
         <lane id="-Route.321_0" index="0" allow="aircraft" speed="12.86" length="20.94" width="15.00" shape="-1534.59,-1432.05 -1513.67,-1433.08"/>
     </edge>
-    <edge id="-Route.321h" from="hp19" to="833" name="Route" priority="2" spreadType="center" shape="-1501.83,-1433.66 -1470.26,-1435.21 -1411.01,-1421.60">
+    <edge id="-Route.321h" from="hp17" to="833" name="Route" priority="2" spreadType="center" shape="-1501.83,-1433.66 -1470.26,-1435.21 -1411.01,-1421.60">
         <lane id="-Route.321h_0" index="0" allow="aircraft" speed="12.86" length="78.39" width="15.00" shape="-1489.99,-1434.24 -1470.26,-1435.21 -1413.11,-1422.08"/>
     </edge>
     <edge id="-Route.322" from="883" to="881" name="Route" priority="2" spreadType="center">
@@ -12380,10 +12359,10 @@
     <edge id="-Route.32h" from="hp2" to="215" name="Route" priority="2" spreadType="center">
         <lane id="-Route.32h_0" index="0" allow="aircraft" speed="12.86" length="66.25" width="15.00" shape="-1151.96,1792.15 -1218.15,1794.74"/>
     </edge>
-    <edge id="-Route.33" from="217" to="hp27" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.33" from="217" to="hp25" name="Route" priority="2" spreadType="center">
         <lane id="-Route.33_0" index="0" allow="aircraft" speed="12.86" length="158.13" width="15.00" shape="-1260.62,1146.89 -1174.77,1279.68"/>
     </edge>
-    <edge id="-Route.33h" from="hp27" to="216" name="Route" priority="2" spreadType="center" shape="-1168.33,1289.64 -1161.51,1300.18 -1136.51,1313.16 -1063.79,1311.29">
+    <edge id="-Route.33h" from="hp25" to="216" name="Route" priority="2" spreadType="center" shape="-1168.33,1289.64 -1161.51,1300.18 -1136.51,1313.16 -1063.79,1311.29">
         <lane id="-Route.33h_0" index="0" allow="aircraft" speed="12.86" length="89.69" width="15.00" shape="-1161.89,1299.59 -1161.51,1300.18 -1136.51,1313.16 -1075.71,1311.60"/>
     </edge>
     <edge id="-Route.34" from="780" to="216" name="Route" priority="2" spreadType="center">
@@ -12407,10 +12386,10 @@
     <edge id="-Route.40" from="469" to="220" name="Route" priority="2" spreadType="center">
         <lane id="-Route.40_0" index="0" allow="aircraft" speed="12.86" length="97.73" width="15.00" shape="-1261.60,235.08 -1306.84,321.71"/>
     </edge>
-    <edge id="-Route.41" from="224" to="hp6" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.41" from="224" to="hp5" name="Route" priority="2" spreadType="center">
         <lane id="-Route.41_0" index="0" allow="aircraft" speed="12.86" length="2.16" width="15.00" shape="-1260.33,-400.52 -1261.30,-398.59"/>
     </edge>
-    <edge id="-Route.41h" from="hp6" to="221" name="Route" priority="2" spreadType="center" shape="-1263.11,-394.98 -1314.20,-292.84 -1338.76,-137.40">
+    <edge id="-Route.41h" from="hp5" to="221" name="Route" priority="2" spreadType="center" shape="-1263.11,-394.98 -1314.20,-292.84 -1338.76,-137.40">
         <lane id="-Route.41h_0" index="0" allow="aircraft" speed="12.86" length="255.89" width="15.00" shape="-1264.91,-391.37 -1314.20,-292.84 -1336.94,-148.91"/>
     </edge>
     <edge id="-Route.43" from="816" to="222" name="Route" priority="2" spreadType="center">
@@ -12428,10 +12407,10 @@
     <edge id="-Route.51" from="870" to="228" name="Route" priority="2" spreadType="center">
         <lane id="-Route.51_0" index="0" allow="aircraft" speed="12.86" length="56.07" width="15.00" shape="-1195.66,-1017.27 -1193.25,-961.25"/>
     </edge>
-    <edge id="-Route.52" from="230" to="hp47" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.52" from="230" to="hp45" name="Route" priority="2" spreadType="center">
         <lane id="-Route.52_0" index="0" allow="aircraft" speed="12.86" length="91.17" width="15.00" shape="-1340.87,-863.49 -1299.96,-944.96"/>
     </edge>
-    <edge id="-Route.52h" from="hp47" to="229" name="Route" priority="2" spreadType="center" shape="-1294.65,-955.54 -1289.37,-966.05 -1241.63,-988.32">
+    <edge id="-Route.52h" from="hp45" to="229" name="Route" priority="2" spreadType="center" shape="-1294.65,-955.54 -1289.37,-966.05 -1241.63,-988.32">
         <lane id="-Route.52h_0" index="0" allow="aircraft" speed="12.86" length="40.80" width="15.00" shape="-1289.27,-966.10 -1252.30,-983.34"/>
     </edge>
     <edge id="-Route.53" from="530" to="231" name="Route" priority="2" spreadType="center">
@@ -12449,10 +12428,10 @@
     <edge id="-Route.57" from="870" to="233" name="Route" priority="2" spreadType="center">
         <lane id="-Route.57_0" index="0" allow="aircraft" speed="12.86" length="94.91" width="15.00" shape="-1195.83,-1041.04 -1193.12,-1135.91"/>
     </edge>
-    <edge id="-Route.58" from="832" to="hp28" name="Route" priority="2" spreadType="center" shape="-1411.32,-1427.16 -1357.71,-1444.51 -1321.24,-1428.19">
+    <edge id="-Route.58" from="832" to="hp26" name="Route" priority="2" spreadType="center" shape="-1411.32,-1427.16 -1357.71,-1444.51 -1321.24,-1428.19">
         <lane id="-Route.58_0" index="0" allow="aircraft" speed="12.86" length="82.42" width="15.00" shape="-1409.28,-1427.82 -1357.71,-1444.51 -1331.95,-1432.98"/>
     </edge>
-    <edge id="-Route.58h" from="hp28" to="234" name="Route" priority="2" spreadType="center" shape="-1321.24,-1428.19 -1299.72,-1418.56 -1234.89,-1329.56">
+    <edge id="-Route.58h" from="hp26" to="234" name="Route" priority="2" spreadType="center" shape="-1321.24,-1428.19 -1299.72,-1418.56 -1234.89,-1329.56">
         <lane id="-Route.58h_0" index="0" allow="aircraft" speed="12.86" length="110.22" width="15.00" shape="-1310.53,-1423.40 -1299.72,-1418.56 -1241.80,-1339.04"/>
     </edge>
     <edge id="-Route.59" from="826" to="234" name="Route" priority="2" spreadType="center">
@@ -12515,10 +12494,10 @@
     <edge id="-Route.79" from="254" to="247" name="Route" priority="2" spreadType="center">
         <lane id="-Route.79_0" index="0" allow="aircraft" speed="12.86" length="116.73" width="15.00" shape="1121.91,-929.72 1022.79,-991.37"/>
     </edge>
-    <edge id="-Route.83" from="263" to="hp29" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.83" from="263" to="hp27" name="Route" priority="2" spreadType="center">
         <lane id="-Route.83_0" index="0" allow="aircraft" speed="12.86" length="129.40" width="15.00" shape="-9.58,-1973.43 38.44,-1853.27"/>
     </edge>
-    <edge id="-Route.83h" from="hp29" to="249" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.83h" from="hp27" to="249" name="Route" priority="2" spreadType="center">
         <lane id="-Route.83h_0" index="0" allow="aircraft" speed="12.86" length="173.30" width="15.00" shape="47.10,-1831.59 111.41,-1670.66"/>
     </edge>
     <edge id="-Route.85" from="494" to="250" name="Route" priority="2" spreadType="center">
@@ -12530,19 +12509,19 @@
     <edge id="-Route.88" from="489" to="251" name="Route" priority="2" spreadType="center">
         <lane id="-Route.88_0" index="0" allow="aircraft" speed="12.86" length="66.54" width="15.00" shape="896.60,-1081.55 934.39,-1136.32"/>
     </edge>
-    <edge id="-Route.89" from="252" to="hp31" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.89" from="252" to="hp29" name="Route" priority="2" spreadType="center">
         <lane id="-Route.89_0" index="0" allow="aircraft" speed="12.86" length="19.33" width="15.00" shape="1041.91,-1246.52 1024.55,-1238.03"/>
     </edge>
-    <edge id="-Route.89h" from="hp31" to="251" name="Route" priority="2" spreadType="center" shape="1013.94,-1232.84 995.67,-1223.91 941.08,-1146.02">
+    <edge id="-Route.89h" from="hp29" to="251" name="Route" priority="2" spreadType="center" shape="1013.94,-1232.84 995.67,-1223.91 941.08,-1146.02">
         <lane id="-Route.89h_0" index="0" allow="aircraft" speed="12.86" length="91.87" width="15.00" shape="1003.33,-1227.65 995.67,-1223.91 947.84,-1155.66"/>
     </edge>
     <edge id="-Route.90" from="262" to="252" name="Route" priority="2" spreadType="center" shape="1006.60,-1343.71 1037.74,-1279.53 1052.52,-1251.71">
         <lane id="-Route.90_0" index="0" allow="aircraft" speed="12.86" length="79.14" width="15.00" shape="1011.75,-1333.09 1037.74,-1279.53 1046.94,-1262.21"/>
     </edge>
-    <edge id="-Route.91" from="253" to="hp30" name="Route" priority="2" spreadType="center" shape="1058.16,-1073.67 1096.83,-1136.72 1093.43,-1168.25 1083.02,-1189.48">
+    <edge id="-Route.91" from="253" to="hp28" name="Route" priority="2" spreadType="center" shape="1058.16,-1073.67 1096.83,-1136.72 1093.43,-1168.25 1083.02,-1189.48">
         <lane id="-Route.91_0" index="0" allow="aircraft" speed="12.86" length="105.59" width="15.00" shape="1064.39,-1083.84 1096.83,-1136.72 1093.43,-1168.25 1088.22,-1178.88"/>
     </edge>
-    <edge id="-Route.91h" from="hp30" to="252" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.91h" from="hp28" to="252" name="Route" priority="2" spreadType="center">
         <lane id="-Route.91h_0" index="0" allow="aircraft" speed="12.86" length="45.67" width="15.00" shape="1077.82,-1200.09 1057.72,-1241.10"/>
     </edge>
     <edge id="-Route.93" from="255" to="254" name="Route" priority="2" spreadType="center">
@@ -12557,10 +12536,10 @@
     <edge id="-Route.96" from="727" to="254" name="Route" priority="2" spreadType="center">
         <lane id="-Route.96_0" index="0" allow="aircraft" speed="12.86" length="29.67" width="15.00" shape="1173.56,-921.99 1143.91,-923.02"/>
     </edge>
-    <edge id="-Route.98" from="258" to="hp32" name="Route" priority="2" spreadType="center" shape="1267.72,-1179.81 1233.25,-1118.14 1224.30,-1100.80">
+    <edge id="-Route.98" from="258" to="hp30" name="Route" priority="2" spreadType="center" shape="1267.72,-1179.81 1233.25,-1118.14 1224.30,-1100.80">
         <lane id="-Route.98_0" index="0" allow="aircraft" speed="12.86" length="66.34" width="15.00" shape="1261.89,-1169.38 1233.25,-1118.14 1229.74,-1111.35"/>
     </edge>
-    <edge id="-Route.98h" from="hp32" to="255" name="Route" priority="2" spreadType="center">
+    <edge id="-Route.98h" from="hp30" to="255" name="Route" priority="2" spreadType="center">
         <lane id="-Route.98h_0" index="0" allow="aircraft" speed="12.86" length="88.22" width="15.00" shape="1218.86,-1090.26 1178.41,-1011.86"/>
     </edge>
     <edge id="-Route.99" from="257" to="256" name="Route" priority="2" spreadType="center">
@@ -13430,16 +13409,16 @@
     <edge id="-TW.12" from="345" to="34" priority="2" spreadType="center">
         <lane id="-TW.12_0" index="0" allow="aircraft" speed="12.86" length="16.06" width="15.00" shape="-58.49,-1461.35 -72.71,-1468.84"/>
     </edge>
-    <edge id="-TW.120" from="492" to="hp20" priority="2" spreadType="center">
+    <edge id="-TW.120" from="492" to="hp18" priority="2" spreadType="center">
         <lane id="-TW.120_0" index="0" allow="aircraft" speed="12.86" length="189.67" width="15.00" shape="649.51,-1334.74 567.39,-1505.71"/>
     </edge>
-    <edge id="-TW.120h" from="hp20" to="261" priority="2" spreadType="center" shape="562.28,-1516.34 522.77,-1598.60 505.00,-1658.56">
+    <edge id="-TW.120h" from="hp18" to="261" priority="2" spreadType="center" shape="562.28,-1516.34 522.77,-1598.60 505.00,-1658.56">
         <lane id="-TW.120h_0" index="0" allow="aircraft" speed="12.86" length="130.40" width="15.00" shape="557.17,-1526.97 522.77,-1598.60 508.30,-1647.44"/>
     </edge>
-    <edge id="-TW.121" from="301" to="hp48" priority="2" spreadType="center" shape="1318.59,-2655.90 1349.63,-2657.39 1408.44,-2661.06">
+    <edge id="-TW.121" from="301" to="hp46" priority="2" spreadType="center" shape="1318.59,-2655.90 1349.63,-2657.39 1408.44,-2661.06">
         <lane id="-TW.121_0" index="0" allow="aircraft" speed="12.86" length="71.28" width="15.00" shape="1325.48,-2656.23 1349.63,-2657.39 1396.64,-2660.32"/>
     </edge>
-    <edge id="-TW.121h" from="hp48" to="265" priority="2" spreadType="center" shape="1408.44,-2661.06 1408.76,-2661.08 1440.60,-2662.93 1462.21,-2666.63 1507.69,-2648.07 1529.28,-2596.14 1551.89,-2169.58">
+    <edge id="-TW.121h" from="hp46" to="265" priority="2" spreadType="center" shape="1408.44,-2661.06 1408.76,-2661.08 1440.60,-2662.93 1462.21,-2666.63 1507.69,-2648.07 1529.28,-2596.14 1551.89,-2169.58">
         <lane id="-TW.121h_0" index="0" allow="aircraft" speed="12.86" length="562.97" width="15.00" shape="1420.26,-2661.75 1440.60,-2662.93 1462.21,-2666.63 1507.69,-2648.07 1529.28,-2596.14 1551.26,-2181.41"/>
     </edge>
     <edge id="-TW.122" from="539" to="272" priority="2" spreadType="center">
@@ -13508,10 +13487,10 @@
     <edge id="-TW.144" from="671" to="299" priority="2" spreadType="center">
         <lane id="-TW.144_0" index="0" allow="aircraft" speed="12.86" length="50.91" width="15.00" shape="3039.29,-485.09 2999.51,-453.32"/>
     </edge>
-    <edge id="-TW.145" from="670" to="hp21" priority="2" spreadType="center">
+    <edge id="-TW.145" from="670" to="hp19" priority="2" spreadType="center">
         <lane id="-TW.145_0" index="0" allow="aircraft" speed="12.86" length="72.53" width="15.00" shape="3184.86,-215.00 3129.78,-167.81"/>
     </edge>
-    <edge id="-TW.145h" from="hp21" to="300" priority="2" spreadType="center" shape="3120.95,-160.24 3080.00,-125.15 3052.04,-102.32">
+    <edge id="-TW.145h" from="hp19" to="300" priority="2" spreadType="center" shape="3120.95,-160.24 3080.00,-125.15 3052.04,-102.32">
         <lane id="-TW.145h_0" index="0" allow="aircraft" speed="12.86" length="72.35" width="15.00" shape="3112.12,-152.68 3080.00,-125.15 3056.73,-106.15"/>
     </edge>
     <edge id="-TW.146" from="798" to="305" priority="2" spreadType="center">
@@ -13523,10 +13502,10 @@
     <edge id="-TW.148" from="311" to="310" priority="2" spreadType="center" shape="130.48,139.09 131.61,94.58 161.17,51.93">
         <lane id="-TW.148_0" index="0" allow="aircraft" speed="12.86" length="72.71" width="15.00" shape="130.78,127.17 131.61,94.58 154.46,61.61"/>
     </edge>
-    <edge id="-TW.149" from="312" to="hp49" priority="2" spreadType="center">
+    <edge id="-TW.149" from="312" to="hp47" priority="2" spreadType="center">
         <lane id="-TW.149_0" index="0" allow="aircraft" speed="12.86" length="154.05" width="15.00" shape="302.45,253.54 174.20,168.19"/>
     </edge>
-    <edge id="-TW.149h" from="hp49" to="311" priority="2" spreadType="center">
+    <edge id="-TW.149h" from="hp47" to="311" priority="2" spreadType="center">
         <lane id="-TW.149h_0" index="0" allow="aircraft" speed="12.86" length="17.05" width="15.00" shape="154.51,155.09 140.32,145.64"/>
     </edge>
     <edge id="-TW.15" from="352" to="37" priority="2" spreadType="center">
@@ -13580,10 +13559,10 @@
     <edge id="-TW.165" from="805" to="432" priority="2" spreadType="center" shape="-381.02,-528.53 -333.28,-446.94 -236.65,-370.91">
         <lane id="-TW.165_0" index="0" allow="aircraft" speed="12.86" length="193.83" width="15.00" shape="-374.97,-518.19 -333.28,-446.94 -245.83,-378.13"/>
     </edge>
-    <edge id="-TW.166" from="639" to="hp50" priority="2" spreadType="center" shape="2204.68,-1069.11 2249.58,-1106.66 2273.64,-1126.97">
+    <edge id="-TW.166" from="639" to="hp48" priority="2" spreadType="center" shape="2204.68,-1069.11 2249.58,-1106.66 2273.64,-1126.97">
         <lane id="-TW.166_0" index="0" allow="aircraft" speed="12.86" length="66.75" width="15.00" shape="2213.61,-1076.57 2249.58,-1106.66 2264.75,-1119.47"/>
     </edge>
-    <edge id="-TW.166h" from="hp50" to="435" priority="2" spreadType="center">
+    <edge id="-TW.166h" from="hp48" to="435" priority="2" spreadType="center">
         <lane id="-TW.166h_0" index="0" allow="aircraft" speed="12.86" length="68.79" width="15.00" shape="2282.53,-1134.47 2335.09,-1178.85"/>
     </edge>
     <edge id="-TW.167" from="452" to="451" priority="2" spreadType="center">
@@ -13607,19 +13586,19 @@
     <edge id="-TW.172" from="893" to="466" priority="2" spreadType="center">
         <lane id="-TW.172_0" index="0" allow="aircraft" speed="12.86" length="81.24" width="15.00" shape="-1620.98,-1180.07 -1539.94,-1185.84"/>
     </edge>
-    <edge id="-TW.173" from="829" to="hp22" priority="2" spreadType="center" shape="-1221.21,-1186.76 -1254.19,-1199.74 -1308.22,-1196.88">
+    <edge id="-TW.173" from="829" to="hp20" priority="2" spreadType="center" shape="-1221.21,-1186.76 -1254.19,-1199.74 -1308.22,-1196.88">
         <lane id="-TW.173_0" index="0" allow="aircraft" speed="12.86" length="66.03" width="15.00" shape="-1232.07,-1191.03 -1254.19,-1199.74 -1296.39,-1197.51"/>
     </edge>
-    <edge id="-TW.173h" from="hp22" to="467" priority="2" spreadType="center">
+    <edge id="-TW.173h" from="hp20" to="467" priority="2" spreadType="center">
         <lane id="-TW.173h_0" index="0" allow="aircraft" speed="12.86" length="66.31" width="15.00" shape="-1320.05,-1196.25 -1386.27,-1192.75"/>
     </edge>
     <edge id="-TW.174" from="881" to="468" priority="2" spreadType="center" shape="-1718.16,-1594.62 -1681.79,-1635.43 -1626.08,-1628.03">
         <lane id="-TW.174_0" index="0" allow="aircraft" speed="12.86" length="87.57" width="15.00" shape="-1710.44,-1603.29 -1681.79,-1635.43 -1637.67,-1629.57"/>
     </edge>
-    <edge id="-TW.175" from="813" to="hp5" priority="2" spreadType="center" shape="-1140.24,-92.60 -1153.86,13.12 -1231.15,172.98">
+    <edge id="-TW.175" from="813" to="hp4" priority="2" spreadType="center" shape="-1140.24,-92.60 -1153.86,13.12 -1231.15,172.98">
         <lane id="-TW.175_0" index="0" allow="aircraft" speed="12.86" length="260.65" width="15.00" shape="-1141.73,-81.00 -1153.86,13.12 -1226.01,162.35"/>
     </edge>
-    <edge id="-TW.175h" from="hp5" to="469" priority="2" spreadType="center">
+    <edge id="-TW.175h" from="hp4" to="469" priority="2" spreadType="center">
         <lane id="-TW.175h_0" index="0" allow="aircraft" speed="12.86" length="33.70" width="15.00" shape="-1236.29,183.60 -1250.96,213.94"/>
     </edge>
     <edge id="-TW.176" from="611" to="470" priority="2" spreadType="center">
@@ -13658,10 +13637,10 @@
     <edge id="-TW.190" from="702" to="496" priority="2" spreadType="center">
         <lane id="-TW.190_0" index="0" allow="aircraft" speed="12.86" length="28.90" width="15.00" shape="99.31,-1515.18 115.83,-1538.89"/>
     </edge>
-    <edge id="-TW.191" from="731" to="hp45" priority="2" spreadType="center">
+    <edge id="-TW.191" from="731" to="hp43" priority="2" spreadType="center">
         <lane id="-TW.191_0" index="0" allow="aircraft" speed="12.86" length="124.25" width="15.00" shape="-381.68,-1948.11 -316.19,-2053.68"/>
     </edge>
-    <edge id="-TW.191h" from="hp45" to="499" priority="2" spreadType="center">
+    <edge id="-TW.191h" from="hp43" to="499" priority="2" spreadType="center">
         <lane id="-TW.191h_0" index="0" allow="aircraft" speed="12.86" length="11.47" width="15.00" shape="-303.64,-2073.92 -297.59,-2083.66"/>
     </edge>
     <edge id="-TW.192" from="509" to="508" priority="2" spreadType="center">
@@ -13718,10 +13697,10 @@
     <edge id="-TW.210" from="806" to="600" priority="2" spreadType="center">
         <lane id="-TW.210_0" index="0" allow="aircraft" speed="12.86" length="18.81" width="15.00" shape="-334.48,-498.21 -318.44,-488.39"/>
     </edge>
-    <edge id="-TW.211" from="643" to="hp23" priority="2" spreadType="center" shape="1676.33,-264.92 1751.47,-607.98 1765.12,-645.07 1782.19,-680.30 1804.93,-711.82 1829.95,-737.77 2136.66,-1010.17">
+    <edge id="-TW.211" from="643" to="hp21" priority="2" spreadType="center" shape="1676.33,-264.92 1751.47,-607.98 1765.12,-645.07 1782.19,-680.30 1804.93,-711.82 1829.95,-737.77 2136.66,-1010.17">
         <lane id="-TW.211_0" index="0" allow="aircraft" speed="12.86" length="891.98" width="15.00" shape="1678.77,-276.05 1751.47,-607.98 1765.12,-645.07 1782.19,-680.30 1804.93,-711.82 1829.95,-737.77 2127.98,-1002.46"/>
     </edge>
-    <edge id="-TW.211h" from="hp23" to="639" priority="2" spreadType="center" shape="2136.66,-1010.17 2159.74,-1030.66 2204.68,-1069.11">
+    <edge id="-TW.211h" from="hp21" to="639" priority="2" spreadType="center" shape="2136.66,-1010.17 2159.74,-1030.66 2204.68,-1069.11">
         <lane id="-TW.211h_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="2145.34,-1017.88 2159.74,-1030.66 2195.85,-1061.55"/>
     </edge>
     <edge id="-TW.212" from="644" to="643" priority="2" spreadType="center">
@@ -13739,16 +13718,16 @@
     <edge id="-TW.216" from="646" to="645" priority="2" spreadType="center">
         <lane id="-TW.216_0" index="0" allow="aircraft" speed="12.86" length="5.25" width="15.00" shape="1658.15,-140.19 1655.76,-144.86"/>
     </edge>
-    <edge id="-TW.217" from="922" to="hp24" priority="2" spreadType="center" shape="1267.16,-372.60 1303.53,-357.76 1357.73,-312.99">
+    <edge id="-TW.217" from="922" to="hp22" priority="2" spreadType="center" shape="1267.16,-372.60 1303.53,-357.76 1357.73,-312.99">
         <lane id="-TW.217_0" index="0" allow="aircraft" speed="12.86" length="86.25" width="15.00" shape="1277.98,-368.19 1303.53,-357.76 1348.75,-320.41"/>
     </edge>
-    <edge id="-TW.217h" from="hp24" to="647" priority="2" spreadType="center" shape="1357.73,-312.99 1397.85,-279.84 1450.36,-267.68">
+    <edge id="-TW.217h" from="hp22" to="647" priority="2" spreadType="center" shape="1357.73,-312.99 1397.85,-279.84 1450.36,-267.68">
         <lane id="-TW.217h_0" index="0" allow="aircraft" speed="12.86" length="82.70" width="15.00" shape="1366.71,-305.57 1397.85,-279.84 1439.06,-270.30"/>
     </edge>
-    <edge id="-TW.218" from="648" to="hp25" priority="2" spreadType="center">
+    <edge id="-TW.218" from="648" to="hp23" priority="2" spreadType="center">
         <lane id="-TW.218_0" index="0" allow="aircraft" speed="12.86" length="85.05" width="15.00" shape="1637.48,-254.61 1552.63,-260.54"/>
     </edge>
-    <edge id="-TW.218h" from="hp25" to="647" priority="2" spreadType="center">
+    <edge id="-TW.218h" from="hp23" to="647" priority="2" spreadType="center">
         <lane id="-TW.218h_0" index="0" allow="aircraft" speed="12.86" length="67.09" width="15.00" shape="1529.07,-262.18 1462.14,-266.86"/>
     </edge>
     <edge id="-TW.219" from="670" to="654" priority="2" spreadType="center" shape="3190.31,-219.66 3208.48,-199.25 3274.45,-252.99">
@@ -13844,25 +13823,22 @@
     <edge id="-TW.246" from="750" to="701" priority="2" spreadType="center">
         <lane id="-TW.246_0" index="0" allow="aircraft" speed="12.86" length="29.95" width="15.00" shape="41.48,-1588.40 26.31,-1562.58"/>
     </edge>
-    <edge id="-TW.247" from="x1" to="hp51" priority="2" spreadType="center">
-        <lane id="-TW.247_0" index="0" allow="aircraft" speed="12.86" length="70.18" width="15.00" shape="-1304.08,621.36 -1374.13,625.70"/>
+    <edge id="-TW.247" from="x1" to="hp49" priority="2" spreadType="center">
+        <lane id="-TW.247_0" index="0" allow="aircraft" speed="12.86" length="66.35" width="15.00" shape="-1307.90,621.60 -1374.13,625.70"/>
     </edge>
-    <edge id="-TW.247h" from="hp51" to="733" priority="2" spreadType="center">
+    <edge id="-TW.247h" from="hp49" to="733" priority="2" spreadType="center">
         <lane id="-TW.247h_0" index="0" allow="aircraft" speed="12.86" length="46.56" width="15.00" shape="-1397.73,627.16 -1444.21,630.03"/>
     </edge>
-    <edge id="-TW.248" from="x1" to="hp52" priority="2" spreadType="center">
-        <lane id="-TW.248_0" index="0" allow="aircraft" speed="12.86" length="4.29" width="15.00" shape="-1288.11,620.38 -1283.83,620.11"/>
+    <edge id="-TW.248" from="x1" to="hp50" priority="2" spreadType="center">
+        <lane id="-TW.248_0" index="0" allow="aircraft" speed="12.86" length="16.93" width="15.00" shape="-1284.30,620.14 -1267.39,619.10"/>
     </edge>
-    <edge id="-TW.248h" from="hp4" to="734" priority="2" spreadType="center">
-        <lane id="-TW.248h_0" index="0" allow="aircraft" speed="12.86" length="29.10" width="15.00" shape="-1247.61,617.88 -1218.56,616.08"/>
+    <edge id="-TW.248h" from="hp50" to="734" priority="2" spreadType="center">
+        <lane id="-TW.248h_0" index="0" allow="aircraft" speed="12.86" length="25.27" width="15.00" shape="-1243.79,617.64 -1218.56,616.08"/>
     </edge>
-    <edge id="-TW.248h2" from="hp52" to="hp4" priority="2" spreadType="center">
-        <lane id="-TW.248h2_0" index="0" allow="aircraft" speed="12.86" length="4.29" width="15.00" shape="-1267.86,619.13 -1263.58,618.86"/>
-    </edge>
-    <edge id="-TW.251" from="924" to="hp10" priority="2" spreadType="center">
+    <edge id="-TW.251" from="924" to="hp9" priority="2" spreadType="center">
         <lane id="-TW.251_0" index="0" allow="aircraft" speed="12.86" length="135.89" width="15.00" shape="1277.12,-422.10 1339.05,-543.06"/>
     </edge>
-    <edge id="-TW.251h" from="hp10" to="741" priority="2" spreadType="center">
+    <edge id="-TW.251h" from="hp9" to="741" priority="2" spreadType="center">
         <lane id="-TW.251h_0" index="0" allow="aircraft" speed="12.86" length="68.76" width="15.00" shape="1349.86,-564.17 1381.19,-625.37"/>
     </edge>
     <edge id="-TW.254" from="835" to="746" priority="2" spreadType="center" shape="-1659.39,738.39 -1687.81,716.15 -1678.74,675.34">
@@ -13889,16 +13865,16 @@
     <edge id="-TW.263" from="850" to="778" priority="2" spreadType="center">
         <lane id="-TW.263_0" index="0" allow="aircraft" speed="12.86" length="78.48" width="15.00" shape="-1007.61,564.58 -1003.22,642.94"/>
     </edge>
-    <edge id="-TW.264" from="783" to="hp53" priority="2" spreadType="center" shape="-1243.92,1548.24 -1181.91,1543.13 -1154.10,1542.48">
+    <edge id="-TW.264" from="783" to="hp51" priority="2" spreadType="center" shape="-1243.92,1548.24 -1181.91,1543.13 -1154.10,1542.48">
         <lane id="-TW.264_0" index="0" allow="aircraft" speed="12.86" length="66.33" width="15.00" shape="-1232.18,1547.27 -1181.91,1543.13 -1166.03,1542.76"/>
     </edge>
-    <edge id="-TW.264h" from="hp53" to="780" priority="2" spreadType="center" shape="-1154.10,1542.48 -1102.37,1541.26 -1051.24,1535.69">
+    <edge id="-TW.264h" from="hp51" to="780" priority="2" spreadType="center" shape="-1154.10,1542.48 -1102.37,1541.26 -1051.24,1535.69">
         <lane id="-TW.264h_0" index="0" allow="aircraft" speed="12.86" length="79.52" width="15.00" shape="-1142.18,1542.20 -1102.37,1541.26 -1062.90,1536.96"/>
     </edge>
-    <edge id="-TW.265" from="789" to="hp54" priority="2" spreadType="center" shape="-1286.17,797.35 -1253.67,847.69 -1187.30,952.39">
+    <edge id="-TW.265" from="789" to="hp52" priority="2" spreadType="center" shape="-1286.17,797.35 -1253.67,847.69 -1187.30,952.39">
         <lane id="-TW.265_0" index="0" allow="aircraft" speed="12.86" length="160.14" width="15.00" shape="-1279.74,807.31 -1253.67,847.69 -1193.66,942.35"/>
     </edge>
-    <edge id="-TW.265h" from="hp54" to="784" priority="2" spreadType="center" shape="-1187.30,952.39 -1184.32,957.09 -1159.32,970.07 -1119.55,966.35 -1083.19,932.96">
+    <edge id="-TW.265h" from="hp52" to="784" priority="2" spreadType="center" shape="-1187.30,952.39 -1184.32,957.09 -1159.32,970.07 -1119.55,966.35 -1083.19,932.96">
         <lane id="-TW.265h_0" index="0" allow="aircraft" speed="12.86" length="99.42" width="15.00" shape="-1178.59,960.07 -1159.32,970.07 -1119.55,966.35 -1091.73,940.81"/>
     </edge>
     <edge id="-TW.267" from="803" to="793" priority="2" spreadType="center">
@@ -14030,28 +14006,25 @@
     <edge id="-TW.314" from="919" to="912" priority="2" spreadType="center">
         <lane id="-TW.314_0" index="0" allow="aircraft" speed="12.86" length="41.63" width="15.00" shape="1212.22,-216.61 1243.59,-189.23"/>
     </edge>
-    <edge id="-TW.315" from="915" to="hp56" priority="2" spreadType="center">
+    <edge id="-TW.315" from="915" to="hp53" priority="2" spreadType="center">
         <lane id="-TW.315_0" index="0" allow="aircraft" speed="12.86" length="6.68" width="15.00" shape="1378.85,-168.64 1373.78,-172.99"/>
     </edge>
-    <edge id="-TW.315h" from="hp56" to="913" priority="2" spreadType="center">
+    <edge id="-TW.315h" from="hp53" to="913" priority="2" spreadType="center">
         <lane id="-TW.315h_0" index="0" allow="aircraft" speed="12.86" length="7.03" width="15.00" shape="1356.30,-187.97 1350.97,-192.55"/>
     </edge>
     <edge id="-TW.316" from="917" to="915" priority="2" spreadType="center">
         <lane id="-TW.316_0" index="0" allow="aircraft" speed="12.86" length="48.09" width="15.00" shape="1445.76,-148.28 1398.81,-158.67"/>
     </edge>
-    <edge id="-TW.317" from="918" to="hp57" priority="2" spreadType="center">
-        <lane id="-TW.317_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="1447.68,-193.03 1444.22,-191.20"/>
+    <edge id="-TW.317" from="918" to="hp54" priority="2" spreadType="center">
+        <lane id="-TW.317_0" index="0" allow="aircraft" speed="12.86" length="13.97" width="15.00" shape="1443.79,-190.97 1431.44,-184.41"/>
     </edge>
-    <edge id="-TW.317h" from="hp55" to="915" priority="2" spreadType="center">
-        <lane id="-TW.317h_0" index="0" allow="aircraft" speed="12.86" length="18.49" width="15.00" shape="1414.33,-175.33 1397.99,-166.67"/>
+    <edge id="-TW.317h" from="hp54" to="915" priority="2" spreadType="center">
+        <lane id="-TW.317h_0" index="0" allow="aircraft" speed="12.86" length="14.08" width="15.00" shape="1410.44,-173.27 1397.99,-166.67"/>
     </edge>
-    <edge id="-TW.317h2" from="hp57" to="hp55" priority="2" spreadType="center">
-        <lane id="-TW.317h2_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="1431.01,-184.19 1427.55,-182.35"/>
-    </edge>
-    <edge id="-TW.318" from="917" to="hp58" priority="2" spreadType="center">
+    <edge id="-TW.318" from="917" to="hp55" priority="2" spreadType="center">
         <lane id="-TW.318_0" index="0" allow="aircraft" speed="12.86" length="72.47" width="15.00" shape="1468.79,-144.64 1540.92,-137.67"/>
     </edge>
-    <edge id="-TW.318h" from="hp58" to="916" priority="2" spreadType="center">
+    <edge id="-TW.318h" from="hp55" to="916" priority="2" spreadType="center">
         <lane id="-TW.318h_0" index="0" allow="aircraft" speed="12.86" length="1.09" width="15.00" shape="1544.82,-137.29 1545.90,-137.18"/>
     </edge>
     <edge id="-TW.319" from="922" to="921" priority="2" spreadType="center">
@@ -14319,10 +14292,10 @@
         <lane id="RWY18C.4_0" index="0" allow="aircraft" speed="80.00" length="316.44" width="45.00" shape="-1267.73,1125.11 -1285.50,809.17"/>
     </edge>
     <edge id="RWY18C.5" from="789" to="x1" name="18C" priority="3" spreadType="center">
-        <lane id="RWY18C.5_0" index="0" allow="aircraft" speed="80.00" length="156.91" width="45.00" shape="-1286.84,785.53 -1295.65,628.87"/>
+        <lane id="RWY18C.5_0" index="0" allow="aircraft" speed="80.00" length="153.08" width="45.00" shape="-1286.84,785.53 -1295.43,632.69"/>
     </edge>
     <edge id="RWY18C.6" from="x1" to="218" name="18C" priority="3" spreadType="center">
-        <lane id="RWY18C.6_0" index="0" allow="aircraft" speed="80.00" length="83.95" width="45.00" shape="-1296.55,612.88 -1301.26,529.06"/>
+        <lane id="RWY18C.6_0" index="0" allow="aircraft" speed="80.00" length="80.11" width="45.00" shape="-1296.77,609.05 -1301.26,529.06"/>
     </edge>
     <edge id="RWY18C.7" from="218" to="220" name="18C" priority="3" spreadType="center">
         <lane id="RWY18C.7_0" index="0" allow="aircraft" speed="80.00" length="161.61" width="45.00" shape="-1302.60,505.42 -1311.67,344.06"/>
@@ -14358,10 +14331,10 @@
         <lane id="RWY18L.5_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1471.42,113.79 1457.74,-133.95"/>
     </edge>
     <edge id="RWY18L.6" from="917" to="918" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.6_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1456.44,-157.60 1454.70,-189.10"/>
+        <lane id="RWY18L.6_0" index="0" allow="aircraft" speed="80.00" length="27.16" width="45.00" shape="1456.44,-157.60 1454.94,-184.71"/>
     </edge>
     <edge id="RWY18L.7" from="918" to="647" name="18L" priority="3" spreadType="center">
-        <lane id="RWY18L.7_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1453.88,-203.98 1451.01,-255.85"/>
+        <lane id="RWY18L.7_0" index="0" allow="aircraft" speed="80.00" length="47.56" width="45.00" shape="1453.64,-208.36 1451.01,-255.85"/>
     </edge>
     <edge id="RWY18L.8" from="647" to="275" name="18L" priority="3" spreadType="center">
         <lane id="RWY18L.8_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1449.71,-279.50 1427.89,-674.96"/>
@@ -14475,10 +14448,10 @@
         <lane id="RWY36C.4_0" index="0" allow="aircraft" speed="80.00" length="316.44" width="45.00" shape="-1285.50,809.17 -1267.73,1125.11"/>
     </edge>
     <edge id="RWY36C.5" from="x1" to="789" name="36C" priority="3" spreadType="center">
-        <lane id="RWY36C.5_0" index="0" allow="aircraft" speed="80.00" length="156.91" width="45.00" shape="-1295.65,628.87 -1286.84,785.53"/>
+        <lane id="RWY36C.5_0" index="0" allow="aircraft" speed="80.00" length="153.08" width="45.00" shape="-1295.43,632.69 -1286.84,785.53"/>
     </edge>
     <edge id="RWY36C.6" from="218" to="x1" name="36C" priority="3" spreadType="center">
-        <lane id="RWY36C.6_0" index="0" allow="aircraft" speed="80.00" length="83.95" width="45.00" shape="-1301.26,529.06 -1296.55,612.88"/>
+        <lane id="RWY36C.6_0" index="0" allow="aircraft" speed="80.00" length="80.11" width="45.00" shape="-1301.26,529.06 -1296.77,609.05"/>
     </edge>
     <edge id="RWY36C.7" from="220" to="218" name="36C" priority="3" spreadType="center">
         <lane id="RWY36C.7_0" index="0" allow="aircraft" speed="80.00" length="161.61" width="45.00" shape="-1311.67,344.06 -1302.60,505.42"/>
@@ -14532,10 +14505,10 @@
         <lane id="RWY36R.5_0" index="0" allow="aircraft" speed="80.00" length="248.11" width="45.00" shape="1457.74,-133.95 1471.42,113.79"/>
     </edge>
     <edge id="RWY36R.6" from="918" to="917" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.6_0" index="0" allow="aircraft" speed="80.00" length="31.55" width="45.00" shape="1454.70,-189.10 1456.44,-157.60"/>
+        <lane id="RWY36R.6_0" index="0" allow="aircraft" speed="80.00" length="27.16" width="45.00" shape="1454.94,-184.71 1456.44,-157.60"/>
     </edge>
     <edge id="RWY36R.7" from="647" to="918" name="36R" priority="3" spreadType="center">
-        <lane id="RWY36R.7_0" index="0" allow="aircraft" speed="80.00" length="51.95" width="45.00" shape="1451.01,-255.85 1453.88,-203.98"/>
+        <lane id="RWY36R.7_0" index="0" allow="aircraft" speed="80.00" length="47.56" width="45.00" shape="1451.01,-255.85 1453.64,-208.36"/>
     </edge>
     <edge id="RWY36R.8" from="275" to="647" name="36R" priority="3" spreadType="center">
         <lane id="RWY36R.8_0" index="0" allow="aircraft" speed="80.00" length="396.05" width="45.00" shape="1427.89,-674.96 1449.71,-279.50"/>
@@ -14555,43 +14528,43 @@
     <edge id="Route.101" from="256" to="931" name="Route" priority="2" spreadType="center">
         <lane id="Route.101_0" index="0" allow="aircraft" speed="12.86" length="105.88" width="15.00" shape="1220.58,-887.34 1219.63,-781.46"/>
     </edge>
-    <edge id="Route.102" from="257" to="hp33" name="Route" priority="2" spreadType="center">
+    <edge id="Route.102" from="257" to="hp31" name="Route" priority="2" spreadType="center">
         <lane id="Route.102_0" index="0" allow="aircraft" speed="12.86" length="107.30" width="15.00" shape="1246.41,-946.99 1294.04,-1043.14"/>
     </edge>
-    <edge id="Route.102h" from="hp33" to="thr24" name="Route" priority="2" spreadType="center" shape="1299.29,-1053.73 1312.82,-1081.03 1324.33,-1144.28">
+    <edge id="Route.102h" from="hp31" to="thr24" name="Route" priority="2" spreadType="center" shape="1299.29,-1053.73 1312.82,-1081.03 1324.33,-1144.28">
         <lane id="Route.102h_0" index="0" allow="aircraft" speed="12.86" length="73.85" width="15.00" shape="1304.54,-1064.32 1312.82,-1081.03 1322.70,-1135.34"/>
     </edge>
-    <edge id="Route.103" from="259" to="hp7" name="Route" priority="2" spreadType="center" shape="1399.01,-1198.40 1436.76,-1183.00 1487.55,-1227.26">
+    <edge id="Route.103" from="259" to="hp6" name="Route" priority="2" spreadType="center" shape="1399.01,-1198.40 1436.76,-1183.00 1487.55,-1227.26">
         <lane id="Route.103_0" index="0" allow="aircraft" speed="12.86" length="84.84" width="15.00" shape="1409.83,-1193.99 1436.76,-1183.00 1478.79,-1219.63"/>
     </edge>
-    <edge id="Route.103h" from="hp7" to="hp34" name="Route" priority="2" spreadType="center">
+    <edge id="Route.103h" from="hp6" to="hp32" name="Route" priority="2" spreadType="center">
         <lane id="Route.103h_0" index="0" allow="aircraft" speed="12.86" length="321.82" width="15.00" shape="1496.31,-1234.89 1738.94,-1446.31"/>
     </edge>
-    <edge id="Route.103hh" from="hp34" to="271" name="Route" priority="2" spreadType="center">
+    <edge id="Route.103hh" from="hp32" to="271" name="Route" priority="2" spreadType="center">
         <lane id="Route.103hh_0" index="0" allow="aircraft" speed="12.86" length="66.76" width="15.00" shape="1756.46,-1461.58 1806.80,-1505.44"/>
     </edge>
-    <edge id="Route.104" from="259" to="hp8" name="Route" priority="2" spreadType="center">
+    <edge id="Route.104" from="259" to="hp7" name="Route" priority="2" spreadType="center">
         <lane id="Route.104_0" index="0" allow="aircraft" speed="12.86" length="25.83" width="15.00" shape="1388.40,-1193.23 1365.18,-1181.91"/>
     </edge>
-    <edge id="Route.104h" from="hp8" to="hp35" name="Route" priority="2" spreadType="center" shape="1356.90,-1177.87 1356.04,-1177.46 1340.51,-1161.21">
+    <edge id="Route.104h" from="hp7" to="hp33" name="Route" priority="2" spreadType="center" shape="1356.90,-1177.87 1356.04,-1177.46 1340.51,-1161.21">
         <lane id="Route.104h_0" index="0" allow="aircraft" speed="12.86" length="5.27" width="15.00" shape="1350.41,-1171.56 1346.77,-1167.76"/>
     </edge>
-    <edge id="Route.104hh" from="hp35" to="thr24" name="Route" priority="2" spreadType="center">
+    <edge id="Route.104hh" from="hp33" to="thr24" name="Route" priority="2" spreadType="center">
         <lane id="Route.104hh_0" index="0" allow="aircraft" speed="12.86" length="5.33" width="15.00" shape="1334.26,-1154.67 1330.58,-1150.82"/>
     </edge>
-    <edge id="Route.105" from="264" to="hp9" name="Route" priority="2" spreadType="center" shape="1354.50,-2004.99 1381.29,-2028.69 1440.63,-2077.69">
+    <edge id="Route.105" from="264" to="hp8" name="Route" priority="2" spreadType="center" shape="1354.50,-2004.99 1381.29,-2028.69 1440.63,-2077.69">
         <lane id="Route.105_0" index="0" allow="aircraft" speed="12.86" length="89.47" width="15.00" shape="1363.20,-2012.68 1381.29,-2028.69 1431.65,-2070.28"/>
     </edge>
-    <edge id="Route.105h" from="hp9" to="265" name="Route" priority="2" spreadType="center">
+    <edge id="Route.105h" from="hp8" to="265" name="Route" priority="2" spreadType="center">
         <lane id="Route.105h_0" index="0" allow="aircraft" speed="12.86" length="121.02" width="15.00" shape="1449.61,-2085.10 1542.91,-2162.17"/>
     </edge>
     <edge id="Route.106" from="265" to="270" name="Route" priority="2" spreadType="center" shape="1551.89,-2169.58 1713.30,-1991.49 1775.81,-1921.00 1934.93,-1744.76 1998.57,-1674.26 1954.21,-1635.33">
         <lane id="Route.106_0" index="0" allow="aircraft" speed="12.86" length="702.79" width="15.00" shape="1559.68,-2160.98 1713.30,-1991.49 1775.81,-1921.00 1934.93,-1744.76 1998.57,-1674.26 1962.94,-1642.99"/>
     </edge>
-    <edge id="Route.107" from="270" to="hp36" name="Route" priority="2" spreadType="center">
+    <edge id="Route.107" from="270" to="hp34" name="Route" priority="2" spreadType="center">
         <lane id="Route.107_0" index="0" allow="aircraft" speed="12.86" length="71.63" width="15.00" shape="1945.50,-1627.65 1891.78,-1580.27"/>
     </edge>
-    <edge id="Route.107h" from="hp36" to="271" name="Route" priority="2" spreadType="center">
+    <edge id="Route.107h" from="hp34" to="271" name="Route" priority="2" spreadType="center">
         <lane id="Route.107h_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="1874.35,-1564.91 1824.27,-1520.75"/>
     </edge>
     <edge id="Route.108" from="270" to="440" name="Route" priority="2" spreadType="center">
@@ -14642,10 +14615,10 @@
     <edge id="Route.126" from="282" to="476" name="Route" priority="2" spreadType="center">
         <lane id="Route.126_0" index="0" allow="aircraft" speed="12.86" length="81.30" width="15.00" shape="966.74,85.21 949.07,5.85"/>
     </edge>
-    <edge id="Route.127" from="282" to="hp12" name="Route" priority="2" spreadType="center">
+    <edge id="Route.127" from="282" to="hp11" name="Route" priority="2" spreadType="center">
         <lane id="Route.127_0" index="0" allow="aircraft" speed="12.86" length="197.11" width="15.00" shape="958.69,101.85 782.60,190.43"/>
     </edge>
-    <edge id="Route.127h" from="hp12" to="482" name="Route" priority="2" spreadType="center">
+    <edge id="Route.127h" from="hp11" to="482" name="Route" priority="2" spreadType="center">
         <lane id="Route.127h_0" index="0" allow="aircraft" speed="12.86" length="27.82" width="15.00" shape="761.45,201.07 736.59,213.57"/>
     </edge>
     <edge id="Route.128" from="283" to="288" name="Route" priority="2" spreadType="center">
@@ -14681,43 +14654,40 @@
     <edge id="Route.140" from="291" to="482" name="Route" priority="2" spreadType="center">
         <lane id="Route.140_0" index="0" allow="aircraft" speed="12.86" length="101.85" width="15.00" shape="625.22,271.56 715.50,224.39"/>
     </edge>
-    <edge id="Route.141" from="292" to="hp14" name="Route" priority="2" spreadType="center">
-        <lane id="Route.141_0" index="0" allow="aircraft" speed="12.86" length="7.19" width="15.00" shape="817.40,282.27 811.49,278.17"/>
+    <edge id="Route.141" from="292" to="hp12" name="Route" priority="2" spreadType="center">
+        <lane id="Route.141_0" index="0" allow="aircraft" speed="12.86" length="37.93" width="15.00" shape="817.40,282.27 786.23,260.65"/>
     </edge>
-    <edge id="Route.141h" from="hp13" to="482" name="Route" priority="2" spreadType="center">
+    <edge id="Route.141h" from="hp12" to="482" name="Route" priority="2" spreadType="center">
         <lane id="Route.141h_0" index="0" allow="aircraft" speed="12.86" length="37.94" width="15.00" shape="766.87,247.23 735.70,225.60"/>
     </edge>
-    <edge id="Route.141h2" from="hp14" to="hp13" name="Route" priority="2" spreadType="center">
-        <lane id="Route.141h2_0" index="0" allow="aircraft" speed="12.86" length="7.19" width="15.00" shape="792.13,264.75 786.23,260.65"/>
-    </edge>
-    <edge id="Route.142" from="293" to="hp15" name="Route" priority="2" spreadType="center">
+    <edge id="Route.142" from="293" to="hp13" name="Route" priority="2" spreadType="center">
         <lane id="Route.142_0" index="0" allow="aircraft" speed="12.86" length="67.09" width="15.00" shape="1281.50,326.22 1286.12,393.15"/>
     </edge>
-    <edge id="Route.142h" from="hp15" to="hp38" name="Route" priority="2" spreadType="center" shape="1286.94,404.93 1287.42,411.88 1295.34,541.70 1302.15,569.52 1318.05,595.49 1400.99,690.09 1413.58,699.23">
+    <edge id="Route.142h" from="hp13" to="hp36" name="Route" priority="2" spreadType="center" shape="1286.94,404.93 1287.42,411.88 1295.34,541.70 1302.15,569.52 1318.05,595.49 1400.99,690.09 1413.58,699.23">
         <lane id="Route.142h_0" index="0" allow="aircraft" speed="12.86" length="313.93" width="15.00" shape="1287.72,416.72 1295.34,541.70 1302.15,569.52 1318.05,595.49 1400.99,690.09 1404.08,692.34"/>
     </edge>
-    <edge id="Route.142hh" from="hp38" to="911" name="Route" priority="2" spreadType="center" shape="1413.58,699.23 1431.66,712.36 1504.24,708.64">
+    <edge id="Route.142hh" from="hp36" to="911" name="Route" priority="2" spreadType="center" shape="1413.58,699.23 1431.66,712.36 1504.24,708.64">
         <lane id="Route.142hh_0" index="0" allow="aircraft" speed="12.86" length="78.70" width="15.00" shape="1423.07,706.13 1431.66,712.36 1499.66,708.87"/>
     </edge>
     <edge id="Route.143" from="296" to="646" name="Route" priority="2" spreadType="center" shape="2517.35,-71.69 1978.61,-109.02 1662.64,-131.39">
         <lane id="Route.143_0" index="0" allow="aircraft" speed="12.86" length="835.15" width="15.00" shape="2505.57,-72.51 1978.61,-109.02 1672.45,-130.70"/>
     </edge>
-    <edge id="Route.144" from="296" to="hp39" name="Route" priority="2" spreadType="center" shape="2517.35,-71.69 2615.04,24.80 2647.96,102.71 2649.08,147.22 2642.13,300.72">
+    <edge id="Route.144" from="296" to="hp37" name="Route" priority="2" spreadType="center" shape="2517.35,-71.69 2615.04,24.80 2647.96,102.71 2649.08,147.22 2642.13,300.72">
         <lane id="Route.144_0" index="0" allow="aircraft" speed="12.86" length="396.61" width="15.00" shape="2525.60,-63.54 2615.04,24.80 2647.96,102.71 2649.08,147.22 2642.67,288.86"/>
     </edge>
-    <edge id="Route.144h" from="hp39" to="505" name="Route" priority="2" spreadType="center" shape="2642.13,300.72 2641.02,325.25 2630.86,390.23">
+    <edge id="Route.144h" from="hp37" to="505" name="Route" priority="2" spreadType="center" shape="2642.13,300.72 2641.02,325.25 2630.86,390.23">
         <lane id="Route.144h_0" index="0" allow="aircraft" speed="12.86" length="72.57" width="15.00" shape="2641.59,312.58 2641.02,325.25 2631.77,384.41"/>
     </edge>
-    <edge id="Route.145" from="296" to="hp40" name="Route" priority="2" spreadType="center" shape="2517.35,-71.69 2569.64,-80.93 2785.31,-270.10">
+    <edge id="Route.145" from="296" to="hp38" name="Route" priority="2" spreadType="center" shape="2517.35,-71.69 2569.64,-80.93 2785.31,-270.10">
         <lane id="Route.145_0" index="0" allow="aircraft" speed="12.86" length="316.73" width="15.00" shape="2528.81,-73.71 2569.64,-80.93 2776.58,-262.44"/>
     </edge>
-    <edge id="Route.145h" from="hp40" to="298" name="Route" priority="2" spreadType="center">
+    <edge id="Route.145h" from="hp38" to="298" name="Route" priority="2" spreadType="center">
         <lane id="Route.145h_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="2794.04,-277.76 2844.24,-321.78"/>
     </edge>
-    <edge id="Route.146" from="298" to="hp16" name="Route" priority="2" spreadType="center">
+    <edge id="Route.146" from="298" to="hp14" name="Route" priority="2" spreadType="center">
         <lane id="Route.146_0" index="0" allow="aircraft" speed="12.86" length="66.76" width="15.00" shape="2861.84,-336.96 2912.74,-380.16"/>
     </edge>
-    <edge id="Route.146h" from="hp16" to="299" name="Route" priority="2" spreadType="center">
+    <edge id="Route.146h" from="hp14" to="299" name="Route" priority="2" spreadType="center">
         <lane id="Route.146h_0" index="0" allow="aircraft" speed="12.86" length="66.95" width="15.00" shape="2930.48,-395.20 2981.53,-438.52"/>
     </edge>
     <edge id="Route.148" from="302" to="309" name="Route" priority="2" spreadType="center">
@@ -14744,10 +14714,10 @@
     <edge id="Route.156" from="305" to="306" name="Route" priority="2" spreadType="center">
         <lane id="Route.156_0" index="0" allow="aircraft" speed="12.86" length="69.12" width="15.00" shape="-773.70,-82.68 -777.07,-13.64"/>
     </edge>
-    <edge id="Route.159" from="306" to="hp41" name="Route" priority="2" spreadType="center">
+    <edge id="Route.159" from="306" to="hp39" name="Route" priority="2" spreadType="center">
         <lane id="Route.159_0" index="0" allow="aircraft" speed="12.86" length="86.69" width="15.00" shape="-778.29,10.04 -782.98,96.60"/>
     </edge>
-    <edge id="Route.159h" from="hp41" to="474" name="Route" priority="2" spreadType="center" shape="-783.62,108.43 -785.59,144.72 -772.80,199.18">
+    <edge id="Route.159h" from="hp39" to="474" name="Route" priority="2" spreadType="center" shape="-783.62,108.43 -785.59,144.72 -772.80,199.18">
         <lane id="Route.159h_0" index="0" allow="aircraft" speed="12.86" length="68.84" width="15.00" shape="-784.26,120.26 -785.59,144.72 -775.45,187.89"/>
     </edge>
     <edge id="Route.16" from="40" to="344" name="Route" priority="2" spreadType="center">
@@ -14756,10 +14726,10 @@
     <edge id="Route.160" from="306" to="852" name="Route" priority="2" spreadType="center">
         <lane id="Route.160_0" index="0" allow="aircraft" speed="12.86" length="184.34" width="15.00" shape="-789.54,-2.21 -973.76,-8.75"/>
     </edge>
-    <edge id="Route.164" from="313" to="hp17" name="Route" priority="2" spreadType="center" shape="-880.98,-2528.51 -923.60,-2462.76 -929.75,-2452.86">
+    <edge id="Route.164" from="313" to="hp15" name="Route" priority="2" spreadType="center" shape="-880.98,-2528.51 -923.60,-2462.76 -929.75,-2452.86">
         <lane id="Route.164_0" index="0" allow="aircraft" speed="12.86" length="66.26" width="15.00" shape="-887.43,-2518.57 -923.47,-2462.97"/>
     </edge>
-    <edge id="Route.164h" from="hp17" to="503" name="Route" priority="2" spreadType="center">
+    <edge id="Route.164h" from="hp15" to="503" name="Route" priority="2" spreadType="center">
         <lane id="Route.164h_0" index="0" allow="aircraft" speed="12.86" length="110.90" width="15.00" shape="-936.04,-2442.76 -994.61,-2348.59"/>
     </edge>
     <edge id="Route.165" from="314" to="503" name="Route" priority="2" spreadType="center">
@@ -15008,7 +14978,7 @@
     <edge id="Route.23h" from="hp1" to="203" name="Route" priority="2" spreadType="center" shape="-3175.50,3114.76 -3095.57,2955.28 -3085.39,2881.10 -3119.82,2332.17">
         <lane id="Route.23h_0" index="0" allow="aircraft" speed="12.86" length="779.62" width="15.00" shape="-3170.20,3104.18 -3095.57,2955.28 -3085.39,2881.10 -3119.08,2343.97"/>
     </edge>
-    <edge id="Route.24" from="201" to="hp46" name="Route" priority="2" spreadType="center">
+    <edge id="Route.24" from="201" to="hp44" name="Route" priority="2" spreadType="center">
         <lane id="Route.24_0" index="0" allow="aircraft" speed="12.86" length="17.16" width="15.00" shape="-3222.30,2536.78 -3214.62,2521.44"/>
     </edge>
     <edge id="Route.240" from="406" to="716" name="Route" priority="2" spreadType="center">
@@ -15041,10 +15011,10 @@
     <edge id="Route.249" from="411" to="412" name="Route" priority="2" spreadType="center">
         <lane id="Route.249_0" index="0" allow="aircraft" speed="12.86" length="64.64" width="15.00" shape="876.57,-217.23 839.66,-270.30"/>
     </edge>
-    <edge id="Route.24h" from="hp46" to="203" name="Route" priority="2" spreadType="center">
+    <edge id="Route.24h" from="hp44" to="203" name="Route" priority="2" spreadType="center">
         <lane id="Route.24h_0" index="0" allow="aircraft" speed="12.86" length="176.19" width="15.00" shape="-3204.02,2500.28 -3125.12,2342.75"/>
     </edge>
-    <edge id="Route.25" from="207" to="hp26" name="Route" priority="2" spreadType="center" shape="-3186.20,1566.28 -3225.99,1540.34 -3263.85,1537.02">
+    <edge id="Route.25" from="207" to="hp24" name="Route" priority="2" spreadType="center" shape="-3186.20,1566.28 -3225.99,1540.34 -3263.85,1537.02">
         <lane id="Route.25_0" index="0" allow="aircraft" speed="12.86" length="61.88" width="15.00" shape="-3196.13,1559.81 -3225.99,1540.34 -3252.12,1538.05"/>
     </edge>
     <edge id="Route.250" from="414" to="531" name="Route" priority="2" spreadType="center">
@@ -15077,7 +15047,7 @@
     <edge id="Route.259" from="433" to="434" name="Route" priority="2" spreadType="center">
         <lane id="Route.259_0" index="0" allow="aircraft" speed="12.86" length="49.10" width="15.00" shape="-238.70,-288.80 -242.55,-239.85"/>
     </edge>
-    <edge id="Route.25h" from="hp26" to="920" name="Route" priority="2" spreadType="center" shape="-3263.85,1537.02 -3268.03,1536.66 -3352.92,1556.00">
+    <edge id="Route.25h" from="hp24" to="920" name="Route" priority="2" spreadType="center" shape="-3263.85,1537.02 -3268.03,1536.66 -3352.92,1556.00">
         <lane id="Route.25h_0" index="0" allow="aircraft" speed="12.86" length="67.82" width="15.00" shape="-3275.49,1538.36 -3341.61,1553.42"/>
     </edge>
     <edge id="Route.260" from="434" to="597" name="Route" priority="2" spreadType="center">
@@ -15119,19 +15089,19 @@
     <edge id="Route.271" from="448" to="449" name="Route" priority="2" spreadType="center">
         <lane id="Route.271_0" index="0" allow="aircraft" speed="12.86" length="61.47" width="15.00" shape="82.32,-2185.82 26.38,-2211.32"/>
     </edge>
-    <edge id="Route.272" from="449" to="hp42" name="Route" priority="2" spreadType="center" shape="15.69,-2216.19 -3.64,-2221.75 -41.16,-2231.03 -111.66,-2273.68 -157.15,-2281.10 -192.40,-2253.28 -214.85,-2216.65">
+    <edge id="Route.272" from="449" to="hp40" name="Route" priority="2" spreadType="center" shape="15.69,-2216.19 -3.64,-2221.75 -41.16,-2231.03 -111.66,-2273.68 -157.15,-2281.10 -192.40,-2253.28 -214.85,-2216.65">
         <lane id="Route.272_0" index="0" allow="aircraft" speed="12.86" length="251.60" width="15.00" shape="4.55,-2219.39 -3.64,-2221.75 -41.16,-2231.03 -111.66,-2273.68 -157.15,-2281.10 -192.40,-2253.28 -208.62,-2226.82"/>
     </edge>
-    <edge id="Route.272h" from="hp42" to="500" name="Route" priority="2" spreadType="center" shape="-214.85,-2216.65 -227.65,-2195.78 -261.86,-2139.90">
+    <edge id="Route.272h" from="hp40" to="500" name="Route" priority="2" spreadType="center" shape="-214.85,-2216.65 -227.65,-2195.78 -261.86,-2139.90">
         <lane id="Route.272h_0" index="0" allow="aircraft" speed="12.86" length="66.17" width="15.00" shape="-221.08,-2206.49 -227.65,-2195.78 -255.64,-2150.07"/>
     </edge>
     <edge id="Route.273" from="450" to="451" name="Route" priority="2" spreadType="center">
         <lane id="Route.273_0" index="0" allow="aircraft" speed="12.86" length="50.05" width="15.00" shape="1065.38,-218.42 1015.34,-217.18"/>
     </edge>
-    <edge id="Route.274" from="456" to="hp43" name="Route" priority="2" spreadType="center">
+    <edge id="Route.274" from="456" to="hp41" name="Route" priority="2" spreadType="center">
         <lane id="Route.274_0" index="0" allow="aircraft" speed="12.86" length="121.26" width="15.00" shape="-3136.62,1959.77 -3226.58,2041.08"/>
     </edge>
-    <edge id="Route.274h" from="hp43" to="457" name="Route" priority="2" spreadType="center" shape="-3235.19,2048.86 -3277.89,2087.47 -3320.99,2126.25">
+    <edge id="Route.274h" from="hp41" to="457" name="Route" priority="2" spreadType="center" shape="-3235.19,2048.86 -3277.89,2087.47 -3320.99,2126.25">
         <lane id="Route.274h_0" index="0" allow="aircraft" speed="12.86" length="92.33" width="15.00" shape="-3243.80,2056.64 -3277.89,2087.47 -3312.36,2118.49"/>
     </edge>
     <edge id="Route.275" from="456" to="745" name="Route" priority="2" spreadType="center">
@@ -15161,10 +15131,10 @@
     <edge id="Route.283" from="465" to="893" name="Route" priority="2" spreadType="center">
         <lane id="Route.283_0" index="0" allow="aircraft" speed="12.86" length="46.00" width="15.00" shape="-1593.02,-1220.92 -1624.75,-1187.62"/>
     </edge>
-    <edge id="Route.284" from="466" to="hp44" name="Route" priority="2" spreadType="center">
+    <edge id="Route.284" from="466" to="hp42" name="Route" priority="2" spreadType="center">
         <lane id="Route.284_0" index="0" allow="aircraft" speed="12.86" length="16.42" width="15.00" shape="-1516.30,-1187.18 -1499.90,-1187.86"/>
     </edge>
-    <edge id="Route.284h" from="hp44" to="467" name="Route" priority="2" spreadType="center">
+    <edge id="Route.284h" from="hp42" to="467" name="Route" priority="2" spreadType="center">
         <lane id="Route.284h_0" index="0" allow="aircraft" speed="12.86" length="66.25" width="15.00" shape="-1476.16,-1188.86 -1409.97,-1191.62"/>
     </edge>
     <edge id="Route.285" from="470" to="872" name="Route" priority="2" spreadType="center">
@@ -15206,19 +15176,19 @@
     <edge id="Route.298" from="481" to="539" name="Route" priority="2" spreadType="center">
         <lane id="Route.298_0" index="0" allow="aircraft" speed="12.86" length="40.39" width="15.00" shape="1139.53,-691.28 1168.99,-718.91"/>
     </edge>
-    <edge id="Route.299" from="482" to="hp11" name="Route" priority="2" spreadType="center">
+    <edge id="Route.299" from="482" to="hp10" name="Route" priority="2" spreadType="center">
         <lane id="Route.299_0" index="0" allow="aircraft" speed="12.86" length="27.04" width="15.00" shape="716.18,212.34 693.67,197.35"/>
     </edge>
-    <edge id="Route.299h" from="hp11" to="764" name="Route" priority="2" spreadType="center">
+    <edge id="Route.299h" from="hp10" to="764" name="Route" priority="2" spreadType="center">
         <lane id="Route.299h_0" index="0" allow="aircraft" speed="12.86" length="96.34" width="15.00" shape="673.99,184.25 593.80,130.85"/>
     </edge>
     <edge id="Route.3" from="27" to="336" name="Route" priority="2" spreadType="center">
         <lane id="Route.3_0" index="0" allow="aircraft" speed="12.86" length="39.26" width="15.00" shape="-135.58,-1602.87 -169.35,-1622.90"/>
     </edge>
-    <edge id="Route.300" from="484" to="hp18" name="Route" priority="2" spreadType="center">
+    <edge id="Route.300" from="484" to="hp16" name="Route" priority="2" spreadType="center">
         <lane id="Route.300_0" index="0" allow="aircraft" speed="12.86" length="66.48" width="15.00" shape="1460.16,125.28 1393.70,123.45"/>
     </edge>
-    <edge id="Route.300h" from="hp18" to="903" name="Route" priority="2" spreadType="center" shape="1381.79,123.12 1362.51,122.59 1235.21,115.14">
+    <edge id="Route.300h" from="hp16" to="903" name="Route" priority="2" spreadType="center" shape="1381.79,123.12 1362.51,122.59 1235.21,115.14">
         <lane id="Route.300h_0" index="0" allow="aircraft" speed="12.86" length="123.05" width="15.00" shape="1369.88,122.79 1362.51,122.59 1247.03,115.83"/>
     </edge>
     <edge id="Route.301" from="490" to="710" name="Route" priority="2" spreadType="center">
@@ -15287,10 +15257,10 @@
     <edge id="Route.320" from="819" to="871" name="Route" priority="2" spreadType="center">
         <lane id="Route.320_0" index="0" allow="aircraft" speed="12.86" length="56.20" width="15.00" shape="-1104.57,-1141.59 -1101.36,-1085.48"/>
     </edge>
-    <edge id="Route.321" from="833" to="hp19" name="Route" priority="2" spreadType="center" shape="-1411.01,-1421.60 -1470.26,-1435.21 -1501.83,-1433.66">
+    <edge id="Route.321" from="833" to="hp17" name="Route" priority="2" spreadType="center" shape="-1411.01,-1421.60 -1470.26,-1435.21 -1501.83,-1433.66">
         <lane id="Route.321_0" index="0" allow="aircraft" speed="12.86" length="78.39" width="15.00" shape="-1413.11,-1422.08 -1470.26,-1435.21 -1489.99,-1434.24"/>
     </edge>
-    <edge id="Route.321h" from="hp19" to="885" name="Route" priority="2" spreadType="center">
+    <edge id="Route.321h" from="hp17" to="885" name="Route" priority="2" spreadType="center">
         <lane id="Route.321h_0" index="0" allow="aircraft" speed="12.86" length="20.94" width="15.00" shape="-1513.67,-1433.08 -1534.59,-1432.05"/>
     </edge>
     <edge id="Route.322" from="881" to="883" name="Route" priority="2" spreadType="center">
@@ -15299,10 +15269,10 @@
     <edge id="Route.32h" from="hp2" to="461" name="Route" priority="2" spreadType="center" shape="-1140.08,1791.69 -1138.67,1791.63 -1036.42,1786.05">
         <lane id="Route.32h_0" index="0" allow="aircraft" speed="12.86" length="80.12" width="15.00" shape="-1128.25,1791.06 -1048.25,1786.70"/>
     </edge>
-    <edge id="Route.33" from="216" to="hp27" name="Route" priority="2" spreadType="center" shape="-1063.79,1311.29 -1136.51,1313.16 -1161.51,1300.18 -1168.33,1289.64">
+    <edge id="Route.33" from="216" to="hp25" name="Route" priority="2" spreadType="center" shape="-1063.79,1311.29 -1136.51,1313.16 -1161.51,1300.18 -1168.33,1289.64">
         <lane id="Route.33_0" index="0" allow="aircraft" speed="12.86" length="89.69" width="15.00" shape="-1075.71,1311.60 -1136.51,1313.16 -1161.51,1300.18 -1161.89,1299.59"/>
     </edge>
-    <edge id="Route.33h" from="hp27" to="217" name="Route" priority="2" spreadType="center">
+    <edge id="Route.33h" from="hp25" to="217" name="Route" priority="2" spreadType="center">
         <lane id="Route.33h_0" index="0" allow="aircraft" speed="12.86" length="158.13" width="15.00" shape="-1174.77,1279.68 -1260.62,1146.89"/>
     </edge>
     <edge id="Route.34" from="216" to="780" name="Route" priority="2" spreadType="center">
@@ -15329,10 +15299,10 @@
     <edge id="Route.40" from="220" to="469" name="Route" priority="2" spreadType="center">
         <lane id="Route.40_0" index="0" allow="aircraft" speed="12.86" length="97.73" width="15.00" shape="-1306.84,321.71 -1261.60,235.08"/>
     </edge>
-    <edge id="Route.41" from="221" to="hp6" name="Route" priority="2" spreadType="center" shape="-1338.76,-137.40 -1314.20,-292.84 -1263.11,-394.98">
+    <edge id="Route.41" from="221" to="hp5" name="Route" priority="2" spreadType="center" shape="-1338.76,-137.40 -1314.20,-292.84 -1263.11,-394.98">
         <lane id="Route.41_0" index="0" allow="aircraft" speed="12.86" length="255.89" width="15.00" shape="-1336.94,-148.91 -1314.20,-292.84 -1264.91,-391.37"/>
     </edge>
-    <edge id="Route.41h" from="hp6" to="224" name="Route" priority="2" spreadType="center">
+    <edge id="Route.41h" from="hp5" to="224" name="Route" priority="2" spreadType="center">
         <lane id="Route.41h_0" index="0" allow="aircraft" speed="12.86" length="2.16" width="15.00" shape="-1261.30,-398.59 -1260.33,-400.52"/>
     </edge>
     <edge id="Route.42" from="222" to="225" name="Route" priority="2" spreadType="center">
@@ -15356,10 +15326,10 @@
     <edge id="Route.51" from="228" to="870" name="Route" priority="2" spreadType="center">
         <lane id="Route.51_0" index="0" allow="aircraft" speed="12.86" length="56.07" width="15.00" shape="-1193.25,-961.25 -1195.66,-1017.27"/>
     </edge>
-    <edge id="Route.52" from="229" to="hp47" name="Route" priority="2" spreadType="center" shape="-1241.63,-988.32 -1289.37,-966.05 -1294.65,-955.54">
+    <edge id="Route.52" from="229" to="hp45" name="Route" priority="2" spreadType="center" shape="-1241.63,-988.32 -1289.37,-966.05 -1294.65,-955.54">
         <lane id="Route.52_0" index="0" allow="aircraft" speed="12.86" length="40.80" width="15.00" shape="-1252.30,-983.34 -1289.27,-966.10"/>
     </edge>
-    <edge id="Route.52h" from="hp47" to="230" name="Route" priority="2" spreadType="center">
+    <edge id="Route.52h" from="hp45" to="230" name="Route" priority="2" spreadType="center">
         <lane id="Route.52h_0" index="0" allow="aircraft" speed="12.86" length="91.17" width="15.00" shape="-1299.96,-944.96 -1340.87,-863.49"/>
     </edge>
     <edge id="Route.53" from="231" to="530" name="Route" priority="2" spreadType="center">
@@ -15377,10 +15347,10 @@
     <edge id="Route.57" from="233" to="870" name="Route" priority="2" spreadType="center">
         <lane id="Route.57_0" index="0" allow="aircraft" speed="12.86" length="94.91" width="15.00" shape="-1193.12,-1135.91 -1195.83,-1041.04"/>
     </edge>
-    <edge id="Route.58" from="234" to="hp28" name="Route" priority="2" spreadType="center" shape="-1234.89,-1329.56 -1299.72,-1418.56 -1321.24,-1428.19">
+    <edge id="Route.58" from="234" to="hp26" name="Route" priority="2" spreadType="center" shape="-1234.89,-1329.56 -1299.72,-1418.56 -1321.24,-1428.19">
         <lane id="Route.58_0" index="0" allow="aircraft" speed="12.86" length="110.22" width="15.00" shape="-1241.80,-1339.04 -1299.72,-1418.56 -1310.53,-1423.40"/>
     </edge>
-    <edge id="Route.58h" from="hp28" to="832" name="Route" priority="2" spreadType="center" shape="-1321.24,-1428.19 -1357.71,-1444.51 -1411.32,-1427.16">
+    <edge id="Route.58h" from="hp26" to="832" name="Route" priority="2" spreadType="center" shape="-1321.24,-1428.19 -1357.71,-1444.51 -1411.32,-1427.16">
         <lane id="Route.58h_0" index="0" allow="aircraft" speed="12.86" length="82.42" width="15.00" shape="-1331.95,-1432.98 -1357.71,-1444.51 -1409.28,-1427.82"/>
     </edge>
     <edge id="Route.59" from="234" to="826" name="Route" priority="2" spreadType="center">
@@ -15449,10 +15419,10 @@
     <edge id="Route.82" from="249" to="250" name="Route" priority="2" spreadType="center">
         <lane id="Route.82_0" index="0" allow="aircraft" speed="12.86" length="242.76" width="15.00" shape="125.84,-1653.53 331.89,-1525.16"/>
     </edge>
-    <edge id="Route.83" from="249" to="hp29" name="Route" priority="2" spreadType="center">
+    <edge id="Route.83" from="249" to="hp27" name="Route" priority="2" spreadType="center">
         <lane id="Route.83_0" index="0" allow="aircraft" speed="12.86" length="173.30" width="15.00" shape="111.41,-1670.66 47.10,-1831.59"/>
     </edge>
-    <edge id="Route.83h" from="hp29" to="263" name="Route" priority="2" spreadType="center">
+    <edge id="Route.83h" from="hp27" to="263" name="Route" priority="2" spreadType="center">
         <lane id="Route.83h_0" index="0" allow="aircraft" speed="12.86" length="129.40" width="15.00" shape="38.44,-1853.27 -9.58,-1973.43"/>
     </edge>
     <edge id="Route.84" from="250" to="492" name="Route" priority="2" spreadType="center">
@@ -15467,10 +15437,10 @@
     <edge id="Route.88" from="251" to="489" name="Route" priority="2" spreadType="center">
         <lane id="Route.88_0" index="0" allow="aircraft" speed="12.86" length="66.54" width="15.00" shape="934.39,-1136.32 896.60,-1081.55"/>
     </edge>
-    <edge id="Route.89" from="251" to="hp31" name="Route" priority="2" spreadType="center" shape="941.08,-1146.02 995.67,-1223.91 1013.94,-1232.84">
+    <edge id="Route.89" from="251" to="hp29" name="Route" priority="2" spreadType="center" shape="941.08,-1146.02 995.67,-1223.91 1013.94,-1232.84">
         <lane id="Route.89_0" index="0" allow="aircraft" speed="12.86" length="91.87" width="15.00" shape="947.84,-1155.66 995.67,-1223.91 1003.33,-1227.65"/>
     </edge>
-    <edge id="Route.89h" from="hp31" to="252" name="Route" priority="2" spreadType="center">
+    <edge id="Route.89h" from="hp29" to="252" name="Route" priority="2" spreadType="center">
         <lane id="Route.89h_0" index="0" allow="aircraft" speed="12.86" length="19.33" width="15.00" shape="1024.55,-1238.03 1041.91,-1246.52"/>
     </edge>
     <edge id="Route.9" from="33" to="341" name="Route" priority="2" spreadType="center">
@@ -15479,10 +15449,10 @@
     <edge id="Route.90" from="252" to="262" name="Route" priority="2" spreadType="center" shape="1052.52,-1251.71 1037.74,-1279.53 1006.60,-1343.71">
         <lane id="Route.90_0" index="0" allow="aircraft" speed="12.86" length="79.14" width="15.00" shape="1046.94,-1262.21 1037.74,-1279.53 1011.75,-1333.09"/>
     </edge>
-    <edge id="Route.91" from="252" to="hp30" name="Route" priority="2" spreadType="center">
+    <edge id="Route.91" from="252" to="hp28" name="Route" priority="2" spreadType="center">
         <lane id="Route.91_0" index="0" allow="aircraft" speed="12.86" length="45.67" width="15.00" shape="1057.72,-1241.10 1077.82,-1200.09"/>
     </edge>
-    <edge id="Route.91h" from="hp30" to="253" name="Route" priority="2" spreadType="center" shape="1083.02,-1189.48 1093.43,-1168.25 1096.83,-1136.72 1058.16,-1073.67">
+    <edge id="Route.91h" from="hp28" to="253" name="Route" priority="2" spreadType="center" shape="1083.02,-1189.48 1093.43,-1168.25 1096.83,-1136.72 1058.16,-1073.67">
         <lane id="Route.91h_0" index="0" allow="aircraft" speed="12.86" length="105.59" width="15.00" shape="1088.22,-1178.88 1093.43,-1168.25 1096.83,-1136.72 1064.39,-1083.84"/>
     </edge>
     <edge id="Route.92" from="253" to="255" name="Route" priority="2" spreadType="center" shape="1058.16,-1073.67 1126.36,-1029.15 1172.97,-1001.32">
@@ -15497,10 +15467,10 @@
     <edge id="Route.97" from="255" to="257" name="Route" priority="2" spreadType="center">
         <lane id="Route.97_0" index="0" allow="aircraft" speed="12.86" length="70.97" width="15.00" shape="1181.37,-993.33 1232.76,-944.39"/>
     </edge>
-    <edge id="Route.98" from="255" to="hp32" name="Route" priority="2" spreadType="center">
+    <edge id="Route.98" from="255" to="hp30" name="Route" priority="2" spreadType="center">
         <lane id="Route.98_0" index="0" allow="aircraft" speed="12.86" length="88.22" width="15.00" shape="1178.41,-1011.86 1218.86,-1090.26"/>
     </edge>
-    <edge id="Route.98h" from="hp32" to="258" name="Route" priority="2" spreadType="center" shape="1224.30,-1100.80 1233.25,-1118.14 1267.72,-1179.81">
+    <edge id="Route.98h" from="hp30" to="258" name="Route" priority="2" spreadType="center" shape="1224.30,-1100.80 1233.25,-1118.14 1267.72,-1179.81">
         <lane id="Route.98h_0" index="0" allow="aircraft" speed="12.86" length="66.34" width="15.00" shape="1229.74,-1111.35 1233.25,-1118.14 1261.89,-1169.38"/>
     </edge>
     <edge id="S_Route.1" from="0" to="315" name="Route" priority="1" spreadType="center">
@@ -16355,16 +16325,16 @@
     <edge id="TW.119" from="257" to="727" priority="2" spreadType="center">
         <lane id="TW.119_0" index="0" allow="aircraft" speed="12.86" length="34.46" width="15.00" shape="1229.96,-933.41 1196.66,-924.55"/>
     </edge>
-    <edge id="TW.120" from="261" to="hp20" priority="2" spreadType="center" shape="505.00,-1658.56 522.77,-1598.60 562.28,-1516.34">
+    <edge id="TW.120" from="261" to="hp18" priority="2" spreadType="center" shape="505.00,-1658.56 522.77,-1598.60 562.28,-1516.34">
         <lane id="TW.120_0" index="0" allow="aircraft" speed="12.86" length="130.40" width="15.00" shape="508.30,-1647.44 522.77,-1598.60 557.17,-1526.97"/>
     </edge>
-    <edge id="TW.120h" from="hp20" to="492" priority="2" spreadType="center">
+    <edge id="TW.120h" from="hp18" to="492" priority="2" spreadType="center">
         <lane id="TW.120h_0" index="0" allow="aircraft" speed="12.86" length="189.67" width="15.00" shape="567.39,-1505.71 649.51,-1334.74"/>
     </edge>
-    <edge id="TW.121" from="265" to="hp48" priority="2" spreadType="center" shape="1551.89,-2169.58 1529.28,-2596.14 1507.69,-2648.07 1462.21,-2666.63 1440.60,-2662.93 1408.76,-2661.08 1408.44,-2661.06">
+    <edge id="TW.121" from="265" to="hp46" priority="2" spreadType="center" shape="1551.89,-2169.58 1529.28,-2596.14 1507.69,-2648.07 1462.21,-2666.63 1440.60,-2662.93 1408.76,-2661.08 1408.44,-2661.06">
         <lane id="TW.121_0" index="0" allow="aircraft" speed="12.86" length="562.97" width="15.00" shape="1551.26,-2181.41 1529.28,-2596.14 1507.69,-2648.07 1462.21,-2666.63 1440.60,-2662.93 1420.26,-2661.75"/>
     </edge>
-    <edge id="TW.121h" from="hp48" to="301" priority="2" spreadType="center" shape="1408.44,-2661.06 1349.63,-2657.39 1318.59,-2655.90">
+    <edge id="TW.121h" from="hp46" to="301" priority="2" spreadType="center" shape="1408.44,-2661.06 1349.63,-2657.39 1318.59,-2655.90">
         <lane id="TW.121h_0" index="0" allow="aircraft" speed="12.86" length="71.28" width="15.00" shape="1396.64,-2660.32 1349.63,-2657.39 1325.48,-2656.23"/>
     </edge>
     <edge id="TW.123" from="274" to="921" priority="2" spreadType="center">
@@ -16391,10 +16361,10 @@
     <edge id="TW.130" from="280" to="919" priority="2" spreadType="center">
         <lane id="TW.130_0" index="0" allow="aircraft" speed="12.86" length="27.40" width="15.00" shape="1164.20,-225.69 1191.59,-224.68"/>
     </edge>
-    <edge id="TW.132" from="281" to="hp37" priority="2" spreadType="center" shape="1149.97,109.55 1156.78,167.05 1194.05,219.44">
+    <edge id="TW.132" from="281" to="hp35" priority="2" spreadType="center" shape="1149.97,109.55 1156.78,167.05 1194.05,219.44">
         <lane id="TW.132_0" index="0" allow="aircraft" speed="12.86" length="108.02" width="15.00" shape="1151.35,121.18 1156.78,167.05 1192.62,217.43"/>
     </edge>
-    <edge id="TW.132h" from="hp37" to="290" priority="2" spreadType="center">
+    <edge id="TW.132h" from="hp35" to="290" priority="2" spreadType="center">
         <lane id="TW.132h_0" index="0" allow="aircraft" speed="12.86" length="1.36" width="15.00" shape="1195.47,221.44 1196.26,222.54"/>
     </edge>
     <edge id="TW.133" from="283" to="284" priority="2" spreadType="center">
@@ -16427,10 +16397,10 @@
     <edge id="TW.144" from="299" to="671" priority="2" spreadType="center">
         <lane id="TW.144_0" index="0" allow="aircraft" speed="12.86" length="50.91" width="15.00" shape="2999.51,-453.32 3039.29,-485.09"/>
     </edge>
-    <edge id="TW.145" from="300" to="hp21" priority="2" spreadType="center" shape="3052.04,-102.32 3080.00,-125.15 3120.95,-160.24">
+    <edge id="TW.145" from="300" to="hp19" priority="2" spreadType="center" shape="3052.04,-102.32 3080.00,-125.15 3120.95,-160.24">
         <lane id="TW.145_0" index="0" allow="aircraft" speed="12.86" length="72.35" width="15.00" shape="3056.73,-106.15 3080.00,-125.15 3112.12,-152.68"/>
     </edge>
-    <edge id="TW.145h" from="hp21" to="670" priority="2" spreadType="center">
+    <edge id="TW.145h" from="hp19" to="670" priority="2" spreadType="center">
         <lane id="TW.145h_0" index="0" allow="aircraft" speed="12.86" length="72.53" width="15.00" shape="3129.78,-167.81 3184.86,-215.00"/>
     </edge>
     <edge id="TW.146" from="305" to="798" priority="2" spreadType="center">
@@ -16442,10 +16412,10 @@
     <edge id="TW.148" from="310" to="311" priority="2" spreadType="center" shape="161.17,51.93 131.61,94.58 130.48,139.09">
         <lane id="TW.148_0" index="0" allow="aircraft" speed="12.86" length="72.71" width="15.00" shape="154.46,61.61 131.61,94.58 130.78,127.17"/>
     </edge>
-    <edge id="TW.149" from="311" to="hp49" priority="2" spreadType="center">
+    <edge id="TW.149" from="311" to="hp47" priority="2" spreadType="center">
         <lane id="TW.149_0" index="0" allow="aircraft" speed="12.86" length="17.05" width="15.00" shape="140.32,145.64 154.51,155.09"/>
     </edge>
-    <edge id="TW.149h" from="hp49" to="312" priority="2" spreadType="center">
+    <edge id="TW.149h" from="hp47" to="312" priority="2" spreadType="center">
         <lane id="TW.149h_0" index="0" allow="aircraft" speed="12.86" length="154.05" width="15.00" shape="174.20,168.19 302.45,253.54"/>
     </edge>
     <edge id="TW.150" from="314" to="316" priority="2" spreadType="center">
@@ -16493,10 +16463,10 @@
     <edge id="TW.165" from="432" to="805" priority="2" spreadType="center" shape="-236.65,-370.91 -333.28,-446.94 -381.02,-528.53">
         <lane id="TW.165_0" index="0" allow="aircraft" speed="12.86" length="193.83" width="15.00" shape="-245.83,-378.13 -333.28,-446.94 -374.97,-518.19"/>
     </edge>
-    <edge id="TW.166" from="435" to="hp50" priority="2" spreadType="center">
+    <edge id="TW.166" from="435" to="hp48" priority="2" spreadType="center">
         <lane id="TW.166_0" index="0" allow="aircraft" speed="12.86" length="68.79" width="15.00" shape="2335.09,-1178.85 2282.53,-1134.47"/>
     </edge>
-    <edge id="TW.166h" from="hp50" to="639" priority="2" spreadType="center" shape="2273.64,-1126.97 2249.58,-1106.66 2204.68,-1069.11">
+    <edge id="TW.166h" from="hp48" to="639" priority="2" spreadType="center" shape="2273.64,-1126.97 2249.58,-1106.66 2204.68,-1069.11">
         <lane id="TW.166h_0" index="0" allow="aircraft" speed="12.86" length="66.75" width="15.00" shape="2264.75,-1119.47 2249.58,-1106.66 2213.61,-1076.57"/>
     </edge>
     <edge id="TW.167" from="451" to="452" priority="2" spreadType="center">
@@ -16517,19 +16487,19 @@
     <edge id="TW.172" from="466" to="893" priority="2" spreadType="center">
         <lane id="TW.172_0" index="0" allow="aircraft" speed="12.86" length="81.24" width="15.00" shape="-1539.94,-1185.84 -1620.98,-1180.07"/>
     </edge>
-    <edge id="TW.173" from="467" to="hp22" priority="2" spreadType="center">
+    <edge id="TW.173" from="467" to="hp20" priority="2" spreadType="center">
         <lane id="TW.173_0" index="0" allow="aircraft" speed="12.86" length="66.31" width="15.00" shape="-1386.27,-1192.75 -1320.05,-1196.25"/>
     </edge>
-    <edge id="TW.173h" from="hp22" to="829" priority="2" spreadType="center" shape="-1308.22,-1196.88 -1254.19,-1199.74 -1221.21,-1186.76">
+    <edge id="TW.173h" from="hp20" to="829" priority="2" spreadType="center" shape="-1308.22,-1196.88 -1254.19,-1199.74 -1221.21,-1186.76">
         <lane id="TW.173h_0" index="0" allow="aircraft" speed="12.86" length="66.03" width="15.00" shape="-1296.39,-1197.51 -1254.19,-1199.74 -1232.07,-1191.03"/>
     </edge>
     <edge id="TW.174" from="468" to="881" priority="2" spreadType="center" shape="-1626.08,-1628.03 -1681.79,-1635.43 -1718.16,-1594.62">
         <lane id="TW.174_0" index="0" allow="aircraft" speed="12.86" length="87.57" width="15.00" shape="-1637.67,-1629.57 -1681.79,-1635.43 -1710.44,-1603.29"/>
     </edge>
-    <edge id="TW.175" from="469" to="hp5" priority="2" spreadType="center">
+    <edge id="TW.175" from="469" to="hp4" priority="2" spreadType="center">
         <lane id="TW.175_0" index="0" allow="aircraft" speed="12.86" length="33.70" width="15.00" shape="-1250.96,213.94 -1236.29,183.60"/>
     </edge>
-    <edge id="TW.175h" from="hp5" to="813" priority="2" spreadType="center" shape="-1231.15,172.98 -1153.86,13.12 -1140.24,-92.60">
+    <edge id="TW.175h" from="hp4" to="813" priority="2" spreadType="center" shape="-1231.15,172.98 -1153.86,13.12 -1140.24,-92.60">
         <lane id="TW.175h_0" index="0" allow="aircraft" speed="12.86" length="260.65" width="15.00" shape="-1226.01,162.35 -1153.86,13.12 -1141.73,-81.00"/>
     </edge>
     <edge id="TW.176" from="470" to="611" priority="2" spreadType="center">
@@ -16562,10 +16532,10 @@
     <edge id="TW.190" from="496" to="702" priority="2" spreadType="center">
         <lane id="TW.190_0" index="0" allow="aircraft" speed="12.86" length="28.90" width="15.00" shape="115.83,-1538.89 99.31,-1515.18"/>
     </edge>
-    <edge id="TW.191" from="499" to="hp45" priority="2" spreadType="center">
+    <edge id="TW.191" from="499" to="hp43" priority="2" spreadType="center">
         <lane id="TW.191_0" index="0" allow="aircraft" speed="12.86" length="11.47" width="15.00" shape="-297.59,-2083.66 -303.64,-2073.92"/>
     </edge>
-    <edge id="TW.191h" from="hp45" to="731" priority="2" spreadType="center">
+    <edge id="TW.191h" from="hp43" to="731" priority="2" spreadType="center">
         <lane id="TW.191h_0" index="0" allow="aircraft" speed="12.86" length="124.25" width="15.00" shape="-316.19,-2053.68 -381.68,-1948.11"/>
     </edge>
     <edge id="TW.192" from="508" to="509" priority="2" spreadType="center">
@@ -16619,10 +16589,10 @@
     <edge id="TW.210" from="600" to="806" priority="2" spreadType="center">
         <lane id="TW.210_0" index="0" allow="aircraft" speed="12.86" length="18.81" width="15.00" shape="-318.44,-488.39 -334.48,-498.21"/>
     </edge>
-    <edge id="TW.211" from="639" to="hp23" priority="2" spreadType="center" shape="2204.68,-1069.11 2159.74,-1030.66 2136.66,-1010.17">
+    <edge id="TW.211" from="639" to="hp21" priority="2" spreadType="center" shape="2204.68,-1069.11 2159.74,-1030.66 2136.66,-1010.17">
         <lane id="TW.211_0" index="0" allow="aircraft" speed="12.86" length="66.77" width="15.00" shape="2195.85,-1061.55 2159.74,-1030.66 2145.34,-1017.88"/>
     </edge>
-    <edge id="TW.211h" from="hp23" to="643" priority="2" spreadType="center" shape="2136.66,-1010.17 1829.95,-737.77 1804.93,-711.82 1782.19,-680.30 1765.12,-645.07 1751.47,-607.98 1676.33,-264.92">
+    <edge id="TW.211h" from="hp21" to="643" priority="2" spreadType="center" shape="2136.66,-1010.17 1829.95,-737.77 1804.93,-711.82 1782.19,-680.30 1765.12,-645.07 1751.47,-607.98 1676.33,-264.92">
         <lane id="TW.211h_0" index="0" allow="aircraft" speed="12.86" length="891.98" width="15.00" shape="2127.98,-1002.46 1829.95,-737.77 1804.93,-711.82 1782.19,-680.30 1765.12,-645.07 1751.47,-607.98 1678.77,-276.05"/>
     </edge>
     <edge id="TW.212" from="643" to="644" priority="2" spreadType="center">
@@ -16640,16 +16610,16 @@
     <edge id="TW.216" from="645" to="646" priority="2" spreadType="center">
         <lane id="TW.216_0" index="0" allow="aircraft" speed="12.86" length="5.25" width="15.00" shape="1655.76,-144.86 1658.15,-140.19"/>
     </edge>
-    <edge id="TW.217" from="647" to="hp24" priority="2" spreadType="center" shape="1450.36,-267.68 1397.85,-279.84 1357.73,-312.99">
+    <edge id="TW.217" from="647" to="hp22" priority="2" spreadType="center" shape="1450.36,-267.68 1397.85,-279.84 1357.73,-312.99">
         <lane id="TW.217_0" index="0" allow="aircraft" speed="12.86" length="82.70" width="15.00" shape="1439.06,-270.30 1397.85,-279.84 1366.71,-305.57"/>
     </edge>
-    <edge id="TW.217h" from="hp24" to="922" priority="2" spreadType="center" shape="1357.73,-312.99 1303.53,-357.76 1267.16,-372.60">
+    <edge id="TW.217h" from="hp22" to="922" priority="2" spreadType="center" shape="1357.73,-312.99 1303.53,-357.76 1267.16,-372.60">
         <lane id="TW.217h_0" index="0" allow="aircraft" speed="12.86" length="86.25" width="15.00" shape="1348.75,-320.41 1303.53,-357.76 1277.98,-368.19"/>
     </edge>
-    <edge id="TW.218" from="647" to="hp25" priority="2" spreadType="center">
+    <edge id="TW.218" from="647" to="hp23" priority="2" spreadType="center">
         <lane id="TW.218_0" index="0" allow="aircraft" speed="12.86" length="67.09" width="15.00" shape="1462.14,-266.86 1529.07,-262.18"/>
     </edge>
-    <edge id="TW.218h" from="hp25" to="648" priority="2" spreadType="center">
+    <edge id="TW.218h" from="hp23" to="648" priority="2" spreadType="center">
         <lane id="TW.218h_0" index="0" allow="aircraft" speed="12.86" length="85.05" width="15.00" shape="1552.63,-260.54 1637.48,-254.61"/>
     </edge>
     <edge id="TW.219" from="654" to="670" priority="2" spreadType="center" shape="3274.45,-252.99 3208.48,-199.25 3190.31,-219.66">
@@ -16736,20 +16706,17 @@
     <edge id="TW.246" from="701" to="750" priority="2" spreadType="center">
         <lane id="TW.246_0" index="0" allow="aircraft" speed="12.86" length="29.95" width="15.00" shape="26.31,-1562.58 41.48,-1588.40"/>
     </edge>
-    <edge id="TW.247" from="733" to="hp51" priority="2" spreadType="center">
+    <edge id="TW.247" from="733" to="hp49" priority="2" spreadType="center">
         <lane id="TW.247_0" index="0" allow="aircraft" speed="12.86" length="46.56" width="15.00" shape="-1444.21,630.03 -1397.73,627.16"/>
     </edge>
-    <edge id="TW.247h" from="hp51" to="x1" priority="2" spreadType="center">
-        <lane id="TW.247h_0" index="0" allow="aircraft" speed="12.86" length="70.18" width="15.00" shape="-1374.13,625.70 -1304.08,621.36"/>
+    <edge id="TW.247h" from="hp49" to="x1" priority="2" spreadType="center">
+        <lane id="TW.247h_0" index="0" allow="aircraft" speed="12.86" length="66.35" width="15.00" shape="-1374.13,625.70 -1307.90,621.60"/>
     </edge>
-    <edge id="TW.248" from="734" to="hp4" priority="2" spreadType="center">
-        <lane id="TW.248_0" index="0" allow="aircraft" speed="12.86" length="29.10" width="15.00" shape="-1218.56,616.08 -1247.61,617.88"/>
+    <edge id="TW.248" from="734" to="hp50" priority="2" spreadType="center">
+        <lane id="TW.248_0" index="0" allow="aircraft" speed="12.86" length="25.27" width="15.00" shape="-1218.56,616.08 -1243.79,617.64"/>
     </edge>
-    <edge id="TW.248h" from="hp4" to="hp52" priority="2" spreadType="center">
-        <lane id="TW.248h_0" index="0" allow="aircraft" speed="12.86" length="4.29" width="15.00" shape="-1263.58,618.86 -1267.86,619.13"/>
-    </edge>
-    <edge id="TW.248hh" from="hp52" to="x1" priority="2" spreadType="center">
-        <lane id="TW.248hh_0" index="0" allow="aircraft" speed="12.86" length="4.29" width="15.00" shape="-1283.83,620.11 -1288.11,620.38"/>
+    <edge id="TW.248h" from="hp50" to="x1" priority="2" spreadType="center">
+        <lane id="TW.248h_0" index="0" allow="aircraft" speed="12.86" length="16.93" width="15.00" shape="-1267.39,619.10 -1284.30,620.14"/>
     </edge>
     <edge id="TW.249" from="738" to="900" priority="2" spreadType="center">
         <lane id="TW.249_0" index="0" allow="aircraft" speed="12.86" length="51.27" width="15.00" shape="1099.76,44.10 1149.06,58.16"/>
@@ -16760,10 +16727,10 @@
     <edge id="TW.250" from="738" to="905" priority="2" spreadType="center" shape="1088.61,40.92 1094.29,81.72 1061.32,103.97">
         <lane id="TW.250_0" index="0" allow="aircraft" speed="12.86" length="57.48" width="15.00" shape="1090.22,52.49 1094.29,81.72 1071.11,97.37"/>
     </edge>
-    <edge id="TW.251" from="741" to="hp10" priority="2" spreadType="center">
+    <edge id="TW.251" from="741" to="hp9" priority="2" spreadType="center">
         <lane id="TW.251_0" index="0" allow="aircraft" speed="12.86" length="68.76" width="15.00" shape="1381.19,-625.37 1349.86,-564.17"/>
     </edge>
-    <edge id="TW.251h" from="hp10" to="924" priority="2" spreadType="center">
+    <edge id="TW.251h" from="hp9" to="924" priority="2" spreadType="center">
         <lane id="TW.251h_0" index="0" allow="aircraft" speed="12.86" length="135.89" width="15.00" shape="1339.05,-543.06 1277.12,-422.10"/>
     </edge>
     <edge id="TW.252" from="744" to="840" priority="2" spreadType="center" shape="-2944.03,1836.89 -2971.30,1831.34 -3001.97,1840.63">
@@ -16796,16 +16763,16 @@
     <edge id="TW.263" from="778" to="850" priority="2" spreadType="center">
         <lane id="TW.263_0" index="0" allow="aircraft" speed="12.86" length="78.48" width="15.00" shape="-1003.22,642.94 -1007.61,564.58"/>
     </edge>
-    <edge id="TW.264" from="780" to="hp53" priority="2" spreadType="center" shape="-1051.24,1535.69 -1102.37,1541.26 -1154.10,1542.48">
+    <edge id="TW.264" from="780" to="hp51" priority="2" spreadType="center" shape="-1051.24,1535.69 -1102.37,1541.26 -1154.10,1542.48">
         <lane id="TW.264_0" index="0" allow="aircraft" speed="12.86" length="79.52" width="15.00" shape="-1062.90,1536.96 -1102.37,1541.26 -1142.18,1542.20"/>
     </edge>
-    <edge id="TW.264h" from="hp53" to="783" priority="2" spreadType="center" shape="-1154.10,1542.48 -1181.91,1543.13 -1243.92,1548.24">
+    <edge id="TW.264h" from="hp51" to="783" priority="2" spreadType="center" shape="-1154.10,1542.48 -1181.91,1543.13 -1243.92,1548.24">
         <lane id="TW.264h_0" index="0" allow="aircraft" speed="12.86" length="66.33" width="15.00" shape="-1166.03,1542.76 -1181.91,1543.13 -1232.18,1547.27"/>
     </edge>
-    <edge id="TW.265" from="784" to="hp54" priority="2" spreadType="center" shape="-1083.19,932.96 -1119.55,966.35 -1159.32,970.07 -1184.32,957.09 -1187.30,952.39">
+    <edge id="TW.265" from="784" to="hp52" priority="2" spreadType="center" shape="-1083.19,932.96 -1119.55,966.35 -1159.32,970.07 -1184.32,957.09 -1187.30,952.39">
         <lane id="TW.265_0" index="0" allow="aircraft" speed="12.86" length="99.42" width="15.00" shape="-1091.73,940.81 -1119.55,966.35 -1159.32,970.07 -1178.59,960.07"/>
     </edge>
-    <edge id="TW.265h" from="hp54" to="789" priority="2" spreadType="center" shape="-1187.30,952.39 -1253.67,847.69 -1286.17,797.35">
+    <edge id="TW.265h" from="hp52" to="789" priority="2" spreadType="center" shape="-1187.30,952.39 -1253.67,847.69 -1286.17,797.35">
         <lane id="TW.265h_0" index="0" allow="aircraft" speed="12.86" length="160.14" width="15.00" shape="-1193.66,942.35 -1253.67,847.69 -1279.74,807.31"/>
     </edge>
     <edge id="TW.266" from="791" to="865" priority="2" spreadType="center" shape="-1125.59,-639.69 -1160.84,-652.67 -1175.62,-674.92">
@@ -16934,28 +16901,25 @@
     <edge id="TW.312" from="900" to="905" priority="2" spreadType="center" shape="1160.21,61.34 1123.84,87.29 1061.32,103.97">
         <lane id="TW.312_0" index="0" allow="aircraft" speed="12.86" length="86.05" width="15.00" shape="1150.64,68.16 1123.84,87.29 1072.52,100.98"/>
     </edge>
-    <edge id="TW.315" from="913" to="hp56" priority="2" spreadType="center">
+    <edge id="TW.315" from="913" to="hp53" priority="2" spreadType="center">
         <lane id="TW.315_0" index="0" allow="aircraft" speed="12.86" length="7.03" width="15.00" shape="1350.97,-192.55 1356.30,-187.97"/>
     </edge>
-    <edge id="TW.315h" from="hp56" to="915" priority="2" spreadType="center">
+    <edge id="TW.315h" from="hp53" to="915" priority="2" spreadType="center">
         <lane id="TW.315h_0" index="0" allow="aircraft" speed="12.86" length="6.68" width="15.00" shape="1373.78,-172.99 1378.85,-168.64"/>
     </edge>
     <edge id="TW.316" from="915" to="917" priority="2" spreadType="center">
         <lane id="TW.316_0" index="0" allow="aircraft" speed="12.86" length="48.09" width="15.00" shape="1398.81,-158.67 1445.76,-148.28"/>
     </edge>
-    <edge id="TW.317" from="915" to="hp55" priority="2" spreadType="center">
-        <lane id="TW.317_0" index="0" allow="aircraft" speed="12.86" length="18.49" width="15.00" shape="1397.99,-166.67 1414.33,-175.33"/>
+    <edge id="TW.317" from="915" to="hp54" priority="2" spreadType="center">
+        <lane id="TW.317_0" index="0" allow="aircraft" speed="12.86" length="14.08" width="15.00" shape="1397.99,-166.67 1410.44,-173.27"/>
     </edge>
-    <edge id="TW.317h" from="hp55" to="hp57" priority="2" spreadType="center">
-        <lane id="TW.317h_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="1427.55,-182.35 1431.01,-184.19"/>
+    <edge id="TW.317h" from="hp54" to="918" priority="2" spreadType="center">
+        <lane id="TW.317h_0" index="0" allow="aircraft" speed="12.86" length="13.97" width="15.00" shape="1431.44,-184.41 1443.79,-190.97"/>
     </edge>
-    <edge id="TW.317hh" from="hp57" to="918" priority="2" spreadType="center">
-        <lane id="TW.317hh_0" index="0" allow="aircraft" speed="12.86" length="3.91" width="15.00" shape="1444.22,-191.20 1447.68,-193.03"/>
-    </edge>
-    <edge id="TW.318" from="916" to="hp58" priority="2" spreadType="center">
+    <edge id="TW.318" from="916" to="hp55" priority="2" spreadType="center">
         <lane id="TW.318_0" index="0" allow="aircraft" speed="12.86" length="1.09" width="15.00" shape="1545.90,-137.18 1544.82,-137.29"/>
     </edge>
-    <edge id="TW.318h" from="hp58" to="917" priority="2" spreadType="center">
+    <edge id="TW.318h" from="hp55" to="917" priority="2" spreadType="center">
         <lane id="TW.318h_0" index="0" allow="aircraft" speed="12.86" length="72.47" width="15.00" shape="1540.92,-137.67 1468.79,-144.64"/>
     </edge>
     <edge id="TW.319" from="921" to="922" priority="2" spreadType="center">
@@ -17909,7 +17873,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="292" type="priority" x="827.08" y="288.98" incLanes="RWY27.5_0 -Route.141hh_0 RWY09.4_0" intLanes=":292_0_0 :292_6_0 :292_2_0 :292_3_0 :292_4_0 :292_5_0" shape="839.08,288.98 837.47,294.98 833.08,299.37 827.08,300.98 821.08,299.37 816.69,294.98 815.08,288.98 816.69,282.98 821.08,278.59 827.08,276.98 833.08,278.59 837.47,282.98" customShape="1">
+    <junction id="292" type="priority" x="827.08" y="288.98" incLanes="RWY27.5_0 -Route.141h_0 RWY09.4_0" intLanes=":292_0_0 :292_6_0 :292_2_0 :292_3_0 :292_4_0 :292_5_0" shape="839.08,288.98 837.47,294.98 833.08,299.37 827.08,300.98 821.08,299.37 816.69,294.98 815.08,288.98 816.69,282.98 821.08,278.59 827.08,276.98 833.08,278.59 837.47,282.98" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
@@ -21710,7 +21674,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.6_0 RWY36R.7_0 TW.317hh_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_6_0 :918_4_0 :918_5_0" shape="1461.84,-196.54 1460.83,-192.76 1458.06,-190.00 1454.29,-188.99 1450.51,-190.00 1447.75,-192.76 1446.74,-196.54 1447.75,-200.31 1450.51,-203.08 1454.29,-204.09 1458.06,-203.08 1460.83,-200.31" customShape="1">
+    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.6_0 RWY36R.7_0 TW.317h_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_6_0 :918_4_0 :918_5_0" shape="1466.29,-196.54 1464.68,-190.54 1460.29,-186.14 1454.29,-184.54 1448.29,-186.14 1443.90,-190.54 1442.29,-196.54 1443.90,-202.54 1448.29,-206.93 1454.29,-208.54 1460.29,-206.93 1464.68,-202.54" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
@@ -21839,43 +21803,43 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp10" type="priority" x="1344.45" y="-553.61" incLanes="TW.251_0 -TW.251_0" intLanes=":hp10_0_0 :hp10_1_0" shape="1356.45,-553.61 1354.84,-547.61 1350.45,-543.22 1344.45,-541.61 1338.45,-543.22 1334.06,-547.61 1332.45,-553.61 1334.06,-559.61 1338.45,-564.01 1344.45,-565.61 1350.45,-564.01 1354.84,-559.61" customShape="1">
+    <junction id="hp10" type="priority" x="683.83" y="190.80" incLanes="Route.299_0 -Route.299_0" intLanes=":hp10_0_0 :hp10_1_0" shape="695.83,190.80 694.23,196.80 689.83,201.19 683.83,202.80 677.83,201.19 673.44,196.80 671.83,190.80 673.44,184.80 677.83,180.41 683.83,178.80 689.83,180.41 694.23,184.80" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp11" type="priority" x="683.83" y="190.80" incLanes="Route.299_0 -Route.299_0" intLanes=":hp11_0_0 :hp11_1_0" shape="695.83,190.80 694.23,196.80 689.83,201.19 683.83,202.80 677.83,201.19 673.44,196.80 671.83,190.80 673.44,184.80 677.83,180.41 683.83,178.80 689.83,180.41 694.23,184.80" customShape="1">
+    <junction id="hp11" type="priority" x="772.02" y="195.75" incLanes="Route.127_0 -Route.127_0" intLanes=":hp11_0_0 :hp11_1_0" shape="784.02,195.75 782.42,201.75 778.02,206.14 772.02,207.75 766.02,206.14 761.63,201.75 760.02,195.75 761.63,189.75 766.02,185.36 772.02,183.75 778.02,185.36 782.42,189.75" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp12" type="priority" x="772.02" y="195.75" incLanes="Route.127_0 -Route.127_0" intLanes=":hp12_0_0 :hp12_1_0" shape="784.02,195.75 782.42,201.75 778.02,206.14 772.02,207.75 766.02,206.14 761.63,201.75 760.02,195.75 761.63,189.75 766.02,185.36 772.02,183.75 778.02,185.36 782.42,189.75" customShape="1">
+    <junction id="hp12" type="priority" x="776.55" y="253.94" incLanes="Route.141_0 -Route.141_0" intLanes=":hp12_0_0 :hp12_1_0" shape="788.55,253.94 786.94,259.94 782.55,264.33 776.55,265.94 770.55,264.33 766.16,259.94 764.55,253.94 766.16,247.94 770.55,243.54 776.55,241.94 782.55,243.54 786.94,247.94" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp13" type="priority" x="776.55" y="253.94" incLanes="Route.141h2_0 -Route.141_0" intLanes=":hp13_0_0 :hp13_1_0" shape="788.55,253.94 786.94,259.94 782.55,264.33 776.55,265.94 770.55,264.33 766.16,259.94 764.55,253.94 766.16,247.94 770.55,243.54 776.55,241.94 782.55,243.54 786.94,247.94" customShape="1">
+    <junction id="hp13" type="priority" x="1286.94" y="404.93" incLanes="-Route.142h2_0 Route.142_0" intLanes=":hp13_0_0 :hp13_1_0" shape="1298.94,404.93 1297.33,410.93 1292.94,415.33 1286.94,416.93 1280.94,415.33 1276.54,410.93 1274.94,404.93 1276.54,398.93 1280.94,394.54 1286.94,392.93 1292.94,394.54 1297.33,398.93" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp14" type="priority" x="801.81" y="271.46" incLanes="Route.141_0 -Route.141h_0" intLanes=":hp14_0_0 :hp14_1_0" shape="813.81,271.46 812.21,277.46 807.81,281.85 801.81,283.46 795.81,281.85 791.42,277.46 789.81,271.46 791.42,265.46 795.81,261.07 801.81,259.46 807.81,261.07 812.21,265.46" customShape="1">
+    <junction id="hp14" type="priority" x="2921.61" y="-387.68" incLanes="-Route.146_0 Route.146_0" intLanes=":hp14_0_0 :hp14_1_0" shape="2933.61,-387.68 2932.00,-381.68 2927.61,-377.28 2921.61,-375.68 2915.61,-377.28 2911.22,-381.68 2909.61,-387.68 2911.22,-393.68 2915.61,-398.07 2921.61,-399.68 2927.61,-398.07 2932.00,-393.68" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp15" type="priority" x="1286.94" y="404.93" incLanes="-Route.142h2_0 Route.142_0" intLanes=":hp15_0_0 :hp15_1_0" shape="1298.94,404.93 1297.33,410.93 1292.94,415.33 1286.94,416.93 1280.94,415.33 1276.54,410.93 1274.94,404.93 1276.54,398.93 1280.94,394.54 1286.94,392.93 1292.94,394.54 1297.33,398.93" customShape="1">
+    <junction id="hp15" type="priority" x="-929.75" y="-2452.86" incLanes="Route.164_0 -Route.164_0" intLanes=":hp15_0_0 :hp15_1_0" shape="-917.75,-2452.86 -919.36,-2446.86 -923.75,-2442.47 -929.75,-2440.86 -935.75,-2442.47 -940.14,-2446.86 -941.75,-2452.86 -940.14,-2458.86 -935.75,-2463.25 -929.75,-2464.86 -923.75,-2463.25 -919.36,-2458.86" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp16" type="priority" x="2921.61" y="-387.68" incLanes="-Route.146_0 Route.146_0" intLanes=":hp16_0_0 :hp16_1_0" shape="2933.61,-387.68 2932.00,-381.68 2927.61,-377.28 2921.61,-375.68 2915.61,-377.28 2911.22,-381.68 2909.61,-387.68 2911.22,-393.68 2915.61,-398.07 2921.61,-399.68 2927.61,-398.07 2932.00,-393.68" customShape="1">
+    <junction id="hp16" type="priority" x="1381.79" y="123.12" incLanes="Route.300_0 -Route.300_0" intLanes=":hp16_0_0 :hp16_1_0" shape="1393.79,123.12 1392.18,129.12 1387.79,133.51 1381.79,135.12 1375.79,133.51 1371.40,129.12 1369.79,123.12 1371.40,117.12 1375.79,112.73 1381.79,111.12 1387.79,112.73 1392.18,117.12" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp17" type="priority" x="-929.75" y="-2452.86" incLanes="Route.164_0 -Route.164_0" intLanes=":hp17_0_0 :hp17_1_0" shape="-917.75,-2452.86 -919.36,-2446.86 -923.75,-2442.47 -929.75,-2440.86 -935.75,-2442.47 -940.14,-2446.86 -941.75,-2452.86 -940.14,-2458.86 -935.75,-2463.25 -929.75,-2464.86 -923.75,-2463.25 -919.36,-2458.86" customShape="1">
+    <junction id="hp17" type="priority" x="-1501.83" y="-1433.66" incLanes="Route.321_0 -Route.321_0" intLanes=":hp17_0_0 :hp17_1_0" shape="-1489.83,-1433.66 -1491.44,-1427.66 -1495.83,-1423.27 -1501.83,-1421.66 -1507.83,-1423.27 -1512.22,-1427.66 -1513.83,-1433.66 -1512.22,-1439.66 -1507.83,-1444.05 -1501.83,-1445.66 -1495.83,-1444.05 -1491.44,-1439.66" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp18" type="priority" x="1381.79" y="123.12" incLanes="Route.300_0 -Route.300_0" intLanes=":hp18_0_0 :hp18_1_0" shape="1393.79,123.12 1392.18,129.12 1387.79,133.51 1381.79,135.12 1375.79,133.51 1371.40,129.12 1369.79,123.12 1371.40,117.12 1375.79,112.73 1381.79,111.12 1387.79,112.73 1392.18,117.12" customShape="1">
+    <junction id="hp18" type="priority" x="562.28" y="-1516.34" incLanes="-TW.120_0 TW.120_0" intLanes=":hp18_0_0 :hp18_1_0" shape="574.28,-1516.34 572.68,-1510.34 568.28,-1505.95 562.28,-1504.34 556.28,-1505.95 551.89,-1510.34 550.28,-1516.34 551.89,-1522.34 556.28,-1526.73 562.28,-1528.34 568.28,-1526.73 572.68,-1522.34" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp19" type="priority" x="-1501.83" y="-1433.66" incLanes="Route.321_0 -Route.321_0" intLanes=":hp19_0_0 :hp19_1_0" shape="-1489.83,-1433.66 -1491.44,-1427.66 -1495.83,-1423.27 -1501.83,-1421.66 -1507.83,-1423.27 -1512.22,-1427.66 -1513.83,-1433.66 -1512.22,-1439.66 -1507.83,-1444.05 -1501.83,-1445.66 -1495.83,-1444.05 -1491.44,-1439.66" customShape="1">
+    <junction id="hp19" type="priority" x="3120.95" y="-160.24" incLanes="-TW.145_0 TW.145_0" intLanes=":hp19_0_0 :hp19_1_0" shape="3132.95,-160.24 3131.35,-154.24 3126.95,-149.85 3120.95,-148.24 3114.95,-149.85 3110.56,-154.24 3108.95,-160.24 3110.56,-166.24 3114.95,-170.63 3120.95,-172.24 3126.95,-170.63 3131.35,-166.24" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -21883,43 +21847,43 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp20" type="priority" x="562.28" y="-1516.34" incLanes="-TW.120_0 TW.120_0" intLanes=":hp20_0_0 :hp20_1_0" shape="574.28,-1516.34 572.68,-1510.34 568.28,-1505.95 562.28,-1504.34 556.28,-1505.95 551.89,-1510.34 550.28,-1516.34 551.89,-1522.34 556.28,-1526.73 562.28,-1528.34 568.28,-1526.73 572.68,-1522.34" customShape="1">
+    <junction id="hp20" type="priority" x="-1308.22" y="-1196.88" incLanes="-TW.173_0 TW.173_0" intLanes=":hp20_0_0 :hp20_1_0" shape="-1296.22,-1196.88 -1297.83,-1190.88 -1302.22,-1186.48 -1308.22,-1184.88 -1314.22,-1186.48 -1318.62,-1190.88 -1320.22,-1196.88 -1318.62,-1202.88 -1314.22,-1207.27 -1308.22,-1208.88 -1302.22,-1207.27 -1297.83,-1202.88" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp21" type="priority" x="3120.95" y="-160.24" incLanes="-TW.145_0 TW.145_0" intLanes=":hp21_0_0 :hp21_1_0" shape="3132.95,-160.24 3131.35,-154.24 3126.95,-149.85 3120.95,-148.24 3114.95,-149.85 3110.56,-154.24 3108.95,-160.24 3110.56,-166.24 3114.95,-170.63 3120.95,-172.24 3126.95,-170.63 3131.35,-166.24" customShape="1">
+    <junction id="hp21" type="priority" x="2136.66" y="-1010.17" incLanes="TW.211_0 -TW.211_0" intLanes=":hp21_0_0 :hp21_1_0" shape="2148.66,-1010.17 2147.05,-1004.17 2142.66,-999.77 2136.66,-998.17 2130.66,-999.77 2126.27,-1004.17 2124.66,-1010.17 2126.27,-1016.17 2130.66,-1020.56 2136.66,-1022.17 2142.66,-1020.56 2147.05,-1016.17" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp22" type="priority" x="-1308.22" y="-1196.88" incLanes="-TW.173_0 TW.173_0" intLanes=":hp22_0_0 :hp22_1_0" shape="-1296.22,-1196.88 -1297.83,-1190.88 -1302.22,-1186.48 -1308.22,-1184.88 -1314.22,-1186.48 -1318.62,-1190.88 -1320.22,-1196.88 -1318.62,-1202.88 -1314.22,-1207.27 -1308.22,-1208.88 -1302.22,-1207.27 -1297.83,-1202.88" customShape="1">
+    <junction id="hp22" type="priority" x="1357.73" y="-312.99" incLanes="TW.217_0 -TW.217_0" intLanes=":hp22_0_0 :hp22_1_0" shape="1369.73,-312.99 1368.12,-306.99 1363.73,-302.59 1357.73,-300.99 1351.73,-302.59 1347.33,-306.99 1345.73,-312.99 1347.33,-318.99 1351.73,-323.38 1357.73,-324.99 1363.73,-323.38 1368.12,-318.99" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp23" type="priority" x="2136.66" y="-1010.17" incLanes="TW.211_0 -TW.211_0" intLanes=":hp23_0_0 :hp23_1_0" shape="2148.66,-1010.17 2147.05,-1004.17 2142.66,-999.77 2136.66,-998.17 2130.66,-999.77 2126.27,-1004.17 2124.66,-1010.17 2126.27,-1016.17 2130.66,-1020.56 2136.66,-1022.17 2142.66,-1020.56 2147.05,-1016.17" customShape="1">
+    <junction id="hp23" type="priority" x="1540.85" y="-261.36" incLanes="-TW.218_0 TW.218_0" intLanes=":hp23_0_0 :hp23_1_0" shape="1552.85,-261.36 1551.24,-255.36 1546.85,-250.96 1540.85,-249.36 1534.85,-250.96 1530.46,-255.36 1528.85,-261.36 1530.46,-267.36 1534.85,-271.75 1540.85,-273.36 1546.85,-271.75 1551.24,-267.36" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp24" type="priority" x="1357.73" y="-312.99" incLanes="TW.217_0 -TW.217_0" intLanes=":hp24_0_0 :hp24_1_0" shape="1369.73,-312.99 1368.12,-306.99 1363.73,-302.59 1357.73,-300.99 1351.73,-302.59 1347.33,-306.99 1345.73,-312.99 1347.33,-318.99 1351.73,-323.38 1357.73,-324.99 1363.73,-323.38 1368.12,-318.99" customShape="1">
+    <junction id="hp24" type="priority" x="-3263.85" y="1537.02" incLanes="Route.25_0 -Route.25_0" intLanes=":hp24_0_0 :hp24_1_0" shape="-3251.85,1537.02 -3253.45,1543.02 -3257.85,1547.41 -3263.85,1549.02 -3269.85,1547.41 -3274.24,1543.02 -3275.85,1537.02 -3274.24,1531.02 -3269.85,1526.63 -3263.85,1525.02 -3257.85,1526.63 -3253.45,1531.02" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp25" type="priority" x="1540.85" y="-261.36" incLanes="-TW.218_0 TW.218_0" intLanes=":hp25_0_0 :hp25_1_0" shape="1552.85,-261.36 1551.24,-255.36 1546.85,-250.96 1540.85,-249.36 1534.85,-250.96 1530.46,-255.36 1528.85,-261.36 1530.46,-267.36 1534.85,-271.75 1540.85,-273.36 1546.85,-271.75 1551.24,-267.36" customShape="1">
+    <junction id="hp25" type="priority" x="-1168.33" y="1289.64" incLanes="Route.33_0 -Route.33_0" intLanes=":hp25_0_0 :hp25_1_0" shape="-1156.33,1289.64 -1157.94,1295.64 -1162.33,1300.03 -1168.33,1301.64 -1174.33,1300.03 -1178.72,1295.64 -1180.33,1289.64 -1178.72,1283.64 -1174.33,1279.24 -1168.33,1277.64 -1162.33,1279.24 -1157.94,1283.64" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp26" type="priority" x="-3263.85" y="1537.02" incLanes="Route.25_0 -Route.25_0" intLanes=":hp26_0_0 :hp26_1_0" shape="-3251.85,1537.02 -3253.45,1543.02 -3257.85,1547.41 -3263.85,1549.02 -3269.85,1547.41 -3274.24,1543.02 -3275.85,1537.02 -3274.24,1531.02 -3269.85,1526.63 -3263.85,1525.02 -3257.85,1526.63 -3253.45,1531.02" customShape="1">
+    <junction id="hp26" type="priority" x="-1321.24" y="-1428.19" incLanes="Route.58_0 -Route.58_0" intLanes=":hp26_0_0 :hp26_1_0" shape="-1309.24,-1428.19 -1310.85,-1422.19 -1315.24,-1417.80 -1321.24,-1416.19 -1327.24,-1417.80 -1331.63,-1422.19 -1333.24,-1428.19 -1331.63,-1434.19 -1327.24,-1438.58 -1321.24,-1440.19 -1315.24,-1438.58 -1310.85,-1434.19" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp27" type="priority" x="-1168.33" y="1289.64" incLanes="Route.33_0 -Route.33_0" intLanes=":hp27_0_0 :hp27_1_0" shape="-1156.33,1289.64 -1157.94,1295.64 -1162.33,1300.03 -1168.33,1301.64 -1174.33,1300.03 -1178.72,1295.64 -1180.33,1289.64 -1178.72,1283.64 -1174.33,1279.24 -1168.33,1277.64 -1162.33,1279.24 -1157.94,1283.64" customShape="1">
+    <junction id="hp27" type="priority" x="42.77" y="-1842.43" incLanes="Route.83_0 -Route.83_0" intLanes=":hp27_0_0 :hp27_1_0" shape="54.77,-1842.43 53.16,-1836.43 48.77,-1832.04 42.77,-1830.43 36.77,-1832.04 32.38,-1836.43 30.77,-1842.43 32.38,-1848.43 36.77,-1852.82 42.77,-1854.43 48.77,-1852.82 53.16,-1848.43" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp28" type="priority" x="-1321.24" y="-1428.19" incLanes="Route.58_0 -Route.58_0" intLanes=":hp28_0_0 :hp28_1_0" shape="-1309.24,-1428.19 -1310.85,-1422.19 -1315.24,-1417.80 -1321.24,-1416.19 -1327.24,-1417.80 -1331.63,-1422.19 -1333.24,-1428.19 -1331.63,-1434.19 -1327.24,-1438.58 -1321.24,-1440.19 -1315.24,-1438.58 -1310.85,-1434.19" customShape="1">
+    <junction id="hp28" type="priority" x="1083.02" y="-1189.48" incLanes="-Route.91_0 Route.91_0" intLanes=":hp28_0_0 :hp28_1_0" shape="1095.02,-1189.48 1093.41,-1183.48 1089.02,-1179.09 1083.02,-1177.48 1077.02,-1179.09 1072.63,-1183.48 1071.02,-1189.48 1072.63,-1195.48 1077.02,-1199.88 1083.02,-1201.48 1089.02,-1199.88 1093.41,-1195.48" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp29" type="priority" x="42.77" y="-1842.43" incLanes="Route.83_0 -Route.83_0" intLanes=":hp29_0_0 :hp29_1_0" shape="54.77,-1842.43 53.16,-1836.43 48.77,-1832.04 42.77,-1830.43 36.77,-1832.04 32.38,-1836.43 30.77,-1842.43 32.38,-1848.43 36.77,-1852.82 42.77,-1854.43 48.77,-1852.82 53.16,-1848.43" customShape="1">
+    <junction id="hp29" type="priority" x="1013.94" y="-1232.84" incLanes="-Route.89_0 Route.89_0" intLanes=":hp29_0_0 :hp29_1_0" shape="1025.94,-1232.84 1024.33,-1226.84 1019.94,-1222.45 1013.94,-1220.84 1007.94,-1222.45 1003.55,-1226.84 1001.94,-1232.84 1003.55,-1238.84 1007.94,-1243.23 1013.94,-1244.84 1019.94,-1243.23 1024.33,-1238.84" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -21927,142 +21891,130 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp30" type="priority" x="1083.02" y="-1189.48" incLanes="-Route.91_0 Route.91_0" intLanes=":hp30_0_0 :hp30_1_0" shape="1095.02,-1189.48 1093.41,-1183.48 1089.02,-1179.09 1083.02,-1177.48 1077.02,-1179.09 1072.63,-1183.48 1071.02,-1189.48 1072.63,-1195.48 1077.02,-1199.88 1083.02,-1201.48 1089.02,-1199.88 1093.41,-1195.48" customShape="1">
+    <junction id="hp30" type="priority" x="1224.30" y="-1100.80" incLanes="-Route.98_0 Route.98_0" intLanes=":hp30_0_0 :hp30_1_0" shape="1236.30,-1100.80 1234.69,-1094.80 1230.30,-1090.41 1224.30,-1088.80 1218.30,-1090.41 1213.91,-1094.80 1212.30,-1100.80 1213.91,-1106.80 1218.30,-1111.20 1224.30,-1112.80 1230.30,-1111.20 1234.69,-1106.80" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp31" type="priority" x="1013.94" y="-1232.84" incLanes="-Route.89_0 Route.89_0" intLanes=":hp31_0_0 :hp31_1_0" shape="1025.94,-1232.84 1024.33,-1226.84 1019.94,-1222.45 1013.94,-1220.84 1007.94,-1222.45 1003.55,-1226.84 1001.94,-1232.84 1003.55,-1238.84 1007.94,-1243.23 1013.94,-1244.84 1019.94,-1243.23 1024.33,-1238.84" customShape="1">
+    <junction id="hp31" type="priority" x="1299.29" y="-1053.73" incLanes="-Route.102_0 Route.102_0" intLanes=":hp31_0_0 :hp31_1_0" shape="1311.29,-1053.73 1309.69,-1047.73 1305.29,-1043.34 1299.29,-1041.73 1293.29,-1043.34 1288.90,-1047.73 1287.29,-1053.73 1288.90,-1059.73 1293.29,-1064.12 1299.29,-1065.73 1305.29,-1064.12 1309.69,-1059.73" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp32" type="priority" x="1224.30" y="-1100.80" incLanes="-Route.98_0 Route.98_0" intLanes=":hp32_0_0 :hp32_1_0" shape="1236.30,-1100.80 1234.69,-1094.80 1230.30,-1090.41 1224.30,-1088.80 1218.30,-1090.41 1213.91,-1094.80 1212.30,-1100.80 1213.91,-1106.80 1218.30,-1111.20 1224.30,-1112.80 1230.30,-1111.20 1234.69,-1106.80" customShape="1">
+    <junction id="hp32" type="priority" x="1747.70" y="-1453.94" incLanes="-Route.103_0 Route.103h_0" intLanes=":hp32_0_0 :hp32_1_0" shape="1759.70,-1453.94 1758.10,-1447.94 1753.70,-1443.55 1747.70,-1441.94 1741.70,-1443.55 1737.31,-1447.94 1735.70,-1453.94 1737.31,-1459.94 1741.70,-1464.34 1747.70,-1465.94 1753.70,-1464.34 1758.10,-1459.94" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp33" type="priority" x="1299.29" y="-1053.73" incLanes="-Route.102_0 Route.102_0" intLanes=":hp33_0_0 :hp33_1_0" shape="1311.29,-1053.73 1309.69,-1047.73 1305.29,-1043.34 1299.29,-1041.73 1293.29,-1043.34 1288.90,-1047.73 1287.29,-1053.73 1288.90,-1059.73 1293.29,-1064.12 1299.29,-1065.73 1305.29,-1064.12 1309.69,-1059.73" customShape="1">
+    <junction id="hp33" type="priority" x="1340.51" y="-1161.21" incLanes="Route.104h_0 -Route.104_0" intLanes=":hp33_0_0 :hp33_1_0" shape="1349.88,-1161.21 1348.63,-1156.53 1345.20,-1153.10 1340.51,-1151.84 1335.83,-1153.10 1332.40,-1156.53 1331.14,-1161.21 1332.40,-1165.90 1335.83,-1169.32 1340.51,-1170.58 1345.20,-1169.32 1348.63,-1165.90" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp34" type="priority" x="1747.70" y="-1453.94" incLanes="-Route.103_0 Route.103h_0" intLanes=":hp34_0_0 :hp34_1_0" shape="1759.70,-1453.94 1758.10,-1447.94 1753.70,-1443.55 1747.70,-1441.94 1741.70,-1443.55 1737.31,-1447.94 1735.70,-1453.94 1737.31,-1459.94 1741.70,-1464.34 1747.70,-1465.94 1753.70,-1464.34 1758.10,-1459.94" customShape="1">
+    <junction id="hp34" type="priority" x="1883.06" y="-1572.59" incLanes="Route.107_0 -Route.107_0" intLanes=":hp34_0_0 :hp34_1_0" shape="1895.06,-1572.59 1893.46,-1566.59 1889.06,-1562.20 1883.06,-1560.59 1877.06,-1562.20 1872.67,-1566.59 1871.06,-1572.59 1872.67,-1578.59 1877.06,-1582.99 1883.06,-1584.59 1889.06,-1582.99 1893.46,-1578.59" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp35" type="priority" x="1340.51" y="-1161.21" incLanes="Route.104h_0 -Route.104_0" intLanes=":hp35_0_0 :hp35_1_0" shape="1349.88,-1161.21 1348.63,-1156.53 1345.20,-1153.10 1340.51,-1151.84 1335.83,-1153.10 1332.40,-1156.53 1331.14,-1161.21 1332.40,-1165.90 1335.83,-1169.32 1340.51,-1170.58 1345.20,-1169.32 1348.63,-1165.90" customShape="1">
-        <request index="0" response="00" foes="00" cont="0"/>
-        <request index="1" response="00" foes="00" cont="0"/>
-    </junction>
-    <junction id="hp36" type="priority" x="1883.06" y="-1572.59" incLanes="Route.107_0 -Route.107_0" intLanes=":hp36_0_0 :hp36_1_0" shape="1895.06,-1572.59 1893.46,-1566.59 1889.06,-1562.20 1883.06,-1560.59 1877.06,-1562.20 1872.67,-1566.59 1871.06,-1572.59 1872.67,-1578.59 1877.06,-1582.99 1883.06,-1584.59 1889.06,-1582.99 1893.46,-1578.59" customShape="1">
-        <request index="0" response="00" foes="00" cont="0"/>
-        <request index="1" response="00" foes="00" cont="0"/>
-    </junction>
-    <junction id="hp37" type="priority" x="1194.05" y="219.44" incLanes="TW.132_0" intLanes=":hp37_0_0" shape="1196.55,219.44 1196.22,220.69 1195.30,221.61 1194.05,221.95 1192.79,221.61 1191.87,220.69 1191.54,219.44 1191.87,218.18 1192.79,217.26 1194.05,216.93 1195.30,217.26 1196.22,218.18" customShape="1">
+    <junction id="hp35" type="priority" x="1194.05" y="219.44" incLanes="TW.132_0" intLanes=":hp35_0_0" shape="1196.55,219.44 1196.22,220.69 1195.30,221.61 1194.05,221.95 1192.79,221.61 1191.87,220.69 1191.54,219.44 1191.87,218.18 1192.79,217.26 1194.05,216.93 1195.30,217.26 1196.22,218.18" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="hp38" type="priority" x="1413.58" y="699.23" incLanes="-Route.142_0 Route.142h_0" intLanes=":hp38_0_0 :hp38_1_0" shape="1425.58,699.23 1423.97,705.23 1419.58,709.62 1413.58,711.23 1407.58,709.62 1403.19,705.23 1401.58,699.23 1403.19,693.23 1407.58,688.84 1413.58,687.23 1419.58,688.84 1423.97,693.23" customShape="1">
+    <junction id="hp36" type="priority" x="1413.58" y="699.23" incLanes="-Route.142_0 Route.142h_0" intLanes=":hp36_0_0 :hp36_1_0" shape="1425.58,699.23 1423.97,705.23 1419.58,709.62 1413.58,711.23 1407.58,709.62 1403.19,705.23 1401.58,699.23 1403.19,693.23 1407.58,688.84 1413.58,687.23 1419.58,688.84 1423.97,693.23" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp39" type="priority" x="2642.13" y="300.72" incLanes="Route.144_0 -Route.144_0" intLanes=":hp39_0_0 :hp39_1_0" shape="2654.13,300.72 2652.53,306.72 2648.13,311.11 2642.13,312.72 2636.13,311.11 2631.74,306.72 2630.13,300.72 2631.74,294.72 2636.13,290.33 2642.13,288.72 2648.13,290.33 2652.53,294.72" customShape="1">
+    <junction id="hp37" type="priority" x="2642.13" y="300.72" incLanes="Route.144_0 -Route.144_0" intLanes=":hp37_0_0 :hp37_1_0" shape="2654.13,300.72 2652.53,306.72 2648.13,311.11 2642.13,312.72 2636.13,311.11 2631.74,306.72 2630.13,300.72 2631.74,294.72 2636.13,290.33 2642.13,288.72 2648.13,290.33 2652.53,294.72" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp4" type="priority" x="-1255.59" y="618.37" incLanes="TW.248_0 -TW.248h2_0" intLanes=":hp4_0_0 :hp4_1_0" shape="-1247.48,618.37 -1248.56,622.43 -1251.53,625.40 -1255.59,626.48 -1259.65,625.40 -1262.62,622.43 -1263.71,618.37 -1262.62,614.31 -1259.65,611.34 -1255.59,610.25 -1251.53,611.34 -1248.56,614.31" customShape="1">
+    <junction id="hp38" type="priority" x="2785.31" y="-270.10" incLanes="-Route.145_0 Route.145_0" intLanes=":hp38_0_0 :hp38_1_0" shape="2797.31,-270.10 2795.70,-264.10 2791.31,-259.71 2785.31,-258.10 2779.31,-259.71 2774.92,-264.10 2773.31,-270.10 2774.92,-276.10 2779.31,-280.49 2785.31,-282.10 2791.31,-280.49 2795.70,-276.10" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp40" type="priority" x="2785.31" y="-270.10" incLanes="-Route.145_0 Route.145_0" intLanes=":hp40_0_0 :hp40_1_0" shape="2797.31,-270.10 2795.70,-264.10 2791.31,-259.71 2785.31,-258.10 2779.31,-259.71 2774.92,-264.10 2773.31,-270.10 2774.92,-276.10 2779.31,-280.49 2785.31,-282.10 2791.31,-280.49 2795.70,-276.10" customShape="1">
+    <junction id="hp39" type="priority" x="-783.62" y="108.43" incLanes="Route.159_0 -Route.159_0" intLanes=":hp39_0_0 :hp39_1_0" shape="-771.62,108.43 -773.23,114.43 -777.62,118.82 -783.62,120.43 -789.62,118.82 -794.01,114.43 -795.62,108.43 -794.01,102.43 -789.62,98.04 -783.62,96.43 -777.62,98.04 -773.23,102.43" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp41" type="priority" x="-783.62" y="108.43" incLanes="Route.159_0 -Route.159_0" intLanes=":hp41_0_0 :hp41_1_0" shape="-771.62,108.43 -773.23,114.43 -777.62,118.82 -783.62,120.43 -789.62,118.82 -794.01,114.43 -795.62,108.43 -794.01,102.43 -789.62,98.04 -783.62,96.43 -777.62,98.04 -773.23,102.43" customShape="1">
+    <junction id="hp4" type="priority" x="-1231.15" y="172.98" incLanes="-TW.175_0 TW.175_0" intLanes=":hp4_0_0 :hp4_1_0" shape="-1219.15,172.98 -1220.76,178.98 -1225.15,183.37 -1231.15,184.98 -1237.15,183.37 -1241.55,178.98 -1243.15,172.98 -1241.55,166.98 -1237.15,162.58 -1231.15,160.98 -1225.15,162.58 -1220.76,166.98" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp42" type="priority" x="-214.85" y="-2216.65" incLanes="Route.272_0 -Route.272_0" intLanes=":hp42_0_0 :hp42_1_0" shape="-202.85,-2216.65 -204.46,-2210.65 -208.85,-2206.26 -214.85,-2204.65 -220.85,-2206.26 -225.24,-2210.65 -226.85,-2216.65 -225.24,-2222.65 -220.85,-2227.05 -214.85,-2228.65 -208.85,-2227.05 -204.46,-2222.65" customShape="1">
+    <junction id="hp40" type="priority" x="-214.85" y="-2216.65" incLanes="Route.272_0 -Route.272_0" intLanes=":hp40_0_0 :hp40_1_0" shape="-202.85,-2216.65 -204.46,-2210.65 -208.85,-2206.26 -214.85,-2204.65 -220.85,-2206.26 -225.24,-2210.65 -226.85,-2216.65 -225.24,-2222.65 -220.85,-2227.05 -214.85,-2228.65 -208.85,-2227.05 -204.46,-2222.65" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp43" type="priority" x="-3235.19" y="2048.86" incLanes="Route.274_0 -Route.274_0" intLanes=":hp43_0_0 :hp43_1_0" shape="-3223.19,2048.86 -3224.79,2054.86 -3229.19,2059.26 -3235.19,2060.86 -3241.19,2059.26 -3245.58,2054.86 -3247.19,2048.86 -3245.58,2042.86 -3241.19,2038.47 -3235.19,2036.86 -3229.19,2038.47 -3224.79,2042.86" customShape="1">
+    <junction id="hp41" type="priority" x="-3235.19" y="2048.86" incLanes="Route.274_0 -Route.274_0" intLanes=":hp41_0_0 :hp41_1_0" shape="-3223.19,2048.86 -3224.79,2054.86 -3229.19,2059.26 -3235.19,2060.86 -3241.19,2059.26 -3245.58,2054.86 -3247.19,2048.86 -3245.58,2042.86 -3241.19,2038.47 -3235.19,2036.86 -3229.19,2038.47 -3224.79,2042.86" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp44" type="priority" x="-1488.03" y="-1188.36" incLanes="-Route.284_0 Route.284_0" intLanes=":hp44_0_0 :hp44_1_0" shape="-1476.03,-1188.36 -1477.64,-1182.36 -1482.03,-1177.96 -1488.03,-1176.36 -1494.03,-1177.96 -1498.42,-1182.36 -1500.03,-1188.36 -1498.42,-1194.36 -1494.03,-1198.75 -1488.03,-1200.36 -1482.03,-1198.75 -1477.64,-1194.36" customShape="1">
+    <junction id="hp42" type="priority" x="-1488.03" y="-1188.36" incLanes="-Route.284_0 Route.284_0" intLanes=":hp42_0_0 :hp42_1_0" shape="-1476.03,-1188.36 -1477.64,-1182.36 -1482.03,-1177.96 -1488.03,-1176.36 -1494.03,-1177.96 -1498.42,-1182.36 -1500.03,-1188.36 -1498.42,-1194.36 -1494.03,-1198.75 -1488.03,-1200.36 -1482.03,-1198.75 -1477.64,-1194.36" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp45" type="priority" x="-309.91" y="-2063.80" incLanes="TW.191_0 -TW.191_0" intLanes=":hp45_0_0 :hp45_1_0" shape="-297.91,-2063.80 -299.52,-2057.80 -303.91,-2053.41 -309.91,-2051.80 -315.91,-2053.41 -320.31,-2057.80 -321.91,-2063.80 -320.31,-2069.80 -315.91,-2074.19 -309.91,-2075.80 -303.91,-2074.19 -299.52,-2069.80" customShape="1">
+    <junction id="hp43" type="priority" x="-309.91" y="-2063.80" incLanes="TW.191_0 -TW.191_0" intLanes=":hp43_0_0 :hp43_1_0" shape="-297.91,-2063.80 -299.52,-2057.80 -303.91,-2053.41 -309.91,-2051.80 -315.91,-2053.41 -320.31,-2057.80 -321.91,-2063.80 -320.31,-2069.80 -315.91,-2074.19 -309.91,-2075.80 -303.91,-2074.19 -299.52,-2069.80" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp46" type="priority" x="-3209.32" y="2510.86" incLanes="-Route.24_0 Route.24_0" intLanes=":hp46_0_0 :hp46_1_0" shape="-3197.32,2510.86 -3198.93,2516.86 -3203.32,2521.25 -3209.32,2522.86 -3215.32,2521.25 -3219.71,2516.86 -3221.32,2510.86 -3219.71,2504.86 -3215.32,2500.47 -3209.32,2498.86 -3203.32,2500.47 -3198.93,2504.86" customShape="1">
+    <junction id="hp44" type="priority" x="-3209.32" y="2510.86" incLanes="-Route.24_0 Route.24_0" intLanes=":hp44_0_0 :hp44_1_0" shape="-3197.32,2510.86 -3198.93,2516.86 -3203.32,2521.25 -3209.32,2522.86 -3215.32,2521.25 -3219.71,2516.86 -3221.32,2510.86 -3219.71,2504.86 -3215.32,2500.47 -3209.32,2498.86 -3203.32,2500.47 -3198.93,2504.86" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp47" type="priority" x="-1294.65" y="-955.54" incLanes="Route.52_0 -Route.52_0" intLanes=":hp47_0_0 :hp47_1_0" shape="-1282.65,-955.54 -1284.25,-949.54 -1288.65,-945.15 -1294.65,-943.54 -1300.65,-945.15 -1305.04,-949.54 -1306.65,-955.54 -1305.04,-961.54 -1300.65,-965.93 -1294.65,-967.54 -1288.65,-965.93 -1284.25,-961.54" customShape="1">
+    <junction id="hp45" type="priority" x="-1294.65" y="-955.54" incLanes="Route.52_0 -Route.52_0" intLanes=":hp45_0_0 :hp45_1_0" shape="-1282.65,-955.54 -1284.25,-949.54 -1288.65,-945.15 -1294.65,-943.54 -1300.65,-945.15 -1305.04,-949.54 -1306.65,-955.54 -1305.04,-961.54 -1300.65,-965.93 -1294.65,-967.54 -1288.65,-965.93 -1284.25,-961.54" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp48" type="priority" x="1408.44" y="-2661.06" incLanes="TW.121_0 -TW.121_0" intLanes=":hp48_0_0 :hp48_1_0" shape="1420.44,-2661.06 1418.83,-2655.06 1414.44,-2650.67 1408.44,-2649.06 1402.44,-2650.67 1398.05,-2655.06 1396.44,-2661.06 1398.05,-2667.06 1402.44,-2671.45 1408.44,-2673.06 1414.44,-2671.45 1418.83,-2667.06" customShape="1">
+    <junction id="hp46" type="priority" x="1408.44" y="-2661.06" incLanes="TW.121_0 -TW.121_0" intLanes=":hp46_0_0 :hp46_1_0" shape="1420.44,-2661.06 1418.83,-2655.06 1414.44,-2650.67 1408.44,-2649.06 1402.44,-2650.67 1398.05,-2655.06 1396.44,-2661.06 1398.05,-2667.06 1402.44,-2671.45 1408.44,-2673.06 1414.44,-2671.45 1418.83,-2667.06" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp49" type="priority" x="164.36" y="161.64" incLanes="-TW.149_0 TW.149_0" intLanes=":hp49_0_0 :hp49_1_0" shape="176.36,161.64 174.75,167.64 170.36,172.03 164.36,173.64 158.36,172.03 153.96,167.64 152.36,161.64 153.96,155.64 158.36,151.25 164.36,149.64 170.36,151.25 174.75,155.64" customShape="1">
+    <junction id="hp47" type="priority" x="164.36" y="161.64" incLanes="-TW.149_0 TW.149_0" intLanes=":hp47_0_0 :hp47_1_0" shape="176.36,161.64 174.75,167.64 170.36,172.03 164.36,173.64 158.36,172.03 153.96,167.64 152.36,161.64 153.96,155.64 158.36,151.25 164.36,149.64 170.36,151.25 174.75,155.64" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp5" type="priority" x="-1231.15" y="172.98" incLanes="-TW.175_0 TW.175_0" intLanes=":hp5_0_0 :hp5_1_0" shape="-1219.15,172.98 -1220.76,178.98 -1225.15,183.37 -1231.15,184.98 -1237.15,183.37 -1241.55,178.98 -1243.15,172.98 -1241.55,166.98 -1237.15,162.58 -1231.15,160.98 -1225.15,162.58 -1220.76,166.98" customShape="1">
+    <junction id="hp48" type="priority" x="2273.64" y="-1126.97" incLanes="TW.166_0 -TW.166_0" intLanes=":hp48_0_0 :hp48_1_0" shape="2285.64,-1126.97 2284.03,-1120.97 2279.64,-1116.58 2273.64,-1114.97 2267.64,-1116.58 2263.25,-1120.97 2261.64,-1126.97 2263.25,-1132.97 2267.64,-1137.36 2273.64,-1138.97 2279.64,-1137.36 2284.03,-1132.97" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp50" type="priority" x="2273.64" y="-1126.97" incLanes="TW.166_0 -TW.166_0" intLanes=":hp50_0_0 :hp50_1_0" shape="2285.64,-1126.97 2284.03,-1120.97 2279.64,-1116.58 2273.64,-1114.97 2267.64,-1116.58 2263.25,-1120.97 2261.64,-1126.97 2263.25,-1132.97 2267.64,-1137.36 2273.64,-1138.97 2279.64,-1137.36 2284.03,-1132.97" customShape="1">
+    <junction id="hp49" type="priority" x="-1385.93" y="626.43" incLanes="-TW.247_0 TW.247_0" intLanes=":hp49_0_0 :hp49_1_0" shape="-1373.93,626.43 -1375.54,632.43 -1379.93,636.82 -1385.93,638.43 -1391.93,636.82 -1396.32,632.43 -1397.93,626.43 -1396.32,620.43 -1391.93,616.04 -1385.93,614.43 -1379.93,616.04 -1375.54,620.43" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp51" type="priority" x="-1385.93" y="626.43" incLanes="-TW.247_0 TW.247_0" intLanes=":hp51_0_0 :hp51_1_0" shape="-1373.93,626.43 -1375.54,632.43 -1379.93,636.82 -1385.93,638.43 -1391.93,636.82 -1396.32,632.43 -1397.93,626.43 -1396.32,620.43 -1391.93,616.04 -1385.93,614.43 -1379.93,616.04 -1375.54,620.43" customShape="1">
+    <junction id="hp5" type="priority" x="-1263.11" y="-394.98" incLanes="-Route.41_0 Route.41_0" intLanes=":hp5_0_0 :hp5_1_0" shape="-1259.02,-394.98 -1259.56,-392.93 -1261.06,-391.44 -1263.11,-390.89 -1265.16,-391.44 -1266.65,-392.93 -1267.20,-394.98 -1266.65,-397.03 -1265.16,-398.53 -1263.11,-399.07 -1261.06,-398.53 -1259.56,-397.03" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp52" type="priority" x="-1275.84" y="619.62" incLanes="TW.248h_0 -TW.248_0" intLanes=":hp52_0_0 :hp52_1_0" shape="-1267.73,619.62 -1268.82,623.68 -1271.79,626.65 -1275.84,627.74 -1279.90,626.65 -1282.87,623.68 -1283.96,619.62 -1282.87,615.56 -1279.90,612.59 -1275.84,611.50 -1271.79,612.59 -1268.82,615.56" customShape="1">
+    <junction id="hp50" type="priority" x="-1255.59" y="618.37" incLanes="TW.248_0 -TW.248_0" intLanes=":hp50_0_0 :hp50_1_0" shape="-1243.59,618.37 -1245.20,624.37 -1249.59,628.76 -1255.59,630.37 -1261.59,628.76 -1265.98,624.37 -1267.59,618.37 -1265.98,612.37 -1261.59,607.98 -1255.59,606.37 -1249.59,607.98 -1245.20,612.37" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp53" type="priority" x="-1154.10" y="1542.48" incLanes="TW.264_0 -TW.264_0" intLanes=":hp53_0_0 :hp53_1_0" shape="-1142.10,1542.48 -1143.71,1548.48 -1148.10,1552.87 -1154.10,1554.48 -1160.10,1552.87 -1164.50,1548.48 -1166.10,1542.48 -1164.50,1536.48 -1160.10,1532.09 -1154.10,1530.48 -1148.10,1532.09 -1143.71,1536.48" customShape="1">
+    <junction id="hp51" type="priority" x="-1154.10" y="1542.48" incLanes="TW.264_0 -TW.264_0" intLanes=":hp51_0_0 :hp51_1_0" shape="-1142.10,1542.48 -1143.71,1548.48 -1148.10,1552.87 -1154.10,1554.48 -1160.10,1552.87 -1164.50,1548.48 -1166.10,1542.48 -1164.50,1536.48 -1160.10,1532.09 -1154.10,1530.48 -1148.10,1532.09 -1143.71,1536.48" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp54" type="priority" x="-1187.30" y="952.39" incLanes="TW.265_0 -TW.265_0" intLanes=":hp54_0_0 :hp54_1_0" shape="-1175.30,952.39 -1176.91,958.39 -1181.30,962.78 -1187.30,964.39 -1193.30,962.78 -1197.70,958.39 -1199.30,952.39 -1197.70,946.39 -1193.30,941.99 -1187.30,940.39 -1181.30,941.99 -1176.91,946.39" customShape="1">
+    <junction id="hp52" type="priority" x="-1187.30" y="952.39" incLanes="TW.265_0 -TW.265_0" intLanes=":hp52_0_0 :hp52_1_0" shape="-1175.30,952.39 -1176.91,958.39 -1181.30,962.78 -1187.30,964.39 -1193.30,962.78 -1197.70,958.39 -1199.30,952.39 -1197.70,946.39 -1193.30,941.99 -1187.30,940.39 -1181.30,941.99 -1176.91,946.39" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp55" type="priority" x="1420.94" y="-178.84" incLanes="-TW.317h2_0 TW.317_0" intLanes=":hp55_0_0 :hp55_1_0" shape="1428.49,-178.84 1427.48,-175.07 1424.71,-172.31 1420.94,-171.29 1417.16,-172.31 1414.40,-175.07 1413.39,-178.84 1414.40,-182.62 1417.16,-185.38 1420.94,-186.39 1424.71,-185.38 1427.48,-182.62" customShape="1">
+    <junction id="hp53" type="priority" x="1365.04" y="-180.48" incLanes="-TW.315_0 TW.315_0" intLanes=":hp53_0_0 :hp53_1_0" shape="1376.92,-180.48 1375.33,-174.54 1370.98,-170.19 1365.04,-168.60 1359.10,-170.19 1354.75,-174.54 1353.16,-180.48 1354.75,-186.42 1359.10,-190.77 1365.04,-192.36 1370.98,-190.77 1375.33,-186.42" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp56" type="priority" x="1365.04" y="-180.48" incLanes="-TW.315_0 TW.315_0" intLanes=":hp56_0_0 :hp56_1_0" shape="1376.92,-180.48 1375.33,-174.54 1370.98,-170.19 1365.04,-168.60 1359.10,-170.19 1354.75,-174.54 1353.16,-180.48 1354.75,-186.42 1359.10,-190.77 1365.04,-192.36 1370.98,-190.77 1375.33,-186.42" customShape="1">
+    <junction id="hp54" type="priority" x="1420.94" y="-178.84" incLanes="-TW.317_0 TW.317_0" intLanes=":hp54_0_0 :hp54_1_0" shape="1432.94,-178.84 1431.33,-172.84 1426.94,-168.45 1420.94,-166.84 1414.94,-168.45 1410.55,-172.84 1408.94,-178.84 1410.55,-184.84 1414.94,-189.24 1420.94,-190.84 1426.94,-189.24 1431.33,-184.84" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp57" type="priority" x="1437.61" y="-187.69" incLanes="-TW.317_0 TW.317h_0" intLanes=":hp57_0_0 :hp57_1_0" shape="1445.17,-187.69 1444.15,-183.92 1441.39,-181.15 1437.61,-180.14 1433.84,-181.15 1431.08,-183.92 1430.06,-187.69 1431.08,-191.47 1433.84,-194.23 1437.61,-195.24 1441.39,-194.23 1444.15,-191.47" customShape="1">
+    <junction id="hp55" type="priority" x="1542.87" y="-137.48" incLanes="TW.318_0 -TW.318_0" intLanes=":hp55_0_0 :hp55_1_0" shape="1544.87,-137.48 1544.60,-136.48 1543.87,-135.74 1542.87,-135.48 1541.87,-135.74 1541.14,-136.48 1540.87,-137.48 1541.14,-138.48 1541.87,-139.21 1542.87,-139.48 1543.87,-139.21 1544.60,-138.48" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp58" type="priority" x="1542.87" y="-137.48" incLanes="TW.318_0 -TW.318_0" intLanes=":hp58_0_0 :hp58_1_0" shape="1544.87,-137.48 1544.60,-136.48 1543.87,-135.74 1542.87,-135.48 1541.87,-135.74 1541.14,-136.48 1540.87,-137.48 1541.14,-138.48 1541.87,-139.21 1542.87,-139.48 1543.87,-139.21 1544.60,-138.48" customShape="1">
+    <junction id="hp6" type="priority" x="1487.55" y="-1227.26" incLanes="-Route.103h2_0 Route.103_0" intLanes=":hp6_0_0 :hp6_1_0" shape="1499.55,-1227.26 1497.95,-1221.26 1493.55,-1216.86 1487.55,-1215.26 1481.55,-1216.86 1477.16,-1221.26 1475.55,-1227.26 1477.16,-1233.26 1481.55,-1237.65 1487.55,-1239.26 1493.55,-1237.65 1497.95,-1233.26" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp6" type="priority" x="-1263.11" y="-394.98" incLanes="-Route.41_0 Route.41_0" intLanes=":hp6_0_0 :hp6_1_0" shape="-1259.02,-394.98 -1259.56,-392.93 -1261.06,-391.44 -1263.11,-390.89 -1265.16,-391.44 -1266.65,-392.93 -1267.20,-394.98 -1266.65,-397.03 -1265.16,-398.53 -1263.11,-399.07 -1261.06,-398.53 -1259.56,-397.03" customShape="1">
+    <junction id="hp7" type="priority" x="1356.90" y="-1177.87" incLanes="Route.104_0 -Route.104h2_0" intLanes=":hp7_0_0 :hp7_1_0" shape="1366.27,-1177.87 1365.01,-1173.19 1361.58,-1169.76 1356.90,-1168.50 1352.21,-1169.76 1348.78,-1173.19 1347.53,-1177.87 1348.78,-1182.56 1352.21,-1185.99 1356.90,-1187.24 1361.58,-1185.99 1365.01,-1182.56" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp7" type="priority" x="1487.55" y="-1227.26" incLanes="-Route.103h2_0 Route.103_0" intLanes=":hp7_0_0 :hp7_1_0" shape="1499.55,-1227.26 1497.95,-1221.26 1493.55,-1216.86 1487.55,-1215.26 1481.55,-1216.86 1477.16,-1221.26 1475.55,-1227.26 1477.16,-1233.26 1481.55,-1237.65 1487.55,-1239.26 1493.55,-1237.65 1497.95,-1233.26" customShape="1">
+    <junction id="hp8" type="priority" x="1440.63" y="-2077.69" incLanes="-Route.105_0 Route.105_0" intLanes=":hp8_0_0 :hp8_1_0" shape="1452.63,-2077.69 1451.02,-2071.69 1446.63,-2067.30 1440.63,-2065.69 1434.63,-2067.30 1430.24,-2071.69 1428.63,-2077.69 1430.24,-2083.69 1434.63,-2088.08 1440.63,-2089.69 1446.63,-2088.08 1451.02,-2083.69" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="hp8" type="priority" x="1356.90" y="-1177.87" incLanes="Route.104_0 -Route.104h2_0" intLanes=":hp8_0_0 :hp8_1_0" shape="1366.27,-1177.87 1365.01,-1173.19 1361.58,-1169.76 1356.90,-1168.50 1352.21,-1169.76 1348.78,-1173.19 1347.53,-1177.87 1348.78,-1182.56 1352.21,-1185.99 1356.90,-1187.24 1361.58,-1185.99 1365.01,-1182.56" customShape="1">
-        <request index="0" response="00" foes="00" cont="0"/>
-        <request index="1" response="00" foes="00" cont="0"/>
-    </junction>
-    <junction id="hp9" type="priority" x="1440.63" y="-2077.69" incLanes="-Route.105_0 Route.105_0" intLanes=":hp9_0_0 :hp9_1_0" shape="1452.63,-2077.69 1451.02,-2071.69 1446.63,-2067.30 1440.63,-2065.69 1434.63,-2067.30 1430.24,-2071.69 1428.63,-2077.69 1430.24,-2083.69 1434.63,-2088.08 1440.63,-2089.69 1446.63,-2088.08 1451.02,-2083.69" customShape="1">
+    <junction id="hp9" type="priority" x="1344.45" y="-553.61" incLanes="TW.251_0 -TW.251_0" intLanes=":hp9_0_0 :hp9_1_0" shape="1356.45,-553.61 1354.84,-547.61 1350.45,-543.22 1344.45,-541.61 1338.45,-543.22 1334.06,-547.61 1332.45,-553.61 1334.06,-559.61 1338.45,-564.01 1344.45,-565.61 1350.45,-564.01 1354.84,-559.61" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -22085,7 +22037,7 @@
     <junction id="thr36C" type="dead_end" x="-1413.15" y="-1459.57" incLanes="RWY18C.14_0" intLanes="" shape="-1435.61,-1458.30 -1390.69,-1460.84 -1435.61,-1458.30 -1390.69,-1460.84"/>
     <junction id="thr36L" type="dead_end" x="-3355.20" y="1515.35" incLanes="RWY18R.6_0" intLanes="" shape="-3377.66,1516.61 -3332.74,1514.09 -3377.66,1516.61 -3332.74,1514.09"/>
     <junction id="thr36R" type="dead_end" x="1317.62" y="-2673.33" incLanes="RWY18L.12_0" intLanes="" shape="1295.15,-2672.08 1340.09,-2674.58 1295.15,-2672.08 1340.09,-2674.58"/>
-    <junction id="x1" type="priority" x="-1296.10" y="620.87" incLanes="RWY18C.5_0 TW.248hh_0 RWY36C.6_0 TW.247h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="-1287.98,620.87 -1289.07,624.93 -1292.04,627.90 -1296.10,628.99 -1300.16,627.90 -1303.13,624.93 -1304.21,620.87 -1303.13,616.81 -1300.16,613.84 -1296.10,612.76 -1292.04,613.84 -1289.07,616.81" customShape="1">
+    <junction id="x1" type="priority" x="-1296.10" y="620.87" incLanes="RWY18C.5_0 TW.248h_0 RWY36C.6_0 TW.247h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="-1284.10,620.87 -1285.71,626.87 -1290.10,631.27 -1296.10,632.87 -1302.10,631.27 -1306.49,626.87 -1308.10,620.87 -1306.49,614.87 -1302.10,610.48 -1296.10,608.87 -1290.10,610.48 -1285.71,614.87" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -22475,7 +22427,7 @@
     <junction id=":915_6_0" type="internal" x="1397.38" y="-159.15" incLanes=":915_1_0 TW.315h_0" intLanes=":915_3_0 :915_4_0 :915_5_0"/>
     <junction id=":917_12_0" type="internal" x="1458.56" y="-139.69" incLanes=":917_2_0 RWY36R.6_0" intLanes=":917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_10_0 :917_11_0"/>
     <junction id=":917_13_0" type="internal" x="1456.02" y="-152.58" incLanes=":917_8_0 RWY18L.5_0" intLanes=":917_0_0 :917_1_0 :917_4_0 :917_5_0 :917_10_0 :917_11_0"/>
-    <junction id=":918_6_0" type="internal" x="1453.70" y="-201.31" incLanes=":918_3_0 RWY18L.6_0" intLanes=":918_0_0 :918_1_0 :918_5_0"/>
+    <junction id=":918_6_0" type="internal" x="1452.13" y="-199.78" incLanes=":918_3_0 RWY18L.6_0" intLanes=":918_0_0 :918_1_0 :918_5_0"/>
     <junction id=":919_9_0" type="internal" x="1214.86" y="-225.02" incLanes=":919_2_0 TW.130_0" intLanes=":919_4_0 :919_5_0 :919_6_0 :919_7_0"/>
     <junction id=":919_10_0" type="internal" x="1200.63" y="-222.39" incLanes=":919_8_0 TW.129_0" intLanes=":919_0_0 :919_1_0 :919_4_0 :919_5_0"/>
     <junction id=":920_6_0" type="internal" x="-3350.92" y="1560.47" incLanes=":920_1_0 RWY36L.6_0" intLanes=":920_3_0 :920_4_0 :920_5_0"/>
@@ -22486,28 +22438,28 @@
     <junction id=":933_10_0" type="internal" x="1115.39" y="-740.93" incLanes=":933_3_0 Route.233_0" intLanes=":933_1_0 :933_5_0 :933_6_0 :933_7_0 :933_8_0 :933_9_0"/>
     <junction id=":933_11_0" type="internal" x="1107.22" y="-738.77" incLanes=":933_9_0 :933_3_0 TW.197_0" intLanes=":933_10_0 :933_1_0 :933_2_0 :933_3_0 :933_5_0 :933_6_0"/>
     <junction id=":934_7_0" type="internal" x="1124.03" y="-725.95" incLanes=":934_4_0 TW.187_0" intLanes=":934_0_0 :934_1_0 :934_6_0"/>
-    <junction id=":x1_12_0" type="internal" x="-1295.28" y="626.96" incLanes=":x1_2_0 :x1_8_0 RWY36C.6_0" intLanes=":x1_13_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_8_0 :x1_10_0 :x1_11_0"/>
-    <junction id=":x1_13_0" type="internal" x="-1296.91" y="614.78" incLanes=":x1_8_0 RWY18C.5_0" intLanes=":x1_0_0 :x1_1_0 :x1_2_0 :x1_4_0 :x1_5_0 :x1_10_0 :x1_11_0"/>
+    <junction id=":x1_12_0" type="internal" x="-1294.27" y="626.10" incLanes=":x1_2_0 RWY36C.6_0" intLanes=":x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_10_0 :x1_11_0"/>
+    <junction id=":x1_13_0" type="internal" x="-1297.93" y="615.64" incLanes=":x1_8_0 RWY18C.5_0" intLanes=":x1_0_0 :x1_1_0 :x1_4_0 :x1_5_0 :x1_10_0 :x1_11_0"/>
 
-    <connection from="-Route.102" to="-Route.102h" fromLane="0" toLane="0" via=":hp33_0_0" dir="s" state="M"/>
+    <connection from="-Route.102" to="-Route.102h" fromLane="0" toLane="0" via=":hp31_0_0" dir="s" state="M"/>
     <connection from="-Route.102h" to="-Route.99" fromLane="0" toLane="0" via=":257_0_0" dir="s" state="M"/>
     <connection from="-Route.102h" to="TW.119" fromLane="0" toLane="0" via=":257_1_0" dir="l" state="M"/>
-    <connection from="-Route.103" to="-Route.103h2" fromLane="0" toLane="0" via=":hp34_0_0" dir="s" state="M"/>
+    <connection from="-Route.103" to="-Route.103h2" fromLane="0" toLane="0" via=":hp32_0_0" dir="s" state="M"/>
     <connection from="-Route.103h" to="RWY36R.9" fromLane="0" toLane="0" via=":259_3_0" dir="r" state="m"/>
     <connection from="-Route.103h" to="Route.104" fromLane="0" toLane="0" via=":259_4_0" dir="R" state="m"/>
     <connection from="-Route.103h" to="RWY18L.10" fromLane="0" toLane="0" via=":259_5_0" dir="l" state="m"/>
-    <connection from="-Route.103h2" to="-Route.103h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
-    <connection from="-Route.104" to="-Route.104h2" fromLane="0" toLane="0" via=":hp35_1_0" dir="s" state="M"/>
+    <connection from="-Route.103h2" to="-Route.103h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
+    <connection from="-Route.104" to="-Route.104h2" fromLane="0" toLane="0" via=":hp33_1_0" dir="s" state="M"/>
     <connection from="-Route.104h" to="RWY18L.10" fromLane="0" toLane="0" via=":259_9_0" dir="r" state="m"/>
     <connection from="-Route.104h" to="Route.103" fromLane="0" toLane="0" via=":259_10_0" dir="L" state="m"/>
     <connection from="-Route.104h" to="RWY36R.9" fromLane="0" toLane="0" via=":259_11_0" dir="l" state="m"/>
-    <connection from="-Route.104h2" to="-Route.104h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
-    <connection from="-Route.105" to="-Route.105h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
+    <connection from="-Route.104h2" to="-Route.104h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
+    <connection from="-Route.105" to="-Route.105h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
     <connection from="-Route.105h" to="RWY36R.10" fromLane="0" toLane="0" via=":264_2_0" dir="r" state="m"/>
     <connection from="-Route.105h" to="RWY18L.11" fromLane="0" toLane="0" via=":264_3_0" dir="l" state="m"/>
     <connection from="-Route.106" to="-Route.105" fromLane="0" toLane="0" via=":265_0_0" dir="r" state="M"/>
     <connection from="-Route.106" to="TW.121" fromLane="0" toLane="0" via=":265_1_0" dir="s" state="M"/>
-    <connection from="-Route.107" to="-Route.107h" fromLane="0" toLane="0" via=":hp36_1_0" dir="s" state="M"/>
+    <connection from="-Route.107" to="-Route.107h" fromLane="0" toLane="0" via=":hp34_1_0" dir="s" state="M"/>
     <connection from="-Route.107h" to="-Route.106" fromLane="0" toLane="0" via=":270_4_0" dir="s" state="M"/>
     <connection from="-Route.107h" to="Route.108" fromLane="0" toLane="0" via=":270_5_0" dir="l" state="m"/>
     <connection from="-Route.108" to="Route.107" fromLane="0" toLane="0" via=":270_0_0" dir="r" state="m"/>
@@ -22536,7 +22488,7 @@
     <connection from="-Route.125" to="Route.126" fromLane="0" toLane="0" via=":282_2_0" dir="l" state="m"/>
     <connection from="-Route.126" to="Route.127" fromLane="0" toLane="0" via=":282_3_0" dir="L" state="m"/>
     <connection from="-Route.126" to="Route.124" fromLane="0" toLane="0" via=":282_4_0" dir="l" state="m"/>
-    <connection from="-Route.127" to="-Route.127h" fromLane="0" toLane="0" via=":hp12_1_0" dir="s" state="M"/>
+    <connection from="-Route.127" to="-Route.127h" fromLane="0" toLane="0" via=":hp11_1_0" dir="s" state="M"/>
     <connection from="-Route.127h" to="Route.126" fromLane="0" toLane="0" via=":282_5_0" dir="R" state="m"/>
     <connection from="-Route.129" to="Route.130" fromLane="0" toLane="0" via=":284_0_0" dir="r" state="M"/>
     <connection from="-Route.129" to="-TW.133" fromLane="0" toLane="0" via=":284_1_0" dir="s" state="M"/>
@@ -22557,24 +22509,23 @@
     <connection from="-Route.139" to="Route.138" fromLane="0" toLane="0" via=":290_0_0" dir="s" state="M"/>
     <connection from="-Route.140" to="RWY09.4" fromLane="0" toLane="0" via=":291_2_0" dir="r" state="m"/>
     <connection from="-Route.140" to="RWY27.3" fromLane="0" toLane="0" via=":291_3_0" dir="s" state="m"/>
-    <connection from="-Route.141" to="-Route.141h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
-    <connection from="-Route.141h" to="-Route.141hh" fromLane="0" toLane="0" via=":hp14_1_0" dir="s" state="M"/>
-    <connection from="-Route.141hh" to="RWY09.5" fromLane="0" toLane="0" via=":292_2_0" dir="s" state="m"/>
-    <connection from="-Route.141hh" to="RWY27.4" fromLane="0" toLane="0" via=":292_3_0" dir="l" state="m"/>
-    <connection from="-Route.142" to="-Route.142h2" fromLane="0" toLane="0" via=":hp38_0_0" dir="s" state="M"/>
+    <connection from="-Route.141" to="-Route.141h" fromLane="0" toLane="0" via=":hp12_1_0" dir="s" state="M"/>
+    <connection from="-Route.141h" to="RWY09.5" fromLane="0" toLane="0" via=":292_2_0" dir="s" state="m"/>
+    <connection from="-Route.141h" to="RWY27.4" fromLane="0" toLane="0" via=":292_3_0" dir="l" state="m"/>
+    <connection from="-Route.142" to="-Route.142h2" fromLane="0" toLane="0" via=":hp36_0_0" dir="s" state="M"/>
     <connection from="-Route.142h" to="RWY27.5" fromLane="0" toLane="0" via=":293_0_0" dir="r" state="m"/>
     <connection from="-Route.142h" to="-Route.139" fromLane="0" toLane="0" via=":293_1_0" dir="s" state="m"/>
     <connection from="-Route.142h" to="RWY09.6" fromLane="0" toLane="0" via=":293_2_0" dir="l" state="m"/>
-    <connection from="-Route.142h2" to="-Route.142h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
+    <connection from="-Route.142h2" to="-Route.142h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
     <connection from="-Route.143" to="Route.145" fromLane="0" toLane="0" via=":296_4_0" dir="s" state="M"/>
     <connection from="-Route.143" to="Route.144" fromLane="0" toLane="0" via=":296_5_0" dir="L" state="m"/>
-    <connection from="-Route.144" to="-Route.144h" fromLane="0" toLane="0" via=":hp39_1_0" dir="s" state="M"/>
+    <connection from="-Route.144" to="-Route.144h" fromLane="0" toLane="0" via=":hp37_1_0" dir="s" state="M"/>
     <connection from="-Route.144h" to="Route.143" fromLane="0" toLane="0" via=":296_0_0" dir="s" state="m"/>
     <connection from="-Route.144h" to="Route.145" fromLane="0" toLane="0" via=":296_1_0" dir="l" state="m"/>
-    <connection from="-Route.145" to="-Route.145h" fromLane="0" toLane="0" via=":hp40_0_0" dir="s" state="M"/>
+    <connection from="-Route.145" to="-Route.145h" fromLane="0" toLane="0" via=":hp38_0_0" dir="s" state="M"/>
     <connection from="-Route.145h" to="Route.144" fromLane="0" toLane="0" via=":296_2_0" dir="r" state="M"/>
     <connection from="-Route.145h" to="Route.143" fromLane="0" toLane="0" via=":296_3_0" dir="s" state="M"/>
-    <connection from="-Route.146" to="-Route.146h" fromLane="0" toLane="0" via=":hp16_0_0" dir="s" state="M"/>
+    <connection from="-Route.146" to="-Route.146h" fromLane="0" toLane="0" via=":hp14_0_0" dir="s" state="M"/>
     <connection from="-Route.146h" to="RWY04.4" fromLane="0" toLane="0" via=":298_3_0" dir="r" state="m"/>
     <connection from="-Route.146h" to="-Route.145" fromLane="0" toLane="0" via=":298_4_0" dir="s" state="m"/>
     <connection from="-Route.146h" to="RWY22.3" fromLane="0" toLane="0" via=":298_5_0" dir="l" state="m"/>
@@ -22603,7 +22554,7 @@
     <connection from="-Route.158" to="Route.159" fromLane="0" toLane="0" via=":306_0_0" dir="r" state="m"/>
     <connection from="-Route.158" to="Route.160" fromLane="0" toLane="0" via=":306_1_0" dir="s" state="m"/>
     <connection from="-Route.158" to="-Route.156" fromLane="0" toLane="0" via=":306_2_0" dir="l" state="m"/>
-    <connection from="-Route.159" to="-Route.159h" fromLane="0" toLane="0" via=":hp41_1_0" dir="s" state="M"/>
+    <connection from="-Route.159" to="-Route.159h" fromLane="0" toLane="0" via=":hp39_1_0" dir="s" state="M"/>
     <connection from="-Route.159h" to="Route.160" fromLane="0" toLane="0" via=":306_5_0" dir="r" state="M"/>
     <connection from="-Route.159h" to="-Route.156" fromLane="0" toLane="0" via=":306_6_0" dir="s" state="M"/>
     <connection from="-Route.161" to="-Route.158" fromLane="0" toLane="0" via=":307_0_0" dir="s" state="M"/>
@@ -22612,7 +22563,7 @@
     <connection from="-Route.162" to="-Route.152" fromLane="0" toLane="0" via=":308_3_0" dir="l" state="m"/>
     <connection from="-Route.163" to="-Route.162" fromLane="0" toLane="0" via=":309_0_0" dir="s" state="M"/>
     <connection from="-Route.163" to="-Route.148" fromLane="0" toLane="0" via=":309_1_0" dir="l" state="M"/>
-    <connection from="-Route.164" to="-Route.164h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
+    <connection from="-Route.164" to="-Route.164h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
     <connection from="-Route.164h" to="RWY24.1" fromLane="0" toLane="0" via=":313_4_0" dir="r" state="m"/>
     <connection from="-Route.164h" to="RWY06.2" fromLane="0" toLane="0" via=":313_5_0" dir="l" state="m"/>
     <connection from="-Route.165" to="S_TW.37" fromLane="0" toLane="0" via=":314_2_0" dir="s" state="m"/>
@@ -22803,7 +22754,7 @@
     <connection from="-Route.239" to="-S_Route.74" fromLane="0" toLane="0" via=":406_2_0" dir="l" state="m"/>
     <connection from="-Route.23h" to="RWY36L.1" fromLane="0" toLane="0" via=":199_2_0" dir="s" state="m"/>
     <connection from="-Route.23h" to="RWY18R.2" fromLane="0" toLane="0" via=":199_3_0" dir="l" state="m"/>
-    <connection from="-Route.24" to="-Route.24h" fromLane="0" toLane="0" via=":hp46_0_0" dir="s" state="M"/>
+    <connection from="-Route.24" to="-Route.24h" fromLane="0" toLane="0" via=":hp44_0_0" dir="s" state="M"/>
     <connection from="-Route.240" to="-S_Route.74" fromLane="0" toLane="0" via=":406_6_0" dir="r" state="M"/>
     <connection from="-Route.240" to="Route.239" fromLane="0" toLane="0" via=":406_7_0" dir="s" state="M"/>
     <connection from="-Route.240" to="S_TW.90" fromLane="0" toLane="0" via=":406_8_0" dir="l" state="m"/>
@@ -22837,7 +22788,7 @@
     <connection from="-Route.249" to="-Route.247" fromLane="0" toLane="0" via=":411_7_0" dir="s" state="M"/>
     <connection from="-Route.249" to="-S_Route.86" fromLane="0" toLane="0" via=":411_8_0" dir="l" state="m"/>
     <connection from="-Route.24h" to="TW.89" fromLane="0" toLane="0" via=":201_0_0" dir="s" state="M"/>
-    <connection from="-Route.25" to="-Route.25h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
+    <connection from="-Route.25" to="-Route.25h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
     <connection from="-Route.250" to="S_TW.95" fromLane="0" toLane="0" via=":414_6_0" dir="r" state="M"/>
     <connection from="-Route.250" to="-S_Route.116" fromLane="0" toLane="0" via=":414_7_0" dir="L" state="M"/>
     <connection from="-Route.250" to="-S_Route.83" fromLane="0" toLane="0" via=":414_8_0" dir="l" state="M"/>
@@ -22905,14 +22856,14 @@
     <connection from="-Route.271" to="-S_Route.11" fromLane="0" toLane="0" via=":448_9_0" dir="r" state="M"/>
     <connection from="-Route.271" to="-Route.270" fromLane="0" toLane="0" via=":448_10_0" dir="s" state="M"/>
     <connection from="-Route.271" to="S_TW.115" fromLane="0" toLane="0" via=":448_11_0" dir="s" state="M"/>
-    <connection from="-Route.272" to="-Route.272h" fromLane="0" toLane="0" via=":hp42_1_0" dir="s" state="M"/>
+    <connection from="-Route.272" to="-Route.272h" fromLane="0" toLane="0" via=":hp40_1_0" dir="s" state="M"/>
     <connection from="-Route.272h" to="-S_Route.10" fromLane="0" toLane="0" via=":449_9_0" dir="r" state="M"/>
     <connection from="-Route.272h" to="-Route.271" fromLane="0" toLane="0" via=":449_10_0" dir="s" state="M"/>
     <connection from="-Route.272h" to="S_TW.116" fromLane="0" toLane="0" via=":449_11_0" dir="s" state="M"/>
     <connection from="-Route.273" to="-S_Route.79" fromLane="0" toLane="0" via=":450_6_0" dir="r" state="M"/>
     <connection from="-Route.273" to="-Route.119" fromLane="0" toLane="0" via=":450_7_0" dir="s" state="M"/>
     <connection from="-Route.273" to="S_TW.117" fromLane="0" toLane="0" via=":450_8_0" dir="l" state="m"/>
-    <connection from="-Route.274" to="-Route.274h" fromLane="0" toLane="0" via=":hp43_1_0" dir="s" state="M"/>
+    <connection from="-Route.274" to="-Route.274h" fromLane="0" toLane="0" via=":hp41_1_0" dir="s" state="M"/>
     <connection from="-Route.274h" to="TW.169" fromLane="0" toLane="0" via=":456_2_0" dir="s" state="M"/>
     <connection from="-Route.274h" to="Route.275" fromLane="0" toLane="0" via=":456_3_0" dir="l" state="m"/>
     <connection from="-Route.275" to="Route.274" fromLane="0" toLane="0" via=":456_4_0" dir="r" state="m"/>
@@ -22931,7 +22882,7 @@
     <connection from="-Route.281" to="Route.282" fromLane="0" toLane="0" via=":465_1_0" dir="l" state="m"/>
     <connection from="-Route.283" to="Route.282" fromLane="0" toLane="0" via=":465_2_0" dir="r" state="M"/>
     <connection from="-Route.283" to="Route.281" fromLane="0" toLane="0" via=":465_3_0" dir="l" state="M"/>
-    <connection from="-Route.284" to="-Route.284h" fromLane="0" toLane="0" via=":hp44_0_0" dir="s" state="M"/>
+    <connection from="-Route.284" to="-Route.284h" fromLane="0" toLane="0" via=":hp42_0_0" dir="s" state="M"/>
     <connection from="-Route.284h" to="TW.172" fromLane="0" toLane="0" via=":466_0_0" dir="s" state="M"/>
     <connection from="-Route.284h" to="-Route.281" fromLane="0" toLane="0" via=":466_1_0" dir="L" state="m"/>
     <connection from="-Route.285" to="Route.286" fromLane="0" toLane="0" via=":470_4_0" dir="r" state="m"/>
@@ -22949,13 +22900,13 @@
     <connection from="-Route.296" to="-Route.95" fromLane="0" toLane="0" via=":480_4_0" dir="l" state="m"/>
     <connection from="-Route.297" to="-Route.95" fromLane="0" toLane="0" via=":480_5_0" dir="s" state="M"/>
     <connection from="-Route.297" to="Route.296" fromLane="0" toLane="0" via=":480_6_0" dir="l" state="M"/>
-    <connection from="-Route.299" to="-Route.299h" fromLane="0" toLane="0" via=":hp11_1_0" dir="s" state="M"/>
+    <connection from="-Route.299" to="-Route.299h" fromLane="0" toLane="0" via=":hp10_1_0" dir="s" state="M"/>
     <connection from="-Route.299h" to="-Route.127" fromLane="0" toLane="0" via=":482_6_0" dir="r" state="m"/>
     <connection from="-Route.299h" to="-Route.141" fromLane="0" toLane="0" via=":482_7_0" dir="s" state="m"/>
     <connection from="-Route.299h" to="-Route.140" fromLane="0" toLane="0" via=":482_8_0" dir="l" state="m"/>
     <connection from="-Route.30" to="-Route.26" fromLane="0" toLane="0" via=":210_0_0" dir="s" state="M"/>
     <connection from="-Route.30" to="-Route.28" fromLane="0" toLane="0" via=":210_1_0" dir="l" state="M"/>
-    <connection from="-Route.300" to="-Route.300h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
+    <connection from="-Route.300" to="-Route.300h" fromLane="0" toLane="0" via=":hp16_1_0" dir="s" state="M"/>
     <connection from="-Route.300h" to="RWY18L.5" fromLane="0" toLane="0" via=":484_4_0" dir="r" state="m"/>
     <connection from="-Route.300h" to="RWY36R.4" fromLane="0" toLane="0" via=":484_5_0" dir="l" state="m"/>
     <connection from="-Route.301" to="-TW.163" fromLane="0" toLane="0" via=":490_0_0" dir="s" state="M"/>
@@ -22991,7 +22942,7 @@
     <connection from="-Route.32" to="-Route.32h" fromLane="0" toLane="0" via=":hp2_0_0" dir="s" state="M"/>
     <connection from="-Route.320" to="-Route.60" fromLane="0" toLane="0" via=":819_0_0" dir="s" state="M"/>
     <connection from="-Route.320" to="TW.285" fromLane="0" toLane="0" via=":819_1_0" dir="L" state="m"/>
-    <connection from="-Route.321" to="-Route.321h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
+    <connection from="-Route.321" to="-Route.321h" fromLane="0" toLane="0" via=":hp17_1_0" dir="s" state="M"/>
     <connection from="-Route.321h" to="RWY18C.13" fromLane="0" toLane="0" via=":833_4_0" dir="r" state="m"/>
     <connection from="-Route.321h" to="RWY36C.12" fromLane="0" toLane="0" via=":833_5_0" dir="l" state="m"/>
     <connection from="-Route.322" to="-Route.62" fromLane="0" toLane="0" via=":881_0_0" dir="s" state="M"/>
@@ -23002,7 +22953,7 @@
     <connection from="-Route.324" to="TW.325" fromLane="0" toLane="0" via=":927_1_0" dir="s" state="m"/>
     <connection from="-Route.32h" to="RWY36C.1" fromLane="0" toLane="0" via=":215_2_0" dir="r" state="m"/>
     <connection from="-Route.32h" to="RWY18C.2" fromLane="0" toLane="0" via=":215_3_0" dir="l" state="m"/>
-    <connection from="-Route.33" to="-Route.33h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
+    <connection from="-Route.33" to="-Route.33h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
     <connection from="-Route.33h" to="Route.35" fromLane="0" toLane="0" via=":216_4_0" dir="r" state="m"/>
     <connection from="-Route.33h" to="Route.34" fromLane="0" toLane="0" via=":216_5_0" dir="l" state="m"/>
     <connection from="-Route.34" to="Route.33" fromLane="0" toLane="0" via=":216_0_0" dir="r" state="M"/>
@@ -23024,7 +22975,7 @@
     <connection from="-Route.39" to="Route.37" fromLane="0" toLane="0" via=":219_11_0" dir="l" state="m"/>
     <connection from="-Route.40" to="RWY36C.7" fromLane="0" toLane="0" via=":220_2_0" dir="s" state="m"/>
     <connection from="-Route.40" to="RWY18C.8" fromLane="0" toLane="0" via=":220_3_0" dir="l" state="m"/>
-    <connection from="-Route.41" to="-Route.41h" fromLane="0" toLane="0" via=":hp6_0_0" dir="s" state="M"/>
+    <connection from="-Route.41" to="-Route.41h" fromLane="0" toLane="0" via=":hp5_0_0" dir="s" state="M"/>
     <connection from="-Route.41h" to="RWY36C.8" fromLane="0" toLane="0" via=":221_2_0" dir="s" state="m"/>
     <connection from="-Route.43" to="Route.44" fromLane="0" toLane="0" via=":222_0_0" dir="R" state="M"/>
     <connection from="-Route.43" to="Route.42" fromLane="0" toLane="0" via=":222_1_0" dir="s" state="M"/>
@@ -23033,7 +22984,7 @@
     <connection from="-Route.50" to="TW.103" fromLane="0" toLane="0" via=":228_0_0" dir="R" state="M"/>
     <connection from="-Route.50" to="Route.51" fromLane="0" toLane="0" via=":228_1_0" dir="s" state="M"/>
     <connection from="-Route.50" to="TW.102" fromLane="0" toLane="0" via=":228_2_0" dir="L" state="M"/>
-    <connection from="-Route.52" to="-Route.52h" fromLane="0" toLane="0" via=":hp47_1_0" dir="s" state="M"/>
+    <connection from="-Route.52" to="-Route.52h" fromLane="0" toLane="0" via=":hp45_1_0" dir="s" state="M"/>
     <connection from="-Route.52h" to="TW.105" fromLane="0" toLane="0" via=":229_5_0" dir="s" state="M"/>
     <connection from="-Route.52h" to="TW.104" fromLane="0" toLane="0" via=":229_6_0" dir="L" state="m"/>
     <connection from="-Route.52h" to="-TW.103" fromLane="0" toLane="0" via=":229_7_0" dir="l" state="m"/>
@@ -23050,7 +23001,7 @@
     <connection from="-Route.57" to="TW.111" fromLane="0" toLane="0" via=":233_7_0" dir="R" state="M"/>
     <connection from="-Route.57" to="Route.56" fromLane="0" toLane="0" via=":233_8_0" dir="s" state="M"/>
     <connection from="-Route.57" to="TW.110" fromLane="0" toLane="0" via=":233_9_0" dir="L" state="m"/>
-    <connection from="-Route.58" to="-Route.58h" fromLane="0" toLane="0" via=":hp28_1_0" dir="s" state="M"/>
+    <connection from="-Route.58" to="-Route.58h" fromLane="0" toLane="0" via=":hp26_1_0" dir="s" state="M"/>
     <connection from="-Route.58h" to="TW.112" fromLane="0" toLane="0" via=":234_4_0" dir="R" state="M"/>
     <connection from="-Route.58h" to="Route.59" fromLane="0" toLane="0" via=":234_5_0" dir="s" state="m"/>
     <connection from="-Route.59" to="Route.58" fromLane="0" toLane="0" via=":234_0_0" dir="s" state="m"/>
@@ -23089,7 +23040,7 @@
     <connection from="-Route.79" to="TW.117" fromLane="0" toLane="0" via=":247_2_0" dir="r" state="m"/>
     <connection from="-Route.79" to="Route.80" fromLane="0" toLane="0" via=":247_3_0" dir="s" state="m"/>
     <connection from="-Route.79" to="Route.78" fromLane="0" toLane="0" via=":247_4_0" dir="l" state="m"/>
-    <connection from="-Route.83" to="-Route.83h" fromLane="0" toLane="0" via=":hp29_1_0" dir="s" state="M"/>
+    <connection from="-Route.83" to="-Route.83h" fromLane="0" toLane="0" via=":hp27_1_0" dir="s" state="M"/>
     <connection from="-Route.83h" to="Route.82" fromLane="0" toLane="0" via=":249_0_0" dir="s" state="M"/>
     <connection from="-Route.83h" to="-Route.75" fromLane="0" toLane="0" via=":249_1_0" dir="l" state="M"/>
     <connection from="-Route.85" to="Route.84" fromLane="0" toLane="0" via=":250_2_0" dir="l" state="m"/>
@@ -23098,12 +23049,12 @@
     <connection from="-Route.87" to="Route.88" fromLane="0" toLane="0" via=":251_4_0" dir="l" state="m"/>
     <connection from="-Route.88" to="Route.89" fromLane="0" toLane="0" via=":251_5_0" dir="s" state="M"/>
     <connection from="-Route.88" to="Route.86" fromLane="0" toLane="0" via=":251_6_0" dir="l" state="m"/>
-    <connection from="-Route.89" to="-Route.89h" fromLane="0" toLane="0" via=":hp31_0_0" dir="s" state="M"/>
+    <connection from="-Route.89" to="-Route.89h" fromLane="0" toLane="0" via=":hp29_0_0" dir="s" state="M"/>
     <connection from="-Route.89h" to="Route.86" fromLane="0" toLane="0" via=":251_0_0" dir="r" state="M"/>
     <connection from="-Route.89h" to="Route.88" fromLane="0" toLane="0" via=":251_1_0" dir="s" state="M"/>
     <connection from="-Route.90" to="Route.91" fromLane="0" toLane="0" via=":252_2_0" dir="s" state="M"/>
     <connection from="-Route.90" to="-Route.89" fromLane="0" toLane="0" via=":252_3_0" dir="l" state="m"/>
-    <connection from="-Route.91" to="-Route.91h" fromLane="0" toLane="0" via=":hp30_0_0" dir="s" state="M"/>
+    <connection from="-Route.91" to="-Route.91h" fromLane="0" toLane="0" via=":hp28_0_0" dir="s" state="M"/>
     <connection from="-Route.91h" to="-Route.89" fromLane="0" toLane="0" via=":252_0_0" dir="r" state="M"/>
     <connection from="-Route.91h" to="Route.90" fromLane="0" toLane="0" via=":252_1_0" dir="s" state="M"/>
     <connection from="-Route.93" to="Route.94" fromLane="0" toLane="0" via=":254_3_0" dir="L" state="m"/>
@@ -23115,7 +23066,7 @@
     <connection from="-Route.96" to="Route.94" fromLane="0" toLane="0" via=":254_0_0" dir="s" state="M"/>
     <connection from="-Route.96" to="-Route.79" fromLane="0" toLane="0" via=":254_1_0" dir="L" state="m"/>
     <connection from="-Route.96" to="Route.93" fromLane="0" toLane="0" via=":254_2_0" dir="l" state="m"/>
-    <connection from="-Route.98" to="-Route.98h" fromLane="0" toLane="0" via=":hp32_0_0" dir="s" state="M"/>
+    <connection from="-Route.98" to="-Route.98h" fromLane="0" toLane="0" via=":hp30_0_0" dir="s" state="M"/>
     <connection from="-Route.98h" to="Route.97" fromLane="0" toLane="0" via=":255_0_0" dir="r" state="M"/>
     <connection from="-Route.98h" to="-Route.93" fromLane="0" toLane="0" via=":255_1_0" dir="s" state="M"/>
     <connection from="-Route.99" to="Route.101" fromLane="0" toLane="0" via=":256_0_0" dir="s" state="M"/>
@@ -23520,10 +23471,10 @@
     <connection from="-TW.117" to="Route.78" fromLane="0" toLane="0" via=":247_1_0" dir="l" state="M"/>
     <connection from="-TW.118" to="Route.81" fromLane="0" toLane="0" via=":248_0_0" dir="s" state="M"/>
     <connection from="-TW.12" to="Route.10" fromLane="0" toLane="0" via=":34_0_0" dir="s" state="M"/>
-    <connection from="-TW.120" to="-TW.120h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
+    <connection from="-TW.120" to="-TW.120h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
     <connection from="-TW.120h" to="RWY24.4" fromLane="0" toLane="0" via=":261_0_0" dir="s" state="m"/>
     <connection from="-TW.120h" to="RWY06.5" fromLane="0" toLane="0" via=":261_1_0" dir="l" state="m"/>
-    <connection from="-TW.121" to="-TW.121h" fromLane="0" toLane="0" via=":hp48_1_0" dir="s" state="M"/>
+    <connection from="-TW.121" to="-TW.121h" fromLane="0" toLane="0" via=":hp46_1_0" dir="s" state="M"/>
     <connection from="-TW.121h" to="Route.106" fromLane="0" toLane="0" via=":265_2_0" dir="s" state="M"/>
     <connection from="-TW.121h" to="-Route.105" fromLane="0" toLane="0" via=":265_3_0" dir="l" state="m"/>
     <connection from="-TW.122" to="Route.109" fromLane="0" toLane="0" via=":272_1_0" dir="s" state="M"/>
@@ -23573,7 +23524,7 @@
     <connection from="-TW.144" to="TW.143" fromLane="0" toLane="0" via=":299_3_0" dir="r" state="m"/>
     <connection from="-TW.144" to="-Route.146" fromLane="0" toLane="0" via=":299_4_0" dir="s" state="m"/>
     <connection from="-TW.144" to="TW.142" fromLane="0" toLane="0" via=":299_5_0" dir="l" state="m"/>
-    <connection from="-TW.145" to="-TW.145h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
+    <connection from="-TW.145" to="-TW.145h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
     <connection from="-TW.145h" to="RWY04.5" fromLane="0" toLane="0" via=":300_2_0" dir="r" state="m"/>
     <connection from="-TW.145h" to="RWY22.4" fromLane="0" toLane="0" via=":300_3_0" dir="l" state="m"/>
     <connection from="-TW.146" to="-Route.153" fromLane="0" toLane="0" via=":305_0_0" dir="s" state="M"/>
@@ -23581,7 +23532,7 @@
     <connection from="-TW.147" to="-Route.161" fromLane="0" toLane="0" via=":308_0_0" dir="s" state="M"/>
     <connection from="-TW.147" to="-Route.152" fromLane="0" toLane="0" via=":308_1_0" dir="l" state="M"/>
     <connection from="-TW.148" to="-Route.163" fromLane="0" toLane="0" via=":310_2_0" dir="r" state="M"/>
-    <connection from="-TW.149" to="-TW.149h" fromLane="0" toLane="0" via=":hp49_0_0" dir="s" state="M"/>
+    <connection from="-TW.149" to="-TW.149h" fromLane="0" toLane="0" via=":hp47_0_0" dir="s" state="M"/>
     <connection from="-TW.149h" to="-TW.147" fromLane="0" toLane="0" via=":311_0_0" dir="s" state="M"/>
     <connection from="-TW.149h" to="-TW.148" fromLane="0" toLane="0" via=":311_1_0" dir="l" state="m"/>
     <connection from="-TW.15" to="Route.13" fromLane="0" toLane="0" via=":37_0_0" dir="s" state="M"/>
@@ -23630,7 +23581,7 @@
     <connection from="-TW.165" to="-S_Route.102" fromLane="0" toLane="0" via=":432_27_0" dir="s" state="m"/>
     <connection from="-TW.165" to="Route.258" fromLane="0" toLane="0" via=":432_28_0" dir="L" state="m"/>
     <connection from="-TW.165" to="-S_TW.28" fromLane="0" toLane="0" via=":432_29_0" dir="l" state="m"/>
-    <connection from="-TW.166" to="-TW.166h" fromLane="0" toLane="0" via=":hp50_1_0" dir="s" state="M"/>
+    <connection from="-TW.166" to="-TW.166h" fromLane="0" toLane="0" via=":hp48_1_0" dir="s" state="M"/>
     <connection from="-TW.166h" to="Route.261" fromLane="0" toLane="0" via=":435_4_0" dir="r" state="m"/>
     <connection from="-TW.166h" to="-TW.142" fromLane="0" toLane="0" via=":435_5_0" dir="l" state="m"/>
     <connection from="-TW.167" to="-S_Route.78" fromLane="0" toLane="0" via=":451_6_0" dir="r" state="M"/>
@@ -23648,12 +23599,12 @@
     <connection from="-TW.171" to="Route.279" fromLane="0" toLane="0" via=":464_1_0" dir="l" state="m"/>
     <connection from="-TW.172" to="-Route.281" fromLane="0" toLane="0" via=":466_4_0" dir="r" state="M"/>
     <connection from="-TW.172" to="Route.284" fromLane="0" toLane="0" via=":466_5_0" dir="s" state="M"/>
-    <connection from="-TW.173" to="-TW.173h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
+    <connection from="-TW.173" to="-TW.173h" fromLane="0" toLane="0" via=":hp20_0_0" dir="s" state="M"/>
     <connection from="-TW.173h" to="RWY36C.10" fromLane="0" toLane="0" via=":467_3_0" dir="r" state="m"/>
     <connection from="-TW.173h" to="-Route.284" fromLane="0" toLane="0" via=":467_4_0" dir="s" state="m"/>
     <connection from="-TW.173h" to="RWY18C.11" fromLane="0" toLane="0" via=":467_5_0" dir="l" state="m"/>
     <connection from="-TW.174" to="-Route.63" fromLane="0" toLane="0" via=":468_2_0" dir="l" state="m"/>
-    <connection from="-TW.175" to="-TW.175h" fromLane="0" toLane="0" via=":hp5_0_0" dir="s" state="M"/>
+    <connection from="-TW.175" to="-TW.175h" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
     <connection from="-TW.175h" to="-Route.40" fromLane="0" toLane="0" via=":469_0_0" dir="s" state="M"/>
     <connection from="-TW.176" to="Route.285" fromLane="0" toLane="0" via=":470_0_0" dir="R" state="M"/>
     <connection from="-TW.176" to="Route.286" fromLane="0" toLane="0" via=":470_1_0" dir="s" state="M"/>
@@ -23677,7 +23628,7 @@
     <connection from="-TW.19" to="Route.17" fromLane="0" toLane="0" via=":41_0_0" dir="s" state="M"/>
     <connection from="-TW.190" to="-Route.76" fromLane="0" toLane="0" via=":496_2_0" dir="r" state="M"/>
     <connection from="-TW.190" to="-Route.304" fromLane="0" toLane="0" via=":496_3_0" dir="l" state="M"/>
-    <connection from="-TW.191" to="-TW.191h" fromLane="0" toLane="0" via=":hp45_1_0" dir="s" state="M"/>
+    <connection from="-TW.191" to="-TW.191h" fromLane="0" toLane="0" via=":hp43_1_0" dir="s" state="M"/>
     <connection from="-TW.191h" to="Route.307" fromLane="0" toLane="0" via=":499_1_0" dir="s" state="M"/>
     <connection from="-TW.192" to="-S_TW.48" fromLane="0" toLane="0" keepClear="0" via=":508_0_0" dir="l" state="M"/>
     <connection from="-TW.194" to="-S_TW.87" fromLane="0" toLane="0" via=":538_6_0" dir="r" state="M"/>
@@ -23723,7 +23674,7 @@
     <connection from="-TW.210" to="-S_TW.24" fromLane="0" toLane="0" via=":600_6_0" dir="r" state="M"/>
     <connection from="-TW.210" to="-TW.209" fromLane="0" toLane="0" via=":600_7_0" dir="s" state="M"/>
     <connection from="-TW.210" to="S_TW.137" fromLane="0" toLane="0" via=":600_8_0" dir="l" state="m"/>
-    <connection from="-TW.211" to="-TW.211h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
+    <connection from="-TW.211" to="-TW.211h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
     <connection from="-TW.211h" to="RWY22.2" fromLane="0" toLane="0" via=":639_9_0" dir="r" state="m"/>
     <connection from="-TW.211h" to="-TW.166" fromLane="0" toLane="0" via=":639_10_0" dir="s" state="m"/>
     <connection from="-TW.211h" to="RWY04.3" fromLane="0" toLane="0" via=":639_11_0" dir="l" state="m"/>
@@ -23737,11 +23688,11 @@
     <connection from="-TW.215" to="TW.214" fromLane="0" toLane="0" via=":644_3_0" dir="l" state="m"/>
     <connection from="-TW.216" to="-TW.124" fromLane="0" toLane="0" via=":645_0_0" dir="r" state="m"/>
     <connection from="-TW.216" to="-TW.214" fromLane="0" toLane="0" via=":645_1_0" dir="s" state="m"/>
-    <connection from="-TW.217" to="-TW.217h" fromLane="0" toLane="0" via=":hp24_1_0" dir="s" state="M"/>
+    <connection from="-TW.217" to="-TW.217h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
     <connection from="-TW.217h" to="RWY18L.8" fromLane="0" toLane="0" via=":647_9_0" dir="r" state="m"/>
     <connection from="-TW.217h" to="TW.218" fromLane="0" toLane="0" via=":647_10_0" dir="s" state="m"/>
     <connection from="-TW.217h" to="RWY36R.7" fromLane="0" toLane="0" via=":647_11_0" dir="l" state="m"/>
-    <connection from="-TW.218" to="-TW.218h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
+    <connection from="-TW.218" to="-TW.218h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
     <connection from="-TW.218h" to="RWY36R.7" fromLane="0" toLane="0" via=":647_3_0" dir="r" state="m"/>
     <connection from="-TW.218h" to="TW.217" fromLane="0" toLane="0" via=":647_4_0" dir="s" state="m"/>
     <connection from="-TW.218h" to="RWY18L.8" fromLane="0" toLane="0" via=":647_5_0" dir="l" state="m"/>
@@ -23796,12 +23747,11 @@
     <connection from="-TW.245" to="-TW.155" fromLane="0" toLane="0" via=":698_2_0" dir="l" state="m"/>
     <connection from="-TW.246" to="-TW.157" fromLane="0" toLane="0" via=":701_3_0" dir="s" state="M"/>
     <connection from="-TW.246" to="-TW.72" fromLane="0" toLane="0" via=":701_4_0" dir="l" state="m"/>
-    <connection from="-TW.247" to="-TW.247h" fromLane="0" toLane="0" via=":hp51_0_0" dir="s" state="M"/>
+    <connection from="-TW.247" to="-TW.247h" fromLane="0" toLane="0" via=":hp49_0_0" dir="s" state="M"/>
     <connection from="-TW.247h" to="Route.316" fromLane="0" toLane="0" via=":733_0_0" dir="s" state="M"/>
-    <connection from="-TW.248" to="-TW.248h2" fromLane="0" toLane="0" via=":hp52_1_0" dir="s" state="M"/>
+    <connection from="-TW.248" to="-TW.248h" fromLane="0" toLane="0" via=":hp50_1_0" dir="s" state="M"/>
     <connection from="-TW.248h" to="Route.317" fromLane="0" toLane="0" via=":734_3_0" dir="s" state="M"/>
-    <connection from="-TW.248h2" to="-TW.248h" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
-    <connection from="-TW.251" to="-TW.251h" fromLane="0" toLane="0" via=":hp10_1_0" dir="s" state="M"/>
+    <connection from="-TW.251" to="-TW.251h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
     <connection from="-TW.251h" to="-Route.115" fromLane="0" toLane="0" via=":741_1_0" dir="s" state="M"/>
     <connection from="-TW.254" to="-TW.171" fromLane="0" toLane="0" via=":746_8_0" dir="s" state="m"/>
     <connection from="-TW.254" to="-Route.316" fromLane="0" toLane="0" via=":746_9_0" dir="l" state="m"/>
@@ -23819,10 +23769,10 @@
     <connection from="-TW.262" to="-TW.170" fromLane="0" toLane="0" via=":776_3_0" dir="l" state="m"/>
     <connection from="-TW.263" to="-TW.262" fromLane="0" toLane="0" via=":778_2_0" dir="s" state="M"/>
     <connection from="-TW.263" to="-TW.96" fromLane="0" toLane="0" via=":778_3_0" dir="l" state="m"/>
-    <connection from="-TW.264" to="-TW.264h" fromLane="0" toLane="0" via=":hp53_1_0" dir="s" state="M"/>
+    <connection from="-TW.264" to="-TW.264h" fromLane="0" toLane="0" via=":hp51_1_0" dir="s" state="M"/>
     <connection from="-TW.264h" to="-Route.34" fromLane="0" toLane="0" via=":780_4_0" dir="r" state="m"/>
     <connection from="-TW.264h" to="-Route.278" fromLane="0" toLane="0" via=":780_5_0" dir="l" state="m"/>
-    <connection from="-TW.265" to="-TW.265h" fromLane="0" toLane="0" via=":hp54_1_0" dir="s" state="M"/>
+    <connection from="-TW.265" to="-TW.265h" fromLane="0" toLane="0" via=":hp52_1_0" dir="s" state="M"/>
     <connection from="-TW.265h" to="Route.319" fromLane="0" toLane="0" via=":784_4_0" dir="r" state="m"/>
     <connection from="-TW.265h" to="-Route.35" fromLane="0" toLane="0" via=":784_5_0" dir="l" state="m"/>
     <connection from="-TW.267" to="-TW.32" fromLane="0" toLane="0" via=":793_0_0" dir="r" state="M"/>
@@ -23907,16 +23857,15 @@
     <connection from="-TW.311" to="TW.312" fromLane="0" toLane="0" via=":900_3_0" dir="l" state="m"/>
     <connection from="-TW.313" to="-TW.256" fromLane="0" toLane="0" via=":912_0_0" dir="r" state="M"/>
     <connection from="-TW.314" to="-TW.256" fromLane="0" toLane="0" via=":912_2_0" dir="l" state="m"/>
-    <connection from="-TW.315" to="-TW.315h" fromLane="0" toLane="0" via=":hp56_0_0" dir="s" state="M"/>
+    <connection from="-TW.315" to="-TW.315h" fromLane="0" toLane="0" via=":hp53_0_0" dir="s" state="M"/>
     <connection from="-TW.315h" to="-TW.313" fromLane="0" toLane="0" via=":913_0_0" dir="R" state="M"/>
     <connection from="-TW.315h" to="-TW.128" fromLane="0" toLane="0" via=":913_1_0" dir="s" state="M"/>
     <connection from="-TW.316" to="-TW.315" fromLane="0" toLane="0" via=":915_0_0" dir="s" state="M"/>
     <connection from="-TW.316" to="TW.317" fromLane="0" toLane="0" via=":915_1_0" dir="l" state="m"/>
-    <connection from="-TW.317" to="-TW.317h2" fromLane="0" toLane="0" via=":hp57_0_0" dir="s" state="M"/>
+    <connection from="-TW.317" to="-TW.317h" fromLane="0" toLane="0" via=":hp54_0_0" dir="s" state="M"/>
     <connection from="-TW.317h" to="TW.316" fromLane="0" toLane="0" via=":915_2_0" dir="r" state="m"/>
     <connection from="-TW.317h" to="-TW.315" fromLane="0" toLane="0" via=":915_3_0" dir="l" state="m"/>
-    <connection from="-TW.317h2" to="-TW.317h" fromLane="0" toLane="0" via=":hp55_0_0" dir="s" state="M"/>
-    <connection from="-TW.318" to="-TW.318h" fromLane="0" toLane="0" via=":hp58_1_0" dir="s" state="M"/>
+    <connection from="-TW.318" to="-TW.318h" fromLane="0" toLane="0" via=":hp55_1_0" dir="s" state="M"/>
     <connection from="-TW.318h" to="-Route.117" fromLane="0" toLane="0" via=":916_1_0" dir="s" state="M"/>
     <connection from="-TW.319" to="TW.321" fromLane="0" toLane="0" via=":921_0_0" dir="L" state="m"/>
     <connection from="-TW.32" to="TW.31" fromLane="0" toLane="0" via=":156_0_0" dir="s" state="M"/>
@@ -24188,24 +24137,24 @@
     <connection from="Route.100" to="-Route.96" fromLane="0" toLane="0" via=":727_0_0" dir="s" state="M"/>
     <connection from="Route.101" to="-Route.110" fromLane="0" toLane="0" via=":931_0_0" dir="s" state="M"/>
     <connection from="Route.101" to="-TW.195" fromLane="0" toLane="0" via=":931_1_0" dir="l" state="M"/>
-    <connection from="Route.102" to="Route.102h" fromLane="0" toLane="0" via=":hp33_1_0" dir="s" state="M"/>
+    <connection from="Route.102" to="Route.102h" fromLane="0" toLane="0" via=":hp31_1_0" dir="s" state="M"/>
     <connection from="Route.102h" to="RWY24.7" fromLane="0" toLane="0" via=":thr24_4_0" dir="r" state="M"/>
     <connection from="Route.102h" to="-Route.104" fromLane="0" toLane="0" via=":thr24_5_0" dir="s" state="m"/>
-    <connection from="Route.103" to="Route.103h" fromLane="0" toLane="0" via=":hp7_1_0" dir="s" state="M"/>
-    <connection from="Route.103h" to="Route.103hh" fromLane="0" toLane="0" via=":hp34_1_0" dir="s" state="M"/>
+    <connection from="Route.103" to="Route.103h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
+    <connection from="Route.103h" to="Route.103hh" fromLane="0" toLane="0" via=":hp32_1_0" dir="s" state="M"/>
     <connection from="Route.103hh" to="RWY22.1" fromLane="0" toLane="0" via=":271_9_0" dir="r" state="m"/>
     <connection from="Route.103hh" to="-Route.107" fromLane="0" toLane="0" via=":271_10_0" dir="s" state="m"/>
     <connection from="Route.103hh" to="RWY04.2" fromLane="0" toLane="0" via=":271_11_0" dir="l" state="m"/>
-    <connection from="Route.104" to="Route.104h" fromLane="0" toLane="0" via=":hp8_0_0" dir="s" state="M"/>
-    <connection from="Route.104h" to="Route.104hh" fromLane="0" toLane="0" via=":hp35_0_0" dir="s" state="M"/>
+    <connection from="Route.104" to="Route.104h" fromLane="0" toLane="0" via=":hp7_0_0" dir="s" state="M"/>
+    <connection from="Route.104h" to="Route.104hh" fromLane="0" toLane="0" via=":hp33_0_0" dir="s" state="M"/>
     <connection from="Route.104hh" to="-Route.102" fromLane="0" toLane="0" via=":thr24_0_0" dir="s" state="m"/>
     <connection from="Route.104hh" to="RWY24.7" fromLane="0" toLane="0" via=":thr24_1_0" dir="l" state="m"/>
-    <connection from="Route.105" to="Route.105h" fromLane="0" toLane="0" via=":hp9_1_0" dir="s" state="M"/>
+    <connection from="Route.105" to="Route.105h" fromLane="0" toLane="0" via=":hp8_1_0" dir="s" state="M"/>
     <connection from="Route.105h" to="TW.121" fromLane="0" toLane="0" via=":265_4_0" dir="r" state="m"/>
     <connection from="Route.105h" to="Route.106" fromLane="0" toLane="0" via=":265_5_0" dir="l" state="m"/>
     <connection from="Route.106" to="Route.108" fromLane="0" toLane="0" via=":270_2_0" dir="r" state="M"/>
     <connection from="Route.106" to="Route.107" fromLane="0" toLane="0" via=":270_3_0" dir="s" state="M"/>
-    <connection from="Route.107" to="Route.107h" fromLane="0" toLane="0" via=":hp36_0_0" dir="s" state="M"/>
+    <connection from="Route.107" to="Route.107h" fromLane="0" toLane="0" via=":hp34_0_0" dir="s" state="M"/>
     <connection from="Route.107h" to="RWY04.2" fromLane="0" toLane="0" via=":271_3_0" dir="r" state="m"/>
     <connection from="Route.107h" to="-Route.103" fromLane="0" toLane="0" via=":271_4_0" dir="s" state="m"/>
     <connection from="Route.107h" to="RWY22.1" fromLane="0" toLane="0" via=":271_5_0" dir="l" state="m"/>
@@ -24242,7 +24191,7 @@
     <connection from="Route.124" to="TW.133" fromLane="0" toLane="0" via=":283_2_0" dir="l" state="m"/>
     <connection from="Route.126" to="-Route.248" fromLane="0" toLane="0" via=":476_0_0" dir="s" state="M"/>
     <connection from="Route.126" to="Route.292" fromLane="0" toLane="0" via=":476_1_0" dir="L" state="m"/>
-    <connection from="Route.127" to="Route.127h" fromLane="0" toLane="0" via=":hp12_0_0" dir="s" state="M"/>
+    <connection from="Route.127" to="Route.127h" fromLane="0" toLane="0" via=":hp11_0_0" dir="s" state="M"/>
     <connection from="Route.127h" to="-Route.141" fromLane="0" toLane="0" via=":482_3_0" dir="r" state="M"/>
     <connection from="Route.127h" to="-Route.140" fromLane="0" toLane="0" via=":482_4_0" dir="s" state="M"/>
     <connection from="Route.127h" to="Route.299" fromLane="0" toLane="0" via=":482_5_0" dir="l" state="m"/>
@@ -24273,25 +24222,24 @@
     <connection from="Route.140" to="Route.299" fromLane="0" toLane="0" via=":482_9_0" dir="r" state="M"/>
     <connection from="Route.140" to="-Route.127" fromLane="0" toLane="0" via=":482_10_0" dir="s" state="M"/>
     <connection from="Route.140" to="-Route.141" fromLane="0" toLane="0" via=":482_11_0" dir="l" state="m"/>
-    <connection from="Route.141" to="Route.141h2" fromLane="0" toLane="0" via=":hp14_0_0" dir="s" state="M"/>
+    <connection from="Route.141" to="Route.141h" fromLane="0" toLane="0" via=":hp12_0_0" dir="s" state="M"/>
     <connection from="Route.141h" to="-Route.140" fromLane="0" toLane="0" via=":482_0_0" dir="r" state="m"/>
     <connection from="Route.141h" to="Route.299" fromLane="0" toLane="0" via=":482_1_0" dir="s" state="m"/>
     <connection from="Route.141h" to="-Route.127" fromLane="0" toLane="0" via=":482_2_0" dir="l" state="m"/>
-    <connection from="Route.141h2" to="Route.141h" fromLane="0" toLane="0" via=":hp13_0_0" dir="s" state="M"/>
-    <connection from="Route.142" to="Route.142h" fromLane="0" toLane="0" via=":hp15_1_0" dir="s" state="M"/>
-    <connection from="Route.142h" to="Route.142hh" fromLane="0" toLane="0" via=":hp38_1_0" dir="s" state="M"/>
+    <connection from="Route.142" to="Route.142h" fromLane="0" toLane="0" via=":hp13_1_0" dir="s" state="M"/>
+    <connection from="Route.142h" to="Route.142hh" fromLane="0" toLane="0" via=":hp36_1_0" dir="s" state="M"/>
     <connection from="Route.142hh" to="RWY18L.2" fromLane="0" toLane="0" via=":911_4_0" dir="r" state="m"/>
     <connection from="Route.142hh" to="RWY36R.1" fromLane="0" toLane="0" via=":911_5_0" dir="l" state="m"/>
     <connection from="Route.143" to="-Route.116" fromLane="0" toLane="0" via=":646_0_0" dir="s" state="M"/>
     <connection from="Route.143" to="-TW.216" fromLane="0" toLane="0" via=":646_1_0" dir="l" state="m"/>
-    <connection from="Route.144" to="Route.144h" fromLane="0" toLane="0" via=":hp39_0_0" dir="s" state="M"/>
+    <connection from="Route.144" to="Route.144h" fromLane="0" toLane="0" via=":hp37_0_0" dir="s" state="M"/>
     <connection from="Route.144h" to="RWY09.8" fromLane="0" toLane="0" via=":505_2_0" dir="r" state="m"/>
     <connection from="Route.144h" to="RWY27.7" fromLane="0" toLane="0" via=":505_3_0" dir="l" state="m"/>
-    <connection from="Route.145" to="Route.145h" fromLane="0" toLane="0" via=":hp40_1_0" dir="s" state="M"/>
+    <connection from="Route.145" to="Route.145h" fromLane="0" toLane="0" via=":hp38_1_0" dir="s" state="M"/>
     <connection from="Route.145h" to="RWY22.3" fromLane="0" toLane="0" via=":298_9_0" dir="r" state="m"/>
     <connection from="Route.145h" to="Route.146" fromLane="0" toLane="0" via=":298_10_0" dir="s" state="m"/>
     <connection from="Route.145h" to="RWY04.4" fromLane="0" toLane="0" via=":298_11_0" dir="l" state="m"/>
-    <connection from="Route.146" to="Route.146h" fromLane="0" toLane="0" via=":hp16_1_0" dir="s" state="M"/>
+    <connection from="Route.146" to="Route.146h" fromLane="0" toLane="0" via=":hp14_1_0" dir="s" state="M"/>
     <connection from="Route.146h" to="TW.142" fromLane="0" toLane="0" via=":299_9_0" dir="r" state="m"/>
     <connection from="Route.146h" to="TW.144" fromLane="0" toLane="0" via=":299_10_0" dir="s" state="m"/>
     <connection from="Route.146h" to="TW.143" fromLane="0" toLane="0" via=":299_11_0" dir="l" state="m"/>
@@ -24313,7 +24261,7 @@
     <connection from="Route.155" to="-S_TW.20" fromLane="0" toLane="0" via=":597_19_0" dir="l" state="m"/>
     <connection from="Route.156" to="Route.159" fromLane="0" toLane="0" via=":306_3_0" dir="s" state="M"/>
     <connection from="Route.156" to="Route.160" fromLane="0" toLane="0" via=":306_4_0" dir="l" state="m"/>
-    <connection from="Route.159" to="Route.159h" fromLane="0" toLane="0" via=":hp41_0_0" dir="s" state="M"/>
+    <connection from="Route.159" to="Route.159h" fromLane="0" toLane="0" via=":hp39_0_0" dir="s" state="M"/>
     <connection from="Route.159h" to="RWY09.2" fromLane="0" toLane="0" via=":474_2_0" dir="r" state="m"/>
     <connection from="Route.159h" to="RWY27.1" fromLane="0" toLane="0" via=":474_3_0" dir="l" state="m"/>
     <connection from="Route.16" to="-Route.190" fromLane="0" toLane="0" via=":344_0_0" dir="r" state="m"/>
@@ -24322,7 +24270,7 @@
     <connection from="Route.160" to="-TW.294" fromLane="0" toLane="0" via=":852_0_0" dir="R" state="M"/>
     <connection from="Route.160" to="-Route.289" fromLane="0" toLane="0" via=":852_1_0" dir="s" state="M"/>
     <connection from="Route.160" to="TW.296" fromLane="0" toLane="0" via=":852_2_0" dir="L" state="M"/>
-    <connection from="Route.164" to="Route.164h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
+    <connection from="Route.164" to="Route.164h" fromLane="0" toLane="0" via=":hp15_0_0" dir="s" state="M"/>
     <connection from="Route.164h" to="-TW.151" fromLane="0" toLane="0" via=":503_2_0" dir="r" state="m"/>
     <connection from="Route.164h" to="-Route.165" fromLane="0" toLane="0" via=":503_3_0" dir="l" state="m"/>
     <connection from="Route.165" to="-Route.164" fromLane="0" toLane="0" via=":503_4_0" dir="r" state="M"/>
@@ -24535,7 +24483,7 @@
     <connection from="Route.239" to="-S_TW.11" fromLane="0" toLane="0" via=":565_8_0" dir="l" state="m"/>
     <connection from="Route.23h" to="-Route.24" fromLane="0" toLane="0" via=":203_0_0" dir="r" state="M"/>
     <connection from="Route.23h" to="TW.90" fromLane="0" toLane="0" via=":203_1_0" dir="s" state="M"/>
-    <connection from="Route.24" to="Route.24h" fromLane="0" toLane="0" via=":hp46_1_0" dir="s" state="M"/>
+    <connection from="Route.24" to="Route.24h" fromLane="0" toLane="0" via=":hp44_1_0" dir="s" state="M"/>
     <connection from="Route.240" to="-S_TW.33" fromLane="0" toLane="0" via=":716_0_0" dir="r" state="M"/>
     <connection from="Route.240" to="-Route.237" fromLane="0" toLane="0" via=":716_1_0" dir="s" state="M"/>
     <connection from="Route.240" to="S_TW.139" fromLane="0" toLane="0" via=":716_2_0" dir="L" state="m"/>
@@ -24564,7 +24512,7 @@
     <connection from="Route.249" to="S_Route.115" fromLane="0" toLane="0" via=":412_1_0" dir="s" state="M"/>
     <connection from="Route.24h" to="TW.90" fromLane="0" toLane="0" via=":203_4_0" dir="s" state="m"/>
     <connection from="Route.24h" to="-Route.23" fromLane="0" toLane="0" via=":203_5_0" dir="l" state="m"/>
-    <connection from="Route.25" to="Route.25h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
+    <connection from="Route.25" to="Route.25h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
     <connection from="Route.250" to="-S_Route.118" fromLane="0" toLane="0" via=":531_0_0" dir="s" state="M"/>
     <connection from="Route.250" to="S_TW.121" fromLane="0" toLane="0" via=":531_1_0" dir="l" state="m"/>
     <connection from="Route.251" to="S_TW.97" fromLane="0" toLane="0" via=":420_0_0" dir="R" state="M"/>
@@ -24632,14 +24580,14 @@
     <connection from="Route.271" to="S_TW.116" fromLane="0" toLane="0" via=":449_3_0" dir="r" state="m"/>
     <connection from="Route.271" to="Route.272" fromLane="0" toLane="0" via=":449_4_0" dir="s" state="M"/>
     <connection from="Route.271" to="-S_Route.10" fromLane="0" toLane="0" via=":449_5_0" dir="l" state="m"/>
-    <connection from="Route.272" to="Route.272h" fromLane="0" toLane="0" via=":hp42_0_0" dir="s" state="M"/>
+    <connection from="Route.272" to="Route.272h" fromLane="0" toLane="0" via=":hp40_0_0" dir="s" state="M"/>
     <connection from="Route.272h" to="RWY06.3" fromLane="0" toLane="0" via=":500_3_0" dir="r" state="m"/>
     <connection from="Route.272h" to="-Route.307" fromLane="0" toLane="0" via=":500_4_0" dir="s" state="m"/>
     <connection from="Route.272h" to="RWY24.2" fromLane="0" toLane="0" via=":500_5_0" dir="l" state="m"/>
     <connection from="Route.273" to="S_TW.118" fromLane="0" toLane="0" via=":451_0_0" dir="R" state="M"/>
     <connection from="Route.273" to="TW.167" fromLane="0" toLane="0" via=":451_1_0" dir="s" state="M"/>
     <connection from="Route.273" to="-S_Route.78" fromLane="0" toLane="0" via=":451_2_0" dir="l" state="m"/>
-    <connection from="Route.274" to="Route.274h" fromLane="0" toLane="0" via=":hp43_0_0" dir="s" state="M"/>
+    <connection from="Route.274" to="Route.274h" fromLane="0" toLane="0" via=":hp41_0_0" dir="s" state="M"/>
     <connection from="Route.274h" to="RWY36L.3" fromLane="0" toLane="0" via=":457_2_0" dir="r" state="m"/>
     <connection from="Route.274h" to="RWY18R.4" fromLane="0" toLane="0" via=":457_3_0" dir="l" state="m"/>
     <connection from="Route.275" to="-TW.90" fromLane="0" toLane="0" via=":745_1_0" dir="s" state="M"/>
@@ -24660,7 +24608,7 @@
     <connection from="Route.283" to="-TW.172" fromLane="0" toLane="0" via=":893_3_0" dir="r" state="M"/>
     <connection from="Route.283" to="-Route.279" fromLane="0" toLane="0" via=":893_4_0" dir="s" state="M"/>
     <connection from="Route.283" to="TW.306" fromLane="0" toLane="0" via=":893_5_0" dir="l" state="m"/>
-    <connection from="Route.284" to="Route.284h" fromLane="0" toLane="0" via=":hp44_1_0" dir="s" state="M"/>
+    <connection from="Route.284" to="Route.284h" fromLane="0" toLane="0" via=":hp42_1_0" dir="s" state="M"/>
     <connection from="Route.284h" to="RWY18C.11" fromLane="0" toLane="0" via=":467_9_0" dir="r" state="m"/>
     <connection from="Route.284h" to="TW.173" fromLane="0" toLane="0" via=":467_10_0" dir="s" state="m"/>
     <connection from="Route.284h" to="RWY36C.10" fromLane="0" toLane="0" via=":467_11_0" dir="l" state="m"/>
@@ -24691,12 +24639,12 @@
     <connection from="Route.298" to="TW.197" fromLane="0" toLane="0" via=":539_11_0" dir="r" state="M"/>
     <connection from="Route.298" to="-Route.296" fromLane="0" toLane="0" via=":539_12_0" dir="r" state="M"/>
     <connection from="Route.298" to="-TW.122" fromLane="0" toLane="0" via=":539_13_0" dir="s" state="M"/>
-    <connection from="Route.299" to="Route.299h" fromLane="0" toLane="0" via=":hp11_0_0" dir="s" state="M"/>
+    <connection from="Route.299" to="Route.299h" fromLane="0" toLane="0" via=":hp10_0_0" dir="s" state="M"/>
     <connection from="Route.299h" to="-Route.136" fromLane="0" toLane="0" via=":764_0_0" dir="s" state="M"/>
     <connection from="Route.299h" to="-TW.134" fromLane="0" toLane="0" via=":764_1_0" dir="l" state="m"/>
     <connection from="Route.3" to="Route.184" fromLane="0" toLane="0" via=":336_0_0" dir="r" state="m"/>
     <connection from="Route.3" to="TW.155" fromLane="0" toLane="0" via=":336_1_0" dir="l" state="m"/>
-    <connection from="Route.300" to="Route.300h" fromLane="0" toLane="0" via=":hp18_0_0" dir="s" state="M"/>
+    <connection from="Route.300" to="Route.300h" fromLane="0" toLane="0" via=":hp16_0_0" dir="s" state="M"/>
     <connection from="Route.300h" to="-Route.122" fromLane="0" toLane="0" via=":903_0_0" dir="s" state="M"/>
     <connection from="Route.300h" to="-TW.260" fromLane="0" toLane="0" via=":903_1_0" dir="L" state="m"/>
     <connection from="Route.301" to="-TW.188" fromLane="0" toLane="0" via=":710_4_0" dir="r" state="M"/>
@@ -24746,7 +24694,7 @@
     <connection from="Route.32" to="Route.32h" fromLane="0" toLane="0" via=":hp2_1_0" dir="s" state="M"/>
     <connection from="Route.320" to="-Route.286" fromLane="0" toLane="0" via=":871_2_0" dir="R" state="M"/>
     <connection from="Route.320" to="-TW.177" fromLane="0" toLane="0" via=":871_3_0" dir="s" state="M"/>
-    <connection from="Route.321" to="Route.321h" fromLane="0" toLane="0" via=":hp19_0_0" dir="s" state="M"/>
+    <connection from="Route.321" to="Route.321h" fromLane="0" toLane="0" via=":hp17_0_0" dir="s" state="M"/>
     <connection from="Route.321h" to="TW.305" fromLane="0" toLane="0" via=":885_0_0" dir="R" state="M"/>
     <connection from="Route.321h" to="-TW.303" fromLane="0" toLane="0" via=":885_1_0" dir="s" state="M"/>
     <connection from="Route.321h" to="-Route.65" fromLane="0" toLane="0" via=":885_2_0" dir="L" state="m"/>
@@ -24754,7 +24702,7 @@
     <connection from="Route.322" to="-Route.67" fromLane="0" toLane="0" via=":883_5_0" dir="s" state="M"/>
     <connection from="Route.32h" to="Route.278" fromLane="0" toLane="0" via=":461_4_0" dir="r" state="M"/>
     <connection from="Route.32h" to="TW.170" fromLane="0" toLane="0" via=":461_5_0" dir="s" state="M"/>
-    <connection from="Route.33" to="Route.33h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
+    <connection from="Route.33" to="Route.33h" fromLane="0" toLane="0" via=":hp25_0_0" dir="s" state="M"/>
     <connection from="Route.33h" to="RWY18C.4" fromLane="0" toLane="0" via=":217_1_0" dir="s" state="m"/>
     <connection from="Route.34" to="-Route.278" fromLane="0" toLane="0" via=":780_2_0" dir="s" state="M"/>
     <connection from="Route.34" to="TW.264" fromLane="0" toLane="0" via=":780_3_0" dir="l" state="m"/>
@@ -24771,7 +24719,7 @@
     <connection from="Route.4" to="-Route.182" fromLane="0" toLane="0" via=":335_0_0" dir="r" state="m"/>
     <connection from="Route.4" to="Route.183" fromLane="0" toLane="0" via=":335_1_0" dir="l" state="m"/>
     <connection from="Route.40" to="TW.175" fromLane="0" toLane="0" via=":469_1_0" dir="s" state="M"/>
-    <connection from="Route.41" to="Route.41h" fromLane="0" toLane="0" via=":hp6_1_0" dir="s" state="M"/>
+    <connection from="Route.41" to="Route.41h" fromLane="0" toLane="0" via=":hp5_1_0" dir="s" state="M"/>
     <connection from="Route.41h" to="Route.47" fromLane="0" toLane="0" via=":224_2_0" dir="s" state="M"/>
     <connection from="Route.42" to="TW.98" fromLane="0" toLane="0" via=":225_0_0" dir="s" state="m"/>
     <connection from="Route.42" to="TW.99" fromLane="0" toLane="0" via=":225_1_0" dir="L" state="m"/>
@@ -24786,7 +24734,7 @@
     <connection from="Route.5" to="Route.182" fromLane="0" toLane="0" via=":334_2_0" dir="l" state="m"/>
     <connection from="Route.51" to="-TW.105" fromLane="0" toLane="0" via=":870_0_0" dir="r" state="M"/>
     <connection from="Route.51" to="-Route.57" fromLane="0" toLane="0" via=":870_1_0" dir="s" state="M"/>
-    <connection from="Route.52" to="Route.52h" fromLane="0" toLane="0" via=":hp47_0_0" dir="s" state="M"/>
+    <connection from="Route.52" to="Route.52h" fromLane="0" toLane="0" via=":hp45_0_0" dir="s" state="M"/>
     <connection from="Route.52h" to="TW.106" fromLane="0" toLane="0" via=":230_0_0" dir="s" state="M"/>
     <connection from="Route.53" to="-Route.72" fromLane="0" toLane="0" via=":530_3_0" dir="s" state="M"/>
     <connection from="Route.54" to="TW.109" fromLane="0" toLane="0" via=":232_2_0" dir="r" state="m"/>
@@ -24796,7 +24744,7 @@
     <connection from="Route.56" to="-TW.287" fromLane="0" toLane="0" via=":826_1_0" dir="L" state="m"/>
     <connection from="Route.57" to="-Route.51" fromLane="0" toLane="0" via=":870_2_0" dir="s" state="M"/>
     <connection from="Route.57" to="-TW.105" fromLane="0" toLane="0" via=":870_3_0" dir="L" state="m"/>
-    <connection from="Route.58" to="Route.58h" fromLane="0" toLane="0" via=":hp28_0_0" dir="s" state="M"/>
+    <connection from="Route.58" to="Route.58h" fromLane="0" toLane="0" via=":hp26_0_0" dir="s" state="M"/>
     <connection from="Route.58h" to="RWY36C.13" fromLane="0" toLane="0" via=":832_2_0" dir="r" state="m"/>
     <connection from="Route.58h" to="RWY18C.14" fromLane="0" toLane="0" via=":832_3_0" dir="l" state="m"/>
     <connection from="Route.59" to="-TW.287" fromLane="0" toLane="0" via=":826_4_0" dir="r" state="M"/>
@@ -24847,7 +24795,7 @@
     <connection from="Route.81" to="-Route.75" fromLane="0" toLane="0" via=":249_4_0" dir="l" state="m"/>
     <connection from="Route.82" to="Route.84" fromLane="0" toLane="0" via=":250_0_0" dir="s" state="M"/>
     <connection from="Route.82" to="Route.85" fromLane="0" toLane="0" via=":250_1_0" dir="l" state="M"/>
-    <connection from="Route.83" to="Route.83h" fromLane="0" toLane="0" via=":hp29_0_0" dir="s" state="M"/>
+    <connection from="Route.83" to="Route.83h" fromLane="0" toLane="0" via=":hp27_0_0" dir="s" state="M"/>
     <connection from="Route.83h" to="RWY24.3" fromLane="0" toLane="0" via=":263_0_0" dir="s" state="m"/>
     <connection from="Route.83h" to="RWY06.4" fromLane="0" toLane="0" via=":263_1_0" dir="l" state="m"/>
     <connection from="Route.84" to="-TW.120" fromLane="0" toLane="0" via=":492_1_0" dir="r" state="M"/>
@@ -24859,7 +24807,7 @@
     <connection from="Route.86" to="-Route.78" fromLane="0" toLane="0" via=":253_4_0" dir="l" state="m"/>
     <connection from="Route.88" to="TW.188" fromLane="0" toLane="0" via=":489_3_0" dir="s" state="M"/>
     <connection from="Route.88" to="-Route.218" fromLane="0" toLane="0" via=":489_4_0" dir="l" state="m"/>
-    <connection from="Route.89" to="Route.89h" fromLane="0" toLane="0" via=":hp31_1_0" dir="s" state="M"/>
+    <connection from="Route.89" to="Route.89h" fromLane="0" toLane="0" via=":hp29_1_0" dir="s" state="M"/>
     <connection from="Route.89h" to="Route.90" fromLane="0" toLane="0" via=":252_4_0" dir="r" state="m"/>
     <connection from="Route.89h" to="Route.91" fromLane="0" toLane="0" via=":252_5_0" dir="l" state="m"/>
     <connection from="Route.9" to="-Route.188" fromLane="0" toLane="0" via=":341_0_0" dir="r" state="m"/>
@@ -24867,7 +24815,7 @@
     <connection from="Route.9" to="Route.189" fromLane="0" toLane="0" via=":341_2_0" dir="l" state="m"/>
     <connection from="Route.90" to="RWY24.5" fromLane="0" toLane="0" via=":262_0_0" dir="s" state="m"/>
     <connection from="Route.90" to="RWY06.6" fromLane="0" toLane="0" via=":262_1_0" dir="l" state="m"/>
-    <connection from="Route.91" to="Route.91h" fromLane="0" toLane="0" via=":hp30_1_0" dir="s" state="M"/>
+    <connection from="Route.91" to="Route.91h" fromLane="0" toLane="0" via=":hp28_1_0" dir="s" state="M"/>
     <connection from="Route.91h" to="Route.92" fromLane="0" toLane="0" via=":253_0_0" dir="r" state="M"/>
     <connection from="Route.91h" to="-Route.78" fromLane="0" toLane="0" via=":253_1_0" dir="s" state="M"/>
     <connection from="Route.92" to="Route.98" fromLane="0" toLane="0" via=":255_2_0" dir="r" state="m"/>
@@ -24882,7 +24830,7 @@
     <connection from="Route.97" to="Route.102" fromLane="0" toLane="0" via=":257_2_0" dir="r" state="M"/>
     <connection from="Route.97" to="-Route.99" fromLane="0" toLane="0" via=":257_3_0" dir="L" state="m"/>
     <connection from="Route.97" to="TW.119" fromLane="0" toLane="0" via=":257_4_0" dir="l" state="m"/>
-    <connection from="Route.98" to="Route.98h" fromLane="0" toLane="0" via=":hp32_1_0" dir="s" state="M"/>
+    <connection from="Route.98" to="Route.98h" fromLane="0" toLane="0" via=":hp30_1_0" dir="s" state="M"/>
     <connection from="Route.98h" to="RWY24.6" fromLane="0" toLane="0" via=":258_4_0" dir="r" state="m"/>
     <connection from="Route.98h" to="RWY06.7" fromLane="0" toLane="0" via=":258_5_0" dir="l" state="m"/>
     <connection from="S_Route.1" to="-S_TW.30" fromLane="0" toLane="0" via=":315_4_0" dir="r" state="m"/>
@@ -25499,9 +25447,9 @@
     <connection from="TW.118" to="-TW.152" fromLane="0" toLane="0" via=":731_4_0" dir="s" state="M"/>
     <connection from="TW.118" to="-TW.191" fromLane="0" toLane="0" via=":731_5_0" dir="l" state="m"/>
     <connection from="TW.119" to="-Route.96" fromLane="0" toLane="0" via=":727_1_0" dir="s" state="m"/>
-    <connection from="TW.120" to="TW.120h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
+    <connection from="TW.120" to="TW.120h" fromLane="0" toLane="0" via=":hp18_1_0" dir="s" state="M"/>
     <connection from="TW.120h" to="-Route.220" fromLane="0" toLane="0" via=":492_0_0" dir="s" state="M"/>
-    <connection from="TW.121" to="TW.121h" fromLane="0" toLane="0" via=":hp48_0_0" dir="s" state="M"/>
+    <connection from="TW.121" to="TW.121h" fromLane="0" toLane="0" via=":hp46_0_0" dir="s" state="M"/>
     <connection from="TW.121h" to="RWY36R.11" fromLane="0" toLane="0" via=":301_2_0" dir="r" state="m"/>
     <connection from="TW.121h" to="RWY18L.12" fromLane="0" toLane="0" via=":301_3_0" dir="l" state="m"/>
     <connection from="TW.123" to="TW.319" fromLane="0" toLane="0" via=":921_2_0" dir="r" state="m"/>
@@ -25521,7 +25469,7 @@
     <connection from="TW.130" to="-TW.127" fromLane="0" toLane="0" via=":919_6_0" dir="r" state="M"/>
     <connection from="TW.130" to="-TW.129" fromLane="0" toLane="0" via=":919_7_0" dir="s" state="M"/>
     <connection from="TW.130" to="-TW.314" fromLane="0" toLane="0" via=":919_8_0" dir="L" state="m"/>
-    <connection from="TW.132" to="TW.132h" fromLane="0" toLane="0" via=":hp37_0_0" dir="s" state="M"/>
+    <connection from="TW.132" to="TW.132h" fromLane="0" toLane="0" via=":hp35_0_0" dir="s" state="M"/>
     <connection from="TW.132h" to="Route.139" fromLane="0" toLane="0" via=":290_1_0" dir="s" state="M"/>
     <connection from="TW.133" to="Route.129" fromLane="0" toLane="0" via=":284_5_0" dir="s" state="M"/>
     <connection from="TW.133" to="Route.130" fromLane="0" toLane="0" via=":284_6_0" dir="l" state="m"/>
@@ -25542,7 +25490,7 @@
     <connection from="TW.143" to="TW.230" fromLane="0" toLane="0" via=":663_3_0" dir="s" state="M"/>
     <connection from="TW.144" to="TW.237" fromLane="0" toLane="0" via=":671_4_0" dir="s" state="M"/>
     <connection from="TW.144" to="-TW.229" fromLane="0" toLane="0" via=":671_5_0" dir="l" state="m"/>
-    <connection from="TW.145" to="TW.145h" fromLane="0" toLane="0" via=":hp21_1_0" dir="s" state="M"/>
+    <connection from="TW.145" to="TW.145h" fromLane="0" toLane="0" via=":hp19_1_0" dir="s" state="M"/>
     <connection from="TW.145h" to="-TW.236" fromLane="0" toLane="0" via=":670_7_0" dir="r" state="m"/>
     <connection from="TW.145h" to="-TW.219" fromLane="0" toLane="0" via=":670_8_0" dir="l" state="m"/>
     <connection from="TW.146" to="TW.275" fromLane="0" toLane="0" via=":798_0_0" dir="r" state="M"/>
@@ -25551,7 +25499,7 @@
     <connection from="TW.147" to="TW.149" fromLane="0" toLane="0" via=":311_5_0" dir="s" state="M"/>
     <connection from="TW.148" to="TW.149" fromLane="0" toLane="0" via=":311_2_0" dir="r" state="m"/>
     <connection from="TW.148" to="-TW.147" fromLane="0" toLane="0" via=":311_3_0" dir="l" state="m"/>
-    <connection from="TW.149" to="TW.149h" fromLane="0" toLane="0" via=":hp49_1_0" dir="s" state="M"/>
+    <connection from="TW.149" to="TW.149h" fromLane="0" toLane="0" via=":hp47_1_0" dir="s" state="M"/>
     <connection from="TW.149h" to="RWY09.3" fromLane="0" toLane="0" via=":312_2_0" dir="s" state="m"/>
     <connection from="TW.149h" to="RWY27.2" fromLane="0" toLane="0" via=":312_3_0" dir="l" state="m"/>
     <connection from="TW.150" to="S_TW.39" fromLane="0" toLane="0" via=":316_6_0" dir="r" state="m"/>
@@ -25585,7 +25533,7 @@
     <connection from="TW.165" to="S_TW.142" fromLane="0" toLane="0" via=":805_0_0" dir="R" state="m"/>
     <connection from="TW.165" to="-TW.277" fromLane="0" toLane="0" via=":805_1_0" dir="s" state="m"/>
     <connection from="TW.165" to="-S_TW.35" fromLane="0" toLane="0" via=":805_2_0" dir="L" state="m"/>
-    <connection from="TW.166" to="TW.166h" fromLane="0" toLane="0" via=":hp50_0_0" dir="s" state="M"/>
+    <connection from="TW.166" to="TW.166h" fromLane="0" toLane="0" via=":hp48_0_0" dir="s" state="M"/>
     <connection from="TW.166h" to="RWY04.3" fromLane="0" toLane="0" via=":639_3_0" dir="r" state="m"/>
     <connection from="TW.166h" to="TW.211" fromLane="0" toLane="0" via=":639_4_0" dir="s" state="m"/>
     <connection from="TW.166h" to="RWY22.2" fromLane="0" toLane="0" via=":639_5_0" dir="l" state="m"/>
@@ -25604,12 +25552,12 @@
     <connection from="TW.172" to="-Route.279" fromLane="0" toLane="0" via=":893_0_0" dir="R" state="m"/>
     <connection from="TW.172" to="TW.306" fromLane="0" toLane="0" via=":893_1_0" dir="s" state="m"/>
     <connection from="TW.172" to="-Route.283" fromLane="0" toLane="0" via=":893_2_0" dir="l" state="m"/>
-    <connection from="TW.173" to="TW.173h" fromLane="0" toLane="0" via=":hp22_1_0" dir="s" state="M"/>
+    <connection from="TW.173" to="TW.173h" fromLane="0" toLane="0" via=":hp20_1_0" dir="s" state="M"/>
     <connection from="TW.173h" to="-TW.288" fromLane="0" toLane="0" via=":829_4_0" dir="s" state="M"/>
     <connection from="TW.173h" to="-TW.111" fromLane="0" toLane="0" via=":829_5_0" dir="L" state="m"/>
     <connection from="TW.174" to="Route.322" fromLane="0" toLane="0" via=":881_2_0" dir="r" state="m"/>
     <connection from="TW.174" to="-Route.62" fromLane="0" toLane="0" via=":881_3_0" dir="l" state="m"/>
-    <connection from="TW.175" to="TW.175h" fromLane="0" toLane="0" via=":hp5_1_0" dir="s" state="M"/>
+    <connection from="TW.175" to="TW.175h" fromLane="0" toLane="0" via=":hp4_1_0" dir="s" state="M"/>
     <connection from="TW.175h" to="TW.279" fromLane="0" toLane="0" via=":813_11_0" dir="s" state="m"/>
     <connection from="TW.175h" to="TW.280" fromLane="0" toLane="0" via=":813_12_0" dir="L" state="m"/>
     <connection from="TW.176" to="-TW.33" fromLane="0" toLane="0" via=":611_9_0" dir="r" state="m"/>
@@ -25633,7 +25581,7 @@
     <connection from="TW.189" to="-S_TW.76" fromLane="0" toLane="0" keepClear="0" via=":560_0_0" dir="r" state="M"/>
     <connection from="TW.190" to="-TW.158" fromLane="0" toLane="0" via=":702_0_0" dir="s" state="M"/>
     <connection from="TW.190" to="-TW.74" fromLane="0" toLane="0" via=":702_1_0" dir="l" state="m"/>
-    <connection from="TW.191" to="TW.191h" fromLane="0" toLane="0" via=":hp45_0_0" dir="s" state="M"/>
+    <connection from="TW.191" to="TW.191h" fromLane="0" toLane="0" via=":hp43_0_0" dir="s" state="M"/>
     <connection from="TW.191h" to="-TW.118" fromLane="0" toLane="0" via=":731_6_0" dir="r" state="m"/>
     <connection from="TW.191h" to="-TW.115" fromLane="0" toLane="0" via=":731_7_0" dir="R" state="m"/>
     <connection from="TW.191h" to="-TW.152" fromLane="0" toLane="0" via=":731_8_0" dir="l" state="m"/>
@@ -25675,7 +25623,7 @@
     <connection from="TW.210" to="S_TW.143" fromLane="0" toLane="0" via=":806_0_0" dir="R" state="M"/>
     <connection from="TW.210" to="-TW.278" fromLane="0" toLane="0" via=":806_1_0" dir="s" state="M"/>
     <connection from="TW.210" to="-S_TW.36" fromLane="0" toLane="0" via=":806_2_0" dir="l" state="m"/>
-    <connection from="TW.211" to="TW.211h" fromLane="0" toLane="0" via=":hp23_0_0" dir="s" state="M"/>
+    <connection from="TW.211" to="TW.211h" fromLane="0" toLane="0" via=":hp21_0_0" dir="s" state="M"/>
     <connection from="TW.211h" to="TW.212" fromLane="0" toLane="0" via=":643_0_0" dir="s" state="M"/>
     <connection from="TW.211h" to="TW.213" fromLane="0" toLane="0" via=":643_1_0" dir="l" state="m"/>
     <connection from="TW.212" to="TW.214" fromLane="0" toLane="0" via=":644_0_0" dir="s" state="M"/>
@@ -25688,10 +25636,10 @@
     <connection from="TW.215" to="-TW.213" fromLane="0" toLane="0" via=":648_1_0" dir="l" state="m"/>
     <connection from="TW.216" to="-Route.143" fromLane="0" toLane="0" via=":646_2_0" dir="r" state="m"/>
     <connection from="TW.216" to="-Route.116" fromLane="0" toLane="0" via=":646_3_0" dir="l" state="m"/>
-    <connection from="TW.217" to="TW.217h" fromLane="0" toLane="0" via=":hp24_0_0" dir="s" state="M"/>
+    <connection from="TW.217" to="TW.217h" fromLane="0" toLane="0" via=":hp22_0_0" dir="s" state="M"/>
     <connection from="TW.217h" to="TW.322" fromLane="0" toLane="0" via=":922_0_0" dir="r" state="M"/>
     <connection from="TW.217h" to="-TW.319" fromLane="0" toLane="0" via=":922_1_0" dir="s" state="M"/>
-    <connection from="TW.218" to="TW.218h" fromLane="0" toLane="0" via=":hp25_1_0" dir="s" state="M"/>
+    <connection from="TW.218" to="TW.218h" fromLane="0" toLane="0" via=":hp23_1_0" dir="s" state="M"/>
     <connection from="TW.218h" to="-TW.213" fromLane="0" toLane="0" via=":648_4_0" dir="s" state="M"/>
     <connection from="TW.218h" to="-TW.215" fromLane="0" toLane="0" via=":648_5_0" dir="L" state="m"/>
     <connection from="TW.219" to="-TW.145" fromLane="0" toLane="0" via=":670_0_0" dir="r" state="M"/>
@@ -25744,20 +25692,19 @@
     <connection from="TW.245" to="-Route.306" fromLane="0" toLane="0" via=":699_1_0" dir="l" state="m"/>
     <connection from="TW.246" to="-Route.74" fromLane="0" toLane="0" via=":750_4_0" dir="r" state="m"/>
     <connection from="TW.246" to="-Route.77" fromLane="0" toLane="0" via=":750_5_0" dir="l" state="m"/>
-    <connection from="TW.247" to="TW.247h" fromLane="0" toLane="0" via=":hp51_1_0" dir="s" state="M"/>
+    <connection from="TW.247" to="TW.247h" fromLane="0" toLane="0" via=":hp49_1_0" dir="s" state="M"/>
     <connection from="TW.247h" to="RWY18C.6" fromLane="0" toLane="0" via=":x1_9_0" dir="r" state="m"/>
     <connection from="TW.247h" to="-TW.248" fromLane="0" toLane="0" via=":x1_10_0" dir="s" state="m"/>
     <connection from="TW.247h" to="RWY36C.5" fromLane="0" toLane="0" via=":x1_11_0" dir="l" state="m"/>
-    <connection from="TW.248" to="TW.248h" fromLane="0" toLane="0" via=":hp4_0_0" dir="s" state="M"/>
-    <connection from="TW.248h" to="TW.248hh" fromLane="0" toLane="0" via=":hp52_0_0" dir="s" state="M"/>
-    <connection from="TW.248hh" to="RWY36C.5" fromLane="0" toLane="0" via=":x1_3_0" dir="r" state="m"/>
-    <connection from="TW.248hh" to="-TW.247" fromLane="0" toLane="0" via=":x1_4_0" dir="s" state="m"/>
-    <connection from="TW.248hh" to="RWY18C.6" fromLane="0" toLane="0" via=":x1_5_0" dir="l" state="m"/>
+    <connection from="TW.248" to="TW.248h" fromLane="0" toLane="0" via=":hp50_0_0" dir="s" state="M"/>
+    <connection from="TW.248h" to="RWY36C.5" fromLane="0" toLane="0" via=":x1_3_0" dir="r" state="m"/>
+    <connection from="TW.248h" to="-TW.247" fromLane="0" toLane="0" via=":x1_4_0" dir="s" state="m"/>
+    <connection from="TW.248h" to="RWY18C.6" fromLane="0" toLane="0" via=":x1_5_0" dir="l" state="m"/>
     <connection from="TW.249" to="-TW.131" fromLane="0" toLane="0" via=":900_4_0" dir="L" state="m"/>
     <connection from="TW.249" to="TW.312" fromLane="0" toLane="0" via=":900_5_0" dir="l" state="m"/>
     <connection from="TW.25" to="Route.314" fromLane="0" toLane="0" via=":609_0_0" dir="r" state="M"/>
     <connection from="TW.250" to="-Route.137" fromLane="0" toLane="0" via=":905_2_0" dir="s" state="m"/>
-    <connection from="TW.251" to="TW.251h" fromLane="0" toLane="0" via=":hp10_0_0" dir="s" state="M"/>
+    <connection from="TW.251" to="TW.251h" fromLane="0" toLane="0" via=":hp9_0_0" dir="s" state="M"/>
     <connection from="TW.251h" to="TW.323" fromLane="0" toLane="0" via=":924_0_0" dir="s" state="M"/>
     <connection from="TW.251h" to="-TW.320" fromLane="0" toLane="0" via=":924_1_0" dir="L" state="m"/>
     <connection from="TW.252" to="-TW.169" fromLane="0" toLane="0" via=":840_0_0" dir="s" state="m"/>
@@ -25778,10 +25725,10 @@
     <connection from="TW.262" to="TW.263" fromLane="0" toLane="0" via=":778_1_0" dir="s" state="M"/>
     <connection from="TW.263" to="-TW.97" fromLane="0" toLane="0" via=":850_0_0" dir="r" state="M"/>
     <connection from="TW.263" to="TW.293" fromLane="0" toLane="0" via=":850_1_0" dir="s" state="M"/>
-    <connection from="TW.264" to="TW.264h" fromLane="0" toLane="0" via=":hp53_0_0" dir="s" state="M"/>
+    <connection from="TW.264" to="TW.264h" fromLane="0" toLane="0" via=":hp51_0_0" dir="s" state="M"/>
     <connection from="TW.264h" to="RWY36C.2" fromLane="0" toLane="0" via=":783_2_0" dir="r" state="m"/>
     <connection from="TW.264h" to="RWY18C.3" fromLane="0" toLane="0" via=":783_3_0" dir="l" state="m"/>
-    <connection from="TW.265" to="TW.265h" fromLane="0" toLane="0" via=":hp54_0_0" dir="s" state="M"/>
+    <connection from="TW.265" to="TW.265h" fromLane="0" toLane="0" via=":hp52_0_0" dir="s" state="M"/>
     <connection from="TW.265h" to="RWY18C.5" fromLane="0" toLane="0" via=":789_1_0" dir="s" state="m"/>
     <connection from="TW.266" to="-Route.50" fromLane="0" toLane="0" via=":865_1_0" dir="s" state="m"/>
     <connection from="TW.267" to="-TW.79" fromLane="0" toLane="0" via=":803_4_0" dir="r" state="M"/>
@@ -25857,17 +25804,16 @@
     <connection from="TW.308" to="-TW.310" fromLane="0" toLane="0" via=":898_3_0" dir="l" state="m"/>
     <connection from="TW.31" to="Route.46" fromLane="0" toLane="0" via=":223_0_0" dir="r" state="M"/>
     <connection from="TW.312" to="-Route.137" fromLane="0" toLane="0" via=":905_1_0" dir="s" state="m"/>
-    <connection from="TW.315" to="TW.315h" fromLane="0" toLane="0" via=":hp56_1_0" dir="s" state="M"/>
+    <connection from="TW.315" to="TW.315h" fromLane="0" toLane="0" via=":hp53_1_0" dir="s" state="M"/>
     <connection from="TW.315h" to="TW.317" fromLane="0" toLane="0" via=":915_4_0" dir="r" state="M"/>
     <connection from="TW.315h" to="TW.316" fromLane="0" toLane="0" via=":915_5_0" dir="s" state="M"/>
     <connection from="TW.316" to="RWY18L.6" fromLane="0" toLane="0" via=":917_9_0" dir="r" state="m"/>
     <connection from="TW.316" to="-TW.318" fromLane="0" toLane="0" via=":917_10_0" dir="s" state="m"/>
     <connection from="TW.316" to="RWY36R.5" fromLane="0" toLane="0" via=":917_11_0" dir="l" state="m"/>
-    <connection from="TW.317" to="TW.317h" fromLane="0" toLane="0" via=":hp55_1_0" dir="s" state="M"/>
-    <connection from="TW.317h" to="TW.317hh" fromLane="0" toLane="0" via=":hp57_1_0" dir="s" state="M"/>
-    <connection from="TW.317hh" to="RWY18L.7" fromLane="0" toLane="0" via=":918_4_0" dir="r" state="m"/>
-    <connection from="TW.317hh" to="RWY36R.6" fromLane="0" toLane="0" via=":918_5_0" dir="l" state="m"/>
-    <connection from="TW.318" to="TW.318h" fromLane="0" toLane="0" via=":hp58_0_0" dir="s" state="M"/>
+    <connection from="TW.317" to="TW.317h" fromLane="0" toLane="0" via=":hp54_1_0" dir="s" state="M"/>
+    <connection from="TW.317h" to="RWY18L.7" fromLane="0" toLane="0" via=":918_4_0" dir="r" state="m"/>
+    <connection from="TW.317h" to="RWY36R.6" fromLane="0" toLane="0" via=":918_5_0" dir="l" state="m"/>
+    <connection from="TW.318" to="TW.318h" fromLane="0" toLane="0" via=":hp55_0_0" dir="s" state="M"/>
     <connection from="TW.318h" to="RWY36R.5" fromLane="0" toLane="0" via=":917_3_0" dir="r" state="m"/>
     <connection from="TW.318h" to="-TW.316" fromLane="0" toLane="0" via=":917_4_0" dir="s" state="m"/>
     <connection from="TW.318h" to="RWY18L.6" fromLane="0" toLane="0" via=":917_5_0" dir="l" state="m"/>
@@ -29719,119 +29665,113 @@
     <connection from=":934_6" to="-TW.184" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp1_0" to="-Route.23h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp1_1" to="Route.23h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp10_0" to="TW.251h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp10_1" to="-TW.251h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp11_0" to="Route.299h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp11_1" to="-Route.299h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp12_0" to="Route.127h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp12_1" to="-Route.127h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_0" to="Route.141h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp13_1" to="-Route.141h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp14_0" to="Route.141h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp14_1" to="-Route.141hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_0" to="-Route.142h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp15_1" to="Route.142h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp16_0" to="-Route.146h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp16_1" to="Route.146h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_0" to="Route.164h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp17_1" to="-Route.164h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_0" to="Route.300h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp18_1" to="-Route.300h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_0" to="Route.321h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp19_1" to="-Route.321h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_0" to="Route.299h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp10_1" to="-Route.299h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp11_0" to="Route.127h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp11_1" to="-Route.127h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp12_0" to="Route.141h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp12_1" to="-Route.141h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_0" to="-Route.142h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp13_1" to="Route.142h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_0" to="-Route.146h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp14_1" to="Route.146h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_0" to="Route.164h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp15_1" to="-Route.164h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_0" to="Route.300h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp16_1" to="-Route.300h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_0" to="Route.321h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp17_1" to="-Route.321h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_0" to="-TW.120h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp18_1" to="TW.120h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_0" to="-TW.145h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp19_1" to="TW.145h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp2_0" to="-Route.32h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp2_1" to="Route.32h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_0" to="-TW.120h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp20_1" to="TW.120h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_0" to="-TW.145h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp21_1" to="TW.145h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_0" to="-TW.173h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp22_1" to="TW.173h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_0" to="TW.211h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp23_1" to="-TW.211h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_0" to="TW.217h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp24_1" to="-TW.217h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_0" to="-TW.218h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp25_1" to="TW.218h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_0" to="Route.25h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp26_1" to="-Route.25h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_0" to="Route.33h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp27_1" to="-Route.33h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_0" to="Route.58h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp28_1" to="-Route.58h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp29_0" to="Route.83h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp29_1" to="-Route.83h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_0" to="-TW.173h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp20_1" to="TW.173h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_0" to="TW.211h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp21_1" to="-TW.211h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_0" to="TW.217h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp22_1" to="-TW.217h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_0" to="-TW.218h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp23_1" to="TW.218h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_0" to="Route.25h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp24_1" to="-Route.25h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_0" to="Route.33h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp25_1" to="-Route.33h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_0" to="Route.58h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp26_1" to="-Route.58h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_0" to="Route.83h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp27_1" to="-Route.83h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp28_0" to="-Route.91h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp28_1" to="Route.91h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp29_0" to="-Route.89h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp29_1" to="Route.89h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp3_0" to="-Route.317h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":hp3_1" to="Route.317h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp30_0" to="-Route.91h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp30_1" to="Route.91h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp31_0" to="-Route.89h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp31_1" to="Route.89h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp32_0" to="-Route.98h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp32_1" to="Route.98h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp33_0" to="-Route.102h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp33_1" to="Route.102h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp34_0" to="-Route.103h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp34_1" to="Route.103hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp35_0" to="Route.104hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp35_1" to="-Route.104h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp36_0" to="Route.107h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp36_1" to="-Route.107h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp37_0" to="TW.132h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp38_0" to="-Route.142h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp38_1" to="Route.142hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp39_0" to="Route.144h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp39_1" to="-Route.144h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_0" to="TW.248h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp4_1" to="-TW.248h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp40_0" to="-Route.145h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp40_1" to="Route.145h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp41_0" to="Route.159h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp41_1" to="-Route.159h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp42_0" to="Route.272h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp42_1" to="-Route.272h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp43_0" to="Route.274h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp43_1" to="-Route.274h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp44_0" to="-Route.284h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp44_1" to="Route.284h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp45_0" to="TW.191h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp45_1" to="-TW.191h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp46_0" to="-Route.24h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp46_1" to="Route.24h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp47_0" to="Route.52h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp47_1" to="-Route.52h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp48_0" to="TW.121h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp48_1" to="-TW.121h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp49_0" to="-TW.149h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp49_1" to="TW.149h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp5_0" to="-TW.175h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp5_1" to="TW.175h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp50_0" to="TW.166h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp50_1" to="-TW.166h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp51_0" to="-TW.247h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp51_1" to="TW.247h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp52_0" to="TW.248hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp52_1" to="-TW.248h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp53_0" to="TW.264h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp53_1" to="-TW.264h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp54_0" to="TW.265h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp54_1" to="-TW.265h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp55_0" to="-TW.317h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp55_1" to="TW.317h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp56_0" to="-TW.315h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp56_1" to="TW.315h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp57_0" to="-TW.317h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp57_1" to="TW.317hh" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp58_0" to="TW.318h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp58_1" to="-TW.318h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_0" to="-Route.41h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp6_1" to="Route.41h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_0" to="-Route.103h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp7_1" to="Route.103h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_0" to="Route.104h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp8_1" to="-Route.104h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_0" to="-Route.105h" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":hp9_1" to="Route.105h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp30_0" to="-Route.98h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp30_1" to="Route.98h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp31_0" to="-Route.102h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp31_1" to="Route.102h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp32_0" to="-Route.103h2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp32_1" to="Route.103hh" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp33_0" to="Route.104hh" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp33_1" to="-Route.104h2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp34_0" to="Route.107h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp34_1" to="-Route.107h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp35_0" to="TW.132h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp36_0" to="-Route.142h2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp36_1" to="Route.142hh" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp37_0" to="Route.144h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp37_1" to="-Route.144h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp38_0" to="-Route.145h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp38_1" to="Route.145h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp39_0" to="Route.159h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp39_1" to="-Route.159h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_0" to="-TW.175h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp4_1" to="TW.175h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp40_0" to="Route.272h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp40_1" to="-Route.272h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp41_0" to="Route.274h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp41_1" to="-Route.274h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp42_0" to="-Route.284h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp42_1" to="Route.284h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp43_0" to="TW.191h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp43_1" to="-TW.191h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp44_0" to="-Route.24h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp44_1" to="Route.24h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp45_0" to="Route.52h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp45_1" to="-Route.52h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp46_0" to="TW.121h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp46_1" to="-TW.121h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp47_0" to="-TW.149h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp47_1" to="TW.149h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp48_0" to="TW.166h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp48_1" to="-TW.166h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp49_0" to="-TW.247h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp49_1" to="TW.247h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_0" to="-Route.41h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp5_1" to="Route.41h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp50_0" to="TW.248h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp50_1" to="-TW.248h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp51_0" to="TW.264h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp51_1" to="-TW.264h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp52_0" to="TW.265h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp52_1" to="-TW.265h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp53_0" to="-TW.315h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp53_1" to="TW.315h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp54_0" to="-TW.317h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp54_1" to="TW.317h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp55_0" to="TW.318h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp55_1" to="-TW.318h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_0" to="-Route.103h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp6_1" to="Route.103h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_0" to="Route.104h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp7_1" to="-Route.104h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_0" to="-Route.105h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp8_1" to="Route.105h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_0" to="TW.251h" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":hp9_1" to="-TW.251h" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":thr24_0" to="-Route.102" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":thr24_1" to="RWY24.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":thr24_2" to="-Route.104" fromLane="0" toLane="0" dir="r" state="M"/>
