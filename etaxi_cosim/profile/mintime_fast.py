@@ -45,8 +45,10 @@ EARLY_TOLERANCE_S = 1e-3
 COST_RTOL = 1e-3
 #: tau_k counts as slack above the true segment time by more than this [s] (+ relative 1e-5)
 SLACK_S = 1e-4
-#: floor of b where segment times are linearised [m^2/s^2] (finite slopes at stops)
-B_FLOOR = 1e-4
+#: floor of b where segment times are linearised [m^2/s^2]: the quasi-zero stop speed squared
+#: (section 5.6.1). Any point gives a valid (conservative) tangent of the convex segment time;
+#: a lower floor only makes the slopes near stops huge and the solve ill-conditioned.
+B_FLOOR = 0.01
 #: most solves of one sequence before reporting "not converged"
 MAX_SOLVES = 8
 
