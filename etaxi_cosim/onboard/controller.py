@@ -625,9 +625,9 @@ def min_time_speed_limit(s_m, t_s, wp_s, wp_t, threshold_m, stop_m):
 def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     """Foot of the perpendicular from ``(x_m, y_m)`` onto the path polyline (section 6.3.2).
 
-    Only segments whose start lies in ``[s_lo, s_hi]`` are searched (a window around the
-    previous position), so that a pushback leg and the forward leg laid over it are never
-    confused: after a change of direction ``s_lo`` is the reversal point.
+    Only the segments from the one containing ``s_lo`` up to ``s_hi`` are searched (a window
+    around the previous position), so that a pushback leg and the forward leg laid over it are
+    never confused: after a change of direction ``s_lo`` is the reversal point.
 
     Returns
     -------
@@ -643,11 +643,10 @@ def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     best_d2 = np.inf
     best_s = ps[best_i]
     best_left = 0.0
-    i0 = best_i
-    while i0 > 0 and ps[i0 - 1] >= s_lo:
-        i0 -= 1
-    while i0 < n - 2 and ps[i0] < s_lo:
-        i0 += 1
+    # first segment: the one containing s_lo (at a reversal point s_lo is a node, and the
+    # segment starting there is the forward one)
+    i0 = np.searchsorted(ps, s_lo, side="right") - 1
+    i0 = min(max(i0, 0), n - 2)
     i = i0
     while i < n - 1 and ps[i] <= s_hi:
         dxs = px[i + 1] - px[i]

@@ -76,6 +76,8 @@ CP_N = 20
 REF_PROFILE, REF_TRACE = 0, 1
 #: tolerated speed above the profile's speed at the aircraft's position before the drive cuts out
 OVERSPEED_MPS = 0.5
+#: below this speed a stop target engages the holding brake torque (section 6.3.3, strategy 3)
+STOPPING_SPEED_MPS = 1.0
 
 # ---- options of a run
 OPT_DT, OPT_T_MAX, OPT_LOG_EVERY = 0, 1, 2
@@ -387,8 +389,10 @@ def step_logic(
         brake = _br.brake_command(t_cmd, vx_b, v_target_body, True, 0.0, br)
         drive_cap = 0.0
         brake_cap = brake_max
-    if holding:
-        brake = max(brake, _br.hold_torque(vx, v_target_body, br))
+    if holding or (v_cmd <= 0.0 and e_long > -CP[CP_HOLD_TOL] and abs(vx) < STOPPING_SPEED_MPS):
+        # strategy 3 of section 6.3.3, also while rolling the last bit into a stop: otherwise
+        # idle thrust and a speed-proportional brake can balance at a crawl past the stop
+        brake = max(brake, br[_br.BR_HOLD_TORQUE_NM])
     if no_reverse:
         drive_cap = 0.0
     # never faster than planned at the present position: catching up a position error must

@@ -1,0 +1,241 @@
+"""Onboard simulation (issue 3): conservation, tracking, fuel, agreement with solve_ivp,
+operations and bad input. Profiles come from the real optimiser (etaxi_cosim.profile)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from etaxi_cosim.errors import EtaxiError, InputError, UnknownNameError
+from etaxi_cosim.onboard import plant as pl
+from etaxi_cosim.onboard.engine import load_engine
+from etaxi_cosim.onboard.inputs import Movement
+from etaxi_cosim.onboard.reference import reference_run
+from etaxi_cosim.onboard.simulate import simulate, simulate_batch
+from etaxi_cosim.params import FLEETS_DIR
+from etaxi_cosim.path import path_from_route_table
+from etaxi_cosim.profile.solve import optimise
+from etaxi_cosim.profile.vehicle import load_vehicle
+
+ROUTES = FLEETS_DIR / "routes"
+
+
+@pytest.fixture(scope="module")
+def path51():
+    return path_from_route_table(ROUTES / "thesis_table_5_1.csv")
+
+
+@pytest.fixture(scope="module")
+def prof51(path51):
+    # case HC of Table 5.3: fuel-optimal with the heat limit
+    return optimise(path51, cost="fuel", heat_limit=13.0)
+
+
+@pytest.fixture(scope="module")
+def ets51(path51, prof51):
+    # every control step logged, for the integral checks below
+    return simulate(Movement(path=path51, profile=prof51, log_dt_s=0.05))
+
+
+@pytest.fixture(scope="module")
+def conv51(path51, prof51):
+    return simulate(Movement(path=path51, profile=prof51, mode="conventional", log_dt_s=0.05))
+
+
+@pytest.mark.parametrize("which", ["ets51", "conv51"])
+def test_energy_balance_closes(request, which):
+    r = request.getfixturevalue(which)
+    # issue 3: drawn = dKE + rolling/drag + copper + converter + dissipated regen (+ tyre slip,
+    # brakes and engine thrust, which the same balance must carry) within 1 %
+    assert r.energy_balance_error < 0.01
+    e = r.energy_j
+    for k in ("rolling_and_drag", "tyre_slip", "brakes", "copper", "converter"):
+        assert e[k] >= 0.0, k
+    if which == "ets51":
+        assert e["drawn_electric"] > 1e6 and e["regen_dissipated"] > 0.0
+        # the converter identity: drawn = motor work + copper + converter + dissipated
+        inner = e["motor_mechanical"] + e["copper"] + e["converter"] + e["regen_dissipated"]
+        assert e["drawn_electric"] == pytest.approx(inner, rel=1e-6)
+    else:
+        assert e["drawn_electric"] == 0.0 and e["thrust_work"] > 1e6
+
+
+def test_heat_into_network_equals_copper_losses(ets51):
+    r = ets51
+    # heat stored in coil and stator + heat to the ambient = copper losses (same integration)
+    assert r.heat_balance_error < 1e-3
+    # and the copper losses themselves: 3/2 R_s i_q^2 (4.16) from the logged currents, trapezoid
+    # over the 0.05 s log (the currents are piecewise smooth: 1 %)
+    f = r.to_frame()
+    from etaxi_cosim.onboard.ets import load_ets
+
+    r_s = load_ets("ETS-1.0").motor_array()[3]
+    p_cu = 1.5 * r_s * (f.iq_left_a**2 + f.iq_right_a**2)
+    e_cu = np.trapezoid(p_cu, f.t_s)
+    assert e_cu == pytest.approx(r.energy_j["copper"], rel=0.01)
+
+
+@pytest.mark.parametrize("which", ["ets51", "conv51"])
+def test_fuel_integrates_fuel_flows(request, which):
+    r = request.getfixturevalue(which)
+    f = r.to_frame()
+    # fuel totals (plant accumulators) against the trapezoid of the logged flows; the flows jump
+    # at engine starts and APU on/off, one 0.05 s step of error each: 1 %
+    for src, col in (("apu", "fuel_flow_apu_kgps"), ("engines", "fuel_flow_engines_kgps")):
+        integral = np.trapezoid(f[col], f.t_s)
+        assert integral == pytest.approx(r.fuel_by_source_kg[src], rel=0.01, abs=1e-3)
+    assert r.fuel_kg == pytest.approx(sum(r.fuel_by_source_kg.values()))
+    # CO2 3.16 kg per kg of fuel for both sources (Table 4.5 / section 7.2)
+    assert r.emissions_kg["co2"] == pytest.approx(3.16 * r.fuel_kg, rel=1e-9)
+
+
+def test_tracking_of_table_5_1_profile(ets51):
+    # issue 3: lateral error below 0.5 m, longitudinal below 5 m throughout
+    assert ets51.status == "arrived"
+    assert ets51.max_lateral_error_m < 0.5
+    assert ets51.max_longitudinal_error_m < 5.0
+
+
+def test_ets_taxi_out_operations(ets51, prof51):
+    r = ets51
+    # engines warmed up for about 3 min before the end (started from a time-to-go estimate;
+    # within 20 s)
+    assert r.warmup_achieved_s == pytest.approx(180.0, abs=20.0)
+    assert r.fuel_by_source_kg["apu"] > 0.0 and r.fuel_by_source_kg["engines"] > 0.0
+    names = [e["event"] for e in r.events]
+    assert names.index("engines running") < names.index("arrived")
+    # the taxi time is close to the planned one (the feedback makes up the plan's errors)
+    assert r.taxi_time_s == pytest.approx(prof51.travel_time_s, rel=0.03)
+
+
+def test_ets_taxi_in_cools_engines_first(path51, prof51):
+    r = simulate(Movement(path=path51, profile=prof51, phase="in", cooldown_s=180.0))
+    ev = {e["event"]: e["t_s"] for e in r.events}
+    assert ev["engines shut down"] == pytest.approx(180.0, abs=0.1)
+    assert ev["ETS on"] == pytest.approx(180.0, abs=0.1)
+    f = r.to_frame()
+    early = f[f.t_s < 170.0]
+    late = f[f.t_s > 200.0]
+    assert (early.p_ets_w == 0.0).all() and (early.fuel_flow_engines_kgps > 0).all()
+    assert (late.fuel_flow_engines_kgps == 0.0).all() and (late.p_ets_w > 0).any()
+
+
+def test_overheating_switches_to_engines(path51, prof51):
+    # method 1 of section 7.3: a hot start makes the coil reach 150 degC
+    r = simulate(Movement(path=path51, profile=prof51, start_temp_c=140.0))
+    assert r.overheated
+    ev = [e["event"] for e in r.events]
+    assert ev.index("ETS coil temperature limit reached") < ev.index("engines running")
+    f = r.to_frame()
+    t_off = next(e["t_s"] for e in r.events if e["event"] == "ETS off")
+    after = f[f.t_s > t_off + 1.0]
+    assert (after.p_ets_w == 0.0).all()
+    # the ETS cools down after it was switched off
+    assert after.coil_left_c.iloc[-1] < after.coil_left_c.iloc[0]
+    assert max(r.coil_temp_max_c) < 152.0
+    assert r.status == "arrived"
+
+
+def test_fast_path_agrees_with_solve_ivp(path51, prof51):
+    mv = Movement(path=path51, profile=prof51, log_dt_s=0.05, t_max_s=60.0)
+    fast = simulate(mv, raise_on_failure=False).to_frame()
+    ref = reference_run(mv, t_end_s=60.0)
+    n = min(len(fast), len(ref["t_s"]))
+    assert n > 1000
+    assert np.allclose(fast.t_s[:n], ref["t_s"][:n])
+    x = ref["x"][:n]
+    # the two differ only by the RK4 discretisation of the plant between control instants
+    assert np.max(np.abs(fast.x_m[:n] - x[:, pl.X_BODY])) < 0.01  # [m]
+    assert np.max(np.abs(fast.y_m[:n] - x[:, pl.X_BODY + 1])) < 0.01  # [m]
+    assert np.max(np.abs(fast.vx_mps[:n] - x[:, pl.X_BODY + 3])) < 1e-3  # [m/s]
+    assert np.max(np.abs(fast.coil_left_c[:n] - x[:, pl.X_COIL_L])) < 0.01  # [K]
+    assert np.max(np.abs(fast.fuel_apu_kg[:n] - x[:, pl.X_FUEL_APU])) < 1e-4  # [kg]
+
+
+def _trace(path, total_s=660.0):
+    """A SUMO-like trace (t, s, v): pushback at 1 m/s, 20 s stop, then about 6 m/s."""
+    s_cusp = path.stops[0][0]
+    t = [0.0]
+    s = [0.0]
+    v = [0.0]
+    dt = 0.5
+
+    def go(v_target, until_s, accel=0.4):
+        while s[-1] < until_s - 1e-9:
+            vn = min(v_target, v[-1] + accel * dt)
+            # stop at until_s: brake at 0.5 m/s^2
+            v_brake = np.sqrt(max(2 * 0.5 * (until_s - s[-1]), 0.0))
+            vn = max(min(vn, v_brake), 0.3)
+            sn = min(s[-1] + 0.5 * (v[-1] + vn) * dt, until_s)
+            t.append(t[-1] + dt)
+            s.append(sn)
+            v.append(vn if sn < until_s else 0.0)
+
+    go(1.0, s_cusp)
+    for _ in range(40):  # 20 s stop
+        t.append(t[-1] + dt)
+        s.append(s[-1])
+        v.append(0.0)
+    rest = path.length_m - s_cusp
+    v_cruise = rest / (total_s - t[-1] - 25.0)
+    go(v_cruise, path.length_m)
+    return np.asarray(t), np.asarray(s), np.asarray(v)
+
+
+def test_conventional_fuel_in_icao_idle_range():
+    path = path_from_route_table(ROUTES / "eddf_taxi_out_standard.csv")
+    trace = _trace(path)
+    assert 3400.0 < path.length_m < 3600.0 and 600.0 <= trace[0][-1] <= 720.0
+    r = simulate(Movement(path=path, trace=trace, mode="conventional"))
+    eng = load_engine("A320")
+    ff_idle = eng.count * eng.icao.ff_idl_kgps  # ICAO databank idle fuel flow, both engines
+    # the range the ICAO idle flows imply for a 10-12 min taxi: starts burn less than idle for
+    # their first seconds, breakaway and acceleration need a little more than idle
+    assert 600.0 * ff_idle * 0.9 <= r.fuel_by_source_kg["engines"] <= 720.0 * ff_idle * 1.1
+    # APU only until the pushback has ended and the engines run
+    apu_off = next(e["t_s"] for e in r.events if e["event"] == "APU off")
+    assert apu_off < 120.0
+    assert r.max_lateral_error_m < 1.0
+
+
+def test_deterministic(path51, prof51):
+    mv = Movement(path=path51, profile=prof51)
+    a, b = simulate(mv), simulate(mv)
+    assert a.fuel_kg == b.fuel_kg and a.taxi_time_s == b.taxi_time_s
+    assert a.coil_temp_max_c == b.coil_temp_max_c
+
+
+def test_profile_beyond_motor_limits_is_rejected(path51):
+    big = optimise(path51, load_vehicle("A320", "ETS-1.5"), cost="time")
+    with pytest.raises(InputError, match="exceeds the motor's rated"):
+        simulate(Movement(path=path51, profile=big, ets="ETS-1.0"))
+
+
+def test_nan_in_profile_is_rejected(path51, prof51):
+    arrays = dict(prof51.arrays)
+    tq = np.array(arrays["torque_left_nm"])
+    tq[17] = np.nan
+    arrays["torque_left_nm"] = tq
+    bad = dataclasses.replace(prof51, arrays=arrays)
+    with pytest.raises(InputError, match="torque_left_nm") as exc:
+        simulate(Movement(path=path51, profile=bad, flight="XY123"))
+    assert "XY123" in str(exc.value) and "node 17" in str(exc.value)
+
+
+def test_unknown_aircraft_is_rejected(path51, prof51):
+    with pytest.raises(UnknownNameError, match="A380"):
+        simulate(Movement(path=path51, profile=prof51, aircraft="A380"))
+
+
+@pytest.mark.slow
+def test_batch_survives_a_bad_movement(path51, prof51, ets51):
+    good = Movement(path=path51, profile=prof51)
+    bad = Movement(path=path51, profile=prof51, aircraft="nope")
+    out = simulate_batch([good, bad, good], parallel=False)
+    assert isinstance(out[1], EtaxiError)
+    for r in (out[0], out[2]):
+        assert r.status == "arrived"
+        # the batch loop is the same model as the single loop
+        assert r.fuel_kg == pytest.approx(ets51.fuel_kg, rel=1e-9)
