@@ -60,8 +60,22 @@ def median_stats(fn, repeat=REPEAT):
     return min(runs, key=lambda r: abs(r[1] - key))  # the run with the median total
 
 
+def binding_heat_limit(path, vehicle, formulation, eps, heat):
+    """``heat`` if it binds on this route, else 80 % of the unlimited profile's heat integral."""
+    from etaxi_cosim.profile.problem import heat_integrals
+
+    free = build_problem(path, vehicle, formulation=formulation, epsilon=eps)
+    h = max(heat_integrals(free, mintime_fast.fast_backend(free, "exact").solution))
+    return heat if heat < h else round(0.8 * h, 3)
+
+
 def bench_cases(path, vehicle, formulation):
     for case, (eps, heat) in CASES.items():
+        if heat is not None:
+            used = binding_heat_limit(path, vehicle, formulation, eps, heat)
+            if used != heat:
+                print(f"  ({case}: E_h,max = {heat:g} does not bind here; using {used:g})")
+            heat = used
         data = build_problem(path, vehicle, formulation=formulation, epsilon=eps, heat_limit=heat)
         t0 = time.perf_counter()
         model = CvxpyModel(data)

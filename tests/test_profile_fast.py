@@ -116,7 +116,6 @@ def test_fast_agrees_with_cvxpy(short_route, vehicle, formulation, epsilon, heat
         assert cost_terms(data, sol)["travel_time_s"] > cost_terms(data, free)["travel_time_s"]
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("formulation", ["thesis", "sideslip"])
 def test_fast_agrees_with_cvxpy_table_5_1_heat_limited(vehicle, formulation):
     path = path_from_route_table(ROUTES / "thesis_table_5_1.csv")
