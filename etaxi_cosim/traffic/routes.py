@@ -176,12 +176,19 @@ class RouteNetwork:
             if i + 1 < len(edges):
                 for v in self.graph.edges[e, edges[i + 1]]["via"]:
                     extend(net.internal[v][1])
+        # designators in order; the stand legs are named by their stands
+        lead = (
+            set(self.meta.stands[origin.token].pushback_edges) if origin.kind == "stand" else set()
+        )
+        tail = set(self.meta.stands[dest.token].taxi_in_edges) if dest.kind == "stand" else set()
         taxiways: list[str] = []
-        for e in edges:
+        for k, e in enumerate(edges):
             em = self.meta.edges.get(e)
             name = em.taxiway if em else ""
-            if em and em.kind == "stand":
-                name = origin.token if origin.kind == "stand" and e in edges[:3] else name
+            if origin.kind == "stand" and (k == 0 or e in lead):
+                name = origin.token
+            elif dest.kind == "stand" and (k == len(edges) - 1 or e in tail):
+                name = dest.token
             if name and (not taxiways or taxiways[-1] != name):
                 taxiways.append(name)
         holds = tuple(
