@@ -6,7 +6,7 @@ minimum-time data change; TOPP-RA against our time-optimal profile from the same
 minimum-time sequences of section 5.5.3. Every total is shown beside the solver's own time.
 
 The machine is shared: the load average is printed before and after; fast figures are the median
-of several repetitions. Run: ``.venv/bin/python benchmarks/bench_profile.py``.
+of several repetitions, with the process CPU time beside them (less sensitive to contention). Run: ``.venv/bin/python benchmarks/bench_profile.py``.
 """
 
 from __future__ import annotations
@@ -85,12 +85,13 @@ def bench_cases(path, vehicle, formulation):
         row(f"{case} cvxpy", st.build_s, st.compile_s, st.solver_s, total, st.iterations)
 
         def fast_once(data=data):
+            c0 = time.process_time()
             t0 = time.perf_counter()
             out = mintime_fast.fast_backend(data, "exact")
             total = time.perf_counter() - t0
-            return out, total
+            return out, total, time.process_time() - c0
 
-        out, total = median_stats(fast_once)
+        out, total, cpu = median_stats(fast_once)
         kind = _kind(data)
         rel = abs(out.solution.objective - obj_ref) / abs(obj_ref)
         row(
@@ -100,7 +101,7 @@ def bench_cases(path, vehicle, formulation):
             out.solver_time_s,
             total,
             out.iterations,
-            f"  |obj - cvxpy| {rel:.1e}",
+            f"  |obj - cvxpy| {rel:.1e}  cpu {cpu * 1e3:.1f} ms",
         )
 
 
