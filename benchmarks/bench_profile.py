@@ -61,10 +61,11 @@ def median_stats(fn, repeat=REPEAT):
 
 
 def binding_heat_limit(path, vehicle, formulation, eps, heat):
-    """``heat`` if it binds on this route, else 80 % of the unlimited profile's heat integral."""
+    """``heat`` if it binds on this route, else 80 % of the heat integral of the unlimited
+    fuel-optimal profile (the one with the least torque, so the limit binds for any epsilon)."""
     from etaxi_cosim.profile.problem import heat_integrals
 
-    free = build_problem(path, vehicle, formulation=formulation, epsilon=eps)
+    free = build_problem(path, vehicle, formulation=formulation, epsilon=0.0)
     h = max(heat_integrals(free, mintime_fast.fast_backend(free, "exact").solution))
     return heat if heat < h else round(0.8 * h, 3)
 
