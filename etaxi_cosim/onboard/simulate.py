@@ -38,6 +38,7 @@ from . import brakes as _br
 from . import controller as _ct
 from . import dynamics as _dy
 from . import engine as _en
+from . import motor as _mo
 from . import operations as _op
 from . import plant as _pl
 from . import rolling as _ro
@@ -199,6 +200,7 @@ def step_logic(
     br = pd[_dy.OFF_BRAKE : _dy.OFF_BRAKE + _br.BR_N]
     en = P[_pl.OFF_EN : _pl.OFF_EN + _en.EN_N]
     ap = P[_pl.OFF_AP : _pl.OFF_AP + _ap.AP_N]
+    mo = P[_pl.OFF_MO : _pl.OFF_MO + _mo.MO_N]
     dt = CP[CP_DT]
     rad = pd[_dy.DY_RADIUS]
     s_end = ps[ps.size - 1]
@@ -249,7 +251,13 @@ def step_logic(
     # speed at s_des may be far above the standing aircraft's); it slows down from a
     # minimum-time limit at a braking rate, not in one step
     v_prev = cs[CS_V_PREV]
-    v_cmd = min(v_cmd, v_prev + CP[CP_A_UP] * dt)
+    a_up = CP[CP_A_UP]
+    if prop == _op.PROP_ETS:
+        # torque- then power-limited (4.9) at the reference speed, +10 % as in inputs.prepare
+        f_drive = 2.0 * _mo.torque_limit_nm(v_prev / rad, mo) / rad
+        f_res = CP[CP_FF_MU] * CP[CP_FF_MASS] * 9.80665
+        a_up = min(a_up, max(1.1 * (f_drive - f_res) / CP[CP_FF_MASS], 0.05))
+    v_cmd = min(v_cmd, v_prev + a_up * dt)
     if limiting:
         v_cmd = max(v_cmd, v_prev - CP[CP_A_DOWN] * dt)
     if prop == _op.PROP_NONE:
