@@ -98,12 +98,22 @@ class DirectionalReservation:
                     f"route against the one-way flow on segment {u.segment}", flight=holder
                 )
 
-    def request(self, holder: str, edges: Sequence[str], time_s: float) -> None:
-        """Queue ``holder``'s request for all two-way segments of ``edges`` (a route)."""
+    def request(
+        self,
+        holder: str,
+        edges: Sequence[str],
+        time_s: float,
+        extra: Sequence[tuple[int, SegmentUse]] = (),
+    ) -> None:
+        """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
+
+        ``extra`` adds resources held until the route index given, e.g. an exclusive lock
+        (direction 0) of a pushback-end node that several stands share.
+        """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
         self.check_flow(holder, edges)
-        uses = self.uses(edges)
+        uses = sorted([*self.uses(edges), *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
         self._pending.append(_Request(holder, [u for _, u in uses], time_s))
 
@@ -111,7 +121,7 @@ class DirectionalReservation:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
         for seg in list(self._held):
-            for d in (1, -1):
+            for d in (1, -1, 0):
                 self._held[seg][d].pop(holder, None)
         self._route_uses.pop(holder, None)
 
@@ -125,20 +135,25 @@ class DirectionalReservation:
         h = self._held.get(seg, {}).get(direction, {})
         return any(k != holder for k in h)
 
+    def _blocked(self, u: SegmentUse, holder: str, claimed: dict[str, set[int]]) -> bool:
+        """Whether ``u`` conflicts with what others hold or earlier requests claim.
+
+        Direction 0 is exclusive: it conflicts with any other use of the segment.
+        """
+        foes = (1, -1, 0) if u.direction == 0 else (-u.direction, 0)
+        c = claimed.get(u.segment, ())
+        return any(self._others(u.segment, d, holder) or d in c for d in foes)
+
     def grant(self) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders."""
         granted = []
         claimed: dict[str, set[int]] = {}
         still = []
         for r in self._pending:
-            ok = all(
-                not self._others(u.segment, -u.direction, r.holder)
-                and -u.direction not in claimed.get(u.segment, ())
-                for u in r.uses
-            )
+            ok = not any(self._blocked(u, r.holder, claimed) for u in r.uses)
             if ok:
                 for u in r.uses:
-                    d = self._held.setdefault(u.segment, {1: {}, -1: {}})[u.direction]
+                    d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
                     d[r.holder] = d.get(r.holder, 0) + 1
                 granted.append(r.holder)
             else:
@@ -171,15 +186,15 @@ class DirectionalReservation:
 
     def holders(self, segment: str) -> dict[int, set[str]]:
         """Current holders of a segment by direction."""
-        h = self._held.get(segment, {1: {}, -1: {}})
-        return {1: set(h.get(1, {})), -1: set(h.get(-1, {}))}
+        h = self._held.get(segment, {})
+        return {d: set(h.get(d, {})) for d in (1, -1, 0)}
 
     def conflicts(self) -> list[str]:
-        """Segments held in both directions by different holders (must always be empty)."""
+        """Segments held in conflicting ways by different holders (must always be empty)."""
         bad = []
         for seg, h in self._held.items():
-            a, b = set(h.get(1, {})), set(h.get(-1, {}))
-            if any(x != y for x in a for y in b):
+            a, b, x0 = set(h.get(1, {})), set(h.get(-1, {})), set(h.get(0, {}))
+            if any(x != y for x in a for y in b) or len(x0) > 1 or (x0 and (a | b) - x0):
                 bad.append(seg)
         return bad
 

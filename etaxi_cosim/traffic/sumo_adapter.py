@@ -10,7 +10,6 @@ parallel simulations uses processes).
 from __future__ import annotations
 
 import math
-import os
 import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -21,8 +20,6 @@ import numpy as np
 
 from ..errors import SimulationError
 from .vehicle_types import AircraftVehicle
-
-os.environ.setdefault("LIBSUMO_AS_TRACI", "0")
 
 _LOCK = threading.Lock()
 _OPEN = False
@@ -328,7 +325,7 @@ class Sumo:
         type_id: str,
         *,
         depart_pos_m: float = 0.0,
-        depart_speed_mps: float = 0.0,
+        depart_speed_mps: float | str = 0.0,
         arrival_pos_m: float | None = None,
     ) -> None:
         """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position)."""
@@ -343,20 +340,20 @@ class Sumo:
                 depart="now",
                 departLane="first",
                 departPos=f"{depart_pos_m:.2f}",
-                departSpeed=f"{depart_speed_mps:.2f}",
+                departSpeed=depart_speed_mps
+                if isinstance(depart_speed_mps, str)
+                else f"{depart_speed_mps:.2f}",
                 **kw,
             )
             self.ls.vehicle.subscribe(veh_id, self._vars)
 
-    def set_hold(self, veh_id: str, edge: str, pos_m: float, until_s: float | None = None) -> None:
-        """Stop ``veh_id`` at ``pos_m`` of ``edge`` until :meth:`release` (or ``until_s``)."""
+    def set_hold(
+        self, veh_id: str, edge: str, pos_m: float, duration_s: float | None = None
+    ) -> None:
+        """Stop ``veh_id`` at ``pos_m`` of ``edge``: until :meth:`release`, or for ``duration_s``."""
+        d = 1e7 if duration_s is None else float(duration_s)
         with _sumo_errors(f"stop of {veh_id} on {edge} at {pos_m:.1f} m"):
-            if until_s is None:
-                self.ls.vehicle.setStop(veh_id, edge, pos=float(pos_m), laneIndex=0, duration=1e7)
-            else:
-                self.ls.vehicle.setStop(
-                    veh_id, edge, pos=float(pos_m), laneIndex=0, duration=-1, until=float(until_s)
-                )
+            self.ls.vehicle.setStop(veh_id, edge, pos=float(pos_m), laneIndex=0, duration=d)
 
     def release(self, veh_id: str) -> None:
         """Let a vehicle that is stopped at a hold go on."""
@@ -368,8 +365,62 @@ class Sumo:
         with _sumo_errors(f"speed of {veh_id}"):
             self.ls.vehicle.setSpeed(veh_id, float(speed_mps))
 
+    def leader(self, veh_id: str, dist_m: float = 200.0) -> tuple[str, float] | None:
+        """The vehicle ahead within ``dist_m`` and the gap to it [m], or None."""
+        with _sumo_errors(f"leader of {veh_id}"):
+            r = self.ls.vehicle.getLeader(veh_id, float(dist_m))
+        if not r or not r[0]:
+            return None
+        return r[0], float(r[1])
+
+    def find_route(self, from_edge: str, to_edge: str, type_id: str = "") -> tuple[str, ...]:
+        """SUMO's shortest route (current edge travel times) between two edges.
+
+        Raises :class:`SimulationError` if there is none.
+        """
+        with _sumo_errors(f"route {from_edge} -> {to_edge}"):
+            stage = self.ls.simulation.findRoute(from_edge, to_edge, vType=type_id)
+        edges = tuple(stage.edges)
+        if not edges:
+            raise SimulationError(f"no route from edge {from_edge} to edge {to_edge}")
+        return edges
+
+    def set_travel_time(self, edge: str, time_s: float) -> None:
+        """Travel time the router uses for ``edge`` (all day) [s]."""
+        with _sumo_errors(f"travel time of {edge}"):
+            self.ls.edge.adaptTraveltime(edge, float(time_s))
+
+    def route_lanes(self, edges: Sequence[str]) -> list[str]:
+        """The lanes a vehicle drives along ``edges``: lane 0 of each and the junction lanes.
+
+        Raises :class:`SimulationError` if two consecutive edges are not connected.
+        """
+        out = []
+        for i, e in enumerate(edges):
+            lane = f"{e}_0"
+            out.append(lane)
+            if i + 1 == len(edges):
+                break
+            nxt = f"{edges[i + 1]}_0"
+            via = next((v for to, v in self._links(lane) if to == nxt), None)
+            if via is None:
+                raise SimulationError(f"edge {e} is not connected to {edges[i + 1]}")
+            guard = 0
+            while via and guard < 20:  # internal lanes may chain (internal junctions)
+                out.append(via)
+                via = next((v for to, v in self._links(via) if to == nxt), "")
+                guard += 1
+        return out
+
+    def _links(self, lane: str) -> list[tuple[str, str]]:
+        cache = self.__dict__.setdefault("_link_cache", {})
+        if lane not in cache:
+            cache[lane] = self.lane_links(lane)
+        return cache[lane]
+
     def remove(self, veh_id: str) -> None:
         with _sumo_errors(f"remove {veh_id}"):
+            self.ls.vehicle.unsubscribe(veh_id)  # else libsumo fails the next step
             self.ls.vehicle.remove(veh_id)
 
     def vehicle_ids(self) -> list[str]:
@@ -388,6 +439,8 @@ class Sumo:
         c = self.ls.constants
         out = {}
         for vid, r in raw.items():
+            if not r.get(c.VAR_ROAD_ID):
+                continue  # added but not yet inserted: no valid state
             x, y = r[c.VAR_POSITION]
             out[vid] = VehicleState(
                 edge=r[c.VAR_ROAD_ID],

@@ -1,0 +1,1014 @@
+"""The airport day in SUMO: every movement of a schedule, from stand to runway and back.
+
+Departure
+    off-block time -> (stand free of the inbound aircraft, route reserved) -> **pushback**: a
+    reverse leg along the stand's pushback edges at pushback speed, behind a tug or on the ETS,
+    ending with the tug-disconnect stop (a separate SUMO vehicle, so the cusp at the pushback end
+    is a point, not a junction loop) -> **taxi-out** to the line-up holding point of the
+    runway, stopping at every crossing holding point until the runway logic releases it ->
+    queue at the holding point -> **line-up** when released -> take-off roll (the aircraft
+    leaves SUMO when it enters the runway; the runway stays occupied for the roll).
+Arrival
+    landing time -> touchdown when the runway is free (else airborne holding) -> **landing
+    roll** to the first suitable exit (the runway is occupied meanwhile) -> the aircraft enters
+    SUMO at the exit, beyond the holding line -> **taxi-in** to the stand (crossings as
+    above).
+
+Segments used in both directions are reserved per direction before a movement starts
+(:mod:`.reservation`); holding points are SUMO stops released by :mod:`.runway`. A movement
+that fails (no route, SUMO error, standstill past the watchdog) is reported, removed, and the
+day goes on; every completed movement is handed to ``on_trace`` as soon as it ends, so nothing
+simulated is lost when a later one fails. The run is deterministic for a schedule and seed.
+
+Feedback hook: ``imposed`` maps movement keys to :class:`ImposedMotion`, a speed-vs-path
+profile (e.g. an ETS movement's simulated motion from the onboard layer); those aircraft follow
+it wherever traffic and holding points let them (SUMO keeps the safe gaps and the stops).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time as _time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import EtaxiError, SimulationError
+from .metadata import AirportMeta, HoldMeta
+from .reservation import DirectionalReservation, SegmentUse, Standstill, Watchdog
+from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
+from .schedule import Movement
+from .speed_limits import lane_speed_limit_mps
+from .standard_flows import Flow, edges_against_flows, load_flows
+from .sumo_adapter import Collision, Sumo, SumoOptions
+from .trace import HoldingPoint, MovementTrace, Stop
+from .vehicle_types import PUSHBACK_SPEED_MPS, AircraftVehicle, aircraft_vehicle
+
+#: Tug disconnect stop at the end of the pushback [s] (assumed: tug: disconnect, bypass pin
+#: and hand signals, engines started during the pushback; ETS: no tug, only the check that the
+#: area is clear).
+DISCONNECT_S = {"tug": 90.0, "ets": 20.0}
+#: Landing announced to the runway logic this long before touchdown [s].
+ANNOUNCE_S = 240.0
+#: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
+#: family landing roll to a rapid exit ~ 1,500-2,000 m).
+MIN_EXIT_DISTANCE_M = 1500.0
+#: Router weight added to runway and stand edges (they are used only where they must be) [s].
+_RUNWAY_PENALTY_S = 1e6
+_STAND_PENALTY_S = 1e5
+_AGAINST_FLOW_PENALTY_S = 2e4
+
+
+@dataclass(frozen=True)
+class SimulationOptions:
+    """Options of a day run.
+
+    Attributes
+    ----------
+    seed : int
+        SUMO's seed (results are deterministic for schedule + seed).
+    step_length_s : float
+        SUMO step [s].
+    watchdog_s : float
+        A vehicle standing still this long without a hold explaining it is reported as a
+        standstill and its movement fails (removed; the day goes on).
+    proximity_m : float
+        Two aircraft whose centres come closer than this count as a conflict (an independent
+        check of what SUMO's collision detection cannot see, e.g. opposite lanes).
+    runway : RunwayParams
+    fcd_file : Path, optional
+        SUMO fcd output (``.xml.gz`` compresses) for replay in ``sumo-gui``.
+    fcd_period_s : float
+    max_day_s : float
+        Movements not finished by then fail ("did not finish").
+    flows : tuple of Flow, optional
+        One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
+    """
+
+    seed: int = 0
+    step_length_s: float = 1.0
+    watchdog_s: float = 600.0
+    proximity_m: float = 15.0
+    runway: RunwayParams = field(default_factory=RunwayParams)
+    fcd_file: Path | None = None
+    fcd_period_s: float = 5.0
+    max_day_s: float = 2 * 86400.0
+    flows: tuple[Flow, ...] | None = None
+
+
+@dataclass(frozen=True)
+class ImposedMotion:
+    """A speed-vs-path profile an aircraft follows where traffic allows.
+
+    Attributes
+    ----------
+    s_m, v_mps : ndarray
+        Path position [m] from the movement's start and speed [m/s]; ``s_m`` increasing.
+    min_speed_mps : float
+        Floor of the commanded speed, so that a stop of the profile never pins the aircraft
+        where the traffic of this run no longer stops it.
+    """
+
+    s_m: np.ndarray
+    v_mps: np.ndarray
+    min_speed_mps: float = 0.5
+
+    def speed_at(self, s_m: float) -> float:
+        return max(float(np.interp(s_m, self.s_m, self.v_mps)), self.min_speed_mps)
+
+    @classmethod
+    def from_time_trace(cls, t_s: np.ndarray, s_m: np.ndarray) -> ImposedMotion:
+        """From a position-over-time trace ``s(t)`` (e.g. a simulated ETS movement).
+
+        The speed is ``ds/dt``; samples where the aircraft stands still are dropped so that
+        ``s`` is strictly increasing.
+        """
+        t = np.asarray(t_s, dtype=float)
+        s = np.asarray(s_m, dtype=float)
+        if len(t) < 2 or len(t) != len(s):
+            raise SimulationError("an imposed motion needs matching t and s with >= 2 samples")
+        v = np.gradient(s, t)
+        keep = np.concatenate([[True], np.diff(s) > 1e-3])
+        return cls(s[keep], np.maximum(v[keep], 0.0))
+
+
+@dataclass(frozen=True)
+class Failure:
+    """A movement that could not be simulated, with the reason."""
+
+    flight_id: str
+    key: str
+    reason: str
+    time_s: float
+
+
+@dataclass(frozen=True)
+class DayResult:
+    """Everything a day run produced.
+
+    Attributes
+    ----------
+    movements : int
+        Movements handed in (valid schedule rows).
+    traces : tuple of MovementTrace
+        Completed movements.
+    failures : tuple of Failure
+    runway_uses : tuple of RunwayUse
+    standstills : tuple of Standstill
+    collisions : tuple of Collision
+        As detected by SUMO.
+    proximity_conflicts : tuple of (t_s, vehicle_a, vehicle_b, distance_m)
+    teleports : int
+    airborne_hold_s : dict
+        Landing delay per arrival (touchdown later than scheduled) [s].
+    gate_hold_s : dict
+        Off-block delay per departure [s].
+    path_deviation_max_m : float
+        Largest distance between SUMO's position and the path geometry at the same ``s``.
+    sim_end_s, wall_time_s : float
+    """
+
+    airport: str
+    movements: int
+    traces: tuple[MovementTrace, ...]
+    failures: tuple[Failure, ...]
+    runway_uses: tuple[RunwayUse, ...]
+    standstills: tuple[Standstill, ...]
+    collisions: tuple[Collision, ...]
+    proximity_conflicts: tuple[tuple[float, str, str, float], ...]
+    teleports: int
+    airborne_hold_s: dict[str, float]
+    gate_hold_s: dict[str, float]
+    path_deviation_max_m: float
+    sim_end_s: float
+    wall_time_s: float
+
+    @property
+    def completed(self) -> int:
+        return len(self.traces)
+
+    def summary(self) -> dict:
+        """The figures of ``summary.json`` (times in s)."""
+        taxi = np.array([t.taxi_time_s for t in self.traces]) if self.traces else np.zeros(0)
+        holds = [h.delay_s for t in self.traces for h in t.holding_points]
+
+        def stat(a, f) -> float | None:
+            return float(f(a)) if len(a) else None
+
+        by_kind = {}
+        for kind in ("departure", "arrival"):
+            k = np.array([t.taxi_time_s for t in self.traces if t.kind == kind])
+            by_kind[kind] = {
+                "completed": int(len(k)),
+                "taxi_time_median_s": stat(k, np.median),
+                "taxi_time_p95_s": stat(k, lambda a: np.percentile(a, 95)),
+            }
+        return {
+            "airport": self.airport,
+            "movements": self.movements,
+            "completed": self.completed,
+            "failed": [
+                {"flight": f.flight_id, "key": f.key, "reason": f.reason} for f in self.failures
+            ],
+            "teleports": self.teleports,
+            "collisions": len(self.collisions),
+            "proximity_conflicts": len(self.proximity_conflicts),
+            "standstills": len(self.standstills),
+            "taxi_time_median_s": stat(taxi, np.median),
+            "taxi_time_p95_s": stat(taxi, lambda a: np.percentile(a, 95)),
+            "hold_delay_mean_s": float(np.mean(holds)) if holds else 0.0,
+            "holding_point_passes": len(holds),
+            "airborne_hold_mean_s": float(np.mean(list(self.airborne_hold_s.values())))
+            if self.airborne_hold_s
+            else 0.0,
+            "gate_hold_mean_s": float(np.mean(list(self.gate_hold_s.values())))
+            if self.gate_hold_s
+            else 0.0,
+            "by_kind": by_kind,
+            "runway_uses": len(self.runway_uses),
+            "path_deviation_max_m": self.path_deviation_max_m,
+            "sim_end_s": self.sim_end_s,
+            "wall_time_s": self.wall_time_s,
+        }
+
+
+# ---------------------------------------------------------------------------------------
+# planning
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass
+class _Hold:
+    index: int  # route index (whole movement) of the holding-point edge
+    meta: HoldMeta
+    purpose: str  # line_up | crossing
+    s_m: float = 0.0
+    s_vacate_m: float = 0.0
+    arrival_s: float | None = None
+    release_s: float | None = None
+
+
+@dataclass
+class _Leg:
+    veh: str
+    edges: list[str]
+    offset: int  # index of the leg's first edge in the movement's edge list
+    reverse: bool
+    lanes: list[str] = field(default_factory=list)
+    lane_s0: list[float] = field(default_factory=list)
+    s0_m: float = 0.0  # path position of the leg start
+    length_m: float = 0.0
+    depart_pos_m: float = 0.0
+    arrival_pos_m: float | None = None
+
+
+@dataclass
+class _Move:
+    m: Movement
+    vtype: AircraftVehicle
+    legs: list[_Leg]
+    holds: list[_Hold]
+    extra_locks: list[tuple[int, SegmentUse]]
+    runway_name: str
+    roll_s: float = 0.0
+    disconnect_s: float = 0.0
+    phase: str = "scheduled"
+    leg_i: int = 0
+    next_hold: int = 0
+    start_s: float | None = None
+    end_s: float | None = None
+    t: list[float] = field(default_factory=list)
+    s: list[float] = field(default_factory=list)
+    v: list[float] = field(default_factory=list)
+    stops: list[Stop] = field(default_factory=list)
+    wait_from_s: float = 0.0
+    land_s: float | None = None
+    vacate_pending: _Hold | None = None
+    stopped_since: float | None = None
+    last_index: int = -1
+    deviation_m: float = 0.0
+    imposed: ImposedMotion | None = None
+
+    @property
+    def key(self) -> str:
+        return self.m.key
+
+    @property
+    def edges(self) -> list[str]:
+        return [e for leg in self.legs for e in leg.edges]
+
+    @property
+    def leg(self) -> _Leg:
+        return self.legs[self.leg_i]
+
+
+class _Day:
+    def __init__(
+        self,
+        meta: AirportMeta,
+        movements: Sequence[Movement],
+        options: SimulationOptions,
+        imposed: Mapping[str, ImposedMotion],
+        on_trace: Callable[[MovementTrace], None] | None,
+        progress: Callable[[float, int, int], None] | None,
+    ) -> None:
+        self.meta = meta
+        self.movements = sorted(movements, key=lambda m: (m.time_s, m.key))
+        self.opt = options
+        self.flows = options.flows if options.flows is not None else load_flows(meta.icao)
+        self.imposed = dict(imposed)
+        self.on_trace = on_trace
+        self.progress = progress
+        self.moves: dict[str, _Move] = {}
+        self.failures: list[Failure] = []
+        self.traces: list[MovementTrace] = []
+        self.by_veh: dict[str, _Move] = {}
+        self.events: list[tuple[float, int, str, str]] = []
+        self._seq = 0
+        self.hold_by_edge = {h.edge: h for h in meta.holding_points.values()}
+        self.vtypes: dict[str, AircraftVehicle] = {}
+        self.proximity: list[tuple[float, str, str, float]] = []
+        self._prox_pairs: set[tuple[str, str]] = set()
+        self.airborne: dict[str, float] = {}
+        self.gate: dict[str, float] = {}
+        self.lane_len: dict[str, float] = {}
+        self.lane_shape: dict[str, np.ndarray] = {}
+        self.route_cache: dict[tuple[str, str], tuple[str, ...]] = {}
+        self.waiting_stand: list[_Move] = []
+        self.landing_wait: list[_Move] = []
+        self.exit_wait: list[_Move] = []
+        # stand sequencing: the aircraft of a departure must have arrived; an arrival's stand
+        # must have been left by every departure scheduled before it
+        self.stand_seq: dict[str, list[Movement]] = {}
+        for m in self.movements:
+            self.stand_seq.setdefault(m.stand, []).append(m)
+        self.done_keys: set[str] = set()
+        self.started_keys: set[str] = set()
+
+    # -- helpers -------------------------------------------------------------------------
+    def push(self, t: float, key: str, action: str) -> None:
+        self._seq += 1
+        heapq.heappush(self.events, (t, self._seq, key, action))
+
+    def length(self, lane: str) -> float:
+        if lane not in self.lane_len:
+            self.lane_len[lane] = self.sumo.lane_length_m(lane)
+        return self.lane_len[lane]
+
+    def shape(self, lane: str) -> np.ndarray:
+        if lane not in self.lane_shape:
+            self.lane_shape[lane] = self.sumo.lane_shape(lane)
+        return self.lane_shape[lane]
+
+    def route(self, a: str, b: str, vtype: str) -> tuple[str, ...]:
+        k = (a, b)
+        if k not in self.route_cache:
+            self.route_cache[k] = self.sumo.find_route(a, b, vtype)
+        return self.route_cache[k]
+
+    # -- set-up --------------------------------------------------------------------------
+    def setup_network(self) -> None:
+        sumo = self.sumo
+        taxiways = {e: em.taxiway for e, em in self.meta.edges.items() if em.kind == "taxiway"}
+        self.against = edges_against_flows(taxiways, lambda e: self.shape(f"{e}_0"), self.flows)
+        for e, em in self.meta.edges.items():
+            penalty = {"runway": _RUNWAY_PENALTY_S, "stand": _STAND_PENALTY_S}.get(em.kind, 0.0)
+            if e in self.against:
+                penalty += _AGAINST_FLOW_PENALTY_S
+            sumo.set_travel_time(e, em.length_m / 10.0 + penalty)
+        for lane in sumo.lane_ids():
+            edge = lane.rsplit("_", 1)[0]
+            em = self.meta.edges.get(edge)
+            if em is not None and em.kind == "runway":
+                continue  # rolls are not driven in SUMO
+            v = lane_speed_limit_mps(self.shape(lane))
+            sumo.set_lane_max_speed(lane, v)
+
+    def vtype(self, m: Movement) -> AircraftVehicle:
+        k = f"{m.aircraft_type}+{m.ets}" if m.ets else m.aircraft_type
+        if k not in self.vtypes:
+            vt = aircraft_vehicle(m.aircraft_type, m.ets)
+            self.sumo.add_vehicle_type(vt)
+            self.vtypes[k] = vt
+        return self.vtypes[k]
+
+    def plan(self, m: Movement) -> _Move:
+        meta = self.meta
+        vt = self.vtype(m)
+        stand = meta.stand(m.stand)
+        rw = meta.runway(m.runway)
+        if m.kind == "departure":
+            entries = [
+                h for h in meta.holds_for(m.runway, "entry") if m.runway in h.runway_edges
+            ] or [h for h in meta.holds_for(m.runway) if m.runway in h.runway_edges]
+            if not entries:
+                raise SimulationError(f"runway {m.runway} has no entry holding point")
+            thr = next(t for t in rw.thresholds if t.designator == m.runway)
+            entries.sort(key=lambda h: (math.hypot(h.x_m - thr.x_m, h.y_m - thr.y_m), h.id))
+            last_err: Exception | None = None
+            for h in entries:
+                try:
+                    if stand.pushback_edges:
+                        start = stand.pushback_edges[-1]
+                        taxi = list(self.route(start, h.edge, vt.type_id)[1:])
+                    else:
+                        taxi = list(self.route(stand.departure_edge, h.edge, vt.type_id))
+                    taxi += list(self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:])
+                    break
+                except SimulationError as exc:
+                    last_err = exc
+            else:
+                raise SimulationError(
+                    f"no route from stand {m.stand} to runway {m.runway}: {last_err}"
+                )
+            legs = []
+            if stand.pushback_edges:
+                pb = list(stand.pushback_edges)
+                legs.append(_Leg(f"{m.key}~pushback", pb, 0, True))
+            legs.append(_Leg(m.key, taxi, sum(len(leg.edges) for leg in legs), False))
+            lock_node = stand.pushback_end.node
+            first_taxi = legs[-1].offset + 1  # lock held until the first taxi edge is left
+            locks = [(first_taxi, SegmentUse(f"node:{lock_node}", 0))]
+            move = _Move(m, vt, legs, [], locks, rw.name)
+            move.disconnect_s = (
+                DISCONNECT_S["ets" if m.ets else "tug"] if stand.pushback_edges else 0.0
+            )
+        else:
+            exits = list(rw.exits.get(m.runway, ()))
+            exits = [
+                e for e in exits if meta.edges.get(e.edge) and meta.edges[e.edge].kind != "runway"
+            ]
+            if not exits:
+                raise SimulationError(f"runway {m.runway} has no exit")
+            order = [e for e in exits if e.distance_m >= MIN_EXIT_DISTANCE_M] + sorted(
+                (e for e in exits if e.distance_m < MIN_EXIT_DISTANCE_M),
+                key=lambda e: -e.distance_m,
+            )
+            target = stand.taxi_in_edges[0] if stand.taxi_in_edges else stand.arrival_edge
+            tail = list(stand.taxi_in_edges[1:]) if stand.taxi_in_edges else []
+            last_err = None
+            for ex in order:
+                try:
+                    route = list(self.route(ex.edge, target, vt.type_id)) + tail
+                    break
+                except SimulationError as exc:
+                    last_err = exc
+            else:
+                raise SimulationError(
+                    f"no route from runway {m.runway} to stand {m.stand}: {last_err}"
+                )
+            leg = _Leg(m.key, route, 0, False)
+            exit_lane_len = self.length(f"{ex.edge}_0")
+            leg.depart_pos_m = min(exit_lane_len, meta.hold_distance_m)
+            leg.arrival_pos_m = self.length(f"{route[-1]}_0")
+            first_in = (
+                len(route) - len(stand.taxi_in_edges) if stand.taxi_in_edges else len(route) - 1
+            )
+            locks = [(first_in + 1, SegmentUse(f"node:{stand.pushback_end.node}", 0))]
+            move = _Move(m, vt, [leg], [], locks, rw.name)
+            move.roll_s = landing_roll_s(ex.distance_m)
+        self._geometry(move)
+        self._holds(move)
+        move.imposed = self.imposed.get(m.key)
+        return move
+
+    def _geometry(self, move: _Move) -> None:
+        s = 0.0
+        for leg in move.legs:
+            leg.lanes = self.sumo.route_lanes(leg.edges)
+            leg.s0_m = s
+            acc = 0.0
+            leg.lane_s0 = []
+            for lane in leg.lanes:
+                leg.lane_s0.append(acc)
+                acc += self.length(lane)
+            leg.length_m = acc - leg.depart_pos_m
+            if leg.arrival_pos_m is not None:
+                leg.length_m -= self.length(leg.lanes[-1]) - leg.arrival_pos_m
+            s += leg.length_m
+
+    def _edge_start_s(self, move: _Move, index: int) -> float:
+        """Path position [m] of the start of movement edge ``index``."""
+        for leg in move.legs:
+            if leg.offset <= index < leg.offset + len(leg.edges):
+                lane = f"{leg.edges[index - leg.offset]}_0"
+                k = leg.lanes.index(lane)
+                return leg.s0_m + leg.lane_s0[k] - leg.depart_pos_m
+        raise IndexError(index)
+
+    def _holds(self, move: _Move) -> None:
+        edges = move.edges
+        on_route = [i for i, e in enumerate(edges) if e in self.hold_by_edge]
+        line_up = None
+        if move.m.kind == "departure":
+            own = [i for i in on_route if self.hold_by_edge[edges[i]].runway == move.runway_name]
+            line_up = own[-1] if own else None
+            if line_up is None:
+                raise SimulationError(f"route to runway {move.m.runway} passes no holding point")
+        for i in on_route:
+            e = edges[i]
+            h = self.hold_by_edge[e]
+            last = i == line_up
+            s_hold = self._edge_start_s(move, i) + self.length(f"{e}_0")
+            j = i + 1
+            while j < len(edges) and self.meta.edges[edges[j]].kind == "runway":
+                j += 1
+            if last:
+                s_vac = float("inf")
+            elif j < len(edges):
+                s_vac = self._edge_start_s(move, j) + h.distance_m + move.vtype.length_m
+            else:
+                s_vac = s_hold
+            if not last:
+                # hold edge, then "h" continuation to the runway node: clear beyond far side
+                s_vac = max(s_vac, s_hold + 2.0 * h.distance_m + move.vtype.length_m)
+            move.holds.append(_Hold(i, h, "line_up" if last else "crossing", s_hold, s_vac))
+
+    # -- run -----------------------------------------------------------------------------
+    def run(self) -> DayResult:
+        wall0 = _time.perf_counter()
+        so = SumoOptions(
+            step_length_s=self.opt.step_length_s,
+            seed=self.opt.seed,
+            fcd_file=self.opt.fcd_file,
+            fcd_period_s=self.opt.fcd_period_s,
+        )
+        self.ctl = RunwayController(
+            {r.name: r.designators for r in self.meta.runways.values()}, self.opt.runway
+        )
+        segs = {}
+        for e, em in self.meta.edges.items():
+            if em.twin and em.twin in self.meta.edges:
+                a, b = sorted((e, em.twin))
+                segs[e] = SegmentUse(f"{a}|{b}", 1 if e == a else -1)
+        self.res = DirectionalReservation(segs)
+        self.watch = Watchdog(self.opt.watchdog_s)
+        first = self.movements[0].time_s if self.movements else 0.0
+        with Sumo(self.meta.net_path, so) as sumo:
+            self.sumo = sumo
+            self.setup_network()
+            for m in self.movements:
+                try:
+                    move = self.plan(m)
+                except EtaxiError as exc:
+                    self.failures.append(Failure(m.flight_id, m.key, f"planning: {exc}", m.time_s))
+                    continue
+                self.moves[m.key] = move
+                if m.kind == "arrival":
+                    self.push(max(m.time_s - ANNOUNCE_S, 0.0), m.key, "announce")
+                self.push(m.time_s, m.key, "due")
+            t0 = max(math.floor(first - ANNOUNCE_S) - 1.0, 0.0)
+            if t0 > 0:
+                sumo.step(t0)
+            self.loop()
+            self.ctl.close(sumo.time_s)
+            end = sumo.time_s
+            teleports = sumo.teleports
+            collisions = tuple(sumo.collisions)
+        dev = max((m.deviation_m for m in self.moves.values()), default=0.0)
+        return DayResult(
+            airport=self.meta.icao,
+            movements=len(self.movements),
+            traces=tuple(self.traces),
+            failures=tuple(self.failures),
+            runway_uses=tuple(self.ctl.uses),
+            standstills=tuple(self.watch.reported),
+            collisions=collisions,
+            proximity_conflicts=tuple(self.proximity),
+            teleports=teleports,
+            airborne_hold_s=self.airborne,
+            gate_hold_s=self.gate,
+            path_deviation_max_m=float(dev),
+            sim_end_s=float(end),
+            wall_time_s=_time.perf_counter() - wall0,
+        )
+
+    def unfinished(self) -> int:
+        return len(self.moves) - len(self.done_keys)
+
+    def loop(self) -> None:
+        sumo = self.sumo
+        dt = self.opt.step_length_s
+        n_total = len(self.moves)
+        next_progress = 0.0
+        while self.unfinished() > 0:
+            t_now = sumo.time_s
+            if t_now > self.opt.max_day_s:
+                for move in list(self.moves.values()):
+                    if move.key not in self.done_keys:
+                        self.fail(move, f"did not finish by {self.opt.max_day_s:.0f} s")
+                break
+            idle = not self.by_veh and not self.waiting_stand and not self.landing_wait
+            idle = idle and not self.exit_wait and not self.res.waiting() and not self.ctl.waiting()
+            if idle and self.events and self.events[0][0] > t_now + dt:
+                sumo.step(math.floor(self.events[0][0] / dt) * dt)  # jump over an empty sky
+            ev = sumo.step()
+            t = sumo.time_s
+            states = sumo.states()
+            for veh in ev.arrived:
+                move = self.by_veh.pop(veh, None)
+                if move is not None:
+                    self.leg_arrived(move, t)
+            self.track(states, t)
+            for veh, hold_id in self.ctl.release(t):
+                self.released(veh, hold_id, t)
+            self.fire_events(t)
+            self.check_waits(t)
+            for key in self.res.grant():
+                self.granted(self.moves[key], t)
+            self.check_watchdog(states, t)
+            if self.progress is not None and t >= next_progress:
+                self.progress(t, len(self.done_keys), n_total)
+                next_progress = t + 600.0
+
+    # -- per step ------------------------------------------------------------------------
+    def track(self, states, t: float) -> None:
+        xs, ys, ids = [], [], []
+        for veh, st in states.items():
+            move = self.by_veh.get(veh)
+            if move is None:
+                continue
+            leg = move.leg
+            s = leg.s0_m + st.distance_m
+            move.t.append(t)
+            move.s.append(s)
+            move.v.append(st.speed_mps)
+            ids.append(veh)
+            xs.append(st.x_m - 0.5 * move.vtype.length_m * math.cos(st.heading_rad))
+            ys.append(st.y_m - 0.5 * move.vtype.length_m * math.sin(st.heading_rad))
+            index = leg.offset + st.route_index
+            if index != move.last_index:
+                move.last_index = index
+                self.res.passed(move.key, index)
+            if move.imposed is not None:
+                v = move.imposed.speed_at(s + st.speed_mps * self.opt.step_length_s)
+                self.sumo.set_speed(veh, v)
+            # pushback leg: the disconnect stop
+            if leg.reverse:
+                if st.stopped and move.stopped_since is None:
+                    move.stopped_since = t
+                continue
+            # holding points
+            if move.next_hold < len(move.holds):
+                h = move.holds[move.next_hold]
+                if h.arrival_s is None and st.stopped and index == h.index:
+                    h.arrival_s = t
+                    self.ctl.arrive(move.key, h.meta.id, h.meta.runway, h.purpose, t)
+            if move.vacate_pending is not None and s >= move.vacate_pending.s_vacate_m:
+                self.ctl.vacated(move.key, move.vacate_pending.meta.runway, t)
+                move.vacate_pending = None
+            # departure enters the runway: take-off
+            if move.m.kind == "departure" and index == len(move.edges) - 1:
+                self.ctl.took_off(move.key, move.runway_name, t)
+                self.sumo.remove(veh)
+                self.by_veh.pop(veh, None)
+                self.finish(move, t)
+            # path check: SUMO's position against the path geometry at the same s
+            if len(move.t) % 30 == 0:
+                px, py = self._path_xy(move, s)
+                move.deviation_m = max(move.deviation_m, math.hypot(px - st.x_m, py - st.y_m))
+        if len(ids) > 1:
+            self.check_proximity(t, ids, np.array(xs), np.array(ys))
+
+    def _path_xy(self, move: _Move, s: float) -> tuple[float, float]:
+        for leg in move.legs:
+            if s <= leg.s0_m + leg.length_m + 1e-6 or leg is move.legs[-1]:
+                x = s - leg.s0_m + leg.depart_pos_m
+                k = max(int(np.searchsorted(leg.lane_s0, x, side="right")) - 1, 0)
+                shape = self.shape(leg.lanes[k])
+                return _point_along(
+                    shape, (x - leg.lane_s0[k]) / max(self.length(leg.lanes[k]), 1e-9)
+                )
+        raise IndexError(s)
+
+    def check_proximity(self, t: float, ids: list[str], x: np.ndarray, y: np.ndarray) -> None:
+        d = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
+        iu = np.triu_indices(len(ids), 1)
+        close = np.flatnonzero(d[iu] < self.opt.proximity_m)
+        for k in close:
+            a, b = ids[iu[0][k]], ids[iu[1][k]]
+            ma, mb = self.by_veh.get(a), self.by_veh.get(b)
+            if ma is mb:
+                continue  # one movement's two legs at the hand-over step
+            pair = (min(a, b), max(a, b))
+            if pair not in self._prox_pairs:
+                self._prox_pairs.add(pair)
+                self.proximity.append((t, pair[0], pair[1], float(d[iu][k])))
+
+    def leg_arrived(self, move: _Move, t: float) -> None:
+        """SUMO says the vehicle of the current leg reached its route end."""
+        leg = move.leg
+        if leg.reverse:
+            since = move.stopped_since if move.stopped_since is not None else t
+            move.stops.append(
+                Stop(
+                    "tug disconnect" if not move.m.ets else "ETS pushback end",
+                    "disconnect",
+                    leg.s0_m + leg.length_m,
+                    since,
+                    t,
+                )
+            )
+            move.stopped_since = None
+            move.leg_i += 1
+            self.start_leg(move, t)
+        elif move.m.kind == "arrival":
+            self.finish(move, t)
+        else:
+            self.fail(move, "departure left the network before reaching its runway")
+
+    def released(self, veh: str, hold_id: str, t: float) -> None:
+        move = self.moves.get(veh)
+        if move is None:
+            return
+        h = move.holds[move.next_hold]
+        h.release_s = t
+        move.stops.append(
+            Stop(
+                f"holding point {hold_id}",
+                "holding_point" if h.purpose == "line_up" else "crossing",
+                h.s_m,
+                h.arrival_s or t,
+                t,
+            )
+        )
+        move.next_hold += 1
+        if h.purpose == "crossing":
+            move.vacate_pending = h
+        try:
+            self.sumo.release(move.leg.veh)
+        except SimulationError as exc:
+            self.fail(move, f"release at {hold_id}: {exc}")
+
+    def fire_events(self, t: float) -> None:
+        while self.events and self.events[0][0] <= t:
+            _, _, key, action = heapq.heappop(self.events)
+            move = self.moves.get(key)
+            if move is None or move.key in self.done_keys:
+                continue
+            if action == "announce":
+                self.ctl.announce_landing(key, move.m.runway, move.m.time_s)
+            elif action == "due" and move.m.kind == "departure":
+                move.phase = "waiting_stand"
+                move.wait_from_s = t
+                self.waiting_stand.append(move)
+            elif action == "due":
+                move.phase = "landing"
+                self.landing_wait.append(move)
+            elif action == "exit":
+                self.ctl.vacated(key, move.runway_name, t)
+                move.phase = "exit_wait"
+                move.wait_from_s = t
+                self.exit_wait.append(move)
+
+    def stand_ready(self, move: _Move) -> bool:
+        """Departure: its aircraft is on the stand. Arrival: earlier departures have left."""
+        for other in self.stand_seq.get(move.m.stand, ()):
+            if other.key == move.key:
+                return True
+            if move.m.kind == "departure" and other.kind == "arrival":
+                if other.key not in self.done_keys and other.key in self.moves:
+                    return False
+            if move.m.kind == "arrival" and other.kind == "departure":
+                if other.key not in self.started_keys and other.key in self.moves:
+                    if other.key not in self.done_keys:
+                        return False
+        return True
+
+    def check_waits(self, t: float) -> None:
+        for move in list(self.waiting_stand):
+            if self.stand_ready(move):
+                self.waiting_stand.remove(move)
+                self.request(move, t)
+        for move in list(self.landing_wait):
+            if self.ctl.may_land(move.m.runway, t):
+                self.landing_wait.remove(move)
+                self.ctl.land(move.key, move.m.runway, t, move.roll_s)
+                move.land_s = t
+                if t - move.m.time_s > 0.5:
+                    self.airborne[move.key] = t - move.m.time_s
+                self.push(t + move.roll_s, move.key, "exit")
+        for move in list(self.exit_wait):
+            if self.stand_ready(move):
+                self.exit_wait.remove(move)
+                self.request(move, t)
+
+    def request(self, move: _Move, t: float) -> None:
+        move.phase = "reserving"
+        try:
+            self.res.request(move.key, move.edges, t, move.extra_locks)
+        except EtaxiError as exc:
+            self.fail(move, str(exc))
+
+    def granted(self, move: _Move, t: float) -> None:
+        wait = t - move.wait_from_s
+        if move.m.kind == "departure":
+            if t - move.m.time_s > 0.5:
+                self.gate[move.key] = t - move.m.time_s
+            if wait > 0.5:
+                move.stops.append(Stop("gate hold", "gate_hold", 0.0, move.wait_from_s, t))
+        elif wait > 0.5:
+            move.stops.append(Stop("runway exit hold", "exit_hold", 0.0, move.wait_from_s, t))
+        move.start_s = t
+        self.started_keys.add(move.key)
+        self.start_leg(move, t)
+
+    def start_leg(self, move: _Move, t: float) -> None:
+        leg = move.leg
+        rid = f"r:{leg.veh}"
+        try:
+            self.sumo.add_route(rid, leg.edges)
+            self.sumo.add_vehicle(
+                leg.veh,
+                rid,
+                move.vtype.type_id,
+                depart_pos_m=leg.depart_pos_m,
+                depart_speed_mps=0.0,
+                arrival_pos_m=leg.arrival_pos_m
+                if leg.arrival_pos_m is not None
+                else (self.length(leg.lanes[-1]) if leg.reverse else None),
+            )
+            if leg.reverse:
+                end_lane = leg.lanes[-1]
+                self.sumo.set_hold(leg.veh, leg.edges[-1], self.length(end_lane), move.disconnect_s)
+                if move.imposed is None:
+                    self.sumo.set_speed(leg.veh, PUSHBACK_SPEED_MPS)
+            else:
+                for h in move.holds:
+                    if leg.offset <= h.index < leg.offset + len(leg.edges):
+                        # the holding point is the end of its lane (metadata pos_m)
+                        self.sumo.set_hold(leg.veh, h.meta.edge, self.length(f"{h.meta.edge}_0"))
+        except SimulationError as exc:
+            self.fail(move, f"start in SUMO: {exc}")
+            return
+        self.by_veh[leg.veh] = move
+        move.phase = "pushback" if leg.reverse else "taxi"
+
+    def check_watchdog(self, states, t: float) -> None:
+        moving, stopped = [], []
+        for veh, st in states.items():
+            (stopped if st.speed_mps < 0.05 else moving).append(veh)
+        for veh in self.watch.update(t, moving, stopped, lambda v: self._legit(v, t, 0)):
+            move = self.by_veh.get(veh)
+            if move is None:
+                continue
+            blocker = self.sumo.leader(veh)
+            st = states[veh]
+            self.watch.reported.append(
+                Standstill(veh, st.edge, t - self.opt.watchdog_s, t, blocker[0] if blocker else "")
+            )
+            self.fail(move, f"standstill on {st.edge} for {self.opt.watchdog_s:.0f} s")
+
+    def _legit(self, veh: str, t: float, depth: int) -> bool:
+        move = self.by_veh.get(veh)
+        if move is None or depth > 60:
+            return True
+        if move.leg.reverse and move.stopped_since is not None:
+            return True  # tug disconnect stop
+        if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
+            return True  # waiting for the runway
+        lead = self.sumo.leader(veh, 300.0)
+        return lead is not None and self._legit(lead[0], t, depth + 1)
+
+    # -- end of a movement ---------------------------------------------------------------
+    def finish(self, move: _Move, t: float) -> None:
+        move.end_s = t
+        move.phase = "done"
+        self.done_keys.add(move.key)
+        self.res.release_all(move.key)
+        for leg in move.legs:
+            self.watch.forget(leg.veh)
+        trace = self.build_trace(move)
+        self.traces.append(trace)
+        if self.on_trace is not None:
+            self.on_trace(trace)
+
+    def fail(self, move: _Move, reason: str) -> None:
+        t = self.sumo.time_s
+        for leg in move.legs:
+            if self.by_veh.get(leg.veh) is move:
+                self.by_veh.pop(leg.veh, None)
+                try:
+                    self.sumo.remove(leg.veh)
+                except SimulationError:
+                    pass
+            self.watch.forget(leg.veh)
+        for lst in (self.waiting_stand, self.landing_wait, self.exit_wait):
+            if move in lst:
+                lst.remove(move)
+        self.res.cancel(move.key)
+        self.ctl.cancel(move.key, t)
+        move.phase = "failed"
+        self.done_keys.add(move.key)
+        self.failures.append(Failure(move.m.flight_id, move.key, reason, t))
+
+    def build_trace(self, move: _Move) -> MovementTrace:
+        xs, ys, ss, rev = [], [], [], []
+        for leg in move.legs:
+            for k, lane in enumerate(leg.lanes):
+                shape = self.shape(lane)
+                seg = np.hypot(*np.diff(shape, axis=0).T)
+                geo = np.concatenate([[0.0], np.cumsum(seg)])
+                scale = self.length(lane) / geo[-1] if geo[-1] > 0 else 0.0
+                s_lane = leg.s0_m - leg.depart_pos_m + leg.lane_s0[k] + geo * scale
+                xs.append(shape[:, 0])
+                ys.append(shape[:, 1])
+                ss.append(s_lane)
+                rev.append(np.full(len(shape), leg.reverse))
+        s = np.concatenate(ss)
+        x, y, r = np.concatenate(xs), np.concatenate(ys), np.concatenate(rev)
+        total = sum(leg.length_m for leg in move.legs)
+        keep = (s >= -1e-6) & (s <= total + 1e-6)
+        s, x, y, r = s[keep], x[keep], y[keep], r[keep]
+        # strictly increasing s (junction joins repeat points)
+        order = np.argsort(s, kind="stable")
+        s, x, y, r = s[order], x[order], y[order], r[order]
+        uniq = np.concatenate([[True], np.diff(s) > 1e-6])
+        s, x, y, r = s[uniq], x[uniq], y[uniq], r[uniq]
+        heading = np.arctan2(np.gradient(y), np.gradient(x)) if len(s) > 1 else np.zeros(len(s))
+        heading = np.where(r, heading + np.pi, heading)
+        heading = (heading + np.pi) % (2 * np.pi) - np.pi
+        holds = tuple(
+            HoldingPoint(
+                h.meta.id,
+                h.meta.runway,
+                h.purpose,
+                float(h.s_m),
+                float(h.arrival_s),
+                float(h.release_s),
+            )
+            for h in move.holds
+            if h.arrival_s is not None and h.release_s is not None
+        )
+        t0 = move.start_s if move.start_s is not None else (move.t[0] if move.t else 0.0)
+        return MovementTrace(
+            flight_id=move.m.flight_id,
+            key=move.key,
+            kind=move.m.kind,
+            aircraft_type=move.m.aircraft_type,
+            ets=move.m.ets,
+            stand=move.m.stand,
+            runway=move.m.runway,
+            scheduled_s=move.m.time_s,
+            start_s=float(t0),
+            end_s=float(move.end_s),
+            path_s_m=s - s[0] if len(s) else s,
+            path_x_m=x,
+            path_y_m=y,
+            path_heading_rad=heading,
+            path_reverse=r.astype(bool),
+            t_s=np.asarray(move.t, dtype=float),
+            s_m=np.asarray(move.s, dtype=float),
+            v_mps=np.asarray(move.v, dtype=float),
+            stops=tuple(sorted(move.stops, key=lambda st: st.start_s)),
+            holding_points=holds,
+            edges=tuple(move.edges),
+        )
+
+
+def _point_along(shape: np.ndarray, frac: float) -> tuple[float, float]:
+    """Point at fraction ``frac`` of a polyline's length."""
+    seg = np.hypot(*np.diff(shape, axis=0).T)
+    geo = np.concatenate([[0.0], np.cumsum(seg)])
+    target = min(max(frac, 0.0), 1.0) * geo[-1]
+    return float(np.interp(target, geo, shape[:, 0])), float(np.interp(target, geo, shape[:, 1]))
+
+
+def simulate_day(
+    meta: AirportMeta,
+    movements: Sequence[Movement],
+    options: SimulationOptions | None = None,
+    *,
+    imposed: Mapping[str, ImposedMotion] | None = None,
+    on_trace: Callable[[MovementTrace], None] | None = None,
+    progress: Callable[[float, int, int], None] | None = None,
+) -> DayResult:
+    """Run a day of ``movements`` at the airport ``meta`` in SUMO.
+
+    Parameters
+    ----------
+    meta : AirportMeta
+        The airport network (``load_metadata("EDDF")``).
+    movements : sequence of Movement
+        The schedule (valid rows).
+    options : SimulationOptions
+    imposed : mapping movement key -> ImposedMotion, optional
+        Speed-vs-path profiles to impose (the day co-simulation's feedback loop).
+    on_trace : callable, optional
+        Called with each movement's trace as soon as it completes.
+    progress : callable, optional
+        ``progress(sim_time_s, finished, total)`` every 10 simulated minutes.
+
+    Returns
+    -------
+    DayResult
+
+    Notes
+    -----
+    One SUMO session per process (libsumo); run days in parallel in separate processes.
+    """
+    day = _Day(meta, movements, options or SimulationOptions(), imposed or {}, on_trace, progress)
+    return day.run()

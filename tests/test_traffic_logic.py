@@ -1,0 +1,228 @@
+"""Reservation, runway and vehicle-type logic without SUMO (pure functions and state machines)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from etaxi_cosim.traffic.reservation import (
+    DirectionalReservation,
+    SegmentUse,
+    Watchdog,
+    two_way_segments,
+)
+from etaxi_cosim.traffic.runway import (
+    RunwayController,
+    RunwayParams,
+    landing_roll_s,
+    overlapping_uses,
+)
+from etaxi_cosim.traffic.speed_limits import lane_speed_limit_mps, min_radius_m
+from etaxi_cosim.traffic.standard_flows import against_flow, load_flows
+from etaxi_cosim.traffic.trace import HoldingPoint, MovementTrace, Stop, read_trace
+from etaxi_cosim.traffic.vehicle_types import (
+    G_MPS2,
+    STRAIGHT_SPEED_MPS,
+    aircraft_vehicle,
+    equivalent_accel_mps2,
+)
+
+# a corridor A-B-C used both ways, and a one-way spur C->D
+NODES = {"ab": ("A", "B"), "ba": ("B", "A"), "bc": ("B", "C"), "cb": ("C", "B"), "cd": ("C", "D")}
+
+
+def _book():
+    return DirectionalReservation(two_way_segments(NODES))
+
+
+def test_segments_pair_opposite_edges_only():
+    seg = two_way_segments(NODES)
+    assert set(seg) == {"ab", "ba", "bc", "cb"}
+    assert seg["ab"].segment == seg["ba"].segment and seg["ab"].direction == -seg["ba"].direction
+
+
+def test_same_direction_shares_opposite_waits_until_released_behind():
+    r = _book()
+    r.request("east1", ["ab", "bc", "cd"], 0.0)
+    r.request("east2", ["ab", "bc"], 1.0)
+    r.request("west", ["cb", "ba"], 2.0)
+    assert r.grant() == ["east1", "east2"]  # followers share a direction
+    assert r.waiting() == ["west"]
+    r.passed("east1", 1)  # east1 left ab (now on bc)
+    r.passed("east2", 2)
+    assert r.grant() == []  # bc still held eastbound by east1
+    r.passed("east1", 2)
+    r.release_all("east2")
+    assert r.grant() == ["west"]
+    assert r.conflicts() == []
+
+
+def test_fifo_claims_stop_a_stream_from_starving_the_other_direction():
+    r = _book()
+    r.request("e1", ["ab"], 0.0)
+    assert r.grant() == ["e1"]
+    r.request("w1", ["ba"], 1.0)  # must wait for e1
+    r.request("e2", ["ab"], 2.0)  # same direction as e1, but w1 asked first
+    assert r.grant() == []
+    r.release_all("e1")
+    assert r.grant() == ["w1"]
+    r.release_all("w1")
+    assert r.grant() == ["e2"]
+
+
+def test_exclusive_lock_conflicts_with_everything():
+    r = _book()
+    lock = [(0, SegmentUse("node:P", 0))]
+    r.request("a", ["cd"], 0.0, lock)
+    r.request("b", ["cd"], 1.0, lock)
+    assert r.grant() == ["a"]
+    r.passed("a", 1)
+    assert r.grant() == ["b"]
+
+
+def test_no_two_opposite_holders_under_random_traffic():
+    rng = np.random.default_rng(0)
+    r = _book()
+    routes = [["ab", "bc", "cd"], ["cb", "ba"], ["ab"], ["ba"], ["bc", "cd"]]
+    active: dict[str, tuple[list[str], int]] = {}
+    for k in range(400):
+        if rng.random() < 0.5:
+            name = f"v{k}"
+            route = routes[rng.integers(len(routes))]
+            r.request(name, route, float(k))
+            active[name] = (route, -1)
+        for name in r.grant():
+            active[name] = (active[name][0], 0)
+        for name, (route, i) in list(active.items()):
+            if i >= 0 and rng.random() < 0.5:
+                if i + 1 >= len(route):
+                    r.release_all(name)
+                    del active[name]
+                else:
+                    r.passed(name, i + 1)
+                    active[name] = (route, i + 1)
+        assert r.conflicts() == []
+
+
+def test_watchdog_reports_only_unexplained_standstill():
+    w = Watchdog(limit_s=100.0)
+    legit = {"held"}
+    flagged = []
+    for t in range(0, 301, 10):
+        flagged += w.update(float(t), ["mover"], ["held", "stuck"], lambda v: v in legit)
+    assert flagged == ["stuck"]
+
+
+def test_runway_crossing_waits_for_landing_and_departures_keep_separation():
+    p = RunwayParams(takeoff_roll_s=40.0, departure_separation_s=90.0, approach_lock_s=60.0)
+    c = RunwayController({"07/25": ("07", "25")}, p)
+    c.announce_landing("arr", "25", 100.0)
+    c.arrive("dep1", "hpA", "07/25", "line_up", 0.0)
+    c.arrive("x1", "hpX", "07/25", "crossing", 5.0)
+    assert c.release(10.0) == [("x1", "hpX")]  # crossing first; landing still 90 s away
+    assert c.release(11.0) == []  # runway occupied by the crosser
+    c.vacated("x1", "07/25", 40.0)
+    assert c.release(41.0) == []  # landing within the approach lock plus the roll
+    assert c.may_land("25", 100.0)
+    c.land("arr", "25", 100.0, roll_s=50.0)
+    assert c.release(120.0) == [] and not c.may_land("25", 120.0)
+    c.vacated("arr", "07/25", 150.0)
+    assert c.release(150.0) == [("dep1", "hpA")]
+    c.took_off("dep1", "07/25", 170.0)
+    c.arrive("dep2", "hpA", "07/25", "line_up", 171.0)
+    assert c.release(215.0) == []  # roll in progress (until 210) and separation (until 260)
+    assert c.release(260.0) == [("dep2", "hpA")]
+    c.took_off("dep2", "07/25", 280.0)
+    c.close(400.0)
+    assert overlapping_uses(c.uses) == []
+    kinds = [u.kind for u in c.uses]
+    assert kinds.count("takeoff") == 2 and "landing" in kinds and "crossing" in kinds
+
+
+def test_overlap_check_finds_a_conflict():
+    from etaxi_cosim.traffic.runway import RunwayUse
+
+    uses = [RunwayUse("r", "landing", "a", 0, 50), RunwayUse("r", "crossing", "b", 40, 60)]
+    assert len(overlapping_uses(uses)) == 1
+    both_cross = [RunwayUse("r", "crossing", "a", 0, 50), RunwayUse("r", "crossing", "b", 40, 60)]
+    assert overlapping_uses(both_cross) == []
+
+
+def test_landing_roll_grows_with_exit_distance():
+    assert landing_roll_s(3000.0) > landing_roll_s(2000.0) > landing_roll_s(1000.0)
+    # 2 d / (v_td + v_exit) + 10 s by hand for 1,850 m: 2 * 1500 / 85 + 10
+    assert landing_roll_s(1850.0) == pytest.approx(2 * 1500 / 85 + 10)
+
+
+def test_speed_limits_slow_in_turns():
+    t = np.linspace(0, np.pi / 2, 60)
+    bend = np.c_[30 * np.cos(t), 30 * np.sin(t)]
+    assert min_radius_m(bend) == pytest.approx(30.0, rel=0.02)
+    v_bend = lane_speed_limit_mps(bend)
+    v_straight = lane_speed_limit_mps(np.array([[0, 0], [500, 0]]))
+    assert v_straight == pytest.approx(STRAIGHT_SPEED_MPS)
+    assert v_bend == pytest.approx(np.sqrt(0.9 * 30.0), rel=0.02) and v_bend < v_straight
+
+
+def test_standard_flows_data_and_direction():
+    flows = {f.taxiway: f.heading_deg for f in load_flows("EDDF")}
+    assert set(flows) >= {"N", "L"}
+    west = np.array([[0.0, 0.0], [-500.0, -150.0]])
+    assert not against_flow(west, flows["N"]) and against_flow(west, flows["L"])
+
+
+def test_ets_accelerates_faster_than_idle_thrust_and_scales_with_lambda():
+    conv = aircraft_vehicle("A320")
+    ets = aircraft_vehicle("A320", "ETS-1.0")
+    big = aircraft_vehicle("A320", "ETS-1.5")
+    # idle thrust: 2 engines x 7 % of CFM56-5B4 rated 117.9 kN (ICAO databank via openap)
+    assert conv.drive_force_n == pytest.approx(2 * 0.07 * 117_900.0)
+    assert conv.accel_mps2 == pytest.approx(
+        (conv.drive_force_n - 0.01 * conv.mass_kg * G_MPS2) / conv.mass_kg
+    )
+    # ETS: 2 x 8,250 N m at R_R = 0.5198 m (Table 4.1, 6.1); mass + (300 + 300 lambda) kg
+    assert ets.drive_force_n == pytest.approx(2 * 8250.0 / 0.5198)
+    assert ets.mass_kg == pytest.approx(conv.mass_kg + 600.0)
+    assert big.mass_kg == pytest.approx(conv.mass_kg + 750.0)
+    assert big.drive_force_n == pytest.approx(1.5 * ets.drive_force_n)
+    assert conv.accel_mps2 < ets.accel_mps2 < big.accel_mps2
+    assert (ets.length_m, ets.width_m) == (conv.length_m, conv.width_m)
+
+
+def test_equivalent_acceleration_of_a_constant_force_is_that_force():
+    v = np.linspace(0, 10, 101)
+    assert equivalent_accel_mps2(v, np.full_like(v, 0.3), 10.0) == pytest.approx(0.3)
+
+
+def test_trace_round_trip(tmp_path):
+    s = np.linspace(0, 100, 11)
+    tr = MovementTrace(
+        flight_id="LH1",
+        key="LH1-D",
+        kind="departure",
+        aircraft_type="A320",
+        ets=None,
+        stand="A16",
+        runway="18",
+        scheduled_s=100.0,
+        start_s=110.0,
+        end_s=300.0,
+        path_s_m=s,
+        path_x_m=s * 2,
+        path_y_m=-s,
+        path_heading_rad=np.zeros_like(s),
+        path_reverse=s < 20,
+        t_s=np.array([110.0, 200.0, 300.0]),
+        s_m=np.array([0.0, 50.0, 100.0]),
+        v_mps=np.array([0.0, 1.0, 0.0]),
+        stops=(Stop("tug disconnect", "disconnect", 20.0, 130.0, 220.0),),
+        holding_points=(HoldingPoint("hp6", "18/36", "line_up", 90.0, 250.0, 280.0),),
+        edges=("a", "b"),
+    )
+    back = read_trace(tr.to_parquet(tmp_path / "LH1-D.parquet"))
+    assert back.key == "LH1-D" and back.ets is None and back.stops == tr.stops
+    assert back.holding_points == tr.holding_points and back.edges == ("a", "b")
+    np.testing.assert_array_equal(back.path_reverse, tr.path_reverse)
+    np.testing.assert_allclose(back.v_mps, tr.v_mps)
+    s_min, t_min = back.min_times()
+    assert s_min.tolist() == [90.0] and t_min.tolist() == [280.0 - 110.0]
