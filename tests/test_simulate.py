@@ -194,10 +194,16 @@ def test_conventional_fuel_in_icao_idle_range():
     # the range the ICAO idle flows imply for a 10-12 min taxi: starts burn less than idle for
     # their first seconds, breakaway and acceleration need a little more than idle
     assert 600.0 * ff_idle * 0.9 <= r.fuel_by_source_kg["engines"] <= 720.0 * ff_idle * 1.1
+    # a tug pushes back (conventional aircraft), then the engines drive
+    f = r.to_frame()
+    assert (f.tug_force_n < 0.0).any() and r.energy_j["tug_work"] != 0.0
+    assert any(e["event"] == "pushback ended" for e in r.events)
     # APU only until the pushback has ended and the engines run
     apu_off = next(e["t_s"] for e in r.events if e["event"] == "APU off")
     assert apu_off < 120.0
+    assert (f[f.t_s > apu_off + 1.0].fuel_flow_apu_kgps == 0.0).all()
     assert r.max_lateral_error_m < 1.0
+    assert r.energy_balance_error < 0.01
 
 
 def test_deterministic(path51, prof51):
@@ -239,3 +245,56 @@ def test_batch_survives_a_bad_movement(path51, prof51, ets51):
         assert r.status == "arrived"
         # the batch loop is the same model as the single loop
         assert r.fuel_kg == pytest.approx(ets51.fuel_kg, rel=1e-9)
+
+
+def test_cli_taxi_writes_json_and_csv(tmp_path, prof51):
+    import json
+
+    from etaxi_cosim.cli import main
+
+    src = tmp_path / "p.json"
+    prof51.to_json(src)
+    out_j, out_c = tmp_path / "o.json", tmp_path / "o.csv"
+    assert main(["taxi", str(src), "--json", str(out_j), "--csv", str(out_c)]) == 0
+    d = json.loads(out_j.read_text())
+    for key in (
+        "taxi_time_s",
+        "fuel_kg",
+        "fuel_by_source_kg",
+        "emissions_kg",
+        "coil_temp_max_c",
+        "overheated",
+        "engine_start_s",
+        "max_lateral_error_m",
+        "max_longitudinal_error_m",
+        "energy_balance_error",
+    ):
+        assert key in d, key
+    assert set(d["fuel_by_source_kg"]) == {"apu", "engines"}
+    assert set(d["emissions_kg"]) == {"co2", "co", "hc", "nox"}
+    assert len(d["coil_temp_max_c"]) == 2
+    header = out_c.read_text().splitlines()[0].split(",")
+    for col in ("t_s", "s_m", "x_m", "y_m", "vx_mps", "torque_left_nm", "steer_rad", "coil_left_c"):
+        assert col in header
+    # bad input: one line, exit status 2, no traceback
+    assert main(["taxi", str(src), "--aircraft", "A999"]) == 2
+
+
+@pytest.mark.slow
+def test_section_7_3_thermal_findings():
+    """Section 7.3 qualitatively: with unexpected holds lambda_A = 1 overheats about halfway,
+    lambda_A = 1.3 stays below 150 degC, anticipating the holds (method 3b) keeps the coil far
+    lower; method 1 switches the ETS off at the limit."""
+    from etaxi_cosim.onboard.reproduce import _cases
+
+    _, cases, _ = _cases()
+    r = {k: simulate(cases[k]) for k in ("lambda_1_holds", "method_1", "method_2", "method_3b")}
+    hot = next(e["t_s"] for e in r["lambda_1_holds"].events if "limit" in e["event"])
+    # "about half of the trajectory": between a third and two thirds of the taxi time
+    assert 1 / 3 < hot / r["lambda_1_holds"].taxi_time_s < 2 / 3
+    assert max(r["method_2"].coil_temp_max_c) < 150.0
+    assert not r["method_2"].overheated
+    # "far lower": at least 20 K below the limit
+    assert max(r["method_3b"].coil_temp_max_c) < 130.0
+    m1 = r["method_1"]
+    assert m1.overheated and max(m1.coil_temp_max_c) < 151.0 and m1.status == "arrived"

@@ -699,13 +699,25 @@ def _run_batch_py(
         i, j = st_off[m], st_off[m + 1]
         k, q = mt_off[m], mt_off[m + 1]
         v, w = cu_off[m], cu_off[m + 1]
+        log_m = np.zeros((log_off[m + 1] - log_off[m], logs.shape[1]))
+        ev_m = np.zeros((events.shape[1], events.shape[2]))
+        xf_m = np.zeros(x_final.shape[1])
+        sm_m = np.zeros(summaries.shape[1])
+        # private copies: array views share their parent's reference count, which the
+        # threads would otherwise update concurrently on every call
         x = X0[m].copy()
         run_one(
-            x, PP[m], CPP[m], OPSS[m], OPTS[m], ps[a:b], px[a:b], py[a:b], pyaw[a:b], pkb[a:b],
-            psr[a:b], fs[c:e], fv[c:e], ftl[c:e], ftr[c:e], fd[c:e], ftt[c:e], tt[g:h], ts[g:h],
-            tv[g:h], ta[g:h], st_s[i:j], st_d[i:j], mt_s[k:q], mt_t[k:q], cusps[v:w], grid,
-            gains[m], logs[log_off[m] : log_off[m + 1]], events[m], x_final[m], summaries[m],
+            x, PP[m].copy(), CPP[m].copy(), OPSS[m].copy(), OPTS[m].copy(), ps[a:b].copy(),
+            px[a:b].copy(), py[a:b].copy(), pyaw[a:b].copy(), pkb[a:b].copy(), psr[a:b].copy(),
+            fs[c:e].copy(), fv[c:e].copy(), ftl[c:e].copy(), ftr[c:e].copy(), fd[c:e].copy(),
+            ftt[c:e].copy(), tt[g:h].copy(), ts[g:h].copy(), tv[g:h].copy(), ta[g:h].copy(),
+            st_s[i:j].copy(), st_d[i:j].copy(), mt_s[k:q].copy(), mt_t[k:q].copy(),
+            cusps[v:w].copy(), grid.copy(), gains[m].copy(), log_m, ev_m, xf_m, sm_m,
         )  # fmt: skip
+        logs[log_off[m] : log_off[m + 1]] = log_m
+        events[m] = ev_m
+        x_final[m] = xf_m
+        summaries[m] = sm_m
 
 
 #: the batch loop, parallel over movements (``prange``) and serial
