@@ -119,6 +119,7 @@ LOG_CHANNELS = (
     "apu_on",
     "engines_running",
     "tug_force_n",
+    "course_rad",
 )
 N_LOG = len(LOG_CHANNELS)
 
@@ -503,6 +504,10 @@ def write_log(row, t, x, cs, os, u, y, en):
             n += 1
     row[31] = n
     row[32] = u[_pl.U_EXT]
+    # course: direction of the velocity of the centre of gravity (body yaw when standing)
+    vx = x[_dy.VX]
+    vy = x[_dy.VY]
+    row[33] = x[_dy.PSI] + (math.atan2(vy, vx) if vx * vx + vy * vy > 1e-6 else 0.0)
 
 
 @njit(cache=True)
