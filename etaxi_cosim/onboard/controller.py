@@ -25,7 +25,17 @@ the aircraft is ahead of its schedule.
 Reversing (pushback): tyre forces oppose the lateral sliding velocity whatever the direction
 of travel, so the tyre terms of (6.21) depend on ``|v_x|`` while the kinematic terms keep the
 sign of ``v_x``; for ``v_x > 0`` the model is exactly (6.21). The thesis grid contains negative
-speeds, so the same design covers pushback by the ETS.
+speeds, so the same design covers pushback by the ETS. (The thesis evaluates (6.21) with a
+signed ``v_x`` in the tyre terms, which makes the tyres push along the sliding; with the
+physical reverse model the loop is robust down to about 70 % cornering stiffness in reverse,
+not 40 % as in Figure 6.7 -- see tests/test_controller.py.)
+
+Deviations from section 6.2.2, both at low speed only (``LateralSpec.poles_at``): below 2 m/s
+the three slow poles are scaled with ``|v_x|/2``, and where the open-loop tyre damping is faster
+than the poles -3 and -4 (below about 4 m/s) it is kept; above 4 m/s the thesis poles are placed
+exactly. Placing the thesis poles at 0.5-1 m/s needs several radians of steering per metre of
+error and the saturated loop oscillated in simulation. Across standstill the gains fade to zero
+(no steering authority at ``v_x = 0``).
 """
 
 from __future__ import annotations
