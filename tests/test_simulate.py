@@ -230,6 +230,13 @@ def test_nan_in_profile_is_rejected(path51, prof51):
     assert "XY123" in str(exc.value) and "node 17" in str(exc.value)
 
 
+def test_taxi_in_with_pushback_is_rejected():
+    path = path_from_route_table(ROUTES / "eddf_taxi_out_standard.csv")
+    trace = _trace(path)
+    with pytest.raises(InputError, match="pushback"):
+        simulate(Movement(path=path, trace=trace, mode="conventional", phase="in"))
+
+
 def test_unknown_aircraft_is_rejected(path51, prof51):
     with pytest.raises(UnknownNameError, match="A380"):
         simulate(Movement(path=path51, profile=prof51, aircraft="A380"))

@@ -308,6 +308,13 @@ def prepare(m: Movement) -> Prepared:
         raise InputError("give either a profile or a trace", **_where(m))
     if not (m.dt_s > 0 and m.log_dt_s >= m.dt_s):
         raise InputError("need 0 < dt_s <= log_dt_s", field="dt_s", **_where(m))
+    if m.phase == "in" and bool(np.any(np.asarray(m.path.reverse))):
+        raise InputError(
+            "a taxi-in route cannot contain pushback (reverse) legs: the engines that taxi the "
+            "first minutes after landing cannot drive backwards",
+            field="reverse",
+            **_where(m),
+        )
     ac = aircraft_models(m.aircraft)
     ets = _ets(m.ets, None if m.lambda_a is None else float(m.lambda_a))
     path = m.path
