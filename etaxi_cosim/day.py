@@ -50,6 +50,11 @@ STAGES = ("schedule", "traffic", "profile_onboard", "twins", "fleet", "report")
 
 #: step of the discretised path handed to the optimiser [m]
 PATH_STEP_M = 5.0
+#: smallest turn radius of the centre of gravity accepted on a movement path [m] (assumed: about
+#: twice the A320 main-gear half track, a fillet a narrow-body can follow with ~50 deg steering)
+MIN_PATH_RADIUS_M = 8.0
+#: smoothing lengths tried in turn for SUMO path polylines [m] (see :func:`movement_path`)
+SMOOTHING_LADDER_M = (6.0, 10.0, 15.0, 25.0, 40.0)
 #: sampling of the time series kept per movement for feedback and plots [s]
 KEEP_DT_S = 2.0
 
@@ -233,6 +238,12 @@ def run_traffic_round(
 def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     """The optimiser's :class:`~etaxi_cosim.path.Path` along a SUMO movement's path geometry.
 
+    SUMO's lane shapes turn through junctions on tight polygonal corners (radii of a few metres,
+    below what the aircraft model's main gear can follow); the polyline is smoothed with the
+    first length of :data:`SMOOTHING_LADDER_M` whose path turns no tighter than
+    :data:`MIN_PATH_RADIUS_M` (the centreline then cuts a corner by a few metres, as a real
+    aircraft does on a junction fillet).
+
     Speed limits follow the traffic layer's rule (straights faster than turns,
     :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
     the profile and SUMO share the same limits; pushback legs keep their reverse flag.
@@ -243,16 +254,25 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
 
     x = np.asarray(trace.path_x_m, dtype=float)
     y = np.asarray(trace.path_y_m, dtype=float)
-    rev = np.asarray(trace.path_reverse, dtype=bool)
-    path = path_from_polyline(
-        x,
-        y,
-        STRAIGHT_SPEED_MPS,
-        step_m=PATH_STEP_M,
-        reverse=rev,
-        min_times=tuple(min_times),
-        source=f"movement {trace.key}",
-    )
+    # the trace flags the vertices of the pushback leg, its end included; path_from_polyline
+    # reads a flag as the direction of the segment leaving the vertex: a segment is driven
+    # backwards when both its ends lie on the pushback leg
+    on_leg = np.asarray(trace.path_reverse, dtype=bool)
+    rev = np.zeros_like(on_leg)
+    rev[:-1] = on_leg[:-1] & on_leg[1:]
+    for smoothing_m in SMOOTHING_LADDER_M:
+        path = path_from_polyline(
+            x,
+            y,
+            STRAIGHT_SPEED_MPS,
+            step_m=PATH_STEP_M,
+            reverse=rev,
+            min_times=tuple(min_times),
+            smoothing_m=smoothing_m,
+            source=f"movement {trace.key}",
+        )
+        if np.max(np.abs(path.curvature_1pm)) <= 1.0 / MIN_PATH_RADIUS_M:
+            break
     # curvature-based limit, taken as the minimum over +-20 m (anticipates the bend)
     kappa = np.abs(path.curvature_1pm)
     half = max(1, int(round(20.0 / PATH_STEP_M)))
@@ -406,9 +426,12 @@ class StageError(EtaxiError):
     """A per-movement stage failed; carries the stage name for the failure record."""
 
     def __init__(self, stage: str, reason: str) -> None:
+        super().__init__(stage, reason)
         self.stage = stage
         self.reason = reason
-        super().__init__(f"{stage}: {reason}")
+
+    def __str__(self) -> str:
+        return f"{self.stage}: {self.reason}"
 
 
 # ---------------------------------------------------------------------------------------
@@ -522,7 +545,7 @@ def _run_movement_stage(
         else:
             err = outcome.error
             where = getattr(err, "stage", stage)
-            reason = getattr(err, "reason", None) or f"{type(err).__name__}: {err}"
+            reason = err.reason if err.stage else str(err)
             store.record_failure(where, outcome.task_id, reason)
     bar.close()
     return results

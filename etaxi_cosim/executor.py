@@ -42,11 +42,36 @@ def default_workers() -> int:
     return max(1, os.cpu_count() or 1)
 
 
+class TaskError(Exception):
+    """A task's exception, reduced to plain data so that it crosses process boundaries.
+
+    Attributes
+    ----------
+    kind : str
+        Class name of the original exception.
+    reason : str
+        Its message.
+    stage : str or None
+        The ``stage`` attribute of the original exception, where it had one.
+    """
+
+    def __init__(self, kind: str, reason: str, stage: str | None = None) -> None:
+        super().__init__(kind, reason, stage)
+        self.kind = kind
+        self.reason = reason
+        self.stage = stage
+
+    def __str__(self) -> str:
+        return f"{self.kind}: {self.reason}"
+
+
 def _call(fn: Callable[..., Any], task_id: str, args: tuple) -> Outcome:
     try:
         return Outcome(task_id, result=fn(*args))
     except Exception as exc:  # one bad task never kills the batch
-        return Outcome(task_id, error=exc)
+        reason = getattr(exc, "reason", None) if getattr(exc, "stage", None) else None
+        err = TaskError(type(exc).__name__, reason or str(exc), getattr(exc, "stage", None))
+        return Outcome(task_id, error=err)
 
 
 def run_tasks(

@@ -68,7 +68,7 @@ def test_one_failing_task_does_not_stop_the_batch(workers):
         for o in run_tasks(_square_or_fail, [(str(i), (i,)) for i in range(6)], workers=workers)
     }
     assert set(outcomes) == {str(i) for i in range(6)}
-    assert not outcomes["3"].ok and "bad movement 3" in str(outcomes["3"].error)
+    assert not outcomes["3"].ok and "ValueError: bad movement 3" == str(outcomes["3"].error)
     assert [outcomes[str(i)].result for i in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
 
 
