@@ -44,6 +44,7 @@ TUG_MAX_FORCE_N = 150e3  #: assumed drawbar pull of a narrow-body tug
 TORQUE_TOLERANCE = 1.02  #: a profile may exceed the motor limits by 2 % (rounding)
 REFERENCE_ACCEL_ENGINES_MPS2 = 0.5  #: reference acceleration limit on engine thrust (assumed)
 REFERENCE_DECEL_MPS2 = 1.0  #: reference deceleration into a minimum-time limit (assumed)
+MAX_YAW_STEP_RAD = 1.0  #: largest body-yaw change between two path nodes the model accepts
 
 
 @dataclass(frozen=True)
@@ -366,6 +367,17 @@ def prepare(m: Movement) -> Prepared:
         _finite("curvature_1pm", path.forward_curvature_1pm(), m),
         seg_rev,
     )
+    by = path_arrays[3]
+    jump = np.abs(np.angle(np.exp(1j * np.diff(by))))
+    if jump.size and jump.max() > MAX_YAW_STEP_RAD:
+        k = int(np.argmax(jump))
+        raise InputError(
+            f"the body yaw jumps by {np.degrees(jump[k]):.0f} deg between nodes {k} and {k + 1} "
+            f"(s = {ps[k]:.1f} m): a pushback flag without a reversal of the travelled direction, "
+            "or a kink the aircraft cannot follow",
+            field="heading_rad",
+            **_where(m),
+        )
     stops = sorted(path.stops)
     st_s = np.array([s for s, _ in stops], dtype=float)
     st_d = np.array([d for _, d in stops], dtype=float)
