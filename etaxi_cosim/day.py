@@ -704,6 +704,16 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         except Exception as exc:  # the numbers are written; a report failure is reported
             store.record_failure("report", "day", f"{type(exc).__name__}: {exc}")
     clock.add("report", time.perf_counter() - t0)
+    summary["profile_solver_time_s"] = float(
+        sum(r["profile"].get("solver_time_s") or 0.0 for r in ets_results.values())
+    )
+    summary["profile_solves"] = int(
+        sum(r["profile"].get("solves") or 0 for r in ets_results.values())
+    )
+    summary["onboard_sim_wall_time_s"] = float(
+        sum(r["onboard"]["summary"].get("wall_time_s") or 0.0 for r in ets_results.values())
+        + sum(r["summary"].get("wall_time_s") or 0.0 for r in twin_results.values())
+    )
     summary["failed"] = store.failures()
     summary["stage_wall_time_s"] = dict(clock.stages)
     summary["wall_time_s"] = time.perf_counter() - t_start
@@ -774,6 +784,7 @@ def _summary(
         "ets_movements": sum(1 for m in movements if m.ets),
         "completed": len(inventory),
         "reused_movements": len(counters["reused"] - counters["computed"]),
+        "computed_movements": len(counters["computed"]),
         "traffic": {
             k: traffic.get(k)
             for k in (

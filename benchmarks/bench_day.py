@@ -1,0 +1,103 @@
+"""Benchmark of the airport-day co-simulation (``etaxi day``).
+
+Prints the wall time of a synthetic EDDF day (default: the shipped ~1,400-movement day, half of
+the movements with an ETS) split by stage, with the profile solver's own time and the onboard
+simulations' own time beside the totals so that the orchestration overhead is visible.
+
+``--dask`` also runs the Dask comparison of issue 5: two days on a 2-worker local Dask cluster
+against one day on one worker (goal: the two days at least 1.7x faster than two single-worker
+days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
+
+    python benchmarks/bench_day.py [--movements N] [--ets-share X] [--feedback-rounds R] [--dask]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+from etaxi_cosim.day import DayConfig, run_day
+from etaxi_cosim.params import FLEETS_DIR
+
+
+def _day(out: Path, args, **kw) -> dict:
+    cfg = DayConfig(
+        airport="EDDF",
+        schedule=args.schedule,
+        out_dir=out,
+        ets_share=args.ets_share,
+        limit=args.movements,
+        feedback_rounds=args.feedback_rounds,
+        report=False,
+        **kw,
+    )
+    return run_day(cfg, progress=False)
+
+
+def _print(label: str, s: dict) -> None:
+    print(f"\n{label}")
+    print(
+        f"  movements {s['movements']} (ETS {s['ets_movements']}), completed {s['completed']}, "
+        f"failed {len(s['failed'])}, feedback rounds {s['feedback_rounds']} "
+        f"(residual {s['feedback_residual_s']} s)"
+    )
+    print(f"  wall time {s['wall_time_s']:.1f} s")
+    for stage, t in s["stage_wall_time_s"].items():
+        print(f"    {stage:16s} {t:8.1f} s")
+    print(
+        f"  profile solver's own time {s['profile_solver_time_s']:.1f} s "
+        f"({s['profile_solves']} solves); onboard simulations' own time "
+        f"{s['onboard_sim_wall_time_s']:.1f} s (summed over workers)"
+    )
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument(
+        "--schedule", type=Path, default=FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"
+    )
+    ap.add_argument("--movements", type=int, default=None, help="first N movements only")
+    ap.add_argument("--ets-share", type=float, default=0.5)
+    ap.add_argument("--feedback-rounds", type=int, default=1)
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--dask", action="store_true", help="also run the 2-worker Dask comparison")
+    args = ap.parse_args()
+    print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    with tempfile.TemporaryDirectory() as tmp:
+        s = _day(Path(tmp) / "day", args, workers=args.workers)
+        _print(f"EDDF day, {args.workers} local worker processes", s)
+        if args.dask:
+            t0 = time.perf_counter()
+            one = _day(Path(tmp) / "one", args, workers=1, seed=11)
+            t_one = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            from concurrent.futures import ThreadPoolExecutor
+
+            with ThreadPoolExecutor(2) as pool:
+                days = [
+                    pool.submit(
+                        _day,
+                        Path(tmp) / f"two{i}",
+                        args,
+                        workers=1,
+                        seed=20 + i,
+                        scheduler="local",
+                    )
+                    for i in range(2)
+                ]
+                two = [d.result() for d in days]
+            t_two = time.perf_counter() - t0
+            _print("one day, one worker", one)
+            print(
+                f"\ntwo days on local Dask clusters of one worker each, concurrently: "
+                f"{t_two:.1f} s; one day on one worker: {t_one:.1f} s"
+            )
+            print(f"speed-up of two days vs 2 x one day: {2 * t_one / t_two:.2f}x (goal >= 1.7x)")
+            del two
+
+
+if __name__ == "__main__":
+    main()

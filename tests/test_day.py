@@ -1,0 +1,146 @@
+"""The airport-day co-simulation end to end: real SUMO, real solver, real onboard simulation.
+
+One small EDDF day (``tests/data/day_small.csv``: six movements around runway 18 and 25L/25C in
+a few minutes, three of them with an ETS, and one row with an unknown aircraft type) is run once
+per session with two feedback rounds; the tests read its output folder. A second run on the same
+folder must reuse every movement (resume).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from etaxi_cosim.day import DayConfig, run_day
+from etaxi_cosim.params import REPO_ROOT
+
+pytestmark = pytest.mark.slow
+
+SCHEDULE = REPO_ROOT / "tests" / "data" / "day_small.csv"
+
+
+@pytest.fixture(scope="module")
+def day(tmp_path_factory):
+    out = tmp_path_factory.mktemp("day")
+    cfg = DayConfig(
+        airport="EDDF", schedule=SCHEDULE, out_dir=out, workers=2, feedback_rounds=2, seed=1
+    )
+    summary = run_day(cfg, progress=False)
+    return cfg, summary, out
+
+
+def test_broken_row_is_reported_and_skipped(day):
+    _, summary, _ = day
+    bad = [f for f in summary["failed"] if f["stage"] == "schedule"]
+    assert len(bad) == 1 and "A999" in bad[0]["reason"] and "row 8" in bad[0]["reason"]
+    assert summary["movements"] == 6  # the six valid rows
+
+
+def test_movements_in_equal_movements_out(day):
+    _, summary, _ = day
+    failed_movements = {f["flight"] for f in summary["failed"] if f["stage"] != "schedule"}
+    assert summary["completed"] + len(failed_movements) == summary["movements"]
+    assert summary["completed"] >= 5, summary["failed"]  # at most one movement may fail
+
+
+def test_totals_are_the_sum_of_the_movements(day):
+    _, summary, out = day
+    mv = pd.read_parquet(out / summary["inventory_files"]["movements_parquet"])
+    assert len(mv) == summary["completed"]
+    e = mv[mv["has_ets"]]
+    assert summary["ground_fuel_kg"]["ets"] == pytest.approx(e["ets_fuel_kg"].sum())
+    assert summary["ground_fuel_kg"]["conventional_twin"] == pytest.approx(e["conv_fuel_kg"].sum())
+    assert summary["block_fuel_balance_kg"] == pytest.approx(mv["block_fuel_balance_kg"].sum())
+    for gas in ("co2", "nox"):
+        assert summary["emissions_kg"][gas]["ets"] == pytest.approx(e[f"ets_{gas}_kg"].sum())
+    # fuel by source adds up per movement
+    assert (e["ets_fuel_kg"] - e["ets_fuel_engine_kg"] - e["ets_fuel_apu_kg"]).abs().max() < 1e-9
+
+
+def test_ets_burns_less_ground_fuel_than_its_twin(day):
+    _, summary, out = day
+    mv = pd.read_parquet(out / summary["inventory_files"]["movements_parquet"])
+    e = mv[mv["has_ets"]]
+    assert len(e) >= 2
+    # thesis ch. 7: APU-powered ETS taxi needs far less fuel than engines at idle on the same path
+    assert (e["ets_fuel_kg"] < e["conv_fuel_kg"]).all(), e[
+        ["flight", "ets_fuel_kg", "conv_fuel_kg"]
+    ]
+    # a departure's ETS still warms its engines up before take-off (Table 7.7: 3 min)
+    dep = e[e["kind"] == "departure"]
+    assert (dep["ets_fuel_engine_kg"] > 0).all()
+
+
+def test_feedback_loop_converges(day):
+    cfg, summary, _ = day
+    assert summary["feedback_rounds"] >= 2  # the traffic was re-run with the ETS motion imposed
+    assert summary["feedback_converged"], summary["feedback_residual_s"]
+    assert summary["feedback_residual_s"] < cfg.feedback_tol_s
+
+
+def test_outputs_are_written(day):
+    _, summary, out = day
+    for name in ("summary.json", "inputs.json", "run.log", "index.html"):
+        assert (out / name).is_file(), name
+    doc = json.loads((out / "summary.json").read_text())
+    for key in (
+        "movements",
+        "ets_movements",
+        "completed",
+        "failed",
+        "reused_movements",
+        "ground_fuel_kg",
+        "flight_penalty_fuel_kg",
+        "block_fuel_balance_kg",
+        "emissions_kg",
+        "cost_balance_usd",
+        "feedback_rounds",
+        "feedback_residual_s",
+        "overheat_events",
+        "wall_time_s",
+        "stage_wall_time_s",
+    ):
+        assert key in doc, key
+    assert json.loads((out / "inputs.json").read_text())["versions"]["eclipse-sumo"]
+
+
+def test_resume_recomputes_nothing(day, tmp_path):
+    cfg, summary, out = day
+    copy = tmp_path / "resumed"
+    shutil.copytree(out, copy)
+    again = run_day(DayConfig(**{**cfg.__dict__, "out_dir": copy}), progress=False)
+    assert again["computed_movements"] == 0
+    assert again["reused_movements"] >= summary["completed"]
+    assert again["stage_wall_time_s"]["traffic"] < 5.0  # no SUMO re-run
+    assert again["block_fuel_balance_kg"] == pytest.approx(summary["block_fuel_balance_kg"])
+    assert again["completed"] == summary["completed"]
+
+
+def test_same_inputs_give_the_same_numbers(day):
+    """One ETS movement computed again from its stored trace gives identical numbers."""
+    from etaxi_cosim.day import ets_movement_task
+    from etaxi_cosim.runstore import RunStore
+    from etaxi_cosim.traffic.trace import read_trace
+
+    cfg, summary, out = day
+    store = RunStore(out)
+    rounds = sorted((out / "traffic").glob("round_*"))
+    traces = sorted((rounds[-1] / "traces").glob("*.parquet"))
+    tr = next(read_trace(p) for p in traces if read_trace(p).ets)
+    mass = 65000.0
+    a = ets_movement_task(tr, cfg.movement_settings(), mass)
+    b = ets_movement_task(tr, cfg.movement_settings(), mass)
+    assert a["onboard"]["summary"]["fuel_kg"] == b["onboard"]["summary"]["fuel_kg"]
+    assert a["profile"]["travel_time_s"] == b["profile"]["travel_time_s"]
+    assert store.root == out.resolve()
+
+
+def test_report_names_units(day):
+    _, _, out = day
+    html = (out / "index.html").read_text()
+    assert "kg" in html and "US$" in html and "data:image/png;base64" in html
+    assert "http://" not in html and "https://" not in html  # works offline
