@@ -26,6 +26,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "etaxi_cosim.day_cli",
         "run an airport day: traffic, ETS profiles, onboard simulation, fleet report (ch. 7)",
     ),
+    "sweep": (
+        "etaxi_cosim.sweep",
+        "scenario sweeps: many days (ETS share x variant x seed x airport) locally or on Dask",
+    ),
     "traffic": ("etaxi_cosim.traffic.cli", "move a daily schedule through an airport in SUMO"),
     "schedule": ("etaxi_cosim.traffic.schedule_cli", "generate or check a daily schedule"),
     "net": ("etaxi_cosim.traffic.net_cli", "build and inspect SUMO airport networks"),

@@ -223,7 +223,14 @@ def _traffic_round_worker(
 def run_traffic_round(
     airport: str, movements: Sequence, seed: int, imposed: Mapping, folder: Path
 ) -> dict:
-    """One day in SUMO in a fresh child process; traces land in ``folder/traces``."""
+    """One day in SUMO in a fresh child process; traces land in ``folder/traces``.
+
+    libsumo is a process-wide singleton, so each round gets its own process. Inside a daemonic
+    process (a Dask or pool worker running a whole day of a sweep), which may not have children,
+    the round runs in that process instead: it runs one task at a time.
+    """
+    if multiprocessing.current_process().daemon:
+        return _traffic_round_worker(airport, list(movements), seed, dict(imposed), str(folder))
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
         fut = pool.submit(
