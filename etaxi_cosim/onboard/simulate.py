@@ -77,6 +77,19 @@ CP_N = 20
 REF_PROFILE, REF_TRACE = 0, 1
 #: tolerated speed above the profile's speed at the aircraft's position before the drive cuts out
 OVERSPEED_MPS = 0.5
+#: largest thrust the taxi controller commands per engine, fraction of the maximum static
+#: thrust (assumed: breakaway and acceleration on the ground use a few percent above idle; the
+#: engines are never run up to take-off thrust to make up a path error)
+TAXI_THRUST_FRACTION = 0.15
+#: lateral acceleration the curve guard allows [m/s^2] (assumed, about 0.2 g: passenger comfort
+#: and nose-wheel margin; the tyres could give mu g = 4.9 m/s^2) and its braking rate
+CURVE_LATERAL_ACCEL_MPS2 = 2.0
+CURVE_DECEL_MPS2 = 1.0
+#: clipping of the lateral error state fed back (assumed; the linear design holds below)
+LAT_CLIP_M = 2.0
+PSI_CLIP_RAD = 0.35
+LAT_RATE_CLIP_MPS = 2.0
+PSI_RATE_CLIP_RADPS = 0.3
 #: below this speed a stop target engages the holding brake torque (section 6.3.3, strategy 3)
 STOPPING_SPEED_MPS = 1.0
 
@@ -143,6 +156,22 @@ def _interp_speed(xs, vs, x, i):
     w = min(max((x - x0) / (x1 - x0), 0.0), 1.0)
     b = vs[i] * vs[i] + w * (vs[i + 1] * vs[i + 1] - vs[i] * vs[i])
     return math.sqrt(max(b, 0.0))
+
+
+@njit(cache=True)
+def _curve_speed_ahead(ps, pkb, seg, s_now, look_m):
+    """Lowest ``sqrt(a_lat / |kappa|)`` over the path from ``s_now`` to ``s_now + look_m``."""
+    v = np.inf
+    i = seg
+    n = ps.size
+    while i < n and ps[i] <= s_now + look_m:
+        k = abs(pkb[i])
+        if k > 1e-6:
+            vk = math.sqrt(CURVE_LATERAL_ACCEL_MPS2 / k)
+            if vk < v:
+                v = vk
+        i += 1
+    return v
 
 
 @njit(cache=True)
@@ -248,6 +277,8 @@ def step_logic(
         i_tr = _ct.interp_index(tt, t, int(cs[CS_TRACE_I]))
         cs[CS_TRACE_I] = i_tr
         v_cmd = max(_interp_seg(tt, tv, t, i_tr), 0.0)
+        if t >= tt[tt.size - 1]:
+            v_cmd = 0.0  # the trace has ended: stop where it ended
     # the reference accelerates no faster than the aircraft can (after a hold the profile's
     # speed at s_des may be far above the standing aircraft's); it slows down from a
     # minimum-time limit at a braking rate, not in one step
@@ -267,6 +298,11 @@ def step_logic(
         v_cmd = 0.0
     cs[CS_V_PREV] = v_cmd
     e_long = s_now - s_des
+    if at_stop and e_long < -CP[CP_HOLD_TOL] and prop != _op.PROP_NONE:
+        # stopped short of the stop: creep up to it (the schedule waits at the stop); an
+        # integral wound up while braking into it must not hold the aircraft back
+        v_cmd = min(CP[CP_CREEP_V], 0.2 * (-e_long))
+        cs[CS_PID_Z] = min(cs[CS_PID_Z], 0.0)
     standing = abs(vx) < br[_br.BR_HOLD_SPEED_MPS]
     holding = v_cmd <= 0.0 and standing and e_long > -CP[CP_HOLD_TOL]
     if ref_mode == REF_PROFILE:
@@ -297,7 +333,10 @@ def step_logic(
     else:
         s_tr = _interp_seg(tt, ts, t, int(cs[CS_TRACE_I]))
         cs[CS_S_DES] = min(s_tr, next_stop)
-        if t >= tt[tt.size - 1] and holding and cs[CS_DONE] < 0.5:
+        # the movement ends where the trace ends (SUMO may end it rolling, e.g. onto the
+        # runway): arrived once the aircraft has reached that position (or stands near it)
+        reached = s_now >= ts[ts.size - 1] - CP[CP_HOLD_TOL]
+        if t >= tt[tt.size - 1] and (holding or reached) and cs[CS_DONE] < 0.5:
             cs[CS_DONE] = 1.0
             cs[CS_T_DONE] = t
             _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
@@ -335,7 +374,10 @@ def step_logic(
     v_travel = d * vx
     de = v_travel - v_cmd
     if holding:
+        # standing at a stop: the integrated position error of the leg before means nothing
+        # for the restart (and would make the aircraft creep against its brakes); reset it
         u_fb = 0.0
+        cs[CS_PID_Z] = 0.0
     else:
         u_fb, z = _ct.pid_update(
             e_long, de, cs[CS_PID_Z], dt, CP[CP_KP], CP[CP_KI], CP[CP_KD], CP[CP_KW], cs[CS_SAT]
@@ -356,6 +398,9 @@ def step_logic(
     t_cmd = tff_l + tff_r + d * u_fb
     cs[CS_T_CMD] = t_cmd
     v_target_body = d * v_cmd
+    if v_cmd <= 0.0 and e_long < -CP[CP_HOLD_TOL]:
+        # short of the stop: the brakes' holding strategy must not fight the drive
+        v_target_body = d * CP[CP_CREEP_V]
     tlim = ymeas[_pl.Y_TLIM_L] + ymeas[_pl.Y_TLIM_R]
     n_eng = en[_en.EN_COUNT]
     u[_pl.U_TCMD_L] = 0.0
@@ -380,9 +425,12 @@ def step_logic(
         brake_cap = tlim + brake_max
     elif prop == _op.PROP_ENGINES:
         if not holding:
-            u[_pl.U_THRUST_CMD] = CP[CP_K_ENG] * max(t_cmd, 0.0) / rad / n_eng
+            u[_pl.U_THRUST_CMD] = min(
+                CP[CP_K_ENG] * max(t_cmd, 0.0) / rad / n_eng,
+                TAXI_THRUST_FRACTION * en[_en.EN_MAX_THRUST_N],
+            )
         brake = _br.brake_command(t_cmd, vx_b, v_target_body, True, 0.0, br)
-        drive_cap = n_eng * en[_en.EN_MAX_THRUST_N] * rad / CP[CP_K_ENG]
+        drive_cap = n_eng * TAXI_THRUST_FRACTION * en[_en.EN_MAX_THRUST_N] * rad / CP[CP_K_ENG]
         brake_cap = brake_max
     elif prop == _op.PROP_TUG:
         f_tug = t_cmd / rad
@@ -406,9 +454,28 @@ def step_logic(
         drive_cap = 0.0
     # never faster than planned at the present position: catching up a position error must
     # not carry the aircraft into a curve above its speed (profile mode)
-    if ref_mode == REF_PROFILE and d * t_cmd > 0.0:
-        jo = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
-        if d * vx > _interp_speed(fs, fv, s_now, jo) + OVERSPEED_MPS:
+    if d * t_cmd > 0.0:
+        if ref_mode == REF_PROFILE:
+            jo = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
+            v_plan = _interp_speed(fs, fv, s_now, jo)
+        else:
+            v_plan = v_cmd  # the trace speed now
+        if d * vx > v_plan + OVERSPEED_MPS:
+            drive_cap = 0.0
+            u[_pl.U_TCMD_L] = 0.0
+            u[_pl.U_TCMD_R] = 0.0
+            u[_pl.U_THRUST_CMD] = 0.0
+            u[_pl.U_EXT] = 0.0
+    # curve guard (the pilot's judgement): brake for a bend ahead that the present speed would
+    # take above CURVE_LATERAL_ACCEL_MPS2, whatever the reference says (a SUMO trace may enter
+    # a bend faster than the smoothed path allows; a saturated nose wheel cannot recover)
+    v_abs = abs(vx)
+    if v_abs > 1.0:
+        look = v_abs * v_abs / (2.0 * CURVE_DECEL_MPS2) + 10.0
+        v_safe = _curve_speed_ahead(ps, pkb, seg, s_now, look)
+        if v_abs > v_safe + OVERSPEED_MPS:
+            f_need = CP[CP_FF_MASS] * CURVE_DECEL_MPS2 * min((v_abs - v_safe) / 1.0, 1.0)
+            brake = max(brake, min(f_need * rad, brake_max))
             drive_cap = 0.0
             u[_pl.U_TCMD_L] = 0.0
             u[_pl.U_TCMD_R] = 0.0
@@ -430,8 +497,14 @@ def step_logic(
     cs[CS_E_LAT] = e_lat
     cs[CS_E_PSI] = e_psi
     _ct.lateral_gain(grid, gains, vx, kvec)
+    # the linear law (6.23) holds for small errors; large ones (after a disturbance) are
+    # clipped so that the steering does not lock and circle
+    c_elat = min(max(e_lat, -LAT_CLIP_M), LAT_CLIP_M)
+    c_epsi = min(max(e_psi, -PSI_CLIP_RAD), PSI_CLIP_RAD)
+    c_delat = min(max(de_lat, -LAT_RATE_CLIP_MPS), LAT_RATE_CLIP_MPS)
+    c_depsi = min(max(de_psi, -PSI_RATE_CLIP_RADPS), PSI_RATE_CLIP_RADPS)
     d_fb = -(
-        kvec[0] * de_lat + kvec[1] * e_lat + kvec[2] * de_psi + kvec[3] * e_psi + kvec[4] * sig
+        kvec[0] * c_delat + kvec[1] * c_elat + kvec[2] * c_depsi + kvec[3] * c_epsi + kvec[4] * sig
     )
     if ref_mode == REF_PROFILE:
         jn = _ct.interp_index(fs, s_now, int(cs[CS_HINT_NOW]))
@@ -444,7 +517,7 @@ def step_logic(
     sat_d = delta > lim_d or delta < -lim_d
     delta = min(max(delta, -lim_d), lim_d)
     if abs(vx) > CP[CP_V_FREEZE] and not sat_d and not holding:
-        cs[CS_SIGMA] = sig + e_lat * dt
+        cs[CS_SIGMA] = sig + c_elat * dt
     cs[CS_STEER] = delta
     u[_pl.U_STEER] = delta
     # ---------------- plant flags
