@@ -758,7 +758,12 @@ def path_from_polyline(
         chord_map_s.append(s_off + sl[start:])
         chord_map_c.append(c0 + cl[start:])
         if leg_no > 0:
-            r_parts[-2][-1] = False  # cusp node: stop, driven forward from
+            # cusp node: a stop, driven away from in the new direction; it takes the new leg's
+            # direction of travel, so that the body yaw stays continuous through the cusp
+            r_parts[-2][-1] = leg_rev
+            psi_parts[-2][-1] = psil[0]
+            k_parts[-2][-1] = kl[0]
+            dk_parts[-2][-1] = dkl[0]
         s_off += float(sl[-1])
     s = np.concatenate(s_parts)
     cmap_s = np.concatenate(chord_map_s)
