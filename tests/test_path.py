@@ -159,8 +159,8 @@ def test_polyline_pushback_flags_and_cusp_stop():
     # each polyline segment is driven once: 40 m backwards, then 100 m forwards (the smoothing
     # cuts the corner only where a leg bends; both legs here are straight)
     assert path.length_m == pytest.approx(140.0, abs=1.0)
-    # the body yaw is continuous through the cusp (the nose keeps pointing north-ish... here: the
-    # aircraft is pushed south nose north, then drives east: a 90 deg turn, never a 180 deg flip)
+    # the body yaw is continuous through the cusp: pushed south with the nose north, then driven
+    # east, the aircraft turns by 90 deg there, never flips by 180 deg
     yaw = np.unwrap(path.body_yaw_rad)
     assert np.degrees(np.abs(np.diff(yaw)).max()) < 91.0
     assert path.s_m[k] == pytest.approx(40.0, abs=1.0)
