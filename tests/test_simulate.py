@@ -305,3 +305,37 @@ def test_section_7_3_thermal_findings():
     assert max(r["method_3b"].coil_temp_max_c) < 130.0
     m1 = r["method_1"]
     assert m1.overheated and max(m1.coil_temp_max_c) < 151.0 and m1.status == "arrived"
+
+
+def test_pushback_leg_without_cusp_is_realigned_by_the_tug():
+    """A SUMO stand edge flagged as pushback continues in the same travelled direction: the
+    body yaw jumps by pi at its end; the tug turns the standing aircraft onto the forward
+    heading (an event), and the taxi continues."""
+    from etaxi_cosim.path import Path as TaxiPath
+
+    s = np.arange(0.0, 301.0, 5.0)
+    rev = s < 40.0 - 1e-9  # nodes of the pushback leg; the node at 40 m is driven forward
+    path = TaxiPath(
+        s_m=s,
+        x_m=s,
+        y_m=np.zeros_like(s),
+        heading_rad=np.zeros_like(s),
+        curvature_1pm=np.zeros_like(s),
+        dcurvature_1pm2=np.zeros_like(s),
+        speed_limit_mps=np.full(s.size, 8.0),
+        reverse=rev,
+        stops=((40.0, 20.0),),
+        source="stand edge",
+    )
+    t = np.arange(0.0, 121.0, 1.0)
+    pos = np.interp(t, [0, 40, 60, 120], [0.0, 40.0, 40.0, 300.0])
+    vel = np.gradient(pos, t)
+    r = simulate(Movement(path=path, trace=(t, pos, vel), mode="conventional"))
+    assert r.status == "arrived"
+    ev = [e["event"] for e in r.events]
+    assert "turned onto the forward heading at the end of pushback" in ev
+    f = r.to_frame()
+    assert (f[f.s_m < 39.0].vx_mps <= 1e-6).all()  # tail first on the stand edge
+    assert f.vx_mps.max() > 3.0  # nose first afterwards
+    assert r.max_lateral_error_m < 0.5
+    assert r.energy_balance_error < 0.01

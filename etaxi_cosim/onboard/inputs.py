@@ -205,6 +205,7 @@ class Prepared:
     stop_arrays: tuple
     mt_arrays: tuple
     cusps: np.ndarray
+    cusp_flag: np.ndarray
     grid: np.ndarray
     gains: np.ndarray
     n_log: int
@@ -355,42 +356,59 @@ def prepare(m: Movement) -> Prepared:
         planned = float(trace[0][-1])
     # ---- path
     ps = _finite("s_m", path.s_m, m)
+    px = _finite("x_m", path.x_m, m)
+    py = _finite("y_m", path.y_m, m)
+    by = _finite("heading_rad", path.body_yaw_rad, m).copy()
+    kb = _finite("curvature_1pm", path.forward_curvature_1pm(), m)
     rev = np.asarray(path.reverse, dtype=bool)
-    seg_rev = np.zeros(ps.size)
-    seg_rev[:-1] = (rev[:-1] | rev[1:]).astype(float)
-    seg_rev[-1] = seg_rev[-2]
-    path_arrays = (
-        ps,
-        _finite("x_m", path.x_m, m),
-        _finite("y_m", path.y_m, m),
-        _finite("heading_rad", path.body_yaw_rad, m),
-        _finite("curvature_1pm", path.forward_curvature_1pm(), m),
-        seg_rev,
-    )
-    by = path_arrays[3]
+    # changes of direction: reverse -> forward at node i + 1 (flagged forward), forward ->
+    # reverse at node i. The body yaw is continuous there when the travelled direction reverses
+    # (a cusp). A SUMO stand edge flagged as pushback continues in the same travelled direction:
+    # there the body yaw jumps by pi, and the tug is taken to turn the standing aircraft onto
+    # the forward heading (``realign``); the node is doubled so each leg keeps its own yaw.
     jump = np.abs(np.angle(np.exp(1j * np.diff(by))))
-    if jump.size and jump.max() > MAX_YAW_STEP_RAD:
-        k = int(np.argmax(jump))
+    cusp_s: list[float] = []
+    realign: list[float] = []
+    dup: list[int] = []
+    for i in np.flatnonzero(rev[:-1] != rev[1:]):
+        k = int(i + 1 if rev[i] else i)
+        cusp_s.append(float(ps[k]))
+        if rev[i] and jump[i] > MAX_YAW_STEP_RAD:
+            realign.append(float(ps[k]))
+            dup.append(k)
+    bad = [int(i) for i in np.flatnonzero(jump > MAX_YAW_STEP_RAD) if int(i + 1) not in dup]
+    if bad:
+        k = bad[0]
         raise InputError(
             f"the body yaw jumps by {np.degrees(jump[k]):.0f} deg between nodes {k} and {k + 1} "
-            f"(s = {ps[k]:.1f} m): a pushback flag without a reversal of the travelled direction, "
-            "or a kink the aircraft cannot follow",
+            f"(s = {ps[k]:.1f} m): a kink the aircraft cannot follow",
             field="heading_rad",
             **_where(m),
         )
+    seg_rev = np.zeros(ps.size)
+    seg_rev[:-1] = (rev[:-1] | rev[1:]).astype(float)
+    seg_rev[-1] = seg_rev[-2]
+    for k in sorted(dup, reverse=True):
+        # node k closes the pushback leg (reverse yaw), its twin 1 mm on opens the forward leg
+        yaw_rev = by[k - 1] + np.angle(np.exp(1j * (by[k] + np.pi - by[k - 1])))
+        ps = np.insert(ps, k + 1, ps[k] + 1e-3)
+        px = np.insert(px, k + 1, px[k])
+        py = np.insert(py, k + 1, py[k])
+        by = np.insert(by, k + 1, by[k])
+        by[k] = yaw_rev
+        kb = np.insert(kb, k + 1, kb[k])
+        seg_rev = np.insert(seg_rev, k + 1, 0.0)
+        seg_rev[k - 1] = 1.0  # the last pushback segment ends at node k
+        seg_rev[k] = 0.0  # the 1 mm twin segment already belongs to the forward leg
+    path_arrays = (ps, px, py, by, kb, seg_rev)
     stops = sorted(path.stops)
     st_s = np.array([s for s, _ in stops], dtype=float)
     st_d = np.array([d for _, d in stops], dtype=float)
     # a stop at the very end is the arrival
     keep = st_s < path.length_m - 1e-6
     st_s, st_d = st_s[keep], st_d[keep]
-    cusp = np.flatnonzero(rev[:-1] != rev[1:])
-    cusp_s = []
-    for i in cusp:
-        # reverse -> forward: the reversal node is i + 1 (flagged forward); forward -> reverse: i
-        k = i + 1 if rev[i] else i
-        cusp_s.append(float(ps[k]))
     cusps = np.array(sorted(set(cusp_s)), dtype=float)
+    cusp_flag = np.array([1.0 if any(abs(c - r) < 1e-6 for r in realign) else 0.0 for c in cusps])
     for c in cusps:
         if not np.any(np.abs(st_s - c) < 1e-6):
             st_s = np.append(st_s, c)
@@ -462,6 +480,7 @@ def prepare(m: Movement) -> Prepared:
         stop_arrays=(st_s, st_d),
         mt_arrays=(mt_s, mt_t),
         cusps=cusps,
+        cusp_flag=cusp_flag,
         grid=np.ascontiguousarray(d.lateral.speed_grid_mps, dtype=float),
         gains=np.ascontiguousarray(d.lateral.gains, dtype=float),
         n_log=n_log,

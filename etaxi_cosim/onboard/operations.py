@@ -73,6 +73,7 @@ EV_APU_OFF = 8
 EV_ARRIVED = 9  #: value = path position [m]
 EV_STOP_HOLD = 10  #: value = path position [m] (a stop or minimum-time hold began)
 EV_TIMEOUT = 11
+EV_REALIGN = 12  #: value = path position [m] (tug pivot at the end of a SUMO pushback leg)
 EVENT_NAMES = {
     EV_ENGINE_START: "engine start",
     EV_ENGINES_RUNNING: "engines running",
@@ -85,6 +86,7 @@ EVENT_NAMES = {
     EV_ARRIVED: "arrived",
     EV_STOP_HOLD: "hold",
     EV_TIMEOUT: "time limit reached",
+    EV_REALIGN: "turned onto the forward heading at the end of pushback",
 }
 N_EVENTS_MAX = 64
 

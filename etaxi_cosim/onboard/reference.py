@@ -78,7 +78,8 @@ def reference_run(
         t = step * dt
         _sim.step_logic(
             t, x, cs, os, events, u, y, pr.P, pr.CP, pr.OPS, *pr.path_arrays, *pr.prof_arrays,
-            *pr.trace_arrays, *pr.stop_arrays, *pr.mt_arrays, pr.cusps, pr.grid, pr.gains, kvec,
+            *pr.trace_arrays, *pr.stop_arrays, *pr.mt_arrays, pr.cusps, pr.cusp_flag, pr.grid,
+            pr.gains, kvec,
         )  # fmt: skip
         ts.append(t)
         xs.append(x.copy())

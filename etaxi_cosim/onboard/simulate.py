@@ -185,6 +185,22 @@ def _remaining_stop_time(st_s, st_d, s_from, k0, held_s):
 
 
 @njit(cache=True)
+def _realign(x, cs, os, events, t, ps, pyaw, s_cusp):
+    """End of a pushback leg without a reversal of the travelled direction (a SUMO stand edge):
+    the tug turns the standing aircraft onto the forward heading (an instantaneous pivot at
+    standstill, no energy involved), logged as an event."""
+    j = np.searchsorted(ps, s_cusp + 5e-4)
+    j = min(max(j, 0), ps.size - 1)
+    x[_dy.PSI] = pyaw[j]
+    x[_dy.VX] = 0.0
+    x[_dy.VY] = 0.0
+    x[_dy.R] = 0.0
+    cs[CS_SIGMA] = 0.0
+    cs[CS_PID_Z] = 0.0
+    _op.log_event(os, events, t, _op.EV_REALIGN, s_cusp)
+
+
+@njit(cache=True)
 def step_logic(
     t,
     x,
@@ -217,6 +233,7 @@ def step_logic(
     mt_s,
     mt_t,
     cusps,
+    cusp_flag,
     grid,
     gains,
     kvec,
@@ -325,6 +342,8 @@ def step_logic(
                     cs[CS_CREEP_UNTIL] = s_des + CP[CP_CREEP_DS]
                     if ck < cusps.size and abs(cusps[ck] - s_des) < 1e-6:
                         cs[CS_CUSP_K] = ck + 1
+                        if cusp_flag[ck] > 0.5:
+                            _realign(x, cs, os, events, t, ps, pyaw, cusps[ck])
             elif cs[CS_HOLD_T0] >= 0.0 and cs[CS_DONE] < 0.5:
                 cs[CS_DONE] = 1.0
                 cs[CS_T_DONE] = t
@@ -345,6 +364,8 @@ def step_logic(
             cs[CS_STOP_K] = k + 1
             if ck < cusps.size and abs(cusps[ck] - next_stop) < 1e-6:
                 cs[CS_CUSP_K] = ck + 1
+                if cusp_flag[ck] > 0.5:
+                    _realign(x, cs, os, events, t, ps, pyaw, cusps[ck])
     cs[CS_V_CMD] = v_cmd
     cs[CS_E_LONG] = e_long
     cs[CS_LIMITING] = 1.0 if limiting else 0.0
@@ -625,6 +646,7 @@ def run_one(
     mt_s,
     mt_t,
     cusps,
+    cusp_flag,
     grid,
     gains,
     log,
@@ -676,7 +698,8 @@ def run_one(
         t = step * dt
         step_logic(
             t, x, cs, os, events, u, y, P, CP, OPS, ps, px, py, pyaw, pkb, psr, fs, fv, ftl,
-            ftr, fd, ftt, tt, ts, tv, ta, st_s, st_d, mt_s, mt_t, cusps, grid, gains, kvec,
+            ftr, fd, ftt, tt, ts, tv, ta, st_s, st_d, mt_s, mt_t, cusps, cusp_flag, grid, gains,
+            kvec,
         )  # fmt: skip
         if abs(cs[CS_E_LAT]) > max_elat:
             max_elat = abs(cs[CS_E_LAT])
@@ -754,6 +777,7 @@ def _run_batch_py(
     mt_t,
     cu_off,
     cusps,
+    cusp_flag,
     grid,
     gains,
     log_off,
@@ -790,7 +814,8 @@ def _run_batch_py(
             fs[c:e].copy(), fv[c:e].copy(), ftl[c:e].copy(), ftr[c:e].copy(), fd[c:e].copy(),
             ftt[c:e].copy(), tt[g:h].copy(), ts[g:h].copy(), tv[g:h].copy(), ta[g:h].copy(),
             st_s[i:j].copy(), st_d[i:j].copy(), mt_s[k:q].copy(), mt_t[k:q].copy(),
-            cusps[v:w].copy(), grid.copy(), gains[m].copy(), log_m, ev_m, xf_m, sm_m,
+            cusps[v:w].copy(), cusp_flag[v:w].copy(), grid.copy(), gains[m].copy(), log_m, ev_m,
+            xf_m, sm_m,
         )  # fmt: skip
         logs[log_off[m] : log_off[m + 1]] = log_m
         events[m] = ev_m
@@ -826,6 +851,7 @@ def _args_one(pr):
         *pr.stop_arrays,
         *pr.mt_arrays,
         pr.cusps,
+        pr.cusp_flag,
         pr.grid,
         pr.gains,
         log,
@@ -909,7 +935,7 @@ def simulate_batch(movements, *, parallel: bool = True):
     tr_off, tr_a = group(lambda p: p.trace_arrays, 4)
     st_off, st_a = group(lambda p: p.stop_arrays, 2)
     mt_off, mt_a = group(lambda p: p.mt_arrays, 2)
-    cu_off, cu_a = group(lambda p: (p.cusps,), 1)
+    cu_off, cu_a = group(lambda p: (p.cusps, p.cusp_flag), 2)
     grids = {p.grid.tobytes() for p in prs}
     if len(grids) != 1:
         raise ValueError("all movements of a batch must share the lateral speed grid")
