@@ -126,7 +126,8 @@ def test_generator_round_trips_through_the_validator():
 
 
 def test_no_stand_is_double_booked_and_turnarounds_hold():
-    day = generate_day("EDDF", STANDS, RUNWAYS, seed=11, movements=1400)
+    stands = [f"S{i}" for i in range(192)]  # EDDF's network has 192 stands
+    day = generate_day("EDDF", stands, RUNWAYS, seed=11, movements=1400)
     assert len(day) == 1400
     for stand, intervals in stand_occupancy(day).items():
         iv = sorted(intervals)

@@ -55,13 +55,30 @@ class RunwayConfig:
     arrivals: tuple[str, ...]
     departures: tuple[str, ...]
     source: str = ""
+    arrival_weights: tuple[float, ...] | None = None
+    departure_weights: tuple[float, ...] | None = None
+
+    def weights(self, kind: str) -> np.ndarray:
+        """Shares of the runways for ``kind`` ("arrival" | "departure"), normalised."""
+        names = self.arrivals if kind == "arrival" else self.departures
+        w = self.arrival_weights if kind == "arrival" else self.departure_weights
+        if w is None or len(w) != len(names):
+            w = (1.0,) * len(names)
+        a = np.asarray(w, dtype=float)
+        return a / a.sum()
 
 
 #: Most common configuration per airport (assumed from the airports' published runway use:
 #: EDDF west operation BR25 with runway 18 departures only; EHAM south-west flow; EGLL westerly;
 #: GCLP north-east flow).
 RUNWAY_CONFIGS: Mapping[str, RunwayConfig] = {
-    "EDDF": RunwayConfig(("25L", "25C", "25R"), ("18", "25C"), "assumed: BR25 west operation"),
+    "EDDF": RunwayConfig(
+        ("25L", "25R", "25C"),
+        ("18", "25C"),
+        "assumed: BR25 west operation; 25C mixed mode takes the smaller share",
+        (0.42, 0.43, 0.15),
+        (0.7, 0.3),
+    ),
     "EHAM": RunwayConfig(("18R", "06"), ("24", "18L", "36L"), "assumed: south-west flow"),
     "EGLL": RunwayConfig(("27L", "27R"), ("27R", "27L"), "assumed: westerly, mixed"),
     "GCLP": RunwayConfig(("03L", "03R"), ("03R", "03L"), "assumed: north-east flow"),
@@ -93,19 +110,31 @@ BANKED_SHARE = 0.65  #: share of rotations arriving in banks (assumed)
 NIGHT_STOP_SHARE = 0.12  #: share of movements by aircraft that stay overnight (assumed)
 
 
-def runway_config(icao: str, runways: Collection[str]) -> RunwayConfig:
+def runway_config(
+    icao: str, runways: Collection[str], in_use: RunwayConfig | None = None
+) -> RunwayConfig:
     """The configuration in use at ``icao``, reduced to the runways the network has.
 
-    Where the table names none of the network's runways, the network's runways are shared out:
-    all take arrivals and departures (stated as the source).
+    Order of preference: the table :data:`RUNWAY_CONFIGS` (with runway shares), then
+    ``in_use`` (e.g. the network metadata's runways in use), then every runway of the network
+    in mixed mode (stated as the source).
     """
     have = set(runways)
-    cfg = RUNWAY_CONFIGS.get(icao.upper())
-    if cfg is not None:
+    for cfg in (RUNWAY_CONFIGS.get(icao.upper()), in_use):
+        if cfg is None:
+            continue
         arr = tuple(r for r in cfg.arrivals if r in have)
         dep = tuple(r for r in cfg.departures if r in have)
         if arr and dep:
-            return RunwayConfig(arr, dep, cfg.source)
+            wa = tuple(
+                w for r, w in zip(cfg.arrivals, cfg.weights("arrival"), strict=True) if r in have
+            )
+            wd = tuple(
+                w
+                for r, w in zip(cfg.departures, cfg.weights("departure"), strict=True)
+                if r in have
+            )
+            return RunwayConfig(arr, dep, cfg.source, wa, wd)
     if not have:
         raise InputError("the airport has no runways", source=icao)
     names = tuple(sorted(have))
@@ -256,7 +285,7 @@ def generate_day(
 
     # arrival runways and minimum landing intervals
     arr_idx = [i for i, r in enumerate(rotations) if r.arrival_s is not None]
-    arr_rwy = rng.integers(0, len(cfg.arrivals), len(arr_idx))
+    arr_rwy = rng.choice(len(cfg.arrivals), size=len(arr_idx), p=cfg.weights("arrival"))
     for k in range(len(cfg.arrivals)):
         sel = [arr_idx[j] for j in np.flatnonzero(arr_rwy == k)]
         times = _spread_runway(
@@ -314,7 +343,9 @@ def generate_day(
             rwy = (
                 rot_rwy[i]
                 if kind == "arrival"
-                else cfg.departures[int(rng.integers(0, len(cfg.departures)))]
+                else cfg.departures[
+                    int(rng.choice(len(cfg.departures), p=cfg.weights("departure")))
+                ]
             )
             out.append(
                 Movement(

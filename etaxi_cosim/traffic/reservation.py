@@ -10,9 +10,11 @@ moves (pushback, or taxi-in from the runway exit) and releases each segment behi
 leaves it.
 
 Requests are granted first come, first served with overtaking: a request is granted when none of
-its segments is held *or claimed by an earlier waiting request* in the opposite direction. A
-waiting request holds nothing, so there is no hold-and-wait cycle and no deadlock among
-reservations; the claims keep a stream of one direction from starving the other.
+its segments is held *or claimed by an earlier waiting request* in the opposite direction. Only a
+request that a holder holds up claims (a request waiting on a claim does not claim in turn, so
+one long taxi cannot stall the airport through a chain of claims), and only once it has waited
+``claim_after_s``. A waiting request holds nothing, so there is no hold-and-wait cycle and no
+deadlock among reservations; the claims keep a stream of one direction from starving the other.
 
 Optional one-way standard flows (``one_way``: segment -> allowed direction) reject routes
 against the flow before they start.
@@ -81,9 +83,11 @@ class DirectionalReservation:
 
     segment_of: Mapping[str, SegmentUse]
     one_way: Mapping[str, int] = field(default_factory=dict)
+    claim_after_s: float = 0.0
     _held: dict[str, dict[int, dict[str, int]]] = field(default_factory=dict, init=False)
     _pending: list[_Request] = field(default_factory=list, init=False)
     _route_uses: dict[str, list[tuple[int, SegmentUse]]] = field(default_factory=dict, init=False)
+    _dirty: bool = field(default=False, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -104,18 +108,24 @@ class DirectionalReservation:
         edges: Sequence[str],
         time_s: float,
         extra: Sequence[tuple[int, SegmentUse]] = (),
+        span: tuple[int, int] | None = None,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
         ``extra`` adds resources held until the route index given, e.g. an exclusive lock
-        (direction 0) of a pushback-end node that several stands share.
+        (direction 0) of a pushback-end node that several stands share. ``span`` = (first,
+        last) route index restricts the request to one stretch of the route (a *chunk*).
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
         self.check_flow(holder, edges)
-        uses = sorted([*self.uses(edges), *extra], key=lambda iu: iu[0])
+        uses = self.uses(edges)
+        if span is not None:
+            uses = [(i, u) for i, u in uses if span[0] <= i <= span[1]]
+        uses = sorted([*uses, *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
         self._pending.append(_Request(holder, [u for _, u in uses], time_s))
+        self._dirty = True
 
     def cancel(self, holder: str) -> None:
         """Drop a holder's request and everything it holds (a movement that failed)."""
@@ -124,6 +134,7 @@ class DirectionalReservation:
             for d in (1, -1, 0):
                 self._held[seg][d].pop(holder, None)
         self._route_uses.pop(holder, None)
+        self._dirty = True
 
     def waiting(self) -> list[str]:
         return [r.holder for r in self._pending]
@@ -144,21 +155,35 @@ class DirectionalReservation:
         c = claimed.get(u.segment, ())
         return any(self._others(u.segment, d, holder) or d in c for d in foes)
 
-    def grant(self) -> list[str]:
-        """Grant every waiting request that may go now (FIFO with overtaking); return holders."""
+    def grant(self, time_s: float | None = None) -> list[str]:
+        """Grant every waiting request that may go now (FIFO with overtaking); return holders.
+
+        A blocked request claims its segments against later requests once it has waited
+        ``claim_after_s`` (0: at once, strict first come first served); before that, later
+        requests may overtake it. Nothing changes between two calls unless a request, a
+        release or a cancellation happened (a claim coming of age only ever blocks more), so
+        the call is then free.
+        """
+        if not self._dirty:
+            return []
+        self._dirty = False
         granted = []
         claimed: dict[str, set[int]] = {}
         still = []
         for r in self._pending:
-            ok = not any(self._blocked(u, r.holder, claimed) for u in r.uses)
+            by_holder = any(self._blocked(u, r.holder, {}) for u in r.uses)
+            ok = not by_holder and not any(self._blocked(u, r.holder, claimed) for u in r.uses)
             if ok:
                 for u in r.uses:
                     d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
                     d[r.holder] = d.get(r.holder, 0) + 1
                 granted.append(r.holder)
             else:
-                for u in r.uses:
-                    claimed.setdefault(u.segment, set()).add(u.direction)
+                # only a request held up by a holder claims (no chains of claims); it does so
+                # once it has waited claim_after_s
+                if by_holder and (time_s is None or time_s - r.time_s >= self.claim_after_s):
+                    for u in r.uses:
+                        claimed.setdefault(u.segment, set()).add(u.direction)
                 still.append(r)
         self._pending = still
         return granted
@@ -171,11 +196,13 @@ class DirectionalReservation:
         while uses and uses[0][0] < route_index:
             _, u = uses.pop(0)
             self._release(holder, u)
+            self._dirty = True
 
     def release_all(self, holder: str) -> None:
         """``holder`` left the network: release what it still holds."""
         for _, u in self._route_uses.pop(holder, []):
             self._release(holder, u)
+        self._dirty = True
 
     def _release(self, holder: str, u: SegmentUse) -> None:
         d = self._held.get(u.segment, {}).get(u.direction)

@@ -35,16 +35,16 @@ def airport_names(icao: str) -> tuple[list[str], list[str], object]:
 def run(args: argparse.Namespace) -> int:
     import warnings
 
-    from .generator import RunwayConfig, generate_day
+    from .generator import RunwayConfig, generate_day, runway_config
     from .schedule import read_schedule, write_schedule
 
     stands, runways, meta = airport_names(args.airport)
     if args.action == "generate":
         riu = meta.runways_in_use
-        cfg = (
-            RunwayConfig(tuple(riu.arrival), tuple(riu.departure), riu.source)
-            if riu.arrival
-            else None
+        cfg = runway_config(
+            args.airport,
+            runways,
+            RunwayConfig(tuple(riu.arrival), tuple(riu.departure), riu.source),
         )
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")

@@ -51,6 +51,13 @@ from .vehicle_types import PUSHBACK_SPEED_MPS, AircraftVehicle, aircraft_vehicle
 #: and hand signals, engines started during the pushback; ETS: no tug, only the check that the
 #: area is clear).
 DISCONNECT_S = {"tug": 90.0, "ets": 20.0}
+#: Pushback distance at pushback speed [m]; a longer reverse leg (a schematic stand link of the
+#: source network) is towed at :data:`TOW_SPEED_MPS` beyond it (assumed: tugs tow at ~8 kt).
+PUSHBACK_LENGTH_M = 100.0
+TOW_SPEED_MPS = 4.0
+#: Shortest one-way stretch between two reserved chunks in which an aircraft may wait for the
+#: next one [m]; closer chunks are reserved together (aircraft length + braking from taxi speed).
+MIN_WAIT_STRETCH_M = 200.0
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -84,6 +91,13 @@ class SimulationOptions:
     fcd_period_s : float
     max_day_s : float
         Movements not finished by then fail ("did not finish").
+    claim_after_s : float
+        A waiting segment request blocks later opposite requests once it has waited this long
+        (before, they may overtake it): throughput first, no starvation.
+    progressive_reservation : bool
+        Reserve route stretches (chunks) on the way instead of the whole route before the
+        start. Frees taxiways sooner but lets an aircraft wait while it holds a stretch; on
+        schematic networks with short one-way gaps this can gridlock (experimental).
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     """
@@ -97,6 +111,8 @@ class SimulationOptions:
     fcd_period_s: float = 5.0
     max_day_s: float = 2 * 86400.0
     flows: tuple[Flow, ...] | None = None
+    claim_after_s: float = 180.0
+    progressive_reservation: bool = False
 
 
 @dataclass(frozen=True)
@@ -291,6 +307,10 @@ class _Move:
     last_index: int = -1
     deviation_m: float = 0.0
     imposed: ImposedMotion | None = None
+    towing: bool = False
+    chunks: list[tuple[int, int, int, float]] = field(default_factory=list)
+    next_chunk: int = 0
+    waiting_chunk: int | None = None
 
     @property
     def key(self) -> str:
@@ -408,8 +428,13 @@ class _Day:
                 raise SimulationError(f"runway {m.runway} has no entry holding point")
             thr = next(t for t in rw.thresholds if t.designator == m.runway)
             entries.sort(key=lambda h: (math.hypot(h.x_m - thr.x_m, h.y_m - thr.y_m), h.id))
+            d0 = math.hypot(entries[0].x_m - thr.x_m, entries[0].y_m - thr.y_m)
+            near = [
+                h for h in entries if math.hypot(h.x_m - thr.x_m, h.y_m - thr.y_m) <= d0 + 400.0
+            ]
+            options = []
             last_err: Exception | None = None
-            for h in entries:
+            for h in near:  # full-length entries: the one with the shortest route
                 try:
                     if stand.pushback_edges:
                         start = stand.pushback_edges[-1]
@@ -417,13 +442,16 @@ class _Day:
                     else:
                         taxi = list(self.route(stand.departure_edge, h.edge, vt.type_id))
                     taxi += list(self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:])
-                    break
+                    cost = sum(self.meta.edges[e].length_m for e in taxi[:-1])
+                    cost += sum(_AGAINST_FLOW_PENALTY_S for e in taxi if e in self.against)
+                    options.append((cost, h.id, taxi))
                 except SimulationError as exc:
                     last_err = exc
-            else:
+            if not options:
                 raise SimulationError(
                     f"no route from stand {m.stand} to runway {m.runway}: {last_err}"
                 )
+            taxi = min(options)[2]
             legs = []
             if stand.pushback_edges:
                 pb = list(stand.pushback_edges)
@@ -464,11 +492,9 @@ class _Day:
             exit_lane_len = self.length(f"{ex.edge}_0")
             leg.depart_pos_m = min(exit_lane_len, meta.hold_distance_m)
             leg.arrival_pos_m = self.length(f"{route[-1]}_0")
-            first_in = (
-                len(route) - len(stand.taxi_in_edges) if stand.taxi_in_edges else len(route) - 1
-            )
-            locks = [(first_in + 1, SegmentUse(f"node:{stand.pushback_end.node}", 0))]
-            move = _Move(m, vt, [leg], [], locks, rw.name)
+            # no node lock: holding one for the whole taxi-in would serialise every stand of a
+            # shared pushback end; the taxi-in edges themselves are reserved against pushbacks
+            move = _Move(m, vt, [leg], [], [], rw.name)
             move.roll_s = landing_roll_s(ex.distance_m)
         self._geometry(move)
         self._holds(move)
@@ -539,12 +565,6 @@ class _Day:
         self.ctl = RunwayController(
             {r.name: r.designators for r in self.meta.runways.values()}, self.opt.runway
         )
-        segs = {}
-        for e, em in self.meta.edges.items():
-            if em.twin and em.twin in self.meta.edges:
-                a, b = sorted((e, em.twin))
-                segs[e] = SegmentUse(f"{a}|{b}", 1 if e == a else -1)
-        self.res = DirectionalReservation(segs)
         self.watch = Watchdog(self.opt.watchdog_s)
         first = self.movements[0].time_s if self.movements else 0.0
         with Sumo(self.meta.net_path, so) as sumo:
@@ -560,6 +580,7 @@ class _Day:
                 if m.kind == "arrival":
                     self.push(max(m.time_s - ANNOUNCE_S, 0.0), m.key, "announce")
                 self.push(m.time_s, m.key, "due")
+            self.setup_reservation()
             t0 = max(math.floor(first - ANNOUNCE_S) - 1.0, 0.0)
             if t0 > 0:
                 sumo.step(t0)
@@ -585,6 +606,85 @@ class _Day:
             sim_end_s=float(end),
             wall_time_s=_time.perf_counter() - wall0,
         )
+
+    def setup_reservation(self) -> None:
+        """Reserve only the segments that planned routes use in both directions, per chunk.
+
+        A *chunk* is a maximal run of such segments along a route; between chunks the route
+        runs on edges nobody uses the other way, where an aircraft can wait for its next chunk
+        without blocking anyone coming the other way. Each chunk is requested when the
+        aircraft enters the one-way stretch before it (the first at off-block or at the runway
+        exit); until it is granted, the aircraft brakes to stop before the chunk.
+        """
+        dirs: dict[str, set[int]] = {}
+        segs_all = {}
+        for e, em in self.meta.edges.items():
+            if em.twin and em.twin in self.meta.edges:
+                a, b = sorted((e, em.twin))
+                segs_all[e] = SegmentUse(f"{a}|{b}", 1 if e == a else -1)
+        for move in self.moves.values():
+            for e in move.edges:
+                u = segs_all.get(e)
+                if u is not None:
+                    dirs.setdefault(u.segment, set()).add(u.direction)
+        segs = {e: u for e, u in segs_all.items() if len(dirs.get(u.segment, ())) > 1}
+        self.res = DirectionalReservation(segs, claim_after_s=self.opt.claim_after_s)
+        for move in self.moves.values():
+            if self.opt.progressive_reservation:
+                self._chunks(move, segs)
+            else:  # the whole route at once: no hold-and-wait at all
+                move.chunks = [(0, len(move.edges) - 1, -1, 0.0)]
+
+    def _chunks(self, move: _Move, segs) -> None:
+        edges = move.edges
+        two = [e in segs for e in edges]
+        runs = []
+        i = 0
+        while i < len(edges):
+            if two[i]:
+                j = i
+                while j + 1 < len(edges) and two[j + 1]:
+                    j += 1
+                runs.append((i, j))
+                i = j + 1
+            else:
+                i += 1
+        first_taxi = move.legs[-1].offset
+
+        def s_start(i: int) -> float:
+            return self._edge_start_s(move, i)
+
+        # merge runs whose one-way gap is too short to stop in (an aircraft waiting there
+        # would still stand in the previous run): they are reserved together
+        merged: list[list[int]] = []
+        for a, b in runs:
+            if merged and s_start(a) - s_start(merged[-1][1] + 1) < MIN_WAIT_STRETCH_M:
+                merged[-1][1] = b
+            else:
+                merged.append([a, b])
+        start_end = first_taxi if move.m.kind == "departure" else -1
+        chunks = []
+        for a, b in merged:
+            if (
+                s_start(a) - (s_start(start_end + 1) if start_end >= 0 else 0.0)
+                < MIN_WAIT_STRETCH_M
+                or a <= start_end + 1
+            ):
+                start_end = max(start_end, b)
+            else:
+                chunks.append((a, b))
+        out = []
+        prev_end = start_end
+        if start_end >= 0:
+            out.append((0, start_end, -1, 0.0))
+        for a, b in chunks:
+            req = prev_end + 1  # entering the one-way stretch before the chunk
+            # wait before the junction that leads into the chunk, not inside it
+            e_prev = a - 1
+            s_wait = s_start(e_prev) + self.length(f"{edges[e_prev]}_0")
+            out.append((a, b, req, s_wait))
+            prev_end = b
+        move.chunks = out
 
     def unfinished(self) -> int:
         return len(self.moves) - len(self.done_keys)
@@ -617,8 +717,8 @@ class _Day:
                 self.released(veh, hold_id, t)
             self.fire_events(t)
             self.check_waits(t)
-            for key in self.res.grant():
-                self.granted(self.moves[key], t)
+            for holder in self.res.grant(t):
+                self.chunk_granted(holder, t)
             self.check_watchdog(states, t)
             if self.progress is not None and t >= next_progress:
                 self.progress(t, len(self.done_keys), n_total)
@@ -642,14 +742,34 @@ class _Day:
             index = leg.offset + st.route_index
             if index != move.last_index:
                 move.last_index = index
-                self.res.passed(move.key, index)
-            if move.imposed is not None:
+                for holder in self.holders_of(move):
+                    self.res.passed(holder, index)
+                while (
+                    move.next_chunk < len(move.chunks) and index >= move.chunks[move.next_chunk][2]
+                ):
+                    k = move.next_chunk
+                    move.next_chunk += 1
+                    move.waiting_chunk = k
+                    self._request_chunk(move, k, t)
+                    if move.m.key in self.done_keys:
+                        break
+            if move.waiting_chunk is not None:
+                # brake to stop 5 m before the junction into the chunk until it is granted
+                # (half the service deceleration: SUMO lags a commanded speed by a step)
+                gap = max(move.chunks[move.waiting_chunk][3] - 5.0 - s, 0.0)
+                dt = self.opt.step_length_s
+                v = min(math.sqrt(move.vtype.decel_mps2 * gap), 0.5 * gap / dt)
+                self.sumo.set_speed(veh, min(v, move.vtype.max_speed_mps))
+            elif move.imposed is not None:
                 v = move.imposed.speed_at(s + st.speed_mps * self.opt.step_length_s)
                 self.sumo.set_speed(veh, v)
             # pushback leg: the disconnect stop
             if leg.reverse:
                 if st.stopped and move.stopped_since is None:
                     move.stopped_since = t
+                if move.imposed is None and not move.towing and st.distance_m > PUSHBACK_LENGTH_M:
+                    move.towing = True  # a long schematic stand link: towed, not pushed
+                    self.sumo.set_speed(veh, TOW_SPEED_MPS)
                 continue
             # holding points
             if move.next_hold < len(move.holds):
@@ -798,10 +918,36 @@ class _Day:
 
     def request(self, move: _Move, t: float) -> None:
         move.phase = "reserving"
+        if not move.chunks or move.chunks[0][2] != -1:
+            self.granted(move, t)  # nothing to reserve before starting
+            return
+        move.next_chunk = 1
+        self._request_chunk(move, 0, t)
+
+    def _request_chunk(self, move: _Move, k: int, t: float) -> None:
+        a, b, _, _ = move.chunks[k]
+        locks = move.extra_locks if k == 0 else []
         try:
-            self.res.request(move.key, move.edges, t, move.extra_locks)
+            self.res.request(f"{move.key}#{k}", move.edges, t, locks, span=(a, b))
         except EtaxiError as exc:
             self.fail(move, str(exc))
+
+    def chunk_granted(self, holder: str, t: float) -> None:
+        key, k = holder.rsplit("#", 1)
+        move = self.moves.get(key)
+        if move is None or move.key in self.done_keys:
+            return
+        if int(k) == 0 and move.start_s is None:
+            self.granted(move, t)
+        elif move.waiting_chunk == int(k):
+            move.waiting_chunk = None
+            try:
+                self.sumo.set_speed(move.leg.veh, -1.0)  # SUMO's own speed again
+            except SimulationError as exc:
+                self.fail(move, f"resume after reservation: {exc}")
+
+    def holders_of(self, move: _Move) -> list[str]:
+        return [f"{move.key}#{k}" for k in range(len(move.chunks))]
 
     def granted(self, move: _Move, t: float) -> None:
         wait = t - move.wait_from_s
@@ -863,22 +1009,31 @@ class _Day:
             self.fail(move, f"standstill on {st.edge} for {self.opt.watchdog_s:.0f} s")
 
     def _legit(self, veh: str, t: float, depth: int) -> bool:
+        """A stop explained by a hold: at a holding point or disconnect stop, or queueing
+        behind a vehicle that moves or is itself held."""
         move = self.by_veh.get(veh)
         if move is None or depth > 60:
             return True
         if move.leg.reverse and move.stopped_since is not None:
             return True  # tug disconnect stop
+        if move.waiting_chunk is not None:
+            return True  # waiting for a reserved stretch ahead
         if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
             return True  # waiting for the runway
         lead = self.sumo.leader(veh, 300.0)
-        return lead is not None and self._legit(lead[0], t, depth + 1)
+        if lead is None:
+            return False
+        if self.sumo.speed_mps(lead[0]) > 0.05:
+            return True  # a moving queue
+        return self._legit(lead[0], t, depth + 1)
 
     # -- end of a movement ---------------------------------------------------------------
     def finish(self, move: _Move, t: float) -> None:
         move.end_s = t
         move.phase = "done"
         self.done_keys.add(move.key)
-        self.res.release_all(move.key)
+        for holder in self.holders_of(move):
+            self.res.release_all(holder)
         for leg in move.legs:
             self.watch.forget(leg.veh)
         trace = self.build_trace(move)
@@ -899,7 +1054,8 @@ class _Day:
         for lst in (self.waiting_stand, self.landing_wait, self.exit_wait):
             if move in lst:
                 lst.remove(move)
-        self.res.cancel(move.key)
+        for holder in self.holders_of(move):
+            self.res.cancel(holder)
         self.ctl.cancel(move.key, t)
         move.phase = "failed"
         self.done_keys.add(move.key)

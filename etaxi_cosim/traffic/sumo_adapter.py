@@ -61,6 +61,9 @@ class SumoOptions:
         Sampling period of the fcd output [s].
     collision_check_junctions : bool
         Also detect collisions on junction (internal) lanes.
+    junction_blocker_s : float
+        A vehicle standing in a junction this long no longer blocks others' entry (SUMO's
+        ``--ignore-junction-blocker``): resolves junction gridlocks; -1 never.
     extra : tuple of str
         Further SUMO command-line options.
     """
@@ -70,6 +73,7 @@ class SumoOptions:
     fcd_file: Path | None = None
     fcd_period_s: float = 5.0
     collision_check_junctions: bool = True
+    junction_blocker_s: float = 60.0
     extra: tuple[str, ...] = ()
 
 
@@ -162,6 +166,8 @@ class Sumo:
             "warn",
             "--collision.check-junctions",
             "true" if o.collision_check_junctions else "false",
+            "--ignore-junction-blocker",
+            f"{o.junction_blocker_s:g}",
             "--collision.mingap-factor",
             "0",  # a collision is physical overlap, not a min-gap violation
             "--ignore-route-errors",
@@ -372,6 +378,10 @@ class Sumo:
         if not r or not r[0]:
             return None
         return r[0], float(r[1])
+
+    def speed_mps(self, veh_id: str) -> float:
+        with _sumo_errors(f"speed of {veh_id}"):
+            return float(self.ls.vehicle.getSpeed(veh_id))
 
     def find_route(self, from_edge: str, to_edge: str, type_id: str = "") -> tuple[str, ...]:
         """SUMO's shortest route (current edge travel times) between two edges.

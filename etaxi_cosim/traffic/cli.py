@@ -1,0 +1,90 @@
+"""``etaxi traffic``: move a daily schedule through an airport in SUMO.
+
+Writes into ``--out``:
+
+- ``movements/<flight>-<D|A>.parquet``: one :class:`~.trace.MovementTrace` per completed
+  movement (written the moment it completes: an interrupted run keeps what it finished);
+- ``fcd.xml.gz``: SUMO floating-car data of the day, for replay and analysis with SUMO's tools;
+- ``traffic_map.png``: the airport with the day's traffic density and holding delays;
+- ``summary.json``: movements, completed, failed (flight, reason), teleports, collisions,
+  taxi-time median / 95th percentile, mean holding delay, wall time, and more.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--airport", default="EDDF", help="ICAO code of a network in sumo_nets/")
+    parser.add_argument("--schedule", required=True, help="schedule CSV (see 'etaxi schedule')")
+    parser.add_argument("--out", required=True, help="output folder (created)")
+    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (same seed, same day)")
+    parser.add_argument("--step-length", type=float, default=1.0, help="SUMO step [s]")
+    parser.add_argument(
+        "--fcd-period", type=float, default=5.0, help="sampling period of fcd.xml.gz [s]"
+    )
+    parser.add_argument("--no-fcd", action="store_true", help="do not write SUMO fcd output")
+    parser.add_argument("--no-map", action="store_true", help="do not draw traffic_map.png")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar (summary line only)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..errors import InputError
+    from .metadata import load_metadata
+    from .schedule import read_schedule
+    from .simulation import SimulationOptions, simulate_day
+
+    meta = load_metadata(args.airport)
+    runways = [d for r in meta.runways.values() for d in r.designators]
+    schedule = read_schedule(args.schedule, stands=list(meta.stands), runways=runways)
+    for err in schedule.errors:
+        print(f"skipped: {err}")
+    if not schedule.movements:
+        raise InputError("no valid movement in the schedule", source=args.schedule)
+    out = Path(args.out)
+    (out / "movements").mkdir(parents=True, exist_ok=True)
+    fcd = None if args.no_fcd else out / "fcd.xml.gz"
+    opts = SimulationOptions(
+        seed=args.seed, step_length_s=args.step_length, fcd_file=fcd, fcd_period_s=args.fcd_period
+    )
+
+    def save(trace) -> None:
+        trace.to_parquet(out / "movements" / f"{trace.key}.parquet")
+
+    bar = None
+    if not args.quiet:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(schedule.movements), unit="mvt", desc=f"{meta.icao} day")
+
+    def progress(t_s: float, done: int, total: int) -> None:
+        if bar is not None:
+            bar.n = done
+            bar.set_postfix_str(f"t={int(t_s) // 3600:02d}:{int(t_s) % 3600 // 60:02d}")
+            bar.refresh()
+
+    try:
+        result = simulate_day(meta, schedule.movements, opts, on_trace=save, progress=progress)
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = result.summary()
+    summary["schedule"] = str(args.schedule)
+    summary["seed"] = args.seed
+    summary["skipped_rows"] = [str(e) for e in schedule.errors]
+    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n", encoding="utf-8")
+    if not args.no_map:
+        from .traffic_map import draw_traffic_map
+
+        draw_traffic_map(meta, result, out / "traffic_map.png")
+    print(
+        f"{meta.icao}: {summary['completed']}/{summary['movements']} movements, "
+        f"{len(summary['failed'])} failed, teleports {summary['teleports']}, "
+        f"collisions {summary['collisions']}, taxi time median {summary['taxi_time_median_s']} s, "
+        f"mean hold {summary['hold_delay_mean_s']:.1f} s, wall {summary['wall_time_s']:.1f} s "
+        f"-> {out}"
+    )
+    return 0
