@@ -50,11 +50,12 @@ STAGES = ("schedule", "traffic", "profile_onboard", "twins", "fleet", "report")
 
 #: step of the discretised path handed to the optimiser [m]
 PATH_STEP_M = 5.0
-#: smallest turn radius of the centre of gravity accepted on a movement path [m] (assumed: about
-#: twice the A320 main-gear half track, a fillet a narrow-body can follow with ~50 deg steering)
-MIN_PATH_RADIUS_M = 8.0
+#: smallest turn radius of the centre of gravity accepted on a movement path [m] (assumed: the
+#: order of a taxiway fillet for narrow-bodies; at lower radii the chapter 6 lateral loop runs
+#: into lock-to-lock steering at taxi speeds, measured on the EDDF junctions)
+MIN_PATH_RADIUS_M = 25.0
 #: smoothing lengths tried in turn for SUMO path polylines [m] (see :func:`movement_path`)
-SMOOTHING_LADDER_M = (6.0, 10.0, 15.0, 25.0, 40.0)
+SMOOTHING_LADDER_M = (6.0, 10.0, 15.0, 25.0, 40.0, 60.0)
 #: sampling of the time series kept per movement for feedback and plots [s]
 KEEP_DT_S = 2.0
 
