@@ -4,7 +4,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup browser demo test test-all lint format bench clean
+.PHONY: setup browser demo test test-fast lint format bench clean
 
 # The report test opens index.html in Debian's headless chromium; as root, 'make test' installs it.
 BROWSER_DEP := $(if $(filter 0,$(shell id -u)),browser,)
@@ -22,14 +22,15 @@ browser:  ## install Debian's chromium (headless browser of the report test) if 
 		DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
 		DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; fi
 
-demo: setup  ## the main job on the embedded default
+demo: setup  ## the main job on the embedded default: the small EDDF day, then chapter 5
+	$(BIN)/etaxi day --airport EDDF --schedule fleets/schedules/EDDF-small.csv --fleet HubAir --out runs/demo
 	$(BIN)/etaxi reproduce ch5 --out reports/ch5
 
 test: setup $(BROWSER_DEP)  ## install everything and run the test suite
 	$(BIN)/python -m pytest -q
 
-test-all: setup $(BROWSER_DEP)  ## also the slow tests
-	$(BIN)/python -m pytest -q -m "slow or not slow"
+test-fast: setup  ## the test suite without the slow (end-to-end) tests
+	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: setup
 	$(BIN)/ruff check .
