@@ -77,7 +77,7 @@ RUNWAY_CONFIGS: Mapping[str, RunwayConfig] = {
         ("18", "25C"),
         "assumed: BR25 west operation; 25C mixed mode takes the smaller share",
         (0.42, 0.43, 0.15),
-        (0.7, 0.3),
+        (0.8, 0.2),
     ),
     "EHAM": RunwayConfig(("18R", "06"), ("24", "18L", "36L"), "assumed: south-west flow"),
     "EGLL": RunwayConfig(("27L", "27R"), ("27R", "27L"), "assumed: westerly, mixed"),
@@ -262,7 +262,8 @@ def generate_day(
     rotations: list[_Rotation] = []
     # turnarounds: arrival, minimum turnaround + extra, departure before closing
     tries = 0
-    while len(rotations) < n_rot and tries < 20 * n_rot + 100:
+    n_spare = n_rot + max(3, n_rot // 25)  # spares replace rotations lost to the closing time
+    while len(rotations) < n_spare and tries < 20 * n_spare + 100:
         tries += 1
         t_arr = float(_arrival_times(rng, 1, OPEN_S + 600.0, CLOSE_S - 5400.0)[0])
         r = new(t_arr, None)
@@ -320,10 +321,20 @@ def generate_day(
         r.stand = s
         free_at[s] = r.off_block_s
         placed.append(i)
-    dropped = len(keep) - len(placed)
-    if dropped or len(rotations) < n_rot + 2 * n_night + extra_arrival:
+
+    # trim the spares: drop the last-placed full rotations (a night-stop for an odd excess)
+    def size(i: int) -> int:
+        return len(_t(rotations[i]))
+
+    excess = sum(size(i) for i in placed) - n_total
+    for want in (2, 1):
+        for i in sorted(placed, reverse=True):
+            if excess >= want and size(i) == want:
+                placed.remove(i)
+                excess -= want
+    if excess < 0:
         warnings.warn(
-            f"{icao}: {dropped} aircraft found no free stand or slot; the day is smaller",
+            f"{icao}: {-excess} movements found no free stand or slot; the day is smaller",
             stacklevel=2,
         )
 

@@ -57,7 +57,7 @@ class RunwayParams:
         the climb-out over the runway end).
     departure_separation_s : float
         Minimum interval between take-off roll starts on one runway (ICAO Doc 4444 1-2 min for
-        medium behind medium on diverging routes; 90 s used).
+        medium behind medium on diverging routes; 60 s used).
     approach_lock_s : float
         No line-up or crossing is released this long before a due landing (aircraft on
         ~ 3 NM final).
@@ -66,7 +66,7 @@ class RunwayParams:
     """
 
     takeoff_roll_s: float = 45.0
-    departure_separation_s: float = 90.0
+    departure_separation_s: float = 60.0
     approach_lock_s: float = 90.0
     landing_interval_s: float = 90.0
 

@@ -496,10 +496,32 @@ class _Day:
             # shared pushback end; the taxi-in edges themselves are reserved against pushbacks
             move = _Move(m, vt, [leg], [], [], rw.name)
             move.roll_s = landing_roll_s(ex.distance_m)
+        self._pass_locks(move)
         self._geometry(move)
         self._holds(move)
         move.imposed = self.imposed.get(m.key)
         return move
+
+    def _pass_locks(self, move: _Move) -> None:
+        """Shared locks on every pushback-end node the route passes through.
+
+        A pushback takes its node exclusively (direction 0); aircraft taxiing through the node
+        take it shared (direction +1), so a pushback waits for them and they wait for it,
+        while passers do not wait for each other.
+        """
+        if not hasattr(self, "_pb_nodes"):
+            self._pb_nodes = {st.pushback_end.node for st in self.meta.stands.values()}
+            self._to_node: dict[str, str] = {}
+        own = {lk[1].segment for lk in move.extra_locks}
+        edges = move.edges
+        for i, e in enumerate(edges[:-1]):
+            if e not in self._to_node:
+                self._to_node[e] = self.sumo.edge_nodes(e)[1]
+            node = self._to_node[e]
+            key = f"node:{node}"
+            if node in self._pb_nodes and key not in own:
+                move.extra_locks.append((i + 1, SegmentUse(key, 1)))
+                own.add(key)
 
     def _geometry(self, move: _Move) -> None:
         s = 0.0

@@ -1,0 +1,150 @@
+"""The airport day in real SUMO (libsumo): small EDDF day, full EDDF day, busy EHAM period.
+
+Each test runs SUMO in a subprocess: libsumo is one global instance per process, and a crash
+of one run must not take the test session with it.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from etaxi_cosim.params import FLEETS_DIR, SUMO_NETS_DIR
+
+pytestmark = pytest.mark.skipif(
+    not (SUMO_NETS_DIR / "EDDF" / "EDDF.meta.json").is_file(), reason="EDDF network not built"
+)
+
+_RUN = textwrap.dedent(
+    """
+    import json, sys
+    import numpy as np
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.schedule import read_schedule
+    from etaxi_cosim.traffic.generator import generate_day, runway_config
+    from etaxi_cosim.traffic.runway import overlapping_uses
+    from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
+    from etaxi_cosim.traffic.trace import read_trace
+
+    icao, schedule, n, t0, t1, out = sys.argv[1:7]
+    meta = load_metadata(icao)
+    if schedule != "-":
+        mv = list(read_schedule(schedule).movements)
+    else:
+        rws = [d for r in meta.runways.values() for d in r.designators]
+        mv = generate_day(icao, list(meta.stands), rws, seed=3, movements=int(n))
+        mv = [m for m in mv if float(t0) <= m.time_s < float(t1)]
+    saved = []
+    def keep(tr):
+        if len(saved) < 3:
+            tr.to_parquet(f"{out}/{tr.key}.parquet"); saved.append(tr.key)
+    r = simulate_day(meta, mv, SimulationOptions(seed=1), on_trace=keep)
+    s = r.summary()
+    ok_rel = []
+    for tr in r.traces:
+        for h in tr.holding_points:
+            ok_rel.append(h.release_s >= h.arrival_s)
+    back = [read_trace(f"{out}/{k}.parquet").key for k in saved]
+    s.update(
+        n_in=len(mv),
+        n_dep_in=sum(m.kind == "departure" for m in mv),
+        n_dep_out=sum(t.kind == "departure" for t in r.traces)
+        + sum(f.key.endswith("-D") for f in r.failures),
+        n_out=len(r.traces) + len(r.failures),
+        overlaps=len(overlapping_uses(list(r.runway_uses))),
+        crossings=sum(u.kind == "crossing" for u in r.runway_uses),
+        release_ok=all(ok_rel),
+        taxi=[t.taxi_time_s for t in r.traces],
+        holds=[h.delay_s for t in r.traces for h in t.holding_points],
+        s_monotone=all(bool(np.all(np.diff(t.s_m) >= -1e-6)) for t in r.traces),
+        v_max=max((float(t.v_mps.max()) for t in r.traces if len(t.v_mps)), default=0.0),
+        reverse_first=all(bool(t.path_reverse[0]) for t in r.traces if t.kind == "departure"
+                          and any(st.kind == "disconnect" for st in t.stops)),
+        min_times_ok=all(bool(np.all(t.min_times()[1] >= 0)) for t in r.traces),
+        reread=back == saved,
+        keys=[t.key for t in r.traces],
+    )
+    print("RESULT" + json.dumps(s))
+    """
+)
+
+
+def _run(tmp_path, icao: str, schedule: str = "-", n: int = 0, t0: float = 0, t1: float = 1e9):
+    cmd = [sys.executable, "-c", _RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
+    assert line is not None, proc.stderr[-3000:]
+    return json.loads(line[len("RESULT") :])
+
+
+def _report(name: str, s: dict) -> None:
+    taxi = np.array(s["taxi"])
+    holds = np.array(s["holds"]) if s["holds"] else np.zeros(1)
+    q = np.percentile(taxi, [5, 25, 50, 75, 95]) if len(taxi) else []
+    print(
+        f"\n{name}: {s['completed']}/{s['movements']} completed, failed {len(s['failed'])}, "
+        f"teleports {s['teleports']}, collisions {s['collisions']}, "
+        f"proximity {s['proximity_conflicts']}, standstills {s['standstills']}, "
+        f"wall {s['wall_time_s']:.1f} s"
+    )
+    print(f"  taxi time p5/p25/p50/p75/p95 [s]: {np.round(q, 0)}")
+    print(
+        f"  holding delays: n={len(s['holds'])}, mean {holds.mean():.1f} s, "
+        f"max {holds.max():.1f} s; gate hold mean {s['gate_hold_mean_s']:.1f} s, "
+        f"airborne hold mean {s['airborne_hold_mean_s']:.1f} s; crossings {s['crossings']}"
+    )
+
+
+def _assert_clean(s: dict) -> None:
+    assert s["n_in"] == s["movements"] == s["n_out"]  # movements in = out (done or failed)
+    assert s["n_dep_in"] == s["n_dep_out"]
+    assert s["failed"] == []
+    assert s["teleports"] == 0
+    assert s["collisions"] == 0
+    assert s["standstills"] == 0
+    assert s["overlaps"] == 0  # no two aircraft used one runway at once (crossings together ok)
+    assert s["release_ok"]  # no holding point released before it was reached
+    assert s["s_monotone"] and s["min_times_ok"]
+    # taxi speeds stay within the straight-taxiway limit (20 kt) except towing on stand links
+    assert s["v_max"] <= 20 * 0.514444 + 1e-6
+
+
+def test_small_eddf_day(tmp_path):
+    s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
+    _report("EDDF small day", s)
+    _assert_clean(s)
+    assert s["reread"] and s["reverse_first"]
+    assert s["proximity_conflicts"] == 0
+    # the path geometry built from SUMO's lane shapes agrees with SUMO's own positions
+    assert s["path_deviation_max_m"] < 30.0  # front vs. path point at the same s; junction lanes
+
+
+def test_small_day_is_deterministic(tmp_path):
+    a = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
+    b = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
+    assert a["taxi"] == b["taxi"] and a["holds"] == b["holds"] and a["keys"] == b["keys"]
+
+
+@pytest.mark.slow
+def test_full_synthetic_eddf_day(tmp_path):
+    s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"))
+    _report("EDDF synthetic day", s)
+    assert s["movements"] >= 1300
+    _assert_clean(s)
+
+
+@pytest.mark.slow
+def test_busy_eham_period_crosses_runways(tmp_path):
+    if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
+        pytest.skip("EHAM network not built")
+    # the morning banks of a generated EHAM day (06:00-10:00)
+    s = _run(tmp_path, "EHAM", "-", n=1300, t0=6 * 3600, t1=10 * 3600)
+    _report("EHAM 06-10", s)
+    assert s["movements"] > 200
+    _assert_clean(s)
+    assert s["crossings"] > 0  # EHAM's routes cross active runways
