@@ -31,7 +31,7 @@ _RUN = textwrap.dedent(
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
     from etaxi_cosim.traffic.trace import read_trace
 
-    icao, schedule, n, t0, t1, out = sys.argv[1:7]
+    icao, schedule, n, t0, t1, out, locks = sys.argv[1:8]
     meta = load_metadata(icao)
     if schedule != "-":
         mv = list(read_schedule(schedule).movements)
@@ -43,7 +43,8 @@ _RUN = textwrap.dedent(
     def keep(tr):
         if len(saved) < 3:
             tr.to_parquet(f"{out}/{tr.key}.parquet"); saved.append(tr.key)
-    r = simulate_day(meta, mv, SimulationOptions(seed=1), on_trace=keep)
+    opts = SimulationOptions(seed=1, node_pass_locks=locks == "1")
+    r = simulate_day(meta, mv, opts, on_trace=keep)
     s = r.summary()
     ok_rel = []
     for tr in r.traces:
@@ -74,8 +75,18 @@ _RUN = textwrap.dedent(
 )
 
 
-def _run(tmp_path, icao: str, schedule: str = "-", n: int = 0, t0: float = 0, t1: float = 1e9):
-    cmd = [sys.executable, "-c", _RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path)]
+def _run(
+    tmp_path,
+    icao: str,
+    schedule: str = "-",
+    n: int = 0,
+    t0: float = 0,
+    t1: float = 1e9,
+    node_pass_locks: bool = False,
+):
+    locks = "1" if node_pass_locks else "0"
+    args = [icao, schedule, str(n), str(t0), str(t1), str(tmp_path), locks]
+    cmd = [sys.executable, "-c", _RUN, *args]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
     assert line is not None, proc.stderr[-3000:]
@@ -119,9 +130,28 @@ def test_small_eddf_day(tmp_path):
     _report("EDDF small day", s)
     _assert_clean(s)
     assert s["reread"] and s["reverse_first"]
-    assert s["proximity_conflicts"] == 0
+    assert s["holding_point_passes"] > 20 and max(s["holds"]) > 0  # the runways were busy
     # the path geometry built from SUMO's lane shapes agrees with SUMO's own positions
     assert s["path_deviation_max_m"] < 30.0  # front vs. path point at the same s; junction lanes
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known: with default options a pushback may end on a node through traffic is "
+    "passing (centres < 15 m apart); SUMO cannot see it (different lanes)",
+)
+def test_small_day_has_no_close_encounters(tmp_path):
+    s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
+    assert s["proximity_conflicts"] == 0
+
+
+def test_node_pass_locks_remove_close_encounters(tmp_path):
+    s = _run(
+        tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), node_pass_locks=True
+    )
+    _report("EDDF small day, node pass locks", s)
+    _assert_clean(s)
+    assert s["proximity_conflicts"] == 0
 
 
 def test_small_day_is_deterministic(tmp_path):

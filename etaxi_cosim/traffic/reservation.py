@@ -67,6 +67,7 @@ class _Request:
     holder: str
     uses: list[SegmentUse]
     time_s: float
+    yields: bool = True  # respects (and makes) claims
 
 
 @dataclass
@@ -109,12 +110,16 @@ class DirectionalReservation:
         time_s: float,
         extra: Sequence[tuple[int, SegmentUse]] = (),
         span: tuple[int, int] | None = None,
+        yields: bool = True,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
         ``extra`` adds resources held until the route index given, e.g. an exclusive lock
         (direction 0) of a pushback-end node that several stands share. ``span`` = (first,
         last) route index restricts the request to one stretch of the route (a *chunk*).
+        ``yields=False``: a request made on the way by an aircraft that already holds other
+        resources; it ignores claims and makes none (so it can never wait on a request that
+        waits on it), and waits only for holders.
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
@@ -124,7 +129,7 @@ class DirectionalReservation:
             uses = [(i, u) for i, u in uses if span[0] <= i <= span[1]]
         uses = sorted([*uses, *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
-        self._pending.append(_Request(holder, [u for _, u in uses], time_s))
+        self._pending.append(_Request(holder, [u for _, u in uses], time_s, yields))
         self._dirty = True
 
     def cancel(self, holder: str) -> None:
@@ -172,7 +177,9 @@ class DirectionalReservation:
         still = []
         for r in self._pending:
             by_holder = any(self._blocked(u, r.holder, {}) for u in r.uses)
-            ok = not by_holder and not any(self._blocked(u, r.holder, claimed) for u in r.uses)
+            ok = not by_holder and (
+                not r.yields or not any(self._blocked(u, r.holder, claimed) for u in r.uses)
+            )
             if ok:
                 for u in r.uses:
                     d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
@@ -181,7 +188,8 @@ class DirectionalReservation:
             else:
                 # only a request held up by a holder claims (no chains of claims); it does so
                 # once it has waited claim_after_s
-                if by_holder and (time_s is None or time_s - r.time_s >= self.claim_after_s):
+                old = time_s is None or time_s - r.time_s >= self.claim_after_s
+                if by_holder and r.yields and old:
                     for u in r.uses:
                         claimed.setdefault(u.segment, set()).add(u.direction)
                 still.append(r)

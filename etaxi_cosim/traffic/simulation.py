@@ -98,6 +98,11 @@ class SimulationOptions:
         Reserve route stretches (chunks) on the way instead of the whole route before the
         start. Frees taxiways sooner but lets an aircraft wait while it holds a stretch; on
         schematic networks with short one-way gaps this can gridlock (experimental).
+    node_pass_locks : bool
+        Aircraft taxiing through a pushback-end node hold a shared lock on it for their whole
+        route, so that no pushback ends there while they pass. Removes the close encounters
+        between pushbacks and through traffic, but on a busy day the locks starve pushbacks
+        (long gate holds); off by default, the proximity check reports those encounters.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     """
@@ -113,6 +118,7 @@ class SimulationOptions:
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
     progressive_reservation: bool = False
+    node_pass_locks: bool = False
 
 
 @dataclass(frozen=True)
@@ -496,7 +502,8 @@ class _Day:
             # shared pushback end; the taxi-in edges themselves are reserved against pushbacks
             move = _Move(m, vt, [leg], [], [], rw.name)
             move.roll_s = landing_roll_s(ex.distance_m)
-        self._pass_locks(move)
+        if self.opt.node_pass_locks:
+            self._pass_locks(move)
         self._geometry(move)
         self._holds(move)
         move.imposed = self.imposed.get(m.key)
