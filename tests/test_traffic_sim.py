@@ -178,3 +178,46 @@ def test_busy_eham_period_crosses_runways(tmp_path):
     assert s["movements"] > 200
     _assert_clean(s)
     assert s["crossings"] > 0  # EHAM's routes cross active runways
+
+
+_IMPOSE = textwrap.dedent(
+    """
+    import json, sys
+    import numpy as np
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.schedule import read_schedule
+    from etaxi_cosim.traffic.simulation import ImposedMotion, SimulationOptions, simulate_day
+
+    meta = load_metadata("EDDF")
+    mv = list(read_schedule(sys.argv[1]).movements)
+    base = {t.key: t for t in simulate_day(meta, mv, SimulationOptions(seed=1)).traces}
+    key = next(k for k, t in base.items() if t.kind == "departure" and t.length_m > 2000)
+    tr = base[key]
+    slow = ImposedMotion(np.array([0.0, tr.length_m]), np.array([4.0, 4.0]))
+    fed = ImposedMotion.from_time_trace(tr.t_s, tr.s_m)
+    r1 = {t.key: t for t in simulate_day(meta, mv, SimulationOptions(seed=1), imposed={key: slow}).traces}
+    r2 = {t.key: t for t in simulate_day(meta, mv, SimulationOptions(seed=1), imposed={key: fed}).traces}
+    print("RESULT" + json.dumps(dict(
+        base_time=tr.taxi_time_s, slow_time=r1[key].taxi_time_s,
+        slow_vmax=float(r1[key].v_mps.max()), fed_time=r2[key].taxi_time_s,
+        same_len=abs(r1[key].length_m - tr.length_m) < 1e-6, n=len(r1))))
+    """
+)
+
+
+def test_imposed_motion_hook_slows_one_movement():
+    proc = subprocess.run(
+        [sys.executable, "-c", _IMPOSE, str(FLEETS_DIR / "schedules" / "EDDF-small.csv")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
+    assert line is not None, proc.stderr[-3000:]
+    s = json.loads(line[len("RESULT") :])
+    assert s["same_len"]  # same path, only the speed changed
+    assert s["slow_vmax"] <= 4.0 + 0.05  # SUMO follows the imposed speed where traffic allows
+    assert s["slow_time"] > s["base_time"] + 60.0
+    # feeding the movement's own s(t) back in reproduces its taxi time closely (within 10 %:
+    # the profile is a speed-vs-path law; traffic met in the re-run may shift the holds)
+    assert abs(s["fed_time"] - s["base_time"]) <= 0.1 * s["base_time"]
