@@ -221,3 +221,27 @@ def test_imposed_motion_hook_slows_one_movement():
     # feeding the movement's own s(t) back in reproduces its taxi time closely (within 10 %:
     # the profile is a speed-vs-path law; traffic met in the re-run may shift the holds)
     assert abs(s["fed_time"] - s["base_time"]) <= 0.1 * s["base_time"]
+
+
+def test_traffic_cli_writes_outputs(tmp_path):
+    out = tmp_path / "day"
+    sched = tmp_path / "s.csv"
+    rows = (FLEETS_DIR / "schedules" / "EDDF-small.csv").read_text().splitlines()
+    sched.write_text("\n".join([*rows[:16], "BAD1,A320,,departure,07:40,NOPE,18,500,1000"]) + "\n")
+    proc = subprocess.run(
+        [sys.executable, "-m", "etaxi_cosim.cli", "traffic", "--schedule", str(sched)]
+        + ["--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    s = json.loads((out / "summary.json").read_text())
+    for key in ("movements", "completed", "failed", "teleports", "collisions"):
+        assert key in s
+    for key in ("taxi_time_median_s", "taxi_time_p95_s", "hold_delay_mean_s", "wall_time_s"):
+        assert key in s
+    assert s["movements"] == 15 and len(s["skipped_rows"]) == 1 and "NOPE" in s["skipped_rows"][0]
+    assert len(list((out / "movements").glob("*.parquet"))) == s["completed"]
+    assert (out / "fcd.xml.gz").stat().st_size > 1000
+    assert (out / "traffic_map.png").read_bytes()[:4] == b"\x89PNG"
