@@ -68,6 +68,7 @@ class _Request:
     uses: list[SegmentUse]
     time_s: float
     yields: bool = True  # respects (and makes) claims
+    priority: int = 1  # lower first (0: arrivals vacating a runway)
 
 
 @dataclass
@@ -111,6 +112,7 @@ class DirectionalReservation:
         extra: Sequence[tuple[int, SegmentUse]] = (),
         span: tuple[int, int] | None = None,
         yields: bool = True,
+        priority: int = 1,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
@@ -119,7 +121,9 @@ class DirectionalReservation:
         last) route index restricts the request to one stretch of the route (a *chunk*).
         ``yields=False``: a request made on the way by an aircraft that already holds other
         resources; it ignores claims and makes none (so it can never wait on a request that
-        waits on it), and waits only for holders.
+        waits on it), and waits only for holders. ``priority`` 0 requests (aircraft that must clear a
+        runway exit) are considered before priority 1 ones (aircraft that can wait at their
+        stand) and claim at once.
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
@@ -129,7 +133,7 @@ class DirectionalReservation:
             uses = [(i, u) for i, u in uses if span[0] <= i <= span[1]]
         uses = sorted([*uses, *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
-        self._pending.append(_Request(holder, [u for _, u in uses], time_s, yields))
+        self._pending.append(_Request(holder, [u for _, u in uses], time_s, yields, priority))
         self._dirty = True
 
     def cancel(self, holder: str) -> None:
@@ -175,7 +179,7 @@ class DirectionalReservation:
         granted = []
         claimed: dict[str, set[int]] = {}
         still = []
-        for r in self._pending:
+        for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
             by_holder = any(self._blocked(u, r.holder, {}) for u in r.uses)
             ok = not by_holder and (
                 not r.yields or not any(self._blocked(u, r.holder, claimed) for u in r.uses)
@@ -188,7 +192,7 @@ class DirectionalReservation:
             else:
                 # only a request held up by a holder claims (no chains of claims); it does so
                 # once it has waited claim_after_s
-                old = time_s is None or time_s - r.time_s >= self.claim_after_s
+                old = time_s is None or r.priority == 0 or time_s - r.time_s >= self.claim_after_s
                 if by_holder and r.yields and old:
                     for u in r.uses:
                         claimed.setdefault(u.segment, set()).add(u.direction)

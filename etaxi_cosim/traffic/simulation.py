@@ -957,7 +957,14 @@ class _Day:
         a, b, _, _ = move.chunks[k]
         locks = move.extra_locks if k == 0 else []
         try:
-            self.res.request(f"{move.key}#{k}", move.edges, t, locks, span=(a, b))
+            self.res.request(
+                f"{move.key}#{k}",
+                move.edges,
+                t,
+                locks,
+                span=(a, b),
+                priority=0 if move.m.kind == "arrival" and k == 0 else 1,
+            )
         except EtaxiError as exc:
             self.fail(move, str(exc))
 
