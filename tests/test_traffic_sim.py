@@ -177,8 +177,9 @@ def test_full_synthetic_eddf_day(tmp_path):
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=False,
-    reason="known, not yet met: EHAM has no standard flows yet; opposite streams on two-way "
-    "taxiways leave many movements unfinished (crossings themselves work)",
+    reason="known, not yet met: all movements complete and crossings wait for a free runway, "
+    "but SUMO reports junction collisions (opposite lanes overlap on the centre line) and "
+    "gate holds are long: EHAM has no standard flows yet",
 )
 def test_busy_eham_period_crosses_runways(tmp_path):
     if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
