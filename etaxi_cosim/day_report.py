@@ -125,9 +125,9 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
         movements=df,
         title=f"Electric taxi day report: {summary.get('airport')}",
         basis=(
-            "Every balance is ETS movement minus its conventional twin on the same path and "
-            "schedule slot (negative = the ETS saves). Ground values are simulated; the "
-            "flight-phase penalty of the ETS mass is attributed half to each end of the leg."
+            "Ground values are simulated (SUMO traffic, optimal ETS profiles, onboard "
+            "simulation); the flight-phase penalty of the ETS mass is attributed half to each "
+            "end of the leg"
         ),
         balance_maps=maps,
         break_even=break_even,
