@@ -112,7 +112,9 @@ def test_resume_recomputes_nothing(day, tmp_path):
     copy = tmp_path / "resumed"
     shutil.copytree(out, copy)
     again = run_day(DayConfig(**{**cfg.__dict__, "out_dir": copy}), progress=False)
-    assert again["computed_movements"] == 0
+    # only the movements that failed are tried again; everything that succeeded is reused
+    failed = {f["flight"] for f in summary["failed"] if f["stage"] != "schedule"}
+    assert again["computed_movements"] == len(failed)
     assert again["reused_movements"] >= summary["completed"]
     assert again["stage_wall_time_s"]["traffic"] < 5.0  # no SUMO re-run
     assert again["block_fuel_balance_kg"] == pytest.approx(summary["block_fuel_balance_kg"])
