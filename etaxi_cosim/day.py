@@ -446,11 +446,15 @@ class StageError(EtaxiError):
 # feedback
 # ---------------------------------------------------------------------------------------
 def release_times(traces: Mapping) -> dict[str, float]:
-    """``"<movement key>|<holding point>|<k>"`` -> release time [s of day] of every hold."""
+    """``"<movement key>|<holding point>|<k>"`` -> release time [s of day] of every hold.
+
+    The release time is what the profiles respect as minimum passing time: the traffic's
+    clearance of the hold where the trace records it, else the actual release.
+    """
     out: dict[str, float] = {}
     for key, tr in traces.items():
         for k, h in enumerate(tr.holding_points):
-            out[f"{key}|{h.name}|{k}"] = float(h.release_s)
+            out[f"{key}|{h.name}|{k}"] = float(getattr(h, "clearance_s", h.release_s))
     return out
 
 
