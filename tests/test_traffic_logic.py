@@ -226,3 +226,45 @@ def test_trace_round_trip(tmp_path):
     np.testing.assert_allclose(back.v_mps, tr.v_mps)
     s_min, t_min = back.min_times()
     assert s_min.tolist() == [90.0] and t_min.tolist() == [280.0 - 110.0]
+
+
+def _lineup_clearance(arrival_s: float) -> tuple[float, float]:
+    """(release, clearance) of a line-up behind a take-off at 100 s (roll 40 s, sep. 90 s)."""
+    p = RunwayParams(takeoff_roll_s=40.0, departure_separation_s=90.0, approach_lock_s=60.0)
+    c = RunwayController({"07/25": ("07", "25")}, p)
+    c.arrive("dep1", "hpA", "07/25", "line_up", 90.0)
+    released = None
+    for t in range(90, 400):  # the simulation steps the controller every second
+        if t == int(arrival_s):
+            c.arrive("dep2", "hpA", "07/25", "line_up", float(t))
+        for veh, _ in c.release(float(t)):
+            if veh == "dep1":
+                c.took_off("dep1", "07/25", 100.0)
+            else:
+                released = float(t)
+        if released is not None:
+            break
+    return released, c.clearance_s("dep2")
+
+
+def test_clearance_is_independent_of_the_aircrafts_own_arrival():
+    # the runway allows the next line-up from 190 s (separation after the 100 s take-off)
+    early = _lineup_clearance(120.0)
+    late = _lineup_clearance(250.0)
+    assert early == (190.0, 190.0)  # waited: released when cleared
+    assert late[0] == 250.0  # arrived after the clearance: released on arrival ...
+    assert late[1] == 190.0  # ... but its clearance (the minimum passing time) did not move
+
+
+def test_advance_clearance_lets_an_approaching_aircraft_roll_through_in_turn():
+    c = RunwayController({"07/25": ("07", "25")}, RunwayParams(departure_separation_s=60.0))
+    assert c.clear_ahead("dep1", "07/25", "line_up", 10.0)  # free runway: roll through
+    assert not c.clear_ahead("dep2", "07/25", "line_up", 11.0)  # runway now taken by dep1
+    c.took_off("dep1", "07/25", 20.0)
+    c.arrive("dep3", "hpA", "07/25", "line_up", 30.0)
+    assert not c.clear_ahead("dep2", "07/25", "line_up", 90.0)  # dep3 waits: it goes first
+    assert c.release(90.0) == [("dep3", "hpA")]
+    c.took_off("dep3", "07/25", 95.0)
+    c.close(300.0)
+    assert overlapping_uses(c.uses) == []
+    assert c.clearance_s("dep1") == 10.0 and c.clearance_s("dep2") is None

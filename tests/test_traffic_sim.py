@@ -14,7 +14,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from etaxi_cosim.params import FLEETS_DIR, SUMO_NETS_DIR
+from etaxi_cosim.params import FLEETS_DIR, REPO_ROOT, SUMO_NETS_DIR
 
 pytestmark = pytest.mark.skipif(
     not (SUMO_NETS_DIR / "EDDF" / "EDDF.meta.json").is_file(), reason="EDDF network not built"
@@ -46,10 +46,21 @@ _RUN = textwrap.dedent(
     opts = SimulationOptions(seed=1, node_pass_locks=locks == "1")
     r = simulate_day(meta, mv, opts, on_trace=keep)
     s = r.summary()
-    ok_rel = []
+    ok_rel, ok_clear = [], []
     for tr in r.traces:
         for h in tr.holding_points:
             ok_rel.append(h.release_s >= h.arrival_s)
+            ok_clear.append(h.clearance_s is not None and tr.start_s <= h.clearance_s <= h.release_s)
+    def push_turn_deg(tr, d=15.0):
+        # travel direction over the last 15 m pushed and the first 15 m taxied forward
+        i = int(np.flatnonzero(tr.path_reverse)[-1])
+        s_pb, s_f = tr.path_s_m[i], tr.path_s_m[i + 1]
+        p = lambda s: np.array(tr.position_at(np.array([s])))[:, 0]
+        a, b = p(s_pb) - p(s_pb - d), p(s_f + d) - p(s_f)
+        c = a @ b / np.linalg.norm(a) / np.linalg.norm(b)
+        return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+    turns = {tr.key: push_turn_deg(tr) for tr in r.traces
+             if tr.kind == "departure" and tr.path_reverse.any()}
     back = [read_trace(f"{out}/{k}.parquet").key for k in saved]
     s.update(
         n_in=len(mv),
@@ -60,6 +71,8 @@ _RUN = textwrap.dedent(
         overlaps=len(overlapping_uses(list(r.runway_uses))),
         crossings=sum(u.kind == "crossing" for u in r.runway_uses),
         release_ok=all(ok_rel),
+        clearance_ok=all(ok_clear),
+        push_turns=turns,
         taxi=[t.taxi_time_s for t in r.traces],
         holds=[h.delay_s for t in r.traces for h in t.holding_points],
         s_monotone=all(bool(np.all(np.diff(t.s_m) >= -1e-6)) for t in r.traces),
@@ -120,6 +133,7 @@ def _assert_clean(s: dict) -> None:
     assert s["standstills"] == 0
     assert s["overlaps"] == 0  # no two aircraft used one runway at once (crossings together ok)
     assert s["release_ok"]  # no holding point released before it was reached
+    assert s["clearance_ok"]  # clearance between the movement's start and the release
     assert s["s_monotone"] and s["min_times_ok"]
     # taxi speeds stay within the straight-taxiway limit (20 kt) except towing on stand links
     assert s["v_max"] <= 20 * 0.514444 + 1e-6
@@ -130,17 +144,20 @@ def test_small_eddf_day(tmp_path):
     _report("EDDF small day", s)
     _assert_clean(s)
     assert s["reread"] and s["reverse_first"]
+    # after the pushback the aircraft taxis off the way its nose points: the travel direction
+    # reverses (> 90 deg; not ~180 where a stand link meets the taxiway square)
+    n_dep = sum(1 for k in s["keys"] if k.endswith("-D"))
+    assert len(s["push_turns"]) == n_dep > 20
+    bad = {k: round(a) for k, a in s["push_turns"].items() if a <= 90.0}
+    assert not bad, f"pushback then forward in the direction pushed: {bad}"
     assert s["holding_point_passes"] > 20 and max(s["holds"]) > 0  # the runways were busy
     # the path geometry built from SUMO's lane shapes agrees with SUMO's own positions
     assert s["path_deviation_max_m"] < 30.0  # front vs. path point at the same s; junction lanes
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known: with default options a pushback may end on a node through traffic is "
-    "passing (centres < 15 m apart); SUMO cannot see it (different lanes)",
-)
 def test_small_day_has_no_close_encounters(tmp_path):
+    # was a known failure while departures taxied on in the direction they were pushed
+    # (a pushback ended on a node through traffic was passing); holds since the fix
     s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
     assert s["proximity_conflicts"] == 0
 
@@ -258,3 +275,61 @@ def test_traffic_cli_writes_outputs(tmp_path):
     assert len(list((out / "movements").glob("*.parquet"))) == s["completed"]
     assert (out / "fcd.xml.gz").stat().st_size > 1000
     assert (out / "traffic_map.png").read_bytes()[:4] == b"\x89PNG"
+
+
+_FEEDBACK = textwrap.dedent(
+    """
+    import json, sys
+    import numpy as np
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.schedule import read_schedule
+    from etaxi_cosim.traffic.simulation import ImposedMotion, SimulationOptions, simulate_day
+
+    meta = load_metadata("EDDF")
+    mv = list(read_schedule(sys.argv[1]).movements)
+    opt = SimulationOptions(seed=1)
+    base = {t.key: t for t in simulate_day(meta, mv, opt).traces}
+    own = {k: ImposedMotion.from_time_trace(t.t_s, t.s_m, t.start_s)
+           for k, t in base.items() if t.ets}
+    fed = {t.key: t for t in simulate_day(meta, mv, opt, imposed=own).traces}
+    err = []
+    for k, im in own.items():
+        for h in fed[k].holding_points:
+            t_imposed = float(im.t_s[np.searchsorted(im.s_m, h.s_m)])
+            err.append(h.release_s - fed[k].start_s - t_imposed)
+    # the first departure, its imposed motion delayed by 60 s (standing at the start)
+    key = min((t for t in base.values() if t.kind == "departure" and t.ets),
+              key=lambda t: t.start_s).key
+    im = own[key]
+    late = ImposedMotion.from_time_trace(np.r_[0.0, im.t_s + 60.0], np.r_[0.0, im.s_m], 0.0)
+    rl = {t.key: t for t in simulate_day(meta, mv, opt, imposed={**own, key: late}).traces}
+    hb = [h for h in fed[key].holding_points if h.purpose == "line_up"][0]
+    hl = [h for h in rl[key].holding_points if h.purpose == "line_up"][0]
+    print("RESULT" + json.dumps(dict(
+        n_fed=len(own), n_holds=len(err), err=err, key=key,
+        start_moved=rl[key].start_s - fed[key].start_s,
+        release_moved=hl.release_s - hb.release_s,
+        clearance_moved=hl.clearance_s - hb.clearance_s)))
+    """
+)
+
+
+def test_feedback_reproduces_own_motion_and_clearance_ignores_own_delay():
+    """The day loop's fixed point: an ETS movement fed its own s(t) passes its holds when
+    the imposed motion says; the minimum passing time (clearance) does not follow the
+    aircraft's own lateness."""
+    proc = subprocess.run(
+        [sys.executable, "-c", _FEEDBACK, str(REPO_ROOT / "tests" / "data" / "day_small.csv")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
+    assert line is not None, proc.stderr[-3000:]
+    s = json.loads(line[len("RESULT") :])
+    assert s["n_fed"] >= 2 and s["n_holds"] >= 2
+    # within 2 s: one SUMO step of insertion plus one of speed lag
+    assert max(abs(e) for e in s["err"]) <= 2.0, s["err"]
+    assert abs(s["start_moved"]) < 1e-6
+    assert s["release_moved"] >= 50.0  # the aircraft really got there ~60 s later ...
+    assert s["clearance_moved"] < 10.0  # ... but its clearance did not move with it

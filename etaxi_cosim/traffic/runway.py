@@ -14,6 +14,13 @@ The runway logic owns the holding points. An aircraft that reaches a holding poi
   landing due); several aircraft may cross at once; each occupies the runway until it has left
   the runway strip on the far side.
 
+Clearance times: each step the controller notes, per runway and purpose, since when a line-up
+or a crossing would be allowed (:meth:`RunwayController.update`). A release's *clearance time*
+(:meth:`RunwayController.clearance_s`) is the start of that allowed stretch: the earliest time
+this aircraft could have passed given the other traffic, independent of when it arrived -- the
+minimum passing time handed to the profile optimiser. An aircraft approaching a hold that is
+clear may be cleared in advance and roll through (:meth:`RunwayController.clear_ahead`).
+
 Every use is logged as an interval (:class:`RunwayUse`), so that a test can check -- from the
 log, independently of the release rule -- that no two uses of different aircraft overlapped on
 a runway, except simultaneous crossings.
@@ -120,6 +127,9 @@ class RunwayController:
         self._holds: list[_Hold] = []
         self._open: dict[tuple[str, str], tuple[str, float]] = {}  # (runway, veh) -> kind, start
         self.uses: list[RunwayUse] = []
+        # (runway, purpose) -> since when a release of that purpose is allowed (None: not now)
+        self._ok_since: dict[tuple[str, str], float | None] = {}
+        self._clearance: dict[str, float] = {}  # vehicle -> clearance time of its release
 
     def runway_name(self, designator: str) -> str:
         """The physical runway of a designator (``"25C"`` -> ``"07C/25C"``)."""
@@ -186,9 +196,67 @@ class RunwayController:
     def waiting(self) -> list[str]:
         return [h.vehicle for h in self._holds]
 
+    def _allowed(self, r: _Runway, purpose: str, time_s: float) -> bool:
+        """Whether a release of ``purpose`` (line_up|crossing) onto ``r`` is allowed now."""
+        p = self.params
+        rolling = time_s < r.busy_until_s
+        if purpose == "crossing":
+            return (
+                not rolling
+                and all(k == "crossing" for k in r.occupants.values())
+                and not self._landing_soon(r, time_s, p.approach_lock_s)
+            )
+        return (
+            not rolling
+            and not r.occupants
+            and time_s - r.last_takeoff_s >= p.departure_separation_s
+            and not self._landing_soon(r, time_s, p.approach_lock_s + p.takeoff_roll_s)
+        )
+
+    def update(self, time_s: float) -> None:
+        """Note since when each runway allows a line-up and a crossing (call once a step,
+        before any release of the step)."""
+        for r in self._rw.values():
+            for purpose in ("line_up", "crossing"):
+                k = (r.name, purpose)
+                if self._allowed(r, purpose, time_s):
+                    if self._ok_since.get(k) is None:
+                        self._ok_since[k] = time_s
+                else:
+                    self._ok_since[k] = None
+
+    def _grant(self, r: _Runway, vehicle: str, purpose: str, time_s: float) -> None:
+        since = self._ok_since.get((r.name, purpose))
+        self._clearance[vehicle] = time_s if since is None else min(since, time_s)
+        self._begin(r.name, vehicle, "crossing" if purpose == "crossing" else "takeoff", time_s)
+
+    def clearance_s(self, vehicle: str) -> float | None:
+        """Clearance time of ``vehicle``'s last release or advance clearance [s of day]: the
+        start of the stretch in which its runway allowed it to pass (independent of its own
+        arrival), or None if it was never released."""
+        return self._clearance.get(vehicle)
+
+    def clear_ahead(self, vehicle: str, runway: str, purpose: str, time_s: float) -> bool:
+        """Advance clearance for an aircraft approaching a holding point (it has not stopped).
+
+        Granted -- and the runway marked in use -- when the hold is clear now and nobody is
+        waiting at a hold of the same purpose on that runway (they go first, FIFO); then the
+        aircraft rolls through without stopping (an ATC line-up or crossing clearance given
+        before the aircraft reaches the holding line).
+        """
+        r = self._rw[runway]
+        if any(h.runway == runway and h.purpose == purpose for h in self._holds):
+            return False
+        if purpose != "crossing" and any(h.runway == runway for h in self._holds):
+            return False
+        if not self._allowed(r, purpose, time_s):
+            return False
+        self._grant(r, vehicle, purpose, time_s)
+        return True
+
     def release(self, time_s: float) -> list[tuple[str, str]]:
         """Holding-point releases now, as (vehicle, hold id); the runway is marked in use."""
-        p = self.params
+        self.update(time_s)
         out = []
         keep = []
         # crossings first (they block taxiway flow), then one line-up per runway, FIFO
@@ -196,24 +264,8 @@ class RunwayController:
             self._holds, key=lambda h: (h.purpose != "crossing", h.arrival_s, h.vehicle)
         ):
             r = self._rw[h.runway]
-            rolling = time_s < r.busy_until_s
-            if h.purpose == "crossing":
-                ok = (
-                    not rolling
-                    and all(k == "crossing" for k in r.occupants.values())
-                    and not self._landing_soon(r, time_s, p.approach_lock_s)
-                )
-                kind = "crossing"
-            else:
-                ok = (
-                    not rolling
-                    and not r.occupants
-                    and time_s - r.last_takeoff_s >= p.departure_separation_s
-                    and not self._landing_soon(r, time_s, p.approach_lock_s + p.takeoff_roll_s)
-                )
-                kind = "takeoff"
-            if ok:
-                self._begin(r.name, h.vehicle, kind, time_s)
+            if self._allowed(r, h.purpose, time_s):
+                self._grant(r, h.vehicle, h.purpose, time_s)
                 out.append((h.vehicle, h.hold_id))
             else:
                 keep.append(h)

@@ -58,6 +58,10 @@ TOW_SPEED_MPS = 4.0
 #: Shortest one-way stretch between two reserved chunks in which an aircraft may wait for the
 #: next one [m]; closer chunks are reserved together (aircraft length + braking from taxi speed).
 MIN_WAIT_STRETCH_M = 200.0
+#: Margin beyond the braking distance within which an aircraft approaching a holding point
+#: may be cleared in advance and roll through [m] (assumed: ATC clears the line-up or
+#: crossing when the aircraft is about to reach the holding line).
+ADVANCE_MARGIN_M = 30.0
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -67,6 +71,9 @@ MIN_EXIT_DISTANCE_M = 1500.0
 _RUNWAY_PENALTY_S = 1e6
 _STAND_PENALTY_S = 1e5
 _AGAINST_FLOW_PENALTY_S = 2e4
+#: Router weight of a pushback extended along a taxiway edge, per metre (pushing is slow
+#: and blocks the taxiway: the stand's own pushback is preferred where the route fits it).
+_PUSH_EXTENSION_WEIGHT = 3.0
 
 
 @dataclass(frozen=True)
@@ -123,38 +130,74 @@ class SimulationOptions:
 
 @dataclass(frozen=True)
 class ImposedMotion:
-    """A speed-vs-path profile an aircraft follows where traffic allows.
+    """A motion an aircraft follows where traffic allows: ``s(t)`` in time, or ``v(s)``.
 
     Attributes
     ----------
     s_m, v_mps : ndarray
         Path position [m] from the movement's start and speed [m/s]; ``s_m`` increasing.
     min_speed_mps : float
-        Floor of the commanded speed, so that a stop of the profile never pins the aircraft
-        where the traffic of this run no longer stops it.
+        Floor of the commanded speed once the imposed motion has run out (or, for a
+        speed-vs-path profile, everywhere), so that the aircraft never stays pinned where the
+        traffic of this run no longer stops it.
+    t_s : ndarray, optional
+        Time [s] from the movement's start of each ``s_m`` sample (a position-over-time
+        trace, :meth:`from_time_trace`). Then the aircraft follows ``s(t)`` in time
+        (:meth:`speed_command`): it is where the trace says at the trace's time unless
+        traffic or a holding point keeps it back, and the delay SUMO's speed lag would add
+        is corrected. Without it, ``v(s)`` is imposed as a speed-vs-path law.
     """
 
     s_m: np.ndarray
     v_mps: np.ndarray
     min_speed_mps: float = 0.5
+    t_s: np.ndarray | None = None
+
+    #: Time constant of the position correction of :meth:`speed_command` [s].
+    CORRECTION_S = 3.0
 
     def speed_at(self, s_m: float) -> float:
+        """Speed-vs-path law [m/s] at path position ``s_m``."""
         return max(float(np.interp(s_m, self.s_m, self.v_mps)), self.min_speed_mps)
 
+    def speed_command(self, t_rel_s: float, s_m: float, v_max_mps: float) -> float:
+        """Speed to command now [m/s], ``t_rel_s`` after the movement's start at ``s_m``.
+
+        Time-following (``t_s`` given): feed-forward of the trace's speed at ``t_rel_s``
+        plus the correction ``(s_target(t_rel_s) - s_m) / CORRECTION_S``, clipped to
+        ``[0, v_max_mps]``; past the trace's end at least :attr:`min_speed_mps`. Callers
+        pass ``t_rel_s`` one step ahead (SUMO applies a commanded speed in the next step).
+        """
+        if self.t_s is None:
+            return min(self.speed_at(s_m), v_max_mps)
+        s_target = float(np.interp(t_rel_s, self.t_s, self.s_m))
+        v_ff = float(np.interp(t_rel_s, self.t_s, self.v_mps))
+        v = v_ff + (s_target - s_m) / self.CORRECTION_S
+        if t_rel_s >= self.t_s[-1]:
+            v = max(v, self.min_speed_mps)
+        return float(min(max(v, 0.0), v_max_mps))
+
     @classmethod
-    def from_time_trace(cls, t_s: np.ndarray, s_m: np.ndarray) -> ImposedMotion:
+    def from_time_trace(
+        cls, t_s: np.ndarray, s_m: np.ndarray, t0_s: float | None = None
+    ) -> ImposedMotion:
         """From a position-over-time trace ``s(t)`` (e.g. a simulated ETS movement).
 
-        The speed is ``ds/dt``; samples where the aircraft stands still are dropped so that
-        ``s`` is strictly increasing.
+        ``t_s`` is taken relative to ``t0_s``, the movement's start (default: the first
+        sample; pass ``trace.start_s`` for a SUMO trace, whose first sample is one step after
+        the start); the speed is
+        ``ds/dt``. Samples where ``s`` goes back (noise) are dropped so that ``s`` never
+        decreases; standing still is kept (the aircraft then waits as the trace did).
         """
         t = np.asarray(t_s, dtype=float)
         s = np.asarray(s_m, dtype=float)
         if len(t) < 2 or len(t) != len(s):
             raise SimulationError("an imposed motion needs matching t and s with >= 2 samples")
-        v = np.gradient(s, t)
-        keep = np.concatenate([[True], np.diff(s) > 1e-3])
-        return cls(s[keep], np.maximum(v[keep], 0.0))
+        if not np.all(np.diff(t) > 0):
+            raise SimulationError("an imposed motion needs strictly increasing times")
+        s = np.maximum.accumulate(s)
+        v = np.maximum(np.gradient(s, t), 0.0)
+        return cls(s, v, t_s=t - (t[0] if t0_s is None else float(t0_s)))
 
 
 @dataclass(frozen=True)
@@ -271,6 +314,8 @@ class _Hold:
     s_vacate_m: float = 0.0
     arrival_s: float | None = None
     release_s: float | None = None
+    clearance_s: float | None = None
+    cleared_ahead: bool = False  # advance clearance: the aircraft rolls through
 
 
 @dataclass
@@ -308,7 +353,7 @@ class _Move:
     stops: list[Stop] = field(default_factory=list)
     wait_from_s: float = 0.0
     land_s: float | None = None
-    vacate_pending: _Hold | None = None
+    vacate_pending: list[_Hold] = field(default_factory=list)
     stopped_since: float | None = None
     last_index: int = -1
     deviation_m: float = 0.0
@@ -440,28 +485,36 @@ class _Day:
             ]
             options = []
             last_err: Exception | None = None
+            pushes = self.pushback_options(stand) if stand.pushback_edges else [((), [None])]
             for h in near:  # full-length entries: the one with the shortest route
-                try:
-                    if stand.pushback_edges:
-                        start = stand.pushback_edges[-1]
-                        taxi = list(self.route(start, h.edge, vt.type_id)[1:])
-                    else:
-                        taxi = list(self.route(stand.departure_edge, h.edge, vt.type_id))
-                    taxi += list(self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:])
-                    cost = sum(self.meta.edges[e].length_m for e in taxi[:-1])
-                    cost += sum(_AGAINST_FLOW_PENALTY_S for e in taxi if e in self.against)
-                    options.append((cost, h.id, taxi))
-                except SimulationError as exc:
-                    last_err = exc
+                for pb, firsts in pushes:
+                    for first in firsts:
+                        try:
+                            if first is not None:
+                                taxi = list(self.route(first, h.edge, vt.type_id))
+                            else:
+                                taxi = list(self.route(stand.departure_edge, h.edge, vt.type_id))
+                            taxi += list(
+                                self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:]
+                            )
+                        except SimulationError as exc:
+                            last_err = exc
+                            continue
+                        cost = sum(self.meta.edges[e].length_m for e in taxi[:-1])
+                        cost += sum(_AGAINST_FLOW_PENALTY_S for e in taxi if e in self.against)
+                        extra = pb[len(stand.pushback_edges) :]
+                        cost += _PUSH_EXTENSION_WEIGHT * sum(
+                            self.meta.edges[e].length_m for e in extra
+                        )
+                        options.append((cost, h.id, tuple(pb), taxi))
             if not options:
                 raise SimulationError(
                     f"no route from stand {m.stand} to runway {m.runway}: {last_err}"
                 )
-            taxi = min(options)[2]
+            _, _, pb, taxi = min(options)
             legs = []
             if stand.pushback_edges:
-                pb = list(stand.pushback_edges)
-                legs.append(_Leg(f"{m.key}~pushback", pb, 0, True))
+                legs.append(_Leg(f"{m.key}~pushback", list(pb), 0, True))
             legs.append(_Leg(m.key, taxi, sum(len(leg.edges) for leg in legs), False))
             lock_node = stand.pushback_end.node
             first_taxi = legs[-1].offset + 1  # lock held until the first taxi edge is left
@@ -508,6 +561,69 @@ class _Day:
         self._holds(move)
         move.imposed = self.imposed.get(m.key)
         return move
+
+    def _edges_from(self, node: str) -> list[str]:
+        if not hasattr(self, "_from_node"):
+            self._from_node: dict[str, list[str]] = {}
+            for e in self.meta.edges:
+                self._from_node.setdefault(self.sumo.edge_nodes(e)[0], []).append(e)
+        return self._from_node.get(node, [])
+
+    def _forward_starts(self, push_edges: Sequence[str]) -> list[str]:
+        """Edges leaving the end of ``push_edges`` against the push's travel direction."""
+        last = push_edges[-1]
+        node = self.sumo.edge_nodes(last)[1]
+        push = _end_direction(self.shape(f"{last}_0"), at_start=False)
+        out = []
+        for e in self._edges_from(node):
+            if self.meta.edges[e].kind == "stand" or e in push_edges:
+                continue
+            d = _end_direction(self.shape(f"{e}_0"), at_start=True)
+            if float(np.dot(push, d)) < 0.0:  # travel direction turns by more than 90 deg
+                out.append(e)
+        return sorted(out)
+
+    def pushback_options(self, stand) -> list[tuple[tuple[str, ...], list[str]]]:
+        """Pushback legs and the edges a departure may then taxi forward on (thesis 2.2).
+
+        The nose points against the pushback's travel direction, so the first forward edge
+        must leave the pushback end within 90 deg of the reversed push direction (taxiing on
+        in the direction pushed is impossible). The stand's own pushback edges come first;
+        where no forward edge fits their end (schematic stand links converging on one
+        taxiway node), the push goes on along one taxiway edge that continues the push
+        (direction change under 90 deg, connected in SUMO) and the aircraft taxis forward
+        from its end. If nothing fits, the stand's own pushback with every forward edge
+        (the travelled direction then does not reverse: reported by the path check).
+        """
+        base = tuple(stand.pushback_edges)
+        out = []
+        firsts = self._forward_starts(base)
+        if firsts:
+            out.append((base, firsts))
+        last = base[-1]
+        push = _end_direction(self.shape(f"{last}_0"), at_start=False)
+        for e in self._edges_from(self.sumo.edge_nodes(last)[1]):
+            if self.meta.edges[e].kind != "taxiway":
+                continue
+            if float(np.dot(push, _end_direction(self.shape(f"{e}_0"), at_start=True))) <= 0:
+                continue
+            try:
+                self.sumo.route_lanes([last, e])
+            except SimulationError:
+                continue  # not connected in SUMO
+            ext = (*base, e)
+            f = self._forward_starts(ext)
+            if f:
+                out.append((ext, f))
+        if not out:
+            node = self.sumo.edge_nodes(last)[1]
+            out.append(
+                (
+                    base,
+                    sorted(e for e in self._edges_from(node) if self.meta.edges[e].kind != "stand"),
+                )
+            )
+        return out
 
     def _pass_locks(self, move: _Move) -> None:
         """Shared locks on every pushback-end node the route passes through.
@@ -790,7 +906,12 @@ class _Day:
                 v = min(math.sqrt(move.vtype.decel_mps2 * gap), 0.5 * gap / dt)
                 self.sumo.set_speed(veh, min(v, move.vtype.max_speed_mps))
             elif move.imposed is not None:
-                v = move.imposed.speed_at(s + st.speed_mps * self.opt.step_length_s)
+                dt = self.opt.step_length_s
+                v_max = TOW_SPEED_MPS if leg.reverse else move.vtype.max_speed_mps
+                if move.imposed.t_s is None:
+                    v = min(move.imposed.speed_at(s + st.speed_mps * dt), v_max)
+                else:  # s(t) in time; SUMO applies the command in the next step
+                    v = move.imposed.speed_command(t + dt - move.start_s, s, v_max)
                 self.sumo.set_speed(veh, v)
             # pushback leg: the disconnect stop
             if leg.reverse:
@@ -802,13 +923,10 @@ class _Day:
                 continue
             # holding points
             if move.next_hold < len(move.holds):
-                h = move.holds[move.next_hold]
-                if h.arrival_s is None and st.stopped and index == h.index:
-                    h.arrival_s = t
-                    self.ctl.arrive(move.key, h.meta.id, h.meta.runway, h.purpose, t)
-            if move.vacate_pending is not None and s >= move.vacate_pending.s_vacate_m:
-                self.ctl.vacated(move.key, move.vacate_pending.meta.runway, t)
-                move.vacate_pending = None
+                self._hold_step(move, st, s, index, t)
+            for h in [h for h in move.vacate_pending if s >= h.s_vacate_m]:
+                self.ctl.vacated(move.key, h.meta.runway, t)
+                move.vacate_pending.remove(h)
             # departure enters the runway: take-off
             if move.m.kind == "departure" and index == len(move.edges) - 1:
                 self.ctl.took_off(move.key, move.runway_name, t)
@@ -821,6 +939,41 @@ class _Day:
                 move.deviation_m = max(move.deviation_m, math.hypot(px - st.x_m, py - st.y_m))
         if len(ids) > 1:
             self.check_proximity(t, ids, np.array(xs), np.array(ys))
+
+    def _hold_step(self, move: _Move, st, s: float, index: int, t: float) -> None:
+        """The next holding point of ``move``: arrival, advance clearance, rolling through.
+
+        While the aircraft approaches (within its braking distance plus a margin) and the
+        runway logic clears it in advance, its SUMO stop is cancelled and it rolls through;
+        its arrival and release are then the time it passes the holding line.
+        """
+        h = move.holds[move.next_hold]
+        if h.cleared_ahead:
+            if s >= h.s_m - 0.5 or index > h.index:
+                h.arrival_s = h.release_s = t
+                move.next_hold += 1
+            return
+        if h.arrival_s is not None:
+            return
+        if st.stopped and index == h.index:
+            h.arrival_s = t
+            self.ctl.arrive(move.key, h.meta.id, h.meta.runway, h.purpose, t)
+            return
+        dt = self.opt.step_length_s
+        v = st.speed_mps
+        reach_m = v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * dt + ADVANCE_MARGIN_M
+        if h.s_m - s > reach_m or st.stopped:
+            return
+        if not self.ctl.clear_ahead(move.key, h.meta.runway, h.purpose, t):
+            return
+        h.cleared_ahead = True
+        h.clearance_s = self.ctl.clearance_s(move.key)
+        if h.purpose == "crossing":
+            move.vacate_pending.append(h)
+        try:
+            self.sumo.cancel_next_stop(move.leg.veh)
+        except SimulationError as exc:
+            self.fail(move, f"advance clearance at {h.meta.id}: {exc}")
 
     def _path_xy(self, move: _Move, s: float) -> tuple[float, float]:
         for leg in move.legs:
@@ -875,6 +1028,7 @@ class _Day:
             return
         h = move.holds[move.next_hold]
         h.release_s = t
+        h.clearance_s = self.ctl.clearance_s(move.key)
         move.stops.append(
             Stop(
                 f"holding point {hold_id}",
@@ -886,7 +1040,7 @@ class _Day:
         )
         move.next_hold += 1
         if h.purpose == "crossing":
-            move.vacate_pending = h
+            move.vacate_pending.append(h)
         try:
             self.sumo.release(move.leg.veh)
         except SimulationError as exc:
@@ -1098,31 +1252,36 @@ class _Day:
         self.failures.append(Failure(move.m.flight_id, move.key, reason, t))
 
     def build_trace(self, move: _Move) -> MovementTrace:
-        xs, ys, ss, rev = [], [], [], []
-        for leg in move.legs:
+        xs, ys, ss, rev, legi = [], [], [], [], []
+        for i_leg, leg in enumerate(move.legs):
             for k, lane in enumerate(leg.lanes):
                 shape = self.shape(lane)
                 seg = np.hypot(*np.diff(shape, axis=0).T)
                 geo = np.concatenate([[0.0], np.cumsum(seg)])
                 scale = self.length(lane) / geo[-1] if geo[-1] > 0 else 0.0
                 s_lane = leg.s0_m - leg.depart_pos_m + leg.lane_s0[k] + geo * scale
-                xs.append(shape[:, 0])
-                ys.append(shape[:, 1])
-                ss.append(s_lane)
-                rev.append(np.full(len(shape), leg.reverse))
+                # each leg's points within its own stretch of s (leg ends meet exactly)
+                own = (s_lane >= leg.s0_m - 1e-6) & (s_lane <= leg.s0_m + leg.length_m + 1e-6)
+                xs.append(shape[own, 0])
+                ys.append(shape[own, 1])
+                ss.append(np.clip(s_lane[own], leg.s0_m, leg.s0_m + leg.length_m))
+                rev.append(np.full(int(own.sum()), leg.reverse))
+                legi.append(np.full(int(own.sum()), i_leg))
         s = np.concatenate(ss)
         x, y, r = np.concatenate(xs), np.concatenate(ys), np.concatenate(rev)
-        total = sum(leg.length_m for leg in move.legs)
-        keep = (s >= -1e-6) & (s <= total + 1e-6)
-        s, x, y, r = s[keep], x[keep], y[keep], r[keep]
-        # strictly increasing s (junction joins repeat points)
-        order = np.argsort(s, kind="stable")
-        s, x, y, r = s[order], x[order], y[order], r[order]
+        li = np.concatenate(legi)
+        # increasing s; at a hand-over between legs (pushback end -> taxi start: two points,
+        # no junction lane between them) both points are kept, in leg order, 1 mm apart
+        order = np.lexsort((li, s))
+        s, x, y, r, li = s[order], x[order], y[order], r[order], li[order]
+        for i in np.flatnonzero((np.diff(s) <= 1e-6) & (np.diff(li) != 0)) + 1:
+            s[i] = s[i - 1] + 1e-3
         uniq = np.concatenate([[True], np.diff(s) > 1e-6])
         s, x, y, r = s[uniq], x[uniq], y[uniq], r[uniq]
         heading = np.arctan2(np.gradient(y), np.gradient(x)) if len(s) > 1 else np.zeros(len(s))
         heading = np.where(r, heading + np.pi, heading)
         heading = (heading + np.pi) % (2 * np.pi) - np.pi
+        t0 = move.start_s if move.start_s is not None else (move.t[0] if move.t else 0.0)
         holds = tuple(
             HoldingPoint(
                 h.meta.id,
@@ -1131,11 +1290,17 @@ class _Day:
                 float(h.s_m),
                 float(h.arrival_s),
                 float(h.release_s),
+                # a clearance before off-block means "clear whenever it comes"
+                float(
+                    min(
+                        max(h.clearance_s if h.clearance_s is not None else h.release_s, t0),
+                        h.release_s,
+                    )
+                ),
             )
             for h in move.holds
             if h.arrival_s is not None and h.release_s is not None
         )
-        t0 = move.start_s if move.start_s is not None else (move.t[0] if move.t else 0.0)
         return MovementTrace(
             flight_id=move.m.flight_id,
             key=move.key,
@@ -1159,6 +1324,19 @@ class _Day:
             holding_points=holds,
             edges=tuple(move.edges),
         )
+
+
+def _end_direction(shape: np.ndarray, at_start: bool, length_m: float = 15.0) -> np.ndarray:
+    """Unit travel direction over the first (``at_start``) or last ``length_m`` of a lane."""
+    seg = np.hypot(*np.diff(shape, axis=0).T)
+    total = float(seg.sum())
+    if total <= 0:
+        return np.array([1.0, 0.0])
+    f = min(length_m / total, 1.0)
+    a, b = (0.0, f) if at_start else (1.0 - f, 1.0)
+    p, q = np.array(_point_along(shape, a)), np.array(_point_along(shape, b))
+    d = q - p
+    return d / max(float(np.hypot(*d)), 1e-9)
 
 
 def _point_along(shape: np.ndarray, frac: float) -> tuple[float, float]:

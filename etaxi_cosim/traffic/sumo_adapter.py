@@ -366,6 +366,11 @@ class Sumo:
         with _sumo_errors(f"resume {veh_id}"):
             self.ls.vehicle.resume(veh_id)
 
+    def cancel_next_stop(self, veh_id: str) -> None:
+        """Drop the vehicle's next stop (it has not reached it): it drives on through."""
+        with _sumo_errors(f"cancel next stop of {veh_id}"):
+            self.ls.vehicle.replaceStop(veh_id, 0, "")
+
     def set_speed(self, veh_id: str, speed_mps: float) -> None:
         """Impose a speed (keeps SUMO's safe-gap checks); a negative value hands back control."""
         with _sumo_errors(f"speed of {veh_id}"):

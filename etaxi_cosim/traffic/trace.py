@@ -51,9 +51,19 @@ class Stop:
 
 @dataclass(frozen=True)
 class HoldingPoint:
-    """A holding point on the path: arrival and release by the runway logic.
+    """A holding point on the path: arrival, clearance and release by the runway logic.
 
-    ``release_s`` is the minimum passing time of the point (thesis 5.5).
+    Attributes
+    ----------
+    arrival_s : float
+        When the aircraft reached the point [s of day] (stopped there, or rolled through it).
+    release_s : float
+        When it actually passed (never before ``arrival_s``).
+    clearance_s : float, optional
+        The earliest time the runway logic would have let *this* aircraft pass given the
+        other traffic (runway free, separation, no landing due) -- independent of when the
+        aircraft itself got there; at most ``release_s``. This is the minimum passing time
+        of the point (thesis 5.5). None in traces written before it was recorded.
     """
 
     name: str
@@ -62,6 +72,12 @@ class HoldingPoint:
     s_m: float
     arrival_s: float
     release_s: float
+    clearance_s: float | None = None
+
+    @property
+    def min_time_s(self) -> float:
+        """Minimum passing time [s of day]: the clearance (the release in old traces)."""
+        return self.release_s if self.clearance_s is None else self.clearance_s
 
     @property
     def delay_s(self) -> float:
@@ -129,10 +145,16 @@ class MovementTrace:
         return float(sum(h.delay_s for h in self.holding_points))
 
     def min_times(self) -> tuple[np.ndarray, np.ndarray]:
-        """Minimum passing times ``(s_m, t_min_s)`` from the movement's start (thesis 5.5.1)."""
+        """Minimum passing times ``(s_m, t_min_s)`` from the movement's start (thesis 5.5.1).
+
+        The times are the holding points' clearance times (:attr:`HoldingPoint.clearance_s`),
+        not the actual releases: an aircraft that arrives late at a hold that was already
+        clear must not push its own minimum time later (the feedback loop would drift).
+        Clearances before the movement's start are given as 0 (they do not bind).
+        """
         s = np.array([h.s_m for h in self.holding_points], dtype=float)
-        t = np.array([h.release_s - self.start_s for h in self.holding_points], dtype=float)
-        return s, t
+        t = np.array([h.min_time_s - self.start_s for h in self.holding_points], dtype=float)
+        return s, np.maximum(t, 0.0)
 
     def position_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(x, y) [m] at path positions ``s_m`` (linear interpolation)."""
@@ -183,6 +205,7 @@ class MovementTrace:
         hp_t = pa.struct(
             [("name", pa.string()), ("runway", pa.string()), ("purpose", pa.string())]
             + [("s_m", pa.float64()), ("arrival_s", pa.float64()), ("release_s", pa.float64())]
+            + [("clearance_s", pa.float64())]
         )
         schema = pa.schema(
             [
