@@ -635,8 +635,9 @@ def min_time_speed_limit(s_m, t_s, wp_s, wp_t, threshold_m, stop_m):
 def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     """Foot of the perpendicular from ``(x_m, y_m)`` onto the path polyline (section 6.3.2).
 
-    Only the segments from the one containing ``s_lo`` up to ``s_hi`` are searched (a window
-    around the previous position), so that a pushback leg and the forward leg laid over it are
+    Only the segments from the one containing ``s_lo`` up to the one ending at ``s_hi`` are
+    searched (a window around the previous position; a segment starting at ``s_hi`` is not), so
+    that a pushback leg and the forward leg laid over it are
     never confused: after a change of direction ``s_lo`` is the reversal point.
 
     Returns
@@ -658,7 +659,7 @@ def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     i0 = np.searchsorted(ps, s_lo, side="right") - 1
     i0 = min(max(i0, 0), n - 2)
     i = i0
-    while i < n - 1 and ps[i] <= s_hi:
+    while i < n - 1 and (ps[i] < s_hi or i == i0):
         dxs = px[i + 1] - px[i]
         dys = py[i + 1] - py[i]
         seg2 = dxs * dxs + dys * dys

@@ -45,6 +45,9 @@ TORQUE_TOLERANCE = 1.02  #: a profile may exceed the motor limits by 2 % (roundi
 REFERENCE_ACCEL_ENGINES_MPS2 = 0.5  #: reference acceleration limit on engine thrust (assumed)
 REFERENCE_DECEL_MPS2 = 1.0  #: reference deceleration into a minimum-time limit (assumed)
 MAX_YAW_STEP_RAD = 1.0  #: largest body-yaw change between two path nodes the model accepts
+#: a trace's standstill is matched with a cusp of the path within this fraction of the cusp's
+#: position (+ 5 m): the smoothed path cuts the corners of the lane polyline (a few per cent)
+TRACE_ANCHOR_TOLERANCE = 0.15
 
 
 @dataclass(frozen=True)
@@ -286,7 +289,37 @@ def _profile_arrays(m: Movement, motor_arr: np.ndarray, radius_m: float):
     return s, v, tl, tr, st, tt
 
 
-def _trace_arrays(m: Movement):
+def _anchor_trace(s: np.ndarray, v: np.ndarray, cusps_m: np.ndarray) -> np.ndarray:
+    """Map the trace's path positions onto the path's at the changes of direction.
+
+    A SUMO trace measures its position along the lane polyline; the path is the smoothed track,
+    which cuts corners, so a pushback leg may end a few metres earlier on the path than in the
+    trace. The trace stands still where it reverses: each cusp of the path is matched with the
+    trace's standstill position nearest to it (within ``TRACE_ANCHOR_TOLERANCE``) and positions
+    are mapped piecewise linearly between the matches (shifted beyond the last one). Without it
+    the reference would reach the cusp of the path at pushback speed and release it while the
+    trace still pushes back.
+    """
+    still = np.unique(s[v < 0.01])
+    src = [0.0]
+    dst = [0.0]
+    for c in cusps_m:
+        if still.size == 0:
+            break
+        j = int(np.argmin(np.abs(still - c)))
+        p = float(still[j])
+        if abs(p - c) <= TRACE_ANCHOR_TOLERANCE * c + 5.0 and p > src[-1] and c > dst[-1]:
+            src.append(p)
+            dst.append(float(c))
+    if len(src) == 1:
+        return s
+    out = np.interp(s, src, dst)
+    beyond = s > src[-1]
+    out[beyond] = s[beyond] - src[-1] + dst[-1]
+    return out
+
+
+def _trace_arrays(m: Movement, cusps_m: np.ndarray):
     t, s, v = (np.asarray(a, dtype=float) for a in m.trace)
     for name, a in (("t_s", t), ("s_m", s), ("v_mps", v)):
         _finite(name, a, m)
@@ -294,8 +327,32 @@ def _trace_arrays(m: Movement):
         raise InputError("trace times must increase strictly", field="t_s", **_where(m))
     if np.any(np.diff(s) < -1e-6):
         raise InputError("trace positions must not decrease", field="s_m", **_where(m))
-    a = np.gradient(v, t)
-    return t - t[0], s, np.abs(v), a
+    s_path = _anchor_trace(s, np.abs(v), cusps_m)
+    # speeds scaled with the local stretch of the mapping
+    ds = np.diff(s)
+    ratio = np.ones_like(ds)
+    ok = ds > 1e-9
+    ratio[ok] = np.diff(s_path)[ok] / ds[ok]
+    stretch = np.concatenate([ratio[:1], np.maximum(ratio[:-1], ratio[1:]), ratio[-1:]])
+    v_path = np.abs(v) * stretch
+    a = np.gradient(v_path, t)
+    return t - t[0], s_path, v_path, a
+
+
+def _speed_limit_arrays(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """The path's speed limit by path position, for the trace reference (section 5.6.1).
+
+    The quasi-zero limit at stops, start and end is the optimiser's way of saying "stop here";
+    the reference has its own stop block, so those nodes take the limit of their neighbours.
+    """
+    s = np.asarray(path.s_m, dtype=float)
+    v = np.asarray(path.speed_limit_mps, dtype=float).copy()
+    stop = np.asarray(path.stop_flags, dtype=bool).copy()
+    stop[0] = stop[-1] = True
+    if stop.all():
+        return s, np.maximum(v, CREEP_SPEED_MPS)
+    v[stop] = np.interp(s[stop], s[~stop], v[~stop])
+    return s, np.maximum(v, CREEP_SPEED_MPS)
 
 
 def prepare(m: Movement) -> Prepared:
@@ -349,9 +406,16 @@ def prepare(m: Movement) -> Prepared:
         trace = (np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2))
         planned = float(prof[5][-1])
     else:
-        trace = _trace_arrays(m)
-        z = np.zeros(2)
-        prof = (np.array([0.0, path.length_m]), np.ones(2), z, z, z, np.array([0.0, 1.0]))
+        cusp_pos = [
+            float(path.s_m[i + 1] if path.reverse[i] else path.s_m[i])
+            for i in np.flatnonzero(np.asarray(path.reverse[:-1]) != np.asarray(path.reverse[1:]))
+        ]
+        trace = _trace_arrays(m, np.array(sorted(cusp_pos)))
+        # in trace mode the "profile" arrays carry the path's speed limit by position (fs, fv);
+        # the feed-forward torques and steering of a profile are not used
+        s_lim, v_lim = _speed_limit_arrays(path)
+        z = np.zeros(s_lim.size)
+        prof = (s_lim, v_lim, z, z, z, np.linspace(0.0, 1.0, s_lim.size))
         ref_mode = _sim.REF_TRACE
         planned = float(trace[0][-1])
     # ---- path

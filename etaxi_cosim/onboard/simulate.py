@@ -92,6 +92,31 @@ LAT_RATE_CLIP_MPS = 2.0
 PSI_RATE_CLIP_RADPS = 0.3
 #: below this speed a stop target engages the holding brake torque (section 6.3.3, strategy 3)
 STOPPING_SPEED_MPS = 1.0
+#: nose-wheel steering rate limit [rad/s] (assumed, about 85 deg/s: it keeps the steering from
+#: jumping lock to lock within one control step; 0.5 rad/s, the order of a hydraulic actuator,
+#: lags the designed loop (poles -3, -4) so much that it oscillated at 1-3 m/s in simulation)
+STEER_RATE_RADPS = 1.5
+#: heading error the clipped lateral law settles on while it closes a large lateral error
+#: [rad] (assumed: an intercept of about 15 deg; the lateral-error clip is scaled with the
+#: gains so that the clipped law asks for this heading instead of circling)
+APPROACH_HEADING_RAD = 0.25
+#: largest steering the lateral integrator may contribute [rad] (anti-windup clamp, assumed:
+#: the steady-state bias it removes -- tyre slip in turns -- is a few degrees)
+SIGMA_STEER_MAX_RAD = 0.2
+#: recovery: while the lateral error exceeds RECOVER_E_LAT_M or the heading error
+#: RECOVER_E_PSI_RAD, the commanded speed falls linearly from RECOVER_V_HIGH_MPS to
+#: RECOVER_V_LOW_MPS at twice those errors (and to the low value while the steering is
+#: saturated): the aircraft straightens up before it accelerates (assumed values; the body yaw
+#: in a steady 25 m turn differs from the course by the sideslip, about 0.1 rad)
+RECOVER_E_LAT_M = 1.0
+RECOVER_E_PSI_RAD = 0.2
+RECOVER_V_HIGH_MPS = 8.0
+RECOVER_V_LOW_MPS = 1.5
+#: trace mode: rate at which the reference catches up with the trace's position [1/s]
+#: (a gap of 10 m adds 1 m/s), always within the path's speed limit and the acceleration limit
+TRACE_CATCH_UP_PER_S = 0.1
+#: smallest yaw difference at the end of a tug pushback that the tug turns out [rad]
+TUG_TURN_MIN_RAD = 0.02
 
 # ---- options of a run
 OPT_DT, OPT_T_MAX, OPT_LOG_EVERY = 0, 1, 2
@@ -175,6 +200,22 @@ def _curve_speed_ahead(ps, pkb, seg, s_now, look_m):
 
 
 @njit(cache=True)
+def _recovery_speed(e_lat, e_psi, steer, steer_lim):
+    """Commanded-speed limit while the lateral errors are large or the steering saturates [m/s].
+
+    ``inf`` in normal tracking; see ``RECOVER_*``.
+    """
+    r = max(abs(e_lat) / RECOVER_E_LAT_M, abs(e_psi) / RECOVER_E_PSI_RAD)
+    v = np.inf
+    if r > 1.0:
+        w = min(r - 1.0, 1.0)
+        v = RECOVER_V_HIGH_MPS + w * (RECOVER_V_LOW_MPS - RECOVER_V_HIGH_MPS)
+    if abs(steer) >= 0.95 * steer_lim:
+        v = min(v, RECOVER_V_LOW_MPS)
+    return v
+
+
+@njit(cache=True)
 def _remaining_stop_time(st_s, st_d, s_from, k0, held_s):
     """Planned stop time at stops ``k >= k0`` beyond ``s_from`` minus what is already held [s]."""
     tot = 0.0
@@ -198,6 +239,21 @@ def _realign(x, cs, os, events, t, ps, pyaw, s_cusp):
     cs[CS_SIGMA] = 0.0
     cs[CS_PID_Z] = 0.0
     _op.log_event(os, events, t, _op.EV_REALIGN, s_cusp)
+
+
+@njit(cache=True)
+def _tug_turns(x, prop, ps, pyaw, s_cusp):
+    """True when a tug pushes and the standing aircraft's yaw differs from the forward leg's.
+
+    A tug steers the aircraft onto the forward heading before it disconnects: a kink between
+    the pushback leg and the taxiway (a corner of the SUMO lane polyline) is absorbed by the
+    push, as with real aircraft; it is applied as the pivot of :func:`_realign`.
+    """
+    if prop != _op.PROP_TUG:
+        return False
+    j = np.searchsorted(ps, s_cusp + 5e-4)
+    j = min(max(j, 0), ps.size - 1)
+    return abs(_ct.wrap_angle(pyaw[j] - x[_dy.PSI])) > TUG_TURN_MIN_RAD
 
 
 @njit(cache=True)
@@ -293,9 +349,27 @@ def step_logic(
     else:
         i_tr = _ct.interp_index(tt, t, int(cs[CS_TRACE_I]))
         cs[CS_TRACE_I] = i_tr
-        v_cmd = max(_interp_seg(tt, tv, t, i_tr), 0.0)
+        v_tr = max(_interp_seg(tt, tv, t, i_tr), 0.0)
         if t >= tt[tt.size - 1]:
-            v_cmd = 0.0  # the trace has ended: stop where it ended
+            v_tr = 0.0  # the trace has ended: stop where it ended
+        # the reference follows the trace's speed and catches up with its position when it
+        # has fallen behind (the aircraft was slower), never above the path's speed limit
+        # (fs, fv) and, below, never faster than the aircraft accelerates: it cannot run away
+        s_tr = min(_interp_seg(tt, ts, t, i_tr), s_end)
+        gap = max(min(s_tr, next_stop) - s_des, 0.0)
+        v_cmd = v_tr + TRACE_CATCH_UP_PER_S * gap
+        jf = _ct.interp_index(fs, s_des, int(cs[CS_HINT_DES]))
+        cs[CS_HINT_DES] = jf
+        v_cmd = min(v_cmd, _interp_seg(fs, fv, s_des, jf))
+        # brake into the next stop (a cusp): the trace's own stop may lie a little further on
+        v_cmd = min(v_cmd, math.sqrt(2.0 * CP[CP_A_DOWN] * max(next_stop - s_des, 0.0)))
+    # large lateral or heading errors (after a cusp, a stop, a disturbance): slow down and
+    # straighten up first (the lateral law is linear only for small errors)
+    v_rec = _recovery_speed(cs[CS_E_LAT], cs[CS_E_PSI], cs[CS_STEER], CP[CP_STEER_LIM])
+    recovering = v_rec < v_cmd
+    if recovering:
+        v_cmd = v_rec
+        limiting = True
     # the reference accelerates no faster than the aircraft can (after a hold the profile's
     # speed at s_des may be far above the standing aircraft's); it slows down from a
     # minimum-time limit at a braking rate, not in one step
@@ -342,7 +416,8 @@ def step_logic(
                     cs[CS_CREEP_UNTIL] = s_des + CP[CP_CREEP_DS]
                     if ck < cusps.size and abs(cusps[ck] - s_des) < 1e-6:
                         cs[CS_CUSP_K] = ck + 1
-                        if cusp_flag[ck] > 0.5:
+                        cs[CS_SIGMA] = 0.0
+                        if cusp_flag[ck] > 0.5 or _tug_turns(x, prop, ps, pyaw, cusps[ck]):
                             _realign(x, cs, os, events, t, ps, pyaw, cusps[ck])
             elif cs[CS_HOLD_T0] >= 0.0 and cs[CS_DONE] < 0.5:
                 cs[CS_DONE] = 1.0
@@ -350,21 +425,26 @@ def step_logic(
                 _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
         cs[CS_S_DES] = s_new
     else:
-        s_tr = _interp_seg(tt, ts, t, int(cs[CS_TRACE_I]))
-        cs[CS_S_DES] = min(s_tr, next_stop)
+        s_tr = min(_interp_seg(tt, ts, t, int(cs[CS_TRACE_I])), s_end)
+        cs[CS_S_DES] = min(s_des + v_cmd * dt, s_tr, next_stop)
         # the movement ends where the trace ends (SUMO may end it rolling, e.g. onto the
-        # runway): arrived once the aircraft has reached that position (or stands near it)
-        reached = s_now >= ts[ts.size - 1] - CP[CP_HOLD_TOL]
+        # runway) or where the path ends: arrived once the aircraft has reached that position
+        # (or stands near it) after the trace's end
+        s_goal = min(ts[ts.size - 1], s_end)
+        reached = s_now >= s_goal - CP[CP_HOLD_TOL]
         if t >= tt[tt.size - 1] and (holding or reached) and cs[CS_DONE] < 0.5:
             cs[CS_DONE] = 1.0
             cs[CS_T_DONE] = t
             _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
-        # stops of a trace are in the trace itself; cusps are released when the trace passes
-        if at_stop and k < st_s.size and s_tr > next_stop + 1e-6:
+        # stops of a trace are in the trace itself; a stop (a cusp) is released once the trace
+        # has passed it and the aircraft stands there (within the hold tolerance, so a stop a
+        # little short of a cusp releases it too)
+        if at_stop and k < st_s.size and s_tr > next_stop + 1e-6 and holding:
             cs[CS_STOP_K] = k + 1
             if ck < cusps.size and abs(cusps[ck] - next_stop) < 1e-6:
                 cs[CS_CUSP_K] = ck + 1
-                if cusp_flag[ck] > 0.5:
+                cs[CS_SIGMA] = 0.0  # the lateral integral of the leg before means nothing now
+                if cusp_flag[ck] > 0.5 or _tug_turns(x, prop, ps, pyaw, cusps[ck]):
                     _realign(x, cs, os, events, t, ps, pyaw, cusps[ck])
     cs[CS_V_CMD] = v_cmd
     cs[CS_E_LONG] = e_long
@@ -519,8 +599,14 @@ def step_logic(
     cs[CS_E_PSI] = e_psi
     _ct.lateral_gain(grid, gains, vx, kvec)
     # the linear law (6.23) holds for small errors; large ones (after a disturbance) are
-    # clipped so that the steering does not lock and circle
-    c_elat = min(max(e_lat, -LAT_CLIP_M), LAT_CLIP_M)
+    # clipped so that the steering does not lock and circle: the lateral-error clip is scaled
+    # so that, far from the path, the law balances at the intercept heading
+    # APPROACH_HEADING_RAD (d e_lat/dt = v_x e_psi on a straight approach)
+    k_head = abs(kvec[3] + kvec[0] * vx)
+    lat_clip = LAT_CLIP_M
+    if abs(kvec[1]) > 1e-9:
+        lat_clip = min(LAT_CLIP_M, APPROACH_HEADING_RAD * k_head / abs(kvec[1]))
+    c_elat = min(max(e_lat, -lat_clip), lat_clip)
     c_epsi = min(max(e_psi, -PSI_CLIP_RAD), PSI_CLIP_RAD)
     c_delat = min(max(de_lat, -LAT_RATE_CLIP_MPS), LAT_RATE_CLIP_MPS)
     c_depsi = min(max(de_psi, -PSI_RATE_CLIP_RADPS), PSI_RATE_CLIP_RADPS)
@@ -535,10 +621,26 @@ def step_logic(
         d_ff = math.atan(CP[CP_WHEELBASE] * kb)
     lim_d = CP[CP_STEER_LIM]
     delta = d_ff + d_fb
-    sat_d = delta > lim_d or delta < -lim_d
-    delta = min(max(delta, -lim_d), lim_d)
-    if abs(vx) > CP[CP_V_FREEZE] and not sat_d and not holding:
-        cs[CS_SIGMA] = sig + c_elat * dt
+    # nose-wheel position and rate limits
+    d_prev = cs[CS_STEER]
+    d_lo = max(-lim_d, d_prev - STEER_RATE_RADPS * dt)
+    d_hi = min(lim_d, d_prev + STEER_RATE_RADPS * dt)
+    sat_d = delta > d_hi or delta < d_lo
+    delta = min(max(delta, d_lo), d_hi)
+    # anti-windup: the integrator runs only in the linear range (steering free, error not
+    # clipped) and its contribution stays within SIGMA_STEER_MAX_RAD
+    if (
+        abs(vx) > CP[CP_V_FREEZE]
+        and not sat_d
+        and not holding
+        and abs(e_lat) < lat_clip
+        and not recovering
+    ):
+        sig_new = sig + c_elat * dt
+        if abs(kvec[4]) > 1e-9:
+            sig_max = SIGMA_STEER_MAX_RAD / abs(kvec[4])
+            sig_new = min(max(sig_new, -sig_max), sig_max)
+        cs[CS_SIGMA] = sig_new
     cs[CS_STEER] = delta
     u[_pl.U_STEER] = delta
     # ---------------- plant flags
