@@ -339,3 +339,119 @@ def test_pushback_leg_without_cusp_is_realigned_by_the_tug():
     assert f.vx_mps.max() > 3.0  # nose first afterwards
     assert r.max_lateral_error_m < 0.5
     assert r.energy_balance_error < 0.01
+
+
+def _kinked_pushback_path():
+    """A stand pushback whose end meets the taxiway at 30 deg (like a SUMO lane corner at the
+    end of a pushback edge), then a 28 m radius left turn and a straight.
+
+    Pushback: tail first from (0, 0) to (0, -60) (body yaw 90 deg). A clean cusp would leave
+    nose first along 90 deg; the forward leg leaves along 120 deg instead, so the body yaw
+    jumps by 30 deg at the cusp.
+    """
+    from etaxi_cosim.path import path_from_polyline
+
+    # a vertex's flag is the direction of the segment leaving it; the cusp vertex (0, -60) is
+    # the first one driven forward
+    xs, ys, vl, rev = [0.0, 0.0, 0.0], [0.0, -30.0, -60.0], [1.5, 1.5, 8.0], [True, True, False]
+    h0 = np.radians(120.0)
+    x1, y1 = 0.0 + 50.0 * np.cos(h0), -60.0 + 50.0 * np.sin(h0)
+    xs.append(x1), ys.append(y1), vl.append(8.0), rev.append(False)
+    radius = 28.0  # left turn by 90 deg, centre to the left of the heading
+    cx, cy = x1 - radius * np.sin(h0), y1 + radius * np.cos(h0)
+    for a in np.linspace(0.0, np.pi / 2, 23)[1:]:
+        xs.append(cx + radius * np.sin(h0 + a))
+        ys.append(cy - radius * np.cos(h0 + a))
+        vl.append(4.5)
+        rev.append(False)
+    h1 = h0 + np.pi / 2
+    xs.append(xs[-1] + 80.0 * np.cos(h1)), ys.append(ys[-1] + 80.0 * np.sin(h1))
+    vl.append(8.0), rev.append(False)
+    return path_from_polyline(xs, ys, vl, step_m=2.0, reverse=rev, source="kinked pushback")
+
+
+@pytest.fixture(scope="module")
+def kinked_path():
+    path = _kinked_pushback_path()
+    by = np.degrees(path.body_yaw_rad)
+    s_cusp = path.stops[0][0]
+    k = path.node_index(s_cusp)
+    # the geometry of the regression: a body-yaw kink of about 30 deg at the cusp and a turn of
+    # 25-30 m radius
+    kink = abs((by[k] - by[k - 1] + 180.0) % 360.0 - 180.0)
+    assert abs(kink - 30.0) < 3.0
+    assert 1 / 30.0 < np.max(np.abs(path.curvature_1pm)) < 1 / 25.0
+    return path
+
+
+def _lateral_after_cusp(r, s_cusp):
+    f = r.to_frame()
+    after = f[(f.s_m > s_cusp + 1e-3) & (f.vx_mps > 0.0)]
+    turn = after[after.s_m > s_cusp + 45.0]
+    return np.abs(after.e_lat_m).max(), np.abs(turn.e_lat_m).max(), after
+
+
+def test_kinked_pushback_conventional_with_tug(kinked_path):
+    """Regression (SUMO day, TS102-D): a tug pushback ending at 30 deg to the taxiway, then a
+    tight turn at 3-5 m/s. The tug turns the standing aircraft onto the taxiway heading; the
+    engines then follow the path without a lateral limit cycle, and the trace reference does
+    not run away while the aircraft is slower than SUMO."""
+    path = kinked_path
+    s_cusp = path.stops[0][0]
+    t_push = s_cusp / 1.0 + 3.0
+    total = t_push + 20.0 + (path.length_m - s_cusp) / 4.0 + 25.0
+    trace = _trace(path, total_s=total)
+    r = simulate(Movement(path=path, trace=trace, mode="conventional"), raise_on_failure=False)
+    assert r.status == "arrived"
+    # the trace's arrival may be missed by some seconds (the aircraft accelerates slower than
+    # SUMO), not by minutes
+    assert r.taxi_time_s < trace[0][-1] + 30.0
+    ev = [e["event"] for e in r.events]
+    assert "turned onto the forward heading at the end of pushback" in ev
+    e_max, e_turn, after = _lateral_after_cusp(r, s_cusp)
+    assert e_max < 2.0  # [m] after the cusp
+    assert e_turn < 0.5  # [m] settled in the turn (no bang-bang between the steering limits)
+    assert np.abs(np.diff(after.steer_rad)).max() < 0.5  # [rad per 0.5 s log step]
+    assert r.energy_balance_error < 0.01
+
+
+def test_kinked_pushback_ets(kinked_path):
+    """The same geometry with the ETS pushing back itself (no tug): the aircraft restarts with
+    a 30 deg heading error, slows down and straightens up, then tracks the turn."""
+    path = kinked_path
+    s_cusp = path.stops[0][0]
+    prof = optimise(path)
+    r = simulate(Movement(path=path, profile=prof), raise_on_failure=False)
+    assert r.status == "arrived"
+    e_max, e_turn, after = _lateral_after_cusp(r, s_cusp)
+    assert e_max < 2.0  # [m] after the cusp
+    assert e_turn < 0.5  # [m] settled in the turn
+    # straightening up costs some seconds, not a runaway of the reference
+    assert r.taxi_time_s < prof.travel_time_s + sum(d for _, d in path.stops) + 30.0
+    assert r.energy_balance_error < 0.01
+
+
+def test_trace_reference_within_speed_limit_and_arrival_at_path_end():
+    """Trace mode: a trace faster than the path's speed limit and ending beyond the path (the
+    SUMO lane polyline is longer than the smoothed track) -- the commanded speed stays within
+    the limit, the aircraft catches up no faster than it accelerates, and reaching the end of
+    the path is an arrival."""
+    from etaxi_cosim.path import path_from_polyline
+
+    path = path_from_polyline([0.0, 600.0], [0.0, 0.0], 8.0, step_m=5.0, source="straight")
+    t = np.arange(0.0, 61.0, 1.0)
+    pos = np.minimum(12.0 * t, 640.0)  # 12 m/s, 40 m beyond the path's end
+    vel = np.gradient(pos, t)
+    r = simulate(Movement(path=path, trace=(t, pos, vel), mode="conventional", phase="in"))
+    assert r.status == "arrived"
+    f = r.to_frame()
+    assert f.v_cmd_mps.max() <= 8.0 + 1e-9
+    # the drive cuts out 0.5 m/s above the reference; the idle thrust then decays with the
+    # engines' 2 s lag: within 1 m/s of the limit (before the fix: 10 m/s chasing the trace)
+    assert f.vx_mps.max() < 8.0 + 1.0
+    # the reference accelerates no faster than the engines' reference limit (0.5 m/s^2)
+    dv = np.diff(f.v_cmd_mps) / np.diff(f.t_s)
+    assert dv.max() <= 0.5 + 1e-6
+    assert f.s_m.iloc[-1] > path.length_m - 3.0
+    # 600 m within the 8 m/s limit take at least 75 s; the trace says 50
+    assert 75.0 < r.taxi_time_s < 120.0

@@ -115,6 +115,9 @@ RECOVER_V_LOW_MPS = 1.5
 #: trace mode: rate at which the reference catches up with the trace's position [1/s]
 #: (a gap of 10 m adds 1 m/s), always within the path's speed limit and the acceleration limit
 TRACE_CATCH_UP_PER_S = 0.1
+#: trace mode: largest lead of the reference over the aircraft [m] (assumed; about the hold
+#: tolerance: the position feedback then asks for at most a few metres of catching up)
+TRACE_LEAD_MAX_M = 5.0
 #: smallest yaw difference at the end of a tug pushback that the tug turns out [rad]
 TUG_TURN_MIN_RAD = 0.02
 
@@ -355,9 +358,12 @@ def step_logic(
         # the reference follows the trace's speed and catches up with its position when it
         # has fallen behind (the aircraft was slower), never above the path's speed limit
         # (fs, fv) and, below, never faster than the aircraft accelerates: it cannot run away
-        s_tr = min(_interp_seg(tt, ts, t, i_tr), s_end)
-        gap = max(min(s_tr, next_stop) - s_des, 0.0)
-        v_cmd = v_tr + TRACE_CATCH_UP_PER_S * gap
+        # the trace's position at the end of this step (the reference advances to it)
+        i_nx = _ct.interp_index(tt, t + dt, i_tr)
+        s_tr = min(_interp_seg(tt, ts, t + dt, i_nx), s_end)
+        gap = max(min(s_tr, next_stop) - s_des - v_tr * dt, 0.0)
+        # catch-up speed: proportional to the gap, at least the creep speed beyond 1 m
+        v_cmd = v_tr + max(TRACE_CATCH_UP_PER_S * gap, CP[CP_CREEP_V] * min(gap, 1.0))
         jf = _ct.interp_index(fs, s_des, int(cs[CS_HINT_DES]))
         cs[CS_HINT_DES] = jf
         v_cmd = min(v_cmd, _interp_seg(fs, fv, s_des, jf))
@@ -425,8 +431,15 @@ def step_logic(
                 _op.log_event(os, events, t, _op.EV_ARRIVED, s_now)
         cs[CS_S_DES] = s_new
     else:
-        s_tr = min(_interp_seg(tt, ts, t, int(cs[CS_TRACE_I])), s_end)
-        cs[CS_S_DES] = min(s_des + v_cmd * dt, s_tr, next_stop)
+        i_nx = _ct.interp_index(tt, t + dt, int(cs[CS_TRACE_I]))
+        s_tr = min(_interp_seg(tt, ts, t + dt, i_nx), s_end)
+        target = min(s_tr, next_stop)
+        s_new = s_des + v_cmd * dt
+        if target - s_new < 0.01:
+            s_new = target  # caught up (the proportional catch-up would only converge)
+        # reference governor: the reference waits for an aircraft that has fallen behind
+        # (slow engine spool-up, a recovery) instead of running away from it
+        cs[CS_S_DES] = max(min(s_new, s_now + TRACE_LEAD_MAX_M), s_des)
         # the movement ends where the trace ends (SUMO may end it rolling, e.g. onto the
         # runway) or where the path ends: arrived once the aircraft has reached that position
         # (or stands near it) after the trace's end
@@ -492,7 +505,9 @@ def step_logic(
             tff_l = ftl[jn]  # controls are constant over each profile segment
             tff_r = ftr[jn]
         else:
-            a_des = _interp_seg(tt, ta, t, int(cs[CS_TRACE_I]))
+            # the reference's own acceleration: the trace's while the reference follows it,
+            # not the trace's braking while the reference still catches up
+            a_des = min(max((cs[CS_V_PREV] - v_prev) / dt, -CP[CP_A_DOWN]), CP[CP_A_UP])
             f_ff = CP[CP_FF_MASS] * (a_des + CP[CP_FF_MU] * 9.80665)
             tff_l = 0.5 * d * f_ff * rad
             tff_r = tff_l
