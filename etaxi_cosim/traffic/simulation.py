@@ -1271,11 +1271,13 @@ class _Day:
         x, y, r = np.concatenate(xs), np.concatenate(ys), np.concatenate(rev)
         li = np.concatenate(legi)
         # increasing s; at a hand-over between legs (pushback end -> taxi start: two points,
-        # no junction lane between them) both points are kept, in leg order, 1 mm apart
+        # no junction lane between them) both points are kept, in leg order, 1 mm apart,
+        # unless they coincide (the taxi leg starts where the pushback ended)
         order = np.lexsort((li, s))
         s, x, y, r, li = s[order], x[order], y[order], r[order], li[order]
         for i in np.flatnonzero((np.diff(s) <= 1e-6) & (np.diff(li) != 0)) + 1:
-            s[i] = s[i - 1] + 1e-3
+            if math.hypot(x[i] - x[i - 1], y[i] - y[i - 1]) > 0.5:
+                s[i] = s[i - 1] + 1e-3
         uniq = np.concatenate([[True], np.diff(s) > 1e-6])
         s, x, y, r = s[uniq], x[uniq], y[uniq], r[uniq]
         heading = np.arctan2(np.gradient(y), np.gradient(x)) if len(s) > 1 else np.zeros(len(s))
