@@ -154,8 +154,8 @@ def test_fast_path_agrees_with_solve_ivp(path51, prof51):
     assert np.max(np.abs(fast.fuel_apu_kg[:n] - x[:, pl.X_FUEL_APU])) < 1e-4  # [kg]
 
 
-def _trace(path, total_s=660.0):
-    """A SUMO-like trace (t, s, v): pushback at 1 m/s, 20 s stop, then about 6 m/s."""
+def _trace(path, total_s=660.0, push_mps=1.0):
+    """A SUMO-like trace (t, s, v): pushback at ``push_mps``, 20 s stop, then about 6 m/s."""
     s_cusp = path.stops[0][0]
     t = [0.0]
     s = [0.0]
@@ -173,7 +173,7 @@ def _trace(path, total_s=660.0):
             s.append(sn)
             v.append(vn if sn < until_s else 0.0)
 
-    go(1.0, s_cusp)
+    go(push_mps, s_cusp)
     for _ in range(40):  # 20 s stop
         t.append(t[-1] + dt)
         s.append(s[-1])
@@ -400,7 +400,14 @@ def test_kinked_pushback_conventional_with_tug(kinked_path):
     s_cusp = path.stops[0][0]
     t_push = s_cusp / 1.0 + 3.0
     total = t_push + 20.0 + (path.length_m - s_cusp) / 4.0 + 25.0
-    trace = _trace(path, total_s=total)
+    t_tr, s_tr, v_tr = _trace(path, total_s=total)
+    # SUMO measures positions along the lane polyline, which is longer than the smoothed track
+    # where the latter cuts corners: here the trace's pushback ends 6 m beyond the path's cusp
+    # (TS102-D: 7 m). Positions and speeds stretched by 10 % on the pushback leg, shifted after
+    stretch = 1.1
+    s_sumo = np.where(s_tr <= s_cusp, stretch * s_tr, s_tr + (stretch - 1.0) * s_cusp)
+    v_sumo = np.where(s_tr < s_cusp, stretch * v_tr, v_tr)
+    trace = (t_tr, s_sumo, v_sumo)
     r = simulate(Movement(path=path, trace=trace, mode="conventional"), raise_on_failure=False)
     assert r.status == "arrived"
     # the trace's arrival may be missed by some seconds (the aircraft accelerates slower than

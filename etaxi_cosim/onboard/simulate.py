@@ -5,8 +5,11 @@ Each control step of ``dt`` (default 0.05 s, 20 Hz):
 1. *measure*: project the centre of gravity on the path (path position ``s``, lateral error),
    read the body states;
 2. *reference* (section 6.3.1): advance the desired path position ``s_des`` with the profile
-   speed at ``s_des`` (or the SUMO trace at ``t``), through the stop block (hold for the planned
-   stop, then restart) and the minimum-time enforcing block;
+   speed at ``s_des``, through the stop block (hold for the planned stop, then restart) and the
+   minimum-time enforcing block; or, on a SUMO trace, with the trace's speed plus a catch-up
+   term towards its position, within the path's speed limit and the acceleration limit and at
+   most ``TRACE_LEAD_MAX_M`` ahead of the aircraft (it never runs away from a slow aircraft);
+   while the lateral errors are large the speed is limited (``RECOVER_*``);
 3. *operations* (:mod:`.operations`): power sources, engine start/stop, APU, overheating;
 4. *control* (chapter 6): feed-forward torques and steering of the profile at ``s`` plus the
    longitudinal PID and the gain-scheduled lateral state feedback
