@@ -550,10 +550,10 @@ def _run_movement_stage(
         fn, sorted(todo.items()), workers=config.workers, scheduler=config.scheduler
     ):
         bar.update(1)
+        counters["computed"].add(outcome.task_id)  # attempted in this run (ok or failed)
         if outcome.ok:
             store.put(stage, outcome.task_id, keys[outcome.task_id], outcome.result)
             results[outcome.task_id] = outcome.result
-            counters["computed"].add(outcome.task_id)
         else:
             err = outcome.error
             where = getattr(err, "stage", stage)

@@ -129,9 +129,10 @@ def test_same_inputs_give_the_same_numbers(day):
 
     cfg, summary, out = day
     store = RunStore(out)
+    mv = pd.read_parquet(out / summary["inventory_files"]["movements_parquet"])
+    done = mv.loc[mv["has_ets"], "flight"].tolist()  # ETS movements that completed
     rounds = sorted((out / "traffic").glob("round_*"))
-    traces = sorted((rounds[-1] / "traces").glob("*.parquet"))
-    tr = next(read_trace(p) for p in traces if read_trace(p).ets)
+    tr = read_trace(rounds[-1] / "traces" / f"{done[0]}.parquet")
     mass = 65000.0
     a = ets_movement_task(tr, cfg.movement_settings(), mass)
     b = ets_movement_task(tr, cfg.movement_settings(), mass)
