@@ -820,9 +820,13 @@ def _smooth_leg(x, y, step_m, smoothing_m, source):
     yu = np.interp(u, chord, y)
     du = total / n
     lam = smoothing_m**4 / du
+    # the leg's end vertices are pinned (heavy weights): consecutive legs meet exactly at their
+    # cusp, whatever the smoothing length
+    w = np.ones_like(u)
+    w[0] = w[-1] = 1e6 * max(1.0, lam)
     try:
-        sx = make_smoothing_spline(u, xu, lam=lam)
-        sy = make_smoothing_spline(u, yu, lam=lam)
+        sx = make_smoothing_spline(u, xu, w=w, lam=lam)
+        sy = make_smoothing_spline(u, yu, w=w, lam=lam)
     except ValueError as exc:  # pragma: no cover - degenerate input
         raise InputError(f"cannot smooth polyline: {exc}", source=source) from exc
     # fine evaluation grid
