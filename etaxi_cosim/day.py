@@ -405,6 +405,32 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     return {"profile": keep, "onboard": _onboard_record(result, trace, tug=False)}
 
 
+def trace_on_path(trace, path) -> tuple[np.ndarray, np.ndarray]:
+    """SUMO trace positions and speeds ``(s_m, v_mps)`` measured along the smoothed ``path``.
+
+    SUMO measures along its lane polylines; the smoothed path cuts their corners and is a little
+    shorter. Positions are mapped piecewise linearly between matching knots -- start, every
+    cusp (end of a pushback leg) and end -- and speeds scaled by the same ratio, so that a
+    trace's stop at a cusp is a stop at the path's cusp.
+    """
+    s_tr = np.asarray(trace.s_m, dtype=float)
+    on_leg = np.asarray(trace.path_reverse, dtype=bool)
+    geo = np.asarray(trace.path_s_m, dtype=float)
+    ends = np.flatnonzero(on_leg[:-1] & ~on_leg[1:])  # last vertex of each pushback leg
+    knots_tr = np.concatenate([[0.0], geo[ends], [geo[-1]]])
+    rev = np.asarray(path.reverse, dtype=bool)
+    cusp_nodes = np.flatnonzero(rev[:-1] != rev[1:]) + 1
+    knots_path = np.concatenate([[0.0], np.asarray(path.s_m)[cusp_nodes], [path.length_m]])
+    if knots_tr.size != knots_path.size or np.any(np.diff(knots_tr) <= 0):
+        # legs do not match one to one: scale the whole trace
+        knots_tr = np.array([0.0, geo[-1]])
+        knots_path = np.array([0.0, path.length_m])
+    s_new = np.interp(s_tr, knots_tr, knots_path)
+    k = np.clip(np.searchsorted(knots_tr, s_tr, side="right") - 1, 0, knots_tr.size - 2)
+    ratio = np.diff(knots_path)[k] / np.diff(knots_tr)[k]
+    return s_new, np.asarray(trace.v_mps, dtype=float) * ratio
+
+
 def conventional_task(trace, settings: dict, mass_kg: float) -> dict:
     """Conventional taxi of one movement along its SUMO trace: engines at idle, tug pushback."""
     from .onboard.inputs import Movement
@@ -412,12 +438,13 @@ def conventional_task(trace, settings: dict, mass_kg: float) -> dict:
 
     path = movement_path(trace)
     t = np.asarray(trace.t_s, dtype=float) - float(trace.start_s)
+    s_path, v_path = trace_on_path(trace, path)
     phase = "out" if trace.kind == "departure" else "in"
     try:
         result = simulate(
             Movement(
                 path=path,
-                trace=(t, np.asarray(trace.s_m, dtype=float), np.asarray(trace.v_mps, float)),
+                trace=(t, s_path, v_path),
                 mode="conventional",
                 phase=phase,
                 aircraft=trace.aircraft_type,
