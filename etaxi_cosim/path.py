@@ -733,7 +733,13 @@ def path_from_polyline(
     for leg_no, (a, b) in enumerate(legs):
         leg_rev = bool(rev[a + 1]) if b > a else bool(rev[a])
         sl, xl, yl, psil, kl, dkl, cl = _smooth_leg(
-            x[a : b + 1], y[a : b + 1], step_m, smoothing_m, source
+            x[a : b + 1],
+            y[a : b + 1],
+            step_m,
+            smoothing_m,
+            source,
+            pin_start=leg_no > 0,
+            pin_end=leg_no < len(legs) - 1,
         )
         # unwrap the heading against the previous leg (a cusp turns the travel direction by pi)
         if psi_prev_end is not None:
@@ -804,8 +810,11 @@ def path_from_polyline(
     )
 
 
-def _smooth_leg(x, y, step_m, smoothing_m, source):
+def _smooth_leg(x, y, step_m, smoothing_m, source, pin_start=False, pin_end=False):
     """Smoothed, equally stepped track of one polyline leg.
+
+    ``pin_start``/``pin_end`` hold the leg's first/last vertex exactly (cusps shared with the
+    neighbouring leg); free ends are smoothed like any vertex.
 
     Returns s, x, y, heading, curvature, dcurvature, chord position of each node.
     """
@@ -820,10 +829,13 @@ def _smooth_leg(x, y, step_m, smoothing_m, source):
     yu = np.interp(u, chord, y)
     du = total / n
     lam = smoothing_m**4 / du
-    # the leg's end vertices are pinned (heavy weights): consecutive legs meet exactly at their
-    # cusp, whatever the smoothing length
+    # a cusp vertex is pinned (heavy weight): consecutive legs meet exactly there, whatever the
+    # smoothing length
     w = np.ones_like(u)
-    w[0] = w[-1] = 1e6 * max(1.0, lam)
+    if pin_start:
+        w[0] = 1e6 * max(1.0, lam)
+    if pin_end:
+        w[-1] = 1e6 * max(1.0, lam)
     try:
         sx = make_smoothing_spline(u, xu, w=w, lam=lam)
         sy = make_smoothing_spline(u, yu, w=w, lam=lam)
