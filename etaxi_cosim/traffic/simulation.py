@@ -73,7 +73,7 @@ _STAND_PENALTY_S = 1e5
 _AGAINST_FLOW_PENALTY_S = 2e4
 #: Router weight of a pushback extended along a taxiway edge, per metre (pushing is slow
 #: and blocks the taxiway: the stand's own pushback is preferred where the route fits it).
-_PUSH_EXTENSION_WEIGHT = 3.0
+_PUSH_EXTENSION_WEIGHT = 10.0
 
 
 @dataclass(frozen=True)
@@ -507,6 +507,20 @@ class _Day:
                             self.meta.edges[e].length_m for e in extra
                         )
                         options.append((cost, h.id, tuple(pb), taxi))
+            if not options and stand.pushback_edges:
+                # no forward edge that fits the pushback leads to the runway (the network
+                # lacks the turn): taxi off as the network allows (the travelled direction
+                # then does not reverse at the pushback end; the onboard layer turns the
+                # standing aircraft)
+                pb = tuple(stand.pushback_edges)
+                for h in near:
+                    try:
+                        taxi = list(self.route(pb[-1], h.edge, vt.type_id)[1:])
+                        taxi += list(self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:])
+                    except SimulationError as exc:
+                        last_err = exc
+                        continue
+                    options.append((sum(self.meta.edges[e].length_m for e in taxi), h.id, pb, taxi))
             if not options:
                 raise SimulationError(
                     f"no route from stand {m.stand} to runway {m.runway}: {last_err}"
