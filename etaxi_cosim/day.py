@@ -55,7 +55,7 @@ PATH_STEP_M = 5.0
 #: into lock-to-lock steering at taxi speeds, measured on the EDDF junctions)
 MIN_PATH_RADIUS_M = 25.0
 #: smoothing lengths tried in turn for SUMO path polylines [m] (see :func:`movement_path`)
-SMOOTHING_LADDER_M = (6.0, 10.0, 15.0, 25.0, 40.0, 60.0)
+SMOOTHING_LADDER_M = (15.0, 25.0, 40.0, 60.0)
 #: sampling of the time series kept per movement for feedback and plots [s]
 KEEP_DT_S = 2.0
 

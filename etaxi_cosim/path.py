@@ -679,8 +679,9 @@ def path_from_polyline(
         the smoothed track.
     smoothing_m : float [m]
         Smoothing length scale. Each coordinate is fitted, as a function of chord length sampled
-        every 0.5 m, by a cubic smoothing spline (:func:`scipy.interpolate.make_smoothing_spline`)
-        with penalty ``lam = smoothing_m**4 / 0.5``, which acts like a low-pass filter of
+        every ``h = clip(smoothing_m / 8, 0.5, 2)`` m, by a cubic smoothing spline
+        (:func:`scipy.interpolate.make_smoothing_spline`) with penalty
+        ``lam = smoothing_m**4 / h``, which acts like a low-pass filter of
         bandwidth ``smoothing_m``: a sharp vertex becomes a bend of about that length, the
         curvature and its derivative are continuous, and the track stays within a fraction of a
         metre of the polyline for ordinary taxiway bends.
@@ -822,7 +823,9 @@ def _smooth_leg(x, y, step_m, smoothing_m, source, pin_start=False, pin_end=Fals
 
     chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
     total = float(chord[-1])
-    h = 0.5
+    # samples of the polyline: 0.5 m, coarser for long smoothing lengths (the spline's bandwidth
+    # is smoothing_m; 8 samples per bandwidth resolve it) -- the fit costs O(samples) in Python
+    h = min(max(0.5, smoothing_m / 8.0), 2.0)
     n = max(int(math.ceil(total / h)), 4)
     u = np.linspace(0.0, total, n + 1)
     xu = np.interp(u, chord, x)
