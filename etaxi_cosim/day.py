@@ -578,6 +578,7 @@ def _run_movement_stage(
     ):
         bar.update(1)
         counters["computed"].add(outcome.task_id)  # attempted in this run (ok or failed)
+        store.log.info("%s %s: %s", stage, outcome.task_id, "done" if outcome.ok else "failed")
         if outcome.ok:
             store.put(stage, outcome.task_id, keys[outcome.task_id], outcome.result)
             results[outcome.task_id] = outcome.result

@@ -4,7 +4,8 @@ A run writes into one output folder the user named, and nowhere else::
 
     DIR/inputs.json                 exact inputs, versions and seed of the run
     DIR/run.log                     human-readable log
-    DIR/results/<stage>/<id>.json   one file per movement and stage, written as it finishes
+    DIR/results/<stage>/<id>.<key>.json   one file per movement, stage and inputs, written
+                                    as it finishes
     DIR/failures.jsonl              one line per failed (movement, stage): flight, stage, reason
 
 Every stored result carries the *key* of its inputs (a SHA-256 of their canonical JSON). On
@@ -106,8 +107,13 @@ class RunStore:
             raise ValueError(f"refusing to write outside the output folder: {p}")
         return p
 
-    def result_path(self, stage: str, item_id: str) -> Path:
-        return self.path("results", safe_name(stage), safe_name(item_id) + ".json")
+    def result_path(self, stage: str, item_id: str, key: str) -> Path:
+        """Where the result of ``(stage, item_id)`` computed from inputs ``key`` is kept.
+
+        Content-addressed: results of the same movement from different inputs (e.g. the
+        rounds of a feedback loop) are all kept, so a restart reuses every one of them.
+        """
+        return self.path("results", safe_name(stage), f"{safe_name(item_id)}.{key[:20]}.json")
 
     # -- inputs --------------------------------------------------------------------------
     def record_inputs(self, inputs: Mapping[str, Any]) -> None:
@@ -118,7 +124,7 @@ class RunStore:
     # -- results -------------------------------------------------------------------------
     def get(self, stage: str, item_id: str, key: str) -> dict[str, Any] | None:
         """The stored result of ``(stage, item_id)`` if it was computed from inputs ``key``."""
-        p = self.result_path(stage, item_id)
+        p = self.result_path(stage, item_id, key)
         if not p.is_file():
             return None
         try:
@@ -135,7 +141,7 @@ class RunStore:
         text = json.dumps(
             {"stage": stage, "id": item_id, "key": key, "result": result}, default=_jsonable
         )
-        atomic_write_text(self.result_path(stage, item_id), text)
+        atomic_write_text(self.result_path(stage, item_id, key), text)
 
     def record_failure(self, stage: str, item_id: str, reason: str) -> None:
         """Append a failure line (flight, stage, reason) and log it."""

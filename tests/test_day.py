@@ -26,7 +26,7 @@ SCHEDULE = REPO_ROOT / "tests" / "data" / "day_small.csv"
 def day(tmp_path_factory):
     out = tmp_path_factory.mktemp("day")
     cfg = DayConfig(
-        airport="EDDF", schedule=SCHEDULE, out_dir=out, workers=2, feedback_rounds=2, seed=1
+        airport="EDDF", schedule=SCHEDULE, out_dir=out, workers=2, feedback_rounds=4, seed=1
     )
     summary = run_day(cfg, progress=False)
     return cfg, summary, out

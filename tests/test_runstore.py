@@ -13,6 +13,8 @@ def test_result_is_reused_only_for_identical_inputs(tmp_path):
     store.put("onboard", "LH1", k1, {"fuel_kg": 12.5})
     assert store.get("onboard", "LH1", k1) == {"fuel_kg": 12.5}
     assert store.get("onboard", "LH1", k2) is None  # changed inputs: recompute
+    store.put("onboard", "LH1", k2, {"fuel_kg": 13.0})
+    assert store.get("onboard", "LH1", k1) == {"fuel_kg": 12.5}  # both inputs' results kept
     # a new store object on the same folder (a restarted run) sees the result
     assert RunStore(tmp_path / "run").get("onboard", "LH1", k1) == {"fuel_kg": 12.5}
 
@@ -24,7 +26,7 @@ def test_key_is_order_independent_and_deterministic():
 
 def test_half_written_result_is_not_taken_for_a_finished_one(tmp_path):
     store = RunStore(tmp_path)
-    p = store.result_path("profile", "X1")
+    p = store.result_path("profile", "X1", "abc")
     p.parent.mkdir(parents=True)
     p.write_text('{"key": "abc", "result": {"fuel')  # interrupted write
     assert store.get("profile", "X1", "abc") is None
@@ -45,7 +47,7 @@ def test_store_refuses_paths_outside_its_folder(tmp_path):
     with pytest.raises(ValueError):
         store.path("..", "evil.txt")
     assert safe_name("../../etc/passwd") == "_.._etc_passwd"
-    assert store.result_path("x", "../../a").parent == store.path("results", "x")
+    assert store.result_path("x", "../../a", "k").parent == store.path("results", "x")
 
 
 def test_inputs_are_recorded(tmp_path):
