@@ -256,7 +256,7 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
     the profile and SUMO share the same limits; pushback legs keep their reverse flag.
     """
-    from .path import _replace, path_from_polyline
+    from .path import path_from_polyline
     from .traffic.speed_limits import LATERAL_ACCEL_MPS2, MIN_TURN_SPEED_MPS
     from .traffic.vehicle_types import PUSHBACK_SPEED_MPS, STRAIGHT_SPEED_MPS
 
@@ -290,7 +290,7 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
         v_turn = np.sqrt(LATERAL_ACCEL_MPS2 / np.maximum(kmax, 1e-9))
     limit = np.clip(v_turn, MIN_TURN_SPEED_MPS, STRAIGHT_SPEED_MPS)
     limit = np.where(path.reverse, np.minimum(limit, PUSHBACK_SPEED_MPS), limit)
-    return _replace(path, speed_limit_mps=limit)
+    return path.with_speed_limits(limit)
 
 
 def _sampled(series: Mapping, names: Sequence[str], dt_s: float) -> dict:
@@ -334,6 +334,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     Returns a JSON-ready dict: ``profile`` (scalars of the Profile), ``onboard`` (summary,
     ground run, sampled series) and ``min_times`` used.
     """
+    from .fleet.flight_penalty import load_ets_mass_kg
     from .onboard.inputs import Movement
     from .onboard.simulate import simulate
     from .profile.solve import optimise
@@ -342,8 +343,6 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     s_mt, t_mt = trace.min_times()
     min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
     path = movement_path(trace, min_times=min_times)
-    from .fleet.flight_penalty import load_ets_mass_kg
-
     # the optimiser flies the same mass as the onboard model: taxi mass + ETS (Table 4.6)
     ets_mass = load_ets_mass_kg(trace.ets)[1]
     veh = dataclasses.replace(
@@ -755,7 +754,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         + sum(r["summary"].get("wall_time_s") or 0.0 for r in twin_results.values())
     )
     summary["failed"] = store.failures()
-    summary["stage_wall_time_s"] = dict(clock.stages)
+    summary["stage_wall_time_s"] = {k: clock.stages.get(k, 0.0) for k in STAGES}
     summary["wall_time_s"] = time.perf_counter() - t_start
     atomic_write_text(store.path("summary.json"), json.dumps(summary, indent=2, default=str))
     store.log.info("day run finished in %.1f s", summary["wall_time_s"])

@@ -300,6 +300,10 @@ class Path:
         """A copy with other minimum passing times ``(s_m, t_min_s)`` (e.g. from traffic)."""
         return _replace(self, min_times=tuple(min_times))
 
+    def with_speed_limits(self, speed_limit_mps: np.ndarray) -> Path:
+        """A copy with other per-node speed limits [m/s] (e.g. from the traffic layer's rule)."""
+        return _replace(self, speed_limit_mps=np.asarray(speed_limit_mps, dtype=float))
+
     def to_frame(self):
         """The node arrays as a :class:`pandas.DataFrame` (one row per node, unit-named columns).
 

@@ -124,11 +124,9 @@ def test_resume_recomputes_nothing(day, tmp_path):
 def test_same_inputs_give_the_same_numbers(day):
     """One ETS movement computed again from its stored trace gives identical numbers."""
     from etaxi_cosim.day import ets_movement_task
-    from etaxi_cosim.runstore import RunStore
     from etaxi_cosim.traffic.trace import read_trace
 
     cfg, summary, out = day
-    store = RunStore(out)
     mv = pd.read_parquet(out / summary["inventory_files"]["movements_parquet"])
     done = mv.loc[mv["has_ets"], "flight"].tolist()  # ETS movements that completed
     rounds = sorted((out / "traffic").glob("round_*"))
@@ -138,7 +136,6 @@ def test_same_inputs_give_the_same_numbers(day):
     b = ets_movement_task(tr, cfg.movement_settings(), mass)
     assert a["onboard"]["summary"]["fuel_kg"] == b["onboard"]["summary"]["fuel_kg"]
     assert a["profile"]["travel_time_s"] == b["profile"]["travel_time_s"]
-    assert store.root == out.resolve()
 
 
 def test_report_names_units(day):
