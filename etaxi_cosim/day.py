@@ -252,6 +252,12 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     :data:`MIN_PATH_RADIUS_M` (the centreline then cuts a corner by a few metres, as a real
     aircraft does on a junction fillet).
 
+    SUMO's pushback legs often meet the taxiway at a corner (the stand link's end against the
+    taxiway lane, up to 90 deg and more): the legs are smoothed as one curve through each cusp
+    (``smooth_cusps``), so that a pushback ends aligned with the taxiway it is driven off on
+    (thesis 5.6.1) instead of with a yaw kink that the profile's forward equivalent sees as a
+    curve of a few metres radius.
+
     Speed limits follow the traffic layer's rule (straights faster than turns,
     :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
     the profile and SUMO share the same limits; pushback legs keep their reverse flag.
@@ -277,6 +283,7 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
             reverse=rev,
             min_times=tuple(min_times),
             smoothing_m=smoothing_m,
+            smooth_cusps=True,
             source=f"movement {trace.key}",
         )
         if np.max(np.abs(path.curvature_1pm)) <= 1.0 / MIN_PATH_RADIUS_M:

@@ -661,6 +661,7 @@ def path_from_polyline(
     stops: Sequence[tuple[float, float]] = (),
     min_times: Sequence[tuple[float, float]] = (),
     smoothing_m: float = 6.0,
+    smooth_cusps: bool = False,
     source: str = "polyline",
 ) -> Path:
     """Build a :class:`Path` from a polyline (e.g. a SUMO lane shape).
@@ -684,11 +685,19 @@ def path_from_polyline(
     smoothing_m : float [m]
         Smoothing length scale. Each coordinate is fitted, as a function of chord length sampled
         every ``h = clip(smoothing_m / 8, 0.5, 2)`` m, by a cubic smoothing spline
-        (:func:`scipy.interpolate.make_smoothing_spline`) with penalty
+        (:func:`smoothing_spline`, the criterion of
+        :func:`scipy.interpolate.make_smoothing_spline`) with penalty
         ``lam = smoothing_m**4 / h``, which acts like a low-pass filter of
         bandwidth ``smoothing_m``: a sharp vertex becomes a bend of about that length, the
         curvature and its derivative are continuous, and the track stays within a fraction of a
         metre of the polyline for ordinary taxiway bends.
+    smooth_cusps : bool
+        False: each leg is smoothed on its own, both meeting at the cusp vertex in whatever
+        directions the polyline has there (the body yaw may kink at the cusp). True: the legs are
+        fitted as one curve through the cusps (:func:`_smooth_chain`), so that each leg leaves a
+        cusp in exactly the opposite direction of the one it arrived in -- a pushback that ends
+        aligned with the taxiway it is driven off on, as a tug leaves it -- and the polyline's
+        corner at the cusp is spread over both legs like any other corner.
 
     Notes
     -----
@@ -735,17 +744,24 @@ def path_from_polyline(
     chord_map_c: list[np.ndarray] = []
     s_off = 0.0
     psi_prev_end: float | None = None
+    if smooth_cusps:
+        fitted = _smooth_chain(x, y, legs, step_m, smoothing_m, source)
+    else:
+        fitted = [
+            _smooth_leg(
+                x[a : b + 1],
+                y[a : b + 1],
+                step_m,
+                smoothing_m,
+                source,
+                pin_start=leg_no > 0,
+                pin_end=leg_no < len(legs) - 1,
+            )
+            for leg_no, (a, b) in enumerate(legs)
+        ]
     for leg_no, (a, b) in enumerate(legs):
         leg_rev = bool(rev[a + 1]) if b > a else bool(rev[a])
-        sl, xl, yl, psil, kl, dkl, cl = _smooth_leg(
-            x[a : b + 1],
-            y[a : b + 1],
-            step_m,
-            smoothing_m,
-            source,
-            pin_start=leg_no > 0,
-            pin_end=leg_no < len(legs) - 1,
-        )
+        sl, xl, yl, psil, kl, dkl, cl = fitted[leg_no]
         # unwrap the heading against the previous leg (a cusp turns the travel direction by pi)
         if psi_prev_end is not None:
             target = psi_prev_end + math.pi
@@ -815,60 +831,194 @@ def path_from_polyline(
     )
 
 
+def smoothing_spline(u: np.ndarray, y: np.ndarray, w: np.ndarray, lam: float):
+    """Natural cubic smoothing spline of samples ``y(u)``, fitted in O(n) (Reinsch's algorithm).
+
+    Minimises ``sum_i w_i |y_i - f(u_i)|^2 + lam * integral |f''(u)|^2 du`` -- the criterion of
+    :func:`scipy.interpolate.make_smoothing_spline` -- over all C2 functions. The minimiser is
+    the natural cubic spline through fitted values ``g`` with second derivatives ``gamma``
+    (``gamma`` = 0 at both ends), found from the banded system
+    ``(R + lam Q^T W^-1 Q) gamma = Q^T y``, ``g = y - lam W^-1 Q gamma`` (Reinsch 1967; Green &
+    Silverman 1994, section 2.3.3). Vectorised over the columns of ``y``; one banded Cholesky
+    solve instead of scipy's per-sample Python loop.
+
+    Parameters
+    ----------
+    u : array (n,)
+        Strictly increasing sample positions (n >= 3).
+    y : array (n,) or (n, d)
+        Sample values (d columns are fitted independently with the same ``w`` and ``lam``).
+    w : array (n,)
+        Positive weights.
+    lam : float
+        Penalty on the integrated squared second derivative (> 0).
+
+    Returns
+    -------
+    scipy.interpolate.PPoly
+        The fitted spline (evaluate derivatives with ``f(u, nu)``).
+    """
+    from scipy.interpolate import PPoly
+    from scipy.linalg import solveh_banded
+
+    u = np.asarray(u, dtype=float)
+    y = np.asarray(y, dtype=float)
+    one_d = y.ndim == 1
+    y2 = y[:, None] if one_d else y
+    h = np.diff(u)
+    n = u.size
+    if n < 3 or np.any(h <= 0):
+        raise ValueError("need at least three strictly increasing sample positions")
+    dinv = 1.0 / np.asarray(w, dtype=float)
+    # Q (n x n-2): column j has 1/h_j, -(1/h_j + 1/h_{j+1}), 1/h_{j+1} at rows j, j+1, j+2
+    qa = 1.0 / h[:-1]
+    qc = 1.0 / h[1:]
+    qb = -(qa + qc)
+    # R (n-2 x n-2), tridiagonal: (h_j + h_{j+1}) / 3 on the diagonal, h_{j+1} / 6 beside it
+    d0 = (h[:-1] + h[1:]) / 3.0 + lam * (dinv[:-2] * qa**2 + dinv[1:-1] * qb**2 + dinv[2:] * qc**2)
+    d1 = h[1:-1] / 6.0 + lam * (dinv[1:-2] * qb[:-1] * qa[1:] + dinv[2:-1] * qc[:-1] * qb[1:])
+    d2 = lam * dinv[2:-2] * qc[:-2] * qa[2:]
+    m = n - 2
+    ab = np.zeros((3, m))
+    ab[2] = d0
+    ab[1, 1:] = d1
+    ab[0, 2:] = d2
+    qty = qa[:, None] * y2[:-2] + qb[:, None] * y2[1:-1] + qc[:, None] * y2[2:]
+    gamma = solveh_banded(ab, qty)
+    qg = np.zeros_like(y2)
+    qg[:-2] += qa[:, None] * gamma
+    qg[1:-1] += qb[:, None] * gamma
+    qg[2:] += qc[:, None] * gamma
+    g = y2 - lam * dinv[:, None] * qg
+    mm = np.zeros_like(y2)
+    mm[1:-1] = gamma
+    hh = h[:, None]
+    c = np.empty((4, n - 1, y2.shape[1]))
+    c[0] = (mm[1:] - mm[:-1]) / (6.0 * hh)
+    c[1] = 0.5 * mm[:-1]
+    c[2] = (g[1:] - g[:-1]) / hh - hh * (2.0 * mm[:-1] + mm[1:]) / 6.0
+    c[3] = g[:-1]
+    return PPoly(c[:, :, 0] if one_d else c, u)
+
+
 def _smooth_leg(x, y, step_m, smoothing_m, source, pin_start=False, pin_end=False):
-    """Smoothed, equally stepped track of one polyline leg.
+    """Smoothed, equally stepped track of one polyline leg (see :func:`_smooth_chain`).
 
     ``pin_start``/``pin_end`` hold the leg's first/last vertex exactly (cusps shared with the
     neighbouring leg); free ends are smoothed like any vertex.
 
     Returns s, x, y, heading, curvature, dcurvature, chord position of each node.
     """
-    from scipy.interpolate import CubicSpline, make_smoothing_spline
+    n = x.size
+    return _smooth_chain(
+        x, y, [(0, n - 1)], step_m, smoothing_m, source, pin_start=pin_start, pin_end=pin_end
+    )[0]
 
-    chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
-    total = float(chord[-1])
+
+def _smooth_chain(x, y, legs, step_m, smoothing_m, source, pin_start=False, pin_end=False):
+    """Smoothed, equally stepped tracks of consecutive legs joined at cusps, fitted as one curve.
+
+    Legs meet at cusps (a change of direction of travel). Each leg before the last is mapped by
+    point reflections through the cusps that follow it (``p -> 2 c - p``; two reflections make a
+    translation), so that the chain becomes one polyline travelled in one direction; it is fitted
+    by one smoothing spline with every cusp vertex pinned, and each leg is mapped back. The
+    fitted curve is C2 through each cusp, so the legs meet there with exactly opposite
+    directions of travel (the heading turns by pi, the body yaw is continuous): a pushback ends
+    aligned with the taxiway it is driven off on, as a tug leaves it (thesis 5.6.1, Figure 5.20).
+    Point reflection keeps the curvature of the reflected leg (in its own direction of travel).
+
+    Parameters
+    ----------
+    x, y : array [m]
+        Polyline vertices.
+    legs : list of (a, b)
+        Vertex index ranges ``[a, b]`` of the legs; consecutive legs share a cusp vertex.
+    step_m, smoothing_m, source :
+        As :func:`path_from_polyline`.
+    pin_start, pin_end : bool
+        Also pin the chain's first/last vertex.
+
+    Returns
+    -------
+    list of tuples
+        Per leg: s, x, y, heading, curvature, dcurvature, chord position of each node (s and
+        chord measured from the leg's start).
+    """
+    from scipy.interpolate import CubicSpline
+
     # samples of the polyline: 0.5 m, coarser for long smoothing lengths (the spline's bandwidth
-    # is smoothing_m; 8 samples per bandwidth resolve it) -- the fit costs O(samples) in Python
+    # is smoothing_m; 8 samples per bandwidth resolve it)
     h = min(max(0.5, smoothing_m / 8.0), 2.0)
-    n = max(int(math.ceil(total / h)), 4)
-    u = np.linspace(0.0, total, n + 1)
-    xu = np.interp(u, chord, x)
-    yu = np.interp(u, chord, y)
-    du = total / n
+    k_last = len(legs) - 1
+    sign = np.ones(len(legs))
+    off = np.zeros((len(legs), 2))
+    for i in range(k_last - 1, -1, -1):
+        cusp = np.array([x[legs[i][1]], y[legs[i][1]]])
+        sign[i] = -sign[i + 1]
+        off[i] = sign[i + 1] * 2.0 * cusp + off[i + 1]
+    u_parts, p_parts, totals, n_leg = [], [], [], []
+    u0 = 0.0
+    for i, (a, b) in enumerate(legs):
+        xl, yl = x[a : b + 1], y[a : b + 1]
+        chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(xl), np.diff(yl)))])
+        total = float(chord[-1])
+        n = max(int(math.ceil(total / h)), 4)
+        ul = np.linspace(0.0, total, n + 1)
+        pts = np.column_stack([np.interp(ul, chord, xl), np.interp(ul, chord, yl)])
+        pts = sign[i] * pts + off[i]
+        first = 0 if i == 0 else 1
+        u_parts.append(u0 + ul[first:])
+        p_parts.append(pts[first:])
+        totals.append(total)
+        n_leg.append(n)
+        u0 += total
+    u = np.concatenate(u_parts)
+    pts = np.concatenate(p_parts)
+    du = u[-1] / (u.size - 1)
     lam = smoothing_m**4 / du
-    # a cusp vertex is pinned (heavy weight): consecutive legs meet exactly there, whatever the
-    # smoothing length
-    w = np.ones_like(u)
+    # cusp vertices (and pinned ends) get a heavy weight: the legs meet exactly there, whatever
+    # the smoothing length
+    wts = np.ones(u.size)
+    pinned = np.cumsum([p.shape[0] for p in p_parts])[:-1] - 1
+    wts[pinned] = 1e6 * max(1.0, lam)
     if pin_start:
-        w[0] = 1e6 * max(1.0, lam)
+        wts[0] = 1e6 * max(1.0, lam)
     if pin_end:
-        w[-1] = 1e6 * max(1.0, lam)
+        wts[-1] = 1e6 * max(1.0, lam)
     try:
-        sx = make_smoothing_spline(u, xu, w=w, lam=lam)
-        sy = make_smoothing_spline(u, yu, w=w, lam=lam)
+        spl = smoothing_spline(u, pts, wts, lam)
     except ValueError as exc:  # pragma: no cover - degenerate input
         raise InputError(f"cannot smooth polyline: {exc}", source=source) from exc
-    # fine evaluation grid
-    uf = np.linspace(0.0, total, max(8 * n, 64) + 1)
-    x1, y1 = sx(uf, 1), sy(uf, 1)
-    x2, y2 = sx(uf, 2), sy(uf, 2)
-    speed = np.hypot(x1, y1)
-    if np.any(speed < 1e-6):
-        raise InputError("smoothed polyline degenerates (zero tangent)", source=source)
-    arc = np.concatenate([[0.0], np.cumsum(0.5 * (speed[:-1] + speed[1:]) * np.diff(uf))])
-    w = max(1, math.ceil(arc[-1] / step_m - 1e-9))
-    s_nodes = np.linspace(0.0, arc[-1], w + 1)
-    u_nodes = np.interp(s_nodes, arc, uf)
-    psi_f = np.unwrap(np.arctan2(y1, x1))
-    kappa_f = (x1 * y2 - y1 * x2) / speed**3
-    # d(kappa)/ds from a cubic spline of kappa over arc length on the fine grid
-    kspline = CubicSpline(arc, kappa_f)
-    return (
-        s_nodes,
-        sx(u_nodes),
-        sy(u_nodes),
-        np.interp(s_nodes, arc, psi_f),
-        kspline(s_nodes),
-        kspline(s_nodes, 1),
-        u_nodes,
-    )
+    out = []
+    u0 = 0.0
+    for i, total in enumerate(totals):
+        # fine evaluation grid of the leg, in its own direction of travel
+        uf = u0 + np.linspace(0.0, total, max(8 * n_leg[i], 64) + 1)
+        d1 = sign[i] * spl(uf, 1)
+        d2 = sign[i] * spl(uf, 2)
+        x1, y1, x2, y2 = d1[:, 0], d1[:, 1], d2[:, 0], d2[:, 1]
+        speed = np.hypot(x1, y1)
+        if np.any(speed < 1e-6):
+            raise InputError("smoothed polyline degenerates (zero tangent)", source=source)
+        arc = np.concatenate([[0.0], np.cumsum(0.5 * (speed[:-1] + speed[1:]) * np.diff(uf))])
+        w = max(1, math.ceil(arc[-1] / step_m - 1e-9))
+        s_nodes = np.linspace(0.0, arc[-1], w + 1)
+        u_nodes = np.interp(s_nodes, arc, uf)
+        xy = sign[i] * (spl(u_nodes) - off[i])
+        psi_f = np.unwrap(np.arctan2(y1, x1))
+        kappa_f = (x1 * y2 - y1 * x2) / speed**3
+        # d(kappa)/ds from a cubic spline of kappa over arc length on the fine grid
+        kspline = CubicSpline(arc, kappa_f)
+        out.append(
+            (
+                s_nodes,
+                xy[:, 0],
+                xy[:, 1],
+                np.interp(s_nodes, arc, psi_f),
+                kspline(s_nodes),
+                kspline(s_nodes, 1),
+                u_nodes - u0,
+            )
+        )
+        u0 += total
+    return out

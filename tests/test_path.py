@@ -216,3 +216,81 @@ def test_min_times_out_of_order(tmp_path):
 def test_stop_beyond_route_end():
     with pytest.raises(InputError, match="outside the polyline"):
         path_from_polyline([0, 100], [0, 0], 8.0, step_m=5.0, stops=[(150.0, 30.0)])
+
+
+def test_smoothing_spline_agrees_with_scipy():
+    """The O(n) Reinsch fit and scipy's B-spline fit minimise the same criterion."""
+    from scipy.interpolate import make_smoothing_spline
+
+    from etaxi_cosim.path import smoothing_spline
+
+    rng = np.random.default_rng(7)
+    u = np.cumsum(rng.uniform(0.5, 2.0, 800))  # non-uniform spacing
+    y = np.cumsum(rng.normal(size=u.size)) + 30.0 * np.sin(u / 90.0)
+    w = np.ones_like(u)
+    w[400] = 1e9  # a pinned sample, as at a cusp
+    uf = np.linspace(u[0], u[-1], 5001)
+    for lam in (1.0, 15.0**4, 60.0**4):
+        ref = make_smoothing_spline(u, y, w=w, lam=lam)
+        got = smoothing_spline(u, np.column_stack([y, -y]), w, lam)
+        for nu in (0, 1, 2):
+            scale = np.max(np.abs(ref(uf, nu)))
+            assert np.max(np.abs(got(uf, nu)[:, 0] - ref(uf, nu))) < 1e-7 * scale, (lam, nu)
+            np.testing.assert_allclose(got(uf, nu)[:, 1], -got(uf, nu)[:, 0], atol=1e-12 * scale)
+        assert got(u[400])[0] == pytest.approx(y[400], abs=1e-4)  # the pinned sample is held
+
+
+def _kinked_pushback_polyline():
+    """Pushed 60 m south tail first, then driven off east: a 90 deg body-yaw kink at the cusp."""
+    x = np.array([0.0, 0.0, 0.0, 50.0, 150.0])
+    y = np.array([60.0, 30.0, 0.0, 0.0, 0.0])
+    return x, y, [True, True, False, False, False]
+
+
+def test_smooth_cusps_give_an_aligned_pushback_end():
+    x, y, rev = _kinked_pushback_polyline()
+    kinked = path_from_polyline(x, y, 5.0, step_m=2.0, reverse=rev, smoothing_m=15.0)
+    path = path_from_polyline(
+        x, y, 5.0, step_m=2.0, reverse=rev, smoothing_m=15.0, smooth_cusps=True
+    )
+    k = int(np.flatnonzero(~path.reverse)[0])  # the cusp node
+    assert path.stop_flags[k] and path.speed_limit_mps[k] == STOP_SPEED_MPS
+    # the cusp vertex is held: pushback ends there, the forward leg starts there
+    assert math.hypot(path.x_m[k], path.y_m[k]) < 0.01
+    # per-leg smoothing keeps the polyline's 90 deg kink of the body yaw at the cusp ...
+    yaw_kinked = np.degrees(np.abs(np.diff(np.unwrap(kinked.body_yaw_rad))))
+    assert yaw_kinked.max() > 80.0
+    # ... the chain fit turns the aircraft through the corner instead: the direction of travel
+    # reverses exactly at the cusp, the body yaw changes by no more than the bend's curvature
+    yaw = np.unwrap(path.body_yaw_rad)
+    bend = np.abs(path.curvature_1pm).max() * np.diff(path.s_m).max()
+    assert np.abs(np.diff(yaw)).max() <= bend + 1e-6
+    assert abs(path.heading_rad[k] - path.heading_rad[k - 1]) == pytest.approx(math.pi, abs=bend)
+    # the profile's view of the pushback (forward equivalent, Figure 5.20): a smooth bend of
+    # the order of the smoothing length, no 2 m radius spike at the cusp
+    fwd = path.forward_equivalent()
+    seg_kappa = np.abs(np.diff(fwd.heading_rad) / fwd.ds_m)
+    assert seg_kappa.max() < 1.0 / 8.0
+    assert np.abs(np.diff(kinked.forward_equivalent().heading_rad)).max() > math.radians(80.0)
+    # the corner is turned through on both legs: the body yaw goes from about north (+90 deg)
+    # to east (0 deg) (the pinned cusp tilts the free pushback start by a few degrees). A smooth
+    # curve through the corner vertex itself bulges out of the corner on both legs: measured
+    # 3.5 m for this 90 deg corner at 15 m smoothing, a quarter of the smoothing length
+    assert np.degrees(yaw[-1] - yaw[0]) == pytest.approx(-90.0, abs=8.0)
+    push, fwd_leg = path.reverse, ~path.reverse
+    assert np.abs(path.x_m[push]).max() < 0.3 * 15.0
+    assert np.abs(path.y_m[fwd_leg]).max() < 0.3 * 15.0
+    assert np.abs(path.x_m[path.y_m > 40.0]).max() < 1.5  # away from the corner: tilted only
+    # both legs keep their lengths within the corner cut
+    assert path.s_m[k] == pytest.approx(60.0, abs=5.0)
+    assert path.length_m - path.s_m[k] == pytest.approx(150.0, abs=5.0)
+
+
+def test_smooth_cusps_leave_single_legs_alone():
+    """Without a cusp the chain fit is the per-leg fit."""
+    x = np.array([0.0, 100.0, 100.0, 180.0])
+    y = np.array([0.0, 0.0, 100.0, 120.0])
+    a = path_from_polyline(x, y, 8.0, step_m=2.0, smoothing_m=15.0)
+    b = path_from_polyline(x, y, 8.0, step_m=2.0, smoothing_m=15.0, smooth_cusps=True)
+    np.testing.assert_allclose(a.x_m, b.x_m, atol=1e-9)
+    np.testing.assert_allclose(a.curvature_1pm, b.curvature_1pm, atol=1e-12)
