@@ -335,6 +335,17 @@ def _onboard_record(result, trace, *, tug: bool) -> dict:
     }
 
 
+def _plain(x):
+    """JSON-ready copy of a scalar or (nested) tuple/list: numpy scalars to Python, NaN/inf to None."""
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    if isinstance(x, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in x]
+    return x
+
+
 def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     """Profile and onboard simulation of one ETS movement along its SUMO path.
 
@@ -385,10 +396,9 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
         )
     except EtaxiError as exc:
         raise StageError("onboard", str(exc)) from exc
-    prof = profile.to_dict() if hasattr(profile, "to_dict") else {}
-    prof.pop("profile", None)
+    # the scalars of the profile only (Profile.to_dict would convert every per-node array first)
     keep = {
-        k: prof.get(k)
+        k: _plain(getattr(profile, k, None))
         for k in (
             "travel_time_s",
             "fuel_kg",
@@ -579,8 +589,10 @@ def _run_movement_stage(
         else:
             todo[item_id] = args
     bar = _progress(len(todo), stage, progress)
+    # longest movements first, so that two workers do not wait on one long straggler at the end
+    order = sorted(todo, key=lambda k: (-float(getattr(todo[k][0], "length_m", 0.0)), k))
     for outcome in run_tasks(
-        fn, sorted(todo.items()), workers=config.workers, scheduler=config.scheduler
+        fn, [(k, todo[k]) for k in order], workers=config.workers, scheduler=config.scheduler
     ):
         bar.update(1)
         counters["computed"].add(outcome.task_id)  # attempted in this run (ok or failed)

@@ -17,9 +17,11 @@ plain data (dicts of numbers/lists), so that they can be stored as JSON as they 
 
 from __future__ import annotations
 
+import atexit
 import concurrent.futures as cf
 import os
 from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
 
@@ -101,10 +103,42 @@ def run_tasks(
         for task_id, args in tasks:
             yield _call(fn, task_id, args)
     else:
-        with cf.ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(_call, fn, tid, args) for tid, args in tasks]
+        pool = _local_pool(workers)
+        futures = {pool.submit(_call, fn, tid, args): tid for tid, args in tasks}
+        try:
             for fut in cf.as_completed(futures):
-                yield fut.result()
+                try:
+                    yield fut.result()
+                except BrokenProcessPool as exc:  # a worker died (killed, out of memory)
+                    _POOLS.pop(workers, None)
+                    yield Outcome(futures[fut], error=TaskError(type(exc).__name__, str(exc)))
+        finally:
+            for fut in futures:
+                fut.cancel()
+
+
+#: local process pools kept for the life of the process, one per worker count: the stages of a
+#: day (and the rounds of its feedback loop) reuse warm workers -- imports, compiled numba code
+#: and data caches are paid once per worker, not once per stage
+_POOLS: dict[int, cf.ProcessPoolExecutor] = {}
+
+
+def _local_pool(workers: int) -> cf.ProcessPoolExecutor:
+    pool = _POOLS.get(workers)
+    if pool is None or getattr(pool, "_broken", False):
+        pool = cf.ProcessPoolExecutor(max_workers=workers)
+        _POOLS[workers] = pool
+    return pool
+
+
+def shutdown_pools() -> None:
+    """Shut the kept local process pools down (also done at interpreter exit)."""
+    while _POOLS:
+        _, pool = _POOLS.popitem()
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+atexit.register(shutdown_pools)
 
 
 def _run_dask(
