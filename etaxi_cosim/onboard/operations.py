@@ -8,7 +8,8 @@ Scenarios (``OP_*``), thesis sections 2.1.3, 2.1.4, 7.2 and 7.3:
   ``warmup_s`` plus the start durations (engines start one after the other, each drawing
   105 kW of APU bleed for 30 s, section 4.7). Once all engines run, they drive (conventional
   taxi) and the ETS is switched off -- the thesis' "engine warm-up begins 180 s before the end
-  of the trajectory" (section 7.3).
+  of the trajectory" (section 7.3) -- but not before the pushback has ended (engine thrust
+  cannot push the aircraft back).
 * **ETS taxi-in** (``OP_ETS_IN``): the engines run from touchdown; the first ``cooldown_s``
   (3 min) are taxied on the engines (cool-down), then they are shut down and the ETS drives.
   The APU runs throughout (it powers the ETS).
@@ -257,7 +258,10 @@ def update(os, events, t, dt, settings, en, ap, time_to_go_s, coil_max_c, on_rev
     running = engines_running(os, en)
     prop = int(os[OS_PROP])
     if running and os[OS_STOP_REQ] < 0.5:
-        if prop == PROP_ETS and mode == OP_ETS_OUT:
+        # engines cannot push back: on a pushback leg the ETS keeps driving (a short taxi-out
+        # whose warm-up began before the end of the pushback), the engines take over on the
+        # forward leg
+        if prop == PROP_ETS and mode == OP_ETS_OUT and not on_reverse_leg:
             os[OS_PROP] = PROP_ENGINES
             os[OS_T_ETS_OFF] = t
             log_event(os, events, t, EV_ETS_OFF, s_m)

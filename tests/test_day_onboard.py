@@ -1,0 +1,66 @@
+"""Day-run regressions of the onboard layer on SUMO-like movements (real profile, real simulation)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from etaxi_cosim.onboard.inputs import Movement
+from etaxi_cosim.onboard.simulate import simulate
+from etaxi_cosim.path import path_from_polyline
+from etaxi_cosim.profile.solve import optimise
+from etaxi_cosim.profile.vehicle import load_vehicle
+
+
+def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
+    """A taxi-out shorter than the engine warm-up (3 min, Table 7.7): the engines start during
+    the pushback; engine thrust cannot push back, so the ETS must finish the pushback and the
+    engines take over on the forward leg (before, the ETS was switched off mid-pushback and the
+    aircraft rolled forward until the time limit)."""
+    # 120 m pushed south (about 80 s at 1.5 m/s), then 300 m driven east
+    x = np.array([0.0, 0.0, 0.0, 150.0, 300.0])
+    y = np.array([120.0, 60.0, 0.0, 0.0, 0.0])
+    rev = [True, True, False, False, False]
+    path = path_from_polyline(
+        x,
+        y,
+        [1.5, 1.5, 8.0, 8.0, 8.0],
+        step_m=5.0,
+        reverse=rev,
+        smoothing_m=15.0,
+        smooth_cusps=True,
+        source="short departure",
+    )
+    veh = dataclasses.replace(load_vehicle("A320", "ETS-1.0"), mass_kg=64000.0)
+    profile = optimise(path, veh, cost="fuel")
+    assert profile.travel_time_s < 180.0  # shorter than the warm-up: engines start at once
+    res = simulate(
+        Movement(
+            path=path,
+            profile=profile,
+            mode="ets",
+            phase="out",
+            aircraft="A320",
+            ets="ETS-1.0",
+            mass_kg=62000.0,
+            warmup_s=180.0,
+            flight="short departure",
+        )
+    )
+    s = np.asarray(res.series["s_m"])
+    assert s[-1] == pytest.approx(path.length_m, abs=2.0)  # it arrived
+    s_cusp = path.stops[0][0]
+    off = [e for e in res.events if e["event"] == "ETS off"]
+    running = [e for e in res.events if e["event"] == "engines running"]
+    assert running and off
+    # the engines ran before the pushback ended (the case of the regression) ...
+    t = np.asarray(res.series["t_s"])
+    t_cusp = float(t[np.flatnonzero(s >= s_cusp - 0.5)[0]])
+    assert running[0]["t_s"] < t_cusp
+    # ... and the ETS handed over only at the end of the pushback (the event's value is the
+    # path position; the cusp is a stop, left within the log step)
+    assert off[0]["value"] >= s_cusp - 0.5
+    assert off[0]["t_s"] >= t_cusp - 0.5
+    assert res.fuel_by_source_kg["engines"] > 0.0  # the warm-up is burnt on the engines
