@@ -41,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import EtaxiError, InputError
+from .errors import EtaxiError, InputError, SolverError
 from .executor import run_tasks
 from .runstore import RunStore, atomic_write_text, input_key
 
@@ -420,16 +420,24 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     veh = dataclasses.replace(
         load_vehicle(trace.aircraft_type, trace.ets), mass_kg=mass_kg + ets_mass
     )
+    options = {
+        "cost": settings["cost"],
+        "heat_limit": settings["heat_limit"],
+        "formulation": settings["formulation"],
+        "min_time_method": settings["min_time_method"],
+    }
+    backend_used = settings["backend"]
     try:
-        profile = optimise(
-            path,
-            veh,
-            cost=settings["cost"],
-            heat_limit=settings["heat_limit"],
-            formulation=settings["formulation"],
-            min_time_method=settings["min_time_method"],
-            backend=settings["backend"],
-        )
+        try:
+            profile = optimise(path, veh, backend=backend_used, **options)
+        except SolverError as exc:
+            # the fast path's Clarabel ended "AlmostSolved" (reduced accuracy, even with
+            # iterative refinement; seen on a few SUMO paths): the cvxpy model of the same
+            # problem is solved instead -- same optimum, slower
+            if backend_used != "fast" or str(getattr(exc, "status", "")) != "inaccurate":
+                raise
+            backend_used = "cvxpy"
+            profile = optimise(path, veh, backend=backend_used, **options)
     except EtaxiError as exc:
         raise StageError("profile", str(exc)) from exc
     phase = "out" if trace.kind == "departure" else "in"
@@ -468,6 +476,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
             "status",
         )
     }
+    keep["backend"] = backend_used
     keep["profile_s_m"] = np.asarray(profile.s_m)[:: max(1, len(profile.s_m) // 400)].tolist()
     keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
         :: max(1, len(profile.s_m) // 400)

@@ -64,3 +64,36 @@ def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
     assert off[0]["value"] >= s_cusp - 0.5
     assert off[0]["t_s"] >= t_cusp - 0.5
     assert res.fuel_by_source_kg["engines"] > 0.0  # the warm-up is burnt on the engines
+
+
+def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
+    """A stored SUMO departure (EDDF, B738 at its taxi mass) on which the fast path's Clarabel
+    ends "AlmostSolved": the ETS task solves the cvxpy model of the same problem instead."""
+    from etaxi_cosim.day import DayConfig, ets_movement_task, movement_path
+    from etaxi_cosim.errors import SolverError
+    from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_LH164-D.parquet")
+    tr = dataclasses.replace(tr, ets="ETS-1.0")
+    mass = 63906.965603807745  # taxi_mass_kg of its schedule row (the status is that sensitive)
+    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    s_mt, t_mt = tr.min_times()
+    path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
+    veh = dataclasses.replace(
+        load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass + load_ets_mass_kg(tr.ets)[1]
+    )
+    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
+    try:
+        optimise(path, veh, backend="fast", **opts)
+        fast_failed = False
+    except SolverError as exc:
+        assert str(exc.status) == "inaccurate"
+        fast_failed = True
+    rec = ets_movement_task(tr, settings, mass)
+    assert fast_failed  # the case of the regression (Clarabel 0.11)
+    assert rec["profile"]["backend"] == "cvxpy"
+    ref = optimise(path, veh, backend="cvxpy", **opts)
+    assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
+    assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
