@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -23,7 +24,18 @@ from etaxi_cosim.day import DayConfig, run_day
 from etaxi_cosim.params import FLEETS_DIR
 
 
+def _cpu_s() -> float:
+    """CPU time of this process and its reaped children (worker pools shut down first) [s]."""
+    from etaxi_cosim.executor import shutdown_pools
+
+    shutdown_pools()
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def _day(out: Path, args, **kw) -> dict:
+    cpu0 = _cpu_s()
     cfg = DayConfig(
         airport="EDDF",
         schedule=args.schedule,
@@ -34,7 +46,10 @@ def _day(out: Path, args, **kw) -> dict:
         report=False,
         **kw,
     )
-    return run_day(cfg, progress=False)
+    s = run_day(cfg, progress=False)
+    s["cpu_time_s"] = _cpu_s() - cpu0
+    s["load_average_after"] = os.getloadavg()[0]
+    return s
 
 
 def _print(label: str, s: dict) -> None:
@@ -44,7 +59,11 @@ def _print(label: str, s: dict) -> None:
         f"failed {len(s['failed'])}, feedback rounds {s['feedback_rounds']} "
         f"(residual {s['feedback_residual_s']} s)"
     )
-    print(f"  wall time {s['wall_time_s']:.1f} s")
+    print(
+        f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "
+        f"(this process and its workers; load average after {s.get('load_average_after', 0):.2f})"
+    )
+    print(f"  movements computed {s.get('computed_movements')}, reused {s.get('reused_movements')}")
     for stage, t in s["stage_wall_time_s"].items():
         print(f"    {stage:16s} {t:8.1f} s")
     print(
