@@ -665,7 +665,7 @@ def _run_movement_stage(
             results[outcome.task_id] = outcome.result
         else:
             err = outcome.error
-            where = getattr(err, "stage", stage)
+            where = getattr(err, "stage", None) or stage
             reason = err.reason if err.stage else str(err)
             store.record_failure(where, outcome.task_id, reason)
     bar.close()
@@ -719,8 +719,12 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     traces: dict = {}
     rounds_run = 0
     traffic_summary: dict = {}
+    ets_failures: list[dict] = []
     for rnd in range(config.feedback_rounds + 1):
         t0 = time.perf_counter()
+        # each round's traffic, profiles and onboard runs replace the previous round's: so do
+        # their failures (a movement stuck in round 0 may complete in round 1, and vice versa)
+        store.clear_failures(keep_stages=("schedule",))
         folder = store.path("traffic", f"round_{rnd}")
         round_key = input_key(
             {
@@ -767,7 +771,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             store.log.info("feedback round %d: residual %.2f s", rnd, residual)
             if residual < config.feedback_tol_s:
                 # the ETS results of the previous round were computed from release times within
-                # tolerance of these: the loop has converged
+                # tolerance of these: the loop has converged (and their failures stand)
+                for f in ets_failures:
+                    store.record_failure(f["stage"], f["flight"], f["reason"])
                 break
         previous_release = release
 
@@ -781,6 +787,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         ets_results = _run_movement_stage(
             store, "ets", ets_movement_task, items, keys, config, progress, counters
         )
+        ets_failures = [f for f in store.failures() if f["stage"] not in ("schedule", "traffic")]
         clock.add("profile_onboard", time.perf_counter() - t0)
         if rnd == config.feedback_rounds:
             break

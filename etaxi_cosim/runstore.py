@@ -162,6 +162,19 @@ class RunStore:
                 last[(d["flight"], d["stage"])] = d
         return list(last.values())
 
-    def clear_failures(self) -> None:
-        """Forget earlier failures (a restarted run tries failed movements again)."""
-        self.path("failures.jsonl").unlink(missing_ok=True)
+    def clear_failures(self, *, keep_stages: tuple[str, ...] = ()) -> None:
+        """Forget earlier failures (a restarted run tries failed movements again).
+
+        ``keep_stages``: failures of these stages are kept (e.g. the schedule's, when a feedback
+        round recomputes everything after it).
+        """
+        p = self.path("failures.jsonl")
+        if not keep_stages or not p.is_file():
+            p.unlink(missing_ok=True)
+            return
+        lines = [
+            line
+            for line in p.read_text(encoding="utf-8").splitlines()
+            if line.strip() and json.loads(line)["stage"] in keep_stages
+        ]
+        atomic_write_text(p, "".join(line + "\n" for line in lines))

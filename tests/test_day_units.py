@@ -86,3 +86,18 @@ def test_turnaround_is_refused_but_cusps_and_corners_are_not():
     x = np.array([0.0, 0.0, 0.0, 0.0])
     y = np.array([60.0, 0.0, 30.0, 200.0])
     _check_no_turnaround(x, y, np.array([True, False, False, False]), "cusp")
+
+
+def test_clear_failures_keeps_the_named_stages(tmp_path):
+    from etaxi_cosim.runstore import RunStore
+
+    store = RunStore(tmp_path / "run")
+    store.record_failure("schedule", "line 8", "unknown aircraft type 'A999'")
+    store.record_failure("traffic", "AB12-D", "did not finish")
+    store.record_failure("profile", "CD34-A", "curve too tight")
+    store.clear_failures(keep_stages=("schedule",))
+    assert [f["stage"] for f in store.failures()] == ["schedule"]
+    store.record_failure("traffic", "AB12-D", "standstill")
+    assert {f["stage"] for f in store.failures()} == {"schedule", "traffic"}
+    store.clear_failures()
+    assert store.failures() == []
