@@ -9,6 +9,7 @@ against one day on one worker (goal: the two days at least 1.7x faster than two 
 days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
 
     python benchmarks/bench_day.py [--movements N] [--ets-share X] [--feedback-rounds R] [--dask]
+                                   [--seed S]
 """
 
 from __future__ import annotations
@@ -83,14 +84,21 @@ def main() -> None:
     ap.add_argument("--feedback-rounds", type=int, default=1)
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--dask", action="store_true", help="also run the 2-worker Dask comparison")
+    ap.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of every day of the Dask comparison (the same day each time, in its own "
+        "folder: equal work, so that the speed-up measures the parallelism, not the traffic)",
+    )
     args = ap.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     with tempfile.TemporaryDirectory() as tmp:
-        s = _day(Path(tmp) / "day", args, workers=args.workers)
+        s = _day(Path(tmp) / "day", args, workers=args.workers, seed=args.seed)
         _print(f"EDDF day, {args.workers} local worker processes", s)
         if args.dask:
             t0 = time.perf_counter()
-            one = _day(Path(tmp) / "one", args, workers=1, seed=11)
+            one = _day(Path(tmp) / "one", args, workers=1, seed=args.seed)
             t_one = time.perf_counter() - t0
             t0 = time.perf_counter()
             from concurrent.futures import ThreadPoolExecutor
@@ -102,7 +110,7 @@ def main() -> None:
                         Path(tmp) / f"two{i}",
                         args,
                         workers=1,
-                        seed=20 + i,
+                        seed=args.seed,
                         scheduler="local",
                     )
                     for i in range(2)
