@@ -4,9 +4,9 @@ Prints the wall time of a synthetic EDDF day (default: the shipped ~1,400-moveme
 the movements with an ETS) split by stage, with the profile solver's own time and the onboard
 simulations' own time beside the totals so that the orchestration overhead is visible.
 
-``--dask`` also runs the Dask comparison of issue 5: two days on a 2-worker local Dask cluster
-against one day on one worker (goal: the two days at least 1.7x faster than two single-worker
-days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
+``--dask`` also runs the Dask comparison of issue 5: two days at once on a 2-worker local Dask
+cluster against one day on a 1-worker cluster (goal: the two days at least 1.7x faster than two
+single-worker days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
 
     python benchmarks/bench_day.py [--movements N] [--ets-share X] [--feedback-rounds R] [--dask]
                                    [--seed S]
@@ -97,33 +97,52 @@ def main() -> None:
         s = _day(Path(tmp) / "day", args, workers=args.workers, seed=args.seed)
         _print(f"EDDF day, {args.workers} local worker processes", s)
         if args.dask:
-            t0 = time.perf_counter()
-            one = _day(Path(tmp) / "one", args, workers=1, seed=args.seed)
-            t_one = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            from concurrent.futures import ThreadPoolExecutor
+            _dask_comparison(Path(tmp), args)
 
-            with ThreadPoolExecutor(2) as pool:
-                days = [
-                    pool.submit(
-                        _day,
-                        Path(tmp) / f"two{i}",
-                        args,
-                        workers=1,
-                        seed=args.seed,
-                        scheduler="local",
-                    )
-                    for i in range(2)
-                ]
-                two = [d.result() for d in days]
-            t_two = time.perf_counter() - t0
-            _print("one day, one worker", one)
-            print(
-                f"\ntwo days on local Dask clusters of one worker each, concurrently: "
-                f"{t_two:.1f} s; one day on one worker: {t_one:.1f} s"
+
+def _dask_comparison(tmp: Path, args) -> None:
+    """One day on a 1-worker Dask cluster against two days at once on a 2-worker cluster.
+
+    The clusters are started before the clock starts (a sweep keeps its cluster); every day is
+    the same day (same seed, own folder), so both sides do equal work per day. The traffic
+    rounds run in child processes of the submitting process, the per-movement tasks on the
+    cluster's workers.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    from distributed import LocalCluster
+
+    def cluster(n: int):
+        return LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+        )
+
+    with cluster(1) as c1:
+        t0 = time.perf_counter()
+        one = _day(tmp / "one", args, workers=1, seed=args.seed, scheduler=c1.scheduler_address)
+        t_one = time.perf_counter() - t0
+    with cluster(2) as c2, ThreadPoolExecutor(2) as pool:
+        t0 = time.perf_counter()
+        days = [
+            pool.submit(
+                _day,
+                tmp / f"two{i}",
+                args,
+                workers=2,
+                seed=args.seed,
+                scheduler=c2.scheduler_address,
             )
-            print(f"speed-up of two days vs 2 x one day: {2 * t_one / t_two:.2f}x (goal >= 1.7x)")
-            del two
+            for i in range(2)
+        ]
+        two = [d.result() for d in days]
+        t_two = time.perf_counter() - t0
+    _print("one day on a 1-worker Dask cluster (CPU time: without the Dask workers)", one)
+    _print("one of two days run at once on a 2-worker Dask cluster", two[0])
+    print(
+        f"\ntwo days at once on a 2-worker Dask cluster: {t_two:.1f} s; one day on a 1-worker "
+        f"cluster: {t_one:.1f} s (load average now {os.getloadavg()[0]:.2f})"
+    )
+    print(f"speed-up of two days vs 2 x one day: {2 * t_one / t_two:.2f}x (goal >= 1.7x)")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@ Backends
 ``scheduler="tcp://host:p"``  an existing Dask cluster (``distributed.Client(address)``);
 ``scheduler="local"``         a local Dask cluster of ``workers`` processes.
 
+Local pools and local Dask clusters are kept for the life of the process (one per worker
+count), so that the stages of a day and the rounds of its feedback loop reuse warm workers.
+
 Tasks must be picklable top-level functions with picklable arguments; results must be
 plain data (dicts of numbers/lists), so that they can be stored as JSON as they arrive.
 """
@@ -20,6 +23,8 @@ from __future__ import annotations
 import atexit
 import concurrent.futures as cf
 import os
+import threading
+import uuid
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
@@ -141,27 +146,55 @@ def shutdown_pools() -> None:
 atexit.register(shutdown_pools)
 
 
+#: local Dask clusters (``scheduler="local"``) kept for the life of the process, one per worker
+#: count, like the process pools: the stages of a day reuse warm workers
+_CLUSTERS: dict[int, Any] = {}
+_CLUSTER_LOCK = threading.Lock()
+
+
+def _local_cluster(workers: int):
+    from distributed import LocalCluster
+
+    with _CLUSTER_LOCK:
+        cluster = _CLUSTERS.get(workers)
+        if cluster is None or cluster.status.name != "running":
+            cluster = LocalCluster(
+                n_workers=max(1, workers),
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+            )
+            _CLUSTERS[workers] = cluster
+        return cluster
+
+
+def shutdown_clusters() -> None:
+    """Close the kept local Dask clusters (also done at interpreter exit)."""
+    with _CLUSTER_LOCK:
+        while _CLUSTERS:
+            _, cluster = _CLUSTERS.popitem()
+            cluster.close()
+
+
+atexit.register(shutdown_clusters)
+
+
 def _run_dask(
     fn: Callable[..., Any], tasks: list[tuple[str, tuple]], workers: int, scheduler: str
 ) -> Iterator[Outcome]:
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, as_completed
 
-    cluster = None
-    if scheduler == "local":
-        cluster = LocalCluster(
-            n_workers=max(1, workers), threads_per_worker=1, processes=True, dashboard_address=None
-        )
-        client = Client(cluster)
-    else:
-        client = Client(scheduler)
+    address = _local_cluster(workers).scheduler_address if scheduler == "local" else scheduler
+    client = Client(address)
+    # task keys unique to this call: runs sharing a cluster (a sweep's scenarios, concurrent
+    # days) have movements of the same id with other inputs, which Dask must not merge
+    token = uuid.uuid4().hex[:12]
     try:
         futures = [
-            client.submit(_call, fn, tid, args, key=f"etaxi-{tid}", pure=False)
+            client.submit(_call, fn, tid, args, key=f"etaxi-{tid}-{token}", pure=False)
             for tid, args in tasks
         ]
         for fut in as_completed(futures):
             yield fut.result()
     finally:
         client.close()
-        if cluster is not None:
-            cluster.close()
