@@ -31,7 +31,7 @@ _RUN = textwrap.dedent(
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
     from etaxi_cosim.traffic.trace import read_trace
 
-    icao, schedule, n, t0, t1, out, locks = sys.argv[1:8]
+    icao, schedule, n, t0, t1, out = sys.argv[1:7]
     meta = load_metadata(icao)
     if schedule != "-":
         mv = list(read_schedule(schedule).movements)
@@ -43,7 +43,7 @@ _RUN = textwrap.dedent(
     def keep(tr):
         if len(saved) < 3:
             tr.to_parquet(f"{out}/{tr.key}.parquet"); saved.append(tr.key)
-    opts = SimulationOptions(seed=1, node_pass_locks=locks == "1")
+    opts = SimulationOptions(seed=1)
     r = simulate_day(meta, mv, opts, on_trace=keep)
     s = r.summary()
     ok_rel, ok_clear = [], []
@@ -95,10 +95,8 @@ def _run(
     n: int = 0,
     t0: float = 0,
     t1: float = 1e9,
-    node_pass_locks: bool = False,
 ):
-    locks = "1" if node_pass_locks else "0"
-    args = [icao, schedule, str(n), str(t0), str(t1), str(tmp_path), locks]
+    args = [icao, schedule, str(n), str(t0), str(t1), str(tmp_path)]
     cmd = [sys.executable, "-c", _RUN, *args]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
@@ -162,15 +160,6 @@ def test_small_day_has_no_close_encounters(tmp_path):
     assert s["proximity_conflicts"] == 0
 
 
-def test_node_pass_locks_remove_close_encounters(tmp_path):
-    s = _run(
-        tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), node_pass_locks=True
-    )
-    _report("EDDF small day, node pass locks", s)
-    _assert_clean(s)
-    assert s["proximity_conflicts"] == 0
-
-
 def test_small_day_is_deterministic(tmp_path):
     a = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
     b = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
@@ -178,12 +167,6 @@ def test_small_day_is_deterministic(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False,
-    reason="known, not yet met: a few aircraft gridlock on the one-way southern circuit "
-    "(standstills past the watchdog, reported and removed) and SUMO reports junction "
-    "collisions where opposite lanes overlap; gate holds are hours long at the banks",
-)
 def test_full_synthetic_eddf_day(tmp_path):
     s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"))
     _report("EDDF synthetic day", s)
@@ -192,12 +175,6 @@ def test_full_synthetic_eddf_day(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False,
-    reason="known, not yet met: all movements complete and crossings wait for a free runway, "
-    "but SUMO reports junction collisions (opposite lanes overlap on the centre line) and "
-    "gate holds are long: EHAM has no standard flows yet",
-)
 def test_busy_eham_period_crosses_runways(tmp_path):
     if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
         pytest.skip("EHAM network not built")

@@ -41,6 +41,10 @@ SPEED_MPS = {"taxiway": 25 * 0.514444, "stand": 10 * 0.514444, "runway": 80.0}
 #: Lane widths [m]: ICAO code C taxiway 15 m (A320 family), runway 45 m. Wider lanes make
 #: netconvert's junctions eat the short segments of dense groundnets.
 WIDTH_M = {"taxiway": 15.0, "stand": 15.0, "runway": 45.0}
+#: Vehicle width netconvert assumes when it places the conflict points of crossing and merging
+#: junction links [m]: the wingspan of the largest narrow-body of the fleets (B737-800 35.8 m;
+#: netconvert's default is a 1.8 m car).
+INTERNAL_JUNCTION_WIDTH_M = 36.0
 #: Heading change above which a junction connection is removed [deg]. The schematic
 #: polylines meet at junctions more sharply than the real fillets (EDDF N7 joins N westbound
 #: at 147 deg in the file), so only near-U-turns are removed.
@@ -264,6 +268,10 @@ def run_netconvert(files: NetFiles, corner_detail: int = 5, timeout_s: float = 3
         "false",  # else the two directions of a taxiway are pushed apart by half a width
         "--junctions.join",
         "false",
+        # conflict points inside junctions for aircraft, not cars: SUMO's junction model
+        # places the waiting positions of crossing and merging links for this width
+        "--internal-junctions.vehicle-width",
+        _fmt(INTERNAL_JUNCTION_WIDTH_M),
         "--tls.guess",
         "false",
         "--no-warnings",

@@ -67,8 +67,9 @@ class _Request:
     holder: str
     uses: list[SegmentUse]
     time_s: float
-    yields: bool = True  # respects (and makes) claims
+    yields: bool = True  # respects claims
     priority: int = 1  # lower first (0: arrivals vacating a runway)
+    claims: bool = True  # makes claims once held up by a holder
 
 
 @dataclass
@@ -113,6 +114,7 @@ class DirectionalReservation:
         span: tuple[int, int] | None = None,
         yields: bool = True,
         priority: int = 1,
+        claims: bool | None = None,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
@@ -121,9 +123,12 @@ class DirectionalReservation:
         last) route index restricts the request to one stretch of the route (a *chunk*).
         ``yields=False``: a request made on the way by an aircraft that already holds other
         resources; it ignores claims and makes none (so it can never wait on a request that
-        waits on it), and waits only for holders. ``priority`` 0 requests (aircraft that must clear a
-        runway exit) are considered before priority 1 ones (aircraft that can wait at their
-        stand) and claim at once.
+        waits on it), and waits only for holders. ``claims`` (default: ``yields``) lets a
+        non-yielding request still claim against later yielding ones: an aircraft that
+        requests on the way, standing on a taxiway, must neither wait on a claim (those who
+        claim may be held up by aircraft queued behind it) nor starve. ``priority`` 0 requests
+        (aircraft that must clear a runway exit) are considered before priority 1 ones
+        (aircraft that can wait at their stand) and claim at once.
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
@@ -133,7 +138,16 @@ class DirectionalReservation:
             uses = [(i, u) for i, u in uses if span[0] <= i <= span[1]]
         uses = sorted([*uses, *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
-        self._pending.append(_Request(holder, [u for _, u in uses], time_s, yields, priority))
+        self._pending.append(
+            _Request(
+                holder,
+                [u for _, u in uses],
+                time_s,
+                yields,
+                priority,
+                yields if claims is None else claims,
+            )
+        )
         self._dirty = True
 
     def cancel(self, holder: str) -> None:
@@ -193,7 +207,7 @@ class DirectionalReservation:
                 # only a request held up by a holder claims (no chains of claims); it does so
                 # once it has waited claim_after_s
                 old = time_s is None or r.priority == 0 or time_s - r.time_s >= self.claim_after_s
-                if by_holder and r.yields and old:
+                if by_holder and r.claims and old:
                     for u in r.uses:
                         claimed.setdefault(u.segment, set()).add(u.direction)
                 still.append(r)
@@ -255,11 +269,14 @@ class Watchdog:
 
     A vehicle waits *legitimately* while it is at a project hold (holding point, disconnect
     stop) or queues behind one (its leader chain ends at such a vehicle). Everything else --
-    a junction gridlock, a nose-to-nose standoff -- is a standstill.
+    a junction gridlock, a nose-to-nose standoff -- is a standstill, once it has stayed
+    unexplained for ``grace_s``.
     """
 
     limit_s: float = 300.0
+    grace_s: float = 60.0
     _since: dict[str, float] = field(default_factory=dict, init=False)
+    _suspect: dict[str, float] = field(default_factory=dict, init=False)
     reported: list[Standstill] = field(default_factory=list, init=False)
     _flagged: set[str] = field(default_factory=set, init=False)
 
@@ -277,12 +294,18 @@ class Watchdog:
         """
         for v in moving:
             self._since.pop(v, None)
+            self._suspect.pop(v, None)
         new = []
         for v in stopped:
             t0 = self._since.setdefault(v, time_s)
             if time_s - t0 >= self.limit_s and v not in self._flagged:
                 if legitimate(v):
                     self._since[v] = time_s  # re-arm: check again one limit later
+                    self._suspect.pop(v, None)
+                    continue
+                # unexplained: flag it if it stays so for grace_s (the hold that explained
+                # it may just have ended, e.g. the aircraft ahead took off this step)
+                if time_s - self._suspect.setdefault(v, time_s) < self.grace_s:
                     continue
                 self._flagged.add(v)
                 new.append(v)
@@ -290,4 +313,5 @@ class Watchdog:
 
     def forget(self, vehicle: str) -> None:
         self._since.pop(vehicle, None)
+        self._suspect.pop(vehicle, None)
         self._flagged.discard(vehicle)

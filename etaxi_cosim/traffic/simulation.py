@@ -37,6 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import EtaxiError, SimulationError
+from .junction_locks import JunctionLocks, Passage, passages
 from .metadata import AirportMeta, HoldMeta
 from .reservation import DirectionalReservation, SegmentUse, Standstill, Watchdog
 from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
@@ -62,6 +63,13 @@ MIN_WAIT_STRETCH_M = 200.0
 #: may be cleared in advance and roll through [m] (assumed: ATC clears the line-up or
 #: crossing when the aircraft is about to reach the holding line).
 ADVANCE_MARGIN_M = 30.0
+#: A junction passage (:mod:`.junction_locks`) extends this far before and after the
+#: junction lanes [m] (assumed: about half a wingspan, where wings still overlap a crossing).
+JUNCTION_PAD_M = 12.0
+#: Beyond the braking distance, a junction is requested this far ahead [m].
+JUNCTION_LOOKAHEAD_M = 10.0
+#: An aircraft waiting for a reserved stretch stops this far before its junction [m].
+_CHUNK_STOP_M = JUNCTION_PAD_M + 3.0
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -101,17 +109,23 @@ class SimulationOptions:
     claim_after_s : float
         A waiting segment request blocks later opposite requests once it has waited this long
         (before, they may overtake it): throughput first, no starvation.
-    progressive_reservation : bool
-        Reserve route stretches (chunks) on the way instead of the whole route before the
-        start. Frees taxiways sooner but lets an aircraft wait while it holds a stretch; on
-        schematic networks with short one-way gaps this can gridlock (experimental).
-    node_pass_locks : bool
-        Aircraft taxiing through a pushback-end node hold a shared lock on it for their whole
-        route, so that no pushback ends there while they pass. Removes the close encounters
-        between pushbacks and through traffic, but on a busy day the locks starve pushbacks
-        (long gate holds); off by default, the proximity check reports those encounters.
+    reservation : str
+        When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
+        ``"deferred"`` (default) all of them in one request, made when the aircraft enters
+        the last one-way stretch before the first of them (at the stand or runway exit if
+        there is none long enough to wait in); ``"route"`` all of them before it starts;
+        ``"progressive"`` stretch by stretch on the way (frees taxiways soonest but lets an
+        aircraft wait while it holds a stretch: on schematic networks this can gridlock;
+        experimental).
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
+    orient_rounds : int
+        Rounds of the day's flow orientation (:meth:`_Day.orient`): taxiway segments the
+        planned routes use in both directions get the direction most routes use, and routes
+        against it are re-planned where a way within ``orient_detour`` exists. 0: off.
+    orient_detour : float
+        Router weight factor of an edge against its day's orientation (a route accepts a
+        detour up to this many times the length it avoids).
     """
 
     seed: int = 0
@@ -124,8 +138,10 @@ class SimulationOptions:
     max_day_s: float = 2 * 86400.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
-    progressive_reservation: bool = False
-    node_pass_locks: bool = False
+    reservation: str = "deferred"
+    orient_rounds: int = 4
+    split_departures: bool = False
+    orient_detour: float = 4.0
 
 
 @dataclass(frozen=True)
@@ -330,6 +346,8 @@ class _Leg:
     length_m: float = 0.0
     depart_pos_m: float = 0.0
     arrival_pos_m: float | None = None
+    passages: list[Passage] = field(default_factory=list)  # path positions
+    passed_j: int = 0  # passages before this one are left behind
 
 
 @dataclass
@@ -362,6 +380,8 @@ class _Move:
     chunks: list[tuple[int, int, int, float]] = field(default_factory=list)
     next_chunk: int = 0
     waiting_chunk: int | None = None
+    junction_wait: str | None = None  # node it stops before until the junction is free
+    junction_capped: bool = False
 
     @property
     def key(self) -> str:
@@ -418,6 +438,10 @@ class _Day:
             self.stand_seq.setdefault(m.stand, []).append(m)
         self.done_keys: set[str] = set()
         self.started_keys: set[str] = set()
+        # stand readiness changes only when a movement starts, ends or begins to wait
+        self._stands_dirty = False
+        self.jlocks = JunctionLocks()
+        self.junction_forced = 0  # entries into a junction another passage held
 
     # -- helpers -------------------------------------------------------------------------
     def push(self, t: float, key: str, action: str) -> None:
@@ -445,11 +469,14 @@ class _Day:
         sumo = self.sumo
         taxiways = {e: em.taxiway for e, em in self.meta.edges.items() if em.kind == "taxiway"}
         self.against = edges_against_flows(taxiways, lambda e: self.shape(f"{e}_0"), self.flows)
+        self.minority: dict[str, float] = {}  # edge -> extra planning cost [m], see orient()
+        self.base_weight: dict[str, float] = {}
         for e, em in self.meta.edges.items():
             penalty = {"runway": _RUNWAY_PENALTY_S, "stand": _STAND_PENALTY_S}.get(em.kind, 0.0)
             if e in self.against:
                 penalty += _AGAINST_FLOW_PENALTY_S
-            sumo.set_travel_time(e, em.length_m / 10.0 + penalty)
+            self.base_weight[e] = em.length_m / 10.0 + penalty
+            sumo.set_travel_time(e, self.base_weight[e])
         for lane in sumo.lane_ids():
             edge = lane.rsplit("_", 1)[0]
             em = self.meta.edges.get(edge)
@@ -502,6 +529,7 @@ class _Day:
                             continue
                         cost = sum(self.meta.edges[e].length_m for e in taxi[:-1])
                         cost += sum(_AGAINST_FLOW_PENALTY_S for e in taxi if e in self.against)
+                        cost += sum(self.minority.get(e, 0.0) for e in taxi)
                         extra = pb[len(stand.pushback_edges) :]
                         cost += _PUSH_EXTENSION_WEIGHT * sum(
                             self.meta.edges[e].length_m for e in extra
@@ -569,8 +597,6 @@ class _Day:
             # shared pushback end; the taxi-in edges themselves are reserved against pushbacks
             move = _Move(m, vt, [leg], [], [], rw.name)
             move.roll_s = landing_roll_s(ex.distance_m)
-        if self.opt.node_pass_locks:
-            self._pass_locks(move)
         self._geometry(move)
         self._holds(move)
         move.imposed = self.imposed.get(m.key)
@@ -639,27 +665,6 @@ class _Day:
             )
         return out
 
-    def _pass_locks(self, move: _Move) -> None:
-        """Shared locks on every pushback-end node the route passes through.
-
-        A pushback takes its node exclusively (direction 0); aircraft taxiing through the node
-        take it shared (direction +1), so a pushback waits for them and they wait for it,
-        while passers do not wait for each other.
-        """
-        if not hasattr(self, "_pb_nodes"):
-            self._pb_nodes = {st.pushback_end.node for st in self.meta.stands.values()}
-            self._to_node: dict[str, str] = {}
-        own = {lk[1].segment for lk in move.extra_locks}
-        edges = move.edges
-        for i, e in enumerate(edges[:-1]):
-            if e not in self._to_node:
-                self._to_node[e] = self.sumo.edge_nodes(e)[1]
-            node = self._to_node[e]
-            key = f"node:{node}"
-            if node in self._pb_nodes and key not in own:
-                move.extra_locks.append((i + 1, SegmentUse(key, 1)))
-                own.add(key)
-
     def _geometry(self, move: _Move) -> None:
         s = 0.0
         for leg in move.legs:
@@ -671,6 +676,12 @@ class _Day:
                 leg.lane_s0.append(acc)
                 acc += self.length(lane)
             leg.length_m = acc - leg.depart_pos_m
+            x0 = s - leg.depart_pos_m
+            leg.passages = passages(
+                leg.lanes,
+                [x0 + a for a in leg.lane_s0],
+                [self.length(lane) for lane in leg.lanes],
+            )
             if leg.arrival_pos_m is not None:
                 leg.length_m -= self.length(leg.lanes[-1]) - leg.arrival_pos_m
             s += leg.length_m
@@ -736,6 +747,10 @@ class _Day:
                     self.failures.append(Failure(m.flight_id, m.key, f"planning: {exc}", m.time_s))
                     continue
                 self.moves[m.key] = move
+            self.orient()
+            for m in self.movements:
+                if m.key not in self.moves:
+                    continue
                 if m.kind == "arrival":
                     self.push(max(m.time_s - ANNOUNCE_S, 0.0), m.key, "announce")
                 self.push(m.time_s, m.key, "due")
@@ -766,6 +781,47 @@ class _Day:
             wall_time_s=_time.perf_counter() - wall0,
         )
 
+    def orient(self) -> None:
+        """Orient the day's two-way taxiway segments by their use (a day's standard flows).
+
+        Controllers run a busy airport on one-way flows so that aircraft do not meet nose to
+        nose; the source networks do not say which. Each round counts, per taxiway segment
+        (an edge and its twin), the planned routes in each direction; the direction fewer
+        routes use is weighted ``orient_detour`` times its length in the router, and the
+        movements that use it are re-planned. A direction once weighted stays so (the rounds
+        converge); segments no route can avoid (a stand's own link, a dead end) stay two-way
+        and are reserved (:meth:`setup_reservation`).
+        """
+        factor = self.opt.orient_detour
+        for _ in range(self.opt.orient_rounds):
+            count: dict[str, int] = {}
+            for move in self.moves.values():
+                for e in set(move.edges):
+                    count[e] = count.get(e, 0) + 1
+            new = []
+            for e, n in count.items():
+                em = self.meta.edges[e]
+                if em.kind != "taxiway" or e in self.minority or not em.twin:
+                    continue
+                if n < count.get(em.twin, 0):
+                    new.append(e)
+            if not new:
+                break
+            for e in sorted(new):
+                self.minority[e] = (factor - 1.0) * self.meta.edges[e].length_m
+                self.sumo.set_travel_time(e, self.base_weight[e] * factor)
+            self.route_cache.clear()
+            hit = set(new)
+            for key, move in list(self.moves.items()):
+                if hit.isdisjoint(move.edges):
+                    continue
+                try:
+                    self.moves[key] = self.plan(move.m)
+                except EtaxiError as exc:
+                    m = move.m
+                    del self.moves[key]
+                    self.failures.append(Failure(m.flight_id, m.key, f"planning: {exc}", m.time_s))
+
     def setup_reservation(self) -> None:
         """Reserve only the segments that planned routes use in both directions, per chunk.
 
@@ -788,11 +844,51 @@ class _Day:
                     dirs.setdefault(u.segment, set()).add(u.direction)
         segs = {e: u for e, u in segs_all.items() if len(dirs.get(u.segment, ())) > 1}
         self.res = DirectionalReservation(segs, claim_after_s=self.opt.claim_after_s)
+        mode = self.opt.reservation
+        if mode not in ("deferred", "route", "progressive"):
+            raise ValueError(f"unknown reservation mode {mode!r}")
         for move in self.moves.values():
-            if self.opt.progressive_reservation:
+            if mode == "progressive":
                 self._chunks(move, segs)
+            elif mode == "deferred":
+                self._deferred_chunk(move, segs)
             else:  # the whole route at once: no hold-and-wait at all
                 move.chunks = [(0, len(move.edges) - 1, -1, 0.0)]
+
+    def _deferred_chunk(self, move: _Move, segs) -> None:
+        """One request for every two-way segment of the route, made as late as is safe.
+
+        An arrival taxis from its runway exit on edges nobody uses the other way up to its
+        first two-way segment; it requests everything from there to its stand in one request
+        when it enters the last one-way stretch before that segment that is long enough to
+        wait in (:data:`MIN_WAIT_STRETCH_M`), and stops before the segment until granted
+        (with no such stretch: at the runway exit). A departure requests at off-block (its
+        stand link is two-way, and the pushback-end lock goes with it). Either holds no
+        reservation while it waits for one, so reservations never wait on each other; the
+        request made on the way ignores claims (aircraft may queue behind it) but claims
+        itself, so it does not starve.
+        """
+        edges = move.edges
+        if move.m.kind == "departure" and self.opt.split_departures:
+            self._chunks(move, segs)
+            ch = move.chunks
+            if len(ch) > 2:
+                move.chunks = [ch[0], (ch[1][0], ch[-1][1], ch[1][2], ch[1][3])]
+            return
+        first = next((i for i, e in enumerate(edges) if e in segs), None)
+        whole = [(0, len(edges) - 1, -1, 0.0)]
+        if first is None or move.m.kind == "departure" or first == 0:
+            move.chunks = whole
+            return
+        s_first = self._edge_start_s(move, first)
+        j = first - 1  # the waiting stretch: route edges j .. first-1
+        while j > 0 and s_first - self._edge_start_s(move, j) < MIN_WAIT_STRETCH_M:
+            j -= 1
+        if s_first - self._edge_start_s(move, j) < MIN_WAIT_STRETCH_M:
+            move.chunks = whole
+            return
+        s_wait = self._edge_start_s(move, first - 1) + self.length(f"{edges[first - 1]}_0")
+        move.chunks = [(first, len(edges) - 1, j, s_wait)]
 
     def _chunks(self, move: _Move, segs) -> None:
         edges = move.edges
@@ -869,6 +965,7 @@ class _Day:
             states = sumo.states()
             for veh in ev.arrived:
                 move = self.by_veh.pop(veh, None)
+                self.jlocks.release_all(veh)
                 if move is not None:
                     self.leg_arrived(move, t)
             self.track(states, t)
@@ -912,13 +1009,11 @@ class _Day:
                     self._request_chunk(move, k, t)
                     if move.m.key in self.done_keys:
                         break
+            cap = self._junction_cap(move, veh, st, s)
             if move.waiting_chunk is not None:
-                # brake to stop 5 m before the junction into the chunk until it is granted
-                # (half the service deceleration: SUMO lags a commanded speed by a step)
-                gap = max(move.chunks[move.waiting_chunk][3] - 5.0 - s, 0.0)
-                dt = self.opt.step_length_s
-                v = min(math.sqrt(move.vtype.decel_mps2 * gap), 0.5 * gap / dt)
-                self.sumo.set_speed(veh, min(v, move.vtype.max_speed_mps))
+                # brake to stop clear of the junction into the chunk until it is granted
+                v = self._stop_speed(move, move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - s)
+                self.sumo.set_speed(veh, min(v, move.vtype.max_speed_mps, cap))
             elif move.imposed is not None:
                 dt = self.opt.step_length_s
                 v_max = TOW_SPEED_MPS if leg.reverse else move.vtype.max_speed_mps
@@ -926,7 +1021,19 @@ class _Day:
                     v = min(move.imposed.speed_at(s + st.speed_mps * dt), v_max)
                 else:  # s(t) in time; SUMO applies the command in the next step
                     v = move.imposed.speed_command(t + dt - move.start_s, s, v_max)
-                self.sumo.set_speed(veh, v)
+                self.sumo.set_speed(veh, min(v, cap))
+            elif cap < math.inf:
+                self.sumo.set_speed(veh, cap)
+            elif move.junction_wait is not None or move.junction_capped:
+                # the junction is free again: back to the leg's own speed
+                if leg.reverse:
+                    back = TOW_SPEED_MPS if move.towing else PUSHBACK_SPEED_MPS
+                else:
+                    back = -1.0
+                self.sumo.set_speed(veh, back)
+            move.junction_capped = cap < math.inf
+            if cap == math.inf:
+                move.junction_wait = None
             # pushback leg: the disconnect stop
             if leg.reverse:
                 if st.stopped and move.stopped_since is None:
@@ -946,6 +1053,7 @@ class _Day:
                 self.ctl.took_off(move.key, move.runway_name, t)
                 self.sumo.remove(veh)
                 self.by_veh.pop(veh, None)
+                self.jlocks.release_all(veh)
                 self.finish(move, t)
             # path check: SUMO's position against the path geometry at the same s
             if len(move.t) % 30 == 0:
@@ -1014,6 +1122,73 @@ class _Day:
                 self._prox_pairs.add(pair)
                 self.proximity.append((t, pair[0], pair[1], float(d[iu][k])))
 
+    def _stop_speed(self, move: _Move, gap_m: float) -> float:
+        """Speed command that stops ``gap_m`` ahead (half the service deceleration and half
+        the gap per step: SUMO applies a commanded speed a step late)."""
+        gap = max(gap_m, 0.0)
+        return min(math.sqrt(move.vtype.decel_mps2 * gap), 0.5 * gap / self.opt.step_length_s)
+
+    def _held_back(self, move: _Move, s_in_m: float) -> bool:
+        """Whether the aircraft will stop before a junction at ``s_in_m`` anyway (holding
+        point not yet released, reserved stretch not yet granted): it asks for the junction
+        only once it may go on."""
+        if move.next_hold < len(move.holds):
+            h = move.holds[move.next_hold]
+            if not h.cleared_ahead and h.release_s is None and h.s_m <= s_in_m + 1.0:
+                return True
+        if move.waiting_chunk is not None:
+            return move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M <= s_in_m + 1.0
+        return False
+
+    def _junction_cap(self, move: _Move, veh: str, st, s: float) -> float:
+        """Take the junctions ahead, release those behind; the speed that stops before
+        the first one it may not enter yet (``inf``: none).
+
+        The junction is taken when the aircraft is within its braking distance plus
+        :data:`JUNCTION_LOOKAHEAD_M` of the passage (:data:`JUNCTION_PAD_M` before the
+        junction lanes), provided it is free (or held by aircraft on the same way through)
+        and, if the aircraft ahead stands still, there is room behind it to clear the
+        junction ("keep the junction clear").
+        """
+        leg = move.leg
+        length = move.vtype.length_m
+        pad = JUNCTION_PAD_M
+        while leg.passed_j < len(leg.passages):
+            p = leg.passages[leg.passed_j]
+            if s - length <= p.s_out_m + pad:
+                break
+            self.jlocks.release(veh, p.node)
+            leg.passed_j += 1
+        v = st.speed_mps
+        dt = self.opt.step_length_s
+        reach = v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * dt + JUNCTION_LOOKAHEAD_M
+        for p in leg.passages[leg.passed_j :]:
+            start = p.s_in_m - pad
+            if s < start - reach:
+                break
+            if self.jlocks.holds(veh, p.node):
+                continue
+            if self._held_back(move, p.s_in_m):
+                break  # it stops before the junction anyway; asks once it may go on
+            if s >= start:  # inside already (could not stop): take it even if held
+                if not self.jlocks.take(veh, p.node, p.lanes):
+                    self.junction_forced += 1
+                    self.jlocks.force(veh, p.node, p.lanes)
+                continue
+            if self._room_after(veh, p, s, length) and self.jlocks.take(veh, p.node, p.lanes):
+                continue
+            move.junction_wait = p.node
+            return self._stop_speed(move, start - 1.0 - s)
+        return math.inf
+
+    def _room_after(self, veh: str, p: Passage, s: float, length_m: float) -> bool:
+        """Whether a standing aircraft ahead leaves room to clear the junction."""
+        ahead = p.s_out_m + JUNCTION_PAD_M + length_m - s
+        lead = self.sumo.leader(veh, ahead)
+        if lead is None or self.sumo.speed_mps(lead[0]) > 0.5:
+            return True
+        return s + lead[1] - length_m >= p.s_out_m + JUNCTION_PAD_M
+
     def leg_arrived(self, move: _Move, t: float) -> None:
         """SUMO says the vehicle of the current leg reached its route end."""
         leg = move.leg
@@ -1072,6 +1247,7 @@ class _Day:
                 move.phase = "waiting_stand"
                 move.wait_from_s = t
                 self.waiting_stand.append(move)
+                self._stands_dirty = True
             elif action == "due":
                 move.phase = "landing"
                 self.landing_wait.append(move)
@@ -1080,6 +1256,7 @@ class _Day:
                 move.phase = "exit_wait"
                 move.wait_from_s = t
                 self.exit_wait.append(move)
+                self._stands_dirty = True
 
     def stand_ready(self, move: _Move) -> bool:
         """Departure: its aircraft is on the stand. Arrival: earlier departures have left."""
@@ -1096,7 +1273,9 @@ class _Day:
         return True
 
     def check_waits(self, t: float) -> None:
-        for move in list(self.waiting_stand):
+        stands = self._stands_dirty
+        self._stands_dirty = False
+        for move in list(self.waiting_stand) if stands else ():
             if self.stand_ready(move):
                 self.waiting_stand.remove(move)
                 self.request(move, t)
@@ -1108,7 +1287,7 @@ class _Day:
                 if t - move.m.time_s > 0.5:
                     self.airborne[move.key] = t - move.m.time_s
                 self.push(t + move.roll_s, move.key, "exit")
-        for move in list(self.exit_wait):
+        for move in list(self.exit_wait) if stands else ():
             if self.stand_ready(move):
                 self.exit_wait.remove(move)
                 self.request(move, t)
@@ -1122,7 +1301,8 @@ class _Day:
         self._request_chunk(move, 0, t)
 
     def _request_chunk(self, move: _Move, k: int, t: float) -> None:
-        a, b, _, _ = move.chunks[k]
+        a, b, req_index, _ = move.chunks[k]
+        req_at_start = req_index == -1
         locks = move.extra_locks if k == 0 else []
         try:
             self.res.request(
@@ -1131,7 +1311,12 @@ class _Day:
                 t,
                 locks,
                 span=(a, b),
-                priority=0 if move.m.kind == "arrival" and k == 0 else 1,
+                # an arrival waiting at its runway exit goes first (it blocks the exit)
+                priority=0 if move.m.kind == "arrival" and k == 0 and req_at_start else 1,
+                # a request made on the way (the aircraft stands on a taxiway, maybe with
+                # others queued behind) never waits on a claim, but claims itself
+                yields=req_at_start,
+                claims=True,
             )
         except EtaxiError as exc:
             self.fail(move, str(exc))
@@ -1164,6 +1349,7 @@ class _Day:
             move.stops.append(Stop("runway exit hold", "exit_hold", 0.0, move.wait_from_s, t))
         move.start_s = t
         self.started_keys.add(move.key)
+        self._stands_dirty = True
         self.start_leg(move, t)
 
     def start_leg(self, move: _Move, t: float) -> None:
@@ -1222,6 +1408,13 @@ class _Day:
             return True  # tug disconnect stop
         if move.waiting_chunk is not None:
             return True  # waiting for a reserved stretch ahead
+        if move.junction_wait is not None:  # waiting for a junction to clear
+            for other in self.jlocks.holders(move.junction_wait):
+                if other not in self.by_veh or other == veh:
+                    continue
+                if self.sumo.speed_mps(other) > 0.05 or self._legit(other, t, depth + 1):
+                    return True
+            # else: waiting for room behind the aircraft ahead (below)
         if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
             return True  # waiting for the runway
         lead = self.sumo.leader(veh, 300.0)
@@ -1236,6 +1429,7 @@ class _Day:
         move.end_s = t
         move.phase = "done"
         self.done_keys.add(move.key)
+        self._stands_dirty = True
         for holder in self.holders_of(move):
             self.res.release_all(holder)
         for leg in move.legs:
@@ -1250,6 +1444,7 @@ class _Day:
         for leg in move.legs:
             if self.by_veh.get(leg.veh) is move:
                 self.by_veh.pop(leg.veh, None)
+                self.jlocks.release_all(leg.veh)
                 try:
                     self.sumo.remove(leg.veh)
                 except SimulationError:
@@ -1263,6 +1458,7 @@ class _Day:
         self.ctl.cancel(move.key, t)
         move.phase = "failed"
         self.done_keys.add(move.key)
+        self._stands_dirty = True
         self.failures.append(Failure(move.m.flight_id, move.key, reason, t))
 
     def build_trace(self, move: _Move) -> MovementTrace:

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T13:04:37.592402+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T15:45:55.665950+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -28,6 +28,7 @@
         <no-turnarounds value="true"/>
         <junctions.join value="false"/>
         <junctions.corner-detail value="5"/>
+        <internal-junctions.vehicle-width value="36.00"/>
     </junctions>
 
     <report>
@@ -39,7 +40,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" internalJunctionsVehicleWidth="36.00" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-3120.81,-3805.32,4296.05,2131.70" origBoundary="8.497113,49.998410,8.600625,50.051779" projParameter="+proj=tmerc +lat_0=50.0326300 +lon_0=8.5406400 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"/>
 
@@ -62,25 +63,46 @@
         <lane id=":197_5_0" index="0" allow="aircraft" speed="6.65" length="11.75" width="15.00" shape="552.83,-403.17 548.76,-404.79 547.48,-405.60 548.97,-405.59 553.25,-404.77"/>
     </edge>
     <edge id=":197_6" function="internal">
-        <lane id=":197_6_0" index="0" allow="aircraft" speed="6.64" length="11.73" width="15.00" shape="552.83,-403.17 548.76,-404.78 547.46,-405.56 548.95,-405.50 553.21,-404.61"/>
+        <lane id=":197_6_0" index="0" allow="aircraft" speed="6.64" length="5.89" width="15.00" shape="552.83,-403.17 548.76,-404.78 547.46,-405.56"/>
     </edge>
     <edge id=":197_7" function="internal">
-        <lane id=":197_7_0" index="0" allow="aircraft" speed="6.63" length="11.71" width="15.00" shape="552.83,-403.17 548.76,-404.78 547.46,-405.54 548.94,-405.46 553.19,-404.53"/>
+        <lane id=":197_7_0" index="0" allow="aircraft" speed="6.63" length="5.88" width="15.00" shape="552.83,-403.17 548.76,-404.78 547.46,-405.54"/>
     </edge>
     <edge id=":197_8" function="internal">
-        <lane id=":197_8_0" index="0" allow="aircraft" speed="6.63" length="11.70" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.45,-405.52 548.93,-405.42 553.17,-404.46"/>
+        <lane id=":197_8_0" index="0" allow="aircraft" speed="6.63" length="5.88" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.45,-405.52"/>
     </edge>
     <edge id=":197_9" function="internal">
-        <lane id=":197_9_0" index="0" allow="aircraft" speed="6.62" length="11.70" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.45,-405.51 548.92,-405.38 553.15,-404.40"/>
+        <lane id=":197_9_0" index="0" allow="aircraft" speed="6.62" length="5.77" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.54,-405.45"/>
     </edge>
     <edge id=":197_10" function="internal">
-        <lane id=":197_10_0" index="0" allow="aircraft" speed="6.62" length="11.69" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.45,-405.50 548.91,-405.36 553.14,-404.35"/>
+        <lane id=":197_10_0" index="0" allow="aircraft" speed="6.62" length="5.75" width="15.00" shape="552.83,-403.17 548.75,-404.77 547.55,-405.44"/>
     </edge>
     <edge id=":197_11" function="internal">
-        <lane id=":197_11_0" index="0" allow="aircraft" speed="6.61" length="11.68" width="15.00" shape="552.83,-403.17 548.75,-404.76 547.44,-405.46 548.89,-405.28 553.11,-404.22"/>
+        <lane id=":197_11_0" index="0" allow="aircraft" speed="6.61" length="5.71" width="15.00" shape="552.83,-403.17 548.75,-404.76 547.57,-405.39"/>
     </edge>
     <edge id=":197_12" function="internal">
-        <lane id=":197_12_0" index="0" allow="aircraft" speed="6.61" length="11.67" width="15.00" shape="552.83,-403.17 548.75,-404.76 547.44,-405.46 548.89,-405.28 553.10,-404.21"/>
+        <lane id=":197_12_0" index="0" allow="aircraft" speed="6.61" length="5.71" width="15.00" shape="552.83,-403.17 548.75,-404.76 547.58,-405.39"/>
+    </edge>
+    <edge id=":197_50" function="internal">
+        <lane id=":197_50_0" index="0" allow="aircraft" speed="6.64" length="5.84" width="15.00" shape="547.46,-405.56 548.95,-405.50 553.21,-404.61"/>
+    </edge>
+    <edge id=":197_51" function="internal">
+        <lane id=":197_51_0" index="0" allow="aircraft" speed="6.63" length="5.83" width="15.00" shape="547.46,-405.54 548.94,-405.46 553.19,-404.53"/>
+    </edge>
+    <edge id=":197_52" function="internal">
+        <lane id=":197_52_0" index="0" allow="aircraft" speed="6.63" length="5.83" width="15.00" shape="547.45,-405.52 548.93,-405.42 553.17,-404.46"/>
+    </edge>
+    <edge id=":197_53" function="internal">
+        <lane id=":197_53_0" index="0" allow="aircraft" speed="6.62" length="5.93" width="15.00" shape="547.54,-405.45 547.45,-405.51 548.92,-405.38 553.15,-404.40"/>
+    </edge>
+    <edge id=":197_54" function="internal">
+        <lane id=":197_54_0" index="0" allow="aircraft" speed="6.62" length="5.94" width="15.00" shape="547.55,-405.44 547.45,-405.50 548.91,-405.36 553.14,-404.35"/>
+    </edge>
+    <edge id=":197_55" function="internal">
+        <lane id=":197_55_0" index="0" allow="aircraft" speed="6.61" length="5.96" width="15.00" shape="547.57,-405.39 547.44,-405.46 548.89,-405.28 553.11,-404.22"/>
+    </edge>
+    <edge id=":197_56" function="internal">
+        <lane id=":197_56_0" index="0" allow="aircraft" speed="6.61" length="5.97" width="15.00" shape="547.58,-405.39 547.44,-405.46 548.89,-405.28 553.10,-404.21"/>
     </edge>
     <edge id=":197_13" function="internal">
         <lane id=":197_13_0" index="0" allow="aircraft" speed="6.61" length="11.67" width="15.00" shape="553.10,-404.21 548.89,-405.28 547.44,-405.46 548.75,-404.76 552.83,-403.17"/>
@@ -197,10 +219,10 @@
         <lane id=":208_0_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1954.04,117.89 1932.21,109.77"/>
     </edge>
     <edge id=":208_1" function="internal">
-        <lane id=":208_1_0" index="0" allow="aircraft" speed="10.07" length="6.64" width="15.00" shape="1954.04,117.89 1949.50,115.42 1948.57,114.28"/>
+        <lane id=":208_1_0" index="0" allow="aircraft" speed="10.07" length="11.37" width="15.00" shape="1954.04,117.89 1949.50,115.42 1946.80,112.10 1946.41,110.22"/>
     </edge>
     <edge id=":208_6" function="internal">
-        <lane id=":208_6_0" index="0" allow="aircraft" speed="10.07" length="12.24" width="15.00" shape="1948.57,114.28 1946.80,112.10 1945.94,107.90 1946.92,102.84"/>
+        <lane id=":208_6_0" index="0" allow="aircraft" speed="10.07" length="7.52" width="15.00" shape="1946.41,110.22 1945.94,107.90 1946.92,102.84"/>
     </edge>
     <edge id=":208_2" function="internal">
         <lane id=":208_2_0" index="0" allow="aircraft" speed="10.07" length="18.89" width="15.00" shape="1946.92,102.84 1945.94,107.90 1946.80,112.10 1949.50,115.42 1954.04,117.89"/>
@@ -218,28 +240,28 @@
         <lane id=":209_0_0" index="0" allow="aircraft" speed="9.00" length="22.74" width="15.00" shape="1986.20,24.78 1981.75,22.61 1976.27,19.26 1971.03,15.56 1967.27,12.34"/>
     </edge>
     <edge id=":209_1" function="internal">
-        <lane id=":209_1_0" index="0" allow="aircraft" speed="6.81" length="12.19" width="15.00" shape="1986.20,24.78 1982.16,23.06 1980.95,21.96 1982.58,21.47 1987.04,21.61"/>
+        <lane id=":209_1_0" index="0" allow="aircraft" speed="6.81" length="2.62" width="15.00" shape="1986.20,24.78 1983.79,23.76"/>
     </edge>
     <edge id=":209_2" function="internal">
-        <lane id=":209_2_0" index="0" allow="aircraft" speed="7.03" length="12.79" width="15.00" shape="1986.20,24.78 1982.15,22.94 1980.94,21.48 1982.56,20.40 1987.01,19.71"/>
+        <lane id=":209_2_0" index="0" allow="aircraft" speed="7.03" length="2.41" width="15.00" shape="1986.20,24.78 1984.01,23.79"/>
     </edge>
     <edge id=":209_3" function="internal">
-        <lane id=":209_3_0" index="0" allow="aircraft" speed="7.06" length="12.85" width="15.00" shape="1986.20,24.78 1982.15,22.93 1980.93,21.43 1982.53,20.29 1986.95,19.50"/>
+        <lane id=":209_3_0" index="0" allow="aircraft" speed="7.06" length="2.39" width="15.00" shape="1986.20,24.78 1984.03,23.79"/>
     </edge>
     <edge id=":209_4" function="internal">
-        <lane id=":209_4_0" index="0" allow="aircraft" speed="7.10" length="12.95" width="15.00" shape="1986.20,24.78 1982.14,22.91 1980.91,21.35 1982.48,20.11 1986.87,19.18"/>
+        <lane id=":209_4_0" index="0" allow="aircraft" speed="7.10" length="2.36" width="15.00" shape="1986.20,24.78 1984.06,23.79"/>
     </edge>
     <edge id=":209_5" function="internal">
-        <lane id=":209_5_0" index="0" allow="aircraft" speed="7.14" length="13.04" width="15.00" shape="1986.20,24.78 1982.14,22.89 1980.89,21.28 1982.44,19.95 1986.80,18.91"/>
+        <lane id=":209_5_0" index="0" allow="aircraft" speed="7.14" length="2.33" width="15.00" shape="1986.20,24.78 1984.08,23.80"/>
     </edge>
     <edge id=":209_6" function="internal">
-        <lane id=":209_6_0" index="0" allow="aircraft" speed="7.18" length="13.16" width="15.00" shape="1986.20,24.78 1982.13,22.87 1980.87,21.20 1982.39,19.77 1986.71,18.58"/>
+        <lane id=":209_6_0" index="0" allow="aircraft" speed="7.18" length="2.30" width="15.00" shape="1986.20,24.78 1984.11,23.80"/>
     </edge>
     <edge id=":209_7" function="internal">
-        <lane id=":209_7_0" index="0" allow="aircraft" speed="9.00" length="6.63" width="15.00" shape="1986.20,24.78 1981.14,22.33 1980.34,21.71"/>
+        <lane id=":209_7_0" index="0" allow="aircraft" speed="9.00" length="2.20" width="15.00" shape="1986.20,24.78 1984.21,23.82"/>
     </edge>
     <edge id=":209_8" function="internal">
-        <lane id=":209_8_0" index="0" allow="aircraft" speed="9.00" length="6.58" width="15.00" shape="1986.20,24.78 1981.72,22.64 1980.33,21.82"/>
+        <lane id=":209_8_0" index="0" allow="aircraft" speed="9.00" length="2.25" width="15.00" shape="1986.20,24.78 1984.17,23.81"/>
     </edge>
     <edge id=":209_9" function="internal">
         <lane id=":209_9_0" index="0" allow="aircraft" speed="9.88" length="18.64" width="15.00" shape="1986.20,24.78 1981.18,23.69 1977.06,24.48 1973.83,27.15 1971.48,31.71"/>
@@ -248,7 +270,7 @@
         <lane id=":209_10_0" index="0" allow="aircraft" speed="9.00" length="22.77" width="15.00" shape="1986.20,24.78 1981.74,22.62 1976.23,19.30 1970.95,15.64 1967.15,12.46"/>
     </edge>
     <edge id=":209_11" function="internal">
-        <lane id=":209_11_0" index="0" allow="aircraft" speed="9.00" length="6.52" width="15.00" shape="1986.20,24.78 1981.64,22.71 1980.31,21.99"/>
+        <lane id=":209_11_0" index="0" allow="aircraft" speed="9.00" length="2.41" width="15.00" shape="1986.20,24.78 1984.00,23.78"/>
     </edge>
     <edge id=":209_12" function="internal">
         <lane id=":209_12_0" index="0" allow="aircraft" speed="9.00" length="23.34" width="15.00" shape="1986.20,24.78 1981.56,22.78 1975.62,19.86 1969.77,16.76 1965.43,14.18"/>
@@ -269,13 +291,31 @@
         <lane id=":209_17_0" index="0" allow="aircraft" speed="9.00" length="23.27" width="15.00" shape="1986.20,24.78 1964.30,16.90"/>
     </edge>
     <edge id=":209_70" function="internal">
-        <lane id=":209_70_0" index="0" allow="aircraft" speed="9.00" length="15.38" width="15.00" shape="1980.34,21.71 1976.89,19.04 1973.45,14.90 1970.81,9.92"/>
+        <lane id=":209_70_0" index="0" allow="aircraft" speed="6.81" length="9.58" width="15.00" shape="1983.79,23.76 1982.16,23.06 1980.95,21.96 1982.58,21.47 1987.04,21.61"/>
     </edge>
     <edge id=":209_71" function="internal">
-        <lane id=":209_71_0" index="0" allow="aircraft" speed="9.00" length="16.24" width="15.00" shape="1980.33,21.82 1976.16,19.37 1970.82,15.77 1966.95,12.66"/>
+        <lane id=":209_71_0" index="0" allow="aircraft" speed="7.03" length="10.38" width="15.00" shape="1984.01,23.79 1982.15,22.94 1980.94,21.48 1982.56,20.40 1987.01,19.71"/>
     </edge>
     <edge id=":209_72" function="internal">
-        <lane id=":209_72_0" index="0" allow="aircraft" speed="9.00" length="16.53" width="15.00" shape="1980.31,21.99 1975.90,19.62 1970.30,16.27 1966.19,13.42"/>
+        <lane id=":209_72_0" index="0" allow="aircraft" speed="7.06" length="10.46" width="15.00" shape="1984.03,23.79 1982.15,22.93 1980.93,21.43 1982.53,20.29 1986.95,19.50"/>
+    </edge>
+    <edge id=":209_73" function="internal">
+        <lane id=":209_73_0" index="0" allow="aircraft" speed="7.10" length="10.59" width="15.00" shape="1984.06,23.79 1982.14,22.91 1980.91,21.35 1982.48,20.11 1986.87,19.18"/>
+    </edge>
+    <edge id=":209_74" function="internal">
+        <lane id=":209_74_0" index="0" allow="aircraft" speed="7.14" length="10.70" width="15.00" shape="1984.08,23.80 1982.14,22.89 1980.89,21.28 1982.44,19.95 1986.80,18.91"/>
+    </edge>
+    <edge id=":209_75" function="internal">
+        <lane id=":209_75_0" index="0" allow="aircraft" speed="7.18" length="10.86" width="15.00" shape="1984.11,23.80 1982.13,22.87 1980.87,21.20 1982.39,19.77 1986.71,18.58"/>
+    </edge>
+    <edge id=":209_76" function="internal">
+        <lane id=":209_76_0" index="0" allow="aircraft" speed="9.00" length="19.81" width="15.00" shape="1984.21,23.82 1981.14,22.33 1976.89,19.04 1973.45,14.90 1970.81,9.92"/>
+    </edge>
+    <edge id=":209_77" function="internal">
+        <lane id=":209_77_0" index="0" allow="aircraft" speed="9.00" length="20.57" width="15.00" shape="1984.17,23.81 1981.72,22.64 1976.16,19.37 1970.82,15.77 1966.95,12.66"/>
+    </edge>
+    <edge id=":209_78" function="internal">
+        <lane id=":209_78_0" index="0" allow="aircraft" speed="9.00" length="20.64" width="15.00" shape="1984.00,23.78 1981.64,22.71 1975.90,19.62 1970.30,16.27 1966.19,13.42"/>
     </edge>
     <edge id=":209_18" function="internal">
         <lane id=":209_18_0" index="0" allow="aircraft" speed="6.81" length="12.19" width="15.00" shape="1987.04,21.61 1982.58,21.47 1980.95,21.96 1982.16,23.06 1986.20,24.78"/>
@@ -389,19 +429,19 @@
         <lane id=":209_54_0" index="0" allow="aircraft" speed="9.00" length="20.16" width="15.00" shape="1971.48,31.71 1973.88,26.96 1977.27,23.69 1981.66,21.91 1987.04,21.61"/>
     </edge>
     <edge id=":209_55" function="internal">
-        <lane id=":209_55_0" index="0" allow="aircraft" speed="9.00" length="10.39" width="15.00" shape="1971.48,31.71 1973.88,26.84 1977.26,23.21"/>
+        <lane id=":209_55_0" index="0" allow="aircraft" speed="9.00" length="20.85" width="15.00" shape="1971.48,31.71 1973.88,26.84 1977.26,23.21 1981.64,20.84 1987.01,19.71"/>
     </edge>
     <edge id=":209_56" function="internal">
-        <lane id=":209_56_0" index="0" allow="aircraft" speed="9.00" length="9.98" width="15.00" shape="1971.48,31.71 1973.87,26.82 1976.95,23.48"/>
+        <lane id=":209_56_0" index="0" allow="aircraft" speed="9.00" length="20.90" width="15.00" shape="1971.48,31.71 1973.87,26.82 1977.25,23.16 1981.61,20.72 1986.95,19.50"/>
     </edge>
     <edge id=":209_57" function="internal">
-        <lane id=":209_57_0" index="0" allow="aircraft" speed="9.00" length="10.19" width="15.00" shape="1971.48,31.71 1973.87,26.80 1977.04,23.29"/>
+        <lane id=":209_57_0" index="0" allow="aircraft" speed="9.00" length="20.97" width="15.00" shape="1971.48,31.71 1973.87,26.80 1977.23,23.08 1981.56,20.54 1986.87,19.18"/>
     </edge>
     <edge id=":209_58" function="internal">
-        <lane id=":209_58_0" index="0" allow="aircraft" speed="9.00" length="9.92" width="15.00" shape="1971.48,31.71 1973.86,26.79 1976.82,23.45"/>
+        <lane id=":209_58_0" index="0" allow="aircraft" speed="9.00" length="21.04" width="15.00" shape="1971.48,31.71 1973.86,26.79 1977.21,23.01 1981.52,20.39 1986.80,18.91"/>
     </edge>
     <edge id=":209_59" function="internal">
-        <lane id=":209_59_0" index="0" allow="aircraft" speed="9.00" length="10.18" width="15.00" shape="1971.48,31.71 1973.86,26.77 1976.94,23.22"/>
+        <lane id=":209_59_0" index="0" allow="aircraft" speed="9.00" length="21.12" width="15.00" shape="1971.48,31.71 1973.86,26.77 1977.19,22.93 1981.47,20.20 1986.71,18.58"/>
     </edge>
     <edge id=":209_60" function="internal">
         <lane id=":209_60_0" index="0" allow="aircraft" speed="9.00" length="22.03" width="15.00" shape="1971.48,31.71 1972.34,26.96 1972.48,20.77 1971.95,14.61 1970.81,9.92"/>
@@ -433,41 +473,26 @@
     <edge id=":209_69" function="internal">
         <lane id=":209_69_0" index="0" allow="aircraft" speed="9.00" length="18.96" width="15.00" shape="1971.48,31.71 1972.47,26.64 1971.61,22.42 1968.93,19.05 1964.41,16.52"/>
     </edge>
-    <edge id=":209_73" function="internal">
-        <lane id=":209_73_0" index="0" allow="aircraft" speed="9.00" length="10.47" width="15.00" shape="1977.26,23.21 1981.64,20.84 1987.01,19.71"/>
-    </edge>
-    <edge id=":209_74" function="internal">
-        <lane id=":209_74_0" index="0" allow="aircraft" speed="9.00" length="10.91" width="15.00" shape="1976.95,23.48 1977.25,23.16 1981.61,20.72 1986.95,19.50"/>
-    </edge>
-    <edge id=":209_75" function="internal">
-        <lane id=":209_75_0" index="0" allow="aircraft" speed="9.00" length="10.78" width="15.00" shape="1977.04,23.29 1977.23,23.08 1981.56,20.54 1986.87,19.18"/>
-    </edge>
-    <edge id=":209_76" function="internal">
-        <lane id=":209_76_0" index="0" allow="aircraft" speed="9.00" length="11.11" width="15.00" shape="1976.82,23.45 1977.21,23.01 1981.52,20.39 1986.80,18.91"/>
-    </edge>
-    <edge id=":209_77" function="internal">
-        <lane id=":209_77_0" index="0" allow="aircraft" speed="9.00" length="10.94" width="15.00" shape="1976.94,23.22 1977.19,22.93 1981.47,20.20 1986.71,18.58"/>
-    </edge>
     <edge id=":210_0" function="internal">
         <lane id=":210_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3560.81,610.80 3538.96,602.76"/>
     </edge>
     <edge id=":210_1" function="internal">
-        <lane id=":210_1_0" index="0" allow="aircraft" speed="9.00" length="8.48" width="15.00" shape="3560.81,610.80 3555.95,608.33 3553.75,606.25"/>
+        <lane id=":210_1_0" index="0" allow="aircraft" speed="9.00" length="11.83" width="15.00" shape="3560.81,610.80 3555.95,608.33 3552.31,604.90 3551.64,603.70"/>
     </edge>
     <edge id=":210_2" function="internal">
-        <lane id=":210_2_0" index="0" allow="aircraft" speed="9.00" length="8.49" width="15.00" shape="3560.81,610.80 3555.98,608.32 3553.78,606.19"/>
+        <lane id=":210_2_0" index="0" allow="aircraft" speed="9.00" length="12.26" width="15.00" shape="3560.81,610.80 3555.98,608.32 3552.41,604.87 3551.55,603.22"/>
     </edge>
     <edge id=":210_3" function="internal">
-        <lane id=":210_3_0" index="0" allow="aircraft" speed="9.00" length="8.60" width="15.00" shape="3560.81,610.80 3556.73,608.32 3554.11,605.53"/>
+        <lane id=":210_3_0" index="0" allow="aircraft" speed="9.00" length="11.18" width="15.00" shape="3560.81,610.80 3556.73,608.32 3553.04,604.38 3552.53,603.51"/>
     </edge>
     <edge id=":210_14" function="internal">
-        <lane id=":210_14_0" index="0" allow="aircraft" speed="9.00" length="12.49" width="15.00" shape="3553.75,606.25 3552.31,604.90 3549.88,600.50 3548.66,595.15"/>
+        <lane id=":210_14_0" index="0" allow="aircraft" speed="9.00" length="9.14" width="15.00" shape="3551.64,603.70 3549.88,600.50 3548.66,595.15"/>
     </edge>
     <edge id=":210_15" function="internal">
-        <lane id=":210_15_0" index="0" allow="aircraft" speed="9.00" length="12.40" width="15.00" shape="3553.78,606.19 3552.41,604.87 3550.11,600.44 3549.07,595.04"/>
+        <lane id=":210_15_0" index="0" allow="aircraft" speed="9.00" length="8.63" width="15.00" shape="3551.55,603.22 3550.11,600.44 3549.07,595.04"/>
     </edge>
     <edge id=":210_16" function="internal">
-        <lane id=":210_16_0" index="0" allow="aircraft" speed="9.00" length="11.81" width="15.00" shape="3554.11,605.53 3553.04,604.38 3550.31,599.71 3549.07,595.04"/>
+        <lane id=":210_16_0" index="0" allow="aircraft" speed="9.00" length="9.23" width="15.00" shape="3552.53,603.51 3550.31,599.71 3549.07,595.04"/>
     </edge>
     <edge id=":210_4" function="internal">
         <lane id=":210_4_0" index="0" allow="aircraft" speed="9.00" length="20.89" width="15.00" shape="3549.07,595.04 3550.11,600.44 3552.41,604.87 3555.98,608.32 3560.81,610.80"/>
@@ -509,10 +534,10 @@
         <lane id=":220_2_0" index="0" allow="aircraft" speed="12.86" length="22.91" width="15.00" shape="3945.37,1674.12 3948.16,1669.99 3951.35,1664.36 3954.24,1658.56 3956.10,1653.94"/>
     </edge>
     <edge id=":220_3" function="internal">
-        <lane id=":220_3_0" index="0" allow="aircraft" speed="7.34" length="0.13" width="15.00" shape="3945.37,1674.12 3945.46,1674.02"/>
+        <lane id=":220_3_0" index="0" allow="aircraft" speed="7.34" length="3.05" width="15.00" shape="3945.37,1674.12 3947.50,1671.93"/>
     </edge>
     <edge id=":220_6" function="internal">
-        <lane id=":220_6_0" index="0" allow="aircraft" speed="7.34" length="13.53" width="15.00" shape="3945.46,1674.02 3948.52,1670.88 3950.67,1670.25 3951.82,1672.24 3951.98,1676.84"/>
+        <lane id=":220_6_0" index="0" allow="aircraft" speed="7.34" length="10.61" width="15.00" shape="3947.50,1671.93 3948.52,1670.88 3950.67,1670.25 3951.82,1672.24 3951.98,1676.84"/>
     </edge>
     <edge id=":220_4" function="internal">
         <lane id=":220_4_0" index="0" allow="aircraft" speed="7.34" length="13.66" width="15.00" shape="3951.98,1676.84 3951.82,1672.24 3950.67,1670.25 3948.52,1670.88 3945.37,1674.12"/>
@@ -533,13 +558,16 @@
         <lane id=":221_3_0" index="0" allow="aircraft" speed="10.90" length="19.98" width="15.00" shape="-391.44,501.88 -386.28,503.01 -381.71,502.37 -377.72,499.94 -374.33,495.73"/>
     </edge>
     <edge id=":221_4" function="internal">
-        <lane id=":221_4_0" index="0" allow="aircraft" speed="9.00" length="5.20" width="15.00" shape="-391.44,501.88 -386.87,504.35"/>
+        <lane id=":221_4_0" index="0" allow="aircraft" speed="9.00" length="3.25" width="15.00" shape="-391.44,501.88 -388.59,503.42"/>
     </edge>
     <edge id=":221_5" function="internal">
-        <lane id=":221_5_0" index="0" allow="aircraft" speed="7.24" length="13.32" width="15.00" shape="-391.44,501.88 -387.38,503.81 -386.09,505.56 -387.57,507.13 -391.84,508.51"/>
+        <lane id=":221_5_0" index="0" allow="aircraft" speed="7.24" length="3.23" width="15.00" shape="-391.44,501.88 -388.53,503.26"/>
     </edge>
     <edge id=":221_10" function="internal">
-        <lane id=":221_10_0" index="0" allow="aircraft" speed="9.00" length="13.90" width="15.00" shape="-386.87,504.35 -384.07,507.70 -383.04,511.94 -383.78,517.06"/>
+        <lane id=":221_10_0" index="0" allow="aircraft" speed="9.00" length="15.85" width="15.00" shape="-388.59,503.42 -386.87,504.35 -384.07,507.70 -383.04,511.94 -383.78,517.06"/>
+    </edge>
+    <edge id=":221_11" function="internal">
+        <lane id=":221_11_0" index="0" allow="aircraft" speed="7.24" length="10.09" width="15.00" shape="-388.53,503.26 -387.38,503.81 -386.09,505.56 -387.57,507.13 -391.84,508.51"/>
     </edge>
     <edge id=":221_6" function="internal">
         <lane id=":221_6_0" index="0" allow="aircraft" speed="7.24" length="13.32" width="15.00" shape="-391.84,508.51 -387.57,507.13 -386.09,505.56 -387.38,503.81 -391.44,501.88"/>
@@ -572,16 +600,16 @@
         <lane id=":222_5_0" index="0" allow="aircraft" speed="12.86" length="23.30" width="15.00" shape="-761.58,364.33 -739.77,372.51"/>
     </edge>
     <edge id=":222_6" function="internal">
-        <lane id=":222_6_0" index="0" allow="aircraft" speed="9.00" length="6.56" width="15.00" shape="-761.58,364.33 -757.27,366.67 -755.93,367.64"/>
+        <lane id=":222_6_0" index="0" allow="aircraft" speed="9.00" length="5.59" width="15.00" shape="-761.58,364.33 -757.27,366.67 -756.71,367.07"/>
     </edge>
     <edge id=":222_7" function="internal">
-        <lane id=":222_7_0" index="0" allow="aircraft" speed="9.00" length="6.38" width="15.00" shape="-761.58,364.33 -758.09,366.77 -756.93,368.55"/>
+        <lane id=":222_7_0" index="0" allow="aircraft" speed="9.00" length="9.72" width="15.00" shape="-761.58,364.33 -758.09,366.77 -755.57,370.64 -755.35,371.45"/>
     </edge>
     <edge id=":222_10" function="internal">
-        <lane id=":222_10_0" index="0" allow="aircraft" speed="9.00" length="15.96" width="15.00" shape="-755.93,367.64 -752.13,370.40 -747.34,374.58 -744.09,378.26"/>
+        <lane id=":222_10_0" index="0" allow="aircraft" speed="9.00" length="16.93" width="15.00" shape="-756.71,367.07 -752.13,370.40 -747.34,374.58 -744.09,378.26"/>
     </edge>
     <edge id=":222_11" function="internal">
-        <lane id=":222_11_0" index="0" allow="aircraft" speed="9.00" length="11.38" width="15.00" shape="-756.93,368.55 -755.57,370.64 -754.37,375.11 -754.87,379.33"/>
+        <lane id=":222_11_0" index="0" allow="aircraft" speed="9.00" length="8.04" width="15.00" shape="-755.35,371.45 -754.37,375.11 -754.87,379.33"/>
     </edge>
     <edge id=":222_8" function="internal">
         <lane id=":222_8_0" index="0" allow="aircraft" speed="9.00" length="18.77" width="15.00" shape="-754.87,379.33 -753.72,374.32 -754.45,370.15 -757.07,366.82 -761.58,364.33"/>
@@ -605,10 +633,10 @@
         <lane id=":228_4_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-1024.39,371.55 -1019.40,372.22 -1012.92,373.42 -1006.49,374.85 -1001.63,376.19"/>
     </edge>
     <edge id=":228_5" function="internal">
-        <lane id=":228_5_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="-1024.39,371.55 -1019.19,372.70 -1017.27,373.94"/>
+        <lane id=":228_5_0" index="0" allow="aircraft" speed="9.00" length="12.74" width="15.00" shape="-1024.39,371.55 -1019.19,372.70 -1015.34,375.19 -1013.79,377.56"/>
     </edge>
     <edge id=":228_6" function="internal">
-        <lane id=":228_6_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="-1017.27,373.94 -1015.34,375.19 -1012.83,379.04 -1011.68,384.23"/>
+        <lane id=":228_6_0" index="0" allow="aircraft" speed="9.00" length="7.08" width="15.00" shape="-1013.79,377.56 -1012.83,379.04 -1011.68,384.23"/>
     </edge>
     <edge id=":229_0" function="internal">
         <lane id=":229_0_0" index="0" allow="aircraft" speed="9.00" length="22.91" width="15.00" shape="-864.58,409.97 -866.62,414.52 -869.72,420.21 -873.11,425.72 -876.04,429.75"/>
@@ -620,10 +648,10 @@
         <lane id=":229_2_0" index="0" allow="aircraft" speed="10.04" length="18.82" width="15.00" shape="-879.48,417.23 -874.42,418.16 -870.25,417.27 -866.97,414.54 -864.58,409.97"/>
     </edge>
     <edge id=":229_3" function="internal">
-        <lane id=":229_3_0" index="0" allow="aircraft" speed="8.64" length="2.30" width="15.00" shape="-879.48,417.23 -877.42,418.26"/>
+        <lane id=":229_3_0" index="0" allow="aircraft" speed="8.64" length="1.43" width="15.00" shape="-879.48,417.23 -878.20,417.87"/>
     </edge>
     <edge id=":229_6" function="internal">
-        <lane id=":229_6_0" index="0" allow="aircraft" speed="8.64" length="14.34" width="15.00" shape="-877.42,418.26 -875.13,419.40 -873.11,422.21 -873.41,425.66 -876.04,429.75"/>
+        <lane id=":229_6_0" index="0" allow="aircraft" speed="8.64" length="15.21" width="15.00" shape="-878.20,417.87 -875.13,419.40 -873.11,422.21 -873.41,425.66 -876.04,429.75"/>
     </edge>
     <edge id=":229_4" function="internal">
         <lane id=":229_4_0" index="0" allow="aircraft" speed="8.64" length="16.64" width="15.00" shape="-876.04,429.75 -873.41,425.66 -873.11,422.21 -875.13,419.40 -879.48,417.23"/>
@@ -647,10 +675,10 @@
         <lane id=":231_2_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="-1180.34,345.31 -1158.37,352.89"/>
     </edge>
     <edge id=":231_3" function="internal">
-        <lane id=":231_3_0" index="0" allow="aircraft" speed="9.84" length="6.32" width="15.00" shape="-1180.34,345.31 -1175.79,347.65 -1175.03,348.58"/>
+        <lane id=":231_3_0" index="0" allow="aircraft" speed="9.84" length="11.22" width="15.00" shape="-1180.34,345.31 -1175.79,347.65 -1173.14,350.87 -1172.79,352.77"/>
     </edge>
     <edge id=":231_6" function="internal">
-        <lane id=":231_6_0" index="0" allow="aircraft" speed="9.84" length="12.28" width="15.00" shape="-1175.03,348.58 -1173.14,350.87 -1172.38,354.99 -1173.51,359.98"/>
+        <lane id=":231_6_0" index="0" allow="aircraft" speed="9.84" length="7.38" width="15.00" shape="-1172.79,352.77 -1172.38,354.99 -1173.51,359.98"/>
     </edge>
     <edge id=":231_4" function="internal">
         <lane id=":231_4_0" index="0" allow="aircraft" speed="9.84" length="18.60" width="15.00" shape="-1173.51,359.98 -1172.38,354.99 -1173.14,350.87 -1175.79,347.65 -1180.34,345.31"/>
@@ -671,16 +699,16 @@
         <lane id=":232_3_0" index="0" allow="aircraft" speed="9.84" length="17.92" width="15.00" shape="-1200.72,431.19 -1201.81,435.97 -1201.11,439.96 -1198.64,443.19 -1194.39,445.63"/>
     </edge>
     <edge id=":232_4" function="internal">
-        <lane id=":232_4_0" index="0" allow="aircraft" speed="9.00" length="3.54" width="15.00" shape="-1200.72,431.19 -1202.43,434.30"/>
+        <lane id=":232_4_0" index="0" allow="aircraft" speed="9.00" length="2.69" width="15.00" shape="-1200.72,431.19 -1202.02,433.55"/>
     </edge>
     <edge id=":232_5" function="internal">
-        <lane id=":232_5_0" index="0" allow="aircraft" speed="9.00" length="3.54" width="15.00" shape="-1200.72,431.19 -1202.44,434.28"/>
+        <lane id=":232_5_0" index="0" allow="aircraft" speed="9.00" length="2.65" width="15.00" shape="-1200.72,431.19 -1202.01,433.51"/>
     </edge>
     <edge id=":232_10" function="internal">
-        <lane id=":232_10_0" index="0" allow="aircraft" speed="9.00" length="14.97" width="15.00" shape="-1202.43,434.30 -1203.12,435.56 -1206.37,438.35 -1210.47,439.55 -1215.43,439.16"/>
+        <lane id=":232_10_0" index="0" allow="aircraft" speed="9.00" length="15.82" width="15.00" shape="-1202.02,433.55 -1203.12,435.56 -1206.37,438.35 -1210.47,439.55 -1215.43,439.16"/>
     </edge>
     <edge id=":232_11" function="internal">
-        <lane id=":232_11_0" index="0" allow="aircraft" speed="9.00" length="14.28" width="15.00" shape="-1202.44,434.28 -1203.09,435.46 -1206.26,437.94 -1210.23,438.64 -1214.99,437.55"/>
+        <lane id=":232_11_0" index="0" allow="aircraft" speed="9.00" length="15.17" width="15.00" shape="-1202.01,433.51 -1203.09,435.46 -1206.26,437.94 -1210.23,438.64 -1214.99,437.55"/>
     </edge>
     <edge id=":232_6" function="internal">
         <lane id=":232_6_0" index="0" allow="aircraft" speed="9.00" length="17.82" width="15.00" shape="-1214.99,437.55 -1210.23,438.64 -1206.26,437.94 -1203.09,435.46 -1200.72,431.19"/>
@@ -713,10 +741,16 @@
         <lane id=":233_5_0" index="0" allow="aircraft" speed="12.86" length="22.12" width="15.00" shape="-1188.53,447.97 -1167.87,455.88"/>
     </edge>
     <edge id=":233_6" function="internal">
-        <lane id=":233_6_0" index="0" allow="aircraft" speed="9.00" length="22.36" width="15.00" shape="-1188.53,447.97 -1184.04,449.94 -1178.38,452.67 -1172.79,455.52 -1168.50,457.89"/>
+        <lane id=":233_6_0" index="0" allow="aircraft" speed="9.00" length="13.79" width="15.00" shape="-1188.53,447.97 -1184.04,449.94 -1178.38,452.67 -1176.06,453.86"/>
     </edge>
     <edge id=":233_7" function="internal">
-        <lane id=":233_7_0" index="0" allow="aircraft" speed="5.91" length="6.23" width="15.00" shape="-1188.53,447.97 -1187.70,449.05 -1187.63,450.79 -1188.21,452.45 -1189.31,453.26"/>
+        <lane id=":233_7_0" index="0" allow="aircraft" speed="5.91" length="3.28" width="15.00" shape="-1188.53,447.97 -1187.70,449.05 -1187.63,450.79 -1187.69,450.96"/>
+    </edge>
+    <edge id=":233_10" function="internal">
+        <lane id=":233_10_0" index="0" allow="aircraft" speed="9.00" length="8.56" width="15.00" shape="-1176.06,453.86 -1172.79,455.52 -1168.50,457.89"/>
+    </edge>
+    <edge id=":233_11" function="internal">
+        <lane id=":233_11_0" index="0" allow="aircraft" speed="5.91" length="2.95" width="15.00" shape="-1187.69,450.96 -1188.21,452.45 -1189.31,453.26"/>
     </edge>
     <edge id=":233_8" function="internal">
         <lane id=":233_8_0" index="0" allow="aircraft" speed="6.99" length="12.31" width="15.00" shape="-1189.31,453.26 -1185.11,452.49 -1183.58,451.35 -1184.72,449.84 -1188.53,447.97"/>
@@ -764,10 +798,10 @@
         <lane id=":236_2_0" index="0" allow="aircraft" speed="12.86" length="22.09" width="15.00" shape="2724.73,1748.09 2728.71,1745.34 2733.19,1741.04 2737.18,1736.28 2739.66,1732.13"/>
     </edge>
     <edge id=":236_3" function="internal">
-        <lane id=":236_3_0" index="0" allow="aircraft" speed="8.02" length="2.06" width="15.00" shape="2724.73,1748.09 2726.69,1747.43"/>
+        <lane id=":236_3_0" index="0" allow="aircraft" speed="8.02" length="3.50" width="15.00" shape="2724.73,1748.09 2728.05,1746.98"/>
     </edge>
     <edge id=":236_6" function="internal">
-        <lane id=":236_6_0" index="0" allow="aircraft" speed="8.02" length="13.32" width="15.00" shape="2726.69,1747.43 2729.25,1746.57 2732.18,1747.12 2733.52,1749.73 2733.27,1754.42"/>
+        <lane id=":236_6_0" index="0" allow="aircraft" speed="8.02" length="11.88" width="15.00" shape="2728.05,1746.98 2729.25,1746.57 2732.18,1747.12 2733.52,1749.73 2733.27,1754.42"/>
     </edge>
     <edge id=":236_4" function="internal">
         <lane id=":236_4_0" index="0" allow="aircraft" speed="8.02" length="15.38" width="15.00" shape="2733.27,1754.42 2733.52,1749.73 2732.18,1747.12 2729.25,1746.57 2724.73,1748.09"/>
@@ -788,16 +822,16 @@
         <lane id=":237_3_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="2658.83,1779.79 2637.52,1789.85"/>
     </edge>
     <edge id=":237_4" function="internal">
-        <lane id=":237_4_0" index="0" allow="aircraft" speed="9.00" length="3.11" width="15.00" shape="2658.83,1779.79 2655.87,1780.74"/>
+        <lane id=":237_4_0" index="0" allow="aircraft" speed="9.00" length="10.56" width="15.00" shape="2658.83,1779.79 2653.76,1781.42 2649.20,1781.18 2648.60,1780.87"/>
     </edge>
     <edge id=":237_5" function="internal">
-        <lane id=":237_5_0" index="0" allow="aircraft" speed="7.68" length="3.00" width="15.00" shape="2658.83,1779.79 2655.84,1780.01"/>
+        <lane id=":237_5_0" index="0" allow="aircraft" speed="7.68" length="7.11" width="15.00" shape="2658.83,1779.79 2655.84,1780.01 2652.66,1778.57 2652.22,1778.13"/>
     </edge>
     <edge id=":237_14" function="internal">
-        <lane id=":237_14_0" index="0" allow="aircraft" speed="9.00" length="16.67" width="15.00" shape="2655.87,1780.74 2653.76,1781.42 2649.20,1781.18 2645.14,1779.08 2641.59,1775.12"/>
+        <lane id=":237_14_0" index="0" allow="aircraft" speed="9.00" length="9.22" width="15.00" shape="2648.60,1780.87 2645.14,1779.08 2641.59,1775.12"/>
     </edge>
     <edge id=":237_15" function="internal">
-        <lane id=":237_15_0" index="0" allow="aircraft" speed="7.68" length="9.96" width="15.00" shape="2655.84,1780.01 2652.66,1778.57 2650.20,1776.10 2649.37,1773.23"/>
+        <lane id=":237_15_0" index="0" allow="aircraft" speed="7.68" length="5.85" width="15.00" shape="2652.22,1778.13 2650.20,1776.10 2649.37,1773.23"/>
     </edge>
     <edge id=":237_6" function="internal">
         <lane id=":237_6_0" index="0" allow="aircraft" speed="8.23" length="15.92" width="15.00" shape="2649.37,1773.23 2649.52,1778.02 2651.14,1780.71 2654.25,1781.30 2658.83,1779.79"/>
@@ -821,10 +855,10 @@
         <lane id=":237_12_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="2637.52,1789.85 2658.83,1779.79"/>
     </edge>
     <edge id=":237_13" function="internal">
-        <lane id=":237_13_0" index="0" allow="aircraft" speed="9.00" length="5.56" width="15.00" shape="2637.52,1789.85 2642.37,1788.39 2642.85,1788.46"/>
+        <lane id=":237_13_0" index="0" allow="aircraft" speed="9.00" length="10.99" width="15.00" shape="2637.52,1789.85 2642.37,1788.39 2646.24,1788.95 2647.74,1790.29"/>
     </edge>
     <edge id=":237_16" function="internal">
-        <lane id=":237_16_0" index="0" allow="aircraft" speed="9.00" length="12.30" width="15.00" shape="2642.85,1788.46 2646.24,1788.95 2649.14,1791.54 2651.07,1796.14"/>
+        <lane id=":237_16_0" index="0" allow="aircraft" speed="9.00" length="6.87" width="15.00" shape="2647.74,1790.29 2649.14,1791.54 2651.07,1796.14"/>
     </edge>
     <edge id=":238_0" function="internal">
         <lane id=":238_0_0" index="0" allow="aircraft" speed="9.00" length="18.02" width="15.00" shape="2575.96,1830.93 2573.94,1826.34 2570.97,1823.74 2567.04,1823.12 2562.15,1824.50"/>
@@ -839,10 +873,10 @@
         <lane id=":238_3_0" index="0" allow="aircraft" speed="12.86" length="23.50" width="15.00" shape="2583.56,1814.82 2562.15,1824.50"/>
     </edge>
     <edge id=":238_4" function="internal">
-        <lane id=":238_4_0" index="0" allow="aircraft" speed="9.00" length="6.35" width="15.00" shape="2583.56,1814.82 2578.62,1816.30 2577.44,1816.16"/>
+        <lane id=":238_4_0" index="0" allow="aircraft" speed="9.00" length="11.39" width="15.00" shape="2583.56,1814.82 2578.62,1816.30 2574.47,1815.81 2572.82,1814.60"/>
     </edge>
     <edge id=":238_10" function="internal">
-        <lane id=":238_10_0" index="0" allow="aircraft" speed="9.00" length="12.27" width="15.00" shape="2577.44,1816.16 2574.47,1815.81 2571.12,1813.35 2568.57,1808.92"/>
+        <lane id=":238_10_0" index="0" allow="aircraft" speed="9.00" length="7.23" width="15.00" shape="2572.82,1814.60 2571.12,1813.35 2568.57,1808.92"/>
     </edge>
     <edge id=":238_5" function="internal">
         <lane id=":238_5_0" index="0" allow="aircraft" speed="9.00" length="18.61" width="15.00" shape="2568.57,1808.92 2571.12,1813.35 2574.47,1815.81 2578.62,1816.30 2583.56,1814.82"/>
@@ -857,10 +891,10 @@
         <lane id=":238_8_0" index="0" allow="aircraft" speed="12.86" length="23.50" width="15.00" shape="2562.15,1824.50 2583.56,1814.82"/>
     </edge>
     <edge id=":238_9" function="internal">
-        <lane id=":238_9_0" index="0" allow="aircraft" speed="9.00" length="5.74" width="15.00" shape="2562.15,1824.50 2567.04,1823.12 2567.69,1823.23"/>
+        <lane id=":238_9_0" index="0" allow="aircraft" speed="9.00" length="11.03" width="15.00" shape="2562.15,1824.50 2567.04,1823.12 2570.97,1823.74 2572.45,1825.04"/>
     </edge>
     <edge id=":238_11" function="internal">
-        <lane id=":238_11_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="2567.69,1823.23 2570.97,1823.74 2573.94,1826.34 2575.96,1830.93"/>
+        <lane id=":238_11_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="2572.45,1825.04 2573.94,1826.34 2575.96,1830.93"/>
     </edge>
     <edge id=":239_0" function="internal">
         <lane id=":239_0_0" index="0" allow="aircraft" speed="9.00" length="17.42" width="15.00" shape="2451.33,1885.77 2448.79,1881.51 2448.51,1877.79 2450.48,1874.61 2454.72,1871.97"/>
@@ -878,7 +912,10 @@
         <lane id=":239_4_0" index="0" allow="aircraft" speed="9.00" length="23.35" width="15.00" shape="2454.72,1871.97 2450.20,1874.23 2444.41,1877.45 2438.73,1880.84 2434.51,1883.62"/>
     </edge>
     <edge id=":239_5" function="internal">
-        <lane id=":239_5_0" index="0" allow="aircraft" speed="7.28" length="13.53" width="15.00" shape="2454.72,1871.97 2450.43,1873.42 2448.28,1873.03 2448.27,1870.81 2450.41,1866.74"/>
+        <lane id=":239_5_0" index="0" allow="aircraft" speed="7.28" length="3.07" width="15.00" shape="2454.72,1871.97 2451.81,1872.95"/>
+    </edge>
+    <edge id=":239_8" function="internal">
+        <lane id=":239_8_0" index="0" allow="aircraft" speed="7.28" length="10.46" width="15.00" shape="2451.81,1872.95 2450.43,1873.42 2448.28,1873.03 2448.27,1870.81 2450.41,1866.74"/>
     </edge>
     <edge id=":239_6" function="internal">
         <lane id=":239_6_0" index="0" allow="aircraft" speed="7.28" length="13.53" width="15.00" shape="2450.41,1866.74 2448.27,1870.81 2448.28,1873.03 2450.43,1873.42 2454.72,1871.97"/>
@@ -896,10 +933,7 @@
         <lane id=":242_2_0" index="0" allow="aircraft" speed="9.00" length="23.37" width="15.00" shape="2395.40,1562.07 2391.68,1565.49 2386.53,1569.67 2381.22,1573.64 2377.00,1576.41"/>
     </edge>
     <edge id=":242_3" function="internal">
-        <lane id=":242_3_0" index="0" allow="aircraft" speed="9.00" length="15.75" width="15.00" shape="2395.40,1562.07 2391.26,1565.35 2386.86,1566.81 2382.19,1566.43 2381.14,1565.96"/>
-    </edge>
-    <edge id=":242_6" function="internal">
-        <lane id=":242_6_0" index="0" allow="aircraft" speed="9.00" length="4.26" width="15.00" shape="2381.14,1565.96 2377.25,1564.23"/>
+        <lane id=":242_3_0" index="0" allow="aircraft" speed="9.00" length="20.01" width="15.00" shape="2395.40,1562.07 2391.26,1565.35 2386.86,1566.81 2382.19,1566.43 2377.25,1564.23"/>
     </edge>
     <edge id=":242_4" function="internal">
         <lane id=":242_4_0" index="0" allow="aircraft" speed="9.00" length="20.01" width="15.00" shape="2377.25,1564.23 2382.19,1566.43 2386.86,1566.81 2391.26,1565.35 2395.40,1562.07"/>
@@ -926,16 +960,16 @@
         <lane id=":244_5_0" index="0" allow="aircraft" speed="9.00" length="23.76" width="15.00" shape="1995.90,1406.41 1995.84,1430.17"/>
     </edge>
     <edge id=":244_6" function="internal">
-        <lane id=":244_6_0" index="0" allow="aircraft" speed="9.00" length="5.59" width="15.00" shape="1995.90,1406.41 1995.47,1411.40 1995.36,1411.98"/>
+        <lane id=":244_6_0" index="0" allow="aircraft" speed="9.00" length="4.06" width="15.00" shape="1995.90,1406.41 1995.55,1410.46"/>
     </edge>
     <edge id=":244_7" function="internal">
-        <lane id=":244_7_0" index="0" allow="aircraft" speed="9.00" length="5.54" width="15.00" shape="1995.90,1406.41 1995.36,1411.51 1995.15,1411.87"/>
+        <lane id=":244_7_0" index="0" allow="aircraft" speed="9.00" length="9.68" width="15.00" shape="1995.90,1406.41 1995.36,1411.51 1993.32,1414.93 1992.81,1415.18"/>
     </edge>
     <edge id=":244_14" function="internal">
-        <lane id=":244_14_0" index="0" allow="aircraft" speed="9.00" length="17.50" width="15.00" shape="1995.36,1411.98 1994.18,1417.81 1992.41,1424.11 1990.52,1428.74"/>
+        <lane id=":244_14_0" index="0" allow="aircraft" speed="9.00" length="19.03" width="15.00" shape="1995.55,1410.46 1995.47,1411.40 1994.18,1417.81 1992.41,1424.11 1990.52,1428.74"/>
     </edge>
     <edge id=":244_15" function="internal">
-        <lane id=":244_15_0" index="0" allow="aircraft" speed="9.00" length="12.55" width="15.00" shape="1995.15,1411.87 1993.32,1414.93 1989.78,1416.66 1984.75,1416.71"/>
+        <lane id=":244_15_0" index="0" allow="aircraft" speed="9.00" length="8.40" width="15.00" shape="1992.81,1415.18 1989.78,1416.66 1984.75,1416.71"/>
     </edge>
     <edge id=":244_8" function="internal">
         <lane id=":244_8_0" index="0" allow="aircraft" speed="9.00" length="18.08" width="15.00" shape="1984.75,1416.71 1989.78,1416.66 1993.32,1414.93 1995.36,1411.51 1995.90,1406.41"/>
@@ -965,16 +999,16 @@
         <lane id=":245_2_0" index="0" allow="aircraft" speed="12.86" length="23.52" width="15.00" shape="2094.92,1631.44 2085.07,1610.09"/>
     </edge>
     <edge id=":245_3" function="internal">
-        <lane id=":245_3_0" index="0" allow="aircraft" speed="9.00" length="4.32" width="15.00" shape="2094.92,1631.44 2093.51,1627.35"/>
+        <lane id=":245_3_0" index="0" allow="aircraft" speed="9.00" length="5.09" width="15.00" shape="2094.92,1631.44 2093.26,1626.63"/>
     </edge>
     <edge id=":245_4" function="internal">
-        <lane id=":245_4_0" index="0" allow="aircraft" speed="8.69" length="4.22" width="15.00" shape="2094.92,1631.44 2093.71,1627.40"/>
+        <lane id=":245_4_0" index="0" allow="aircraft" speed="8.69" length="3.65" width="15.00" shape="2094.92,1631.44 2093.87,1627.95"/>
     </edge>
     <edge id=":245_18" function="internal">
-        <lane id=":245_18_0" index="0" allow="aircraft" speed="9.00" length="17.72" width="15.00" shape="2093.51,1627.35 2093.09,1626.10 2092.50,1620.77 2093.15,1615.44 2095.04,1610.11"/>
+        <lane id=":245_18_0" index="0" allow="aircraft" speed="9.00" length="16.95" width="15.00" shape="2093.26,1626.63 2093.09,1626.10 2092.50,1620.77 2093.15,1615.44 2095.04,1610.11"/>
     </edge>
     <edge id=":245_19" function="internal">
-        <lane id=":245_19_0" index="0" allow="aircraft" speed="8.69" length="12.70" width="15.00" shape="2093.71,1627.40 2093.51,1626.74 2094.20,1623.30 2096.99,1621.12 2101.87,1620.22"/>
+        <lane id=":245_19_0" index="0" allow="aircraft" speed="8.69" length="13.27" width="15.00" shape="2093.87,1627.95 2093.51,1626.74 2094.20,1623.30 2096.99,1621.12 2101.87,1620.22"/>
     </edge>
     <edge id=":245_5" function="internal">
         <lane id=":245_5_0" index="0" allow="aircraft" speed="8.69" length="16.91" width="15.00" shape="2101.87,1620.22 2096.99,1621.12 2094.20,1623.30 2093.51,1626.74 2094.92,1631.44"/>
@@ -1001,13 +1035,13 @@
         <lane id=":245_12_0" index="0" allow="aircraft" speed="9.00" length="0.34" width="15.00" shape="2085.07,1610.09 2085.12,1610.42"/>
     </edge>
     <edge id=":245_13" function="internal">
-        <lane id=":245_13_0" index="0" allow="aircraft" speed="6.59" length="1.62" width="15.00" shape="2085.07,1610.09 2085.00,1611.71"/>
+        <lane id=":245_13_0" index="0" allow="aircraft" speed="6.59" length="2.99" width="15.00" shape="2085.07,1610.09 2084.98,1612.11 2084.43,1612.90"/>
     </edge>
     <edge id=":245_20" function="internal">
         <lane id=":245_20_0" index="0" allow="aircraft" speed="9.00" length="16.55" width="15.00" shape="2085.12,1610.42 2085.72,1614.06 2084.67,1618.37 2082.29,1622.09 2078.96,1624.32"/>
     </edge>
     <edge id=":245_21" function="internal">
-        <lane id=":245_21_0" index="0" allow="aircraft" speed="6.59" length="7.47" width="15.00" shape="2085.00,1611.71 2084.98,1612.11 2083.53,1614.16 2081.43,1615.55 2079.39,1615.58"/>
+        <lane id=":245_21_0" index="0" allow="aircraft" speed="6.59" length="6.10" width="15.00" shape="2084.43,1612.90 2083.53,1614.16 2081.43,1615.55 2079.39,1615.58"/>
     </edge>
     <edge id=":245_14" function="internal">
         <lane id=":245_14_0" index="0" allow="aircraft" speed="7.47" length="14.05" width="15.00" shape="2079.39,1615.58 2083.73,1617.18 2086.12,1616.80 2086.57,1614.43 2085.07,1610.09"/>
@@ -1031,10 +1065,10 @@
         <lane id=":246_2_0" index="0" allow="aircraft" speed="12.86" length="23.52" width="15.00" shape="2122.36,1691.15 2112.53,1669.79"/>
     </edge>
     <edge id=":246_3" function="internal">
-        <lane id=":246_3_0" index="0" allow="aircraft" speed="8.29" length="0.99" width="15.00" shape="2122.36,1691.15 2122.27,1690.16"/>
+        <lane id=":246_3_0" index="0" allow="aircraft" speed="8.29" length="3.67" width="15.00" shape="2122.36,1691.15 2122.04,1687.72 2122.12,1687.51"/>
     </edge>
     <edge id=":246_14" function="internal">
-        <lane id=":246_14_0" index="0" allow="aircraft" speed="8.29" length="13.76" width="15.00" shape="2122.27,1690.16 2122.04,1687.72 2123.46,1684.06 2126.06,1681.12 2129.26,1679.81"/>
+        <lane id=":246_14_0" index="0" allow="aircraft" speed="8.29" length="11.09" width="15.00" shape="2122.12,1687.51 2123.46,1684.06 2126.06,1681.12 2129.26,1679.81"/>
     </edge>
     <edge id=":246_4" function="internal">
         <lane id=":246_4_0" index="0" allow="aircraft" speed="8.72" length="16.95" width="15.00" shape="2129.26,1679.81 2124.40,1680.77 2121.63,1682.97 2120.95,1686.44 2122.36,1691.15"/>
@@ -1049,16 +1083,16 @@
         <lane id=":246_7_0" index="0" allow="aircraft" speed="12.86" length="23.52" width="15.00" shape="2112.53,1669.79 2122.36,1691.15"/>
     </edge>
     <edge id=":246_8" function="internal">
-        <lane id=":246_8_0" index="0" allow="aircraft" speed="9.00" length="5.56" width="15.00" shape="2112.53,1669.79 2114.38,1675.03"/>
+        <lane id=":246_8_0" index="0" allow="aircraft" speed="9.00" length="3.26" width="15.00" shape="2112.53,1669.79 2113.62,1672.86"/>
     </edge>
     <edge id=":246_9" function="internal">
-        <lane id=":246_9_0" index="0" allow="aircraft" speed="9.00" length="5.34" width="15.00" shape="2112.53,1669.79 2113.97,1674.61 2113.92,1674.91"/>
+        <lane id=":246_9_0" index="0" allow="aircraft" speed="9.00" length="10.95" width="15.00" shape="2112.53,1669.79 2113.97,1674.61 2113.38,1678.41 2111.95,1679.91"/>
     </edge>
     <edge id=":246_15" function="internal">
-        <lane id=":246_15_0" index="0" allow="aircraft" speed="9.00" length="16.60" width="15.00" shape="2114.38,1675.03 2114.42,1675.14 2115.17,1680.52 2114.79,1685.92 2113.28,1691.35"/>
+        <lane id=":246_15_0" index="0" allow="aircraft" speed="9.00" length="18.90" width="15.00" shape="2113.62,1672.86 2114.42,1675.14 2115.17,1680.52 2114.79,1685.92 2113.28,1691.35"/>
     </edge>
     <edge id=":246_16" function="internal">
-        <lane id=":246_16_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="2113.92,1674.91 2113.38,1678.41 2110.75,1681.18 2106.10,1682.91"/>
+        <lane id=":246_16_0" index="0" allow="aircraft" speed="9.00" length="6.71" width="15.00" shape="2111.95,1679.91 2110.75,1681.18 2106.10,1682.91"/>
     </edge>
     <edge id=":246_10" function="internal">
         <lane id=":246_10_0" index="0" allow="aircraft" speed="9.00" length="17.66" width="15.00" shape="2106.10,1682.91 2110.75,1681.18 2113.38,1678.41 2113.97,1674.61 2112.53,1669.79"/>
@@ -1085,16 +1119,10 @@
         <lane id=":247_3_0" index="0" allow="aircraft" speed="9.00" length="23.56" width="15.00" shape="2155.98,1764.09 2166.06,1785.38"/>
     </edge>
     <edge id=":247_4" function="internal">
-        <lane id=":247_4_0" index="0" allow="aircraft" speed="9.00" length="18.66" width="15.00" shape="2155.98,1764.09 2157.85,1769.44 2158.56,1774.80 2158.09,1780.18 2157.45,1782.27"/>
+        <lane id=":247_4_0" index="0" allow="aircraft" speed="9.00" length="22.11" width="15.00" shape="2155.98,1764.09 2157.85,1769.44 2158.56,1774.80 2158.09,1780.18 2156.45,1785.58"/>
     </edge>
     <edge id=":247_5" function="internal">
-        <lane id=":247_5_0" index="0" allow="aircraft" speed="9.00" length="13.42" width="15.00" shape="2155.98,1764.09 2157.47,1769.10 2157.03,1773.45 2154.96,1776.66"/>
-    </edge>
-    <edge id=":247_8" function="internal">
-        <lane id=":247_8_0" index="0" allow="aircraft" speed="9.00" length="3.45" width="15.00" shape="2157.45,1782.27 2156.45,1785.58"/>
-    </edge>
-    <edge id=":247_9" function="internal">
-        <lane id=":247_9_0" index="0" allow="aircraft" speed="9.00" length="5.83" width="15.00" shape="2154.96,1776.66 2154.66,1777.14 2150.35,1780.16"/>
+        <lane id=":247_5_0" index="0" allow="aircraft" speed="9.00" length="19.25" width="15.00" shape="2155.98,1764.09 2157.47,1769.10 2157.03,1773.45 2154.66,1777.14 2150.35,1780.16"/>
     </edge>
     <edge id=":247_6" function="internal">
         <lane id=":247_6_0" index="0" allow="aircraft" speed="9.00" length="19.25" width="15.00" shape="2150.35,1780.16 2154.66,1777.14 2157.03,1773.45 2157.47,1769.10 2155.98,1764.09"/>
@@ -1139,16 +1167,16 @@
         <lane id=":253_5_0" index="0" allow="aircraft" speed="12.86" length="23.36" width="15.00" shape="1431.84,1461.31 1453.47,1470.13"/>
     </edge>
     <edge id=":253_6" function="internal">
-        <lane id=":253_6_0" index="0" allow="aircraft" speed="9.00" length="7.36" width="15.00" shape="1431.84,1461.31 1436.10,1463.83 1438.03,1465.27"/>
+        <lane id=":253_6_0" index="0" allow="aircraft" speed="9.00" length="6.89" width="15.00" shape="1431.84,1461.31 1436.10,1463.83 1437.65,1464.99"/>
     </edge>
     <edge id=":253_7" function="internal">
-        <lane id=":253_7_0" index="0" allow="aircraft" speed="9.00" length="7.30" width="15.00" shape="1431.84,1461.31 1435.51,1464.02 1437.04,1466.29"/>
+        <lane id=":253_7_0" index="0" allow="aircraft" speed="9.00" length="10.30" width="15.00" shape="1431.84,1461.31 1435.51,1464.02 1438.24,1468.07 1438.49,1468.88"/>
     </edge>
     <edge id=":253_10" function="internal">
-        <lane id=":253_10_0" index="0" allow="aircraft" speed="9.00" length="15.41" width="15.00" shape="1438.03,1465.27 1441.25,1467.69 1446.09,1471.94 1449.42,1475.60"/>
+        <lane id=":253_10_0" index="0" allow="aircraft" speed="9.00" length="15.89" width="15.00" shape="1437.65,1464.99 1441.25,1467.69 1446.09,1471.94 1449.42,1475.60"/>
     </edge>
     <edge id=":253_11" function="internal">
-        <lane id=":253_11_0" index="0" allow="aircraft" speed="9.00" length="11.54" width="15.00" shape="1437.04,1466.29 1438.24,1468.07 1439.68,1472.73 1439.47,1477.24"/>
+        <lane id=":253_11_0" index="0" allow="aircraft" speed="9.00" length="8.55" width="15.00" shape="1438.49,1468.88 1439.68,1472.73 1439.47,1477.24"/>
     </edge>
     <edge id=":253_8" function="internal">
         <lane id=":253_8_0" index="0" allow="aircraft" speed="9.00" length="19.56" width="15.00" shape="1439.47,1477.24 1440.15,1472.06 1439.11,1467.67 1436.34,1464.09 1431.84,1461.31"/>
@@ -1169,13 +1197,16 @@
         <lane id=":254_3_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="1693.28,1559.40 1715.13,1567.41"/>
     </edge>
     <edge id=":254_4" function="internal">
-        <lane id=":254_4_0" index="0" allow="aircraft" speed="9.00" length="5.64" width="15.00" shape="1693.28,1559.40 1697.68,1561.83 1698.03,1562.33"/>
+        <lane id=":254_4_0" index="0" allow="aircraft" speed="9.00" length="9.27" width="15.00" shape="1693.28,1559.40 1697.68,1561.83 1699.96,1565.04 1699.97,1565.34"/>
     </edge>
     <edge id=":254_5" function="internal">
-        <lane id=":254_5_0" index="0" allow="aircraft" speed="6.23" length="7.63" width="15.00" shape="1693.28,1559.40 1694.38,1560.68 1694.65,1562.80 1694.12,1564.85 1692.86,1565.97"/>
+        <lane id=":254_5_0" index="0" allow="aircraft" speed="6.23" length="3.01" width="15.00" shape="1693.28,1559.40 1694.38,1560.68 1694.55,1561.99"/>
     </edge>
     <edge id=":254_10" function="internal">
-        <lane id=":254_10_0" index="0" allow="aircraft" speed="9.00" length="12.53" width="15.00" shape="1698.03,1562.33 1699.96,1565.04 1700.13,1569.06 1698.19,1573.86"/>
+        <lane id=":254_10_0" index="0" allow="aircraft" speed="9.00" length="8.90" width="15.00" shape="1699.97,1565.34 1700.13,1569.06 1698.19,1573.86"/>
+    </edge>
+    <edge id=":254_11" function="internal">
+        <lane id=":254_11_0" index="0" allow="aircraft" speed="6.23" length="4.62" width="15.00" shape="1694.55,1561.99 1694.65,1562.80 1694.12,1564.85 1692.86,1565.97"/>
     </edge>
     <edge id=":254_6" function="internal">
         <lane id=":254_6_0" index="0" allow="aircraft" speed="7.24" length="13.30" width="15.00" shape="1692.86,1565.97 1697.14,1564.62 1698.63,1563.07 1697.35,1561.33 1693.28,1559.40"/>
@@ -1193,16 +1224,22 @@
         <lane id=":258_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1495.22,1329.85 1473.39,1321.76"/>
     </edge>
     <edge id=":258_1" function="internal">
-        <lane id=":258_1_0" index="0" allow="aircraft" speed="9.00" length="5.88" width="15.00" shape="1495.22,1329.85 1490.80,1327.38 1490.32,1326.72"/>
+        <lane id=":258_1_0" index="0" allow="aircraft" speed="9.00" length="5.57" width="15.00" shape="1495.22,1329.85 1490.80,1327.38 1490.50,1326.97"/>
     </edge>
     <edge id=":258_2" function="internal">
-        <lane id=":258_2_0" index="0" allow="aircraft" speed="6.07" length="6.98" width="15.00" shape="1495.22,1329.85 1494.25,1328.66 1494.08,1326.71 1494.64,1324.84 1495.83,1323.87"/>
+        <lane id=":258_2_0" index="0" allow="aircraft" speed="6.07" length="1.54" width="15.00" shape="1495.22,1329.85 1494.25,1328.66"/>
     </edge>
     <edge id=":258_3" function="internal">
-        <lane id=":258_3_0" index="0" allow="aircraft" speed="6.76" length="12.02" width="15.00" shape="1495.22,1329.85 1491.18,1328.13 1489.96,1327.11 1491.54,1326.79 1495.94,1327.16"/>
+        <lane id=":258_3_0" index="0" allow="aircraft" speed="6.76" length="3.73" width="15.00" shape="1495.22,1329.85 1491.79,1328.39"/>
     </edge>
     <edge id=":258_14" function="internal">
-        <lane id=":258_14_0" index="0" allow="aircraft" speed="9.00" length="12.45" width="15.00" shape="1490.32,1326.72 1488.44,1324.12 1488.13,1320.06 1489.87,1315.20"/>
+        <lane id=":258_14_0" index="0" allow="aircraft" speed="9.00" length="12.75" width="15.00" shape="1490.50,1326.97 1488.44,1324.12 1488.13,1320.06 1489.87,1315.20"/>
+    </edge>
+    <edge id=":258_15" function="internal">
+        <lane id=":258_15_0" index="0" allow="aircraft" speed="6.07" length="5.44" width="15.00" shape="1494.25,1328.66 1494.08,1326.71 1494.64,1324.84 1495.83,1323.87"/>
+    </edge>
+    <edge id=":258_16" function="internal">
+        <lane id=":258_16_0" index="0" allow="aircraft" speed="6.76" length="8.29" width="15.00" shape="1491.79,1328.39 1491.18,1328.13 1489.96,1327.11 1491.54,1326.79 1495.94,1327.16"/>
     </edge>
     <edge id=":258_4" function="internal">
         <lane id=":258_4_0" index="0" allow="aircraft" speed="6.76" length="12.02" width="15.00" shape="1495.94,1327.16 1491.54,1326.79 1489.96,1327.11 1491.18,1328.13 1495.22,1329.85"/>
@@ -1247,16 +1284,16 @@
         <lane id=":259_3_0" index="0" allow="aircraft" speed="9.00" length="23.24" width="15.00" shape="1694.11,1414.00 1692.23,1409.32 1690.06,1403.11 1688.08,1396.83 1686.79,1391.96"/>
     </edge>
     <edge id=":259_4" function="internal">
-        <lane id=":259_4_0" index="0" allow="aircraft" speed="9.00" length="3.56" width="15.00" shape="1694.11,1414.00 1693.50,1410.49"/>
+        <lane id=":259_4_0" index="0" allow="aircraft" speed="9.00" length="6.52" width="15.00" shape="1694.11,1414.00 1693.40,1409.89 1693.91,1407.59"/>
     </edge>
     <edge id=":259_5" function="internal">
-        <lane id=":259_5_0" index="0" allow="aircraft" speed="8.06" length="3.55" width="15.00" shape="1694.11,1414.00 1693.87,1410.72 1693.98,1410.48"/>
+        <lane id=":259_5_0" index="0" allow="aircraft" speed="8.06" length="5.62" width="15.00" shape="1694.11,1414.00 1693.87,1410.72 1694.82,1408.58"/>
     </edge>
     <edge id=":259_22" function="internal">
-        <lane id=":259_22_0" index="0" allow="aircraft" speed="9.00" length="13.85" width="15.00" shape="1693.50,1410.49 1693.40,1409.89 1694.39,1405.45 1696.73,1401.57 1700.08,1399.11"/>
+        <lane id=":259_22_0" index="0" allow="aircraft" speed="9.00" length="10.89" width="15.00" shape="1693.91,1407.59 1694.39,1405.45 1696.73,1401.57 1700.08,1399.11"/>
     </edge>
     <edge id=":259_23" function="internal">
-        <lane id=":259_23_0" index="0" allow="aircraft" speed="8.06" length="10.61" width="15.00" shape="1693.98,1410.48 1695.39,1407.27 1698.03,1404.56 1701.17,1403.48"/>
+        <lane id=":259_23_0" index="0" allow="aircraft" speed="8.06" length="8.53" width="15.00" shape="1694.82,1408.58 1695.39,1407.27 1698.03,1404.56 1701.17,1403.48"/>
     </edge>
     <edge id=":259_6" function="internal">
         <lane id=":259_6_0" index="0" allow="aircraft" speed="8.53" length="16.64" width="15.00" shape="1701.17,1403.48 1696.24,1404.07 1693.42,1406.02 1692.71,1409.33 1694.11,1414.00"/>
@@ -1295,13 +1332,16 @@
         <lane id=":259_17_0" index="0" allow="aircraft" speed="9.00" length="23.31" width="15.00" shape="1678.31,1399.18 1683.15,1400.59 1689.62,1401.97 1696.14,1403.03 1701.17,1403.48"/>
     </edge>
     <edge id=":259_18" function="internal">
-        <lane id=":259_18_0" index="0" allow="aircraft" speed="12.86" length="2.76" width="15.00" shape="1678.31,1399.18 1680.70,1400.58"/>
+        <lane id=":259_18_0" index="0" allow="aircraft" speed="12.86" length="8.72" width="15.00" shape="1678.31,1399.18 1682.46,1401.60 1685.46,1404.11"/>
     </edge>
     <edge id=":259_19" function="internal">
-        <lane id=":259_19_0" index="0" allow="aircraft" speed="6.98" length="12.67" width="15.00" shape="1678.31,1399.18 1682.34,1401.02 1683.51,1402.39 1681.84,1403.30 1677.33,1403.75"/>
+        <lane id=":259_19_0" index="0" allow="aircraft" speed="6.98" length="9.38" width="15.00" shape="1678.31,1399.18 1682.34,1401.02 1683.51,1402.39 1681.84,1403.30 1680.61,1403.42"/>
     </edge>
     <edge id=":259_24" function="internal">
-        <lane id=":259_24_0" index="0" allow="aircraft" speed="12.86" length="19.15" width="15.00" shape="1680.70,1400.58 1682.46,1401.60 1687.18,1405.55 1691.42,1410.01 1694.11,1414.00"/>
+        <lane id=":259_24_0" index="0" allow="aircraft" speed="12.86" length="13.20" width="15.00" shape="1685.46,1404.11 1687.18,1405.55 1691.42,1410.01 1694.11,1414.00"/>
+    </edge>
+    <edge id=":259_25" function="internal">
+        <lane id=":259_25_0" index="0" allow="aircraft" speed="6.98" length="3.30" width="15.00" shape="1680.61,1403.42 1677.33,1403.75"/>
     </edge>
     <edge id=":259_20" function="internal">
         <lane id=":259_20_0" index="0" allow="aircraft" speed="6.98" length="12.67" width="15.00" shape="1677.33,1403.75 1681.84,1403.30 1683.51,1402.39 1682.34,1401.02 1678.31,1399.18"/>
@@ -1397,22 +1437,22 @@
         <lane id=":260_28_0" index="0" allow="aircraft" speed="9.00" length="23.47" width="15.00" shape="1763.24,1584.75 1767.93,1586.69 1773.97,1589.49 1779.94,1592.46 1784.38,1594.90"/>
     </edge>
     <edge id=":260_29" function="internal">
-        <lane id=":260_29_0" index="0" allow="aircraft" speed="9.00" length="0.26" width="15.00" shape="1763.24,1584.75 1763.47,1584.86"/>
+        <lane id=":260_29_0" index="0" allow="aircraft" speed="9.00" length="0.62" width="15.00" shape="1763.24,1584.75 1763.80,1585.01"/>
     </edge>
     <edge id=":260_30" function="internal">
-        <lane id=":260_30_0" index="0" allow="aircraft" speed="9.00" length="0.21" width="15.00" shape="1763.24,1584.75 1763.42,1584.86"/>
+        <lane id=":260_30_0" index="0" allow="aircraft" speed="9.00" length="4.25" width="15.00" shape="1763.24,1584.75 1766.95,1586.83"/>
     </edge>
     <edge id=":260_31" function="internal">
-        <lane id=":260_31_0" index="0" allow="aircraft" speed="9.00" length="1.44" width="15.00" shape="1763.24,1584.75 1764.41,1585.59"/>
+        <lane id=":260_31_0" index="0" allow="aircraft" speed="9.00" length="15.76" width="15.00" shape="1763.24,1584.75 1766.55,1587.12 1768.86,1590.94 1769.83,1595.31 1769.34,1598.02"/>
     </edge>
     <edge id=":260_34" function="internal">
-        <lane id=":260_34_0" index="0" allow="aircraft" speed="9.00" length="22.59" width="15.00" shape="1763.47,1584.86 1767.75,1586.84 1773.36,1590.02 1778.78,1593.52 1782.72,1596.56"/>
+        <lane id=":260_34_0" index="0" allow="aircraft" speed="9.00" length="22.23" width="15.00" shape="1763.80,1585.01 1767.75,1586.84 1773.36,1590.02 1778.78,1593.52 1782.72,1596.56"/>
     </edge>
     <edge id=":260_35" function="internal">
-        <lane id=":260_35_0" index="0" allow="aircraft" speed="9.00" length="21.80" width="15.00" shape="1763.42,1584.86 1767.44,1587.11 1772.26,1590.98 1776.62,1595.37 1779.43,1599.29"/>
+        <lane id=":260_35_0" index="0" allow="aircraft" speed="9.00" length="17.76" width="15.00" shape="1766.95,1586.83 1767.44,1587.11 1772.26,1590.98 1776.62,1595.37 1779.43,1599.29"/>
     </edge>
     <edge id=":260_36" function="internal">
-        <lane id=":260_36_0" index="0" allow="aircraft" speed="9.00" length="15.67" width="15.00" shape="1764.41,1585.59 1766.55,1587.12 1768.86,1590.94 1769.83,1595.31 1769.10,1599.34"/>
+        <lane id=":260_36_0" index="0" allow="aircraft" speed="9.00" length="1.34" width="15.00" shape="1769.34,1598.02 1769.10,1599.34"/>
     </edge>
     <edge id=":260_32" function="internal">
         <lane id=":260_32_0" index="0" allow="aircraft" speed="9.00" length="18.36" width="15.00" shape="1769.10,1599.34 1770.64,1594.44 1770.17,1590.37 1767.71,1587.15 1763.24,1584.75"/>
@@ -1424,7 +1464,10 @@
         <lane id=":261_0_0" index="0" allow="aircraft" speed="12.86" length="23.50" width="15.00" shape="515.64,1143.96 513.72,1148.67 511.02,1154.77 508.20,1160.82 505.92,1165.36"/>
     </edge>
     <edge id=":261_1" function="internal">
-        <lane id=":261_1_0" index="0" allow="aircraft" speed="7.26" length="13.36" width="15.00" shape="515.64,1143.96 513.71,1148.03 511.94,1149.33 510.35,1147.85 508.92,1143.60"/>
+        <lane id=":261_1_0" index="0" allow="aircraft" speed="7.26" length="2.88" width="15.00" shape="515.64,1143.96 514.40,1146.56"/>
+    </edge>
+    <edge id=":261_6" function="internal">
+        <lane id=":261_6_0" index="0" allow="aircraft" speed="7.26" length="10.48" width="15.00" shape="514.40,1146.56 513.71,1148.03 511.94,1149.33 510.35,1147.85 508.92,1143.60"/>
     </edge>
     <edge id=":261_2" function="internal">
         <lane id=":261_2_0" index="0" allow="aircraft" speed="7.26" length="13.36" width="15.00" shape="508.92,1143.60 510.35,1147.85 511.94,1149.33 513.71,1148.03 515.64,1143.96"/>
@@ -1448,10 +1491,10 @@
         <lane id=":267_2_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="-444.73,1248.16 -439.95,1249.72 -433.60,1251.44 -427.20,1252.94 -422.26,1253.86"/>
     </edge>
     <edge id=":267_3" function="internal">
-        <lane id=":267_3_0" index="0" allow="aircraft" speed="9.96" length="6.37" width="15.00" shape="-444.73,1248.16 -440.23,1250.67 -439.48,1251.63"/>
+        <lane id=":267_3_0" index="0" allow="aircraft" speed="9.96" length="10.42" width="15.00" shape="-444.73,1248.16 -440.23,1250.67 -437.63,1254.01 -437.45,1255.02"/>
     </edge>
     <edge id=":267_6" function="internal">
-        <lane id=":267_6_0" index="0" allow="aircraft" speed="9.96" length="12.40" width="15.00" shape="-439.48,1251.63 -437.63,1254.01 -436.90,1258.18 -438.07,1263.20"/>
+        <lane id=":267_6_0" index="0" allow="aircraft" speed="9.96" length="8.35" width="15.00" shape="-437.45,1255.02 -436.90,1258.18 -438.07,1263.20"/>
     </edge>
     <edge id=":267_4" function="internal">
         <lane id=":267_4_0" index="0" allow="aircraft" speed="9.96" length="18.77" width="15.00" shape="-438.07,1263.20 -436.90,1258.18 -437.63,1254.01 -440.23,1250.67 -444.73,1248.16"/>
@@ -1463,10 +1506,10 @@
         <lane id=":270_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="-2259.27,571.52 -2281.10,563.43"/>
     </edge>
     <edge id=":270_1" function="internal">
-        <lane id=":270_1_0" index="0" allow="aircraft" speed="7.72" length="0.85" width="15.00" shape="-2259.27,571.52 -2260.03,571.13"/>
+        <lane id=":270_1_0" index="0" allow="aircraft" speed="7.72" length="2.97" width="15.00" shape="-2259.27,571.52 -2261.92,570.17"/>
     </edge>
     <edge id=":270_6" function="internal">
-        <lane id=":270_6_0" index="0" allow="aircraft" speed="7.72" length="13.80" width="15.00" shape="-2260.03,571.13 -2263.38,569.42 -2264.80,567.19 -2263.53,564.81 -2259.57,562.29"/>
+        <lane id=":270_6_0" index="0" allow="aircraft" speed="7.72" length="11.68" width="15.00" shape="-2261.92,570.17 -2263.38,569.42 -2264.80,567.19 -2263.53,564.81 -2259.57,562.29"/>
     </edge>
     <edge id=":270_2" function="internal">
         <lane id=":270_2_0" index="0" allow="aircraft" speed="7.72" length="14.65" width="15.00" shape="-2259.57,562.29 -2263.53,564.81 -2264.80,567.19 -2263.38,569.42 -2259.27,571.52"/>
@@ -1490,10 +1533,10 @@
         <lane id=":277_0_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-540.81,170.11 -562.64,162.00"/>
     </edge>
     <edge id=":277_1" function="internal">
-        <lane id=":277_1_0" index="0" allow="aircraft" speed="8.97" length="4.94" width="15.00" shape="-540.81,170.11 -545.15,167.75"/>
+        <lane id=":277_1_0" index="0" allow="aircraft" speed="8.97" length="2.78" width="15.00" shape="-540.81,170.11 -543.25,168.78"/>
     </edge>
     <edge id=":277_6" function="internal">
-        <lane id=":277_6_0" index="0" allow="aircraft" speed="8.97" length="12.36" width="15.00" shape="-545.15,167.75 -547.24,164.72 -547.11,161.02 -544.73,156.65"/>
+        <lane id=":277_6_0" index="0" allow="aircraft" speed="8.97" length="14.52" width="15.00" shape="-543.25,168.78 -545.15,167.75 -547.24,164.72 -547.11,161.02 -544.73,156.65"/>
     </edge>
     <edge id=":277_2" function="internal">
         <lane id=":277_2_0" index="0" allow="aircraft" speed="8.97" length="17.30" width="15.00" shape="-544.73,156.65 -547.11,161.02 -547.24,164.72 -545.15,167.75 -540.81,170.11"/>
@@ -1517,10 +1560,10 @@
         <lane id=":280_2_0" index="0" allow="aircraft" speed="12.86" length="23.30" width="15.00" shape="694.12,628.17 715.94,636.35"/>
     </edge>
     <edge id=":280_3" function="internal">
-        <lane id=":280_3_0" index="0" allow="aircraft" speed="9.97" length="6.52" width="15.00" shape="694.12,628.17 698.65,630.62 699.51,631.69"/>
+        <lane id=":280_3_0" index="0" allow="aircraft" speed="9.97" length="11.35" width="15.00" shape="694.12,628.17 698.65,630.62 701.31,633.92 701.67,635.86"/>
     </edge>
     <edge id=":280_6" function="internal">
-        <lane id=":280_6_0" index="0" allow="aircraft" speed="9.97" length="12.25" width="15.00" shape="699.51,631.69 701.31,633.92 702.09,638.09 701.01,643.12"/>
+        <lane id=":280_6_0" index="0" allow="aircraft" speed="9.97" length="7.41" width="15.00" shape="701.67,635.86 702.09,638.09 701.01,643.12"/>
     </edge>
     <edge id=":280_4" function="internal">
         <lane id=":280_4_0" index="0" allow="aircraft" speed="9.97" length="18.77" width="15.00" shape="701.01,643.12 702.09,638.09 701.31,633.92 698.65,630.62 694.12,628.17"/>
@@ -1547,16 +1590,16 @@
         <lane id=":281_5_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="398.74,519.25 420.57,527.33"/>
     </edge>
     <edge id=":281_6" function="internal">
-        <lane id=":281_6_0" index="0" allow="aircraft" speed="9.00" length="6.76" width="15.00" shape="398.74,519.25 403.65,521.73 404.59,522.57"/>
+        <lane id=":281_6_0" index="0" allow="aircraft" speed="9.00" length="5.79" width="15.00" shape="398.74,519.25 403.65,521.73 403.87,521.92"/>
     </edge>
     <edge id=":281_7" function="internal">
-        <lane id=":281_7_0" index="0" allow="aircraft" speed="9.00" length="6.59" width="15.00" shape="398.74,519.25 402.32,521.68 403.60,523.54"/>
+        <lane id=":281_7_0" index="0" allow="aircraft" speed="9.00" length="9.91" width="15.00" shape="398.74,519.25 402.32,521.68 404.98,525.53 405.23,526.39"/>
     </edge>
     <edge id=":281_10" function="internal">
-        <lane id=":281_10_0" index="0" allow="aircraft" speed="9.00" length="14.49" width="15.00" shape="404.59,522.57 407.48,525.14 410.22,529.46 411.88,534.70"/>
+        <lane id=":281_10_0" index="0" allow="aircraft" speed="9.00" length="15.46" width="15.00" shape="403.87,521.92 407.48,525.14 410.22,529.46 411.88,534.70"/>
     </edge>
     <edge id=":281_11" function="internal">
-        <lane id=":281_11_0" index="0" allow="aircraft" speed="9.00" length="11.41" width="15.00" shape="403.60,523.54 404.98,525.53 406.32,530.00 405.97,534.31"/>
+        <lane id=":281_11_0" index="0" allow="aircraft" speed="9.00" length="8.10" width="15.00" shape="405.23,526.39 406.32,530.00 405.97,534.31"/>
     </edge>
     <edge id=":281_8" function="internal">
         <lane id=":281_8_0" index="0" allow="aircraft" speed="9.00" length="18.92" width="15.00" shape="405.97,534.31 406.90,529.24 406.00,525.04 403.28,521.71 398.74,519.25"/>
@@ -1586,22 +1629,22 @@
         <lane id=":282_6_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-67.63,345.96 -45.81,354.08"/>
     </edge>
     <edge id=":282_7" function="internal">
-        <lane id=":282_7_0" index="0" allow="aircraft" speed="9.00" length="4.45" width="15.00" shape="-67.63,345.96 -63.67,347.98"/>
+        <lane id=":282_7_0" index="0" allow="aircraft" speed="9.00" length="5.97" width="15.00" shape="-67.63,345.96 -62.73,348.45 -62.38,348.77"/>
     </edge>
     <edge id=":282_8" function="internal">
-        <lane id=":282_8_0" index="0" allow="aircraft" speed="9.00" length="4.38" width="15.00" shape="-67.63,345.96 -63.78,348.05"/>
+        <lane id=":282_8_0" index="0" allow="aircraft" speed="9.00" length="10.76" width="15.00" shape="-67.63,345.96 -63.08,348.43 -60.33,351.78 -60.05,352.99"/>
     </edge>
     <edge id=":282_9" function="internal">
-        <lane id=":282_9_0" index="0" allow="aircraft" speed="8.37" length="4.31" width="15.00" shape="-67.63,345.96 -64.93,348.16 -64.59,348.91"/>
+        <lane id=":282_9_0" index="0" allow="aircraft" speed="8.37" length="7.92" width="15.00" shape="-67.63,345.96 -64.93,348.16 -63.28,351.74 -63.24,352.23"/>
     </edge>
     <edge id=":282_14" function="internal">
-        <lane id=":282_14_0" index="0" allow="aircraft" speed="9.00" length="16.76" width="15.00" shape="-63.67,347.98 -62.73,348.45 -58.94,351.88 -56.27,356.22 -54.70,361.49"/>
+        <lane id=":282_14_0" index="0" allow="aircraft" speed="9.00" length="15.23" width="15.00" shape="-62.38,348.77 -58.94,351.88 -56.27,356.22 -54.70,361.49"/>
     </edge>
     <edge id=":282_15" function="internal">
-        <lane id=":282_15_0" index="0" allow="aircraft" speed="9.00" length="14.63" width="15.00" shape="-63.78,348.05 -63.08,348.43 -60.33,351.78 -59.38,356.00 -60.23,361.09"/>
+        <lane id=":282_15_0" index="0" allow="aircraft" speed="9.00" length="8.25" width="15.00" shape="-60.05,352.99 -59.38,356.00 -60.23,361.09"/>
     </edge>
     <edge id=":282_16" function="internal">
-        <lane id=":282_16_0" index="0" allow="aircraft" speed="8.37" length="10.55" width="15.00" shape="-64.59,348.91 -63.28,351.74 -62.96,355.67 -64.24,358.91"/>
+        <lane id=":282_16_0" index="0" allow="aircraft" speed="8.37" length="6.94" width="15.00" shape="-63.24,352.23 -62.96,355.67 -64.24,358.91"/>
     </edge>
     <edge id=":282_10" function="internal">
         <lane id=":282_10_0" index="0" allow="aircraft" speed="8.77" length="16.90" width="15.00" shape="-64.24,358.91 -61.63,354.77 -61.33,351.23 -63.33,348.29 -67.63,345.96"/>
@@ -1625,10 +1668,10 @@
         <lane id=":285_2_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1590.95,961.45 1612.79,969.55"/>
     </edge>
     <edge id=":285_3" function="internal">
-        <lane id=":285_3_0" index="0" allow="aircraft" speed="10.04" length="6.60" width="15.00" shape="1590.95,961.45 1595.48,963.92 1596.38,965.04"/>
+        <lane id=":285_3_0" index="0" allow="aircraft" speed="10.04" length="11.33" width="15.00" shape="1590.95,961.45 1595.48,963.92 1598.16,967.24 1598.53,969.11"/>
     </edge>
     <edge id=":285_6" function="internal">
-        <lane id=":285_6_0" index="0" allow="aircraft" speed="10.04" length="12.25" width="15.00" shape="1596.38,965.04 1598.16,967.24 1598.99,971.43 1597.96,976.48"/>
+        <lane id=":285_6_0" index="0" allow="aircraft" speed="10.04" length="7.52" width="15.00" shape="1598.53,969.11 1598.99,971.43 1597.96,976.48"/>
     </edge>
     <edge id=":285_4" function="internal">
         <lane id=":285_4_0" index="0" allow="aircraft" speed="10.04" length="18.85" width="15.00" shape="1597.96,976.48 1598.99,971.43 1598.16,967.24 1595.48,963.92 1590.95,961.45"/>
@@ -1646,10 +1689,10 @@
         <lane id=":286_2_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1460.54,912.81 1482.37,920.93"/>
     </edge>
     <edge id=":286_3" function="internal">
-        <lane id=":286_3_0" index="0" allow="aircraft" speed="9.99" length="6.54" width="15.00" shape="1460.54,912.81 1465.07,915.27 1465.94,916.35"/>
+        <lane id=":286_3_0" index="0" allow="aircraft" speed="9.99" length="11.33" width="15.00" shape="1460.54,912.81 1465.07,915.27 1467.73,918.58 1468.09,920.48"/>
     </edge>
     <edge id=":286_6" function="internal">
-        <lane id=":286_6_0" index="0" allow="aircraft" speed="9.99" length="12.25" width="15.00" shape="1465.94,916.35 1467.73,918.58 1468.52,922.75 1467.45,927.78"/>
+        <lane id=":286_6_0" index="0" allow="aircraft" speed="9.99" length="7.46" width="15.00" shape="1468.09,920.48 1468.52,922.75 1467.45,927.78"/>
     </edge>
     <edge id=":286_4" function="internal">
         <lane id=":286_4_0" index="0" allow="aircraft" speed="9.99" length="18.79" width="15.00" shape="1467.45,927.78 1468.52,922.75 1467.73,918.58 1465.07,915.27 1460.54,912.81"/>
@@ -1676,28 +1719,28 @@
         <lane id=":287_5_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1223.65,825.00 1245.47,833.10"/>
     </edge>
     <edge id=":287_6" function="internal">
-        <lane id=":287_6_0" index="0" allow="aircraft" speed="9.00" length="0.88" width="15.00" shape="1223.65,825.00 1224.42,825.42"/>
+        <lane id=":287_6_0" index="0" allow="aircraft" speed="9.00" length="3.38" width="15.00" shape="1223.65,825.00 1226.62,826.60"/>
     </edge>
     <edge id=":287_7" function="internal">
-        <lane id=":287_7_0" index="0" allow="aircraft" speed="8.83" length="0.88" width="15.00" shape="1223.65,825.00 1224.35,825.54"/>
+        <lane id=":287_7_0" index="0" allow="aircraft" speed="8.83" length="1.47" width="15.00" shape="1223.65,825.00 1224.81,825.90"/>
     </edge>
     <edge id=":287_8" function="internal">
-        <lane id=":287_8_0" index="0" allow="aircraft" speed="7.81" length="0.88" width="15.00" shape="1223.65,825.00 1224.31,825.59"/>
+        <lane id=":287_8_0" index="0" allow="aircraft" speed="7.81" length="3.39" width="15.00" shape="1223.65,825.00 1225.96,827.04 1226.07,827.33"/>
     </edge>
     <edge id=":287_9" function="internal">
-        <lane id=":287_9_0" index="0" allow="aircraft" speed="6.98" length="0.88" width="15.00" shape="1223.65,825.00 1224.26,825.63"/>
+        <lane id=":287_9_0" index="0" allow="aircraft" speed="6.98" length="2.97" width="15.00" shape="1223.65,825.00 1225.30,826.71 1225.43,827.29"/>
     </edge>
     <edge id=":287_18" function="internal">
-        <lane id=":287_18_0" index="0" allow="aircraft" speed="9.00" length="18.47" width="15.00" shape="1224.42,825.42 1228.25,827.48 1231.16,830.86 1232.37,835.14 1231.89,840.33"/>
+        <lane id=":287_18_0" index="0" allow="aircraft" speed="9.00" length="15.98" width="15.00" shape="1226.62,826.60 1228.25,827.48 1231.16,830.86 1232.37,835.14 1231.89,840.33"/>
     </edge>
     <edge id=":287_19" function="internal">
-        <lane id=":287_19_0" index="0" allow="aircraft" speed="8.83" length="15.16" width="15.00" shape="1224.35,825.54 1226.64,827.32 1228.56,831.07 1229.13,835.27 1228.04,838.92"/>
+        <lane id=":287_19_0" index="0" allow="aircraft" speed="8.83" length="14.57" width="15.00" shape="1224.81,825.90 1226.64,827.32 1228.56,831.07 1229.13,835.27 1228.04,838.92"/>
     </edge>
     <edge id=":287_20" function="internal">
-        <lane id=":287_20_0" index="0" allow="aircraft" speed="7.81" length="12.40" width="15.00" shape="1224.31,825.59 1225.96,827.04 1227.21,830.37 1227.22,833.93 1225.77,836.65"/>
+        <lane id=":287_20_0" index="0" allow="aircraft" speed="7.81" length="9.89" width="15.00" shape="1226.07,827.33 1227.21,830.37 1227.22,833.93 1225.77,836.65"/>
     </edge>
     <edge id=":287_21" function="internal">
-        <lane id=":287_21_0" index="0" allow="aircraft" speed="6.98" length="9.69" width="15.00" shape="1224.26,825.63 1225.30,826.71 1225.92,829.52 1225.48,832.38 1223.96,834.25"/>
+        <lane id=":287_21_0" index="0" allow="aircraft" speed="6.98" length="7.60" width="15.00" shape="1225.43,827.29 1225.92,829.52 1225.48,832.38 1223.96,834.25"/>
     </edge>
     <edge id=":287_10" function="internal">
         <lane id=":287_10_0" index="0" allow="aircraft" speed="7.72" length="14.67" width="15.00" shape="1223.96,834.25 1227.91,831.72 1229.18,829.34 1227.76,827.10 1223.65,825.00"/>
@@ -1733,10 +1776,10 @@
         <lane id=":289_2_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2520.05,1306.37 2541.87,1314.50"/>
     </edge>
     <edge id=":289_3" function="internal">
-        <lane id=":289_3_0" index="0" allow="aircraft" speed="9.79" length="6.26" width="15.00" shape="2520.05,1306.37 2524.53,1308.82 2525.24,1309.73"/>
+        <lane id=":289_3_0" index="0" allow="aircraft" speed="9.79" length="11.20" width="15.00" shape="2520.05,1306.37 2524.53,1308.82 2527.07,1312.11 2527.35,1314.03"/>
     </edge>
     <edge id=":289_6" function="internal">
-        <lane id=":289_6_0" index="0" allow="aircraft" speed="9.79" length="12.32" width="15.00" shape="2525.24,1309.73 2527.07,1312.11 2527.67,1316.23 2526.33,1321.19"/>
+        <lane id=":289_6_0" index="0" allow="aircraft" speed="9.79" length="7.37" width="15.00" shape="2527.35,1314.03 2527.67,1316.23 2526.33,1321.19"/>
     </edge>
     <edge id=":289_4" function="internal">
         <lane id=":289_4_0" index="0" allow="aircraft" speed="9.79" length="18.57" width="15.00" shape="2526.33,1321.19 2527.67,1316.23 2527.07,1312.11 2524.53,1308.82 2520.05,1306.37"/>
@@ -1760,10 +1803,10 @@
         <lane id=":290_4_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1946.26,1092.85 1968.09,1100.95"/>
     </edge>
     <edge id=":290_5" function="internal">
-        <lane id=":290_5_0" index="0" allow="aircraft" speed="12.86" length="8.84" width="15.00" shape="1946.26,1092.85 1951.18,1095.33 1953.68,1097.53"/>
+        <lane id=":290_5_0" index="0" allow="aircraft" speed="12.86" length="12.55" width="15.00" shape="1946.26,1092.85 1951.18,1095.33 1955.03,1098.72 1956.06,1100.33"/>
     </edge>
     <edge id=":290_6" function="internal">
-        <lane id=":290_6_0" index="0" allow="aircraft" speed="12.86" length="12.42" width="15.00" shape="1953.68,1097.53 1955.03,1098.72 1957.79,1103.04 1959.48,1108.27"/>
+        <lane id=":290_6_0" index="0" allow="aircraft" speed="12.86" length="8.71" width="15.00" shape="1956.06,1100.33 1957.79,1103.04 1959.48,1108.27"/>
     </edge>
     <edge id=":292_0" function="internal">
         <lane id=":292_0_0" index="0" allow="aircraft" speed="10.07" length="18.90" width="15.00" shape="2869.16,1436.69 2864.12,1435.59 2859.90,1436.36 2856.52,1438.99 2853.95,1443.48"/>
@@ -1775,10 +1818,10 @@
         <lane id=":292_2_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="2847.35,1428.54 2869.16,1436.69"/>
     </edge>
     <edge id=":292_3" function="internal">
-        <lane id=":292_3_0" index="0" allow="aircraft" speed="9.91" length="6.43" width="15.00" shape="2847.35,1428.54 2851.85,1431.01 2852.65,1432.02"/>
+        <lane id=":292_3_0" index="0" allow="aircraft" speed="9.91" length="11.26" width="15.00" shape="2847.35,1428.54 2851.85,1431.01 2854.45,1434.32 2854.77,1436.21"/>
     </edge>
     <edge id=":292_6" function="internal">
-        <lane id=":292_6_0" index="0" allow="aircraft" speed="9.91" length="12.28" width="15.00" shape="2852.65,1432.02 2854.45,1434.32 2855.15,1438.48 2853.95,1443.48"/>
+        <lane id=":292_6_0" index="0" allow="aircraft" speed="9.91" length="7.44" width="15.00" shape="2854.77,1436.21 2855.15,1438.48 2853.95,1443.48"/>
     </edge>
     <edge id=":292_4" function="internal">
         <lane id=":292_4_0" index="0" allow="aircraft" speed="9.91" length="18.70" width="15.00" shape="2853.95,1443.48 2855.15,1438.48 2854.45,1434.32 2851.85,1431.01 2847.35,1428.54"/>
@@ -1796,7 +1839,10 @@
         <lane id=":294_2_0" index="0" allow="aircraft" speed="12.86" length="10.43" width="15.00" shape="3364.47,1625.70 3373.95,1630.06"/>
     </edge>
     <edge id=":294_3" function="internal">
-        <lane id=":294_3_0" index="0" allow="aircraft" speed="7.83" length="8.70" width="15.00" shape="3364.47,1625.70 3366.42,1627.04 3367.57,1628.69 3367.92,1630.65 3367.48,1632.94"/>
+        <lane id=":294_3_0" index="0" allow="aircraft" speed="7.83" length="4.02" width="15.00" shape="3364.47,1625.70 3366.42,1627.04 3367.36,1628.39"/>
+    </edge>
+    <edge id=":294_6" function="internal">
+        <lane id=":294_6_0" index="0" allow="aircraft" speed="7.83" length="4.68" width="15.00" shape="3367.36,1628.39 3367.57,1628.69 3367.92,1630.65 3367.48,1632.94"/>
     </edge>
     <edge id=":294_4" function="internal">
         <lane id=":294_4_0" index="0" allow="aircraft" speed="7.83" length="8.70" width="15.00" shape="3367.48,1632.94 3367.92,1630.65 3367.57,1628.69 3366.42,1627.04 3364.47,1625.70"/>
@@ -1808,7 +1854,10 @@
         <lane id=":295_0_0" index="0" allow="aircraft" speed="12.86" length="10.44" width="15.00" shape="3361.97,1624.44 3352.49,1620.06"/>
     </edge>
     <edge id=":295_1" function="internal">
-        <lane id=":295_1_0" index="0" allow="aircraft" speed="9.20" length="9.54" width="15.00" shape="3361.97,1624.44 3359.91,1623.07 3358.41,1621.34 3357.50,1619.24 3357.15,1616.78"/>
+        <lane id=":295_1_0" index="0" allow="aircraft" speed="9.20" length="4.05" width="15.00" shape="3361.97,1624.44 3359.91,1623.07 3358.88,1621.88"/>
+    </edge>
+    <edge id=":295_6" function="internal">
+        <lane id=":295_6_0" index="0" allow="aircraft" speed="9.20" length="5.48" width="15.00" shape="3358.88,1621.88 3358.41,1621.34 3357.50,1619.24 3357.15,1616.78"/>
     </edge>
     <edge id=":295_2" function="internal">
         <lane id=":295_2_0" index="0" allow="aircraft" speed="9.20" length="9.54" width="15.00" shape="3357.15,1616.78 3357.50,1619.24 3358.41,1621.34 3359.91,1623.07 3361.97,1624.44"/>
@@ -1841,16 +1890,16 @@
         <lane id=":296_5_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3698.98,1751.10 3720.90,1758.84"/>
     </edge>
     <edge id=":296_6" function="internal">
-        <lane id=":296_6_0" index="0" allow="aircraft" speed="9.00" length="4.16" width="15.00" shape="3698.98,1751.10 3702.70,1752.96"/>
+        <lane id=":296_6_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="3698.98,1751.10 3703.94,1753.59 3707.93,1756.96 3708.39,1757.60"/>
     </edge>
     <edge id=":296_7" function="internal">
-        <lane id=":296_7_0" index="0" allow="aircraft" speed="8.66" length="4.08" width="15.00" shape="3698.98,1751.10 3702.56,1753.05"/>
+        <lane id=":296_7_0" index="0" allow="aircraft" speed="8.66" length="3.68" width="15.00" shape="3698.98,1751.10 3702.21,1752.86"/>
     </edge>
     <edge id=":296_10" function="internal">
-        <lane id=":296_10_0" index="0" allow="aircraft" speed="9.00" length="17.36" width="15.00" shape="3702.70,1752.96 3703.94,1753.59 3707.93,1756.96 3710.95,1761.22 3712.99,1766.36"/>
+        <lane id=":296_10_0" index="0" allow="aircraft" speed="9.00" length="9.96" width="15.00" shape="3708.39,1757.60 3710.95,1761.22 3712.99,1766.36"/>
     </edge>
     <edge id=":296_11" function="internal">
-        <lane id=":296_11_0" index="0" allow="aircraft" speed="8.66" length="12.60" width="15.00" shape="3702.56,1753.05 3703.26,1753.43 3705.20,1756.31 3704.81,1759.76 3702.08,1763.78"/>
+        <lane id=":296_11_0" index="0" allow="aircraft" speed="8.66" length="13.00" width="15.00" shape="3702.21,1752.86 3703.26,1753.43 3705.20,1756.31 3704.81,1759.76 3702.08,1763.78"/>
     </edge>
     <edge id=":296_8" function="internal">
         <lane id=":296_8_0" index="0" allow="aircraft" speed="8.66" length="16.68" width="15.00" shape="3702.08,1763.78 3704.81,1759.76 3705.20,1756.31 3703.26,1753.43 3698.98,1751.10"/>
@@ -1874,19 +1923,22 @@
         <lane id=":297_4_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3632.89,1726.38 3654.71,1734.49"/>
     </edge>
     <edge id=":297_5" function="internal">
-        <lane id=":297_5_0" index="0" allow="aircraft" speed="9.00" length="0.40" width="15.00" shape="3632.89,1726.38 3633.24,1726.57"/>
+        <lane id=":297_5_0" index="0" allow="aircraft" speed="9.00" length="8.44" width="15.00" shape="3632.89,1726.38 3637.32,1728.80 3639.33,1731.52"/>
     </edge>
     <edge id=":297_6" function="internal">
-        <lane id=":297_6_0" index="0" allow="aircraft" speed="6.37" length="0.48" width="15.00" shape="3632.89,1726.38 3633.21,1726.73"/>
+        <lane id=":297_6_0" index="0" allow="aircraft" speed="6.37" length="2.97" width="15.00" shape="3632.89,1726.38 3634.11,1727.75 3634.28,1728.87"/>
     </edge>
     <edge id=":297_7" function="internal">
-        <lane id=":297_7_0" index="0" allow="aircraft" speed="6.97" length="12.64" width="15.00" shape="3632.89,1726.38 3636.93,1728.17 3638.11,1729.52 3636.46,1730.44 3631.95,1730.92"/>
+        <lane id=":297_7_0" index="0" allow="aircraft" speed="6.97" length="3.10" width="15.00" shape="3632.89,1726.38 3635.72,1727.64"/>
     </edge>
     <edge id=":297_14" function="internal">
-        <lane id=":297_14_0" index="0" allow="aircraft" speed="9.00" length="17.87" width="15.00" shape="3633.24,1726.57 3637.32,1728.80 3639.70,1732.02 3640.02,1736.07 3638.29,1740.92"/>
+        <lane id=":297_14_0" index="0" allow="aircraft" speed="9.00" length="9.83" width="15.00" shape="3639.33,1731.52 3639.70,1732.02 3640.02,1736.07 3638.29,1740.92"/>
     </edge>
     <edge id=":297_15" function="internal">
-        <lane id=":297_15_0" index="0" allow="aircraft" speed="6.37" length="7.74" width="15.00" shape="3633.21,1726.73 3634.11,1727.75 3634.45,1730.00 3633.95,1732.22 3632.64,1733.48"/>
+        <lane id=":297_15_0" index="0" allow="aircraft" speed="6.37" length="5.25" width="15.00" shape="3634.28,1728.87 3634.45,1730.00 3633.95,1732.22 3632.64,1733.48"/>
+    </edge>
+    <edge id=":297_16" function="internal">
+        <lane id=":297_16_0" index="0" allow="aircraft" speed="6.97" length="9.54" width="15.00" shape="3635.72,1727.64 3636.93,1728.17 3638.11,1729.52 3636.46,1730.44 3631.95,1730.92"/>
     </edge>
     <edge id=":297_8" function="internal">
         <lane id=":297_8_0" index="0" allow="aircraft" speed="6.97" length="12.64" width="15.00" shape="3631.95,1730.92 3636.46,1730.44 3638.11,1729.52 3636.93,1728.17 3632.89,1726.38"/>
@@ -1925,16 +1977,16 @@
         <lane id=":298_5_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3437.09,1654.27 3458.93,1662.33"/>
     </edge>
     <edge id=":298_6" function="internal">
-        <lane id=":298_6_0" index="0" allow="aircraft" speed="9.00" length="5.28" width="15.00" shape="3437.09,1654.27 3441.84,1656.56"/>
+        <lane id=":298_6_0" index="0" allow="aircraft" speed="9.00" length="2.86" width="15.00" shape="3437.09,1654.27 3439.66,1655.51"/>
     </edge>
     <edge id=":298_7" function="internal">
-        <lane id=":298_7_0" index="0" allow="aircraft" speed="9.00" length="5.09" width="15.00" shape="3437.09,1654.27 3441.45,1656.64 3441.52,1656.74"/>
+        <lane id=":298_7_0" index="0" allow="aircraft" speed="9.00" length="3.19" width="15.00" shape="3437.09,1654.27 3439.89,1655.79"/>
     </edge>
     <edge id=":298_10" function="internal">
-        <lane id=":298_10_0" index="0" allow="aircraft" speed="9.00" length="16.76" width="15.00" shape="3441.84,1656.56 3442.15,1656.71 3446.41,1660.00 3449.87,1664.13 3452.54,1669.10"/>
+        <lane id=":298_10_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="3439.66,1655.51 3442.15,1656.71 3446.41,1660.00 3449.87,1664.13 3452.54,1669.10"/>
     </edge>
     <edge id=":298_11" function="internal">
-        <lane id=":298_11_0" index="0" allow="aircraft" speed="9.00" length="12.46" width="15.00" shape="3441.52,1656.74 3443.61,1659.73 3443.56,1663.52 3441.31,1668.01"/>
+        <lane id=":298_11_0" index="0" allow="aircraft" speed="9.00" length="14.36" width="15.00" shape="3439.89,1655.79 3441.45,1656.64 3443.61,1659.73 3443.56,1663.52 3441.31,1668.01"/>
     </edge>
     <edge id=":298_8" function="internal">
         <lane id=":298_8_0" index="0" allow="aircraft" speed="9.00" length="17.55" width="15.00" shape="3441.31,1668.01 3443.56,1663.52 3443.61,1659.73 3441.45,1656.64 3437.09,1654.27"/>
@@ -1946,10 +1998,10 @@
         <lane id=":299_0_0" index="0" allow="aircraft" speed="12.86" length="22.50" width="15.00" shape="3837.30,1787.43 3833.65,1790.71 3829.52,1795.53 3825.83,1800.69 3823.52,1805.02"/>
     </edge>
     <edge id=":299_1" function="internal">
-        <lane id=":299_1_0" index="0" allow="aircraft" speed="12.86" length="8.47" width="15.00" shape="3837.30,1787.43 3832.36,1790.12 3829.61,1790.88"/>
+        <lane id=":299_1_0" index="0" allow="aircraft" speed="12.86" length="9.95" width="15.00" shape="3837.30,1787.43 3832.36,1790.12 3828.20,1791.27"/>
     </edge>
     <edge id=":299_6" function="internal">
-        <lane id=":299_6_0" index="0" allow="aircraft" speed="12.86" length="13.26" width="15.00" shape="3829.61,1790.88 3827.26,1791.53 3822.00,1791.65 3816.57,1790.47"/>
+        <lane id=":299_6_0" index="0" allow="aircraft" speed="12.86" length="11.79" width="15.00" shape="3828.20,1791.27 3827.26,1791.53 3822.00,1791.65 3816.57,1790.47"/>
     </edge>
     <edge id=":299_2" function="internal">
         <lane id=":299_2_0" index="0" allow="aircraft" speed="12.86" length="21.74" width="15.00" shape="3816.57,1790.47 3822.00,1791.65 3827.26,1791.53 3832.36,1790.12 3837.30,1787.43"/>
@@ -1967,10 +2019,10 @@
         <lane id=":300_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="3787.56,1780.90 3765.51,1773.61"/>
     </edge>
     <edge id=":300_1" function="internal">
-        <lane id=":300_1_0" index="0" allow="aircraft" speed="9.47" length="5.75" width="15.00" shape="3787.56,1780.90 3783.07,1778.64 3782.62,1778.08"/>
+        <lane id=":300_1_0" index="0" allow="aircraft" speed="9.47" length="10.98" width="15.00" shape="3787.56,1780.90 3783.07,1778.64 3780.60,1775.52 3780.38,1773.56"/>
     </edge>
     <edge id=":300_6" function="internal">
-        <lane id=":300_6_0" index="0" allow="aircraft" speed="9.47" length="12.41" width="15.00" shape="3782.62,1778.08 3780.60,1775.52 3780.15,1771.52 3781.74,1766.66"/>
+        <lane id=":300_6_0" index="0" allow="aircraft" speed="9.47" length="7.17" width="15.00" shape="3780.38,1773.56 3780.15,1771.52 3781.74,1766.66"/>
     </edge>
     <edge id=":300_2" function="internal">
         <lane id=":300_2_0" index="0" allow="aircraft" speed="9.47" length="18.15" width="15.00" shape="3781.74,1766.66 3780.15,1771.52 3780.60,1775.52 3783.07,1778.64 3787.56,1780.90"/>
@@ -2000,25 +2052,28 @@
         <lane id=":303_0_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="4200.96,1854.49 4179.11,1846.51"/>
     </edge>
     <edge id=":303_1" function="internal">
-        <lane id=":303_1_0" index="0" allow="aircraft" speed="9.00" length="3.16" width="15.00" shape="4200.96,1854.49 4198.04,1853.29"/>
+        <lane id=":303_1_0" index="0" allow="aircraft" speed="9.00" length="4.40" width="15.00" shape="4200.96,1854.49 4196.89,1852.82"/>
     </edge>
     <edge id=":303_2" function="internal">
-        <lane id=":303_2_0" index="0" allow="aircraft" speed="9.00" length="3.26" width="15.00" shape="4200.96,1854.49 4197.98,1853.18"/>
+        <lane id=":303_2_0" index="0" allow="aircraft" speed="9.00" length="8.95" width="15.00" shape="4200.96,1854.49 4196.37,1852.47 4192.87,1850.66"/>
     </edge>
     <edge id=":303_3" function="internal">
-        <lane id=":303_3_0" index="0" allow="aircraft" speed="9.00" length="10.79" width="15.00" shape="4200.96,1854.49 4193.55,1852.48 4190.44,1852.52"/>
+        <lane id=":303_3_0" index="0" allow="aircraft" speed="9.00" length="15.08" width="15.00" shape="4200.96,1854.49 4193.55,1852.48 4187.93,1852.54 4186.38,1853.41"/>
     </edge>
     <edge id=":303_4" function="internal">
-        <lane id=":303_4_0" index="0" allow="aircraft" speed="5.63" length="5.06" width="15.00" shape="4200.96,1854.49 4200.35,1853.63 4200.43,1852.22 4201.03,1850.89 4201.99,1850.29"/>
+        <lane id=":303_4_0" index="0" allow="aircraft" speed="5.63" length="2.15" width="15.00" shape="4200.96,1854.49 4200.35,1853.63 4200.41,1852.54"/>
     </edge>
     <edge id=":303_18" function="internal">
-        <lane id=":303_18_0" index="0" allow="aircraft" speed="9.00" length="20.38" width="15.00" shape="4198.04,1853.29 4196.26,1852.56 4190.17,1849.80 4184.14,1846.90 4179.63,1844.55"/>
+        <lane id=":303_18_0" index="0" allow="aircraft" speed="9.00" length="19.15" width="15.00" shape="4196.89,1852.82 4196.26,1852.56 4190.17,1849.80 4184.14,1846.90 4179.63,1844.55"/>
     </edge>
     <edge id=":303_19" function="internal">
-        <lane id=":303_19_0" index="0" allow="aircraft" speed="9.00" length="19.89" width="15.00" shape="4197.98,1853.18 4196.37,1852.47 4190.55,1849.46 4184.85,1846.22 4180.64,1843.49"/>
+        <lane id=":303_19_0" index="0" allow="aircraft" speed="9.00" length="14.19" width="15.00" shape="4192.87,1850.66 4190.55,1849.46 4184.85,1846.22 4180.64,1843.49"/>
     </edge>
     <edge id=":303_20" function="internal">
-        <lane id=":303_20_0" index="0" allow="aircraft" speed="9.00" length="11.58" width="15.00" shape="4190.44,1852.52 4187.93,1852.54 4184.11,1854.69 4182.07,1858.90"/>
+        <lane id=":303_20_0" index="0" allow="aircraft" speed="9.00" length="7.29" width="15.00" shape="4186.38,1853.41 4184.11,1854.69 4182.07,1858.90"/>
+    </edge>
+    <edge id=":303_21" function="internal">
+        <lane id=":303_21_0" index="0" allow="aircraft" speed="5.63" length="2.91" width="15.00" shape="4200.41,1852.54 4200.43,1852.22 4201.03,1850.89 4201.99,1850.29"/>
     </edge>
     <edge id=":303_5" function="internal">
         <lane id=":303_5_0" index="0" allow="aircraft" speed="6.94" length="12.57" width="15.00" shape="4201.99,1850.29 4197.44,1850.63 4195.76,1851.44 4196.93,1852.73 4200.96,1854.49"/>
@@ -2063,22 +2118,28 @@
         <lane id=":304_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="4030.94,1792.64 4009.09,1784.63"/>
     </edge>
     <edge id=":304_1" function="internal">
-        <lane id=":304_1_0" index="0" allow="aircraft" speed="9.00" length="3.96" width="15.00" shape="4030.94,1792.64 4027.33,1791.04"/>
+        <lane id=":304_1_0" index="0" allow="aircraft" speed="9.00" length="5.18" width="15.00" shape="4030.94,1792.64 4026.37,1790.61 4026.21,1790.53"/>
     </edge>
     <edge id=":304_2" function="internal">
-        <lane id=":304_2_0" index="0" allow="aircraft" speed="9.00" length="11.85" width="15.00" shape="4030.94,1792.64 4023.01,1790.43 4019.40,1790.32"/>
+        <lane id=":304_2_0" index="0" allow="aircraft" speed="9.00" length="15.75" width="15.00" shape="4030.94,1792.64 4023.01,1790.43 4017.04,1790.25 4015.64,1790.90"/>
     </edge>
     <edge id=":304_3" function="internal">
-        <lane id=":304_3_0" index="0" allow="aircraft" speed="7.05" length="12.80" width="15.00" shape="4030.94,1792.64 4026.89,1790.83 4025.66,1789.36 4027.26,1788.23 4031.68,1787.45"/>
+        <lane id=":304_3_0" index="0" allow="aircraft" speed="7.05" length="3.05" width="15.00" shape="4030.94,1792.64 4028.16,1791.40"/>
     </edge>
     <edge id=":304_4" function="internal">
-        <lane id=":304_4_0" index="0" allow="aircraft" speed="5.23" length="3.24" width="15.00" shape="4030.94,1792.64 4030.56,1792.08 4030.63,1791.16 4031.04,1790.31 4031.66,1789.99"/>
+        <lane id=":304_4_0" index="0" allow="aircraft" speed="5.23" length="0.68" width="15.00" shape="4030.94,1792.64 4030.56,1792.08"/>
     </edge>
     <edge id=":304_18" function="internal">
-        <lane id=":304_18_0" index="0" allow="aircraft" speed="9.00" length="19.12" width="15.00" shape="4027.33,1791.04 4026.37,1790.61 4020.58,1787.58 4014.94,1784.30 4010.78,1781.50"/>
+        <lane id=":304_18_0" index="0" allow="aircraft" speed="9.00" length="17.90" width="15.00" shape="4026.21,1790.53 4020.58,1787.58 4014.94,1784.30 4010.78,1781.50"/>
     </edge>
     <edge id=":304_19" function="internal">
-        <lane id=":304_19_0" index="0" allow="aircraft" speed="9.00" length="11.21" width="15.00" shape="4019.40,1790.32 4017.04,1790.25 4013.03,1792.12 4010.98,1796.04"/>
+        <lane id=":304_19_0" index="0" allow="aircraft" speed="9.00" length="7.31" width="15.00" shape="4015.64,1790.90 4013.03,1792.12 4010.98,1796.04"/>
+    </edge>
+    <edge id=":304_20" function="internal">
+        <lane id=":304_20_0" index="0" allow="aircraft" speed="7.05" length="9.75" width="15.00" shape="4028.16,1791.40 4026.89,1790.83 4025.66,1789.36 4027.26,1788.23 4031.68,1787.45"/>
+    </edge>
+    <edge id=":304_21" function="internal">
+        <lane id=":304_21_0" index="0" allow="aircraft" speed="5.23" length="2.56" width="15.00" shape="4030.56,1792.08 4030.63,1791.16 4031.04,1790.31 4031.66,1789.99"/>
     </edge>
     <edge id=":304_5" function="internal">
         <lane id=":304_5_0" index="0" allow="aircraft" speed="6.75" length="12.01" width="15.00" shape="4031.66,1789.99 4027.24,1789.66 4025.66,1789.99 4026.89,1790.99 4030.94,1792.64"/>
@@ -2135,10 +2196,10 @@
         <lane id=":305_4_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="3883.74,1749.74 3898.89,1732.11"/>
     </edge>
     <edge id=":305_5" function="internal">
-        <lane id=":305_5_0" index="0" allow="aircraft" speed="12.00" length="8.28" width="15.00" shape="3883.74,1749.74 3887.86,1746.26 3890.52,1745.13"/>
+        <lane id=":305_5_0" index="0" allow="aircraft" speed="12.00" length="11.84" width="15.00" shape="3883.74,1749.74 3887.86,1746.26 3892.36,1744.35 3893.92,1744.24"/>
     </edge>
     <edge id=":305_6" function="internal">
-        <lane id=":305_6_0" index="0" allow="aircraft" speed="12.00" length="12.31" width="15.00" shape="3890.52,1745.13 3892.36,1744.35 3897.25,1744.01 3902.52,1745.24"/>
+        <lane id=":305_6_0" index="0" allow="aircraft" speed="12.00" length="8.75" width="15.00" shape="3893.92,1744.24 3897.25,1744.01 3902.52,1745.24"/>
     </edge>
     <edge id=":308_0" function="internal">
         <lane id=":308_0_0" index="0" allow="aircraft" speed="9.00" length="19.43" width="15.00" shape="3689.41,2015.61 3684.13,2016.30 3680.27,2018.48 3677.82,2022.15 3676.79,2027.32"/>
@@ -2147,10 +2208,10 @@
         <lane id=":308_1_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="3689.41,2015.61 3684.38,2015.18 3677.85,2014.15 3671.38,2012.81 3666.53,2011.42"/>
     </edge>
     <edge id=":308_2" function="internal">
-        <lane id=":308_2_0" index="0" allow="aircraft" speed="9.00" length="6.69" width="15.00" shape="3689.41,2015.61 3684.22,2014.82 3682.99,2014.06"/>
+        <lane id=":308_2_0" index="0" allow="aircraft" speed="9.00" length="12.75" width="15.00" shape="3689.41,2015.61 3684.22,2014.82 3680.61,2012.57 3679.06,2009.72"/>
     </edge>
     <edge id=":308_10" function="internal">
-        <lane id=":308_10_0" index="0" allow="aircraft" speed="9.00" length="12.23" width="15.00" shape="3682.99,2014.06 3680.61,2012.57 3678.59,2008.85 3678.15,2003.68"/>
+        <lane id=":308_10_0" index="0" allow="aircraft" speed="9.00" length="6.18" width="15.00" shape="3679.06,2009.72 3678.59,2008.85 3678.15,2003.68"/>
     </edge>
     <edge id=":308_3" function="internal">
         <lane id=":308_3_0" index="0" allow="aircraft" speed="9.00" length="18.93" width="15.00" shape="3678.15,2003.68 3678.59,2008.85 3680.61,2012.57 3684.22,2014.82 3689.41,2015.61"/>
@@ -2165,10 +2226,10 @@
         <lane id=":308_6_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="3666.53,2011.42 3671.38,2012.81 3677.85,2014.15 3684.38,2015.18 3689.41,2015.61"/>
     </edge>
     <edge id=":308_7" function="internal">
-        <lane id=":308_7_0" index="0" allow="aircraft" speed="9.00" length="7.85" width="15.00" shape="3666.53,2011.42 3671.26,2013.94 3672.97,2015.75"/>
+        <lane id=":308_7_0" index="0" allow="aircraft" speed="9.00" length="10.58" width="15.00" shape="3666.53,2011.42 3671.26,2013.94 3674.55,2017.43 3674.71,2017.83"/>
     </edge>
     <edge id=":308_11" function="internal">
-        <lane id=":308_11_0" index="0" allow="aircraft" speed="9.00" length="12.57" width="15.00" shape="3672.97,2015.75 3674.55,2017.43 3676.39,2021.89 3676.79,2027.32"/>
+        <lane id=":308_11_0" index="0" allow="aircraft" speed="9.00" length="9.84" width="15.00" shape="3674.71,2017.83 3676.39,2021.89 3676.79,2027.32"/>
     </edge>
     <edge id=":308_8" function="internal">
         <lane id=":308_8_0" index="0" allow="aircraft" speed="9.00" length="20.42" width="15.00" shape="3676.79,2027.32 3676.39,2021.89 3674.55,2017.43 3671.26,2013.94 3666.53,2011.42"/>
@@ -2186,10 +2247,10 @@
         <lane id=":310_2_0" index="0" allow="aircraft" speed="12.86" length="22.76" width="15.00" shape="2823.55,1693.44 2827.40,1696.56 2832.75,1700.13 2838.30,1703.36 2842.79,1705.45"/>
     </edge>
     <edge id=":310_3" function="internal">
-        <lane id=":310_3_0" index="0" allow="aircraft" speed="9.00" length="7.67" width="15.00" shape="2823.55,1693.44 2826.84,1697.65 2827.61,1699.85"/>
+        <lane id=":310_3_0" index="0" allow="aircraft" speed="9.00" length="10.12" width="15.00" shape="2823.55,1693.44 2826.84,1697.65 2828.41,1702.16"/>
     </edge>
     <edge id=":310_6" function="internal">
-        <lane id=":310_6_0" index="0" allow="aircraft" speed="9.00" length="12.71" width="15.00" shape="2827.61,1699.85 2828.41,1702.16 2828.27,1706.97 2826.42,1712.10"/>
+        <lane id=":310_6_0" index="0" allow="aircraft" speed="9.00" length="10.26" width="15.00" shape="2828.41,1702.16 2828.27,1706.97 2826.42,1712.10"/>
     </edge>
     <edge id=":310_4" function="internal">
         <lane id=":310_4_0" index="0" allow="aircraft" speed="9.00" length="20.38" width="15.00" shape="2826.42,1712.10 2828.27,1706.97 2828.41,1702.16 2826.84,1697.65 2823.55,1693.44"/>
@@ -2213,16 +2274,16 @@
         <lane id=":311_4_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2912.84,1730.67 2891.01,1722.61"/>
     </edge>
     <edge id=":311_5" function="internal">
-        <lane id=":311_5_0" index="0" allow="aircraft" speed="9.00" length="0.76" width="15.00" shape="2912.84,1730.67 2912.19,1730.28"/>
+        <lane id=":311_5_0" index="0" allow="aircraft" speed="9.00" length="1.66" width="15.00" shape="2912.84,1730.67 2911.41,1729.83"/>
     </edge>
     <edge id=":311_6" function="internal">
-        <lane id=":311_6_0" index="0" allow="aircraft" speed="6.89" length="0.76" width="15.00" shape="2912.84,1730.67 2912.33,1730.12"/>
+        <lane id=":311_6_0" index="0" allow="aircraft" speed="6.89" length="3.01" width="15.00" shape="2912.84,1730.67 2911.26,1728.99 2911.12,1728.30"/>
     </edge>
     <edge id=":311_18" function="internal">
-        <lane id=":311_18_0" index="0" allow="aircraft" speed="9.00" length="21.33" width="15.00" shape="2912.19,1730.28 2908.67,1728.24 2903.87,1724.30 2899.52,1719.86 2896.73,1715.91"/>
+        <lane id=":311_18_0" index="0" allow="aircraft" speed="9.00" length="20.43" width="15.00" shape="2911.41,1729.83 2908.67,1728.24 2903.87,1724.30 2899.52,1719.86 2896.73,1715.91"/>
     </edge>
     <edge id=":311_19" function="internal">
-        <lane id=":311_19_0" index="0" allow="aircraft" speed="6.89" length="9.46" width="15.00" shape="2912.33,1730.12 2911.26,1728.99 2910.70,1726.26 2911.17,1723.49 2912.68,1721.74"/>
+        <lane id=":311_19_0" index="0" allow="aircraft" speed="6.89" length="7.21" width="15.00" shape="2911.12,1728.30 2910.70,1726.26 2911.17,1723.49 2912.68,1721.74"/>
     </edge>
     <edge id=":311_7" function="internal">
         <lane id=":311_7_0" index="0" allow="aircraft" speed="7.65" length="14.47" width="15.00" shape="2912.68,1721.74 2908.67,1724.08 2907.36,1726.36 2908.75,1728.55 2912.84,1730.67"/>
@@ -2246,16 +2307,16 @@
         <lane id=":311_13_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2891.01,1722.61 2912.84,1730.67"/>
     </edge>
     <edge id=":311_14" function="internal">
-        <lane id=":311_14_0" index="0" allow="aircraft" speed="9.00" length="0.53" width="15.00" shape="2891.01,1722.61 2891.47,1722.86"/>
+        <lane id=":311_14_0" index="0" allow="aircraft" speed="9.00" length="4.56" width="15.00" shape="2891.01,1722.61 2895.01,1724.79"/>
     </edge>
     <edge id=":311_15" function="internal">
-        <lane id=":311_15_0" index="0" allow="aircraft" speed="9.00" length="0.58" width="15.00" shape="2891.01,1722.61 2891.48,1722.95"/>
+        <lane id=":311_15_0" index="0" allow="aircraft" speed="9.00" length="11.10" width="15.00" shape="2891.01,1722.61 2894.26,1724.95 2896.51,1728.76 2897.05,1731.38"/>
     </edge>
     <edge id=":311_20" function="internal">
-        <lane id=":311_20_0" index="0" allow="aircraft" speed="9.00" length="21.86" width="15.00" shape="2891.47,1722.86 2895.29,1724.94 2900.32,1728.75 2904.93,1733.06 2907.98,1736.88"/>
+        <lane id=":311_20_0" index="0" allow="aircraft" speed="9.00" length="17.83" width="15.00" shape="2895.01,1724.79 2895.29,1724.94 2900.32,1728.75 2904.93,1733.06 2907.98,1736.88"/>
     </edge>
     <edge id=":311_21" function="internal">
-        <lane id=":311_21_0" index="0" allow="aircraft" speed="9.00" length="16.33" width="15.00" shape="2891.48,1722.95 2894.26,1724.95 2896.51,1728.76 2897.40,1733.11 2896.61,1737.07"/>
+        <lane id=":311_21_0" index="0" allow="aircraft" speed="9.00" length="5.81" width="15.00" shape="2897.05,1731.38 2897.40,1733.11 2896.61,1737.07"/>
     </edge>
     <edge id=":311_16" function="internal">
         <lane id=":311_16_0" index="0" allow="aircraft" speed="9.00" length="18.25" width="15.00" shape="2896.61,1737.07 2898.26,1732.21 2897.88,1728.18 2895.46,1724.98 2891.01,1722.61"/>
@@ -2279,22 +2340,22 @@
         <lane id=":312_4_0" index="0" allow="aircraft" speed="12.86" length="23.30" width="15.00" shape="3078.83,1793.94 3057.04,1785.71"/>
     </edge>
     <edge id=":312_5" function="internal">
-        <lane id=":312_5_0" index="0" allow="aircraft" speed="9.00" length="0.59" width="15.00" shape="3078.83,1793.94 3078.31,1793.68"/>
+        <lane id=":312_5_0" index="0" allow="aircraft" speed="9.00" length="2.53" width="15.00" shape="3078.83,1793.94 3076.56,1792.83"/>
     </edge>
     <edge id=":312_6" function="internal">
-        <lane id=":312_6_0" index="0" allow="aircraft" speed="7.25" length="1.79" width="15.00" shape="3078.83,1793.94 3077.57,1792.68"/>
+        <lane id=":312_6_0" index="0" allow="aircraft" speed="7.25" length="3.01" width="15.00" shape="3078.83,1793.94 3076.99,1792.10 3076.90,1791.71"/>
     </edge>
     <edge id=":312_7" function="internal">
-        <lane id=":312_7_0" index="0" allow="aircraft" speed="5.80" length="3.63" width="15.00" shape="3078.83,1793.94 3078.08,1792.95 3078.07,1791.32 3078.33,1790.62"/>
+        <lane id=":312_7_0" index="0" allow="aircraft" speed="5.80" length="3.04" width="15.00" shape="3078.83,1793.94 3078.08,1792.95 3078.07,1791.32 3078.12,1791.17"/>
     </edge>
     <edge id=":312_22" function="internal">
-        <lane id=":312_22_0" index="0" allow="aircraft" speed="9.00" length="21.34" width="15.00" shape="3078.31,1793.68 3073.79,1791.48 3069.59,1788.17 3066.22,1784.01 3063.68,1779.01"/>
+        <lane id=":312_22_0" index="0" allow="aircraft" speed="9.00" length="19.39" width="15.00" shape="3076.56,1792.83 3073.79,1791.48 3069.59,1788.17 3066.22,1784.01 3063.68,1779.01"/>
     </edge>
     <edge id=":312_23" function="internal">
-        <lane id=":312_23_0" index="0" allow="aircraft" speed="7.25" length="9.77" width="15.00" shape="3077.57,1792.68 3076.99,1792.10 3076.25,1789.07 3076.65,1785.94 3078.24,1783.79"/>
+        <lane id=":312_23_0" index="0" allow="aircraft" speed="7.25" length="8.54" width="15.00" shape="3076.90,1791.71 3076.25,1789.07 3076.65,1785.94 3078.24,1783.79"/>
     </edge>
     <edge id=":312_24" function="internal">
-        <lane id=":312_24_0" index="0" allow="aircraft" speed="5.80" length="2.18" width="15.00" shape="3078.33,1790.62 3078.65,1789.78 3079.70,1789.05"/>
+        <lane id=":312_24_0" index="0" allow="aircraft" speed="5.80" length="2.77" width="15.00" shape="3078.12,1791.17 3078.65,1789.78 3079.70,1789.05"/>
     </edge>
     <edge id=":312_8" function="internal">
         <lane id=":312_8_0" index="0" allow="aircraft" speed="7.01" length="12.74" width="15.00" shape="3079.70,1789.05 3075.23,1789.66 3073.59,1790.68 3074.80,1792.11 3078.83,1793.94"/>
@@ -2327,16 +2388,16 @@
         <lane id=":312_17_0" index="0" allow="aircraft" speed="12.86" length="23.30" width="15.00" shape="3057.04,1785.71 3078.83,1793.94"/>
     </edge>
     <edge id=":312_18" function="internal">
-        <lane id=":312_18_0" index="0" allow="aircraft" speed="9.00" length="1.27" width="15.00" shape="3057.04,1785.71 3058.15,1786.32"/>
+        <lane id=":312_18_0" index="0" allow="aircraft" speed="9.00" length="4.06" width="15.00" shape="3057.04,1785.71 3060.61,1787.65"/>
     </edge>
     <edge id=":312_19" function="internal">
-        <lane id=":312_19_0" index="0" allow="aircraft" speed="9.00" length="1.51" width="15.00" shape="3057.04,1785.71 3058.23,1786.64"/>
+        <lane id=":312_19_0" index="0" allow="aircraft" speed="9.00" length="10.94" width="15.00" shape="3057.04,1785.71 3060.17,1788.13 3062.21,1792.00 3062.61,1794.57"/>
     </edge>
     <edge id=":312_25" function="internal">
-        <lane id=":312_25_0" index="0" allow="aircraft" speed="9.00" length="21.27" width="15.00" shape="3058.15,1786.32 3061.35,1788.05 3066.52,1791.76 3071.34,1795.91 3074.63,1799.55"/>
+        <lane id=":312_25_0" index="0" allow="aircraft" speed="9.00" length="18.47" width="15.00" shape="3060.61,1787.65 3061.35,1788.05 3066.52,1791.76 3071.34,1795.91 3074.63,1799.55"/>
     </edge>
     <edge id=":312_26" function="internal">
-        <lane id=":312_26_0" index="0" allow="aircraft" speed="9.00" length="15.23" width="15.00" shape="3058.23,1786.64 3060.17,1788.13 3062.21,1792.00 3062.88,1796.36 3061.89,1800.23"/>
+        <lane id=":312_26_0" index="0" allow="aircraft" speed="9.00" length="5.80" width="15.00" shape="3062.61,1794.57 3062.88,1796.36 3061.89,1800.23"/>
     </edge>
     <edge id=":312_20" function="internal">
         <lane id=":312_20_0" index="0" allow="aircraft" speed="9.00" length="18.18" width="15.00" shape="3061.89,1800.23 3063.85,1795.44 3063.69,1791.42 3061.42,1788.18 3057.04,1785.71"/>
@@ -2363,16 +2424,16 @@
         <lane id=":313_5_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3296.38,1875.01 3274.54,1866.93"/>
     </edge>
     <edge id=":313_6" function="internal">
-        <lane id=":313_6_0" index="0" allow="aircraft" speed="9.00" length="5.18" width="15.00" shape="3296.38,1875.01 3291.91,1872.87 3291.72,1872.76"/>
+        <lane id=":313_6_0" index="0" allow="aircraft" speed="9.00" length="0.13" width="15.00" shape="3296.38,1875.01 3296.26,1874.95"/>
     </edge>
     <edge id=":313_7" function="internal">
-        <lane id=":313_7_0" index="0" allow="aircraft" speed="9.85" length="6.62" width="15.00" shape="3296.38,1875.01 3292.82,1872.60 3291.51,1870.69"/>
+        <lane id=":313_7_0" index="0" allow="aircraft" speed="9.85" length="11.38" width="15.00" shape="3296.38,1875.01 3292.82,1872.60 3290.18,1868.76 3289.50,1866.44"/>
     </edge>
     <edge id=":313_24" function="internal">
-        <lane id=":313_24_0" index="0" allow="aircraft" speed="9.00" length="17.60" width="15.00" shape="3291.72,1872.76 3286.38,1869.59 3281.07,1865.97 3277.24,1862.82"/>
+        <lane id=":313_24_0" index="0" allow="aircraft" speed="9.00" length="22.64" width="15.00" shape="3296.26,1874.95 3291.91,1872.87 3286.38,1869.59 3281.07,1865.97 3277.24,1862.82"/>
     </edge>
     <edge id=":313_25" function="internal">
-        <lane id=":313_25_0" index="0" allow="aircraft" speed="9.85" length="11.29" width="15.00" shape="3291.51,1870.69 3290.18,1868.76 3288.86,1864.30 3289.23,1860.02"/>
+        <lane id=":313_25_0" index="0" allow="aircraft" speed="9.85" length="6.53" width="15.00" shape="3289.50,1866.44 3288.86,1864.30 3289.23,1860.02"/>
     </edge>
     <edge id=":313_8" function="internal">
         <lane id=":313_8_0" index="0" allow="aircraft" speed="10.05" length="18.86" width="15.00" shape="3289.23,1860.02 3288.26,1865.07 3289.13,1869.26 3291.84,1872.57 3296.38,1875.01"/>
@@ -2408,16 +2469,16 @@
         <lane id=":313_18_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3274.54,1866.93 3296.38,1875.01"/>
     </edge>
     <edge id=":313_19" function="internal">
-        <lane id=":313_19_0" index="0" allow="aircraft" speed="9.00" length="1.59" width="15.00" shape="3274.54,1866.93 3275.95,1867.67"/>
+        <lane id=":313_19_0" index="0" allow="aircraft" speed="9.00" length="2.30" width="15.00" shape="3274.54,1866.93 3276.57,1868.01"/>
     </edge>
     <edge id=":313_20" function="internal">
-        <lane id=":313_20_0" index="0" allow="aircraft" speed="7.19" length="1.59" width="15.00" shape="3274.54,1866.93 3275.66,1868.06"/>
+        <lane id=":313_20_0" index="0" allow="aircraft" speed="7.19" length="3.00" width="15.00" shape="3274.54,1866.93 3276.34,1868.75 3276.44,1869.18"/>
     </edge>
     <edge id=":313_26" function="internal">
-        <lane id=":313_26_0" index="0" allow="aircraft" speed="9.00" length="19.24" width="15.00" shape="3275.95,1867.67 3279.33,1869.46 3282.77,1872.97 3284.87,1877.47 3285.63,1882.95"/>
+        <lane id=":313_26_0" index="0" allow="aircraft" speed="9.00" length="18.53" width="15.00" shape="3276.57,1868.01 3279.33,1869.46 3282.77,1872.97 3284.87,1877.47 3285.63,1882.95"/>
     </edge>
     <edge id=":313_27" function="internal">
-        <lane id=":313_27_0" index="0" allow="aircraft" speed="7.19" length="9.76" width="15.00" shape="3275.66,1868.06 3276.34,1868.75 3277.04,1871.74 3276.62,1874.81 3275.03,1876.90"/>
+        <lane id=":313_27_0" index="0" allow="aircraft" speed="7.19" length="8.35" width="15.00" shape="3276.44,1869.18 3277.04,1871.74 3276.62,1874.81 3275.03,1876.90"/>
     </edge>
     <edge id=":313_21" function="internal">
         <lane id=":313_21_0" index="0" allow="aircraft" speed="7.88" length="15.11" width="15.00" shape="3275.03,1876.90 3278.91,1874.06 3280.12,1871.46 3278.66,1869.08 3274.54,1866.93"/>
@@ -2444,19 +2505,22 @@
         <lane id=":314_4_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3417.15,1919.35 3395.31,1911.27"/>
     </edge>
     <edge id=":314_5" function="internal">
-        <lane id=":314_5_0" index="0" allow="aircraft" speed="9.00" length="1.83" width="15.00" shape="3417.15,1919.35 3415.54,1918.47"/>
+        <lane id=":314_5_0" index="0" allow="aircraft" speed="9.00" length="2.49" width="15.00" shape="3417.15,1919.35 3414.97,1918.15"/>
     </edge>
     <edge id=":314_6" function="internal">
-        <lane id=":314_6_0" index="0" allow="aircraft" speed="8.50" length="4.67" width="15.00" shape="3417.15,1919.35 3414.36,1917.11 3413.89,1916.13"/>
+        <lane id=":314_6_0" index="0" allow="aircraft" speed="8.50" length="2.46" width="15.00" shape="3417.15,1919.35 3415.23,1917.81"/>
     </edge>
     <edge id=":314_7" function="internal">
-        <lane id=":314_7_0" index="0" allow="aircraft" speed="5.93" length="6.38" width="15.00" shape="3417.15,1919.35 3416.29,1918.27 3416.19,1916.48 3416.76,1914.78 3417.88,1913.93"/>
+        <lane id=":314_7_0" index="0" allow="aircraft" speed="5.93" length="3.59" width="15.00" shape="3417.15,1919.35 3416.29,1918.27 3416.19,1916.48 3416.32,1916.09"/>
     </edge>
     <edge id=":314_22" function="internal">
-        <lane id=":314_22_0" index="0" allow="aircraft" speed="9.00" length="20.64" width="15.00" shape="3415.54,1918.47 3412.86,1916.99 3407.79,1913.19 3403.11,1908.91 3399.98,1905.14"/>
+        <lane id=":314_22_0" index="0" allow="aircraft" speed="9.00" length="19.99" width="15.00" shape="3414.97,1918.15 3412.86,1916.99 3407.79,1913.19 3403.11,1908.91 3399.98,1905.14"/>
     </edge>
     <edge id=":314_23" function="internal">
-        <lane id=":314_23_0" index="0" allow="aircraft" speed="8.50" length="10.54" width="15.00" shape="3413.89,1916.13 3412.63,1913.48 3412.24,1909.47 3413.46,1906.10"/>
+        <lane id=":314_23_0" index="0" allow="aircraft" speed="8.50" length="12.75" width="15.00" shape="3415.23,1917.81 3414.36,1917.11 3412.63,1913.48 3412.24,1909.47 3413.46,1906.10"/>
+    </edge>
+    <edge id=":314_24" function="internal">
+        <lane id=":314_24_0" index="0" allow="aircraft" speed="5.93" length="2.79" width="15.00" shape="3416.32,1916.09 3416.76,1914.78 3417.88,1913.93"/>
     </edge>
     <edge id=":314_8" function="internal">
         <lane id=":314_8_0" index="0" allow="aircraft" speed="7.08" length="12.89" width="15.00" shape="3417.88,1913.93 3413.47,1914.77 3411.88,1915.96 3413.10,1917.49 3417.15,1919.35"/>
@@ -2489,16 +2553,16 @@
         <lane id=":314_17_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3395.31,1911.27 3417.15,1919.35"/>
     </edge>
     <edge id=":314_18" function="internal">
-        <lane id=":314_18_0" index="0" allow="aircraft" speed="9.00" length="4.20" width="15.00" shape="3395.31,1911.27 3399.09,1913.11"/>
+        <lane id=":314_18_0" index="0" allow="aircraft" speed="9.00" length="4.97" width="15.00" shape="3395.31,1911.27 3399.79,1913.45"/>
     </edge>
     <edge id=":314_19" function="internal">
-        <lane id=":314_19_0" index="0" allow="aircraft" speed="8.67" length="4.11" width="15.00" shape="3395.31,1911.27 3398.94,1913.21"/>
-    </edge>
-    <edge id=":314_24" function="internal">
-        <lane id=":314_24_0" index="0" allow="aircraft" speed="9.00" length="17.55" width="15.00" shape="3399.09,1913.11 3400.34,1913.71 3404.48,1917.02 3407.73,1921.20 3410.11,1926.24"/>
+        <lane id=":314_19_0" index="0" allow="aircraft" speed="8.67" length="3.62" width="15.00" shape="3395.31,1911.27 3398.51,1912.98"/>
     </edge>
     <edge id=":314_25" function="internal">
-        <lane id=":314_25_0" index="0" allow="aircraft" speed="8.67" length="12.59" width="15.00" shape="3398.94,1913.21 3399.61,1913.57 3401.58,1916.45 3401.21,1919.91 3398.52,1923.95"/>
+        <lane id=":314_25_0" index="0" allow="aircraft" speed="9.00" length="16.78" width="15.00" shape="3399.79,1913.45 3400.34,1913.71 3404.48,1917.02 3407.73,1921.20 3410.11,1926.24"/>
+    </edge>
+    <edge id=":314_26" function="internal">
+        <lane id=":314_26_0" index="0" allow="aircraft" speed="8.67" length="13.07" width="15.00" shape="3398.51,1912.98 3399.61,1913.57 3401.58,1916.45 3401.21,1919.91 3398.52,1923.95"/>
     </edge>
     <edge id=":314_20" function="internal">
         <lane id=":314_20_0" index="0" allow="aircraft" speed="8.67" length="16.69" width="15.00" shape="3398.52,1923.95 3401.21,1919.91 3401.58,1916.45 3399.61,1913.57 3395.31,1911.27"/>
@@ -2513,10 +2577,10 @@
         <lane id=":315_1_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="3562.93,1973.60 3541.07,1965.63"/>
     </edge>
     <edge id=":315_2" function="internal">
-        <lane id=":315_2_0" index="0" allow="aircraft" speed="8.48" length="3.71" width="15.00" shape="3562.93,1973.60 3559.64,1971.89"/>
+        <lane id=":315_2_0" index="0" allow="aircraft" speed="8.48" length="3.48" width="15.00" shape="3562.93,1973.60 3559.84,1972.00"/>
     </edge>
     <edge id=":315_10" function="internal">
-        <lane id=":315_10_0" index="0" allow="aircraft" speed="8.48" length="12.60" width="15.00" shape="3559.64,1971.89 3558.65,1971.38 3556.76,1968.62 3557.26,1965.32 3560.15,1961.48"/>
+        <lane id=":315_10_0" index="0" allow="aircraft" speed="8.48" length="12.83" width="15.00" shape="3559.84,1972.00 3558.65,1971.38 3556.76,1968.62 3557.26,1965.32 3560.15,1961.48"/>
     </edge>
     <edge id=":315_3" function="internal">
         <lane id=":315_3_0" index="0" allow="aircraft" speed="8.48" length="16.31" width="15.00" shape="3560.15,1961.48 3557.26,1965.32 3556.76,1968.62 3558.65,1971.38 3562.93,1973.60"/>
@@ -2531,10 +2595,10 @@
         <lane id=":315_6_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="3541.07,1965.63 3562.93,1973.60"/>
     </edge>
     <edge id=":315_7" function="internal">
-        <lane id=":315_7_0" index="0" allow="aircraft" speed="9.00" length="6.13" width="15.00" shape="3541.07,1965.63 3545.54,1968.08 3546.17,1968.90"/>
+        <lane id=":315_7_0" index="0" allow="aircraft" speed="9.00" length="11.09" width="15.00" shape="3541.07,1965.63 3545.54,1968.08 3548.03,1971.35 3548.26,1973.23"/>
     </edge>
     <edge id=":315_11" function="internal">
-        <lane id=":315_11_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="3546.17,1968.90 3548.03,1971.35 3548.54,1975.46 3547.07,1980.39"/>
+        <lane id=":315_11_0" index="0" allow="aircraft" speed="9.00" length="7.40" width="15.00" shape="3548.26,1973.23 3548.54,1975.46 3547.07,1980.39"/>
     </edge>
     <edge id=":315_8" function="internal">
         <lane id=":315_8_0" index="0" allow="aircraft" speed="9.00" length="18.49" width="15.00" shape="3547.07,1980.39 3548.54,1975.46 3548.03,1971.35 3545.54,1968.08 3541.07,1965.63"/>
@@ -2549,10 +2613,10 @@
         <lane id=":316_1_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="3621.78,1994.74 3599.92,1986.77"/>
     </edge>
     <edge id=":316_2" function="internal">
-        <lane id=":316_2_0" index="0" allow="aircraft" speed="8.81" length="4.50" width="15.00" shape="3621.78,1994.74 3617.82,1992.59"/>
+        <lane id=":316_2_0" index="0" allow="aircraft" speed="8.81" length="3.74" width="15.00" shape="3621.78,1994.74 3618.49,1992.95"/>
     </edge>
     <edge id=":316_10" function="internal">
-        <lane id=":316_10_0" index="0" allow="aircraft" speed="8.81" length="12.49" width="15.00" shape="3617.82,1992.59 3617.47,1992.39 3615.44,1989.43 3615.70,1985.85 3618.25,1981.66"/>
+        <lane id=":316_10_0" index="0" allow="aircraft" speed="8.81" length="13.25" width="15.00" shape="3618.49,1992.95 3617.47,1992.39 3615.44,1989.43 3615.70,1985.85 3618.25,1981.66"/>
     </edge>
     <edge id=":316_3" function="internal">
         <lane id=":316_3_0" index="0" allow="aircraft" speed="8.81" length="16.99" width="15.00" shape="3618.25,1981.66 3615.70,1985.85 3615.44,1989.43 3617.47,1992.39 3621.78,1994.74"/>
@@ -2567,10 +2631,10 @@
         <lane id=":316_6_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="3599.92,1986.77 3621.78,1994.74"/>
     </edge>
     <edge id=":316_7" function="internal">
-        <lane id=":316_7_0" index="0" allow="aircraft" speed="9.00" length="7.41" width="15.00" shape="3599.92,1986.77 3604.59,1989.19 3606.03,1990.78"/>
+        <lane id=":316_7_0" index="0" allow="aircraft" speed="9.00" length="11.74" width="15.00" shape="3599.92,1986.77 3604.59,1989.19 3607.65,1992.57 3608.26,1994.39"/>
     </edge>
     <edge id=":316_11" function="internal">
-        <lane id=":316_11_0" index="0" allow="aircraft" speed="9.00" length="12.23" width="15.00" shape="3606.03,1990.78 3607.65,1992.57 3609.10,1996.89 3608.94,2002.15"/>
+        <lane id=":316_11_0" index="0" allow="aircraft" speed="9.00" length="7.90" width="15.00" shape="3608.26,1994.39 3609.10,1996.89 3608.94,2002.15"/>
     </edge>
     <edge id=":316_8" function="internal">
         <lane id=":316_8_0" index="0" allow="aircraft" speed="9.00" length="19.64" width="15.00" shape="3608.94,2002.15 3609.10,1996.89 3607.65,1992.57 3604.59,1989.19 3599.92,1986.77"/>
@@ -2594,10 +2658,10 @@
         <lane id=":318_4_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="2778.42,1634.25 2769.82,1655.95"/>
     </edge>
     <edge id=":318_5" function="internal">
-        <lane id=":318_5_0" index="0" allow="aircraft" speed="8.61" length="4.01" width="15.00" shape="2778.42,1634.25 2776.44,1637.74"/>
+        <lane id=":318_5_0" index="0" allow="aircraft" speed="8.61" length="3.62" width="15.00" shape="2778.42,1634.25 2776.64,1637.40"/>
     </edge>
     <edge id=":318_12" function="internal">
-        <lane id=":318_12_0" index="0" allow="aircraft" speed="8.61" length="12.57" width="15.00" shape="2776.44,1637.74 2776.02,1638.49 2773.12,1640.36 2769.73,1639.86 2765.83,1637.00"/>
+        <lane id=":318_12_0" index="0" allow="aircraft" speed="8.61" length="12.97" width="15.00" shape="2776.64,1637.40 2776.02,1638.49 2773.12,1640.36 2769.73,1639.86 2765.83,1637.00"/>
     </edge>
     <edge id=":318_6" function="internal">
         <lane id=":318_6_0" index="0" allow="aircraft" speed="8.61" length="16.58" width="15.00" shape="2765.83,1637.00 2769.73,1639.86 2773.12,1640.36 2776.02,1638.49 2778.42,1634.25"/>
@@ -2615,10 +2679,10 @@
         <lane id=":318_10_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="2769.82,1655.95 2778.42,1634.25"/>
     </edge>
     <edge id=":318_11" function="internal">
-        <lane id=":318_11_0" index="0" allow="aircraft" speed="8.61" length="4.01" width="15.00" shape="2769.82,1655.95 2771.80,1652.46"/>
+        <lane id=":318_11_0" index="0" allow="aircraft" speed="8.61" length="3.62" width="15.00" shape="2769.82,1655.95 2771.60,1652.80"/>
     </edge>
     <edge id=":318_13" function="internal">
-        <lane id=":318_13_0" index="0" allow="aircraft" speed="8.61" length="12.57" width="15.00" shape="2771.80,1652.46 2772.22,1651.71 2775.12,1649.84 2778.51,1650.34 2782.41,1653.20"/>
+        <lane id=":318_13_0" index="0" allow="aircraft" speed="8.61" length="12.97" width="15.00" shape="2771.60,1652.80 2772.22,1651.71 2775.12,1649.84 2778.51,1650.34 2782.41,1653.20"/>
     </edge>
     <edge id=":319_0" function="internal">
         <lane id=":319_0_0" index="0" allow="aircraft" speed="9.00" length="22.18" width="15.00" shape="2091.49,1371.48 2088.67,1366.54 2085.09,1362.44 2080.77,1359.17 2075.69,1356.73"/>
@@ -2645,16 +2709,16 @@
         <lane id=":319_7_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2075.69,1356.73 2097.51,1364.83"/>
     </edge>
     <edge id=":319_8" function="internal">
-        <lane id=":319_8_0" index="0" allow="aircraft" speed="9.00" length="8.60" width="15.00" shape="2075.69,1356.73 2080.39,1358.65 2083.61,1360.08"/>
+        <lane id=":319_8_0" index="0" allow="aircraft" speed="9.00" length="10.35" width="15.00" shape="2075.69,1356.73 2080.39,1358.65 2085.20,1360.79"/>
     </edge>
     <edge id=":319_9" function="internal">
-        <lane id=":319_9_0" index="0" allow="aircraft" speed="9.00" length="8.86" width="15.00" shape="2075.69,1356.73 2080.77,1359.17 2083.34,1361.12"/>
+        <lane id=":319_9_0" index="0" allow="aircraft" speed="9.00" length="13.11" width="15.00" shape="2075.69,1356.73 2080.77,1359.17 2085.09,1362.44 2086.44,1363.99"/>
     </edge>
     <edge id=":319_10" function="internal">
-        <lane id=":319_10_0" index="0" allow="aircraft" speed="9.00" length="14.91" width="15.00" shape="2083.61,1360.08 2086.49,1361.36 2092.53,1364.20 2097.07,1366.49"/>
+        <lane id=":319_10_0" index="0" allow="aircraft" speed="9.00" length="13.17" width="15.00" shape="2085.20,1360.79 2086.49,1361.36 2092.53,1364.20 2097.07,1366.49"/>
     </edge>
     <edge id=":319_11" function="internal">
-        <lane id=":319_11_0" index="0" allow="aircraft" speed="9.00" length="13.32" width="15.00" shape="2083.34,1361.12 2085.09,1362.44 2088.67,1366.54 2091.49,1371.48"/>
+        <lane id=":319_11_0" index="0" allow="aircraft" speed="9.00" length="9.07" width="15.00" shape="2086.44,1363.99 2088.67,1366.54 2091.49,1371.48"/>
     </edge>
     <edge id=":320_0" function="internal">
         <lane id=":320_0_0" index="0" allow="aircraft" speed="7.97" length="15.25" width="15.00" shape="2454.74,1507.18 2452.73,1502.96 2450.34,1501.33 2447.57,1502.28 2444.40,1505.82"/>
@@ -2693,10 +2757,10 @@
         <lane id=":320_11_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2462.03,1500.21 2440.21,1492.10"/>
     </edge>
     <edge id=":320_12" function="internal">
-        <lane id=":320_12_0" index="0" allow="aircraft" speed="9.56" length="6.27" width="15.00" shape="2462.03,1500.21 2458.63,1497.80 2457.51,1496.03"/>
+        <lane id=":320_12_0" index="0" allow="aircraft" speed="9.56" length="6.40" width="15.00" shape="2462.03,1500.21 2458.63,1497.80 2457.44,1495.91"/>
     </edge>
     <edge id=":320_28" function="internal">
-        <lane id=":320_28_0" index="0" allow="aircraft" speed="9.56" length="11.20" width="15.00" shape="2457.51,1496.03 2456.20,1493.95 2455.11,1489.52 2455.73,1485.39"/>
+        <lane id=":320_28_0" index="0" allow="aircraft" speed="9.56" length="11.06" width="15.00" shape="2457.44,1495.91 2456.20,1493.95 2455.11,1489.52 2455.73,1485.39"/>
     </edge>
     <edge id=":320_13" function="internal">
         <lane id=":320_13_0" index="0" allow="aircraft" speed="9.79" length="18.58" width="15.00" shape="2455.73,1485.39 2454.39,1490.35 2455.00,1494.47 2457.55,1497.76 2462.03,1500.21"/>
@@ -2720,22 +2784,22 @@
         <lane id=":320_19_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2440.21,1492.10 2462.03,1500.21"/>
     </edge>
     <edge id=":320_20" function="internal">
-        <lane id=":320_20_0" index="0" allow="aircraft" speed="9.00" length="4.84" width="15.00" shape="2440.21,1492.10 2444.61,1494.11"/>
+        <lane id=":320_20_0" index="0" allow="aircraft" speed="9.00" length="2.69" width="15.00" shape="2440.21,1492.10 2442.65,1493.22"/>
     </edge>
     <edge id=":320_21" function="internal">
-        <lane id=":320_21_0" index="0" allow="aircraft" speed="9.00" length="5.24" width="15.00" shape="2440.21,1492.10 2444.91,1494.41"/>
+        <lane id=":320_21_0" index="0" allow="aircraft" speed="9.00" length="2.88" width="15.00" shape="2440.21,1492.10 2442.79,1493.37"/>
     </edge>
     <edge id=":320_22" function="internal">
-        <lane id=":320_22_0" index="0" allow="aircraft" speed="8.74" length="4.87" width="15.00" shape="2440.21,1492.10 2443.14,1494.39 2443.66,1495.42"/>
+        <lane id=":320_22_0" index="0" allow="aircraft" speed="8.74" length="8.44" width="15.00" shape="2440.21,1492.10 2443.14,1494.39 2445.01,1498.11 2445.08,1498.66"/>
     </edge>
     <edge id=":320_29" function="internal">
-        <lane id=":320_29_0" index="0" allow="aircraft" speed="9.00" length="18.16" width="15.00" shape="2444.61,1494.11 2444.75,1494.18 2450.46,1497.29 2456.01,1500.68 2460.08,1503.58"/>
+        <lane id=":320_29_0" index="0" allow="aircraft" speed="9.00" length="20.31" width="15.00" shape="2442.65,1493.22 2444.75,1494.18 2450.46,1497.29 2456.01,1500.68 2460.08,1503.58"/>
     </edge>
     <edge id=":320_30" function="internal">
-        <lane id=":320_30_0" index="0" allow="aircraft" speed="9.00" length="16.44" width="15.00" shape="2444.91,1494.41 2445.21,1494.56 2449.30,1497.89 2452.47,1502.10 2454.74,1507.18"/>
+        <lane id=":320_30_0" index="0" allow="aircraft" speed="9.00" length="18.80" width="15.00" shape="2442.79,1493.37 2445.21,1494.56 2449.30,1497.89 2452.47,1502.10 2454.74,1507.18"/>
     </edge>
     <edge id=":320_31" function="internal">
-        <lane id=":320_31_0" index="0" allow="aircraft" speed="8.74" length="10.93" width="15.00" shape="2443.66,1495.42 2445.01,1498.11 2445.53,1502.25 2444.40,1505.82"/>
+        <lane id=":320_31_0" index="0" allow="aircraft" speed="8.74" length="7.37" width="15.00" shape="2445.08,1498.66 2445.53,1502.25 2444.40,1505.82"/>
     </edge>
     <edge id=":320_23" function="internal">
         <lane id=":320_23_0" index="0" allow="aircraft" speed="9.08" length="17.52" width="15.00" shape="2444.40,1505.82 2446.66,1501.34 2446.71,1497.56 2444.56,1494.48 2440.21,1492.10"/>
@@ -2756,22 +2820,22 @@
         <lane id=":321_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1332.43,1080.90 1310.61,1072.80"/>
     </edge>
     <edge id=":321_1" function="internal">
-        <lane id=":321_1_0" index="0" allow="aircraft" speed="9.00" length="5.43" width="15.00" shape="1332.43,1080.90 1327.99,1078.72 1327.58,1078.47"/>
+        <lane id=":321_1_0" index="0" allow="aircraft" speed="9.00" length="3.18" width="15.00" shape="1332.43,1080.90 1329.58,1079.50"/>
     </edge>
     <edge id=":321_2" function="internal">
-        <lane id=":321_2_0" index="0" allow="aircraft" speed="9.00" length="5.25" width="15.00" shape="1332.43,1080.90 1328.28,1078.50 1327.93,1078.21"/>
+        <lane id=":321_2_0" index="0" allow="aircraft" speed="9.00" length="3.64" width="15.00" shape="1332.43,1080.90 1329.28,1079.08"/>
     </edge>
     <edge id=":321_3" function="internal">
-        <lane id=":321_3_0" index="0" allow="aircraft" speed="9.00" length="5.26" width="15.00" shape="1332.43,1080.90 1328.06,1078.51 1327.90,1078.28"/>
+        <lane id=":321_3_0" index="0" allow="aircraft" speed="9.00" length="10.82" width="15.00" shape="1332.43,1080.90 1328.06,1078.51 1325.87,1075.38 1325.86,1073.36"/>
     </edge>
     <edge id=":321_14" function="internal">
-        <lane id=":321_14_0" index="0" allow="aircraft" speed="9.00" length="17.28" width="15.00" shape="1327.58,1078.47 1322.53,1075.36 1317.31,1071.65 1313.58,1068.40"/>
+        <lane id=":321_14_0" index="0" allow="aircraft" speed="9.00" length="19.53" width="15.00" shape="1329.58,1079.50 1327.99,1078.72 1322.53,1075.36 1317.31,1071.65 1313.58,1068.40"/>
     </edge>
     <edge id=":321_15" function="internal">
-        <lane id=":321_15_0" index="0" allow="aircraft" speed="9.00" length="16.64" width="15.00" shape="1327.93,1078.21 1323.55,1074.58 1319.30,1070.14 1316.61,1066.17"/>
+        <lane id=":321_15_0" index="0" allow="aircraft" speed="9.00" length="18.25" width="15.00" shape="1329.28,1079.08 1328.28,1078.50 1323.55,1074.58 1319.30,1070.14 1316.61,1066.17"/>
     </edge>
     <edge id=":321_16" function="internal">
-        <lane id=":321_16_0" index="0" allow="aircraft" speed="9.00" length="12.47" width="15.00" shape="1327.90,1078.28 1325.87,1075.38 1325.84,1071.53 1327.99,1066.93"/>
+        <lane id=":321_16_0" index="0" allow="aircraft" speed="9.00" length="6.90" width="15.00" shape="1325.86,1073.36 1325.84,1071.53 1327.99,1066.93"/>
     </edge>
     <edge id=":321_4" function="internal">
         <lane id=":321_4_0" index="0" allow="aircraft" speed="9.00" length="17.73" width="15.00" shape="1327.99,1066.93 1325.84,1071.53 1325.87,1075.38 1328.06,1078.51 1332.43,1080.90"/>
@@ -2810,10 +2874,10 @@
         <lane id=":322_1_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1403.00,1107.08 1381.17,1098.98"/>
     </edge>
     <edge id=":322_2" function="internal">
-        <lane id=":322_2_0" index="0" allow="aircraft" speed="8.17" length="2.84" width="15.00" shape="1403.00,1107.08 1400.49,1105.75"/>
+        <lane id=":322_2_0" index="0" allow="aircraft" speed="8.17" length="3.27" width="15.00" shape="1403.00,1107.08 1400.11,1105.55"/>
     </edge>
     <edge id=":322_12" function="internal">
-        <lane id=":322_12_0" index="0" allow="aircraft" speed="8.17" length="12.86" width="15.00" shape="1400.49,1105.75 1398.81,1104.86 1397.14,1102.27 1398.00,1099.29 1401.38,1095.93"/>
+        <lane id=":322_12_0" index="0" allow="aircraft" speed="8.17" length="12.43" width="15.00" shape="1400.11,1105.55 1398.81,1104.86 1397.14,1102.27 1398.00,1099.29 1401.38,1095.93"/>
     </edge>
     <edge id=":322_3" function="internal">
         <lane id=":322_3_0" index="0" allow="aircraft" speed="8.17" length="15.70" width="15.00" shape="1401.38,1095.93 1398.00,1099.29 1397.14,1102.27 1398.81,1104.86 1403.00,1107.08"/>
@@ -2831,10 +2895,10 @@
         <lane id=":322_7_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="1381.17,1098.98 1403.00,1107.08"/>
     </edge>
     <edge id=":322_8" function="internal">
-        <lane id=":322_8_0" index="0" allow="aircraft" speed="8.17" length="2.85" width="15.00" shape="1381.17,1098.98 1383.69,1100.31"/>
+        <lane id=":322_8_0" index="0" allow="aircraft" speed="8.17" length="3.27" width="15.00" shape="1381.17,1098.98 1384.06,1100.51"/>
     </edge>
     <edge id=":322_13" function="internal">
-        <lane id=":322_13_0" index="0" allow="aircraft" speed="8.17" length="12.86" width="15.00" shape="1383.69,1100.31 1385.37,1101.20 1387.04,1103.79 1386.18,1106.78 1382.80,1110.14"/>
+        <lane id=":322_13_0" index="0" allow="aircraft" speed="8.17" length="12.43" width="15.00" shape="1384.06,1100.51 1385.37,1101.20 1387.04,1103.79 1386.18,1106.78 1382.80,1110.14"/>
     </edge>
     <edge id=":322_9" function="internal">
         <lane id=":322_9_0" index="0" allow="aircraft" speed="8.17" length="15.71" width="15.00" shape="1382.80,1110.14 1386.18,1106.78 1387.04,1103.79 1385.37,1101.20 1381.17,1098.98"/>
@@ -2852,7 +2916,10 @@
         <lane id=":323_1_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1508.60,1146.27 1486.78,1138.17"/>
     </edge>
     <edge id=":323_2" function="internal">
-        <lane id=":323_2_0" index="0" allow="aircraft" speed="7.25" length="13.33" width="15.00" shape="1508.60,1146.27 1504.54,1144.34 1503.24,1142.58 1504.73,1141.01 1508.99,1139.63"/>
+        <lane id=":323_2_0" index="0" allow="aircraft" speed="7.25" length="2.99" width="15.00" shape="1508.60,1146.27 1505.90,1144.99"/>
+    </edge>
+    <edge id=":323_12" function="internal">
+        <lane id=":323_12_0" index="0" allow="aircraft" speed="7.25" length="10.34" width="15.00" shape="1505.90,1144.99 1504.54,1144.34 1503.24,1142.58 1504.73,1141.01 1508.99,1139.63"/>
     </edge>
     <edge id=":323_3" function="internal">
         <lane id=":323_3_0" index="0" allow="aircraft" speed="7.25" length="13.33" width="15.00" shape="1508.99,1139.63 1504.73,1141.01 1503.24,1142.58 1504.54,1144.34 1508.60,1146.27"/>
@@ -2870,7 +2937,10 @@
         <lane id=":323_7_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1486.78,1138.17 1508.60,1146.27"/>
     </edge>
     <edge id=":323_8" function="internal">
-        <lane id=":323_8_0" index="0" allow="aircraft" speed="7.25" length="13.33" width="15.00" shape="1486.78,1138.17 1490.84,1140.10 1492.14,1141.86 1490.65,1143.43 1486.39,1144.82"/>
+        <lane id=":323_8_0" index="0" allow="aircraft" speed="7.25" length="2.99" width="15.00" shape="1486.78,1138.17 1489.48,1139.45"/>
+    </edge>
+    <edge id=":323_13" function="internal">
+        <lane id=":323_13_0" index="0" allow="aircraft" speed="7.25" length="10.34" width="15.00" shape="1489.48,1139.45 1490.84,1140.10 1492.14,1141.86 1490.65,1143.43 1486.39,1144.82"/>
     </edge>
     <edge id=":323_9" function="internal">
         <lane id=":323_9_0" index="0" allow="aircraft" speed="7.25" length="13.33" width="15.00" shape="1486.39,1144.82 1490.65,1143.43 1492.14,1141.86 1490.84,1140.10 1486.78,1138.17"/>
@@ -2897,10 +2967,10 @@
         <lane id=":324_4_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="2003.95,1330.11 1982.13,1322.01"/>
     </edge>
     <edge id=":324_5" function="internal">
-        <lane id=":324_5_0" index="0" allow="aircraft" speed="11.67" length="8.27" width="15.00" shape="2003.95,1330.11 1999.95,1327.59 1997.63,1324.92"/>
+        <lane id=":324_5_0" index="0" allow="aircraft" speed="11.67" length="8.40" width="15.00" shape="2003.95,1330.11 1999.95,1327.59 1997.55,1324.82"/>
     </edge>
     <edge id=":324_12" function="internal">
-        <lane id=":324_12_0" index="0" allow="aircraft" speed="11.67" length="11.94" width="15.00" shape="1997.63,1324.92 1996.48,1323.58 1994.03,1318.83 1993.13,1314.08"/>
+        <lane id=":324_12_0" index="0" allow="aircraft" speed="11.67" length="11.81" width="15.00" shape="1997.55,1324.82 1996.48,1323.58 1994.03,1318.83 1993.13,1314.08"/>
     </edge>
     <edge id=":324_6" function="internal">
         <lane id=":324_6_0" index="0" allow="aircraft" speed="11.80" length="20.74" width="15.00" shape="1993.13,1314.08 1993.77,1319.58 1995.79,1324.08 1999.18,1327.59 2003.95,1330.11"/>
@@ -2918,10 +2988,10 @@
         <lane id=":324_10_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1982.13,1322.01 2003.95,1330.11"/>
     </edge>
     <edge id=":324_11" function="internal">
-        <lane id=":324_11_0" index="0" allow="aircraft" speed="11.94" length="8.42" width="15.00" shape="1982.13,1322.01 1986.17,1324.52 1988.62,1327.24"/>
+        <lane id=":324_11_0" index="0" allow="aircraft" speed="11.94" length="8.54" width="15.00" shape="1982.13,1322.01 1986.17,1324.52 1988.70,1327.33"/>
     </edge>
     <edge id=":324_13" function="internal">
-        <lane id=":324_13_0" index="0" allow="aircraft" speed="11.94" length="11.95" width="15.00" shape="1988.62,1327.24 1989.76,1328.51 1992.37,1333.23 1993.46,1337.95"/>
+        <lane id=":324_13_0" index="0" allow="aircraft" speed="11.94" length="11.82" width="15.00" shape="1988.70,1327.33 1989.76,1328.51 1992.37,1333.23 1993.46,1337.95"/>
     </edge>
     <edge id=":325_0" function="internal">
         <lane id=":325_0_0" index="0" allow="aircraft" speed="9.00" length="22.64" width="15.00" shape="241.14,684.57 238.67,680.30 234.80,675.21 230.50,670.48 226.77,667.26"/>
@@ -2948,10 +3018,10 @@
         <lane id=":325_7_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="247.56,677.82 242.92,675.83 236.97,672.92 231.12,669.83 226.77,667.26"/>
     </edge>
     <edge id=":325_8" function="internal">
-        <lane id=":325_8_0" index="0" allow="aircraft" speed="7.36" length="2.26" width="15.00" shape="247.56,677.82 245.94,676.25"/>
+        <lane id=":325_8_0" index="0" allow="aircraft" speed="7.36" length="2.50" width="15.00" shape="247.56,677.82 245.76,676.08"/>
     </edge>
     <edge id=":325_18" function="internal">
-        <lane id=":325_18_0" index="0" allow="aircraft" speed="7.36" length="9.67" width="15.00" shape="245.94,676.25 245.61,675.94 244.75,672.84 245.06,669.61 246.61,667.34"/>
+        <lane id=":325_18_0" index="0" allow="aircraft" speed="7.36" length="9.42" width="15.00" shape="245.76,676.08 245.61,675.94 244.75,672.84 245.06,669.61 246.61,667.34"/>
     </edge>
     <edge id=":325_9" function="internal">
         <lane id=":325_9_0" index="0" allow="aircraft" speed="7.99" length="15.35" width="15.00" shape="246.61,667.34 242.94,670.41 241.87,673.18 243.41,675.65 247.56,677.82"/>
@@ -2966,22 +3036,22 @@
         <lane id=":325_12_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="226.77,667.26 231.12,669.83 236.97,672.92 242.92,675.83 247.56,677.82"/>
     </edge>
     <edge id=":325_13" function="internal">
-        <lane id=":325_13_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="226.77,667.26 230.75,670.34 232.67,672.05"/>
+        <lane id=":325_13_0" index="0" allow="aircraft" speed="9.00" length="7.64" width="15.00" shape="226.77,667.26 230.75,670.34 232.69,672.08"/>
     </edge>
     <edge id=":325_14" function="internal">
-        <lane id=":325_14_0" index="0" allow="aircraft" speed="9.00" length="7.87" width="15.00" shape="226.77,667.26 230.50,670.48 232.48,672.65"/>
+        <lane id=":325_14_0" index="0" allow="aircraft" speed="9.00" length="8.23" width="15.00" shape="226.77,667.26 230.50,670.48 232.72,672.93"/>
     </edge>
     <edge id=":325_15" function="internal">
-        <lane id=":325_15_0" index="0" allow="aircraft" speed="9.00" length="7.98" width="15.00" shape="226.77,667.26 230.09,670.60 231.59,673.51"/>
+        <lane id=":325_15_0" index="0" allow="aircraft" speed="9.00" length="10.19" width="15.00" shape="226.77,667.26 230.09,670.60 232.46,675.19 232.53,675.49"/>
     </edge>
     <edge id=":325_19" function="internal">
-        <lane id=":325_19_0" index="0" allow="aircraft" speed="9.00" length="15.64" width="15.00" shape="232.67,672.05 235.66,674.73 240.35,679.35 243.68,683.13"/>
+        <lane id=":325_19_0" index="0" allow="aircraft" speed="9.00" length="15.60" width="15.00" shape="232.69,672.08 235.66,674.73 240.35,679.35 243.68,683.13"/>
     </edge>
     <edge id=":325_20" function="internal">
-        <lane id=":325_20_0" index="0" allow="aircraft" speed="9.00" length="14.78" width="15.00" shape="232.48,672.65 234.80,675.21 238.67,680.30 241.14,684.57"/>
+        <lane id=":325_20_0" index="0" allow="aircraft" speed="9.00" length="14.41" width="15.00" shape="232.72,672.93 234.80,675.21 238.67,680.30 241.14,684.57"/>
     </edge>
     <edge id=":325_21" function="internal">
-        <lane id=":325_21_0" index="0" allow="aircraft" speed="9.00" length="11.68" width="15.00" shape="231.59,673.51 232.46,675.19 233.58,680.21 233.14,684.83"/>
+        <lane id=":325_21_0" index="0" allow="aircraft" speed="9.00" length="9.47" width="15.00" shape="232.53,675.49 233.58,680.21 233.14,684.83"/>
     </edge>
     <edge id=":325_16" function="internal">
         <lane id=":325_16_0" index="0" allow="aircraft" speed="9.00" length="20.25" width="15.00" shape="233.14,684.83 234.06,679.58 233.30,674.91 230.87,670.80 226.77,667.26"/>
@@ -3068,28 +3138,28 @@
         <lane id=":326_25_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="638.95,810.79 630.87,832.63"/>
     </edge>
     <edge id=":326_26" function="internal">
-        <lane id=":326_26_0" index="0" allow="aircraft" speed="9.00" length="2.57" width="15.00" shape="638.95,810.79 637.81,813.10"/>
+        <lane id=":326_26_0" index="0" allow="aircraft" speed="9.00" length="5.41" width="15.00" shape="638.95,810.79 636.55,815.63"/>
     </edge>
     <edge id=":326_27" function="internal">
-        <lane id=":326_27_0" index="0" allow="aircraft" speed="9.76" length="2.49" width="15.00" shape="638.95,810.79 637.54,812.84"/>
+        <lane id=":326_27_0" index="0" allow="aircraft" speed="9.76" length="8.35" width="15.00" shape="638.95,810.79 636.53,814.30 633.13,816.57"/>
     </edge>
     <edge id=":326_28" function="internal">
-        <lane id=":326_28_0" index="0" allow="aircraft" speed="8.35" length="2.48" width="15.00" shape="638.95,810.79 637.39,812.71"/>
+        <lane id=":326_28_0" index="0" allow="aircraft" speed="8.35" length="7.40" width="15.00" shape="638.95,810.79 636.76,813.48 633.19,815.13"/>
     </edge>
     <edge id=":326_29" function="internal">
-        <lane id=":326_29_0" index="0" allow="aircraft" speed="7.50" length="2.48" width="15.00" shape="638.95,810.79 637.26,812.60"/>
+        <lane id=":326_29_0" index="0" allow="aircraft" speed="7.50" length="6.64" width="15.00" shape="638.95,810.79 637.02,812.86 633.84,813.86 633.36,813.83"/>
     </edge>
     <edge id=":326_60" function="internal">
-        <lane id=":326_60_0" index="0" allow="aircraft" speed="9.00" length="18.98" width="15.00" shape="637.81,813.10 636.49,815.77 633.14,819.79 628.90,822.85 623.77,824.95"/>
+        <lane id=":326_60_0" index="0" allow="aircraft" speed="9.00" length="16.15" width="15.00" shape="636.55,815.63 636.49,815.77 633.14,819.79 628.90,822.85 623.77,824.95"/>
     </edge>
     <edge id=":326_61" function="internal">
-        <lane id=":326_61_0" index="0" allow="aircraft" speed="9.76" length="15.29" width="15.00" shape="637.54,812.84 636.53,814.30 632.69,816.87 628.23,818.11 623.99,817.65"/>
+        <lane id=":326_61_0" index="0" allow="aircraft" speed="9.76" length="9.43" width="15.00" shape="633.13,816.57 632.69,816.87 628.23,818.11 623.99,817.65"/>
     </edge>
     <edge id=":326_62" function="internal">
-        <lane id=":326_62_0" index="0" allow="aircraft" speed="8.35" length="12.33" width="15.00" shape="637.39,812.71 636.76,813.48 633.19,815.13 629.27,815.45 626.04,814.18"/>
+        <lane id=":326_62_0" index="0" allow="aircraft" speed="8.35" length="7.40" width="15.00" shape="633.19,815.13 629.27,815.45 626.04,814.18"/>
     </edge>
     <edge id=":326_63" function="internal">
-        <lane id=":326_63_0" index="0" allow="aircraft" speed="7.50" length="9.89" width="15.00" shape="637.26,812.60 637.02,812.86 633.84,813.86 630.50,813.66 628.09,812.13"/>
+        <lane id=":326_63_0" index="0" allow="aircraft" speed="7.50" length="5.72" width="15.00" shape="633.36,813.83 630.50,813.66 628.09,812.13"/>
     </edge>
     <edge id=":326_30" function="internal">
         <lane id=":326_30_0" index="0" allow="aircraft" speed="8.09" length="15.55" width="15.00" shape="628.09,812.13 631.33,815.64 634.22,816.58 636.76,814.97 638.95,810.79"/>
@@ -3170,22 +3240,28 @@
         <lane id=":326_55_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="630.87,832.63 638.95,810.79"/>
     </edge>
     <edge id=":326_56" function="internal">
-        <lane id=":326_56_0" index="0" allow="aircraft" speed="9.00" length="2.48" width="15.00" shape="630.87,832.63 632.00,830.42"/>
+        <lane id=":326_56_0" index="0" allow="aircraft" speed="9.00" length="5.46" width="15.00" shape="630.87,832.63 633.36,827.76"/>
     </edge>
     <edge id=":326_57" function="internal">
-        <lane id=":326_57_0" index="0" allow="aircraft" speed="9.76" length="6.39" width="15.00" shape="630.87,832.63 633.29,829.12 635.06,827.94"/>
+        <lane id=":326_57_0" index="0" allow="aircraft" speed="9.76" length="6.52" width="15.00" shape="630.87,832.63 633.29,829.12 635.16,827.86"/>
     </edge>
     <edge id=":326_58" function="internal">
-        <lane id=":326_58_0" index="0" allow="aircraft" speed="6.28" length="7.82" width="15.00" shape="630.87,832.63 632.18,831.48 634.34,831.19 636.45,831.71 637.62,832.98"/>
+        <lane id=":326_58_0" index="0" allow="aircraft" speed="6.28" length="3.23" width="15.00" shape="630.87,832.63 632.18,831.48 633.65,831.28"/>
     </edge>
     <edge id=":326_59" function="internal">
-        <lane id=":326_59_0" index="0" allow="aircraft" speed="5.63" length="5.07" width="15.00" shape="630.87,832.63 631.74,832.01 633.15,832.10 634.48,832.70 635.07,833.67"/>
+        <lane id=":326_59_0" index="0" allow="aircraft" speed="5.63" length="2.17" width="15.00" shape="630.87,832.63 631.74,832.01 632.84,832.08"/>
     </edge>
     <edge id=":326_64" function="internal">
-        <lane id=":326_64_0" index="0" allow="aircraft" speed="9.00" length="18.56" width="15.00" shape="632.00,830.42 633.36,827.76 636.81,824.09 641.20,821.62 646.54,820.33"/>
+        <lane id=":326_64_0" index="0" allow="aircraft" speed="9.00" length="15.57" width="15.00" shape="633.36,827.76 636.81,824.09 641.20,821.62 646.54,820.33"/>
     </edge>
     <edge id=":326_65" function="internal">
-        <lane id=":326_65_0" index="0" allow="aircraft" speed="9.76" length="11.38" width="15.00" shape="635.06,827.94 637.13,826.55 641.58,825.31 645.82,825.76"/>
+        <lane id=":326_65_0" index="0" allow="aircraft" speed="9.76" length="11.25" width="15.00" shape="635.16,827.86 637.13,826.55 641.58,825.31 645.82,825.76"/>
+    </edge>
+    <edge id=":326_66" function="internal">
+        <lane id=":326_66_0" index="0" allow="aircraft" speed="6.28" length="4.59" width="15.00" shape="633.65,831.28 634.34,831.19 636.45,831.71 637.62,832.98"/>
+    </edge>
+    <edge id=":326_67" function="internal">
+        <lane id=":326_67_0" index="0" allow="aircraft" speed="5.63" length="2.90" width="15.00" shape="632.84,832.08 633.15,832.10 634.48,832.70 635.07,833.67"/>
     </edge>
     <edge id=":327_0" function="internal">
         <lane id=":327_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="129.34,605.09 124.92,602.60 118.99,599.57 112.98,596.70 108.32,594.70"/>
@@ -3194,22 +3270,22 @@
         <lane id=":327_1_0" index="0" allow="aircraft" speed="9.00" length="23.75" width="15.00" shape="129.34,605.09 109.32,592.33"/>
     </edge>
     <edge id=":327_2" function="internal">
-        <lane id=":327_2_0" index="0" allow="aircraft" speed="9.00" length="5.20" width="15.00" shape="129.34,605.09 125.10,602.29 125.01,602.23"/>
+        <lane id=":327_2_0" index="0" allow="aircraft" speed="9.00" length="12.56" width="15.00" shape="129.34,605.09 125.10,602.29 119.62,598.47 118.97,598.00"/>
     </edge>
     <edge id=":327_3" function="internal">
-        <lane id=":327_3_0" index="0" allow="aircraft" speed="9.00" length="6.74" width="15.00" shape="129.34,605.09 125.21,602.19 123.88,601.14"/>
+        <lane id=":327_3_0" index="0" allow="aircraft" speed="9.00" length="13.21" width="15.00" shape="129.34,605.09 125.21,602.19 120.01,598.10 118.83,597.10"/>
     </edge>
     <edge id=":327_4" function="internal">
-        <lane id=":327_4_0" index="0" allow="aircraft" speed="9.00" length="8.94" width="15.00" shape="129.34,605.09 125.43,601.98 122.64,599.20"/>
+        <lane id=":327_4_0" index="0" allow="aircraft" speed="9.00" length="12.19" width="15.00" shape="129.34,605.09 125.43,601.98 120.79,597.37 120.37,596.88"/>
     </edge>
     <edge id=":327_18" function="internal">
-        <lane id=":327_18_0" index="0" allow="aircraft" speed="9.00" length="18.33" width="15.00" shape="125.01,602.23 119.62,598.47 114.21,594.56 110.17,591.47"/>
+        <lane id=":327_18_0" index="0" allow="aircraft" speed="9.00" length="10.96" width="15.00" shape="118.97,598.00 114.21,594.56 110.17,591.47"/>
     </edge>
     <edge id=":327_19" function="internal">
-        <lane id=":327_19_0" index="0" allow="aircraft" speed="9.00" length="16.59" width="15.00" shape="123.88,601.14 120.01,598.10 114.96,593.82 111.30,590.35"/>
+        <lane id=":327_19_0" index="0" allow="aircraft" speed="9.00" length="10.12" width="15.00" shape="118.83,597.10 114.96,593.82 111.30,590.35"/>
     </edge>
     <edge id=":327_20" function="internal">
-        <lane id=":327_20_0" index="0" allow="aircraft" speed="9.00" length="14.13" width="15.00" shape="122.64,599.20 120.79,597.37 116.52,592.42 113.69,588.30"/>
+        <lane id=":327_20_0" index="0" allow="aircraft" speed="9.00" length="10.88" width="15.00" shape="120.37,596.88 116.52,592.42 113.69,588.30"/>
     </edge>
     <edge id=":327_5" function="internal">
         <lane id=":327_5_0" index="0" allow="aircraft" speed="9.00" length="23.07" width="15.00" shape="113.69,588.30 116.52,592.42 120.79,597.37 125.43,601.98 129.34,605.09"/>
@@ -3260,10 +3336,10 @@
         <lane id=":328_2_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="168.54,629.33 188.54,642.11"/>
     </edge>
     <edge id=":328_3" function="internal">
-        <lane id=":328_3_0" index="0" allow="aircraft" speed="10.98" length="7.84" width="15.00" shape="168.54,629.33 172.72,632.76 173.98,634.85"/>
+        <lane id=":328_3_0" index="0" allow="aircraft" speed="10.98" length="12.17" width="15.00" shape="168.54,629.33 172.72,632.76 175.14,636.77 175.44,638.82"/>
     </edge>
     <edge id=":328_6" function="internal">
-        <lane id=":328_6_0" index="0" allow="aircraft" speed="10.98" length="12.18" width="15.00" shape="173.98,634.85 175.14,636.77 175.80,641.36 174.70,646.54"/>
+        <lane id=":328_6_0" index="0" allow="aircraft" speed="10.98" length="7.86" width="15.00" shape="175.44,638.82 175.80,641.36 174.70,646.54"/>
     </edge>
     <edge id=":328_4" function="internal">
         <lane id=":328_4_0" index="0" allow="aircraft" speed="10.98" length="20.02" width="15.00" shape="174.70,646.54 175.80,641.36 175.14,636.77 172.72,632.76 168.54,629.33"/>
@@ -3287,10 +3363,10 @@
         <lane id=":329_4_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-616.66,320.97 -594.84,329.12"/>
     </edge>
     <edge id=":329_5" function="internal">
-        <lane id=":329_5_0" index="0" allow="aircraft" speed="9.00" length="8.54" width="15.00" shape="-616.66,320.97 -611.82,323.47 -609.60,325.63"/>
+        <lane id=":329_5_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-616.66,320.97 -611.82,323.47 -608.25,326.94 -607.38,328.59"/>
     </edge>
     <edge id=":329_6" function="internal">
-        <lane id=":329_6_0" index="0" allow="aircraft" speed="9.00" length="12.40" width="15.00" shape="-609.60,325.63 -608.25,326.94 -605.92,331.37 -604.85,336.77"/>
+        <lane id=":329_6_0" index="0" allow="aircraft" speed="9.00" length="8.65" width="15.00" shape="-607.38,328.59 -605.92,331.37 -604.85,336.77"/>
     </edge>
     <edge id=":330_0" function="internal">
         <lane id=":330_0_0" index="0" allow="aircraft" speed="10.87" length="19.95" width="15.00" shape="-322.12,431.95 -327.27,430.78 -331.84,431.41 -335.82,433.82 -339.21,438.02"/>
@@ -3299,16 +3375,22 @@
         <lane id=":330_1_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-322.12,431.95 -343.91,423.72"/>
     </edge>
     <edge id=":330_2" function="internal">
-        <lane id=":330_2_0" index="0" allow="aircraft" speed="8.14" length="2.72" width="15.00" shape="-322.12,431.95 -324.51,430.66"/>
+        <lane id=":330_2_0" index="0" allow="aircraft" speed="8.14" length="3.24" width="15.00" shape="-322.12,431.95 -324.97,430.42"/>
     </edge>
     <edge id=":330_3" function="internal">
-        <lane id=":330_3_0" index="0" allow="aircraft" speed="5.74" length="5.56" width="15.00" shape="-322.12,431.95 -322.81,431.00 -322.78,429.44 -322.18,427.97 -321.15,427.29"/>
+        <lane id=":330_3_0" index="0" allow="aircraft" speed="5.74" length="1.35" width="15.00" shape="-322.12,431.95 -322.81,431.00 -322.81,430.82"/>
     </edge>
     <edge id=":330_4" function="internal">
-        <lane id=":330_4_0" index="0" allow="aircraft" speed="5.32" length="3.64" width="15.00" shape="-322.12,431.95 -322.54,431.31 -322.46,430.28 -322.01,429.34 -321.31,428.96"/>
+        <lane id=":330_4_0" index="0" allow="aircraft" speed="5.32" length="1.00" width="15.00" shape="-322.12,431.95 -322.54,431.31 -322.52,431.08"/>
     </edge>
     <edge id=":330_24" function="internal">
-        <lane id=":330_24_0" index="0" allow="aircraft" speed="8.14" length="12.92" width="15.00" shape="-324.51,430.66 -326.29,429.71 -327.92,427.13 -327.00,424.19 -323.54,420.91"/>
+        <lane id=":330_24_0" index="0" allow="aircraft" speed="8.14" length="12.40" width="15.00" shape="-324.97,430.42 -326.29,429.71 -327.92,427.13 -327.00,424.19 -323.54,420.91"/>
+    </edge>
+    <edge id=":330_25" function="internal">
+        <lane id=":330_25_0" index="0" allow="aircraft" speed="5.74" length="4.20" width="15.00" shape="-322.81,430.82 -322.78,429.44 -322.18,427.97 -321.15,427.29"/>
+    </edge>
+    <edge id=":330_26" function="internal">
+        <lane id=":330_26_0" index="0" allow="aircraft" speed="5.32" length="2.64" width="15.00" shape="-322.52,431.08 -322.46,430.28 -322.01,429.34 -321.31,428.96"/>
     </edge>
     <edge id=":330_5" function="internal">
         <lane id=":330_5_0" index="0" allow="aircraft" speed="6.79" length="12.12" width="15.00" shape="-321.31,428.96 -325.75,428.72 -327.36,429.14 -326.15,430.22 -322.12,431.95"/>
@@ -3350,10 +3432,10 @@
         <lane id=":330_17_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-343.91,423.72 -322.12,431.95"/>
     </edge>
     <edge id=":330_18" function="internal">
-        <lane id=":330_18_0" index="0" allow="aircraft" speed="9.02" length="5.52" width="15.00" shape="-343.91,423.72 -340.83,426.10 -340.07,427.54"/>
+        <lane id=":330_18_0" index="0" allow="aircraft" speed="9.02" length="5.59" width="15.00" shape="-343.91,423.72 -340.83,426.10 -340.04,427.61"/>
     </edge>
-    <edge id=":330_25" function="internal">
-        <lane id=":330_25_0" index="0" allow="aircraft" speed="9.02" length="10.97" width="15.00" shape="-340.07,427.54 -338.82,429.93 -338.18,434.23 -339.21,438.02"/>
+    <edge id=":330_27" function="internal">
+        <lane id=":330_27_0" index="0" allow="aircraft" speed="9.02" length="10.90" width="15.00" shape="-340.04,427.61 -338.82,429.93 -338.18,434.23 -339.21,438.02"/>
     </edge>
     <edge id=":330_19" function="internal">
         <lane id=":330_19_0" index="0" allow="aircraft" speed="9.32" length="18.00" width="15.00" shape="-339.21,438.02 -337.18,433.31 -337.28,429.35 -339.53,426.16 -343.91,423.72"/>
@@ -3374,10 +3456,10 @@
         <lane id=":333_0_0" index="0" allow="aircraft" speed="12.86" length="23.38" width="15.00" shape="-883.35,217.05 -904.94,208.07"/>
     </edge>
     <edge id=":333_1" function="internal">
-        <lane id=":333_1_0" index="0" allow="aircraft" speed="12.25" length="8.59" width="15.00" shape="-883.35,217.05 -888.03,214.20 -890.09,211.87"/>
+        <lane id=":333_1_0" index="0" allow="aircraft" speed="12.25" length="12.07" width="15.00" shape="-883.35,217.05 -888.03,214.20 -891.35,210.45 -891.97,208.99"/>
     </edge>
     <edge id=":333_6" function="internal">
-        <lane id=":333_6_0" index="0" allow="aircraft" speed="12.25" length="12.51" width="15.00" shape="-890.09,211.87 -891.35,210.45 -893.32,205.81 -893.94,200.27"/>
+        <lane id=":333_6_0" index="0" allow="aircraft" speed="12.25" length="9.03" width="15.00" shape="-891.97,208.99 -893.32,205.81 -893.94,200.27"/>
     </edge>
     <edge id=":333_2" function="internal">
         <lane id=":333_2_0" index="0" allow="aircraft" speed="12.25" length="21.10" width="15.00" shape="-893.94,200.27 -893.32,205.81 -891.35,210.45 -888.03,214.20 -883.35,217.05"/>
@@ -3407,10 +3489,10 @@
         <lane id=":335_4_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-892.14,27.93 -892.38,51.87"/>
     </edge>
     <edge id=":335_5" function="internal">
-        <lane id=":335_5_0" index="0" allow="aircraft" speed="8.81" length="4.68" width="15.00" shape="-892.14,27.93 -892.82,32.57"/>
+        <lane id=":335_5_0" index="0" allow="aircraft" speed="8.81" length="3.93" width="15.00" shape="-892.14,27.93 -892.71,31.82"/>
     </edge>
     <edge id=":335_12" function="internal">
-        <lane id=":335_12_0" index="0" allow="aircraft" speed="8.81" length="12.45" width="15.00" shape="-892.82,32.57 -892.87,32.92 -894.96,35.90 -898.39,36.87 -903.17,35.85"/>
+        <lane id=":335_12_0" index="0" allow="aircraft" speed="8.81" length="13.21" width="15.00" shape="-892.71,31.82 -892.87,32.92 -894.96,35.90 -898.39,36.87 -903.17,35.85"/>
     </edge>
     <edge id=":335_6" function="internal">
         <lane id=":335_6_0" index="0" allow="aircraft" speed="8.81" length="17.13" width="15.00" shape="-903.17,35.85 -898.39,36.87 -894.96,35.90 -892.87,32.92 -892.14,27.93"/>
@@ -3428,10 +3510,10 @@
         <lane id=":335_10_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-892.38,51.87 -892.14,27.93"/>
     </edge>
     <edge id=":335_11" function="internal">
-        <lane id=":335_11_0" index="0" allow="aircraft" speed="8.81" length="4.69" width="15.00" shape="-892.38,51.87 -891.70,47.23"/>
+        <lane id=":335_11_0" index="0" allow="aircraft" speed="8.81" length="3.93" width="15.00" shape="-892.38,51.87 -891.81,47.98"/>
     </edge>
     <edge id=":335_13" function="internal">
-        <lane id=":335_13_0" index="0" allow="aircraft" speed="8.81" length="12.45" width="15.00" shape="-891.70,47.23 -891.65,46.88 -889.56,43.90 -886.12,42.92 -881.34,43.95"/>
+        <lane id=":335_13_0" index="0" allow="aircraft" speed="8.81" length="13.21" width="15.00" shape="-891.81,47.98 -891.65,46.88 -889.56,43.90 -886.12,42.92 -881.34,43.95"/>
     </edge>
     <edge id=":338_0" function="internal">
         <lane id=":338_0_0" index="0" allow="aircraft" speed="8.80" length="17.13" width="15.00" shape="-874.13,-1024.66 -878.91,-1025.68 -882.34,-1024.70 -884.41,-1021.71 -885.13,-1016.72"/>
@@ -3449,10 +3531,10 @@
         <lane id=":338_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-885.13,-1016.72 -884.98,-1040.68"/>
     </edge>
     <edge id=":338_5" function="internal">
-        <lane id=":338_5_0" index="0" allow="aircraft" speed="8.80" length="4.67" width="15.00" shape="-885.13,-1016.72 -884.46,-1021.34"/>
+        <lane id=":338_5_0" index="0" allow="aircraft" speed="8.80" length="3.93" width="15.00" shape="-885.13,-1016.72 -884.57,-1020.61"/>
     </edge>
     <edge id=":338_6" function="internal">
-        <lane id=":338_6_0" index="0" allow="aircraft" speed="8.80" length="12.46" width="15.00" shape="-884.46,-1021.34 -884.41,-1021.71 -882.34,-1024.70 -878.91,-1025.68 -874.13,-1024.66"/>
+        <lane id=":338_6_0" index="0" allow="aircraft" speed="8.80" length="13.19" width="15.00" shape="-884.57,-1020.61 -884.41,-1021.71 -882.34,-1024.70 -878.91,-1025.68 -874.13,-1024.66"/>
     </edge>
     <edge id=":340_0" function="internal">
         <lane id=":340_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-912.47,-3724.43 -927.89,-3741.80"/>
@@ -3476,10 +3558,7 @@
         <lane id=":344_4_0" index="0" allow="aircraft" speed="80.00" length="23.98" width="45.00" shape="-1053.95,160.24 -1053.89,136.26"/>
     </edge>
     <edge id=":344_5" function="internal">
-        <lane id=":344_5_0" index="0" allow="aircraft" speed="10.79" length="4.36" width="15.00" shape="-1053.95,160.24 -1053.35,155.92"/>
-    </edge>
-    <edge id=":344_6" function="internal">
-        <lane id=":344_6_0" index="0" allow="aircraft" speed="10.79" length="12.54" width="15.00" shape="-1053.35,155.92 -1053.26,155.28 -1051.23,152.38 -1047.85,151.54 -1043.13,152.77"/>
+        <lane id=":344_5_0" index="0" allow="aircraft" speed="10.79" length="16.91" width="15.00" shape="-1053.95,160.24 -1053.26,155.28 -1051.23,152.38 -1047.85,151.54 -1043.13,152.77"/>
     </edge>
     <edge id=":345_0" function="internal">
         <lane id=":345_0_0" index="0" allow="aircraft" speed="10.46" length="19.63" width="45.00" shape="-1032.00,-3768.54 -1037.13,-3767.33 -1040.80,-3764.75 -1043.01,-3760.81 -1043.75,-3755.50"/>
@@ -3497,10 +3576,7 @@
         <lane id=":345_4_0" index="0" allow="aircraft" speed="80.00" length="23.98" width="45.00" shape="-1043.75,-3755.50 -1043.69,-3779.48"/>
     </edge>
     <edge id=":345_5" function="internal">
-        <lane id=":345_5_0" index="0" allow="aircraft" speed="12.27" length="7.38" width="15.00" shape="-1043.75,-3755.50 -1043.01,-3760.81 -1042.02,-3762.57"/>
-    </edge>
-    <edge id=":345_6" function="internal">
-        <lane id=":345_6_0" index="0" allow="aircraft" speed="12.27" length="12.25" width="15.00" shape="-1042.02,-3762.57 -1040.80,-3764.75 -1037.13,-3767.33 -1032.00,-3768.54"/>
+        <lane id=":345_5_0" index="0" allow="aircraft" speed="12.27" length="19.63" width="15.00" shape="-1043.75,-3755.50 -1043.01,-3760.81 -1040.80,-3764.75 -1037.13,-3767.33 -1032.00,-3768.54"/>
     </edge>
     <edge id=":346_0" function="internal">
         <lane id=":346_0_0" index="0" allow="aircraft" speed="8.80" length="17.14" width="45.00" shape="-1042.55,-15.33 -1047.33,-16.33 -1050.76,-15.32 -1052.81,-12.33 -1053.51,-7.33"/>
@@ -3518,19 +3594,13 @@
         <lane id=":346_4_0" index="0" allow="aircraft" speed="80.00" length="23.98" width="45.00" shape="-1053.51,-7.33 -1053.45,-31.31"/>
     </edge>
     <edge id=":346_5" function="internal">
-        <lane id=":346_5_0" index="0" allow="aircraft" speed="10.90" length="4.69" width="15.00" shape="-1053.51,-7.33 -1052.86,-11.97"/>
-    </edge>
-    <edge id=":346_6" function="internal">
-        <lane id=":346_6_0" index="0" allow="aircraft" speed="10.90" length="12.45" width="15.00" shape="-1052.86,-11.97 -1052.81,-12.33 -1050.76,-15.32 -1047.33,-16.33 -1042.55,-15.33"/>
+        <lane id=":346_5_0" index="0" allow="aircraft" speed="10.90" length="17.14" width="15.00" shape="-1053.51,-7.33 -1052.81,-12.33 -1050.76,-15.32 -1047.33,-16.33 -1042.55,-15.33"/>
     </edge>
     <edge id=":347_0" function="internal">
         <lane id=":347_0_0" index="0" allow="aircraft" speed="80.00" length="23.28" width="45.00" shape="3252.95,813.63 3231.13,805.53"/>
     </edge>
     <edge id=":347_1" function="internal">
-        <lane id=":347_1_0" index="0" allow="aircraft" speed="10.24" length="2.05" width="15.00" shape="3252.95,813.63 3251.14,812.68"/>
-    </edge>
-    <edge id=":347_6" function="internal">
-        <lane id=":347_6_0" index="0" allow="aircraft" speed="10.24" length="13.26" width="15.00" shape="3251.14,812.68 3248.81,811.46 3247.28,809.01 3248.38,806.27 3252.10,803.25"/>
+        <lane id=":347_1_0" index="0" allow="aircraft" speed="10.24" length="15.31" width="15.00" shape="3252.95,813.63 3248.81,811.46 3247.28,809.01 3248.38,806.27 3252.10,803.25"/>
     </edge>
     <edge id=":347_2" function="internal">
         <lane id=":347_2_0" index="0" allow="aircraft" speed="7.97" length="15.31" width="45.00" shape="3252.10,803.25 3248.38,806.27 3247.28,809.01 3248.81,811.46 3252.95,813.63"/>
@@ -3548,10 +3618,7 @@
         <lane id=":348_0_0" index="0" allow="aircraft" speed="80.00" length="23.06" width="45.00" shape="-424.25,-551.95 -445.87,-559.97"/>
     </edge>
     <edge id=":348_1" function="internal">
-        <lane id=":348_1_0" index="0" allow="aircraft" speed="11.88" length="6.45" width="15.00" shape="-424.25,-551.95 -428.74,-554.38 -429.59,-555.43"/>
-    </edge>
-    <edge id=":348_6" function="internal">
-        <lane id=":348_6_0" index="0" allow="aircraft" speed="11.88" length="12.20" width="15.00" shape="-429.59,-555.43 -431.40,-557.67 -432.22,-561.81 -431.21,-566.81"/>
+        <lane id=":348_1_0" index="0" allow="aircraft" speed="11.88" length="18.66" width="15.00" shape="-424.25,-551.95 -428.74,-554.38 -431.40,-557.67 -432.22,-561.81 -431.21,-566.81"/>
     </edge>
     <edge id=":348_2" function="internal">
         <lane id=":348_2_0" index="0" allow="aircraft" speed="10.00" length="18.66" width="45.00" shape="-431.21,-566.81 -432.22,-561.81 -431.40,-557.67 -428.74,-554.38 -424.25,-551.95"/>
@@ -3581,10 +3648,7 @@
         <lane id=":349_4_0" index="0" allow="aircraft" speed="80.00" length="23.28" width="45.00" shape="3267.52,1371.57 3289.34,1379.67"/>
     </edge>
     <edge id=":349_5" function="internal">
-        <lane id=":349_5_0" index="0" allow="aircraft" speed="15.09" length="8.89" width="15.00" shape="3267.52,1371.57 3272.47,1374.04 3275.01,1376.23"/>
-    </edge>
-    <edge id=":349_6" function="internal">
-        <lane id=":349_6_0" index="0" allow="aircraft" speed="15.09" length="12.52" width="15.00" shape="3275.01,1376.23 3276.40,1377.42 3279.32,1381.69 3281.23,1386.87"/>
+        <lane id=":349_5_0" index="0" allow="aircraft" speed="15.09" length="21.41" width="15.00" shape="3267.52,1371.57 3272.47,1374.04 3276.40,1377.42 3279.32,1381.69 3281.23,1386.87"/>
     </edge>
     <edge id=":350_0" function="internal">
         <lane id=":350_0_0" index="0" allow="aircraft" speed="15.44" length="21.75" width="15.00" shape="-375.86,18.52 -381.25,17.16 -386.51,17.11 -391.64,18.39 -396.64,20.99"/>
@@ -3596,10 +3660,7 @@
         <lane id=":350_2_0" index="0" allow="aircraft" speed="80.00" length="23.28" width="45.00" shape="-397.68,10.42 -375.86,18.52"/>
     </edge>
     <edge id=":350_3" function="internal">
-        <lane id=":350_3_0" index="0" allow="aircraft" speed="10.27" length="2.25" width="15.00" shape="-397.68,10.42 -395.69,11.46"/>
-    </edge>
-    <edge id=":350_6" function="internal">
-        <lane id=":350_6_0" index="0" allow="aircraft" speed="10.27" length="13.15" width="15.00" shape="-395.69,11.46 -393.53,12.60 -391.97,15.09 -393.00,17.88 -396.64,20.99"/>
+        <lane id=":350_3_0" index="0" allow="aircraft" speed="10.27" length="15.40" width="15.00" shape="-397.68,10.42 -393.53,12.60 -391.97,15.09 -393.00,17.88 -396.64,20.99"/>
     </edge>
     <edge id=":350_4" function="internal">
         <lane id=":350_4_0" index="0" allow="aircraft" speed="8.02" length="15.40" width="45.00" shape="-396.64,20.99 -393.00,17.88 -391.97,15.09 -393.53,12.60 -397.68,10.42"/>
@@ -3611,10 +3672,7 @@
         <lane id=":351_0_0" index="0" allow="aircraft" speed="80.00" length="22.36" width="45.00" shape="-512.48,1461.56 -533.44,1453.78"/>
     </edge>
     <edge id=":351_1" function="internal">
-        <lane id=":351_1_0" index="0" allow="aircraft" speed="11.43" length="5.43" width="15.00" shape="-512.48,1461.56 -516.75,1459.22 -517.08,1458.78"/>
-    </edge>
-    <edge id=":351_6" function="internal">
-        <lane id=":351_6_0" index="0" allow="aircraft" speed="11.43" length="12.21" width="15.00" shape="-517.08,1458.78 -519.08,1456.10 -519.48,1452.19 -517.93,1447.49"/>
+        <lane id=":351_1_0" index="0" allow="aircraft" speed="11.43" length="17.64" width="15.00" shape="-512.48,1461.56 -516.75,1459.22 -519.08,1456.10 -519.48,1452.19 -517.93,1447.49"/>
     </edge>
     <edge id=":351_2" function="internal">
         <lane id=":351_2_0" index="0" allow="aircraft" speed="9.45" length="17.64" width="45.00" shape="-517.93,1447.49 -519.48,1452.19 -519.08,1456.10 -516.75,1459.22 -512.48,1461.56"/>
@@ -3632,10 +3690,7 @@
         <lane id=":352_0_0" index="0" allow="aircraft" speed="80.00" length="18.19" width="45.00" shape="-3090.30,504.32 -3107.36,497.98"/>
     </edge>
     <edge id=":352_1" function="internal">
-        <lane id=":352_1_0" index="0" allow="aircraft" speed="11.38" length="3.73" width="15.00" shape="-3090.30,504.32 -3093.58,502.55"/>
-    </edge>
-    <edge id=":352_6" function="internal">
-        <lane id=":352_6_0" index="0" allow="aircraft" speed="11.38" length="11.26" width="15.00" shape="-3093.58,502.55 -3093.88,502.38 -3096.10,499.76 -3096.95,496.43 -3096.44,492.41"/>
+        <lane id=":352_1_0" index="0" allow="aircraft" speed="11.38" length="14.99" width="15.00" shape="-3090.30,504.32 -3093.88,502.38 -3096.10,499.76 -3096.95,496.43 -3096.44,492.41"/>
     </edge>
     <edge id=":352_2" function="internal">
         <lane id=":352_2_0" index="0" allow="aircraft" speed="9.39" length="14.99" width="45.00" shape="-3096.44,492.41 -3096.95,496.43 -3096.10,499.76 -3093.88,502.38 -3090.30,504.32"/>
@@ -3650,52 +3705,52 @@
         <lane id=":352_5_0" index="0" allow="aircraft" speed="80.00" length="18.19" width="45.00" shape="-3107.36,497.98 -3090.30,504.32"/>
     </edge>
     <edge id=":353_0" function="internal">
-        <lane id=":353_0_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.47,631.91 3338.25,630.97"/>
+        <lane id=":353_0_0" index="0" allow="aircraft" speed="9.00" length="4.48" width="15.00" shape="3344.52,634.36 3340.49,632.41"/>
     </edge>
     <edge id=":353_1" function="internal">
-        <lane id=":353_1_0" index="0" allow="aircraft" speed="9.00" length="7.03" width="15.00" shape="3344.52,634.36 3340.78,631.91 3339.26,629.86"/>
+        <lane id=":353_1_0" index="0" allow="aircraft" speed="9.00" length="10.27" width="15.00" shape="3344.52,634.36 3340.78,631.91 3337.92,628.06 3337.59,627.11"/>
     </edge>
     <edge id=":353_2" function="internal">
-        <lane id=":353_2_0" index="0" allow="aircraft" speed="9.00" length="7.08" width="15.00" shape="3344.52,634.36 3339.84,631.86 3338.65,630.55"/>
+        <lane id=":353_2_0" index="0" allow="aircraft" speed="9.00" length="7.17" width="15.00" shape="3344.52,634.36 3339.84,631.86 3338.58,630.48"/>
     </edge>
     <edge id=":353_3" function="internal">
-        <lane id=":353_3_0" index="0" allow="aircraft" speed="9.00" length="7.09" width="15.00" shape="3344.52,634.36 3339.78,631.85 3338.60,630.60"/>
+        <lane id=":353_3_0" index="0" allow="aircraft" speed="9.00" length="6.91" width="15.00" shape="3344.52,634.36 3339.78,631.85 3338.72,630.73"/>
     </edge>
     <edge id=":353_4" function="internal">
-        <lane id=":353_4_0" index="0" allow="aircraft" speed="9.00" length="7.09" width="15.00" shape="3344.52,634.36 3339.73,631.84 3338.55,630.65"/>
+        <lane id=":353_4_0" index="0" allow="aircraft" speed="9.00" length="6.71" width="15.00" shape="3344.52,634.36 3339.73,631.84 3338.82,630.92"/>
     </edge>
     <edge id=":353_5" function="internal">
-        <lane id=":353_5_0" index="0" allow="aircraft" speed="9.00" length="7.10" width="15.00" shape="3344.52,634.36 3339.70,631.85 3338.51,630.69"/>
+        <lane id=":353_5_0" index="0" allow="aircraft" speed="9.00" length="6.66" width="15.00" shape="3344.52,634.36 3339.70,631.85 3338.83,631.00"/>
     </edge>
     <edge id=":353_6" function="internal">
-        <lane id=":353_6_0" index="0" allow="aircraft" speed="9.00" length="7.11" width="15.00" shape="3344.52,634.36 3339.67,631.86 3338.48,630.72"/>
+        <lane id=":353_6_0" index="0" allow="aircraft" speed="9.00" length="6.61" width="15.00" shape="3344.52,634.36 3339.67,631.86 3338.84,631.07"/>
     </edge>
     <edge id=":353_7" function="internal">
-        <lane id=":353_7_0" index="0" allow="aircraft" speed="9.00" length="7.11" width="15.00" shape="3344.52,634.36 3339.65,631.86 3338.45,630.75"/>
+        <lane id=":353_7_0" index="0" allow="aircraft" speed="9.00" length="6.57" width="15.00" shape="3344.52,634.36 3339.65,631.86 3338.85,631.12"/>
     </edge>
     <edge id=":353_8" function="internal">
-        <lane id=":353_8_0" index="0" allow="aircraft" speed="9.00" length="7.15" width="15.00" shape="3344.52,634.36 3339.49,631.91 3338.27,630.94"/>
+        <lane id=":353_8_0" index="0" allow="aircraft" speed="9.00" length="4.46" width="15.00" shape="3344.52,634.36 3340.51,632.40"/>
     </edge>
     <edge id=":353_9" function="internal">
-        <lane id=":353_9_0" index="0" allow="aircraft" speed="9.00" length="7.15" width="15.00" shape="3344.52,634.36 3339.49,631.91 3338.27,630.94"/>
+        <lane id=":353_9_0" index="0" allow="aircraft" speed="9.00" length="4.46" width="15.00" shape="3344.52,634.36 3340.51,632.40"/>
     </edge>
     <edge id=":353_10" function="internal">
-        <lane id=":353_10_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.47,631.91 3338.25,630.96"/>
+        <lane id=":353_10_0" index="0" allow="aircraft" speed="9.00" length="4.47" width="15.00" shape="3344.52,634.36 3340.50,632.41"/>
     </edge>
     <edge id=":353_11" function="internal">
         <lane id=":353_11_0" index="0" allow="aircraft" speed="10.02" length="18.84" width="15.00" shape="3344.52,634.36 3339.49,633.27 3335.30,634.04 3331.95,636.68 3329.44,641.19"/>
     </edge>
     <edge id=":353_12" function="internal">
-        <lane id=":353_12_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.46,631.91 3338.24,630.97"/>
+        <lane id=":353_12_0" index="0" allow="aircraft" speed="9.00" length="4.48" width="15.00" shape="3344.52,634.36 3340.49,632.41"/>
     </edge>
     <edge id=":353_13" function="internal">
-        <lane id=":353_13_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.46,631.91 3338.23,630.98"/>
+        <lane id=":353_13_0" index="0" allow="aircraft" speed="9.00" length="4.49" width="15.00" shape="3344.52,634.36 3340.48,632.41"/>
     </edge>
     <edge id=":353_14" function="internal">
-        <lane id=":353_14_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.46,631.91 3338.23,630.98"/>
+        <lane id=":353_14_0" index="0" allow="aircraft" speed="9.00" length="4.49" width="15.00" shape="3344.52,634.36 3340.48,632.41"/>
     </edge>
     <edge id=":353_15" function="internal">
-        <lane id=":353_15_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3339.46,631.91 3338.23,630.98"/>
+        <lane id=":353_15_0" index="0" allow="aircraft" speed="9.00" length="4.49" width="15.00" shape="3344.52,634.36 3340.48,632.41"/>
     </edge>
     <edge id=":353_16" function="internal">
         <lane id=":353_16_0" index="0" allow="aircraft" speed="9.00" length="22.34" width="15.00" shape="3344.52,634.36 3340.28,631.97 3335.32,628.10 3330.78,623.73 3327.80,619.87"/>
@@ -3704,70 +3759,70 @@
         <lane id=":353_17_0" index="0" allow="aircraft" speed="9.00" length="22.46" width="15.00" shape="3344.52,634.36 3340.22,632.02 3335.13,628.25 3330.42,624.01 3327.25,620.28"/>
     </edge>
     <edge id=":353_18" function="internal">
-        <lane id=":353_18_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="3344.52,634.36 3340.17,632.08 3338.35,630.83"/>
+        <lane id=":353_18_0" index="0" allow="aircraft" speed="9.00" length="4.30" width="15.00" shape="3344.52,634.36 3340.72,632.37"/>
     </edge>
     <edge id=":353_19" function="internal">
-        <lane id=":353_19_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="3344.52,634.36 3340.10,632.16 3338.22,630.97"/>
+        <lane id=":353_19_0" index="0" allow="aircraft" speed="9.00" length="4.41" width="15.00" shape="3344.52,634.36 3340.57,632.39"/>
     </edge>
     <edge id=":353_20" function="internal">
-        <lane id=":353_20_0" index="0" allow="aircraft" speed="9.00" length="5.64" width="15.00" shape="3344.52,634.36 3340.01,632.26 3339.43,631.94"/>
+        <lane id=":353_20_0" index="0" allow="aircraft" speed="9.00" length="4.57" width="15.00" shape="3344.52,634.36 3340.38,632.43"/>
     </edge>
     <edge id=":353_21" function="internal">
         <lane id=":353_21_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3344.52,634.36 3322.70,626.26"/>
     </edge>
     <edge id=":353_126" function="internal">
-        <lane id=":353_126_0" index="0" allow="aircraft" speed="9.00" length="14.86" width="15.00" shape="3338.25,630.97 3335.21,628.62 3331.75,624.49 3329.10,619.52"/>
+        <lane id=":353_126_0" index="0" allow="aircraft" speed="9.00" length="17.54" width="15.00" shape="3340.49,632.41 3339.47,631.91 3335.21,628.62 3331.75,624.49 3329.10,619.52"/>
     </edge>
     <edge id=":353_127" function="internal">
-        <lane id=":353_127_0" index="0" allow="aircraft" speed="9.00" length="11.50" width="15.00" shape="3339.26,629.86 3337.92,628.06 3336.34,623.53 3336.43,619.07"/>
+        <lane id=":353_127_0" index="0" allow="aircraft" speed="9.00" length="8.26" width="15.00" shape="3337.59,627.11 3336.34,623.53 3336.43,619.07"/>
     </edge>
     <edge id=":353_128" function="internal">
-        <lane id=":353_128_0" index="0" allow="aircraft" speed="9.00" length="12.86" width="15.00" shape="3338.65,630.55 3336.71,628.42 3335.13,624.04 3335.10,618.71"/>
+        <lane id=":353_128_0" index="0" allow="aircraft" speed="9.00" length="12.77" width="15.00" shape="3338.58,630.48 3336.71,628.42 3335.13,624.04 3335.10,618.71"/>
     </edge>
     <edge id=":353_129" function="internal">
-        <lane id=":353_129_0" index="0" allow="aircraft" speed="9.00" length="13.37" width="15.00" shape="3338.60,630.60 3336.48,628.36 3334.61,623.90 3334.17,618.46"/>
+        <lane id=":353_129_0" index="0" allow="aircraft" speed="9.00" length="13.55" width="15.00" shape="3338.72,630.73 3336.48,628.36 3334.61,623.90 3334.17,618.46"/>
     </edge>
     <edge id=":353_130" function="internal">
-        <lane id=":353_130_0" index="0" allow="aircraft" speed="9.00" length="13.75" width="15.00" shape="3338.55,630.65 3336.26,628.34 3334.11,623.86 3333.29,618.40"/>
+        <lane id=":353_130_0" index="0" allow="aircraft" speed="9.00" length="14.13" width="15.00" shape="3338.82,630.92 3336.26,628.34 3334.11,623.86 3333.29,618.40"/>
     </edge>
     <edge id=":353_131" function="internal">
-        <lane id=":353_131_0" index="0" allow="aircraft" speed="9.00" length="13.82" width="15.00" shape="3338.51,630.69 3336.14,628.37 3333.85,623.93 3332.83,618.52"/>
+        <lane id=":353_131_0" index="0" allow="aircraft" speed="9.00" length="14.26" width="15.00" shape="3338.83,631.00 3336.14,628.37 3333.85,623.93 3332.83,618.52"/>
     </edge>
     <edge id=":353_132" function="internal">
-        <lane id=":353_132_0" index="0" allow="aircraft" speed="9.00" length="13.90" width="15.00" shape="3338.48,630.72 3336.03,628.40 3333.59,624.00 3332.37,618.64"/>
+        <lane id=":353_132_0" index="0" allow="aircraft" speed="9.00" length="14.40" width="15.00" shape="3338.84,631.07 3336.03,628.40 3333.59,624.00 3332.37,618.64"/>
     </edge>
     <edge id=":353_133" function="internal">
-        <lane id=":353_133_0" index="0" allow="aircraft" speed="9.00" length="13.97" width="15.00" shape="3338.45,630.75 3335.94,628.43 3333.41,624.05 3332.04,618.73"/>
+        <lane id=":353_133_0" index="0" allow="aircraft" speed="9.00" length="14.51" width="15.00" shape="3338.85,631.12 3335.94,628.43 3333.41,624.05 3332.04,618.73"/>
     </edge>
     <edge id=":353_134" function="internal">
-        <lane id=":353_134_0" index="0" allow="aircraft" speed="9.00" length="14.71" width="15.00" shape="3338.27,630.94 3335.31,628.60 3331.97,624.44 3329.48,619.42"/>
+        <lane id=":353_134_0" index="0" allow="aircraft" speed="9.00" length="17.41" width="15.00" shape="3340.51,632.40 3339.49,631.91 3335.31,628.60 3331.97,624.44 3329.48,619.42"/>
     </edge>
     <edge id=":353_135" function="internal">
-        <lane id=":353_135_0" index="0" allow="aircraft" speed="9.00" length="14.73" width="15.00" shape="3338.27,630.94 3335.30,628.60 3331.95,624.44 3329.45,619.43"/>
+        <lane id=":353_135_0" index="0" allow="aircraft" speed="9.00" length="17.42" width="15.00" shape="3340.51,632.40 3339.49,631.91 3335.30,628.60 3331.95,624.44 3329.45,619.43"/>
     </edge>
     <edge id=":353_136" function="internal">
-        <lane id=":353_136_0" index="0" allow="aircraft" speed="9.00" length="14.81" width="15.00" shape="3338.25,630.96 3335.24,628.62 3331.82,624.48 3329.22,619.49"/>
+        <lane id=":353_136_0" index="0" allow="aircraft" speed="9.00" length="17.50" width="15.00" shape="3340.50,632.41 3339.47,631.91 3335.24,628.62 3331.82,624.48 3329.22,619.49"/>
     </edge>
     <edge id=":353_137" function="internal">
-        <lane id=":353_137_0" index="0" allow="aircraft" speed="9.00" length="14.89" width="15.00" shape="3338.24,630.97 3335.19,628.63 3331.71,624.50 3329.03,619.54"/>
+        <lane id=":353_137_0" index="0" allow="aircraft" speed="9.00" length="17.57" width="15.00" shape="3340.49,632.41 3339.46,631.91 3335.19,628.63 3331.71,624.50 3329.03,619.54"/>
     </edge>
     <edge id=":353_138" function="internal">
-        <lane id=":353_138_0" index="0" allow="aircraft" speed="9.00" length="14.92" width="15.00" shape="3338.23,630.98 3335.17,628.64 3331.66,624.52 3328.93,619.57"/>
+        <lane id=":353_138_0" index="0" allow="aircraft" speed="9.00" length="17.60" width="15.00" shape="3340.48,632.41 3339.46,631.91 3335.17,628.64 3331.66,624.52 3328.93,619.57"/>
     </edge>
     <edge id=":353_139" function="internal">
-        <lane id=":353_139_0" index="0" allow="aircraft" speed="9.00" length="14.93" width="15.00" shape="3338.23,630.98 3335.16,628.64 3331.65,624.52 3328.91,619.57"/>
+        <lane id=":353_139_0" index="0" allow="aircraft" speed="9.00" length="17.61" width="15.00" shape="3340.48,632.41 3339.46,631.91 3335.16,628.64 3331.65,624.52 3328.91,619.57"/>
     </edge>
     <edge id=":353_140" function="internal">
-        <lane id=":353_140_0" index="0" allow="aircraft" speed="9.00" length="14.93" width="15.00" shape="3338.23,630.98 3335.16,628.64 3331.65,624.52 3328.91,619.57"/>
+        <lane id=":353_140_0" index="0" allow="aircraft" speed="9.00" length="17.61" width="15.00" shape="3340.48,632.41 3339.46,631.91 3335.16,628.64 3331.65,624.52 3328.91,619.57"/>
     </edge>
     <edge id=":353_141" function="internal">
-        <lane id=":353_141_0" index="0" allow="aircraft" speed="9.00" length="15.41" width="15.00" shape="3338.35,630.83 3334.94,628.48 3330.03,624.44 3326.65,620.88"/>
+        <lane id=":353_141_0" index="0" allow="aircraft" speed="9.00" length="18.23" width="15.00" shape="3340.72,632.37 3340.17,632.08 3334.94,628.48 3330.03,624.44 3326.65,620.88"/>
     </edge>
     <edge id=":353_142" function="internal">
-        <lane id=":353_142_0" index="0" allow="aircraft" speed="9.00" length="15.50" width="15.00" shape="3338.22,630.97 3334.70,628.75 3329.55,624.96 3325.89,621.64"/>
+        <lane id=":353_142_0" index="0" allow="aircraft" speed="9.00" length="18.25" width="15.00" shape="3340.57,632.39 3340.10,632.16 3334.70,628.75 3329.55,624.96 3325.89,621.64"/>
     </edge>
     <edge id=":353_143" function="internal">
-        <lane id=":353_143_0" index="0" allow="aircraft" speed="9.00" length="17.28" width="15.00" shape="3339.43,631.94 3334.36,629.09 3328.88,625.62 3324.89,622.64"/>
+        <lane id=":353_143_0" index="0" allow="aircraft" speed="9.00" length="18.35" width="15.00" shape="3340.38,632.43 3340.01,632.26 3334.36,629.09 3328.88,625.62 3324.89,622.64"/>
     </edge>
     <edge id=":353_22" function="internal">
         <lane id=":353_22_0" index="0" allow="aircraft" speed="9.00" length="19.29" width="15.00" shape="3336.43,619.07 3335.88,624.24 3337.04,628.51 3339.93,631.88 3344.52,634.36"/>
@@ -3953,7 +4008,7 @@
         <lane id=":353_82_0" index="0" allow="aircraft" speed="7.79" length="14.78" width="15.00" shape="3322.70,626.26 3327.21,627.35 3329.84,626.58 3330.59,623.94 3329.45,619.43"/>
     </edge>
     <edge id=":353_83" function="internal">
-        <lane id=":353_83_0" index="0" allow="aircraft" speed="9.72" length="0.83" width="15.00" shape="3322.70,626.26 3323.38,626.73"/>
+        <lane id=":353_83_0" index="0" allow="aircraft" speed="9.72" length="9.70" width="15.00" shape="3322.70,626.26 3326.19,628.68 3328.72,632.52 3328.94,633.34"/>
     </edge>
     <edge id=":353_84" function="internal">
         <lane id=":353_84_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="3322.70,626.26 3344.52,634.36"/>
@@ -4016,7 +4071,7 @@
         <lane id=":353_103_0" index="0" allow="aircraft" speed="7.09" length="12.89" width="15.00" shape="3322.70,626.26 3326.99,627.49 3328.95,627.13 3328.59,625.18 3325.89,621.64"/>
     </edge>
     <edge id=":353_144" function="internal">
-        <lane id=":353_144_0" index="0" allow="aircraft" speed="9.72" length="16.88" width="15.00" shape="3323.38,626.73 3326.19,628.68 3328.72,632.52 3329.93,636.97 3329.44,641.19"/>
+        <lane id=":353_144_0" index="0" allow="aircraft" speed="9.72" length="8.01" width="15.00" shape="3328.94,633.34 3329.93,636.97 3329.44,641.19"/>
     </edge>
     <edge id=":353_104" function="internal">
         <lane id=":353_104_0" index="0" allow="aircraft" speed="9.00" length="21.95" width="15.00" shape="3329.44,641.19 3330.43,636.48 3330.71,630.33 3330.30,624.18 3329.22,619.49"/>
@@ -4094,10 +4149,10 @@
         <lane id=":355_2_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="-350.03,-830.66 -328.20,-822.57"/>
     </edge>
     <edge id=":355_3" function="internal">
-        <lane id=":355_3_0" index="0" allow="aircraft" speed="10.03" length="6.58" width="15.00" shape="-350.03,-830.66 -345.49,-828.21 -344.59,-827.10"/>
+        <lane id=":355_3_0" index="0" allow="aircraft" speed="10.03" length="11.34" width="15.00" shape="-350.03,-830.66 -345.49,-828.21 -342.81,-824.89 -342.43,-823.01"/>
     </edge>
     <edge id=":355_6" function="internal">
-        <lane id=":355_6_0" index="0" allow="aircraft" speed="10.03" length="12.25" width="15.00" shape="-344.59,-827.10 -342.81,-824.89 -341.98,-820.71 -342.99,-815.66"/>
+        <lane id=":355_6_0" index="0" allow="aircraft" speed="10.03" length="7.49" width="15.00" shape="-342.43,-823.01 -341.98,-820.71 -342.99,-815.66"/>
     </edge>
     <edge id=":355_4" function="internal">
         <lane id=":355_4_0" index="0" allow="aircraft" speed="10.03" length="18.83" width="15.00" shape="-342.99,-815.66 -341.98,-820.71 -342.81,-824.89 -345.49,-828.21 -350.03,-830.66"/>
@@ -6161,20 +6216,20 @@
     <junction id="19" type="dead_end" x="1585.19" y="1288.63" incLanes="-S_A36.1_0" intLanes="" shape="1577.80,1287.37 1592.58,1289.89 1577.80,1287.37 1592.58,1289.89"/>
     <junction id="190" type="dead_end" x="-1242.44" y="482.75" incLanes="-S_V269.1_0" intLanes="" shape="-1235.16,484.54 -1249.72,480.96 -1235.16,484.54 -1249.72,480.96"/>
     <junction id="191" type="dead_end" x="-1280.78" y="463.64" incLanes="-S_V270.1_0" intLanes="" shape="-1273.50,465.43 -1288.06,461.85 -1273.50,465.43 -1288.06,461.85"/>
-    <junction id="197" type="priority" x="541.91" y="-407.23" incLanes="-R.1_0 S_S403.1_0 S_S404.1_0 S_S406.1_0 S_S408.1_0 S_S410.1_0 S_S_H401.1_0 S_S_H402.1_0 S_S412.1_0 S_S414.1_0 S_S416.1_0 S_S418.1_0 S_S420.1_0 -S.1_0" intLanes=":197_0_0 :197_1_0 :197_2_0 :197_3_0 :197_4_0 :197_5_0 :197_6_0 :197_7_0 :197_8_0 :197_9_0 :197_10_0 :197_11_0 :197_12_0 :197_13_0 :197_14_0 :197_15_0 :197_16_0 :197_17_0 :197_18_0 :197_19_0 :197_20_0 :197_21_0 :197_22_0 :197_23_0 :197_24_0 :197_25_0 :197_26_0 :197_27_0 :197_28_0 :197_29_0 :197_30_0 :197_31_0 :197_32_0 :197_33_0 :197_34_0 :197_35_0 :197_36_0 :197_37_0 :197_38_0 :197_39_0 :197_40_0 :197_41_0 :197_42_0 :197_43_0 :197_44_0 :197_45_0 :197_46_0 :197_47_0 :197_48_0 :197_49_0" shape="553.91,-407.23 552.31,-401.23 547.91,-396.83 541.91,-395.23 535.91,-396.83 531.52,-401.23 529.91,-407.23 531.52,-413.23 535.91,-417.62 541.91,-419.23 547.91,-417.62 552.31,-413.23" customShape="1">
+    <junction id="197" type="priority" x="541.91" y="-407.23" incLanes="-R.1_0 S_S403.1_0 S_S404.1_0 S_S406.1_0 S_S408.1_0 S_S410.1_0 S_S_H401.1_0 S_S_H402.1_0 S_S412.1_0 S_S414.1_0 S_S416.1_0 S_S418.1_0 S_S420.1_0 -S.1_0" intLanes=":197_0_0 :197_1_0 :197_2_0 :197_3_0 :197_4_0 :197_5_0 :197_50_0 :197_51_0 :197_52_0 :197_53_0 :197_54_0 :197_55_0 :197_56_0 :197_13_0 :197_14_0 :197_15_0 :197_16_0 :197_17_0 :197_18_0 :197_19_0 :197_20_0 :197_21_0 :197_22_0 :197_23_0 :197_24_0 :197_25_0 :197_26_0 :197_27_0 :197_28_0 :197_29_0 :197_30_0 :197_31_0 :197_32_0 :197_33_0 :197_34_0 :197_35_0 :197_36_0 :197_37_0 :197_38_0 :197_39_0 :197_40_0 :197_41_0 :197_42_0 :197_43_0 :197_44_0 :197_45_0 :197_46_0 :197_47_0 :197_48_0 :197_49_0" shape="553.91,-407.23 552.31,-401.23 547.91,-396.83 541.91,-395.23 535.91,-396.83 531.52,-401.23 529.91,-407.23 531.52,-413.23 535.91,-417.62 541.91,-419.23 547.91,-417.62 552.31,-413.23" customShape="1">
         <request index="0"  response="00000000000000000000000000000000000000000000000000" foes="00000000000001010101010101010101010100000000000000" cont="0"/>
         <request index="1"  response="11111111111110000000000000000000000000000000000000" foes="11111111111111010101010101010101010100000000000000" cont="0"/>
         <request index="2"  response="11111111111100000000000000000000000000000000000000" foes="11111111111100110101010101010101010100000000000000" cont="0"/>
         <request index="3"  response="11111111111000000000000000000000000000000000000000" foes="11111111111000101101010101010101010100000000000000" cont="0"/>
         <request index="4"  response="11111111110000000000000000000000000000000000000000" foes="11111111110000101011010101010101010100000000000000" cont="0"/>
         <request index="5"  response="11111111100000000000000000000000000000000000000000" foes="11111111100000101010110101010101010100000000000000" cont="0"/>
-        <request index="6"  response="11001111000000000000000000000000000000000000000000" foes="11001111000000101010101010110101010100000000000000" cont="0"/>
-        <request index="7"  response="11001110000000000000000000000000000000000000000000" foes="11001110000000101010101010101101010100000000000000" cont="0"/>
-        <request index="8"  response="11001100000000000000000000000000000000000000000000" foes="11001100000000101010101010101011010100000000000000" cont="0"/>
-        <request index="9"  response="11001000000000000000000000000000000000000000000000" foes="11001000000000101010101010101010110100000000000000" cont="0"/>
-        <request index="10" response="11111111000000000000000000000000000000000000000000" foes="11111111000000101010101101010101010100000000000000" cont="0"/>
-        <request index="11" response="11101111000000000000000000000000000000000000000000" foes="11101111000000101010101011010101010100000000000000" cont="0"/>
-        <request index="12" response="11000000000000000000000000000000000000000000000000" foes="11000000000000101010101010101010101100000000000000" cont="0"/>
+        <request index="6"  response="11001111000001010101010101000000000000000000000000" foes="11001111000001111111111111110101010100000000000000" cont="1"/>
+        <request index="7"  response="11001110000001010101010101010000000000000000000000" foes="11001110000001111111111111111101010100000000000000" cont="1"/>
+        <request index="8"  response="11001100000001010101010101010100000000000000000000" foes="11001100000001111111111111111111010100000000000000" cont="1"/>
+        <request index="9"  response="11001000000000000000000101010101000000000000000000" foes="11001000000000101010101111111111110100000000000000" cont="1"/>
+        <request index="10" response="11111111000000000000000000000000000000000000000000" foes="11111111000000101010101101010101010100000000000000" cont="1"/>
+        <request index="11" response="11101111000000000000000100000000000000000000000000" foes="11101111000000101010101111010101010100000000000000" cont="1"/>
+        <request index="12" response="11000000000000000000000101010101010000000000000000" foes="11000000000000101010101111111111111100000000000000" cont="1"/>
         <request index="13" response="10000000000000000000000000000000000000000000000000" foes="10000000000000101010101010101010101000000000000000" cont="0"/>
         <request index="14" response="10000000000000000000000000000000000001111111111111" foes="10000000000001111111111111111111111001111111111111" cont="0"/>
         <request index="15" response="11000000000000000000000000000000000111000000000000" foes="11000000000000101010101010101010100111000000000000" cont="0"/>
@@ -6186,19 +6241,19 @@
         <request index="21" response="11001110000000000000000000000111111111001110000000" foes="11001110000000101010101010100111111111001110000000" cont="0"/>
         <request index="22" response="11001110000000000000000000000101010100110001111111" foes="11001110000001111111111111100101010101111111111111" cont="0"/>
         <request index="23" response="11001111000000000000000000011111111111001111000000" foes="11001111000000101010101010011111111111001111000000" cont="0"/>
-        <request index="24" response="11001111000000000000000000010101010100110000111111" foes="11001111000001111111111110010101010101111111111111" cont="0"/>
+        <request index="24" response="11001111000000000000000000010101010100110000111111" foes="11001111000001111111111110010101010101111110111111" cont="0"/>
         <request index="25" response="11101111000000000000000001111111111111101111000000" foes="11101111000000101010101001111111111111101111000000" cont="0"/>
         <request index="26" response="11101111000000000000000001010101010100010000111111" foes="11101111000001111111111001010101010101111111111111" cont="0"/>
         <request index="27" response="11111111000000000000000111111111111111111111000000" foes="11111111000000101010100111111111111111111111000000" cont="0"/>
         <request index="28" response="11111111000000000000000101010101010100000000111111" foes="11111111000001111111100101010101010101111111111111" cont="0"/>
         <request index="29" response="11111111100000000000011111111111111111111111100000" foes="11111111100000101010011111111111111111111111100000" cont="0"/>
-        <request index="30" response="11111111100000000000010101010101010100000000011111" foes="11111111100001111110010101010101010101111111111111" cont="0"/>
+        <request index="30" response="11111111100000000000010101010101010100000000011111" foes="11111111100001111110010101010101010101111111011111" cont="0"/>
         <request index="31" response="11111111110000000001111111111111111111111111110000" foes="11111111110000101001111111111111111111111111110000" cont="0"/>
-        <request index="32" response="11111111110000000001010101010101010100000000001111" foes="11111111110001111001010101010101010101111111111111" cont="0"/>
+        <request index="32" response="11111111110000000001010101010101010100000000001111" foes="11111111110001111001010101010101010101111111001111" cont="0"/>
         <request index="33" response="11111111111000000111111111111111111111111111111000" foes="11111111111000100111111111111111111111111111111000" cont="0"/>
-        <request index="34" response="11111111111000000101010101010101010100000000000111" foes="11111111111001100101010101010101010101111111111111" cont="0"/>
+        <request index="34" response="11111111111000000101010101010101010100000000000111" foes="11111111111001100101010101010101010101111111000111" cont="0"/>
         <request index="35" response="11111111111100011111111111111111111111111111111100" foes="11111111111100011111111111111111111111111111111100" cont="0"/>
-        <request index="36" response="11111111111100010101010101010101010100000000000011" foes="11111111111100010101010101010101010101111111111111" cont="0"/>
+        <request index="36" response="11111111111100010101010101010101010100000000000011" foes="11111111111100010101010101010101010101111111000011" cont="0"/>
         <request index="37" response="00000000000000000000000000000000000000000000000000" foes="00000000000000000000000000000000000000000000000010" cont="0"/>
         <request index="38" response="00000000000000000000000000000000000000000000000000" foes="00000000000001100000000000000000000000000000000110" cont="0"/>
         <request index="39" response="00000000000000000000000000000000000000000000000000" foes="00000000000001111000000000000000000000000000001110" cont="0"/>
@@ -6223,14 +6278,14 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="209" type="priority" x="1975.28" y="20.72" incLanes="-S.3_0 S_J12.1_0 S_J10.1_0 S_J6.1_0 S_J8.1_0 S_J2.1_0 S_J4.1_0 S_S601.1_0 S_S501.1_0 S_S602.1_0 S_S603.1_0 S_S503.1_0 S_S504.1_0 S_S505.1_0 S_S604.1_0 S_S506.1_0 S_S507.1_0 S_S508.1_0 S.2_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_70_0 :209_71_0 :209_9_0 :209_10_0 :209_72_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_18_0 :209_19_0 :209_20_0 :209_21_0 :209_22_0 :209_23_0 :209_24_0 :209_25_0 :209_26_0 :209_27_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_73_0 :209_74_0 :209_75_0 :209_76_0 :209_77_0 :209_60_0 :209_61_0 :209_62_0 :209_63_0 :209_64_0 :209_65_0 :209_66_0 :209_67_0 :209_68_0 :209_69_0" shape="1987.28,20.72 1985.68,26.72 1981.28,31.12 1975.28,32.72 1969.28,31.12 1964.89,26.72 1963.28,20.72 1964.89,14.72 1969.28,10.33 1975.28,8.72 1981.28,10.33 1985.68,14.72" customShape="1">
+    <junction id="209" type="priority" x="1975.28" y="20.72" incLanes="-S.3_0 S_J12.1_0 S_J10.1_0 S_J6.1_0 S_J8.1_0 S_J2.1_0 S_J4.1_0 S_S601.1_0 S_S501.1_0 S_S602.1_0 S_S603.1_0 S_S503.1_0 S_S504.1_0 S_S505.1_0 S_S604.1_0 S_S506.1_0 S_S507.1_0 S_S508.1_0 S.2_0" intLanes=":209_0_0 :209_70_0 :209_71_0 :209_72_0 :209_73_0 :209_74_0 :209_75_0 :209_76_0 :209_77_0 :209_9_0 :209_10_0 :209_78_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_18_0 :209_19_0 :209_20_0 :209_21_0 :209_22_0 :209_23_0 :209_24_0 :209_25_0 :209_26_0 :209_27_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0 :209_61_0 :209_62_0 :209_63_0 :209_64_0 :209_65_0 :209_66_0 :209_67_0 :209_68_0 :209_69_0" shape="1987.28,20.72 1985.68,26.72 1981.28,31.12 1975.28,32.72 1969.28,31.12 1964.89,26.72 1963.28,20.72 1964.89,14.72 1969.28,10.33 1975.28,8.72 1981.28,10.33 1985.68,14.72" customShape="1">
         <request index="0"  response="0000000101111111100000000000000000000000000000000000000000000000000000" foes="0000000101111111100101010101010101011010101010101010000000000000000000" cont="0"/>
-        <request index="1"  response="0000000000000001100000101010101010101000000000000000000000000000000000" foes="0000000000000001100101111111111111111101010101010110000000000000000000" cont="0"/>
-        <request index="2"  response="0000000000000011100000000000000010101000000000000000000000000000000000" foes="0000000000000011100101010101010111111101010101011010000000000000000000" cont="0"/>
-        <request index="3"  response="0000000000001111100000000000000010101000000000000000000000000000000000" foes="0000000000001111100101010101010111111101010110101010000000000000000000" cont="0"/>
-        <request index="4"  response="0000000000001011100000000000000010101000000000000000000000000000000000" foes="0000000000001011100101010101010111111101010101101010000000000000000000" cont="0"/>
-        <request index="5"  response="0000000000111111100000000000000010101000000000000000000000000000000000" foes="0000000000111111100101010101010111111101101010101010000000000000000000" cont="0"/>
-        <request index="6"  response="0000000000101111100000000000000010101000000000000000000000000000000000" foes="0000000000101111100101010101010111111101011010101010000000000000000000" cont="0"/>
+        <request index="1"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101010101010110000000000000000000" cont="1"/>
+        <request index="2"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101010101011010000000000000000000" cont="1"/>
+        <request index="3"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101010110101010000000000000000000" cont="1"/>
+        <request index="4"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101010101101010000000000000000000" cont="1"/>
+        <request index="5"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101101010101010000000000000000000" cont="1"/>
+        <request index="6"  response="0000000000111111101010101010101010101000000000000000000000000000000000" foes="0000000000111111101111111111111111111101011010101010000000000000000000" cont="1"/>
         <request index="7"  response="0000000001111111101010101010101010101000000000000000000000000000000000" foes="0000000001111111101111111111111111111110101010101010000000000000000000" cont="1"/>
         <request index="8"  response="0000001101111111111010101010101000000000000000000000000000000000000000" foes="0000001101111111111111111111111110101010101010101010000000000000000000" cont="1"/>
         <request index="9"  response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001010101010101010101010101010101010000000000000000000" cont="0"/>
@@ -6257,33 +6312,33 @@
         <request index="30" response="0000000000111111100000000000000000000000111111111111000000000001111110" foes="0000000000111111100101010101010101010100111111111111000000000001111110" cont="0"/>
         <request index="31" response="0000000000111111100000000000000000000000101010101010111111111110000001" foes="0000000000111111101111111111111111111100101010101010111111111110000001" cont="0"/>
         <request index="32" response="0000000001111111100000000000000000000011111111111111000000000011111110" foes="0000000001111111100101010101010101010011111111111111000000000011111110" cont="0"/>
-        <request index="33" response="0000000001111111100000000000000000000010101010101010111111111100000001" foes="0000000001111111101111111111111111110010101010101010111111111111111111" cont="0"/>
+        <request index="33" response="0000000001111111100000000000000000000010101010101010111111111100000001" foes="0000000001111111101111111111111111110010101010101010111111111101111111" cont="0"/>
         <request index="34" response="0000000101111111100000000000000000001111111111111111000000000011111111" foes="0000000101111111100101010101010101001111111111111111000000000011111111" cont="0"/>
-        <request index="35" response="0000000101111111100000000000000000001010101010101010111111111100000000" foes="0000000101111111101111111111111111001010101010101010111111111111111110" cont="0"/>
+        <request index="35" response="0000000101111111100000000000000000001010101010101010111111111100000000" foes="0000000101111111101111111111111111001010101010101010111111111101111110" cont="0"/>
         <request index="36" response="0000001101111111100000000000000000111111111111111111000000010011111111" foes="0000001101111111100101010101010100111111111111111111000000010011111111" cont="0"/>
-        <request index="37" response="0000001101111111100000000000000000101010101010101010111111101100000000" foes="0000001101111111101111111111111100101010101010101010111111101111111110" cont="0"/>
+        <request index="37" response="0000001101111111100000000000000000101010101010101010111111101100000000" foes="0000001101111111101111111111111100101010101010101010111111101101111110" cont="0"/>
         <request index="38" response="0000001101111111110000000000000011111111111111111111000000010111111111" foes="0000001101111111110101010101010011111111111111111111000000010111111111" cont="0"/>
-        <request index="39" response="0000001101111111110000000000000010101010101010101010111111101000000000" foes="0000001101111111111111111111110010101010101010101010111111101111111110" cont="0"/>
+        <request index="39" response="0000001101111111110000000000000010101010101010101010111111101000000000" foes="0000001101111111111111111111110010101010101010101010111111101001111110" cont="0"/>
         <request index="40" response="0000011101111111110000000000001111111111111111111111000000110111111111" foes="0000011101111111110101010101001111111111111111111111000000110111111111" cont="0"/>
-        <request index="41" response="0000011101111111110000000000001010101010101010101010111111001000000000" foes="0000011101111111111111111111001010101010101010101010111111101111111110" cont="0"/>
+        <request index="41" response="0000011101111111110000000000001010101010101010101010111111001000000000" foes="0000011101111111111111111111001010101010101010101010111111001001111110" cont="0"/>
         <request index="42" response="0000111101111111110000000000111111111111111111111111000001110111111111" foes="0000111101111111110101010100111111111111111111111111000001110111111111" cont="0"/>
-        <request index="43" response="0000111101111111110000000000101010101010101010101010111110001000000000" foes="0000111101111111111111111100101010101010101010101010111110101111111110" cont="0"/>
+        <request index="43" response="0000111101111111110000000000101010101010101010101010111110001000000000" foes="0000111101111111111111111100101010101010101010101010111110001001111110" cont="0"/>
         <request index="44" response="0001111101111111110000000011111111111111111111111111000011110111111111" foes="0001111101111111110101010011111111111111111111111111000011110111111111" cont="0"/>
-        <request index="45" response="0001111101111111110000000010101010101010101010101010111100001000000000" foes="0001111101111111111111110010101010101010101010101010111100101111111110" cont="0"/>
+        <request index="45" response="0001111101111111110000000010101010101010101010101010111100001000000000" foes="0001111101111111111111110010101010101010101010101010111100001001111110" cont="0"/>
         <request index="46" response="0011111101111111110000001111111111111111111111111111000111110111111111" foes="0011111101111111110101001111111111111111111111111111000111110111111111" cont="0"/>
-        <request index="47" response="0011111101111111110000001010101010101010101010101010111000001000000000" foes="0011111101111111111111001010101010101010101010101010111000101111111110" cont="0"/>
+        <request index="47" response="0011111101111111110000001010101010101010101010101010111000001000000000" foes="0011111101111111111111001010101010101010101010101010111000001001111110" cont="0"/>
         <request index="48" response="0111111101111111110000111111111111111111111111111111001111110111111111" foes="0111111101111111110100111111111111111111111111111111001111110111111111" cont="0"/>
-        <request index="49" response="0111111101111111110000101010101010101010101010101010110000001000000000" foes="0111111101111111111100101010101010101010101010101010110000101111111110" cont="0"/>
+        <request index="49" response="0111111101111111110000101010101010101010101010101010110000001000000000" foes="0111111101111111111100101010101010101010101010101010110000001001111110" cont="0"/>
         <request index="50" response="1111111101111111110011111111111111111111111111111111011111110111111111" foes="1111111101111111110011111111111111111111111111111111011111110111111111" cont="0"/>
-        <request index="51" response="1111111101111111110010101010101010101010101010101010100000001000000000" foes="1111111101111111110010101010101010101010101010101010100000101110000010" cont="0"/>
+        <request index="51" response="1111111101111111110010101010101010101010101010101010100000001000000000" foes="1111111101111111110010101010101010101010101010101010100000001001111110" cont="0"/>
         <request index="52" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111100000000000000000000111111100100000000" cont="0"/>
         <request index="53" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111111111111111110111111111" cont="0"/>
         <request index="54" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111111100111111110111111111" cont="0"/>
-        <request index="55" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111110000111111110111111111" cont="1"/>
-        <request index="56" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111100000000111111110111111111" cont="1"/>
-        <request index="57" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111000000111111110111111111" cont="1"/>
-        <request index="58" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111000000000000111111110111111111" cont="1"/>
-        <request index="59" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111110000000000111111110111111111" cont="1"/>
+        <request index="55" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111110000111111110111111111" cont="0"/>
+        <request index="56" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111100000000111111110111111111" cont="0"/>
+        <request index="57" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111111111000000111111110111111111" cont="0"/>
+        <request index="58" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111000000000000111111110111111111" cont="0"/>
+        <request index="59" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111111110000000000111111110111111111" cont="0"/>
         <request index="60" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111111100000000000000111111110110000001" cont="0"/>
         <request index="61" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000000000000000000000000000000000000000100000000000000000" cont="0"/>
         <request index="62" response="0000000000000000000000000000000000000000000000000000000000000000000000" foes="0000000000000000001111111111111111110000000000000000111111110100000001" cont="0"/>
@@ -6304,9 +6359,9 @@
         <request index="4"  response="10000000000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000000001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000000111000" foes="11000100111000" cont="0"/>
-        <request index="7"  response="11000000100111" foes="11001100101111" cont="0"/>
+        <request index="7"  response="11000000100111" foes="11001100100111" cont="0"/>
         <request index="8"  response="11100011111100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010101111" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010100011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
@@ -6321,13 +6376,13 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="221" type="priority" x="-380.53" y="505.93" incLanes="-NN.2_0 -NN.1_0 S_F232.1_0 S_F231.1_0" intLanes=":221_0_0 :221_1_0 :221_2_0 :221_3_0 :221_10_0 :221_5_0 :221_6_0 :221_7_0 :221_8_0 :221_9_0" shape="-368.53,505.93 -370.13,511.93 -374.53,516.32 -380.53,517.93 -386.53,516.32 -390.92,511.93 -392.53,505.93 -390.92,499.93 -386.53,495.53 -380.53,493.93 -374.53,495.53 -370.13,499.93" customShape="1">
+    <junction id="221" type="priority" x="-380.53" y="505.93" incLanes="-NN.2_0 -NN.1_0 S_F232.1_0 S_F231.1_0" intLanes=":221_0_0 :221_1_0 :221_2_0 :221_3_0 :221_10_0 :221_11_0 :221_6_0 :221_7_0 :221_8_0 :221_9_0" shape="-368.53,505.93 -370.13,511.93 -374.53,516.32 -380.53,517.93 -386.53,516.32 -390.92,511.93 -392.53,505.93 -390.92,499.93 -386.53,495.53 -380.53,493.93 -374.53,495.53 -370.13,499.93" customShape="1">
         <request index="0" response="0000000000" foes="0000010000" cont="0"/>
         <request index="1" response="0000000000" foes="1100110000" cont="0"/>
         <request index="2" response="0000000000" foes="1111110000" cont="0"/>
         <request index="3" response="0000000000" foes="1010000000" cont="0"/>
         <request index="4" response="0000000111" foes="1010000111" cont="1"/>
-        <request index="5" response="0000000110" foes="0110000110" cont="0"/>
+        <request index="5" response="0000000110" foes="0110000110" cont="1"/>
         <request index="6" response="0000000100" foes="0100000100" cont="0"/>
         <request index="7" response="0000111100" foes="1100111100" cont="0"/>
         <request index="8" response="0011100110" foes="0011100110" cont="0"/>
@@ -6341,7 +6396,7 @@
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
         <request index="5" response="0000000000" foes="1000000010" cont="0"/>
         <request index="6" response="0000011100" foes="1000011110" cont="1"/>
-        <request index="7" response="0000011000" foes="1000011001" cont="1"/>
+        <request index="7" response="0000011010" foes="1000011011" cont="1"/>
         <request index="8" response="0000010001" foes="0000010001" cont="0"/>
         <request index="9" response="0011110001" foes="0011110011" cont="0"/>
     </junction>
@@ -6386,15 +6441,15 @@
         <request index="8" response="0011100110" foes="0011100110" cont="0"/>
         <request index="9" response="0010011110" foes="0010011110" cont="0"/>
     </junction>
-    <junction id="233" type="priority" x="-1178.24" y="452.08" incLanes="S_V267.1_0 -N19.3_0 N19.2_0 S_V268.1_0" intLanes=":233_0_0 :233_1_0 :233_2_0 :233_3_0 :233_4_0 :233_5_0 :233_6_0 :233_7_0 :233_8_0 :233_9_0" shape="-1166.85,452.08 -1168.38,457.77 -1172.55,461.94 -1178.24,463.47 -1183.93,461.94 -1188.10,457.77 -1189.63,452.08 -1188.10,446.39 -1183.93,442.22 -1178.24,440.70 -1172.55,442.22 -1168.38,446.39" customShape="1">
+    <junction id="233" type="priority" x="-1178.24" y="452.08" incLanes="S_V267.1_0 -N19.3_0 N19.2_0 S_V268.1_0" intLanes=":233_0_0 :233_1_0 :233_2_0 :233_3_0 :233_4_0 :233_5_0 :233_10_0 :233_11_0 :233_8_0 :233_9_0" shape="-1166.85,452.08 -1168.38,457.77 -1172.55,461.94 -1178.24,463.47 -1183.93,461.94 -1188.10,457.77 -1189.63,452.08 -1188.10,446.39 -1183.93,442.22 -1178.24,440.70 -1172.55,442.22 -1168.38,446.39" customShape="1">
         <request index="0" response="1010011000" foes="1110011000" cont="0"/>
         <request index="1" response="1001111000" foes="1001111000" cont="0"/>
         <request index="2" response="0000000000" foes="0001000000" cont="0"/>
         <request index="3" response="0000000000" foes="0011000011" cont="0"/>
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
         <request index="5" response="0000000000" foes="1000000010" cont="0"/>
-        <request index="6" response="0000011100" foes="1000011110" cont="0"/>
-        <request index="7" response="0000011010" foes="1000011011" cont="0"/>
+        <request index="6" response="0000011100" foes="1000011110" cont="1"/>
+        <request index="7" response="0000011010" foes="1000011011" cont="1"/>
         <request index="8" response="0000010001" foes="0000010001" cont="0"/>
         <request index="9" response="0011110000" foes="0011110011" cont="0"/>
     </junction>
@@ -6422,19 +6477,19 @@
     </junction>
     <junction id="237" type="priority" x="2648.19" y="1784.91" incLanes="S_C8.1_0 N3.1_0 S_B46.1_0 S_B45.1_0 -N3.3_0" intLanes=":237_0_0 :237_1_0 :237_2_0 :237_3_0 :237_14_0 :237_15_0 :237_6_0 :237_7_0 :237_8_0 :237_9_0 :237_10_0 :237_11_0 :237_12_0 :237_16_0" shape="2660.19,1784.91 2658.59,1790.91 2654.19,1795.31 2648.19,1796.91 2642.19,1795.31 2637.80,1790.91 2636.19,1784.91 2637.80,1778.91 2642.19,1774.52 2648.19,1772.91 2654.19,1774.52 2658.59,1778.91" customShape="1">
         <request index="0"  response="00000000001000" foes="00001010001000" cont="0"/>
-        <request index="1"  response="11000101111000" foes="11000111111000" cont="0"/>
+        <request index="1"  response="11000101111000" foes="11001111111000" cont="0"/>
         <request index="2"  response="00000000000000" foes="10000000000000" cont="0"/>
         <request index="3"  response="00000000000000" foes="10001010000011" cont="0"/>
         <request index="4"  response="01110000000000" foes="11111010000010" cont="1"/>
-        <request index="5"  response="01101000000000" foes="01101110000010" cont="1"/>
+        <request index="5"  response="01101000000000" foes="11101110000010" cont="1"/>
         <request index="6"  response="01000000000000" foes="01000100000010" cont="0"/>
-        <request index="7"  response="11000000111011" foes="11001100111011" cont="0"/>
+        <request index="7"  response="11000000111001" foes="11001100111001" cont="0"/>
         <request index="8"  response="01100011100000" foes="01100011100010" cont="0"/>
-        <request index="9"  response="11100010011001" foes="11100010111001" cont="0"/>
+        <request index="9"  response="11100010011011" foes="11100010111011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000010000" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100110000" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111110010" cont="0"/>
-        <request index="13" response="00000000011100" foes="00001010011110" cont="1"/>
+        <request index="13" response="00000000111100" foes="00001010111110" cont="1"/>
     </junction>
     <junction id="238" type="priority" x="2572.88" y="1819.76" incLanes="S_C6.1_0 N3.3_0 S_B44.1_0 -N3.4_0" intLanes=":238_0_0 :238_1_0 :238_2_0 :238_3_0 :238_10_0 :238_5_0 :238_6_0 :238_7_0 :238_8_0 :238_11_0" shape="2584.88,1819.76 2583.28,1825.76 2578.88,1830.15 2572.88,1831.76 2566.88,1830.15 2562.49,1825.76 2560.88,1819.76 2562.49,1813.76 2566.88,1809.37 2572.88,1807.76 2578.88,1809.37 2583.28,1813.76" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
@@ -6446,24 +6501,24 @@
         <request index="6" response="1100011011" foes="1100011011" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
         <request index="8" response="0000000000" foes="0001110010" cont="0"/>
-        <request index="9" response="0000001100" foes="0001001110" cont="1"/>
+        <request index="9" response="0000011100" foes="0001011110" cont="1"/>
     </junction>
-    <junction id="239" type="priority" x="2443.99" y="1876.71" incLanes="S_C4.1_0 S_C5.1_0 N3.4_0 S_B43.1_0 S_C2.1_0" intLanes=":239_0_0 :239_1_0 :239_2_0 :239_3_0 :239_4_0 :239_5_0 :239_6_0 :239_7_0" shape="2455.99,1876.71 2454.38,1882.71 2449.99,1887.11 2443.99,1888.71 2437.99,1887.11 2433.60,1882.71 2431.99,1876.71 2433.60,1870.71 2437.99,1866.32 2443.99,1864.71 2449.99,1866.32 2454.38,1870.71" customShape="1">
+    <junction id="239" type="priority" x="2443.99" y="1876.71" incLanes="S_C4.1_0 S_C5.1_0 N3.4_0 S_B43.1_0 S_C2.1_0" intLanes=":239_0_0 :239_1_0 :239_2_0 :239_3_0 :239_4_0 :239_8_0 :239_6_0 :239_7_0" shape="2455.99,1876.71 2454.38,1882.71 2449.99,1887.11 2443.99,1888.71 2437.99,1887.11 2433.60,1882.71 2431.99,1876.71 2433.60,1870.71 2437.99,1866.32 2443.99,1864.71 2449.99,1866.32 2454.38,1870.71" customShape="1">
         <request index="0" response="11110000" foes="11110010" cont="0"/>
         <request index="1" response="11111001" foes="11111001" cont="0"/>
         <request index="2" response="00000000" foes="00000000" cont="0"/>
         <request index="3" response="00000000" foes="00000010" cont="0"/>
         <request index="4" response="00000000" foes="00000011" cont="0"/>
-        <request index="5" response="10000000" foes="10000011" cont="0"/>
+        <request index="5" response="10000000" foes="10000011" cont="1"/>
         <request index="6" response="10000000" foes="10000011" cont="0"/>
         <request index="7" response="00000000" foes="01100011" cont="0"/>
     </junction>
     <junction id="24" type="dead_end" x="1661.17" y="1666.35" incLanes="-S_A54.1_0" intLanes="" shape="1668.48,1668.04 1653.86,1664.66 1668.48,1668.04 1653.86,1664.66"/>
-    <junction id="242" type="priority" x="2387.40" y="1570.47" incLanes="S_B42.1_0 -N4.1_0 S_B28.1_0 S_B23.1_0" intLanes=":242_0_0 :242_1_0 :242_2_0 :242_6_0 :242_4_0 :242_5_0" shape="2399.40,1570.47 2397.80,1576.47 2393.40,1580.86 2387.40,1582.47 2381.40,1580.86 2377.01,1576.47 2375.40,1570.47 2377.01,1564.47 2381.40,1560.07 2387.40,1558.47 2393.40,1560.07 2397.80,1564.47" customShape="1">
+    <junction id="242" type="priority" x="2387.40" y="1570.47" incLanes="S_B42.1_0 -N4.1_0 S_B28.1_0 S_B23.1_0" intLanes=":242_0_0 :242_1_0 :242_2_0 :242_3_0 :242_4_0 :242_5_0" shape="2399.40,1570.47 2397.80,1576.47 2393.40,1580.86 2387.40,1582.47 2381.40,1580.86 2377.01,1576.47 2375.40,1570.47 2377.01,1564.47 2381.40,1560.07 2387.40,1558.47 2393.40,1560.07 2397.80,1564.47" customShape="1">
         <request index="0" response="111100" foes="111100" cont="0"/>
         <request index="1" response="000000" foes="000000" cont="0"/>
         <request index="2" response="000000" foes="000001" cont="0"/>
-        <request index="3" response="100000" foes="100001" cont="1"/>
+        <request index="3" response="100000" foes="100001" cont="0"/>
         <request index="4" response="100000" foes="100001" cont="0"/>
         <request index="5" response="000000" foes="011001" cont="0"/>
     </junction>
@@ -6475,57 +6530,57 @@
         <request index="4"  response="00000000000000" foes="10101000000000" cont="0"/>
         <request index="5"  response="00000000001000" foes="10101000001111" cont="0"/>
         <request index="6"  response="10000000001110" foes="11101000001110" cont="1"/>
-        <request index="7"  response="00000000001100" foes="01011000001100" cont="1"/>
+        <request index="7"  response="10100000001100" foes="11111000001100" cont="1"/>
         <request index="8"  response="01010000001000" foes="01010000001000" cont="0"/>
         <request index="9"  response="01010011111000" foes="11110011111000" cont="0"/>
         <request index="10" response="00000010001100" foes="01001110001100" cont="0"/>
         <request index="11" response="01001001111100" foes="11001001111100" cont="0"/>
         <request index="12" response="00010011001110" foes="00111111001110" cont="0"/>
-        <request index="13" response="00101000111110" foes="00101001111110" cont="0"/>
+        <request index="13" response="00101000111110" foes="00101010111110" cont="0"/>
     </junction>
     <junction id="245" type="priority" x="2090.01" y="1620.76" incLanes="-N5.3_0 S_B24.1_0 S_B25.1_0 N5.1_0 S_A19.1_0 S_A17.1_0" intLanes=":245_0_0 :245_1_0 :245_2_0 :245_18_0 :245_19_0 :245_5_0 :245_6_0 :245_7_0 :245_8_0 :245_9_0 :245_10_0 :245_11_0 :245_20_0 :245_21_0 :245_14_0 :245_15_0 :245_16_0 :245_17_0" shape="2102.01,1620.76 2100.40,1626.76 2096.01,1631.15 2090.01,1632.76 2084.01,1631.15 2079.61,1626.76 2078.01,1620.76 2079.61,1614.76 2084.01,1610.37 2090.01,1608.76 2096.01,1610.37 2100.40,1614.76" customShape="1">
         <request index="0"  response="000000000000000000" foes="000001000000000000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="110011000000000000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="111111000101000000" cont="0"/>
-        <request index="3"  response="000001111000000000" foes="101001111101000000" cont="1"/>
-        <request index="4"  response="000000110000000000" foes="101000110011000000" cont="1"/>
+        <request index="3"  response="000011111000000000" foes="101011111101000000" cont="1"/>
+        <request index="4"  response="000011110100000000" foes="101011110111000000" cont="1"/>
         <request index="5"  response="000000100000000000" foes="101000100010000000" cont="0"/>
-        <request index="6"  response="010111100000011100" foes="111111100110011100" cont="0"/>
+        <request index="6"  response="010111100000011100" foes="010111100110011100" cont="0"/>
         <request index="7"  response="000000110001110000" foes="101000110001110000" cont="0"/>
-        <request index="8"  response="010111110001001100" foes="011111110001001100" cont="0"/>
+        <request index="8"  response="010111110001001100" foes="111111110001001100" cont="0"/>
         <request index="9"  response="000000000000000000" foes="000000000000001000" cont="0"/>
         <request index="10" response="000000000000000000" foes="000000000110011000" cont="0"/>
         <request index="11" response="000000000000000000" foes="101000000111111000" cont="0"/>
-        <request index="12" response="000000000000000111" foes="101000000101001111" cont="1"/>
-        <request index="13" response="000000000000000110" foes="011000000101000110" cont="1"/>
+        <request index="12" response="000000000000000111" foes="101000000101010111" cont="1"/>
+        <request index="13" response="100000000000000110" foes="111000000101010110" cont="1"/>
         <request index="14" response="000000000000000100" foes="010000000101000100" cont="0"/>
-        <request index="15" response="000011100111111100" foes="110011100111111100" cont="0"/>
+        <request index="15" response="000011100110111100" foes="110011100110111100" cont="0"/>
         <request index="16" response="001110000000000110" foes="001110000101000110" cont="0"/>
-        <request index="17" response="001001100011111110" foes="001001100011111110" cont="0"/>
+        <request index="17" response="001001100111111110" foes="001011100111111110" cont="0"/>
     </junction>
     <junction id="246" type="priority" x="2117.44" y="1680.47" incLanes="-N5.4_0 S_B22.1_0 N5.3_0 S_A15.1_0 S_A13.1_0" intLanes=":246_0_0 :246_1_0 :246_2_0 :246_14_0 :246_4_0 :246_5_0 :246_6_0 :246_7_0 :246_15_0 :246_16_0 :246_10_0 :246_11_0 :246_12_0 :246_13_0" shape="2129.44,1680.47 2127.83,1686.47 2123.44,1690.86 2117.44,1692.47 2111.44,1690.86 2107.05,1686.47 2105.44,1680.47 2107.05,1674.47 2111.44,1670.08 2117.44,1668.47 2123.44,1670.08 2127.83,1674.47" customShape="1">
         <request index="0"  response="00000000000000" foes="00000100000000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11001100000000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11111100100000" cont="0"/>
-        <request index="3"  response="00000111000000" foes="10100111100000" cont="1"/>
+        <request index="3"  response="00001011000000" foes="10101011100000" cont="1"/>
         <request index="4"  response="00000010000000" foes="10100010000000" cont="0"/>
-        <request index="5"  response="01011110001100" foes="01111110001100" cont="0"/>
+        <request index="5"  response="01011110001100" foes="11011110001100" cont="0"/>
         <request index="6"  response="00000000000000" foes="00000000001000" cont="0"/>
         <request index="7"  response="00000000000000" foes="10100000111000" cont="0"/>
         <request index="8"  response="00000000000111" foes="10100000101111" cont="1"/>
-        <request index="9"  response="10000000000110" foes="11100000100110" cont="1"/>
+        <request index="9"  response="10000000000110" foes="11100000101110" cont="1"/>
         <request index="10" response="00000000000100" foes="01000000100100" cont="0"/>
         <request index="11" response="00001110111100" foes="11001110111100" cont="0"/>
         <request index="12" response="00111000000110" foes="00111000100110" cont="0"/>
-        <request index="13" response="00100110011110" foes="00101110011110" cont="0"/>
+        <request index="13" response="00100110111110" foes="00100110111110" cont="0"/>
     </junction>
-    <junction id="247" type="priority" x="2160.90" y="1774.77" incLanes="S_B10.1_0 S_B20.1_0 N5.4_0 S_A11.1_0 S_A1.1_0" intLanes=":247_0_0 :247_1_0 :247_2_0 :247_3_0 :247_8_0 :247_9_0 :247_6_0 :247_7_0" shape="2172.90,1774.77 2171.30,1780.77 2166.90,1785.16 2160.90,1786.77 2154.90,1785.16 2150.51,1780.77 2148.90,1774.77 2150.51,1768.77 2154.90,1764.38 2160.90,1762.77 2166.90,1764.38 2171.30,1768.77" customShape="1">
+    <junction id="247" type="priority" x="2160.90" y="1774.77" incLanes="S_B10.1_0 S_B20.1_0 N5.4_0 S_A11.1_0 S_A1.1_0" intLanes=":247_0_0 :247_1_0 :247_2_0 :247_3_0 :247_4_0 :247_5_0 :247_6_0 :247_7_0" shape="2172.90,1774.77 2171.30,1780.77 2166.90,1785.16 2160.90,1786.77 2154.90,1785.16 2150.51,1780.77 2148.90,1774.77 2150.51,1768.77 2154.90,1764.38 2160.90,1762.77 2166.90,1764.38 2171.30,1768.77" customShape="1">
         <request index="0" response="00000000" foes="11110010" cont="0"/>
         <request index="1" response="11111001" foes="11111001" cont="0"/>
         <request index="2" response="00000000" foes="00000000" cont="0"/>
         <request index="3" response="00000000" foes="00000010" cont="0"/>
-        <request index="4" response="00000001" foes="00000011" cont="1"/>
-        <request index="5" response="00000001" foes="10000011" cont="1"/>
+        <request index="4" response="00000001" foes="00000011" cont="0"/>
+        <request index="5" response="00000001" foes="10000011" cont="0"/>
         <request index="6" response="00000001" foes="10000011" cont="0"/>
         <request index="7" response="01100001" foes="01100011" cont="0"/>
     </junction>
@@ -6546,61 +6601,61 @@
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
         <request index="5" response="0000000000" foes="1000000010" cont="0"/>
         <request index="6" response="0000011100" foes="1000011110" cont="1"/>
-        <request index="7" response="0000011000" foes="1000011001" cont="1"/>
+        <request index="7" response="0000011010" foes="1000011011" cont="1"/>
         <request index="8" response="0000010001" foes="0000010001" cont="0"/>
         <request index="9" response="0011110001" foes="0011110011" cont="0"/>
     </junction>
-    <junction id="254" type="priority" x="1704.19" y="1563.46" incLanes="-N8.4_0 N8.3_0 S_A58.1_0 S_A54.1_0" intLanes=":254_0_0 :254_1_0 :254_2_0 :254_3_0 :254_10_0 :254_5_0 :254_6_0 :254_7_0 :254_8_0 :254_9_0" shape="1716.19,1563.46 1714.58,1569.46 1710.19,1573.86 1704.19,1575.46 1698.19,1573.86 1693.80,1569.46 1692.19,1563.46 1693.80,1557.46 1698.19,1553.07 1704.19,1551.46 1710.19,1553.07 1714.58,1557.46" customShape="1">
+    <junction id="254" type="priority" x="1704.19" y="1563.46" incLanes="-N8.4_0 N8.3_0 S_A58.1_0 S_A54.1_0" intLanes=":254_0_0 :254_1_0 :254_2_0 :254_3_0 :254_10_0 :254_11_0 :254_6_0 :254_7_0 :254_8_0 :254_9_0" shape="1716.19,1563.46 1714.58,1569.46 1710.19,1573.86 1704.19,1575.46 1698.19,1573.86 1693.80,1569.46 1692.19,1563.46 1693.80,1557.46 1698.19,1553.07 1704.19,1551.46 1710.19,1553.07 1714.58,1557.46" customShape="1">
         <request index="0" response="0000000000" foes="0000010000" cont="0"/>
         <request index="1" response="0000000000" foes="1100110000" cont="0"/>
         <request index="2" response="0000000000" foes="1111110000" cont="0"/>
         <request index="3" response="0000000000" foes="1010000000" cont="0"/>
         <request index="4" response="0000000111" foes="1010000111" cont="1"/>
-        <request index="5" response="0000000110" foes="0110000110" cont="0"/>
+        <request index="5" response="0000000110" foes="0110000110" cont="1"/>
         <request index="6" response="0000000100" foes="0100000100" cont="0"/>
         <request index="7" response="0000111100" foes="1100111100" cont="0"/>
         <request index="8" response="0011100110" foes="0011100110" cont="0"/>
-        <request index="9" response="0010011110" foes="0010011110" cont="0"/>
+        <request index="9" response="0010011110" foes="0010111110" cont="0"/>
     </junction>
-    <junction id="258" type="priority" x="1484.33" y="1325.72" incLanes="-N7.2_0 S_A36.1_0 S_A38.1_0 S_A40.1_0 -N7.1_0" intLanes=":258_0_0 :258_14_0 :258_2_0 :258_3_0 :258_4_0 :258_5_0 :258_6_0 :258_7_0 :258_8_0 :258_9_0 :258_10_0 :258_11_0 :258_12_0 :258_13_0" shape="1496.33,1325.72 1494.72,1331.72 1490.33,1336.11 1484.33,1337.72 1478.33,1336.11 1473.94,1331.72 1472.33,1325.72 1473.94,1319.72 1478.33,1315.32 1484.33,1313.72 1490.33,1315.32 1494.72,1319.72" customShape="1">
+    <junction id="258" type="priority" x="1484.33" y="1325.72" incLanes="-N7.2_0 S_A36.1_0 S_A38.1_0 S_A40.1_0 -N7.1_0" intLanes=":258_0_0 :258_14_0 :258_15_0 :258_16_0 :258_4_0 :258_5_0 :258_6_0 :258_7_0 :258_8_0 :258_9_0 :258_10_0 :258_11_0 :258_12_0 :258_13_0" shape="1496.33,1325.72 1494.72,1331.72 1490.33,1336.11 1484.33,1337.72 1478.33,1336.11 1473.94,1331.72 1472.33,1325.72 1473.94,1319.72 1478.33,1315.32 1484.33,1313.72 1490.33,1315.32 1494.72,1319.72" customShape="1">
         <request index="0"  response="00000000000000" foes="00001010100000" cont="0"/>
         <request index="1"  response="11110000000000" foes="11111010100000" cont="1"/>
-        <request index="2"  response="11100000000000" foes="11100110100000" cont="0"/>
-        <request index="3"  response="11001000000000" foes="11001101100000" cont="0"/>
+        <request index="2"  response="11100000000000" foes="11100110100000" cont="1"/>
+        <request index="3"  response="11000000000000" foes="11000101100000" cont="1"/>
         <request index="4"  response="10000000000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000000001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000000111000" foes="11000100111000" cont="0"/>
         <request index="7"  response="11000000100111" foes="11001100100111" cont="0"/>
         <request index="8"  response="11100011111100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010101011" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010101111" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
         <request index="13" response="00000000000000" foes="00001111111110" cont="0"/>
     </junction>
-    <junction id="259" type="priority" x="1689.21" y="1403.31" incLanes="-N7.3_0 S_A26.1_0 S_A28.1_0 S_A30.1_0 S_A34.1_0 N7.2_0 S_V144.1_0" intLanes=":259_0_0 :259_1_0 :259_2_0 :259_3_0 :259_22_0 :259_23_0 :259_6_0 :259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_11_0 :259_12_0 :259_13_0 :259_14_0 :259_15_0 :259_16_0 :259_17_0 :259_24_0 :259_19_0 :259_20_0 :259_21_0" shape="1701.21,1403.31 1699.60,1409.31 1695.21,1413.70 1689.21,1415.31 1683.21,1413.70 1678.81,1409.31 1677.21,1403.31 1678.81,1397.31 1683.21,1392.92 1689.21,1391.31 1695.21,1392.92 1699.60,1397.31" customShape="1">
+    <junction id="259" type="priority" x="1689.21" y="1403.31" incLanes="-N7.3_0 S_A26.1_0 S_A28.1_0 S_A30.1_0 S_A34.1_0 N7.2_0 S_V144.1_0" intLanes=":259_0_0 :259_1_0 :259_2_0 :259_3_0 :259_22_0 :259_23_0 :259_6_0 :259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_11_0 :259_12_0 :259_13_0 :259_14_0 :259_15_0 :259_16_0 :259_17_0 :259_24_0 :259_25_0 :259_20_0 :259_21_0" shape="1701.21,1403.31 1699.60,1409.31 1695.21,1413.70 1689.21,1415.31 1683.21,1413.70 1678.81,1409.31 1677.21,1403.31 1678.81,1397.31 1683.21,1392.92 1689.21,1391.31 1695.21,1392.92 1699.60,1397.31" customShape="1">
         <request index="0"  response="0000000000000000000000" foes="0010000000000000000000" cont="0"/>
         <request index="1"  response="0000000000000000000000" foes="1110000010101010000000" cont="0"/>
         <request index="2"  response="0001111100000000000000" foes="1001111110101010000000" cont="0"/>
         <request index="3"  response="0000100000000000000000" foes="1001111001101010000000" cont="0"/>
-        <request index="4"  response="0011110010000000000000" foes="1011110011011010000000" cont="1"/>
-        <request index="5"  response="0001100010001000000000" foes="1001100011011110000000" cont="1"/>
+        <request index="4"  response="0011110010100000000000" foes="1011110011111010000000" cont="1"/>
+        <request index="5"  response="0011100010101000000000" foes="1011100011111110000000" cont="1"/>
         <request index="6"  response="0001000001010000000000" foes="1001000001010100000000" cont="0"/>
-        <request index="7"  response="1111000001010000111110" foes="1111000011111100111110" cont="0"/>
+        <request index="7"  response="0111000001010000111110" foes="0111000011111100111110" cont="0"/>
         <request index="8"  response="0001100001010011100000" foes="1001100001010011100000" cont="0"/>
         <request index="9"  response="1111100001010010011110" foes="1111100011110010111110" cont="0"/>
         <request index="10" response="0001110000000000110000" foes="1001110001001111110000" cont="0"/>
-        <request index="11" response="1111110001001010001110" foes="1111110011001010001110" cont="0"/>
+        <request index="11" response="1111110001001010001110" foes="1111110011001010111110" cont="0"/>
         <request index="12" response="0001111000010000111000" foes="1001111000111111111000" cont="0"/>
-        <request index="13" response="1111111000101010000110" foes="1111111000101010000110" cont="0"/>
+        <request index="13" response="0111111000101010000110" foes="0111111000101010010110" cont="0"/>
         <request index="14" response="0000000000000000000000" foes="0000000000000000000100" cont="0"/>
         <request index="15" response="0000000000000000001000" foes="0000000011000000001100" cont="0"/>
         <request index="16" response="0000000000000000001000" foes="0000000011110000011100" cont="0"/>
         <request index="17" response="0000000000000000000000" foes="0000000011111100111100" cont="0"/>
         <request index="18" response="0000000000000000001000" foes="1000000011111111111100" cont="1"/>
-        <request index="19" response="0000000000000000000011" foes="1000000010101010000011" cont="0"/>
+        <request index="19" response="0000000000000000000011" foes="1000000010101010010011" cont="1"/>
         <request index="20" response="0000000000000000000010" foes="0000000010101010000010" cont="0"/>
-        <request index="21" response="0011000001010101111110" foes="0011000011111111111110" cont="0"/>
+        <request index="21" response="0011000001010101111110" foes="0011000011110101111110" cont="0"/>
     </junction>
     <junction id="26" type="dead_end" x="1497.67" y="1605.12" incLanes="-S_A62.1_0" intLanes="" shape="1504.98,1606.82 1490.36,1603.42 1504.98,1606.82 1490.36,1603.42"/>
     <junction id="260" type="priority" x="1774.18" y="1588.70" incLanes="S_A50.1_0 S_A14.1_0 S_A16.1_0 S_A18.1_0 S_A20.1_0 S_A22.1_0 S_A24.1_0 N7.3_0 N8.4_0 S_A52.1_0" intLanes=":260_0_0 :260_1_0 :260_2_0 :260_3_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_9_0 :260_10_0 :260_11_0 :260_12_0 :260_13_0 :260_14_0 :260_15_0 :260_16_0 :260_17_0 :260_18_0 :260_19_0 :260_20_0 :260_21_0 :260_22_0 :260_23_0 :260_24_0 :260_25_0 :260_26_0 :260_27_0 :260_28_0 :260_34_0 :260_35_0 :260_36_0 :260_32_0 :260_33_0" shape="1786.18,1588.70 1784.58,1594.70 1780.18,1599.09 1774.18,1600.70 1768.18,1599.09 1763.79,1594.70 1762.18,1588.70 1763.79,1582.70 1768.18,1578.31 1774.18,1576.70 1780.18,1578.31 1784.58,1582.70" customShape="1">
@@ -6609,15 +6664,15 @@
         <request index="2"  response="1111000000011100000000000000000011" foes="1111000000011100000001010101010011" cont="0"/>
         <request index="3"  response="1000111111111100000000000000000010" foes="1000111111111100000011111111110010" cont="0"/>
         <request index="4"  response="1111100000011110000000000000001111" foes="1111100000011110000001010101001111" cont="0"/>
-        <request index="5"  response="1000011111111110000000000000001010" foes="1011111111111110000011111111001010" cont="0"/>
+        <request index="5"  response="1000011111111110000000000000001010" foes="1010011111111110000011111111001010" cont="0"/>
         <request index="6"  response="1111110000011111000000000000111111" foes="1111110000011111000001010100111111" cont="0"/>
-        <request index="7"  response="1000001111111111000000000000101010" foes="1011101111111111000011111100101010" cont="0"/>
-        <request index="8"  response="1111111000011111100010100011111111" foes="1111111000011111100011110011111111" cont="0"/>
+        <request index="7"  response="1000001111111111000000000000101010" foes="1010001111111111000011111100101010" cont="0"/>
+        <request index="8"  response="1111111000011111100000000011111111" foes="1111111000011111100001010011111111" cont="0"/>
         <request index="9"  response="1000000111111111100000000010101010" foes="1011100111111111100011110010101010" cont="0"/>
-        <request index="10" response="1111111100011111110010001111111111" foes="1111111100011111110011001111111111" cont="0"/>
-        <request index="11" response="1000000011111111110000001010101010" foes="1001100011111111110011001110101010" cont="0"/>
+        <request index="10" response="1111111100011111110000001111111111" foes="1111111100011111110001001111111111" cont="0"/>
+        <request index="11" response="1000000011111111110000001010101010" foes="1011100011111111110011001010101010" cont="0"/>
         <request index="12" response="1111111110011111111000111111111111" foes="1111111110011111111000111111111111" cont="0"/>
-        <request index="13" response="1000000001111111111000101010101010" foes="1000000001111111111000101110101010" cont="0"/>
+        <request index="13" response="1000000001111111111000101010101010" foes="1001100001111111111000101010101010" cont="0"/>
         <request index="14" response="0000000000000000000000000000000000" foes="0000000001000000000000000000000000" cont="0"/>
         <request index="15" response="0000000000000000000000000000000000" foes="0000000011000000000011000000000000" cont="0"/>
         <request index="16" response="0000000000000000000000000000000000" foes="0000000111000000000011110000000000" cont="0"/>
@@ -6633,15 +6688,15 @@
         <request index="26" response="0000000000011111110000000000000000" foes="1000000000011111110001011010101010" cont="0"/>
         <request index="27" response="0000000000011111100000000000000000" foes="1000000000011111100001010110101010" cont="0"/>
         <request index="28" response="0000000000011111000000000000000000" foes="1000000000011111000001010101101010" cont="0"/>
-        <request index="29" response="0000000000011110000010101010100000" foes="1000000000011110000011111111111010" cont="1"/>
-        <request index="30" response="0000000000011100000000101010100000" foes="1000000000011100000001111111110110" cont="1"/>
-        <request index="31" response="0000000000011000000000001010100000" foes="1000000000011000000001011111110101" cont="1"/>
+        <request index="29" response="0000000000011110000010100000000000" foes="1000000000011110000011110101011010" cont="1"/>
+        <request index="30" response="0000000000011100000010101000000000" foes="1000000000011100000011111101010110" cont="1"/>
+        <request index="31" response="0000000000011000000010101000000000" foes="1000000000011000000011111101010101" cont="1"/>
         <request index="32" response="0000000000010000000000000000000000" foes="0000000000010000000001010101010101" cont="0"/>
         <request index="33" response="0011111111110000000000000000000000" foes="0011111111110000000011111111111111" cont="0"/>
     </junction>
-    <junction id="261" type="priority" x="511.60" y="1154.88" incLanes="-N11.1_0 S_F216.1_0 -P.1_0" intLanes=":261_0_0 :261_1_0 :261_2_0 :261_3_0 :261_4_0 :261_5_0" shape="523.60,1154.88 522.00,1160.88 517.60,1165.27 511.60,1166.88 505.60,1165.27 501.21,1160.88 499.60,1154.88 501.21,1148.88 505.60,1144.49 511.60,1142.88 517.60,1144.49 522.00,1148.88" customShape="1">
+    <junction id="261" type="priority" x="511.60" y="1154.88" incLanes="-N11.1_0 S_F216.1_0 -P.1_0" intLanes=":261_0_0 :261_6_0 :261_2_0 :261_3_0 :261_4_0 :261_5_0" shape="523.60,1154.88 522.00,1160.88 517.60,1165.27 511.60,1166.88 505.60,1165.27 501.21,1160.88 499.60,1154.88 501.21,1148.88 505.60,1144.49 511.60,1142.88 517.60,1144.49 522.00,1148.88" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -6687,7 +6742,7 @@
     </junction>
     <junction id="281" type="priority" x="409.65" y="523.30" incLanes="S_V168.1_0 L.4_0 -L.5_0 S_V169.1_0" intLanes=":281_0_0 :281_1_0 :281_2_0 :281_3_0 :281_4_0 :281_5_0 :281_10_0 :281_11_0 :281_8_0 :281_9_0" shape="421.65,523.30 420.04,529.30 415.65,533.69 409.65,535.30 403.65,533.69 399.26,529.30 397.65,523.30 399.26,517.30 403.65,512.91 409.65,511.30 415.65,512.91 420.04,517.30" customShape="1">
         <request index="0" response="1110011000" foes="1110011000" cont="0"/>
-        <request index="1" response="1001111000" foes="1011111000" cont="0"/>
+        <request index="1" response="1001111000" foes="1001111000" cont="0"/>
         <request index="2" response="0000000000" foes="0001000000" cont="0"/>
         <request index="3" response="0000000000" foes="0011000011" cont="0"/>
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
@@ -6699,7 +6754,7 @@
     </junction>
     <junction id="282" type="priority" x="-56.72" y="350.03" incLanes="S_V173B.1_0 L.5_0 L.1_0 S_V175.1_0 S_V174.1_0" intLanes=":282_0_0 :282_1_0 :282_2_0 :282_3_0 :282_4_0 :282_5_0 :282_6_0 :282_14_0 :282_15_0 :282_16_0 :282_10_0 :282_11_0 :282_12_0 :282_13_0" shape="-44.72,350.03 -46.33,356.03 -50.72,360.43 -56.72,362.03 -62.72,360.43 -67.12,356.03 -68.72,350.03 -67.12,344.03 -62.72,339.64 -56.72,338.03 -50.72,339.64 -46.33,344.03" customShape="1">
         <request index="0"  response="11111100111000" foes="11111100111000" cont="0"/>
-        <request index="1"  response="10100011111000" foes="10100111111000" cont="0"/>
+        <request index="1"  response="10100011111000" foes="10101011111000" cont="0"/>
         <request index="2"  response="00000000000000" foes="00000010000000" cont="0"/>
         <request index="3"  response="00000000000000" foes="00000110000011" cont="0"/>
         <request index="4"  response="00000000000000" foes="11001110000011" cont="0"/>
@@ -6707,7 +6762,7 @@
         <request index="6"  response="00000000000000" foes="10100000000010" cont="0"/>
         <request index="7"  response="00000000111100" foes="10100000111110" cont="1"/>
         <request index="8"  response="00000000111010" foes="10100000111011" cont="1"/>
-        <request index="9"  response="10000000110000" foes="11100000110001" cont="1"/>
+        <request index="9"  response="10000000110010" foes="11100000110011" cont="1"/>
         <request index="10" response="00000000100000" foes="01000000100001" cont="0"/>
         <request index="11" response="00001111100000" foes="11001111100011" cont="0"/>
         <request index="12" response="00111000110000" foes="00111000110001" cont="0"/>
@@ -6739,7 +6794,7 @@
         <request index="6"  response="000000000000011111" foes="101010100000011111" cont="1"/>
         <request index="7"  response="100000000000011110" foes="111010100000011110" cont="1"/>
         <request index="8"  response="101000000000011100" foes="111110100000011100" cont="1"/>
-        <request index="9"  response="001010000000011000" foes="011111100000011000" cont="1"/>
+        <request index="9"  response="101010000000011000" foes="111111100000011000" cont="1"/>
         <request index="10" response="000000000000010000" foes="010101000000010000" cont="0"/>
         <request index="11" response="000000001111110000" foes="111111001111110000" cont="0"/>
         <request index="12" response="000000111000011000" foes="010100111000011000" cont="0"/>
@@ -6747,7 +6802,7 @@
         <request index="14" response="000011111100011100" foes="010011111100011100" cont="0"/>
         <request index="15" response="000010100011111100" foes="110010101111111100" cont="0"/>
         <request index="16" response="001111111110011110" foes="001111111110011110" cont="0"/>
-        <request index="17" response="001010100001111110" foes="001010100111111110" cont="0"/>
+        <request index="17" response="001010100001111110" foes="001010101111111110" cont="0"/>
     </junction>
     <junction id="289" type="priority" x="2530.96" y="1310.43" incLanes="-L.9_0 -L.10_0 -N4.2_0" intLanes=":289_0_0 :289_1_0 :289_2_0 :289_6_0 :289_4_0 :289_5_0" shape="2542.96,1310.43 2541.35,1316.43 2536.96,1320.83 2530.96,1322.43 2524.96,1320.83 2520.57,1316.43 2518.96,1310.43 2520.57,1304.43 2524.96,1300.04 2530.96,1298.43 2536.96,1300.04 2541.35,1304.43" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -6774,17 +6829,17 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="294" type="priority" x="3369.16" y="1628.06" incLanes="-L.12_0 -L.13_0 -N1.1_0" intLanes=":294_0_0 :294_1_0 :294_2_0 :294_3_0 :294_4_0 :294_5_0" shape="3374.49,1628.06 3373.77,1630.72 3371.83,1632.67 3369.16,1633.39 3366.50,1632.67 3364.55,1630.72 3363.84,1628.06 3364.55,1625.40 3366.50,1623.45 3369.16,1622.74 3371.83,1623.45 3373.77,1625.40" customShape="1">
+    <junction id="294" type="priority" x="3369.16" y="1628.06" incLanes="-L.12_0 -L.13_0 -N1.1_0" intLanes=":294_0_0 :294_1_0 :294_2_0 :294_6_0 :294_4_0 :294_5_0" shape="3374.49,1628.06 3373.77,1630.72 3371.83,1632.67 3369.16,1633.39 3366.50,1632.67 3364.55,1630.72 3363.84,1628.06 3364.55,1625.40 3366.50,1623.45 3369.16,1622.74 3371.83,1623.45 3373.77,1625.40" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="295" type="priority" x="3357.27" y="1622.07" incLanes="L.13_0 -L1.1h_0 L.11_0" intLanes=":295_0_0 :295_1_0 :295_2_0 :295_3_0 :295_4_0 :295_5_0" shape="3362.60,1622.07 3361.89,1624.74 3359.94,1626.68 3357.27,1627.40 3354.61,1626.68 3352.66,1624.74 3351.95,1622.07 3352.66,1619.41 3354.61,1617.46 3357.27,1616.75 3359.94,1617.46 3361.89,1619.41" customShape="1">
+    <junction id="295" type="priority" x="3357.27" y="1622.07" incLanes="L.13_0 -L1.1h_0 L.11_0" intLanes=":295_0_0 :295_6_0 :295_2_0 :295_3_0 :295_4_0 :295_5_0" shape="3362.60,1622.07 3361.89,1624.74 3359.94,1626.68 3357.27,1627.40 3354.61,1626.68 3352.66,1624.74 3351.95,1622.07 3352.66,1619.41 3354.61,1617.46 3357.27,1616.75 3359.94,1617.46 3361.89,1619.41" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -6792,7 +6847,7 @@
     </junction>
     <junction id="296" type="priority" x="3709.88" y="1755.19" incLanes="S_V106.1_0 -L.15_0 -L.14_0 S_V108.1_0" intLanes=":296_0_0 :296_1_0 :296_2_0 :296_3_0 :296_4_0 :296_5_0 :296_10_0 :296_11_0 :296_8_0 :296_9_0" shape="3721.88,1755.19 3720.27,1761.19 3715.88,1765.58 3709.88,1767.19 3703.88,1765.58 3699.49,1761.19 3697.88,1755.19 3699.49,1749.19 3703.88,1744.80 3709.88,1743.19 3715.88,1744.80 3720.27,1749.19" customShape="1">
         <request index="0" response="1110011000" foes="1110011000" cont="0"/>
-        <request index="1" response="1001111000" foes="1011111000" cont="0"/>
+        <request index="1" response="1001111000" foes="1001111000" cont="0"/>
         <request index="2" response="0000000000" foes="0001000000" cont="0"/>
         <request index="3" response="0000000000" foes="0011000011" cont="0"/>
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
@@ -6802,7 +6857,7 @@
         <request index="8" response="0000010000" foes="0000010001" cont="0"/>
         <request index="9" response="0011110000" foes="0011110011" cont="0"/>
     </junction>
-    <junction id="297" type="priority" x="3643.81" y="1730.40" incLanes="L.14_0 -L.16_0 S_V114.1_0 S_V112.1_0 S_V110.1_0" intLanes=":297_0_0 :297_1_0 :297_2_0 :297_3_0 :297_4_0 :297_14_0 :297_15_0 :297_7_0 :297_8_0 :297_9_0 :297_10_0 :297_11_0 :297_12_0 :297_13_0" shape="3655.81,1730.40 3654.20,1736.40 3649.81,1740.79 3643.81,1742.40 3637.81,1740.79 3633.42,1736.40 3631.81,1730.40 3633.42,1724.40 3637.81,1720.01 3643.81,1718.40 3649.81,1720.01 3654.20,1724.40" customShape="1">
+    <junction id="297" type="priority" x="3643.81" y="1730.40" incLanes="L.14_0 -L.16_0 S_V114.1_0 S_V112.1_0 S_V110.1_0" intLanes=":297_0_0 :297_1_0 :297_2_0 :297_3_0 :297_4_0 :297_14_0 :297_15_0 :297_16_0 :297_8_0 :297_9_0 :297_10_0 :297_11_0 :297_12_0 :297_13_0" shape="3655.81,1730.40 3654.20,1736.40 3649.81,1740.79 3643.81,1742.40 3637.81,1740.79 3633.42,1736.40 3631.81,1730.40 3633.42,1724.40 3637.81,1720.01 3643.81,1718.40 3649.81,1720.01 3654.20,1724.40" customShape="1">
         <request index="0"  response="00000000000000" foes="00000000100000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11000001100000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11110011100000" cont="0"/>
@@ -6810,17 +6865,17 @@
         <request index="4"  response="00000000000000" foes="10101000000000" cont="0"/>
         <request index="5"  response="00000000001111" foes="10101000001111" cont="1"/>
         <request index="6"  response="00000000001110" foes="01101000001110" cont="1"/>
-        <request index="7"  response="10000000001100" foes="11011000001100" cont="0"/>
+        <request index="7"  response="00000000001100" foes="01011000001100" cont="1"/>
         <request index="8"  response="00000000001000" foes="01010000001000" cont="0"/>
         <request index="9"  response="00000011111000" foes="11110011111000" cont="0"/>
         <request index="10" response="00001110001100" foes="01001110001100" cont="0"/>
         <request index="11" response="00001001111100" foes="11001001111100" cont="0"/>
         <request index="12" response="00111111001110" foes="00111111001110" cont="0"/>
-        <request index="13" response="00101000111110" foes="00101010111110" cont="0"/>
+        <request index="13" response="00101000111110" foes="00101011111110" cont="0"/>
     </junction>
     <junction id="298" type="priority" x="3448.01" y="1658.31" incLanes="S_V116.1_0 L.16_0 L.12_0 S_V118.1_0" intLanes=":298_0_0 :298_1_0 :298_2_0 :298_3_0 :298_4_0 :298_5_0 :298_10_0 :298_11_0 :298_8_0 :298_9_0" shape="3460.01,1658.31 3458.40,1664.31 3454.01,1668.71 3448.01,1670.31 3442.01,1668.71 3437.61,1664.31 3436.01,1658.31 3437.61,1652.31 3442.01,1647.92 3448.01,1646.31 3454.01,1647.92 3458.40,1652.31" customShape="1">
         <request index="0" response="1110011000" foes="1110011000" cont="0"/>
-        <request index="1" response="1001111000" foes="1011111000" cont="0"/>
+        <request index="1" response="1001111000" foes="1001111000" cont="0"/>
         <request index="2" response="0000000000" foes="0001000000" cont="0"/>
         <request index="3" response="0000000000" foes="0011000011" cont="0"/>
         <request index="4" response="0000000000" foes="1111000011" cont="0"/>
@@ -6854,12 +6909,12 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="303" type="priority" x="4190.04" y="1850.48" incLanes="L.19_0 S_V94.1_0 S_V96.1_0 S_V97.1_0 -L.20_0 S_V95.1_0" intLanes=":303_0_0 :303_18_0 :303_19_0 :303_20_0 :303_4_0 :303_5_0 :303_6_0 :303_7_0 :303_8_0 :303_9_0 :303_10_0 :303_11_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0" shape="4202.04,1850.48 4200.43,1856.48 4196.04,1860.88 4190.04,1862.48 4184.04,1860.88 4179.65,1856.48 4178.04,1850.48 4179.65,1844.48 4184.04,1840.09 4190.04,1838.48 4196.04,1840.09 4200.43,1844.48" customShape="1">
+    <junction id="303" type="priority" x="4190.04" y="1850.48" incLanes="L.19_0 S_V94.1_0 S_V96.1_0 S_V97.1_0 -L.20_0 S_V95.1_0" intLanes=":303_0_0 :303_18_0 :303_19_0 :303_20_0 :303_21_0 :303_5_0 :303_6_0 :303_7_0 :303_8_0 :303_9_0 :303_10_0 :303_11_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0" shape="4202.04,1850.48 4200.43,1856.48 4196.04,1860.88 4190.04,1862.48 4184.04,1860.88 4179.65,1856.48 4178.04,1850.48 4179.65,1844.48 4184.04,1840.09 4190.04,1838.48 4196.04,1840.09 4200.43,1844.48" customShape="1">
         <request index="0"  response="000000000000000000" foes="110000010101000000" cont="0"/>
         <request index="1"  response="011111100000000000" foes="111111110101000000" cont="1"/>
         <request index="2"  response="011111010000000000" foes="111111011101000000" cont="1"/>
-        <request index="3"  response="011110000000000000" foes="111110001011000000" cont="1"/>
-        <request index="4"  response="001100000000000000" foes="101100001011000000" cont="0"/>
+        <request index="3"  response="011110010100000000" foes="111110011111000000" cont="1"/>
+        <request index="4"  response="001100000000000000" foes="101100001011000000" cont="1"/>
         <request index="5"  response="001000001010000000" foes="101000001010000000" cont="0"/>
         <request index="6"  response="001000000000011111" foes="011000011110011111" cont="0"/>
         <request index="7"  response="001110000001011000" foes="101110001001111000" cont="0"/>
@@ -6871,27 +6926,27 @@
         <request index="13" response="000000000000000000" foes="000000011110001110" cont="0"/>
         <request index="14" response="000000000000000000" foes="000000011110011110" cont="0"/>
         <request index="15" response="000000000000000000" foes="100000011111111110" cont="0"/>
-        <request index="16" response="000000000001000001" foes="000000010101001111" cont="0"/>
+        <request index="16" response="000000000001000001" foes="000000010101000111" cont="0"/>
         <request index="17" response="001000001010111111" foes="001000001010111111" cont="0"/>
     </junction>
-    <junction id="304" type="priority" x="4020.01" y="1788.67" incLanes="L.20_0 S_V98.1_0 S_V99.1_0 S_V101.1_0 -L.21_0 S_V100.1_0" intLanes=":304_0_0 :304_18_0 :304_19_0 :304_3_0 :304_4_0 :304_5_0 :304_6_0 :304_7_0 :304_8_0 :304_9_0 :304_10_0 :304_11_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0" shape="4032.01,1788.67 4030.40,1794.67 4026.01,1799.07 4020.01,1800.67 4014.01,1799.07 4009.61,1794.67 4008.01,1788.67 4009.61,1782.67 4014.01,1778.28 4020.01,1776.67 4026.01,1778.28 4030.40,1782.67" customShape="1">
+    <junction id="304" type="priority" x="4020.01" y="1788.67" incLanes="L.20_0 S_V98.1_0 S_V99.1_0 S_V101.1_0 -L.21_0 S_V100.1_0" intLanes=":304_0_0 :304_18_0 :304_19_0 :304_20_0 :304_21_0 :304_5_0 :304_6_0 :304_7_0 :304_8_0 :304_9_0 :304_10_0 :304_11_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0" shape="4032.01,1788.67 4030.40,1794.67 4026.01,1799.07 4020.01,1800.67 4014.01,1799.07 4009.61,1794.67 4008.01,1788.67 4009.61,1782.67 4014.01,1778.28 4020.01,1776.67 4026.01,1778.28 4030.40,1782.67" customShape="1">
         <request index="0"  response="000000000000000000" foes="110000010101000000" cont="0"/>
         <request index="1"  response="011111100000000000" foes="111111110101000000" cont="1"/>
         <request index="2"  response="011111010000000000" foes="111111011101000000" cont="1"/>
-        <request index="3"  response="001110000000000000" foes="101110001101000000" cont="0"/>
-        <request index="4"  response="001100000000000000" foes="101100001011000000" cont="0"/>
+        <request index="3"  response="011110000000000000" foes="111110001101000000" cont="1"/>
+        <request index="4"  response="001100000000000000" foes="101100001011000000" cont="1"/>
         <request index="5"  response="001000001000000000" foes="101000001010000000" cont="0"/>
         <request index="6"  response="001000000000011111" foes="011000011110011111" cont="0"/>
         <request index="7"  response="001100001001110000" foes="101100001001110000" cont="0"/>
         <request index="8"  response="001100000001001111" foes="011100011001001111" cont="0"/>
         <request index="9"  response="001111000101011100" foes="101111000111111100" cont="0"/>
-        <request index="10" response="011111000101000011" foes="011111000101000011" cont="0"/>
+        <request index="10" response="011111000101000011" foes="011111000101000111" cont="0"/>
         <request index="11" response="000000000000000000" foes="000000000000000010" cont="0"/>
         <request index="12" response="000000000000000000" foes="000000011000000110" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000011000001110" cont="0"/>
         <request index="14" response="000000000000000000" foes="000000011110011110" cont="0"/>
         <request index="15" response="000000000000000000" foes="100000011111111110" cont="0"/>
-        <request index="16" response="000000000101000001" foes="000000010101000111" cont="0"/>
+        <request index="16" response="000000000101000001" foes="000000010101001011" cont="0"/>
         <request index="17" response="001000001010111111" foes="001000001010111111" cont="0"/>
     </junction>
     <junction id="305" type="priority" x="3891.60" y="1741.21" incLanes="L.21_0 S.5_0 L.18_0" intLanes=":305_0_0 :305_1_0 :305_2_0 :305_3_0 :305_4_0 :305_6_0" shape="3903.60,1741.21 3901.99,1747.21 3897.60,1751.60 3891.60,1753.21 3885.60,1751.60 3881.21,1747.21 3879.60,1741.21 3881.21,1735.21 3885.60,1730.82 3891.60,1729.21 3897.60,1730.82 3901.99,1735.21" customShape="1">
@@ -6907,12 +6962,12 @@
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
         <request index="2" response="0001100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
-        <request index="4" response="0111000110" foes="0111000110" cont="0"/>
+        <request index="4" response="0111000110" foes="1111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
         <request index="7" response="0000000111" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
+        <request index="9" response="0011011110" foes="0011011110" cont="0"/>
     </junction>
     <junction id="31" type="dead_end" x="2204.53" y="1652.13" incLanes="-S_B22.1_0" intLanes="" shape="2199.54,1646.53 2209.52,1657.73 2199.54,1646.53 2209.52,1657.73"/>
     <junction id="310" type="priority" x="2831.84" y="1701.55" incLanes="-N.3_0 -N.4_0 S_C13.1_0" intLanes=":310_0_0 :310_1_0 :310_2_0 :310_6_0 :310_4_0 :310_5_0" shape="2843.84,1701.55 2842.23,1707.55 2837.84,1711.94 2831.84,1713.55 2825.84,1711.94 2821.44,1707.55 2819.84,1701.55 2821.44,1695.55 2825.84,1691.16 2831.84,1689.55 2837.84,1691.16 2842.23,1695.55" customShape="1">
@@ -6925,109 +6980,109 @@
     </junction>
     <junction id="311" type="priority" x="2901.96" y="1726.51" incLanes="S_C15.1_0 -N.5_0 S_V127.1_0 S_V130.1_0 N.3_0 S_C14.1_0" intLanes=":311_0_0 :311_1_0 :311_2_0 :311_3_0 :311_4_0 :311_18_0 :311_19_0 :311_7_0 :311_8_0 :311_9_0 :311_10_0 :311_11_0 :311_12_0 :311_13_0 :311_20_0 :311_21_0 :311_16_0 :311_17_0" shape="2913.96,1726.51 2912.35,1732.51 2907.96,1736.90 2901.96,1738.51 2895.96,1736.90 2891.57,1732.51 2889.96,1726.51 2891.57,1720.51 2895.96,1716.12 2901.96,1714.51 2907.96,1716.12 2912.35,1720.51" customShape="1">
         <request index="0"  response="111000000100011000" foes="111000010100011000" cont="0"/>
-        <request index="1"  response="100110001011111000" foes="100110001011111000" cont="0"/>
+        <request index="1"  response="100110011011111000" foes="100110011011111000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="000100000000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="001100000000000011" cont="0"/>
         <request index="4"  response="000000000000000000" foes="111100010100000011" cont="0"/>
-        <request index="5"  response="001111100000000000" foes="101111110100000010" cont="1"/>
-        <request index="6"  response="000111000000000000" foes="100111001100000010" cont="1"/>
+        <request index="5"  response="001011100000000000" foes="101011110100000010" cont="1"/>
+        <request index="6"  response="001011010000000000" foes="101011011100000010" cont="1"/>
         <request index="7"  response="000010000000000000" foes="100010001000000010" cont="0"/>
         <request index="8"  response="001110000001110000" foes="011110011001110001" cont="0"/>
         <request index="9"  response="000011000111000000" foes="100011000111000010" cont="0"/>
-        <request index="10" response="011111000100110001" foes="011111000100110001" cont="0"/>
+        <request index="10" response="011111000100110001" foes="111111000101110011" cont="0"/>
         <request index="11" response="000000000000000000" foes="000000000000100000" cont="0"/>
         <request index="12" response="000000000000000000" foes="000000011001100000" cont="0"/>
         <request index="13" response="000000000000000000" foes="100000011111100010" cont="0"/>
-        <request index="14" response="000000000000011100" foes="100000010101111110" cont="1"/>
-        <request index="15" response="000000000000011000" foes="100000010100111001" cont="1"/>
+        <request index="14" response="000000000000011100" foes="100000010101011110" cont="1"/>
+        <request index="15" response="000000000000011010" foes="100000010101011011" cont="1"/>
         <request index="16" response="000000000100010000" foes="000000010100010001" cont="0"/>
-        <request index="17" response="001110001011110000" foes="001110001011110011" cont="0"/>
+        <request index="17" response="001110011011110000" foes="001110011011110011" cont="0"/>
     </junction>
     <junction id="312" type="priority" x="3067.92" y="1789.87" incLanes="S_D8.1_0 -N.6_0 S_V121.1_0 S_V123.1_0 S_V125.1_0 N.5_0 S_C16.1_0" intLanes=":312_0_0 :312_1_0 :312_2_0 :312_3_0 :312_4_0 :312_22_0 :312_23_0 :312_24_0 :312_8_0 :312_9_0 :312_10_0 :312_11_0 :312_12_0 :312_13_0 :312_14_0 :312_15_0 :312_16_0 :312_17_0 :312_25_0 :312_26_0 :312_20_0 :312_21_0" shape="3079.92,1789.87 3078.32,1795.87 3073.92,1800.26 3067.92,1801.87 3061.92,1800.26 3057.53,1795.87 3055.92,1789.87 3057.53,1783.87 3061.92,1779.48 3067.92,1777.87 3073.92,1779.48 3078.32,1783.87" customShape="1">
         <request index="0"  response="1110000000001000011000" foes="1110000010101000011000" cont="0"/>
-        <request index="1"  response="1001100001010111111000" foes="1001100001010111111000" cont="0"/>
+        <request index="1"  response="1001100001110111111000" foes="1001100001110111111000" cont="0"/>
         <request index="2"  response="0000000000000000000000" foes="0001000000000000000000" cont="0"/>
         <request index="3"  response="0000000000000000000000" foes="0011000000000000000011" cont="0"/>
         <request index="4"  response="0000000000000000000000" foes="1111000010101000000011" cont="0"/>
-        <request index="5"  response="0011111100000000000000" foes="1011111110101000000010" cont="1"/>
-        <request index="6"  response="0001111000000000000000" foes="1001111001101000000010" cont="1"/>
-        <request index="7"  response="0001110000100000000000" foes="1001110001111000000010" cont="1"/>
+        <request index="5"  response="0010111100000000000000" foes="1010111110101000000010" cont="1"/>
+        <request index="6"  response="0010111010000000000000" foes="1010111011101000000010" cont="1"/>
+        <request index="7"  response="0000110000100000000000" foes="1000110001111000000010" cont="1"/>
         <request index="8"  response="0000100000000000000000" foes="1000100001010000000010" cont="0"/>
         <request index="9"  response="0011100000000011110000" foes="0111100011110011110001" cont="0"/>
         <request index="10" response="0000110000001110000000" foes="1000110001001110000010" cont="0"/>
-        <request index="11" response="0111110000001001110001" foes="1111110011001011110001" cont="0"/>
+        <request index="11" response="0111110000001001110001" foes="0111110011001011110011" cont="0"/>
         <request index="12" response="0000111000111111000000" foes="1000111000111111000010" cont="0"/>
-        <request index="13" response="0111111000101000110001" foes="0111111000101000110001" cont="0"/>
+        <request index="13" response="0111111000101000110001" foes="1111111000101011110011" cont="0"/>
         <request index="14" response="0000000000000000000000" foes="0000000000000000100000" cont="0"/>
         <request index="15" response="0000000000000000000000" foes="0000000011000001100000" cont="0"/>
         <request index="16" response="0000000000000000000000" foes="0000000011110011100000" cont="0"/>
         <request index="17" response="0000000000000000000000" foes="1000000011111111100010" cont="0"/>
-        <request index="18" response="0000000000000000011100" foes="1000000010101011111110" cont="1"/>
-        <request index="19" response="0000000000000000011000" foes="1000000010101000111001" cont="1"/>
+        <request index="18" response="0000000000000000011100" foes="1000000010101011011110" cont="1"/>
+        <request index="19" response="0000000000000000011010" foes="1000000010101001011011" cont="1"/>
         <request index="20" response="0000000000001000010000" foes="0000000010101000010001" cont="0"/>
-        <request index="21" response="0011100001110111110000" foes="0011100001110111110011" cont="0"/>
+        <request index="21" response="0011100011110111110000" foes="0011100011110111110011" cont="0"/>
     </junction>
     <junction id="313" type="priority" x="3285.45" y="1871.00" incLanes="S_D4.1_0 -N.7_0 N1.1_0 S_V119.1_0 N.6_0 S_D5.1_0" intLanes=":313_0_0 :313_1_0 :313_2_0 :313_3_0 :313_4_0 :313_5_0 :313_24_0 :313_25_0 :313_8_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_13_0 :313_14_0 :313_15_0 :313_16_0 :313_17_0 :313_18_0 :313_26_0 :313_27_0 :313_21_0 :313_22_0 :313_23_0" shape="3297.45,1871.00 3295.85,1877.00 3291.45,1881.39 3285.45,1883.00 3279.45,1881.39 3275.06,1877.00 3273.45,1871.00 3275.06,1865.00 3279.45,1860.61 3285.45,1859.00 3291.45,1860.61 3295.85,1865.00" customShape="1">
         <request index="0"  response="111100000000000000110000" foes="111100001000110000110000" cont="0"/>
         <request index="1"  response="010011100100000011110000" foes="110011100111110011110000" cont="0"/>
-        <request index="2"  response="100011000100001111110000" foes="100011000100011111110000" cont="0"/>
+        <request index="2"  response="100011001100001111110000" foes="100111001101101111110000" cont="0"/>
         <request index="3"  response="000000000000000000000000" foes="000010000000001000000000" cont="0"/>
         <request index="4"  response="000000000000000000000000" foes="000110000000011000000111" cont="0"/>
         <request index="5"  response="000000000000000000000000" foes="111110001000111000000111" cont="0"/>
         <request index="6"  response="000111110000000000000000" foes="110111111001111000000110" cont="1"/>
-        <request index="7"  response="000001100000000000000000" foes="110001100111111000000110" cont="1"/>
+        <request index="7"  response="000101101000000000000000" foes="110101101111111000000110" cont="1"/>
         <request index="8"  response="000001000100000000000000" foes="100001000100000000000100" cont="0"/>
         <request index="9"  response="000011000000000011111000" foes="100011000100000011111100" cont="0"/>
-        <request index="10" response="000111001100000011110111" foes="100111001100000011110111" cont="0"/>
-        <request index="11" response="111111000100000011100011" foes="111111001100000011100011" cont="0"/>
-        <request index="12" response="010000110100000011000010" foes="010110111100000011000010" cont="0"/>
+        <request index="10" response="000111000100000011110111" foes="100111000100000011110111" cont="0"/>
+        <request index="11" response="111111000100000011100111" foes="111111001100000011100111" cont="0"/>
+        <request index="12" response="110000110100000011000110" foes="110110111100000011000110" cont="0"/>
         <request index="13" response="010000100000000010000010" foes="010000100000000010000010" cont="0"/>
         <request index="14" response="000001100000001010000000" foes="110001100001111110000110" cont="0"/>
-        <request index="15" response="001111100001100001100001" foes="001111100001110001100001" cont="0"/>
+        <request index="15" response="001111100001100001100001" foes="101111100001100001100001" cont="0"/>
         <request index="16" response="000000000000000000000000" foes="000000000001000001000000" cont="0"/>
         <request index="17" response="000000000000000000000000" foes="010000001111000011000010" cont="0"/>
         <request index="18" response="000000000000000000000000" foes="110000001100111111000110" cont="0"/>
-        <request index="19" response="000000000001000000111000" foes="110000001001111001111110" cont="1"/>
-        <request index="20" response="000000000001000000110000" foes="110000001001110001110001" cont="1"/>
+        <request index="19" response="000000000001000000111000" foes="110000001001111010111110" cont="1"/>
+        <request index="20" response="000000000000000000110100" foes="110000001000110010110101" cont="1"/>
         <request index="21" response="000000000000000000100000" foes="000000001000100000100001" cont="0"/>
         <request index="22" response="000111100100000011100000" foes="000111100111100011100011" cont="0"/>
-        <request index="23" response="000111000100011111100010" foes="000111000100111111100111" cont="0"/>
+        <request index="23" response="000111001100011111100010" foes="000111001100011111100111" cont="0"/>
     </junction>
-    <junction id="314" type="priority" x="3406.24" y="1915.28" incLanes="S_E2.1_0 -N.8_0 S_V113.1_0 S_V115.1_0 S_V117.1_0 N.7_0 S_D1.1_0" intLanes=":314_0_0 :314_1_0 :314_2_0 :314_3_0 :314_4_0 :314_22_0 :314_23_0 :314_7_0 :314_8_0 :314_9_0 :314_10_0 :314_11_0 :314_12_0 :314_13_0 :314_14_0 :314_15_0 :314_16_0 :314_17_0 :314_24_0 :314_25_0 :314_20_0 :314_21_0" shape="3418.24,1915.28 3416.63,1921.28 3412.24,1925.67 3406.24,1927.28 3400.24,1925.67 3395.85,1921.28 3394.24,1915.28 3395.85,1909.28 3400.24,1904.88 3406.24,1903.28 3412.24,1904.88 3416.63,1909.28" customShape="1">
+    <junction id="314" type="priority" x="3406.24" y="1915.28" incLanes="S_E2.1_0 -N.8_0 S_V113.1_0 S_V115.1_0 S_V117.1_0 N.7_0 S_D1.1_0" intLanes=":314_0_0 :314_1_0 :314_2_0 :314_3_0 :314_4_0 :314_22_0 :314_23_0 :314_24_0 :314_8_0 :314_9_0 :314_10_0 :314_11_0 :314_12_0 :314_13_0 :314_14_0 :314_15_0 :314_16_0 :314_17_0 :314_25_0 :314_26_0 :314_20_0 :314_21_0" shape="3418.24,1915.28 3416.63,1921.28 3412.24,1925.67 3406.24,1927.28 3400.24,1925.67 3395.85,1921.28 3394.24,1915.28 3395.85,1909.28 3400.24,1904.88 3406.24,1903.28 3412.24,1904.88 3416.63,1909.28" customShape="1">
         <request index="0"  response="1110000000001000011000" foes="1110000010101000011000" cont="0"/>
-        <request index="1"  response="1001100001110111111000" foes="1011100001110111111000" cont="0"/>
+        <request index="1"  response="1001100011110111111000" foes="1001100011110111111000" cont="0"/>
         <request index="2"  response="0000000000000000000000" foes="0001000000000000000000" cont="0"/>
         <request index="3"  response="0000000000000000000000" foes="0011000000000000000011" cont="0"/>
         <request index="4"  response="0000000000000000000000" foes="1111000010101000000011" cont="0"/>
-        <request index="5"  response="0011111100000000000000" foes="1011111110101000000010" cont="1"/>
-        <request index="6"  response="0001111000000000000000" foes="1001111001101000000010" cont="1"/>
-        <request index="7"  response="0000110000000000000000" foes="1000110001011000000010" cont="0"/>
+        <request index="5"  response="0010111100000000000000" foes="1010111110101000000010" cont="1"/>
+        <request index="6"  response="0010111010000000000000" foes="1010111011101000000010" cont="1"/>
+        <request index="7"  response="0010110000100000000000" foes="1010110001111000000010" cont="1"/>
         <request index="8"  response="0000100000000000000000" foes="1000100001010000000010" cont="0"/>
         <request index="9"  response="0011100000000011110000" foes="0111100011110011110001" cont="0"/>
         <request index="10" response="0000110000001110000000" foes="1000110001001110000010" cont="0"/>
         <request index="11" response="0111110000001001110001" foes="1111110011001011110011" cont="0"/>
         <request index="12" response="0000111000111111000000" foes="1000111000111111000010" cont="0"/>
-        <request index="13" response="0111111000101000110001" foes="1111111000101000110001" cont="0"/>
+        <request index="13" response="0111111000101000110001" foes="1111111000101010110011" cont="0"/>
         <request index="14" response="0000000000000000000000" foes="0000000000000000100000" cont="0"/>
         <request index="15" response="0000000000000000000000" foes="0000000011000001100000" cont="0"/>
         <request index="16" response="0000000000000000000000" foes="0000000011110011100000" cont="0"/>
         <request index="17" response="0000000000000000000000" foes="1000000011111111100010" cont="0"/>
-        <request index="18" response="0000000000000000011100" foes="1000000010101001111110" cont="1"/>
-        <request index="19" response="0000000000000000011010" foes="1000000010101000111011" cont="1"/>
+        <request index="18" response="0000000000000000011100" foes="1000000010101011011110" cont="1"/>
+        <request index="19" response="0000000000000000011010" foes="1000000010101011011011" cont="1"/>
         <request index="20" response="0000000000001000010000" foes="0000000010101000010001" cont="0"/>
-        <request index="21" response="0011100011110111110000" foes="0011100011110111110011" cont="0"/>
+        <request index="21" response="0011100011010111110000" foes="0011100011010111110011" cont="0"/>
     </junction>
     <junction id="315" type="priority" x="3551.98" y="1969.70" incLanes="-N.9_0 S_V111.1_0 N.8_0 S_E5.1_0" intLanes=":315_0_0 :315_1_0 :315_10_0 :315_3_0 :315_4_0 :315_5_0 :315_6_0 :315_11_0 :315_8_0 :315_9_0" shape="3563.98,1969.70 3562.37,1975.70 3557.98,1980.10 3551.98,1981.70 3545.98,1980.10 3541.59,1975.70 3539.98,1969.70 3541.59,1963.70 3545.98,1959.31 3551.98,1957.70 3557.98,1959.31 3562.37,1963.70" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
-        <request index="2" response="0001100000" foes="1001110000" cont="1"/>
+        <request index="2" response="0011100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
         <request index="4" response="0111000110" foes="0111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
-        <request index="7" response="0000000011" foes="1000010011" cont="1"/>
+        <request index="7" response="0000000011" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
+        <request index="9" response="0011011110" foes="0011011110" cont="0"/>
     </junction>
     <junction id="316" type="priority" x="3610.87" y="1990.67" incLanes="N.2_0 S_V109.1_0 N.9_0 S_E6.1_0" intLanes=":316_0_0 :316_1_0 :316_10_0 :316_3_0 :316_4_0 :316_5_0 :316_6_0 :316_11_0 :316_8_0 :316_9_0" shape="3622.87,1990.67 3621.26,1996.67 3616.87,2001.06 3610.87,2002.67 3604.87,2001.06 3600.48,1996.67 3598.87,1990.67 3600.48,1984.67 3604.87,1980.28 3610.87,1978.67 3616.87,1980.28 3621.26,1984.67" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
@@ -7044,16 +7099,16 @@
     <junction id="318" type="priority" x="2774.12" y="1645.10" incLanes="N.4_0 N3.5_0 -N.10_0 N3.2_0" intLanes=":318_0_0 :318_1_0 :318_2_0 :318_3_0 :318_4_0 :318_12_0 :318_6_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0 :318_13_0" shape="2786.12,1645.10 2784.51,1651.10 2780.12,1655.49 2774.12,1657.10 2768.12,1655.49 2763.73,1651.10 2762.12,1645.10 2763.73,1639.10 2768.12,1634.71 2774.12,1633.10 2780.12,1634.71 2784.51,1639.10" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="319" type="priority" x="2086.60" y="1360.78" incLanes="S_B26.1_0 S_B27.1_0 -N.11_0 -N.12_0" intLanes=":319_0_0 :319_1_0 :319_2_0 :319_3_0 :319_4_0 :319_5_0 :319_6_0 :319_7_0 :319_10_0 :319_11_0" shape="2098.60,1360.78 2096.99,1366.78 2092.60,1371.18 2086.60,1372.78 2080.60,1371.18 2076.21,1366.78 2074.60,1360.78 2076.21,1354.78 2080.60,1350.39 2086.60,1348.78 2092.60,1350.39 2096.99,1354.78" customShape="1">
         <request index="0" response="0001000100" foes="0001000100" cont="0"/>
@@ -7072,43 +7127,43 @@
         <request index="0"  response="0000010000010000010000000000" foes="0000010000010000010000010000" cont="0"/>
         <request index="1"  response="1111110000010000110000100000" foes="1111110000110000110000110000" cont="0"/>
         <request index="2"  response="0001001111000001110000000000" foes="1111001111110001110001110000" cont="0"/>
-        <request index="3"  response="1110001110001111110000100000" foes="1110001110001111110011110000" cont="0"/>
+        <request index="3"  response="1110001110001111110000100000" foes="1110001110101111110011110000" cont="0"/>
         <request index="4"  response="0000011000010000011000001111" foes="1000011000011000011000001111" cont="0"/>
         <request index="5"  response="0001011000000000111000000100" foes="0111111000111000111000001110" cont="0"/>
-        <request index="6"  response="0111000111010001111000001100" foes="1111001111111001111000001100" cont="0"/>
-        <request index="7"  response="0110000110000111111000001000" foes="1110001110000111111000001000" cont="0"/>
+        <request index="6"  response="0111000111010001111000001100" foes="1111010111111001111000001100" cont="0"/>
+        <request index="7"  response="0110000110000111111000001000" foes="0110010110000111111000001000" cont="0"/>
         <request index="8"  response="0000000000000000000000000000" foes="0100000100000100000000000000" cont="0"/>
         <request index="9"  response="0000000000000000000000000000" foes="1100001100001100000011110000" cont="0"/>
         <request index="10" response="0000000000000000000000000000" foes="1100011100011100000011111111" cont="0"/>
         <request index="11" response="0000000000000000000000000000" foes="0011111100111100000011101110" cont="0"/>
-        <request index="12" response="0100001111000000000000000000" foes="0111001111111100000011001100" cont="1"/>
+        <request index="12" response="1100010011000000000000000000" foes="1111010011111100000011001100" cont="1"/>
         <request index="13" response="0000000010000000000000000000" foes="0010000010000000000010001000" cont="0"/>
         <request index="14" response="0000000110000001111100000000" foes="0110000110000001111110001000" cont="0"/>
         <request index="15" response="0000001110000001111001110000" foes="1110001110000001111001111000" cont="0"/>
         <request index="16" response="0000011110000001110000100100" foes="1110011110000001110001110111" cont="0"/>
-        <request index="17" response="0001111110000001100001100110" foes="0001111110000001100001100110" cont="0"/>
+        <request index="17" response="0001111110000001100011101110" foes="1111111110000001100011101110" cont="0"/>
         <request index="18" response="0000000000000000000000000000" foes="0001000000000001000001000100" cont="0"/>
         <request index="19" response="0000000000000000000000000000" foes="0011000000111111000011001100" cont="0"/>
-        <request index="20" response="1000000000000000111100000000" foes="1111000000111101111111001100" cont="1"/>
+        <request index="20" response="0000000000000000111100000000" foes="0111000000111101111111001100" cont="1"/>
         <request index="21" response="0000000000000000111011000000" foes="1111000000111001111011111100" cont="1"/>
-        <request index="22" response="0000000000000000110000000000" foes="1111000000110000110000110011" cont="1"/>
+        <request index="22" response="0000000000000000110001001000" foes="1111000000110001110001111011" cont="1"/>
         <request index="23" response="0000000000000000100000100000" foes="0000000000100000100000100010" cont="0"/>
         <request index="24" response="0000011111000001100000000000" foes="0000011111100001100001100110" cont="0"/>
-        <request index="25" response="0000011110011111100000100100" foes="0000011110011111100011101110" cont="0"/>
-        <request index="26" response="0000011100011100011100100100" foes="0000011100011101011111101110" cont="0"/>
-        <request index="27" response="0000011000011000011011010100" foes="0000011100011000011011011110" cont="0"/>
+        <request index="25" response="0000011110111111100000100100" foes="0000011110111111100011101110" cont="0"/>
+        <request index="26" response="0000011100111100011100100100" foes="0000011100111101011111101110" cont="0"/>
+        <request index="27" response="0000011000011000011001010100" foes="0000011000011001011001011110" cont="0"/>
     </junction>
     <junction id="321" type="priority" x="1321.52" y="1076.85" incLanes="-N.13_0 S_V153.1_0 S_V155.1_0 S_V157.1_0 -N.14_0" intLanes=":321_0_0 :321_14_0 :321_15_0 :321_16_0 :321_4_0 :321_5_0 :321_6_0 :321_7_0 :321_8_0 :321_9_0 :321_10_0 :321_11_0 :321_12_0 :321_13_0" shape="1333.52,1076.85 1331.91,1082.85 1327.52,1087.24 1321.52,1088.85 1315.52,1087.24 1311.13,1082.85 1309.52,1076.85 1311.13,1070.85 1315.52,1066.46 1321.52,1064.85 1327.52,1066.46 1331.91,1070.85" customShape="1">
         <request index="0"  response="00000000000000" foes="00001010100000" cont="0"/>
         <request index="1"  response="11110000000000" foes="11111010100000" cont="1"/>
         <request index="2"  response="11101000000000" foes="11101110100000" cont="1"/>
-        <request index="3"  response="11000010000000" foes="11000111100000" cont="1"/>
+        <request index="3"  response="11001010000000" foes="11001111100000" cont="1"/>
         <request index="4"  response="10000100000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000100001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000100111000" foes="11000100111000" cont="0"/>
-        <request index="7"  response="11000100100111" foes="11001100101111" cont="0"/>
+        <request index="7"  response="11000100100111" foes="11001100100111" cont="0"/>
         <request index="8"  response="11100000001100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010100111" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010100011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
@@ -7117,27 +7172,27 @@
     <junction id="322" type="priority" x="1392.09" y="1103.03" incLanes="-N.15_0 N8.5_0 N.13_0 N8.1_0" intLanes=":322_0_0 :322_1_0 :322_12_0 :322_3_0 :322_4_0 :322_5_0 :322_6_0 :322_7_0 :322_13_0 :322_9_0 :322_10_0 :322_11_0" shape="1404.09,1103.03 1402.48,1109.03 1398.09,1113.43 1392.09,1115.03 1386.09,1113.43 1381.69,1109.03 1380.09,1103.03 1381.69,1097.03 1386.09,1092.64 1392.09,1091.03 1398.09,1092.64 1402.48,1097.03" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
-    </junction>
-    <junction id="323" type="priority" x="1497.69" y="1142.22" incLanes="-N.16_0 N7.4_0 N.15_0 N7.1_0" intLanes=":323_0_0 :323_1_0 :323_2_0 :323_3_0 :323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_8_0 :323_9_0 :323_10_0 :323_11_0" shape="1509.69,1142.22 1508.08,1148.22 1503.69,1152.61 1497.69,1154.22 1491.69,1152.61 1487.30,1148.22 1485.69,1142.22 1487.30,1136.22 1491.69,1131.83 1497.69,1130.22 1503.69,1131.83 1508.08,1136.22" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
+        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+    </junction>
+    <junction id="323" type="priority" x="1497.69" y="1142.22" incLanes="-N.16_0 N7.4_0 N.15_0 N7.1_0" intLanes=":323_0_0 :323_1_0 :323_12_0 :323_3_0 :323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_13_0 :323_9_0 :323_10_0 :323_11_0" shape="1509.69,1142.22 1508.08,1148.22 1503.69,1152.61 1497.69,1154.22 1491.69,1152.61 1487.30,1148.22 1485.69,1142.22 1487.30,1136.22 1491.69,1131.83 1497.69,1130.22 1503.69,1131.83 1508.08,1136.22" customShape="1">
+        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -7145,98 +7200,98 @@
     <junction id="324" type="priority" x="1993.04" y="1326.06" incLanes="N5.2_0 N.12_0 N5.5_0 N.16_0" intLanes=":324_0_0 :324_1_0 :324_2_0 :324_3_0 :324_4_0 :324_12_0 :324_6_0 :324_7_0 :324_8_0 :324_9_0 :324_10_0 :324_13_0" shape="2005.04,1326.06 2003.43,1332.06 1999.04,1336.45 1993.04,1338.06 1987.04,1336.45 1982.65,1332.06 1981.04,1326.06 1982.65,1320.06 1987.04,1315.66 1993.04,1314.06 1999.04,1315.66 2003.43,1320.06" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="325" type="priority" x="236.65" y="673.77" incLanes="S_F214.1_0 S_F213.1_0 -N.17_0 S_V170.1_0 -N.18_0 S_F211.1_0" intLanes=":325_0_0 :325_1_0 :325_2_0 :325_3_0 :325_4_0 :325_5_0 :325_6_0 :325_7_0 :325_18_0 :325_9_0 :325_10_0 :325_11_0 :325_12_0 :325_19_0 :325_20_0 :325_21_0 :325_16_0 :325_17_0" shape="248.65,673.77 247.04,679.77 242.65,684.16 236.65,685.77 230.65,684.16 226.26,679.77 224.65,673.77 226.26,667.77 230.65,663.37 236.65,661.77 242.65,663.37 247.04,667.77" customShape="1">
         <request index="0"  response="001000000011000000" foes="111000010011000100" cont="0"/>
-        <request index="1"  response="100111001111000100" foes="101111001111001100" cont="0"/>
+        <request index="1"  response="100111011111000100" foes="100111011111001100" cont="0"/>
         <request index="2"  response="001100000011100001" foes="111100010011100011" cont="0"/>
-        <request index="3"  response="100011001111100010" foes="100111001111100010" cont="0"/>
+        <request index="3"  response="100011011111100010" foes="100011011111100010" cont="0"/>
         <request index="4"  response="000000000000000000" foes="000010000000000000" cont="0"/>
         <request index="5"  response="000000000000000000" foes="000110000000001100" cont="0"/>
         <request index="6"  response="000000000000000000" foes="001110000000001111" cont="0"/>
         <request index="7"  response="000000000000000000" foes="111110010000001111" cont="0"/>
-        <request index="8"  response="000111100000000000" foes="100111110000001010" cont="1"/>
+        <request index="8"  response="001001100000000000" foes="101001110000001010" cont="1"/>
         <request index="9"  response="000001000000000000" foes="100001000000001010" cont="0"/>
-        <request index="10" response="011111000110000101" foes="111111000110000101" cont="0"/>
+        <request index="10" response="011111000110000101" foes="111111000110001111" cont="0"/>
         <request index="11" response="000000000000000000" foes="000000000100000000" cont="0"/>
         <request index="12" response="000000000000000000" foes="100000011100001010" cont="0"/>
         <request index="13" response="000000000011110000" foes="100000010111111010" cont="1"/>
         <request index="14" response="000000000011101000" foes="100000010111101110" cont="1"/>
-        <request index="15" response="000000000011000010" foes="100000010011000111" cont="1"/>
+        <request index="15" response="000000000011001010" foes="100000010111001111" cont="1"/>
         <request index="16" response="000000000010000101" foes="000000010010000101" cont="0"/>
         <request index="17" response="001111011110000101" foes="001111011110001111" cont="0"/>
     </junction>
-    <junction id="326" type="priority" x="634.91" y="821.71" incLanes="S_F219.1_0 S_F218.1_0 N.14_0 S_V164.1_0 N11.2_0 S_V166.1_0 S_V167.1_0 N.17_0 S_F215.1_0 N11.1_0" intLanes=":326_0_0 :326_1_0 :326_2_0 :326_3_0 :326_4_0 :326_5_0 :326_6_0 :326_7_0 :326_8_0 :326_9_0 :326_10_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_17_0 :326_18_0 :326_19_0 :326_20_0 :326_21_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_60_0 :326_61_0 :326_62_0 :326_63_0 :326_30_0 :326_31_0 :326_32_0 :326_33_0 :326_34_0 :326_35_0 :326_36_0 :326_37_0 :326_38_0 :326_39_0 :326_40_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_47_0 :326_48_0 :326_49_0 :326_50_0 :326_51_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0 :326_64_0 :326_65_0 :326_58_0 :326_59_0" shape="646.91,821.71 645.30,827.71 640.91,832.10 634.91,833.71 628.91,832.10 624.51,827.71 622.91,821.71 624.51,815.71 628.91,811.31 634.91,809.71 640.91,811.31 645.30,815.71" customShape="1">
+    <junction id="326" type="priority" x="634.91" y="821.71" incLanes="S_F219.1_0 S_F218.1_0 N.14_0 S_V164.1_0 N11.2_0 S_V166.1_0 S_V167.1_0 N.17_0 S_F215.1_0 N11.1_0" intLanes=":326_0_0 :326_1_0 :326_2_0 :326_3_0 :326_4_0 :326_5_0 :326_6_0 :326_7_0 :326_8_0 :326_9_0 :326_10_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_17_0 :326_18_0 :326_19_0 :326_20_0 :326_21_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_60_0 :326_61_0 :326_62_0 :326_63_0 :326_30_0 :326_31_0 :326_32_0 :326_33_0 :326_34_0 :326_35_0 :326_36_0 :326_37_0 :326_38_0 :326_39_0 :326_40_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_47_0 :326_48_0 :326_49_0 :326_50_0 :326_51_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0 :326_64_0 :326_65_0 :326_66_0 :326_67_0" shape="646.91,821.71 645.30,827.71 640.91,832.10 634.91,833.71 628.91,832.10 624.51,827.71 622.91,821.71 624.51,815.71 628.91,811.31 634.91,809.71 640.91,811.31 645.30,815.71" customShape="1">
         <request index="0"  response="000000000000000000000000000000000010000000000000000000000000" foes="000000000100001000000001000100000010000001000000010000010000" cont="0"/>
         <request index="1"  response="111111110011100000000000000000001110000000000001000000000000" foes="111111110011111000000011001100001110000011000001110000110000" cont="0"/>
         <request index="2"  response="111110000000000001000000100000111110000000000000000000000000" foes="111110000011000111110000110011111110000111001111110001110000" cont="0"/>
-        <request index="3"  response="111000000010000111000001100110000001110110100001000000000000" foes="111000000110001111000001100110000001110110111111110011110000" cont="0"/>
+        <request index="3"  response="111000000010000111000000100010000001110110100001000000000000" foes="111000000110010111000000100010111001110110111111110011110000" cont="0"/>
         <request index="4"  response="100000000000000000000000000000000011000000000000000000001111" foes="100000000100001100000001000100000011000001000000011000001111" cont="0"/>
         <request index="5"  response="011111110011100000000000000000001111000000000001000000001110" foes="011111110011111100000011001100001111000011000001111000001110" cont="0"/>
-        <request index="6"  response="011110000011000011110000110111111111000000000001000000001100" foes="111110000111000111110000110111111111000111011111111000001100" cont="0"/>
-        <request index="7"  response="011000000010000011000001100110000000110110100001000000001000" foes="111000000110001111000001100110000000110110111111111000001000" cont="0"/>
+        <request index="6"  response="011110000011000011110010111011111111000000000001000000001100" foes="111110000111011111110010111011111111000111001111111000001100" cont="0"/>
+        <request index="7"  response="011000000010000011000000100010000000110110100001000000001000" foes="111000000110010011000000100010011100110110111111111000001000" cont="0"/>
         <request index="8"  response="010000000000000000000000000000000000100000000000000000000000" foes="010000000000000010000000000000000000100000000000000000000000" cont="0"/>
         <request index="9"  response="110000000000000000000000000000000001100000000000000011110000" foes="110000000000000110000000000000000001100000000000000011110000" cont="0"/>
         <request index="10" response="110000000000000000000000000000000011100000000000000011111111" foes="110000000100001110000001000100000011100001000000000011111111" cont="0"/>
         <request index="11" response="001111111000000000000000000000000111100000000000000011101110" foes="001111111100011110000001000100000111100001000000000011101110" cont="0"/>
         <request index="12" response="001111110000000000000000000000001111100000000000000000000100" foes="001111110011111110000011001100001111100011000000000011101110" cont="0"/>
-        <request index="13" response="001111100011011111111100000000111111100100000000000011001100" foes="001111100011011111111111001100111111100111000000000011001100" cont="0"/>
-        <request index="14" response="001111000011011111111011110000111111100100000000000011001100" foes="001111000011011111111011111100111111100111000000000011001100" cont="0"/>
-        <request index="15" response="001110000011001111110001110111111111100000000000000011001100" foes="001110000011001111110001110111111111100111000000000011001100" cont="0"/>
-        <request index="16" response="001100000010000001100000100010000000011000000000000011001000" foes="001100000010000001100000100010000000011111000000000011001000" cont="0"/>
+        <request index="13" response="111111100111011101111100000000111111100000000000000011001100" foes="111111100111011101111111001100111111100011000000000011001100" cont="0"/>
+        <request index="14" response="111111000111011001111011110000111111100000000000000011001100" foes="111111000111011001111011111100111111100011000000000011001100" cont="0"/>
+        <request index="15" response="111110000111011001110011111111111111100000000000000011001100" foes="111110000111011001110011111111111111100111000000000011001100" cont="0"/>
+        <request index="16" response="101100000110001001100001100110000100011000000000000010001000" foes="101100000110001001100001100110000100011111000000000010001000" cont="0"/>
         <request index="17" response="001000000000000001000000100000000000010000000000000000000000" foes="001000000010000001000000100010000000010000000000000010001000" cont="0"/>
         <request index="18" response="111000000000000001000000100000000011110000011111110001110111" foes="111000000110001111000001100110000011110000011111110001110111" cont="0"/>
-        <request index="19" response="000111110001100001000000100000001111110000011111000001100110" foes="001111110111111111000011101110111111110000011111000011101110" cont="0"/>
-        <request index="20" response="000110000001000000110000010001111111110000011000000001000100" foes="001110000011000000110000010001111111110000011110000011001100" cont="0"/>
+        <request index="19" response="000111110001100001000000100000001111110000011111000001100110" foes="111111110101111111000011101110001111110000011111000011101110" cont="0"/>
+        <request index="20" response="000110000001000000110001010101111111110000011000000001000100" foes="010110000001001110110001010101111111110000011000000011001100" cont="0"/>
         <request index="21" response="000000000000000000000000000000000000000000000000000000000000" foes="000100000000000000100000000000000000000000010000000000000000" cont="0"/>
         <request index="22" response="000000000000000000000000000000000000000000000000000000000000" foes="001100000010000001100000100010000000000111110000000010001000" cont="0"/>
         <request index="23" response="000000000000000000000000000000000000000000000000000000000000" foes="011100000010000011100000100010000000000111001111111110001000" cont="0"/>
         <request index="24" response="000000000000000000000000000000000000000000000000000000000000" foes="111100000010000111100000100010000000000111001111111001111000" cont="0"/>
         <request index="25" response="000000000000000000000000000000000000000000000000000000000000" foes="111100000110001111100001100110000000000111001111110001110111" cont="0"/>
-        <request index="26" response="000011111000000000000010001000000000000000000000000000000000" foes="001111111110011111100011101110000000000110001111100001100110" cont="1"/>
-        <request index="27" response="000011110110000000000000000000000000000000000000000000000000" foes="000111110111111111100011101110000000000110001111000001100110" cont="1"/>
-        <request index="28" response="000011100000000000000000000000000000000010000000000000000000" foes="000011100001011110011111101110000000000110001110000001000100" cont="1"/>
-        <request index="29" response="000011000000000000000011000000000000000010000000000000000000" foes="000011000001011110011011011110000000000110001110000001000100" cont="1"/>
+        <request index="26" response="000011111000000000000000000000000000000000000000000010001000" foes="111011111110011111100001100110000000000110011111100011101110" cont="1"/>
+        <request index="27" response="000011110110000000000000000000000000000000000000000010001000" foes="111011110111111111100011101110000000000110011111000011101110" cont="1"/>
+        <request index="28" response="000011100110000000000000000000000000000000000000000010001000" foes="001011100111011110011111101110000000000100011110000011001100" cont="1"/>
+        <request index="29" response="000011000010000000000001000000000000000000000000000010001000" foes="001011000011001110011001011110000000000100011110000011001100" cont="1"/>
         <request index="30" response="000010000000000000000000000000000000000000000000000000000100" foes="000010000001000000010000010000000000000100001000000001000100" cont="0"/>
         <request index="31" response="001110000000000001000000100000111111110011100000000000000100" foes="001110000011000001110000110000111111110011111000000011001100" cont="0"/>
-        <request index="32" response="111110000000000001000010100000111110000011000111110000110011" foes="111110000111011111110011110000111110000011001111110011111011" cont="0"/>
-        <request index="33" response="000001110000100001000000100000111000000010000111000000100010" foes="000001110110111111110011110000111100000010000111000000100010" cont="0"/>
+        <request index="32" response="111110000000000001000000100000111110000011000111110000110011" foes="111110000111001111110001110000111110000111010111110010111011" cont="0"/>
+        <request index="33" response="000001110000100001000000100000111000000010000111000000100010" foes="000101110010111111110011110000111000000010000111000000100010" cont="0"/>
         <request index="34" response="000011000000000000000000001111100000000000000000000000000100" foes="000011000001000000011000001111100000000100001100000001000100" cont="0"/>
         <request index="35" response="001111000000000000000000000000011111110000000000000000000000" foes="001111000011000001111000001110011111110011111100000011001100" cont="0"/>
-        <request index="36" response="111111000000000001000000001100011110000011000011110000110011" foes="111111000111011111111000001100111110000011001111110011111011" cont="0"/>
-        <request index="37" response="000000110000100001000000001000011000000010000011000000100010" foes="000000110110111111111000001000011100000010000011000000100010" cont="0"/>
+        <request index="36" response="111111000000000001000000001100011110000011000011110000110011" foes="111111000111001111111000001100111110000111010011110010111011" cont="0"/>
+        <request index="37" response="000000110000100001000000001000011000000010000011000000100010" foes="000000110000111111111000001000011000000010000011000000100010" cont="0"/>
         <request index="38" response="000000100000000000000000000000010000000000000000000000000000" foes="000000100000000000000000000000010000000000000010000000000000" cont="0"/>
         <request index="39" response="000001100000000000000011110000110000000000000000000000000000" foes="000001100000000000000011110000110000000000000110000000000000" cont="0"/>
         <request index="40" response="000011100000000000000011111111110000000000000000000000000100" foes="000011100001000000000011111111110000000100001110000001000100" cont="0"/>
         <request index="41" response="000111100000000000000011101110001111111000000000000000000100" foes="000111100001000000000011101110001111111100011110000001000100" cont="0"/>
         <request index="42" response="001111100000000000000000100000001111110000000000000000000000" foes="001111100011000000000011101110001111110011111110000011001100" cont="0"/>
-        <request index="43" response="111111100100000000000011001100111111100011000001111100000100" foes="111111100111000000000011001100111111100011001111111111001100" cont="0"/>
-        <request index="44" response="111111100100000000000011001100111111000011000001111011110100" foes="111111100111000000000011001100111111000011001111111011111100" cont="0"/>
-        <request index="45" response="111111100000000000000011001100111110000011000001110011111011" foes="111111100111000000000011001100111110000011001111110011111011" cont="0"/>
-        <request index="46" response="000000011000000000000011001100111100000010000001100000100010" foes="000000011111000000000011001100111100000010000111100000100010" cont="0"/>
+        <request index="43" response="011111100000000000000011001100111111100111000001111100000100" foes="011111100011000000000011001100111111100111011001111111001100" cont="0"/>
+        <request index="44" response="111111100000000000000011001100111111000111000001111011110100" foes="111111100011000000000011001100111111000111011001111011111100" cont="0"/>
+        <request index="45" response="111111100000000000000011001100111110000111000001110011111011" foes="111111100111000000000011001100111110000111011001110011111011" cont="0"/>
+        <request index="46" response="000100011000000000000010001000001100000110000001100001100010" foes="000100011111000000000010001000001100000110001001100001100010" cont="0"/>
         <request index="47" response="000000010000000000000000000000001000000000000001000000000000" foes="000000010000000000000010001000001000000010000001000000100010" cont="0"/>
         <request index="48" response="000011110000011111110001110111111000000000000001000000000100" foes="000011110000011111110001110111111000000110001111000001100110" cont="0"/>
-        <request index="49" response="001111110000011111000011101110000111110111100001000000000100" foes="111111110000011111000011101110001111110111111111000011101110" cont="0"/>
-        <request index="50" response="111111110000011000000011001100000110000011000000110011011001" foes="111111110000011000000011001100001110000011000000110011011001" cont="0"/>
+        <request index="49" response="001111110000011111000011101110000111110101100001000000000100" foes="001111110000011111000011101110111111110101111111000011101110" cont="0"/>
+        <request index="50" response="111111110000011000000011001100000110000001000000110011011001" foes="111111110000011000000011001100100110000001001000110011011001" cont="0"/>
         <request index="51" response="000000000000000000000000000000000000000000000000000000000000" foes="000000000000010000000000000000000100000000000000100000000000" cont="0"/>
         <request index="52" response="000000000000000000000000000000000000000000000000000000000000" foes="000000000111110000000010001000001100000010000001100000100010" cont="0"/>
         <request index="53" response="000000000000000000000000000000000000000000000000000000000000" foes="000000000111001111111110001000011100000010000011100000100010" cont="0"/>
         <request index="54" response="000000000000000000000000000000000000000000000000000000000000" foes="000000000111001111111001111000111100000010000111100000100010" cont="0"/>
         <request index="55" response="000000000000000000000000000000000000000000000000000000000000" foes="000000000111001111110001110111111100000110001111100001100110" cont="0"/>
-        <request index="56" response="000000000000000000000000000000001111111000000000000000000000" foes="000000000110001111100001100110001111111110011111100001100110" cont="1"/>
-        <request index="57" response="000000000000000000000000000000000111110110000000000000000000" foes="000000000110001111000001100110000111110111111111100011101110" cont="1"/>
-        <request index="58" response="000000000010000000000000000000000011100000000000000000000000" foes="000000000110001110000001000100000011100001000000011111101110" cont="0"/>
-        <request index="59" response="000000000010000000000000000000000011000000000000000000000000" foes="000000000110001100000001000100000011000001000000011000011110" cont="0"/>
+        <request index="56" response="000000000000000000000010001000111011111000000000000000000000" foes="000000000110011111100011101110111011111110011111100001100110" cont="1"/>
+        <request index="57" response="000000000000000000000010001000111011110110000000000000000000" foes="000000000110011111000011101110111011110111111111100011101110" cont="1"/>
+        <request index="58" response="000000000000000000000000001000001011100010000000000000000000" foes="000000000100001110000001001100001011100011001110011111101110" cont="1"/>
+        <request index="59" response="000000000000000000000000000000001011000010000000000001000000" foes="000000000100001100000001000100001011000011000110011001011110" cont="1"/>
     </junction>
     <junction id="327" type="priority" x="119.22" y="598.82" incLanes="-N.19_0 S_V171A.1_0 S_V171B.1_0 S_V172.1_0 S_V173A.1_0 -N.20_0" intLanes=":327_0_0 :327_1_0 :327_18_0 :327_19_0 :327_20_0 :327_5_0 :327_6_0 :327_7_0 :327_8_0 :327_9_0 :327_10_0 :327_11_0 :327_12_0 :327_13_0 :327_14_0 :327_15_0 :327_16_0 :327_17_0" shape="131.22,598.82 129.61,604.82 125.22,609.21 119.22,610.82 113.22,609.21 108.82,604.82 107.22,598.82 108.82,592.82 113.22,588.43 119.22,586.82 125.22,588.43 129.61,592.82" customShape="1">
         <request index="0"  response="000000000000000000" foes="000001010101000000" cont="0"/>
@@ -7247,11 +7302,11 @@
         <request index="5"  response="100000000000000000" foes="100000101010000000" cont="0"/>
         <request index="6"  response="100000101010011111" foes="100001111110011111" cont="0"/>
         <request index="7"  response="110000000000110000" foes="110000101001110000" cont="0"/>
-        <request index="8"  response="110000101001001111" foes="110001111001011111" cont="0"/>
+        <request index="8"  response="110000101001001111" foes="110001111001001111" cont="0"/>
         <request index="9"  response="111000000010111000" foes="111000100111111000" cont="0"/>
-        <request index="10" response="111000100101000111" foes="111001100101010111" cont="0"/>
+        <request index="10" response="111000100101000111" foes="111001100101000111" cont="0"/>
         <request index="11" response="111100001010111100" foes="111100011111111100" cont="0"/>
-        <request index="12" response="111100010101000011" foes="111100010101010011" cont="0"/>
+        <request index="12" response="111100010101000011" foes="111100010101000011" cont="0"/>
         <request index="13" response="000000000000000010" foes="000000000000000010" cont="0"/>
         <request index="14" response="000000000000000010" foes="000001100000000110" cont="0"/>
         <request index="15" response="000000000000000010" foes="000001111000001110" cont="0"/>
@@ -7275,12 +7330,12 @@
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
     <junction id="33" type="dead_end" x="2172.95" y="1597.43" incLanes="-S_B24.1_0" intLanes="" shape="2168.61,1591.31 2177.29,1603.55 2168.61,1591.31 2177.29,1603.55"/>
-    <junction id="330" type="priority" x="-333.01" y="427.83" incLanes="N.20_0 S_V176.1_0 S_V177.1_0 S_V178.1_0 N.21_0 NN.2_0" intLanes=":330_0_0 :330_1_0 :330_24_0 :330_3_0 :330_4_0 :330_5_0 :330_6_0 :330_7_0 :330_8_0 :330_9_0 :330_10_0 :330_11_0 :330_12_0 :330_13_0 :330_14_0 :330_15_0 :330_16_0 :330_17_0 :330_25_0 :330_19_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0" shape="-321.01,427.83 -322.62,433.83 -327.01,438.22 -333.01,439.83 -339.01,438.22 -343.40,433.83 -345.01,427.83 -343.40,421.83 -339.01,417.43 -333.01,415.83 -327.01,417.43 -322.62,421.83" customShape="1">
+    <junction id="330" type="priority" x="-333.01" y="427.83" incLanes="N.20_0 S_V176.1_0 S_V177.1_0 S_V178.1_0 N.21_0 NN.2_0" intLanes=":330_0_0 :330_1_0 :330_24_0 :330_25_0 :330_26_0 :330_5_0 :330_6_0 :330_7_0 :330_8_0 :330_9_0 :330_10_0 :330_11_0 :330_12_0 :330_13_0 :330_14_0 :330_15_0 :330_16_0 :330_17_0 :330_27_0 :330_19_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0" shape="-321.01,427.83 -322.62,433.83 -327.01,438.22 -333.01,439.83 -339.01,438.22 -343.40,433.83 -345.01,427.83 -343.40,421.83 -339.01,417.43 -333.01,415.83 -327.01,417.43 -322.62,421.83" customShape="1">
         <request index="0"  response="000000000000000000000000" foes="000001000001001001000000" cont="0"/>
         <request index="1"  response="000000000000000000000000" foes="111111000011011011000000" cont="0"/>
-        <request index="2"  response="000000111100000000000000" foes="111100111111011011000000" cont="1"/>
-        <request index="3"  response="000000111010000000000000" foes="111000111010111011000000" cont="0"/>
-        <request index="4"  response="000000110000000000000000" foes="110000110000100111000000" cont="0"/>
+        <request index="2"  response="000001111100000000000000" foes="111101111111011011000000" cont="1"/>
+        <request index="3"  response="000000111000000000000000" foes="111000111000111011000000" cont="1"/>
+        <request index="4"  response="000000110000000000000000" foes="110000110000100111000000" cont="1"/>
         <request index="5"  response="000000100000000000000000" foes="100000100000100100000000" cont="0"/>
         <request index="6"  response="000001100001000000011111" foes="100001100001101100011111" cont="0"/>
         <request index="7"  response="000101100000000000011110" foes="011111100011111100011110" cont="0"/>
@@ -7289,15 +7344,15 @@
         <request index="10" response="000101110000000010001110" foes="001111110011100010001110" cont="0"/>
         <request index="11" response="000000111000011111111000" foes="111000111000011111111000" cont="0"/>
         <request index="12" response="000001111000010010000111" foes="111001111000011011000111" cont="0"/>
-        <request index="13" response="000111111000010010000110" foes="111111111000010010011110" cont="0"/>
+        <request index="13" response="000111111000010010000110" foes="000111111000010010011110" cont="0"/>
         <request index="14" response="000000000000000000000000" foes="000100000000000000000100" cont="0"/>
         <request index="15" response="000000000000000000000000" foes="001100000011100000001100" cont="0"/>
         <request index="16" response="000000000000000000000000" foes="011100000011111100011100" cont="0"/>
         <request index="17" response="000000000000000000000000" foes="111100000011111111111100" cont="0"/>
-        <request index="18" response="000000000000000000000011" foes="111100000011011011000011" cont="1"/>
+        <request index="18" response="000000000000000000000011" foes="111100000011011011000111" cont="1"/>
         <request index="19" response="000000000000010010000010" foes="000000000010010010000010" cont="0"/>
         <request index="20" response="000001111100000000000110" foes="000001111110010010000110" cont="0"/>
-        <request index="21" response="000001111011110010001110" foes="000001111011110010011110" cont="0"/>
+        <request index="21" response="000001111011110010001110" foes="000001111011110010001110" cont="0"/>
         <request index="22" response="000001110011101110011110" foes="000001110011101110011110" cont="0"/>
         <request index="23" response="000001100011101101111110" foes="000001100011101101111110" cont="0"/>
     </junction>
@@ -7315,13 +7370,13 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="338" type="priority" x="-885.05" y="-1028.70" incLanes="-S.6_0 -Y.3_0 Y.2_0" intLanes=":338_0_0 :338_1_0 :338_2_0 :338_3_0 :338_4_0 :338_6_0" shape="-873.05,-1028.70 -874.66,-1022.70 -879.05,-1018.30 -885.05,-1016.70 -891.05,-1018.30 -895.44,-1022.70 -897.05,-1028.70 -895.44,-1034.70 -891.05,-1039.09 -885.05,-1040.70 -879.05,-1039.09 -874.66,-1034.70" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -7336,74 +7391,74 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="344" type="priority" x="-1053.92" y="148.25" incLanes="N.23h_0 RWY36.2_0 RWY18.1_0" intLanes=":344_0_0 :344_1_0 :344_2_0 :344_3_0 :344_4_0 :344_6_0" shape="-1041.92,148.25 -1043.53,154.25 -1047.92,158.64 -1053.92,160.25 -1059.92,158.64 -1064.31,154.25 -1065.92,148.25 -1064.31,142.25 -1059.92,137.86 -1053.92,136.25 -1047.92,137.86 -1043.53,142.25" customShape="1">
+    <junction id="344" type="priority" x="-1053.92" y="148.25" incLanes="N.23h_0 RWY36.2_0 RWY18.1_0" intLanes=":344_0_0 :344_1_0 :344_2_0 :344_3_0 :344_4_0 :344_5_0" shape="-1041.92,148.25 -1043.53,154.25 -1047.92,158.64 -1053.92,160.25 -1059.92,158.64 -1064.31,154.25 -1065.92,148.25 -1064.31,142.25 -1059.92,137.86 -1053.92,136.25 -1047.92,137.86 -1043.53,142.25" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="345" type="priority" x="-1043.72" y="-3767.49" incLanes="TW.1h_0 RWY36.4_0 RWY18.3_0" intLanes=":345_0_0 :345_1_0 :345_2_0 :345_3_0 :345_4_0 :345_6_0" shape="-1031.72,-3767.49 -1033.33,-3761.49 -1037.72,-3757.10 -1043.72,-3755.49 -1049.72,-3757.10 -1054.11,-3761.49 -1055.72,-3767.49 -1054.11,-3773.49 -1049.72,-3777.88 -1043.72,-3779.49 -1037.72,-3777.88 -1033.33,-3773.49" customShape="1">
+    <junction id="345" type="priority" x="-1043.72" y="-3767.49" incLanes="TW.1h_0 RWY36.4_0 RWY18.3_0" intLanes=":345_0_0 :345_1_0 :345_2_0 :345_3_0 :345_4_0 :345_5_0" shape="-1031.72,-3767.49 -1033.33,-3761.49 -1037.72,-3757.10 -1043.72,-3755.49 -1049.72,-3757.10 -1054.11,-3761.49 -1055.72,-3767.49 -1054.11,-3773.49 -1049.72,-3777.88 -1043.72,-3779.49 -1037.72,-3777.88 -1033.33,-3773.49" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="346" type="priority" x="-1053.48" y="-19.32" incLanes="L.22h_0 RWY36.3_0 RWY18.2_0" intLanes=":346_0_0 :346_1_0 :346_2_0 :346_3_0 :346_4_0 :346_6_0" shape="-1041.48,-19.32 -1043.09,-13.32 -1047.48,-8.93 -1053.48,-7.32 -1059.48,-8.93 -1063.87,-13.32 -1065.48,-19.32 -1063.87,-25.32 -1059.48,-29.71 -1053.48,-31.32 -1047.48,-29.71 -1043.09,-25.32" customShape="1">
+    <junction id="346" type="priority" x="-1053.48" y="-19.32" incLanes="L.22h_0 RWY36.3_0 RWY18.2_0" intLanes=":346_0_0 :346_1_0 :346_2_0 :346_3_0 :346_4_0 :346_5_0" shape="-1041.48,-19.32 -1043.09,-13.32 -1047.48,-8.93 -1053.48,-7.32 -1059.48,-8.93 -1063.87,-13.32 -1065.48,-19.32 -1063.87,-25.32 -1059.48,-29.71 -1053.48,-31.32 -1047.48,-29.71 -1043.09,-25.32" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="347" type="priority" x="3242.04" y="809.58" incLanes="RWY25L.3_0 -R3.1h_0 RWY07R.2_0" intLanes=":347_0_0 :347_6_0 :347_2_0 :347_3_0 :347_4_0 :347_5_0" shape="3254.04,809.58 3252.43,815.58 3248.04,819.98 3242.04,821.58 3236.04,819.98 3231.65,815.58 3230.04,809.58 3231.65,803.58 3236.04,799.19 3242.04,797.58 3248.04,799.19 3252.43,803.58" customShape="1">
+    <junction id="347" type="priority" x="3242.04" y="809.58" incLanes="RWY25L.3_0 -R3.1h_0 RWY07R.2_0" intLanes=":347_0_0 :347_1_0 :347_2_0 :347_3_0 :347_4_0 :347_5_0" shape="3254.04,809.58 3252.43,815.58 3248.04,819.98 3242.04,821.58 3236.04,819.98 3231.65,815.58 3230.04,809.58 3231.65,803.58 3236.04,799.19 3242.04,797.58 3248.04,799.19 3252.43,803.58" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="348" type="priority" x="-435.06" y="-555.96" incLanes="RWY25L.2_0 -R17.1h_0 RWY07R.1_0" intLanes=":348_0_0 :348_6_0 :348_2_0 :348_3_0 :348_4_0 :348_5_0" shape="-423.18,-555.96 -424.77,-550.01 -429.12,-545.67 -435.06,-544.07 -441.00,-545.67 -445.35,-550.01 -446.94,-555.96 -445.35,-561.90 -441.00,-566.25 -435.06,-567.84 -429.12,-566.25 -424.77,-561.90" customShape="1">
+    <junction id="348" type="priority" x="-435.06" y="-555.96" incLanes="RWY25L.2_0 -R17.1h_0 RWY07R.1_0" intLanes=":348_0_0 :348_1_0 :348_2_0 :348_3_0 :348_4_0 :348_5_0" shape="-423.18,-555.96 -424.77,-550.01 -429.12,-545.67 -435.06,-544.07 -441.00,-545.67 -445.35,-550.01 -446.94,-555.96 -445.35,-561.90 -441.00,-566.25 -435.06,-567.84 -429.12,-566.25 -424.77,-561.90" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="349" type="priority" x="3278.43" y="1375.62" incLanes="L1.1h_0 RWY25C.3_0 RWY07C.2_0" intLanes=":349_0_0 :349_1_0 :349_2_0 :349_3_0 :349_4_0 :349_6_0" shape="3290.43,1375.62 3288.82,1381.62 3284.43,1386.01 3278.43,1387.62 3272.43,1386.01 3268.04,1381.62 3266.43,1375.62 3268.04,1369.62 3272.43,1365.22 3278.43,1363.62 3284.43,1365.22 3288.82,1369.62" customShape="1">
+    <junction id="349" type="priority" x="3278.43" y="1375.62" incLanes="L1.1h_0 RWY25C.3_0 RWY07C.2_0" intLanes=":349_0_0 :349_1_0 :349_2_0 :349_3_0 :349_4_0 :349_5_0" shape="3290.43,1375.62 3288.82,1381.62 3284.43,1386.01 3278.43,1387.62 3272.43,1386.01 3268.04,1381.62 3266.43,1375.62 3268.04,1369.62 3272.43,1365.22 3278.43,1363.62 3284.43,1365.22 3288.82,1369.62" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
     <junction id="35" type="dead_end" x="2162.01" y="1489.64" incLanes="-S_B26.1_0" intLanes="" shape="2167.02,1484.06 2157.00,1495.22 2167.02,1484.06 2157.00,1495.22"/>
-    <junction id="350" type="priority" x="-386.77" y="14.47" incLanes="RWY25C.2_0 RWY07C.1_0 L21.1h_0" intLanes=":350_0_0 :350_1_0 :350_2_0 :350_6_0 :350_4_0 :350_5_0" shape="-374.77,14.47 -376.38,20.47 -380.77,24.86 -386.77,26.47 -392.77,24.86 -397.16,20.47 -398.77,14.47 -397.16,8.47 -392.77,4.07 -386.77,2.47 -380.77,4.07 -376.38,8.47" customShape="1">
+    <junction id="350" type="priority" x="-386.77" y="14.47" incLanes="RWY25C.2_0 RWY07C.1_0 L21.1h_0" intLanes=":350_0_0 :350_1_0 :350_2_0 :350_3_0 :350_4_0 :350_5_0" shape="-374.77,14.47 -376.38,20.47 -380.77,24.86 -386.77,26.47 -392.77,24.86 -397.16,20.47 -398.77,14.47 -397.16,8.47 -392.77,4.07 -386.77,2.47 -380.77,4.07 -376.38,8.47" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="351" type="priority" x="-522.96" y="1457.67" incLanes="RWY25R.3_0 P.4h_0 RWY07L.2_0" intLanes=":351_0_0 :351_6_0 :351_2_0 :351_3_0 :351_4_0 :351_5_0" shape="-511.43,1457.67 -512.98,1463.43 -517.20,1467.65 -522.96,1469.20 -528.72,1467.65 -532.94,1463.43 -534.48,1457.67 -532.94,1451.91 -528.72,1447.69 -522.96,1446.15 -517.20,1447.69 -512.98,1451.91" customShape="1">
+    <junction id="351" type="priority" x="-522.96" y="1457.67" incLanes="RWY25R.3_0 P.4h_0 RWY07L.2_0" intLanes=":351_0_0 :351_1_0 :351_2_0 :351_3_0 :351_4_0 :351_5_0" shape="-511.43,1457.67 -512.98,1463.43 -517.20,1467.65 -522.96,1469.20 -528.72,1467.65 -532.94,1463.43 -534.48,1457.67 -532.94,1451.91 -528.72,1447.69 -522.96,1446.15 -517.20,1447.69 -512.98,1451.91" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="352" type="priority" x="-3098.83" y="501.15" incLanes="RWY25R.2_0 P.3h_0 RWY07L.1_0" intLanes=":352_0_0 :352_6_0 :352_2_0 :352_3_0 :352_4_0 :352_5_0" shape="-3089.46,501.15 -3090.71,505.84 -3094.14,509.27 -3098.83,510.53 -3103.52,509.27 -3106.95,505.84 -3108.21,501.15 -3106.95,496.46 -3103.52,493.03 -3098.83,491.77 -3094.14,493.03 -3090.71,496.46" customShape="1">
+    <junction id="352" type="priority" x="-3098.83" y="501.15" incLanes="RWY25R.2_0 P.3h_0 RWY07L.1_0" intLanes=":352_0_0 :352_1_0 :352_2_0 :352_3_0 :352_4_0 :352_5_0" shape="-3089.46,501.15 -3090.71,505.84 -3094.14,509.27 -3098.83,510.53 -3103.52,509.27 -3106.95,505.84 -3108.21,501.15 -3106.95,496.46 -3103.52,493.03 -3098.83,491.77 -3094.14,493.03 -3090.71,496.46" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -7411,11 +7466,11 @@
     </junction>
     <junction id="353" type="priority" x="3333.61" y="630.31" incLanes="R.3_0 S_G14.1_0 S_G12.1_0 S_G10.1_0 S_G8.1_0 S_G6.1_0 S_G2.1_0 S_G4.1_0 S_G11.1_0 S_G13.1_0 S_G15.1_0 S_G1.1_0 S_G3.1_0 S_G5.1_0 S_G7.1_0 S_G9.1_0 S_H2.1_0 S_H4.1_0 S_H6.1_0 S_H8.1_0 S_H12.1_0 R.2_0 R3.1h_0" intLanes=":353_126_0 :353_127_0 :353_128_0 :353_129_0 :353_130_0 :353_131_0 :353_132_0 :353_133_0 :353_134_0 :353_135_0 :353_136_0 :353_11_0 :353_137_0 :353_138_0 :353_139_0 :353_140_0 :353_16_0 :353_17_0 :353_141_0 :353_142_0 :353_143_0 :353_21_0 :353_22_0 :353_23_0 :353_24_0 :353_25_0 :353_26_0 :353_27_0 :353_28_0 :353_29_0 :353_30_0 :353_31_0 :353_32_0 :353_33_0 :353_34_0 :353_35_0 :353_36_0 :353_37_0 :353_38_0 :353_39_0 :353_40_0 :353_41_0 :353_42_0 :353_43_0 :353_44_0 :353_45_0 :353_46_0 :353_47_0 :353_48_0 :353_49_0 :353_50_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_65_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_144_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_93_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_103_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_115_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0 :353_125_0" shape="3345.61,630.31 3344.00,636.31 3339.61,640.70 3333.61,642.31 3327.61,640.70 3323.22,636.31 3321.61,630.31 3323.22,624.31 3327.61,619.92 3333.61,618.31 3339.61,619.92 3344.00,624.31" customShape="1">
         <request index="0"  response="000000000000000000000000001111110111111111011101101101101100000000000000000000000000000000000000000000000000000000000000000000" foes="000001111101111111111100001111110111111111111111111111111111101101101101101101101101101101101101101101100000000000000000000000" cont="1"/>
-        <request index="1"  response="000000000000000000000000000000000000000011000100100100101101001101101101101001001001001001001001001000000000000000000000000000" foes="000000000000000000011000000000000000000011000110110110111111011111111111111011011011011011011011011011100000000000000000000000" cont="1"/>
-        <request index="2"  response="000000000000000000000000000000000000000111000100101101101101001101101101101001001001001001001001000000000000000000000000000000" foes="000000000000000000111000000000000000000111000110111111111111011111111111111011011011011011011011011101100000000000000000000000" cont="1"/>
-        <request index="3"  response="000000000000000000000000000000000000001111000101101101101101001101101101101001001001001001001000000000000000000000000000000000" foes="000000000000000001111000000000000000001111000111111111111111011111111111111011011011011011011011101101100000000000000000000000" cont="1"/>
-        <request index="4"  response="000000000000000000000000000000000000011111000101101101101101001101101101101001001001001001000000000000000000000000000000000000" foes="000000000000000011111000000000000000011111000111111111111111011111111111111011011011011011011101101101100000000000000000000000" cont="1"/>
-        <request index="5"  response="000000000000000000000000000000000000111111001101101101101101001101101101101001001001001000000000000000000000000000000000000000" foes="000000000000000111111000000000000000111111001111111111111111011111111111111011011011011011101101101101100000000000000000000000" cont="1"/>
+        <request index="1"  response="000000000000000000000000000000000000000011001101101101101101001101101101101001001001001001001001001000000000000000000000000000" foes="000000000000000000011000000000000000000011101111111111111111011111111111111011011011011011011011011011100000000000000000000000" cont="1"/>
+        <request index="2"  response="000000000000000000000000000000000000000111001101101101101101001101101101101001001001001001001001000000000000000000000000000000" foes="000000000000000000111000000000000000000111101111111111111111011111111111111011011011011011011011011101100000000000000000000000" cont="1"/>
+        <request index="3"  response="000000000000000000000000000000000000001111001101101101101101001101101101101001001001001001001000000000000000000000000000000000" foes="000000000000000001111000000000000000001111101111111111111111011111111111111011011011011011011011101101100000000000000000000000" cont="1"/>
+        <request index="4"  response="000000000000000000000000000000000000011111001101101101101101001101101101101001001001001001000000000000000000000000000000000000" foes="000000000000000011111000000000000000011111101111111111111111011111111111111011011011011011011101101101100000000000000000000000" cont="1"/>
+        <request index="5"  response="000000000000000000000000000000000000111111001101101101101101001101101101101001001001001000000000000000000000000000000000000000" foes="000000000000000111111000000000000000111111101111111111111111011111111111111011011011011011101101101101100000000000000000000000" cont="1"/>
         <request index="6"  response="000000000000000000000000000000000011111111001101101101101101001101101101101001001000000000000000000000000000000000000000000000" foes="000000000000011111111000000000000011111111101111111111111111011111111111111011011011101101101101101101100000000000000000000000" cont="1"/>
         <request index="7"  response="000000000000000000000000000000000010111111001101101101101101001101101101101001001001000000000000000000000000000000000000000000" foes="000000000000010111111000000000000010111111101111111111111111011111111111111011011011011101101101101101100000000000000000000000" cont="1"/>
         <request index="8"  response="000000000000000000000000000000010111111111011101101101101101001101101101100000000000000000000000000000000000000000000000000000" foes="000000000001111111111100000000010111111111111111111111111111011111111111111101101101101101101101101101100000000000000000000000" cont="1"/>
@@ -7434,66 +7489,66 @@
         <request index="21" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000" foes="111111111111111111111100000000000000000000101101101101101101101101101101101101101101101101101101101101100000000000000000000000" cont="0"/>
         <request index="22" response="000000000000000000000000000000000000000001000010010010010010000000000000000000000000000000000000000000000000000000000000000000" foes="000000000000000000001000000000000000000001000010010010010010010010010010010010010010010010010010010010000000000000000000000000" cont="0"/>
         <request index="23" response="000000000000000000000000000000000000000001100000000000000000000000000000000000000000000000000000000000001111111111111111111111" foes="000000000000000000001000000000000000000001100110110110110110110110110110110110110110110110110110110110001111111111111111111111" cont="0"/>
-        <request index="24" response="111111111111111111110100000000000000000001100010010010010010100000000000000100100100100100100100100100001111111111011111111111" foes="111111111111111111110100000000000000000001101111111111111111111111111111111111111111111111111111111110001111111111011111111111" cont="0"/>
+        <request index="24" response="111111111111111111110100000000000000000001100010010010010010100000000000000100100100100100100100100100001111111111011111111111" foes="111111111111111111111100000000000000000001101111111111111111111111111111111111111111111111111111111110001111111111011111111111" cont="0"/>
         <request index="25" response="000000000000000000010000000000000000000011000010010010010010000000000000000000000000000000000000000001110000000000000000000010" foes="000000000000000000011000000000000000000011000010010010010010010010010010010010010010010010010010010001110000000000000000000010" cont="0"/>
         <request index="26" response="000000000000000000000000000000000000000011100000000000000000000000000000000000000000000000000000000000101111111111111111111101" foes="000000000000000000011000000000000000000011100110110110110110110110110110110110110110110110110110110001101111111111111111111101" cont="0"/>
-        <request index="27" response="111111111111111111100100000000000000000011100010010010010010100000000000000100100100100100100100100001001111111111011111111101" foes="111111111111111111100100000000000000000011101111111111111111111111111111111111111111111111111111110001001111111111011111111111" cont="0"/>
+        <request index="27" response="111111111111111111100100000000000000000011100010010010010010100000000000000100100100100100100100100001001111111111011111111101" foes="111111111111111111101100000000000000000011101111111111111111111111111111111111111111111111111111110001001111111111011111111111" cont="0"/>
         <request index="28" response="000000000000000000010000000000000000000111000010010010010010000000000000000000000000000000000000001111110000000000000000000110" foes="000000000000000000111000000000000000000111000010010010010010010010010010010010010010010010010010001111110000000000000000000110" cont="0"/>
         <request index="29" response="000000000000000000000000000000000000000111100000000000000000000000000000000000000000000000000000000100101111111111111111111001" foes="000000000000000000111000000000000000000111100110110110110110110110110110110110110110110110110110001101101111111111111111111001" cont="0"/>
-        <request index="30" response="111111111111111111000100000000000000000111100010010010010010100000000000000100100100100100100100001001001111111111011111111001" foes="111111111111111111000100000000000000000111101111111111111111111111111111111111111111111111111110001001001111111111011111111111" cont="0"/>
+        <request index="30" response="111111111111111111000100000000000000000111100010010010010010100000000000000100100100100100100100001001001111111111011111111001" foes="111111111111111111001100000000000000000111101111111111111111111111111111111111111111111111111110001001001111111111011111111001" cont="0"/>
         <request index="31" response="000000000000000001010000000000000000001111000010010010010010000000000000000000000000000000000001111111110000000000000000001110" foes="000000000000000001111000000000000000001111000010010010010010010010010010010010010010010010010001111111110000000000000000001110" cont="0"/>
         <request index="32" response="000000000000000000000000000000000000001111100000000000000000000000000000000000000000000000000000100100101111111111111111110001" foes="000000000000000001111000000000000000001111100110110110110110110110110110110110110110110110110001101101101111111111111111110001" cont="0"/>
-        <request index="33" response="111111111111111110000100000000000000001111100010010010010010100000000000000100100100100100100001001001001111111111011111110001" foes="111111111111111110000100000000000000001111101111111111111111111111111111111111111111111111110001001001001111111111011111111111" cont="0"/>
+        <request index="33" response="111111111111111110000100000000000000001111100010010010010010100000000000000100100100100100100001001001001111111111011111110001" foes="111111111111111110001100000000000000001111101111111111111111111111111111111111111111111111110001001001001111111111011111110001" cont="0"/>
         <request index="34" response="000000000000000011010000000000000000011111000010010010010010000000000000000000000000000000001111111111110000000000000000011110" foes="000000000000000011111000000000000000011111000010010010010010010010010010010010010010010010001111111111110000000000000000011110" cont="0"/>
         <request index="35" response="000000000000000000000000000000000000011111100000000000000000000000000000000000000000000000000100100100101111111111111111100001" foes="000000000000000011111000000000000000011111100110110110110110110110110110110110110110110110001101101101101111111111111111100001" cont="0"/>
-        <request index="36" response="111111111111111100000100000000000000011111100010010010010010100000000000000100100100100100001001001001001111111111011111100001" foes="111111111111111100000100000000000000011111101111111111111111111111111111111111111111111110001001001001001111111111011111111111" cont="0"/>
+        <request index="36" response="111111111111111100000100000000000000011111100010010010010010100000000000000100100100100100001001001001001111111111011111100001" foes="111111111111111100001100000000000000011111101111111111111111111111111111111111111111111110001001001001001111111111011111100001" cont="0"/>
         <request index="37" response="000000000000000111010000000000000000111111000010010010010010000000000000000000000000000001111111111111110000000000000000111110" foes="000000000000000111111000000000000000111111000010010010010010010010010010010010010010010001111111111111110000000000000000111110" cont="0"/>
         <request index="38" response="000000000000000000000000000000000000111111100000000000000000000000000000000000000000000000100100100100101111111111111111000001" foes="000000000000000111111000000000000000111111100110110110110110110110110110110110110110110001101101101101101111111111111111000001" cont="0"/>
-        <request index="39" response="111111111111111000000100000000000000111111100010010010010010100000000000000100100100100001001001001001001111111111011111000001" foes="111111111111111000000100000000000000111111101111111111111111111111111111111111111111110001001001001001001111111111011111111111" cont="0"/>
+        <request index="39" response="111111111111111000000100000000000000111111100010010010010010100000000000000100100100100001001001001001001111111111011111000001" foes="111111111111111000001100000000000000111111101111111111111111111111111111111111111111110001001001001001001111111111011111000001" cont="0"/>
         <request index="40" response="000000000000010111010000000000000010111111000010010010010010000000000000000000000000001111111111111111110000000000000010111110" foes="000000000000010111111000000000000010111111000010010010010010010010010010010010010010001111111111111111110000000000000010111110" cont="0"/>
         <request index="41" response="000000000000000000000000000000000010111111100000000000000000000000000000000000000000000100100100100100101111111111111101000001" foes="000000000000010111111000000000000010111111100110110110110110110110110110110110110110001101101101101101101111111111111101000001" cont="0"/>
-        <request index="42" response="111111111111101000000100000000000010111111100010010010010010100000000000000100100100001001001001001001001111111111011101000001" foes="111111111111101000000100000000000010111111101111111111111111111111111111111111111110001001001001001001001111111111011111111111" cont="0"/>
+        <request index="42" response="111111111111101000000100000000000010111111100010010010010010100000000000000100100100001001001001001001001111111111011101000001" foes="111111111111101000001100000000000010111111101111111111111111111111111111111111111110001001001001001001001111111111011101000001" cont="0"/>
         <request index="43" response="000000000000011111010000000000000011111111000010010010010010000000000000000000000001111111111111111111110000000000000011111110" foes="000000000000011111111000000000000011111111000010010010010010010010010010010010010001111111111111111111110000000000000011111110" cont="0"/>
         <request index="44" response="000000000000000000000000000000000011111111100000000000000000000000000000000000000000100100100100100100101111111111111100000001" foes="000000000000011111111000000000000011111111100110110110110110110110110110110110110001101101101101101101101111111111111100000001" cont="0"/>
-        <request index="45" response="111111111111100000000100000000000011111111100010010010010010100000000000000100100001001001001001001001001111111111011100000001" foes="111111111111100000000100000000000011111111101111111111111111111111111111111111110001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="45" response="111111111111100000000100000000000011111111100010010010010010100000000000000100100001001001001001001001001111111111011100000001" foes="111111111111100000001100000000000011111111101111111111111111111111111111111111110001001001001001001001001111111111011100000001" cont="0"/>
         <request index="46" response="000000000000011111010000000000010011111111000010010010010010000000000000000000001111111111111111111111110000000000010011111110" foes="000000000000011111111100000000010011111111000010010010010010010010010010010010001111111111111111111111110000000000010011111110" cont="0"/>
         <request index="47" response="000000000000000000000000000000010011111111100000000000000000000000000000000000000100100100100100100100101111111111101100000001" foes="000000000000011111111100000000010011111111100110110110110110110110110110110110001101101101101101101101101111111111101100000001" cont="0"/>
-        <request index="48" response="111111111111100000000000000000010011111111100010010010010010100000000000000100001001001001001001001001001111111111001100000001" foes="111111111111100000000000000000010011111111101111111111111111111111111111111110001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="48" response="111111111111100000000000000000010011111111100010010010010010100000000000000100001001001001001001001001001111111111001100000001" foes="111111111111100000001000000000010011111111101111111111111111111111111111111110001001001001001001001001001111111111001100000001" cont="0"/>
         <request index="49" response="000000000001011111010000000000010011111111010010010010010010000000000000000001111111111111111111111111110000000000011011111110" foes="000000000001011111111100000000010011111111010010010010010010010010010010010001111111111111111111111111110000000000011011111110" cont="0"/>
         <request index="50" response="000000000000000000000000000000010011111111110000000000000000000000000000000000100100100100100100100100101111111111100100000001" foes="000000000001011111111100000000010011111111110110110110110110110110110110110001101101101101101101101101101111111111100100000001" cont="0"/>
-        <request index="51" response="111111111110100000000000000000010011111111110010010010010010100000000000000001001001001001001001001001001111111111000100000001" foes="111111111110100000000000000000010011111111111111111111111111111111111111110001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="51" response="111111111110100000000000000000010011111111110010010010010010100000000000000001001001001001001001001001001111111111000100000001" foes="111111111110100000001000000000010011111111111111111111111111111111111111110001001001001001001001001001001111111111000100000001" cont="0"/>
         <request index="52" response="000000000001111111010000000000010111111111010010010010010010000000000000001111111111111111111111111111110000000000011111111110" foes="000000000001111111111100000000010111111111010010010010010010010010010010001111111111111111111111111111110000000000011111111110" cont="0"/>
-        <request index="53" response="000000000001111111010000000000010111111111111011011011011011101001001000001101101101101101101101101101101111111111100000000001" foes="000000000001111111111100000000010111111111111111111111111111111111111110001101101101101101101101101101101111111111111111111111" cont="0"/>
-        <request index="54" response="111111111110000000000000000000010111111111110010010010010010100000000000001001001001001001001001001001001111111111000000000001" foes="111111111110000000000000000000010111111111111111111111111111111111111110001001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="53" response="000000000001111111010000000000010111111111110010010010010010100000000000001101101101101101101101101101101111111111100000000001" foes="000000000001111111111100000000010111111111110110110110110110110110110110001101101101101101101101101101101111111111111111111111" cont="0"/>
+        <request index="54" response="111111111110000000000000000000010111111111110010010010010010100000000000001001001001001001001001001001001111111111000000000001" foes="111111111110000000001000000000010111111111111111111111111111111111111110001001001001001001001001001001001111111111000000000001" cont="0"/>
         <request index="55" response="000000000001111111010000001000010111111111010010010010010010000000000001111111111111111111111111111111110000001000011111111110" foes="000001000001111111111100001000010111111111010010010010010010010010010001111111111111111111111111111111110000001000011111111110" cont="0"/>
-        <request index="56" response="000000000001111111010000001000010111111111111011011011011011101001000001101101101101101101101101101101101111110111100000000001" foes="000001000001111111111100001000010111111111111111111111111111111111110001101101101101101101101101101101101111111111111111111111" cont="0"/>
-        <request index="57" response="111110111110000000000000001000010111111111110010010010010010100000000001001001001001001001001001001001001111110111000000000001" foes="111110111110000000000000001000010111111111111111111111111111111111110001101001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="56" response="000000000001111111010000001000010111111111110010010010010010100000000001101101101101101101101101101101101111110111100000000001" foes="000001000001111111111100001000010111111111110110110110110110110110110001101101101101101101101101101101101111110111111111111111" cont="0"/>
+        <request index="57" response="111110111110000000000000001000010111111111110010010010010010100000000001001001001001001001001001001001001111110111000000000001" foes="111110111110000000001000001000010111111111111111111111111111111111110001001001001001001001001001001001001111110111000000000001" cont="0"/>
         <request index="58" response="000000000001111111010000001100010111111111010010010010010010000000001111111111111111111111111111111111110000001100011111111110" foes="000001100001111111111100001100010111111111010010010010010010010010001111111111111111111111111111111111110000001100011111111110" cont="0"/>
-        <request index="59" response="000000000001111111010000001100010111111111111011011011011011101000001101101101101101101101101101101101101111110011100000000001" foes="000001100001111111111100001100010111111111111111111111111111111110001101101101101101101101101101101101101111111111111111111111" cont="0"/>
-        <request index="60" response="111110011110000000000000001100010111111111110010010010010010100000001001001001001001001001001001001001001111110011000000000001" foes="111110011110000000000000001100010111111111111111111111111111111110001101101001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="59" response="000000000001111111010000001100010111111111110010010010010010100000001101101101101101101101101101101101101111110011100000000001" foes="000001100001111111111100001100010111111111110110110110110110110110001101101101101101101101101101101101101111111111111111111111" cont="0"/>
+        <request index="60" response="111110011110000000000000001100010111111111110010010010010010100000001001001001001001001001001001001001001111110011000000000001" foes="111110011110000000001000001100010111111111111111111111111111111110001001001001001001001001001001001001001111110011000000000001" cont="0"/>
         <request index="61" response="000000000001111111010000001110010111111111010010010010010010000001111111111111111111111111111111111111110000001110011111111110" foes="000001110001111111111100001110010111111111010010010010010010010001111111111111111111111111111111111111110000001110011111111110" cont="0"/>
-        <request index="62" response="000000000001111111010000001110010111111111111011011011011011100001101101101101101101101101101101101101101111110001100000000001" foes="000001110001111111111100001110010111111111111111111111111111110001101101101101101101101101101101101101101111111111111111111111" cont="0"/>
-        <request index="63" response="111110001110000000000000001110010111111111110010010010010010100001001001001001001001001001001001001001001111110001000000000001" foes="111110001110000000000000001110010111111111111111111111111111110001101101101001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="62" response="000000000001111111010000001110010111111111110010010010010010100001101101101101101101101101101101101101101111110001100000000001" foes="000001110001111111111100001110010111111111110110110110110110110001101101101101101101101101101101101101101111111111111111111111" cont="0"/>
+        <request index="63" response="111110001110000000000000001110010111111111110010010010010010100001001001001001001001001001001001001001001111110001000000000001" foes="111110001110000000001000001110010111111111111111111111111111110001001001001001001001001001001001001001001111110001000000000001" cont="0"/>
         <request index="64" response="000000000001111111010000001111010111111111010010010010010010001111111111111111111111111111111111111111110000001111011111111110" foes="000001111001111111111100001111010111111111010010010010010010001111111111111111111111111111111111111111110000001111011111111110" cont="0"/>
         <request index="65" response="000000000000000000000000001111010111111111110000000000000000000000000000000100100100100100100100100100101111110000100000000001" foes="000001111001111111111100001111010111111111110110110110110110001101101101101101101101101101101101101101101111110000100000000001" cont="0"/>
-        <request index="66" response="111110000110000000000000001111010111111111110010010010010010001001001001001001001001001001001001001001001111110000000000000001" foes="111110000110000000000000001111010111111111111111111111111110001101101101101001001001001001001001001001001111111111011111111111" cont="0"/>
+        <request index="66" response="111110000110000000000000001111010111111111110010010010010010001001001001001001001001001001001001001001001111110000000000000001" foes="111110000110000000001000001111010111111111111111111111111110001001001001001001001001001001001001001001001111110000000000000001" cont="0"/>
         <request index="67" response="000000000000000000000000001111110111111111010000000000000000100000000000000100100100100100100100100100100000001111011111111111" foes="000001111101111111111100001111110111111111010010010010010001111111111111111111111111111111111111111111110000001111011111111111" cont="0"/>
-        <request index="68" response="000000000101111111010000001111110111111111110011011011010001101101101101101101101101101101101101101101101111110000100000000000" foes="000001111101111111111100001111110111111111111111111111110001101101101101101101101101101101101101101101101111111111111111111111" cont="0"/>
-        <request index="69" response="111110000010000000000000001111110111111111110010010010010001001001001001001001001001001001001001001001001111110000000000000000" foes="111110000010000000000000001111110111111111111111111111110001001101101101101001001001001001001001001001001111111111011111111101" cont="0"/>
+        <request index="68" response="000000000101111111010000001111110111111111110010010010010001101101101101101101101101101101101101101101101111110000100000000000" foes="000001111101111111111100001111110111111111110110110110110001101101101101101101101101101101101101101101101111110000100000000000" cont="0"/>
+        <request index="69" response="111110000010000000000000001111110111111111110010010010010001001001001001001001001001001001001001001001001111110000000000000000" foes="111110000010000000001000001111110111111111111111111111110001001001001001001001001001001001001001001001001111110000000000000000" cont="0"/>
         <request index="70" response="000000000000000000000000011111110111111111010000000000000010100000000000000100100100100100100100100100100000011111011111111111" foes="000011111101111111111100011111110111111111010010010010001111111111111111111111111111111111111111111111110000011111011111111111" cont="0"/>
-        <request index="71" response="000000000101111111010000011111110111111111110011011010001101101101101101101101101101101101101101101101101111100000100000000000" foes="000011111101111111111100011111110111111111111111111110001101101101101101101101101101101101101101101101101111101111111111111111" cont="0"/>
-        <request index="72" response="111100000010000000000000011111110111111111110010010010001001001001001001001001001001001001001001001001001111100000000000000000" foes="111100000010000000000000011111110111111111111111111110001001001101101101101001001001001001001001001001001111101111011111111101" cont="0"/>
+        <request index="71" response="000000000101111111010000011111110111111111110010010010001101101101101101101101101101101101101101101101101111100000100000000000" foes="000011111101111111111100011111110111111111110110110110001101101101101101101101101101101101101101101101101111100000100000000000" cont="0"/>
+        <request index="72" response="111100000010000000000000011111110111111111110010010010001001001001001001001001001001001001001001001001001111100000000000000000" foes="111100000010000000000000011111110111111111111111111110001001001001001001001001001001001001001001001001001111100000000000000000" cont="0"/>
         <request index="73" response="000000000000000000000000111111110111111111010000000000010010100000000000000100100100100100100100100100100000111111011111111111" foes="000111111101111111111100111111110111111111010010010001111111111111111111111111111111111111111111111111110000111111011111111111" cont="0"/>
-        <request index="74" response="000000000101111111010000111111110111111111110011010001101101101101101101101101101101101101101101101101101111000000100000000000" foes="000111111101111111111100111111110111111111111111110001101101101101101101101101101101101101101101101101101111001111111111111111" cont="0"/>
-        <request index="75" response="111000000010000000000000111111110111111111110010010001001001001001001001001001001001001001001001001001001111000000000000000000" foes="111000000010000000000000111111110111111111111111110001001001001101101101101001001001001001001001001001001111001111011111111101" cont="0"/>
+        <request index="74" response="000000000101111111010000111111110111111111110010010001101101101101101101101101101101101101101101101101101111000000100000000000" foes="000111111101111111111100111111110111111111110110110001101101101101101101101101101101101101101101101101101111000000100000000000" cont="0"/>
+        <request index="75" response="111000000010000000000000111111110111111111110010010001001001001001001001001001001001001001001001001001001111000000000000000000" foes="111000000010000000000000111111110111111111111111110001001001001001001001001001001001001001001001001001001111000000000000000000" cont="0"/>
         <request index="76" response="000000000000000000000001111111110111111111010000000010010010100000000000000100100100100100100100100100100001111111011111111111" foes="001111111101111111111101111111110111111111010010001111111111111111111111111111111111111111111111111111110001111111011111111111" cont="0"/>
-        <request index="77" response="000000000101111111010001111111110111111111110010001101101101101101101101101101101101101101101101101101101110000000100000000000" foes="001111111101111111111101111111110111111111111110001101101101101101101101101101101101101101101101101101101111001111111101111111" cont="0"/>
-        <request index="78" response="110000000010000000000001111111110111111111110010001001001001001001001001001001001001001001001001001001001110000000000000000000" foes="110000000010000000000001111111110111111111111110001001001001001101101101101001001001001001001001001001001110001111011111111001" cont="0"/>
+        <request index="77" response="000000000101111111010001111111110111111111110010001101101101101101101101101101101101101101101101101101101110000000100000000000" foes="001111111101111111111101111111110111111111110110001101101101101101101101101101101101101101101101101101101110000000100000000000" cont="0"/>
+        <request index="78" response="110000000010000000000001111111110111111111110010001001001001001001001001001001001001001001001001001001001110000000000000000000" foes="110000000010000000000001111111110111111111111110001001001001001001001001001001001001001001001001001001001110000000000000000000" cont="0"/>
         <request index="79" response="000000000000000000000011111111110111111111010000010010010010100000000000000100100100100100100100100100100011111111011111111111" foes="011111111101111111111111111111110111111111010001111111111111111111111111111111111111111111111111111111110011111111011111111111" cont="0"/>
-        <request index="80" response="000000000101111111010011111111110111111111110001101101101101101101101101101101101101101101101101101101101100000000100000000000" foes="011111111101111111111111111111110111111111110001101101101101101101101101101101101101101101101101101101101111001111111111111111" cont="0"/>
-        <request index="81" response="100000000010000000000011111111110111111111110001001001001001001001001001001001001001001001001001001001001100000000000000000000" foes="100000000010000000000011111111110111111111110001001001001001001101101101101001001001001001001001001001001100001111011111000001" cont="0"/>
+        <request index="80" response="000000000101111111010011111111110111111111110001101101101101101101101101101101101101101101101101101101101100000000100000000000" foes="011111111101111111111111111111110111111111110001101101101101101101101101101101101101101101101101101101101100000000100000000000" cont="0"/>
+        <request index="81" response="100000000010000000000011111111110111111111110001001001001001001001001001001001001001001001001001001001001100000000000000000000" foes="100000000010000000000011111111110111111111110001001001001001001001001001001001001001001001001001001001001100000000000000000000" cont="0"/>
         <request index="82" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000110000000000000000" foes="111111111101100000000000000000000000000000001111111111111111111111111111111110000000000000000000000000000111111111001100000001" cont="0"/>
-        <request index="83" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001111001111111111000001" foes="111111111101111111111100000000000000000000001101101101101101101101101101101101101101101101101101101101101111001111111111000001" cont="1"/>
+        <request index="83" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001000000000100000000110" foes="111111111101111111111100000000000000000000001101101101101101101101101101101101101101101101101101101101101000000000100000000110" cont="1"/>
         <request index="84" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000" foes="111111111101111111111100000000000000000000001111111111111111111111111111111111111111111111111111111111110111111111011111111111" cont="0"/>
         <request index="85" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000110000000000000000" foes="111111111101111111110100000000000000000000001111111111111111111111111111111111111111111111111111111110000111111111011111111111" cont="0"/>
         <request index="86" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000110000000000000000" foes="111111111101111111100100000000000000000000001111111111111111111111111111111111111111111111111111110000000111111111011111111101" cont="0"/>
@@ -7515,7 +7570,7 @@
         <request index="102" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000" foes="111000000000000000000000000000000000000000001111110000000000000000000000000000000000000000000000000000000111000000000000000000" cont="0"/>
         <request index="103" response="000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000" foes="110000000000000000000000000000000000000000001110000000000000000000000000000000000000000000000000000000000110000000000000000000" cont="0"/>
         <request index="104" response="000000000000000000000000000000010011111111100110110110110110110110110110110110110000000000000000000000001111111111011100000001" foes="000000000000000000000000000000010011111111100110110110110110110110110110110110111001001001001001001001001111111111011100000001" cont="0"/>
-        <request index="105" response="000000000000000000000000000000000000000001100110110110110110110110110110110110110110110110110110110110111111111111011111111111" foes="000000000000000000000000000000000000000001100110110110110110110110110110110110110110110110110110110110111111111111011111111111" cont="0"/>
+        <request index="105" response="000000000000000000000000000000000000000001101111111111111111111111111111111111111111111111111111111111111111111111011111111111" foes="000000000000000000000000000000000000000001101111111111111111111111111111111111111111111111111111111111111111111111011111111111" cont="0"/>
         <request index="106" response="000000000000000000000000000000000000000011100010010010010010100000000000000100100100100100100100100100001111111111011111111111" foes="000000000000000000000000000000000000000011100110110110110110110110110110110110110110110110110110110111001111111111011111111111" cont="0"/>
         <request index="107" response="000000000000000000000000000000000000000111100110110110110110110110110110110110110110110110110110110000001111111111011111111101" foes="000000000000000000000000000000000000000111100110110110110110110110110110110110110110110110110110111001001111111111011111111101" cont="0"/>
         <request index="108" response="000000000000000000000000000000000000001111100010010010010010100000000000000100100100100100100100000000001111111111011111111001" foes="000000000000000000000000000000000000001111100110110110110110110110110110110110110110110110110111001001001111111111011111111001" cont="0"/>
@@ -7660,176 +7715,194 @@
     <junction id="thr25R" type="dead_end" x="-495.95" y="1467.70" incLanes="RWY07L.3_0" intLanes="" shape="-488.12,1446.61 -503.78,1488.79 -488.12,1446.61 -503.78,1488.79"/>
     <junction id="thr36" type="dead_end" x="-1043.62" y="-3805.32" incLanes="RWY18.4_0" intLanes="" shape="-1066.12,-3805.38 -1021.12,-3805.26 -1066.12,-3805.38 -1021.12,-3805.26"/>
 
-    <junction id=":208_6_0" type="internal" x="1948.57" y="114.28" incLanes=":208_1_0 R.1_0" intLanes=":208_3_0 :208_4_0 :208_5_0"/>
-    <junction id=":209_70_0" type="internal" x="1980.34" y="21.71" incLanes=":209_7_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0"/>
-    <junction id=":209_71_0" type="internal" x="1980.33" y="21.82" incLanes=":209_8_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_33_0 :209_35_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0 :209_62_0 :209_63_0"/>
-    <junction id=":209_72_0" type="internal" x="1980.31" y="21.99" incLanes=":209_11_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_33_0 :209_35_0 :209_37_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0 :209_62_0 :209_63_0 :209_64_0"/>
-    <junction id=":209_73_0" type="internal" x="1977.26" y="23.21" incLanes=":209_55_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_7_0 :209_8_0 :209_10_0 :209_11_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_22_0 :209_23_0 :209_24_0 :209_25_0 :209_26_0 :209_27_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0"/>
-    <junction id=":209_74_0" type="internal" x="1976.95" y="23.48" incLanes=":209_56_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_7_0 :209_8_0 :209_10_0 :209_11_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_26_0 :209_27_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0"/>
-    <junction id=":209_75_0" type="internal" x="1977.04" y="23.29" incLanes=":209_57_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_7_0 :209_8_0 :209_10_0 :209_11_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_24_0 :209_25_0 :209_26_0 :209_27_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0"/>
-    <junction id=":209_76_0" type="internal" x="1976.82" y="23.45" incLanes=":209_58_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_7_0 :209_8_0 :209_10_0 :209_11_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0"/>
-    <junction id=":209_77_0" type="internal" x="1976.94" y="23.22" incLanes=":209_59_0" intLanes=":209_0_0 :209_1_0 :209_2_0 :209_3_0 :209_4_0 :209_5_0 :209_6_0 :209_7_0 :209_8_0 :209_10_0 :209_11_0 :209_12_0 :209_13_0 :209_14_0 :209_15_0 :209_16_0 :209_17_0 :209_28_0 :209_29_0 :209_30_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0"/>
-    <junction id=":210_14_0" type="internal" x="3553.75" y="606.25" incLanes=":210_1_0 S.3_0" intLanes=":210_5_0 :210_7_0 :210_9_0 :210_10_0 :210_11_0 :210_12_0 :210_13_0"/>
-    <junction id=":210_15_0" type="internal" x="3553.78" y="606.19" incLanes=":210_2_0 S.3_0" intLanes=":210_5_0 :210_7_0 :210_8_0 :210_9_0 :210_11_0 :210_12_0 :210_13_0"/>
-    <junction id=":210_16_0" type="internal" x="3554.11" y="605.53" incLanes=":210_3_0 S.3_0" intLanes=":210_5_0 :210_6_0 :210_7_0 :210_8_0 :210_9_0 :210_12_0 :210_13_0"/>
-    <junction id=":220_6_0" type="internal" x="3945.46" y="1674.02" incLanes=":220_3_0 S.4_0" intLanes=":220_0_0 :220_1_0 :220_5_0"/>
-    <junction id=":221_10_0" type="internal" x="-386.87" y="504.35" incLanes=":221_4_0 -NN.2_0" intLanes=":221_0_0 :221_1_0 :221_2_0 :221_7_0 :221_9_0"/>
-    <junction id=":222_10_0" type="internal" x="-755.93" y="367.64" incLanes=":222_6_0 NN.1_0" intLanes=":222_1_0 :222_2_0 :222_3_0 :222_4_0 :222_9_0"/>
-    <junction id=":222_11_0" type="internal" x="-756.93" y="368.55" incLanes=":222_7_0 NN.1_0" intLanes=":222_0_0 :222_3_0 :222_4_0 :222_9_0"/>
-    <junction id=":228_6_0" type="internal" x="-1017.27" y="373.94" incLanes=":228_5_0 -P1.2_0" intLanes=":228_1_0 :228_2_0 :228_3_0"/>
-    <junction id=":229_6_0" type="internal" x="-877.42" y="418.26" incLanes=":229_3_0 -P1.3_0" intLanes=":229_0_0 :229_1_0 :229_5_0"/>
-    <junction id=":231_6_0" type="internal" x="-1175.03" y="348.58" incLanes=":231_3_0 P1.1_0" intLanes=":231_0_0 :231_1_0 :231_5_0"/>
-    <junction id=":232_10_0" type="internal" x="-1202.43" y="434.30" incLanes=":232_4_0 -N19.2_0" intLanes=":232_0_0 :232_1_0 :232_2_0 :232_7_0 :232_9_0"/>
-    <junction id=":232_11_0" type="internal" x="-1202.44" y="434.28" incLanes=":232_5_0 -N19.2_0" intLanes=":232_1_0 :232_2_0 :232_7_0 :232_8_0"/>
-    <junction id=":236_6_0" type="internal" x="2726.69" y="1747.43" incLanes=":236_3_0 -N3.2_0" intLanes=":236_0_0 :236_1_0 :236_5_0"/>
-    <junction id=":237_14_0" type="internal" x="2655.87" y="1780.74" incLanes=":237_4_0 -N3.3_0" intLanes=":237_1_0 :237_7_0 :237_9_0 :237_10_0 :237_11_0 :237_12_0"/>
-    <junction id=":237_15_0" type="internal" x="2655.84" y="1780.01" incLanes=":237_5_0 -N3.3_0" intLanes=":237_1_0 :237_7_0 :237_8_0 :237_11_0 :237_12_0"/>
-    <junction id=":237_16_0" type="internal" x="2642.85" y="1788.46" incLanes=":237_13_0 N3.1_0" intLanes=":237_1_0 :237_2_0 :237_3_0 :237_7_0 :237_9_0"/>
-    <junction id=":238_10_0" type="internal" x="2577.44" y="1816.16" incLanes=":238_4_0 -N3.4_0" intLanes=":238_1_0 :238_6_0 :238_7_0 :238_8_0"/>
-    <junction id=":238_11_0" type="internal" x="2567.69" y="1823.23" incLanes=":238_9_0 N3.3_0" intLanes=":238_1_0 :238_2_0 :238_3_0 :238_6_0"/>
-    <junction id=":242_6_0" type="internal" x="2381.14" y="1565.96" incLanes=":242_3_0 S_B23.1_0" intLanes=":242_0_0 :242_5_0"/>
-    <junction id=":244_14_0" type="internal" x="1995.36" y="1411.98" incLanes=":244_6_0 -N5.1_0" intLanes=":244_1_0 :244_2_0 :244_3_0 :244_9_0 :244_11_0 :244_12_0 :244_13_0"/>
-    <junction id=":244_15_0" type="internal" x="1995.15" y="1411.87" incLanes=":244_7_0 -N5.1_0" intLanes=":244_2_0 :244_3_0 :244_9_0 :244_10_0 :244_12_0"/>
-    <junction id=":245_18_0" type="internal" x="2093.51" y="1627.35" incLanes=":245_3_0 N5.1_0" intLanes=":245_6_0 :245_8_0 :245_9_0 :245_10_0 :245_11_0 :245_15_0 :245_17_0"/>
-    <junction id=":245_19_0" type="internal" x="2093.71" y="1627.40" incLanes=":245_4_0 N5.1_0" intLanes=":245_6_0 :245_7_0 :245_10_0 :245_11_0 :245_15_0 :245_17_0"/>
+    <junction id=":197_50_0" type="internal" x="547.46" y="-405.56" incLanes=":197_6_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_18_0 :197_20_0 :197_22_0 :197_23_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_42_0 :197_43_0 :197_44_0 :197_45_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_51_0" type="internal" x="547.46" y="-405.54" incLanes=":197_7_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_18_0 :197_20_0 :197_21_0 :197_23_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_43_0 :197_44_0 :197_45_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_52_0" type="internal" x="547.45" y="-405.52" incLanes=":197_8_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_18_0 :197_19_0 :197_21_0 :197_23_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_44_0 :197_45_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_53_0" type="internal" x="547.54" y="-405.45" incLanes=":197_9_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_17_0 :197_19_0 :197_21_0 :197_23_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_45_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_54_0" type="internal" x="547.55" y="-405.44" incLanes=":197_10_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_18_0 :197_20_0 :197_22_0 :197_24_0 :197_26_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_42_0 :197_43_0 :197_44_0 :197_45_0 :197_46_0 :197_47_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_55_0" type="internal" x="547.57" y="-405.39" incLanes=":197_11_0 -S.1_0" intLanes=":197_14_0 :197_16_0 :197_18_0 :197_20_0 :197_22_0 :197_24_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_42_0 :197_43_0 :197_44_0 :197_45_0 :197_47_0 :197_48_0 :197_49_0"/>
+    <junction id=":197_56_0" type="internal" x="547.58" y="-405.39" incLanes=":197_12_0 -S.1_0" intLanes=":197_14_0 :197_15_0 :197_17_0 :197_19_0 :197_21_0 :197_23_0 :197_25_0 :197_27_0 :197_29_0 :197_31_0 :197_33_0 :197_35_0 :197_48_0 :197_49_0"/>
+    <junction id=":208_6_0" type="internal" x="1946.41" y="110.22" incLanes=":208_1_0 R.1_0" intLanes=":208_3_0 :208_4_0 :208_5_0"/>
+    <junction id=":209_70_0" type="internal" x="1983.79" y="23.76" incLanes=":209_1_0 S.2_0" intLanes=":209_19_0 :209_20_0 :209_22_0 :209_24_0 :209_26_0 :209_28_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0"/>
+    <junction id=":209_71_0" type="internal" x="1984.01" y="23.79" incLanes=":209_2_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_22_0 :209_24_0 :209_26_0 :209_28_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0 :209_55_0"/>
+    <junction id=":209_72_0" type="internal" x="1984.03" y="23.79" incLanes=":209_3_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_26_0 :209_28_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0"/>
+    <junction id=":209_73_0" type="internal" x="1984.06" y="23.79" incLanes=":209_4_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_24_0 :209_26_0 :209_28_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0 :209_55_0 :209_57_0"/>
+    <junction id=":209_74_0" type="internal" x="1984.08" y="23.80" incLanes=":209_5_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0"/>
+    <junction id=":209_75_0" type="internal" x="1984.11" y="23.80" incLanes=":209_6_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_28_0 :209_30_0 :209_32_0 :209_34_0 :209_36_0 :209_38_0 :209_40_0 :209_42_0 :209_44_0 :209_46_0 :209_48_0 :209_50_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_59_0"/>
+    <junction id=":209_76_0" type="internal" x="1984.21" y="23.82" incLanes=":209_7_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_32_0 :209_33_0 :209_34_0 :209_35_0 :209_36_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0"/>
+    <junction id=":209_77_0" type="internal" x="1984.17" y="23.81" incLanes=":209_8_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_33_0 :209_35_0 :209_37_0 :209_38_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0 :209_62_0 :209_63_0"/>
+    <junction id=":209_78_0" type="internal" x="1984.00" y="23.78" incLanes=":209_11_0 S.2_0" intLanes=":209_19_0 :209_21_0 :209_23_0 :209_25_0 :209_27_0 :209_29_0 :209_31_0 :209_33_0 :209_35_0 :209_37_0 :209_39_0 :209_40_0 :209_41_0 :209_42_0 :209_43_0 :209_44_0 :209_45_0 :209_46_0 :209_47_0 :209_48_0 :209_49_0 :209_50_0 :209_51_0 :209_52_0 :209_53_0 :209_54_0 :209_55_0 :209_56_0 :209_57_0 :209_58_0 :209_59_0 :209_60_0 :209_62_0 :209_63_0 :209_64_0"/>
+    <junction id=":210_14_0" type="internal" x="3551.64" y="603.70" incLanes=":210_1_0 S.3_0" intLanes=":210_5_0 :210_7_0 :210_9_0 :210_10_0 :210_11_0 :210_12_0 :210_13_0"/>
+    <junction id=":210_15_0" type="internal" x="3551.55" y="603.22" incLanes=":210_2_0 S.3_0" intLanes=":210_5_0 :210_7_0 :210_8_0 :210_9_0 :210_11_0 :210_12_0 :210_13_0"/>
+    <junction id=":210_16_0" type="internal" x="3552.53" y="603.51" incLanes=":210_3_0 S.3_0" intLanes=":210_5_0 :210_6_0 :210_7_0 :210_8_0 :210_9_0 :210_12_0 :210_13_0"/>
+    <junction id=":220_6_0" type="internal" x="3947.50" y="1671.93" incLanes=":220_3_0 S.4_0" intLanes=":220_0_0 :220_1_0 :220_5_0"/>
+    <junction id=":221_10_0" type="internal" x="-388.59" y="503.42" incLanes=":221_4_0 -NN.2_0" intLanes=":221_0_0 :221_1_0 :221_2_0 :221_7_0 :221_9_0"/>
+    <junction id=":221_11_0" type="internal" x="-388.53" y="503.26" incLanes=":221_5_0 -NN.2_0" intLanes=":221_1_0 :221_2_0 :221_7_0 :221_8_0"/>
+    <junction id=":222_10_0" type="internal" x="-756.71" y="367.07" incLanes=":222_6_0 NN.1_0" intLanes=":222_1_0 :222_2_0 :222_3_0 :222_4_0 :222_9_0"/>
+    <junction id=":222_11_0" type="internal" x="-755.35" y="371.45" incLanes=":222_7_0 NN.1_0" intLanes=":222_0_0 :222_3_0 :222_4_0 :222_9_0"/>
+    <junction id=":228_6_0" type="internal" x="-1013.79" y="377.56" incLanes=":228_5_0 -P1.2_0" intLanes=":228_1_0 :228_2_0 :228_3_0"/>
+    <junction id=":229_6_0" type="internal" x="-878.20" y="417.87" incLanes=":229_3_0 -P1.3_0" intLanes=":229_0_0 :229_1_0 :229_5_0"/>
+    <junction id=":231_6_0" type="internal" x="-1172.79" y="352.77" incLanes=":231_3_0 P1.1_0" intLanes=":231_0_0 :231_1_0 :231_5_0"/>
+    <junction id=":232_10_0" type="internal" x="-1202.02" y="433.55" incLanes=":232_4_0 -N19.2_0" intLanes=":232_0_0 :232_1_0 :232_2_0 :232_7_0 :232_9_0"/>
+    <junction id=":232_11_0" type="internal" x="-1202.01" y="433.51" incLanes=":232_5_0 -N19.2_0" intLanes=":232_1_0 :232_2_0 :232_7_0 :232_8_0"/>
+    <junction id=":233_10_0" type="internal" x="-1176.06" y="453.86" incLanes=":233_6_0 -N19.3_0" intLanes=":233_1_0 :233_2_0 :233_3_0 :233_4_0 :233_9_0"/>
+    <junction id=":233_11_0" type="internal" x="-1187.69" y="450.96" incLanes=":233_7_0 -N19.3_0" intLanes=":233_0_0 :233_3_0 :233_4_0 :233_9_0"/>
+    <junction id=":236_6_0" type="internal" x="2728.05" y="1746.98" incLanes=":236_3_0 -N3.2_0" intLanes=":236_0_0 :236_1_0 :236_5_0"/>
+    <junction id=":237_14_0" type="internal" x="2648.60" y="1780.87" incLanes=":237_4_0 -N3.3_0" intLanes=":237_1_0 :237_7_0 :237_9_0 :237_10_0 :237_11_0 :237_12_0"/>
+    <junction id=":237_15_0" type="internal" x="2652.22" y="1778.13" incLanes=":237_5_0 -N3.3_0" intLanes=":237_1_0 :237_7_0 :237_8_0 :237_11_0 :237_12_0"/>
+    <junction id=":237_16_0" type="internal" x="2647.74" y="1790.29" incLanes=":237_13_0 N3.1_0" intLanes=":237_1_0 :237_2_0 :237_3_0 :237_7_0 :237_9_0"/>
+    <junction id=":238_10_0" type="internal" x="2572.82" y="1814.60" incLanes=":238_4_0 -N3.4_0" intLanes=":238_1_0 :238_6_0 :238_7_0 :238_8_0"/>
+    <junction id=":238_11_0" type="internal" x="2572.45" y="1825.04" incLanes=":238_9_0 N3.3_0" intLanes=":238_1_0 :238_2_0 :238_3_0 :238_6_0"/>
+    <junction id=":239_8_0" type="internal" x="2451.81" y="1872.95" incLanes=":239_5_0 S_C2.1_0" intLanes=":239_0_0 :239_1_0 :239_7_0"/>
+    <junction id=":244_14_0" type="internal" x="1995.55" y="1410.46" incLanes=":244_6_0 -N5.1_0" intLanes=":244_1_0 :244_2_0 :244_3_0 :244_9_0 :244_11_0 :244_12_0 :244_13_0"/>
+    <junction id=":244_15_0" type="internal" x="1992.81" y="1415.18" incLanes=":244_7_0 -N5.1_0" intLanes=":244_2_0 :244_3_0 :244_9_0 :244_10_0 :244_12_0"/>
+    <junction id=":245_18_0" type="internal" x="2093.26" y="1626.63" incLanes=":245_3_0 N5.1_0" intLanes=":245_6_0 :245_8_0 :245_9_0 :245_10_0 :245_11_0 :245_15_0 :245_17_0"/>
+    <junction id=":245_19_0" type="internal" x="2093.87" y="1627.95" incLanes=":245_4_0 N5.1_0" intLanes=":245_6_0 :245_7_0 :245_10_0 :245_11_0 :245_15_0 :245_17_0"/>
     <junction id=":245_20_0" type="internal" x="2085.12" y="1610.42" incLanes=":245_12_0 -N5.3_0" intLanes=":245_0_0 :245_1_0 :245_2_0 :245_6_0 :245_8_0 :245_15_0 :245_17_0"/>
-    <junction id=":245_21_0" type="internal" x="2085.00" y="1611.71" incLanes=":245_13_0 -N5.3_0" intLanes=":245_1_0 :245_2_0 :245_6_0 :245_8_0 :245_15_0 :245_16_0"/>
-    <junction id=":246_14_0" type="internal" x="2122.27" y="1690.16" incLanes=":246_3_0 :246_8_0 N5.3_0" intLanes=":246_15_0 :246_5_0 :246_6_0 :246_7_0 :246_8_0 :246_11_0 :246_13_0"/>
-    <junction id=":246_15_0" type="internal" x="2114.38" y="1675.03" incLanes=":246_8_0 -N5.4_0" intLanes=":246_0_0 :246_1_0 :246_2_0 :246_3_0 :246_5_0 :246_11_0 :246_13_0"/>
-    <junction id=":246_16_0" type="internal" x="2113.92" y="1674.91" incLanes=":246_9_0 -N5.4_0" intLanes=":246_1_0 :246_2_0 :246_5_0 :246_11_0 :246_12_0"/>
-    <junction id=":247_8_0" type="internal" x="2157.45" y="1782.27" incLanes=":247_4_0 S_B10.1_0" intLanes=":247_0_0 :247_1_0"/>
-    <junction id=":247_9_0" type="internal" x="2154.96" y="1776.66" incLanes=":247_5_0 S_B10.1_0" intLanes=":247_0_0 :247_1_0 :247_7_0"/>
-    <junction id=":253_10_0" type="internal" x="1438.03" y="1465.27" incLanes=":253_6_0 -N8.3_0" intLanes=":253_1_0 :253_2_0 :253_3_0 :253_4_0 :253_9_0"/>
-    <junction id=":253_11_0" type="internal" x="1437.04" y="1466.29" incLanes=":253_7_0 -N8.3_0" intLanes=":253_0_0 :253_3_0 :253_4_0 :253_9_0"/>
-    <junction id=":254_10_0" type="internal" x="1698.03" y="1562.33" incLanes=":254_4_0 -N8.4_0" intLanes=":254_0_0 :254_1_0 :254_2_0 :254_7_0 :254_9_0"/>
-    <junction id=":258_14_0" type="internal" x="1490.32" y="1326.72" incLanes=":258_1_0 -N7.1_0" intLanes=":258_5_0 :258_7_0 :258_9_0 :258_10_0 :258_11_0 :258_12_0 :258_13_0"/>
-    <junction id=":259_22_0" type="internal" x="1693.50" y="1410.49" incLanes=":259_4_0 N7.2_0" intLanes=":259_7_0 :259_9_0 :259_10_0 :259_12_0 :259_16_0 :259_17_0 :259_18_0 :259_21_0"/>
-    <junction id=":259_23_0" type="internal" x="1693.98" y="1410.48" incLanes=":259_5_0 N7.2_0" intLanes=":259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_12_0 :259_17_0 :259_18_0 :259_21_0"/>
-    <junction id=":259_24_0" type="internal" x="1680.70" y="1400.58" incLanes=":259_18_0 -N7.3_0" intLanes=":259_2_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_11_0 :259_12_0 :259_13_0 :259_21_0"/>
-    <junction id=":260_34_0" type="internal" x="1763.47" y="1584.86" incLanes=":260_29_0 N7.3_0" intLanes=":260_1_0 :260_3_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_9_0 :260_10_0 :260_12_0 :260_19_0 :260_20_0 :260_21_0 :260_22_0 :260_33_0"/>
-    <junction id=":260_35_0" type="internal" x="1763.42" y="1584.86" incLanes=":260_30_0 N7.3_0" intLanes=":260_1_0 :260_2_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_9_0 :260_10_0 :260_12_0 :260_20_0 :260_21_0 :260_22_0 :260_33_0"/>
-    <junction id=":260_36_0" type="internal" x="1764.41" y="1585.59" incLanes=":260_31_0 N7.3_0" intLanes=":260_0_0 :260_2_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_10_0 :260_12_0 :260_21_0 :260_22_0 :260_33_0"/>
-    <junction id=":267_6_0" type="internal" x="-439.48" y="1251.63" incLanes=":267_3_0 P.1_0" intLanes=":267_0_0 :267_1_0 :267_5_0"/>
-    <junction id=":270_6_0" type="internal" x="-2260.03" y="571.13" incLanes=":270_1_0 -P.3h_0" intLanes=":270_3_0 :270_4_0 :270_5_0"/>
-    <junction id=":277_6_0" type="internal" x="-545.15" y="167.75" incLanes=":277_1_0 -L.2_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
-    <junction id=":280_6_0" type="internal" x="699.51" y="631.69" incLanes=":280_3_0 -L.3_0" intLanes=":280_0_0 :280_1_0 :280_5_0"/>
-    <junction id=":281_10_0" type="internal" x="404.59" y="522.57" incLanes=":281_6_0 L.4_0" intLanes=":281_1_0 :281_2_0 :281_3_0 :281_4_0 :281_9_0"/>
-    <junction id=":281_11_0" type="internal" x="403.60" y="523.54" incLanes=":281_7_0 L.4_0" intLanes=":281_0_0 :281_1_0 :281_3_0 :281_4_0 :281_9_0"/>
-    <junction id=":282_14_0" type="internal" x="-63.67" y="347.98" incLanes=":282_7_0 L.5_0" intLanes=":282_1_0 :282_2_0 :282_3_0 :282_4_0 :282_5_0 :282_11_0 :282_13_0"/>
-    <junction id=":282_15_0" type="internal" x="-63.78" y="348.05" incLanes=":282_8_0 L.5_0" intLanes=":282_0_0 :282_1_0 :282_3_0 :282_4_0 :282_5_0 :282_11_0 :282_13_0"/>
-    <junction id=":282_16_0" type="internal" x="-64.59" y="348.91" incLanes=":282_9_0 L.5_0" intLanes=":282_0_0 :282_4_0 :282_5_0 :282_11_0 :282_12_0 :282_13_0"/>
-    <junction id=":285_6_0" type="internal" x="1596.38" y="965.04" incLanes=":285_3_0 -L.6_0" intLanes=":285_0_0 :285_1_0 :285_5_0"/>
-    <junction id=":286_6_0" type="internal" x="1465.94" y="916.35" incLanes=":286_3_0 L.7_0" intLanes=":286_0_0 :286_1_0 :286_5_0"/>
-    <junction id=":287_18_0" type="internal" x="1224.42" y="825.42" incLanes=":287_6_0 L.8_0" intLanes=":287_0_0 :287_1_0 :287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_15_0 :287_17_0"/>
-    <junction id=":287_19_0" type="internal" x="1224.35" y="825.54" incLanes=":287_7_0 L.8_0" intLanes=":287_1_0 :287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_15_0 :287_16_0 :287_17_0"/>
-    <junction id=":287_20_0" type="internal" x="1224.31" y="825.59" incLanes=":287_8_0 L.8_0" intLanes=":287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_14_0 :287_15_0 :287_16_0 :287_17_0"/>
-    <junction id=":287_21_0" type="internal" x="1224.26" y="825.63" incLanes=":287_9_0 L.8_0" intLanes=":287_3_0 :287_4_0 :287_11_0 :287_12_0 :287_13_0 :287_14_0 :287_15_0 :287_16_0"/>
-    <junction id=":289_6_0" type="internal" x="2525.24" y="1309.73" incLanes=":289_3_0 -L.9_0" intLanes=":289_0_0 :289_1_0 :289_5_0"/>
-    <junction id=":290_6_0" type="internal" x="1953.68" y="1097.53" incLanes=":290_5_0 L.10_0" intLanes=":290_1_0 :290_2_0 :290_3_0"/>
-    <junction id=":292_6_0" type="internal" x="2852.65" y="1432.02" incLanes=":292_3_0 -L.11_0" intLanes=":292_0_0 :292_1_0 :292_5_0"/>
-    <junction id=":296_10_0" type="internal" x="3702.70" y="1752.96" incLanes=":296_6_0 -L.15_0" intLanes=":296_1_0 :296_2_0 :296_3_0 :296_4_0 :296_9_0"/>
-    <junction id=":296_11_0" type="internal" x="3702.56" y="1753.05" incLanes=":296_7_0 -L.15_0" intLanes=":296_0_0 :296_3_0 :296_4_0 :296_9_0"/>
-    <junction id=":297_14_0" type="internal" x="3633.24" y="1726.57" incLanes=":297_5_0 L.14_0" intLanes=":297_0_0 :297_1_0 :297_2_0 :297_3_0 :297_9_0 :297_11_0 :297_13_0"/>
-    <junction id=":297_15_0" type="internal" x="3633.21" y="1726.73" incLanes=":297_6_0 L.14_0" intLanes=":297_1_0 :297_2_0 :297_3_0 :297_9_0 :297_11_0 :297_12_0"/>
-    <junction id=":298_10_0" type="internal" x="3441.84" y="1656.56" incLanes=":298_6_0 L.16_0" intLanes=":298_1_0 :298_2_0 :298_3_0 :298_4_0 :298_9_0"/>
-    <junction id=":298_11_0" type="internal" x="3441.52" y="1656.74" incLanes=":298_7_0 L.16_0" intLanes=":298_0_0 :298_3_0 :298_4_0 :298_9_0"/>
-    <junction id=":299_6_0" type="internal" x="3829.61" y="1790.88" incLanes=":299_1_0 -N.1_0" intLanes=":299_3_0 :299_4_0 :299_5_0"/>
-    <junction id=":300_6_0" type="internal" x="3782.62" y="1778.08" incLanes=":300_1_0 L.15_0" intLanes=":300_3_0 :300_4_0 :300_5_0"/>
-    <junction id=":303_18_0" type="internal" x="4198.04" y="1853.29" incLanes=":303_1_0 -L.20_0" intLanes=":303_6_0 :303_8_0 :303_10_0 :303_11_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
-    <junction id=":303_19_0" type="internal" x="4197.98" y="1853.18" incLanes=":303_2_0 -L.20_0" intLanes=":303_6_0 :303_8_0 :303_9_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
-    <junction id=":303_20_0" type="internal" x="4190.44" y="1852.52" incLanes=":303_3_0 -L.20_0" intLanes=":303_6_0 :303_7_0 :303_9_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
-    <junction id=":304_18_0" type="internal" x="4027.33" y="1791.04" incLanes=":304_1_0 -L.21_0" intLanes=":304_6_0 :304_8_0 :304_10_0 :304_11_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0"/>
-    <junction id=":304_19_0" type="internal" x="4019.40" y="1790.32" incLanes=":304_2_0 -L.21_0" intLanes=":304_6_0 :304_8_0 :304_9_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0"/>
-    <junction id=":305_6_0" type="internal" x="3890.52" y="1745.13" incLanes=":305_5_0 S.5_0" intLanes=":305_1_0 :305_2_0 :305_3_0"/>
-    <junction id=":308_10_0" type="internal" x="3682.99" y="2014.06" incLanes=":308_2_0 -N.2_0" intLanes=":308_4_0 :308_5_0 :308_6_0 :308_9_0"/>
-    <junction id=":308_11_0" type="internal" x="3672.97" y="2015.75" incLanes=":308_7_0 N.1_0" intLanes=":308_0_0 :308_1_0 :308_4_0 :308_9_0"/>
-    <junction id=":310_6_0" type="internal" x="2827.61" y="1699.85" incLanes=":310_3_0 -N.3_0" intLanes=":310_0_0 :310_1_0 :310_5_0"/>
-    <junction id=":311_18_0" type="internal" x="2912.19" y="1730.28" incLanes=":311_5_0 :311_14_0 :311_15_0 N.3_0" intLanes=":311_20_0 :311_21_0 :311_1_0 :311_8_0 :311_10_0 :311_11_0 :311_12_0 :311_13_0 :311_14_0 :311_15_0 :311_17_0"/>
-    <junction id=":311_19_0" type="internal" x="2912.33" y="1730.12" incLanes=":311_6_0 :311_14_0 N.3_0" intLanes=":311_20_0 :311_1_0 :311_8_0 :311_9_0 :311_12_0 :311_13_0 :311_14_0 :311_17_0"/>
-    <junction id=":311_20_0" type="internal" x="2891.47" y="1722.86" incLanes=":311_14_0 -N.5_0" intLanes=":311_1_0 :311_2_0 :311_3_0 :311_4_0 :311_5_0 :311_6_0 :311_8_0 :311_10_0 :311_17_0"/>
-    <junction id=":311_21_0" type="internal" x="2891.48" y="1722.95" incLanes=":311_15_0 -N.5_0" intLanes=":311_0_0 :311_3_0 :311_4_0 :311_5_0 :311_8_0 :311_10_0 :311_17_0"/>
-    <junction id=":312_22_0" type="internal" x="3078.31" y="1793.68" incLanes=":312_5_0 :312_18_0 :312_19_0 N.5_0" intLanes=":312_25_0 :312_26_0 :312_1_0 :312_9_0 :312_11_0 :312_13_0 :312_14_0 :312_15_0 :312_16_0 :312_17_0 :312_18_0 :312_19_0 :312_21_0"/>
-    <junction id=":312_23_0" type="internal" x="3077.57" y="1792.68" incLanes=":312_6_0 :312_18_0 N.5_0" intLanes=":312_25_0 :312_1_0 :312_9_0 :312_11_0 :312_12_0 :312_15_0 :312_16_0 :312_17_0 :312_18_0 :312_21_0"/>
-    <junction id=":312_24_0" type="internal" x="3078.33" y="1790.62" incLanes=":312_7_0 :312_18_0 N.5_0" intLanes=":312_25_0 :312_1_0 :312_9_0 :312_10_0 :312_11_0 :312_12_0 :312_16_0 :312_17_0 :312_18_0 :312_21_0"/>
-    <junction id=":312_25_0" type="internal" x="3058.15" y="1786.32" incLanes=":312_18_0 -N.6_0" intLanes=":312_1_0 :312_2_0 :312_3_0 :312_4_0 :312_5_0 :312_6_0 :312_7_0 :312_9_0 :312_11_0 :312_13_0 :312_21_0"/>
-    <junction id=":312_26_0" type="internal" x="3058.23" y="1786.64" incLanes=":312_19_0 -N.6_0" intLanes=":312_0_0 :312_3_0 :312_4_0 :312_5_0 :312_9_0 :312_11_0 :312_13_0 :312_21_0"/>
-    <junction id=":313_24_0" type="internal" x="3291.72" y="1872.76" incLanes=":313_6_0 :313_19_0 :313_20_0 N.6_0" intLanes=":313_26_0 :313_27_0 :313_1_0 :313_2_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_16_0 :313_17_0 :313_18_0 :313_19_0 :313_20_0 :313_22_0 :313_23_0"/>
-    <junction id=":313_25_0" type="internal" x="3291.51" y="1870.69" incLanes=":313_7_0 N.6_0" intLanes=":313_1_0 :313_2_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_13_0 :313_14_0 :313_17_0 :313_18_0 :313_22_0 :313_23_0"/>
-    <junction id=":313_26_0" type="internal" x="3275.95" y="1867.67" incLanes=":313_19_0 -N.7_0" intLanes=":313_1_0 :313_2_0 :313_3_0 :313_4_0 :313_5_0 :313_6_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_22_0 :313_23_0"/>
-    <junction id=":313_27_0" type="internal" x="3275.66" y="1868.06" incLanes=":313_20_0 -N.7_0" intLanes=":313_0_0 :313_4_0 :313_5_0 :313_6_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_22_0 :313_23_0"/>
-    <junction id=":314_22_0" type="internal" x="3415.54" y="1918.47" incLanes=":314_5_0 :314_18_0 :314_19_0 N.7_0" intLanes=":314_24_0 :314_25_0 :314_1_0 :314_9_0 :314_11_0 :314_13_0 :314_14_0 :314_15_0 :314_16_0 :314_17_0 :314_18_0 :314_19_0 :314_21_0"/>
-    <junction id=":314_23_0" type="internal" x="3413.89" y="1916.13" incLanes=":314_6_0 N.7_0" intLanes=":314_1_0 :314_9_0 :314_11_0 :314_12_0 :314_15_0 :314_16_0 :314_17_0 :314_21_0"/>
-    <junction id=":314_24_0" type="internal" x="3399.09" y="1913.11" incLanes=":314_18_0 -N.8_0" intLanes=":314_1_0 :314_2_0 :314_3_0 :314_4_0 :314_9_0 :314_11_0 :314_13_0 :314_21_0"/>
-    <junction id=":314_25_0" type="internal" x="3398.94" y="1913.21" incLanes=":314_19_0 -N.8_0" intLanes=":314_0_0 :314_3_0 :314_4_0 :314_9_0 :314_11_0 :314_13_0 :314_21_0"/>
-    <junction id=":315_10_0" type="internal" x="3559.64" y="1971.89" incLanes=":315_2_0 N.8_0" intLanes=":315_4_0 :315_5_0 :315_6_0 :315_9_0"/>
-    <junction id=":315_11_0" type="internal" x="3546.17" y="1968.90" incLanes=":315_7_0 -N.9_0" intLanes=":315_0_0 :315_1_0 :315_4_0 :315_9_0"/>
-    <junction id=":316_10_0" type="internal" x="3617.82" y="1992.59" incLanes=":316_2_0 N.9_0" intLanes=":316_4_0 :316_5_0 :316_6_0 :316_9_0"/>
-    <junction id=":316_11_0" type="internal" x="3606.03" y="1990.78" incLanes=":316_7_0 N.2_0" intLanes=":316_0_0 :316_1_0 :316_4_0 :316_9_0"/>
-    <junction id=":318_12_0" type="internal" x="2776.44" y="1637.74" incLanes=":318_5_0 N3.2_0" intLanes=":318_1_0 :318_2_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0"/>
-    <junction id=":318_13_0" type="internal" x="2771.80" y="1652.46" incLanes=":318_11_0 N3.5_0" intLanes=":318_1_0 :318_2_0 :318_3_0 :318_4_0 :318_7_0 :318_8_0"/>
-    <junction id=":319_10_0" type="internal" x="2083.61" y="1360.08" incLanes=":319_8_0 -N.11_0" intLanes=":319_1_0 :319_3_0 :319_4_0 :319_5_0 :319_6_0"/>
-    <junction id=":319_11_0" type="internal" x="2083.34" y="1361.12" incLanes=":319_9_0 -N.11_0" intLanes=":319_1_0 :319_2_0 :319_5_0 :319_6_0"/>
-    <junction id=":320_28_0" type="internal" x="2457.51" y="1496.03" incLanes=":320_12_0 :320_20_0 N.11_0" intLanes=":320_29_0 :320_2_0 :320_3_0 :320_6_0 :320_7_0 :320_14_0 :320_15_0 :320_16_0 :320_17_0 :320_18_0 :320_19_0 :320_20_0 :320_24_0 :320_25_0 :320_26_0"/>
-    <junction id=":320_29_0" type="internal" x="2444.61" y="1494.11" incLanes=":320_20_0 N.10_0" intLanes=":320_2_0 :320_3_0 :320_6_0 :320_7_0 :320_8_0 :320_9_0 :320_10_0 :320_11_0 :320_12_0 :320_14_0 :320_15_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
-    <junction id=":320_30_0" type="internal" x="2444.91" y="1494.41" incLanes=":320_21_0 N.10_0" intLanes=":320_2_0 :320_3_0 :320_4_0 :320_5_0 :320_6_0 :320_7_0 :320_9_0 :320_10_0 :320_11_0 :320_15_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
-    <junction id=":320_31_0" type="internal" x="2443.66" y="1495.42" incLanes=":320_22_0 N.10_0" intLanes=":320_0_0 :320_1_0 :320_4_0 :320_5_0 :320_10_0 :320_11_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
-    <junction id=":321_14_0" type="internal" x="1327.58" y="1078.47" incLanes=":321_1_0 -N.14_0" intLanes=":321_5_0 :321_7_0 :321_9_0 :321_10_0 :321_11_0 :321_12_0 :321_13_0"/>
-    <junction id=":321_15_0" type="internal" x="1327.93" y="1078.21" incLanes=":321_2_0 -N.14_0" intLanes=":321_5_0 :321_7_0 :321_8_0 :321_9_0 :321_11_0 :321_12_0 :321_13_0"/>
-    <junction id=":321_16_0" type="internal" x="1327.90" y="1078.28" incLanes=":321_3_0 -N.14_0" intLanes=":321_5_0 :321_6_0 :321_8_0 :321_12_0 :321_13_0"/>
-    <junction id=":322_12_0" type="internal" x="1400.49" y="1105.75" incLanes=":322_2_0 N.13_0" intLanes=":322_4_0 :322_5_0 :322_6_0 :322_7_0 :322_10_0 :322_11_0"/>
-    <junction id=":322_13_0" type="internal" x="1383.69" y="1100.31" incLanes=":322_8_0 -N.15_0" intLanes=":322_0_0 :322_1_0 :322_4_0 :322_5_0 :322_10_0 :322_11_0"/>
-    <junction id=":324_12_0" type="internal" x="1997.63" y="1324.92" incLanes=":324_5_0 N.16_0" intLanes=":324_1_0 :324_2_0 :324_7_0 :324_8_0 :324_9_0 :324_10_0"/>
-    <junction id=":324_13_0" type="internal" x="1988.62" y="1327.24" incLanes=":324_11_0 N.12_0" intLanes=":324_1_0 :324_2_0 :324_3_0 :324_4_0 :324_7_0 :324_8_0"/>
-    <junction id=":325_18_0" type="internal" x="245.94" y="676.25" incLanes=":325_8_0 -N.18_0 :325_13_0" intLanes=":325_19_0 :325_1_0 :325_3_0 :325_10_0 :325_11_0 :325_12_0 :325_13_0 :325_17_0"/>
-    <junction id=":325_19_0" type="internal" x="232.67" y="672.05" incLanes=":325_13_0 -N.17_0" intLanes=":325_1_0 :325_3_0 :325_4_0 :325_5_0 :325_6_0 :325_7_0 :325_8_0 :325_10_0 :325_17_0"/>
-    <junction id=":325_20_0" type="internal" x="232.48" y="672.65" incLanes=":325_14_0 -N.17_0" intLanes=":325_1_0 :325_2_0 :325_3_0 :325_5_0 :325_6_0 :325_7_0 :325_10_0 :325_17_0"/>
-    <junction id=":325_21_0" type="internal" x="231.59" y="673.51" incLanes=":325_15_0 -N.17_0" intLanes=":325_0_0 :325_2_0 :325_6_0 :325_7_0 :325_10_0 :325_17_0"/>
-    <junction id=":326_60_0" type="internal" x="637.81" y="813.10" incLanes=":326_26_0 N11.1_0" intLanes=":326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_49_0 :326_50_0 :326_51_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0 :326_56_0"/>
-    <junction id=":326_61_0" type="internal" x="637.54" y="812.84" incLanes=":326_27_0 N11.1_0" intLanes=":326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_47_0 :326_48_0 :326_49_0 :326_50_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0"/>
-    <junction id=":326_62_0" type="internal" x="637.39" y="812.71" incLanes=":326_28_0 N11.1_0" intLanes=":326_2_0 :326_6_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_38_0 :326_39_0 :326_40_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_48_0 :326_53_0 :326_54_0 :326_55_0"/>
-    <junction id=":326_63_0" type="internal" x="637.26" y="812.60" incLanes=":326_29_0 N11.1_0" intLanes=":326_2_0 :326_6_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_34_0 :326_36_0 :326_37_0 :326_39_0 :326_40_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_48_0 :326_54_0 :326_55_0"/>
-    <junction id=":326_64_0" type="internal" x="632.00" y="830.42" incLanes=":326_56_0 :326_26_0 N11.2_0" intLanes=":326_60_0 :326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_19_0 :326_20_0 :326_21_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_26_0 :326_31_0 :326_32_0 :326_35_0 :326_36_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_49_0 :326_50_0"/>
-    <junction id=":326_65_0" type="internal" x="635.06" y="827.94" incLanes=":326_57_0 N11.2_0" intLanes=":326_1_0 :326_2_0 :326_3_0 :326_5_0 :326_6_0 :326_7_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_17_0 :326_18_0 :326_19_0 :326_20_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_31_0 :326_32_0 :326_35_0 :326_36_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_49_0 :326_50_0"/>
-    <junction id=":327_18_0" type="internal" x="125.01" y="602.23" incLanes=":327_2_0 -N.20_0" intLanes=":327_6_0 :327_8_0 :327_10_0 :327_11_0 :327_12_0 :327_14_0 :327_15_0 :327_16_0 :327_17_0"/>
-    <junction id=":327_19_0" type="internal" x="123.88" y="601.14" incLanes=":327_3_0 -N.20_0" intLanes=":327_6_0 :327_8_0 :327_9_0 :327_10_0 :327_11_0 :327_12_0 :327_15_0 :327_16_0 :327_17_0"/>
-    <junction id=":327_20_0" type="internal" x="122.64" y="599.20" incLanes=":327_4_0 -N.20_0" intLanes=":327_6_0 :327_7_0 :327_8_0 :327_9_0 :327_10_0 :327_11_0 :327_12_0 :327_16_0 :327_17_0"/>
-    <junction id=":328_6_0" type="internal" x="173.98" y="634.85" incLanes=":328_3_0 N.18_0" intLanes=":328_0_0 :328_1_0 :328_5_0"/>
-    <junction id=":329_6_0" type="internal" x="-609.60" y="325.63" incLanes=":329_5_0 -N.21_0" intLanes=":329_1_0 :329_2_0 :329_3_0"/>
-    <junction id=":330_24_0" type="internal" x="-324.51" y="430.66" incLanes=":330_2_0 N.21_0" intLanes=":330_6_0 :330_7_0 :330_9_0 :330_10_0 :330_12_0 :330_13_0 :330_14_0 :330_15_0 :330_16_0 :330_17_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0"/>
-    <junction id=":330_25_0" type="internal" x="-340.07" y="427.54" incLanes=":330_18_0 N.20_0" intLanes=":330_0_0 :330_1_0 :330_6_0 :330_7_0 :330_9_0 :330_10_0 :330_12_0 :330_13_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0"/>
-    <junction id=":333_6_0" type="internal" x="-890.09" y="211.87" incLanes=":333_1_0 -N.23h_0" intLanes=":333_3_0 :333_4_0 :333_5_0"/>
-    <junction id=":335_12_0" type="internal" x="-892.82" y="32.57" incLanes=":335_5_0 Y.1_0" intLanes=":335_1_0 :335_2_0 :335_7_0 :335_8_0 :335_9_0 :335_10_0"/>
-    <junction id=":335_13_0" type="internal" x="-891.70" y="47.23" incLanes=":335_11_0 -Y.2_0" intLanes=":335_1_0 :335_2_0 :335_3_0 :335_4_0 :335_7_0 :335_8_0"/>
-    <junction id=":338_6_0" type="internal" x="-884.46" y="-1021.34" incLanes=":338_5_0 -Y.3_0" intLanes=":338_1_0 :338_2_0 :338_3_0"/>
-    <junction id=":344_6_0" type="internal" x="-1053.35" y="155.92" incLanes=":344_5_0 RWY36.2_0" intLanes=":344_1_0 :344_2_0 :344_3_0"/>
-    <junction id=":345_6_0" type="internal" x="-1042.02" y="-3762.57" incLanes=":345_5_0 RWY36.4_0" intLanes=":345_1_0 :345_2_0 :345_3_0"/>
-    <junction id=":346_6_0" type="internal" x="-1052.86" y="-11.97" incLanes=":346_5_0 RWY36.3_0" intLanes=":346_1_0 :346_2_0 :346_3_0"/>
-    <junction id=":347_6_0" type="internal" x="3251.14" y="812.68" incLanes=":347_1_0 RWY07R.2_0" intLanes=":347_3_0 :347_4_0 :347_5_0"/>
-    <junction id=":348_6_0" type="internal" x="-429.59" y="-555.43" incLanes=":348_1_0 RWY07R.1_0" intLanes=":348_3_0 :348_4_0 :348_5_0"/>
-    <junction id=":349_6_0" type="internal" x="3275.01" y="1376.23" incLanes=":349_5_0 RWY25C.3_0" intLanes=":349_1_0 :349_2_0 :349_3_0"/>
-    <junction id=":350_6_0" type="internal" x="-395.69" y="11.46" incLanes=":350_3_0 RWY25C.2_0" intLanes=":350_0_0 :350_1_0 :350_5_0"/>
-    <junction id=":351_6_0" type="internal" x="-517.08" y="1458.78" incLanes=":351_1_0 RWY07L.2_0" intLanes=":351_3_0 :351_4_0 :351_5_0"/>
-    <junction id=":352_6_0" type="internal" x="-3093.58" y="502.55" incLanes=":352_1_0 RWY07L.1_0" intLanes=":352_3_0 :352_4_0 :352_5_0"/>
-    <junction id=":353_126_0" type="internal" x="3338.25" y="630.97" incLanes=":353_0_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0"/>
-    <junction id=":353_127_0" type="internal" x="3339.26" y="629.86" incLanes=":353_1_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_25_0 :353_27_0 :353_28_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_55_0 :353_56_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_70_0 :353_71_0 :353_73_0 :353_74_0 :353_76_0 :353_79_0 :353_84_0 :353_85_0 :353_105_0 :353_106_0"/>
-    <junction id=":353_128_0" type="internal" x="3338.65" y="630.55" incLanes=":353_2_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_28_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_73_0 :353_74_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_105_0 :353_106_0 :353_107_0"/>
-    <junction id=":353_129_0" type="internal" x="3338.60" y="630.60" incLanes=":353_3_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0"/>
-    <junction id=":353_130_0" type="internal" x="3338.55" y="630.65" incLanes=":353_4_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0"/>
-    <junction id=":353_131_0" type="internal" x="3338.51" y="630.69" incLanes=":353_5_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0"/>
-    <junction id=":353_132_0" type="internal" x="3338.48" y="630.72" incLanes=":353_6_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0"/>
-    <junction id=":353_133_0" type="internal" x="3338.45" y="630.75" incLanes=":353_7_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_91_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_112_0"/>
-    <junction id=":353_134_0" type="internal" x="3338.27" y="630.94" incLanes=":353_8_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0"/>
-    <junction id=":353_135_0" type="internal" x="3338.27" y="630.94" incLanes=":353_9_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_114_0"/>
-    <junction id=":353_136_0" type="internal" x="3338.25" y="630.96" incLanes=":353_10_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0"/>
-    <junction id=":353_137_0" type="internal" x="3338.24" y="630.97" incLanes=":353_12_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0"/>
-    <junction id=":353_138_0" type="internal" x="3338.23" y="630.98" incLanes=":353_13_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_118_0 :353_119_0 :353_120_0"/>
-    <junction id=":353_139_0" type="internal" x="3338.23" y="630.98" incLanes=":353_14_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_119_0 :353_120_0"/>
-    <junction id=":353_140_0" type="internal" x="3338.23" y="630.98" incLanes=":353_15_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_120_0"/>
-    <junction id=":353_141_0" type="internal" x="3338.35" y="630.83" incLanes=":353_18_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0"/>
-    <junction id=":353_142_0" type="internal" x="3338.22" y="630.97" incLanes=":353_19_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_103_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0"/>
-    <junction id=":353_143_0" type="internal" x="3339.43" y="631.94" incLanes=":353_20_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_93_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_103_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0 :353_125_0"/>
-    <junction id=":353_144_0" type="internal" x="3323.38" y="626.73" incLanes=":353_83_0 :353_0_0 :353_10_0 :353_12_0 :353_13_0 :353_14_0 :353_15_0 :353_18_0 :353_19_0 :353_20_0 :353_8_0 :353_9_0 R.3_0" intLanes=":353_126_0 :353_136_0 :353_137_0 :353_138_0 :353_139_0 :353_140_0 :353_141_0 :353_142_0 :353_143_0 :353_134_0 :353_135_0 :353_0_0 :353_8_0 :353_9_0 :353_10_0 :353_11_0 :353_12_0 :353_13_0 :353_14_0 :353_15_0 :353_18_0 :353_19_0 :353_20_0 :353_21_0 :353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_80_0 :353_81_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0 :353_125_0"/>
-    <junction id=":355_6_0" type="internal" x="-344.59" y="-827.10" incLanes=":355_3_0 S.1_0" intLanes=":355_0_0 :355_1_0 :355_5_0"/>
+    <junction id=":245_21_0" type="internal" x="2084.43" y="1612.90" incLanes=":245_13_0 -N5.3_0" intLanes=":245_1_0 :245_2_0 :245_6_0 :245_8_0 :245_15_0 :245_16_0"/>
+    <junction id=":246_14_0" type="internal" x="2122.12" y="1687.51" incLanes=":246_3_0 :246_8_0 N5.3_0" intLanes=":246_15_0 :246_5_0 :246_6_0 :246_7_0 :246_8_0 :246_11_0 :246_13_0"/>
+    <junction id=":246_15_0" type="internal" x="2113.62" y="1672.86" incLanes=":246_8_0 -N5.4_0" intLanes=":246_0_0 :246_1_0 :246_2_0 :246_3_0 :246_5_0 :246_11_0 :246_13_0"/>
+    <junction id=":246_16_0" type="internal" x="2111.95" y="1679.91" incLanes=":246_9_0 -N5.4_0" intLanes=":246_1_0 :246_2_0 :246_5_0 :246_11_0 :246_12_0"/>
+    <junction id=":253_10_0" type="internal" x="1437.65" y="1464.99" incLanes=":253_6_0 -N8.3_0" intLanes=":253_1_0 :253_2_0 :253_3_0 :253_4_0 :253_9_0"/>
+    <junction id=":253_11_0" type="internal" x="1438.49" y="1468.88" incLanes=":253_7_0 -N8.3_0" intLanes=":253_0_0 :253_3_0 :253_4_0 :253_9_0"/>
+    <junction id=":254_10_0" type="internal" x="1699.97" y="1565.34" incLanes=":254_4_0 -N8.4_0" intLanes=":254_0_0 :254_1_0 :254_2_0 :254_7_0 :254_9_0"/>
+    <junction id=":254_11_0" type="internal" x="1694.55" y="1561.99" incLanes=":254_5_0 -N8.4_0" intLanes=":254_1_0 :254_2_0 :254_7_0 :254_8_0"/>
+    <junction id=":258_14_0" type="internal" x="1490.50" y="1326.97" incLanes=":258_1_0 -N7.1_0" intLanes=":258_5_0 :258_7_0 :258_9_0 :258_10_0 :258_11_0 :258_12_0 :258_13_0"/>
+    <junction id=":258_15_0" type="internal" x="1494.25" y="1328.66" incLanes=":258_2_0 -N7.1_0" intLanes=":258_5_0 :258_7_0 :258_8_0 :258_11_0 :258_12_0 :258_13_0"/>
+    <junction id=":258_16_0" type="internal" x="1491.79" y="1328.39" incLanes=":258_3_0 -N7.1_0" intLanes=":258_5_0 :258_6_0 :258_8_0 :258_12_0 :258_13_0"/>
+    <junction id=":259_22_0" type="internal" x="1693.91" y="1407.59" incLanes=":259_4_0 N7.2_0" intLanes=":259_7_0 :259_9_0 :259_10_0 :259_12_0 :259_16_0 :259_17_0 :259_18_0 :259_21_0"/>
+    <junction id=":259_23_0" type="internal" x="1694.82" y="1408.58" incLanes=":259_5_0 N7.2_0" intLanes=":259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_12_0 :259_17_0 :259_18_0 :259_21_0"/>
+    <junction id=":259_24_0" type="internal" x="1685.46" y="1404.11" incLanes=":259_18_0 -N7.3_0" intLanes=":259_2_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_11_0 :259_12_0 :259_13_0 :259_21_0"/>
+    <junction id=":259_25_0" type="internal" x="1680.61" y="1403.42" incLanes=":259_19_0 -N7.3_0" intLanes=":259_0_0 :259_1_0 :259_7_0 :259_9_0 :259_11_0 :259_13_0 :259_21_0"/>
+    <junction id=":260_34_0" type="internal" x="1763.80" y="1585.01" incLanes=":260_29_0 N7.3_0" intLanes=":260_1_0 :260_3_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_9_0 :260_10_0 :260_12_0 :260_19_0 :260_20_0 :260_21_0 :260_22_0 :260_33_0"/>
+    <junction id=":260_35_0" type="internal" x="1766.95" y="1586.83" incLanes=":260_30_0 N7.3_0" intLanes=":260_1_0 :260_2_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_9_0 :260_10_0 :260_12_0 :260_20_0 :260_21_0 :260_22_0 :260_33_0"/>
+    <junction id=":260_36_0" type="internal" x="1769.34" y="1598.02" incLanes=":260_31_0 N7.3_0" intLanes=":260_0_0 :260_2_0 :260_4_0 :260_5_0 :260_6_0 :260_7_0 :260_8_0 :260_10_0 :260_12_0 :260_21_0 :260_22_0 :260_33_0"/>
+    <junction id=":261_6_0" type="internal" x="514.40" y="1146.56" incLanes=":261_1_0 -P.1_0" intLanes=":261_3_0 :261_4_0 :261_5_0"/>
+    <junction id=":267_6_0" type="internal" x="-437.45" y="1255.02" incLanes=":267_3_0 P.1_0" intLanes=":267_0_0 :267_1_0 :267_5_0"/>
+    <junction id=":270_6_0" type="internal" x="-2261.92" y="570.17" incLanes=":270_1_0 -P.3h_0" intLanes=":270_3_0 :270_4_0 :270_5_0"/>
+    <junction id=":277_6_0" type="internal" x="-543.25" y="168.78" incLanes=":277_1_0 -L.2_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
+    <junction id=":280_6_0" type="internal" x="701.67" y="635.86" incLanes=":280_3_0 -L.3_0" intLanes=":280_0_0 :280_1_0 :280_5_0"/>
+    <junction id=":281_10_0" type="internal" x="403.87" y="521.92" incLanes=":281_6_0 L.4_0" intLanes=":281_1_0 :281_2_0 :281_3_0 :281_4_0 :281_9_0"/>
+    <junction id=":281_11_0" type="internal" x="405.23" y="526.39" incLanes=":281_7_0 L.4_0" intLanes=":281_0_0 :281_1_0 :281_3_0 :281_4_0 :281_9_0"/>
+    <junction id=":282_14_0" type="internal" x="-62.38" y="348.77" incLanes=":282_7_0 L.5_0" intLanes=":282_1_0 :282_2_0 :282_3_0 :282_4_0 :282_5_0 :282_11_0 :282_13_0"/>
+    <junction id=":282_15_0" type="internal" x="-60.05" y="352.99" incLanes=":282_8_0 L.5_0" intLanes=":282_0_0 :282_1_0 :282_3_0 :282_4_0 :282_5_0 :282_11_0 :282_13_0"/>
+    <junction id=":282_16_0" type="internal" x="-63.24" y="352.23" incLanes=":282_9_0 L.5_0" intLanes=":282_0_0 :282_4_0 :282_5_0 :282_11_0 :282_12_0 :282_13_0"/>
+    <junction id=":285_6_0" type="internal" x="1598.53" y="969.11" incLanes=":285_3_0 -L.6_0" intLanes=":285_0_0 :285_1_0 :285_5_0"/>
+    <junction id=":286_6_0" type="internal" x="1468.09" y="920.48" incLanes=":286_3_0 L.7_0" intLanes=":286_0_0 :286_1_0 :286_5_0"/>
+    <junction id=":287_18_0" type="internal" x="1226.62" y="826.60" incLanes=":287_6_0 L.8_0" intLanes=":287_0_0 :287_1_0 :287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_15_0 :287_17_0"/>
+    <junction id=":287_19_0" type="internal" x="1224.81" y="825.90" incLanes=":287_7_0 L.8_0" intLanes=":287_1_0 :287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_15_0 :287_16_0 :287_17_0"/>
+    <junction id=":287_20_0" type="internal" x="1226.07" y="827.33" incLanes=":287_8_0 L.8_0" intLanes=":287_2_0 :287_3_0 :287_4_0 :287_11_0 :287_13_0 :287_14_0 :287_15_0 :287_16_0 :287_17_0"/>
+    <junction id=":287_21_0" type="internal" x="1225.43" y="827.29" incLanes=":287_9_0 L.8_0" intLanes=":287_3_0 :287_4_0 :287_11_0 :287_12_0 :287_13_0 :287_14_0 :287_15_0 :287_16_0"/>
+    <junction id=":289_6_0" type="internal" x="2527.35" y="1314.03" incLanes=":289_3_0 -L.9_0" intLanes=":289_0_0 :289_1_0 :289_5_0"/>
+    <junction id=":290_6_0" type="internal" x="1956.06" y="1100.33" incLanes=":290_5_0 L.10_0" intLanes=":290_1_0 :290_2_0 :290_3_0"/>
+    <junction id=":292_6_0" type="internal" x="2854.77" y="1436.21" incLanes=":292_3_0 -L.11_0" intLanes=":292_0_0 :292_1_0 :292_5_0"/>
+    <junction id=":294_6_0" type="internal" x="3367.36" y="1628.39" incLanes=":294_3_0 -L.12_0" intLanes=":294_0_0 :294_1_0 :294_5_0"/>
+    <junction id=":295_6_0" type="internal" x="3358.88" y="1621.88" incLanes=":295_1_0 L.11_0" intLanes=":295_3_0 :295_4_0 :295_5_0"/>
+    <junction id=":296_10_0" type="internal" x="3708.39" y="1757.60" incLanes=":296_6_0 -L.15_0" intLanes=":296_1_0 :296_2_0 :296_3_0 :296_4_0 :296_9_0"/>
+    <junction id=":296_11_0" type="internal" x="3702.21" y="1752.86" incLanes=":296_7_0 -L.15_0" intLanes=":296_0_0 :296_3_0 :296_4_0 :296_9_0"/>
+    <junction id=":297_14_0" type="internal" x="3639.33" y="1731.52" incLanes=":297_5_0 L.14_0" intLanes=":297_0_0 :297_1_0 :297_2_0 :297_3_0 :297_9_0 :297_11_0 :297_13_0"/>
+    <junction id=":297_15_0" type="internal" x="3634.28" y="1728.87" incLanes=":297_6_0 L.14_0" intLanes=":297_1_0 :297_2_0 :297_3_0 :297_9_0 :297_11_0 :297_12_0"/>
+    <junction id=":297_16_0" type="internal" x="3635.72" y="1727.64" incLanes=":297_7_0 L.14_0" intLanes=":297_2_0 :297_3_0 :297_9_0 :297_10_0 :297_12_0"/>
+    <junction id=":298_10_0" type="internal" x="3439.66" y="1655.51" incLanes=":298_6_0 L.16_0" intLanes=":298_1_0 :298_2_0 :298_3_0 :298_4_0 :298_9_0"/>
+    <junction id=":298_11_0" type="internal" x="3439.89" y="1655.79" incLanes=":298_7_0 L.16_0" intLanes=":298_0_0 :298_3_0 :298_4_0 :298_9_0"/>
+    <junction id=":299_6_0" type="internal" x="3828.20" y="1791.27" incLanes=":299_1_0 -N.1_0" intLanes=":299_3_0 :299_4_0 :299_5_0"/>
+    <junction id=":300_6_0" type="internal" x="3780.38" y="1773.56" incLanes=":300_1_0 L.15_0" intLanes=":300_3_0 :300_4_0 :300_5_0"/>
+    <junction id=":303_18_0" type="internal" x="4196.89" y="1852.82" incLanes=":303_1_0 -L.20_0" intLanes=":303_6_0 :303_8_0 :303_10_0 :303_11_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
+    <junction id=":303_19_0" type="internal" x="4192.87" y="1850.66" incLanes=":303_2_0 -L.20_0" intLanes=":303_6_0 :303_8_0 :303_9_0 :303_12_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
+    <junction id=":303_20_0" type="internal" x="4186.38" y="1853.41" incLanes=":303_3_0 -L.20_0" intLanes=":303_6_0 :303_7_0 :303_9_0 :303_13_0 :303_14_0 :303_15_0 :303_16_0 :303_17_0"/>
+    <junction id=":303_21_0" type="internal" x="4200.41" y="1852.54" incLanes=":303_4_0 -L.20_0" intLanes=":303_6_0 :303_7_0 :303_9_0 :303_14_0 :303_15_0 :303_17_0"/>
+    <junction id=":304_18_0" type="internal" x="4026.21" y="1790.53" incLanes=":304_1_0 -L.21_0" intLanes=":304_6_0 :304_8_0 :304_10_0 :304_11_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0"/>
+    <junction id=":304_19_0" type="internal" x="4015.64" y="1790.90" incLanes=":304_2_0 -L.21_0" intLanes=":304_6_0 :304_8_0 :304_9_0 :304_12_0 :304_13_0 :304_14_0 :304_15_0 :304_16_0 :304_17_0"/>
+    <junction id=":304_20_0" type="internal" x="4028.16" y="1791.40" incLanes=":304_3_0 -L.21_0" intLanes=":304_6_0 :304_8_0 :304_9_0 :304_13_0 :304_14_0 :304_15_0 :304_17_0"/>
+    <junction id=":304_21_0" type="internal" x="4030.56" y="1792.08" incLanes=":304_4_0 -L.21_0" intLanes=":304_6_0 :304_7_0 :304_9_0 :304_14_0 :304_15_0 :304_17_0"/>
+    <junction id=":305_6_0" type="internal" x="3893.92" y="1744.24" incLanes=":305_5_0 S.5_0" intLanes=":305_1_0 :305_2_0 :305_3_0"/>
+    <junction id=":308_10_0" type="internal" x="3679.06" y="2009.72" incLanes=":308_2_0 -N.2_0" intLanes=":308_4_0 :308_5_0 :308_6_0 :308_9_0"/>
+    <junction id=":308_11_0" type="internal" x="3674.71" y="2017.83" incLanes=":308_7_0 N.1_0" intLanes=":308_0_0 :308_1_0 :308_4_0 :308_9_0"/>
+    <junction id=":310_6_0" type="internal" x="2828.41" y="1702.16" incLanes=":310_3_0 -N.3_0" intLanes=":310_0_0 :310_1_0 :310_5_0"/>
+    <junction id=":311_18_0" type="internal" x="2911.41" y="1729.83" incLanes=":311_5_0 :311_14_0 :311_15_0 N.3_0" intLanes=":311_20_0 :311_21_0 :311_1_0 :311_8_0 :311_10_0 :311_11_0 :311_12_0 :311_13_0 :311_14_0 :311_15_0 :311_17_0"/>
+    <junction id=":311_19_0" type="internal" x="2911.12" y="1728.30" incLanes=":311_6_0 :311_14_0 N.3_0" intLanes=":311_20_0 :311_1_0 :311_8_0 :311_9_0 :311_12_0 :311_13_0 :311_14_0 :311_17_0"/>
+    <junction id=":311_20_0" type="internal" x="2895.01" y="1724.79" incLanes=":311_14_0 -N.5_0" intLanes=":311_1_0 :311_2_0 :311_3_0 :311_4_0 :311_5_0 :311_6_0 :311_8_0 :311_10_0 :311_17_0"/>
+    <junction id=":311_21_0" type="internal" x="2897.05" y="1731.38" incLanes=":311_15_0 -N.5_0" intLanes=":311_0_0 :311_3_0 :311_4_0 :311_5_0 :311_8_0 :311_10_0 :311_17_0"/>
+    <junction id=":312_22_0" type="internal" x="3076.56" y="1792.83" incLanes=":312_5_0 :312_18_0 :312_19_0 N.5_0" intLanes=":312_25_0 :312_26_0 :312_1_0 :312_9_0 :312_11_0 :312_13_0 :312_14_0 :312_15_0 :312_16_0 :312_17_0 :312_18_0 :312_19_0 :312_21_0"/>
+    <junction id=":312_23_0" type="internal" x="3076.90" y="1791.71" incLanes=":312_6_0 :312_18_0 N.5_0" intLanes=":312_25_0 :312_1_0 :312_9_0 :312_11_0 :312_12_0 :312_15_0 :312_16_0 :312_17_0 :312_18_0 :312_21_0"/>
+    <junction id=":312_24_0" type="internal" x="3078.12" y="1791.17" incLanes=":312_7_0 :312_18_0 N.5_0" intLanes=":312_25_0 :312_1_0 :312_9_0 :312_10_0 :312_11_0 :312_12_0 :312_16_0 :312_17_0 :312_18_0 :312_21_0"/>
+    <junction id=":312_25_0" type="internal" x="3060.61" y="1787.65" incLanes=":312_18_0 -N.6_0" intLanes=":312_1_0 :312_2_0 :312_3_0 :312_4_0 :312_5_0 :312_6_0 :312_7_0 :312_9_0 :312_11_0 :312_13_0 :312_21_0"/>
+    <junction id=":312_26_0" type="internal" x="3062.61" y="1794.57" incLanes=":312_19_0 -N.6_0" intLanes=":312_0_0 :312_3_0 :312_4_0 :312_5_0 :312_9_0 :312_11_0 :312_13_0 :312_21_0"/>
+    <junction id=":313_24_0" type="internal" x="3296.26" y="1874.95" incLanes=":313_6_0 :313_19_0 :313_20_0 N.6_0" intLanes=":313_26_0 :313_27_0 :313_1_0 :313_2_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_16_0 :313_17_0 :313_18_0 :313_19_0 :313_20_0 :313_22_0 :313_23_0"/>
+    <junction id=":313_25_0" type="internal" x="3289.50" y="1866.44" incLanes=":313_7_0 N.6_0" intLanes=":313_1_0 :313_2_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_13_0 :313_14_0 :313_17_0 :313_18_0 :313_22_0 :313_23_0"/>
+    <junction id=":313_26_0" type="internal" x="3276.57" y="1868.01" incLanes=":313_19_0 -N.7_0" intLanes=":313_1_0 :313_2_0 :313_3_0 :313_4_0 :313_5_0 :313_6_0 :313_9_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_22_0 :313_23_0"/>
+    <junction id=":313_27_0" type="internal" x="3276.44" y="1869.18" incLanes=":313_20_0 -N.7_0" intLanes=":313_0_0 :313_4_0 :313_5_0 :313_6_0 :313_10_0 :313_11_0 :313_12_0 :313_15_0 :313_22_0 :313_23_0"/>
+    <junction id=":314_22_0" type="internal" x="3414.97" y="1918.15" incLanes=":314_5_0 :314_18_0 :314_19_0 N.7_0" intLanes=":314_25_0 :314_26_0 :314_1_0 :314_9_0 :314_11_0 :314_13_0 :314_14_0 :314_15_0 :314_16_0 :314_17_0 :314_18_0 :314_19_0 :314_21_0"/>
+    <junction id=":314_23_0" type="internal" x="3415.23" y="1917.81" incLanes=":314_6_0 N.7_0" intLanes=":314_1_0 :314_9_0 :314_11_0 :314_12_0 :314_15_0 :314_16_0 :314_17_0 :314_21_0"/>
+    <junction id=":314_24_0" type="internal" x="3416.32" y="1916.09" incLanes=":314_7_0 N.7_0" intLanes=":314_1_0 :314_9_0 :314_10_0 :314_12_0 :314_16_0 :314_17_0 :314_21_0"/>
+    <junction id=":314_25_0" type="internal" x="3399.79" y="1913.45" incLanes=":314_18_0 -N.8_0" intLanes=":314_1_0 :314_2_0 :314_3_0 :314_4_0 :314_9_0 :314_11_0 :314_13_0 :314_21_0"/>
+    <junction id=":314_26_0" type="internal" x="3398.51" y="1912.98" incLanes=":314_19_0 -N.8_0" intLanes=":314_0_0 :314_3_0 :314_4_0 :314_9_0 :314_11_0 :314_13_0 :314_21_0"/>
+    <junction id=":315_10_0" type="internal" x="3559.84" y="1972.00" incLanes=":315_2_0 N.8_0" intLanes=":315_4_0 :315_5_0 :315_6_0 :315_9_0"/>
+    <junction id=":315_11_0" type="internal" x="3548.26" y="1973.23" incLanes=":315_7_0 -N.9_0" intLanes=":315_0_0 :315_1_0 :315_4_0 :315_9_0"/>
+    <junction id=":316_10_0" type="internal" x="3618.49" y="1992.95" incLanes=":316_2_0 N.9_0" intLanes=":316_4_0 :316_5_0 :316_6_0 :316_9_0"/>
+    <junction id=":316_11_0" type="internal" x="3608.26" y="1994.39" incLanes=":316_7_0 N.2_0" intLanes=":316_0_0 :316_1_0 :316_4_0 :316_9_0"/>
+    <junction id=":318_12_0" type="internal" x="2776.64" y="1637.40" incLanes=":318_5_0 N3.2_0" intLanes=":318_1_0 :318_2_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0"/>
+    <junction id=":318_13_0" type="internal" x="2771.60" y="1652.80" incLanes=":318_11_0 N3.5_0" intLanes=":318_1_0 :318_2_0 :318_3_0 :318_4_0 :318_7_0 :318_8_0"/>
+    <junction id=":319_10_0" type="internal" x="2085.20" y="1360.79" incLanes=":319_8_0 -N.11_0" intLanes=":319_1_0 :319_3_0 :319_4_0 :319_5_0 :319_6_0"/>
+    <junction id=":319_11_0" type="internal" x="2086.44" y="1363.99" incLanes=":319_9_0 -N.11_0" intLanes=":319_1_0 :319_2_0 :319_5_0 :319_6_0"/>
+    <junction id=":320_28_0" type="internal" x="2457.44" y="1495.91" incLanes=":320_12_0 :320_20_0 N.11_0" intLanes=":320_29_0 :320_2_0 :320_3_0 :320_6_0 :320_7_0 :320_14_0 :320_15_0 :320_16_0 :320_17_0 :320_18_0 :320_19_0 :320_20_0 :320_24_0 :320_25_0 :320_26_0"/>
+    <junction id=":320_29_0" type="internal" x="2442.65" y="1493.22" incLanes=":320_20_0 N.10_0" intLanes=":320_2_0 :320_3_0 :320_6_0 :320_7_0 :320_8_0 :320_9_0 :320_10_0 :320_11_0 :320_12_0 :320_14_0 :320_15_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
+    <junction id=":320_30_0" type="internal" x="2442.79" y="1493.37" incLanes=":320_21_0 N.10_0" intLanes=":320_2_0 :320_3_0 :320_4_0 :320_5_0 :320_6_0 :320_7_0 :320_9_0 :320_10_0 :320_11_0 :320_15_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
+    <junction id=":320_31_0" type="internal" x="2445.08" y="1498.66" incLanes=":320_22_0 N.10_0" intLanes=":320_0_0 :320_1_0 :320_4_0 :320_5_0 :320_10_0 :320_11_0 :320_16_0 :320_17_0 :320_24_0 :320_25_0 :320_26_0 :320_27_0"/>
+    <junction id=":321_14_0" type="internal" x="1329.58" y="1079.50" incLanes=":321_1_0 -N.14_0" intLanes=":321_5_0 :321_7_0 :321_9_0 :321_10_0 :321_11_0 :321_12_0 :321_13_0"/>
+    <junction id=":321_15_0" type="internal" x="1329.28" y="1079.08" incLanes=":321_2_0 -N.14_0" intLanes=":321_5_0 :321_7_0 :321_8_0 :321_9_0 :321_11_0 :321_12_0 :321_13_0"/>
+    <junction id=":321_16_0" type="internal" x="1325.86" y="1073.36" incLanes=":321_3_0 -N.14_0" intLanes=":321_5_0 :321_6_0 :321_8_0 :321_12_0 :321_13_0"/>
+    <junction id=":322_12_0" type="internal" x="1400.11" y="1105.55" incLanes=":322_2_0 N.13_0" intLanes=":322_4_0 :322_5_0 :322_6_0 :322_7_0 :322_10_0 :322_11_0"/>
+    <junction id=":322_13_0" type="internal" x="1384.06" y="1100.51" incLanes=":322_8_0 -N.15_0" intLanes=":322_0_0 :322_1_0 :322_4_0 :322_5_0 :322_10_0 :322_11_0"/>
+    <junction id=":323_12_0" type="internal" x="1505.90" y="1144.99" incLanes=":323_2_0 N.15_0" intLanes=":323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_10_0 :323_11_0"/>
+    <junction id=":323_13_0" type="internal" x="1489.48" y="1139.45" incLanes=":323_8_0 -N.16_0" intLanes=":323_0_0 :323_1_0 :323_4_0 :323_5_0 :323_10_0 :323_11_0"/>
+    <junction id=":324_12_0" type="internal" x="1997.55" y="1324.82" incLanes=":324_5_0 N.16_0" intLanes=":324_1_0 :324_2_0 :324_7_0 :324_8_0 :324_9_0 :324_10_0"/>
+    <junction id=":324_13_0" type="internal" x="1988.70" y="1327.33" incLanes=":324_11_0 N.12_0" intLanes=":324_1_0 :324_2_0 :324_3_0 :324_4_0 :324_7_0 :324_8_0"/>
+    <junction id=":325_18_0" type="internal" x="245.76" y="676.08" incLanes=":325_8_0 -N.18_0 :325_13_0" intLanes=":325_19_0 :325_1_0 :325_3_0 :325_10_0 :325_11_0 :325_12_0 :325_13_0 :325_17_0"/>
+    <junction id=":325_19_0" type="internal" x="232.69" y="672.08" incLanes=":325_13_0 -N.17_0" intLanes=":325_1_0 :325_3_0 :325_4_0 :325_5_0 :325_6_0 :325_7_0 :325_8_0 :325_10_0 :325_17_0"/>
+    <junction id=":325_20_0" type="internal" x="232.72" y="672.93" incLanes=":325_14_0 -N.17_0" intLanes=":325_1_0 :325_2_0 :325_3_0 :325_5_0 :325_6_0 :325_7_0 :325_10_0 :325_17_0"/>
+    <junction id=":325_21_0" type="internal" x="232.53" y="675.49" incLanes=":325_15_0 -N.17_0" intLanes=":325_0_0 :325_2_0 :325_6_0 :325_7_0 :325_10_0 :325_17_0"/>
+    <junction id=":326_60_0" type="internal" x="636.55" y="815.63" incLanes=":326_26_0 N11.1_0" intLanes=":326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_49_0 :326_50_0 :326_51_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0 :326_56_0"/>
+    <junction id=":326_61_0" type="internal" x="633.13" y="816.57" incLanes=":326_27_0 N11.1_0" intLanes=":326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_47_0 :326_48_0 :326_49_0 :326_50_0 :326_52_0 :326_53_0 :326_54_0 :326_55_0"/>
+    <junction id=":326_62_0" type="internal" x="633.19" y="815.13" incLanes=":326_28_0 N11.1_0" intLanes=":326_2_0 :326_6_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_35_0 :326_36_0 :326_37_0 :326_38_0 :326_39_0 :326_40_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_48_0 :326_53_0 :326_54_0 :326_55_0"/>
+    <junction id=":326_63_0" type="internal" x="633.36" y="813.83" incLanes=":326_29_0 N11.1_0" intLanes=":326_2_0 :326_6_0 :326_13_0 :326_14_0 :326_15_0 :326_19_0 :326_20_0 :326_31_0 :326_32_0 :326_33_0 :326_34_0 :326_36_0 :326_37_0 :326_39_0 :326_40_0 :326_43_0 :326_44_0 :326_45_0 :326_46_0 :326_48_0 :326_54_0 :326_55_0"/>
+    <junction id=":326_64_0" type="internal" x="633.36" y="827.76" incLanes=":326_56_0 :326_26_0 N11.2_0" intLanes=":326_60_0 :326_1_0 :326_2_0 :326_5_0 :326_6_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_19_0 :326_20_0 :326_21_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_26_0 :326_31_0 :326_32_0 :326_35_0 :326_36_0 :326_41_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_49_0 :326_50_0"/>
+    <junction id=":326_65_0" type="internal" x="635.16" y="827.86" incLanes=":326_57_0 N11.2_0" intLanes=":326_1_0 :326_2_0 :326_3_0 :326_5_0 :326_6_0 :326_7_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0 :326_16_0 :326_17_0 :326_18_0 :326_19_0 :326_20_0 :326_22_0 :326_23_0 :326_24_0 :326_25_0 :326_31_0 :326_32_0 :326_35_0 :326_36_0 :326_42_0 :326_43_0 :326_44_0 :326_45_0 :326_49_0 :326_50_0"/>
+    <junction id=":326_66_0" type="internal" x="633.65" y="831.28" incLanes=":326_58_0 N11.2_0" intLanes=":326_1_0 :326_2_0 :326_3_0 :326_5_0 :326_6_0 :326_7_0 :326_8_0 :326_9_0 :326_10_0 :326_18_0 :326_23_0 :326_24_0 :326_25_0 :326_32_0 :326_36_0 :326_43_0 :326_44_0 :326_45_0 :326_49_0 :326_50_0"/>
+    <junction id=":326_67_0" type="internal" x="632.84" y="832.08" incLanes=":326_59_0 N11.2_0" intLanes=":326_1_0 :326_2_0 :326_3_0 :326_4_0 :326_9_0 :326_10_0 :326_18_0 :326_24_0 :326_25_0 :326_32_0 :326_36_0 :326_44_0 :326_45_0 :326_50_0"/>
+    <junction id=":327_18_0" type="internal" x="118.97" y="598.00" incLanes=":327_2_0 -N.20_0" intLanes=":327_6_0 :327_8_0 :327_10_0 :327_11_0 :327_12_0 :327_14_0 :327_15_0 :327_16_0 :327_17_0"/>
+    <junction id=":327_19_0" type="internal" x="118.83" y="597.10" incLanes=":327_3_0 -N.20_0" intLanes=":327_6_0 :327_8_0 :327_9_0 :327_10_0 :327_11_0 :327_12_0 :327_15_0 :327_16_0 :327_17_0"/>
+    <junction id=":327_20_0" type="internal" x="120.37" y="596.88" incLanes=":327_4_0 -N.20_0" intLanes=":327_6_0 :327_7_0 :327_8_0 :327_9_0 :327_10_0 :327_11_0 :327_12_0 :327_16_0 :327_17_0"/>
+    <junction id=":328_6_0" type="internal" x="175.44" y="638.82" incLanes=":328_3_0 N.18_0" intLanes=":328_0_0 :328_1_0 :328_5_0"/>
+    <junction id=":329_6_0" type="internal" x="-607.38" y="328.59" incLanes=":329_5_0 -N.21_0" intLanes=":329_1_0 :329_2_0 :329_3_0"/>
+    <junction id=":330_24_0" type="internal" x="-324.97" y="430.42" incLanes=":330_2_0 N.21_0" intLanes=":330_6_0 :330_7_0 :330_9_0 :330_10_0 :330_12_0 :330_13_0 :330_14_0 :330_15_0 :330_16_0 :330_17_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0"/>
+    <junction id=":330_25_0" type="internal" x="-322.81" y="430.82" incLanes=":330_3_0 N.21_0" intLanes=":330_6_0 :330_7_0 :330_9_0 :330_10_0 :330_11_0 :330_13_0 :330_15_0 :330_16_0 :330_17_0 :330_21_0 :330_22_0 :330_23_0"/>
+    <junction id=":330_26_0" type="internal" x="-322.52" y="431.08" incLanes=":330_4_0 N.21_0" intLanes=":330_6_0 :330_7_0 :330_8_0 :330_11_0 :330_16_0 :330_17_0 :330_22_0 :330_23_0"/>
+    <junction id=":330_27_0" type="internal" x="-340.04" y="427.61" incLanes=":330_18_0 N.20_0" intLanes=":330_0_0 :330_1_0 :330_6_0 :330_7_0 :330_9_0 :330_10_0 :330_12_0 :330_13_0 :330_20_0 :330_21_0 :330_22_0 :330_23_0"/>
+    <junction id=":333_6_0" type="internal" x="-891.97" y="208.99" incLanes=":333_1_0 -N.23h_0" intLanes=":333_3_0 :333_4_0 :333_5_0"/>
+    <junction id=":335_12_0" type="internal" x="-892.71" y="31.82" incLanes=":335_5_0 Y.1_0" intLanes=":335_1_0 :335_2_0 :335_7_0 :335_8_0 :335_9_0 :335_10_0"/>
+    <junction id=":335_13_0" type="internal" x="-891.81" y="47.98" incLanes=":335_11_0 -Y.2_0" intLanes=":335_1_0 :335_2_0 :335_3_0 :335_4_0 :335_7_0 :335_8_0"/>
+    <junction id=":338_6_0" type="internal" x="-884.57" y="-1020.61" incLanes=":338_5_0 -Y.3_0" intLanes=":338_1_0 :338_2_0 :338_3_0"/>
+    <junction id=":353_126_0" type="internal" x="3340.49" y="632.41" incLanes=":353_0_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0"/>
+    <junction id=":353_127_0" type="internal" x="3337.59" y="627.11" incLanes=":353_1_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_25_0 :353_27_0 :353_28_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_55_0 :353_56_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_70_0 :353_71_0 :353_73_0 :353_74_0 :353_76_0 :353_79_0 :353_84_0 :353_85_0 :353_105_0 :353_106_0"/>
+    <junction id=":353_128_0" type="internal" x="3338.58" y="630.48" incLanes=":353_2_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_28_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_73_0 :353_74_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_105_0 :353_106_0 :353_107_0"/>
+    <junction id=":353_129_0" type="internal" x="3338.72" y="630.73" incLanes=":353_3_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_31_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0"/>
+    <junction id=":353_130_0" type="internal" x="3338.82" y="630.92" incLanes=":353_4_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_34_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0"/>
+    <junction id=":353_131_0" type="internal" x="3338.83" y="631.00" incLanes=":353_5_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_37_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0"/>
+    <junction id=":353_132_0" type="internal" x="3338.84" y="631.07" incLanes=":353_6_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0"/>
+    <junction id=":353_133_0" type="internal" x="3338.85" y="631.12" incLanes=":353_7_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_40_0 :353_42_0 :353_43_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_91_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_112_0"/>
+    <junction id=":353_134_0" type="internal" x="3340.51" y="632.40" incLanes=":353_8_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0"/>
+    <junction id=":353_135_0" type="internal" x="3340.51" y="632.40" incLanes=":353_9_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_114_0"/>
+    <junction id=":353_136_0" type="internal" x="3340.50" y="632.41" incLanes=":353_10_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_46_0 :353_48_0 :353_49_0 :353_51_0 :353_52_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_94_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0"/>
+    <junction id=":353_137_0" type="internal" x="3340.49" y="632.41" incLanes=":353_12_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0"/>
+    <junction id=":353_138_0" type="internal" x="3340.48" y="632.41" incLanes=":353_13_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_97_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_118_0 :353_119_0 :353_120_0"/>
+    <junction id=":353_139_0" type="internal" x="3340.48" y="632.41" incLanes=":353_14_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_98_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_119_0 :353_120_0"/>
+    <junction id=":353_140_0" type="internal" x="3340.48" y="632.41" incLanes=":353_15_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_55_0 :353_56_0 :353_57_0 :353_58_0 :353_59_0 :353_60_0 :353_61_0 :353_62_0 :353_63_0 :353_64_0 :353_66_0 :353_67_0 :353_68_0 :353_69_0 :353_70_0 :353_71_0 :353_72_0 :353_73_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_99_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_120_0"/>
+    <junction id=":353_141_0" type="internal" x="3340.72" y="632.37" incLanes=":353_18_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_76_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0"/>
+    <junction id=":353_142_0" type="internal" x="3340.57" y="632.39" incLanes=":353_19_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_79_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_103_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0"/>
+    <junction id=":353_143_0" type="internal" x="3340.38" y="632.43" incLanes=":353_20_0 R.2_0" intLanes=":353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_80_0 :353_81_0 :353_82_0 :353_83_0 :353_84_0 :353_85_0 :353_86_0 :353_87_0 :353_88_0 :353_89_0 :353_90_0 :353_91_0 :353_92_0 :353_93_0 :353_94_0 :353_95_0 :353_96_0 :353_97_0 :353_98_0 :353_99_0 :353_100_0 :353_101_0 :353_102_0 :353_103_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0 :353_125_0"/>
+    <junction id=":353_144_0" type="internal" x="3328.94" y="633.34" incLanes=":353_83_0 :353_0_0 :353_10_0 :353_12_0 :353_13_0 :353_14_0 :353_15_0 :353_18_0 :353_19_0 :353_20_0 :353_8_0 :353_9_0 R.3_0" intLanes=":353_126_0 :353_136_0 :353_137_0 :353_138_0 :353_139_0 :353_140_0 :353_141_0 :353_142_0 :353_143_0 :353_134_0 :353_135_0 :353_0_0 :353_8_0 :353_9_0 :353_10_0 :353_11_0 :353_12_0 :353_13_0 :353_14_0 :353_15_0 :353_18_0 :353_19_0 :353_20_0 :353_21_0 :353_23_0 :353_24_0 :353_26_0 :353_27_0 :353_29_0 :353_30_0 :353_32_0 :353_33_0 :353_35_0 :353_36_0 :353_38_0 :353_39_0 :353_41_0 :353_42_0 :353_44_0 :353_45_0 :353_47_0 :353_48_0 :353_50_0 :353_51_0 :353_53_0 :353_54_0 :353_56_0 :353_57_0 :353_59_0 :353_60_0 :353_62_0 :353_63_0 :353_65_0 :353_66_0 :353_68_0 :353_69_0 :353_71_0 :353_72_0 :353_74_0 :353_75_0 :353_77_0 :353_78_0 :353_80_0 :353_81_0 :353_104_0 :353_105_0 :353_106_0 :353_107_0 :353_108_0 :353_109_0 :353_110_0 :353_111_0 :353_112_0 :353_113_0 :353_114_0 :353_116_0 :353_117_0 :353_118_0 :353_119_0 :353_120_0 :353_121_0 :353_122_0 :353_123_0 :353_124_0 :353_125_0"/>
+    <junction id=":355_6_0" type="internal" x="-342.43" y="-823.01" incLanes=":355_3_0 S.1_0" intLanes=":355_0_0 :355_1_0 :355_5_0"/>
 
     <connection from="-L.1" to="L.2" fromLane="0" toLane="0" via=":277_0_0" dir="s" state="M"/>
     <connection from="-L.1" to="L21.1" fromLane="0" toLane="0" via=":277_1_0" dir="l" state="m"/>
@@ -9040,13 +9113,20 @@
     <connection from=":197_3" to="-S_S416.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":197_4" to="-S_S414.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":197_5" to="-S_S412.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_6" to="-S_S410.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_7" to="-S_S408.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_8" to="-S_S406.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_9" to="-S_S404.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_10" to="-S_S_H402.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_11" to="-S_S_H401.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":197_12" to="-S_S403.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_6" to="-S_S410.1" fromLane="0" toLane="0" via=":197_50_0" dir="l" state="m"/>
+    <connection from=":197_50" to="-S_S410.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_7" to="-S_S408.1" fromLane="0" toLane="0" via=":197_51_0" dir="l" state="m"/>
+    <connection from=":197_51" to="-S_S408.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_8" to="-S_S406.1" fromLane="0" toLane="0" via=":197_52_0" dir="l" state="m"/>
+    <connection from=":197_52" to="-S_S406.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_9" to="-S_S404.1" fromLane="0" toLane="0" via=":197_53_0" dir="l" state="m"/>
+    <connection from=":197_53" to="-S_S404.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_10" to="-S_S_H402.1" fromLane="0" toLane="0" via=":197_54_0" dir="l" state="m"/>
+    <connection from=":197_54" to="-S_S_H402.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_11" to="-S_S_H401.1" fromLane="0" toLane="0" via=":197_55_0" dir="l" state="m"/>
+    <connection from=":197_55" to="-S_S_H401.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":197_12" to="-S_S403.1" fromLane="0" toLane="0" via=":197_56_0" dir="l" state="m"/>
+    <connection from=":197_56" to="-S_S403.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":197_13" to="R.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":197_14" to="S.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":197_15" to="R.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9092,20 +9172,26 @@
     <connection from=":208_4" to="S.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":208_5" to="R.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":209_0" to="-S_S501.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":209_1" to="-S_J12.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_2" to="-S_J10.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_3" to="-S_J8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_4" to="-S_J6.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_5" to="-S_J4.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_6" to="-S_J2.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":209_7" to="-S_S601.1" fromLane="0" toLane="0" via=":209_70_0" dir="L" state="m"/>
-    <connection from=":209_70" to="-S_S601.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_8" to="-S_S603.1" fromLane="0" toLane="0" via=":209_71_0" dir="L" state="m"/>
-    <connection from=":209_71" to="-S_S603.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_1" to="-S_J12.1" fromLane="0" toLane="0" via=":209_70_0" dir="l" state="m"/>
+    <connection from=":209_70" to="-S_J12.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_2" to="-S_J10.1" fromLane="0" toLane="0" via=":209_71_0" dir="l" state="m"/>
+    <connection from=":209_71" to="-S_J10.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_3" to="-S_J8.1" fromLane="0" toLane="0" via=":209_72_0" dir="l" state="m"/>
+    <connection from=":209_72" to="-S_J8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_4" to="-S_J6.1" fromLane="0" toLane="0" via=":209_73_0" dir="l" state="m"/>
+    <connection from=":209_73" to="-S_J6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_5" to="-S_J4.1" fromLane="0" toLane="0" via=":209_74_0" dir="l" state="m"/>
+    <connection from=":209_74" to="-S_J4.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_6" to="-S_J2.1" fromLane="0" toLane="0" via=":209_75_0" dir="l" state="m"/>
+    <connection from=":209_75" to="-S_J2.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":209_7" to="-S_S601.1" fromLane="0" toLane="0" via=":209_76_0" dir="L" state="m"/>
+    <connection from=":209_76" to="-S_S601.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_8" to="-S_S603.1" fromLane="0" toLane="0" via=":209_77_0" dir="L" state="m"/>
+    <connection from=":209_77" to="-S_S603.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":209_9" to="-S.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":209_10" to="-S_S602.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":209_11" to="-S_S503.1" fromLane="0" toLane="0" via=":209_72_0" dir="L" state="m"/>
-    <connection from=":209_72" to="-S_S503.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_11" to="-S_S503.1" fromLane="0" toLane="0" via=":209_78_0" dir="L" state="m"/>
+    <connection from=":209_78" to="-S_S503.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":209_12" to="-S_S504.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":209_13" to="-S_S505.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":209_14" to="-S_S604.1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -9149,16 +9235,11 @@
     <connection from=":209_52" to="-S_S603.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":209_53" to="S.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":209_54" to="-S_J12.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_55" to="-S_J10.1" fromLane="0" toLane="0" via=":209_73_0" dir="L" state="m"/>
-    <connection from=":209_73" to="-S_J10.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_56" to="-S_J8.1" fromLane="0" toLane="0" via=":209_74_0" dir="L" state="m"/>
-    <connection from=":209_74" to="-S_J8.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_57" to="-S_J6.1" fromLane="0" toLane="0" via=":209_75_0" dir="L" state="m"/>
-    <connection from=":209_75" to="-S_J6.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_58" to="-S_J4.1" fromLane="0" toLane="0" via=":209_76_0" dir="L" state="m"/>
-    <connection from=":209_76" to="-S_J4.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":209_59" to="-S_J2.1" fromLane="0" toLane="0" via=":209_77_0" dir="L" state="m"/>
-    <connection from=":209_77" to="-S_J2.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_55" to="-S_J10.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_56" to="-S_J8.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_57" to="-S_J6.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_58" to="-S_J4.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":209_59" to="-S_J2.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":209_60" to="-S_S601.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":209_61" to="-S_S508.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":209_62" to="-S_S501.1" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -9199,7 +9280,8 @@
     <connection from=":221_3" to="NN.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":221_4" to="-S_F231.1" fromLane="0" toLane="0" via=":221_10_0" dir="L" state="m"/>
     <connection from=":221_10" to="-S_F231.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":221_5" to="-S_F232.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":221_5" to="-S_F232.1" fromLane="0" toLane="0" via=":221_11_0" dir="l" state="m"/>
+    <connection from=":221_11" to="-S_F232.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":221_6" to="NN.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":221_7" to="NN.2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":221_8" to="NN.1" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -9257,8 +9339,10 @@
     <connection from=":233_3" to="-S_V268.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":233_4" to="-N19.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":233_5" to="N19.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":233_6" to="-S_V267.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":233_7" to="-S_V268.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":233_6" to="-S_V267.1" fromLane="0" toLane="0" via=":233_10_0" dir="L" state="m"/>
+    <connection from=":233_10" to="-S_V267.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":233_7" to="-S_V268.1" fromLane="0" toLane="0" via=":233_11_0" dir="l" state="m"/>
+    <connection from=":233_11" to="-S_V268.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":233_8" to="-N19.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":233_9" to="N19.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":234_0" to="-S_V266.1" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -9312,14 +9396,14 @@
     <connection from=":239_2" to="-S_C5.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":239_3" to="-S_C4.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":239_4" to="-S_C2.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":239_5" to="-S_B43.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":239_5" to="-S_B43.1" fromLane="0" toLane="0" via=":239_8_0" dir="l" state="m"/>
+    <connection from=":239_8" to="-S_B43.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":239_6" to="-N3.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":239_7" to="-N3.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":242_0" to="N4.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":242_1" to="-S_B42.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":242_2" to="-S_B23.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":242_3" to="-S_B28.1" fromLane="0" toLane="0" via=":242_6_0" dir="l" state="m"/>
-    <connection from=":242_6" to="-S_B28.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":242_3" to="-S_B28.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":242_4" to="N4.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":242_5" to="N4.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":244_0" to="-S_A21.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9381,10 +9465,8 @@
     <connection from=":247_1" to="-N5.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":247_2" to="-S_B20.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":247_3" to="-S_B10.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":247_4" to="-S_A1.1" fromLane="0" toLane="0" via=":247_8_0" dir="L" state="m"/>
-    <connection from=":247_8" to="-S_A1.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":247_5" to="-S_A11.1" fromLane="0" toLane="0" via=":247_9_0" dir="l" state="m"/>
-    <connection from=":247_9" to="-S_A11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":247_4" to="-S_A1.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":247_5" to="-S_A11.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":247_6" to="-N5.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":247_7" to="-N5.4" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":252_0" to="-S_A69.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9411,7 +9493,8 @@
     <connection from=":254_3" to="N8.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":254_4" to="-S_A54.1" fromLane="0" toLane="0" via=":254_10_0" dir="l" state="m"/>
     <connection from=":254_10" to="-S_A54.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":254_5" to="-S_A58.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":254_5" to="-S_A58.1" fromLane="0" toLane="0" via=":254_11_0" dir="l" state="m"/>
+    <connection from=":254_11" to="-S_A58.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":254_6" to="-N8.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":254_7" to="N8.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":254_8" to="-N8.3" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9419,8 +9502,10 @@
     <connection from=":258_0" to="N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":258_1" to="-S_A40.1" fromLane="0" toLane="0" via=":258_14_0" dir="l" state="m"/>
     <connection from=":258_14" to="-S_A40.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":258_2" to="-S_A38.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":258_3" to="-S_A36.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":258_2" to="-S_A38.1" fromLane="0" toLane="0" via=":258_15_0" dir="l" state="m"/>
+    <connection from=":258_15" to="-S_A38.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":258_3" to="-S_A36.1" fromLane="0" toLane="0" via=":258_16_0" dir="l" state="m"/>
+    <connection from=":258_16" to="-S_A36.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":258_4" to="N7.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":258_5" to="N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":258_6" to="N7.2" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9453,7 +9538,8 @@
     <connection from=":259_17" to="-S_A26.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":259_18" to="N7.3" fromLane="0" toLane="0" via=":259_24_0" dir="L" state="m"/>
     <connection from=":259_24" to="N7.3" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":259_19" to="-S_V144.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":259_19" to="-S_V144.1" fromLane="0" toLane="0" via=":259_25_0" dir="l" state="m"/>
+    <connection from=":259_25" to="-S_V144.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_20" to="-N7.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_21" to="N7.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":260_0" to="-N8.4" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -9494,7 +9580,8 @@
     <connection from=":260_32" to="-N8.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":260_33" to="-N7.3" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":261_0" to="P.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":261_1" to="-S_F216.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":261_1" to="-S_F216.1" fromLane="0" toLane="0" via=":261_6_0" dir="l" state="m"/>
+    <connection from=":261_6" to="-S_F216.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":261_2" to="N11.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":261_3" to="P.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":261_4" to="-S_F216.1" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -9618,11 +9705,13 @@
     <connection from=":294_0" to="N1.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":294_1" to="L.13" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":294_2" to="L.12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":294_3" to="N1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":294_3" to="N1.1" fromLane="0" toLane="0" via=":294_6_0" dir="l" state="m"/>
+    <connection from=":294_6" to="N1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":294_4" to="L.13" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":294_5" to="L.12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":295_0" to="-L.11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":295_1" to="L1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":295_1" to="L1.1" fromLane="0" toLane="0" via=":295_6_0" dir="l" state="m"/>
+    <connection from=":295_6" to="L1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":295_2" to="-L.13" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":295_3" to="-L.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":295_4" to="L1.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9648,7 +9737,8 @@
     <connection from=":297_14" to="-S_V110.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":297_6" to="-S_V112.1" fromLane="0" toLane="0" via=":297_15_0" dir="l" state="m"/>
     <connection from=":297_15" to="-S_V112.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":297_7" to="-S_V114.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":297_7" to="-S_V114.1" fromLane="0" toLane="0" via=":297_16_0" dir="l" state="m"/>
+    <connection from=":297_16" to="-S_V114.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":297_8" to="L.16" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":297_9" to="-L.14" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":297_10" to="L.16" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9692,7 +9782,8 @@
     <connection from=":303_19" to="-S_V96.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":303_3" to="-S_V95.1" fromLane="0" toLane="0" via=":303_20_0" dir="L" state="m"/>
     <connection from=":303_20" to="-S_V95.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":303_4" to="-S_V94.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":303_4" to="-S_V94.1" fromLane="0" toLane="0" via=":303_21_0" dir="l" state="m"/>
+    <connection from=":303_21" to="-S_V94.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":303_5" to="-L.19" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":303_6" to="L.20" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":303_7" to="-L.19" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -9711,8 +9802,10 @@
     <connection from=":304_18" to="-S_V101.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":304_2" to="-S_V100.1" fromLane="0" toLane="0" via=":304_19_0" dir="L" state="m"/>
     <connection from=":304_19" to="-S_V100.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":304_3" to="-S_V99.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":304_4" to="-S_V98.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":304_3" to="-S_V99.1" fromLane="0" toLane="0" via=":304_20_0" dir="l" state="m"/>
+    <connection from=":304_20" to="-S_V99.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":304_4" to="-S_V98.1" fromLane="0" toLane="0" via=":304_21_0" dir="l" state="m"/>
+    <connection from=":304_21" to="-S_V98.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":304_5" to="-L.20" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":304_6" to="L.21" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":304_7" to="-L.20" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9838,7 +9931,8 @@
     <connection from=":314_22" to="-S_V117.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":314_6" to="-S_V115.1" fromLane="0" toLane="0" via=":314_23_0" dir="l" state="m"/>
     <connection from=":314_23" to="-S_V115.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":314_7" to="-S_V113.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":314_7" to="-S_V113.1" fromLane="0" toLane="0" via=":314_24_0" dir="l" state="m"/>
+    <connection from=":314_24" to="-S_V113.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":314_8" to="N.8" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":314_9" to="-N.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":314_10" to="N.8" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9849,10 +9943,10 @@
     <connection from=":314_15" to="-S_V115.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":314_16" to="-S_V113.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":314_17" to="N.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":314_18" to="-S_E2.1" fromLane="0" toLane="0" via=":314_24_0" dir="L" state="m"/>
-    <connection from=":314_24" to="-S_E2.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":314_19" to="-S_D1.1" fromLane="0" toLane="0" via=":314_25_0" dir="l" state="m"/>
-    <connection from=":314_25" to="-S_D1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":314_18" to="-S_E2.1" fromLane="0" toLane="0" via=":314_25_0" dir="L" state="m"/>
+    <connection from=":314_25" to="-S_E2.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":314_19" to="-S_D1.1" fromLane="0" toLane="0" via=":314_26_0" dir="l" state="m"/>
+    <connection from=":314_26" to="-S_D1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":314_20" to="-N.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":314_21" to="N.8" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":315_0" to="-S_E5.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -9970,13 +10064,15 @@
     <connection from=":322_11" to="N.15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":323_0" to="-N7.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":323_1" to="-N.15" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_2" to="-N7.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_2" to="-N7.4" fromLane="0" toLane="0" via=":323_12_0" dir="l" state="m"/>
+    <connection from=":323_12" to="-N7.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":323_3" to="N.16" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":323_4" to="-N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":323_5" to="-N.15" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":323_6" to="-N7.4" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":323_7" to="N.16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":323_8" to="-N7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":323_8" to="-N7.1" fromLane="0" toLane="0" via=":323_13_0" dir="l" state="m"/>
+    <connection from=":323_13" to="-N7.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":323_9" to="-N.15" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":323_10" to="-N7.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":323_11" to="N.16" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -10080,8 +10176,10 @@
     <connection from=":326_64" to="-S_V164.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":326_57" to="-N.14" fromLane="0" toLane="0" via=":326_65_0" dir="l" state="m"/>
     <connection from=":326_65" to="-N.14" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":326_58" to="-S_F218.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":326_59" to="-S_F219.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":326_58" to="-S_F218.1" fromLane="0" toLane="0" via=":326_66_0" dir="l" state="m"/>
+    <connection from=":326_66" to="-S_F218.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":326_59" to="-S_F219.1" fromLane="0" toLane="0" via=":326_67_0" dir="l" state="m"/>
+    <connection from=":326_67" to="-S_F219.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":327_0" to="N.20" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":327_1" to="-S_V173A.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":327_2" to="-S_V172.1" fromLane="0" toLane="0" via=":327_18_0" dir="L" state="m"/>
@@ -10121,8 +10219,10 @@
     <connection from=":330_1" to="-N.21" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":330_2" to="-S_V178.1" fromLane="0" toLane="0" via=":330_24_0" dir="l" state="m"/>
     <connection from=":330_24" to="-S_V178.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":330_3" to="-S_V177.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":330_4" to="-S_V176.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":330_3" to="-S_V177.1" fromLane="0" toLane="0" via=":330_25_0" dir="l" state="m"/>
+    <connection from=":330_25" to="-S_V177.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":330_4" to="-S_V176.1" fromLane="0" toLane="0" via=":330_26_0" dir="l" state="m"/>
+    <connection from=":330_26" to="-S_V176.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":330_5" to="-N.20" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":330_6" to="-NN.2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":330_7" to="-N.21" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -10136,8 +10236,8 @@
     <connection from=":330_15" to="-S_V177.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":330_16" to="-S_V176.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":330_17" to="-N.20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":330_18" to="-NN.2" fromLane="0" toLane="0" via=":330_25_0" dir="l" state="m"/>
-    <connection from=":330_25" to="-NN.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":330_18" to="-NN.2" fromLane="0" toLane="0" via=":330_27_0" dir="l" state="m"/>
+    <connection from=":330_27" to="-NN.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":330_19" to="-N.21" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":330_20" to="-S_V178.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":330_21" to="-S_V177.1" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -10178,32 +10278,27 @@
     <connection from=":344_2" to="-N.23" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":344_3" to="RWY36.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":344_4" to="RWY18.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":344_5" to="-N.23" fromLane="0" toLane="0" via=":344_6_0" dir="l" state="m"/>
-    <connection from=":344_6" to="-N.23" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":344_5" to="-N.23" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":345_0" to="RWY36.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":345_1" to="RWY18.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":345_2" to="-TW.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":345_3" to="RWY36.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":345_4" to="RWY18.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":345_5" to="-TW.1" fromLane="0" toLane="0" via=":345_6_0" dir="l" state="m"/>
-    <connection from=":345_6" to="-TW.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":345_5" to="-TW.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":346_0" to="RWY36.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":346_1" to="RWY18.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":346_2" to="-L.22" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":346_3" to="RWY36.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":346_4" to="RWY18.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":346_5" to="-L.22" fromLane="0" toLane="0" via=":346_6_0" dir="l" state="m"/>
-    <connection from=":346_6" to="-L.22" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":346_5" to="-L.22" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":347_0" to="RWY25L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":347_1" to="R3.1" fromLane="0" toLane="0" via=":347_6_0" dir="l" state="m"/>
-    <connection from=":347_6" to="R3.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":347_1" to="R3.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":347_2" to="RWY07R.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":347_3" to="RWY25L.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":347_4" to="R3.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":347_5" to="RWY07R.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":348_0" to="RWY25L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":348_1" to="R17.1" fromLane="0" toLane="0" via=":348_6_0" dir="l" state="m"/>
-    <connection from=":348_6" to="R17.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":348_1" to="R17.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":348_2" to="RWY07R.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":348_3" to="RWY25L.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":348_4" to="R17.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -10213,25 +10308,21 @@
     <connection from=":349_2" to="-L1.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":349_3" to="RWY25C.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":349_4" to="RWY07C.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":349_5" to="-L1.1" fromLane="0" toLane="0" via=":349_6_0" dir="l" state="m"/>
-    <connection from=":349_6" to="-L1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":349_5" to="-L1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":350_0" to="-L21.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":350_1" to="RWY25C.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":350_2" to="RWY07C.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":350_3" to="-L21.1" fromLane="0" toLane="0" via=":350_6_0" dir="l" state="m"/>
-    <connection from=":350_6" to="-L21.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":350_3" to="-L21.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":350_4" to="RWY25C.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":350_5" to="RWY07C.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":351_0" to="RWY25R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":351_1" to="-P.4" fromLane="0" toLane="0" via=":351_6_0" dir="l" state="m"/>
-    <connection from=":351_6" to="-P.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":351_1" to="-P.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":351_2" to="RWY07L.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":351_3" to="RWY25R.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":351_4" to="-P.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":351_5" to="RWY07L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":352_0" to="RWY25R.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":352_1" to="-P.3" fromLane="0" toLane="0" via=":352_6_0" dir="l" state="m"/>
-    <connection from=":352_6" to="-P.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":352_1" to="-P.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":352_2" to="RWY07L.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":352_3" to="RWY25R.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":352_4" to="-P.3" fromLane="0" toLane="0" dir="r" state="M"/>

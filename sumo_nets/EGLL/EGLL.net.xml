@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T13:04:40.688202+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T15:58:27.351651+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -28,6 +28,7 @@
         <no-turnarounds value="true"/>
         <junctions.join value="false"/>
         <junctions.corner-detail value="5"/>
+        <internal-junctions.vehicle-width value="36.00"/>
     </junctions>
 
     <report>
@@ -39,7 +40,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" internalJunctionsVehicleWidth="36.00" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-2047.91,-1613.35,3139.45,718.55" origBoundary="-0.490433,51.456786,-0.418429,51.477671" projParameter="+proj=tmerc +lat_0=51.4712200 +lon_0=-0.4609800 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"/>
 
@@ -68,16 +69,16 @@
         <lane id=":271_7_0" index="0" allow="aircraft" speed="12.86" length="22.04" width="15.00" shape="1839.30,-376.79 1840.86,-382.18 1841.18,-387.52 1840.26,-392.83 1838.10,-398.10"/>
     </edge>
     <edge id=":271_8" function="internal">
-        <lane id=":271_8_0" index="0" allow="aircraft" speed="9.00" length="6.71" width="15.00" shape="1839.30,-376.79 1841.91,-381.68 1842.69,-382.55"/>
+        <lane id=":271_8_0" index="0" allow="aircraft" speed="9.00" length="7.41" width="15.00" shape="1839.30,-376.79 1841.91,-381.68 1843.16,-383.07"/>
     </edge>
     <edge id=":271_9" function="internal">
-        <lane id=":271_9_0" index="0" allow="aircraft" speed="9.00" length="6.80" width="15.00" shape="1839.30,-376.79 1841.89,-380.60 1843.63,-381.93"/>
+        <lane id=":271_9_0" index="0" allow="aircraft" speed="9.00" length="7.21" width="15.00" shape="1839.30,-376.79 1841.89,-380.60 1843.96,-382.18"/>
     </edge>
     <edge id=":271_10" function="internal">
-        <lane id=":271_10_0" index="0" allow="aircraft" speed="9.00" length="14.73" width="15.00" shape="1842.69,-382.55 1845.39,-385.54 1849.74,-388.37 1854.95,-390.16"/>
+        <lane id=":271_10_0" index="0" allow="aircraft" speed="9.00" length="14.03" width="15.00" shape="1843.16,-383.07 1845.39,-385.54 1849.74,-388.37 1854.95,-390.16"/>
     </edge>
     <edge id=":271_11" function="internal">
-        <lane id=":271_11_0" index="0" allow="aircraft" speed="9.00" length="12.46" width="15.00" shape="1843.63,-381.93 1845.89,-383.65 1850.55,-385.51 1855.15,-385.77"/>
+        <lane id=":271_11_0" index="0" allow="aircraft" speed="9.00" length="12.05" width="15.00" shape="1843.96,-382.18 1845.89,-383.65 1850.55,-385.51 1855.15,-385.77"/>
     </edge>
     <edge id=":272_0" function="internal">
         <lane id=":272_0_0" index="0" allow="aircraft" speed="9.00" length="23.19" width="15.00" shape="1824.15,-312.77 1819.22,-311.77 1812.82,-310.28 1806.46,-308.65 1801.63,-307.26"/>
@@ -101,10 +102,10 @@
         <lane id=":274_0_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="2150.89,-202.98 2142.26,-181.29"/>
     </edge>
     <edge id=":274_1" function="internal">
-        <lane id=":274_1_0" index="0" allow="aircraft" speed="9.00" length="7.29" width="15.00" shape="2150.89,-202.98 2148.28,-198.41 2146.73,-197.12"/>
+        <lane id=":274_1_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="2150.89,-202.98 2148.28,-198.41 2144.82,-195.53 2143.00,-195.03"/>
     </edge>
     <edge id=":274_6" function="internal">
-        <lane id=":274_6_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="2146.73,-197.12 2144.82,-195.53 2140.48,-194.34 2135.28,-194.85"/>
+        <lane id=":274_6_0" index="0" allow="aircraft" speed="9.00" length="7.84" width="15.00" shape="2143.00,-195.03 2140.48,-194.34 2135.28,-194.85"/>
     </edge>
     <edge id=":274_2" function="internal">
         <lane id=":274_2_0" index="0" allow="aircraft" speed="9.00" length="19.50" width="15.00" shape="2135.28,-194.85 2140.48,-194.34 2144.82,-195.53 2148.28,-198.41 2150.89,-202.98"/>
@@ -134,10 +135,10 @@
         <lane id=":277_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="1904.91,27.22 1882.32,32.47"/>
     </edge>
     <edge id=":277_1" function="internal">
-        <lane id=":277_1_0" index="0" allow="aircraft" speed="8.29" length="3.21" width="15.00" shape="1904.91,27.22 1901.73,27.60"/>
+        <lane id=":277_1_0" index="0" allow="aircraft" speed="8.29" length="3.28" width="15.00" shape="1904.91,27.22 1901.65,27.61"/>
     </edge>
     <edge id=":277_6" function="internal">
-        <lane id=":277_6_0" index="0" allow="aircraft" speed="8.29" length="12.68" width="15.00" shape="1901.73,27.60 1900.19,27.79 1897.23,26.59 1896.05,23.63 1896.64,18.91"/>
+        <lane id=":277_6_0" index="0" allow="aircraft" speed="8.29" length="12.61" width="15.00" shape="1901.65,27.61 1900.19,27.79 1897.23,26.59 1896.05,23.63 1896.64,18.91"/>
     </edge>
     <edge id=":277_2" function="internal">
         <lane id=":277_2_0" index="0" allow="aircraft" speed="8.29" length="15.89" width="15.00" shape="1896.64,18.91 1896.05,23.63 1897.23,26.59 1900.19,27.79 1904.91,27.22"/>
@@ -155,10 +156,10 @@
         <lane id=":278_0_0" index="0" allow="aircraft" speed="12.86" length="23.39" width="15.00" shape="1987.21,2.71 1982.68,4.95 1976.58,7.57 1970.39,9.96 1965.58,11.52"/>
     </edge>
     <edge id=":278_1" function="internal">
-        <lane id=":278_1_0" index="0" allow="aircraft" speed="8.08" length="2.80" width="15.00" shape="1987.21,2.71 1984.63,3.78"/>
+        <lane id=":278_1_0" index="0" allow="aircraft" speed="8.08" length="3.24" width="15.00" shape="1987.21,2.71 1984.22,3.95"/>
     </edge>
     <edge id=":278_6" function="internal">
-        <lane id=":278_6_0" index="0" allow="aircraft" speed="8.08" length="12.85" width="15.00" shape="1984.63,3.78 1982.73,4.57 1979.70,4.22 1978.11,1.68 1977.97,-3.07"/>
+        <lane id=":278_6_0" index="0" allow="aircraft" speed="8.08" length="12.41" width="15.00" shape="1984.22,3.95 1982.73,4.57 1979.70,4.22 1978.11,1.68 1977.97,-3.07"/>
     </edge>
     <edge id=":278_2" function="internal">
         <lane id=":278_2_0" index="0" allow="aircraft" speed="8.08" length="15.65" width="15.00" shape="1977.97,-3.07 1978.11,1.68 1979.70,4.22 1982.73,4.57 1987.21,2.71"/>
@@ -176,10 +177,10 @@
         <lane id=":279_0_0" index="0" allow="aircraft" speed="12.86" length="23.12" width="15.00" shape="2044.82,-22.85 2039.84,-22.39 2033.42,-21.06 2027.12,-19.23 2022.51,-17.30"/>
     </edge>
     <edge id=":279_1" function="internal">
-        <lane id=":279_1_0" index="0" allow="aircraft" speed="9.00" length="6.15" width="15.00" shape="2044.82,-22.85 2039.67,-23.74 2038.90,-24.25"/>
+        <lane id=":279_1_0" index="0" allow="aircraft" speed="9.00" length="9.32" width="15.00" shape="2044.82,-22.85 2039.67,-23.74 2036.25,-25.98"/>
     </edge>
     <edge id=":279_6" function="internal">
-        <lane id=":279_6_0" index="0" allow="aircraft" speed="9.00" length="12.70" width="15.00" shape="2038.90,-24.25 2036.13,-26.06 2034.19,-29.80 2033.85,-34.96"/>
+        <lane id=":279_6_0" index="0" allow="aircraft" speed="9.00" length="9.52" width="15.00" shape="2036.25,-25.98 2036.13,-26.06 2034.19,-29.80 2033.85,-34.96"/>
     </edge>
     <edge id=":279_2" function="internal">
         <lane id=":279_2_0" index="0" allow="aircraft" speed="9.00" length="18.85" width="15.00" shape="2033.85,-34.96 2034.19,-29.80 2036.13,-26.06 2039.67,-23.74 2044.82,-22.85"/>
@@ -197,10 +198,10 @@
         <lane id=":280_0_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="2173.07,-17.71 2149.25,-18.35"/>
     </edge>
     <edge id=":280_1" function="internal">
-        <lane id=":280_1_0" index="0" allow="aircraft" speed="9.00" length="5.09" width="15.00" shape="2173.07,-17.71 2168.04,-18.43"/>
+        <lane id=":280_1_0" index="0" allow="aircraft" speed="9.00" length="3.06" width="15.00" shape="2173.07,-17.71 2170.05,-18.14"/>
     </edge>
     <edge id=":280_6" function="internal">
-        <lane id=":280_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="2168.04,-18.43 2164.91,-20.53 2163.69,-24.02 2164.38,-28.89"/>
+        <lane id=":280_6_0" index="0" allow="aircraft" speed="9.00" length="14.41" width="15.00" shape="2170.05,-18.14 2168.04,-18.43 2164.91,-20.53 2163.69,-24.02 2164.38,-28.89"/>
     </edge>
     <edge id=":280_2" function="internal">
         <lane id=":280_2_0" index="0" allow="aircraft" speed="9.00" length="17.47" width="15.00" shape="2164.38,-28.89 2163.69,-24.02 2164.91,-20.53 2168.04,-18.43 2173.07,-17.71"/>
@@ -218,10 +219,10 @@
         <lane id=":281_0_0" index="0" allow="aircraft" speed="12.86" length="23.77" width="15.00" shape="2090.75,-21.24 2067.01,-22.18"/>
     </edge>
     <edge id=":281_1" function="internal">
-        <lane id=":281_1_0" index="0" allow="aircraft" speed="8.84" length="4.70" width="15.00" shape="2090.75,-21.24 2086.14,-22.11"/>
+        <lane id=":281_1_0" index="0" allow="aircraft" speed="8.84" length="3.90" width="15.00" shape="2090.75,-21.24 2086.92,-21.96"/>
     </edge>
     <edge id=":281_6" function="internal">
-        <lane id=":281_6_0" index="0" allow="aircraft" speed="8.84" length="12.46" width="15.00" shape="2086.14,-22.11 2085.84,-22.17 2082.95,-24.38 2082.09,-27.88 2083.24,-32.66"/>
+        <lane id=":281_6_0" index="0" allow="aircraft" speed="8.84" length="13.26" width="15.00" shape="2086.92,-21.96 2085.84,-22.17 2082.95,-24.38 2082.09,-27.88 2083.24,-32.66"/>
     </edge>
     <edge id=":281_2" function="internal">
         <lane id=":281_2_0" index="0" allow="aircraft" speed="8.84" length="17.16" width="15.00" shape="2083.24,-32.66 2082.09,-27.88 2082.95,-24.38 2085.84,-22.17 2090.75,-21.24"/>
@@ -239,10 +240,10 @@
         <lane id=":282_0_0" index="0" allow="aircraft" speed="12.86" length="20.05" width="15.00" shape="2285.88,-19.10 2281.40,-18.40 2275.94,-17.81 2270.47,-17.39 2265.93,-17.25"/>
     </edge>
     <edge id=":282_1" function="internal">
-        <lane id=":282_1_0" index="0" allow="aircraft" speed="8.92" length="3.76" width="15.00" shape="2285.88,-19.10 2282.13,-18.93"/>
+        <lane id=":282_1_0" index="0" allow="aircraft" speed="8.92" length="2.47" width="15.00" shape="2285.88,-19.10 2283.41,-18.99"/>
     </edge>
     <edge id=":282_6" function="internal">
-        <lane id=":282_6_0" index="0" allow="aircraft" speed="8.92" length="11.76" width="15.00" shape="2282.13,-18.93 2281.59,-18.90 2278.45,-20.20 2276.45,-23.00 2275.60,-27.29"/>
+        <lane id=":282_6_0" index="0" allow="aircraft" speed="8.92" length="13.04" width="15.00" shape="2283.41,-18.99 2281.59,-18.90 2278.45,-20.20 2276.45,-23.00 2275.60,-27.29"/>
     </edge>
     <edge id=":282_2" function="internal">
         <lane id=":282_2_0" index="0" allow="aircraft" speed="8.92" length="15.51" width="15.00" shape="2275.60,-27.29 2276.45,-23.00 2278.45,-20.20 2281.59,-18.90 2285.88,-19.10"/>
@@ -260,10 +261,10 @@
         <lane id=":283_0_0" index="0" allow="aircraft" speed="12.86" length="18.88" width="15.00" shape="2307.48,-29.89 2304.36,-26.86 2300.18,-23.94 2295.67,-21.58 2291.55,-20.21"/>
     </edge>
     <edge id=":283_1" function="internal">
-        <lane id=":283_1_0" index="0" allow="aircraft" speed="7.27" length="0.67" width="15.00" shape="2307.48,-29.89 2307.00,-29.41"/>
+        <lane id=":283_1_0" index="0" allow="aircraft" speed="7.27" length="6.62" width="15.00" shape="2307.48,-29.89 2304.70,-27.11 2302.57,-26.54 2302.24,-26.91"/>
     </edge>
     <edge id=":283_6" function="internal">
-        <lane id=":283_6_0" index="0" allow="aircraft" speed="7.27" length="11.64" width="15.00" shape="2307.00,-29.41 2304.70,-27.11 2302.57,-26.54 2301.09,-28.20 2300.25,-32.07"/>
+        <lane id=":283_6_0" index="0" allow="aircraft" speed="7.27" length="5.69" width="15.00" shape="2302.24,-26.91 2301.09,-28.20 2300.25,-32.07"/>
     </edge>
     <edge id=":283_2" function="internal">
         <lane id=":283_2_0" index="0" allow="aircraft" speed="7.27" length="12.32" width="15.00" shape="2300.25,-32.07 2301.09,-28.20 2302.57,-26.54 2304.70,-27.11 2307.48,-29.89"/>
@@ -293,10 +294,10 @@
         <lane id=":284_4_0" index="0" allow="aircraft" speed="12.86" length="20.68" width="15.00" shape="2311.51,-34.95 2314.18,-38.74 2317.14,-43.61 2319.86,-48.63 2321.78,-52.84"/>
     </edge>
     <edge id=":284_5" function="internal">
-        <lane id=":284_5_0" index="0" allow="aircraft" speed="9.00" length="6.20" width="15.00" shape="2311.51,-34.95 2314.97,-38.28 2316.23,-38.89"/>
+        <lane id=":284_5_0" index="0" allow="aircraft" speed="9.00" length="9.26" width="15.00" shape="2311.51,-34.95 2314.97,-38.28 2318.83,-40.13 2319.00,-40.15"/>
     </edge>
     <edge id=":284_6" function="internal">
-        <lane id=":284_6_0" index="0" allow="aircraft" speed="9.00" length="11.96" width="15.00" shape="2316.23,-38.89 2318.83,-40.13 2323.09,-40.49 2327.75,-39.36"/>
+        <lane id=":284_6_0" index="0" allow="aircraft" speed="9.00" length="8.90" width="15.00" shape="2319.00,-40.15 2323.09,-40.49 2327.75,-39.36"/>
     </edge>
     <edge id=":285_0" function="internal">
         <lane id=":285_0_0" index="0" allow="aircraft" speed="8.52" length="16.40" width="15.00" shape="2366.03,-137.98 2362.22,-140.93 2358.90,-141.49 2356.07,-139.65 2353.72,-135.41"/>
@@ -323,16 +324,16 @@
         <lane id=":285_7_0" index="0" allow="aircraft" speed="12.86" length="23.53" width="15.00" shape="2353.72,-135.41 2355.69,-140.09 2358.44,-146.18 2361.30,-152.22 2363.59,-156.76"/>
     </edge>
     <edge id=":285_8" function="internal">
-        <lane id=":285_8_0" index="0" allow="aircraft" speed="9.00" length="3.89" width="15.00" shape="2353.72,-135.41 2355.58,-138.83"/>
+        <lane id=":285_8_0" index="0" allow="aircraft" speed="9.00" length="11.68" width="15.00" shape="2353.72,-135.41 2356.31,-140.18 2359.87,-143.61 2361.05,-144.16"/>
     </edge>
     <edge id=":285_9" function="internal">
-        <lane id=":285_9_0" index="0" allow="aircraft" speed="8.06" length="3.81" width="15.00" shape="2353.72,-135.41 2355.87,-137.88 2356.37,-138.08"/>
+        <lane id=":285_9_0" index="0" allow="aircraft" speed="8.06" length="7.90" width="15.00" shape="2353.72,-135.41 2355.87,-137.88 2359.34,-139.28 2360.22,-139.31"/>
     </edge>
     <edge id=":285_10" function="internal">
-        <lane id=":285_10_0" index="0" allow="aircraft" speed="9.00" length="17.01" width="15.00" shape="2355.58,-138.83 2356.31,-140.18 2359.87,-143.61 2364.39,-145.70 2369.88,-146.46"/>
+        <lane id=":285_10_0" index="0" allow="aircraft" speed="9.00" length="9.22" width="15.00" shape="2361.05,-144.16 2364.39,-145.70 2369.88,-146.46"/>
     </edge>
     <edge id=":285_11" function="internal">
-        <lane id=":285_11_0" index="0" allow="aircraft" speed="8.06" length="10.22" width="15.00" shape="2356.37,-138.08 2359.34,-139.28 2363.08,-139.39 2366.03,-137.98"/>
+        <lane id=":285_11_0" index="0" allow="aircraft" speed="8.06" length="6.13" width="15.00" shape="2360.22,-139.31 2363.08,-139.39 2366.03,-137.98"/>
     </edge>
     <edge id=":286_0" function="internal">
         <lane id=":286_0_0" index="0" allow="aircraft" speed="9.00" length="21.70" width="15.00" shape="2403.83,-209.94 2398.30,-209.02 2393.53,-206.87 2389.55,-203.48 2386.33,-198.86"/>
@@ -350,10 +351,10 @@
         <lane id=":286_4_0" index="0" allow="aircraft" speed="12.86" length="23.55" width="15.00" shape="2386.33,-198.86 2388.63,-203.39 2391.51,-209.43 2394.30,-215.51 2396.30,-220.18"/>
     </edge>
     <edge id=":286_5" function="internal">
-        <lane id=":286_5_0" index="0" allow="aircraft" speed="9.00" length="9.08" width="15.00" shape="2386.33,-198.86 2389.55,-203.48 2392.17,-205.71"/>
+        <lane id=":286_5_0" index="0" allow="aircraft" speed="9.00" length="12.27" width="15.00" shape="2386.33,-198.86 2389.55,-203.48 2393.53,-206.87 2394.81,-207.45"/>
     </edge>
     <edge id=":286_6" function="internal">
-        <lane id=":286_6_0" index="0" allow="aircraft" speed="9.00" length="12.62" width="15.00" shape="2392.17,-205.71 2393.53,-206.87 2398.30,-209.02 2403.83,-209.94"/>
+        <lane id=":286_6_0" index="0" allow="aircraft" speed="9.00" length="9.43" width="15.00" shape="2394.81,-207.45 2398.30,-209.02 2403.83,-209.94"/>
     </edge>
     <edge id=":287_0" function="internal">
         <lane id=":287_0_0" index="0" allow="aircraft" speed="9.00" length="19.87" width="15.00" shape="2432.38,-280.09 2427.08,-280.25 2422.68,-278.81 2419.18,-275.78 2416.58,-271.16"/>
@@ -389,10 +390,10 @@
         <lane id=":297_4_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="2886.78,339.93 2907.88,329.07"/>
     </edge>
     <edge id=":297_5" function="internal">
-        <lane id=":297_5_0" index="0" allow="aircraft" speed="9.00" length="5.76" width="15.00" shape="2886.78,339.93 2891.61,338.19 2892.24,338.25"/>
+        <lane id=":297_5_0" index="0" allow="aircraft" speed="9.00" length="11.26" width="15.00" shape="2886.78,339.93 2891.61,338.19 2895.57,338.53 2897.27,339.85"/>
     </edge>
     <edge id=":297_6" function="internal">
-        <lane id=":297_6_0" index="0" allow="aircraft" speed="9.00" length="12.27" width="15.00" shape="2892.24,338.25 2895.57,338.53 2898.66,340.93 2900.89,345.42"/>
+        <lane id=":297_6_0" index="0" allow="aircraft" speed="9.00" length="6.77" width="15.00" shape="2897.27,339.85 2898.66,340.93 2900.89,345.42"/>
     </edge>
     <edge id=":298_0" function="internal">
         <lane id=":298_0_0" index="0" allow="aircraft" speed="9.00" length="21.62" width="15.00" shape="2855.24,356.57 2850.61,359.74 2847.24,363.70 2845.13,368.45 2844.27,374.00"/>
@@ -404,10 +405,10 @@
         <lane id=":298_2_0" index="0" allow="aircraft" speed="12.86" length="23.46" width="15.00" shape="2833.77,365.99 2838.49,364.14 2844.61,361.53 2850.68,358.79 2855.24,356.57"/>
     </edge>
     <edge id=":298_3" function="internal">
-        <lane id=":298_3_0" index="0" allow="aircraft" speed="8.70" length="4.11" width="15.00" shape="2833.77,365.99 2837.80,365.18"/>
+        <lane id=":298_3_0" index="0" allow="aircraft" speed="8.70" length="3.63" width="15.00" shape="2833.77,365.99 2837.33,365.28"/>
     </edge>
     <edge id=":298_6" function="internal">
-        <lane id=":298_6_0" index="0" allow="aircraft" speed="8.70" length="12.76" width="15.00" shape="2837.80,365.18 2838.53,365.04 2841.87,366.06 2843.78,369.04 2844.27,374.00"/>
+        <lane id=":298_6_0" index="0" allow="aircraft" speed="8.70" length="13.24" width="15.00" shape="2837.33,365.28 2838.53,365.04 2841.87,366.06 2843.78,369.04 2844.27,374.00"/>
     </edge>
     <edge id=":298_4" function="internal">
         <lane id=":298_4_0" index="0" allow="aircraft" speed="8.70" length="16.87" width="15.00" shape="2844.27,374.00 2843.78,369.04 2841.87,366.06 2838.53,365.04 2833.77,365.99"/>
@@ -431,10 +432,10 @@
         <lane id=":300_4_0" index="0" allow="aircraft" speed="12.86" length="22.59" width="15.00" shape="2745.64,382.91 2750.51,383.64 2756.87,383.93 2763.24,383.77 2768.12,383.13"/>
     </edge>
     <edge id=":300_5" function="internal">
-        <lane id=":300_5_0" index="0" allow="aircraft" speed="9.00" length="8.35" width="15.00" shape="2745.64,382.91 2750.78,384.88 2753.10,386.53"/>
+        <lane id=":300_5_0" index="0" allow="aircraft" speed="9.00" length="10.23" width="15.00" shape="2745.64,382.91 2750.78,384.88 2754.64,387.62"/>
     </edge>
     <edge id=":300_6" function="internal">
-        <lane id=":300_6_0" index="0" allow="aircraft" speed="9.00" length="12.99" width="15.00" shape="2753.10,386.53 2754.99,387.86 2758.26,391.85 2760.60,396.84"/>
+        <lane id=":300_6_0" index="0" allow="aircraft" speed="9.00" length="11.10" width="15.00" shape="2754.64,387.62 2754.99,387.86 2758.26,391.85 2760.60,396.84"/>
     </edge>
     <edge id=":301_0" function="internal">
         <lane id=":301_0_0" index="0" allow="aircraft" speed="9.00" length="18.47" width="15.00" shape="2677.34,364.98 2672.28,364.40 2668.33,365.61 2665.46,368.61 2663.70,373.39"/>
@@ -443,10 +444,10 @@
         <lane id=":301_1_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="2677.34,364.98 2672.45,363.80 2666.03,362.38 2659.59,361.05 2654.65,360.12"/>
     </edge>
     <edge id=":301_2" function="internal">
-        <lane id=":301_2_0" index="0" allow="aircraft" speed="9.00" length="7.60" width="15.00" shape="2677.34,364.98 2672.46,362.95 2670.76,361.39"/>
+        <lane id=":301_2_0" index="0" allow="aircraft" speed="9.00" length="11.38" width="15.00" shape="2677.34,364.98 2672.46,362.95 2669.04,359.80 2668.43,358.49"/>
     </edge>
     <edge id=":301_10" function="internal">
-        <lane id=":301_10_0" index="0" allow="aircraft" speed="9.00" length="12.44" width="15.00" shape="2670.76,361.39 2669.04,359.80 2667.07,355.54 2666.56,350.16"/>
+        <lane id=":301_10_0" index="0" allow="aircraft" speed="9.00" length="8.66" width="15.00" shape="2668.43,358.49 2667.07,355.54 2666.56,350.16"/>
     </edge>
     <edge id=":301_3" function="internal">
         <lane id=":301_3_0" index="0" allow="aircraft" speed="9.00" length="20.04" width="15.00" shape="2666.56,350.16 2667.07,355.54 2669.04,359.80 2672.46,362.95 2677.34,364.98"/>
@@ -461,10 +462,10 @@
         <lane id=":301_6_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="2654.65,360.12 2659.59,361.05 2666.03,362.38 2672.45,363.80 2677.34,364.98"/>
     </edge>
     <edge id=":301_7" function="internal">
-        <lane id=":301_7_0" index="0" allow="aircraft" speed="9.00" length="6.29" width="15.00" shape="2654.65,360.12 2659.52,361.67 2660.41,362.44"/>
+        <lane id=":301_7_0" index="0" allow="aircraft" speed="9.00" length="11.54" width="15.00" shape="2654.65,360.12 2659.52,361.67 2662.65,364.40 2663.41,366.53"/>
     </edge>
     <edge id=":301_11" function="internal">
-        <lane id=":301_11_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="2660.41,362.44 2662.65,364.40 2664.05,368.30 2663.70,373.39"/>
+        <lane id=":301_11_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="2663.41,366.53 2664.05,368.30 2663.70,373.39"/>
     </edge>
     <edge id=":301_8" function="internal">
         <lane id=":301_8_0" index="0" allow="aircraft" speed="9.00" length="18.51" width="15.00" shape="2663.70,373.39 2664.05,368.30 2662.65,364.40 2659.52,361.67 2654.65,360.12"/>
@@ -482,10 +483,10 @@
         <lane id=":302_2_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="2577.40,349.23 2582.49,349.40 2589.16,349.85 2595.83,350.46 2600.87,351.10"/>
     </edge>
     <edge id=":302_3" function="internal">
-        <lane id=":302_3_0" index="0" allow="aircraft" speed="9.00" length="6.67" width="15.00" shape="2577.40,349.23 2582.61,349.95 2583.82,350.68"/>
+        <lane id=":302_3_0" index="0" allow="aircraft" speed="9.00" length="12.13" width="15.00" shape="2577.40,349.23 2582.61,349.95 2586.26,352.16 2587.54,354.43"/>
     </edge>
     <edge id=":302_6" function="internal">
-        <lane id=":302_6_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="2583.82,350.68 2586.26,352.16 2588.33,355.85 2588.84,361.03"/>
+        <lane id=":302_6_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="2587.54,354.43 2588.33,355.85 2588.84,361.03"/>
     </edge>
     <edge id=":302_4" function="internal">
         <lane id=":302_4_0" index="0" allow="aircraft" speed="9.00" length="18.97" width="15.00" shape="2588.84,361.03 2588.33,355.85 2586.26,352.16 2582.61,349.95 2577.40,349.23"/>
@@ -506,10 +507,10 @@
         <lane id=":303_3_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="2518.20,349.47 2513.10,349.64 2506.40,350.03 2499.70,350.55 2494.63,351.08"/>
     </edge>
     <edge id=":303_4" function="internal">
-        <lane id=":303_4_0" index="0" allow="aircraft" speed="9.00" length="8.74" width="15.00" shape="2518.20,349.47 2513.39,348.57 2509.94,346.87"/>
+        <lane id=":303_4_0" index="0" allow="aircraft" speed="9.00" length="8.85" width="15.00" shape="2518.20,349.47 2513.39,348.57 2509.84,346.82"/>
     </edge>
     <edge id=":303_10" function="internal">
-        <lane id=":303_10_0" index="0" allow="aircraft" speed="9.00" length="11.90" width="15.00" shape="2509.94,346.87 2508.47,346.15 2504.24,342.72 2501.46,338.79"/>
+        <lane id=":303_10_0" index="0" allow="aircraft" speed="9.00" length="11.78" width="15.00" shape="2509.84,346.82 2508.47,346.15 2504.24,342.72 2501.46,338.79"/>
     </edge>
     <edge id=":303_5" function="internal">
         <lane id=":303_5_0" index="0" allow="aircraft" speed="9.00" length="21.12" width="15.00" shape="2501.46,338.79 2504.29,343.48 2508.02,346.82 2512.66,348.82 2518.20,349.47"/>
@@ -524,10 +525,10 @@
         <lane id=":303_8_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="2494.63,351.08 2499.70,350.55 2506.40,350.03 2513.10,349.64 2518.20,349.47"/>
     </edge>
     <edge id=":303_9" function="internal">
-        <lane id=":303_9_0" index="0" allow="aircraft" speed="9.00" length="6.31" width="15.00" shape="2494.63,351.08 2498.75,351.62 2500.61,352.71"/>
+        <lane id=":303_9_0" index="0" allow="aircraft" speed="9.00" length="6.43" width="15.00" shape="2494.63,351.08 2498.75,351.62 2500.72,352.77"/>
     </edge>
     <edge id=":303_11" function="internal">
-        <lane id=":303_11_0" index="0" allow="aircraft" speed="9.00" length="11.13" width="15.00" shape="2500.61,352.71 2502.68,353.92 2505.68,357.35 2507.03,361.30"/>
+        <lane id=":303_11_0" index="0" allow="aircraft" speed="9.00" length="11.01" width="15.00" shape="2500.72,352.77 2502.68,353.92 2505.68,357.35 2507.03,361.30"/>
     </edge>
     <edge id=":304_0" function="internal">
         <lane id=":304_0_0" index="0" allow="aircraft" speed="9.00" length="19.06" width="15.00" shape="2428.61,371.52 2426.45,366.82 2423.30,363.82 2419.14,362.53 2413.98,362.94"/>
@@ -545,19 +546,19 @@
         <lane id=":304_4_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="2413.98,362.94 2436.88,358.85"/>
     </edge>
     <edge id=":304_5" function="internal">
-        <lane id=":304_5_0" index="0" allow="aircraft" speed="9.00" length="6.88" width="15.00" shape="2413.98,362.94 2419.14,362.53 2420.76,363.03"/>
+        <lane id=":304_5_0" index="0" allow="aircraft" speed="9.00" length="11.76" width="15.00" shape="2413.98,362.94 2419.14,362.53 2423.30,363.82 2424.91,365.36"/>
     </edge>
     <edge id=":304_6" function="internal">
-        <lane id=":304_6_0" index="0" allow="aircraft" speed="9.00" length="12.18" width="15.00" shape="2420.76,363.03 2423.30,363.82 2426.45,366.82 2428.61,371.52"/>
+        <lane id=":304_6_0" index="0" allow="aircraft" speed="9.00" length="7.30" width="15.00" shape="2424.91,365.36 2426.45,366.82 2428.61,371.52"/>
     </edge>
     <edge id=":306_0" function="internal">
         <lane id=":306_0_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="2170.12,429.02 2165.26,430.33 2158.88,431.90 2152.48,433.36 2147.55,434.38"/>
     </edge>
     <edge id=":306_1" function="internal">
-        <lane id=":306_1_0" index="0" allow="aircraft" speed="7.41" length="1.25" width="15.00" shape="2170.12,429.02 2168.89,429.25"/>
+        <lane id=":306_1_0" index="0" allow="aircraft" speed="7.41" length="2.81" width="15.00" shape="2170.12,429.02 2167.36,429.54"/>
     </edge>
     <edge id=":306_6" function="internal">
-        <lane id=":306_6_0" index="0" allow="aircraft" speed="7.41" length="12.55" width="15.00" shape="2168.89,429.25 2165.68,429.86 2163.49,429.09 2163.54,426.72 2165.84,422.74"/>
+        <lane id=":306_6_0" index="0" allow="aircraft" speed="7.41" length="11.00" width="15.00" shape="2167.36,429.54 2165.68,429.86 2163.49,429.09 2163.54,426.72 2165.84,422.74"/>
     </edge>
     <edge id=":306_2" function="internal">
         <lane id=":306_2_0" index="0" allow="aircraft" speed="7.41" length="13.81" width="15.00" shape="2165.84,422.74 2163.54,426.72 2163.49,429.09 2165.68,429.86 2170.12,429.02"/>
@@ -587,19 +588,19 @@
         <lane id=":311_4_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="-2019.55,514.63 -2009.34,493.37"/>
     </edge>
     <edge id=":311_5" function="internal">
-        <lane id=":311_5_0" index="0" allow="aircraft" speed="12.48" length="8.80" width="15.00" shape="-2019.55,514.63 -2016.56,509.98 -2014.08,507.84"/>
+        <lane id=":311_5_0" index="0" allow="aircraft" speed="12.48" length="12.47" width="15.00" shape="-2019.55,514.63 -2016.56,509.98 -2012.72,506.67 -2010.99,505.94"/>
     </edge>
     <edge id=":311_6" function="internal">
-        <lane id=":311_6_0" index="0" allow="aircraft" speed="12.48" length="12.49" width="15.00" shape="-2014.08,507.84 -2012.72,506.67 -2008.02,504.70 -2002.46,504.06"/>
+        <lane id=":311_6_0" index="0" allow="aircraft" speed="12.48" length="8.82" width="15.00" shape="-2010.99,505.94 -2008.02,504.70 -2002.46,504.06"/>
     </edge>
     <edge id=":312_0" function="internal">
         <lane id=":312_0_0" index="0" allow="aircraft" speed="12.86" length="23.09" width="15.00" shape="-1957.73,417.85 -1961.93,420.57 -1967.08,424.60 -1971.98,428.94 -1975.41,432.58"/>
     </edge>
     <edge id=":312_1" function="internal">
-        <lane id=":312_1_0" index="0" allow="aircraft" speed="9.00" length="5.22" width="15.00" shape="-1957.73,417.85 -1962.52,419.56 -1962.65,419.55"/>
+        <lane id=":312_1_0" index="0" allow="aircraft" speed="9.00" length="9.45" width="15.00" shape="-1957.73,417.85 -1962.52,419.56 -1966.38,419.18 -1966.75,418.87"/>
     </edge>
     <edge id=":312_6" function="internal">
-        <lane id=":312_6_0" index="0" allow="aircraft" speed="9.00" length="12.54" width="15.00" shape="-1962.65,419.55 -1966.38,419.18 -1969.31,416.72 -1971.30,412.17"/>
+        <lane id=":312_6_0" index="0" allow="aircraft" speed="9.00" length="8.31" width="15.00" shape="-1966.75,418.87 -1969.31,416.72 -1971.30,412.17"/>
     </edge>
     <edge id=":312_2" function="internal">
         <lane id=":312_2_0" index="0" allow="aircraft" speed="9.00" length="17.76" width="15.00" shape="-1971.30,412.17 -1969.31,416.72 -1966.38,419.18 -1962.52,419.56 -1957.73,417.85"/>
@@ -617,10 +618,10 @@
         <lane id=":313_0_0" index="0" allow="aircraft" speed="12.86" length="22.73" width="15.00" shape="-1927.82,406.53 -1932.66,407.59 -1938.80,409.41 -1944.85,411.54 -1949.40,413.50"/>
     </edge>
     <edge id=":313_1" function="internal">
-        <lane id=":313_1_0" index="0" allow="aircraft" speed="9.00" length="5.51" width="15.00" shape="-1927.82,406.53 -1932.78,406.50 -1933.27,406.28"/>
+        <lane id=":313_1_0" index="0" allow="aircraft" speed="9.00" length="9.56" width="15.00" shape="-1927.82,406.53 -1932.78,406.50 -1936.39,404.83 -1936.74,404.31"/>
     </edge>
     <edge id=":313_6" function="internal">
-        <lane id=":313_6_0" index="0" allow="aircraft" speed="9.00" length="12.52" width="15.00" shape="-1933.27,406.28 -1936.39,404.83 -1938.64,401.50 -1939.53,396.51"/>
+        <lane id=":313_6_0" index="0" allow="aircraft" speed="9.00" length="8.46" width="15.00" shape="-1936.74,404.31 -1938.64,401.50 -1939.53,396.51"/>
     </edge>
     <edge id=":313_2" function="internal">
         <lane id=":313_2_0" index="0" allow="aircraft" speed="9.00" length="18.03" width="15.00" shape="-1939.53,396.51 -1938.64,401.50 -1936.39,404.83 -1932.78,406.50 -1927.82,406.53"/>
@@ -638,10 +639,10 @@
         <lane id=":314_0_0" index="0" allow="aircraft" speed="12.86" length="23.05" width="15.00" shape="-1898.42,403.83 -1903.42,404.05 -1909.92,404.49 -1916.42,405.06 -1921.39,405.62"/>
     </edge>
     <edge id=":314_1" function="internal">
-        <lane id=":314_1_0" index="0" allow="aircraft" speed="9.00" length="5.11" width="15.00" shape="-1898.42,403.83 -1903.38,403.22 -1903.48,403.16"/>
+        <lane id=":314_1_0" index="0" allow="aircraft" speed="9.00" length="3.89" width="15.00" shape="-1898.42,403.83 -1902.28,403.36"/>
     </edge>
     <edge id=":314_6" function="internal">
-        <lane id=":314_6_0" index="0" allow="aircraft" speed="9.00" length="12.26" width="15.00" shape="-1903.48,403.16 -1906.59,401.20 -1908.05,397.77 -1907.76,392.92"/>
+        <lane id=":314_6_0" index="0" allow="aircraft" speed="9.00" length="13.48" width="15.00" shape="-1902.28,403.36 -1903.38,403.22 -1906.59,401.20 -1908.05,397.77 -1907.76,392.92"/>
     </edge>
     <edge id=":314_2" function="internal">
         <lane id=":314_2_0" index="0" allow="aircraft" speed="9.00" length="17.37" width="15.00" shape="-1907.76,392.92 -1908.05,397.77 -1906.59,401.20 -1903.38,403.22 -1898.42,403.83"/>
@@ -671,10 +672,10 @@
         <lane id=":315_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1842.35,-512.68 -1842.34,-536.64"/>
     </edge>
     <edge id=":315_5" function="internal">
-        <lane id=":315_5_0" index="0" allow="aircraft" speed="10.11" length="6.95" width="15.00" shape="-1842.35,-512.68 -1841.57,-517.92 -1840.71,-519.33"/>
+        <lane id=":315_5_0" index="0" allow="aircraft" speed="10.11" length="11.65" width="15.00" shape="-1842.35,-512.68 -1841.57,-517.92 -1839.30,-521.66 -1837.60,-522.67"/>
     </edge>
     <edge id=":315_6" function="internal">
-        <lane id=":315_6_0" index="0" allow="aircraft" speed="10.11" length="12.40" width="15.00" shape="-1840.71,-519.33 -1839.30,-521.66 -1835.54,-523.89 -1830.29,-524.63"/>
+        <lane id=":315_6_0" index="0" allow="aircraft" speed="10.11" length="7.70" width="15.00" shape="-1837.60,-522.67 -1835.54,-523.89 -1830.29,-524.63"/>
     </edge>
     <edge id=":321_0" function="internal">
         <lane id=":321_0_0" index="0" allow="aircraft" speed="8.53" length="16.56" width="15.00" shape="1835.20,-403.58 1832.33,-407.59 1829.28,-409.12 1826.04,-408.17 1822.61,-404.75"/>
@@ -692,10 +693,10 @@
         <lane id=":321_4_0" index="0" allow="aircraft" speed="12.86" length="23.11" width="15.00" shape="1822.61,-404.75 1825.38,-408.93 1828.65,-414.59 1831.69,-420.38 1833.75,-424.95"/>
     </edge>
     <edge id=":321_5" function="internal">
-        <lane id=":321_5_0" index="0" allow="aircraft" speed="8.53" length="3.63" width="15.00" shape="1822.61,-404.75 1825.18,-407.31"/>
+        <lane id=":321_5_0" index="0" allow="aircraft" speed="8.53" length="3.60" width="15.00" shape="1822.61,-404.75 1825.16,-407.29"/>
     </edge>
     <edge id=":321_6" function="internal">
-        <lane id=":321_6_0" index="0" allow="aircraft" speed="8.53" length="12.93" width="15.00" shape="1825.18,-407.31 1826.04,-408.17 1829.28,-409.12 1832.33,-407.59 1835.20,-403.58"/>
+        <lane id=":321_6_0" index="0" allow="aircraft" speed="8.53" length="12.96" width="15.00" shape="1825.16,-407.29 1826.04,-408.17 1829.28,-409.12 1832.33,-407.59 1835.20,-403.58"/>
     </edge>
     <edge id=":325_0" function="internal">
         <lane id=":325_0_0" index="0" allow="aircraft" speed="12.86" length="22.19" width="15.00" shape="1924.09,379.27 1920.00,375.44 1915.36,372.69 1910.19,371.01 1904.47,370.41"/>
@@ -707,10 +708,10 @@
         <lane id=":325_2_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1908.73,361.85 1924.09,379.27"/>
     </edge>
     <edge id=":325_3" function="internal">
-        <lane id=":325_3_0" index="0" allow="aircraft" speed="7.79" length="1.15" width="15.00" shape="1908.73,361.85 1909.39,362.79"/>
+        <lane id=":325_3_0" index="0" allow="aircraft" speed="7.79" length="2.91" width="15.00" shape="1908.73,361.85 1910.39,364.24"/>
     </edge>
     <edge id=":325_6" function="internal">
-        <lane id=":325_6_0" index="0" allow="aircraft" speed="7.79" length="13.73" width="15.00" shape="1909.39,362.79 1911.36,365.64 1911.52,368.33 1909.23,369.92 1904.47,370.41"/>
+        <lane id=":325_6_0" index="0" allow="aircraft" speed="7.79" length="11.97" width="15.00" shape="1910.39,364.24 1911.36,365.64 1911.52,368.33 1909.23,369.92 1904.47,370.41"/>
     </edge>
     <edge id=":325_4" function="internal">
         <lane id=":325_4_0" index="0" allow="aircraft" speed="7.79" length="14.88" width="15.00" shape="1904.47,370.41 1909.23,369.92 1911.52,368.33 1911.36,365.64 1908.73,361.85"/>
@@ -728,10 +729,10 @@
         <lane id=":326_2_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="1851.68,297.58 1867.12,314.93"/>
     </edge>
     <edge id=":326_3" function="internal">
-        <lane id=":326_3_0" index="0" allow="aircraft" speed="12.86" length="8.94" width="15.00" shape="1851.68,297.58 1854.29,301.68 1855.91,305.43"/>
+        <lane id=":326_3_0" index="0" allow="aircraft" speed="12.86" length="12.05" width="15.00" shape="1851.68,297.58 1854.29,301.68 1856.78,307.43 1857.05,308.31"/>
     </edge>
     <edge id=":326_6" function="internal">
-        <lane id=":326_6_0" index="0" allow="aircraft" speed="12.86" length="13.32" width="15.00" shape="1855.91,305.43 1856.78,307.43 1858.64,313.43 1859.36,318.24"/>
+        <lane id=":326_6_0" index="0" allow="aircraft" speed="12.86" length="10.22" width="15.00" shape="1857.05,308.31 1858.64,313.43 1859.36,318.24"/>
     </edge>
     <edge id=":326_4" function="internal">
         <lane id=":326_4_0" index="0" allow="aircraft" speed="12.86" length="22.26" width="15.00" shape="1859.36,318.24 1858.64,313.43 1856.78,307.43 1854.29,301.68 1851.68,297.58"/>
@@ -758,10 +759,10 @@
         <lane id=":329_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-809.21,-1124.20 -809.12,-1148.16"/>
     </edge>
     <edge id=":329_2" function="internal">
-        <lane id=":329_2_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="-809.21,-1124.20 -808.47,-1129.45 -807.61,-1130.89"/>
+        <lane id=":329_2_0" index="0" allow="aircraft" speed="9.00" length="11.75" width="15.00" shape="-809.21,-1124.20 -808.47,-1129.45 -806.23,-1133.21 -804.47,-1134.28"/>
     </edge>
     <edge id=":329_10" function="internal">
-        <lane id=":329_10_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-807.61,-1130.89 -806.23,-1133.21 -802.49,-1135.49 -797.25,-1136.27"/>
+        <lane id=":329_10_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="-804.47,-1134.28 -802.49,-1135.49 -797.25,-1136.27"/>
     </edge>
     <edge id=":329_3" function="internal">
         <lane id=":329_3_0" index="0" allow="aircraft" speed="9.00" length="19.36" width="15.00" shape="-797.25,-1136.27 -802.49,-1135.49 -806.23,-1133.21 -808.47,-1129.45 -809.21,-1124.20"/>
@@ -776,10 +777,10 @@
         <lane id=":329_6_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-809.12,-1148.16 -809.21,-1124.20"/>
     </edge>
     <edge id=":329_7" function="internal">
-        <lane id=":329_7_0" index="0" allow="aircraft" speed="9.00" length="8.44" width="15.00" shape="-809.12,-1148.16 -809.86,-1142.70 -811.11,-1140.05"/>
+        <lane id=":329_7_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-809.12,-1148.16 -809.86,-1142.70 -811.96,-1138.27 -813.37,-1136.90"/>
     </edge>
     <edge id=":329_11" function="internal">
-        <lane id=":329_11_0" index="0" allow="aircraft" speed="9.00" length="12.18" width="15.00" shape="-811.11,-1140.05 -811.96,-1138.27 -815.43,-1134.89 -820.26,-1132.55"/>
+        <lane id=":329_11_0" index="0" allow="aircraft" speed="9.00" length="8.24" width="15.00" shape="-813.37,-1136.90 -815.43,-1134.89 -820.26,-1132.55"/>
     </edge>
     <edge id=":329_8" function="internal">
         <lane id=":329_8_0" index="0" allow="aircraft" speed="9.00" length="20.62" width="15.00" shape="-820.26,-1132.55 -815.43,-1134.89 -811.96,-1138.27 -809.86,-1142.70 -809.12,-1148.16"/>
@@ -803,19 +804,19 @@
         <lane id=":330_4_0" index="0" allow="aircraft" speed="12.86" length="23.99" width="15.00" shape="-809.14,-1075.46 -809.15,-1099.45"/>
     </edge>
     <edge id=":330_5" function="internal">
-        <lane id=":330_5_0" index="0" allow="aircraft" speed="9.00" length="6.23" width="15.00" shape="-809.14,-1075.46 -808.41,-1080.63 -807.87,-1081.48"/>
+        <lane id=":330_5_0" index="0" allow="aircraft" speed="9.00" length="11.43" width="15.00" shape="-809.14,-1075.46 -808.41,-1080.63 -806.22,-1084.13 -804.36,-1085.07"/>
     </edge>
     <edge id=":330_6" function="internal">
-        <lane id=":330_6_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-807.87,-1081.48 -806.22,-1084.13 -802.58,-1085.96 -797.49,-1086.13"/>
+        <lane id=":330_6_0" index="0" allow="aircraft" speed="9.00" length="7.08" width="15.00" shape="-804.36,-1085.07 -802.58,-1085.96 -797.49,-1086.13"/>
     </edge>
     <edge id=":331_0" function="internal">
         <lane id=":331_0_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-809.15,-1042.27 -809.43,-1018.34"/>
     </edge>
     <edge id=":331_1" function="internal">
-        <lane id=":331_1_0" index="0" allow="aircraft" speed="9.00" length="8.13" width="15.00" shape="-809.15,-1042.27 -809.86,-1036.84 -811.03,-1034.46"/>
+        <lane id=":331_1_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-809.15,-1042.27 -809.86,-1036.84 -811.97,-1032.55 -813.53,-1031.15"/>
     </edge>
     <edge id=":331_6" function="internal">
-        <lane id=":331_6_0" index="0" allow="aircraft" speed="9.00" length="12.14" width="15.00" shape="-811.03,-1034.46 -811.97,-1032.55 -815.48,-1029.41 -820.39,-1027.40"/>
+        <lane id=":331_6_0" index="0" allow="aircraft" speed="9.00" length="7.92" width="15.00" shape="-813.53,-1031.15 -815.48,-1029.41 -820.39,-1027.40"/>
     </edge>
     <edge id=":331_2" function="internal">
         <lane id=":331_2_0" index="0" allow="aircraft" speed="9.00" length="20.27" width="15.00" shape="-820.39,-1027.40 -815.48,-1029.41 -811.97,-1032.55 -809.86,-1036.84 -809.15,-1042.27"/>
@@ -866,10 +867,10 @@
         <lane id=":336_5_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1831.58,-273.63 -1855.53,-273.84"/>
     </edge>
     <edge id=":336_6" function="internal">
-        <lane id=":336_6_0" index="0" allow="aircraft" speed="9.88" length="1.58" width="15.00" shape="-1831.58,-273.63 -1833.11,-274.03"/>
+        <lane id=":336_6_0" index="0" allow="aircraft" speed="9.88" length="7.09" width="15.00" shape="-1831.58,-273.63 -1835.84,-274.73 -1838.01,-276.33"/>
     </edge>
     <edge id=":336_18" function="internal">
-        <lane id=":336_18_0" index="0" allow="aircraft" speed="9.88" length="16.73" width="15.00" shape="-1833.11,-274.03 -1835.84,-274.73 -1839.68,-277.55 -1842.46,-281.41 -1843.52,-285.68"/>
+        <lane id=":336_18_0" index="0" allow="aircraft" speed="9.88" length="11.22" width="15.00" shape="-1838.01,-276.33 -1839.68,-277.55 -1842.46,-281.41 -1843.52,-285.68"/>
     </edge>
     <edge id=":336_7" function="internal">
         <lane id=":336_7_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1843.52,-285.68 -1842.79,-280.43 -1840.56,-276.67 -1836.82,-274.41 -1831.58,-273.63"/>
@@ -890,16 +891,16 @@
         <lane id=":336_12_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1855.53,-273.84 -1831.58,-273.63"/>
     </edge>
     <edge id=":336_13" function="internal">
-        <lane id=":336_13_0" index="0" allow="aircraft" speed="9.00" length="0.14" width="15.00" shape="-1855.53,-273.84 -1855.40,-273.82"/>
+        <lane id=":336_13_0" index="0" allow="aircraft" speed="9.00" length="4.53" width="15.00" shape="-1855.53,-273.84 -1851.04,-273.20"/>
     </edge>
     <edge id=":336_14" function="internal">
-        <lane id=":336_14_0" index="0" allow="aircraft" speed="7.31" length="0.18" width="15.00" shape="-1855.53,-273.84 -1855.35,-273.82"/>
+        <lane id=":336_14_0" index="0" allow="aircraft" speed="7.31" length="3.17" width="15.00" shape="-1855.53,-273.84 -1852.38,-273.52"/>
     </edge>
     <edge id=":336_19" function="internal">
-        <lane id=":336_19_0" index="0" allow="aircraft" speed="9.00" length="22.72" width="15.00" shape="-1855.40,-273.82 -1850.62,-273.14 -1844.37,-271.45 -1838.29,-269.24 -1833.88,-266.98"/>
+        <lane id=":336_19_0" index="0" allow="aircraft" speed="9.00" length="18.32" width="15.00" shape="-1851.04,-273.20 -1850.62,-273.14 -1844.37,-271.45 -1838.29,-269.24 -1833.88,-266.98"/>
     </edge>
     <edge id=":336_20" function="internal">
-        <lane id=":336_20_0" index="0" allow="aircraft" speed="7.31" length="13.51" width="15.00" shape="-1855.35,-273.82 -1850.92,-273.37 -1849.04,-272.11 -1849.91,-270.07 -1853.51,-267.24"/>
+        <lane id=":336_20_0" index="0" allow="aircraft" speed="7.31" length="10.52" width="15.00" shape="-1852.38,-273.52 -1850.92,-273.37 -1849.04,-272.11 -1849.91,-270.07 -1853.51,-267.24"/>
     </edge>
     <edge id=":336_15" function="internal">
         <lane id=":336_15_0" index="0" allow="aircraft" speed="7.31" length="13.69" width="15.00" shape="-1853.51,-267.24 -1849.91,-270.07 -1849.04,-272.11 -1850.92,-273.37 -1855.53,-273.84"/>
@@ -926,16 +927,16 @@
         <lane id=":337_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1753.76,-273.27 -1777.73,-273.39"/>
     </edge>
     <edge id=":337_5" function="internal">
-        <lane id=":337_5_0" index="0" allow="aircraft" speed="9.00" length="0.96" width="15.00" shape="-1753.76,-273.27 -1754.71,-273.39"/>
+        <lane id=":337_5_0" index="0" allow="aircraft" speed="9.00" length="1.81" width="15.00" shape="-1753.76,-273.27 -1755.55,-273.49"/>
     </edge>
     <edge id=":337_6" function="internal">
-        <lane id=":337_6_0" index="0" allow="aircraft" speed="6.94" length="0.96" width="15.00" shape="-1753.76,-273.27 -1754.63,-273.67"/>
+        <lane id=":337_6_0" index="0" allow="aircraft" speed="6.94" length="3.31" width="15.00" shape="-1753.76,-273.27 -1755.94,-274.27 -1756.47,-275.01"/>
     </edge>
     <edge id=":337_18" function="internal">
-        <lane id=":337_18_0" index="0" allow="aircraft" speed="9.00" length="22.32" width="15.00" shape="-1754.71,-273.39 -1758.75,-273.88 -1765.19,-275.37 -1771.50,-277.34 -1776.12,-279.34"/>
+        <lane id=":337_18_0" index="0" allow="aircraft" speed="9.00" length="21.48" width="15.00" shape="-1755.55,-273.49 -1758.75,-273.88 -1765.19,-275.37 -1771.50,-277.34 -1776.12,-279.34"/>
     </edge>
     <edge id=":337_19" function="internal">
-        <lane id=":337_19_0" index="0" allow="aircraft" speed="6.94" length="9.48" width="15.00" shape="-1754.63,-273.67 -1755.94,-274.27 -1757.61,-276.61 -1758.31,-279.36 -1757.58,-281.57"/>
+        <lane id=":337_19_0" index="0" allow="aircraft" speed="6.94" length="7.13" width="15.00" shape="-1756.47,-275.01 -1757.61,-276.61 -1758.31,-279.36 -1757.58,-281.57"/>
     </edge>
     <edge id=":337_7" function="internal">
         <lane id=":337_7_0" index="0" allow="aircraft" speed="7.70" length="14.66" width="15.00" shape="-1757.58,-281.57 -1760.40,-277.96 -1760.70,-275.37 -1758.49,-273.81 -1753.76,-273.27"/>
@@ -959,16 +960,16 @@
         <lane id=":337_13_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1777.73,-273.39 -1753.76,-273.27"/>
     </edge>
     <edge id=":337_14" function="internal">
-        <lane id=":337_14_0" index="0" allow="aircraft" speed="9.00" length="4.84" width="15.00" shape="-1777.73,-273.39 -1772.90,-272.98"/>
+        <lane id=":337_14_0" index="0" allow="aircraft" speed="9.00" length="5.59" width="15.00" shape="-1777.73,-273.39 -1772.70,-272.97 -1772.16,-272.88"/>
     </edge>
     <edge id=":337_15" function="internal">
-        <lane id=":337_15_0" index="0" allow="aircraft" speed="8.40" length="4.67" width="15.00" shape="-1777.73,-273.39 -1774.36,-272.26 -1773.55,-271.48"/>
+        <lane id=":337_15_0" index="0" allow="aircraft" speed="8.40" length="3.93" width="15.00" shape="-1777.73,-273.39 -1774.36,-272.26 -1774.08,-271.99"/>
     </edge>
     <edge id=":337_20" function="internal">
-        <lane id=":337_20_0" index="0" allow="aircraft" speed="9.00" length="18.47" width="15.00" shape="-1772.90,-272.98 -1772.70,-272.97 -1766.17,-271.93 -1759.69,-270.57 -1754.85,-269.15"/>
+        <lane id=":337_20_0" index="0" allow="aircraft" speed="9.00" length="17.72" width="15.00" shape="-1772.16,-272.88 -1766.17,-271.93 -1759.69,-270.57 -1754.85,-269.15"/>
     </edge>
     <edge id=":337_21" function="internal">
-        <lane id=":337_21_0" index="0" allow="aircraft" speed="8.40" length="10.37" width="15.00" shape="-1773.55,-271.48 -1771.46,-269.48 -1769.71,-265.91 -1769.77,-262.41"/>
+        <lane id=":337_21_0" index="0" allow="aircraft" speed="8.40" length="11.10" width="15.00" shape="-1774.08,-271.99 -1771.46,-269.48 -1769.71,-265.91 -1769.77,-262.41"/>
     </edge>
     <edge id=":337_16" function="internal">
         <lane id=":337_16_0" index="0" allow="aircraft" speed="8.80" length="17.13" width="15.00" shape="-1769.77,-262.41 -1768.75,-267.19 -1769.74,-270.61 -1772.73,-272.68 -1777.73,-273.39"/>
@@ -992,10 +993,10 @@
         <lane id=":338_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1842.93,-412.86 -1842.81,-436.83"/>
     </edge>
     <edge id=":338_5" function="internal">
-        <lane id=":338_5_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-1842.93,-412.86 -1842.16,-418.10 -1841.31,-419.51"/>
+        <lane id=":338_5_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-1842.93,-412.86 -1842.16,-418.10 -1839.90,-421.84 -1838.15,-422.87"/>
     </edge>
     <edge id=":338_6" function="internal">
-        <lane id=":338_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1841.31,-419.51 -1839.90,-421.84 -1836.14,-424.07 -1830.90,-424.79"/>
+        <lane id=":338_6_0" index="0" allow="aircraft" speed="10.09" length="7.63" width="15.00" shape="-1838.15,-422.87 -1836.14,-424.07 -1830.90,-424.79"/>
     </edge>
     <edge id=":340_0" function="internal">
         <lane id=":340_0_0" index="0" allow="aircraft" speed="9.20" length="17.69" width="15.00" shape="495.64,-1086.00 491.82,-1089.20 488.11,-1090.13 484.50,-1088.80 480.99,-1085.19"/>
@@ -1013,10 +1014,10 @@
         <lane id=":340_4_0" index="0" allow="aircraft" speed="12.86" length="23.52" width="15.00" shape="480.99,-1085.19 494.58,-1104.39"/>
     </edge>
     <edge id=":340_5" function="internal">
-        <lane id=":340_5_0" index="0" allow="aircraft" speed="9.20" length="5.35" width="15.00" shape="480.99,-1085.19 484.50,-1088.80 484.80,-1088.91"/>
+        <lane id=":340_5_0" index="0" allow="aircraft" speed="9.20" length="10.85" width="15.00" shape="480.99,-1085.19 484.50,-1088.80 488.11,-1090.13 490.02,-1089.65"/>
     </edge>
     <edge id=":340_6" function="internal">
-        <lane id=":340_6_0" index="0" allow="aircraft" speed="9.20" length="12.34" width="15.00" shape="484.80,-1088.91 488.11,-1090.13 491.82,-1089.20 495.64,-1086.00"/>
+        <lane id=":340_6_0" index="0" allow="aircraft" speed="9.20" length="6.84" width="15.00" shape="490.02,-1089.65 491.82,-1089.20 495.64,-1086.00"/>
     </edge>
     <edge id=":342_0" function="internal">
         <lane id=":342_0_0" index="0" allow="aircraft" speed="12.86" length="22.20" width="15.00" shape="554.88,-1019.53 550.76,-1023.33 546.09,-1026.04 540.90,-1027.68 535.17,-1028.23"/>
@@ -1025,10 +1026,10 @@
         <lane id=":342_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="554.88,-1019.53 539.44,-1036.87"/>
     </edge>
     <edge id=":342_2" function="internal">
-        <lane id=":342_2_0" index="0" allow="aircraft" speed="7.80" length="1.21" width="15.00" shape="554.88,-1019.53 554.19,-1020.53"/>
+        <lane id=":342_2_0" index="0" allow="aircraft" speed="7.80" length="2.92" width="15.00" shape="554.88,-1019.53 553.22,-1021.93"/>
     </edge>
     <edge id=":342_12" function="internal">
-        <lane id=":342_12_0" index="0" allow="aircraft" speed="7.80" length="13.71" width="15.00" shape="554.19,-1020.53 552.25,-1023.32 552.09,-1026.03 554.39,-1027.64 559.15,-1028.17"/>
+        <lane id=":342_12_0" index="0" allow="aircraft" speed="7.80" length="12.00" width="15.00" shape="553.22,-1021.93 552.25,-1023.32 552.09,-1026.03 554.39,-1027.64 559.15,-1028.17"/>
     </edge>
     <edge id=":342_3" function="internal">
         <lane id=":342_3_0" index="0" allow="aircraft" speed="7.80" length="14.92" width="15.00" shape="559.15,-1028.17 554.39,-1027.64 552.09,-1026.03 552.25,-1023.32 554.88,-1019.53"/>
@@ -1046,10 +1047,10 @@
         <lane id=":342_7_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="539.44,-1036.87 554.88,-1019.53"/>
     </edge>
     <edge id=":342_8" function="internal">
-        <lane id=":342_8_0" index="0" allow="aircraft" speed="7.80" length="1.21" width="15.00" shape="539.44,-1036.87 540.13,-1035.87"/>
+        <lane id=":342_8_0" index="0" allow="aircraft" speed="7.80" length="2.92" width="15.00" shape="539.44,-1036.87 541.10,-1034.47"/>
     </edge>
     <edge id=":342_13" function="internal">
-        <lane id=":342_13_0" index="0" allow="aircraft" speed="7.80" length="13.71" width="15.00" shape="540.13,-1035.87 542.07,-1033.08 542.23,-1030.37 539.93,-1028.76 535.17,-1028.23"/>
+        <lane id=":342_13_0" index="0" allow="aircraft" speed="7.80" length="12.00" width="15.00" shape="541.10,-1034.47 542.07,-1033.08 542.23,-1030.37 539.93,-1028.76 535.17,-1028.23"/>
     </edge>
     <edge id=":342_9" function="internal">
         <lane id=":342_9_0" index="0" allow="aircraft" speed="7.80" length="14.92" width="15.00" shape="535.17,-1028.23 539.93,-1028.76 542.23,-1030.37 542.07,-1033.08 539.44,-1036.87"/>
@@ -1076,10 +1077,10 @@
         <lane id=":343_4_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="448.99,-1038.42 435.88,-1018.75"/>
     </edge>
     <edge id=":343_5" function="internal">
-        <lane id=":343_5_0" index="0" allow="aircraft" speed="6.32" length="0.21" width="15.00" shape="448.99,-1038.42 448.80,-1038.33"/>
+        <lane id=":343_5_0" index="0" allow="aircraft" speed="6.32" length="2.99" width="15.00" shape="448.99,-1038.42 447.42,-1037.59 446.21,-1037.72"/>
     </edge>
     <edge id=":343_12" function="internal">
-        <lane id=":343_12_0" index="0" allow="aircraft" speed="6.32" length="7.83" width="15.00" shape="448.80,-1038.33 447.42,-1037.59 445.20,-1037.83 443.21,-1038.86 442.33,-1040.42"/>
+        <lane id=":343_12_0" index="0" allow="aircraft" speed="6.32" length="5.05" width="15.00" shape="446.21,-1037.72 445.20,-1037.83 443.21,-1038.86 442.33,-1040.42"/>
     </edge>
     <edge id=":343_6" function="internal">
         <lane id=":343_6_0" index="0" allow="aircraft" speed="7.32" length="13.70" width="15.00" shape="442.33,-1040.42 442.83,-1035.82 444.10,-1033.95 446.15,-1034.82 448.99,-1038.42"/>
@@ -1097,19 +1098,19 @@
         <lane id=":343_10_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="435.88,-1018.75 448.99,-1038.42"/>
     </edge>
     <edge id=":343_11" function="internal">
-        <lane id=":343_11_0" index="0" allow="aircraft" speed="12.86" length="9.14" width="15.00" shape="435.88,-1018.75 439.36,-1022.32 442.86,-1024.56"/>
+        <lane id=":343_11_0" index="0" allow="aircraft" speed="12.86" length="9.35" width="15.00" shape="435.88,-1018.75 439.36,-1022.32 443.03,-1024.67"/>
     </edge>
     <edge id=":343_13" function="internal">
-        <lane id=":343_13_0" index="0" allow="aircraft" speed="12.86" length="12.43" width="15.00" shape="442.86,-1024.56 444.21,-1025.43 449.56,-1027.62 454.53,-1028.45"/>
+        <lane id=":343_13_0" index="0" allow="aircraft" speed="12.86" length="12.22" width="15.00" shape="443.03,-1024.67 444.21,-1025.43 449.56,-1027.62 454.53,-1028.45"/>
     </edge>
     <edge id=":344_0" function="internal">
         <lane id=":344_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="429.73,-1009.73 416.34,-990.34"/>
     </edge>
     <edge id=":344_1" function="internal">
-        <lane id=":344_1_0" index="0" allow="aircraft" speed="7.77" length="1.29" width="15.00" shape="429.73,-1009.73 428.88,-1008.76"/>
+        <lane id=":344_1_0" index="0" allow="aircraft" speed="7.77" length="3.18" width="15.00" shape="429.73,-1009.73 427.64,-1007.33"/>
     </edge>
     <edge id=":344_6" function="internal">
-        <lane id=":344_6_0" index="0" allow="aircraft" speed="7.77" length="13.47" width="15.00" shape="428.88,-1008.76 426.64,-1006.18 424.06,-1005.25 421.96,-1006.95 420.36,-1011.27"/>
+        <lane id=":344_6_0" index="0" allow="aircraft" speed="7.77" length="11.58" width="15.00" shape="427.64,-1007.33 426.64,-1006.18 424.06,-1005.25 421.96,-1006.95 420.36,-1011.27"/>
     </edge>
     <edge id=":344_2" function="internal">
         <lane id=":344_2_0" index="0" allow="aircraft" speed="7.77" length="14.76" width="15.00" shape="420.36,-1011.27 421.96,-1006.95 424.06,-1005.25 426.64,-1006.18 429.73,-1009.73"/>
@@ -1127,10 +1128,10 @@
         <lane id=":345_0_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="389.11,-951.29 375.78,-931.84"/>
     </edge>
     <edge id=":345_1" function="internal">
-        <lane id=":345_1_0" index="0" allow="aircraft" speed="7.84" length="1.66" width="15.00" shape="389.11,-951.29 388.01,-950.05"/>
+        <lane id=":345_1_0" index="0" allow="aircraft" speed="7.84" length="3.23" width="15.00" shape="389.11,-951.29 386.97,-948.87"/>
     </edge>
     <edge id=":345_6" function="internal">
-        <lane id=":345_6_0" index="0" allow="aircraft" speed="7.84" length="13.28" width="15.00" shape="388.01,-950.05 385.98,-947.76 383.31,-946.84 381.12,-948.53 379.38,-952.83"/>
+        <lane id=":345_6_0" index="0" allow="aircraft" speed="7.84" length="11.71" width="15.00" shape="386.97,-948.87 385.98,-947.76 383.31,-946.84 381.12,-948.53 379.38,-952.83"/>
     </edge>
     <edge id=":345_2" function="internal">
         <lane id=":345_2_0" index="0" allow="aircraft" speed="7.84" length="14.94" width="15.00" shape="379.38,-952.83 381.12,-948.53 383.31,-946.84 385.98,-947.76 389.11,-951.29"/>
@@ -1166,10 +1167,10 @@
         <lane id=":347_2_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1214.26,-1141.82 1205.03,-1163.34"/>
     </edge>
     <edge id=":347_3" function="internal">
-        <lane id=":347_3_0" index="0" allow="aircraft" speed="9.00" length="5.30" width="15.00" shape="1214.26,-1141.82 1212.93,-1146.65 1212.98,-1146.93"/>
+        <lane id=":347_3_0" index="0" allow="aircraft" speed="9.00" length="10.95" width="15.00" shape="1214.26,-1141.82 1212.93,-1146.65 1213.60,-1150.42 1215.08,-1151.91"/>
     </edge>
     <edge id=":347_14" function="internal">
-        <lane id=":347_14_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="1212.98,-1146.93 1213.60,-1150.42 1216.29,-1153.13 1220.99,-1154.76"/>
+        <lane id=":347_14_0" index="0" allow="aircraft" speed="9.00" length="6.69" width="15.00" shape="1215.08,-1151.91 1216.29,-1153.13 1220.99,-1154.76"/>
     </edge>
     <edge id=":347_4" function="internal">
         <lane id=":347_4_0" index="0" allow="aircraft" speed="9.00" length="17.64" width="15.00" shape="1220.99,-1154.76 1216.29,-1153.13 1213.60,-1150.42 1212.93,-1146.65 1214.26,-1141.82"/>
@@ -1184,16 +1185,16 @@
         <lane id=":347_7_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1205.03,-1163.34 1214.26,-1141.82"/>
     </edge>
     <edge id=":347_8" function="internal">
-        <lane id=":347_8_0" index="0" allow="aircraft" speed="9.00" length="5.11" width="15.00" shape="1205.03,-1163.34 1206.43,-1158.42"/>
+        <lane id=":347_8_0" index="0" allow="aircraft" speed="9.00" length="2.91" width="15.00" shape="1205.03,-1163.34 1205.82,-1160.54"/>
     </edge>
     <edge id=":347_9" function="internal">
-        <lane id=":347_9_0" index="0" allow="aircraft" speed="8.68" length="5.01" width="15.00" shape="1205.03,-1163.34 1205.37,-1159.66 1204.92,-1158.42"/>
+        <lane id=":347_9_0" index="0" allow="aircraft" speed="8.68" length="3.04" width="15.00" shape="1205.03,-1163.34 1205.31,-1160.31"/>
     </edge>
     <edge id=":347_15" function="internal">
-        <lane id=":347_15_0" index="0" allow="aircraft" speed="9.00" length="15.59" width="15.00" shape="1206.43,-1158.42 1206.52,-1158.10 1206.43,-1153.17 1204.77,-1148.54 1201.53,-1144.22"/>
+        <lane id=":347_15_0" index="0" allow="aircraft" speed="9.00" length="17.79" width="15.00" shape="1205.82,-1160.54 1206.52,-1158.10 1206.43,-1153.17 1204.77,-1148.54 1201.53,-1144.22"/>
     </edge>
     <edge id=":347_16" function="internal">
-        <lane id=":347_16_0" index="0" allow="aircraft" speed="8.68" length="10.65" width="15.00" shape="1204.92,-1158.42 1203.97,-1155.77 1201.34,-1152.57 1198.00,-1150.99"/>
+        <lane id=":347_16_0" index="0" allow="aircraft" speed="8.68" length="12.62" width="15.00" shape="1205.31,-1160.31 1205.37,-1159.66 1203.97,-1155.77 1201.34,-1152.57 1198.00,-1150.99"/>
     </edge>
     <edge id=":347_10" function="internal">
         <lane id=":347_10_0" index="0" allow="aircraft" speed="9.00" length="17.42" width="15.00" shape="1198.00,-1150.99 1202.78,-1152.35 1205.55,-1154.86 1206.30,-1158.53 1205.03,-1163.34"/>
@@ -1220,10 +1221,10 @@
         <lane id=":348_3_0" index="0" allow="aircraft" speed="12.86" length="23.44" width="15.00" shape="1247.71,-1064.97 1238.37,-1086.47"/>
     </edge>
     <edge id=":348_4" function="internal">
-        <lane id=":348_4_0" index="0" allow="aircraft" speed="9.00" length="6.14" width="15.00" shape="1247.71,-1064.97 1246.36,-1069.91 1246.51,-1070.92"/>
+        <lane id=":348_4_0" index="0" allow="aircraft" speed="9.00" length="11.22" width="15.00" shape="1247.71,-1064.97 1246.36,-1069.91 1246.96,-1073.98 1248.20,-1075.53"/>
     </edge>
     <edge id=":348_18" function="internal">
-        <lane id=":348_18_0" index="0" allow="aircraft" speed="9.00" length="12.26" width="15.00" shape="1246.51,-1070.92 1246.96,-1073.98 1249.52,-1077.17 1254.04,-1079.49"/>
+        <lane id=":348_18_0" index="0" allow="aircraft" speed="9.00" length="7.19" width="15.00" shape="1248.20,-1075.53 1249.52,-1077.17 1254.04,-1079.49"/>
     </edge>
     <edge id=":348_5" function="internal">
         <lane id=":348_5_0" index="0" allow="aircraft" speed="9.00" length="18.40" width="15.00" shape="1254.04,-1079.49 1249.52,-1077.17 1246.96,-1073.98 1246.36,-1069.91 1247.71,-1064.97"/>
@@ -1238,22 +1239,22 @@
         <lane id=":348_8_0" index="0" allow="aircraft" speed="12.86" length="23.44" width="15.00" shape="1238.37,-1086.47 1247.71,-1064.97"/>
     </edge>
     <edge id=":348_9" function="internal">
-        <lane id=":348_9_0" index="0" allow="aircraft" speed="9.00" length="4.36" width="15.00" shape="1238.37,-1086.47 1239.59,-1082.29"/>
+        <lane id=":348_9_0" index="0" allow="aircraft" speed="9.00" length="8.54" width="15.00" shape="1238.37,-1086.47 1239.88,-1081.29 1239.77,-1078.15"/>
     </edge>
     <edge id=":348_10" function="internal">
-        <lane id=":348_10_0" index="0" allow="aircraft" speed="9.00" length="4.34" width="15.00" shape="1238.37,-1086.47 1239.55,-1082.30"/>
+        <lane id=":348_10_0" index="0" allow="aircraft" speed="9.00" length="5.04" width="15.00" shape="1238.37,-1086.47 1239.75,-1081.62"/>
     </edge>
     <edge id=":348_11" function="internal">
-        <lane id=":348_11_0" index="0" allow="aircraft" speed="8.32" length="4.32" width="15.00" shape="1238.37,-1086.47 1238.62,-1083.02 1238.29,-1082.23"/>
+        <lane id=":348_11_0" index="0" allow="aircraft" speed="8.32" length="3.65" width="15.00" shape="1238.37,-1086.47 1238.62,-1083.02 1238.55,-1082.85"/>
     </edge>
     <edge id=":348_19" function="internal">
-        <lane id=":348_19_0" index="0" allow="aircraft" speed="9.00" length="16.00" width="15.00" shape="1239.59,-1082.29 1239.88,-1081.29 1239.71,-1076.48 1237.88,-1072.05 1234.39,-1068.00"/>
+        <lane id=":348_19_0" index="0" allow="aircraft" speed="9.00" length="11.81" width="15.00" shape="1239.77,-1078.15 1239.71,-1076.48 1237.88,-1072.05 1234.39,-1068.00"/>
     </edge>
     <edge id=":348_20" function="internal">
-        <lane id=":348_20_0" index="0" allow="aircraft" speed="9.00" length="15.67" width="15.00" shape="1239.55,-1082.30 1239.83,-1081.34 1239.51,-1076.68 1237.44,-1072.50 1233.59,-1068.80"/>
+        <lane id=":348_20_0" index="0" allow="aircraft" speed="9.00" length="14.97" width="15.00" shape="1239.75,-1081.62 1239.83,-1081.34 1239.51,-1076.68 1237.44,-1072.50 1233.59,-1068.80"/>
     </edge>
     <edge id=":348_21" function="internal">
-        <lane id=":348_21_0" index="0" allow="aircraft" speed="8.32" length="10.50" width="15.00" shape="1238.29,-1082.23 1237.11,-1079.39 1234.43,-1076.50 1231.18,-1075.23"/>
+        <lane id=":348_21_0" index="0" allow="aircraft" speed="8.32" length="11.17" width="15.00" shape="1238.55,-1082.85 1237.11,-1079.39 1234.43,-1076.50 1231.18,-1075.23"/>
     </edge>
     <edge id=":348_12" function="internal">
         <lane id=":348_12_0" index="0" allow="aircraft" speed="8.74" length="16.99" width="15.00" shape="1231.18,-1075.23 1236.08,-1076.12 1238.91,-1078.29 1239.68,-1081.74 1238.37,-1086.47"/>
@@ -1280,10 +1281,10 @@
         <lane id=":349_1_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1283.81,-981.45 1274.55,-1002.96"/>
     </edge>
     <edge id=":349_2" function="internal">
-        <lane id=":349_2_0" index="0" allow="aircraft" speed="9.00" length="7.42" width="15.00" shape="1283.81,-981.45 1282.43,-986.55 1282.64,-988.67"/>
+        <lane id=":349_2_0" index="0" allow="aircraft" speed="9.00" length="11.70" width="15.00" shape="1283.81,-981.45 1282.43,-986.55 1282.89,-991.08 1283.82,-992.69"/>
     </edge>
     <edge id=":349_10" function="internal">
-        <lane id=":349_10_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="1282.64,-988.67 1282.89,-991.08 1285.19,-995.06 1289.34,-998.46"/>
+        <lane id=":349_10_0" index="0" allow="aircraft" speed="9.00" length="8.10" width="15.00" shape="1283.82,-992.69 1285.19,-995.06 1289.34,-998.46"/>
     </edge>
     <edge id=":349_3" function="internal">
         <lane id=":349_3_0" index="0" allow="aircraft" speed="9.00" length="19.80" width="15.00" shape="1289.34,-998.46 1285.19,-995.06 1282.89,-991.08 1282.43,-986.55 1283.81,-981.45"/>
@@ -1298,10 +1299,10 @@
         <lane id=":349_6_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1274.55,-1002.96 1283.81,-981.45"/>
     </edge>
     <edge id=":349_7" function="internal">
-        <lane id=":349_7_0" index="0" allow="aircraft" speed="9.00" length="5.59" width="15.00" shape="1274.55,-1002.96 1275.88,-998.09 1275.79,-997.56"/>
+        <lane id=":349_7_0" index="0" allow="aircraft" speed="9.00" length="11.03" width="15.00" shape="1274.55,-1002.96 1275.88,-998.09 1275.22,-994.22 1273.83,-992.71"/>
     </edge>
     <edge id=":349_11" function="internal">
-        <lane id=":349_11_0" index="0" allow="aircraft" speed="9.00" length="12.30" width="15.00" shape="1275.79,-997.56 1275.22,-994.22 1272.57,-991.35 1267.93,-989.48"/>
+        <lane id=":349_11_0" index="0" allow="aircraft" speed="9.00" length="6.86" width="15.00" shape="1273.83,-992.71 1272.57,-991.35 1267.93,-989.48"/>
     </edge>
     <edge id=":349_8" function="internal">
         <lane id=":349_8_0" index="0" allow="aircraft" speed="9.00" length="17.89" width="15.00" shape="1267.93,-989.48 1272.57,-991.35 1275.22,-994.22 1275.88,-998.09 1274.55,-1002.96"/>
@@ -1325,10 +1326,10 @@
         <lane id=":351_2_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="753.59,-1606.39 758.55,-1605.51 764.91,-1603.75 771.16,-1601.60 775.75,-1599.54"/>
     </edge>
     <edge id=":351_3" function="internal">
-        <lane id=":351_3_0" index="0" allow="aircraft" speed="8.87" length="4.80" width="15.00" shape="753.59,-1606.39 758.28,-1605.36"/>
+        <lane id=":351_3_0" index="0" allow="aircraft" speed="8.87" length="3.45" width="15.00" shape="753.59,-1606.39 756.96,-1605.65"/>
     </edge>
     <edge id=":351_6" function="internal">
-        <lane id=":351_6_0" index="0" allow="aircraft" speed="8.87" length="12.39" width="15.00" shape="758.28,-1605.36 758.45,-1605.32 761.29,-1603.02 762.08,-1599.48 760.85,-1594.70"/>
+        <lane id=":351_6_0" index="0" allow="aircraft" speed="8.87" length="13.75" width="15.00" shape="756.96,-1605.65 758.45,-1605.32 761.29,-1603.02 762.08,-1599.48 760.85,-1594.70"/>
     </edge>
     <edge id=":351_4" function="internal">
         <lane id=":351_4_0" index="0" allow="aircraft" speed="8.87" length="17.19" width="15.00" shape="760.85,-1594.70 762.08,-1599.48 761.29,-1603.02 758.45,-1605.32 753.59,-1606.39"/>
@@ -1346,10 +1347,10 @@
         <lane id=":352_2_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="829.54,-1568.77 850.38,-1556.96"/>
     </edge>
     <edge id=":352_3" function="internal">
-        <lane id=":352_3_0" index="0" allow="aircraft" speed="9.00" length="6.22" width="15.00" shape="829.54,-1568.77 833.66,-1565.58 834.13,-1564.69"/>
+        <lane id=":352_3_0" index="0" allow="aircraft" speed="9.00" length="11.40" width="15.00" shape="829.54,-1568.77 833.66,-1565.58 835.61,-1561.94 835.50,-1559.88"/>
     </edge>
     <edge id=":352_6" function="internal">
-        <lane id=":352_6_0" index="0" allow="aircraft" speed="9.00" length="12.30" width="15.00" shape="834.13,-1564.69 835.61,-1561.94 835.39,-1557.87 833.01,-1553.36"/>
+        <lane id=":352_6_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="835.50,-1559.88 835.39,-1557.87 833.01,-1553.36"/>
     </edge>
     <edge id=":352_4" function="internal">
         <lane id=":352_4_0" index="0" allow="aircraft" speed="9.00" length="18.52" width="15.00" shape="833.01,-1553.36 835.39,-1557.87 835.61,-1561.94 833.66,-1565.58 829.54,-1568.77"/>
@@ -1361,10 +1362,10 @@
         <lane id=":358_0_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="532.60,-1471.72 532.71,-1476.80 533.13,-1483.45 533.74,-1490.08 534.40,-1495.11"/>
     </edge>
     <edge id=":358_1" function="internal">
-        <lane id=":358_1_0" index="0" allow="aircraft" speed="9.00" length="7.19" width="15.00" shape="532.60,-1471.72 533.23,-1477.00 534.13,-1478.64"/>
+        <lane id=":358_1_0" index="0" allow="aircraft" speed="9.00" length="12.43" width="15.00" shape="532.60,-1471.72 533.23,-1477.00 535.36,-1480.89 537.57,-1482.41"/>
     </edge>
     <edge id=":358_6" function="internal">
-        <lane id=":358_6_0" index="0" allow="aircraft" speed="9.00" length="12.23" width="15.00" shape="534.13,-1478.64 535.36,-1480.89 539.00,-1483.39 544.13,-1484.51"/>
+        <lane id=":358_6_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="537.57,-1482.41 539.00,-1483.39 544.13,-1484.51"/>
     </edge>
     <edge id=":358_2" function="internal">
         <lane id=":358_2_0" index="0" allow="aircraft" speed="9.00" length="19.42" width="15.00" shape="544.13,-1484.51 539.00,-1483.39 535.36,-1480.89 533.23,-1477.00 532.60,-1471.72"/>
@@ -1388,10 +1389,10 @@
         <lane id=":359_2_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="533.74,-1416.07 533.23,-1439.94"/>
     </edge>
     <edge id=":359_3" function="internal">
-        <lane id=":359_3_0" index="0" allow="aircraft" speed="7.53" length="2.18" width="15.00" shape="533.74,-1416.07 533.91,-1418.25"/>
+        <lane id=":359_3_0" index="0" allow="aircraft" speed="7.53" length="3.22" width="15.00" shape="533.74,-1416.07 533.99,-1419.28"/>
     </edge>
     <edge id=":359_18" function="internal">
-        <lane id=":359_18_0" index="0" allow="aircraft" speed="7.53" length="12.01" width="15.00" shape="533.91,-1418.25 534.11,-1420.75 535.48,-1422.87 537.87,-1422.42 541.26,-1419.40"/>
+        <lane id=":359_18_0" index="0" allow="aircraft" speed="7.53" length="10.97" width="15.00" shape="533.99,-1419.28 534.11,-1420.75 535.48,-1422.87 537.87,-1422.42 541.26,-1419.40"/>
     </edge>
     <edge id=":359_4" function="internal">
         <lane id=":359_4_0" index="0" allow="aircraft" speed="7.53" length="14.19" width="15.00" shape="541.26,-1419.40 537.87,-1422.42 535.48,-1422.87 534.11,-1420.75 533.74,-1416.07"/>
@@ -1412,16 +1413,16 @@
         <lane id=":359_9_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="533.23,-1439.94 533.74,-1416.07"/>
     </edge>
     <edge id=":359_10" function="internal">
-        <lane id=":359_10_0" index="0" allow="aircraft" speed="9.00" length="6.29" width="15.00" shape="533.23,-1439.94 532.60,-1434.67 532.12,-1433.81"/>
+        <lane id=":359_10_0" index="0" allow="aircraft" speed="9.00" length="5.09" width="15.00" shape="533.23,-1439.94 532.62,-1434.89"/>
     </edge>
     <edge id=":359_11" function="internal">
-        <lane id=":359_11_0" index="0" allow="aircraft" speed="9.00" length="6.27" width="15.00" shape="533.23,-1439.94 532.22,-1435.92 530.95,-1434.22"/>
+        <lane id=":359_11_0" index="0" allow="aircraft" speed="9.00" length="6.38" width="15.00" shape="533.23,-1439.94 532.22,-1435.92 530.88,-1434.13"/>
     </edge>
     <edge id=":359_19" function="internal">
-        <lane id=":359_19_0" index="0" allow="aircraft" speed="9.00" length="13.09" width="15.00" shape="532.12,-1433.81 530.46,-1430.80 526.81,-1428.34 521.66,-1427.28"/>
+        <lane id=":359_19_0" index="0" allow="aircraft" speed="9.00" length="14.29" width="15.00" shape="532.62,-1434.89 532.60,-1434.67 530.46,-1430.80 526.81,-1428.34 521.66,-1427.28"/>
     </edge>
     <edge id=":359_20" function="internal">
-        <lane id=":359_20_0" index="0" allow="aircraft" speed="9.00" length="11.06" width="15.00" shape="530.95,-1434.22 529.50,-1432.29 525.77,-1429.73 521.72,-1428.94"/>
+        <lane id=":359_20_0" index="0" allow="aircraft" speed="9.00" length="10.95" width="15.00" shape="530.88,-1434.13 529.50,-1432.29 525.77,-1429.73 521.72,-1428.94"/>
     </edge>
     <edge id=":359_12" function="internal">
         <lane id=":359_12_0" index="0" allow="aircraft" speed="9.00" length="18.60" width="15.00" shape="521.72,-1428.94 526.85,-1429.27 530.47,-1431.22 532.60,-1434.77 533.23,-1439.94"/>
@@ -1454,16 +1455,16 @@
         <lane id=":360_3_0" index="0" allow="aircraft" speed="12.86" length="23.88" width="15.00" shape="535.05,-1357.54 535.54,-1333.67"/>
     </edge>
     <edge id=":360_4" function="internal">
-        <lane id=":360_4_0" index="0" allow="aircraft" speed="9.00" length="5.76" width="15.00" shape="535.05,-1357.54 534.43,-1352.34 534.16,-1351.89"/>
+        <lane id=":360_4_0" index="0" allow="aircraft" speed="9.00" length="4.20" width="15.00" shape="535.05,-1357.54 534.55,-1353.37"/>
     </edge>
     <edge id=":360_5" function="internal">
-        <lane id=":360_5_0" index="0" allow="aircraft" speed="9.00" length="5.75" width="15.00" shape="535.05,-1357.54 534.04,-1353.72 532.92,-1352.31"/>
+        <lane id=":360_5_0" index="0" allow="aircraft" speed="9.00" length="5.81" width="15.00" shape="535.05,-1357.54 534.04,-1353.72 532.88,-1352.26"/>
     </edge>
     <edge id=":360_10" function="internal">
-        <lane id=":360_10_0" index="0" allow="aircraft" speed="9.00" length="13.19" width="15.00" shape="534.16,-1351.89 532.28,-1348.68 528.60,-1346.55 523.41,-1345.95"/>
+        <lane id=":360_10_0" index="0" allow="aircraft" speed="9.00" length="14.75" width="15.00" shape="534.55,-1353.37 534.43,-1352.34 532.28,-1348.68 528.60,-1346.55 523.41,-1345.95"/>
     </edge>
     <edge id=":360_11" function="internal">
-        <lane id=":360_11_0" index="0" allow="aircraft" speed="9.00" length="10.80" width="15.00" shape="532.92,-1352.31 531.34,-1350.30 527.68,-1347.97 523.81,-1347.43"/>
+        <lane id=":360_11_0" index="0" allow="aircraft" speed="9.00" length="10.74" width="15.00" shape="532.88,-1352.26 531.34,-1350.30 527.68,-1347.97 523.81,-1347.43"/>
     </edge>
     <edge id=":360_6" function="internal">
         <lane id=":360_6_0" index="0" allow="aircraft" speed="9.00" length="18.05" width="15.00" shape="523.81,-1347.43 528.83,-1347.38 532.38,-1349.05 534.45,-1352.43 535.05,-1357.54"/>
@@ -1487,10 +1488,10 @@
         <lane id=":361_2_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="536.47,-1281.81 536.99,-1257.95"/>
     </edge>
     <edge id=":361_3" function="internal">
-        <lane id=":361_3_0" index="0" allow="aircraft" speed="9.00" length="6.54" width="15.00" shape="536.47,-1281.81 535.83,-1276.62 535.16,-1275.49"/>
+        <lane id=":361_3_0" index="0" allow="aircraft" speed="9.00" length="11.48" width="15.00" shape="536.47,-1281.81 535.83,-1276.62 533.67,-1272.97 531.92,-1271.98"/>
     </edge>
     <edge id=":361_6" function="internal">
-        <lane id=":361_6_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="535.16,-1275.49 533.67,-1272.97 530.00,-1270.88 524.82,-1270.34"/>
+        <lane id=":361_6_0" index="0" allow="aircraft" speed="9.00" length="7.42" width="15.00" shape="531.92,-1271.98 530.00,-1270.88 524.82,-1270.34"/>
     </edge>
     <edge id=":361_4" function="internal">
         <lane id=":361_4_0" index="0" allow="aircraft" speed="9.00" length="18.91" width="15.00" shape="524.82,-1270.34 530.00,-1270.88 533.67,-1272.97 535.83,-1276.62 536.47,-1281.81"/>
@@ -1502,10 +1503,10 @@
         <lane id=":362_0_0" index="0" allow="aircraft" speed="12.86" length="23.86" width="15.00" shape="538.33,-1203.02 537.77,-1226.87"/>
     </edge>
     <edge id=":362_1" function="internal">
-        <lane id=":362_1_0" index="0" allow="aircraft" speed="10.54" length="7.42" width="15.00" shape="538.33,-1203.02 538.94,-1208.34 539.89,-1210.17"/>
+        <lane id=":362_1_0" index="0" allow="aircraft" speed="10.54" length="11.88" width="15.00" shape="538.33,-1203.02 538.94,-1208.34 541.03,-1212.36 542.60,-1213.57"/>
     </edge>
     <edge id=":362_6" function="internal">
-        <lane id=":362_6_0" index="0" allow="aircraft" speed="10.54" length="12.21" width="15.00" shape="539.89,-1210.17 541.03,-1212.36 544.60,-1215.10 549.64,-1216.54"/>
+        <lane id=":362_6_0" index="0" allow="aircraft" speed="10.54" length="7.76" width="15.00" shape="542.60,-1213.57 544.60,-1215.10 549.64,-1216.54"/>
     </edge>
     <edge id=":362_2" function="internal">
         <lane id=":362_2_0" index="0" allow="aircraft" speed="10.54" length="19.63" width="15.00" shape="549.64,-1216.54 544.60,-1215.10 541.03,-1212.36 538.94,-1208.34 538.33,-1203.02"/>
@@ -1523,16 +1524,16 @@
         <lane id=":363_0_0" index="0" allow="aircraft" speed="12.86" length="17.47" width="15.00" shape="1002.23,-898.62 1000.25,-902.25 997.80,-906.14 995.13,-909.89 992.52,-913.10"/>
     </edge>
     <edge id=":363_1" function="internal">
-        <lane id=":363_1_0" index="0" allow="aircraft" speed="9.00" length="4.28" width="15.00" shape="1002.23,-898.62 1000.69,-902.46 1000.65,-902.60"/>
+        <lane id=":363_1_0" index="0" allow="aircraft" speed="9.00" length="5.92" width="15.00" shape="1002.23,-898.62 1000.69,-902.46 1000.20,-904.17"/>
     </edge>
     <edge id=":363_2" function="internal">
-        <lane id=":363_2_0" index="0" allow="aircraft" speed="9.00" length="4.60" width="15.00" shape="1002.23,-898.62 1001.23,-902.17 1001.20,-903.08"/>
+        <lane id=":363_2_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="1002.23,-898.62 1001.23,-902.17 1001.14,-905.47"/>
     </edge>
     <edge id=":363_10" function="internal">
-        <lane id=":363_10_0" index="0" allow="aircraft" speed="9.00" length="13.25" width="15.00" shape="1000.65,-902.60 999.43,-906.91 998.58,-911.45 998.26,-915.58"/>
+        <lane id=":363_10_0" index="0" allow="aircraft" speed="9.00" length="11.61" width="15.00" shape="1000.20,-904.17 999.43,-906.91 998.58,-911.45 998.26,-915.58"/>
     </edge>
     <edge id=":363_11" function="internal">
-        <lane id=":363_11_0" index="0" allow="aircraft" speed="9.00" length="11.17" width="15.00" shape="1001.20,-903.08 1001.11,-906.37 1001.83,-910.51 1003.34,-913.87"/>
+        <lane id=":363_11_0" index="0" allow="aircraft" speed="9.00" length="8.78" width="15.00" shape="1001.14,-905.47 1001.11,-906.37 1001.83,-910.51 1003.34,-913.87"/>
     </edge>
     <edge id=":363_3" function="internal">
         <lane id=":363_3_0" index="0" allow="aircraft" speed="9.00" length="16.07" width="15.00" shape="1003.34,-913.87 1001.39,-910.19 1000.55,-906.42 1000.83,-902.56 1002.23,-898.62"/>
@@ -1559,10 +1560,10 @@
         <lane id=":364_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="939.47,-972.54 924.13,-989.98"/>
     </edge>
     <edge id=":364_1" function="internal">
-        <lane id=":364_1_0" index="0" allow="aircraft" speed="9.00" length="8.87" width="15.00" shape="939.47,-972.54 936.18,-977.05 934.85,-980.06"/>
+        <lane id=":364_1_0" index="0" allow="aircraft" speed="9.00" length="12.98" width="15.00" shape="939.47,-972.54 936.18,-977.05 934.02,-981.94 933.64,-983.96"/>
     </edge>
     <edge id=":364_6" function="internal">
-        <lane id=":364_6_0" index="0" allow="aircraft" speed="9.00" length="13.03" width="15.00" shape="934.85,-980.06 934.02,-981.94 933.02,-987.20 933.15,-992.82"/>
+        <lane id=":364_6_0" index="0" allow="aircraft" speed="9.00" length="8.92" width="15.00" shape="933.64,-983.96 933.02,-987.20 933.15,-992.82"/>
     </edge>
     <edge id=":364_2" function="internal">
         <lane id=":364_2_0" index="0" allow="aircraft" speed="9.00" length="21.91" width="15.00" shape="933.15,-992.82 933.02,-987.20 934.02,-981.94 936.18,-977.05 939.47,-972.54"/>
@@ -1583,10 +1584,10 @@
         <lane id=":365_1_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="899.40,-1018.48 884.10,-1035.96"/>
     </edge>
     <edge id=":365_2" function="internal">
-        <lane id=":365_2_0" index="0" allow="aircraft" speed="9.00" length="8.96" width="15.00" shape="899.40,-1018.48 896.85,-1022.61 895.26,-1026.39"/>
+        <lane id=":365_2_0" index="0" allow="aircraft" speed="9.00" length="9.38" width="15.00" shape="899.40,-1018.48 896.85,-1022.61 895.10,-1026.78"/>
     </edge>
     <edge id=":365_12" function="internal">
-        <lane id=":365_12_0" index="0" allow="aircraft" speed="9.00" length="13.30" width="15.00" shape="895.26,-1026.39 894.43,-1028.39 892.63,-1034.40 891.96,-1039.21"/>
+        <lane id=":365_12_0" index="0" allow="aircraft" speed="9.00" length="12.88" width="15.00" shape="895.10,-1026.78 894.43,-1028.39 892.63,-1034.40 891.96,-1039.21"/>
     </edge>
     <edge id=":365_3" function="internal">
         <lane id=":365_3_0" index="0" allow="aircraft" speed="9.00" length="22.25" width="15.00" shape="891.96,-1039.21 892.63,-1034.40 894.43,-1028.39 896.85,-1022.61 899.40,-1018.48"/>
@@ -1604,10 +1605,10 @@
         <lane id=":365_7_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="884.10,-1035.96 899.40,-1018.48"/>
     </edge>
     <edge id=":365_8" function="internal">
-        <lane id=":365_8_0" index="0" allow="aircraft" speed="7.10" length="1.27" width="15.00" shape="884.10,-1035.96 884.45,-1034.74"/>
+        <lane id=":365_8_0" index="0" allow="aircraft" speed="7.10" length="1.67" width="15.00" shape="884.10,-1035.96 884.56,-1034.36"/>
     </edge>
     <edge id=":365_13" function="internal">
-        <lane id=":365_13_0" index="0" allow="aircraft" speed="7.10" length="9.76" width="15.00" shape="884.45,-1034.74 884.78,-1033.59 883.96,-1030.72 882.13,-1028.30 879.80,-1027.29"/>
+        <lane id=":365_13_0" index="0" allow="aircraft" speed="7.10" length="9.36" width="15.00" shape="884.56,-1034.36 884.78,-1033.59 883.96,-1030.72 882.13,-1028.30 879.80,-1027.29"/>
     </edge>
     <edge id=":365_9" function="internal">
         <lane id=":365_9_0" index="0" allow="aircraft" speed="7.81" length="14.95" width="15.00" shape="879.80,-1027.29 884.56,-1027.82 886.87,-1029.44 886.72,-1032.16 884.10,-1035.96"/>
@@ -1622,10 +1623,10 @@
         <lane id=":366_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="834.16,-1092.50 818.64,-1109.76"/>
     </edge>
     <edge id=":366_1" function="internal">
-        <lane id=":366_1_0" index="0" allow="aircraft" speed="9.00" length="8.88" width="15.00" shape="834.16,-1092.50 830.89,-1097.03 829.59,-1100.06"/>
+        <lane id=":366_1_0" index="0" allow="aircraft" speed="9.00" length="12.79" width="15.00" shape="834.16,-1092.50 830.89,-1097.03 828.79,-1101.92 828.46,-1103.78"/>
     </edge>
     <edge id=":366_6" function="internal">
-        <lane id=":366_6_0" index="0" allow="aircraft" speed="9.00" length="12.96" width="15.00" shape="829.59,-1100.06 828.79,-1101.92 827.85,-1107.17 828.07,-1112.77"/>
+        <lane id=":366_6_0" index="0" allow="aircraft" speed="9.00" length="9.05" width="15.00" shape="828.46,-1103.78 827.85,-1107.17 828.07,-1112.77"/>
     </edge>
     <edge id=":366_2" function="internal">
         <lane id=":366_2_0" index="0" allow="aircraft" speed="9.00" length="21.85" width="15.00" shape="828.07,-1112.77 827.85,-1107.17 828.79,-1101.92 830.89,-1097.03 834.16,-1092.50"/>
@@ -1643,10 +1644,10 @@
         <lane id=":367_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="780.30,-1151.73 764.81,-1169.02"/>
     </edge>
     <edge id=":367_1" function="internal">
-        <lane id=":367_1_0" index="0" allow="aircraft" speed="9.00" length="8.87" width="15.00" shape="780.30,-1151.73 776.99,-1156.19 775.67,-1159.23"/>
+        <lane id=":367_1_0" index="0" allow="aircraft" speed="9.00" length="12.88" width="15.00" shape="780.30,-1151.73 776.99,-1156.19 774.89,-1161.03 774.54,-1163.05"/>
     </edge>
     <edge id=":367_6" function="internal">
-        <lane id=":367_6_0" index="0" allow="aircraft" speed="9.00" length="12.81" width="15.00" shape="775.67,-1159.23 774.89,-1161.03 773.99,-1166.23 774.31,-1171.80"/>
+        <lane id=":367_6_0" index="0" allow="aircraft" speed="9.00" length="8.80" width="15.00" shape="774.54,-1163.05 773.99,-1166.23 774.31,-1171.80"/>
     </edge>
     <edge id=":367_2" function="internal">
         <lane id=":367_2_0" index="0" allow="aircraft" speed="9.00" length="21.68" width="15.00" shape="774.31,-1171.80 773.99,-1166.23 774.89,-1161.03 776.99,-1156.19 780.30,-1151.73"/>
@@ -1667,10 +1668,10 @@
         <lane id=":369_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="728.99,-1209.62 713.53,-1226.96"/>
     </edge>
     <edge id=":369_2" function="internal">
-        <lane id=":369_2_0" index="0" allow="aircraft" speed="9.00" length="3.51" width="15.00" shape="728.99,-1209.62 727.08,-1212.57"/>
+        <lane id=":369_2_0" index="0" allow="aircraft" speed="9.00" length="9.25" width="15.00" shape="728.99,-1209.62 726.27,-1213.82 724.68,-1217.76"/>
     </edge>
     <edge id=":369_10" function="internal">
-        <lane id=":369_10_0" index="0" allow="aircraft" speed="9.00" length="18.22" width="15.00" shape="727.08,-1212.57 726.27,-1213.82 724.09,-1219.24 722.75,-1224.94 722.55,-1229.97"/>
+        <lane id=":369_10_0" index="0" allow="aircraft" speed="9.00" length="12.48" width="15.00" shape="724.68,-1217.76 724.09,-1219.24 722.75,-1224.94 722.55,-1229.97"/>
     </edge>
     <edge id=":369_3" function="internal">
         <lane id=":369_3_0" index="0" allow="aircraft" speed="9.00" length="21.98" width="15.00" shape="722.55,-1229.97 722.48,-1224.33 723.53,-1219.05 725.70,-1214.15 728.99,-1209.62"/>
@@ -1685,10 +1686,10 @@
         <lane id=":369_6_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="713.53,-1226.96 728.99,-1209.62"/>
     </edge>
     <edge id=":369_7" function="internal">
-        <lane id=":369_7_0" index="0" allow="aircraft" speed="9.00" length="1.70" width="15.00" shape="713.53,-1226.96 714.44,-1225.52"/>
+        <lane id=":369_7_0" index="0" allow="aircraft" speed="9.00" length="9.01" width="15.00" shape="713.53,-1226.96 716.13,-1222.82 717.47,-1218.92"/>
     </edge>
     <edge id=":369_11" function="internal">
-        <lane id=":369_11_0" index="0" allow="aircraft" speed="9.00" length="19.31" width="15.00" shape="714.44,-1225.52 716.13,-1222.82 717.96,-1217.50 718.79,-1211.95 718.39,-1207.08"/>
+        <lane id=":369_11_0" index="0" allow="aircraft" speed="9.00" length="12.00" width="15.00" shape="717.47,-1218.92 717.96,-1217.50 718.79,-1211.95 718.39,-1207.08"/>
     </edge>
     <edge id=":369_8" function="internal">
         <lane id=":369_8_0" index="0" allow="aircraft" speed="9.00" length="21.35" width="15.00" shape="718.39,-1207.08 719.17,-1212.53 718.62,-1217.66 716.74,-1222.47 713.53,-1226.96"/>
@@ -1706,10 +1707,10 @@
         <lane id=":370_2_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="658.92,-1287.94 643.53,-1305.33"/>
     </edge>
     <edge id=":370_3" function="internal">
-        <lane id=":370_3_0" index="0" allow="aircraft" speed="9.00" length="0.29" width="15.00" shape="658.92,-1287.94 658.77,-1288.19"/>
+        <lane id=":370_3_0" index="0" allow="aircraft" speed="9.00" length="9.06" width="15.00" shape="658.92,-1287.94 656.30,-1292.09 654.91,-1296.00"/>
     </edge>
     <edge id=":370_18" function="internal">
-        <lane id=":370_18_0" index="0" allow="aircraft" speed="9.00" length="20.83" width="15.00" shape="658.77,-1288.19 656.30,-1292.09 654.41,-1297.42 653.49,-1303.00 653.78,-1307.89"/>
+        <lane id=":370_18_0" index="0" allow="aircraft" speed="9.00" length="12.06" width="15.00" shape="654.91,-1296.00 654.41,-1297.42 653.49,-1303.00 653.78,-1307.89"/>
     </edge>
     <edge id=":370_4" function="internal">
         <lane id=":370_4_0" index="0" allow="aircraft" speed="9.00" length="21.44" width="15.00" shape="653.78,-1307.89 653.13,-1302.41 653.77,-1297.25 655.70,-1292.43 658.92,-1287.94"/>
@@ -1727,16 +1728,16 @@
         <lane id=":370_8_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="643.53,-1305.33 658.92,-1287.94"/>
     </edge>
     <edge id=":370_9" function="internal">
-        <lane id=":370_9_0" index="0" allow="aircraft" speed="9.00" length="3.20" width="15.00" shape="643.53,-1305.33 645.22,-1302.61"/>
+        <lane id=":370_9_0" index="0" allow="aircraft" speed="9.00" length="5.96" width="15.00" shape="643.53,-1305.33 646.08,-1301.22 646.51,-1300.18"/>
     </edge>
     <edge id=":370_10" function="internal">
-        <lane id=":370_10_0" index="0" allow="aircraft" speed="9.82" length="6.55" width="15.00" shape="643.53,-1305.33 645.49,-1301.52 645.71,-1299.27"/>
+        <lane id=":370_10_0" index="0" allow="aircraft" speed="9.82" length="11.27" width="15.00" shape="643.53,-1305.33 645.49,-1301.52 645.94,-1296.91 645.43,-1294.61"/>
     </edge>
     <edge id=":370_19" function="internal">
-        <lane id=":370_19_0" index="0" allow="aircraft" speed="9.00" length="18.94" width="15.00" shape="645.22,-1302.61 646.08,-1301.22 648.47,-1295.47 650.22,-1289.49 650.84,-1284.68"/>
+        <lane id=":370_19_0" index="0" allow="aircraft" speed="9.00" length="16.18" width="15.00" shape="646.51,-1300.18 648.47,-1295.47 650.22,-1289.49 650.84,-1284.68"/>
     </edge>
     <edge id=":370_20" function="internal">
-        <lane id=":370_20_0" index="0" allow="aircraft" speed="9.82" length="11.29" width="15.00" shape="645.71,-1299.27 645.94,-1296.91 644.94,-1292.38 642.55,-1288.83"/>
+        <lane id=":370_20_0" index="0" allow="aircraft" speed="9.82" length="6.57" width="15.00" shape="645.43,-1294.61 644.94,-1292.38 642.55,-1288.83"/>
     </edge>
     <edge id=":370_11" function="internal">
         <lane id=":370_11_0" index="0" allow="aircraft" speed="10.02" length="18.80" width="15.00" shape="642.55,-1288.83 645.85,-1292.77 647.11,-1296.84 646.34,-1301.02 643.53,-1305.33"/>
@@ -1769,10 +1770,10 @@
         <lane id=":379_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-980.03,-872.75 -956.06,-872.63"/>
     </edge>
     <edge id=":379_3" function="internal">
-        <lane id=":379_3_0" index="0" allow="aircraft" speed="10.05" length="6.90" width="15.00" shape="-980.03,-872.75 -974.79,-872.00 -973.41,-871.17"/>
+        <lane id=":379_3_0" index="0" allow="aircraft" speed="10.05" length="11.71" width="15.00" shape="-980.03,-872.75 -974.79,-872.00 -971.06,-869.75 -970.01,-867.98"/>
     </edge>
     <edge id=":379_6" function="internal">
-        <lane id=":379_6_0" index="0" allow="aircraft" speed="10.05" length="12.38" width="15.00" shape="-973.41,-871.17 -971.06,-869.75 -968.85,-866.01 -968.15,-860.77"/>
+        <lane id=":379_6_0" index="0" allow="aircraft" speed="10.05" length="7.57" width="15.00" shape="-970.01,-867.98 -968.85,-866.01 -968.15,-860.77"/>
     </edge>
     <edge id=":379_4" function="internal">
         <lane id=":379_4_0" index="0" allow="aircraft" speed="10.05" length="19.28" width="15.00" shape="-968.15,-860.77 -968.85,-866.01 -971.06,-869.75 -974.79,-872.00 -980.03,-872.75"/>
@@ -1784,22 +1785,22 @@
         <lane id=":382_0_0" index="0" allow="aircraft" speed="12.86" length="17.17" width="15.00" shape="332.92,-886.51 328.85,-886.17 324.36,-885.91 319.87,-885.76 315.78,-885.72"/>
     </edge>
     <edge id=":382_1" function="internal">
-        <lane id=":382_1_0" index="0" allow="aircraft" speed="9.00" length="2.78" width="15.00" shape="332.92,-886.51 330.14,-886.60"/>
+        <lane id=":382_1_0" index="0" allow="aircraft" speed="9.00" length="2.62" width="15.00" shape="332.92,-886.51 330.31,-886.59"/>
     </edge>
     <edge id=":382_2" function="internal">
-        <lane id=":382_2_0" index="0" allow="aircraft" speed="9.00" length="2.78" width="15.00" shape="332.92,-886.51 330.15,-886.62"/>
+        <lane id=":382_2_0" index="0" allow="aircraft" speed="9.00" length="8.40" width="15.00" shape="332.92,-886.51 329.13,-886.66 326.22,-887.95 325.32,-889.04"/>
     </edge>
     <edge id=":382_3" function="internal">
-        <lane id=":382_3_0" index="0" allow="aircraft" speed="8.83" length="2.76" width="15.00" shape="332.92,-886.51 330.18,-886.89"/>
+        <lane id=":382_3_0" index="0" allow="aircraft" speed="8.83" length="7.07" width="15.00" shape="332.92,-886.51 329.78,-886.94 326.78,-888.60 326.46,-888.95"/>
     </edge>
     <edge id=":382_14" function="internal">
-        <lane id=":382_14_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="330.14,-886.60 329.05,-886.64 325.91,-887.87 323.50,-890.21 321.82,-893.65"/>
+        <lane id=":382_14_0" index="0" allow="aircraft" speed="9.00" length="11.82" width="15.00" shape="330.31,-886.59 329.05,-886.64 325.91,-887.87 323.50,-890.21 321.82,-893.65"/>
     </edge>
     <edge id=":382_15" function="internal">
-        <lane id=":382_15_0" index="0" allow="aircraft" speed="9.00" length="11.14" width="15.00" shape="330.15,-886.62 329.13,-886.66 326.22,-887.95 324.20,-890.40 323.06,-893.99"/>
+        <lane id=":382_15_0" index="0" allow="aircraft" speed="9.00" length="5.52" width="15.00" shape="325.32,-889.04 324.20,-890.40 323.06,-893.99"/>
     </edge>
     <edge id=":382_16" function="internal">
-        <lane id=":382_16_0" index="0" allow="aircraft" speed="8.83" length="10.43" width="15.00" shape="330.18,-886.89 329.78,-886.94 326.78,-888.60 324.44,-891.10 323.26,-894.04"/>
+        <lane id=":382_16_0" index="0" allow="aircraft" speed="8.83" length="6.12" width="15.00" shape="326.46,-888.95 324.44,-891.10 323.26,-894.04"/>
     </edge>
     <edge id=":382_4" function="internal">
         <lane id=":382_4_0" index="0" allow="aircraft" speed="8.99" length="13.85" width="15.00" shape="323.26,-894.04 324.31,-890.43 326.27,-887.97 329.14,-886.66 332.92,-886.51"/>
@@ -1835,10 +1836,10 @@
         <lane id=":383_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="178.39,-886.69 154.42,-886.82"/>
     </edge>
     <edge id=":383_1" function="internal">
-        <lane id=":383_1_0" index="0" allow="aircraft" speed="9.00" length="6.50" width="15.00" shape="178.39,-886.69 173.20,-887.46 172.13,-888.13"/>
+        <lane id=":383_1_0" index="0" allow="aircraft" speed="9.00" length="11.52" width="15.00" shape="178.39,-886.69 173.20,-887.46 169.62,-889.69 168.65,-891.50"/>
     </edge>
     <edge id=":383_6" function="internal">
-        <lane id=":383_6_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="172.13,-888.13 169.62,-889.69 167.65,-893.38 167.28,-898.54"/>
+        <lane id=":383_6_0" index="0" allow="aircraft" speed="9.00" length="7.30" width="15.00" shape="168.65,-891.50 167.65,-893.38 167.28,-898.54"/>
     </edge>
     <edge id=":383_2" function="internal">
         <lane id=":383_2_0" index="0" allow="aircraft" speed="9.00" length="18.82" width="15.00" shape="167.28,-898.54 167.65,-893.38 169.62,-889.69 173.20,-887.46 178.39,-886.69"/>
@@ -1856,10 +1857,10 @@
         <lane id=":384_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="75.26,-887.14 51.32,-887.38"/>
     </edge>
     <edge id=":384_1" function="internal">
-        <lane id=":384_1_0" index="0" allow="aircraft" speed="8.45" length="3.80" width="15.00" shape="75.26,-887.14 71.49,-887.66"/>
+        <lane id=":384_1_0" index="0" allow="aircraft" speed="8.45" length="3.61" width="15.00" shape="75.26,-887.14 71.69,-887.64"/>
     </edge>
     <edge id=":384_6" function="internal">
-        <lane id=":384_6_0" index="0" allow="aircraft" speed="8.45" length="12.73" width="15.00" shape="71.49,-887.66 70.36,-887.82 67.66,-889.81 67.14,-893.10 68.82,-897.70"/>
+        <lane id=":384_6_0" index="0" allow="aircraft" speed="8.45" length="12.93" width="15.00" shape="71.69,-887.64 70.36,-887.82 67.66,-889.81 67.14,-893.10 68.82,-897.70"/>
     </edge>
     <edge id=":384_2" function="internal">
         <lane id=":384_2_0" index="0" allow="aircraft" speed="8.45" length="16.53" width="15.00" shape="68.82,-897.70 67.14,-893.10 67.66,-889.81 70.36,-887.82 75.26,-887.14"/>
@@ -1877,10 +1878,10 @@
         <lane id=":385_0_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="27.23,-887.76 3.28,-887.96"/>
     </edge>
     <edge id=":385_1" function="internal">
-        <lane id=":385_1_0" index="0" allow="aircraft" speed="9.00" length="6.34" width="15.00" shape="27.23,-887.76 22.08,-888.57 21.13,-889.18"/>
+        <lane id=":385_1_0" index="0" allow="aircraft" speed="9.00" length="11.40" width="15.00" shape="27.23,-887.76 22.08,-888.57 18.57,-890.82 17.66,-892.63"/>
     </edge>
     <edge id=":385_6" function="internal">
-        <lane id=":385_6_0" index="0" allow="aircraft" speed="9.00" length="12.30" width="15.00" shape="21.13,-889.18 18.57,-890.82 16.71,-894.51 16.49,-899.63"/>
+        <lane id=":385_6_0" index="0" allow="aircraft" speed="9.00" length="7.23" width="15.00" shape="17.66,-892.63 16.71,-894.51 16.49,-899.63"/>
     </edge>
     <edge id=":385_2" function="internal">
         <lane id=":385_2_0" index="0" allow="aircraft" speed="9.00" length="18.63" width="15.00" shape="16.49,-899.63 16.71,-894.51 18.57,-890.82 22.08,-888.57 27.23,-887.76"/>
@@ -1898,10 +1899,10 @@
         <lane id=":386_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-42.42,-888.01 -66.38,-888.16"/>
     </edge>
     <edge id=":386_1" function="internal">
-        <lane id=":386_1_0" index="0" allow="aircraft" speed="9.00" length="6.80" width="15.00" shape="-42.42,-888.01 -47.65,-888.76 -48.95,-889.55"/>
+        <lane id=":386_1_0" index="0" allow="aircraft" speed="9.00" length="11.68" width="15.00" shape="-42.42,-888.01 -47.65,-888.76 -51.35,-891.00 -52.39,-892.80"/>
     </edge>
     <edge id=":386_6" function="internal">
-        <lane id=":386_6_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="-48.95,-889.55 -51.35,-891.00 -53.50,-894.72 -54.12,-899.94"/>
+        <lane id=":386_6_0" index="0" allow="aircraft" speed="9.00" length="7.48" width="15.00" shape="-52.39,-892.80 -53.50,-894.72 -54.12,-899.94"/>
     </edge>
     <edge id=":386_2" function="internal">
         <lane id=":386_2_0" index="0" allow="aircraft" speed="9.00" length="19.16" width="15.00" shape="-54.12,-899.94 -53.50,-894.72 -51.35,-891.00 -47.65,-888.76 -42.42,-888.01"/>
@@ -1919,10 +1920,10 @@
         <lane id=":387_0_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-123.74,-888.85 -147.67,-889.11"/>
     </edge>
     <edge id=":387_1" function="internal">
-        <lane id=":387_1_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="-123.74,-888.85 -128.97,-889.66 -130.42,-890.55"/>
+        <lane id=":387_1_0" index="0" allow="aircraft" speed="9.00" length="11.69" width="15.00" shape="-123.74,-888.85 -128.97,-889.66 -132.71,-891.95 -133.74,-893.67"/>
     </edge>
     <edge id=":387_6" function="internal">
-        <lane id=":387_6_0" index="0" allow="aircraft" speed="9.00" length="12.40" width="15.00" shape="-130.42,-890.55 -132.71,-891.95 -134.96,-895.73 -135.72,-900.99"/>
+        <lane id=":387_6_0" index="0" allow="aircraft" speed="9.00" length="7.70" width="15.00" shape="-133.74,-893.67 -134.96,-895.73 -135.72,-900.99"/>
     </edge>
     <edge id=":387_2" function="internal">
         <lane id=":387_2_0" index="0" allow="aircraft" speed="9.00" length="19.39" width="15.00" shape="-135.72,-900.99 -134.96,-895.73 -132.71,-891.95 -128.97,-889.66 -123.74,-888.85"/>
@@ -1940,10 +1941,10 @@
         <lane id=":388_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-193.00,-889.56 -216.94,-889.57"/>
     </edge>
     <edge id=":388_1" function="internal">
-        <lane id=":388_1_0" index="0" allow="aircraft" speed="9.00" length="6.15" width="15.00" shape="-193.00,-889.56 -198.14,-890.34 -198.94,-890.85"/>
+        <lane id=":388_1_0" index="0" allow="aircraft" speed="9.00" length="11.33" width="15.00" shape="-193.00,-889.56 -198.14,-890.34 -201.60,-892.55 -202.49,-894.37"/>
     </edge>
     <edge id=":388_6" function="internal">
-        <lane id=":388_6_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-198.94,-890.85 -201.60,-892.55 -203.37,-896.20 -203.46,-901.28"/>
+        <lane id=":388_6_0" index="0" allow="aircraft" speed="9.00" length="7.11" width="15.00" shape="-202.49,-894.37 -203.37,-896.20 -203.46,-901.28"/>
     </edge>
     <edge id=":388_2" function="internal">
         <lane id=":388_2_0" index="0" allow="aircraft" speed="9.00" length="18.44" width="15.00" shape="-203.46,-901.28 -203.37,-896.20 -201.60,-892.55 -198.14,-890.34 -193.00,-889.56"/>
@@ -1961,10 +1962,10 @@
         <lane id=":389_0_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-266.35,-889.10 -290.28,-889.15"/>
     </edge>
     <edge id=":389_1" function="internal">
-        <lane id=":389_1_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="-266.35,-889.10 -271.58,-889.80 -272.93,-890.60"/>
+        <lane id=":389_1_0" index="0" allow="aircraft" speed="9.00" length="11.72" width="15.00" shape="-266.35,-889.10 -271.58,-889.80 -275.31,-892.01 -276.39,-893.82"/>
     </edge>
     <edge id=":389_6" function="internal">
-        <lane id=":389_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-272.93,-890.60 -275.31,-892.01 -277.53,-895.73 -278.24,-900.97"/>
+        <lane id=":389_6_0" index="0" allow="aircraft" speed="9.00" length="7.51" width="15.00" shape="-276.39,-893.82 -277.53,-895.73 -278.24,-900.97"/>
     </edge>
     <edge id=":389_2" function="internal">
         <lane id=":389_2_0" index="0" allow="aircraft" speed="9.00" length="19.23" width="15.00" shape="-278.24,-900.97 -277.53,-895.73 -275.31,-892.01 -271.58,-889.80 -266.35,-889.10"/>
@@ -1982,10 +1983,10 @@
         <lane id=":390_0_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-348.96,-889.92 -372.89,-889.96"/>
     </edge>
     <edge id=":390_1" function="internal">
-        <lane id=":390_1_0" index="0" allow="aircraft" speed="9.00" length="6.43" width="15.00" shape="-348.96,-889.92 -354.13,-890.72 -355.14,-891.37"/>
+        <lane id=":390_1_0" index="0" allow="aircraft" speed="9.00" length="11.41" width="15.00" shape="-348.96,-889.92 -354.13,-890.72 -357.68,-892.97 -358.59,-894.73"/>
     </edge>
     <edge id=":390_6" function="internal">
-        <lane id=":390_6_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="-355.14,-891.37 -357.68,-892.97 -359.60,-896.67 -359.90,-901.81"/>
+        <lane id=":390_6_0" index="0" allow="aircraft" speed="9.00" length="7.33" width="15.00" shape="-358.59,-894.73 -359.60,-896.67 -359.90,-901.81"/>
     </edge>
     <edge id=":390_2" function="internal">
         <lane id=":390_2_0" index="0" allow="aircraft" speed="9.00" length="18.74" width="15.00" shape="-359.90,-901.81 -359.60,-896.67 -357.68,-892.97 -354.13,-890.72 -348.96,-889.92"/>
@@ -2003,10 +2004,10 @@
         <lane id=":391_0_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="-408.45,-889.62 -432.36,-889.73"/>
     </edge>
     <edge id=":391_1" function="internal">
-        <lane id=":391_1_0" index="0" allow="aircraft" speed="9.00" length="7.01" width="15.00" shape="-408.45,-889.62 -413.71,-890.31 -415.19,-891.17"/>
+        <lane id=":391_1_0" index="0" allow="aircraft" speed="9.00" length="11.81" width="15.00" shape="-408.45,-889.62 -413.71,-890.31 -417.51,-892.51 -418.64,-894.30"/>
     </edge>
     <edge id=":391_6" function="internal">
-        <lane id=":391_6_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-415.19,-891.17 -417.51,-892.51 -419.85,-896.21 -420.74,-901.41"/>
+        <lane id=":391_6_0" index="0" allow="aircraft" speed="9.00" length="7.54" width="15.00" shape="-418.64,-894.30 -419.85,-896.21 -420.74,-901.41"/>
     </edge>
     <edge id=":391_2" function="internal">
         <lane id=":391_2_0" index="0" allow="aircraft" speed="9.00" length="19.35" width="15.00" shape="-420.74,-901.41 -419.85,-896.21 -417.51,-892.51 -413.71,-890.31 -408.45,-889.62"/>
@@ -2030,10 +2031,10 @@
         <lane id=":392_2_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-478.59,-890.45 -454.67,-890.15"/>
     </edge>
     <edge id=":392_3" function="internal">
-        <lane id=":392_3_0" index="0" allow="aircraft" speed="9.69" length="6.36" width="15.00" shape="-478.59,-890.45 -473.42,-889.69 -472.46,-889.09"/>
+        <lane id=":392_3_0" index="0" allow="aircraft" speed="9.69" length="11.52" width="15.00" shape="-478.59,-890.45 -473.42,-889.69 -469.89,-887.47 -468.91,-885.59"/>
     </edge>
     <edge id=":392_6" function="internal">
-        <lane id=":392_6_0" index="0" allow="aircraft" speed="9.69" length="12.29" width="15.00" shape="-472.46,-889.09 -469.89,-887.47 -467.99,-883.80 -467.74,-878.68"/>
+        <lane id=":392_6_0" index="0" allow="aircraft" speed="9.69" length="7.14" width="15.00" shape="-468.91,-885.59 -467.99,-883.80 -467.74,-878.68"/>
     </edge>
     <edge id=":392_4" function="internal">
         <lane id=":392_4_0" index="0" allow="aircraft" speed="9.69" length="18.65" width="15.00" shape="-467.74,-878.68 -467.99,-883.80 -469.89,-887.47 -473.42,-889.69 -478.59,-890.45"/>
@@ -2045,10 +2046,10 @@
         <lane id=":393_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-798.57,-892.27 -822.54,-892.39"/>
     </edge>
     <edge id=":393_1" function="internal">
-        <lane id=":393_1_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-798.57,-892.27 -803.81,-893.05 -805.22,-893.91"/>
+        <lane id=":393_1_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="-798.57,-892.27 -803.81,-893.05 -807.54,-895.32 -808.57,-897.05"/>
     </edge>
     <edge id=":393_6" function="internal">
-        <lane id=":393_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-805.22,-893.91 -807.54,-895.32 -809.77,-899.08 -810.50,-904.33"/>
+        <lane id=":393_6_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="-808.57,-897.05 -809.77,-899.08 -810.50,-904.33"/>
     </edge>
     <edge id=":393_2" function="internal">
         <lane id=":393_2_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="-810.50,-904.33 -809.77,-899.08 -807.54,-895.32 -803.81,-893.05 -798.57,-892.27"/>
@@ -2081,16 +2082,16 @@
         <lane id=":394_5_0" index="0" allow="aircraft" speed="12.86" length="17.10" width="15.00" shape="350.87,-894.92 341.25,-880.78"/>
     </edge>
     <edge id=":394_6" function="internal">
-        <lane id=":394_6_0" index="0" allow="aircraft" speed="12.78" length="4.39" width="15.00" shape="350.87,-894.92 348.25,-891.76 348.02,-891.59"/>
+        <lane id=":394_6_0" index="0" allow="aircraft" speed="12.78" length="7.84" width="15.00" shape="350.87,-894.92 348.25,-891.76 345.29,-889.48"/>
     </edge>
     <edge id=":394_7" function="internal">
-        <lane id=":394_7_0" index="0" allow="aircraft" speed="6.09" length="4.91" width="15.00" shape="350.87,-894.92 349.58,-894.21 347.77,-894.32 346.30,-895.01"/>
+        <lane id=":394_7_0" index="0" allow="aircraft" speed="6.09" length="2.96" width="15.00" shape="350.87,-894.92 349.58,-894.21 348.10,-894.30"/>
     </edge>
     <edge id=":394_20" function="internal">
-        <lane id=":394_20_0" index="0" allow="aircraft" speed="12.78" length="11.58" width="15.00" shape="348.02,-891.59 345.16,-889.38 341.62,-887.79 337.62,-886.97"/>
+        <lane id=":394_20_0" index="0" allow="aircraft" speed="12.78" length="8.14" width="15.00" shape="345.29,-889.48 345.16,-889.38 341.62,-887.79 337.62,-886.97"/>
     </edge>
     <edge id=":394_21" function="internal">
-        <lane id=":394_21_0" index="0" allow="aircraft" speed="6.09" length="1.65" width="15.00" shape="346.30,-895.01 346.13,-895.08 345.35,-896.32"/>
+        <lane id=":394_21_0" index="0" allow="aircraft" speed="6.09" length="3.61" width="15.00" shape="348.10,-894.30 347.77,-894.32 346.13,-895.08 345.35,-896.32"/>
     </edge>
     <edge id=":394_8" function="internal">
         <lane id=":394_8_0" index="0" allow="aircraft" speed="6.79" length="10.17" width="15.00" shape="345.35,-896.32 345.97,-893.05 347.09,-891.72 348.73,-892.35 350.87,-894.92"/>
@@ -2126,10 +2127,10 @@
         <lane id=":394_18_0" index="0" allow="aircraft" speed="12.86" length="17.10" width="15.00" shape="341.25,-880.78 350.87,-894.92"/>
     </edge>
     <edge id=":394_19" function="internal">
-        <lane id=":394_19_0" index="0" allow="aircraft" speed="12.49" length="4.39" width="15.00" shape="341.25,-880.78 343.76,-883.41 344.38,-883.84"/>
+        <lane id=":394_19_0" index="0" allow="aircraft" speed="12.49" length="4.60" width="15.00" shape="341.25,-880.78 343.76,-883.41 344.55,-883.96"/>
     </edge>
     <edge id=":394_22" function="internal">
-        <lane id=":394_22_0" index="0" allow="aircraft" speed="12.49" length="11.34" width="15.00" shape="344.38,-883.84 347.24,-885.80 351.07,-887.59 354.62,-888.41"/>
+        <lane id=":394_22_0" index="0" allow="aircraft" speed="12.49" length="11.14" width="15.00" shape="344.55,-883.96 347.24,-885.80 351.07,-887.59 354.62,-888.41"/>
     </edge>
     <edge id=":397_0" function="internal">
         <lane id=":397_0_0" index="0" allow="aircraft" speed="12.86" length="22.54" width="15.00" shape="1332.96,-876.03 1329.84,-879.83 1325.52,-882.56 1320.00,-884.21 1313.28,-884.78"/>
@@ -2147,10 +2148,10 @@
         <lane id=":397_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1337.25,-884.69 1313.28,-884.78"/>
     </edge>
     <edge id=":397_5" function="internal">
-        <lane id=":397_5_0" index="0" allow="aircraft" speed="12.09" length="1.55" width="15.00" shape="1337.25,-884.69 1335.73,-884.98"/>
+        <lane id=":397_5_0" index="0" allow="aircraft" speed="12.09" length="8.94" width="15.00" shape="1337.25,-884.69 1332.45,-885.62 1328.83,-887.44"/>
     </edge>
     <edge id=":397_12" function="internal">
-        <lane id=":397_12_0" index="0" allow="aircraft" speed="12.09" length="19.04" width="15.00" shape="1335.73,-884.98 1332.45,-885.62 1327.57,-888.07 1323.37,-891.53 1320.65,-895.48"/>
+        <lane id=":397_12_0" index="0" allow="aircraft" speed="12.09" length="11.65" width="15.00" shape="1328.83,-887.44 1327.57,-888.07 1323.37,-891.53 1320.65,-895.48"/>
     </edge>
     <edge id=":397_6" function="internal">
         <lane id=":397_6_0" index="0" allow="aircraft" speed="12.22" length="21.08" width="15.00" shape="1320.65,-895.48 1323.42,-890.77 1327.10,-887.40 1331.72,-885.37 1337.25,-884.69"/>
@@ -2168,19 +2169,19 @@
         <lane id=":397_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1313.28,-884.78 1337.25,-884.69"/>
     </edge>
     <edge id=":397_11" function="internal">
-        <lane id=":397_11_0" index="0" allow="aircraft" speed="12.86" length="6.61" width="15.00" shape="1313.28,-884.78 1319.03,-884.01 1319.79,-883.75"/>
+        <lane id=":397_11_0" index="0" allow="aircraft" speed="12.86" length="11.04" width="15.00" shape="1313.28,-884.78 1319.03,-884.01 1323.99,-882.32"/>
     </edge>
     <edge id=":397_13" function="internal">
-        <lane id=":397_13_0" index="0" allow="aircraft" speed="12.86" length="15.53" width="15.00" shape="1319.79,-883.75 1324.87,-882.02 1329.83,-879.22 1332.96,-876.03"/>
+        <lane id=":397_13_0" index="0" allow="aircraft" speed="12.86" length="11.10" width="15.00" shape="1323.99,-882.32 1324.87,-882.02 1329.83,-879.22 1332.96,-876.03"/>
     </edge>
     <edge id=":398_0" function="internal">
         <lane id=":398_0_0" index="0" allow="aircraft" speed="12.86" length="18.00" width="15.00" shape="1017.25,-886.31 999.25,-886.40"/>
     </edge>
     <edge id=":398_1" function="internal">
-        <lane id=":398_1_0" index="0" allow="aircraft" speed="11.18" length="4.86" width="15.00" shape="1017.25,-886.31 1013.07,-886.83 1012.47,-887.09"/>
+        <lane id=":398_1_0" index="0" allow="aircraft" speed="11.18" length="9.05" width="15.00" shape="1017.25,-886.31 1013.07,-886.83 1009.52,-888.34 1008.77,-888.98"/>
     </edge>
     <edge id=":398_6" function="internal">
-        <lane id=":398_6_0" index="0" allow="aircraft" speed="11.18" length="11.20" width="15.00" shape="1012.47,-887.09 1009.52,-888.34 1006.61,-890.84 1004.34,-894.33"/>
+        <lane id=":398_6_0" index="0" allow="aircraft" speed="11.18" length="7.01" width="15.00" shape="1008.77,-888.98 1006.61,-890.84 1004.34,-894.33"/>
     </edge>
     <edge id=":398_2" function="internal">
         <lane id=":398_2_0" index="0" allow="aircraft" speed="11.18" length="16.07" width="15.00" shape="1004.34,-894.33 1006.61,-890.84 1009.52,-888.34 1013.07,-886.83 1017.25,-886.31"/>
@@ -2210,10 +2211,10 @@
         <lane id=":399_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="684.16,-887.89 660.20,-888.01"/>
     </edge>
     <edge id=":399_5" function="internal">
-        <lane id=":399_5_0" index="0" allow="aircraft" speed="12.86" length="2.09" width="15.00" shape="684.16,-887.89 682.10,-888.21"/>
+        <lane id=":399_5_0" index="0" allow="aircraft" speed="12.86" length="9.72" width="15.00" shape="684.16,-887.89 679.10,-888.66 674.76,-890.20"/>
     </edge>
     <edge id=":399_12" function="internal">
-        <lane id=":399_12_0" index="0" allow="aircraft" speed="12.86" length="19.86" width="15.00" shape="682.10,-888.21 679.10,-888.66 673.51,-890.64 668.32,-893.43 664.46,-896.62"/>
+        <lane id=":399_12_0" index="0" allow="aircraft" speed="12.86" length="12.23" width="15.00" shape="674.76,-890.20 673.51,-890.64 668.32,-893.43 664.46,-896.62"/>
     </edge>
     <edge id=":399_6" function="internal">
         <lane id=":399_6_0" index="0" allow="aircraft" speed="12.86" length="22.20" width="15.00" shape="664.46,-896.62 668.58,-892.82 673.25,-890.10 678.44,-888.46 684.16,-887.89"/>
@@ -2231,10 +2232,10 @@
         <lane id=":399_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="660.20,-888.01 684.16,-887.89"/>
     </edge>
     <edge id=":399_11" function="internal">
-        <lane id=":399_11_0" index="0" allow="aircraft" speed="12.86" length="2.10" width="15.00" shape="660.20,-888.01 662.27,-887.70"/>
+        <lane id=":399_11_0" index="0" allow="aircraft" speed="12.86" length="9.72" width="15.00" shape="660.20,-888.01 665.26,-887.24 669.60,-885.71"/>
     </edge>
     <edge id=":399_13" function="internal">
-        <lane id=":399_13_0" index="0" allow="aircraft" speed="12.86" length="19.86" width="15.00" shape="662.27,-887.70 665.26,-887.24 670.85,-885.26 676.04,-882.48 679.91,-879.29"/>
+        <lane id=":399_13_0" index="0" allow="aircraft" speed="12.86" length="12.23" width="15.00" shape="669.60,-885.71 670.85,-885.26 676.04,-882.48 679.91,-879.29"/>
     </edge>
     <edge id=":401_0" function="internal">
         <lane id=":401_0_0" index="0" allow="aircraft" speed="7.90" length="15.08" width="15.00" shape="81.84,-318.78 79.96,-323.03 77.67,-324.67 74.96,-323.71 71.84,-320.15"/>
@@ -2252,10 +2253,10 @@
         <lane id=":401_4_0" index="0" allow="aircraft" speed="12.86" length="22.88" width="15.00" shape="71.84,-320.15 74.08,-324.58 76.25,-330.68 77.89,-336.94 78.56,-341.86"/>
     </edge>
     <edge id=":401_5" function="internal">
-        <lane id=":401_5_0" index="0" allow="aircraft" speed="7.90" length="1.75" width="15.00" shape="71.84,-320.15 72.99,-321.46"/>
+        <lane id=":401_5_0" index="0" allow="aircraft" speed="7.90" length="3.44" width="15.00" shape="71.84,-320.15 74.11,-322.73"/>
     </edge>
     <edge id=":401_6" function="internal">
-        <lane id=":401_6_0" index="0" allow="aircraft" speed="7.90" length="13.33" width="15.00" shape="72.99,-321.46 74.96,-323.71 77.67,-324.67 79.96,-323.03 81.84,-318.78"/>
+        <lane id=":401_6_0" index="0" allow="aircraft" speed="7.90" length="11.64" width="15.00" shape="74.11,-322.73 74.96,-323.71 77.67,-324.67 79.96,-323.03 81.84,-318.78"/>
     </edge>
     <edge id=":402_0" function="internal">
         <lane id=":402_0_0" index="0" allow="aircraft" speed="9.00" length="17.72" width="15.00" shape="34.70,-245.68 30.37,-248.17 28.23,-251.34 28.27,-255.19 30.51,-259.71"/>
@@ -2276,10 +2277,10 @@
         <lane id=":403_1_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="1415.94,-82.82 1415.88,-106.71"/>
     </edge>
     <edge id=":403_2" function="internal">
-        <lane id=":403_2_0" index="0" allow="aircraft" speed="9.00" length="6.82" width="15.00" shape="1415.94,-82.82 1416.59,-88.05 1417.37,-89.39"/>
+        <lane id=":403_2_0" index="0" allow="aircraft" speed="9.00" length="11.73" width="15.00" shape="1415.94,-82.82 1416.59,-88.05 1418.77,-91.78 1420.60,-92.89"/>
     </edge>
     <edge id=":403_10" function="internal">
-        <lane id=":403_10_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="1417.37,-89.39 1418.77,-91.78 1422.47,-94.02 1427.71,-94.77"/>
+        <lane id=":403_10_0" index="0" allow="aircraft" speed="9.00" length="7.48" width="15.00" shape="1420.60,-92.89 1422.47,-94.02 1427.71,-94.77"/>
     </edge>
     <edge id=":403_3" function="internal">
         <lane id=":403_3_0" index="0" allow="aircraft" speed="9.00" length="19.21" width="15.00" shape="1427.71,-94.77 1422.47,-94.02 1418.77,-91.78 1416.59,-88.05 1415.94,-82.82"/>
@@ -2294,10 +2295,10 @@
         <lane id=":403_6_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="1415.88,-106.71 1415.94,-82.82"/>
     </edge>
     <edge id=":403_7" function="internal">
-        <lane id=":403_7_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="1415.88,-106.71 1415.06,-101.48 1414.18,-100.06"/>
+        <lane id=":403_7_0" index="0" allow="aircraft" speed="9.00" length="11.56" width="15.00" shape="1415.88,-106.71 1415.06,-101.48 1412.75,-97.75 1411.14,-96.80"/>
     </edge>
     <edge id=":403_11" function="internal">
-        <lane id=":403_11_0" index="0" allow="aircraft" speed="9.00" length="12.42" width="15.00" shape="1414.18,-100.06 1412.75,-97.75 1408.97,-95.51 1403.71,-94.77"/>
+        <lane id=":403_11_0" index="0" allow="aircraft" speed="9.00" length="7.83" width="15.00" shape="1411.14,-96.80 1408.97,-95.51 1403.71,-94.77"/>
     </edge>
     <edge id=":403_8" function="internal">
         <lane id=":403_8_0" index="0" allow="aircraft" speed="9.00" length="19.39" width="15.00" shape="1403.71,-94.77 1408.97,-95.51 1412.75,-97.75 1415.06,-101.48 1415.88,-106.71"/>
@@ -2327,16 +2328,16 @@
         <lane id=":404_6_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1416.24,-143.07 1416.07,-119.12"/>
     </edge>
     <edge id=":404_7" function="internal">
-        <lane id=":404_7_0" index="0" allow="aircraft" speed="9.00" length="6.55" width="15.00" shape="1416.24,-143.07 1415.52,-137.70 1415.00,-136.69"/>
+        <lane id=":404_7_0" index="0" allow="aircraft" speed="9.00" length="5.42" width="15.00" shape="1416.24,-143.07 1415.52,-137.70"/>
     </edge>
     <edge id=":404_8" function="internal">
-        <lane id=":404_8_0" index="0" allow="aircraft" speed="9.00" length="6.32" width="15.00" shape="1416.24,-143.07 1415.16,-138.99 1413.90,-137.32"/>
+        <lane id=":404_8_0" index="0" allow="aircraft" speed="9.00" length="9.79" width="15.00" shape="1416.24,-143.07 1415.16,-138.99 1412.38,-135.31 1411.59,-134.77"/>
     </edge>
     <edge id=":404_18" function="internal">
-        <lane id=":404_18_0" index="0" allow="aircraft" speed="9.00" length="13.37" width="15.00" shape="1415.00,-136.69 1413.37,-133.58 1409.79,-130.72 1404.77,-129.11"/>
+        <lane id=":404_18_0" index="0" allow="aircraft" speed="9.00" length="14.51" width="15.00" shape="1415.52,-137.70 1413.37,-133.58 1409.79,-130.72 1404.77,-129.11"/>
     </edge>
     <edge id=":404_19" function="internal">
-        <lane id=":404_19_0" index="0" allow="aircraft" speed="9.00" length="11.31" width="15.00" shape="1413.90,-137.32 1412.38,-135.31 1408.58,-132.72 1404.46,-131.90"/>
+        <lane id=":404_19_0" index="0" allow="aircraft" speed="9.00" length="7.84" width="15.00" shape="1411.59,-134.77 1408.58,-132.72 1404.46,-131.90"/>
     </edge>
     <edge id=":404_9" function="internal">
         <lane id=":404_9_0" index="0" allow="aircraft" speed="9.00" length="18.82" width="15.00" shape="1404.46,-131.90 1409.61,-132.28 1413.30,-134.28 1415.51,-137.87 1416.24,-143.07"/>
@@ -2360,16 +2361,16 @@
         <lane id=":404_15_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1416.07,-119.12 1416.24,-143.07"/>
     </edge>
     <edge id=":404_16" function="internal">
-        <lane id=":404_16_0" index="0" allow="aircraft" speed="9.00" length="5.98" width="15.00" shape="1416.07,-119.12 1416.88,-124.38 1417.22,-124.94"/>
+        <lane id=":404_16_0" index="0" allow="aircraft" speed="9.00" length="4.53" width="15.00" shape="1416.07,-119.12 1416.76,-123.59"/>
     </edge>
     <edge id=":404_17" function="internal">
-        <lane id=":404_17_0" index="0" allow="aircraft" speed="9.00" length="5.71" width="15.00" shape="1416.07,-119.12 1417.21,-122.97 1418.29,-124.28"/>
+        <lane id=":404_17_0" index="0" allow="aircraft" speed="9.00" length="9.27" width="15.00" shape="1416.07,-119.12 1417.21,-122.97 1420.03,-126.38 1420.73,-126.81"/>
     </edge>
     <edge id=":404_20" function="internal">
-        <lane id=":404_20_0" index="0" allow="aircraft" speed="9.00" length="13.54" width="15.00" shape="1417.22,-124.94 1419.16,-128.21 1422.90,-130.61 1428.10,-131.58"/>
+        <lane id=":404_20_0" index="0" allow="aircraft" speed="9.00" length="14.99" width="15.00" shape="1416.76,-123.59 1416.88,-124.38 1419.16,-128.21 1422.90,-130.61 1428.10,-131.58"/>
     </edge>
     <edge id=":404_21" function="internal">
-        <lane id=":404_21_0" index="0" allow="aircraft" speed="9.00" length="11.11" width="15.00" shape="1418.29,-124.28 1420.03,-126.38 1423.78,-128.67 1427.73,-129.17"/>
+        <lane id=":404_21_0" index="0" allow="aircraft" speed="9.00" length="7.55" width="15.00" shape="1420.73,-126.81 1423.78,-128.67 1427.73,-129.17"/>
     </edge>
     <edge id=":405_0" function="internal">
         <lane id=":405_0_0" index="0" allow="aircraft" speed="9.00" length="19.06" width="15.00" shape="1428.14,-198.96 1422.94,-198.41 1419.23,-196.30 1417.00,-192.63 1416.26,-187.41"/>
@@ -2384,10 +2385,10 @@
         <lane id=":405_3_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1416.53,-211.34 1416.26,-187.41"/>
     </edge>
     <edge id=":405_4" function="internal">
-        <lane id=":405_4_0" index="0" allow="aircraft" speed="9.00" length="6.65" width="15.00" shape="1416.53,-211.34 1415.67,-206.16 1414.92,-204.98"/>
+        <lane id=":405_4_0" index="0" allow="aircraft" speed="9.00" length="11.48" width="15.00" shape="1416.53,-211.34 1415.67,-206.16 1413.37,-202.56 1411.65,-201.63"/>
     </edge>
     <edge id=":405_10" function="internal">
-        <lane id=":405_10_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="1414.92,-204.98 1413.37,-202.56 1409.63,-200.54 1404.44,-200.09"/>
+        <lane id=":405_10_0" index="0" allow="aircraft" speed="9.00" length="7.50" width="15.00" shape="1411.65,-201.63 1409.63,-200.54 1404.44,-200.09"/>
     </edge>
     <edge id=":405_5" function="internal">
         <lane id=":405_5_0" index="0" allow="aircraft" speed="9.00" length="18.98" width="15.00" shape="1404.44,-200.09 1409.63,-200.54 1413.37,-202.56 1415.67,-206.16 1416.53,-211.34"/>
@@ -2402,10 +2403,10 @@
         <lane id=":405_8_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1416.26,-187.41 1416.53,-211.34"/>
     </edge>
     <edge id=":405_9" function="internal">
-        <lane id=":405_9_0" index="0" allow="aircraft" speed="9.00" length="6.72" width="15.00" shape="1416.26,-187.41 1417.00,-192.63 1417.75,-193.87"/>
+        <lane id=":405_9_0" index="0" allow="aircraft" speed="9.00" length="11.69" width="15.00" shape="1416.26,-187.41 1417.00,-192.63 1419.23,-196.30 1421.07,-197.35"/>
     </edge>
     <edge id=":405_11" function="internal">
-        <lane id=":405_11_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="1417.75,-193.87 1419.23,-196.30 1422.94,-198.41 1428.14,-198.96"/>
+        <lane id=":405_11_0" index="0" allow="aircraft" speed="9.00" length="7.38" width="15.00" shape="1421.07,-197.35 1422.94,-198.41 1428.14,-198.96"/>
     </edge>
     <edge id=":406_0" function="internal">
         <lane id=":406_0_0" index="0" allow="aircraft" speed="9.00" length="19.54" width="15.00" shape="1429.61,-266.79 1424.41,-265.82 1420.65,-263.43 1418.34,-259.60 1417.48,-254.35"/>
@@ -2420,10 +2421,10 @@
         <lane id=":406_3_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1417.75,-278.28 1417.48,-254.35"/>
     </edge>
     <edge id=":406_4" function="internal">
-        <lane id=":406_4_0" index="0" allow="aircraft" speed="9.00" length="5.67" width="15.00" shape="1417.75,-278.28 1417.04,-273.17 1416.76,-272.74"/>
+        <lane id=":406_4_0" index="0" allow="aircraft" speed="9.00" length="11.31" width="15.00" shape="1417.75,-278.28 1417.04,-273.17 1414.91,-269.86 1412.87,-268.99"/>
     </edge>
     <edge id=":406_10" function="internal">
-        <lane id=":406_10_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="1416.76,-272.74 1414.91,-269.86 1411.35,-268.33 1406.37,-268.60"/>
+        <lane id=":406_10_0" index="0" allow="aircraft" speed="9.00" length="6.64" width="15.00" shape="1412.87,-268.99 1411.35,-268.33 1406.37,-268.60"/>
     </edge>
     <edge id=":406_5" function="internal">
         <lane id=":406_5_0" index="0" allow="aircraft" speed="9.00" length="17.95" width="15.00" shape="1406.37,-268.60 1411.35,-268.33 1414.91,-269.86 1417.04,-273.17 1417.75,-278.28"/>
@@ -2438,10 +2439,10 @@
         <lane id=":406_8_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1417.48,-254.35 1417.75,-278.28"/>
     </edge>
     <edge id=":406_9" function="internal">
-        <lane id=":406_9_0" index="0" allow="aircraft" speed="9.00" length="7.21" width="15.00" shape="1417.48,-254.35 1418.34,-259.60 1419.32,-261.22"/>
+        <lane id=":406_9_0" index="0" allow="aircraft" speed="9.00" length="11.71" width="15.00" shape="1417.48,-254.35 1418.34,-259.60 1420.65,-263.43 1422.27,-264.46"/>
     </edge>
     <edge id=":406_11" function="internal">
-        <lane id=":406_11_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="1419.32,-261.22 1420.65,-263.43 1424.41,-265.82 1429.61,-266.79"/>
+        <lane id=":406_11_0" index="0" allow="aircraft" speed="9.00" length="7.83" width="15.00" shape="1422.27,-264.46 1424.41,-265.82 1429.61,-266.79"/>
     </edge>
     <edge id=":408_0" function="internal">
         <lane id=":408_0_0" index="0" allow="aircraft" speed="11.39" length="18.70" width="15.00" shape="1986.39,541.80 1982.00,543.92 1978.80,546.96 1976.78,550.93 1975.95,555.82"/>
@@ -2459,19 +2460,19 @@
         <lane id=":408_4_0" index="0" allow="aircraft" speed="12.86" length="21.45" width="15.00" shape="1975.95,555.82 1976.05,534.37"/>
     </edge>
     <edge id=":408_5" function="internal">
-        <lane id=":408_5_0" index="0" allow="aircraft" speed="11.39" length="6.89" width="15.00" shape="1975.95,555.82 1976.78,550.93 1977.66,549.21"/>
+        <lane id=":408_5_0" index="0" allow="aircraft" speed="11.39" length="10.66" width="15.00" shape="1975.95,555.82 1976.78,550.93 1978.80,546.96 1979.70,546.10"/>
     </edge>
     <edge id=":408_6" function="internal">
-        <lane id=":408_6_0" index="0" allow="aircraft" speed="11.39" length="11.81" width="15.00" shape="1977.66,549.21 1978.80,546.96 1982.00,543.92 1986.39,541.80"/>
+        <lane id=":408_6_0" index="0" allow="aircraft" speed="11.39" length="8.04" width="15.00" shape="1979.70,546.10 1982.00,543.92 1986.39,541.80"/>
     </edge>
     <edge id=":410_0" function="internal">
         <lane id=":410_0_0" index="0" allow="aircraft" speed="12.86" length="22.26" width="15.00" shape="2128.64,437.81 2124.01,439.31 2118.37,442.02 2112.99,445.23 2109.19,448.27"/>
     </edge>
     <edge id=":410_1" function="internal">
-        <lane id=":410_1_0" index="0" allow="aircraft" speed="12.86" length="8.05" width="15.00" shape="2128.64,437.81 2123.16,438.17 2120.65,437.67"/>
+        <lane id=":410_1_0" index="0" allow="aircraft" speed="12.86" length="9.52" width="15.00" shape="2128.64,437.81 2123.16,438.17 2119.21,437.38"/>
     </edge>
     <edge id=":410_6" function="internal">
-        <lane id=":410_6_0" index="0" allow="aircraft" speed="12.86" length="13.13" width="15.00" shape="2120.65,437.67 2118.16,437.17 2113.65,434.81 2109.61,431.09"/>
+        <lane id=":410_6_0" index="0" allow="aircraft" speed="12.86" length="11.65" width="15.00" shape="2119.21,437.38 2118.16,437.17 2113.65,434.81 2109.61,431.09"/>
     </edge>
     <edge id=":410_2" function="internal">
         <lane id=":410_2_0" index="0" allow="aircraft" speed="12.86" length="21.18" width="15.00" shape="2109.61,431.09 2113.65,434.81 2118.16,437.17 2123.16,438.17 2128.64,437.81"/>
@@ -2489,10 +2490,10 @@
         <lane id=":414_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="1793.42,85.81 1777.95,68.50"/>
     </edge>
     <edge id=":414_1" function="internal">
-        <lane id=":414_1_0" index="0" allow="aircraft" speed="9.67" length="6.06" width="15.00" shape="1793.42,85.81 1790.62,81.58 1790.46,80.61"/>
+        <lane id=":414_1_0" index="0" allow="aircraft" speed="9.67" length="11.10" width="15.00" shape="1793.42,85.81 1790.62,81.58 1789.95,77.55 1790.64,75.73"/>
     </edge>
     <edge id=":414_6" function="internal">
-        <lane id=":414_6_0" index="0" allow="aircraft" speed="9.67" length="12.32" width="15.00" shape="1790.46,80.61 1789.95,77.55 1791.41,73.71 1795.00,70.07"/>
+        <lane id=":414_6_0" index="0" allow="aircraft" speed="9.67" length="7.28" width="15.00" shape="1790.64,75.73 1791.41,73.71 1795.00,70.07"/>
     </edge>
     <edge id=":414_2" function="internal">
         <lane id=":414_2_0" index="0" allow="aircraft" speed="9.67" length="18.38" width="15.00" shape="1795.00,70.07 1791.41,73.71 1789.95,77.55 1790.62,81.58 1793.42,85.81"/>
@@ -2519,22 +2520,22 @@
         <lane id=":415_3_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1419.00,74.58 1418.72,50.66"/>
     </edge>
     <edge id=":415_4" function="internal">
-        <lane id=":415_4_0" index="0" allow="aircraft" speed="9.00" length="3.93" width="15.00" shape="1419.00,74.58 1419.53,70.69"/>
+        <lane id=":415_4_0" index="0" allow="aircraft" speed="9.00" length="0.90" width="15.00" shape="1419.00,74.58 1419.12,73.69"/>
     </edge>
     <edge id=":415_5" function="internal">
-        <lane id=":415_5_0" index="0" allow="aircraft" speed="9.00" length="3.85" width="15.00" shape="1419.00,74.58 1420.01,70.87"/>
+        <lane id=":415_5_0" index="0" allow="aircraft" speed="9.00" length="8.61" width="15.00" shape="1419.00,74.58 1420.08,70.62 1422.85,67.07"/>
     </edge>
     <edge id=":415_6" function="internal">
-        <lane id=":415_6_0" index="0" allow="aircraft" speed="8.02" length="3.84" width="15.00" shape="1419.00,74.58 1420.12,71.50 1420.53,71.13"/>
+        <lane id=":415_6_0" index="0" allow="aircraft" speed="8.02" length="7.67" width="15.00" shape="1419.00,74.58 1420.12,71.50 1422.88,68.95 1423.46,68.71"/>
     </edge>
     <edge id=":415_26" function="internal">
-        <lane id=":415_26_0" index="0" allow="aircraft" speed="9.00" length="15.72" width="15.00" shape="1419.53,70.69 1419.72,69.26 1421.91,65.30 1425.56,62.68 1430.67,61.42"/>
+        <lane id=":415_26_0" index="0" allow="aircraft" speed="9.00" length="18.76" width="15.00" shape="1419.12,73.69 1419.72,69.26 1421.91,65.30 1425.56,62.68 1430.67,61.42"/>
     </edge>
     <edge id=":415_27" function="internal">
-        <lane id=":415_27_0" index="0" allow="aircraft" speed="9.00" length="13.32" width="15.00" shape="1420.01,70.87 1420.08,70.62 1422.85,67.07 1426.60,64.61 1430.62,63.95"/>
+        <lane id=":415_27_0" index="0" allow="aircraft" speed="9.00" length="8.56" width="15.00" shape="1422.85,67.07 1426.60,64.61 1430.62,63.95"/>
     </edge>
     <edge id=":415_28" function="internal">
-        <lane id=":415_28_0" index="0" allow="aircraft" speed="8.02" length="10.20" width="15.00" shape="1420.53,71.13 1422.88,68.95 1426.34,67.52 1429.58,67.84"/>
+        <lane id=":415_28_0" index="0" allow="aircraft" speed="8.02" length="6.37" width="15.00" shape="1423.46,68.71 1426.34,67.52 1429.58,67.84"/>
     </edge>
     <edge id=":415_7" function="internal">
         <lane id=":415_7_0" index="0" allow="aircraft" speed="8.50" length="16.62" width="15.00" shape="1429.58,67.84 1424.94,66.29 1421.64,66.90 1419.65,69.67 1419.00,74.58"/>
@@ -2567,22 +2568,22 @@
         <lane id=":415_16_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1418.72,50.66 1419.00,74.58"/>
     </edge>
     <edge id=":415_17" function="internal">
-        <lane id=":415_17_0" index="0" allow="aircraft" speed="9.00" length="5.81" width="15.00" shape="1418.72,50.66 1418.14,56.10 1418.00,56.41"/>
+        <lane id=":415_17_0" index="0" allow="aircraft" speed="9.00" length="3.46" width="15.00" shape="1418.72,50.66 1418.35,54.10"/>
     </edge>
     <edge id=":415_18" function="internal">
-        <lane id=":415_18_0" index="0" allow="aircraft" speed="9.00" length="5.76" width="15.00" shape="1418.72,50.66 1418.10,55.95 1417.90,56.34"/>
+        <lane id=":415_18_0" index="0" allow="aircraft" speed="9.00" length="4.11" width="15.00" shape="1418.72,50.66 1418.24,54.74"/>
     </edge>
     <edge id=":415_19" function="internal">
-        <lane id=":415_19_0" index="0" allow="aircraft" speed="9.00" length="5.72" width="15.00" shape="1418.72,50.66 1417.71,54.46 1416.59,55.86"/>
+        <lane id=":415_19_0" index="0" allow="aircraft" speed="9.00" length="11.29" width="15.00" shape="1418.72,50.66 1417.71,54.46 1415.00,57.87 1412.46,59.48"/>
     </edge>
     <edge id=":415_29" function="internal">
-        <lane id=":415_29_0" index="0" allow="aircraft" speed="9.00" length="14.60" width="15.00" shape="1418.00,56.41 1416.15,60.50 1412.75,63.86 1407.94,66.17"/>
+        <lane id=":415_29_0" index="0" allow="aircraft" speed="9.00" length="16.95" width="15.00" shape="1418.35,54.10 1418.14,56.10 1416.15,60.50 1412.75,63.86 1407.94,66.17"/>
     </edge>
     <edge id=":415_30" function="internal">
-        <lane id=":415_30_0" index="0" allow="aircraft" speed="9.00" length="13.74" width="15.00" shape="1417.90,56.34 1415.99,59.91 1412.39,62.52 1407.30,63.79"/>
+        <lane id=":415_30_0" index="0" allow="aircraft" speed="9.00" length="15.40" width="15.00" shape="1418.24,54.74 1418.10,55.95 1415.99,59.91 1412.39,62.52 1407.30,63.79"/>
     </edge>
     <edge id=":415_31" function="internal">
-        <lane id=":415_31_0" index="0" allow="aircraft" speed="9.00" length="10.78" width="15.00" shape="1416.59,55.86 1415.00,57.87 1411.35,60.18 1407.49,60.70"/>
+        <lane id=":415_31_0" index="0" allow="aircraft" speed="9.00" length="5.21" width="15.00" shape="1412.46,59.48 1411.35,60.18 1407.49,60.70"/>
     </edge>
     <edge id=":415_20" function="internal">
         <lane id=":415_20_0" index="0" allow="aircraft" speed="9.00" length="18.01" width="15.00" shape="1407.49,60.70 1412.50,60.78 1416.04,59.13 1418.11,55.76 1418.72,50.66"/>
@@ -2609,22 +2610,22 @@
         <lane id=":416_1_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="1417.21,-17.73 1416.72,-41.60"/>
     </edge>
     <edge id=":416_2" function="internal">
-        <lane id=":416_2_0" index="0" allow="aircraft" speed="9.00" length="4.46" width="15.00" shape="1417.21,-17.73 1417.71,-22.16"/>
+        <lane id=":416_2_0" index="0" allow="aircraft" speed="9.00" length="5.38" width="15.00" shape="1417.21,-17.73 1417.81,-23.07"/>
     </edge>
     <edge id=":416_3" function="internal">
-        <lane id=":416_3_0" index="0" allow="aircraft" speed="9.00" length="4.39" width="15.00" shape="1417.21,-17.73 1418.21,-21.84 1418.31,-21.97"/>
+        <lane id=":416_3_0" index="0" allow="aircraft" speed="9.00" length="8.99" width="15.00" shape="1417.21,-17.73 1418.21,-21.84 1420.94,-25.57 1421.05,-25.65"/>
     </edge>
     <edge id=":416_4" function="internal">
-        <lane id=":416_4_0" index="0" allow="aircraft" speed="8.32" length="4.42" width="15.00" shape="1417.21,-17.73 1418.25,-21.06 1418.89,-21.74"/>
+        <lane id=":416_4_0" index="0" allow="aircraft" speed="8.32" length="8.14" width="15.00" shape="1417.21,-17.73 1418.25,-21.06 1420.95,-23.95 1421.57,-24.27"/>
     </edge>
     <edge id=":416_18" function="internal">
-        <lane id=":416_18_0" index="0" allow="aircraft" speed="9.00" length="15.30" width="15.00" shape="1417.71,-22.16 1417.81,-23.07 1419.88,-27.17 1423.42,-30.02 1428.42,-31.62"/>
+        <lane id=":416_18_0" index="0" allow="aircraft" speed="9.00" length="14.38" width="15.00" shape="1417.81,-23.07 1419.88,-27.17 1423.42,-30.02 1428.42,-31.62"/>
     </edge>
     <edge id=":416_19" function="internal">
-        <lane id=":416_19_0" index="0" allow="aircraft" speed="9.00" length="13.30" width="15.00" shape="1418.31,-21.97 1420.94,-25.57 1424.70,-28.24 1428.82,-29.18"/>
+        <lane id=":416_19_0" index="0" allow="aircraft" speed="9.00" length="8.70" width="15.00" shape="1421.05,-25.65 1424.70,-28.24 1428.82,-29.18"/>
     </edge>
     <edge id=":416_20" function="internal">
-        <lane id=":416_20_0" index="0" allow="aircraft" speed="8.32" length="10.39" width="15.00" shape="1418.89,-21.74 1420.95,-23.95 1424.44,-25.73 1427.89,-25.71"/>
+        <lane id=":416_20_0" index="0" allow="aircraft" speed="8.32" length="6.67" width="15.00" shape="1421.57,-24.27 1424.44,-25.73 1427.89,-25.71"/>
     </edge>
     <edge id=":416_5" function="internal">
         <lane id=":416_5_0" index="0" allow="aircraft" speed="8.73" length="16.97" width="15.00" shape="1427.89,-25.71 1423.12,-26.69 1419.75,-25.69 1417.78,-22.70 1417.21,-17.73"/>
@@ -2657,10 +2658,10 @@
         <lane id=":416_14_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="1416.72,-41.60 1417.21,-17.73"/>
     </edge>
     <edge id=":416_15" function="internal">
-        <lane id=":416_15_0" index="0" allow="aircraft" speed="9.00" length="6.95" width="15.00" shape="1416.72,-41.60 1416.08,-36.35 1415.26,-34.91"/>
+        <lane id=":416_15_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="1416.72,-41.60 1416.08,-36.35 1413.92,-32.55 1412.24,-31.47"/>
     </edge>
     <edge id=":416_21" function="internal">
-        <lane id=":416_21_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="1415.26,-34.91 1413.92,-32.55 1410.24,-30.19 1405.05,-29.27"/>
+        <lane id=":416_21_0" index="0" allow="aircraft" speed="9.00" length="7.64" width="15.00" shape="1412.24,-31.47 1410.24,-30.19 1405.05,-29.27"/>
     </edge>
     <edge id=":416_16" function="internal">
         <lane id=":416_16_0" index="0" allow="aircraft" speed="9.00" length="19.30" width="15.00" shape="1405.05,-29.27 1410.24,-30.19 1413.92,-32.55 1416.08,-36.35 1416.72,-41.60"/>
@@ -2702,10 +2703,10 @@
         <lane id=":418_6_0" index="0" allow="aircraft" speed="12.86" length="22.57" width="15.00" shape="1070.02,-129.97 1069.90,-107.40"/>
     </edge>
     <edge id=":418_7" function="internal">
-        <lane id=":418_7_0" index="0" allow="aircraft" speed="8.64" length="3.93" width="15.00" shape="1070.02,-129.97 1069.49,-126.08"/>
+        <lane id=":418_7_0" index="0" allow="aircraft" speed="8.64" length="3.58" width="15.00" shape="1070.02,-129.97 1069.54,-126.42"/>
     </edge>
     <edge id=":418_14" function="internal">
-        <lane id=":418_14_0" index="0" allow="aircraft" speed="8.64" length="12.25" width="15.00" shape="1069.49,-126.08 1069.38,-125.25 1067.44,-122.41 1064.21,-121.43 1059.70,-122.33"/>
+        <lane id=":418_14_0" index="0" allow="aircraft" speed="8.64" length="12.59" width="15.00" shape="1069.54,-126.42 1069.38,-125.25 1067.44,-122.41 1064.21,-121.43 1059.70,-122.33"/>
     </edge>
     <edge id=":418_8" function="internal">
         <lane id=":418_8_0" index="0" allow="aircraft" speed="8.64" length="16.18" width="15.00" shape="1059.70,-122.33 1064.21,-121.43 1067.44,-122.41 1069.38,-125.25 1070.02,-129.97"/>
@@ -2720,16 +2721,16 @@
         <lane id=":418_11_0" index="0" allow="aircraft" speed="12.86" length="22.57" width="15.00" shape="1069.90,-107.40 1070.02,-129.97"/>
     </edge>
     <edge id=":418_12" function="internal">
-        <lane id=":418_12_0" index="0" allow="aircraft" speed="9.00" length="6.00" width="15.00" shape="1069.90,-107.40 1070.62,-112.47 1071.03,-113.25"/>
+        <lane id=":418_12_0" index="0" allow="aircraft" speed="9.00" length="5.11" width="15.00" shape="1069.90,-107.40 1070.62,-112.47"/>
     </edge>
     <edge id=":418_13" function="internal">
-        <lane id=":418_13_0" index="0" allow="aircraft" speed="9.00" length="5.85" width="15.00" shape="1069.90,-107.40 1070.95,-111.36 1072.00,-112.77"/>
+        <lane id=":418_13_0" index="0" allow="aircraft" speed="9.00" length="9.29" width="15.00" shape="1069.90,-107.40 1070.95,-111.36 1073.62,-114.93 1074.23,-115.35"/>
     </edge>
     <edge id=":418_15" function="internal">
-        <lane id=":418_15_0" index="0" allow="aircraft" speed="9.00" length="12.89" width="15.00" shape="1071.03,-113.25 1072.67,-116.39 1076.04,-119.17 1080.74,-120.81"/>
+        <lane id=":418_15_0" index="0" allow="aircraft" speed="9.00" length="13.78" width="15.00" shape="1070.62,-112.47 1072.67,-116.39 1076.04,-119.17 1080.74,-120.81"/>
     </edge>
     <edge id=":418_16" function="internal">
-        <lane id=":418_16_0" index="0" allow="aircraft" speed="9.00" length="11.24" width="15.00" shape="1072.00,-112.77 1073.62,-114.93 1077.26,-117.48 1081.25,-118.40"/>
+        <lane id=":418_16_0" index="0" allow="aircraft" speed="9.00" length="7.80" width="15.00" shape="1074.23,-115.35 1077.26,-117.48 1081.25,-118.40"/>
     </edge>
     <edge id=":419_0" function="internal">
         <lane id=":419_0_0" index="0" allow="aircraft" speed="9.00" length="19.68" width="15.00" shape="1081.70,-196.49 1076.60,-195.21 1072.95,-192.58 1070.76,-188.60 1070.03,-183.27"/>
@@ -2744,16 +2745,16 @@
         <lane id=":419_3_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1069.83,-207.22 1070.03,-183.27"/>
     </edge>
     <edge id=":419_4" function="internal">
-        <lane id=":419_4_0" index="0" allow="aircraft" speed="9.00" length="6.05" width="15.00" shape="1069.83,-207.22 1069.19,-201.92 1068.85,-201.29"/>
+        <lane id=":419_4_0" index="0" allow="aircraft" speed="9.00" length="4.60" width="15.00" shape="1069.83,-207.22 1069.28,-202.65"/>
     </edge>
     <edge id=":419_5" function="internal">
-        <lane id=":419_5_0" index="0" allow="aircraft" speed="9.00" length="5.76" width="15.00" shape="1069.83,-207.22 1068.80,-203.31 1067.75,-201.95"/>
+        <lane id=":419_5_0" index="0" allow="aircraft" speed="9.00" length="9.38" width="15.00" shape="1069.83,-207.22 1068.80,-203.31 1066.08,-199.79 1065.33,-199.30"/>
     </edge>
     <edge id=":419_14" function="internal">
-        <lane id=":419_14_0" index="0" allow="aircraft" speed="9.00" length="13.49" width="15.00" shape="1068.85,-201.29 1067.06,-197.96 1063.45,-195.35 1058.35,-194.08"/>
+        <lane id=":419_14_0" index="0" allow="aircraft" speed="9.00" length="14.94" width="15.00" shape="1069.28,-202.65 1069.19,-201.92 1067.06,-197.96 1063.45,-195.35 1058.35,-194.08"/>
     </edge>
     <edge id=":419_15" function="internal">
-        <lane id=":419_15_0" index="0" allow="aircraft" speed="9.00" length="11.16" width="15.00" shape="1067.75,-201.95 1066.08,-199.79 1062.38,-197.36 1058.42,-196.72"/>
+        <lane id=":419_15_0" index="0" allow="aircraft" speed="9.00" length="7.55" width="15.00" shape="1065.33,-199.30 1062.38,-197.36 1058.42,-196.72"/>
     </edge>
     <edge id=":419_6" function="internal">
         <lane id=":419_6_0" index="0" allow="aircraft" speed="9.00" length="18.31" width="15.00" shape="1058.42,-196.72 1063.49,-196.83 1067.08,-198.62 1069.19,-202.08 1069.83,-207.22"/>
@@ -2777,10 +2778,10 @@
         <lane id=":419_12_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1070.03,-183.27 1069.83,-207.22"/>
     </edge>
     <edge id=":419_13" function="internal">
-        <lane id=":419_13_0" index="0" allow="aircraft" speed="9.00" length="7.44" width="15.00" shape="1070.03,-183.27 1070.76,-188.60 1071.75,-190.40"/>
+        <lane id=":419_13_0" index="0" allow="aircraft" speed="9.00" length="11.87" width="15.00" shape="1070.03,-183.27 1070.76,-188.60 1072.95,-192.58 1074.53,-193.72"/>
     </edge>
     <edge id=":419_16" function="internal">
-        <lane id=":419_16_0" index="0" allow="aircraft" speed="9.00" length="12.24" width="15.00" shape="1071.75,-190.40 1072.95,-192.58 1076.60,-195.21 1081.70,-196.49"/>
+        <lane id=":419_16_0" index="0" allow="aircraft" speed="9.00" length="7.82" width="15.00" shape="1074.53,-193.72 1076.60,-195.21 1081.70,-196.49"/>
     </edge>
     <edge id=":420_0" function="internal">
         <lane id=":420_0_0" index="0" allow="aircraft" speed="9.00" length="19.51" width="15.00" shape="1069.72,-213.55 1068.89,-218.81 1066.60,-222.62 1062.85,-225.00 1057.64,-225.95"/>
@@ -2792,10 +2793,10 @@
         <lane id=":420_2_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="1069.72,-237.45 1069.72,-213.55"/>
     </edge>
     <edge id=":420_3" function="internal">
-        <lane id=":420_3_0" index="0" allow="aircraft" speed="9.00" length="6.75" width="15.00" shape="1069.72,-237.45 1068.89,-232.25 1068.10,-230.99"/>
+        <lane id=":420_3_0" index="0" allow="aircraft" speed="9.00" length="11.47" width="15.00" shape="1069.72,-237.45 1068.89,-232.25 1066.60,-228.60 1064.94,-227.67"/>
     </edge>
     <edge id=":420_6" function="internal">
-        <lane id=":420_6_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="1068.10,-230.99 1066.60,-228.60 1062.85,-226.50 1057.64,-225.95"/>
+        <lane id=":420_6_0" index="0" allow="aircraft" speed="9.00" length="7.64" width="15.00" shape="1064.94,-227.67 1062.85,-226.50 1057.64,-225.95"/>
     </edge>
     <edge id=":420_4" function="internal">
         <lane id=":420_4_0" index="0" allow="aircraft" speed="9.00" length="19.11" width="15.00" shape="1057.64,-225.95 1062.85,-226.50 1066.60,-228.60 1068.89,-232.25 1069.72,-237.45"/>
@@ -2816,10 +2817,10 @@
         <lane id=":421_3_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1070.58,-301.59 1070.38,-277.64"/>
     </edge>
     <edge id=":421_4" function="internal">
-        <lane id=":421_4_0" index="0" allow="aircraft" speed="9.00" length="6.63" width="15.00" shape="1070.58,-301.59 1069.84,-296.38 1069.13,-295.22"/>
+        <lane id=":421_4_0" index="0" allow="aircraft" speed="9.00" length="11.64" width="15.00" shape="1070.58,-301.59 1069.84,-296.38 1067.62,-292.75 1065.77,-291.72"/>
     </edge>
     <edge id=":421_10" function="internal">
-        <lane id=":421_10_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="1069.13,-295.22 1067.62,-292.75 1063.92,-290.69 1058.75,-290.21"/>
+        <lane id=":421_10_0" index="0" allow="aircraft" speed="9.00" length="7.32" width="15.00" shape="1065.77,-291.72 1063.92,-290.69 1058.75,-290.21"/>
     </edge>
     <edge id=":421_5" function="internal">
         <lane id=":421_5_0" index="0" allow="aircraft" speed="9.00" length="18.95" width="15.00" shape="1058.75,-290.21 1063.92,-290.69 1067.62,-292.75 1069.84,-296.38 1070.58,-301.59"/>
@@ -2834,10 +2835,10 @@
         <lane id=":421_8_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1070.38,-277.64 1070.58,-301.59"/>
     </edge>
     <edge id=":421_9" function="internal">
-        <lane id=":421_9_0" index="0" allow="aircraft" speed="9.00" length="6.79" width="15.00" shape="1070.38,-277.64 1071.21,-282.85 1072.02,-284.14"/>
+        <lane id=":421_9_0" index="0" allow="aircraft" speed="9.00" length="11.56" width="15.00" shape="1070.38,-277.64 1071.21,-282.85 1073.51,-286.51 1075.22,-287.48"/>
     </edge>
     <edge id=":421_11" function="internal">
-        <lane id=":421_11_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="1072.02,-284.14 1073.51,-286.51 1077.26,-288.63 1082.48,-289.21"/>
+        <lane id=":421_11_0" index="0" allow="aircraft" speed="9.00" length="7.59" width="15.00" shape="1075.22,-287.48 1077.26,-288.63 1082.48,-289.21"/>
     </edge>
     <edge id=":422_0" function="internal">
         <lane id=":422_0_0" index="0" allow="aircraft" speed="9.00" length="19.79" width="15.00" shape="1070.58,-314.59 1069.86,-319.94 1067.69,-323.98 1064.07,-326.73 1059.00,-328.17"/>
@@ -2849,10 +2850,10 @@
         <lane id=":422_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1070.75,-338.55 1070.58,-314.59"/>
     </edge>
     <edge id=":422_3" function="internal">
-        <lane id=":422_3_0" index="0" allow="aircraft" speed="9.00" length="6.13" width="15.00" shape="1070.75,-338.55 1069.95,-333.41 1069.44,-332.63"/>
+        <lane id=":422_3_0" index="0" allow="aircraft" speed="9.00" length="11.34" width="15.00" shape="1070.75,-338.55 1069.95,-333.41 1067.73,-329.97 1065.88,-329.09"/>
     </edge>
     <edge id=":422_6" function="internal">
-        <lane id=":422_6_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="1069.44,-332.63 1067.73,-329.97 1064.08,-328.23 1059.00,-328.17"/>
+        <lane id=":422_6_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="1065.88,-329.09 1064.08,-328.23 1059.00,-328.17"/>
     </edge>
     <edge id=":422_4" function="internal">
         <lane id=":422_4_0" index="0" allow="aircraft" speed="9.00" length="18.41" width="15.00" shape="1059.00,-328.17 1064.08,-328.23 1067.73,-329.97 1069.95,-333.41 1070.75,-338.55"/>
@@ -2864,10 +2865,10 @@
         <lane id=":423_0_0" index="0" allow="aircraft" speed="12.86" length="14.46" width="15.00" shape="1069.05,135.42 1068.81,131.76 1068.27,128.24 1067.41,124.78 1066.21,121.32"/>
     </edge>
     <edge id=":423_1" function="internal">
-        <lane id=":423_1_0" index="0" allow="aircraft" speed="7.85" length="0.24" width="15.00" shape="1069.05,135.42 1069.08,135.19"/>
+        <lane id=":423_1_0" index="0" allow="aircraft" speed="7.85" length="5.19" width="15.00" shape="1069.05,135.42 1069.41,132.26 1070.46,130.54"/>
     </edge>
     <edge id=":423_6" function="internal">
-        <lane id=":423_6_0" index="0" allow="aircraft" speed="7.85" length="10.92" width="15.00" shape="1069.08,135.19 1069.41,132.26 1070.69,130.17 1072.88,129.15 1075.98,129.19"/>
+        <lane id=":423_6_0" index="0" allow="aircraft" speed="7.85" length="5.96" width="15.00" shape="1070.46,130.54 1070.69,130.17 1072.88,129.15 1075.98,129.19"/>
     </edge>
     <edge id=":423_2" function="internal">
         <lane id=":423_2_0" index="0" allow="aircraft" speed="7.85" length="11.15" width="15.00" shape="1075.98,129.19 1072.88,129.15 1070.69,130.17 1069.41,132.26 1069.05,135.42"/>
@@ -2906,16 +2907,16 @@
         <lane id=":424_7_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="1069.78,180.64 1069.59,156.75"/>
     </edge>
     <edge id=":424_8" function="internal">
-        <lane id=":424_8_0" index="0" allow="aircraft" speed="9.00" length="5.60" width="15.00" shape="1069.78,180.64 1070.56,175.34 1070.68,175.12"/>
+        <lane id=":424_8_0" index="0" allow="aircraft" speed="9.00" length="3.85" width="15.00" shape="1069.78,180.64 1070.34,176.83"/>
     </edge>
     <edge id=":424_9" function="internal">
-        <lane id=":424_9_0" index="0" allow="aircraft" speed="8.92" length="5.39" width="15.00" shape="1069.78,180.64 1070.91,176.93 1071.89,175.78"/>
+        <lane id=":424_9_0" index="0" allow="aircraft" speed="8.92" length="8.90" width="15.00" shape="1069.78,180.64 1070.91,176.93 1073.71,173.67 1074.33,173.31"/>
     </edge>
     <edge id=":424_10" function="internal">
-        <lane id=":424_10_0" index="0" allow="aircraft" speed="9.00" length="14.05" width="15.00" shape="1070.68,175.12 1072.80,171.40 1076.48,168.82 1081.62,167.61"/>
+        <lane id=":424_10_0" index="0" allow="aircraft" speed="9.00" length="15.81" width="15.00" shape="1070.34,176.83 1070.56,175.34 1072.80,171.40 1076.48,168.82 1081.62,167.61"/>
     </edge>
     <edge id=":424_11" function="internal">
-        <lane id=":424_11_0" index="0" allow="aircraft" speed="8.92" length="10.88" width="15.00" shape="1071.89,175.78 1073.71,173.67 1077.40,171.53 1081.22,171.21"/>
+        <lane id=":424_11_0" index="0" allow="aircraft" speed="8.92" length="7.37" width="15.00" shape="1074.33,173.31 1077.40,171.53 1081.22,171.21"/>
     </edge>
     <edge id=":425_0" function="internal">
         <lane id=":425_0_0" index="0" allow="aircraft" speed="9.00" length="19.29" width="15.00" shape="1081.12,241.52 1075.89,242.22 1072.14,244.44 1069.90,248.18 1069.15,253.42"/>
@@ -2933,10 +2934,10 @@
         <lane id=":425_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1069.15,253.42 1069.27,229.45"/>
     </edge>
     <edge id=":425_5" function="internal">
-        <lane id=":425_5_0" index="0" allow="aircraft" speed="9.00" length="6.91" width="15.00" shape="1069.15,253.42 1069.90,248.18 1070.73,246.79"/>
+        <lane id=":425_5_0" index="0" allow="aircraft" speed="9.00" length="11.72" width="15.00" shape="1069.15,253.42 1069.90,248.18 1072.14,244.44 1073.92,243.39"/>
     </edge>
     <edge id=":425_6" function="internal">
-        <lane id=":425_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="1070.73,246.79 1072.14,244.44 1075.89,242.22 1081.12,241.52"/>
+        <lane id=":425_6_0" index="0" allow="aircraft" speed="9.00" length="7.57" width="15.00" shape="1073.92,243.39 1075.89,242.22 1081.12,241.52"/>
     </edge>
     <edge id=":426_0" function="internal">
         <lane id=":426_0_0" index="0" allow="aircraft" speed="9.00" length="19.09" width="15.00" shape="1081.02,323.42 1075.81,323.98 1072.09,326.09 1069.84,329.76 1069.07,334.97"/>
@@ -2954,10 +2955,10 @@
         <lane id=":426_4_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1069.07,334.97 1069.13,310.99"/>
     </edge>
     <edge id=":426_5" function="internal">
-        <lane id=":426_5_0" index="0" allow="aircraft" speed="9.00" length="6.74" width="15.00" shape="1069.07,334.97 1069.84,329.76 1070.61,328.51"/>
+        <lane id=":426_5_0" index="0" allow="aircraft" speed="9.00" length="11.60" width="15.00" shape="1069.07,334.97 1069.84,329.76 1072.09,326.09 1073.85,325.09"/>
     </edge>
     <edge id=":426_6" function="internal">
-        <lane id=":426_6_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="1070.61,328.51 1072.09,326.09 1075.81,323.98 1081.02,323.42"/>
+        <lane id=":426_6_0" index="0" allow="aircraft" speed="9.00" length="7.49" width="15.00" shape="1073.85,325.09 1075.81,323.98 1081.02,323.42"/>
     </edge>
     <edge id=":427_0" function="internal">
         <lane id=":427_0_0" index="0" allow="aircraft" speed="12.86" length="14.11" width="15.00" shape="1064.70,117.48 1063.11,114.23 1061.10,111.45 1058.61,109.06 1055.63,107.02"/>
@@ -2966,10 +2967,10 @@
         <lane id=":427_1_0" index="0" allow="aircraft" speed="9.00" length="14.14" width="15.00" shape="1064.70,117.48 1063.57,114.04 1062.93,110.65 1062.77,107.20 1063.07,103.59"/>
     </edge>
     <edge id=":427_2" function="internal">
-        <lane id=":427_2_0" index="0" allow="aircraft" speed="8.26" length="0.91" width="15.00" shape="1064.70,117.48 1064.58,116.58"/>
+        <lane id=":427_2_0" index="0" allow="aircraft" speed="8.26" length="2.67" width="15.00" shape="1064.70,117.48 1064.35,114.83"/>
     </edge>
     <edge id=":427_10" function="internal">
-        <lane id=":427_10_0" index="0" allow="aircraft" speed="8.26" length="10.23" width="15.00" shape="1064.58,116.58 1064.35,114.83 1065.05,112.02 1066.58,109.56 1068.73,107.96"/>
+        <lane id=":427_10_0" index="0" allow="aircraft" speed="8.26" length="8.47" width="15.00" shape="1064.35,114.83 1065.05,112.02 1066.58,109.56 1068.73,107.96"/>
     </edge>
     <edge id=":427_3" function="internal">
         <lane id=":427_3_0" index="0" allow="aircraft" speed="8.41" length="11.73" width="15.00" shape="1068.73,107.96 1065.97,109.61 1064.38,111.74 1063.96,114.36 1064.70,117.48"/>
@@ -3020,22 +3021,22 @@
         <lane id=":431_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="957.03,335.05 937.56,321.73"/>
     </edge>
     <edge id=":431_1" function="internal">
-        <lane id=":431_1_0" index="0" allow="aircraft" speed="9.00" length="4.95" width="15.00" shape="957.03,335.05 953.24,331.87"/>
+        <lane id=":431_1_0" index="0" allow="aircraft" speed="9.00" length="2.39" width="15.00" shape="957.03,335.05 955.20,333.52"/>
     </edge>
     <edge id=":431_2" function="internal">
-        <lane id=":431_2_0" index="0" allow="aircraft" speed="9.00" length="4.86" width="15.00" shape="957.03,335.05 953.40,331.81"/>
+        <lane id=":431_2_0" index="0" allow="aircraft" speed="9.00" length="2.59" width="15.00" shape="957.03,335.05 955.10,333.33"/>
     </edge>
     <edge id=":431_3" function="internal">
-        <lane id=":431_3_0" index="0" allow="aircraft" speed="8.53" length="4.70" width="15.00" shape="957.03,335.05 954.81,332.20 954.57,331.14"/>
+        <lane id=":431_3_0" index="0" allow="aircraft" speed="8.53" length="8.29" width="15.00" shape="957.03,335.05 954.81,332.20 953.92,328.23 954.00,327.62"/>
     </edge>
     <edge id=":431_14" function="internal">
-        <lane id=":431_14_0" index="0" allow="aircraft" speed="9.00" length="17.05" width="15.00" shape="953.24,331.87 952.70,331.42 949.50,327.14 947.42,322.21 946.47,316.64"/>
+        <lane id=":431_14_0" index="0" allow="aircraft" speed="9.00" length="19.61" width="15.00" shape="955.20,333.52 952.70,331.42 949.50,327.14 947.42,322.21 946.47,316.64"/>
     </edge>
     <edge id=":431_15" function="internal">
-        <lane id=":431_15_0" index="0" allow="aircraft" speed="9.00" length="15.12" width="15.00" shape="953.40,331.81 953.02,331.48 950.80,327.38 950.35,322.76 951.67,317.62"/>
+        <lane id=":431_15_0" index="0" allow="aircraft" speed="9.00" length="17.40" width="15.00" shape="955.10,333.33 953.02,331.48 950.80,327.38 950.35,322.76 951.67,317.62"/>
     </edge>
     <edge id=":431_16" function="internal">
-        <lane id=":431_16_0" index="0" allow="aircraft" speed="8.53" length="10.64" width="15.00" shape="954.57,331.14 953.92,328.23 954.44,324.21 956.41,321.20"/>
+        <lane id=":431_16_0" index="0" allow="aircraft" speed="8.53" length="7.04" width="15.00" shape="954.00,327.62 954.44,324.21 956.41,321.20"/>
     </edge>
     <edge id=":431_4" function="internal">
         <lane id=":431_4_0" index="0" allow="aircraft" speed="8.91" length="17.26" width="15.00" shape="956.41,321.20 953.02,324.78 951.98,328.28 953.32,331.70 957.03,335.05"/>
@@ -3071,16 +3072,16 @@
         <lane id=":432_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="889.50,288.50 870.04,275.17"/>
     </edge>
     <edge id=":432_1" function="internal">
-        <lane id=":432_1_0" index="0" allow="aircraft" speed="9.00" length="7.17" width="15.00" shape="889.50,288.50 886.01,285.17 884.58,283.31"/>
+        <lane id=":432_1_0" index="0" allow="aircraft" speed="9.00" length="6.76" width="15.00" shape="889.50,288.50 886.01,285.17 884.84,283.64"/>
     </edge>
     <edge id=":432_2" function="internal">
-        <lane id=":432_2_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="889.50,288.50 886.50,285.14 885.57,282.70"/>
+        <lane id=":432_2_0" index="0" allow="aircraft" speed="9.00" length="10.25" width="15.00" shape="889.50,288.50 886.50,285.14 884.77,280.61 884.72,279.72"/>
     </edge>
     <edge id=":432_10" function="internal">
-        <lane id=":432_10_0" index="0" allow="aircraft" speed="9.00" length="14.85" width="15.00" shape="884.58,283.31 882.25,280.26 879.06,274.96 877.26,270.49"/>
+        <lane id=":432_10_0" index="0" allow="aircraft" speed="9.00" length="15.27" width="15.00" shape="884.84,283.64 882.25,280.26 879.06,274.96 877.26,270.49"/>
     </edge>
     <edge id=":432_11" function="internal">
-        <lane id=":432_11_0" index="0" allow="aircraft" speed="9.00" length="11.63" width="15.00" shape="885.57,282.70 884.77,280.61 884.49,275.75 885.82,271.42"/>
+        <lane id=":432_11_0" index="0" allow="aircraft" speed="9.00" length="8.50" width="15.00" shape="884.72,279.72 884.49,275.75 885.82,271.42"/>
     </edge>
     <edge id=":432_3" function="internal">
         <lane id=":432_3_0" index="0" allow="aircraft" speed="9.00" length="19.59" width="15.00" shape="885.82,271.42 883.80,276.38 883.74,280.88 885.64,284.92 889.50,288.50"/>
@@ -3116,16 +3117,16 @@
         <lane id=":436_3_0" index="0" allow="aircraft" speed="12.86" length="21.99" width="15.00" shape="-60.35,392.65 -63.06,397.63 -64.58,402.79 -64.92,408.13 -64.06,413.65"/>
     </edge>
     <edge id=":436_4" function="internal">
-        <lane id=":436_4_0" index="0" allow="aircraft" speed="9.00" length="1.65" width="15.00" shape="-60.35,392.65 -61.44,393.88"/>
+        <lane id=":436_4_0" index="0" allow="aircraft" speed="9.00" length="6.90" width="15.00" shape="-60.35,392.65 -63.91,396.65 -65.27,397.38"/>
     </edge>
     <edge id=":436_5" function="internal">
-        <lane id=":436_5_0" index="0" allow="aircraft" speed="7.27" length="1.65" width="15.00" shape="-60.35,392.65 -61.73,393.55"/>
+        <lane id=":436_5_0" index="0" allow="aircraft" speed="7.27" length="1.96" width="15.00" shape="-60.35,392.65 -61.99,393.71"/>
     </edge>
     <edge id=":436_10" function="internal">
-        <lane id=":436_10_0" index="0" allow="aircraft" speed="9.00" length="18.30" width="15.00" shape="-61.44,393.88 -63.91,396.65 -68.00,398.86 -72.62,399.28 -77.75,397.92"/>
+        <lane id=":436_10_0" index="0" allow="aircraft" speed="9.00" length="13.05" width="15.00" shape="-65.27,397.38 -68.00,398.86 -72.62,399.28 -77.75,397.92"/>
     </edge>
     <edge id=":436_11" function="internal">
-        <lane id=":436_11_0" index="0" allow="aircraft" speed="7.27" length="9.93" width="15.00" shape="-61.73,393.55 -62.59,394.10 -65.74,394.29 -68.72,393.34 -70.47,391.37"/>
+        <lane id=":436_11_0" index="0" allow="aircraft" speed="7.27" length="9.63" width="15.00" shape="-61.99,393.71 -62.59,394.10 -65.74,394.29 -68.72,393.34 -70.47,391.37"/>
     </edge>
     <edge id=":436_6" function="internal">
         <lane id=":436_6_0" index="0" allow="aircraft" speed="7.92" length="15.14" width="15.00" shape="-70.47,391.37 -68.52,395.60 -66.18,397.22 -63.46,396.24 -60.35,392.65"/>
@@ -3167,19 +3168,19 @@
         <lane id=":438_4_0" index="0" allow="aircraft" speed="12.86" length="23.60" width="15.00" shape="5.98,294.65 19.24,275.13"/>
     </edge>
     <edge id=":438_5" function="internal">
-        <lane id=":438_5_0" index="0" allow="aircraft" speed="7.66" length="0.66" width="15.00" shape="5.98,294.65 6.41,294.15"/>
+        <lane id=":438_5_0" index="0" allow="aircraft" speed="7.66" length="3.14" width="15.00" shape="5.98,294.65 8.02,292.26"/>
     </edge>
     <edge id=":438_6" function="internal">
-        <lane id=":438_6_0" index="0" allow="aircraft" speed="7.66" length="13.84" width="15.00" shape="6.41,294.15 9.01,291.09 11.49,290.18 13.41,291.91 14.78,296.29"/>
+        <lane id=":438_6_0" index="0" allow="aircraft" speed="7.66" length="11.36" width="15.00" shape="8.02,292.26 9.01,291.09 11.49,290.18 13.41,291.91 14.78,296.29"/>
     </edge>
     <edge id=":439_0" function="internal">
         <lane id=":439_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-1.99,306.42 -15.22,325.97"/>
     </edge>
     <edge id=":439_1" function="internal">
-        <lane id=":439_1_0" index="0" allow="aircraft" speed="7.41" length="1.08" width="15.00" shape="-1.99,306.42 -2.68,307.25"/>
+        <lane id=":439_1_0" index="0" allow="aircraft" speed="7.41" length="3.01" width="15.00" shape="-1.99,306.42 -3.91,308.74"/>
     </edge>
     <edge id=":439_6" function="internal">
-        <lane id=":439_6_0" index="0" allow="aircraft" speed="7.41" length="12.81" width="15.00" shape="-2.68,307.25 -4.92,309.95 -7.10,310.79 -8.53,308.92 -9.21,304.35"/>
+        <lane id=":439_6_0" index="0" allow="aircraft" speed="7.41" length="10.89" width="15.00" shape="-3.91,308.74 -4.92,309.95 -7.10,310.79 -8.53,308.92 -9.21,304.35"/>
     </edge>
     <edge id=":439_2" function="internal">
         <lane id=":439_2_0" index="0" allow="aircraft" speed="7.41" length="13.90" width="15.00" shape="-9.21,304.35 -8.53,308.92 -7.10,310.79 -4.92,309.95 -1.99,306.42"/>
@@ -3197,10 +3198,10 @@
         <lane id=":440_0_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="-26.56,342.71 -39.78,362.27"/>
     </edge>
     <edge id=":440_1" function="internal">
-        <lane id=":440_1_0" index="0" allow="aircraft" speed="7.74" length="1.13" width="15.00" shape="-26.56,342.71 -27.29,343.57"/>
+        <lane id=":440_1_0" index="0" allow="aircraft" speed="7.74" length="3.19" width="15.00" shape="-26.56,342.71 -28.63,345.13"/>
     </edge>
     <edge id=":440_6" function="internal">
-        <lane id=":440_6_0" index="0" allow="aircraft" speed="7.74" length="13.56" width="15.00" shape="-27.29,343.57 -29.61,346.28 -32.17,347.22 -34.22,345.52 -35.78,341.19"/>
+        <lane id=":440_6_0" index="0" allow="aircraft" speed="7.74" length="11.51" width="15.00" shape="-28.63,345.13 -29.61,346.28 -32.17,347.22 -34.22,345.52 -35.78,341.19"/>
     </edge>
     <edge id=":440_2" function="internal">
         <lane id=":440_2_0" index="0" allow="aircraft" speed="7.74" length="14.69" width="15.00" shape="-35.78,341.19 -34.22,345.52 -32.17,347.22 -29.61,346.28 -26.56,342.71"/>
@@ -3218,10 +3219,10 @@
         <lane id=":441_0_0" index="0" allow="aircraft" speed="12.86" length="23.46" width="15.00" shape="-234.08,126.96 -239.08,127.80 -245.69,128.59 -252.33,129.18 -257.39,129.40"/>
     </edge>
     <edge id=":441_1" function="internal">
-        <lane id=":441_1_0" index="0" allow="aircraft" speed="9.00" length="6.56" width="15.00" shape="-234.08,126.96 -239.19,127.34 -240.55,126.89"/>
+        <lane id=":441_1_0" index="0" allow="aircraft" speed="9.00" length="12.17" width="15.00" shape="-234.08,126.96 -239.19,127.34 -243.20,126.00 -245.13,123.95"/>
     </edge>
     <edge id=":441_6" function="internal">
-        <lane id=":441_6_0" index="0" allow="aircraft" speed="9.00" length="12.14" width="15.00" shape="-240.55,126.89 -243.20,126.00 -246.10,122.93 -247.89,118.12"/>
+        <lane id=":441_6_0" index="0" allow="aircraft" speed="9.00" length="6.53" width="15.00" shape="-245.13,123.95 -246.10,122.93 -247.89,118.12"/>
     </edge>
     <edge id=":441_2" function="internal">
         <lane id=":441_2_0" index="0" allow="aircraft" speed="9.00" length="18.70" width="15.00" shape="-247.89,118.12 -246.10,122.93 -243.20,126.00 -239.19,127.34 -234.08,126.96"/>
@@ -3242,10 +3243,10 @@
         <lane id=":443_1_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="-211.92,106.65 -214.97,110.66 -219.21,115.70 -223.62,120.61 -227.16,124.19"/>
     </edge>
     <edge id=":443_2" function="internal">
-        <lane id=":443_2_0" index="0" allow="aircraft" speed="7.36" length="0.47" width="15.00" shape="-211.92,106.65 -212.22,107.01"/>
+        <lane id=":443_2_0" index="0" allow="aircraft" speed="7.36" length="2.80" width="15.00" shape="-211.92,106.65 -213.71,108.80"/>
     </edge>
     <edge id=":443_10" function="internal">
-        <lane id=":443_10_0" index="0" allow="aircraft" speed="7.36" length="13.34" width="15.00" shape="-212.22,107.01 -214.85,110.16 -216.98,110.95 -218.29,109.05 -218.81,104.43"/>
+        <lane id=":443_10_0" index="0" allow="aircraft" speed="7.36" length="11.01" width="15.00" shape="-213.71,108.80 -214.85,110.16 -216.98,110.95 -218.29,109.05 -218.81,104.43"/>
     </edge>
     <edge id=":443_3" function="internal">
         <lane id=":443_3_0" index="0" allow="aircraft" speed="7.36" length="13.81" width="15.00" shape="-218.81,104.43 -218.29,109.05 -216.98,110.95 -214.85,110.16 -211.92,106.65"/>
@@ -3260,10 +3261,10 @@
         <lane id=":443_6_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="-227.16,124.19 -223.62,120.61 -219.21,115.70 -214.97,110.66 -211.92,106.65"/>
     </edge>
     <edge id=":443_7" function="internal">
-        <lane id=":443_7_0" index="0" allow="aircraft" speed="7.72" length="0.96" width="15.00" shape="-227.16,124.19 -226.38,123.63"/>
+        <lane id=":443_7_0" index="0" allow="aircraft" speed="7.72" length="2.98" width="15.00" shape="-227.16,124.19 -224.73,122.45"/>
     </edge>
     <edge id=":443_11" function="internal">
-        <lane id=":443_11_0" index="0" allow="aircraft" speed="7.72" length="13.74" width="15.00" shape="-226.38,123.63 -223.43,121.52 -220.80,121.31 -219.28,123.57 -218.86,128.30"/>
+        <lane id=":443_11_0" index="0" allow="aircraft" speed="7.72" length="11.72" width="15.00" shape="-224.73,122.45 -223.43,121.52 -220.80,121.31 -219.28,123.57 -218.86,128.30"/>
     </edge>
     <edge id=":443_8" function="internal">
         <lane id=":443_8_0" index="0" allow="aircraft" speed="7.72" length="14.70" width="15.00" shape="-218.86,128.30 -219.28,123.57 -220.80,121.31 -223.43,121.52 -227.16,124.19"/>
@@ -3296,10 +3297,10 @@
         <lane id=":445_3_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="-97.67,-59.07 -110.99,-39.60"/>
     </edge>
     <edge id=":445_4" function="internal">
-        <lane id=":445_4_0" index="0" allow="aircraft" speed="7.93" length="2.04" width="15.00" shape="-97.67,-59.07 -99.01,-57.53"/>
+        <lane id=":445_4_0" index="0" allow="aircraft" speed="7.93" length="3.26" width="15.00" shape="-97.67,-59.07 -99.81,-56.61"/>
     </edge>
     <edge id=":445_10" function="internal">
-        <lane id=":445_10_0" index="0" allow="aircraft" speed="7.93" length="13.11" width="15.00" shape="-99.01,-57.53 -100.79,-55.49 -103.52,-54.52 -105.86,-56.15 -107.80,-60.38"/>
+        <lane id=":445_10_0" index="0" allow="aircraft" speed="7.93" length="11.89" width="15.00" shape="-99.81,-56.61 -100.79,-55.49 -103.52,-54.52 -105.86,-56.15 -107.80,-60.38"/>
     </edge>
     <edge id=":445_5" function="internal">
         <lane id=":445_5_0" index="0" allow="aircraft" speed="7.93" length="15.15" width="15.00" shape="-107.80,-60.38 -105.86,-56.15 -103.52,-54.52 -100.79,-55.49 -97.67,-59.07"/>
@@ -3314,10 +3315,10 @@
         <lane id=":445_8_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="-110.99,-39.60 -97.67,-59.07"/>
     </edge>
     <edge id=":445_9" function="internal">
-        <lane id=":445_9_0" index="0" allow="aircraft" speed="8.09" length="2.67" width="15.00" shape="-110.99,-39.60 -109.21,-41.59"/>
+        <lane id=":445_9_0" index="0" allow="aircraft" speed="8.09" length="3.34" width="15.00" shape="-110.99,-39.60 -108.76,-42.09"/>
     </edge>
     <edge id=":445_11" function="internal">
-        <lane id=":445_11_0" index="0" allow="aircraft" speed="8.09" length="12.90" width="15.00" shape="-109.21,-41.59 -107.80,-43.17 -104.93,-44.17 -102.36,-42.59 -100.10,-38.44"/>
+        <lane id=":445_11_0" index="0" allow="aircraft" speed="8.09" length="12.23" width="15.00" shape="-108.76,-42.09 -107.80,-43.17 -104.93,-44.17 -102.36,-42.59 -100.10,-38.44"/>
     </edge>
     <edge id=":446_0" function="internal">
         <lane id=":446_0_0" index="0" allow="aircraft" speed="7.96" length="15.23" width="15.00" shape="-136.40,13.63 -138.36,9.39 -140.73,7.75 -143.51,8.69 -146.68,12.22"/>
@@ -3335,10 +3336,10 @@
         <lane id=":446_4_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="-146.68,12.22 -133.26,-7.15"/>
     </edge>
     <edge id=":446_5" function="internal">
-        <lane id=":446_5_0" index="0" allow="aircraft" speed="7.96" length="2.17" width="15.00" shape="-146.68,12.22 -145.23,10.60"/>
+        <lane id=":446_5_0" index="0" allow="aircraft" speed="7.96" length="3.28" width="15.00" shape="-146.68,12.22 -144.49,9.78"/>
     </edge>
     <edge id=":446_6" function="internal">
-        <lane id=":446_6_0" index="0" allow="aircraft" speed="7.96" length="13.06" width="15.00" shape="-145.23,10.60 -143.51,8.69 -140.73,7.75 -138.36,9.39 -136.40,13.63"/>
+        <lane id=":446_6_0" index="0" allow="aircraft" speed="7.96" length="11.95" width="15.00" shape="-144.49,9.78 -143.51,8.69 -140.73,7.75 -138.36,9.39 -136.40,13.63"/>
     </edge>
     <edge id=":447_0" function="internal">
         <lane id=":447_0_0" index="0" allow="aircraft" speed="7.61" length="14.37" width="15.00" shape="-166.58,54.79 -167.80,50.36 -169.62,48.59 -172.05,49.47 -175.08,53.00"/>
@@ -3353,10 +3354,10 @@
         <lane id=":447_3_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="-161.66,33.64 -175.08,53.00"/>
     </edge>
     <edge id=":447_4" function="internal">
-        <lane id=":447_4_0" index="0" allow="aircraft" speed="7.47" length="1.64" width="15.00" shape="-161.66,33.64 -162.74,34.88"/>
+        <lane id=":447_4_0" index="0" allow="aircraft" speed="7.47" length="3.02" width="15.00" shape="-161.66,33.64 -163.64,35.92"/>
     </edge>
     <edge id=":447_10" function="internal">
-        <lane id=":447_10_0" index="0" allow="aircraft" speed="7.47" length="12.41" width="15.00" shape="-162.74,34.88 -164.67,37.12 -166.94,37.93 -168.48,36.06 -169.29,31.52"/>
+        <lane id=":447_10_0" index="0" allow="aircraft" speed="7.47" length="11.03" width="15.00" shape="-163.64,35.92 -164.67,37.12 -166.94,37.93 -168.48,36.06 -169.29,31.52"/>
     </edge>
     <edge id=":447_5" function="internal">
         <lane id=":447_5_0" index="0" allow="aircraft" speed="7.47" length="14.05" width="15.00" shape="-169.29,31.52 -168.48,36.06 -166.94,37.93 -164.67,37.12 -161.66,33.64"/>
@@ -3371,10 +3372,10 @@
         <lane id=":447_8_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="-175.08,53.00 -161.66,33.64"/>
     </edge>
     <edge id=":447_9" function="internal">
-        <lane id=":447_9_0" index="0" allow="aircraft" speed="7.61" length="0.50" width="15.00" shape="-175.08,53.00 -174.76,52.62"/>
+        <lane id=":447_9_0" index="0" allow="aircraft" speed="7.61" length="3.09" width="15.00" shape="-175.08,53.00 -173.07,50.65"/>
     </edge>
     <edge id=":447_11" function="internal">
-        <lane id=":447_11_0" index="0" allow="aircraft" speed="7.61" length="13.87" width="15.00" shape="-174.76,52.62 -172.05,49.47 -169.62,48.59 -167.80,50.36 -166.58,54.79"/>
+        <lane id=":447_11_0" index="0" allow="aircraft" speed="7.61" length="11.28" width="15.00" shape="-173.07,50.65 -172.05,49.47 -169.62,48.59 -167.80,50.36 -166.58,54.79"/>
     </edge>
     <edge id=":448_0" function="internal">
         <lane id=":448_0_0" index="0" allow="aircraft" speed="7.22" length="13.03" width="15.00" shape="-225.25,-377.74 -225.66,-382.14 -226.86,-383.96 -228.85,-383.22 -231.62,-379.91"/>
@@ -3392,7 +3393,10 @@
         <lane id=":448_4_0" index="0" allow="aircraft" speed="12.86" length="21.66" width="15.00" shape="-231.62,-379.91 -229.42,-384.15 -227.36,-389.84 -225.82,-395.70 -225.20,-400.44"/>
     </edge>
     <edge id=":448_5" function="internal">
-        <lane id=":448_5_0" index="0" allow="aircraft" speed="7.22" length="13.03" width="15.00" shape="-231.62,-379.91 -228.85,-383.22 -226.86,-383.96 -225.66,-382.14 -225.25,-377.74"/>
+        <lane id=":448_5_0" index="0" allow="aircraft" speed="7.22" length="2.83" width="15.00" shape="-231.62,-379.91 -229.80,-382.08"/>
+    </edge>
+    <edge id=":448_6" function="internal">
+        <lane id=":448_6_0" index="0" allow="aircraft" speed="7.22" length="10.20" width="15.00" shape="-229.80,-382.08 -228.85,-383.22 -226.86,-383.96 -225.66,-382.14 -225.25,-377.74"/>
     </edge>
     <edge id=":449_0" function="internal">
         <lane id=":449_0_0" index="0" allow="aircraft" speed="12.86" length="22.88" width="15.00" shape="-428.49,-92.93 -430.73,-88.50 -432.91,-82.40 -434.56,-76.14 -435.23,-71.22"/>
@@ -3404,10 +3408,10 @@
         <lane id=":449_2_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-445.58,-77.34 -441.47,-80.23 -436.46,-84.51 -431.74,-89.10 -428.49,-92.93"/>
     </edge>
     <edge id=":449_3" function="internal">
-        <lane id=":449_3_0" index="0" allow="aircraft" speed="8.36" length="3.64" width="15.00" shape="-445.58,-77.34 -442.20,-78.68"/>
+        <lane id=":449_3_0" index="0" allow="aircraft" speed="8.36" length="3.68" width="15.00" shape="-445.58,-77.34 -442.16,-78.70"/>
     </edge>
     <edge id=":449_6" function="internal">
-        <lane id=":449_6_0" index="0" allow="aircraft" speed="8.36" length="12.73" width="15.00" shape="-442.20,-78.68 -441.02,-79.15 -437.78,-78.74 -435.85,-76.10 -435.23,-71.22"/>
+        <lane id=":449_6_0" index="0" allow="aircraft" speed="8.36" length="12.68" width="15.00" shape="-442.16,-78.70 -441.02,-79.15 -437.78,-78.74 -435.85,-76.10 -435.23,-71.22"/>
     </edge>
     <edge id=":449_4" function="internal">
         <lane id=":449_4_0" index="0" allow="aircraft" speed="8.36" length="16.36" width="15.00" shape="-435.23,-71.22 -435.85,-76.10 -437.78,-78.74 -441.02,-79.15 -445.58,-77.34"/>
@@ -3440,16 +3444,16 @@
         <lane id=":450_7_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-394.62,-142.45 -381.24,-161.86"/>
     </edge>
     <edge id=":450_8" function="internal">
-        <lane id=":450_8_0" index="0" allow="aircraft" speed="8.11" length="0.64" width="15.00" shape="-394.62,-142.45 -394.19,-142.92"/>
+        <lane id=":450_8_0" index="0" allow="aircraft" speed="8.11" length="3.34" width="15.00" shape="-394.62,-142.45 -392.40,-144.94"/>
     </edge>
     <edge id=":450_9" function="internal">
-        <lane id=":450_9_0" index="0" allow="aircraft" speed="6.89" length="0.77" width="15.00" shape="-394.62,-142.45 -393.96,-142.84"/>
+        <lane id=":450_9_0" index="0" allow="aircraft" speed="6.89" length="5.67" width="15.00" shape="-394.62,-142.45 -392.61,-143.63 -389.81,-143.62 -389.30,-143.42"/>
     </edge>
     <edge id=":450_10" function="internal">
-        <lane id=":450_10_0" index="0" allow="aircraft" speed="8.11" length="14.98" width="15.00" shape="-394.19,-142.92 -391.44,-146.03 -388.55,-147.04 -385.95,-145.47 -383.65,-141.34"/>
+        <lane id=":450_10_0" index="0" allow="aircraft" speed="8.11" length="12.28" width="15.00" shape="-392.40,-144.94 -391.44,-146.03 -388.55,-147.04 -385.95,-145.47 -383.65,-141.34"/>
     </edge>
     <edge id=":450_11" function="internal">
-        <lane id=":450_11_0" index="0" allow="aircraft" speed="6.89" length="9.45" width="15.00" shape="-393.96,-142.84 -392.61,-143.63 -389.81,-143.62 -387.21,-142.59 -385.85,-140.75"/>
+        <lane id=":450_11_0" index="0" allow="aircraft" speed="6.89" length="4.55" width="15.00" shape="-389.30,-143.42 -387.21,-142.59 -385.85,-140.75"/>
     </edge>
     <edge id=":451_0" function="internal">
         <lane id=":451_0_0" index="0" allow="aircraft" speed="7.79" length="14.81" width="15.00" shape="-332.17,-217.35 -333.79,-221.67 -335.91,-223.38 -338.53,-222.46 -341.63,-218.93"/>
@@ -3467,10 +3471,10 @@
         <lane id=":451_4_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="-341.63,-218.93 -328.29,-238.38"/>
     </edge>
     <edge id=":451_5" function="internal">
-        <lane id=":451_5_0" index="0" allow="aircraft" speed="7.79" length="1.39" width="15.00" shape="-341.63,-218.93 -340.71,-219.98"/>
+        <lane id=":451_5_0" index="0" allow="aircraft" speed="7.79" length="3.20" width="15.00" shape="-341.63,-218.93 -339.52,-221.34"/>
     </edge>
     <edge id=":451_6" function="internal">
-        <lane id=":451_6_0" index="0" allow="aircraft" speed="7.79" length="13.41" width="15.00" shape="-340.71,-219.98 -338.53,-222.46 -335.91,-223.38 -333.79,-221.67 -332.17,-217.35"/>
+        <lane id=":451_6_0" index="0" allow="aircraft" speed="7.79" length="11.61" width="15.00" shape="-339.52,-221.34 -338.53,-222.46 -335.91,-223.38 -333.79,-221.67 -332.17,-217.35"/>
     </edge>
     <edge id=":452_0" function="internal">
         <lane id=":452_0_0" index="0" allow="aircraft" speed="7.48" length="14.08" width="15.00" shape="-278.55,-298.35 -279.46,-302.86 -281.05,-304.68 -283.34,-303.83 -286.30,-300.28"/>
@@ -3488,10 +3492,10 @@
         <lane id=":452_4_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="-273.00,-319.76 -286.30,-300.28"/>
     </edge>
     <edge id=":452_5" function="internal">
-        <lane id=":452_5_0" index="0" allow="aircraft" speed="12.86" length="9.13" width="15.00" shape="-273.00,-319.76 -276.48,-316.20 -279.97,-313.97"/>
+        <lane id=":452_5_0" index="0" allow="aircraft" speed="12.86" length="9.34" width="15.00" shape="-273.00,-319.76 -276.48,-316.20 -280.15,-313.86"/>
     </edge>
     <edge id=":452_12" function="internal">
-        <lane id=":452_12_0" index="0" allow="aircraft" speed="12.86" length="12.44" width="15.00" shape="-279.97,-313.97 -281.34,-313.10 -286.69,-310.92 -291.67,-310.10"/>
+        <lane id=":452_12_0" index="0" allow="aircraft" speed="12.86" length="12.23" width="15.00" shape="-280.15,-313.86 -281.34,-313.10 -286.69,-310.92 -291.67,-310.10"/>
     </edge>
     <edge id=":452_6" function="internal">
         <lane id=":452_6_0" index="0" allow="aircraft" speed="12.86" length="21.91" width="15.00" shape="-291.67,-310.10 -286.00,-310.69 -281.01,-312.49 -276.67,-315.52 -273.00,-319.76"/>
@@ -3530,19 +3534,19 @@
         <lane id=":453_4_0" index="0" allow="aircraft" speed="12.86" length="23.48" width="15.00" shape="-440.08,298.32 -439.22,293.32 -438.41,286.71 -437.79,280.07 -437.55,275.00"/>
     </edge>
     <edge id=":453_5" function="internal">
-        <lane id=":453_5_0" index="0" allow="aircraft" speed="9.00" length="7.79" width="15.00" shape="-440.08,298.32 -438.23,293.33 -436.66,291.42"/>
+        <lane id=":453_5_0" index="0" allow="aircraft" speed="9.00" length="11.04" width="15.00" shape="-440.08,298.32 -438.23,293.33 -435.23,289.67 -434.37,289.19"/>
     </edge>
     <edge id=":453_6" function="internal">
-        <lane id=":453_6_0" index="0" allow="aircraft" speed="9.00" length="12.46" width="15.00" shape="-436.66,291.42 -435.23,289.67 -431.06,287.34 -425.72,286.35"/>
+        <lane id=":453_6_0" index="0" allow="aircraft" speed="9.00" length="9.21" width="15.00" shape="-434.37,289.19 -431.06,287.34 -425.72,286.35"/>
     </edge>
     <edge id=":454_0" function="internal">
         <lane id=":454_0_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-437.56,213.98 -437.39,190.03"/>
     </edge>
     <edge id=":454_1" function="internal">
-        <lane id=":454_1_0" index="0" allow="aircraft" speed="9.00" length="6.60" width="15.00" shape="-437.56,213.98 -436.82,208.77 -436.12,207.63"/>
+        <lane id=":454_1_0" index="0" allow="aircraft" speed="9.00" length="11.62" width="15.00" shape="-437.56,213.98 -436.82,208.77 -434.60,205.15 -432.76,204.13"/>
     </edge>
     <edge id=":454_6" function="internal">
-        <lane id=":454_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-436.12,207.63 -434.60,205.15 -430.91,203.11 -425.74,202.65"/>
+        <lane id=":454_6_0" index="0" allow="aircraft" speed="9.00" length="7.30" width="15.00" shape="-432.76,204.13 -430.91,203.11 -425.74,202.65"/>
     </edge>
     <edge id=":454_2" function="internal">
         <lane id=":454_2_0" index="0" allow="aircraft" speed="9.00" length="18.92" width="15.00" shape="-425.74,202.65 -430.91,203.11 -434.60,205.15 -436.82,208.77 -437.56,213.98"/>
@@ -3563,10 +3567,10 @@
         <lane id=":455_1_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-424.54,128.56 -448.51,128.47"/>
     </edge>
     <edge id=":455_2" function="internal">
-        <lane id=":455_2_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="-424.54,128.56 -429.77,127.79 -431.17,126.94"/>
+        <lane id=":455_2_0" index="0" allow="aircraft" speed="10.08" length="11.67" width="15.00" shape="-424.54,128.56 -429.77,127.79 -433.50,125.52 -434.53,123.79"/>
     </edge>
     <edge id=":455_12" function="internal">
-        <lane id=":455_12_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="-431.17,126.94 -433.50,125.52 -435.73,121.77 -436.44,116.52"/>
+        <lane id=":455_12_0" index="0" allow="aircraft" speed="10.08" length="7.64" width="15.00" shape="-434.53,123.79 -435.73,121.77 -436.44,116.52"/>
     </edge>
     <edge id=":455_3" function="internal">
         <lane id=":455_3_0" index="0" allow="aircraft" speed="10.08" length="19.32" width="15.00" shape="-436.44,116.52 -435.73,121.77 -433.50,125.52 -429.77,127.79 -424.54,128.56"/>
@@ -3584,10 +3588,10 @@
         <lane id=":455_7_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-448.51,128.47 -424.54,128.56"/>
     </edge>
     <edge id=":455_8" function="internal">
-        <lane id=":455_8_0" index="0" allow="aircraft" speed="10.04" length="6.87" width="15.00" shape="-448.51,128.47 -443.28,129.23 -441.92,130.05"/>
+        <lane id=":455_8_0" index="0" allow="aircraft" speed="10.04" length="11.68" width="15.00" shape="-448.51,128.47 -443.28,129.23 -439.56,131.48 -438.53,133.24"/>
     </edge>
     <edge id=":455_13" function="internal">
-        <lane id=":455_13_0" index="0" allow="aircraft" speed="10.04" length="12.37" width="15.00" shape="-441.92,130.05 -439.56,131.48 -437.36,135.22 -436.69,140.45"/>
+        <lane id=":455_13_0" index="0" allow="aircraft" speed="10.04" length="7.57" width="15.00" shape="-438.53,133.24 -437.36,135.22 -436.69,140.45"/>
     </edge>
     <edge id=":455_9" function="internal">
         <lane id=":455_9_0" index="0" allow="aircraft" speed="10.04" length="19.25" width="15.00" shape="-436.69,140.45 -437.36,135.22 -439.56,131.48 -443.28,129.23 -448.51,128.47"/>
@@ -3602,10 +3606,10 @@
         <lane id=":458_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-534.35,180.27 -534.50,204.23"/>
     </edge>
     <edge id=":458_1" function="internal">
-        <lane id=":458_1_0" index="0" allow="aircraft" speed="9.00" length="6.69" width="15.00" shape="-534.35,180.27 -535.11,185.48 -535.85,186.70"/>
+        <lane id=":458_1_0" index="0" allow="aircraft" speed="9.00" length="11.62" width="15.00" shape="-534.35,180.27 -535.11,185.48 -537.35,189.13 -539.15,190.15"/>
     </edge>
     <edge id=":458_6" function="internal">
-        <lane id=":458_6_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-535.85,186.70 -537.35,189.13 -541.06,191.22 -546.25,191.75"/>
+        <lane id=":458_6_0" index="0" allow="aircraft" speed="9.00" length="7.41" width="15.00" shape="-539.15,190.15 -541.06,191.22 -546.25,191.75"/>
     </edge>
     <edge id=":458_2" function="internal">
         <lane id=":458_2_0" index="0" allow="aircraft" speed="9.00" length="19.03" width="15.00" shape="-546.25,191.75 -541.06,191.22 -537.35,189.13 -535.11,185.48 -534.35,180.27"/>
@@ -3635,10 +3639,10 @@
         <lane id=":459_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-534.13,116.29 -534.23,140.26"/>
     </edge>
     <edge id=":459_5" function="internal">
-        <lane id=":459_5_0" index="0" allow="aircraft" speed="8.92" length="4.97" width="15.00" shape="-534.13,116.29 -534.83,121.21"/>
+        <lane id=":459_5_0" index="0" allow="aircraft" speed="8.92" length="2.77" width="15.00" shape="-534.13,116.29 -534.52,119.03"/>
     </edge>
     <edge id=":459_12" function="internal">
-        <lane id=":459_12_0" index="0" allow="aircraft" speed="8.92" length="12.37" width="15.00" shape="-534.83,121.21 -534.84,121.31 -536.94,124.38 -540.40,125.52 -545.23,124.71"/>
+        <lane id=":459_12_0" index="0" allow="aircraft" speed="8.92" length="14.57" width="15.00" shape="-534.52,119.03 -534.84,121.31 -536.94,124.38 -540.40,125.52 -545.23,124.71"/>
     </edge>
     <edge id=":459_6" function="internal">
         <lane id=":459_6_0" index="0" allow="aircraft" speed="8.92" length="17.34" width="15.00" shape="-545.23,124.71 -540.40,125.52 -536.94,124.38 -534.84,121.31 -534.13,116.29"/>
@@ -3656,10 +3660,10 @@
         <lane id=":459_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-534.23,140.26 -534.13,116.29"/>
     </edge>
     <edge id=":459_11" function="internal">
-        <lane id=":459_11_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-534.23,140.26 -533.46,135.02 -532.61,133.60"/>
+        <lane id=":459_11_0" index="0" allow="aircraft" speed="10.10" length="11.70" width="15.00" shape="-534.23,140.26 -533.46,135.02 -531.20,131.27 -529.46,130.23"/>
     </edge>
     <edge id=":459_13" function="internal">
-        <lane id=":459_13_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-532.61,133.60 -531.20,131.27 -527.45,129.04 -522.20,128.30"/>
+        <lane id=":459_13_0" index="0" allow="aircraft" speed="10.10" length="7.64" width="15.00" shape="-529.46,130.23 -527.45,129.04 -522.20,128.30"/>
     </edge>
     <edge id=":460_0" function="internal">
         <lane id=":460_0_0" index="0" allow="aircraft" speed="10.14" length="19.38" width="15.00" shape="-521.14,-76.20 -526.38,-75.42 -530.14,-73.15 -532.41,-69.39 -533.18,-64.15"/>
@@ -3677,10 +3681,10 @@
         <lane id=":460_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-533.08,-88.12 -533.18,-64.15"/>
     </edge>
     <edge id=":460_5" function="internal">
-        <lane id=":460_5_0" index="0" allow="aircraft" speed="9.00" length="6.89" width="15.00" shape="-533.08,-88.12 -533.84,-82.88 -534.67,-81.52"/>
+        <lane id=":460_5_0" index="0" allow="aircraft" speed="9.00" length="11.68" width="15.00" shape="-533.08,-88.12 -533.84,-82.88 -536.10,-79.16 -537.86,-78.13"/>
     </edge>
     <edge id=":460_12" function="internal">
-        <lane id=":460_12_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-534.67,-81.52 -536.10,-79.16 -539.85,-76.96 -545.08,-76.28"/>
+        <lane id=":460_12_0" index="0" allow="aircraft" speed="9.00" length="7.59" width="15.00" shape="-537.86,-78.13 -539.85,-76.96 -545.08,-76.28"/>
     </edge>
     <edge id=":460_6" function="internal">
         <lane id=":460_6_0" index="0" allow="aircraft" speed="9.00" length="19.27" width="15.00" shape="-545.08,-76.28 -539.85,-76.96 -536.10,-79.16 -533.84,-82.88 -533.08,-88.12"/>
@@ -3698,19 +3702,19 @@
         <lane id=":460_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-533.18,-64.15 -533.08,-88.12"/>
     </edge>
     <edge id=":460_11" function="internal">
-        <lane id=":460_11_0" index="0" allow="aircraft" speed="10.14" length="7.00" width="15.00" shape="-533.18,-64.15 -532.41,-69.39 -531.53,-70.84"/>
+        <lane id=":460_11_0" index="0" allow="aircraft" speed="10.14" length="11.71" width="15.00" shape="-533.18,-64.15 -532.41,-69.39 -530.14,-73.15 -528.42,-74.19"/>
     </edge>
     <edge id=":460_13" function="internal">
-        <lane id=":460_13_0" index="0" allow="aircraft" speed="10.14" length="12.39" width="15.00" shape="-531.53,-70.84 -530.14,-73.15 -526.38,-75.42 -521.14,-76.20"/>
+        <lane id=":460_13_0" index="0" allow="aircraft" speed="10.14" length="7.68" width="15.00" shape="-528.42,-74.19 -526.38,-75.42 -521.14,-76.20"/>
     </edge>
     <edge id=":461_0" function="internal">
         <lane id=":461_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-532.81,-161.77 -532.91,-137.80"/>
     </edge>
     <edge id=":461_1" function="internal">
-        <lane id=":461_1_0" index="0" allow="aircraft" speed="9.00" length="6.74" width="15.00" shape="-532.81,-161.77 -533.58,-156.56 -534.35,-155.30"/>
+        <lane id=":461_1_0" index="0" allow="aircraft" speed="9.00" length="11.61" width="15.00" shape="-532.81,-161.77 -533.58,-156.56 -535.83,-152.89 -537.60,-151.89"/>
     </edge>
     <edge id=":461_6" function="internal">
-        <lane id=":461_6_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-534.35,-155.30 -535.83,-152.89 -539.55,-150.78 -544.76,-150.21"/>
+        <lane id=":461_6_0" index="0" allow="aircraft" speed="9.00" length="7.48" width="15.00" shape="-537.60,-151.89 -539.55,-150.78 -544.76,-150.21"/>
     </edge>
     <edge id=":461_2" function="internal">
         <lane id=":461_2_0" index="0" allow="aircraft" speed="9.00" length="19.09" width="15.00" shape="-544.76,-150.21 -539.55,-150.78 -535.83,-152.89 -533.58,-156.56 -532.81,-161.77"/>
@@ -3728,10 +3732,10 @@
         <lane id=":463_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-532.38,-239.28 -532.52,-215.32"/>
     </edge>
     <edge id=":463_1" function="internal">
-        <lane id=":463_1_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="-532.38,-239.28 -533.16,-234.04 -534.03,-232.60"/>
+        <lane id=":463_1_0" index="0" allow="aircraft" speed="9.00" length="11.70" width="15.00" shape="-532.38,-239.28 -533.16,-234.04 -535.43,-230.29 -537.16,-229.25"/>
     </edge>
     <edge id=":463_6" function="internal">
-        <lane id=":463_6_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="-534.03,-232.60 -535.43,-230.29 -539.19,-228.03 -544.44,-227.27"/>
+        <lane id=":463_6_0" index="0" allow="aircraft" speed="9.00" length="7.67" width="15.00" shape="-537.16,-229.25 -539.19,-228.03 -544.44,-227.27"/>
     </edge>
     <edge id=":463_2" function="internal">
         <lane id=":463_2_0" index="0" allow="aircraft" speed="9.00" length="19.37" width="15.00" shape="-544.44,-227.27 -539.19,-228.03 -535.43,-230.29 -533.16,-234.04 -532.38,-239.28"/>
@@ -3761,10 +3765,10 @@
         <lane id=":464_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-532.05,-299.18 -531.91,-323.14"/>
     </edge>
     <edge id=":464_5" function="internal">
-        <lane id=":464_5_0" index="0" allow="aircraft" speed="10.10" length="6.94" width="15.00" shape="-532.05,-299.18 -531.27,-304.42 -530.41,-305.82"/>
+        <lane id=":464_5_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="-532.05,-299.18 -531.27,-304.42 -529.00,-308.15 -527.26,-309.18"/>
     </edge>
     <edge id=":464_6" function="internal">
-        <lane id=":464_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-530.41,-305.82 -529.00,-308.15 -525.24,-310.38 -519.99,-311.11"/>
+        <lane id=":464_6_0" index="0" allow="aircraft" speed="10.10" length="7.64" width="15.00" shape="-527.26,-309.18 -525.24,-310.38 -519.99,-311.11"/>
     </edge>
     <edge id=":469_0" function="internal">
         <lane id=":469_0_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1555.71,-423.41 -1560.95,-422.68 -1564.71,-420.46 -1566.98,-416.73 -1567.76,-411.49"/>
@@ -3776,10 +3780,10 @@
         <lane id=":469_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1579.67,-423.53 -1555.71,-423.41"/>
     </edge>
     <edge id=":469_3" function="internal">
-        <lane id=":469_3_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="-1579.67,-423.53 -1574.44,-422.75 -1573.04,-421.91"/>
+        <lane id=":469_3_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-1579.67,-423.53 -1574.44,-422.75 -1570.70,-420.49 -1569.67,-418.75"/>
     </edge>
     <edge id=":469_6" function="internal">
-        <lane id=":469_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1573.04,-421.91 -1570.70,-420.49 -1568.48,-416.73 -1567.76,-411.49"/>
+        <lane id=":469_6_0" index="0" allow="aircraft" speed="10.09" length="7.63" width="15.00" shape="-1569.67,-418.75 -1568.48,-416.73 -1567.76,-411.49"/>
     </edge>
     <edge id=":469_4" function="internal">
         <lane id=":469_4_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-1567.76,-411.49 -1568.48,-416.73 -1570.70,-420.49 -1574.44,-422.75 -1579.67,-423.53"/>
@@ -3803,10 +3807,10 @@
         <lane id=":470_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1568.51,-284.14 -1568.62,-260.17"/>
     </edge>
     <edge id=":470_5" function="internal">
-        <lane id=":470_5_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="-1568.51,-284.14 -1569.29,-278.90 -1570.14,-277.51"/>
+        <lane id=":470_5_0" index="0" allow="aircraft" speed="10.08" length="11.67" width="15.00" shape="-1568.51,-284.14 -1569.29,-278.90 -1571.56,-275.18 -1573.29,-274.15"/>
     </edge>
     <edge id=":470_12" function="internal">
-        <lane id=":470_12_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="-1570.14,-277.51 -1571.56,-275.18 -1575.31,-272.96 -1580.56,-272.25"/>
+        <lane id=":470_12_0" index="0" allow="aircraft" speed="10.08" length="7.64" width="15.00" shape="-1573.29,-274.15 -1575.31,-272.96 -1580.56,-272.25"/>
     </edge>
     <edge id=":470_6" function="internal">
         <lane id=":470_6_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="-1580.56,-272.25 -1575.31,-272.96 -1571.56,-275.18 -1569.29,-278.90 -1568.51,-284.14"/>
@@ -3824,10 +3828,10 @@
         <lane id=":470_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1568.62,-260.17 -1568.51,-284.14"/>
     </edge>
     <edge id=":470_11" function="internal">
-        <lane id=":470_11_0" index="0" allow="aircraft" speed="8.44" length="3.79" width="15.00" shape="-1568.62,-260.17 -1568.10,-263.92"/>
+        <lane id=":470_11_0" index="0" allow="aircraft" speed="8.44" length="3.61" width="15.00" shape="-1568.62,-260.17 -1568.13,-263.75"/>
     </edge>
     <edge id=":470_13" function="internal">
-        <lane id=":470_13_0" index="0" allow="aircraft" speed="8.44" length="12.73" width="15.00" shape="-1568.10,-263.92 -1567.94,-265.07 -1565.96,-267.77 -1562.67,-268.28 -1558.07,-266.59"/>
+        <lane id=":470_13_0" index="0" allow="aircraft" speed="8.44" length="12.91" width="15.00" shape="-1568.13,-263.75 -1567.94,-265.07 -1565.96,-267.77 -1562.67,-268.28 -1558.07,-266.59"/>
     </edge>
     <edge id=":471_0" function="internal">
         <lane id=":471_0_0" index="0" allow="aircraft" speed="9.00" length="17.63" width="15.00" shape="-1557.67,-174.93 -1562.58,-175.49 -1566.10,-174.18 -1568.23,-171.00 -1568.98,-165.95"/>
@@ -3845,10 +3849,10 @@
         <lane id=":471_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1568.98,-165.95 -1568.83,-189.91"/>
     </edge>
     <edge id=":471_5" function="internal">
-        <lane id=":471_5_0" index="0" allow="aircraft" speed="9.00" length="5.31" width="15.00" shape="-1568.98,-165.95 -1568.23,-171.00 -1568.12,-171.17"/>
+        <lane id=":471_5_0" index="0" allow="aircraft" speed="9.00" length="3.41" width="15.00" shape="-1568.98,-165.95 -1568.48,-169.32"/>
     </edge>
     <edge id=":471_6" function="internal">
-        <lane id=":471_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-1568.12,-171.17 -1566.10,-174.18 -1562.58,-175.49 -1557.67,-174.93"/>
+        <lane id=":471_6_0" index="0" allow="aircraft" speed="9.00" length="14.22" width="15.00" shape="-1568.48,-169.32 -1568.23,-171.00 -1566.10,-174.18 -1562.58,-175.49 -1557.67,-174.93"/>
     </edge>
     <edge id=":472_0" function="internal">
         <lane id=":472_0_0" index="0" allow="aircraft" speed="9.00" length="19.46" width="15.00" shape="-1557.87,-80.54 -1563.08,-79.63 -1566.81,-77.27 -1569.07,-73.46 -1569.84,-68.20"/>
@@ -3866,10 +3870,10 @@
         <lane id=":472_4_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1569.66,-92.15 -1569.84,-68.20"/>
     </edge>
     <edge id=":472_5" function="internal">
-        <lane id=":472_5_0" index="0" allow="aircraft" speed="10.10" length="6.94" width="15.00" shape="-1569.66,-92.15 -1570.46,-86.92 -1571.32,-85.51"/>
+        <lane id=":472_5_0" index="0" allow="aircraft" speed="10.10" length="11.67" width="15.00" shape="-1569.66,-92.15 -1570.46,-86.92 -1572.74,-83.19 -1574.47,-82.17"/>
     </edge>
     <edge id=":472_12" function="internal">
-        <lane id=":472_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1571.32,-85.51 -1572.74,-83.19 -1576.50,-80.97 -1581.75,-80.25"/>
+        <lane id=":472_12_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="-1574.47,-82.17 -1576.50,-80.97 -1581.75,-80.25"/>
     </edge>
     <edge id=":472_6" function="internal">
         <lane id=":472_6_0" index="0" allow="aircraft" speed="10.10" length="19.33" width="15.00" shape="-1581.75,-80.25 -1576.50,-80.97 -1572.74,-83.19 -1570.46,-86.92 -1569.66,-92.15"/>
@@ -3887,10 +3891,10 @@
         <lane id=":472_10_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1569.84,-68.20 -1569.66,-92.15"/>
     </edge>
     <edge id=":472_11" function="internal">
-        <lane id=":472_11_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="-1569.84,-68.20 -1569.07,-73.46 -1568.15,-75.01"/>
+        <lane id=":472_11_0" index="0" allow="aircraft" speed="9.00" length="11.78" width="15.00" shape="-1569.84,-68.20 -1569.07,-73.46 -1566.81,-77.27 -1565.10,-78.36"/>
     </edge>
     <edge id=":472_13" function="internal">
-        <lane id=":472_13_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-1568.15,-75.01 -1566.81,-77.27 -1563.08,-79.63 -1557.87,-80.54"/>
+        <lane id=":472_13_0" index="0" allow="aircraft" speed="9.00" length="7.68" width="15.00" shape="-1565.10,-78.36 -1563.08,-79.63 -1557.87,-80.54"/>
     </edge>
     <edge id=":473_0" function="internal">
         <lane id=":473_0_0" index="0" allow="aircraft" speed="9.00" length="18.86" width="15.00" shape="-1558.37,-12.79 -1563.53,-12.38 -1567.22,-10.38 -1569.43,-6.77 -1570.17,-1.57"/>
@@ -3908,10 +3912,10 @@
         <lane id=":473_4_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1570.17,-1.57 -1570.09,-25.55"/>
     </edge>
     <edge id=":473_5" function="internal">
-        <lane id=":473_5_0" index="0" allow="aircraft" speed="9.00" length="6.54" width="15.00" shape="-1570.17,-1.57 -1569.43,-6.77 -1568.76,-7.87"/>
+        <lane id=":473_5_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="-1570.17,-1.57 -1569.43,-6.77 -1567.22,-10.38 -1565.39,-11.37"/>
     </edge>
     <edge id=":473_6" function="internal">
-        <lane id=":473_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-1568.76,-7.87 -1567.22,-10.38 -1563.53,-12.38 -1558.37,-12.79"/>
+        <lane id=":473_6_0" index="0" allow="aircraft" speed="9.00" length="7.29" width="15.00" shape="-1565.39,-11.37 -1563.53,-12.38 -1558.37,-12.79"/>
     </edge>
     <edge id=":474_0" function="internal">
         <lane id=":474_0_0" index="0" allow="aircraft" speed="9.00" length="19.22" width="15.00" shape="-1558.33,64.30 -1563.56,64.93 -1567.33,67.07 -1569.64,70.75 -1570.48,75.96"/>
@@ -3929,10 +3933,10 @@
         <lane id=":474_4_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-1570.48,75.96 -1570.24,52.02"/>
     </edge>
     <edge id=":474_5" function="internal">
-        <lane id=":474_5_0" index="0" allow="aircraft" speed="9.00" length="6.85" width="15.00" shape="-1570.48,75.96 -1569.64,70.75 -1568.80,69.42"/>
+        <lane id=":474_5_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="-1570.48,75.96 -1569.64,70.75 -1567.33,67.07 -1565.63,66.11"/>
     </edge>
     <edge id=":474_6" function="internal">
-        <lane id=":474_6_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-1568.80,69.42 -1567.33,67.07 -1563.56,64.93 -1558.33,64.30"/>
+        <lane id=":474_6_0" index="0" allow="aircraft" speed="9.00" length="7.65" width="15.00" shape="-1565.63,66.11 -1563.56,64.93 -1558.33,64.30"/>
     </edge>
     <edge id=":476_0" function="internal">
         <lane id=":476_0_0" index="0" allow="aircraft" speed="9.00" length="20.44" width="15.00" shape="-1559.61,159.69 -1564.47,161.87 -1567.95,165.14 -1570.04,169.51 -1570.73,174.96"/>
@@ -3950,10 +3954,10 @@
         <lane id=":476_4_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1570.74,150.96 -1570.73,174.96"/>
     </edge>
     <edge id=":476_5" function="internal">
-        <lane id=":476_5_0" index="0" allow="aircraft" speed="10.12" length="6.98" width="15.00" shape="-1570.74,150.96 -1571.49,156.22 -1572.34,157.66"/>
+        <lane id=":476_5_0" index="0" allow="aircraft" speed="10.12" length="11.72" width="15.00" shape="-1570.74,150.96 -1571.49,156.22 -1573.73,159.98 -1575.46,161.04"/>
     </edge>
     <edge id=":476_12" function="internal">
-        <lane id=":476_12_0" index="0" allow="aircraft" speed="10.12" length="12.38" width="15.00" shape="-1572.34,157.66 -1573.73,159.98 -1577.47,162.26 -1582.71,163.04"/>
+        <lane id=":476_12_0" index="0" allow="aircraft" speed="10.12" length="7.65" width="15.00" shape="-1575.46,161.04 -1577.47,162.26 -1582.71,163.04"/>
     </edge>
     <edge id=":476_6" function="internal">
         <lane id=":476_6_0" index="0" allow="aircraft" speed="10.12" length="19.36" width="15.00" shape="-1582.71,163.04 -1577.47,162.26 -1573.73,159.98 -1571.49,156.22 -1570.74,150.96"/>
@@ -3971,10 +3975,10 @@
         <lane id=":476_10_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1570.73,174.96 -1570.74,150.96"/>
     </edge>
     <edge id=":476_11" function="internal">
-        <lane id=":476_11_0" index="0" allow="aircraft" speed="9.00" length="8.29" width="15.00" shape="-1570.73,174.96 -1570.04,169.51 -1568.83,166.99"/>
+        <lane id=":476_11_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-1570.73,174.96 -1570.04,169.51 -1567.95,165.14 -1566.48,163.76"/>
     </edge>
     <edge id=":476_13" function="internal">
-        <lane id=":476_13_0" index="0" allow="aircraft" speed="9.00" length="12.15" width="15.00" shape="-1568.83,166.99 -1567.95,165.14 -1564.47,161.87 -1559.61,159.69"/>
+        <lane id=":476_13_0" index="0" allow="aircraft" speed="9.00" length="8.09" width="15.00" shape="-1566.48,163.76 -1564.47,161.87 -1559.61,159.69"/>
     </edge>
     <edge id=":477_0" function="internal">
         <lane id=":477_0_0" index="0" allow="aircraft" speed="8.87" length="17.24" width="15.00" shape="-1559.77,264.16 -1564.58,263.23 -1568.03,264.28 -1570.13,267.30 -1570.86,272.30"/>
@@ -4001,16 +4005,16 @@
         <lane id=":477_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1570.86,272.30 -1570.75,248.33"/>
     </edge>
     <edge id=":477_8" function="internal">
-        <lane id=":477_8_0" index="0" allow="aircraft" speed="9.00" length="4.90" width="15.00" shape="-1570.86,272.30 -1570.26,267.43"/>
+        <lane id=":477_8_0" index="0" allow="aircraft" speed="9.00" length="11.92" width="15.00" shape="-1570.86,272.30 -1570.17,266.68 -1568.20,261.80 -1567.59,261.01"/>
     </edge>
     <edge id=":477_9" function="internal">
-        <lane id=":477_9_0" index="0" allow="aircraft" speed="8.48" length="4.73" width="15.00" shape="-1570.86,272.30 -1569.72,268.88 -1568.95,268.07"/>
+        <lane id=":477_9_0" index="0" allow="aircraft" speed="8.48" length="8.34" width="15.00" shape="-1570.86,272.30 -1569.72,268.88 -1566.92,265.94 -1566.32,265.64"/>
     </edge>
     <edge id=":477_10" function="internal">
-        <lane id=":477_10_0" index="0" allow="aircraft" speed="9.00" length="16.95" width="15.00" shape="-1570.26,267.43 -1570.17,266.68 -1568.20,261.80 -1564.97,257.65 -1560.45,254.23"/>
+        <lane id=":477_10_0" index="0" allow="aircraft" speed="9.00" length="9.93" width="15.00" shape="-1567.59,261.01 -1564.97,257.65 -1560.45,254.23"/>
     </edge>
     <edge id=":477_11" function="internal">
-        <lane id=":477_11_0" index="0" allow="aircraft" speed="8.48" length="10.51" width="15.00" shape="-1568.95,268.07 -1566.92,265.94 -1563.32,264.15 -1559.77,264.16"/>
+        <lane id=":477_11_0" index="0" allow="aircraft" speed="8.48" length="6.90" width="15.00" shape="-1566.32,265.64 -1563.32,264.15 -1559.77,264.16"/>
     </edge>
     <edge id=":479_0" function="internal">
         <lane id=":479_0_0" index="0" allow="aircraft" speed="10.12" length="19.35" width="15.00" shape="1083.73,-411.02 1078.48,-410.30 1074.70,-408.08 1072.41,-404.36 1071.58,-399.13"/>
@@ -4019,10 +4023,10 @@
         <lane id=":479_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1083.73,-411.02 1059.77,-411.17"/>
     </edge>
     <edge id=":479_2" function="internal">
-        <lane id=":479_2_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="1083.73,-411.02 1078.49,-411.80 1077.10,-412.65"/>
+        <lane id=":479_2_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="1083.73,-411.02 1078.49,-411.80 1074.76,-414.07 1073.73,-415.81"/>
     </edge>
     <edge id=":479_12" function="internal">
-        <lane id=":479_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1077.10,-412.65 1074.76,-414.07 1072.54,-417.82 1071.83,-423.07"/>
+        <lane id=":479_12_0" index="0" allow="aircraft" speed="10.09" length="7.63" width="15.00" shape="1073.73,-415.81 1072.54,-417.82 1071.83,-423.07"/>
     </edge>
     <edge id=":479_3" function="internal">
         <lane id=":479_3_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="1071.83,-423.07 1072.54,-417.82 1074.76,-414.07 1078.49,-411.80 1083.73,-411.02"/>
@@ -4040,10 +4044,10 @@
         <lane id=":479_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1059.77,-411.17 1083.73,-411.02"/>
     </edge>
     <edge id=":479_8" function="internal">
-        <lane id=":479_8_0" index="0" allow="aircraft" speed="10.06" length="6.89" width="15.00" shape="1059.77,-411.17 1065.00,-410.39 1066.36,-409.56"/>
+        <lane id=":479_8_0" index="0" allow="aircraft" speed="10.06" length="11.66" width="15.00" shape="1059.77,-411.17 1065.00,-410.39 1068.71,-408.12 1069.74,-406.37"/>
     </edge>
     <edge id=":479_13" function="internal">
-        <lane id=":479_13_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="1066.36,-409.56 1068.71,-408.12 1070.91,-404.37 1071.58,-399.13"/>
+        <lane id=":479_13_0" index="0" allow="aircraft" speed="10.06" length="7.60" width="15.00" shape="1069.74,-406.37 1070.91,-404.37 1071.58,-399.13"/>
     </edge>
     <edge id=":479_9" function="internal">
         <lane id=":479_9_0" index="0" allow="aircraft" speed="10.06" length="19.26" width="15.00" shape="1071.58,-399.13 1070.91,-404.37 1068.71,-408.12 1065.00,-410.39 1059.77,-411.17"/>
@@ -4061,10 +4065,10 @@
         <lane id=":480_1_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="885.78,-412.32 861.87,-412.15"/>
     </edge>
     <edge id=":480_2" function="internal">
-        <lane id=":480_2_0" index="0" allow="aircraft" speed="10.10" length="6.93" width="15.00" shape="885.78,-412.32 880.54,-413.10 879.14,-413.96"/>
+        <lane id=":480_2_0" index="0" allow="aircraft" speed="10.10" length="11.58" width="15.00" shape="885.78,-412.32 880.54,-413.10 876.81,-415.38 875.83,-417.02"/>
     </edge>
     <edge id=":480_12" function="internal">
-        <lane id=":480_12_0" index="0" allow="aircraft" speed="10.10" length="12.41" width="15.00" shape="879.14,-413.96 876.81,-415.38 874.57,-419.14 873.85,-424.39"/>
+        <lane id=":480_12_0" index="0" allow="aircraft" speed="10.10" length="7.77" width="15.00" shape="875.83,-417.02 874.57,-419.14 873.85,-424.39"/>
     </edge>
     <edge id=":480_3" function="internal">
         <lane id=":480_3_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="873.85,-424.39 874.57,-419.14 876.81,-415.38 880.54,-413.10 885.78,-412.32"/>
@@ -4082,10 +4086,10 @@
         <lane id=":480_7_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="861.87,-412.15 885.78,-412.32"/>
     </edge>
     <edge id=":480_8" function="internal">
-        <lane id=":480_8_0" index="0" allow="aircraft" speed="9.00" length="5.80" width="15.00" shape="861.87,-412.15 866.98,-411.54 867.54,-411.20"/>
+        <lane id=":480_8_0" index="0" allow="aircraft" speed="9.00" length="11.34" width="15.00" shape="861.87,-412.15 866.98,-411.54 870.37,-409.46 871.32,-407.46"/>
     </edge>
     <edge id=":480_13" function="internal">
-        <lane id=":480_13_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="867.54,-411.20 870.37,-409.46 872.06,-405.90 872.03,-400.88"/>
+        <lane id=":480_13_0" index="0" allow="aircraft" speed="9.00" length="6.75" width="15.00" shape="871.32,-407.46 872.06,-405.90 872.03,-400.88"/>
     </edge>
     <edge id=":480_9" function="internal">
         <lane id=":480_9_0" index="0" allow="aircraft" speed="9.00" length="18.09" width="15.00" shape="872.03,-400.88 872.06,-405.90 870.37,-409.46 866.98,-411.54 861.87,-412.15"/>
@@ -4115,16 +4119,16 @@
         <lane id=":481_5_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="822.60,-412.10 846.39,-411.82"/>
     </edge>
     <edge id=":481_6" function="internal">
-        <lane id=":481_6_0" index="0" allow="aircraft" speed="9.00" length="5.59" width="15.00" shape="822.60,-412.10 827.90,-411.14 828.08,-411.04"/>
+        <lane id=":481_6_0" index="0" allow="aircraft" speed="9.00" length="3.85" width="15.00" shape="822.60,-412.10 826.39,-411.42"/>
     </edge>
     <edge id=":481_7" function="internal">
-        <lane id=":481_7_0" index="0" allow="aircraft" speed="8.95" length="5.35" width="15.00" shape="822.60,-412.10 826.27,-410.84 827.35,-409.85"/>
+        <lane id=":481_7_0" index="0" allow="aircraft" speed="8.95" length="8.81" width="15.00" shape="822.60,-412.10 826.27,-410.84 829.43,-407.93 829.73,-407.37"/>
     </edge>
     <edge id=":481_10" function="internal">
-        <lane id=":481_10_0" index="0" allow="aircraft" speed="9.00" length="14.35" width="15.00" shape="828.08,-411.04 831.92,-408.81 834.67,-405.11 836.15,-400.02"/>
+        <lane id=":481_10_0" index="0" allow="aircraft" speed="9.00" length="16.09" width="15.00" shape="826.39,-411.42 827.90,-411.14 831.92,-408.81 834.67,-405.11 836.15,-400.02"/>
     </edge>
     <edge id=":481_11" function="internal">
-        <lane id=":481_11_0" index="0" allow="aircraft" speed="8.95" length="10.95" width="15.00" shape="827.35,-409.85 829.43,-407.93 831.44,-404.15 831.65,-400.32"/>
+        <lane id=":481_11_0" index="0" allow="aircraft" speed="8.95" length="7.49" width="15.00" shape="829.73,-407.37 831.44,-404.15 831.65,-400.32"/>
     </edge>
     <edge id=":481_8" function="internal">
         <lane id=":481_8_0" index="0" allow="aircraft" speed="9.00" length="17.85" width="15.00" shape="831.65,-400.32 832.14,-405.27 830.79,-408.89 827.61,-411.16 822.60,-412.10"/>
@@ -4142,10 +4146,10 @@
         <lane id=":482_2_0" index="0" allow="aircraft" speed="12.86" length="23.85" width="15.00" shape="775.45,-413.62 799.30,-413.13"/>
     </edge>
     <edge id=":482_3" function="internal">
-        <lane id=":482_3_0" index="0" allow="aircraft" speed="9.00" length="5.53" width="15.00" shape="775.45,-413.62 780.54,-412.93 780.87,-412.71"/>
+        <lane id=":482_3_0" index="0" allow="aircraft" speed="9.00" length="11.33" width="15.00" shape="775.45,-413.62 780.54,-412.93 783.81,-410.82 784.69,-408.69"/>
     </edge>
     <edge id=":482_6" function="internal">
-        <lane id=":482_6_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="780.87,-412.71 783.81,-410.82 785.27,-407.29 784.92,-402.34"/>
+        <lane id=":482_6_0" index="0" allow="aircraft" speed="9.00" length="6.48" width="15.00" shape="784.69,-408.69 785.27,-407.29 784.92,-402.34"/>
     </edge>
     <edge id=":482_4" function="internal">
         <lane id=":482_4_0" index="0" allow="aircraft" speed="9.00" length="17.81" width="15.00" shape="784.92,-402.34 785.27,-407.29 783.81,-410.82 780.54,-412.93 775.45,-413.62"/>
@@ -4172,10 +4176,10 @@
         <lane id=":483_5_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="724.80,-413.45 700.82,-413.36"/>
     </edge>
     <edge id=":483_6" function="internal">
-        <lane id=":483_6_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="724.80,-413.45 719.55,-414.18 718.15,-415.02"/>
+        <lane id=":483_6_0" index="0" allow="aircraft" speed="10.08" length="11.68" width="15.00" shape="724.80,-413.45 719.55,-414.18 715.81,-416.42 714.77,-418.15"/>
     </edge>
     <edge id=":483_18" function="internal">
-        <lane id=":483_18_0" index="0" allow="aircraft" speed="10.08" length="12.40" width="15.00" shape="718.15,-415.02 715.81,-416.42 713.56,-420.16 712.81,-425.41"/>
+        <lane id=":483_18_0" index="0" allow="aircraft" speed="10.08" length="7.64" width="15.00" shape="714.77,-418.15 713.56,-420.16 712.81,-425.41"/>
     </edge>
     <edge id=":483_7" function="internal">
         <lane id=":483_7_0" index="0" allow="aircraft" speed="10.08" length="19.33" width="15.00" shape="712.81,-425.41 713.56,-420.16 715.81,-416.42 719.55,-414.18 724.80,-413.45"/>
@@ -4196,16 +4200,16 @@
         <lane id=":483_12_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="700.82,-413.36 724.80,-413.45"/>
     </edge>
     <edge id=":483_13" function="internal">
-        <lane id=":483_13_0" index="0" allow="aircraft" speed="9.00" length="3.18" width="15.00" shape="700.82,-413.36 703.98,-412.99"/>
+        <lane id=":483_13_0" index="0" allow="aircraft" speed="9.00" length="3.74" width="15.00" shape="700.82,-413.36 704.53,-412.92"/>
     </edge>
     <edge id=":483_14" function="internal">
-        <lane id=":483_14_0" index="0" allow="aircraft" speed="7.66" length="3.00" width="15.00" shape="700.82,-413.36 703.61,-412.26"/>
+        <lane id=":483_14_0" index="0" allow="aircraft" speed="7.66" length="7.17" width="15.00" shape="700.82,-413.36 703.61,-412.26 705.86,-409.58 706.08,-408.95"/>
     </edge>
     <edge id=":483_19" function="internal">
-        <lane id=":483_19_0" index="0" allow="aircraft" speed="9.00" length="17.73" width="15.00" shape="703.98,-412.99 706.34,-412.71 710.90,-410.69 714.50,-407.31 717.15,-402.57"/>
+        <lane id=":483_19_0" index="0" allow="aircraft" speed="9.00" length="17.17" width="15.00" shape="704.53,-412.92 706.34,-412.71 710.90,-410.69 714.50,-407.31 717.15,-402.57"/>
     </edge>
     <edge id=":483_20" function="internal">
-        <lane id=":483_20_0" index="0" allow="aircraft" speed="7.66" length="9.97" width="15.00" shape="703.61,-412.26 705.86,-409.58 707.00,-406.28 706.49,-403.34"/>
+        <lane id=":483_20_0" index="0" allow="aircraft" speed="7.66" length="5.81" width="15.00" shape="706.08,-408.95 707.00,-406.28 706.49,-403.34"/>
     </edge>
     <edge id=":483_15" function="internal">
         <lane id=":483_15_0" index="0" allow="aircraft" speed="8.23" length="16.05" width="15.00" shape="706.49,-403.34 708.50,-407.74 708.23,-410.88 705.67,-412.76 700.82,-413.36"/>
@@ -4226,10 +4230,10 @@
         <lane id=":484_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="635.46,-413.27 659.42,-413.21"/>
     </edge>
     <edge id=":484_3" function="internal">
-        <lane id=":484_3_0" index="0" allow="aircraft" speed="9.00" length="5.39" width="15.00" shape="635.46,-413.27 640.52,-412.52 640.75,-412.36"/>
+        <lane id=":484_3_0" index="0" allow="aircraft" speed="9.00" length="3.96" width="15.00" shape="635.46,-413.27 639.38,-412.69"/>
     </edge>
     <edge id=":484_6" function="internal">
-        <lane id=":484_6_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="640.75,-412.36 643.72,-410.38 645.08,-406.84 644.58,-401.92"/>
+        <lane id=":484_6_0" index="0" allow="aircraft" speed="9.00" length="13.74" width="15.00" shape="639.38,-412.69 640.52,-412.52 643.72,-410.38 645.08,-406.84 644.58,-401.92"/>
     </edge>
     <edge id=":484_4" function="internal">
         <lane id=":484_4_0" index="0" allow="aircraft" speed="9.00" length="17.70" width="15.00" shape="644.58,-401.92 645.08,-406.84 643.72,-410.38 640.52,-412.52 635.46,-413.27"/>
@@ -4244,10 +4248,10 @@
         <lane id=":485_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="502.94,-414.46 478.98,-414.62"/>
     </edge>
     <edge id=":485_2" function="internal">
-        <lane id=":485_2_0" index="0" allow="aircraft" speed="10.06" length="6.89" width="15.00" shape="502.94,-414.46 497.71,-415.26 496.35,-416.09"/>
+        <lane id=":485_2_0" index="0" allow="aircraft" speed="10.06" length="11.65" width="15.00" shape="502.94,-414.46 497.71,-415.26 494.01,-417.53 492.99,-419.27"/>
     </edge>
     <edge id=":485_12" function="internal">
-        <lane id=":485_12_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="496.35,-416.09 494.01,-417.53 491.82,-421.29 491.14,-426.52"/>
+        <lane id=":485_12_0" index="0" allow="aircraft" speed="10.06" length="7.62" width="15.00" shape="492.99,-419.27 491.82,-421.29 491.14,-426.52"/>
     </edge>
     <edge id=":485_3" function="internal">
         <lane id=":485_3_0" index="0" allow="aircraft" speed="10.06" length="19.26" width="15.00" shape="491.14,-426.52 491.82,-421.29 494.01,-417.53 497.71,-415.26 502.94,-414.46"/>
@@ -4265,10 +4269,10 @@
         <lane id=":485_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="478.98,-414.62 502.94,-414.46"/>
     </edge>
     <edge id=":485_8" function="internal">
-        <lane id=":485_8_0" index="0" allow="aircraft" speed="8.46" length="3.83" width="15.00" shape="478.98,-414.62 482.78,-414.10"/>
+        <lane id=":485_8_0" index="0" allow="aircraft" speed="8.46" length="3.62" width="15.00" shape="478.98,-414.62 482.57,-414.13"/>
     </edge>
     <edge id=":485_13" function="internal">
-        <lane id=":485_13_0" index="0" allow="aircraft" speed="8.46" length="12.72" width="15.00" shape="482.78,-414.10 483.88,-413.94 486.60,-411.95 487.12,-408.66 485.46,-404.05"/>
+        <lane id=":485_13_0" index="0" allow="aircraft" speed="8.46" length="12.92" width="15.00" shape="482.57,-414.13 483.88,-413.94 486.60,-411.95 487.12,-408.66 485.46,-404.05"/>
     </edge>
     <edge id=":485_9" function="internal">
         <lane id=":485_9_0" index="0" allow="aircraft" speed="8.46" length="16.55" width="15.00" shape="485.46,-404.05 487.12,-408.66 486.60,-411.95 483.88,-413.94 478.98,-414.62"/>
@@ -4304,10 +4308,10 @@
         <lane id=":486_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="376.27,-415.10 352.30,-415.22"/>
     </edge>
     <edge id=":486_8" function="internal">
-        <lane id=":486_8_0" index="0" allow="aircraft" speed="10.03" length="6.86" width="15.00" shape="376.27,-415.10 371.03,-415.87 369.69,-416.68"/>
+        <lane id=":486_8_0" index="0" allow="aircraft" speed="10.03" length="11.66" width="15.00" shape="376.27,-415.10 371.03,-415.87 367.33,-418.12 366.30,-419.88"/>
     </edge>
     <edge id=":486_30" function="internal">
-        <lane id=":486_30_0" index="0" allow="aircraft" speed="10.03" length="12.37" width="15.00" shape="369.69,-416.68 367.33,-418.12 365.15,-421.87 364.49,-427.09"/>
+        <lane id=":486_30_0" index="0" allow="aircraft" speed="10.03" length="7.57" width="15.00" shape="366.30,-419.88 365.15,-421.87 364.49,-427.09"/>
     </edge>
     <edge id=":486_9" function="internal">
         <lane id=":486_9_0" index="0" allow="aircraft" speed="10.03" length="19.23" width="15.00" shape="364.49,-427.09 365.15,-421.87 367.33,-418.12 371.03,-415.87 376.27,-415.10"/>
@@ -4334,28 +4338,28 @@
         <lane id=":486_16_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="352.30,-415.22 376.27,-415.10"/>
     </edge>
     <edge id=":486_17" function="internal">
-        <lane id=":486_17_0" index="0" allow="aircraft" speed="9.00" length="1.18" width="15.00" shape="352.30,-415.22 353.47,-415.07"/>
+        <lane id=":486_17_0" index="0" allow="aircraft" speed="9.00" length="6.07" width="15.00" shape="352.30,-415.22 357.73,-414.49 358.26,-414.23"/>
     </edge>
     <edge id=":486_18" function="internal">
-        <lane id=":486_18_0" index="0" allow="aircraft" speed="9.00" length="1.18" width="15.00" shape="352.30,-415.22 353.46,-415.05"/>
+        <lane id=":486_18_0" index="0" allow="aircraft" speed="9.00" length="9.77" width="15.00" shape="352.30,-415.22 357.54,-414.44 361.28,-412.17 361.33,-412.08"/>
     </edge>
     <edge id=":486_19" function="internal">
-        <lane id=":486_19_0" index="0" allow="aircraft" speed="7.81" length="1.20" width="15.00" shape="352.30,-415.22 353.41,-414.78"/>
+        <lane id=":486_19_0" index="0" allow="aircraft" speed="7.81" length="6.59" width="15.00" shape="352.30,-415.22 355.19,-414.07 357.42,-411.40"/>
     </edge>
     <edge id=":486_20" function="internal">
-        <lane id=":486_20_0" index="0" allow="aircraft" speed="6.99" length="1.18" width="15.00" shape="352.30,-415.22 353.37,-414.73"/>
+        <lane id=":486_20_0" index="0" allow="aircraft" speed="6.99" length="3.32" width="15.00" shape="352.30,-415.22 354.53,-414.21 355.04,-413.50"/>
     </edge>
     <edge id=":486_31" function="internal">
-        <lane id=":486_31_0" index="0" allow="aircraft" speed="9.00" length="19.17" width="15.00" shape="353.47,-415.07 357.73,-414.49 362.04,-412.37 365.23,-408.86 367.30,-403.96"/>
+        <lane id=":486_31_0" index="0" allow="aircraft" speed="9.00" length="14.28" width="15.00" shape="358.26,-414.23 362.04,-412.37 365.23,-408.86 367.30,-403.96"/>
     </edge>
     <edge id=":486_32" function="internal">
-        <lane id=":486_32_0" index="0" allow="aircraft" speed="9.00" length="18.17" width="15.00" shape="353.46,-415.05 357.54,-414.44 361.28,-412.17 363.51,-408.41 364.24,-403.16"/>
+        <lane id=":486_32_0" index="0" allow="aircraft" speed="9.00" length="9.57" width="15.00" shape="361.33,-412.08 363.51,-408.41 364.24,-403.16"/>
     </edge>
     <edge id=":486_33" function="internal">
-        <lane id=":486_33_0" index="0" allow="aircraft" speed="7.81" length="12.25" width="15.00" shape="353.41,-414.78 355.19,-414.07 357.51,-411.30 358.70,-407.89 358.21,-404.82"/>
+        <lane id=":486_33_0" index="0" allow="aircraft" speed="7.81" length="6.85" width="15.00" shape="357.42,-411.40 357.51,-411.30 358.70,-407.89 358.21,-404.82"/>
     </edge>
     <edge id=":486_34" function="internal">
-        <lane id=":486_34_0" index="0" allow="aircraft" speed="6.99" length="9.46" width="15.00" shape="353.37,-414.73 354.53,-414.21 356.25,-411.84 356.98,-409.04 356.25,-406.78"/>
+        <lane id=":486_34_0" index="0" allow="aircraft" speed="6.99" length="7.32" width="15.00" shape="355.04,-413.50 356.25,-411.84 356.98,-409.04 356.25,-406.78"/>
     </edge>
     <edge id=":486_21" function="internal">
         <lane id=":486_21_0" index="0" allow="aircraft" speed="7.74" length="14.75" width="15.00" shape="356.25,-406.78 359.02,-410.45 359.28,-413.08 357.04,-414.67 352.30,-415.22"/>
@@ -4406,10 +4410,10 @@
         <lane id=":487_6_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="235.45,-415.93 211.48,-416.05"/>
     </edge>
     <edge id=":487_7" function="internal">
-        <lane id=":487_7_0" index="0" allow="aircraft" speed="9.89" length="6.95" width="15.00" shape="235.45,-415.93 231.19,-417.03 229.13,-418.54"/>
+        <lane id=":487_7_0" index="0" allow="aircraft" speed="9.89" length="7.10" width="15.00" shape="235.45,-415.93 231.19,-417.03 229.01,-418.63"/>
     </edge>
     <edge id=":487_24" function="internal">
-        <lane id=":487_24_0" index="0" allow="aircraft" speed="9.89" length="11.38" width="15.00" shape="229.13,-418.54 227.35,-419.85 224.57,-423.72 223.50,-427.99"/>
+        <lane id=":487_24_0" index="0" allow="aircraft" speed="9.89" length="11.23" width="15.00" shape="229.01,-418.63 227.35,-419.85 224.57,-423.72 223.50,-427.99"/>
     </edge>
     <edge id=":487_8" function="internal">
         <lane id=":487_8_0" index="0" allow="aircraft" speed="10.11" length="19.35" width="15.00" shape="223.50,-427.99 224.24,-422.74 226.47,-418.98 230.21,-416.71 235.45,-415.93"/>
@@ -4433,22 +4437,22 @@
         <lane id=":487_14_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="211.48,-416.05 235.45,-415.93"/>
     </edge>
     <edge id=":487_15" function="internal">
-        <lane id=":487_15_0" index="0" allow="aircraft" speed="9.00" length="3.93" width="15.00" shape="211.48,-416.05 215.39,-415.62"/>
+        <lane id=":487_15_0" index="0" allow="aircraft" speed="9.00" length="11.98" width="15.00" shape="211.48,-416.05 217.15,-415.43 222.17,-413.61 222.94,-413.09"/>
     </edge>
     <edge id=":487_16" function="internal">
-        <lane id=":487_16_0" index="0" allow="aircraft" speed="9.00" length="3.93" width="15.00" shape="211.48,-416.05 215.39,-415.62"/>
+        <lane id=":487_16_0" index="0" allow="aircraft" speed="9.00" length="11.91" width="15.00" shape="211.48,-416.05 217.14,-415.42 222.14,-413.58 222.87,-413.06"/>
     </edge>
     <edge id=":487_17" function="internal">
-        <lane id=":487_17_0" index="0" allow="aircraft" speed="8.49" length="3.90" width="15.00" shape="211.48,-416.05 215.35,-415.51"/>
+        <lane id=":487_17_0" index="0" allow="aircraft" speed="8.49" length="3.65" width="15.00" shape="211.48,-416.05 215.10,-415.55"/>
     </edge>
     <edge id=":487_25" function="internal">
-        <lane id=":487_25_0" index="0" allow="aircraft" speed="9.00" length="18.03" width="15.00" shape="215.39,-415.62 217.15,-415.43 222.17,-413.61 226.55,-410.61 230.27,-406.41"/>
+        <lane id=":487_25_0" index="0" allow="aircraft" speed="9.00" length="9.99" width="15.00" shape="222.94,-413.09 226.55,-410.61 230.27,-406.41"/>
     </edge>
     <edge id=":487_26" function="internal">
-        <lane id=":487_26_0" index="0" allow="aircraft" speed="9.00" length="18.00" width="15.00" shape="215.39,-415.62 217.14,-415.42 222.14,-413.58 226.46,-410.52 230.12,-406.25"/>
+        <lane id=":487_26_0" index="0" allow="aircraft" speed="9.00" length="10.02" width="15.00" shape="222.87,-413.06 226.46,-410.52 230.12,-406.25"/>
     </edge>
     <edge id=":487_27" function="internal">
-        <lane id=":487_27_0" index="0" allow="aircraft" speed="8.49" length="12.70" width="15.00" shape="215.35,-415.51 216.39,-415.37 219.13,-413.37 219.69,-410.06 218.08,-405.44"/>
+        <lane id=":487_27_0" index="0" allow="aircraft" speed="8.49" length="12.94" width="15.00" shape="215.10,-415.55 216.39,-415.37 219.13,-413.37 219.69,-410.06 218.08,-405.44"/>
     </edge>
     <edge id=":487_18" function="internal">
         <lane id=":487_18_0" index="0" allow="aircraft" speed="8.49" length="16.60" width="15.00" shape="218.08,-405.44 219.69,-410.06 219.13,-413.37 216.39,-415.37 211.48,-416.05"/>
@@ -4475,10 +4479,10 @@
         <lane id=":488_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="90.90,-416.59 66.93,-416.71"/>
     </edge>
     <edge id=":488_2" function="internal">
-        <lane id=":488_2_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="90.90,-416.59 85.66,-417.36 84.26,-418.20"/>
+        <lane id=":488_2_0" index="0" allow="aircraft" speed="10.08" length="11.69" width="15.00" shape="90.90,-416.59 85.66,-417.36 81.93,-419.62 80.89,-421.37"/>
     </edge>
     <edge id=":488_12" function="internal">
-        <lane id=":488_12_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="84.26,-418.20 81.93,-419.62 79.70,-423.37 78.99,-428.62"/>
+        <lane id=":488_12_0" index="0" allow="aircraft" speed="10.08" length="7.63" width="15.00" shape="80.89,-421.37 79.70,-423.37 78.99,-428.62"/>
     </edge>
     <edge id=":488_3" function="internal">
         <lane id=":488_3_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="78.99,-428.62 79.70,-423.37 81.93,-419.62 85.66,-417.36 90.90,-416.59"/>
@@ -4496,10 +4500,10 @@
         <lane id=":488_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="66.93,-416.71 90.90,-416.59"/>
     </edge>
     <edge id=":488_8" function="internal">
-        <lane id=":488_8_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="66.93,-416.71 72.17,-415.93 73.57,-415.07"/>
+        <lane id=":488_8_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="66.93,-416.71 72.17,-415.93 75.90,-413.66 76.93,-411.92"/>
     </edge>
     <edge id=":488_13" function="internal">
-        <lane id=":488_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="73.57,-415.07 75.90,-413.66 78.13,-409.90 78.85,-404.66"/>
+        <lane id=":488_13_0" index="0" allow="aircraft" speed="10.09" length="7.65" width="15.00" shape="76.93,-411.92 78.13,-409.90 78.85,-404.66"/>
     </edge>
     <edge id=":488_9" function="internal">
         <lane id=":488_9_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="78.85,-404.66 78.13,-409.90 75.90,-413.66 72.17,-415.93 66.93,-416.71"/>
@@ -4520,10 +4524,10 @@
         <lane id=":489_2_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-182.21,-417.90 -158.26,-417.94"/>
     </edge>
     <edge id=":489_3" function="internal">
-        <lane id=":489_3_0" index="0" allow="aircraft" speed="9.00" length="6.11" width="15.00" shape="-182.21,-417.90 -177.06,-417.22 -176.28,-416.74"/>
+        <lane id=":489_3_0" index="0" allow="aircraft" speed="9.00" length="11.43" width="15.00" shape="-182.21,-417.90 -177.06,-417.22 -173.59,-415.08 -172.62,-413.15"/>
     </edge>
     <edge id=":489_6" function="internal">
-        <lane id=":489_6_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-176.28,-416.74 -173.59,-415.08 -171.78,-411.47 -171.65,-406.39"/>
+        <lane id=":489_6_0" index="0" allow="aircraft" speed="9.00" length="6.96" width="15.00" shape="-172.62,-413.15 -171.78,-411.47 -171.65,-406.39"/>
     </edge>
     <edge id=":489_4" function="internal">
         <lane id=":489_4_0" index="0" allow="aircraft" speed="9.00" length="18.39" width="15.00" shape="-171.65,-406.39 -171.78,-411.47 -173.59,-415.08 -177.06,-417.22 -182.21,-417.90"/>
@@ -4547,10 +4551,10 @@
         <lane id=":490_4_0" index="0" allow="aircraft" speed="12.86" length="22.67" width="15.00" shape="-224.94,-428.84 -225.16,-406.16"/>
     </edge>
     <edge id=":490_5" function="internal">
-        <lane id=":490_5_0" index="0" allow="aircraft" speed="9.98" length="6.26" width="15.00" shape="-224.94,-428.84 -225.71,-423.87 -226.35,-422.81"/>
+        <lane id=":490_5_0" index="0" allow="aircraft" speed="9.98" length="11.01" width="15.00" shape="-224.94,-428.84 -225.71,-423.87 -227.87,-420.30 -229.41,-419.35"/>
     </edge>
     <edge id=":490_12" function="internal">
-        <lane id=":490_12_0" index="0" allow="aircraft" speed="9.98" length="12.13" width="15.00" shape="-226.35,-422.81 -227.87,-420.30 -231.43,-418.12 -236.38,-417.33"/>
+        <lane id=":490_12_0" index="0" allow="aircraft" speed="9.98" length="7.38" width="15.00" shape="-229.41,-419.35 -231.43,-418.12 -236.38,-417.33"/>
     </edge>
     <edge id=":490_6" function="internal">
         <lane id=":490_6_0" index="0" allow="aircraft" speed="9.98" length="18.39" width="15.00" shape="-236.38,-417.33 -231.43,-418.12 -227.87,-420.30 -225.71,-423.87 -224.94,-428.84"/>
@@ -4568,10 +4572,10 @@
         <lane id=":490_10_0" index="0" allow="aircraft" speed="12.86" length="22.67" width="15.00" shape="-225.16,-406.16 -224.94,-428.84"/>
     </edge>
     <edge id=":490_11" function="internal">
-        <lane id=":490_11_0" index="0" allow="aircraft" speed="9.94" length="6.24" width="15.00" shape="-225.16,-406.16 -224.41,-411.13 -223.79,-412.17"/>
+        <lane id=":490_11_0" index="0" allow="aircraft" speed="9.94" length="11.03" width="15.00" shape="-225.16,-406.16 -224.41,-411.13 -222.26,-414.70 -220.69,-415.65"/>
     </edge>
     <edge id=":490_13" function="internal">
-        <lane id=":490_13_0" index="0" allow="aircraft" speed="9.94" length="12.14" width="15.00" shape="-223.79,-412.17 -222.26,-414.70 -218.70,-416.86 -213.74,-417.61"/>
+        <lane id=":490_13_0" index="0" allow="aircraft" speed="9.94" length="7.34" width="15.00" shape="-220.69,-415.65 -218.70,-416.86 -213.74,-417.61"/>
     </edge>
     <edge id=":492_0" function="internal">
         <lane id=":492_0_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="-519.34,-417.80 -524.59,-417.07 -528.35,-414.84 -530.62,-411.11 -531.40,-405.87"/>
@@ -4589,10 +4593,10 @@
         <lane id=":492_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-531.26,-429.83 -531.40,-405.87"/>
     </edge>
     <edge id=":492_5" function="internal">
-        <lane id=":492_5_0" index="0" allow="aircraft" speed="10.13" length="6.98" width="15.00" shape="-531.26,-429.83 -532.04,-424.59 -532.91,-423.15"/>
+        <lane id=":492_5_0" index="0" allow="aircraft" speed="10.13" length="11.70" width="15.00" shape="-531.26,-429.83 -532.04,-424.59 -534.31,-420.84 -536.04,-419.80"/>
     </edge>
     <edge id=":492_12" function="internal">
-        <lane id=":492_12_0" index="0" allow="aircraft" speed="10.13" length="12.39" width="15.00" shape="-532.91,-423.15 -534.31,-420.84 -538.07,-418.58 -543.32,-417.82"/>
+        <lane id=":492_12_0" index="0" allow="aircraft" speed="10.13" length="7.67" width="15.00" shape="-536.04,-419.80 -538.07,-418.58 -543.32,-417.82"/>
     </edge>
     <edge id=":492_6" function="internal">
         <lane id=":492_6_0" index="0" allow="aircraft" speed="10.13" length="19.38" width="15.00" shape="-543.32,-417.82 -538.07,-418.58 -534.31,-420.84 -532.04,-424.59 -531.26,-429.83"/>
@@ -4610,10 +4614,10 @@
         <lane id=":492_10_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-531.40,-405.87 -531.26,-429.83"/>
     </edge>
     <edge id=":492_11" function="internal">
-        <lane id=":492_11_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-531.40,-405.87 -530.62,-411.11 -529.77,-412.52"/>
+        <lane id=":492_11_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="-531.40,-405.87 -530.62,-411.11 -528.35,-414.84 -526.61,-415.87"/>
     </edge>
     <edge id=":492_13" function="internal">
-        <lane id=":492_13_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-529.77,-412.52 -528.35,-414.84 -524.59,-417.07 -519.34,-417.80"/>
+        <lane id=":492_13_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="-526.61,-415.87 -524.59,-417.07 -519.34,-417.80"/>
     </edge>
     <edge id=":493_0" function="internal">
         <lane id=":493_0_0" index="0" allow="aircraft" speed="9.00" length="19.43" width="15.00" shape="-607.26,-417.67 -612.52,-416.91 -616.33,-414.67 -618.68,-410.94 -619.56,-405.72"/>
@@ -4625,10 +4629,10 @@
         <lane id=":493_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-631.22,-417.77 -607.26,-417.67"/>
     </edge>
     <edge id=":493_3" function="internal">
-        <lane id=":493_3_0" index="0" allow="aircraft" speed="9.00" length="6.81" width="15.00" shape="-631.22,-417.77 -626.00,-416.97 -624.69,-416.16"/>
+        <lane id=":493_3_0" index="0" allow="aircraft" speed="9.00" length="11.59" width="15.00" shape="-631.22,-417.77 -626.00,-416.97 -622.32,-414.69 -621.33,-412.97"/>
     </edge>
     <edge id=":493_6" function="internal">
-        <lane id=":493_6_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-624.69,-416.16 -622.32,-414.69 -620.17,-410.95 -619.56,-405.72"/>
+        <lane id=":493_6_0" index="0" allow="aircraft" speed="9.00" length="7.59" width="15.00" shape="-621.33,-412.97 -620.17,-410.95 -619.56,-405.72"/>
     </edge>
     <edge id=":493_4" function="internal">
         <lane id=":493_4_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="-619.56,-405.72 -620.17,-410.95 -622.32,-414.69 -626.00,-416.97 -631.22,-417.77"/>
@@ -4652,10 +4656,10 @@
         <lane id=":494_4_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-711.54,-418.41 -687.59,-418.36"/>
     </edge>
     <edge id=":494_5" function="internal">
-        <lane id=":494_5_0" index="0" allow="aircraft" speed="9.00" length="7.05" width="15.00" shape="-711.54,-418.41 -706.28,-417.70 -704.77,-416.83"/>
+        <lane id=":494_5_0" index="0" allow="aircraft" speed="9.00" length="11.80" width="15.00" shape="-711.54,-418.41 -706.28,-417.70 -702.47,-415.49 -701.35,-413.74"/>
     </edge>
     <edge id=":494_6" function="internal">
-        <lane id=":494_6_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-704.77,-416.83 -702.47,-415.49 -700.11,-411.79 -699.21,-406.58"/>
+        <lane id=":494_6_0" index="0" allow="aircraft" speed="9.00" length="7.59" width="15.00" shape="-701.35,-413.74 -700.11,-411.79 -699.21,-406.58"/>
     </edge>
     <edge id=":495_0" function="internal">
         <lane id=":495_0_0" index="0" allow="aircraft" speed="9.00" length="19.56" width="15.00" shape="-766.73,-406.22 -767.75,-411.41 -770.18,-415.15 -774.03,-417.43 -779.29,-418.27"/>
@@ -4673,10 +4677,10 @@
         <lane id=":495_4_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-779.29,-418.27 -755.37,-418.13"/>
     </edge>
     <edge id=":495_5" function="internal">
-        <lane id=":495_5_0" index="0" allow="aircraft" speed="9.00" length="7.24" width="15.00" shape="-779.29,-418.27 -774.03,-417.43 -772.39,-416.46"/>
+        <lane id=":495_5_0" index="0" allow="aircraft" speed="9.00" length="11.72" width="15.00" shape="-779.29,-418.27 -774.03,-417.43 -770.18,-415.15 -769.14,-413.55"/>
     </edge>
     <edge id=":495_6" function="internal">
-        <lane id=":495_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-772.39,-416.46 -770.18,-415.15 -767.75,-411.41 -766.73,-406.22"/>
+        <lane id=":495_6_0" index="0" allow="aircraft" speed="9.00" length="7.84" width="15.00" shape="-769.14,-413.55 -767.75,-411.41 -766.73,-406.22"/>
     </edge>
     <edge id=":496_0" function="internal">
         <lane id=":496_0_0" index="0" allow="aircraft" speed="10.02" length="19.22" width="15.00" shape="-857.99,-419.70 -863.22,-419.05 -866.95,-416.87 -869.20,-413.16 -869.97,-407.93"/>
@@ -4694,10 +4698,10 @@
         <lane id=":496_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-869.85,-431.90 -869.97,-407.93"/>
     </edge>
     <edge id=":496_5" function="internal">
-        <lane id=":496_5_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-869.85,-431.90 -870.63,-426.66 -871.49,-425.26"/>
+        <lane id=":496_5_0" index="0" allow="aircraft" speed="10.09" length="11.67" width="15.00" shape="-869.85,-431.90 -870.63,-426.66 -872.91,-422.93 -874.63,-421.91"/>
     </edge>
     <edge id=":496_12" function="internal">
-        <lane id=":496_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-871.49,-425.26 -872.91,-422.93 -876.66,-420.71 -881.91,-419.99"/>
+        <lane id=":496_12_0" index="0" allow="aircraft" speed="10.09" length="7.65" width="15.00" shape="-874.63,-421.91 -876.66,-420.71 -881.91,-419.99"/>
     </edge>
     <edge id=":496_6" function="internal">
         <lane id=":496_6_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-881.91,-419.99 -876.66,-420.71 -872.91,-422.93 -870.63,-426.66 -869.85,-431.90"/>
@@ -4715,10 +4719,10 @@
         <lane id=":496_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-869.97,-407.93 -869.85,-431.90"/>
     </edge>
     <edge id=":496_11" function="internal">
-        <lane id=":496_11_0" index="0" allow="aircraft" speed="10.02" length="6.85" width="15.00" shape="-869.97,-407.93 -869.20,-413.16 -868.39,-414.50"/>
+        <lane id=":496_11_0" index="0" allow="aircraft" speed="10.02" length="11.67" width="15.00" shape="-869.97,-407.93 -869.20,-413.16 -866.95,-416.87 -865.19,-417.90"/>
     </edge>
     <edge id=":496_13" function="internal">
-        <lane id=":496_13_0" index="0" allow="aircraft" speed="10.02" length="12.37" width="15.00" shape="-868.39,-414.50 -866.95,-416.87 -863.22,-419.05 -857.99,-419.70"/>
+        <lane id=":496_13_0" index="0" allow="aircraft" speed="10.02" length="7.55" width="15.00" shape="-865.19,-417.90 -863.22,-419.05 -857.99,-419.70"/>
     </edge>
     <edge id=":497_0" function="internal">
         <lane id=":497_0_0" index="0" allow="aircraft" speed="10.10" length="19.33" width="15.00" shape="-1217.68,-421.96 -1222.93,-421.24 -1226.69,-419.02 -1228.97,-415.29 -1229.76,-410.06"/>
@@ -4727,10 +4731,10 @@
         <lane id=":497_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1217.68,-421.96 -1241.65,-422.08"/>
     </edge>
     <edge id=":497_2" function="internal">
-        <lane id=":497_2_0" index="0" allow="aircraft" speed="10.10" length="6.94" width="15.00" shape="-1217.68,-421.96 -1222.92,-422.74 -1224.33,-423.60"/>
+        <lane id=":497_2_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="-1217.68,-421.96 -1222.92,-422.74 -1226.65,-425.01 -1227.68,-426.74"/>
     </edge>
     <edge id=":497_12" function="internal">
-        <lane id=":497_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1224.33,-423.60 -1226.65,-425.01 -1228.88,-428.77 -1229.61,-434.02"/>
+        <lane id=":497_12_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="-1227.68,-426.74 -1228.88,-428.77 -1229.61,-434.02"/>
     </edge>
     <edge id=":497_3" function="internal">
         <lane id=":497_3_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="-1229.61,-434.02 -1228.88,-428.77 -1226.65,-425.01 -1222.92,-422.74 -1217.68,-421.96"/>
@@ -4748,10 +4752,10 @@
         <lane id=":497_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1241.65,-422.08 -1217.68,-421.96"/>
     </edge>
     <edge id=":497_8" function="internal">
-        <lane id=":497_8_0" index="0" allow="aircraft" speed="10.07" length="6.91" width="15.00" shape="-1241.65,-422.08 -1236.41,-421.31 -1235.03,-420.47"/>
+        <lane id=":497_8_0" index="0" allow="aircraft" speed="10.07" length="11.69" width="15.00" shape="-1241.65,-422.08 -1236.41,-421.31 -1232.68,-419.05 -1231.65,-417.30"/>
     </edge>
     <edge id=":497_13" function="internal">
-        <lane id=":497_13_0" index="0" allow="aircraft" speed="10.07" length="12.38" width="15.00" shape="-1235.03,-420.47 -1232.68,-419.05 -1230.47,-415.30 -1229.76,-410.06"/>
+        <lane id=":497_13_0" index="0" allow="aircraft" speed="10.07" length="7.61" width="15.00" shape="-1231.65,-417.30 -1230.47,-415.30 -1229.76,-410.06"/>
     </edge>
     <edge id=":497_9" function="internal">
         <lane id=":497_9_0" index="0" allow="aircraft" speed="10.07" length="19.29" width="15.00" shape="-1229.76,-410.06 -1230.47,-415.30 -1232.68,-419.05 -1236.41,-421.31 -1241.65,-422.08"/>
@@ -4769,10 +4773,10 @@
         <lane id=":498_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1459.07,-422.90 -1483.04,-423.01"/>
     </edge>
     <edge id=":498_2" function="internal">
-        <lane id=":498_2_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="-1459.07,-422.90 -1464.31,-423.67 -1465.71,-424.52"/>
+        <lane id=":498_2_0" index="0" allow="aircraft" speed="10.08" length="11.69" width="15.00" shape="-1459.07,-422.90 -1464.31,-423.67 -1468.04,-425.93 -1469.08,-427.68"/>
     </edge>
     <edge id=":498_12" function="internal">
-        <lane id=":498_12_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="-1465.71,-424.52 -1468.04,-425.93 -1470.27,-429.69 -1470.99,-434.93"/>
+        <lane id=":498_12_0" index="0" allow="aircraft" speed="10.08" length="7.62" width="15.00" shape="-1469.08,-427.68 -1470.27,-429.69 -1470.99,-434.93"/>
     </edge>
     <edge id=":498_3" function="internal">
         <lane id=":498_3_0" index="0" allow="aircraft" speed="10.08" length="19.32" width="15.00" shape="-1470.99,-434.93 -1470.27,-429.69 -1468.04,-425.93 -1464.31,-423.67 -1459.07,-422.90"/>
@@ -4790,10 +4794,10 @@
         <lane id=":498_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1483.04,-423.01 -1459.07,-422.90"/>
     </edge>
     <edge id=":498_8" function="internal">
-        <lane id=":498_8_0" index="0" allow="aircraft" speed="9.00" length="6.01" width="15.00" shape="-1483.04,-423.01 -1477.91,-422.27 -1477.22,-421.83"/>
+        <lane id=":498_8_0" index="0" allow="aircraft" speed="9.00" length="11.35" width="15.00" shape="-1483.04,-423.01 -1477.91,-422.27 -1474.49,-420.08 -1473.60,-418.18"/>
     </edge>
     <edge id=":498_13" function="internal">
-        <lane id=":498_13_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-1477.22,-421.83 -1474.49,-420.08 -1472.80,-416.47 -1472.81,-411.42"/>
+        <lane id=":498_13_0" index="0" allow="aircraft" speed="9.00" length="6.94" width="15.00" shape="-1473.60,-418.18 -1472.80,-416.47 -1472.81,-411.42"/>
     </edge>
     <edge id=":498_9" function="internal">
         <lane id=":498_9_0" index="0" allow="aircraft" speed="9.00" length="18.28" width="15.00" shape="-1472.81,-411.42 -1472.80,-416.47 -1474.49,-420.08 -1477.91,-422.27 -1483.04,-423.01"/>
@@ -4811,10 +4815,10 @@
         <lane id=":500_1_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="1430.18,-397.44 1407.58,-402.70"/>
     </edge>
     <edge id=":500_2" function="internal">
-        <lane id=":500_2_0" index="0" allow="aircraft" speed="10.83" length="7.60" width="15.00" shape="1430.18,-397.44 1426.05,-399.43 1423.91,-401.56"/>
+        <lane id=":500_2_0" index="0" allow="aircraft" speed="10.83" length="7.76" width="15.00" shape="1430.18,-397.44 1426.05,-399.43 1423.80,-401.67"/>
     </edge>
     <edge id=":500_12" function="internal">
-        <lane id=":500_12_0" index="0" allow="aircraft" speed="10.83" length="11.76" width="15.00" shape="1423.91,-401.56 1422.49,-402.97 1420.00,-407.39 1419.12,-412.00"/>
+        <lane id=":500_12_0" index="0" allow="aircraft" speed="10.83" length="11.61" width="15.00" shape="1423.80,-401.67 1422.49,-402.97 1420.00,-407.39 1419.12,-412.00"/>
     </edge>
     <edge id=":500_3" function="internal">
         <lane id=":500_3_0" index="0" allow="aircraft" speed="10.98" length="20.02" width="15.00" shape="1419.12,-412.00 1419.72,-406.61 1421.76,-402.39 1425.25,-399.33 1430.18,-397.44"/>
@@ -4832,10 +4836,10 @@
         <lane id=":500_7_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="1407.58,-402.70 1430.18,-397.44"/>
     </edge>
     <edge id=":500_8" function="internal">
-        <lane id=":500_8_0" index="0" allow="aircraft" speed="10.82" length="7.59" width="15.00" shape="1407.58,-402.70 1411.71,-400.71 1413.84,-398.58"/>
+        <lane id=":500_8_0" index="0" allow="aircraft" speed="10.82" length="7.75" width="15.00" shape="1407.58,-402.70 1411.71,-400.71 1413.95,-398.47"/>
     </edge>
     <edge id=":500_13" function="internal">
-        <lane id=":500_13_0" index="0" allow="aircraft" speed="10.82" length="11.76" width="15.00" shape="1413.84,-398.58 1415.26,-397.16 1417.73,-392.74 1418.60,-388.14"/>
+        <lane id=":500_13_0" index="0" allow="aircraft" speed="10.82" length="11.60" width="15.00" shape="1413.95,-398.47 1415.26,-397.16 1417.73,-392.74 1418.60,-388.14"/>
     </edge>
     <edge id=":500_9" function="internal">
         <lane id=":500_9_0" index="0" allow="aircraft" speed="10.97" length="20.01" width="15.00" shape="1418.60,-388.14 1418.01,-393.52 1415.99,-397.74 1412.51,-400.80 1407.58,-402.70"/>
@@ -4853,10 +4857,10 @@
         <lane id=":502_1_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="1596.43,-379.90 1586.12,-401.13"/>
     </edge>
     <edge id=":502_2" function="internal">
-        <lane id=":502_2_0" index="0" allow="aircraft" speed="8.52" length="3.82" width="15.00" shape="1596.43,-379.90 1595.25,-383.54"/>
+        <lane id=":502_2_0" index="0" allow="aircraft" speed="8.52" length="3.51" width="15.00" shape="1596.43,-379.90 1595.35,-383.25"/>
     </edge>
     <edge id=":502_12" function="internal">
-        <lane id=":502_12_0" index="0" allow="aircraft" speed="8.52" length="12.83" width="15.00" shape="1595.25,-383.54 1594.93,-384.55 1595.57,-387.86 1598.35,-389.85 1603.28,-390.51"/>
+        <lane id=":502_12_0" index="0" allow="aircraft" speed="8.52" length="13.14" width="15.00" shape="1595.35,-383.25 1594.93,-384.55 1595.57,-387.86 1598.35,-389.85 1603.28,-390.51"/>
     </edge>
     <edge id=":502_3" function="internal">
         <lane id=":502_3_0" index="0" allow="aircraft" speed="8.52" length="16.65" width="15.00" shape="1603.28,-390.51 1598.35,-389.85 1595.57,-387.86 1594.93,-384.55 1596.43,-379.90"/>
@@ -4874,10 +4878,10 @@
         <lane id=":502_7_0" index="0" allow="aircraft" speed="12.86" length="23.61" width="15.00" shape="1586.12,-401.13 1596.43,-379.90"/>
     </edge>
     <edge id=":502_8" function="internal">
-        <lane id=":502_8_0" index="0" allow="aircraft" speed="8.51" length="3.80" width="15.00" shape="1586.12,-401.13 1587.29,-397.52"/>
+        <lane id=":502_8_0" index="0" allow="aircraft" speed="8.51" length="3.51" width="15.00" shape="1586.12,-401.13 1587.20,-397.80"/>
     </edge>
     <edge id=":502_13" function="internal">
-        <lane id=":502_13_0" index="0" allow="aircraft" speed="8.51" length="12.83" width="15.00" shape="1587.29,-397.52 1587.63,-396.49 1586.99,-393.18 1584.21,-391.20 1579.29,-390.56"/>
+        <lane id=":502_13_0" index="0" allow="aircraft" speed="8.51" length="13.12" width="15.00" shape="1587.20,-397.80 1587.63,-396.49 1586.99,-393.18 1584.21,-391.20 1579.29,-390.56"/>
     </edge>
     <edge id=":502_9" function="internal">
         <lane id=":502_9_0" index="0" allow="aircraft" speed="8.51" length="16.63" width="15.00" shape="1579.29,-390.56 1584.21,-391.20 1586.99,-393.18 1587.63,-396.49 1586.12,-401.13"/>
@@ -4892,10 +4896,10 @@
         <lane id=":505_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1627.01,379.61 1627.04,355.63"/>
     </edge>
     <edge id=":505_1" function="internal">
-        <lane id=":505_1_0" index="0" allow="aircraft" speed="10.04" length="6.88" width="15.00" shape="1627.01,379.61 1627.75,374.37 1628.57,373.01"/>
+        <lane id=":505_1_0" index="0" allow="aircraft" speed="10.04" length="11.69" width="15.00" shape="1627.01,379.61 1627.75,374.37 1629.99,370.65 1631.76,369.60"/>
     </edge>
     <edge id=":505_6" function="internal">
-        <lane id=":505_6_0" index="0" allow="aircraft" speed="10.04" length="12.38" width="15.00" shape="1628.57,373.01 1629.99,370.65 1633.72,368.44 1638.96,367.74"/>
+        <lane id=":505_6_0" index="0" allow="aircraft" speed="10.04" length="7.57" width="15.00" shape="1631.76,369.60 1633.72,368.44 1638.96,367.74"/>
     </edge>
     <edge id=":505_2" function="internal">
         <lane id=":505_2_0" index="0" allow="aircraft" speed="10.04" length="19.26" width="15.00" shape="1638.96,367.74 1633.72,368.44 1629.99,370.65 1627.75,374.37 1627.01,379.61"/>
@@ -4925,10 +4929,10 @@
         <lane id=":506_4_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1628.37,38.74 1628.44,14.76"/>
     </edge>
     <edge id=":506_5" function="internal">
-        <lane id=":506_5_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="1628.37,38.74 1629.14,33.49 1630.00,32.08"/>
+        <lane id=":506_5_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="1628.37,38.74 1629.14,33.49 1631.41,29.76 1633.14,28.72"/>
     </edge>
     <edge id=":506_6" function="internal">
-        <lane id=":506_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="1630.00,32.08 1631.41,29.76 1635.16,27.52 1640.41,26.79"/>
+        <lane id=":506_6_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="1633.14,28.72 1635.16,27.52 1640.41,26.79"/>
     </edge>
     <edge id=":507_0" function="internal">
         <lane id=":507_0_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="1640.58,-71.27 1635.33,-70.54 1631.58,-68.30 1629.33,-64.56 1628.57,-59.32"/>
@@ -4946,10 +4950,10 @@
         <lane id=":507_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1628.57,-59.32 1628.66,-83.29"/>
     </edge>
     <edge id=":507_5" function="internal">
-        <lane id=":507_5_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="1628.57,-59.32 1629.33,-64.56 1630.18,-65.97"/>
+        <lane id=":507_5_0" index="0" allow="aircraft" speed="10.09" length="11.71" width="15.00" shape="1628.57,-59.32 1629.33,-64.56 1631.58,-68.30 1633.34,-69.35"/>
     </edge>
     <edge id=":507_6" function="internal">
-        <lane id=":507_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1630.18,-65.97 1631.58,-68.30 1635.33,-70.54 1640.58,-71.27"/>
+        <lane id=":507_6_0" index="0" allow="aircraft" speed="10.09" length="7.62" width="15.00" shape="1633.34,-69.35 1635.33,-70.54 1640.58,-71.27"/>
     </edge>
     <edge id=":508_0" function="internal">
         <lane id=":508_0_0" index="0" allow="aircraft" speed="10.12" length="19.37" width="15.00" shape="1641.48,-214.39 1636.22,-213.64 1632.46,-211.39 1630.19,-207.65 1629.41,-202.41"/>
@@ -4967,10 +4971,10 @@
         <lane id=":508_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1629.41,-202.41 1629.53,-226.38"/>
     </edge>
     <edge id=":508_5" function="internal">
-        <lane id=":508_5_0" index="0" allow="aircraft" speed="10.12" length="6.97" width="15.00" shape="1629.41,-202.41 1630.19,-207.65 1631.06,-209.08"/>
+        <lane id=":508_5_0" index="0" allow="aircraft" speed="10.12" length="11.69" width="15.00" shape="1629.41,-202.41 1630.19,-207.65 1632.46,-211.39 1634.19,-212.42"/>
     </edge>
     <edge id=":508_6" function="internal">
-        <lane id=":508_6_0" index="0" allow="aircraft" speed="10.12" length="12.40" width="15.00" shape="1631.06,-209.08 1632.46,-211.39 1636.22,-213.64 1641.48,-214.39"/>
+        <lane id=":508_6_0" index="0" allow="aircraft" speed="10.12" length="7.68" width="15.00" shape="1634.19,-212.42 1636.22,-213.64 1641.48,-214.39"/>
     </edge>
     <edge id=":511_0" function="internal">
         <lane id=":511_0_0" index="0" allow="aircraft" speed="12.86" length="22.15" width="15.00" shape="1041.28,423.35 1035.56,423.83 1030.37,425.40 1025.70,428.07 1021.55,431.84"/>
@@ -4979,10 +4983,10 @@
         <lane id=":511_1_0" index="0" allow="aircraft" speed="12.86" length="22.95" width="15.00" shape="1041.28,423.35 1036.34,423.93 1030.02,425.46 1023.86,427.51 1019.36,429.65"/>
     </edge>
     <edge id=":511_2" function="internal">
-        <lane id=":511_2_0" index="0" allow="aircraft" speed="10.02" length="6.36" width="15.00" shape="1041.28,423.35 1036.07,422.55 1035.15,421.98"/>
+        <lane id=":511_2_0" index="0" allow="aircraft" speed="10.02" length="9.24" width="15.00" shape="1041.28,423.35 1036.07,422.55 1032.70,420.46"/>
     </edge>
     <edge id=":511_10" function="internal">
-        <lane id=":511_10_0" index="0" allow="aircraft" speed="10.02" length="12.82" width="15.00" shape="1035.15,421.98 1032.39,420.27 1030.25,416.52 1029.64,411.29"/>
+        <lane id=":511_10_0" index="0" allow="aircraft" speed="10.02" length="9.94" width="15.00" shape="1032.70,420.46 1032.39,420.27 1030.25,416.52 1029.64,411.29"/>
     </edge>
     <edge id=":511_3" function="internal">
         <lane id=":511_3_0" index="0" allow="aircraft" speed="10.02" length="19.18" width="15.00" shape="1029.64,411.29 1030.25,416.52 1032.39,420.27 1036.07,422.55 1041.28,423.35"/>
@@ -5009,10 +5013,10 @@
         <lane id=":512_0_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="1080.61,423.74 1056.67,423.54"/>
     </edge>
     <edge id=":512_1" function="internal">
-        <lane id=":512_1_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="1080.61,423.74 1075.38,422.96 1073.97,422.11"/>
+        <lane id=":512_1_0" index="0" allow="aircraft" speed="10.09" length="11.71" width="15.00" shape="1080.61,423.74 1075.38,422.96 1071.64,420.70 1070.60,418.94"/>
     </edge>
     <edge id=":512_6" function="internal">
-        <lane id=":512_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1073.97,422.11 1071.64,420.70 1069.41,416.94 1068.69,411.70"/>
+        <lane id=":512_6_0" index="0" allow="aircraft" speed="10.09" length="7.62" width="15.00" shape="1070.60,418.94 1069.41,416.94 1068.69,411.70"/>
     </edge>
     <edge id=":512_2" function="internal">
         <lane id=":512_2_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="1068.69,411.70 1069.41,416.94 1071.64,420.70 1075.38,422.96 1080.61,423.74"/>
@@ -5042,10 +5046,10 @@
         <lane id=":513_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1427.30,425.40 1403.34,425.27"/>
     </edge>
     <edge id=":513_5" function="internal">
-        <lane id=":513_5_0" index="0" allow="aircraft" speed="10.05" length="6.87" width="15.00" shape="1427.30,425.40 1422.07,424.62 1420.72,423.80"/>
+        <lane id=":513_5_0" index="0" allow="aircraft" speed="10.05" length="11.66" width="15.00" shape="1427.30,425.40 1422.07,424.62 1418.36,422.36 1417.34,420.61"/>
     </edge>
     <edge id=":513_12" function="internal">
-        <lane id=":513_12_0" index="0" allow="aircraft" speed="10.05" length="12.37" width="15.00" shape="1420.72,423.80 1418.36,422.36 1416.17,418.61 1415.51,413.38"/>
+        <lane id=":513_12_0" index="0" allow="aircraft" speed="10.05" length="7.59" width="15.00" shape="1417.34,420.61 1416.17,418.61 1415.51,413.38"/>
     </edge>
     <edge id=":513_6" function="internal">
         <lane id=":513_6_0" index="0" allow="aircraft" speed="10.05" length="19.25" width="15.00" shape="1415.51,413.38 1416.17,418.61 1418.36,422.36 1422.07,424.62 1427.30,425.40"/>
@@ -5063,10 +5067,10 @@
         <lane id=":513_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1403.34,425.27 1427.30,425.40"/>
     </edge>
     <edge id=":513_11" function="internal">
-        <lane id=":513_11_0" index="0" allow="aircraft" speed="10.11" length="6.97" width="15.00" shape="1403.34,425.27 1408.58,426.05 1410.01,426.91"/>
+        <lane id=":513_11_0" index="0" allow="aircraft" speed="10.11" length="11.70" width="15.00" shape="1403.34,425.27 1408.58,426.05 1412.32,428.32 1413.36,430.05"/>
     </edge>
     <edge id=":513_13" function="internal">
-        <lane id=":513_13_0" index="0" allow="aircraft" speed="10.11" length="12.40" width="15.00" shape="1410.01,426.91 1412.32,428.32 1414.57,432.08 1415.32,437.33"/>
+        <lane id=":513_13_0" index="0" allow="aircraft" speed="10.11" length="7.66" width="15.00" shape="1413.36,430.05 1414.57,432.08 1415.32,437.33"/>
     </edge>
     <edge id=":514_0" function="internal">
         <lane id=":514_0_0" index="0" allow="aircraft" speed="9.00" length="18.05" width="15.00" shape="1428.25,328.97 1423.25,328.74 1419.65,330.29 1417.46,333.61 1416.66,338.70"/>
@@ -5099,10 +5103,10 @@
         <lane id=":514_9_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1416.94,314.78 1416.66,338.70"/>
     </edge>
     <edge id=":514_10" function="internal">
-        <lane id=":514_10_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="1416.94,314.78 1416.15,320.01 1415.28,321.44"/>
+        <lane id=":514_10_0" index="0" allow="aircraft" speed="9.00" length="11.72" width="15.00" shape="1416.94,314.78 1416.15,320.01 1413.87,323.75 1412.12,324.80"/>
     </edge>
     <edge id=":514_18" function="internal">
-        <lane id=":514_18_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="1415.28,321.44 1413.87,323.75 1410.11,325.99 1404.85,326.74"/>
+        <lane id=":514_18_0" index="0" allow="aircraft" speed="9.00" length="7.65" width="15.00" shape="1412.12,324.80 1410.11,325.99 1404.85,326.74"/>
     </edge>
     <edge id=":514_11" function="internal">
         <lane id=":514_11_0" index="0" allow="aircraft" speed="9.00" length="19.37" width="15.00" shape="1404.85,326.74 1410.11,325.99 1413.87,323.75 1416.15,320.01 1416.94,314.78"/>
@@ -5117,22 +5121,22 @@
         <lane id=":514_14_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="1416.66,338.70 1416.94,314.78"/>
     </edge>
     <edge id=":514_15" function="internal">
-        <lane id=":514_15_0" index="0" allow="aircraft" speed="9.00" length="5.88" width="15.00" shape="1416.66,338.70 1417.43,333.23 1417.58,332.91"/>
+        <lane id=":514_15_0" index="0" allow="aircraft" speed="9.00" length="4.12" width="15.00" shape="1416.66,338.70 1417.24,334.62"/>
     </edge>
     <edge id=":514_16" function="internal">
-        <lane id=":514_16_0" index="0" allow="aircraft" speed="9.00" length="5.81" width="15.00" shape="1416.66,338.70 1417.48,333.43 1417.72,333.02"/>
+        <lane id=":514_16_0" index="0" allow="aircraft" speed="9.00" length="4.22" width="15.00" shape="1416.66,338.70 1417.31,334.53"/>
     </edge>
     <edge id=":514_17" function="internal">
-        <lane id=":514_17_0" index="0" allow="aircraft" speed="9.00" length="5.57" width="15.00" shape="1416.66,338.70 1417.81,334.92 1418.86,333.68"/>
+        <lane id=":514_17_0" index="0" allow="aircraft" speed="9.00" length="9.14" width="15.00" shape="1416.66,338.70 1417.81,334.92 1420.63,331.58 1421.33,331.17"/>
     </edge>
     <edge id=":514_19" function="internal">
-        <lane id=":514_19_0" index="0" allow="aircraft" speed="9.00" length="14.85" width="15.00" shape="1417.58,332.91 1419.54,328.77 1423.01,325.33 1427.81,322.89"/>
+        <lane id=":514_19_0" index="0" allow="aircraft" speed="9.00" length="16.61" width="15.00" shape="1417.24,334.62 1417.43,333.23 1419.54,328.77 1423.01,325.33 1427.81,322.89"/>
     </edge>
     <edge id=":514_20" function="internal">
-        <lane id=":514_20_0" index="0" allow="aircraft" speed="9.00" length="13.77" width="15.00" shape="1417.72,333.02 1419.75,329.55 1423.48,327.08 1428.65,326.00"/>
+        <lane id=":514_20_0" index="0" allow="aircraft" speed="9.00" length="15.36" width="15.00" shape="1417.31,334.53 1417.48,333.43 1419.75,329.55 1423.48,327.08 1428.65,326.00"/>
     </edge>
     <edge id=":514_21" function="internal">
-        <lane id=":514_21_0" index="0" allow="aircraft" speed="9.00" length="11.00" width="15.00" shape="1418.86,333.68 1420.63,331.58 1424.37,329.37 1428.25,328.97"/>
+        <lane id=":514_21_0" index="0" allow="aircraft" speed="9.00" length="7.43" width="15.00" shape="1421.33,331.17 1424.37,329.37 1428.25,328.97"/>
     </edge>
     <edge id=":515_0" function="internal">
         <lane id=":515_0_0" index="0" allow="aircraft" speed="9.00" length="19.41" width="15.00" shape="1429.57,229.62 1424.33,230.42 1420.58,232.71 1418.30,236.48 1417.52,241.72"/>
@@ -5147,10 +5151,10 @@
         <lane id=":515_3_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1417.82,217.81 1417.52,241.72"/>
     </edge>
     <edge id=":515_4" function="internal">
-        <lane id=":515_4_0" index="0" allow="aircraft" speed="9.00" length="7.62" width="15.00" shape="1417.82,217.81 1417.00,223.13 1415.92,225.08"/>
+        <lane id=":515_4_0" index="0" allow="aircraft" speed="9.00" length="11.96" width="15.00" shape="1417.82,217.81 1417.00,223.13 1414.77,227.15 1413.19,228.33"/>
     </edge>
     <edge id=":515_10" function="internal">
-        <lane id=":515_10_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="1415.92,225.08 1414.77,227.15 1411.11,229.88 1406.03,231.31"/>
+        <lane id=":515_10_0" index="0" allow="aircraft" speed="9.00" length="7.87" width="15.00" shape="1413.19,228.33 1411.11,229.88 1406.03,231.31"/>
     </edge>
     <edge id=":515_5" function="internal">
         <lane id=":515_5_0" index="0" allow="aircraft" speed="9.00" length="19.83" width="15.00" shape="1406.03,231.31 1411.11,229.88 1414.77,227.15 1417.00,223.13 1417.82,217.81"/>
@@ -5165,10 +5169,10 @@
         <lane id=":515_8_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="1417.52,241.72 1417.82,217.81"/>
     </edge>
     <edge id=":515_9" function="internal">
-        <lane id=":515_9_0" index="0" allow="aircraft" speed="9.00" length="7.03" width="15.00" shape="1417.52,241.72 1418.30,236.48 1419.20,235.00"/>
+        <lane id=":515_9_0" index="0" allow="aircraft" speed="9.00" length="11.75" width="15.00" shape="1417.52,241.72 1418.30,236.48 1420.58,232.71 1422.32,231.65"/>
     </edge>
     <edge id=":515_11" function="internal">
-        <lane id=":515_11_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="1419.20,235.00 1420.58,232.71 1424.33,230.42 1429.57,229.62"/>
+        <lane id=":515_11_0" index="0" allow="aircraft" speed="9.00" length="7.65" width="15.00" shape="1422.32,231.65 1424.33,230.42 1429.57,229.62"/>
     </edge>
     <edge id=":516_0" function="internal">
         <lane id=":516_0_0" index="0" allow="aircraft" speed="9.00" length="18.59" width="15.00" shape="1430.76,145.81 1425.65,145.99 1421.97,147.82 1419.72,151.31 1418.90,156.45"/>
@@ -5183,22 +5187,22 @@
         <lane id=":516_3_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1419.09,132.52 1418.90,156.45"/>
     </edge>
     <edge id=":516_4" function="internal">
-        <lane id=":516_4_0" index="0" allow="aircraft" speed="9.00" length="6.45" width="15.00" shape="1419.09,132.52 1418.42,138.03 1418.06,138.85"/>
+        <lane id=":516_4_0" index="0" allow="aircraft" speed="9.00" length="5.02" width="15.00" shape="1419.09,132.52 1418.49,137.50"/>
     </edge>
     <edge id=":516_5" function="internal">
-        <lane id=":516_5_0" index="0" allow="aircraft" speed="9.00" length="6.41" width="15.00" shape="1419.09,132.52 1418.38,137.89 1417.93,138.76"/>
+        <lane id=":516_5_0" index="0" allow="aircraft" speed="9.00" length="5.11" width="15.00" shape="1419.09,132.52 1418.42,137.58"/>
     </edge>
     <edge id=":516_6" function="internal">
-        <lane id=":516_6_0" index="0" allow="aircraft" speed="9.00" length="6.14" width="15.00" shape="1419.09,132.52 1418.01,136.54 1416.81,138.11"/>
+        <lane id=":516_6_0" index="0" allow="aircraft" speed="9.00" length="9.68" width="15.00" shape="1419.09,132.52 1418.01,136.54 1415.24,140.16 1414.45,140.68"/>
     </edge>
     <edge id=":516_18" function="internal">
-        <lane id=":516_18_0" index="0" allow="aircraft" speed="9.00" length="14.45" width="15.00" shape="1418.06,138.85 1416.39,142.58 1413.01,146.17 1408.26,148.80"/>
+        <lane id=":516_18_0" index="0" allow="aircraft" speed="9.00" length="15.88" width="15.00" shape="1418.49,137.50 1418.42,138.03 1416.39,142.58 1413.01,146.17 1408.26,148.80"/>
     </edge>
     <edge id=":516_19" function="internal">
-        <lane id=":516_19_0" index="0" allow="aircraft" speed="9.00" length="13.53" width="15.00" shape="1417.93,138.76 1416.24,142.02 1412.66,144.90 1407.65,146.54"/>
+        <lane id=":516_19_0" index="0" allow="aircraft" speed="9.00" length="14.83" width="15.00" shape="1418.42,137.58 1418.38,137.89 1416.24,142.02 1412.66,144.90 1407.65,146.54"/>
     </edge>
     <edge id=":516_20" function="internal">
-        <lane id=":516_20_0" index="0" allow="aircraft" speed="9.00" length="11.26" width="15.00" shape="1416.81,138.11 1415.24,140.16 1411.47,142.68 1407.40,143.43"/>
+        <lane id=":516_20_0" index="0" allow="aircraft" speed="9.00" length="7.72" width="15.00" shape="1414.45,140.68 1411.47,142.68 1407.40,143.43"/>
     </edge>
     <edge id=":516_7" function="internal">
         <lane id=":516_7_0" index="0" allow="aircraft" speed="9.00" length="18.65" width="15.00" shape="1407.40,143.43 1412.52,143.15 1416.18,141.24 1418.37,137.70 1419.09,132.52"/>
@@ -5231,10 +5235,10 @@
         <lane id=":516_16_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1418.90,156.45 1419.09,132.52"/>
     </edge>
     <edge id=":516_17" function="internal">
-        <lane id=":516_17_0" index="0" allow="aircraft" speed="9.00" length="6.29" width="15.00" shape="1418.90,156.45 1419.72,151.31 1420.31,150.40"/>
+        <lane id=":516_17_0" index="0" allow="aircraft" speed="9.00" length="11.37" width="15.00" shape="1418.90,156.45 1419.72,151.31 1421.97,147.82 1423.77,146.92"/>
     </edge>
     <edge id=":516_21" function="internal">
-        <lane id=":516_21_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="1420.31,150.40 1421.97,147.82 1425.65,145.99 1430.76,145.81"/>
+        <lane id=":516_21_0" index="0" allow="aircraft" speed="9.00" length="7.22" width="15.00" shape="1423.77,146.92 1425.65,145.99 1430.76,145.81"/>
     </edge>
     <edge id=":519_0" function="internal">
         <lane id=":519_0_0" index="0" allow="aircraft" speed="10.07" length="19.31" width="15.00" shape="259.52,449.82 254.28,450.54 250.53,452.77 248.28,456.50 247.52,461.75"/>
@@ -5246,10 +5250,10 @@
         <lane id=":519_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="235.55,449.71 259.52,449.82"/>
     </edge>
     <edge id=":519_3" function="internal">
-        <lane id=":519_3_0" index="0" allow="aircraft" speed="10.10" length="6.96" width="15.00" shape="235.55,449.71 240.80,450.47 242.22,451.33"/>
+        <lane id=":519_3_0" index="0" allow="aircraft" speed="10.10" length="11.70" width="15.00" shape="235.55,449.71 240.80,450.47 244.54,452.74 245.58,454.48"/>
     </edge>
     <edge id=":519_6" function="internal">
-        <lane id=":519_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="242.22,451.33 244.54,452.74 246.78,456.49 247.52,461.75"/>
+        <lane id=":519_6_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="245.58,454.48 246.78,456.49 247.52,461.75"/>
     </edge>
     <edge id=":519_4" function="internal">
         <lane id=":519_4_0" index="0" allow="aircraft" speed="10.10" length="19.35" width="15.00" shape="247.52,461.75 246.78,456.49 244.54,452.74 240.80,450.47 235.55,449.71"/>
@@ -5267,10 +5271,10 @@
         <lane id=":520_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="426.24,450.75 450.20,450.89"/>
     </edge>
     <edge id=":520_3" function="internal">
-        <lane id=":520_3_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="426.24,450.75 431.48,451.53 432.89,452.39"/>
+        <lane id=":520_3_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="426.24,450.75 431.48,451.53 435.21,453.80 436.24,455.54"/>
     </edge>
     <edge id=":520_6" function="internal">
-        <lane id=":520_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="432.89,452.39 435.21,453.80 437.44,457.56 438.17,462.81"/>
+        <lane id=":520_6_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="436.24,455.54 437.44,457.56 438.17,462.81"/>
     </edge>
     <edge id=":520_4" function="internal">
         <lane id=":520_4_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="438.17,462.81 437.44,457.56 435.21,453.80 431.48,451.53 426.24,450.75"/>
@@ -5285,10 +5289,10 @@
         <lane id=":521_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="653.28,451.83 629.33,451.86"/>
     </edge>
     <edge id=":521_2" function="internal">
-        <lane id=":521_2_0" index="0" allow="aircraft" speed="8.55" length="4.09" width="15.00" shape="653.28,451.83 649.23,451.32"/>
+        <lane id=":521_2_0" index="0" allow="aircraft" speed="8.55" length="3.70" width="15.00" shape="653.28,451.83 649.61,451.36"/>
     </edge>
     <edge id=":521_12" function="internal">
-        <lane id=":521_12_0" index="0" allow="aircraft" speed="8.55" length="12.61" width="15.00" shape="649.23,451.32 648.35,451.20 645.53,449.23 644.81,445.91 646.21,441.24"/>
+        <lane id=":521_12_0" index="0" allow="aircraft" speed="8.55" length="12.99" width="15.00" shape="649.61,451.36 648.35,451.20 645.53,449.23 644.81,445.91 646.21,441.24"/>
     </edge>
     <edge id=":521_3" function="internal">
         <lane id=":521_3_0" index="0" allow="aircraft" speed="8.55" length="16.69" width="15.00" shape="646.21,441.24 644.81,445.91 645.53,449.23 648.35,451.20 653.28,451.83"/>
@@ -5306,10 +5310,10 @@
         <lane id=":521_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="629.33,451.86 653.28,451.83"/>
     </edge>
     <edge id=":521_8" function="internal">
-        <lane id=":521_8_0" index="0" allow="aircraft" speed="10.08" length="6.92" width="15.00" shape="629.33,451.86 634.56,452.64 635.95,453.49"/>
+        <lane id=":521_8_0" index="0" allow="aircraft" speed="10.08" length="11.63" width="15.00" shape="629.33,451.86 634.56,452.64 638.29,454.91 639.30,456.60"/>
     </edge>
     <edge id=":521_13" function="internal">
-        <lane id=":521_13_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="635.95,453.49 638.29,454.91 640.52,458.66 641.23,463.91"/>
+        <lane id=":521_13_0" index="0" allow="aircraft" speed="10.08" length="7.69" width="15.00" shape="639.30,456.60 640.52,458.66 641.23,463.91"/>
     </edge>
     <edge id=":521_9" function="internal">
         <lane id=":521_9_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="641.23,463.91 640.52,458.66 638.29,454.91 634.56,452.64 629.33,451.86"/>
@@ -5324,10 +5328,10 @@
         <lane id=":522_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="720.73,451.47 696.79,451.46"/>
     </edge>
     <edge id=":522_1" function="internal">
-        <lane id=":522_1_0" index="0" allow="aircraft" speed="9.00" length="7.35" width="15.00" shape="720.73,451.47 715.43,450.69 713.70,449.70"/>
+        <lane id=":522_1_0" index="0" allow="aircraft" speed="9.00" length="11.81" width="15.00" shape="720.73,451.47 715.43,450.69 711.52,448.45 710.41,446.85"/>
     </edge>
     <edge id=":522_6" function="internal">
-        <lane id=":522_6_0" index="0" allow="aircraft" speed="9.00" length="12.27" width="15.00" shape="713.70,449.70 711.52,448.45 708.97,444.76 707.81,439.61"/>
+        <lane id=":522_6_0" index="0" allow="aircraft" speed="9.00" length="7.81" width="15.00" shape="710.41,446.85 708.97,444.76 707.81,439.61"/>
     </edge>
     <edge id=":522_2" function="internal">
         <lane id=":522_2_0" index="0" allow="aircraft" speed="9.00" length="19.62" width="15.00" shape="707.81,439.61 708.97,444.76 711.52,448.45 715.43,450.69 720.73,451.47"/>
@@ -5345,22 +5349,22 @@
         <lane id=":524_0_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="187.34,443.65 182.46,442.35 175.96,441.10 169.41,440.15 164.38,439.75"/>
     </edge>
     <edge id=":524_1" function="internal">
-        <lane id=":524_1_0" index="0" allow="aircraft" speed="9.00" length="7.06" width="15.00" shape="187.34,443.65 182.83,441.60 180.99,440.56"/>
+        <lane id=":524_1_0" index="0" allow="aircraft" speed="9.00" length="6.50" width="15.00" shape="187.34,443.65 182.83,441.60 181.48,440.83"/>
     </edge>
     <edge id=":524_2" function="internal">
-        <lane id=":524_2_0" index="0" allow="aircraft" speed="9.00" length="7.04" width="15.00" shape="187.34,443.65 182.34,441.29 181.17,440.33"/>
+        <lane id=":524_2_0" index="0" allow="aircraft" speed="9.00" length="6.71" width="15.00" shape="187.34,443.65 182.34,441.29 181.42,440.54"/>
     </edge>
     <edge id=":524_3" function="internal">
-        <lane id=":524_3_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="187.34,443.65 183.50,441.27 181.91,439.27"/>
+        <lane id=":524_3_0" index="0" allow="aircraft" speed="9.00" length="9.37" width="15.00" shape="187.34,443.65 183.50,441.27 180.48,437.46"/>
     </edge>
     <edge id=":524_14" function="internal">
-        <lane id=":524_14_0" index="0" allow="aircraft" speed="9.00" length="15.70" width="15.00" shape="180.99,440.56 177.24,438.42 171.85,434.91 167.96,431.84"/>
+        <lane id=":524_14_0" index="0" allow="aircraft" speed="9.00" length="16.27" width="15.00" shape="181.48,440.83 177.24,438.42 171.85,434.91 167.96,431.84"/>
     </edge>
     <edge id=":524_15" function="internal">
-        <lane id=":524_15_0" index="0" allow="aircraft" speed="9.00" length="14.41" width="15.00" shape="181.17,440.33 178.30,438.01 175.24,433.81 173.16,428.69"/>
+        <lane id=":524_15_0" index="0" allow="aircraft" speed="9.00" length="14.74" width="15.00" shape="181.42,440.54 178.30,438.01 175.24,433.81 173.16,428.69"/>
     </edge>
     <edge id=":524_16" function="internal">
-        <lane id=":524_16_0" index="0" allow="aircraft" speed="9.00" length="11.67" width="15.00" shape="181.91,439.27 180.48,437.46 178.71,432.95 178.58,428.43"/>
+        <lane id=":524_16_0" index="0" allow="aircraft" speed="9.00" length="9.37" width="15.00" shape="180.48,437.46 178.71,432.95 178.58,428.43"/>
     </edge>
     <edge id=":524_4" function="internal">
         <lane id=":524_4_0" index="0" allow="aircraft" speed="9.00" length="19.45" width="15.00" shape="178.58,428.43 178.30,433.66 179.66,437.94 182.67,441.27 187.34,443.65"/>
@@ -5396,10 +5400,10 @@
         <lane id=":525_0_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="-403.89,436.15 -408.94,435.85 -415.55,435.12 -422.12,434.16 -427.08,433.16"/>
     </edge>
     <edge id=":525_1" function="internal">
-        <lane id=":525_1_0" index="0" allow="aircraft" speed="8.33" length="3.54" width="15.00" shape="-403.89,436.15 -407.40,435.66"/>
+        <lane id=":525_1_0" index="0" allow="aircraft" speed="8.33" length="3.35" width="15.00" shape="-403.89,436.15 -407.20,435.69"/>
     </edge>
     <edge id=":525_6" function="internal">
-        <lane id=":525_6_0" index="0" allow="aircraft" speed="8.33" length="12.77" width="15.00" shape="-407.40,435.66 -408.75,435.48 -411.35,433.53 -411.70,430.30 -409.79,425.78"/>
+        <lane id=":525_6_0" index="0" allow="aircraft" speed="8.33" length="12.97" width="15.00" shape="-407.20,435.69 -408.75,435.48 -411.35,433.53 -411.70,430.30 -409.79,425.78"/>
     </edge>
     <edge id=":525_2" function="internal">
         <lane id=":525_2_0" index="0" allow="aircraft" speed="8.33" length="16.31" width="15.00" shape="-409.79,425.78 -411.70,430.30 -411.35,433.53 -408.75,435.48 -403.89,436.15"/>
@@ -5417,10 +5421,10 @@
         <lane id=":526_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-283.18,436.71 -307.15,436.60"/>
     </edge>
     <edge id=":526_1" function="internal">
-        <lane id=":526_1_0" index="0" allow="aircraft" speed="9.00" length="6.14" width="15.00" shape="-283.18,436.71 -288.33,435.96 -289.13,435.46"/>
+        <lane id=":526_1_0" index="0" allow="aircraft" speed="9.00" length="11.40" width="15.00" shape="-283.18,436.71 -288.33,435.96 -291.80,433.77 -292.72,431.89"/>
     </edge>
     <edge id=":526_6" function="internal">
-        <lane id=":526_6_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-289.13,435.46 -291.80,433.77 -293.57,430.14 -293.66,425.06"/>
+        <lane id=":526_6_0" index="0" allow="aircraft" speed="9.00" length="7.02" width="15.00" shape="-292.72,431.89 -293.57,430.14 -293.66,425.06"/>
     </edge>
     <edge id=":526_2" function="internal">
         <lane id=":526_2_0" index="0" allow="aircraft" speed="9.00" length="18.42" width="15.00" shape="-293.66,425.06 -293.57,430.14 -291.80,433.77 -288.33,435.96 -283.18,436.71"/>
@@ -5438,10 +5442,10 @@
         <lane id=":527_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-190.04,437.16 -214.01,437.02"/>
     </edge>
     <edge id=":527_1" function="internal">
-        <lane id=":527_1_0" index="0" allow="aircraft" speed="9.00" length="7.47" width="15.00" shape="-190.04,437.16 -195.36,436.39 -197.19,435.37"/>
+        <lane id=":527_1_0" index="0" allow="aircraft" speed="9.00" length="11.93" width="15.00" shape="-190.04,437.16 -195.36,436.39 -199.34,434.18 -200.50,432.55"/>
     </edge>
     <edge id=":527_6" function="internal">
-        <lane id=":527_6_0" index="0" allow="aircraft" speed="9.00" length="12.23" width="15.00" shape="-197.19,435.37 -199.34,434.18 -201.97,430.51 -203.26,425.40"/>
+        <lane id=":527_6_0" index="0" allow="aircraft" speed="9.00" length="7.78" width="15.00" shape="-200.50,432.55 -201.97,430.51 -203.26,425.40"/>
     </edge>
     <edge id=":527_2" function="internal">
         <lane id=":527_2_0" index="0" allow="aircraft" speed="9.00" length="19.70" width="15.00" shape="-203.26,425.40 -201.97,430.51 -199.34,434.18 -195.36,436.39 -190.04,437.16"/>
@@ -5483,10 +5487,10 @@
         <lane id=":532_0_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="-454.59,421.40 -459.18,419.25 -465.38,416.86 -471.70,414.91 -476.63,414.09"/>
     </edge>
     <edge id=":532_1" function="internal">
-        <lane id=":532_1_0" index="0" allow="aircraft" speed="11.61" length="8.42" width="15.00" shape="-454.59,421.40 -459.03,418.17 -460.76,415.80"/>
+        <lane id=":532_1_0" index="0" allow="aircraft" speed="11.61" length="11.25" width="15.00" shape="-454.59,421.40 -459.03,418.17 -461.90,414.23 -462.14,413.37"/>
     </edge>
     <edge id=":532_6" function="internal">
-        <lane id=":532_6_0" index="0" allow="aircraft" speed="11.61" length="12.14" width="15.00" shape="-460.76,415.80 -461.90,414.23 -463.20,409.58 -462.93,404.22"/>
+        <lane id=":532_6_0" index="0" allow="aircraft" speed="11.61" length="9.31" width="15.00" shape="-462.14,413.37 -463.20,409.58 -462.93,404.22"/>
     </edge>
     <edge id=":532_2" function="internal">
         <lane id=":532_2_0" index="0" allow="aircraft" speed="11.61" length="20.56" width="15.00" shape="-462.93,404.22 -463.20,409.58 -461.90,414.23 -459.03,418.17 -454.59,421.40"/>
@@ -5507,10 +5511,10 @@
         <lane id=":533_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1560.15,406.64 -1584.11,406.48"/>
     </edge>
     <edge id=":533_2" function="internal">
-        <lane id=":533_2_0" index="0" allow="aircraft" speed="10.07" length="6.91" width="15.00" shape="-1560.15,406.64 -1565.38,405.86 -1566.77,405.02"/>
+        <lane id=":533_2_0" index="0" allow="aircraft" speed="10.07" length="11.68" width="15.00" shape="-1560.15,406.64 -1565.38,405.86 -1569.11,403.59 -1570.14,401.84"/>
     </edge>
     <edge id=":533_12" function="internal">
-        <lane id=":533_12_0" index="0" allow="aircraft" speed="10.07" length="12.38" width="15.00" shape="-1566.77,405.02 -1569.11,403.59 -1571.32,399.84 -1572.02,394.60"/>
+        <lane id=":533_12_0" index="0" allow="aircraft" speed="10.07" length="7.61" width="15.00" shape="-1570.14,401.84 -1571.32,399.84 -1572.02,394.60"/>
     </edge>
     <edge id=":533_3" function="internal">
         <lane id=":533_3_0" index="0" allow="aircraft" speed="10.07" length="19.29" width="15.00" shape="-1572.02,394.60 -1571.32,399.84 -1569.11,403.59 -1565.38,405.86 -1560.15,406.64"/>
@@ -5528,10 +5532,10 @@
         <lane id=":533_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1584.11,406.48 -1560.15,406.64"/>
     </edge>
     <edge id=":533_8" function="internal">
-        <lane id=":533_8_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-1584.11,406.48 -1578.87,407.27 -1577.46,408.13"/>
+        <lane id=":533_8_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="-1584.11,406.48 -1578.87,407.27 -1575.14,409.54 -1574.11,411.27"/>
     </edge>
     <edge id=":533_13" function="internal">
-        <lane id=":533_13_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1577.46,408.13 -1575.14,409.54 -1572.91,413.31 -1572.18,418.56"/>
+        <lane id=":533_13_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="-1574.11,411.27 -1572.91,413.31 -1572.18,418.56"/>
     </edge>
     <edge id=":533_9" function="internal">
         <lane id=":533_9_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="-1572.18,418.56 -1572.91,413.31 -1575.14,409.54 -1578.87,407.27 -1584.11,406.48"/>
@@ -5549,10 +5553,10 @@
         <lane id=":534_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1222.10,408.48 -1246.06,408.35"/>
     </edge>
     <edge id=":534_2" function="internal">
-        <lane id=":534_2_0" index="0" allow="aircraft" speed="10.05" length="6.88" width="15.00" shape="-1222.10,408.48 -1227.33,407.71 -1228.69,406.88"/>
+        <lane id=":534_2_0" index="0" allow="aircraft" speed="10.05" length="11.67" width="15.00" shape="-1222.10,408.48 -1227.33,407.71 -1231.04,405.45 -1232.07,403.70"/>
     </edge>
     <edge id=":534_12" function="internal">
-        <lane id=":534_12_0" index="0" allow="aircraft" speed="10.05" length="12.38" width="15.00" shape="-1228.69,406.88 -1231.04,405.45 -1233.24,401.70 -1233.92,396.46"/>
+        <lane id=":534_12_0" index="0" allow="aircraft" speed="10.05" length="7.59" width="15.00" shape="-1232.07,403.70 -1233.24,401.70 -1233.92,396.46"/>
     </edge>
     <edge id=":534_3" function="internal">
         <lane id=":534_3_0" index="0" allow="aircraft" speed="10.05" length="19.26" width="15.00" shape="-1233.92,396.46 -1233.24,401.70 -1231.04,405.45 -1227.33,407.71 -1222.10,408.48"/>
@@ -5570,10 +5574,10 @@
         <lane id=":534_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1246.06,408.35 -1222.10,408.48"/>
     </edge>
     <edge id=":534_8" function="internal">
-        <lane id=":534_8_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="-1246.06,408.35 -1240.82,409.13 -1239.42,409.98"/>
+        <lane id=":534_8_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="-1246.06,408.35 -1240.82,409.13 -1237.09,411.40 -1236.06,413.14"/>
     </edge>
     <edge id=":534_13" function="internal">
-        <lane id=":534_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1239.42,409.98 -1237.09,411.40 -1234.87,415.16 -1234.15,420.40"/>
+        <lane id=":534_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1236.06,413.14 -1234.87,415.16 -1234.15,420.40"/>
     </edge>
     <edge id=":534_9" function="internal">
         <lane id=":534_9_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-1234.15,420.40 -1234.87,415.16 -1237.09,411.40 -1240.82,409.13 -1246.06,408.35"/>
@@ -5597,22 +5601,22 @@
         <lane id=":535_3_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1232.52,280.30 -1232.68,304.26"/>
     </edge>
     <edge id=":535_4" function="internal">
-        <lane id=":535_4_0" index="0" allow="aircraft" speed="9.00" length="6.39" width="15.00" shape="-1232.52,280.30 -1233.20,285.81 -1233.54,286.57"/>
+        <lane id=":535_4_0" index="0" allow="aircraft" speed="9.00" length="4.92" width="15.00" shape="-1232.52,280.30 -1233.12,285.18"/>
     </edge>
     <edge id=":535_5" function="internal">
-        <lane id=":535_5_0" index="0" allow="aircraft" speed="9.00" length="6.33" width="15.00" shape="-1232.52,280.30 -1233.24,285.65 -1233.68,286.47"/>
+        <lane id=":535_5_0" index="0" allow="aircraft" speed="9.00" length="5.02" width="15.00" shape="-1232.52,280.30 -1233.19,285.27"/>
     </edge>
     <edge id=":535_6" function="internal">
-        <lane id=":535_6_0" index="0" allow="aircraft" speed="9.00" length="6.06" width="15.00" shape="-1232.52,280.30 -1233.61,284.30 -1234.78,285.82"/>
+        <lane id=":535_6_0" index="0" allow="aircraft" speed="9.00" length="9.61" width="15.00" shape="-1232.52,280.30 -1233.61,284.30 -1236.38,287.88 -1237.16,288.40"/>
     </edge>
     <edge id=":535_18" function="internal">
-        <lane id=":535_18_0" index="0" allow="aircraft" speed="9.00" length="14.49" width="15.00" shape="-1233.54,286.57 -1235.24,290.36 -1238.63,293.92 -1243.39,296.52"/>
+        <lane id=":535_18_0" index="0" allow="aircraft" speed="9.00" length="15.96" width="15.00" shape="-1233.12,285.18 -1233.20,285.81 -1235.24,290.36 -1238.63,293.92 -1243.39,296.52"/>
     </edge>
     <edge id=":535_19" function="internal">
-        <lane id=":535_19_0" index="0" allow="aircraft" speed="9.00" length="13.47" width="15.00" shape="-1233.68,286.47 -1235.41,289.70 -1239.03,292.46 -1244.09,293.91"/>
+        <lane id=":535_19_0" index="0" allow="aircraft" speed="9.00" length="14.79" width="15.00" shape="-1233.19,285.27 -1233.24,285.65 -1235.41,289.70 -1239.03,292.46 -1244.09,293.91"/>
     </edge>
     <edge id=":535_20" function="internal">
-        <lane id=":535_20_0" index="0" allow="aircraft" speed="9.00" length="11.24" width="15.00" shape="-1234.78,285.82 -1236.38,287.88 -1240.15,290.37 -1244.19,291.08"/>
+        <lane id=":535_20_0" index="0" allow="aircraft" speed="9.00" length="7.69" width="15.00" shape="-1237.16,288.40 -1240.15,290.37 -1244.19,291.08"/>
     </edge>
     <edge id=":535_7" function="internal">
         <lane id=":535_7_0" index="0" allow="aircraft" speed="9.00" length="18.58" width="15.00" shape="-1244.19,291.08 -1239.09,290.87 -1235.44,289.00 -1233.25,285.47 -1232.52,280.30"/>
@@ -5645,10 +5649,10 @@
         <lane id=":535_16_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1232.68,304.26 -1232.52,280.30"/>
     </edge>
     <edge id=":535_17" function="internal">
-        <lane id=":535_17_0" index="0" allow="aircraft" speed="9.00" length="6.23" width="15.00" shape="-1232.68,304.26 -1231.88,299.11 -1231.33,298.25"/>
+        <lane id=":535_17_0" index="0" allow="aircraft" speed="9.00" length="11.37" width="15.00" shape="-1232.68,304.26 -1231.88,299.11 -1229.65,295.64 -1227.83,294.74"/>
     </edge>
     <edge id=":535_21" function="internal">
-        <lane id=":535_21_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-1231.33,298.25 -1229.65,295.64 -1225.99,293.83 -1220.89,293.69"/>
+        <lane id=":535_21_0" index="0" allow="aircraft" speed="9.00" length="7.15" width="15.00" shape="-1227.83,294.74 -1225.99,293.83 -1220.89,293.69"/>
     </edge>
     <edge id=":536_0" function="internal">
         <lane id=":536_0_0" index="0" allow="aircraft" speed="9.00" length="17.95" width="15.00" shape="-1232.54,224.14 -1233.25,219.03 -1235.38,215.72 -1238.94,214.20 -1243.92,214.47"/>
@@ -5663,10 +5667,10 @@
         <lane id=":536_3_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1232.54,224.14 -1232.54,200.14"/>
     </edge>
     <edge id=":536_4" function="internal">
-        <lane id=":536_4_0" index="0" allow="aircraft" speed="9.00" length="6.78" width="15.00" shape="-1232.54,224.14 -1231.79,218.91 -1231.02,217.63"/>
+        <lane id=":536_4_0" index="0" allow="aircraft" speed="9.00" length="11.64" width="15.00" shape="-1232.54,224.14 -1231.79,218.91 -1229.56,215.22 -1227.79,214.20"/>
     </edge>
     <edge id=":536_18" function="internal">
-        <lane id=":536_18_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="-1231.02,217.63 -1229.56,215.22 -1225.84,213.07 -1220.63,212.46"/>
+        <lane id=":536_18_0" index="0" allow="aircraft" speed="9.00" length="7.50" width="15.00" shape="-1227.79,214.20 -1225.84,213.07 -1220.63,212.46"/>
     </edge>
     <edge id=":536_5" function="internal">
         <lane id=":536_5_0" index="0" allow="aircraft" speed="9.00" length="19.14" width="15.00" shape="-1220.63,212.46 -1225.84,213.07 -1229.56,215.22 -1231.79,218.91 -1232.54,224.14"/>
@@ -5681,22 +5685,22 @@
         <lane id=":536_8_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1232.54,200.14 -1232.54,224.14"/>
     </edge>
     <edge id=":536_9" function="internal">
-        <lane id=":536_9_0" index="0" allow="aircraft" speed="9.00" length="4.53" width="15.00" shape="-1232.54,200.14 -1233.13,204.63"/>
+        <lane id=":536_9_0" index="0" allow="aircraft" speed="9.00" length="5.44" width="15.00" shape="-1232.54,200.14 -1233.25,205.54"/>
     </edge>
     <edge id=":536_10" function="internal">
-        <lane id=":536_10_0" index="0" allow="aircraft" speed="9.00" length="4.51" width="15.00" shape="-1232.54,200.14 -1233.62,204.25 -1233.78,204.46"/>
+        <lane id=":536_10_0" index="0" allow="aircraft" speed="9.00" length="4.73" width="15.00" shape="-1232.54,200.14 -1233.62,204.25 -1233.91,204.64"/>
     </edge>
     <edge id=":536_11" function="internal">
-        <lane id=":536_11_0" index="0" allow="aircraft" speed="8.33" length="4.52" width="15.00" shape="-1232.54,200.14 -1233.66,203.47 -1234.36,204.19"/>
+        <lane id=":536_11_0" index="0" allow="aircraft" speed="8.33" length="3.90" width="15.00" shape="-1232.54,200.14 -1233.66,203.47 -1233.93,203.75"/>
     </edge>
     <edge id=":536_19" function="internal">
-        <lane id=":536_19_0" index="0" allow="aircraft" speed="9.00" length="15.53" width="15.00" shape="-1233.13,204.63 -1233.25,205.54 -1235.38,209.72 -1238.94,212.70 -1243.92,214.47"/>
+        <lane id=":536_19_0" index="0" allow="aircraft" speed="9.00" length="14.62" width="15.00" shape="-1233.25,205.54 -1235.38,209.72 -1238.94,212.70 -1243.92,214.47"/>
     </edge>
     <edge id=":536_20" function="internal">
-        <lane id=":536_20_0" index="0" allow="aircraft" speed="9.00" length="13.24" width="15.00" shape="-1233.78,204.46 -1236.41,207.96 -1240.21,210.59 -1244.36,211.46"/>
+        <lane id=":536_20_0" index="0" allow="aircraft" speed="9.00" length="13.02" width="15.00" shape="-1233.91,204.64 -1236.41,207.96 -1240.21,210.59 -1244.36,211.46"/>
     </edge>
     <edge id=":536_21" function="internal">
-        <lane id=":536_21_0" index="0" allow="aircraft" speed="8.33" length="10.34" width="15.00" shape="-1234.36,204.19 -1236.42,206.31 -1239.96,208.02 -1243.41,207.94"/>
+        <lane id=":536_21_0" index="0" allow="aircraft" speed="8.33" length="10.96" width="15.00" shape="-1233.93,203.75 -1236.42,206.31 -1239.96,208.02 -1243.41,207.94"/>
     </edge>
     <edge id=":536_12" function="internal">
         <lane id=":536_12_0" index="0" allow="aircraft" speed="8.74" length="17.03" width="15.00" shape="-1243.41,207.94 -1238.66,209.03 -1235.26,208.09 -1233.22,205.13 -1232.54,200.14"/>
@@ -5726,10 +5730,10 @@
         <lane id=":537_2_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1232.56,133.28 -1232.56,109.28"/>
     </edge>
     <edge id=":537_3" function="internal">
-        <lane id=":537_3_0" index="0" allow="aircraft" speed="9.00" length="7.55" width="15.00" shape="-1232.56,133.28 -1231.83,127.94 -1230.81,126.03"/>
+        <lane id=":537_3_0" index="0" allow="aircraft" speed="9.00" length="11.99" width="15.00" shape="-1232.56,133.28 -1231.83,127.94 -1229.66,123.91 -1228.04,122.70"/>
     </edge>
     <edge id=":537_14" function="internal">
-        <lane id=":537_14_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="-1230.81,126.03 -1229.66,123.91 -1226.03,121.20 -1220.96,119.80"/>
+        <lane id=":537_14_0" index="0" allow="aircraft" speed="9.00" length="7.77" width="15.00" shape="-1228.04,122.70 -1226.03,121.20 -1220.96,119.80"/>
     </edge>
     <edge id=":537_4" function="internal">
         <lane id=":537_4_0" index="0" allow="aircraft" speed="9.00" length="19.76" width="15.00" shape="-1220.96,119.80 -1226.03,121.20 -1229.66,123.91 -1231.83,127.94 -1232.56,133.28"/>
@@ -5744,16 +5748,16 @@
         <lane id=":537_7_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="-1232.56,109.28 -1232.56,133.28"/>
     </edge>
     <edge id=":537_8" function="internal">
-        <lane id=":537_8_0" index="0" allow="aircraft" speed="9.00" length="5.62" width="15.00" shape="-1232.56,109.28 -1233.31,114.54 -1233.47,114.81"/>
+        <lane id=":537_8_0" index="0" allow="aircraft" speed="9.00" length="3.90" width="15.00" shape="-1232.56,109.28 -1233.11,113.15"/>
     </edge>
     <edge id=":537_9" function="internal">
-        <lane id=":537_9_0" index="0" allow="aircraft" speed="8.92" length="5.60" width="15.00" shape="-1232.56,109.28 -1233.65,113.01 -1234.76,114.32"/>
+        <lane id=":537_9_0" index="0" allow="aircraft" speed="8.92" length="5.64" width="15.00" shape="-1232.56,109.28 -1233.65,113.01 -1234.78,114.35"/>
     </edge>
     <edge id=":537_15" function="internal">
-        <lane id=":537_15_0" index="0" allow="aircraft" speed="9.00" length="13.76" width="15.00" shape="-1233.47,114.81 -1235.55,118.31 -1239.29,120.60 -1244.53,121.40"/>
+        <lane id=":537_15_0" index="0" allow="aircraft" speed="9.00" length="15.48" width="15.00" shape="-1233.11,113.15 -1233.31,114.54 -1235.55,118.31 -1239.29,120.60 -1244.53,121.40"/>
     </edge>
     <edge id=":537_16" function="internal">
-        <lane id=":537_16_0" index="0" allow="aircraft" speed="8.92" length="10.69" width="15.00" shape="-1234.76,114.32 -1236.42,116.31 -1240.09,118.48 -1243.91,118.84"/>
+        <lane id=":537_16_0" index="0" allow="aircraft" speed="8.92" length="10.65" width="15.00" shape="-1234.78,114.35 -1236.42,116.31 -1240.09,118.48 -1243.91,118.84"/>
     </edge>
     <edge id=":537_10" function="internal">
         <lane id=":537_10_0" index="0" allow="aircraft" speed="9.00" length="17.89" width="15.00" shape="-1243.91,118.84 -1238.94,119.16 -1235.40,117.67 -1233.27,114.38 -1232.56,109.28"/>
@@ -5783,22 +5787,22 @@
         <lane id=":538_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1232.49,30.47 -1232.58,54.45"/>
     </edge>
     <edge id=":538_5" function="internal">
-        <lane id=":538_5_0" index="0" allow="aircraft" speed="9.00" length="5.05" width="15.00" shape="-1232.49,30.47 -1233.11,35.49"/>
+        <lane id=":538_5_0" index="0" allow="aircraft" speed="9.00" length="2.64" width="15.00" shape="-1232.49,30.47 -1232.81,33.09"/>
     </edge>
     <edge id=":538_6" function="internal">
-        <lane id=":538_6_0" index="0" allow="aircraft" speed="9.00" length="4.98" width="15.00" shape="-1232.49,30.47 -1233.60,34.47 -1234.11,35.13"/>
+        <lane id=":538_6_0" index="0" allow="aircraft" speed="9.00" length="2.80" width="15.00" shape="-1232.49,30.47 -1233.24,33.17"/>
     </edge>
     <edge id=":538_7" function="internal">
-        <lane id=":538_7_0" index="0" allow="aircraft" speed="8.55" length="4.97" width="15.00" shape="-1232.49,30.47 -1233.62,33.95 -1234.51,34.91"/>
+        <lane id=":538_7_0" index="0" allow="aircraft" speed="8.55" length="2.77" width="15.00" shape="-1232.49,30.47 -1233.35,33.11"/>
     </edge>
     <edge id=":538_14" function="internal">
-        <lane id=":538_14_0" index="0" allow="aircraft" speed="9.00" length="16.57" width="15.00" shape="-1233.11,35.49 -1233.18,36.07 -1235.18,40.86 -1238.48,44.86 -1243.07,48.07"/>
+        <lane id=":538_14_0" index="0" allow="aircraft" speed="9.00" length="18.98" width="15.00" shape="-1232.81,33.09 -1233.18,36.07 -1235.18,40.86 -1238.48,44.86 -1243.07,48.07"/>
     </edge>
     <edge id=":538_15" function="internal">
-        <lane id=":538_15_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="-1234.11,35.13 -1236.40,38.05 -1240.19,40.53 -1244.25,41.23"/>
+        <lane id=":538_15_0" index="0" allow="aircraft" speed="9.00" length="14.54" width="15.00" shape="-1233.24,33.17 -1233.60,34.47 -1236.40,38.05 -1240.19,40.53 -1244.25,41.23"/>
     </edge>
     <edge id=":538_16" function="internal">
-        <lane id=":538_16_0" index="0" allow="aircraft" speed="8.55" length="10.45" width="15.00" shape="-1234.51,34.91 -1236.41,36.95 -1240.02,38.82 -1243.62,38.87"/>
+        <lane id=":538_16_0" index="0" allow="aircraft" speed="8.55" length="12.64" width="15.00" shape="-1233.35,33.11 -1233.62,33.95 -1236.41,36.95 -1240.02,38.82 -1243.62,38.87"/>
     </edge>
     <edge id=":538_8" function="internal">
         <lane id=":538_8_0" index="0" allow="aircraft" speed="8.93" length="17.34" width="15.00" shape="-1243.62,38.87 -1238.78,39.69 -1235.32,38.56 -1233.22,35.49 -1232.49,30.47"/>
@@ -5831,16 +5835,16 @@
         <lane id=":539_3_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1231.97,-53.72 -1232.02,-29.75"/>
     </edge>
     <edge id=":539_4" function="internal">
-        <lane id=":539_4_0" index="0" allow="aircraft" speed="9.00" length="6.02" width="15.00" shape="-1231.97,-53.72 -1232.61,-48.15 -1232.78,-47.77"/>
+        <lane id=":539_4_0" index="0" allow="aircraft" speed="9.00" length="4.25" width="15.00" shape="-1231.97,-53.72 -1232.46,-49.49"/>
     </edge>
     <edge id=":539_5" function="internal">
-        <lane id=":539_5_0" index="0" allow="aircraft" speed="9.00" length="5.68" width="15.00" shape="-1231.97,-53.72 -1233.04,-49.87 -1234.10,-48.56"/>
+        <lane id=":539_5_0" index="0" allow="aircraft" speed="9.00" length="9.28" width="15.00" shape="-1231.97,-53.72 -1233.04,-49.87 -1235.81,-46.44 -1236.55,-45.98"/>
     </edge>
     <edge id=":539_14" function="internal">
-        <lane id=":539_14_0" index="0" allow="aircraft" speed="9.00" length="15.30" width="15.00" shape="-1232.78,-47.77 -1234.59,-43.44 -1237.91,-39.59 -1242.55,-36.59"/>
+        <lane id=":539_14_0" index="0" allow="aircraft" speed="9.00" length="17.07" width="15.00" shape="-1232.46,-49.49 -1232.61,-48.15 -1234.59,-43.44 -1237.91,-39.59 -1242.55,-36.59"/>
     </edge>
     <edge id=":539_15" function="internal">
-        <lane id=":539_15_0" index="0" allow="aircraft" speed="9.00" length="11.04" width="15.00" shape="-1234.10,-48.56 -1235.81,-46.44 -1239.51,-44.12 -1243.43,-43.60"/>
+        <lane id=":539_15_0" index="0" allow="aircraft" speed="9.00" length="7.45" width="15.00" shape="-1236.55,-45.98 -1239.51,-44.12 -1243.43,-43.60"/>
     </edge>
     <edge id=":539_6" function="internal">
         <lane id=":539_6_0" index="0" allow="aircraft" speed="9.00" length="18.17" width="15.00" shape="-1243.43,-43.60 -1238.40,-43.53 -1234.81,-45.20 -1232.67,-48.59 -1231.97,-53.72"/>
@@ -5864,10 +5868,10 @@
         <lane id=":539_12_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1232.02,-29.75 -1231.97,-53.72"/>
     </edge>
     <edge id=":539_13" function="internal">
-        <lane id=":539_13_0" index="0" allow="aircraft" speed="8.64" length="4.28" width="15.00" shape="-1232.02,-29.75 -1231.41,-33.99"/>
+        <lane id=":539_13_0" index="0" allow="aircraft" speed="8.64" length="3.81" width="15.00" shape="-1232.02,-29.75 -1231.48,-33.53"/>
     </edge>
     <edge id=":539_16" function="internal">
-        <lane id=":539_16_0" index="0" allow="aircraft" speed="8.64" length="12.57" width="15.00" shape="-1231.41,-33.99 -1231.31,-34.70 -1229.27,-37.56 -1225.89,-38.34 -1221.19,-37.03"/>
+        <lane id=":539_16_0" index="0" allow="aircraft" speed="8.64" length="13.04" width="15.00" shape="-1231.48,-33.53 -1231.31,-34.70 -1229.27,-37.56 -1225.89,-38.34 -1221.19,-37.03"/>
     </edge>
     <edge id=":540_0" function="internal">
         <lane id=":540_0_0" index="0" allow="aircraft" speed="9.00" length="19.13" width="15.00" shape="-1232.01,-68.10 -1232.77,-73.32 -1235.02,-77.00 -1238.74,-79.14 -1243.95,-79.73"/>
@@ -5879,10 +5883,10 @@
         <lane id=":540_2_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-1232.01,-68.10 -1231.81,-92.03"/>
     </edge>
     <edge id=":540_3" function="internal">
-        <lane id=":540_3_0" index="0" allow="aircraft" speed="9.00" length="6.96" width="15.00" shape="-1232.01,-68.10 -1231.28,-73.35 -1230.43,-74.78"/>
+        <lane id=":540_3_0" index="0" allow="aircraft" speed="9.00" length="11.77" width="15.00" shape="-1232.01,-68.10 -1231.28,-73.35 -1229.04,-77.11 -1227.25,-78.20"/>
     </edge>
     <edge id=":540_14" function="internal">
-        <lane id=":540_14_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-1230.43,-74.78 -1229.04,-77.11 -1225.31,-79.37 -1220.07,-80.15"/>
+        <lane id=":540_14_0" index="0" allow="aircraft" speed="9.00" length="7.57" width="15.00" shape="-1227.25,-78.20 -1225.31,-79.37 -1220.07,-80.15"/>
     </edge>
     <edge id=":540_4" function="internal">
         <lane id=":540_4_0" index="0" allow="aircraft" speed="9.00" length="19.34" width="15.00" shape="-1220.07,-80.15 -1225.31,-79.37 -1229.04,-77.11 -1231.28,-73.35 -1232.01,-68.10"/>
@@ -5897,16 +5901,16 @@
         <lane id=":540_7_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-1231.81,-92.03 -1232.01,-68.10"/>
     </edge>
     <edge id=":540_8" function="internal">
-        <lane id=":540_8_0" index="0" allow="aircraft" speed="9.00" length="5.43" width="15.00" shape="-1231.81,-92.03 -1232.66,-86.78 -1232.72,-86.68"/>
+        <lane id=":540_8_0" index="0" allow="aircraft" speed="9.00" length="3.60" width="15.00" shape="-1231.81,-92.03 -1232.39,-88.47"/>
     </edge>
     <edge id=":540_9" function="internal">
-        <lane id=":540_9_0" index="0" allow="aircraft" speed="8.82" length="5.40" width="15.00" shape="-1231.81,-92.03 -1232.98,-88.39 -1234.03,-87.21"/>
+        <lane id=":540_9_0" index="0" allow="aircraft" speed="8.82" length="3.96" width="15.00" shape="-1231.81,-92.03 -1232.98,-88.39 -1233.07,-88.29"/>
     </edge>
     <edge id=":540_15" function="internal">
-        <lane id=":540_15_0" index="0" allow="aircraft" speed="9.00" length="14.06" width="15.00" shape="-1232.72,-86.68 -1234.97,-82.98 -1238.73,-80.63 -1243.95,-79.73"/>
+        <lane id=":540_15_0" index="0" allow="aircraft" speed="9.00" length="15.89" width="15.00" shape="-1232.39,-88.47 -1232.66,-86.78 -1234.97,-82.98 -1238.73,-80.63 -1243.95,-79.73"/>
     </edge>
     <edge id=":540_16" function="internal">
-        <lane id=":540_16_0" index="0" allow="aircraft" speed="8.82" length="10.65" width="15.00" shape="-1234.03,-87.21 -1235.81,-85.23 -1239.51,-83.21 -1243.27,-82.99"/>
+        <lane id=":540_16_0" index="0" allow="aircraft" speed="8.82" length="12.09" width="15.00" shape="-1233.07,-88.29 -1235.81,-85.23 -1239.51,-83.21 -1243.27,-82.99"/>
     </edge>
     <edge id=":540_10" function="internal">
         <lane id=":540_10_0" index="0" allow="aircraft" speed="9.00" length="17.71" width="15.00" shape="-1243.27,-82.99 -1238.35,-82.47 -1234.80,-83.80 -1232.62,-86.99 -1231.81,-92.03"/>
@@ -5927,10 +5931,10 @@
         <lane id=":542_1_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1231.39,-146.28 -1231.29,-170.23"/>
     </edge>
     <edge id=":542_2" function="internal">
-        <lane id=":542_2_0" index="0" allow="aircraft" speed="9.00" length="6.69" width="15.00" shape="-1231.39,-146.28 -1230.67,-151.50 -1229.93,-152.72"/>
+        <lane id=":542_2_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="-1231.39,-146.28 -1230.67,-151.50 -1228.46,-155.16 -1226.63,-156.21"/>
     </edge>
     <edge id=":542_10" function="internal">
-        <lane id=":542_10_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-1229.93,-152.72 -1228.46,-155.16 -1224.75,-157.28 -1219.56,-157.83"/>
+        <lane id=":542_10_0" index="0" allow="aircraft" speed="9.00" length="7.38" width="15.00" shape="-1226.63,-156.21 -1224.75,-157.28 -1219.56,-157.83"/>
     </edge>
     <edge id=":542_3" function="internal">
         <lane id=":542_3_0" index="0" allow="aircraft" speed="9.00" length="19.04" width="15.00" shape="-1219.56,-157.83 -1224.75,-157.28 -1228.46,-155.16 -1230.67,-151.50 -1231.39,-146.28"/>
@@ -5945,10 +5949,10 @@
         <lane id=":542_6_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1231.29,-170.23 -1231.39,-146.28"/>
     </edge>
     <edge id=":542_7" function="internal">
-        <lane id=":542_7_0" index="0" allow="aircraft" speed="9.00" length="6.95" width="15.00" shape="-1231.29,-170.23 -1232.10,-165.00 -1232.97,-163.59"/>
+        <lane id=":542_7_0" index="0" allow="aircraft" speed="9.00" length="11.62" width="15.00" shape="-1231.29,-170.23 -1232.10,-165.00 -1234.40,-161.28 -1236.08,-160.28"/>
     </edge>
     <edge id=":542_11" function="internal">
-        <lane id=":542_11_0" index="0" allow="aircraft" speed="9.00" length="12.40" width="15.00" shape="-1232.97,-163.59 -1234.40,-161.28 -1238.17,-159.05 -1243.42,-158.33"/>
+        <lane id=":542_11_0" index="0" allow="aircraft" speed="9.00" length="7.73" width="15.00" shape="-1236.08,-160.28 -1238.17,-159.05 -1243.42,-158.33"/>
     </edge>
     <edge id=":542_8" function="internal">
         <lane id=":542_8_0" index="0" allow="aircraft" speed="9.00" length="19.35" width="15.00" shape="-1243.42,-158.33 -1238.17,-159.05 -1234.40,-161.28 -1232.10,-165.00 -1231.29,-170.23"/>
@@ -5969,10 +5973,10 @@
         <lane id=":543_3_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1230.63,-234.10 -1230.78,-210.14"/>
     </edge>
     <edge id=":543_4" function="internal">
-        <lane id=":543_4_0" index="0" allow="aircraft" speed="9.00" length="6.24" width="15.00" shape="-1230.63,-234.10 -1231.36,-228.93 -1231.90,-228.06"/>
+        <lane id=":543_4_0" index="0" allow="aircraft" speed="9.00" length="11.49" width="15.00" shape="-1230.63,-234.10 -1231.36,-228.93 -1233.54,-225.43 -1235.45,-224.46"/>
     </edge>
     <edge id=":543_10" function="internal">
-        <lane id=":543_10_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-1231.90,-228.06 -1233.54,-225.43 -1237.18,-223.59 -1242.28,-223.41"/>
+        <lane id=":543_10_0" index="0" allow="aircraft" speed="9.00" length="7.04" width="15.00" shape="-1235.45,-224.46 -1237.18,-223.59 -1242.28,-223.41"/>
     </edge>
     <edge id=":543_5" function="internal">
         <lane id=":543_5_0" index="0" allow="aircraft" speed="9.00" length="18.53" width="15.00" shape="-1242.28,-223.41 -1237.18,-223.59 -1233.54,-225.43 -1231.36,-228.93 -1230.63,-234.10"/>
@@ -5987,10 +5991,10 @@
         <lane id=":543_8_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1230.78,-210.14 -1230.63,-234.10"/>
     </edge>
     <edge id=":543_9" function="internal">
-        <lane id=":543_9_0" index="0" allow="aircraft" speed="9.00" length="7.30" width="15.00" shape="-1230.78,-210.14 -1229.98,-215.42 -1229.00,-217.11"/>
+        <lane id=":543_9_0" index="0" allow="aircraft" speed="9.00" length="11.80" width="15.00" shape="-1230.78,-210.14 -1229.98,-215.42 -1227.72,-219.31 -1226.09,-220.40"/>
     </edge>
     <edge id=":543_11" function="internal">
-        <lane id=":543_11_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-1229.00,-217.11 -1227.72,-219.31 -1224.01,-221.80 -1218.84,-222.89"/>
+        <lane id=":543_11_0" index="0" allow="aircraft" speed="9.00" length="7.79" width="15.00" shape="-1226.09,-220.40 -1224.01,-221.80 -1218.84,-222.89"/>
     </edge>
     <edge id=":544_0" function="internal">
         <lane id=":544_0_0" index="0" allow="aircraft" speed="9.00" length="19.16" width="15.00" shape="-1230.65,-296.95 -1231.39,-302.18 -1233.63,-305.88 -1237.36,-308.03 -1242.57,-308.65"/>
@@ -5999,10 +6003,10 @@
         <lane id=":544_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1230.65,-296.95 -1230.55,-320.92"/>
     </edge>
     <edge id=":544_2" function="internal">
-        <lane id=":544_2_0" index="0" allow="aircraft" speed="9.00" length="6.51" width="15.00" shape="-1230.65,-296.95 -1229.91,-302.15 -1229.25,-303.22"/>
+        <lane id=":544_2_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="-1230.65,-296.95 -1229.91,-302.15 -1227.70,-305.75 -1225.86,-306.75"/>
     </edge>
     <edge id=":544_10" function="internal">
-        <lane id=":544_10_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="-1229.25,-303.22 -1227.70,-305.75 -1224.02,-307.74 -1218.87,-308.13"/>
+        <lane id=":544_10_0" index="0" allow="aircraft" speed="9.00" length="7.25" width="15.00" shape="-1225.86,-306.75 -1224.02,-307.74 -1218.87,-308.13"/>
     </edge>
     <edge id=":544_3" function="internal">
         <lane id=":544_3_0" index="0" allow="aircraft" speed="9.00" length="18.82" width="15.00" shape="-1218.87,-308.13 -1224.02,-307.74 -1227.70,-305.75 -1229.91,-302.15 -1230.65,-296.95"/>
@@ -6017,10 +6021,10 @@
         <lane id=":544_6_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1230.55,-320.92 -1230.65,-296.95"/>
     </edge>
     <edge id=":544_7" function="internal">
-        <lane id=":544_7_0" index="0" allow="aircraft" speed="9.00" length="7.09" width="15.00" shape="-1230.55,-320.92 -1231.34,-315.67 -1232.25,-314.14"/>
+        <lane id=":544_7_0" index="0" allow="aircraft" speed="9.00" length="11.72" width="15.00" shape="-1230.55,-320.92 -1231.34,-315.67 -1233.60,-311.87 -1235.29,-310.82"/>
     </edge>
     <edge id=":544_11" function="internal">
-        <lane id=":544_11_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-1232.25,-314.14 -1233.60,-311.87 -1237.35,-309.53 -1242.57,-308.65"/>
+        <lane id=":544_11_0" index="0" allow="aircraft" speed="9.00" length="7.73" width="15.00" shape="-1235.29,-310.82 -1237.35,-309.53 -1242.57,-308.65"/>
     </edge>
     <edge id=":544_8" function="internal">
         <lane id=":544_8_0" index="0" allow="aircraft" speed="9.00" length="19.45" width="15.00" shape="-1242.57,-308.65 -1237.35,-309.53 -1233.60,-311.87 -1231.34,-315.67 -1230.55,-320.92"/>
@@ -6035,10 +6039,10 @@
         <lane id=":545_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-862.23,410.35 -886.19,410.23"/>
     </edge>
     <edge id=":545_2" function="internal">
-        <lane id=":545_2_0" index="0" allow="aircraft" speed="10.06" length="6.90" width="15.00" shape="-862.23,410.35 -867.46,409.58 -868.84,408.74"/>
+        <lane id=":545_2_0" index="0" allow="aircraft" speed="10.06" length="11.67" width="15.00" shape="-862.23,410.35 -867.46,409.58 -871.18,407.31 -872.21,405.57"/>
     </edge>
     <edge id=":545_12" function="internal">
-        <lane id=":545_12_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="-868.84,408.74 -871.18,407.31 -873.39,403.56 -874.08,398.33"/>
+        <lane id=":545_12_0" index="0" allow="aircraft" speed="10.06" length="7.61" width="15.00" shape="-872.21,405.57 -873.39,403.56 -874.08,398.33"/>
     </edge>
     <edge id=":545_3" function="internal">
         <lane id=":545_3_0" index="0" allow="aircraft" speed="10.06" length="19.28" width="15.00" shape="-874.08,398.33 -873.39,403.56 -871.18,407.31 -867.46,409.58 -862.23,410.35"/>
@@ -6056,10 +6060,10 @@
         <lane id=":545_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-886.19,410.23 -862.23,410.35"/>
     </edge>
     <edge id=":545_8" function="internal">
-        <lane id=":545_8_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-886.19,410.23 -880.95,411.00 -879.55,411.86"/>
+        <lane id=":545_8_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-886.19,410.23 -880.95,411.00 -877.22,413.27 -876.19,415.01"/>
     </edge>
     <edge id=":545_13" function="internal">
-        <lane id=":545_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-879.55,411.86 -877.22,413.27 -875.00,417.03 -874.27,422.27"/>
+        <lane id=":545_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-876.19,415.01 -875.00,417.03 -874.27,422.27"/>
     </edge>
     <edge id=":545_9" function="internal">
         <lane id=":545_9_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-874.27,422.27 -875.00,417.03 -877.22,413.27 -880.95,411.00 -886.19,410.23"/>
@@ -6074,10 +6078,10 @@
         <lane id=":546_0_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-873.22,297.56 -873.22,321.49"/>
     </edge>
     <edge id=":546_1" function="internal">
-        <lane id=":546_1_0" index="0" allow="aircraft" speed="9.00" length="6.60" width="15.00" shape="-873.22,297.56 -873.90,302.77 -874.60,303.93"/>
+        <lane id=":546_1_0" index="0" allow="aircraft" speed="9.00" length="11.63" width="15.00" shape="-873.22,297.56 -873.90,302.77 -876.09,306.41 -877.94,307.46"/>
     </edge>
     <edge id=":546_6" function="internal">
-        <lane id=":546_6_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-874.60,303.93 -876.09,306.41 -879.77,308.50 -884.95,309.02"/>
+        <lane id=":546_6_0" index="0" allow="aircraft" speed="9.00" length="7.32" width="15.00" shape="-877.94,307.46 -879.77,308.50 -884.95,309.02"/>
     </edge>
     <edge id=":546_2" function="internal">
         <lane id=":546_2_0" index="0" allow="aircraft" speed="9.00" length="18.94" width="15.00" shape="-884.95,309.02 -879.77,308.50 -876.09,306.41 -873.90,302.77 -873.22,297.56"/>
@@ -6095,10 +6099,10 @@
         <lane id=":548_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-872.99,206.61 -873.22,230.55"/>
     </edge>
     <edge id=":548_1" function="internal">
-        <lane id=":548_1_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="-872.99,206.61 -873.79,211.83 -874.61,213.16"/>
+        <lane id=":548_1_0" index="0" allow="aircraft" speed="9.00" length="11.64" width="15.00" shape="-872.99,206.61 -873.79,211.83 -876.06,215.52 -877.82,216.53"/>
     </edge>
     <edge id=":548_6" function="internal">
-        <lane id=":548_6_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-874.61,213.16 -876.06,215.52 -879.81,217.68 -885.04,218.32"/>
+        <lane id=":548_6_0" index="0" allow="aircraft" speed="9.00" length="7.57" width="15.00" shape="-877.82,216.53 -879.81,217.68 -885.04,218.32"/>
     </edge>
     <edge id=":548_2" function="internal">
         <lane id=":548_2_0" index="0" allow="aircraft" speed="9.00" length="19.21" width="15.00" shape="-885.04,218.32 -879.81,217.68 -876.06,215.52 -873.79,211.83 -872.99,206.61"/>
@@ -6128,10 +6132,10 @@
         <lane id=":549_4_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-872.76,184.12 -872.52,160.18"/>
     </edge>
     <edge id=":549_5" function="internal">
-        <lane id=":549_5_0" index="0" allow="aircraft" speed="9.00" length="7.18" width="15.00" shape="-872.76,184.12 -871.97,178.85 -871.02,177.25"/>
+        <lane id=":549_5_0" index="0" allow="aircraft" speed="9.00" length="11.79" width="15.00" shape="-872.76,184.12 -871.97,178.85 -869.70,175.02 -868.01,173.93"/>
     </edge>
     <edge id=":549_6" function="internal">
-        <lane id=":549_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-871.02,177.25 -869.70,175.02 -865.97,172.61 -860.78,171.64"/>
+        <lane id=":549_6_0" index="0" allow="aircraft" speed="9.00" length="7.71" width="15.00" shape="-868.01,173.93 -865.97,172.61 -860.78,171.64"/>
     </edge>
     <edge id=":550_0" function="internal">
         <lane id=":550_0_0" index="0" allow="aircraft" speed="9.00" length="20.98" width="15.00" shape="-861.41,126.16 -866.15,128.83 -869.55,132.45 -871.62,137.02 -872.35,142.53"/>
@@ -6146,10 +6150,10 @@
         <lane id=":550_3_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-872.23,118.56 -872.35,142.53"/>
     </edge>
     <edge id=":550_4" function="internal">
-        <lane id=":550_4_0" index="0" allow="aircraft" speed="9.00" length="5.73" width="15.00" shape="-872.23,118.56 -872.94,123.67 -873.25,124.15"/>
+        <lane id=":550_4_0" index="0" allow="aircraft" speed="9.00" length="11.29" width="15.00" shape="-872.23,118.56 -872.94,123.67 -875.08,127.01 -877.07,127.88"/>
     </edge>
     <edge id=":550_10" function="internal">
-        <lane id=":550_10_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-873.25,124.15 -875.08,127.01 -878.65,128.57 -883.64,128.35"/>
+        <lane id=":550_10_0" index="0" allow="aircraft" speed="9.00" length="6.71" width="15.00" shape="-877.07,127.88 -878.65,128.57 -883.64,128.35"/>
     </edge>
     <edge id=":550_5" function="internal">
         <lane id=":550_5_0" index="0" allow="aircraft" speed="9.00" length="18.01" width="15.00" shape="-883.64,128.35 -878.65,128.57 -875.08,127.01 -872.94,123.67 -872.23,118.56"/>
@@ -6164,10 +6168,10 @@
         <lane id=":550_8_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-872.35,142.53 -872.23,118.56"/>
     </edge>
     <edge id=":550_9" function="internal">
-        <lane id=":550_9_0" index="0" allow="aircraft" speed="9.00" length="8.74" width="15.00" shape="-872.35,142.53 -871.62,137.02 -870.31,134.12"/>
+        <lane id=":550_9_0" index="0" allow="aircraft" speed="9.00" length="12.54" width="15.00" shape="-872.35,142.53 -871.62,137.02 -869.55,132.45 -868.20,131.01"/>
     </edge>
     <edge id=":550_11" function="internal">
-        <lane id=":550_11_0" index="0" allow="aircraft" speed="9.00" length="12.24" width="15.00" shape="-870.31,134.12 -869.55,132.45 -866.15,128.83 -861.41,126.16"/>
+        <lane id=":550_11_0" index="0" allow="aircraft" speed="9.00" length="8.44" width="15.00" shape="-868.20,131.01 -866.15,128.83 -861.41,126.16"/>
     </edge>
     <edge id=":551_0" function="internal">
         <lane id=":551_0_0" index="0" allow="aircraft" speed="9.00" length="19.39" width="15.00" shape="-872.25,37.01 -873.00,31.75 -875.24,27.97 -878.97,25.66 -884.20,24.84"/>
@@ -6179,10 +6183,10 @@
         <lane id=":551_2_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-872.19,13.03 -872.25,37.01"/>
     </edge>
     <edge id=":551_3" function="internal">
-        <lane id=":551_3_0" index="0" allow="aircraft" speed="9.00" length="6.88" width="15.00" shape="-872.19,13.03 -872.96,18.26 -873.79,19.61"/>
+        <lane id=":551_3_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="-872.19,13.03 -872.96,18.26 -875.22,21.97 -876.96,22.99"/>
     </edge>
     <edge id=":551_6" function="internal">
-        <lane id=":551_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-873.79,19.61 -875.22,21.97 -878.97,24.16 -884.20,24.84"/>
+        <lane id=":551_6_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="-876.96,22.99 -878.97,24.16 -884.20,24.84"/>
     </edge>
     <edge id=":551_4" function="internal">
         <lane id=":551_4_0" index="0" allow="aircraft" speed="9.00" length="19.25" width="15.00" shape="-884.20,24.84 -878.97,24.16 -875.22,21.97 -872.96,18.26 -872.19,13.03"/>
@@ -6203,10 +6207,10 @@
         <lane id=":552_3_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-871.52,-84.70 -871.80,-60.78"/>
     </edge>
     <edge id=":552_4" function="internal">
-        <lane id=":552_4_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="-871.52,-84.70 -872.36,-79.50 -873.19,-78.17"/>
+        <lane id=":552_4_0" index="0" allow="aircraft" speed="9.00" length="11.58" width="15.00" shape="-871.52,-84.70 -872.36,-79.50 -874.66,-75.82 -876.38,-74.85"/>
     </edge>
     <edge id=":552_10" function="internal">
-        <lane id=":552_10_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-873.19,-78.17 -874.66,-75.82 -878.43,-73.68 -883.66,-73.07"/>
+        <lane id=":552_10_0" index="0" allow="aircraft" speed="9.00" length="7.62" width="15.00" shape="-876.38,-74.85 -878.43,-73.68 -883.66,-73.07"/>
     </edge>
     <edge id=":552_5" function="internal">
         <lane id=":552_5_0" index="0" allow="aircraft" speed="9.00" length="19.21" width="15.00" shape="-883.66,-73.07 -878.43,-73.68 -874.66,-75.82 -872.36,-79.50 -871.52,-84.70"/>
@@ -6221,19 +6225,19 @@
         <lane id=":552_8_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-871.80,-60.78 -871.52,-84.70"/>
     </edge>
     <edge id=":552_9" function="internal">
-        <lane id=":552_9_0" index="0" allow="aircraft" speed="9.00" length="7.58" width="15.00" shape="-871.80,-60.78 -871.05,-66.11 -870.00,-68.03"/>
+        <lane id=":552_9_0" index="0" allow="aircraft" speed="9.00" length="12.04" width="15.00" shape="-871.80,-60.78 -871.05,-66.11 -868.86,-70.14 -867.20,-71.37"/>
     </edge>
     <edge id=":552_11" function="internal">
-        <lane id=":552_11_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="-870.00,-68.03 -868.86,-70.14 -865.22,-72.85 -860.14,-74.26"/>
+        <lane id=":552_11_0" index="0" allow="aircraft" speed="9.00" length="7.75" width="15.00" shape="-867.20,-71.37 -865.22,-72.85 -860.14,-74.26"/>
     </edge>
     <edge id=":554_0" function="internal">
         <lane id=":554_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-870.83,-164.80 -870.84,-140.82"/>
     </edge>
     <edge id=":554_1" function="internal">
-        <lane id=":554_1_0" index="0" allow="aircraft" speed="9.00" length="6.66" width="15.00" shape="-870.83,-164.80 -871.56,-159.59 -872.28,-158.39"/>
+        <lane id=":554_1_0" index="0" allow="aircraft" speed="9.00" length="11.61" width="15.00" shape="-870.83,-164.80 -871.56,-159.59 -873.77,-155.94 -875.58,-154.92"/>
     </edge>
     <edge id=":554_6" function="internal">
-        <lane id=":554_6_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-872.28,-158.39 -873.77,-155.94 -877.47,-153.85 -882.66,-153.32"/>
+        <lane id=":554_6_0" index="0" allow="aircraft" speed="9.00" length="7.39" width="15.00" shape="-875.58,-154.92 -877.47,-153.85 -882.66,-153.32"/>
     </edge>
     <edge id=":554_2" function="internal">
         <lane id=":554_2_0" index="0" allow="aircraft" speed="9.00" length="19.00" width="15.00" shape="-882.66,-153.32 -877.47,-153.85 -873.77,-155.94 -871.56,-159.59 -870.83,-164.80"/>
@@ -6254,10 +6258,10 @@
         <lane id=":555_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-870.92,-210.85 -870.85,-234.81"/>
     </edge>
     <edge id=":555_2" function="internal">
-        <lane id=":555_2_0" index="0" allow="aircraft" speed="9.00" length="5.74" width="15.00" shape="-870.92,-210.85 -870.22,-215.96 -869.91,-216.45"/>
+        <lane id=":555_2_0" index="0" allow="aircraft" speed="9.00" length="11.30" width="15.00" shape="-870.92,-210.85 -870.22,-215.96 -868.09,-219.30 -866.10,-220.18"/>
     </edge>
     <edge id=":555_10" function="internal">
-        <lane id=":555_10_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-869.91,-216.45 -868.09,-219.30 -864.52,-220.88 -859.53,-220.68"/>
+        <lane id=":555_10_0" index="0" allow="aircraft" speed="9.00" length="6.73" width="15.00" shape="-866.10,-220.18 -864.52,-220.88 -859.53,-220.68"/>
     </edge>
     <edge id=":555_3" function="internal">
         <lane id=":555_3_0" index="0" allow="aircraft" speed="9.00" length="18.02" width="15.00" shape="-859.53,-220.68 -864.52,-220.88 -868.09,-219.30 -870.22,-215.96 -870.92,-210.85"/>
@@ -6272,10 +6276,10 @@
         <lane id=":555_6_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-870.85,-234.81 -870.92,-210.85"/>
     </edge>
     <edge id=":555_7" function="internal">
-        <lane id=":555_7_0" index="0" allow="aircraft" speed="9.00" length="6.44" width="15.00" shape="-870.85,-234.81 -871.63,-229.64 -872.27,-228.62"/>
+        <lane id=":555_7_0" index="0" allow="aircraft" speed="9.00" length="11.47" width="15.00" shape="-870.85,-234.81 -871.63,-229.64 -873.86,-226.08 -875.66,-225.13"/>
     </edge>
     <edge id=":555_11" function="internal">
-        <lane id=":555_11_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="-872.27,-228.62 -873.86,-226.08 -877.54,-224.14 -882.69,-223.83"/>
+        <lane id=":555_11_0" index="0" allow="aircraft" speed="9.00" length="7.28" width="15.00" shape="-875.66,-225.13 -877.54,-224.14 -882.69,-223.83"/>
     </edge>
     <edge id=":555_8" function="internal">
         <lane id=":555_8_0" index="0" allow="aircraft" speed="9.00" length="18.75" width="15.00" shape="-882.69,-223.83 -877.54,-224.14 -873.86,-226.08 -871.63,-229.64 -870.85,-234.81"/>
@@ -6287,10 +6291,10 @@
         <lane id=":556_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-870.25,-316.34 -870.39,-292.38"/>
     </edge>
     <edge id=":556_1" function="internal">
-        <lane id=":556_1_0" index="0" allow="aircraft" speed="9.00" length="6.91" width="15.00" shape="-870.25,-316.34 -871.02,-311.10 -871.85,-309.72"/>
+        <lane id=":556_1_0" index="0" allow="aircraft" speed="9.00" length="11.70" width="15.00" shape="-870.25,-316.34 -871.02,-311.10 -873.27,-307.37 -875.03,-306.33"/>
     </edge>
     <edge id=":556_6" function="internal">
-        <lane id=":556_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-871.85,-309.72 -873.27,-307.37 -877.02,-305.16 -882.26,-304.46"/>
+        <lane id=":556_6_0" index="0" allow="aircraft" speed="9.00" length="7.60" width="15.00" shape="-875.03,-306.33 -877.02,-305.16 -882.26,-304.46"/>
     </edge>
     <edge id=":556_2" function="internal">
         <lane id=":556_2_0" index="0" allow="aircraft" speed="9.00" length="19.29" width="15.00" shape="-882.26,-304.46 -877.02,-305.16 -873.27,-307.37 -871.02,-311.10 -870.25,-316.34"/>
@@ -6308,10 +6312,10 @@
         <lane id=":557_0_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="-609.62,411.92 -633.52,411.56"/>
     </edge>
     <edge id=":557_1" function="internal">
-        <lane id=":557_1_0" index="0" allow="aircraft" speed="9.00" length="7.63" width="15.00" shape="-609.62,411.92 -614.93,411.06 -616.89,409.96"/>
+        <lane id=":557_1_0" index="0" allow="aircraft" speed="9.00" length="11.91" width="15.00" shape="-609.62,411.92 -614.93,411.06 -618.95,408.80 -620.09,407.25"/>
     </edge>
     <edge id=":557_6" function="internal">
-        <lane id=":557_6_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="-616.89,409.96 -618.95,408.80 -621.67,405.12 -623.09,400.04"/>
+        <lane id=":557_6_0" index="0" allow="aircraft" speed="9.00" length="7.93" width="15.00" shape="-620.09,407.25 -621.67,405.12 -623.09,400.04"/>
     </edge>
     <edge id=":557_2" function="internal">
         <lane id=":557_2_0" index="0" allow="aircraft" speed="9.00" length="19.84" width="15.00" shape="-623.09,400.04 -621.67,405.12 -618.95,408.80 -614.93,411.06 -609.62,411.92"/>
@@ -6341,10 +6345,10 @@
         <lane id=":558_4_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="-563.67,401.68 -568.86,424.29"/>
     </edge>
     <edge id=":558_5" function="internal">
-        <lane id=":558_5_0" index="0" allow="aircraft" speed="10.79" length="7.57" width="15.00" shape="-563.67,401.68 -565.65,405.81 -567.76,407.93"/>
+        <lane id=":558_5_0" index="0" allow="aircraft" speed="10.79" length="7.72" width="15.00" shape="-563.67,401.68 -565.65,405.81 -567.87,408.04"/>
     </edge>
     <edge id=":558_12" function="internal">
-        <lane id=":558_12_0" index="0" allow="aircraft" speed="10.79" length="11.75" width="15.00" shape="-567.76,407.93 -569.18,409.36 -573.58,411.83 -578.18,412.69"/>
+        <lane id=":558_12_0" index="0" allow="aircraft" speed="10.79" length="11.59" width="15.00" shape="-567.87,408.04 -569.18,409.36 -573.58,411.83 -578.18,412.69"/>
     </edge>
     <edge id=":558_6" function="internal">
         <lane id=":558_6_0" index="0" allow="aircraft" speed="10.94" length="19.98" width="15.00" shape="-578.18,412.69 -572.80,412.12 -568.59,410.09 -565.55,406.61 -563.67,401.68"/>
@@ -6362,10 +6366,10 @@
         <lane id=":558_10_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="-568.86,424.29 -563.67,401.68"/>
     </edge>
     <edge id=":558_11" function="internal">
-        <lane id=":558_11_0" index="0" allow="aircraft" speed="10.87" length="7.63" width="15.00" shape="-568.86,424.29 -566.87,420.16 -564.73,417.99"/>
+        <lane id=":558_11_0" index="0" allow="aircraft" speed="10.87" length="7.79" width="15.00" shape="-568.86,424.29 -566.87,420.16 -564.63,417.88"/>
     </edge>
     <edge id=":558_13" function="internal">
-        <lane id=":558_13_0" index="0" allow="aircraft" speed="10.87" length="11.78" width="15.00" shape="-564.73,417.99 -563.33,416.57 -558.91,414.05 -554.30,413.14"/>
+        <lane id=":558_13_0" index="0" allow="aircraft" speed="10.87" length="11.63" width="15.00" shape="-564.63,417.88 -563.33,416.57 -558.91,414.05 -554.30,413.14"/>
     </edge>
     <edge id=":559_0" function="internal">
         <lane id=":559_0_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-1635.33,-524.12 -1640.57,-523.40 -1644.33,-521.18 -1646.60,-517.45 -1647.37,-512.21"/>
@@ -6383,10 +6387,10 @@
         <lane id=":559_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1647.25,-536.17 -1647.37,-512.21"/>
     </edge>
     <edge id=":559_5" function="internal">
-        <lane id=":559_5_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-1647.25,-536.17 -1648.03,-530.93 -1648.89,-529.52"/>
+        <lane id=":559_5_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="-1647.25,-536.17 -1648.03,-530.93 -1650.29,-527.19 -1652.03,-526.16"/>
     </edge>
     <edge id=":559_12" function="internal">
-        <lane id=":559_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1648.89,-529.52 -1650.29,-527.19 -1654.05,-524.96 -1659.30,-524.22"/>
+        <lane id=":559_12_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="-1652.03,-526.16 -1654.05,-524.96 -1659.30,-524.22"/>
     </edge>
     <edge id=":559_6" function="internal">
         <lane id=":559_6_0" index="0" allow="aircraft" speed="10.10" length="19.35" width="15.00" shape="-1659.30,-524.22 -1654.05,-524.96 -1650.29,-527.19 -1648.03,-530.93 -1647.25,-536.17"/>
@@ -6404,10 +6408,10 @@
         <lane id=":559_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1647.37,-512.21 -1647.25,-536.17"/>
     </edge>
     <edge id=":559_11" function="internal">
-        <lane id=":559_11_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-1647.37,-512.21 -1646.60,-517.45 -1645.75,-518.85"/>
+        <lane id=":559_11_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="-1647.37,-512.21 -1646.60,-517.45 -1644.33,-521.18 -1642.59,-522.21"/>
     </edge>
     <edge id=":559_13" function="internal">
-        <lane id=":559_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1645.75,-518.85 -1644.33,-521.18 -1640.57,-523.40 -1635.33,-524.12"/>
+        <lane id=":559_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1642.59,-522.21 -1640.57,-523.40 -1635.33,-524.12"/>
     </edge>
     <edge id=":560_0" function="internal">
         <lane id=":560_0_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1635.86,-423.81 -1641.10,-423.09 -1644.86,-420.86 -1647.13,-417.13 -1647.90,-411.89"/>
@@ -6416,10 +6420,10 @@
         <lane id=":560_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1635.86,-423.81 -1659.82,-423.93"/>
     </edge>
     <edge id=":560_2" function="internal">
-        <lane id=":560_2_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-1635.86,-423.81 -1641.10,-424.59 -1642.50,-425.44"/>
+        <lane id=":560_2_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-1635.86,-423.81 -1641.10,-424.59 -1644.83,-426.85 -1645.86,-428.59"/>
     </edge>
     <edge id=":560_12" function="internal">
-        <lane id=":560_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1642.50,-425.44 -1644.83,-426.85 -1647.06,-430.61 -1647.78,-435.85"/>
+        <lane id=":560_12_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1645.86,-428.59 -1647.06,-430.61 -1647.78,-435.85"/>
     </edge>
     <edge id=":560_3" function="internal">
         <lane id=":560_3_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1647.78,-435.85 -1647.06,-430.61 -1644.83,-426.85 -1641.10,-424.59 -1635.86,-423.81"/>
@@ -6437,10 +6441,10 @@
         <lane id=":560_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1659.82,-423.93 -1635.86,-423.81"/>
     </edge>
     <edge id=":560_8" function="internal">
-        <lane id=":560_8_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-1659.82,-423.93 -1654.58,-423.15 -1653.18,-422.30"/>
+        <lane id=":560_8_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-1659.82,-423.93 -1654.58,-423.15 -1650.85,-420.89 -1649.82,-419.15"/>
     </edge>
     <edge id=":560_13" function="internal">
-        <lane id=":560_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1653.18,-422.30 -1650.85,-420.89 -1648.62,-417.13 -1647.90,-411.89"/>
+        <lane id=":560_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1649.82,-419.15 -1648.62,-417.13 -1647.90,-411.89"/>
     </edge>
     <edge id=":560_9" function="internal">
         <lane id=":560_9_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1647.90,-411.89 -1648.62,-417.13 -1650.85,-420.89 -1654.58,-423.15 -1659.82,-423.93"/>
@@ -6458,10 +6462,10 @@
         <lane id=":561_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1636.64,-272.65 -1660.60,-272.80"/>
     </edge>
     <edge id=":561_2" function="internal">
-        <lane id=":561_2_0" index="0" allow="aircraft" speed="10.10" length="6.94" width="15.00" shape="-1636.64,-272.65 -1641.88,-273.44 -1643.29,-274.30"/>
+        <lane id=":561_2_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="-1636.64,-272.65 -1641.88,-273.44 -1645.61,-275.71 -1646.64,-277.45"/>
     </edge>
     <edge id=":561_12" function="internal">
-        <lane id=":561_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1643.29,-274.30 -1645.61,-275.71 -1647.84,-279.48 -1648.56,-284.72"/>
+        <lane id=":561_12_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="-1646.64,-277.45 -1647.84,-279.48 -1648.56,-284.72"/>
     </edge>
     <edge id=":561_3" function="internal">
         <lane id=":561_3_0" index="0" allow="aircraft" speed="10.10" length="19.33" width="15.00" shape="-1648.56,-284.72 -1647.84,-279.48 -1645.61,-275.71 -1641.88,-273.44 -1636.64,-272.65"/>
@@ -6479,10 +6483,10 @@
         <lane id=":561_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1660.60,-272.80 -1636.64,-272.65"/>
     </edge>
     <edge id=":561_8" function="internal">
-        <lane id=":561_8_0" index="0" allow="aircraft" speed="10.05" length="6.88" width="15.00" shape="-1660.60,-272.80 -1655.37,-272.03 -1654.02,-271.20"/>
+        <lane id=":561_8_0" index="0" allow="aircraft" speed="10.05" length="11.67" width="15.00" shape="-1660.60,-272.80 -1655.37,-272.03 -1651.66,-269.77 -1650.63,-268.01"/>
     </edge>
     <edge id=":561_13" function="internal">
-        <lane id=":561_13_0" index="0" allow="aircraft" speed="10.05" length="12.37" width="15.00" shape="-1654.02,-271.20 -1651.66,-269.77 -1649.47,-266.02 -1648.80,-260.79"/>
+        <lane id=":561_13_0" index="0" allow="aircraft" speed="10.05" length="7.58" width="15.00" shape="-1650.63,-268.01 -1649.47,-266.02 -1648.80,-260.79"/>
     </edge>
     <edge id=":561_9" function="internal">
         <lane id=":561_9_0" index="0" allow="aircraft" speed="10.05" length="19.25" width="15.00" shape="-1648.80,-260.79 -1649.47,-266.02 -1651.66,-269.77 -1655.37,-272.03 -1660.60,-272.80"/>
@@ -6503,10 +6507,10 @@
         <lane id=":562_2_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="-1650.39,-151.76 -1650.42,-127.85"/>
     </edge>
     <edge id=":562_3" function="internal">
-        <lane id=":562_3_0" index="0" allow="aircraft" speed="9.00" length="6.66" width="15.00" shape="-1650.39,-151.76 -1651.21,-146.57 -1651.96,-145.38"/>
+        <lane id=":562_3_0" index="0" allow="aircraft" speed="9.00" length="11.47" width="15.00" shape="-1650.39,-151.76 -1651.21,-146.57 -1653.49,-142.95 -1655.18,-142.02"/>
     </edge>
     <edge id=":562_6" function="internal">
-        <lane id=":562_6_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-1651.96,-145.38 -1653.49,-142.95 -1657.22,-140.90 -1662.41,-140.42"/>
+        <lane id=":562_6_0" index="0" allow="aircraft" speed="9.00" length="7.53" width="15.00" shape="-1655.18,-142.02 -1657.22,-140.90 -1662.41,-140.42"/>
     </edge>
     <edge id=":562_4" function="internal">
         <lane id=":562_4_0" index="0" allow="aircraft" speed="9.00" length="19.00" width="15.00" shape="-1662.41,-140.42 -1657.22,-140.90 -1653.49,-142.95 -1651.21,-146.57 -1650.39,-151.76"/>
@@ -6536,22 +6540,22 @@
         <lane id=":563_6_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1649.98,-92.63 -1649.83,-68.67"/>
     </edge>
     <edge id=":563_7" function="internal">
-        <lane id=":563_7_0" index="0" allow="aircraft" speed="9.00" length="6.77" width="15.00" shape="-1649.98,-92.63 -1650.51,-86.97 -1650.87,-85.94"/>
+        <lane id=":563_7_0" index="0" allow="aircraft" speed="9.00" length="5.34" width="15.00" shape="-1649.98,-92.63 -1650.48,-87.31"/>
     </edge>
     <edge id=":563_8" function="internal">
-        <lane id=":563_8_0" index="0" allow="aircraft" speed="9.00" length="6.66" width="15.00" shape="-1649.98,-92.63 -1650.64,-87.30 -1651.23,-86.15"/>
+        <lane id=":563_8_0" index="0" allow="aircraft" speed="9.00" length="5.62" width="15.00" shape="-1649.98,-92.63 -1650.64,-87.30 -1650.75,-87.08"/>
     </edge>
     <edge id=":563_9" function="internal">
-        <lane id=":563_9_0" index="0" allow="aircraft" speed="9.00" length="6.47" width="15.00" shape="-1649.98,-92.63 -1651.01,-88.48 -1652.31,-86.71"/>
+        <lane id=":563_9_0" index="0" allow="aircraft" speed="9.00" length="9.88" width="15.00" shape="-1649.98,-92.63 -1651.01,-88.48 -1653.77,-84.73 -1654.54,-84.18"/>
     </edge>
     <edge id=":563_24" function="internal">
-        <lane id=":563_24_0" index="0" allow="aircraft" speed="9.00" length="15.10" width="15.00" shape="-1650.87,-85.94 -1652.27,-81.96 -1655.24,-77.60 -1659.43,-73.88"/>
+        <lane id=":563_24_0" index="0" allow="aircraft" speed="9.00" length="16.53" width="15.00" shape="-1650.48,-87.31 -1650.51,-86.97 -1652.27,-81.96 -1655.24,-77.60 -1659.43,-73.88"/>
     </edge>
     <edge id=":563_25" function="internal">
-        <lane id=":563_25_0" index="0" allow="aircraft" speed="9.00" length="13.06" width="15.00" shape="-1651.23,-86.15 -1652.76,-83.25 -1656.34,-80.50 -1661.39,-79.03"/>
+        <lane id=":563_25_0" index="0" allow="aircraft" speed="9.00" length="14.10" width="15.00" shape="-1650.75,-87.08 -1652.76,-83.25 -1656.34,-80.50 -1661.39,-79.03"/>
     </edge>
     <edge id=":563_26" function="internal">
-        <lane id=":563_26_0" index="0" allow="aircraft" speed="9.00" length="11.38" width="15.00" shape="-1652.31,-86.71 -1653.77,-84.73 -1657.56,-82.03 -1661.72,-81.08"/>
+        <lane id=":563_26_0" index="0" allow="aircraft" speed="9.00" length="7.97" width="15.00" shape="-1654.54,-84.18 -1657.56,-82.03 -1661.72,-81.08"/>
     </edge>
     <edge id=":563_10" function="internal">
         <lane id=":563_10_0" index="0" allow="aircraft" speed="9.00" length="18.99" width="15.00" shape="-1661.72,-81.08 -1656.53,-81.65 -1652.84,-83.76 -1650.66,-87.42 -1649.98,-92.63"/>
@@ -6593,25 +6597,25 @@
         <lane id=":563_22_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1649.83,-68.67 -1649.98,-92.63"/>
     </edge>
     <edge id=":563_23" function="internal">
-        <lane id=":563_23_0" index="0" allow="aircraft" speed="9.85" length="6.91" width="15.00" shape="-1649.83,-68.67 -1648.75,-72.92 -1647.26,-74.96"/>
+        <lane id=":563_23_0" index="0" allow="aircraft" speed="9.85" length="7.05" width="15.00" shape="-1649.83,-68.67 -1648.75,-72.92 -1647.18,-75.08"/>
     </edge>
     <edge id=":563_27" function="internal">
-        <lane id=":563_27_0" index="0" allow="aircraft" speed="9.85" length="11.36" width="15.00" shape="-1647.26,-74.96 -1645.95,-76.76 -1642.10,-79.54 -1637.85,-80.60"/>
+        <lane id=":563_27_0" index="0" allow="aircraft" speed="9.85" length="11.21" width="15.00" shape="-1647.18,-75.08 -1645.95,-76.76 -1642.10,-79.54 -1637.85,-80.60"/>
     </edge>
     <edge id=":564_0" function="internal">
         <lane id=":564_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1649.85,-7.51 -1650.00,16.45"/>
     </edge>
     <edge id=":564_1" function="internal">
-        <lane id=":564_1_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="-1649.85,-7.51 -1650.58,-2.19 -1651.36,-0.78"/>
+        <lane id=":564_1_0" index="0" allow="aircraft" speed="9.00" length="6.46" width="15.00" shape="-1649.85,-7.51 -1650.58,-2.19 -1651.10,-1.23"/>
     </edge>
     <edge id=":564_2" function="internal">
-        <lane id=":564_2_0" index="0" allow="aircraft" speed="9.00" length="6.85" width="15.00" shape="-1649.85,-7.51 -1650.93,-3.24 -1652.36,-1.26"/>
+        <lane id=":564_2_0" index="0" allow="aircraft" speed="9.00" length="10.15" width="15.00" shape="-1649.85,-7.51 -1650.93,-3.24 -1653.72,0.62 -1654.52,1.20"/>
     </edge>
     <edge id=":564_10" function="internal">
-        <lane id=":564_10_0" index="0" allow="aircraft" speed="9.00" length="12.69" width="15.00" shape="-1651.36,-0.78 -1652.77,1.79 -1656.42,4.41 -1661.53,5.68"/>
+        <lane id=":564_10_0" index="0" allow="aircraft" speed="9.00" length="13.21" width="15.00" shape="-1651.10,-1.23 -1652.77,1.79 -1656.42,4.41 -1661.53,5.68"/>
     </edge>
     <edge id=":564_11" function="internal">
-        <lane id=":564_11_0" index="0" allow="aircraft" speed="9.00" length="11.49" width="15.00" shape="-1652.36,-1.26 -1653.72,0.62 -1657.58,3.42 -1661.85,4.51"/>
+        <lane id=":564_11_0" index="0" allow="aircraft" speed="9.00" length="8.19" width="15.00" shape="-1654.52,1.20 -1657.58,3.42 -1661.85,4.51"/>
     </edge>
     <edge id=":564_3" function="internal">
         <lane id=":564_3_0" index="0" allow="aircraft" speed="9.00" length="19.36" width="15.00" shape="-1661.85,4.51 -1656.60,3.75 -1652.85,1.49 -1650.60,-2.26 -1649.85,-7.51"/>
@@ -6638,10 +6642,10 @@
         <lane id=":565_0_0" index="0" allow="aircraft" speed="12.86" length="19.98" width="15.00" shape="-1650.58,62.27 -1650.89,82.25"/>
     </edge>
     <edge id=":565_1" function="internal">
-        <lane id=":565_1_0" index="0" allow="aircraft" speed="9.00" length="4.56" width="15.00" shape="-1650.58,62.27 -1651.27,66.65 -1651.34,66.76"/>
+        <lane id=":565_1_0" index="0" allow="aircraft" speed="9.00" length="9.54" width="15.00" shape="-1650.58,62.27 -1651.27,66.65 -1653.18,69.78 -1654.43,70.52"/>
     </edge>
     <edge id=":565_6" function="internal">
-        <lane id=":565_6_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="-1651.34,66.76 -1653.18,69.78 -1656.34,71.66 -1660.73,72.29"/>
+        <lane id=":565_6_0" index="0" allow="aircraft" speed="9.00" length="6.67" width="15.00" shape="-1654.43,70.52 -1656.34,71.66 -1660.73,72.29"/>
     </edge>
     <edge id=":565_2" function="internal">
         <lane id=":565_2_0" index="0" allow="aircraft" speed="9.00" length="16.21" width="15.00" shape="-1660.73,72.29 -1656.34,71.66 -1653.18,69.78 -1651.27,66.65 -1650.58,62.27"/>
@@ -6665,10 +6669,10 @@
         <lane id=":566_2_0" index="0" allow="aircraft" speed="12.86" length="20.01" width="15.00" shape="-1650.98,87.37 -1651.14,107.38"/>
     </edge>
     <edge id=":566_3" function="internal">
-        <lane id=":566_3_0" index="0" allow="aircraft" speed="9.00" length="6.15" width="15.00" shape="-1650.98,87.37 -1651.62,91.98 -1652.23,93.34"/>
+        <lane id=":566_3_0" index="0" allow="aircraft" speed="9.00" length="10.15" width="15.00" shape="-1650.98,87.37 -1651.62,91.98 -1653.36,95.84 -1654.21,96.77"/>
     </edge>
     <edge id=":566_6" function="internal">
-        <lane id=":566_6_0" index="0" allow="aircraft" speed="9.00" length="11.54" width="15.00" shape="-1652.23,93.34 -1653.36,95.84 -1656.20,98.95 -1660.14,101.30"/>
+        <lane id=":566_6_0" index="0" allow="aircraft" speed="9.00" length="7.54" width="15.00" shape="-1654.21,96.77 -1656.20,98.95 -1660.14,101.30"/>
     </edge>
     <edge id=":566_4" function="internal">
         <lane id=":566_4_0" index="0" allow="aircraft" speed="9.00" length="17.69" width="15.00" shape="-1660.14,101.30 -1656.20,98.95 -1653.36,95.84 -1651.62,91.98 -1650.98,87.37"/>
@@ -6692,10 +6696,10 @@
         <lane id=":567_4_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1651.06,151.51 -1651.22,175.45"/>
     </edge>
     <edge id=":567_5" function="internal">
-        <lane id=":567_5_0" index="0" allow="aircraft" speed="9.00" length="7.10" width="15.00" shape="-1651.06,151.51 -1651.80,156.78 -1652.69,158.31"/>
+        <lane id=":567_5_0" index="0" allow="aircraft" speed="9.00" length="11.82" width="15.00" shape="-1651.06,151.51 -1651.80,156.78 -1654.02,160.60 -1655.77,161.72"/>
     </edge>
     <edge id=":567_12" function="internal">
-        <lane id=":567_12_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="-1652.69,158.31 -1654.02,160.60 -1657.73,162.97 -1662.94,163.88"/>
+        <lane id=":567_12_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="-1655.77,161.72 -1657.73,162.97 -1662.94,163.88"/>
     </edge>
     <edge id=":567_6" function="internal">
         <lane id=":567_6_0" index="0" allow="aircraft" speed="9.00" length="19.43" width="15.00" shape="-1662.94,163.88 -1657.73,162.97 -1654.02,160.60 -1651.80,156.78 -1651.06,151.51"/>
@@ -6713,19 +6717,19 @@
         <lane id=":567_10_0" index="0" allow="aircraft" speed="12.86" length="23.95" width="15.00" shape="-1651.22,175.45 -1651.06,151.51"/>
     </edge>
     <edge id=":567_11" function="internal">
-        <lane id=":567_11_0" index="0" allow="aircraft" speed="10.18" length="7.02" width="15.00" shape="-1651.22,175.45 -1650.39,170.22 -1649.49,168.75"/>
+        <lane id=":567_11_0" index="0" allow="aircraft" speed="10.18" length="11.65" width="15.00" shape="-1651.22,175.45 -1650.39,170.22 -1648.09,166.47 -1646.42,165.47"/>
     </edge>
     <edge id=":567_13" function="internal">
-        <lane id=":567_13_0" index="0" allow="aircraft" speed="10.18" length="12.39" width="15.00" shape="-1649.49,168.75 -1648.09,166.47 -1644.31,164.20 -1639.06,163.42"/>
+        <lane id=":567_13_0" index="0" allow="aircraft" speed="10.18" length="7.77" width="15.00" shape="-1646.42,165.47 -1644.31,164.20 -1639.06,163.42"/>
     </edge>
     <edge id=":568_0" function="internal">
         <lane id=":568_0_0" index="0" allow="aircraft" speed="12.86" length="23.90" width="15.00" shape="-1651.66,203.61 -1652.06,227.50"/>
     </edge>
     <edge id=":568_1" function="internal">
-        <lane id=":568_1_0" index="0" allow="aircraft" speed="9.00" length="6.90" width="15.00" shape="-1651.66,203.61 -1652.48,208.83 -1653.34,210.20"/>
+        <lane id=":568_1_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="-1651.66,203.61 -1652.48,208.83 -1654.78,212.53 -1656.53,213.54"/>
     </edge>
     <edge id=":568_6" function="internal">
-        <lane id=":568_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="-1653.34,210.20 -1654.78,212.53 -1658.55,214.71 -1663.79,215.38"/>
+        <lane id=":568_6_0" index="0" allow="aircraft" speed="9.00" length="7.62" width="15.00" shape="-1656.53,213.54 -1658.55,214.71 -1663.79,215.38"/>
     </edge>
     <edge id=":568_2" function="internal">
         <lane id=":568_2_0" index="0" allow="aircraft" speed="9.00" length="19.28" width="15.00" shape="-1663.79,215.38 -1658.55,214.71 -1654.78,212.53 -1652.48,208.83 -1651.66,203.61"/>
@@ -6749,10 +6753,10 @@
         <lane id=":569_2_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="-1652.24,237.73 -1652.46,261.67"/>
     </edge>
     <edge id=":569_3" function="internal">
-        <lane id=":569_3_0" index="0" allow="aircraft" speed="9.00" length="8.19" width="15.00" shape="-1652.24,237.73 -1653.04,243.14 -1654.27,245.57"/>
+        <lane id=":569_3_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="-1652.24,237.73 -1653.04,243.14 -1655.21,247.43 -1656.65,248.72"/>
     </edge>
     <edge id=":569_6" function="internal">
-        <lane id=":569_6_0" index="0" allow="aircraft" speed="9.00" length="12.16" width="15.00" shape="-1654.27,245.57 -1655.21,247.43 -1658.75,250.61 -1663.66,252.66"/>
+        <lane id=":569_6_0" index="0" allow="aircraft" speed="9.00" length="8.14" width="15.00" shape="-1656.65,248.72 -1658.75,250.61 -1663.66,252.66"/>
     </edge>
     <edge id=":569_4" function="internal">
         <lane id=":569_4_0" index="0" allow="aircraft" speed="9.00" length="20.36" width="15.00" shape="-1663.66,252.66 -1658.75,250.61 -1655.21,247.43 -1653.04,243.14 -1652.24,237.73"/>
@@ -6770,10 +6774,10 @@
         <lane id=":570_2_0" index="0" allow="aircraft" speed="12.86" length="23.99" width="15.00" shape="-1652.44,302.47 -1652.41,326.46"/>
     </edge>
     <edge id=":570_3" function="internal">
-        <lane id=":570_3_0" index="0" allow="aircraft" speed="9.00" length="6.18" width="15.00" shape="-1652.44,302.47 -1653.17,307.63 -1653.68,308.45"/>
+        <lane id=":570_3_0" index="0" allow="aircraft" speed="9.00" length="11.42" width="15.00" shape="-1652.44,302.47 -1653.17,307.63 -1655.35,311.12 -1657.22,312.05"/>
     </edge>
     <edge id=":570_6" function="internal">
-        <lane id=":570_6_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-1653.68,308.45 -1655.35,311.12 -1658.98,312.93 -1664.06,313.06"/>
+        <lane id=":570_6_0" index="0" allow="aircraft" speed="9.00" length="7.05" width="15.00" shape="-1657.22,312.05 -1658.98,312.93 -1664.06,313.06"/>
     </edge>
     <edge id=":570_4" function="internal">
         <lane id=":570_4_0" index="0" allow="aircraft" speed="9.00" length="18.47" width="15.00" shape="-1664.06,313.06 -1658.98,312.93 -1655.35,311.12 -1653.17,307.63 -1652.44,302.47"/>
@@ -6797,10 +6801,10 @@
         <lane id=":571_4_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1652.23,393.97 -1652.26,417.94"/>
     </edge>
     <edge id=":571_5" function="internal">
-        <lane id=":571_5_0" index="0" allow="aircraft" speed="10.01" length="6.84" width="15.00" shape="-1652.23,393.97 -1652.96,399.20 -1653.76,400.53"/>
+        <lane id=":571_5_0" index="0" allow="aircraft" speed="10.01" length="11.68" width="15.00" shape="-1652.23,393.97 -1652.96,399.20 -1655.20,402.92 -1656.97,403.96"/>
     </edge>
     <edge id=":571_12" function="internal">
-        <lane id=":571_12_0" index="0" allow="aircraft" speed="10.01" length="12.37" width="15.00" shape="-1653.76,400.53 -1655.20,402.92 -1658.92,405.11 -1664.15,405.78"/>
+        <lane id=":571_12_0" index="0" allow="aircraft" speed="10.01" length="7.53" width="15.00" shape="-1656.97,403.96 -1658.92,405.11 -1664.15,405.78"/>
     </edge>
     <edge id=":571_6" function="internal">
         <lane id=":571_6_0" index="0" allow="aircraft" speed="10.01" length="19.21" width="15.00" shape="-1664.15,405.78 -1658.92,405.11 -1655.20,402.92 -1652.96,399.20 -1652.23,393.97"/>
@@ -6818,19 +6822,19 @@
         <lane id=":571_10_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="-1652.26,417.94 -1652.23,393.97"/>
     </edge>
     <edge id=":571_11" function="internal">
-        <lane id=":571_11_0" index="0" allow="aircraft" speed="10.08" length="6.92" width="15.00" shape="-1652.26,417.94 -1651.48,412.71 -1650.64,411.32"/>
+        <lane id=":571_11_0" index="0" allow="aircraft" speed="10.08" length="11.65" width="15.00" shape="-1652.26,417.94 -1651.48,412.71 -1649.22,408.98 -1647.50,407.96"/>
     </edge>
     <edge id=":571_13" function="internal">
-        <lane id=":571_13_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="-1650.64,411.32 -1649.22,408.98 -1645.47,406.76 -1640.22,406.05"/>
+        <lane id=":571_13_0" index="0" allow="aircraft" speed="10.08" length="7.65" width="15.00" shape="-1647.50,407.96 -1645.47,406.76 -1640.22,406.05"/>
     </edge>
     <edge id=":572_0" function="internal">
         <lane id=":572_0_0" index="0" allow="aircraft" speed="12.86" length="23.90" width="15.00" shape="-1833.35,403.17 -1857.25,403.18"/>
     </edge>
     <edge id=":572_1" function="internal">
-        <lane id=":572_1_0" index="0" allow="aircraft" speed="9.00" length="7.24" width="15.00" shape="-1833.35,403.17 -1838.62,402.35 -1840.26,401.39"/>
+        <lane id=":572_1_0" index="0" allow="aircraft" speed="9.00" length="11.69" width="15.00" shape="-1833.35,403.17 -1838.62,402.35 -1842.47,400.08 -1843.51,398.50"/>
     </edge>
     <edge id=":572_6" function="internal">
-        <lane id=":572_6_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-1840.26,401.39 -1842.47,400.08 -1844.92,396.35 -1845.95,391.16"/>
+        <lane id=":572_6_0" index="0" allow="aircraft" speed="9.00" length="7.86" width="15.00" shape="-1843.51,398.50 -1844.92,396.35 -1845.95,391.16"/>
     </edge>
     <edge id=":572_2" function="internal">
         <lane id=":572_2_0" index="0" allow="aircraft" speed="9.00" length="19.56" width="15.00" shape="-1845.95,391.16 -1844.92,396.35 -1842.47,400.08 -1838.62,402.35 -1833.35,403.17"/>
@@ -6848,10 +6852,10 @@
         <lane id=":573_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="1731.59,-517.83 1731.51,-493.85"/>
     </edge>
     <edge id=":573_1" function="internal">
-        <lane id=":573_1_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="1731.59,-517.83 1730.81,-512.59 1729.96,-511.19"/>
+        <lane id=":573_1_0" index="0" allow="aircraft" speed="10.09" length="11.67" width="15.00" shape="1731.59,-517.83 1730.81,-512.59 1728.54,-508.86 1726.82,-507.84"/>
     </edge>
     <edge id=":573_6" function="internal">
-        <lane id=":573_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1729.96,-511.19 1728.54,-508.86 1724.79,-506.64 1719.54,-505.92"/>
+        <lane id=":573_6_0" index="0" allow="aircraft" speed="10.09" length="7.65" width="15.00" shape="1726.82,-507.84 1724.79,-506.64 1719.54,-505.92"/>
     </edge>
     <edge id=":573_2" function="internal">
         <lane id=":573_2_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="1719.54,-505.92 1724.79,-506.64 1728.54,-508.86 1730.81,-512.59 1731.59,-517.83"/>
@@ -6872,10 +6876,10 @@
         <lane id=":574_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1588.39,-506.71 1564.43,-506.85"/>
     </edge>
     <edge id=":574_2" function="internal">
-        <lane id=":574_2_0" index="0" allow="aircraft" speed="10.11" length="6.96" width="15.00" shape="1588.39,-506.71 1583.15,-507.49 1581.73,-508.35"/>
+        <lane id=":574_2_0" index="0" allow="aircraft" speed="10.11" length="11.69" width="15.00" shape="1588.39,-506.71 1583.15,-507.49 1579.41,-509.76 1578.38,-511.50"/>
     </edge>
     <edge id=":574_12" function="internal">
-        <lane id=":574_12_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="1581.73,-508.35 1579.41,-509.76 1577.17,-513.52 1576.43,-518.77"/>
+        <lane id=":574_12_0" index="0" allow="aircraft" speed="10.11" length="7.66" width="15.00" shape="1578.38,-511.50 1577.17,-513.52 1576.43,-518.77"/>
     </edge>
     <edge id=":574_3" function="internal">
         <lane id=":574_3_0" index="0" allow="aircraft" speed="10.11" length="19.36" width="15.00" shape="1576.43,-518.77 1577.17,-513.52 1579.41,-509.76 1583.15,-507.49 1588.39,-506.71"/>
@@ -6893,10 +6897,10 @@
         <lane id=":574_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1564.43,-506.85 1588.39,-506.71"/>
     </edge>
     <edge id=":574_8" function="internal">
-        <lane id=":574_8_0" index="0" allow="aircraft" speed="10.06" length="6.89" width="15.00" shape="1564.43,-506.85 1569.66,-506.07 1571.03,-505.24"/>
+        <lane id=":574_8_0" index="0" allow="aircraft" speed="10.06" length="11.67" width="15.00" shape="1564.43,-506.85 1569.66,-506.07 1573.38,-503.81 1574.40,-502.06"/>
     </edge>
     <edge id=":574_13" function="internal">
-        <lane id=":574_13_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="1571.03,-505.24 1573.38,-503.81 1575.57,-500.06 1576.25,-494.82"/>
+        <lane id=":574_13_0" index="0" allow="aircraft" speed="10.06" length="7.60" width="15.00" shape="1574.40,-502.06 1575.57,-500.06 1576.25,-494.82"/>
     </edge>
     <edge id=":574_9" function="internal">
         <lane id=":574_9_0" index="0" allow="aircraft" speed="10.06" length="19.27" width="15.00" shape="1576.25,-494.82 1575.57,-500.06 1573.38,-503.81 1569.66,-506.07 1564.43,-506.85"/>
@@ -6914,10 +6918,10 @@
         <lane id=":576_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1431.99,-507.65 1408.03,-507.80"/>
     </edge>
     <edge id=":576_2" function="internal">
-        <lane id=":576_2_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="1431.99,-507.65 1426.75,-508.43 1425.35,-509.28"/>
+        <lane id=":576_2_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="1431.99,-507.65 1426.75,-508.43 1423.02,-510.70 1421.99,-512.44"/>
     </edge>
     <edge id=":576_12" function="internal">
-        <lane id=":576_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1425.35,-509.28 1423.02,-510.70 1420.80,-514.46 1420.08,-519.70"/>
+        <lane id=":576_12_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="1421.99,-512.44 1420.80,-514.46 1420.08,-519.70"/>
     </edge>
     <edge id=":576_3" function="internal">
         <lane id=":576_3_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="1420.08,-519.70 1420.80,-514.46 1423.02,-510.70 1426.75,-508.43 1431.99,-507.65"/>
@@ -6935,10 +6939,10 @@
         <lane id=":576_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1408.03,-507.80 1431.99,-507.65"/>
     </edge>
     <edge id=":576_8" function="internal">
-        <lane id=":576_8_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="1408.03,-507.80 1413.27,-507.01 1414.68,-506.15"/>
+        <lane id=":576_8_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="1408.03,-507.80 1413.27,-507.01 1417.00,-504.74 1418.03,-503.01"/>
     </edge>
     <edge id=":576_13" function="internal">
-        <lane id=":576_13_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="1414.68,-506.15 1417.00,-504.74 1419.24,-500.98 1419.96,-495.73"/>
+        <lane id=":576_13_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="1418.03,-503.01 1419.24,-500.98 1419.96,-495.73"/>
     </edge>
     <edge id=":576_9" function="internal">
         <lane id=":576_9_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="1419.96,-495.73 1419.24,-500.98 1417.00,-504.74 1413.27,-507.01 1408.03,-507.80"/>
@@ -6959,10 +6963,10 @@
         <lane id=":578_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1060.40,-509.94 1084.37,-509.82"/>
     </edge>
     <edge id=":578_3" function="internal">
-        <lane id=":578_3_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="1060.40,-509.94 1065.64,-509.18 1067.04,-508.33"/>
+        <lane id=":578_3_0" index="0" allow="aircraft" speed="10.08" length="11.69" width="15.00" shape="1060.40,-509.94 1065.64,-509.18 1069.37,-506.92 1070.41,-505.17"/>
     </edge>
     <edge id=":578_6" function="internal">
-        <lane id=":578_6_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="1067.04,-508.33 1069.37,-506.92 1071.60,-503.16 1072.31,-497.92"/>
+        <lane id=":578_6_0" index="0" allow="aircraft" speed="10.08" length="7.62" width="15.00" shape="1070.41,-505.17 1071.60,-503.16 1072.31,-497.92"/>
     </edge>
     <edge id=":578_4" function="internal">
         <lane id=":578_4_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="1072.31,-497.92 1071.60,-503.16 1069.37,-506.92 1065.64,-509.18 1060.40,-509.94"/>
@@ -6974,10 +6978,10 @@
         <lane id=":579_0_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="997.40,-510.18 973.42,-510.26"/>
     </edge>
     <edge id=":579_1" function="internal">
-        <lane id=":579_1_0" index="0" allow="aircraft" speed="11.57" length="8.39" width="15.00" shape="997.40,-510.18 991.93,-510.89 989.33,-512.12"/>
+        <lane id=":579_1_0" index="0" allow="aircraft" speed="11.57" length="12.40" width="15.00" shape="997.40,-510.18 991.93,-510.89 987.53,-512.97 986.13,-514.42"/>
     </edge>
     <edge id=":579_6" function="internal">
-        <lane id=":579_6_0" index="0" allow="aircraft" speed="11.57" length="12.16" width="15.00" shape="989.33,-512.12 987.53,-512.97 984.18,-516.44 981.90,-521.28"/>
+        <lane id=":579_6_0" index="0" allow="aircraft" speed="11.57" length="8.15" width="15.00" shape="986.13,-514.42 984.18,-516.44 981.90,-521.28"/>
     </edge>
     <edge id=":579_2" function="internal">
         <lane id=":579_2_0" index="0" allow="aircraft" speed="11.57" length="20.55" width="15.00" shape="981.90,-521.28 984.18,-516.44 987.53,-512.97 991.93,-510.89 997.40,-510.18"/>
@@ -7001,10 +7005,10 @@
         <lane id=":580_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="862.19,-510.65 886.16,-510.52"/>
     </edge>
     <edge id=":580_3" function="internal">
-        <lane id=":580_3_0" index="0" allow="aircraft" speed="10.11" length="6.95" width="15.00" shape="862.19,-510.65 867.43,-509.86 868.84,-509.00"/>
+        <lane id=":580_3_0" index="0" allow="aircraft" speed="10.11" length="11.67" width="15.00" shape="862.19,-510.65 867.43,-509.86 871.16,-507.58 872.19,-505.86"/>
     </edge>
     <edge id=":580_6" function="internal">
-        <lane id=":580_6_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="868.84,-509.00 871.16,-507.58 873.40,-503.82 874.12,-498.57"/>
+        <lane id=":580_6_0" index="0" allow="aircraft" speed="10.11" length="7.67" width="15.00" shape="872.19,-505.86 873.40,-503.82 874.12,-498.57"/>
     </edge>
     <edge id=":580_4" function="internal">
         <lane id=":580_4_0" index="0" allow="aircraft" speed="10.11" length="19.34" width="15.00" shape="874.12,-498.57 873.40,-503.82 871.16,-507.58 867.43,-509.86 862.19,-510.65"/>
@@ -7022,10 +7026,10 @@
         <lane id=":581_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="700.83,-511.77 724.80,-511.63"/>
     </edge>
     <edge id=":581_3" function="internal">
-        <lane id=":581_3_0" index="0" allow="aircraft" speed="10.11" length="6.97" width="15.00" shape="700.83,-511.77 706.08,-511.00 707.50,-510.13"/>
+        <lane id=":581_3_0" index="0" allow="aircraft" speed="10.11" length="11.71" width="15.00" shape="700.83,-511.77 706.08,-511.00 709.82,-508.73 710.87,-506.99"/>
     </edge>
     <edge id=":581_6" function="internal">
-        <lane id=":581_6_0" index="0" allow="aircraft" speed="10.11" length="12.40" width="15.00" shape="707.50,-510.13 709.82,-508.73 712.07,-504.97 712.82,-499.72"/>
+        <lane id=":581_6_0" index="0" allow="aircraft" speed="10.11" length="7.65" width="15.00" shape="710.87,-506.99 712.07,-504.97 712.82,-499.72"/>
     </edge>
     <edge id=":581_4" function="internal">
         <lane id=":581_4_0" index="0" allow="aircraft" speed="10.11" length="19.36" width="15.00" shape="712.82,-499.72 712.07,-504.97 709.82,-508.73 706.08,-511.00 700.83,-511.77"/>
@@ -7043,10 +7047,10 @@
         <lane id=":582_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="480.43,-512.71 504.39,-512.55"/>
     </edge>
     <edge id=":582_3" function="internal">
-        <lane id=":582_3_0" index="0" allow="aircraft" speed="10.06" length="6.89" width="15.00" shape="480.43,-512.71 485.66,-511.91 487.02,-511.08"/>
+        <lane id=":582_3_0" index="0" allow="aircraft" speed="10.06" length="11.64" width="15.00" shape="480.43,-512.71 485.66,-511.91 489.36,-509.64 490.37,-507.90"/>
     </edge>
     <edge id=":582_6" function="internal">
-        <lane id=":582_6_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="487.02,-511.08 489.36,-509.64 491.55,-505.88 492.23,-500.65"/>
+        <lane id=":582_6_0" index="0" allow="aircraft" speed="10.06" length="7.62" width="15.00" shape="490.37,-507.90 491.55,-505.88 492.23,-500.65"/>
     </edge>
     <edge id=":582_4" function="internal">
         <lane id=":582_4_0" index="0" allow="aircraft" speed="10.06" length="19.26" width="15.00" shape="492.23,-500.65 491.55,-505.88 489.36,-509.64 485.66,-511.91 480.43,-512.71"/>
@@ -7064,10 +7068,10 @@
         <lane id=":583_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="354.00,-513.79 377.96,-513.63"/>
     </edge>
     <edge id=":583_3" function="internal">
-        <lane id=":583_3_0" index="0" allow="aircraft" speed="10.03" length="6.86" width="15.00" shape="354.00,-513.79 359.24,-513.02 360.58,-512.21"/>
+        <lane id=":583_3_0" index="0" allow="aircraft" speed="10.03" length="11.67" width="15.00" shape="354.00,-513.79 359.24,-513.02 362.94,-510.77 363.97,-509.00"/>
     </edge>
     <edge id=":583_6" function="internal">
-        <lane id=":583_6_0" index="0" allow="aircraft" speed="10.03" length="12.37" width="15.00" shape="360.58,-512.21 362.94,-510.77 365.12,-507.02 365.78,-501.80"/>
+        <lane id=":583_6_0" index="0" allow="aircraft" speed="10.03" length="7.56" width="15.00" shape="363.97,-509.00 365.12,-507.02 365.78,-501.80"/>
     </edge>
     <edge id=":583_4" function="internal">
         <lane id=":583_4_0" index="0" allow="aircraft" speed="10.03" length="19.23" width="15.00" shape="365.78,-501.80 365.12,-507.02 362.94,-510.77 359.24,-513.02 354.00,-513.79"/>
@@ -7079,10 +7083,10 @@
         <lane id=":584_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="326.03,-513.92 302.05,-514.02"/>
     </edge>
     <edge id=":584_1" function="internal">
-        <lane id=":584_1_0" index="0" allow="aircraft" speed="10.19" length="7.06" width="15.00" shape="326.03,-513.92 320.77,-514.69 319.27,-515.58"/>
+        <lane id=":584_1_0" index="0" allow="aircraft" speed="10.19" length="11.74" width="15.00" shape="326.03,-513.92 320.77,-514.69 316.98,-516.94 315.91,-518.66"/>
     </edge>
     <edge id=":584_6" function="internal">
-        <lane id=":584_6_0" index="0" allow="aircraft" speed="10.19" length="12.36" width="15.00" shape="319.27,-515.58 316.98,-516.94 314.66,-520.68 313.81,-525.91"/>
+        <lane id=":584_6_0" index="0" allow="aircraft" speed="10.19" length="7.68" width="15.00" shape="315.91,-518.66 314.66,-520.68 313.81,-525.91"/>
     </edge>
     <edge id=":584_2" function="internal">
         <lane id=":584_2_0" index="0" allow="aircraft" speed="10.19" length="19.42" width="15.00" shape="313.81,-525.91 314.66,-520.68 316.98,-516.94 320.77,-514.69 326.03,-513.92"/>
@@ -7106,10 +7110,10 @@
         <lane id=":585_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="211.76,-514.39 235.73,-514.28"/>
     </edge>
     <edge id=":585_3" function="internal">
-        <lane id=":585_3_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="211.76,-514.39 217.00,-513.62 218.41,-512.76"/>
+        <lane id=":585_3_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="211.76,-514.39 217.00,-513.62 220.74,-511.35 221.77,-509.62"/>
     </edge>
     <edge id=":585_6" function="internal">
-        <lane id=":585_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="218.41,-512.76 220.74,-511.35 222.97,-507.59 223.71,-502.34"/>
+        <lane id=":585_6_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="221.77,-509.62 222.97,-507.59 223.71,-502.34"/>
     </edge>
     <edge id=":585_4" function="internal">
         <lane id=":585_4_0" index="0" allow="aircraft" speed="10.10" length="19.35" width="15.00" shape="223.71,-502.34 222.97,-507.59 220.74,-511.35 217.00,-513.62 211.76,-514.39"/>
@@ -7124,10 +7128,10 @@
         <lane id=":586_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="112.66,-514.93 88.70,-515.05"/>
     </edge>
     <edge id=":586_2" function="internal">
-        <lane id=":586_2_0" index="0" allow="aircraft" speed="8.49" length="3.92" width="15.00" shape="112.66,-514.93 108.78,-515.47"/>
+        <lane id=":586_2_0" index="0" allow="aircraft" speed="8.49" length="3.66" width="15.00" shape="112.66,-514.93 109.04,-515.43"/>
     </edge>
     <edge id=":586_12" function="internal">
-        <lane id=":586_12_0" index="0" allow="aircraft" speed="8.49" length="12.68" width="15.00" shape="108.78,-515.47 107.76,-515.61 105.02,-517.61 104.44,-520.93 106.04,-525.55"/>
+        <lane id=":586_12_0" index="0" allow="aircraft" speed="8.49" length="12.94" width="15.00" shape="109.04,-515.43 107.76,-515.61 105.02,-517.61 104.44,-520.93 106.04,-525.55"/>
     </edge>
     <edge id=":586_3" function="internal">
         <lane id=":586_3_0" index="0" allow="aircraft" speed="8.49" length="16.60" width="15.00" shape="106.04,-525.55 104.44,-520.93 105.02,-517.61 107.76,-515.61 112.66,-514.93"/>
@@ -7145,10 +7149,10 @@
         <lane id=":586_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="88.70,-515.05 112.66,-514.93"/>
     </edge>
     <edge id=":586_8" function="internal">
-        <lane id=":586_8_0" index="0" allow="aircraft" speed="8.26" length="3.27" width="15.00" shape="88.70,-515.05 91.94,-514.61"/>
+        <lane id=":586_8_0" index="0" allow="aircraft" speed="8.26" length="3.49" width="15.00" shape="88.70,-515.05 92.16,-514.58"/>
     </edge>
     <edge id=":586_13" function="internal">
-        <lane id=":586_13_0" index="0" allow="aircraft" speed="8.26" length="12.86" width="15.00" shape="91.94,-514.61 93.55,-514.39 96.11,-512.48 96.39,-509.31 94.39,-504.89"/>
+        <lane id=":586_13_0" index="0" allow="aircraft" speed="8.26" length="12.64" width="15.00" shape="92.16,-514.58 93.55,-514.39 96.11,-512.48 96.39,-509.31 94.39,-504.89"/>
     </edge>
     <edge id=":586_9" function="internal">
         <lane id=":586_9_0" index="0" allow="aircraft" speed="8.26" length="16.13" width="15.00" shape="94.39,-504.89 96.39,-509.31 96.11,-512.48 93.55,-514.39 88.70,-515.05"/>
@@ -7169,10 +7173,10 @@
         <lane id=":587_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-235.94,-516.71 -211.98,-516.59"/>
     </edge>
     <edge id=":587_3" function="internal">
-        <lane id=":587_3_0" index="0" allow="aircraft" speed="10.06" length="6.90" width="15.00" shape="-235.94,-516.71 -230.71,-515.94 -229.34,-515.10"/>
+        <lane id=":587_3_0" index="0" allow="aircraft" speed="10.06" length="11.67" width="15.00" shape="-235.94,-516.71 -230.71,-515.94 -226.99,-513.67 -225.96,-511.93"/>
     </edge>
     <edge id=":587_6" function="internal">
-        <lane id=":587_6_0" index="0" allow="aircraft" speed="10.06" length="12.38" width="15.00" shape="-229.34,-515.10 -226.99,-513.67 -224.78,-509.92 -224.09,-504.69"/>
+        <lane id=":587_6_0" index="0" allow="aircraft" speed="10.06" length="7.61" width="15.00" shape="-225.96,-511.93 -224.78,-509.92 -224.09,-504.69"/>
     </edge>
     <edge id=":587_4" function="internal">
         <lane id=":587_4_0" index="0" allow="aircraft" speed="10.06" length="19.28" width="15.00" shape="-224.09,-504.69 -224.78,-509.92 -226.99,-513.67 -230.71,-515.94 -235.94,-516.71"/>
@@ -7187,10 +7191,10 @@
         <lane id=":588_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-518.76,-518.22 -542.72,-518.34"/>
     </edge>
     <edge id=":588_2" function="internal">
-        <lane id=":588_2_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-518.76,-518.22 -524.00,-518.99 -525.40,-519.85"/>
+        <lane id=":588_2_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-518.76,-518.22 -524.00,-518.99 -527.73,-521.26 -528.76,-523.00"/>
     </edge>
     <edge id=":588_12" function="internal">
-        <lane id=":588_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-525.40,-519.85 -527.73,-521.26 -529.96,-525.02 -530.68,-530.26"/>
+        <lane id=":588_12_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-528.76,-523.00 -529.96,-525.02 -530.68,-530.26"/>
     </edge>
     <edge id=":588_3" function="internal">
         <lane id=":588_3_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-530.68,-530.26 -529.96,-525.02 -527.73,-521.26 -524.00,-518.99 -518.76,-518.22"/>
@@ -7208,10 +7212,10 @@
         <lane id=":588_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-542.72,-518.34 -518.76,-518.22"/>
     </edge>
     <edge id=":588_8" function="internal">
-        <lane id=":588_8_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="-542.72,-518.34 -537.48,-517.57 -536.08,-516.72"/>
+        <lane id=":588_8_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="-542.72,-518.34 -537.48,-517.57 -533.75,-515.30 -532.72,-513.56"/>
     </edge>
     <edge id=":588_13" function="internal">
-        <lane id=":588_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-536.08,-516.72 -533.75,-515.30 -531.53,-511.54 -530.81,-506.30"/>
+        <lane id=":588_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-532.72,-513.56 -531.53,-511.54 -530.81,-506.30"/>
     </edge>
     <edge id=":588_9" function="internal">
         <lane id=":588_9_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-530.81,-506.30 -531.53,-511.54 -533.75,-515.30 -537.48,-517.57 -542.72,-518.34"/>
@@ -7232,10 +7236,10 @@
         <lane id=":589_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-881.24,-520.12 -857.28,-520.00"/>
     </edge>
     <edge id=":589_3" function="internal">
-        <lane id=":589_3_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="-881.24,-520.12 -876.01,-519.35 -874.61,-518.50"/>
+        <lane id=":589_3_0" index="0" allow="aircraft" speed="10.08" length="11.68" width="15.00" shape="-881.24,-520.12 -876.01,-519.35 -872.28,-517.08 -871.24,-515.34"/>
     </edge>
     <edge id=":589_6" function="internal">
-        <lane id=":589_6_0" index="0" allow="aircraft" speed="10.08" length="12.39" width="15.00" shape="-874.61,-518.50 -872.28,-517.08 -870.05,-513.33 -869.34,-508.08"/>
+        <lane id=":589_6_0" index="0" allow="aircraft" speed="10.08" length="7.63" width="15.00" shape="-871.24,-515.34 -870.05,-513.33 -869.34,-508.08"/>
     </edge>
     <edge id=":589_4" function="internal">
         <lane id=":589_4_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="-869.34,-508.08 -870.05,-513.33 -872.28,-517.08 -876.01,-519.35 -881.24,-520.12"/>
@@ -7247,10 +7251,10 @@
         <lane id=":590_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-959.51,-520.52 -983.47,-520.64"/>
     </edge>
     <edge id=":590_1" function="internal">
-        <lane id=":590_1_0" index="0" allow="aircraft" speed="10.03" length="6.85" width="15.00" shape="-959.51,-520.52 -964.73,-521.29 -966.07,-522.11"/>
+        <lane id=":590_1_0" index="0" allow="aircraft" speed="10.03" length="11.65" width="15.00" shape="-959.51,-520.52 -964.73,-521.29 -968.44,-523.55 -969.46,-525.31"/>
     </edge>
     <edge id=":590_6" function="internal">
-        <lane id=":590_6_0" index="0" allow="aircraft" speed="10.03" length="12.37" width="15.00" shape="-966.07,-522.11 -968.44,-523.55 -970.61,-527.29 -971.26,-532.52"/>
+        <lane id=":590_6_0" index="0" allow="aircraft" speed="10.03" length="7.56" width="15.00" shape="-969.46,-525.31 -970.61,-527.29 -971.26,-532.52"/>
     </edge>
     <edge id=":590_2" function="internal">
         <lane id=":590_2_0" index="0" allow="aircraft" speed="10.03" length="19.22" width="15.00" shape="-971.26,-532.52 -970.61,-527.29 -968.44,-523.55 -964.73,-521.29 -959.51,-520.52"/>
@@ -7274,10 +7278,10 @@
         <lane id=":591_2_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1241.21,-521.94 -1217.25,-521.81"/>
     </edge>
     <edge id=":591_3" function="internal">
-        <lane id=":591_3_0" index="0" allow="aircraft" speed="10.10" length="6.94" width="15.00" shape="-1241.21,-521.94 -1235.97,-521.16 -1234.56,-520.30"/>
+        <lane id=":591_3_0" index="0" allow="aircraft" speed="10.10" length="11.69" width="15.00" shape="-1241.21,-521.94 -1235.97,-521.16 -1232.24,-518.89 -1231.21,-517.15"/>
     </edge>
     <edge id=":591_6" function="internal">
-        <lane id=":591_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1234.56,-520.30 -1232.24,-518.89 -1230.01,-515.13 -1229.28,-509.88"/>
+        <lane id=":591_6_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="-1231.21,-517.15 -1230.01,-515.13 -1229.28,-509.88"/>
     </edge>
     <edge id=":591_4" function="internal">
         <lane id=":591_4_0" index="0" allow="aircraft" speed="10.10" length="19.33" width="15.00" shape="-1229.28,-509.88 -1230.01,-515.13 -1232.24,-518.89 -1235.97,-521.16 -1241.21,-521.94"/>
@@ -7292,10 +7296,10 @@
         <lane id=":592_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1458.47,-523.14 -1482.43,-523.28"/>
     </edge>
     <edge id=":592_2" function="internal">
-        <lane id=":592_2_0" index="0" allow="aircraft" speed="10.09" length="6.94" width="15.00" shape="-1458.47,-523.14 -1463.71,-523.92 -1465.11,-524.78"/>
+        <lane id=":592_2_0" index="0" allow="aircraft" speed="10.09" length="11.69" width="15.00" shape="-1458.47,-523.14 -1463.71,-523.92 -1467.44,-526.19 -1468.47,-527.93"/>
     </edge>
     <edge id=":592_12" function="internal">
-        <lane id=":592_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1465.11,-524.78 -1467.44,-526.19 -1469.67,-529.95 -1470.39,-535.19"/>
+        <lane id=":592_12_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1468.47,-527.93 -1469.67,-529.95 -1470.39,-535.19"/>
     </edge>
     <edge id=":592_3" function="internal">
         <lane id=":592_3_0" index="0" allow="aircraft" speed="10.09" length="19.33" width="15.00" shape="-1470.39,-535.19 -1469.67,-529.95 -1467.44,-526.19 -1463.71,-523.92 -1458.47,-523.14"/>
@@ -7313,10 +7317,10 @@
         <lane id=":592_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1482.43,-523.28 -1458.47,-523.14"/>
     </edge>
     <edge id=":592_8" function="internal">
-        <lane id=":592_8_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="-1482.43,-523.28 -1477.19,-522.50 -1475.80,-521.65"/>
+        <lane id=":592_8_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="-1482.43,-523.28 -1477.19,-522.50 -1473.46,-520.23 -1472.43,-518.49"/>
     </edge>
     <edge id=":592_13" function="internal">
-        <lane id=":592_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1475.80,-521.65 -1473.46,-520.23 -1471.24,-516.48 -1470.52,-511.23"/>
+        <lane id=":592_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1472.43,-518.49 -1471.24,-516.48 -1470.52,-511.23"/>
     </edge>
     <edge id=":592_9" function="internal">
         <lane id=":592_9_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-1470.52,-511.23 -1471.24,-516.48 -1473.46,-520.23 -1477.19,-522.50 -1482.43,-523.28"/>
@@ -7334,10 +7338,10 @@
         <lane id=":594_1_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="1743.44,-390.42 1719.44,-390.44"/>
     </edge>
     <edge id=":594_2" function="internal">
-        <lane id=":594_2_0" index="0" allow="aircraft" speed="10.10" length="6.96" width="15.00" shape="1743.44,-390.42 1738.19,-391.18 1736.77,-392.03"/>
+        <lane id=":594_2_0" index="0" allow="aircraft" speed="10.10" length="11.70" width="15.00" shape="1743.44,-390.42 1738.19,-391.18 1734.44,-393.43 1733.40,-395.17"/>
     </edge>
     <edge id=":594_12" function="internal">
-        <lane id=":594_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="1736.77,-392.03 1734.44,-393.43 1732.19,-397.18 1731.45,-402.43"/>
+        <lane id=":594_12_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="1733.40,-395.17 1732.19,-397.18 1731.45,-402.43"/>
     </edge>
     <edge id=":594_3" function="internal">
         <lane id=":594_3_0" index="0" allow="aircraft" speed="10.10" length="19.35" width="15.00" shape="1731.45,-402.43 1732.19,-397.18 1734.44,-393.43 1738.19,-391.18 1743.44,-390.42"/>
@@ -7355,10 +7359,10 @@
         <lane id=":594_7_0" index="0" allow="aircraft" speed="12.86" length="24.00" width="15.00" shape="1719.44,-390.44 1743.44,-390.42"/>
     </edge>
     <edge id=":594_8" function="internal">
-        <lane id=":594_8_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="1719.44,-390.44 1724.69,-389.68 1726.11,-388.83"/>
+        <lane id=":594_8_0" index="0" allow="aircraft" speed="10.10" length="11.70" width="15.00" shape="1719.44,-390.44 1724.69,-389.68 1728.44,-387.43 1729.48,-385.69"/>
     </edge>
     <edge id=":594_13" function="internal">
-        <lane id=":594_13_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="1726.11,-388.83 1728.44,-387.43 1730.68,-383.68 1731.43,-378.43"/>
+        <lane id=":594_13_0" index="0" allow="aircraft" speed="10.10" length="7.65" width="15.00" shape="1729.48,-385.69 1730.68,-383.68 1731.43,-378.43"/>
     </edge>
     <edge id=":594_9" function="internal">
         <lane id=":594_9_0" index="0" allow="aircraft" speed="10.10" length="19.35" width="15.00" shape="1731.43,-378.43 1730.68,-383.68 1728.44,-387.43 1724.69,-389.68 1719.44,-390.44"/>
@@ -7373,10 +7377,10 @@
         <lane id=":597_0_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1738.29,-274.79 1738.41,-298.74"/>
     </edge>
     <edge id=":597_1" function="internal">
-        <lane id=":597_1_0" index="0" allow="aircraft" speed="11.56" length="8.38" width="15.00" shape="1738.29,-274.79 1738.96,-280.26 1740.17,-282.87"/>
+        <lane id=":597_1_0" index="0" allow="aircraft" speed="11.56" length="12.46" width="15.00" shape="1738.29,-274.79 1738.96,-280.26 1741.01,-284.68 1742.50,-286.13"/>
     </edge>
     <edge id=":597_6" function="internal">
-        <lane id=":597_6_0" index="0" allow="aircraft" speed="11.56" length="12.16" width="15.00" shape="1740.17,-282.87 1741.01,-284.68 1744.45,-288.04 1749.28,-290.35"/>
+        <lane id=":597_6_0" index="0" allow="aircraft" speed="11.56" length="8.08" width="15.00" shape="1742.50,-286.13 1744.45,-288.04 1749.28,-290.35"/>
     </edge>
     <edge id=":597_2" function="internal">
         <lane id=":597_2_0" index="0" allow="aircraft" speed="11.56" length="20.54" width="15.00" shape="1749.28,-290.35 1744.45,-288.04 1741.01,-284.68 1738.96,-280.26 1738.29,-274.79"/>
@@ -7394,10 +7398,10 @@
         <lane id=":600_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1729.74,-82.99 1729.63,-59.02"/>
     </edge>
     <edge id=":600_1" function="internal">
-        <lane id=":600_1_0" index="0" allow="aircraft" speed="10.09" length="6.95" width="15.00" shape="1729.74,-82.99 1728.98,-77.75 1728.13,-76.34"/>
+        <lane id=":600_1_0" index="0" allow="aircraft" speed="10.09" length="11.71" width="15.00" shape="1729.74,-82.99 1728.98,-77.75 1726.72,-74.01 1724.97,-72.96"/>
     </edge>
     <edge id=":600_6" function="internal">
-        <lane id=":600_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="1728.13,-76.34 1726.72,-74.01 1722.97,-71.77 1717.72,-71.04"/>
+        <lane id=":600_6_0" index="0" allow="aircraft" speed="10.09" length="7.63" width="15.00" shape="1724.97,-72.96 1722.97,-71.77 1717.72,-71.04"/>
     </edge>
     <edge id=":600_2" function="internal">
         <lane id=":600_2_0" index="0" allow="aircraft" speed="10.09" length="19.34" width="15.00" shape="1717.72,-71.04 1722.97,-71.77 1726.72,-74.01 1728.98,-77.75 1729.74,-82.99"/>
@@ -7415,10 +7419,10 @@
         <lane id=":601_0_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="1730.94,-226.12 1730.33,-221.05 1730.06,-214.29 1730.01,-207.50 1730.01,-202.37"/>
     </edge>
     <edge id=":601_1" function="internal">
-        <lane id=":601_1_0" index="0" allow="aircraft" speed="10.82" length="7.10" width="15.00" shape="1730.94,-226.12 1729.13,-220.98 1728.14,-219.66"/>
+        <lane id=":601_1_0" index="0" allow="aircraft" speed="10.82" length="10.04" width="15.00" shape="1730.94,-226.12 1729.13,-220.98 1726.38,-217.30"/>
     </edge>
     <edge id=":601_6" function="internal">
-        <lane id=":601_6_0" index="0" allow="aircraft" speed="10.82" length="11.95" width="15.00" shape="1728.14,-219.66 1726.38,-217.30 1722.68,-215.10 1718.04,-214.36"/>
+        <lane id=":601_6_0" index="0" allow="aircraft" speed="10.82" length="9.00" width="15.00" shape="1726.38,-217.30 1722.68,-215.10 1718.04,-214.36"/>
     </edge>
     <edge id=":601_2" function="internal">
         <lane id=":601_2_0" index="0" allow="aircraft" speed="10.82" length="19.04" width="15.00" shape="1718.04,-214.36 1722.68,-215.10 1726.38,-217.30 1729.13,-220.98 1730.94,-226.12"/>
@@ -7448,7 +7452,10 @@
         <lane id=":602_4_0" index="0" allow="aircraft" speed="12.86" length="11.16" width="15.00" shape="1742.61,46.19 1742.57,43.04 1742.33,40.62 1741.76,38.27 1740.74,35.28"/>
     </edge>
     <edge id=":602_5" function="internal">
-        <lane id=":602_5_0" index="0" allow="aircraft" speed="7.83" length="9.29" width="15.00" shape="1742.61,46.19 1742.98,43.68 1744.04,41.85 1745.81,40.69 1748.28,40.21"/>
+        <lane id=":602_5_0" index="0" allow="aircraft" speed="7.83" length="3.37" width="15.00" shape="1742.61,46.19 1742.98,43.68 1743.39,42.96"/>
+    </edge>
+    <edge id=":602_6" function="internal">
+        <lane id=":602_6_0" index="0" allow="aircraft" speed="7.83" length="5.91" width="15.00" shape="1743.39,42.96 1744.04,41.85 1745.81,40.69 1748.28,40.21"/>
     </edge>
     <edge id=":603_0" function="internal">
         <lane id=":603_0_0" index="0" allow="aircraft" speed="8.80" length="9.90" width="15.00" shape="1739.65,32.28 1738.46,30.00 1736.80,28.37 1734.65,27.39 1732.03,27.05"/>
@@ -7460,7 +7467,10 @@
         <lane id=":603_2_0" index="0" allow="aircraft" speed="12.86" length="11.09" width="15.00" shape="1735.73,21.90 1739.65,32.28"/>
     </edge>
     <edge id=":603_3" function="internal">
-        <lane id=":603_3_0" index="0" allow="aircraft" speed="6.86" length="8.09" width="15.00" shape="1735.73,21.90 1736.26,24.16 1735.82,25.77 1734.41,26.74 1732.03,27.05"/>
+        <lane id=":603_3_0" index="0" allow="aircraft" speed="6.86" length="4.71" width="15.00" shape="1735.73,21.90 1736.26,24.16 1735.82,25.77 1735.22,26.18"/>
+    </edge>
+    <edge id=":603_6" function="internal">
+        <lane id=":603_6_0" index="0" allow="aircraft" speed="6.86" length="3.38" width="15.00" shape="1735.22,26.18 1734.41,26.74 1732.03,27.05"/>
     </edge>
     <edge id=":603_4" function="internal">
         <lane id=":603_4_0" index="0" allow="aircraft" speed="6.86" length="8.09" width="15.00" shape="1732.03,27.05 1734.41,26.74 1735.82,25.77 1736.26,24.16 1735.73,21.90"/>
@@ -7472,10 +7482,10 @@
         <lane id=":604_0_0" index="0" allow="aircraft" speed="12.86" length="23.54" width="15.00" shape="1751.13,527.89 1746.56,526.09 1739.97,525.10 1733.19,524.68 1728.02,524.57"/>
     </edge>
     <edge id=":604_1" function="internal">
-        <lane id=":604_1_0" index="0" allow="aircraft" speed="12.86" length="7.80" width="15.00" shape="1751.13,527.89 1746.28,523.72 1745.35,522.67"/>
+        <lane id=":604_1_0" index="0" allow="aircraft" speed="12.86" length="7.86" width="15.00" shape="1751.13,527.89 1746.28,523.72 1745.31,522.63"/>
     </edge>
     <edge id=":604_6" function="internal">
-        <lane id=":604_6_0" index="0" allow="aircraft" speed="12.86" length="11.56" width="15.00" shape="1745.35,522.67 1742.81,519.80 1740.74,516.12 1740.07,512.68"/>
+        <lane id=":604_6_0" index="0" allow="aircraft" speed="12.86" length="11.50" width="15.00" shape="1745.31,522.63 1742.81,519.80 1740.74,516.12 1740.07,512.68"/>
     </edge>
     <edge id=":604_2" function="internal">
         <lane id=":604_2_0" index="0" allow="aircraft" speed="12.86" length="19.36" width="15.00" shape="1740.07,512.68 1740.74,516.12 1742.81,519.80 1746.28,523.72 1751.13,527.89"/>
@@ -7496,10 +7506,10 @@
         <lane id=":605_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1752.82,368.88 1728.88,368.64"/>
     </edge>
     <edge id=":605_2" function="internal">
-        <lane id=":605_2_0" index="0" allow="aircraft" speed="10.11" length="6.95" width="15.00" shape="1752.82,368.88 1747.59,368.08 1746.18,367.21"/>
+        <lane id=":605_2_0" index="0" allow="aircraft" speed="10.11" length="11.68" width="15.00" shape="1752.82,368.88 1747.59,368.08 1743.86,365.79 1742.83,364.06"/>
     </edge>
     <edge id=":605_12" function="internal">
-        <lane id=":605_12_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="1746.18,367.21 1743.86,365.79 1741.64,362.03 1740.92,356.78"/>
+        <lane id=":605_12_0" index="0" allow="aircraft" speed="10.11" length="7.66" width="15.00" shape="1742.83,364.06 1741.64,362.03 1740.92,356.78"/>
     </edge>
     <edge id=":605_3" function="internal">
         <lane id=":605_3_0" index="0" allow="aircraft" speed="10.11" length="19.34" width="15.00" shape="1740.92,356.78 1741.64,362.03 1743.86,365.79 1747.59,368.08 1752.82,368.88"/>
@@ -7517,10 +7527,10 @@
         <lane id=":605_7_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1728.88,368.64 1752.82,368.88"/>
     </edge>
     <edge id=":605_8" function="internal">
-        <lane id=":605_8_0" index="0" allow="aircraft" speed="10.11" length="6.95" width="15.00" shape="1728.88,368.64 1734.11,369.44 1735.53,370.31"/>
+        <lane id=":605_8_0" index="0" allow="aircraft" speed="10.11" length="11.68" width="15.00" shape="1728.88,368.64 1734.11,369.44 1737.84,371.73 1738.87,373.46"/>
     </edge>
     <edge id=":605_13" function="internal">
-        <lane id=":605_13_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="1735.53,370.31 1737.84,371.73 1740.07,375.49 1740.78,380.74"/>
+        <lane id=":605_13_0" index="0" allow="aircraft" speed="10.11" length="7.66" width="15.00" shape="1738.87,373.46 1740.07,375.49 1740.78,380.74"/>
     </edge>
     <edge id=":605_9" function="internal">
         <lane id=":605_9_0" index="0" allow="aircraft" speed="10.11" length="19.34" width="15.00" shape="1740.78,380.74 1740.07,375.49 1737.84,371.73 1734.11,369.44 1728.88,368.64"/>
@@ -7547,10 +7557,10 @@
         <lane id=":606_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="1741.86,186.48 1741.99,162.52"/>
     </edge>
     <edge id=":606_5" function="internal">
-        <lane id=":606_5_0" index="0" allow="aircraft" speed="7.57" length="0.25" width="15.00" shape="1741.86,186.48 1741.89,186.24"/>
+        <lane id=":606_5_0" index="0" allow="aircraft" speed="7.57" length="3.27" width="15.00" shape="1741.86,186.48 1742.22,183.24"/>
     </edge>
     <edge id=":606_6" function="internal">
-        <lane id=":606_6_0" index="0" allow="aircraft" speed="7.57" length="14.08" width="15.00" shape="1741.89,186.24 1742.38,181.78 1743.84,179.66 1746.27,180.12 1749.66,183.16"/>
+        <lane id=":606_6_0" index="0" allow="aircraft" speed="7.57" length="11.06" width="15.00" shape="1742.22,183.24 1742.38,181.78 1743.84,179.66 1746.27,180.12 1749.66,183.16"/>
     </edge>
     <edge id=":607_0" function="internal">
         <lane id=":607_0_0" index="0" allow="aircraft" speed="12.86" length="21.34" width="15.00" shape="1287.24,529.81 1282.90,526.42 1278.18,524.33 1273.08,523.56 1267.59,524.10"/>
@@ -7568,19 +7578,19 @@
         <lane id=":607_4_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="1267.59,524.10 1272.60,523.30 1279.22,522.55 1285.86,522.00 1290.93,521.80"/>
     </edge>
     <edge id=":607_5" function="internal">
-        <lane id=":607_5_0" index="0" allow="aircraft" speed="12.86" length="8.92" width="15.00" shape="1267.59,524.10 1273.08,523.56 1276.45,524.07"/>
+        <lane id=":607_5_0" index="0" allow="aircraft" speed="12.86" length="13.70" width="15.00" shape="1267.59,524.10 1273.08,523.56 1278.18,524.33 1280.95,525.55"/>
     </edge>
     <edge id=":607_6" function="internal">
-        <lane id=":607_6_0" index="0" allow="aircraft" speed="12.86" length="12.42" width="15.00" shape="1276.45,524.07 1278.18,524.33 1282.90,526.42 1287.24,529.81"/>
+        <lane id=":607_6_0" index="0" allow="aircraft" speed="12.86" length="7.65" width="15.00" shape="1280.95,525.55 1282.90,526.42 1287.24,529.81"/>
     </edge>
     <edge id=":608_0" function="internal">
         <lane id=":608_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1427.32,522.79 1403.36,522.64"/>
     </edge>
     <edge id=":608_1" function="internal">
-        <lane id=":608_1_0" index="0" allow="aircraft" speed="10.12" length="6.97" width="15.00" shape="1427.32,522.79 1422.08,522.01 1420.65,521.15"/>
+        <lane id=":608_1_0" index="0" allow="aircraft" speed="10.12" length="11.71" width="15.00" shape="1427.32,522.79 1422.08,522.01 1418.34,519.75 1417.30,518.01"/>
     </edge>
     <edge id=":608_6" function="internal">
-        <lane id=":608_6_0" index="0" allow="aircraft" speed="10.12" length="12.40" width="15.00" shape="1420.65,521.15 1418.34,519.75 1416.09,515.98 1415.34,510.73"/>
+        <lane id=":608_6_0" index="0" allow="aircraft" speed="10.12" length="7.66" width="15.00" shape="1417.30,518.01 1416.09,515.98 1415.34,510.73"/>
     </edge>
     <edge id=":608_2" function="internal">
         <lane id=":608_2_0" index="0" allow="aircraft" speed="10.12" length="19.37" width="15.00" shape="1415.34,510.73 1416.09,515.98 1418.34,519.75 1422.08,522.01 1427.32,522.79"/>
@@ -7604,10 +7614,10 @@
         <lane id=":609_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1614.29,523.76 1638.25,523.91"/>
     </edge>
     <edge id=":609_3" function="internal">
-        <lane id=":609_3_0" index="0" allow="aircraft" speed="9.86" length="6.62" width="15.00" shape="1614.29,523.76 1619.49,524.52 1620.65,525.24"/>
+        <lane id=":609_3_0" index="0" allow="aircraft" speed="9.86" length="11.58" width="15.00" shape="1614.29,523.76 1619.49,524.52 1623.11,526.76 1624.11,528.57"/>
     </edge>
     <edge id=":609_6" function="internal">
-        <lane id=":609_6_0" index="0" allow="aircraft" speed="9.86" length="12.33" width="15.00" shape="1620.65,525.24 1623.11,526.76 1625.15,530.47 1625.62,535.65"/>
+        <lane id=":609_6_0" index="0" allow="aircraft" speed="9.86" length="7.37" width="15.00" shape="1624.11,528.57 1625.15,530.47 1625.62,535.65"/>
     </edge>
     <edge id=":609_4" function="internal">
         <lane id=":609_4_0" index="0" allow="aircraft" speed="9.86" length="18.95" width="15.00" shape="1625.62,535.65 1625.15,530.47 1623.11,526.76 1619.49,524.52 1614.29,523.76"/>
@@ -7619,10 +7629,10 @@
         <lane id=":613_0_0" index="0" allow="aircraft" speed="12.86" length="13.17" width="15.00" shape="18.02,524.36 4.85,524.29"/>
     </edge>
     <edge id=":613_1" function="internal">
-        <lane id=":613_1_0" index="0" allow="aircraft" speed="8.24" length="0.29" width="15.00" shape="18.02,524.36 17.74,524.32"/>
+        <lane id=":613_1_0" index="0" allow="aircraft" speed="8.24" length="1.76" width="15.00" shape="18.02,524.36 16.28,524.11"/>
     </edge>
     <edge id=":613_6" function="internal">
-        <lane id=":613_6_0" index="0" allow="aircraft" speed="8.24" length="10.45" width="15.00" shape="17.74,524.32 15.12,523.94 12.99,522.71 11.64,520.67 11.08,517.83"/>
+        <lane id=":613_6_0" index="0" allow="aircraft" speed="8.24" length="8.98" width="15.00" shape="16.28,524.11 15.12,523.94 12.99,522.71 11.64,520.67 11.08,517.83"/>
     </edge>
     <edge id=":613_2" function="internal">
         <lane id=":613_2_0" index="0" allow="aircraft" speed="8.24" length="10.74" width="15.00" shape="11.08,517.83 11.64,520.67 12.99,522.71 15.12,523.94 18.02,524.36"/>
@@ -7646,10 +7656,10 @@
         <lane id=":614_2_0" index="0" allow="aircraft" speed="12.86" length="13.18" width="15.00" shape="21.34,524.37 34.52,524.40"/>
     </edge>
     <edge id=":614_3" function="internal">
-        <lane id=":614_3_0" index="0" allow="aircraft" speed="7.83" length="0.53" width="15.00" shape="21.34,524.37 21.86,524.45"/>
+        <lane id=":614_3_0" index="0" allow="aircraft" speed="7.83" length="1.51" width="15.00" shape="21.34,524.37 22.84,524.59"/>
     </edge>
     <edge id=":614_6" function="internal">
-        <lane id=":614_6_0" index="0" allow="aircraft" speed="7.83" length="9.75" width="15.00" shape="21.86,524.45 24.18,524.79 26.14,526.00 27.20,528.02 27.36,530.84"/>
+        <lane id=":614_6_0" index="0" allow="aircraft" speed="7.83" length="8.77" width="15.00" shape="22.84,524.59 24.18,524.79 26.14,526.00 27.20,528.02 27.36,530.84"/>
     </edge>
     <edge id=":614_4" function="internal">
         <lane id=":614_4_0" index="0" allow="aircraft" speed="7.83" length="10.28" width="15.00" shape="27.36,530.84 27.20,528.02 26.14,526.00 24.18,524.79 21.34,524.37"/>
@@ -7673,19 +7683,19 @@
         <lane id=":615_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="55.69,524.40 79.66,524.50"/>
     </edge>
     <edge id=":615_5" function="internal">
-        <lane id=":615_5_0" index="0" allow="aircraft" speed="10.27" length="7.18" width="15.00" shape="55.69,524.40 60.97,525.14 62.57,526.06"/>
+        <lane id=":615_5_0" index="0" allow="aircraft" speed="10.27" length="11.84" width="15.00" shape="55.69,524.40 60.97,525.14 64.83,527.36 65.95,529.08"/>
     </edge>
     <edge id=":615_6" function="internal">
-        <lane id=":615_6_0" index="0" allow="aircraft" speed="10.27" length="12.31" width="15.00" shape="62.57,526.06 64.83,527.36 67.25,531.07 68.24,536.25"/>
+        <lane id=":615_6_0" index="0" allow="aircraft" speed="10.27" length="7.65" width="15.00" shape="65.95,529.08 67.25,531.07 68.24,536.25"/>
     </edge>
     <edge id=":616_0" function="internal">
         <lane id=":616_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="259.42,525.91 235.47,525.75"/>
     </edge>
     <edge id=":616_1" function="internal">
-        <lane id=":616_1_0" index="0" allow="aircraft" speed="10.11" length="6.96" width="15.00" shape="259.42,525.91 254.18,525.14 252.76,524.27"/>
+        <lane id=":616_1_0" index="0" allow="aircraft" speed="10.11" length="11.70" width="15.00" shape="259.42,525.91 254.18,525.14 250.44,522.87 249.40,521.12"/>
     </edge>
     <edge id=":616_6" function="internal">
-        <lane id=":616_6_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="252.76,524.27 250.44,522.87 248.20,519.11 247.46,513.85"/>
+        <lane id=":616_6_0" index="0" allow="aircraft" speed="10.11" length="7.65" width="15.00" shape="249.40,521.12 248.20,519.11 247.46,513.85"/>
     </edge>
     <edge id=":616_2" function="internal">
         <lane id=":616_2_0" index="0" allow="aircraft" speed="10.11" length="19.36" width="15.00" shape="247.46,513.85 248.20,519.11 250.44,522.87 254.18,525.14 259.42,525.91"/>
@@ -7706,10 +7716,10 @@
         <lane id=":617_1_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="449.90,526.92 425.94,526.78"/>
     </edge>
     <edge id=":617_2" function="internal">
-        <lane id=":617_2_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="449.90,526.92 444.66,526.13 443.25,525.28"/>
+        <lane id=":617_2_0" index="0" allow="aircraft" speed="10.10" length="11.68" width="15.00" shape="449.90,526.92 444.66,526.13 440.93,523.86 439.90,522.13"/>
     </edge>
     <edge id=":617_12" function="internal">
-        <lane id=":617_12_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="443.25,525.28 440.93,523.86 438.70,520.10 437.97,514.85"/>
+        <lane id=":617_12_0" index="0" allow="aircraft" speed="10.10" length="7.66" width="15.00" shape="439.90,522.13 438.70,520.10 437.97,514.85"/>
     </edge>
     <edge id=":617_3" function="internal">
         <lane id=":617_3_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="437.97,514.85 438.70,520.10 440.93,523.86 444.66,526.13 449.90,526.92"/>
@@ -7727,10 +7737,10 @@
         <lane id=":617_7_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="425.94,526.78 449.90,526.92"/>
     </edge>
     <edge id=":617_8" function="internal">
-        <lane id=":617_8_0" index="0" allow="aircraft" speed="10.08" length="6.92" width="15.00" shape="425.94,526.78 431.17,527.55 432.56,528.40"/>
+        <lane id=":617_8_0" index="0" allow="aircraft" speed="10.08" length="11.68" width="15.00" shape="425.94,526.78 431.17,527.55 434.90,529.82 435.93,531.56"/>
     </edge>
     <edge id=":617_13" function="internal">
-        <lane id=":617_13_0" index="0" allow="aircraft" speed="10.08" length="12.38" width="15.00" shape="432.56,528.40 434.90,529.82 437.12,533.57 437.82,538.81"/>
+        <lane id=":617_13_0" index="0" allow="aircraft" speed="10.08" length="7.62" width="15.00" shape="435.93,531.56 437.12,533.57 437.82,538.81"/>
     </edge>
     <edge id=":617_9" function="internal">
         <lane id=":617_9_0" index="0" allow="aircraft" speed="10.08" length="19.30" width="15.00" shape="437.82,538.81 437.12,533.57 434.90,529.82 431.17,527.55 425.94,526.78"/>
@@ -7757,10 +7767,10 @@
         <lane id=":618_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.87,516.16 640.71,540.12"/>
     </edge>
     <edge id=":618_5" function="internal">
-        <lane id=":618_5_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="640.87,516.16 640.09,521.40 639.23,522.80"/>
+        <lane id=":618_5_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="640.87,516.16 640.09,521.40 637.82,525.13 636.08,526.15"/>
     </edge>
     <edge id=":618_12" function="internal">
-        <lane id=":618_12_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="639.23,522.80 637.82,525.13 634.06,527.35 628.81,528.06"/>
+        <lane id=":618_12_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="636.08,526.15 634.06,527.35 628.81,528.06"/>
     </edge>
     <edge id=":618_6" function="internal">
         <lane id=":618_6_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="628.81,528.06 634.06,527.35 637.82,525.13 640.09,521.40 640.87,516.16"/>
@@ -7778,10 +7788,10 @@
         <lane id=":618_10_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="640.71,540.12 640.87,516.16"/>
     </edge>
     <edge id=":618_11" function="internal">
-        <lane id=":618_11_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="640.71,540.12 641.49,534.88 642.35,533.48"/>
+        <lane id=":618_11_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="640.71,540.12 641.49,534.88 643.76,531.15 645.50,530.13"/>
     </edge>
     <edge id=":618_13" function="internal">
-        <lane id=":618_13_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="642.35,533.48 643.76,531.15 647.52,528.93 652.77,528.22"/>
+        <lane id=":618_13_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="645.50,530.13 647.52,528.93 652.77,528.22"/>
     </edge>
     <edge id=":619_0" function="internal">
         <lane id=":619_0_0" index="0" allow="aircraft" speed="10.14" length="19.39" width="15.00" shape="911.53,541.93 910.75,536.68 908.48,532.92 904.73,530.65 899.48,529.87"/>
@@ -7799,19 +7809,19 @@
         <lane id=":619_4_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="899.48,529.87 923.44,530.02"/>
     </edge>
     <edge id=":619_5" function="internal">
-        <lane id=":619_5_0" index="0" allow="aircraft" speed="10.14" length="7.00" width="15.00" shape="899.48,529.87 904.73,530.65 906.18,531.53"/>
+        <lane id=":619_5_0" index="0" allow="aircraft" speed="10.14" length="11.71" width="15.00" shape="899.48,529.87 904.73,530.65 908.48,532.92 909.52,534.65"/>
     </edge>
     <edge id=":619_6" function="internal">
-        <lane id=":619_6_0" index="0" allow="aircraft" speed="10.14" length="12.39" width="15.00" shape="906.18,531.53 908.48,532.92 910.75,536.68 911.53,541.93"/>
+        <lane id=":619_6_0" index="0" allow="aircraft" speed="10.14" length="7.68" width="15.00" shape="909.52,534.65 910.75,536.68 911.53,541.93"/>
     </edge>
     <edge id=":620_0" function="internal">
         <lane id=":620_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="1012.42,530.52 988.46,530.38"/>
     </edge>
     <edge id=":620_1" function="internal">
-        <lane id=":620_1_0" index="0" allow="aircraft" speed="10.21" length="7.09" width="15.00" shape="1012.42,530.52 1007.16,529.74 1005.64,528.84"/>
+        <lane id=":620_1_0" index="0" allow="aircraft" speed="10.21" length="11.75" width="15.00" shape="1012.42,530.52 1007.16,529.74 1003.36,527.49 1002.29,525.78"/>
     </edge>
     <edge id=":620_6" function="internal">
-        <lane id=":620_6_0" index="0" allow="aircraft" speed="10.21" length="12.35" width="15.00" shape="1005.64,528.84 1003.36,527.49 1001.02,523.75 1000.14,518.53"/>
+        <lane id=":620_6_0" index="0" allow="aircraft" speed="10.21" length="7.68" width="15.00" shape="1002.29,525.78 1001.02,523.75 1000.14,518.53"/>
     </edge>
     <edge id=":620_2" function="internal">
         <lane id=":620_2_0" index="0" allow="aircraft" speed="10.21" length="19.44" width="15.00" shape="1000.14,518.53 1001.02,523.75 1003.36,527.49 1007.16,529.74 1012.42,530.52"/>
@@ -7835,10 +7845,10 @@
         <lane id=":621_2_0" index="0" allow="aircraft" speed="12.86" length="23.48" width="15.00" shape="-552.47,511.58 -547.40,511.83 -540.76,512.44 -534.14,513.25 -529.13,514.08"/>
     </edge>
     <edge id=":621_3" function="internal">
-        <lane id=":621_3_0" index="0" allow="aircraft" speed="10.08" length="6.98" width="15.00" shape="-552.47,511.58 -547.23,512.35 -545.79,513.23"/>
+        <lane id=":621_3_0" index="0" allow="aircraft" speed="10.08" length="12.38" width="15.00" shape="-552.47,511.58 -547.23,512.35 -543.50,514.61 -542.11,516.95"/>
     </edge>
     <edge id=":621_6" function="internal">
-        <lane id=":621_6_0" index="0" allow="aircraft" speed="10.08" length="12.33" width="15.00" shape="-545.79,513.23 -543.50,514.61 -541.27,518.36 -540.56,523.61"/>
+        <lane id=":621_6_0" index="0" allow="aircraft" speed="10.08" length="6.93" width="15.00" shape="-542.11,516.95 -541.27,518.36 -540.56,523.61"/>
     </edge>
     <edge id=":621_4" function="internal">
         <lane id=":621_4_0" index="0" allow="aircraft" speed="10.08" length="19.31" width="15.00" shape="-540.56,523.61 -541.27,518.36 -543.50,514.61 -547.23,512.35 -552.47,511.58"/>
@@ -7850,10 +7860,10 @@
         <lane id=":622_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1640.70,505.84 -1664.65,505.68"/>
     </edge>
     <edge id=":622_1" function="internal">
-        <lane id=":622_1_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-1640.70,505.84 -1645.93,505.05 -1647.34,504.18"/>
+        <lane id=":622_1_0" index="0" allow="aircraft" speed="10.10" length="11.67" width="15.00" shape="-1640.70,505.84 -1645.93,505.05 -1649.66,502.77 -1650.68,501.04"/>
     </edge>
     <edge id=":622_6" function="internal">
-        <lane id=":622_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1647.34,504.18 -1649.66,502.77 -1651.89,499.00 -1652.61,493.76"/>
+        <lane id=":622_6_0" index="0" allow="aircraft" speed="10.10" length="7.67" width="15.00" shape="-1650.68,501.04 -1651.89,499.00 -1652.61,493.76"/>
     </edge>
     <edge id=":622_2" function="internal">
         <lane id=":622_2_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="15.00" shape="-1652.61,493.76 -1651.89,499.00 -1649.66,502.77 -1645.93,505.05 -1640.70,505.84"/>
@@ -7871,10 +7881,10 @@
         <lane id=":623_0_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-1560.58,506.46 -1584.53,506.29"/>
     </edge>
     <edge id=":623_1" function="internal">
-        <lane id=":623_1_0" index="0" allow="aircraft" speed="10.10" length="6.95" width="15.00" shape="-1560.58,506.46 -1565.82,505.68 -1567.23,504.82"/>
+        <lane id=":623_1_0" index="0" allow="aircraft" speed="10.10" length="11.70" width="15.00" shape="-1560.58,506.46 -1565.82,505.68 -1569.55,503.41 -1570.59,501.67"/>
     </edge>
     <edge id=":623_6" function="internal">
-        <lane id=":623_6_0" index="0" allow="aircraft" speed="10.10" length="12.39" width="15.00" shape="-1567.23,504.82 -1569.55,503.41 -1571.78,499.65 -1572.51,494.40"/>
+        <lane id=":623_6_0" index="0" allow="aircraft" speed="10.10" length="7.64" width="15.00" shape="-1570.59,501.67 -1571.78,499.65 -1572.51,494.40"/>
     </edge>
     <edge id=":623_2" function="internal">
         <lane id=":623_2_0" index="0" allow="aircraft" speed="10.10" length="19.33" width="15.00" shape="-1572.51,494.40 -1571.78,499.65 -1569.55,503.41 -1565.82,505.68 -1560.58,506.46"/>
@@ -7904,19 +7914,19 @@
         <lane id=":624_4_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1439.13,507.14 -1415.17,507.27"/>
     </edge>
     <edge id=":624_5" function="internal">
-        <lane id=":624_5_0" index="0" allow="aircraft" speed="10.14" length="7.00" width="15.00" shape="-1439.13,507.14 -1433.88,507.92 -1432.43,508.80"/>
+        <lane id=":624_5_0" index="0" allow="aircraft" speed="10.14" length="11.71" width="15.00" shape="-1439.13,507.14 -1433.88,507.92 -1430.13,510.19 -1429.08,511.91"/>
     </edge>
     <edge id=":624_6" function="internal">
-        <lane id=":624_6_0" index="0" allow="aircraft" speed="10.14" length="12.38" width="15.00" shape="-1432.43,508.80 -1430.13,510.19 -1427.85,513.94 -1427.07,519.19"/>
+        <lane id=":624_6_0" index="0" allow="aircraft" speed="10.14" length="7.68" width="15.00" shape="-1429.08,511.91 -1427.85,513.94 -1427.07,519.19"/>
     </edge>
     <edge id=":625_0" function="internal">
         <lane id=":625_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-1222.68,508.17 -1246.64,508.05"/>
     </edge>
     <edge id=":625_1" function="internal">
-        <lane id=":625_1_0" index="0" allow="aircraft" speed="10.09" length="6.93" width="15.00" shape="-1222.68,508.17 -1227.91,507.40 -1229.31,506.55"/>
+        <lane id=":625_1_0" index="0" allow="aircraft" speed="10.09" length="11.68" width="15.00" shape="-1222.68,508.17 -1227.91,507.40 -1231.65,505.13 -1232.68,503.39"/>
     </edge>
     <edge id=":625_6" function="internal">
-        <lane id=":625_6_0" index="0" allow="aircraft" speed="10.09" length="12.39" width="15.00" shape="-1229.31,506.55 -1231.65,505.13 -1233.87,501.37 -1234.59,496.13"/>
+        <lane id=":625_6_0" index="0" allow="aircraft" speed="10.09" length="7.64" width="15.00" shape="-1232.68,503.39 -1233.87,501.37 -1234.59,496.13"/>
     </edge>
     <edge id=":625_2" function="internal">
         <lane id=":625_2_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="15.00" shape="-1234.59,496.13 -1233.87,501.37 -1231.65,505.13 -1227.91,507.40 -1222.68,508.17"/>
@@ -7937,10 +7947,10 @@
         <lane id=":626_1_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-873.15,509.93 -897.11,509.81"/>
     </edge>
     <edge id=":626_2" function="internal">
-        <lane id=":626_2_0" index="0" allow="aircraft" speed="8.74" length="4.50" width="15.00" shape="-873.15,509.93 -877.61,509.30"/>
+        <lane id=":626_2_0" index="0" allow="aircraft" speed="8.74" length="3.89" width="15.00" shape="-873.15,509.93 -877.00,509.39"/>
     </edge>
     <edge id=":626_12" function="internal">
-        <lane id=":626_12_0" index="0" allow="aircraft" speed="8.74" length="12.52" width="15.00" shape="-877.61,509.30 -878.12,509.23 -881.07,507.17 -881.98,503.77 -880.87,499.01"/>
+        <lane id=":626_12_0" index="0" allow="aircraft" speed="8.74" length="13.14" width="15.00" shape="-877.00,509.39 -878.12,509.23 -881.07,507.17 -881.98,503.77 -880.87,499.01"/>
     </edge>
     <edge id=":626_3" function="internal">
         <lane id=":626_3_0" index="0" allow="aircraft" speed="8.74" length="17.03" width="15.00" shape="-880.87,499.01 -881.98,503.77 -881.07,507.17 -878.12,509.23 -873.15,509.93"/>
@@ -7958,10 +7968,10 @@
         <lane id=":626_7_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-897.11,509.81 -873.15,509.93"/>
     </edge>
     <edge id=":626_8" function="internal">
-        <lane id=":626_8_0" index="0" allow="aircraft" speed="8.74" length="4.51" width="15.00" shape="-897.11,509.81 -892.65,510.44"/>
+        <lane id=":626_8_0" index="0" allow="aircraft" speed="8.74" length="3.89" width="15.00" shape="-897.11,509.81 -893.26,510.35"/>
     </edge>
     <edge id=":626_13" function="internal">
-        <lane id=":626_13_0" index="0" allow="aircraft" speed="8.74" length="12.52" width="15.00" shape="-892.65,510.44 -892.14,510.51 -889.19,512.57 -888.28,515.97 -889.39,520.73"/>
+        <lane id=":626_13_0" index="0" allow="aircraft" speed="8.74" length="13.14" width="15.00" shape="-893.26,510.35 -892.14,510.51 -889.19,512.57 -888.28,515.97 -889.39,520.73"/>
     </edge>
     <edge id=":626_9" function="internal">
         <lane id=":626_9_0" index="0" allow="aircraft" speed="8.74" length="17.03" width="15.00" shape="-889.39,520.73 -888.28,515.97 -889.19,512.57 -892.14,510.51 -897.11,509.81"/>
@@ -7982,10 +7992,10 @@
         <lane id=":627_2_0" index="0" allow="aircraft" speed="12.86" length="23.96" width="15.00" shape="-649.29,511.07 -625.33,511.20"/>
     </edge>
     <edge id=":627_3" function="internal">
-        <lane id=":627_3_0" index="0" allow="aircraft" speed="9.63" length="6.26" width="15.00" shape="-649.29,511.07 -644.13,511.82 -643.25,512.38"/>
+        <lane id=":627_3_0" index="0" allow="aircraft" speed="9.63" length="11.45" width="15.00" shape="-649.29,511.07 -644.13,511.82 -640.63,514.03 -639.69,515.90"/>
     </edge>
     <edge id=":627_6" function="internal">
-        <lane id=":627_6_0" index="0" allow="aircraft" speed="9.63" length="12.29" width="15.00" shape="-643.25,512.38 -640.63,514.03 -638.79,517.68 -638.61,522.78"/>
+        <lane id=":627_6_0" index="0" allow="aircraft" speed="9.63" length="7.10" width="15.00" shape="-639.69,515.90 -638.79,517.68 -638.61,522.78"/>
     </edge>
     <edge id=":627_4" function="internal">
         <lane id=":627_4_0" index="0" allow="aircraft" speed="9.63" length="18.55" width="15.00" shape="-638.61,522.78 -638.79,517.68 -640.63,514.03 -644.13,511.82 -649.29,511.07"/>
@@ -7997,10 +8007,10 @@
         <lane id=":628_0_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="-573.60,511.50 -597.57,511.38"/>
     </edge>
     <edge id=":628_1" function="internal">
-        <lane id=":628_1_0" index="0" allow="aircraft" speed="9.44" length="5.94" width="15.00" shape="-573.60,511.50 -578.73,510.76 -579.37,510.35"/>
+        <lane id=":628_1_0" index="0" allow="aircraft" speed="9.44" length="11.34" width="15.00" shape="-573.60,511.50 -578.73,510.76 -582.13,508.59 -583.02,506.66"/>
     </edge>
     <edge id=":628_6" function="internal">
-        <lane id=":628_6_0" index="0" allow="aircraft" speed="9.44" length="12.28" width="15.00" shape="-579.37,510.35 -582.13,508.59 -583.80,504.98 -583.73,499.95"/>
+        <lane id=":628_6_0" index="0" allow="aircraft" speed="9.44" length="6.88" width="15.00" shape="-583.02,506.66 -583.80,504.98 -583.73,499.95"/>
     </edge>
     <edge id=":628_2" function="internal">
         <lane id=":628_2_0" index="0" allow="aircraft" speed="9.44" length="18.22" width="15.00" shape="-583.73,499.95 -583.80,504.98 -582.13,508.59 -578.73,510.76 -573.60,511.50"/>
@@ -8090,10 +8100,7 @@
         <lane id=":674_2_0" index="0" allow="aircraft" speed="80.00" length="15.75" width="45.00" shape="1841.94,-697.16 1857.69,-697.08"/>
     </edge>
     <edge id=":674_3" function="internal">
-        <lane id=":674_3_0" index="0" allow="aircraft" speed="10.73" length="1.73" width="15.00" shape="1841.94,-697.16 1843.66,-696.91"/>
-    </edge>
-    <edge id=":674_6" function="internal">
-        <lane id=":674_6_0" index="0" allow="aircraft" speed="10.73" length="10.96" width="15.00" shape="1843.66,-696.91 1845.38,-696.65 1847.83,-695.16 1849.30,-692.70 1849.77,-689.25"/>
+        <lane id=":674_3_0" index="0" allow="aircraft" speed="10.73" length="12.69" width="15.00" shape="1841.94,-697.16 1845.38,-696.65 1847.83,-695.16 1849.30,-692.70 1849.77,-689.25"/>
     </edge>
     <edge id=":674_4" function="internal">
         <lane id=":674_4_0" index="0" allow="aircraft" speed="8.60" length="12.69" width="45.00" shape="1849.77,-689.25 1849.30,-692.70 1847.83,-695.16 1845.38,-696.65 1841.94,-697.16"/>
@@ -8123,10 +8130,7 @@
         <lane id=":676_4_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="-1659.24,-716.06 -1635.28,-715.93"/>
     </edge>
     <edge id=":676_5" function="internal">
-        <lane id=":676_5_0" index="0" allow="aircraft" speed="11.99" length="6.99" width="15.00" shape="-1659.24,-716.06 -1654.00,-715.29 -1652.55,-714.41"/>
-    </edge>
-    <edge id=":676_6" function="internal">
-        <lane id=":676_6_0" index="0" allow="aircraft" speed="11.99" length="12.39" width="15.00" shape="-1652.55,-714.41 -1650.24,-713.02 -1647.98,-709.26 -1647.21,-704.01"/>
+        <lane id=":676_5_0" index="0" allow="aircraft" speed="11.99" length="19.38" width="15.00" shape="-1659.24,-716.06 -1654.00,-715.29 -1650.24,-713.02 -1647.98,-709.26 -1647.21,-704.01"/>
     </edge>
     <edge id=":677_0" function="internal">
         <lane id=":677_0_0" index="0" allow="aircraft" speed="11.98" length="19.34" width="15.00" shape="-1456.72,-714.97 -1461.97,-714.25 -1465.74,-712.02 -1468.03,-708.30 -1468.83,-703.07"/>
@@ -8138,10 +8142,7 @@
         <lane id=":677_2_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="-1480.68,-715.10 -1456.72,-714.97"/>
     </edge>
     <edge id=":677_3" function="internal">
-        <lane id=":677_3_0" index="0" allow="aircraft" speed="11.94" length="6.90" width="15.00" shape="-1480.68,-715.10 -1475.45,-714.32 -1474.07,-713.48"/>
-    </edge>
-    <edge id=":677_6" function="internal">
-        <lane id=":677_6_0" index="0" allow="aircraft" speed="11.94" length="12.38" width="15.00" shape="-1474.07,-713.48 -1471.73,-712.06 -1469.52,-708.30 -1468.83,-703.07"/>
+        <lane id=":677_3_0" index="0" allow="aircraft" speed="11.94" length="19.28" width="15.00" shape="-1480.68,-715.10 -1475.45,-714.32 -1471.73,-712.06 -1469.52,-708.30 -1468.83,-703.07"/>
     </edge>
     <edge id=":677_4" function="internal">
         <lane id=":677_4_0" index="0" allow="aircraft" speed="10.06" length="19.28" width="45.00" shape="-1468.83,-703.07 -1469.52,-708.30 -1471.73,-712.06 -1475.45,-714.32 -1480.68,-715.10"/>
@@ -8156,10 +8157,7 @@
         <lane id=":678_1_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="-957.63,-712.28 -981.59,-712.40"/>
     </edge>
     <edge id=":678_2" function="internal">
-        <lane id=":678_2_0" index="0" allow="aircraft" speed="11.94" length="6.91" width="15.00" shape="-957.63,-712.28 -962.86,-713.05 -964.24,-713.89"/>
-    </edge>
-    <edge id=":678_12" function="internal">
-        <lane id=":678_12_0" index="0" allow="aircraft" speed="11.94" length="12.38" width="15.00" shape="-964.24,-713.89 -966.59,-715.32 -968.80,-719.07 -969.49,-724.31"/>
+        <lane id=":678_2_0" index="0" allow="aircraft" speed="11.94" length="19.29" width="15.00" shape="-957.63,-712.28 -962.86,-713.05 -966.59,-715.32 -968.80,-719.07 -969.49,-724.31"/>
     </edge>
     <edge id=":678_3" function="internal">
         <lane id=":678_3_0" index="0" allow="aircraft" speed="10.07" length="19.29" width="45.00" shape="-969.49,-724.31 -968.80,-719.07 -966.59,-715.32 -962.86,-713.05 -957.63,-712.28"/>
@@ -8177,10 +8175,7 @@
         <lane id=":678_7_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="-981.59,-712.40 -957.63,-712.28"/>
     </edge>
     <edge id=":678_8" function="internal">
-        <lane id=":678_8_0" index="0" allow="aircraft" speed="11.96" length="6.93" width="15.00" shape="-981.59,-712.40 -976.36,-711.63 -974.96,-710.78"/>
-    </edge>
-    <edge id=":678_13" function="internal">
-        <lane id=":678_13_0" index="0" allow="aircraft" speed="11.96" length="12.39" width="15.00" shape="-974.96,-710.78 -972.63,-709.36 -970.40,-705.61 -969.69,-700.36"/>
+        <lane id=":678_8_0" index="0" allow="aircraft" speed="11.96" length="19.32" width="15.00" shape="-981.59,-712.40 -976.36,-711.63 -972.63,-709.36 -970.40,-705.61 -969.69,-700.36"/>
     </edge>
     <edge id=":678_9" function="internal">
         <lane id=":678_9_0" index="0" allow="aircraft" speed="10.09" length="19.32" width="45.00" shape="-969.69,-700.36 -970.40,-705.61 -972.63,-709.36 -976.36,-711.63 -981.59,-712.40"/>
@@ -8225,10 +8220,7 @@
         <lane id=":681_2_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="165.40,-706.21 189.36,-706.09"/>
     </edge>
     <edge id=":681_3" function="internal">
-        <lane id=":681_3_0" index="0" allow="aircraft" speed="11.24" length="5.56" width="15.00" shape="165.40,-706.21 170.48,-705.48 170.83,-705.25"/>
-    </edge>
-    <edge id=":681_6" function="internal">
-        <lane id=":681_6_0" index="0" allow="aircraft" speed="11.24" length="12.29" width="15.00" shape="170.83,-705.25 173.75,-703.34 175.20,-699.79 174.84,-694.83"/>
+        <lane id=":681_3_0" index="0" allow="aircraft" speed="11.24" length="17.85" width="15.00" shape="165.40,-706.21 170.48,-705.48 173.75,-703.34 175.20,-699.79 174.84,-694.83"/>
     </edge>
     <edge id=":681_4" function="internal">
         <lane id=":681_4_0" index="0" allow="aircraft" speed="9.22" length="17.85" width="45.00" shape="174.84,-694.83 175.20,-699.79 173.75,-703.34 170.48,-705.48 165.40,-706.21"/>
@@ -8240,10 +8232,7 @@
         <lane id=":682_0_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="234.69,-705.84 210.73,-705.97"/>
     </edge>
     <edge id=":682_1" function="internal">
-        <lane id=":682_1_0" index="0" allow="aircraft" speed="10.38" length="2.96" width="15.00" shape="234.69,-705.84 231.76,-706.23"/>
-    </edge>
-    <edge id=":682_6" function="internal">
-        <lane id=":682_6_0" index="0" allow="aircraft" speed="10.38" length="12.89" width="15.00" shape="231.76,-706.23 229.86,-706.48 227.36,-708.34 227.18,-711.41 229.32,-715.69"/>
+        <lane id=":682_1_0" index="0" allow="aircraft" speed="10.38" length="15.85" width="15.00" shape="234.69,-705.84 229.86,-706.48 227.36,-708.34 227.18,-711.41 229.32,-715.69"/>
     </edge>
     <edge id=":682_2" function="internal">
         <lane id=":682_2_0" index="0" allow="aircraft" speed="8.16" length="15.85" width="45.00" shape="229.32,-715.69 227.18,-711.41 227.36,-708.34 229.86,-706.48 234.69,-705.84"/>
@@ -8267,10 +8256,7 @@
         <lane id=":683_2_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="267.55,-705.67 291.51,-705.54"/>
     </edge>
     <edge id=":683_3" function="internal">
-        <lane id=":683_3_0" index="0" allow="aircraft" speed="11.75" length="6.58" width="15.00" shape="267.55,-705.67 272.74,-704.90 273.87,-704.20"/>
-    </edge>
-    <edge id=":683_6" function="internal">
-        <lane id=":683_6_0" index="0" allow="aircraft" speed="11.75" length="12.32" width="15.00" shape="273.87,-704.20 276.35,-702.66 278.38,-698.96 278.81,-693.79"/>
+        <lane id=":683_3_0" index="0" allow="aircraft" speed="11.75" length="18.90" width="15.00" shape="267.55,-705.67 272.74,-704.90 276.35,-702.66 278.38,-698.96 278.81,-693.79"/>
     </edge>
     <edge id=":683_4" function="internal">
         <lane id=":683_4_0" index="0" allow="aircraft" speed="9.84" length="18.90" width="45.00" shape="278.81,-693.79 278.38,-698.96 276.35,-702.66 272.74,-704.90 267.55,-705.67"/>
@@ -8294,10 +8280,10 @@
         <lane id=":684_4_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="849.11,-702.53 825.15,-702.65"/>
     </edge>
     <edge id=":684_5" function="internal">
-        <lane id=":684_5_0" index="0" allow="aircraft" speed="16.47" length="2.02" width="15.00" shape="849.11,-702.53 847.12,-702.83"/>
+        <lane id=":684_5_0" index="0" allow="aircraft" speed="16.47" length="9.72" width="15.00" shape="849.11,-702.53 844.05,-703.29 839.72,-704.84"/>
     </edge>
     <edge id=":684_12" function="internal">
-        <lane id=":684_12_0" index="0" allow="aircraft" speed="16.47" length="19.93" width="15.00" shape="847.12,-702.83 844.05,-703.29 838.46,-705.28 833.28,-708.08 829.41,-711.27"/>
+        <lane id=":684_12_0" index="0" allow="aircraft" speed="16.47" length="12.23" width="15.00" shape="839.72,-704.84 838.46,-705.28 833.28,-708.08 829.41,-711.27"/>
     </edge>
     <edge id=":684_6" function="internal">
         <lane id=":684_6_0" index="0" allow="aircraft" speed="15.24" length="22.20" width="45.00" shape="829.41,-711.27 833.54,-707.47 838.20,-704.74 843.39,-703.10 849.11,-702.53"/>
@@ -8315,10 +8301,10 @@
         <lane id=":684_10_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="825.15,-702.65 849.11,-702.53"/>
     </edge>
     <edge id=":684_11" function="internal">
-        <lane id=":684_11_0" index="0" allow="aircraft" speed="16.53" length="2.11" width="15.00" shape="825.15,-702.65 827.23,-702.34"/>
+        <lane id=":684_11_0" index="0" allow="aircraft" speed="16.53" length="9.73" width="15.00" shape="825.15,-702.65 830.21,-701.89 834.55,-700.36"/>
     </edge>
     <edge id=":684_13" function="internal">
-        <lane id=":684_13_0" index="0" allow="aircraft" speed="16.53" length="19.86" width="15.00" shape="827.23,-702.34 830.21,-701.89 835.81,-699.91 841.01,-697.13 844.89,-693.96"/>
+        <lane id=":684_13_0" index="0" allow="aircraft" speed="16.53" length="12.24" width="15.00" shape="834.55,-700.36 835.81,-699.91 841.01,-697.13 844.89,-693.96"/>
     </edge>
     <edge id=":685_0" function="internal">
         <lane id=":685_0_0" index="0" allow="aircraft" speed="10.47" length="19.65" width="45.00" shape="1417.13,-687.75 1415.92,-692.87 1413.34,-696.55 1409.40,-698.76 1404.09,-699.52"/>
@@ -8336,10 +8322,10 @@
         <lane id=":685_4_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="1428.05,-699.40 1404.09,-699.52"/>
     </edge>
     <edge id=":685_5" function="internal">
-        <lane id=":685_5_0" index="0" allow="aircraft" speed="12.95" length="8.24" width="15.00" shape="1428.05,-699.40 1423.38,-700.38 1420.35,-702.08"/>
+        <lane id=":685_5_0" index="0" allow="aircraft" speed="12.95" length="8.39" width="15.00" shape="1428.05,-699.40 1423.38,-700.38 1420.22,-702.15"/>
     </edge>
     <edge id=":685_12" function="internal">
-        <lane id=":685_12_0" index="0" allow="aircraft" speed="12.95" length="11.57" width="15.00" shape="1420.35,-702.08 1418.83,-702.93 1415.11,-706.52 1412.92,-710.62"/>
+        <lane id=":685_12_0" index="0" allow="aircraft" speed="12.95" length="11.42" width="15.00" shape="1420.22,-702.15 1418.83,-702.93 1415.11,-706.52 1412.92,-710.62"/>
     </edge>
     <edge id=":685_6" function="internal">
         <lane id=":685_6_0" index="0" allow="aircraft" speed="11.39" length="20.40" width="45.00" shape="1412.92,-710.62 1415.05,-705.73 1418.28,-702.23 1422.61,-700.12 1428.05,-699.40"/>
@@ -8357,10 +8343,10 @@
         <lane id=":685_10_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="1404.09,-699.52 1428.05,-699.40"/>
     </edge>
     <edge id=":685_11" function="internal">
-        <lane id=":685_11_0" index="0" allow="aircraft" speed="12.14" length="7.40" width="15.00" shape="1404.09,-699.52 1408.52,-698.49 1410.90,-696.93"/>
+        <lane id=":685_11_0" index="0" allow="aircraft" speed="12.14" length="7.56" width="15.00" shape="1404.09,-699.52 1408.52,-698.49 1411.04,-696.84"/>
     </edge>
     <edge id=":685_13" function="internal">
-        <lane id=":685_13_0" index="0" allow="aircraft" speed="12.14" length="11.45" width="15.00" shape="1410.90,-696.93 1412.61,-695.81 1415.70,-692.04 1417.13,-687.75"/>
+        <lane id=":685_13_0" index="0" allow="aircraft" speed="12.14" length="11.29" width="15.00" shape="1411.04,-696.84 1412.61,-695.81 1415.70,-692.04 1417.13,-687.75"/>
     </edge>
     <edge id=":686_0" function="internal">
         <lane id=":686_0_0" index="0" allow="aircraft" speed="11.25" length="20.28" width="45.00" shape="1567.38,-687.43 1565.38,-692.35 1562.23,-695.87 1557.95,-697.99 1552.53,-698.72"/>
@@ -8378,10 +8364,7 @@
         <lane id=":686_4_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="1552.53,-698.72 1576.49,-698.60"/>
     </edge>
     <edge id=":686_5" function="internal">
-        <lane id=":686_5_0" index="0" allow="aircraft" speed="12.95" length="8.13" width="15.00" shape="1552.53,-698.72 1557.95,-697.99 1560.33,-696.81"/>
-    </edge>
-    <edge id=":686_6" function="internal">
-        <lane id=":686_6_0" index="0" allow="aircraft" speed="12.95" length="12.15" width="15.00" shape="1560.33,-696.81 1562.23,-695.87 1565.38,-692.35 1567.38,-687.43"/>
+        <lane id=":686_5_0" index="0" allow="aircraft" speed="12.95" length="20.28" width="15.00" shape="1552.53,-698.72 1557.95,-697.99 1562.23,-695.87 1565.38,-692.35 1567.38,-687.43"/>
     </edge>
     <edge id=":687_0" function="internal">
         <lane id=":687_0_0" index="0" allow="aircraft" speed="11.96" length="19.32" width="15.00" shape="1744.55,-697.69 1739.31,-696.97 1735.55,-694.75 1733.29,-691.01 1732.52,-685.77"/>
@@ -8393,10 +8376,7 @@
         <lane id=":687_2_0" index="0" allow="aircraft" speed="80.00" length="23.97" width="45.00" shape="1720.59,-697.82 1744.55,-697.69"/>
     </edge>
     <edge id=":687_3" function="internal">
-        <lane id=":687_3_0" index="0" allow="aircraft" speed="11.97" length="6.95" width="15.00" shape="1720.59,-697.82 1725.83,-697.05 1727.24,-696.19"/>
-    </edge>
-    <edge id=":687_6" function="internal">
-        <lane id=":687_6_0" index="0" allow="aircraft" speed="11.97" length="12.39" width="15.00" shape="1727.24,-696.19 1729.56,-694.78 1731.80,-691.02 1732.52,-685.77"/>
+        <lane id=":687_3_0" index="0" allow="aircraft" speed="11.97" length="19.34" width="15.00" shape="1720.59,-697.82 1725.83,-697.05 1729.56,-694.78 1731.80,-691.02 1732.52,-685.77"/>
     </edge>
     <edge id=":687_4" function="internal">
         <lane id=":687_4_0" index="0" allow="aircraft" speed="10.10" length="19.34" width="45.00" shape="1732.52,-685.77 1731.80,-691.02 1729.56,-694.78 1725.83,-697.05 1720.59,-697.82"/>
@@ -8423,10 +8403,10 @@
         <lane id=":692_1_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1871.12,370.07 1847.18,369.83"/>
     </edge>
     <edge id=":692_2" function="internal">
-        <lane id=":692_2_0" index="0" allow="aircraft" speed="10.11" length="6.96" width="15.00" shape="1871.12,370.07 1865.88,369.27 1864.47,368.40"/>
+        <lane id=":692_2_0" index="0" allow="aircraft" speed="10.11" length="11.68" width="15.00" shape="1871.12,370.07 1865.88,369.27 1862.15,366.98 1861.13,365.25"/>
     </edge>
     <edge id=":692_12" function="internal">
-        <lane id=":692_12_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="1864.47,368.40 1862.15,366.98 1859.93,363.21 1859.20,357.96"/>
+        <lane id=":692_12_0" index="0" allow="aircraft" speed="10.11" length="7.67" width="15.00" shape="1861.13,365.25 1859.93,363.21 1859.20,357.96"/>
     </edge>
     <edge id=":692_3" function="internal">
         <lane id=":692_3_0" index="0" allow="aircraft" speed="10.11" length="19.35" width="15.00" shape="1859.20,357.96 1859.93,363.21 1862.15,366.98 1865.88,369.27 1871.12,370.07"/>
@@ -8444,10 +8424,10 @@
         <lane id=":692_7_0" index="0" allow="aircraft" speed="12.86" length="23.94" width="15.00" shape="1847.18,369.83 1871.12,370.07"/>
     </edge>
     <edge id=":692_8" function="internal">
-        <lane id=":692_8_0" index="0" allow="aircraft" speed="10.11" length="6.96" width="15.00" shape="1847.18,369.83 1852.42,370.63 1853.83,371.50"/>
+        <lane id=":692_8_0" index="0" allow="aircraft" speed="10.11" length="11.68" width="15.00" shape="1847.18,369.83 1852.42,370.63 1856.15,372.92 1857.17,374.65"/>
     </edge>
     <edge id=":692_13" function="internal">
-        <lane id=":692_13_0" index="0" allow="aircraft" speed="10.11" length="12.39" width="15.00" shape="1853.83,371.50 1856.15,372.92 1858.37,376.69 1859.10,381.94"/>
+        <lane id=":692_13_0" index="0" allow="aircraft" speed="10.11" length="7.67" width="15.00" shape="1857.17,374.65 1858.37,376.69 1859.10,381.94"/>
     </edge>
     <edge id=":692_9" function="internal">
         <lane id=":692_9_0" index="0" allow="aircraft" speed="10.11" length="19.35" width="15.00" shape="1859.10,381.94 1858.37,376.69 1856.15,372.92 1852.42,370.63 1847.18,369.83"/>
@@ -8492,10 +8472,7 @@
         <lane id=":734_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="1905.20,718.43 1881.24,718.29"/>
     </edge>
     <edge id=":734_1" function="internal">
-        <lane id=":734_1_0" index="0" allow="aircraft" speed="11.55" length="6.20" width="15.00" shape="1905.20,718.43 1900.05,717.67 1899.21,717.14"/>
-    </edge>
-    <edge id=":734_6" function="internal">
-        <lane id=":734_6_0" index="0" allow="aircraft" speed="11.55" length="12.28" width="15.00" shape="1899.21,717.14 1896.57,715.47 1894.76,711.83 1894.62,706.74"/>
+        <lane id=":734_1_0" index="0" allow="aircraft" speed="11.55" length="18.49" width="15.00" shape="1905.20,718.43 1900.05,717.67 1896.57,715.47 1894.76,711.83 1894.62,706.74"/>
     </edge>
     <edge id=":734_2" function="internal">
         <lane id=":734_2_0" index="0" allow="aircraft" speed="9.60" length="18.49" width="45.00" shape="1894.62,706.74 1894.76,711.83 1896.57,715.47 1900.05,717.67 1905.20,718.43"/>
@@ -8519,10 +8496,7 @@
         <lane id=":736_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="-1416.30,699.12 -1440.26,698.98"/>
     </edge>
     <edge id=":736_1" function="internal">
-        <lane id=":736_1_0" index="0" allow="aircraft" speed="11.93" length="6.89" width="15.00" shape="-1416.30,699.12 -1421.53,698.34 -1422.90,697.51"/>
-    </edge>
-    <edge id=":736_6" function="internal">
-        <lane id=":736_6_0" index="0" allow="aircraft" speed="11.93" length="12.38" width="15.00" shape="-1422.90,697.51 -1425.25,696.08 -1427.45,692.33 -1428.13,687.09"/>
+        <lane id=":736_1_0" index="0" allow="aircraft" speed="11.93" length="19.27" width="15.00" shape="-1416.30,699.12 -1421.53,698.34 -1425.25,696.08 -1427.45,692.33 -1428.13,687.09"/>
     </edge>
     <edge id=":736_2" function="internal">
         <lane id=":736_2_0" index="0" allow="aircraft" speed="10.06" length="19.27" width="45.00" shape="-1428.13,687.09 -1427.45,692.33 -1425.25,696.08 -1421.53,698.34 -1416.30,699.12"/>
@@ -8540,10 +8514,7 @@
         <lane id=":737_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="-873.73,702.28 -897.69,702.14"/>
     </edge>
     <edge id=":737_1" function="internal">
-        <lane id=":737_1_0" index="0" allow="aircraft" speed="12.64" length="7.82" width="15.00" shape="-873.73,702.28 -879.10,701.53 -881.22,700.42"/>
-    </edge>
-    <edge id=":737_6" function="internal">
-        <lane id=":737_6_0" index="0" allow="aircraft" speed="12.64" length="12.17" width="15.00" shape="-881.22,700.42 -883.24,699.37 -886.14,695.78 -887.80,690.77"/>
+        <lane id=":737_1_0" index="0" allow="aircraft" speed="12.64" length="19.98" width="15.00" shape="-873.73,702.28 -879.10,701.53 -883.24,699.37 -886.14,695.78 -887.80,690.77"/>
     </edge>
     <edge id=":737_2" function="internal">
         <lane id=":737_2_0" index="0" allow="aircraft" speed="10.89" length="19.98" width="45.00" shape="-887.80,690.77 -886.14,695.78 -883.24,699.37 -879.10,701.53 -873.73,702.28"/>
@@ -8561,10 +8532,7 @@
         <lane id=":738_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="-710.01,703.23 -733.97,703.09"/>
     </edge>
     <edge id=":738_1" function="internal">
-        <lane id=":738_1_0" index="0" allow="aircraft" speed="10.79" length="4.36" width="15.00" shape="-710.01,703.23 -714.33,702.62"/>
-    </edge>
-    <edge id=":738_6" function="internal">
-        <lane id=":738_6_0" index="0" allow="aircraft" speed="10.79" length="12.55" width="15.00" shape="-714.33,702.62 -714.97,702.53 -717.86,700.48 -718.69,697.10 -717.45,692.38"/>
+        <lane id=":738_1_0" index="0" allow="aircraft" speed="10.79" length="16.91" width="15.00" shape="-710.01,703.23 -714.97,702.53 -717.86,700.48 -718.69,697.10 -717.45,692.38"/>
     </edge>
     <edge id=":738_2" function="internal">
         <lane id=":738_2_0" index="0" allow="aircraft" speed="8.68" length="16.91" width="45.00" shape="-717.45,692.38 -718.69,697.10 -717.86,700.48 -714.97,702.53 -710.01,703.23"/>
@@ -8594,10 +8562,7 @@
         <lane id=":740_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="-51.61,707.06 -75.57,706.92"/>
     </edge>
     <edge id=":740_1" function="internal">
-        <lane id=":740_1_0" index="0" allow="aircraft" speed="10.68" length="4.01" width="15.00" shape="-51.61,707.06 -55.58,706.50"/>
-    </edge>
-    <edge id=":740_6" function="internal">
-        <lane id=":740_6_0" index="0" allow="aircraft" speed="10.68" length="12.66" width="15.00" shape="-55.58,706.50 -56.53,706.37 -59.29,704.35 -59.91,701.03 -58.39,696.38"/>
+        <lane id=":740_1_0" index="0" allow="aircraft" speed="10.68" length="16.67" width="15.00" shape="-51.61,707.06 -56.53,706.37 -59.29,704.35 -59.91,701.03 -58.39,696.38"/>
     </edge>
     <edge id=":740_2" function="internal">
         <lane id=":740_2_0" index="0" allow="aircraft" speed="8.53" length="16.67" width="45.00" shape="-58.39,696.38 -59.91,701.03 -59.29,704.35 -56.53,706.37 -51.61,707.06"/>
@@ -8627,10 +8592,7 @@
         <lane id=":742_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="451.35,709.98 427.39,709.84"/>
     </edge>
     <edge id=":742_1" function="internal">
-        <lane id=":742_1_0" index="0" allow="aircraft" speed="12.07" length="7.10" width="15.00" shape="451.35,709.98 446.09,709.20 444.56,708.30"/>
-    </edge>
-    <edge id=":742_6" function="internal">
-        <lane id=":742_6_0" index="0" allow="aircraft" speed="12.07" length="12.35" width="15.00" shape="444.56,708.30 442.29,706.95 439.94,703.21 439.06,697.99"/>
+        <lane id=":742_1_0" index="0" allow="aircraft" speed="12.07" length="19.44" width="15.00" shape="451.35,709.98 446.09,709.20 442.29,706.95 439.94,703.21 439.06,697.99"/>
     </edge>
     <edge id=":742_2" function="internal">
         <lane id=":742_2_0" index="0" allow="aircraft" speed="10.22" length="19.44" width="45.00" shape="439.06,697.99 439.94,703.21 442.29,706.95 446.09,709.20 451.35,709.98"/>
@@ -8648,10 +8610,7 @@
         <lane id=":743_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="653.47,711.16 629.51,711.02"/>
     </edge>
     <edge id=":743_1" function="internal">
-        <lane id=":743_1_0" index="0" allow="aircraft" speed="12.00" length="7.00" width="15.00" shape="653.47,711.16 648.22,710.38 646.77,709.50"/>
-    </edge>
-    <edge id=":743_6" function="internal">
-        <lane id=":743_6_0" index="0" allow="aircraft" speed="12.00" length="12.38" width="15.00" shape="646.77,709.50 644.47,708.11 642.19,704.36 641.41,699.11"/>
+        <lane id=":743_1_0" index="0" allow="aircraft" speed="12.00" length="19.39" width="15.00" shape="653.47,711.16 648.22,710.38 644.47,708.11 642.19,704.36 641.41,699.11"/>
     </edge>
     <edge id=":743_2" function="internal">
         <lane id=":743_2_0" index="0" allow="aircraft" speed="10.14" length="19.39" width="45.00" shape="641.41,699.11 642.19,704.36 644.47,708.11 648.22,710.38 653.47,711.16"/>
@@ -8669,10 +8628,7 @@
         <lane id=":744_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="861.70,712.37 837.74,712.23"/>
     </edge>
     <edge id=":744_1" function="internal">
-        <lane id=":744_1_0" index="0" allow="aircraft" speed="10.89" length="4.65" width="15.00" shape="861.70,712.37 857.10,711.71"/>
-    </edge>
-    <edge id=":744_6" function="internal">
-        <lane id=":744_6_0" index="0" allow="aircraft" speed="10.89" length="12.47" width="15.00" shape="857.10,711.71 856.71,711.66 853.73,709.59 852.76,706.16 853.79,701.38"/>
+        <lane id=":744_1_0" index="0" allow="aircraft" speed="10.89" length="17.12" width="15.00" shape="861.70,712.37 856.71,711.66 853.73,709.59 852.76,706.16 853.79,701.38"/>
     </edge>
     <edge id=":744_2" function="internal">
         <lane id=":744_2_0" index="0" allow="aircraft" speed="8.79" length="17.12" width="45.00" shape="853.79,701.38 852.76,706.16 853.73,709.59 856.71,711.66 861.70,712.37"/>
@@ -8702,10 +8658,7 @@
         <lane id=":746_0_0" index="0" allow="aircraft" speed="80.00" length="23.96" width="45.00" shape="1547.99,716.36 1524.03,716.22"/>
     </edge>
     <edge id=":746_1" function="internal">
-        <lane id=":746_1_0" index="0" allow="aircraft" speed="10.48" length="3.32" width="15.00" shape="1547.99,716.36 1544.70,715.91"/>
-    </edge>
-    <edge id=":746_6" function="internal">
-        <lane id=":746_6_0" index="0" allow="aircraft" speed="10.48" length="12.86" width="15.00" shape="1544.70,715.91 1543.14,715.69 1540.57,713.77 1540.27,710.58 1542.26,706.14"/>
+        <lane id=":746_1_0" index="0" allow="aircraft" speed="10.48" length="16.18" width="15.00" shape="1547.99,716.36 1543.14,715.69 1540.57,713.77 1540.27,710.58 1542.26,706.14"/>
     </edge>
     <edge id=":746_2" function="internal">
         <lane id=":746_2_0" index="0" allow="aircraft" speed="8.28" length="16.18" width="45.00" shape="1542.26,706.14 1540.27,710.58 1540.57,713.77 1543.14,715.69 1547.99,716.36"/>
@@ -8723,10 +8676,7 @@
         <lane id=":747_0_0" index="0" allow="aircraft" speed="80.00" length="16.40" width="45.00" shape="1846.54,718.09 1830.13,717.99"/>
     </edge>
     <edge id=":747_1" function="internal">
-        <lane id=":747_1_0" index="0" allow="aircraft" speed="9.80" length="0.62" width="15.00" shape="1846.54,718.09 1845.93,718.00"/>
-    </edge>
-    <edge id=":747_6" function="internal">
-        <lane id=":747_6_0" index="0" allow="aircraft" speed="9.80" length="10.64" width="15.00" shape="1845.93,718.00 1843.20,717.62 1841.39,716.27 1841.10,714.03 1842.33,710.90"/>
+        <lane id=":747_1_0" index="0" allow="aircraft" speed="9.80" length="11.25" width="15.00" shape="1846.54,718.09 1843.20,717.62 1841.39,716.27 1841.10,714.03 1842.33,710.90"/>
     </edge>
     <edge id=":747_2" function="internal">
         <lane id=":747_2_0" index="0" allow="aircraft" speed="7.40" length="11.25" width="45.00" shape="1842.33,710.90 1841.10,714.03 1841.39,716.27 1843.20,717.62 1846.54,718.09"/>
@@ -8744,10 +8694,7 @@
         <lane id=":748_0_0" index="0" allow="aircraft" speed="80.00" length="16.40" width="45.00" shape="1867.07,718.21 1850.66,718.11"/>
     </edge>
     <edge id=":748_1" function="internal">
-        <lane id=":748_1_0" index="0" allow="aircraft" speed="9.81" length="0.67" width="15.00" shape="1867.07,718.21 1866.41,718.12"/>
-    </edge>
-    <edge id=":748_6" function="internal">
-        <lane id=":748_6_0" index="0" allow="aircraft" speed="9.81" length="10.62" width="15.00" shape="1866.41,718.12 1863.72,717.74 1861.89,716.38 1861.57,714.13 1862.76,710.99"/>
+        <lane id=":748_1_0" index="0" allow="aircraft" speed="9.81" length="11.28" width="15.00" shape="1867.07,718.21 1863.72,717.74 1861.89,716.38 1861.57,714.13 1862.76,710.99"/>
     </edge>
     <edge id=":748_2" function="internal">
         <lane id=":748_2_0" index="0" allow="aircraft" speed="7.42" length="11.28" width="45.00" shape="1862.76,710.99 1861.57,714.13 1861.89,716.38 1863.72,717.74 1867.07,718.21"/>
@@ -8969,10 +8916,7 @@
         <lane id=":thr09R_0_0" index="0" allow="aircraft" speed="22.09" length="16.09" width="15.00" shape="-1796.23,-716.80 -1800.14,-716.57 -1804.21,-715.85 -1808.18,-714.71 -1811.79,-713.20"/>
     </edge>
     <edge id=":thr09R_1" function="internal">
-        <lane id=":thr09R_1_0" index="0" allow="aircraft" speed="16.65" length="3.61" width="15.00" shape="-1796.23,-716.80 -1799.82,-717.14"/>
-    </edge>
-    <edge id=":thr09R_6" function="internal">
-        <lane id=":thr09R_6_0" index="0" allow="aircraft" speed="16.65" length="12.06" width="15.00" shape="-1799.82,-717.14 -1800.07,-717.16 -1803.92,-718.17 -1807.58,-719.74 -1810.81,-721.83"/>
+        <lane id=":thr09R_1_0" index="0" allow="aircraft" speed="16.65" length="15.66" width="15.00" shape="-1796.23,-716.80 -1800.07,-717.16 -1803.92,-718.17 -1807.58,-719.74 -1810.81,-721.83"/>
     </edge>
     <edge id=":thr09R_2" function="internal">
         <lane id=":thr09R_2_0" index="0" allow="aircraft" speed="15.36" length="15.66" width="45.00" shape="-1810.81,-721.83 -1807.58,-719.74 -1803.92,-718.17 -1800.07,-717.16 -1796.23,-716.80"/>
@@ -13513,13 +13457,13 @@
         <request index="0" response="0001000000" foes="0001000100" cont="0"/>
         <request index="1" response="1111000000" foes="1111001100" cont="0"/>
         <request index="2" response="1001100011" foes="1001100011" cont="0"/>
-        <request index="3" response="0111100010" foes="0111100010" cont="0"/>
+        <request index="3" response="1111100010" foes="1111100010" cont="0"/>
         <request index="4" response="0000000000" foes="0100000000" cont="0"/>
         <request index="5" response="0000000000" foes="1100001100" cont="0"/>
         <request index="6" response="0000000000" foes="1100001111" cont="0"/>
         <request index="7" response="0000000000" foes="0000001010" cont="0"/>
         <request index="8" response="0001110000" foes="0001111010" cont="1"/>
-        <request index="9" response="0001100000" foes="0001100110" cont="1"/>
+        <request index="9" response="0001100000" foes="0001101110" cont="1"/>
     </junction>
     <junction id="286" type="priority" x="2391.99" y="-209.34" incLanes="S_Maintenance_Area.4_0 -TW.16_0 TW.15_0" intLanes=":286_0_0 :286_1_0 :286_2_0 :286_3_0 :286_4_0 :286_6_0" shape="2403.99,-209.34 2402.38,-203.34 2397.99,-198.95 2391.99,-197.34 2385.99,-198.95 2381.60,-203.34 2379.99,-209.34 2381.60,-215.34 2385.99,-219.73 2391.99,-221.34 2397.99,-219.73 2402.38,-215.34" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -13571,12 +13515,12 @@
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
         <request index="2" response="0001100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
-        <request index="4" response="0111000110" foes="0111000110" cont="0"/>
+        <request index="4" response="1111000110" foes="1111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
         <request index="7" response="0000000111" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
+        <request index="9" response="0011001110" foes="0011011110" cont="0"/>
     </junction>
     <junction id="302" type="priority" x="2589.39" y="349.18" incLanes="TW.21_0 -TW.22_0 S_Maintenance_Area.12_0" intLanes=":302_0_0 :302_1_0 :302_2_0 :302_6_0 :302_4_0 :302_5_0" shape="2601.39,349.18 2599.78,355.18 2595.39,359.57 2589.39,361.18 2583.39,359.57 2579.00,355.18 2577.39,349.18 2579.00,343.18 2583.39,338.79 2589.39,337.18 2595.39,338.79 2599.78,343.18" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -13588,15 +13532,15 @@
     </junction>
     <junction id="303" type="priority" x="2506.21" y="349.52" incLanes="S_Maintenance_Area.13_0 TW.22_0 S_Maintenance_Area.10_0 -TW.23_0" intLanes=":303_0_0 :303_1_0 :303_2_0 :303_3_0 :303_10_0 :303_5_0 :303_6_0 :303_7_0 :303_8_0 :303_11_0" shape="2518.21,349.52 2516.61,355.52 2512.21,359.91 2506.21,361.52 2500.21,359.91 2495.82,355.52 2494.21,349.52 2495.82,343.52 2500.21,339.12 2506.21,337.52 2512.21,339.12 2516.61,343.52" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
-        <request index="4" response="0110000000" foes="0111000010" cont="1"/>
+        <request index="4" response="0110000000" foes="1111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
-        <request index="6" response="1100011001" foes="1100011001" cont="0"/>
+        <request index="6" response="1100011011" foes="1100011011" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
         <request index="8" response="0000000000" foes="0001110010" cont="0"/>
-        <request index="9" response="0000001100" foes="0001001110" cont="1"/>
+        <request index="9" response="0000011100" foes="0001011110" cont="1"/>
     </junction>
     <junction id="304" type="priority" x="2425.30" y="360.41" incLanes="S_Maintenance_Area.14_0 TW.23_0 -TW.24_0" intLanes=":304_0_0 :304_1_0 :304_2_0 :304_3_0 :304_4_0 :304_6_0" shape="2437.30,360.41 2435.70,366.41 2431.30,370.80 2425.30,372.41 2419.30,370.80 2414.91,366.41 2413.30,360.41 2414.91,354.41 2419.30,350.02 2425.30,348.41 2431.30,350.02 2435.70,354.41" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -13691,12 +13635,12 @@
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
         <request index="2" response="0011100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
-        <request index="4" response="0111000110" foes="0111000110" cont="0"/>
+        <request index="4" response="1111000110" foes="1111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
         <request index="7" response="0000000011" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
+        <request index="9" response="0011001110" foes="0011011110" cont="0"/>
     </junction>
     <junction id="33" type="dead_end" x="1194.09" y="-116.47" incLanes="-S_236.1_0" intLanes="" shape="1194.09,-123.97 1194.09,-108.97 1194.09,-123.97 1194.09,-108.97"/>
     <junction id="330" type="priority" x="-809.13" y="-1087.46" incLanes="S_611.1_0 Z.2_0 -Z.3_0" intLanes=":330_0_0 :330_1_0 :330_2_0 :330_3_0 :330_4_0 :330_6_0" shape="-797.13,-1087.46 -798.74,-1081.46 -803.13,-1077.07 -809.13,-1075.46 -815.13,-1077.07 -819.53,-1081.46 -821.13,-1087.46 -819.53,-1093.46 -815.13,-1097.85 -809.13,-1099.46 -803.13,-1097.85 -798.74,-1093.46" customShape="1">
@@ -13726,42 +13670,42 @@
     <junction id="336" type="priority" x="-1843.57" y="-273.69" incLanes="S_521.1_0 -Y.4_0 -Y.5_0 Y.3_0 S_522.1_0" intLanes=":336_0_0 :336_1_0 :336_2_0 :336_3_0 :336_4_0 :336_5_0 :336_18_0 :336_7_0 :336_8_0 :336_9_0 :336_10_0 :336_11_0 :336_12_0 :336_19_0 :336_20_0 :336_15_0 :336_16_0 :336_17_0" shape="-1831.57,-273.69 -1833.17,-267.69 -1837.57,-263.29 -1843.57,-261.69 -1849.57,-263.29 -1853.96,-267.69 -1855.57,-273.69 -1853.96,-279.69 -1849.57,-284.08 -1843.57,-285.69 -1837.57,-284.08 -1833.17,-279.69" customShape="1">
         <request index="0"  response="100100000000110000" foes="111100011000110000" cont="0"/>
         <request index="1"  response="110111100001110000" foes="110111111001110000" cont="0"/>
-        <request index="2"  response="100011000111110000" foes="100011001111110000" cont="0"/>
+        <request index="2"  response="100111000111110000" foes="100111011111110000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="000010000100000000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="000110001100000111" cont="0"/>
         <request index="5"  response="000000000000000000" foes="111110011100000111" cont="0"/>
-        <request index="6"  response="000011100000000000" foes="110011111100000110" cont="1"/>
+        <request index="6"  response="000101100000000000" foes="110101111100000110" cont="1"/>
         <request index="7"  response="100001000000000000" foes="100001000000000100" cont="0"/>
         <request index="8"  response="100011000001111000" foes="100011000001111100" cont="0"/>
         <request index="9"  response="100111000001110111" foes="100111000001110111" cont="0"/>
-        <request index="10" response="011111000001100011" foes="011111000001100011" cont="0"/>
+        <request index="10" response="011111000001100111" foes="011111000001100111" cont="0"/>
         <request index="11" response="000000000000000000" foes="010000000001000010" cont="0"/>
         <request index="12" response="000000000000000000" foes="110000011111000110" cont="0"/>
         <request index="13" response="000000000000111000" foes="110000011101111110" cont="1"/>
-        <request index="14" response="000000000000110000" foes="110000011000110011" cont="1"/>
+        <request index="14" response="000000000000110000" foes="110000011001110111" cont="1"/>
         <request index="15" response="000000000000100001" foes="000000010000100001" cont="0"/>
         <request index="16" response="000111100001100001" foes="000111110001100011" cont="0"/>
         <request index="17" response="000111000001100000" foes="000111001111100111" cont="0"/>
     </junction>
     <junction id="337" type="priority" x="-1765.74" y="-273.33" incLanes="S_519.1_0 -Y.6_0 S_527.1_0 S_526.1_0 Y.4_0 S_520.1_0" intLanes=":337_0_0 :337_1_0 :337_2_0 :337_3_0 :337_4_0 :337_18_0 :337_19_0 :337_7_0 :337_8_0 :337_9_0 :337_10_0 :337_11_0 :337_12_0 :337_13_0 :337_20_0 :337_21_0 :337_16_0 :337_17_0" shape="-1753.74,-273.33 -1755.34,-267.33 -1759.74,-262.94 -1765.74,-261.33 -1771.74,-262.94 -1776.13,-267.33 -1777.74,-273.33 -1776.13,-279.33 -1771.74,-283.73 -1765.74,-285.33 -1759.74,-283.73 -1755.34,-279.33" customShape="1">
         <request index="0"  response="111000000000011000" foes="111000010100011000" cont="0"/>
-        <request index="1"  response="100110001011111000" foes="100110001011111000" cont="0"/>
+        <request index="1"  response="101110001111111000" foes="101110001111111000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="000100000000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="001100000000000011" cont="0"/>
         <request index="4"  response="000000000000000000" foes="111100010100000011" cont="0"/>
         <request index="5"  response="001011100000000000" foes="101011110100000010" cont="1"/>
-        <request index="6"  response="000111000000000000" foes="100111001100000010" cont="1"/>
+        <request index="6"  response="000011000000000000" foes="100011001100000010" cont="1"/>
         <request index="7"  response="000010000000000000" foes="100010001000000010" cont="0"/>
-        <request index="8"  response="011110000001110001" foes="111110011001110011" cont="0"/>
+        <request index="8"  response="011110000001110001" foes="011110011001110011" cont="0"/>
         <request index="9"  response="000011000111000000" foes="100011000111000010" cont="0"/>
-        <request index="10" response="011111000100110001" foes="011111000100110001" cont="0"/>
+        <request index="10" response="011111000100110001" foes="111111000100110001" cont="0"/>
         <request index="11" response="000000000000000000" foes="000000000000100000" cont="0"/>
         <request index="12" response="000000000000000000" foes="000000011001100000" cont="0"/>
         <request index="13" response="000000000000000000" foes="100000011111100010" cont="0"/>
         <request index="14" response="000000000000011100" foes="100000010101011110" cont="1"/>
-        <request index="15" response="000000000000011000" foes="100000010100111001" cont="1"/>
+        <request index="15" response="000000000000011000" foes="100000010100011001" cont="1"/>
         <request index="16" response="000000000000010000" foes="000000010100010001" cont="0"/>
-        <request index="17" response="001110001111110000" foes="001110001111110011" cont="0"/>
+        <request index="17" response="001110011011110000" foes="001110011011110011" cont="0"/>
     </junction>
     <junction id="338" type="priority" x="-1842.88" y="-424.85" incLanes="-LINK53.1_0 Y.2_0 Y.5_0" intLanes=":338_0_0 :338_1_0 :338_2_0 :338_3_0 :338_4_0 :338_6_0" shape="-1830.88,-424.85 -1832.49,-418.85 -1836.88,-414.46 -1842.88,-412.85 -1848.88,-414.46 -1853.28,-418.85 -1854.88,-424.85 -1853.28,-430.85 -1848.88,-435.25 -1842.88,-436.85 -1836.88,-435.25 -1832.49,-430.85" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -13783,16 +13727,16 @@
     <junction id="342" type="priority" x="547.16" y="-1028.20" incLanes="-LINK43.2_0 -LINK44.2_0 LINK43.1_0 -LINK44.1_0" intLanes=":342_0_0 :342_1_0 :342_12_0 :342_3_0 :342_4_0 :342_5_0 :342_6_0 :342_7_0 :342_13_0 :342_9_0 :342_10_0 :342_11_0" shape="559.16,-1028.20 557.55,-1022.20 553.16,-1017.81 547.16,-1016.20 541.16,-1017.81 536.77,-1022.20 535.16,-1028.20 536.77,-1034.20 541.16,-1038.59 547.16,-1040.20 553.16,-1038.59 557.55,-1034.20" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="343" type="priority" x="442.54" y="-1028.48" incLanes="LINK44.1_0 W.2_0 S_454.1_0 -W.3_0" intLanes=":343_0_0 :343_1_0 :343_2_0 :343_3_0 :343_4_0 :343_12_0 :343_6_0 :343_7_0 :343_8_0 :343_9_0 :343_10_0 :343_13_0" shape="454.54,-1028.48 452.93,-1022.48 448.54,-1018.09 442.54,-1016.48 436.54,-1018.09 432.15,-1022.48 430.54,-1028.48 432.15,-1034.48 436.54,-1038.87 442.54,-1040.48 448.54,-1038.87 452.93,-1034.48" customShape="1">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
@@ -13806,7 +13750,7 @@
         <request index="8"  response="110000110000" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="344" type="priority" x="423.07" y="-1000.00" incLanes="W.3_0 S_455.1_0 -W.4_0" intLanes=":344_0_0 :344_6_0 :344_2_0 :344_3_0 :344_4_0 :344_5_0" shape="435.07,-1000.00 433.46,-994.00 429.07,-989.61 423.07,-988.00 417.07,-989.61 412.67,-994.00 411.07,-1000.00 412.67,-1006.00 417.07,-1010.39 423.07,-1012.00 429.07,-1010.39 433.46,-1006.00" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -13834,37 +13778,37 @@
         <request index="0"  response="00000000000000" foes="00000100000000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11001100000000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11111100100000" cont="0"/>
-        <request index="3"  response="00000111000000" foes="10100111100000" cont="1"/>
+        <request index="3"  response="00001011000000" foes="10101011100000" cont="1"/>
         <request index="4"  response="00000010000000" foes="10100010000000" cont="0"/>
-        <request index="5"  response="01011110001100" foes="01111110001100" cont="0"/>
+        <request index="5"  response="01011110001100" foes="11111110001100" cont="0"/>
         <request index="6"  response="00000000000000" foes="00000000001000" cont="0"/>
         <request index="7"  response="00000000000000" foes="10100000111000" cont="0"/>
         <request index="8"  response="00000000000111" foes="10100000101111" cont="1"/>
-        <request index="9"  response="00000000000110" foes="11100000100110" cont="1"/>
+        <request index="9"  response="00000000000110" foes="11100000101110" cont="1"/>
         <request index="10" response="00000000000100" foes="01000000100100" cont="0"/>
         <request index="11" response="00001110111100" foes="11001110111100" cont="0"/>
         <request index="12" response="00111000000110" foes="00111000100110" cont="0"/>
-        <request index="13" response="00101110011110" foes="00101110011110" cont="0"/>
+        <request index="13" response="00101110111110" foes="00101110111110" cont="0"/>
     </junction>
     <junction id="348" type="priority" x="1243.05" y="-1075.73" incLanes="-V.3_0 S_424.1_0 V.2_0 S_417.1_0 S_416.1_0 S_415.1_0" intLanes=":348_0_0 :348_1_0 :348_2_0 :348_3_0 :348_18_0 :348_5_0 :348_6_0 :348_7_0 :348_8_0 :348_19_0 :348_20_0 :348_21_0 :348_12_0 :348_13_0 :348_14_0 :348_15_0 :348_16_0 :348_17_0" shape="1255.05,-1075.73 1253.44,-1069.73 1249.05,-1065.33 1243.05,-1063.73 1237.05,-1065.33 1232.66,-1069.73 1231.05,-1075.73 1232.66,-1081.73 1237.05,-1086.12 1243.05,-1087.73 1249.05,-1086.12 1253.44,-1081.73" customShape="1">
         <request index="0"  response="000000000000000000" foes="000000001000000000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="110000011000000000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="111100111000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="111111111001000000" cont="0"/>
-        <request index="4"  response="000000011110000000" foes="101010011111000000" cont="1"/>
+        <request index="4"  response="000000111110000000" foes="101010111111000000" cont="1"/>
         <request index="5"  response="000000000100000000" foes="101010000100000000" cont="0"/>
-        <request index="6"  response="010101111100011000" foes="010111111100011000" cont="0"/>
+        <request index="6"  response="010101111100011000" foes="111111111100011000" cont="0"/>
         <request index="7"  response="000000000000000000" foes="000000000000010000" cont="0"/>
         <request index="8"  response="000000000000000000" foes="101010000001110000" cont="0"/>
         <request index="9"  response="000000000000001111" foes="101010000001011111" cont="1"/>
         <request index="10" response="000000000000001110" foes="111010000001011110" cont="1"/>
-        <request index="11" response="000000000000001100" foes="111110000001001100" cont="1"/>
+        <request index="11" response="000000000000001100" foes="111110000001011100" cont="1"/>
         <request index="12" response="000000000000001000" foes="010100000001001000" cont="0"/>
-        <request index="13" response="000000111101111000" foes="111100111101111000" cont="0"/>
+        <request index="13" response="000000111100111000" foes="111100111100111000" cont="0"/>
         <request index="14" response="000011100000001100" foes="010011100001001100" cont="0"/>
-        <request index="15" response="000010111100111100" foes="110010111100111100" cont="0"/>
+        <request index="15" response="000010111101111100" foes="110010111101111100" cont="0"/>
         <request index="16" response="001111110000001110" foes="001111110001001110" cont="0"/>
-        <request index="17" response="001010111100111110" foes="001010111100111110" cont="0"/>
+        <request index="17" response="001010101101111110" foes="001010101101111110" cont="0"/>
     </junction>
     <junction id="349" type="priority" x="1279.20" y="-992.21" incLanes="-V.4_0 S_425.1_0 V.3_0 S_414.1_0" intLanes=":349_0_0 :349_1_0 :349_10_0 :349_3_0 :349_4_0 :349_5_0 :349_6_0 :349_11_0 :349_8_0 :349_9_0" shape="1291.20,-992.21 1289.59,-986.21 1285.20,-981.82 1279.20,-980.21 1273.20,-981.82 1268.80,-986.21 1267.20,-992.21 1268.80,-998.21 1273.20,-1002.60 1279.20,-1004.21 1285.20,-1002.60 1289.59,-998.21" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
@@ -13911,15 +13855,15 @@
         <request index="0"  response="000000000000000000" foes="000000010000100000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="111000110001100000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="111111110011100000" cont="0"/>
-        <request index="3"  response="000000001100000000" foes="110110001111100000" cont="1"/>
+        <request index="3"  response="000000111100000000" foes="110110111111100000" cont="1"/>
         <request index="4"  response="000000001000000000" foes="100100001000000000" cont="0"/>
         <request index="5"  response="000000011000001111" foes="100100011000001111" cont="0"/>
         <request index="6"  response="011000111000001110" foes="011100111000001110" cont="0"/>
         <request index="7"  response="000010111000001100" foes="011011111000001100" cont="0"/>
         <request index="8"  response="000000000000000000" foes="010010000000001000" cont="0"/>
         <request index="9"  response="000000000000000000" foes="110110000011111000" cont="0"/>
-        <request index="10" response="000000000000000111" foes="110110000011100111" cont="1"/>
-        <request index="11" response="000000000000000110" foes="111110000011000110" cont="1"/>
+        <request index="10" response="000000000000000111" foes="110110000011101111" cont="1"/>
+        <request index="11" response="000000000000000110" foes="111110000011001110" cont="1"/>
         <request index="12" response="000000000010000100" foes="001000000010000100" cont="0"/>
         <request index="13" response="000000111100001100" foes="011000111110001100" cont="0"/>
         <request index="14" response="000000111001111100" foes="111000111001111100" cont="0"/>
@@ -13963,7 +13907,7 @@
         <request index="3" response="1000100000" foes="1000100000" cont="0"/>
         <request index="4" response="1000100111" foes="1001100111" cont="0"/>
         <request index="5" response="1100000100" foes="1100011100" cont="0"/>
-        <request index="6" response="1100010011" foes="1100010111" cont="0"/>
+        <request index="6" response="1100010011" foes="1100010011" cont="0"/>
         <request index="7" response="0000000000" foes="0000000010" cont="0"/>
         <request index="8" response="0000000000" foes="0001100110" cont="0"/>
         <request index="9" response="0000000000" foes="0001111110" cont="0"/>
@@ -13982,13 +13926,13 @@
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
     <junction id="366" type="priority" x="826.47" y="-1101.20" incLanes="T.9_0 S_408.1_0 -T.10_0" intLanes=":366_0_0 :366_6_0 :366_2_0 :366_3_0 :366_4_0 :366_5_0" shape="838.47,-1101.20 836.86,-1095.20 832.47,-1090.81 826.47,-1089.20 820.47,-1090.81 816.08,-1095.20 814.47,-1101.20 816.08,-1107.20 820.47,-1111.59 826.47,-1113.20 832.47,-1111.59 836.86,-1107.20" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -14009,35 +13953,35 @@
     <junction id="369" type="priority" x="721.28" y="-1218.31" incLanes="T.11_0 S_406.1_0 -T.12_0 S_441.1_0" intLanes=":369_0_0 :369_1_0 :369_10_0 :369_3_0 :369_4_0 :369_5_0 :369_6_0 :369_11_0 :369_8_0 :369_9_0" shape="733.28,-1218.31 731.67,-1212.31 727.28,-1207.91 721.28,-1206.31 715.28,-1207.91 710.88,-1212.31 709.28,-1218.31 710.88,-1224.31 715.28,-1228.70 721.28,-1230.31 727.28,-1228.70 731.67,-1224.31" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
-        <request index="2" response="0001100000" foes="1011110000" cont="1"/>
+        <request index="2" response="0001100000" foes="1001110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
-        <request index="4" response="0111000110" foes="0111000110" cont="0"/>
+        <request index="4" response="1111000110" foes="1111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
-        <request index="7" response="0000000111" foes="1000010111" cont="1"/>
+        <request index="7" response="0000000011" foes="1000010011" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
+        <request index="9" response="0011001110" foes="0011011110" cont="0"/>
     </junction>
     <junction id="37" type="dead_end" x="1298.49" y="-284.44" incLanes="-S_241.1_0" intLanes="" shape="1298.43,-276.94 1298.55,-291.94 1298.43,-276.94 1298.55,-291.94"/>
     <junction id="370" type="priority" x="651.18" y="-1296.59" incLanes="T.12_0 S_405.1_0 T.5_0 LINK42.1_0 S_440.1_0" intLanes=":370_0_0 :370_1_0 :370_2_0 :370_18_0 :370_4_0 :370_5_0 :370_6_0 :370_7_0 :370_8_0 :370_19_0 :370_20_0 :370_11_0 :370_12_0 :370_13_0 :370_14_0 :370_15_0 :370_16_0 :370_17_0" shape="663.18,-1296.59 661.57,-1290.59 657.18,-1286.20 651.18,-1284.59 645.18,-1286.20 640.79,-1290.59 639.18,-1296.59 640.79,-1302.59 645.18,-1306.98 651.18,-1308.59 657.18,-1306.98 661.57,-1302.59" customShape="1">
         <request index="0"  response="000000000000000000" foes="000100001000000000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="111100011000100000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="110011111001100000" cont="0"/>
-        <request index="3"  response="000000011110000000" foes="100111011111100000" cont="1"/>
+        <request index="3"  response="000000010110000000" foes="100111010111100000" cont="1"/>
         <request index="4"  response="000000000100000000" foes="100010000100000000" cont="0"/>
         <request index="5"  response="111000011100001110" foes="111110011100001110" cont="0"/>
-        <request index="6"  response="010001111100001100" foes="010001111100001100" cont="0"/>
+        <request index="6"  response="110001111100001100" foes="110111111100001100" cont="0"/>
         <request index="7"  response="000000000000000000" foes="000001000000001000" cont="0"/>
         <request index="8"  response="000000000000000000" foes="100011000001111000" cont="0"/>
-        <request index="9"  response="000000000000000111" foes="100111000001101111" cont="1"/>
-        <request index="10" response="000000000000000110" foes="011111000001101110" cont="1"/>
+        <request index="9"  response="000000000000000111" foes="100111000001100111" cont="1"/>
+        <request index="10" response="000000000000000110" foes="111111000001100110" cont="1"/>
         <request index="11" response="000000000000000100" foes="010000000001000100" cont="0"/>
         <request index="12" response="000000011110001100" foes="010000011111001100" cont="0"/>
-        <request index="13" response="000000011100111100" foes="110000011100111100" cont="0"/>
-        <request index="14" response="000000011000101011" foes="110000011000101011" cont="0"/>
+        <request index="13" response="000000011101111100" foes="110000011101111100" cont="0"/>
+        <request index="14" response="000000011001101011" foes="110000011001101011" cont="0"/>
         <request index="15" response="000000010000000010" foes="000000010000100010" cont="0"/>
         <request index="16" response="000111110000000110" foes="000111110001100110" cont="0"/>
-        <request index="17" response="000110001100011110" foes="000110001100011110" cont="0"/>
+        <request index="17" response="000110001100011110" foes="000110001101011110" cont="0"/>
     </junction>
     <junction id="379" type="priority" x="-968.03" y="-872.74" incLanes="-S.2_0 -S.1_0 -S7.1h_0" intLanes=":379_0_0 :379_1_0 :379_2_0 :379_6_0 :379_4_0 :379_5_0" shape="-956.03,-872.74 -957.64,-866.74 -962.03,-862.35 -968.03,-860.74 -974.03,-862.35 -978.42,-866.74 -980.03,-872.74 -978.42,-878.74 -974.03,-883.13 -968.03,-884.74 -962.03,-883.13 -957.64,-878.74" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -14056,9 +14000,9 @@
         <request index="4"  response="10000000000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000000001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000000111000" foes="11000100111000" cont="0"/>
-        <request index="7"  response="11000000100111" foes="11001100101111" cont="0"/>
+        <request index="7"  response="11000000100111" foes="11001100100111" cont="0"/>
         <request index="8"  response="11100011111100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010101111" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010100011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
@@ -14156,39 +14100,39 @@
     <junction id="394" type="priority" x="346.08" y="-887.82" incLanes="-S.15_0 W.5_0 S_457L.1_0 S.4_0 -W.9_0" intLanes=":394_0_0 :394_1_0 :394_2_0 :394_3_0 :394_4_0 :394_5_0 :394_20_0 :394_21_0 :394_8_0 :394_9_0 :394_10_0 :394_11_0 :394_12_0 :394_13_0 :394_14_0 :394_15_0 :394_16_0 :394_17_0 :394_18_0 :394_22_0" shape="354.78,-887.82 353.62,-883.48 350.43,-880.29 346.08,-879.13 341.74,-880.29 338.55,-883.48 337.39,-887.82 338.55,-892.17 341.74,-895.36 346.08,-896.52 350.43,-895.36 353.62,-892.17" customShape="1">
         <request index="0"  response="00000000010000100000" foes="00001000010000100000" cont="0"/>
         <request index="1"  response="11110000000001100000" foes="11111000110001100000" cont="0"/>
-        <request index="2"  response="11100111010011100000" foes="11100111110011100000" cont="0"/>
-        <request index="3"  response="11000110101111100000" foes="11000110101111100000" cont="0"/>
+        <request index="2"  response="11101111010011100000" foes="11101111110011100000" cont="0"/>
+        <request index="3"  response="11001110101111100000" foes="11001110101111100000" cont="0"/>
         <request index="4"  response="00000000000000000000" foes="10000100001000000000" cont="0"/>
         <request index="5"  response="00000000000000000000" foes="10001100011000001111" cont="0"/>
-        <request index="6"  response="01110000000000000000" foes="11111100111000001110" cont="1"/>
-        <request index="7"  response="01100000000000000000" foes="11100011111000001100" cont="1"/>
+        <request index="6"  response="01110000000000000000" foes="01111100111000001110" cont="1"/>
+        <request index="7"  response="01100000000000000000" foes="01100011111000001100" cont="1"/>
         <request index="8"  response="01000000000000000000" foes="01000010000000001000" cont="0"/>
         <request index="9"  response="11000100000011110000" foes="11000110000011111000" cont="0"/>
         <request index="10" response="11000000000011100010" foes="11001110000011100111" cont="0"/>
-        <request index="11" response="00110100000011000110" foes="10111110000011001110" cont="0"/>
+        <request index="11" response="00110100000011000110" foes="00111110000011001110" cont="0"/>
         <request index="12" response="00100000000010000000" foes="00100000000010000100" cont="0"/>
         <request index="13" response="01100000111110000000" foes="01100000111110001100" cont="0"/>
         <request index="14" response="11100000010001110000" foes="11100000111001111100" cont="0"/>
-        <request index="15" response="11100000110001100011" foes="11100000110001100011" cont="0"/>
+        <request index="15" response="11100000110001100011" foes="11100000110001101011" cont="0"/>
         <request index="16" response="00000000000000000000" foes="00000000100001000010" cont="0"/>
         <request index="17" response="00000000000000000000" foes="00001111100011000110" cont="0"/>
         <request index="18" response="00000000000000000000" foes="00001110011111001110" cont="0"/>
-        <request index="19" response="00000000100010110000" foes="00001100111010111110" cont="1"/>
+        <request index="19" response="00000000000010110000" foes="00001100011010111110" cont="1"/>
     </junction>
     <junction id="396" type="dead_end" x="1377.20" y="-884.57" incLanes="-S.16_0" intLanes="" shape="1377.22,-892.07 1377.18,-877.07 1377.22,-892.07 1377.18,-877.07"/>
     <junction id="397" type="priority" x="1325.26" y="-884.72" incLanes="-S3.1h_0 S.16_0 V.4_0 -S.17_0" intLanes=":397_0_0 :397_1_0 :397_2_0 :397_3_0 :397_4_0 :397_12_0 :397_6_0 :397_7_0 :397_8_0 :397_9_0 :397_10_0 :397_13_0" shape="1337.26,-884.72 1335.65,-878.72 1331.26,-874.33 1325.26,-872.72 1319.26,-874.33 1314.86,-878.72 1313.26,-884.72 1314.86,-890.72 1319.26,-895.11 1325.26,-896.72 1331.26,-895.11 1335.65,-890.72" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="398" type="priority" x="1008.25" y="-886.36" incLanes="S.17_0 T.7_0 -S.18_0" intLanes=":398_0_0 :398_6_0 :398_2_0 :398_3_0 :398_4_0 :398_5_0" shape="1017.26,-886.36 1016.06,-881.86 1012.76,-878.56 1008.25,-877.35 1003.74,-878.56 1000.45,-881.86 999.24,-886.36 1000.45,-890.87 1003.74,-894.17 1008.25,-895.37 1012.76,-894.17 1016.06,-890.87" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -14201,16 +14145,16 @@
     <junction id="399" type="priority" x="672.18" y="-887.95" incLanes="-LINK43.3_0 S.18_0 LINK43.2_0 S.15_0" intLanes=":399_0_0 :399_1_0 :399_2_0 :399_3_0 :399_4_0 :399_12_0 :399_6_0 :399_7_0 :399_8_0 :399_9_0 :399_10_0 :399_13_0" shape="684.18,-887.95 682.57,-881.95 678.18,-877.56 672.18,-875.95 666.18,-877.56 661.79,-881.95 660.18,-887.95 661.79,-893.95 666.18,-898.34 672.18,-899.95 678.18,-898.34 682.57,-893.95" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="4" type="dead_end" x="883.31" y="177.38" incLanes="-S_117.1_0" intLanes="" shape="876.41,174.45 890.21,180.31 876.41,174.45 890.21,180.31"/>
     <junction id="40" type="dead_end" x="1293.59" y="-115.87" incLanes="-S_243.1_0" intLanes="" shape="1293.50,-108.37 1293.68,-123.37 1293.50,-108.37 1293.68,-123.37"/>
@@ -14242,23 +14186,23 @@
     </junction>
     <junction id="404" type="priority" x="1416.24" y="-131.07" incLanes="S_253.1_0 S_253R.1_0 -L.3_0 S_243L.1_0 S_243.1_0 L.1_0" intLanes=":404_0_0 :404_1_0 :404_2_0 :404_3_0 :404_4_0 :404_5_0 :404_6_0 :404_18_0 :404_19_0 :404_9_0 :404_10_0 :404_11_0 :404_12_0 :404_13_0 :404_14_0 :404_15_0 :404_20_0 :404_21_0" shape="1428.24,-131.07 1426.63,-125.07 1422.24,-120.68 1416.24,-119.07 1410.24,-120.68 1405.85,-125.07 1404.24,-131.07 1405.85,-137.07 1410.24,-141.46 1416.24,-143.07 1422.24,-141.46 1426.63,-137.07" customShape="1">
         <request index="0"  response="000000000001000000" foes="000001010001000100" cont="0"/>
-        <request index="1"  response="111000101111000000" foes="111000111111001100" cont="0"/>
+        <request index="1"  response="111000101111000000" foes="111001111111001100" cont="0"/>
         <request index="2"  response="100000000001100011" foes="100001010001100011" cont="0"/>
-        <request index="3"  response="011000101111100010" foes="111000101111100010" cont="0"/>
+        <request index="3"  response="011000101111100010" foes="111001111111100010" cont="0"/>
         <request index="4"  response="000000000000000000" foes="010000000000000000" cont="0"/>
         <request index="5"  response="000000000000000000" foes="110000000000001100" cont="0"/>
         <request index="6"  response="000000000000000000" foes="110001010000001111" cont="0"/>
-        <request index="7"  response="011110000000000000" foes="011111010000001010" cont="1"/>
-        <request index="8"  response="001101000000000000" foes="001101110000001010" cont="1"/>
+        <request index="7"  response="111110000000000000" foes="111111010000001010" cont="1"/>
+        <request index="8"  response="111101000000000000" foes="111101110000001010" cont="1"/>
         <request index="9"  response="001000000000000000" foes="001000100000001010" cont="0"/>
-        <request index="10" response="111000000111000111" foes="111001100111000111" cont="0"/>
+        <request index="10" response="111000000111001111" foes="111001100111001111" cont="0"/>
         <request index="11" response="001100011100000000" foes="001100011100001010" cont="0"/>
-        <request index="12" response="111100010011000101" foes="111100010111000101" cont="0"/>
+        <request index="12" response="111100010011001111" foes="111100010111001111" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000000010000000" cont="0"/>
         <request index="14" response="000000000000000000" foes="000001100110000000" cont="0"/>
         <request index="15" response="000000000000000000" foes="000001111110001010" cont="0"/>
-        <request index="16" response="000000000001110000" foes="000001010011111010" cont="1"/>
-        <request index="17" response="000000000001101000" foes="000001010001101110" cont="1"/>
+        <request index="16" response="000000000001110000" foes="000001010111111010" cont="1"/>
+        <request index="17" response="000000000001101000" foes="000001010111101110" cont="1"/>
     </junction>
     <junction id="405" type="priority" x="1416.26" y="-199.41" incLanes="S_252.1_0 -L.4_0 S_242.1_0 L.3_0" intLanes=":405_0_0 :405_1_0 :405_2_0 :405_3_0 :405_10_0 :405_5_0 :405_6_0 :405_7_0 :405_8_0 :405_11_0" shape="1428.26,-199.41 1426.65,-193.41 1422.26,-189.02 1416.26,-187.41 1410.26,-189.02 1405.87,-193.41 1404.26,-199.41 1405.87,-205.41 1410.26,-209.80 1416.26,-211.41 1422.26,-209.80 1426.65,-205.41" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
@@ -14277,7 +14221,7 @@
         <request index="1" response="1100111000" foes="1101111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
-        <request index="4" response="0110000000" foes="0111000010" cont="1"/>
+        <request index="4" response="1110000000" foes="1111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
         <request index="6" response="1100011011" foes="1100011011" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
@@ -14314,48 +14258,48 @@
         <request index="1"  response="00000000000000000000000000" foes="11000001100000000000000000" cont="0"/>
         <request index="2"  response="00000000000000000000000000" foes="11110011100000000000000000" cont="0"/>
         <request index="3"  response="00000000000000000000000000" foes="11111111100001010100000000" cont="0"/>
-        <request index="4"  response="00000000011110000000000000" foes="10101001111111010100000000" cont="1"/>
-        <request index="5"  response="00000000011101000000000000" foes="10101000011101110100000000" cont="1"/>
-        <request index="6"  response="00000000011001010000000000" foes="10101000011001111100000000" cont="1"/>
+        <request index="4"  response="00000000011110000000000000" foes="10101011111111010100000000" cont="1"/>
+        <request index="5"  response="00000000011101000000000000" foes="10101011011101110100000000" cont="1"/>
+        <request index="6"  response="00000000011001010000000000" foes="10101011011001111100000000" cont="1"/>
         <request index="7"  response="00000000010000000000000000" foes="10101000010000101000000000" cont="0"/>
-        <request index="8"  response="01010111110000000001111000" foes="01011111110001111001111000" cont="0"/>
+        <request index="8"  response="01010111110000000001111000" foes="11010111110001111001111000" cont="0"/>
         <request index="9"  response="00000000011000000111000000" foes="10101000011000100111000000" cont="0"/>
-        <request index="10" response="01010111111000000100111000" foes="01011111111001100101111000" cont="0"/>
+        <request index="10" response="01010111111000000100111000" foes="11111111111001100101111000" cont="0"/>
         <request index="11" response="00000000011100011111100000" foes="10101000011100011111100000" cont="0"/>
-        <request index="12" response="01010111111100010100011000" foes="01010111111100010101111000" cont="0"/>
+        <request index="12" response="01010111111100010100011000" foes="11111111111100010101111000" cont="0"/>
         <request index="13" response="00000000000000000000000000" foes="00000000000000000000010000" cont="0"/>
         <request index="14" response="00000000000000000000000000" foes="00000000000001100000110000" cont="0"/>
         <request index="15" response="00000000000000000000000000" foes="00000000000001111001110000" cont="0"/>
         <request index="16" response="00000000000000000000000000" foes="10101000000001111111110000" cont="0"/>
-        <request index="17" response="00000000000000000000011111" foes="10101000000001010100011111" cont="1"/>
-        <request index="18" response="10000000000000000000011110" foes="11101000000001010100011110" cont="1"/>
-        <request index="19" response="10100000000000000000001100" foes="11111000000001010100001100" cont="1"/>
+        <request index="17" response="00000000000000000001111111" foes="10101000000001010101111111" cont="1"/>
+        <request index="18" response="10000000000000000001111110" foes="11101000000001010101111110" cont="1"/>
+        <request index="19" response="10100000000000000001111100" foes="11111000000001010101111100" cont="1"/>
         <request index="20" response="00000000000000000000001000" foes="01010000000001010100001000" cont="0"/>
-        <request index="21" response="00000011110000111111111000" foes="11110011110000111111111000" cont="0"/>
+        <request index="21" response="00000011110001111111111000" foes="11110011110001111111111000" cont="0"/>
         <request index="22" response="00001110000000000000001100" foes="01001110000001010100001100" cont="0"/>
-        <request index="23" response="00001001110000101011111100" foes="11001011110000101011111100" cont="0"/>
+        <request index="23" response="00001001110001111111111100" foes="11001011110001111111111100" cont="0"/>
         <request index="24" response="00111111000000000000001110" foes="00111111000001010100001110" cont="0"/>
-        <request index="25" response="00101000110000101011111110" foes="00101011110000101011111110" cont="0"/>
+        <request index="25" response="00101000110001111111111110" foes="00101010110001111111111110" cont="0"/>
     </junction>
     <junction id="416" type="priority" x="1416.95" y="-29.66" incLanes="L.6_0 S_254L.1_0 S_254.1_0 S_254R.1_0 L.2_0 S_244.1_0" intLanes=":416_0_0 :416_1_0 :416_18_0 :416_19_0 :416_20_0 :416_5_0 :416_6_0 :416_7_0 :416_8_0 :416_9_0 :416_10_0 :416_11_0 :416_12_0 :416_13_0 :416_14_0 :416_21_0 :416_16_0 :416_17_0" shape="1428.95,-29.66 1427.34,-23.66 1422.95,-19.26 1416.95,-17.66 1410.95,-19.26 1406.56,-23.66 1404.95,-29.66 1406.56,-35.66 1410.95,-40.05 1416.95,-41.66 1422.95,-40.05 1427.34,-35.66" customShape="1">
         <request index="0"  response="000000000000000000" foes="001000000000000000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="111000010101000000" cont="0"/>
         <request index="2"  response="000111100000000000" foes="101111110101000000" cont="1"/>
-        <request index="3"  response="000111010000000000" foes="100111011101000000" cont="1"/>
-        <request index="4"  response="000110010100000000" foes="100110011111000000" cont="1"/>
+        <request index="3"  response="000111010000000000" foes="101111011101000000" cont="1"/>
+        <request index="4"  response="000110010100000000" foes="101110011111000000" cont="1"/>
         <request index="5"  response="000100000000000000" foes="100100001010000000" cont="0"/>
-        <request index="6"  response="011100000000011110" foes="111100011110011110" cont="0"/>
+        <request index="6"  response="011100000000011110" foes="011100011110011110" cont="0"/>
         <request index="7"  response="000110000001110000" foes="100110001001110000" cont="0"/>
         <request index="8"  response="011110000001001110" foes="111110011001011110" cont="0"/>
         <request index="9"  response="000111000111111000" foes="100111000111111000" cont="0"/>
-        <request index="10" response="011111000101000110" foes="011111000101011110" cont="0"/>
+        <request index="10" response="011111000101000110" foes="111111000101011110" cont="0"/>
         <request index="11" response="000000000000000000" foes="000000000000000100" cont="0"/>
         <request index="12" response="000000000000000000" foes="000000011000001100" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000011110011100" cont="0"/>
         <request index="14" response="000000000000000000" foes="100000011111111100" cont="0"/>
-        <request index="15" response="000000000000000111" foes="100000010101000111" cont="1"/>
+        <request index="15" response="000000000000011111" foes="100000010101011111" cont="1"/>
         <request index="16" response="000000000000000010" foes="000000010101000010" cont="0"/>
-        <request index="17" response="001100001111111110" foes="001100001111111110" cont="0"/>
+        <request index="17" response="001100011111111110" foes="001100011111111110" cont="0"/>
     </junction>
     <junction id="417" type="priority" x="1069.71" y="-90.43" incLanes="S_236L.1_0 -K.1_0 S_216.1_0" intLanes=":417_0_0 :417_1_0 :417_2_0 :417_3_0" shape="1081.01,-90.43 1079.50,-84.78 1075.36,-80.64 1069.71,-79.13 1064.06,-80.64 1059.92,-84.78 1058.41,-90.43 1059.92,-96.08 1064.06,-100.21 1069.71,-101.72 1075.36,-100.21 1079.50,-96.08" customShape="1">
         <request index="0" response="1100" foes="1100" cont="0"/>
@@ -14367,33 +14311,33 @@
         <request index="0"  response="00000001000000" foes="00001001000100" cont="0"/>
         <request index="1"  response="11100111000000" foes="11101111001100" cont="0"/>
         <request index="2"  response="10000001100011" foes="10001001100011" cont="0"/>
-        <request index="3"  response="01100111100010" foes="11100111100010" cont="0"/>
+        <request index="3"  response="01100111100010" foes="11101111100010" cont="0"/>
         <request index="4"  response="00000000000000" foes="01000000000000" cont="0"/>
         <request index="5"  response="00000000000000" foes="11000000001100" cont="0"/>
         <request index="6"  response="00000000000000" foes="11001000001111" cont="0"/>
-        <request index="7"  response="01110000000000" foes="01111000001010" cont="1"/>
+        <request index="7"  response="11110000000000" foes="11111000001010" cont="1"/>
         <request index="8"  response="00100000000000" foes="00100000001010" cont="0"/>
-        <request index="9"  response="11100011000111" foes="11100011000111" cont="0"/>
+        <request index="9"  response="11100011000101" foes="11100011000101" cont="0"/>
         <request index="10" response="00000000000000" foes="00000010000000" cont="0"/>
         <request index="11" response="00000000000000" foes="00001110001010" cont="0"/>
         <request index="12" response="00000001110000" foes="00001011111010" cont="1"/>
-        <request index="13" response="00000001101000" foes="00001001101110" cont="1"/>
+        <request index="13" response="00000001101000" foes="00001011101110" cont="1"/>
     </junction>
     <junction id="419" type="priority" x="1070.03" y="-195.27" incLanes="S_238.1_0 -K.3_0 S_218.1_0 S_218R.1_0 K.2_0" intLanes=":419_0_0 :419_1_0 :419_2_0 :419_3_0 :419_14_0 :419_15_0 :419_6_0 :419_7_0 :419_8_0 :419_9_0 :419_10_0 :419_11_0 :419_12_0 :419_16_0" shape="1082.03,-195.27 1080.43,-189.27 1076.03,-184.88 1070.03,-183.27 1064.03,-184.88 1059.64,-189.27 1058.03,-195.27 1059.64,-201.27 1064.03,-205.66 1070.03,-207.27 1076.03,-205.66 1080.43,-201.27" customShape="1">
         <request index="0"  response="00000000001000" foes="00001010001000" cont="0"/>
-        <request index="1"  response="11000101111000" foes="11000111111000" cont="0"/>
+        <request index="1"  response="11000101111000" foes="11001111111000" cont="0"/>
         <request index="2"  response="00000000000000" foes="10000000000000" cont="0"/>
         <request index="3"  response="00000000000000" foes="10001010000011" cont="0"/>
         <request index="4"  response="11110000000000" foes="11111010000010" cont="1"/>
-        <request index="5"  response="01101000000000" foes="01101110000010" cont="1"/>
+        <request index="5"  response="11101000000000" foes="11101110000010" cont="1"/>
         <request index="6"  response="01000000000000" foes="01000100000010" cont="0"/>
         <request index="7"  response="11000000111011" foes="11001100111011" cont="0"/>
         <request index="8"  response="01100011100000" foes="01100011100010" cont="0"/>
-        <request index="9"  response="11100010011001" foes="11100010111001" cont="0"/>
+        <request index="9"  response="11100010011011" foes="11100010111011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000010000" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100110000" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111110010" cont="0"/>
-        <request index="13" response="00000000001100" foes="00001010011110" cont="1"/>
+        <request index="13" response="00000000001100" foes="00001010111110" cont="1"/>
     </junction>
     <junction id="42" type="dead_end" x="1293.50" y="-26.91" incLanes="-S_244.1_0" intLanes="" shape="1293.44,-19.41 1293.56,-34.41 1293.44,-19.41 1293.56,-34.41"/>
     <junction id="420" type="priority" x="1069.52" y="-225.50" incLanes="K.3_0 -K.4_0 S_218L.1_0" intLanes=":420_0_0 :420_1_0 :420_2_0 :420_6_0 :420_4_0 :420_5_0" shape="1081.52,-225.50 1079.91,-219.50 1075.52,-215.10 1069.52,-213.50 1063.52,-215.10 1059.13,-219.50 1057.52,-225.50 1059.13,-231.50 1063.52,-235.89 1069.52,-237.50 1075.52,-235.89 1079.91,-231.50" customShape="1">
@@ -14467,7 +14411,7 @@
         <request index="3" response="1000100000" foes="1000100000" cont="0"/>
         <request index="4" response="1000100111" foes="1001100111" cont="0"/>
         <request index="5" response="1100000100" foes="1100011100" cont="0"/>
-        <request index="6" response="1100010011" foes="1100010111" cont="0"/>
+        <request index="6" response="1100010011" foes="1100010011" cont="0"/>
         <request index="7" response="0000000010" foes="0000000010" cont="0"/>
         <request index="8" response="0000000010" foes="0001100110" cont="0"/>
         <request index="9" response="0000000000" foes="0001111110" cont="0"/>
@@ -14489,13 +14433,13 @@
         <request index="0"  response="00000000000000" foes="00001010100000" cont="0"/>
         <request index="1"  response="11110000000000" foes="11111010100000" cont="1"/>
         <request index="2"  response="11101000000000" foes="11101110100000" cont="1"/>
-        <request index="3"  response="11000010000000" foes="11000111100000" cont="1"/>
+        <request index="3"  response="11001010000000" foes="11001111100000" cont="1"/>
         <request index="4"  response="10000000000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000000001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000000111000" foes="11000100111000" cont="0"/>
         <request index="7"  response="11000000100111" foes="11001100101111" cont="0"/>
         <request index="8"  response="11100011111100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010100111" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010100011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
@@ -14508,7 +14452,7 @@
         <request index="3" response="1000100000" foes="1000100000" cont="0"/>
         <request index="4" response="1000100111" foes="1001100111" cont="0"/>
         <request index="5" response="1100000100" foes="1100011100" cont="0"/>
-        <request index="6" response="1100010011" foes="1100010111" cont="0"/>
+        <request index="6" response="1100010011" foes="1100010011" cont="0"/>
         <request index="7" response="0000000000" foes="0000000010" cont="0"/>
         <request index="8" response="0000000000" foes="0001100110" cont="0"/>
         <request index="9" response="0000000000" foes="0001111110" cont="0"/>
@@ -14519,7 +14463,7 @@
         <request index="2" response="0000000000" foes="1111110000" cont="0"/>
         <request index="3" response="0000000000" foes="1010000000" cont="0"/>
         <request index="4" response="0000000111" foes="1010000111" cont="1"/>
-        <request index="5" response="0000000110" foes="0110000110" cont="1"/>
+        <request index="5" response="1000000110" foes="1110000110" cont="1"/>
         <request index="6" response="0000000100" foes="0100000100" cont="0"/>
         <request index="7" response="0000111100" foes="1100111100" cont="0"/>
         <request index="8" response="0011100110" foes="0011100110" cont="0"/>
@@ -14567,14 +14511,14 @@
     <junction id="443" type="priority" x="-218.59" y="116.37" incLanes="-G.3_0 S_322.1_0 G.1_0 S_335.1_0" intLanes=":443_0_0 :443_1_0 :443_10_0 :443_3_0 :443_4_0 :443_5_0 :443_6_0 :443_11_0 :443_8_0 :443_9_0" shape="-206.59,116.37 -208.19,122.37 -212.59,126.76 -218.59,128.37 -224.59,126.76 -228.98,122.37 -230.59,116.37 -228.98,110.37 -224.59,105.98 -218.59,104.37 -212.59,105.98 -208.19,110.37" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
-        <request index="2" response="0001100000" foes="1001110000" cont="1"/>
+        <request index="2" response="0011100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
-        <request index="4" response="1111000110" foes="1111000110" cont="0"/>
+        <request index="4" response="0111000110" foes="0111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
-        <request index="7" response="0000000011" foes="1000010011" cont="1"/>
+        <request index="7" response="0000000011" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
-        <request index="9" response="0011001110" foes="0011011110" cont="0"/>
+        <request index="9" response="0011001110" foes="0011001110" cont="0"/>
     </junction>
     <junction id="444" type="priority" x="-57.91" y="-117.38" incLanes="S_325.1_0 S_323.1_0 -G.4_0" intLanes=":444_0_0 :444_1_0 :444_2_0 :444_3_0" shape="-45.91,-117.38 -47.52,-111.38 -51.91,-106.99 -57.91,-105.38 -63.91,-106.99 -68.30,-111.38 -69.91,-117.38 -68.30,-123.38 -63.91,-127.77 -57.91,-129.38 -51.91,-127.77 -47.52,-123.38" customShape="1">
         <request index="0" response="0000" foes="0010" cont="0"/>
@@ -14584,15 +14528,15 @@
     </junction>
     <junction id="445" type="priority" x="-104.31" y="-49.32" incLanes="S_327.1_0 G.4_0 S_318.1_0 -G.5_0" intLanes=":445_0_0 :445_1_0 :445_2_0 :445_3_0 :445_10_0 :445_5_0 :445_6_0 :445_7_0 :445_8_0 :445_11_0" shape="-92.31,-49.32 -93.92,-43.32 -98.31,-38.92 -104.31,-37.32 -110.31,-38.92 -114.71,-43.32 -116.31,-49.32 -114.71,-55.32 -110.31,-59.71 -104.31,-61.32 -98.31,-59.71 -93.92,-55.32" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
-        <request index="4" response="0110000000" foes="0111000010" cont="1"/>
+        <request index="4" response="0110000000" foes="1111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
-        <request index="6" response="1100011011" foes="1100011011" cont="0"/>
+        <request index="6" response="1100011001" foes="1100011001" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
         <request index="8" response="0000000000" foes="0001110010" cont="0"/>
-        <request index="9" response="0000001100" foes="0001001110" cont="1"/>
+        <request index="9" response="0000011100" foes="0001011110" cont="1"/>
     </junction>
     <junction id="446" type="priority" x="-139.93" y="2.57" incLanes="S_329.1_0 G.5_0 -G.6_0" intLanes=":446_0_0 :446_1_0 :446_2_0 :446_3_0 :446_4_0 :446_6_0" shape="-127.93,2.57 -129.54,8.57 -133.93,12.97 -139.93,14.57 -145.93,12.97 -150.32,8.57 -151.93,2.57 -150.32,-3.43 -145.93,-7.82 -139.93,-9.43 -133.93,-7.82 -129.54,-3.43" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -14604,23 +14548,23 @@
     </junction>
     <junction id="447" type="priority" x="-168.41" y="43.28" incLanes="S_331.1_0 G.6_0 S_320.1_0 G.3_0" intLanes=":447_0_0 :447_1_0 :447_2_0 :447_3_0 :447_10_0 :447_5_0 :447_6_0 :447_7_0 :447_8_0 :447_11_0" shape="-156.41,43.28 -158.01,49.28 -162.41,53.67 -168.41,55.28 -174.41,53.67 -178.80,49.28 -180.41,43.28 -178.80,37.28 -174.41,32.89 -168.41,31.28 -162.41,32.89 -158.01,37.28" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
-        <request index="4" response="0110000000" foes="0111000010" cont="1"/>
+        <request index="4" response="0110000000" foes="1111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
-        <request index="6" response="1100011011" foes="1100011011" cont="0"/>
+        <request index="6" response="1100011001" foes="1100011001" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
         <request index="8" response="0000000000" foes="0001110010" cont="0"/>
-        <request index="9" response="0000001100" foes="0001001110" cont="1"/>
+        <request index="9" response="0000011100" foes="0001011110" cont="1"/>
     </junction>
-    <junction id="448" type="priority" x="-225.29" y="-389.10" incLanes="S_317.1_0 -F.2_0 -F.1_0" intLanes=":448_0_0 :448_1_0 :448_2_0 :448_3_0 :448_4_0 :448_5_0" shape="-213.93,-389.10 -215.45,-383.42 -219.61,-379.26 -225.29,-377.73 -230.97,-379.26 -235.13,-383.42 -236.65,-389.10 -235.13,-394.78 -230.97,-398.94 -225.29,-400.46 -219.61,-398.94 -215.45,-394.78" customShape="1">
+    <junction id="448" type="priority" x="-225.29" y="-389.10" incLanes="S_317.1_0 -F.2_0 -F.1_0" intLanes=":448_0_0 :448_1_0 :448_2_0 :448_3_0 :448_4_0 :448_6_0" shape="-213.93,-389.10 -215.45,-383.42 -219.61,-379.26 -225.29,-377.73 -230.97,-379.26 -235.13,-383.42 -236.65,-389.10 -235.13,-394.78 -230.97,-398.94 -225.29,-400.46 -219.61,-398.94 -215.45,-394.78" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="0"/>
+        <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
     <junction id="449" type="priority" x="-435.15" y="-83.20" incLanes="-F.3_0 -LINK36.1_0 -F.4_0" intLanes=":449_0_0 :449_1_0 :449_2_0 :449_6_0 :449_4_0 :449_5_0" shape="-423.15,-83.20 -424.76,-77.20 -429.15,-72.81 -435.15,-71.20 -441.15,-72.81 -445.54,-77.20 -447.15,-83.20 -445.54,-89.20 -441.15,-93.59 -435.15,-95.20 -429.15,-93.59 -424.76,-89.20" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -14657,7 +14601,7 @@
         <request index="2"  response="110000110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111100" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
@@ -14709,13 +14653,13 @@
         <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="46" type="dead_end" x="1322.28" y="138.47" incLanes="-S_247L.1_0" intLanes="" shape="1322.28,145.97 1322.28,130.97 1322.28,145.97 1322.28,130.97"/>
     <junction id="460" type="priority" x="-533.12" y="-76.13" incLanes="LINK36.1_0 -E.4_0 S_592.1_0 E.3_0" intLanes=":460_0_0 :460_1_0 :460_2_0 :460_3_0 :460_4_0 :460_12_0 :460_6_0 :460_7_0 :460_8_0 :460_9_0 :460_10_0 :460_13_0" shape="-521.12,-76.13 -522.72,-70.13 -527.12,-65.74 -533.12,-64.13 -539.12,-65.74 -543.51,-70.13 -545.12,-76.13 -543.51,-82.13 -539.12,-86.52 -533.12,-88.13 -527.12,-86.52 -522.72,-82.13" customShape="1">
@@ -14771,13 +14715,13 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="471" type="priority" x="-1568.87" y="-177.92" incLanes="S_537.1_0 B.3_0 -B.4_0" intLanes=":471_0_0 :471_1_0 :471_2_0 :471_3_0 :471_4_0 :471_6_0" shape="-1556.87,-177.92 -1558.48,-171.92 -1562.87,-167.53 -1568.87,-165.92 -1574.87,-167.53 -1579.26,-171.92 -1580.87,-177.92 -1579.26,-183.92 -1574.87,-188.31 -1568.87,-189.92 -1562.87,-188.31 -1558.48,-183.92" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -14820,13 +14764,13 @@
     <junction id="476" type="priority" x="-1570.73" y="162.96" incLanes="S_533.1_0 B.7_0 -LINK55.1_0 -B.8_0" intLanes=":476_0_0 :476_1_0 :476_2_0 :476_3_0 :476_4_0 :476_12_0 :476_6_0 :476_7_0 :476_8_0 :476_9_0 :476_10_0 :476_13_0" shape="-1558.73,162.96 -1560.34,168.96 -1564.73,173.35 -1570.73,174.96 -1576.73,173.35 -1581.12,168.96 -1582.73,162.96 -1581.12,156.96 -1576.73,152.57 -1570.73,150.96 -1564.73,152.57 -1560.34,156.96" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000111000" foes="000110111110" cont="1"/>
@@ -14835,13 +14779,13 @@
         <request index="0" response="0001000000" foes="0001000100" cont="0"/>
         <request index="1" response="1111000000" foes="1111001100" cont="0"/>
         <request index="2" response="1001100011" foes="1001100011" cont="0"/>
-        <request index="3" response="0111100010" foes="0111100010" cont="0"/>
+        <request index="3" response="0111100010" foes="1111100010" cont="0"/>
         <request index="4" response="0000000000" foes="0100000000" cont="0"/>
         <request index="5" response="0000000000" foes="1100001100" cont="0"/>
         <request index="6" response="0000000000" foes="1100001111" cont="0"/>
         <request index="7" response="0000000000" foes="0000001010" cont="0"/>
         <request index="8" response="0001110000" foes="0001111010" cont="1"/>
-        <request index="9" response="0001100000" foes="0001100110" cont="1"/>
+        <request index="9" response="0001101000" foes="0001101110" cont="1"/>
     </junction>
     <junction id="479" type="priority" x="1071.75" y="-411.09" incLanes="-B.10_0 -K.13_0 -B.11_0 K.6_0" intLanes=":479_0_0 :479_1_0 :479_12_0 :479_3_0 :479_4_0 :479_5_0 :479_6_0 :479_7_0 :479_13_0 :479_9_0 :479_10_0 :479_11_0" shape="1083.75,-411.09 1082.15,-405.09 1077.75,-400.70 1071.75,-399.09 1065.75,-400.70 1061.36,-405.09 1059.75,-411.09 1061.36,-417.09 1065.75,-421.49 1071.75,-423.09 1077.75,-421.49 1082.15,-417.09" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
@@ -14861,13 +14805,13 @@
     <junction id="480" type="priority" x="873.80" y="-412.40" incLanes="B.11_0 -LINK30.1_0 -B.12_0 S_221R.1_0" intLanes=":480_0_0 :480_1_0 :480_12_0 :480_3_0 :480_4_0 :480_5_0 :480_6_0 :480_7_0 :480_13_0 :480_9_0 :480_10_0 :480_11_0" shape="885.80,-412.40 884.19,-406.40 879.80,-402.01 873.80,-400.40 867.80,-402.01 863.40,-406.40 861.80,-412.40 863.40,-418.40 867.80,-422.79 873.80,-424.40 879.80,-422.79 884.19,-418.40" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
@@ -14895,22 +14839,22 @@
     <junction id="483" type="priority" x="712.81" y="-413.41" incLanes="S_224.1_0 B.14_0 -LINK31.1_0 -B.15_0 S_225.1_0" intLanes=":483_0_0 :483_1_0 :483_2_0 :483_3_0 :483_4_0 :483_5_0 :483_18_0 :483_7_0 :483_8_0 :483_9_0 :483_10_0 :483_11_0 :483_12_0 :483_19_0 :483_20_0 :483_15_0 :483_16_0 :483_17_0" shape="724.81,-413.41 723.20,-407.41 718.81,-403.02 712.81,-401.41 706.81,-403.02 702.42,-407.41 700.81,-413.41 702.42,-419.41 706.81,-423.80 712.81,-425.41 718.81,-423.80 723.20,-419.41" customShape="1">
         <request index="0"  response="111100000000110000" foes="111100011000110000" cont="0"/>
         <request index="1"  response="010011100001110000" foes="110011111001110000" cont="0"/>
-        <request index="2"  response="100011000111110000" foes="100011000111110000" cont="0"/>
+        <request index="2"  response="100011000111110000" foes="100111010111110000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="000010000100000000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="000110001100000111" cont="0"/>
         <request index="5"  response="000000000000000000" foes="111110011100000111" cont="0"/>
-        <request index="6"  response="000001100000000000" foes="110011111100000110" cont="1"/>
+        <request index="6"  response="000001100000000000" foes="110101111100000110" cont="1"/>
         <request index="7"  response="000001000000000000" foes="100001000000000100" cont="0"/>
         <request index="8"  response="000011000001111000" foes="100011000001111100" cont="0"/>
-        <request index="9"  response="000111000001110011" foes="100111000001110011" cont="0"/>
-        <request index="10" response="111111000001100011" foes="111111000001100011" cont="0"/>
+        <request index="9"  response="000111000001110111" foes="100111000001110111" cont="0"/>
+        <request index="10" response="111111000001100111" foes="111111000001100111" cont="0"/>
         <request index="11" response="000000000000000000" foes="010000000001000010" cont="0"/>
         <request index="12" response="000000000000000000" foes="110000011111000110" cont="0"/>
         <request index="13" response="000000000001111000" foes="110000011101111110" cont="1"/>
-        <request index="14" response="000000000000110000" foes="110000011000110001" cont="1"/>
+        <request index="14" response="000000000001110100" foes="110000011001110101" cont="1"/>
         <request index="15" response="000000000000100000" foes="000000010000100001" cont="0"/>
         <request index="16" response="000111100001100000" foes="000111110001100011" cont="0"/>
-        <request index="17" response="000111001111100010" foes="000111011111100111" cont="0"/>
+        <request index="17" response="000111001111100010" foes="000111001111100111" cont="0"/>
     </junction>
     <junction id="484" type="priority" x="647.43" y="-413.16" incLanes="B.15_0 -B.16_0 S_226.1_0" intLanes=":484_0_0 :484_1_0 :484_2_0 :484_6_0 :484_4_0 :484_5_0" shape="659.43,-413.16 657.82,-407.16 653.43,-402.76 647.43,-401.16 641.43,-402.76 637.04,-407.16 635.43,-413.16 637.04,-419.16 641.43,-423.55 647.43,-425.16 653.43,-423.55 657.82,-419.16" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -14923,13 +14867,13 @@
     <junction id="485" type="priority" x="490.97" y="-414.57" incLanes="B.16_0 -LINK32.1_0 -B.17_0 S_301.1_0" intLanes=":485_0_0 :485_1_0 :485_12_0 :485_3_0 :485_4_0 :485_5_0 :485_6_0 :485_7_0 :485_13_0 :485_9_0 :485_10_0 :485_11_0" shape="502.97,-414.57 501.36,-408.57 496.97,-404.18 490.97,-402.57 484.97,-404.18 480.57,-408.57 478.97,-414.57 480.57,-420.57 484.97,-424.96 490.97,-426.57 496.97,-424.96 501.36,-420.57" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -14937,60 +14881,60 @@
     <junction id="486" type="priority" x="364.28" y="-415.15" incLanes="S_303R.1_0 B.17_0 -LINK33.1_0 -B.18_0 S_305R.1_0 S_303L.1_0 S_303.1_0" intLanes=":486_0_0 :486_1_0 :486_2_0 :486_3_0 :486_4_0 :486_5_0 :486_6_0 :486_7_0 :486_30_0 :486_9_0 :486_10_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_15_0 :486_16_0 :486_31_0 :486_32_0 :486_33_0 :486_34_0 :486_21_0 :486_22_0 :486_23_0 :486_24_0 :486_25_0 :486_26_0 :486_27_0 :486_28_0 :486_29_0" shape="376.28,-415.15 374.67,-409.15 370.28,-404.75 364.28,-403.15 358.28,-404.75 353.89,-409.15 352.28,-415.15 353.89,-421.15 358.28,-425.54 364.28,-427.15 370.28,-425.54 374.67,-421.15" customShape="1">
         <request index="0"  response="111111111111000000100011110000" foes="111111111111000111100011110000" cont="0"/>
         <request index="1"  response="010010010000111000000111110000" foes="110110110000111111100111110000" cont="0"/>
-        <request index="2"  response="100100100000110000011111110000" foes="100100100001110001011111110000" cont="0"/>
+        <request index="2"  response="100100100000110000011111110000" foes="100100100111110100011111110000" cont="0"/>
         <request index="3"  response="000000000000000000000000000000" foes="000000000000100000010000000000" cont="0"/>
         <request index="4"  response="000000000000000000000000000000" foes="000000000001100000110000000111" cont="0"/>
         <request index="5"  response="000000000000000000000000000000" foes="111000000011100001110000000111" cont="0"/>
         <request index="6"  response="000000000000000000000000000000" foes="111111000111100011110000000111" cont="0"/>
         <request index="7"  response="000000000000000000000000000000" foes="111111111111100111110000000111" cont="0"/>
-        <request index="8"  response="000000000000011000000000000000" foes="110110110001111111110000000110" cont="1"/>
+        <request index="8"  response="000000000000011000000000000000" foes="110110110111111111110000000110" cont="1"/>
         <request index="9"  response="000000000000010000000000000000" foes="100100100000010000000000000100" cont="0"/>
         <request index="10" response="000000000000110000000111111000" foes="100100100000110000000111111100" cont="0"/>
         <request index="11" response="000000000001110000000111110010" foes="100100100001110000000111110011" cont="0"/>
         <request index="12" response="111000000011110000000111100111" foes="111100100111110000000111100111" cont="0"/>
-        <request index="13" response="111111000111110000000111000011" foes="111111100111110000000111000011" cont="0"/>
-        <request index="14" response="011111111111110000000110000011" foes="011111111111110000000110000011" cont="0"/>
+        <request index="13" response="111111000111110000000111000111" foes="111111100111110000000111000111" cont="0"/>
+        <request index="14" response="111111111111110000000110000111" foes="111111111111110000000110000111" cont="0"/>
         <request index="15" response="000000000000000000000000000000" foes="010010010000000000000100000010" cont="0"/>
         <request index="16" response="000000000000000000000000000000" foes="110110110000000111111100000110" cont="0"/>
         <request index="17" response="000000000000000000000111111000" foes="110110110000000111110111111110" cont="1"/>
         <request index="18" response="000000000000000000000111110100" foes="110110110000000111100111110101" cont="1"/>
-        <request index="19" response="100000000000000000000011100000" foes="101110110000000111000011100001" cont="1"/>
-        <request index="20" response="000100000000000001000011000000" foes="001101110000000111000011000001" cont="1"/>
+        <request index="19" response="100000000000000000000111100100" foes="101110110000000111000111100101" cont="1"/>
+        <request index="20" response="100100000000000001000111000000" foes="101101110000000111000111000001" cont="1"/>
         <request index="21" response="000000000000000000000010000000" foes="001001000000000100000010000001" cont="0"/>
         <request index="22" response="000000000111111000000110000000" foes="011011000111111100000110000011" cont="0"/>
-        <request index="23" response="010010000111110011111110000010" foes="111111000111110111111110000111" cont="0"/>
+        <request index="23" response="010010000111110011111110000010" foes="111111000111110011111110000111" cont="0"/>
         <request index="24" response="000000111100000000000011000000" foes="001000111100000110000011000001" cont="0"/>
         <request index="25" response="000000010011111000000111000000" foes="011000110011111110000111000011" cont="0"/>
-        <request index="26" response="010000100011110001111111000010" foes="111000100111110111111111000111" cont="0"/>
+        <request index="26" response="010000100011110001111111000010" foes="111000100111110001111111000111" cont="0"/>
         <request index="27" response="000111111110000000000011100000" foes="000111111110000111000011100001" cont="0"/>
         <request index="28" response="000010010001111000000111100000" foes="000110110001111111000111100011" cont="0"/>
-        <request index="29" response="000100100001110000111111100010" foes="000100100011110011111111100111" cont="0"/>
+        <request index="29" response="000100100001110000111111100010" foes="000100100111110100111111100111" cont="0"/>
     </junction>
     <junction id="487" type="priority" x="223.47" y="-416.00" incLanes="S_305L.1_0 B.18_0 -LINK34.1_0 -B.19_0 S_307.1_0 S_305.1_0" intLanes=":487_0_0 :487_1_0 :487_2_0 :487_3_0 :487_4_0 :487_5_0 :487_6_0 :487_24_0 :487_8_0 :487_9_0 :487_10_0 :487_11_0 :487_12_0 :487_13_0 :487_14_0 :487_25_0 :487_26_0 :487_27_0 :487_18_0 :487_19_0 :487_20_0 :487_21_0 :487_22_0 :487_23_0" shape="235.47,-416.00 233.86,-410.00 229.47,-405.60 223.47,-404.00 217.47,-405.60 213.08,-410.00 211.47,-416.00 213.08,-422.00 217.47,-426.39 223.47,-428.00 229.47,-426.39 233.86,-422.00" customShape="1">
         <request index="0"  response="111111101000100001101000" foes="111111101001101001101000" cont="0"/>
         <request index="1"  response="010010010110000011101000" foes="110110010111101011101000" cont="0"/>
-        <request index="2"  response="100100010100010111101000" foes="100100011100010111101000" cont="0"/>
+        <request index="2"  response="100100010100010111101000" foes="100100010101010111101000" cont="0"/>
         <request index="3"  response="000000000000000000000000" foes="000000011000011000000111" cont="0"/>
         <request index="4"  response="000000000000000000000000" foes="000000010000010000000000" cont="0"/>
         <request index="5"  response="000000000000000000000000" foes="111000111000111000000111" cont="0"/>
         <request index="6"  response="000000000000000000000000" foes="111111111001111000000111" cont="0"/>
-        <request index="7"  response="000000000110000000000000" foes="110110011111111000000110" cont="1"/>
+        <request index="7"  response="000000000110000000000000" foes="110110100111111000000110" cont="1"/>
         <request index="8"  response="000000000100000000000000" foes="100100000100000000000100" cont="0"/>
         <request index="9"  response="000000011100000011101011" foes="100100011100000011101011" cont="0"/>
         <request index="10" response="000000010100000011111000" foes="100100010100000011111100" cont="0"/>
         <request index="11" response="010000111100000011100010" foes="011100111100000011100011" cont="0"/>
-        <request index="12" response="011011111100000011000011" foes="011011111100000011000011" cont="0"/>
+        <request index="12" response="111111111100000011000111" foes="111111111100000011000111" cont="0"/>
         <request index="13" response="000000000000000000000000" foes="010010000000000010000010" cont="0"/>
         <request index="14" response="000000000000000000000000" foes="110110000001111110000110" cont="0"/>
         <request index="15" response="000000000000000011101100" foes="110110000001101011101101" cont="1"/>
         <request index="16" response="000000000000000011111000" foes="110110000001111011111110" cont="1"/>
-        <request index="17" response="100000000000000001100000" foes="101110000001100001100001" cont="1"/>
+        <request index="17" response="100000000000000011100100" foes="101110000001100011100101" cont="1"/>
         <request index="18" response="000000000000000001000000" foes="001000000001000001000001" cont="0"/>
         <request index="19" response="000000111110000011000000" foes="011000111111000011000011" cont="0"/>
         <request index="20" response="010000111100111111000010" foes="111000111100111111000111" cont="0"/>
         <request index="21" response="000111100000100001100000" foes="000111100001100001100001" cont="0"/>
         <request index="22" response="000010011110000011100000" foes="000110011111100011100011" cont="0"/>
-        <request index="23" response="000100011100011111100010" foes="000100111100011111100111" cont="0"/>
+        <request index="23" response="000100011100011111100010" foes="000100011101011111100111" cont="0"/>
     </junction>
     <junction id="488" type="priority" x="78.91" y="-416.64" incLanes="B.19_0 -R.3_0 -B.20_0 R.2_0" intLanes=":488_0_0 :488_1_0 :488_12_0 :488_3_0 :488_4_0 :488_5_0 :488_6_0 :488_7_0 :488_13_0 :488_9_0 :488_10_0 :488_11_0" shape="90.91,-416.64 89.31,-410.64 84.91,-406.25 78.91,-404.64 72.91,-406.25 68.52,-410.64 66.91,-416.64 68.52,-422.64 72.91,-427.04 78.91,-428.64 84.91,-427.04 89.31,-422.64" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
@@ -15104,7 +15048,7 @@
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
@@ -15114,30 +15058,30 @@
     <junction id="500" type="priority" x="1418.88" y="-400.06" incLanes="-B.29_0 -L.8_0 B.10_0 L.5_0" intLanes=":500_0_0 :500_1_0 :500_12_0 :500_3_0 :500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_13_0 :500_9_0 :500_10_0 :500_11_0" shape="1430.88,-400.06 1429.27,-394.06 1424.88,-389.67 1418.88,-388.06 1412.88,-389.67 1408.48,-394.06 1406.88,-400.06 1408.48,-406.06 1412.88,-410.45 1418.88,-412.06 1424.88,-410.45 1429.27,-406.06" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
-    </junction>
-    <junction id="502" type="priority" x="1591.28" y="-390.52" incLanes="-B.30_0 -LINK28.3_0 -LINK29.1_0 B.29_0" intLanes=":502_0_0 :502_1_0 :502_12_0 :502_3_0 :502_4_0 :502_5_0 :502_6_0 :502_7_0 :502_13_0 :502_9_0 :502_10_0 :502_11_0" shape="1603.28,-390.52 1601.67,-384.52 1597.28,-380.13 1591.28,-378.52 1585.28,-380.13 1580.89,-384.52 1579.28,-390.52 1580.89,-396.52 1585.28,-400.91 1591.28,-402.52 1597.28,-400.91 1601.67,-396.52" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
+    </junction>
+    <junction id="502" type="priority" x="1591.28" y="-390.52" incLanes="-B.30_0 -LINK28.3_0 -LINK29.1_0 B.29_0" intLanes=":502_0_0 :502_1_0 :502_12_0 :502_3_0 :502_4_0 :502_5_0 :502_6_0 :502_7_0 :502_13_0 :502_9_0 :502_10_0 :502_11_0" shape="1603.28,-390.52 1601.67,-384.52 1597.28,-380.13 1591.28,-378.52 1585.28,-380.13 1580.89,-384.52 1579.28,-390.52 1580.89,-396.52 1585.28,-400.91 1591.28,-402.52 1597.28,-400.91 1601.67,-396.52" customShape="1">
+        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
+        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="505" type="priority" x="1626.99" y="367.62" incLanes="-B.31_0 -LINK21.2_0 -B.32_0" intLanes=":505_0_0 :505_6_0 :505_2_0 :505_3_0 :505_4_0 :505_5_0" shape="1638.99,367.62 1637.38,373.62 1632.99,378.01 1626.99,379.62 1620.99,378.01 1616.60,373.62 1614.99,367.62 1616.60,361.62 1620.99,357.23 1626.99,355.62 1632.99,357.23 1637.38,361.62" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -15182,7 +15126,7 @@
         <request index="6" response="0000000000" foes="0100000100" cont="0"/>
         <request index="7" response="0000000000" foes="1100111100" cont="0"/>
         <request index="8" response="0011000110" foes="0011100110" cont="0"/>
-        <request index="9" response="0010111110" foes="0010111110" cont="0"/>
+        <request index="9" response="0010011110" foes="0010011110" cont="0"/>
     </junction>
     <junction id="512" type="priority" x="1068.63" y="423.68" incLanes="-B.37_0 K.11_0 B.35_0" intLanes=":512_0_0 :512_6_0 :512_2_0 :512_3_0 :512_4_0 :512_5_0" shape="1080.63,423.68 1079.02,429.68 1074.63,434.08 1068.63,435.68 1062.63,434.08 1058.24,429.68 1056.63,423.68 1058.24,417.68 1062.63,413.29 1068.63,411.68 1074.63,413.29 1079.02,417.68" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -15210,53 +15154,53 @@
         <request index="0"  response="000000001000000000" foes="000001001000010100" cont="0"/>
         <request index="1"  response="111100111000000000" foes="111101111000111100" cont="0"/>
         <request index="2"  response="100000001100000011" foes="100001001100010011" cont="0"/>
-        <request index="3"  response="011100111100000010" foes="111100111100110010" cont="0"/>
+        <request index="3"  response="011100111100000010" foes="111101111100110010" cont="0"/>
         <request index="4"  response="110000001110001111" foes="110001001110001111" cont="0"/>
-        <request index="5"  response="001100111110001010" foes="111100111110001010" cont="0"/>
+        <request index="5"  response="001100111110001010" foes="101101111110001010" cont="0"/>
         <request index="6"  response="000000000000000000" foes="001000000000000000" cont="0"/>
         <request index="7"  response="000000000000000000" foes="011000000000110000" cont="0"/>
         <request index="8"  response="000000000000000000" foes="111000000000111100" cont="0"/>
         <request index="9"  response="000000000000000000" foes="111001000000111111" cont="0"/>
-        <request index="10" response="011110000000000000" foes="011111000000101010" cont="1"/>
+        <request index="10" response="111110000000000000" foes="111111000000101010" cont="1"/>
         <request index="11" response="000100000000000000" foes="000100000000101010" cont="0"/>
-        <request index="12" response="111100011000010111" foes="111100011000010111" cont="0"/>
+        <request index="12" response="111100011000111111" foes="111100011000111111" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000010000000000" cont="0"/>
         <request index="14" response="000000000000000000" foes="000001110000101010" cont="0"/>
         <request index="15" response="000000001111000000" foes="000001011111101010" cont="1"/>
         <request index="16" response="000000001110100000" foes="000001011110111010" cont="1"/>
-        <request index="17" response="000000001100101000" foes="000001001100111110" cont="1"/>
+        <request index="17" response="000000001100101000" foes="000001011100111110" cont="1"/>
     </junction>
     <junction id="515" type="priority" x="1417.61" y="229.75" incLanes="S_257.1_0 -L.12_0 S_248.1_0 L.11_0" intLanes=":515_0_0 :515_1_0 :515_2_0 :515_3_0 :515_10_0 :515_5_0 :515_6_0 :515_7_0 :515_8_0 :515_11_0" shape="1429.61,229.75 1428.01,235.75 1423.61,240.14 1417.61,241.75 1411.61,240.14 1407.22,235.75 1405.61,229.75 1407.22,223.75 1411.61,219.36 1417.61,217.75 1423.61,219.36 1428.01,223.75" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
         <request index="4" response="1110000000" foes="1111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
-        <request index="6" response="1100011001" foes="1100011001" cont="0"/>
+        <request index="6" response="1100011011" foes="1100011011" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
         <request index="8" response="0000000000" foes="0001110010" cont="0"/>
         <request index="9" response="0000001100" foes="0001011110" cont="1"/>
     </junction>
     <junction id="516" type="priority" x="1419.11" y="144.51" incLanes="S_256.1_0 L.7_0 S_247L.1_0 S_247.1_0 S_247R.1_0 L.12_0" intLanes=":516_0_0 :516_1_0 :516_2_0 :516_3_0 :516_18_0 :516_19_0 :516_20_0 :516_7_0 :516_8_0 :516_9_0 :516_10_0 :516_11_0 :516_12_0 :516_13_0 :516_14_0 :516_15_0 :516_16_0 :516_21_0" shape="1431.11,144.51 1429.50,150.51 1425.11,154.90 1419.11,156.51 1413.11,154.90 1408.72,150.51 1407.11,144.51 1408.72,138.51 1413.11,134.11 1419.11,132.51 1425.11,134.11 1429.50,138.51" customShape="1">
         <request index="0"  response="000000000000001000" foes="000001010100001000" cont="0"/>
-        <request index="1"  response="110000101011111000" foes="110000101111111000" cont="0"/>
+        <request index="1"  response="110000101011111000" foes="110001111111111000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="100000000000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100001010100000011" cont="0"/>
         <request index="4"  response="011110000000000000" foes="111111010100000010" cont="1"/>
         <request index="5"  response="011101000000000000" foes="111101110100000010" cont="1"/>
-        <request index="6"  response="011001010000000000" foes="011001111100000010" cont="1"/>
+        <request index="6"  response="011001010000000000" foes="111001111100000010" cont="1"/>
         <request index="7"  response="010000000000000000" foes="010000101000000010" cont="0"/>
         <request index="8"  response="110000000001111011" foes="110001111001111011" cont="0"/>
         <request index="9"  response="011000000111000000" foes="011000100111000010" cont="0"/>
-        <request index="10" response="111000000100111001" foes="111001100101111001" cont="0"/>
+        <request index="10" response="111000000100111011" foes="111001100101111011" cont="0"/>
         <request index="11" response="011100011111100000" foes="011100011111100010" cont="0"/>
-        <request index="12" response="111100010100011001" foes="111100010101111001" cont="0"/>
+        <request index="12" response="111100010100011011" foes="111100010101011011" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000000000010000" cont="0"/>
         <request index="14" response="000000000000000000" foes="000001100000110000" cont="0"/>
         <request index="15" response="000000000000000000" foes="000001111001110000" cont="0"/>
         <request index="16" response="000000000000000000" foes="000001111111110010" cont="0"/>
-        <request index="17" response="000000000000111100" foes="000001010100111110" cont="1"/>
+        <request index="17" response="000000000001101100" foes="000001010101101110" cont="1"/>
     </junction>
     <junction id="519" type="priority" x="247.54" y="449.75" incLanes="-B.39_0 -B.38_0 -LINK11.1_0" intLanes=":519_0_0 :519_1_0 :519_2_0 :519_6_0 :519_4_0 :519_5_0" shape="259.54,449.75 257.93,455.75 253.54,460.14 247.54,461.75 241.54,460.14 237.15,455.75 235.54,449.75 237.15,443.75 241.54,439.36 247.54,437.75 253.54,439.36 257.93,443.75" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -15278,16 +15222,16 @@
     <junction id="521" type="priority" x="641.31" y="451.93" incLanes="-B.41_0 S_103.1_0 B.40_0 -LINK13.1_0" intLanes=":521_0_0 :521_1_0 :521_12_0 :521_3_0 :521_4_0 :521_5_0 :521_6_0 :521_7_0 :521_13_0 :521_9_0 :521_10_0 :521_11_0" shape="653.31,451.93 651.70,457.93 647.31,462.32 641.31,463.93 635.31,462.32 630.91,457.93 629.31,451.93 630.91,445.93 635.31,441.53 641.31,439.93 647.31,441.53 651.70,445.93" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
     <junction id="522" type="priority" x="708.76" y="451.36" incLanes="B.36_0 S_105.1_0 B.41_0" intLanes=":522_0_0 :522_6_0 :522_2_0 :522_3_0 :522_4_0 :522_5_0" shape="720.76,451.36 719.15,457.36 714.76,461.75 708.76,463.36 702.76,461.75 698.36,457.36 696.76,451.36 698.36,445.36 702.76,440.97 708.76,439.36 714.76,440.97 719.15,445.36" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -15301,13 +15245,13 @@
         <request index="0"  response="00000000000000" foes="00001010100000" cont="0"/>
         <request index="1"  response="11110000000000" foes="11111010100000" cont="1"/>
         <request index="2"  response="11101000000000" foes="11101110100000" cont="1"/>
-        <request index="3"  response="11000010000000" foes="11000111100000" cont="1"/>
+        <request index="3"  response="11001010000000" foes="11001111100000" cont="1"/>
         <request index="4"  response="10000100000000" foes="10000101000000" cont="0"/>
         <request index="5"  response="10000100001111" foes="10001111001111" cont="0"/>
         <request index="6"  response="11000100111000" foes="11000100111000" cont="0"/>
         <request index="7"  response="11000100100111" foes="11001100101111" cont="0"/>
         <request index="8"  response="11100000001100" foes="11100011111100" cont="0"/>
-        <request index="9"  response="11100010100011" foes="11100010100111" cont="0"/>
+        <request index="9"  response="11100010100011" foes="11100010100011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000000010" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100000110" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111001110" cont="0"/>
@@ -15386,59 +15330,59 @@
     </junction>
     <junction id="535" type="priority" x="-1232.52" y="292.30" incLanes="S_558.1_0 -C.5_0 S_548L.1_0 S_548.1_0 S_548R.1_0 C.3_0" intLanes=":535_0_0 :535_1_0 :535_2_0 :535_3_0 :535_18_0 :535_19_0 :535_20_0 :535_7_0 :535_8_0 :535_9_0 :535_10_0 :535_11_0 :535_12_0 :535_13_0 :535_14_0 :535_15_0 :535_16_0 :535_21_0" shape="-1220.52,292.30 -1222.13,298.30 -1226.52,302.69 -1232.52,304.30 -1238.52,302.69 -1242.91,298.30 -1244.52,292.30 -1242.91,286.30 -1238.52,281.91 -1232.52,280.30 -1226.52,281.91 -1222.13,286.30" customShape="1">
         <request index="0"  response="000000000000001000" foes="000001010100001000" cont="0"/>
-        <request index="1"  response="110000101011111000" foes="110000101111111000" cont="0"/>
+        <request index="1"  response="110000101011111000" foes="110001111111111000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="100000000000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100001010100000011" cont="0"/>
         <request index="4"  response="111110000000000000" foes="111111010100000010" cont="1"/>
         <request index="5"  response="111101000000000000" foes="111101110100000010" cont="1"/>
-        <request index="6"  response="011001010000000000" foes="011001111100000010" cont="1"/>
+        <request index="6"  response="111001010000000000" foes="111001111100000010" cont="1"/>
         <request index="7"  response="010000000000000000" foes="010000101000000010" cont="0"/>
         <request index="8"  response="110000000001111011" foes="110001111001111011" cont="0"/>
         <request index="9"  response="011000000111000000" foes="011000100111000010" cont="0"/>
-        <request index="10" response="111000000100111001" foes="111001100101111001" cont="0"/>
+        <request index="10" response="111000000100111011" foes="111001100101111011" cont="0"/>
         <request index="11" response="011100011111100000" foes="011100011111100010" cont="0"/>
-        <request index="12" response="111100010100011001" foes="111100010101111001" cont="0"/>
+        <request index="12" response="111100010100011011" foes="111100010101011011" cont="0"/>
         <request index="13" response="000000000000000000" foes="000000000000010000" cont="0"/>
         <request index="14" response="000000000000000000" foes="000001100000110000" cont="0"/>
         <request index="15" response="000000000000000000" foes="000001111001110000" cont="0"/>
         <request index="16" response="000000000000000000" foes="000001111111110010" cont="0"/>
-        <request index="17" response="000000000000001100" foes="000001010100111110" cont="1"/>
+        <request index="17" response="000000000000001100" foes="000001010101101110" cont="1"/>
     </junction>
     <junction id="536" type="priority" x="-1232.54" y="212.14" incLanes="C.5_0 S_557.1_0 -C.6_0 S_547L.1_0 S_547.1_0 S_547R.1_0" intLanes=":536_0_0 :536_1_0 :536_2_0 :536_3_0 :536_18_0 :536_5_0 :536_6_0 :536_7_0 :536_8_0 :536_19_0 :536_20_0 :536_21_0 :536_12_0 :536_13_0 :536_14_0 :536_15_0 :536_16_0 :536_17_0" shape="-1220.54,212.14 -1222.15,218.14 -1226.54,222.53 -1232.54,224.14 -1238.54,222.53 -1242.93,218.14 -1244.54,212.14 -1242.93,206.14 -1238.54,201.74 -1232.54,200.14 -1226.54,201.74 -1222.15,206.14" customShape="1">
         <request index="0"  response="000000000000000000" foes="000000001000000000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="110000011000000000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="111100111000000000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="111111111001000000" cont="0"/>
-        <request index="4"  response="000000000110000000" foes="101010001111000000" cont="1"/>
+        <request index="4"  response="000000000110000000" foes="101010111111000000" cont="1"/>
         <request index="5"  response="000000000100000000" foes="101010000100000000" cont="0"/>
-        <request index="6"  response="010101111100011000" foes="010101111100011000" cont="0"/>
+        <request index="6"  response="010101111100011000" foes="111111111100011000" cont="0"/>
         <request index="7"  response="000000000000000000" foes="000000000000010000" cont="0"/>
         <request index="8"  response="000000000000000000" foes="101010000001110000" cont="0"/>
         <request index="9"  response="000000000000011111" foes="101010000001011111" cont="1"/>
-        <request index="10" response="100000000000001110" foes="111010000001001110" cont="1"/>
-        <request index="11" response="101000000000001100" foes="111110000001001100" cont="1"/>
+        <request index="10" response="100000000000011110" foes="111010000001011110" cont="1"/>
+        <request index="11" response="101000000000011100" foes="111110000001011100" cont="1"/>
         <request index="12" response="000000000000001000" foes="010100000001001000" cont="0"/>
         <request index="13" response="000000111100111000" foes="111100111100111000" cont="0"/>
         <request index="14" response="000011100000001100" foes="010011100001001100" cont="0"/>
-        <request index="15" response="000010011100111100" foes="110010111100111100" cont="0"/>
+        <request index="15" response="000010011101111100" foes="110010111101111100" cont="0"/>
         <request index="16" response="001111110000001110" foes="001111110001001110" cont="0"/>
-        <request index="17" response="001010001100111110" foes="001010111100111110" cont="0"/>
+        <request index="17" response="001010001101111110" foes="001010111101111110" cont="0"/>
     </junction>
     <junction id="537" type="priority" x="-1232.56" y="121.28" incLanes="C.6_0 S_556.1_0 -C.7_0 S_546.1_0 S_546R.1_0" intLanes=":537_0_0 :537_1_0 :537_2_0 :537_14_0 :537_4_0 :537_5_0 :537_6_0 :537_7_0 :537_15_0 :537_16_0 :537_10_0 :537_11_0 :537_12_0 :537_13_0" shape="-1220.56,121.28 -1222.17,127.28 -1226.56,131.67 -1232.56,133.28 -1238.56,131.67 -1242.95,127.28 -1244.56,121.28 -1242.95,115.28 -1238.56,110.89 -1232.56,109.28 -1226.56,110.89 -1222.17,115.28" customShape="1">
         <request index="0"  response="00000000000000" foes="00000100000000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11001100000000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11111100100000" cont="0"/>
-        <request index="3"  response="00000011000000" foes="10100111100000" cont="1"/>
+        <request index="3"  response="00000011000000" foes="10101111100000" cont="1"/>
         <request index="4"  response="00000010000000" foes="10100010000000" cont="0"/>
-        <request index="5"  response="01011110001100" foes="01111110001100" cont="0"/>
+        <request index="5"  response="01011110001100" foes="11111110001100" cont="0"/>
         <request index="6"  response="00000000000000" foes="00000000001000" cont="0"/>
         <request index="7"  response="00000000000000" foes="10100000111000" cont="0"/>
         <request index="8"  response="00000000001111" foes="10100000101111" cont="1"/>
-        <request index="9"  response="10000000000110" foes="11100000100110" cont="1"/>
+        <request index="9"  response="10000000001110" foes="11100000101110" cont="1"/>
         <request index="10" response="00000000000100" foes="01000000100100" cont="0"/>
         <request index="11" response="00001110111100" foes="11001110111100" cont="0"/>
         <request index="12" response="00111000000110" foes="00111000100110" cont="0"/>
-        <request index="13" response="00100110011110" foes="00101110011110" cont="0"/>
+        <request index="13" response="00100110111110" foes="00101110111110" cont="0"/>
     </junction>
     <junction id="538" type="priority" x="-1232.58" y="42.45" incLanes="C.7_0 -C.8_0 S_545.1_0 S_545R.1_0 S_546L.1_0" intLanes=":538_0_0 :538_1_0 :538_2_0 :538_3_0 :538_4_0 :538_14_0 :538_15_0 :538_16_0 :538_8_0 :538_9_0 :538_10_0 :538_11_0 :538_12_0 :538_13_0" shape="-1220.58,42.45 -1222.19,48.45 -1226.58,52.84 -1232.58,54.45 -1238.58,52.84 -1242.97,48.45 -1244.58,42.45 -1242.97,36.45 -1238.58,32.06 -1232.58,30.45 -1226.58,32.06 -1222.19,36.45" customShape="1">
         <request index="0"  response="00000000000000" foes="00000000100000" cont="0"/>
@@ -15448,46 +15392,46 @@
         <request index="4"  response="00000000000000" foes="10101000000000" cont="0"/>
         <request index="5"  response="00000000001111" foes="10101000001111" cont="1"/>
         <request index="6"  response="10000000001110" foes="11101000001110" cont="1"/>
-        <request index="7"  response="00100000001100" foes="01111000001100" cont="1"/>
+        <request index="7"  response="10100000001100" foes="11111000001100" cont="1"/>
         <request index="8"  response="00000000001000" foes="01010000001000" cont="0"/>
         <request index="9"  response="00000011111000" foes="11110011111000" cont="0"/>
         <request index="10" response="00001110001100" foes="01001110001100" cont="0"/>
         <request index="11" response="00001001111100" foes="11001011111100" cont="0"/>
         <request index="12" response="00111111001110" foes="00111111001110" cont="0"/>
-        <request index="13" response="00101000111110" foes="00101001111110" cont="0"/>
+        <request index="13" response="00101000111110" foes="00101010111110" cont="0"/>
     </junction>
     <junction id="539" type="priority" x="-1231.93" y="-41.73" incLanes="S_555.1_0 -C.9_0 S_544R.1_0 S_545L.1_0 C.8_0" intLanes=":539_0_0 :539_1_0 :539_2_0 :539_3_0 :539_14_0 :539_15_0 :539_6_0 :539_7_0 :539_8_0 :539_9_0 :539_10_0 :539_11_0 :539_12_0 :539_16_0" shape="-1219.93,-41.73 -1221.54,-35.73 -1225.93,-31.33 -1231.93,-29.73 -1237.93,-31.33 -1242.32,-35.73 -1243.93,-41.73 -1242.32,-47.73 -1237.93,-52.12 -1231.93,-53.73 -1225.93,-52.12 -1221.54,-47.73" customShape="1">
         <request index="0"  response="00000000001000" foes="00001010001000" cont="0"/>
-        <request index="1"  response="11000101111000" foes="11000111111000" cont="0"/>
+        <request index="1"  response="11000101111000" foes="11001101111000" cont="0"/>
         <request index="2"  response="00000000000000" foes="10000000000000" cont="0"/>
         <request index="3"  response="00000000000000" foes="10001010000011" cont="0"/>
         <request index="4"  response="11110000000000" foes="11111010000010" cont="1"/>
-        <request index="5"  response="01101000000000" foes="01101110000010" cont="1"/>
+        <request index="5"  response="11101000000000" foes="11101110000010" cont="1"/>
         <request index="6"  response="01000000000000" foes="01000100000010" cont="0"/>
         <request index="7"  response="11000000111011" foes="11001100111011" cont="0"/>
         <request index="8"  response="01100011100000" foes="01100011100010" cont="0"/>
-        <request index="9"  response="11100010011001" foes="11100010111001" cont="0"/>
+        <request index="9"  response="11100010011011" foes="11100010111011" cont="0"/>
         <request index="10" response="00000000000000" foes="00000000010000" cont="0"/>
         <request index="11" response="00000000000000" foes="00001100110000" cont="0"/>
         <request index="12" response="00000000000000" foes="00001111110010" cont="0"/>
-        <request index="13" response="00000000001100" foes="00001010011110" cont="1"/>
+        <request index="13" response="00000000001100" foes="00001010101110" cont="1"/>
     </junction>
     <junction id="54" type="dead_end" x="1546.09" y="-114.59" incLanes="-S_253.1_0" intLanes="" shape="1546.14,-122.09 1546.04,-107.09 1546.14,-122.09 1546.04,-107.09"/>
     <junction id="540" type="priority" x="-1232.05" y="-80.09" incLanes="C.9_0 S_554.1_0 -C.10_0 S_544L.1_0 S_544.1_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_14_0 :540_4_0 :540_5_0 :540_6_0 :540_7_0 :540_15_0 :540_16_0 :540_10_0 :540_11_0 :540_12_0 :540_13_0" shape="-1220.05,-80.09 -1221.65,-74.09 -1226.05,-69.70 -1232.05,-68.09 -1238.05,-69.70 -1242.44,-74.09 -1244.05,-80.09 -1242.44,-86.09 -1238.05,-90.48 -1232.05,-92.09 -1226.05,-90.48 -1221.65,-86.09" customShape="1">
         <request index="0"  response="00000000000000" foes="00000100000000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11001100000000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11111100100000" cont="0"/>
-        <request index="3"  response="00000011000000" foes="10100111100000" cont="1"/>
+        <request index="3"  response="00000011000000" foes="10101111100000" cont="1"/>
         <request index="4"  response="00000010000000" foes="10100010000000" cont="0"/>
-        <request index="5"  response="01011110001100" foes="01111110001100" cont="0"/>
+        <request index="5"  response="01011110001100" foes="11111110001100" cont="0"/>
         <request index="6"  response="00000000000000" foes="00000000001000" cont="0"/>
         <request index="7"  response="00000000000000" foes="10100000111000" cont="0"/>
         <request index="8"  response="00000000001111" foes="10100000101111" cont="1"/>
-        <request index="9"  response="10000000000110" foes="11100000100110" cont="1"/>
+        <request index="9"  response="10000000001110" foes="11100000101110" cont="1"/>
         <request index="10" response="00000000000100" foes="01000000100100" cont="0"/>
         <request index="11" response="00001110111100" foes="11001110111100" cont="0"/>
         <request index="12" response="00111000000110" foes="00111000100110" cont="0"/>
-        <request index="13" response="00100110011110" foes="00101110011110" cont="0"/>
+        <request index="13" response="00100110111110" foes="00101110111110" cont="0"/>
     </junction>
     <junction id="542" type="priority" x="-1231.44" y="-158.27" incLanes="C.10_0 S_553.1_0 -C.11_0 S_543.1_0" intLanes=":542_0_0 :542_1_0 :542_10_0 :542_3_0 :542_4_0 :542_5_0 :542_6_0 :542_11_0 :542_8_0 :542_9_0" shape="-1219.44,-158.27 -1221.04,-152.27 -1225.44,-147.88 -1231.44,-146.27 -1237.44,-147.88 -1241.83,-152.27 -1243.44,-158.27 -1241.83,-164.27 -1237.44,-168.67 -1231.44,-170.27 -1225.44,-168.67 -1221.04,-164.27" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
@@ -15566,10 +15510,10 @@
     <junction id="55" type="dead_end" x="1512.87" y="-91.50" incLanes="-S_253L.1_0" intLanes="" shape="1513.66,-98.96 1512.08,-84.04 1513.66,-98.96 1512.08,-84.04"/>
     <junction id="550" type="priority" x="-872.23" y="130.56" incLanes="S_573.1_0 -D.8_0 S_563.1_0 D.7_0" intLanes=":550_0_0 :550_1_0 :550_2_0 :550_3_0 :550_10_0 :550_5_0 :550_6_0 :550_7_0 :550_8_0 :550_11_0" shape="-860.23,130.56 -861.84,136.56 -866.23,140.95 -872.23,142.56 -878.23,140.95 -882.62,136.56 -884.23,130.56 -882.62,124.56 -878.23,120.17 -872.23,118.56 -866.23,120.17 -861.84,124.56" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
-        <request index="4" response="1110000000" foes="1111000010" cont="1"/>
+        <request index="4" response="0110000000" foes="0111000010" cont="1"/>
         <request index="5" response="0100000000" foes="0100000010" cont="0"/>
         <request index="6" response="1100011011" foes="1100011011" cont="0"/>
         <request index="7" response="0000000000" foes="0000010000" cont="0"/>
@@ -15586,7 +15530,7 @@
     </junction>
     <junction id="552" type="priority" x="-871.74" y="-72.76" incLanes="S_575.1_0 -D.10_0 S_565.1_0 D.9_0" intLanes=":552_0_0 :552_1_0 :552_2_0 :552_3_0 :552_10_0 :552_5_0 :552_6_0 :552_7_0 :552_8_0 :552_11_0" shape="-859.74,-72.76 -861.35,-66.76 -865.74,-62.36 -871.74,-60.76 -877.74,-62.36 -882.13,-66.76 -883.74,-72.76 -882.13,-78.76 -877.74,-83.15 -871.74,-84.76 -865.74,-83.15 -861.35,-78.76" customShape="1">
         <request index="0" response="0000001000" foes="0001001000" cont="0"/>
-        <request index="1" response="1100111000" foes="1100111000" cont="0"/>
+        <request index="1" response="1100111000" foes="1101111000" cont="0"/>
         <request index="2" response="0000000000" foes="1000000000" cont="0"/>
         <request index="3" response="0000000000" foes="1001000011" cont="0"/>
         <request index="4" response="1110000000" foes="1111000010" cont="1"/>
@@ -15607,12 +15551,12 @@
     <junction id="555" type="priority" x="-870.95" y="-222.84" incLanes="D.11_0 S_576.1_0 -D.12_0 S_567.1_0" intLanes=":555_0_0 :555_1_0 :555_10_0 :555_3_0 :555_4_0 :555_5_0 :555_6_0 :555_11_0 :555_8_0 :555_9_0" shape="-858.95,-222.84 -860.56,-216.84 -864.95,-212.45 -870.95,-210.84 -876.95,-212.45 -881.34,-216.84 -882.95,-222.84 -881.34,-228.84 -876.95,-233.24 -870.95,-234.84 -864.95,-233.24 -860.56,-228.84" customShape="1">
         <request index="0" response="0000000000" foes="0010000000" cont="0"/>
         <request index="1" response="0000000000" foes="1110010000" cont="0"/>
-        <request index="2" response="0001100000" foes="1001110000" cont="1"/>
+        <request index="2" response="0001100000" foes="1011110000" cont="1"/>
         <request index="3" response="0001000000" foes="1001000000" cont="0"/>
         <request index="4" response="0111000110" foes="1111000110" cont="0"/>
         <request index="5" response="0000000000" foes="0000000100" cont="0"/>
         <request index="6" response="0000000000" foes="1000011100" cont="0"/>
-        <request index="7" response="0000000011" foes="1000010011" cont="1"/>
+        <request index="7" response="0000000111" foes="1000010111" cont="1"/>
         <request index="8" response="0000000010" foes="0000010010" cont="0"/>
         <request index="9" response="0011011110" foes="0011011110" cont="0"/>
     </junction>
@@ -15635,16 +15579,16 @@
     <junction id="558" type="priority" x="-566.26" y="412.99" incLanes="B.47_0 E.1_0 B.51_0 -E.9_0" intLanes=":558_0_0 :558_1_0 :558_2_0 :558_3_0 :558_4_0 :558_12_0 :558_6_0 :558_7_0 :558_8_0 :558_9_0 :558_10_0 :558_13_0" shape="-554.26,412.99 -555.87,418.99 -560.26,423.38 -566.26,424.99 -572.26,423.38 -576.65,418.99 -578.26,412.99 -576.65,406.99 -572.26,402.59 -566.26,400.99 -560.26,402.59 -555.87,406.99" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="559" type="priority" x="-1647.31" y="-524.19" incLanes="-A.2_0 -N10.1h_0 LINK52.1_0 -A.1_0" intLanes=":559_0_0 :559_1_0 :559_2_0 :559_3_0 :559_4_0 :559_12_0 :559_6_0 :559_7_0 :559_8_0 :559_9_0 :559_10_0 :559_13_0" shape="-1635.31,-524.19 -1636.92,-518.19 -1641.31,-513.79 -1647.31,-512.19 -1653.31,-513.79 -1657.71,-518.19 -1659.31,-524.19 -1657.71,-530.19 -1653.31,-534.58 -1647.31,-536.19 -1641.31,-534.58 -1636.92,-530.19" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
@@ -15702,26 +15646,26 @@
         <request index="1"  response="111110000000000011000000" foes="111111001001000011000000" cont="0"/>
         <request index="2"  response="111100110000000111000000" foes="111100111001000111000000" cont="0"/>
         <request index="3"  response="111000100100001111000000" foes="111000110111001111000000" cont="0"/>
-        <request index="4"  response="110000110111111111000000" foes="110000110111111111000000" cont="0"/>
+        <request index="4"  response="110001111111111111000000" foes="110001111111111111000000" cont="0"/>
         <request index="5"  response="000000000000000000000000" foes="100000100100100000000000" cont="0"/>
         <request index="6"  response="000000000000000000000000" foes="100001101101100000011111" cont="0"/>
         <request index="7"  response="011110000000000000000000" foes="111111101101100000011110" cont="1"/>
-        <request index="8"  response="011101000000000000000000" foes="011101011101100000011100" cont="1"/>
-        <request index="9"  response="011001001000000000000000" foes="011001011011100000011000" cont="1"/>
+        <request index="8"  response="011101000000000000000000" foes="111101011101100000011100" cont="1"/>
+        <request index="9"  response="011001001000000000000000" foes="111001011011100000011000" cont="1"/>
         <request index="10" response="010000000000000000000000" foes="010000010010000000010000" cont="0"/>
         <request index="11" response="110000000000001111100000" foes="110000110110001111110000" cont="0"/>
         <request index="12" response="110000100100001111001111" foes="110001111110001111011111" cont="0"/>
         <request index="13" response="011000000001111000001000" foes="011000010001111000011000" cont="0"/>
         <request index="14" response="111000000000100111100000" foes="111000110001100111111000" cont="0"/>
-        <request index="15" response="111000100001000111000111" foes="111001110001001111000111" cont="0"/>
+        <request index="15" response="111000100001000111000111" foes="111001110001001111010111" cont="0"/>
         <request index="16" response="011100001111111100001000" foes="011100001111111100011100" cont="0"/>
         <request index="17" response="111100000100100011100000" foes="111100001101100011111100" cont="0"/>
-        <request index="18" response="111100001001000011000011" foes="111100001001001111000011" cont="0"/>
+        <request index="18" response="111100001001000011000011" foes="111100001001000011010011" cont="0"/>
         <request index="19" response="000000000000000000000000" foes="000000000000000010000010" cont="0"/>
         <request index="20" response="000000000000000000000000" foes="000001110000000110000110" cont="0"/>
         <request index="21" response="000000000000000000000000" foes="000001111110001110001110" cont="0"/>
         <request index="22" response="000000000000000000000000" foes="000001111111111110011110" cont="0"/>
-        <request index="23" response="000000000000000011100000" foes="000001101101100011111110" cont="1"/>
+        <request index="23" response="000000000000001101100000" foes="000001101101101101111110" cont="1"/>
     </junction>
     <junction id="564" type="priority" x="-1649.85" y="4.49" incLanes="A.6_0 S_514.1_0 S_513.1_0 -A.7_0" intLanes=":564_0_0 :564_10_0 :564_11_0 :564_3_0 :564_4_0 :564_5_0 :564_6_0 :564_7_0 :564_8_0 :564_9_0" shape="-1637.85,4.49 -1639.46,10.49 -1643.85,14.88 -1649.85,16.49 -1655.85,14.88 -1660.24,10.49 -1661.85,4.49 -1660.24,-1.51 -1655.85,-5.90 -1649.85,-7.51 -1643.85,-5.90 -1639.46,-1.51" customShape="1">
         <request index="0" response="0000000000" foes="0001010000" cont="0"/>
@@ -15916,16 +15860,16 @@
     <junction id="586" type="priority" x="100.68" y="-514.99" incLanes="A.26_0 -R.4_0 -A.27_0 R.3_0" intLanes=":586_0_0 :586_1_0 :586_12_0 :586_3_0 :586_4_0 :586_5_0 :586_6_0 :586_7_0 :586_13_0 :586_9_0 :586_10_0 :586_11_0" shape="112.68,-514.99 111.08,-508.99 106.68,-504.60 100.68,-502.99 94.68,-504.60 90.29,-508.99 88.68,-514.99 90.29,-520.99 94.68,-525.38 100.68,-526.99 106.68,-525.38 111.08,-520.99" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="587" type="priority" x="-223.96" y="-516.65" incLanes="A.27_0 -A.28_0 F.10_0" intLanes=":587_0_0 :587_1_0 :587_2_0 :587_6_0 :587_4_0 :587_5_0" shape="-211.96,-516.65 -213.57,-510.65 -217.96,-506.25 -223.96,-504.65 -229.96,-506.25 -234.35,-510.65 -235.96,-516.65 -234.35,-522.65 -229.96,-527.04 -223.96,-528.65 -217.96,-527.04 -213.57,-522.65" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -16028,19 +15972,19 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="602" type="priority" x="1742.64" y="40.49" incLanes="M.4_0 -A.37_0 -A.38_0" intLanes=":602_0_0 :602_1_0 :602_2_0 :602_3_0 :602_4_0 :602_5_0" shape="1748.35,40.49 1747.59,43.35 1745.49,45.44 1742.64,46.20 1739.78,45.44 1737.69,43.35 1736.93,40.49 1737.69,37.64 1739.78,35.54 1742.64,34.78 1745.49,35.54 1747.59,37.64" customShape="1">
+    <junction id="602" type="priority" x="1742.64" y="40.49" incLanes="M.4_0 -A.37_0 -A.38_0" intLanes=":602_0_0 :602_1_0 :602_2_0 :602_3_0 :602_4_0 :602_6_0" shape="1748.35,40.49 1747.59,43.35 1745.49,45.44 1742.64,46.20 1739.78,45.44 1737.69,43.35 1736.93,40.49 1737.69,37.64 1739.78,35.54 1742.64,34.78 1745.49,35.54 1747.59,37.64" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="0"/>
+        <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="603" type="priority" x="1737.75" y="27.07" incLanes="A.37_0 A.35_0 LINK25.1_0" intLanes=":603_0_0 :603_1_0 :603_2_0 :603_3_0 :603_4_0 :603_5_0" shape="1743.46,27.07 1742.69,29.93 1740.60,32.02 1737.75,32.79 1734.89,32.02 1732.80,29.93 1732.03,27.07 1732.80,24.22 1734.89,22.13 1737.75,21.36 1740.60,22.13 1742.69,24.22" customShape="1">
+    <junction id="603" type="priority" x="1737.75" y="27.07" incLanes="A.37_0 A.35_0 LINK25.1_0" intLanes=":603_0_0 :603_1_0 :603_2_0 :603_6_0 :603_4_0 :603_5_0" shape="1743.46,27.07 1742.69,29.93 1740.60,32.02 1737.75,32.79 1734.89,32.02 1732.80,29.93 1732.03,27.07 1732.80,24.22 1734.89,22.13 1737.75,21.36 1740.60,22.13 1742.69,24.22" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -16219,16 +16163,16 @@
     <junction id="626" type="priority" x="-885.13" y="509.87" incLanes="-A.58_0 D.3_0 A.57_0 -D.13_0" intLanes=":626_0_0 :626_1_0 :626_12_0 :626_3_0 :626_4_0 :626_5_0 :626_6_0 :626_7_0 :626_13_0 :626_9_0 :626_10_0 :626_11_0" shape="-873.13,509.87 -874.74,515.87 -879.13,520.26 -885.13,521.87 -891.13,520.26 -895.52,515.87 -897.13,509.87 -895.52,503.87 -891.13,499.48 -885.13,497.87 -879.13,499.48 -874.74,503.87" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="627" type="priority" x="-637.31" y="511.13" incLanes="-A.59_0 A.58_0 -A10W.1h_0" intLanes=":627_0_0 :627_1_0 :627_2_0 :627_6_0 :627_4_0 :627_5_0" shape="-625.31,511.13 -626.92,517.13 -631.31,521.52 -637.31,523.13 -643.31,521.52 -647.70,517.13 -649.31,511.13 -647.70,505.13 -643.31,500.73 -637.31,499.13 -631.31,500.73 -626.92,505.13" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -16295,11 +16239,11 @@
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="67" type="dead_end" x="452.70" y="-291.71" incLanes="-S_301.1_0" intLanes="" shape="460.20,-291.67 445.20,-291.75 460.20,-291.67 445.20,-291.75"/>
-    <junction id="674" type="priority" x="1849.81" y="-697.12" incLanes="RWY27L.15_0 RWY09R.14_0 N1.1h_0" intLanes=":674_0_0 :674_1_0 :674_2_0 :674_6_0 :674_4_0 :674_5_0" shape="1857.70,-697.12 1856.64,-693.18 1853.75,-690.30 1849.81,-689.24 1845.87,-690.30 1842.99,-693.18 1841.93,-697.12 1842.99,-701.07 1845.87,-703.95 1849.81,-705.01 1853.75,-703.95 1856.64,-701.07" customShape="1">
+    <junction id="674" type="priority" x="1849.81" y="-697.12" incLanes="RWY27L.15_0 RWY09R.14_0 N1.1h_0" intLanes=":674_0_0 :674_1_0 :674_2_0 :674_3_0 :674_4_0 :674_5_0" shape="1857.70,-697.12 1856.64,-693.18 1853.75,-690.30 1849.81,-689.24 1845.87,-690.30 1842.99,-693.18 1841.93,-697.12 1842.99,-701.07 1845.87,-703.95 1849.81,-705.01 1853.75,-703.95 1856.64,-701.07" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -16307,32 +16251,32 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="676" type="priority" x="-1647.26" y="-716.00" incLanes="N10.1h_0 RWY27L.3_0 RWY09R.2_0" intLanes=":676_0_0 :676_1_0 :676_2_0 :676_3_0 :676_4_0 :676_6_0" shape="-1635.26,-716.00 -1636.87,-710.00 -1641.26,-705.61 -1647.26,-704.00 -1653.26,-705.61 -1657.65,-710.00 -1659.26,-716.00 -1657.65,-722.00 -1653.26,-726.39 -1647.26,-728.00 -1641.26,-726.39 -1636.87,-722.00" customShape="1">
+    <junction id="676" type="priority" x="-1647.26" y="-716.00" incLanes="N10.1h_0 RWY27L.3_0 RWY09R.2_0" intLanes=":676_0_0 :676_1_0 :676_2_0 :676_3_0 :676_4_0 :676_5_0" shape="-1635.26,-716.00 -1636.87,-710.00 -1641.26,-705.61 -1647.26,-704.00 -1653.26,-705.61 -1657.65,-710.00 -1659.26,-716.00 -1657.65,-722.00 -1653.26,-726.39 -1647.26,-728.00 -1641.26,-726.39 -1636.87,-722.00" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="677" type="priority" x="-1468.70" y="-715.03" incLanes="RWY27L.4_0 RWY09R.3_0 N8.1h_0" intLanes=":677_0_0 :677_1_0 :677_2_0 :677_6_0 :677_4_0 :677_5_0" shape="-1456.70,-715.03 -1458.31,-709.03 -1462.70,-704.64 -1468.70,-703.03 -1474.70,-704.64 -1479.09,-709.03 -1480.70,-715.03 -1479.09,-721.03 -1474.70,-725.43 -1468.70,-727.03 -1462.70,-725.43 -1458.31,-721.03" customShape="1">
+    <junction id="677" type="priority" x="-1468.70" y="-715.03" incLanes="RWY27L.4_0 RWY09R.3_0 N8.1h_0" intLanes=":677_0_0 :677_1_0 :677_2_0 :677_3_0 :677_4_0 :677_5_0" shape="-1456.70,-715.03 -1458.31,-709.03 -1462.70,-704.64 -1468.70,-703.03 -1474.70,-704.64 -1479.09,-709.03 -1480.70,-715.03 -1479.09,-721.03 -1474.70,-725.43 -1468.70,-727.03 -1462.70,-725.43 -1458.31,-721.03" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="678" type="priority" x="-969.61" y="-712.34" incLanes="RWY27L.5_0 S7.1h_0 RWY09R.4_0 N7.1h_0" intLanes=":678_0_0 :678_1_0 :678_12_0 :678_3_0 :678_4_0 :678_5_0 :678_6_0 :678_7_0 :678_13_0 :678_9_0 :678_10_0 :678_11_0" shape="-957.61,-712.34 -959.22,-706.34 -963.61,-701.95 -969.61,-700.34 -975.61,-701.95 -980.00,-706.34 -981.61,-712.34 -980.00,-718.34 -975.61,-722.73 -969.61,-724.34 -963.61,-722.73 -959.22,-718.34" customShape="1">
+    <junction id="678" type="priority" x="-969.61" y="-712.34" incLanes="RWY27L.5_0 S7.1h_0 RWY09R.4_0 N7.1h_0" intLanes=":678_0_0 :678_1_0 :678_2_0 :678_3_0 :678_4_0 :678_5_0 :678_6_0 :678_7_0 :678_8_0 :678_9_0 :678_10_0 :678_11_0" shape="-957.61,-712.34 -959.22,-706.34 -963.61,-701.95 -969.61,-700.34 -975.61,-701.95 -980.00,-706.34 -981.61,-712.34 -980.00,-718.34 -975.61,-722.73 -969.61,-724.34 -963.61,-722.73 -959.22,-718.34" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -16350,45 +16294,31 @@
         <request index="2" response="1000" foes="1000" cont="0"/>
         <request index="3" response="0000" foes="0110" cont="0"/>
     </junction>
-    <junction id="681" type="priority" x="177.38" y="-706.15" incLanes="RWY27L.8_0 RWY09R.7_0 N5W.1h_0" intLanes=":681_0_0 :681_1_0 :681_2_0 :681_6_0 :681_4_0 :681_5_0" shape="189.38,-706.15 187.77,-700.15 183.38,-695.76 177.38,-694.15 171.38,-695.76 166.99,-700.15 165.38,-706.15 166.99,-712.15 171.38,-716.54 177.38,-718.15 183.38,-716.54 187.77,-712.15" customShape="1">
+    <junction id="681" type="priority" x="177.38" y="-706.15" incLanes="RWY27L.8_0 RWY09R.7_0 N5W.1h_0" intLanes=":681_0_0 :681_1_0 :681_2_0 :681_3_0 :681_4_0 :681_5_0" shape="189.38,-706.15 187.77,-700.15 183.38,-695.76 177.38,-694.15 171.38,-695.76 166.99,-700.15 165.38,-706.15 166.99,-712.15 171.38,-716.54 177.38,-718.15 183.38,-716.54 187.77,-712.15" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="682" type="priority" x="222.71" y="-705.91" incLanes="RWY27L.9_0 S5W.1h_0 RWY09R.8_0" intLanes=":682_0_0 :682_6_0 :682_2_0 :682_3_0 :682_4_0 :682_5_0" shape="234.71,-705.91 233.10,-699.91 228.71,-695.51 222.71,-693.91 216.71,-695.51 212.32,-699.91 210.71,-705.91 212.32,-711.91 216.71,-716.30 222.71,-717.91 228.71,-716.30 233.10,-711.91" customShape="1">
+    <junction id="682" type="priority" x="222.71" y="-705.91" incLanes="RWY27L.9_0 S5W.1h_0 RWY09R.8_0" intLanes=":682_0_0 :682_1_0 :682_2_0 :682_3_0 :682_4_0 :682_5_0" shape="234.71,-705.91 233.10,-699.91 228.71,-695.51 222.71,-693.91 216.71,-695.51 212.32,-699.91 210.71,-705.91 212.32,-711.91 216.71,-716.30 222.71,-717.91 228.71,-716.30 233.10,-711.91" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="683" type="priority" x="279.53" y="-705.60" incLanes="RWY27L.10_0 RWY09R.9_0 N5E.1h_0" intLanes=":683_0_0 :683_1_0 :683_2_0 :683_6_0 :683_4_0 :683_5_0" shape="291.53,-705.60 289.92,-699.60 285.53,-695.21 279.53,-693.60 273.53,-695.21 269.13,-699.60 267.53,-705.60 269.13,-711.60 273.53,-715.99 279.53,-717.60 285.53,-715.99 289.92,-711.60" customShape="1">
+    <junction id="683" type="priority" x="279.53" y="-705.60" incLanes="RWY27L.10_0 RWY09R.9_0 N5E.1h_0" intLanes=":683_0_0 :683_1_0 :683_2_0 :683_3_0 :683_4_0 :683_5_0" shape="291.53,-705.60 289.92,-699.60 285.53,-695.21 279.53,-693.60 273.53,-695.21 269.13,-699.60 267.53,-705.60 269.13,-711.60 273.53,-715.99 279.53,-717.60 285.53,-715.99 289.92,-711.60" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
     <junction id="684" type="priority" x="837.13" y="-702.59" incLanes="N4E.1h_0 RWY27L.11_0 S4W.1h_0 RWY09R.10_0" intLanes=":684_0_0 :684_1_0 :684_2_0 :684_3_0 :684_4_0 :684_12_0 :684_6_0 :684_7_0 :684_8_0 :684_9_0 :684_10_0 :684_13_0" shape="849.13,-702.59 847.52,-696.59 843.13,-692.20 837.13,-690.59 831.13,-692.20 826.73,-696.59 825.13,-702.59 826.73,-708.59 831.13,-712.98 837.13,-714.59 843.13,-712.98 847.52,-708.59" customShape="1">
-        <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
-        <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
-        <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
-        <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
-        <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
-    </junction>
-    <junction id="685" type="priority" x="1416.07" y="-699.46" incLanes="N3.1h_0 RWY27L.12_0 S3.1h_0 RWY09R.11_0" intLanes=":685_0_0 :685_1_0 :685_2_0 :685_3_0 :685_4_0 :685_12_0 :685_6_0 :685_7_0 :685_8_0 :685_9_0 :685_10_0 :685_13_0" shape="1428.07,-699.46 1426.46,-693.46 1422.07,-689.07 1416.07,-687.46 1410.07,-689.07 1405.68,-693.46 1404.07,-699.46 1405.68,-705.46 1410.07,-709.86 1416.07,-711.46 1422.07,-709.86 1426.46,-705.46" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
@@ -16402,19 +16332,33 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
-    <junction id="686" type="priority" x="1564.51" y="-698.66" incLanes="N2W.1h_0 RWY27L.13_0 RWY09R.12_0" intLanes=":686_0_0 :686_1_0 :686_2_0 :686_3_0 :686_4_0 :686_6_0" shape="1576.51,-698.66 1574.91,-692.66 1570.51,-688.27 1564.51,-686.66 1558.51,-688.27 1554.12,-692.66 1552.51,-698.66 1554.12,-704.66 1558.51,-709.06 1564.51,-710.66 1570.51,-709.06 1574.91,-704.66" customShape="1">
+    <junction id="685" type="priority" x="1416.07" y="-699.46" incLanes="N3.1h_0 RWY27L.12_0 S3.1h_0 RWY09R.11_0" intLanes=":685_0_0 :685_1_0 :685_2_0 :685_3_0 :685_4_0 :685_12_0 :685_6_0 :685_7_0 :685_8_0 :685_9_0 :685_10_0 :685_13_0" shape="1428.07,-699.46 1426.46,-693.46 1422.07,-689.07 1416.07,-687.46 1410.07,-689.07 1405.68,-693.46 1404.07,-699.46 1405.68,-705.46 1410.07,-709.86 1416.07,-711.46 1422.07,-709.86 1426.46,-705.46" customShape="1">
+        <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
+        <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
+        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
+        <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
+        <request index="10" response="000000000000" foes="000111100110" cont="0"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
+    </junction>
+    <junction id="686" type="priority" x="1564.51" y="-698.66" incLanes="N2W.1h_0 RWY27L.13_0 RWY09R.12_0" intLanes=":686_0_0 :686_1_0 :686_2_0 :686_3_0 :686_4_0 :686_5_0" shape="1576.51,-698.66 1574.91,-692.66 1570.51,-688.27 1564.51,-686.66 1558.51,-688.27 1554.12,-692.66 1552.51,-698.66 1554.12,-704.66 1558.51,-709.06 1564.51,-710.66 1570.51,-709.06 1574.91,-704.66" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
         <request index="3" response="000000" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="1"/>
+        <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="687" type="priority" x="1732.57" y="-697.76" incLanes="RWY27L.14_0 RWY09R.13_0 N2E.1h_0" intLanes=":687_0_0 :687_1_0 :687_2_0 :687_6_0 :687_4_0 :687_5_0" shape="1744.57,-697.76 1742.96,-691.76 1738.57,-687.36 1732.57,-685.76 1726.57,-687.36 1722.18,-691.76 1720.57,-697.76 1722.18,-703.76 1726.57,-708.15 1732.57,-709.76 1738.57,-708.15 1742.96,-703.76" customShape="1">
+    <junction id="687" type="priority" x="1732.57" y="-697.76" incLanes="RWY27L.14_0 RWY09R.13_0 N2E.1h_0" intLanes=":687_0_0 :687_1_0 :687_2_0 :687_3_0 :687_4_0 :687_5_0" shape="1744.57,-697.76 1742.96,-691.76 1738.57,-687.36 1732.57,-685.76 1726.57,-687.36 1722.18,-691.76 1720.57,-697.76 1722.18,-703.76 1726.57,-708.15 1732.57,-709.76 1738.57,-708.15 1742.96,-703.76" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -16466,9 +16410,9 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="734" type="priority" x="1893.22" y="718.36" incLanes="RWY27R.17_0 A1.1h_0 RWY09L.16_0" intLanes=":734_0_0 :734_6_0 :734_2_0 :734_3_0 :734_4_0 :734_5_0" shape="1905.22,718.36 1903.61,724.36 1899.22,728.76 1893.22,730.36 1887.22,728.76 1882.83,724.36 1881.22,718.36 1882.83,712.36 1887.22,707.97 1893.22,706.36 1899.22,707.97 1903.61,712.36" customShape="1">
+    <junction id="734" type="priority" x="1893.22" y="718.36" incLanes="RWY27R.17_0 A1.1h_0 RWY09L.16_0" intLanes=":734_0_0 :734_1_0 :734_2_0 :734_3_0 :734_4_0 :734_5_0" shape="1905.22,718.36 1903.61,724.36 1899.22,728.76 1893.22,730.36 1887.22,728.76 1882.83,724.36 1881.22,718.36 1882.83,712.36 1887.22,707.97 1893.22,706.36 1899.22,707.97 1903.61,712.36" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16478,25 +16422,25 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="736" type="priority" x="-1428.28" y="699.05" incLanes="RWY27R.4_0 A12.1h_0 RWY09L.3_0" intLanes=":736_0_0 :736_6_0 :736_2_0 :736_3_0 :736_4_0 :736_5_0" shape="-1416.28,699.05 -1417.89,705.05 -1422.28,709.45 -1428.28,711.05 -1434.28,709.45 -1438.67,705.05 -1440.28,699.05 -1438.67,693.05 -1434.28,688.66 -1428.28,687.05 -1422.28,688.66 -1417.89,693.05" customShape="1">
+    <junction id="736" type="priority" x="-1428.28" y="699.05" incLanes="RWY27R.4_0 A12.1h_0 RWY09L.3_0" intLanes=":736_0_0 :736_1_0 :736_2_0 :736_3_0 :736_4_0 :736_5_0" shape="-1416.28,699.05 -1417.89,705.05 -1422.28,709.45 -1428.28,711.05 -1434.28,709.45 -1438.67,705.05 -1440.28,699.05 -1438.67,693.05 -1434.28,688.66 -1428.28,687.05 -1422.28,688.66 -1417.89,693.05" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="737" type="priority" x="-885.71" y="702.21" incLanes="RWY27R.5_0 A11.1h_0 RWY09L.4_0" intLanes=":737_0_0 :737_6_0 :737_2_0 :737_3_0 :737_4_0 :737_5_0" shape="-873.71,702.21 -875.32,708.21 -879.71,712.60 -885.71,714.21 -891.71,712.60 -896.11,708.21 -897.71,702.21 -896.11,696.21 -891.71,691.82 -885.71,690.21 -879.71,691.82 -875.32,696.21" customShape="1">
+    <junction id="737" type="priority" x="-885.71" y="702.21" incLanes="RWY27R.5_0 A11.1h_0 RWY09L.4_0" intLanes=":737_0_0 :737_1_0 :737_2_0 :737_3_0 :737_4_0 :737_5_0" shape="-873.71,702.21 -875.32,708.21 -879.71,712.60 -885.71,714.21 -891.71,712.60 -896.11,708.21 -897.71,702.21 -896.11,696.21 -891.71,691.82 -885.71,690.21 -879.71,691.82 -875.32,696.21" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="738" type="priority" x="-721.99" y="703.16" incLanes="RWY27R.6_0 A10W.1h_0 RWY09L.5_0" intLanes=":738_0_0 :738_6_0 :738_2_0 :738_3_0 :738_4_0 :738_5_0" shape="-709.99,703.16 -711.60,709.16 -715.99,713.55 -721.99,715.16 -727.99,713.55 -732.39,709.16 -733.99,703.16 -732.39,697.16 -727.99,692.77 -721.99,691.16 -715.99,692.77 -711.60,697.16" customShape="1">
+    <junction id="738" type="priority" x="-721.99" y="703.16" incLanes="RWY27R.6_0 A10W.1h_0 RWY09L.5_0" intLanes=":738_0_0 :738_1_0 :738_2_0 :738_3_0 :738_4_0 :738_5_0" shape="-709.99,703.16 -711.60,709.16 -715.99,713.55 -721.99,715.16 -727.99,713.55 -732.39,709.16 -733.99,703.16 -732.39,697.16 -727.99,692.77 -721.99,691.16 -715.99,692.77 -711.60,697.16" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16509,9 +16453,9 @@
         <request index="3" response="0000" foes="0110" cont="0"/>
     </junction>
     <junction id="74" type="dead_end" x="186.03" y="-292.79" incLanes="-S_307.1_0" intLanes="" shape="193.53,-292.75 178.53,-292.83 193.53,-292.75 178.53,-292.83"/>
-    <junction id="740" type="priority" x="-63.59" y="706.99" incLanes="RWY27R.8_0 A9W.1h_0 RWY09L.7_0" intLanes=":740_0_0 :740_6_0 :740_2_0 :740_3_0 :740_4_0 :740_5_0" shape="-51.59,706.99 -53.20,712.99 -57.59,717.38 -63.59,718.99 -69.59,717.38 -73.99,712.99 -75.59,706.99 -73.99,700.99 -69.59,696.59 -63.59,694.99 -57.59,696.59 -53.20,700.99" customShape="1">
+    <junction id="740" type="priority" x="-63.59" y="706.99" incLanes="RWY27R.8_0 A9W.1h_0 RWY09L.7_0" intLanes=":740_0_0 :740_1_0 :740_2_0 :740_3_0 :740_4_0 :740_5_0" shape="-51.59,706.99 -53.20,712.99 -57.59,717.38 -63.59,718.99 -69.59,717.38 -73.99,712.99 -75.59,706.99 -73.99,700.99 -69.59,696.59 -63.59,694.99 -57.59,696.59 -53.20,700.99" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16523,25 +16467,25 @@
         <request index="2" response="1000" foes="1000" cont="0"/>
         <request index="3" response="0000" foes="0110" cont="0"/>
     </junction>
-    <junction id="742" type="priority" x="439.37" y="709.91" incLanes="RWY27R.10_0 A8.1h_0 RWY09L.9_0" intLanes=":742_0_0 :742_6_0 :742_2_0 :742_3_0 :742_4_0 :742_5_0" shape="451.37,709.91 449.77,715.91 445.37,720.30 439.37,721.91 433.37,720.30 428.98,715.91 427.37,709.91 428.98,703.91 433.37,699.52 439.37,697.91 445.37,699.52 449.77,703.91" customShape="1">
+    <junction id="742" type="priority" x="439.37" y="709.91" incLanes="RWY27R.10_0 A8.1h_0 RWY09L.9_0" intLanes=":742_0_0 :742_1_0 :742_2_0 :742_3_0 :742_4_0 :742_5_0" shape="451.37,709.91 449.77,715.91 445.37,720.30 439.37,721.91 433.37,720.30 428.98,715.91 427.37,709.91 428.98,703.91 433.37,699.52 439.37,697.91 445.37,699.52 449.77,703.91" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="743" type="priority" x="641.49" y="711.09" incLanes="RWY27R.11_0 A7.1h_0 RWY09L.10_0" intLanes=":743_0_0 :743_6_0 :743_2_0 :743_3_0 :743_4_0 :743_5_0" shape="653.49,711.09 651.88,717.09 647.49,721.48 641.49,723.09 635.49,721.48 631.10,717.09 629.49,711.09 631.10,705.09 635.49,700.69 641.49,699.09 647.49,700.69 651.88,705.09" customShape="1">
+    <junction id="743" type="priority" x="641.49" y="711.09" incLanes="RWY27R.11_0 A7.1h_0 RWY09L.10_0" intLanes=":743_0_0 :743_1_0 :743_2_0 :743_3_0 :743_4_0 :743_5_0" shape="653.49,711.09 651.88,717.09 647.49,721.48 641.49,723.09 635.49,721.48 631.10,717.09 629.49,711.09 631.10,705.09 635.49,700.69 641.49,699.09 647.49,700.69 651.88,705.09" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="744" type="priority" x="849.72" y="712.30" incLanes="RWY27R.12_0 A6.1h_0 RWY09L.11_0" intLanes=":744_0_0 :744_6_0 :744_2_0 :744_3_0 :744_4_0 :744_5_0" shape="861.72,712.30 860.11,718.30 855.72,722.69 849.72,724.30 843.72,722.69 839.32,718.30 837.72,712.30 839.32,706.30 843.72,701.90 849.72,700.30 855.72,701.90 860.11,706.30" customShape="1">
+    <junction id="744" type="priority" x="849.72" y="712.30" incLanes="RWY27R.12_0 A6.1h_0 RWY09L.11_0" intLanes=":744_0_0 :744_1_0 :744_2_0 :744_3_0 :744_4_0 :744_5_0" shape="861.72,712.30 860.11,718.30 855.72,722.69 849.72,724.30 843.72,722.69 839.32,718.30 837.72,712.30 839.32,706.30 843.72,701.90 849.72,700.30 855.72,701.90 860.11,706.30" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16553,25 +16497,25 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="746" type="priority" x="1536.01" y="716.29" incLanes="RWY27R.14_0 A4.1h_0 RWY09L.13_0" intLanes=":746_0_0 :746_6_0 :746_2_0 :746_3_0 :746_4_0 :746_5_0" shape="1548.01,716.29 1546.40,722.29 1542.01,726.68 1536.01,728.29 1530.01,726.68 1525.62,722.29 1524.01,716.29 1525.62,710.29 1530.01,705.89 1536.01,704.29 1542.01,705.89 1546.40,710.29" customShape="1">
+    <junction id="746" type="priority" x="1536.01" y="716.29" incLanes="RWY27R.14_0 A4.1h_0 RWY09L.13_0" intLanes=":746_0_0 :746_1_0 :746_2_0 :746_3_0 :746_4_0 :746_5_0" shape="1548.01,716.29 1546.40,722.29 1542.01,726.68 1536.01,728.29 1530.01,726.68 1525.62,722.29 1524.01,716.29 1525.62,710.29 1530.01,705.89 1536.01,704.29 1542.01,705.89 1546.40,710.29" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="747" type="priority" x="1838.34" y="718.04" incLanes="RWY27R.15_0 A3.1h_0 RWY09L.14_0" intLanes=":747_0_0 :747_6_0 :747_2_0 :747_3_0 :747_4_0 :747_5_0" shape="1846.55,718.04 1845.45,722.15 1842.44,725.16 1838.34,726.26 1834.23,725.16 1831.22,722.15 1830.12,718.04 1831.22,713.94 1834.23,710.93 1838.34,709.83 1842.44,710.93 1845.45,713.94" customShape="1">
+    <junction id="747" type="priority" x="1838.34" y="718.04" incLanes="RWY27R.15_0 A3.1h_0 RWY09L.14_0" intLanes=":747_0_0 :747_1_0 :747_2_0 :747_3_0 :747_4_0 :747_5_0" shape="1846.55,718.04 1845.45,722.15 1842.44,725.16 1838.34,726.26 1834.23,725.16 1831.22,722.15 1830.12,718.04 1831.22,713.94 1834.23,710.93 1838.34,709.83 1842.44,710.93 1845.45,713.94" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="748" type="priority" x="1858.87" y="718.16" incLanes="RWY27R.16_0 A2.1h_0 RWY09L.15_0" intLanes=":748_0_0 :748_6_0 :748_2_0 :748_3_0 :748_4_0 :748_5_0" shape="1867.08,718.16 1865.98,722.27 1862.97,725.28 1858.87,726.38 1854.76,725.28 1851.76,722.27 1850.65,718.16 1851.76,714.06 1854.76,711.05 1858.87,709.95 1862.97,711.05 1865.98,714.06" customShape="1">
+    <junction id="748" type="priority" x="1858.87" y="718.16" incLanes="RWY27R.16_0 A2.1h_0 RWY09L.15_0" intLanes=":748_0_0 :748_1_0 :748_2_0 :748_3_0 :748_4_0 :748_5_0" shape="1867.08,718.16 1865.98,722.27 1862.97,725.28 1858.87,726.38 1854.76,725.28 1851.76,722.27 1850.65,718.16 1851.76,714.06 1854.76,711.05 1858.87,709.95 1862.97,711.05 1865.98,714.06" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16740,9 +16684,9 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="thr09R" type="priority" x="-1804.49" y="-716.85" incLanes="RWY27L.1_0 S11.1h_0 N11.1h_0" intLanes=":thr09R_0_0 :thr09R_6_0 :thr09R_2_0 :thr09R_3_0 :thr09R_4_0 :thr09R_5_0" shape="-1796.22,-716.85 -1797.33,-712.71 -1800.35,-709.68 -1804.49,-708.57 -1808.63,-709.68 -1811.66,-712.71 -1812.77,-716.85 -1811.66,-720.98 -1808.63,-724.01 -1804.49,-725.12 -1800.35,-724.01 -1797.33,-720.98" customShape="1">
+    <junction id="thr09R" type="priority" x="-1804.49" y="-716.85" incLanes="RWY27L.1_0 S11.1h_0 N11.1h_0" intLanes=":thr09R_0_0 :thr09R_1_0 :thr09R_2_0 :thr09R_3_0 :thr09R_4_0 :thr09R_5_0" shape="-1796.22,-716.85 -1797.33,-712.71 -1800.35,-709.68 -1804.49,-708.57 -1808.63,-709.68 -1811.66,-712.71 -1812.77,-716.85 -1811.66,-720.98 -1808.63,-724.01 -1804.49,-725.12 -1800.35,-724.01 -1797.33,-720.98" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -16751,423 +16695,404 @@
     <junction id="thr27L" type="dead_end" x="1869.52" y="-697.02" incLanes="RWY09R.15_0" intLanes="" shape="1869.63,-719.52 1869.41,-674.52 1869.63,-719.52 1869.41,-674.52"/>
     <junction id="thr27R" type="dead_end" x="1925.76" y="718.55" incLanes="RWY09L.17_0" intLanes="" shape="1925.89,696.05 1925.63,741.05 1925.89,696.05 1925.63,741.05"/>
 
-    <junction id=":271_10_0" type="internal" x="1842.69" y="-382.55" incLanes=":271_8_0 -TW.2_0" intLanes=":271_1_0 :271_3_0 :271_4_0 :271_5_0 :271_6_0"/>
-    <junction id=":271_11_0" type="internal" x="1843.63" y="-381.93" incLanes=":271_9_0 -TW.2_0" intLanes=":271_1_0 :271_2_0 :271_3_0 :271_5_0 :271_6_0"/>
-    <junction id=":274_6_0" type="internal" x="2146.73" y="-197.12" incLanes=":274_1_0 -TW.4_0" intLanes=":274_3_0 :274_4_0 :274_5_0"/>
-    <junction id=":277_6_0" type="internal" x="1901.73" y="27.60" incLanes=":277_1_0 -TW.6_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
-    <junction id=":278_6_0" type="internal" x="1984.63" y="3.78" incLanes=":278_1_0 TW.7_0" intLanes=":278_3_0 :278_4_0 :278_5_0"/>
-    <junction id=":279_6_0" type="internal" x="2038.90" y="-24.25" incLanes=":279_1_0 TW.8_0" intLanes=":279_3_0 :279_4_0 :279_5_0"/>
-    <junction id=":280_6_0" type="internal" x="2168.04" y="-18.43" incLanes=":280_1_0 -TW.10_0" intLanes=":280_3_0 :280_4_0 :280_5_0"/>
-    <junction id=":281_6_0" type="internal" x="2086.14" y="-22.11" incLanes=":281_1_0 TW.9_0" intLanes=":281_3_0 :281_4_0 :281_5_0"/>
-    <junction id=":282_6_0" type="internal" x="2282.13" y="-18.93" incLanes=":282_1_0 TW.11_0" intLanes=":282_3_0 :282_4_0 :282_5_0"/>
-    <junction id=":283_6_0" type="internal" x="2307.00" y="-29.41" incLanes=":283_1_0 TW.12_0" intLanes=":283_3_0 :283_4_0 :283_5_0"/>
-    <junction id=":284_6_0" type="internal" x="2316.23" y="-38.89" incLanes=":284_5_0 -TW.14_0" intLanes=":284_1_0 :284_2_0 :284_3_0"/>
-    <junction id=":285_10_0" type="internal" x="2355.58" y="-138.83" incLanes=":285_8_0 -TW.15_0" intLanes=":285_1_0 :285_3_0 :285_4_0 :285_5_0 :285_6_0"/>
-    <junction id=":285_11_0" type="internal" x="2356.37" y="-138.08" incLanes=":285_9_0 -TW.15_0" intLanes=":285_1_0 :285_2_0 :285_5_0 :285_6_0"/>
-    <junction id=":286_6_0" type="internal" x="2392.17" y="-205.71" incLanes=":286_5_0 -TW.16_0" intLanes=":286_1_0 :286_2_0 :286_3_0"/>
-    <junction id=":297_6_0" type="internal" x="2892.24" y="338.25" incLanes=":297_5_0 TW.17_0" intLanes=":297_1_0 :297_2_0 :297_3_0"/>
-    <junction id=":298_6_0" type="internal" x="2837.80" y="365.18" incLanes=":298_3_0 TW.18_0" intLanes=":298_0_0 :298_1_0 :298_5_0"/>
-    <junction id=":300_6_0" type="internal" x="2753.10" y="386.53" incLanes=":300_5_0 TW.19_0" intLanes=":300_1_0 :300_2_0 :300_3_0"/>
-    <junction id=":301_10_0" type="internal" x="2670.76" y="361.39" incLanes=":301_2_0 -TW.21_0" intLanes=":301_4_0 :301_5_0 :301_6_0 :301_9_0"/>
-    <junction id=":301_11_0" type="internal" x="2660.41" y="362.44" incLanes=":301_7_0 TW.20_0" intLanes=":301_0_0 :301_1_0 :301_4_0 :301_9_0"/>
-    <junction id=":302_6_0" type="internal" x="2583.82" y="350.68" incLanes=":302_3_0 TW.21_0" intLanes=":302_0_0 :302_1_0 :302_5_0"/>
-    <junction id=":303_10_0" type="internal" x="2509.94" y="346.87" incLanes=":303_4_0 -TW.23_0" intLanes=":303_1_0 :303_6_0 :303_7_0 :303_8_0"/>
-    <junction id=":303_11_0" type="internal" x="2500.61" y="352.71" incLanes=":303_9_0 TW.22_0" intLanes=":303_1_0 :303_2_0 :303_3_0 :303_6_0"/>
-    <junction id=":304_6_0" type="internal" x="2420.76" y="363.03" incLanes=":304_5_0 TW.23_0" intLanes=":304_1_0 :304_2_0 :304_3_0"/>
-    <junction id=":306_6_0" type="internal" x="2168.89" y="429.25" incLanes=":306_1_0 -TW.25_0" intLanes=":306_3_0 :306_4_0 :306_5_0"/>
-    <junction id=":311_6_0" type="internal" x="-2014.08" y="507.84" incLanes=":311_5_0 -LINK56.2_0" intLanes=":311_1_0 :311_2_0 :311_3_0"/>
-    <junction id=":312_6_0" type="internal" x="-1962.65" y="419.55" incLanes=":312_1_0 LINK56.2_0" intLanes=":312_3_0 :312_4_0 :312_5_0"/>
-    <junction id=":313_6_0" type="internal" x="-1933.27" y="406.28" incLanes=":313_1_0 LINK56.3_0" intLanes=":313_3_0 :313_4_0 :313_5_0"/>
-    <junction id=":314_6_0" type="internal" x="-1903.48" y="403.16" incLanes=":314_1_0 LINK56.4_0" intLanes=":314_3_0 :314_4_0 :314_5_0"/>
-    <junction id=":315_6_0" type="internal" x="-1840.71" y="-519.33" incLanes=":315_5_0 -Y.1_0" intLanes=":315_1_0 :315_2_0 :315_3_0"/>
-    <junction id=":321_6_0" type="internal" x="1825.18" y="-407.31" incLanes=":321_5_0 -LINK28.1_0" intLanes=":321_1_0 :321_2_0 :321_3_0"/>
-    <junction id=":325_6_0" type="internal" x="1909.39" y="362.79" incLanes=":325_3_0 -LINK23.1_0" intLanes=":325_0_0 :325_1_0 :325_5_0"/>
-    <junction id=":326_6_0" type="internal" x="1855.91" y="305.43" incLanes=":326_3_0 LINK23.2_0" intLanes=":326_0_0 :326_1_0 :326_5_0"/>
-    <junction id=":329_10_0" type="internal" x="-807.61" y="-1130.89" incLanes=":329_2_0 Z.1_0" intLanes=":329_4_0 :329_5_0 :329_6_0 :329_9_0"/>
-    <junction id=":329_11_0" type="internal" x="-811.11" y="-1140.05" incLanes=":329_7_0 -Z.2_0" intLanes=":329_0_0 :329_1_0 :329_4_0 :329_9_0"/>
-    <junction id=":330_6_0" type="internal" x="-807.87" y="-1081.48" incLanes=":330_5_0 Z.2_0" intLanes=":330_1_0 :330_2_0 :330_3_0"/>
-    <junction id=":331_6_0" type="internal" x="-811.03" y="-1034.46" incLanes=":331_1_0 -Z.4_0" intLanes=":331_3_0 :331_4_0 :331_5_0"/>
-    <junction id=":336_18_0" type="internal" x="-1833.11" y="-274.03" incLanes=":336_6_0 :336_13_0 Y.3_0" intLanes=":336_19_0 :336_1_0 :336_2_0 :336_8_0 :336_9_0 :336_10_0 :336_11_0 :336_12_0 :336_13_0 :336_16_0 :336_17_0"/>
-    <junction id=":336_19_0" type="internal" x="-1855.40" y="-273.82" incLanes=":336_13_0 -Y.4_0" intLanes=":336_1_0 :336_2_0 :336_3_0 :336_4_0 :336_5_0 :336_6_0 :336_8_0 :336_9_0 :336_10_0 :336_16_0 :336_17_0"/>
-    <junction id=":336_20_0" type="internal" x="-1855.35" y="-273.82" incLanes=":336_14_0 -Y.4_0" intLanes=":336_0_0 :336_4_0 :336_5_0 :336_9_0 :336_10_0 :336_16_0 :336_17_0"/>
-    <junction id=":337_18_0" type="internal" x="-1754.71" y="-273.39" incLanes=":337_5_0 :337_15_0 Y.4_0" intLanes=":337_21_0 :337_1_0 :337_8_0 :337_10_0 :337_11_0 :337_12_0 :337_13_0 :337_15_0 :337_17_0"/>
-    <junction id=":337_19_0" type="internal" x="-1754.63" y="-273.67" incLanes=":337_6_0 :337_14_0 Y.4_0" intLanes=":337_20_0 :337_1_0 :337_8_0 :337_9_0 :337_12_0 :337_13_0 :337_14_0 :337_17_0"/>
-    <junction id=":337_20_0" type="internal" x="-1772.90" y="-272.98" incLanes=":337_14_0 -Y.6_0" intLanes=":337_1_0 :337_2_0 :337_3_0 :337_4_0 :337_6_0 :337_8_0 :337_10_0 :337_17_0"/>
-    <junction id=":337_21_0" type="internal" x="-1773.55" y="-271.48" incLanes=":337_15_0 -Y.6_0" intLanes=":337_0_0 :337_3_0 :337_4_0 :337_5_0 :337_8_0 :337_10_0 :337_17_0"/>
-    <junction id=":338_6_0" type="internal" x="-1841.31" y="-419.51" incLanes=":338_5_0 Y.2_0" intLanes=":338_1_0 :338_2_0 :338_3_0"/>
-    <junction id=":340_6_0" type="internal" x="484.80" y="-1088.91" incLanes=":340_5_0 -W.1_0" intLanes=":340_1_0 :340_2_0 :340_3_0"/>
-    <junction id=":342_12_0" type="internal" x="554.19" y="-1020.53" incLanes=":342_2_0 LINK43.1_0" intLanes=":342_4_0 :342_5_0 :342_6_0 :342_7_0 :342_10_0 :342_11_0"/>
-    <junction id=":342_13_0" type="internal" x="540.13" y="-1035.87" incLanes=":342_8_0 -LINK43.2_0" intLanes=":342_0_0 :342_1_0 :342_4_0 :342_5_0 :342_10_0 :342_11_0"/>
-    <junction id=":343_12_0" type="internal" x="448.80" y="-1038.33" incLanes=":343_5_0 -W.3_0" intLanes=":343_1_0 :343_2_0 :343_7_0 :343_8_0 :343_9_0 :343_10_0"/>
-    <junction id=":343_13_0" type="internal" x="442.86" y="-1024.56" incLanes=":343_11_0 W.2_0" intLanes=":343_1_0 :343_2_0 :343_3_0 :343_4_0 :343_7_0 :343_8_0"/>
-    <junction id=":344_6_0" type="internal" x="428.88" y="-1008.76" incLanes=":344_1_0 -W.4_0" intLanes=":344_3_0 :344_4_0 :344_5_0"/>
-    <junction id=":345_6_0" type="internal" x="388.01" y="-950.05" incLanes=":345_1_0 -W.5_0" intLanes=":345_3_0 :345_4_0 :345_5_0"/>
-    <junction id=":347_14_0" type="internal" x="1212.98" y="-1146.93" incLanes=":347_3_0 V.1_0" intLanes=":347_5_0 :347_6_0 :347_7_0 :347_11_0 :347_13_0"/>
-    <junction id=":347_15_0" type="internal" x="1206.43" y="-1158.42" incLanes=":347_8_0 -V.2_0" intLanes=":347_0_0 :347_1_0 :347_2_0 :347_5_0 :347_11_0 :347_13_0"/>
-    <junction id=":347_16_0" type="internal" x="1204.92" y="-1158.42" incLanes=":347_9_0 -V.2_0" intLanes=":347_1_0 :347_2_0 :347_5_0 :347_11_0 :347_12_0"/>
-    <junction id=":348_18_0" type="internal" x="1246.51" y="-1070.92" incLanes=":348_4_0 V.2_0" intLanes=":348_6_0 :348_7_0 :348_8_0 :348_13_0 :348_15_0 :348_17_0"/>
-    <junction id=":348_19_0" type="internal" x="1239.59" y="-1082.29" incLanes=":348_9_0 -V.3_0" intLanes=":348_0_0 :348_1_0 :348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_15_0 :348_17_0"/>
-    <junction id=":348_20_0" type="internal" x="1239.55" y="-1082.30" incLanes=":348_10_0 -V.3_0" intLanes=":348_1_0 :348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_15_0 :348_16_0 :348_17_0"/>
-    <junction id=":348_21_0" type="internal" x="1238.29" y="-1082.23" incLanes=":348_11_0 -V.3_0" intLanes=":348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_14_0 :348_15_0 :348_16_0"/>
-    <junction id=":349_10_0" type="internal" x="1282.64" y="-988.67" incLanes=":349_2_0 V.3_0" intLanes=":349_4_0 :349_5_0 :349_6_0 :349_9_0"/>
-    <junction id=":349_11_0" type="internal" x="1275.79" y="-997.56" incLanes=":349_7_0 -V.4_0" intLanes=":349_0_0 :349_1_0 :349_4_0 :349_9_0"/>
-    <junction id=":351_6_0" type="internal" x="758.28" y="-1605.36" incLanes=":351_3_0 -T.2_0" intLanes=":351_0_0 :351_1_0 :351_5_0"/>
-    <junction id=":352_6_0" type="internal" x="834.13" y="-1564.69" incLanes=":352_3_0 T.1_0" intLanes=":352_0_0 :352_1_0 :352_5_0"/>
-    <junction id=":358_6_0" type="internal" x="534.13" y="-1478.64" incLanes=":358_1_0 T.3_0" intLanes=":358_3_0 :358_4_0 :358_5_0"/>
-    <junction id=":359_18_0" type="internal" x="533.91" y="-1418.25" incLanes=":359_3_0 T.4_0" intLanes=":359_5_0 :359_6_0 :359_7_0 :359_8_0 :359_9_0 :359_13_0 :359_14_0 :359_16_0 :359_17_0"/>
-    <junction id=":359_19_0" type="internal" x="532.12" y="-1433.81" incLanes=":359_10_0 -W.6_0" intLanes=":359_0_0 :359_1_0 :359_2_0 :359_5_0 :359_6_0 :359_7_0 :359_13_0 :359_14_0 :359_16_0 :359_17_0"/>
-    <junction id=":359_20_0" type="internal" x="530.95" y="-1434.22" incLanes=":359_11_0 -W.6_0" intLanes=":359_1_0 :359_2_0 :359_6_0 :359_7_0 :359_13_0 :359_14_0 :359_15_0 :359_16_0 :359_17_0"/>
-    <junction id=":360_10_0" type="internal" x="534.16" y="-1351.89" incLanes=":360_4_0 -W.7_0" intLanes=":360_0_0 :360_1_0 :360_2_0 :360_7_0 :360_9_0"/>
-    <junction id=":360_11_0" type="internal" x="532.92" y="-1352.31" incLanes=":360_5_0 -W.7_0" intLanes=":360_1_0 :360_2_0 :360_7_0 :360_8_0 :360_9_0"/>
-    <junction id=":361_6_0" type="internal" x="535.16" y="-1275.49" incLanes=":361_3_0 -W.8_0" intLanes=":361_0_0 :361_1_0 :361_5_0"/>
-    <junction id=":362_6_0" type="internal" x="539.89" y="-1210.17" incLanes=":362_1_0 W.8_0" intLanes=":362_3_0 :362_4_0 :362_5_0"/>
-    <junction id=":363_10_0" type="internal" x="1000.65" y="-902.60" incLanes=":363_1_0 -T.6_0" intLanes=":363_4_0 :363_6_0 :363_7_0 :363_8_0 :363_9_0"/>
-    <junction id=":363_11_0" type="internal" x="1001.20" y="-903.08" incLanes=":363_2_0 -T.6_0" intLanes=":363_4_0 :363_5_0 :363_6_0 :363_8_0 :363_9_0"/>
-    <junction id=":364_6_0" type="internal" x="934.85" y="-980.06" incLanes=":364_1_0 -T.8_0" intLanes=":364_3_0 :364_4_0 :364_5_0"/>
-    <junction id=":365_12_0" type="internal" x="895.26" y="-1026.39" incLanes=":365_2_0 -T.9_0" intLanes=":365_4_0 :365_5_0 :365_6_0 :365_7_0 :365_10_0 :365_11_0"/>
-    <junction id=":365_13_0" type="internal" x="884.45" y="-1034.74" incLanes=":365_8_0 T.8_0" intLanes=":365_0_0 :365_1_0 :365_4_0 :365_5_0 :365_10_0 :365_11_0"/>
-    <junction id=":366_6_0" type="internal" x="829.59" y="-1100.06" incLanes=":366_1_0 -T.10_0" intLanes=":366_3_0 :366_4_0 :366_5_0"/>
-    <junction id=":367_6_0" type="internal" x="775.67" y="-1159.23" incLanes=":367_1_0 -T.11_0" intLanes=":367_3_0 :367_4_0 :367_5_0"/>
-    <junction id=":369_10_0" type="internal" x="727.08" y="-1212.57" incLanes=":369_2_0 -T.12_0" intLanes=":369_4_0 :369_5_0 :369_6_0 :369_7_0 :369_9_0"/>
-    <junction id=":369_11_0" type="internal" x="714.44" y="-1225.52" incLanes=":369_7_0 :369_2_0 T.11_0" intLanes=":369_10_0 :369_0_0 :369_1_0 :369_2_0 :369_4_0 :369_9_0"/>
-    <junction id=":370_18_0" type="internal" x="658.77" y="-1288.19" incLanes=":370_3_0 :370_9_0 T.5_0" intLanes=":370_19_0 :370_5_0 :370_6_0 :370_7_0 :370_8_0 :370_9_0 :370_12_0 :370_13_0 :370_17_0"/>
-    <junction id=":370_19_0" type="internal" x="645.22" y="-1302.61" incLanes=":370_9_0 T.12_0" intLanes=":370_0_0 :370_1_0 :370_2_0 :370_3_0 :370_5_0 :370_6_0 :370_12_0 :370_13_0 :370_14_0 :370_17_0"/>
-    <junction id=":370_20_0" type="internal" x="645.71" y="-1299.27" incLanes=":370_10_0 T.12_0" intLanes=":370_1_0 :370_2_0 :370_5_0 :370_6_0 :370_12_0 :370_13_0 :370_14_0 :370_15_0 :370_16_0"/>
-    <junction id=":379_6_0" type="internal" x="-973.41" y="-871.17" incLanes=":379_3_0 -S.2_0" intLanes=":379_0_0 :379_1_0 :379_5_0"/>
-    <junction id=":382_14_0" type="internal" x="330.14" y="-886.60" incLanes=":382_1_0 -S.3_0" intLanes=":382_5_0 :382_7_0 :382_9_0 :382_10_0 :382_11_0 :382_12_0 :382_13_0"/>
-    <junction id=":382_15_0" type="internal" x="330.15" y="-886.62" incLanes=":382_2_0 -S.3_0" intLanes=":382_5_0 :382_7_0 :382_8_0 :382_9_0 :382_11_0 :382_12_0 :382_13_0"/>
-    <junction id=":382_16_0" type="internal" x="330.18" y="-886.89" incLanes=":382_3_0 -S.3_0" intLanes=":382_5_0 :382_6_0 :382_7_0 :382_8_0 :382_9_0 :382_12_0 :382_13_0"/>
-    <junction id=":383_6_0" type="internal" x="172.13" y="-888.13" incLanes=":383_1_0 -S.5_0" intLanes=":383_3_0 :383_4_0 :383_5_0"/>
-    <junction id=":384_6_0" type="internal" x="71.49" y="-887.66" incLanes=":384_1_0 -S.6_0" intLanes=":384_3_0 :384_4_0 :384_5_0"/>
-    <junction id=":385_6_0" type="internal" x="21.13" y="-889.18" incLanes=":385_1_0 -S.7_0" intLanes=":385_3_0 :385_4_0 :385_5_0"/>
-    <junction id=":386_6_0" type="internal" x="-48.95" y="-889.55" incLanes=":386_1_0 -S.8_0" intLanes=":386_3_0 :386_4_0 :386_5_0"/>
-    <junction id=":387_6_0" type="internal" x="-130.42" y="-890.55" incLanes=":387_1_0 -S.9_0" intLanes=":387_3_0 :387_4_0 :387_5_0"/>
-    <junction id=":388_6_0" type="internal" x="-198.94" y="-890.85" incLanes=":388_1_0 -S.10_0" intLanes=":388_3_0 :388_4_0 :388_5_0"/>
-    <junction id=":389_6_0" type="internal" x="-272.93" y="-890.60" incLanes=":389_1_0 -S.11_0" intLanes=":389_3_0 :389_4_0 :389_5_0"/>
-    <junction id=":390_6_0" type="internal" x="-355.14" y="-891.37" incLanes=":390_1_0 -S.12_0" intLanes=":390_3_0 :390_4_0 :390_5_0"/>
-    <junction id=":391_6_0" type="internal" x="-415.19" y="-891.17" incLanes=":391_1_0 -S.13_0" intLanes=":391_3_0 :391_4_0 :391_5_0"/>
-    <junction id=":392_6_0" type="internal" x="-472.46" y="-889.09" incLanes=":392_3_0 S.13_0" intLanes=":392_0_0 :392_1_0 :392_5_0"/>
-    <junction id=":393_6_0" type="internal" x="-805.22" y="-893.91" incLanes=":393_1_0 S.2_0" intLanes=":393_3_0 :393_4_0 :393_5_0"/>
-    <junction id=":394_20_0" type="internal" x="348.02" y="-891.59" incLanes=":394_6_0 -W.9_0" intLanes=":394_1_0 :394_2_0 :394_3_0 :394_9_0 :394_10_0 :394_11_0 :394_14_0 :394_15_0 :394_16_0 :394_17_0 :394_18_0"/>
-    <junction id=":394_21_0" type="internal" x="346.30" y="-895.01" incLanes=":394_7_0 -W.9_0" intLanes=":394_2_0 :394_3_0 :394_9_0 :394_10_0 :394_11_0 :394_12_0 :394_13_0 :394_17_0 :394_18_0 :394_19_0"/>
-    <junction id=":394_22_0" type="internal" x="344.38" y="-883.84" incLanes=":394_19_0 :394_7_0 W.5_0" intLanes=":394_21_0 :394_1_0 :394_2_0 :394_3_0 :394_4_0 :394_5_0 :394_7_0 :394_9_0 :394_10_0 :394_11_0 :394_14_0 :394_15_0"/>
-    <junction id=":397_12_0" type="internal" x="1335.73" y="-884.98" incLanes=":397_5_0 -S.17_0" intLanes=":397_1_0 :397_2_0 :397_7_0 :397_8_0 :397_9_0 :397_10_0 :397_11_0"/>
-    <junction id=":397_13_0" type="internal" x="1319.79" y="-883.75" incLanes=":397_11_0 :397_5_0 S.16_0" intLanes=":397_12_0 :397_1_0 :397_2_0 :397_3_0 :397_4_0 :397_5_0 :397_7_0 :397_8_0"/>
-    <junction id=":398_6_0" type="internal" x="1012.47" y="-887.09" incLanes=":398_1_0 -S.18_0" intLanes=":398_3_0 :398_4_0 :398_5_0"/>
-    <junction id=":399_12_0" type="internal" x="682.10" y="-888.21" incLanes=":399_5_0 S.15_0" intLanes=":399_1_0 :399_2_0 :399_7_0 :399_8_0 :399_9_0 :399_10_0 :399_11_0"/>
-    <junction id=":399_13_0" type="internal" x="662.27" y="-887.70" incLanes=":399_11_0 :399_5_0 S.18_0" intLanes=":399_12_0 :399_1_0 :399_2_0 :399_3_0 :399_4_0 :399_5_0 :399_7_0 :399_8_0"/>
-    <junction id=":401_6_0" type="internal" x="72.99" y="-321.46" incLanes=":401_5_0 -R.2_0" intLanes=":401_1_0 :401_2_0 :401_3_0"/>
-    <junction id=":403_10_0" type="internal" x="1417.37" y="-89.39" incLanes=":403_2_0 -L.1_0" intLanes=":403_4_0 :403_5_0 :403_6_0 :403_9_0"/>
-    <junction id=":403_11_0" type="internal" x="1414.18" y="-100.06" incLanes=":403_7_0 -L.2_0" intLanes=":403_0_0 :403_1_0 :403_4_0 :403_9_0"/>
-    <junction id=":404_18_0" type="internal" x="1415.00" y="-136.69" incLanes=":404_7_0 L.1_0" intLanes=":404_1_0 :404_3_0 :404_10_0 :404_12_0 :404_13_0 :404_14_0 :404_15_0"/>
-    <junction id=":404_19_0" type="internal" x="1413.90" y="-137.32" incLanes=":404_8_0 L.1_0" intLanes=":404_1_0 :404_3_0 :404_10_0 :404_11_0 :404_12_0 :404_14_0 :404_15_0"/>
-    <junction id=":404_20_0" type="internal" x="1417.22" y="-124.94" incLanes=":404_16_0 -L.3_0" intLanes=":404_1_0 :404_3_0 :404_4_0 :404_5_0 :404_6_0 :404_10_0 :404_12_0"/>
-    <junction id=":404_21_0" type="internal" x="1418.29" y="-124.28" incLanes=":404_17_0 -L.3_0" intLanes=":404_1_0 :404_2_0 :404_3_0 :404_5_0 :404_6_0 :404_10_0 :404_12_0"/>
-    <junction id=":405_10_0" type="internal" x="1414.92" y="-204.98" incLanes=":405_4_0 L.3_0" intLanes=":405_1_0 :405_6_0 :405_7_0 :405_8_0"/>
-    <junction id=":405_11_0" type="internal" x="1417.75" y="-193.87" incLanes=":405_9_0 -L.4_0" intLanes=":405_1_0 :405_2_0 :405_3_0 :405_6_0"/>
-    <junction id=":406_10_0" type="internal" x="1416.76" y="-272.74" incLanes=":406_4_0 L.4_0" intLanes=":406_1_0 :406_6_0 :406_7_0 :406_8_0"/>
-    <junction id=":406_11_0" type="internal" x="1419.32" y="-261.22" incLanes=":406_9_0 -L.5_0" intLanes=":406_1_0 :406_2_0 :406_3_0 :406_6_0"/>
-    <junction id=":408_6_0" type="internal" x="1977.66" y="549.21" incLanes=":408_5_0 LINK23.1_0" intLanes=":408_1_0 :408_2_0 :408_3_0"/>
-    <junction id=":410_6_0" type="internal" x="2120.65" y="437.67" incLanes=":410_1_0 M.1_0" intLanes=":410_3_0 :410_4_0 :410_5_0"/>
-    <junction id=":414_6_0" type="internal" x="1790.46" y="80.61" incLanes=":414_1_0 -M.4_0" intLanes=":414_3_0 :414_4_0 :414_5_0"/>
-    <junction id=":415_26_0" type="internal" x="1419.53" y="70.69" incLanes=":415_4_0 -L.6_0" intLanes=":415_8_0 :415_10_0 :415_12_0 :415_13_0 :415_14_0 :415_15_0 :415_16_0 :415_17_0 :415_21_0 :415_23_0 :415_25_0"/>
-    <junction id=":415_27_0" type="internal" x="1420.01" y="70.87" incLanes=":415_5_0 -L.6_0" intLanes=":415_8_0 :415_10_0 :415_11_0 :415_12_0 :415_14_0 :415_15_0 :415_16_0 :415_21_0 :415_23_0 :415_25_0"/>
-    <junction id=":415_28_0" type="internal" x="1420.53" y="71.13" incLanes=":415_6_0 -L.6_0" intLanes=":415_8_0 :415_9_0 :415_10_0 :415_11_0 :415_12_0 :415_15_0 :415_16_0 :415_21_0 :415_23_0 :415_25_0"/>
-    <junction id=":415_29_0" type="internal" x="1418.00" y="56.41" incLanes=":415_17_0 -L.7_0 :415_4_0" intLanes=":415_26_0 :415_0_0 :415_1_0 :415_2_0 :415_3_0 :415_4_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_23_0 :415_25_0"/>
-    <junction id=":415_30_0" type="internal" x="1417.90" y="56.34" incLanes=":415_18_0 -L.7_0" intLanes=":415_1_0 :415_2_0 :415_3_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_23_0 :415_24_0 :415_25_0"/>
-    <junction id=":415_31_0" type="internal" x="1416.59" y="55.86" incLanes=":415_19_0 -L.7_0" intLanes=":415_2_0 :415_3_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_22_0 :415_23_0 :415_24_0 :415_25_0"/>
-    <junction id=":416_18_0" type="internal" x="1417.71" y="-22.16" incLanes=":416_2_0 L.2_0" intLanes=":416_6_0 :416_8_0 :416_10_0 :416_11_0 :416_12_0 :416_13_0 :416_14_0 :416_17_0"/>
-    <junction id=":416_19_0" type="internal" x="1418.31" y="-21.97" incLanes=":416_3_0 L.2_0" intLanes=":416_6_0 :416_8_0 :416_9_0 :416_10_0 :416_12_0 :416_13_0 :416_14_0 :416_17_0"/>
-    <junction id=":416_20_0" type="internal" x="1418.89" y="-21.74" incLanes=":416_4_0 L.2_0" intLanes=":416_6_0 :416_7_0 :416_8_0 :416_9_0 :416_10_0 :416_13_0 :416_14_0 :416_17_0"/>
-    <junction id=":416_21_0" type="internal" x="1415.26" y="-34.91" incLanes=":416_15_0 L.6_0" intLanes=":416_0_0 :416_1_0 :416_6_0 :416_8_0 :416_10_0 :416_17_0"/>
-    <junction id=":418_14_0" type="internal" x="1069.49" y="-126.08" incLanes=":418_7_0 K.1_0" intLanes=":418_1_0 :418_3_0 :418_9_0 :418_10_0 :418_11_0"/>
-    <junction id=":418_15_0" type="internal" x="1071.03" y="-113.25" incLanes=":418_12_0 -K.2_0" intLanes=":418_1_0 :418_3_0 :418_4_0 :418_5_0 :418_6_0 :418_9_0"/>
-    <junction id=":418_16_0" type="internal" x="1072.00" y="-112.77" incLanes=":418_13_0 -K.2_0" intLanes=":418_1_0 :418_2_0 :418_3_0 :418_5_0 :418_6_0 :418_9_0"/>
-    <junction id=":419_14_0" type="internal" x="1068.85" y="-201.29" incLanes=":419_4_0 K.2_0" intLanes=":419_1_0 :419_7_0 :419_9_0 :419_10_0 :419_11_0 :419_12_0"/>
-    <junction id=":419_15_0" type="internal" x="1067.75" y="-201.95" incLanes=":419_5_0 K.2_0" intLanes=":419_1_0 :419_7_0 :419_8_0 :419_9_0 :419_11_0 :419_12_0"/>
-    <junction id=":419_16_0" type="internal" x="1071.75" y="-190.40" incLanes=":419_13_0 -K.3_0" intLanes=":419_1_0 :419_2_0 :419_3_0 :419_7_0 :419_9_0"/>
-    <junction id=":420_6_0" type="internal" x="1068.10" y="-230.99" incLanes=":420_3_0 K.3_0" intLanes=":420_0_0 :420_1_0 :420_5_0"/>
-    <junction id=":421_10_0" type="internal" x="1069.13" y="-295.22" incLanes=":421_4_0 K.4_0" intLanes=":421_1_0 :421_6_0 :421_7_0 :421_8_0"/>
-    <junction id=":421_11_0" type="internal" x="1072.02" y="-284.14" incLanes=":421_9_0 -K.5_0" intLanes=":421_1_0 :421_2_0 :421_3_0 :421_6_0"/>
-    <junction id=":422_6_0" type="internal" x="1069.44" y="-332.63" incLanes=":422_3_0 K.5_0" intLanes=":422_0_0 :422_1_0 :422_5_0"/>
-    <junction id=":423_6_0" type="internal" x="1069.08" y="135.19" incLanes=":423_1_0 -K.8_0" intLanes=":423_3_0 :423_4_0 :423_5_0"/>
-    <junction id=":424_10_0" type="internal" x="1070.68" y="175.12" incLanes=":424_8_0 K.7_0" intLanes=":424_1_0 :424_3_0 :424_4_0 :424_5_0 :424_6_0"/>
-    <junction id=":424_11_0" type="internal" x="1071.89" y="175.78" incLanes=":424_9_0 K.7_0" intLanes=":424_1_0 :424_2_0 :424_3_0 :424_5_0 :424_6_0"/>
-    <junction id=":425_6_0" type="internal" x="1070.73" y="246.79" incLanes=":425_5_0 K.9_0" intLanes=":425_1_0 :425_2_0 :425_3_0"/>
-    <junction id=":426_6_0" type="internal" x="1070.61" y="328.51" incLanes=":426_5_0 K.10_0" intLanes=":426_1_0 :426_2_0 :426_3_0"/>
-    <junction id=":427_10_0" type="internal" x="1064.58" y="116.58" incLanes=":427_2_0 -K.12_0" intLanes=":427_4_0 :427_5_0 :427_6_0 :427_8_0 :427_9_0"/>
-    <junction id=":431_14_0" type="internal" x="953.24" y="331.87" incLanes=":431_1_0 -J.3_0" intLanes=":431_5_0 :431_7_0 :431_9_0 :431_10_0 :431_11_0 :431_12_0 :431_13_0"/>
-    <junction id=":431_15_0" type="internal" x="953.40" y="331.81" incLanes=":431_2_0 -J.3_0" intLanes=":431_5_0 :431_7_0 :431_8_0 :431_9_0 :431_11_0 :431_12_0 :431_13_0"/>
-    <junction id=":431_16_0" type="internal" x="954.57" y="331.14" incLanes=":431_3_0 -J.3_0" intLanes=":431_5_0 :431_6_0 :431_7_0 :431_8_0 :431_12_0 :431_13_0"/>
-    <junction id=":432_10_0" type="internal" x="884.58" y="283.31" incLanes=":432_1_0 J.1_0" intLanes=":432_4_0 :432_6_0 :432_7_0 :432_8_0 :432_9_0"/>
-    <junction id=":432_11_0" type="internal" x="885.57" y="282.70" incLanes=":432_2_0 J.1_0" intLanes=":432_4_0 :432_5_0 :432_8_0 :432_9_0"/>
-    <junction id=":436_10_0" type="internal" x="-61.44" y="393.88" incLanes=":436_4_0 -H.1_0" intLanes=":436_0_0 :436_1_0 :436_2_0 :436_7_0 :436_9_0"/>
-    <junction id=":436_11_0" type="internal" x="-61.73" y="393.55" incLanes=":436_5_0 -H.1_0" intLanes=":436_1_0 :436_2_0 :436_7_0 :436_8_0"/>
-    <junction id=":438_6_0" type="internal" x="6.41" y="294.15" incLanes=":438_5_0 H.3_0" intLanes=":438_1_0 :438_2_0 :438_3_0"/>
-    <junction id=":439_6_0" type="internal" x="-2.68" y="307.25" incLanes=":439_1_0 -H.5_0" intLanes=":439_3_0 :439_4_0 :439_5_0"/>
-    <junction id=":440_6_0" type="internal" x="-27.29" y="343.57" incLanes=":440_1_0 H.2_0" intLanes=":440_3_0 :440_4_0 :440_5_0"/>
-    <junction id=":441_6_0" type="internal" x="-240.55" y="126.89" incLanes=":441_1_0 -G.2_0" intLanes=":441_3_0 :441_4_0 :441_5_0"/>
-    <junction id=":443_10_0" type="internal" x="-212.22" y="107.01" incLanes=":443_2_0 G.1_0" intLanes=":443_4_0 :443_5_0 :443_6_0 :443_9_0"/>
-    <junction id=":443_11_0" type="internal" x="-226.38" y="123.63" incLanes=":443_7_0 -G.3_0" intLanes=":443_0_0 :443_1_0 :443_4_0 :443_9_0"/>
-    <junction id=":445_10_0" type="internal" x="-99.01" y="-57.53" incLanes=":445_4_0 -G.5_0" intLanes=":445_1_0 :445_6_0 :445_7_0 :445_8_0"/>
-    <junction id=":445_11_0" type="internal" x="-109.21" y="-41.59" incLanes=":445_9_0 G.4_0" intLanes=":445_1_0 :445_2_0 :445_3_0 :445_6_0"/>
-    <junction id=":446_6_0" type="internal" x="-145.23" y="10.60" incLanes=":446_5_0 G.5_0" intLanes=":446_1_0 :446_2_0 :446_3_0"/>
-    <junction id=":447_10_0" type="internal" x="-162.74" y="34.88" incLanes=":447_4_0 G.3_0" intLanes=":447_1_0 :447_6_0 :447_7_0 :447_8_0"/>
-    <junction id=":447_11_0" type="internal" x="-174.76" y="52.62" incLanes=":447_9_0 G.6_0" intLanes=":447_1_0 :447_2_0 :447_3_0 :447_6_0"/>
-    <junction id=":449_6_0" type="internal" x="-442.20" y="-78.68" incLanes=":449_3_0 -F.3_0" intLanes=":449_0_0 :449_1_0 :449_5_0"/>
-    <junction id=":450_10_0" type="internal" x="-394.19" y="-142.92" incLanes=":450_8_0 -F.5_0" intLanes=":450_1_0 :450_3_0 :450_4_0 :450_5_0 :450_6_0"/>
-    <junction id=":450_11_0" type="internal" x="-393.96" y="-142.84" incLanes=":450_9_0 -F.5_0" intLanes=":450_1_0 :450_2_0 :450_3_0 :450_5_0 :450_6_0"/>
-    <junction id=":451_6_0" type="internal" x="-340.71" y="-219.98" incLanes=":451_5_0 -F.6_0" intLanes=":451_1_0 :451_2_0 :451_3_0"/>
-    <junction id=":452_12_0" type="internal" x="-279.97" y="-313.97" incLanes=":452_5_0 F.6_0" intLanes=":452_1_0 :452_2_0 :452_7_0 :452_8_0 :452_9_0 :452_10_0"/>
+    <junction id=":271_10_0" type="internal" x="1843.16" y="-383.07" incLanes=":271_8_0 -TW.2_0" intLanes=":271_1_0 :271_3_0 :271_4_0 :271_5_0 :271_6_0"/>
+    <junction id=":271_11_0" type="internal" x="1843.96" y="-382.18" incLanes=":271_9_0 -TW.2_0" intLanes=":271_1_0 :271_2_0 :271_3_0 :271_5_0 :271_6_0"/>
+    <junction id=":274_6_0" type="internal" x="2143.00" y="-195.03" incLanes=":274_1_0 -TW.4_0" intLanes=":274_3_0 :274_4_0 :274_5_0"/>
+    <junction id=":277_6_0" type="internal" x="1901.65" y="27.61" incLanes=":277_1_0 -TW.6_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
+    <junction id=":278_6_0" type="internal" x="1984.22" y="3.95" incLanes=":278_1_0 TW.7_0" intLanes=":278_3_0 :278_4_0 :278_5_0"/>
+    <junction id=":279_6_0" type="internal" x="2036.25" y="-25.98" incLanes=":279_1_0 TW.8_0" intLanes=":279_3_0 :279_4_0 :279_5_0"/>
+    <junction id=":280_6_0" type="internal" x="2170.05" y="-18.14" incLanes=":280_1_0 -TW.10_0" intLanes=":280_3_0 :280_4_0 :280_5_0"/>
+    <junction id=":281_6_0" type="internal" x="2086.92" y="-21.96" incLanes=":281_1_0 TW.9_0" intLanes=":281_3_0 :281_4_0 :281_5_0"/>
+    <junction id=":282_6_0" type="internal" x="2283.41" y="-18.99" incLanes=":282_1_0 TW.11_0" intLanes=":282_3_0 :282_4_0 :282_5_0"/>
+    <junction id=":283_6_0" type="internal" x="2302.24" y="-26.91" incLanes=":283_1_0 TW.12_0" intLanes=":283_3_0 :283_4_0 :283_5_0"/>
+    <junction id=":284_6_0" type="internal" x="2319.00" y="-40.15" incLanes=":284_5_0 -TW.14_0" intLanes=":284_1_0 :284_2_0 :284_3_0"/>
+    <junction id=":285_10_0" type="internal" x="2361.05" y="-144.16" incLanes=":285_8_0 -TW.15_0" intLanes=":285_1_0 :285_3_0 :285_4_0 :285_5_0 :285_6_0"/>
+    <junction id=":285_11_0" type="internal" x="2360.22" y="-139.31" incLanes=":285_9_0 -TW.15_0" intLanes=":285_1_0 :285_2_0 :285_5_0 :285_6_0"/>
+    <junction id=":286_6_0" type="internal" x="2394.81" y="-207.45" incLanes=":286_5_0 -TW.16_0" intLanes=":286_1_0 :286_2_0 :286_3_0"/>
+    <junction id=":297_6_0" type="internal" x="2897.27" y="339.85" incLanes=":297_5_0 TW.17_0" intLanes=":297_1_0 :297_2_0 :297_3_0"/>
+    <junction id=":298_6_0" type="internal" x="2837.33" y="365.28" incLanes=":298_3_0 TW.18_0" intLanes=":298_0_0 :298_1_0 :298_5_0"/>
+    <junction id=":300_6_0" type="internal" x="2754.64" y="387.62" incLanes=":300_5_0 TW.19_0" intLanes=":300_1_0 :300_2_0 :300_3_0"/>
+    <junction id=":301_10_0" type="internal" x="2668.43" y="358.49" incLanes=":301_2_0 -TW.21_0" intLanes=":301_4_0 :301_5_0 :301_6_0 :301_9_0"/>
+    <junction id=":301_11_0" type="internal" x="2663.41" y="366.53" incLanes=":301_7_0 TW.20_0" intLanes=":301_0_0 :301_1_0 :301_4_0 :301_9_0"/>
+    <junction id=":302_6_0" type="internal" x="2587.54" y="354.43" incLanes=":302_3_0 TW.21_0" intLanes=":302_0_0 :302_1_0 :302_5_0"/>
+    <junction id=":303_10_0" type="internal" x="2509.84" y="346.82" incLanes=":303_4_0 -TW.23_0" intLanes=":303_1_0 :303_6_0 :303_7_0 :303_8_0"/>
+    <junction id=":303_11_0" type="internal" x="2500.72" y="352.77" incLanes=":303_9_0 TW.22_0" intLanes=":303_1_0 :303_2_0 :303_3_0 :303_6_0"/>
+    <junction id=":304_6_0" type="internal" x="2424.91" y="365.36" incLanes=":304_5_0 TW.23_0" intLanes=":304_1_0 :304_2_0 :304_3_0"/>
+    <junction id=":306_6_0" type="internal" x="2167.36" y="429.54" incLanes=":306_1_0 -TW.25_0" intLanes=":306_3_0 :306_4_0 :306_5_0"/>
+    <junction id=":311_6_0" type="internal" x="-2010.99" y="505.94" incLanes=":311_5_0 -LINK56.2_0" intLanes=":311_1_0 :311_2_0 :311_3_0"/>
+    <junction id=":312_6_0" type="internal" x="-1966.75" y="418.87" incLanes=":312_1_0 LINK56.2_0" intLanes=":312_3_0 :312_4_0 :312_5_0"/>
+    <junction id=":313_6_0" type="internal" x="-1936.74" y="404.31" incLanes=":313_1_0 LINK56.3_0" intLanes=":313_3_0 :313_4_0 :313_5_0"/>
+    <junction id=":314_6_0" type="internal" x="-1902.28" y="403.36" incLanes=":314_1_0 LINK56.4_0" intLanes=":314_3_0 :314_4_0 :314_5_0"/>
+    <junction id=":315_6_0" type="internal" x="-1837.60" y="-522.67" incLanes=":315_5_0 -Y.1_0" intLanes=":315_1_0 :315_2_0 :315_3_0"/>
+    <junction id=":321_6_0" type="internal" x="1825.16" y="-407.29" incLanes=":321_5_0 -LINK28.1_0" intLanes=":321_1_0 :321_2_0 :321_3_0"/>
+    <junction id=":325_6_0" type="internal" x="1910.39" y="364.24" incLanes=":325_3_0 -LINK23.1_0" intLanes=":325_0_0 :325_1_0 :325_5_0"/>
+    <junction id=":326_6_0" type="internal" x="1857.05" y="308.31" incLanes=":326_3_0 LINK23.2_0" intLanes=":326_0_0 :326_1_0 :326_5_0"/>
+    <junction id=":329_10_0" type="internal" x="-804.47" y="-1134.28" incLanes=":329_2_0 Z.1_0" intLanes=":329_4_0 :329_5_0 :329_6_0 :329_9_0"/>
+    <junction id=":329_11_0" type="internal" x="-813.37" y="-1136.90" incLanes=":329_7_0 -Z.2_0" intLanes=":329_0_0 :329_1_0 :329_4_0 :329_9_0"/>
+    <junction id=":330_6_0" type="internal" x="-804.36" y="-1085.07" incLanes=":330_5_0 Z.2_0" intLanes=":330_1_0 :330_2_0 :330_3_0"/>
+    <junction id=":331_6_0" type="internal" x="-813.53" y="-1031.15" incLanes=":331_1_0 -Z.4_0" intLanes=":331_3_0 :331_4_0 :331_5_0"/>
+    <junction id=":336_18_0" type="internal" x="-1838.01" y="-276.33" incLanes=":336_6_0 :336_13_0 Y.3_0" intLanes=":336_19_0 :336_1_0 :336_2_0 :336_8_0 :336_9_0 :336_10_0 :336_11_0 :336_12_0 :336_13_0 :336_16_0 :336_17_0"/>
+    <junction id=":336_19_0" type="internal" x="-1851.04" y="-273.20" incLanes=":336_13_0 -Y.4_0" intLanes=":336_1_0 :336_2_0 :336_3_0 :336_4_0 :336_5_0 :336_6_0 :336_8_0 :336_9_0 :336_10_0 :336_16_0 :336_17_0"/>
+    <junction id=":336_20_0" type="internal" x="-1852.38" y="-273.52" incLanes=":336_14_0 -Y.4_0" intLanes=":336_0_0 :336_4_0 :336_5_0 :336_9_0 :336_10_0 :336_16_0 :336_17_0"/>
+    <junction id=":337_18_0" type="internal" x="-1755.55" y="-273.49" incLanes=":337_5_0 :337_15_0 Y.4_0" intLanes=":337_21_0 :337_1_0 :337_8_0 :337_10_0 :337_11_0 :337_12_0 :337_13_0 :337_15_0 :337_17_0"/>
+    <junction id=":337_19_0" type="internal" x="-1756.47" y="-275.01" incLanes=":337_6_0 :337_14_0 Y.4_0" intLanes=":337_20_0 :337_1_0 :337_8_0 :337_9_0 :337_12_0 :337_13_0 :337_14_0 :337_17_0"/>
+    <junction id=":337_20_0" type="internal" x="-1772.16" y="-272.88" incLanes=":337_14_0 -Y.6_0" intLanes=":337_1_0 :337_2_0 :337_3_0 :337_4_0 :337_6_0 :337_8_0 :337_10_0 :337_17_0"/>
+    <junction id=":337_21_0" type="internal" x="-1774.08" y="-271.99" incLanes=":337_15_0 -Y.6_0" intLanes=":337_0_0 :337_3_0 :337_4_0 :337_5_0 :337_8_0 :337_10_0 :337_17_0"/>
+    <junction id=":338_6_0" type="internal" x="-1838.15" y="-422.87" incLanes=":338_5_0 Y.2_0" intLanes=":338_1_0 :338_2_0 :338_3_0"/>
+    <junction id=":340_6_0" type="internal" x="490.02" y="-1089.65" incLanes=":340_5_0 -W.1_0" intLanes=":340_1_0 :340_2_0 :340_3_0"/>
+    <junction id=":342_12_0" type="internal" x="553.22" y="-1021.93" incLanes=":342_2_0 LINK43.1_0" intLanes=":342_4_0 :342_5_0 :342_6_0 :342_7_0 :342_10_0 :342_11_0"/>
+    <junction id=":342_13_0" type="internal" x="541.10" y="-1034.47" incLanes=":342_8_0 -LINK43.2_0" intLanes=":342_0_0 :342_1_0 :342_4_0 :342_5_0 :342_10_0 :342_11_0"/>
+    <junction id=":343_12_0" type="internal" x="446.21" y="-1037.72" incLanes=":343_5_0 -W.3_0" intLanes=":343_1_0 :343_2_0 :343_7_0 :343_8_0 :343_9_0 :343_10_0"/>
+    <junction id=":343_13_0" type="internal" x="443.03" y="-1024.67" incLanes=":343_11_0 W.2_0" intLanes=":343_1_0 :343_2_0 :343_3_0 :343_4_0 :343_7_0 :343_8_0"/>
+    <junction id=":344_6_0" type="internal" x="427.64" y="-1007.33" incLanes=":344_1_0 -W.4_0" intLanes=":344_3_0 :344_4_0 :344_5_0"/>
+    <junction id=":345_6_0" type="internal" x="386.97" y="-948.87" incLanes=":345_1_0 -W.5_0" intLanes=":345_3_0 :345_4_0 :345_5_0"/>
+    <junction id=":347_14_0" type="internal" x="1215.08" y="-1151.91" incLanes=":347_3_0 V.1_0" intLanes=":347_5_0 :347_6_0 :347_7_0 :347_11_0 :347_13_0"/>
+    <junction id=":347_15_0" type="internal" x="1205.82" y="-1160.54" incLanes=":347_8_0 -V.2_0" intLanes=":347_0_0 :347_1_0 :347_2_0 :347_5_0 :347_11_0 :347_13_0"/>
+    <junction id=":347_16_0" type="internal" x="1205.31" y="-1160.31" incLanes=":347_9_0 -V.2_0" intLanes=":347_1_0 :347_2_0 :347_5_0 :347_11_0 :347_12_0"/>
+    <junction id=":348_18_0" type="internal" x="1248.20" y="-1075.53" incLanes=":348_4_0 V.2_0" intLanes=":348_6_0 :348_7_0 :348_8_0 :348_13_0 :348_15_0 :348_17_0"/>
+    <junction id=":348_19_0" type="internal" x="1239.77" y="-1078.15" incLanes=":348_9_0 -V.3_0" intLanes=":348_0_0 :348_1_0 :348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_15_0 :348_17_0"/>
+    <junction id=":348_20_0" type="internal" x="1239.75" y="-1081.62" incLanes=":348_10_0 -V.3_0" intLanes=":348_1_0 :348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_15_0 :348_16_0 :348_17_0"/>
+    <junction id=":348_21_0" type="internal" x="1238.55" y="-1082.85" incLanes=":348_11_0 -V.3_0" intLanes=":348_2_0 :348_3_0 :348_6_0 :348_13_0 :348_14_0 :348_15_0 :348_16_0"/>
+    <junction id=":349_10_0" type="internal" x="1283.82" y="-992.69" incLanes=":349_2_0 V.3_0" intLanes=":349_4_0 :349_5_0 :349_6_0 :349_9_0"/>
+    <junction id=":349_11_0" type="internal" x="1273.83" y="-992.71" incLanes=":349_7_0 -V.4_0" intLanes=":349_0_0 :349_1_0 :349_4_0 :349_9_0"/>
+    <junction id=":351_6_0" type="internal" x="756.96" y="-1605.65" incLanes=":351_3_0 -T.2_0" intLanes=":351_0_0 :351_1_0 :351_5_0"/>
+    <junction id=":352_6_0" type="internal" x="835.50" y="-1559.88" incLanes=":352_3_0 T.1_0" intLanes=":352_0_0 :352_1_0 :352_5_0"/>
+    <junction id=":358_6_0" type="internal" x="537.57" y="-1482.41" incLanes=":358_1_0 T.3_0" intLanes=":358_3_0 :358_4_0 :358_5_0"/>
+    <junction id=":359_18_0" type="internal" x="533.99" y="-1419.28" incLanes=":359_3_0 T.4_0" intLanes=":359_5_0 :359_6_0 :359_7_0 :359_8_0 :359_9_0 :359_13_0 :359_14_0 :359_16_0 :359_17_0"/>
+    <junction id=":359_19_0" type="internal" x="532.62" y="-1434.89" incLanes=":359_10_0 -W.6_0" intLanes=":359_0_0 :359_1_0 :359_2_0 :359_5_0 :359_6_0 :359_7_0 :359_13_0 :359_14_0 :359_16_0 :359_17_0"/>
+    <junction id=":359_20_0" type="internal" x="530.88" y="-1434.13" incLanes=":359_11_0 -W.6_0" intLanes=":359_1_0 :359_2_0 :359_6_0 :359_7_0 :359_13_0 :359_14_0 :359_15_0 :359_16_0 :359_17_0"/>
+    <junction id=":360_10_0" type="internal" x="534.55" y="-1353.37" incLanes=":360_4_0 -W.7_0" intLanes=":360_0_0 :360_1_0 :360_2_0 :360_7_0 :360_9_0"/>
+    <junction id=":360_11_0" type="internal" x="532.88" y="-1352.26" incLanes=":360_5_0 -W.7_0" intLanes=":360_1_0 :360_2_0 :360_7_0 :360_8_0 :360_9_0"/>
+    <junction id=":361_6_0" type="internal" x="531.92" y="-1271.98" incLanes=":361_3_0 -W.8_0" intLanes=":361_0_0 :361_1_0 :361_5_0"/>
+    <junction id=":362_6_0" type="internal" x="542.60" y="-1213.57" incLanes=":362_1_0 W.8_0" intLanes=":362_3_0 :362_4_0 :362_5_0"/>
+    <junction id=":363_10_0" type="internal" x="1000.20" y="-904.17" incLanes=":363_1_0 -T.6_0" intLanes=":363_4_0 :363_6_0 :363_7_0 :363_8_0 :363_9_0"/>
+    <junction id=":363_11_0" type="internal" x="1001.14" y="-905.47" incLanes=":363_2_0 -T.6_0" intLanes=":363_4_0 :363_5_0 :363_6_0 :363_8_0 :363_9_0"/>
+    <junction id=":364_6_0" type="internal" x="933.64" y="-983.96" incLanes=":364_1_0 -T.8_0" intLanes=":364_3_0 :364_4_0 :364_5_0"/>
+    <junction id=":365_12_0" type="internal" x="895.10" y="-1026.78" incLanes=":365_2_0 -T.9_0" intLanes=":365_4_0 :365_5_0 :365_6_0 :365_7_0 :365_10_0 :365_11_0"/>
+    <junction id=":365_13_0" type="internal" x="884.56" y="-1034.36" incLanes=":365_8_0 T.8_0" intLanes=":365_0_0 :365_1_0 :365_4_0 :365_5_0 :365_10_0 :365_11_0"/>
+    <junction id=":366_6_0" type="internal" x="828.46" y="-1103.78" incLanes=":366_1_0 -T.10_0" intLanes=":366_3_0 :366_4_0 :366_5_0"/>
+    <junction id=":367_6_0" type="internal" x="774.54" y="-1163.05" incLanes=":367_1_0 -T.11_0" intLanes=":367_3_0 :367_4_0 :367_5_0"/>
+    <junction id=":369_10_0" type="internal" x="724.68" y="-1217.76" incLanes=":369_2_0 -T.12_0" intLanes=":369_4_0 :369_5_0 :369_6_0 :369_7_0 :369_9_0"/>
+    <junction id=":369_11_0" type="internal" x="717.47" y="-1218.92" incLanes=":369_7_0 :369_2_0 T.11_0" intLanes=":369_10_0 :369_0_0 :369_1_0 :369_2_0 :369_4_0 :369_9_0"/>
+    <junction id=":370_18_0" type="internal" x="654.91" y="-1296.00" incLanes=":370_3_0 :370_9_0 T.5_0" intLanes=":370_19_0 :370_5_0 :370_6_0 :370_7_0 :370_8_0 :370_9_0 :370_12_0 :370_13_0 :370_17_0"/>
+    <junction id=":370_19_0" type="internal" x="646.51" y="-1300.18" incLanes=":370_9_0 T.12_0" intLanes=":370_0_0 :370_1_0 :370_2_0 :370_3_0 :370_5_0 :370_6_0 :370_12_0 :370_13_0 :370_14_0 :370_17_0"/>
+    <junction id=":370_20_0" type="internal" x="645.43" y="-1294.61" incLanes=":370_10_0 T.12_0" intLanes=":370_1_0 :370_2_0 :370_5_0 :370_6_0 :370_12_0 :370_13_0 :370_14_0 :370_15_0 :370_16_0"/>
+    <junction id=":379_6_0" type="internal" x="-970.01" y="-867.98" incLanes=":379_3_0 -S.2_0" intLanes=":379_0_0 :379_1_0 :379_5_0"/>
+    <junction id=":382_14_0" type="internal" x="330.31" y="-886.59" incLanes=":382_1_0 -S.3_0" intLanes=":382_5_0 :382_7_0 :382_9_0 :382_10_0 :382_11_0 :382_12_0 :382_13_0"/>
+    <junction id=":382_15_0" type="internal" x="325.32" y="-889.04" incLanes=":382_2_0 -S.3_0" intLanes=":382_5_0 :382_7_0 :382_8_0 :382_9_0 :382_11_0 :382_12_0 :382_13_0"/>
+    <junction id=":382_16_0" type="internal" x="326.46" y="-888.95" incLanes=":382_3_0 -S.3_0" intLanes=":382_5_0 :382_6_0 :382_7_0 :382_8_0 :382_9_0 :382_12_0 :382_13_0"/>
+    <junction id=":383_6_0" type="internal" x="168.65" y="-891.50" incLanes=":383_1_0 -S.5_0" intLanes=":383_3_0 :383_4_0 :383_5_0"/>
+    <junction id=":384_6_0" type="internal" x="71.69" y="-887.64" incLanes=":384_1_0 -S.6_0" intLanes=":384_3_0 :384_4_0 :384_5_0"/>
+    <junction id=":385_6_0" type="internal" x="17.66" y="-892.63" incLanes=":385_1_0 -S.7_0" intLanes=":385_3_0 :385_4_0 :385_5_0"/>
+    <junction id=":386_6_0" type="internal" x="-52.39" y="-892.80" incLanes=":386_1_0 -S.8_0" intLanes=":386_3_0 :386_4_0 :386_5_0"/>
+    <junction id=":387_6_0" type="internal" x="-133.74" y="-893.67" incLanes=":387_1_0 -S.9_0" intLanes=":387_3_0 :387_4_0 :387_5_0"/>
+    <junction id=":388_6_0" type="internal" x="-202.49" y="-894.37" incLanes=":388_1_0 -S.10_0" intLanes=":388_3_0 :388_4_0 :388_5_0"/>
+    <junction id=":389_6_0" type="internal" x="-276.39" y="-893.82" incLanes=":389_1_0 -S.11_0" intLanes=":389_3_0 :389_4_0 :389_5_0"/>
+    <junction id=":390_6_0" type="internal" x="-358.59" y="-894.73" incLanes=":390_1_0 -S.12_0" intLanes=":390_3_0 :390_4_0 :390_5_0"/>
+    <junction id=":391_6_0" type="internal" x="-418.64" y="-894.30" incLanes=":391_1_0 -S.13_0" intLanes=":391_3_0 :391_4_0 :391_5_0"/>
+    <junction id=":392_6_0" type="internal" x="-468.91" y="-885.59" incLanes=":392_3_0 S.13_0" intLanes=":392_0_0 :392_1_0 :392_5_0"/>
+    <junction id=":393_6_0" type="internal" x="-808.57" y="-897.05" incLanes=":393_1_0 S.2_0" intLanes=":393_3_0 :393_4_0 :393_5_0"/>
+    <junction id=":394_20_0" type="internal" x="345.29" y="-889.48" incLanes=":394_6_0 -W.9_0" intLanes=":394_1_0 :394_2_0 :394_3_0 :394_9_0 :394_10_0 :394_11_0 :394_14_0 :394_15_0 :394_16_0 :394_17_0 :394_18_0"/>
+    <junction id=":394_21_0" type="internal" x="348.10" y="-894.30" incLanes=":394_7_0 -W.9_0" intLanes=":394_2_0 :394_3_0 :394_9_0 :394_10_0 :394_11_0 :394_12_0 :394_13_0 :394_17_0 :394_18_0 :394_19_0"/>
+    <junction id=":394_22_0" type="internal" x="344.55" y="-883.96" incLanes=":394_19_0 :394_7_0 W.5_0" intLanes=":394_21_0 :394_1_0 :394_2_0 :394_3_0 :394_4_0 :394_5_0 :394_7_0 :394_9_0 :394_10_0 :394_11_0 :394_14_0 :394_15_0"/>
+    <junction id=":397_12_0" type="internal" x="1328.83" y="-887.44" incLanes=":397_5_0 -S.17_0" intLanes=":397_1_0 :397_2_0 :397_7_0 :397_8_0 :397_9_0 :397_10_0 :397_11_0"/>
+    <junction id=":397_13_0" type="internal" x="1323.99" y="-882.32" incLanes=":397_11_0 :397_5_0 S.16_0" intLanes=":397_12_0 :397_1_0 :397_2_0 :397_3_0 :397_4_0 :397_5_0 :397_7_0 :397_8_0"/>
+    <junction id=":398_6_0" type="internal" x="1008.77" y="-888.98" incLanes=":398_1_0 -S.18_0" intLanes=":398_3_0 :398_4_0 :398_5_0"/>
+    <junction id=":399_12_0" type="internal" x="674.76" y="-890.20" incLanes=":399_5_0 S.15_0" intLanes=":399_1_0 :399_2_0 :399_7_0 :399_8_0 :399_9_0 :399_10_0 :399_11_0"/>
+    <junction id=":399_13_0" type="internal" x="669.60" y="-885.71" incLanes=":399_11_0 :399_5_0 S.18_0" intLanes=":399_12_0 :399_1_0 :399_2_0 :399_3_0 :399_4_0 :399_5_0 :399_7_0 :399_8_0"/>
+    <junction id=":401_6_0" type="internal" x="74.11" y="-322.73" incLanes=":401_5_0 -R.2_0" intLanes=":401_1_0 :401_2_0 :401_3_0"/>
+    <junction id=":403_10_0" type="internal" x="1420.60" y="-92.89" incLanes=":403_2_0 -L.1_0" intLanes=":403_4_0 :403_5_0 :403_6_0 :403_9_0"/>
+    <junction id=":403_11_0" type="internal" x="1411.14" y="-96.80" incLanes=":403_7_0 -L.2_0" intLanes=":403_0_0 :403_1_0 :403_4_0 :403_9_0"/>
+    <junction id=":404_18_0" type="internal" x="1415.52" y="-137.70" incLanes=":404_7_0 L.1_0" intLanes=":404_1_0 :404_3_0 :404_10_0 :404_12_0 :404_13_0 :404_14_0 :404_15_0"/>
+    <junction id=":404_19_0" type="internal" x="1411.59" y="-134.77" incLanes=":404_8_0 L.1_0" intLanes=":404_1_0 :404_3_0 :404_10_0 :404_11_0 :404_12_0 :404_14_0 :404_15_0"/>
+    <junction id=":404_20_0" type="internal" x="1416.76" y="-123.59" incLanes=":404_16_0 -L.3_0" intLanes=":404_1_0 :404_3_0 :404_4_0 :404_5_0 :404_6_0 :404_10_0 :404_12_0"/>
+    <junction id=":404_21_0" type="internal" x="1420.73" y="-126.81" incLanes=":404_17_0 -L.3_0" intLanes=":404_1_0 :404_2_0 :404_3_0 :404_5_0 :404_6_0 :404_10_0 :404_12_0"/>
+    <junction id=":405_10_0" type="internal" x="1411.65" y="-201.63" incLanes=":405_4_0 L.3_0" intLanes=":405_1_0 :405_6_0 :405_7_0 :405_8_0"/>
+    <junction id=":405_11_0" type="internal" x="1421.07" y="-197.35" incLanes=":405_9_0 -L.4_0" intLanes=":405_1_0 :405_2_0 :405_3_0 :405_6_0"/>
+    <junction id=":406_10_0" type="internal" x="1412.87" y="-268.99" incLanes=":406_4_0 L.4_0" intLanes=":406_1_0 :406_6_0 :406_7_0 :406_8_0"/>
+    <junction id=":406_11_0" type="internal" x="1422.27" y="-264.46" incLanes=":406_9_0 -L.5_0" intLanes=":406_1_0 :406_2_0 :406_3_0 :406_6_0"/>
+    <junction id=":408_6_0" type="internal" x="1979.70" y="546.10" incLanes=":408_5_0 LINK23.1_0" intLanes=":408_1_0 :408_2_0 :408_3_0"/>
+    <junction id=":410_6_0" type="internal" x="2119.21" y="437.38" incLanes=":410_1_0 M.1_0" intLanes=":410_3_0 :410_4_0 :410_5_0"/>
+    <junction id=":414_6_0" type="internal" x="1790.64" y="75.73" incLanes=":414_1_0 -M.4_0" intLanes=":414_3_0 :414_4_0 :414_5_0"/>
+    <junction id=":415_26_0" type="internal" x="1419.12" y="73.69" incLanes=":415_4_0 -L.6_0" intLanes=":415_8_0 :415_10_0 :415_12_0 :415_13_0 :415_14_0 :415_15_0 :415_16_0 :415_17_0 :415_21_0 :415_23_0 :415_25_0"/>
+    <junction id=":415_27_0" type="internal" x="1422.85" y="67.07" incLanes=":415_5_0 -L.6_0" intLanes=":415_8_0 :415_10_0 :415_11_0 :415_12_0 :415_14_0 :415_15_0 :415_16_0 :415_21_0 :415_23_0 :415_25_0"/>
+    <junction id=":415_28_0" type="internal" x="1423.46" y="68.71" incLanes=":415_6_0 -L.6_0" intLanes=":415_8_0 :415_9_0 :415_10_0 :415_11_0 :415_12_0 :415_15_0 :415_16_0 :415_21_0 :415_23_0 :415_25_0"/>
+    <junction id=":415_29_0" type="internal" x="1418.35" y="54.10" incLanes=":415_17_0 -L.7_0 :415_4_0" intLanes=":415_26_0 :415_0_0 :415_1_0 :415_2_0 :415_3_0 :415_4_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_23_0 :415_25_0"/>
+    <junction id=":415_30_0" type="internal" x="1418.24" y="54.74" incLanes=":415_18_0 -L.7_0" intLanes=":415_1_0 :415_2_0 :415_3_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_23_0 :415_24_0 :415_25_0"/>
+    <junction id=":415_31_0" type="internal" x="1412.46" y="59.48" incLanes=":415_19_0 -L.7_0" intLanes=":415_2_0 :415_3_0 :415_8_0 :415_10_0 :415_12_0 :415_21_0 :415_22_0 :415_23_0 :415_24_0 :415_25_0"/>
+    <junction id=":416_18_0" type="internal" x="1417.81" y="-23.07" incLanes=":416_2_0 L.2_0" intLanes=":416_6_0 :416_8_0 :416_10_0 :416_11_0 :416_12_0 :416_13_0 :416_14_0 :416_17_0"/>
+    <junction id=":416_19_0" type="internal" x="1421.05" y="-25.65" incLanes=":416_3_0 L.2_0" intLanes=":416_6_0 :416_8_0 :416_9_0 :416_10_0 :416_12_0 :416_13_0 :416_14_0 :416_17_0"/>
+    <junction id=":416_20_0" type="internal" x="1421.57" y="-24.27" incLanes=":416_4_0 L.2_0" intLanes=":416_6_0 :416_7_0 :416_8_0 :416_9_0 :416_10_0 :416_13_0 :416_14_0 :416_17_0"/>
+    <junction id=":416_21_0" type="internal" x="1412.24" y="-31.47" incLanes=":416_15_0 L.6_0" intLanes=":416_0_0 :416_1_0 :416_6_0 :416_8_0 :416_10_0 :416_17_0"/>
+    <junction id=":418_14_0" type="internal" x="1069.54" y="-126.42" incLanes=":418_7_0 K.1_0" intLanes=":418_1_0 :418_3_0 :418_9_0 :418_10_0 :418_11_0"/>
+    <junction id=":418_15_0" type="internal" x="1070.62" y="-112.47" incLanes=":418_12_0 -K.2_0" intLanes=":418_1_0 :418_3_0 :418_4_0 :418_5_0 :418_6_0 :418_9_0"/>
+    <junction id=":418_16_0" type="internal" x="1074.23" y="-115.35" incLanes=":418_13_0 -K.2_0" intLanes=":418_1_0 :418_2_0 :418_3_0 :418_5_0 :418_6_0 :418_9_0"/>
+    <junction id=":419_14_0" type="internal" x="1069.28" y="-202.65" incLanes=":419_4_0 K.2_0" intLanes=":419_1_0 :419_7_0 :419_9_0 :419_10_0 :419_11_0 :419_12_0"/>
+    <junction id=":419_15_0" type="internal" x="1065.33" y="-199.30" incLanes=":419_5_0 K.2_0" intLanes=":419_1_0 :419_7_0 :419_8_0 :419_9_0 :419_11_0 :419_12_0"/>
+    <junction id=":419_16_0" type="internal" x="1074.53" y="-193.72" incLanes=":419_13_0 -K.3_0" intLanes=":419_1_0 :419_2_0 :419_3_0 :419_7_0 :419_9_0"/>
+    <junction id=":420_6_0" type="internal" x="1064.94" y="-227.67" incLanes=":420_3_0 K.3_0" intLanes=":420_0_0 :420_1_0 :420_5_0"/>
+    <junction id=":421_10_0" type="internal" x="1065.77" y="-291.72" incLanes=":421_4_0 K.4_0" intLanes=":421_1_0 :421_6_0 :421_7_0 :421_8_0"/>
+    <junction id=":421_11_0" type="internal" x="1075.22" y="-287.48" incLanes=":421_9_0 -K.5_0" intLanes=":421_1_0 :421_2_0 :421_3_0 :421_6_0"/>
+    <junction id=":422_6_0" type="internal" x="1065.88" y="-329.09" incLanes=":422_3_0 K.5_0" intLanes=":422_0_0 :422_1_0 :422_5_0"/>
+    <junction id=":423_6_0" type="internal" x="1070.46" y="130.54" incLanes=":423_1_0 -K.8_0" intLanes=":423_3_0 :423_4_0 :423_5_0"/>
+    <junction id=":424_10_0" type="internal" x="1070.34" y="176.83" incLanes=":424_8_0 K.7_0" intLanes=":424_1_0 :424_3_0 :424_4_0 :424_5_0 :424_6_0"/>
+    <junction id=":424_11_0" type="internal" x="1074.33" y="173.31" incLanes=":424_9_0 K.7_0" intLanes=":424_1_0 :424_2_0 :424_3_0 :424_5_0 :424_6_0"/>
+    <junction id=":425_6_0" type="internal" x="1073.92" y="243.39" incLanes=":425_5_0 K.9_0" intLanes=":425_1_0 :425_2_0 :425_3_0"/>
+    <junction id=":426_6_0" type="internal" x="1073.85" y="325.09" incLanes=":426_5_0 K.10_0" intLanes=":426_1_0 :426_2_0 :426_3_0"/>
+    <junction id=":427_10_0" type="internal" x="1064.35" y="114.83" incLanes=":427_2_0 -K.12_0" intLanes=":427_4_0 :427_5_0 :427_6_0 :427_8_0 :427_9_0"/>
+    <junction id=":431_14_0" type="internal" x="955.20" y="333.52" incLanes=":431_1_0 -J.3_0" intLanes=":431_5_0 :431_7_0 :431_9_0 :431_10_0 :431_11_0 :431_12_0 :431_13_0"/>
+    <junction id=":431_15_0" type="internal" x="955.10" y="333.33" incLanes=":431_2_0 -J.3_0" intLanes=":431_5_0 :431_7_0 :431_8_0 :431_9_0 :431_11_0 :431_12_0 :431_13_0"/>
+    <junction id=":431_16_0" type="internal" x="954.00" y="327.62" incLanes=":431_3_0 -J.3_0" intLanes=":431_5_0 :431_6_0 :431_7_0 :431_8_0 :431_12_0 :431_13_0"/>
+    <junction id=":432_10_0" type="internal" x="884.84" y="283.64" incLanes=":432_1_0 J.1_0" intLanes=":432_4_0 :432_6_0 :432_7_0 :432_8_0 :432_9_0"/>
+    <junction id=":432_11_0" type="internal" x="884.72" y="279.72" incLanes=":432_2_0 J.1_0" intLanes=":432_4_0 :432_5_0 :432_8_0 :432_9_0"/>
+    <junction id=":436_10_0" type="internal" x="-65.27" y="397.38" incLanes=":436_4_0 -H.1_0" intLanes=":436_0_0 :436_1_0 :436_2_0 :436_7_0 :436_9_0"/>
+    <junction id=":436_11_0" type="internal" x="-61.99" y="393.71" incLanes=":436_5_0 -H.1_0" intLanes=":436_1_0 :436_2_0 :436_7_0 :436_8_0"/>
+    <junction id=":438_6_0" type="internal" x="8.02" y="292.26" incLanes=":438_5_0 H.3_0" intLanes=":438_1_0 :438_2_0 :438_3_0"/>
+    <junction id=":439_6_0" type="internal" x="-3.91" y="308.74" incLanes=":439_1_0 -H.5_0" intLanes=":439_3_0 :439_4_0 :439_5_0"/>
+    <junction id=":440_6_0" type="internal" x="-28.63" y="345.13" incLanes=":440_1_0 H.2_0" intLanes=":440_3_0 :440_4_0 :440_5_0"/>
+    <junction id=":441_6_0" type="internal" x="-245.13" y="123.95" incLanes=":441_1_0 -G.2_0" intLanes=":441_3_0 :441_4_0 :441_5_0"/>
+    <junction id=":443_10_0" type="internal" x="-213.71" y="108.80" incLanes=":443_2_0 G.1_0" intLanes=":443_4_0 :443_5_0 :443_6_0 :443_9_0"/>
+    <junction id=":443_11_0" type="internal" x="-224.73" y="122.45" incLanes=":443_7_0 -G.3_0" intLanes=":443_0_0 :443_1_0 :443_4_0 :443_9_0"/>
+    <junction id=":445_10_0" type="internal" x="-99.81" y="-56.61" incLanes=":445_4_0 -G.5_0" intLanes=":445_1_0 :445_6_0 :445_7_0 :445_8_0"/>
+    <junction id=":445_11_0" type="internal" x="-108.76" y="-42.09" incLanes=":445_9_0 G.4_0" intLanes=":445_1_0 :445_2_0 :445_3_0 :445_6_0"/>
+    <junction id=":446_6_0" type="internal" x="-144.49" y="9.78" incLanes=":446_5_0 G.5_0" intLanes=":446_1_0 :446_2_0 :446_3_0"/>
+    <junction id=":447_10_0" type="internal" x="-163.64" y="35.92" incLanes=":447_4_0 G.3_0" intLanes=":447_1_0 :447_6_0 :447_7_0 :447_8_0"/>
+    <junction id=":447_11_0" type="internal" x="-173.07" y="50.65" incLanes=":447_9_0 G.6_0" intLanes=":447_1_0 :447_2_0 :447_3_0 :447_6_0"/>
+    <junction id=":448_6_0" type="internal" x="-229.80" y="-382.08" incLanes=":448_5_0 -F.2_0" intLanes=":448_1_0 :448_2_0 :448_3_0"/>
+    <junction id=":449_6_0" type="internal" x="-442.16" y="-78.70" incLanes=":449_3_0 -F.3_0" intLanes=":449_0_0 :449_1_0 :449_5_0"/>
+    <junction id=":450_10_0" type="internal" x="-392.40" y="-144.94" incLanes=":450_8_0 -F.5_0" intLanes=":450_1_0 :450_3_0 :450_4_0 :450_5_0 :450_6_0"/>
+    <junction id=":450_11_0" type="internal" x="-389.30" y="-143.42" incLanes=":450_9_0 -F.5_0" intLanes=":450_1_0 :450_2_0 :450_3_0 :450_5_0 :450_6_0"/>
+    <junction id=":451_6_0" type="internal" x="-339.52" y="-221.34" incLanes=":451_5_0 -F.6_0" intLanes=":451_1_0 :451_2_0 :451_3_0"/>
+    <junction id=":452_12_0" type="internal" x="-280.15" y="-313.86" incLanes=":452_5_0 F.6_0" intLanes=":452_1_0 :452_2_0 :452_7_0 :452_8_0 :452_9_0 :452_10_0"/>
     <junction id=":452_13_0" type="internal" x="-285.95" y="-300.48" incLanes=":452_11_0 F.1_0" intLanes=":452_1_0 :452_2_0 :452_3_0 :452_4_0 :452_7_0 :452_8_0"/>
-    <junction id=":453_6_0" type="internal" x="-436.66" y="291.42" incLanes=":453_5_0 -F.7_0" intLanes=":453_1_0 :453_2_0 :453_3_0"/>
-    <junction id=":454_6_0" type="internal" x="-436.12" y="207.63" incLanes=":454_1_0 -F.9_0" intLanes=":454_3_0 :454_4_0 :454_5_0"/>
-    <junction id=":455_12_0" type="internal" x="-431.17" y="126.94" incLanes=":455_2_0 -G.7_0" intLanes=":455_4_0 :455_5_0 :455_6_0 :455_7_0 :455_10_0 :455_11_0"/>
-    <junction id=":455_13_0" type="internal" x="-441.92" y="130.05" incLanes=":455_8_0 G.2_0" intLanes=":455_0_0 :455_1_0 :455_4_0 :455_5_0 :455_10_0 :455_11_0"/>
-    <junction id=":458_6_0" type="internal" x="-535.85" y="186.70" incLanes=":458_1_0 -E.1_0" intLanes=":458_3_0 :458_4_0 :458_5_0"/>
-    <junction id=":459_12_0" type="internal" x="-534.83" y="121.21" incLanes=":459_5_0 E.2_0" intLanes=":459_1_0 :459_2_0 :459_7_0 :459_8_0 :459_9_0 :459_10_0"/>
-    <junction id=":459_13_0" type="internal" x="-532.61" y="133.60" incLanes=":459_11_0 -E.3_0" intLanes=":459_1_0 :459_2_0 :459_3_0 :459_4_0 :459_7_0 :459_8_0"/>
-    <junction id=":460_12_0" type="internal" x="-534.67" y="-81.52" incLanes=":460_5_0 E.3_0" intLanes=":460_1_0 :460_2_0 :460_7_0 :460_8_0 :460_9_0 :460_10_0"/>
-    <junction id=":460_13_0" type="internal" x="-531.53" y="-70.84" incLanes=":460_11_0 -E.4_0" intLanes=":460_1_0 :460_2_0 :460_3_0 :460_4_0 :460_7_0 :460_8_0"/>
-    <junction id=":461_6_0" type="internal" x="-534.35" y="-155.30" incLanes=":461_1_0 E.4_0" intLanes=":461_3_0 :461_4_0 :461_5_0"/>
-    <junction id=":463_6_0" type="internal" x="-534.03" y="-232.60" incLanes=":463_1_0 E.5_0" intLanes=":463_3_0 :463_4_0 :463_5_0"/>
-    <junction id=":464_6_0" type="internal" x="-530.41" y="-305.82" incLanes=":464_5_0 -E.7_0" intLanes=":464_1_0 :464_2_0 :464_3_0"/>
-    <junction id=":469_6_0" type="internal" x="-1573.04" y="-421.91" incLanes=":469_3_0 -B.2_0" intLanes=":469_0_0 :469_1_0 :469_5_0"/>
-    <junction id=":470_12_0" type="internal" x="-1570.14" y="-277.51" incLanes=":470_5_0 -B.3_0" intLanes=":470_1_0 :470_2_0 :470_7_0 :470_8_0 :470_9_0 :470_10_0"/>
-    <junction id=":470_13_0" type="internal" x="-1568.10" y="-263.92" incLanes=":470_11_0 B.1_0" intLanes=":470_1_0 :470_2_0 :470_3_0 :470_4_0 :470_7_0 :470_8_0"/>
-    <junction id=":471_6_0" type="internal" x="-1568.12" y="-171.17" incLanes=":471_5_0 B.3_0" intLanes=":471_1_0 :471_2_0 :471_3_0"/>
-    <junction id=":472_12_0" type="internal" x="-1571.32" y="-85.51" incLanes=":472_5_0 -B.5_0" intLanes=":472_1_0 :472_2_0 :472_7_0 :472_8_0 :472_9_0 :472_10_0"/>
-    <junction id=":472_13_0" type="internal" x="-1568.15" y="-75.01" incLanes=":472_11_0 B.4_0" intLanes=":472_1_0 :472_2_0 :472_3_0 :472_4_0 :472_7_0 :472_8_0"/>
-    <junction id=":473_6_0" type="internal" x="-1568.76" y="-7.87" incLanes=":473_5_0 B.5_0" intLanes=":473_1_0 :473_2_0 :473_3_0"/>
-    <junction id=":474_6_0" type="internal" x="-1568.80" y="69.42" incLanes=":474_5_0 B.6_0" intLanes=":474_1_0 :474_2_0 :474_3_0"/>
-    <junction id=":476_12_0" type="internal" x="-1572.34" y="157.66" incLanes=":476_5_0 -B.8_0" intLanes=":476_1_0 :476_2_0 :476_7_0 :476_8_0 :476_9_0 :476_10_0"/>
-    <junction id=":476_13_0" type="internal" x="-1568.83" y="166.99" incLanes=":476_11_0 B.7_0" intLanes=":476_1_0 :476_2_0 :476_3_0 :476_4_0 :476_7_0 :476_8_0"/>
-    <junction id=":477_10_0" type="internal" x="-1570.26" y="267.43" incLanes=":477_8_0 B.8_0" intLanes=":477_1_0 :477_3_0 :477_4_0 :477_5_0 :477_6_0"/>
-    <junction id=":477_11_0" type="internal" x="-1568.95" y="268.07" incLanes=":477_9_0 B.8_0" intLanes=":477_1_0 :477_2_0 :477_5_0 :477_6_0"/>
-    <junction id=":479_12_0" type="internal" x="1077.10" y="-412.65" incLanes=":479_2_0 -B.11_0" intLanes=":479_4_0 :479_5_0 :479_6_0 :479_7_0 :479_10_0 :479_11_0"/>
-    <junction id=":479_13_0" type="internal" x="1066.36" y="-409.56" incLanes=":479_8_0 -B.10_0" intLanes=":479_0_0 :479_1_0 :479_4_0 :479_5_0 :479_10_0 :479_11_0"/>
-    <junction id=":480_12_0" type="internal" x="879.14" y="-413.96" incLanes=":480_2_0 -B.12_0" intLanes=":480_4_0 :480_5_0 :480_6_0 :480_7_0 :480_10_0 :480_11_0"/>
-    <junction id=":480_13_0" type="internal" x="867.54" y="-411.20" incLanes=":480_8_0 B.11_0" intLanes=":480_0_0 :480_1_0 :480_4_0 :480_5_0 :480_10_0 :480_11_0"/>
-    <junction id=":481_10_0" type="internal" x="828.08" y="-411.04" incLanes=":481_6_0 B.12_0" intLanes=":481_1_0 :481_2_0 :481_3_0 :481_4_0 :481_9_0"/>
-    <junction id=":481_11_0" type="internal" x="827.35" y="-409.85" incLanes=":481_7_0 B.12_0" intLanes=":481_0_0 :481_1_0 :481_3_0 :481_4_0 :481_9_0"/>
-    <junction id=":482_6_0" type="internal" x="780.87" y="-412.71" incLanes=":482_3_0 B.13_0" intLanes=":482_0_0 :482_1_0 :482_5_0"/>
-    <junction id=":483_18_0" type="internal" x="718.15" y="-415.02" incLanes=":483_6_0 -B.15_0" intLanes=":483_1_0 :483_2_0 :483_8_0 :483_9_0 :483_10_0 :483_11_0 :483_12_0 :483_16_0 :483_17_0"/>
-    <junction id=":483_19_0" type="internal" x="703.98" y="-412.99" incLanes=":483_13_0 B.14_0" intLanes=":483_1_0 :483_2_0 :483_3_0 :483_4_0 :483_5_0 :483_8_0 :483_9_0 :483_10_0 :483_16_0 :483_17_0"/>
-    <junction id=":483_20_0" type="internal" x="703.61" y="-412.26" incLanes=":483_14_0 B.14_0" intLanes=":483_0_0 :483_4_0 :483_5_0 :483_9_0 :483_10_0 :483_16_0 :483_17_0"/>
-    <junction id=":484_6_0" type="internal" x="640.75" y="-412.36" incLanes=":484_3_0 B.15_0" intLanes=":484_0_0 :484_1_0 :484_5_0"/>
-    <junction id=":485_12_0" type="internal" x="496.35" y="-416.09" incLanes=":485_2_0 -B.17_0" intLanes=":485_4_0 :485_5_0 :485_6_0 :485_7_0 :485_10_0 :485_11_0"/>
-    <junction id=":485_13_0" type="internal" x="482.78" y="-414.10" incLanes=":485_8_0 B.16_0" intLanes=":485_0_0 :485_1_0 :485_4_0 :485_5_0 :485_10_0 :485_11_0"/>
-    <junction id=":486_30_0" type="internal" x="369.69" y="-416.68" incLanes=":486_8_0 -B.18_0" intLanes=":486_1_0 :486_2_0 :486_10_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_15_0 :486_16_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
-    <junction id=":486_31_0" type="internal" x="353.47" y="-415.07" incLanes=":486_17_0 B.17_0" intLanes=":486_1_0 :486_2_0 :486_3_0 :486_4_0 :486_5_0 :486_6_0 :486_7_0 :486_10_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
-    <junction id=":486_32_0" type="internal" x="353.46" y="-415.05" incLanes=":486_18_0 B.17_0" intLanes=":486_0_0 :486_2_0 :486_4_0 :486_5_0 :486_6_0 :486_7_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
-    <junction id=":486_33_0" type="internal" x="353.41" y="-414.78" incLanes=":486_19_0 B.17_0" intLanes=":486_0_0 :486_5_0 :486_6_0 :486_7_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_27_0 :486_29_0"/>
-    <junction id=":486_34_0" type="internal" x="353.37" y="-414.73" incLanes=":486_20_0 B.17_0" intLanes=":486_0_0 :486_6_0 :486_7_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_24_0 :486_26_0 :486_27_0"/>
-    <junction id=":487_24_0" type="internal" x="229.13" y="-418.54" incLanes=":487_7_0 -B.19_0" intLanes=":487_1_0 :487_2_0 :487_9_0 :487_10_0 :487_11_0 :487_12_0 :487_13_0 :487_14_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
-    <junction id=":487_25_0" type="internal" x="215.39" y="-415.62" incLanes=":487_15_0 B.18_0" intLanes=":487_0_0 :487_2_0 :487_3_0 :487_5_0 :487_6_0 :487_9_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
-    <junction id=":487_26_0" type="internal" x="215.39" y="-415.62" incLanes=":487_16_0 B.18_0" intLanes=":487_1_0 :487_2_0 :487_3_0 :487_4_0 :487_5_0 :487_6_0 :487_9_0 :487_10_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
-    <junction id=":487_27_0" type="internal" x="215.35" y="-415.51" incLanes=":487_17_0 B.18_0" intLanes=":487_0_0 :487_5_0 :487_6_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_21_0"/>
-    <junction id=":488_12_0" type="internal" x="84.26" y="-418.20" incLanes=":488_2_0 -B.20_0" intLanes=":488_4_0 :488_5_0 :488_6_0 :488_7_0 :488_10_0 :488_11_0"/>
-    <junction id=":488_13_0" type="internal" x="73.57" y="-415.07" incLanes=":488_8_0 B.19_0" intLanes=":488_0_0 :488_1_0 :488_4_0 :488_5_0 :488_10_0 :488_11_0"/>
-    <junction id=":489_6_0" type="internal" x="-176.28" y="-416.74" incLanes=":489_3_0 B.20_0" intLanes=":489_0_0 :489_1_0 :489_5_0"/>
-    <junction id=":490_12_0" type="internal" x="-226.35" y="-422.81" incLanes=":490_5_0 F.2_0" intLanes=":490_1_0 :490_2_0 :490_7_0 :490_8_0 :490_9_0 :490_10_0"/>
-    <junction id=":490_13_0" type="internal" x="-223.79" y="-412.17" incLanes=":490_11_0 -F.10_0" intLanes=":490_1_0 :490_2_0 :490_3_0 :490_4_0 :490_7_0 :490_8_0"/>
-    <junction id=":492_12_0" type="internal" x="-532.91" y="-423.15" incLanes=":492_5_0 E.7_0" intLanes=":492_1_0 :492_2_0 :492_7_0 :492_8_0 :492_9_0 :492_10_0"/>
-    <junction id=":492_13_0" type="internal" x="-529.77" y="-412.52" incLanes=":492_11_0 -E.8_0" intLanes=":492_1_0 :492_2_0 :492_3_0 :492_4_0 :492_7_0 :492_8_0"/>
-    <junction id=":493_6_0" type="internal" x="-624.69" y="-416.16" incLanes=":493_3_0 B.23_0" intLanes=":493_0_0 :493_1_0 :493_5_0"/>
-    <junction id=":494_6_0" type="internal" x="-704.77" y="-416.83" incLanes=":494_5_0 B.24_0" intLanes=":494_1_0 :494_2_0 :494_3_0"/>
-    <junction id=":495_6_0" type="internal" x="-772.39" y="-416.46" incLanes=":495_5_0 B.25_0" intLanes=":495_1_0 :495_2_0 :495_3_0"/>
-    <junction id=":496_12_0" type="internal" x="-871.49" y="-425.26" incLanes=":496_5_0 -D.1_0" intLanes=":496_1_0 :496_2_0 :496_7_0 :496_8_0 :496_9_0 :496_10_0"/>
-    <junction id=":496_13_0" type="internal" x="-868.39" y="-414.50" incLanes=":496_11_0 -D.2_0" intLanes=":496_1_0 :496_2_0 :496_3_0 :496_4_0 :496_7_0 :496_8_0"/>
-    <junction id=":497_12_0" type="internal" x="-1224.33" y="-423.60" incLanes=":497_2_0 -B.28_0" intLanes=":497_4_0 :497_5_0 :497_6_0 :497_7_0 :497_10_0 :497_11_0"/>
-    <junction id=":497_13_0" type="internal" x="-1235.03" y="-420.47" incLanes=":497_8_0 B.27_0" intLanes=":497_0_0 :497_1_0 :497_4_0 :497_5_0 :497_10_0 :497_11_0"/>
-    <junction id=":498_12_0" type="internal" x="-1465.71" y="-424.52" incLanes=":498_2_0 B.2_0" intLanes=":498_4_0 :498_5_0 :498_6_0 :498_7_0 :498_10_0 :498_11_0"/>
-    <junction id=":498_13_0" type="internal" x="-1477.22" y="-421.83" incLanes=":498_8_0 B.28_0" intLanes=":498_0_0 :498_1_0 :498_4_0 :498_5_0 :498_10_0 :498_11_0"/>
-    <junction id=":500_12_0" type="internal" x="1423.91" y="-401.56" incLanes=":500_2_0 B.10_0" intLanes=":500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_10_0 :500_11_0"/>
-    <junction id=":500_13_0" type="internal" x="1413.84" y="-398.58" incLanes=":500_8_0 -B.29_0" intLanes=":500_0_0 :500_1_0 :500_4_0 :500_5_0 :500_10_0 :500_11_0"/>
-    <junction id=":502_12_0" type="internal" x="1595.25" y="-383.54" incLanes=":502_2_0 -LINK29.1_0" intLanes=":502_4_0 :502_5_0 :502_6_0 :502_7_0 :502_10_0 :502_11_0"/>
-    <junction id=":502_13_0" type="internal" x="1587.29" y="-397.52" incLanes=":502_8_0 -B.30_0" intLanes=":502_0_0 :502_1_0 :502_4_0 :502_5_0 :502_10_0 :502_11_0"/>
-    <junction id=":505_6_0" type="internal" x="1628.57" y="373.01" incLanes=":505_1_0 -B.32_0" intLanes=":505_3_0 :505_4_0 :505_5_0"/>
-    <junction id=":506_6_0" type="internal" x="1630.00" y="32.08" incLanes=":506_5_0 -B.33_0" intLanes=":506_1_0 :506_2_0 :506_3_0"/>
-    <junction id=":507_6_0" type="internal" x="1630.18" y="-65.97" incLanes=":507_5_0 -B.34_0" intLanes=":507_1_0 :507_2_0 :507_3_0"/>
-    <junction id=":508_6_0" type="internal" x="1631.06" y="-209.08" incLanes=":508_5_0 B.30_0" intLanes=":508_1_0 :508_2_0 :508_3_0"/>
-    <junction id=":511_10_0" type="internal" x="1035.15" y="421.98" incLanes=":511_2_0 -B.36_0" intLanes=":511_4_0 :511_5_0 :511_6_0 :511_7_0 :511_8_0 :511_9_0"/>
-    <junction id=":512_6_0" type="internal" x="1073.97" y="422.11" incLanes=":512_1_0 B.35_0" intLanes=":512_3_0 :512_4_0 :512_5_0"/>
-    <junction id=":513_12_0" type="internal" x="1420.72" y="423.80" incLanes=":513_5_0 B.37_0" intLanes=":513_1_0 :513_2_0 :513_7_0 :513_8_0 :513_9_0 :513_10_0"/>
-    <junction id=":513_13_0" type="internal" x="1410.01" y="426.91" incLanes=":513_11_0 B.31_0" intLanes=":513_1_0 :513_2_0 :513_3_0 :513_4_0 :513_7_0 :513_8_0"/>
-    <junction id=":514_18_0" type="internal" x="1415.28" y="321.44" incLanes=":514_10_0 L.9_0" intLanes=":514_1_0 :514_3_0 :514_5_0 :514_12_0 :514_13_0 :514_14_0"/>
-    <junction id=":514_19_0" type="internal" x="1417.58" y="332.91" incLanes=":514_15_0 -L.11_0" intLanes=":514_1_0 :514_3_0 :514_5_0 :514_6_0 :514_7_0 :514_8_0 :514_9_0 :514_12_0"/>
-    <junction id=":514_20_0" type="internal" x="1417.72" y="333.02" incLanes=":514_16_0 -L.11_0" intLanes=":514_1_0 :514_3_0 :514_4_0 :514_5_0 :514_7_0 :514_8_0 :514_9_0 :514_12_0"/>
-    <junction id=":514_21_0" type="internal" x="1418.86" y="333.68" incLanes=":514_17_0 -L.11_0" intLanes=":514_1_0 :514_2_0 :514_3_0 :514_4_0 :514_5_0 :514_8_0 :514_9_0 :514_12_0"/>
-    <junction id=":515_10_0" type="internal" x="1415.92" y="225.08" incLanes=":515_4_0 L.11_0" intLanes=":515_1_0 :515_6_0 :515_7_0 :515_8_0"/>
-    <junction id=":515_11_0" type="internal" x="1419.20" y="235.00" incLanes=":515_9_0 -L.12_0" intLanes=":515_1_0 :515_2_0 :515_3_0 :515_6_0"/>
-    <junction id=":516_18_0" type="internal" x="1418.06" y="138.85" incLanes=":516_4_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_10_0 :516_12_0 :516_13_0 :516_14_0 :516_15_0 :516_16_0"/>
-    <junction id=":516_19_0" type="internal" x="1417.93" y="138.76" incLanes=":516_5_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_10_0 :516_11_0 :516_12_0 :516_14_0 :516_15_0 :516_16_0"/>
-    <junction id=":516_20_0" type="internal" x="1416.81" y="138.11" incLanes=":516_6_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_9_0 :516_10_0 :516_11_0 :516_12_0 :516_15_0 :516_16_0"/>
-    <junction id=":516_21_0" type="internal" x="1420.31" y="150.40" incLanes=":516_17_0 L.7_0" intLanes=":516_1_0 :516_2_0 :516_3_0 :516_8_0 :516_10_0 :516_12_0"/>
-    <junction id=":519_6_0" type="internal" x="242.22" y="451.33" incLanes=":519_3_0 -B.39_0" intLanes=":519_0_0 :519_1_0 :519_5_0"/>
-    <junction id=":520_6_0" type="internal" x="432.89" y="452.39" incLanes=":520_3_0 -B.40_0" intLanes=":520_0_0 :520_1_0 :520_5_0"/>
-    <junction id=":521_12_0" type="internal" x="649.23" y="451.32" incLanes=":521_2_0 B.40_0" intLanes=":521_4_0 :521_5_0 :521_6_0 :521_7_0 :521_10_0 :521_11_0"/>
-    <junction id=":521_13_0" type="internal" x="635.95" y="453.49" incLanes=":521_8_0 -B.41_0" intLanes=":521_0_0 :521_1_0 :521_4_0 :521_5_0 :521_10_0 :521_11_0"/>
-    <junction id=":522_6_0" type="internal" x="713.70" y="449.70" incLanes=":522_1_0 B.41_0" intLanes=":522_3_0 :522_4_0 :522_5_0"/>
-    <junction id=":524_14_0" type="internal" x="180.99" y="440.56" incLanes=":524_1_0 -B.42_0" intLanes=":524_5_0 :524_7_0 :524_9_0 :524_10_0 :524_11_0 :524_12_0 :524_13_0"/>
-    <junction id=":524_15_0" type="internal" x="181.17" y="440.33" incLanes=":524_2_0 -B.42_0" intLanes=":524_5_0 :524_7_0 :524_8_0 :524_9_0 :524_11_0 :524_12_0 :524_13_0"/>
-    <junction id=":524_16_0" type="internal" x="181.91" y="439.27" incLanes=":524_3_0 -B.42_0" intLanes=":524_5_0 :524_6_0 :524_7_0 :524_8_0 :524_12_0 :524_13_0"/>
-    <junction id=":525_6_0" type="internal" x="-407.40" y="435.66" incLanes=":525_1_0 -B.44_0" intLanes=":525_3_0 :525_4_0 :525_5_0"/>
-    <junction id=":526_6_0" type="internal" x="-289.13" y="435.46" incLanes=":526_1_0 B.43_0" intLanes=":526_3_0 :526_4_0 :526_5_0"/>
-    <junction id=":527_6_0" type="internal" x="-197.19" y="435.37" incLanes=":527_1_0 B.45_0" intLanes=":527_3_0 :527_4_0 :527_5_0"/>
-    <junction id=":532_6_0" type="internal" x="-460.76" y="415.80" incLanes=":532_1_0 -B.47_0" intLanes=":532_3_0 :532_4_0 :532_5_0"/>
-    <junction id=":533_12_0" type="internal" x="-1566.77" y="405.02" incLanes=":533_2_0 -LINK56.6_0" intLanes=":533_4_0 :533_5_0 :533_6_0 :533_7_0 :533_10_0 :533_11_0"/>
-    <junction id=":533_13_0" type="internal" x="-1577.46" y="408.13" incLanes=":533_8_0 -B.48_0" intLanes=":533_0_0 :533_1_0 :533_4_0 :533_5_0 :533_10_0 :533_11_0"/>
-    <junction id=":534_12_0" type="internal" x="-1228.69" y="406.88" incLanes=":534_2_0 B.48_0" intLanes=":534_4_0 :534_5_0 :534_6_0 :534_7_0 :534_10_0 :534_11_0"/>
-    <junction id=":534_13_0" type="internal" x="-1239.42" y="409.98" incLanes=":534_8_0 -B.49_0" intLanes=":534_0_0 :534_1_0 :534_4_0 :534_5_0 :534_10_0 :534_11_0"/>
-    <junction id=":535_18_0" type="internal" x="-1233.54" y="286.57" incLanes=":535_4_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_10_0 :535_12_0 :535_13_0 :535_14_0 :535_15_0 :535_16_0"/>
-    <junction id=":535_19_0" type="internal" x="-1233.68" y="286.47" incLanes=":535_5_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_10_0 :535_11_0 :535_12_0 :535_14_0 :535_15_0 :535_16_0"/>
-    <junction id=":535_20_0" type="internal" x="-1234.78" y="285.82" incLanes=":535_6_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_9_0 :535_10_0 :535_11_0 :535_12_0 :535_15_0 :535_16_0"/>
-    <junction id=":535_21_0" type="internal" x="-1231.33" y="298.25" incLanes=":535_17_0 -C.5_0" intLanes=":535_1_0 :535_2_0 :535_3_0 :535_8_0 :535_10_0 :535_12_0"/>
-    <junction id=":536_18_0" type="internal" x="-1231.02" y="217.63" incLanes=":536_4_0 -C.6_0" intLanes=":536_6_0 :536_7_0 :536_8_0 :536_13_0 :536_15_0 :536_17_0"/>
-    <junction id=":536_19_0" type="internal" x="-1233.13" y="204.63" incLanes=":536_9_0 C.5_0" intLanes=":536_0_0 :536_1_0 :536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_15_0 :536_17_0"/>
-    <junction id=":536_20_0" type="internal" x="-1233.78" y="204.46" incLanes=":536_10_0 C.5_0" intLanes=":536_1_0 :536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_15_0 :536_16_0 :536_17_0"/>
-    <junction id=":536_21_0" type="internal" x="-1234.36" y="204.19" incLanes=":536_11_0 C.5_0" intLanes=":536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_14_0 :536_15_0 :536_16_0 :536_17_0"/>
-    <junction id=":537_14_0" type="internal" x="-1230.81" y="126.03" incLanes=":537_3_0 -C.7_0" intLanes=":537_5_0 :537_6_0 :537_7_0 :537_11_0 :537_13_0"/>
-    <junction id=":537_15_0" type="internal" x="-1233.47" y="114.81" incLanes=":537_8_0 C.6_0" intLanes=":537_0_0 :537_1_0 :537_2_0 :537_5_0 :537_11_0 :537_13_0"/>
-    <junction id=":537_16_0" type="internal" x="-1234.76" y="114.32" incLanes=":537_9_0 C.6_0" intLanes=":537_1_0 :537_2_0 :537_5_0 :537_11_0 :537_12_0 :537_13_0"/>
-    <junction id=":538_14_0" type="internal" x="-1233.11" y="35.49" incLanes=":538_5_0 C.7_0" intLanes=":538_0_0 :538_1_0 :538_2_0 :538_3_0 :538_9_0 :538_11_0 :538_13_0"/>
-    <junction id=":538_15_0" type="internal" x="-1234.11" y="35.13" incLanes=":538_6_0 C.7_0" intLanes=":538_1_0 :538_2_0 :538_3_0 :538_9_0 :538_11_0 :538_12_0 :538_13_0"/>
-    <junction id=":538_16_0" type="internal" x="-1234.51" y="34.91" incLanes=":538_7_0 C.7_0" intLanes=":538_2_0 :538_3_0 :538_9_0 :538_10_0 :538_11_0 :538_12_0"/>
-    <junction id=":539_14_0" type="internal" x="-1232.78" y="-47.77" incLanes=":539_4_0 C.8_0" intLanes=":539_1_0 :539_7_0 :539_9_0 :539_10_0 :539_11_0 :539_12_0"/>
-    <junction id=":539_15_0" type="internal" x="-1234.10" y="-48.56" incLanes=":539_5_0 C.8_0" intLanes=":539_1_0 :539_7_0 :539_8_0 :539_9_0 :539_11_0 :539_12_0"/>
-    <junction id=":539_16_0" type="internal" x="-1231.41" y="-33.99" incLanes=":539_13_0 -C.9_0" intLanes=":539_1_0 :539_2_0 :539_3_0 :539_7_0 :539_9_0"/>
-    <junction id=":540_14_0" type="internal" x="-1230.43" y="-74.78" incLanes=":540_3_0 -C.10_0" intLanes=":540_5_0 :540_6_0 :540_7_0 :540_11_0 :540_13_0"/>
-    <junction id=":540_15_0" type="internal" x="-1232.72" y="-86.68" incLanes=":540_8_0 C.9_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_5_0 :540_11_0 :540_13_0"/>
-    <junction id=":540_16_0" type="internal" x="-1234.03" y="-87.21" incLanes=":540_9_0 C.9_0" intLanes=":540_1_0 :540_2_0 :540_5_0 :540_11_0 :540_12_0 :540_13_0"/>
-    <junction id=":542_10_0" type="internal" x="-1229.93" y="-152.72" incLanes=":542_2_0 -C.11_0" intLanes=":542_4_0 :542_5_0 :542_6_0 :542_9_0"/>
-    <junction id=":542_11_0" type="internal" x="-1232.97" y="-163.59" incLanes=":542_7_0 C.10_0" intLanes=":542_0_0 :542_1_0 :542_4_0 :542_9_0"/>
-    <junction id=":543_10_0" type="internal" x="-1231.90" y="-228.06" incLanes=":543_4_0 C.11_0" intLanes=":543_1_0 :543_6_0 :543_7_0 :543_8_0"/>
-    <junction id=":543_11_0" type="internal" x="-1229.00" y="-217.11" incLanes=":543_9_0 -C.12_0" intLanes=":543_1_0 :543_2_0 :543_3_0 :543_6_0"/>
-    <junction id=":544_10_0" type="internal" x="-1229.25" y="-303.22" incLanes=":544_2_0 C.1_0" intLanes=":544_4_0 :544_5_0 :544_6_0 :544_9_0"/>
-    <junction id=":544_11_0" type="internal" x="-1232.25" y="-314.14" incLanes=":544_7_0 C.12_0" intLanes=":544_0_0 :544_1_0 :544_4_0 :544_9_0"/>
-    <junction id=":545_12_0" type="internal" x="-868.84" y="408.74" incLanes=":545_2_0 B.49_0" intLanes=":545_4_0 :545_5_0 :545_6_0 :545_7_0 :545_10_0 :545_11_0"/>
-    <junction id=":545_13_0" type="internal" x="-879.55" y="411.86" incLanes=":545_8_0 -B.50_0" intLanes=":545_0_0 :545_1_0 :545_4_0 :545_5_0 :545_10_0 :545_11_0"/>
-    <junction id=":546_6_0" type="internal" x="-874.60" y="303.93" incLanes=":546_1_0 D.4_0" intLanes=":546_3_0 :546_4_0 :546_5_0"/>
-    <junction id=":548_6_0" type="internal" x="-874.61" y="213.16" incLanes=":548_1_0 D.5_0" intLanes=":548_3_0 :548_4_0 :548_5_0"/>
-    <junction id=":549_6_0" type="internal" x="-871.02" y="177.25" incLanes=":549_5_0 -D.7_0" intLanes=":549_1_0 :549_2_0 :549_3_0"/>
-    <junction id=":550_10_0" type="internal" x="-873.25" y="124.15" incLanes=":550_4_0 D.7_0" intLanes=":550_1_0 :550_6_0 :550_7_0 :550_8_0"/>
-    <junction id=":550_11_0" type="internal" x="-870.31" y="134.12" incLanes=":550_9_0 -D.8_0" intLanes=":550_1_0 :550_2_0 :550_3_0 :550_6_0"/>
-    <junction id=":551_6_0" type="internal" x="-873.79" y="19.61" incLanes=":551_3_0 D.8_0" intLanes=":551_0_0 :551_1_0 :551_5_0"/>
-    <junction id=":552_10_0" type="internal" x="-873.19" y="-78.17" incLanes=":552_4_0 D.9_0" intLanes=":552_1_0 :552_6_0 :552_7_0 :552_8_0"/>
-    <junction id=":552_11_0" type="internal" x="-870.00" y="-68.03" incLanes=":552_9_0 -D.10_0" intLanes=":552_1_0 :552_2_0 :552_3_0 :552_6_0"/>
-    <junction id=":554_6_0" type="internal" x="-872.28" y="-158.39" incLanes=":554_1_0 D.10_0" intLanes=":554_3_0 :554_4_0 :554_5_0"/>
-    <junction id=":555_10_0" type="internal" x="-869.91" y="-216.45" incLanes=":555_2_0 -D.12_0" intLanes=":555_4_0 :555_5_0 :555_6_0 :555_9_0"/>
-    <junction id=":555_11_0" type="internal" x="-872.27" y="-228.62" incLanes=":555_7_0 D.11_0" intLanes=":555_0_0 :555_1_0 :555_4_0 :555_9_0"/>
-    <junction id=":556_6_0" type="internal" x="-871.85" y="-309.72" incLanes=":556_1_0 D.12_0" intLanes=":556_3_0 :556_4_0 :556_5_0"/>
-    <junction id=":557_6_0" type="internal" x="-616.89" y="409.96" incLanes=":557_1_0 B.50_0" intLanes=":557_3_0 :557_4_0 :557_5_0"/>
-    <junction id=":558_12_0" type="internal" x="-567.76" y="407.93" incLanes=":558_5_0 -E.9_0" intLanes=":558_1_0 :558_2_0 :558_7_0 :558_8_0 :558_9_0 :558_10_0"/>
-    <junction id=":558_13_0" type="internal" x="-564.73" y="417.99" incLanes=":558_11_0 E.1_0" intLanes=":558_1_0 :558_2_0 :558_3_0 :558_4_0 :558_7_0 :558_8_0"/>
-    <junction id=":559_12_0" type="internal" x="-1648.89" y="-529.52" incLanes=":559_5_0 -A.1_0" intLanes=":559_1_0 :559_2_0 :559_7_0 :559_8_0 :559_9_0 :559_10_0"/>
-    <junction id=":559_13_0" type="internal" x="-1645.75" y="-518.85" incLanes=":559_11_0 -N10.1h_0" intLanes=":559_1_0 :559_2_0 :559_3_0 :559_4_0 :559_7_0 :559_8_0"/>
-    <junction id=":560_12_0" type="internal" x="-1642.50" y="-425.44" incLanes=":560_2_0 LINK53.1_0" intLanes=":560_4_0 :560_5_0 :560_6_0 :560_7_0 :560_10_0 :560_11_0"/>
-    <junction id=":560_13_0" type="internal" x="-1653.18" y="-422.30" incLanes=":560_8_0 LINK53.2_0" intLanes=":560_0_0 :560_1_0 :560_4_0 :560_5_0 :560_10_0 :560_11_0"/>
-    <junction id=":561_12_0" type="internal" x="-1643.29" y="-274.30" incLanes=":561_2_0 Y.6_0" intLanes=":561_4_0 :561_5_0 :561_6_0 :561_7_0 :561_10_0 :561_11_0"/>
-    <junction id=":561_13_0" type="internal" x="-1654.02" y="-271.20" incLanes=":561_8_0 Y.7_0" intLanes=":561_0_0 :561_1_0 :561_4_0 :561_5_0 :561_10_0 :561_11_0"/>
-    <junction id=":562_6_0" type="internal" x="-1651.96" y="-145.38" incLanes=":562_3_0 -A.5_0" intLanes=":562_0_0 :562_1_0 :562_5_0"/>
-    <junction id=":563_24_0" type="internal" x="-1650.87" y="-85.94" incLanes=":563_7_0 -A.6_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_17_0 :563_18_0 :563_19_0 :563_20_0 :563_21_0 :563_22_0"/>
-    <junction id=":563_25_0" type="internal" x="-1651.23" y="-86.15" incLanes=":563_8_0 -A.6_0" intLanes=":563_2_0 :563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_16_0 :563_18_0 :563_20_0 :563_21_0 :563_22_0"/>
-    <junction id=":563_26_0" type="internal" x="-1652.31" y="-86.71" incLanes=":563_9_0 -A.6_0" intLanes=":563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_13_0 :563_15_0 :563_16_0 :563_21_0 :563_22_0"/>
-    <junction id=":563_27_0" type="internal" x="-1647.26" y="-74.96" incLanes=":563_23_0 A.5_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0 :563_5_0 :563_6_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_17_0 :563_18_0"/>
-    <junction id=":564_10_0" type="internal" x="-1651.36" y="-0.78" incLanes=":564_1_0 -A.7_0" intLanes=":564_4_0 :564_6_0 :564_7_0 :564_8_0 :564_9_0"/>
-    <junction id=":564_11_0" type="internal" x="-1652.36" y="-1.26" incLanes=":564_2_0 -A.7_0" intLanes=":564_4_0 :564_5_0 :564_6_0 :564_8_0 :564_9_0"/>
-    <junction id=":565_6_0" type="internal" x="-1651.34" y="66.76" incLanes=":565_1_0 -A.8_0" intLanes=":565_3_0 :565_4_0 :565_5_0"/>
-    <junction id=":566_6_0" type="internal" x="-1652.23" y="93.34" incLanes=":566_3_0 -A.9_0" intLanes=":566_0_0 :566_1_0 :566_5_0"/>
-    <junction id=":567_12_0" type="internal" x="-1652.69" y="158.31" incLanes=":567_5_0 -A.10_0" intLanes=":567_1_0 :567_2_0 :567_7_0 :567_8_0 :567_9_0 :567_10_0"/>
-    <junction id=":567_13_0" type="internal" x="-1649.49" y="168.75" incLanes=":567_11_0 A.9_0" intLanes=":567_1_0 :567_2_0 :567_3_0 :567_4_0 :567_7_0 :567_8_0"/>
-    <junction id=":568_6_0" type="internal" x="-1653.34" y="210.20" incLanes=":568_1_0 -A.11_0" intLanes=":568_3_0 :568_4_0 :568_5_0"/>
-    <junction id=":569_6_0" type="internal" x="-1654.27" y="245.57" incLanes=":569_3_0 -A.12_0" intLanes=":569_0_0 :569_1_0 :569_5_0"/>
-    <junction id=":570_6_0" type="internal" x="-1653.68" y="308.45" incLanes=":570_3_0 -A.13_0" intLanes=":570_0_0 :570_1_0 :570_5_0"/>
-    <junction id=":571_12_0" type="internal" x="-1653.76" y="400.53" incLanes=":571_5_0 -A.14_0" intLanes=":571_1_0 :571_2_0 :571_7_0 :571_8_0 :571_9_0 :571_10_0"/>
-    <junction id=":571_13_0" type="internal" x="-1650.64" y="411.32" incLanes=":571_11_0 A.13_0" intLanes=":571_1_0 :571_2_0 :571_3_0 :571_4_0 :571_7_0 :571_8_0"/>
-    <junction id=":572_6_0" type="internal" x="-1840.26" y="401.39" incLanes=":572_1_0 LINK56.5_0" intLanes=":572_3_0 :572_4_0 :572_5_0"/>
-    <junction id=":573_6_0" type="internal" x="1729.96" y="-511.19" incLanes=":573_1_0 -A.16_0" intLanes=":573_3_0 :573_4_0 :573_5_0"/>
-    <junction id=":574_12_0" type="internal" x="1581.73" y="-508.35" incLanes=":574_2_0 -A.17_0" intLanes=":574_4_0 :574_5_0 :574_6_0 :574_7_0 :574_10_0 :574_11_0"/>
-    <junction id=":574_13_0" type="internal" x="1571.03" y="-505.24" incLanes=":574_8_0 A.15_0" intLanes=":574_0_0 :574_1_0 :574_4_0 :574_5_0 :574_10_0 :574_11_0"/>
-    <junction id=":576_12_0" type="internal" x="1425.35" y="-509.28" incLanes=":576_2_0 -A.18_0" intLanes=":576_4_0 :576_5_0 :576_6_0 :576_7_0 :576_10_0 :576_11_0"/>
-    <junction id=":576_13_0" type="internal" x="1414.68" y="-506.15" incLanes=":576_8_0 A.17_0" intLanes=":576_0_0 :576_1_0 :576_4_0 :576_5_0 :576_10_0 :576_11_0"/>
-    <junction id=":578_6_0" type="internal" x="1067.04" y="-508.33" incLanes=":578_3_0 A.18_0" intLanes=":578_0_0 :578_1_0 :578_5_0"/>
-    <junction id=":579_6_0" type="internal" x="989.33" y="-512.12" incLanes=":579_1_0 -A.20_0" intLanes=":579_3_0 :579_4_0 :579_5_0"/>
-    <junction id=":580_6_0" type="internal" x="868.84" y="-509.00" incLanes=":580_3_0 A.20_0" intLanes=":580_0_0 :580_1_0 :580_5_0"/>
-    <junction id=":581_6_0" type="internal" x="707.50" y="-510.13" incLanes=":581_3_0 A.21_0" intLanes=":581_0_0 :581_1_0 :581_5_0"/>
-    <junction id=":582_6_0" type="internal" x="487.02" y="-511.08" incLanes=":582_3_0 A.22_0" intLanes=":582_0_0 :582_1_0 :582_5_0"/>
-    <junction id=":583_6_0" type="internal" x="360.58" y="-512.21" incLanes=":583_3_0 A.23_0" intLanes=":583_0_0 :583_1_0 :583_5_0"/>
-    <junction id=":584_6_0" type="internal" x="319.27" y="-515.58" incLanes=":584_1_0 -A.25_0" intLanes=":584_3_0 :584_4_0 :584_5_0"/>
-    <junction id=":585_6_0" type="internal" x="218.41" y="-512.76" incLanes=":585_3_0 A.25_0" intLanes=":585_0_0 :585_1_0 :585_5_0"/>
-    <junction id=":586_12_0" type="internal" x="108.78" y="-515.47" incLanes=":586_2_0 -A.27_0" intLanes=":586_4_0 :586_5_0 :586_6_0 :586_7_0 :586_10_0 :586_11_0"/>
-    <junction id=":586_13_0" type="internal" x="91.94" y="-514.61" incLanes=":586_8_0 A.26_0" intLanes=":586_0_0 :586_1_0 :586_4_0 :586_5_0 :586_10_0 :586_11_0"/>
-    <junction id=":587_6_0" type="internal" x="-229.34" y="-515.10" incLanes=":587_3_0 A.27_0" intLanes=":587_0_0 :587_1_0 :587_5_0"/>
-    <junction id=":588_12_0" type="internal" x="-525.40" y="-519.85" incLanes=":588_2_0 -A.29_0" intLanes=":588_4_0 :588_5_0 :588_6_0 :588_7_0 :588_10_0 :588_11_0"/>
-    <junction id=":588_13_0" type="internal" x="-536.08" y="-516.72" incLanes=":588_8_0 A.28_0" intLanes=":588_0_0 :588_1_0 :588_4_0 :588_5_0 :588_10_0 :588_11_0"/>
-    <junction id=":589_6_0" type="internal" x="-874.61" y="-518.50" incLanes=":589_3_0 A.29_0" intLanes=":589_0_0 :589_1_0 :589_5_0"/>
-    <junction id=":590_6_0" type="internal" x="-966.07" y="-522.11" incLanes=":590_1_0 -A.31_0" intLanes=":590_3_0 :590_4_0 :590_5_0"/>
-    <junction id=":591_6_0" type="internal" x="-1234.56" y="-520.30" incLanes=":591_3_0 A.31_0" intLanes=":591_0_0 :591_1_0 :591_5_0"/>
-    <junction id=":592_12_0" type="internal" x="-1465.11" y="-524.78" incLanes=":592_2_0 A.2_0" intLanes=":592_4_0 :592_5_0 :592_6_0 :592_7_0 :592_10_0 :592_11_0"/>
-    <junction id=":592_13_0" type="internal" x="-1475.80" y="-521.65" incLanes=":592_8_0 A.32_0" intLanes=":592_0_0 :592_1_0 :592_4_0 :592_5_0 :592_10_0 :592_11_0"/>
-    <junction id=":594_12_0" type="internal" x="1736.77" y="-392.03" incLanes=":594_2_0 LINK28.3_0" intLanes=":594_4_0 :594_5_0 :594_6_0 :594_7_0 :594_10_0 :594_11_0"/>
-    <junction id=":594_13_0" type="internal" x="1726.11" y="-388.83" incLanes=":594_8_0 LINK28.2_0" intLanes=":594_0_0 :594_1_0 :594_4_0 :594_5_0 :594_10_0 :594_11_0"/>
-    <junction id=":597_6_0" type="internal" x="1740.17" y="-282.87" incLanes=":597_1_0 A.33_0" intLanes=":597_3_0 :597_4_0 :597_5_0"/>
-    <junction id=":600_6_0" type="internal" x="1728.13" y="-76.34" incLanes=":600_1_0 -A.35_0" intLanes=":600_3_0 :600_4_0 :600_5_0"/>
-    <junction id=":601_6_0" type="internal" x="1728.14" y="-219.66" incLanes=":601_1_0 A.36_0" intLanes=":601_3_0 :601_4_0 :601_5_0"/>
-    <junction id=":604_6_0" type="internal" x="1745.35" y="522.67" incLanes=":604_1_0 -A.40_0" intLanes=":604_3_0 :604_4_0 :604_5_0"/>
-    <junction id=":605_12_0" type="internal" x="1746.18" y="367.21" incLanes=":605_2_0 LINK21.2_0" intLanes=":605_4_0 :605_5_0 :605_6_0 :605_7_0 :605_10_0 :605_11_0"/>
-    <junction id=":605_13_0" type="internal" x="1735.53" y="370.31" incLanes=":605_8_0 -LINK21.3_0" intLanes=":605_0_0 :605_1_0 :605_4_0 :605_5_0 :605_10_0 :605_11_0"/>
-    <junction id=":606_6_0" type="internal" x="1741.89" y="186.24" incLanes=":606_5_0 A.38_0" intLanes=":606_1_0 :606_2_0 :606_3_0"/>
-    <junction id=":607_6_0" type="internal" x="1276.45" y="524.07" incLanes=":607_5_0 -A.42_0" intLanes=":607_1_0 :607_2_0 :607_3_0"/>
-    <junction id=":608_6_0" type="internal" x="1420.65" y="521.15" incLanes=":608_1_0 A.42_0" intLanes=":608_3_0 :608_4_0 :608_5_0"/>
-    <junction id=":609_6_0" type="internal" x="1620.65" y="525.24" incLanes=":609_3_0 A.40_0" intLanes=":609_0_0 :609_1_0 :609_5_0"/>
-    <junction id=":613_6_0" type="internal" x="17.74" y="524.32" incLanes=":613_1_0 -A.45_0" intLanes=":613_3_0 :613_4_0 :613_5_0"/>
-    <junction id=":614_6_0" type="internal" x="21.86" y="524.45" incLanes=":614_3_0 -A.47_0" intLanes=":614_0_0 :614_1_0 :614_5_0"/>
-    <junction id=":615_6_0" type="internal" x="62.57" y="526.06" incLanes=":615_5_0 -A.48_0" intLanes=":615_1_0 :615_2_0 :615_3_0"/>
-    <junction id=":616_6_0" type="internal" x="252.76" y="524.27" incLanes=":616_1_0 A.48_0" intLanes=":616_3_0 :616_4_0 :616_5_0"/>
-    <junction id=":617_12_0" type="internal" x="443.25" y="525.28" incLanes=":617_2_0 A.49_0" intLanes=":617_4_0 :617_5_0 :617_6_0 :617_7_0 :617_10_0 :617_11_0"/>
-    <junction id=":617_13_0" type="internal" x="432.56" y="528.40" incLanes=":617_8_0 -A.50_0" intLanes=":617_0_0 :617_1_0 :617_4_0 :617_5_0 :617_10_0 :617_11_0"/>
-    <junction id=":618_12_0" type="internal" x="639.23" y="522.80" incLanes=":618_5_0 -LINK13.2_0" intLanes=":618_1_0 :618_2_0 :618_7_0 :618_8_0 :618_9_0 :618_10_0"/>
-    <junction id=":618_13_0" type="internal" x="642.35" y="533.48" incLanes=":618_11_0 LINK13.1_0" intLanes=":618_1_0 :618_2_0 :618_3_0 :618_4_0 :618_7_0 :618_8_0"/>
-    <junction id=":619_6_0" type="internal" x="906.18" y="531.53" incLanes=":619_5_0 -A.52_0" intLanes=":619_1_0 :619_2_0 :619_3_0"/>
-    <junction id=":620_6_0" type="internal" x="1005.64" y="528.84" incLanes=":620_1_0 A.52_0" intLanes=":620_3_0 :620_4_0 :620_5_0"/>
-    <junction id=":621_6_0" type="internal" x="-545.79" y="513.23" incLanes=":621_3_0 A.45_0" intLanes=":621_0_0 :621_1_0 :621_5_0"/>
-    <junction id=":622_6_0" type="internal" x="-1647.34" y="504.18" incLanes=":622_1_0 LINK57.1_0" intLanes=":622_3_0 :622_4_0 :622_5_0"/>
-    <junction id=":623_6_0" type="internal" x="-1567.23" y="504.82" incLanes=":623_1_0 A.54_0" intLanes=":623_3_0 :623_4_0 :623_5_0"/>
-    <junction id=":624_6_0" type="internal" x="-1432.43" y="508.80" incLanes=":624_5_0 -A.56_0" intLanes=":624_1_0 :624_2_0 :624_3_0"/>
-    <junction id=":625_6_0" type="internal" x="-1229.31" y="506.55" incLanes=":625_1_0 A.56_0" intLanes=":625_3_0 :625_4_0 :625_5_0"/>
-    <junction id=":626_12_0" type="internal" x="-877.61" y="509.30" incLanes=":626_2_0 A.57_0" intLanes=":626_4_0 :626_5_0 :626_6_0 :626_7_0 :626_10_0 :626_11_0"/>
-    <junction id=":626_13_0" type="internal" x="-892.65" y="510.44" incLanes=":626_8_0 -A.58_0" intLanes=":626_0_0 :626_1_0 :626_4_0 :626_5_0 :626_10_0 :626_11_0"/>
-    <junction id=":627_6_0" type="internal" x="-643.25" y="512.38" incLanes=":627_3_0 -A.59_0" intLanes=":627_0_0 :627_1_0 :627_5_0"/>
-    <junction id=":628_6_0" type="internal" x="-579.37" y="510.35" incLanes=":628_1_0 A.59_0" intLanes=":628_3_0 :628_4_0 :628_5_0"/>
-    <junction id=":674_6_0" type="internal" x="1843.66" y="-696.91" incLanes=":674_3_0 RWY27L.15_0" intLanes=":674_0_0 :674_1_0 :674_5_0"/>
-    <junction id=":676_6_0" type="internal" x="-1652.55" y="-714.41" incLanes=":676_5_0 RWY27L.3_0" intLanes=":676_1_0 :676_2_0 :676_3_0"/>
-    <junction id=":677_6_0" type="internal" x="-1474.07" y="-713.48" incLanes=":677_3_0 RWY27L.4_0" intLanes=":677_0_0 :677_1_0 :677_5_0"/>
-    <junction id=":678_12_0" type="internal" x="-964.24" y="-713.89" incLanes=":678_2_0 RWY09R.4_0" intLanes=":678_4_0 :678_5_0 :678_6_0 :678_7_0 :678_10_0 :678_11_0"/>
-    <junction id=":678_13_0" type="internal" x="-974.96" y="-710.78" incLanes=":678_8_0 RWY27L.5_0" intLanes=":678_0_0 :678_1_0 :678_4_0 :678_5_0 :678_10_0 :678_11_0"/>
-    <junction id=":681_6_0" type="internal" x="170.83" y="-705.25" incLanes=":681_3_0 RWY27L.8_0" intLanes=":681_0_0 :681_1_0 :681_5_0"/>
-    <junction id=":682_6_0" type="internal" x="231.76" y="-706.23" incLanes=":682_1_0 RWY09R.8_0" intLanes=":682_3_0 :682_4_0 :682_5_0"/>
-    <junction id=":683_6_0" type="internal" x="273.87" y="-704.20" incLanes=":683_3_0 RWY27L.10_0" intLanes=":683_0_0 :683_1_0 :683_5_0"/>
-    <junction id=":684_12_0" type="internal" x="847.12" y="-702.83" incLanes=":684_5_0 RWY09R.10_0" intLanes=":684_1_0 :684_2_0 :684_7_0 :684_8_0 :684_9_0 :684_10_0 :684_11_0"/>
-    <junction id=":684_13_0" type="internal" x="827.23" y="-702.34" incLanes=":684_11_0 :684_5_0 RWY27L.11_0" intLanes=":684_12_0 :684_1_0 :684_2_0 :684_3_0 :684_4_0 :684_5_0 :684_7_0 :684_8_0"/>
-    <junction id=":685_12_0" type="internal" x="1420.35" y="-702.08" incLanes=":685_5_0 RWY09R.11_0" intLanes=":685_1_0 :685_2_0 :685_7_0 :685_8_0 :685_9_0 :685_10_0"/>
-    <junction id=":685_13_0" type="internal" x="1410.90" y="-696.93" incLanes=":685_11_0 RWY27L.12_0" intLanes=":685_1_0 :685_2_0 :685_3_0 :685_4_0 :685_7_0 :685_8_0"/>
-    <junction id=":686_6_0" type="internal" x="1560.33" y="-696.81" incLanes=":686_5_0 RWY27L.13_0" intLanes=":686_1_0 :686_2_0 :686_3_0"/>
-    <junction id=":687_6_0" type="internal" x="1727.24" y="-696.19" incLanes=":687_3_0 RWY27L.14_0" intLanes=":687_0_0 :687_1_0 :687_5_0"/>
-    <junction id=":692_12_0" type="internal" x="1864.47" y="368.40" incLanes=":692_2_0 LINK21.3_0" intLanes=":692_4_0 :692_5_0 :692_6_0 :692_7_0 :692_10_0 :692_11_0"/>
-    <junction id=":692_13_0" type="internal" x="1853.83" y="371.50" incLanes=":692_8_0 LINK21.1_0" intLanes=":692_0_0 :692_1_0 :692_4_0 :692_5_0 :692_10_0 :692_11_0"/>
-    <junction id=":734_6_0" type="internal" x="1899.21" y="717.14" incLanes=":734_1_0 RWY09L.16_0" intLanes=":734_3_0 :734_4_0 :734_5_0"/>
-    <junction id=":736_6_0" type="internal" x="-1422.90" y="697.51" incLanes=":736_1_0 RWY09L.3_0" intLanes=":736_3_0 :736_4_0 :736_5_0"/>
-    <junction id=":737_6_0" type="internal" x="-881.22" y="700.42" incLanes=":737_1_0 RWY09L.4_0" intLanes=":737_3_0 :737_4_0 :737_5_0"/>
-    <junction id=":738_6_0" type="internal" x="-714.33" y="702.62" incLanes=":738_1_0 RWY09L.5_0" intLanes=":738_3_0 :738_4_0 :738_5_0"/>
-    <junction id=":740_6_0" type="internal" x="-55.58" y="706.50" incLanes=":740_1_0 RWY09L.7_0" intLanes=":740_3_0 :740_4_0 :740_5_0"/>
-    <junction id=":742_6_0" type="internal" x="444.56" y="708.30" incLanes=":742_1_0 RWY09L.9_0" intLanes=":742_3_0 :742_4_0 :742_5_0"/>
-    <junction id=":743_6_0" type="internal" x="646.77" y="709.50" incLanes=":743_1_0 RWY09L.10_0" intLanes=":743_3_0 :743_4_0 :743_5_0"/>
-    <junction id=":744_6_0" type="internal" x="857.10" y="711.71" incLanes=":744_1_0 RWY09L.11_0" intLanes=":744_3_0 :744_4_0 :744_5_0"/>
-    <junction id=":746_6_0" type="internal" x="1544.70" y="715.91" incLanes=":746_1_0 RWY09L.13_0" intLanes=":746_3_0 :746_4_0 :746_5_0"/>
-    <junction id=":747_6_0" type="internal" x="1845.93" y="718.00" incLanes=":747_1_0 RWY09L.14_0" intLanes=":747_3_0 :747_4_0 :747_5_0"/>
-    <junction id=":748_6_0" type="internal" x="1866.41" y="718.12" incLanes=":748_1_0 RWY09L.15_0" intLanes=":748_3_0 :748_4_0 :748_5_0"/>
-    <junction id=":thr09R_6_0" type="internal" x="-1799.82" y="-717.14" incLanes=":thr09R_1_0 N11.1h_0" intLanes=":thr09R_3_0 :thr09R_4_0 :thr09R_5_0"/>
+    <junction id=":453_6_0" type="internal" x="-434.37" y="289.19" incLanes=":453_5_0 -F.7_0" intLanes=":453_1_0 :453_2_0 :453_3_0"/>
+    <junction id=":454_6_0" type="internal" x="-432.76" y="204.13" incLanes=":454_1_0 -F.9_0" intLanes=":454_3_0 :454_4_0 :454_5_0"/>
+    <junction id=":455_12_0" type="internal" x="-434.53" y="123.79" incLanes=":455_2_0 -G.7_0" intLanes=":455_4_0 :455_5_0 :455_6_0 :455_7_0 :455_10_0 :455_11_0"/>
+    <junction id=":455_13_0" type="internal" x="-438.53" y="133.24" incLanes=":455_8_0 G.2_0" intLanes=":455_0_0 :455_1_0 :455_4_0 :455_5_0 :455_10_0 :455_11_0"/>
+    <junction id=":458_6_0" type="internal" x="-539.15" y="190.15" incLanes=":458_1_0 -E.1_0" intLanes=":458_3_0 :458_4_0 :458_5_0"/>
+    <junction id=":459_12_0" type="internal" x="-534.52" y="119.03" incLanes=":459_5_0 E.2_0" intLanes=":459_1_0 :459_2_0 :459_7_0 :459_8_0 :459_9_0 :459_10_0"/>
+    <junction id=":459_13_0" type="internal" x="-529.46" y="130.23" incLanes=":459_11_0 -E.3_0" intLanes=":459_1_0 :459_2_0 :459_3_0 :459_4_0 :459_7_0 :459_8_0"/>
+    <junction id=":460_12_0" type="internal" x="-537.86" y="-78.13" incLanes=":460_5_0 E.3_0" intLanes=":460_1_0 :460_2_0 :460_7_0 :460_8_0 :460_9_0 :460_10_0"/>
+    <junction id=":460_13_0" type="internal" x="-528.42" y="-74.19" incLanes=":460_11_0 -E.4_0" intLanes=":460_1_0 :460_2_0 :460_3_0 :460_4_0 :460_7_0 :460_8_0"/>
+    <junction id=":461_6_0" type="internal" x="-537.60" y="-151.89" incLanes=":461_1_0 E.4_0" intLanes=":461_3_0 :461_4_0 :461_5_0"/>
+    <junction id=":463_6_0" type="internal" x="-537.16" y="-229.25" incLanes=":463_1_0 E.5_0" intLanes=":463_3_0 :463_4_0 :463_5_0"/>
+    <junction id=":464_6_0" type="internal" x="-527.26" y="-309.18" incLanes=":464_5_0 -E.7_0" intLanes=":464_1_0 :464_2_0 :464_3_0"/>
+    <junction id=":469_6_0" type="internal" x="-1569.67" y="-418.75" incLanes=":469_3_0 -B.2_0" intLanes=":469_0_0 :469_1_0 :469_5_0"/>
+    <junction id=":470_12_0" type="internal" x="-1573.29" y="-274.15" incLanes=":470_5_0 -B.3_0" intLanes=":470_1_0 :470_2_0 :470_7_0 :470_8_0 :470_9_0 :470_10_0"/>
+    <junction id=":470_13_0" type="internal" x="-1568.13" y="-263.75" incLanes=":470_11_0 B.1_0" intLanes=":470_1_0 :470_2_0 :470_3_0 :470_4_0 :470_7_0 :470_8_0"/>
+    <junction id=":471_6_0" type="internal" x="-1568.48" y="-169.32" incLanes=":471_5_0 B.3_0" intLanes=":471_1_0 :471_2_0 :471_3_0"/>
+    <junction id=":472_12_0" type="internal" x="-1574.47" y="-82.17" incLanes=":472_5_0 -B.5_0" intLanes=":472_1_0 :472_2_0 :472_7_0 :472_8_0 :472_9_0 :472_10_0"/>
+    <junction id=":472_13_0" type="internal" x="-1565.10" y="-78.36" incLanes=":472_11_0 B.4_0" intLanes=":472_1_0 :472_2_0 :472_3_0 :472_4_0 :472_7_0 :472_8_0"/>
+    <junction id=":473_6_0" type="internal" x="-1565.39" y="-11.37" incLanes=":473_5_0 B.5_0" intLanes=":473_1_0 :473_2_0 :473_3_0"/>
+    <junction id=":474_6_0" type="internal" x="-1565.63" y="66.11" incLanes=":474_5_0 B.6_0" intLanes=":474_1_0 :474_2_0 :474_3_0"/>
+    <junction id=":476_12_0" type="internal" x="-1575.46" y="161.04" incLanes=":476_5_0 -B.8_0" intLanes=":476_1_0 :476_2_0 :476_7_0 :476_8_0 :476_9_0 :476_10_0"/>
+    <junction id=":476_13_0" type="internal" x="-1566.48" y="163.76" incLanes=":476_11_0 B.7_0" intLanes=":476_1_0 :476_2_0 :476_3_0 :476_4_0 :476_7_0 :476_8_0"/>
+    <junction id=":477_10_0" type="internal" x="-1567.59" y="261.01" incLanes=":477_8_0 B.8_0" intLanes=":477_1_0 :477_3_0 :477_4_0 :477_5_0 :477_6_0"/>
+    <junction id=":477_11_0" type="internal" x="-1566.32" y="265.64" incLanes=":477_9_0 B.8_0" intLanes=":477_1_0 :477_2_0 :477_5_0 :477_6_0"/>
+    <junction id=":479_12_0" type="internal" x="1073.73" y="-415.81" incLanes=":479_2_0 -B.11_0" intLanes=":479_4_0 :479_5_0 :479_6_0 :479_7_0 :479_10_0 :479_11_0"/>
+    <junction id=":479_13_0" type="internal" x="1069.74" y="-406.37" incLanes=":479_8_0 -B.10_0" intLanes=":479_0_0 :479_1_0 :479_4_0 :479_5_0 :479_10_0 :479_11_0"/>
+    <junction id=":480_12_0" type="internal" x="875.83" y="-417.02" incLanes=":480_2_0 -B.12_0" intLanes=":480_4_0 :480_5_0 :480_6_0 :480_7_0 :480_10_0 :480_11_0"/>
+    <junction id=":480_13_0" type="internal" x="871.32" y="-407.46" incLanes=":480_8_0 B.11_0" intLanes=":480_0_0 :480_1_0 :480_4_0 :480_5_0 :480_10_0 :480_11_0"/>
+    <junction id=":481_10_0" type="internal" x="826.39" y="-411.42" incLanes=":481_6_0 B.12_0" intLanes=":481_1_0 :481_2_0 :481_3_0 :481_4_0 :481_9_0"/>
+    <junction id=":481_11_0" type="internal" x="829.73" y="-407.37" incLanes=":481_7_0 B.12_0" intLanes=":481_0_0 :481_1_0 :481_3_0 :481_4_0 :481_9_0"/>
+    <junction id=":482_6_0" type="internal" x="784.69" y="-408.69" incLanes=":482_3_0 B.13_0" intLanes=":482_0_0 :482_1_0 :482_5_0"/>
+    <junction id=":483_18_0" type="internal" x="714.77" y="-418.15" incLanes=":483_6_0 -B.15_0" intLanes=":483_1_0 :483_2_0 :483_8_0 :483_9_0 :483_10_0 :483_11_0 :483_12_0 :483_16_0 :483_17_0"/>
+    <junction id=":483_19_0" type="internal" x="704.53" y="-412.92" incLanes=":483_13_0 B.14_0" intLanes=":483_1_0 :483_2_0 :483_3_0 :483_4_0 :483_5_0 :483_8_0 :483_9_0 :483_10_0 :483_16_0 :483_17_0"/>
+    <junction id=":483_20_0" type="internal" x="706.08" y="-408.95" incLanes=":483_14_0 B.14_0" intLanes=":483_0_0 :483_4_0 :483_5_0 :483_9_0 :483_10_0 :483_16_0 :483_17_0"/>
+    <junction id=":484_6_0" type="internal" x="639.38" y="-412.69" incLanes=":484_3_0 B.15_0" intLanes=":484_0_0 :484_1_0 :484_5_0"/>
+    <junction id=":485_12_0" type="internal" x="492.99" y="-419.27" incLanes=":485_2_0 -B.17_0" intLanes=":485_4_0 :485_5_0 :485_6_0 :485_7_0 :485_10_0 :485_11_0"/>
+    <junction id=":485_13_0" type="internal" x="482.57" y="-414.13" incLanes=":485_8_0 B.16_0" intLanes=":485_0_0 :485_1_0 :485_4_0 :485_5_0 :485_10_0 :485_11_0"/>
+    <junction id=":486_30_0" type="internal" x="366.30" y="-419.88" incLanes=":486_8_0 -B.18_0" intLanes=":486_1_0 :486_2_0 :486_10_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_15_0 :486_16_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
+    <junction id=":486_31_0" type="internal" x="358.26" y="-414.23" incLanes=":486_17_0 B.17_0" intLanes=":486_1_0 :486_2_0 :486_3_0 :486_4_0 :486_5_0 :486_6_0 :486_7_0 :486_10_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
+    <junction id=":486_32_0" type="internal" x="361.33" y="-412.08" incLanes=":486_18_0 B.17_0" intLanes=":486_0_0 :486_2_0 :486_4_0 :486_5_0 :486_6_0 :486_7_0 :486_11_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_28_0 :486_29_0"/>
+    <junction id=":486_33_0" type="internal" x="357.42" y="-411.40" incLanes=":486_19_0 B.17_0" intLanes=":486_0_0 :486_5_0 :486_6_0 :486_7_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_25_0 :486_26_0 :486_27_0 :486_29_0"/>
+    <junction id=":486_34_0" type="internal" x="355.04" y="-413.50" incLanes=":486_20_0 B.17_0" intLanes=":486_0_0 :486_6_0 :486_7_0 :486_12_0 :486_13_0 :486_14_0 :486_22_0 :486_23_0 :486_24_0 :486_26_0 :486_27_0"/>
+    <junction id=":487_24_0" type="internal" x="229.01" y="-418.63" incLanes=":487_7_0 -B.19_0" intLanes=":487_1_0 :487_2_0 :487_9_0 :487_10_0 :487_11_0 :487_12_0 :487_13_0 :487_14_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
+    <junction id=":487_25_0" type="internal" x="222.94" y="-413.09" incLanes=":487_15_0 B.18_0" intLanes=":487_0_0 :487_2_0 :487_3_0 :487_5_0 :487_6_0 :487_9_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
+    <junction id=":487_26_0" type="internal" x="222.87" y="-413.06" incLanes=":487_16_0 B.18_0" intLanes=":487_1_0 :487_2_0 :487_3_0 :487_4_0 :487_5_0 :487_6_0 :487_9_0 :487_10_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_22_0 :487_23_0"/>
+    <junction id=":487_27_0" type="internal" x="215.10" y="-415.55" incLanes=":487_17_0 B.18_0" intLanes=":487_0_0 :487_5_0 :487_6_0 :487_11_0 :487_12_0 :487_19_0 :487_20_0 :487_21_0"/>
+    <junction id=":488_12_0" type="internal" x="80.89" y="-421.37" incLanes=":488_2_0 -B.20_0" intLanes=":488_4_0 :488_5_0 :488_6_0 :488_7_0 :488_10_0 :488_11_0"/>
+    <junction id=":488_13_0" type="internal" x="76.93" y="-411.92" incLanes=":488_8_0 B.19_0" intLanes=":488_0_0 :488_1_0 :488_4_0 :488_5_0 :488_10_0 :488_11_0"/>
+    <junction id=":489_6_0" type="internal" x="-172.62" y="-413.15" incLanes=":489_3_0 B.20_0" intLanes=":489_0_0 :489_1_0 :489_5_0"/>
+    <junction id=":490_12_0" type="internal" x="-229.41" y="-419.35" incLanes=":490_5_0 F.2_0" intLanes=":490_1_0 :490_2_0 :490_7_0 :490_8_0 :490_9_0 :490_10_0"/>
+    <junction id=":490_13_0" type="internal" x="-220.69" y="-415.65" incLanes=":490_11_0 -F.10_0" intLanes=":490_1_0 :490_2_0 :490_3_0 :490_4_0 :490_7_0 :490_8_0"/>
+    <junction id=":492_12_0" type="internal" x="-536.04" y="-419.80" incLanes=":492_5_0 E.7_0" intLanes=":492_1_0 :492_2_0 :492_7_0 :492_8_0 :492_9_0 :492_10_0"/>
+    <junction id=":492_13_0" type="internal" x="-526.61" y="-415.87" incLanes=":492_11_0 -E.8_0" intLanes=":492_1_0 :492_2_0 :492_3_0 :492_4_0 :492_7_0 :492_8_0"/>
+    <junction id=":493_6_0" type="internal" x="-621.33" y="-412.97" incLanes=":493_3_0 B.23_0" intLanes=":493_0_0 :493_1_0 :493_5_0"/>
+    <junction id=":494_6_0" type="internal" x="-701.35" y="-413.74" incLanes=":494_5_0 B.24_0" intLanes=":494_1_0 :494_2_0 :494_3_0"/>
+    <junction id=":495_6_0" type="internal" x="-769.14" y="-413.55" incLanes=":495_5_0 B.25_0" intLanes=":495_1_0 :495_2_0 :495_3_0"/>
+    <junction id=":496_12_0" type="internal" x="-874.63" y="-421.91" incLanes=":496_5_0 -D.1_0" intLanes=":496_1_0 :496_2_0 :496_7_0 :496_8_0 :496_9_0 :496_10_0"/>
+    <junction id=":496_13_0" type="internal" x="-865.19" y="-417.90" incLanes=":496_11_0 -D.2_0" intLanes=":496_1_0 :496_2_0 :496_3_0 :496_4_0 :496_7_0 :496_8_0"/>
+    <junction id=":497_12_0" type="internal" x="-1227.68" y="-426.74" incLanes=":497_2_0 -B.28_0" intLanes=":497_4_0 :497_5_0 :497_6_0 :497_7_0 :497_10_0 :497_11_0"/>
+    <junction id=":497_13_0" type="internal" x="-1231.65" y="-417.30" incLanes=":497_8_0 B.27_0" intLanes=":497_0_0 :497_1_0 :497_4_0 :497_5_0 :497_10_0 :497_11_0"/>
+    <junction id=":498_12_0" type="internal" x="-1469.08" y="-427.68" incLanes=":498_2_0 B.2_0" intLanes=":498_4_0 :498_5_0 :498_6_0 :498_7_0 :498_10_0 :498_11_0"/>
+    <junction id=":498_13_0" type="internal" x="-1473.60" y="-418.18" incLanes=":498_8_0 B.28_0" intLanes=":498_0_0 :498_1_0 :498_4_0 :498_5_0 :498_10_0 :498_11_0"/>
+    <junction id=":500_12_0" type="internal" x="1423.80" y="-401.67" incLanes=":500_2_0 B.10_0" intLanes=":500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_10_0 :500_11_0"/>
+    <junction id=":500_13_0" type="internal" x="1413.95" y="-398.47" incLanes=":500_8_0 -B.29_0" intLanes=":500_0_0 :500_1_0 :500_4_0 :500_5_0 :500_10_0 :500_11_0"/>
+    <junction id=":502_12_0" type="internal" x="1595.35" y="-383.25" incLanes=":502_2_0 -LINK29.1_0" intLanes=":502_4_0 :502_5_0 :502_6_0 :502_7_0 :502_10_0 :502_11_0"/>
+    <junction id=":502_13_0" type="internal" x="1587.20" y="-397.80" incLanes=":502_8_0 -B.30_0" intLanes=":502_0_0 :502_1_0 :502_4_0 :502_5_0 :502_10_0 :502_11_0"/>
+    <junction id=":505_6_0" type="internal" x="1631.76" y="369.60" incLanes=":505_1_0 -B.32_0" intLanes=":505_3_0 :505_4_0 :505_5_0"/>
+    <junction id=":506_6_0" type="internal" x="1633.14" y="28.72" incLanes=":506_5_0 -B.33_0" intLanes=":506_1_0 :506_2_0 :506_3_0"/>
+    <junction id=":507_6_0" type="internal" x="1633.34" y="-69.35" incLanes=":507_5_0 -B.34_0" intLanes=":507_1_0 :507_2_0 :507_3_0"/>
+    <junction id=":508_6_0" type="internal" x="1634.19" y="-212.42" incLanes=":508_5_0 B.30_0" intLanes=":508_1_0 :508_2_0 :508_3_0"/>
+    <junction id=":511_10_0" type="internal" x="1032.70" y="420.46" incLanes=":511_2_0 -B.36_0" intLanes=":511_4_0 :511_5_0 :511_6_0 :511_7_0 :511_8_0 :511_9_0"/>
+    <junction id=":512_6_0" type="internal" x="1070.60" y="418.94" incLanes=":512_1_0 B.35_0" intLanes=":512_3_0 :512_4_0 :512_5_0"/>
+    <junction id=":513_12_0" type="internal" x="1417.34" y="420.61" incLanes=":513_5_0 B.37_0" intLanes=":513_1_0 :513_2_0 :513_7_0 :513_8_0 :513_9_0 :513_10_0"/>
+    <junction id=":513_13_0" type="internal" x="1413.36" y="430.05" incLanes=":513_11_0 B.31_0" intLanes=":513_1_0 :513_2_0 :513_3_0 :513_4_0 :513_7_0 :513_8_0"/>
+    <junction id=":514_18_0" type="internal" x="1412.12" y="324.80" incLanes=":514_10_0 L.9_0" intLanes=":514_1_0 :514_3_0 :514_5_0 :514_12_0 :514_13_0 :514_14_0"/>
+    <junction id=":514_19_0" type="internal" x="1417.24" y="334.62" incLanes=":514_15_0 -L.11_0" intLanes=":514_1_0 :514_3_0 :514_5_0 :514_6_0 :514_7_0 :514_8_0 :514_9_0 :514_12_0"/>
+    <junction id=":514_20_0" type="internal" x="1417.31" y="334.53" incLanes=":514_16_0 -L.11_0" intLanes=":514_1_0 :514_3_0 :514_4_0 :514_5_0 :514_7_0 :514_8_0 :514_9_0 :514_12_0"/>
+    <junction id=":514_21_0" type="internal" x="1421.33" y="331.17" incLanes=":514_17_0 -L.11_0" intLanes=":514_1_0 :514_2_0 :514_3_0 :514_4_0 :514_5_0 :514_8_0 :514_9_0 :514_12_0"/>
+    <junction id=":515_10_0" type="internal" x="1413.19" y="228.33" incLanes=":515_4_0 L.11_0" intLanes=":515_1_0 :515_6_0 :515_7_0 :515_8_0"/>
+    <junction id=":515_11_0" type="internal" x="1422.32" y="231.65" incLanes=":515_9_0 -L.12_0" intLanes=":515_1_0 :515_2_0 :515_3_0 :515_6_0"/>
+    <junction id=":516_18_0" type="internal" x="1418.49" y="137.50" incLanes=":516_4_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_10_0 :516_12_0 :516_13_0 :516_14_0 :516_15_0 :516_16_0"/>
+    <junction id=":516_19_0" type="internal" x="1418.42" y="137.58" incLanes=":516_5_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_10_0 :516_11_0 :516_12_0 :516_14_0 :516_15_0 :516_16_0"/>
+    <junction id=":516_20_0" type="internal" x="1414.45" y="140.68" incLanes=":516_6_0 L.12_0" intLanes=":516_1_0 :516_8_0 :516_9_0 :516_10_0 :516_11_0 :516_12_0 :516_15_0 :516_16_0"/>
+    <junction id=":516_21_0" type="internal" x="1423.77" y="146.92" incLanes=":516_17_0 L.7_0" intLanes=":516_1_0 :516_2_0 :516_3_0 :516_8_0 :516_10_0 :516_12_0"/>
+    <junction id=":519_6_0" type="internal" x="245.58" y="454.48" incLanes=":519_3_0 -B.39_0" intLanes=":519_0_0 :519_1_0 :519_5_0"/>
+    <junction id=":520_6_0" type="internal" x="436.24" y="455.54" incLanes=":520_3_0 -B.40_0" intLanes=":520_0_0 :520_1_0 :520_5_0"/>
+    <junction id=":521_12_0" type="internal" x="649.61" y="451.36" incLanes=":521_2_0 B.40_0" intLanes=":521_4_0 :521_5_0 :521_6_0 :521_7_0 :521_10_0 :521_11_0"/>
+    <junction id=":521_13_0" type="internal" x="639.30" y="456.60" incLanes=":521_8_0 -B.41_0" intLanes=":521_0_0 :521_1_0 :521_4_0 :521_5_0 :521_10_0 :521_11_0"/>
+    <junction id=":522_6_0" type="internal" x="710.41" y="446.85" incLanes=":522_1_0 B.41_0" intLanes=":522_3_0 :522_4_0 :522_5_0"/>
+    <junction id=":524_14_0" type="internal" x="181.48" y="440.83" incLanes=":524_1_0 -B.42_0" intLanes=":524_5_0 :524_7_0 :524_9_0 :524_10_0 :524_11_0 :524_12_0 :524_13_0"/>
+    <junction id=":524_15_0" type="internal" x="181.42" y="440.54" incLanes=":524_2_0 -B.42_0" intLanes=":524_5_0 :524_7_0 :524_8_0 :524_9_0 :524_11_0 :524_12_0 :524_13_0"/>
+    <junction id=":524_16_0" type="internal" x="180.48" y="437.46" incLanes=":524_3_0 -B.42_0" intLanes=":524_5_0 :524_6_0 :524_7_0 :524_8_0 :524_12_0 :524_13_0"/>
+    <junction id=":525_6_0" type="internal" x="-407.20" y="435.69" incLanes=":525_1_0 -B.44_0" intLanes=":525_3_0 :525_4_0 :525_5_0"/>
+    <junction id=":526_6_0" type="internal" x="-292.72" y="431.89" incLanes=":526_1_0 B.43_0" intLanes=":526_3_0 :526_4_0 :526_5_0"/>
+    <junction id=":527_6_0" type="internal" x="-200.50" y="432.55" incLanes=":527_1_0 B.45_0" intLanes=":527_3_0 :527_4_0 :527_5_0"/>
+    <junction id=":532_6_0" type="internal" x="-462.14" y="413.37" incLanes=":532_1_0 -B.47_0" intLanes=":532_3_0 :532_4_0 :532_5_0"/>
+    <junction id=":533_12_0" type="internal" x="-1570.14" y="401.84" incLanes=":533_2_0 -LINK56.6_0" intLanes=":533_4_0 :533_5_0 :533_6_0 :533_7_0 :533_10_0 :533_11_0"/>
+    <junction id=":533_13_0" type="internal" x="-1574.11" y="411.27" incLanes=":533_8_0 -B.48_0" intLanes=":533_0_0 :533_1_0 :533_4_0 :533_5_0 :533_10_0 :533_11_0"/>
+    <junction id=":534_12_0" type="internal" x="-1232.07" y="403.70" incLanes=":534_2_0 B.48_0" intLanes=":534_4_0 :534_5_0 :534_6_0 :534_7_0 :534_10_0 :534_11_0"/>
+    <junction id=":534_13_0" type="internal" x="-1236.06" y="413.14" incLanes=":534_8_0 -B.49_0" intLanes=":534_0_0 :534_1_0 :534_4_0 :534_5_0 :534_10_0 :534_11_0"/>
+    <junction id=":535_18_0" type="internal" x="-1233.12" y="285.18" incLanes=":535_4_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_10_0 :535_12_0 :535_13_0 :535_14_0 :535_15_0 :535_16_0"/>
+    <junction id=":535_19_0" type="internal" x="-1233.19" y="285.27" incLanes=":535_5_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_10_0 :535_11_0 :535_12_0 :535_14_0 :535_15_0 :535_16_0"/>
+    <junction id=":535_20_0" type="internal" x="-1237.16" y="288.40" incLanes=":535_6_0 C.3_0" intLanes=":535_1_0 :535_8_0 :535_9_0 :535_10_0 :535_11_0 :535_12_0 :535_15_0 :535_16_0"/>
+    <junction id=":535_21_0" type="internal" x="-1227.83" y="294.74" incLanes=":535_17_0 -C.5_0" intLanes=":535_1_0 :535_2_0 :535_3_0 :535_8_0 :535_10_0 :535_12_0"/>
+    <junction id=":536_18_0" type="internal" x="-1227.79" y="214.20" incLanes=":536_4_0 -C.6_0" intLanes=":536_6_0 :536_7_0 :536_8_0 :536_13_0 :536_15_0 :536_17_0"/>
+    <junction id=":536_19_0" type="internal" x="-1233.25" y="205.54" incLanes=":536_9_0 C.5_0" intLanes=":536_0_0 :536_1_0 :536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_15_0 :536_17_0"/>
+    <junction id=":536_20_0" type="internal" x="-1233.91" y="204.64" incLanes=":536_10_0 C.5_0" intLanes=":536_1_0 :536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_15_0 :536_16_0 :536_17_0"/>
+    <junction id=":536_21_0" type="internal" x="-1233.93" y="203.75" incLanes=":536_11_0 C.5_0" intLanes=":536_2_0 :536_3_0 :536_6_0 :536_13_0 :536_14_0 :536_15_0 :536_16_0 :536_17_0"/>
+    <junction id=":537_14_0" type="internal" x="-1228.04" y="122.70" incLanes=":537_3_0 -C.7_0" intLanes=":537_5_0 :537_6_0 :537_7_0 :537_11_0 :537_13_0"/>
+    <junction id=":537_15_0" type="internal" x="-1233.11" y="113.15" incLanes=":537_8_0 C.6_0" intLanes=":537_0_0 :537_1_0 :537_2_0 :537_5_0 :537_11_0 :537_13_0"/>
+    <junction id=":537_16_0" type="internal" x="-1234.78" y="114.35" incLanes=":537_9_0 C.6_0" intLanes=":537_1_0 :537_2_0 :537_5_0 :537_11_0 :537_12_0 :537_13_0"/>
+    <junction id=":538_14_0" type="internal" x="-1232.81" y="33.09" incLanes=":538_5_0 C.7_0" intLanes=":538_0_0 :538_1_0 :538_2_0 :538_3_0 :538_9_0 :538_11_0 :538_13_0"/>
+    <junction id=":538_15_0" type="internal" x="-1233.24" y="33.17" incLanes=":538_6_0 C.7_0" intLanes=":538_1_0 :538_2_0 :538_3_0 :538_9_0 :538_11_0 :538_12_0 :538_13_0"/>
+    <junction id=":538_16_0" type="internal" x="-1233.35" y="33.11" incLanes=":538_7_0 C.7_0" intLanes=":538_2_0 :538_3_0 :538_9_0 :538_10_0 :538_11_0 :538_12_0"/>
+    <junction id=":539_14_0" type="internal" x="-1232.46" y="-49.49" incLanes=":539_4_0 C.8_0" intLanes=":539_1_0 :539_7_0 :539_9_0 :539_10_0 :539_11_0 :539_12_0"/>
+    <junction id=":539_15_0" type="internal" x="-1236.55" y="-45.98" incLanes=":539_5_0 C.8_0" intLanes=":539_1_0 :539_7_0 :539_8_0 :539_9_0 :539_11_0 :539_12_0"/>
+    <junction id=":539_16_0" type="internal" x="-1231.48" y="-33.53" incLanes=":539_13_0 -C.9_0" intLanes=":539_1_0 :539_2_0 :539_3_0 :539_7_0 :539_9_0"/>
+    <junction id=":540_14_0" type="internal" x="-1227.25" y="-78.20" incLanes=":540_3_0 -C.10_0" intLanes=":540_5_0 :540_6_0 :540_7_0 :540_11_0 :540_13_0"/>
+    <junction id=":540_15_0" type="internal" x="-1232.39" y="-88.47" incLanes=":540_8_0 C.9_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_5_0 :540_11_0 :540_13_0"/>
+    <junction id=":540_16_0" type="internal" x="-1233.07" y="-88.29" incLanes=":540_9_0 C.9_0" intLanes=":540_1_0 :540_2_0 :540_5_0 :540_11_0 :540_12_0 :540_13_0"/>
+    <junction id=":542_10_0" type="internal" x="-1226.63" y="-156.21" incLanes=":542_2_0 -C.11_0" intLanes=":542_4_0 :542_5_0 :542_6_0 :542_9_0"/>
+    <junction id=":542_11_0" type="internal" x="-1236.08" y="-160.28" incLanes=":542_7_0 C.10_0" intLanes=":542_0_0 :542_1_0 :542_4_0 :542_9_0"/>
+    <junction id=":543_10_0" type="internal" x="-1235.45" y="-224.46" incLanes=":543_4_0 C.11_0" intLanes=":543_1_0 :543_6_0 :543_7_0 :543_8_0"/>
+    <junction id=":543_11_0" type="internal" x="-1226.09" y="-220.40" incLanes=":543_9_0 -C.12_0" intLanes=":543_1_0 :543_2_0 :543_3_0 :543_6_0"/>
+    <junction id=":544_10_0" type="internal" x="-1225.86" y="-306.75" incLanes=":544_2_0 C.1_0" intLanes=":544_4_0 :544_5_0 :544_6_0 :544_9_0"/>
+    <junction id=":544_11_0" type="internal" x="-1235.29" y="-310.82" incLanes=":544_7_0 C.12_0" intLanes=":544_0_0 :544_1_0 :544_4_0 :544_9_0"/>
+    <junction id=":545_12_0" type="internal" x="-872.21" y="405.57" incLanes=":545_2_0 B.49_0" intLanes=":545_4_0 :545_5_0 :545_6_0 :545_7_0 :545_10_0 :545_11_0"/>
+    <junction id=":545_13_0" type="internal" x="-876.19" y="415.01" incLanes=":545_8_0 -B.50_0" intLanes=":545_0_0 :545_1_0 :545_4_0 :545_5_0 :545_10_0 :545_11_0"/>
+    <junction id=":546_6_0" type="internal" x="-877.94" y="307.46" incLanes=":546_1_0 D.4_0" intLanes=":546_3_0 :546_4_0 :546_5_0"/>
+    <junction id=":548_6_0" type="internal" x="-877.82" y="216.53" incLanes=":548_1_0 D.5_0" intLanes=":548_3_0 :548_4_0 :548_5_0"/>
+    <junction id=":549_6_0" type="internal" x="-868.01" y="173.93" incLanes=":549_5_0 -D.7_0" intLanes=":549_1_0 :549_2_0 :549_3_0"/>
+    <junction id=":550_10_0" type="internal" x="-877.07" y="127.88" incLanes=":550_4_0 D.7_0" intLanes=":550_1_0 :550_6_0 :550_7_0 :550_8_0"/>
+    <junction id=":550_11_0" type="internal" x="-868.20" y="131.01" incLanes=":550_9_0 -D.8_0" intLanes=":550_1_0 :550_2_0 :550_3_0 :550_6_0"/>
+    <junction id=":551_6_0" type="internal" x="-876.96" y="22.99" incLanes=":551_3_0 D.8_0" intLanes=":551_0_0 :551_1_0 :551_5_0"/>
+    <junction id=":552_10_0" type="internal" x="-876.38" y="-74.85" incLanes=":552_4_0 D.9_0" intLanes=":552_1_0 :552_6_0 :552_7_0 :552_8_0"/>
+    <junction id=":552_11_0" type="internal" x="-867.20" y="-71.37" incLanes=":552_9_0 -D.10_0" intLanes=":552_1_0 :552_2_0 :552_3_0 :552_6_0"/>
+    <junction id=":554_6_0" type="internal" x="-875.58" y="-154.92" incLanes=":554_1_0 D.10_0" intLanes=":554_3_0 :554_4_0 :554_5_0"/>
+    <junction id=":555_10_0" type="internal" x="-866.10" y="-220.18" incLanes=":555_2_0 -D.12_0" intLanes=":555_4_0 :555_5_0 :555_6_0 :555_9_0"/>
+    <junction id=":555_11_0" type="internal" x="-875.66" y="-225.13" incLanes=":555_7_0 D.11_0" intLanes=":555_0_0 :555_1_0 :555_4_0 :555_9_0"/>
+    <junction id=":556_6_0" type="internal" x="-875.03" y="-306.33" incLanes=":556_1_0 D.12_0" intLanes=":556_3_0 :556_4_0 :556_5_0"/>
+    <junction id=":557_6_0" type="internal" x="-620.09" y="407.25" incLanes=":557_1_0 B.50_0" intLanes=":557_3_0 :557_4_0 :557_5_0"/>
+    <junction id=":558_12_0" type="internal" x="-567.87" y="408.04" incLanes=":558_5_0 -E.9_0" intLanes=":558_1_0 :558_2_0 :558_7_0 :558_8_0 :558_9_0 :558_10_0"/>
+    <junction id=":558_13_0" type="internal" x="-564.63" y="417.88" incLanes=":558_11_0 E.1_0" intLanes=":558_1_0 :558_2_0 :558_3_0 :558_4_0 :558_7_0 :558_8_0"/>
+    <junction id=":559_12_0" type="internal" x="-1652.03" y="-526.16" incLanes=":559_5_0 -A.1_0" intLanes=":559_1_0 :559_2_0 :559_7_0 :559_8_0 :559_9_0 :559_10_0"/>
+    <junction id=":559_13_0" type="internal" x="-1642.59" y="-522.21" incLanes=":559_11_0 -N10.1h_0" intLanes=":559_1_0 :559_2_0 :559_3_0 :559_4_0 :559_7_0 :559_8_0"/>
+    <junction id=":560_12_0" type="internal" x="-1645.86" y="-428.59" incLanes=":560_2_0 LINK53.1_0" intLanes=":560_4_0 :560_5_0 :560_6_0 :560_7_0 :560_10_0 :560_11_0"/>
+    <junction id=":560_13_0" type="internal" x="-1649.82" y="-419.15" incLanes=":560_8_0 LINK53.2_0" intLanes=":560_0_0 :560_1_0 :560_4_0 :560_5_0 :560_10_0 :560_11_0"/>
+    <junction id=":561_12_0" type="internal" x="-1646.64" y="-277.45" incLanes=":561_2_0 Y.6_0" intLanes=":561_4_0 :561_5_0 :561_6_0 :561_7_0 :561_10_0 :561_11_0"/>
+    <junction id=":561_13_0" type="internal" x="-1650.63" y="-268.01" incLanes=":561_8_0 Y.7_0" intLanes=":561_0_0 :561_1_0 :561_4_0 :561_5_0 :561_10_0 :561_11_0"/>
+    <junction id=":562_6_0" type="internal" x="-1655.18" y="-142.02" incLanes=":562_3_0 -A.5_0" intLanes=":562_0_0 :562_1_0 :562_5_0"/>
+    <junction id=":563_24_0" type="internal" x="-1650.48" y="-87.31" incLanes=":563_7_0 -A.6_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_17_0 :563_18_0 :563_19_0 :563_20_0 :563_21_0 :563_22_0"/>
+    <junction id=":563_25_0" type="internal" x="-1650.75" y="-87.08" incLanes=":563_8_0 -A.6_0" intLanes=":563_2_0 :563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_16_0 :563_18_0 :563_20_0 :563_21_0 :563_22_0"/>
+    <junction id=":563_26_0" type="internal" x="-1654.54" y="-84.18" incLanes=":563_9_0 -A.6_0" intLanes=":563_3_0 :563_4_0 :563_11_0 :563_12_0 :563_13_0 :563_15_0 :563_16_0 :563_21_0 :563_22_0"/>
+    <junction id=":563_27_0" type="internal" x="-1647.18" y="-75.08" incLanes=":563_23_0 A.5_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0 :563_5_0 :563_6_0 :563_11_0 :563_12_0 :563_14_0 :563_15_0 :563_17_0 :563_18_0"/>
+    <junction id=":564_10_0" type="internal" x="-1651.10" y="-1.23" incLanes=":564_1_0 -A.7_0" intLanes=":564_4_0 :564_6_0 :564_7_0 :564_8_0 :564_9_0"/>
+    <junction id=":564_11_0" type="internal" x="-1654.52" y="1.20" incLanes=":564_2_0 -A.7_0" intLanes=":564_4_0 :564_5_0 :564_6_0 :564_8_0 :564_9_0"/>
+    <junction id=":565_6_0" type="internal" x="-1654.43" y="70.52" incLanes=":565_1_0 -A.8_0" intLanes=":565_3_0 :565_4_0 :565_5_0"/>
+    <junction id=":566_6_0" type="internal" x="-1654.21" y="96.77" incLanes=":566_3_0 -A.9_0" intLanes=":566_0_0 :566_1_0 :566_5_0"/>
+    <junction id=":567_12_0" type="internal" x="-1655.77" y="161.72" incLanes=":567_5_0 -A.10_0" intLanes=":567_1_0 :567_2_0 :567_7_0 :567_8_0 :567_9_0 :567_10_0"/>
+    <junction id=":567_13_0" type="internal" x="-1646.42" y="165.47" incLanes=":567_11_0 A.9_0" intLanes=":567_1_0 :567_2_0 :567_3_0 :567_4_0 :567_7_0 :567_8_0"/>
+    <junction id=":568_6_0" type="internal" x="-1656.53" y="213.54" incLanes=":568_1_0 -A.11_0" intLanes=":568_3_0 :568_4_0 :568_5_0"/>
+    <junction id=":569_6_0" type="internal" x="-1656.65" y="248.72" incLanes=":569_3_0 -A.12_0" intLanes=":569_0_0 :569_1_0 :569_5_0"/>
+    <junction id=":570_6_0" type="internal" x="-1657.22" y="312.05" incLanes=":570_3_0 -A.13_0" intLanes=":570_0_0 :570_1_0 :570_5_0"/>
+    <junction id=":571_12_0" type="internal" x="-1656.97" y="403.96" incLanes=":571_5_0 -A.14_0" intLanes=":571_1_0 :571_2_0 :571_7_0 :571_8_0 :571_9_0 :571_10_0"/>
+    <junction id=":571_13_0" type="internal" x="-1647.50" y="407.96" incLanes=":571_11_0 A.13_0" intLanes=":571_1_0 :571_2_0 :571_3_0 :571_4_0 :571_7_0 :571_8_0"/>
+    <junction id=":572_6_0" type="internal" x="-1843.51" y="398.50" incLanes=":572_1_0 LINK56.5_0" intLanes=":572_3_0 :572_4_0 :572_5_0"/>
+    <junction id=":573_6_0" type="internal" x="1726.82" y="-507.84" incLanes=":573_1_0 -A.16_0" intLanes=":573_3_0 :573_4_0 :573_5_0"/>
+    <junction id=":574_12_0" type="internal" x="1578.38" y="-511.50" incLanes=":574_2_0 -A.17_0" intLanes=":574_4_0 :574_5_0 :574_6_0 :574_7_0 :574_10_0 :574_11_0"/>
+    <junction id=":574_13_0" type="internal" x="1574.40" y="-502.06" incLanes=":574_8_0 A.15_0" intLanes=":574_0_0 :574_1_0 :574_4_0 :574_5_0 :574_10_0 :574_11_0"/>
+    <junction id=":576_12_0" type="internal" x="1421.99" y="-512.44" incLanes=":576_2_0 -A.18_0" intLanes=":576_4_0 :576_5_0 :576_6_0 :576_7_0 :576_10_0 :576_11_0"/>
+    <junction id=":576_13_0" type="internal" x="1418.03" y="-503.01" incLanes=":576_8_0 A.17_0" intLanes=":576_0_0 :576_1_0 :576_4_0 :576_5_0 :576_10_0 :576_11_0"/>
+    <junction id=":578_6_0" type="internal" x="1070.41" y="-505.17" incLanes=":578_3_0 A.18_0" intLanes=":578_0_0 :578_1_0 :578_5_0"/>
+    <junction id=":579_6_0" type="internal" x="986.13" y="-514.42" incLanes=":579_1_0 -A.20_0" intLanes=":579_3_0 :579_4_0 :579_5_0"/>
+    <junction id=":580_6_0" type="internal" x="872.19" y="-505.86" incLanes=":580_3_0 A.20_0" intLanes=":580_0_0 :580_1_0 :580_5_0"/>
+    <junction id=":581_6_0" type="internal" x="710.87" y="-506.99" incLanes=":581_3_0 A.21_0" intLanes=":581_0_0 :581_1_0 :581_5_0"/>
+    <junction id=":582_6_0" type="internal" x="490.37" y="-507.90" incLanes=":582_3_0 A.22_0" intLanes=":582_0_0 :582_1_0 :582_5_0"/>
+    <junction id=":583_6_0" type="internal" x="363.97" y="-509.00" incLanes=":583_3_0 A.23_0" intLanes=":583_0_0 :583_1_0 :583_5_0"/>
+    <junction id=":584_6_0" type="internal" x="315.91" y="-518.66" incLanes=":584_1_0 -A.25_0" intLanes=":584_3_0 :584_4_0 :584_5_0"/>
+    <junction id=":585_6_0" type="internal" x="221.77" y="-509.62" incLanes=":585_3_0 A.25_0" intLanes=":585_0_0 :585_1_0 :585_5_0"/>
+    <junction id=":586_12_0" type="internal" x="109.04" y="-515.43" incLanes=":586_2_0 -A.27_0" intLanes=":586_4_0 :586_5_0 :586_6_0 :586_7_0 :586_10_0 :586_11_0"/>
+    <junction id=":586_13_0" type="internal" x="92.16" y="-514.58" incLanes=":586_8_0 A.26_0" intLanes=":586_0_0 :586_1_0 :586_4_0 :586_5_0 :586_10_0 :586_11_0"/>
+    <junction id=":587_6_0" type="internal" x="-225.96" y="-511.93" incLanes=":587_3_0 A.27_0" intLanes=":587_0_0 :587_1_0 :587_5_0"/>
+    <junction id=":588_12_0" type="internal" x="-528.76" y="-523.00" incLanes=":588_2_0 -A.29_0" intLanes=":588_4_0 :588_5_0 :588_6_0 :588_7_0 :588_10_0 :588_11_0"/>
+    <junction id=":588_13_0" type="internal" x="-532.72" y="-513.56" incLanes=":588_8_0 A.28_0" intLanes=":588_0_0 :588_1_0 :588_4_0 :588_5_0 :588_10_0 :588_11_0"/>
+    <junction id=":589_6_0" type="internal" x="-871.24" y="-515.34" incLanes=":589_3_0 A.29_0" intLanes=":589_0_0 :589_1_0 :589_5_0"/>
+    <junction id=":590_6_0" type="internal" x="-969.46" y="-525.31" incLanes=":590_1_0 -A.31_0" intLanes=":590_3_0 :590_4_0 :590_5_0"/>
+    <junction id=":591_6_0" type="internal" x="-1231.21" y="-517.15" incLanes=":591_3_0 A.31_0" intLanes=":591_0_0 :591_1_0 :591_5_0"/>
+    <junction id=":592_12_0" type="internal" x="-1468.47" y="-527.93" incLanes=":592_2_0 A.2_0" intLanes=":592_4_0 :592_5_0 :592_6_0 :592_7_0 :592_10_0 :592_11_0"/>
+    <junction id=":592_13_0" type="internal" x="-1472.43" y="-518.49" incLanes=":592_8_0 A.32_0" intLanes=":592_0_0 :592_1_0 :592_4_0 :592_5_0 :592_10_0 :592_11_0"/>
+    <junction id=":594_12_0" type="internal" x="1733.40" y="-395.17" incLanes=":594_2_0 LINK28.3_0" intLanes=":594_4_0 :594_5_0 :594_6_0 :594_7_0 :594_10_0 :594_11_0"/>
+    <junction id=":594_13_0" type="internal" x="1729.48" y="-385.69" incLanes=":594_8_0 LINK28.2_0" intLanes=":594_0_0 :594_1_0 :594_4_0 :594_5_0 :594_10_0 :594_11_0"/>
+    <junction id=":597_6_0" type="internal" x="1742.50" y="-286.13" incLanes=":597_1_0 A.33_0" intLanes=":597_3_0 :597_4_0 :597_5_0"/>
+    <junction id=":600_6_0" type="internal" x="1724.97" y="-72.96" incLanes=":600_1_0 -A.35_0" intLanes=":600_3_0 :600_4_0 :600_5_0"/>
+    <junction id=":601_6_0" type="internal" x="1726.38" y="-217.30" incLanes=":601_1_0 A.36_0" intLanes=":601_3_0 :601_4_0 :601_5_0"/>
+    <junction id=":602_6_0" type="internal" x="1743.39" y="42.96" incLanes=":602_5_0 -A.37_0" intLanes=":602_1_0 :602_2_0 :602_3_0"/>
+    <junction id=":603_6_0" type="internal" x="1735.22" y="26.18" incLanes=":603_3_0 A.37_0" intLanes=":603_0_0 :603_1_0 :603_5_0"/>
+    <junction id=":604_6_0" type="internal" x="1745.31" y="522.63" incLanes=":604_1_0 -A.40_0" intLanes=":604_3_0 :604_4_0 :604_5_0"/>
+    <junction id=":605_12_0" type="internal" x="1742.83" y="364.06" incLanes=":605_2_0 LINK21.2_0" intLanes=":605_4_0 :605_5_0 :605_6_0 :605_7_0 :605_10_0 :605_11_0"/>
+    <junction id=":605_13_0" type="internal" x="1738.87" y="373.46" incLanes=":605_8_0 -LINK21.3_0" intLanes=":605_0_0 :605_1_0 :605_4_0 :605_5_0 :605_10_0 :605_11_0"/>
+    <junction id=":606_6_0" type="internal" x="1742.22" y="183.24" incLanes=":606_5_0 A.38_0" intLanes=":606_1_0 :606_2_0 :606_3_0"/>
+    <junction id=":607_6_0" type="internal" x="1280.95" y="525.55" incLanes=":607_5_0 -A.42_0" intLanes=":607_1_0 :607_2_0 :607_3_0"/>
+    <junction id=":608_6_0" type="internal" x="1417.30" y="518.01" incLanes=":608_1_0 A.42_0" intLanes=":608_3_0 :608_4_0 :608_5_0"/>
+    <junction id=":609_6_0" type="internal" x="1624.11" y="528.57" incLanes=":609_3_0 A.40_0" intLanes=":609_0_0 :609_1_0 :609_5_0"/>
+    <junction id=":613_6_0" type="internal" x="16.28" y="524.11" incLanes=":613_1_0 -A.45_0" intLanes=":613_3_0 :613_4_0 :613_5_0"/>
+    <junction id=":614_6_0" type="internal" x="22.84" y="524.59" incLanes=":614_3_0 -A.47_0" intLanes=":614_0_0 :614_1_0 :614_5_0"/>
+    <junction id=":615_6_0" type="internal" x="65.95" y="529.08" incLanes=":615_5_0 -A.48_0" intLanes=":615_1_0 :615_2_0 :615_3_0"/>
+    <junction id=":616_6_0" type="internal" x="249.40" y="521.12" incLanes=":616_1_0 A.48_0" intLanes=":616_3_0 :616_4_0 :616_5_0"/>
+    <junction id=":617_12_0" type="internal" x="439.90" y="522.13" incLanes=":617_2_0 A.49_0" intLanes=":617_4_0 :617_5_0 :617_6_0 :617_7_0 :617_10_0 :617_11_0"/>
+    <junction id=":617_13_0" type="internal" x="435.93" y="531.56" incLanes=":617_8_0 -A.50_0" intLanes=":617_0_0 :617_1_0 :617_4_0 :617_5_0 :617_10_0 :617_11_0"/>
+    <junction id=":618_12_0" type="internal" x="636.08" y="526.15" incLanes=":618_5_0 -LINK13.2_0" intLanes=":618_1_0 :618_2_0 :618_7_0 :618_8_0 :618_9_0 :618_10_0"/>
+    <junction id=":618_13_0" type="internal" x="645.50" y="530.13" incLanes=":618_11_0 LINK13.1_0" intLanes=":618_1_0 :618_2_0 :618_3_0 :618_4_0 :618_7_0 :618_8_0"/>
+    <junction id=":619_6_0" type="internal" x="909.52" y="534.65" incLanes=":619_5_0 -A.52_0" intLanes=":619_1_0 :619_2_0 :619_3_0"/>
+    <junction id=":620_6_0" type="internal" x="1002.29" y="525.78" incLanes=":620_1_0 A.52_0" intLanes=":620_3_0 :620_4_0 :620_5_0"/>
+    <junction id=":621_6_0" type="internal" x="-542.11" y="516.95" incLanes=":621_3_0 A.45_0" intLanes=":621_0_0 :621_1_0 :621_5_0"/>
+    <junction id=":622_6_0" type="internal" x="-1650.68" y="501.04" incLanes=":622_1_0 LINK57.1_0" intLanes=":622_3_0 :622_4_0 :622_5_0"/>
+    <junction id=":623_6_0" type="internal" x="-1570.59" y="501.67" incLanes=":623_1_0 A.54_0" intLanes=":623_3_0 :623_4_0 :623_5_0"/>
+    <junction id=":624_6_0" type="internal" x="-1429.08" y="511.91" incLanes=":624_5_0 -A.56_0" intLanes=":624_1_0 :624_2_0 :624_3_0"/>
+    <junction id=":625_6_0" type="internal" x="-1232.68" y="503.39" incLanes=":625_1_0 A.56_0" intLanes=":625_3_0 :625_4_0 :625_5_0"/>
+    <junction id=":626_12_0" type="internal" x="-877.00" y="509.39" incLanes=":626_2_0 A.57_0" intLanes=":626_4_0 :626_5_0 :626_6_0 :626_7_0 :626_10_0 :626_11_0"/>
+    <junction id=":626_13_0" type="internal" x="-893.26" y="510.35" incLanes=":626_8_0 -A.58_0" intLanes=":626_0_0 :626_1_0 :626_4_0 :626_5_0 :626_10_0 :626_11_0"/>
+    <junction id=":627_6_0" type="internal" x="-639.69" y="515.90" incLanes=":627_3_0 -A.59_0" intLanes=":627_0_0 :627_1_0 :627_5_0"/>
+    <junction id=":628_6_0" type="internal" x="-583.02" y="506.66" incLanes=":628_1_0 A.59_0" intLanes=":628_3_0 :628_4_0 :628_5_0"/>
+    <junction id=":684_12_0" type="internal" x="839.72" y="-704.84" incLanes=":684_5_0 RWY09R.10_0" intLanes=":684_1_0 :684_2_0 :684_7_0 :684_8_0 :684_9_0 :684_10_0 :684_11_0"/>
+    <junction id=":684_13_0" type="internal" x="834.55" y="-700.36" incLanes=":684_11_0 :684_5_0 RWY27L.11_0" intLanes=":684_12_0 :684_1_0 :684_2_0 :684_3_0 :684_4_0 :684_5_0 :684_7_0 :684_8_0"/>
+    <junction id=":685_12_0" type="internal" x="1420.22" y="-702.15" incLanes=":685_5_0 RWY09R.11_0" intLanes=":685_1_0 :685_2_0 :685_7_0 :685_8_0 :685_9_0 :685_10_0"/>
+    <junction id=":685_13_0" type="internal" x="1411.04" y="-696.84" incLanes=":685_11_0 RWY27L.12_0" intLanes=":685_1_0 :685_2_0 :685_3_0 :685_4_0 :685_7_0 :685_8_0"/>
+    <junction id=":692_12_0" type="internal" x="1861.13" y="365.25" incLanes=":692_2_0 LINK21.3_0" intLanes=":692_4_0 :692_5_0 :692_6_0 :692_7_0 :692_10_0 :692_11_0"/>
+    <junction id=":692_13_0" type="internal" x="1857.17" y="374.65" incLanes=":692_8_0 LINK21.1_0" intLanes=":692_0_0 :692_1_0 :692_4_0 :692_5_0 :692_10_0 :692_11_0"/>
 
     <connection from="-A.1" to="-LINK52.1" fromLane="0" toLane="0" via=":559_9_0" dir="r" state="M"/>
     <connection from="-A.1" to="N10.1" fromLane="0" toLane="0" via=":559_10_0" dir="s" state="M"/>
@@ -20850,7 +20775,8 @@
     <connection from=":448_2" to="-S_317.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":448_3" to="F.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":448_4" to="F.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":448_5" to="-S_317.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":448_5" to="-S_317.1" fromLane="0" toLane="0" via=":448_6_0" dir="l" state="m"/>
+    <connection from=":448_6" to="-S_317.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":449_0" to="F.4" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":449_1" to="LINK36.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":449_2" to="F.3" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -22202,11 +22128,13 @@
     <connection from=":602_2" to="-M.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":602_3" to="A.38" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":602_4" to="A.37" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":602_5" to="-M.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":602_5" to="-M.4" fromLane="0" toLane="0" via=":602_6_0" dir="l" state="m"/>
+    <connection from=":602_6" to="-M.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":603_0" to="-LINK25.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":603_1" to="-A.35" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":603_2" to="-A.37" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":603_3" to="-LINK25.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":603_3" to="-LINK25.1" fromLane="0" toLane="0" via=":603_6_0" dir="l" state="m"/>
+    <connection from=":603_6" to="-LINK25.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":603_4" to="-A.35" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":603_5" to="-A.37" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":604_0" to="A.40" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -22416,8 +22344,7 @@
     <connection from=":674_0" to="-N1.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":674_1" to="RWY27L.14" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":674_2" to="RWY09R.15" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":674_3" to="-N1.1" fromLane="0" toLane="0" via=":674_6_0" dir="l" state="m"/>
-    <connection from=":674_6" to="-N1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":674_3" to="-N1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":674_4" to="RWY27L.14" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":674_5" to="RWY09R.15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":675_0" to="RWY27L.1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -22427,26 +22354,22 @@
     <connection from=":676_2" to="-N10.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":676_3" to="RWY27L.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":676_4" to="RWY09R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":676_5" to="-N10.1" fromLane="0" toLane="0" via=":676_6_0" dir="l" state="m"/>
-    <connection from=":676_6" to="-N10.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":676_5" to="-N10.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":677_0" to="-N8.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":677_1" to="RWY27L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":677_2" to="RWY09R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":677_3" to="-N8.1" fromLane="0" toLane="0" via=":677_6_0" dir="l" state="m"/>
-    <connection from=":677_6" to="-N8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":677_3" to="-N8.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":677_4" to="RWY27L.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":677_5" to="RWY09R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":678_0" to="-N7.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":678_1" to="RWY27L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":678_2" to="-S7.1" fromLane="0" toLane="0" via=":678_12_0" dir="l" state="m"/>
-    <connection from=":678_12" to="-S7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":678_2" to="-S7.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":678_3" to="RWY09R.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":678_4" to="-N7.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":678_5" to="RWY27L.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":678_6" to="-S7.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":678_7" to="RWY09R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":678_8" to="-N7.1" fromLane="0" toLane="0" via=":678_13_0" dir="l" state="m"/>
-    <connection from=":678_13" to="-N7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":678_8" to="-N7.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":678_9" to="RWY27L.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":678_10" to="-S7.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":678_11" to="RWY09R.5" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -22461,13 +22384,11 @@
     <connection from=":681_0" to="-N5W.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":681_1" to="RWY27L.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":681_2" to="RWY09R.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":681_3" to="-N5W.1" fromLane="0" toLane="0" via=":681_6_0" dir="l" state="m"/>
-    <connection from=":681_6" to="-N5W.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":681_3" to="-N5W.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":681_4" to="RWY27L.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":681_5" to="RWY09R.8" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":682_0" to="RWY27L.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":682_1" to="-S5W.1" fromLane="0" toLane="0" via=":682_6_0" dir="l" state="m"/>
-    <connection from=":682_6" to="-S5W.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":682_1" to="-S5W.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":682_2" to="RWY09R.9" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":682_3" to="RWY27L.8" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":682_4" to="-S5W.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22475,8 +22396,7 @@
     <connection from=":683_0" to="-N5E.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":683_1" to="RWY27L.9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":683_2" to="RWY09R.10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":683_3" to="-N5E.1" fromLane="0" toLane="0" via=":683_6_0" dir="l" state="m"/>
-    <connection from=":683_6" to="-N5E.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":683_3" to="-N5E.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":683_4" to="RWY27L.9" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":683_5" to="RWY09R.10" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":684_0" to="RWY27L.10" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22512,13 +22432,11 @@
     <connection from=":686_2" to="-N2W.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":686_3" to="RWY27L.12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":686_4" to="RWY09R.13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":686_5" to="-N2W.1" fromLane="0" toLane="0" via=":686_6_0" dir="l" state="m"/>
-    <connection from=":686_6" to="-N2W.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":686_5" to="-N2W.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":687_0" to="-N2E.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":687_1" to="RWY27L.13" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":687_2" to="RWY09R.14" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":687_3" to="-N2E.1" fromLane="0" toLane="0" via=":687_6_0" dir="l" state="m"/>
-    <connection from=":687_6" to="-N2E.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":687_3" to="-N2E.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":687_4" to="RWY27L.13" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":687_5" to="RWY09R.14" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":688_0" to="A1.1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -22550,8 +22468,7 @@
     <connection from=":733_0" to="RWY27R.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":733_1" to="RWY09L.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":734_0" to="RWY27R.16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":734_1" to="-A1.1" fromLane="0" toLane="0" via=":734_6_0" dir="l" state="m"/>
-    <connection from=":734_6" to="-A1.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":734_1" to="-A1.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":734_2" to="RWY09L.17" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":734_3" to="RWY27R.16" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":734_4" to="-A1.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22559,22 +22476,19 @@
     <connection from=":735_0" to="RWY27R.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":735_1" to="RWY09L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":736_0" to="RWY27R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":736_1" to="-A12.1" fromLane="0" toLane="0" via=":736_6_0" dir="l" state="m"/>
-    <connection from=":736_6" to="-A12.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":736_1" to="-A12.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":736_2" to="RWY09L.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":736_3" to="RWY27R.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":736_4" to="-A12.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":736_5" to="RWY09L.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":737_0" to="RWY27R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":737_1" to="-A11.1" fromLane="0" toLane="0" via=":737_6_0" dir="l" state="m"/>
-    <connection from=":737_6" to="-A11.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":737_1" to="-A11.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":737_2" to="RWY09L.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":737_3" to="RWY27R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":737_4" to="-A11.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":737_5" to="RWY09L.5" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":738_0" to="RWY27R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":738_1" to="-A10W.1" fromLane="0" toLane="0" via=":738_6_0" dir="l" state="m"/>
-    <connection from=":738_6" to="-A10W.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":738_1" to="-A10W.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":738_2" to="RWY09L.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":738_3" to="RWY27R.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":738_4" to="-A10W.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22584,8 +22498,7 @@
     <connection from=":739_2" to="RWY09L.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":739_3" to="RWY09L.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":740_0" to="RWY27R.7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":740_1" to="-A9W.1" fromLane="0" toLane="0" via=":740_6_0" dir="l" state="m"/>
-    <connection from=":740_6" to="-A9W.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":740_1" to="-A9W.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":740_2" to="RWY09L.8" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":740_3" to="RWY27R.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":740_4" to="-A9W.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22595,22 +22508,19 @@
     <connection from=":741_2" to="RWY09L.9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":741_3" to="RWY09L.9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":742_0" to="RWY27R.9" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":742_1" to="-A8.1" fromLane="0" toLane="0" via=":742_6_0" dir="l" state="m"/>
-    <connection from=":742_6" to="-A8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":742_1" to="-A8.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":742_2" to="RWY09L.10" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":742_3" to="RWY27R.9" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":742_4" to="-A8.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":742_5" to="RWY09L.10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":743_0" to="RWY27R.10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":743_1" to="-A7.1" fromLane="0" toLane="0" via=":743_6_0" dir="l" state="m"/>
-    <connection from=":743_6" to="-A7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":743_1" to="-A7.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":743_2" to="RWY09L.11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":743_3" to="RWY27R.10" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":743_4" to="-A7.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":743_5" to="RWY09L.11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":744_0" to="RWY27R.11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":744_1" to="-A6.1" fromLane="0" toLane="0" via=":744_6_0" dir="l" state="m"/>
-    <connection from=":744_6" to="-A6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":744_1" to="-A6.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":744_2" to="RWY09L.12" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":744_3" to="RWY27R.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":744_4" to="-A6.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22620,22 +22530,19 @@
     <connection from=":745_2" to="-A5.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":745_3" to="RWY09L.13" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":746_0" to="RWY27R.13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":746_1" to="-A4.1" fromLane="0" toLane="0" via=":746_6_0" dir="l" state="m"/>
-    <connection from=":746_6" to="-A4.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":746_1" to="-A4.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":746_2" to="RWY09L.14" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":746_3" to="RWY27R.13" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":746_4" to="-A4.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":746_5" to="RWY09L.14" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":747_0" to="RWY27R.14" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":747_1" to="-A3.1" fromLane="0" toLane="0" via=":747_6_0" dir="l" state="m"/>
-    <connection from=":747_6" to="-A3.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":747_1" to="-A3.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":747_2" to="RWY09L.15" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":747_3" to="RWY27R.14" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":747_4" to="-A3.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":747_5" to="RWY09L.15" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":748_0" to="RWY27R.15" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":748_1" to="-A2.1" fromLane="0" toLane="0" via=":748_6_0" dir="l" state="m"/>
-    <connection from=":748_6" to="-A2.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":748_1" to="-A2.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":748_2" to="RWY09L.16" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":748_3" to="RWY27R.15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":748_4" to="-A2.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -22709,8 +22616,7 @@
     <connection from=":thr09L_0" to="-A13.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":thr09L_1" to="RWY09L.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":thr09R_0" to="-N11.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":thr09R_1" to="-S11.1" fromLane="0" toLane="0" via=":thr09R_6_0" dir="L" state="m"/>
-    <connection from=":thr09R_6" to="-S11.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":thr09R_1" to="-S11.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":thr09R_2" to="RWY09R.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":thr09R_3" to="-N11.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":thr09R_4" to="-S11.1" fromLane="0" toLane="0" dir="r" state="M"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T13:04:38.934890+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T15:58:26.768450+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -28,6 +28,7 @@
         <no-turnarounds value="true"/>
         <junctions.join value="false"/>
         <junctions.corner-detail value="5"/>
+        <internal-junctions.vehicle-width value="36.00"/>
     </junctions>
 
     <report>
@@ -39,7 +40,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" internalJunctionsVehicleWidth="36.00" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-3355.20,-3002.05,3326.76,5320.14" origBoundary="4.708950,52.287861,4.806655,52.362651" projParameter="+proj=tmerc +lat_0=52.3148500 +lon_0=4.7581200 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"/>
 
@@ -152,10 +153,10 @@
         <lane id=":199_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-3256.15,3284.41 -3257.47,3260.77"/>
     </edge>
     <edge id=":199_1" function="internal">
-        <lane id=":199_1_0" index="0" allow="aircraft" speed="22.73" length="8.44" width="15.00" shape="-3256.15,3284.41 -3255.83,3279.44 -3255.23,3276.04"/>
+        <lane id=":199_1_0" index="0" allow="aircraft" speed="22.73" length="17.47" width="15.00" shape="-3256.15,3284.41 -3255.83,3279.44 -3254.69,3273.03 -3253.20,3267.25"/>
     </edge>
     <edge id=":199_6" function="internal">
-        <lane id=":199_6_0" index="0" allow="aircraft" speed="22.73" length="14.55" width="15.00" shape="-3255.23,3276.04 -3254.69,3273.03 -3253.06,3266.73 -3251.28,3262.07"/>
+        <lane id=":199_6_0" index="0" allow="aircraft" speed="22.73" length="5.52" width="15.00" shape="-3253.20,3267.25 -3253.06,3266.73 -3251.28,3262.07"/>
     </edge>
     <edge id=":199_2" function="internal">
         <lane id=":199_2_0" index="0" allow="aircraft" speed="21.81" length="22.99" width="45.00" shape="-3251.28,3262.07 -3253.06,3266.73 -3254.69,3273.03 -3255.83,3279.44 -3256.15,3284.41"/>
@@ -185,10 +186,10 @@
         <lane id=":203_2_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-3120.37,2320.32 -3119.08,2343.97"/>
     </edge>
     <edge id=":203_3" function="internal">
-        <lane id=":203_3_0" index="0" allow="aircraft" speed="12.86" length="8.30" width="15.00" shape="-3120.37,2320.32 -3120.70,2325.30 -3121.27,2328.56"/>
+        <lane id=":203_3_0" index="0" allow="aircraft" speed="12.86" length="13.09" width="15.00" shape="-3120.37,2320.32 -3120.70,2325.30 -3121.82,2331.73 -3122.20,2333.25"/>
     </edge>
     <edge id=":203_6" function="internal">
-        <lane id=":203_6_0" index="0" allow="aircraft" speed="12.86" length="14.73" width="15.00" shape="-3121.27,2328.56 -3121.82,2331.73 -3123.40,2338.06 -3125.12,2342.75"/>
+        <lane id=":203_6_0" index="0" allow="aircraft" speed="12.86" length="9.95" width="15.00" shape="-3122.20,2333.25 -3123.40,2338.06 -3125.12,2342.75"/>
     </edge>
     <edge id=":203_4" function="internal">
         <lane id=":203_4_0" index="0" allow="aircraft" speed="12.86" length="23.04" width="15.00" shape="-3125.12,2342.75 -3123.40,2338.06 -3121.82,2331.73 -3120.70,2325.30 -3120.37,2320.32"/>
@@ -200,10 +201,7 @@
         <lane id=":204_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-3289.89,2681.85 -3291.21,2658.21"/>
     </edge>
     <edge id=":204_1" function="internal">
-        <lane id=":204_1_0" index="0" allow="aircraft" speed="23.09" length="8.37" width="15.00" shape="-3289.89,2681.85 -3289.58,2676.88 -3289.01,2673.55"/>
-    </edge>
-    <edge id=":204_6" function="internal">
-        <lane id=":204_6_0" index="0" allow="aircraft" speed="23.09" length="14.63" width="15.00" shape="-3289.01,2673.55 -3288.47,2670.46 -3286.88,2664.15 -3285.13,2659.47"/>
+        <lane id=":204_1_0" index="0" allow="aircraft" speed="23.09" length="23.00" width="15.00" shape="-3289.89,2681.85 -3289.58,2676.88 -3288.47,2670.46 -3286.88,2664.15 -3285.13,2659.47"/>
     </edge>
     <edge id=":204_2" function="internal">
         <lane id=":204_2_0" index="0" allow="aircraft" speed="22.18" length="23.00" width="45.00" shape="-3285.13,2659.47 -3286.88,2664.15 -3288.47,2670.46 -3289.58,2676.88 -3289.89,2681.85"/>
@@ -236,16 +234,16 @@
         <lane id=":208_1_0" index="0" allow="aircraft" speed="7.67" length="14.53" width="15.00" shape="-2752.41,1777.19 -2756.18,1779.81 -2758.77,1779.99 -2760.17,1777.74 -2760.40,1773.06"/>
     </edge>
     <edge id=":208_2" function="internal">
-        <lane id=":208_2_0" index="0" allow="aircraft" speed="12.86" length="0.27" width="15.00" shape="-2760.40,1773.06 -2760.44,1773.32"/>
+        <lane id=":208_2_0" index="0" allow="aircraft" speed="12.86" length="0.72" width="15.00" shape="-2760.40,1773.06 -2760.51,1773.77"/>
     </edge>
     <edge id=":208_3" function="internal">
-        <lane id=":208_3_0" index="0" allow="aircraft" speed="12.86" length="21.93" width="15.00" shape="-2760.44,1773.32 -2761.27,1778.69 -2763.15,1783.81 -2766.03,1788.40 -2769.93,1792.46"/>
+        <lane id=":208_3_0" index="0" allow="aircraft" speed="12.86" length="21.48" width="15.00" shape="-2760.51,1773.77 -2761.27,1778.69 -2763.15,1783.81 -2766.03,1788.40 -2769.93,1792.46"/>
     </edge>
     <edge id=":209_0" function="internal">
-        <lane id=":209_0_0" index="0" allow="aircraft" speed="7.62" length="1.40" width="15.00" shape="-2794.93,1667.25 -2796.31,1666.97"/>
+        <lane id=":209_0_0" index="0" allow="aircraft" speed="7.62" length="3.25" width="15.00" shape="-2794.93,1667.25 -2798.12,1666.60"/>
     </edge>
     <edge id=":209_3" function="internal">
-        <lane id=":209_3_0" index="0" allow="aircraft" speed="7.62" length="12.99" width="15.00" shape="-2796.31,1666.97 -2799.49,1666.33 -2801.44,1664.63 -2800.80,1662.16 -2797.55,1658.90"/>
+        <lane id=":209_3_0" index="0" allow="aircraft" speed="7.62" length="11.14" width="15.00" shape="-2798.12,1666.60 -2799.49,1666.33 -2801.44,1664.63 -2800.80,1662.16 -2797.55,1658.90"/>
     </edge>
     <edge id=":209_1" function="internal">
         <lane id=":209_1_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-2815.25,1673.98 -2797.55,1658.90"/>
@@ -260,10 +258,10 @@
         <lane id=":210_1_0" index="0" allow="aircraft" speed="12.86" length="22.05" width="15.00" shape="-2634.40,1673.17 -2638.91,1676.50 -2643.80,1678.73 -2649.08,1679.86 -2654.75,1679.88"/>
     </edge>
     <edge id=":210_2" function="internal">
-        <lane id=":210_2_0" index="0" allow="aircraft" speed="7.71" length="0.59" width="15.00" shape="-2654.75,1679.88 -2654.17,1680.00"/>
+        <lane id=":210_2_0" index="0" allow="aircraft" speed="7.71" length="3.30" width="15.00" shape="-2654.75,1679.88 -2651.51,1680.55"/>
     </edge>
     <edge id=":210_3" function="internal">
-        <lane id=":210_3_0" index="0" allow="aircraft" speed="7.71" length="14.03" width="15.00" shape="-2654.17,1680.00 -2650.17,1680.83 -2648.14,1682.59 -2648.67,1685.19 -2651.75,1688.61"/>
+        <lane id=":210_3_0" index="0" allow="aircraft" speed="7.71" length="11.32" width="15.00" shape="-2651.51,1680.55 -2650.17,1680.83 -2648.14,1682.59 -2648.67,1685.19 -2651.75,1688.61"/>
     </edge>
     <edge id=":212_0" function="internal">
         <lane id=":212_0_0" index="0" allow="aircraft" speed="12.86" length="22.00" width="15.00" shape="-1731.90,748.01 -1736.52,749.38 -1742.11,752.03 -1747.37,755.26 -1751.03,758.40"/>
@@ -281,19 +279,16 @@
         <lane id=":212_4_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-1751.03,758.40 -1735.85,740.80"/>
     </edge>
     <edge id=":212_5" function="internal">
-        <lane id=":212_5_0" index="0" allow="aircraft" speed="12.86" length="8.95" width="15.00" shape="-1751.03,758.40 -1747.37,755.26 -1743.86,753.10"/>
+        <lane id=":212_5_0" index="0" allow="aircraft" speed="12.86" length="12.11" width="15.00" shape="-1751.03,758.40 -1747.37,755.26 -1742.11,752.03 -1741.11,751.55"/>
     </edge>
     <edge id=":212_6" function="internal">
-        <lane id=":212_6_0" index="0" allow="aircraft" speed="12.86" length="13.05" width="15.00" shape="-1743.86,753.10 -1742.11,752.03 -1736.52,749.38 -1731.90,748.01"/>
+        <lane id=":212_6_0" index="0" allow="aircraft" speed="12.86" length="9.89" width="15.00" shape="-1741.11,751.55 -1736.52,749.38 -1731.90,748.01"/>
     </edge>
     <edge id=":215_0" function="internal">
         <lane id=":215_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1229.36,1807.02 -1230.69,1783.38"/>
     </edge>
     <edge id=":215_1" function="internal">
-        <lane id=":215_1_0" index="0" allow="aircraft" speed="11.87" length="6.68" width="15.00" shape="-1229.36,1807.02 -1228.91,1801.82 -1228.23,1800.54"/>
-    </edge>
-    <edge id=":215_6" function="internal">
-        <lane id=":215_6_0" index="0" allow="aircraft" speed="11.87" length="12.36" width="15.00" shape="-1228.23,1800.54 -1226.89,1798.04 -1223.31,1795.68 -1218.15,1794.74"/>
+        <lane id=":215_1_0" index="0" allow="aircraft" speed="11.87" length="19.04" width="15.00" shape="-1229.36,1807.02 -1228.91,1801.82 -1226.89,1798.04 -1223.31,1795.68 -1218.15,1794.74"/>
     </edge>
     <edge id=":215_2" function="internal">
         <lane id=":215_2_0" index="0" allow="aircraft" speed="9.98" length="19.04" width="45.00" shape="-1218.15,1794.74 -1223.31,1795.68 -1226.89,1798.04 -1228.91,1801.82 -1229.36,1807.02"/>
@@ -317,10 +312,10 @@
         <lane id=":216_2_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-1064.40,1299.45 -1063.13,1323.11"/>
     </edge>
     <edge id=":216_3" function="internal">
-        <lane id=":216_3_0" index="0" allow="aircraft" speed="9.95" length="6.65" width="15.00" shape="-1064.40,1299.45 -1064.88,1304.65 -1065.56,1305.91"/>
+        <lane id=":216_3_0" index="0" allow="aircraft" speed="9.95" length="11.47" width="15.00" shape="-1064.40,1299.45 -1064.88,1304.65 -1066.92,1308.41 -1068.58,1309.47"/>
     </edge>
     <edge id=":216_6" function="internal">
-        <lane id=":216_6_0" index="0" allow="aircraft" speed="9.95" length="12.39" width="15.00" shape="-1065.56,1305.91 -1066.92,1308.41 -1070.53,1310.72 -1075.71,1311.60"/>
+        <lane id=":216_6_0" index="0" allow="aircraft" speed="9.95" length="7.57" width="15.00" shape="-1068.58,1309.47 -1070.53,1310.72 -1075.71,1311.60"/>
     </edge>
     <edge id=":216_4" function="internal">
         <lane id=":216_4_0" index="0" allow="aircraft" speed="9.95" length="19.04" width="15.00" shape="-1075.71,1311.60 -1070.53,1310.72 -1066.92,1308.41 -1064.88,1304.65 -1064.40,1299.45"/>
@@ -362,10 +357,10 @@
         <lane id=":219_2_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-1045.27,614.50 -1062.17,598.62"/>
     </edge>
     <edge id=":219_3" function="internal">
-        <lane id=":219_3_0" index="0" allow="aircraft" speed="10.20" length="6.76" width="15.00" shape="-1045.27,614.50 -1048.49,610.47 -1048.95,608.94"/>
+        <lane id=":219_3_0" index="0" allow="aircraft" speed="10.20" length="11.37" width="15.00" shape="-1045.27,614.50 -1048.49,610.47 -1049.72,606.32 -1049.39,604.47"/>
     </edge>
     <edge id=":219_20" function="internal">
-        <lane id=":219_20_0" index="0" allow="aircraft" speed="10.20" length="12.25" width="15.00" shape="-1048.95,608.94 -1049.72,606.32 -1048.96,602.05 -1046.20,597.67"/>
+        <lane id=":219_20_0" index="0" allow="aircraft" speed="10.20" length="7.64" width="15.00" shape="-1049.39,604.47 -1048.96,602.05 -1046.20,597.67"/>
     </edge>
     <edge id=":219_4" function="internal">
         <lane id=":219_4_0" index="0" allow="aircraft" speed="10.20" length="19.01" width="15.00" shape="-1046.20,597.67 -1048.96,602.05 -1049.72,606.32 -1048.49,610.47 -1045.27,614.50"/>
@@ -386,16 +381,16 @@
         <lane id=":219_9_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-1062.17,598.62 -1045.27,614.50"/>
     </edge>
     <edge id=":219_10" function="internal">
-        <lane id=":219_10_0" index="0" allow="aircraft" speed="10.20" length="1.05" width="15.00" shape="-1062.17,598.62 -1061.51,599.44"/>
+        <lane id=":219_10_0" index="0" allow="aircraft" speed="10.20" length="9.67" width="15.00" shape="-1062.17,598.62 -1058.94,602.65 -1057.69,606.80 -1057.72,606.96"/>
     </edge>
     <edge id=":219_11" function="internal">
-        <lane id=":219_11_0" index="0" allow="aircraft" speed="7.03" length="1.05" width="15.00" shape="-1062.17,598.62 -1061.79,599.60"/>
+        <lane id=":219_11_0" index="0" allow="aircraft" speed="7.03" length="1.50" width="15.00" shape="-1062.17,598.62 -1061.62,600.02"/>
     </edge>
     <edge id=":219_21" function="internal">
-        <lane id=":219_21_0" index="0" allow="aircraft" speed="10.20" length="17.97" width="15.00" shape="-1061.51,599.44 -1058.94,602.65 -1057.69,606.80 -1058.44,611.07 -1061.18,615.47"/>
+        <lane id=":219_21_0" index="0" allow="aircraft" speed="10.20" length="9.36" width="15.00" shape="-1057.72,606.96 -1058.44,611.07 -1061.18,615.47"/>
     </edge>
     <edge id=":219_22" function="internal">
-        <lane id=":219_22_0" index="0" allow="aircraft" speed="7.03" length="9.69" width="15.00" shape="-1061.79,599.60 -1061.28,600.87 -1061.79,603.75 -1063.31,606.27 -1065.47,607.45"/>
+        <lane id=":219_22_0" index="0" allow="aircraft" speed="7.03" length="9.24" width="15.00" shape="-1061.62,600.02 -1061.28,600.87 -1061.79,603.75 -1063.31,606.27 -1065.47,607.45"/>
     </edge>
     <edge id=":219_12" function="internal">
         <lane id=":219_12_0" index="0" allow="aircraft" speed="7.75" length="14.73" width="15.00" shape="-1065.47,607.45 -1060.85,606.56 -1058.77,604.79 -1059.21,602.14 -1062.17,598.62"/>
@@ -425,10 +420,10 @@
         <lane id=":220_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1311.67,344.06 -1313.01,320.42"/>
     </edge>
     <edge id=":220_1" function="internal">
-        <lane id=":220_1_0" index="0" allow="aircraft" speed="22.82" length="8.42" width="15.00" shape="-1311.67,344.06 -1311.36,339.09 -1310.77,335.70"/>
+        <lane id=":220_1_0" index="0" allow="aircraft" speed="22.82" length="17.52" width="15.00" shape="-1311.67,344.06 -1311.36,339.09 -1310.23,332.67 -1308.73,326.84"/>
     </edge>
     <edge id=":220_6" function="internal">
-        <lane id=":220_6_0" index="0" allow="aircraft" speed="22.82" length="14.57" width="15.00" shape="-1310.77,335.70 -1310.23,332.67 -1308.61,326.37 -1306.84,321.71"/>
+        <lane id=":220_6_0" index="0" allow="aircraft" speed="22.82" length="5.48" width="15.00" shape="-1308.73,326.84 -1308.61,326.37 -1306.84,321.71"/>
     </edge>
     <edge id=":220_2" function="internal">
         <lane id=":220_2_0" index="0" allow="aircraft" speed="21.89" length="22.99" width="45.00" shape="-1306.84,321.71 -1308.61,326.37 -1310.23,332.67 -1311.36,339.09 -1311.67,344.06"/>
@@ -470,7 +465,10 @@
         <lane id=":224_0_0" index="0" allow="aircraft" speed="10.94" length="7.82" width="15.00" shape="-1254.87,-405.72 -1256.94,-404.75 -1258.27,-403.82 -1259.25,-402.55 -1260.33,-400.52"/>
     </edge>
     <edge id=":224_1" function="internal">
-        <lane id=":224_1_0" index="0" allow="aircraft" speed="5.77" length="4.89" width="15.00" shape="-1254.87,-405.72 -1256.37,-405.26 -1257.22,-405.45 -1257.40,-406.29 -1256.93,-407.80"/>
+        <lane id=":224_1_0" index="0" allow="aircraft" speed="5.77" length="0.41" width="15.00" shape="-1254.87,-405.72 -1255.26,-405.60"/>
+    </edge>
+    <edge id=":224_3" function="internal">
+        <lane id=":224_3_0" index="0" allow="aircraft" speed="5.77" length="4.48" width="15.00" shape="-1255.26,-405.60 -1256.37,-405.26 -1257.22,-405.45 -1257.40,-406.29 -1256.93,-407.80"/>
     </edge>
     <edge id=":224_2" function="internal">
         <lane id=":224_2_0" index="0" allow="aircraft" speed="12.86" length="8.03" width="15.00" shape="-1260.33,-400.52 -1256.93,-407.80"/>
@@ -533,16 +531,16 @@
         <lane id=":229_5_0" index="0" allow="aircraft" speed="12.86" length="23.72" width="15.00" shape="-1252.30,-983.34 -1231.21,-994.21"/>
     </edge>
     <edge id=":229_6" function="internal">
-        <lane id=":229_6_0" index="0" allow="aircraft" speed="12.86" length="9.03" width="15.00" shape="-1252.30,-983.34 -1247.58,-985.11 -1243.74,-986.22"/>
+        <lane id=":229_6_0" index="0" allow="aircraft" speed="12.86" length="11.87" width="15.00" shape="-1252.30,-983.34 -1247.58,-985.11 -1241.26,-986.95 -1241.01,-987.01"/>
     </edge>
     <edge id=":229_7" function="internal">
-        <lane id=":229_7_0" index="0" allow="aircraft" speed="12.86" length="9.36" width="15.00" shape="-1252.30,-983.34 -1247.67,-984.65 -1243.15,-985.15"/>
+        <lane id=":229_7_0" index="0" allow="aircraft" speed="12.86" length="11.83" width="15.00" shape="-1252.30,-983.34 -1247.67,-984.65 -1241.55,-985.33 -1240.68,-985.32"/>
     </edge>
     <edge id=":229_8" function="internal">
-        <lane id=":229_8_0" index="0" allow="aircraft" speed="12.86" length="14.20" width="15.00" shape="-1243.74,-986.22 -1241.26,-986.95 -1234.85,-988.47 -1229.88,-989.27"/>
+        <lane id=":229_8_0" index="0" allow="aircraft" speed="12.86" length="11.36" width="15.00" shape="-1241.01,-987.01 -1234.85,-988.47 -1229.88,-989.27"/>
     </edge>
     <edge id=":229_9" function="internal">
-        <lane id=":229_9_0" index="0" allow="aircraft" speed="12.86" length="12.57" width="15.00" shape="-1243.15,-985.15 -1241.55,-985.33 -1235.39,-985.30 -1230.66,-984.49"/>
+        <lane id=":229_9_0" index="0" allow="aircraft" speed="12.86" length="10.09" width="15.00" shape="-1240.68,-985.32 -1235.39,-985.30 -1230.66,-984.49"/>
     </edge>
     <edge id=":230_0" function="internal">
         <lane id=":230_0_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-1340.87,-863.49 -1342.83,-858.85 -1345.03,-852.63 -1346.97,-846.33 -1348.14,-841.44"/>
@@ -554,16 +552,16 @@
         <lane id=":231_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-1014.67,-1309.43 -1031.94,-1293.91"/>
     </edge>
     <edge id=":231_1" function="internal">
-        <lane id=":231_1_0" index="0" allow="aircraft" speed="12.86" length="8.73" width="15.00" shape="-1014.67,-1309.43 -1018.66,-1306.39 -1021.75,-1304.33"/>
+        <lane id=":231_1_0" index="0" allow="aircraft" speed="12.86" length="10.48" width="15.00" shape="-1014.67,-1309.43 -1018.66,-1306.39 -1023.21,-1303.36"/>
     </edge>
     <edge id=":231_2" function="internal">
-        <lane id=":231_2_0" index="0" allow="aircraft" speed="12.86" length="8.89" width="15.00" shape="-1014.67,-1309.43 -1019.22,-1306.20 -1022.28,-1304.92"/>
+        <lane id=":231_2_0" index="0" allow="aircraft" speed="12.86" length="12.72" width="15.00" shape="-1014.67,-1309.43 -1019.22,-1306.20 -1024.11,-1304.15 -1025.92,-1303.85"/>
     </edge>
     <edge id=":231_10" function="internal">
-        <lane id=":231_10_0" index="0" allow="aircraft" speed="12.86" length="14.40" width="15.00" shape="-1021.75,-1304.33 -1024.11,-1302.76 -1029.71,-1299.37 -1034.15,-1297.04"/>
+        <lane id=":231_10_0" index="0" allow="aircraft" speed="12.86" length="12.65" width="15.00" shape="-1023.21,-1303.36 -1024.11,-1302.76 -1029.71,-1299.37 -1034.15,-1297.04"/>
     </edge>
     <edge id=":231_11" function="internal">
-        <lane id=":231_11_0" index="0" allow="aircraft" speed="12.86" length="12.90" width="15.00" shape="-1022.28,-1304.92 -1024.11,-1304.15 -1029.36,-1303.27 -1034.94,-1303.58"/>
+        <lane id=":231_11_0" index="0" allow="aircraft" speed="12.86" length="9.08" width="15.00" shape="-1025.92,-1303.85 -1029.36,-1303.27 -1034.94,-1303.58"/>
     </edge>
     <edge id=":231_3" function="internal">
         <lane id=":231_3_0" index="0" allow="aircraft" speed="12.86" length="21.80" width="15.00" shape="-1034.94,-1303.58 -1029.36,-1303.27 -1024.11,-1304.15 -1019.22,-1306.20 -1014.67,-1309.43"/>
@@ -590,10 +588,10 @@
         <lane id=":232_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="-1110.72,-1334.65 -1111.62,-1339.60 -1113.18,-1345.99 -1114.99,-1352.31 -1116.66,-1357.06"/>
     </edge>
     <edge id=":232_1" function="internal">
-        <lane id=":232_1_0" index="0" allow="aircraft" speed="7.51" length="1.64" width="15.00" shape="-1110.72,-1334.65 -1110.74,-1336.29"/>
+        <lane id=":232_1_0" index="0" allow="aircraft" speed="7.51" length="3.17" width="15.00" shape="-1110.72,-1334.65 -1110.77,-1337.82"/>
     </edge>
     <edge id=":232_6" function="internal">
-        <lane id=":232_6_0" index="0" allow="aircraft" speed="7.51" length="12.42" width="15.00" shape="-1110.74,-1336.29 -1110.79,-1339.25 -1109.61,-1341.43 -1107.19,-1341.17 -1103.51,-1338.49"/>
+        <lane id=":232_6_0" index="0" allow="aircraft" speed="7.51" length="10.89" width="15.00" shape="-1110.77,-1337.82 -1110.79,-1339.25 -1109.61,-1341.43 -1107.19,-1341.17 -1103.51,-1338.49"/>
     </edge>
     <edge id=":232_2" function="internal">
         <lane id=":232_2_0" index="0" allow="aircraft" speed="7.51" length="14.06" width="15.00" shape="-1103.51,-1338.49 -1107.19,-1341.17 -1109.61,-1341.43 -1110.79,-1339.25 -1110.72,-1334.65"/>
@@ -635,10 +633,10 @@
         <lane id=":233_8_0" index="0" allow="aircraft" speed="12.86" length="23.40" width="15.00" shape="-1193.12,-1135.91 -1193.23,-1140.97 -1193.68,-1147.59 -1194.35,-1154.20 -1195.11,-1159.20"/>
     </edge>
     <edge id=":233_9" function="internal">
-        <lane id=":233_9_0" index="0" allow="aircraft" speed="12.86" length="9.37" width="15.00" shape="-1193.12,-1135.91 -1192.22,-1140.67 -1190.70,-1144.93"/>
+        <lane id=":233_9_0" index="0" allow="aircraft" speed="12.86" length="11.32" width="15.00" shape="-1193.12,-1135.91 -1192.22,-1140.67 -1190.13,-1146.52 -1190.01,-1146.76"/>
     </edge>
     <edge id=":233_10" function="internal">
-        <lane id=":233_10_0" index="0" allow="aircraft" speed="12.86" length="12.73" width="15.00" shape="-1190.70,-1144.93 -1190.13,-1146.52 -1187.40,-1152.10 -1184.60,-1156.04"/>
+        <lane id=":233_10_0" index="0" allow="aircraft" speed="12.86" length="10.78" width="15.00" shape="-1190.01,-1146.76 -1187.40,-1152.10 -1184.60,-1156.04"/>
     </edge>
     <edge id=":234_0" function="internal">
         <lane id=":234_0_0" index="0" allow="aircraft" speed="12.86" length="22.95" width="15.00" shape="-1232.11,-1318.31 -1233.71,-1323.03 -1236.30,-1328.98 -1239.21,-1334.78 -1241.80,-1339.04"/>
@@ -668,10 +666,10 @@
         <lane id=":235_2_0" index="0" allow="aircraft" speed="12.86" length="23.48" width="15.00" shape="-1107.19,-1237.34 -1107.64,-1232.29 -1107.98,-1225.63 -1108.15,-1218.96 -1108.11,-1213.89"/>
     </edge>
     <edge id=":235_3" function="internal">
-        <lane id=":235_3_0" index="0" allow="aircraft" speed="7.85" length="1.90" width="15.00" shape="-1107.19,-1237.34 -1107.65,-1235.50"/>
+        <lane id=":235_3_0" index="0" allow="aircraft" speed="7.85" length="3.24" width="15.00" shape="-1107.19,-1237.34 -1107.98,-1234.20"/>
     </edge>
     <edge id=":235_6" function="internal">
-        <lane id=":235_6_0" index="0" allow="aircraft" speed="7.85" length="13.03" width="15.00" shape="-1107.65,-1235.50 -1108.33,-1232.80 -1110.28,-1230.76 -1113.02,-1231.24 -1116.58,-1234.23"/>
+        <lane id=":235_6_0" index="0" allow="aircraft" speed="7.85" length="11.69" width="15.00" shape="-1107.98,-1234.20 -1108.33,-1232.80 -1110.28,-1230.76 -1113.02,-1231.24 -1116.58,-1234.23"/>
     </edge>
     <edge id=":235_4" function="internal">
         <lane id=":235_4_0" index="0" allow="aircraft" speed="7.85" length="14.93" width="15.00" shape="-1116.58,-1234.23 -1113.02,-1231.24 -1110.28,-1230.76 -1108.33,-1232.80 -1107.19,-1237.34"/>
@@ -689,10 +687,10 @@
         <lane id=":239_2_0" index="0" allow="aircraft" speed="12.86" length="22.33" width="15.00" shape="-1685.23,-1718.58 -1681.88,-1722.13 -1676.99,-1726.08 -1671.75,-1729.54 -1667.35,-1731.65"/>
     </edge>
     <edge id=":239_3" function="internal">
-        <lane id=":239_3_0" index="0" allow="aircraft" speed="8.45" length="3.79" width="15.00" shape="-1685.23,-1718.58 -1682.63,-1721.34"/>
+        <lane id=":239_3_0" index="0" allow="aircraft" speed="8.45" length="5.42" width="15.00" shape="-1685.23,-1718.58 -1681.91,-1722.11 -1681.36,-1722.29"/>
     </edge>
     <edge id=":239_4" function="internal">
-        <lane id=":239_4_0" index="0" allow="aircraft" speed="8.45" length="12.63" width="15.00" shape="-1682.63,-1721.34 -1681.91,-1722.11 -1678.75,-1723.13 -1675.75,-1721.64 -1672.92,-1717.64"/>
+        <lane id=":239_4_0" index="0" allow="aircraft" speed="8.45" length="11.00" width="15.00" shape="-1681.36,-1722.29 -1678.75,-1723.13 -1675.75,-1721.64 -1672.92,-1717.64"/>
     </edge>
     <edge id=":24_0" function="internal">
         <lane id=":24_0_0" index="0" allow="aircraft" speed="12.86" length="18.55" width="15.00" shape="-205.89,-1623.72 -222.11,-1632.71"/>
@@ -719,10 +717,10 @@
         <lane id=":243_0_0" index="0" allow="aircraft" speed="12.86" length="23.67" width="15.00" shape="-1704.99,-1365.80 -1706.39,-1389.42"/>
     </edge>
     <edge id=":243_1" function="internal">
-        <lane id=":243_1_0" index="0" allow="aircraft" speed="12.86" length="8.57" width="15.00" shape="-1704.99,-1365.80 -1704.63,-1370.77 -1703.97,-1374.30"/>
+        <lane id=":243_1_0" index="0" allow="aircraft" speed="12.86" length="12.92" width="15.00" shape="-1704.99,-1365.80 -1704.63,-1370.77 -1703.42,-1377.18 -1703.05,-1378.55"/>
     </edge>
     <edge id=":243_6" function="internal">
-        <lane id=":243_6_0" index="0" allow="aircraft" speed="12.86" length="14.44" width="15.00" shape="-1703.97,-1374.30 -1703.42,-1377.18 -1701.72,-1383.47 -1699.88,-1388.11"/>
+        <lane id=":243_6_0" index="0" allow="aircraft" speed="12.86" length="10.09" width="15.00" shape="-1703.05,-1378.55 -1701.72,-1383.47 -1699.88,-1388.11"/>
     </edge>
     <edge id=":243_2" function="internal">
         <lane id=":243_2_0" index="0" allow="aircraft" speed="12.86" length="23.01" width="15.00" shape="-1699.88,-1388.11 -1701.72,-1383.47 -1703.42,-1377.18 -1704.63,-1370.77 -1704.99,-1365.80"/>
@@ -743,19 +741,19 @@
         <lane id=":244_1_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-358.45,-1868.79 -359.32,-1873.75 -360.95,-1880.13 -362.91,-1886.42 -364.77,-1891.10"/>
     </edge>
     <edge id=":244_2" function="internal">
-        <lane id=":244_2_0" index="0" allow="aircraft" speed="12.86" length="3.95" width="15.00" shape="-358.45,-1868.79 -358.24,-1872.73"/>
+        <lane id=":244_2_0" index="0" allow="aircraft" speed="12.86" length="9.68" width="15.00" shape="-358.45,-1868.79 -358.19,-1873.69 -357.29,-1878.38"/>
     </edge>
     <edge id=":244_7" function="internal">
-        <lane id=":244_7_0" index="0" allow="aircraft" speed="12.86" length="18.61" width="15.00" shape="-358.24,-1872.73 -358.19,-1873.69 -356.98,-1879.94 -355.18,-1886.05 -353.16,-1890.53"/>
+        <lane id=":244_7_0" index="0" allow="aircraft" speed="12.86" length="12.88" width="15.00" shape="-357.29,-1878.38 -356.98,-1879.94 -355.18,-1886.05 -353.16,-1890.53"/>
     </edge>
     <edge id=":244_3" function="internal">
         <lane id=":244_3_0" index="0" allow="aircraft" speed="8.26" length="16.05" width="15.00" shape="-364.77,-1891.10 -362.08,-1887.09 -359.25,-1885.66 -356.27,-1886.80 -353.16,-1890.53"/>
     </edge>
     <edge id=":244_4" function="internal">
-        <lane id=":244_4_0" index="0" allow="aircraft" speed="11.00" length="4.68" width="15.00" shape="-364.77,-1891.10 -363.61,-1886.57"/>
+        <lane id=":244_4_0" index="0" allow="aircraft" speed="11.00" length="8.16" width="15.00" shape="-364.77,-1891.10 -363.61,-1886.57 -363.84,-1883.09"/>
     </edge>
     <edge id=":244_8" function="internal">
-        <lane id=":244_8_0" index="0" allow="aircraft" speed="11.00" length="14.81" width="15.00" shape="-363.61,-1886.57 -363.95,-1881.47 -365.61,-1876.67 -368.43,-1873.01"/>
+        <lane id=":244_8_0" index="0" allow="aircraft" speed="11.00" length="11.33" width="15.00" shape="-363.84,-1883.09 -363.95,-1881.47 -365.61,-1876.67 -368.43,-1873.01"/>
     </edge>
     <edge id=":244_5" function="internal">
         <lane id=":244_5_0" index="0" allow="aircraft" speed="11.14" length="20.11" width="15.00" shape="-368.43,-1873.01 -364.86,-1876.95 -363.07,-1881.28 -363.04,-1886.00 -364.77,-1891.10"/>
@@ -773,10 +771,10 @@
         <lane id=":245_2_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-41.01,-1651.30 -20.83,-1638.69"/>
     </edge>
     <edge id=":245_3" function="internal">
-        <lane id=":245_3_0" index="0" allow="aircraft" speed="10.19" length="7.00" width="15.00" shape="-41.01,-1651.30 -36.98,-1647.89 -36.19,-1646.36"/>
+        <lane id=":245_3_0" index="0" allow="aircraft" speed="10.19" length="11.65" width="15.00" shape="-41.01,-1651.30 -36.98,-1647.89 -34.97,-1643.99 -34.97,-1642.01"/>
     </edge>
     <edge id=":245_6" function="internal">
-        <lane id=":245_6_0" index="0" allow="aircraft" speed="10.19" length="12.39" width="15.00" shape="-36.19,-1646.36 -34.97,-1643.99 -34.98,-1639.58 -37.00,-1634.67"/>
+        <lane id=":245_6_0" index="0" allow="aircraft" speed="10.19" length="7.74" width="15.00" shape="-34.97,-1642.01 -34.98,-1639.58 -37.00,-1634.67"/>
     </edge>
     <edge id=":245_4" function="internal">
         <lane id=":245_4_0" index="0" allow="aircraft" speed="10.19" length="19.39" width="15.00" shape="-37.00,-1634.67 -34.98,-1639.58 -34.97,-1643.99 -36.98,-1647.89 -41.01,-1651.30"/>
@@ -788,10 +786,10 @@
         <lane id=":246_0_0" index="0" allow="aircraft" speed="12.86" length="19.14" width="15.00" shape="75.90,-1580.27 72.21,-1582.66 67.79,-1585.35 63.31,-1587.94 59.45,-1590.04"/>
     </edge>
     <edge id=":246_1" function="internal">
-        <lane id=":246_1_0" index="0" allow="aircraft" speed="9.34" length="4.02" width="15.00" shape="75.90,-1580.27 72.92,-1582.98"/>
+        <lane id=":246_1_0" index="0" allow="aircraft" speed="9.34" length="8.61" width="15.00" shape="75.90,-1580.27 72.76,-1583.12 71.27,-1586.32 71.30,-1587.16"/>
     </edge>
     <edge id=":246_4" function="internal">
-        <lane id=":246_4_0" index="0" allow="aircraft" speed="9.34" length="11.54" width="15.00" shape="72.92,-1582.98 72.76,-1583.12 71.27,-1586.32 71.41,-1589.85 73.19,-1593.72"/>
+        <lane id=":246_4_0" index="0" allow="aircraft" speed="9.34" length="6.96" width="15.00" shape="71.30,-1587.16 71.41,-1589.85 73.19,-1593.72"/>
     </edge>
     <edge id=":246_2" function="internal">
         <lane id=":246_2_0" index="0" allow="aircraft" speed="9.63" length="15.90" width="15.00" shape="73.19,-1593.72 70.38,-1590.46 67.15,-1588.76 63.51,-1588.62 59.45,-1590.04"/>
@@ -818,10 +816,10 @@
         <lane id=":247_5_0" index="0" allow="aircraft" speed="12.86" length="22.17" width="15.00" shape="1018.82,-1007.90 1016.34,-1002.72 1015.06,-997.44 1014.97,-992.05 1016.07,-986.56"/>
     </edge>
     <edge id=":247_6" function="internal">
-        <lane id=":247_6_0" index="0" allow="aircraft" speed="10.06" length="6.70" width="15.00" shape="1018.82,-1007.90 1015.49,-1003.80 1014.24,-1003.14"/>
+        <lane id=":247_6_0" index="0" allow="aircraft" speed="10.06" length="8.60" width="15.00" shape="1018.82,-1007.90 1015.49,-1003.80 1012.56,-1002.24"/>
     </edge>
     <edge id=":247_7" function="internal">
-        <lane id=":247_7_0" index="0" allow="aircraft" speed="10.06" length="12.55" width="15.00" shape="1014.24,-1003.14 1011.66,-1001.76 1007.31,-1001.77 1002.46,-1003.83"/>
+        <lane id=":247_7_0" index="0" allow="aircraft" speed="10.06" length="10.64" width="15.00" shape="1012.56,-1002.24 1011.66,-1001.76 1007.31,-1001.77 1002.46,-1003.83"/>
     </edge>
     <edge id=":248_0" function="internal">
         <lane id=":248_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="-339.31,-1932.01 -334.38,-1930.96 -328.05,-1929.08 -321.84,-1926.85 -317.25,-1924.78"/>
@@ -830,10 +828,7 @@
         <lane id=":248_1_0" index="0" allow="aircraft" speed="8.52" length="16.54" width="15.00" shape="-334.06,-1920.56 -332.00,-1925.03 -332.19,-1928.43 -334.62,-1930.76 -339.31,-1932.01"/>
     </edge>
     <edge id=":248_2" function="internal">
-        <lane id=":248_2_0" index="0" allow="aircraft" speed="10.32" length="2.20" width="15.00" shape="-334.06,-1920.56 -332.63,-1922.23"/>
-    </edge>
-    <edge id=":248_3" function="internal">
-        <lane id=":248_3_0" index="0" allow="aircraft" speed="10.32" length="17.32" width="15.00" shape="-332.63,-1922.23 -330.62,-1924.58 -326.67,-1926.63 -322.21,-1926.69 -317.25,-1924.78"/>
+        <lane id=":248_2_0" index="0" allow="aircraft" speed="10.32" length="19.52" width="15.00" shape="-334.06,-1920.56 -330.62,-1924.58 -326.67,-1926.63 -322.21,-1926.69 -317.25,-1924.78"/>
     </edge>
     <edge id=":249_0" function="internal">
         <lane id=":249_0_0" index="0" allow="aircraft" speed="12.86" length="22.58" width="15.00" shape="111.41,-1670.66 113.85,-1666.40 117.73,-1661.35 122.06,-1656.67 125.84,-1653.53"/>
@@ -854,10 +849,10 @@
         <lane id=":249_5_0" index="0" allow="aircraft" speed="12.86" length="21.76" width="15.00" shape="109.32,-1649.85 111.86,-1654.89 113.05,-1660.04 112.90,-1665.30 111.41,-1670.66"/>
     </edge>
     <edge id=":249_6" function="internal">
-        <lane id=":249_6_0" index="0" allow="aircraft" speed="10.12" length="6.47" width="15.00" shape="109.32,-1649.85 112.76,-1653.82 113.85,-1654.36"/>
+        <lane id=":249_6_0" index="0" allow="aircraft" speed="10.12" length="7.83" width="15.00" shape="109.32,-1649.85 112.76,-1653.82 115.07,-1654.96"/>
     </edge>
     <edge id=":249_7" function="internal">
-        <lane id=":249_7_0" index="0" allow="aircraft" speed="10.12" length="12.77" width="15.00" shape="113.85,-1654.36 116.66,-1655.75 121.02,-1655.66 125.84,-1653.53"/>
+        <lane id=":249_7_0" index="0" allow="aircraft" speed="10.12" length="11.41" width="15.00" shape="115.07,-1654.96 116.66,-1655.75 121.02,-1655.66 125.84,-1653.53"/>
     </edge>
     <edge id=":25_0" function="internal">
         <lane id=":25_0_0" index="0" allow="aircraft" speed="12.86" length="21.85" width="15.00" shape="-232.74,-1579.46 -236.14,-1582.87 -240.63,-1587.01 -245.25,-1591.01 -249.01,-1594.02"/>
@@ -869,10 +864,10 @@
         <lane id=":250_1_0" index="0" allow="aircraft" speed="9.99" length="19.08" width="15.00" shape="331.89,-1525.16 335.91,-1521.79 337.86,-1517.95 337.75,-1513.65 335.57,-1508.90"/>
     </edge>
     <edge id=":250_2" function="internal">
-        <lane id=":250_2_0" index="0" allow="aircraft" speed="10.12" length="4.27" width="15.00" shape="335.57,-1508.90 338.37,-1512.13"/>
+        <lane id=":250_2_0" index="0" allow="aircraft" speed="10.12" length="3.22" width="15.00" shape="335.57,-1508.90 337.68,-1511.34"/>
     </edge>
     <edge id=":250_3" function="internal">
-        <lane id=":250_3_0" index="0" allow="aircraft" speed="10.12" length="14.97" width="15.00" shape="338.37,-1512.13 339.01,-1512.87 342.91,-1514.80 347.27,-1514.71 352.09,-1512.58"/>
+        <lane id=":250_3_0" index="0" allow="aircraft" speed="10.12" length="16.01" width="15.00" shape="337.68,-1511.34 339.01,-1512.87 342.91,-1514.80 347.27,-1514.71 352.09,-1512.58"/>
     </edge>
     <edge id=":251_0" function="internal">
         <lane id=":251_0_0" index="0" allow="aircraft" speed="9.81" length="18.79" width="15.00" shape="947.84,-1155.66 945.51,-1151.05 945.30,-1146.86 947.20,-1143.10 951.22,-1139.76"/>
@@ -893,10 +888,10 @@
         <lane id=":251_5_0" index="0" allow="aircraft" speed="12.86" length="23.56" width="15.00" shape="934.39,-1136.32 947.84,-1155.66"/>
     </edge>
     <edge id=":251_6" function="internal">
-        <lane id=":251_6_0" index="0" allow="aircraft" speed="10.26" length="7.00" width="15.00" shape="934.39,-1136.32 937.95,-1140.17 939.54,-1140.91"/>
+        <lane id=":251_6_0" index="0" allow="aircraft" speed="10.26" length="11.60" width="15.00" shape="934.39,-1136.32 937.95,-1140.17 941.94,-1142.03 943.90,-1141.97"/>
     </edge>
     <edge id=":251_7" function="internal">
-        <lane id=":251_7_0" index="0" allow="aircraft" speed="10.26" length="12.37" width="15.00" shape="939.54,-1140.91 941.94,-1142.03 946.36,-1141.89 951.22,-1139.76"/>
+        <lane id=":251_7_0" index="0" allow="aircraft" speed="10.26" length="7.77" width="15.00" shape="943.90,-1141.97 946.36,-1141.89 951.22,-1139.76"/>
     </edge>
     <edge id=":252_0" function="internal">
         <lane id=":252_0_0" index="0" allow="aircraft" speed="10.04" length="19.05" width="15.00" shape="1057.72,-1241.10 1054.78,-1245.42 1051.17,-1247.76 1046.88,-1248.13 1041.91,-1246.52"/>
@@ -908,10 +903,10 @@
         <lane id=":252_2_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="1046.94,-1262.21 1057.72,-1241.10"/>
     </edge>
     <edge id=":252_3" function="internal">
-        <lane id=":252_3_0" index="0" allow="aircraft" speed="9.91" length="6.63" width="15.00" shape="1046.94,-1262.21 1048.72,-1257.29 1048.64,-1255.90"/>
+        <lane id=":252_3_0" index="0" allow="aircraft" speed="9.91" length="11.62" width="15.00" shape="1046.94,-1262.21 1048.72,-1257.29 1048.47,-1253.04 1047.34,-1251.24"/>
     </edge>
     <edge id=":252_6" function="internal">
-        <lane id=":252_6_0" index="0" allow="aircraft" speed="9.91" length="12.31" width="15.00" shape="1048.64,-1255.90 1048.47,-1253.04 1046.20,-1249.45 1041.91,-1246.52"/>
+        <lane id=":252_6_0" index="0" allow="aircraft" speed="9.91" length="7.32" width="15.00" shape="1047.34,-1251.24 1046.20,-1249.45 1041.91,-1246.52"/>
     </edge>
     <edge id=":252_4" function="internal">
         <lane id=":252_4_0" index="0" allow="aircraft" speed="9.91" length="18.93" width="15.00" shape="1041.91,-1246.52 1046.20,-1249.45 1048.47,-1253.04 1048.72,-1257.29 1046.94,-1262.21"/>
@@ -938,25 +933,25 @@
         <lane id=":253_5_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="1052.02,-1063.42 1064.39,-1083.84"/>
     </edge>
     <edge id=":253_6" function="internal">
-        <lane id=":253_6_0" index="0" allow="aircraft" speed="9.90" length="6.65" width="15.00" shape="1052.02,-1063.42 1055.33,-1067.50 1056.57,-1068.15"/>
+        <lane id=":253_6_0" index="0" allow="aircraft" speed="9.90" length="11.60" width="15.00" shape="1052.02,-1063.42 1055.33,-1067.50 1059.11,-1069.49 1061.18,-1069.44"/>
     </edge>
     <edge id=":253_7" function="internal">
-        <lane id=":253_7_0" index="0" allow="aircraft" speed="9.90" length="12.33" width="15.00" shape="1056.57,-1068.15 1059.11,-1069.49 1063.36,-1069.39 1068.08,-1067.19"/>
+        <lane id=":253_7_0" index="0" allow="aircraft" speed="9.90" length="7.39" width="15.00" shape="1061.18,-1069.44 1063.36,-1069.39 1068.08,-1067.19"/>
     </edge>
     <edge id=":254_0" function="internal">
         <lane id=":254_0_0" index="0" allow="aircraft" speed="12.86" length="23.42" width="15.00" shape="1143.91,-923.02 1138.86,-923.40 1132.25,-924.13 1125.67,-925.02 1120.68,-925.89"/>
     </edge>
     <edge id=":254_1" function="internal">
-        <lane id=":254_1_0" index="0" allow="aircraft" speed="12.86" length="4.01" width="15.00" shape="1143.91,-923.02 1139.94,-923.62"/>
+        <lane id=":254_1_0" index="0" allow="aircraft" speed="12.86" length="13.73" width="15.00" shape="1143.91,-923.02 1138.96,-923.77 1132.63,-925.45 1130.57,-926.16"/>
     </edge>
     <edge id=":254_2" function="internal">
-        <lane id=":254_2_0" index="0" allow="aircraft" speed="8.53" length="3.99" width="15.00" shape="1143.91,-923.02 1139.98,-923.70"/>
+        <lane id=":254_2_0" index="0" allow="aircraft" speed="8.53" length="5.22" width="15.00" shape="1143.91,-923.02 1139.05,-923.86 1138.82,-924.04"/>
     </edge>
     <edge id=":254_9" function="internal">
-        <lane id=":254_9_0" index="0" allow="aircraft" speed="12.86" length="19.10" width="15.00" shape="1139.94,-923.62 1138.96,-923.77 1132.63,-925.45 1126.44,-927.59 1121.91,-929.72"/>
+        <lane id=":254_9_0" index="0" allow="aircraft" speed="12.86" length="9.38" width="15.00" shape="1130.57,-926.16 1126.44,-927.59 1121.91,-929.72"/>
     </edge>
     <edge id=":254_10" function="internal">
-        <lane id=":254_10_0" index="0" allow="aircraft" speed="8.53" length="12.67" width="15.00" shape="1139.98,-923.70 1139.05,-923.86 1136.37,-925.97 1135.87,-929.33 1137.55,-933.96"/>
+        <lane id=":254_10_0" index="0" allow="aircraft" speed="8.53" length="11.44" width="15.00" shape="1138.82,-924.04 1136.37,-925.97 1135.87,-929.33 1137.55,-933.96"/>
     </edge>
     <edge id=":254_3" function="internal">
         <lane id=":254_3_0" index="0" allow="aircraft" speed="11.32" length="20.28" width="15.00" shape="1137.55,-933.96 1134.42,-929.51 1130.57,-926.68 1125.99,-925.48 1120.68,-925.89"/>
@@ -995,10 +990,10 @@
         <lane id=":255_5_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="1167.44,-990.80 1178.41,-1011.86"/>
     </edge>
     <edge id=":255_6" function="internal">
-        <lane id=":255_6_0" index="0" allow="aircraft" speed="9.00" length="5.05" width="15.00" shape="1167.44,-990.80 1170.38,-994.90"/>
+        <lane id=":255_6_0" index="0" allow="aircraft" speed="9.00" length="3.04" width="15.00" shape="1167.44,-990.80 1169.21,-993.27"/>
     </edge>
     <edge id=":255_7" function="internal">
-        <lane id=":255_7_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="1170.38,-994.90 1173.69,-996.69 1177.35,-996.17 1181.37,-993.33"/>
+        <lane id=":255_7_0" index="0" allow="aircraft" speed="9.00" length="14.39" width="15.00" shape="1169.21,-993.27 1170.38,-994.90 1173.69,-996.69 1177.35,-996.17 1181.37,-993.33"/>
     </edge>
     <edge id=":256_0" function="internal">
         <lane id=":256_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="1226.46,-909.76 1224.53,-905.11 1222.63,-898.78 1221.18,-892.34 1220.58,-887.34"/>
@@ -1016,16 +1011,16 @@
         <lane id=":257_2_0" index="0" allow="aircraft" speed="8.92" length="17.25" width="15.00" shape="1232.76,-944.39 1236.76,-941.55 1240.37,-941.04 1243.59,-942.85 1246.41,-946.99"/>
     </edge>
     <edge id=":257_3" function="internal">
-        <lane id=":257_3_0" index="0" allow="aircraft" speed="11.25" length="1.29" width="15.00" shape="1232.76,-944.39 1233.57,-943.38"/>
+        <lane id=":257_3_0" index="0" allow="aircraft" speed="11.25" length="0.22" width="15.00" shape="1232.76,-944.39 1232.90,-944.21"/>
     </edge>
     <edge id=":257_4" function="internal">
-        <lane id=":257_4_0" index="0" allow="aircraft" speed="8.18" length="1.29" width="15.00" shape="1232.76,-944.39 1233.57,-943.38"/>
+        <lane id=":257_4_0" index="0" allow="aircraft" speed="8.18" length="0.26" width="15.00" shape="1232.76,-944.39 1232.93,-944.18"/>
     </edge>
     <edge id=":257_5" function="internal">
-        <lane id=":257_5_0" index="0" allow="aircraft" speed="11.25" length="18.96" width="15.00" shape="1233.57,-943.38 1236.08,-940.23 1237.62,-935.78 1237.39,-931.01 1235.39,-925.94"/>
+        <lane id=":257_5_0" index="0" allow="aircraft" speed="11.25" length="20.03" width="15.00" shape="1232.90,-944.21 1236.08,-940.23 1237.62,-935.78 1237.39,-931.01 1235.39,-925.94"/>
     </edge>
     <edge id=":257_6" function="internal">
-        <lane id=":257_6_0" index="0" allow="aircraft" speed="8.18" length="14.38" width="15.00" shape="1233.57,-943.38 1235.74,-940.70 1236.26,-937.64 1234.33,-935.21 1229.96,-933.41"/>
+        <lane id=":257_6_0" index="0" allow="aircraft" speed="8.18" length="15.41" width="15.00" shape="1232.93,-944.18 1235.74,-940.70 1236.26,-937.64 1234.33,-935.21 1229.96,-933.41"/>
     </edge>
     <edge id=":258_0" function="internal">
         <lane id=":258_0_0" index="0" allow="aircraft" speed="11.77" length="18.95" width="15.00" shape="1277.79,-1173.49 1273.02,-1175.60 1268.78,-1175.62 1265.07,-1173.55 1261.89,-1169.38"/>
@@ -1037,10 +1032,7 @@
         <lane id=":258_2_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="1257.65,-1186.13 1277.79,-1173.49"/>
     </edge>
     <edge id=":258_3" function="internal">
-        <lane id=":258_3_0" index="0" allow="aircraft" speed="12.13" length="7.12" width="15.00" shape="1257.65,-1186.13 1261.69,-1182.71 1262.54,-1181.10"/>
-    </edge>
-    <edge id=":258_6" function="internal">
-        <lane id=":258_6_0" index="0" allow="aircraft" speed="12.13" length="12.38" width="15.00" shape="1262.54,-1181.10 1263.74,-1178.78 1263.81,-1174.34 1261.89,-1169.38"/>
+        <lane id=":258_3_0" index="0" allow="aircraft" speed="12.13" length="19.49" width="15.00" shape="1257.65,-1186.13 1261.69,-1182.71 1263.74,-1178.78 1263.81,-1174.34 1261.89,-1169.38"/>
     </edge>
     <edge id=":258_4" function="internal">
         <lane id=":258_4_0" index="0" allow="aircraft" speed="10.29" length="19.49" width="45.00" shape="1261.89,-1169.38 1263.81,-1174.34 1263.74,-1178.78 1261.69,-1182.71 1257.65,-1186.13"/>
@@ -1055,10 +1047,7 @@
         <lane id=":259_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1399.66,-1186.58 1398.36,-1210.22"/>
     </edge>
     <edge id=":259_2" function="internal">
-        <lane id=":259_2_0" index="0" allow="aircraft" speed="10.66" length="3.91" width="15.00" shape="1399.66,-1186.58 1399.97,-1190.47"/>
-    </edge>
-    <edge id=":259_12" function="internal">
-        <lane id=":259_12_0" index="0" allow="aircraft" speed="10.66" length="12.60" width="15.00" shape="1399.97,-1190.47 1400.05,-1191.47 1401.88,-1194.34 1405.13,-1195.18 1409.83,-1193.99"/>
+        <lane id=":259_2_0" index="0" allow="aircraft" speed="10.66" length="16.52" width="15.00" shape="1399.66,-1186.58 1400.05,-1191.47 1401.88,-1194.34 1405.13,-1195.18 1409.83,-1193.99"/>
     </edge>
     <edge id=":259_3" function="internal">
         <lane id=":259_3_0" index="0" allow="aircraft" speed="8.51" length="16.52" width="45.00" shape="1409.83,-1193.99 1405.13,-1195.18 1401.88,-1194.34 1400.05,-1191.47 1399.66,-1186.58"/>
@@ -1076,10 +1065,7 @@
         <lane id=":259_7_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1398.36,-1210.22 1399.66,-1186.58"/>
     </edge>
     <edge id=":259_8" function="internal">
-        <lane id=":259_8_0" index="0" allow="aircraft" speed="13.74" length="8.65" width="15.00" shape="1398.36,-1210.22 1397.98,-1204.73 1396.86,-1201.80"/>
-    </edge>
-    <edge id=":259_13" function="internal">
-        <lane id=":259_13_0" index="0" allow="aircraft" speed="13.74" length="12.34" width="15.00" shape="1396.86,-1201.80 1396.19,-1200.06 1393.00,-1196.23 1388.40,-1193.23"/>
+        <lane id=":259_8_0" index="0" allow="aircraft" speed="13.74" length="20.99" width="15.00" shape="1398.36,-1210.22 1397.98,-1204.73 1396.19,-1200.06 1393.00,-1196.23 1388.40,-1193.23"/>
     </edge>
     <edge id=":259_9" function="internal">
         <lane id=":259_9_0" index="0" allow="aircraft" speed="12.14" length="20.99" width="45.00" shape="1388.40,-1193.23 1393.00,-1196.23 1396.19,-1200.06 1397.98,-1204.73 1398.36,-1210.22"/>
@@ -1109,10 +1095,10 @@
         <lane id=":261_4_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="494.93,-1664.88 515.07,-1652.24"/>
     </edge>
     <edge id=":261_5" function="internal">
-        <lane id=":261_5_0" index="0" allow="aircraft" speed="18.09" length="9.35" width="15.00" shape="494.93,-1664.88 498.61,-1661.71 501.53,-1658.29"/>
+        <lane id=":261_5_0" index="0" allow="aircraft" speed="18.09" length="14.05" width="15.00" shape="494.93,-1664.88 498.61,-1661.71 502.67,-1656.96 504.34,-1654.53"/>
     </edge>
     <edge id=":261_6" function="internal">
-        <lane id=":261_6_0" index="0" allow="aircraft" speed="18.09" length="12.85" width="15.00" shape="501.53,-1658.29 502.67,-1656.96 506.20,-1651.81 508.30,-1647.44"/>
+        <lane id=":261_6_0" index="0" allow="aircraft" speed="18.09" length="8.15" width="15.00" shape="504.34,-1654.53 506.20,-1651.81 508.30,-1647.44"/>
     </edge>
     <edge id=":262_0" function="internal">
         <lane id=":262_0_0" index="0" allow="aircraft" speed="21.10" length="22.90" width="45.00" shape="1011.75,-1333.09 1009.05,-1337.26 1004.91,-1342.25 1000.39,-1346.90 996.53,-1350.03"/>
@@ -1130,10 +1116,10 @@
         <lane id=":262_4_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="996.53,-1350.03 1016.67,-1337.39"/>
     </edge>
     <edge id=":262_5" function="internal">
-        <lane id=":262_5_0" index="0" allow="aircraft" speed="22.05" length="8.69" width="15.00" shape="996.53,-1350.03 1000.39,-1346.90 1002.98,-1344.23"/>
+        <lane id=":262_5_0" index="0" allow="aircraft" speed="22.05" length="17.08" width="15.00" shape="996.53,-1350.03 1000.39,-1346.90 1004.91,-1342.25 1008.50,-1337.92"/>
     </edge>
     <edge id=":262_6" function="internal">
-        <lane id=":262_6_0" index="0" allow="aircraft" speed="22.05" length="14.22" width="15.00" shape="1002.98,-1344.23 1004.91,-1342.25 1009.05,-1337.26 1011.75,-1333.09"/>
+        <lane id=":262_6_0" index="0" allow="aircraft" speed="22.05" length="5.83" width="15.00" shape="1008.50,-1337.92 1009.05,-1337.26 1011.75,-1333.09"/>
     </edge>
     <edge id=":263_0" function="internal">
         <lane id=":263_0_0" index="0" allow="aircraft" speed="18.91" length="22.58" width="45.00" shape="-9.58,-1973.43 -12.01,-1977.69 -15.89,-1982.75 -20.20,-1987.44 -23.98,-1990.59"/>
@@ -1151,19 +1137,16 @@
         <lane id=":263_4_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="-23.98,-1990.59 -3.84,-1977.95"/>
     </edge>
     <edge id=":263_5" function="internal">
-        <lane id=":263_5_0" index="0" allow="aircraft" speed="19.97" length="9.09" width="15.00" shape="-23.98,-1990.59 -20.20,-1987.44 -17.38,-1984.37"/>
+        <lane id=":263_5_0" index="0" allow="aircraft" speed="19.97" length="15.62" width="15.00" shape="-23.98,-1990.59 -20.20,-1987.44 -15.89,-1982.75 -13.26,-1979.32"/>
     </edge>
     <edge id=":263_6" function="internal">
-        <lane id=":263_6_0" index="0" allow="aircraft" speed="19.97" length="13.48" width="15.00" shape="-17.38,-1984.37 -15.89,-1982.75 -12.01,-1977.69 -9.58,-1973.43"/>
+        <lane id=":263_6_0" index="0" allow="aircraft" speed="19.97" length="6.96" width="15.00" shape="-13.26,-1979.32 -12.01,-1977.69 -9.58,-1973.43"/>
     </edge>
     <edge id=":264_0" function="internal">
         <lane id=":264_0_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1355.15,-1993.17 1353.85,-2016.81"/>
     </edge>
     <edge id=":264_1" function="internal">
-        <lane id=":264_1_0" index="0" allow="aircraft" speed="15.80" length="9.21" width="15.00" shape="1355.15,-1993.17 1355.41,-1998.82 1356.36,-2002.24"/>
-    </edge>
-    <edge id=":264_6" function="internal">
-        <lane id=":264_6_0" index="0" allow="aircraft" speed="15.80" length="12.65" width="15.00" shape="1356.36,-2002.24 1356.84,-2003.96 1359.43,-2008.58 1363.20,-2012.68"/>
+        <lane id=":264_1_0" index="0" allow="aircraft" speed="15.80" length="21.86" width="15.00" shape="1355.15,-1993.17 1355.41,-1998.82 1356.84,-2003.96 1359.43,-2008.58 1363.20,-2012.68"/>
     </edge>
     <edge id=":264_2" function="internal">
         <lane id=":264_2_0" index="0" allow="aircraft" speed="14.44" length="21.86" width="45.00" shape="1363.20,-2012.68 1359.43,-2008.58 1356.84,-2003.96 1355.41,-1998.82 1355.15,-1993.17"/>
@@ -1187,10 +1170,10 @@
         <lane id=":265_2_0" index="0" allow="aircraft" speed="12.86" length="22.30" width="15.00" shape="1551.26,-2181.41 1552.22,-2176.63 1554.31,-2170.71 1556.99,-2165.03 1559.68,-2160.98"/>
     </edge>
     <edge id=":265_3" function="internal">
-        <lane id=":265_3_0" index="0" allow="aircraft" speed="12.86" length="8.38" width="15.00" shape="1551.26,-2181.41 1550.98,-2175.77 1550.21,-2173.15"/>
+        <lane id=":265_3_0" index="0" allow="aircraft" speed="12.86" length="9.60" width="15.00" shape="1551.26,-2181.41 1550.98,-2175.77 1549.87,-2171.98"/>
     </edge>
     <edge id=":265_6" function="internal">
-        <lane id=":265_6_0" index="0" allow="aircraft" speed="12.86" length="13.41" width="15.00" shape="1550.21,-2173.15 1549.49,-2170.68 1546.80,-2166.15 1542.91,-2162.17"/>
+        <lane id=":265_6_0" index="0" allow="aircraft" speed="12.86" length="12.18" width="15.00" shape="1549.87,-2171.98 1549.49,-2170.68 1546.80,-2166.15 1542.91,-2162.17"/>
     </edge>
     <edge id=":265_4" function="internal">
         <lane id=":265_4_0" index="0" allow="aircraft" speed="12.86" length="21.79" width="15.00" shape="1542.91,-2162.17 1546.80,-2166.15 1549.49,-2170.68 1550.98,-2175.77 1551.26,-2181.41"/>
@@ -1217,10 +1200,10 @@
         <lane id=":270_4_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1945.50,-1627.65 1962.94,-1642.99"/>
     </edge>
     <edge id=":270_5" function="internal">
-        <lane id=":270_5_0" index="0" allow="aircraft" speed="9.84" length="6.30" width="15.00" shape="1945.50,-1627.65 1949.77,-1630.45 1950.95,-1630.65"/>
+        <lane id=":270_5_0" index="0" allow="aircraft" speed="9.84" length="11.21" width="15.00" shape="1945.50,-1627.65 1949.77,-1630.45 1953.88,-1631.16 1955.71,-1630.53"/>
     </edge>
     <edge id=":270_6" function="internal">
-        <lane id=":270_6_0" index="0" allow="aircraft" speed="9.84" length="12.27" width="15.00" shape="1950.95,-1630.65 1953.88,-1631.16 1957.83,-1629.79 1961.61,-1626.34"/>
+        <lane id=":270_6_0" index="0" allow="aircraft" speed="9.84" length="7.36" width="15.00" shape="1955.71,-1630.53 1957.83,-1629.79 1961.61,-1626.34"/>
     </edge>
     <edge id=":271_0" function="internal">
         <lane id=":271_0_0" index="0" allow="aircraft" speed="11.87" length="18.75" width="15.00" shape="1823.22,-1504.34 1819.32,-1507.68 1815.28,-1508.98 1811.11,-1508.23 1806.80,-1505.44"/>
@@ -1229,10 +1212,7 @@
         <lane id=":271_1_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="1823.22,-1504.34 1807.90,-1521.81"/>
     </edge>
     <edge id=":271_2" function="internal">
-        <lane id=":271_2_0" index="0" allow="aircraft" speed="11.87" length="6.50" width="15.00" shape="1823.22,-1504.34 1820.41,-1508.64 1820.17,-1509.98"/>
-    </edge>
-    <edge id=":271_12" function="internal">
-        <lane id=":271_12_0" index="0" allow="aircraft" speed="11.87" length="12.25" width="15.00" shape="1820.17,-1509.98 1819.65,-1512.81 1820.94,-1516.84 1824.27,-1520.75"/>
+        <lane id=":271_2_0" index="0" allow="aircraft" speed="11.87" length="18.75" width="15.00" shape="1823.22,-1504.34 1820.41,-1508.64 1819.65,-1512.81 1820.94,-1516.84 1824.27,-1520.75"/>
     </edge>
     <edge id=":271_3" function="internal">
         <lane id=":271_3_0" index="0" allow="aircraft" speed="9.98" length="18.75" width="45.00" shape="1824.27,-1520.75 1820.94,-1516.84 1819.65,-1512.81 1820.41,-1508.64 1823.22,-1504.34"/>
@@ -1250,10 +1230,7 @@
         <lane id=":271_7_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="1807.90,-1521.81 1823.22,-1504.34"/>
     </edge>
     <edge id=":271_8" function="internal">
-        <lane id=":271_8_0" index="0" allow="aircraft" speed="11.85" length="6.47" width="15.00" shape="1807.90,-1521.81 1810.71,-1517.51 1810.94,-1516.19"/>
-    </edge>
-    <edge id=":271_13" function="internal">
-        <lane id=":271_13_0" index="0" allow="aircraft" speed="11.85" length="12.25" width="15.00" shape="1810.94,-1516.19 1811.46,-1513.35 1810.15,-1509.32 1806.80,-1505.44"/>
+        <lane id=":271_8_0" index="0" allow="aircraft" speed="11.85" length="18.72" width="15.00" shape="1807.90,-1521.81 1810.71,-1517.51 1811.46,-1513.35 1810.15,-1509.32 1806.80,-1505.44"/>
     </edge>
     <edge id=":271_9" function="internal">
         <lane id=":271_9_0" index="0" allow="aircraft" speed="9.96" length="18.72" width="45.00" shape="1806.80,-1505.44 1810.15,-1509.32 1811.46,-1513.35 1810.71,-1517.51 1807.90,-1521.81"/>
@@ -1292,10 +1269,10 @@
         <lane id=":275_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1426.59,-698.61 1427.89,-674.96"/>
     </edge>
     <edge id=":275_3" function="internal">
-        <lane id=":275_3_0" index="0" allow="aircraft" speed="17.97" length="9.29" width="15.00" shape="1426.59,-698.61 1426.11,-693.78 1425.00,-689.48"/>
+        <lane id=":275_3_0" index="0" allow="aircraft" speed="17.97" length="13.90" width="15.00" shape="1426.59,-698.61 1426.11,-693.78 1424.55,-687.73 1423.56,-685.10"/>
     </edge>
     <edge id=":275_6" function="internal">
-        <lane id=":275_6_0" index="0" allow="aircraft" speed="17.97" length="12.89" width="15.00" shape="1425.00,-689.48 1424.55,-687.73 1422.35,-681.89 1419.96,-677.67"/>
+        <lane id=":275_6_0" index="0" allow="aircraft" speed="17.97" length="8.28" width="15.00" shape="1423.56,-685.10 1422.35,-681.89 1419.96,-677.67"/>
     </edge>
     <edge id=":275_4" function="internal">
         <lane id=":275_4_0" index="0" allow="aircraft" speed="16.78" length="22.19" width="45.00" shape="1419.96,-677.67 1422.35,-681.89 1424.55,-687.73 1426.11,-693.78 1426.59,-698.61"/>
@@ -1307,10 +1284,10 @@
         <lane id=":277_0_0" index="0" allow="aircraft" speed="12.86" length="22.42" width="15.00" shape="1640.73,-133.86 1635.85,-134.32 1629.56,-134.78 1623.27,-135.16 1618.37,-135.37"/>
     </edge>
     <edge id=":277_1" function="internal">
-        <lane id=":277_1_0" index="0" allow="aircraft" speed="7.60" length="0.62" width="15.00" shape="1640.73,-133.86 1640.13,-134.00"/>
+        <lane id=":277_1_0" index="0" allow="aircraft" speed="7.60" length="2.87" width="15.00" shape="1640.73,-133.86 1637.94,-134.51"/>
     </edge>
     <edge id=":277_6" function="internal">
-        <lane id=":277_6_0" index="0" allow="aircraft" speed="7.60" length="13.29" width="15.00" shape="1640.13,-134.00 1636.42,-134.86 1634.54,-136.59 1635.08,-139.07 1638.05,-142.30"/>
+        <lane id=":277_6_0" index="0" allow="aircraft" speed="7.60" length="11.04" width="15.00" shape="1637.94,-134.51 1636.42,-134.86 1634.54,-136.59 1635.08,-139.07 1638.05,-142.30"/>
     </edge>
     <edge id=":277_2" function="internal">
         <lane id=":277_2_0" index="0" allow="aircraft" speed="7.60" length="13.91" width="15.00" shape="1638.05,-142.30 1635.08,-139.07 1634.54,-136.59 1636.42,-134.86 1640.73,-133.86"/>
@@ -1337,10 +1314,10 @@
         <lane id=":278_3_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="1247.17,-276.87 1248.45,-253.21"/>
     </edge>
     <edge id=":278_4" function="internal">
-        <lane id=":278_4_0" index="0" allow="aircraft" speed="12.86" length="8.47" width="15.00" shape="1247.17,-276.87 1246.92,-271.20 1246.18,-268.50"/>
+        <lane id=":278_4_0" index="0" allow="aircraft" speed="12.86" length="9.73" width="15.00" shape="1247.17,-276.87 1246.92,-271.20 1245.86,-267.29"/>
     </edge>
     <edge id=":278_7" function="internal">
-        <lane id=":278_7_0" index="0" allow="aircraft" speed="12.86" length="13.45" width="15.00" shape="1246.18,-268.50 1245.52,-266.03 1242.97,-261.36 1239.27,-257.19"/>
+        <lane id=":278_7_0" index="0" allow="aircraft" speed="12.86" length="12.20" width="15.00" shape="1245.86,-267.29 1245.52,-266.03 1242.97,-261.36 1239.27,-257.19"/>
     </edge>
     <edge id=":278_5" function="internal">
         <lane id=":278_5_0" index="0" allow="aircraft" speed="9.89" length="18.62" width="15.00" shape="1239.27,-257.19 1243.49,-260.08 1247.60,-260.91 1251.61,-259.67 1255.52,-256.36"/>
@@ -1358,10 +1335,10 @@
         <lane id=":279_2_0" index="0" allow="aircraft" speed="12.86" length="22.93" width="15.00" shape="1273.05,-236.62 1276.69,-233.22 1281.79,-229.23 1287.13,-225.55 1291.47,-223.09"/>
     </edge>
     <edge id=":279_3" function="internal">
-        <lane id=":279_3_0" index="0" allow="aircraft" speed="7.91" length="1.79" width="15.00" shape="1273.05,-236.62 1274.06,-235.15"/>
+        <lane id=":279_3_0" index="0" allow="aircraft" speed="7.91" length="3.16" width="15.00" shape="1273.05,-236.62 1274.83,-234.02"/>
     </edge>
     <edge id=":279_6" function="internal">
-        <lane id=":279_6_0" index="0" allow="aircraft" speed="7.91" length="13.35" width="15.00" shape="1274.06,-235.15 1275.68,-232.79 1275.87,-229.97 1273.61,-228.16 1268.91,-227.37"/>
+        <lane id=":279_6_0" index="0" allow="aircraft" speed="7.91" length="11.98" width="15.00" shape="1274.83,-234.02 1275.68,-232.79 1275.87,-229.97 1273.61,-228.16 1268.91,-227.37"/>
     </edge>
     <edge id=":279_4" function="internal">
         <lane id=":279_4_0" index="0" allow="aircraft" speed="7.91" length="15.13" width="15.00" shape="1268.91,-227.37 1273.61,-228.16 1275.87,-229.97 1275.68,-232.79 1273.05,-236.62"/>
@@ -1376,10 +1353,10 @@
         <lane id=":280_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="1164.20,-225.69 1159.11,-225.72 1152.41,-225.58 1145.71,-225.31 1140.63,-224.97"/>
     </edge>
     <edge id=":280_1" function="internal">
-        <lane id=":280_1_0" index="0" allow="aircraft" speed="9.38" length="5.73" width="15.00" shape="1164.20,-225.69 1159.15,-226.59 1158.66,-226.92"/>
+        <lane id=":280_1_0" index="0" allow="aircraft" speed="9.38" length="10.70" width="15.00" shape="1164.20,-225.69 1159.15,-226.59 1155.87,-228.86 1155.27,-230.32"/>
     </edge>
     <edge id=":280_7" function="internal">
-        <lane id=":280_7_0" index="0" allow="aircraft" speed="9.38" length="12.34" width="15.00" shape="1158.66,-226.92 1155.87,-228.86 1154.37,-232.49 1154.65,-237.50"/>
+        <lane id=":280_7_0" index="0" allow="aircraft" speed="9.38" length="7.36" width="15.00" shape="1155.27,-230.32 1154.37,-232.49 1154.65,-237.50"/>
     </edge>
     <edge id=":280_2" function="internal">
         <lane id=":280_2_0" index="0" allow="aircraft" speed="11.46" length="20.30" width="15.00" shape="1140.63,-224.97 1145.89,-226.18 1149.98,-228.68 1152.90,-232.45 1154.65,-237.50"/>
@@ -1409,10 +1386,10 @@
         <lane id=":281_3_0" index="0" allow="aircraft" speed="12.86" length="23.05" width="15.00" shape="1152.38,98.20 1151.70,103.15 1151.25,109.66 1151.12,116.18 1151.35,121.18"/>
     </edge>
     <edge id=":281_4" function="internal">
-        <lane id=":281_4_0" index="0" allow="aircraft" speed="10.65" length="3.90" width="15.00" shape="1152.38,98.20 1151.05,101.87"/>
+        <lane id=":281_4_0" index="0" allow="aircraft" speed="10.65" length="1.97" width="15.00" shape="1152.38,98.20 1151.71,100.05"/>
     </edge>
     <edge id=":281_5" function="internal">
-        <lane id=":281_5_0" index="0" allow="aircraft" speed="10.65" length="15.73" width="15.00" shape="1151.05,101.87 1150.59,103.12 1147.62,106.53 1143.48,108.42 1138.17,108.81"/>
+        <lane id=":281_5_0" index="0" allow="aircraft" speed="10.65" length="17.67" width="15.00" shape="1151.71,100.05 1150.59,103.12 1147.62,106.53 1143.48,108.42 1138.17,108.81"/>
     </edge>
     <edge id=":282_0" function="internal">
         <lane id=":282_0_0" index="0" allow="aircraft" speed="12.86" length="22.40" width="15.00" shape="980.68,98.68 975.80,98.47 969.52,99.08 963.32,100.28 958.69,101.85"/>
@@ -1421,10 +1398,10 @@
         <lane id=":282_1_0" index="0" allow="aircraft" speed="12.86" length="23.43" width="15.00" shape="980.68,98.68 975.68,97.89 969.09,97.04 962.48,96.31 957.43,95.89"/>
     </edge>
     <edge id=":282_2" function="internal">
-        <lane id=":282_2_0" index="0" allow="aircraft" speed="12.09" length="7.73" width="15.00" shape="980.68,98.68 975.53,97.03 973.62,95.71"/>
+        <lane id=":282_2_0" index="0" allow="aircraft" speed="12.09" length="9.26" width="15.00" shape="980.68,98.68 975.53,97.03 972.36,94.84"/>
     </edge>
     <edge id=":282_6" function="internal">
-        <lane id=":282_6_0" index="0" allow="aircraft" speed="12.09" length="12.91" width="15.00" shape="973.62,95.71 971.49,94.24 968.56,90.30 966.74,85.21"/>
+        <lane id=":282_6_0" index="0" allow="aircraft" speed="12.09" length="11.38" width="15.00" shape="972.36,94.84 971.49,94.24 968.56,90.30 966.74,85.21"/>
     </edge>
     <edge id=":282_3" function="internal">
         <lane id=":282_3_0" index="0" allow="aircraft" speed="11.17" length="20.12" width="15.00" shape="966.74,85.21 967.18,90.49 965.99,95.03 963.16,98.81 958.69,101.85"/>
@@ -1448,10 +1425,10 @@
         <lane id=":283_3_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="588.95,64.19 587.41,87.77"/>
     </edge>
     <edge id=":283_4" function="internal">
-        <lane id=":283_4_0" index="0" allow="aircraft" speed="10.03" length="6.81" width="15.00" shape="588.95,64.19 588.02,69.35 587.17,70.66"/>
+        <lane id=":283_4_0" index="0" allow="aircraft" speed="10.03" length="11.76" width="15.00" shape="588.95,64.19 588.02,69.35 585.66,72.97 583.74,74.03"/>
     </edge>
     <edge id=":283_7" function="internal">
-        <lane id=":283_7_0" index="0" allow="aircraft" speed="10.03" length="12.33" width="15.00" shape="587.17,70.66 585.66,72.97 581.87,75.05 576.65,75.57"/>
+        <lane id=":283_7_0" index="0" allow="aircraft" speed="10.03" length="7.37" width="15.00" shape="583.74,74.03 581.87,75.05 576.65,75.57"/>
     </edge>
     <edge id=":283_5" function="internal">
         <lane id=":283_5_0" index="0" allow="aircraft" speed="9.82" length="18.78" width="15.00" shape="587.41,87.77 587.16,82.62 585.28,78.87 581.78,76.52 576.65,75.57"/>
@@ -1478,19 +1455,19 @@
         <lane id=":284_5_0" index="0" allow="aircraft" speed="12.86" length="22.32" width="15.00" shape="591.51,-6.63 590.96,-11.47 589.34,-17.55 587.10,-23.42 584.70,-27.66"/>
     </edge>
     <edge id=":284_6" function="internal">
-        <lane id=":284_6_0" index="0" allow="aircraft" speed="9.93" length="6.04" width="15.00" shape="591.51,-6.63 592.44,-11.78 592.88,-12.45"/>
+        <lane id=":284_6_0" index="0" allow="aircraft" speed="9.93" length="8.56" width="15.00" shape="591.51,-6.63 592.44,-11.78 594.26,-14.56"/>
     </edge>
     <edge id=":284_7" function="internal">
-        <lane id=":284_7_0" index="0" allow="aircraft" speed="9.93" length="12.92" width="15.00" shape="592.88,-12.45 594.78,-15.35 598.55,-17.33 603.73,-17.74"/>
+        <lane id=":284_7_0" index="0" allow="aircraft" speed="9.93" length="10.40" width="15.00" shape="594.26,-14.56 594.78,-15.35 598.55,-17.33 603.73,-17.74"/>
     </edge>
     <edge id=":285_0" function="internal">
         <lane id=":285_0_0" index="0" allow="aircraft" speed="10.03" length="19.07" width="15.00" shape="442.74,-14.22 439.27,-18.13 435.38,-19.99 431.08,-19.80 426.35,-17.57"/>
     </edge>
     <edge id=":285_1" function="internal">
-        <lane id=":285_1_0" index="0" allow="aircraft" speed="8.08" length="1.94" width="15.00" shape="442.74,-14.22 441.88,-15.95"/>
+        <lane id=":285_1_0" index="0" allow="aircraft" speed="8.08" length="3.43" width="15.00" shape="442.74,-14.22 441.22,-17.30"/>
     </edge>
     <edge id=":285_7" function="internal">
-        <lane id=":285_7_0" index="0" allow="aircraft" speed="8.08" length="13.70" width="15.00" shape="441.88,-15.95 440.63,-18.51 440.82,-21.51 443.31,-23.23 448.11,-23.66"/>
+        <lane id=":285_7_0" index="0" allow="aircraft" speed="8.08" length="12.20" width="15.00" shape="441.22,-17.30 440.63,-18.51 440.82,-21.51 443.31,-23.23 448.11,-23.66"/>
     </edge>
     <edge id=":285_2" function="internal">
         <lane id=":285_2_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="424.33,-24.50 448.11,-23.66"/>
@@ -1499,10 +1476,10 @@
         <lane id=":285_3_0" index="0" allow="aircraft" speed="12.86" length="21.94" width="15.00" shape="424.33,-24.50 429.94,-23.71 434.88,-21.72 439.14,-18.56 442.74,-14.22"/>
     </edge>
     <edge id=":285_4" function="internal">
-        <lane id=":285_4_0" index="0" allow="aircraft" speed="7.36" length="0.73" width="15.00" shape="424.33,-24.50 425.06,-24.41"/>
+        <lane id=":285_4_0" index="0" allow="aircraft" speed="7.36" length="12.59" width="15.00" shape="424.33,-24.50 428.92,-23.92 430.78,-22.56 429.93,-20.45 427.29,-18.32"/>
     </edge>
     <edge id=":285_8" function="internal">
-        <lane id=":285_8_0" index="0" allow="aircraft" speed="7.36" length="13.07" width="15.00" shape="425.06,-24.41 428.92,-23.92 430.78,-22.56 429.93,-20.45 426.35,-17.57"/>
+        <lane id=":285_8_0" index="0" allow="aircraft" speed="7.36" length="1.20" width="15.00" shape="427.29,-18.32 426.35,-17.57"/>
     </edge>
     <edge id=":285_5" function="internal">
         <lane id=":285_5_0" index="0" allow="aircraft" speed="12.86" length="22.75" width="15.00" shape="426.35,-17.57 430.81,-19.71 436.92,-21.72 443.19,-23.17 448.11,-23.66"/>
@@ -1514,16 +1491,16 @@
         <lane id=":286_0_0" index="0" allow="aircraft" speed="12.86" length="23.49" width="15.00" shape="386.97,-15.07 385.03,-19.76 382.33,-25.86 379.54,-31.92 377.30,-36.47"/>
     </edge>
     <edge id=":286_1" function="internal">
-        <lane id=":286_1_0" index="0" allow="aircraft" speed="12.86" length="4.04" width="15.00" shape="386.97,-15.07 385.93,-18.98"/>
+        <lane id=":286_1_0" index="0" allow="aircraft" speed="12.86" length="11.18" width="15.00" shape="386.97,-15.07 385.54,-20.46 385.43,-25.74 385.50,-26.05"/>
     </edge>
     <edge id=":286_2" function="internal">
-        <lane id=":286_2_0" index="0" allow="aircraft" speed="8.64" length="3.97" width="15.00" shape="386.97,-15.07 386.09,-18.94"/>
+        <lane id=":286_2_0" index="0" allow="aircraft" speed="8.64" length="3.59" width="15.00" shape="386.97,-15.07 386.17,-18.56"/>
     </edge>
     <edge id=":286_13" function="internal">
-        <lane id=":286_13_0" index="0" allow="aircraft" speed="12.86" length="17.80" width="15.00" shape="385.93,-18.98 385.54,-20.46 385.43,-25.74 386.63,-30.92 389.14,-36.00"/>
+        <lane id=":286_13_0" index="0" allow="aircraft" speed="12.86" length="10.66" width="15.00" shape="385.50,-26.05 386.63,-30.92 389.14,-36.00"/>
     </edge>
     <edge id=":286_14" function="internal">
-        <lane id=":286_14_0" index="0" allow="aircraft" speed="8.64" length="12.81" width="15.00" shape="386.09,-18.94 385.89,-19.80 386.81,-23.13 389.75,-25.04 394.69,-25.54"/>
+        <lane id=":286_14_0" index="0" allow="aircraft" speed="8.64" length="13.19" width="15.00" shape="386.17,-18.56 385.89,-19.80 386.81,-23.13 389.75,-25.04 394.69,-25.54"/>
     </edge>
     <edge id=":286_3" function="internal">
         <lane id=":286_3_0" index="0" allow="aircraft" speed="8.31" length="16.20" width="15.00" shape="389.14,-36.00 387.11,-31.58 387.36,-28.36 389.88,-26.35 394.69,-25.54"/>
@@ -1580,10 +1557,10 @@
         <lane id=":288_4_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="493.34,62.48 496.51,66.39 501.11,71.12 505.99,75.57 510.00,78.61"/>
     </edge>
     <edge id=":288_5" function="internal">
-        <lane id=":288_5_0" index="0" allow="aircraft" speed="7.99" length="2.27" width="15.00" shape="493.34,62.48 494.35,64.51"/>
+        <lane id=":288_5_0" index="0" allow="aircraft" speed="7.99" length="3.41" width="15.00" shape="493.34,62.48 494.86,65.53"/>
     </edge>
     <edge id=":288_6" function="internal">
-        <lane id=":288_6_0" index="0" allow="aircraft" speed="7.99" length="13.13" width="15.00" shape="494.35,64.51 495.46,66.75 495.28,69.68 492.82,71.29 488.07,71.56"/>
+        <lane id=":288_6_0" index="0" allow="aircraft" speed="7.99" length="12.00" width="15.00" shape="494.86,65.53 495.46,66.75 495.28,69.68 492.82,71.29 488.07,71.56"/>
     </edge>
     <edge id=":289_0" function="internal">
         <lane id=":289_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="1009.49,107.03 1004.81,105.17 998.58,103.05 992.28,101.15 987.39,99.95"/>
@@ -1622,10 +1599,10 @@
         <lane id=":292_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="838.90,289.64 815.26,288.32"/>
     </edge>
     <edge id=":292_1" function="internal">
-        <lane id=":292_1_0" index="0" allow="aircraft" speed="22.31" length="8.55" width="15.00" shape="838.90,289.64 834.01,288.77 830.58,287.75"/>
+        <lane id=":292_1_0" index="0" allow="aircraft" speed="22.31" length="17.23" width="15.00" shape="838.90,289.64 834.01,288.77 827.82,286.92 822.42,284.83"/>
     </edge>
     <edge id=":292_6" function="internal">
-        <lane id=":292_6_0" index="0" allow="aircraft" speed="22.31" length="14.31" width="15.00" shape="830.58,287.75 827.82,286.92 821.79,284.58 817.40,282.27"/>
+        <lane id=":292_6_0" index="0" allow="aircraft" speed="22.31" length="5.63" width="15.00" shape="822.42,284.83 821.79,284.58 817.40,282.27"/>
     </edge>
     <edge id=":292_2" function="internal">
         <lane id=":292_2_0" index="0" allow="aircraft" speed="21.37" length="22.86" width="45.00" shape="817.40,282.27 821.79,284.58 827.82,286.92 834.01,288.77 838.90,289.64"/>
@@ -1655,10 +1632,10 @@
         <lane id=":293_4_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1292.50,315.10 1268.86,313.78"/>
     </edge>
     <edge id=":293_5" function="internal">
-        <lane id=":293_5_0" index="0" allow="aircraft" speed="13.68" length="8.65" width="15.00" shape="1292.50,315.10 1287.81,313.92 1284.50,312.03"/>
+        <lane id=":293_5_0" index="0" allow="aircraft" speed="13.68" length="8.77" width="15.00" shape="1292.50,315.10 1287.81,313.92 1284.40,311.97"/>
     </edge>
     <edge id=":293_12" function="internal">
-        <lane id=":293_12_0" index="0" allow="aircraft" speed="13.68" length="11.77" width="15.00" shape="1284.50,312.03 1283.11,311.24 1279.13,307.59 1276.63,303.53"/>
+        <lane id=":293_12_0" index="0" allow="aircraft" speed="13.68" length="11.65" width="15.00" shape="1284.40,311.97 1283.11,311.24 1279.13,307.59 1276.63,303.53"/>
     </edge>
     <edge id=":293_6" function="internal">
         <lane id=":293_6_0" index="0" allow="aircraft" speed="12.20" length="20.90" width="45.00" shape="1276.63,303.53 1279.14,308.34 1282.62,311.88 1287.08,314.13 1292.50,315.10"/>
@@ -1676,10 +1653,10 @@
         <lane id=":293_10_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1268.86,313.78 1292.50,315.10"/>
     </edge>
     <edge id=":293_11" function="internal">
-        <lane id=":293_11_0" index="0" allow="aircraft" speed="12.25" length="7.42" width="15.00" shape="1268.86,313.78 1273.27,315.03 1275.56,316.70"/>
+        <lane id=":293_11_0" index="0" allow="aircraft" speed="12.25" length="7.58" width="15.00" shape="1268.86,313.78 1273.27,315.03 1275.69,316.79"/>
     </edge>
     <edge id=":293_13" function="internal">
-        <lane id=":293_13_0" index="0" allow="aircraft" speed="12.25" length="11.55" width="15.00" shape="1275.56,316.70 1277.24,317.91 1280.18,321.84 1281.50,326.22"/>
+        <lane id=":293_13_0" index="0" allow="aircraft" speed="12.25" length="11.39" width="15.00" shape="1275.69,316.79 1277.24,317.91 1280.18,321.84 1281.50,326.22"/>
     </edge>
     <edge id=":294_0" function="internal">
         <lane id=":294_0_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1503.15,688.88 1501.84,665.24"/>
@@ -1703,10 +1680,10 @@
         <lane id=":296_4_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="2505.57,-72.51 2510.61,-72.43 2517.21,-72.65 2523.80,-73.11 2528.81,-73.71"/>
     </edge>
     <edge id=":296_5" function="internal">
-        <lane id=":296_5_0" index="0" allow="aircraft" speed="12.86" length="9.25" width="15.00" shape="2505.57,-72.51 2510.30,-71.45 2514.41,-69.87"/>
+        <lane id=":296_5_0" index="0" allow="aircraft" speed="12.86" length="11.30" width="15.00" shape="2505.57,-72.51 2510.30,-71.45 2516.12,-69.21 2516.32,-69.11"/>
     </edge>
     <edge id=":296_6" function="internal">
-        <lane id=":296_6_0" index="0" allow="aircraft" speed="12.86" length="12.91" width="15.00" shape="2514.41,-69.87 2516.12,-69.21 2521.67,-66.38 2525.60,-63.54"/>
+        <lane id=":296_6_0" index="0" allow="aircraft" speed="12.86" length="10.86" width="15.00" shape="2516.32,-69.11 2521.67,-66.38 2525.60,-63.54"/>
     </edge>
     <edge id=":298_0" function="internal">
         <lane id=":298_0_0" index="0" allow="aircraft" speed="11.86" length="18.73" width="15.00" shape="2860.63,-320.71 2856.73,-324.05 2852.70,-325.34 2848.54,-324.59 2844.24,-321.78"/>
@@ -1715,10 +1692,7 @@
         <lane id=":298_1_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="2860.63,-320.71 2845.31,-338.18"/>
     </edge>
     <edge id=":298_2" function="internal">
-        <lane id=":298_2_0" index="0" allow="aircraft" speed="11.80" length="6.40" width="15.00" shape="2860.63,-320.71 2857.83,-325.00 2857.61,-326.26"/>
-    </edge>
-    <edge id=":298_12" function="internal">
-        <lane id=":298_12_0" index="0" allow="aircraft" speed="11.80" length="12.26" width="15.00" shape="2857.61,-326.26 2857.10,-329.14 2858.44,-333.13 2861.84,-336.96"/>
+        <lane id=":298_2_0" index="0" allow="aircraft" speed="11.80" length="18.66" width="15.00" shape="2860.63,-320.71 2857.83,-325.00 2857.10,-329.14 2858.44,-333.13 2861.84,-336.96"/>
     </edge>
     <edge id=":298_3" function="internal">
         <lane id=":298_3_0" index="0" allow="aircraft" speed="9.90" length="18.66" width="45.00" shape="2861.84,-336.96 2858.44,-333.13 2857.10,-329.14 2857.83,-325.00 2860.63,-320.71"/>
@@ -1736,10 +1710,7 @@
         <lane id=":298_7_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="2845.31,-338.18 2860.63,-320.71"/>
     </edge>
     <edge id=":298_8" function="internal">
-        <lane id=":298_8_0" index="0" allow="aircraft" speed="11.86" length="6.49" width="15.00" shape="2845.31,-338.18 2848.12,-333.88 2848.36,-332.55"/>
-    </edge>
-    <edge id=":298_13" function="internal">
-        <lane id=":298_13_0" index="0" allow="aircraft" speed="11.86" length="12.25" width="15.00" shape="2848.36,-332.55 2848.87,-329.71 2847.58,-325.68 2844.24,-321.78"/>
+        <lane id=":298_8_0" index="0" allow="aircraft" speed="11.86" length="18.74" width="15.00" shape="2845.31,-338.18 2848.12,-333.88 2848.87,-329.71 2847.58,-325.68 2844.24,-321.78"/>
     </edge>
     <edge id=":298_9" function="internal">
         <lane id=":298_9_0" index="0" allow="aircraft" speed="9.97" length="18.74" width="45.00" shape="2844.24,-321.78 2847.58,-325.68 2848.87,-329.71 2848.12,-333.88 2845.31,-338.18"/>
@@ -1757,10 +1728,10 @@
         <lane id=":299_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="2998.00,-437.25 2982.83,-454.86"/>
     </edge>
     <edge id=":299_2" function="internal">
-        <lane id=":299_2_0" index="0" allow="aircraft" speed="9.82" length="6.29" width="15.00" shape="2998.00,-437.25 2995.24,-441.55 2995.05,-442.71"/>
+        <lane id=":299_2_0" index="0" allow="aircraft" speed="9.82" length="11.22" width="15.00" shape="2998.00,-437.25 2995.24,-441.55 2994.58,-445.66 2995.24,-447.49"/>
     </edge>
     <edge id=":299_12" function="internal">
-        <lane id=":299_12_0" index="0" allow="aircraft" speed="9.82" length="12.28" width="15.00" shape="2995.05,-442.71 2994.58,-445.66 2996.00,-449.58 2999.51,-453.32"/>
+        <lane id=":299_12_0" index="0" allow="aircraft" speed="9.82" length="7.36" width="15.00" shape="2995.24,-447.49 2996.00,-449.58 2999.51,-453.32"/>
     </edge>
     <edge id=":299_3" function="internal">
         <lane id=":299_3_0" index="0" allow="aircraft" speed="9.82" length="18.57" width="15.00" shape="2999.51,-453.32 2996.00,-449.58 2994.58,-445.66 2995.24,-441.55 2998.00,-437.25"/>
@@ -1778,10 +1749,10 @@
         <lane id=":299_7_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="2982.83,-454.86 2998.00,-437.25"/>
     </edge>
     <edge id=":299_8" function="internal">
-        <lane id=":299_8_0" index="0" allow="aircraft" speed="9.95" length="6.46" width="15.00" shape="2982.83,-454.86 2985.59,-450.53 2985.81,-449.22"/>
+        <lane id=":299_8_0" index="0" allow="aircraft" speed="9.95" length="11.26" width="15.00" shape="2982.83,-454.86 2985.59,-450.53 2986.29,-446.36 2985.68,-444.56"/>
     </edge>
     <edge id=":299_13" function="internal">
-        <lane id=":299_13_0" index="0" allow="aircraft" speed="9.95" length="12.26" width="15.00" shape="2985.81,-449.22 2986.29,-446.36 2984.94,-442.36 2981.53,-438.52"/>
+        <lane id=":299_13_0" index="0" allow="aircraft" speed="9.95" length="7.45" width="15.00" shape="2985.68,-444.56 2984.94,-442.36 2981.53,-438.52"/>
     </edge>
     <edge id=":299_9" function="internal">
         <lane id=":299_9_0" index="0" allow="aircraft" speed="9.95" length="18.72" width="15.00" shape="2981.53,-438.52 2984.94,-442.36 2986.29,-446.36 2985.59,-450.53 2982.83,-454.86"/>
@@ -1817,10 +1788,7 @@
         <lane id=":301_0_0" index="0" allow="aircraft" speed="80.00" length="13.78" width="45.00" shape="1318.97,-2649.02 1318.21,-2662.78"/>
     </edge>
     <edge id=":301_1" function="internal">
-        <lane id=":301_1_0" index="0" allow="aircraft" speed="10.40" length="0.43" width="15.00" shape="1318.97,-2649.02 1319.01,-2649.45"/>
-    </edge>
-    <edge id=":301_6" function="internal">
-        <lane id=":301_6_0" index="0" allow="aircraft" speed="10.40" length="10.67" width="15.00" shape="1319.01,-2649.45 1319.23,-2652.05 1320.41,-2654.26 1322.49,-2655.66 1325.48,-2656.23"/>
+        <lane id=":301_1_0" index="0" allow="aircraft" speed="10.40" length="11.10" width="15.00" shape="1318.97,-2649.02 1319.23,-2652.05 1320.41,-2654.26 1322.49,-2655.66 1325.48,-2656.23"/>
     </edge>
     <edge id=":301_2" function="internal">
         <lane id=":301_2_0" index="0" allow="aircraft" speed="8.19" length="11.10" width="45.00" shape="1325.48,-2656.23 1322.49,-2655.66 1320.41,-2654.26 1319.23,-2652.05 1318.97,-2649.02"/>
@@ -1838,10 +1806,10 @@
         <lane id=":302_0_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="72.51,-30.65 72.61,-35.76 72.87,-42.52 73.22,-49.26 73.58,-54.36"/>
     </edge>
     <edge id=":302_1" function="internal">
-        <lane id=":302_1_0" index="0" allow="aircraft" speed="9.88" length="6.68" width="15.00" shape="72.51,-30.65 73.25,-35.87 73.99,-37.07"/>
+        <lane id=":302_1_0" index="0" allow="aircraft" speed="9.88" length="11.89" width="15.00" shape="72.51,-30.65 73.25,-35.87 75.47,-39.51 77.52,-40.66"/>
     </edge>
     <edge id=":302_7" function="internal">
-        <lane id=":302_7_0" index="0" allow="aircraft" speed="9.88" length="12.31" width="15.00" shape="73.99,-37.07 75.47,-39.51 79.18,-41.59 84.36,-42.10"/>
+        <lane id=":302_7_0" index="0" allow="aircraft" speed="9.88" length="7.11" width="15.00" shape="77.52,-40.66 79.18,-41.59 84.36,-42.10"/>
     </edge>
     <edge id=":302_2" function="internal">
         <lane id=":302_2_0" index="0" allow="aircraft" speed="9.85" length="18.82" width="15.00" shape="73.58,-54.36 73.85,-49.21 75.74,-45.44 79.24,-43.07 84.36,-42.10"/>
@@ -1865,19 +1833,19 @@
         <lane id=":303_1_0" index="0" allow="aircraft" speed="10.12" length="19.23" width="15.00" shape="-26.83,-50.71 -21.68,-49.69 -18.07,-47.26 -15.99,-43.43 -15.45,-38.19"/>
     </edge>
     <edge id=":303_2" function="internal">
-        <lane id=":303_2_0" index="0" allow="aircraft" speed="9.85" length="4.13" width="15.00" shape="-15.45,-38.19 -14.71,-42.25"/>
+        <lane id=":303_2_0" index="0" allow="aircraft" speed="9.85" length="3.40" width="15.00" shape="-15.45,-38.19 -14.84,-41.54"/>
     </edge>
     <edge id=":303_3" function="internal">
-        <lane id=":303_3_0" index="0" allow="aircraft" speed="9.85" length="14.70" width="15.00" shape="-14.71,-42.25 -14.52,-43.33 -12.18,-46.85 -8.43,-48.77 -3.27,-49.08"/>
+        <lane id=":303_3_0" index="0" allow="aircraft" speed="9.85" length="15.43" width="15.00" shape="-14.84,-41.54 -14.52,-43.33 -12.18,-46.85 -8.43,-48.77 -3.27,-49.08"/>
     </edge>
     <edge id=":304_0" function="internal">
         <lane id=":304_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-254.83,-51.05 -254.71,-56.16 -254.42,-62.90 -254.04,-69.63 -253.64,-74.73"/>
     </edge>
     <edge id=":304_1" function="internal">
-        <lane id=":304_1_0" index="0" allow="aircraft" speed="9.85" length="6.64" width="15.00" shape="-254.83,-51.05 -254.09,-56.26 -253.37,-57.43"/>
+        <lane id=":304_1_0" index="0" allow="aircraft" speed="9.85" length="11.90" width="15.00" shape="-254.83,-51.05 -254.09,-56.26 -251.87,-59.89 -249.78,-61.05"/>
     </edge>
     <edge id=":304_7" function="internal">
-        <lane id=":304_7_0" index="0" allow="aircraft" speed="9.85" length="12.30" width="15.00" shape="-253.37,-57.43 -251.87,-59.89 -248.18,-61.94 -243.00,-62.41"/>
+        <lane id=":304_7_0" index="0" allow="aircraft" speed="9.85" length="7.04" width="15.00" shape="-249.78,-61.05 -248.18,-61.94 -243.00,-62.41"/>
     </edge>
     <edge id=":304_2" function="internal">
         <lane id=":304_2_0" index="0" allow="aircraft" speed="9.83" length="18.77" width="15.00" shape="-253.64,-74.73 -253.42,-69.58 -251.57,-65.81 -248.10,-63.42 -243.00,-62.41"/>
@@ -1913,10 +1881,10 @@
         <lane id=":305_5_0" index="0" allow="aircraft" speed="12.86" length="21.98" width="15.00" shape="-773.70,-82.68 -773.97,-88.35 -775.38,-93.54 -777.92,-98.24 -781.58,-102.45"/>
     </edge>
     <edge id=":305_6" function="internal">
-        <lane id=":305_6_0" index="0" allow="aircraft" speed="10.00" length="6.47" width="15.00" shape="-773.70,-82.68 -772.71,-87.81 -772.02,-88.84"/>
+        <lane id=":305_6_0" index="0" allow="aircraft" speed="10.00" length="8.30" width="15.00" shape="-773.70,-82.68 -772.71,-87.81 -771.00,-90.36"/>
     </edge>
     <edge id=":305_7" function="internal">
-        <lane id=":305_7_0" index="0" allow="aircraft" speed="10.00" length="12.57" width="15.00" shape="-772.02,-88.84 -770.31,-91.38 -766.51,-93.38 -761.31,-93.80"/>
+        <lane id=":305_7_0" index="0" allow="aircraft" speed="10.00" length="10.74" width="15.00" shape="-771.00,-90.36 -770.31,-91.38 -766.51,-93.38 -761.31,-93.80"/>
     </edge>
     <edge id=":306_0" function="internal">
         <lane id=":306_0_0" index="0" allow="aircraft" speed="10.02" length="19.06" width="15.00" shape="-765.84,-1.08 -771.05,-0.65 -774.86,1.34 -777.27,4.91 -778.29,10.04"/>
@@ -1931,10 +1899,10 @@
         <lane id=":306_3_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-777.07,-13.64 -778.29,10.04"/>
     </edge>
     <edge id=":306_4" function="internal">
-        <lane id=":306_4_0" index="0" allow="aircraft" speed="10.11" length="6.87" width="15.00" shape="-777.07,-13.64 -778.07,-8.48 -778.96,-7.13"/>
+        <lane id=":306_4_0" index="0" allow="aircraft" speed="10.11" length="11.60" width="15.00" shape="-777.07,-13.64 -778.07,-8.48 -780.48,-4.86 -782.23,-3.90"/>
     </edge>
     <edge id=":306_7" function="internal">
-        <lane id=":306_7_0" index="0" allow="aircraft" speed="10.11" length="12.36" width="15.00" shape="-778.96,-7.13 -780.48,-4.86 -784.30,-2.77 -789.54,-2.21"/>
+        <lane id=":306_7_0" index="0" allow="aircraft" speed="10.11" length="7.63" width="15.00" shape="-782.23,-3.90 -784.30,-2.77 -789.54,-2.21"/>
     </edge>
     <edge id=":306_5" function="internal">
         <lane id=":306_5_0" index="0" allow="aircraft" speed="9.98" length="19.04" width="15.00" shape="-778.29,10.04 -778.75,4.84 -780.78,1.06 -784.38,-1.29 -789.54,-2.21"/>
@@ -1949,10 +1917,10 @@
         <lane id=":307_1_0" index="0" allow="aircraft" speed="10.28" length="19.49" width="15.00" shape="-242.97,30.24 -248.15,29.24 -251.86,26.82 -254.08,22.97 -254.82,17.68"/>
     </edge>
     <edge id=":307_2" function="internal">
-        <lane id=":307_2_0" index="0" allow="aircraft" speed="9.82" length="4.34" width="15.00" shape="-254.82,17.68 -255.43,21.98"/>
+        <lane id=":307_2_0" index="0" allow="aircraft" speed="9.82" length="3.77" width="15.00" shape="-254.82,17.68 -255.35,21.41"/>
     </edge>
     <edge id=":307_3" function="internal">
-        <lane id=":307_3_0" index="0" allow="aircraft" speed="9.82" length="14.55" width="15.00" shape="-255.43,21.98 -255.56,22.89 -257.77,26.50 -261.46,28.53 -266.63,28.97"/>
+        <lane id=":307_3_0" index="0" allow="aircraft" speed="9.82" length="15.13" width="15.00" shape="-255.35,21.41 -255.56,22.89 -257.77,26.50 -261.46,28.53 -266.63,28.97"/>
     </edge>
     <edge id=":308_0" function="internal">
         <lane id=":308_0_0" index="0" allow="aircraft" speed="12.86" length="22.97" width="15.00" shape="-8.54,47.32 -12.99,45.08 -19.09,42.84 -25.35,41.06 -30.26,40.24"/>
@@ -1970,10 +1938,10 @@
         <lane id=":308_4_0" index="0" allow="aircraft" speed="12.86" length="21.66" width="15.00" shape="-17.96,28.92 -17.54,34.52 -15.83,39.46 -12.83,43.72 -8.54,47.32"/>
     </edge>
     <edge id=":308_5" function="internal">
-        <lane id=":308_5_0" index="0" allow="aircraft" speed="10.02" length="6.18" width="15.00" shape="-17.96,28.92 -18.90,34.08 -19.41,34.86"/>
+        <lane id=":308_5_0" index="0" allow="aircraft" speed="10.02" length="7.36" width="15.00" shape="-17.96,28.92 -18.90,34.08 -20.06,35.85"/>
     </edge>
     <edge id=":308_6" function="internal">
-        <lane id=":308_6_0" index="0" allow="aircraft" speed="10.02" length="12.92" width="15.00" shape="-19.41,34.86 -21.26,37.69 -25.05,39.74 -30.26,40.24"/>
+        <lane id=":308_6_0" index="0" allow="aircraft" speed="10.02" length="11.74" width="15.00" shape="-20.06,35.85 -21.26,37.69 -25.05,39.74 -30.26,40.24"/>
     </edge>
     <edge id=":309_0" function="internal">
         <lane id=":309_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="84.38,48.72 60.77,47.26"/>
@@ -1982,10 +1950,10 @@
         <lane id=":309_1_0" index="0" allow="aircraft" speed="10.25" length="19.48" width="15.00" shape="84.38,48.72 79.19,47.75 75.48,45.34 73.25,41.50 72.51,36.22"/>
     </edge>
     <edge id=":309_2" function="internal">
-        <lane id=":309_2_0" index="0" allow="aircraft" speed="9.73" length="4.19" width="15.00" shape="72.51,36.22 71.92,40.36"/>
+        <lane id=":309_2_0" index="0" allow="aircraft" speed="9.73" length="3.66" width="15.00" shape="72.51,36.22 72.00,39.85"/>
     </edge>
     <edge id=":309_3" function="internal">
-        <lane id=":309_3_0" index="0" allow="aircraft" speed="9.73" length="14.56" width="15.00" shape="71.92,40.36 71.78,41.41 69.57,44.98 65.90,46.93 60.77,47.26"/>
+        <lane id=":309_3_0" index="0" allow="aircraft" speed="9.73" length="15.08" width="15.00" shape="72.00,39.85 71.78,41.41 69.57,44.98 65.90,46.93 60.77,47.26"/>
     </edge>
     <edge id=":31_0" function="internal">
         <lane id=":31_0_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-198.75,-1452.67 -202.95,-1455.57 -208.57,-1459.29 -214.23,-1462.94 -218.57,-1465.64"/>
@@ -2003,10 +1971,10 @@
         <lane id=":311_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="140.32,145.64 120.60,132.57"/>
     </edge>
     <edge id=":311_1" function="internal">
-        <lane id=":311_1_0" index="0" allow="aircraft" speed="12.86" length="9.13" width="15.00" shape="140.32,145.64 136.03,142.03 134.01,139.15"/>
+        <lane id=":311_1_0" index="0" allow="aircraft" speed="12.86" length="12.78" width="15.00" shape="140.32,145.64 136.03,142.03 133.02,137.75 132.37,135.92"/>
     </edge>
     <edge id=":311_6" function="internal">
-        <lane id=":311_6_0" index="0" allow="aircraft" speed="12.86" length="12.61" width="15.00" shape="134.01,139.15 133.02,137.75 131.27,132.80 130.78,127.17"/>
+        <lane id=":311_6_0" index="0" allow="aircraft" speed="12.86" length="8.96" width="15.00" shape="132.37,135.92 131.27,132.80 130.78,127.17"/>
     </edge>
     <edge id=":311_2" function="internal">
         <lane id=":311_2_0" index="0" allow="aircraft" speed="12.86" length="21.74" width="15.00" shape="130.78,127.17 131.27,132.80 133.02,137.75 136.03,142.03 140.32,145.64"/>
@@ -2024,10 +1992,7 @@
         <lane id=":312_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="324.11,260.75 300.47,259.43"/>
     </edge>
     <edge id=":312_1" function="internal">
-        <lane id=":312_1_0" index="0" allow="aircraft" speed="23.03" length="8.39" width="15.00" shape="324.11,260.75 319.21,259.90 315.94,258.95"/>
-    </edge>
-    <edge id=":312_6" function="internal">
-        <lane id=":312_6_0" index="0" allow="aircraft" speed="23.03" length="14.57" width="15.00" shape="315.94,258.95 312.97,258.08 306.89,255.80 302.45,253.54"/>
+        <lane id=":312_1_0" index="0" allow="aircraft" speed="23.03" length="22.95" width="15.00" shape="324.11,260.75 319.21,259.90 312.97,258.08 306.89,255.80 302.45,253.54"/>
     </edge>
     <edge id=":312_2" function="internal">
         <lane id=":312_2_0" index="0" allow="aircraft" speed="22.12" length="22.95" width="45.00" shape="302.45,253.54 306.89,255.80 312.97,258.08 319.21,259.90 324.11,260.75"/>
@@ -2051,10 +2016,7 @@
         <lane id=":313_2_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="-891.05,-2534.83 -870.91,-2522.19"/>
     </edge>
     <edge id=":313_3" function="internal">
-        <lane id=":313_3_0" index="0" allow="aircraft" speed="11.88" length="6.73" width="15.00" shape="-891.05,-2534.83 -887.05,-2531.44 -886.38,-2530.12"/>
-    </edge>
-    <edge id=":313_6" function="internal">
-        <lane id=":313_6_0" index="0" allow="aircraft" speed="11.88" length="12.34" width="15.00" shape="-886.38,-2530.12 -885.11,-2527.60 -885.24,-2523.31 -887.43,-2518.57"/>
+        <lane id=":313_3_0" index="0" allow="aircraft" speed="11.88" length="19.07" width="15.00" shape="-891.05,-2534.83 -887.05,-2531.44 -885.11,-2527.60 -885.24,-2523.31 -887.43,-2518.57"/>
     </edge>
     <edge id=":313_4" function="internal">
         <lane id=":313_4_0" index="0" allow="aircraft" speed="9.99" length="19.07" width="45.00" shape="-887.43,-2518.57 -885.24,-2523.31 -885.11,-2527.60 -887.05,-2531.44 -891.05,-2534.83"/>
@@ -2072,7 +2034,10 @@
         <lane id=":314_2_0" index="0" allow="aircraft" speed="9.00" length="12.12" width="15.00" shape="-1075.82,-2357.40 -1079.00,-2358.27 -1081.61,-2359.17 -1084.13,-2360.29 -1087.06,-2361.82"/>
     </edge>
     <edge id=":314_3" function="internal">
-        <lane id=":314_3_0" index="0" allow="aircraft" speed="7.37" length="9.21" width="15.00" shape="-1075.82,-2357.40 -1078.20,-2358.39 -1079.53,-2359.88 -1079.80,-2361.88 -1079.01,-2364.38"/>
+        <lane id=":314_3_0" index="0" allow="aircraft" speed="7.37" length="3.17" width="15.00" shape="-1075.82,-2357.40 -1078.20,-2358.39 -1078.60,-2358.83"/>
+    </edge>
+    <edge id=":314_10" function="internal">
+        <lane id=":314_10_0" index="0" allow="aircraft" speed="7.37" length="6.04" width="15.00" shape="-1078.60,-2358.83 -1079.53,-2359.88 -1079.80,-2361.88 -1079.01,-2364.38"/>
     </edge>
     <edge id=":314_4" function="internal">
         <lane id=":314_4_0" index="0" allow="aircraft" speed="7.37" length="9.21" width="15.00" shape="-1079.01,-2364.38 -1079.80,-2361.88 -1079.53,-2359.88 -1078.20,-2358.39 -1075.82,-2357.40"/>
@@ -2102,10 +2067,10 @@
         <lane id=":315_2_0" index="0" allow="aircraft" speed="5.14" length="12.30" width="15.00" shape="-1100.43,-2369.62 -1089.86,-2363.34"/>
     </edge>
     <edge id=":315_3" function="internal">
-        <lane id=":315_3_0" index="0" allow="aircraft" speed="5.14" length="0.49" width="15.00" shape="-1100.43,-2369.62 -1100.06,-2369.30"/>
+        <lane id=":315_3_0" index="0" allow="aircraft" speed="5.14" length="5.10" width="15.00" shape="-1100.43,-2369.62 -1098.35,-2367.82 -1097.24,-2365.75"/>
     </edge>
     <edge id=":315_6" function="internal">
-        <lane id=":315_6_0" index="0" allow="aircraft" speed="5.14" length="9.70" width="15.00" shape="-1100.06,-2369.30 -1098.35,-2367.82 -1097.24,-2365.75 -1097.12,-2363.41 -1097.97,-2360.80"/>
+        <lane id=":315_6_0" index="0" allow="aircraft" speed="5.14" length="5.09" width="15.00" shape="-1097.24,-2365.75 -1097.12,-2363.41 -1097.97,-2360.80"/>
     </edge>
     <edge id=":315_4" function="internal">
         <lane id=":315_4_0" index="0" allow="aircraft" speed="5.14" length="10.19" width="15.00" shape="-1097.97,-2360.80 -1097.12,-2363.41 -1097.24,-2365.75 -1098.35,-2367.82 -1100.43,-2369.62"/>
@@ -2138,10 +2103,10 @@
         <lane id=":316_7_0" index="0" allow="aircraft" speed="12.86" length="23.51" width="15.00" shape="-1035.47,-2337.80 -1030.93,-2335.52 -1025.07,-2332.34 -1019.28,-2329.02 -1014.96,-2326.34"/>
     </edge>
     <edge id=":316_8" function="internal">
-        <lane id=":316_8_0" index="0" allow="aircraft" speed="9.00" length="6.43" width="15.00" shape="-1035.47,-2337.80 -1031.14,-2335.01 -1030.44,-2333.94"/>
+        <lane id=":316_8_0" index="0" allow="aircraft" speed="9.00" length="11.90" width="15.00" shape="-1035.47,-2337.80 -1031.14,-2335.01 -1028.84,-2331.51 -1028.68,-2328.95"/>
     </edge>
     <edge id=":316_12" function="internal">
-        <lane id=":316_12_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="-1030.44,-2333.94 -1028.84,-2331.51 -1028.58,-2327.31 -1030.34,-2322.41"/>
+        <lane id=":316_12_0" index="0" allow="aircraft" speed="9.00" length="6.85" width="15.00" shape="-1028.68,-2328.95 -1028.58,-2327.31 -1030.34,-2322.41"/>
     </edge>
     <edge id=":316_9" function="internal">
         <lane id=":316_9_0" index="0" allow="aircraft" speed="9.00" length="18.75" width="15.00" shape="-1030.34,-2322.41 -1028.58,-2327.31 -1028.84,-2331.51 -1031.14,-2335.01 -1035.47,-2337.80"/>
@@ -2162,10 +2127,10 @@
         <lane id=":317_2_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="-950.75,-2284.23 -970.91,-2296.85"/>
     </edge>
     <edge id=":317_3" function="internal">
-        <lane id=":317_3_0" index="0" allow="aircraft" speed="12.86" length="7.89" width="15.00" shape="-950.75,-2284.23 -954.89,-2287.10 -957.12,-2288.89"/>
+        <lane id=":317_3_0" index="0" allow="aircraft" speed="12.86" length="4.69" width="15.00" shape="-950.75,-2284.23 -954.60,-2286.90"/>
     </edge>
     <edge id=":317_18" function="internal">
-        <lane id=":317_18_0" index="0" allow="aircraft" speed="12.86" length="15.42" width="15.00" shape="-957.12,-2288.89 -960.05,-2291.25 -964.99,-2295.64 -968.50,-2299.26"/>
+        <lane id=":317_18_0" index="0" allow="aircraft" speed="12.86" length="18.62" width="15.00" shape="-954.60,-2286.90 -954.89,-2287.10 -960.05,-2291.25 -964.99,-2295.64 -968.50,-2299.26"/>
     </edge>
     <edge id=":317_4" function="internal">
         <lane id=":317_4_0" index="0" allow="aircraft" speed="12.86" length="23.31" width="15.00" shape="-968.50,-2299.26 -964.99,-2295.64 -960.05,-2291.25 -954.89,-2287.10 -950.75,-2284.23"/>
@@ -2180,13 +2145,16 @@
         <lane id=":317_7_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="-970.91,-2296.85 -950.75,-2284.23"/>
     </edge>
     <edge id=":317_8" function="internal">
-        <lane id=":317_8_0" index="0" allow="aircraft" speed="9.00" length="6.96" width="15.00" shape="-970.91,-2296.85 -967.00,-2293.34 -966.26,-2291.81"/>
+        <lane id=":317_8_0" index="0" allow="aircraft" speed="9.00" length="3.06" width="15.00" shape="-970.91,-2296.85 -968.63,-2294.80"/>
     </edge>
     <edge id=":317_9" function="internal">
-        <lane id=":317_9_0" index="0" allow="aircraft" speed="6.63" length="11.93" width="15.00" shape="-970.91,-2296.85 -967.26,-2294.35 -966.14,-2293.42 -967.55,-2294.06 -971.48,-2296.28"/>
+        <lane id=":317_9_0" index="0" allow="aircraft" speed="6.63" length="4.27" width="15.00" shape="-970.91,-2296.85 -967.38,-2294.44"/>
     </edge>
     <edge id=":317_19" function="internal">
-        <lane id=":317_19_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="-966.26,-2291.81 -965.10,-2289.38 -965.21,-2284.97 -967.32,-2280.12"/>
+        <lane id=":317_19_0" index="0" allow="aircraft" speed="9.00" length="16.28" width="15.00" shape="-968.63,-2294.80 -967.00,-2293.34 -965.10,-2289.38 -965.21,-2284.97 -967.32,-2280.12"/>
+    </edge>
+    <edge id=":317_20" function="internal">
+        <lane id=":317_20_0" index="0" allow="aircraft" speed="6.63" length="7.66" width="15.00" shape="-967.38,-2294.44 -967.26,-2294.35 -966.14,-2293.42 -967.55,-2294.06 -971.48,-2296.28"/>
     </edge>
     <edge id=":317_10" function="internal">
         <lane id=":317_10_0" index="0" allow="aircraft" speed="6.63" length="11.93" width="15.00" shape="-971.48,-2296.28 -967.55,-2294.06 -966.14,-2293.42 -967.26,-2294.35 -970.91,-2296.85"/>
@@ -2225,13 +2193,16 @@
         <lane id=":318_3_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="-911.16,-2261.10 -890.34,-2249.36"/>
     </edge>
     <edge id=":318_4" function="internal">
-        <lane id=":318_4_0" index="0" allow="aircraft" speed="9.00" length="7.14" width="15.00" shape="-911.16,-2261.10 -906.98,-2257.80 -906.09,-2256.23"/>
+        <lane id=":318_4_0" index="0" allow="aircraft" speed="9.00" length="5.01" width="15.00" shape="-911.16,-2261.10 -907.23,-2257.99"/>
     </edge>
     <edge id=":318_5" function="internal">
-        <lane id=":318_5_0" index="0" allow="aircraft" speed="6.66" length="11.94" width="15.00" shape="-911.16,-2261.10 -907.30,-2258.75 -906.08,-2257.76 -907.49,-2258.13 -911.53,-2259.85"/>
+        <lane id=":318_5_0" index="0" allow="aircraft" speed="6.66" length="4.17" width="15.00" shape="-911.16,-2261.10 -907.60,-2258.94"/>
     </edge>
     <edge id=":318_12" function="internal">
-        <lane id=":318_12_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="-906.09,-2256.23 -904.78,-2253.93 -904.58,-2249.51 -906.35,-2244.54"/>
+        <lane id=":318_12_0" index="0" allow="aircraft" speed="9.00" length="14.47" width="15.00" shape="-907.23,-2257.99 -906.98,-2257.80 -904.78,-2253.93 -904.58,-2249.51 -906.35,-2244.54"/>
+    </edge>
+    <edge id=":318_13" function="internal">
+        <lane id=":318_13_0" index="0" allow="aircraft" speed="6.66" length="7.78" width="15.00" shape="-907.60,-2258.94 -907.30,-2258.75 -906.08,-2257.76 -907.49,-2258.13 -911.53,-2259.85"/>
     </edge>
     <edge id=":318_6" function="internal">
         <lane id=":318_6_0" index="0" allow="aircraft" speed="6.66" length="11.94" width="15.00" shape="-911.53,-2259.85 -907.49,-2258.13 -906.08,-2257.76 -907.30,-2258.75 -911.16,-2261.10"/>
@@ -2264,13 +2235,16 @@
         <lane id=":319_3_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="-846.47,-2225.53 -825.90,-2213.53"/>
     </edge>
     <edge id=":319_4" function="internal">
-        <lane id=":319_4_0" index="0" allow="aircraft" speed="9.00" length="7.19" width="15.00" shape="-846.47,-2225.53 -842.20,-2222.37 -841.21,-2220.78"/>
+        <lane id=":319_4_0" index="0" allow="aircraft" speed="9.00" length="2.97" width="15.00" shape="-846.47,-2225.53 -844.08,-2223.76"/>
     </edge>
     <edge id=":319_5" function="internal">
-        <lane id=":319_5_0" index="0" allow="aircraft" speed="6.61" length="11.88" width="15.00" shape="-846.47,-2225.53 -842.55,-2223.35 -841.27,-2222.53 -842.63,-2223.07 -846.62,-2224.95"/>
+        <lane id=":319_5_0" index="0" allow="aircraft" speed="6.61" length="4.75" width="15.00" shape="-846.47,-2225.53 -842.55,-2223.35 -842.32,-2223.21"/>
     </edge>
     <edge id=":319_12" function="internal">
-        <lane id=":319_12_0" index="0" allow="aircraft" speed="9.00" length="12.24" width="15.00" shape="-841.21,-2220.78 -839.85,-2218.59 -839.44,-2214.19 -840.96,-2209.16"/>
+        <lane id=":319_12_0" index="0" allow="aircraft" speed="9.00" length="16.46" width="15.00" shape="-844.08,-2223.76 -842.20,-2222.37 -839.85,-2218.59 -839.44,-2214.19 -840.96,-2209.16"/>
+    </edge>
+    <edge id=":319_13" function="internal">
+        <lane id=":319_13_0" index="0" allow="aircraft" speed="6.61" length="7.13" width="15.00" shape="-842.32,-2223.21 -841.27,-2222.53 -842.63,-2223.07 -846.62,-2224.95"/>
     </edge>
     <edge id=":319_6" function="internal">
         <lane id=":319_6_0" index="0" allow="aircraft" speed="6.61" length="11.88" width="15.00" shape="-846.62,-2224.95 -842.63,-2223.07 -841.27,-2222.53 -842.55,-2223.35 -846.47,-2225.53"/>
@@ -2318,10 +2292,10 @@
         <lane id=":320_7_0" index="0" allow="aircraft" speed="12.86" length="23.83" width="15.00" shape="-777.85,-2183.48 -757.54,-2171.01"/>
     </edge>
     <edge id=":320_8" function="internal">
-        <lane id=":320_8_0" index="0" allow="aircraft" speed="9.00" length="6.88" width="15.00" shape="-777.85,-2183.48 -773.82,-2180.09 -773.09,-2178.65"/>
+        <lane id=":320_8_0" index="0" allow="aircraft" speed="9.00" length="11.56" width="15.00" shape="-777.85,-2183.48 -773.82,-2180.09 -771.84,-2176.22 -771.86,-2174.27"/>
     </edge>
     <edge id=":320_12" function="internal">
-        <lane id=":320_12_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-773.09,-2178.65 -771.84,-2176.22 -771.89,-2171.86 -773.99,-2167.02"/>
+        <lane id=":320_12_0" index="0" allow="aircraft" speed="9.00" length="7.69" width="15.00" shape="-771.86,-2174.27 -771.89,-2171.86 -773.99,-2167.02"/>
     </edge>
     <edge id=":320_9" function="internal">
         <lane id=":320_9_0" index="0" allow="aircraft" speed="9.00" length="19.25" width="15.00" shape="-773.99,-2167.02 -771.89,-2171.86 -771.84,-2176.22 -773.82,-2180.09 -777.85,-2183.48"/>
@@ -2354,13 +2328,16 @@
         <lane id=":321_6_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="-716.58,-2146.27 -695.94,-2134.16"/>
     </edge>
     <edge id=":321_7" function="internal">
-        <lane id=":321_7_0" index="0" allow="aircraft" speed="9.00" length="7.16" width="15.00" shape="-716.58,-2146.27 -712.45,-2142.92 -711.56,-2141.30"/>
+        <lane id=":321_7_0" index="0" allow="aircraft" speed="9.00" length="1.79" width="15.00" shape="-716.58,-2146.27 -715.18,-2145.14"/>
     </edge>
     <edge id=":321_8" function="internal">
-        <lane id=":321_8_0" index="0" allow="aircraft" speed="6.61" length="11.96" width="15.00" shape="-716.58,-2146.27 -712.75,-2143.94 -711.52,-2143.10 -712.87,-2143.76 -716.80,-2145.93"/>
+        <lane id=":321_8_0" index="0" allow="aircraft" speed="6.61" length="11.51" width="15.00" shape="-716.58,-2146.27 -712.75,-2143.94 -711.52,-2143.10 -712.87,-2143.76 -716.40,-2145.71"/>
     </edge>
     <edge id=":321_12" function="internal">
-        <lane id=":321_12_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-711.56,-2141.30 -710.31,-2139.02 -710.14,-2134.58 -711.95,-2129.60"/>
+        <lane id=":321_12_0" index="0" allow="aircraft" speed="9.00" length="17.71" width="15.00" shape="-715.18,-2145.14 -712.45,-2142.92 -710.31,-2139.02 -710.14,-2134.58 -711.95,-2129.60"/>
+    </edge>
+    <edge id=":321_13" function="internal">
+        <lane id=":321_13_0" index="0" allow="aircraft" speed="6.61" length="0.45" width="15.00" shape="-716.40,-2145.71 -716.80,-2145.93"/>
     </edge>
     <edge id=":321_9" function="internal">
         <lane id=":321_9_0" index="0" allow="aircraft" speed="5.14" length="19.34" width="15.00" shape="-711.95,-2129.60 -710.15,-2134.56 -710.36,-2138.93 -712.58,-2142.72 -716.80,-2145.93"/>
@@ -2396,10 +2373,10 @@
         <lane id=":322_7_0" index="0" allow="aircraft" speed="12.86" length="23.93" width="15.00" shape="-648.54,-2107.11 -627.67,-2095.40"/>
     </edge>
     <edge id=":322_8" function="internal">
-        <lane id=":322_8_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="-648.54,-2107.11 -644.33,-2103.86 -643.46,-2102.34"/>
+        <lane id=":322_8_0" index="0" allow="aircraft" speed="9.00" length="11.70" width="15.00" shape="-648.54,-2107.11 -644.33,-2103.86 -642.13,-2100.03 -642.04,-2098.07"/>
     </edge>
     <edge id=":322_12" function="internal">
-        <lane id=":322_12_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="-643.46,-2102.34 -642.13,-2100.03 -641.93,-2095.63 -643.74,-2090.67"/>
+        <lane id=":322_12_0" index="0" allow="aircraft" speed="9.00" length="7.72" width="15.00" shape="-642.04,-2098.07 -641.93,-2095.63 -643.74,-2090.67"/>
     </edge>
     <edge id=":322_9" function="internal">
         <lane id=":322_9_0" index="0" allow="aircraft" speed="9.00" length="19.42" width="15.00" shape="-643.74,-2090.67 -641.93,-2095.63 -642.13,-2100.03 -644.33,-2103.86 -648.54,-2107.11"/>
@@ -2435,10 +2412,10 @@
         <lane id=":323_7_0" index="0" allow="aircraft" speed="12.86" length="23.51" width="15.00" shape="-578.07,-2068.00 -573.73,-2065.37 -568.14,-2061.71 -562.65,-2057.91 -558.59,-2054.87"/>
     </edge>
     <edge id=":323_8" function="internal">
-        <lane id=":323_8_0" index="0" allow="aircraft" speed="9.00" length="6.43" width="15.00" shape="-578.07,-2068.00 -573.91,-2064.86 -573.31,-2063.80"/>
+        <lane id=":323_8_0" index="0" allow="aircraft" speed="9.00" length="12.04" width="15.00" shape="-578.07,-2068.00 -573.91,-2064.86 -571.87,-2061.21 -571.92,-2058.56"/>
     </edge>
     <edge id=":323_12" function="internal">
-        <lane id=":323_12_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-573.31,-2063.80 -571.87,-2061.21 -571.96,-2057.05 -574.17,-2052.39"/>
+        <lane id=":323_12_0" index="0" allow="aircraft" speed="9.00" length="6.68" width="15.00" shape="-571.92,-2058.56 -571.96,-2057.05 -574.17,-2052.39"/>
     </edge>
     <edge id=":323_9" function="internal">
         <lane id=":323_9_0" index="0" allow="aircraft" speed="9.00" length="18.72" width="15.00" shape="-574.17,-2052.39 -571.96,-2057.05 -571.87,-2061.21 -573.91,-2064.86 -578.07,-2068.00"/>
@@ -2471,13 +2448,13 @@
         <lane id=":324_6_0" index="0" allow="aircraft" speed="12.86" length="23.44" width="15.00" shape="-528.89,-2030.65 -524.89,-2027.53 -519.57,-2023.54 -514.20,-2019.62 -510.05,-2016.71"/>
     </edge>
     <edge id=":324_7" function="internal">
-        <lane id=":324_7_0" index="0" allow="aircraft" speed="9.00" length="7.26" width="15.00" shape="-528.89,-2030.65 -525.33,-2026.80 -524.59,-2024.92"/>
+        <lane id=":324_7_0" index="0" allow="aircraft" speed="9.00" length="11.28" width="15.00" shape="-528.89,-2030.65 -525.33,-2026.80 -523.67,-2022.59 -523.76,-2021.08"/>
     </edge>
     <edge id=":324_8" function="internal">
         <lane id=":324_8_0" index="0" allow="aircraft" speed="9.00" length="0.10" width="15.00" shape="-528.89,-2030.65 -528.89,-2030.65"/>
     </edge>
     <edge id=":324_12" function="internal">
-        <lane id=":324_12_0" index="0" allow="aircraft" speed="9.00" length="12.43" width="15.00" shape="-524.59,-2024.92 -523.67,-2022.59 -523.93,-2018.03 -526.09,-2013.13"/>
+        <lane id=":324_12_0" index="0" allow="aircraft" speed="9.00" length="8.41" width="15.00" shape="-523.76,-2021.08 -523.93,-2018.03 -526.09,-2013.13"/>
     </edge>
     <edge id=":324_9" function="internal">
         <lane id=":324_9_0" index="0" allow="aircraft" speed="5.14" length="19.69" width="15.00" shape="-526.09,-2013.13 -523.93,-2018.03 -523.67,-2022.59 -525.33,-2026.80 -528.89,-2030.65"/>
@@ -2513,7 +2490,10 @@
         <lane id=":326_5_0" index="0" allow="aircraft" speed="9.00" length="9.99" width="15.00" shape="-242.05,-1651.12 -247.45,-1642.71"/>
     </edge>
     <edge id=":326_6" function="internal">
-        <lane id=":326_6_0" index="0" allow="aircraft" speed="7.12" length="7.76" width="15.00" shape="-242.05,-1651.12 -243.44,-1649.43 -244.99,-1648.66 -246.69,-1648.81 -248.55,-1649.86"/>
+        <lane id=":326_6_0" index="0" allow="aircraft" speed="7.12" length="4.12" width="15.00" shape="-242.05,-1651.12 -243.44,-1649.43 -244.99,-1648.66 -245.20,-1648.68"/>
+    </edge>
+    <edge id=":326_16" function="internal">
+        <lane id=":326_16_0" index="0" allow="aircraft" speed="7.12" length="3.64" width="15.00" shape="-245.20,-1648.68 -246.69,-1648.81 -248.55,-1649.86"/>
     </edge>
     <edge id=":326_7" function="internal">
         <lane id=":326_7_0" index="0" allow="aircraft" speed="7.12" length="7.76" width="15.00" shape="-248.55,-1649.86 -246.69,-1648.81 -244.99,-1648.66 -243.44,-1649.43 -242.05,-1651.12"/>
@@ -2549,10 +2529,10 @@
         <lane id=":327_1_0" index="0" allow="aircraft" speed="12.86" length="16.81" width="15.00" shape="-279.99,-1590.88 -288.87,-1576.61"/>
     </edge>
     <edge id=":327_2" function="internal">
-        <lane id=":327_2_0" index="0" allow="aircraft" speed="8.65" length="2.18" width="15.00" shape="-279.99,-1590.88 -281.40,-1589.21"/>
+        <lane id=":327_2_0" index="0" allow="aircraft" speed="8.65" length="2.59" width="15.00" shape="-279.99,-1590.88 -281.67,-1588.91"/>
     </edge>
     <edge id=":327_12" function="internal">
-        <lane id=":327_12_0" index="0" allow="aircraft" speed="8.65" length="11.13" width="15.00" shape="-281.40,-1589.21 -282.38,-1588.07 -285.06,-1586.74 -288.04,-1586.89 -291.31,-1588.51"/>
+        <lane id=":327_12_0" index="0" allow="aircraft" speed="8.65" length="10.73" width="15.00" shape="-281.67,-1588.91 -282.38,-1588.07 -285.06,-1586.74 -288.04,-1586.89 -291.31,-1588.51"/>
     </edge>
     <edge id=":327_3" function="internal">
         <lane id=":327_3_0" index="0" allow="aircraft" speed="8.65" length="13.32" width="15.00" shape="-291.31,-1588.51 -288.04,-1586.89 -285.06,-1586.74 -282.38,-1588.07 -279.99,-1590.88"/>
@@ -2645,10 +2625,10 @@
         <lane id=":334_3_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="-209.85,-1571.45 -222.15,-1551.16"/>
     </edge>
     <edge id=":334_4" function="internal">
-        <lane id=":334_4_0" index="0" allow="aircraft" speed="9.06" length="5.03" width="15.00" shape="-209.85,-1571.45 -213.14,-1567.64"/>
+        <lane id=":334_4_0" index="0" allow="aircraft" speed="9.06" length="3.23" width="15.00" shape="-209.85,-1571.45 -211.95,-1569.01"/>
     </edge>
     <edge id=":334_7" function="internal">
-        <lane id=":334_7_0" index="0" allow="aircraft" speed="9.06" length="12.43" width="15.00" shape="-213.14,-1567.64 -216.60,-1566.14 -220.25,-1566.93 -224.07,-1570.03"/>
+        <lane id=":334_7_0" index="0" allow="aircraft" speed="9.06" length="14.24" width="15.00" shape="-211.95,-1569.01 -213.14,-1567.64 -216.60,-1566.14 -220.25,-1566.93 -224.07,-1570.03"/>
     </edge>
     <edge id=":334_5" function="internal">
         <lane id=":334_5_0" index="0" allow="aircraft" speed="11.54" length="20.45" width="15.00" shape="-222.15,-1551.16 -220.06,-1556.23 -219.68,-1561.06 -221.02,-1565.66 -224.07,-1570.03"/>
@@ -2693,10 +2673,10 @@
         <lane id=":338_3_0" index="0" allow="aircraft" speed="12.86" length="17.52" width="15.00" shape="-164.32,-1438.63 -174.55,-1424.41"/>
     </edge>
     <edge id=":338_4" function="internal">
-        <lane id=":338_4_0" index="0" allow="aircraft" speed="9.04" length="2.99" width="15.00" shape="-164.32,-1438.63 -166.46,-1436.54"/>
+        <lane id=":338_4_0" index="0" allow="aircraft" speed="9.04" length="7.93" width="15.00" shape="-164.32,-1438.63 -167.09,-1435.92 -170.08,-1434.72 -170.91,-1434.80"/>
     </edge>
     <edge id=":338_7" function="internal">
-        <lane id=":338_7_0" index="0" allow="aircraft" speed="9.04" length="11.23" width="15.00" shape="-166.46,-1436.54 -167.09,-1435.92 -170.08,-1434.72 -173.30,-1435.02 -176.74,-1436.83"/>
+        <lane id=":338_7_0" index="0" allow="aircraft" speed="9.04" length="6.29" width="15.00" shape="-170.91,-1434.80 -173.30,-1435.02 -176.74,-1436.83"/>
     </edge>
     <edge id=":338_5" function="internal">
         <lane id=":338_5_0" index="0" allow="aircraft" speed="9.06" length="14.28" width="15.00" shape="-174.55,-1424.41 -172.84,-1427.92 -172.64,-1431.16 -173.94,-1434.13 -176.74,-1436.83"/>
@@ -2717,10 +2697,10 @@
         <lane id=":339_3_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="-134.98,-1478.97 -137.74,-1474.69 -141.49,-1469.13 -145.32,-1463.63 -148.32,-1459.52"/>
     </edge>
     <edge id=":339_4" function="internal">
-        <lane id=":339_4_0" index="0" allow="aircraft" speed="9.82" length="6.54" width="15.00" shape="-134.98,-1478.97 -138.31,-1474.94 -139.48,-1474.34"/>
+        <lane id=":339_4_0" index="0" allow="aircraft" speed="9.82" length="11.83" width="15.00" shape="-134.98,-1478.97 -138.31,-1474.94 -142.07,-1473.02 -144.45,-1473.13"/>
     </edge>
     <edge id=":339_7" function="internal">
-        <lane id=":339_7_0" index="0" allow="aircraft" speed="9.82" length="12.28" width="15.00" shape="-139.48,-1474.34 -142.07,-1473.02 -146.27,-1473.21 -150.89,-1475.51"/>
+        <lane id=":339_7_0" index="0" allow="aircraft" speed="9.82" length="6.98" width="15.00" shape="-144.45,-1473.13 -146.27,-1473.21 -150.89,-1475.51"/>
     </edge>
     <edge id=":339_5" function="internal">
         <lane id=":339_5_0" index="0" allow="aircraft" speed="9.82" length="18.68" width="15.00" shape="-148.32,-1459.52 -145.81,-1464.00 -145.41,-1468.16 -147.10,-1472.00 -150.89,-1475.51"/>
@@ -2744,10 +2724,10 @@
         <lane id=":340_3_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-116.18,-1508.04 -129.25,-1488.32"/>
     </edge>
     <edge id=":340_4" function="internal">
-        <lane id=":340_4_0" index="0" allow="aircraft" speed="9.96" length="6.55" width="15.00" shape="-116.18,-1508.04 -119.77,-1504.29 -121.02,-1503.75"/>
+        <lane id=":340_4_0" index="0" allow="aircraft" speed="9.96" length="11.16" width="15.00" shape="-116.18,-1508.04 -119.77,-1504.29 -123.67,-1502.60 -125.39,-1502.76"/>
     </edge>
     <edge id=":340_7" function="internal">
-        <lane id=":340_7_0" index="0" allow="aircraft" speed="9.96" length="12.31" width="15.00" shape="-121.02,-1503.75 -123.67,-1502.60 -127.91,-1502.98 -132.47,-1505.42"/>
+        <lane id=":340_7_0" index="0" allow="aircraft" speed="9.96" length="7.70" width="15.00" shape="-125.39,-1502.76 -127.91,-1502.98 -132.47,-1505.42"/>
     </edge>
     <edge id=":340_5" function="internal">
         <lane id=":340_5_0" index="0" allow="aircraft" speed="10.40" length="19.50" width="15.00" shape="-129.25,-1488.32 -127.11,-1493.20 -126.94,-1497.67 -128.73,-1501.75 -132.47,-1505.42"/>
@@ -2768,10 +2748,10 @@
         <lane id=":341_3_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-93.37,-1542.31 -95.95,-1537.91 -99.49,-1532.19 -103.12,-1526.53 -105.98,-1522.31"/>
     </edge>
     <edge id=":341_4" function="internal">
-        <lane id=":341_4_0" index="0" allow="aircraft" speed="9.79" length="6.51" width="15.00" shape="-93.37,-1542.31 -96.52,-1538.14 -97.64,-1537.51"/>
+        <lane id=":341_4_0" index="0" allow="aircraft" speed="9.79" length="11.87" width="15.00" shape="-93.37,-1542.31 -96.52,-1538.14 -100.19,-1536.08 -102.62,-1536.11"/>
     </edge>
     <edge id=":341_7" function="internal">
-        <lane id=":341_7_0" index="0" allow="aircraft" speed="9.79" length="12.31" width="15.00" shape="-97.64,-1537.51 -100.19,-1536.08 -104.38,-1536.13 -109.10,-1538.29"/>
+        <lane id=":341_7_0" index="0" allow="aircraft" speed="9.79" length="6.95" width="15.00" shape="-102.62,-1536.11 -104.38,-1536.13 -109.10,-1538.29"/>
     </edge>
     <edge id=":341_5" function="internal">
         <lane id=":341_5_0" index="0" allow="aircraft" speed="9.83" length="18.78" width="15.00" shape="-105.98,-1522.31 -103.61,-1526.89 -103.34,-1531.08 -105.17,-1534.88 -109.10,-1538.29"/>
@@ -2792,10 +2772,10 @@
         <lane id=":342_3_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-71.99,-1578.65 -74.79,-1574.38 -78.38,-1568.67 -81.88,-1562.91 -84.45,-1558.50"/>
     </edge>
     <edge id=":342_4" function="internal">
-        <lane id=":342_4_0" index="0" allow="aircraft" speed="10.34" length="7.05" width="15.00" shape="-71.99,-1578.65 -75.56,-1574.79 -77.18,-1574.03"/>
+        <lane id=":342_4_0" index="0" allow="aircraft" speed="10.34" length="11.26" width="15.00" shape="-71.99,-1578.65 -75.56,-1574.79 -79.57,-1572.91 -81.14,-1572.94"/>
     </edge>
     <edge id=":342_7" function="internal">
-        <lane id=":342_7_0" index="0" allow="aircraft" speed="10.34" length="12.44" width="15.00" shape="-77.18,-1574.03 -79.57,-1572.91 -84.04,-1573.00 -88.94,-1575.08"/>
+        <lane id=":342_7_0" index="0" allow="aircraft" speed="10.34" length="8.23" width="15.00" shape="-81.14,-1572.94 -84.04,-1573.00 -88.94,-1575.08"/>
     </edge>
     <edge id=":342_5" function="internal">
         <lane id=":342_5_0" index="0" allow="aircraft" speed="10.22" length="19.44" width="15.00" shape="-84.45,-1558.50 -82.56,-1563.45 -82.69,-1567.87 -84.81,-1571.74 -88.94,-1575.08"/>
@@ -2810,10 +2790,10 @@
         <lane id=":343_1_0" index="0" allow="aircraft" speed="10.21" length="19.44" width="15.00" shape="-80.87,-1382.98 -85.02,-1386.30 -87.17,-1390.16 -87.31,-1394.56 -85.44,-1399.52"/>
     </edge>
     <edge id=":343_2" function="internal">
-        <lane id=":343_2_0" index="0" allow="aircraft" speed="10.13" length="4.63" width="15.00" shape="-85.44,-1399.52 -88.22,-1395.81"/>
+        <lane id=":343_2_0" index="0" allow="aircraft" speed="10.13" length="3.74" width="15.00" shape="-85.44,-1399.52 -87.69,-1396.52"/>
     </edge>
     <edge id=":343_3" function="internal">
-        <lane id=":343_3_0" index="0" allow="aircraft" speed="10.13" length="14.66" width="15.00" shape="-88.22,-1395.81 -88.61,-1395.29 -92.37,-1393.06 -96.73,-1392.83 -101.69,-1394.61"/>
+        <lane id=":343_3_0" index="0" allow="aircraft" speed="10.13" length="15.55" width="15.00" shape="-87.69,-1396.52 -88.61,-1395.29 -92.37,-1393.06 -96.73,-1392.83 -101.69,-1394.61"/>
     </edge>
     <edge id=":344_0" function="internal">
         <lane id=":344_0_0" index="0" allow="aircraft" speed="9.81" length="18.86" width="15.00" shape="-61.82,-1417.94 -66.57,-1420.07 -70.78,-1420.09 -74.45,-1418.01 -77.59,-1413.83"/>
@@ -2828,10 +2808,10 @@
         <lane id=":344_3_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="-64.79,-1433.63 -67.72,-1429.47 -71.42,-1423.88 -75.00,-1418.21 -77.59,-1413.83"/>
     </edge>
     <edge id=":344_4" function="internal">
-        <lane id=":344_4_0" index="0" allow="aircraft" speed="10.44" length="7.08" width="15.00" shape="-64.79,-1433.63 -68.51,-1429.94 -70.20,-1429.22"/>
+        <lane id=":344_4_0" index="0" allow="aircraft" speed="10.44" length="11.06" width="15.00" shape="-64.79,-1433.63 -68.51,-1429.94 -72.62,-1428.20 -73.97,-1428.26"/>
     </edge>
     <edge id=":344_7" function="internal">
-        <lane id=":344_7_0" index="0" allow="aircraft" speed="10.44" length="12.45" width="15.00" shape="-70.20,-1429.22 -72.62,-1428.20 -77.11,-1428.41 -81.98,-1430.57"/>
+        <lane id=":344_7_0" index="0" allow="aircraft" speed="10.44" length="8.47" width="15.00" shape="-73.97,-1428.26 -77.11,-1428.41 -81.98,-1430.57"/>
     </edge>
     <edge id=":344_5" function="internal">
         <lane id=":344_5_0" index="0" allow="aircraft" speed="10.30" length="19.51" width="15.00" shape="-77.59,-1413.83 -75.71,-1418.80 -75.82,-1423.25 -77.91,-1427.17 -81.98,-1430.57"/>
@@ -2852,10 +2832,10 @@
         <lane id=":345_3_0" index="0" allow="aircraft" speed="12.86" length="23.40" width="15.00" shape="-40.91,-1465.15 -55.04,-1446.49"/>
     </edge>
     <edge id=":345_4" function="internal">
-        <lane id=":345_4_0" index="0" allow="aircraft" speed="10.77" length="7.49" width="15.00" shape="-40.91,-1465.15 -44.66,-1461.41 -46.66,-1460.51"/>
+        <lane id=":345_4_0" index="0" allow="aircraft" speed="10.77" length="11.74" width="15.00" shape="-40.91,-1465.15 -44.66,-1461.41 -48.84,-1459.54 -50.71,-1459.53"/>
     </edge>
     <edge id=":345_7" function="internal">
-        <lane id=":345_7_0" index="0" allow="aircraft" speed="10.77" length="12.36" width="15.00" shape="-46.66,-1460.51 -48.84,-1459.54 -53.45,-1459.52 -58.49,-1461.35"/>
+        <lane id=":345_7_0" index="0" allow="aircraft" speed="10.77" length="8.11" width="15.00" shape="-50.71,-1459.53 -53.45,-1459.52 -58.49,-1461.35"/>
     </edge>
     <edge id=":345_5" function="internal">
         <lane id=":345_5_0" index="0" allow="aircraft" speed="9.40" length="18.13" width="15.00" shape="-55.04,-1446.49 -52.61,-1450.92 -52.37,-1454.87 -54.34,-1458.35 -58.49,-1461.35"/>
@@ -2876,10 +2856,10 @@
         <lane id=":346_3_0" index="0" allow="aircraft" speed="12.86" length="23.50" width="15.00" shape="-17.50,-1497.14 -31.16,-1478.02"/>
     </edge>
     <edge id=":346_4" function="internal">
-        <lane id=":346_4_0" index="0" allow="aircraft" speed="10.52" length="7.33" width="15.00" shape="-17.50,-1497.14 -21.04,-1493.20 -22.87,-1492.29"/>
+        <lane id=":346_4_0" index="0" allow="aircraft" speed="10.52" length="11.92" width="15.00" shape="-17.50,-1497.14 -21.04,-1493.20 -25.08,-1491.19 -27.19,-1491.14"/>
     </edge>
     <edge id=":346_7" function="internal">
-        <lane id=":346_7_0" index="0" allow="aircraft" speed="10.52" length="12.34" width="15.00" shape="-22.87,-1492.29 -25.08,-1491.19 -29.60,-1491.08 -34.62,-1492.90"/>
+        <lane id=":346_7_0" index="0" allow="aircraft" speed="10.52" length="7.75" width="15.00" shape="-27.19,-1491.14 -29.60,-1491.08 -34.62,-1492.90"/>
     </edge>
     <edge id=":346_5" function="internal">
         <lane id=":346_5_0" index="0" allow="aircraft" speed="9.41" length="18.15" width="15.00" shape="-31.16,-1478.02 -28.73,-1482.45 -28.50,-1486.41 -30.46,-1489.89 -34.62,-1492.90"/>
@@ -2900,10 +2880,10 @@
         <lane id=":347_3_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="7.63,-1534.12 -5.69,-1514.65"/>
     </edge>
     <edge id=":347_4" function="internal">
-        <lane id=":347_4_0" index="0" allow="aircraft" speed="10.58" length="7.35" width="15.00" shape="7.63,-1534.12 4.03,-1530.23 2.18,-1529.33"/>
+        <lane id=":347_4_0" index="0" allow="aircraft" speed="10.58" length="11.69" width="15.00" shape="7.63,-1534.12 4.03,-1530.23 -0.04,-1528.25 -1.90,-1528.21"/>
     </edge>
     <edge id=":347_7" function="internal">
-        <lane id=":347_7_0" index="0" allow="aircraft" speed="10.58" length="12.36" width="15.00" shape="2.18,-1529.33 -0.04,-1528.25 -4.58,-1528.16 -9.60,-1529.99"/>
+        <lane id=":347_7_0" index="0" allow="aircraft" speed="10.58" length="8.02" width="15.00" shape="-1.90,-1528.21 -4.58,-1528.16 -9.60,-1529.99"/>
     </edge>
     <edge id=":347_5" function="internal">
         <lane id=":347_5_0" index="0" allow="aircraft" speed="9.62" length="18.53" width="15.00" shape="-5.69,-1514.65 -3.46,-1519.28 -3.37,-1523.38 -5.42,-1526.95 -9.60,-1529.99"/>
@@ -2918,10 +2898,10 @@
         <lane id=":348_1_0" index="0" allow="aircraft" speed="9.96" length="19.12" width="15.00" shape="3.35,-1342.30 -0.81,-1345.54 -2.89,-1349.31 -2.90,-1353.60 -0.82,-1358.42"/>
     </edge>
     <edge id=":348_2" function="internal">
-        <lane id=":348_2_0" index="0" allow="aircraft" speed="10.85" length="4.90" width="15.00" shape="-0.82,-1358.42 -3.91,-1354.62"/>
+        <lane id=":348_2_0" index="0" allow="aircraft" speed="10.85" length="3.40" width="15.00" shape="-0.82,-1358.42 -2.96,-1355.79"/>
     </edge>
     <edge id=":348_3" function="internal">
-        <lane id=":348_3_0" index="0" allow="aircraft" speed="10.85" length="15.03" width="15.00" shape="-3.91,-1354.62 -4.22,-1354.24 -8.21,-1351.85 -12.78,-1351.26 -17.92,-1352.46"/>
+        <lane id=":348_3_0" index="0" allow="aircraft" speed="10.85" length="16.53" width="15.00" shape="-2.96,-1355.79 -4.22,-1354.24 -8.21,-1351.85 -12.78,-1351.26 -17.92,-1352.46"/>
     </edge>
     <edge id=":349_0" function="internal">
         <lane id=":349_0_0" index="0" allow="aircraft" speed="10.06" length="19.20" width="15.00" shape="23.55,-1375.38 18.73,-1377.49 14.40,-1377.54 10.55,-1375.53 7.19,-1371.48"/>
@@ -2936,10 +2916,10 @@
         <lane id=":349_3_0" index="0" allow="aircraft" speed="12.86" length="23.90" width="15.00" shape="19.46,-1391.99 7.19,-1371.48"/>
     </edge>
     <edge id=":349_4" function="internal">
-        <lane id=":349_4_0" index="0" allow="aircraft" speed="10.80" length="7.74" width="15.00" shape="19.46,-1391.99 16.14,-1387.72 14.17,-1386.48"/>
+        <lane id=":349_4_0" index="0" allow="aircraft" speed="10.80" length="12.14" width="15.00" shape="19.46,-1391.99 16.14,-1387.72 12.20,-1385.25 10.14,-1384.95"/>
     </edge>
     <edge id=":349_7" function="internal">
-        <lane id=":349_7_0" index="0" allow="aircraft" speed="10.80" length="12.18" width="15.00" shape="14.17,-1386.48 12.20,-1385.25 7.66,-1384.60 2.51,-1385.74"/>
+        <lane id=":349_7_0" index="0" allow="aircraft" speed="10.80" length="7.77" width="15.00" shape="10.14,-1384.95 7.66,-1384.60 2.51,-1385.74"/>
     </edge>
     <edge id=":349_5" function="internal">
         <lane id=":349_5_0" index="0" allow="aircraft" speed="9.31" length="17.98" width="15.00" shape="7.19,-1371.48 9.23,-1376.18 9.14,-1380.13 6.90,-1383.31 2.51,-1385.74"/>
@@ -2963,10 +2943,10 @@
         <lane id=":350_3_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="42.14,-1430.98 30.11,-1410.24"/>
     </edge>
     <edge id=":350_4" function="internal">
-        <lane id=":350_4_0" index="0" allow="aircraft" speed="11.92" length="8.64" width="15.00" shape="42.14,-1430.98 38.80,-1426.55 36.29,-1424.74"/>
+        <lane id=":350_4_0" index="0" allow="aircraft" speed="11.92" length="12.56" width="15.00" shape="42.14,-1430.98 38.80,-1426.55 34.77,-1423.65 32.81,-1423.08"/>
     </edge>
     <edge id=":350_7" function="internal">
-        <lane id=":350_7_0" index="0" allow="aircraft" speed="11.92" length="12.21" width="15.00" shape="36.29,-1424.74 34.77,-1423.65 30.05,-1422.27 24.64,-1422.42"/>
+        <lane id=":350_7_0" index="0" allow="aircraft" speed="11.92" length="8.29" width="15.00" shape="32.81,-1423.08 30.05,-1422.27 24.64,-1422.42"/>
     </edge>
     <edge id=":350_5" function="internal">
         <lane id=":350_5_0" index="0" allow="aircraft" speed="8.74" length="17.01" width="15.00" shape="30.11,-1410.24 32.03,-1414.88 31.76,-1418.46 29.30,-1420.97 24.64,-1422.42"/>
@@ -2987,10 +2967,10 @@
         <lane id=":351_3_0" index="0" allow="aircraft" speed="12.86" length="23.92" width="15.00" shape="60.57,-1462.28 48.34,-1441.72"/>
     </edge>
     <edge id=":351_4" function="internal">
-        <lane id=":351_4_0" index="0" allow="aircraft" speed="11.32" length="8.13" width="15.00" shape="60.57,-1462.28 57.15,-1458.04 54.89,-1456.60"/>
+        <lane id=":351_4_0" index="0" allow="aircraft" speed="11.32" length="12.14" width="15.00" shape="60.57,-1462.28 57.15,-1458.04 53.11,-1455.46 51.25,-1455.10"/>
     </edge>
     <edge id=":351_7" function="internal">
-        <lane id=":351_7_0" index="0" allow="aircraft" speed="11.32" length="12.17" width="15.00" shape="54.89,-1456.60 53.11,-1455.46 48.46,-1454.56 43.20,-1455.33"/>
+        <lane id=":351_7_0" index="0" allow="aircraft" speed="11.32" length="8.16" width="15.00" shape="51.25,-1455.10 48.46,-1454.56 43.20,-1455.33"/>
     </edge>
     <edge id=":351_5" function="internal">
         <lane id=":351_5_0" index="0" allow="aircraft" speed="9.13" length="17.71" width="15.00" shape="48.34,-1441.72 50.27,-1446.47 50.06,-1450.32 47.70,-1453.27 43.20,-1455.33"/>
@@ -3011,10 +2991,10 @@
         <lane id=":352_3_0" index="0" allow="aircraft" speed="12.86" length="18.00" width="15.00" shape="84.37,-1497.51 81.57,-1494.35 78.59,-1490.62 75.76,-1486.77 73.43,-1483.25"/>
     </edge>
     <edge id=":352_4" function="internal">
-        <lane id=":352_4_0" index="0" allow="aircraft" speed="11.12" length="4.71" width="15.00" shape="84.37,-1497.51 81.15,-1494.86 80.66,-1494.65"/>
+        <lane id=":352_4_0" index="0" allow="aircraft" speed="11.12" length="8.00" width="15.00" shape="84.37,-1497.51 81.15,-1494.86 77.63,-1493.35"/>
     </edge>
     <edge id=":352_7" function="internal">
-        <lane id=":352_7_0" index="0" allow="aircraft" speed="11.12" length="11.30" width="15.00" shape="80.66,-1494.65 77.63,-1493.35 73.82,-1492.98 69.72,-1493.76"/>
+        <lane id=":352_7_0" index="0" allow="aircraft" speed="11.12" length="8.00" width="15.00" shape="77.63,-1493.35 73.82,-1492.98 69.72,-1493.76"/>
     </edge>
     <edge id=":352_5" function="internal">
         <lane id=":352_5_0" index="0" allow="aircraft" speed="8.29" length="13.56" width="15.00" shape="73.43,-1483.25 74.99,-1486.84 74.90,-1489.78 73.14,-1492.09 69.72,-1493.76"/>
@@ -3038,10 +3018,10 @@
         <lane id=":353_4_0" index="0" allow="aircraft" speed="9.00" length="16.41" width="15.00" shape="71.18,-1308.96 69.06,-1305.60 66.72,-1302.07 64.30,-1298.59 61.96,-1295.38"/>
     </edge>
     <edge id=":353_5" function="internal">
-        <lane id=":353_5_0" index="0" allow="aircraft" speed="8.36" length="1.94" width="15.00" shape="71.18,-1308.96 69.77,-1307.62"/>
+        <lane id=":353_5_0" index="0" allow="aircraft" speed="8.36" length="2.28" width="15.00" shape="71.18,-1308.96 69.53,-1307.39"/>
     </edge>
     <edge id=":353_9" function="internal">
-        <lane id=":353_9_0" index="0" allow="aircraft" speed="8.36" length="10.31" width="15.00" shape="69.77,-1307.62 69.06,-1306.93 66.08,-1305.76 62.89,-1305.60 60.14,-1306.59"/>
+        <lane id=":353_9_0" index="0" allow="aircraft" speed="8.36" length="9.97" width="15.00" shape="69.53,-1307.39 69.06,-1306.93 66.08,-1305.76 62.89,-1305.60 60.14,-1306.59"/>
     </edge>
     <edge id=":353_6" function="internal">
         <lane id=":353_6_0" index="0" allow="aircraft" speed="8.61" length="13.05" width="15.00" shape="61.96,-1295.38 63.68,-1298.53 63.95,-1301.44 62.77,-1304.13 60.14,-1306.59"/>
@@ -3050,10 +3030,10 @@
         <lane id=":353_7_0" index="0" allow="aircraft" speed="9.00" length="16.41" width="15.00" shape="61.96,-1295.38 64.30,-1298.59 66.72,-1302.07 69.06,-1305.60 71.18,-1308.96"/>
     </edge>
     <edge id=":353_8" function="internal">
-        <lane id=":353_8_0" index="0" allow="aircraft" speed="5.14" length="2.09" width="15.00" shape="61.96,-1295.38 63.59,-1296.70"/>
+        <lane id=":353_8_0" index="0" allow="aircraft" speed="5.14" length="2.36" width="15.00" shape="61.96,-1295.38 63.80,-1296.87"/>
     </edge>
     <edge id=":353_10" function="internal">
-        <lane id=":353_10_0" index="0" allow="aircraft" speed="5.14" length="10.36" width="15.00" shape="63.59,-1296.70 64.29,-1297.26 67.38,-1298.22 70.62,-1298.17 73.38,-1297.03"/>
+        <lane id=":353_10_0" index="0" allow="aircraft" speed="5.14" length="10.09" width="15.00" shape="63.80,-1296.87 64.29,-1297.26 67.38,-1298.22 70.62,-1298.17 73.38,-1297.03"/>
     </edge>
     <edge id=":354_0" function="internal">
         <lane id=":354_0_0" index="0" allow="aircraft" speed="5.14" length="17.07" width="15.00" shape="94.27,-1327.05 89.89,-1328.48 85.99,-1328.23 82.57,-1326.31 79.62,-1322.73"/>
@@ -3077,10 +3057,10 @@
         <lane id=":354_6_0" index="0" allow="aircraft" speed="12.86" length="20.74" width="15.00" shape="90.46,-1340.41 79.62,-1322.73"/>
     </edge>
     <edge id=":354_7" function="internal">
-        <lane id=":354_7_0" index="0" allow="aircraft" speed="8.76" length="3.99" width="15.00" shape="90.46,-1340.41 87.88,-1338.01 87.44,-1337.85"/>
+        <lane id=":354_7_0" index="0" allow="aircraft" speed="8.76" length="7.89" width="15.00" shape="90.46,-1340.41 87.88,-1338.01 84.25,-1336.69 83.75,-1336.68"/>
     </edge>
     <edge id=":354_16" function="internal">
-        <lane id=":354_16_0" index="0" allow="aircraft" speed="8.76" length="10.74" width="15.00" shape="87.44,-1337.85 84.25,-1336.69 80.40,-1336.62 77.19,-1337.98"/>
+        <lane id=":354_16_0" index="0" allow="aircraft" speed="8.76" length="6.84" width="15.00" shape="83.75,-1336.68 80.40,-1336.62 77.19,-1337.98"/>
     </edge>
     <edge id=":354_8" function="internal">
         <lane id=":354_8_0" index="0" allow="aircraft" speed="9.00" length="0.10" width="15.00" shape="79.62,-1322.73 79.62,-1322.73"/>
@@ -3101,13 +3081,13 @@
         <lane id=":354_13_0" index="0" allow="aircraft" speed="12.86" length="20.74" width="15.00" shape="79.62,-1322.73 90.46,-1340.41"/>
     </edge>
     <edge id=":354_14" function="internal">
-        <lane id=":354_14_0" index="0" allow="aircraft" speed="9.00" length="5.37" width="15.00" shape="79.62,-1322.73 82.57,-1326.32 83.20,-1326.67"/>
+        <lane id=":354_14_0" index="0" allow="aircraft" speed="9.00" length="5.68" width="15.00" shape="79.62,-1322.73 82.57,-1326.32 83.47,-1326.82"/>
     </edge>
     <edge id=":354_15" function="internal">
         <lane id=":354_15_0" index="0" allow="aircraft" speed="9.00" length="0.10" width="15.00" shape="79.62,-1322.73 79.62,-1322.73"/>
     </edge>
     <edge id=":354_17" function="internal">
-        <lane id=":354_17_0" index="0" allow="aircraft" speed="9.00" length="11.71" width="15.00" shape="83.20,-1326.67 85.99,-1328.23 89.89,-1328.48 94.27,-1327.05"/>
+        <lane id=":354_17_0" index="0" allow="aircraft" speed="9.00" length="11.40" width="15.00" shape="83.47,-1326.82 85.99,-1328.23 89.89,-1328.48 94.27,-1327.05"/>
     </edge>
     <edge id=":355_0" function="internal">
         <lane id=":355_0_0" index="0" allow="aircraft" speed="9.00" length="15.64" width="15.00" shape="116.22,-1364.42 112.22,-1365.77 108.65,-1365.57 105.51,-1363.83 102.81,-1360.55"/>
@@ -3131,10 +3111,10 @@
         <lane id=":355_6_0" index="0" allow="aircraft" speed="9.00" length="18.91" width="15.00" shape="113.08,-1376.43 102.81,-1360.55"/>
     </edge>
     <edge id=":355_7" function="internal">
-        <lane id=":355_7_0" index="0" allow="aircraft" speed="8.88" length="3.51" width="15.00" shape="113.08,-1376.43 110.53,-1374.20 110.42,-1374.16"/>
+        <lane id=":355_7_0" index="0" allow="aircraft" speed="8.88" length="7.25" width="15.00" shape="113.08,-1376.43 110.53,-1374.20 107.04,-1372.98 106.87,-1372.98"/>
     </edge>
     <edge id=":355_16" function="internal">
-        <lane id=":355_16_0" index="0" allow="aircraft" speed="8.88" length="10.65" width="15.00" shape="110.42,-1374.16 107.04,-1372.98 103.36,-1372.92 100.20,-1374.15"/>
+        <lane id=":355_16_0" index="0" allow="aircraft" speed="8.88" length="6.90" width="15.00" shape="106.87,-1372.98 103.36,-1372.92 100.20,-1374.15"/>
     </edge>
     <edge id=":355_8" function="internal">
         <lane id=":355_8_0" index="0" allow="aircraft" speed="9.00" length="15.54" width="15.00" shape="102.81,-1360.55 104.51,-1364.44 104.64,-1368.01 103.21,-1371.24 100.20,-1374.15"/>
@@ -3158,10 +3138,10 @@
         <lane id=":355_14_0" index="0" allow="aircraft" speed="12.86" length="18.91" width="15.00" shape="102.81,-1360.55 113.08,-1376.43"/>
     </edge>
     <edge id=":355_15" function="internal">
-        <lane id=":355_15_0" index="0" allow="aircraft" speed="9.00" length="4.25" width="15.00" shape="102.81,-1360.55 105.51,-1363.83"/>
+        <lane id=":355_15_0" index="0" allow="aircraft" speed="9.00" length="4.57" width="15.00" shape="102.81,-1360.55 105.51,-1363.83 105.79,-1363.99"/>
     </edge>
     <edge id=":355_17" function="internal">
-        <lane id=":355_17_0" index="0" allow="aircraft" speed="9.00" length="11.38" width="15.00" shape="105.51,-1363.83 108.65,-1365.57 112.22,-1365.77 116.22,-1364.42"/>
+        <lane id=":355_17_0" index="0" allow="aircraft" speed="9.00" length="11.07" width="15.00" shape="105.79,-1363.99 108.65,-1365.57 112.22,-1365.77 116.22,-1364.42"/>
     </edge>
     <edge id=":356_0" function="internal">
         <lane id=":356_0_0" index="0" allow="aircraft" speed="5.14" length="17.43" width="15.00" shape="139.81,-1396.85 135.38,-1398.57 131.39,-1398.55 127.82,-1396.78 124.69,-1393.27"/>
@@ -3185,10 +3165,10 @@
         <lane id=":356_6_0" index="0" allow="aircraft" speed="12.86" length="21.03" width="15.00" shape="136.37,-1410.79 124.60,-1393.36"/>
     </edge>
     <edge id=":356_7" function="internal">
-        <lane id=":356_7_0" index="0" allow="aircraft" speed="9.13" length="4.67" width="15.00" shape="136.37,-1410.79 133.57,-1408.32 132.69,-1408.01"/>
+        <lane id=":356_7_0" index="0" allow="aircraft" speed="9.13" length="8.39" width="15.00" shape="136.37,-1410.79 133.57,-1408.32 129.72,-1406.98 129.14,-1406.98"/>
     </edge>
     <edge id=":356_16" function="internal">
-        <lane id=":356_16_0" index="0" allow="aircraft" speed="9.13" length="10.92" width="15.00" shape="132.69,-1408.01 129.72,-1406.98 125.66,-1406.94 122.21,-1408.33"/>
+        <lane id=":356_16_0" index="0" allow="aircraft" speed="9.13" length="7.21" width="15.00" shape="129.14,-1406.98 125.66,-1406.94 122.21,-1408.33"/>
     </edge>
     <edge id=":356_8" function="internal">
         <lane id=":356_8_0" index="0" allow="aircraft" speed="6.39" length="10.52" width="15.00" shape="124.69,-1393.27 126.87,-1396.56 127.58,-1397.68 126.83,-1396.61 124.60,-1393.36"/>
@@ -3209,13 +3189,13 @@
         <lane id=":356_13_0" index="0" allow="aircraft" speed="12.86" length="21.03" width="15.00" shape="124.60,-1393.36 136.37,-1410.79"/>
     </edge>
     <edge id=":356_14" function="internal">
-        <lane id=":356_14_0" index="0" allow="aircraft" speed="9.00" length="5.58" width="15.00" shape="124.60,-1393.36 127.77,-1396.83 128.56,-1397.21"/>
+        <lane id=":356_14_0" index="0" allow="aircraft" speed="9.00" length="0.24" width="15.00" shape="124.60,-1393.36 124.77,-1393.54"/>
     </edge>
     <edge id=":356_15" function="internal">
         <lane id=":356_15_0" index="0" allow="aircraft" speed="6.39" length="10.52" width="15.00" shape="124.60,-1393.36 126.83,-1396.61 127.58,-1397.68 126.87,-1396.56 124.69,-1393.27"/>
     </edge>
     <edge id=":356_17" function="internal">
-        <lane id=":356_17_0" index="0" allow="aircraft" speed="9.00" length="11.89" width="15.00" shape="128.56,-1397.21 131.36,-1398.57 135.38,-1398.58 139.81,-1396.85"/>
+        <lane id=":356_17_0" index="0" allow="aircraft" speed="9.00" length="17.22" width="15.00" shape="124.77,-1393.54 127.77,-1396.83 131.36,-1398.57 135.38,-1398.58 139.81,-1396.85"/>
     </edge>
     <edge id=":357_0" function="internal">
         <lane id=":357_0_0" index="0" allow="aircraft" speed="9.00" length="18.32" width="15.00" shape="166.93,-1435.83 162.53,-1438.29 158.47,-1438.67 154.73,-1436.96 151.34,-1433.17"/>
@@ -3239,10 +3219,10 @@
         <lane id=":357_6_0" index="0" allow="aircraft" speed="9.00" length="23.18" width="15.00" shape="164.39,-1452.39 151.12,-1433.39"/>
     </edge>
     <edge id=":357_7" function="internal">
-        <lane id=":357_7_0" index="0" allow="aircraft" speed="10.50" length="7.11" width="15.00" shape="164.39,-1452.39 160.86,-1448.55 159.16,-1447.72"/>
+        <lane id=":357_7_0" index="0" allow="aircraft" speed="10.50" length="11.48" width="15.00" shape="164.39,-1452.39 160.86,-1448.55 156.86,-1446.59 155.05,-1446.55"/>
     </edge>
     <edge id=":357_16" function="internal">
-        <lane id=":357_16_0" index="0" allow="aircraft" speed="10.50" length="12.28" width="15.00" shape="159.16,-1447.72 156.86,-1446.59 152.39,-1446.50 147.45,-1448.29"/>
+        <lane id=":357_16_0" index="0" allow="aircraft" speed="10.50" length="7.92" width="15.00" shape="155.05,-1446.55 152.39,-1446.50 147.45,-1448.29"/>
     </edge>
     <edge id=":357_8" function="internal">
         <lane id=":357_8_0" index="0" allow="aircraft" speed="9.00" length="18.07" width="15.00" shape="151.12,-1433.39 153.39,-1437.87 153.54,-1441.84 151.56,-1445.31 147.45,-1448.29"/>
@@ -3266,10 +3246,10 @@
         <lane id=":357_14_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="151.34,-1433.17 164.39,-1452.39"/>
     </edge>
     <edge id=":357_15" function="internal">
-        <lane id=":357_15_0" index="0" allow="aircraft" speed="9.00" length="6.11" width="15.00" shape="151.34,-1433.17 154.73,-1436.96 155.66,-1437.39"/>
+        <lane id=":357_15_0" index="0" allow="aircraft" speed="9.00" length="11.20" width="15.00" shape="151.34,-1433.17 154.73,-1436.96 158.47,-1438.67 160.47,-1438.49"/>
     </edge>
     <edge id=":357_17" function="internal">
-        <lane id=":357_17_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="155.66,-1437.39 158.47,-1438.67 162.53,-1438.29 166.93,-1435.83"/>
+        <lane id=":357_17_0" index="0" allow="aircraft" speed="9.00" length="7.12" width="15.00" shape="160.47,-1438.49 162.53,-1438.29 166.93,-1435.83"/>
     </edge>
     <edge id=":358_0" function="internal">
         <lane id=":358_0_0" index="0" allow="aircraft" speed="5.14" length="20.55" width="15.00" shape="178.39,-1236.72 174.20,-1238.63 168.74,-1240.17 163.14,-1241.08 158.54,-1241.10"/>
@@ -3305,10 +3285,10 @@
         <lane id=":359_4_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="202.68,-1295.36 190.06,-1275.20"/>
     </edge>
     <edge id=":359_5" function="internal">
-        <lane id=":359_5_0" index="0" allow="aircraft" speed="9.00" length="1.47" width="15.00" shape="202.68,-1295.36 201.86,-1294.14"/>
+        <lane id=":359_5_0" index="0" allow="aircraft" speed="9.00" length="5.06" width="15.00" shape="202.68,-1295.36 199.85,-1291.16"/>
     </edge>
     <edge id=":359_12" function="internal">
-        <lane id=":359_12_0" index="0" allow="aircraft" speed="9.00" length="21.96" width="15.00" shape="201.86,-1294.14 199.85,-1291.16 195.93,-1285.79 191.86,-1280.54 188.60,-1276.66"/>
+        <lane id=":359_12_0" index="0" allow="aircraft" speed="9.00" length="18.36" width="15.00" shape="199.85,-1291.16 195.93,-1285.79 191.86,-1280.54 188.60,-1276.66"/>
     </edge>
     <edge id=":359_6" function="internal">
         <lane id=":359_6_0" index="0" allow="aircraft" speed="9.00" length="23.42" width="15.00" shape="188.60,-1276.66 191.86,-1280.54 195.93,-1285.79 199.85,-1291.16 202.68,-1295.36"/>
@@ -3326,10 +3306,10 @@
         <lane id=":359_10_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="190.06,-1275.20 202.68,-1295.36"/>
     </edge>
     <edge id=":359_11" function="internal">
-        <lane id=":359_11_0" index="0" allow="aircraft" speed="9.00" length="6.91" width="15.00" shape="190.06,-1275.20 193.25,-1278.22 195.59,-1279.16"/>
+        <lane id=":359_11_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="190.06,-1275.20 193.25,-1278.22 195.73,-1279.21"/>
     </edge>
     <edge id=":359_13" function="internal">
-        <lane id=":359_13_0" index="0" allow="aircraft" speed="9.00" length="11.41" width="15.00" shape="195.59,-1279.16 197.67,-1279.99 202.43,-1280.30 206.63,-1278.98"/>
+        <lane id=":359_13_0" index="0" allow="aircraft" speed="9.00" length="11.26" width="15.00" shape="195.73,-1279.21 197.67,-1279.99 202.43,-1280.30 206.63,-1278.98"/>
     </edge>
     <edge id=":36_0" function="internal">
         <lane id=":36_0_0" index="0" allow="aircraft" speed="12.86" length="23.85" width="15.00" shape="-119.32,-1403.91 -140.27,-1415.29"/>
@@ -3350,10 +3330,10 @@
         <lane id=":360_4_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="232.24,-1343.58 219.78,-1323.26"/>
     </edge>
     <edge id=":360_5" function="internal">
-        <lane id=":360_5_0" index="0" allow="aircraft" speed="9.00" length="8.85" width="15.00" shape="232.24,-1343.58 229.46,-1339.32 227.32,-1336.23"/>
+        <lane id=":360_5_0" index="0" allow="aircraft" speed="9.00" length="5.08" width="15.00" shape="232.24,-1343.58 229.46,-1339.32"/>
     </edge>
     <edge id=":360_12" function="internal">
-        <lane id=":360_12_0" index="0" allow="aircraft" speed="9.00" length="14.69" width="15.00" shape="227.32,-1336.23 225.66,-1333.82 221.77,-1328.39 218.69,-1324.35"/>
+        <lane id=":360_12_0" index="0" allow="aircraft" speed="9.00" length="18.45" width="15.00" shape="229.46,-1339.32 225.66,-1333.82 221.77,-1328.39 218.69,-1324.35"/>
     </edge>
     <edge id=":360_6" function="internal">
         <lane id=":360_6_0" index="0" allow="aircraft" speed="9.00" length="23.53" width="15.00" shape="218.69,-1324.35 221.77,-1328.39 225.66,-1333.82 229.46,-1339.32 232.24,-1343.58"/>
@@ -3371,10 +3351,10 @@
         <lane id=":360_10_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="219.78,-1323.26 232.24,-1343.58"/>
     </edge>
     <edge id=":360_11" function="internal">
-        <lane id=":360_11_0" index="0" allow="aircraft" speed="9.00" length="6.90" width="15.00" shape="219.78,-1323.26 222.92,-1326.32 225.24,-1327.29"/>
+        <lane id=":360_11_0" index="0" allow="aircraft" speed="9.00" length="7.05" width="15.00" shape="219.78,-1323.26 222.92,-1326.32 225.38,-1327.35"/>
     </edge>
     <edge id=":360_13" function="internal">
-        <lane id=":360_13_0" index="0" allow="aircraft" speed="9.00" length="11.37" width="15.00" shape="225.24,-1327.29 227.30,-1328.15 232.04,-1328.53 236.23,-1327.24"/>
+        <lane id=":360_13_0" index="0" allow="aircraft" speed="9.00" length="11.22" width="15.00" shape="225.38,-1327.35 227.30,-1328.15 232.04,-1328.53 236.23,-1327.24"/>
     </edge>
     <edge id=":361_0" function="internal">
         <lane id=":361_0_0" index="0" allow="aircraft" speed="9.00" length="19.08" width="15.00" shape="266.71,-1377.09 261.95,-1379.26 257.65,-1379.35 253.83,-1377.37 250.48,-1373.33"/>
@@ -3410,16 +3390,19 @@
         <lane id=":361_10_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="250.48,-1373.33 262.94,-1393.65"/>
     </edge>
     <edge id=":361_11" function="internal">
-        <lane id=":361_11_0" index="0" allow="aircraft" speed="9.00" length="6.74" width="15.00" shape="250.48,-1373.33 253.83,-1377.37 255.15,-1378.06"/>
+        <lane id=":361_11_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="250.48,-1373.33 253.83,-1377.37 257.65,-1379.35 259.67,-1379.31"/>
     </edge>
     <edge id=":361_12" function="internal">
-        <lane id=":361_12_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="255.15,-1378.06 257.65,-1379.35 261.95,-1379.26 266.71,-1377.09"/>
+        <lane id=":361_12_0" index="0" allow="aircraft" speed="9.00" length="7.51" width="15.00" shape="259.67,-1379.31 261.95,-1379.26 266.71,-1377.09"/>
     </edge>
     <edge id=":362_0" function="internal">
         <lane id=":362_0_0" index="0" allow="aircraft" speed="9.00" length="8.74" width="15.00" shape="371.25,-1061.02 370.10,-1058.71 369.45,-1057.04 369.09,-1055.30 368.79,-1052.73"/>
     </edge>
     <edge id=":362_1" function="internal">
-        <lane id=":362_1_0" index="0" allow="aircraft" speed="7.03" length="7.08" width="15.00" shape="371.25,-1061.02 370.13,-1059.43 368.77,-1058.61 367.18,-1058.56 365.36,-1059.28"/>
+        <lane id=":362_1_0" index="0" allow="aircraft" speed="7.03" length="1.94" width="15.00" shape="371.25,-1061.02 370.13,-1059.43"/>
+    </edge>
+    <edge id=":362_6" function="internal">
+        <lane id=":362_6_0" index="0" allow="aircraft" speed="7.03" length="5.14" width="15.00" shape="370.13,-1059.43 368.77,-1058.61 367.18,-1058.56 365.36,-1059.28"/>
     </edge>
     <edge id=":362_2" function="internal">
         <lane id=":362_2_0" index="0" allow="aircraft" speed="7.03" length="7.08" width="15.00" shape="365.36,-1059.28 367.18,-1058.56 368.77,-1058.61 370.13,-1059.43 371.25,-1061.02"/>
@@ -3449,10 +3432,10 @@
         <lane id=":363_4_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="391.69,-1101.01 380.91,-1079.91"/>
     </edge>
     <edge id=":363_5" function="internal">
-        <lane id=":363_5_0" index="0" allow="aircraft" speed="9.00" length="6.23" width="15.00" shape="391.69,-1101.01 388.71,-1096.80 387.79,-1096.25"/>
+        <lane id=":363_5_0" index="0" allow="aircraft" speed="9.00" length="11.33" width="15.00" shape="391.69,-1101.01 388.71,-1096.80 385.15,-1094.70 383.12,-1094.70"/>
     </edge>
     <edge id=":363_12" function="internal">
-        <lane id=":363_12_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="387.79,-1096.25 385.15,-1094.70 381.01,-1094.71 376.29,-1096.85"/>
+        <lane id=":363_12_0" index="0" allow="aircraft" speed="9.00" length="7.29" width="15.00" shape="383.12,-1094.70 381.01,-1094.71 376.29,-1096.85"/>
     </edge>
     <edge id=":363_6" function="internal">
         <lane id=":363_6_0" index="0" allow="aircraft" speed="9.00" length="18.62" width="15.00" shape="376.29,-1096.85 381.01,-1094.71 385.15,-1094.70 388.71,-1096.80 391.69,-1101.01"/>
@@ -3470,10 +3453,10 @@
         <lane id=":363_10_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="380.91,-1079.91 391.69,-1101.01"/>
     </edge>
     <edge id=":363_11" function="internal">
-        <lane id=":363_11_0" index="0" allow="aircraft" speed="9.00" length="7.66" width="15.00" shape="380.91,-1079.91 383.96,-1084.32 385.83,-1085.65"/>
+        <lane id=":363_11_0" index="0" allow="aircraft" speed="9.00" length="11.95" width="15.00" shape="380.91,-1079.91 383.96,-1084.32 387.73,-1087.00 389.65,-1087.40"/>
     </edge>
     <edge id=":363_13" function="internal">
-        <lane id=":363_13_0" index="0" allow="aircraft" speed="9.00" length="12.17" width="15.00" shape="385.83,-1085.65 387.73,-1087.00 392.22,-1087.95 397.42,-1087.16"/>
+        <lane id=":363_13_0" index="0" allow="aircraft" speed="9.00" length="7.88" width="15.00" shape="389.65,-1087.40 392.22,-1087.95 397.42,-1087.16"/>
     </edge>
     <edge id=":364_0" function="internal">
         <lane id=":364_0_0" index="0" allow="aircraft" speed="7.61" length="14.19" width="15.00" shape="412.56,-1124.20 410.69,-1128.27 408.60,-1129.70 406.30,-1128.50 403.78,-1124.67"/>
@@ -3491,10 +3474,10 @@
         <lane id=":364_4_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="414.67,-1145.17 403.78,-1124.67"/>
     </edge>
     <edge id=":364_5" function="internal">
-        <lane id=":364_5_0" index="0" allow="aircraft" speed="9.00" length="6.40" width="15.00" shape="414.67,-1145.17 411.57,-1141.07 410.47,-1140.45"/>
+        <lane id=":364_5_0" index="0" allow="aircraft" speed="9.00" length="11.14" width="15.00" shape="414.67,-1145.17 411.57,-1141.07 407.92,-1138.99 406.12,-1138.95"/>
     </edge>
     <edge id=":364_12" function="internal">
-        <lane id=":364_12_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="410.47,-1140.45 407.92,-1138.99 403.70,-1138.91 398.92,-1140.84"/>
+        <lane id=":364_12_0" index="0" allow="aircraft" speed="9.00" length="7.58" width="15.00" shape="406.12,-1138.95 403.70,-1138.91 398.92,-1140.84"/>
     </edge>
     <edge id=":364_6" function="internal">
         <lane id=":364_6_0" index="0" allow="aircraft" speed="9.00" length="18.71" width="15.00" shape="398.92,-1140.84 403.70,-1138.91 407.92,-1138.99 411.57,-1141.07 414.67,-1145.17"/>
@@ -3512,10 +3495,10 @@
         <lane id=":364_10_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="403.78,-1124.67 414.67,-1145.17"/>
     </edge>
     <edge id=":364_11" function="internal">
-        <lane id=":364_11_0" index="0" allow="aircraft" speed="7.61" length="0.48" width="15.00" shape="403.78,-1124.67 404.04,-1125.07"/>
+        <lane id=":364_11_0" index="0" allow="aircraft" speed="7.61" length="3.02" width="15.00" shape="403.78,-1124.67 405.44,-1127.19"/>
     </edge>
     <edge id=":364_13" function="internal">
-        <lane id=":364_13_0" index="0" allow="aircraft" speed="7.61" length="13.71" width="15.00" shape="404.04,-1125.07 406.30,-1128.50 408.60,-1129.70 410.69,-1128.27 412.56,-1124.20"/>
+        <lane id=":364_13_0" index="0" allow="aircraft" speed="7.61" length="11.18" width="15.00" shape="405.44,-1127.19 406.30,-1128.50 408.60,-1129.70 410.69,-1128.27 412.56,-1124.20"/>
     </edge>
     <edge id=":365_0" function="internal">
         <lane id=":365_0_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="435.89,-1182.06 423.73,-1161.61"/>
@@ -3524,10 +3507,10 @@
         <lane id=":365_1_0" index="0" allow="aircraft" speed="9.00" length="23.80" width="15.00" shape="435.89,-1182.06 423.71,-1161.61"/>
     </edge>
     <edge id=":365_2" function="internal">
-        <lane id=":365_2_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="435.89,-1182.06 432.44,-1178.06 430.85,-1177.24"/>
+        <lane id=":365_2_0" index="0" allow="aircraft" speed="9.00" length="11.44" width="15.00" shape="435.89,-1182.06 432.44,-1178.06 428.49,-1176.04 426.77,-1176.03"/>
     </edge>
     <edge id=":365_12" function="internal">
-        <lane id=":365_12_0" index="0" allow="aircraft" speed="9.00" length="12.42" width="15.00" shape="430.85,-1177.24 428.49,-1176.04 424.04,-1176.02 419.09,-1177.98"/>
+        <lane id=":365_12_0" index="0" allow="aircraft" speed="9.00" length="8.05" width="15.00" shape="426.77,-1176.03 424.04,-1176.02 419.09,-1177.98"/>
     </edge>
     <edge id=":365_3" function="internal">
         <lane id=":365_3_0" index="0" allow="aircraft" speed="9.00" length="19.50" width="15.00" shape="419.09,-1177.98 424.04,-1176.02 428.49,-1176.04 432.44,-1178.06 435.89,-1182.06"/>
@@ -3563,10 +3546,10 @@
         <lane id=":366_1_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="463.72,-1227.02 451.54,-1206.56"/>
     </edge>
     <edge id=":366_2" function="internal">
-        <lane id=":366_2_0" index="0" allow="aircraft" speed="9.00" length="7.23" width="15.00" shape="463.72,-1227.02 460.71,-1223.69 458.27,-1222.44"/>
+        <lane id=":366_2_0" index="0" allow="aircraft" speed="9.00" length="7.39" width="15.00" shape="463.72,-1227.02 460.71,-1223.69 458.13,-1222.37"/>
     </edge>
     <edge id=":366_12" function="internal">
-        <lane id=":366_12_0" index="0" allow="aircraft" speed="9.00" length="11.38" width="15.00" shape="458.27,-1222.44 456.41,-1221.49 451.66,-1220.69 447.28,-1221.59"/>
+        <lane id=":366_12_0" index="0" allow="aircraft" speed="9.00" length="11.22" width="15.00" shape="458.13,-1222.37 456.41,-1221.49 451.66,-1220.69 447.28,-1221.59"/>
     </edge>
     <edge id=":366_3" function="internal">
         <lane id=":366_3_0" index="0" allow="aircraft" speed="9.00" length="19.47" width="15.00" shape="447.28,-1221.59 452.30,-1220.05 456.72,-1220.44 460.52,-1222.76 463.72,-1227.02"/>
@@ -3584,7 +3567,10 @@
         <lane id=":366_7_0" index="0" allow="aircraft" speed="12.86" length="23.81" width="15.00" shape="451.54,-1206.56 463.72,-1227.02"/>
     </edge>
     <edge id=":366_8" function="internal">
-        <lane id=":366_8_0" index="0" allow="aircraft" speed="6.62" length="11.95" width="15.00" shape="451.54,-1206.56 453.96,-1210.29 454.83,-1211.47 454.14,-1210.11 451.90,-1206.20"/>
+        <lane id=":366_8_0" index="0" allow="aircraft" speed="6.62" length="8.22" width="15.00" shape="451.54,-1206.56 453.96,-1210.29 454.83,-1211.47 454.14,-1210.11 453.75,-1209.43"/>
+    </edge>
+    <edge id=":366_13" function="internal">
+        <lane id=":366_13_0" index="0" allow="aircraft" speed="6.62" length="3.72" width="15.00" shape="453.75,-1209.43 451.90,-1206.20"/>
     </edge>
     <edge id=":366_9" function="internal">
         <lane id=":366_9_0" index="0" allow="aircraft" speed="6.62" length="11.95" width="15.00" shape="451.90,-1206.20 454.14,-1210.11 454.83,-1211.47 453.96,-1210.29 451.54,-1206.56"/>
@@ -3602,10 +3588,10 @@
         <lane id=":367_1_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="485.93,-1265.14 473.87,-1245.30"/>
     </edge>
     <edge id=":367_2" function="internal">
-        <lane id=":367_2_0" index="0" allow="aircraft" speed="9.00" length="6.83" width="15.00" shape="485.93,-1265.14 482.49,-1261.28 481.00,-1260.54"/>
+        <lane id=":367_2_0" index="0" allow="aircraft" speed="9.00" length="11.10" width="15.00" shape="485.93,-1265.14 482.49,-1261.28 478.58,-1259.34 477.01,-1259.33"/>
     </edge>
     <edge id=":367_12" function="internal">
-        <lane id=":367_12_0" index="0" allow="aircraft" speed="9.00" length="12.32" width="15.00" shape="481.00,-1260.54 478.58,-1259.34 474.19,-1259.32 469.32,-1261.21"/>
+        <lane id=":367_12_0" index="0" allow="aircraft" speed="9.00" length="8.04" width="15.00" shape="477.01,-1259.33 474.19,-1259.32 469.32,-1261.21"/>
     </edge>
     <edge id=":367_3" function="internal">
         <lane id=":367_3_0" index="0" allow="aircraft" speed="9.00" length="19.15" width="15.00" shape="469.32,-1261.21 474.19,-1259.32 478.58,-1259.34 482.49,-1261.28 485.93,-1265.14"/>
@@ -3632,7 +3618,10 @@
         <lane id=":367_10_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="473.87,-1245.30 485.93,-1265.14"/>
     </edge>
     <edge id=":367_11" function="internal">
-        <lane id=":367_11_0" index="0" allow="aircraft" speed="6.56" length="11.65" width="15.00" shape="473.87,-1245.30 476.01,-1249.12 476.76,-1250.39 476.14,-1249.09 474.13,-1245.23"/>
+        <lane id=":367_11_0" index="0" allow="aircraft" speed="6.56" length="0.14" width="15.00" shape="473.87,-1245.30 473.93,-1245.42"/>
+    </edge>
+    <edge id=":367_13" function="internal">
+        <lane id=":367_13_0" index="0" allow="aircraft" speed="6.56" length="11.51" width="15.00" shape="473.93,-1245.42 476.01,-1249.12 476.76,-1250.39 476.14,-1249.09 474.13,-1245.23"/>
     </edge>
     <edge id=":369_0" function="internal">
         <lane id=":369_0_0" index="0" allow="aircraft" speed="5.14" length="20.71" width="15.00" shape="387.11,-975.56 369.22,-986.00"/>
@@ -3686,13 +3675,13 @@
         <lane id=":370_9_0" index="0" allow="aircraft" speed="12.86" length="19.07" width="15.00" shape="387.00,-995.20 396.78,-1011.57"/>
     </edge>
     <edge id=":370_10" function="internal">
-        <lane id=":370_10_0" index="0" allow="aircraft" speed="9.00" length="4.60" width="15.00" shape="387.00,-995.20 389.72,-998.53 389.97,-998.68"/>
+        <lane id=":370_10_0" index="0" allow="aircraft" speed="9.00" length="9.17" width="15.00" shape="387.00,-995.20 389.72,-998.53 392.90,-1000.44 394.05,-1000.59"/>
     </edge>
     <edge id=":370_11" function="internal">
         <lane id=":370_11_0" index="0" allow="aircraft" speed="9.00" length="0.10" width="15.00" shape="387.00,-995.20 387.00,-995.20"/>
     </edge>
     <edge id=":370_12" function="internal">
-        <lane id=":370_12_0" index="0" allow="aircraft" speed="9.00" length="11.31" width="15.00" shape="389.97,-998.68 392.90,-1000.44 396.54,-1000.92 400.65,-999.97"/>
+        <lane id=":370_12_0" index="0" allow="aircraft" speed="9.00" length="6.74" width="15.00" shape="394.05,-1000.59 396.54,-1000.92 400.65,-999.97"/>
     </edge>
     <edge id=":371_0" function="internal">
         <lane id=":371_0_0" index="0" allow="aircraft" speed="9.00" length="19.56" width="15.00" shape="423.05,-1033.34 418.03,-1034.96 413.59,-1034.64 409.71,-1032.37 406.42,-1028.16"/>
@@ -3728,10 +3717,10 @@
         <lane id=":371_10_0" index="0" allow="aircraft" speed="12.86" length="23.97" width="15.00" shape="406.42,-1028.16 418.34,-1048.96"/>
     </edge>
     <edge id=":371_11" function="internal">
-        <lane id=":371_11_0" index="0" allow="aircraft" speed="9.00" length="7.28" width="15.00" shape="406.42,-1028.16 409.71,-1032.37 411.38,-1033.35"/>
+        <lane id=":371_11_0" index="0" allow="aircraft" speed="9.00" length="11.81" width="15.00" shape="406.42,-1028.16 409.71,-1032.37 413.59,-1034.64 415.56,-1034.78"/>
     </edge>
     <edge id=":371_12" function="internal">
-        <lane id=":371_12_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="411.38,-1033.35 413.59,-1034.64 418.03,-1034.96 423.05,-1033.34"/>
+        <lane id=":371_12_0" index="0" allow="aircraft" speed="9.00" length="7.75" width="15.00" shape="415.56,-1034.78 418.03,-1034.96 423.05,-1033.34"/>
     </edge>
     <edge id=":372_0" function="internal">
         <lane id=":372_0_0" index="0" allow="aircraft" speed="9.00" length="14.51" width="15.00" shape="447.62,-1082.85 443.89,-1084.07 440.60,-1083.83 437.75,-1082.14 435.34,-1078.99"/>
@@ -3767,10 +3756,10 @@
         <lane id=":372_10_0" index="0" allow="aircraft" speed="12.86" length="17.64" width="15.00" shape="435.34,-1078.99 437.33,-1082.64 439.47,-1086.78 441.53,-1090.96 443.29,-1094.73"/>
     </edge>
     <edge id=":372_11" function="internal">
-        <lane id=":372_11_0" index="0" allow="aircraft" speed="9.00" length="3.28" width="15.00" shape="435.34,-1078.99 437.33,-1081.59"/>
+        <lane id=":372_11_0" index="0" allow="aircraft" speed="9.00" length="7.98" width="15.00" shape="435.34,-1078.99 437.75,-1082.14 440.60,-1083.83 441.30,-1083.88"/>
     </edge>
     <edge id=":372_12" function="internal">
-        <lane id=":372_12_0" index="0" allow="aircraft" speed="9.00" length="11.22" width="15.00" shape="437.33,-1081.59 437.75,-1082.14 440.60,-1083.83 443.89,-1084.07 447.62,-1082.85"/>
+        <lane id=":372_12_0" index="0" allow="aircraft" speed="9.00" length="6.53" width="15.00" shape="441.30,-1083.88 443.89,-1084.07 447.62,-1082.85"/>
     </edge>
     <edge id=":373_0" function="internal">
         <lane id=":373_0_0" index="0" allow="aircraft" speed="8.93" length="12.42" width="15.00" shape="455.91,-1105.22 452.62,-1105.64 449.84,-1104.97 447.56,-1103.21 445.79,-1100.35"/>
@@ -3806,10 +3795,10 @@
         <lane id=":373_10_0" index="0" allow="aircraft" speed="12.86" length="14.94" width="15.00" shape="445.79,-1100.35 452.24,-1113.84"/>
     </edge>
     <edge id=":373_11" function="internal">
-        <lane id=":373_11_0" index="0" allow="aircraft" speed="8.93" length="1.79" width="15.00" shape="445.79,-1100.35 446.73,-1101.87"/>
+        <lane id=":373_11_0" index="0" allow="aircraft" speed="8.93" length="7.06" width="15.00" shape="445.79,-1100.35 447.56,-1103.21 449.84,-1104.97 450.64,-1105.16"/>
     </edge>
     <edge id=":373_12" function="internal">
-        <lane id=":373_12_0" index="0" allow="aircraft" speed="8.93" length="10.63" width="15.00" shape="446.73,-1101.87 447.56,-1103.21 449.84,-1104.97 452.62,-1105.64 455.91,-1105.22"/>
+        <lane id=":373_12_0" index="0" allow="aircraft" speed="8.93" length="5.36" width="15.00" shape="450.64,-1105.16 452.62,-1105.64 455.91,-1105.22"/>
     </edge>
     <edge id=":374_0" function="internal">
         <lane id=":374_0_0" index="0" allow="aircraft" speed="9.00" length="19.07" width="15.00" shape="487.76,-1157.22 482.82,-1158.99 478.53,-1158.75 474.87,-1156.50 471.86,-1152.23"/>
@@ -3845,10 +3834,10 @@
         <lane id=":374_10_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="471.86,-1152.23 483.05,-1173.23"/>
     </edge>
     <edge id=":374_11" function="internal">
-        <lane id=":374_11_0" index="0" allow="aircraft" speed="9.00" length="6.73" width="15.00" shape="471.86,-1152.23 474.87,-1156.50 476.15,-1157.28"/>
+        <lane id=":374_11_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="471.86,-1152.23 474.87,-1156.50 478.53,-1158.75 480.66,-1158.87"/>
     </edge>
     <edge id=":374_12" function="internal">
-        <lane id=":374_12_0" index="0" allow="aircraft" speed="9.00" length="12.34" width="15.00" shape="476.15,-1157.28 478.53,-1158.75 482.82,-1158.99 487.76,-1157.22"/>
+        <lane id=":374_12_0" index="0" allow="aircraft" speed="9.00" length="7.41" width="15.00" shape="480.66,-1158.87 482.82,-1158.99 487.76,-1157.22"/>
     </edge>
     <edge id=":375_0" function="internal">
         <lane id=":375_0_0" index="0" allow="aircraft" speed="9.00" length="22.23" width="15.00" shape="603.13,-864.15 602.49,-868.97 602.52,-875.22 603.15,-881.44 604.30,-886.16"/>
@@ -3860,10 +3849,10 @@
         <lane id=":376_0_0" index="0" allow="aircraft" speed="5.14" length="23.37" width="15.00" shape="619.07,-916.66 616.46,-912.33 613.28,-906.51 610.28,-900.60 608.20,-895.99"/>
     </edge>
     <edge id=":376_1" function="internal">
-        <lane id=":376_1_0" index="0" allow="aircraft" speed="5.14" length="9.00" width="15.00" shape="619.07,-916.66 615.45,-912.36 612.70,-910.40"/>
+        <lane id=":376_1_0" index="0" allow="aircraft" speed="5.14" length="11.82" width="15.00" shape="619.07,-916.66 615.45,-912.36 611.14,-909.30 610.28,-908.98"/>
     </edge>
     <edge id=":376_6" function="internal">
-        <lane id=":376_6_0" index="0" allow="aircraft" speed="5.14" length="12.92" width="15.00" shape="612.70,-910.40 611.14,-909.30 606.16,-907.45 600.50,-906.84"/>
+        <lane id=":376_6_0" index="0" allow="aircraft" speed="5.14" length="10.09" width="15.00" shape="610.28,-908.98 606.16,-907.45 600.50,-906.84"/>
     </edge>
     <edge id=":376_2" function="internal">
         <lane id=":376_2_0" index="0" allow="aircraft" speed="5.14" length="21.91" width="15.00" shape="600.50,-906.84 606.16,-907.45 611.14,-909.30 615.45,-912.36 619.07,-916.66"/>
@@ -3881,10 +3870,10 @@
         <lane id=":377_0_0" index="0" allow="aircraft" speed="5.14" length="23.26" width="15.00" shape="648.62,-955.21 645.00,-951.70 640.54,-946.85 636.26,-941.83 633.22,-937.81"/>
     </edge>
     <edge id=":377_1" function="internal">
-        <lane id=":377_1_0" index="0" allow="aircraft" speed="5.14" length="8.78" width="15.00" shape="648.62,-955.21 644.05,-952.08 641.02,-950.93"/>
+        <lane id=":377_1_0" index="0" allow="aircraft" speed="5.14" length="11.45" width="15.00" shape="648.62,-955.21 644.05,-952.08 639.19,-950.24 638.48,-950.17"/>
     </edge>
     <edge id=":377_6" function="internal">
-        <lane id=":377_6_0" index="0" allow="aircraft" speed="5.14" length="12.68" width="15.00" shape="641.02,-950.93 639.19,-950.24 634.02,-949.70 628.55,-950.46"/>
+        <lane id=":377_6_0" index="0" allow="aircraft" speed="5.14" length="10.01" width="15.00" shape="638.48,-950.17 634.02,-949.70 628.55,-950.46"/>
     </edge>
     <edge id=":377_2" function="internal">
         <lane id=":377_2_0" index="0" allow="aircraft" speed="5.14" length="21.46" width="15.00" shape="628.55,-950.46 634.02,-949.70 639.19,-950.24 644.05,-952.08 648.62,-955.21"/>
@@ -3902,10 +3891,10 @@
         <lane id=":378_0_0" index="0" allow="aircraft" speed="5.14" length="22.88" width="15.00" shape="713.16,-976.57 708.77,-974.23 702.77,-971.81 696.61,-969.84 691.74,-968.85"/>
     </edge>
     <edge id=":378_1" function="internal">
-        <lane id=":378_1_0" index="0" allow="aircraft" speed="5.14" length="6.25" width="15.00" shape="713.16,-976.57 708.80,-974.49 707.44,-974.09"/>
+        <lane id=":378_1_0" index="0" allow="aircraft" speed="5.14" length="8.01" width="15.00" shape="713.16,-976.57 708.80,-974.49 705.75,-973.59"/>
     </edge>
     <edge id=":378_6" function="internal">
-        <lane id=":378_6_0" index="0" allow="aircraft" speed="5.14" length="15.82" width="15.00" shape="707.44,-974.09 702.85,-972.73 696.74,-971.64 691.91,-971.56"/>
+        <lane id=":378_6_0" index="0" allow="aircraft" speed="5.14" length="14.06" width="15.00" shape="705.75,-973.59 702.85,-972.73 696.74,-971.64 691.91,-971.56"/>
     </edge>
     <edge id=":378_2" function="internal">
         <lane id=":378_2_0" index="0" allow="aircraft" speed="5.14" length="22.07" width="15.00" shape="691.91,-971.56 696.74,-971.64 702.85,-972.73 708.80,-974.49 713.16,-976.57"/>
@@ -3923,10 +3912,10 @@
         <lane id=":379_0_0" index="0" allow="aircraft" speed="9.00" length="23.82" width="15.00" shape="785.43,-1074.90 773.31,-1054.39"/>
     </edge>
     <edge id=":379_1" function="internal">
-        <lane id=":379_1_0" index="0" allow="aircraft" speed="9.00" length="9.43" width="15.00" shape="785.43,-1074.90 782.44,-1071.11 779.03,-1068.01"/>
+        <lane id=":379_1_0" index="0" allow="aircraft" speed="9.00" length="12.42" width="15.00" shape="785.43,-1074.90 782.44,-1071.11 777.86,-1066.95 776.71,-1066.13"/>
     </edge>
     <edge id=":379_6" function="internal">
-        <lane id=":379_6_0" index="0" allow="aircraft" speed="9.00" length="12.58" width="15.00" shape="779.03,-1068.01 777.86,-1066.95 772.83,-1063.35 768.50,-1061.25"/>
+        <lane id=":379_6_0" index="0" allow="aircraft" speed="9.00" length="9.59" width="15.00" shape="776.71,-1066.13 772.83,-1063.35 768.50,-1061.25"/>
     </edge>
     <edge id=":379_2" function="internal">
         <lane id=":379_2_0" index="0" allow="aircraft" speed="9.00" length="22.01" width="15.00" shape="768.50,-1061.25 772.83,-1063.35 777.86,-1066.95 782.44,-1071.11 785.43,-1074.90"/>
@@ -3950,10 +3939,10 @@
         <lane id=":380_1_0" index="0" allow="aircraft" speed="12.86" length="23.79" width="15.00" shape="821.48,-1115.55 801.31,-1128.16"/>
     </edge>
     <edge id=":380_2" function="internal">
-        <lane id=":380_2_0" index="0" allow="aircraft" speed="10.09" length="6.84" width="15.00" shape="821.48,-1115.55 817.50,-1118.98 816.79,-1120.39"/>
+        <lane id=":380_2_0" index="0" allow="aircraft" speed="10.09" length="11.51" width="15.00" shape="821.48,-1115.55 817.50,-1118.98 815.56,-1122.86 815.61,-1124.78"/>
     </edge>
     <edge id=":380_9" function="internal">
-        <lane id=":380_9_0" index="0" allow="aircraft" speed="10.09" length="12.36" width="15.00" shape="816.79,-1120.39 815.56,-1122.86 815.66,-1127.20 817.80,-1132.01"/>
+        <lane id=":380_9_0" index="0" allow="aircraft" speed="10.09" length="7.68" width="15.00" shape="815.61,-1124.78 815.66,-1127.20 817.80,-1132.01"/>
     </edge>
     <edge id=":380_3" function="internal">
         <lane id=":380_3_0" index="0" allow="aircraft" speed="12.86" length="23.82" width="15.00" shape="817.80,-1132.01 805.69,-1111.49"/>
@@ -3965,10 +3954,10 @@
         <lane id=":380_5_0" index="0" allow="aircraft" speed="10.11" length="19.26" width="15.00" shape="801.31,-1128.16 806.16,-1126.07 810.52,-1126.01 814.40,-1127.99 817.80,-1132.01"/>
     </edge>
     <edge id=":380_6" function="internal">
-        <lane id=":380_6_0" index="0" allow="aircraft" speed="10.26" length="7.11" width="15.00" shape="801.31,-1128.16 805.40,-1124.79 806.25,-1123.19"/>
+        <lane id=":380_6_0" index="0" allow="aircraft" speed="10.26" length="11.78" width="15.00" shape="801.31,-1128.16 805.40,-1124.79 807.49,-1120.88 807.54,-1118.83"/>
     </edge>
     <edge id=":380_10" function="internal">
-        <lane id=":380_10_0" index="0" allow="aircraft" speed="10.26" length="12.36" width="15.00" shape="806.25,-1123.19 807.49,-1120.88 807.59,-1116.45 805.69,-1111.49"/>
+        <lane id=":380_10_0" index="0" allow="aircraft" speed="10.26" length="7.69" width="15.00" shape="807.54,-1118.83 807.59,-1116.45 805.69,-1111.49"/>
     </edge>
     <edge id=":380_7" function="internal">
         <lane id=":380_7_0" index="0" allow="aircraft" speed="10.26" length="19.47" width="15.00" shape="805.69,-1111.49 807.59,-1116.45 807.49,-1120.88 805.40,-1124.79 801.31,-1128.16"/>
@@ -3983,10 +3972,10 @@
         <lane id=":381_1_0" index="0" allow="aircraft" speed="10.03" length="19.15" width="15.00" shape="849.10,-1204.22 853.14,-1200.86 855.12,-1197.01 855.05,-1192.70 852.91,-1187.90"/>
     </edge>
     <edge id=":381_2" function="internal">
-        <lane id=":381_2_0" index="0" allow="aircraft" speed="10.04" length="4.23" width="15.00" shape="852.91,-1187.90 855.65,-1191.13"/>
+        <lane id=":381_2_0" index="0" allow="aircraft" speed="10.04" length="3.28" width="15.00" shape="852.91,-1187.90 855.03,-1190.40"/>
     </edge>
     <edge id=":381_3" function="internal">
-        <lane id=":381_3_0" index="0" allow="aircraft" speed="10.04" length="14.91" width="15.00" shape="855.65,-1191.13 856.31,-1191.91 860.16,-1193.86 864.48,-1193.76 869.27,-1191.61"/>
+        <lane id=":381_3_0" index="0" allow="aircraft" speed="10.04" length="15.87" width="15.00" shape="855.03,-1190.40 856.31,-1191.91 860.16,-1193.86 864.48,-1193.76 869.27,-1191.61"/>
     </edge>
     <edge id=":382_0" function="internal">
         <lane id=":382_0_0" index="0" allow="aircraft" speed="8.92" length="17.20" width="15.00" shape="623.19,-826.15 618.43,-827.46 614.84,-826.74 612.42,-823.99 611.16,-819.22"/>
@@ -4004,10 +3993,10 @@
         <lane id=":382_4_0" index="0" allow="aircraft" speed="12.86" length="22.83" width="15.00" shape="611.16,-819.22 611.32,-824.18 610.99,-830.62 610.31,-837.04 609.38,-841.91"/>
     </edge>
     <edge id=":382_5" function="internal">
-        <lane id=":382_5_0" index="0" allow="aircraft" speed="8.92" length="4.56" width="15.00" shape="611.16,-819.22 612.32,-823.63"/>
+        <lane id=":382_5_0" index="0" allow="aircraft" speed="8.92" length="2.62" width="15.00" shape="611.16,-819.22 611.83,-821.75"/>
     </edge>
     <edge id=":382_6" function="internal">
-        <lane id=":382_6_0" index="0" allow="aircraft" speed="8.92" length="12.64" width="15.00" shape="612.32,-823.63 612.42,-823.99 614.84,-826.74 618.43,-827.46 623.19,-826.15"/>
+        <lane id=":382_6_0" index="0" allow="aircraft" speed="8.92" length="14.58" width="15.00" shape="611.83,-821.75 612.42,-823.99 614.84,-826.74 618.43,-827.46 623.19,-826.15"/>
     </edge>
     <edge id=":383_0" function="internal">
         <lane id=":383_0_0" index="0" allow="aircraft" speed="5.14" length="16.86" width="15.00" shape="650.96,-806.60 648.46,-810.46 645.31,-812.68 641.51,-813.26 637.07,-812.19"/>
@@ -4016,10 +4005,10 @@
         <lane id=":383_1_0" index="0" allow="aircraft" speed="9.00" length="19.53" width="15.00" shape="650.96,-806.60 648.56,-810.33 644.99,-814.29 640.95,-817.76 637.16,-820.07"/>
     </edge>
     <edge id=":383_2" function="internal">
-        <lane id=":383_2_0" index="0" allow="aircraft" speed="5.14" length="4.35" width="15.00" shape="650.96,-806.60 649.70,-810.76"/>
+        <lane id=":383_2_0" index="0" allow="aircraft" speed="5.14" length="6.82" width="15.00" shape="650.96,-806.60 649.64,-810.97 649.87,-813.21"/>
     </edge>
     <edge id=":383_12" function="internal">
-        <lane id=":383_12_0" index="0" allow="aircraft" speed="5.14" length="12.31" width="15.00" shape="649.70,-810.76 649.64,-810.97 650.03,-814.71 652.14,-817.83 655.96,-820.33"/>
+        <lane id=":383_12_0" index="0" allow="aircraft" speed="5.14" length="9.84" width="15.00" shape="649.87,-813.21 650.03,-814.71 652.14,-817.83 655.96,-820.33"/>
     </edge>
     <edge id=":383_3" function="internal">
         <lane id=":383_3_0" index="0" allow="aircraft" speed="5.14" length="16.66" width="15.00" shape="655.96,-820.33 652.14,-817.83 650.03,-814.71 649.64,-810.97 650.96,-806.60"/>
@@ -4037,10 +4026,10 @@
         <lane id=":383_7_0" index="0" allow="aircraft" speed="9.00" length="19.53" width="15.00" shape="637.16,-820.07 640.95,-817.76 644.99,-814.29 648.56,-810.33 650.96,-806.60"/>
     </edge>
     <edge id=":383_8" function="internal">
-        <lane id=":383_8_0" index="0" allow="aircraft" speed="7.35" length="1.15" width="15.00" shape="637.16,-820.07 638.16,-819.49"/>
+        <lane id=":383_8_0" index="0" allow="aircraft" speed="7.35" length="6.94" width="15.00" shape="637.16,-820.07 640.69,-818.04 641.86,-816.05 641.56,-815.57"/>
     </edge>
     <edge id=":383_13" function="internal">
-        <lane id=":383_13_0" index="0" allow="aircraft" speed="7.35" length="11.58" width="15.00" shape="638.16,-819.49 640.69,-818.04 641.86,-816.05 640.65,-814.10 637.07,-812.19"/>
+        <lane id=":383_13_0" index="0" allow="aircraft" speed="7.35" length="5.79" width="15.00" shape="641.56,-815.57 640.65,-814.10 637.07,-812.19"/>
     </edge>
     <edge id=":383_9" function="internal">
         <lane id=":383_9_0" index="0" allow="aircraft" speed="7.35" length="12.73" width="15.00" shape="637.07,-812.19 640.65,-814.10 641.86,-816.05 640.69,-818.04 637.16,-820.07"/>
@@ -4067,10 +4056,10 @@
         <lane id=":384_4_0" index="0" allow="aircraft" speed="5.14" length="20.07" width="15.00" shape="661.11,-822.72 664.97,-825.09 669.24,-828.56 673.16,-832.43 675.94,-836.01"/>
     </edge>
     <edge id=":384_5" function="internal">
-        <lane id=":384_5_0" index="0" allow="aircraft" speed="5.14" length="6.50" width="15.00" shape="661.11,-822.72 665.77,-824.31 667.34,-824.44"/>
+        <lane id=":384_5_0" index="0" allow="aircraft" speed="5.14" length="8.24" width="15.00" shape="661.11,-822.72 665.77,-824.31 669.07,-824.59"/>
     </edge>
     <edge id=":384_6" function="internal">
-        <lane id=":384_6_0" index="0" allow="aircraft" speed="5.14" length="12.77" width="15.00" shape="667.34,-824.44 670.41,-824.70 675.03,-823.89 679.61,-821.89"/>
+        <lane id=":384_6_0" index="0" allow="aircraft" speed="5.14" length="11.03" width="15.00" shape="669.07,-824.59 670.41,-824.70 675.03,-823.89 679.61,-821.89"/>
     </edge>
     <edge id=":385_0" function="internal">
         <lane id=":385_0_0" index="0" allow="aircraft" speed="5.14" length="20.66" width="15.00" shape="697.76,-850.69 692.39,-851.09 687.67,-849.92 683.59,-847.18 680.16,-842.88"/>
@@ -4088,10 +4077,10 @@
         <lane id=":385_4_0" index="0" allow="aircraft" speed="5.14" length="23.71" width="15.00" shape="680.16,-842.88 693.03,-862.80"/>
     </edge>
     <edge id=":385_5" function="internal">
-        <lane id=":385_5_0" index="0" allow="aircraft" speed="5.14" length="8.47" width="15.00" shape="680.16,-842.88 683.59,-847.18 686.06,-848.84"/>
+        <lane id=":385_5_0" index="0" allow="aircraft" speed="5.14" length="12.58" width="15.00" shape="680.16,-842.88 683.59,-847.18 687.67,-849.92 689.77,-850.44"/>
     </edge>
     <edge id=":385_6" function="internal">
-        <lane id=":385_6_0" index="0" allow="aircraft" speed="5.14" length="12.19" width="15.00" shape="686.06,-848.84 687.67,-849.92 692.39,-851.09 697.76,-850.69"/>
+        <lane id=":385_6_0" index="0" allow="aircraft" speed="5.14" length="8.08" width="15.00" shape="689.77,-850.44 692.39,-851.09 697.76,-850.69"/>
     </edge>
     <edge id=":386_0" function="internal">
         <lane id=":386_0_0" index="0" allow="aircraft" speed="9.00" length="18.87" width="15.00" shape="1055.45,-928.34 1054.40,-933.44 1051.98,-936.93 1048.18,-938.82 1043.01,-939.09"/>
@@ -4115,10 +4104,10 @@
         <lane id=":386_6_0" index="0" allow="aircraft" speed="9.00" length="23.25" width="15.00" shape="1066.07,-937.70 1061.09,-938.46 1054.53,-939.08 1047.96,-939.44 1042.92,-939.44"/>
     </edge>
     <edge id=":386_7" function="internal">
-        <lane id=":386_7_0" index="0" allow="aircraft" speed="12.86" length="8.67" width="15.00" shape="1066.07,-937.70 1061.39,-939.25 1057.98,-940.78"/>
+        <lane id=":386_7_0" index="0" allow="aircraft" speed="12.86" length="1.31" width="15.00" shape="1066.07,-937.70 1064.83,-938.11"/>
     </edge>
     <edge id=":386_20" function="internal">
-        <lane id=":386_20_0" index="0" allow="aircraft" speed="12.86" length="13.98" width="15.00" shape="1057.98,-940.78 1055.55,-941.86 1049.92,-944.89 1045.84,-947.65"/>
+        <lane id=":386_20_0" index="0" allow="aircraft" speed="12.86" length="21.34" width="15.00" shape="1064.83,-938.11 1061.39,-939.25 1055.55,-941.86 1049.92,-944.89 1045.84,-947.65"/>
     </edge>
     <edge id=":386_8" function="internal">
         <lane id=":386_8_0" index="0" allow="aircraft" speed="12.86" length="22.65" width="15.00" shape="1045.84,-947.65 1049.92,-944.89 1055.55,-941.86 1061.39,-939.25 1066.07,-937.70"/>
@@ -4142,10 +4131,10 @@
         <lane id=":386_14_0" index="0" allow="aircraft" speed="12.86" length="23.14" width="15.00" shape="1043.01,-939.09 1048.03,-939.21 1054.58,-938.96 1061.11,-938.42 1066.07,-937.70"/>
     </edge>
     <edge id=":386_15" function="internal">
-        <lane id=":386_15_0" index="0" allow="aircraft" speed="9.00" length="0.85" width="15.00" shape="1043.01,-939.09 1043.86,-938.95"/>
+        <lane id=":386_15_0" index="0" allow="aircraft" speed="9.00" length="6.75" width="15.00" shape="1043.01,-939.09 1047.21,-938.39 1049.33,-937.08"/>
     </edge>
     <edge id=":386_21" function="internal">
-        <lane id=":386_21_0" index="0" allow="aircraft" speed="9.00" length="16.94" width="15.00" shape="1043.86,-938.95 1047.21,-938.39 1051.15,-935.95 1054.13,-932.40 1055.45,-928.34"/>
+        <lane id=":386_21_0" index="0" allow="aircraft" speed="9.00" length="11.04" width="15.00" shape="1049.33,-937.08 1051.15,-935.95 1054.13,-932.40 1055.45,-928.34"/>
     </edge>
     <edge id=":386_16" function="internal">
         <lane id=":386_16_0" index="0" allow="aircraft" speed="7.62" length="14.40" width="15.00" shape="1042.92,-939.44 1047.53,-940.22 1049.55,-941.85 1048.99,-944.33 1045.84,-947.65"/>
@@ -4175,10 +4164,10 @@
         <lane id=":387_4_0" index="0" allow="aircraft" speed="9.00" length="23.27" width="15.00" shape="730.63,-909.38 726.61,-906.35 721.70,-901.94 717.07,-897.24 713.86,-893.37"/>
     </edge>
     <edge id=":387_5" function="internal">
-        <lane id=":387_5_0" index="0" allow="aircraft" speed="7.95" length="2.15" width="15.00" shape="730.63,-909.38 728.68,-908.48"/>
+        <lane id=":387_5_0" index="0" allow="aircraft" speed="7.95" length="3.48" width="15.00" shape="730.63,-909.38 727.47,-907.92"/>
     </edge>
     <edge id=":387_12" function="internal">
-        <lane id=":387_12_0" index="0" allow="aircraft" speed="7.95" length="13.14" width="15.00" shape="728.68,-908.48 726.28,-907.37 723.37,-907.60 721.89,-910.06 721.84,-914.76"/>
+        <lane id=":387_12_0" index="0" allow="aircraft" speed="7.95" length="11.81" width="15.00" shape="727.47,-907.92 726.28,-907.37 723.37,-907.60 721.89,-910.06 721.84,-914.76"/>
     </edge>
     <edge id=":387_6" function="internal">
         <lane id=":387_6_0" index="0" allow="aircraft" speed="7.95" length="15.29" width="15.00" shape="721.84,-914.76 721.89,-910.06 723.37,-907.60 726.28,-907.37 730.63,-909.38"/>
@@ -4196,10 +4185,10 @@
         <lane id=":387_10_0" index="0" allow="aircraft" speed="9.00" length="23.27" width="15.00" shape="713.86,-893.37 717.07,-897.24 721.70,-901.94 726.61,-906.35 730.63,-909.38"/>
     </edge>
     <edge id=":387_11" function="internal">
-        <lane id=":387_11_0" index="0" allow="aircraft" speed="5.14" length="7.22" width="15.00" shape="713.86,-893.37 717.40,-897.25 719.18,-898.09"/>
+        <lane id=":387_11_0" index="0" allow="aircraft" speed="5.14" length="13.23" width="15.00" shape="713.86,-893.37 717.40,-897.25 721.41,-899.15 724.95,-899.08"/>
     </edge>
     <edge id=":387_13" function="internal">
-        <lane id=":387_13_0" index="0" allow="aircraft" speed="5.14" length="12.25" width="15.00" shape="719.18,-898.09 721.41,-899.15 725.86,-899.07 730.77,-897.00"/>
+        <lane id=":387_13_0" index="0" allow="aircraft" speed="5.14" length="6.24" width="15.00" shape="724.95,-899.08 725.86,-899.07 730.77,-897.00"/>
     </edge>
     <edge id=":388_0" function="internal">
         <lane id=":388_0_0" index="0" allow="aircraft" speed="9.00" length="17.01" width="15.00" shape="840.09,-918.21 839.33,-922.89 837.26,-926.09 833.90,-927.81 829.22,-928.04"/>
@@ -4235,10 +4224,10 @@
         <lane id=":388_10_0" index="0" allow="aircraft" speed="12.86" length="21.58" width="15.00" shape="829.22,-928.04 833.99,-928.40 839.99,-928.73 846.00,-928.97 850.78,-929.06"/>
     </edge>
     <edge id=":388_11" function="internal">
-        <lane id=":388_11_0" index="0" allow="aircraft" speed="9.00" length="5.04" width="15.00" shape="829.22,-928.04 833.90,-927.81 834.22,-927.64"/>
+        <lane id=":388_11_0" index="0" allow="aircraft" speed="9.00" length="10.52" width="15.00" shape="829.22,-928.04 833.90,-927.81 837.26,-926.09 838.38,-924.36"/>
     </edge>
     <edge id=":388_12" function="internal">
-        <lane id=":388_12_0" index="0" allow="aircraft" speed="9.00" length="11.97" width="15.00" shape="834.22,-927.64 837.26,-926.09 839.33,-922.89 840.09,-918.21"/>
+        <lane id=":388_12_0" index="0" allow="aircraft" speed="9.00" length="6.49" width="15.00" shape="838.38,-924.36 839.33,-922.89 840.09,-918.21"/>
     </edge>
     <edge id=":389_0" function="internal">
         <lane id=":389_0_0" index="0" allow="aircraft" speed="9.00" length="19.41" width="15.00" shape="881.03,-917.12 880.18,-922.34 877.85,-926.07 874.06,-928.31 868.79,-929.05"/>
@@ -4274,10 +4263,10 @@
         <lane id=":389_10_0" index="0" allow="aircraft" speed="12.86" length="23.67" width="15.00" shape="868.79,-929.05 873.89,-929.19 880.62,-929.52 887.33,-929.97 892.42,-930.44"/>
     </edge>
     <edge id=":389_11" function="internal">
-        <lane id=":389_11_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="868.79,-929.05 874.06,-928.31 875.48,-927.47"/>
+        <lane id=":389_11_0" index="0" allow="aircraft" speed="9.00" length="11.24" width="15.00" shape="868.79,-929.05 874.06,-928.31 877.85,-926.07 878.65,-924.78"/>
     </edge>
     <edge id=":389_12" function="internal">
-        <lane id=":389_12_0" index="0" allow="aircraft" speed="9.00" length="12.44" width="15.00" shape="875.48,-927.47 877.85,-926.07 880.18,-922.34 881.03,-917.12"/>
+        <lane id=":389_12_0" index="0" allow="aircraft" speed="9.00" length="8.17" width="15.00" shape="878.65,-924.78 880.18,-922.34 881.03,-917.12"/>
     </edge>
     <edge id=":39_0" function="internal">
         <lane id=":39_0_0" index="0" allow="aircraft" speed="12.86" length="22.80" width="15.00" shape="1.05,-1426.18 -3.74,-1427.47 -9.76,-1429.76 -15.60,-1432.47 -19.87,-1434.99"/>
@@ -4313,13 +4302,16 @@
         <lane id=":390_9_0" index="0" allow="aircraft" speed="12.86" length="19.96" width="15.00" shape="917.60,-933.44 922.11,-933.87 927.55,-934.25 933.00,-934.51 937.52,-934.61"/>
     </edge>
     <edge id=":390_10" function="internal">
-        <lane id=":390_10_0" index="0" allow="aircraft" speed="9.00" length="4.12" width="15.00" shape="917.60,-933.44 921.72,-933.34"/>
+        <lane id=":390_10_0" index="0" allow="aircraft" speed="9.00" length="1.41" width="15.00" shape="917.60,-933.44 919.01,-933.41"/>
     </edge>
     <edge id=":390_11" function="internal">
-        <lane id=":390_11_0" index="0" allow="aircraft" speed="6.30" length="9.85" width="15.00" shape="917.60,-933.44 921.28,-933.86 922.52,-933.96 921.32,-933.73 917.67,-933.17"/>
+        <lane id=":390_11_0" index="0" allow="aircraft" speed="6.30" length="0.50" width="15.00" shape="917.60,-933.44 918.10,-933.50"/>
     </edge>
     <edge id=":390_12" function="internal">
-        <lane id=":390_12_0" index="0" allow="aircraft" speed="9.00" length="11.62" width="15.00" shape="921.72,-933.34 921.93,-933.33 925.10,-931.83 927.13,-928.94 928.01,-924.65"/>
+        <lane id=":390_12_0" index="0" allow="aircraft" speed="9.00" length="14.33" width="15.00" shape="919.01,-933.41 921.93,-933.33 925.10,-931.83 927.13,-928.94 928.01,-924.65"/>
+    </edge>
+    <edge id=":390_13" function="internal">
+        <lane id=":390_13_0" index="0" allow="aircraft" speed="6.30" length="9.35" width="15.00" shape="918.10,-933.50 921.28,-933.86 922.52,-933.96 921.32,-933.73 917.67,-933.17"/>
     </edge>
     <edge id=":391_0" function="internal">
         <lane id=":391_0_0" index="0" allow="aircraft" speed="5.14" length="19.04" width="15.00" shape="969.96,-922.73 969.00,-927.88 966.63,-931.46 962.84,-933.47 957.64,-933.91"/>
@@ -4343,13 +4335,16 @@
         <lane id=":391_6_0" index="0" allow="aircraft" speed="12.86" length="23.87" width="15.00" shape="957.46,-934.60 981.33,-935.10"/>
     </edge>
     <edge id=":391_7" function="internal">
-        <lane id=":391_7_0" index="0" allow="aircraft" speed="9.00" length="7.13" width="15.00" shape="957.46,-934.60 962.74,-933.86 964.30,-932.96"/>
+        <lane id=":391_7_0" index="0" allow="aircraft" speed="9.00" length="2.99" width="15.00" shape="957.46,-934.60 960.42,-934.19"/>
     </edge>
     <edge id=":391_8" function="internal">
-        <lane id=":391_8_0" index="0" allow="aircraft" speed="6.63" length="11.94" width="15.00" shape="957.46,-934.60 961.97,-934.56 963.51,-934.43 962.06,-934.21 957.64,-933.91"/>
+        <lane id=":391_8_0" index="0" allow="aircraft" speed="6.63" length="4.38" width="15.00" shape="957.46,-934.60 961.84,-934.56"/>
     </edge>
     <edge id=":391_12" function="internal">
-        <lane id=":391_12_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="964.30,-932.96 966.59,-931.63 968.99,-927.93 969.96,-922.73"/>
+        <lane id=":391_12_0" index="0" allow="aircraft" speed="9.00" length="16.49" width="15.00" shape="960.42,-934.19 962.74,-933.86 966.59,-931.63 968.99,-927.93 969.96,-922.73"/>
+    </edge>
+    <edge id=":391_13" function="internal">
+        <lane id=":391_13_0" index="0" allow="aircraft" speed="6.63" length="7.56" width="15.00" shape="961.84,-934.56 961.97,-934.56 963.51,-934.43 962.06,-934.21 957.64,-933.91"/>
     </edge>
     <edge id=":391_9" function="internal">
         <lane id=":391_9_0" index="0" allow="aircraft" speed="6.63" length="11.94" width="15.00" shape="957.64,-933.91 962.06,-934.21 963.51,-934.43 961.97,-934.56 957.46,-934.60"/>
@@ -4382,13 +4377,13 @@
         <lane id=":392_6_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="1001.93,-935.95 1025.52,-937.51"/>
     </edge>
     <edge id=":392_7" function="internal">
-        <lane id=":392_7_0" index="0" allow="aircraft" speed="9.00" length="6.57" width="15.00" shape="1001.93,-935.95 1007.12,-935.42 1008.30,-934.76"/>
+        <lane id=":392_7_0" index="0" allow="aircraft" speed="9.00" length="11.27" width="15.00" shape="1001.93,-935.95 1007.12,-935.42 1010.83,-933.33 1011.77,-931.79"/>
     </edge>
     <edge id=":392_8" function="internal">
         <lane id=":392_8_0" index="0" allow="aircraft" speed="6.58" length="11.87" width="15.00" shape="1001.93,-935.95 1006.38,-936.13 1007.87,-936.18 1006.40,-936.08 1001.96,-935.85"/>
     </edge>
     <edge id=":392_12" function="internal">
-        <lane id=":392_12_0" index="0" allow="aircraft" speed="9.00" length="12.46" width="15.00" shape="1008.30,-934.76 1010.83,-933.33 1013.06,-929.67 1013.80,-924.45"/>
+        <lane id=":392_12_0" index="0" allow="aircraft" speed="9.00" length="7.76" width="15.00" shape="1011.77,-931.79 1013.06,-929.67 1013.80,-924.45"/>
     </edge>
     <edge id=":392_9" function="internal">
         <lane id=":392_9_0" index="0" allow="aircraft" speed="5.14" length="18.96" width="15.00" shape="1013.80,-924.45 1013.06,-929.66 1010.84,-933.30 1007.14,-935.36 1001.96,-935.85"/>
@@ -4424,10 +4419,10 @@
         <lane id=":394_1_0" index="0" allow="aircraft" speed="12.86" length="12.66" width="15.00" shape="958.69,-736.50 946.04,-735.86"/>
     </edge>
     <edge id=":394_2" function="internal">
-        <lane id=":394_2_0" index="0" allow="aircraft" speed="7.77" length="0.44" width="15.00" shape="958.69,-736.50 958.26,-736.59"/>
+        <lane id=":394_2_0" index="0" allow="aircraft" speed="7.77" length="1.45" width="15.00" shape="958.69,-736.50 957.27,-736.79"/>
     </edge>
     <edge id=":394_12" function="internal">
-        <lane id=":394_12_0" index="0" allow="aircraft" speed="7.77" length="9.17" width="15.00" shape="958.26,-736.59 956.44,-736.96 954.36,-738.35 952.81,-740.31 952.17,-742.53"/>
+        <lane id=":394_12_0" index="0" allow="aircraft" speed="7.77" length="8.16" width="15.00" shape="957.27,-736.79 956.44,-736.96 954.36,-738.35 952.81,-740.31 952.17,-742.53"/>
     </edge>
     <edge id=":394_3" function="internal">
         <lane id=":394_3_0" index="0" allow="aircraft" speed="7.92" length="10.17" width="15.00" shape="952.17,-742.53 952.65,-739.77 953.90,-737.84 955.91,-736.75 958.69,-736.50"/>
@@ -4463,7 +4458,10 @@
         <lane id=":395_1_0" index="0" allow="aircraft" speed="12.86" length="11.76" width="15.00" shape="993.49,-738.31 981.74,-737.70"/>
     </edge>
     <edge id=":395_2" function="internal">
-        <lane id=":395_2_0" index="0" allow="aircraft" speed="7.60" length="8.95" width="15.00" shape="993.49,-738.31 991.39,-738.74 989.45,-740.02 988.00,-741.85 987.40,-743.91"/>
+        <lane id=":395_2_0" index="0" allow="aircraft" speed="7.60" length="4.98" width="15.00" shape="993.49,-738.31 991.39,-738.74 989.45,-740.02 989.14,-740.42"/>
+    </edge>
+    <edge id=":395_12" function="internal">
+        <lane id=":395_12_0" index="0" allow="aircraft" speed="7.60" length="3.97" width="15.00" shape="989.14,-740.42 988.00,-741.85 987.40,-743.91"/>
     </edge>
     <edge id=":395_3" function="internal">
         <lane id=":395_3_0" index="0" allow="aircraft" speed="7.74" length="9.47" width="15.00" shape="987.40,-743.91 987.86,-741.35 989.03,-739.56 990.90,-738.55 993.49,-738.31"/>
@@ -4481,7 +4479,10 @@
         <lane id=":395_7_0" index="0" allow="aircraft" speed="12.86" length="11.76" width="15.00" shape="981.74,-737.70 993.49,-738.31"/>
     </edge>
     <edge id=":395_8" function="internal">
-        <lane id=":395_8_0" index="0" allow="aircraft" speed="5.67" length="5.86" width="15.00" shape="981.74,-737.70 983.95,-737.79 984.70,-737.75 984.00,-737.59 981.85,-737.29"/>
+        <lane id=":395_8_0" index="0" allow="aircraft" speed="5.67" length="2.06" width="15.00" shape="981.74,-737.70 983.80,-737.79"/>
+    </edge>
+    <edge id=":395_13" function="internal">
+        <lane id=":395_13_0" index="0" allow="aircraft" speed="5.67" length="3.80" width="15.00" shape="983.80,-737.79 983.95,-737.79 984.70,-737.75 984.00,-737.59 981.85,-737.29"/>
     </edge>
     <edge id=":395_9" function="internal">
         <lane id=":395_9_0" index="0" allow="aircraft" speed="5.67" length="5.86" width="15.00" shape="981.85,-737.29 984.00,-737.59 984.70,-737.75 983.95,-737.79 981.74,-737.70"/>
@@ -4499,10 +4500,10 @@
         <lane id=":396_1_0" index="0" allow="aircraft" speed="9.00" length="14.48" width="15.00" shape="1031.18,-740.18 1016.71,-739.86"/>
     </edge>
     <edge id=":396_2" function="internal">
-        <lane id=":396_2_0" index="0" allow="aircraft" speed="8.30" length="0.82" width="15.00" shape="1031.18,-740.18 1030.37,-740.26"/>
+        <lane id=":396_2_0" index="0" allow="aircraft" speed="8.30" length="1.96" width="15.00" shape="1031.18,-740.18 1029.24,-740.37"/>
     </edge>
     <edge id=":396_12" function="internal">
-        <lane id=":396_12_0" index="0" allow="aircraft" speed="8.30" length="10.77" width="15.00" shape="1030.37,-740.26 1028.02,-740.49 1025.73,-741.74 1024.31,-743.94 1023.76,-747.08"/>
+        <lane id=":396_12_0" index="0" allow="aircraft" speed="8.30" length="9.64" width="15.00" shape="1029.24,-740.37 1028.02,-740.49 1025.73,-741.74 1024.31,-743.94 1023.76,-747.08"/>
     </edge>
     <edge id=":396_3" function="internal">
         <lane id=":396_3_0" index="0" allow="aircraft" speed="8.30" length="11.59" width="15.00" shape="1023.76,-747.08 1024.31,-743.94 1025.73,-741.74 1028.02,-740.49 1031.18,-740.18"/>
@@ -4538,10 +4539,10 @@
         <lane id=":397_1_0" index="0" allow="aircraft" speed="12.86" length="15.45" width="15.00" shape="1073.82,-741.71 1058.37,-741.37"/>
     </edge>
     <edge id=":397_2" function="internal">
-        <lane id=":397_2_0" index="0" allow="aircraft" speed="8.75" length="1.84" width="15.00" shape="1073.82,-741.71 1072.00,-741.96"/>
+        <lane id=":397_2_0" index="0" allow="aircraft" speed="8.75" length="2.41" width="15.00" shape="1073.82,-741.71 1071.43,-742.04"/>
     </edge>
     <edge id=":397_12" function="internal">
-        <lane id=":397_12_0" index="0" allow="aircraft" speed="8.75" length="10.81" width="15.00" shape="1072.00,-741.96 1070.39,-742.19 1067.87,-743.62 1066.26,-746.00 1065.56,-749.34"/>
+        <lane id=":397_12_0" index="0" allow="aircraft" speed="8.75" length="10.23" width="15.00" shape="1071.43,-742.04 1070.39,-742.19 1067.87,-743.62 1066.26,-746.00 1065.56,-749.34"/>
     </edge>
     <edge id=":397_3" function="internal">
         <lane id=":397_3_0" index="0" allow="aircraft" speed="8.75" length="12.65" width="15.00" shape="1065.56,-749.34 1066.26,-746.00 1067.87,-743.62 1070.39,-742.19 1073.82,-741.71"/>
@@ -4574,7 +4575,10 @@
         <lane id=":398_0_0" index="0" allow="aircraft" speed="9.00" length="9.98" width="15.00" shape="623.62,-550.97 621.81,-548.65 620.80,-546.87 620.29,-544.88 619.97,-541.96"/>
     </edge>
     <edge id=":398_1" function="internal">
-        <lane id=":398_1_0" index="0" allow="aircraft" speed="5.14" length="8.77" width="15.00" shape="623.62,-550.97 621.93,-549.38 620.05,-548.54 617.99,-548.45 615.75,-549.10"/>
+        <lane id=":398_1_0" index="0" allow="aircraft" speed="5.14" length="1.87" width="15.00" shape="623.62,-550.97 622.26,-549.69"/>
+    </edge>
+    <edge id=":398_6" function="internal">
+        <lane id=":398_6_0" index="0" allow="aircraft" speed="5.14" length="6.91" width="15.00" shape="622.26,-549.69 621.93,-549.38 620.05,-548.54 617.99,-548.45 615.75,-549.10"/>
     </edge>
     <edge id=":398_2" function="internal">
         <lane id=":398_2_0" index="0" allow="aircraft" speed="5.14" length="8.77" width="15.00" shape="615.75,-549.10 617.99,-548.45 620.05,-548.54 621.93,-549.38 623.62,-550.97"/>
@@ -4592,10 +4596,10 @@
         <lane id=":399_0_0" index="0" allow="aircraft" speed="5.14" length="15.90" width="15.00" shape="642.38,-564.87 638.61,-563.94 634.90,-562.27 631.53,-559.99 628.77,-557.26"/>
     </edge>
     <edge id=":399_1" function="internal">
-        <lane id=":399_1_0" index="0" allow="aircraft" speed="5.14" length="3.40" width="15.00" shape="642.38,-564.87 638.98,-564.78"/>
+        <lane id=":399_1_0" index="0" allow="aircraft" speed="5.14" length="5.02" width="15.00" shape="642.38,-564.87 638.39,-564.77 637.39,-564.99"/>
     </edge>
     <edge id=":399_6" function="internal">
-        <lane id=":399_6_0" index="0" allow="aircraft" speed="5.14" length="12.01" width="15.00" shape="638.98,-564.78 638.39,-564.77 634.76,-565.59 631.47,-567.33 628.53,-569.99"/>
+        <lane id=":399_6_0" index="0" allow="aircraft" speed="5.14" length="10.38" width="15.00" shape="637.39,-564.99 634.76,-565.59 631.47,-567.33 628.53,-569.99"/>
     </edge>
     <edge id=":399_2" function="internal">
         <lane id=":399_2_0" index="0" allow="aircraft" speed="5.14" length="15.40" width="15.00" shape="628.53,-569.99 631.47,-567.33 634.76,-565.59 638.39,-564.77 642.38,-564.87"/>
@@ -4616,10 +4620,10 @@
         <lane id=":400_0_0" index="0" allow="aircraft" speed="5.14" length="11.65" width="15.00" shape="679.87,-565.68 677.17,-567.47 674.77,-568.45 672.20,-568.75 668.98,-568.48"/>
     </edge>
     <edge id=":400_1" function="internal">
-        <lane id=":400_1_0" index="0" allow="aircraft" speed="5.14" length="0.55" width="15.00" shape="679.87,-565.68 679.46,-566.05"/>
+        <lane id=":400_1_0" index="0" allow="aircraft" speed="5.14" length="2.51" width="15.00" shape="679.87,-565.68 678.01,-567.37"/>
     </edge>
     <edge id=":400_6" function="internal">
-        <lane id=":400_6_0" index="0" allow="aircraft" speed="5.14" length="10.90" width="15.00" shape="679.46,-566.05 677.70,-567.65 676.10,-569.92 675.06,-572.52 674.58,-575.42"/>
+        <lane id=":400_6_0" index="0" allow="aircraft" speed="5.14" length="8.93" width="15.00" shape="678.01,-567.37 677.70,-567.65 676.10,-569.92 675.06,-572.52 674.58,-575.42"/>
     </edge>
     <edge id=":400_2" function="internal">
         <lane id=":400_2_0" index="0" allow="aircraft" speed="5.14" length="11.45" width="15.00" shape="674.58,-575.42 675.06,-572.52 676.10,-569.92 677.70,-567.65 679.87,-565.68"/>
@@ -4637,10 +4641,10 @@
         <lane id=":401_0_0" index="0" allow="aircraft" speed="5.14" length="12.08" width="15.00" shape="691.27,-555.30 689.16,-557.84 687.27,-559.83 685.21,-561.64 682.60,-563.65"/>
     </edge>
     <edge id=":401_1" function="internal">
-        <lane id=":401_1_0" index="0" allow="aircraft" speed="5.14" length="0.23" width="15.00" shape="691.27,-555.30 691.15,-555.50"/>
+        <lane id=":401_1_0" index="0" allow="aircraft" speed="5.14" length="1.78" width="15.00" shape="691.27,-555.30 690.35,-556.83"/>
     </edge>
     <edge id=":401_6" function="internal">
-        <lane id=":401_6_0" index="0" allow="aircraft" speed="5.14" length="10.17" width="15.00" shape="691.15,-555.50 689.84,-557.67 689.35,-560.06 689.79,-562.45 691.16,-564.86"/>
+        <lane id=":401_6_0" index="0" allow="aircraft" speed="5.14" length="8.62" width="15.00" shape="690.35,-556.83 689.84,-557.67 689.35,-560.06 689.79,-562.45 691.16,-564.86"/>
     </edge>
     <edge id=":401_2" function="internal">
         <lane id=":401_2_0" index="0" allow="aircraft" speed="5.14" length="10.40" width="15.00" shape="691.16,-564.86 689.79,-562.45 689.35,-560.06 689.84,-557.67 691.27,-555.30"/>
@@ -4658,10 +4662,10 @@
         <lane id=":402_0_0" index="0" allow="aircraft" speed="5.14" length="23.20" width="15.00" shape="730.40,-509.80 726.72,-513.23 722.10,-517.90 717.60,-522.68 714.30,-526.48"/>
     </edge>
     <edge id=":402_1" function="internal">
-        <lane id=":402_1_0" index="0" allow="aircraft" speed="5.14" length="6.61" width="15.00" shape="730.40,-509.80 727.01,-513.66 726.54,-515.05"/>
+        <lane id=":402_1_0" index="0" allow="aircraft" speed="5.14" length="12.01" width="15.00" shape="730.40,-509.80 727.01,-513.66 725.66,-517.70 726.09,-520.28"/>
     </edge>
     <edge id=":402_6" function="internal">
-        <lane id=":402_6_0" index="0" allow="aircraft" speed="5.14" length="12.18" width="15.00" shape="726.54,-515.05 725.66,-517.70 726.36,-521.89 729.09,-526.25"/>
+        <lane id=":402_6_0" index="0" allow="aircraft" speed="5.14" length="6.78" width="15.00" shape="726.09,-520.28 726.36,-521.89 729.09,-526.25"/>
     </edge>
     <edge id=":402_2" function="internal">
         <lane id=":402_2_0" index="0" allow="aircraft" speed="5.14" length="18.79" width="15.00" shape="729.09,-526.25 726.36,-521.89 725.66,-517.70 727.01,-513.66 730.40,-509.80"/>
@@ -4700,10 +4704,10 @@
         <lane id=":404_1_0" index="0" allow="aircraft" speed="12.86" length="20.20" width="15.00" shape="843.26,-449.46 838.70,-449.43 833.17,-449.82 827.67,-450.52 823.21,-451.45"/>
     </edge>
     <edge id=":404_2" function="internal">
-        <lane id=":404_2_0" index="0" allow="aircraft" speed="8.84" length="4.34" width="15.00" shape="843.26,-449.46 839.77,-450.18 839.13,-450.64"/>
+        <lane id=":404_2_0" index="0" allow="aircraft" speed="8.84" length="3.16" width="15.00" shape="843.26,-449.46 840.16,-450.10"/>
     </edge>
     <edge id=":404_12" function="internal">
-        <lane id=":404_12_0" index="0" allow="aircraft" speed="8.84" length="10.61" width="15.00" shape="839.13,-450.64 836.58,-452.44 834.28,-455.61 833.49,-459.08"/>
+        <lane id=":404_12_0" index="0" allow="aircraft" speed="8.84" length="11.79" width="15.00" shape="840.16,-450.10 839.77,-450.18 836.58,-452.44 834.28,-455.61 833.49,-459.08"/>
     </edge>
     <edge id=":404_3" function="internal">
         <lane id=":404_3_0" index="0" allow="aircraft" speed="9.00" length="16.11" width="15.00" shape="833.49,-459.08 833.90,-454.60 835.67,-451.50 838.79,-449.79 843.26,-449.46"/>
@@ -4721,7 +4725,10 @@
         <lane id=":404_7_0" index="0" allow="aircraft" speed="12.86" length="20.20" width="15.00" shape="823.21,-451.45 827.67,-450.52 833.17,-449.82 838.70,-449.43 843.26,-449.46"/>
     </edge>
     <edge id=":404_8" function="internal">
-        <lane id=":404_8_0" index="0" allow="aircraft" speed="6.68" length="10.90" width="15.00" shape="823.21,-451.45 826.84,-450.19 827.98,-449.14 826.62,-448.30 822.77,-447.66"/>
+        <lane id=":404_8_0" index="0" allow="aircraft" speed="6.68" length="2.72" width="15.00" shape="823.21,-451.45 825.78,-450.56"/>
+    </edge>
+    <edge id=":404_13" function="internal">
+        <lane id=":404_13_0" index="0" allow="aircraft" speed="6.68" length="8.18" width="15.00" shape="825.78,-450.56 826.84,-450.19 827.98,-449.14 826.62,-448.30 822.77,-447.66"/>
     </edge>
     <edge id=":404_9" function="internal">
         <lane id=":404_9_0" index="0" allow="aircraft" speed="6.68" length="10.90" width="15.00" shape="822.77,-447.66 826.62,-448.30 827.98,-449.14 826.84,-450.19 823.21,-451.45"/>
@@ -4739,7 +4746,10 @@
         <lane id=":405_1_0" index="0" allow="aircraft" speed="12.86" length="10.76" width="15.00" shape="892.98,-454.29 889.89,-454.27 887.60,-454.19 885.32,-453.98 882.25,-453.60"/>
     </edge>
     <edge id=":405_2" function="internal">
-        <lane id=":405_2_0" index="0" allow="aircraft" speed="7.84" length="8.94" width="15.00" shape="892.98,-454.29 890.56,-454.62 888.75,-455.61 887.56,-457.27 886.97,-459.59"/>
+        <lane id=":405_2_0" index="0" allow="aircraft" speed="7.84" length="3.98" width="15.00" shape="892.98,-454.29 890.56,-454.62 889.21,-455.36"/>
+    </edge>
+    <edge id=":405_12" function="internal">
+        <lane id=":405_12_0" index="0" allow="aircraft" speed="7.84" length="4.96" width="15.00" shape="889.21,-455.36 888.75,-455.61 887.56,-457.27 886.97,-459.59"/>
     </edge>
     <edge id=":405_3" function="internal">
         <lane id=":405_3_0" index="0" allow="aircraft" speed="7.84" length="8.94" width="15.00" shape="886.97,-459.59 887.56,-457.27 888.75,-455.61 890.56,-454.62 892.98,-454.29"/>
@@ -4757,7 +4767,10 @@
         <lane id=":405_7_0" index="0" allow="aircraft" speed="12.86" length="10.76" width="15.00" shape="882.25,-453.60 885.32,-453.98 887.60,-454.19 889.89,-454.27 892.98,-454.29"/>
     </edge>
     <edge id=":405_8" function="internal">
-        <lane id=":405_8_0" index="0" allow="aircraft" speed="5.67" length="5.50" width="15.00" shape="882.25,-453.60 884.25,-453.78 884.98,-453.62 884.43,-453.12 882.61,-452.28"/>
+        <lane id=":405_8_0" index="0" allow="aircraft" speed="5.67" length="0.93" width="15.00" shape="882.25,-453.60 883.18,-453.68"/>
+    </edge>
+    <edge id=":405_13" function="internal">
+        <lane id=":405_13_0" index="0" allow="aircraft" speed="5.67" length="4.57" width="15.00" shape="883.18,-453.68 884.25,-453.78 884.98,-453.62 884.43,-453.12 882.61,-452.28"/>
     </edge>
     <edge id=":405_9" function="internal">
         <lane id=":405_9_0" index="0" allow="aircraft" speed="5.67" length="5.50" width="15.00" shape="882.61,-452.28 884.43,-453.12 884.98,-453.62 884.25,-453.78 882.25,-453.60"/>
@@ -4775,7 +4788,10 @@
         <lane id=":406_1_0" index="0" allow="aircraft" speed="12.86" length="11.75" width="15.00" shape="935.35,-455.00 932.13,-454.63 929.50,-454.41 926.87,-454.31 923.63,-454.28"/>
     </edge>
     <edge id=":406_2" function="internal">
-        <lane id=":406_2_0" index="0" allow="aircraft" speed="7.53" length="9.20" width="15.00" shape="935.35,-455.00 932.82,-455.05 930.98,-455.94 929.84,-457.65 929.40,-460.19"/>
+        <lane id=":406_2_0" index="0" allow="aircraft" speed="7.53" length="5.38" width="15.00" shape="935.35,-455.00 932.82,-455.05 930.98,-455.94 930.53,-456.62"/>
+    </edge>
+    <edge id=":406_12" function="internal">
+        <lane id=":406_12_0" index="0" allow="aircraft" speed="7.53" length="3.82" width="15.00" shape="930.53,-456.62 929.84,-457.65 929.40,-460.19"/>
     </edge>
     <edge id=":406_3" function="internal">
         <lane id=":406_3_0" index="0" allow="aircraft" speed="7.53" length="9.20" width="15.00" shape="929.40,-460.19 929.84,-457.65 930.98,-455.94 932.82,-455.05 935.35,-455.00"/>
@@ -4793,7 +4809,10 @@
         <lane id=":406_7_0" index="0" allow="aircraft" speed="12.86" length="11.75" width="15.00" shape="923.63,-454.28 926.87,-454.31 929.50,-454.41 932.13,-454.63 935.35,-455.00"/>
     </edge>
     <edge id=":406_8" function="internal">
-        <lane id=":406_8_0" index="0" allow="aircraft" speed="5.10" length="2.47" width="15.00" shape="923.63,-454.28 924.10,-454.00 924.41,-453.35 924.47,-452.67 924.18,-452.24"/>
+        <lane id=":406_8_0" index="0" allow="aircraft" speed="5.10" length="0.98" width="15.00" shape="923.63,-454.28 924.10,-454.00 924.29,-453.61"/>
+    </edge>
+    <edge id=":406_13" function="internal">
+        <lane id=":406_13_0" index="0" allow="aircraft" speed="5.10" length="1.49" width="15.00" shape="924.29,-453.61 924.41,-453.35 924.47,-452.67 924.18,-452.24"/>
     </edge>
     <edge id=":406_9" function="internal">
         <lane id=":406_9_0" index="0" allow="aircraft" speed="5.85" length="6.25" width="15.00" shape="924.18,-452.24 926.17,-453.13 926.75,-453.77 925.90,-454.15 923.63,-454.28"/>
@@ -4811,7 +4830,10 @@
         <lane id=":407_1_0" index="0" allow="aircraft" speed="12.86" length="4.52" width="15.00" shape="984.15,-457.98 979.63,-457.87"/>
     </edge>
     <edge id=":407_2" function="internal">
-        <lane id=":407_2_0" index="0" allow="aircraft" speed="6.08" length="3.71" width="15.00" shape="984.15,-457.98 983.14,-458.12 982.40,-458.54 981.93,-459.23 981.72,-460.21"/>
+        <lane id=":407_2_0" index="0" allow="aircraft" speed="6.08" length="1.02" width="15.00" shape="984.15,-457.98 983.14,-458.12"/>
+    </edge>
+    <edge id=":407_12" function="internal">
+        <lane id=":407_12_0" index="0" allow="aircraft" speed="6.08" length="2.69" width="15.00" shape="983.14,-458.12 982.40,-458.54 981.93,-459.23 981.72,-460.21"/>
     </edge>
     <edge id=":407_3" function="internal">
         <lane id=":407_3_0" index="0" allow="aircraft" speed="6.08" length="3.71" width="15.00" shape="981.72,-460.21 981.93,-459.23 982.40,-458.54 983.14,-458.12 984.15,-457.98"/>
@@ -4829,7 +4851,10 @@
         <lane id=":407_7_0" index="0" allow="aircraft" speed="12.86" length="4.52" width="15.00" shape="979.63,-457.87 984.15,-457.98"/>
     </edge>
     <edge id=":407_8" function="internal">
-        <lane id=":407_8_0" index="0" allow="aircraft" speed="5.03" length="2.26" width="15.00" shape="979.63,-457.87 980.48,-457.88 980.78,-457.82 980.54,-457.67 979.75,-457.43"/>
+        <lane id=":407_8_0" index="0" allow="aircraft" speed="5.03" length="1.44" width="15.00" shape="979.63,-457.87 980.48,-457.88 980.78,-457.82 980.54,-457.67"/>
+    </edge>
+    <edge id=":407_13" function="internal">
+        <lane id=":407_13_0" index="0" allow="aircraft" speed="5.03" length="0.82" width="15.00" shape="980.54,-457.67 979.75,-457.43"/>
     </edge>
     <edge id=":407_9" function="internal">
         <lane id=":407_9_0" index="0" allow="aircraft" speed="5.03" length="2.26" width="15.00" shape="979.75,-457.43 980.54,-457.67 980.78,-457.82 980.48,-457.88 979.63,-457.87"/>
@@ -4847,7 +4872,10 @@
         <lane id=":408_1_0" index="0" allow="aircraft" speed="12.86" length="5.49" width="15.00" shape="1033.39,-462.40 1031.81,-461.98 1030.72,-461.74 1029.61,-461.59 1027.99,-461.44"/>
     </edge>
     <edge id=":408_2" function="internal">
-        <lane id=":408_2_0" index="0" allow="aircraft" speed="5.96" length="4.16" width="15.00" shape="1033.39,-462.40 1032.23,-462.26 1031.39,-462.56 1030.86,-463.30 1030.66,-464.47"/>
+        <lane id=":408_2_0" index="0" allow="aircraft" speed="5.96" length="2.26" width="15.00" shape="1033.39,-462.40 1032.23,-462.26 1031.39,-462.56 1031.27,-462.72"/>
+    </edge>
+    <edge id=":408_12" function="internal">
+        <lane id=":408_12_0" index="0" allow="aircraft" speed="5.96" length="1.90" width="15.00" shape="1031.27,-462.72 1030.86,-463.30 1030.66,-464.47"/>
     </edge>
     <edge id=":408_3" function="internal">
         <lane id=":408_3_0" index="0" allow="aircraft" speed="5.96" length="4.16" width="15.00" shape="1030.66,-464.47 1030.86,-463.30 1031.39,-462.56 1032.23,-462.26 1033.39,-462.40"/>
@@ -4865,7 +4893,10 @@
         <lane id=":408_7_0" index="0" allow="aircraft" speed="12.86" length="5.49" width="15.00" shape="1027.99,-461.44 1029.61,-461.59 1030.72,-461.74 1031.81,-461.98 1033.39,-462.40"/>
     </edge>
     <edge id=":408_8" function="internal">
-        <lane id=":408_8_0" index="0" allow="aircraft" speed="5.12" length="2.78" width="15.00" shape="1027.99,-461.44 1029.03,-461.51 1029.40,-461.46 1029.09,-461.30 1028.10,-461.03"/>
+        <lane id=":408_8_0" index="0" allow="aircraft" speed="5.12" length="0.68" width="15.00" shape="1027.99,-461.44 1028.67,-461.48"/>
+    </edge>
+    <edge id=":408_13" function="internal">
+        <lane id=":408_13_0" index="0" allow="aircraft" speed="5.12" length="2.10" width="15.00" shape="1028.67,-461.48 1029.03,-461.51 1029.40,-461.46 1029.09,-461.30 1028.10,-461.03"/>
     </edge>
     <edge id=":408_9" function="internal">
         <lane id=":408_9_0" index="0" allow="aircraft" speed="5.12" length="2.78" width="15.00" shape="1028.10,-461.03 1029.09,-461.30 1029.40,-461.46 1029.03,-461.51 1027.99,-461.44"/>
@@ -4886,10 +4917,10 @@
         <lane id=":409_2_0" index="0" allow="aircraft" speed="9.00" length="16.37" width="15.00" shape="1086.68,-463.52 1070.31,-463.52"/>
     </edge>
     <edge id=":409_3" function="internal">
-        <lane id=":409_3_0" index="0" allow="aircraft" speed="8.72" length="2.34" width="15.00" shape="1086.68,-463.52 1084.41,-464.06"/>
+        <lane id=":409_3_0" index="0" allow="aircraft" speed="8.72" length="2.55" width="15.00" shape="1086.68,-463.52 1084.20,-464.11"/>
     </edge>
     <edge id=":409_20" function="internal">
-        <lane id=":409_20_0" index="0" allow="aircraft" speed="8.72" length="10.35" width="15.00" shape="1084.41,-464.06 1083.71,-464.23 1080.99,-466.09 1078.97,-468.69 1078.10,-471.61"/>
+        <lane id=":409_20_0" index="0" allow="aircraft" speed="8.72" length="10.14" width="15.00" shape="1084.20,-464.11 1083.71,-464.23 1080.99,-466.09 1078.97,-468.69 1078.10,-471.61"/>
     </edge>
     <edge id=":409_4" function="internal">
         <lane id=":409_4_0" index="0" allow="aircraft" speed="8.87" length="13.30" width="15.00" shape="1078.10,-471.61 1078.78,-468.07 1080.44,-465.54 1083.07,-464.03 1086.68,-463.52"/>
@@ -4913,10 +4944,10 @@
         <lane id=":409_10_0" index="0" allow="aircraft" speed="12.86" length="16.37" width="15.00" shape="1070.31,-463.52 1086.68,-463.52"/>
     </edge>
     <edge id=":409_11" function="internal">
-        <lane id=":409_11_0" index="0" allow="aircraft" speed="8.35" length="1.85" width="15.00" shape="1070.31,-463.52 1072.10,-463.05"/>
+        <lane id=":409_11_0" index="0" allow="aircraft" speed="8.35" length="2.18" width="15.00" shape="1070.31,-463.52 1072.42,-462.97"/>
     </edge>
     <edge id=":409_21" function="internal">
-        <lane id=":409_21_0" index="0" allow="aircraft" speed="8.35" length="10.29" width="15.00" shape="1072.10,-463.05 1073.13,-462.78 1075.67,-460.88 1077.47,-458.28 1078.08,-455.45"/>
+        <lane id=":409_21_0" index="0" allow="aircraft" speed="8.35" length="9.97" width="15.00" shape="1072.42,-462.97 1073.13,-462.78 1075.67,-460.88 1077.47,-458.28 1078.08,-455.45"/>
     </edge>
     <edge id=":409_12" function="internal">
         <lane id=":409_12_0" index="0" allow="aircraft" speed="5.14" length="12.95" width="15.00" shape="1070.31,-463.52 1073.86,-464.03 1076.35,-465.54 1077.76,-468.07 1078.10,-471.61"/>
@@ -4952,10 +4983,10 @@
         <lane id=":410_1_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="929.37,-140.40 916.03,-159.85"/>
     </edge>
     <edge id=":410_2" function="internal">
-        <lane id=":410_2_0" index="0" allow="aircraft" speed="9.00" length="1.47" width="15.00" shape="929.37,-140.40 928.61,-141.65"/>
+        <lane id=":410_2_0" index="0" allow="aircraft" speed="9.00" length="3.02" width="15.00" shape="929.37,-140.40 927.80,-142.98"/>
     </edge>
     <edge id=":410_12" function="internal">
-        <lane id=":410_12_0" index="0" allow="aircraft" speed="9.00" length="21.83" width="15.00" shape="928.61,-141.65 926.74,-144.71 923.58,-150.51 920.62,-156.41 918.59,-161.03"/>
+        <lane id=":410_12_0" index="0" allow="aircraft" speed="9.00" length="20.28" width="15.00" shape="927.80,-142.98 926.74,-144.71 923.58,-150.51 920.62,-156.41 918.59,-161.03"/>
     </edge>
     <edge id=":410_3" function="internal">
         <lane id=":410_3_0" index="0" allow="aircraft" speed="9.00" length="23.30" width="15.00" shape="918.59,-161.03 920.62,-156.41 923.58,-150.51 926.74,-144.71 929.37,-140.40"/>
@@ -4973,10 +5004,10 @@
         <lane id=":410_7_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="916.03,-159.85 929.37,-140.40"/>
     </edge>
     <edge id=":410_8" function="internal">
-        <lane id=":410_8_0" index="0" allow="aircraft" speed="9.00" length="6.61" width="15.00" shape="916.03,-159.85 917.50,-155.82 917.42,-153.50"/>
+        <lane id=":410_8_0" index="0" allow="aircraft" speed="9.00" length="6.76" width="15.00" shape="916.03,-159.85 917.50,-155.82 917.41,-153.36"/>
     </edge>
     <edge id=":410_13" function="internal">
-        <lane id=":410_13_0" index="0" allow="aircraft" speed="9.00" length="11.29" width="15.00" shape="917.42,-153.50 917.33,-151.17 915.72,-146.79 912.84,-143.61"/>
+        <lane id=":410_13_0" index="0" allow="aircraft" speed="9.00" length="11.15" width="15.00" shape="917.41,-153.36 917.33,-151.17 915.72,-146.79 912.84,-143.61"/>
     </edge>
     <edge id=":410_9" function="internal">
         <lane id=":410_9_0" index="0" allow="aircraft" speed="9.00" length="18.95" width="15.00" shape="912.84,-143.61 916.74,-147.07 918.57,-150.93 918.34,-155.19 916.03,-159.85"/>
@@ -4994,7 +5025,10 @@
         <lane id=":411_1_0" index="0" allow="aircraft" speed="12.86" length="14.36" width="15.00" shape="884.73,-205.42 876.57,-217.23"/>
     </edge>
     <edge id=":411_2" function="internal">
-        <lane id=":411_2_0" index="0" allow="aircraft" speed="6.75" length="8.21" width="15.00" shape="884.73,-205.42 884.28,-207.27 884.83,-209.40 886.09,-211.20 887.79,-212.06"/>
+        <lane id=":411_2_0" index="0" allow="aircraft" speed="6.75" length="6.15" width="15.00" shape="884.73,-205.42 884.28,-207.27 884.83,-209.40 886.00,-211.07"/>
+    </edge>
+    <edge id=":411_12" function="internal">
+        <lane id=":411_12_0" index="0" allow="aircraft" speed="6.75" length="2.06" width="15.00" shape="886.00,-211.07 886.09,-211.20 887.79,-212.06"/>
     </edge>
     <edge id=":411_3" function="internal">
         <lane id=":411_3_0" index="0" allow="aircraft" speed="7.12" length="9.87" width="15.00" shape="887.79,-212.06 884.92,-211.38 883.46,-210.04 883.39,-208.05 884.73,-205.42"/>
@@ -5012,10 +5046,10 @@
         <lane id=":411_7_0" index="0" allow="aircraft" speed="12.86" length="14.36" width="15.00" shape="876.57,-217.23 884.73,-205.42"/>
     </edge>
     <edge id=":411_8" function="internal">
-        <lane id=":411_8_0" index="0" allow="aircraft" speed="8.06" length="0.68" width="15.00" shape="876.57,-217.23 876.80,-216.59"/>
+        <lane id=":411_8_0" index="0" allow="aircraft" speed="8.06" length="1.04" width="15.00" shape="876.57,-217.23 876.92,-216.25"/>
     </edge>
-    <edge id=":411_12" function="internal">
-        <lane id=":411_12_0" index="0" allow="aircraft" speed="8.06" length="10.15" width="15.00" shape="876.80,-216.59 877.45,-214.80 877.34,-211.98 876.34,-209.33 874.59,-207.43"/>
+    <edge id=":411_13" function="internal">
+        <lane id=":411_13_0" index="0" allow="aircraft" speed="8.06" length="9.79" width="15.00" shape="876.92,-216.25 877.45,-214.80 877.34,-211.98 876.34,-209.33 874.59,-207.43"/>
     </edge>
     <edge id=":411_9" function="internal">
         <lane id=":411_9_0" index="0" allow="aircraft" speed="8.23" length="11.50" width="15.00" shape="874.59,-207.43 876.99,-209.51 878.12,-211.83 877.98,-214.41 876.57,-217.23"/>
@@ -5036,10 +5070,10 @@
         <lane id=":412_2_0" index="0" allow="aircraft" speed="9.00" length="23.57" width="15.00" shape="826.29,-289.71 839.66,-270.30"/>
     </edge>
     <edge id=":412_3" function="internal">
-        <lane id=":412_3_0" index="0" allow="aircraft" speed="5.14" length="6.97" width="15.00" shape="826.29,-289.71 828.62,-285.00 828.75,-283.29"/>
+        <lane id=":412_3_0" index="0" allow="aircraft" speed="5.14" length="11.57" width="15.00" shape="826.29,-289.71 828.62,-285.00 828.96,-280.62 828.24,-278.84"/>
     </edge>
     <edge id=":412_6" function="internal">
-        <lane id=":412_6_0" index="0" allow="aircraft" speed="5.14" length="12.25" width="15.00" shape="828.75,-283.29 828.96,-280.62 827.31,-276.57 823.67,-272.85"/>
+        <lane id=":412_6_0" index="0" allow="aircraft" speed="5.14" length="7.66" width="15.00" shape="828.24,-278.84 827.31,-276.57 823.67,-272.85"/>
     </edge>
     <edge id=":412_4" function="internal">
         <lane id=":412_4_0" index="0" allow="aircraft" speed="5.14" length="19.23" width="15.00" shape="823.67,-272.85 827.31,-276.57 828.96,-280.62 828.62,-285.00 826.29,-289.71"/>
@@ -5057,10 +5091,10 @@
         <lane id=":413_2_0" index="0" allow="aircraft" speed="5.14" length="23.22" width="15.00" shape="784.93,-355.89 786.82,-351.23 789.64,-345.29 792.69,-339.46 795.27,-335.14"/>
     </edge>
     <edge id=":413_3" function="internal">
-        <lane id=":413_3_0" index="0" allow="aircraft" speed="5.14" length="7.61" width="15.00" shape="784.93,-355.89 785.92,-350.68 785.56,-348.40"/>
+        <lane id=":413_3_0" index="0" allow="aircraft" speed="5.14" length="10.72" width="15.00" shape="784.93,-355.89 785.92,-350.68 785.20,-346.04 784.83,-345.42"/>
     </edge>
     <edge id=":413_6" function="internal">
-        <lane id=":413_6_0" index="0" allow="aircraft" speed="5.14" length="12.54" width="15.00" shape="785.56,-348.40 785.20,-346.04 782.76,-341.98 778.62,-338.49"/>
+        <lane id=":413_6_0" index="0" allow="aircraft" speed="5.14" length="9.43" width="15.00" shape="784.83,-345.42 782.76,-341.98 778.62,-338.49"/>
     </edge>
     <edge id=":413_4" function="internal">
         <lane id=":413_4_0" index="0" allow="aircraft" speed="5.14" length="20.15" width="15.00" shape="778.62,-338.49 782.76,-341.98 785.20,-346.04 785.92,-350.68 784.93,-355.89"/>
@@ -5114,10 +5148,10 @@
         <lane id=":415_2_0" index="0" allow="aircraft" speed="5.14" length="22.96" width="15.00" shape="658.95,-456.38 662.30,-452.69 667.13,-448.35 672.26,-444.36 676.48,-441.71"/>
     </edge>
     <edge id=":415_3" function="internal">
-        <lane id=":415_3_0" index="0" allow="aircraft" speed="5.14" length="6.17" width="15.00" shape="658.95,-456.38 661.37,-451.81 661.45,-450.81"/>
+        <lane id=":415_3_0" index="0" allow="aircraft" speed="5.14" length="9.40" width="15.00" shape="658.95,-456.38 661.37,-451.81 661.72,-447.59"/>
     </edge>
     <edge id=":415_6" function="internal">
-        <lane id=":415_6_0" index="0" allow="aircraft" speed="5.14" length="12.66" width="15.00" shape="661.45,-450.81 661.72,-447.59 660.00,-443.71 656.20,-440.18"/>
+        <lane id=":415_6_0" index="0" allow="aircraft" speed="5.14" length="9.43" width="15.00" shape="661.72,-447.59 660.00,-443.71 656.20,-440.18"/>
     </edge>
     <edge id=":415_4" function="internal">
         <lane id=":415_4_0" index="0" allow="aircraft" speed="5.14" length="18.83" width="15.00" shape="656.20,-440.18 660.00,-443.71 661.72,-447.59 661.37,-451.81 658.95,-456.38"/>
@@ -5135,10 +5169,10 @@
         <lane id=":416_2_0" index="0" allow="aircraft" speed="5.14" length="23.03" width="15.00" shape="627.39,-506.26 629.16,-501.58 631.90,-495.67 634.93,-489.90 637.56,-485.65"/>
     </edge>
     <edge id=":416_3" function="internal">
-        <lane id=":416_3_0" index="0" allow="aircraft" speed="5.14" length="7.87" width="15.00" shape="627.39,-506.26 628.21,-500.97 627.80,-498.48"/>
+        <lane id=":416_3_0" index="0" allow="aircraft" speed="5.14" length="10.53" width="15.00" shape="627.39,-506.26 628.21,-500.97 627.42,-496.22 627.24,-495.91"/>
     </edge>
     <edge id=":416_6" function="internal">
-        <lane id=":416_6_0" index="0" allow="aircraft" speed="5.14" length="12.56" width="15.00" shape="627.80,-498.48 627.42,-496.22 625.03,-492.02 621.02,-488.36"/>
+        <lane id=":416_6_0" index="0" allow="aircraft" speed="5.14" length="9.90" width="15.00" shape="627.24,-495.91 625.03,-492.02 621.02,-488.36"/>
     </edge>
     <edge id=":416_4" function="internal">
         <lane id=":416_4_0" index="0" allow="aircraft" speed="5.14" length="20.43" width="15.00" shape="621.02,-488.36 625.03,-492.02 627.42,-496.22 628.21,-500.97 627.39,-506.26"/>
@@ -5156,7 +5190,10 @@
         <lane id=":417_2_0" index="0" allow="aircraft" speed="9.00" length="10.08" width="15.00" shape="619.73,-539.17 619.50,-536.19 619.52,-534.14 619.89,-532.11 620.69,-529.24"/>
     </edge>
     <edge id=":417_3" function="internal">
-        <lane id=":417_3_0" index="0" allow="aircraft" speed="7.68" length="8.53" width="15.00" shape="619.73,-539.17 619.21,-536.94 618.09,-535.35 616.38,-534.39 614.07,-534.07"/>
+        <lane id=":417_3_0" index="0" allow="aircraft" speed="7.68" length="2.71" width="15.00" shape="619.73,-539.17 619.21,-536.94 618.96,-536.59"/>
+    </edge>
+    <edge id=":417_6" function="internal">
+        <lane id=":417_6_0" index="0" allow="aircraft" speed="7.68" length="5.81" width="15.00" shape="618.96,-536.59 618.09,-535.35 616.38,-534.39 614.07,-534.07"/>
     </edge>
     <edge id=":417_4" function="internal">
         <lane id=":417_4_0" index="0" allow="aircraft" speed="7.68" length="8.53" width="15.00" shape="614.07,-534.07 616.38,-534.39 618.09,-535.35 619.21,-536.94 619.73,-539.17"/>
@@ -5171,10 +5208,10 @@
         <lane id=":419_1_0" index="0" allow="aircraft" speed="9.00" length="23.56" width="15.00" shape="563.95,-53.87 560.90,-57.94 557.03,-63.40 553.25,-68.92 550.48,-73.19"/>
     </edge>
     <edge id=":419_2" function="internal">
-        <lane id=":419_2_0" index="0" allow="aircraft" speed="9.00" length="6.30" width="15.00" shape="563.95,-53.87 561.38,-58.30 561.25,-59.48"/>
+        <lane id=":419_2_0" index="0" allow="aircraft" speed="9.00" length="11.56" width="15.00" shape="563.95,-53.87 561.38,-58.30 560.93,-62.42 561.83,-64.52"/>
     </edge>
     <edge id=":419_12" function="internal">
-        <lane id=":419_12_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="561.25,-59.48 560.93,-62.42 562.58,-66.25 566.34,-69.79"/>
+        <lane id=":419_12_0" index="0" allow="aircraft" speed="9.00" length="7.04" width="15.00" shape="561.83,-64.52 562.58,-66.25 566.34,-69.79"/>
     </edge>
     <edge id=":419_3" function="internal">
         <lane id=":419_3_0" index="0" allow="aircraft" speed="9.00" length="18.60" width="15.00" shape="566.34,-69.79 562.58,-66.25 560.93,-62.42 561.38,-58.30 563.95,-53.87"/>
@@ -5213,10 +5250,10 @@
         <lane id=":420_1_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="517.78,-121.79 504.80,-141.59"/>
     </edge>
     <edge id=":420_2" function="internal">
-        <lane id=":420_2_0" index="0" allow="aircraft" speed="9.00" length="6.90" width="15.00" shape="517.78,-121.79 516.30,-125.91 516.36,-128.43"/>
+        <lane id=":420_2_0" index="0" allow="aircraft" speed="9.00" length="7.06" width="15.00" shape="517.78,-121.79 516.30,-125.91 516.37,-128.58"/>
     </edge>
     <edge id=":420_12" function="internal">
-        <lane id=":420_12_0" index="0" allow="aircraft" speed="9.00" length="11.34" width="15.00" shape="516.36,-128.43 516.42,-130.65 517.99,-135.12 520.85,-138.44"/>
+        <lane id=":420_12_0" index="0" allow="aircraft" speed="9.00" length="11.19" width="15.00" shape="516.37,-128.58 516.42,-130.65 517.99,-135.12 520.85,-138.44"/>
     </edge>
     <edge id=":420_3" function="internal">
         <lane id=":420_3_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="520.85,-138.44 517.06,-134.85 515.28,-130.88 515.53,-126.53 517.78,-121.79"/>
@@ -5234,7 +5271,10 @@
         <lane id=":420_7_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="504.80,-141.59 517.78,-121.79"/>
     </edge>
     <edge id=":420_8" function="internal">
-        <lane id=":420_8_0" index="0" allow="aircraft" speed="6.84" length="12.27" width="15.00" shape="504.80,-141.59 507.07,-137.71 507.41,-136.00 505.83,-136.48 502.34,-139.13"/>
+        <lane id=":420_8_0" index="0" allow="aircraft" speed="6.84" length="3.68" width="15.00" shape="504.80,-141.59 506.65,-138.41"/>
+    </edge>
+    <edge id=":420_13" function="internal">
+        <lane id=":420_13_0" index="0" allow="aircraft" speed="6.84" length="8.59" width="15.00" shape="506.65,-138.41 507.07,-137.71 507.41,-136.00 505.83,-136.48 502.34,-139.13"/>
     </edge>
     <edge id=":420_9" function="internal">
         <lane id=":420_9_0" index="0" allow="aircraft" speed="6.84" length="12.27" width="15.00" shape="502.34,-139.13 505.83,-136.48 507.41,-136.00 507.07,-137.71 504.80,-141.59"/>
@@ -5252,10 +5292,10 @@
         <lane id=":421_1_0" index="0" allow="aircraft" speed="9.00" length="23.68" width="15.00" shape="476.79,-184.76 474.11,-189.11 470.70,-194.92 467.36,-200.77 464.93,-205.26"/>
     </edge>
     <edge id=":421_2" function="internal">
-        <lane id=":421_2_0" index="0" allow="aircraft" speed="9.00" length="6.40" width="15.00" shape="476.79,-184.76 474.62,-189.47 474.61,-190.69"/>
+        <lane id=":421_2_0" index="0" allow="aircraft" speed="9.00" length="11.74" width="15.00" shape="476.79,-184.76 474.62,-189.47 474.57,-193.65 475.74,-195.72"/>
     </edge>
     <edge id=":421_12" function="internal">
-        <lane id=":421_12_0" index="0" allow="aircraft" speed="9.00" length="12.36" width="15.00" shape="474.61,-190.69 474.57,-193.65 476.63,-197.29 480.81,-200.40"/>
+        <lane id=":421_12_0" index="0" allow="aircraft" speed="9.00" length="7.02" width="15.00" shape="475.74,-195.72 476.63,-197.29 480.81,-200.40"/>
     </edge>
     <edge id=":421_3" function="internal">
         <lane id=":421_3_0" index="0" allow="aircraft" speed="9.00" length="18.76" width="15.00" shape="480.81,-200.40 476.63,-197.29 474.57,-193.65 474.62,-189.47 476.79,-184.76"/>
@@ -5273,10 +5313,10 @@
         <lane id=":421_7_0" index="0" allow="aircraft" speed="9.00" length="23.68" width="15.00" shape="464.93,-205.26 467.36,-200.77 470.70,-194.92 474.11,-189.11 476.79,-184.76"/>
     </edge>
     <edge id=":421_8" function="internal">
-        <lane id=":421_8_0" index="0" allow="aircraft" speed="5.14" length="8.49" width="15.00" shape="464.93,-205.26 466.26,-200.63 466.26,-196.96"/>
+        <lane id=":421_8_0" index="0" allow="aircraft" speed="5.14" length="8.61" width="15.00" shape="464.93,-205.26 466.26,-200.63 466.26,-196.83"/>
     </edge>
     <edge id=":421_13" function="internal">
-        <lane id=":421_13_0" index="0" allow="aircraft" speed="5.14" length="11.77" width="15.00" shape="466.26,-196.96 466.26,-195.27 465.04,-190.07 462.70,-185.95"/>
+        <lane id=":421_13_0" index="0" allow="aircraft" speed="5.14" length="11.64" width="15.00" shape="466.26,-196.83 466.26,-195.27 465.04,-190.07 462.70,-185.95"/>
     </edge>
     <edge id=":421_9" function="internal">
         <lane id=":421_9_0" index="0" allow="aircraft" speed="5.14" length="20.76" width="15.00" shape="462.70,-185.95 465.71,-190.44 467.08,-195.16 466.82,-200.10 464.93,-205.26"/>
@@ -5294,13 +5334,16 @@
         <lane id=":422_1_0" index="0" allow="aircraft" speed="5.14" length="23.28" width="15.00" shape="431.40,-262.98 427.49,-285.94"/>
     </edge>
     <edge id=":422_2" function="internal">
-        <lane id=":422_2_0" index="0" allow="aircraft" speed="5.14" length="8.59" width="15.00" shape="431.40,-262.98 431.14,-268.43 431.88,-271.48"/>
+        <lane id=":422_2_0" index="0" allow="aircraft" speed="5.14" length="8.12" width="15.00" shape="431.40,-262.98 431.14,-268.43 431.77,-271.02"/>
     </edge>
     <edge id=":422_3" function="internal">
-        <lane id=":422_3_0" index="0" allow="aircraft" speed="5.14" length="12.30" width="15.00" shape="431.40,-262.98 430.88,-267.35 431.28,-268.95 432.60,-267.81 434.84,-263.90"/>
+        <lane id=":422_3_0" index="0" allow="aircraft" speed="5.14" length="3.36" width="15.00" shape="431.40,-262.98 431.00,-266.32"/>
     </edge>
     <edge id=":422_20" function="internal">
-        <lane id=":422_20_0" index="0" allow="aircraft" speed="5.14" length="12.38" width="15.00" shape="431.88,-271.48 432.32,-273.29 434.94,-277.57 439.01,-281.27"/>
+        <lane id=":422_20_0" index="0" allow="aircraft" speed="5.14" length="12.85" width="15.00" shape="431.77,-271.02 432.32,-273.29 434.94,-277.57 439.01,-281.27"/>
+    </edge>
+    <edge id=":422_21" function="internal">
+        <lane id=":422_21_0" index="0" allow="aircraft" speed="5.14" length="8.94" width="15.00" shape="431.00,-266.32 430.88,-267.35 431.28,-268.95 432.60,-267.81 434.84,-263.90"/>
     </edge>
     <edge id=":422_4" function="internal">
         <lane id=":422_4_0" index="0" allow="aircraft" speed="5.14" length="12.30" width="15.00" shape="434.84,-263.90 432.60,-267.81 431.28,-268.95 430.88,-267.35 431.40,-262.98"/>
@@ -5336,10 +5379,10 @@
         <lane id=":422_14_0" index="0" allow="aircraft" speed="5.14" length="23.28" width="15.00" shape="427.49,-285.94 431.40,-262.98"/>
     </edge>
     <edge id=":422_15" function="internal">
-        <lane id=":422_15_0" index="0" allow="aircraft" speed="5.14" length="4.33" width="15.00" shape="427.49,-285.94 426.93,-282.51 426.44,-281.81"/>
+        <lane id=":422_15_0" index="0" allow="aircraft" speed="5.14" length="3.69" width="15.00" shape="427.49,-285.94 426.93,-282.51 426.81,-282.34"/>
     </edge>
-    <edge id=":422_21" function="internal">
-        <lane id=":422_21_0" index="0" allow="aircraft" speed="5.14" length="10.46" width="15.00" shape="426.44,-281.81 424.66,-279.31 421.43,-277.08 418.00,-276.58"/>
+    <edge id=":422_22" function="internal">
+        <lane id=":422_22_0" index="0" allow="aircraft" speed="5.14" length="11.11" width="15.00" shape="426.81,-282.34 424.66,-279.31 421.43,-277.08 418.00,-276.58"/>
     </edge>
     <edge id=":422_16" function="internal">
         <lane id=":422_16_0" index="0" allow="aircraft" speed="5.14" length="16.86" width="15.00" shape="418.00,-276.58 422.88,-276.37 426.09,-277.86 427.62,-281.05 427.49,-285.94"/>
@@ -5357,10 +5400,10 @@
         <lane id=":423_0_0" index="0" allow="aircraft" speed="5.14" length="23.29" width="15.00" shape="422.28,-316.76 421.06,-321.65 419.02,-327.93 416.68,-334.11 414.57,-338.69"/>
     </edge>
     <edge id=":423_1" function="internal">
-        <lane id=":423_1_0" index="0" allow="aircraft" speed="5.14" length="8.70" width="15.00" shape="422.28,-316.76 421.96,-322.28 422.57,-325.40"/>
+        <lane id=":423_1_0" index="0" allow="aircraft" speed="5.14" length="11.13" width="15.00" shape="422.28,-316.76 421.96,-322.28 422.95,-327.35 423.14,-327.74"/>
     </edge>
     <edge id=":423_6" function="internal">
-        <lane id=":423_6_0" index="0" allow="aircraft" speed="5.14" length="12.65" width="15.00" shape="422.57,-325.40 422.95,-327.35 425.23,-331.97 428.82,-336.15"/>
+        <lane id=":423_6_0" index="0" allow="aircraft" speed="5.14" length="10.23" width="15.00" shape="423.14,-327.74 425.23,-331.97 428.82,-336.15"/>
     </edge>
     <edge id=":423_2" function="internal">
         <lane id=":423_2_0" index="0" allow="aircraft" speed="5.14" length="21.36" width="15.00" shape="428.82,-336.15 425.23,-331.97 422.95,-327.35 421.96,-322.28 422.28,-316.76"/>
@@ -5390,10 +5433,10 @@
         <lane id=":425_2_0" index="0" allow="aircraft" speed="5.14" length="23.05" width="15.00" shape="399.43,-377.09 400.13,-372.14 401.68,-365.80 403.64,-359.58 405.59,-354.98"/>
     </edge>
     <edge id=":425_3" function="internal">
-        <lane id=":425_3_0" index="0" allow="aircraft" speed="5.14" length="6.16" width="15.00" shape="399.43,-377.09 398.89,-371.95 398.40,-371.09"/>
+        <lane id=":425_3_0" index="0" allow="aircraft" speed="5.14" length="9.53" width="15.00" shape="399.43,-377.09 398.89,-371.95 396.80,-368.27 396.69,-368.20"/>
     </edge>
     <edge id=":425_6" function="internal">
-        <lane id=":425_6_0" index="0" allow="aircraft" speed="5.14" length="12.71" width="15.00" shape="398.40,-371.09 396.80,-368.27 393.17,-366.07 388.00,-365.33"/>
+        <lane id=":425_6_0" index="0" allow="aircraft" speed="5.14" length="9.33" width="15.00" shape="396.69,-368.20 393.17,-366.07 388.00,-365.33"/>
     </edge>
     <edge id=":425_4" function="internal">
         <lane id=":425_4_0" index="0" allow="aircraft" speed="5.14" length="18.87" width="15.00" shape="388.00,-365.33 393.17,-366.07 396.80,-368.27 398.89,-371.95 399.43,-377.09"/>
@@ -5405,7 +5448,10 @@
         <lane id=":426_0_0" index="0" allow="aircraft" speed="5.14" length="8.78" width="15.00" shape="434.27,-184.27 433.52,-175.52"/>
     </edge>
     <edge id=":426_1" function="internal">
-        <lane id=":426_1_0" index="0" allow="aircraft" speed="5.14" length="6.61" width="15.00" shape="434.27,-184.27 433.88,-182.42 433.00,-181.27 431.65,-180.82 429.81,-181.07"/>
+        <lane id=":426_1_0" index="0" allow="aircraft" speed="5.14" length="3.58" width="15.00" shape="434.27,-184.27 433.88,-182.42 433.00,-181.27 432.77,-181.19"/>
+    </edge>
+    <edge id=":426_6" function="internal">
+        <lane id=":426_6_0" index="0" allow="aircraft" speed="5.14" length="3.03" width="15.00" shape="432.77,-181.19 431.65,-180.82 429.81,-181.07"/>
     </edge>
     <edge id=":426_2" function="internal">
         <lane id=":426_2_0" index="0" allow="aircraft" speed="5.14" length="6.61" width="15.00" shape="429.81,-181.07 431.65,-180.82 433.00,-181.27 433.88,-182.42 434.27,-184.27"/>
@@ -5423,10 +5469,10 @@
         <lane id=":427_0_0" index="0" allow="aircraft" speed="9.00" length="23.09" width="15.00" shape="423.75,-100.69 422.74,-95.79 420.81,-89.54 418.48,-83.43 416.25,-78.95"/>
     </edge>
     <edge id=":427_1" function="internal">
-        <lane id=":427_1_0" index="0" allow="aircraft" speed="5.14" length="7.39" width="15.00" shape="423.75,-100.69 422.49,-95.58 421.26,-93.85"/>
+        <lane id=":427_1_0" index="0" allow="aircraft" speed="5.14" length="13.47" width="15.00" shape="423.75,-100.69 422.49,-95.58 419.88,-91.92 416.63,-90.13"/>
     </edge>
     <edge id=":427_6" function="internal">
-        <lane id=":427_6_0" index="0" allow="aircraft" speed="5.14" length="12.27" width="15.00" shape="421.26,-93.85 419.88,-91.92 415.91,-89.73 410.59,-89.00"/>
+        <lane id=":427_6_0" index="0" allow="aircraft" speed="5.14" length="6.19" width="15.00" shape="416.63,-90.13 415.91,-89.73 410.59,-89.00"/>
     </edge>
     <edge id=":427_2" function="internal">
         <lane id=":427_2_0" index="0" allow="aircraft" speed="5.14" length="19.66" width="15.00" shape="410.59,-89.00 415.91,-89.73 419.88,-91.92 422.49,-95.58 423.75,-100.69"/>
@@ -5456,10 +5502,10 @@
         <lane id=":428_4_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="81.03,-141.67 79.40,-118.11"/>
     </edge>
     <edge id=":428_5" function="internal">
-        <lane id=":428_5_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="81.03,-141.67 79.76,-137.50 78.22,-135.56"/>
+        <lane id=":428_5_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="81.03,-141.67 79.76,-137.50 78.13,-135.44"/>
     </edge>
     <edge id=":428_12" function="internal">
-        <lane id=":428_12_0" index="0" allow="aircraft" speed="9.00" length="11.34" width="15.00" shape="78.22,-135.56 76.82,-133.80 72.87,-131.20 68.60,-130.31"/>
+        <lane id=":428_12_0" index="0" allow="aircraft" speed="9.00" length="11.19" width="15.00" shape="78.13,-135.44 76.82,-133.80 72.87,-131.20 68.60,-130.31"/>
     </edge>
     <edge id=":428_6" function="internal">
         <lane id=":428_6_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="68.60,-130.31 73.83,-130.84 77.64,-132.91 80.04,-136.52 81.03,-141.67"/>
@@ -5477,10 +5523,10 @@
         <lane id=":428_10_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="79.40,-118.11 81.03,-141.67"/>
     </edge>
     <edge id=":428_11" function="internal">
-        <lane id=":428_11_0" index="0" allow="aircraft" speed="9.00" length="4.45" width="15.00" shape="79.40,-118.11 80.08,-122.51"/>
+        <lane id=":428_11_0" index="0" allow="aircraft" speed="9.00" length="4.30" width="15.00" shape="79.40,-118.11 80.05,-122.35"/>
     </edge>
     <edge id=":428_13" function="internal">
-        <lane id=":428_13_0" index="0" allow="aircraft" speed="9.00" length="18.77" width="15.00" shape="80.08,-122.51 80.16,-123.08 81.53,-129.52 83.16,-135.90 84.68,-140.69"/>
+        <lane id=":428_13_0" index="0" allow="aircraft" speed="9.00" length="18.93" width="15.00" shape="80.05,-122.35 80.16,-123.08 81.53,-129.52 83.16,-135.90 84.68,-140.69"/>
     </edge>
     <edge id=":429_0" function="internal">
         <lane id=":429_0_0" index="0" allow="aircraft" speed="9.00" length="10.19" width="15.00" shape="83.88,-209.93 83.86,-212.93 83.74,-215.02 83.40,-217.09 82.76,-220.02"/>
@@ -5489,7 +5535,10 @@
         <lane id=":429_1_0" index="0" allow="aircraft" speed="12.86" length="10.29" width="15.00" shape="83.88,-209.93 84.27,-220.22"/>
     </edge>
     <edge id=":429_2" function="internal">
-        <lane id=":429_2_0" index="0" allow="aircraft" speed="8.11" length="8.76" width="15.00" shape="83.88,-209.93 84.18,-212.28 85.10,-214.13 86.62,-215.48 88.76,-216.32"/>
+        <lane id=":429_2_0" index="0" allow="aircraft" speed="8.11" length="1.29" width="15.00" shape="83.88,-209.93 84.05,-211.21"/>
+    </edge>
+    <edge id=":429_12" function="internal">
+        <lane id=":429_12_0" index="0" allow="aircraft" speed="8.11" length="7.47" width="15.00" shape="84.05,-211.21 84.18,-212.28 85.10,-214.13 86.62,-215.48 88.76,-216.32"/>
     </edge>
     <edge id=":429_3" function="internal">
         <lane id=":429_3_0" index="0" allow="aircraft" speed="8.11" length="8.76" width="15.00" shape="88.76,-216.32 86.62,-215.48 85.10,-214.13 84.18,-212.28 83.88,-209.93"/>
@@ -5507,7 +5556,10 @@
         <lane id=":429_7_0" index="0" allow="aircraft" speed="12.86" length="10.29" width="15.00" shape="84.27,-220.22 83.88,-209.93"/>
     </edge>
     <edge id=":429_8" function="internal">
-        <lane id=":429_8_0" index="0" allow="aircraft" speed="5.65" length="5.29" width="15.00" shape="84.27,-220.22 84.03,-218.30 83.70,-217.62 83.27,-218.20 82.76,-220.02"/>
+        <lane id=":429_8_0" index="0" allow="aircraft" speed="5.65" length="3.40" width="15.00" shape="84.27,-220.22 84.03,-218.30 83.70,-217.62 83.27,-218.20"/>
+    </edge>
+    <edge id=":429_13" function="internal">
+        <lane id=":429_13_0" index="0" allow="aircraft" speed="5.65" length="1.89" width="15.00" shape="83.27,-218.20 82.76,-220.02"/>
     </edge>
     <edge id=":429_9" function="internal">
         <lane id=":429_9_0" index="0" allow="aircraft" speed="5.65" length="5.29" width="15.00" shape="82.76,-220.02 83.27,-218.20 83.70,-217.62 84.03,-218.30 84.27,-220.22"/>
@@ -5537,10 +5589,10 @@
         <lane id=":430_4_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="89.04,-286.31 87.53,-262.71"/>
     </edge>
     <edge id=":430_5" function="internal">
-        <lane id=":430_5_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="89.04,-286.31 87.76,-282.14 86.21,-280.21"/>
+        <lane id=":430_5_0" index="0" allow="aircraft" speed="9.00" length="6.99" width="15.00" shape="89.04,-286.31 87.76,-282.14 86.11,-280.09"/>
     </edge>
     <edge id=":430_12" function="internal">
-        <lane id=":430_12_0" index="0" allow="aircraft" speed="9.00" length="11.35" width="15.00" shape="86.21,-280.21 84.80,-278.45 80.84,-275.85 76.56,-274.97"/>
+        <lane id=":430_12_0" index="0" allow="aircraft" speed="9.00" length="11.20" width="15.00" shape="86.11,-280.09 84.80,-278.45 80.84,-275.85 76.56,-274.97"/>
     </edge>
     <edge id=":430_6" function="internal">
         <lane id=":430_6_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="76.56,-274.97 81.79,-275.49 85.62,-277.56 88.03,-281.16 89.04,-286.31"/>
@@ -5558,10 +5610,10 @@
         <lane id=":430_10_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="87.53,-262.71 89.04,-286.31"/>
     </edge>
     <edge id=":430_11" function="internal">
-        <lane id=":430_11_0" index="0" allow="aircraft" speed="9.00" length="3.23" width="15.00" shape="87.53,-262.71 87.95,-265.91"/>
+        <lane id=":430_11_0" index="0" allow="aircraft" speed="9.00" length="4.50" width="15.00" shape="87.53,-262.71 88.12,-267.18"/>
     </edge>
     <edge id=":430_13" function="internal">
-        <lane id=":430_13_0" index="0" allow="aircraft" speed="9.00" length="20.02" width="15.00" shape="87.95,-265.91 88.19,-267.70 89.41,-274.18 90.85,-280.61 92.22,-285.46"/>
+        <lane id=":430_13_0" index="0" allow="aircraft" speed="9.00" length="18.75" width="15.00" shape="88.12,-267.18 88.19,-267.70 89.41,-274.18 90.85,-280.61 92.22,-285.46"/>
     </edge>
     <edge id=":431_0" function="internal">
         <lane id=":431_0_0" index="0" allow="aircraft" speed="9.00" length="9.53" width="15.00" shape="86.60,-325.69 85.09,-327.64 83.28,-329.06 81.16,-329.97 78.73,-330.35"/>
@@ -5627,22 +5679,22 @@
         <lane id=":432_14_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="-236.87,-382.85 -236.84,-358.96"/>
     </edge>
     <edge id=":432_15" function="internal">
-        <lane id=":432_15_0" index="0" allow="aircraft" speed="9.00" length="1.35" width="15.00" shape="-236.87,-382.85 -237.19,-381.53"/>
+        <lane id=":432_15_0" index="0" allow="aircraft" speed="9.00" length="8.21" width="15.00" shape="-236.87,-382.85 -237.88,-378.63 -240.13,-375.48"/>
     </edge>
     <edge id=":432_16" function="internal">
-        <lane id=":432_16_0" index="0" allow="aircraft" speed="7.24" length="1.37" width="15.00" shape="-236.87,-382.85 -237.39,-381.58"/>
+        <lane id=":432_16_0" index="0" allow="aircraft" speed="7.24" length="6.33" width="15.00" shape="-236.87,-382.85 -237.87,-380.40 -240.33,-378.44 -240.85,-378.28"/>
     </edge>
     <edge id=":432_17" function="internal">
-        <lane id=":432_17_0" index="0" allow="aircraft" speed="7.05" length="1.38" width="15.00" shape="-236.87,-382.85 -237.41,-381.58"/>
+        <lane id=":432_17_0" index="0" allow="aircraft" speed="7.05" length="6.19" width="15.00" shape="-236.87,-382.85 -237.84,-380.55 -240.21,-378.75 -240.90,-378.55"/>
     </edge>
     <edge id=":432_42" function="internal">
-        <lane id=":432_42_0" index="0" allow="aircraft" speed="9.00" length="16.79" width="15.00" shape="-237.19,-381.53 -237.88,-378.63 -240.63,-374.78 -244.44,-371.99 -248.65,-370.91"/>
+        <lane id=":432_42_0" index="0" allow="aircraft" speed="9.00" length="9.93" width="15.00" shape="-240.13,-375.48 -240.63,-374.78 -244.44,-371.99 -248.65,-370.91"/>
     </edge>
     <edge id=":432_43" function="internal">
-        <lane id=":432_43_0" index="0" allow="aircraft" speed="7.24" length="10.13" width="15.00" shape="-237.39,-381.58 -237.87,-380.40 -240.33,-378.44 -243.30,-377.51 -245.83,-378.13"/>
+        <lane id=":432_43_0" index="0" allow="aircraft" speed="7.24" length="5.17" width="15.00" shape="-240.85,-378.28 -243.30,-377.51 -245.83,-378.13"/>
     </edge>
     <edge id=":432_44" function="internal">
-        <lane id=":432_44_0" index="0" allow="aircraft" speed="7.05" length="9.46" width="15.00" shape="-237.41,-381.58 -237.84,-380.55 -240.21,-378.75 -243.03,-377.93 -245.36,-378.59"/>
+        <lane id=":432_44_0" index="0" allow="aircraft" speed="7.05" length="4.64" width="15.00" shape="-240.90,-378.55 -243.03,-377.93 -245.36,-378.59"/>
     </edge>
     <edge id=":432_18" function="internal">
         <lane id=":432_18_0" index="0" allow="aircraft" speed="7.77" length="14.84" width="15.00" shape="-245.36,-378.59 -241.57,-375.98 -238.88,-375.82 -237.32,-378.11 -236.87,-382.85"/>
@@ -5711,16 +5763,16 @@
         <lane id=":432_39_0" index="0" allow="aircraft" speed="12.86" length="23.89" width="15.00" shape="-236.84,-358.96 -236.87,-382.85"/>
     </edge>
     <edge id=":432_40" function="internal">
-        <lane id=":432_40_0" index="0" allow="aircraft" speed="9.00" length="6.67" width="15.00" shape="-236.84,-358.96 -236.09,-363.82 -235.59,-365.50"/>
+        <lane id=":432_40_0" index="0" allow="aircraft" speed="9.00" length="4.41" width="15.00" shape="-236.84,-358.96 -236.17,-363.32"/>
     </edge>
     <edge id=":432_41" function="internal">
-        <lane id=":432_41_0" index="0" allow="aircraft" speed="9.00" length="6.46" width="15.00" shape="-236.84,-358.96 -235.70,-363.08 -234.37,-364.81"/>
+        <lane id=":432_41_0" index="0" allow="aircraft" speed="9.00" length="9.76" width="15.00" shape="-236.84,-358.96 -235.70,-363.08 -232.86,-366.77 -232.17,-367.23"/>
     </edge>
     <edge id=":432_45" function="internal">
-        <lane id=":432_45_0" index="0" allow="aircraft" speed="9.00" length="15.91" width="15.00" shape="-235.59,-365.50 -234.28,-369.94 -231.91,-375.86 -229.47,-380.12"/>
+        <lane id=":432_45_0" index="0" allow="aircraft" speed="9.00" length="18.18" width="15.00" shape="-236.17,-363.32 -236.09,-363.82 -234.28,-369.94 -231.91,-375.86 -229.47,-380.12"/>
     </edge>
     <edge id=":432_46" function="internal">
-        <lane id=":432_46_0" index="0" allow="aircraft" speed="9.00" length="11.37" width="15.00" shape="-234.37,-364.81 -232.86,-366.77 -229.01,-369.36 -224.84,-370.21"/>
+        <lane id=":432_46_0" index="0" allow="aircraft" speed="9.00" length="8.07" width="15.00" shape="-232.17,-367.23 -229.01,-369.36 -224.84,-370.21"/>
     </edge>
     <edge id=":433_0" function="internal">
         <lane id=":433_0_0" index="0" allow="aircraft" speed="9.00" length="18.79" width="15.00" shape="-226.17,-299.49 -231.31,-299.18 -235.11,-297.29 -237.58,-293.83 -238.70,-288.80"/>
@@ -5753,13 +5805,13 @@
         <lane id=":433_9_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-237.60,-312.25 -238.70,-288.80"/>
     </edge>
     <edge id=":433_10" function="internal">
-        <lane id=":433_10_0" index="0" allow="aircraft" speed="9.00" length="6.57" width="15.00" shape="-237.60,-312.25 -238.42,-307.11 -239.15,-305.95"/>
+        <lane id=":433_10_0" index="0" allow="aircraft" speed="9.00" length="1.18" width="15.00" shape="-237.60,-312.25 -237.78,-311.08"/>
     </edge>
     <edge id=":433_11" function="internal">
         <lane id=":433_11_0" index="0" allow="aircraft" speed="6.59" length="11.85" width="15.00" shape="-237.60,-312.25 -237.68,-307.82 -237.74,-306.35 -237.78,-307.85 -237.79,-312.30"/>
     </edge>
     <edge id=":433_20" function="internal">
-        <lane id=":433_20_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-239.15,-305.95 -240.67,-303.52 -244.38,-301.46 -249.52,-300.95"/>
+        <lane id=":433_20_0" index="0" allow="aircraft" speed="9.00" length="17.67" width="15.00" shape="-237.78,-311.08 -238.42,-307.11 -240.67,-303.52 -244.38,-301.46 -249.52,-300.95"/>
     </edge>
     <edge id=":433_12" function="internal">
         <lane id=":433_12_0" index="0" allow="aircraft" speed="5.14" length="18.80" width="15.00" shape="-249.52,-300.95 -244.39,-301.47 -240.72,-303.53 -238.52,-307.14 -237.79,-312.30"/>
@@ -5783,10 +5835,10 @@
         <lane id=":433_18_0" index="0" allow="aircraft" speed="12.86" length="23.47" width="15.00" shape="-238.70,-288.80 -237.60,-312.25"/>
     </edge>
     <edge id=":433_19" function="internal">
-        <lane id=":433_19_0" index="0" allow="aircraft" speed="9.00" length="6.51" width="15.00" shape="-238.70,-288.80 -237.58,-293.83 -236.79,-294.94"/>
+        <lane id=":433_19_0" index="0" allow="aircraft" speed="9.00" length="11.12" width="15.00" shape="-238.70,-288.80 -237.58,-293.83 -235.11,-297.29 -233.57,-298.06"/>
     </edge>
     <edge id=":433_21" function="internal">
-        <lane id=":433_21_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-236.79,-294.94 -235.11,-297.29 -231.31,-299.18 -226.17,-299.49"/>
+        <lane id=":433_21_0" index="0" allow="aircraft" speed="9.00" length="7.67" width="15.00" shape="-233.57,-298.06 -231.31,-299.18 -226.17,-299.49"/>
     </edge>
     <edge id=":434_0" function="internal">
         <lane id=":434_0_0" index="0" allow="aircraft" speed="9.00" length="18.84" width="15.00" shape="-231.72,-227.15 -236.88,-226.82 -240.62,-224.89 -242.94,-221.34 -243.83,-216.20"/>
@@ -5822,10 +5874,10 @@
         <lane id=":434_10_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-242.55,-239.85 -243.83,-216.20"/>
     </edge>
     <edge id=":434_11" function="internal">
-        <lane id=":434_11_0" index="0" allow="aircraft" speed="9.00" length="6.89" width="15.00" shape="-242.55,-239.85 -243.69,-234.74 -244.64,-233.39"/>
+        <lane id=":434_11_0" index="0" allow="aircraft" speed="9.00" length="11.39" width="15.00" shape="-242.55,-239.85 -243.69,-234.74 -246.20,-231.17 -247.78,-230.34"/>
     </edge>
     <edge id=":434_20" function="internal">
-        <lane id=":434_20_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="-244.64,-233.39 -246.20,-231.17 -250.08,-229.13 -255.33,-228.63"/>
+        <lane id=":434_20_0" index="0" allow="aircraft" speed="9.00" length="7.87" width="15.00" shape="-247.78,-230.34 -250.08,-229.13 -255.33,-228.63"/>
     </edge>
     <edge id=":434_12" function="internal">
         <lane id=":434_12_0" index="0" allow="aircraft" speed="9.00" length="19.25" width="15.00" shape="-255.33,-228.63 -250.08,-229.13 -246.20,-231.17 -243.69,-234.74 -242.55,-239.85"/>
@@ -5849,10 +5901,10 @@
         <lane id=":434_18_0" index="0" allow="aircraft" speed="9.00" length="23.67" width="15.00" shape="-243.83,-216.20 -242.44,-239.83"/>
     </edge>
     <edge id=":434_19" function="internal">
-        <lane id=":434_19_0" index="0" allow="aircraft" speed="9.00" length="6.54" width="15.00" shape="-243.83,-216.20 -242.94,-221.34 -242.22,-222.45"/>
+        <lane id=":434_19_0" index="0" allow="aircraft" speed="9.00" length="11.65" width="15.00" shape="-243.83,-216.20 -242.94,-221.34 -240.62,-224.89 -238.68,-225.90"/>
     </edge>
     <edge id=":434_21" function="internal">
-        <lane id=":434_21_0" index="0" allow="aircraft" speed="9.00" length="12.29" width="15.00" shape="-242.22,-222.45 -240.62,-224.89 -236.88,-226.82 -231.72,-227.15"/>
+        <lane id=":434_21_0" index="0" allow="aircraft" speed="9.00" length="7.19" width="15.00" shape="-238.68,-225.90 -236.88,-226.82 -231.72,-227.15"/>
     </edge>
     <edge id=":435_0" function="internal">
         <lane id=":435_0_0" index="0" allow="aircraft" speed="10.04" length="18.84" width="15.00" shape="2351.62,-1177.61 2347.72,-1180.97 2343.67,-1182.30 2339.46,-1181.59 2335.09,-1178.85"/>
@@ -5864,10 +5916,10 @@
         <lane id=":435_2_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2336.32,-1195.10 2351.62,-1177.61"/>
     </edge>
     <edge id=":435_3" function="internal">
-        <lane id=":435_3_0" index="0" allow="aircraft" speed="9.90" length="6.39" width="15.00" shape="2336.32,-1195.10 2339.12,-1190.81 2339.34,-1189.56"/>
+        <lane id=":435_3_0" index="0" allow="aircraft" speed="9.90" length="11.25" width="15.00" shape="2336.32,-1195.10 2339.12,-1190.81 2339.84,-1186.67 2339.23,-1184.84"/>
     </edge>
     <edge id=":435_6" function="internal">
-        <lane id=":435_6_0" index="0" allow="aircraft" speed="9.90" length="12.26" width="15.00" shape="2339.34,-1189.56 2339.84,-1186.67 2338.50,-1182.68 2335.09,-1178.85"/>
+        <lane id=":435_6_0" index="0" allow="aircraft" speed="9.90" length="7.41" width="15.00" shape="2339.23,-1184.84 2338.50,-1182.68 2335.09,-1178.85"/>
     </edge>
     <edge id=":435_4" function="internal">
         <lane id=":435_4_0" index="0" allow="aircraft" speed="9.90" length="18.66" width="15.00" shape="2335.09,-1178.85 2338.50,-1182.68 2339.84,-1186.67 2339.12,-1190.81 2336.32,-1195.10"/>
@@ -5879,10 +5931,10 @@
         <lane id=":436_0_0" index="0" allow="aircraft" speed="12.86" length="23.23" width="15.00" shape="2211.87,-1337.17 2196.49,-1354.59"/>
     </edge>
     <edge id=":436_1" function="internal">
-        <lane id=":436_1_0" index="0" allow="aircraft" speed="9.00" length="6.52" width="15.00" shape="2211.87,-1337.17 2209.06,-1341.48 2208.81,-1342.84"/>
+        <lane id=":436_1_0" index="0" allow="aircraft" speed="9.00" length="11.27" width="15.00" shape="2211.87,-1337.17 2209.06,-1341.48 2208.29,-1345.65 2208.86,-1347.45"/>
     </edge>
     <edge id=":436_6" function="internal">
-        <lane id=":436_6_0" index="0" allow="aircraft" speed="9.00" length="12.25" width="15.00" shape="2208.81,-1342.84 2208.29,-1345.65 2209.57,-1349.71 2212.89,-1353.63"/>
+        <lane id=":436_6_0" index="0" allow="aircraft" speed="9.00" length="7.50" width="15.00" shape="2208.86,-1347.45 2209.57,-1349.71 2212.89,-1353.63"/>
     </edge>
     <edge id=":436_2" function="internal">
         <lane id=":436_2_0" index="0" allow="aircraft" speed="9.00" length="18.77" width="15.00" shape="2212.89,-1353.63 2209.57,-1349.71 2208.29,-1345.65 2209.06,-1341.48 2211.87,-1337.17"/>
@@ -5900,10 +5952,10 @@
         <lane id=":437_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="2160.79,-1394.75 2145.42,-1412.16"/>
     </edge>
     <edge id=":437_1" function="internal">
-        <lane id=":437_1_0" index="0" allow="aircraft" speed="9.00" length="6.86" width="15.00" shape="2160.79,-1394.75 2157.92,-1399.07 2157.58,-1400.71"/>
+        <lane id=":437_1_0" index="0" allow="aircraft" speed="9.00" length="11.46" width="15.00" shape="2160.79,-1394.75 2157.92,-1399.07 2157.03,-1403.34 2157.50,-1405.19"/>
     </edge>
     <edge id=":437_6" function="internal">
-        <lane id=":437_6_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="2157.58,-1400.71 2157.03,-1403.34 2158.11,-1407.56 2161.16,-1411.74"/>
+        <lane id=":437_6_0" index="0" allow="aircraft" speed="9.00" length="7.62" width="15.00" shape="2157.50,-1405.19 2158.11,-1407.56 2161.16,-1411.74"/>
     </edge>
     <edge id=":437_2" function="internal">
         <lane id=":437_2_0" index="0" allow="aircraft" speed="9.00" length="19.08" width="15.00" shape="2161.16,-1411.74 2158.11,-1407.56 2157.03,-1403.34 2157.92,-1399.07 2160.79,-1394.75"/>
@@ -5921,10 +5973,10 @@
         <lane id=":438_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="2111.88,-1450.36 2096.59,-1467.86"/>
     </edge>
     <edge id=":438_1" function="internal">
-        <lane id=":438_1_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="2111.88,-1450.36 2109.03,-1454.71 2108.66,-1456.44"/>
+        <lane id=":438_1_0" index="0" allow="aircraft" speed="9.00" length="11.51" width="15.00" shape="2111.88,-1450.36 2109.03,-1454.71 2108.13,-1459.01 2108.58,-1460.86"/>
     </edge>
     <edge id=":438_6" function="internal">
-        <lane id=":438_6_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="2108.66,-1456.44 2108.13,-1459.01 2109.18,-1463.29 2112.18,-1467.52"/>
+        <lane id=":438_6_0" index="0" allow="aircraft" speed="9.00" length="7.69" width="15.00" shape="2108.58,-1460.86 2109.18,-1463.29 2112.18,-1467.52"/>
     </edge>
     <edge id=":438_2" function="internal">
         <lane id=":438_2_0" index="0" allow="aircraft" speed="9.00" length="19.19" width="15.00" shape="2112.18,-1467.52 2109.18,-1463.29 2108.13,-1459.01 2109.03,-1454.71 2111.88,-1450.36"/>
@@ -5942,10 +5994,10 @@
         <lane id=":439_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="2061.84,-1507.83 2046.64,-1525.42"/>
     </edge>
     <edge id=":439_1" function="internal">
-        <lane id=":439_1_0" index="0" allow="aircraft" speed="9.00" length="7.32" width="15.00" shape="2061.84,-1507.83 2058.96,-1512.23 2058.51,-1514.25"/>
+        <lane id=":439_1_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="2061.84,-1507.83 2058.96,-1512.23 2057.98,-1516.64 2058.35,-1518.50"/>
     </edge>
     <edge id=":439_6" function="internal">
-        <lane id=":439_6_0" index="0" allow="aircraft" speed="9.00" length="12.24" width="15.00" shape="2058.51,-1514.25 2057.98,-1516.64 2058.88,-1521.08 2061.66,-1525.54"/>
+        <lane id=":439_6_0" index="0" allow="aircraft" speed="9.00" length="7.90" width="15.00" shape="2058.35,-1518.50 2058.88,-1521.08 2061.66,-1525.54"/>
     </edge>
     <edge id=":439_2" function="internal">
         <lane id=":439_2_0" index="0" allow="aircraft" speed="9.00" length="19.56" width="15.00" shape="2061.66,-1525.54 2058.88,-1521.08 2057.98,-1516.64 2058.96,-1512.23 2061.84,-1507.83"/>
@@ -5966,10 +6018,10 @@
         <lane id=":440_0_0" index="0" allow="aircraft" speed="12.86" length="23.27" width="15.00" shape="2006.10,-1572.71 1991.13,-1590.52"/>
     </edge>
     <edge id=":440_1" function="internal">
-        <lane id=":440_1_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="2006.10,-1572.71 2003.29,-1577.09 2002.95,-1578.83"/>
+        <lane id=":440_1_0" index="0" allow="aircraft" speed="9.00" length="11.57" width="15.00" shape="2006.10,-1572.71 2003.29,-1577.09 2002.44,-1581.40 2002.94,-1583.31"/>
     </edge>
     <edge id=":440_6" function="internal">
-        <lane id=":440_6_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="2002.95,-1578.83 2002.44,-1581.40 2003.55,-1585.66 2006.61,-1589.84"/>
+        <lane id=":440_6_0" index="0" allow="aircraft" speed="9.00" length="7.61" width="15.00" shape="2002.94,-1583.31 2003.55,-1585.66 2006.61,-1589.84"/>
     </edge>
     <edge id=":440_2" function="internal">
         <lane id=":440_2_0" index="0" allow="aircraft" speed="9.00" length="19.18" width="15.00" shape="2006.61,-1589.84 2003.55,-1585.66 2002.44,-1581.40 2003.29,-1577.09 2006.10,-1572.71"/>
@@ -5987,10 +6039,10 @@
         <lane id=":443_0_0" index="0" allow="aircraft" speed="9.00" length="23.67" width="15.00" shape="431.62,-1976.11 411.87,-1989.15"/>
     </edge>
     <edge id=":443_1" function="internal">
-        <lane id=":443_1_0" index="0" allow="aircraft" speed="5.14" length="6.92" width="15.00" shape="431.62,-1976.11 427.64,-1979.54 426.89,-1981.03"/>
+        <lane id=":443_1_0" index="0" allow="aircraft" speed="5.14" length="11.70" width="15.00" shape="431.62,-1976.11 427.64,-1979.54 425.68,-1983.44 425.71,-1985.52"/>
     </edge>
     <edge id=":443_6" function="internal">
-        <lane id=":443_6_0" index="0" allow="aircraft" speed="5.14" length="12.36" width="15.00" shape="426.89,-1981.03 425.68,-1983.44 425.75,-1987.82 427.85,-1992.66"/>
+        <lane id=":443_6_0" index="0" allow="aircraft" speed="5.14" length="7.57" width="15.00" shape="425.71,-1985.52 425.75,-1987.82 427.85,-1992.66"/>
     </edge>
     <edge id=":443_2" function="internal">
         <lane id=":443_2_0" index="0" allow="aircraft" speed="5.14" length="19.28" width="15.00" shape="427.85,-1992.66 425.75,-1987.82 425.68,-1983.44 427.64,-1979.54 431.62,-1976.11"/>
@@ -6008,13 +6060,16 @@
         <lane id=":444_0_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="368.82,-2018.51 348.78,-2031.25"/>
     </edge>
     <edge id=":444_1" function="internal">
-        <lane id=":444_1_0" index="0" allow="aircraft" speed="9.00" length="7.17" width="15.00" shape="368.82,-2018.51 364.93,-2022.07 364.11,-2023.78"/>
+        <lane id=":444_1_0" index="0" allow="aircraft" speed="9.00" length="0.61" width="15.00" shape="368.82,-2018.51 368.37,-2018.93"/>
     </edge>
     <edge id=":444_2" function="internal">
-        <lane id=":444_2_0" index="0" allow="aircraft" speed="6.59" length="11.82" width="15.00" shape="368.82,-2018.51 365.18,-2021.02 364.00,-2021.88 365.27,-2021.10 369.00,-2018.69"/>
+        <lane id=":444_2_0" index="0" allow="aircraft" speed="6.59" length="0.41" width="15.00" shape="368.82,-2018.51 368.49,-2018.74"/>
     </edge>
     <edge id=":444_12" function="internal">
-        <lane id=":444_12_0" index="0" allow="aircraft" speed="9.00" length="12.42" width="15.00" shape="364.11,-2023.78 362.99,-2026.10 363.01,-2030.60 364.99,-2035.57"/>
+        <lane id=":444_12_0" index="0" allow="aircraft" speed="9.00" length="18.98" width="15.00" shape="368.37,-2018.93 364.93,-2022.07 362.99,-2026.10 363.01,-2030.60 364.99,-2035.57"/>
+    </edge>
+    <edge id=":444_13" function="internal">
+        <lane id=":444_13_0" index="0" allow="aircraft" speed="6.59" length="11.41" width="15.00" shape="368.49,-2018.74 365.18,-2021.02 364.00,-2021.88 365.27,-2021.10 369.00,-2018.69"/>
     </edge>
     <edge id=":444_3" function="internal">
         <lane id=":444_3_0" index="0" allow="aircraft" speed="5.14" length="19.53" width="15.00" shape="364.99,-2035.57 363.02,-2030.61 363.04,-2026.15 365.03,-2022.17 369.00,-2018.69"/>
@@ -6059,10 +6114,10 @@
         <lane id=":445_4_0" index="0" allow="aircraft" speed="12.86" length="23.90" width="15.00" shape="303.44,-2058.02 282.94,-2070.31"/>
     </edge>
     <edge id=":445_5" function="internal">
-        <lane id=":445_5_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="303.44,-2058.02 299.31,-2061.33 298.51,-2062.80"/>
+        <lane id=":445_5_0" index="0" allow="aircraft" speed="9.00" length="11.73" width="15.00" shape="303.44,-2058.02 299.31,-2061.33 297.22,-2065.18 297.19,-2067.23"/>
     </edge>
     <edge id=":445_12" function="internal">
-        <lane id=":445_12_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="298.51,-2062.80 297.22,-2065.18 297.17,-2069.55 299.16,-2074.47"/>
+        <lane id=":445_12_0" index="0" allow="aircraft" speed="9.00" length="7.62" width="15.00" shape="297.19,-2067.23 297.17,-2069.55 299.16,-2074.47"/>
     </edge>
     <edge id=":445_6" function="internal">
         <lane id=":445_6_0" index="0" allow="aircraft" speed="9.00" length="19.35" width="15.00" shape="299.16,-2074.47 297.17,-2069.55 297.22,-2065.18 299.31,-2061.33 303.44,-2058.02"/>
@@ -6098,10 +6153,10 @@
         <lane id=":446_4_0" index="0" allow="aircraft" speed="12.86" length="23.91" width="15.00" shape="236.24,-2098.71 215.64,-2110.84"/>
     </edge>
     <edge id=":446_5" function="internal">
-        <lane id=":446_5_0" index="0" allow="aircraft" speed="9.00" length="7.05" width="15.00" shape="236.24,-2098.71 232.15,-2102.07 231.32,-2103.62"/>
+        <lane id=":446_5_0" index="0" allow="aircraft" speed="9.00" length="11.60" width="15.00" shape="236.24,-2098.71 232.15,-2102.07 230.07,-2105.97 230.03,-2107.86"/>
     </edge>
     <edge id=":446_12" function="internal">
-        <lane id=":446_12_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="231.32,-2103.62 230.07,-2105.97 229.99,-2110.39 231.93,-2115.33"/>
+        <lane id=":446_12_0" index="0" allow="aircraft" speed="9.00" length="7.84" width="15.00" shape="230.03,-2107.86 229.99,-2110.39 231.93,-2115.33"/>
     </edge>
     <edge id=":446_6" function="internal">
         <lane id=":446_6_0" index="0" allow="aircraft" speed="9.00" length="19.44" width="15.00" shape="231.93,-2115.33 229.99,-2110.39 230.07,-2105.97 232.15,-2102.07 236.24,-2098.71"/>
@@ -6137,10 +6192,10 @@
         <lane id=":447_4_0" index="0" allow="aircraft" speed="12.86" length="23.98" width="15.00" shape="164.83,-2139.78 144.01,-2151.68"/>
     </edge>
     <edge id=":447_5" function="internal">
-        <lane id=":447_5_0" index="0" allow="aircraft" speed="9.00" length="6.79" width="15.00" shape="164.83,-2139.78 160.66,-2143.01 159.93,-2144.34"/>
+        <lane id=":447_5_0" index="0" allow="aircraft" speed="9.00" length="11.64" width="15.00" shape="164.83,-2139.78 160.66,-2143.01 158.56,-2146.79 158.55,-2148.84"/>
     </edge>
     <edge id=":447_12" function="internal">
-        <lane id=":447_12_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="159.93,-2144.34 158.56,-2146.79 158.54,-2151.09 160.59,-2155.94"/>
+        <lane id=":447_12_0" index="0" allow="aircraft" speed="9.00" length="7.52" width="15.00" shape="158.55,-2148.84 158.54,-2151.09 160.59,-2155.94"/>
     </edge>
     <edge id=":447_6" function="internal">
         <lane id=":447_6_0" index="0" allow="aircraft" speed="9.00" length="19.16" width="15.00" shape="160.59,-2155.94 158.54,-2151.09 158.56,-2146.79 160.66,-2143.01 164.83,-2139.78"/>
@@ -6176,10 +6231,10 @@
         <lane id=":448_4_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="103.42,-2174.98 98.93,-2177.43 92.95,-2180.56 86.92,-2183.60 82.32,-2185.82"/>
     </edge>
     <edge id=":448_5" function="internal">
-        <lane id=":448_5_0" index="0" allow="aircraft" speed="9.00" length="7.07" width="15.00" shape="103.42,-2174.98 99.21,-2178.25 98.34,-2179.75"/>
+        <lane id=":448_5_0" index="0" allow="aircraft" speed="9.00" length="11.39" width="15.00" shape="103.42,-2174.98 99.21,-2178.25 96.99,-2182.09 96.91,-2183.71"/>
     </edge>
     <edge id=":448_12" function="internal">
-        <lane id=":448_12_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="98.34,-2179.75 96.99,-2182.09 96.77,-2186.50 98.54,-2191.47"/>
+        <lane id=":448_12_0" index="0" allow="aircraft" speed="9.00" length="8.07" width="15.00" shape="96.91,-2183.71 96.77,-2186.50 98.54,-2191.47"/>
     </edge>
     <edge id=":448_6" function="internal">
         <lane id=":448_6_0" index="0" allow="aircraft" speed="9.00" length="19.46" width="15.00" shape="98.54,-2191.47 96.77,-2186.50 96.99,-2182.09 99.21,-2178.25 103.42,-2174.98"/>
@@ -6215,10 +6270,10 @@
         <lane id=":449_4_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="26.38,-2211.32 21.73,-2213.26 15.56,-2215.61 9.35,-2217.84 4.55,-2219.39"/>
     </edge>
     <edge id=":449_5" function="internal">
-        <lane id=":449_5_0" index="0" allow="aircraft" speed="9.00" length="6.12" width="15.00" shape="26.38,-2211.32 22.07,-2214.10 21.54,-2214.93"/>
+        <lane id=":449_5_0" index="0" allow="aircraft" speed="9.00" length="10.66" width="15.00" shape="26.38,-2211.32 22.07,-2214.10 19.84,-2217.58 19.79,-2218.97"/>
     </edge>
     <edge id=":449_12" function="internal">
-        <lane id=":449_12_0" index="0" allow="aircraft" speed="9.00" length="12.54" width="15.00" shape="21.54,-2214.93 19.84,-2217.58 19.68,-2221.74 21.59,-2226.61"/>
+        <lane id=":449_12_0" index="0" allow="aircraft" speed="9.00" length="8.00" width="15.00" shape="19.79,-2218.97 19.68,-2221.74 21.59,-2226.61"/>
     </edge>
     <edge id=":449_6" function="internal">
         <lane id=":449_6_0" index="0" allow="aircraft" speed="9.00" length="18.66" width="15.00" shape="21.59,-2226.61 19.68,-2221.74 19.84,-2217.58 22.07,-2214.10 26.38,-2211.32"/>
@@ -6248,10 +6303,10 @@
         <lane id=":450_1_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1088.99,-219.87 1065.38,-218.42"/>
     </edge>
     <edge id=":450_2" function="internal">
-        <lane id=":450_2_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="1088.99,-219.87 1083.78,-220.09 1082.31,-220.77"/>
+        <lane id=":450_2_0" index="0" allow="aircraft" speed="9.00" length="11.80" width="15.00" shape="1088.99,-219.87 1083.78,-220.09 1079.85,-221.91 1078.46,-223.69"/>
     </edge>
     <edge id=":450_12" function="internal">
-        <lane id=":450_12_0" index="0" allow="aircraft" speed="9.00" length="12.22" width="15.00" shape="1082.31,-220.77 1079.85,-221.91 1077.20,-225.32 1075.81,-230.32"/>
+        <lane id=":450_12_0" index="0" allow="aircraft" speed="9.00" length="7.25" width="15.00" shape="1078.46,-223.69 1077.20,-225.32 1075.81,-230.32"/>
     </edge>
     <edge id=":450_3" function="internal">
         <lane id=":450_3_0" index="0" allow="aircraft" speed="9.00" length="19.06" width="15.00" shape="1075.81,-230.32 1077.20,-225.32 1079.85,-221.91 1083.78,-220.09 1088.99,-219.87"/>
@@ -6269,7 +6324,10 @@
         <lane id=":450_7_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="1065.38,-218.42 1088.99,-219.87"/>
     </edge>
     <edge id=":450_8" function="internal">
-        <lane id=":450_8_0" index="0" allow="aircraft" speed="6.64" length="11.88" width="15.00" shape="1065.38,-218.42 1069.87,-218.46 1071.42,-218.28 1070.02,-217.88 1065.69,-217.27"/>
+        <lane id=":450_8_0" index="0" allow="aircraft" speed="6.64" length="4.26" width="15.00" shape="1065.38,-218.42 1069.64,-218.46"/>
+    </edge>
+    <edge id=":450_13" function="internal">
+        <lane id=":450_13_0" index="0" allow="aircraft" speed="6.64" length="7.62" width="15.00" shape="1069.64,-218.46 1069.87,-218.46 1071.42,-218.28 1070.02,-217.88 1065.69,-217.27"/>
     </edge>
     <edge id=":450_9" function="internal">
         <lane id=":450_9_0" index="0" allow="aircraft" speed="6.64" length="11.88" width="15.00" shape="1065.69,-217.27 1070.02,-217.88 1071.42,-218.28 1069.87,-218.46 1065.38,-218.42"/>
@@ -6287,10 +6345,10 @@
         <lane id=":451_1_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="1015.34,-217.18 991.66,-215.98"/>
     </edge>
     <edge id=":451_2" function="internal">
-        <lane id=":451_2_0" index="0" allow="aircraft" speed="9.00" length="7.26" width="15.00" shape="1015.34,-217.18 1010.91,-218.07 1008.57,-219.51"/>
+        <lane id=":451_2_0" index="0" allow="aircraft" speed="9.00" length="7.42" width="15.00" shape="1015.34,-217.18 1010.91,-218.07 1008.44,-219.60"/>
     </edge>
     <edge id=":451_12" function="internal">
-        <lane id=":451_12_0" index="0" allow="aircraft" speed="9.00" length="11.46" width="15.00" shape="1008.57,-219.51 1006.77,-220.62 1003.60,-224.29 1002.06,-228.52"/>
+        <lane id=":451_12_0" index="0" allow="aircraft" speed="9.00" length="11.30" width="15.00" shape="1008.44,-219.60 1006.77,-220.62 1003.60,-224.29 1002.06,-228.52"/>
     </edge>
     <edge id=":451_3" function="internal">
         <lane id=":451_3_0" index="0" allow="aircraft" speed="9.00" length="19.53" width="15.00" shape="1002.06,-228.52 1003.40,-223.44 1006.06,-219.86 1010.04,-217.77 1015.34,-217.18"/>
@@ -6308,7 +6366,10 @@
         <lane id=":451_7_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="991.66,-215.98 1015.34,-217.18"/>
     </edge>
     <edge id=":451_8" function="internal">
-        <lane id=":451_8_0" index="0" allow="aircraft" speed="6.72" length="11.95" width="15.00" shape="991.66,-215.98 996.11,-216.17 997.70,-215.85 996.42,-215.01 992.29,-213.65"/>
+        <lane id=":451_8_0" index="0" allow="aircraft" speed="6.72" length="3.64" width="15.00" shape="991.66,-215.98 995.29,-216.14"/>
+    </edge>
+    <edge id=":451_13" function="internal">
+        <lane id=":451_13_0" index="0" allow="aircraft" speed="6.72" length="8.32" width="15.00" shape="995.29,-216.14 996.11,-216.17 997.70,-215.85 996.42,-215.01 992.29,-213.65"/>
     </edge>
     <edge id=":451_9" function="internal">
         <lane id=":451_9_0" index="0" allow="aircraft" speed="6.72" length="11.95" width="15.00" shape="992.29,-213.65 996.42,-215.01 997.70,-215.85 996.11,-216.17 991.66,-215.98"/>
@@ -6326,10 +6387,10 @@
         <lane id=":452_1_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="942.44,-212.23 937.35,-211.99 930.65,-211.87 923.95,-211.88 918.86,-212.02"/>
     </edge>
     <edge id=":452_2" function="internal">
-        <lane id=":452_2_0" index="0" allow="aircraft" speed="9.00" length="6.93" width="15.00" shape="942.44,-212.23 937.21,-212.56 935.69,-213.30"/>
+        <lane id=":452_2_0" index="0" allow="aircraft" speed="9.00" length="12.07" width="15.00" shape="942.44,-212.23 937.21,-212.56 933.30,-214.47 931.81,-216.45"/>
     </edge>
     <edge id=":452_12" function="internal">
-        <lane id=":452_12_0" index="0" allow="aircraft" speed="9.00" length="12.21" width="15.00" shape="935.69,-213.30 933.30,-214.47 930.69,-217.94 929.38,-222.98"/>
+        <lane id=":452_12_0" index="0" allow="aircraft" speed="9.00" length="7.08" width="15.00" shape="931.81,-216.45 930.69,-217.94 929.38,-222.98"/>
     </edge>
     <edge id=":452_3" function="internal">
         <lane id=":452_3_0" index="0" allow="aircraft" speed="9.00" length="19.14" width="15.00" shape="929.38,-222.98 930.69,-217.94 933.30,-214.47 937.21,-212.56 942.44,-212.23"/>
@@ -6380,10 +6441,16 @@
         <lane id=":453_6_0" index="0" allow="aircraft" speed="9.00" length="1.99" width="15.00" shape="897.85,-213.19 899.84,-213.13"/>
     </edge>
     <edge id=":453_7" function="internal">
-        <lane id=":453_7_0" index="0" allow="aircraft" speed="5.14" length="1.73" width="15.00" shape="897.85,-213.19 898.31,-213.13 898.69,-212.96 898.98,-212.68 899.19,-212.29"/>
+        <lane id=":453_7_0" index="0" allow="aircraft" speed="5.14" length="0.31" width="15.00" shape="897.85,-213.19 898.16,-213.15"/>
     </edge>
     <edge id=":453_8" function="internal">
-        <lane id=":453_8_0" index="0" allow="aircraft" speed="5.14" length="1.00" width="15.00" shape="897.85,-213.19 898.23,-213.18 898.36,-213.17 898.24,-213.13 897.88,-213.09"/>
+        <lane id=":453_8_0" index="0" allow="aircraft" speed="5.14" length="0.63" width="15.00" shape="897.85,-213.19 898.23,-213.18 898.36,-213.17 898.24,-213.13"/>
+    </edge>
+    <edge id=":453_12" function="internal">
+        <lane id=":453_12_0" index="0" allow="aircraft" speed="5.14" length="1.42" width="15.00" shape="898.16,-213.15 898.31,-213.13 898.69,-212.96 898.98,-212.68 899.19,-212.29"/>
+    </edge>
+    <edge id=":453_13" function="internal">
+        <lane id=":453_13_0" index="0" allow="aircraft" speed="5.14" length="0.37" width="15.00" shape="898.24,-213.13 897.88,-213.09"/>
     </edge>
     <edge id=":453_9" function="internal">
         <lane id=":453_9_0" index="0" allow="aircraft" speed="5.14" length="1.00" width="15.00" shape="897.88,-213.09 898.24,-213.13 898.36,-213.17 898.23,-213.18 897.85,-213.19"/>
@@ -6404,10 +6471,10 @@
         <lane id=":456_2_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="-3136.62,1959.77 -3119.31,1944.30"/>
     </edge>
     <edge id=":456_3" function="internal">
-        <lane id=":456_3_0" index="0" allow="aircraft" speed="7.52" length="2.00" width="15.00" shape="-3136.62,1959.77 -3135.00,1958.60"/>
+        <lane id=":456_3_0" index="0" allow="aircraft" speed="7.52" length="2.90" width="15.00" shape="-3136.62,1959.77 -3134.27,1958.07"/>
     </edge>
     <edge id=":456_6" function="internal">
-        <lane id=":456_6_0" index="0" allow="aircraft" speed="7.52" length="12.10" width="15.00" shape="-3135.00,1958.60 -3132.94,1957.09 -3130.49,1956.85 -3129.30,1959.03 -3129.34,1963.63"/>
+        <lane id=":456_6_0" index="0" allow="aircraft" speed="7.52" length="11.20" width="15.00" shape="-3134.27,1958.07 -3132.94,1957.09 -3130.49,1956.85 -3129.30,1959.03 -3129.34,1963.63"/>
     </edge>
     <edge id=":456_4" function="internal">
         <lane id=":456_4_0" index="0" allow="aircraft" speed="7.52" length="14.10" width="15.00" shape="-3129.34,1963.63 -3129.30,1959.03 -3130.49,1956.85 -3132.94,1957.09 -3136.62,1959.77"/>
@@ -6419,10 +6486,7 @@
         <lane id=":457_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-3320.33,2138.07 -3321.65,2114.43"/>
     </edge>
     <edge id=":457_1" function="internal">
-        <lane id=":457_1_0" index="0" allow="aircraft" speed="15.88" length="9.21" width="15.00" shape="-3320.33,2138.07 -3320.08,2132.41 -3319.14,2129.00"/>
-    </edge>
-    <edge id=":457_6" function="internal">
-        <lane id=":457_6_0" index="0" allow="aircraft" speed="15.88" length="12.67" width="15.00" shape="-3319.14,2129.00 -3318.67,2127.26 -3316.10,2122.62 -3312.36,2118.49"/>
+        <lane id=":457_1_0" index="0" allow="aircraft" speed="15.88" length="21.88" width="15.00" shape="-3320.33,2138.07 -3320.08,2132.41 -3318.67,2127.26 -3316.10,2122.62 -3312.36,2118.49"/>
     </edge>
     <edge id=":457_2" function="internal">
         <lane id=":457_2_0" index="0" allow="aircraft" speed="14.52" length="21.88" width="45.00" shape="-3312.36,2118.49 -3316.10,2122.62 -3318.67,2127.26 -3320.08,2132.41 -3320.33,2138.07"/>
@@ -6443,10 +6507,10 @@
         <lane id=":458_1_0" index="0" allow="aircraft" speed="12.86" length="22.02" width="15.00" shape="-2465.19,1509.55 -2460.39,1509.05 -2454.42,1507.43 -2448.67,1505.14 -2444.54,1502.65"/>
     </edge>
     <edge id=":458_2" function="internal">
-        <lane id=":458_2_0" index="0" allow="aircraft" speed="7.67" length="0.49" width="15.00" shape="-2465.19,1509.55 -2464.71,1509.63"/>
+        <lane id=":458_2_0" index="0" allow="aircraft" speed="7.67" length="7.18" width="15.00" shape="-2465.19,1509.55 -2460.56,1510.33 -2458.62,1511.88"/>
     </edge>
     <edge id=":458_3" function="internal">
-        <lane id=":458_3_0" index="0" allow="aircraft" speed="7.67" length="14.06" width="15.00" shape="-2464.71,1509.63 -2460.56,1510.33 -2458.48,1511.99 -2458.96,1514.55 -2462.00,1517.98"/>
+        <lane id=":458_3_0" index="0" allow="aircraft" speed="7.67" length="7.36" width="15.00" shape="-2458.62,1511.88 -2458.48,1511.99 -2458.96,1514.55 -2462.00,1517.98"/>
     </edge>
     <edge id=":459_0" function="internal">
         <lane id=":459_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-2216.39,1304.68 -2219.78,1308.39 -2224.37,1313.10 -2229.06,1317.70 -2232.76,1321.10"/>
@@ -6461,10 +6525,10 @@
         <lane id=":461_0_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="-1024.54,1785.60 -1048.25,1786.70"/>
     </edge>
     <edge id=":461_1" function="internal">
-        <lane id=":461_1_0" index="0" allow="aircraft" speed="10.14" length="6.91" width="15.00" shape="-1024.54,1785.60 -1029.78,1785.06 -1031.23,1784.28"/>
+        <lane id=":461_1_0" index="0" allow="aircraft" speed="10.14" length="11.56" width="15.00" shape="-1024.54,1785.60 -1029.78,1785.06 -1033.63,1782.98 -1034.71,1781.39"/>
     </edge>
     <edge id=":461_6" function="internal">
-        <lane id=":461_6_0" index="0" allow="aircraft" speed="10.14" length="12.33" width="15.00" shape="-1031.23,1784.28 -1033.63,1782.98 -1036.07,1779.38 -1037.12,1774.24"/>
+        <lane id=":461_6_0" index="0" allow="aircraft" speed="10.14" length="7.68" width="15.00" shape="-1034.71,1781.39 -1036.07,1779.38 -1037.12,1774.24"/>
     </edge>
     <edge id=":461_2" function="internal">
         <lane id=":461_2_0" index="0" allow="aircraft" speed="10.14" length="19.24" width="15.00" shape="-1037.12,1774.24 -1036.07,1779.38 -1033.63,1782.98 -1029.78,1785.06 -1024.54,1785.60"/>
@@ -6482,10 +6546,10 @@
         <lane id=":464_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1691.17,-1119.17 -1692.62,-1142.78"/>
     </edge>
     <edge id=":464_1" function="internal">
-        <lane id=":464_1_0" index="0" allow="aircraft" speed="12.86" length="9.17" width="15.00" shape="-1691.17,-1119.17 -1690.90,-1124.80 -1689.91,-1128.20"/>
+        <lane id=":464_1_0" index="0" allow="aircraft" speed="12.86" length="12.92" width="15.00" shape="-1691.17,-1119.17 -1690.90,-1124.80 -1689.42,-1129.88 -1688.40,-1131.59"/>
     </edge>
     <edge id=":464_6" function="internal">
-        <lane id=":464_6_0" index="0" allow="aircraft" speed="12.86" length="12.57" width="15.00" shape="-1689.91,-1128.20 -1689.42,-1129.88 -1686.73,-1134.39 -1682.83,-1138.36"/>
+        <lane id=":464_6_0" index="0" allow="aircraft" speed="12.86" length="8.82" width="15.00" shape="-1688.40,-1131.59 -1686.73,-1134.39 -1682.83,-1138.36"/>
     </edge>
     <edge id=":464_2" function="internal">
         <lane id=":464_2_0" index="0" allow="aircraft" speed="12.86" length="21.75" width="15.00" shape="-1682.83,-1138.36 -1686.73,-1134.39 -1689.42,-1129.88 -1690.90,-1124.80 -1691.17,-1119.17"/>
@@ -6503,10 +6567,10 @@
         <lane id=":465_0_0" index="0" allow="aircraft" speed="10.50" length="19.39" width="15.00" shape="-1575.65,-1222.29 -1580.25,-1224.83 -1584.68,-1225.46 -1588.93,-1224.15 -1593.02,-1220.92"/>
     </edge>
     <edge id=":465_1" function="internal">
-        <lane id=":465_1_0" index="0" allow="aircraft" speed="12.86" length="6.39" width="15.00" shape="-1575.65,-1222.29 -1579.79,-1226.10 -1580.23,-1226.72"/>
+        <lane id=":465_1_0" index="0" allow="aircraft" speed="12.86" length="4.74" width="15.00" shape="-1575.65,-1222.29 -1579.14,-1225.50"/>
     </edge>
     <edge id=":465_4" function="internal">
-        <lane id=":465_4_0" index="0" allow="aircraft" speed="12.86" length="15.66" width="15.00" shape="-1580.23,-1226.72 -1582.84,-1230.51 -1584.81,-1235.52 -1585.68,-1241.13"/>
+        <lane id=":465_4_0" index="0" allow="aircraft" speed="12.86" length="17.31" width="15.00" shape="-1579.14,-1225.50 -1579.79,-1226.10 -1582.84,-1230.51 -1584.81,-1235.52 -1585.68,-1241.13"/>
     </edge>
     <edge id=":465_2" function="internal">
         <lane id=":465_2_0" index="0" allow="aircraft" speed="12.86" length="22.12" width="15.00" shape="-1593.02,-1220.92 -1589.56,-1225.33 -1587.19,-1230.17 -1585.89,-1235.44 -1585.68,-1241.13"/>
@@ -6518,10 +6582,10 @@
         <lane id=":466_0_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="-1516.30,-1187.18 -1539.94,-1185.84"/>
     </edge>
     <edge id=":466_1" function="internal">
-        <lane id=":466_1_0" index="0" allow="aircraft" speed="12.86" length="9.26" width="15.00" shape="-1516.30,-1187.18 -1521.17,-1187.69 -1525.40,-1188.76"/>
+        <lane id=":466_1_0" index="0" allow="aircraft" speed="12.86" length="12.39" width="15.00" shape="-1516.30,-1187.18 -1521.17,-1187.69 -1527.29,-1189.24 -1528.40,-1189.64"/>
     </edge>
     <edge id=":466_6" function="internal">
-        <lane id=":466_6_0" index="0" allow="aircraft" speed="12.86" length="13.15" width="15.00" shape="-1525.40,-1188.76 -1527.29,-1189.24 -1533.23,-1191.39 -1537.54,-1193.70"/>
+        <lane id=":466_6_0" index="0" allow="aircraft" speed="12.86" length="10.03" width="15.00" shape="-1528.40,-1189.64 -1533.23,-1191.39 -1537.54,-1193.70"/>
     </edge>
     <edge id=":466_2" function="internal">
         <lane id=":466_2_0" index="0" allow="aircraft" speed="12.86" length="22.41" width="15.00" shape="-1537.54,-1193.70 -1533.23,-1191.39 -1527.29,-1189.24 -1521.17,-1187.69 -1516.30,-1187.18"/>
@@ -6542,10 +6606,7 @@
         <lane id=":467_1_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1397.43,-1180.30 -1398.76,-1203.94"/>
     </edge>
     <edge id=":467_2" function="internal">
-        <lane id=":467_2_0" index="0" allow="aircraft" speed="11.91" length="6.75" width="15.00" shape="-1397.43,-1180.30 -1396.99,-1185.51 -1396.28,-1186.85"/>
-    </edge>
-    <edge id=":467_12" function="internal">
-        <lane id=":467_12_0" index="0" allow="aircraft" speed="11.91" length="12.34" width="15.00" shape="-1396.28,-1186.85 -1394.98,-1189.32 -1391.40,-1191.73 -1386.27,-1192.75"/>
+        <lane id=":467_2_0" index="0" allow="aircraft" speed="11.91" length="19.09" width="15.00" shape="-1397.43,-1180.30 -1396.99,-1185.51 -1394.98,-1189.32 -1391.40,-1191.73 -1386.27,-1192.75"/>
     </edge>
     <edge id=":467_3" function="internal">
         <lane id=":467_3_0" index="0" allow="aircraft" speed="10.03" length="19.09" width="45.00" shape="-1386.27,-1192.75 -1391.40,-1191.73 -1394.98,-1189.32 -1396.99,-1185.51 -1397.43,-1180.30"/>
@@ -6563,10 +6624,7 @@
         <lane id=":467_7_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1398.76,-1203.94 -1397.43,-1180.30"/>
     </edge>
     <edge id=":467_8" function="internal">
-        <lane id=":467_8_0" index="0" allow="aircraft" speed="11.88" length="6.69" width="15.00" shape="-1398.76,-1203.94 -1399.22,-1198.74 -1399.91,-1197.44"/>
-    </edge>
-    <edge id=":467_13" function="internal">
-        <lane id=":467_13_0" index="0" allow="aircraft" speed="11.88" length="12.36" width="15.00" shape="-1399.91,-1197.44 -1401.23,-1194.95 -1404.82,-1192.58 -1409.97,-1191.62"/>
+        <lane id=":467_8_0" index="0" allow="aircraft" speed="11.88" length="19.05" width="15.00" shape="-1398.76,-1203.94 -1399.22,-1198.74 -1401.23,-1194.95 -1404.82,-1192.58 -1409.97,-1191.62"/>
     </edge>
     <edge id=":467_9" function="internal">
         <lane id=":467_9_0" index="0" allow="aircraft" speed="9.99" length="19.05" width="45.00" shape="-1409.97,-1191.62 -1404.82,-1192.58 -1401.23,-1194.95 -1399.22,-1198.74 -1398.76,-1203.94"/>
@@ -6584,10 +6642,10 @@
         <lane id=":468_1_0" index="0" allow="aircraft" speed="8.07" length="15.56" width="15.00" shape="-1631.58,-1638.55 -1629.90,-1634.05 -1630.35,-1631.05 -1632.94,-1629.55 -1637.67,-1629.57"/>
     </edge>
     <edge id=":468_2" function="internal">
-        <lane id=":468_2_0" index="0" allow="aircraft" speed="11.54" length="1.37" width="15.00" shape="-1637.67,-1629.57 -1636.34,-1629.21"/>
+        <lane id=":468_2_0" index="0" allow="aircraft" speed="11.54" length="0.26" width="15.00" shape="-1637.67,-1629.57 -1637.41,-1629.50"/>
     </edge>
     <edge id=":468_3" function="internal">
-        <lane id=":468_3_0" index="0" allow="aircraft" speed="11.54" length="18.96" width="15.00" shape="-1636.34,-1629.21 -1632.46,-1628.18 -1628.45,-1625.56 -1625.61,-1621.70 -1623.96,-1616.60"/>
+        <lane id=":468_3_0" index="0" allow="aircraft" speed="11.54" length="20.07" width="15.00" shape="-1637.41,-1629.50 -1632.46,-1628.18 -1628.45,-1625.56 -1625.61,-1621.70 -1623.96,-1616.60"/>
     </edge>
     <edge id=":469_0" function="internal">
         <lane id=":469_0_0" index="0" allow="aircraft" speed="12.86" length="23.67" width="15.00" shape="-1250.96,213.94 -1261.60,235.08"/>
@@ -6605,10 +6663,10 @@
         <lane id=":470_2_0" index="0" allow="aircraft" speed="12.86" length="23.17" width="15.00" shape="-1067.47,-1043.53 -1062.56,-1042.49 -1056.06,-1041.59 -1049.52,-1040.99 -1044.50,-1040.88"/>
     </edge>
     <edge id=":470_3" function="internal">
-        <lane id=":470_3_0" index="0" allow="aircraft" speed="7.50" length="1.45" width="15.00" shape="-1067.47,-1043.53 -1066.13,-1042.98"/>
+        <lane id=":470_3_0" index="0" allow="aircraft" speed="7.50" length="3.01" width="15.00" shape="-1067.47,-1043.53 -1064.68,-1042.39"/>
     </edge>
     <edge id=":470_6" function="internal">
-        <lane id=":470_6_0" index="0" allow="aircraft" speed="7.50" length="12.62" width="15.00" shape="-1066.13,-1042.98 -1063.27,-1041.81 -1061.79,-1039.88 -1063.05,-1037.74 -1067.03,-1035.40"/>
+        <lane id=":470_6_0" index="0" allow="aircraft" speed="7.50" length="11.05" width="15.00" shape="-1064.68,-1042.39 -1063.27,-1041.81 -1061.79,-1039.88 -1063.05,-1037.74 -1067.03,-1035.40"/>
     </edge>
     <edge id=":470_4" function="internal">
         <lane id=":470_4_0" index="0" allow="aircraft" speed="7.50" length="14.06" width="15.00" shape="-1067.03,-1035.40 -1063.05,-1037.74 -1061.79,-1039.88 -1063.27,-1041.81 -1067.47,-1043.53"/>
@@ -6644,10 +6702,7 @@
         <lane id=":474_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-760.98,199.84 -784.62,198.52"/>
     </edge>
     <edge id=":474_1" function="internal">
-        <lane id=":474_1_0" index="0" allow="aircraft" speed="13.08" length="8.12" width="15.00" shape="-760.98,199.84 -766.32,198.85 -768.67,197.54"/>
-    </edge>
-    <edge id=":474_6" function="internal">
-        <lane id=":474_6_0" index="0" allow="aircraft" speed="13.08" length="12.18" width="15.00" shape="-768.67,197.54 -770.51,196.52 -773.55,192.87 -775.45,187.89"/>
+        <lane id=":474_1_0" index="0" allow="aircraft" speed="13.08" length="20.31" width="15.00" shape="-760.98,199.84 -766.32,198.85 -770.51,196.52 -773.55,192.87 -775.45,187.89"/>
     </edge>
     <edge id=":474_2" function="internal">
         <lane id=":474_2_0" index="0" allow="aircraft" speed="11.40" length="20.31" width="45.00" shape="-775.45,187.89 -773.55,192.87 -770.51,196.52 -766.32,198.85 -760.98,199.84"/>
@@ -6725,10 +6780,10 @@
         <lane id=":480_3_0" index="0" allow="aircraft" speed="10.09" length="18.97" width="15.00" shape="1135.61,-758.71 1131.08,-761.24 1126.80,-761.75 1122.78,-760.24 1119.01,-756.70"/>
     </edge>
     <edge id=":480_4" function="internal">
-        <lane id=":480_4_0" index="0" allow="aircraft" speed="12.86" length="6.56" width="15.00" shape="1135.61,-758.71 1131.56,-762.55 1131.04,-763.38"/>
+        <lane id=":480_4_0" index="0" allow="aircraft" speed="12.86" length="4.19" width="15.00" shape="1135.61,-758.71 1132.57,-761.60"/>
     </edge>
     <edge id=":480_7" function="internal">
-        <lane id=":480_7_0" index="0" allow="aircraft" speed="12.86" length="15.24" width="15.00" shape="1131.04,-763.38 1128.73,-767.00 1127.12,-772.04 1126.73,-777.68"/>
+        <lane id=":480_7_0" index="0" allow="aircraft" speed="12.86" length="17.61" width="15.00" shape="1132.57,-761.60 1131.56,-762.55 1128.73,-767.00 1127.12,-772.04 1126.73,-777.68"/>
     </edge>
     <edge id=":480_5" function="internal">
         <lane id=":480_5_0" index="0" allow="aircraft" speed="12.86" length="22.53" width="15.00" shape="1119.01,-756.70 1121.51,-760.93 1123.97,-766.78 1125.89,-772.85 1126.73,-777.68"/>
@@ -6761,10 +6816,10 @@
         <lane id=":482_4_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="736.59,213.57 715.50,224.39"/>
     </edge>
     <edge id=":482_5" function="internal">
-        <lane id=":482_5_0" index="0" allow="aircraft" speed="12.86" length="9.07" width="15.00" shape="736.59,213.57 731.87,214.96 727.73,215.12"/>
+        <lane id=":482_5_0" index="0" allow="aircraft" speed="12.86" length="9.15" width="15.00" shape="736.59,213.57 731.87,214.96 727.64,215.13"/>
     </edge>
     <edge id=":482_12" function="internal">
-        <lane id=":482_12_0" index="0" allow="aircraft" speed="12.86" length="12.02" width="15.00" shape="727.73,215.12 726.25,215.18 720.70,214.29 716.18,212.34"/>
+        <lane id=":482_12_0" index="0" allow="aircraft" speed="12.86" length="11.94" width="15.00" shape="727.64,215.13 726.25,215.18 720.70,214.29 716.18,212.34"/>
     </edge>
     <edge id=":482_6" function="internal">
         <lane id=":482_6_0" index="0" allow="aircraft" speed="12.86" length="21.49" width="15.00" shape="716.18,212.34 721.15,214.87 726.20,215.92 731.35,215.49 736.59,213.57"/>
@@ -6782,10 +6837,10 @@
         <lane id=":482_10_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="715.50,224.39 736.59,213.57"/>
     </edge>
     <edge id=":482_11" function="internal">
-        <lane id=":482_11_0" index="0" allow="aircraft" speed="12.65" length="8.98" width="15.00" shape="715.50,224.39 720.19,222.95 724.26,222.77"/>
+        <lane id=":482_11_0" index="0" allow="aircraft" speed="12.65" length="9.08" width="15.00" shape="715.50,224.39 720.19,222.95 724.36,222.77"/>
     </edge>
     <edge id=":482_13" function="internal">
-        <lane id=":482_13_0" index="0" allow="aircraft" speed="12.65" length="11.94" width="15.00" shape="724.26,222.77 725.76,222.71 731.24,223.61 735.70,225.60"/>
+        <lane id=":482_13_0" index="0" allow="aircraft" speed="12.65" length="11.84" width="15.00" shape="724.36,222.77 725.76,222.71 731.24,223.61 735.70,225.60"/>
     </edge>
     <edge id=":484_0" function="internal">
         <lane id=":484_0_0" index="0" allow="aircraft" speed="12.24" length="19.59" width="15.00" shape="1472.72,137.44 1471.69,132.24 1469.25,128.48 1465.41,126.16 1460.16,125.28"/>
@@ -6797,10 +6852,7 @@
         <lane id=":484_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1471.42,113.79 1472.72,137.44"/>
     </edge>
     <edge id=":484_3" function="internal">
-        <lane id=":484_3_0" index="0" allow="aircraft" speed="11.65" length="6.31" width="15.00" shape="1471.42,113.79 1470.96,118.94 1470.40,119.93"/>
-    </edge>
-    <edge id=":484_6" function="internal">
-        <lane id=":484_6_0" index="0" allow="aircraft" speed="11.65" length="12.40" width="15.00" shape="1470.40,119.93 1468.93,122.57 1465.33,124.69 1460.16,125.28"/>
+        <lane id=":484_3_0" index="0" allow="aircraft" speed="11.65" length="18.72" width="15.00" shape="1471.42,113.79 1470.96,118.94 1468.93,122.57 1465.33,124.69 1460.16,125.28"/>
     </edge>
     <edge id=":484_4" function="internal">
         <lane id=":484_4_0" index="0" allow="aircraft" speed="9.73" length="18.72" width="45.00" shape="1460.16,125.28 1465.33,124.69 1468.93,122.57 1470.96,118.94 1471.42,113.79"/>
@@ -6821,10 +6873,10 @@
         <lane id=":489_3_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="896.60,-1081.55 883.73,-1061.64"/>
     </edge>
     <edge id=":489_4" function="internal">
-        <lane id=":489_4_0" index="0" allow="aircraft" speed="10.19" length="6.89" width="15.00" shape="896.60,-1081.55 893.05,-1077.70 891.55,-1077.01"/>
+        <lane id=":489_4_0" index="0" allow="aircraft" speed="10.19" length="11.35" width="15.00" shape="896.60,-1081.55 893.05,-1077.70 889.08,-1075.87 887.34,-1075.94"/>
     </edge>
     <edge id=":489_7" function="internal">
-        <lane id=":489_7_0" index="0" allow="aircraft" speed="10.19" length="12.37" width="15.00" shape="891.55,-1077.01 889.08,-1075.87 884.70,-1076.05 879.91,-1078.24"/>
+        <lane id=":489_7_0" index="0" allow="aircraft" speed="10.19" length="7.91" width="15.00" shape="887.34,-1075.94 884.70,-1076.05 879.91,-1078.24"/>
     </edge>
     <edge id=":489_5" function="internal">
         <lane id=":489_5_0" index="0" allow="aircraft" speed="10.16" length="19.32" width="15.00" shape="883.73,-1061.64 885.81,-1066.51 885.86,-1070.89 883.90,-1074.81 879.91,-1078.24"/>
@@ -6836,10 +6888,10 @@
         <lane id=":490_0_0" index="0" allow="aircraft" speed="12.86" length="23.12" width="15.00" shape="765.35,-923.97 760.40,-923.21 754.07,-921.52 747.87,-919.38 743.34,-917.25"/>
     </edge>
     <edge id=":490_1" function="internal">
-        <lane id=":490_1_0" index="0" allow="aircraft" speed="12.86" length="8.66" width="15.00" shape="765.35,-923.97 759.74,-924.38 756.87,-925.37"/>
+        <lane id=":490_1_0" index="0" allow="aircraft" speed="12.86" length="10.46" width="15.00" shape="765.35,-923.97 759.74,-924.38 755.17,-925.95"/>
     </edge>
     <edge id=":490_6" function="internal">
-        <lane id=":490_6_0" index="0" allow="aircraft" speed="12.86" length="13.00" width="15.00" shape="756.87,-925.37 754.79,-926.08 750.51,-929.06 746.89,-933.32"/>
+        <lane id=":490_6_0" index="0" allow="aircraft" speed="12.86" length="11.21" width="15.00" shape="755.17,-925.95 754.79,-926.08 750.51,-929.06 746.89,-933.32"/>
     </edge>
     <edge id=":490_2" function="internal">
         <lane id=":490_2_0" index="0" allow="aircraft" speed="12.86" length="21.66" width="15.00" shape="746.89,-933.32 750.51,-929.06 754.79,-926.08 759.74,-924.38 765.35,-923.97"/>
@@ -6875,10 +6927,10 @@
         <lane id=":494_3_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="300.65,-1454.66 288.00,-1434.53"/>
     </edge>
     <edge id=":494_4" function="internal">
-        <lane id=":494_4_0" index="0" allow="aircraft" speed="10.19" length="6.96" width="15.00" shape="300.65,-1454.66 297.20,-1450.68 295.68,-1449.92"/>
+        <lane id=":494_4_0" index="0" allow="aircraft" speed="10.19" length="11.55" width="15.00" shape="300.65,-1454.66 297.20,-1450.68 293.28,-1448.72 291.38,-1448.75"/>
     </edge>
     <edge id=":494_9" function="internal">
-        <lane id=":494_9_0" index="0" allow="aircraft" speed="10.19" length="12.39" width="15.00" shape="295.68,-1449.92 293.28,-1448.72 288.88,-1448.78 284.00,-1450.85"/>
+        <lane id=":494_9_0" index="0" allow="aircraft" speed="10.19" length="7.81" width="15.00" shape="291.38,-1448.75 288.88,-1448.78 284.00,-1450.85"/>
     </edge>
     <edge id=":494_5" function="internal">
         <lane id=":494_5_0" index="0" allow="aircraft" speed="10.19" length="19.35" width="15.00" shape="284.00,-1450.85 288.88,-1448.78 293.28,-1448.72 297.20,-1450.68 300.65,-1454.66"/>
@@ -6902,10 +6954,10 @@
         <lane id=":495_2_0" index="0" allow="aircraft" speed="12.86" length="23.88" width="15.00" shape="188.55,-1508.39 208.97,-1496.02"/>
     </edge>
     <edge id=":495_3" function="internal">
-        <lane id=":495_3_0" index="0" allow="aircraft" speed="9.82" length="6.51" width="15.00" shape="188.55,-1508.39 192.59,-1505.06 193.17,-1503.92"/>
+        <lane id=":495_3_0" index="0" allow="aircraft" speed="9.82" length="11.49" width="15.00" shape="188.55,-1508.39 192.59,-1505.06 194.52,-1501.31 194.43,-1499.28"/>
     </edge>
     <edge id=":495_6" function="internal">
-        <lane id=":495_6_0" index="0" allow="aircraft" speed="9.82" length="12.31" width="15.00" shape="193.17,-1503.92 194.52,-1501.31 194.34,-1497.11 192.05,-1492.48"/>
+        <lane id=":495_6_0" index="0" allow="aircraft" speed="9.82" length="7.34" width="15.00" shape="194.43,-1499.28 194.34,-1497.11 192.05,-1492.48"/>
     </edge>
     <edge id=":495_4" function="internal">
         <lane id=":495_4_0" index="0" allow="aircraft" speed="9.82" length="18.82" width="15.00" shape="192.05,-1492.48 194.34,-1497.11 194.52,-1501.31 192.59,-1505.06 188.55,-1508.39"/>
@@ -6950,10 +7002,7 @@
         <lane id=":500_1_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="-251.79,-2133.58 -271.93,-2146.22"/>
     </edge>
     <edge id=":500_2" function="internal">
-        <lane id=":500_2_0" index="0" allow="aircraft" speed="11.98" length="6.89" width="15.00" shape="-251.79,-2133.58 -255.81,-2136.98 -256.55,-2138.43"/>
-    </edge>
-    <edge id=":500_12" function="internal">
-        <lane id=":500_12_0" index="0" allow="aircraft" speed="11.98" length="12.37" width="15.00" shape="-256.55,-2138.43 -257.79,-2140.86 -257.73,-2145.22 -255.64,-2150.07"/>
+        <lane id=":500_2_0" index="0" allow="aircraft" speed="11.98" length="19.26" width="15.00" shape="-251.79,-2133.58 -255.81,-2136.98 -257.79,-2140.86 -257.73,-2145.22 -255.64,-2150.07"/>
     </edge>
     <edge id=":500_3" function="internal">
         <lane id=":500_3_0" index="0" allow="aircraft" speed="10.11" length="19.26" width="45.00" shape="-255.64,-2150.07 -257.73,-2145.22 -257.79,-2140.86 -255.81,-2136.98 -251.79,-2133.58"/>
@@ -6971,10 +7020,7 @@
         <lane id=":500_7_0" index="0" allow="aircraft" speed="80.00" length="23.78" width="45.00" shape="-271.93,-2146.22 -251.79,-2133.58"/>
     </edge>
     <edge id=":500_8" function="internal">
-        <lane id=":500_8_0" index="0" allow="aircraft" speed="11.90" length="6.77" width="15.00" shape="-271.93,-2146.22 -267.92,-2142.83 -267.24,-2141.47"/>
-    </edge>
-    <edge id=":500_13" function="internal">
-        <lane id=":500_13_0" index="0" allow="aircraft" speed="11.90" length="12.34" width="15.00" shape="-267.24,-2141.47 -265.97,-2138.98 -266.08,-2134.67 -268.25,-2129.90"/>
+        <lane id=":500_8_0" index="0" allow="aircraft" speed="11.90" length="19.11" width="15.00" shape="-271.93,-2146.22 -267.92,-2142.83 -265.97,-2138.98 -266.08,-2134.67 -268.25,-2129.90"/>
     </edge>
     <edge id=":500_9" function="internal">
         <lane id=":500_9_0" index="0" allow="aircraft" speed="10.02" length="19.11" width="45.00" shape="-268.25,-2129.90 -266.08,-2134.67 -265.97,-2138.98 -267.92,-2142.83 -271.93,-2146.22"/>
@@ -6989,10 +7035,10 @@
         <lane id=":503_0_0" index="0" allow="aircraft" speed="12.86" length="22.25" width="15.00" shape="-993.49,-2329.51 -997.06,-2332.81 -1002.19,-2336.41 -1007.63,-2339.51 -1012.14,-2341.33"/>
     </edge>
     <edge id=":503_1" function="internal">
-        <lane id=":503_1_0" index="0" allow="aircraft" speed="11.64" length="7.56" width="15.00" shape="-993.49,-2329.51 -996.34,-2334.07 -996.85,-2336.19"/>
+        <lane id=":503_1_0" index="0" allow="aircraft" speed="11.64" length="9.20" width="15.00" shape="-993.49,-2329.51 -996.34,-2334.07 -997.24,-2337.79"/>
     </edge>
     <edge id=":503_6" function="internal">
-        <lane id=":503_6_0" index="0" allow="aircraft" speed="11.64" length="13.02" width="15.00" shape="-996.85,-2336.19 -997.47,-2338.77 -996.90,-2343.61 -994.61,-2348.59"/>
+        <lane id=":503_6_0" index="0" allow="aircraft" speed="11.64" length="11.37" width="15.00" shape="-997.24,-2337.79 -997.47,-2338.77 -996.90,-2343.61 -994.61,-2348.59"/>
     </edge>
     <edge id=":503_2" function="internal">
         <lane id=":503_2_0" index="0" allow="aircraft" speed="11.64" length="20.57" width="15.00" shape="-994.61,-2348.59 -996.90,-2343.61 -997.47,-2338.77 -996.34,-2334.07 -993.49,-2329.51"/>
@@ -7049,10 +7095,10 @@
         <lane id=":510_0_0" index="0" allow="aircraft" speed="12.86" length="13.83" width="15.00" shape="-180.80,-1617.50 -188.03,-1605.71"/>
     </edge>
     <edge id=":510_1" function="internal">
-        <lane id=":510_1_0" index="0" allow="aircraft" speed="8.33" length="0.66" width="15.00" shape="-180.80,-1617.50 -181.22,-1616.99"/>
+        <lane id=":510_1_0" index="0" allow="aircraft" speed="8.33" length="1.88" width="15.00" shape="-180.80,-1617.50 -182.00,-1616.05"/>
     </edge>
     <edge id=":510_4" function="internal">
-        <lane id=":510_4_0" index="0" allow="aircraft" speed="8.33" length="10.63" width="15.00" shape="-181.22,-1616.99 -182.76,-1615.13 -185.02,-1613.93 -187.59,-1613.89 -190.46,-1615.01"/>
+        <lane id=":510_4_0" index="0" allow="aircraft" speed="8.33" length="9.41" width="15.00" shape="-182.00,-1616.05 -182.76,-1615.13 -185.02,-1613.93 -187.59,-1613.89 -190.46,-1615.01"/>
     </edge>
     <edge id=":510_2" function="internal">
         <lane id=":510_2_0" index="0" allow="aircraft" speed="8.11" length="11.06" width="15.00" shape="-188.03,-1605.71 -186.82,-1608.50 -186.83,-1610.98 -188.04,-1613.15 -190.46,-1615.01"/>
@@ -7064,7 +7110,10 @@
         <lane id=":511_0_0" index="0" allow="aircraft" speed="12.86" length="7.36" width="15.00" shape="-234.50,-1531.04 -235.82,-1529.30 -236.68,-1528.08 -237.45,-1526.80 -238.52,-1524.89"/>
     </edge>
     <edge id=":511_1" function="internal">
-        <lane id=":511_1_0" index="0" allow="aircraft" speed="6.85" length="5.99" width="15.00" shape="-234.50,-1531.04 -235.65,-1529.90 -236.92,-1529.39 -238.28,-1529.49 -239.75,-1530.22"/>
+        <lane id=":511_1_0" index="0" allow="aircraft" speed="6.85" length="2.08" width="15.00" shape="-234.50,-1531.04 -235.65,-1529.90 -236.08,-1529.73"/>
+    </edge>
+    <edge id=":511_4" function="internal">
+        <lane id=":511_4_0" index="0" allow="aircraft" speed="6.85" length="3.91" width="15.00" shape="-236.08,-1529.73 -236.92,-1529.39 -238.28,-1529.49 -239.75,-1530.22"/>
     </edge>
     <edge id=":511_2" function="internal">
         <lane id=":511_2_0" index="0" allow="aircraft" speed="6.94" length="6.12" width="15.00" shape="-238.52,-1524.89 -237.92,-1526.45 -237.92,-1527.85 -238.53,-1529.11 -239.75,-1530.22"/>
@@ -7151,7 +7200,10 @@
         <lane id=":531_0_0" index="0" allow="aircraft" speed="9.00" length="23.24" width="15.00" shape="711.60,-428.83 706.66,-429.79 700.30,-431.51 694.03,-433.53 689.36,-435.40"/>
     </edge>
     <edge id=":531_1" function="internal">
-        <lane id=":531_1_0" index="0" allow="aircraft" speed="6.77" length="12.07" width="15.00" shape="711.60,-428.83 707.24,-429.53 705.78,-430.24 707.22,-430.97 711.56,-431.72"/>
+        <lane id=":531_1_0" index="0" allow="aircraft" speed="6.77" length="6.51" width="15.00" shape="711.60,-428.83 707.24,-429.53 705.78,-430.24 706.19,-430.45"/>
+    </edge>
+    <edge id=":531_6" function="internal">
+        <lane id=":531_6_0" index="0" allow="aircraft" speed="6.77" length="5.56" width="15.00" shape="706.19,-430.45 707.22,-430.97 711.56,-431.72"/>
     </edge>
     <edge id=":531_2" function="internal">
         <lane id=":531_2_0" index="0" allow="aircraft" speed="6.77" length="12.07" width="15.00" shape="711.56,-431.72 707.22,-430.97 705.78,-430.24 707.24,-429.53 711.60,-428.83"/>
@@ -7187,13 +7239,13 @@
         <lane id=":538_0_0" index="0" allow="aircraft" speed="9.00" length="15.72" width="15.00" shape="805.59,-445.85 790.02,-443.63"/>
     </edge>
     <edge id=":538_1" function="internal">
-        <lane id=":538_1_0" index="0" allow="aircraft" speed="5.14" length="3.40" width="15.00" shape="805.59,-445.85 802.19,-445.90"/>
+        <lane id=":538_1_0" index="0" allow="aircraft" speed="5.14" length="7.36" width="15.00" shape="805.59,-445.85 801.87,-445.90 798.58,-446.88 798.41,-446.99"/>
     </edge>
     <edge id=":538_2" function="internal">
         <lane id=":538_2_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="805.59,-445.85 805.59,-445.85"/>
     </edge>
     <edge id=":538_8" function="internal">
-        <lane id=":538_8_0" index="0" allow="aircraft" speed="5.14" length="10.92" width="15.00" shape="802.19,-445.90 801.87,-445.90 798.58,-446.88 795.71,-448.77 793.26,-451.59"/>
+        <lane id=":538_8_0" index="0" allow="aircraft" speed="5.14" length="6.97" width="15.00" shape="798.41,-446.99 795.71,-448.77 793.26,-451.59"/>
     </edge>
     <edge id=":538_3" function="internal">
         <lane id=":538_3_0" index="0" allow="aircraft" speed="5.14" length="14.32" width="15.00" shape="793.26,-451.59 795.71,-448.77 798.58,-446.88 801.87,-445.90 805.59,-445.85"/>
@@ -7217,16 +7269,16 @@
         <lane id=":539_1_0" index="0" allow="aircraft" speed="12.86" length="22.77" width="15.00" shape="1185.59,-735.09 1181.79,-731.91 1176.51,-728.26 1171.00,-724.94 1166.54,-722.78"/>
     </edge>
     <edge id=":539_2" function="internal">
-        <lane id=":539_2_0" index="0" allow="aircraft" speed="12.86" length="7.21" width="15.00" shape="1185.59,-735.09 1181.32,-731.63 1179.76,-730.92"/>
+        <lane id=":539_2_0" index="0" allow="aircraft" speed="12.86" length="6.62" width="15.00" shape="1185.59,-735.09 1181.32,-731.63 1180.30,-731.17"/>
     </edge>
     <edge id=":539_3" function="internal">
-        <lane id=":539_3_0" index="0" allow="aircraft" speed="10.38" length="7.13" width="15.00" shape="1185.59,-735.09 1181.80,-732.67 1179.23,-732.11"/>
+        <lane id=":539_3_0" index="0" allow="aircraft" speed="10.38" length="10.40" width="15.00" shape="1185.59,-735.09 1181.80,-732.67 1177.08,-731.64 1176.01,-731.73"/>
     </edge>
     <edge id=":539_14" function="internal">
-        <lane id=":539_14_0" index="0" allow="aircraft" speed="12.86" length="14.07" width="15.00" shape="1179.76,-730.92 1176.65,-729.50 1171.57,-728.70 1166.09,-729.23"/>
+        <lane id=":539_14_0" index="0" allow="aircraft" speed="12.86" length="14.66" width="15.00" shape="1180.30,-731.17 1176.65,-729.50 1171.57,-728.70 1166.09,-729.23"/>
     </edge>
     <edge id=":539_15" function="internal">
-        <lane id=":539_15_0" index="0" allow="aircraft" speed="10.38" length="11.57" width="15.00" shape="1179.23,-732.11 1177.08,-731.64 1172.25,-732.04 1168.14,-733.93"/>
+        <lane id=":539_15_0" index="0" allow="aircraft" speed="10.38" length="8.30" width="15.00" shape="1176.01,-731.73 1172.25,-732.04 1168.14,-733.93"/>
     </edge>
     <edge id=":539_4" function="internal">
         <lane id=":539_4_0" index="0" allow="aircraft" speed="12.86" length="23.36" width="15.00" shape="1168.14,-733.93 1186.58,-719.58"/>
@@ -7271,10 +7323,16 @@
         <lane id=":540_3_0" index="0" allow="aircraft" speed="12.86" length="11.78" width="15.00" shape="1057.89,-704.32 1061.13,-704.47 1063.78,-704.52 1066.42,-704.50 1069.67,-704.39"/>
     </edge>
     <edge id=":540_4" function="internal">
-        <lane id=":540_4_0" index="0" allow="aircraft" speed="7.66" length="9.42" width="15.00" shape="1057.89,-704.32 1060.46,-704.08 1062.30,-703.06 1063.40,-701.25 1063.77,-698.66"/>
+        <lane id=":540_4_0" index="0" allow="aircraft" speed="7.66" length="1.33" width="15.00" shape="1057.89,-704.32 1059.22,-704.20"/>
     </edge>
     <edge id=":540_5" function="internal">
-        <lane id=":540_5_0" index="0" allow="aircraft" speed="5.67" length="5.87" width="15.00" shape="1057.89,-704.32 1060.10,-704.41 1060.86,-704.36 1060.16,-704.19 1058.00,-703.89"/>
+        <lane id=":540_5_0" index="0" allow="aircraft" speed="5.67" length="2.05" width="15.00" shape="1057.89,-704.32 1059.93,-704.40"/>
+    </edge>
+    <edge id=":540_12" function="internal">
+        <lane id=":540_12_0" index="0" allow="aircraft" speed="7.66" length="8.08" width="15.00" shape="1059.22,-704.20 1060.46,-704.08 1062.30,-703.06 1063.40,-701.25 1063.77,-698.66"/>
+    </edge>
+    <edge id=":540_13" function="internal">
+        <lane id=":540_13_0" index="0" allow="aircraft" speed="5.67" length="3.82" width="15.00" shape="1059.93,-704.40 1060.10,-704.41 1060.86,-704.36 1060.16,-704.19 1058.00,-703.89"/>
     </edge>
     <edge id=":540_6" function="internal">
         <lane id=":540_6_0" index="0" allow="aircraft" speed="5.67" length="5.87" width="15.00" shape="1058.00,-703.89 1060.16,-704.19 1060.86,-704.36 1060.10,-704.41 1057.89,-704.32"/>
@@ -7319,10 +7377,10 @@
         <lane id=":541_7_0" index="0" allow="aircraft" speed="12.86" length="14.38" width="15.00" shape="1020.27,-702.05 1034.61,-703.14"/>
     </edge>
     <edge id=":541_8" function="internal">
-        <lane id=":541_8_0" index="0" allow="aircraft" speed="7.98" length="0.31" width="15.00" shape="1020.27,-702.05 1020.58,-702.03"/>
+        <lane id=":541_8_0" index="0" allow="aircraft" speed="7.98" length="1.68" width="15.00" shape="1020.27,-702.05 1021.95,-701.97"/>
     </edge>
     <edge id=":541_12" function="internal">
-        <lane id=":541_12_0" index="0" allow="aircraft" speed="7.98" length="10.91" width="15.00" shape="1020.58,-702.03 1023.38,-701.91 1025.57,-700.77 1026.85,-698.64 1027.22,-695.51"/>
+        <lane id=":541_12_0" index="0" allow="aircraft" speed="7.98" length="9.54" width="15.00" shape="1021.95,-701.97 1023.38,-701.91 1025.57,-700.77 1026.85,-698.64 1027.22,-695.51"/>
     </edge>
     <edge id=":541_9" function="internal">
         <lane id=":541_9_0" index="0" allow="aircraft" speed="7.98" length="11.22" width="15.00" shape="1027.22,-695.51 1026.85,-698.64 1025.57,-700.77 1023.38,-701.91 1020.27,-702.05"/>
@@ -7340,7 +7398,10 @@
         <lane id=":542_1_0" index="0" allow="aircraft" speed="12.86" length="11.71" width="15.00" shape="996.81,-699.66 985.14,-698.76"/>
     </edge>
     <edge id=":542_2" function="internal">
-        <lane id=":542_2_0" index="0" allow="aircraft" speed="9.00" length="11.60" width="15.00" shape="996.81,-699.66 993.61,-699.38 991.03,-699.30 988.45,-699.44 985.25,-699.80"/>
+        <lane id=":542_2_0" index="0" allow="aircraft" speed="9.00" length="3.66" width="15.00" shape="996.81,-699.66 993.61,-699.38 993.16,-699.37"/>
+    </edge>
+    <edge id=":542_12" function="internal">
+        <lane id=":542_12_0" index="0" allow="aircraft" speed="9.00" length="7.93" width="15.00" shape="993.16,-699.37 991.03,-699.30 988.45,-699.44 985.25,-699.80"/>
     </edge>
     <edge id=":542_3" function="internal">
         <lane id=":542_3_0" index="0" allow="aircraft" speed="9.00" length="11.60" width="15.00" shape="985.25,-699.80 988.45,-699.44 991.03,-699.30 993.61,-699.38 996.81,-699.66"/>
@@ -7358,7 +7419,10 @@
         <lane id=":542_7_0" index="0" allow="aircraft" speed="12.86" length="11.71" width="15.00" shape="985.14,-698.76 996.81,-699.66"/>
     </edge>
     <edge id=":542_8" function="internal">
-        <lane id=":542_8_0" index="0" allow="aircraft" speed="7.52" length="9.22" width="15.00" shape="985.14,-698.76 987.70,-698.53 989.48,-697.52 990.48,-695.74 990.72,-693.19"/>
+        <lane id=":542_8_0" index="0" allow="aircraft" speed="7.52" length="4.78" width="15.00" shape="985.14,-698.76 987.70,-698.53 989.48,-697.52 989.56,-697.37"/>
+    </edge>
+    <edge id=":542_13" function="internal">
+        <lane id=":542_13_0" index="0" allow="aircraft" speed="7.52" length="4.44" width="15.00" shape="989.56,-697.37 990.48,-695.74 990.72,-693.19"/>
     </edge>
     <edge id=":542_9" function="internal">
         <lane id=":542_9_0" index="0" allow="aircraft" speed="7.52" length="9.22" width="15.00" shape="990.72,-693.19 990.48,-695.74 989.48,-697.52 987.70,-698.53 985.14,-698.76"/>
@@ -7376,7 +7440,10 @@
         <lane id=":543_1_0" index="0" allow="aircraft" speed="12.86" length="11.77" width="15.00" shape="961.65,-697.53 949.89,-696.95"/>
     </edge>
     <edge id=":543_2" function="internal">
-        <lane id=":543_2_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="961.65,-697.53 958.42,-697.39 955.82,-697.40 953.22,-697.58 950.01,-697.95"/>
+        <lane id=":543_2_0" index="0" allow="aircraft" speed="9.00" length="9.07" width="15.00" shape="961.65,-697.53 958.42,-697.39 955.82,-697.40 953.22,-697.58 952.59,-697.65"/>
+    </edge>
+    <edge id=":543_12" function="internal">
+        <lane id=":543_12_0" index="0" allow="aircraft" speed="9.00" length="2.60" width="15.00" shape="952.59,-697.65 950.01,-697.95"/>
     </edge>
     <edge id=":543_3" function="internal">
         <lane id=":543_3_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="950.01,-697.95 953.22,-697.58 955.82,-697.40 958.42,-697.39 961.65,-697.53"/>
@@ -7394,7 +7461,10 @@
         <lane id=":543_7_0" index="0" allow="aircraft" speed="12.86" length="11.77" width="15.00" shape="949.89,-696.95 961.65,-697.53"/>
     </edge>
     <edge id=":543_8" function="internal">
-        <lane id=":543_8_0" index="0" allow="aircraft" speed="7.40" length="9.06" width="15.00" shape="949.89,-696.95 952.43,-696.70 954.16,-695.70 955.08,-693.94 955.19,-691.42"/>
+        <lane id=":543_8_0" index="0" allow="aircraft" speed="7.40" length="4.97" width="15.00" shape="949.89,-696.95 952.43,-696.70 954.16,-695.70 954.35,-695.33"/>
+    </edge>
+    <edge id=":543_13" function="internal">
+        <lane id=":543_13_0" index="0" allow="aircraft" speed="7.40" length="4.09" width="15.00" shape="954.35,-695.33 955.08,-693.94 955.19,-691.42"/>
     </edge>
     <edge id=":543_9" function="internal">
         <lane id=":543_9_0" index="0" allow="aircraft" speed="7.40" length="9.06" width="15.00" shape="955.19,-691.42 955.08,-693.94 954.16,-695.70 952.43,-696.70 949.89,-696.95"/>
@@ -7430,10 +7500,10 @@
         <lane id=":544_7_0" index="0" allow="aircraft" speed="12.86" length="12.59" width="15.00" shape="909.70,-695.07 922.28,-695.66"/>
     </edge>
     <edge id=":544_8" function="internal">
-        <lane id=":544_8_0" index="0" allow="aircraft" speed="7.69" length="0.13" width="15.00" shape="909.70,-695.07 909.83,-695.06"/>
+        <lane id=":544_8_0" index="0" allow="aircraft" speed="7.69" length="5.42" width="15.00" shape="909.70,-695.07 912.43,-694.81 914.34,-693.73 914.58,-693.30"/>
     </edge>
     <edge id=":544_12" function="internal">
-        <lane id=":544_12_0" index="0" allow="aircraft" speed="7.69" length="9.73" width="15.00" shape="909.83,-695.06 912.43,-694.81 914.34,-693.73 915.42,-691.82 915.67,-689.10"/>
+        <lane id=":544_12_0" index="0" allow="aircraft" speed="7.69" length="4.44" width="15.00" shape="914.58,-693.30 915.42,-691.82 915.67,-689.10"/>
     </edge>
     <edge id=":544_9" function="internal">
         <lane id=":544_9_0" index="0" allow="aircraft" speed="7.69" length="9.86" width="15.00" shape="915.67,-689.10 915.42,-691.82 914.34,-693.73 912.43,-694.81 909.70,-695.07"/>
@@ -7460,10 +7530,10 @@
         <lane id=":545_4_0" index="0" allow="aircraft" speed="9.00" length="12.66" width="15.00" shape="870.97,-693.53 883.63,-693.83"/>
     </edge>
     <edge id=":545_5" function="internal">
-        <lane id=":545_5_0" index="0" allow="aircraft" speed="5.14" length="0.57" width="15.00" shape="870.97,-693.53 871.54,-693.45"/>
+        <lane id=":545_5_0" index="0" allow="aircraft" speed="5.14" length="5.33" width="15.00" shape="870.97,-693.53 873.77,-693.13 875.79,-691.95 875.87,-691.81"/>
     </edge>
     <edge id=":545_6" function="internal">
-        <lane id=":545_6_0" index="0" allow="aircraft" speed="5.14" length="9.74" width="15.00" shape="871.54,-693.45 873.77,-693.13 875.79,-691.95 877.03,-689.97 877.50,-687.20"/>
+        <lane id=":545_6_0" index="0" allow="aircraft" speed="5.14" length="4.98" width="15.00" shape="875.87,-691.81 877.03,-689.97 877.50,-687.20"/>
     </edge>
     <edge id=":546_0" function="internal">
         <lane id=":546_0_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="896.67,-706.50 896.67,-706.50"/>
@@ -7508,10 +7578,10 @@
         <lane id=":557_2_0" index="0" allow="aircraft" speed="12.86" length="23.76" width="15.00" shape="580.03,-1265.82 600.11,-1253.12"/>
     </edge>
     <edge id=":557_3" function="internal">
-        <lane id=":557_3_0" index="0" allow="aircraft" speed="9.00" length="7.31" width="15.00" shape="580.03,-1265.82 583.96,-1262.27 584.86,-1260.47"/>
+        <lane id=":557_3_0" index="0" allow="aircraft" speed="9.00" length="11.54" width="15.00" shape="580.03,-1265.82 583.96,-1262.27 585.98,-1258.23 586.02,-1256.51"/>
     </edge>
     <edge id=":557_6" function="internal">
-        <lane id=":557_6_0" index="0" allow="aircraft" speed="9.00" length="12.37" width="15.00" shape="584.86,-1260.47 585.98,-1258.23 586.09,-1253.70 584.28,-1248.69"/>
+        <lane id=":557_6_0" index="0" allow="aircraft" speed="9.00" length="8.14" width="15.00" shape="586.02,-1256.51 586.09,-1253.70 584.28,-1248.69"/>
     </edge>
     <edge id=":557_4" function="internal">
         <lane id=":557_4_0" index="0" allow="aircraft" speed="9.00" length="19.68" width="15.00" shape="584.28,-1248.69 586.09,-1253.70 585.98,-1258.23 583.96,-1262.27 580.03,-1265.82"/>
@@ -7529,10 +7599,10 @@
         <lane id=":558_2_0" index="0" allow="aircraft" speed="12.86" length="23.78" width="15.00" shape="657.95,-1218.92 678.09,-1206.28"/>
     </edge>
     <edge id=":558_3" function="internal">
-        <lane id=":558_3_0" index="0" allow="aircraft" speed="9.00" length="7.18" width="15.00" shape="657.95,-1218.92 662.11,-1215.60 663.02,-1213.98"/>
+        <lane id=":558_3_0" index="0" allow="aircraft" speed="9.00" length="11.95" width="15.00" shape="657.95,-1218.92 662.11,-1215.60 664.29,-1211.72 664.39,-1209.55"/>
     </edge>
     <edge id=":558_6" function="internal">
-        <lane id=":558_6_0" index="0" allow="aircraft" speed="9.00" length="12.31" width="15.00" shape="663.02,-1213.98 664.29,-1211.72 664.50,-1207.30 662.72,-1202.31"/>
+        <lane id=":558_6_0" index="0" allow="aircraft" speed="9.00" length="7.54" width="15.00" shape="664.39,-1209.55 664.50,-1207.30 662.72,-1202.31"/>
     </edge>
     <edge id=":558_4" function="internal">
         <lane id=":558_4_0" index="0" allow="aircraft" speed="9.00" length="19.49" width="15.00" shape="662.72,-1202.31 664.50,-1207.30 664.29,-1211.72 662.11,-1215.60 657.95,-1218.92"/>
@@ -7550,10 +7620,10 @@
         <lane id=":559_2_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="719.78,-1178.57 739.80,-1165.79"/>
     </edge>
     <edge id=":559_3" function="internal">
-        <lane id=":559_3_0" index="0" allow="aircraft" speed="9.00" length="6.95" width="15.00" shape="719.78,-1178.57 723.70,-1175.07 724.44,-1173.54"/>
+        <lane id=":559_3_0" index="0" allow="aircraft" speed="9.00" length="11.47" width="15.00" shape="719.78,-1178.57 723.70,-1175.07 725.61,-1171.12 725.57,-1169.29"/>
     </edge>
     <edge id=":559_6" function="internal">
-        <lane id=":559_6_0" index="0" allow="aircraft" speed="9.00" length="12.38" width="15.00" shape="724.44,-1173.54 725.61,-1171.12 725.51,-1166.71 723.40,-1161.86"/>
+        <lane id=":559_6_0" index="0" allow="aircraft" speed="9.00" length="7.87" width="15.00" shape="725.57,-1169.29 725.51,-1166.71 723.40,-1161.86"/>
     </edge>
     <edge id=":559_4" function="internal">
         <lane id=":559_4_0" index="0" allow="aircraft" speed="9.00" length="19.34" width="15.00" shape="723.40,-1161.86 725.51,-1166.71 725.61,-1171.12 723.70,-1175.07 719.78,-1178.57"/>
@@ -7601,13 +7671,13 @@
         <lane id=":563_5_0" index="0" allow="aircraft" speed="9.00" length="12.35" width="15.00" shape="750.66,-436.82 762.87,-438.72"/>
     </edge>
     <edge id=":563_6" function="internal">
-        <lane id=":563_6_0" index="0" allow="aircraft" speed="5.14" length="0.41" width="15.00" shape="750.66,-436.82 751.08,-436.82"/>
+        <lane id=":563_6_0" index="0" allow="aircraft" speed="5.14" length="1.85" width="15.00" shape="750.66,-436.82 752.51,-436.81"/>
     </edge>
     <edge id=":563_7" function="internal">
         <lane id=":563_7_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="750.66,-436.82 750.66,-436.82"/>
     </edge>
     <edge id=":563_8" function="internal">
-        <lane id=":563_8_0" index="0" allow="aircraft" speed="5.14" length="10.18" width="15.00" shape="751.08,-436.82 753.49,-436.81 755.83,-435.98 757.67,-434.33 759.02,-431.85"/>
+        <lane id=":563_8_0" index="0" allow="aircraft" speed="5.14" length="8.75" width="15.00" shape="752.51,-436.81 753.49,-436.81 755.83,-435.98 757.67,-434.33 759.02,-431.85"/>
     </edge>
     <edge id=":564_0" function="internal">
         <lane id=":564_0_0" index="0" allow="aircraft" speed="9.41" length="17.97" width="15.00" shape="1196.66,-517.22 1193.24,-513.51 1192.03,-509.75 1193.02,-505.92 1196.21,-502.05"/>
@@ -7628,10 +7698,10 @@
         <lane id=":564_5_0" index="0" allow="aircraft" speed="10.16" length="18.95" width="15.00" shape="1179.88,-501.22 1182.76,-505.51 1183.63,-509.73 1182.51,-513.90 1179.38,-518.00"/>
     </edge>
     <edge id=":564_6" function="internal">
-        <lane id=":564_6_0" index="0" allow="aircraft" speed="9.93" length="6.49" width="15.00" shape="1179.88,-501.22 1183.81,-504.51 1185.12,-504.91"/>
+        <lane id=":564_6_0" index="0" allow="aircraft" speed="9.93" length="11.84" width="15.00" shape="1179.88,-501.22 1183.81,-504.51 1187.84,-505.75 1190.29,-505.26"/>
     </edge>
     <edge id=":564_7" function="internal">
-        <lane id=":564_7_0" index="0" allow="aircraft" speed="9.93" length="12.18" width="15.00" shape="1185.12,-504.91 1187.84,-505.75 1191.97,-504.92 1196.21,-502.05"/>
+        <lane id=":564_7_0" index="0" allow="aircraft" speed="9.93" length="6.83" width="15.00" shape="1190.29,-505.26 1191.97,-504.92 1196.21,-502.05"/>
     </edge>
     <edge id=":565_0" function="internal">
         <lane id=":565_0_0" index="0" allow="aircraft" speed="7.93" length="9.68" width="15.00" shape="950.24,-456.42 947.67,-455.92 945.83,-454.71 944.73,-452.80 944.36,-450.17"/>
@@ -7640,7 +7710,10 @@
         <lane id=":565_1_0" index="0" allow="aircraft" speed="12.86" length="11.68" width="15.00" shape="950.24,-456.42 938.60,-455.41"/>
     </edge>
     <edge id=":565_2" function="internal">
-        <lane id=":565_2_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="950.24,-456.42 947.01,-456.30 944.41,-456.32 941.82,-456.50 938.61,-456.88"/>
+        <lane id=":565_2_0" index="0" allow="aircraft" speed="9.00" length="6.84" width="15.00" shape="950.24,-456.42 947.01,-456.30 944.41,-456.32 943.41,-456.39"/>
+    </edge>
+    <edge id=":565_12" function="internal">
+        <lane id=":565_12_0" index="0" allow="aircraft" speed="9.00" length="4.82" width="15.00" shape="943.41,-456.39 941.82,-456.50 938.61,-456.88"/>
     </edge>
     <edge id=":565_3" function="internal">
         <lane id=":565_3_0" index="0" allow="aircraft" speed="9.00" length="11.66" width="15.00" shape="938.61,-456.88 941.82,-456.50 944.41,-456.32 947.01,-456.30 950.24,-456.42"/>
@@ -7658,7 +7731,10 @@
         <lane id=":565_7_0" index="0" allow="aircraft" speed="12.86" length="11.68" width="15.00" shape="938.60,-455.41 950.24,-456.42"/>
     </edge>
     <edge id=":565_8" function="internal">
-        <lane id=":565_8_0" index="0" allow="aircraft" speed="7.47" length="9.15" width="15.00" shape="938.60,-455.41 941.12,-455.35 942.92,-454.46 944.00,-452.73 944.36,-450.17"/>
+        <lane id=":565_8_0" index="0" allow="aircraft" speed="7.47" length="5.17" width="15.00" shape="938.60,-455.41 941.12,-455.35 942.92,-454.46 943.26,-453.92"/>
+    </edge>
+    <edge id=":565_13" function="internal">
+        <lane id=":565_13_0" index="0" allow="aircraft" speed="7.47" length="3.98" width="15.00" shape="943.26,-453.92 944.00,-452.73 944.36,-450.17"/>
     </edge>
     <edge id=":565_9" function="internal">
         <lane id=":565_9_0" index="0" allow="aircraft" speed="7.47" length="9.15" width="15.00" shape="944.36,-450.17 944.00,-452.73 942.92,-454.46 941.12,-455.35 938.60,-455.41"/>
@@ -7676,7 +7752,10 @@
         <lane id=":566_1_0" index="0" allow="aircraft" speed="12.86" length="4.50" width="15.00" shape="989.78,-458.17 985.28,-457.98"/>
     </edge>
     <edge id=":566_2" function="internal">
-        <lane id=":566_2_0" index="0" allow="aircraft" speed="9.00" length="4.44" width="15.00" shape="989.78,-458.17 988.47,-458.07 987.57,-458.04 986.67,-458.11 985.36,-458.28"/>
+        <lane id=":566_2_0" index="0" allow="aircraft" speed="9.00" length="1.79" width="15.00" shape="989.78,-458.17 988.47,-458.07 987.99,-458.05"/>
+    </edge>
+    <edge id=":566_12" function="internal">
+        <lane id=":566_12_0" index="0" allow="aircraft" speed="9.00" length="2.64" width="15.00" shape="987.99,-458.05 987.57,-458.04 986.67,-458.11 985.36,-458.28"/>
     </edge>
     <edge id=":566_3" function="internal">
         <lane id=":566_3_0" index="0" allow="aircraft" speed="9.00" length="4.44" width="15.00" shape="985.36,-458.28 986.67,-458.11 987.57,-458.04 988.47,-458.07 989.78,-458.17"/>
@@ -7694,7 +7773,10 @@
         <lane id=":566_7_0" index="0" allow="aircraft" speed="12.86" length="4.50" width="15.00" shape="985.28,-457.98 989.78,-458.17"/>
     </edge>
     <edge id=":566_8" function="internal">
-        <lane id=":566_8_0" index="0" allow="aircraft" speed="6.01" length="3.68" width="15.00" shape="985.28,-457.98 986.28,-457.84 986.99,-457.41 987.42,-456.70 987.56,-455.70"/>
+        <lane id=":566_8_0" index="0" allow="aircraft" speed="6.01" length="0.90" width="15.00" shape="985.28,-457.98 986.17,-457.85"/>
+    </edge>
+    <edge id=":566_13" function="internal">
+        <lane id=":566_13_0" index="0" allow="aircraft" speed="6.01" length="2.78" width="15.00" shape="986.17,-457.85 986.28,-457.84 986.99,-457.41 987.42,-456.70 987.56,-455.70"/>
     </edge>
     <edge id=":566_9" function="internal">
         <lane id=":566_9_0" index="0" allow="aircraft" speed="6.01" length="3.68" width="15.00" shape="987.56,-455.70 987.42,-456.70 986.99,-457.41 986.28,-457.84 985.28,-457.98"/>
@@ -7730,7 +7812,10 @@
         <lane id=":567_7_0" index="0" allow="aircraft" speed="12.86" length="5.54" width="15.00" shape="1034.94,-462.82 1036.53,-463.23 1037.63,-463.44 1038.76,-463.52 1040.40,-463.53"/>
     </edge>
     <edge id=":567_8" function="internal">
-        <lane id=":567_8_0" index="0" allow="aircraft" speed="5.81" length="3.97" width="15.00" shape="1034.94,-462.82 1036.07,-462.96 1036.85,-462.66 1037.26,-461.93 1037.31,-460.77"/>
+        <lane id=":567_8_0" index="0" allow="aircraft" speed="5.81" length="2.81" width="15.00" shape="1034.94,-462.82 1036.07,-462.96 1036.85,-462.66 1037.26,-461.93"/>
+    </edge>
+    <edge id=":567_12" function="internal">
+        <lane id=":567_12_0" index="0" allow="aircraft" speed="5.81" length="1.16" width="15.00" shape="1037.26,-461.93 1037.31,-460.77"/>
     </edge>
     <edge id=":567_9" function="internal">
         <lane id=":567_9_0" index="0" allow="aircraft" speed="5.81" length="3.97" width="15.00" shape="1037.31,-460.77 1037.26,-461.93 1036.85,-462.66 1036.07,-462.96 1034.94,-462.82"/>
@@ -7832,28 +7917,28 @@
         <lane id=":582_12_0" index="0" allow="aircraft" speed="5.14" length="17.67" width="15.00" shape="427.40,-137.64 427.88,-141.78 428.53,-146.40 429.28,-151.01 430.04,-155.11"/>
     </edge>
     <edge id=":582_13" function="internal">
-        <lane id=":582_13_0" index="0" allow="aircraft" speed="5.14" length="3.81" width="15.00" shape="427.40,-137.64 428.14,-141.38"/>
+        <lane id=":582_13_0" index="0" allow="aircraft" speed="5.14" length="6.19" width="15.00" shape="427.40,-137.64 428.19,-141.63 428.90,-143.63"/>
     </edge>
     <edge id=":582_14" function="internal">
-        <lane id=":582_14_0" index="0" allow="aircraft" speed="5.14" length="4.83" width="15.00" shape="427.40,-137.64 428.43,-141.19 429.00,-142.18"/>
+        <lane id=":582_14_0" index="0" allow="aircraft" speed="5.14" length="8.47" width="15.00" shape="427.40,-137.64 428.43,-141.19 430.55,-144.82 430.93,-145.24"/>
     </edge>
     <edge id=":582_15" function="internal">
         <lane id=":582_15_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="427.40,-137.64 427.40,-137.64"/>
     </edge>
     <edge id=":582_16" function="internal">
-        <lane id=":582_16_0" index="0" allow="aircraft" speed="5.14" length="13.24" width="15.00" shape="428.14,-141.38 428.19,-141.63 429.69,-145.83 431.70,-149.81 434.06,-153.12"/>
+        <lane id=":582_16_0" index="0" allow="aircraft" speed="5.14" length="10.86" width="15.00" shape="428.90,-143.63 429.69,-145.83 431.70,-149.81 434.06,-153.12"/>
     </edge>
     <edge id=":582_17" function="internal">
-        <lane id=":582_17_0" index="0" allow="aircraft" speed="5.14" length="10.95" width="15.00" shape="429.00,-142.18 430.55,-144.82 433.36,-147.94 436.43,-149.99"/>
+        <lane id=":582_17_0" index="0" allow="aircraft" speed="5.14" length="7.32" width="15.00" shape="430.93,-145.24 433.36,-147.94 436.43,-149.99"/>
     </edge>
     <edge id=":583_0" function="internal">
         <lane id=":583_0_0" index="0" allow="aircraft" speed="9.00" length="23.55" width="15.00" shape="355.35,-78.48 352.85,-82.90 349.37,-88.62 345.77,-94.26 342.90,-98.45"/>
     </edge>
     <edge id=":583_1" function="internal">
-        <lane id=":583_1_0" index="0" allow="aircraft" speed="8.45" length="3.61" width="15.00" shape="355.35,-78.48 354.13,-81.88"/>
+        <lane id=":583_1_0" index="0" allow="aircraft" speed="8.45" length="3.59" width="15.00" shape="355.35,-78.48 354.14,-81.86"/>
     </edge>
     <edge id=":583_6" function="internal">
-        <lane id=":583_6_0" index="0" allow="aircraft" speed="8.45" length="12.93" width="15.00" shape="354.13,-81.88 353.70,-83.09 354.23,-86.38 356.94,-88.35 361.85,-89.01"/>
+        <lane id=":583_6_0" index="0" allow="aircraft" speed="8.45" length="12.95" width="15.00" shape="354.14,-81.86 353.70,-83.09 354.23,-86.38 356.94,-88.35 361.85,-89.01"/>
     </edge>
     <edge id=":583_2" function="internal">
         <lane id=":583_2_0" index="0" allow="aircraft" speed="8.45" length="16.54" width="15.00" shape="361.85,-89.01 356.94,-88.35 354.23,-86.38 353.70,-83.09 355.35,-78.48"/>
@@ -7928,7 +8013,10 @@
         <lane id=":589_10_0" index="0" allow="aircraft" speed="9.00" length="10.31" width="15.00" shape="90.45,-313.83 90.97,-324.13"/>
     </edge>
     <edge id=":589_11" function="internal">
-        <lane id=":589_11_0" index="0" allow="aircraft" speed="7.43" length="8.29" width="15.00" shape="90.45,-313.83 90.88,-316.06 91.93,-317.62 93.58,-318.49 95.85,-318.68"/>
+        <lane id=":589_11_0" index="0" allow="aircraft" speed="7.43" length="1.81" width="15.00" shape="90.45,-313.83 90.79,-315.61"/>
+    </edge>
+    <edge id=":589_12" function="internal">
+        <lane id=":589_12_0" index="0" allow="aircraft" speed="7.43" length="6.48" width="15.00" shape="90.79,-315.61 90.88,-316.06 91.93,-317.62 93.58,-318.49 95.85,-318.68"/>
     </edge>
     <edge id=":590_0" function="internal">
         <lane id=":590_0_0" index="0" allow="aircraft" speed="9.00" length="10.12" width="15.00" shape="85.28,-206.96 84.47,-204.09 84.02,-202.06 83.80,-200.00 83.64,-197.02"/>
@@ -7946,7 +8034,10 @@
         <lane id=":590_4_0" index="0" allow="aircraft" speed="12.86" length="10.33" width="15.00" shape="83.88,-207.34 83.64,-197.02"/>
     </edge>
     <edge id=":590_5" function="internal">
-        <lane id=":590_5_0" index="0" allow="aircraft" speed="7.36" length="8.23" width="15.00" shape="83.88,-207.34 83.56,-205.08 82.60,-203.50 80.99,-202.60 78.75,-202.36"/>
+        <lane id=":590_5_0" index="0" allow="aircraft" speed="7.36" length="4.40" width="15.00" shape="83.88,-207.34 83.56,-205.08 82.60,-203.50 82.37,-203.37"/>
+    </edge>
+    <edge id=":590_12" function="internal">
+        <lane id=":590_12_0" index="0" allow="aircraft" speed="7.36" length="3.83" width="15.00" shape="82.37,-203.37 80.99,-202.60 78.75,-202.36"/>
     </edge>
     <edge id=":590_6" function="internal">
         <lane id=":590_6_0" index="0" allow="aircraft" speed="7.36" length="8.23" width="15.00" shape="78.75,-202.36 80.99,-202.60 82.60,-203.50 83.56,-205.08 83.88,-207.34"/>
@@ -7964,7 +8055,10 @@
         <lane id=":590_10_0" index="0" allow="aircraft" speed="12.86" length="10.33" width="15.00" shape="83.64,-197.02 83.88,-207.34"/>
     </edge>
     <edge id=":590_11" function="internal">
-        <lane id=":590_11_0" index="0" allow="aircraft" speed="9.00" length="10.12" width="15.00" shape="83.64,-197.02 83.80,-200.00 84.02,-202.06 84.47,-204.09 85.28,-206.96"/>
+        <lane id=":590_11_0" index="0" allow="aircraft" speed="9.00" length="6.12" width="15.00" shape="83.64,-197.02 83.80,-200.00 84.02,-202.06 84.25,-203.09"/>
+    </edge>
+    <edge id=":590_13" function="internal">
+        <lane id=":590_13_0" index="0" allow="aircraft" speed="9.00" length="4.01" width="15.00" shape="84.25,-203.09 84.47,-204.09 85.28,-206.96"/>
     </edge>
     <edge id=":591_0" function="internal">
         <lane id=":591_0_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="104.35,-341.24 104.35,-341.24"/>
@@ -8012,13 +8106,13 @@
         <lane id=":597_9_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="-245.38,-163.97 -246.93,-140.39"/>
     </edge>
     <edge id=":597_10" function="internal">
-        <lane id=":597_10_0" index="0" allow="aircraft" speed="9.00" length="6.50" width="15.00" shape="-245.38,-163.97 -246.27,-158.83 -246.98,-157.76"/>
+        <lane id=":597_10_0" index="0" allow="aircraft" speed="9.00" length="11.71" width="15.00" shape="-245.38,-163.97 -246.27,-158.83 -248.58,-155.30 -250.60,-154.27"/>
     </edge>
     <edge id=":597_11" function="internal">
         <lane id=":597_11_0" index="0" allow="aircraft" speed="9.00" length="0.10" width="15.00" shape="-245.38,-163.97 -245.39,-163.98"/>
     </edge>
     <edge id=":597_20" function="internal">
-        <lane id=":597_20_0" index="0" allow="aircraft" speed="9.00" length="12.28" width="15.00" shape="-246.98,-157.76 -248.58,-155.30 -252.31,-153.39 -257.46,-153.10"/>
+        <lane id=":597_20_0" index="0" allow="aircraft" speed="9.00" length="7.08" width="15.00" shape="-250.60,-154.27 -252.31,-153.39 -257.46,-153.10"/>
     </edge>
     <edge id=":597_12" function="internal">
         <lane id=":597_12_0" index="0" allow="aircraft" speed="5.14" length="18.78" width="15.00" shape="-257.46,-153.10 -252.31,-153.40 -248.58,-155.30 -246.28,-158.83 -245.39,-163.98"/>
@@ -8042,10 +8136,10 @@
         <lane id=":597_18_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="-246.93,-140.39 -245.38,-163.97"/>
     </edge>
     <edge id=":597_19" function="internal">
-        <lane id=":597_19_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="-246.93,-140.39 -245.67,-145.47 -244.64,-146.87"/>
+        <lane id=":597_19_0" index="0" allow="aircraft" speed="9.00" length="11.31" width="15.00" shape="-246.93,-140.39 -245.67,-145.47 -243.07,-149.03 -241.59,-149.79"/>
     </edge>
     <edge id=":597_21" function="internal">
-        <lane id=":597_21_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="-244.64,-146.87 -243.07,-149.03 -239.14,-151.06 -233.87,-151.57"/>
+        <lane id=":597_21_0" index="0" allow="aircraft" speed="9.00" length="8.05" width="15.00" shape="-241.59,-149.79 -239.14,-151.06 -233.87,-151.57"/>
     </edge>
     <edge id=":598_0" function="internal">
         <lane id=":598_0_0" index="0" allow="aircraft" speed="9.00" length="21.60" width="15.00" shape="-237.57,-420.17 -238.32,-425.74 -240.36,-430.51 -243.69,-434.49 -248.31,-437.66"/>
@@ -8090,10 +8184,10 @@
         <lane id=":599_1_0" index="0" allow="aircraft" speed="12.86" length="23.53" width="15.00" shape="-262.87,-452.56 -266.90,-455.64 -272.32,-459.55 -277.81,-463.36 -282.07,-466.14"/>
     </edge>
     <edge id=":599_2" function="internal">
-        <lane id=":599_2_0" index="0" allow="aircraft" speed="9.00" length="7.05" width="15.00" shape="-262.87,-452.56 -266.41,-456.39 -267.07,-458.10"/>
+        <lane id=":599_2_0" index="0" allow="aircraft" speed="9.00" length="11.07" width="15.00" shape="-262.87,-452.56 -266.41,-456.39 -268.01,-460.54 -267.90,-461.94"/>
     </edge>
     <edge id=":599_12" function="internal">
-        <lane id=":599_12_0" index="0" allow="aircraft" speed="9.00" length="12.40" width="15.00" shape="-267.07,-458.10 -268.01,-460.54 -267.66,-465.01 -265.37,-469.78"/>
+        <lane id=":599_12_0" index="0" allow="aircraft" speed="9.00" length="8.38" width="15.00" shape="-267.90,-461.94 -267.66,-465.01 -265.37,-469.78"/>
     </edge>
     <edge id=":599_3" function="internal">
         <lane id=":599_3_0" index="0" allow="aircraft" speed="9.00" length="19.45" width="15.00" shape="-265.37,-469.78 -267.66,-465.01 -268.01,-460.54 -266.41,-456.39 -262.87,-452.56"/>
@@ -8111,7 +8205,10 @@
         <lane id=":599_7_0" index="0" allow="aircraft" speed="12.86" length="23.53" width="15.00" shape="-282.07,-466.14 -277.81,-463.36 -272.32,-459.55 -266.90,-455.64 -262.87,-452.56"/>
     </edge>
     <edge id=":599_8" function="internal">
-        <lane id=":599_8_0" index="0" allow="aircraft" speed="6.69" length="11.95" width="15.00" shape="-282.07,-466.14 -278.29,-463.70 -277.14,-462.61 -278.60,-462.85 -282.69,-464.45"/>
+        <lane id=":599_8_0" index="0" allow="aircraft" speed="6.69" length="5.35" width="15.00" shape="-282.07,-466.14 -278.29,-463.70 -277.67,-463.11"/>
+    </edge>
+    <edge id=":599_13" function="internal">
+        <lane id=":599_13_0" index="0" allow="aircraft" speed="6.69" length="6.60" width="15.00" shape="-277.67,-463.11 -277.14,-462.61 -278.60,-462.85 -282.69,-464.45"/>
     </edge>
     <edge id=":599_9" function="internal">
         <lane id=":599_9_0" index="0" allow="aircraft" speed="6.69" length="11.95" width="15.00" shape="-282.69,-464.45 -278.60,-462.85 -277.14,-462.61 -278.29,-463.70 -282.07,-466.14"/>
@@ -8129,10 +8226,10 @@
         <lane id=":600_1_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-298.10,-475.95 -318.44,-488.39"/>
     </edge>
     <edge id=":600_2" function="internal">
-        <lane id=":600_2_0" index="0" allow="aircraft" speed="9.00" length="6.86" width="15.00" shape="-298.10,-475.95 -301.15,-479.07 -302.11,-481.37"/>
+        <lane id=":600_2_0" index="0" allow="aircraft" speed="9.00" length="7.00" width="15.00" shape="-298.10,-475.95 -301.15,-479.07 -302.16,-481.51"/>
     </edge>
     <edge id=":600_12" function="internal">
-        <lane id=":600_12_0" index="0" allow="aircraft" speed="9.00" length="11.35" width="15.00" shape="-302.11,-481.37 -302.97,-483.45 -303.34,-488.17 -302.04,-492.34"/>
+        <lane id=":600_12_0" index="0" allow="aircraft" speed="9.00" length="11.20" width="15.00" shape="-302.16,-481.51 -302.97,-483.45 -303.34,-488.17 -302.04,-492.34"/>
     </edge>
     <edge id=":600_3" function="internal">
         <lane id=":600_3_0" index="0" allow="aircraft" speed="9.00" length="19.23" width="15.00" shape="-302.04,-492.34 -304.13,-487.50 -304.17,-483.16 -302.16,-479.31 -298.10,-475.95"/>
@@ -8150,7 +8247,10 @@
         <lane id=":600_7_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-318.44,-488.39 -298.10,-475.95"/>
     </edge>
     <edge id=":600_8" function="internal">
-        <lane id=":600_8_0" index="0" allow="aircraft" speed="6.73" length="12.02" width="15.00" shape="-318.44,-488.39 -314.67,-485.92 -313.54,-484.73 -315.05,-484.82 -319.19,-486.19"/>
+        <lane id=":600_8_0" index="0" allow="aircraft" speed="6.73" length="4.06" width="15.00" shape="-318.44,-488.39 -315.04,-486.16"/>
+    </edge>
+    <edge id=":600_13" function="internal">
+        <lane id=":600_13_0" index="0" allow="aircraft" speed="6.73" length="7.95" width="15.00" shape="-315.04,-486.16 -314.67,-485.92 -313.54,-484.73 -315.05,-484.82 -319.19,-486.19"/>
     </edge>
     <edge id=":600_9" function="internal">
         <lane id=":600_9_0" index="0" allow="aircraft" speed="6.73" length="12.02" width="15.00" shape="-319.19,-486.19 -315.05,-484.82 -313.54,-484.73 -314.67,-485.92 -318.44,-488.39"/>
@@ -8201,10 +8301,10 @@
         <lane id=":611_1_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1018.11,-1030.34 -1019.37,-1054.00"/>
     </edge>
     <edge id=":611_2" function="internal">
-        <lane id=":611_2_0" index="0" allow="aircraft" speed="9.48" length="5.92" width="15.00" shape="-1018.11,-1030.34 -1017.69,-1035.45 -1017.30,-1036.14"/>
+        <lane id=":611_2_0" index="0" allow="aircraft" speed="9.48" length="11.25" width="15.00" shape="-1018.11,-1030.34 -1017.69,-1035.45 -1015.71,-1038.95 -1013.86,-1039.95"/>
     </edge>
     <edge id=":611_12" function="internal">
-        <lane id=":611_12_0" index="0" allow="aircraft" speed="9.48" length="12.35" width="15.00" shape="-1017.30,-1036.14 -1015.71,-1038.95 -1012.17,-1040.86 -1007.08,-1041.17"/>
+        <lane id=":611_12_0" index="0" allow="aircraft" speed="9.48" length="7.01" width="15.00" shape="-1013.86,-1039.95 -1012.17,-1040.86 -1007.08,-1041.17"/>
     </edge>
     <edge id=":611_3" function="internal">
         <lane id=":611_3_0" index="0" allow="aircraft" speed="9.48" length="18.27" width="15.00" shape="-1007.08,-1041.17 -1012.17,-1040.86 -1015.71,-1038.95 -1017.69,-1035.45 -1018.11,-1030.34"/>
@@ -8222,10 +8322,10 @@
         <lane id=":611_7_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1019.37,-1054.00 -1018.11,-1030.34"/>
     </edge>
     <edge id=":611_8" function="internal">
-        <lane id=":611_8_0" index="0" allow="aircraft" speed="10.06" length="6.80" width="15.00" shape="-1019.37,-1054.00 -1019.87,-1048.78 -1020.60,-1047.41"/>
+        <lane id=":611_8_0" index="0" allow="aircraft" speed="10.06" length="11.51" width="15.00" shape="-1019.37,-1054.00 -1019.87,-1048.78 -1021.92,-1044.97 -1023.52,-1043.89"/>
     </edge>
     <edge id=":611_13" function="internal">
-        <lane id=":611_13_0" index="0" allow="aircraft" speed="10.06" length="12.35" width="15.00" shape="-1020.60,-1047.41 -1021.92,-1044.97 -1025.52,-1042.56 -1030.66,-1041.56"/>
+        <lane id=":611_13_0" index="0" allow="aircraft" speed="10.06" length="7.64" width="15.00" shape="-1023.52,-1043.89 -1025.52,-1042.56 -1030.66,-1041.56"/>
     </edge>
     <edge id=":611_9" function="internal">
         <lane id=":611_9_0" index="0" allow="aircraft" speed="10.06" length="19.15" width="15.00" shape="-1030.66,-1041.56 -1025.52,-1042.56 -1021.92,-1044.97 -1019.87,-1048.78 -1019.37,-1054.00"/>
@@ -8294,10 +8394,7 @@
         <lane id=":639_1_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="2212.34,-1060.37 2197.02,-1077.84"/>
     </edge>
     <edge id=":639_2" function="internal">
-        <lane id=":639_2_0" index="0" allow="aircraft" speed="11.78" length="6.36" width="15.00" shape="2212.34,-1060.37 2209.55,-1064.66 2209.33,-1065.89"/>
-    </edge>
-    <edge id=":639_12" function="internal">
-        <lane id=":639_12_0" index="0" allow="aircraft" speed="11.78" length="12.27" width="15.00" shape="2209.33,-1065.89 2208.83,-1068.79 2210.18,-1072.76 2213.61,-1076.57"/>
+        <lane id=":639_2_0" index="0" allow="aircraft" speed="11.78" length="18.63" width="15.00" shape="2212.34,-1060.37 2209.55,-1064.66 2208.83,-1068.79 2210.18,-1072.76 2213.61,-1076.57"/>
     </edge>
     <edge id=":639_3" function="internal">
         <lane id=":639_3_0" index="0" allow="aircraft" speed="9.88" length="18.63" width="45.00" shape="2213.61,-1076.57 2210.18,-1072.76 2208.83,-1068.79 2209.55,-1064.66 2212.34,-1060.37"/>
@@ -8315,10 +8412,7 @@
         <lane id=":639_7_0" index="0" allow="aircraft" speed="80.00" length="23.23" width="45.00" shape="2197.02,-1077.84 2212.34,-1060.37"/>
     </edge>
     <edge id=":639_8" function="internal">
-        <lane id=":639_8_0" index="0" allow="aircraft" speed="11.82" length="6.42" width="15.00" shape="2197.02,-1077.84 2199.82,-1073.55 2200.05,-1072.27"/>
-    </edge>
-    <edge id=":639_13" function="internal">
-        <lane id=":639_13_0" index="0" allow="aircraft" speed="11.82" length="12.26" width="15.00" shape="2200.05,-1072.27 2200.56,-1069.40 2199.23,-1065.40 2195.85,-1061.55"/>
+        <lane id=":639_8_0" index="0" allow="aircraft" speed="11.82" length="18.68" width="15.00" shape="2197.02,-1077.84 2199.82,-1073.55 2200.56,-1069.40 2199.23,-1065.40 2195.85,-1061.55"/>
     </edge>
     <edge id=":639_9" function="internal">
         <lane id=":639_9_0" index="0" allow="aircraft" speed="9.92" length="18.68" width="45.00" shape="2195.85,-1061.55 2199.23,-1065.40 2200.56,-1069.40 2199.82,-1073.55 2197.02,-1077.84"/>
@@ -8333,10 +8427,10 @@
         <lane id=":643_0_0" index="0" allow="aircraft" speed="12.86" length="22.80" width="15.00" shape="1678.77,-276.05 1674.04,-253.74"/>
     </edge>
     <edge id=":643_1" function="internal">
-        <lane id=":643_1_0" index="0" allow="aircraft" speed="12.86" length="8.54" width="15.00" shape="1678.77,-276.05 1677.04,-270.91 1675.35,-268.28"/>
+        <lane id=":643_1_0" index="0" allow="aircraft" speed="12.86" length="12.28" width="15.00" shape="1678.77,-276.05 1677.04,-270.91 1674.28,-266.62 1672.98,-265.44"/>
     </edge>
     <edge id=":643_6" function="internal">
-        <lane id=":643_6_0" index="0" allow="aircraft" speed="12.86" length="12.54" width="15.00" shape="1675.35,-268.28 1674.28,-266.62 1670.50,-263.18 1665.70,-260.59"/>
+        <lane id=":643_6_0" index="0" allow="aircraft" speed="12.86" length="8.81" width="15.00" shape="1672.98,-265.44 1670.50,-263.18 1665.70,-260.59"/>
     </edge>
     <edge id=":643_2" function="internal">
         <lane id=":643_2_0" index="0" allow="aircraft" speed="12.86" length="21.09" width="15.00" shape="1665.70,-260.59 1670.50,-263.18 1674.28,-266.62 1677.04,-270.91 1678.77,-276.05"/>
@@ -8354,10 +8448,10 @@
         <lane id=":644_0_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="1671.83,-242.92 1666.86,-220.24"/>
     </edge>
     <edge id=":644_1" function="internal">
-        <lane id=":644_1_0" index="0" allow="aircraft" speed="8.00" length="2.27" width="15.00" shape="1671.83,-242.92 1671.10,-240.77"/>
+        <lane id=":644_1_0" index="0" allow="aircraft" speed="8.00" length="3.14" width="15.00" shape="1671.83,-242.92 1670.82,-239.94"/>
     </edge>
     <edge id=":644_6" function="internal">
-        <lane id=":644_6_0" index="0" allow="aircraft" speed="8.00" length="12.99" width="15.00" shape="1671.10,-240.77 1670.32,-238.47 1668.12,-236.52 1665.23,-237.06 1661.65,-240.08"/>
+        <lane id=":644_6_0" index="0" allow="aircraft" speed="8.00" length="12.12" width="15.00" shape="1670.82,-239.94 1670.32,-238.47 1668.12,-236.52 1665.23,-237.06 1661.65,-240.08"/>
     </edge>
     <edge id=":644_2" function="internal">
         <lane id=":644_2_0" index="0" allow="aircraft" speed="8.00" length="15.26" width="15.00" shape="1661.65,-240.08 1665.23,-237.06 1668.12,-236.52 1670.32,-238.47 1671.83,-242.92"/>
@@ -8387,19 +8481,19 @@
         <lane id=":645_4_0" index="0" allow="aircraft" speed="12.86" length="18.58" width="15.00" shape="1643.94,-147.35 1646.87,-150.49 1649.70,-154.60 1652.04,-159.01 1653.48,-163.06"/>
     </edge>
     <edge id=":645_5" function="internal">
-        <lane id=":645_5_0" index="0" allow="aircraft" speed="8.54" length="2.83" width="15.00" shape="1643.94,-147.35 1646.32,-148.86"/>
+        <lane id=":645_5_0" index="0" allow="aircraft" speed="8.54" length="3.65" width="15.00" shape="1643.94,-147.35 1647.02,-149.30"/>
     </edge>
     <edge id=":645_6" function="internal">
-        <lane id=":645_6_0" index="0" allow="aircraft" speed="8.54" length="11.86" width="15.00" shape="1646.32,-148.86 1647.43,-149.56 1650.57,-149.88 1653.34,-148.31 1655.76,-144.86"/>
+        <lane id=":645_6_0" index="0" allow="aircraft" speed="8.54" length="11.04" width="15.00" shape="1647.02,-149.30 1647.43,-149.56 1650.57,-149.88 1653.34,-148.31 1655.76,-144.86"/>
     </edge>
     <edge id=":646_0" function="internal">
         <lane id=":646_0_0" index="0" allow="aircraft" speed="12.86" length="19.59" width="15.00" shape="1672.45,-130.70 1652.94,-132.48"/>
     </edge>
     <edge id=":646_1" function="internal">
-        <lane id=":646_1_0" index="0" allow="aircraft" speed="12.24" length="6.24" width="15.00" shape="1672.45,-130.70 1667.88,-131.55 1666.45,-132.23"/>
+        <lane id=":646_1_0" index="0" allow="aircraft" speed="12.24" length="10.40" width="15.00" shape="1672.45,-130.70 1667.88,-131.55 1663.97,-133.42 1662.91,-134.35"/>
     </edge>
     <edge id=":646_6" function="internal">
-        <lane id=":646_6_0" index="0" allow="aircraft" speed="12.24" length="11.75" width="15.00" shape="1666.45,-132.23 1663.97,-133.42 1660.73,-136.29 1658.15,-140.19"/>
+        <lane id=":646_6_0" index="0" allow="aircraft" speed="12.24" length="7.59" width="15.00" shape="1662.91,-134.35 1660.73,-136.29 1658.15,-140.19"/>
     </edge>
     <edge id=":646_2" function="internal">
         <lane id=":646_2_0" index="0" allow="aircraft" speed="12.24" length="17.99" width="15.00" shape="1658.15,-140.19 1660.73,-136.29 1663.97,-133.42 1667.88,-131.55 1672.45,-130.70"/>
@@ -8420,10 +8514,7 @@
         <lane id=":647_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1451.01,-255.85 1449.71,-279.50"/>
     </edge>
     <edge id=":647_2" function="internal">
-        <lane id=":647_2_0" index="0" allow="aircraft" speed="11.51" length="6.04" width="15.00" shape="1451.01,-255.85 1451.46,-260.98 1451.91,-261.76"/>
-    </edge>
-    <edge id=":647_12" function="internal">
-        <lane id=":647_12_0" index="0" allow="aircraft" speed="11.51" length="12.36" width="15.00" shape="1451.91,-261.76 1453.47,-264.52 1457.03,-266.48 1462.14,-266.86"/>
+        <lane id=":647_2_0" index="0" allow="aircraft" speed="11.51" length="18.40" width="15.00" shape="1451.01,-255.85 1451.46,-260.98 1453.47,-264.52 1457.03,-266.48 1462.14,-266.86"/>
     </edge>
     <edge id=":647_3" function="internal">
         <lane id=":647_3_0" index="0" allow="aircraft" speed="9.55" length="18.40" width="45.00" shape="1462.14,-266.86 1457.03,-266.48 1453.47,-264.52 1451.46,-260.98 1451.01,-255.85"/>
@@ -8441,10 +8532,7 @@
         <lane id=":647_7_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1449.71,-279.50 1451.01,-255.85"/>
     </edge>
     <edge id=":647_8" function="internal">
-        <lane id=":647_8_0" index="0" allow="aircraft" speed="11.04" length="5.03" width="15.00" shape="1449.71,-279.50 1449.29,-274.50"/>
-    </edge>
-    <edge id=":647_13" function="internal">
-        <lane id=":647_13_0" index="0" allow="aircraft" speed="11.04" length="12.34" width="15.00" shape="1449.29,-274.50 1447.37,-271.29 1443.96,-269.89 1439.06,-270.30"/>
+        <lane id=":647_8_0" index="0" allow="aircraft" speed="11.04" length="17.36" width="15.00" shape="1449.71,-279.50 1449.29,-274.50 1447.37,-271.29 1443.96,-269.89 1439.06,-270.30"/>
     </edge>
     <edge id=":647_9" function="internal">
         <lane id=":647_9_0" index="0" allow="aircraft" speed="8.98" length="17.36" width="45.00" shape="1439.06,-270.30 1443.96,-269.89 1447.37,-271.29 1449.29,-274.50 1449.71,-279.50"/>
@@ -8471,19 +8559,19 @@
         <lane id=":648_4_0" index="0" allow="aircraft" speed="12.86" length="22.56" width="15.00" shape="1637.48,-254.61 1642.40,-254.75 1648.71,-255.53 1654.95,-256.74 1659.67,-258.13"/>
     </edge>
     <edge id=":648_5" function="internal">
-        <lane id=":648_5_0" index="0" allow="aircraft" speed="12.86" length="8.79" width="15.00" shape="1637.48,-254.61 1642.12,-253.54 1645.85,-252.02"/>
+        <lane id=":648_5_0" index="0" allow="aircraft" speed="12.86" length="10.00" width="15.00" shape="1637.48,-254.61 1642.12,-253.54 1646.97,-251.56"/>
     </edge>
     <edge id=":648_6" function="internal">
-        <lane id=":648_6_0" index="0" allow="aircraft" speed="12.86" length="12.82" width="15.00" shape="1645.85,-252.02 1647.72,-251.26 1653.02,-248.35 1656.75,-245.41"/>
+        <lane id=":648_6_0" index="0" allow="aircraft" speed="12.86" length="11.61" width="15.00" shape="1646.97,-251.56 1647.72,-251.26 1653.02,-248.35 1656.75,-245.41"/>
     </edge>
     <edge id=":654_0" function="internal">
         <lane id=":654_0_0" index="0" allow="aircraft" speed="12.86" length="22.77" width="15.00" shape="3283.11,-260.35 3265.61,-245.79"/>
     </edge>
     <edge id=":654_1" function="internal">
-        <lane id=":654_1_0" index="0" allow="aircraft" speed="10.70" length="7.11" width="15.00" shape="3283.11,-260.35 3278.77,-257.58 3276.86,-257.17"/>
+        <lane id=":654_1_0" index="0" allow="aircraft" speed="10.70" length="11.48" width="15.00" shape="3283.11,-260.35 3278.77,-257.58 3274.41,-256.63 3272.58,-257.00"/>
     </edge>
     <edge id=":654_6" function="internal">
-        <lane id=":654_6_0" index="0" allow="aircraft" speed="10.70" length="12.14" width="15.00" shape="3276.86,-257.17 3274.41,-256.63 3270.03,-257.51 3265.62,-260.20"/>
+        <lane id=":654_6_0" index="0" allow="aircraft" speed="10.70" length="7.76" width="15.00" shape="3272.58,-257.00 3270.03,-257.51 3265.62,-260.20"/>
     </edge>
     <edge id=":654_2" function="internal">
         <lane id=":654_2_0" index="0" allow="aircraft" speed="10.70" length="19.25" width="15.00" shape="3265.62,-260.20 3270.03,-257.51 3274.41,-256.63 3278.77,-257.58 3283.11,-260.35"/>
@@ -8510,10 +8598,10 @@
         <lane id=":655_3_0" index="0" allow="aircraft" speed="12.86" length="22.71" width="15.00" shape="3260.26,-279.04 3243.27,-263.97"/>
     </edge>
     <edge id=":655_4" function="internal">
-        <lane id=":655_4_0" index="0" allow="aircraft" speed="9.71" length="5.94" width="15.00" shape="3260.26,-279.04 3256.08,-276.32 3255.14,-276.16"/>
+        <lane id=":655_4_0" index="0" allow="aircraft" speed="9.71" length="10.87" width="15.00" shape="3260.26,-279.04 3256.08,-276.32 3252.07,-275.64 3250.36,-276.26"/>
     </edge>
     <edge id=":655_9" function="internal">
-        <lane id=":655_9_0" index="0" allow="aircraft" speed="9.71" length="12.19" width="15.00" shape="3255.14,-276.16 3252.07,-275.64 3248.24,-277.02 3244.58,-280.44"/>
+        <lane id=":655_9_0" index="0" allow="aircraft" speed="9.71" length="7.26" width="15.00" shape="3250.36,-276.26 3248.24,-277.02 3244.58,-280.44"/>
     </edge>
     <edge id=":655_5" function="internal">
         <lane id=":655_5_0" index="0" allow="aircraft" speed="12.86" length="22.69" width="15.00" shape="3244.58,-280.44 3247.85,-276.72 3252.29,-272.11 3256.86,-267.64 3260.55,-264.34"/>
@@ -8525,10 +8613,10 @@
         <lane id=":655_7_0" index="0" allow="aircraft" speed="10.11" length="18.61" width="15.00" shape="3243.27,-263.97 3246.52,-267.84 3247.82,-271.88 3247.18,-276.07 3244.58,-280.44"/>
     </edge>
     <edge id=":655_8" function="internal">
-        <lane id=":655_8_0" index="0" allow="aircraft" speed="10.57" length="6.96" width="15.00" shape="3243.27,-263.97 3247.52,-266.84 3249.30,-267.26"/>
+        <lane id=":655_8_0" index="0" allow="aircraft" speed="10.57" length="11.36" width="15.00" shape="3243.27,-263.97 3247.52,-266.84 3251.81,-267.85 3253.60,-267.51"/>
     </edge>
     <edge id=":655_10" function="internal">
-        <lane id=":655_10_0" index="0" allow="aircraft" speed="10.57" length="12.15" width="15.00" shape="3249.30,-267.26 3251.81,-267.85 3256.16,-267.02 3260.55,-264.34"/>
+        <lane id=":655_10_0" index="0" allow="aircraft" speed="10.57" length="7.75" width="15.00" shape="3253.60,-267.51 3256.16,-267.02 3260.55,-264.34"/>
     </edge>
     <edge id=":656_0" function="internal">
         <lane id=":656_0_0" index="0" allow="aircraft" speed="9.65" length="17.66" width="15.00" shape="3234.80,-292.61 3231.25,-295.94 3227.51,-297.29 3223.59,-296.66 3219.50,-294.06"/>
@@ -8549,10 +8637,10 @@
         <lane id=":656_5_0" index="0" allow="aircraft" speed="12.86" length="22.10" width="15.00" shape="3220.69,-309.61 3234.80,-292.61"/>
     </edge>
     <edge id=":656_6" function="internal">
-        <lane id=":656_6_0" index="0" allow="aircraft" speed="9.77" length="5.78" width="15.00" shape="3220.69,-309.61 3223.31,-305.50 3223.46,-304.61"/>
+        <lane id=":656_6_0" index="0" allow="aircraft" speed="9.77" length="10.77" width="15.00" shape="3220.69,-309.61 3223.31,-305.50 3223.98,-301.54 3223.39,-299.76"/>
     </edge>
     <edge id=":656_9" function="internal">
-        <lane id=":656_9_0" index="0" allow="aircraft" speed="9.77" length="12.01" width="15.00" shape="3223.46,-304.61 3223.98,-301.54 3222.71,-297.72 3219.50,-294.06"/>
+        <lane id=":656_9_0" index="0" allow="aircraft" speed="9.77" length="7.03" width="15.00" shape="3223.39,-299.76 3222.71,-297.72 3219.50,-294.06"/>
     </edge>
     <edge id=":656_7" function="internal">
         <lane id=":656_7_0" index="0" allow="aircraft" speed="9.77" length="17.79" width="15.00" shape="3219.50,-294.06 3222.71,-297.72 3223.98,-301.54 3223.31,-305.50 3220.69,-309.61"/>
@@ -8573,10 +8661,10 @@
         <lane id=":657_3_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="3212.88,-336.60 3195.53,-321.17"/>
     </edge>
     <edge id=":657_4" function="internal">
-        <lane id=":657_4_0" index="0" allow="aircraft" speed="10.22" length="6.79" width="15.00" shape="3212.88,-336.60 3208.50,-333.83 3206.92,-333.54"/>
+        <lane id=":657_4_0" index="0" allow="aircraft" speed="10.22" length="11.25" width="15.00" shape="3212.88,-336.60 3208.50,-333.83 3204.23,-333.04 3202.57,-333.52"/>
     </edge>
     <edge id=":657_9" function="internal">
-        <lane id=":657_9_0" index="0" allow="aircraft" speed="10.22" length="12.25" width="15.00" shape="3206.92,-333.54 3204.23,-333.04 3200.05,-334.24 3195.98,-337.42"/>
+        <lane id=":657_9_0" index="0" allow="aircraft" speed="10.22" length="7.79" width="15.00" shape="3202.57,-333.52 3200.05,-334.24 3195.98,-337.42"/>
     </edge>
     <edge id=":657_5" function="internal">
         <lane id=":657_5_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="3195.98,-337.42 3211.58,-320.24"/>
@@ -8588,10 +8676,10 @@
         <lane id=":657_7_0" index="0" allow="aircraft" speed="9.89" length="18.62" width="15.00" shape="3195.53,-321.17 3198.74,-325.15 3199.89,-329.18 3198.97,-333.28 3195.98,-337.42"/>
     </edge>
     <edge id=":657_8" function="internal">
-        <lane id=":657_8_0" index="0" allow="aircraft" speed="9.80" length="6.26" width="15.00" shape="3195.53,-321.17 3199.72,-324.07 3200.86,-324.30"/>
+        <lane id=":657_8_0" index="0" allow="aircraft" speed="9.80" length="11.35" width="15.00" shape="3195.53,-321.17 3199.72,-324.07 3203.79,-324.89 3205.79,-324.24"/>
     </edge>
     <edge id=":657_10" function="internal">
-        <lane id=":657_10_0" index="0" allow="aircraft" speed="9.80" length="12.25" width="15.00" shape="3200.86,-324.30 3203.79,-324.89 3207.74,-323.61 3211.58,-320.24"/>
+        <lane id=":657_10_0" index="0" allow="aircraft" speed="9.80" length="7.16" width="15.00" shape="3205.79,-324.24 3207.74,-323.61 3211.58,-320.24"/>
     </edge>
     <edge id=":658_0" function="internal">
         <lane id=":658_0_0" index="0" allow="aircraft" speed="10.07" length="18.84" width="15.00" shape="3187.07,-346.70 3183.01,-349.86 3178.90,-351.01 3174.71,-350.13 3170.46,-347.23"/>
@@ -8612,10 +8700,10 @@
         <lane id=":658_5_0" index="0" allow="aircraft" speed="12.86" length="23.18" width="15.00" shape="3170.86,-363.27 3187.07,-346.70"/>
     </edge>
     <edge id=":658_6" function="internal">
-        <lane id=":658_6_0" index="0" allow="aircraft" speed="9.79" length="6.22" width="15.00" shape="3170.86,-363.27 3173.90,-359.18 3174.16,-358.08"/>
+        <lane id=":658_6_0" index="0" allow="aircraft" speed="9.79" length="11.22" width="15.00" shape="3170.86,-363.27 3173.90,-359.18 3174.84,-355.15 3174.29,-353.24"/>
     </edge>
     <edge id=":658_7" function="internal">
-        <lane id=":658_7_0" index="0" allow="aircraft" speed="9.79" length="12.25" width="15.00" shape="3174.16,-358.08 3174.84,-355.15 3173.70,-351.16 3170.46,-347.23"/>
+        <lane id=":658_7_0" index="0" allow="aircraft" speed="9.79" length="7.25" width="15.00" shape="3174.29,-353.24 3173.70,-351.16 3170.46,-347.23"/>
     </edge>
     <edge id=":659_0" function="internal">
         <lane id=":659_0_0" index="0" allow="aircraft" speed="9.78" length="18.47" width="15.00" shape="3157.67,-376.52 3153.61,-379.58 3149.58,-380.55 3145.59,-379.43 3141.64,-376.21"/>
@@ -8636,10 +8724,10 @@
         <lane id=":659_5_0" index="0" allow="aircraft" speed="12.86" length="23.18" width="15.00" shape="3141.35,-392.98 3157.67,-376.52"/>
     </edge>
     <edge id=":659_6" function="internal">
-        <lane id=":659_6_0" index="0" allow="aircraft" speed="10.16" length="6.71" width="15.00" shape="3141.35,-392.98 3144.42,-388.84 3144.81,-387.34"/>
+        <lane id=":659_6_0" index="0" allow="aircraft" speed="10.16" length="11.35" width="15.00" shape="3141.35,-392.98 3144.42,-388.84 3145.50,-384.67 3145.09,-382.83"/>
     </edge>
     <edge id=":659_7" function="internal">
-        <lane id=":659_7_0" index="0" allow="aircraft" speed="10.16" length="12.24" width="15.00" shape="3144.81,-387.34 3145.50,-384.67 3144.57,-380.46 3141.64,-376.21"/>
+        <lane id=":659_7_0" index="0" allow="aircraft" speed="10.16" length="7.59" width="15.00" shape="3145.09,-382.83 3144.57,-380.46 3141.64,-376.21"/>
     </edge>
     <edge id=":660_0" function="internal">
         <lane id=":660_0_0" index="0" allow="aircraft" speed="10.01" length="18.76" width="15.00" shape="3133.79,-400.63 3129.70,-403.73 3125.59,-404.80 3121.45,-403.83 3117.29,-400.83"/>
@@ -8660,10 +8748,10 @@
         <lane id=":660_5_0" index="0" allow="aircraft" speed="12.86" length="23.18" width="15.00" shape="3117.42,-417.04 3133.79,-400.63"/>
     </edge>
     <edge id=":660_6" function="internal">
-        <lane id=":660_6_0" index="0" allow="aircraft" speed="9.87" length="6.34" width="15.00" shape="3117.42,-417.04 3120.50,-412.96 3120.79,-411.77"/>
+        <lane id=":660_6_0" index="0" allow="aircraft" speed="9.87" length="11.24" width="15.00" shape="3117.42,-417.04 3120.50,-412.96 3121.50,-408.90 3121.00,-407.02"/>
     </edge>
     <edge id=":660_7" function="internal">
-        <lane id=":660_7_0" index="0" allow="aircraft" speed="9.87" length="12.24" width="15.00" shape="3120.79,-411.77 3121.50,-408.90 3120.43,-404.86 3117.29,-400.83"/>
+        <lane id=":660_7_0" index="0" allow="aircraft" speed="9.87" length="7.34" width="15.00" shape="3121.00,-407.02 3120.43,-404.86 3117.29,-400.83"/>
     </edge>
     <edge id=":661_0" function="internal">
         <lane id=":661_0_0" index="0" allow="aircraft" speed="10.20" length="19.00" width="15.00" shape="3107.74,-426.68 3103.60,-429.77 3099.41,-430.87 3095.17,-429.98 3090.87,-427.10"/>
@@ -8684,10 +8772,10 @@
         <lane id=":661_5_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="3091.76,-443.49 3107.74,-426.68"/>
     </edge>
     <edge id=":661_6" function="internal">
-        <lane id=":661_6_0" index="0" allow="aircraft" speed="9.96" length="6.44" width="15.00" shape="3091.76,-443.49 3094.62,-439.22 3094.87,-437.94"/>
+        <lane id=":661_6_0" index="0" allow="aircraft" speed="9.96" length="11.06" width="15.00" shape="3091.76,-443.49 3094.62,-439.22 3095.42,-435.07 3094.92,-433.45"/>
     </edge>
     <edge id=":661_7" function="internal">
-        <lane id=":661_7_0" index="0" allow="aircraft" speed="9.96" length="12.28" width="15.00" shape="3094.87,-437.94 3095.42,-435.07 3094.17,-431.03 3090.87,-427.10"/>
+        <lane id=":661_7_0" index="0" allow="aircraft" speed="9.96" length="7.66" width="15.00" shape="3094.92,-433.45 3094.17,-431.03 3090.87,-427.10"/>
     </edge>
     <edge id=":662_0" function="internal">
         <lane id=":662_0_0" index="0" allow="aircraft" speed="9.82" length="18.40" width="15.00" shape="3082.21,-454.13 3078.33,-457.38 3074.36,-458.57 3070.31,-457.71 3066.17,-454.80"/>
@@ -8708,10 +8796,10 @@
         <lane id=":662_5_0" index="0" allow="aircraft" speed="12.86" length="23.00" width="15.00" shape="3066.93,-471.32 3082.21,-454.13"/>
     </edge>
     <edge id=":662_6" function="internal">
-        <lane id=":662_6_0" index="0" allow="aircraft" speed="10.07" length="6.52" width="15.00" shape="3066.93,-471.32 3069.73,-467.05 3070.00,-465.66"/>
+        <lane id=":662_6_0" index="0" allow="aircraft" speed="10.07" length="11.20" width="15.00" shape="3066.93,-471.32 3069.73,-467.05 3070.54,-462.87 3070.03,-461.11"/>
     </edge>
     <edge id=":662_7" function="internal">
-        <lane id=":662_7_0" index="0" allow="aircraft" speed="10.07" length="12.20" width="15.00" shape="3070.00,-465.66 3070.54,-462.87 3069.35,-458.79 3066.17,-454.80"/>
+        <lane id=":662_7_0" index="0" allow="aircraft" speed="10.07" length="7.52" width="15.00" shape="3070.03,-461.11 3069.35,-458.79 3066.17,-454.80"/>
     </edge>
     <edge id=":663_0" function="internal">
         <lane id=":663_0_0" index="0" allow="aircraft" speed="12.86" length="23.22" width="15.00" shape="3025.51,-405.96 3010.06,-423.29"/>
@@ -8816,10 +8904,10 @@
         <lane id=":670_5_0" index="0" allow="aircraft" speed="12.86" length="14.33" width="15.00" shape="3185.59,-225.05 3195.07,-214.31"/>
     </edge>
     <edge id=":670_6" function="internal">
-        <lane id=":670_6_0" index="0" allow="aircraft" speed="8.29" length="0.77" width="15.00" shape="3185.59,-225.05 3186.02,-224.41"/>
+        <lane id=":670_6_0" index="0" allow="aircraft" speed="8.29" length="1.94" width="15.00" shape="3185.59,-225.05 3186.65,-223.43"/>
     </edge>
     <edge id=":670_9" function="internal">
-        <lane id=":670_9_0" index="0" allow="aircraft" speed="8.29" length="10.75" width="15.00" shape="3186.02,-224.41 3187.32,-222.40 3187.77,-219.84 3186.95,-217.37 3184.86,-215.00"/>
+        <lane id=":670_9_0" index="0" allow="aircraft" speed="8.29" length="9.59" width="15.00" shape="3186.65,-223.43 3187.32,-222.40 3187.77,-219.84 3186.95,-217.37 3184.86,-215.00"/>
     </edge>
     <edge id=":670_7" function="internal">
         <lane id=":670_7_0" index="0" allow="aircraft" speed="8.29" length="11.53" width="15.00" shape="3184.86,-215.00 3186.95,-217.37 3187.77,-219.84 3187.32,-222.40 3185.59,-225.05"/>
@@ -8843,10 +8931,10 @@
         <lane id=":671_4_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="3039.29,-485.09 3057.32,-499.84"/>
     </edge>
     <edge id=":671_5" function="internal">
-        <lane id=":671_5_0" index="0" allow="aircraft" speed="10.18" length="6.77" width="15.00" shape="3039.29,-485.09 3043.75,-487.73 3045.32,-487.96"/>
+        <lane id=":671_5_0" index="0" allow="aircraft" speed="10.18" length="11.34" width="15.00" shape="3039.29,-485.09 3043.75,-487.73 3048.04,-488.37 3049.77,-487.80"/>
     </edge>
     <edge id=":671_6" function="internal">
-        <lane id=":671_6_0" index="0" allow="aircraft" speed="10.18" length="12.24" width="15.00" shape="3045.32,-487.96 3048.04,-488.37 3052.15,-487.01 3056.07,-483.65"/>
+        <lane id=":671_6_0" index="0" allow="aircraft" speed="10.18" length="7.67" width="15.00" shape="3049.77,-487.80 3052.15,-487.01 3056.07,-483.65"/>
     </edge>
     <edge id=":673_0" function="internal">
         <lane id=":673_0_0" index="0" allow="aircraft" speed="10.41" length="19.27" width="15.00" shape="3314.52,-309.69 3310.36,-312.81 3306.10,-313.99 3301.74,-313.23 3297.28,-310.52"/>
@@ -8858,10 +8946,10 @@
         <lane id=":673_2_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="3298.37,-326.33 3314.52,-309.69"/>
     </edge>
     <edge id=":673_3" function="internal">
-        <lane id=":673_3_0" index="0" allow="aircraft" speed="9.69" length="6.07" width="15.00" shape="3298.37,-326.33 3301.28,-322.18 3301.47,-321.20"/>
+        <lane id=":673_3_0" index="0" allow="aircraft" speed="9.69" length="10.99" width="15.00" shape="3298.37,-326.33 3301.28,-322.18 3302.07,-318.15 3301.48,-316.44"/>
     </edge>
     <edge id=":673_4" function="internal">
-        <lane id=":673_4_0" index="0" allow="aircraft" speed="9.69" length="12.31" width="15.00" shape="3301.47,-321.20 3302.07,-318.15 3300.73,-314.27 3297.28,-310.52"/>
+        <lane id=":673_4_0" index="0" allow="aircraft" speed="9.69" length="7.39" width="15.00" shape="3301.48,-316.44 3300.73,-314.27 3297.28,-310.52"/>
     </edge>
     <edge id=":674_0" function="internal">
         <lane id=":674_0_0" index="0" allow="aircraft" speed="9.98" length="18.72" width="15.00" shape="3288.13,-337.26 3284.12,-340.46 3280.05,-341.62 3275.91,-340.74 3271.70,-337.81"/>
@@ -8873,10 +8961,10 @@
         <lane id=":674_2_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="3271.47,-353.38 3275.18,-349.98 3279.92,-345.45 3284.61,-340.85 3288.13,-337.26"/>
     </edge>
     <edge id=":674_3" function="internal">
-        <lane id=":674_3_0" index="0" allow="aircraft" speed="9.57" length="5.95" width="15.00" shape="3271.47,-353.38 3274.76,-349.53 3275.01,-348.67"/>
+        <lane id=":674_3_0" index="0" allow="aircraft" speed="9.57" length="11.41" width="15.00" shape="3271.47,-353.38 3274.76,-349.53 3275.89,-345.65 3275.31,-343.42"/>
     </edge>
     <edge id=":674_4" function="internal">
-        <lane id=":674_4_0" index="0" allow="aircraft" speed="9.57" length="12.24" width="15.00" shape="3275.01,-348.67 3275.89,-345.65 3274.87,-341.74 3271.70,-337.81"/>
+        <lane id=":674_4_0" index="0" allow="aircraft" speed="9.57" length="6.79" width="15.00" shape="3275.31,-343.42 3274.87,-341.74 3271.70,-337.81"/>
     </edge>
     <edge id=":675_0" function="internal">
         <lane id=":675_0_0" index="0" allow="aircraft" speed="10.09" length="18.34" width="15.00" shape="3259.05,-364.31 3254.88,-367.05 3250.77,-367.88 3246.73,-366.81 3242.74,-363.83"/>
@@ -8888,10 +8976,10 @@
         <lane id=":675_2_0" index="0" allow="aircraft" speed="12.86" length="22.32" width="15.00" shape="3242.92,-379.74 3259.05,-364.31"/>
     </edge>
     <edge id=":675_3" function="internal">
-        <lane id=":675_3_0" index="0" allow="aircraft" speed="9.88" length="5.97" width="15.00" shape="3242.92,-379.74 3245.81,-375.73 3246.04,-374.73"/>
+        <lane id=":675_3_0" index="0" allow="aircraft" speed="9.88" length="10.50" width="15.00" shape="3242.92,-379.74 3245.81,-375.73 3246.74,-371.74 3246.38,-370.32"/>
     </edge>
     <edge id=":675_4" function="internal">
-        <lane id=":675_4_0" index="0" allow="aircraft" speed="9.88" length="12.11" width="15.00" shape="3246.04,-374.73 3246.74,-371.74 3245.72,-367.77 3242.74,-363.83"/>
+        <lane id=":675_4_0" index="0" allow="aircraft" speed="9.88" length="7.58" width="15.00" shape="3246.38,-370.32 3245.72,-367.77 3242.74,-363.83"/>
     </edge>
     <edge id=":676_0" function="internal">
         <lane id=":676_0_0" index="0" allow="aircraft" speed="9.74" length="17.92" width="15.00" shape="3233.40,-389.63 3229.52,-392.66 3225.62,-393.70 3221.70,-392.75 3217.75,-389.81"/>
@@ -8903,10 +8991,10 @@
         <lane id=":676_2_0" index="0" allow="aircraft" speed="12.86" length="22.33" width="15.00" shape="3217.11,-404.90 3220.78,-401.66 3225.39,-397.41 3229.93,-393.08 3233.40,-389.63"/>
     </edge>
     <edge id=":676_3" function="internal">
-        <lane id=":676_3_0" index="0" allow="aircraft" speed="9.49" length="5.52" width="15.00" shape="3217.11,-404.90 3220.36,-401.25 3220.55,-400.64"/>
+        <lane id=":676_3_0" index="0" allow="aircraft" speed="9.49" length="11.01" width="15.00" shape="3217.11,-404.90 3220.36,-401.25 3221.55,-397.52 3221.06,-395.36"/>
     </edge>
     <edge id=":676_4" function="internal">
-        <lane id=":676_4_0" index="0" allow="aircraft" speed="9.49" length="12.07" width="15.00" shape="3220.55,-400.64 3221.55,-397.52 3220.68,-393.70 3217.75,-389.81"/>
+        <lane id=":676_4_0" index="0" allow="aircraft" speed="9.49" length="6.58" width="15.00" shape="3221.06,-395.36 3220.68,-393.70 3217.75,-389.81"/>
     </edge>
     <edge id=":677_0" function="internal">
         <lane id=":677_0_0" index="0" allow="aircraft" speed="9.48" length="15.28" width="15.00" shape="3199.79,-419.55 3196.28,-421.76 3192.84,-422.41 3189.45,-421.52 3186.12,-419.07"/>
@@ -8918,10 +9006,10 @@
         <lane id=":677_2_0" index="0" allow="aircraft" speed="12.86" length="18.47" width="15.00" shape="3185.94,-431.78 3199.79,-419.55"/>
     </edge>
     <edge id=":677_3" function="internal">
-        <lane id=":677_3_0" index="0" allow="aircraft" speed="8.94" length="3.23" width="15.00" shape="3185.94,-431.78 3187.98,-429.27"/>
+        <lane id=":677_3_0" index="0" allow="aircraft" speed="8.94" length="2.48" width="15.00" shape="3185.94,-431.78 3187.51,-429.85"/>
     </edge>
     <edge id=":677_4" function="internal">
-        <lane id=":677_4_0" index="0" allow="aircraft" speed="8.94" length="11.43" width="15.00" shape="3187.98,-429.27 3188.49,-428.64 3189.38,-425.47 3188.59,-422.28 3186.12,-419.07"/>
+        <lane id=":677_4_0" index="0" allow="aircraft" speed="8.94" length="12.18" width="15.00" shape="3187.51,-429.85 3188.49,-428.64 3189.38,-425.47 3188.59,-422.28 3186.12,-419.07"/>
     </edge>
     <edge id=":678_0" function="internal">
         <lane id=":678_0_0" index="0" allow="aircraft" speed="9.08" length="15.11" width="15.00" shape="3173.53,-443.23 3170.11,-445.59 3166.78,-446.24 3163.55,-445.20 3160.42,-442.46"/>
@@ -8933,10 +9021,10 @@
         <lane id=":678_2_0" index="0" allow="aircraft" speed="12.86" length="18.90" width="15.00" shape="3160.43,-456.84 3163.33,-453.58 3166.82,-449.88 3170.39,-446.25 3173.53,-443.23"/>
     </edge>
     <edge id=":678_3" function="internal">
-        <lane id=":678_3_0" index="0" allow="aircraft" speed="9.81" length="4.44" width="15.00" shape="3160.43,-456.84 3162.74,-453.24 3162.77,-453.08"/>
+        <lane id=":678_3_0" index="0" allow="aircraft" speed="9.81" length="8.68" width="15.00" shape="3160.43,-456.84 3162.74,-453.24 3163.51,-449.64 3163.35,-448.93"/>
     </edge>
     <edge id=":678_4" function="internal">
-        <lane id=":678_4_0" index="0" allow="aircraft" speed="9.81" length="11.46" width="15.00" shape="3162.77,-453.08 3163.51,-449.64 3162.73,-446.05 3160.42,-442.46"/>
+        <lane id=":678_4_0" index="0" allow="aircraft" speed="9.81" length="7.22" width="15.00" shape="3163.35,-448.93 3162.73,-446.05 3160.42,-442.46"/>
     </edge>
     <edge id=":679_0" function="internal">
         <lane id=":679_0_0" index="0" allow="aircraft" speed="9.12" length="16.43" width="15.00" shape="3149.63,-469.44 3146.17,-472.46 3142.70,-473.50 3139.21,-472.54 3135.69,-469.59"/>
@@ -8948,10 +9036,10 @@
         <lane id=":679_2_0" index="0" allow="aircraft" speed="12.86" length="21.13" width="15.00" shape="3135.14,-484.81 3138.47,-481.48 3142.52,-477.25 3146.50,-472.95 3149.63,-469.44"/>
     </edge>
     <edge id=":679_3" function="internal">
-        <lane id=":679_3_0" index="0" allow="aircraft" speed="9.76" length="5.41" width="15.00" shape="3135.14,-484.81 3138.03,-481.11 3138.22,-480.42"/>
+        <lane id=":679_3_0" index="0" allow="aircraft" speed="9.76" length="10.56" width="15.00" shape="3135.14,-484.81 3138.03,-481.11 3139.08,-477.34 3138.69,-475.43"/>
     </edge>
     <edge id=":679_4" function="internal">
-        <lane id=":679_4_0" index="0" allow="aircraft" speed="9.76" length="11.81" width="15.00" shape="3138.22,-480.42 3139.08,-477.34 3138.30,-473.50 3135.69,-469.59"/>
+        <lane id=":679_4_0" index="0" allow="aircraft" speed="9.76" length="6.67" width="15.00" shape="3138.69,-475.43 3138.30,-473.50 3135.69,-469.59"/>
     </edge>
     <edge id=":680_0" function="internal">
         <lane id=":680_0_0" index="0" allow="aircraft" speed="9.72" length="16.33" width="15.00" shape="3124.85,-494.75 3121.27,-497.34 3117.65,-498.27 3113.98,-497.54 3110.25,-495.14"/>
@@ -8963,10 +9051,10 @@
         <lane id=":680_2_0" index="0" allow="aircraft" speed="12.86" length="19.77" width="15.00" shape="3110.07,-507.88 3124.85,-494.75"/>
     </edge>
     <edge id=":680_3" function="internal">
-        <lane id=":680_3_0" index="0" allow="aircraft" speed="8.77" length="3.44" width="15.00" shape="3110.07,-507.88 3112.39,-505.34"/>
+        <lane id=":680_3_0" index="0" allow="aircraft" speed="8.77" length="3.04" width="15.00" shape="3110.07,-507.88 3112.12,-505.64"/>
     </edge>
     <edge id=":680_4" function="internal">
-        <lane id=":680_4_0" index="0" allow="aircraft" speed="8.77" length="11.75" width="15.00" shape="3112.39,-505.34 3112.96,-504.73 3113.96,-501.55 3113.05,-498.36 3110.25,-495.14"/>
+        <lane id=":680_4_0" index="0" allow="aircraft" speed="8.77" length="12.15" width="15.00" shape="3112.12,-505.64 3112.96,-504.73 3113.96,-501.55 3113.05,-498.36 3110.25,-495.14"/>
     </edge>
     <edge id=":682_0" function="internal">
         <lane id=":682_0_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="812.58,-929.06 812.58,-929.06"/>
@@ -8993,10 +9081,10 @@
         <lane id=":698_1_0" index="0" allow="aircraft" speed="12.86" length="23.80" width="15.00" shape="-144.74,-1653.54 -164.93,-1666.14"/>
     </edge>
     <edge id=":698_2" function="internal">
-        <lane id=":698_2_0" index="0" allow="aircraft" speed="10.39" length="7.23" width="15.00" shape="-164.93,-1666.14 -160.87,-1662.72 -159.96,-1661.02"/>
+        <lane id=":698_2_0" index="0" allow="aircraft" speed="10.39" length="11.74" width="15.00" shape="-164.93,-1666.14 -160.87,-1662.72 -158.76,-1658.77 -158.69,-1656.81"/>
     </edge>
     <edge id=":698_4" function="internal">
-        <lane id=":698_4_0" index="0" allow="aircraft" speed="10.39" length="12.33" width="15.00" shape="-159.96,-1661.02 -158.76,-1658.77 -158.60,-1654.30 -160.39,-1649.30"/>
+        <lane id=":698_4_0" index="0" allow="aircraft" speed="10.39" length="7.82" width="15.00" shape="-158.69,-1656.81 -158.60,-1654.30 -160.39,-1649.30"/>
     </edge>
     <edge id=":698_3" function="internal">
         <lane id=":698_3_0" index="0" allow="aircraft" speed="10.39" length="19.57" width="15.00" shape="-160.39,-1649.30 -158.60,-1654.30 -158.76,-1658.77 -160.87,-1662.72 -164.93,-1666.14"/>
@@ -9017,10 +9105,10 @@
         <lane id=":699_4_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="-220.21,-1686.75 -207.75,-1707.07"/>
     </edge>
     <edge id=":699_5" function="internal">
-        <lane id=":699_5_0" index="0" allow="aircraft" speed="10.02" length="6.79" width="15.00" shape="-220.21,-1686.75 -216.85,-1690.80 -215.49,-1691.51"/>
+        <lane id=":699_5_0" index="0" allow="aircraft" speed="10.02" length="11.59" width="15.00" shape="-220.21,-1686.75 -216.85,-1690.80 -213.02,-1692.79 -211.01,-1692.76"/>
     </edge>
     <edge id=":699_6" function="internal">
-        <lane id=":699_6_0" index="0" allow="aircraft" speed="10.02" length="12.35" width="15.00" shape="-215.49,-1691.51 -213.02,-1692.79 -208.70,-1692.72 -203.91,-1690.59"/>
+        <lane id=":699_6_0" index="0" allow="aircraft" speed="10.02" length="7.55" width="15.00" shape="-211.01,-1692.76 -208.70,-1692.72 -203.91,-1690.59"/>
     </edge>
     <edge id=":700_0" function="internal">
         <lane id=":700_0_0" index="0" allow="aircraft" speed="10.00" length="18.96" width="15.00" shape="-48.56,-1591.88 -53.20,-1594.22 -57.47,-1594.51 -61.37,-1592.74 -64.90,-1588.92"/>
@@ -9035,10 +9123,10 @@
         <lane id=":700_3_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-52.14,-1608.95 -64.90,-1588.92"/>
     </edge>
     <edge id=":700_4" function="internal">
-        <lane id=":700_4_0" index="0" allow="aircraft" speed="9.90" length="6.69" width="15.00" shape="-52.14,-1608.95 -55.42,-1604.83 -56.67,-1604.16"/>
+        <lane id=":700_4_0" index="0" allow="aircraft" speed="9.90" length="11.82" width="15.00" shape="-52.14,-1608.95 -55.42,-1604.83 -59.18,-1602.81 -61.46,-1602.85"/>
     </edge>
     <edge id=":700_7" function="internal">
-        <lane id=":700_7_0" index="0" allow="aircraft" speed="9.90" length="12.31" width="15.00" shape="-56.67,-1604.16 -59.18,-1602.81 -63.44,-1602.88 -68.17,-1605.05"/>
+        <lane id=":700_7_0" index="0" allow="aircraft" speed="9.90" length="7.19" width="15.00" shape="-61.46,-1602.85 -63.44,-1602.88 -68.17,-1605.05"/>
     </edge>
     <edge id=":700_5" function="internal">
         <lane id=":700_5_0" index="0" allow="aircraft" speed="9.91" length="18.90" width="15.00" shape="-64.90,-1588.92 -62.60,-1593.57 -62.37,-1597.80 -64.23,-1601.63 -68.17,-1605.05"/>
@@ -9059,10 +9147,10 @@
         <lane id=":701_3_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="26.31,-1562.58 13.52,-1542.59"/>
     </edge>
     <edge id=":701_4" function="internal">
-        <lane id=":701_4_0" index="0" allow="aircraft" speed="10.30" length="7.21" width="15.00" shape="26.31,-1562.58 22.99,-1558.41 21.36,-1557.48"/>
+        <lane id=":701_4_0" index="0" allow="aircraft" speed="10.30" length="12.05" width="15.00" shape="26.31,-1562.58 22.99,-1558.41 19.12,-1556.20 16.86,-1556.08"/>
     </edge>
     <edge id=":701_7" function="internal">
-        <lane id=":701_7_0" index="0" allow="aircraft" speed="10.30" length="12.29" width="15.00" shape="21.36,-1557.48 19.12,-1556.20 14.69,-1555.97 9.70,-1557.71"/>
+        <lane id=":701_7_0" index="0" allow="aircraft" speed="10.30" length="7.46" width="15.00" shape="16.86,-1556.08 14.69,-1555.97 9.70,-1557.71"/>
     </edge>
     <edge id=":701_5" function="internal">
         <lane id=":701_5_0" index="0" allow="aircraft" speed="9.53" length="18.36" width="15.00" shape="13.52,-1542.59 15.80,-1547.16 15.93,-1551.20 13.89,-1554.72 9.70,-1557.71"/>
@@ -9074,10 +9162,10 @@
         <lane id=":702_0_0" index="0" allow="aircraft" speed="12.86" length="17.92" width="15.00" shape="99.31,-1515.18 96.82,-1511.79 93.87,-1508.06 90.81,-1504.42 87.99,-1501.30"/>
     </edge>
     <edge id=":702_1" function="internal">
-        <lane id=":702_1_0" index="0" allow="aircraft" speed="9.41" length="3.76" width="15.00" shape="99.31,-1515.18 96.75,-1512.42"/>
+        <lane id=":702_1_0" index="0" allow="aircraft" speed="9.41" length="9.11" width="15.00" shape="99.31,-1515.18 96.55,-1512.21 93.43,-1510.75 91.81,-1510.77"/>
     </edge>
     <edge id=":702_4" function="internal">
-        <lane id=":702_4_0" index="0" allow="aircraft" speed="9.41" length="11.32" width="15.00" shape="96.75,-1512.42 96.55,-1512.21 93.43,-1510.75 89.96,-1510.79 86.14,-1512.33"/>
+        <lane id=":702_4_0" index="0" allow="aircraft" speed="9.41" length="5.97" width="15.00" shape="91.81,-1510.77 89.96,-1510.79 86.14,-1512.33"/>
     </edge>
     <edge id=":702_2" function="internal">
         <lane id=":702_2_0" index="0" allow="aircraft" speed="8.30" length="13.61" width="15.00" shape="87.99,-1501.30 90.18,-1504.41 90.60,-1507.28 89.26,-1509.92 86.14,-1512.33"/>
@@ -9095,10 +9183,10 @@
         <lane id=":703_2_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="546.41,-1287.32 566.63,-1274.86"/>
     </edge>
     <edge id=":703_3" function="internal">
-        <lane id=":703_3_0" index="0" allow="aircraft" speed="9.92" length="6.71" width="15.00" shape="546.41,-1287.32 550.58,-1284.13 551.29,-1282.86"/>
+        <lane id=":703_3_0" index="0" allow="aircraft" speed="9.92" length="11.85" width="15.00" shape="546.41,-1287.32 550.58,-1284.13 552.67,-1280.39 552.68,-1278.08"/>
     </edge>
     <edge id=":703_6" function="internal">
-        <lane id=":703_6_0" index="0" allow="aircraft" speed="9.92" length="12.35" width="15.00" shape="551.29,-1282.86 552.67,-1280.39 552.68,-1276.12 550.61,-1271.30"/>
+        <lane id=":703_6_0" index="0" allow="aircraft" speed="9.92" length="7.20" width="15.00" shape="552.68,-1278.08 552.68,-1276.12 550.61,-1271.30"/>
     </edge>
     <edge id=":703_4" function="internal">
         <lane id=":703_4_0" index="0" allow="aircraft" speed="9.92" length="19.05" width="15.00" shape="550.61,-1271.30 552.68,-1276.12 552.67,-1280.39 550.58,-1284.13 546.41,-1287.32"/>
@@ -9140,10 +9228,10 @@
         <lane id=":707_10_0" index="0" allow="aircraft" speed="12.86" length="23.43" width="15.00" shape="493.06,-1191.28 495.73,-1195.58 499.50,-1201.06 503.44,-1206.42 506.63,-1210.35"/>
     </edge>
     <edge id=":707_11" function="internal">
-        <lane id=":707_11_0" index="0" allow="aircraft" speed="9.00" length="6.91" width="15.00" shape="493.06,-1191.28 496.25,-1195.48 497.67,-1196.29"/>
+        <lane id=":707_11_0" index="0" allow="aircraft" speed="9.00" length="12.39" width="15.00" shape="493.06,-1191.28 496.25,-1195.48 500.01,-1197.63 502.79,-1197.70"/>
     </edge>
     <edge id=":707_12" function="internal">
-        <lane id=":707_12_0" index="0" allow="aircraft" speed="9.00" length="12.33" width="15.00" shape="497.67,-1196.29 500.01,-1197.63 504.35,-1197.74 509.27,-1195.80"/>
+        <lane id=":707_12_0" index="0" allow="aircraft" speed="9.00" length="6.85" width="15.00" shape="502.79,-1197.70 504.35,-1197.74 509.27,-1195.80"/>
     </edge>
     <edge id=":708_0" function="internal">
         <lane id=":708_0_0" index="0" allow="aircraft" speed="5.14" length="0.10" width="15.00" shape="478.39,-1175.76 478.39,-1175.76"/>
@@ -9152,10 +9240,10 @@
         <lane id=":709_0_0" index="0" allow="aircraft" speed="9.00" length="23.47" width="15.00" shape="609.46,-789.28 609.46,-794.35 609.66,-801.01 610.00,-807.67 610.42,-812.72"/>
     </edge>
     <edge id=":709_1" function="internal">
-        <lane id=":709_1_0" index="0" allow="aircraft" speed="5.14" length="8.42" width="15.00" shape="609.46,-789.28 609.97,-794.73 611.12,-797.44"/>
+        <lane id=":709_1_0" index="0" allow="aircraft" speed="5.14" length="12.89" width="15.00" shape="609.46,-789.28 609.97,-794.73 611.88,-799.24 613.60,-801.09"/>
     </edge>
     <edge id=":709_6" function="internal">
-        <lane id=":709_6_0" index="0" allow="aircraft" speed="5.14" length="12.18" width="15.00" shape="611.12,-797.44 611.88,-799.24 615.18,-802.79 619.89,-805.40"/>
+        <lane id=":709_6_0" index="0" allow="aircraft" speed="5.14" length="7.71" width="15.00" shape="613.60,-801.09 615.18,-802.79 619.89,-805.40"/>
     </edge>
     <edge id=":709_2" function="internal">
         <lane id=":709_2_0" index="0" allow="aircraft" speed="5.14" length="20.60" width="15.00" shape="619.89,-805.40 615.18,-802.79 611.88,-799.24 609.97,-794.73 609.46,-789.28"/>
@@ -9173,10 +9261,10 @@
         <lane id=":710_0_0" index="0" allow="aircraft" speed="12.86" length="23.63" width="15.00" shape="812.92,-926.48 789.34,-924.90"/>
     </edge>
     <edge id=":710_1" function="internal">
-        <lane id=":710_1_0" index="0" allow="aircraft" speed="8.02" length="2.32" width="15.00" shape="812.92,-926.48 810.60,-926.55"/>
+        <lane id=":710_1_0" index="0" allow="aircraft" speed="8.02" length="3.10" width="15.00" shape="812.92,-926.48 809.82,-926.58"/>
     </edge>
     <edge id=":710_6" function="internal">
-        <lane id=":710_6_0" index="0" allow="aircraft" speed="8.02" length="13.17" width="15.00" shape="810.60,-926.55 808.19,-926.63 805.69,-928.19 805.43,-931.17 807.40,-935.57"/>
+        <lane id=":710_6_0" index="0" allow="aircraft" speed="8.02" length="12.40" width="15.00" shape="809.82,-926.58 808.19,-926.63 805.69,-928.19 805.43,-931.17 807.40,-935.57"/>
     </edge>
     <edge id=":710_2" function="internal">
         <lane id=":710_2_0" index="0" allow="aircraft" speed="8.02" length="15.49" width="15.00" shape="807.40,-935.57 805.43,-931.17 805.69,-928.19 808.19,-926.63 812.92,-926.48"/>
@@ -9197,7 +9285,10 @@
         <lane id=":716_1_0" index="0" allow="aircraft" speed="12.86" length="10.91" width="15.00" shape="906.62,-454.28 895.71,-454.28"/>
     </edge>
     <edge id=":716_2" function="internal">
-        <lane id=":716_2_0" index="0" allow="aircraft" speed="9.00" length="10.69" width="15.00" shape="906.62,-454.28 903.54,-454.31 901.28,-454.47 899.05,-454.86 896.06,-455.60"/>
+        <lane id=":716_2_0" index="0" allow="aircraft" speed="9.00" length="6.80" width="15.00" shape="906.62,-454.28 903.54,-454.31 901.28,-454.47 899.85,-454.72"/>
+    </edge>
+    <edge id=":716_12" function="internal">
+        <lane id=":716_12_0" index="0" allow="aircraft" speed="9.00" length="3.89" width="15.00" shape="899.85,-454.72 899.05,-454.86 896.06,-455.60"/>
     </edge>
     <edge id=":716_3" function="internal">
         <lane id=":716_3_0" index="0" allow="aircraft" speed="9.00" length="10.69" width="15.00" shape="896.06,-455.60 899.05,-454.86 901.28,-454.47 903.54,-454.31 906.62,-454.28"/>
@@ -9215,7 +9306,10 @@
         <lane id=":716_7_0" index="0" allow="aircraft" speed="12.86" length="10.91" width="15.00" shape="895.71,-454.28 906.62,-454.28"/>
     </edge>
     <edge id=":716_8" function="internal">
-        <lane id=":716_8_0" index="0" allow="aircraft" speed="7.55" length="8.74" width="15.00" shape="895.71,-454.28 898.09,-453.94 899.78,-452.92 900.78,-451.23 901.08,-448.85"/>
+        <lane id=":716_8_0" index="0" allow="aircraft" speed="7.55" length="4.52" width="15.00" shape="895.71,-454.28 898.09,-453.94 899.78,-452.92 899.86,-452.80"/>
+    </edge>
+    <edge id=":716_13" function="internal">
+        <lane id=":716_13_0" index="0" allow="aircraft" speed="7.55" length="4.22" width="15.00" shape="899.86,-452.80 900.78,-451.23 901.08,-448.85"/>
     </edge>
     <edge id=":716_9" function="internal">
         <lane id=":716_9_0" index="0" allow="aircraft" speed="7.55" length="8.74" width="15.00" shape="901.08,-448.85 900.78,-451.23 899.78,-452.92 898.09,-453.94 895.71,-454.28"/>
@@ -9233,10 +9327,10 @@
         <lane id=":717_1_0" index="0" allow="aircraft" speed="12.86" length="11.92" width="15.00" shape="865.00,-451.35 853.13,-450.16"/>
     </edge>
     <edge id=":717_2" function="internal">
-        <lane id=":717_2_0" index="0" allow="aircraft" speed="9.00" length="0.25" width="15.00" shape="865.00,-451.35 864.75,-451.32"/>
+        <lane id=":717_2_0" index="0" allow="aircraft" speed="9.00" length="3.05" width="15.00" shape="865.00,-451.35 861.96,-451.03"/>
     </edge>
     <edge id=":717_12" function="internal">
-        <lane id=":717_12_0" index="0" allow="aircraft" speed="9.00" length="11.46" width="15.00" shape="864.75,-451.32 861.77,-451.01 859.16,-450.98 856.56,-451.30 853.40,-452.01"/>
+        <lane id=":717_12_0" index="0" allow="aircraft" speed="9.00" length="8.66" width="15.00" shape="861.96,-451.03 861.77,-451.01 859.16,-450.98 856.56,-451.30 853.40,-452.01"/>
     </edge>
     <edge id=":717_3" function="internal">
         <lane id=":717_3_0" index="0" allow="aircraft" speed="9.00" length="11.71" width="15.00" shape="853.40,-452.01 856.56,-451.30 859.16,-450.98 861.77,-451.01 865.00,-451.35"/>
@@ -9254,7 +9348,10 @@
         <lane id=":717_7_0" index="0" allow="aircraft" speed="12.86" length="11.92" width="15.00" shape="853.13,-450.16 865.00,-451.35"/>
     </edge>
     <edge id=":717_8" function="internal">
-        <lane id=":717_8_0" index="0" allow="aircraft" speed="7.53" length="9.37" width="15.00" shape="853.13,-450.16 855.73,-449.97 857.54,-448.97 858.58,-447.17 858.83,-444.57"/>
+        <lane id=":717_8_0" index="0" allow="aircraft" speed="7.53" length="4.85" width="15.00" shape="853.13,-450.16 855.73,-449.97 857.54,-448.97 857.63,-448.82"/>
+    </edge>
+    <edge id=":717_13" function="internal">
+        <lane id=":717_13_0" index="0" allow="aircraft" speed="7.53" length="4.51" width="15.00" shape="857.63,-448.82 858.58,-447.17 858.83,-444.57"/>
     </edge>
     <edge id=":717_9" function="internal">
         <lane id=":717_9_0" index="0" allow="aircraft" speed="7.53" length="9.37" width="15.00" shape="858.83,-444.57 858.58,-447.17 857.54,-448.97 855.73,-449.97 853.13,-450.16"/>
@@ -9293,10 +9390,10 @@
         <lane id=":731_4_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-376.34,-1936.56 -381.24,-1937.64 -387.51,-1939.63 -393.65,-1941.98 -398.16,-1944.18"/>
     </edge>
     <edge id=":731_5" function="internal">
-        <lane id=":731_5_0" index="0" allow="aircraft" speed="8.09" length="4.00" width="15.00" shape="-376.34,-1936.56 -379.27,-1938.08 -379.67,-1938.66"/>
+        <lane id=":731_5_0" index="0" allow="aircraft" speed="8.09" length="3.18" width="15.00" shape="-376.34,-1936.56 -379.16,-1938.02"/>
     </edge>
     <edge id=":731_12" function="internal">
-        <lane id=":731_12_0" index="0" allow="aircraft" speed="8.09" length="10.20" width="15.00" shape="-379.67,-1938.66 -381.43,-1941.18 -382.38,-1944.85 -381.68,-1948.11"/>
+        <lane id=":731_12_0" index="0" allow="aircraft" speed="8.09" length="11.02" width="15.00" shape="-379.16,-1938.02 -379.27,-1938.08 -381.43,-1941.18 -382.38,-1944.85 -381.68,-1948.11"/>
     </edge>
     <edge id=":731_6" function="internal">
         <lane id=":731_6_0" index="0" allow="aircraft" speed="8.55" length="16.63" width="15.00" shape="-381.68,-1948.11 -383.70,-1943.59 -383.49,-1940.16 -381.03,-1937.82 -376.34,-1936.56"/>
@@ -9314,10 +9411,10 @@
         <lane id=":731_10_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-398.16,-1944.18 -393.65,-1941.98 -387.51,-1939.63 -381.24,-1937.64 -376.34,-1936.56"/>
     </edge>
     <edge id=":731_11" function="internal">
-        <lane id=":731_11_0" index="0" allow="aircraft" speed="12.86" length="9.23" width="15.00" shape="-398.16,-1944.18 -394.26,-1941.09 -391.25,-1938.08"/>
+        <lane id=":731_11_0" index="0" allow="aircraft" speed="12.86" length="9.76" width="15.00" shape="-398.16,-1944.18 -394.26,-1941.09 -390.88,-1937.71"/>
     </edge>
     <edge id=":731_13" function="internal">
-        <lane id=":731_13_0" index="0" allow="aircraft" speed="12.86" length="13.71" width="15.00" shape="-391.25,-1938.08 -389.67,-1936.50 -385.47,-1931.54 -382.72,-1927.40"/>
+        <lane id=":731_13_0" index="0" allow="aircraft" speed="12.86" length="13.18" width="15.00" shape="-390.88,-1937.71 -389.67,-1936.50 -385.47,-1931.54 -382.72,-1927.40"/>
     </edge>
     <edge id=":733_0" function="internal">
         <lane id=":733_0_0" index="0" allow="aircraft" speed="12.86" length="23.67" width="15.00" shape="-1444.21,630.03 -1467.83,631.43"/>
@@ -9383,10 +9480,10 @@
         <lane id=":746_6_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="-1686.38,684.10 -1683.14,680.22 -1678.99,675.07 -1674.91,669.86 -1671.86,665.82"/>
     </edge>
     <edge id=":746_7" function="internal">
-        <lane id=":746_7_0" index="0" allow="aircraft" speed="12.86" length="7.98" width="15.00" shape="-1686.38,684.10 -1682.76,680.71 -1680.35,678.87"/>
+        <lane id=":746_7_0" index="0" allow="aircraft" speed="12.86" length="10.30" width="15.00" shape="-1686.38,684.10 -1682.76,680.71 -1678.51,677.46"/>
     </edge>
     <edge id=":746_10" function="internal">
-        <lane id=":746_10_0" index="0" allow="aircraft" speed="12.86" length="14.79" width="15.00" shape="-1680.35,678.87 -1677.65,676.80 -1672.29,673.25 -1667.92,670.92"/>
+        <lane id=":746_10_0" index="0" allow="aircraft" speed="12.86" length="12.47" width="15.00" shape="-1678.51,677.46 -1677.65,676.80 -1672.29,673.25 -1667.92,670.92"/>
     </edge>
     <edge id=":746_8" function="internal">
         <lane id=":746_8_0" index="0" allow="aircraft" speed="12.86" length="22.93" width="15.00" shape="-1681.26,686.67 -1679.74,681.92 -1677.25,675.94 -1674.41,670.10 -1671.86,665.82"/>
@@ -9416,10 +9513,10 @@
         <lane id=":750_2_0" index="0" allow="aircraft" speed="12.86" length="19.23" width="15.00" shape="38.21,-1601.87 54.93,-1592.37"/>
     </edge>
     <edge id=":750_3" function="internal">
-        <lane id=":750_3_0" index="0" allow="aircraft" speed="9.38" length="4.15" width="15.00" shape="38.21,-1601.87 41.38,-1599.20"/>
+        <lane id=":750_3_0" index="0" allow="aircraft" speed="9.38" length="8.83" width="15.00" shape="38.21,-1601.87 41.48,-1599.12 43.12,-1595.95 43.12,-1594.96"/>
     </edge>
     <edge id=":750_6" function="internal">
-        <lane id=":750_6_0" index="0" allow="aircraft" speed="9.38" length="11.56" width="15.00" shape="41.38,-1599.20 41.48,-1599.12 43.12,-1595.95 43.11,-1592.38 41.48,-1588.40"/>
+        <lane id=":750_6_0" index="0" allow="aircraft" speed="9.38" length="6.88" width="15.00" shape="43.12,-1594.96 43.11,-1592.38 41.48,-1588.40"/>
     </edge>
     <edge id=":750_4" function="internal">
         <lane id=":750_4_0" index="0" allow="aircraft" speed="9.38" length="15.71" width="15.00" shape="41.48,-1588.40 43.11,-1592.38 43.12,-1595.95 41.48,-1599.12 38.21,-1601.87"/>
@@ -9446,16 +9543,16 @@
         <lane id=":760_3_0" index="0" allow="aircraft" speed="12.86" length="22.95" width="15.00" shape="1196.79,10.96 1197.30,15.92 1197.47,22.40 1197.32,28.89 1196.83,33.85"/>
     </edge>
     <edge id=":760_4" function="internal">
-        <lane id=":760_4_0" index="0" allow="aircraft" speed="12.86" length="5.53" width="15.00" shape="1196.79,10.96 1197.19,16.48"/>
+        <lane id=":760_4_0" index="0" allow="aircraft" speed="12.86" length="3.21" width="15.00" shape="1196.79,10.96 1197.02,14.16"/>
     </edge>
     <edge id=":760_5" function="internal">
-        <lane id=":760_5_0" index="0" allow="aircraft" speed="9.17" length="5.34" width="15.00" shape="1196.79,10.96 1196.96,15.93 1196.81,16.26"/>
+        <lane id=":760_5_0" index="0" allow="aircraft" speed="9.17" length="12.03" width="15.00" shape="1196.79,10.96 1196.96,15.93 1195.39,19.40 1192.60,21.07"/>
     </edge>
     <edge id=":760_8" function="internal">
-        <lane id=":760_8_0" index="0" allow="aircraft" speed="12.86" length="15.90" width="15.00" shape="1197.19,16.48 1196.31,21.60 1194.15,26.31 1190.70,30.63"/>
+        <lane id=":760_8_0" index="0" allow="aircraft" speed="12.86" length="18.22" width="15.00" shape="1197.02,14.16 1197.19,16.48 1196.31,21.60 1194.15,26.31 1190.70,30.63"/>
     </edge>
     <edge id=":760_9" function="internal">
-        <lane id=":760_9_0" index="0" allow="aircraft" speed="9.17" length="12.39" width="15.00" shape="1196.81,16.26 1195.39,19.40 1192.07,21.38 1187.01,21.86"/>
+        <lane id=":760_9_0" index="0" allow="aircraft" speed="9.17" length="5.69" width="15.00" shape="1192.60,21.07 1192.07,21.38 1187.01,21.86"/>
     </edge>
     <edge id=":760_6" function="internal">
         <lane id=":760_6_0" index="0" allow="aircraft" speed="7.29" length="13.44" width="15.00" shape="1196.83,33.85 1197.21,29.36 1196.32,27.32 1194.15,27.74 1190.70,30.63"/>
@@ -9467,10 +9564,10 @@
         <lane id=":764_0_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="593.80,130.85 573.83,118.03"/>
     </edge>
     <edge id=":764_1" function="internal">
-        <lane id=":764_1_0" index="0" allow="aircraft" speed="12.82" length="8.96" width="15.00" shape="593.80,130.85 589.57,127.25 587.66,124.43"/>
+        <lane id=":764_1_0" index="0" allow="aircraft" speed="12.82" length="12.50" width="15.00" shape="593.80,130.85 589.57,127.25 586.70,123.00 586.16,121.26"/>
     </edge>
     <edge id=":764_6" function="internal">
-        <lane id=":764_6_0" index="0" allow="aircraft" speed="12.82" length="12.36" width="15.00" shape="587.66,124.43 586.70,123.00 585.20,118.12 585.07,112.59"/>
+        <lane id=":764_6_0" index="0" allow="aircraft" speed="12.82" length="8.82" width="15.00" shape="586.16,121.26 585.20,118.12 585.07,112.59"/>
     </edge>
     <edge id=":764_2" function="internal">
         <lane id=":764_2_0" index="0" allow="aircraft" speed="12.82" length="21.32" width="15.00" shape="585.07,112.59 585.20,118.12 586.70,123.00 589.57,127.25 593.80,130.85"/>
@@ -9494,10 +9591,10 @@
         <lane id=":776_2_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-939.39,1770.50 -938.10,1794.16"/>
     </edge>
     <edge id=":776_3" function="internal">
-        <lane id=":776_3_0" index="0" allow="aircraft" speed="9.97" length="6.67" width="15.00" shape="-939.39,1770.50 -939.83,1775.70 -940.52,1776.98"/>
+        <lane id=":776_3_0" index="0" allow="aircraft" speed="9.97" length="11.51" width="15.00" shape="-939.39,1770.50 -939.83,1775.70 -941.85,1779.48 -943.53,1780.58"/>
     </edge>
     <edge id=":776_6" function="internal">
-        <lane id=":776_6_0" index="0" allow="aircraft" speed="9.97" length="12.36" width="15.00" shape="-940.52,1776.98 -941.85,1779.48 -945.43,1781.84 -950.59,1782.77"/>
+        <lane id=":776_6_0" index="0" allow="aircraft" speed="9.97" length="7.52" width="15.00" shape="-943.53,1780.58 -945.43,1781.84 -950.59,1782.77"/>
     </edge>
     <edge id=":776_4" function="internal">
         <lane id=":776_4_0" index="0" allow="aircraft" speed="9.97" length="19.03" width="15.00" shape="-950.59,1782.77 -945.43,1781.84 -941.85,1779.48 -939.83,1775.70 -939.39,1770.50"/>
@@ -9515,10 +9612,10 @@
         <lane id=":778_2_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="-1003.22,642.94 -1001.90,666.58"/>
     </edge>
     <edge id=":778_3" function="internal">
-        <lane id=":778_3_0" index="0" allow="aircraft" speed="7.61" length="0.53" width="15.00" shape="-1003.22,642.94 -1003.25,643.47"/>
+        <lane id=":778_3_0" index="0" allow="aircraft" speed="7.61" length="3.17" width="15.00" shape="-1003.22,642.94 -1003.38,646.10"/>
     </edge>
     <edge id=":778_6" function="internal">
-        <lane id=":778_6_0" index="0" allow="aircraft" speed="7.61" length="13.84" width="15.00" shape="-1003.25,643.47 -1003.46,647.61 -1004.84,649.82 -1007.35,649.55 -1011.00,646.80"/>
+        <lane id=":778_6_0" index="0" allow="aircraft" speed="7.61" length="11.20" width="15.00" shape="-1003.38,646.10 -1003.46,647.61 -1004.84,649.82 -1007.35,649.55 -1011.00,646.80"/>
     </edge>
     <edge id=":778_4" function="internal">
         <lane id=":778_4_0" index="0" allow="aircraft" speed="7.61" length="14.37" width="15.00" shape="-1011.00,646.80 -1007.35,649.55 -1004.84,649.82 -1003.46,647.61 -1003.22,642.94"/>
@@ -9536,10 +9633,10 @@
         <lane id=":780_2_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="-1051.90,1523.87 -1050.54,1547.50"/>
     </edge>
     <edge id=":780_3" function="internal">
-        <lane id=":780_3_0" index="0" allow="aircraft" speed="10.25" length="7.02" width="15.00" shape="-1051.90,1523.87 -1052.34,1529.12 -1053.13,1530.68"/>
+        <lane id=":780_3_0" index="0" allow="aircraft" speed="10.25" length="11.64" width="15.00" shape="-1051.90,1523.87 -1052.34,1529.12 -1054.32,1533.05 -1055.89,1534.22"/>
     </edge>
     <edge id=":780_6" function="internal">
-        <lane id=":780_6_0" index="0" allow="aircraft" speed="10.25" length="12.26" width="15.00" shape="-1053.13,1530.68 -1054.32,1533.05 -1057.84,1535.67 -1062.90,1536.96"/>
+        <lane id=":780_6_0" index="0" allow="aircraft" speed="10.25" length="7.64" width="15.00" shape="-1055.89,1534.22 -1057.84,1535.67 -1062.90,1536.96"/>
     </edge>
     <edge id=":780_4" function="internal">
         <lane id=":780_4_0" index="0" allow="aircraft" speed="10.25" length="19.28" width="15.00" shape="-1062.90,1536.96 -1057.84,1535.67 -1054.32,1533.05 -1052.34,1529.12 -1051.90,1523.87"/>
@@ -9551,10 +9648,7 @@
         <lane id=":783_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1243.26,1560.06 -1244.59,1536.42"/>
     </edge>
     <edge id=":783_1" function="internal">
-        <lane id=":783_1_0" index="0" allow="aircraft" speed="12.00" length="6.89" width="15.00" shape="-1243.26,1560.06 -1242.81,1554.83 -1242.06,1553.37"/>
-    </edge>
-    <edge id=":783_6" function="internal">
-        <lane id=":783_6_0" index="0" allow="aircraft" speed="12.00" length="12.30" width="15.00" shape="-1242.06,1553.37 -1240.82,1550.95 -1237.27,1548.43 -1232.18,1547.27"/>
+        <lane id=":783_1_0" index="0" allow="aircraft" speed="12.00" length="19.18" width="15.00" shape="-1243.26,1560.06 -1242.81,1554.83 -1240.82,1550.95 -1237.27,1548.43 -1232.18,1547.27"/>
     </edge>
     <edge id=":783_2" function="internal">
         <lane id=":783_2_0" index="0" allow="aircraft" speed="10.14" length="19.18" width="45.00" shape="-1232.18,1547.27 -1237.27,1548.43 -1240.82,1550.95 -1242.81,1554.83 -1243.26,1560.06"/>
@@ -9578,10 +9672,10 @@
         <lane id=":784_2_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="-1083.94,921.16 -1082.58,944.80"/>
     </edge>
     <edge id=":784_3" function="internal">
-        <lane id=":784_3_0" index="0" allow="aircraft" speed="12.86" length="9.19" width="15.00" shape="-1083.94,921.16 -1084.14,926.81 -1085.05,930.23"/>
+        <lane id=":784_3_0" index="0" allow="aircraft" speed="12.86" length="13.15" width="15.00" shape="-1083.94,921.16 -1084.14,926.81 -1085.51,931.97 -1086.54,933.86"/>
     </edge>
     <edge id=":784_6" function="internal">
-        <lane id=":784_6_0" index="0" allow="aircraft" speed="12.86" length="12.68" width="15.00" shape="-1085.05,930.23 -1085.51,931.97 -1088.04,936.64 -1091.73,940.81"/>
+        <lane id=":784_6_0" index="0" allow="aircraft" speed="12.86" length="8.72" width="15.00" shape="-1086.54,933.86 -1088.04,936.64 -1091.73,940.81"/>
     </edge>
     <edge id=":784_4" function="internal">
         <lane id=":784_4_0" index="0" allow="aircraft" speed="12.86" length="21.87" width="15.00" shape="-1091.73,940.81 -1088.04,936.64 -1085.51,931.97 -1084.14,926.81 -1083.94,921.16"/>
@@ -9614,10 +9708,10 @@
         <lane id=":793_1_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-852.16,-483.25 -853.43,-506.91"/>
     </edge>
     <edge id=":793_2" function="internal">
-        <lane id=":793_2_0" index="0" allow="aircraft" speed="10.23" length="7.00" width="15.00" shape="-852.16,-483.25 -851.69,-488.50 -850.90,-490.04"/>
+        <lane id=":793_2_0" index="0" allow="aircraft" speed="10.23" length="11.62" width="15.00" shape="-852.16,-483.25 -851.69,-488.50 -849.68,-492.41 -848.10,-493.56"/>
     </edge>
     <edge id=":793_9" function="internal">
-        <lane id=":793_9_0" index="0" allow="aircraft" speed="10.23" length="12.28" width="15.00" shape="-850.90,-490.04 -849.68,-492.41 -846.13,-494.98 -841.05,-496.21"/>
+        <lane id=":793_9_0" index="0" allow="aircraft" speed="10.23" length="7.66" width="15.00" shape="-848.10,-493.56 -846.13,-494.98 -841.05,-496.21"/>
     </edge>
     <edge id=":793_3" function="internal">
         <lane id=":793_3_0" index="0" allow="aircraft" speed="10.23" length="19.28" width="15.00" shape="-841.05,-496.21 -846.13,-494.98 -849.68,-492.41 -851.69,-488.50 -852.16,-483.25"/>
@@ -9635,10 +9729,10 @@
         <lane id=":793_7_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-853.43,-506.91 -852.16,-483.25"/>
     </edge>
     <edge id=":793_8" function="internal">
-        <lane id=":793_8_0" index="0" allow="aircraft" speed="10.12" length="6.86" width="15.00" shape="-853.43,-506.91 -853.86,-501.68 -854.60,-500.25"/>
+        <lane id=":793_8_0" index="0" allow="aircraft" speed="10.12" length="11.60" width="15.00" shape="-853.43,-506.91 -853.86,-501.68 -855.86,-497.82 -857.50,-496.66"/>
     </edge>
     <edge id=":793_10" function="internal">
-        <lane id=":793_10_0" index="0" allow="aircraft" speed="10.12" length="12.30" width="15.00" shape="-854.60,-500.25 -855.86,-497.82 -859.41,-495.32 -864.51,-494.19"/>
+        <lane id=":793_10_0" index="0" allow="aircraft" speed="10.12" length="7.56" width="15.00" shape="-857.50,-496.66 -859.41,-495.32 -864.51,-494.19"/>
     </edge>
     <edge id=":794_0" function="internal">
         <lane id=":794_0_0" index="0" allow="aircraft" speed="8.40" length="11.84" width="15.00" shape="-847.73,-400.62 -848.39,-403.79 -849.90,-406.00 -852.28,-407.24 -855.51,-407.51"/>
@@ -9650,10 +9744,10 @@
         <lane id=":794_2_0" index="0" allow="aircraft" speed="12.86" length="14.65" width="15.00" shape="-848.64,-415.24 -847.73,-400.62"/>
     </edge>
     <edge id=":794_3" function="internal">
-        <lane id=":794_3_0" index="0" allow="aircraft" speed="8.37" length="1.01" width="15.00" shape="-848.64,-415.24 -848.72,-414.24"/>
+        <lane id=":794_3_0" index="0" allow="aircraft" speed="8.37" length="2.04" width="15.00" shape="-848.64,-415.24 -848.80,-413.21"/>
     </edge>
     <edge id=":794_4" function="internal">
-        <lane id=":794_4_0" index="0" allow="aircraft" speed="8.37" length="10.80" width="15.00" shape="-848.72,-414.24 -848.90,-412.02 -850.13,-409.65 -852.33,-408.15 -855.51,-407.51"/>
+        <lane id=":794_4_0" index="0" allow="aircraft" speed="8.37" length="9.76" width="15.00" shape="-848.80,-413.21 -848.90,-412.02 -850.13,-409.65 -852.33,-408.15 -855.51,-407.51"/>
     </edge>
     <edge id=":795_0" function="internal">
         <lane id=":795_0_0" index="0" allow="aircraft" speed="9.85" length="18.86" width="15.00" shape="-842.16,-310.71 -843.04,-315.86 -845.35,-319.42 -849.08,-321.37 -854.25,-321.72"/>
@@ -9665,10 +9759,10 @@
         <lane id=":795_2_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-843.34,-334.39 -842.16,-310.71"/>
     </edge>
     <edge id=":795_3" function="internal">
-        <lane id=":795_3_0" index="0" allow="aircraft" speed="10.04" length="6.76" width="15.00" shape="-843.34,-334.39 -843.70,-329.19 -844.40,-327.81"/>
+        <lane id=":795_3_0" index="0" allow="aircraft" speed="10.04" length="11.68" width="15.00" shape="-843.34,-334.39 -843.70,-329.19 -845.64,-325.34 -847.40,-324.09"/>
     </edge>
     <edge id=":795_4" function="internal">
-        <lane id=":795_4_0" index="0" allow="aircraft" speed="10.04" length="12.29" width="15.00" shape="-844.40,-327.81 -845.64,-325.34 -849.16,-322.85 -854.25,-321.72"/>
+        <lane id=":795_4_0" index="0" allow="aircraft" speed="10.04" length="7.36" width="15.00" shape="-847.40,-324.09 -849.16,-322.85 -854.25,-321.72"/>
     </edge>
     <edge id=":796_0" function="internal">
         <lane id=":796_0_0" index="0" allow="aircraft" speed="8.85" length="13.19" width="15.00" shape="-837.04,-212.65 -837.93,-216.11 -839.73,-218.51 -842.42,-219.86 -846.01,-220.15"/>
@@ -9680,19 +9774,19 @@
         <lane id=":796_2_0" index="0" allow="aircraft" speed="12.86" length="16.12" width="15.00" shape="-838.38,-228.71 -837.04,-212.65"/>
     </edge>
     <edge id=":796_3" function="internal">
-        <lane id=":796_3_0" index="0" allow="aircraft" speed="8.70" length="2.03" width="15.00" shape="-838.38,-228.71 -838.56,-226.68"/>
+        <lane id=":796_3_0" index="0" allow="aircraft" speed="8.70" length="2.51" width="15.00" shape="-838.38,-228.71 -838.60,-226.21"/>
     </edge>
     <edge id=":796_4" function="internal">
-        <lane id=":796_4_0" index="0" allow="aircraft" speed="8.70" length="11.04" width="15.00" shape="-838.56,-226.68 -838.69,-225.14 -840.06,-222.53 -842.51,-220.86 -846.01,-220.15"/>
+        <lane id=":796_4_0" index="0" allow="aircraft" speed="8.70" length="10.56" width="15.00" shape="-838.60,-226.21 -838.69,-225.14 -840.06,-222.53 -842.51,-220.86 -846.01,-220.15"/>
     </edge>
     <edge id=":797_0" function="internal">
         <lane id=":797_0_0" index="0" allow="aircraft" speed="12.86" length="16.17" width="15.00" shape="-835.46,-192.06 -835.60,-195.99 -835.84,-200.14 -836.15,-204.28 -836.54,-208.19"/>
     </edge>
     <edge id=":797_1" function="internal">
-        <lane id=":797_1_0" index="0" allow="aircraft" speed="8.82" length="2.23" width="15.00" shape="-835.46,-192.06 -835.20,-194.27"/>
+        <lane id=":797_1_0" index="0" allow="aircraft" speed="8.82" length="2.54" width="15.00" shape="-835.46,-192.06 -835.16,-194.58"/>
     </edge>
     <edge id=":797_6" function="internal">
-        <lane id=":797_6_0" index="0" allow="aircraft" speed="8.82" length="11.01" width="15.00" shape="-835.20,-194.27 -835.04,-195.66 -833.58,-198.30 -831.09,-199.97 -827.56,-200.69"/>
+        <lane id=":797_6_0" index="0" allow="aircraft" speed="8.82" length="10.69" width="15.00" shape="-835.16,-194.58 -835.04,-195.66 -833.58,-198.30 -831.09,-199.97 -827.56,-200.69"/>
     </edge>
     <edge id=":797_2" function="internal">
         <lane id=":797_2_0" index="0" allow="aircraft" speed="8.82" length="13.23" width="15.00" shape="-827.56,-200.69 -831.09,-199.97 -833.58,-198.30 -835.04,-195.66 -835.46,-192.06"/>
@@ -9716,10 +9810,10 @@
         <lane id=":798_2_0" index="0" allow="aircraft" speed="12.86" length="22.28" width="15.00" shape="-834.79,-163.92 -834.14,-158.21 -832.46,-153.00 -829.76,-148.29 -826.04,-144.07"/>
     </edge>
     <edge id=":798_3" function="internal">
-        <lane id=":798_3_0" index="0" allow="aircraft" speed="12.86" length="8.39" width="15.00" shape="-834.79,-163.92 -835.18,-158.19 -835.88,-155.64"/>
+        <lane id=":798_3_0" index="0" allow="aircraft" speed="12.86" length="9.22" width="15.00" shape="-834.79,-163.92 -835.18,-158.19 -836.10,-154.84"/>
     </edge>
     <edge id=":798_6" function="internal">
-        <lane id=":798_6_0" index="0" allow="aircraft" speed="12.86" length="13.84" width="15.00" shape="-835.88,-155.64 -836.62,-152.93 -839.12,-148.12 -842.68,-143.78"/>
+        <lane id=":798_6_0" index="0" allow="aircraft" speed="12.86" length="13.02" width="15.00" shape="-836.10,-154.84 -836.62,-152.93 -839.12,-148.12 -842.68,-143.78"/>
     </edge>
     <edge id=":798_4" function="internal">
         <lane id=":798_4_0" index="0" allow="aircraft" speed="12.86" length="22.24" width="15.00" shape="-842.68,-143.78 -839.12,-148.12 -836.62,-152.93 -835.18,-158.19 -834.79,-163.92"/>
@@ -9740,10 +9834,10 @@
         <lane id=":801_0_0" index="0" allow="aircraft" speed="12.86" length="23.75" width="15.00" shape="-840.69,-270.00 -841.68,-293.73"/>
     </edge>
     <edge id=":801_1" function="internal">
-        <lane id=":801_1_0" index="0" allow="aircraft" speed="10.05" length="6.78" width="15.00" shape="-840.69,-270.00 -840.24,-275.21 -839.52,-276.58"/>
+        <lane id=":801_1_0" index="0" allow="aircraft" speed="10.05" length="11.65" width="15.00" shape="-840.69,-270.00 -840.24,-275.21 -838.23,-279.03 -836.49,-280.21"/>
     </edge>
     <edge id=":801_6" function="internal">
-        <lane id=":801_6_0" index="0" allow="aircraft" speed="10.05" length="12.32" width="15.00" shape="-839.52,-276.58 -838.23,-279.03 -834.66,-281.46 -829.53,-282.49"/>
+        <lane id=":801_6_0" index="0" allow="aircraft" speed="10.05" length="7.45" width="15.00" shape="-836.49,-280.21 -834.66,-281.46 -829.53,-282.49"/>
     </edge>
     <edge id=":801_2" function="internal">
         <lane id=":801_2_0" index="0" allow="aircraft" speed="10.05" length="19.10" width="15.00" shape="-829.53,-282.49 -834.66,-281.46 -838.23,-279.03 -840.24,-275.21 -840.69,-270.00"/>
@@ -9761,10 +9855,10 @@
         <lane id=":802_0_0" index="0" allow="aircraft" speed="12.86" length="23.62" width="15.00" shape="-843.92,-342.38 -845.52,-365.95"/>
     </edge>
     <edge id=":802_1" function="internal">
-        <lane id=":802_1_0" index="0" allow="aircraft" speed="9.97" length="6.64" width="15.00" shape="-843.92,-342.38 -843.55,-347.57 -842.90,-348.85"/>
+        <lane id=":802_1_0" index="0" allow="aircraft" speed="9.97" length="11.49" width="15.00" shape="-843.92,-342.38 -843.55,-347.57 -841.60,-351.37 -839.94,-352.51"/>
     </edge>
     <edge id=":802_6" function="internal">
-        <lane id=":802_6_0" index="0" allow="aircraft" speed="9.97" length="12.34" width="15.00" shape="-842.90,-348.85 -841.60,-351.37 -838.07,-353.79 -832.95,-354.82"/>
+        <lane id=":802_6_0" index="0" allow="aircraft" speed="9.97" length="7.49" width="15.00" shape="-839.94,-352.51 -838.07,-353.79 -832.95,-354.82"/>
     </edge>
     <edge id=":802_2" function="internal">
         <lane id=":802_2_0" index="0" allow="aircraft" speed="9.97" length="18.98" width="15.00" shape="-832.95,-354.82 -838.07,-353.79 -841.60,-351.37 -843.55,-347.57 -843.92,-342.38"/>
@@ -9782,10 +9876,10 @@
         <lane id=":803_0_0" index="0" allow="aircraft" speed="12.86" length="14.67" width="15.00" shape="-848.88,-419.16 -849.70,-433.81"/>
     </edge>
     <edge id=":803_1" function="internal">
-        <lane id=":803_1_0" index="0" allow="aircraft" speed="8.37" length="1.00" width="15.00" shape="-848.88,-419.16 -848.80,-420.16"/>
+        <lane id=":803_1_0" index="0" allow="aircraft" speed="8.37" length="2.03" width="15.00" shape="-848.88,-419.16 -848.72,-421.19"/>
     </edge>
     <edge id=":803_6" function="internal">
-        <lane id=":803_6_0" index="0" allow="aircraft" speed="8.37" length="10.80" width="15.00" shape="-848.80,-420.16 -848.62,-422.38 -847.39,-424.75 -845.18,-426.25 -842.01,-426.88"/>
+        <lane id=":803_6_0" index="0" allow="aircraft" speed="8.37" length="9.77" width="15.00" shape="-848.72,-421.19 -848.62,-422.38 -847.39,-424.75 -845.18,-426.25 -842.01,-426.88"/>
     </edge>
     <edge id=":803_2" function="internal">
         <lane id=":803_2_0" index="0" allow="aircraft" speed="8.37" length="11.80" width="15.00" shape="-842.01,-426.88 -845.18,-426.25 -847.39,-424.75 -848.62,-422.38 -848.88,-419.16"/>
@@ -9803,10 +9897,10 @@
         <lane id=":804_0_0" index="0" allow="aircraft" speed="9.00" length="22.90" width="15.00" shape="-407.84,-547.66 -412.14,-550.16 -418.01,-552.89 -424.05,-555.24 -428.83,-556.62"/>
     </edge>
     <edge id=":804_1" function="internal">
-        <lane id=":804_1_0" index="0" allow="aircraft" speed="9.00" length="6.64" width="15.00" shape="-407.84,-547.66 -411.62,-551.28 -412.19,-552.56"/>
+        <lane id=":804_1_0" index="0" allow="aircraft" speed="9.00" length="9.78" width="15.00" shape="-407.84,-547.66 -411.62,-551.28 -413.41,-555.29 -413.40,-555.44"/>
     </edge>
     <edge id=":804_6" function="internal">
-        <lane id=":804_6_0" index="0" allow="aircraft" speed="9.00" length="12.68" width="15.00" shape="-412.19,-552.56 -413.41,-555.29 -413.21,-559.69 -411.01,-564.50"/>
+        <lane id=":804_6_0" index="0" allow="aircraft" speed="9.00" length="9.54" width="15.00" shape="-413.40,-555.44 -413.21,-559.69 -411.01,-564.50"/>
     </edge>
     <edge id=":804_2" function="internal">
         <lane id=":804_2_0" index="0" allow="aircraft" speed="9.00" length="19.32" width="15.00" shape="-411.01,-564.50 -413.21,-559.69 -413.41,-555.29 -411.62,-551.28 -407.84,-547.66"/>
@@ -9836,10 +9930,10 @@
         <lane id=":805_4_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="-371.16,-522.00 -390.59,-535.36"/>
     </edge>
     <edge id=":805_5" function="internal">
-        <lane id=":805_5_0" index="0" allow="aircraft" speed="9.00" length="6.97" width="15.00" shape="-371.16,-522.00 -374.15,-525.25 -375.07,-527.64"/>
+        <lane id=":805_5_0" index="0" allow="aircraft" speed="9.00" length="7.13" width="15.00" shape="-371.16,-522.00 -374.15,-525.25 -375.13,-527.78"/>
     </edge>
     <edge id=":805_18" function="internal">
-        <lane id=":805_18_0" index="0" allow="aircraft" speed="9.00" length="11.43" width="15.00" shape="-375.07,-527.64 -375.87,-529.71 -376.15,-534.48 -374.79,-538.70"/>
+        <lane id=":805_18_0" index="0" allow="aircraft" speed="9.00" length="11.28" width="15.00" shape="-375.13,-527.78 -375.87,-529.71 -376.15,-534.48 -374.79,-538.70"/>
     </edge>
     <edge id=":805_6" function="internal">
         <lane id=":805_6_0" index="0" allow="aircraft" speed="9.00" length="19.34" width="15.00" shape="-374.79,-538.70 -376.90,-533.84 -377.00,-529.44 -375.09,-525.49 -371.16,-522.00"/>
@@ -9860,13 +9954,16 @@
         <lane id=":805_11_0" index="0" allow="aircraft" speed="12.86" length="23.58" width="15.00" shape="-390.59,-535.36 -371.16,-522.00"/>
     </edge>
     <edge id=":805_12" function="internal">
-        <lane id=":805_12_0" index="0" allow="aircraft" speed="12.86" length="9.07" width="15.00" shape="-390.59,-535.36 -386.79,-532.06 -383.98,-529.15"/>
+        <lane id=":805_12_0" index="0" allow="aircraft" speed="12.86" length="3.89" width="15.00" shape="-390.59,-535.36 -387.66,-532.81"/>
     </edge>
     <edge id=":805_13" function="internal">
-        <lane id=":805_13_0" index="0" allow="aircraft" speed="6.65" length="11.94" width="15.00" shape="-390.59,-535.36 -387.05,-532.74 -386.02,-531.72 -387.48,-532.28 -391.44,-534.44"/>
+        <lane id=":805_13_0" index="0" allow="aircraft" speed="6.65" length="4.02" width="15.00" shape="-390.59,-535.36 -387.36,-532.97"/>
     </edge>
     <edge id=":805_19" function="internal">
-        <lane id=":805_19_0" index="0" allow="aircraft" speed="12.86" length="14.21" width="15.00" shape="-383.98,-529.15 -382.20,-527.30 -377.90,-522.28 -374.97,-518.19"/>
+        <lane id=":805_19_0" index="0" allow="aircraft" speed="12.86" length="19.40" width="15.00" shape="-387.66,-532.81 -386.79,-532.06 -382.20,-527.30 -377.90,-522.28 -374.97,-518.19"/>
+    </edge>
+    <edge id=":805_20" function="internal">
+        <lane id=":805_20_0" index="0" allow="aircraft" speed="6.65" length="7.92" width="15.00" shape="-387.36,-532.97 -387.05,-532.74 -386.02,-531.72 -387.48,-532.28 -391.44,-534.44"/>
     </edge>
     <edge id=":805_14" function="internal">
         <lane id=":805_14_0" index="0" allow="aircraft" speed="6.65" length="11.94" width="15.00" shape="-391.44,-534.44 -387.48,-532.28 -386.02,-531.72 -387.05,-532.74 -390.59,-535.36"/>
@@ -9887,10 +9984,10 @@
         <lane id=":806_1_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="-334.48,-498.21 -354.51,-510.96"/>
     </edge>
     <edge id=":806_2" function="internal">
-        <lane id=":806_2_0" index="0" allow="aircraft" speed="9.00" length="6.98" width="15.00" shape="-334.48,-498.21 -337.57,-501.35 -338.57,-503.72"/>
+        <lane id=":806_2_0" index="0" allow="aircraft" speed="9.00" length="7.13" width="15.00" shape="-334.48,-498.21 -337.57,-501.35 -338.62,-503.86"/>
     </edge>
     <edge id=":806_12" function="internal">
-        <lane id=":806_12_0" index="0" allow="aircraft" speed="9.00" length="11.40" width="15.00" shape="-338.57,-503.72 -339.42,-505.75 -339.83,-510.51 -338.57,-514.74"/>
+        <lane id=":806_12_0" index="0" allow="aircraft" speed="9.00" length="11.25" width="15.00" shape="-338.62,-503.86 -339.42,-505.75 -339.83,-510.51 -338.57,-514.74"/>
     </edge>
     <edge id=":806_3" function="internal">
         <lane id=":806_3_0" index="0" allow="aircraft" speed="9.00" length="19.35" width="15.00" shape="-338.57,-514.74 -340.60,-509.84 -340.59,-505.45 -338.55,-501.57 -334.48,-498.21"/>
@@ -9908,7 +10005,10 @@
         <lane id=":806_7_0" index="0" allow="aircraft" speed="12.86" length="23.74" width="15.00" shape="-354.51,-510.96 -334.48,-498.21"/>
     </edge>
     <edge id=":806_8" function="internal">
-        <lane id=":806_8_0" index="0" allow="aircraft" speed="6.71" length="11.98" width="15.00" shape="-354.51,-510.96 -350.87,-508.39 -349.81,-507.20 -351.33,-507.40 -355.43,-508.99"/>
+        <lane id=":806_8_0" index="0" allow="aircraft" speed="6.71" length="4.21" width="15.00" shape="-354.51,-510.96 -351.07,-508.53"/>
+    </edge>
+    <edge id=":806_13" function="internal">
+        <lane id=":806_13_0" index="0" allow="aircraft" speed="6.71" length="7.76" width="15.00" shape="-351.07,-508.53 -350.87,-508.39 -349.81,-507.20 -351.33,-507.40 -355.43,-508.99"/>
     </edge>
     <edge id=":806_9" function="internal">
         <lane id=":806_9_0" index="0" allow="aircraft" speed="6.71" length="11.98" width="15.00" shape="-355.43,-508.99 -351.33,-507.40 -349.81,-507.20 -350.87,-508.39 -354.51,-510.96"/>
@@ -9932,10 +10032,10 @@
         <lane id=":811_0_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="404.04,-2.80 384.15,10.09"/>
     </edge>
     <edge id=":811_1" function="internal">
-        <lane id=":811_1_0" index="0" allow="aircraft" speed="9.20" length="5.42" width="15.00" shape="404.04,-2.80 399.46,-0.63 399.10,-0.63"/>
+        <lane id=":811_1_0" index="0" allow="aircraft" speed="9.20" length="11.10" width="15.00" shape="404.04,-2.80 399.46,-0.63 395.59,-0.63 393.81,-1.86"/>
     </edge>
     <edge id=":811_6" function="internal">
-        <lane id=":811_6_0" index="0" allow="aircraft" speed="9.20" length="12.33" width="15.00" shape="399.10,-0.63 395.59,-0.63 392.44,-2.81 390.00,-7.16"/>
+        <lane id=":811_6_0" index="0" allow="aircraft" speed="9.20" length="6.66" width="15.00" shape="393.81,-1.86 392.44,-2.81 390.00,-7.16"/>
     </edge>
     <edge id=":811_2" function="internal">
         <lane id=":811_2_0" index="0" allow="aircraft" speed="9.20" length="17.75" width="15.00" shape="390.00,-7.16 392.44,-2.81 395.59,-0.63 399.46,-0.63 404.04,-2.80"/>
@@ -9953,10 +10053,10 @@
         <lane id=":813_0_0" index="0" allow="aircraft" speed="12.86" length="23.51" width="15.00" shape="-1139.26,-80.86 -1141.48,-104.27"/>
     </edge>
     <edge id=":813_1" function="internal">
-        <lane id=":813_1_0" index="0" allow="aircraft" speed="11.43" length="8.10" width="15.00" shape="-1139.26,-80.86 -1138.69,-85.51 -1137.29,-88.63"/>
+        <lane id=":813_1_0" index="0" allow="aircraft" speed="11.43" length="8.24" width="15.00" shape="-1139.26,-80.86 -1138.69,-85.51 -1137.23,-88.75"/>
     </edge>
     <edge id=":813_13" function="internal">
-        <lane id=":813_13_0" index="0" allow="aircraft" speed="11.43" length="11.74" width="15.00" shape="-1137.29,-88.63 -1136.55,-90.27 -1133.31,-94.36 -1129.43,-97.04"/>
+        <lane id=":813_13_0" index="0" allow="aircraft" speed="11.43" length="11.60" width="15.00" shape="-1137.23,-88.75 -1136.55,-90.27 -1133.31,-94.36 -1129.43,-97.04"/>
     </edge>
     <edge id=":813_2" function="internal">
         <lane id=":813_2_0" index="0" allow="aircraft" speed="7.44" length="14.00" width="15.00" shape="-1134.13,-82.31 -1136.90,-86.09 -1139.09,-87.13 -1140.70,-85.43 -1141.73,-81.00"/>
@@ -9983,10 +10083,10 @@
         <lane id=":813_9_0" index="0" allow="aircraft" speed="12.86" length="23.51" width="15.00" shape="-1141.48,-104.27 -1139.26,-80.86"/>
     </edge>
     <edge id=":813_10" function="internal">
-        <lane id=":813_10_0" index="0" allow="aircraft" speed="12.86" length="6.70" width="15.00" shape="-1141.48,-104.27 -1141.20,-99.23 -1141.20,-97.57"/>
+        <lane id=":813_10_0" index="0" allow="aircraft" speed="12.86" length="1.61" width="15.00" shape="-1141.48,-104.27 -1141.39,-102.66"/>
     </edge>
     <edge id=":813_14" function="internal">
-        <lane id=":813_14_0" index="0" allow="aircraft" speed="12.86" length="16.59" width="15.00" shape="-1141.20,-97.57 -1141.17,-92.63 -1141.35,-86.03 -1141.73,-81.00"/>
+        <lane id=":813_14_0" index="0" allow="aircraft" speed="12.86" length="21.69" width="15.00" shape="-1141.39,-102.66 -1141.20,-99.23 -1141.17,-92.63 -1141.35,-86.03 -1141.73,-81.00"/>
     </edge>
     <edge id=":813_11" function="internal">
         <lane id=":813_11_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="-1141.73,-81.00 -1141.35,-86.03 -1141.17,-92.63 -1141.20,-99.23 -1141.48,-104.27"/>
@@ -10007,10 +10107,10 @@
         <lane id=":815_3_0" index="0" allow="aircraft" speed="12.86" length="23.37" width="15.00" shape="-1089.62,-113.59 -1111.25,-104.74"/>
     </edge>
     <edge id=":815_4" function="internal">
-        <lane id=":815_4_0" index="0" allow="aircraft" speed="12.86" length="2.57" width="15.00" shape="-1089.62,-113.59 -1092.12,-113.03"/>
+        <lane id=":815_4_0" index="0" allow="aircraft" speed="12.86" length="9.44" width="15.00" shape="-1089.62,-113.59 -1094.32,-112.53 -1098.92,-112.21"/>
     </edge>
     <edge id=":815_11" function="internal">
-        <lane id=":815_11_0" index="0" allow="aircraft" speed="12.86" length="19.45" width="15.00" shape="-1092.12,-113.03 -1094.32,-112.53 -1100.49,-112.10 -1106.67,-112.34 -1111.41,-113.26"/>
+        <lane id=":815_11_0" index="0" allow="aircraft" speed="12.86" length="12.58" width="15.00" shape="-1098.92,-112.21 -1100.49,-112.10 -1106.67,-112.34 -1111.41,-113.26"/>
     </edge>
     <edge id=":815_5" function="internal">
         <lane id=":815_5_0" index="0" allow="aircraft" speed="12.86" length="23.26" width="15.00" shape="-1111.41,-113.26 -1106.57,-111.86 -1100.14,-110.42 -1093.65,-109.24 -1088.64,-108.64"/>
@@ -10028,10 +10128,10 @@
         <lane id=":815_9_0" index="0" allow="aircraft" speed="12.86" length="23.02" width="15.00" shape="-1111.25,-104.74 -1106.47,-106.21 -1100.09,-107.53 -1093.63,-108.42 -1088.64,-108.64"/>
     </edge>
     <edge id=":815_10" function="internal">
-        <lane id=":815_10_0" index="0" allow="aircraft" speed="12.86" length="8.96" width="15.00" shape="-1111.25,-104.74 -1106.56,-105.95 -1102.46,-106.37"/>
+        <lane id=":815_10_0" index="0" allow="aircraft" speed="12.86" length="9.37" width="15.00" shape="-1111.25,-104.74 -1106.56,-105.95 -1102.05,-106.42"/>
     </edge>
     <edge id=":815_12" function="internal">
-        <lane id=":815_12_0" index="0" allow="aircraft" speed="12.86" length="13.15" width="15.00" shape="-1102.46,-106.37 -1100.38,-106.59 -1094.17,-106.60 -1089.38,-105.88"/>
+        <lane id=":815_12_0" index="0" allow="aircraft" speed="12.86" length="12.73" width="15.00" shape="-1102.05,-106.42 -1100.38,-106.59 -1094.17,-106.60 -1089.38,-105.88"/>
     </edge>
     <edge id=":816_0" function="internal">
         <lane id=":816_0_0" index="0" allow="aircraft" speed="12.86" length="23.57" width="15.00" shape="-1144.70,-134.71 -1146.58,-158.21"/>
@@ -10043,10 +10143,10 @@
         <lane id=":818_0_0" index="0" allow="aircraft" speed="12.86" length="23.28" width="15.00" shape="-1147.39,-1267.31 -1151.01,-1270.82 -1155.96,-1275.18 -1161.05,-1279.38 -1165.08,-1282.41"/>
     </edge>
     <edge id=":818_1" function="internal">
-        <lane id=":818_1_0" index="0" allow="aircraft" speed="7.62" length="0.32" width="15.00" shape="-1147.39,-1267.31 -1147.59,-1267.57"/>
+        <lane id=":818_1_0" index="0" allow="aircraft" speed="7.62" length="2.98" width="15.00" shape="-1147.39,-1267.31 -1149.17,-1269.71"/>
     </edge>
     <edge id=":818_6" function="internal">
-        <lane id=":818_6_0" index="0" allow="aircraft" speed="7.62" length="14.08" width="15.00" shape="-1147.59,-1267.57 -1150.11,-1270.98 -1150.37,-1273.51 -1148.16,-1274.89 -1143.48,-1275.13"/>
+        <lane id=":818_6_0" index="0" allow="aircraft" speed="7.62" length="11.42" width="15.00" shape="-1149.17,-1269.71 -1150.11,-1270.98 -1150.37,-1273.51 -1148.16,-1274.89 -1143.48,-1275.13"/>
     </edge>
     <edge id=":818_2" function="internal">
         <lane id=":818_2_0" index="0" allow="aircraft" speed="7.62" length="14.40" width="15.00" shape="-1143.48,-1275.13 -1148.16,-1274.89 -1150.37,-1273.51 -1150.11,-1270.98 -1147.39,-1267.31"/>
@@ -10100,10 +10200,10 @@
         <lane id=":826_0_0" index="0" allow="aircraft" speed="12.86" length="23.20" width="15.00" shape="-1204.11,-1203.21 -1209.22,-1225.84"/>
     </edge>
     <edge id=":826_1" function="internal">
-        <lane id=":826_1_0" index="0" allow="aircraft" speed="12.86" length="8.27" width="15.00" shape="-1204.11,-1203.21 -1204.52,-1208.10 -1204.42,-1211.46"/>
+        <lane id=":826_1_0" index="0" allow="aircraft" speed="12.86" length="12.57" width="15.00" shape="-1204.11,-1203.21 -1204.52,-1208.10 -1204.33,-1214.45 -1204.18,-1215.76"/>
     </edge>
     <edge id=":826_6" function="internal">
-        <lane id=":826_6_0" index="0" allow="aircraft" speed="12.86" length="14.24" width="15.00" shape="-1204.42,-1211.46 -1204.33,-1214.45 -1203.63,-1220.75 -1202.53,-1225.54"/>
+        <lane id=":826_6_0" index="0" allow="aircraft" speed="12.86" length="9.94" width="15.00" shape="-1204.18,-1215.76 -1203.63,-1220.75 -1202.53,-1225.54"/>
     </edge>
     <edge id=":826_2" function="internal">
         <lane id=":826_2_0" index="0" allow="aircraft" speed="12.86" length="22.51" width="15.00" shape="-1202.53,-1225.54 -1203.63,-1220.75 -1204.33,-1214.45 -1204.52,-1208.10 -1204.11,-1203.21"/>
@@ -10121,10 +10221,10 @@
         <lane id=":827_0_0" index="0" allow="aircraft" speed="12.86" length="23.19" width="15.00" shape="-1154.50,-1185.16 -1171.41,-1169.29"/>
     </edge>
     <edge id=":827_1" function="internal">
-        <lane id=":827_1_0" index="0" allow="aircraft" speed="12.86" length="8.89" width="15.00" shape="-1154.50,-1185.16 -1159.04,-1181.92 -1162.09,-1180.64"/>
+        <lane id=":827_1_0" index="0" allow="aircraft" speed="12.86" length="12.50" width="15.00" shape="-1154.50,-1185.16 -1159.04,-1181.92 -1163.92,-1179.87 -1165.53,-1179.61"/>
     </edge>
     <edge id=":827_6" function="internal">
-        <lane id=":827_6_0" index="0" allow="aircraft" speed="12.86" length="12.88" width="15.00" shape="-1162.09,-1180.64 -1163.92,-1179.87 -1169.16,-1179.01 -1174.74,-1179.34"/>
+        <lane id=":827_6_0" index="0" allow="aircraft" speed="12.86" length="9.26" width="15.00" shape="-1165.53,-1179.61 -1169.16,-1179.01 -1174.74,-1179.34"/>
     </edge>
     <edge id=":827_2" function="internal">
         <lane id=":827_2_0" index="0" allow="aircraft" speed="12.86" length="21.77" width="15.00" shape="-1174.74,-1179.34 -1169.16,-1179.01 -1163.92,-1179.87 -1159.04,-1181.92 -1154.50,-1185.16"/>
@@ -10154,10 +10254,10 @@
         <lane id=":829_4_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="-1232.07,-1191.03 -1227.31,-1189.42 -1220.99,-1187.59 -1214.63,-1185.95 -1209.70,-1184.92"/>
     </edge>
     <edge id=":829_5" function="internal">
-        <lane id=":829_5_0" index="0" allow="aircraft" speed="12.86" length="8.85" width="15.00" shape="-1232.07,-1191.03 -1227.74,-1188.68 -1224.54,-1186.41"/>
+        <lane id=":829_5_0" index="0" allow="aircraft" speed="12.86" length="11.74" width="15.00" shape="-1232.07,-1191.03 -1227.74,-1188.68 -1222.54,-1184.99 -1222.21,-1184.70"/>
     </edge>
     <edge id=":829_6" function="internal">
-        <lane id=":829_6_0" index="0" allow="aircraft" speed="12.86" length="13.76" width="15.00" shape="-1224.54,-1186.41 -1222.54,-1184.99 -1217.66,-1180.88 -1214.29,-1177.29"/>
+        <lane id=":829_6_0" index="0" allow="aircraft" speed="12.86" length="10.86" width="15.00" shape="-1222.21,-1184.70 -1217.66,-1180.88 -1214.29,-1177.29"/>
     </edge>
     <edge id=":832_0" function="internal">
         <lane id=":832_0_0" index="0" allow="aircraft" speed="80.00" length="4.39" width="45.00" shape="-1411.20,-1424.96 -1411.44,-1429.35"/>
@@ -10199,10 +10299,10 @@
         <lane id=":835_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="-1647.39,738.39 -1652.49,738.53 -1659.20,738.91 -1665.91,739.41 -1670.98,739.93"/>
     </edge>
     <edge id=":835_1" function="internal">
-        <lane id=":835_1_0" index="0" allow="aircraft" speed="12.86" length="9.40" width="15.00" shape="-1647.39,738.39 -1652.26,737.70 -1656.57,736.46"/>
+        <lane id=":835_1_0" index="0" allow="aircraft" speed="12.86" length="12.12" width="15.00" shape="-1647.39,738.39 -1652.26,737.70 -1658.39,735.94 -1659.16,735.64"/>
     </edge>
     <edge id=":835_6" function="internal">
-        <lane id=":835_6_0" index="0" allow="aircraft" speed="12.86" length="13.17" width="15.00" shape="-1656.57,736.46 -1658.39,735.94 -1664.32,733.62 -1668.59,731.19"/>
+        <lane id=":835_6_0" index="0" allow="aircraft" speed="12.86" length="10.45" width="15.00" shape="-1659.16,735.64 -1664.32,733.62 -1668.59,731.19"/>
     </edge>
     <edge id=":835_2" function="internal">
         <lane id=":835_2_0" index="0" allow="aircraft" speed="12.86" length="22.57" width="15.00" shape="-1668.59,731.19 -1664.32,733.62 -1658.39,735.94 -1652.26,737.70 -1647.39,738.39"/>
@@ -10223,10 +10323,10 @@
         <lane id=":839_1_0" index="0" allow="aircraft" speed="7.77" length="14.81" width="15.00" shape="-2760.10,1628.94 -2756.17,1626.49 -2753.46,1626.42 -2751.98,1628.74 -2751.73,1633.45"/>
     </edge>
     <edge id=":839_2" function="internal">
-        <lane id=":839_2_0" index="0" allow="aircraft" speed="12.86" length="0.98" width="15.00" shape="-2751.73,1633.45 -2751.58,1632.48"/>
+        <lane id=":839_2_0" index="0" allow="aircraft" speed="12.86" length="0.69" width="15.00" shape="-2751.73,1633.45 -2751.63,1632.77"/>
     </edge>
     <edge id=":839_3" function="internal">
-        <lane id=":839_3_0" index="0" allow="aircraft" speed="12.86" length="21.21" width="15.00" shape="-2751.58,1632.48 -2750.86,1627.81 -2748.98,1622.70 -2746.10,1618.12 -2742.20,1614.06"/>
+        <lane id=":839_3_0" index="0" allow="aircraft" speed="12.86" length="21.50" width="15.00" shape="-2751.63,1632.77 -2750.86,1627.81 -2748.98,1622.70 -2746.10,1618.12 -2742.20,1614.06"/>
     </edge>
     <edge id=":840_0" function="internal">
         <lane id=":840_0_0" index="0" allow="aircraft" speed="12.86" length="22.76" width="15.00" shape="-2990.87,1837.27 -2995.46,1839.14 -3001.16,1842.10 -3006.67,1845.40 -3010.67,1848.32"/>
@@ -10253,10 +10353,10 @@
         <lane id=":847_0_0" index="0" allow="aircraft" speed="12.86" length="23.70" width="15.00" shape="-1139.69,613.09 -1163.36,614.34"/>
     </edge>
     <edge id=":847_1" function="internal">
-        <lane id=":847_1_0" index="0" allow="aircraft" speed="7.78" length="1.36" width="15.00" shape="-1139.69,613.09 -1141.04,613.04"/>
+        <lane id=":847_1_0" index="0" allow="aircraft" speed="7.78" length="3.10" width="15.00" shape="-1139.69,613.09 -1142.79,612.97"/>
     </edge>
     <edge id=":847_6" function="internal">
-        <lane id=":847_6_0" index="0" allow="aircraft" speed="7.78" length="13.48" width="15.00" shape="-1141.04,613.04 -1144.39,612.91 -1146.73,611.45 -1146.70,608.73 -1144.32,604.73"/>
+        <lane id=":847_6_0" index="0" allow="aircraft" speed="7.78" length="11.73" width="15.00" shape="-1142.79,612.97 -1144.39,612.91 -1146.73,611.45 -1146.70,608.73 -1144.32,604.73"/>
     </edge>
     <edge id=":847_2" function="internal">
         <lane id=":847_2_0" index="0" allow="aircraft" speed="7.78" length="14.84" width="15.00" shape="-1144.32,604.73 -1146.70,608.73 -1146.73,611.45 -1144.39,612.91 -1139.69,613.09"/>
@@ -10274,10 +10374,10 @@
         <lane id=":848_0_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="-1099.54,674.00 -1101.05,650.41"/>
     </edge>
     <edge id=":848_1" function="internal">
-        <lane id=":848_1_0" index="0" allow="aircraft" speed="12.86" length="9.30" width="15.00" shape="-1099.54,674.00 -1099.08,669.20 -1097.94,664.86"/>
+        <lane id=":848_1_0" index="0" allow="aircraft" speed="12.86" length="12.18" width="15.00" shape="-1099.54,674.00 -1099.08,669.20 -1097.51,663.21 -1097.09,662.12"/>
     </edge>
     <edge id=":848_6" function="internal">
-        <lane id=":848_6_0" index="0" allow="aircraft" speed="12.86" length="12.73" width="15.00" shape="-1097.94,664.86 -1097.51,663.21 -1095.27,657.43 -1092.82,653.28"/>
+        <lane id=":848_6_0" index="0" allow="aircraft" speed="12.86" length="9.85" width="15.00" shape="-1097.09,662.12 -1095.27,657.43 -1092.82,653.28"/>
     </edge>
     <edge id=":848_2" function="internal">
         <lane id=":848_2_0" index="0" allow="aircraft" speed="12.86" length="22.03" width="15.00" shape="-1092.82,653.28 -1095.27,657.43 -1097.51,663.21 -1099.08,669.20 -1099.54,674.00"/>
@@ -10298,10 +10398,10 @@
         <lane id=":849_1_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-1106.38,568.28 -1107.67,544.63"/>
     </edge>
     <edge id=":849_2" function="internal">
-        <lane id=":849_2_0" index="0" allow="aircraft" speed="6.79" length="0.43" width="15.00" shape="-1106.38,568.28 -1106.22,567.88"/>
+        <lane id=":849_2_0" index="0" allow="aircraft" speed="6.79" length="1.13" width="15.00" shape="-1106.38,568.28 -1105.96,567.23"/>
     </edge>
     <edge id=":849_12" function="internal">
-        <lane id=":849_12_0" index="0" allow="aircraft" speed="6.79" length="9.44" width="15.00" shape="-1106.22,567.88 -1105.55,566.20 -1103.38,564.54 -1100.79,563.79 -1098.68,564.42"/>
+        <lane id=":849_12_0" index="0" allow="aircraft" speed="6.79" length="8.74" width="15.00" shape="-1105.96,567.23 -1105.55,566.20 -1103.38,564.54 -1100.79,563.79 -1098.68,564.42"/>
     </edge>
     <edge id=":849_3" function="internal">
         <lane id=":849_3_0" index="0" allow="aircraft" speed="7.59" length="14.33" width="15.00" shape="-1098.68,564.42 -1102.33,561.69 -1104.83,561.42 -1106.18,563.62 -1106.38,568.28"/>
@@ -10319,10 +10419,10 @@
         <lane id=":849_7_0" index="0" allow="aircraft" speed="12.86" length="23.69" width="15.00" shape="-1107.67,544.63 -1106.38,568.28"/>
     </edge>
     <edge id=":849_8" function="internal">
-        <lane id=":849_8_0" index="0" allow="aircraft" speed="12.86" length="9.28" width="15.00" shape="-1107.67,544.63 -1108.18,549.48 -1109.27,553.75"/>
+        <lane id=":849_8_0" index="0" allow="aircraft" speed="12.86" length="9.68" width="15.00" shape="-1107.67,544.63 -1108.18,549.48 -1109.37,554.13"/>
     </edge>
     <edge id=":849_13" function="internal">
-        <lane id=":849_13_0" index="0" allow="aircraft" speed="12.86" length="13.05" width="15.00" shape="-1109.27,553.75 -1109.74,555.58 -1111.92,561.48 -1114.27,565.75"/>
+        <lane id=":849_13_0" index="0" allow="aircraft" speed="12.86" length="12.65" width="15.00" shape="-1109.37,554.13 -1109.74,555.58 -1111.92,561.48 -1114.27,565.75"/>
     </edge>
     <edge id=":849_9" function="internal">
         <lane id=":849_9_0" index="0" allow="aircraft" speed="12.86" length="22.33" width="15.00" shape="-1114.27,565.75 -1111.92,561.48 -1109.74,555.58 -1108.18,549.48 -1107.67,544.63"/>
@@ -10343,10 +10443,10 @@
         <lane id=":850_2_0" index="0" allow="aircraft" speed="12.86" length="23.68" width="15.00" shape="-1008.94,540.94 -1007.61,564.58"/>
     </edge>
     <edge id=":850_3" function="internal">
-        <lane id=":850_3_0" index="0" allow="aircraft" speed="12.86" length="9.33" width="15.00" shape="-1008.94,540.94 -1009.43,545.74 -1010.60,550.09"/>
+        <lane id=":850_3_0" index="0" allow="aircraft" speed="12.86" length="12.22" width="15.00" shape="-1008.94,540.94 -1009.43,545.74 -1011.04,551.73 -1011.47,552.84"/>
     </edge>
     <edge id=":850_6" function="internal">
-        <lane id=":850_6_0" index="0" allow="aircraft" speed="12.86" length="12.73" width="15.00" shape="-1010.60,550.09 -1011.04,551.73 -1013.31,557.50 -1015.78,561.64"/>
+        <lane id=":850_6_0" index="0" allow="aircraft" speed="12.86" length="9.83" width="15.00" shape="-1011.47,552.84 -1013.31,557.50 -1015.78,561.64"/>
     </edge>
     <edge id=":850_4" function="internal">
         <lane id=":850_4_0" index="0" allow="aircraft" speed="12.86" length="22.05" width="15.00" shape="-1015.78,561.64 -1013.31,557.50 -1011.04,551.73 -1009.43,545.74 -1008.94,540.94"/>
@@ -10424,10 +10524,7 @@
         <lane id=":869_1_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="-1138.94,-1000.93 -1160.12,-990.45"/>
     </edge>
     <edge id=":869_2" function="internal">
-        <lane id=":869_2_0" index="0" allow="aircraft" speed="12.86" length="1.16" width="15.00" shape="-1138.94,-1000.93 -1140.02,-1000.51"/>
-    </edge>
-    <edge id=":869_7" function="internal">
-        <lane id=":869_7_0" index="0" allow="aircraft" speed="12.86" length="22.08" width="15.00" shape="-1140.02,-1000.51 -1143.63,-999.10 -1149.93,-997.20 -1156.33,-995.63 -1161.30,-994.81"/>
+        <lane id=":869_2_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="-1138.94,-1000.93 -1143.63,-999.10 -1149.93,-997.20 -1156.33,-995.63 -1161.30,-994.81"/>
     </edge>
     <edge id=":869_3" function="internal">
         <lane id=":869_3_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="-1161.30,-994.81 -1156.33,-995.63 -1149.93,-997.20 -1143.63,-999.10 -1138.94,-1000.93"/>
@@ -10439,10 +10536,10 @@
         <lane id=":869_5_0" index="0" allow="aircraft" speed="12.86" length="23.64" width="15.00" shape="-1160.12,-990.45 -1138.94,-1000.93"/>
     </edge>
     <edge id=":869_6" function="internal">
-        <lane id=":869_6_0" index="0" allow="aircraft" speed="12.86" length="9.16" width="15.00" shape="-1160.12,-990.45 -1155.30,-992.06 -1151.26,-992.61"/>
+        <lane id=":869_6_0" index="0" allow="aircraft" speed="12.86" length="9.53" width="15.00" shape="-1160.12,-990.45 -1155.30,-992.06 -1150.90,-992.66"/>
     </edge>
-    <edge id=":869_8" function="internal">
-        <lane id=":869_8_0" index="0" allow="aircraft" speed="12.86" length="12.77" width="15.00" shape="-1151.26,-992.61 -1149.44,-992.86 -1143.54,-992.80 -1138.61,-991.80"/>
+    <edge id=":869_7" function="internal">
+        <lane id=":869_7_0" index="0" allow="aircraft" speed="12.86" length="12.40" width="15.00" shape="-1150.90,-992.66 -1149.44,-992.86 -1143.54,-992.80 -1138.61,-991.80"/>
     </edge>
     <edge id=":870_0" function="internal">
         <lane id=":870_0_0" index="0" allow="aircraft" speed="7.37" length="13.82" width="15.00" shape="-1195.66,-1017.27 -1196.29,-1021.84 -1197.67,-1023.70 -1199.80,-1022.83 -1202.68,-1019.25"/>
@@ -10454,10 +10551,10 @@
         <lane id=":870_2_0" index="0" allow="aircraft" speed="12.86" length="23.77" width="15.00" shape="-1195.83,-1041.04 -1195.66,-1017.27"/>
     </edge>
     <edge id=":870_3" function="internal">
-        <lane id=":870_3_0" index="0" allow="aircraft" speed="12.86" length="8.92" width="15.00" shape="-1195.83,-1041.04 -1196.57,-1036.11 -1197.61,-1032.31"/>
+        <lane id=":870_3_0" index="0" allow="aircraft" speed="12.86" length="12.74" width="15.00" shape="-1195.83,-1041.04 -1196.57,-1036.11 -1198.28,-1029.84 -1198.70,-1028.65"/>
     </edge>
     <edge id=":870_6" function="internal">
-        <lane id=":870_6_0" index="0" allow="aircraft" speed="12.86" length="14.04" width="15.00" shape="-1197.61,-1032.31 -1198.28,-1029.84 -1200.47,-1023.72 -1202.68,-1019.25"/>
+        <lane id=":870_6_0" index="0" allow="aircraft" speed="12.86" length="10.23" width="15.00" shape="-1198.70,-1028.65 -1200.47,-1023.72 -1202.68,-1019.25"/>
     </edge>
     <edge id=":870_4" function="internal">
         <lane id=":870_4_0" index="0" allow="aircraft" speed="12.86" length="22.97" width="15.00" shape="-1202.68,-1019.25 -1200.47,-1023.72 -1198.28,-1029.84 -1196.57,-1036.11 -1195.83,-1041.04"/>
@@ -10487,7 +10584,10 @@
         <lane id=":872_2_0" index="0" allow="aircraft" speed="12.86" length="20.94" width="15.00" shape="-1094.19,-1022.71 -1075.26,-1031.64"/>
     </edge>
     <edge id=":872_3" function="internal">
-        <lane id=":872_3_0" index="0" allow="aircraft" speed="7.19" length="12.45" width="15.00" shape="-1094.19,-1022.71 -1090.34,-1024.13 -1088.23,-1023.79 -1087.86,-1021.69 -1089.22,-1017.84"/>
+        <lane id=":872_3_0" index="0" allow="aircraft" speed="7.19" length="2.41" width="15.00" shape="-1094.19,-1022.71 -1091.92,-1023.54"/>
+    </edge>
+    <edge id=":872_4" function="internal">
+        <lane id=":872_4_0" index="0" allow="aircraft" speed="7.19" length="10.04" width="15.00" shape="-1091.92,-1023.54 -1090.34,-1024.13 -1088.23,-1023.79 -1087.86,-1021.69 -1089.22,-1017.84"/>
     </edge>
     <edge id=":875_0" function="internal">
         <lane id=":875_0_0" index="0" allow="aircraft" speed="12.86" length="23.71" width="15.00" shape="-1094.34,-961.27 -1093.17,-937.59"/>
@@ -10499,10 +10599,10 @@
         <lane id=":881_0_0" index="0" allow="aircraft" speed="12.86" length="23.60" width="15.00" shape="-1717.55,-1582.78 -1717.67,-1587.87 -1717.64,-1594.58 -1717.49,-1601.29 -1717.24,-1606.37"/>
     </edge>
     <edge id=":881_1" function="internal">
-        <lane id=":881_1_0" index="0" allow="aircraft" speed="12.86" length="9.18" width="15.00" shape="-1717.55,-1582.78 -1717.02,-1587.57 -1715.83,-1591.77"/>
+        <lane id=":881_1_0" index="0" allow="aircraft" speed="12.86" length="12.59" width="15.00" shape="-1717.55,-1582.78 -1717.02,-1587.57 -1715.34,-1593.51 -1714.73,-1594.99"/>
     </edge>
     <edge id=":881_6" function="internal">
-        <lane id=":881_6_0" index="0" allow="aircraft" speed="12.86" length="12.78" width="15.00" shape="-1715.83,-1591.77 -1715.34,-1593.51 -1712.99,-1599.21 -1710.44,-1603.29"/>
+        <lane id=":881_6_0" index="0" allow="aircraft" speed="12.86" length="9.37" width="15.00" shape="-1714.73,-1594.99 -1712.99,-1599.21 -1710.44,-1603.29"/>
     </edge>
     <edge id=":881_2" function="internal">
         <lane id=":881_2_0" index="0" allow="aircraft" speed="12.86" length="21.96" width="15.00" shape="-1710.44,-1603.29 -1712.99,-1599.21 -1715.34,-1593.51 -1717.02,-1587.57 -1717.55,-1582.78"/>
@@ -10520,10 +10620,10 @@
         <lane id=":883_0_0" index="0" allow="aircraft" speed="12.86" length="23.66" width="15.00" shape="-1710.49,-1449.31 -1711.91,-1472.93"/>
     </edge>
     <edge id=":883_1" function="internal">
-        <lane id=":883_1_0" index="0" allow="aircraft" speed="7.41" length="1.33" width="15.00" shape="-1710.49,-1449.31 -1710.45,-1450.64"/>
+        <lane id=":883_1_0" index="0" allow="aircraft" speed="7.41" length="3.08" width="15.00" shape="-1710.49,-1449.31 -1710.40,-1452.39"/>
     </edge>
     <edge id=":883_6" function="internal">
-        <lane id=":883_6_0" index="0" allow="aircraft" speed="7.41" length="12.52" width="15.00" shape="-1710.45,-1450.64 -1710.36,-1453.92 -1709.16,-1455.98 -1706.89,-1455.49 -1703.55,-1452.45"/>
+        <lane id=":883_6_0" index="0" allow="aircraft" speed="7.41" length="10.76" width="15.00" shape="-1710.40,-1452.39 -1710.36,-1453.92 -1709.16,-1455.98 -1706.89,-1455.49 -1703.55,-1452.45"/>
     </edge>
     <edge id=":883_2" function="internal">
         <lane id=":883_2_0" index="0" allow="aircraft" speed="7.41" length="13.85" width="15.00" shape="-1703.55,-1452.45 -1706.89,-1455.49 -1709.16,-1455.98 -1710.36,-1453.92 -1710.49,-1449.31"/>
@@ -10544,10 +10644,10 @@
         <lane id=":884_1_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="-1640.18,-1421.58 -1644.90,-1423.33 -1651.12,-1425.50 -1657.36,-1427.59 -1662.17,-1429.08"/>
     </edge>
     <edge id=":884_2" function="internal">
-        <lane id=":884_2_0" index="0" allow="aircraft" speed="7.85" length="1.82" width="15.00" shape="-1640.18,-1421.58 -1641.77,-1422.45"/>
+        <lane id=":884_2_0" index="0" allow="aircraft" speed="7.85" length="3.07" width="15.00" shape="-1640.18,-1421.58 -1642.87,-1423.05"/>
     </edge>
     <edge id=":884_16" function="internal">
-        <lane id=":884_16_0" index="0" allow="aircraft" speed="7.85" length="13.22" width="15.00" shape="-1641.77,-1422.45 -1644.27,-1423.81 -1645.69,-1426.19 -1644.43,-1428.74 -1640.51,-1431.43"/>
+        <lane id=":884_16_0" index="0" allow="aircraft" speed="7.85" length="11.96" width="15.00" shape="-1642.87,-1423.05 -1644.27,-1423.81 -1645.69,-1426.19 -1644.43,-1428.74 -1640.51,-1431.43"/>
     </edge>
     <edge id=":884_3" function="internal">
         <lane id=":884_3_0" index="0" allow="aircraft" speed="12.86" length="23.25" width="15.00" shape="-1639.20,-1426.51 -1644.19,-1425.88 -1650.66,-1424.60 -1657.06,-1423.01 -1661.85,-1421.46"/>
@@ -10574,10 +10674,10 @@
         <lane id=":884_10_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="-1662.17,-1429.08 -1657.36,-1427.59 -1651.12,-1425.50 -1644.90,-1423.33 -1640.18,-1421.58"/>
     </edge>
     <edge id=":884_11" function="internal">
-        <lane id=":884_11_0" index="0" allow="aircraft" speed="7.41" length="1.30" width="15.00" shape="-1662.17,-1429.08 -1660.97,-1428.60"/>
+        <lane id=":884_11_0" index="0" allow="aircraft" speed="7.41" length="2.84" width="15.00" shape="-1662.17,-1429.08 -1659.53,-1428.03"/>
     </edge>
     <edge id=":884_17" function="internal">
-        <lane id=":884_17_0" index="0" allow="aircraft" speed="7.41" length="12.49" width="15.00" shape="-1660.97,-1428.60 -1657.97,-1427.40 -1656.52,-1425.58 -1657.81,-1423.60 -1661.85,-1421.46"/>
+        <lane id=":884_17_0" index="0" allow="aircraft" speed="7.41" length="10.94" width="15.00" shape="-1659.53,-1428.03 -1657.97,-1427.40 -1656.52,-1425.58 -1657.81,-1423.60 -1661.85,-1421.46"/>
     </edge>
     <edge id=":884_12" function="internal">
         <lane id=":884_12_0" index="0" allow="aircraft" speed="7.41" length="13.78" width="15.00" shape="-1661.85,-1421.46 -1657.81,-1423.60 -1656.52,-1425.58 -1657.97,-1427.40 -1662.17,-1429.08"/>
@@ -10625,10 +10725,10 @@
         <lane id=":886_2_0" index="0" allow="aircraft" speed="12.86" length="23.17" width="15.00" shape="-1592.37,-1360.29 -1592.29,-1365.31 -1591.75,-1371.85 -1590.91,-1378.36 -1589.92,-1383.28"/>
     </edge>
     <edge id=":886_3" function="internal">
-        <lane id=":886_3_0" index="0" allow="aircraft" speed="7.43" length="0.99" width="15.00" shape="-1589.92,-1383.28 -1590.28,-1382.36"/>
+        <lane id=":886_3_0" index="0" allow="aircraft" speed="7.43" length="3.02" width="15.00" shape="-1589.92,-1383.28 -1591.02,-1380.46"/>
     </edge>
     <edge id=":886_5" function="internal">
-        <lane id=":886_5_0" index="0" allow="aircraft" speed="7.43" length="12.86" width="15.00" shape="-1590.28,-1382.36 -1591.57,-1379.07 -1593.41,-1377.59 -1595.44,-1378.86 -1597.65,-1382.88"/>
+        <lane id=":886_5_0" index="0" allow="aircraft" speed="7.43" length="10.83" width="15.00" shape="-1591.02,-1380.46 -1591.57,-1379.07 -1593.41,-1377.59 -1595.44,-1378.86 -1597.65,-1382.88"/>
     </edge>
     <edge id=":886_4" function="internal">
         <lane id=":886_4_0" index="0" allow="aircraft" speed="7.43" length="13.86" width="15.00" shape="-1597.65,-1382.88 -1595.44,-1378.86 -1593.41,-1377.59 -1591.57,-1379.07 -1589.92,-1383.28"/>
@@ -10649,10 +10749,10 @@
         <lane id=":893_4_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="-1624.75,-1187.62 -1628.32,-1184.08 -1633.11,-1179.57 -1637.97,-1175.15 -1641.78,-1171.86"/>
     </edge>
     <edge id=":893_5" function="internal">
-        <lane id=":893_5_0" index="0" allow="aircraft" speed="10.90" length="4.35" width="15.00" shape="-1624.75,-1187.62 -1628.37,-1185.20"/>
+        <lane id=":893_5_0" index="0" allow="aircraft" speed="10.90" length="7.88" width="15.00" shape="-1624.75,-1187.62 -1628.57,-1185.07 -1631.75,-1184.23"/>
     </edge>
     <edge id=":893_12" function="internal">
-        <lane id=":893_12_0" index="0" allow="aircraft" speed="10.90" length="15.10" width="15.00" shape="-1628.37,-1185.20 -1628.57,-1185.07 -1633.45,-1183.78 -1638.55,-1183.84 -1643.00,-1185.38"/>
+        <lane id=":893_12_0" index="0" allow="aircraft" speed="10.90" length="11.57" width="15.00" shape="-1631.75,-1184.23 -1633.45,-1183.78 -1638.55,-1183.84 -1643.00,-1185.38"/>
     </edge>
     <edge id=":893_6" function="internal">
         <lane id=":893_6_0" index="0" allow="aircraft" speed="11.05" length="20.09" width="15.00" shape="-1643.00,-1185.38 -1638.01,-1183.22 -1633.31,-1182.87 -1628.89,-1184.33 -1624.75,-1187.62"/>
@@ -10670,19 +10770,19 @@
         <lane id=":893_10_0" index="0" allow="aircraft" speed="12.86" length="23.21" width="15.00" shape="-1641.78,-1171.86 -1637.97,-1175.15 -1633.11,-1179.57 -1628.32,-1184.08 -1624.75,-1187.62"/>
     </edge>
     <edge id=":893_11" function="internal">
-        <lane id=":893_11_0" index="0" allow="aircraft" speed="12.86" length="7.61" width="15.00" shape="-1641.78,-1171.86 -1637.60,-1174.43 -1635.12,-1175.53"/>
+        <lane id=":893_11_0" index="0" allow="aircraft" speed="12.86" length="9.35" width="15.00" shape="-1641.78,-1171.86 -1637.60,-1174.43 -1633.54,-1176.24"/>
     </edge>
     <edge id=":893_13" function="internal">
-        <lane id=":893_13_0" index="0" allow="aircraft" speed="12.86" length="14.91" width="15.00" shape="-1635.12,-1175.53 -1631.80,-1177.02 -1625.79,-1179.08 -1620.98,-1180.07"/>
+        <lane id=":893_13_0" index="0" allow="aircraft" speed="12.86" length="13.18" width="15.00" shape="-1633.54,-1176.24 -1631.80,-1177.02 -1625.79,-1179.08 -1620.98,-1180.07"/>
     </edge>
     <edge id=":894_0" function="internal">
         <lane id=":894_0_0" index="0" allow="aircraft" speed="12.86" length="23.67" width="15.00" shape="-1696.80,-1206.36 -1698.16,-1229.99"/>
     </edge>
     <edge id=":894_1" function="internal">
-        <lane id=":894_1_0" index="0" allow="aircraft" speed="8.11" length="2.67" width="15.00" shape="-1696.80,-1206.36 -1696.63,-1209.02"/>
+        <lane id=":894_1_0" index="0" allow="aircraft" speed="8.11" length="3.25" width="15.00" shape="-1696.80,-1206.36 -1696.59,-1209.60"/>
     </edge>
     <edge id=":894_6" function="internal">
-        <lane id=":894_6_0" index="0" allow="aircraft" speed="8.11" length="13.07" width="15.00" shape="-1696.63,-1209.02 -1696.49,-1211.13 -1694.82,-1213.66 -1691.76,-1213.95 -1687.33,-1212.00"/>
+        <lane id=":894_6_0" index="0" allow="aircraft" speed="8.11" length="12.49" width="15.00" shape="-1696.59,-1209.60 -1696.49,-1211.13 -1694.82,-1213.66 -1691.76,-1213.95 -1687.33,-1212.00"/>
     </edge>
     <edge id=":894_2" function="internal">
         <lane id=":894_2_0" index="0" allow="aircraft" speed="8.11" length="15.73" width="15.00" shape="-1687.33,-1212.00 -1691.76,-1213.95 -1694.82,-1213.66 -1696.49,-1211.13 -1696.80,-1206.36"/>
@@ -10730,13 +10830,16 @@
         <lane id=":898_1_0" index="0" allow="aircraft" speed="12.86" length="22.14" width="15.00" shape="1054.83,-123.99 1058.96,-126.50 1064.73,-128.85 1070.72,-130.55 1075.53,-131.13"/>
     </edge>
     <edge id=":898_2" function="internal">
-        <lane id=":898_2_0" index="0" allow="aircraft" speed="12.86" length="0.96" width="15.00" shape="1063.31,-119.65 1063.43,-120.60"/>
+        <lane id=":898_2_0" index="0" allow="aircraft" speed="12.86" length="4.20" width="15.00" shape="1063.31,-119.65 1063.83,-123.82"/>
     </edge>
     <edge id=":898_3" function="internal">
-        <lane id=":898_3_0" index="0" allow="aircraft" speed="10.03" length="19.15" width="15.00" shape="1063.31,-119.65 1064.20,-124.83 1066.54,-128.47 1070.31,-130.57 1075.53,-131.13"/>
+        <lane id=":898_3_0" index="0" allow="aircraft" speed="10.03" length="5.41" width="15.00" shape="1063.31,-119.65 1064.20,-124.83 1064.29,-124.96"/>
     </edge>
     <edge id=":898_4" function="internal">
-        <lane id=":898_4_0" index="0" allow="aircraft" speed="12.86" length="21.20" width="15.00" shape="1063.43,-120.60 1064.01,-125.33 1065.78,-130.47 1068.61,-135.05 1072.50,-139.10"/>
+        <lane id=":898_4_0" index="0" allow="aircraft" speed="12.86" length="17.95" width="15.00" shape="1063.83,-123.82 1064.01,-125.33 1065.78,-130.47 1068.61,-135.05 1072.50,-139.10"/>
+    </edge>
+    <edge id=":898_5" function="internal">
+        <lane id=":898_5_0" index="0" allow="aircraft" speed="10.03" length="13.74" width="15.00" shape="1064.29,-124.96 1066.54,-128.47 1070.31,-130.57 1075.53,-131.13"/>
     </edge>
     <edge id=":899_0" function="internal">
         <lane id=":899_0_0" index="0" allow="aircraft" speed="12.86" length="23.24" width="15.00" shape="1011.80,-86.73 1029.27,-102.05"/>
@@ -10745,16 +10848,13 @@
         <lane id=":899_1_0" index="0" allow="aircraft" speed="12.86" length="22.07" width="15.00" shape="1011.80,-86.73 1016.32,-90.06 1021.22,-92.28 1026.50,-93.41 1032.17,-93.44"/>
     </edge>
     <edge id=":899_2" function="internal">
-        <lane id=":899_2_0" index="0" allow="aircraft" speed="12.86" length="0.32" width="15.00" shape="1020.19,-82.55 1020.23,-82.86"/>
+        <lane id=":899_2_0" index="0" allow="aircraft" speed="12.86" length="4.27" width="15.00" shape="1020.19,-82.55 1020.69,-86.79"/>
     </edge>
     <edge id=":899_3" function="internal">
-        <lane id=":899_3_0" index="0" allow="aircraft" speed="9.78" length="0.29" width="15.00" shape="1020.19,-82.55 1020.24,-82.84"/>
+        <lane id=":899_3_0" index="0" allow="aircraft" speed="9.78" length="18.76" width="15.00" shape="1020.19,-82.55 1021.04,-87.70 1023.32,-91.24 1027.03,-93.15 1032.17,-93.44"/>
     </edge>
     <edge id=":899_4" function="internal">
-        <lane id=":899_4_0" index="0" allow="aircraft" speed="12.86" length="21.85" width="15.00" shape="1020.23,-82.86 1020.86,-88.24 1022.59,-93.39 1025.40,-97.99 1029.27,-102.05"/>
-    </edge>
-    <edge id=":899_5" function="internal">
-        <lane id=":899_5_0" index="0" allow="aircraft" speed="9.78" length="18.47" width="15.00" shape="1020.24,-82.84 1021.04,-87.70 1023.32,-91.24 1027.03,-93.15 1032.17,-93.44"/>
+        <lane id=":899_4_0" index="0" allow="aircraft" speed="12.86" length="17.90" width="15.00" shape="1020.69,-86.79 1020.86,-88.24 1022.59,-93.39 1025.40,-97.99 1029.27,-102.05"/>
     </edge>
     <edge id=":900_0" function="internal">
         <lane id=":900_0_0" index="0" allow="aircraft" speed="12.86" length="22.40" width="15.00" shape="1168.38,53.11 1165.38,56.98 1162.16,62.40 1159.39,68.07 1157.80,72.69"/>
@@ -10769,16 +10869,16 @@
         <lane id=":900_3_0" index="0" allow="aircraft" speed="12.86" length="21.61" width="15.00" shape="1159.55,49.51 1159.24,55.11 1157.65,60.09 1154.79,64.44 1150.64,68.16"/>
     </edge>
     <edge id=":900_4" function="internal">
-        <lane id=":900_4_0" index="0" allow="aircraft" speed="10.25" length="1.09" width="15.00" shape="1149.06,58.16 1150.06,58.60"/>
+        <lane id=":900_4_0" index="0" allow="aircraft" speed="10.25" length="5.17" width="15.00" shape="1149.06,58.16 1153.79,60.26"/>
     </edge>
     <edge id=":900_5" function="internal">
-        <lane id=":900_5_0" index="0" allow="aircraft" speed="7.90" length="1.09" width="15.00" shape="1149.06,58.16 1150.06,58.59"/>
+        <lane id=":900_5_0" index="0" allow="aircraft" speed="7.90" length="5.37" width="15.00" shape="1149.06,58.16 1153.34,59.98 1153.77,60.56"/>
     </edge>
     <edge id=":900_6" function="internal">
-        <lane id=":900_6_0" index="0" allow="aircraft" speed="10.25" length="17.96" width="15.00" shape="1150.06,58.60 1153.79,60.26 1156.82,63.38 1158.16,67.53 1157.80,72.69"/>
+        <lane id=":900_6_0" index="0" allow="aircraft" speed="10.25" length="13.88" width="15.00" shape="1153.79,60.26 1156.82,63.38 1158.16,67.53 1157.80,72.69"/>
     </edge>
     <edge id=":900_7" function="internal">
-        <lane id=":900_7_0" index="0" allow="aircraft" speed="7.90" length="13.99" width="15.00" shape="1150.06,58.59 1153.34,59.98 1155.03,62.25 1154.13,64.98 1150.64,68.16"/>
+        <lane id=":900_7_0" index="0" allow="aircraft" speed="7.90" length="9.71" width="15.00" shape="1153.77,60.56 1155.03,62.25 1154.13,64.98 1150.64,68.16"/>
     </edge>
     <edge id=":901_0" function="internal">
         <lane id=":901_0_0" index="0" allow="aircraft" speed="9.65" length="18.58" width="15.00" shape="1169.81,21.08 1164.66,21.58 1161.08,23.63 1159.06,27.22 1158.60,32.36"/>
@@ -10802,10 +10902,10 @@
         <lane id=":903_0_0" index="0" allow="aircraft" speed="12.86" length="23.65" width="15.00" shape="1247.03,115.83 1223.42,114.37"/>
     </edge>
     <edge id=":903_1" function="internal">
-        <lane id=":903_1_0" index="0" allow="aircraft" speed="12.86" length="8.77" width="15.00" shape="1247.03,115.83 1242.18,114.92 1238.53,113.76"/>
+        <lane id=":903_1_0" index="0" allow="aircraft" speed="12.86" length="12.85" width="15.00" shape="1247.03,115.83 1242.18,114.92 1236.08,112.98 1234.68,112.40"/>
     </edge>
     <edge id=":903_6" function="internal">
-        <lane id=":903_6_0" index="0" allow="aircraft" speed="12.86" length="13.91" width="15.00" shape="1238.53,113.76 1236.08,112.98 1230.16,110.52 1225.88,108.08"/>
+        <lane id=":903_6_0" index="0" allow="aircraft" speed="12.86" length="9.82" width="15.00" shape="1234.68,112.40 1230.16,110.52 1225.88,108.08"/>
     </edge>
     <edge id=":903_2" function="internal">
         <lane id=":903_2_0" index="0" allow="aircraft" speed="12.86" length="22.67" width="15.00" shape="1225.88,108.08 1230.16,110.52 1236.08,112.98 1242.18,114.92 1247.03,115.83"/>
@@ -10853,10 +10953,10 @@
         <lane id=":912_1_0" index="0" allow="aircraft" speed="12.86" length="23.84" width="15.00" shape="1251.70,-193.42 1252.34,-169.59"/>
     </edge>
     <edge id=":912_2" function="internal">
-        <lane id=":912_2_0" index="0" allow="aircraft" speed="12.86" length="6.68" width="15.00" shape="1243.59,-189.23 1247.42,-185.14 1247.96,-184.21"/>
+        <lane id=":912_2_0" index="0" allow="aircraft" speed="12.86" length="5.27" width="15.00" shape="1243.59,-189.23 1247.19,-185.38"/>
     </edge>
     <edge id=":912_3" function="internal">
-        <lane id=":912_3_0" index="0" allow="aircraft" speed="12.86" length="15.50" width="15.00" shape="1247.96,-184.21 1250.15,-180.50 1251.79,-175.32 1252.34,-169.59"/>
+        <lane id=":912_3_0" index="0" allow="aircraft" speed="12.86" length="16.90" width="15.00" shape="1247.19,-185.38 1247.42,-185.14 1250.15,-180.50 1251.79,-175.32 1252.34,-169.59"/>
     </edge>
     <edge id=":913_0" function="internal">
         <lane id=":913_0_0" index="0" allow="aircraft" speed="12.86" length="22.50" width="15.00" shape="1350.97,-192.55 1346.87,-195.25 1341.19,-198.07 1335.30,-200.41 1330.55,-201.66"/>
@@ -10871,10 +10971,10 @@
         <lane id=":915_0_0" index="0" allow="aircraft" speed="12.86" length="22.41" width="15.00" shape="1398.81,-158.67 1394.16,-160.22 1388.42,-162.84 1382.88,-165.86 1378.85,-168.64"/>
     </edge>
     <edge id=":915_1" function="internal">
-        <lane id=":915_1_0" index="0" allow="aircraft" speed="7.48" length="1.51" width="15.00" shape="1398.81,-158.67 1397.38,-159.15"/>
+        <lane id=":915_1_0" index="0" allow="aircraft" speed="7.48" length="2.43" width="15.00" shape="1398.81,-158.67 1396.50,-159.44"/>
     </edge>
     <edge id=":915_6" function="internal">
-        <lane id=":915_6_0" index="0" allow="aircraft" speed="7.48" length="12.47" width="15.00" shape="1397.38,-159.15 1394.55,-160.10 1392.99,-161.91 1394.14,-164.10 1397.99,-166.67"/>
+        <lane id=":915_6_0" index="0" allow="aircraft" speed="7.48" length="11.55" width="15.00" shape="1396.50,-159.44 1394.55,-160.10 1392.99,-161.91 1394.14,-164.10 1397.99,-166.67"/>
     </edge>
     <edge id=":915_2" function="internal">
         <lane id=":915_2_0" index="0" allow="aircraft" speed="7.48" length="13.98" width="15.00" shape="1397.99,-166.67 1394.14,-164.10 1392.99,-161.91 1394.55,-160.10 1398.81,-158.67"/>
@@ -10901,10 +11001,7 @@
         <lane id=":917_1_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1457.74,-133.95 1456.44,-157.60"/>
     </edge>
     <edge id=":917_2" function="internal">
-        <lane id=":917_2_0" index="0" allow="aircraft" speed="11.42" length="5.86" width="15.00" shape="1457.74,-133.95 1458.19,-139.05 1458.56,-139.69"/>
-    </edge>
-    <edge id=":917_12" function="internal">
-        <lane id=":917_12_0" index="0" allow="aircraft" speed="11.42" length="12.35" width="15.00" shape="1458.56,-139.69 1460.18,-142.53 1463.71,-144.40 1468.79,-144.64"/>
+        <lane id=":917_2_0" index="0" allow="aircraft" speed="11.42" length="18.21" width="15.00" shape="1457.74,-133.95 1458.19,-139.05 1460.18,-142.53 1463.71,-144.40 1468.79,-144.64"/>
     </edge>
     <edge id=":917_3" function="internal">
         <lane id=":917_3_0" index="0" allow="aircraft" speed="9.44" length="18.21" width="45.00" shape="1468.79,-144.64 1463.71,-144.40 1460.18,-142.53 1458.19,-139.05 1457.74,-133.95"/>
@@ -10922,10 +11019,7 @@
         <lane id=":917_7_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1456.44,-157.60 1457.74,-133.95"/>
     </edge>
     <edge id=":917_8" function="internal">
-        <lane id=":917_8_0" index="0" allow="aircraft" speed="11.07" length="5.04" width="15.00" shape="1456.44,-157.60 1456.02,-152.58"/>
-    </edge>
-    <edge id=":917_13" function="internal">
-        <lane id=":917_13_0" index="0" allow="aircraft" speed="11.07" length="12.39" width="15.00" shape="1456.02,-152.58 1454.10,-149.35 1450.68,-147.92 1445.76,-148.28"/>
+        <lane id=":917_8_0" index="0" allow="aircraft" speed="11.07" length="17.42" width="15.00" shape="1456.44,-157.60 1456.02,-152.58 1454.10,-149.35 1450.68,-147.92 1445.76,-148.28"/>
     </edge>
     <edge id=":917_9" function="internal">
         <lane id=":917_9_0" index="0" allow="aircraft" speed="9.01" length="17.42" width="45.00" shape="1445.76,-148.28 1450.68,-147.92 1454.10,-149.35 1456.02,-152.58 1456.44,-157.60"/>
@@ -10946,10 +11040,7 @@
         <lane id=":918_2_0" index="0" allow="aircraft" speed="80.00" length="23.69" width="45.00" shape="1453.64,-208.36 1454.94,-184.71"/>
     </edge>
     <edge id=":918_3" function="internal">
-        <lane id=":918_3_0" index="0" allow="aircraft" speed="13.96" length="8.80" width="15.00" shape="1453.64,-208.36 1453.27,-202.84 1452.13,-199.78"/>
-    </edge>
-    <edge id=":918_6" function="internal">
-        <lane id=":918_6_0" index="0" allow="aircraft" speed="13.96" length="12.41" width="15.00" shape="1452.13,-199.78 1451.50,-198.10 1448.34,-194.14 1443.79,-190.97"/>
+        <lane id=":918_3_0" index="0" allow="aircraft" speed="13.96" length="21.21" width="15.00" shape="1453.64,-208.36 1453.27,-202.84 1451.50,-198.10 1448.34,-194.14 1443.79,-190.97"/>
     </edge>
     <edge id=":918_4" function="internal">
         <lane id=":918_4_0" index="0" allow="aircraft" speed="12.40" length="21.21" width="45.00" shape="1443.79,-190.97 1448.34,-194.14 1451.50,-198.10 1453.27,-202.84 1453.64,-208.36"/>
@@ -10985,19 +11076,16 @@
         <lane id=":919_7_0" index="0" allow="aircraft" speed="12.86" length="23.73" width="15.00" shape="1191.59,-224.68 1215.32,-224.82"/>
     </edge>
     <edge id=":919_8" function="internal">
-        <lane id=":919_8_0" index="0" allow="aircraft" speed="12.86" length="9.36" width="15.00" shape="1191.59,-224.68 1196.39,-223.81 1200.63,-222.39"/>
+        <lane id=":919_8_0" index="0" allow="aircraft" speed="12.86" length="9.75" width="15.00" shape="1191.59,-224.68 1196.39,-223.81 1201.01,-222.27"/>
     </edge>
     <edge id=":919_10" function="internal">
-        <lane id=":919_10_0" index="0" allow="aircraft" speed="12.86" length="13.00" width="15.00" shape="1200.63,-222.39 1202.37,-221.81 1208.11,-219.23 1212.22,-216.61"/>
+        <lane id=":919_10_0" index="0" allow="aircraft" speed="12.86" length="12.61" width="15.00" shape="1201.01,-222.27 1202.37,-221.81 1208.11,-219.23 1212.22,-216.61"/>
     </edge>
     <edge id=":920_0" function="internal">
         <lane id=":920_0_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-3352.26,1567.82 -3353.58,1544.18"/>
     </edge>
     <edge id=":920_1" function="internal">
-        <lane id=":920_1_0" index="0" allow="aircraft" speed="12.53" length="7.57" width="15.00" shape="-3352.26,1567.82 -3351.84,1562.49 -3350.92,1560.47"/>
-    </edge>
-    <edge id=":920_6" function="internal">
-        <lane id=":920_6_0" index="0" allow="aircraft" speed="12.53" length="12.18" width="15.00" shape="-3350.92,1560.47 -3349.93,1558.31 -3346.52,1555.29 -3341.61,1553.42"/>
+        <lane id=":920_1_0" index="0" allow="aircraft" speed="12.53" length="19.75" width="15.00" shape="-3352.26,1567.82 -3351.84,1562.49 -3349.93,1558.31 -3346.52,1555.29 -3341.61,1553.42"/>
     </edge>
     <edge id=":920_2" function="internal">
         <lane id=":920_2_0" index="0" allow="aircraft" speed="10.76" length="19.75" width="45.00" shape="-3341.61,1553.42 -3346.52,1555.29 -3349.93,1558.31 -3351.84,1562.49 -3352.26,1567.82"/>
@@ -11021,10 +11109,10 @@
         <lane id=":921_2_0" index="0" allow="aircraft" speed="7.76" length="14.79" width="15.00" shape="1205.23,-377.89 1202.73,-374.00 1202.63,-371.31 1204.94,-369.83 1209.65,-369.54"/>
     </edge>
     <edge id=":921_3" function="internal">
-        <lane id=":921_3_0" index="0" allow="aircraft" speed="9.55" length="6.29" width="15.00" shape="1205.23,-377.89 1201.85,-375.46 1199.78,-374.97"/>
+        <lane id=":921_3_0" index="0" allow="aircraft" speed="9.55" length="6.43" width="15.00" shape="1205.23,-377.89 1201.85,-375.46 1199.65,-374.93"/>
     </edge>
     <edge id=":921_7" function="internal">
-        <lane id=":921_7_0" index="0" allow="aircraft" speed="9.55" length="11.10" width="15.00" shape="1199.78,-374.97 1197.44,-374.40 1192.92,-374.79 1189.22,-376.70"/>
+        <lane id=":921_7_0" index="0" allow="aircraft" speed="9.55" length="10.97" width="15.00" shape="1199.65,-374.93 1197.44,-374.40 1192.92,-374.79 1189.22,-376.70"/>
     </edge>
     <edge id=":921_4" function="internal">
         <lane id=":921_4_0" index="0" allow="aircraft" speed="9.68" length="18.33" width="15.00" shape="1189.44,-360.90 1192.57,-364.89 1193.58,-368.86 1192.46,-372.79 1189.22,-376.70"/>
@@ -11033,10 +11121,10 @@
         <lane id=":921_5_0" index="0" allow="aircraft" speed="12.86" length="23.46" width="15.00" shape="1189.44,-360.90 1193.29,-364.20 1198.56,-368.27 1203.97,-372.15 1208.22,-374.91"/>
     </edge>
     <edge id=":921_6" function="internal">
-        <lane id=":921_6_0" index="0" allow="aircraft" speed="12.86" length="9.02" width="15.00" shape="1189.44,-360.90 1193.42,-363.67 1197.16,-365.50"/>
+        <lane id=":921_6_0" index="0" allow="aircraft" speed="12.86" length="3.32" width="15.00" shape="1189.44,-360.90 1192.16,-362.80"/>
     </edge>
     <edge id=":921_8" function="internal">
-        <lane id=":921_8_0" index="0" allow="aircraft" speed="12.86" length="13.18" width="15.00" shape="1197.16,-365.50 1199.03,-366.42 1204.90,-368.56 1209.65,-369.54"/>
+        <lane id=":921_8_0" index="0" allow="aircraft" speed="12.86" length="18.88" width="15.00" shape="1192.16,-362.80 1193.42,-363.67 1199.03,-366.42 1204.90,-368.56 1209.65,-369.54"/>
     </edge>
     <edge id=":922_0" function="internal">
         <lane id=":922_0_0" index="0" allow="aircraft" speed="12.02" length="20.63" width="15.00" shape="1277.98,-368.19 1272.73,-369.60 1267.83,-369.44 1263.25,-367.69 1259.00,-364.37"/>
@@ -11048,10 +11136,10 @@
         <lane id=":922_2_0" index="0" allow="aircraft" speed="12.86" length="23.04" width="15.00" shape="1255.33,-371.97 1260.32,-371.76 1266.79,-370.89 1273.19,-369.61 1277.98,-368.19"/>
     </edge>
     <edge id=":922_3" function="internal">
-        <lane id=":922_3_0" index="0" allow="aircraft" speed="7.56" length="0.11" width="15.00" shape="1255.33,-371.97 1255.44,-371.96"/>
+        <lane id=":922_3_0" index="0" allow="aircraft" speed="7.56" length="2.79" width="15.00" shape="1255.33,-371.97 1258.11,-371.83"/>
     </edge>
     <edge id=":922_6" function="internal">
-        <lane id=":922_6_0" index="0" allow="aircraft" speed="7.56" length="14.14" width="15.00" shape="1255.44,-371.96 1260.00,-371.73 1262.16,-370.38 1261.83,-367.93 1259.00,-364.37"/>
+        <lane id=":922_6_0" index="0" allow="aircraft" speed="7.56" length="11.47" width="15.00" shape="1258.11,-371.83 1260.00,-371.73 1262.16,-370.38 1261.83,-367.93 1259.00,-364.37"/>
     </edge>
     <edge id=":922_4" function="internal">
         <lane id=":922_4_0" index="0" allow="aircraft" speed="7.56" length="14.25" width="15.00" shape="1259.00,-364.37 1261.83,-367.93 1262.16,-370.38 1260.00,-371.73 1255.33,-371.97"/>
@@ -11063,10 +11151,10 @@
         <lane id=":924_0_0" index="0" allow="aircraft" speed="12.86" length="23.59" width="15.00" shape="1277.12,-422.10 1266.89,-400.85"/>
     </edge>
     <edge id=":924_1" function="internal">
-        <lane id=":924_1_0" index="0" allow="aircraft" speed="12.86" length="8.79" width="15.00" shape="1277.12,-422.10 1274.30,-417.99 1271.79,-415.14"/>
+        <lane id=":924_1_0" index="0" allow="aircraft" speed="12.86" length="12.68" width="15.00" shape="1277.12,-422.10 1274.30,-417.99 1269.99,-413.10 1269.15,-412.28"/>
     </edge>
     <edge id=":924_6" function="internal">
-        <lane id=":924_6_0" index="0" allow="aircraft" speed="12.86" length="14.23" width="15.00" shape="1271.79,-415.14 1269.99,-413.10 1265.30,-408.57 1261.33,-405.55"/>
+        <lane id=":924_6_0" index="0" allow="aircraft" speed="12.86" length="10.34" width="15.00" shape="1269.15,-412.28 1265.30,-408.57 1261.33,-405.55"/>
     </edge>
     <edge id=":924_2" function="internal">
         <lane id=":924_2_0" index="0" allow="aircraft" speed="12.86" length="23.01" width="15.00" shape="1261.33,-405.55 1265.30,-408.57 1269.99,-413.10 1274.30,-417.99 1277.12,-422.10"/>
@@ -11150,7 +11238,10 @@
         <lane id=":932_3_0" index="0" allow="aircraft" speed="12.86" length="19.97" width="15.00" shape="1122.06,-706.25 1117.72,-705.00 1112.35,-703.97 1106.93,-703.30 1102.41,-703.14"/>
     </edge>
     <edge id=":932_4" function="internal">
-        <lane id=":932_4_0" index="0" allow="aircraft" speed="6.90" length="11.41" width="15.00" shape="1122.06,-706.25 1118.33,-705.21 1116.55,-705.61 1116.72,-707.43 1118.84,-710.69"/>
+        <lane id=":932_4_0" index="0" allow="aircraft" speed="6.90" length="2.04" width="15.00" shape="1122.06,-706.25 1120.10,-705.70"/>
+    </edge>
+    <edge id=":932_9" function="internal">
+        <lane id=":932_9_0" index="0" allow="aircraft" speed="6.90" length="9.37" width="15.00" shape="1120.10,-705.70 1118.33,-705.21 1116.55,-705.61 1116.72,-707.43 1118.84,-710.69"/>
     </edge>
     <edge id=":932_5" function="internal">
         <lane id=":932_5_0" index="0" allow="aircraft" speed="6.90" length="11.41" width="15.00" shape="1118.84,-710.69 1116.72,-707.43 1116.55,-705.61 1118.33,-705.21 1122.06,-706.25"/>
@@ -11174,10 +11265,10 @@
         <lane id=":933_2_0" index="0" allow="aircraft" speed="12.86" length="22.30" width="15.00" shape="1117.75,-739.43 1112.93,-740.22 1106.71,-740.95 1100.48,-741.49 1095.59,-741.70"/>
     </edge>
     <edge id=":933_3" function="internal">
-        <lane id=":933_3_0" index="0" allow="aircraft" speed="7.79" length="2.80" width="15.00" shape="1117.75,-739.43 1115.39,-740.93"/>
+        <lane id=":933_3_0" index="0" allow="aircraft" speed="7.79" length="3.01" width="15.00" shape="1117.75,-739.43 1115.22,-741.04"/>
     </edge>
     <edge id=":933_10" function="internal">
-        <lane id=":933_10_0" index="0" allow="aircraft" speed="7.79" length="10.15" width="15.00" shape="1115.39,-740.93 1115.22,-741.04 1113.50,-744.05 1112.95,-747.47 1113.90,-750.33"/>
+        <lane id=":933_10_0" index="0" allow="aircraft" speed="7.79" length="9.94" width="15.00" shape="1115.22,-741.04 1113.50,-744.05 1112.95,-747.47 1113.90,-750.33"/>
     </edge>
     <edge id=":933_4" function="internal">
         <lane id=":933_4_0" index="0" allow="aircraft" speed="8.26" length="15.37" width="15.00" shape="1113.90,-750.33 1111.54,-746.41 1111.40,-743.29 1113.47,-740.96 1117.75,-739.43"/>
@@ -11195,10 +11286,10 @@
         <lane id=":933_8_0" index="0" allow="aircraft" speed="12.86" length="22.30" width="15.00" shape="1095.59,-741.70 1100.48,-741.49 1106.71,-740.95 1112.93,-740.22 1117.75,-739.43"/>
     </edge>
     <edge id=":933_9" function="internal">
-        <lane id=":933_9_0" index="0" allow="aircraft" speed="12.86" length="12.04" width="15.00" shape="1095.59,-741.70 1100.25,-741.04 1105.92,-739.33 1107.22,-738.77"/>
+        <lane id=":933_9_0" index="0" allow="aircraft" speed="12.86" length="8.93" width="15.00" shape="1095.59,-741.70 1100.25,-741.04 1104.30,-739.82"/>
     </edge>
     <edge id=":933_11" function="internal">
-        <lane id=":933_11_0" index="0" allow="aircraft" speed="12.86" length="9.20" width="15.00" shape="1107.22,-738.77 1111.36,-737.01 1115.34,-734.51"/>
+        <lane id=":933_11_0" index="0" allow="aircraft" speed="12.86" length="12.31" width="15.00" shape="1104.30,-739.82 1105.92,-739.33 1111.36,-737.01 1115.34,-734.51"/>
     </edge>
     <edge id=":934_0" function="internal">
         <lane id=":934_0_0" index="0" allow="aircraft" speed="7.25" length="12.36" width="15.00" shape="1129.45,-713.04 1128.68,-716.96 1127.24,-718.63 1125.14,-718.05 1122.37,-715.20"/>
@@ -11213,10 +11304,10 @@
         <lane id=":934_3_0" index="0" allow="aircraft" speed="7.36" length="12.65" width="15.00" shape="1120.96,-729.68 1124.26,-727.46 1126.53,-727.33 1127.79,-729.30 1128.03,-733.35"/>
     </edge>
     <edge id=":934_4" function="internal">
-        <lane id=":934_4_0" index="0" allow="aircraft" speed="9.60" length="4.86" width="15.00" shape="1120.96,-729.68 1123.90,-726.33 1124.03,-725.95"/>
+        <lane id=":934_4_0" index="0" allow="aircraft" speed="9.60" length="2.99" width="15.00" shape="1120.96,-729.68 1122.94,-727.43"/>
     </edge>
     <edge id=":934_7" function="internal">
-        <lane id=":934_7_0" index="0" allow="aircraft" speed="9.60" length="11.56" width="15.00" shape="1124.03,-725.95 1125.12,-722.80 1124.61,-719.09 1122.37,-715.20"/>
+        <lane id=":934_7_0" index="0" allow="aircraft" speed="9.60" length="13.43" width="15.00" shape="1122.94,-727.43 1123.90,-726.33 1125.12,-722.80 1124.61,-719.09 1122.37,-715.20"/>
     </edge>
     <edge id=":934_5" function="internal">
         <lane id=":934_5_0" index="0" allow="aircraft" speed="9.60" length="16.42" width="15.00" shape="1122.37,-715.20 1124.61,-719.09 1125.12,-722.80 1123.90,-726.33 1120.96,-729.68"/>
@@ -11576,10 +11667,7 @@
         <lane id=":x1_1_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1295.43,632.69 -1296.77,609.05"/>
     </edge>
     <edge id=":x1_2" function="internal">
-        <lane id=":x1_2_0" index="0" allow="aircraft" speed="11.94" length="6.79" width="15.00" shape="-1295.43,632.69 -1294.99,627.47 -1294.27,626.10"/>
-    </edge>
-    <edge id=":x1_12" function="internal">
-        <lane id=":x1_12_0" index="0" allow="aircraft" speed="11.94" length="12.33" width="15.00" shape="-1294.27,626.10 -1292.98,623.64 -1289.42,621.20 -1284.30,620.14"/>
+        <lane id=":x1_2_0" index="0" allow="aircraft" speed="11.94" length="19.11" width="15.00" shape="-1295.43,632.69 -1294.99,627.47 -1292.98,623.64 -1289.42,621.20 -1284.30,620.14"/>
     </edge>
     <edge id=":x1_3" function="internal">
         <lane id=":x1_3_0" index="0" allow="aircraft" speed="10.06" length="19.11" width="45.00" shape="-1284.30,620.14 -1289.42,621.20 -1292.98,623.64 -1294.99,627.47 -1295.43,632.69"/>
@@ -11597,10 +11685,7 @@
         <lane id=":x1_7_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="-1296.77,609.05 -1295.43,632.69"/>
     </edge>
     <edge id=":x1_8" function="internal">
-        <lane id=":x1_8_0" index="0" allow="aircraft" speed="11.94" length="6.79" width="15.00" shape="-1296.77,609.05 -1297.21,614.27 -1297.93,615.64"/>
-    </edge>
-    <edge id=":x1_13" function="internal">
-        <lane id=":x1_13_0" index="0" allow="aircraft" speed="11.94" length="12.33" width="15.00" shape="-1297.93,615.64 -1299.22,618.10 -1302.78,620.54 -1307.90,621.60"/>
+        <lane id=":x1_8_0" index="0" allow="aircraft" speed="11.94" length="19.11" width="15.00" shape="-1296.77,609.05 -1297.21,614.27 -1299.22,618.10 -1302.78,620.54 -1307.90,621.60"/>
     </edge>
     <edge id=":x1_9" function="internal">
         <lane id=":x1_9_0" index="0" allow="aircraft" speed="10.06" length="19.11" width="45.00" shape="-1307.90,621.60 -1302.78,620.54 -1299.22,618.10 -1297.21,614.27 -1296.77,609.05"/>
@@ -11627,7 +11712,10 @@
         <lane id=":xr09_18L_4_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1494.93,326.46 1471.29,325.14"/>
     </edge>
     <edge id=":xr09_18L_5" function="internal">
-        <lane id=":xr09_18L_5_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1494.93,326.46 1489.72,325.43 1485.90,323.01 1483.48,319.19 1482.46,313.97"/>
+        <lane id=":xr09_18L_5_0" index="0" allow="aircraft" speed="12.34" length="2.78" width="45.00" shape="1494.93,326.46 1492.21,325.93"/>
+    </edge>
+    <edge id=":xr09_18L_12" function="internal">
+        <lane id=":xr09_18L_12_0" index="0" allow="aircraft" speed="12.34" length="16.89" width="45.00" shape="1492.21,325.93 1489.72,325.43 1485.90,323.01 1483.48,319.19 1482.46,313.97"/>
     </edge>
     <edge id=":xr09_18L_6" function="internal">
         <lane id=":xr09_18L_6_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1482.46,313.97 1483.48,319.19 1485.90,323.01 1489.72,325.43 1494.93,326.46"/>
@@ -11645,7 +11733,10 @@
         <lane id=":xr09_18L_10_0" index="0" allow="aircraft" speed="80.00" length="23.68" width="45.00" shape="1471.29,325.14 1494.93,326.46"/>
     </edge>
     <edge id=":xr09_18L_11" function="internal">
-        <lane id=":xr09_18L_11_0" index="0" allow="aircraft" speed="12.34" length="19.67" width="45.00" shape="1471.29,325.14 1476.50,326.17 1480.32,328.59 1482.74,332.41 1483.76,337.63"/>
+        <lane id=":xr09_18L_11_0" index="0" allow="aircraft" speed="12.34" length="2.78" width="45.00" shape="1471.29,325.14 1474.01,325.67"/>
+    </edge>
+    <edge id=":xr09_18L_13" function="internal">
+        <lane id=":xr09_18L_13_0" index="0" allow="aircraft" speed="12.34" length="16.89" width="45.00" shape="1474.01,325.67 1476.50,326.17 1480.32,328.59 1482.74,332.41 1483.76,337.63"/>
     </edge>
 
     <edge id="-Route.1" from="330" to="24" name="Route" priority="2" spreadType="center">
@@ -17297,9 +17388,9 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="204" type="priority" x="-3290.55" y="2670.03" incLanes="RWY18R.2_0 TW.89_0 RWY36L.3_0" intLanes=":204_0_0 :204_6_0 :204_2_0 :204_3_0 :204_4_0 :204_5_0" shape="-3278.55,2670.03 -3280.15,2676.03 -3284.55,2680.42 -3290.55,2682.03 -3296.55,2680.42 -3300.94,2676.03 -3302.55,2670.03 -3300.94,2664.03 -3296.55,2659.63 -3290.55,2658.03 -3284.55,2659.63 -3280.15,2664.03" customShape="1">
+    <junction id="204" type="priority" x="-3290.55" y="2670.03" incLanes="RWY18R.2_0 TW.89_0 RWY36L.3_0" intLanes=":204_0_0 :204_1_0 :204_2_0 :204_3_0 :204_4_0 :204_5_0" shape="-3278.55,2670.03 -3280.15,2676.03 -3284.55,2680.42 -3290.55,2682.03 -3296.55,2680.42 -3300.94,2676.03 -3302.55,2670.03 -3300.94,2664.03 -3296.55,2659.63 -3290.55,2658.03 -3284.55,2659.63 -3280.15,2664.03" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -17337,9 +17428,9 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="215" type="priority" x="-1230.03" y="1795.20" incLanes="RWY18C.1_0 -Route.32h_0 RWY36C.2_0" intLanes=":215_0_0 :215_6_0 :215_2_0 :215_3_0 :215_4_0 :215_5_0" shape="-1218.03,1795.20 -1219.64,1801.20 -1224.03,1805.59 -1230.03,1807.20 -1236.03,1805.59 -1240.42,1801.20 -1242.03,1795.20 -1240.42,1789.20 -1236.03,1784.81 -1230.03,1783.20 -1224.03,1784.81 -1219.64,1789.20" customShape="1">
+    <junction id="215" type="priority" x="-1230.03" y="1795.20" incLanes="RWY18C.1_0 -Route.32h_0 RWY36C.2_0" intLanes=":215_0_0 :215_1_0 :215_2_0 :215_3_0 :215_4_0 :215_5_0" shape="-1218.03,1795.20 -1219.64,1801.20 -1224.03,1805.59 -1230.03,1807.20 -1236.03,1805.59 -1240.42,1801.20 -1242.03,1795.20 -1240.42,1789.20 -1236.03,1784.81 -1230.03,1783.20 -1224.03,1784.81 -1219.64,1789.20" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -17369,23 +17460,23 @@
         <request index="0"  response="00000000000000000000" foes="00001000010000100000" cont="0"/>
         <request index="1"  response="00000000000000000000" foes="11111000110001100000" cont="0"/>
         <request index="2"  response="00000000000000000000" foes="11100111110011100000" cont="0"/>
-        <request index="3"  response="00000000001100000000" foes="11000110011111100000" cont="1"/>
+        <request index="3"  response="00000000001100000000" foes="11001110111111100000" cont="1"/>
         <request index="4"  response="00000000001000000000" foes="10000100001000000000" cont="0"/>
         <request index="5"  response="00000000011000001111" foes="10001100011000001111" cont="0"/>
         <request index="6"  response="01110000111000001110" foes="11111100111000001110" cont="0"/>
-        <request index="7"  response="01100011111000001100" foes="01100111111000001100" cont="0"/>
+        <request index="7"  response="01100011111000001100" foes="11101111111000001100" cont="0"/>
         <request index="8"  response="00000000000000000000" foes="01000010000000001000" cont="0"/>
         <request index="9"  response="00000000000000000000" foes="11000110000011111000" cont="0"/>
         <request index="10" response="00000000000000001111" foes="11001110000011101111" cont="1"/>
-        <request index="11" response="00000000000000000110" foes="00111110000011000110" cont="1"/>
+        <request index="11" response="00000000000000001110" foes="10111110000011001110" cont="1"/>
         <request index="12" response="00000000000000000100" foes="00100000000010000100" cont="0"/>
         <request index="13" response="01000000111100001100" foes="01100000111110001100" cont="0"/>
-        <request index="14" response="01000000111011111100" foes="11100000111011111100" cont="0"/>
-        <request index="15" response="01000000110001100011" foes="11100000110001100011" cont="0"/>
+        <request index="14" response="01000000111001111100" foes="11100000111001111100" cont="0"/>
+        <request index="15" response="01000000110001101011" foes="11100000110001101011" cont="0"/>
         <request index="16" response="00000000100000000010" foes="00000000100001000010" cont="0"/>
         <request index="17" response="00001111100000000110" foes="00001111100011000110" cont="0"/>
         <request index="18" response="00000000011100001110" foes="00001110011111001110" cont="0"/>
-        <request index="19" response="00001100011001111110" foes="00001100011001111110" cont="0"/>
+        <request index="19" response="00001100111010111110" foes="00001100111010111110" cont="0"/>
     </junction>
     <junction id="22" type="dead_end" x="-359.51" y="-1635.70" incLanes="-S_Route.23_0" intLanes="" shape="-363.78,-1629.53 -355.24,-1641.87 -363.78,-1629.53 -355.24,-1641.87"/>
     <junction id="220" type="priority" x="-1312.34" y="332.24" incLanes="RWY18C.7_0 -Route.40_0 RWY36C.8_0" intLanes=":220_0_0 :220_6_0 :220_2_0 :220_3_0 :220_4_0 :220_5_0" shape="-1300.34,332.24 -1301.94,338.24 -1306.34,342.63 -1312.34,344.24 -1318.34,342.63 -1322.73,338.24 -1324.34,332.24 -1322.73,326.24 -1318.34,321.84 -1312.34,320.24 -1306.34,321.84 -1301.94,326.24" customShape="1">
@@ -17410,9 +17501,9 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="224" type="priority" x="-1258.53" y="-404.13" incLanes="Route.44_0 Route.41h_0" intLanes=":224_0_0 :224_1_0 :224_2_0" shape="-1254.44,-404.13 -1254.99,-402.09 -1256.48,-400.59 -1258.53,-400.04 -1260.58,-400.59 -1262.08,-402.09 -1262.62,-404.13 -1262.08,-406.18 -1260.58,-407.68 -1258.53,-408.23 -1256.48,-407.68 -1254.99,-406.18" customShape="1">
+    <junction id="224" type="priority" x="-1258.53" y="-404.13" incLanes="Route.44_0 Route.41h_0" intLanes=":224_0_0 :224_3_0 :224_2_0" shape="-1254.44,-404.13 -1254.99,-402.09 -1256.48,-400.59 -1258.53,-400.04 -1260.58,-400.59 -1262.08,-402.09 -1262.62,-404.13 -1262.08,-406.18 -1260.58,-407.68 -1258.53,-408.23 -1256.48,-407.68 -1254.99,-406.18" customShape="1">
         <request index="0" response="000" foes="000" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
+        <request index="1" response="100" foes="100" cont="1"/>
         <request index="2" response="000" foes="010" cont="0"/>
     </junction>
     <junction id="225" type="priority" x="-1172.19" y="-602.59" incLanes="Route.42_0 Route.47_0" intLanes=":225_0_0 :225_1_0 :225_2_0 :225_3_0" shape="-1160.19,-602.59 -1161.80,-596.59 -1166.19,-592.20 -1172.19,-590.59 -1178.19,-592.20 -1182.58,-596.59 -1184.19,-602.59 -1182.58,-608.59 -1178.19,-612.98 -1172.19,-614.59 -1166.19,-612.98 -1161.80,-608.59" customShape="1">
@@ -17529,9 +17620,9 @@
     <junction id="244" type="priority" x="-359.53" y="-1880.50" incLanes="-Route.71_0 -TW.115_0 -Route.72_0" intLanes=":244_0_0 :244_1_0 :244_7_0 :244_3_0 :244_8_0 :244_5_0 :244_6_0" shape="-347.53,-1880.50 -349.13,-1874.50 -353.53,-1870.11 -359.53,-1868.50 -365.53,-1870.11 -369.92,-1874.50 -371.53,-1880.50 -369.92,-1886.50 -365.53,-1890.90 -359.53,-1892.50 -353.53,-1890.90 -349.13,-1886.50" customShape="1">
         <request index="0" response="0000000" foes="0010000" cont="0"/>
         <request index="1" response="0000000" foes="1110000" cont="0"/>
-        <request index="2" response="0011000" foes="1011000" cont="1"/>
+        <request index="2" response="0001000" foes="1001000" cont="1"/>
         <request index="3" response="0000000" foes="1000100" cont="0"/>
-        <request index="4" response="0000011" foes="1000111" cont="1"/>
+        <request index="4" response="0000011" foes="1000011" cont="1"/>
         <request index="5" response="0000010" foes="0000010" cont="0"/>
         <request index="6" response="0011110" foes="0011110" cont="0"/>
     </junction>
@@ -17558,10 +17649,10 @@
         <request index="5" response="0000000" foes="0011100" cont="0"/>
         <request index="6" response="0000011" foes="0011011" cont="1"/>
     </junction>
-    <junction id="248" type="priority" x="-327.69" y="-1930.58" incLanes="-TW.118_0 Route.70_0" intLanes=":248_0_0 :248_1_0 :248_3_0" shape="-315.69,-1930.58 -317.30,-1924.58 -321.69,-1920.19 -327.69,-1918.58 -333.69,-1920.19 -338.08,-1924.58 -339.69,-1930.58 -338.08,-1936.58 -333.69,-1940.97 -327.69,-1942.58 -321.69,-1940.97 -317.30,-1936.58" customShape="1">
+    <junction id="248" type="priority" x="-327.69" y="-1930.58" incLanes="-TW.118_0 Route.70_0" intLanes=":248_0_0 :248_1_0 :248_2_0" shape="-315.69,-1930.58 -317.30,-1924.58 -321.69,-1920.19 -327.69,-1918.58 -333.69,-1920.19 -338.08,-1924.58 -339.69,-1930.58 -338.08,-1936.58 -333.69,-1940.97 -327.69,-1942.58 -321.69,-1940.97 -317.30,-1936.58" customShape="1">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="001" foes="001" cont="1"/>
+        <request index="2" response="001" foes="001" cont="0"/>
     </junction>
     <junction id="249" type="priority" x="115.74" y="-1659.82" incLanes="-Route.83h_0 Route.81_0 Route.75_0" intLanes=":249_0_0 :249_1_0 :249_2_0 :249_3_0 :249_4_0 :249_5_0 :249_7_0" shape="127.74,-1659.82 126.14,-1653.82 121.74,-1649.43 115.74,-1647.82 109.74,-1649.43 105.35,-1653.82 103.74,-1659.82 105.35,-1665.82 109.74,-1670.22 115.74,-1671.82 121.74,-1670.22 126.14,-1665.82" customShape="1">
         <request index="0" response="0000000" foes="1001000" cont="0"/>
@@ -17637,24 +17728,24 @@
         <request index="3" response="00011" foes="00011" cont="1"/>
         <request index="4" response="00010" foes="00010" cont="1"/>
     </junction>
-    <junction id="258" type="priority" x="1267.72" y="-1179.81" incLanes="RWY24.7_0 RWY06.6_0 Route.98h_0" intLanes=":258_0_0 :258_1_0 :258_2_0 :258_6_0 :258_4_0 :258_5_0" shape="1279.72,-1179.81 1278.11,-1173.81 1273.72,-1169.42 1267.72,-1167.81 1261.72,-1169.42 1257.33,-1173.81 1255.72,-1179.81 1257.33,-1185.81 1261.72,-1190.20 1267.72,-1191.81 1273.72,-1190.20 1278.11,-1185.81" customShape="1">
+    <junction id="258" type="priority" x="1267.72" y="-1179.81" incLanes="RWY24.7_0 RWY06.6_0 Route.98h_0" intLanes=":258_0_0 :258_1_0 :258_2_0 :258_3_0 :258_4_0 :258_5_0" shape="1279.72,-1179.81 1278.11,-1173.81 1273.72,-1169.42 1267.72,-1167.81 1261.72,-1169.42 1257.33,-1173.81 1255.72,-1179.81 1257.33,-1185.81 1261.72,-1190.20 1267.72,-1191.81 1273.72,-1190.20 1278.11,-1185.81" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="259" type="priority" x="1399.01" y="-1198.40" incLanes="RWY18L.9_0 -Route.103h_0 RWY36R.10_0 -Route.104h_0" intLanes=":259_0_0 :259_1_0 :259_12_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_13_0 :259_9_0 :259_10_0 :259_11_0" shape="1411.01,-1198.40 1409.40,-1192.40 1405.01,-1188.01 1399.01,-1186.40 1393.01,-1188.01 1388.62,-1192.40 1387.01,-1198.40 1388.62,-1204.40 1393.01,-1208.79 1399.01,-1210.40 1405.01,-1208.79 1409.40,-1204.40" customShape="1">
+    <junction id="259" type="priority" x="1399.01" y="-1198.40" incLanes="RWY18L.9_0 -Route.103h_0 RWY36R.10_0 -Route.104h_0" intLanes=":259_0_0 :259_1_0 :259_2_0 :259_3_0 :259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_8_0 :259_9_0 :259_10_0 :259_11_0" shape="1411.01,-1198.40 1409.40,-1192.40 1405.01,-1188.01 1399.01,-1186.40 1393.01,-1188.01 1388.62,-1192.40 1387.01,-1198.40 1388.62,-1204.40 1393.01,-1208.79 1399.01,-1210.40 1405.01,-1208.79 1409.40,-1204.40" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -17686,9 +17777,9 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="264" type="priority" x="1354.50" y="-2004.99" incLanes="RWY18L.10_0 -Route.105h_0 RWY36R.11_0" intLanes=":264_0_0 :264_6_0 :264_2_0 :264_3_0 :264_4_0 :264_5_0" shape="1366.50,-2004.99 1364.89,-1998.99 1360.50,-1994.60 1354.50,-1992.99 1348.50,-1994.60 1344.11,-1998.99 1342.50,-2004.99 1344.11,-2010.99 1348.50,-2015.38 1354.50,-2016.99 1360.50,-2015.38 1364.89,-2010.99" customShape="1">
+    <junction id="264" type="priority" x="1354.50" y="-2004.99" incLanes="RWY18L.10_0 -Route.105h_0 RWY36R.11_0" intLanes=":264_0_0 :264_1_0 :264_2_0 :264_3_0 :264_4_0 :264_5_0" shape="1366.50,-2004.99 1364.89,-1998.99 1360.50,-1994.60 1354.50,-1992.99 1348.50,-1994.60 1344.11,-1998.99 1342.50,-2004.99 1344.11,-2010.99 1348.50,-2015.38 1354.50,-2016.99 1360.50,-2015.38 1364.89,-2010.99" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -17713,16 +17804,16 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="271" type="priority" x="1815.56" y="-1513.07" incLanes="RWY22.2_0 Route.107h_0 RWY04.1_0 Route.103hh_0" intLanes=":271_0_0 :271_1_0 :271_12_0 :271_3_0 :271_4_0 :271_5_0 :271_6_0 :271_7_0 :271_13_0 :271_9_0 :271_10_0 :271_11_0" shape="1827.56,-1513.07 1825.95,-1507.07 1821.56,-1502.68 1815.56,-1501.07 1809.56,-1502.68 1805.16,-1507.07 1803.56,-1513.07 1805.16,-1519.07 1809.56,-1523.46 1815.56,-1525.07 1821.56,-1523.46 1825.95,-1519.07" customShape="1">
+    <junction id="271" type="priority" x="1815.56" y="-1513.07" incLanes="RWY22.2_0 Route.107h_0 RWY04.1_0 Route.103hh_0" intLanes=":271_0_0 :271_1_0 :271_2_0 :271_3_0 :271_4_0 :271_5_0 :271_6_0 :271_7_0 :271_8_0 :271_9_0 :271_10_0 :271_11_0" shape="1827.56,-1513.07 1825.95,-1507.07 1821.56,-1502.68 1815.56,-1501.07 1809.56,-1502.68 1805.16,-1507.07 1803.56,-1513.07 1805.16,-1519.07 1809.56,-1523.46 1815.56,-1525.07 1821.56,-1523.46 1825.95,-1519.07" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -17819,10 +17910,10 @@
     </junction>
     <junction id="285" type="priority" x="436.22" y="-24.09" incLanes="-Route.132_0 -Route.131_0 -TW.136_0" intLanes=":285_0_0 :285_7_0 :285_2_0 :285_3_0 :285_8_0 :285_5_0 :285_6_0" shape="448.22,-24.09 446.62,-18.09 442.22,-13.70 436.22,-12.09 430.22,-13.70 425.83,-18.09 424.22,-24.09 425.83,-30.09 430.22,-34.48 436.22,-36.09 442.22,-34.48 446.62,-30.09" customShape="1">
         <request index="0" response="0000000" foes="0010000" cont="0"/>
-        <request index="1" response="0001100" foes="1101100" cont="1"/>
+        <request index="1" response="0001100" foes="1111100" cont="1"/>
         <request index="2" response="0000000" foes="0100010" cont="0"/>
         <request index="3" response="0000000" foes="1100010" cont="0"/>
-        <request index="4" response="0000001" foes="1100001" cont="1"/>
+        <request index="4" response="0000011" foes="1100011" cont="1"/>
         <request index="5" response="0011110" foes="0011110" cont="0"/>
         <request index="6" response="0011010" foes="0011010" cont="0"/>
     </junction>
@@ -17832,7 +17923,7 @@
         <request index="2"  response="0000110000000" foes="1100110111000" cont="1"/>
         <request index="3"  response="0100010000100" foes="0100010000100" cont="0"/>
         <request index="4"  response="0100110000100" foes="1100110000100" cont="0"/>
-        <request index="5"  response="0011110000111" foes="1011110000111" cont="0"/>
+        <request index="5"  response="0011110000011" foes="1011110000011" cont="0"/>
         <request index="6"  response="0000000000000" foes="0010000000010" cont="0"/>
         <request index="7"  response="0000000000000" foes="0110000111110" cont="0"/>
         <request index="8"  response="0000000000000" foes="1110000110110" cont="0"/>
@@ -17887,13 +17978,13 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="294" type="priority" x="1502.49" y="677.06" incLanes="RWY18L.2_0 RWY36R.3_0" intLanes=":294_0_0 :294_1_0" shape="1514.49,677.06 1512.89,683.06 1508.49,687.45 1502.49,689.06 1496.49,687.45 1492.10,683.06 1490.49,677.06 1492.10,671.06 1496.49,666.67 1502.49,665.06 1508.49,666.67 1512.89,671.06" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -17907,16 +17998,16 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
-    <junction id="298" type="priority" x="2852.97" y="-329.44" incLanes="RWY22.4_0 -Route.146h_0 RWY04.3_0 Route.145h_0" intLanes=":298_0_0 :298_1_0 :298_12_0 :298_3_0 :298_4_0 :298_5_0 :298_6_0 :298_7_0 :298_13_0 :298_9_0 :298_10_0 :298_11_0" shape="2864.97,-329.44 2863.36,-323.44 2858.97,-319.05 2852.97,-317.44 2846.97,-319.05 2842.58,-323.44 2840.97,-329.44 2842.58,-335.44 2846.97,-339.84 2852.97,-341.44 2858.97,-339.84 2863.36,-335.44" customShape="1">
+    <junction id="298" type="priority" x="2852.97" y="-329.44" incLanes="RWY22.4_0 -Route.146h_0 RWY04.3_0 Route.145h_0" intLanes=":298_0_0 :298_1_0 :298_2_0 :298_3_0 :298_4_0 :298_5_0 :298_6_0 :298_7_0 :298_8_0 :298_9_0 :298_10_0 :298_11_0" shape="2864.97,-329.44 2863.36,-323.44 2858.97,-319.05 2852.97,-317.44 2846.97,-319.05 2842.58,-323.44 2840.97,-329.44 2842.58,-335.44 2846.97,-339.84 2852.97,-341.44 2858.97,-339.84 2863.36,-335.44" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -17947,9 +18038,9 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="301" type="priority" x="1318.59" y="-2655.90" incLanes="RWY18L.11_0 TW.121h_0 RWY36R.12_0" intLanes=":301_0_0 :301_6_0 :301_2_0 :301_3_0 :301_4_0 :301_5_0" shape="1325.57,-2655.90 1324.63,-2652.41 1322.08,-2649.85 1318.59,-2648.92 1315.09,-2649.85 1312.54,-2652.41 1311.60,-2655.90 1312.54,-2659.39 1315.09,-2661.95 1318.59,-2662.88 1322.08,-2661.95 1324.63,-2659.39" customShape="1">
+    <junction id="301" type="priority" x="1318.59" y="-2655.90" incLanes="RWY18L.11_0 TW.121h_0 RWY36R.12_0" intLanes=":301_0_0 :301_1_0 :301_2_0 :301_3_0 :301_4_0 :301_5_0" shape="1325.57,-2655.90 1324.63,-2652.41 1322.08,-2649.85 1318.59,-2648.92 1315.09,-2649.85 1312.54,-2652.41 1311.60,-2655.90 1312.54,-2659.39 1315.09,-2661.95 1318.59,-2662.88 1322.08,-2661.95 1324.63,-2659.39" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -18030,27 +18121,27 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="312" type="priority" x="312.29" y="260.09" incLanes="RWY27.3_0 TW.149h_0 RWY09.2_0" intLanes=":312_0_0 :312_6_0 :312_2_0 :312_3_0 :312_4_0 :312_5_0" shape="324.29,260.09 322.69,266.09 318.29,270.48 312.29,272.09 306.29,270.48 301.90,266.09 300.29,260.09 301.90,254.09 306.29,249.69 312.29,248.09 318.29,249.69 322.69,254.09" customShape="1">
+    <junction id="312" type="priority" x="312.29" y="260.09" incLanes="RWY27.3_0 TW.149h_0 RWY09.2_0" intLanes=":312_0_0 :312_1_0 :312_2_0 :312_3_0 :312_4_0 :312_5_0" shape="324.29,260.09 322.69,266.09 318.29,270.48 312.29,272.09 306.29,270.48 301.90,266.09 300.29,260.09 301.90,254.09 306.29,249.69 312.29,248.09 318.29,249.69 322.69,254.09" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="313" type="priority" x="-880.98" y="-2528.51" incLanes="RWY24.2_0 RWY06.1_0 -Route.164h_0" intLanes=":313_0_0 :313_1_0 :313_2_0 :313_6_0 :313_4_0 :313_5_0" shape="-868.98,-2528.51 -870.59,-2522.51 -874.98,-2518.12 -880.98,-2516.51 -886.98,-2518.12 -891.37,-2522.51 -892.98,-2528.51 -891.37,-2534.51 -886.98,-2538.90 -880.98,-2540.51 -874.98,-2538.90 -870.59,-2534.51" customShape="1">
+    <junction id="313" type="priority" x="-880.98" y="-2528.51" incLanes="RWY24.2_0 RWY06.1_0 -Route.164h_0" intLanes=":313_0_0 :313_1_0 :313_2_0 :313_3_0 :313_4_0 :313_5_0" shape="-868.98,-2528.51 -870.59,-2522.51 -874.98,-2518.12 -880.98,-2516.51 -886.98,-2518.12 -891.37,-2522.51 -892.98,-2528.51 -891.37,-2534.51 -886.98,-2538.90 -880.98,-2540.51 -874.98,-2538.90 -870.59,-2534.51" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="314" type="priority" x="-1081.64" y="-2358.87" incLanes="-TW.150_0 -Route.165_0 -S_TW.38_0 -S_TW.37_0" intLanes=":314_0_0 :314_1_0 :314_2_0 :314_3_0 :314_4_0 :314_5_0 :314_6_0 :314_7_0 :314_8_0 :314_9_0" shape="-1075.42,-2358.87 -1076.26,-2355.77 -1078.53,-2353.49 -1081.64,-2352.66 -1084.74,-2353.49 -1087.02,-2355.77 -1087.85,-2358.87 -1087.02,-2361.98 -1084.74,-2364.25 -1081.64,-2365.08 -1078.53,-2364.25 -1076.26,-2361.98" customShape="1">
+    <junction id="314" type="priority" x="-1081.64" y="-2358.87" incLanes="-TW.150_0 -Route.165_0 -S_TW.38_0 -S_TW.37_0" intLanes=":314_0_0 :314_1_0 :314_2_0 :314_10_0 :314_4_0 :314_5_0 :314_6_0 :314_7_0 :314_8_0 :314_9_0" shape="-1075.42,-2358.87 -1076.26,-2355.77 -1078.53,-2353.49 -1081.64,-2352.66 -1084.74,-2353.49 -1087.02,-2355.77 -1087.85,-2358.87 -1087.02,-2361.98 -1084.74,-2364.25 -1081.64,-2365.08 -1078.53,-2364.25 -1076.26,-2361.98" customShape="1">
         <request index="0" response="0000000000" foes="0001000100" cont="0"/>
         <request index="1" response="0000000000" foes="1111001100" cont="0"/>
         <request index="2" response="0000000011" foes="1001100011" cont="0"/>
-        <request index="3" response="0000000010" foes="0111100010" cont="0"/>
+        <request index="3" response="0000000010" foes="0111100010" cont="1"/>
         <request index="4" response="0000000000" foes="0100000000" cont="0"/>
         <request index="5" response="0000001100" foes="1100001100" cont="0"/>
         <request index="6" response="0000001111" foes="1100001111" cont="0"/>
@@ -18072,61 +18163,61 @@
         <request index="2"  response="000010000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
         <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="317" type="priority" x="-961.09" y="-2290.28" incLanes="-Route.167_0 -TW.151_0 Route.166_0 -S_TW.40_0 S_Route.3_0" intLanes=":317_0_0 :317_1_0 :317_2_0 :317_18_0 :317_4_0 :317_5_0 :317_6_0 :317_7_0 :317_19_0 :317_9_0 :317_10_0 :317_11_0 :317_12_0 :317_13_0 :317_14_0 :317_15_0 :317_16_0 :317_17_0" shape="-949.09,-2290.28 -950.70,-2284.28 -955.09,-2279.89 -961.09,-2278.28 -967.09,-2279.89 -971.48,-2284.28 -973.09,-2290.28 -971.48,-2296.28 -967.09,-2300.67 -961.09,-2302.28 -955.09,-2300.67 -950.70,-2296.28" customShape="1">
+    <junction id="317" type="priority" x="-961.09" y="-2290.28" incLanes="-Route.167_0 -TW.151_0 Route.166_0 -S_TW.40_0 S_Route.3_0" intLanes=":317_0_0 :317_1_0 :317_2_0 :317_18_0 :317_4_0 :317_5_0 :317_6_0 :317_7_0 :317_19_0 :317_20_0 :317_10_0 :317_11_0 :317_12_0 :317_13_0 :317_14_0 :317_15_0 :317_16_0 :317_17_0" shape="-949.09,-2290.28 -950.70,-2284.28 -955.09,-2279.89 -961.09,-2278.28 -967.09,-2279.89 -971.48,-2284.28 -973.09,-2290.28 -971.48,-2296.28 -967.09,-2300.67 -961.09,-2302.28 -955.09,-2300.67 -950.70,-2296.28" customShape="1">
         <request index="0"  response="000000000000000000" foes="000010000100100000" cont="0"/>
         <request index="1"  response="000000000000000000" foes="111110001101100000" cont="0"/>
         <request index="2"  response="000000000000000000" foes="111001111101100000" cont="0"/>
         <request index="3"  response="000010001110000000" foes="110011101111100000" cont="1"/>
         <request index="4"  response="000000000010000000" foes="100001000010000000" cont="0"/>
         <request index="5"  response="000001001110001111" foes="100011001110001111" cont="0"/>
-        <request index="6"  response="011101001110001110" foes="011111001110001110" cont="0"/>
+        <request index="6"  response="111101001110001110" foes="111111001110001110" cont="0"/>
         <request index="7"  response="000000000000000000" foes="110001100001111000" cont="0"/>
-        <request index="8"  response="000000000000000111" foes="110011100001101111" cont="1"/>
-        <request index="9"  response="000000000000000110" foes="001111100001000110" cont="0"/>
+        <request index="8"  response="000000000000000111" foes="110011100001100111" cont="1"/>
+        <request index="9"  response="000000000000000110" foes="001111100001101110" cont="1"/>
         <request index="10" response="000000000000000100" foes="001000000000000100" cont="0"/>
         <request index="11" response="000000001110001100" foes="011000001110001100" cont="0"/>
         <request index="12" response="000000001110011100" foes="111000001111111100" cont="0"/>
-        <request index="13" response="000000001101100011" foes="111000001101101011" cont="0"/>
+        <request index="13" response="000000001101100011" foes="111000001101100011" cont="0"/>
         <request index="14" response="000000001000000010" foes="000000001001000010" cont="0"/>
         <request index="15" response="000011111000000110" foes="000011111001000110" cont="0"/>
         <request index="16" response="000011100110001110" foes="000011100111001110" cont="0"/>
-        <request index="17" response="000011000110111110" foes="000011000111111110" cont="0"/>
+        <request index="17" response="000011000110111110" foes="000011001111111110" cont="0"/>
     </junction>
-    <junction id="318" type="priority" x="-900.81" y="-2255.05" incLanes="-Route.168_0 Route.167_0 -S_TW.41_0 S_TW.29_0" intLanes=":318_0_0 :318_1_0 :318_2_0 :318_3_0 :318_12_0 :318_5_0 :318_6_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0 :318_11_0" shape="-888.81,-2255.05 -890.42,-2249.05 -894.81,-2244.66 -900.81,-2243.05 -906.81,-2244.66 -911.21,-2249.05 -912.81,-2255.05 -911.21,-2261.05 -906.81,-2265.45 -900.81,-2267.05 -894.81,-2265.45 -890.42,-2261.05" customShape="1">
+    <junction id="318" type="priority" x="-900.81" y="-2255.05" incLanes="-Route.168_0 Route.167_0 -S_TW.41_0 S_TW.29_0" intLanes=":318_0_0 :318_1_0 :318_2_0 :318_3_0 :318_12_0 :318_13_0 :318_6_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0 :318_11_0" shape="-888.81,-2255.05 -890.42,-2249.05 -894.81,-2244.66 -900.81,-2243.05 -906.81,-2244.66 -911.21,-2249.05 -912.81,-2255.05 -911.21,-2261.05 -906.81,-2265.45 -900.81,-2267.05 -894.81,-2265.45 -890.42,-2261.05" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000000000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000111" foes="100110000111" cont="1"/>
-        <request index="5"  response="000000000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="100000000110" foes="111110000110" cont="1"/>
         <request index="6"  response="000000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="000000111100" foes="110000111100" cont="0"/>
         <request index="8"  response="000000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000100010" foes="000000100010" cont="0"/>
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="319" type="priority" x="-835.99" y="-2219.83" incLanes="-Route.169_0 Route.168_0 -S_TW.42_0 S_Route.4_0" intLanes=":319_0_0 :319_1_0 :319_2_0 :319_3_0 :319_12_0 :319_5_0 :319_6_0 :319_7_0 :319_8_0 :319_9_0 :319_10_0 :319_11_0" shape="-823.99,-2219.83 -825.60,-2213.83 -829.99,-2209.44 -835.99,-2207.83 -841.99,-2209.44 -846.39,-2213.83 -847.99,-2219.83 -846.39,-2225.83 -841.99,-2230.22 -835.99,-2231.83 -829.99,-2230.22 -825.60,-2225.83" customShape="1">
+    <junction id="319" type="priority" x="-835.99" y="-2219.83" incLanes="-Route.169_0 Route.168_0 -S_TW.42_0 S_Route.4_0" intLanes=":319_0_0 :319_1_0 :319_2_0 :319_3_0 :319_12_0 :319_13_0 :319_6_0 :319_7_0 :319_8_0 :319_9_0 :319_10_0 :319_11_0" shape="-823.99,-2219.83 -825.60,-2213.83 -829.99,-2209.44 -835.99,-2207.83 -841.99,-2209.44 -846.39,-2213.83 -847.99,-2219.83 -846.39,-2225.83 -841.99,-2230.22 -835.99,-2231.83 -829.99,-2230.22 -825.60,-2225.83" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000000000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000111" foes="100110000111" cont="1"/>
-        <request index="5"  response="000000000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="000000000110" foes="011110000110" cont="1"/>
         <request index="6"  response="000000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="000000111100" foes="110000111100" cont="0"/>
         <request index="8"  response="000000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000100010" foes="000000100010" cont="0"/>
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
     <junction id="32" type="priority" x="-37.75" y="-1544.84" incLanes="-TW.10_0" intLanes=":32_0_0" shape="-25.75,-1544.84 -27.35,-1538.84 -31.75,-1534.45 -37.75,-1532.84 -43.75,-1534.45 -48.14,-1538.84 -49.75,-1544.84 -48.14,-1550.84 -43.75,-1555.24 -37.75,-1556.84 -31.75,-1555.24 -27.35,-1550.84" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
@@ -18145,7 +18236,7 @@
         <request index="10" response="000001000100" foes="000001000100" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="321" type="priority" x="-706.35" y="-2140.10" incLanes="-Route.171_0 -S_TW.44_0 Route.170_0 S_Route.6_0" intLanes=":321_0_0 :321_1_0 :321_2_0 :321_3_0 :321_4_0 :321_5_0 :321_6_0 :321_12_0 :321_8_0 :321_9_0 :321_10_0 :321_11_0" shape="-694.35,-2140.10 -695.96,-2134.10 -700.35,-2129.71 -706.35,-2128.10 -712.35,-2129.71 -716.75,-2134.10 -718.35,-2140.10 -716.75,-2146.10 -712.35,-2150.50 -706.35,-2152.10 -700.35,-2150.50 -695.96,-2146.10" customShape="1">
+    <junction id="321" type="priority" x="-706.35" y="-2140.10" incLanes="-Route.171_0 -S_TW.44_0 Route.170_0 S_Route.6_0" intLanes=":321_0_0 :321_1_0 :321_2_0 :321_3_0 :321_4_0 :321_5_0 :321_6_0 :321_12_0 :321_13_0 :321_9_0 :321_10_0 :321_11_0" shape="-694.35,-2140.10 -695.96,-2134.10 -700.35,-2129.71 -706.35,-2128.10 -712.35,-2129.71 -716.75,-2134.10 -718.35,-2140.10 -716.75,-2146.10 -712.35,-2150.50 -706.35,-2152.10 -700.35,-2150.50 -695.96,-2146.10" customShape="1">
         <request index="0"  response="000000000000" foes="000010100000" cont="0"/>
         <request index="1"  response="000000000000" foes="111110100000" cont="0"/>
         <request index="2"  response="000000000000" foes="110110101000" cont="0"/>
@@ -18154,10 +18245,10 @@
         <request index="5"  response="000111000111" foes="100111000111" cont="0"/>
         <request index="6"  response="000000000000" foes="100000111000" cont="0"/>
         <request index="7"  response="000000000111" foes="100000101111" cont="1"/>
-        <request index="8"  response="000000000110" foes="011000001110" cont="0"/>
+        <request index="8"  response="000000000110" foes="011000001110" cont="1"/>
         <request index="9"  response="000100000010" foes="000100000010" cont="0"/>
         <request index="10" response="000100000110" foes="000100001110" cont="0"/>
-        <request index="11" response="000011110110" foes="000011110110" cont="0"/>
+        <request index="11" response="000011110110" foes="000111110110" cont="0"/>
     </junction>
     <junction id="322" type="priority" x="-638.12" y="-2101.17" incLanes="-Route.172_0 -S_TW.45_0 Route.171_0 S_Route.7_0" intLanes=":322_0_0 :322_1_0 :322_2_0 :322_3_0 :322_4_0 :322_5_0 :322_6_0 :322_7_0 :322_12_0 :322_9_0 :322_10_0 :322_11_0" shape="-626.12,-2101.17 -627.73,-2095.17 -632.12,-2090.77 -638.12,-2089.17 -644.12,-2090.77 -648.52,-2095.17 -650.12,-2101.17 -648.52,-2107.17 -644.12,-2111.56 -638.12,-2113.17 -632.12,-2111.56 -627.73,-2107.17" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
@@ -18165,13 +18256,13 @@
         <request index="2"  response="000000000000" foes="111101010000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="001111000010" foes="001111000010" cont="0"/>
+        <request index="5"  response="101111000010" foes="101111000010" cont="0"/>
         <request index="6"  response="000000000110" foes="011000100110" cont="0"/>
         <request index="7"  response="000000000000" foes="100000111000" cont="0"/>
         <request index="8"  response="000000000111" foes="100000110111" cont="1"/>
         <request index="9"  response="000001000110" foes="000001100110" cont="0"/>
         <request index="10" response="000001000100" foes="000001000100" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
     <junction id="323" type="priority" x="-567.62" y="-2062.23" incLanes="-Route.173_0 -S_TW.46_0 Route.172_0 S_Route.8_0" intLanes=":323_0_0 :323_1_0 :323_2_0 :323_3_0 :323_4_0 :323_5_0 :323_6_0 :323_7_0 :323_12_0 :323_9_0 :323_10_0 :323_11_0" shape="-555.62,-2062.23 -557.23,-2056.23 -561.62,-2051.84 -567.62,-2050.23 -573.62,-2051.84 -578.01,-2056.23 -579.62,-2062.23 -578.01,-2068.23 -573.62,-2072.62 -567.62,-2074.23 -561.62,-2072.62 -557.23,-2068.23" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
@@ -18205,14 +18296,14 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="326" type="priority" x="-244.67" y="-1646.84" incLanes="-TW.153_0 -Route.176_0 S_Route.24_0 -Route.175_0 -S_TW.48_0" intLanes=":326_0_0 :326_1_0 :326_2_0 :326_3_0 :326_4_0 :326_5_0 :326_6_0 :326_7_0 :326_8_0 :326_9_0 :326_10_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0" shape="-239.62,-1646.84 -240.30,-1644.31 -242.15,-1642.46 -244.67,-1641.78 -247.20,-1642.46 -249.05,-1644.31 -249.73,-1646.84 -249.05,-1649.36 -247.20,-1651.22 -244.67,-1651.89 -242.15,-1651.22 -240.30,-1649.36" customShape="1">
+    <junction id="326" type="priority" x="-244.67" y="-1646.84" incLanes="-TW.153_0 -Route.176_0 S_Route.24_0 -Route.175_0 -S_TW.48_0" intLanes=":326_0_0 :326_1_0 :326_2_0 :326_3_0 :326_4_0 :326_5_0 :326_16_0 :326_7_0 :326_8_0 :326_9_0 :326_10_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0 :326_15_0" shape="-239.62,-1646.84 -240.30,-1644.31 -242.15,-1642.46 -244.67,-1641.78 -247.20,-1642.46 -249.05,-1644.31 -249.73,-1646.84 -249.05,-1649.36 -247.20,-1651.22 -244.67,-1651.89 -242.15,-1651.22 -240.30,-1649.36" customShape="1">
         <request index="0"  response="0000010000110000" foes="1000011100110000" cont="0"/>
         <request index="1"  response="0000010000100000" foes="0000011000100000" cont="0"/>
         <request index="2"  response="0101100001110000" foes="0111101101110000" cont="0"/>
-        <request index="3"  response="0101000011110000" foes="1101000011110000" cont="0"/>
+        <request index="3"  response="0101000011110000" foes="0101000011110000" cont="0"/>
         <request index="4"  response="0000000000000000" foes="1000011100001101" cont="0"/>
         <request index="5"  response="0000000000000000" foes="0000011000001111" cont="0"/>
-        <request index="6"  response="0001100000000000" foes="0111101100001100" cont="0"/>
+        <request index="6"  response="0001100000000000" foes="0111101100001100" cont="1"/>
         <request index="7"  response="0101000000000000" foes="0101000000001000" cont="0"/>
         <request index="8"  response="0101010001010101" foes="1101010001010101" cont="0"/>
         <request index="9"  response="0101010001110111" foes="0101010001110111" cont="0"/>
@@ -18428,10 +18519,10 @@
         <request index="2" response="110110000" foes="110110000" cont="0"/>
         <request index="3" response="000000000" foes="100000000" cont="0"/>
         <request index="4" response="000000000" foes="100000111" cont="0"/>
-        <request index="5" response="111000000" foes="111000110" cont="1"/>
+        <request index="5" response="011000000" foes="011000110" cont="1"/>
         <request index="6" response="000000000" foes="000100010" cont="0"/>
         <request index="7" response="000000000" foes="000100110" cont="0"/>
-        <request index="8" response="000011000" foes="000111110" cont="1"/>
+        <request index="8" response="000011000" foes="000011110" cont="1"/>
     </junction>
     <junction id="354" type="priority" x="85.04" y="-1331.57" incLanes="S_Route.28_0 -Route.199_0 -S_TW.52_0 Route.198_0" intLanes=":354_0_0 :354_1_0 :354_2_0 :354_3_0 :354_4_0 :354_5_0 :354_6_0 :354_16_0 :354_8_0 :354_9_0 :354_10_0 :354_11_0 :354_12_0 :354_13_0 :354_17_0 :354_15_0" shape="95.48,-1331.57 94.08,-1326.35 90.26,-1322.53 85.04,-1321.13 79.82,-1322.53 76.00,-1326.35 74.60,-1331.57 76.00,-1336.79 79.82,-1340.61 85.04,-1342.01 90.26,-1340.61 94.08,-1336.79" customShape="1">
         <request index="0"  response="1000000000100000" foes="1000000000100000" cont="0"/>
@@ -18441,14 +18532,14 @@
         <request index="4"  response="0000000000000000" foes="0100100000000000" cont="0"/>
         <request index="5"  response="0000000000000000" foes="1100100000001111" cont="0"/>
         <request index="6"  response="0000000000000000" foes="1100100100001110" cont="0"/>
-        <request index="7"  response="0011000000000000" foes="0011011000001100" cont="1"/>
+        <request index="7"  response="0111100000000000" foes="0111111000001100" cont="1"/>
         <request index="8"  response="1111000001000010" foes="1111000001000010" cont="0"/>
         <request index="9"  response="0001000010000100" foes="0001000010000100" cont="0"/>
         <request index="10" response="0011000010000000" foes="0011000010001100" cont="0"/>
-        <request index="11" response="0111000001110100" foes="0111000001111100" cont="0"/>
+        <request index="11" response="0111000001110100" foes="0111000011111100" cont="0"/>
         <request index="12" response="0000000000000000" foes="0000111110000100" cont="0"/>
         <request index="13" response="0000000000000000" foes="0000110110001100" cont="0"/>
-        <request index="14" response="0000000001110000" foes="0000100101111100" cont="1"/>
+        <request index="14" response="0000000001110000" foes="0000100111111100" cont="1"/>
         <request index="15" response="0000000001100000" foes="0000000101100011" cont="0"/>
     </junction>
     <junction id="355" type="priority" x="107.78" y="-1368.66" incLanes="S_Route.27_0 -Route.200_0 -S_TW.53_0 Route.199_0" intLanes=":355_0_0 :355_1_0 :355_2_0 :355_3_0 :355_4_0 :355_5_0 :355_6_0 :355_16_0 :355_8_0 :355_9_0 :355_10_0 :355_11_0 :355_12_0 :355_13_0 :355_14_0 :355_17_0" shape="117.35,-1368.66 116.07,-1363.87 112.56,-1360.37 107.78,-1359.09 102.99,-1360.37 99.49,-1363.87 98.21,-1368.66 99.49,-1373.44 102.99,-1376.95 107.78,-1378.23 112.56,-1376.95 116.07,-1373.44" customShape="1">
@@ -18459,7 +18550,7 @@
         <request index="4"  response="0000000000000000" foes="1000010000000000" cont="0"/>
         <request index="5"  response="0000000000000000" foes="1001110000001101" cont="0"/>
         <request index="6"  response="0000000000000000" foes="1001010000001111" cont="0"/>
-        <request index="7"  response="1110010000000000" foes="1110011100001100" cont="1"/>
+        <request index="7"  response="0110000000000000" foes="0110001100001100" cont="1"/>
         <request index="8"  response="0010000010000100" foes="0010000010000100" cont="0"/>
         <request index="9"  response="0110000010000000" foes="0110000010001100" cont="0"/>
         <request index="10" response="1110000001110100" foes="1110000011111100" cont="0"/>
@@ -18477,29 +18568,29 @@
         <request index="4"  response="0000000000000000" foes="0100100000000000" cont="0"/>
         <request index="5"  response="0000000000000000" foes="1100100000001111" cont="0"/>
         <request index="6"  response="0000000000000000" foes="1100100100001110" cont="0"/>
-        <request index="7"  response="0011000000000000" foes="0011011000001100" cont="1"/>
+        <request index="7"  response="0111100000000000" foes="0111111000001100" cont="1"/>
         <request index="8"  response="1111000001000010" foes="1111000001000010" cont="0"/>
         <request index="9"  response="0001000010000100" foes="0001000010000100" cont="0"/>
         <request index="10" response="0011000010000000" foes="0011000010001100" cont="0"/>
-        <request index="11" response="0111000001110100" foes="0111000001111100" cont="0"/>
+        <request index="11" response="0111000001110100" foes="0111000011111100" cont="0"/>
         <request index="12" response="0000000000000000" foes="0000111110000100" cont="0"/>
         <request index="13" response="0000000000000000" foes="0000110110001100" cont="0"/>
-        <request index="14" response="0000000001110000" foes="0000100101111100" cont="1"/>
+        <request index="14" response="0000000001110000" foes="0000100111111100" cont="1"/>
         <request index="15" response="0000000001100000" foes="0000000101100011" cont="0"/>
     </junction>
     <junction id="357" type="priority" x="157.80" y="-1442.84" incLanes="S_Route.25_0 -TW.159_0 -S_TW.55_0 Route.201_0" intLanes=":357_0_0 :357_1_0 :357_2_0 :357_3_0 :357_4_0 :357_5_0 :357_6_0 :357_16_0 :357_8_0 :357_9_0 :357_10_0 :357_11_0 :357_12_0 :357_13_0 :357_14_0 :357_17_0" shape="169.62,-1442.84 168.03,-1436.93 163.71,-1432.61 157.80,-1431.03 151.90,-1432.61 147.57,-1436.93 145.99,-1442.84 147.57,-1448.75 151.90,-1453.07 157.80,-1454.65 163.71,-1453.07 168.03,-1448.75" customShape="1">
         <request index="0"  response="0001000001100000" foes="0001100001100000" cont="0"/>
         <request index="1"  response="0001000001000000" foes="0001000001000000" cont="0"/>
         <request index="2"  response="1110001011100000" foes="1110011111100000" cont="0"/>
-        <request index="3"  response="1100011011100000" foes="1100011011100000" cont="0"/>
+        <request index="3"  response="1100011011100000" foes="1100111011100000" cont="0"/>
         <request index="4"  response="0000000000000000" foes="1000010000000000" cont="0"/>
         <request index="5"  response="0000000000000000" foes="1001110000001101" cont="0"/>
         <request index="6"  response="0000000000000000" foes="1001010000001111" cont="0"/>
-        <request index="7"  response="1110000000000000" foes="1110011100001100" cont="1"/>
+        <request index="7"  response="1110000000000000" foes="1110111100001100" cont="1"/>
         <request index="8"  response="0010000010000100" foes="0010000010000100" cont="0"/>
         <request index="9"  response="0110000010000000" foes="0110000010001100" cont="0"/>
         <request index="10" response="1110000011110100" foes="1110000011111100" cont="0"/>
-        <request index="11" response="1111000000100001" foes="1111000000100001" cont="0"/>
+        <request index="11" response="1111000010101001" foes="1111000010101001" cont="0"/>
         <request index="12" response="0000000001100000" foes="0000100001100011" cont="0"/>
         <request index="13" response="0000000000000000" foes="0000111110000100" cont="0"/>
         <request index="14" response="0000000000000000" foes="0000111010001100" cont="0"/>
@@ -18525,7 +18616,7 @@
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="36" type="priority" x="-129.84" y="-1409.46" incLanes="-TW.14_0" intLanes=":36_0_0" shape="-117.84,-1409.46 -119.44,-1403.46 -123.84,-1399.07 -129.84,-1397.46 -135.84,-1399.07 -140.23,-1403.46 -141.84,-1409.46 -140.23,-1415.46 -135.84,-1419.85 -129.84,-1421.46 -123.84,-1419.85 -119.44,-1415.46" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
@@ -18539,28 +18630,28 @@
         <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="361" type="priority" x="256.71" y="-1383.49" incLanes="S_Route.33_0 -TW.160_0 -S_TW.59_0 Route.204_0" intLanes=":361_0_0 :361_1_0 :361_2_0 :361_3_0 :361_4_0 :361_5_0 :361_6_0 :361_7_0 :361_8_0 :361_9_0 :361_10_0 :361_12_0" shape="268.71,-1383.49 267.11,-1377.49 262.71,-1373.10 256.71,-1371.49 250.71,-1373.10 246.32,-1377.49 244.71,-1383.49 246.32,-1389.49 250.71,-1393.88 256.71,-1395.49 262.71,-1393.88 267.11,-1389.49" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="010000000000" foes="011110000110" cont="0"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000100000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
-    <junction id="362" type="priority" x="369.24" y="-1057.08" incLanes="-Route.205_0 S_Route.39_0 -S_TW.60_0" intLanes=":362_0_0 :362_1_0 :362_2_0 :362_3_0 :362_4_0 :362_5_0" shape="373.72,-1057.08 373.12,-1054.84 371.48,-1053.21 369.24,-1052.61 367.01,-1053.21 365.37,-1054.84 364.77,-1057.08 365.37,-1059.32 367.01,-1060.96 369.24,-1061.56 371.48,-1060.96 373.12,-1059.32" customShape="1">
+    <junction id="362" type="priority" x="369.24" y="-1057.08" incLanes="-Route.205_0 S_Route.39_0 -S_TW.60_0" intLanes=":362_0_0 :362_6_0 :362_2_0 :362_3_0 :362_4_0 :362_5_0" shape="373.72,-1057.08 373.12,-1054.84 371.48,-1053.21 369.24,-1052.61 367.01,-1053.21 365.37,-1054.84 364.77,-1057.08 365.37,-1059.32 367.01,-1060.96 369.24,-1061.56 371.48,-1060.96 373.12,-1059.32" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -18583,16 +18674,16 @@
     <junction id="364" type="priority" x="409.04" y="-1134.97" incLanes="-S_TW.62_0 -Route.207_0 S_Route.37_0 Route.206_0" intLanes=":364_0_0 :364_1_0 :364_2_0 :364_3_0 :364_4_0 :364_12_0 :364_6_0 :364_7_0 :364_8_0 :364_9_0 :364_10_0 :364_13_0" shape="420.74,-1134.97 419.18,-1129.12 414.89,-1124.83 409.04,-1123.26 403.18,-1124.83 398.90,-1129.12 397.33,-1134.97 398.90,-1140.82 403.18,-1145.11 409.04,-1146.68 414.89,-1145.11 419.18,-1140.82" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
+        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="365" type="priority" x="429.50" y="-1172.06" incLanes="-Route.208_0 S_Route.36_0 -S_TW.63_0 Route.207_0" intLanes=":365_0_0 :365_1_0 :365_12_0 :365_3_0 :365_4_0 :365_5_0 :365_6_0 :365_7_0 :365_8_0 :365_9_0 :365_10_0 :365_11_0" shape="441.50,-1172.06 439.90,-1166.06 435.50,-1161.67 429.50,-1160.06 423.50,-1161.67 419.11,-1166.06 417.50,-1172.06 419.11,-1178.06 423.50,-1182.45 429.50,-1184.06 435.50,-1182.45 439.90,-1178.06" customShape="1">
         <request index="0"  response="000000000000" foes="001100110000" cont="0"/>
@@ -18608,7 +18699,7 @@
         <request index="10" response="000000000000" foes="000111000100" cont="0"/>
         <request index="11" response="000000000000" foes="000110111100" cont="0"/>
     </junction>
-    <junction id="366" type="priority" x="457.93" y="-1216.57" incLanes="-Route.209_0 S_Route.35_0 Route.208_0 -S_TW.64_0" intLanes=":366_0_0 :366_1_0 :366_12_0 :366_3_0 :366_4_0 :366_5_0 :366_6_0 :366_7_0 :366_8_0 :366_9_0 :366_10_0 :366_11_0" shape="469.93,-1216.57 468.32,-1210.57 463.93,-1206.17 457.93,-1204.57 451.93,-1206.17 447.54,-1210.57 445.93,-1216.57 447.54,-1222.57 451.93,-1226.96 457.93,-1228.57 463.93,-1226.96 468.32,-1222.57" customShape="1">
+    <junction id="366" type="priority" x="457.93" y="-1216.57" incLanes="-Route.209_0 S_Route.35_0 Route.208_0 -S_TW.64_0" intLanes=":366_0_0 :366_1_0 :366_12_0 :366_3_0 :366_4_0 :366_5_0 :366_6_0 :366_7_0 :366_13_0 :366_9_0 :366_10_0 :366_11_0" shape="469.93,-1216.57 468.32,-1210.57 463.93,-1206.17 457.93,-1204.57 451.93,-1206.17 447.54,-1210.57 445.93,-1216.57 447.54,-1222.57 451.93,-1226.96 457.93,-1228.57 463.93,-1226.96 468.32,-1222.57" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -18617,15 +18708,15 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="367" type="priority" x="479.53" y="-1255.51" incLanes="-TW.161_0 S_Route.34_0 -S_TW.65_0 Route.209_0" intLanes=":367_0_0 :367_1_0 :367_12_0 :367_3_0 :367_4_0 :367_5_0 :367_6_0 :367_7_0 :367_8_0 :367_9_0 :367_10_0 :367_11_0" shape="491.27,-1255.51 489.69,-1249.64 485.40,-1245.35 479.53,-1243.78 473.67,-1245.35 469.37,-1249.64 467.80,-1255.51 469.37,-1261.38 473.67,-1265.67 479.53,-1267.24 485.40,-1265.67 489.69,-1261.38" customShape="1">
+    <junction id="367" type="priority" x="479.53" y="-1255.51" incLanes="-TW.161_0 S_Route.34_0 -S_TW.65_0 Route.209_0" intLanes=":367_0_0 :367_1_0 :367_12_0 :367_3_0 :367_4_0 :367_5_0 :367_6_0 :367_7_0 :367_8_0 :367_9_0 :367_10_0 :367_13_0" shape="491.27,-1255.51 489.69,-1249.64 485.40,-1245.35 479.53,-1243.78 473.67,-1245.35 469.37,-1249.64 467.80,-1255.51 469.37,-1261.38 473.67,-1265.67 479.53,-1267.24 485.40,-1265.67 489.69,-1261.38" customShape="1">
         <request index="0"  response="000000000000" foes="100000010000" cont="0"/>
         <request index="1"  response="000000000000" foes="100001110000" cont="0"/>
-        <request index="2"  response="011000000000" foes="011110110000" cont="1"/>
+        <request index="2"  response="111000000000" foes="111110110000" cont="1"/>
         <request index="3"  response="010100000000" foes="010100000000" cont="0"/>
         <request index="4"  response="110100000111" foes="110100000111" cont="0"/>
         <request index="5"  response="110100000110" foes="110101000110" cont="0"/>
@@ -18634,7 +18725,7 @@
         <request index="8"  response="011000000100" foes="011000111100" cont="0"/>
         <request index="9"  response="000000000000" foes="000111000100" cont="0"/>
         <request index="10" response="000000000000" foes="000101111100" cont="0"/>
-        <request index="11" response="000000000011" foes="000001110011" cont="0"/>
+        <request index="11" response="000000000011" foes="000001110111" cont="1"/>
     </junction>
     <junction id="369" type="priority" x="378.33" y="-981.04" incLanes="S_Route.40_0 -Route.210_0 -S_TW.66_0" intLanes=":369_0_0 :369_1_0 :369_2_0 :369_3_0 :369_4_0 :369_5_0" shape="388.77,-981.04 387.37,-975.82 383.55,-972.00 378.33,-970.60 373.11,-972.00 369.29,-975.82 367.89,-981.04 369.29,-986.27 373.11,-990.09 378.33,-991.49 383.55,-990.09 387.37,-986.27" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -18664,13 +18755,13 @@
     <junction id="371" type="priority" x="412.44" y="-1038.53" incLanes="S_Route.42_0 -Route.212_0 -S_TW.68_0 Route.211_0" intLanes=":371_0_0 :371_1_0 :371_2_0 :371_3_0 :371_4_0 :371_5_0 :371_6_0 :371_7_0 :371_8_0 :371_9_0 :371_10_0 :371_12_0" shape="424.44,-1038.53 422.83,-1032.53 418.44,-1028.14 412.44,-1026.53 406.44,-1028.14 402.05,-1032.53 400.44,-1038.53 402.05,-1044.53 406.44,-1048.93 412.44,-1050.53 418.44,-1048.93 422.83,-1044.53" customShape="1">
         <request index="0"  response="001000110000" foes="001100110000" cont="0"/>
         <request index="1"  response="001000100000" foes="001000100000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="101110000101" cont="0"/>
         <request index="5"  response="000000000000" foes="101010000111" cont="0"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="111000010001" foes="111000010001" cont="0"/>
+        <request index="8"  response="111000010101" foes="111000010101" cont="0"/>
         <request index="9"  response="000000110000" foes="000100110011" cont="0"/>
         <request index="10" response="000000000000" foes="000111000100" cont="0"/>
         <request index="11" response="000000111000" foes="000110111100" cont="1"/>
@@ -18792,7 +18883,7 @@
         <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="384" type="priority" x="670.47" y="-827.09" incLanes="S_Route.52_0 -S_Route.107_0 S_Route.106_0" intLanes=":384_0_0 :384_1_0 :384_2_0 :384_3_0 :384_4_0 :384_6_0" shape="681.01,-827.09 679.59,-821.82 675.74,-817.96 670.47,-816.55 665.20,-817.96 661.35,-821.82 659.94,-827.09 661.35,-832.35 665.20,-836.21 670.47,-837.62 675.74,-836.21 679.59,-832.35" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -18814,22 +18905,22 @@
         <request index="0"  response="11110001000001100000" foes="11110001110001100000" cont="0"/>
         <request index="1"  response="00000001000001000000" foes="00000001100001000000" cont="0"/>
         <request index="2"  response="01111110000011100000" foes="01111110110011100000" cont="0"/>
-        <request index="3"  response="01101100001111100000" foes="01101100001111100000" cont="0"/>
+        <request index="3"  response="01101100111111100000" foes="01101100111111100000" cont="0"/>
         <request index="4"  response="00000000000000000000" foes="01001000001000000000" cont="0"/>
         <request index="5"  response="00000000000000000000" foes="10111001111000001101" cont="0"/>
         <request index="6"  response="00000000000000000000" foes="01001001101000001111" cont="0"/>
         <request index="7"  response="00000110000000000000" foes="01111110111000001100" cont="1"/>
         <request index="8"  response="00000100000000000000" foes="00100100000000001000" cont="0"/>
-        <request index="9"  response="00101100000011110000" foes="11101100000011111000" cont="0"/>
+        <request index="9"  response="00101100000011110000" foes="01101100000011111000" cont="0"/>
         <request index="10" response="10011101000010100101" foes="11011101000010100101" cont="0"/>
         <request index="11" response="00101101000011100111" foes="01101101000011100111" cont="0"/>
         <request index="12" response="00000000000001100000" foes="01110000110001100011" cont="0"/>
         <request index="13" response="00000000000000000000" foes="00010000000010000100" cont="0"/>
         <request index="14" response="00000000000000000000" foes="00110000111110001100" cont="0"/>
-        <request index="15" response="10000000000011110000" foes="11110000111011111100" cont="1"/>
+        <request index="15" response="00000000000001110000" foes="01110000111001111100" cont="1"/>
         <request index="16" response="00001111000010100000" foes="00001111010010100101" cont="0"/>
         <request index="17" response="00001101000110100000" foes="00001101101110101101" cont="0"/>
-        <request index="18" response="00001001111011010000" foes="00001001111011011101" cont="0"/>
+        <request index="18" response="00001001111001010000" foes="00001001111001011101" cont="0"/>
         <request index="19" response="00000000000000100000" foes="00000000010000100001" cont="0"/>
     </junction>
     <junction id="387" type="priority" x="720.50" y="-903.12" incLanes="S_Route.54_0 -TW.163_0 -S_TW.76_0 S_Route.108_0" intLanes=":387_0_0 :387_1_0 :387_2_0 :387_3_0 :387_4_0 :387_12_0 :387_6_0 :387_7_0 :387_8_0 :387_9_0 :387_10_0 :387_13_0" shape="732.50,-903.12 730.89,-897.12 726.50,-892.72 720.50,-891.12 714.50,-892.72 710.11,-897.12 708.50,-903.12 710.11,-909.12 714.50,-913.51 720.50,-915.12 726.50,-913.51 730.89,-909.12" customShape="1">
@@ -18838,7 +18929,7 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
@@ -18849,7 +18940,7 @@
     <junction id="388" type="priority" x="839.87" y="-929.06" incLanes="S_Route.55_0 -Route.224_0 -S_TW.77_0 -Route.225_0" intLanes=":388_0_0 :388_1_0 :388_2_0 :388_3_0 :388_4_0 :388_5_0 :388_6_0 :388_7_0 :388_8_0 :388_9_0 :388_10_0 :388_12_0" shape="850.78,-929.06 849.32,-923.60 845.32,-919.61 839.87,-918.15 834.41,-919.61 830.42,-923.60 828.95,-929.06 830.42,-934.52 834.41,-938.51 839.87,-939.97 845.32,-938.51 849.32,-934.52" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="010000000000" foes="011110000110" cont="0"/>
@@ -18877,7 +18968,7 @@
     <junction id="39" type="priority" x="-10.46" y="-1428.01" incLanes="-TW.17_0" intLanes=":39_0_0" shape="1.54,-1428.01 -0.07,-1422.01 -4.46,-1417.61 -10.46,-1416.01 -16.46,-1417.61 -20.85,-1422.01 -22.46,-1428.01 -20.85,-1434.01 -16.46,-1438.40 -10.46,-1440.01 -4.46,-1438.40 -0.07,-1434.01" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="390" type="priority" x="927.40" y="-934.61" incLanes="S_Route.57_0 -Route.227_0 -S_TW.79_0 Route.226_0" intLanes=":390_0_0 :390_1_0 :390_2_0 :390_3_0 :390_4_0 :390_5_0 :390_6_0 :390_7_0 :390_8_0 :390_9_0 :390_12_0 :390_11_0" shape="937.52,-934.61 936.16,-929.55 932.46,-925.85 927.40,-924.49 922.35,-925.85 918.64,-929.55 917.29,-934.61 918.64,-939.66 922.35,-943.37 927.40,-944.72 932.46,-943.37 936.16,-939.66" customShape="1">
+    <junction id="390" type="priority" x="927.40" y="-934.61" incLanes="S_Route.57_0 -Route.227_0 -S_TW.79_0 Route.226_0" intLanes=":390_0_0 :390_1_0 :390_2_0 :390_3_0 :390_4_0 :390_5_0 :390_6_0 :390_7_0 :390_8_0 :390_9_0 :390_12_0 :390_13_0" shape="937.52,-934.61 936.16,-929.55 932.46,-925.85 927.40,-924.49 922.35,-925.85 918.64,-929.55 917.29,-934.61 918.64,-939.66 922.35,-943.37 927.40,-944.72 932.46,-943.37 936.16,-939.66" customShape="1">
         <request index="0"  response="100000010000" foes="100000010000" cont="0"/>
         <request index="1"  response="100000110000" foes="100001110000" cont="0"/>
         <request index="2"  response="011110110000" foes="111110110000" cont="0"/>
@@ -18886,21 +18977,21 @@
         <request index="5"  response="000000000000" foes="110101000110" cont="0"/>
         <request index="6"  response="111000100010" foes="111000100010" cont="0"/>
         <request index="7"  response="001000000000" foes="001000000100" cont="0"/>
-        <request index="8"  response="111000111000" foes="111000111100" cont="0"/>
+        <request index="8"  response="011000111000" foes="011000111100" cont="0"/>
         <request index="9"  response="000000000000" foes="000111000100" cont="0"/>
         <request index="10" response="000000111000" foes="000101111100" cont="1"/>
-        <request index="11" response="000000110000" foes="000001110011" cont="0"/>
+        <request index="11" response="000000110000" foes="000001110011" cont="1"/>
     </junction>
-    <junction id="391" type="priority" x="969.46" y="-934.60" incLanes="S_Route.58_0 -Route.228_0 Route.227_0 -S_TW.80_0" intLanes=":391_0_0 :391_1_0 :391_2_0 :391_3_0 :391_4_0 :391_5_0 :391_6_0 :391_12_0 :391_8_0 :391_9_0 :391_10_0 :391_11_0" shape="981.46,-934.60 979.86,-928.60 975.46,-924.21 969.46,-922.60 963.46,-924.21 959.07,-928.60 957.46,-934.60 959.07,-940.60 963.46,-944.99 969.46,-946.60 975.46,-944.99 979.86,-940.60" customShape="1">
+    <junction id="391" type="priority" x="969.46" y="-934.60" incLanes="S_Route.58_0 -Route.228_0 Route.227_0 -S_TW.80_0" intLanes=":391_0_0 :391_1_0 :391_2_0 :391_3_0 :391_4_0 :391_5_0 :391_6_0 :391_12_0 :391_13_0 :391_9_0 :391_10_0 :391_11_0" shape="981.46,-934.60 979.86,-928.60 975.46,-924.21 969.46,-922.60 963.46,-924.21 959.07,-928.60 957.46,-934.60 959.07,-940.60 963.46,-944.99 969.46,-946.60 975.46,-944.99 979.86,-940.60" customShape="1">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="000000000000" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000111000" foes="110000111100" cont="1"/>
-        <request index="8"  response="000000110000" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000110100" foes="110000110111" cont="1"/>
         <request index="9"  response="000000100000" foes="000000100010" cont="0"/>
         <request index="10" response="000111100000" foes="000111100110" cont="0"/>
         <request index="11" response="000110011000" foes="000110011110" cont="0"/>
@@ -18930,7 +19021,7 @@
     <junction id="394" type="priority" x="952.37" y="-736.17" incLanes="-Route.230_0 S_Route.62_0 Route.229_0 -S_TW.83_0" intLanes=":394_0_0 :394_1_0 :394_12_0 :394_3_0 :394_4_0 :394_5_0 :394_6_0 :394_7_0 :394_8_0 :394_9_0 :394_10_0 :394_11_0" shape="958.78,-736.17 957.92,-732.96 955.58,-730.62 952.37,-729.76 949.17,-730.62 946.82,-732.96 945.96,-736.17 946.82,-739.37 949.17,-741.72 952.37,-742.58 955.58,-741.72 957.92,-739.37" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
@@ -18941,16 +19032,16 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="395" type="priority" x="987.61" y="-738.01" incLanes="-Route.231_0 S_Route.63_0 Route.230_0 -S_TW.84_0" intLanes=":395_0_0 :395_1_0 :395_2_0 :395_3_0 :395_4_0 :395_5_0 :395_6_0 :395_7_0 :395_8_0 :395_9_0 :395_10_0 :395_11_0" shape="993.57,-738.01 992.77,-735.04 990.59,-732.85 987.61,-732.06 984.63,-732.85 982.45,-735.04 981.66,-738.01 982.45,-740.99 984.63,-743.17 987.61,-743.97 990.59,-743.17 992.77,-740.99" customShape="1">
+    <junction id="395" type="priority" x="987.61" y="-738.01" incLanes="-Route.231_0 S_Route.63_0 Route.230_0 -S_TW.84_0" intLanes=":395_0_0 :395_1_0 :395_12_0 :395_3_0 :395_4_0 :395_5_0 :395_6_0 :395_7_0 :395_13_0 :395_9_0 :395_10_0 :395_11_0" shape="993.57,-738.01 992.77,-735.04 990.59,-732.85 987.61,-732.06 984.63,-732.85 982.45,-735.04 981.66,-738.01 982.45,-740.99 984.63,-743.17 987.61,-743.97 990.59,-743.17 992.77,-740.99" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110111" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -18983,9 +19074,9 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="398" type="priority" x="620.42" y="-547.05" incLanes="-S_Route.109_0 S_Route.66_0 -Route.234_0" intLanes=":398_0_0 :398_1_0 :398_2_0 :398_3_0 :398_4_0 :398_5_0" shape="625.63,-547.05 624.93,-544.45 623.02,-542.54 620.42,-541.84 617.81,-542.54 615.90,-544.45 615.20,-547.05 615.90,-549.66 617.81,-551.57 620.42,-552.27 623.02,-551.57 624.93,-549.66" customShape="1">
+    <junction id="398" type="priority" x="620.42" y="-547.05" incLanes="-S_Route.109_0 S_Route.66_0 -Route.234_0" intLanes=":398_0_0 :398_6_0 :398_2_0 :398_3_0 :398_4_0 :398_5_0" shape="625.63,-547.05 624.93,-544.45 623.02,-542.54 620.42,-541.84 617.81,-542.54 615.90,-544.45 615.20,-547.05 615.90,-549.66 617.81,-551.57 620.42,-552.27 623.02,-551.57 624.93,-549.66" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -19035,7 +19126,7 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="001100" foes="001110" cont="0"/>
     </junction>
-    <junction id="404" type="priority" x="832.97" y="-448.73" incLanes="-Route.236_0 S_Route.76_0 Route.235_0 -S_TW.88_0" intLanes=":404_0_0 :404_1_0 :404_12_0 :404_3_0 :404_4_0 :404_5_0 :404_6_0 :404_7_0 :404_8_0 :404_9_0 :404_10_0 :404_11_0" shape="843.45,-448.73 842.05,-443.49 838.21,-439.65 832.97,-438.25 827.72,-439.65 823.89,-443.49 822.48,-448.73 823.89,-453.97 827.72,-457.81 832.97,-459.22 838.21,-457.81 842.05,-453.97" customShape="1">
+    <junction id="404" type="priority" x="832.97" y="-448.73" incLanes="-Route.236_0 S_Route.76_0 Route.235_0 -S_TW.88_0" intLanes=":404_0_0 :404_1_0 :404_12_0 :404_3_0 :404_4_0 :404_5_0 :404_6_0 :404_7_0 :404_13_0 :404_9_0 :404_10_0 :404_11_0" shape="843.45,-448.73 842.05,-443.49 838.21,-439.65 832.97,-438.25 827.72,-439.65 823.89,-443.49 822.48,-448.73 823.89,-453.97 827.72,-457.81 832.97,-459.22 838.21,-457.81 842.05,-453.97" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -19044,63 +19135,63 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="405" type="priority" x="887.53" y="-454.29" incLanes="-Route.237_0 S_Route.75_0 -Route.238_0 -S_TW.89_0" intLanes=":405_0_0 :405_1_0 :405_2_0 :405_3_0 :405_4_0 :405_5_0 :405_6_0 :405_7_0 :405_8_0 :405_9_0 :405_10_0 :405_11_0" shape="892.98,-454.29 892.25,-451.56 890.26,-449.56 887.53,-448.83 884.80,-449.56 882.80,-451.56 882.07,-454.29 882.80,-457.01 884.80,-459.01 887.53,-459.74 890.26,-459.01 892.25,-457.01" customShape="1">
+    <junction id="405" type="priority" x="887.53" y="-454.29" incLanes="-Route.237_0 S_Route.75_0 -Route.238_0 -S_TW.89_0" intLanes=":405_0_0 :405_1_0 :405_12_0 :405_3_0 :405_4_0 :405_5_0 :405_6_0 :405_7_0 :405_13_0 :405_9_0 :405_10_0 :405_11_0" shape="892.98,-454.29 892.25,-451.56 890.26,-449.56 887.53,-448.83 884.80,-449.56 882.80,-451.56 882.07,-454.29 882.80,-457.01 884.80,-459.01 887.53,-459.74 890.26,-459.01 892.25,-457.01" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="406" type="priority" x="929.59" y="-454.28" incLanes="-Route.239_0 S_Route.74_0 -Route.240_0 -S_TW.90_0" intLanes=":406_0_0 :406_1_0 :406_2_0 :406_3_0 :406_4_0 :406_5_0 :406_6_0 :406_7_0 :406_8_0 :406_9_0 :406_10_0 :406_11_0" shape="935.54,-454.28 934.74,-451.30 932.56,-449.12 929.59,-448.32 926.61,-449.12 924.43,-451.30 923.63,-454.28 924.43,-457.26 926.61,-459.44 929.59,-460.24 932.56,-459.44 934.74,-457.26" customShape="1">
+    <junction id="406" type="priority" x="929.59" y="-454.28" incLanes="-Route.239_0 S_Route.74_0 -Route.240_0 -S_TW.90_0" intLanes=":406_0_0 :406_1_0 :406_12_0 :406_3_0 :406_4_0 :406_5_0 :406_6_0 :406_7_0 :406_13_0 :406_9_0 :406_10_0 :406_11_0" shape="935.54,-454.28 934.74,-451.30 932.56,-449.12 929.59,-448.32 926.61,-449.12 924.43,-451.30 923.63,-454.28 924.43,-457.26 926.61,-459.44 929.59,-460.24 932.56,-459.44 934.74,-457.26" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="407" type="priority" x="981.87" y="-457.98" incLanes="-Route.242_0 S_Route.73_0 -Route.241_0 -S_TW.91_0" intLanes=":407_0_0 :407_1_0 :407_2_0 :407_3_0 :407_4_0 :407_5_0 :407_6_0 :407_7_0 :407_8_0 :407_9_0 :407_10_0 :407_11_0" shape="984.15,-457.98 983.84,-456.84 983.01,-456.01 981.87,-455.70 980.74,-456.01 979.91,-456.84 979.60,-457.98 979.91,-459.11 980.74,-459.95 981.87,-460.25 983.01,-459.95 983.84,-459.11" customShape="1">
+    <junction id="407" type="priority" x="981.87" y="-457.98" incLanes="-Route.242_0 S_Route.73_0 -Route.241_0 -S_TW.91_0" intLanes=":407_0_0 :407_1_0 :407_12_0 :407_3_0 :407_4_0 :407_5_0 :407_6_0 :407_7_0 :407_13_0 :407_9_0 :407_10_0 :407_11_0" shape="984.15,-457.98 983.84,-456.84 983.01,-456.01 981.87,-455.70 980.74,-456.01 979.91,-456.84 979.60,-457.98 979.91,-459.11 980.74,-459.95 981.87,-460.25 983.01,-459.95 983.84,-459.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="408" type="priority" x="1030.75" y="-461.68" incLanes="-Route.244_0 S_Route.72_0 -Route.243_0 -S_TW.92_0" intLanes=":408_0_0 :408_1_0 :408_2_0 :408_3_0 :408_4_0 :408_5_0 :408_6_0 :408_7_0 :408_8_0 :408_9_0 :408_10_0 :408_11_0" shape="1033.58,-461.68 1033.20,-460.26 1032.17,-459.23 1030.75,-458.85 1029.34,-459.23 1028.30,-460.26 1027.93,-461.68 1028.30,-463.09 1029.34,-464.12 1030.75,-464.50 1032.17,-464.12 1033.20,-463.09" customShape="1">
+    <junction id="408" type="priority" x="1030.75" y="-461.68" incLanes="-Route.244_0 S_Route.72_0 -Route.243_0 -S_TW.92_0" intLanes=":408_0_0 :408_1_0 :408_12_0 :408_3_0 :408_4_0 :408_5_0 :408_6_0 :408_7_0 :408_13_0 :408_9_0 :408_10_0 :408_11_0" shape="1033.58,-461.68 1033.20,-460.26 1032.17,-459.23 1030.75,-458.85 1029.34,-459.23 1028.30,-460.26 1027.93,-461.68 1028.30,-463.09 1029.34,-464.12 1030.75,-464.50 1032.17,-464.12 1033.20,-463.09" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -19109,23 +19200,23 @@
         <request index="0"  response="00000000000000000000" foes="00000100100000100000" cont="0"/>
         <request index="1"  response="00000000000000000000" foes="11011011100111100000" cont="0"/>
         <request index="2"  response="00000000000000000000" foes="11110100100110100000" cont="0"/>
-        <request index="3"  response="00000100111000000000" foes="11000111111011100000" cont="1"/>
+        <request index="3"  response="00000000011000000000" foes="11000011011011100000" cont="1"/>
         <request index="4"  response="00000010010000000000" foes="10000010010000000000" cont="0"/>
         <request index="5"  response="00000000110000001111" foes="10000110110000001111" cont="0"/>
-        <request index="6"  response="11011001110100001010" foes="11011101110100001010" cont="0"/>
-        <request index="7"  response="11110010110100001110" foes="11110110110100001110" cont="0"/>
+        <request index="6"  response="01011001110100001010" foes="01011101110100001010" cont="0"/>
+        <request index="7"  response="01110010110100001110" foes="01110110110100001110" cont="0"/>
         <request index="8"  response="00000000000000000110" foes="00110111000011000110" cont="0"/>
         <request index="9"  response="00000000000000000000" foes="01000001000000001000" cont="0"/>
         <request index="10" response="00000000000000000000" foes="11000011000011111000" cont="0"/>
-        <request index="11" response="00000000000000000111" foes="11000111000011101111" cont="1"/>
+        <request index="11" response="00000000000000000111" foes="11000111000011100111" cont="1"/>
         <request index="12" response="01000000111100001010" foes="01010000111101001010" cont="0"/>
         <request index="13" response="00000000110100101010" foes="11010000110110111010" cont="0"/>
-        <request index="14" response="01000000100111100101" foes="11010000100111101101" cont="0"/>
+        <request index="14" response="01000000100110100101" foes="11010000100110100101" cont="0"/>
         <request index="15" response="00000000000000000010" foes="00010000000001000010" cont="0"/>
         <request index="16" response="00001111000100000110" foes="00001111000111000110" cont="0"/>
         <request index="17" response="00000000000100000100" foes="00000000000110000100" cont="0"/>
         <request index="18" response="00000010111000001110" foes="00000111111011001110" cont="0"/>
-        <request index="19" response="00000110110000111110" foes="00000110110011111110" cont="0"/>
+        <request index="19" response="00000110110000111110" foes="00000110110000111110" cont="0"/>
     </junction>
     <junction id="41" type="priority" x="-50.25" y="-1364.95" incLanes="-TW.19_0" intLanes=":41_0_0" shape="-38.25,-1364.95 -39.86,-1358.95 -44.25,-1354.56 -50.25,-1352.95 -56.25,-1354.56 -60.64,-1358.95 -62.25,-1364.95 -60.64,-1370.95 -56.25,-1375.34 -50.25,-1376.95 -44.25,-1375.34 -39.86,-1370.95" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
@@ -19139,24 +19230,24 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="411" type="priority" x="880.66" y="-211.34" incLanes="Route.247_0 -S_TW.94_0 -Route.249_0 S_Route.86_0" intLanes=":411_0_0 :411_1_0 :411_2_0 :411_3_0 :411_4_0 :411_5_0 :411_6_0 :411_7_0 :411_12_0 :411_9_0 :411_10_0 :411_11_0" shape="887.98,-211.34 887.00,-207.68 884.32,-205.01 880.66,-204.03 877.01,-205.01 874.33,-207.68 873.35,-211.34 874.33,-215.00 877.01,-217.67 880.66,-218.65 884.32,-217.67 887.00,-215.00" customShape="1">
+    <junction id="411" type="priority" x="880.66" y="-211.34" incLanes="Route.247_0 -S_TW.94_0 -Route.249_0 S_Route.86_0" intLanes=":411_0_0 :411_1_0 :411_12_0 :411_3_0 :411_4_0 :411_5_0 :411_6_0 :411_7_0 :411_13_0 :411_9_0 :411_10_0 :411_11_0" shape="887.98,-211.34 887.00,-207.68 884.32,-205.01 880.66,-204.03 877.01,-205.01 874.33,-207.68 873.35,-211.34 874.33,-215.00 877.01,-217.67 880.66,-218.65 884.32,-217.67 887.00,-215.00" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
         <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="412" type="priority" x="832.94" y="-279.97" incLanes="Route.249_0 -S_Route.115_0 S_Route.85_0" intLanes=":412_0_0 :412_1_0 :412_2_0 :412_6_0 :412_4_0 :412_5_0" shape="844.94,-279.97 843.33,-273.97 838.94,-269.58 832.94,-267.97 826.94,-269.58 822.55,-273.97 820.94,-279.97 822.55,-285.97 826.94,-290.36 832.94,-291.97 838.94,-290.36 843.33,-285.97" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -19186,7 +19277,7 @@
         <request index="8"  response="000000000000" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000111000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011000" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011000" foes="000110011110" cont="0"/>
     </junction>
     <junction id="415" type="priority" x="665.87" y="-446.90" incLanes="-S_Route.118_0 -S_Route.117_0 S_Route.82_0" intLanes=":415_0_0 :415_1_0 :415_2_0 :415_6_0 :415_4_0 :415_5_0" shape="677.87,-446.90 676.26,-440.90 671.87,-436.51 665.87,-434.90 659.87,-436.51 655.48,-440.90 653.87,-446.90 655.48,-452.90 659.87,-457.30 665.87,-458.90 671.87,-457.30 676.26,-452.90" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -19204,24 +19295,24 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="417" type="priority" x="619.28" y="-534.07" incLanes="S_Route.119_0 Route.234_0 S_Route.80_0" intLanes=":417_0_0 :417_1_0 :417_2_0 :417_3_0 :417_4_0 :417_5_0" shape="624.49,-534.07 623.79,-531.47 621.89,-529.56 619.28,-528.86 616.67,-529.56 614.76,-531.47 614.07,-534.07 614.76,-536.68 616.67,-538.59 619.28,-539.29 621.89,-538.59 623.79,-536.68" customShape="1">
+    <junction id="417" type="priority" x="619.28" y="-534.07" incLanes="S_Route.119_0 Route.234_0 S_Route.80_0" intLanes=":417_0_0 :417_1_0 :417_2_0 :417_6_0 :417_4_0 :417_5_0" shape="624.49,-534.07 623.79,-531.47 621.89,-529.56 619.28,-528.86 616.67,-529.56 614.76,-531.47 614.07,-534.07 614.76,-536.68 616.67,-538.59 619.28,-539.29 621.89,-538.59 623.79,-536.68" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="0"/>
+        <request index="3" response="000011" foes="100011" cont="1"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
     <junction id="419" type="priority" x="556.71" y="-63.02" incLanes="Route.129_0 S_Route.88_0 -S_TW.96_0 -Route.251_0" intLanes=":419_0_0 :419_1_0 :419_12_0 :419_3_0 :419_4_0 :419_5_0 :419_6_0 :419_7_0 :419_8_0 :419_9_0 :419_10_0 :419_11_0" shape="568.71,-63.02 567.10,-57.02 562.71,-52.63 556.71,-51.02 550.71,-52.63 546.31,-57.02 544.71,-63.02 546.31,-69.02 550.71,-73.42 556.71,-75.02 562.71,-73.42 567.10,-69.02" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="100000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110000000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="110000000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100010000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011010000110" foes="011110000110" cont="0"/>
         <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="110000000100" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000000000010" foes="000111100110" cont="0"/>
         <request index="11" response="000000000000" foes="000110011110" cont="0"/>
@@ -19229,7 +19320,7 @@
     <junction id="42" type="priority" x="122.56" y="-1461.39" incLanes="-TW.20_0" intLanes=":42_0_0" shape="134.56,-1461.39 132.95,-1455.39 128.56,-1450.99 122.56,-1449.39 116.56,-1450.99 112.17,-1455.39 110.56,-1461.39 112.17,-1467.39 116.56,-1471.78 122.56,-1473.39 128.56,-1471.78 132.95,-1467.39" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="420" type="priority" x="511.25" y="-131.65" incLanes="Route.251_0 S_Route.93_0 -Route.252_0 -S_TW.97_0" intLanes=":420_0_0 :420_1_0 :420_12_0 :420_3_0 :420_4_0 :420_5_0 :420_6_0 :420_7_0 :420_8_0 :420_9_0 :420_10_0 :420_11_0" shape="523.25,-131.65 521.64,-125.65 517.25,-121.25 511.25,-119.65 505.25,-121.25 500.86,-125.65 499.25,-131.65 500.86,-137.65 505.25,-142.04 511.25,-143.65 517.25,-142.04 521.64,-137.65" customShape="1">
+    <junction id="420" type="priority" x="511.25" y="-131.65" incLanes="Route.251_0 S_Route.93_0 -Route.252_0 -S_TW.97_0" intLanes=":420_0_0 :420_1_0 :420_12_0 :420_3_0 :420_4_0 :420_5_0 :420_6_0 :420_7_0 :420_13_0 :420_9_0 :420_10_0 :420_11_0" shape="523.25,-131.65 521.64,-125.65 517.25,-121.25 511.25,-119.65 505.25,-121.25 500.86,-125.65 499.25,-131.65 500.86,-137.65 505.25,-142.04 511.25,-143.65 517.25,-142.04 521.64,-137.65" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -19238,7 +19329,7 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -19246,38 +19337,38 @@
     <junction id="421" type="priority" x="470.34" y="-194.71" incLanes="Route.252_0 S_Route.92_0 -S_Route.120_0 -S_TW.98_0" intLanes=":421_0_0 :421_1_0 :421_12_0 :421_3_0 :421_4_0 :421_5_0 :421_6_0 :421_7_0 :421_13_0 :421_9_0 :421_10_0 :421_11_0" shape="482.34,-194.71 480.73,-188.71 476.34,-184.31 470.34,-182.71 464.34,-184.31 459.95,-188.71 458.34,-194.71 459.95,-200.71 464.34,-205.10 470.34,-206.71 476.34,-205.10 480.73,-200.71" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
         <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="422" type="priority" x="429.43" y="-274.46" incLanes="-S_TW.99_0 S_Route.120_0 S_Route.91_0 -S_Route.121_0 S_TW.14_0" intLanes=":422_0_0 :422_1_0 :422_20_0 :422_3_0 :422_4_0 :422_5_0 :422_6_0 :422_7_0 :422_8_0 :422_9_0 :422_10_0 :422_11_0 :422_12_0 :422_13_0 :422_14_0 :422_21_0 :422_16_0 :422_17_0 :422_18_0 :422_19_0" shape="441.43,-274.46 439.82,-268.46 435.43,-264.06 429.43,-262.46 423.43,-264.06 419.03,-268.46 417.43,-274.46 419.03,-280.46 423.43,-284.85 429.43,-286.46 435.43,-284.85 439.82,-280.46" customShape="1">
+    <junction id="422" type="priority" x="429.43" y="-274.46" incLanes="-S_TW.99_0 S_Route.120_0 S_Route.91_0 -S_Route.121_0 S_TW.14_0" intLanes=":422_0_0 :422_1_0 :422_20_0 :422_21_0 :422_4_0 :422_5_0 :422_6_0 :422_7_0 :422_8_0 :422_9_0 :422_10_0 :422_11_0 :422_12_0 :422_13_0 :422_14_0 :422_22_0 :422_16_0 :422_17_0 :422_18_0 :422_19_0" shape="441.43,-274.46 439.82,-268.46 435.43,-264.06 429.43,-262.46 423.43,-264.06 419.03,-268.46 417.43,-274.46 419.03,-280.46 423.43,-284.85 429.43,-286.46 435.43,-284.85 439.82,-280.46" customShape="1">
         <request index="0"  response="00000000000000000000" foes="00001000010000100000" cont="0"/>
         <request index="1"  response="00000000000000000000" foes="11111000110001100000" cont="0"/>
-        <request index="2"  response="00000111000000000000" foes="11100111110011100000" cont="1"/>
-        <request index="3"  response="00000110010000000000" foes="11000110011111100000" cont="0"/>
+        <request index="2"  response="00000111000000000000" foes="11101111110011100000" cont="1"/>
+        <request index="3"  response="00000110010000000000" foes="11001110011111100000" cont="1"/>
         <request index="4"  response="00000100000000000000" foes="10000100001000000000" cont="0"/>
         <request index="5"  response="00001100000000001111" foes="10001100011000001111" cont="0"/>
         <request index="6"  response="00001100000000001110" foes="01111100111000001110" cont="0"/>
-        <request index="7"  response="11100011000000001100" foes="11100011111000001100" cont="0"/>
+        <request index="7"  response="11100011000000001100" foes="11101011111000001100" cont="0"/>
         <request index="8"  response="00000010000000001000" foes="01000010000000001000" cont="0"/>
         <request index="9"  response="00000110000011111000" foes="11000110000011111000" cont="0"/>
         <request index="10" response="00001110000011100111" foes="11001110000011101111" cont="0"/>
-        <request index="11" response="00111110000011000110" foes="00111110000011000110" cont="0"/>
+        <request index="11" response="11111110000011000110" foes="11111110000011001110" cont="0"/>
         <request index="12" response="00000000000000000000" foes="00100000000010000100" cont="0"/>
         <request index="13" response="00000000000000000000" foes="01100000111110001100" cont="0"/>
         <request index="14" response="00000000000000000000" foes="11100000111001111100" cont="0"/>
         <request index="15" response="00000000000000001011" foes="11100000110001101011" cont="1"/>
         <request index="16" response="00000000000001000010" foes="00000000100001000010" cont="0"/>
         <request index="17" response="00001111000001000110" foes="00001111100011000110" cont="0"/>
-        <request index="18" response="00001110011101001110" foes="00001110011111001110" cont="0"/>
-        <request index="19" response="00001100011000111110" foes="00001100011010111110" cont="0"/>
+        <request index="18" response="00001110011101001110" foes="00001110111111001110" cont="0"/>
+        <request index="19" response="00001100011000111110" foes="00001100111010111110" cont="0"/>
     </junction>
     <junction id="423" type="priority" x="420.34" y="-328.24" incLanes="S_Route.121_0 S_Route.90_0 -S_TW.100_0" intLanes=":423_0_0 :423_6_0 :423_2_0 :423_3_0 :423_4_0 :423_5_0" shape="432.34,-328.24 430.73,-322.24 426.34,-317.85 420.34,-316.24 414.34,-317.85 409.95,-322.24 408.34,-328.24 409.95,-334.24 414.34,-338.63 420.34,-340.24 426.34,-338.63 430.73,-334.24" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -19299,9 +19390,9 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="426" type="priority" x="433.96" y="-179.87" incLanes="S_TW.99_0 S_Route.95_0 -S_Route.122_0" intLanes=":426_0_0 :426_1_0 :426_2_0 :426_3_0 :426_4_0 :426_5_0" shape="438.44,-179.87 437.84,-177.64 436.20,-176.00 433.96,-175.40 431.73,-176.00 430.09,-177.64 429.49,-179.87 430.09,-182.11 431.73,-183.75 433.96,-184.35 436.20,-183.75 437.84,-182.11" customShape="1">
+    <junction id="426" type="priority" x="433.96" y="-179.87" incLanes="S_TW.99_0 S_Route.95_0 -S_Route.122_0" intLanes=":426_0_0 :426_6_0 :426_2_0 :426_3_0 :426_4_0 :426_5_0" shape="438.44,-179.87 437.84,-177.64 436.20,-176.00 433.96,-175.40 431.73,-176.00 430.09,-177.64 429.49,-179.87 430.09,-182.11 431.73,-183.75 433.96,-184.35 436.20,-183.75 437.84,-182.11" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -19321,7 +19412,7 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
@@ -19329,16 +19420,16 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="429" type="priority" x="83.88" y="-215.13" incLanes="-Route.255_0 S_TW.17_0 -Route.254_0 -S_TW.104_0" intLanes=":429_0_0 :429_1_0 :429_2_0 :429_3_0 :429_4_0 :429_5_0 :429_6_0 :429_7_0 :429_8_0 :429_9_0 :429_10_0 :429_11_0" shape="89.08,-215.13 88.38,-212.53 86.48,-210.63 83.88,-209.93 81.29,-210.63 79.39,-212.53 78.69,-215.13 79.39,-217.72 81.29,-219.62 83.88,-220.32 86.48,-219.62 88.38,-217.72" customShape="1">
+    <junction id="429" type="priority" x="83.88" y="-215.13" incLanes="-Route.255_0 S_TW.17_0 -Route.254_0 -S_TW.104_0" intLanes=":429_0_0 :429_1_0 :429_12_0 :429_3_0 :429_4_0 :429_5_0 :429_6_0 :429_7_0 :429_13_0 :429_9_0 :429_10_0 :429_11_0" shape="89.08,-215.13 88.38,-212.53 86.48,-210.63 83.88,-209.93 81.29,-210.63 79.39,-212.53 78.69,-215.13 79.39,-217.72 81.29,-219.62 83.88,-220.32 86.48,-219.62 88.38,-217.72" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -19352,7 +19443,7 @@
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
@@ -19371,46 +19462,46 @@
     <junction id="432" type="priority" x="-236.65" y="-370.91" incLanes="S_Route.102_0 S_TW.21_0 -TW.164_0 -S_TW.107_0 -TW.165_0 S_TW.28_0 -Route.258_0" intLanes=":432_0_0 :432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_5_0 :432_6_0 :432_7_0 :432_8_0 :432_9_0 :432_10_0 :432_11_0 :432_12_0 :432_13_0 :432_14_0 :432_42_0 :432_43_0 :432_44_0 :432_18_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_24_0 :432_25_0 :432_26_0 :432_27_0 :432_28_0 :432_29_0 :432_30_0 :432_31_0 :432_32_0 :432_33_0 :432_34_0 :432_35_0 :432_36_0 :432_37_0 :432_38_0 :432_39_0 :432_45_0 :432_46_0" shape="-224.65,-370.91 -226.26,-364.91 -230.65,-360.51 -236.65,-358.91 -242.65,-360.51 -247.05,-364.91 -248.65,-370.91 -247.05,-376.91 -242.65,-381.30 -236.65,-382.91 -230.65,-381.30 -226.26,-376.91" customShape="1">
         <request index="0"  response="000000000000000000000000000100000010000000" foes="000000100000010000001000000100000010000000" cont="0"/>
         <request index="1"  response="111111000000000000000000001100000000000000" foes="111111100000110000011000001100000110000000" cont="0"/>
-        <request index="2"  response="111110111111000000000000011100110010000000" foes="111110111111110000111000111100111110000000" cont="0"/>
+        <request index="2"  response="111110111111000000000000011100000010000000" foes="111110111111110000111000111100001110000000" cont="0"/>
         <request index="3"  response="111100010000001000000000111100000000000000" foes="111100011110001111111000111100011110000000" cont="0"/>
-        <request index="4"  response="111000011100001110000111111100000010000000" foes="111000011100011110011111111100111110000000" cont="0"/>
-        <request index="5"  response="110000011000001100000110000011000010000000" foes="110000011000001100000110111011111110000000" cont="0"/>
+        <request index="4"  response="111000111100001110000111111100000010000000" foes="111000111100111110111111111100111110000000" cont="0"/>
+        <request index="5"  response="110000111000001100000110000011000010000000" foes="110000111000011100001110001011111110000000" cont="0"/>
         <request index="6"  response="100000010000001000000100000010000000000000" foes="100000010000001000000100000010000000000000" cont="0"/>
         <request index="7"  response="100000000000000000000000000110000000001010" foes="100000110000011000001100000110000000111111" cont="0"/>
-        <request index="8"  response="011111010000001000000100001110000000111110" foes="111111110000111000111100111110000000111110" cont="0"/>
-        <request index="9"  response="011110101111001000000100011110000000111100" foes="011110101111111000111100111110000000111100" cont="0"/>
-        <request index="10" response="011100101110000111000100111110000000111000" foes="011100101110110111111100111110000000111100" cont="0"/>
-        <request index="11" response="011000001100000110000011111110000000110000" foes="011000001100000110000011111110000000110100" cont="0"/>
+        <request index="8"  response="011111010000001000000100001110000000111110" foes="011111110000111000011100001110000000111110" cont="0"/>
+        <request index="9"  response="011110101111001000000100011110000000111100" foes="111110101111111000111100011110000000111100" cont="0"/>
+        <request index="10" response="011100101110000111000100111110000000111000" foes="111100101110110111111100111110000000111000" cont="0"/>
+        <request index="11" response="011000001100000110000011111110000000110000" foes="011000001100010110001011111110000000110000" cont="0"/>
         <request index="12" response="000000000000000000000000000000000000000000" foes="010000001000000100000010000000000000100000" cont="0"/>
         <request index="13" response="000000000000000000000000000000000000000000" foes="110000011000001100000110000000111111100000" cont="0"/>
         <request index="14" response="000000000000000000000000000000000000000000" foes="110000111000011100001110000000111110011111" cont="0"/>
-        <request index="15" response="001111000000000000000000000000000000100000" foes="011111111000111100111110000000111100111110" cont="1"/>
-        <request index="16" response="001110100000000000000000000000000100100000" foes="011110100111111100111110000000111100111100" cont="1"/>
-        <request index="17" response="001100100000110000000000000000000100100100" foes="011100100110110011111110000000110100111100" cont="1"/>
+        <request index="15" response="001111000000000000000000000000000000100000" foes="101111111000111100011110000000111100111110" cont="1"/>
+        <request index="16" response="001110100000000000000000000000000000100000" foes="101110100111111100111110000000111000111100" cont="1"/>
+        <request index="17" response="001100100000010000000000000000000000100100" foes="101100100110010011111110000000110000111100" cont="1"/>
         <request index="18" response="001000000000000000000000000000000000000000" foes="001000000100000010000000000000100000010000" cont="0"/>
         <request index="19" response="011000000000000000000000111111000000000000" foes="011000001100000110000000111111100000110000" cont="0"/>
         <request index="20" response="111000000000000000000000111110000010000000" foes="111000011100001110000000111110011111110000" cont="0"/>
-        <request index="21" response="111000010000101000000000111100111110011111" foes="111000111100111110000000111100111110011111" cont="0"/>
-        <request index="22" response="000111010000001000000000111000011100001110" foes="000111111100111110000000111000011100001110" cont="0"/>
-        <request index="23" response="000110000011001000000000110000011100001100" foes="000110000011111110000000110000011100001100" cont="0"/>
+        <request index="21" response="111000010000101000000000111100111110101111" foes="111000111100111110000000111100111110101111" cont="0"/>
+        <request index="22" response="000111010000001000000000111000111100101110" foes="110111111100111110000000111000111100101110" cont="0"/>
+        <request index="23" response="000110000011001000000000110000011000001100" foes="000110000011111110000000110000011000001100" cont="0"/>
         <request index="24" response="000100000000000000000000100000000000001000" foes="000100000010000000000000100000010000001000" cont="0"/>
         <request index="25" response="001100000000000000111111100000000000001000" foes="001100000110000000111111100000110000011000" cont="0"/>
         <request index="26" response="011100000000000000111110011111000000001000" foes="011100001110000000111110011111110000111000" cont="0"/>
         <request index="27" response="111100000000000000000100011110000010000000" foes="111100011110000000111100011110001111111000" cont="0"/>
-        <request index="28" response="111100010000000000111000011100011110010111" foes="111100111110000000111000111100011110010111" cont="0"/>
-        <request index="29" response="000011010000000000110000011000011100000110" foes="000011111110000000110000111000011100000110" cont="0"/>
+        <request index="28" response="111100010000000000111000011100111110100111" foes="111100111110000000111000111100111110100111" cont="0"/>
+        <request index="29" response="000011010000000000110000011000101100100110" foes="010011111110000000110000011000101100100110" cont="0"/>
         <request index="30" response="000010000000000000000000010000000000000000" foes="000010000000000000100000010000001000000100" cont="0"/>
         <request index="31" response="000110000000111111000000110000000000001000" foes="000110000000111111100000110000011000001100" cont="0"/>
         <request index="32" response="001110000000111110011111110000000000001000" foes="001110000000111110011111110000111000011100" cont="0"/>
         <request index="33" response="011110000000111100011110001111000000001000" foes="011110000000111100011110001111111000111100" cont="0"/>
         <request index="34" response="111110000000001000000100001110000010000000" foes="111110000000111000011100001110000111111100" cont="0"/>
-        <request index="35" response="111110000000110000011000001100000110000011" foes="111110000000110000111000111100011110000111" cont="0"/>
+        <request index="35" response="111110000000110000011000001100000110000011" foes="111110000000110000111000111100111110110011" cont="0"/>
         <request index="36" response="000000000000000000000000000000000000000000" foes="000000000000100000010000001000000100000010" cont="0"/>
         <request index="37" response="000000000000000000000000000000000000000000" foes="000000111111100000110000011000001100000110" cont="0"/>
         <request index="38" response="000000000000000000000000000000000000000000" foes="000000111110011111110000111000011100001110" cont="0"/>
         <request index="39" response="000000000000000000000000000000000000000000" foes="000000111100011110001111111000111100011110" cont="0"/>
-        <request index="40" response="000000000000000000000000111111000000000000" foes="000000111000011100001110111111111100111110" cont="1"/>
-        <request index="41" response="000000000000000000000000000110000100000000" foes="000000110000011000001100000110000111111110" cont="1"/>
+        <request index="40" response="000000000000100000110000111111000000000000" foes="000000111000111100111110111111111100111110" cont="1"/>
+        <request index="41" response="000000000000100000010000111110111100000000" foes="000000110000111000011100111110111111111110" cont="1"/>
     </junction>
     <junction id="433" type="priority" x="-237.79" y="-300.43" incLanes="S_Route.101_0 -S_TW.108_0 Route.258_0 S_TW.27_0 -Route.259_0" intLanes=":433_0_0 :433_1_0 :433_2_0 :433_3_0 :433_4_0 :433_5_0 :433_6_0 :433_7_0 :433_8_0 :433_9_0 :433_20_0 :433_11_0 :433_12_0 :433_13_0 :433_14_0 :433_15_0 :433_16_0 :433_17_0 :433_18_0 :433_21_0" shape="-225.92,-300.43 -227.51,-294.50 -231.85,-290.15 -237.79,-288.56 -243.72,-290.15 -248.07,-294.50 -249.66,-300.43 -248.07,-306.37 -243.72,-310.71 -237.79,-312.30 -231.85,-310.71 -227.51,-306.37" customShape="1">
         <request index="0"  response="00000000001001000000" foes="00001000001001000000" cont="0"/>
@@ -19515,30 +19606,30 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="444" type="priority" x="359.08" y="-2025.16" incLanes="Route.266_0 S_Route.15_0 -Route.267_0 -S_TW.111_0" intLanes=":444_0_0 :444_12_0 :444_2_0 :444_3_0 :444_4_0 :444_5_0 :444_6_0 :444_7_0 :444_8_0 :444_9_0 :444_10_0 :444_11_0" shape="371.08,-2025.16 369.47,-2019.16 365.08,-2014.77 359.08,-2013.16 353.08,-2014.77 348.69,-2019.16 347.08,-2025.16 348.69,-2031.16 353.08,-2035.55 359.08,-2037.16 365.08,-2035.55 369.47,-2031.16" customShape="1">
+    <junction id="444" type="priority" x="359.08" y="-2025.16" incLanes="Route.266_0 S_Route.15_0 -Route.267_0 -S_TW.111_0" intLanes=":444_0_0 :444_12_0 :444_13_0 :444_3_0 :444_4_0 :444_5_0 :444_6_0 :444_7_0 :444_8_0 :444_9_0 :444_10_0 :444_11_0" shape="371.08,-2025.16 369.47,-2019.16 365.08,-2014.77 359.08,-2013.16 353.08,-2014.77 348.69,-2019.16 347.08,-2025.16 348.69,-2031.16 353.08,-2035.55 359.08,-2037.16 365.08,-2035.55 369.47,-2031.16" customShape="1">
         <request index="0"  response="000000000000" foes="111000100000" cont="0"/>
         <request index="1"  response="000111000000" foes="101111100000" cont="1"/>
-        <request index="2"  response="000110000000" foes="001110011000" cont="0"/>
+        <request index="2"  response="000110100000" foes="001110111000" cont="1"/>
         <request index="3"  response="000010000100" foes="000010000100" cont="0"/>
         <request index="4"  response="000110000100" foes="001110000100" cont="0"/>
-        <request index="5"  response="110110000011" foes="110110000011" cont="0"/>
+        <request index="5"  response="110110000011" foes="110110000111" cont="0"/>
         <request index="6"  response="000000000000" foes="100000000010" cont="0"/>
         <request index="7"  response="000000000000" foes="100000111110" cont="0"/>
         <request index="8"  response="000000000000" foes="101000110110" cont="0"/>
         <request index="9"  response="000100010111" foes="000100010111" cont="0"/>
         <request index="10" response="000000000001" foes="000000100001" cont="0"/>
-        <request index="11" response="000111000111" foes="000111100111" cont="0"/>
+        <request index="11" response="000111000011" foes="000111100011" cont="0"/>
     </junction>
     <junction id="445" type="priority" x="293.13" y="-2064.11" incLanes="-S_TW.112_0 Route.267_0 S_Route.14_0 -Route.268_0" intLanes=":445_0_0 :445_1_0 :445_2_0 :445_3_0 :445_4_0 :445_12_0 :445_6_0 :445_7_0 :445_8_0 :445_9_0 :445_10_0 :445_11_0" shape="305.13,-2064.11 303.53,-2058.11 299.13,-2053.72 293.13,-2052.11 287.13,-2053.72 282.74,-2058.11 281.13,-2064.11 282.74,-2070.11 287.13,-2074.50 293.13,-2076.11 299.13,-2074.50 303.53,-2070.11" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="100000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000010000" foes="000110011110" cont="0"/>
@@ -19546,13 +19637,13 @@
     <junction id="446" type="priority" x="226.05" y="-2104.91" incLanes="-S_TW.113_0 Route.268_0 S_Route.13_0 -Route.269_0" intLanes=":446_0_0 :446_1_0 :446_2_0 :446_3_0 :446_4_0 :446_12_0 :446_6_0 :446_7_0 :446_8_0 :446_9_0 :446_10_0 :446_11_0" shape="238.05,-2104.91 236.44,-2098.91 232.05,-2094.52 226.05,-2092.91 220.05,-2094.52 215.66,-2098.91 214.05,-2104.91 215.66,-2110.91 220.05,-2115.30 226.05,-2116.91 232.05,-2115.30 236.44,-2110.91" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="100000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000010000" foes="000110011110" cont="0"/>
@@ -19574,13 +19665,13 @@
     <junction id="448" type="priority" x="93.01" y="-2180.95" incLanes="-S_TW.115_0 Route.270_0 S_Route.11_0 -Route.271_0" intLanes=":448_0_0 :448_1_0 :448_2_0 :448_3_0 :448_4_0 :448_12_0 :448_6_0 :448_7_0 :448_8_0 :448_9_0 :448_10_0 :448_11_0" shape="105.01,-2180.95 103.41,-2174.95 99.01,-2170.56 93.01,-2168.95 87.01,-2170.56 82.62,-2174.95 81.01,-2180.95 82.62,-2186.95 87.01,-2191.35 93.01,-2192.95 99.01,-2191.35 103.41,-2186.95" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="010001111000" foes="010001111000" cont="0"/>
+        <request index="2"  response="010101111000" foes="010101111000" cont="0"/>
         <request index="3"  response="110000000000" foes="110011000100" cont="0"/>
         <request index="4"  response="000000000000" foes="000100000111" cont="0"/>
         <request index="5"  response="111000000000" foes="111100000110" cont="1"/>
         <request index="6"  response="110000001000" foes="110000001100" cont="0"/>
         <request index="7"  response="100000001000" foes="100000001000" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000101101110" cont="0"/>
         <request index="11" response="000000000000" foes="000111101010" cont="0"/>
@@ -19588,7 +19679,7 @@
     <junction id="449" type="priority" x="15.69" y="-2216.19" incLanes="-S_TW.116_0 Route.271_0 S_Route.10_0 -Route.272h_0" intLanes=":449_0_0 :449_1_0 :449_2_0 :449_3_0 :449_4_0 :449_12_0 :449_6_0 :449_7_0 :449_8_0 :449_9_0 :449_10_0 :449_11_0" shape="27.69,-2216.19 26.08,-2210.19 21.69,-2205.80 15.69,-2204.19 9.69,-2205.80 5.30,-2210.19 3.69,-2216.19 5.30,-2222.19 9.69,-2226.58 15.69,-2228.19 21.69,-2226.58 26.08,-2222.19" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="010001111000" foes="010001111000" cont="0"/>
+        <request index="2"  response="010101111000" foes="010101111000" cont="0"/>
         <request index="3"  response="110000000000" foes="110011000100" cont="0"/>
         <request index="4"  response="000000000000" foes="000100000111" cont="0"/>
         <request index="5"  response="111000000000" foes="111100000110" cont="1"/>
@@ -19602,21 +19693,7 @@
     <junction id="45" type="priority" x="55.48" y="-1355.68" incLanes="-TW.23_0" intLanes=":45_0_0" shape="67.48,-1355.68 65.87,-1349.68 61.48,-1345.29 55.48,-1343.68 49.48,-1345.29 45.09,-1349.68 43.48,-1355.68 45.09,-1361.68 49.48,-1366.07 55.48,-1367.68 61.48,-1366.07 65.87,-1361.68" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="450" type="priority" x="1077.30" y="-218.72" incLanes="Route.119_0 S_Route.79_0 -Route.273_0 -S_TW.117_0" intLanes=":450_0_0 :450_1_0 :450_12_0 :450_3_0 :450_4_0 :450_5_0 :450_6_0 :450_7_0 :450_8_0 :450_9_0 :450_10_0 :450_11_0" shape="1089.30,-218.72 1087.70,-212.72 1083.30,-208.33 1077.30,-206.72 1071.30,-208.33 1066.91,-212.72 1065.30,-218.72 1066.91,-224.72 1071.30,-229.11 1077.30,-230.72 1083.30,-229.11 1087.70,-224.72" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
-        <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110000110" foes="000110011110" cont="0"/>
-    </junction>
-    <junction id="451" type="priority" x="1003.42" y="-216.88" incLanes="Route.273_0 S_Route.78_0 -TW.167_0 -S_TW.118_0" intLanes=":451_0_0 :451_1_0 :451_12_0 :451_3_0 :451_4_0 :451_5_0 :451_6_0 :451_7_0 :451_8_0 :451_9_0 :451_10_0 :451_11_0" shape="1015.42,-216.88 1013.81,-210.88 1009.42,-206.49 1003.42,-204.88 997.42,-206.49 993.03,-210.88 991.42,-216.88 993.03,-222.88 997.42,-227.27 1003.42,-228.88 1009.42,-227.27 1013.81,-222.88" customShape="1">
+    <junction id="450" type="priority" x="1077.30" y="-218.72" incLanes="Route.119_0 S_Route.79_0 -Route.273_0 -S_TW.117_0" intLanes=":450_0_0 :450_1_0 :450_12_0 :450_3_0 :450_4_0 :450_5_0 :450_6_0 :450_7_0 :450_13_0 :450_9_0 :450_10_0 :450_11_0" shape="1089.30,-218.72 1087.70,-212.72 1083.30,-208.33 1077.30,-206.72 1071.30,-208.33 1066.91,-212.72 1065.30,-218.72 1066.91,-224.72 1071.30,-229.11 1077.30,-230.72 1083.30,-229.11 1087.70,-224.72" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -19625,7 +19702,21 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="11" response="000110000110" foes="000110011110" cont="0"/>
+    </junction>
+    <junction id="451" type="priority" x="1003.42" y="-216.88" incLanes="Route.273_0 S_Route.78_0 -TW.167_0 -S_TW.118_0" intLanes=":451_0_0 :451_1_0 :451_12_0 :451_3_0 :451_4_0 :451_5_0 :451_6_0 :451_7_0 :451_13_0 :451_9_0 :451_10_0 :451_11_0" shape="1015.42,-216.88 1013.81,-210.88 1009.42,-206.49 1003.42,-204.88 997.42,-206.49 993.03,-210.88 991.42,-216.88 993.03,-222.88 997.42,-227.27 1003.42,-228.88 1009.42,-227.27 1013.81,-222.88" customShape="1">
+        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
+        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -19644,7 +19735,7 @@
         <request index="10" response="000000000000" foes="000101101101" cont="0"/>
         <request index="11" response="000000000001" foes="000000010001" cont="0"/>
     </junction>
-    <junction id="453" type="priority" x="898.85" y="-213.19" incLanes="S_Route.114_0 TW.168_0 -S_TW.120_0 S_TW.94_0" intLanes=":453_0_0 :453_1_0 :453_2_0 :453_3_0 :453_4_0 :453_5_0 :453_6_0 :453_7_0 :453_8_0 :453_9_0 :453_10_0 :453_11_0" shape="899.85,-213.19 899.72,-212.69 899.35,-212.33 898.85,-212.19 898.35,-212.33 897.98,-212.69 897.85,-213.19 897.98,-213.69 898.35,-214.06 898.85,-214.19 899.35,-214.06 899.72,-213.69" customShape="1">
+    <junction id="453" type="priority" x="898.85" y="-213.19" incLanes="S_Route.114_0 TW.168_0 -S_TW.120_0 S_TW.94_0" intLanes=":453_0_0 :453_1_0 :453_2_0 :453_3_0 :453_4_0 :453_5_0 :453_6_0 :453_12_0 :453_13_0 :453_9_0 :453_10_0 :453_11_0" shape="899.85,-213.19 899.72,-212.69 899.35,-212.33 898.85,-212.19 898.35,-212.33 897.98,-212.69 897.85,-213.19 897.98,-213.69 898.35,-214.06 898.85,-214.19 899.35,-214.06 899.72,-213.69" customShape="1">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
@@ -19652,8 +19743,8 @@
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="000000000000" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000110000" foes="110000110011" cont="0"/>
+        <request index="7"  response="000000111000" foes="110000111100" cont="1"/>
+        <request index="8"  response="000000110100" foes="110000110111" cont="1"/>
         <request index="9"  response="000000100000" foes="000000100010" cont="0"/>
         <request index="10" response="000111100000" foes="000111100110" cont="0"/>
         <request index="11" response="000110011000" foes="000110011110" cont="0"/>
@@ -19666,9 +19757,9 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="457" type="priority" x="-3320.99" y="2126.25" incLanes="RWY18R.3_0 Route.274h_0 RWY36L.4_0" intLanes=":457_0_0 :457_6_0 :457_2_0 :457_3_0 :457_4_0 :457_5_0" shape="-3308.99,2126.25 -3310.60,2132.25 -3314.99,2136.64 -3320.99,2138.25 -3326.99,2136.64 -3331.39,2132.25 -3332.99,2126.25 -3331.39,2120.25 -3326.99,2115.86 -3320.99,2114.25 -3314.99,2115.86 -3310.60,2120.25" customShape="1">
+    <junction id="457" type="priority" x="-3320.99" y="2126.25" incLanes="RWY18R.3_0 Route.274h_0 RWY36L.4_0" intLanes=":457_0_0 :457_1_0 :457_2_0 :457_3_0 :457_4_0 :457_5_0" shape="-3308.99,2126.25 -3310.60,2132.25 -3314.99,2136.64 -3320.99,2138.25 -3326.99,2136.64 -3331.39,2132.25 -3332.99,2126.25 -3331.39,2120.25 -3326.99,2115.86 -3320.99,2114.25 -3314.99,2115.86 -3310.60,2120.25" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -19716,16 +19807,16 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="467" type="priority" x="-1398.10" y="-1192.12" incLanes="RWY18C.10_0 -TW.173h_0 RWY36C.11_0 Route.284h_0" intLanes=":467_0_0 :467_1_0 :467_12_0 :467_3_0 :467_4_0 :467_5_0 :467_6_0 :467_7_0 :467_13_0 :467_9_0 :467_10_0 :467_11_0" shape="-1386.10,-1192.12 -1387.71,-1186.12 -1392.10,-1181.72 -1398.10,-1180.12 -1404.10,-1181.72 -1408.49,-1186.12 -1410.10,-1192.12 -1408.49,-1198.12 -1404.10,-1202.51 -1398.10,-1204.12 -1392.10,-1202.51 -1387.71,-1198.12" customShape="1">
+    <junction id="467" type="priority" x="-1398.10" y="-1192.12" incLanes="RWY18C.10_0 -TW.173h_0 RWY36C.11_0 Route.284h_0" intLanes=":467_0_0 :467_1_0 :467_2_0 :467_3_0 :467_4_0 :467_5_0 :467_6_0 :467_7_0 :467_8_0 :467_9_0 :467_10_0 :467_11_0" shape="-1386.10,-1192.12 -1387.71,-1186.12 -1392.10,-1181.72 -1398.10,-1180.12 -1404.10,-1181.72 -1408.49,-1186.12 -1410.10,-1192.12 -1408.49,-1198.12 -1404.10,-1202.51 -1398.10,-1204.12 -1392.10,-1202.51 -1387.71,-1198.12" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -19762,9 +19853,9 @@
         <request index="2" response="1001" foes="1001" cont="0"/>
         <request index="3" response="0000" foes="0110" cont="0"/>
     </junction>
-    <junction id="474" type="priority" x="-772.80" y="199.18" incLanes="RWY27.2_0 Route.159h_0 RWY09.1_0" intLanes=":474_0_0 :474_6_0 :474_2_0 :474_3_0 :474_4_0 :474_5_0" shape="-760.80,199.18 -762.41,205.18 -766.80,209.57 -772.80,211.18 -778.80,209.57 -783.19,205.18 -784.80,199.18 -783.19,193.18 -778.80,188.79 -772.80,187.18 -766.80,188.79 -762.41,193.18" customShape="1">
+    <junction id="474" type="priority" x="-772.80" y="199.18" incLanes="RWY27.2_0 Route.159h_0 RWY09.1_0" intLanes=":474_0_0 :474_1_0 :474_2_0 :474_3_0 :474_4_0 :474_5_0" shape="-760.80,199.18 -762.41,205.18 -766.80,209.57 -772.80,211.18 -778.80,209.57 -783.19,205.18 -784.80,199.18 -783.19,193.18 -778.80,188.79 -772.80,187.18 -766.80,188.79 -762.41,193.18" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -19813,22 +19904,22 @@
     <junction id="482" type="priority" x="726.02" y="218.89" incLanes="Route.141h_0 Route.127h_0 -Route.299h_0 Route.140_0" intLanes=":482_0_0 :482_1_0 :482_2_0 :482_3_0 :482_4_0 :482_12_0 :482_6_0 :482_7_0 :482_8_0 :482_9_0 :482_10_0 :482_13_0" shape="738.02,218.89 736.41,224.89 732.02,229.28 726.02,230.89 720.02,229.28 715.63,224.89 714.02,218.89 715.63,212.89 720.02,208.50 726.02,206.89 732.02,208.50 736.41,212.89" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
-    <junction id="484" type="priority" x="1472.07" y="125.61" incLanes="RWY18L.4_0 RWY36R.5_0 -Route.300h_0" intLanes=":484_0_0 :484_1_0 :484_2_0 :484_6_0 :484_4_0 :484_5_0" shape="1484.07,125.61 1482.46,131.61 1478.07,136.00 1472.07,137.61 1466.07,136.00 1461.67,131.61 1460.07,125.61 1461.67,119.61 1466.07,115.22 1472.07,113.61 1478.07,115.22 1482.46,119.61" customShape="1">
+    <junction id="484" type="priority" x="1472.07" y="125.61" incLanes="RWY18L.4_0 RWY36R.5_0 -Route.300h_0" intLanes=":484_0_0 :484_1_0 :484_2_0 :484_3_0 :484_4_0 :484_5_0" shape="1484.07,125.61 1482.46,131.61 1478.07,136.00 1472.07,137.61 1466.07,136.00 1461.67,131.61 1460.07,125.61 1461.67,119.61 1466.07,115.22 1472.07,113.61 1478.07,115.22 1482.46,119.61" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -19892,16 +19983,16 @@
     </junction>
     <junction id="5" type="dead_end" x="-751.82" y="-2054.79" incLanes="-S_Route.6_0" intLanes="" shape="-745.20,-2051.26 -758.44,-2058.32 -745.20,-2051.26 -758.44,-2058.32"/>
     <junction id="50" type="dead_end" x="130.51" y="-1309.31" incLanes="-S_Route.28_0" intLanes="" shape="133.81,-1316.05 127.21,-1302.57 133.81,-1316.05 127.21,-1302.57"/>
-    <junction id="500" type="priority" x="-261.86" y="-2139.90" incLanes="RWY24.3_0 Route.272h_0 RWY06.2_0 Route.307_0" intLanes=":500_0_0 :500_1_0 :500_12_0 :500_3_0 :500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_13_0 :500_9_0 :500_10_0 :500_11_0" shape="-249.86,-2139.90 -251.47,-2133.90 -255.86,-2129.51 -261.86,-2127.90 -267.86,-2129.51 -272.25,-2133.90 -273.86,-2139.90 -272.25,-2145.90 -267.86,-2150.29 -261.86,-2151.90 -255.86,-2150.29 -251.47,-2145.90" customShape="1">
+    <junction id="500" type="priority" x="-261.86" y="-2139.90" incLanes="RWY24.3_0 Route.272h_0 RWY06.2_0 Route.307_0" intLanes=":500_0_0 :500_1_0 :500_2_0 :500_3_0 :500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_8_0 :500_9_0 :500_10_0 :500_11_0" shape="-249.86,-2139.90 -251.47,-2133.90 -255.86,-2129.51 -261.86,-2127.90 -267.86,-2129.51 -272.25,-2133.90 -273.86,-2139.90 -272.25,-2145.90 -267.86,-2150.29 -261.86,-2151.90 -255.86,-2150.29 -251.47,-2145.90" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -19944,9 +20035,9 @@
         <request index="2" response="0000" foes="0010" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="511" type="priority" x="-236.71" y="-1528.15" incLanes="Route.181_0 Route.179_0" intLanes=":511_0_0 :511_1_0 :511_2_0 :511_3_0" shape="-232.97,-1528.15 -233.47,-1526.28 -234.84,-1524.91 -236.71,-1524.41 -238.58,-1524.91 -239.95,-1526.28 -240.45,-1528.15 -239.95,-1530.02 -238.58,-1531.38 -236.71,-1531.88 -234.84,-1531.38 -233.47,-1530.02" customShape="1">
+    <junction id="511" type="priority" x="-236.71" y="-1528.15" incLanes="Route.181_0 Route.179_0" intLanes=":511_0_0 :511_4_0 :511_2_0 :511_3_0" shape="-232.97,-1528.15 -233.47,-1526.28 -234.84,-1524.91 -236.71,-1524.41 -238.58,-1524.91 -239.95,-1526.28 -240.45,-1528.15 -239.95,-1530.02 -238.58,-1531.38 -236.71,-1531.88 -234.84,-1531.38 -233.47,-1530.02" customShape="1">
         <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="1"/>
         <request index="2" response="0000" foes="0010" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
@@ -20013,9 +20104,9 @@
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="531" type="priority" x="699.97" y="-430.21" incLanes="Route.250_0 -S_TW.121_0 S_Route.118_0" intLanes=":531_0_0 :531_1_0 :531_2_0 :531_3_0 :531_4_0 :531_5_0" shape="711.97,-430.21 710.36,-424.21 705.97,-419.81 699.97,-418.21 693.97,-419.81 689.58,-424.21 687.97,-430.21 689.58,-436.21 693.97,-440.60 699.97,-442.21 705.97,-440.60 710.36,-436.21" customShape="1">
+    <junction id="531" type="priority" x="699.97" y="-430.21" incLanes="Route.250_0 -S_TW.121_0 S_Route.118_0" intLanes=":531_0_0 :531_6_0 :531_2_0 :531_3_0 :531_4_0 :531_5_0" shape="711.97,-430.21 710.36,-424.21 705.97,-419.81 699.97,-418.21 693.97,-419.81 689.58,-424.21 687.97,-430.21 689.58,-436.21 693.97,-440.60 699.97,-442.21 705.97,-440.60 710.36,-436.21" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="0"/>
+        <request index="1" response="110000" foes="111000" cont="1"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -20057,22 +20148,22 @@
         <request index="4"  response="10000000001111" foes="10010001001111" cont="0"/>
         <request index="5"  response="01100001001110" foes="01110011001110" cont="0"/>
         <request index="6"  response="11000000010111" foes="11011000110111" cont="0"/>
-        <request index="7"  response="00100000100110" foes="00111000101110" cont="0"/>
+        <request index="7"  response="00100000100110" foes="00111000100110" cont="0"/>
         <request index="8"  response="00100000000100" foes="00100000000100" cont="0"/>
         <request index="9"  response="01100011001100" foes="01100011001100" cont="0"/>
-        <request index="10" response="11100011110011" foes="11100011111111" cont="0"/>
+        <request index="10" response="11100011110011" foes="11100011110011" cont="0"/>
         <request index="11" response="00000000000000" foes="00011110100110" cont="0"/>
         <request index="12" response="00000000000000" foes="00011001101110" cont="0"/>
         <request index="13" response="00000000000000" foes="00010001010001" cont="0"/>
     </junction>
     <junction id="54" type="dead_end" x="287.40" y="-1296.32" incLanes="-S_Route.32_0" intLanes="" shape="291.28,-1302.74 283.52,-1289.90 291.28,-1302.74 283.52,-1289.90"/>
-    <junction id="540" type="priority" x="1063.77" y="-704.62" incLanes="-TW.199_0 -TW.198_0 -S_TW.122_0 S_TW.4_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_3_0 :540_4_0 :540_5_0 :540_6_0 :540_7_0 :540_8_0 :540_9_0 :540_10_0 :540_11_0" shape="1069.73,-704.62 1068.93,-701.64 1066.75,-699.46 1063.77,-698.66 1060.79,-699.46 1058.61,-701.64 1057.81,-704.62 1058.61,-707.59 1060.79,-709.78 1063.77,-710.57 1066.75,-709.78 1068.93,-707.59" customShape="1">
+    <junction id="540" type="priority" x="1063.77" y="-704.62" incLanes="-TW.199_0 -TW.198_0 -S_TW.122_0 S_TW.4_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_3_0 :540_12_0 :540_13_0 :540_6_0 :540_7_0 :540_8_0 :540_9_0 :540_10_0 :540_11_0" shape="1069.73,-704.62 1068.93,-701.64 1066.75,-699.46 1063.77,-698.66 1060.79,-699.46 1058.61,-701.64 1057.81,-704.62 1058.61,-707.59 1060.79,-709.78 1063.77,-710.57 1066.75,-709.78 1068.93,-707.59" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000000000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000000000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="100000000110" foes="111110000110" cont="0"/>
+        <request index="4"  response="000000000111" foes="100110000111" cont="1"/>
+        <request index="5"  response="000000000110" foes="011110000110" cont="1"/>
         <request index="6"  response="000000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="000000111100" foes="110000111100" cont="0"/>
         <request index="8"  response="000000110011" foes="110000110011" cont="0"/>
@@ -20094,30 +20185,30 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="542" type="priority" x="991.02" y="-699.07" incLanes="TW.200_0 -S_TW.124_0 -TW.201_0 S_TW.6_0" intLanes=":542_0_0 :542_1_0 :542_2_0 :542_3_0 :542_4_0 :542_5_0 :542_6_0 :542_7_0 :542_8_0 :542_9_0 :542_10_0 :542_11_0" shape="996.97,-699.07 996.18,-696.09 993.99,-693.91 991.02,-693.11 988.04,-693.91 985.86,-696.09 985.06,-699.07 985.86,-702.05 988.04,-704.23 991.02,-705.03 993.99,-704.23 996.18,-702.05" customShape="1">
+    <junction id="542" type="priority" x="991.02" y="-699.07" incLanes="TW.200_0 -S_TW.124_0 -TW.201_0 S_TW.6_0" intLanes=":542_0_0 :542_1_0 :542_12_0 :542_3_0 :542_4_0 :542_5_0 :542_6_0 :542_7_0 :542_13_0 :542_9_0 :542_10_0 :542_11_0" shape="996.97,-699.07 996.18,-696.09 993.99,-693.91 991.02,-693.11 988.04,-693.91 985.86,-696.09 985.06,-699.07 985.86,-702.05 988.04,-704.23 991.02,-705.03 993.99,-704.23 996.18,-702.05" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="543" type="priority" x="955.78" y="-697.22" incLanes="TW.201_0 -S_TW.125_0 -TW.202_0 S_TW.7_0" intLanes=":543_0_0 :543_1_0 :543_2_0 :543_3_0 :543_4_0 :543_5_0 :543_6_0 :543_7_0 :543_8_0 :543_9_0 :543_10_0 :543_11_0" shape="961.73,-697.22 960.94,-694.24 958.76,-692.06 955.78,-691.26 952.80,-692.06 950.62,-694.24 949.82,-697.22 950.62,-700.20 952.80,-702.38 955.78,-703.18 958.76,-702.38 960.94,-700.20" customShape="1">
+    <junction id="543" type="priority" x="955.78" y="-697.22" incLanes="TW.201_0 -S_TW.125_0 -TW.202_0 S_TW.7_0" intLanes=":543_0_0 :543_1_0 :543_12_0 :543_3_0 :543_4_0 :543_5_0 :543_6_0 :543_7_0 :543_13_0 :543_9_0 :543_10_0 :543_11_0" shape="961.73,-697.22 960.94,-694.24 958.76,-692.06 955.78,-691.26 952.80,-692.06 950.62,-694.24 949.82,-697.22 950.62,-700.20 952.80,-702.38 955.78,-703.18 958.76,-702.38 960.94,-700.20" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
@@ -20233,44 +20324,44 @@
         <request index="5" response="0000110" foes="0011110" cont="0"/>
         <request index="6" response="0000001" foes="0010001" cont="1"/>
     </junction>
-    <junction id="565" type="priority" x="944.36" y="-456.13" incLanes="Route.241_0 -S_TW.128_0 Route.239_0 S_TW.11_0" intLanes=":565_0_0 :565_1_0 :565_2_0 :565_3_0 :565_4_0 :565_5_0 :565_6_0 :565_7_0 :565_8_0 :565_9_0 :565_10_0 :565_11_0" shape="950.32,-456.13 949.52,-453.15 947.34,-450.97 944.36,-450.17 941.38,-450.97 939.20,-453.15 938.41,-456.13 939.20,-459.11 941.38,-461.29 944.36,-462.09 947.34,-461.29 949.52,-459.11" customShape="1">
+    <junction id="565" type="priority" x="944.36" y="-456.13" incLanes="Route.241_0 -S_TW.128_0 Route.239_0 S_TW.11_0" intLanes=":565_0_0 :565_1_0 :565_12_0 :565_3_0 :565_4_0 :565_5_0 :565_6_0 :565_7_0 :565_13_0 :565_9_0 :565_10_0 :565_11_0" shape="950.32,-456.13 949.52,-453.15 947.34,-450.97 944.36,-450.17 941.38,-450.97 939.20,-453.15 938.41,-456.13 939.20,-459.11 941.38,-461.29 944.36,-462.09 947.34,-461.29 949.52,-459.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="566" type="priority" x="987.56" y="-457.98" incLanes="Route.243_0 -S_TW.129_0 Route.242_0 S_TW.12_0" intLanes=":566_0_0 :566_1_0 :566_2_0 :566_3_0 :566_4_0 :566_5_0 :566_6_0 :566_7_0 :566_8_0 :566_9_0 :566_10_0 :566_11_0" shape="989.83,-457.98 989.53,-456.84 988.69,-456.01 987.56,-455.70 986.42,-456.01 985.59,-456.84 985.28,-457.98 985.59,-459.11 986.42,-459.95 987.56,-460.25 988.69,-459.95 989.53,-459.11" customShape="1">
+    <junction id="566" type="priority" x="987.56" y="-457.98" incLanes="Route.243_0 -S_TW.129_0 Route.242_0 S_TW.12_0" intLanes=":566_0_0 :566_1_0 :566_12_0 :566_3_0 :566_4_0 :566_5_0 :566_6_0 :566_7_0 :566_13_0 :566_9_0 :566_10_0 :566_11_0" shape="989.83,-457.98 989.53,-456.84 988.69,-456.01 987.56,-455.70 986.42,-456.01 985.59,-456.84 985.28,-457.98 985.59,-459.11 986.42,-459.95 987.56,-460.25 988.69,-459.95 989.53,-459.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="567" type="priority" x="1037.57" y="-463.53" incLanes="Route.246_0 -S_TW.130_0 Route.244_0 S_TW.13_0" intLanes=":567_0_0 :567_1_0 :567_2_0 :567_3_0 :567_4_0 :567_5_0 :567_6_0 :567_7_0 :567_8_0 :567_9_0 :567_10_0 :567_11_0" shape="1040.40,-463.53 1040.02,-462.12 1038.99,-461.08 1037.57,-460.70 1036.16,-461.08 1035.12,-462.12 1034.75,-463.53 1035.12,-464.94 1036.16,-465.98 1037.57,-466.36 1038.99,-465.98 1040.02,-464.94" customShape="1">
+    <junction id="567" type="priority" x="1037.57" y="-463.53" incLanes="Route.246_0 -S_TW.130_0 Route.244_0 S_TW.13_0" intLanes=":567_0_0 :567_1_0 :567_2_0 :567_3_0 :567_4_0 :567_5_0 :567_6_0 :567_7_0 :567_12_0 :567_9_0 :567_10_0 :567_11_0" shape="1040.40,-463.53 1040.02,-462.12 1038.99,-461.08 1037.57,-460.70 1036.16,-461.08 1035.12,-462.12 1034.75,-463.53 1035.12,-464.94 1036.16,-465.98 1037.57,-466.36 1038.99,-465.98 1040.02,-464.94" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000010000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
+        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -20327,7 +20418,7 @@
         <request index="3"  response="0100001000010000" foes="0100001000010000" cont="0"/>
         <request index="4"  response="0100001000000000" foes="0100001000001000" cont="0"/>
         <request index="5"  response="0100011000000000" foes="1100011000000111" cont="0"/>
-        <request index="6"  response="0011011000000110" foes="0111111000000110" cont="0"/>
+        <request index="6"  response="0011011000000110" foes="0011111000000110" cont="0"/>
         <request index="7"  response="0010000100000100" foes="0010000100000100" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0010000010000100" cont="0"/>
         <request index="9"  response="0000000000000000" foes="0110000001111100" cont="0"/>
@@ -20363,7 +20454,7 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="001" cont="0"/>
     </junction>
-    <junction id="589" type="priority" x="90.71" y="-318.98" incLanes="S_TW.18_0 -S_TW.132_0 Route.257_0 Route.256_0" intLanes=":589_0_0 :589_1_0 :589_2_0 :589_3_0 :589_4_0 :589_5_0 :589_6_0 :589_7_0 :589_8_0 :589_9_0 :589_10_0 :589_11_0" shape="95.93,-318.98 95.23,-316.37 93.32,-314.46 90.71,-313.76 88.10,-314.46 86.18,-316.37 85.49,-318.98 86.18,-321.59 88.10,-323.50 90.71,-324.20 93.32,-323.50 95.23,-321.59" customShape="1">
+    <junction id="589" type="priority" x="90.71" y="-318.98" incLanes="S_TW.18_0 -S_TW.132_0 Route.257_0 Route.256_0" intLanes=":589_0_0 :589_1_0 :589_2_0 :589_3_0 :589_4_0 :589_5_0 :589_6_0 :589_7_0 :589_8_0 :589_9_0 :589_10_0 :589_12_0" shape="95.93,-318.98 95.23,-316.37 93.32,-314.46 90.71,-313.76 88.10,-314.46 86.18,-316.37 85.49,-318.98 86.18,-321.59 88.10,-323.50 90.71,-324.20 93.32,-323.50 95.23,-321.59" customShape="1">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100010000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011010000" foes="110011110000" cont="0"/>
@@ -20375,22 +20466,22 @@
         <request index="8"  response="000000000000" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000100000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000110000000" foes="000110011110" cont="0"/>
+        <request index="11" response="000110000000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="59" type="dead_end" x="357.88" y="-1164.65" incLanes="-S_Route.37_0" intLanes="" shape="354.12,-1158.16 361.64,-1171.14 354.12,-1158.16 361.64,-1171.14"/>
-    <junction id="590" type="priority" x="83.88" y="-202.15" incLanes="-S_TW.133_0 Route.255_0 S_TW.19_0 Route.253_0" intLanes=":590_0_0 :590_1_0 :590_2_0 :590_3_0 :590_4_0 :590_5_0 :590_6_0 :590_7_0 :590_8_0 :590_9_0 :590_10_0 :590_11_0" shape="89.08,-202.15 88.38,-199.55 86.48,-197.65 83.88,-196.95 81.29,-197.65 79.39,-199.55 78.69,-202.15 79.39,-204.74 81.29,-206.64 83.88,-207.34 86.48,-206.64 88.38,-204.74" customShape="1">
+    <junction id="590" type="priority" x="83.88" y="-202.15" incLanes="-S_TW.133_0 Route.255_0 S_TW.19_0 Route.253_0" intLanes=":590_0_0 :590_1_0 :590_2_0 :590_3_0 :590_4_0 :590_12_0 :590_6_0 :590_7_0 :590_8_0 :590_9_0 :590_10_0 :590_13_0" shape="89.08,-202.15 88.38,-199.55 86.48,-197.65 83.88,-196.95 81.29,-197.65 79.39,-199.55 78.69,-202.15 79.39,-204.74 81.29,-206.64 83.88,-207.34 86.48,-206.64 88.38,-204.74" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="0"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="0"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="591" type="priority" x="104.35" y="-341.24" incLanes="S_TW.106_0" intLanes=":591_0_0" shape="100.77,-347.83 107.93,-334.65 100.77,-347.83 107.93,-334.65">
         <request index="0" response="0" foes="0" cont="0"/>
@@ -20444,7 +20535,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="599" type="priority" x="-271.90" y="-459.92" incLanes="TW.208_0 S_TW.23_0 -TW.209_0 -S_TW.136_0" intLanes=":599_0_0 :599_1_0 :599_12_0 :599_3_0 :599_4_0 :599_5_0 :599_6_0 :599_7_0 :599_8_0 :599_9_0 :599_10_0 :599_11_0" shape="-259.90,-459.92 -261.50,-453.92 -265.90,-449.53 -271.90,-447.92 -277.90,-449.53 -282.29,-453.92 -283.90,-459.92 -282.29,-465.92 -277.90,-470.31 -271.90,-471.92 -265.90,-470.31 -261.50,-465.92" customShape="1">
+    <junction id="599" type="priority" x="-271.90" y="-459.92" incLanes="TW.208_0 S_TW.23_0 -TW.209_0 -S_TW.136_0" intLanes=":599_0_0 :599_1_0 :599_12_0 :599_3_0 :599_4_0 :599_5_0 :599_6_0 :599_7_0 :599_13_0 :599_9_0 :599_10_0 :599_11_0" shape="-259.90,-459.92 -261.50,-453.92 -265.90,-449.53 -271.90,-447.92 -277.90,-449.53 -282.29,-453.92 -283.90,-459.92 -282.29,-465.92 -277.90,-470.31 -271.90,-471.92 -265.90,-470.31 -261.50,-465.92" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -20453,14 +20544,14 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="6" type="dead_end" x="-684.73" y="-2014.00" incLanes="-S_Route.7_0" intLanes="" shape="-678.12,-2010.46 -691.34,-2017.54 -678.12,-2010.46 -691.34,-2017.54"/>
     <junction id="60" type="dead_end" x="334.00" y="-1123.85" incLanes="-S_Route.38_0" intLanes="" shape="329.96,-1117.53 338.04,-1130.17 329.96,-1117.53 338.04,-1130.17"/>
-    <junction id="600" type="priority" x="-308.27" y="-482.17" incLanes="TW.209_0 S_TW.24_0 -TW.210_0 -S_TW.137_0" intLanes=":600_0_0 :600_1_0 :600_12_0 :600_3_0 :600_4_0 :600_5_0 :600_6_0 :600_7_0 :600_8_0 :600_9_0 :600_10_0 :600_11_0" shape="-296.27,-482.17 -297.88,-476.17 -302.27,-471.78 -308.27,-470.17 -314.27,-471.78 -318.66,-476.17 -320.27,-482.17 -318.66,-488.17 -314.27,-492.57 -308.27,-494.17 -302.27,-492.57 -297.88,-488.17" customShape="1">
+    <junction id="600" type="priority" x="-308.27" y="-482.17" incLanes="TW.209_0 S_TW.24_0 -TW.210_0 -S_TW.137_0" intLanes=":600_0_0 :600_1_0 :600_12_0 :600_3_0 :600_4_0 :600_5_0 :600_6_0 :600_7_0 :600_13_0 :600_9_0 :600_10_0 :600_11_0" shape="-296.27,-482.17 -297.88,-476.17 -302.27,-471.78 -308.27,-470.17 -314.27,-471.78 -318.66,-476.17 -320.27,-482.17 -318.66,-488.17 -314.27,-492.57 -308.27,-494.17 -302.27,-492.57 -297.88,-488.17" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -20469,7 +20560,7 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -20507,7 +20598,7 @@
     <junction id="611" type="priority" x="-1018.82" y="-1042.15" incLanes="TW.35_0 TW.34_0 TW.33_0 TW.176_0" intLanes=":611_0_0 :611_1_0 :611_12_0 :611_3_0 :611_4_0 :611_5_0 :611_6_0 :611_7_0 :611_13_0 :611_9_0 :611_10_0 :611_11_0" shape="-1006.82,-1042.15 -1008.43,-1036.15 -1012.82,-1031.76 -1018.82,-1030.15 -1024.82,-1031.76 -1029.22,-1036.15 -1030.82,-1042.15 -1029.22,-1048.15 -1024.82,-1052.55 -1018.82,-1054.15 -1012.82,-1052.55 -1008.43,-1048.15" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="111110000110" cont="0"/>
@@ -20571,16 +20662,16 @@
     <junction id="632" type="priority" x="473.92" y="-1949.11" incLanes="S_TW.110_0" intLanes=":632_0_0" shape="477.96,-1955.43 469.88,-1942.79 477.96,-1955.43 469.88,-1942.79">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="639" type="priority" x="2204.68" y="-1069.11" incLanes="RWY22.3_0 TW.166h_0 RWY04.2_0 -TW.211h_0" intLanes=":639_0_0 :639_1_0 :639_12_0 :639_3_0 :639_4_0 :639_5_0 :639_6_0 :639_7_0 :639_13_0 :639_9_0 :639_10_0 :639_11_0" shape="2216.68,-1069.11 2215.07,-1063.11 2210.68,-1058.71 2204.68,-1057.11 2198.68,-1058.71 2194.29,-1063.11 2192.68,-1069.11 2194.29,-1075.11 2198.68,-1079.50 2204.68,-1081.11 2210.68,-1079.50 2215.07,-1075.11" customShape="1">
+    <junction id="639" type="priority" x="2204.68" y="-1069.11" incLanes="RWY22.3_0 TW.166h_0 RWY04.2_0 -TW.211h_0" intLanes=":639_0_0 :639_1_0 :639_2_0 :639_3_0 :639_4_0 :639_5_0 :639_6_0 :639_7_0 :639_8_0 :639_9_0 :639_10_0 :639_11_0" shape="2216.68,-1069.11 2215.07,-1063.11 2210.68,-1058.71 2204.68,-1057.11 2198.68,-1058.71 2194.29,-1063.11 2192.68,-1069.11 2194.29,-1075.11 2198.68,-1079.50 2204.68,-1081.11 2210.68,-1079.50 2215.07,-1075.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -20618,16 +20709,16 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="647" type="priority" x="1450.36" y="-267.68" incLanes="RWY18L.7_0 -TW.218h_0 RWY36R.8_0 -TW.217h_0" intLanes=":647_0_0 :647_1_0 :647_12_0 :647_3_0 :647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_13_0 :647_9_0 :647_10_0 :647_11_0" shape="1462.36,-267.68 1460.76,-261.68 1456.36,-257.28 1450.36,-255.68 1444.36,-257.28 1439.97,-261.68 1438.36,-267.68 1439.97,-273.68 1444.36,-278.07 1450.36,-279.68 1456.36,-278.07 1460.76,-273.68" customShape="1">
+    <junction id="647" type="priority" x="1450.36" y="-267.68" incLanes="RWY18L.7_0 -TW.218h_0 RWY36R.8_0 -TW.217h_0" intLanes=":647_0_0 :647_1_0 :647_2_0 :647_3_0 :647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_8_0 :647_9_0 :647_10_0 :647_11_0" shape="1462.36,-267.68 1460.76,-261.68 1456.36,-257.28 1450.36,-255.68 1444.36,-257.28 1439.97,-261.68 1438.36,-267.68 1439.97,-273.68 1444.36,-278.07 1450.36,-279.68 1456.36,-278.07 1460.76,-273.68" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -20776,11 +20867,11 @@
         <request index="1" response="000000000" foes="111011000" cont="0"/>
         <request index="2" response="000100000" foes="100100000" cont="0"/>
         <request index="3" response="001100011" foes="101100011" cont="0"/>
-        <request index="4" response="011100010" foes="111100010" cont="0"/>
+        <request index="4" response="011100010" foes="011100010" cont="0"/>
         <request index="5" response="000000000" foes="100011100" cont="0"/>
         <request index="6" response="000000011" foes="100011011" cont="1"/>
         <request index="7" response="000000010" foes="000010010" cont="0"/>
-        <request index="8" response="001111110" foes="001111110" cont="0"/>
+        <request index="8" response="001101110" foes="001101110" cont="0"/>
     </junction>
     <junction id="671" type="priority" x="3048.40" y="-492.37" incLanes="TW.229_0 -TW.237_0 TW.144_0" intLanes=":671_0_0 :671_1_0 :671_2_0 :671_3_0 :671_4_0 :671_6_0" shape="3060.40,-492.37 3058.79,-486.37 3054.40,-481.98 3048.40,-480.37 3042.40,-481.98 3038.01,-486.37 3036.40,-492.37 3038.01,-498.37 3042.40,-502.76 3048.40,-504.37 3054.40,-502.76 3058.79,-498.37" customShape="1">
         <request index="0" response="001000" foes="001000" cont="0"/>
@@ -20940,30 +21031,30 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="716" type="priority" x="901.17" y="-454.28" incLanes="Route.240_0 -S_TW.139_0 Route.237_0 S_TW.33_0" intLanes=":716_0_0 :716_1_0 :716_2_0 :716_3_0 :716_4_0 :716_5_0 :716_6_0 :716_7_0 :716_8_0 :716_9_0 :716_10_0 :716_11_0" shape="906.62,-454.28 905.89,-451.56 903.90,-449.56 901.17,-448.83 898.44,-449.56 896.44,-451.56 895.71,-454.28 896.44,-457.01 898.44,-459.01 901.17,-459.74 903.90,-459.01 905.89,-457.01" customShape="1">
+    <junction id="716" type="priority" x="901.17" y="-454.28" incLanes="Route.240_0 -S_TW.139_0 Route.237_0 S_TW.33_0" intLanes=":716_0_0 :716_1_0 :716_12_0 :716_3_0 :716_4_0 :716_5_0 :716_6_0 :716_7_0 :716_13_0 :716_9_0 :716_10_0 :716_11_0" shape="906.62,-454.28 905.89,-451.56 903.90,-449.56 901.17,-448.83 898.44,-449.56 896.44,-451.56 895.71,-454.28 896.44,-457.01 898.44,-459.01 901.17,-459.74 903.90,-459.01 905.89,-457.01" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
-        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
-    </junction>
-    <junction id="717" type="priority" x="859.11" y="-450.58" incLanes="Route.238_0 -S_TW.140_0 Route.236_0 S_TW.10_0" intLanes=":717_0_0 :717_1_0 :717_12_0 :717_3_0 :717_4_0 :717_5_0 :717_6_0 :717_7_0 :717_8_0 :717_9_0 :717_10_0 :717_11_0" shape="865.20,-450.58 864.39,-447.54 862.16,-445.30 859.11,-444.49 856.06,-445.30 853.83,-447.54 853.02,-450.58 853.83,-453.63 856.06,-455.86 859.11,-456.68 862.16,-455.86 864.39,-453.63" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="10" response="000111000110" foes="000111100110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
+    </junction>
+    <junction id="717" type="priority" x="859.11" y="-450.58" incLanes="Route.238_0 -S_TW.140_0 Route.236_0 S_TW.10_0" intLanes=":717_0_0 :717_1_0 :717_12_0 :717_3_0 :717_4_0 :717_5_0 :717_6_0 :717_7_0 :717_13_0 :717_9_0 :717_10_0 :717_11_0" shape="865.20,-450.58 864.39,-447.54 862.16,-445.30 859.11,-444.49 856.06,-445.30 853.83,-447.54 853.02,-450.58 853.83,-453.63 856.06,-455.86 859.11,-456.68 862.16,-455.86 864.39,-453.63" customShape="1">
+        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
+        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
+        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
+        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -20983,16 +21074,16 @@
     <junction id="731" type="priority" x="-387.96" y="-1937.99" incLanes="TW.115_0 TW.118_0 TW.191h_0 TW.152_0" intLanes=":731_0_0 :731_1_0 :731_2_0 :731_3_0 :731_4_0 :731_12_0 :731_6_0 :731_7_0 :731_8_0 :731_9_0 :731_10_0 :731_13_0" shape="-375.96,-1937.99 -377.56,-1931.99 -381.96,-1927.60 -387.96,-1925.99 -393.96,-1927.60 -398.35,-1931.99 -399.96,-1937.99 -398.35,-1943.99 -393.96,-1948.38 -387.96,-1949.99 -381.96,-1948.38 -377.56,-1943.99" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
         <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
     <junction id="733" type="priority" x="-1456.01" y="630.76" incLanes="-TW.247h_0 -Route.316_0" intLanes=":733_0_0 :733_1_0" shape="-1444.01,630.76 -1445.62,636.76 -1450.01,641.16 -1456.01,642.76 -1462.01,641.16 -1466.40,636.76 -1468.01,630.76 -1466.40,624.76 -1462.01,620.37 -1456.01,618.76 -1450.01,620.37 -1445.62,624.76" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -21097,9 +21188,9 @@
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
-    <junction id="783" type="priority" x="-1243.92" y="1548.24" incLanes="RWY18C.2_0 TW.264h_0 RWY36C.3_0" intLanes=":783_0_0 :783_6_0 :783_2_0 :783_3_0 :783_4_0 :783_5_0" shape="-1231.92,1548.24 -1233.53,1554.24 -1237.92,1558.63 -1243.92,1560.24 -1249.92,1558.63 -1254.31,1554.24 -1255.92,1548.24 -1254.31,1542.24 -1249.92,1537.85 -1243.92,1536.24 -1237.92,1537.85 -1233.53,1542.24" customShape="1">
+    <junction id="783" type="priority" x="-1243.92" y="1548.24" incLanes="RWY18C.2_0 TW.264h_0 RWY36C.3_0" intLanes=":783_0_0 :783_1_0 :783_2_0 :783_3_0 :783_4_0 :783_5_0" shape="-1231.92,1548.24 -1233.53,1554.24 -1237.92,1558.63 -1243.92,1560.24 -1249.92,1558.63 -1254.31,1554.24 -1255.92,1548.24 -1254.31,1542.24 -1249.92,1537.85 -1243.92,1536.24 -1237.92,1537.85 -1233.53,1542.24" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -21208,13 +21299,13 @@
         <request index="4" response="000000" foes="000010" cont="0"/>
         <request index="5" response="000000" foes="001110" cont="0"/>
     </junction>
-    <junction id="805" type="priority" x="-381.02" y="-528.53" incLanes="TW.165_0 -TW.278_0 S_TW.35_0 TW.277_0 -S_TW.142_0" intLanes=":805_0_0 :805_1_0 :805_2_0 :805_3_0 :805_4_0 :805_18_0 :805_6_0 :805_7_0 :805_8_0 :805_9_0 :805_10_0 :805_11_0 :805_19_0 :805_13_0 :805_14_0 :805_15_0 :805_16_0 :805_17_0" shape="-369.02,-528.53 -370.63,-522.53 -375.02,-518.14 -381.02,-516.53 -387.02,-518.14 -391.42,-522.53 -393.02,-528.53 -391.42,-534.53 -387.02,-538.93 -381.02,-540.53 -375.02,-538.93 -370.63,-534.53" customShape="1">
+    <junction id="805" type="priority" x="-381.02" y="-528.53" incLanes="TW.165_0 -TW.278_0 S_TW.35_0 TW.277_0 -S_TW.142_0" intLanes=":805_0_0 :805_1_0 :805_2_0 :805_3_0 :805_4_0 :805_18_0 :805_6_0 :805_7_0 :805_8_0 :805_9_0 :805_10_0 :805_11_0 :805_19_0 :805_20_0 :805_14_0 :805_15_0 :805_16_0 :805_17_0" shape="-369.02,-528.53 -370.63,-522.53 -375.02,-518.14 -381.02,-516.53 -387.02,-518.14 -391.42,-522.53 -393.02,-528.53 -391.42,-534.53 -387.02,-538.93 -381.02,-540.53 -375.02,-538.93 -370.63,-534.53" customShape="1">
         <request index="0"  response="000010000000001000" foes="000010000100001000" cont="0"/>
         <request index="1"  response="010010000000011000" foes="111110001100011000" cont="0"/>
-        <request index="2"  response="111001110000111000" foes="111001111100111000" cont="0"/>
+        <request index="2"  response="111011110000111000" foes="111011111100111000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100011000110000111" cont="0"/>
         <request index="4"  response="000000000000000000" foes="011111001110000110" cont="0"/>
-        <request index="5"  response="000001110000000000" foes="111001111110000100" cont="1"/>
+        <request index="5"  response="000010110000000000" foes="011010111110000100" cont="1"/>
         <request index="6"  response="010000100000000000" foes="010000100000000000" cont="0"/>
         <request index="7"  response="010001100000111000" foes="110001100000111000" cont="0"/>
         <request index="8"  response="010011100000111111" foes="110011100000111111" cont="0"/>
@@ -21222,13 +21313,13 @@
         <request index="10" response="000000000000000000" foes="001000000000100100" cont="0"/>
         <request index="11" response="000000000000000000" foes="011000001111100100" cont="0"/>
         <request index="12" response="000000000000011000" foes="111000001110111100" cont="1"/>
-        <request index="13" response="000000000000011000" foes="111000001100011011" cont="0"/>
+        <request index="13" response="000000000000011000" foes="111000001100111111" cont="1"/>
         <request index="14" response="000000000000010010" foes="000000001000010010" cont="0"/>
         <request index="15" response="000011110000110010" foes="000011111000110110" cont="0"/>
         <request index="16" response="000011100000110000" foes="000011100111110110" cont="0"/>
         <request index="17" response="000011001110101010" foes="000011001110101110" cont="0"/>
     </junction>
-    <junction id="806" type="priority" x="-344.65" y="-504.43" incLanes="TW.210_0 S_TW.36_0 TW.278_0 -S_TW.143_0" intLanes=":806_0_0 :806_1_0 :806_12_0 :806_3_0 :806_4_0 :806_5_0 :806_6_0 :806_7_0 :806_8_0 :806_9_0 :806_10_0 :806_11_0" shape="-332.65,-504.43 -334.26,-498.43 -338.65,-494.03 -344.65,-492.43 -350.65,-494.03 -355.04,-498.43 -356.65,-504.43 -355.04,-510.43 -350.65,-514.82 -344.65,-516.43 -338.65,-514.82 -334.26,-510.43" customShape="1">
+    <junction id="806" type="priority" x="-344.65" y="-504.43" incLanes="TW.210_0 S_TW.36_0 TW.278_0 -S_TW.143_0" intLanes=":806_0_0 :806_1_0 :806_12_0 :806_3_0 :806_4_0 :806_5_0 :806_6_0 :806_7_0 :806_13_0 :806_9_0 :806_10_0 :806_11_0" shape="-332.65,-504.43 -334.26,-498.43 -338.65,-494.03 -344.65,-492.43 -350.65,-494.03 -355.04,-498.43 -356.65,-504.43 -355.04,-510.43 -350.65,-514.82 -344.65,-516.43 -338.65,-514.82 -334.26,-510.43" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -21237,7 +21328,7 @@
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110000110" foes="000110011110" cont="0"/>
@@ -21262,16 +21353,16 @@
     </junction>
     <junction id="813" type="priority" x="-1140.24" y="-92.60" incLanes="Route.290_0 TW.179_0 -TW.280_0 -TW.279_0 TW.175h_0" intLanes=":813_0_0 :813_13_0 :813_2_0 :813_3_0 :813_4_0 :813_5_0 :813_6_0 :813_7_0 :813_8_0 :813_9_0 :813_14_0 :813_11_0 :813_12_0" shape="-1128.24,-92.60 -1129.85,-86.60 -1134.24,-82.20 -1140.24,-80.60 -1146.24,-82.20 -1150.64,-86.60 -1152.24,-92.60 -1150.64,-98.60 -1146.24,-102.99 -1140.24,-104.60 -1134.24,-102.99 -1129.85,-98.60" customShape="1">
         <request index="0"  response="0000000000000" foes="1110011001100" cont="0"/>
-        <request index="1"  response="0001100000000" foes="1011111011100" cont="1"/>
+        <request index="1"  response="0001100000000" foes="1001111011100" cont="1"/>
         <request index="2"  response="0011000000011" foes="0011001100011" cont="0"/>
         <request index="3"  response="0111000000011" foes="1111011100011" cont="0"/>
-        <request index="4"  response="1000100000010" foes="1010111100010" cont="0"/>
+        <request index="4"  response="1000100000010" foes="1000111100010" cont="0"/>
         <request index="5"  response="0001000011100" foes="0001000011100" cont="0"/>
         <request index="6"  response="0011000011111" foes="0011000011111" cont="0"/>
         <request index="7"  response="1111000011011" foes="1111000011011" cont="0"/>
         <request index="8"  response="0000000000000" foes="1000000010010" cont="0"/>
         <request index="9"  response="0000000000000" foes="1000011101110" cont="0"/>
-        <request index="10" response="0000000010011" foes="1000011011111" cont="1"/>
+        <request index="10" response="0000000000011" foes="1000011001111" cont="1"/>
         <request index="11" response="0000000000001" foes="0000010001001" cont="0"/>
         <request index="12" response="0011100001011" foes="0011110011011" cont="0"/>
     </junction>
@@ -21280,7 +21371,7 @@
         <request index="1"  response="11100011000" foes="11110011000" cont="0"/>
         <request index="2"  response="01000000000" foes="11001100000" cont="0"/>
         <request index="3"  response="00000000000" foes="11011100011" cont="0"/>
-        <request index="4"  response="10100000000" foes="10111100010" cont="1"/>
+        <request index="4"  response="00100000000" foes="00111100010" cont="1"/>
         <request index="5"  response="01000011100" foes="01000011100" cont="0"/>
         <request index="6"  response="11000011100" foes="11000011100" cont="0"/>
         <request index="7"  response="11000011011" foes="11000011011" cont="0"/>
@@ -21406,7 +21497,7 @@
     <junction id="849" type="priority" x="-1107.14" y="556.49" incLanes="TW.292_0 Route.39_0 Route.291_0 TW.291_0" intLanes=":849_0_0 :849_1_0 :849_12_0 :849_3_0 :849_4_0 :849_5_0 :849_6_0 :849_7_0 :849_13_0 :849_9_0 :849_10_0 :849_11_0" shape="-1095.14,556.49 -1096.74,562.49 -1101.14,566.88 -1107.14,568.49 -1113.14,566.88 -1117.53,562.49 -1119.14,556.49 -1117.53,550.49 -1113.14,546.10 -1107.14,544.49 -1101.14,546.10 -1096.74,550.49" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
@@ -21460,14 +21551,14 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="869" type="priority" x="-1149.55" y="-995.76" incLanes="-TW.300_0 TW.104_0 TW.102_0" intLanes=":869_0_0 :869_1_0 :869_7_0 :869_3_0 :869_4_0 :869_5_0 :869_8_0" shape="-1137.55,-995.76 -1139.16,-989.76 -1143.55,-985.37 -1149.55,-983.76 -1155.55,-985.37 -1159.94,-989.76 -1161.55,-995.76 -1159.94,-1001.76 -1155.55,-1006.15 -1149.55,-1007.76 -1143.55,-1006.15 -1139.16,-1001.76" customShape="1">
+    <junction id="869" type="priority" x="-1149.55" y="-995.76" incLanes="-TW.300_0 TW.104_0 TW.102_0" intLanes=":869_0_0 :869_1_0 :869_2_0 :869_3_0 :869_4_0 :869_5_0 :869_7_0" shape="-1137.55,-995.76 -1139.16,-989.76 -1143.55,-985.37 -1149.55,-983.76 -1155.55,-985.37 -1159.94,-989.76 -1161.55,-995.76 -1159.94,-1001.76 -1155.55,-1006.15 -1149.55,-1007.76 -1143.55,-1006.15 -1139.16,-1001.76" customShape="1">
         <request index="0" response="0000000" foes="1010000" cont="0"/>
         <request index="1" response="0000000" foes="1010000" cont="0"/>
-        <request index="2" response="1100000" foes="1110000" cont="1"/>
+        <request index="2" response="0100000" foes="0110000" cont="0"/>
         <request index="3" response="0100000" foes="0100000" cont="0"/>
         <request index="4" response="1100111" foes="1100111" cont="0"/>
         <request index="5" response="0000000" foes="0011100" cont="0"/>
-        <request index="6" response="0000011" foes="0010111" cont="1"/>
+        <request index="6" response="0000011" foes="0010011" cont="1"/>
     </junction>
     <junction id="87" type="dead_end" x="951.24" y="-771.40" incLanes="-S_Route.62_0" intLanes="" shape="943.74,-771.16 958.74,-771.64 943.74,-771.16 958.74,-771.64"/>
     <junction id="870" type="priority" x="-1196.17" y="-1029.13" incLanes="Route.51_0 Route.57_0 TW.105_0" intLanes=":870_0_0 :870_1_0 :870_2_0 :870_6_0 :870_4_0 :870_5_0" shape="-1184.17,-1029.13 -1185.77,-1023.13 -1190.17,-1018.74 -1196.17,-1017.13 -1202.17,-1018.74 -1206.56,-1023.13 -1208.17,-1029.13 -1206.56,-1035.13 -1202.17,-1039.52 -1196.17,-1041.13 -1190.17,-1039.52 -1185.77,-1035.13" customShape="1">
@@ -21484,11 +21575,11 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="872" type="priority" x="-1084.76" y="-1027.30" incLanes="Route.285_0 TW.300_0" intLanes=":872_0_0 :872_1_0 :872_2_0 :872_3_0" shape="-1074.09,-1027.30 -1075.52,-1021.97 -1079.42,-1018.07 -1084.76,-1016.64 -1090.09,-1018.07 -1093.99,-1021.97 -1095.42,-1027.30 -1093.99,-1032.63 -1090.09,-1036.54 -1084.76,-1037.97 -1079.42,-1036.54 -1075.52,-1032.63" customShape="1">
+    <junction id="872" type="priority" x="-1084.76" y="-1027.30" incLanes="Route.285_0 TW.300_0" intLanes=":872_0_0 :872_1_0 :872_2_0 :872_4_0" shape="-1074.09,-1027.30 -1075.52,-1021.97 -1079.42,-1018.07 -1084.76,-1016.64 -1090.09,-1018.07 -1093.99,-1021.97 -1095.42,-1027.30 -1093.99,-1032.63 -1090.09,-1036.54 -1084.76,-1037.97 -1079.42,-1036.54 -1075.52,-1032.63" customShape="1">
         <request index="0" response="0000" foes="1000" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
-        <request index="3" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="1"/>
     </junction>
     <junction id="875" type="priority" x="-1093.83" y="-949.41" incLanes="TW.178_0 TW.301_0" intLanes=":875_0_0 :875_1_0" shape="-1081.83,-949.41 -1083.44,-943.41 -1087.83,-939.02 -1093.83,-937.41 -1099.83,-939.02 -1104.23,-943.41 -1105.83,-949.41 -1104.23,-955.41 -1099.83,-959.80 -1093.83,-961.41 -1087.83,-959.80 -1083.44,-955.41" customShape="1">
         <request index="0" response="00" foes="10" cont="0"/>
@@ -21514,20 +21605,20 @@
     <junction id="884" type="priority" x="-1651.03" y="-1425.88" incLanes="-TW.304_0 -TW.303_0 Route.66_0 TW.302_0 Route.68_0" intLanes=":884_0_0 :884_1_0 :884_16_0 :884_3_0 :884_4_0 :884_5_0 :884_6_0 :884_7_0 :884_8_0 :884_9_0 :884_10_0 :884_17_0 :884_12_0 :884_13_0 :884_14_0 :884_15_0" shape="-1639.03,-1425.88 -1640.63,-1419.88 -1645.03,-1415.48 -1651.03,-1413.88 -1657.03,-1415.48 -1661.42,-1419.88 -1663.03,-1425.88 -1661.42,-1431.88 -1657.03,-1436.27 -1651.03,-1437.88 -1645.03,-1436.27 -1640.63,-1431.88" customShape="1">
         <request index="0"  response="0000000000000000" foes="0000100001001000" cont="0"/>
         <request index="1"  response="0000000000000000" foes="1111100011011000" cont="0"/>
-        <request index="2"  response="0000011100000000" foes="1110011111011000" cont="1"/>
+        <request index="2"  response="0000111100000000" foes="1110111111011000" cont="1"/>
         <request index="3"  response="0000110001000111" foes="1000110001100111" cont="0"/>
         <request index="4"  response="0010110000000110" foes="0111110011100110" cont="0"/>
         <request index="5"  response="0000011000011000" foes="1100011000011000" cont="0"/>
         <request index="6"  response="0000111000010111" foes="1100111000011111" cont="0"/>
-        <request index="7"  response="1111111000010110" foes="1111111000010110" cont="0"/>
+        <request index="7"  response="0011111000010110" foes="0011111000010110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0010000000000100" cont="0"/>
         <request index="9"  response="0000000000000000" foes="0110000011100100" cont="0"/>
         <request index="10" response="0000000000000000" foes="1110000011111100" cont="0"/>
-        <request index="11" response="0000000000000011" foes="1110000011011011" cont="1"/>
+        <request index="11" response="0000000000000011" foes="1110000011011111" cont="1"/>
         <request index="12" response="0000000000010010" foes="0000000010010010" cont="0"/>
         <request index="13" response="0000111100000110" foes="0000111110010110" cont="0"/>
-        <request index="14" response="0000111001110110" foes="0000111011110110" cont="0"/>
-        <request index="15" response="0000110001101110" foes="0000110011101110" cont="0"/>
+        <request index="14" response="0000111001110110" foes="0000111001110110" cont="0"/>
+        <request index="15" response="0000110001101110" foes="0000110001101110" cont="0"/>
     </junction>
     <junction id="885" type="priority" x="-1546.43" y="-1431.47" incLanes="Route.321h_0 Route.65_0 TW.303_0 -TW.305_0" intLanes=":885_0_0 :885_1_0 :885_2_0 :885_3_0 :885_4_0 :885_5_0 :885_6_0 :885_7_0" shape="-1534.43,-1431.47 -1536.04,-1425.47 -1540.43,-1421.08 -1546.43,-1419.47 -1552.43,-1421.08 -1556.82,-1425.47 -1558.43,-1431.47 -1556.82,-1437.47 -1552.43,-1441.87 -1546.43,-1443.47 -1540.43,-1441.87 -1536.04,-1437.47" customShape="1">
         <request index="0" response="00000000" foes="00010000" cont="0"/>
@@ -21550,16 +21641,16 @@
     <junction id="893" type="priority" x="-1632.75" y="-1179.23" incLanes="TW.172_0 Route.283_0 -TW.306_0 Route.279_0" intLanes=":893_0_0 :893_1_0 :893_2_0 :893_3_0 :893_4_0 :893_12_0 :893_6_0 :893_7_0 :893_8_0 :893_9_0 :893_10_0 :893_13_0" shape="-1620.75,-1179.23 -1622.36,-1173.23 -1626.75,-1168.83 -1632.75,-1167.23 -1638.75,-1168.83 -1643.15,-1173.23 -1644.75,-1179.23 -1643.15,-1185.23 -1638.75,-1189.62 -1632.75,-1191.23 -1626.75,-1189.62 -1622.36,-1185.23" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
+        <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="111110000110" cont="1"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
+        <request index="8"  response="110000110111" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000111000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="894" type="priority" x="-1697.57" y="-1218.15" incLanes="Route.280_0 TW.306_0 Route.69_0" intLanes=":894_0_0 :894_6_0 :894_2_0 :894_3_0 :894_4_0 :894_5_0" shape="-1685.57,-1218.15 -1687.18,-1212.15 -1691.57,-1207.76 -1697.57,-1206.15 -1703.57,-1207.76 -1707.96,-1212.15 -1709.57,-1218.15 -1707.96,-1224.15 -1703.57,-1228.54 -1697.57,-1230.15 -1691.57,-1228.54 -1687.18,-1224.15" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -21584,17 +21675,17 @@
         <request index="1" response="000" foes="001" cont="0"/>
         <request index="2" response="000" foes="001" cont="0"/>
     </junction>
-    <junction id="898" type="priority" x="1063.65" y="-131.56" incLanes="-Route.323_0 TW.308_0" intLanes=":898_0_0 :898_1_0 :898_4_0 :898_3_0" shape="1075.65,-131.56 1074.04,-125.56 1069.65,-121.17 1063.65,-119.56 1057.65,-121.17 1053.25,-125.56 1051.65,-131.56 1053.25,-137.56 1057.65,-141.95 1063.65,-143.56 1069.65,-141.95 1074.04,-137.56" customShape="1">
-        <request index="0" response="0000" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="1"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
-    </junction>
-    <junction id="899" type="priority" x="1020.45" y="-94.48" incLanes="Route.293_0 TW.307_0" intLanes=":899_0_0 :899_1_0 :899_4_0 :899_5_0" shape="1032.45,-94.48 1030.84,-88.48 1026.45,-84.08 1020.45,-82.48 1014.45,-84.08 1010.05,-88.48 1008.45,-94.48 1010.05,-100.48 1014.45,-104.87 1020.45,-106.48 1026.45,-104.87 1030.84,-100.48" customShape="1">
+    <junction id="898" type="priority" x="1063.65" y="-131.56" incLanes="-Route.323_0 TW.308_0" intLanes=":898_0_0 :898_1_0 :898_4_0 :898_5_0" shape="1075.65,-131.56 1074.04,-125.56 1069.65,-121.17 1063.65,-119.56 1057.65,-121.17 1053.25,-125.56 1051.65,-131.56 1053.25,-137.56 1057.65,-141.95 1063.65,-143.56 1069.65,-141.95 1074.04,-137.56" customShape="1">
         <request index="0" response="0000" foes="0100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="1"/>
         <request index="3" response="0010" foes="0010" cont="1"/>
+    </junction>
+    <junction id="899" type="priority" x="1020.45" y="-94.48" incLanes="Route.293_0 TW.307_0" intLanes=":899_0_0 :899_1_0 :899_4_0 :899_3_0" shape="1032.45,-94.48 1030.84,-88.48 1026.45,-84.08 1020.45,-82.48 1014.45,-84.08 1010.05,-88.48 1008.45,-94.48 1010.05,-100.48 1014.45,-104.87 1020.45,-106.48 1026.45,-104.87 1030.84,-100.48" customShape="1">
+        <request index="0" response="0000" foes="0100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="1"/>
+        <request index="3" response="0010" foes="0010" cont="0"/>
     </junction>
     <junction id="9" type="dead_end" x="85.06" y="-2338.59" incLanes="-S_Route.10_0" intLanes="" shape="78.54,-2342.29 91.58,-2334.89 78.54,-2342.29 91.58,-2334.89"/>
     <junction id="90" type="dead_end" x="1063.78" y="-776.94" incLanes="-S_Route.65_0" intLanes="" shape="1056.30,-776.46 1071.26,-777.42 1056.30,-776.46 1071.26,-777.42"/>
@@ -21660,32 +21751,32 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="917" type="priority" x="1457.09" y="-145.77" incLanes="RWY18L.5_0 TW.318h_0 RWY36R.6_0 TW.316_0" intLanes=":917_0_0 :917_1_0 :917_12_0 :917_3_0 :917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_13_0 :917_9_0 :917_10_0 :917_11_0" shape="1469.09,-145.77 1467.48,-139.77 1463.09,-135.38 1457.09,-133.77 1451.09,-135.38 1446.70,-139.77 1445.09,-145.77 1446.70,-151.77 1451.09,-156.17 1457.09,-157.77 1463.09,-156.17 1467.48,-151.77" customShape="1">
+    <junction id="917" type="priority" x="1457.09" y="-145.77" incLanes="RWY18L.5_0 TW.318h_0 RWY36R.6_0 TW.316_0" intLanes=":917_0_0 :917_1_0 :917_2_0 :917_3_0 :917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_8_0 :917_9_0 :917_10_0 :917_11_0" shape="1469.09,-145.77 1467.48,-139.77 1463.09,-135.38 1457.09,-133.77 1451.09,-135.38 1446.70,-139.77 1445.09,-145.77 1446.70,-151.77 1451.09,-156.17 1457.09,-157.77 1463.09,-156.17 1467.48,-151.77" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.6_0 RWY36R.7_0 TW.317h_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_6_0 :918_4_0 :918_5_0" shape="1466.29,-196.54 1464.68,-190.54 1460.29,-186.14 1454.29,-184.54 1448.29,-186.14 1443.90,-190.54 1442.29,-196.54 1443.90,-202.54 1448.29,-206.93 1454.29,-208.54 1460.29,-206.93 1464.68,-202.54" customShape="1">
+    <junction id="918" type="priority" x="1454.29" y="-196.54" incLanes="RWY18L.6_0 RWY36R.7_0 TW.317h_0" intLanes=":918_0_0 :918_1_0 :918_2_0 :918_3_0 :918_4_0 :918_5_0" shape="1466.29,-196.54 1464.68,-190.54 1460.29,-186.14 1454.29,-184.54 1448.29,-186.14 1443.90,-190.54 1442.29,-196.54 1443.90,-202.54 1448.29,-206.93 1454.29,-208.54 1460.29,-206.93 1464.68,-202.54" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
     <junction id="919" type="priority" x="1203.47" y="-224.25" incLanes="TW.129_0 TW.127_0 TW.130_0" intLanes=":919_0_0 :919_1_0 :919_9_0 :919_3_0 :919_4_0 :919_5_0 :919_6_0 :919_7_0 :919_10_0" shape="1215.47,-224.25 1213.86,-218.25 1209.47,-213.86 1203.47,-212.25 1197.47,-213.86 1193.08,-218.25 1191.47,-224.25 1193.08,-230.25 1197.47,-234.65 1203.47,-236.25 1209.47,-234.65 1213.86,-230.25" customShape="1">
         <request index="0" response="000000000" foes="100010000" cont="0"/>
         <request index="1" response="000000000" foes="100110000" cont="0"/>
-        <request index="2" response="111000000" foes="111110000" cont="1"/>
+        <request index="2" response="011000000" foes="011110000" cont="1"/>
         <request index="3" response="010000000" foes="010000000" cont="0"/>
         <request index="4" response="110000111" foes="110000111" cont="0"/>
         <request index="5" response="110000110" foes="110000110" cont="0"/>
@@ -21694,9 +21785,9 @@
         <request index="8" response="000000011" foes="000110111" cont="1"/>
     </junction>
     <junction id="92" type="dead_end" x="618.15" y="-621.24" incLanes="-S_Route.67_0" intLanes="" shape="610.65,-621.03 625.65,-621.45 610.65,-621.03 625.65,-621.45"/>
-    <junction id="920" type="priority" x="-3352.92" y="1556.00" incLanes="RWY18R.5_0 Route.25h_0 RWY36L.6_0" intLanes=":920_0_0 :920_6_0 :920_2_0 :920_3_0 :920_4_0 :920_5_0" shape="-3340.92,1556.00 -3342.53,1562.00 -3346.92,1566.39 -3352.92,1568.00 -3358.92,1566.39 -3363.32,1562.00 -3364.92,1556.00 -3363.32,1550.00 -3358.92,1545.60 -3352.92,1544.00 -3346.92,1545.60 -3342.53,1550.00" customShape="1">
+    <junction id="920" type="priority" x="-3352.92" y="1556.00" incLanes="RWY18R.5_0 Route.25h_0 RWY36L.6_0" intLanes=":920_0_0 :920_1_0 :920_2_0 :920_3_0 :920_4_0 :920_5_0" shape="-3340.92,1556.00 -3342.53,1562.00 -3346.92,1566.39 -3352.92,1568.00 -3358.92,1566.39 -3363.32,1562.00 -3364.92,1556.00 -3363.32,1550.00 -3358.92,1545.60 -3352.92,1544.00 -3346.92,1545.60 -3342.53,1550.00" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
-        <request index="1" response="110000" foes="111000" cont="1"/>
+        <request index="1" response="110000" foes="111000" cont="0"/>
         <request index="2" response="100000" foes="100000" cont="0"/>
         <request index="3" response="100011" foes="100011" cont="0"/>
         <request index="4" response="000000" foes="000010" cont="0"/>
@@ -21704,9 +21795,9 @@
     </junction>
     <junction id="921" type="priority" x="1197.82" y="-368.91" incLanes="-TW.319_0 -TW.320_0 TW.123_0 TW.207_0" intLanes=":921_0_0 :921_1_0 :921_2_0 :921_7_0 :921_4_0 :921_5_0 :921_8_0" shape="1209.82,-368.91 1208.22,-362.91 1203.82,-358.52 1197.82,-356.91 1191.82,-358.52 1187.43,-362.91 1185.82,-368.91 1187.43,-374.91 1191.82,-379.30 1197.82,-380.91 1203.82,-379.30 1208.22,-374.91" customShape="1">
         <request index="0" response="1111000" foes="1111010" cont="0"/>
-        <request index="1" response="1111101" foes="1111101" cont="0"/>
+        <request index="1" response="0111101" foes="0111101" cont="0"/>
         <request index="2" response="0100000" foes="1100010" cont="0"/>
-        <request index="3" response="1010000" foes="1010011" cont="1"/>
+        <request index="3" response="0010000" foes="0010011" cont="1"/>
         <request index="4" response="0000000" foes="0001011" cont="0"/>
         <request index="5" response="0000000" foes="0000111" cont="0"/>
         <request index="6" response="0000100" foes="0001111" cont="1"/>
@@ -21761,12 +21852,12 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="932" type="priority" x="1112.65" y="-702.75" incLanes="TW.186_0 TW.196_0 -TW.326_0 TW.199_0" intLanes=":932_0_0 :932_1_0 :932_2_0 :932_3_0 :932_4_0 :932_5_0 :932_6_0 :932_7_0 :932_8_0" shape="1123.00,-702.75 1121.61,-697.58 1117.82,-693.79 1112.65,-692.40 1107.47,-693.79 1103.69,-697.58 1102.30,-702.75 1103.69,-707.93 1107.47,-711.71 1112.65,-713.10 1117.82,-711.71 1121.61,-707.93" customShape="1">
+    <junction id="932" type="priority" x="1112.65" y="-702.75" incLanes="TW.186_0 TW.196_0 -TW.326_0 TW.199_0" intLanes=":932_0_0 :932_1_0 :932_2_0 :932_3_0 :932_9_0 :932_5_0 :932_6_0 :932_7_0 :932_8_0" shape="1123.00,-702.75 1121.61,-697.58 1117.82,-693.79 1112.65,-692.40 1107.47,-693.79 1103.69,-697.58 1102.30,-702.75 1103.69,-707.93 1107.47,-711.71 1112.65,-713.10 1117.82,-711.71 1121.61,-707.93" customShape="1">
         <request index="0" response="000001000" foes="001001000" cont="0"/>
         <request index="1" response="110011000" foes="111011000" cont="0"/>
         <request index="2" response="100111000" foes="101111000" cont="0"/>
         <request index="3" response="000000000" foes="001000111" cont="0"/>
-        <request index="4" response="110000000" foes="111000110" cont="0"/>
+        <request index="4" response="110000000" foes="111000110" cont="1"/>
         <request index="5" response="100000000" foes="100000100" cont="0"/>
         <request index="6" response="100011111" foes="100011111" cont="0"/>
         <request index="7" response="000000000" foes="000010010" cont="0"/>
@@ -21776,7 +21867,7 @@
         <request index="0" response="0000000100" foes="0001000100" cont="0"/>
         <request index="1" response="1110001100" foes="1111001100" cont="0"/>
         <request index="2" response="0000000000" foes="1001100011" cont="0"/>
-        <request index="3" response="0110000000" foes="1111100010" cont="1"/>
+        <request index="3" response="0110000000" foes="0111100010" cont="1"/>
         <request index="4" response="0100000000" foes="0100000000" cont="0"/>
         <request index="5" response="1100001100" foes="1100001100" cont="0"/>
         <request index="6" response="1100001111" foes="1100001111" cont="0"/>
@@ -22037,409 +22128,439 @@
     <junction id="thr36C" type="dead_end" x="-1413.15" y="-1459.57" incLanes="RWY18C.14_0" intLanes="" shape="-1435.61,-1458.30 -1390.69,-1460.84 -1435.61,-1458.30 -1390.69,-1460.84"/>
     <junction id="thr36L" type="dead_end" x="-3355.20" y="1515.35" incLanes="RWY18R.6_0" intLanes="" shape="-3377.66,1516.61 -3332.74,1514.09 -3377.66,1516.61 -3332.74,1514.09"/>
     <junction id="thr36R" type="dead_end" x="1317.62" y="-2673.33" incLanes="RWY18L.12_0" intLanes="" shape="1295.15,-2672.08 1340.09,-2674.58 1295.15,-2672.08 1340.09,-2674.58"/>
-    <junction id="x1" type="priority" x="-1296.10" y="620.87" incLanes="RWY18C.5_0 TW.248h_0 RWY36C.6_0 TW.247h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="-1284.10,620.87 -1285.71,626.87 -1290.10,631.27 -1296.10,632.87 -1302.10,631.27 -1306.49,626.87 -1308.10,620.87 -1306.49,614.87 -1302.10,610.48 -1296.10,608.87 -1290.10,610.48 -1285.71,614.87" customShape="1">
+    <junction id="x1" type="priority" x="-1296.10" y="620.87" incLanes="RWY18C.5_0 TW.248h_0 RWY36C.6_0 TW.247h_0" intLanes=":x1_0_0 :x1_1_0 :x1_2_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_8_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="-1284.10,620.87 -1285.71,626.87 -1290.10,631.27 -1296.10,632.87 -1302.10,631.27 -1306.49,626.87 -1308.10,620.87 -1306.49,614.87 -1302.10,610.48 -1296.10,608.87 -1290.10,610.48 -1285.71,614.87" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
+        <request index="2"  response="000111000000" foes="110111110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110111" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110111" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="xr09_18L" type="priority" x="1483.11" y="325.80" incLanes="RWY18L.3_0 RWY27.7_0 RWY36R.4_0 RWY09.6_0" intLanes=":xr09_18L_0_0 :xr09_18L_1_0 :xr09_18L_2_0 :xr09_18L_3_0 :xr09_18L_4_0 :xr09_18L_5_0 :xr09_18L_6_0 :xr09_18L_7_0 :xr09_18L_8_0 :xr09_18L_9_0 :xr09_18L_10_0 :xr09_18L_11_0" shape="1495.11,325.80 1493.50,331.80 1489.11,336.20 1483.11,337.80 1477.11,336.20 1472.72,331.80 1471.11,325.80 1472.72,319.80 1477.11,315.41 1483.11,313.80 1489.11,315.41 1493.50,319.80" customShape="1">
+    <junction id="xr09_18L" type="priority" x="1483.11" y="325.80" incLanes="RWY18L.3_0 RWY27.7_0 RWY36R.4_0 RWY09.6_0" intLanes=":xr09_18L_0_0 :xr09_18L_1_0 :xr09_18L_2_0 :xr09_18L_3_0 :xr09_18L_4_0 :xr09_18L_12_0 :xr09_18L_6_0 :xr09_18L_7_0 :xr09_18L_8_0 :xr09_18L_9_0 :xr09_18L_10_0 :xr09_18L_13_0" shape="1495.11,325.80 1493.50,331.80 1489.11,336.20 1483.11,337.80 1477.11,336.20 1472.72,331.80 1471.11,325.80 1472.72,319.80 1477.11,315.41 1483.11,313.80 1489.11,315.41 1493.50,319.80" customShape="1">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="011000000000" foes="011110000110" cont="0"/>
+        <request index="5"  response="011000000000" foes="011110000110" cont="1"/>
         <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
         <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110011110" cont="0"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
 
-    <junction id=":199_6_0" type="internal" x="-3255.23" y="3276.04" incLanes=":199_1_0 RWY36L.2_0" intLanes=":199_3_0 :199_4_0 :199_5_0"/>
-    <junction id=":203_6_0" type="internal" x="-3121.27" y="2328.56" incLanes=":203_3_0 Route.23h_0" intLanes=":203_0_0 :203_1_0 :203_5_0"/>
-    <junction id=":204_6_0" type="internal" x="-3289.01" y="2673.55" incLanes=":204_1_0 RWY36L.3_0" intLanes=":204_3_0 :204_4_0 :204_5_0"/>
-    <junction id=":208_3_0" type="internal" x="-2760.44" y="1773.32" incLanes=":208_2_0 -Route.26_0" intLanes=":208_0_0 :208_1_0"/>
-    <junction id=":209_3_0" type="internal" x="-2796.31" y="1666.97" incLanes=":209_0_0 -TW.93_0" intLanes=":209_1_0 :209_2_0"/>
-    <junction id=":210_3_0" type="internal" x="-2654.17" y="1680.00" incLanes=":210_2_0 -Route.30_0" intLanes=":210_0_0 :210_1_0"/>
-    <junction id=":212_6_0" type="internal" x="-1743.86" y="753.10" incLanes=":212_5_0 -Route.31_0" intLanes=":212_1_0 :212_2_0 :212_3_0"/>
-    <junction id=":215_6_0" type="internal" x="-1228.23" y="1800.54" incLanes=":215_1_0 RWY36C.2_0" intLanes=":215_3_0 :215_4_0 :215_5_0"/>
-    <junction id=":216_6_0" type="internal" x="-1065.56" y="1305.91" incLanes=":216_3_0 -Route.34_0" intLanes=":216_0_0 :216_1_0 :216_5_0"/>
-    <junction id=":219_20_0" type="internal" x="-1048.95" y="608.94" incLanes=":219_3_0 -Route.39_0" intLanes=":219_5_0 :219_6_0 :219_7_0 :219_8_0 :219_9_0 :219_13_0 :219_14_0 :219_18_0 :219_19_0"/>
-    <junction id=":219_21_0" type="internal" x="-1061.51" y="599.44" incLanes=":219_10_0 -TW.96_0" intLanes=":219_0_0 :219_1_0 :219_2_0 :219_5_0 :219_6_0 :219_7_0 :219_13_0 :219_14_0 :219_15_0 :219_18_0 :219_19_0"/>
-    <junction id=":219_22_0" type="internal" x="-1061.79" y="599.60" incLanes=":219_11_0 -TW.96_0" intLanes=":219_1_0 :219_2_0 :219_6_0 :219_7_0 :219_13_0 :219_14_0 :219_15_0 :219_16_0 :219_17_0"/>
-    <junction id=":220_6_0" type="internal" x="-1310.77" y="335.70" incLanes=":220_1_0 RWY36C.8_0" intLanes=":220_3_0 :220_4_0 :220_5_0"/>
-    <junction id=":229_8_0" type="internal" x="-1243.74" y="-986.22" incLanes=":229_6_0 -TW.105_0" intLanes=":229_1_0 :229_3_0 :229_4_0"/>
-    <junction id=":229_9_0" type="internal" x="-1243.15" y="-985.15" incLanes=":229_7_0 -TW.105_0" intLanes=":229_1_0 :229_2_0 :229_3_0 :229_4_0"/>
-    <junction id=":231_10_0" type="internal" x="-1021.75" y="-1304.33" incLanes=":231_1_0 -TW.107_0" intLanes=":231_4_0 :231_5_0 :231_8_0 :231_9_0"/>
-    <junction id=":231_11_0" type="internal" x="-1022.28" y="-1304.92" incLanes=":231_2_0 -TW.107_0" intLanes=":231_4_0 :231_5_0 :231_6_0 :231_7_0 :231_8_0 :231_9_0"/>
-    <junction id=":232_6_0" type="internal" x="-1110.74" y="-1336.29" incLanes=":232_1_0 -Route.55_0" intLanes=":232_3_0 :232_4_0 :232_5_0"/>
-    <junction id=":233_10_0" type="internal" x="-1190.70" y="-1144.93" incLanes=":233_9_0 -Route.56_0" intLanes=":233_1_0 :233_2_0 :233_3_0 :233_4_0 :233_5_0 :233_6_0"/>
-    <junction id=":235_6_0" type="internal" x="-1107.65" y="-1235.50" incLanes=":235_3_0 -Route.60_0" intLanes=":235_0_0 :235_1_0 :235_5_0"/>
-    <junction id=":239_4_0" type="internal" x="-1682.63" y="-1721.34" incLanes=":239_3_0 -Route.61_0" intLanes=":239_0_0 :239_1_0"/>
-    <junction id=":243_6_0" type="internal" x="-1703.97" y="-1374.30" incLanes=":243_1_0 -Route.67_0" intLanes=":243_3_0 :243_4_0 :243_5_0"/>
-    <junction id=":244_7_0" type="internal" x="-358.24" y="-1872.73" incLanes=":244_2_0 -TW.115_0 :244_4_0" intLanes=":244_8_0 :244_3_0 :244_4_0 :244_6_0"/>
-    <junction id=":244_8_0" type="internal" x="-363.61" y="-1886.57" incLanes=":244_4_0 -Route.71_0" intLanes=":244_0_0 :244_1_0 :244_2_0 :244_6_0"/>
-    <junction id=":245_6_0" type="internal" x="-36.19" y="-1646.36" incLanes=":245_3_0 -Route.74_0" intLanes=":245_0_0 :245_1_0 :245_5_0"/>
-    <junction id=":246_4_0" type="internal" x="72.92" y="-1582.98" incLanes=":246_1_0 -Route.77_0" intLanes=":246_2_0 :246_3_0"/>
-    <junction id=":247_7_0" type="internal" x="1014.24" y="-1003.14" incLanes=":247_6_0 -TW.117_0" intLanes=":247_0_0 :247_1_0 :247_3_0 :247_4_0"/>
-    <junction id=":248_3_0" type="internal" x="-332.63" y="-1922.23" incLanes=":248_2_0 -TW.118_0" intLanes=":248_0_0"/>
-    <junction id=":249_7_0" type="internal" x="113.85" y="-1654.36" incLanes=":249_6_0 -Route.83h_0" intLanes=":249_0_0 :249_1_0 :249_3_0 :249_4_0"/>
-    <junction id=":250_3_0" type="internal" x="338.37" y="-1512.13" incLanes=":250_2_0 Route.82_0" intLanes=":250_0_0 :250_1_0"/>
-    <junction id=":251_7_0" type="internal" x="939.54" y="-1140.91" incLanes=":251_6_0 -Route.89h_0" intLanes=":251_0_0 :251_1_0 :251_3_0 :251_4_0"/>
-    <junction id=":252_6_0" type="internal" x="1048.64" y="-1255.90" incLanes=":252_3_0 -Route.91h_0" intLanes=":252_0_0 :252_1_0 :252_5_0"/>
-    <junction id=":253_7_0" type="internal" x="1056.57" y="-1068.15" incLanes=":253_6_0 Route.91h_0" intLanes=":253_0_0 :253_1_0 :253_3_0 :253_4_0"/>
-    <junction id=":254_9_0" type="internal" x="1139.94" y="-923.62" incLanes=":254_1_0 -Route.94_0" intLanes=":254_3_0 :254_4_0 :254_5_0 :254_7_0 :254_8_0"/>
-    <junction id=":254_10_0" type="internal" x="1139.98" y="-923.70" incLanes=":254_2_0 -Route.94_0" intLanes=":254_3_0 :254_4_0 :254_5_0 :254_8_0"/>
-    <junction id=":255_7_0" type="internal" x="1170.38" y="-994.90" incLanes=":255_6_0 -Route.98h_0" intLanes=":255_0_0 :255_1_0 :255_3_0 :255_4_0"/>
-    <junction id=":257_5_0" type="internal" x="1233.57" y="-943.38" incLanes=":257_3_0 -Route.102h_0" intLanes=":257_0_0 :257_1_0"/>
-    <junction id=":257_6_0" type="internal" x="1233.57" y="-943.38" incLanes=":257_4_0 -Route.102h_0" intLanes=":257_1_0"/>
-    <junction id=":258_6_0" type="internal" x="1262.54" y="-1181.10" incLanes=":258_3_0 RWY24.7_0" intLanes=":258_0_0 :258_1_0 :258_5_0"/>
-    <junction id=":259_12_0" type="internal" x="1399.97" y="-1190.47" incLanes=":259_2_0 RWY36R.10_0" intLanes=":259_4_0 :259_5_0 :259_6_0 :259_7_0 :259_10_0 :259_11_0"/>
-    <junction id=":259_13_0" type="internal" x="1396.86" y="-1201.80" incLanes=":259_8_0 RWY18L.9_0" intLanes=":259_0_0 :259_1_0 :259_4_0 :259_5_0 :259_10_0 :259_11_0"/>
-    <junction id=":261_6_0" type="internal" x="501.53" y="-1658.29" incLanes=":261_5_0 RWY24.5_0" intLanes=":261_1_0 :261_2_0 :261_3_0"/>
-    <junction id=":262_6_0" type="internal" x="1002.98" y="-1344.23" incLanes=":262_5_0 RWY24.6_0" intLanes=":262_1_0 :262_2_0 :262_3_0"/>
-    <junction id=":263_6_0" type="internal" x="-17.38" y="-1984.37" incLanes=":263_5_0 RWY24.4_0" intLanes=":263_1_0 :263_2_0 :263_3_0"/>
-    <junction id=":264_6_0" type="internal" x="1356.36" y="-2002.24" incLanes=":264_1_0 RWY36R.11_0" intLanes=":264_3_0 :264_4_0 :264_5_0"/>
-    <junction id=":265_6_0" type="internal" x="1550.21" y="-2173.15" incLanes=":265_3_0 -Route.106_0" intLanes=":265_0_0 :265_1_0 :265_5_0"/>
-    <junction id=":270_6_0" type="internal" x="1950.95" y="-1630.65" incLanes=":270_5_0 Route.106_0" intLanes=":270_1_0 :270_2_0 :270_3_0"/>
-    <junction id=":271_12_0" type="internal" x="1820.17" y="-1509.98" incLanes=":271_2_0 RWY04.1_0" intLanes=":271_4_0 :271_5_0 :271_6_0 :271_7_0 :271_10_0 :271_11_0"/>
-    <junction id=":271_13_0" type="internal" x="1810.94" y="-1516.19" incLanes=":271_8_0 RWY22.2_0" intLanes=":271_0_0 :271_1_0 :271_4_0 :271_5_0 :271_10_0 :271_11_0"/>
-    <junction id=":275_6_0" type="internal" x="1425.00" y="-689.48" incLanes=":275_3_0 RWY18L.8_0" intLanes=":275_0_0 :275_1_0 :275_5_0"/>
-    <junction id=":277_6_0" type="internal" x="1640.13" y="-134.00" incLanes=":277_1_0 -Route.117_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
-    <junction id=":278_7_0" type="internal" x="1246.18" y="-268.50" incLanes=":278_4_0 -TW.125_0" intLanes=":278_1_0 :278_5_0 :278_6_0"/>
-    <junction id=":279_6_0" type="internal" x="1274.06" y="-235.15" incLanes=":279_3_0 -TW.128_0" intLanes=":279_0_0 :279_1_0 :279_5_0"/>
-    <junction id=":280_7_0" type="internal" x="1158.66" y="-226.92" incLanes=":280_1_0 -Route.119_0" intLanes=":280_2_0 :280_3_0 :280_5_0 :280_6_0"/>
-    <junction id=":281_5_0" type="internal" x="1151.05" y="101.87" incLanes=":281_4_0 -Route.122_0" intLanes=":281_1_0"/>
-    <junction id=":282_6_0" type="internal" x="973.62" y="95.71" incLanes=":282_2_0 -Route.127h_0" intLanes=":282_3_0 :282_4_0 :282_5_0"/>
-    <junction id=":283_7_0" type="internal" x="587.17" y="70.66" incLanes=":283_4_0 -TW.134_0" intLanes=":283_1_0 :283_2_0 :283_5_0 :283_6_0"/>
-    <junction id=":284_7_0" type="internal" x="592.88" y="-12.45" incLanes=":284_6_0 -Route.129_0" intLanes=":284_0_0 :284_1_0 :284_3_0 :284_4_0"/>
-    <junction id=":285_7_0" type="internal" x="441.88" y="-15.95" incLanes=":285_1_0 -Route.131_0" intLanes=":285_2_0 :285_3_0 :285_5_0 :285_6_0"/>
-    <junction id=":285_8_0" type="internal" x="425.06" y="-24.41" incLanes=":285_4_0 -Route.132_0" intLanes=":285_0_0 :285_5_0 :285_6_0"/>
-    <junction id=":286_13_0" type="internal" x="385.93" y="-18.98" incLanes=":286_1_0 -TW.138_0" intLanes=":286_5_0 :286_6_0 :286_7_0 :286_8_0 :286_10_0 :286_11_0 :286_12_0"/>
-    <junction id=":286_14_0" type="internal" x="386.09" y="-18.94" incLanes=":286_2_0 -TW.138_0" intLanes=":286_3_0 :286_4_0 :286_7_0 :286_8_0 :286_11_0 :286_12_0"/>
-    <junction id=":288_6_0" type="internal" x="494.35" y="64.51" incLanes=":288_5_0 -Route.136_0" intLanes=":288_0_0 :288_1_0 :288_2_0 :288_3_0"/>
-    <junction id=":292_6_0" type="internal" x="830.58" y="287.75" incLanes=":292_1_0 RWY09.4_0" intLanes=":292_3_0 :292_4_0 :292_5_0"/>
-    <junction id=":293_12_0" type="internal" x="1284.50" y="312.03" incLanes=":293_5_0 RWY09.5_0" intLanes=":293_1_0 :293_2_0 :293_7_0 :293_8_0 :293_9_0 :293_10_0"/>
-    <junction id=":293_13_0" type="internal" x="1275.56" y="316.70" incLanes=":293_11_0 RWY27.6_0" intLanes=":293_1_0 :293_2_0 :293_3_0 :293_4_0 :293_7_0 :293_8_0"/>
-    <junction id=":296_6_0" type="internal" x="2514.41" y="-69.87" incLanes=":296_5_0 -Route.145h_0" intLanes=":296_1_0 :296_2_0 :296_3_0"/>
-    <junction id=":298_12_0" type="internal" x="2857.61" y="-326.26" incLanes=":298_2_0 RWY04.3_0" intLanes=":298_4_0 :298_5_0 :298_6_0 :298_7_0 :298_10_0 :298_11_0"/>
-    <junction id=":298_13_0" type="internal" x="2848.36" y="-332.55" incLanes=":298_8_0 RWY22.4_0" intLanes=":298_0_0 :298_1_0 :298_4_0 :298_5_0 :298_10_0 :298_11_0"/>
-    <junction id=":299_12_0" type="internal" x="2995.05" y="-442.71" incLanes=":299_2_0 -TW.142_0" intLanes=":299_4_0 :299_5_0 :299_6_0 :299_7_0 :299_10_0 :299_11_0"/>
-    <junction id=":299_13_0" type="internal" x="2985.81" y="-449.22" incLanes=":299_8_0 -TW.143_0" intLanes=":299_0_0 :299_1_0 :299_4_0 :299_5_0 :299_10_0 :299_11_0"/>
-    <junction id=":301_6_0" type="internal" x="1319.01" y="-2649.45" incLanes=":301_1_0 RWY36R.12_0" intLanes=":301_3_0 :301_4_0 :301_5_0"/>
-    <junction id=":302_7_0" type="internal" x="73.99" y="-37.07" incLanes=":302_1_0 -Route.149_0" intLanes=":302_2_0 :302_3_0 :302_5_0 :302_6_0"/>
-    <junction id=":303_3_0" type="internal" x="-14.71" y="-42.25" incLanes=":303_2_0 -Route.151_0" intLanes=":303_0_0 :303_1_0"/>
-    <junction id=":304_7_0" type="internal" x="-253.37" y="-57.43" incLanes=":304_1_0 -Route.155_0" intLanes=":304_2_0 :304_3_0 :304_5_0 :304_6_0"/>
-    <junction id=":305_7_0" type="internal" x="-772.02" y="-88.84" incLanes=":305_6_0 -TW.146_0" intLanes=":305_0_0 :305_1_0 :305_3_0 :305_4_0"/>
-    <junction id=":306_7_0" type="internal" x="-778.96" y="-7.13" incLanes=":306_4_0 -Route.159h_0" intLanes=":306_1_0 :306_2_0 :306_5_0 :306_6_0"/>
-    <junction id=":307_3_0" type="internal" x="-255.43" y="21.98" incLanes=":307_2_0 -Route.161_0" intLanes=":307_0_0 :307_1_0"/>
-    <junction id=":308_6_0" type="internal" x="-19.41" y="34.86" incLanes=":308_5_0 -TW.147_0" intLanes=":308_0_0 :308_1_0 :308_2_0 :308_3_0"/>
-    <junction id=":309_3_0" type="internal" x="71.92" y="40.36" incLanes=":309_2_0 -Route.163_0" intLanes=":309_0_0 :309_1_0"/>
-    <junction id=":311_6_0" type="internal" x="134.01" y="139.15" incLanes=":311_1_0 TW.147_0" intLanes=":311_3_0 :311_4_0 :311_5_0"/>
-    <junction id=":312_6_0" type="internal" x="315.94" y="258.95" incLanes=":312_1_0 RWY09.2_0" intLanes=":312_3_0 :312_4_0 :312_5_0"/>
-    <junction id=":313_6_0" type="internal" x="-886.38" y="-2530.12" incLanes=":313_3_0 RWY24.2_0" intLanes=":313_0_0 :313_1_0 :313_5_0"/>
-    <junction id=":315_6_0" type="internal" x="-1100.06" y="-2369.30" incLanes=":315_3_0 S_TW.37_0" intLanes=":315_0_0 :315_1_0 :315_5_0"/>
-    <junction id=":316_12_0" type="internal" x="-1030.44" y="-2333.94" incLanes=":316_8_0 -Route.166_0" intLanes=":316_0_0 :316_1_0 :316_4_0 :316_5_0 :316_10_0 :316_11_0"/>
-    <junction id=":317_18_0" type="internal" x="-957.12" y="-2288.89" incLanes=":317_3_0 :317_8_0 :317_9_0 Route.166_0" intLanes=":317_19_0 :317_5_0 :317_6_0 :317_7_0 :317_8_0 :317_9_0 :317_11_0 :317_12_0 :317_13_0 :317_16_0 :317_17_0"/>
-    <junction id=":317_19_0" type="internal" x="-966.26" y="-2291.81" incLanes=":317_8_0 -Route.167_0" intLanes=":317_0_0 :317_1_0 :317_2_0 :317_3_0 :317_5_0 :317_6_0 :317_11_0 :317_12_0 :317_13_0 :317_16_0 :317_17_0"/>
-    <junction id=":318_12_0" type="internal" x="-906.09" y="-2256.23" incLanes=":318_4_0 -Route.168_0" intLanes=":318_0_0 :318_1_0 :318_2_0 :318_7_0 :318_8_0 :318_11_0"/>
-    <junction id=":319_12_0" type="internal" x="-841.21" y="-2220.78" incLanes=":319_4_0 -Route.169_0" intLanes=":319_0_0 :319_1_0 :319_2_0 :319_7_0 :319_8_0 :319_11_0"/>
-    <junction id=":320_12_0" type="internal" x="-773.09" y="-2178.65" incLanes=":320_8_0 -Route.170_0" intLanes=":320_0_0 :320_1_0 :320_2_0 :320_4_0 :320_5_0 :320_11_0"/>
-    <junction id=":321_12_0" type="internal" x="-711.56" y="-2141.30" incLanes=":321_7_0 -Route.171_0" intLanes=":321_0_0 :321_1_0 :321_2_0 :321_3_0 :321_5_0 :321_11_0"/>
-    <junction id=":322_12_0" type="internal" x="-643.46" y="-2102.34" incLanes=":322_8_0 -Route.172_0" intLanes=":322_0_0 :322_1_0 :322_2_0 :322_4_0 :322_5_0 :322_11_0"/>
-    <junction id=":323_12_0" type="internal" x="-573.31" y="-2063.80" incLanes=":323_8_0 -Route.173_0" intLanes=":323_0_0 :323_1_0 :323_2_0 :323_4_0 :323_5_0 :323_11_0"/>
-    <junction id=":324_12_0" type="internal" x="-524.59" y="-2024.92" incLanes=":324_7_0 -Route.174_0" intLanes=":324_0_0 :324_1_0 :324_2_0 :324_4_0 :324_5_0 :324_11_0"/>
-    <junction id=":327_12_0" type="internal" x="-281.40" y="-1589.21" incLanes=":327_2_0 -Route.177_0" intLanes=":327_4_0 :327_5_0 :327_6_0 :327_7_0 :327_10_0 :327_11_0"/>
-    <junction id=":334_7_0" type="internal" x="-213.14" y="-1567.64" incLanes=":334_4_0 Route.180_0" intLanes=":334_1_0 :334_2_0 :334_5_0 :334_6_0"/>
-    <junction id=":338_7_0" type="internal" x="-166.46" y="-1436.54" incLanes=":338_4_0 Route.185_0" intLanes=":338_1_0 :338_2_0 :338_5_0 :338_6_0"/>
-    <junction id=":339_7_0" type="internal" x="-139.48" y="-1474.34" incLanes=":339_4_0 Route.186_0" intLanes=":339_1_0 :339_2_0 :339_5_0 :339_6_0"/>
-    <junction id=":340_7_0" type="internal" x="-121.02" y="-1503.75" incLanes=":340_4_0 Route.187_0" intLanes=":340_1_0 :340_2_0 :340_5_0 :340_6_0"/>
-    <junction id=":341_7_0" type="internal" x="-97.64" y="-1537.51" incLanes=":341_4_0 Route.188_0" intLanes=":341_1_0 :341_2_0 :341_5_0 :341_6_0"/>
-    <junction id=":342_7_0" type="internal" x="-77.18" y="-1574.03" incLanes=":342_4_0 Route.189_0" intLanes=":342_1_0 :342_2_0 :342_5_0 :342_6_0"/>
-    <junction id=":343_3_0" type="internal" x="-88.22" y="-1395.81" incLanes=":343_2_0 Route.17_0" intLanes=":343_0_0 :343_1_0"/>
-    <junction id=":344_7_0" type="internal" x="-70.20" y="-1429.22" incLanes=":344_4_0 Route.190_0" intLanes=":344_1_0 :344_2_0 :344_5_0 :344_6_0"/>
-    <junction id=":345_7_0" type="internal" x="-46.66" y="-1460.51" incLanes=":345_4_0 Route.191_0" intLanes=":345_1_0 :345_2_0 :345_5_0 :345_6_0"/>
-    <junction id=":346_7_0" type="internal" x="-22.87" y="-1492.29" incLanes=":346_4_0 Route.192_0" intLanes=":346_1_0 :346_2_0 :346_5_0 :346_6_0"/>
-    <junction id=":347_7_0" type="internal" x="2.18" y="-1529.33" incLanes=":347_4_0 Route.193_0" intLanes=":347_1_0 :347_2_0 :347_5_0 :347_6_0"/>
-    <junction id=":348_3_0" type="internal" x="-3.91" y="-1354.62" incLanes=":348_2_0 Route.22_0" intLanes=":348_0_0 :348_1_0"/>
-    <junction id=":349_7_0" type="internal" x="14.17" y="-1386.48" incLanes=":349_4_0 Route.194_0" intLanes=":349_1_0 :349_2_0 :349_5_0 :349_6_0"/>
-    <junction id=":350_7_0" type="internal" x="36.29" y="-1424.74" incLanes=":350_4_0 Route.195_0" intLanes=":350_1_0 :350_2_0 :350_5_0 :350_6_0"/>
-    <junction id=":351_7_0" type="internal" x="54.89" y="-1456.60" incLanes=":351_4_0 Route.196_0" intLanes=":351_1_0 :351_2_0 :351_5_0 :351_6_0"/>
-    <junction id=":352_7_0" type="internal" x="80.66" y="-1494.65" incLanes=":352_4_0 Route.197_0" intLanes=":352_1_0 :352_2_0 :352_5_0 :352_6_0"/>
-    <junction id=":353_9_0" type="internal" x="69.77" y="-1307.62" incLanes=":353_5_0 -S_TW.51_0" intLanes=":353_1_0 :353_2_0 :353_6_0 :353_7_0"/>
-    <junction id=":353_10_0" type="internal" x="63.59" y="-1296.70" incLanes=":353_8_0 -Route.198_0" intLanes=":353_1_0 :353_2_0 :353_3_0 :353_4_0"/>
-    <junction id=":354_16_0" type="internal" x="87.44" y="-1337.85" incLanes=":354_7_0 Route.198_0" intLanes=":354_2_0 :354_3_0 :354_9_0 :354_10_0 :354_12_0 :354_13_0"/>
-    <junction id=":354_17_0" type="internal" x="83.20" y="-1326.67" incLanes=":354_14_0 -Route.199_0" intLanes=":354_2_0 :354_3_0 :354_4_0 :354_5_0 :354_6_0 :354_8_0 :354_11_0"/>
-    <junction id=":355_16_0" type="internal" x="110.42" y="-1374.16" incLanes=":355_7_0 :355_15_0 Route.199_0" intLanes=":355_17_0 :355_2_0 :355_3_0 :355_8_0 :355_9_0 :355_13_0 :355_14_0 :355_15_0"/>
-    <junction id=":355_17_0" type="internal" x="105.51" y="-1363.83" incLanes=":355_15_0 -Route.200_0" intLanes=":355_2_0 :355_3_0 :355_4_0 :355_5_0 :355_6_0 :355_10_0 :355_11_0"/>
-    <junction id=":356_16_0" type="internal" x="132.69" y="-1408.01" incLanes=":356_7_0 Route.200_0" intLanes=":356_2_0 :356_3_0 :356_9_0 :356_10_0 :356_12_0 :356_13_0"/>
-    <junction id=":356_17_0" type="internal" x="128.56" y="-1397.21" incLanes=":356_14_0 -Route.201_0" intLanes=":356_2_0 :356_3_0 :356_4_0 :356_5_0 :356_6_0 :356_8_0 :356_11_0"/>
-    <junction id=":357_16_0" type="internal" x="159.16" y="-1447.72" incLanes=":357_7_0 Route.201_0" intLanes=":357_2_0 :357_3_0 :357_8_0 :357_9_0 :357_13_0 :357_14_0"/>
-    <junction id=":357_17_0" type="internal" x="155.66" y="-1437.39" incLanes=":357_15_0 -TW.159_0" intLanes=":357_2_0 :357_3_0 :357_4_0 :357_5_0 :357_6_0 :357_10_0 :357_11_0"/>
-    <junction id=":359_12_0" type="internal" x="201.86" y="-1294.14" incLanes=":359_5_0 :359_11_0 Route.202_0" intLanes=":359_13_0 :359_1_0 :359_2_0 :359_7_0 :359_8_0 :359_9_0 :359_10_0 :359_11_0"/>
-    <junction id=":359_13_0" type="internal" x="195.59" y="-1279.16" incLanes=":359_11_0 -Route.203_0" intLanes=":359_1_0 :359_2_0 :359_3_0 :359_4_0 :359_5_0 :359_7_0 :359_8_0"/>
-    <junction id=":360_12_0" type="internal" x="227.32" y="-1336.23" incLanes=":360_5_0 :360_11_0 Route.203_0" intLanes=":360_13_0 :360_1_0 :360_2_0 :360_7_0 :360_8_0 :360_9_0 :360_10_0 :360_11_0"/>
-    <junction id=":360_13_0" type="internal" x="225.24" y="-1327.29" incLanes=":360_11_0 -Route.204_0" intLanes=":360_1_0 :360_2_0 :360_3_0 :360_4_0 :360_5_0 :360_7_0 :360_8_0"/>
-    <junction id=":361_12_0" type="internal" x="255.15" y="-1378.06" incLanes=":361_11_0 -TW.160_0" intLanes=":361_1_0 :361_2_0 :361_3_0 :361_4_0 :361_7_0 :361_8_0"/>
-    <junction id=":363_12_0" type="internal" x="387.79" y="-1096.25" incLanes=":363_5_0 Route.205_0" intLanes=":363_1_0 :363_2_0 :363_7_0 :363_8_0 :363_9_0 :363_10_0"/>
-    <junction id=":363_13_0" type="internal" x="385.83" y="-1085.65" incLanes=":363_11_0 -Route.206_0" intLanes=":363_1_0 :363_2_0 :363_3_0 :363_4_0 :363_7_0 :363_8_0"/>
-    <junction id=":364_12_0" type="internal" x="410.47" y="-1140.45" incLanes=":364_5_0 Route.206_0" intLanes=":364_1_0 :364_2_0 :364_7_0 :364_8_0 :364_9_0 :364_10_0"/>
-    <junction id=":364_13_0" type="internal" x="404.04" y="-1125.07" incLanes=":364_11_0 -Route.207_0" intLanes=":364_1_0 :364_2_0 :364_3_0 :364_4_0 :364_7_0 :364_8_0"/>
-    <junction id=":365_12_0" type="internal" x="430.85" y="-1177.24" incLanes=":365_2_0 Route.207_0" intLanes=":365_4_0 :365_5_0 :365_6_0 :365_7_0 :365_10_0 :365_11_0"/>
-    <junction id=":366_12_0" type="internal" x="458.27" y="-1222.44" incLanes=":366_2_0 Route.208_0" intLanes=":366_4_0 :366_5_0 :366_6_0 :366_7_0 :366_10_0 :366_11_0"/>
-    <junction id=":367_12_0" type="internal" x="481.00" y="-1260.54" incLanes=":367_2_0 Route.209_0" intLanes=":367_4_0 :367_5_0 :367_7_0 :367_8_0 :367_9_0 :367_10_0"/>
-    <junction id=":370_12_0" type="internal" x="389.97" y="-998.68" incLanes=":370_10_0 -Route.211_0" intLanes=":370_2_0 :370_3_0 :370_4_0 :370_5_0 :370_6_0 :370_8_0"/>
-    <junction id=":371_12_0" type="internal" x="411.38" y="-1033.35" incLanes=":371_11_0 -Route.212_0" intLanes=":371_2_0 :371_3_0 :371_4_0 :371_5_0 :371_7_0 :371_8_0"/>
-    <junction id=":372_12_0" type="internal" x="437.33" y="-1081.59" incLanes=":372_11_0 -Route.213_0" intLanes=":372_2_0 :372_3_0 :372_4_0 :372_5_0 :372_7_0 :372_8_0"/>
-    <junction id=":373_12_0" type="internal" x="446.73" y="-1101.87" incLanes=":373_11_0 -Route.214_0" intLanes=":373_1_0 :373_2_0 :373_3_0 :373_4_0 :373_7_0 :373_8_0"/>
-    <junction id=":374_12_0" type="internal" x="476.15" y="-1157.28" incLanes=":374_11_0 -Route.215_0" intLanes=":374_2_0 :374_3_0 :374_4_0 :374_5_0 :374_7_0 :374_8_0"/>
-    <junction id=":376_6_0" type="internal" x="612.70" y="-910.40" incLanes=":376_1_0 S_Route.103_0" intLanes=":376_3_0 :376_4_0 :376_5_0"/>
-    <junction id=":377_6_0" type="internal" x="641.02" y="-950.93" incLanes=":377_1_0 S_Route.104_0" intLanes=":377_3_0 :377_4_0 :377_5_0"/>
-    <junction id=":378_6_0" type="internal" x="707.44" y="-974.09" incLanes=":378_1_0 S_Route.105_0" intLanes=":378_3_0 :378_4_0 :378_5_0"/>
-    <junction id=":379_6_0" type="internal" x="779.03" y="-1068.01" incLanes=":379_1_0 -S_TW.73_0" intLanes=":379_3_0 :379_4_0 :379_5_0"/>
-    <junction id=":380_9_0" type="internal" x="816.79" y="-1120.39" incLanes=":380_2_0 -Route.219_0" intLanes=":380_3_0 :380_4_0 :380_5_0 :380_8_0"/>
-    <junction id=":380_10_0" type="internal" x="806.25" y="-1123.19" incLanes=":380_6_0 -Route.218_0" intLanes=":380_0_0 :380_1_0 :380_3_0 :380_4_0 :380_8_0"/>
-    <junction id=":381_3_0" type="internal" x="855.65" y="-1191.13" incLanes=":381_2_0 -Route.220_0" intLanes=":381_0_0 :381_1_0"/>
-    <junction id=":382_6_0" type="internal" x="612.32" y="-823.63" incLanes=":382_5_0 Route.216_0" intLanes=":382_1_0 :382_2_0 :382_3_0"/>
-    <junction id=":383_12_0" type="internal" x="649.70" y="-810.76" incLanes=":383_2_0 Route.221_0" intLanes=":383_4_0 :383_5_0 :383_6_0 :383_7_0 :383_10_0 :383_11_0"/>
-    <junction id=":383_13_0" type="internal" x="638.16" y="-819.49" incLanes=":383_8_0 S_Route.51_0" intLanes=":383_0_0 :383_1_0 :383_4_0 :383_5_0 :383_10_0 :383_11_0"/>
-    <junction id=":384_6_0" type="internal" x="667.34" y="-824.44" incLanes=":384_5_0 -S_Route.107_0" intLanes=":384_1_0 :384_2_0 :384_3_0"/>
-    <junction id=":385_6_0" type="internal" x="686.06" y="-848.84" incLanes=":385_5_0 -S_Route.108_0" intLanes=":385_1_0 :385_2_0 :385_3_0"/>
-    <junction id=":386_20_0" type="internal" x="1057.98" y="-940.78" incLanes=":386_7_0 -Route.223_0" intLanes=":386_2_0 :386_3_0 :386_9_0 :386_10_0 :386_11_0 :386_13_0 :386_14_0 :386_15_0 :386_16_0 :386_17_0 :386_18_0"/>
-    <junction id=":386_21_0" type="internal" x="1043.86" y="-938.95" incLanes=":386_15_0 :386_7_0 Route.94_0" intLanes=":386_20_0 :386_2_0 :386_3_0 :386_4_0 :386_5_0 :386_6_0 :386_7_0 :386_9_0 :386_10_0 :386_11_0 :386_16_0 :386_17_0 :386_18_0"/>
-    <junction id=":387_12_0" type="internal" x="728.68" y="-908.48" incLanes=":387_5_0 S_Route.108_0" intLanes=":387_1_0 :387_2_0 :387_7_0 :387_8_0 :387_9_0 :387_10_0"/>
-    <junction id=":387_13_0" type="internal" x="719.18" y="-898.09" incLanes=":387_11_0 -TW.163_0" intLanes=":387_1_0 :387_2_0 :387_3_0 :387_4_0 :387_7_0 :387_8_0"/>
-    <junction id=":388_12_0" type="internal" x="834.22" y="-927.64" incLanes=":388_11_0 -Route.224_0" intLanes=":388_1_0 :388_2_0 :388_3_0 :388_4_0 :388_7_0 :388_8_0"/>
-    <junction id=":389_12_0" type="internal" x="875.48" y="-927.47" incLanes=":389_11_0 -Route.226_0" intLanes=":389_2_0 :389_3_0 :389_4_0 :389_5_0 :389_7_0 :389_8_0"/>
-    <junction id=":390_12_0" type="internal" x="921.72" y="-933.34" incLanes=":390_10_0 -Route.227_0" intLanes=":390_2_0 :390_3_0 :390_4_0 :390_5_0 :390_6_0 :390_8_0"/>
-    <junction id=":391_12_0" type="internal" x="964.30" y="-932.96" incLanes=":391_7_0 -Route.228_0" intLanes=":391_2_0 :391_3_0 :391_4_0 :391_5_0 :391_10_0 :391_11_0"/>
-    <junction id=":392_12_0" type="internal" x="1008.30" y="-934.76" incLanes=":392_7_0 Route.223_0" intLanes=":392_0_0 :392_1_0 :392_2_0 :392_3_0 :392_5_0 :392_11_0"/>
-    <junction id=":394_12_0" type="internal" x="958.26" y="-736.59" incLanes=":394_2_0 Route.229_0" intLanes=":394_4_0 :394_5_0 :394_6_0 :394_7_0 :394_10_0 :394_11_0"/>
-    <junction id=":396_12_0" type="internal" x="1030.37" y="-740.26" incLanes=":396_2_0 Route.231_0" intLanes=":396_4_0 :396_5_0 :396_6_0 :396_7_0 :396_10_0 :396_11_0"/>
-    <junction id=":397_12_0" type="internal" x="1072.00" y="-741.96" incLanes=":397_2_0 Route.232_0" intLanes=":397_4_0 :397_5_0 :397_6_0 :397_7_0 :397_10_0 :397_11_0"/>
-    <junction id=":399_6_0" type="internal" x="638.98" y="-564.78" incLanes=":399_1_0 S_Route.109_0" intLanes=":399_3_0 :399_4_0 :399_5_0"/>
-    <junction id=":400_6_0" type="internal" x="679.46" y="-566.05" incLanes=":400_1_0 S_Route.110_0" intLanes=":400_3_0 :400_4_0 :400_5_0"/>
-    <junction id=":401_6_0" type="internal" x="691.15" y="-555.50" incLanes=":401_1_0 S_Route.111_0" intLanes=":401_3_0 :401_4_0 :401_5_0"/>
-    <junction id=":402_6_0" type="internal" x="726.54" y="-515.05" incLanes=":402_1_0 S_Route.112_0" intLanes=":402_3_0 :402_4_0 :402_5_0"/>
-    <junction id=":404_12_0" type="internal" x="839.13" y="-450.64" incLanes=":404_2_0 Route.235_0" intLanes=":404_4_0 :404_5_0 :404_6_0 :404_7_0 :404_10_0 :404_11_0"/>
-    <junction id=":409_20_0" type="internal" x="1084.41" y="-464.06" incLanes=":409_3_0 -Route.246_0 :409_11_0" intLanes=":409_21_0 :409_5_0 :409_6_0 :409_7_0 :409_9_0 :409_10_0 :409_11_0 :409_12_0 :409_13_0 :409_14_0 :409_18_0 :409_19_0"/>
-    <junction id=":409_21_0" type="internal" x="1072.10" y="-463.05" incLanes=":409_11_0 -Route.245_0" intLanes=":409_0_0 :409_1_0 :409_2_0 :409_3_0 :409_5_0 :409_6_0 :409_7_0 :409_12_0 :409_13_0 :409_14_0 :409_18_0 :409_19_0"/>
-    <junction id=":410_12_0" type="internal" x="928.61" y="-141.65" incLanes=":410_2_0 -Route.247_0" intLanes=":410_4_0 :410_5_0 :410_6_0 :410_7_0 :410_8_0 :410_10_0 :410_11_0"/>
-    <junction id=":410_13_0" type="internal" x="917.42" y="-153.50" incLanes=":410_8_0 -Route.248_0 :410_2_0" intLanes=":410_12_0 :410_0_0 :410_1_0 :410_2_0 :410_4_0 :410_5_0 :410_10_0 :410_11_0"/>
-    <junction id=":411_12_0" type="internal" x="876.80" y="-216.59" incLanes=":411_8_0 Route.247_0" intLanes=":411_0_0 :411_1_0 :411_4_0 :411_5_0 :411_10_0 :411_11_0"/>
-    <junction id=":412_6_0" type="internal" x="828.75" y="-283.29" incLanes=":412_3_0 Route.249_0" intLanes=":412_0_0 :412_1_0 :412_5_0"/>
-    <junction id=":413_6_0" type="internal" x="785.56" y="-348.40" incLanes=":413_3_0 S_Route.115_0" intLanes=":413_0_0 :413_1_0 :413_5_0"/>
-    <junction id=":415_6_0" type="internal" x="661.45" y="-450.81" incLanes=":415_3_0 -S_Route.118_0" intLanes=":415_0_0 :415_1_0 :415_5_0"/>
-    <junction id=":416_6_0" type="internal" x="627.80" y="-498.48" incLanes=":416_3_0 S_Route.117_0" intLanes=":416_0_0 :416_1_0 :416_5_0"/>
-    <junction id=":419_12_0" type="internal" x="561.25" y="-59.48" incLanes=":419_2_0 -Route.251_0" intLanes=":419_4_0 :419_5_0 :419_6_0 :419_7_0 :419_10_0 :419_11_0"/>
-    <junction id=":420_12_0" type="internal" x="516.36" y="-128.43" incLanes=":420_2_0 -Route.252_0" intLanes=":420_4_0 :420_5_0 :420_6_0 :420_7_0 :420_10_0 :420_11_0"/>
-    <junction id=":421_12_0" type="internal" x="474.61" y="-190.69" incLanes=":421_2_0 -S_Route.120_0" intLanes=":421_4_0 :421_5_0 :421_6_0 :421_7_0 :421_10_0 :421_11_0"/>
-    <junction id=":421_13_0" type="internal" x="466.26" y="-196.96" incLanes=":421_8_0 Route.252_0" intLanes=":421_0_0 :421_1_0 :421_4_0 :421_5_0 :421_10_0 :421_11_0"/>
-    <junction id=":422_20_0" type="internal" x="431.88" y="-271.48" incLanes=":422_2_0 -S_Route.121_0" intLanes=":422_5_0 :422_6_0 :422_7_0 :422_10_0 :422_11_0 :422_12_0 :422_13_0 :422_14_0 :422_17_0 :422_18_0 :422_19_0"/>
-    <junction id=":422_21_0" type="internal" x="426.44" y="-281.81" incLanes=":422_15_0 -S_TW.99_0" intLanes=":422_0_0 :422_1_0 :422_5_0 :422_6_0 :422_10_0 :422_11_0 :422_17_0 :422_18_0 :422_19_0"/>
-    <junction id=":423_6_0" type="internal" x="422.57" y="-325.40" incLanes=":423_1_0 -S_TW.100_0" intLanes=":423_3_0 :423_4_0 :423_5_0"/>
-    <junction id=":425_6_0" type="internal" x="398.40" y="-371.09" incLanes=":425_3_0 S_TW.100_0" intLanes=":425_0_0 :425_1_0 :425_5_0"/>
-    <junction id=":427_6_0" type="internal" x="421.26" y="-93.85" incLanes=":427_1_0 TW.137_0" intLanes=":427_3_0 :427_4_0 :427_5_0"/>
-    <junction id=":428_12_0" type="internal" x="78.22" y="-135.56" incLanes=":428_5_0 :428_11_0 Route.149_0" intLanes=":428_13_0 :428_1_0 :428_2_0 :428_7_0 :428_8_0 :428_9_0 :428_10_0 :428_11_0"/>
-    <junction id=":428_13_0" type="internal" x="80.08" y="-122.51" incLanes=":428_11_0 -Route.253_0" intLanes=":428_1_0 :428_2_0 :428_3_0 :428_4_0 :428_5_0 :428_7_0 :428_8_0"/>
-    <junction id=":430_12_0" type="internal" x="86.21" y="-280.21" incLanes=":430_5_0 :430_11_0 Route.254_0" intLanes=":430_13_0 :430_1_0 :430_2_0 :430_7_0 :430_8_0 :430_9_0 :430_10_0 :430_11_0"/>
-    <junction id=":430_13_0" type="internal" x="87.95" y="-265.91" incLanes=":430_11_0 -Route.256_0" intLanes=":430_1_0 :430_2_0 :430_3_0 :430_4_0 :430_5_0 :430_7_0 :430_8_0"/>
-    <junction id=":432_42_0" type="internal" x="-237.19" y="-381.53" incLanes=":432_15_0 -Route.258_0" intLanes=":432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_8_0 :432_9_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_26_0 :432_27_0 :432_28_0 :432_29_0 :432_33_0 :432_34_0 :432_35_0 :432_36_0 :432_37_0 :432_38_0 :432_39_0 :432_40_0"/>
-    <junction id=":432_43_0" type="internal" x="-237.39" y="-381.58" incLanes=":432_16_0 -Route.258_0" intLanes=":432_2_0 :432_3_0 :432_4_0 :432_9_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_26_0 :432_27_0 :432_28_0 :432_29_0 :432_30_0 :432_31_0 :432_32_0 :432_37_0 :432_38_0 :432_39_0 :432_40_0"/>
-    <junction id=":432_44_0" type="internal" x="-237.41" y="-381.58" incLanes=":432_17_0 -Route.258_0" intLanes=":432_2_0 :432_3_0 :432_4_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_24_0 :432_25_0 :432_28_0 :432_29_0 :432_31_0 :432_32_0 :432_38_0 :432_39_0 :432_40_0"/>
-    <junction id=":432_45_0" type="internal" x="-235.59" y="-365.50" incLanes=":432_40_0 -TW.164_0 :432_15_0 :432_16_0 :432_17_0" intLanes=":432_42_0 :432_43_0 :432_44_0 :432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_5_0 :432_8_0 :432_9_0 :432_10_0 :432_11_0 :432_12_0 :432_13_0 :432_14_0 :432_15_0 :432_16_0 :432_17_0 :432_19_0 :432_20_0 :432_21_0 :432_26_0 :432_27_0 :432_28_0 :432_33_0 :432_34_0 :432_35_0"/>
-    <junction id=":432_46_0" type="internal" x="-234.37" y="-364.81" incLanes=":432_41_0 -TW.164_0" intLanes=":432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_5_0 :432_6_0 :432_7_0 :432_13_0 :432_14_0 :432_20_0 :432_21_0 :432_27_0 :432_28_0 :432_34_0 :432_35_0"/>
-    <junction id=":433_20_0" type="internal" x="-239.15" y="-305.95" incLanes=":433_10_0 -Route.259_0" intLanes=":433_1_0 :433_2_0 :433_3_0 :433_4_0 :433_7_0 :433_14_0 :433_15_0 :433_16_0 :433_17_0 :433_18_0"/>
-    <junction id=":433_21_0" type="internal" x="-236.79" y="-294.94" incLanes=":433_19_0 Route.258_0" intLanes=":433_1_0 :433_2_0 :433_3_0 :433_5_0 :433_6_0 :433_8_0 :433_9_0 :433_14_0 :433_15_0"/>
-    <junction id=":434_20_0" type="internal" x="-244.64" y="-233.39" incLanes=":434_11_0 -Route.260_0" intLanes=":434_1_0 :434_2_0 :434_3_0 :434_6_0 :434_7_0 :434_14_0 :434_15_0 :434_16_0 :434_17_0 :434_18_0"/>
-    <junction id=":434_21_0" type="internal" x="-242.22" y="-222.45" incLanes=":434_19_0 Route.259_0" intLanes=":434_1_0 :434_2_0 :434_3_0 :434_4_0 :434_5_0 :434_9_0 :434_10_0 :434_14_0 :434_15_0"/>
-    <junction id=":435_6_0" type="internal" x="2339.34" y="-1189.56" incLanes=":435_3_0 TW.142_0" intLanes=":435_0_0 :435_1_0 :435_5_0"/>
-    <junction id=":436_6_0" type="internal" x="2208.81" y="-1342.84" incLanes=":436_1_0 -Route.262_0" intLanes=":436_3_0 :436_4_0 :436_5_0"/>
-    <junction id=":437_6_0" type="internal" x="2157.58" y="-1400.71" incLanes=":437_1_0 -Route.263_0" intLanes=":437_3_0 :437_4_0 :437_5_0"/>
-    <junction id=":438_6_0" type="internal" x="2108.66" y="-1456.44" incLanes=":438_1_0 -Route.264_0" intLanes=":438_3_0 :438_4_0 :438_5_0"/>
-    <junction id=":439_6_0" type="internal" x="2058.51" y="-1514.25" incLanes=":439_1_0 -Route.265_0" intLanes=":439_3_0 :439_4_0 :439_5_0"/>
-    <junction id=":440_6_0" type="internal" x="2002.95" y="-1578.83" incLanes=":440_1_0 Route.108_0" intLanes=":440_3_0 :440_4_0 :440_5_0"/>
-    <junction id=":443_6_0" type="internal" x="426.89" y="-1981.03" incLanes=":443_1_0 -Route.266_0" intLanes=":443_3_0 :443_4_0 :443_5_0"/>
-    <junction id=":444_12_0" type="internal" x="364.11" y="-2023.78" incLanes=":444_1_0 -Route.267_0" intLanes=":444_5_0 :444_6_0 :444_7_0 :444_8_0 :444_9_0 :444_11_0"/>
-    <junction id=":445_12_0" type="internal" x="298.51" y="-2062.80" incLanes=":445_5_0 -Route.268_0" intLanes=":445_1_0 :445_2_0 :445_7_0 :445_8_0 :445_9_0 :445_10_0"/>
-    <junction id=":446_12_0" type="internal" x="231.32" y="-2103.62" incLanes=":446_5_0 -Route.269_0" intLanes=":446_1_0 :446_2_0 :446_7_0 :446_8_0 :446_9_0 :446_10_0"/>
-    <junction id=":447_12_0" type="internal" x="159.93" y="-2144.34" incLanes=":447_5_0 -Route.270_0" intLanes=":447_1_0 :447_2_0 :447_8_0 :447_9_0 :447_10_0 :447_11_0"/>
-    <junction id=":448_12_0" type="internal" x="98.34" y="-2179.75" incLanes=":448_5_0 -Route.271_0" intLanes=":448_1_0 :448_2_0 :448_8_0 :448_9_0 :448_10_0 :448_11_0"/>
-    <junction id=":449_12_0" type="internal" x="21.54" y="-2214.93" incLanes=":449_5_0 -Route.272h_0" intLanes=":449_1_0 :449_2_0 :449_8_0 :449_9_0 :449_10_0 :449_11_0"/>
-    <junction id=":450_12_0" type="internal" x="1082.31" y="-220.77" incLanes=":450_2_0 -Route.273_0" intLanes=":450_4_0 :450_5_0 :450_6_0 :450_7_0 :450_10_0 :450_11_0"/>
-    <junction id=":451_12_0" type="internal" x="1008.57" y="-219.51" incLanes=":451_2_0 -TW.167_0" intLanes=":451_4_0 :451_5_0 :451_6_0 :451_7_0 :451_10_0 :451_11_0"/>
-    <junction id=":452_12_0" type="internal" x="935.69" y="-213.30" incLanes=":452_2_0 -TW.168_0" intLanes=":452_4_0 :452_5_0 :452_7_0 :452_8_0 :452_9_0 :452_10_0"/>
-    <junction id=":456_6_0" type="internal" x="-3135.00" y="1958.60" incLanes=":456_3_0 -TW.169_0" intLanes=":456_0_0 :456_1_0 :456_5_0"/>
-    <junction id=":457_6_0" type="internal" x="-3319.14" y="2129.00" incLanes=":457_1_0 RWY36L.4_0" intLanes=":457_3_0 :457_4_0 :457_5_0"/>
-    <junction id=":458_3_0" type="internal" x="-2464.71" y="1509.63" incLanes=":458_2_0 -Route.277_0" intLanes=":458_0_0"/>
-    <junction id=":461_6_0" type="internal" x="-1031.23" y="1784.28" incLanes=":461_1_0 Route.32h_0" intLanes=":461_3_0 :461_4_0 :461_5_0"/>
-    <junction id=":464_6_0" type="internal" x="-1689.91" y="-1128.20" incLanes=":464_1_0 -Route.280_0" intLanes=":464_3_0 :464_4_0 :464_5_0"/>
-    <junction id=":465_4_0" type="internal" x="-1580.23" y="-1226.72" incLanes=":465_1_0 -Route.283_0" intLanes=":465_2_0 :465_3_0"/>
-    <junction id=":466_6_0" type="internal" x="-1525.40" y="-1188.76" incLanes=":466_1_0 -TW.172_0" intLanes=":466_3_0 :466_4_0 :466_5_0"/>
-    <junction id=":467_12_0" type="internal" x="-1396.28" y="-1186.85" incLanes=":467_2_0 RWY36C.11_0" intLanes=":467_4_0 :467_5_0 :467_6_0 :467_7_0 :467_10_0 :467_11_0"/>
-    <junction id=":467_13_0" type="internal" x="-1399.91" y="-1197.44" incLanes=":467_8_0 RWY18C.10_0" intLanes=":467_0_0 :467_1_0 :467_4_0 :467_5_0 :467_10_0 :467_11_0"/>
-    <junction id=":468_3_0" type="internal" x="-1636.34" y="-1629.21" incLanes=":468_2_0 TW.114_0" intLanes=":468_0_0 :468_1_0"/>
-    <junction id=":470_6_0" type="internal" x="-1066.13" y="-1042.98" incLanes=":470_3_0 -TW.176_0" intLanes=":470_0_0 :470_1_0 :470_5_0"/>
-    <junction id=":474_6_0" type="internal" x="-768.67" y="197.54" incLanes=":474_1_0 RWY09.1_0" intLanes=":474_3_0 :474_4_0 :474_5_0"/>
-    <junction id=":480_7_0" type="internal" x="1131.04" y="-763.38" incLanes=":480_4_0 -Route.297_0" intLanes=":480_1_0 :480_2_0 :480_5_0 :480_6_0"/>
-    <junction id=":482_12_0" type="internal" x="727.73" y="215.12" incLanes=":482_5_0 Route.140_0" intLanes=":482_1_0 :482_2_0 :482_7_0 :482_8_0 :482_9_0 :482_10_0"/>
-    <junction id=":482_13_0" type="internal" x="724.26" y="222.77" incLanes=":482_11_0 Route.127h_0" intLanes=":482_1_0 :482_2_0 :482_3_0 :482_4_0 :482_7_0 :482_8_0"/>
-    <junction id=":484_6_0" type="internal" x="1470.40" y="119.93" incLanes=":484_3_0 RWY18L.4_0" intLanes=":484_0_0 :484_1_0 :484_5_0"/>
-    <junction id=":489_7_0" type="internal" x="891.55" y="-1077.01" incLanes=":489_4_0 -TW.188_0" intLanes=":489_1_0 :489_2_0 :489_5_0 :489_6_0"/>
-    <junction id=":490_6_0" type="internal" x="756.87" y="-925.37" incLanes=":490_1_0 TW.163_0" intLanes=":490_3_0 :490_4_0 :490_5_0"/>
-    <junction id=":494_9_0" type="internal" x="295.68" y="-1449.92" incLanes=":494_4_0 TW.160_0" intLanes=":494_1_0 :494_2_0 :494_6_0 :494_7_0 :494_8_0"/>
-    <junction id=":495_6_0" type="internal" x="193.17" y="-1503.92" incLanes=":495_3_0 Route.303_0" intLanes=":495_0_0 :495_1_0 :495_5_0"/>
-    <junction id=":500_12_0" type="internal" x="-256.55" y="-2138.43" incLanes=":500_2_0 RWY06.2_0" intLanes=":500_4_0 :500_5_0 :500_6_0 :500_7_0 :500_10_0 :500_11_0"/>
-    <junction id=":500_13_0" type="internal" x="-267.24" y="-2141.47" incLanes=":500_8_0 RWY24.3_0" intLanes=":500_0_0 :500_1_0 :500_4_0 :500_5_0 :500_10_0 :500_11_0"/>
-    <junction id=":503_6_0" type="internal" x="-996.85" y="-2336.19" incLanes=":503_1_0 Route.165_0" intLanes=":503_3_0 :503_4_0 :503_5_0"/>
-    <junction id=":510_4_0" type="internal" x="-181.22" y="-1616.99" incLanes=":510_1_0 Route.183_0" intLanes=":510_2_0 :510_3_0"/>
-    <junction id=":538_8_0" type="internal" x="802.19" y="-445.90" incLanes=":538_1_0 -TW.194_0" intLanes=":538_4_0 :538_5_0 :538_6_0 :538_7_0"/>
-    <junction id=":539_14_0" type="internal" x="1179.76" y="-730.92" incLanes=":539_2_0 Route.298_0" intLanes=":539_4_0 :539_5_0 :539_6_0 :539_7_0 :539_8_0 :539_9_0 :539_10_0 :539_11_0 :539_12_0"/>
-    <junction id=":539_15_0" type="internal" x="1179.23" y="-732.11" incLanes=":539_3_0 Route.298_0" intLanes=":539_4_0 :539_5_0 :539_7_0 :539_9_0 :539_12_0"/>
-    <junction id=":541_12_0" type="internal" x="1020.58" y="-702.03" incLanes=":541_8_0 TW.198_0" intLanes=":541_0_0 :541_1_0 :541_4_0 :541_5_0 :541_10_0 :541_11_0"/>
-    <junction id=":544_12_0" type="internal" x="909.83" y="-695.06" incLanes=":544_8_0 TW.202_0" intLanes=":544_0_0 :544_1_0 :544_4_0 :544_5_0 :544_10_0 :544_11_0"/>
-    <junction id=":545_6_0" type="internal" x="871.54" y="-693.45" incLanes=":545_5_0 TW.203_0" intLanes=":545_1_0 :545_2_0 :545_3_0"/>
-    <junction id=":557_6_0" type="internal" x="584.86" y="-1260.47" incLanes=":557_3_0 -Route.309_0" intLanes=":557_0_0 :557_1_0 :557_5_0"/>
-    <junction id=":558_6_0" type="internal" x="663.02" y="-1213.98" incLanes=":558_3_0 -Route.311_0" intLanes=":558_0_0 :558_1_0 :558_5_0"/>
-    <junction id=":559_6_0" type="internal" x="724.44" y="-1173.54" incLanes=":559_3_0 Route.219_0" intLanes=":559_0_0 :559_1_0 :559_5_0"/>
-    <junction id=":563_8_0" type="internal" x="751.08" y="-436.82" incLanes=":563_6_0 TW.194_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0"/>
-    <junction id=":564_7_0" type="internal" x="1185.12" y="-504.91" incLanes=":564_6_0 Route.111_0" intLanes=":564_0_0 :564_4_0"/>
-    <junction id=":582_16_0" type="internal" x="428.14" y="-141.38" incLanes=":582_13_0 -S_TW.131_0" intLanes=":582_1_0 :582_2_0 :582_6_0 :582_7_0 :582_8_0 :582_9_0 :582_10_0"/>
-    <junction id=":582_17_0" type="internal" x="429.00" y="-142.18" incLanes=":582_14_0 -S_TW.131_0" intLanes=":582_1_0 :582_2_0 :582_3_0 :582_4_0 :582_5_0 :582_6_0 :582_9_0 :582_10_0"/>
-    <junction id=":583_6_0" type="internal" x="354.13" y="-81.88" incLanes=":583_1_0 S_Route.96_0" intLanes=":583_3_0 :583_4_0 :583_5_0"/>
-    <junction id=":597_20_0" type="internal" x="-246.98" y="-157.76" incLanes=":597_10_0 Route.155_0" intLanes=":597_1_0 :597_2_0 :597_3_0 :597_4_0 :597_7_0 :597_14_0 :597_15_0 :597_16_0 :597_17_0 :597_18_0"/>
-    <junction id=":597_21_0" type="internal" x="-244.64" y="-146.87" incLanes=":597_19_0 Route.260_0" intLanes=":597_1_0 :597_2_0 :597_3_0 :597_5_0 :597_6_0 :597_8_0 :597_9_0 :597_14_0 :597_15_0"/>
-    <junction id=":599_12_0" type="internal" x="-267.07" y="-458.10" incLanes=":599_2_0 -TW.209_0" intLanes=":599_4_0 :599_5_0 :599_6_0 :599_7_0 :599_10_0 :599_11_0"/>
-    <junction id=":600_12_0" type="internal" x="-302.11" y="-481.37" incLanes=":600_2_0 -TW.210_0" intLanes=":600_4_0 :600_5_0 :600_6_0 :600_7_0 :600_10_0 :600_11_0"/>
-    <junction id=":611_12_0" type="internal" x="-1017.30" y="-1036.14" incLanes=":611_2_0 TW.33_0" intLanes=":611_4_0 :611_5_0 :611_6_0 :611_7_0 :611_10_0 :611_11_0"/>
-    <junction id=":611_13_0" type="internal" x="-1020.60" y="-1047.41" incLanes=":611_8_0 TW.35_0" intLanes=":611_0_0 :611_1_0 :611_4_0 :611_5_0 :611_10_0 :611_11_0"/>
-    <junction id=":639_12_0" type="internal" x="2209.33" y="-1065.89" incLanes=":639_2_0 RWY04.2_0" intLanes=":639_4_0 :639_5_0 :639_6_0 :639_7_0 :639_10_0 :639_11_0"/>
-    <junction id=":639_13_0" type="internal" x="2200.05" y="-1072.27" incLanes=":639_8_0 RWY22.3_0" intLanes=":639_0_0 :639_1_0 :639_4_0 :639_5_0 :639_10_0 :639_11_0"/>
-    <junction id=":643_6_0" type="internal" x="1675.35" y="-268.28" incLanes=":643_1_0 -TW.212_0" intLanes=":643_3_0 :643_4_0 :643_5_0"/>
-    <junction id=":644_6_0" type="internal" x="1671.10" y="-240.77" incLanes=":644_1_0 -TW.214_0" intLanes=":644_3_0 :644_4_0 :644_5_0"/>
-    <junction id=":645_6_0" type="internal" x="1646.32" y="-148.86" incLanes=":645_5_0 TW.214_0" intLanes=":645_1_0 :645_2_0 :645_3_0"/>
-    <junction id=":646_6_0" type="internal" x="1666.45" y="-132.23" incLanes=":646_1_0 Route.116_0" intLanes=":646_3_0 :646_4_0 :646_5_0"/>
-    <junction id=":647_12_0" type="internal" x="1451.91" y="-261.76" incLanes=":647_2_0 RWY36R.8_0" intLanes=":647_4_0 :647_5_0 :647_6_0 :647_7_0 :647_10_0 :647_11_0"/>
-    <junction id=":647_13_0" type="internal" x="1449.29" y="-274.50" incLanes=":647_8_0 RWY18L.7_0" intLanes=":647_0_0 :647_1_0 :647_4_0 :647_5_0 :647_10_0 :647_11_0"/>
-    <junction id=":648_6_0" type="internal" x="1645.85" y="-252.02" incLanes=":648_5_0 TW.213_0" intLanes=":648_1_0 :648_2_0 :648_3_0"/>
-    <junction id=":654_6_0" type="internal" x="3276.86" y="-257.17" incLanes=":654_1_0 -TW.219_0" intLanes=":654_3_0 :654_4_0 :654_5_0"/>
-    <junction id=":655_9_0" type="internal" x="3255.14" y="-276.16" incLanes=":655_4_0 TW.70_0" intLanes=":655_1_0 :655_5_0 :655_6_0 :655_7_0"/>
-    <junction id=":655_10_0" type="internal" x="3249.30" y="-267.26" incLanes=":655_8_0 TW.52_0" intLanes=":655_1_0 :655_2_0 :655_3_0 :655_5_0 :655_6_0"/>
-    <junction id=":656_9_0" type="internal" x="3223.46" y="-304.61" incLanes=":656_6_0 TW.222_0" intLanes=":656_0_0 :656_1_0 :656_3_0 :656_4_0 :656_8_0"/>
-    <junction id=":657_9_0" type="internal" x="3206.92" y="-333.54" incLanes=":657_4_0 TW.68_0" intLanes=":657_1_0 :657_5_0 :657_6_0 :657_7_0"/>
-    <junction id=":657_10_0" type="internal" x="3200.86" y="-324.30" incLanes=":657_8_0 TW.56_0" intLanes=":657_1_0 :657_2_0 :657_3_0 :657_5_0 :657_6_0"/>
-    <junction id=":658_7_0" type="internal" x="3174.16" y="-358.08" incLanes=":658_6_0 TW.224_0" intLanes=":658_0_0 :658_1_0 :658_3_0 :658_4_0"/>
-    <junction id=":659_7_0" type="internal" x="3144.81" y="-387.34" incLanes=":659_6_0 TW.225_0" intLanes=":659_0_0 :659_1_0 :659_3_0 :659_4_0"/>
-    <junction id=":660_7_0" type="internal" x="3120.79" y="-411.77" incLanes=":660_6_0 TW.226_0" intLanes=":660_0_0 :660_1_0 :660_3_0 :660_4_0"/>
-    <junction id=":661_7_0" type="internal" x="3094.87" y="-437.94" incLanes=":661_6_0 TW.227_0" intLanes=":661_0_0 :661_1_0 :661_3_0 :661_4_0"/>
-    <junction id=":662_7_0" type="internal" x="3070.00" y="-465.66" incLanes=":662_6_0 TW.228_0" intLanes=":662_0_0 :662_1_0 :662_3_0 :662_4_0"/>
-    <junction id=":670_9_0" type="internal" x="3186.02" y="-224.41" incLanes=":670_6_0 TW.219_0" intLanes=":670_0_0 :670_1_0 :670_3_0 :670_4_0 :670_8_0"/>
-    <junction id=":671_6_0" type="internal" x="3045.32" y="-487.96" incLanes=":671_5_0 -TW.237_0" intLanes=":671_1_0 :671_2_0 :671_3_0"/>
-    <junction id=":673_4_0" type="internal" x="3301.47" y="-321.20" incLanes=":673_3_0 TW.221_0" intLanes=":673_0_0 :673_1_0"/>
-    <junction id=":674_4_0" type="internal" x="3275.01" y="-348.67" incLanes=":674_3_0 TW.238_0" intLanes=":674_0_0 :674_1_0"/>
-    <junction id=":675_4_0" type="internal" x="3246.04" y="-374.73" incLanes=":675_3_0 TW.239_0" intLanes=":675_0_0 :675_1_0"/>
-    <junction id=":676_4_0" type="internal" x="3220.55" y="-400.64" incLanes=":676_3_0 TW.240_0" intLanes=":676_0_0 :676_1_0"/>
-    <junction id=":677_4_0" type="internal" x="3187.98" y="-429.27" incLanes=":677_3_0 TW.241_0" intLanes=":677_0_0 :677_1_0"/>
-    <junction id=":678_4_0" type="internal" x="3162.77" y="-453.08" incLanes=":678_3_0 TW.242_0" intLanes=":678_0_0 :678_1_0"/>
-    <junction id=":679_4_0" type="internal" x="3138.22" y="-480.42" incLanes=":679_3_0 TW.243_0" intLanes=":679_0_0 :679_1_0"/>
-    <junction id=":680_4_0" type="internal" x="3112.39" y="-505.34" incLanes=":680_3_0 TW.244_0" intLanes=":680_0_0 :680_1_0"/>
-    <junction id=":698_4_0" type="internal" x="-159.96" y="-1661.02" incLanes=":698_2_0 TW.75_0" intLanes=":698_0_0 :698_1_0"/>
-    <junction id=":699_6_0" type="internal" x="-215.49" y="-1691.51" incLanes=":699_5_0 Route.306_0" intLanes=":699_1_0 :699_2_0 :699_3_0"/>
-    <junction id=":700_7_0" type="internal" x="-56.67" y="-1604.16" incLanes=":700_4_0 TW.156_0" intLanes=":700_1_0 :700_2_0 :700_5_0 :700_6_0"/>
-    <junction id=":701_7_0" type="internal" x="21.36" y="-1557.48" incLanes=":701_4_0 TW.157_0" intLanes=":701_1_0 :701_2_0 :701_5_0 :701_6_0"/>
-    <junction id=":702_4_0" type="internal" x="96.75" y="-1512.42" incLanes=":702_1_0 TW.158_0" intLanes=":702_2_0 :702_3_0"/>
-    <junction id=":703_6_0" type="internal" x="551.29" y="-1282.86" incLanes=":703_3_0 Route.310_0" intLanes=":703_0_0 :703_1_0 :703_5_0"/>
-    <junction id=":707_12_0" type="internal" x="497.67" y="-1196.29" incLanes=":707_11_0 Route.315_0" intLanes=":707_1_0 :707_2_0 :707_3_0 :707_4_0 :707_7_0 :707_8_0"/>
-    <junction id=":709_6_0" type="internal" x="611.12" y="-797.44" incLanes=":709_1_0 Route.222_0" intLanes=":709_3_0 :709_4_0 :709_5_0"/>
-    <junction id=":710_6_0" type="internal" x="810.60" y="-926.55" incLanes=":710_1_0 Route.301_0" intLanes=":710_3_0 :710_4_0 :710_5_0"/>
-    <junction id=":717_12_0" type="internal" x="864.75" y="-451.32" incLanes=":717_2_0 Route.236_0" intLanes=":717_4_0 :717_5_0 :717_6_0 :717_7_0 :717_8_0 :717_10_0 :717_11_0"/>
-    <junction id=":731_12_0" type="internal" x="-379.67" y="-1938.66" incLanes=":731_5_0 TW.152_0" intLanes=":731_1_0 :731_2_0 :731_7_0 :731_8_0 :731_9_0 :731_10_0"/>
-    <junction id=":731_13_0" type="internal" x="-391.25" y="-1938.08" incLanes=":731_11_0 TW.118_0" intLanes=":731_1_0 :731_2_0 :731_3_0 :731_4_0 :731_7_0 :731_8_0"/>
-    <junction id=":746_10_0" type="internal" x="-1680.35" y="678.87" incLanes=":746_7_0 TW.171_0" intLanes=":746_2_0 :746_3_0 :746_4_0 :746_5_0 :746_8_0 :746_9_0"/>
-    <junction id=":750_6_0" type="internal" x="41.38" y="-1599.20" incLanes=":750_3_0 Route.77_0" intLanes=":750_0_0 :750_1_0 :750_5_0"/>
-    <junction id=":760_8_0" type="internal" x="1197.19" y="16.48" incLanes=":760_4_0 -TW.260_0" intLanes=":760_1_0 :760_2_0 :760_6_0 :760_7_0"/>
-    <junction id=":760_9_0" type="internal" x="1196.81" y="16.26" incLanes=":760_5_0 -TW.260_0" intLanes=":760_2_0 :760_7_0"/>
-    <junction id=":764_6_0" type="internal" x="587.66" y="124.43" incLanes=":764_1_0 Route.136_0" intLanes=":764_3_0 :764_4_0 :764_5_0"/>
-    <junction id=":776_6_0" type="internal" x="-940.52" y="1776.98" incLanes=":776_3_0 -TW.261_0" intLanes=":776_0_0 :776_1_0 :776_5_0"/>
-    <junction id=":778_6_0" type="internal" x="-1003.25" y="643.47" incLanes=":778_3_0 TW.262_0" intLanes=":778_0_0 :778_1_0 :778_5_0"/>
-    <junction id=":780_6_0" type="internal" x="-1053.13" y="1530.68" incLanes=":780_3_0 Route.278_0" intLanes=":780_0_0 :780_1_0 :780_5_0"/>
-    <junction id=":783_6_0" type="internal" x="-1242.06" y="1553.37" incLanes=":783_1_0 RWY36C.3_0" intLanes=":783_3_0 :783_4_0 :783_5_0"/>
-    <junction id=":784_6_0" type="internal" x="-1085.05" y="930.23" incLanes=":784_3_0 Route.35_0" intLanes=":784_0_0 :784_1_0 :784_5_0"/>
-    <junction id=":793_9_0" type="internal" x="-850.90" y="-490.04" incLanes=":793_2_0 TW.78_0" intLanes=":793_4_0 :793_5_0 :793_6_0 :793_7_0"/>
-    <junction id=":793_10_0" type="internal" x="-854.60" y="-500.25" incLanes=":793_8_0 -TW.267_0" intLanes=":793_0_0 :793_1_0 :793_4_0 :793_5_0"/>
-    <junction id=":794_4_0" type="internal" x="-848.72" y="-414.24" incLanes=":794_3_0 -TW.268_0" intLanes=":794_0_0 :794_1_0"/>
-    <junction id=":795_4_0" type="internal" x="-844.40" y="-327.81" incLanes=":795_3_0 -TW.270_0" intLanes=":795_0_0 :795_1_0"/>
-    <junction id=":796_4_0" type="internal" x="-838.56" y="-226.68" incLanes=":796_3_0 -TW.272_0" intLanes=":796_0_0 :796_1_0"/>
-    <junction id=":797_6_0" type="internal" x="-835.20" y="-194.27" incLanes=":797_1_0 TW.272_0" intLanes=":797_3_0 :797_4_0 :797_5_0"/>
-    <junction id=":798_6_0" type="internal" x="-835.88" y="-155.64" incLanes=":798_3_0 TW.146_0" intLanes=":798_0_0 :798_1_0 :798_5_0"/>
-    <junction id=":801_6_0" type="internal" x="-839.52" y="-276.58" incLanes=":801_1_0 TW.270_0" intLanes=":801_3_0 :801_4_0 :801_5_0"/>
-    <junction id=":802_6_0" type="internal" x="-842.90" y="-348.85" incLanes=":802_1_0 TW.268_0" intLanes=":802_3_0 :802_4_0 :802_5_0"/>
-    <junction id=":803_6_0" type="internal" x="-848.80" y="-420.16" incLanes=":803_1_0 TW.267_0" intLanes=":803_3_0 :803_4_0 :803_5_0"/>
-    <junction id=":804_6_0" type="internal" x="-412.19" y="-552.56" incLanes=":804_1_0 -S_TW.141_0" intLanes=":804_3_0 :804_4_0 :804_5_0"/>
-    <junction id=":805_18_0" type="internal" x="-375.07" y="-527.64" incLanes=":805_5_0 :805_12_0 TW.277_0" intLanes=":805_19_0 :805_2_0 :805_7_0 :805_8_0 :805_9_0 :805_10_0 :805_11_0 :805_12_0 :805_15_0 :805_16_0 :805_17_0"/>
-    <junction id=":805_19_0" type="internal" x="-383.98" y="-529.15" incLanes=":805_12_0 -TW.278_0" intLanes=":805_2_0 :805_3_0 :805_4_0 :805_5_0 :805_7_0 :805_8_0 :805_9_0 :805_15_0 :805_16_0 :805_17_0"/>
-    <junction id=":806_12_0" type="internal" x="-338.57" y="-503.72" incLanes=":806_2_0 TW.278_0" intLanes=":806_4_0 :806_5_0 :806_6_0 :806_7_0 :806_10_0 :806_11_0"/>
-    <junction id=":811_6_0" type="internal" x="399.10" y="-0.63" incLanes=":811_1_0 TW.140_0" intLanes=":811_3_0 :811_4_0 :811_5_0"/>
-    <junction id=":813_13_0" type="internal" x="-1137.29" y="-88.63" incLanes=":813_1_0 -TW.279_0" intLanes=":813_2_0 :813_3_0 :813_4_0 :813_6_0 :813_7_0 :813_8_0 :813_9_0 :813_10_0 :813_12_0"/>
-    <junction id=":813_14_0" type="internal" x="-1141.20" y="-97.57" incLanes=":813_10_0 :813_1_0 Route.290_0" intLanes=":813_13_0 :813_0_0 :813_1_0 :813_2_0 :813_3_0 :813_4_0 :813_6_0 :813_7_0 :813_12_0"/>
-    <junction id=":815_11_0" type="internal" x="-1092.12" y="-113.03" incLanes=":815_4_0 :815_10_0 TW.280_0" intLanes=":815_12_0 :815_1_0 :815_5_0 :815_6_0 :815_7_0 :815_8_0 :815_10_0"/>
-    <junction id=":815_12_0" type="internal" x="-1102.46" y="-106.37" incLanes=":815_10_0 -TW.282_0" intLanes=":815_1_0 :815_2_0 :815_3_0 :815_4_0 :815_6_0 :815_7_0"/>
-    <junction id=":818_6_0" type="internal" x="-1147.59" y="-1267.57" incLanes=":818_1_0 TW.112_0" intLanes=":818_3_0 :818_4_0 :818_5_0"/>
-    <junction id=":826_6_0" type="internal" x="-1204.42" y="-1211.46" incLanes=":826_1_0 Route.59_0" intLanes=":826_3_0 :826_4_0 :826_5_0"/>
-    <junction id=":827_6_0" type="internal" x="-1162.09" y="-1180.64" incLanes=":827_1_0 TW.110_0" intLanes=":827_3_0 :827_4_0 :827_5_0"/>
-    <junction id=":829_6_0" type="internal" x="-1224.54" y="-1186.41" incLanes=":829_5_0 TW.288_0" intLanes=":829_1_0 :829_2_0 :829_3_0"/>
-    <junction id=":835_6_0" type="internal" x="-1656.57" y="736.46" incLanes=":835_1_0 TW.95_0" intLanes=":835_3_0 :835_4_0 :835_5_0"/>
-    <junction id=":839_3_0" type="internal" x="-2751.58" y="1632.48" incLanes=":839_2_0 Route.29_0" intLanes=":839_0_0 :839_1_0"/>
-    <junction id=":847_6_0" type="internal" x="-1141.04" y="613.04" incLanes=":847_1_0 Route.317h_0" intLanes=":847_3_0 :847_4_0 :847_5_0"/>
-    <junction id=":848_6_0" type="internal" x="-1097.94" y="664.86" incLanes=":848_1_0 -TW.292_0" intLanes=":848_3_0 :848_4_0 :848_5_0"/>
-    <junction id=":849_12_0" type="internal" x="-1106.22" y="567.88" incLanes=":849_2_0 Route.291_0" intLanes=":849_4_0 :849_5_0 :849_6_0 :849_7_0 :849_10_0 :849_11_0"/>
-    <junction id=":849_13_0" type="internal" x="-1109.27" y="553.75" incLanes=":849_8_0 TW.292_0" intLanes=":849_0_0 :849_1_0 :849_4_0 :849_5_0 :849_10_0 :849_11_0"/>
-    <junction id=":850_6_0" type="internal" x="-1010.60" y="550.09" incLanes=":850_3_0 TW.263_0" intLanes=":850_0_0 :850_1_0 :850_5_0"/>
-    <junction id=":869_7_0" type="internal" x="-1140.02" y="-1000.51" incLanes=":869_2_0 :869_6_0 TW.102_0" intLanes=":869_8_0 :869_4_0 :869_5_0 :869_6_0"/>
-    <junction id=":869_8_0" type="internal" x="-1151.26" y="-992.61" incLanes=":869_6_0 -TW.300_0" intLanes=":869_0_0 :869_1_0 :869_2_0 :869_4_0"/>
-    <junction id=":870_6_0" type="internal" x="-1197.61" y="-1032.31" incLanes=":870_3_0 Route.51_0" intLanes=":870_0_0 :870_1_0 :870_5_0"/>
-    <junction id=":881_6_0" type="internal" x="-1715.83" y="-1591.77" incLanes=":881_1_0 Route.62_0" intLanes=":881_3_0 :881_4_0 :881_5_0"/>
-    <junction id=":883_6_0" type="internal" x="-1710.45" y="-1450.64" incLanes=":883_1_0 Route.322_0" intLanes=":883_3_0 :883_4_0 :883_5_0"/>
-    <junction id=":884_16_0" type="internal" x="-1641.77" y="-1422.45" incLanes=":884_2_0 TW.302_0" intLanes=":884_3_0 :884_4_0 :884_6_0 :884_7_0 :884_8_0 :884_9_0 :884_10_0 :884_13_0 :884_14_0 :884_15_0"/>
-    <junction id=":884_17_0" type="internal" x="-1660.97" y="-1428.60" incLanes=":884_11_0 -TW.304_0" intLanes=":884_0_0 :884_1_0 :884_3_0 :884_4_0 :884_6_0 :884_7_0 :884_13_0 :884_14_0 :884_15_0"/>
-    <junction id=":886_5_0" type="internal" x="-1590.28" y="-1382.36" incLanes=":886_3_0 Route.282_0" intLanes=":886_0_0 :886_1_0 :886_2_0"/>
-    <junction id=":893_12_0" type="internal" x="-1628.37" y="-1185.20" incLanes=":893_5_0 Route.279_0" intLanes=":893_1_0 :893_2_0 :893_7_0 :893_8_0 :893_9_0 :893_10_0 :893_11_0"/>
-    <junction id=":893_13_0" type="internal" x="-1635.12" y="-1175.53" incLanes=":893_11_0 :893_5_0 Route.283_0" intLanes=":893_12_0 :893_1_0 :893_2_0 :893_3_0 :893_4_0 :893_5_0 :893_7_0 :893_8_0"/>
-    <junction id=":894_6_0" type="internal" x="-1696.63" y="-1209.02" incLanes=":894_1_0 Route.69_0" intLanes=":894_3_0 :894_4_0 :894_5_0"/>
-    <junction id=":898_4_0" type="internal" x="1063.43" y="-120.60" incLanes=":898_2_0 -Route.323_0" intLanes=":898_0_0 :898_1_0"/>
-    <junction id=":899_4_0" type="internal" x="1020.23" y="-82.86" incLanes=":899_2_0 Route.293_0" intLanes=":899_0_0 :899_1_0"/>
-    <junction id=":899_5_0" type="internal" x="1020.24" y="-82.84" incLanes=":899_3_0 Route.293_0" intLanes=":899_1_0"/>
-    <junction id=":900_6_0" type="internal" x="1150.06" y="58.60" incLanes=":900_4_0 TW.257_0" intLanes=":900_0_0 :900_1_0 :900_2_0 :900_3_0"/>
-    <junction id=":900_7_0" type="internal" x="1150.06" y="58.59" incLanes=":900_5_0 TW.257_0" intLanes=":900_1_0 :900_3_0"/>
-    <junction id=":903_6_0" type="internal" x="1238.53" y="113.76" incLanes=":903_1_0 Route.122_0" intLanes=":903_3_0 :903_4_0 :903_5_0"/>
-    <junction id=":912_3_0" type="internal" x="1247.96" y="-184.21" incLanes=":912_2_0 -TW.313_0" intLanes=":912_0_0 :912_1_0"/>
-    <junction id=":915_6_0" type="internal" x="1397.38" y="-159.15" incLanes=":915_1_0 TW.315h_0" intLanes=":915_3_0 :915_4_0 :915_5_0"/>
-    <junction id=":917_12_0" type="internal" x="1458.56" y="-139.69" incLanes=":917_2_0 RWY36R.6_0" intLanes=":917_4_0 :917_5_0 :917_6_0 :917_7_0 :917_10_0 :917_11_0"/>
-    <junction id=":917_13_0" type="internal" x="1456.02" y="-152.58" incLanes=":917_8_0 RWY18L.5_0" intLanes=":917_0_0 :917_1_0 :917_4_0 :917_5_0 :917_10_0 :917_11_0"/>
-    <junction id=":918_6_0" type="internal" x="1452.13" y="-199.78" incLanes=":918_3_0 RWY18L.6_0" intLanes=":918_0_0 :918_1_0 :918_5_0"/>
+    <junction id=":199_6_0" type="internal" x="-3253.20" y="3267.25" incLanes=":199_1_0 RWY36L.2_0" intLanes=":199_3_0 :199_4_0 :199_5_0"/>
+    <junction id=":203_6_0" type="internal" x="-3122.20" y="2333.25" incLanes=":203_3_0 Route.23h_0" intLanes=":203_0_0 :203_1_0 :203_5_0"/>
+    <junction id=":208_3_0" type="internal" x="-2760.51" y="1773.77" incLanes=":208_2_0 -Route.26_0" intLanes=":208_0_0 :208_1_0"/>
+    <junction id=":209_3_0" type="internal" x="-2798.12" y="1666.60" incLanes=":209_0_0 -TW.93_0" intLanes=":209_1_0 :209_2_0"/>
+    <junction id=":210_3_0" type="internal" x="-2651.51" y="1680.55" incLanes=":210_2_0 -Route.30_0" intLanes=":210_0_0 :210_1_0"/>
+    <junction id=":212_6_0" type="internal" x="-1741.11" y="751.55" incLanes=":212_5_0 -Route.31_0" intLanes=":212_1_0 :212_2_0 :212_3_0"/>
+    <junction id=":216_6_0" type="internal" x="-1068.58" y="1309.47" incLanes=":216_3_0 -Route.34_0" intLanes=":216_0_0 :216_1_0 :216_5_0"/>
+    <junction id=":219_20_0" type="internal" x="-1049.39" y="604.47" incLanes=":219_3_0 -Route.39_0" intLanes=":219_5_0 :219_6_0 :219_7_0 :219_8_0 :219_9_0 :219_13_0 :219_14_0 :219_18_0 :219_19_0"/>
+    <junction id=":219_21_0" type="internal" x="-1057.72" y="606.96" incLanes=":219_10_0 -TW.96_0" intLanes=":219_0_0 :219_1_0 :219_2_0 :219_5_0 :219_6_0 :219_7_0 :219_13_0 :219_14_0 :219_15_0 :219_18_0 :219_19_0"/>
+    <junction id=":219_22_0" type="internal" x="-1061.62" y="600.02" incLanes=":219_11_0 -TW.96_0" intLanes=":219_1_0 :219_2_0 :219_6_0 :219_7_0 :219_13_0 :219_14_0 :219_15_0 :219_16_0 :219_17_0"/>
+    <junction id=":220_6_0" type="internal" x="-1308.73" y="326.84" incLanes=":220_1_0 RWY36C.8_0" intLanes=":220_3_0 :220_4_0 :220_5_0"/>
+    <junction id=":224_3_0" type="internal" x="-1255.26" y="-405.60" incLanes=":224_1_0 Route.41h_0" intLanes=":224_2_0"/>
+    <junction id=":229_8_0" type="internal" x="-1241.01" y="-987.01" incLanes=":229_6_0 -TW.105_0" intLanes=":229_1_0 :229_3_0 :229_4_0"/>
+    <junction id=":229_9_0" type="internal" x="-1240.68" y="-985.32" incLanes=":229_7_0 -TW.105_0" intLanes=":229_1_0 :229_2_0 :229_3_0 :229_4_0"/>
+    <junction id=":231_10_0" type="internal" x="-1023.21" y="-1303.36" incLanes=":231_1_0 -TW.107_0" intLanes=":231_4_0 :231_5_0 :231_8_0 :231_9_0"/>
+    <junction id=":231_11_0" type="internal" x="-1025.92" y="-1303.85" incLanes=":231_2_0 -TW.107_0" intLanes=":231_4_0 :231_5_0 :231_6_0 :231_7_0 :231_8_0 :231_9_0"/>
+    <junction id=":232_6_0" type="internal" x="-1110.77" y="-1337.82" incLanes=":232_1_0 -Route.55_0" intLanes=":232_3_0 :232_4_0 :232_5_0"/>
+    <junction id=":233_10_0" type="internal" x="-1190.01" y="-1146.76" incLanes=":233_9_0 -Route.56_0" intLanes=":233_1_0 :233_2_0 :233_3_0 :233_4_0 :233_5_0 :233_6_0"/>
+    <junction id=":235_6_0" type="internal" x="-1107.98" y="-1234.20" incLanes=":235_3_0 -Route.60_0" intLanes=":235_0_0 :235_1_0 :235_5_0"/>
+    <junction id=":239_4_0" type="internal" x="-1681.36" y="-1722.29" incLanes=":239_3_0 -Route.61_0" intLanes=":239_0_0 :239_1_0"/>
+    <junction id=":243_6_0" type="internal" x="-1703.05" y="-1378.55" incLanes=":243_1_0 -Route.67_0" intLanes=":243_3_0 :243_4_0 :243_5_0"/>
+    <junction id=":244_7_0" type="internal" x="-357.29" y="-1878.38" incLanes=":244_2_0 -TW.115_0 :244_4_0" intLanes=":244_8_0 :244_3_0 :244_4_0 :244_6_0"/>
+    <junction id=":244_8_0" type="internal" x="-363.84" y="-1883.09" incLanes=":244_4_0 -Route.71_0" intLanes=":244_0_0 :244_1_0 :244_2_0 :244_6_0"/>
+    <junction id=":245_6_0" type="internal" x="-34.97" y="-1642.01" incLanes=":245_3_0 -Route.74_0" intLanes=":245_0_0 :245_1_0 :245_5_0"/>
+    <junction id=":246_4_0" type="internal" x="71.30" y="-1587.16" incLanes=":246_1_0 -Route.77_0" intLanes=":246_2_0 :246_3_0"/>
+    <junction id=":247_7_0" type="internal" x="1012.56" y="-1002.24" incLanes=":247_6_0 -TW.117_0" intLanes=":247_0_0 :247_1_0 :247_3_0 :247_4_0"/>
+    <junction id=":249_7_0" type="internal" x="115.07" y="-1654.96" incLanes=":249_6_0 -Route.83h_0" intLanes=":249_0_0 :249_1_0 :249_3_0 :249_4_0"/>
+    <junction id=":250_3_0" type="internal" x="337.68" y="-1511.34" incLanes=":250_2_0 Route.82_0" intLanes=":250_0_0 :250_1_0"/>
+    <junction id=":251_7_0" type="internal" x="943.90" y="-1141.97" incLanes=":251_6_0 -Route.89h_0" intLanes=":251_0_0 :251_1_0 :251_3_0 :251_4_0"/>
+    <junction id=":252_6_0" type="internal" x="1047.34" y="-1251.24" incLanes=":252_3_0 -Route.91h_0" intLanes=":252_0_0 :252_1_0 :252_5_0"/>
+    <junction id=":253_7_0" type="internal" x="1061.18" y="-1069.44" incLanes=":253_6_0 Route.91h_0" intLanes=":253_0_0 :253_1_0 :253_3_0 :253_4_0"/>
+    <junction id=":254_9_0" type="internal" x="1130.57" y="-926.16" incLanes=":254_1_0 -Route.94_0" intLanes=":254_3_0 :254_4_0 :254_5_0 :254_7_0 :254_8_0"/>
+    <junction id=":254_10_0" type="internal" x="1138.82" y="-924.04" incLanes=":254_2_0 -Route.94_0" intLanes=":254_3_0 :254_4_0 :254_5_0 :254_8_0"/>
+    <junction id=":255_7_0" type="internal" x="1169.21" y="-993.27" incLanes=":255_6_0 -Route.98h_0" intLanes=":255_0_0 :255_1_0 :255_3_0 :255_4_0"/>
+    <junction id=":257_5_0" type="internal" x="1232.90" y="-944.21" incLanes=":257_3_0 -Route.102h_0" intLanes=":257_0_0 :257_1_0"/>
+    <junction id=":257_6_0" type="internal" x="1232.93" y="-944.18" incLanes=":257_4_0 -Route.102h_0" intLanes=":257_1_0"/>
+    <junction id=":261_6_0" type="internal" x="504.34" y="-1654.53" incLanes=":261_5_0 RWY24.5_0" intLanes=":261_1_0 :261_2_0 :261_3_0"/>
+    <junction id=":262_6_0" type="internal" x="1008.50" y="-1337.92" incLanes=":262_5_0 RWY24.6_0" intLanes=":262_1_0 :262_2_0 :262_3_0"/>
+    <junction id=":263_6_0" type="internal" x="-13.26" y="-1979.32" incLanes=":263_5_0 RWY24.4_0" intLanes=":263_1_0 :263_2_0 :263_3_0"/>
+    <junction id=":265_6_0" type="internal" x="1549.87" y="-2171.98" incLanes=":265_3_0 -Route.106_0" intLanes=":265_0_0 :265_1_0 :265_5_0"/>
+    <junction id=":270_6_0" type="internal" x="1955.71" y="-1630.53" incLanes=":270_5_0 Route.106_0" intLanes=":270_1_0 :270_2_0 :270_3_0"/>
+    <junction id=":275_6_0" type="internal" x="1423.56" y="-685.10" incLanes=":275_3_0 RWY18L.8_0" intLanes=":275_0_0 :275_1_0 :275_5_0"/>
+    <junction id=":277_6_0" type="internal" x="1637.94" y="-134.51" incLanes=":277_1_0 -Route.117_0" intLanes=":277_3_0 :277_4_0 :277_5_0"/>
+    <junction id=":278_7_0" type="internal" x="1245.86" y="-267.29" incLanes=":278_4_0 -TW.125_0" intLanes=":278_1_0 :278_5_0 :278_6_0"/>
+    <junction id=":279_6_0" type="internal" x="1274.83" y="-234.02" incLanes=":279_3_0 -TW.128_0" intLanes=":279_0_0 :279_1_0 :279_5_0"/>
+    <junction id=":280_7_0" type="internal" x="1155.27" y="-230.32" incLanes=":280_1_0 -Route.119_0" intLanes=":280_2_0 :280_3_0 :280_5_0 :280_6_0"/>
+    <junction id=":281_5_0" type="internal" x="1151.71" y="100.05" incLanes=":281_4_0 -Route.122_0" intLanes=":281_1_0"/>
+    <junction id=":282_6_0" type="internal" x="972.36" y="94.84" incLanes=":282_2_0 -Route.127h_0" intLanes=":282_3_0 :282_4_0 :282_5_0"/>
+    <junction id=":283_7_0" type="internal" x="583.74" y="74.03" incLanes=":283_4_0 -TW.134_0" intLanes=":283_1_0 :283_2_0 :283_5_0 :283_6_0"/>
+    <junction id=":284_7_0" type="internal" x="594.26" y="-14.56" incLanes=":284_6_0 -Route.129_0" intLanes=":284_0_0 :284_1_0 :284_3_0 :284_4_0"/>
+    <junction id=":285_7_0" type="internal" x="441.22" y="-17.30" incLanes=":285_1_0 -Route.131_0" intLanes=":285_2_0 :285_3_0 :285_5_0 :285_6_0"/>
+    <junction id=":285_8_0" type="internal" x="427.29" y="-18.32" incLanes=":285_4_0 -Route.132_0" intLanes=":285_0_0 :285_5_0 :285_6_0"/>
+    <junction id=":286_13_0" type="internal" x="385.50" y="-26.05" incLanes=":286_1_0 -TW.138_0" intLanes=":286_5_0 :286_6_0 :286_7_0 :286_8_0 :286_10_0 :286_11_0 :286_12_0"/>
+    <junction id=":286_14_0" type="internal" x="386.17" y="-18.56" incLanes=":286_2_0 -TW.138_0" intLanes=":286_3_0 :286_4_0 :286_7_0 :286_8_0 :286_11_0 :286_12_0"/>
+    <junction id=":288_6_0" type="internal" x="494.86" y="65.53" incLanes=":288_5_0 -Route.136_0" intLanes=":288_0_0 :288_1_0 :288_2_0 :288_3_0"/>
+    <junction id=":292_6_0" type="internal" x="822.42" y="284.83" incLanes=":292_1_0 RWY09.4_0" intLanes=":292_3_0 :292_4_0 :292_5_0"/>
+    <junction id=":293_12_0" type="internal" x="1284.40" y="311.97" incLanes=":293_5_0 RWY09.5_0" intLanes=":293_1_0 :293_2_0 :293_7_0 :293_8_0 :293_9_0 :293_10_0"/>
+    <junction id=":293_13_0" type="internal" x="1275.69" y="316.79" incLanes=":293_11_0 RWY27.6_0" intLanes=":293_1_0 :293_2_0 :293_3_0 :293_4_0 :293_7_0 :293_8_0"/>
+    <junction id=":296_6_0" type="internal" x="2516.32" y="-69.11" incLanes=":296_5_0 -Route.145h_0" intLanes=":296_1_0 :296_2_0 :296_3_0"/>
+    <junction id=":299_12_0" type="internal" x="2995.24" y="-447.49" incLanes=":299_2_0 -TW.142_0" intLanes=":299_4_0 :299_5_0 :299_6_0 :299_7_0 :299_10_0 :299_11_0"/>
+    <junction id=":299_13_0" type="internal" x="2985.68" y="-444.56" incLanes=":299_8_0 -TW.143_0" intLanes=":299_0_0 :299_1_0 :299_4_0 :299_5_0 :299_10_0 :299_11_0"/>
+    <junction id=":302_7_0" type="internal" x="77.52" y="-40.66" incLanes=":302_1_0 -Route.149_0" intLanes=":302_2_0 :302_3_0 :302_5_0 :302_6_0"/>
+    <junction id=":303_3_0" type="internal" x="-14.84" y="-41.54" incLanes=":303_2_0 -Route.151_0" intLanes=":303_0_0 :303_1_0"/>
+    <junction id=":304_7_0" type="internal" x="-249.78" y="-61.05" incLanes=":304_1_0 -Route.155_0" intLanes=":304_2_0 :304_3_0 :304_5_0 :304_6_0"/>
+    <junction id=":305_7_0" type="internal" x="-771.00" y="-90.36" incLanes=":305_6_0 -TW.146_0" intLanes=":305_0_0 :305_1_0 :305_3_0 :305_4_0"/>
+    <junction id=":306_7_0" type="internal" x="-782.23" y="-3.90" incLanes=":306_4_0 -Route.159h_0" intLanes=":306_1_0 :306_2_0 :306_5_0 :306_6_0"/>
+    <junction id=":307_3_0" type="internal" x="-255.35" y="21.41" incLanes=":307_2_0 -Route.161_0" intLanes=":307_0_0 :307_1_0"/>
+    <junction id=":308_6_0" type="internal" x="-20.06" y="35.85" incLanes=":308_5_0 -TW.147_0" intLanes=":308_0_0 :308_1_0 :308_2_0 :308_3_0"/>
+    <junction id=":309_3_0" type="internal" x="72.00" y="39.85" incLanes=":309_2_0 -Route.163_0" intLanes=":309_0_0 :309_1_0"/>
+    <junction id=":311_6_0" type="internal" x="132.37" y="135.92" incLanes=":311_1_0 TW.147_0" intLanes=":311_3_0 :311_4_0 :311_5_0"/>
+    <junction id=":314_10_0" type="internal" x="-1078.60" y="-2358.83" incLanes=":314_3_0 -TW.150_0" intLanes=":314_1_0 :314_5_0 :314_6_0 :314_7_0 :314_8_0"/>
+    <junction id=":315_6_0" type="internal" x="-1097.24" y="-2365.75" incLanes=":315_3_0 S_TW.37_0" intLanes=":315_0_0 :315_1_0 :315_5_0"/>
+    <junction id=":316_12_0" type="internal" x="-1028.68" y="-2328.95" incLanes=":316_8_0 -Route.166_0" intLanes=":316_0_0 :316_1_0 :316_4_0 :316_5_0 :316_10_0 :316_11_0"/>
+    <junction id=":317_18_0" type="internal" x="-954.60" y="-2286.90" incLanes=":317_3_0 :317_8_0 :317_9_0 Route.166_0" intLanes=":317_19_0 :317_20_0 :317_5_0 :317_6_0 :317_7_0 :317_8_0 :317_9_0 :317_11_0 :317_12_0 :317_13_0 :317_16_0 :317_17_0"/>
+    <junction id=":317_19_0" type="internal" x="-968.63" y="-2294.80" incLanes=":317_8_0 -Route.167_0" intLanes=":317_0_0 :317_1_0 :317_2_0 :317_3_0 :317_5_0 :317_6_0 :317_11_0 :317_12_0 :317_13_0 :317_16_0 :317_17_0"/>
+    <junction id=":317_20_0" type="internal" x="-967.38" y="-2294.44" incLanes=":317_9_0 -Route.167_0" intLanes=":317_1_0 :317_2_0 :317_6_0 :317_11_0 :317_12_0 :317_13_0 :317_14_0 :317_15_0"/>
+    <junction id=":318_12_0" type="internal" x="-907.23" y="-2257.99" incLanes=":318_4_0 -Route.168_0" intLanes=":318_0_0 :318_1_0 :318_2_0 :318_7_0 :318_8_0 :318_11_0"/>
+    <junction id=":318_13_0" type="internal" x="-907.60" y="-2258.94" incLanes=":318_5_0 -Route.168_0" intLanes=":318_1_0 :318_2_0 :318_7_0 :318_8_0 :318_9_0 :318_10_0"/>
+    <junction id=":319_12_0" type="internal" x="-844.08" y="-2223.76" incLanes=":319_4_0 -Route.169_0" intLanes=":319_0_0 :319_1_0 :319_2_0 :319_7_0 :319_8_0 :319_11_0"/>
+    <junction id=":319_13_0" type="internal" x="-842.32" y="-2223.21" incLanes=":319_5_0 -Route.169_0" intLanes=":319_1_0 :319_2_0 :319_7_0 :319_8_0 :319_9_0 :319_10_0"/>
+    <junction id=":320_12_0" type="internal" x="-771.86" y="-2174.27" incLanes=":320_8_0 -Route.170_0" intLanes=":320_0_0 :320_1_0 :320_2_0 :320_4_0 :320_5_0 :320_11_0"/>
+    <junction id=":321_12_0" type="internal" x="-715.18" y="-2145.14" incLanes=":321_7_0 -Route.171_0" intLanes=":321_0_0 :321_1_0 :321_2_0 :321_3_0 :321_5_0 :321_11_0"/>
+    <junction id=":321_13_0" type="internal" x="-716.40" y="-2145.71" incLanes=":321_8_0 -Route.171_0" intLanes=":321_1_0 :321_2_0 :321_3_0 :321_9_0 :321_10_0"/>
+    <junction id=":322_12_0" type="internal" x="-642.04" y="-2098.07" incLanes=":322_8_0 -Route.172_0" intLanes=":322_0_0 :322_1_0 :322_2_0 :322_4_0 :322_5_0 :322_11_0"/>
+    <junction id=":323_12_0" type="internal" x="-571.92" y="-2058.56" incLanes=":323_8_0 -Route.173_0" intLanes=":323_0_0 :323_1_0 :323_2_0 :323_4_0 :323_5_0 :323_11_0"/>
+    <junction id=":324_12_0" type="internal" x="-523.76" y="-2021.08" incLanes=":324_7_0 -Route.174_0" intLanes=":324_0_0 :324_1_0 :324_2_0 :324_4_0 :324_5_0 :324_11_0"/>
+    <junction id=":326_16_0" type="internal" x="-245.20" y="-1648.68" incLanes=":326_6_0 -Route.175_0" intLanes=":326_2_0 :326_3_0 :326_8_0 :326_9_0 :326_11_0 :326_12_0 :326_13_0 :326_14_0"/>
+    <junction id=":327_12_0" type="internal" x="-281.67" y="-1588.91" incLanes=":327_2_0 -Route.177_0" intLanes=":327_4_0 :327_5_0 :327_6_0 :327_7_0 :327_10_0 :327_11_0"/>
+    <junction id=":334_7_0" type="internal" x="-211.95" y="-1569.01" incLanes=":334_4_0 Route.180_0" intLanes=":334_1_0 :334_2_0 :334_5_0 :334_6_0"/>
+    <junction id=":338_7_0" type="internal" x="-170.91" y="-1434.80" incLanes=":338_4_0 Route.185_0" intLanes=":338_1_0 :338_2_0 :338_5_0 :338_6_0"/>
+    <junction id=":339_7_0" type="internal" x="-144.45" y="-1473.13" incLanes=":339_4_0 Route.186_0" intLanes=":339_1_0 :339_2_0 :339_5_0 :339_6_0"/>
+    <junction id=":340_7_0" type="internal" x="-125.39" y="-1502.76" incLanes=":340_4_0 Route.187_0" intLanes=":340_1_0 :340_2_0 :340_5_0 :340_6_0"/>
+    <junction id=":341_7_0" type="internal" x="-102.62" y="-1536.11" incLanes=":341_4_0 Route.188_0" intLanes=":341_1_0 :341_2_0 :341_5_0 :341_6_0"/>
+    <junction id=":342_7_0" type="internal" x="-81.14" y="-1572.94" incLanes=":342_4_0 Route.189_0" intLanes=":342_1_0 :342_2_0 :342_5_0 :342_6_0"/>
+    <junction id=":343_3_0" type="internal" x="-87.69" y="-1396.52" incLanes=":343_2_0 Route.17_0" intLanes=":343_0_0 :343_1_0"/>
+    <junction id=":344_7_0" type="internal" x="-73.97" y="-1428.26" incLanes=":344_4_0 Route.190_0" intLanes=":344_1_0 :344_2_0 :344_5_0 :344_6_0"/>
+    <junction id=":345_7_0" type="internal" x="-50.71" y="-1459.53" incLanes=":345_4_0 Route.191_0" intLanes=":345_1_0 :345_2_0 :345_5_0 :345_6_0"/>
+    <junction id=":346_7_0" type="internal" x="-27.19" y="-1491.14" incLanes=":346_4_0 Route.192_0" intLanes=":346_1_0 :346_2_0 :346_5_0 :346_6_0"/>
+    <junction id=":347_7_0" type="internal" x="-1.90" y="-1528.21" incLanes=":347_4_0 Route.193_0" intLanes=":347_1_0 :347_2_0 :347_5_0 :347_6_0"/>
+    <junction id=":348_3_0" type="internal" x="-2.96" y="-1355.79" incLanes=":348_2_0 Route.22_0" intLanes=":348_0_0 :348_1_0"/>
+    <junction id=":349_7_0" type="internal" x="10.14" y="-1384.95" incLanes=":349_4_0 Route.194_0" intLanes=":349_1_0 :349_2_0 :349_5_0 :349_6_0"/>
+    <junction id=":350_7_0" type="internal" x="32.81" y="-1423.08" incLanes=":350_4_0 Route.195_0" intLanes=":350_1_0 :350_2_0 :350_5_0 :350_6_0"/>
+    <junction id=":351_7_0" type="internal" x="51.25" y="-1455.10" incLanes=":351_4_0 Route.196_0" intLanes=":351_1_0 :351_2_0 :351_5_0 :351_6_0"/>
+    <junction id=":352_7_0" type="internal" x="77.63" y="-1493.35" incLanes=":352_4_0 Route.197_0" intLanes=":352_1_0 :352_2_0 :352_5_0 :352_6_0"/>
+    <junction id=":353_9_0" type="internal" x="69.53" y="-1307.39" incLanes=":353_5_0 -S_TW.51_0" intLanes=":353_1_0 :353_2_0 :353_6_0 :353_7_0"/>
+    <junction id=":353_10_0" type="internal" x="63.80" y="-1296.87" incLanes=":353_8_0 -Route.198_0" intLanes=":353_1_0 :353_2_0 :353_3_0 :353_4_0"/>
+    <junction id=":354_16_0" type="internal" x="83.75" y="-1336.68" incLanes=":354_7_0 Route.198_0" intLanes=":354_2_0 :354_3_0 :354_9_0 :354_10_0 :354_12_0 :354_13_0"/>
+    <junction id=":354_17_0" type="internal" x="83.47" y="-1326.82" incLanes=":354_14_0 -Route.199_0" intLanes=":354_2_0 :354_3_0 :354_4_0 :354_5_0 :354_6_0 :354_8_0 :354_11_0"/>
+    <junction id=":355_16_0" type="internal" x="106.87" y="-1372.98" incLanes=":355_7_0 :355_15_0 Route.199_0" intLanes=":355_17_0 :355_2_0 :355_3_0 :355_8_0 :355_9_0 :355_13_0 :355_14_0 :355_15_0"/>
+    <junction id=":355_17_0" type="internal" x="105.79" y="-1363.99" incLanes=":355_15_0 -Route.200_0" intLanes=":355_2_0 :355_3_0 :355_4_0 :355_5_0 :355_6_0 :355_10_0 :355_11_0"/>
+    <junction id=":356_16_0" type="internal" x="129.14" y="-1406.98" incLanes=":356_7_0 Route.200_0" intLanes=":356_2_0 :356_3_0 :356_9_0 :356_10_0 :356_12_0 :356_13_0"/>
+    <junction id=":356_17_0" type="internal" x="124.77" y="-1393.54" incLanes=":356_14_0 -Route.201_0" intLanes=":356_2_0 :356_3_0 :356_4_0 :356_5_0 :356_6_0 :356_8_0 :356_11_0"/>
+    <junction id=":357_16_0" type="internal" x="155.05" y="-1446.55" incLanes=":357_7_0 Route.201_0" intLanes=":357_2_0 :357_3_0 :357_8_0 :357_9_0 :357_13_0 :357_14_0"/>
+    <junction id=":357_17_0" type="internal" x="160.47" y="-1438.49" incLanes=":357_15_0 -TW.159_0" intLanes=":357_2_0 :357_3_0 :357_4_0 :357_5_0 :357_6_0 :357_10_0 :357_11_0"/>
+    <junction id=":359_12_0" type="internal" x="199.85" y="-1291.16" incLanes=":359_5_0 :359_11_0 Route.202_0" intLanes=":359_13_0 :359_1_0 :359_2_0 :359_7_0 :359_8_0 :359_9_0 :359_10_0 :359_11_0"/>
+    <junction id=":359_13_0" type="internal" x="195.73" y="-1279.21" incLanes=":359_11_0 -Route.203_0" intLanes=":359_1_0 :359_2_0 :359_3_0 :359_4_0 :359_5_0 :359_7_0 :359_8_0"/>
+    <junction id=":360_12_0" type="internal" x="229.46" y="-1339.32" incLanes=":360_5_0 :360_11_0 Route.203_0" intLanes=":360_13_0 :360_1_0 :360_2_0 :360_7_0 :360_8_0 :360_9_0 :360_10_0 :360_11_0"/>
+    <junction id=":360_13_0" type="internal" x="225.38" y="-1327.35" incLanes=":360_11_0 -Route.204_0" intLanes=":360_1_0 :360_2_0 :360_3_0 :360_4_0 :360_5_0 :360_7_0 :360_8_0"/>
+    <junction id=":361_12_0" type="internal" x="259.67" y="-1379.31" incLanes=":361_11_0 -TW.160_0" intLanes=":361_1_0 :361_2_0 :361_3_0 :361_4_0 :361_7_0 :361_8_0"/>
+    <junction id=":362_6_0" type="internal" x="370.13" y="-1059.43" incLanes=":362_1_0 -S_TW.60_0" intLanes=":362_3_0 :362_4_0 :362_5_0"/>
+    <junction id=":363_12_0" type="internal" x="383.12" y="-1094.70" incLanes=":363_5_0 Route.205_0" intLanes=":363_1_0 :363_2_0 :363_7_0 :363_8_0 :363_9_0 :363_10_0"/>
+    <junction id=":363_13_0" type="internal" x="389.65" y="-1087.40" incLanes=":363_11_0 -Route.206_0" intLanes=":363_1_0 :363_2_0 :363_3_0 :363_4_0 :363_7_0 :363_8_0"/>
+    <junction id=":364_12_0" type="internal" x="406.12" y="-1138.95" incLanes=":364_5_0 Route.206_0" intLanes=":364_1_0 :364_2_0 :364_7_0 :364_8_0 :364_9_0 :364_10_0"/>
+    <junction id=":364_13_0" type="internal" x="405.44" y="-1127.19" incLanes=":364_11_0 -Route.207_0" intLanes=":364_1_0 :364_2_0 :364_3_0 :364_4_0 :364_7_0 :364_8_0"/>
+    <junction id=":365_12_0" type="internal" x="426.77" y="-1176.03" incLanes=":365_2_0 Route.207_0" intLanes=":365_4_0 :365_5_0 :365_6_0 :365_7_0 :365_10_0 :365_11_0"/>
+    <junction id=":366_12_0" type="internal" x="458.13" y="-1222.37" incLanes=":366_2_0 Route.208_0" intLanes=":366_4_0 :366_5_0 :366_6_0 :366_7_0 :366_10_0 :366_11_0"/>
+    <junction id=":366_13_0" type="internal" x="453.75" y="-1209.43" incLanes=":366_8_0 -Route.209_0" intLanes=":366_0_0 :366_1_0 :366_4_0 :366_5_0 :366_10_0 :366_11_0"/>
+    <junction id=":367_12_0" type="internal" x="477.01" y="-1259.33" incLanes=":367_2_0 Route.209_0" intLanes=":367_4_0 :367_5_0 :367_7_0 :367_8_0 :367_9_0 :367_10_0"/>
+    <junction id=":367_13_0" type="internal" x="473.93" y="-1245.42" incLanes=":367_11_0 -TW.161_0" intLanes=":367_0_0 :367_1_0 :367_4_0 :367_5_0 :367_6_0"/>
+    <junction id=":370_12_0" type="internal" x="394.05" y="-1000.59" incLanes=":370_10_0 -Route.211_0" intLanes=":370_2_0 :370_3_0 :370_4_0 :370_5_0 :370_6_0 :370_8_0"/>
+    <junction id=":371_12_0" type="internal" x="415.56" y="-1034.78" incLanes=":371_11_0 -Route.212_0" intLanes=":371_2_0 :371_3_0 :371_4_0 :371_5_0 :371_7_0 :371_8_0"/>
+    <junction id=":372_12_0" type="internal" x="441.30" y="-1083.88" incLanes=":372_11_0 -Route.213_0" intLanes=":372_2_0 :372_3_0 :372_4_0 :372_5_0 :372_7_0 :372_8_0"/>
+    <junction id=":373_12_0" type="internal" x="450.64" y="-1105.16" incLanes=":373_11_0 -Route.214_0" intLanes=":373_1_0 :373_2_0 :373_3_0 :373_4_0 :373_7_0 :373_8_0"/>
+    <junction id=":374_12_0" type="internal" x="480.66" y="-1158.87" incLanes=":374_11_0 -Route.215_0" intLanes=":374_2_0 :374_3_0 :374_4_0 :374_5_0 :374_7_0 :374_8_0"/>
+    <junction id=":376_6_0" type="internal" x="610.28" y="-908.98" incLanes=":376_1_0 S_Route.103_0" intLanes=":376_3_0 :376_4_0 :376_5_0"/>
+    <junction id=":377_6_0" type="internal" x="638.48" y="-950.17" incLanes=":377_1_0 S_Route.104_0" intLanes=":377_3_0 :377_4_0 :377_5_0"/>
+    <junction id=":378_6_0" type="internal" x="705.75" y="-973.59" incLanes=":378_1_0 S_Route.105_0" intLanes=":378_3_0 :378_4_0 :378_5_0"/>
+    <junction id=":379_6_0" type="internal" x="776.71" y="-1066.13" incLanes=":379_1_0 -S_TW.73_0" intLanes=":379_3_0 :379_4_0 :379_5_0"/>
+    <junction id=":380_9_0" type="internal" x="815.61" y="-1124.78" incLanes=":380_2_0 -Route.219_0" intLanes=":380_3_0 :380_4_0 :380_5_0 :380_8_0"/>
+    <junction id=":380_10_0" type="internal" x="807.54" y="-1118.83" incLanes=":380_6_0 -Route.218_0" intLanes=":380_0_0 :380_1_0 :380_3_0 :380_4_0 :380_8_0"/>
+    <junction id=":381_3_0" type="internal" x="855.03" y="-1190.40" incLanes=":381_2_0 -Route.220_0" intLanes=":381_0_0 :381_1_0"/>
+    <junction id=":382_6_0" type="internal" x="611.83" y="-821.75" incLanes=":382_5_0 Route.216_0" intLanes=":382_1_0 :382_2_0 :382_3_0"/>
+    <junction id=":383_12_0" type="internal" x="649.87" y="-813.21" incLanes=":383_2_0 Route.221_0" intLanes=":383_4_0 :383_5_0 :383_6_0 :383_7_0 :383_10_0 :383_11_0"/>
+    <junction id=":383_13_0" type="internal" x="641.56" y="-815.57" incLanes=":383_8_0 S_Route.51_0" intLanes=":383_0_0 :383_1_0 :383_4_0 :383_5_0 :383_10_0 :383_11_0"/>
+    <junction id=":384_6_0" type="internal" x="669.07" y="-824.59" incLanes=":384_5_0 -S_Route.107_0" intLanes=":384_1_0 :384_2_0 :384_3_0"/>
+    <junction id=":385_6_0" type="internal" x="689.77" y="-850.44" incLanes=":385_5_0 -S_Route.108_0" intLanes=":385_1_0 :385_2_0 :385_3_0"/>
+    <junction id=":386_20_0" type="internal" x="1064.83" y="-938.11" incLanes=":386_7_0 -Route.223_0" intLanes=":386_2_0 :386_3_0 :386_9_0 :386_10_0 :386_11_0 :386_13_0 :386_14_0 :386_15_0 :386_16_0 :386_17_0 :386_18_0"/>
+    <junction id=":386_21_0" type="internal" x="1049.33" y="-937.08" incLanes=":386_15_0 :386_7_0 Route.94_0" intLanes=":386_20_0 :386_2_0 :386_3_0 :386_4_0 :386_5_0 :386_6_0 :386_7_0 :386_9_0 :386_10_0 :386_11_0 :386_16_0 :386_17_0 :386_18_0"/>
+    <junction id=":387_12_0" type="internal" x="727.47" y="-907.92" incLanes=":387_5_0 S_Route.108_0" intLanes=":387_1_0 :387_2_0 :387_7_0 :387_8_0 :387_9_0 :387_10_0"/>
+    <junction id=":387_13_0" type="internal" x="724.95" y="-899.08" incLanes=":387_11_0 -TW.163_0" intLanes=":387_1_0 :387_2_0 :387_3_0 :387_4_0 :387_7_0 :387_8_0"/>
+    <junction id=":388_12_0" type="internal" x="838.38" y="-924.36" incLanes=":388_11_0 -Route.224_0" intLanes=":388_1_0 :388_2_0 :388_3_0 :388_4_0 :388_7_0 :388_8_0"/>
+    <junction id=":389_12_0" type="internal" x="878.65" y="-924.78" incLanes=":389_11_0 -Route.226_0" intLanes=":389_2_0 :389_3_0 :389_4_0 :389_5_0 :389_7_0 :389_8_0"/>
+    <junction id=":390_12_0" type="internal" x="919.01" y="-933.41" incLanes=":390_10_0 -Route.227_0" intLanes=":390_2_0 :390_3_0 :390_4_0 :390_5_0 :390_6_0 :390_8_0"/>
+    <junction id=":390_13_0" type="internal" x="918.10" y="-933.50" incLanes=":390_11_0 -Route.227_0" intLanes=":390_0_0 :390_1_0 :390_4_0 :390_5_0 :390_6_0"/>
+    <junction id=":391_12_0" type="internal" x="960.42" y="-934.19" incLanes=":391_7_0 -Route.228_0" intLanes=":391_2_0 :391_3_0 :391_4_0 :391_5_0 :391_10_0 :391_11_0"/>
+    <junction id=":391_13_0" type="internal" x="961.84" y="-934.56" incLanes=":391_8_0 -Route.228_0" intLanes=":391_0_0 :391_1_0 :391_4_0 :391_5_0 :391_10_0 :391_11_0"/>
+    <junction id=":392_12_0" type="internal" x="1011.77" y="-931.79" incLanes=":392_7_0 Route.223_0" intLanes=":392_0_0 :392_1_0 :392_2_0 :392_3_0 :392_5_0 :392_11_0"/>
+    <junction id=":394_12_0" type="internal" x="957.27" y="-736.79" incLanes=":394_2_0 Route.229_0" intLanes=":394_4_0 :394_5_0 :394_6_0 :394_7_0 :394_10_0 :394_11_0"/>
+    <junction id=":395_12_0" type="internal" x="989.14" y="-740.42" incLanes=":395_2_0 Route.230_0" intLanes=":395_4_0 :395_5_0 :395_6_0 :395_7_0 :395_10_0 :395_11_0"/>
+    <junction id=":395_13_0" type="internal" x="983.80" y="-737.79" incLanes=":395_8_0 -Route.231_0" intLanes=":395_0_0 :395_1_0 :395_4_0 :395_5_0 :395_10_0 :395_11_0"/>
+    <junction id=":396_12_0" type="internal" x="1029.24" y="-740.37" incLanes=":396_2_0 Route.231_0" intLanes=":396_4_0 :396_5_0 :396_6_0 :396_7_0 :396_10_0 :396_11_0"/>
+    <junction id=":397_12_0" type="internal" x="1071.43" y="-742.04" incLanes=":397_2_0 Route.232_0" intLanes=":397_4_0 :397_5_0 :397_6_0 :397_7_0 :397_10_0 :397_11_0"/>
+    <junction id=":398_6_0" type="internal" x="622.26" y="-549.69" incLanes=":398_1_0 -Route.234_0" intLanes=":398_3_0 :398_4_0 :398_5_0"/>
+    <junction id=":399_6_0" type="internal" x="637.39" y="-564.99" incLanes=":399_1_0 S_Route.109_0" intLanes=":399_3_0 :399_4_0 :399_5_0"/>
+    <junction id=":400_6_0" type="internal" x="678.01" y="-567.37" incLanes=":400_1_0 S_Route.110_0" intLanes=":400_3_0 :400_4_0 :400_5_0"/>
+    <junction id=":401_6_0" type="internal" x="690.35" y="-556.83" incLanes=":401_1_0 S_Route.111_0" intLanes=":401_3_0 :401_4_0 :401_5_0"/>
+    <junction id=":402_6_0" type="internal" x="726.09" y="-520.28" incLanes=":402_1_0 S_Route.112_0" intLanes=":402_3_0 :402_4_0 :402_5_0"/>
+    <junction id=":404_12_0" type="internal" x="840.16" y="-450.10" incLanes=":404_2_0 Route.235_0" intLanes=":404_4_0 :404_5_0 :404_6_0 :404_7_0 :404_10_0 :404_11_0"/>
+    <junction id=":404_13_0" type="internal" x="825.78" y="-450.56" incLanes=":404_8_0 -Route.236_0" intLanes=":404_0_0 :404_1_0 :404_4_0 :404_5_0 :404_10_0 :404_11_0"/>
+    <junction id=":405_12_0" type="internal" x="889.21" y="-455.36" incLanes=":405_2_0 -Route.238_0" intLanes=":405_4_0 :405_5_0 :405_6_0 :405_7_0 :405_10_0 :405_11_0"/>
+    <junction id=":405_13_0" type="internal" x="883.18" y="-453.68" incLanes=":405_8_0 -Route.237_0" intLanes=":405_0_0 :405_1_0 :405_4_0 :405_5_0 :405_10_0 :405_11_0"/>
+    <junction id=":406_12_0" type="internal" x="930.53" y="-456.62" incLanes=":406_2_0 -Route.240_0" intLanes=":406_4_0 :406_5_0 :406_6_0 :406_7_0 :406_10_0 :406_11_0"/>
+    <junction id=":406_13_0" type="internal" x="924.29" y="-453.61" incLanes=":406_8_0 -Route.239_0" intLanes=":406_0_0 :406_1_0 :406_2_0 :406_4_0 :406_5_0 :406_10_0 :406_11_0"/>
+    <junction id=":407_12_0" type="internal" x="983.14" y="-458.12" incLanes=":407_2_0 -Route.241_0" intLanes=":407_4_0 :407_5_0 :407_6_0 :407_7_0 :407_10_0 :407_11_0"/>
+    <junction id=":407_13_0" type="internal" x="980.54" y="-457.67" incLanes=":407_8_0 -Route.242_0" intLanes=":407_0_0 :407_1_0 :407_4_0 :407_5_0 :407_10_0 :407_11_0"/>
+    <junction id=":408_12_0" type="internal" x="1031.27" y="-462.72" incLanes=":408_2_0 -Route.243_0" intLanes=":408_4_0 :408_5_0 :408_6_0 :408_7_0 :408_10_0 :408_11_0"/>
+    <junction id=":408_13_0" type="internal" x="1028.67" y="-461.48" incLanes=":408_8_0 -Route.244_0" intLanes=":408_0_0 :408_1_0 :408_4_0 :408_5_0 :408_10_0 :408_11_0"/>
+    <junction id=":409_20_0" type="internal" x="1084.20" y="-464.11" incLanes=":409_3_0 -Route.246_0 :409_11_0" intLanes=":409_21_0 :409_5_0 :409_6_0 :409_7_0 :409_9_0 :409_10_0 :409_11_0 :409_12_0 :409_13_0 :409_14_0 :409_18_0 :409_19_0"/>
+    <junction id=":409_21_0" type="internal" x="1072.42" y="-462.97" incLanes=":409_11_0 -Route.245_0" intLanes=":409_0_0 :409_1_0 :409_2_0 :409_3_0 :409_5_0 :409_6_0 :409_7_0 :409_12_0 :409_13_0 :409_14_0 :409_18_0 :409_19_0"/>
+    <junction id=":410_12_0" type="internal" x="927.80" y="-142.98" incLanes=":410_2_0 -Route.247_0" intLanes=":410_4_0 :410_5_0 :410_6_0 :410_7_0 :410_8_0 :410_10_0 :410_11_0"/>
+    <junction id=":410_13_0" type="internal" x="917.41" y="-153.36" incLanes=":410_8_0 -Route.248_0 :410_2_0" intLanes=":410_12_0 :410_0_0 :410_1_0 :410_2_0 :410_4_0 :410_5_0 :410_10_0 :410_11_0"/>
+    <junction id=":411_12_0" type="internal" x="886.00" y="-211.07" incLanes=":411_2_0 -Route.249_0" intLanes=":411_4_0 :411_5_0 :411_6_0 :411_7_0 :411_10_0 :411_11_0"/>
+    <junction id=":411_13_0" type="internal" x="876.92" y="-216.25" incLanes=":411_8_0 Route.247_0" intLanes=":411_0_0 :411_1_0 :411_4_0 :411_5_0 :411_10_0 :411_11_0"/>
+    <junction id=":412_6_0" type="internal" x="828.24" y="-278.84" incLanes=":412_3_0 Route.249_0" intLanes=":412_0_0 :412_1_0 :412_5_0"/>
+    <junction id=":413_6_0" type="internal" x="784.83" y="-345.42" incLanes=":413_3_0 S_Route.115_0" intLanes=":413_0_0 :413_1_0 :413_5_0"/>
+    <junction id=":415_6_0" type="internal" x="661.72" y="-447.59" incLanes=":415_3_0 -S_Route.118_0" intLanes=":415_0_0 :415_1_0 :415_5_0"/>
+    <junction id=":416_6_0" type="internal" x="627.24" y="-495.91" incLanes=":416_3_0 S_Route.117_0" intLanes=":416_0_0 :416_1_0 :416_5_0"/>
+    <junction id=":417_6_0" type="internal" x="618.96" y="-536.59" incLanes=":417_3_0 S_Route.119_0" intLanes=":417_0_0 :417_1_0 :417_5_0"/>
+    <junction id=":419_12_0" type="internal" x="561.83" y="-64.52" incLanes=":419_2_0 -Route.251_0" intLanes=":419_4_0 :419_5_0 :419_6_0 :419_7_0 :419_10_0 :419_11_0"/>
+    <junction id=":420_12_0" type="internal" x="516.37" y="-128.58" incLanes=":420_2_0 -Route.252_0" intLanes=":420_4_0 :420_5_0 :420_6_0 :420_7_0 :420_10_0 :420_11_0"/>
+    <junction id=":420_13_0" type="internal" x="506.65" y="-138.41" incLanes=":420_8_0 Route.251_0" intLanes=":420_0_0 :420_1_0 :420_4_0 :420_5_0 :420_10_0 :420_11_0"/>
+    <junction id=":421_12_0" type="internal" x="475.74" y="-195.72" incLanes=":421_2_0 -S_Route.120_0" intLanes=":421_4_0 :421_5_0 :421_6_0 :421_7_0 :421_10_0 :421_11_0"/>
+    <junction id=":421_13_0" type="internal" x="466.26" y="-196.83" incLanes=":421_8_0 Route.252_0" intLanes=":421_0_0 :421_1_0 :421_4_0 :421_5_0 :421_10_0 :421_11_0"/>
+    <junction id=":422_20_0" type="internal" x="431.77" y="-271.02" incLanes=":422_2_0 -S_Route.121_0" intLanes=":422_5_0 :422_6_0 :422_7_0 :422_10_0 :422_11_0 :422_12_0 :422_13_0 :422_14_0 :422_17_0 :422_18_0 :422_19_0"/>
+    <junction id=":422_21_0" type="internal" x="431.00" y="-266.32" incLanes=":422_3_0 -S_Route.121_0" intLanes=":422_5_0 :422_6_0 :422_7_0 :422_8_0 :422_9_0 :422_13_0 :422_14_0 :422_18_0 :422_19_0"/>
+    <junction id=":422_22_0" type="internal" x="426.81" y="-282.34" incLanes=":422_15_0 -S_TW.99_0" intLanes=":422_0_0 :422_1_0 :422_5_0 :422_6_0 :422_10_0 :422_11_0 :422_17_0 :422_18_0 :422_19_0"/>
+    <junction id=":423_6_0" type="internal" x="423.14" y="-327.74" incLanes=":423_1_0 -S_TW.100_0" intLanes=":423_3_0 :423_4_0 :423_5_0"/>
+    <junction id=":425_6_0" type="internal" x="396.69" y="-368.20" incLanes=":425_3_0 S_TW.100_0" intLanes=":425_0_0 :425_1_0 :425_5_0"/>
+    <junction id=":426_6_0" type="internal" x="432.77" y="-181.19" incLanes=":426_1_0 -S_Route.122_0" intLanes=":426_3_0 :426_4_0 :426_5_0"/>
+    <junction id=":427_6_0" type="internal" x="416.63" y="-90.13" incLanes=":427_1_0 TW.137_0" intLanes=":427_3_0 :427_4_0 :427_5_0"/>
+    <junction id=":428_12_0" type="internal" x="78.13" y="-135.44" incLanes=":428_5_0 :428_11_0 Route.149_0" intLanes=":428_13_0 :428_1_0 :428_2_0 :428_7_0 :428_8_0 :428_9_0 :428_10_0 :428_11_0"/>
+    <junction id=":428_13_0" type="internal" x="80.05" y="-122.35" incLanes=":428_11_0 -Route.253_0" intLanes=":428_1_0 :428_2_0 :428_3_0 :428_4_0 :428_5_0 :428_7_0 :428_8_0"/>
+    <junction id=":429_12_0" type="internal" x="84.05" y="-211.21" incLanes=":429_2_0 -Route.254_0" intLanes=":429_4_0 :429_5_0 :429_6_0 :429_7_0 :429_10_0 :429_11_0"/>
+    <junction id=":429_13_0" type="internal" x="83.27" y="-218.20" incLanes=":429_8_0 -Route.255_0" intLanes=":429_0_0 :429_1_0 :429_4_0 :429_5_0 :429_10_0 :429_11_0"/>
+    <junction id=":430_12_0" type="internal" x="86.11" y="-280.09" incLanes=":430_5_0 :430_11_0 Route.254_0" intLanes=":430_13_0 :430_1_0 :430_2_0 :430_7_0 :430_8_0 :430_9_0 :430_10_0 :430_11_0"/>
+    <junction id=":430_13_0" type="internal" x="88.12" y="-267.18" incLanes=":430_11_0 -Route.256_0" intLanes=":430_1_0 :430_2_0 :430_3_0 :430_4_0 :430_5_0 :430_7_0 :430_8_0"/>
+    <junction id=":432_42_0" type="internal" x="-240.13" y="-375.48" incLanes=":432_15_0 -Route.258_0" intLanes=":432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_8_0 :432_9_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_26_0 :432_27_0 :432_28_0 :432_29_0 :432_33_0 :432_34_0 :432_35_0 :432_36_0 :432_37_0 :432_38_0 :432_39_0 :432_40_0"/>
+    <junction id=":432_43_0" type="internal" x="-240.85" y="-378.28" incLanes=":432_16_0 -Route.258_0" intLanes=":432_2_0 :432_3_0 :432_4_0 :432_9_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_26_0 :432_27_0 :432_28_0 :432_29_0 :432_30_0 :432_31_0 :432_32_0 :432_37_0 :432_38_0 :432_39_0 :432_40_0"/>
+    <junction id=":432_44_0" type="internal" x="-240.90" y="-378.55" incLanes=":432_17_0 -Route.258_0" intLanes=":432_2_0 :432_3_0 :432_4_0 :432_10_0 :432_11_0 :432_19_0 :432_20_0 :432_21_0 :432_22_0 :432_23_0 :432_24_0 :432_25_0 :432_28_0 :432_29_0 :432_31_0 :432_32_0 :432_38_0 :432_39_0 :432_40_0"/>
+    <junction id=":432_45_0" type="internal" x="-236.17" y="-363.32" incLanes=":432_40_0 -TW.164_0 :432_15_0 :432_16_0 :432_17_0" intLanes=":432_42_0 :432_43_0 :432_44_0 :432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_5_0 :432_8_0 :432_9_0 :432_10_0 :432_11_0 :432_12_0 :432_13_0 :432_14_0 :432_15_0 :432_16_0 :432_17_0 :432_19_0 :432_20_0 :432_21_0 :432_26_0 :432_27_0 :432_28_0 :432_33_0 :432_34_0 :432_35_0"/>
+    <junction id=":432_46_0" type="internal" x="-232.17" y="-367.23" incLanes=":432_41_0 -TW.164_0" intLanes=":432_1_0 :432_2_0 :432_3_0 :432_4_0 :432_5_0 :432_6_0 :432_7_0 :432_13_0 :432_14_0 :432_20_0 :432_21_0 :432_27_0 :432_28_0 :432_34_0 :432_35_0"/>
+    <junction id=":433_20_0" type="internal" x="-237.78" y="-311.08" incLanes=":433_10_0 -Route.259_0" intLanes=":433_1_0 :433_2_0 :433_3_0 :433_4_0 :433_7_0 :433_14_0 :433_15_0 :433_16_0 :433_17_0 :433_18_0"/>
+    <junction id=":433_21_0" type="internal" x="-233.57" y="-298.06" incLanes=":433_19_0 Route.258_0" intLanes=":433_1_0 :433_2_0 :433_3_0 :433_5_0 :433_6_0 :433_8_0 :433_9_0 :433_14_0 :433_15_0"/>
+    <junction id=":434_20_0" type="internal" x="-247.78" y="-230.34" incLanes=":434_11_0 -Route.260_0" intLanes=":434_1_0 :434_2_0 :434_3_0 :434_6_0 :434_7_0 :434_14_0 :434_15_0 :434_16_0 :434_17_0 :434_18_0"/>
+    <junction id=":434_21_0" type="internal" x="-238.68" y="-225.90" incLanes=":434_19_0 Route.259_0" intLanes=":434_1_0 :434_2_0 :434_3_0 :434_4_0 :434_5_0 :434_9_0 :434_10_0 :434_14_0 :434_15_0"/>
+    <junction id=":435_6_0" type="internal" x="2339.23" y="-1184.84" incLanes=":435_3_0 TW.142_0" intLanes=":435_0_0 :435_1_0 :435_5_0"/>
+    <junction id=":436_6_0" type="internal" x="2208.86" y="-1347.45" incLanes=":436_1_0 -Route.262_0" intLanes=":436_3_0 :436_4_0 :436_5_0"/>
+    <junction id=":437_6_0" type="internal" x="2157.50" y="-1405.19" incLanes=":437_1_0 -Route.263_0" intLanes=":437_3_0 :437_4_0 :437_5_0"/>
+    <junction id=":438_6_0" type="internal" x="2108.58" y="-1460.86" incLanes=":438_1_0 -Route.264_0" intLanes=":438_3_0 :438_4_0 :438_5_0"/>
+    <junction id=":439_6_0" type="internal" x="2058.35" y="-1518.50" incLanes=":439_1_0 -Route.265_0" intLanes=":439_3_0 :439_4_0 :439_5_0"/>
+    <junction id=":440_6_0" type="internal" x="2002.94" y="-1583.31" incLanes=":440_1_0 Route.108_0" intLanes=":440_3_0 :440_4_0 :440_5_0"/>
+    <junction id=":443_6_0" type="internal" x="425.71" y="-1985.52" incLanes=":443_1_0 -Route.266_0" intLanes=":443_3_0 :443_4_0 :443_5_0"/>
+    <junction id=":444_12_0" type="internal" x="368.37" y="-2018.93" incLanes=":444_1_0 -Route.267_0" intLanes=":444_5_0 :444_6_0 :444_7_0 :444_8_0 :444_9_0 :444_11_0"/>
+    <junction id=":444_13_0" type="internal" x="368.49" y="-2018.74" incLanes=":444_2_0 -Route.267_0" intLanes=":444_3_0 :444_4_0 :444_7_0 :444_8_0 :444_9_0"/>
+    <junction id=":445_12_0" type="internal" x="297.19" y="-2067.23" incLanes=":445_5_0 -Route.268_0" intLanes=":445_1_0 :445_2_0 :445_7_0 :445_8_0 :445_9_0 :445_10_0"/>
+    <junction id=":446_12_0" type="internal" x="230.03" y="-2107.86" incLanes=":446_5_0 -Route.269_0" intLanes=":446_1_0 :446_2_0 :446_7_0 :446_8_0 :446_9_0 :446_10_0"/>
+    <junction id=":447_12_0" type="internal" x="158.55" y="-2148.84" incLanes=":447_5_0 -Route.270_0" intLanes=":447_1_0 :447_2_0 :447_8_0 :447_9_0 :447_10_0 :447_11_0"/>
+    <junction id=":448_12_0" type="internal" x="96.91" y="-2183.71" incLanes=":448_5_0 -Route.271_0" intLanes=":448_1_0 :448_2_0 :448_8_0 :448_9_0 :448_10_0 :448_11_0"/>
+    <junction id=":449_12_0" type="internal" x="19.79" y="-2218.97" incLanes=":449_5_0 -Route.272h_0" intLanes=":449_1_0 :449_2_0 :449_8_0 :449_9_0 :449_10_0 :449_11_0"/>
+    <junction id=":450_12_0" type="internal" x="1078.46" y="-223.69" incLanes=":450_2_0 -Route.273_0" intLanes=":450_4_0 :450_5_0 :450_6_0 :450_7_0 :450_10_0 :450_11_0"/>
+    <junction id=":450_13_0" type="internal" x="1069.64" y="-218.46" incLanes=":450_8_0 Route.119_0" intLanes=":450_0_0 :450_1_0 :450_4_0 :450_5_0 :450_10_0 :450_11_0"/>
+    <junction id=":451_12_0" type="internal" x="1008.44" y="-219.60" incLanes=":451_2_0 -TW.167_0" intLanes=":451_4_0 :451_5_0 :451_6_0 :451_7_0 :451_10_0 :451_11_0"/>
+    <junction id=":451_13_0" type="internal" x="995.29" y="-216.14" incLanes=":451_8_0 Route.273_0" intLanes=":451_0_0 :451_1_0 :451_4_0 :451_5_0 :451_10_0 :451_11_0"/>
+    <junction id=":452_12_0" type="internal" x="931.81" y="-216.45" incLanes=":452_2_0 -TW.168_0" intLanes=":452_4_0 :452_5_0 :452_7_0 :452_8_0 :452_9_0 :452_10_0"/>
+    <junction id=":453_12_0" type="internal" x="898.16" y="-213.15" incLanes=":453_7_0 TW.168_0" intLanes=":453_2_0 :453_3_0 :453_4_0 :453_5_0 :453_10_0 :453_11_0"/>
+    <junction id=":453_13_0" type="internal" x="898.24" y="-213.13" incLanes=":453_8_0 TW.168_0" intLanes=":453_0_0 :453_1_0 :453_4_0 :453_5_0 :453_10_0 :453_11_0"/>
+    <junction id=":456_6_0" type="internal" x="-3134.27" y="1958.07" incLanes=":456_3_0 -TW.169_0" intLanes=":456_0_0 :456_1_0 :456_5_0"/>
+    <junction id=":458_3_0" type="internal" x="-2458.62" y="1511.88" incLanes=":458_2_0 -Route.277_0" intLanes=":458_0_0"/>
+    <junction id=":461_6_0" type="internal" x="-1034.71" y="1781.39" incLanes=":461_1_0 Route.32h_0" intLanes=":461_3_0 :461_4_0 :461_5_0"/>
+    <junction id=":464_6_0" type="internal" x="-1688.40" y="-1131.59" incLanes=":464_1_0 -Route.280_0" intLanes=":464_3_0 :464_4_0 :464_5_0"/>
+    <junction id=":465_4_0" type="internal" x="-1579.14" y="-1225.50" incLanes=":465_1_0 -Route.283_0" intLanes=":465_2_0 :465_3_0"/>
+    <junction id=":466_6_0" type="internal" x="-1528.40" y="-1189.64" incLanes=":466_1_0 -TW.172_0" intLanes=":466_3_0 :466_4_0 :466_5_0"/>
+    <junction id=":468_3_0" type="internal" x="-1637.41" y="-1629.50" incLanes=":468_2_0 TW.114_0" intLanes=":468_0_0 :468_1_0"/>
+    <junction id=":470_6_0" type="internal" x="-1064.68" y="-1042.39" incLanes=":470_3_0 -TW.176_0" intLanes=":470_0_0 :470_1_0 :470_5_0"/>
+    <junction id=":480_7_0" type="internal" x="1132.57" y="-761.60" incLanes=":480_4_0 -Route.297_0" intLanes=":480_1_0 :480_2_0 :480_5_0 :480_6_0"/>
+    <junction id=":482_12_0" type="internal" x="727.64" y="215.13" incLanes=":482_5_0 Route.140_0" intLanes=":482_1_0 :482_2_0 :482_7_0 :482_8_0 :482_9_0 :482_10_0"/>
+    <junction id=":482_13_0" type="internal" x="724.36" y="222.77" incLanes=":482_11_0 Route.127h_0" intLanes=":482_1_0 :482_2_0 :482_3_0 :482_4_0 :482_7_0 :482_8_0"/>
+    <junction id=":489_7_0" type="internal" x="887.34" y="-1075.94" incLanes=":489_4_0 -TW.188_0" intLanes=":489_1_0 :489_2_0 :489_5_0 :489_6_0"/>
+    <junction id=":490_6_0" type="internal" x="755.17" y="-925.95" incLanes=":490_1_0 TW.163_0" intLanes=":490_3_0 :490_4_0 :490_5_0"/>
+    <junction id=":494_9_0" type="internal" x="291.38" y="-1448.75" incLanes=":494_4_0 TW.160_0" intLanes=":494_1_0 :494_2_0 :494_6_0 :494_7_0 :494_8_0"/>
+    <junction id=":495_6_0" type="internal" x="194.43" y="-1499.28" incLanes=":495_3_0 Route.303_0" intLanes=":495_0_0 :495_1_0 :495_5_0"/>
+    <junction id=":503_6_0" type="internal" x="-997.24" y="-2337.79" incLanes=":503_1_0 Route.165_0" intLanes=":503_3_0 :503_4_0 :503_5_0"/>
+    <junction id=":510_4_0" type="internal" x="-182.00" y="-1616.05" incLanes=":510_1_0 Route.183_0" intLanes=":510_2_0 :510_3_0"/>
+    <junction id=":511_4_0" type="internal" x="-236.08" y="-1529.73" incLanes=":511_1_0 Route.179_0" intLanes=":511_2_0 :511_3_0"/>
+    <junction id=":531_6_0" type="internal" x="706.19" y="-430.45" incLanes=":531_1_0 S_Route.118_0" intLanes=":531_3_0 :531_4_0 :531_5_0"/>
+    <junction id=":538_8_0" type="internal" x="798.41" y="-446.99" incLanes=":538_1_0 -TW.194_0" intLanes=":538_4_0 :538_5_0 :538_6_0 :538_7_0"/>
+    <junction id=":539_14_0" type="internal" x="1180.30" y="-731.17" incLanes=":539_2_0 Route.298_0" intLanes=":539_4_0 :539_5_0 :539_6_0 :539_7_0 :539_8_0 :539_9_0 :539_10_0 :539_11_0 :539_12_0"/>
+    <junction id=":539_15_0" type="internal" x="1176.01" y="-731.73" incLanes=":539_3_0 Route.298_0" intLanes=":539_4_0 :539_5_0 :539_7_0 :539_9_0 :539_12_0"/>
+    <junction id=":540_12_0" type="internal" x="1059.22" y="-704.20" incLanes=":540_4_0 -TW.199_0" intLanes=":540_0_0 :540_1_0 :540_2_0 :540_7_0 :540_8_0 :540_11_0"/>
+    <junction id=":540_13_0" type="internal" x="1059.93" y="-704.40" incLanes=":540_5_0 -TW.199_0" intLanes=":540_1_0 :540_2_0 :540_7_0 :540_8_0 :540_9_0 :540_10_0"/>
+    <junction id=":541_12_0" type="internal" x="1021.95" y="-701.97" incLanes=":541_8_0 TW.198_0" intLanes=":541_0_0 :541_1_0 :541_4_0 :541_5_0 :541_10_0 :541_11_0"/>
+    <junction id=":542_12_0" type="internal" x="993.16" y="-699.37" incLanes=":542_2_0 -TW.201_0" intLanes=":542_4_0 :542_5_0 :542_6_0 :542_7_0 :542_10_0 :542_11_0"/>
+    <junction id=":542_13_0" type="internal" x="989.56" y="-697.37" incLanes=":542_8_0 TW.200_0" intLanes=":542_0_0 :542_1_0 :542_4_0 :542_5_0 :542_10_0 :542_11_0"/>
+    <junction id=":543_12_0" type="internal" x="952.59" y="-697.65" incLanes=":543_2_0 -TW.202_0" intLanes=":543_4_0 :543_5_0 :543_6_0 :543_7_0 :543_10_0 :543_11_0"/>
+    <junction id=":543_13_0" type="internal" x="954.35" y="-695.33" incLanes=":543_8_0 TW.201_0" intLanes=":543_0_0 :543_1_0 :543_4_0 :543_5_0 :543_10_0 :543_11_0"/>
+    <junction id=":544_12_0" type="internal" x="914.58" y="-693.30" incLanes=":544_8_0 TW.202_0" intLanes=":544_0_0 :544_1_0 :544_4_0 :544_5_0 :544_10_0 :544_11_0"/>
+    <junction id=":545_6_0" type="internal" x="875.87" y="-691.81" incLanes=":545_5_0 TW.203_0" intLanes=":545_1_0 :545_2_0 :545_3_0"/>
+    <junction id=":557_6_0" type="internal" x="586.02" y="-1256.51" incLanes=":557_3_0 -Route.309_0" intLanes=":557_0_0 :557_1_0 :557_5_0"/>
+    <junction id=":558_6_0" type="internal" x="664.39" y="-1209.55" incLanes=":558_3_0 -Route.311_0" intLanes=":558_0_0 :558_1_0 :558_5_0"/>
+    <junction id=":559_6_0" type="internal" x="725.57" y="-1169.29" incLanes=":559_3_0 Route.219_0" intLanes=":559_0_0 :559_1_0 :559_5_0"/>
+    <junction id=":563_8_0" type="internal" x="752.51" y="-436.81" incLanes=":563_6_0 TW.194_0" intLanes=":563_1_0 :563_2_0 :563_3_0 :563_4_0"/>
+    <junction id=":564_7_0" type="internal" x="1190.29" y="-505.26" incLanes=":564_6_0 Route.111_0" intLanes=":564_0_0 :564_4_0"/>
+    <junction id=":565_12_0" type="internal" x="943.41" y="-456.39" incLanes=":565_2_0 Route.239_0" intLanes=":565_4_0 :565_5_0 :565_6_0 :565_7_0 :565_10_0 :565_11_0"/>
+    <junction id=":565_13_0" type="internal" x="943.26" y="-453.92" incLanes=":565_8_0 Route.241_0" intLanes=":565_0_0 :565_1_0 :565_4_0 :565_5_0 :565_10_0 :565_11_0"/>
+    <junction id=":566_12_0" type="internal" x="987.99" y="-458.05" incLanes=":566_2_0 Route.242_0" intLanes=":566_4_0 :566_5_0 :566_6_0 :566_7_0 :566_10_0 :566_11_0"/>
+    <junction id=":566_13_0" type="internal" x="986.17" y="-457.85" incLanes=":566_8_0 Route.243_0" intLanes=":566_0_0 :566_1_0 :566_4_0 :566_5_0 :566_10_0 :566_11_0"/>
+    <junction id=":567_12_0" type="internal" x="1037.26" y="-461.93" incLanes=":567_8_0 Route.246_0" intLanes=":567_0_0 :567_1_0 :567_4_0 :567_5_0 :567_10_0 :567_11_0"/>
+    <junction id=":582_16_0" type="internal" x="428.90" y="-143.63" incLanes=":582_13_0 -S_TW.131_0" intLanes=":582_1_0 :582_2_0 :582_6_0 :582_7_0 :582_8_0 :582_9_0 :582_10_0"/>
+    <junction id=":582_17_0" type="internal" x="430.93" y="-145.24" incLanes=":582_14_0 -S_TW.131_0" intLanes=":582_1_0 :582_2_0 :582_3_0 :582_4_0 :582_5_0 :582_6_0 :582_9_0 :582_10_0"/>
+    <junction id=":583_6_0" type="internal" x="354.14" y="-81.86" incLanes=":583_1_0 S_Route.96_0" intLanes=":583_3_0 :583_4_0 :583_5_0"/>
+    <junction id=":589_12_0" type="internal" x="90.79" y="-315.61" incLanes=":589_11_0 Route.257_0" intLanes=":589_1_0 :589_2_0 :589_3_0 :589_4_0 :589_7_0 :589_8_0"/>
+    <junction id=":590_12_0" type="internal" x="82.37" y="-203.37" incLanes=":590_5_0 Route.253_0" intLanes=":590_1_0 :590_2_0 :590_7_0 :590_8_0 :590_9_0 :590_10_0"/>
+    <junction id=":590_13_0" type="internal" x="84.25" y="-203.09" incLanes=":590_11_0 Route.255_0" intLanes=":590_1_0 :590_2_0 :590_3_0 :590_4_0 :590_7_0 :590_8_0"/>
+    <junction id=":597_20_0" type="internal" x="-250.60" y="-154.27" incLanes=":597_10_0 Route.155_0" intLanes=":597_1_0 :597_2_0 :597_3_0 :597_4_0 :597_7_0 :597_14_0 :597_15_0 :597_16_0 :597_17_0 :597_18_0"/>
+    <junction id=":597_21_0" type="internal" x="-241.59" y="-149.79" incLanes=":597_19_0 Route.260_0" intLanes=":597_1_0 :597_2_0 :597_3_0 :597_5_0 :597_6_0 :597_8_0 :597_9_0 :597_14_0 :597_15_0"/>
+    <junction id=":599_12_0" type="internal" x="-267.90" y="-461.94" incLanes=":599_2_0 -TW.209_0" intLanes=":599_4_0 :599_5_0 :599_6_0 :599_7_0 :599_10_0 :599_11_0"/>
+    <junction id=":599_13_0" type="internal" x="-277.67" y="-463.11" incLanes=":599_8_0 TW.208_0" intLanes=":599_0_0 :599_1_0 :599_4_0 :599_5_0 :599_10_0 :599_11_0"/>
+    <junction id=":600_12_0" type="internal" x="-302.16" y="-481.51" incLanes=":600_2_0 -TW.210_0" intLanes=":600_4_0 :600_5_0 :600_6_0 :600_7_0 :600_10_0 :600_11_0"/>
+    <junction id=":600_13_0" type="internal" x="-315.04" y="-486.16" incLanes=":600_8_0 TW.209_0" intLanes=":600_0_0 :600_1_0 :600_4_0 :600_5_0 :600_10_0 :600_11_0"/>
+    <junction id=":611_12_0" type="internal" x="-1013.86" y="-1039.95" incLanes=":611_2_0 TW.33_0" intLanes=":611_4_0 :611_5_0 :611_6_0 :611_7_0 :611_10_0 :611_11_0"/>
+    <junction id=":611_13_0" type="internal" x="-1023.52" y="-1043.89" incLanes=":611_8_0 TW.35_0" intLanes=":611_0_0 :611_1_0 :611_4_0 :611_5_0 :611_10_0 :611_11_0"/>
+    <junction id=":643_6_0" type="internal" x="1672.98" y="-265.44" incLanes=":643_1_0 -TW.212_0" intLanes=":643_3_0 :643_4_0 :643_5_0"/>
+    <junction id=":644_6_0" type="internal" x="1670.82" y="-239.94" incLanes=":644_1_0 -TW.214_0" intLanes=":644_3_0 :644_4_0 :644_5_0"/>
+    <junction id=":645_6_0" type="internal" x="1647.02" y="-149.30" incLanes=":645_5_0 TW.214_0" intLanes=":645_1_0 :645_2_0 :645_3_0"/>
+    <junction id=":646_6_0" type="internal" x="1662.91" y="-134.35" incLanes=":646_1_0 Route.116_0" intLanes=":646_3_0 :646_4_0 :646_5_0"/>
+    <junction id=":648_6_0" type="internal" x="1646.97" y="-251.56" incLanes=":648_5_0 TW.213_0" intLanes=":648_1_0 :648_2_0 :648_3_0"/>
+    <junction id=":654_6_0" type="internal" x="3272.58" y="-257.00" incLanes=":654_1_0 -TW.219_0" intLanes=":654_3_0 :654_4_0 :654_5_0"/>
+    <junction id=":655_9_0" type="internal" x="3250.36" y="-276.26" incLanes=":655_4_0 TW.70_0" intLanes=":655_1_0 :655_5_0 :655_6_0 :655_7_0"/>
+    <junction id=":655_10_0" type="internal" x="3253.60" y="-267.51" incLanes=":655_8_0 TW.52_0" intLanes=":655_1_0 :655_2_0 :655_3_0 :655_5_0 :655_6_0"/>
+    <junction id=":656_9_0" type="internal" x="3223.39" y="-299.76" incLanes=":656_6_0 TW.222_0" intLanes=":656_0_0 :656_1_0 :656_3_0 :656_4_0 :656_8_0"/>
+    <junction id=":657_9_0" type="internal" x="3202.57" y="-333.52" incLanes=":657_4_0 TW.68_0" intLanes=":657_1_0 :657_5_0 :657_6_0 :657_7_0"/>
+    <junction id=":657_10_0" type="internal" x="3205.79" y="-324.24" incLanes=":657_8_0 TW.56_0" intLanes=":657_1_0 :657_2_0 :657_3_0 :657_5_0 :657_6_0"/>
+    <junction id=":658_7_0" type="internal" x="3174.29" y="-353.24" incLanes=":658_6_0 TW.224_0" intLanes=":658_0_0 :658_1_0 :658_3_0 :658_4_0"/>
+    <junction id=":659_7_0" type="internal" x="3145.09" y="-382.83" incLanes=":659_6_0 TW.225_0" intLanes=":659_0_0 :659_1_0 :659_3_0 :659_4_0"/>
+    <junction id=":660_7_0" type="internal" x="3121.00" y="-407.02" incLanes=":660_6_0 TW.226_0" intLanes=":660_0_0 :660_1_0 :660_3_0 :660_4_0"/>
+    <junction id=":661_7_0" type="internal" x="3094.92" y="-433.45" incLanes=":661_6_0 TW.227_0" intLanes=":661_0_0 :661_1_0 :661_3_0 :661_4_0"/>
+    <junction id=":662_7_0" type="internal" x="3070.03" y="-461.11" incLanes=":662_6_0 TW.228_0" intLanes=":662_0_0 :662_1_0 :662_3_0 :662_4_0"/>
+    <junction id=":670_9_0" type="internal" x="3186.65" y="-223.43" incLanes=":670_6_0 TW.219_0" intLanes=":670_0_0 :670_1_0 :670_3_0 :670_4_0 :670_8_0"/>
+    <junction id=":671_6_0" type="internal" x="3049.77" y="-487.80" incLanes=":671_5_0 -TW.237_0" intLanes=":671_1_0 :671_2_0 :671_3_0"/>
+    <junction id=":673_4_0" type="internal" x="3301.48" y="-316.44" incLanes=":673_3_0 TW.221_0" intLanes=":673_0_0 :673_1_0"/>
+    <junction id=":674_4_0" type="internal" x="3275.31" y="-343.42" incLanes=":674_3_0 TW.238_0" intLanes=":674_0_0 :674_1_0"/>
+    <junction id=":675_4_0" type="internal" x="3246.38" y="-370.32" incLanes=":675_3_0 TW.239_0" intLanes=":675_0_0 :675_1_0"/>
+    <junction id=":676_4_0" type="internal" x="3221.06" y="-395.36" incLanes=":676_3_0 TW.240_0" intLanes=":676_0_0 :676_1_0"/>
+    <junction id=":677_4_0" type="internal" x="3187.51" y="-429.85" incLanes=":677_3_0 TW.241_0" intLanes=":677_0_0 :677_1_0"/>
+    <junction id=":678_4_0" type="internal" x="3163.35" y="-448.93" incLanes=":678_3_0 TW.242_0" intLanes=":678_0_0 :678_1_0"/>
+    <junction id=":679_4_0" type="internal" x="3138.69" y="-475.43" incLanes=":679_3_0 TW.243_0" intLanes=":679_0_0 :679_1_0"/>
+    <junction id=":680_4_0" type="internal" x="3112.12" y="-505.64" incLanes=":680_3_0 TW.244_0" intLanes=":680_0_0 :680_1_0"/>
+    <junction id=":698_4_0" type="internal" x="-158.69" y="-1656.81" incLanes=":698_2_0 TW.75_0" intLanes=":698_0_0 :698_1_0"/>
+    <junction id=":699_6_0" type="internal" x="-211.01" y="-1692.76" incLanes=":699_5_0 Route.306_0" intLanes=":699_1_0 :699_2_0 :699_3_0"/>
+    <junction id=":700_7_0" type="internal" x="-61.46" y="-1602.85" incLanes=":700_4_0 TW.156_0" intLanes=":700_1_0 :700_2_0 :700_5_0 :700_6_0"/>
+    <junction id=":701_7_0" type="internal" x="16.86" y="-1556.08" incLanes=":701_4_0 TW.157_0" intLanes=":701_1_0 :701_2_0 :701_5_0 :701_6_0"/>
+    <junction id=":702_4_0" type="internal" x="91.81" y="-1510.77" incLanes=":702_1_0 TW.158_0" intLanes=":702_2_0 :702_3_0"/>
+    <junction id=":703_6_0" type="internal" x="552.68" y="-1278.08" incLanes=":703_3_0 Route.310_0" intLanes=":703_0_0 :703_1_0 :703_5_0"/>
+    <junction id=":707_12_0" type="internal" x="502.79" y="-1197.70" incLanes=":707_11_0 Route.315_0" intLanes=":707_1_0 :707_2_0 :707_3_0 :707_4_0 :707_7_0 :707_8_0"/>
+    <junction id=":709_6_0" type="internal" x="613.60" y="-801.09" incLanes=":709_1_0 Route.222_0" intLanes=":709_3_0 :709_4_0 :709_5_0"/>
+    <junction id=":710_6_0" type="internal" x="809.82" y="-926.58" incLanes=":710_1_0 Route.301_0" intLanes=":710_3_0 :710_4_0 :710_5_0"/>
+    <junction id=":716_12_0" type="internal" x="899.85" y="-454.72" incLanes=":716_2_0 Route.237_0" intLanes=":716_4_0 :716_5_0 :716_6_0 :716_7_0 :716_10_0 :716_11_0"/>
+    <junction id=":716_13_0" type="internal" x="899.86" y="-452.80" incLanes=":716_8_0 Route.240_0" intLanes=":716_0_0 :716_1_0 :716_4_0 :716_5_0 :716_10_0 :716_11_0"/>
+    <junction id=":717_12_0" type="internal" x="861.96" y="-451.03" incLanes=":717_2_0 Route.236_0" intLanes=":717_4_0 :717_5_0 :717_6_0 :717_7_0 :717_8_0 :717_10_0 :717_11_0"/>
+    <junction id=":717_13_0" type="internal" x="857.63" y="-448.82" incLanes=":717_8_0 Route.238_0" intLanes=":717_0_0 :717_1_0 :717_4_0 :717_5_0 :717_10_0 :717_11_0"/>
+    <junction id=":731_12_0" type="internal" x="-379.16" y="-1938.02" incLanes=":731_5_0 TW.152_0" intLanes=":731_1_0 :731_2_0 :731_7_0 :731_8_0 :731_9_0 :731_10_0"/>
+    <junction id=":731_13_0" type="internal" x="-390.88" y="-1937.71" incLanes=":731_11_0 TW.118_0" intLanes=":731_1_0 :731_2_0 :731_3_0 :731_4_0 :731_7_0 :731_8_0"/>
+    <junction id=":746_10_0" type="internal" x="-1678.51" y="677.46" incLanes=":746_7_0 TW.171_0" intLanes=":746_2_0 :746_3_0 :746_4_0 :746_5_0 :746_8_0 :746_9_0"/>
+    <junction id=":750_6_0" type="internal" x="43.12" y="-1594.96" incLanes=":750_3_0 Route.77_0" intLanes=":750_0_0 :750_1_0 :750_5_0"/>
+    <junction id=":760_8_0" type="internal" x="1197.02" y="14.16" incLanes=":760_4_0 -TW.260_0" intLanes=":760_1_0 :760_2_0 :760_6_0 :760_7_0"/>
+    <junction id=":760_9_0" type="internal" x="1192.60" y="21.07" incLanes=":760_5_0 -TW.260_0" intLanes=":760_2_0 :760_7_0"/>
+    <junction id=":764_6_0" type="internal" x="586.16" y="121.26" incLanes=":764_1_0 Route.136_0" intLanes=":764_3_0 :764_4_0 :764_5_0"/>
+    <junction id=":776_6_0" type="internal" x="-943.53" y="1780.58" incLanes=":776_3_0 -TW.261_0" intLanes=":776_0_0 :776_1_0 :776_5_0"/>
+    <junction id=":778_6_0" type="internal" x="-1003.38" y="646.10" incLanes=":778_3_0 TW.262_0" intLanes=":778_0_0 :778_1_0 :778_5_0"/>
+    <junction id=":780_6_0" type="internal" x="-1055.89" y="1534.22" incLanes=":780_3_0 Route.278_0" intLanes=":780_0_0 :780_1_0 :780_5_0"/>
+    <junction id=":784_6_0" type="internal" x="-1086.54" y="933.86" incLanes=":784_3_0 Route.35_0" intLanes=":784_0_0 :784_1_0 :784_5_0"/>
+    <junction id=":793_9_0" type="internal" x="-848.10" y="-493.56" incLanes=":793_2_0 TW.78_0" intLanes=":793_4_0 :793_5_0 :793_6_0 :793_7_0"/>
+    <junction id=":793_10_0" type="internal" x="-857.50" y="-496.66" incLanes=":793_8_0 -TW.267_0" intLanes=":793_0_0 :793_1_0 :793_4_0 :793_5_0"/>
+    <junction id=":794_4_0" type="internal" x="-848.80" y="-413.21" incLanes=":794_3_0 -TW.268_0" intLanes=":794_0_0 :794_1_0"/>
+    <junction id=":795_4_0" type="internal" x="-847.40" y="-324.09" incLanes=":795_3_0 -TW.270_0" intLanes=":795_0_0 :795_1_0"/>
+    <junction id=":796_4_0" type="internal" x="-838.60" y="-226.21" incLanes=":796_3_0 -TW.272_0" intLanes=":796_0_0 :796_1_0"/>
+    <junction id=":797_6_0" type="internal" x="-835.16" y="-194.58" incLanes=":797_1_0 TW.272_0" intLanes=":797_3_0 :797_4_0 :797_5_0"/>
+    <junction id=":798_6_0" type="internal" x="-836.10" y="-154.84" incLanes=":798_3_0 TW.146_0" intLanes=":798_0_0 :798_1_0 :798_5_0"/>
+    <junction id=":801_6_0" type="internal" x="-836.49" y="-280.21" incLanes=":801_1_0 TW.270_0" intLanes=":801_3_0 :801_4_0 :801_5_0"/>
+    <junction id=":802_6_0" type="internal" x="-839.94" y="-352.51" incLanes=":802_1_0 TW.268_0" intLanes=":802_3_0 :802_4_0 :802_5_0"/>
+    <junction id=":803_6_0" type="internal" x="-848.72" y="-421.19" incLanes=":803_1_0 TW.267_0" intLanes=":803_3_0 :803_4_0 :803_5_0"/>
+    <junction id=":804_6_0" type="internal" x="-413.40" y="-555.44" incLanes=":804_1_0 -S_TW.141_0" intLanes=":804_3_0 :804_4_0 :804_5_0"/>
+    <junction id=":805_18_0" type="internal" x="-375.13" y="-527.78" incLanes=":805_5_0 :805_12_0 TW.277_0" intLanes=":805_19_0 :805_2_0 :805_7_0 :805_8_0 :805_9_0 :805_10_0 :805_11_0 :805_12_0 :805_15_0 :805_16_0 :805_17_0"/>
+    <junction id=":805_19_0" type="internal" x="-387.66" y="-532.81" incLanes=":805_12_0 -TW.278_0" intLanes=":805_2_0 :805_3_0 :805_4_0 :805_5_0 :805_7_0 :805_8_0 :805_9_0 :805_15_0 :805_16_0 :805_17_0"/>
+    <junction id=":805_20_0" type="internal" x="-387.36" y="-532.97" incLanes=":805_13_0 -TW.278_0" intLanes=":805_0_0 :805_1_0 :805_3_0 :805_4_0 :805_8_0 :805_9_0 :805_15_0 :805_16_0 :805_17_0"/>
+    <junction id=":806_12_0" type="internal" x="-338.62" y="-503.86" incLanes=":806_2_0 TW.278_0" intLanes=":806_4_0 :806_5_0 :806_6_0 :806_7_0 :806_10_0 :806_11_0"/>
+    <junction id=":806_13_0" type="internal" x="-351.07" y="-508.53" incLanes=":806_8_0 TW.210_0" intLanes=":806_0_0 :806_1_0 :806_4_0 :806_5_0 :806_10_0 :806_11_0"/>
+    <junction id=":811_6_0" type="internal" x="393.81" y="-1.86" incLanes=":811_1_0 TW.140_0" intLanes=":811_3_0 :811_4_0 :811_5_0"/>
+    <junction id=":813_13_0" type="internal" x="-1137.23" y="-88.75" incLanes=":813_1_0 -TW.279_0" intLanes=":813_2_0 :813_3_0 :813_4_0 :813_6_0 :813_7_0 :813_8_0 :813_9_0 :813_10_0 :813_12_0"/>
+    <junction id=":813_14_0" type="internal" x="-1141.39" y="-102.66" incLanes=":813_10_0 :813_1_0 Route.290_0" intLanes=":813_13_0 :813_0_0 :813_1_0 :813_2_0 :813_3_0 :813_4_0 :813_6_0 :813_7_0 :813_12_0"/>
+    <junction id=":815_11_0" type="internal" x="-1098.92" y="-112.21" incLanes=":815_4_0 :815_10_0 TW.280_0" intLanes=":815_12_0 :815_1_0 :815_5_0 :815_6_0 :815_7_0 :815_8_0 :815_10_0"/>
+    <junction id=":815_12_0" type="internal" x="-1102.05" y="-106.42" incLanes=":815_10_0 -TW.282_0" intLanes=":815_1_0 :815_2_0 :815_3_0 :815_4_0 :815_6_0 :815_7_0"/>
+    <junction id=":818_6_0" type="internal" x="-1149.17" y="-1269.71" incLanes=":818_1_0 TW.112_0" intLanes=":818_3_0 :818_4_0 :818_5_0"/>
+    <junction id=":826_6_0" type="internal" x="-1204.18" y="-1215.76" incLanes=":826_1_0 Route.59_0" intLanes=":826_3_0 :826_4_0 :826_5_0"/>
+    <junction id=":827_6_0" type="internal" x="-1165.53" y="-1179.61" incLanes=":827_1_0 TW.110_0" intLanes=":827_3_0 :827_4_0 :827_5_0"/>
+    <junction id=":829_6_0" type="internal" x="-1222.21" y="-1184.70" incLanes=":829_5_0 TW.288_0" intLanes=":829_1_0 :829_2_0 :829_3_0"/>
+    <junction id=":835_6_0" type="internal" x="-1659.16" y="735.64" incLanes=":835_1_0 TW.95_0" intLanes=":835_3_0 :835_4_0 :835_5_0"/>
+    <junction id=":839_3_0" type="internal" x="-2751.63" y="1632.77" incLanes=":839_2_0 Route.29_0" intLanes=":839_0_0 :839_1_0"/>
+    <junction id=":847_6_0" type="internal" x="-1142.79" y="612.97" incLanes=":847_1_0 Route.317h_0" intLanes=":847_3_0 :847_4_0 :847_5_0"/>
+    <junction id=":848_6_0" type="internal" x="-1097.09" y="662.12" incLanes=":848_1_0 -TW.292_0" intLanes=":848_3_0 :848_4_0 :848_5_0"/>
+    <junction id=":849_12_0" type="internal" x="-1105.96" y="567.23" incLanes=":849_2_0 Route.291_0" intLanes=":849_4_0 :849_5_0 :849_6_0 :849_7_0 :849_10_0 :849_11_0"/>
+    <junction id=":849_13_0" type="internal" x="-1109.37" y="554.13" incLanes=":849_8_0 TW.292_0" intLanes=":849_0_0 :849_1_0 :849_4_0 :849_5_0 :849_10_0 :849_11_0"/>
+    <junction id=":850_6_0" type="internal" x="-1011.47" y="552.84" incLanes=":850_3_0 TW.263_0" intLanes=":850_0_0 :850_1_0 :850_5_0"/>
+    <junction id=":869_7_0" type="internal" x="-1150.90" y="-992.66" incLanes=":869_6_0 -TW.300_0" intLanes=":869_0_0 :869_1_0 :869_2_0 :869_4_0"/>
+    <junction id=":870_6_0" type="internal" x="-1198.70" y="-1028.65" incLanes=":870_3_0 Route.51_0" intLanes=":870_0_0 :870_1_0 :870_5_0"/>
+    <junction id=":872_4_0" type="internal" x="-1091.92" y="-1023.54" incLanes=":872_3_0 Route.285_0" intLanes=":872_0_0 :872_1_0"/>
+    <junction id=":881_6_0" type="internal" x="-1714.73" y="-1594.99" incLanes=":881_1_0 Route.62_0" intLanes=":881_3_0 :881_4_0 :881_5_0"/>
+    <junction id=":883_6_0" type="internal" x="-1710.40" y="-1452.39" incLanes=":883_1_0 Route.322_0" intLanes=":883_3_0 :883_4_0 :883_5_0"/>
+    <junction id=":884_16_0" type="internal" x="-1642.87" y="-1423.05" incLanes=":884_2_0 TW.302_0" intLanes=":884_3_0 :884_4_0 :884_6_0 :884_7_0 :884_8_0 :884_9_0 :884_10_0 :884_13_0 :884_14_0 :884_15_0"/>
+    <junction id=":884_17_0" type="internal" x="-1659.53" y="-1428.03" incLanes=":884_11_0 -TW.304_0" intLanes=":884_0_0 :884_1_0 :884_3_0 :884_4_0 :884_6_0 :884_7_0 :884_13_0 :884_14_0 :884_15_0"/>
+    <junction id=":886_5_0" type="internal" x="-1591.02" y="-1380.46" incLanes=":886_3_0 Route.282_0" intLanes=":886_0_0 :886_1_0 :886_2_0"/>
+    <junction id=":893_12_0" type="internal" x="-1631.75" y="-1184.23" incLanes=":893_5_0 Route.279_0" intLanes=":893_1_0 :893_2_0 :893_7_0 :893_8_0 :893_9_0 :893_10_0 :893_11_0"/>
+    <junction id=":893_13_0" type="internal" x="-1633.54" y="-1176.24" incLanes=":893_11_0 :893_5_0 Route.283_0" intLanes=":893_12_0 :893_1_0 :893_2_0 :893_3_0 :893_4_0 :893_5_0 :893_7_0 :893_8_0"/>
+    <junction id=":894_6_0" type="internal" x="-1696.59" y="-1209.60" incLanes=":894_1_0 Route.69_0" intLanes=":894_3_0 :894_4_0 :894_5_0"/>
+    <junction id=":898_4_0" type="internal" x="1063.83" y="-123.82" incLanes=":898_2_0 -Route.323_0" intLanes=":898_0_0 :898_1_0"/>
+    <junction id=":898_5_0" type="internal" x="1064.29" y="-124.96" incLanes=":898_3_0 -Route.323_0" intLanes=":898_1_0"/>
+    <junction id=":899_4_0" type="internal" x="1020.69" y="-86.79" incLanes=":899_2_0 Route.293_0" intLanes=":899_0_0 :899_1_0"/>
+    <junction id=":900_6_0" type="internal" x="1153.79" y="60.26" incLanes=":900_4_0 TW.257_0" intLanes=":900_0_0 :900_1_0 :900_2_0 :900_3_0"/>
+    <junction id=":900_7_0" type="internal" x="1153.77" y="60.56" incLanes=":900_5_0 TW.257_0" intLanes=":900_1_0 :900_3_0"/>
+    <junction id=":903_6_0" type="internal" x="1234.68" y="112.40" incLanes=":903_1_0 Route.122_0" intLanes=":903_3_0 :903_4_0 :903_5_0"/>
+    <junction id=":912_3_0" type="internal" x="1247.19" y="-185.38" incLanes=":912_2_0 -TW.313_0" intLanes=":912_0_0 :912_1_0"/>
+    <junction id=":915_6_0" type="internal" x="1396.50" y="-159.44" incLanes=":915_1_0 TW.315h_0" intLanes=":915_3_0 :915_4_0 :915_5_0"/>
     <junction id=":919_9_0" type="internal" x="1214.86" y="-225.02" incLanes=":919_2_0 TW.130_0" intLanes=":919_4_0 :919_5_0 :919_6_0 :919_7_0"/>
-    <junction id=":919_10_0" type="internal" x="1200.63" y="-222.39" incLanes=":919_8_0 TW.129_0" intLanes=":919_0_0 :919_1_0 :919_4_0 :919_5_0"/>
-    <junction id=":920_6_0" type="internal" x="-3350.92" y="1560.47" incLanes=":920_1_0 RWY36L.6_0" intLanes=":920_3_0 :920_4_0 :920_5_0"/>
-    <junction id=":921_7_0" type="internal" x="1199.78" y="-374.97" incLanes=":921_3_0 TW.207_0" intLanes=":921_0_0 :921_1_0 :921_4_0"/>
-    <junction id=":921_8_0" type="internal" x="1197.16" y="-365.50" incLanes=":921_6_0 TW.123_0" intLanes=":921_0_0 :921_1_0 :921_2_0 :921_3_0"/>
-    <junction id=":922_6_0" type="internal" x="1255.44" y="-371.96" incLanes=":922_3_0 TW.217h_0" intLanes=":922_0_0 :922_1_0 :922_5_0"/>
-    <junction id=":924_6_0" type="internal" x="1271.79" y="-415.14" incLanes=":924_1_0 -TW.323_0" intLanes=":924_3_0 :924_4_0 :924_5_0"/>
-    <junction id=":933_10_0" type="internal" x="1115.39" y="-740.93" incLanes=":933_3_0 Route.233_0" intLanes=":933_1_0 :933_5_0 :933_6_0 :933_7_0 :933_8_0 :933_9_0"/>
-    <junction id=":933_11_0" type="internal" x="1107.22" y="-738.77" incLanes=":933_9_0 :933_3_0 TW.197_0" intLanes=":933_10_0 :933_1_0 :933_2_0 :933_3_0 :933_5_0 :933_6_0"/>
-    <junction id=":934_7_0" type="internal" x="1124.03" y="-725.95" incLanes=":934_4_0 TW.187_0" intLanes=":934_0_0 :934_1_0 :934_6_0"/>
-    <junction id=":x1_12_0" type="internal" x="-1294.27" y="626.10" incLanes=":x1_2_0 RWY36C.6_0" intLanes=":x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_10_0 :x1_11_0"/>
-    <junction id=":x1_13_0" type="internal" x="-1297.93" y="615.64" incLanes=":x1_8_0 RWY18C.5_0" intLanes=":x1_0_0 :x1_1_0 :x1_4_0 :x1_5_0 :x1_10_0 :x1_11_0"/>
+    <junction id=":919_10_0" type="internal" x="1201.01" y="-222.27" incLanes=":919_8_0 TW.129_0" intLanes=":919_0_0 :919_1_0 :919_4_0 :919_5_0"/>
+    <junction id=":921_7_0" type="internal" x="1199.65" y="-374.93" incLanes=":921_3_0 TW.207_0" intLanes=":921_0_0 :921_1_0 :921_4_0"/>
+    <junction id=":921_8_0" type="internal" x="1192.16" y="-362.80" incLanes=":921_6_0 TW.123_0" intLanes=":921_0_0 :921_1_0 :921_2_0 :921_3_0"/>
+    <junction id=":922_6_0" type="internal" x="1258.11" y="-371.83" incLanes=":922_3_0 TW.217h_0" intLanes=":922_0_0 :922_1_0 :922_5_0"/>
+    <junction id=":924_6_0" type="internal" x="1269.15" y="-412.28" incLanes=":924_1_0 -TW.323_0" intLanes=":924_3_0 :924_4_0 :924_5_0"/>
+    <junction id=":932_9_0" type="internal" x="1120.10" y="-705.70" incLanes=":932_4_0 TW.199_0" intLanes=":932_1_0 :932_2_0 :932_6_0 :932_7_0 :932_8_0"/>
+    <junction id=":933_10_0" type="internal" x="1115.22" y="-741.04" incLanes=":933_3_0 Route.233_0" intLanes=":933_1_0 :933_5_0 :933_6_0 :933_7_0 :933_8_0 :933_9_0"/>
+    <junction id=":933_11_0" type="internal" x="1104.30" y="-739.82" incLanes=":933_9_0 :933_3_0 TW.197_0" intLanes=":933_10_0 :933_1_0 :933_2_0 :933_3_0 :933_5_0 :933_6_0"/>
+    <junction id=":934_7_0" type="internal" x="1122.94" y="-727.43" incLanes=":934_4_0 TW.187_0" intLanes=":934_0_0 :934_1_0 :934_6_0"/>
+    <junction id=":xr09_18L_12_0" type="internal" x="1492.21" y="325.93" incLanes=":xr09_18L_5_0 RWY09.6_0" intLanes=":xr09_18L_1_0 :xr09_18L_2_0 :xr09_18L_7_0 :xr09_18L_8_0 :xr09_18L_9_0 :xr09_18L_10_0"/>
+    <junction id=":xr09_18L_13_0" type="internal" x="1474.01" y="325.67" incLanes=":xr09_18L_11_0 RWY27.7_0" intLanes=":xr09_18L_1_0 :xr09_18L_2_0 :xr09_18L_3_0 :xr09_18L_4_0 :xr09_18L_7_0 :xr09_18L_8_0"/>
 
     <connection from="-Route.102" to="-Route.102h" fromLane="0" toLane="0" via=":hp31_0_0" dir="s" state="M"/>
     <connection from="-Route.102h" to="-Route.99" fromLane="0" toLane="0" via=":257_0_0" dir="s" state="M"/>
@@ -25988,8 +26109,7 @@
     <connection from=":203_4" to="TW.90" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":203_5" to="-Route.23" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":204_0" to="RWY18R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":204_1" to="-TW.89" fromLane="0" toLane="0" via=":204_6_0" dir="L" state="m"/>
-    <connection from=":204_6" to="-TW.89" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":204_1" to="-TW.89" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":204_2" to="RWY36L.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":204_3" to="RWY18R.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":204_4" to="-TW.89" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26018,8 +26138,7 @@
     <connection from=":212_5" to="TW.95" fromLane="0" toLane="0" via=":212_6_0" dir="L" state="m"/>
     <connection from=":212_6" to="TW.95" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":215_0" to="RWY18C.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":215_1" to="Route.32" fromLane="0" toLane="0" via=":215_6_0" dir="l" state="m"/>
-    <connection from=":215_6" to="Route.32" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":215_1" to="Route.32" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":215_2" to="RWY36C.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":215_3" to="RWY18C.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":215_4" to="Route.32" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26078,7 +26197,8 @@
     <connection from=":223_0" to="Route.46" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":223_1" to="Route.46" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":224_0" to="-Route.41" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":224_1" to="Route.47" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":224_1" to="Route.47" fromLane="0" toLane="0" via=":224_3_0" dir="l" state="m"/>
+    <connection from=":224_3" to="Route.47" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":224_2" to="Route.47" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":225_0" to="TW.98" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":225_1" to="TW.99" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -26198,8 +26318,7 @@
     <connection from=":247_7" to="Route.80" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":248_0" to="Route.81" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":248_1" to="TW.118" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":248_2" to="Route.81" fromLane="0" toLane="0" via=":248_3_0" dir="l" state="m"/>
-    <connection from=":248_3" to="Route.81" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":248_2" to="Route.81" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":249_0" to="Route.82" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":249_1" to="-Route.75" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":249_2" to="Route.83" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26267,21 +26386,18 @@
     <connection from=":258_0" to="-Route.98" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":258_1" to="RWY24.6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":258_2" to="RWY06.7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":258_3" to="-Route.98" fromLane="0" toLane="0" via=":258_6_0" dir="l" state="m"/>
-    <connection from=":258_6" to="-Route.98" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":258_3" to="-Route.98" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":258_4" to="RWY24.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":258_5" to="RWY06.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_0" to="Route.104" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_1" to="RWY18L.10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":259_2" to="Route.103" fromLane="0" toLane="0" via=":259_12_0" dir="l" state="m"/>
-    <connection from=":259_12" to="Route.103" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":259_2" to="Route.103" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_3" to="RWY36R.9" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_4" to="Route.104" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":259_5" to="RWY18L.10" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_6" to="Route.103" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_7" to="RWY36R.9" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":259_8" to="Route.104" fromLane="0" toLane="0" via=":259_13_0" dir="l" state="m"/>
-    <connection from=":259_13" to="Route.104" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":259_8" to="Route.104" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":259_9" to="RWY18L.10" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":259_10" to="Route.103" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":259_11" to="RWY36R.9" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26308,8 +26424,7 @@
     <connection from=":263_5" to="-Route.83" fromLane="0" toLane="0" via=":263_6_0" dir="L" state="m"/>
     <connection from=":263_6" to="-Route.83" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":264_0" to="RWY18L.11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":264_1" to="Route.105" fromLane="0" toLane="0" via=":264_6_0" dir="l" state="m"/>
-    <connection from=":264_6" to="Route.105" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":264_1" to="Route.105" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":264_2" to="RWY36R.10" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":264_3" to="RWY18L.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":264_4" to="Route.105" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26331,15 +26446,13 @@
     <connection from=":270_6" to="Route.108" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":271_0" to="-Route.103" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":271_1" to="RWY22.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":271_2" to="-Route.107" fromLane="0" toLane="0" via=":271_12_0" dir="l" state="m"/>
-    <connection from=":271_12" to="-Route.107" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":271_2" to="-Route.107" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":271_3" to="RWY04.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":271_4" to="-Route.103" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":271_5" to="RWY22.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":271_6" to="-Route.107" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":271_7" to="RWY04.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":271_8" to="-Route.103" fromLane="0" toLane="0" via=":271_13_0" dir="l" state="m"/>
-    <connection from=":271_13" to="-Route.103" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":271_8" to="-Route.103" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":271_9" to="RWY22.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":271_10" to="-Route.107" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":271_11" to="RWY04.2" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26493,15 +26606,13 @@
     <connection from=":296_6" to="Route.144" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":298_0" to="-Route.145" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":298_1" to="RWY22.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":298_2" to="Route.146" fromLane="0" toLane="0" via=":298_12_0" dir="l" state="m"/>
-    <connection from=":298_12" to="Route.146" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":298_2" to="Route.146" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":298_3" to="RWY04.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":298_4" to="-Route.145" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":298_5" to="RWY22.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":298_6" to="Route.146" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":298_7" to="RWY04.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":298_8" to="-Route.145" fromLane="0" toLane="0" via=":298_13_0" dir="l" state="m"/>
-    <connection from=":298_13" to="-Route.145" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":298_8" to="-Route.145" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":298_9" to="RWY22.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":298_10" to="Route.146" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":298_11" to="RWY04.4" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26527,8 +26638,7 @@
     <connection from=":300_4" to="TW.145" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":300_5" to="RWY04.5" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":301_0" to="RWY18L.12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":301_1" to="-TW.121" fromLane="0" toLane="0" via=":301_6_0" dir="l" state="m"/>
-    <connection from=":301_6" to="-TW.121" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":301_1" to="-TW.121" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":301_2" to="RWY36R.11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":301_3" to="RWY18L.12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":301_4" to="-TW.121" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26596,8 +26706,7 @@
     <connection from=":311_4" to="-TW.148" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":311_5" to="TW.149" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":312_0" to="RWY27.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":312_1" to="-TW.149" fromLane="0" toLane="0" via=":312_6_0" dir="L" state="m"/>
-    <connection from=":312_6" to="-TW.149" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":312_1" to="-TW.149" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":312_2" to="RWY09.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":312_3" to="RWY27.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":312_4" to="-TW.149" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -26605,14 +26714,14 @@
     <connection from=":313_0" to="Route.164" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":313_1" to="RWY24.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":313_2" to="RWY06.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":313_3" to="Route.164" fromLane="0" toLane="0" via=":313_6_0" dir="l" state="m"/>
-    <connection from=":313_6" to="Route.164" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":313_3" to="Route.164" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":313_4" to="RWY24.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":313_5" to="RWY06.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":314_0" to="S_TW.37" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":314_1" to="S_TW.38" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":314_2" to="S_TW.37" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":314_3" to="S_TW.38" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":314_3" to="S_TW.38" fromLane="0" toLane="0" via=":314_10_0" dir="l" state="m"/>
+    <connection from=":314_10" to="S_TW.38" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":314_4" to="Route.165" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":314_5" to="TW.150" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":314_6" to="S_TW.37" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26650,7 +26759,8 @@
     <connection from=":317_7" to="Route.167" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":317_8" to="-S_Route.3" fromLane="0" toLane="0" via=":317_19_0" dir="L" state="m"/>
     <connection from=":317_19" to="-S_Route.3" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":317_9" to="S_TW.40" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":317_9" to="S_TW.40" fromLane="0" toLane="0" via=":317_20_0" dir="l" state="m"/>
+    <connection from=":317_20" to="S_TW.40" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":317_10" to="-Route.166" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":317_11" to="TW.151" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":317_12" to="Route.167" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -26665,7 +26775,8 @@
     <connection from=":318_3" to="Route.168" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":318_4" to="-S_TW.29" fromLane="0" toLane="0" via=":318_12_0" dir="L" state="m"/>
     <connection from=":318_12" to="-S_TW.29" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":318_5" to="S_TW.41" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":318_5" to="S_TW.41" fromLane="0" toLane="0" via=":318_13_0" dir="l" state="m"/>
+    <connection from=":318_13" to="S_TW.41" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":318_6" to="-Route.167" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":318_7" to="Route.168" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":318_8" to="-S_TW.29" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26678,7 +26789,8 @@
     <connection from=":319_3" to="Route.169" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":319_4" to="-S_Route.4" fromLane="0" toLane="0" via=":319_12_0" dir="L" state="m"/>
     <connection from=":319_12" to="-S_Route.4" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":319_5" to="S_TW.42" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":319_5" to="S_TW.42" fromLane="0" toLane="0" via=":319_13_0" dir="l" state="m"/>
+    <connection from=":319_13" to="S_TW.42" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":319_6" to="-Route.168" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":319_7" to="Route.169" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":319_8" to="-S_Route.4" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26708,7 +26820,8 @@
     <connection from=":321_6" to="Route.171" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":321_7" to="-S_Route.6" fromLane="0" toLane="0" via=":321_12_0" dir="L" state="m"/>
     <connection from=":321_12" to="-S_Route.6" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":321_8" to="S_TW.44" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":321_8" to="S_TW.44" fromLane="0" toLane="0" via=":321_13_0" dir="l" state="m"/>
+    <connection from=":321_13" to="S_TW.44" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":321_9" to="S_TW.44" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":321_10" to="-Route.170" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":321_11" to="Route.171" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -26759,7 +26872,8 @@
     <connection from=":326_3" to="Route.176" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":326_4" to="Route.175" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":326_5" to="S_TW.48" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":326_6" to="-S_Route.24" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":326_6" to="-S_Route.24" fromLane="0" toLane="0" via=":326_16_0" dir="l" state="m"/>
+    <connection from=":326_16" to="-S_Route.24" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":326_7" to="Route.176" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":326_8" to="Route.175" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":326_9" to="S_TW.48" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -27061,7 +27175,8 @@
     <connection from=":361_11" to="-S_Route.33" fromLane="0" toLane="0" via=":361_12_0" dir="l" state="m"/>
     <connection from=":361_12" to="-S_Route.33" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":362_0" to="S_TW.60" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":362_1" to="-S_Route.39" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":362_1" to="-S_Route.39" fromLane="0" toLane="0" via=":362_6_0" dir="l" state="m"/>
+    <connection from=":362_6" to="-S_Route.39" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":362_2" to="Route.205" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":362_3" to="S_TW.60" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":362_4" to="-S_Route.39" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -27116,7 +27231,8 @@
     <connection from=":366_5" to="-Route.208" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":366_6" to="-S_Route.35" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":366_7" to="Route.209" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":366_8" to="S_TW.64" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":366_8" to="S_TW.64" fromLane="0" toLane="0" via=":366_13_0" dir="l" state="m"/>
+    <connection from=":366_13" to="S_TW.64" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":366_9" to="-Route.208" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":366_10" to="-S_Route.35" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":366_11" to="Route.209" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27132,7 +27248,8 @@
     <connection from=":367_8" to="TW.161" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":367_9" to="-S_Route.34" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":367_10" to="TW.161" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":367_11" to="S_TW.65" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":367_11" to="S_TW.65" fromLane="0" toLane="0" via=":367_13_0" dir="l" state="m"/>
+    <connection from=":367_13" to="S_TW.65" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":369_0" to="S_TW.66" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":369_1" to="Route.210" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":369_2" to="-S_Route.40" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -27361,7 +27478,8 @@
     <connection from=":390_9" to="Route.227" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":390_10" to="-S_Route.57" fromLane="0" toLane="0" via=":390_12_0" dir="l" state="m"/>
     <connection from=":390_12" to="-S_Route.57" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":390_11" to="S_TW.79" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":390_11" to="S_TW.79" fromLane="0" toLane="0" via=":390_13_0" dir="l" state="m"/>
+    <connection from=":390_13" to="S_TW.79" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":391_0" to="S_TW.80" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":391_1" to="-Route.227" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":391_2" to="Route.228" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -27371,7 +27489,8 @@
     <connection from=":391_6" to="Route.228" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":391_7" to="-S_Route.58" fromLane="0" toLane="0" via=":391_12_0" dir="L" state="m"/>
     <connection from=":391_12" to="-S_Route.58" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":391_8" to="S_TW.80" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":391_8" to="S_TW.80" fromLane="0" toLane="0" via=":391_13_0" dir="l" state="m"/>
+    <connection from=":391_13" to="S_TW.80" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":391_9" to="-Route.227" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":391_10" to="Route.228" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":391_11" to="-S_Route.58" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -27409,13 +27528,15 @@
     <connection from=":394_11" to="Route.230" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":395_0" to="S_TW.84" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":395_1" to="-Route.230" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":395_2" to="-S_Route.63" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":395_2" to="-S_Route.63" fromLane="0" toLane="0" via=":395_12_0" dir="l" state="m"/>
+    <connection from=":395_12" to="-S_Route.63" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":395_3" to="Route.231" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":395_4" to="S_TW.84" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":395_5" to="-Route.230" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":395_6" to="-S_Route.63" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":395_7" to="Route.231" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":395_8" to="S_TW.84" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":395_8" to="S_TW.84" fromLane="0" toLane="0" via=":395_13_0" dir="l" state="m"/>
+    <connection from=":395_13" to="S_TW.84" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":395_9" to="-Route.230" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":395_10" to="-S_Route.63" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":395_11" to="Route.231" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27446,7 +27567,8 @@
     <connection from=":397_10" to="-S_Route.65" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":397_11" to="Route.233" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":398_0" to="Route.234" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":398_1" to="-S_Route.66" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":398_1" to="-S_Route.66" fromLane="0" toLane="0" via=":398_6_0" dir="l" state="m"/>
+    <connection from=":398_6" to="-S_Route.66" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":398_2" to="S_Route.109" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":398_3" to="Route.234" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":398_4" to="-S_Route.66" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -27495,55 +27617,64 @@
     <connection from=":404_5" to="-Route.235" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":404_6" to="-S_Route.76" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":404_7" to="Route.236" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":404_8" to="S_TW.88" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":404_8" to="S_TW.88" fromLane="0" toLane="0" via=":404_13_0" dir="l" state="m"/>
+    <connection from=":404_13" to="S_TW.88" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":404_9" to="-Route.235" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":404_10" to="-S_Route.76" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":404_11" to="Route.236" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":405_0" to="S_TW.89" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":405_1" to="Route.238" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":405_2" to="-S_Route.75" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":405_2" to="-S_Route.75" fromLane="0" toLane="0" via=":405_12_0" dir="l" state="m"/>
+    <connection from=":405_12" to="-S_Route.75" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":405_3" to="Route.237" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":405_4" to="S_TW.89" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":405_5" to="Route.238" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":405_6" to="-S_Route.75" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":405_7" to="Route.237" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":405_8" to="S_TW.89" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":405_8" to="S_TW.89" fromLane="0" toLane="0" via=":405_13_0" dir="l" state="m"/>
+    <connection from=":405_13" to="S_TW.89" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":405_9" to="Route.238" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":405_10" to="-S_Route.75" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":405_11" to="Route.237" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":406_0" to="S_TW.90" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":406_1" to="Route.240" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":406_2" to="-S_Route.74" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":406_2" to="-S_Route.74" fromLane="0" toLane="0" via=":406_12_0" dir="l" state="m"/>
+    <connection from=":406_12" to="-S_Route.74" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":406_3" to="Route.239" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":406_4" to="S_TW.90" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":406_5" to="Route.240" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":406_6" to="-S_Route.74" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":406_7" to="Route.239" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":406_8" to="S_TW.90" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":406_8" to="S_TW.90" fromLane="0" toLane="0" via=":406_13_0" dir="l" state="m"/>
+    <connection from=":406_13" to="S_TW.90" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":406_9" to="Route.240" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":406_10" to="-S_Route.74" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":406_11" to="Route.239" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":407_0" to="S_TW.91" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":407_1" to="Route.241" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":407_2" to="-S_Route.73" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":407_2" to="-S_Route.73" fromLane="0" toLane="0" via=":407_12_0" dir="l" state="m"/>
+    <connection from=":407_12" to="-S_Route.73" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":407_3" to="Route.242" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":407_4" to="S_TW.91" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":407_5" to="Route.241" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":407_6" to="-S_Route.73" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":407_7" to="Route.242" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":407_8" to="S_TW.91" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":407_8" to="S_TW.91" fromLane="0" toLane="0" via=":407_13_0" dir="l" state="m"/>
+    <connection from=":407_13" to="S_TW.91" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":407_9" to="Route.241" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":407_10" to="-S_Route.73" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":407_11" to="Route.242" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":408_0" to="S_TW.92" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":408_1" to="Route.243" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":408_2" to="-S_Route.72" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":408_2" to="-S_Route.72" fromLane="0" toLane="0" via=":408_12_0" dir="l" state="m"/>
+    <connection from=":408_12" to="-S_Route.72" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":408_3" to="Route.244" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":408_4" to="S_TW.92" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":408_5" to="Route.243" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":408_6" to="-S_Route.72" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":408_7" to="Route.244" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":408_8" to="S_TW.92" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":408_8" to="S_TW.92" fromLane="0" toLane="0" via=":408_13_0" dir="l" state="m"/>
+    <connection from=":408_13" to="S_TW.92" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":408_9" to="Route.243" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":408_10" to="-S_Route.72" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":408_11" to="Route.244" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27586,14 +27717,15 @@
     <connection from=":410_11" to="Route.248" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":411_0" to="-S_Route.86" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":411_1" to="Route.249" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":411_2" to="S_TW.94" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":411_2" to="S_TW.94" fromLane="0" toLane="0" via=":411_12_0" dir="l" state="m"/>
+    <connection from=":411_12" to="S_TW.94" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":411_3" to="-Route.247" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":411_4" to="-S_Route.86" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":411_5" to="Route.249" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":411_6" to="S_TW.94" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":411_7" to="-Route.247" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":411_8" to="-S_Route.86" fromLane="0" toLane="0" via=":411_12_0" dir="l" state="m"/>
-    <connection from=":411_12" to="-S_Route.86" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":411_8" to="-S_Route.86" fromLane="0" toLane="0" via=":411_13_0" dir="l" state="m"/>
+    <connection from=":411_13" to="-S_Route.86" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":411_9" to="Route.249" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":411_10" to="S_TW.94" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":411_11" to="-Route.247" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -27640,7 +27772,8 @@
     <connection from=":417_0" to="-S_Route.80" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":417_1" to="-Route.234" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":417_2" to="-S_Route.119" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":417_3" to="-S_Route.80" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":417_3" to="-S_Route.80" fromLane="0" toLane="0" via=":417_6_0" dir="l" state="m"/>
+    <connection from=":417_6" to="-S_Route.80" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":417_4" to="-Route.234" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":417_5" to="-S_Route.119" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":419_0" to="Route.251" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27666,7 +27799,8 @@
     <connection from=":420_5" to="Route.252" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":420_6" to="-S_Route.93" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":420_7" to="-Route.251" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":420_8" to="S_TW.97" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":420_8" to="S_TW.97" fromLane="0" toLane="0" via=":420_13_0" dir="l" state="m"/>
+    <connection from=":420_13" to="S_TW.97" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":420_9" to="Route.252" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":420_10" to="-S_Route.93" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":420_11" to="-Route.251" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27688,7 +27822,8 @@
     <connection from=":422_1" to="S_Route.121" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":422_2" to="-S_Route.91" fromLane="0" toLane="0" via=":422_20_0" dir="L" state="m"/>
     <connection from=":422_20" to="-S_Route.91" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":422_3" to="-S_Route.120" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":422_3" to="-S_Route.120" fromLane="0" toLane="0" via=":422_21_0" dir="l" state="m"/>
+    <connection from=":422_21" to="-S_Route.120" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":422_4" to="S_TW.99" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":422_5" to="-S_TW.14" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":422_6" to="S_Route.121" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27700,8 +27835,8 @@
     <connection from=":422_12" to="-S_Route.91" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":422_13" to="-S_Route.120" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":422_14" to="S_TW.99" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":422_15" to="-S_TW.14" fromLane="0" toLane="0" via=":422_21_0" dir="l" state="m"/>
-    <connection from=":422_21" to="-S_TW.14" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":422_15" to="-S_TW.14" fromLane="0" toLane="0" via=":422_22_0" dir="l" state="m"/>
+    <connection from=":422_22" to="-S_TW.14" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":422_16" to="S_Route.121" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":422_17" to="-S_Route.91" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":422_18" to="-S_Route.120" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -27723,7 +27858,8 @@
     <connection from=":425_4" to="-S_TW.101" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":425_5" to="-S_TW.100" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":426_0" to="S_Route.122" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":426_1" to="-S_Route.95" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":426_1" to="-S_Route.95" fromLane="0" toLane="0" via=":426_6_0" dir="l" state="m"/>
+    <connection from=":426_6" to="-S_Route.95" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":426_2" to="-S_TW.99" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":426_3" to="S_Route.122" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":426_4" to="-S_Route.95" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -27751,13 +27887,15 @@
     <connection from=":428_13" to="S_TW.103" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":429_0" to="S_TW.104" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":429_1" to="Route.254" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":429_2" to="-S_TW.17" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":429_2" to="-S_TW.17" fromLane="0" toLane="0" via=":429_12_0" dir="l" state="m"/>
+    <connection from=":429_12" to="-S_TW.17" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":429_3" to="Route.255" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":429_4" to="S_TW.104" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":429_5" to="Route.254" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":429_6" to="-S_TW.17" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":429_7" to="Route.255" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":429_8" to="S_TW.104" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":429_8" to="S_TW.104" fromLane="0" toLane="0" via=":429_13_0" dir="l" state="m"/>
+    <connection from=":429_13" to="S_TW.104" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":429_9" to="Route.254" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":429_10" to="-S_TW.17" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":429_11" to="Route.255" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -27926,7 +28064,8 @@
     <connection from=":444_0" to="Route.267" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":444_1" to="-S_Route.15" fromLane="0" toLane="0" via=":444_12_0" dir="L" state="m"/>
     <connection from=":444_12" to="-S_Route.15" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":444_2" to="S_TW.111" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":444_2" to="S_TW.111" fromLane="0" toLane="0" via=":444_13_0" dir="l" state="m"/>
+    <connection from=":444_13" to="S_TW.111" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":444_3" to="S_TW.111" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":444_4" to="-Route.266" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":444_5" to="Route.267" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28011,7 +28150,8 @@
     <connection from=":450_5" to="Route.273" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":450_6" to="-S_Route.79" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":450_7" to="-Route.119" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":450_8" to="S_TW.117" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":450_8" to="S_TW.117" fromLane="0" toLane="0" via=":450_13_0" dir="l" state="m"/>
+    <connection from=":450_13" to="S_TW.117" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":450_9" to="Route.273" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":450_10" to="-S_Route.79" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":450_11" to="-Route.119" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -28024,7 +28164,8 @@
     <connection from=":451_5" to="TW.167" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":451_6" to="-S_Route.78" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":451_7" to="-Route.273" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":451_8" to="S_TW.118" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":451_8" to="S_TW.118" fromLane="0" toLane="0" via=":451_13_0" dir="l" state="m"/>
+    <connection from=":451_13" to="S_TW.118" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":451_9" to="TW.167" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":451_10" to="-S_Route.78" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":451_11" to="-Route.273" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -28048,8 +28189,10 @@
     <connection from=":453_4" to="-S_TW.94" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":453_5" to="S_TW.120" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":453_6" to="-TW.168" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":453_7" to="-S_Route.114" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":453_8" to="-S_TW.94" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":453_7" to="-S_Route.114" fromLane="0" toLane="0" via=":453_12_0" dir="L" state="m"/>
+    <connection from=":453_12" to="-S_Route.114" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":453_8" to="-S_TW.94" fromLane="0" toLane="0" via=":453_13_0" dir="l" state="m"/>
+    <connection from=":453_13" to="-S_TW.94" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":453_9" to="S_TW.120" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":453_10" to="-TW.168" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":453_11" to="-S_Route.114" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28061,8 +28204,7 @@
     <connection from=":456_4" to="Route.274" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":456_5" to="TW.169" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":457_0" to="RWY18R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":457_1" to="-Route.274" fromLane="0" toLane="0" via=":457_6_0" dir="l" state="m"/>
-    <connection from=":457_6" to="-Route.274" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":457_1" to="-Route.274" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":457_2" to="RWY36L.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":457_3" to="RWY18R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":457_4" to="-Route.274" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -28102,15 +28244,13 @@
     <connection from=":466_5" to="Route.284" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":467_0" to="-Route.284" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":467_1" to="RWY18C.11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":467_2" to="TW.173" fromLane="0" toLane="0" via=":467_12_0" dir="l" state="m"/>
-    <connection from=":467_12" to="TW.173" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":467_2" to="TW.173" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":467_3" to="RWY36C.10" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":467_4" to="-Route.284" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":467_5" to="RWY18C.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":467_6" to="TW.173" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":467_7" to="RWY36C.10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":467_8" to="-Route.284" fromLane="0" toLane="0" via=":467_13_0" dir="l" state="m"/>
-    <connection from=":467_13" to="-Route.284" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":467_8" to="-Route.284" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":467_9" to="RWY18C.11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":467_10" to="TW.173" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":467_11" to="RWY36C.10" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28136,8 +28276,7 @@
     <connection from=":473_2" to="Route.290" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":473_3" to="Route.291" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":474_0" to="RWY27.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":474_1" to="-Route.159" fromLane="0" toLane="0" via=":474_6_0" dir="l" state="m"/>
-    <connection from=":474_6" to="-Route.159" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":474_1" to="-Route.159" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":474_2" to="RWY09.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":474_3" to="RWY27.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":474_4" to="-Route.159" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -28187,8 +28326,7 @@
     <connection from=":484_0" to="Route.300" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":484_1" to="RWY18L.5" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":484_2" to="RWY36R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":484_3" to="Route.300" fromLane="0" toLane="0" via=":484_6_0" dir="l" state="m"/>
-    <connection from=":484_6" to="Route.300" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":484_3" to="Route.300" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":484_4" to="RWY18L.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":484_5" to="RWY36R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":489_0" to="TW.188" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -28238,15 +28376,13 @@
     <connection from=":499_1" to="Route.307" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":500_0" to="-Route.307" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":500_1" to="RWY24.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":500_2" to="-Route.272" fromLane="0" toLane="0" via=":500_12_0" dir="l" state="m"/>
-    <connection from=":500_12" to="-Route.272" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":500_2" to="-Route.272" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":500_3" to="RWY06.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":500_4" to="-Route.307" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":500_5" to="RWY24.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":500_6" to="-Route.272" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":500_7" to="RWY06.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":500_8" to="-Route.307" fromLane="0" toLane="0" via=":500_13_0" dir="l" state="m"/>
-    <connection from=":500_13" to="-Route.307" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":500_8" to="-Route.307" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":500_9" to="RWY24.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":500_10" to="-Route.272" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":500_11" to="RWY06.3" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28276,7 +28412,8 @@
     <connection from=":510_2" to="-TW.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":510_3" to="-Route.184" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":511_0" to="-Route.179" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":511_1" to="-TW.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":511_1" to="-TW.4" fromLane="0" toLane="0" via=":511_4_0" dir="l" state="m"/>
+    <connection from=":511_4" to="-TW.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":511_2" to="-TW.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":511_3" to="-Route.181" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":512_0" to="-S_TW.56" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -28305,7 +28442,8 @@
     <connection from=":530_2" to="-Route.53" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":530_3" to="-Route.72" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":531_0" to="-S_Route.118" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":531_1" to="S_TW.121" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":531_1" to="S_TW.121" fromLane="0" toLane="0" via=":531_6_0" dir="l" state="m"/>
+    <connection from=":531_6" to="S_TW.121" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":531_2" to="-Route.250" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":531_3" to="-S_Route.118" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":531_4" to="S_TW.121" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -28345,8 +28483,10 @@
     <connection from=":540_1" to="S_TW.122" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":540_2" to="TW.198" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":540_3" to="TW.199" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":540_4" to="-S_TW.4" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":540_5" to="S_TW.122" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":540_4" to="-S_TW.4" fromLane="0" toLane="0" via=":540_12_0" dir="l" state="m"/>
+    <connection from=":540_12" to="-S_TW.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":540_5" to="S_TW.122" fromLane="0" toLane="0" via=":540_13_0" dir="l" state="m"/>
+    <connection from=":540_13" to="S_TW.122" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":540_6" to="TW.198" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":540_7" to="TW.199" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":540_8" to="-S_TW.4" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28368,25 +28508,29 @@
     <connection from=":541_11" to="-TW.198" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":542_0" to="-S_TW.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":542_1" to="TW.201" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":542_2" to="S_TW.124" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":542_2" to="S_TW.124" fromLane="0" toLane="0" via=":542_12_0" dir="L" state="m"/>
+    <connection from=":542_12" to="S_TW.124" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":542_3" to="-TW.200" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":542_4" to="-S_TW.6" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":542_5" to="TW.201" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":542_6" to="S_TW.124" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":542_7" to="-TW.200" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":542_8" to="-S_TW.6" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":542_8" to="-S_TW.6" fromLane="0" toLane="0" via=":542_13_0" dir="l" state="m"/>
+    <connection from=":542_13" to="-S_TW.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":542_9" to="TW.201" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":542_10" to="S_TW.124" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":542_11" to="-TW.200" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":543_0" to="-S_TW.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":543_1" to="TW.202" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":543_2" to="S_TW.125" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":543_2" to="S_TW.125" fromLane="0" toLane="0" via=":543_12_0" dir="L" state="m"/>
+    <connection from=":543_12" to="S_TW.125" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":543_3" to="-TW.201" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":543_4" to="-S_TW.7" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":543_5" to="TW.202" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":543_6" to="S_TW.125" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":543_7" to="-TW.201" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":543_8" to="-S_TW.7" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":543_8" to="-S_TW.7" fromLane="0" toLane="0" via=":543_13_0" dir="l" state="m"/>
+    <connection from=":543_13" to="-S_TW.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":543_9" to="TW.202" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":543_10" to="S_TW.125" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":543_11" to="-TW.201" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28468,25 +28612,29 @@
     <connection from=":564_7" to="TW.205" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":565_0" to="-S_TW.11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":565_1" to="-Route.239" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":565_2" to="S_TW.128" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":565_2" to="S_TW.128" fromLane="0" toLane="0" via=":565_12_0" dir="L" state="m"/>
+    <connection from=":565_12" to="S_TW.128" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":565_3" to="-Route.241" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":565_4" to="-S_TW.11" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":565_5" to="-Route.239" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":565_6" to="S_TW.128" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":565_7" to="-Route.241" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":565_8" to="-S_TW.11" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":565_8" to="-S_TW.11" fromLane="0" toLane="0" via=":565_13_0" dir="l" state="m"/>
+    <connection from=":565_13" to="-S_TW.11" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":565_9" to="-Route.239" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":565_10" to="S_TW.128" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":565_11" to="-Route.241" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":566_0" to="-S_TW.12" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":566_1" to="-Route.242" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":566_2" to="S_TW.129" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":566_2" to="S_TW.129" fromLane="0" toLane="0" via=":566_12_0" dir="L" state="m"/>
+    <connection from=":566_12" to="S_TW.129" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":566_3" to="-Route.243" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":566_4" to="-S_TW.12" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":566_5" to="-Route.242" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":566_6" to="S_TW.129" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":566_7" to="-Route.243" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":566_8" to="-S_TW.12" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":566_8" to="-S_TW.12" fromLane="0" toLane="0" via=":566_13_0" dir="l" state="m"/>
+    <connection from=":566_13" to="-S_TW.12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":566_9" to="-Route.242" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":566_10" to="S_TW.129" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":566_11" to="-Route.243" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28498,7 +28646,8 @@
     <connection from=":567_5" to="-Route.244" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":567_6" to="S_TW.130" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":567_7" to="-Route.246" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":567_8" to="-S_TW.13" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":567_8" to="-S_TW.13" fromLane="0" toLane="0" via=":567_12_0" dir="l" state="m"/>
+    <connection from=":567_12" to="-S_TW.13" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":567_9" to="-Route.244" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":567_10" to="S_TW.130" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":567_11" to="-Route.246" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28564,19 +28713,22 @@
     <connection from=":589_8" to="-Route.256" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":589_9" to="-Route.257" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":589_10" to="S_TW.132" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":589_11" to="-S_TW.18" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":589_11" to="-S_TW.18" fromLane="0" toLane="0" via=":589_12_0" dir="l" state="m"/>
+    <connection from=":589_12" to="-S_TW.18" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":590_0" to="-Route.253" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":590_1" to="-S_TW.19" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":590_2" to="-Route.255" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":590_3" to="S_TW.133" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":590_4" to="-Route.253" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":590_5" to="-S_TW.19" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":590_5" to="-S_TW.19" fromLane="0" toLane="0" via=":590_12_0" dir="l" state="m"/>
+    <connection from=":590_12" to="-S_TW.19" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":590_6" to="-Route.255" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":590_7" to="S_TW.133" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":590_8" to="-Route.253" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":590_9" to="-S_TW.19" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":590_10" to="-Route.255" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":590_11" to="S_TW.133" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":590_11" to="S_TW.133" fromLane="0" toLane="0" via=":590_13_0" dir="L" state="m"/>
+    <connection from=":590_13" to="S_TW.133" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":591_0" to="-S_TW.106" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":593_0" to="-S_TW.105" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":594_0" to="-S_TW.104" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -28625,7 +28777,8 @@
     <connection from=":599_5" to="TW.209" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":599_6" to="-S_TW.23" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":599_7" to="-TW.208" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":599_8" to="S_TW.136" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":599_8" to="S_TW.136" fromLane="0" toLane="0" via=":599_13_0" dir="l" state="m"/>
+    <connection from=":599_13" to="S_TW.136" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":599_9" to="TW.209" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":599_10" to="-S_TW.23" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":599_11" to="-TW.208" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -28638,7 +28791,8 @@
     <connection from=":600_5" to="TW.210" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":600_6" to="-S_TW.24" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":600_7" to="-TW.209" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":600_8" to="S_TW.137" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":600_8" to="S_TW.137" fromLane="0" toLane="0" via=":600_13_0" dir="l" state="m"/>
+    <connection from=":600_13" to="S_TW.137" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":600_9" to="TW.210" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":600_10" to="-S_TW.24" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":600_11" to="-TW.209" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -28686,15 +28840,13 @@
     <connection from=":632_0" to="-S_TW.110" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":639_0" to="TW.211" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":639_1" to="RWY22.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":639_2" to="-TW.166" fromLane="0" toLane="0" via=":639_12_0" dir="l" state="m"/>
-    <connection from=":639_12" to="-TW.166" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":639_2" to="-TW.166" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":639_3" to="RWY04.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":639_4" to="TW.211" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":639_5" to="RWY22.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":639_6" to="-TW.166" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":639_7" to="RWY04.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":639_8" to="TW.211" fromLane="0" toLane="0" via=":639_13_0" dir="l" state="m"/>
-    <connection from=":639_13" to="TW.211" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":639_8" to="TW.211" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":639_9" to="RWY22.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":639_10" to="-TW.166" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":639_11" to="RWY04.3" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28728,15 +28880,13 @@
     <connection from=":646_5" to="-Route.143" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_0" to="TW.217" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_1" to="RWY18L.8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":647_2" to="TW.218" fromLane="0" toLane="0" via=":647_12_0" dir="l" state="m"/>
-    <connection from=":647_12" to="TW.218" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":647_2" to="TW.218" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":647_3" to="RWY36R.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_4" to="TW.217" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_5" to="RWY18L.8" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":647_6" to="TW.218" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_7" to="RWY36R.7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":647_8" to="TW.217" fromLane="0" toLane="0" via=":647_13_0" dir="l" state="m"/>
-    <connection from=":647_13" to="TW.217" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":647_8" to="TW.217" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":647_9" to="RWY18L.8" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":647_10" to="TW.218" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":647_11" to="RWY36R.7" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -28987,13 +29137,15 @@
     <connection from=":710_5" to="-Route.225" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":716_0" to="-S_TW.33" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":716_1" to="-Route.237" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":716_2" to="S_TW.139" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":716_2" to="S_TW.139" fromLane="0" toLane="0" via=":716_12_0" dir="L" state="m"/>
+    <connection from=":716_12" to="S_TW.139" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":716_3" to="-Route.240" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":716_4" to="-S_TW.33" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":716_5" to="-Route.237" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":716_6" to="S_TW.139" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":716_7" to="-Route.240" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":716_8" to="-S_TW.33" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":716_8" to="-S_TW.33" fromLane="0" toLane="0" via=":716_13_0" dir="l" state="m"/>
+    <connection from=":716_13" to="-S_TW.33" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":716_9" to="-Route.237" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":716_10" to="S_TW.139" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":716_11" to="-Route.240" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -29006,7 +29158,8 @@
     <connection from=":717_5" to="-Route.236" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":717_6" to="S_TW.140" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":717_7" to="-Route.238" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":717_8" to="-S_TW.10" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":717_8" to="-S_TW.10" fromLane="0" toLane="0" via=":717_13_0" dir="l" state="m"/>
+    <connection from=":717_13" to="-S_TW.10" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":717_9" to="-Route.236" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":717_10" to="S_TW.140" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":717_11" to="-Route.238" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -29105,8 +29258,7 @@
     <connection from=":780_4" to="-Route.34" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":780_5" to="-Route.278" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":783_0" to="RWY18C.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":783_1" to="-TW.264" fromLane="0" toLane="0" via=":783_6_0" dir="l" state="m"/>
-    <connection from=":783_6" to="-TW.264" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":783_1" to="-TW.264" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":783_2" to="RWY36C.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":783_3" to="RWY18C.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":783_4" to="-TW.264" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -29210,7 +29362,8 @@
     <connection from=":805_11" to="TW.278" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":805_12" to="-TW.165" fromLane="0" toLane="0" via=":805_19_0" dir="L" state="m"/>
     <connection from=":805_19" to="-TW.165" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":805_13" to="S_TW.142" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":805_13" to="S_TW.142" fromLane="0" toLane="0" via=":805_20_0" dir="l" state="m"/>
+    <connection from=":805_20" to="S_TW.142" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":805_14" to="-TW.277" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":805_15" to="-S_TW.35" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":805_16" to="TW.278" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -29224,7 +29377,8 @@
     <connection from=":806_5" to="-TW.278" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":806_6" to="-S_TW.36" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":806_7" to="-TW.210" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":806_8" to="S_TW.143" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":806_8" to="S_TW.143" fromLane="0" toLane="0" via=":806_13_0" dir="l" state="m"/>
+    <connection from=":806_13" to="S_TW.143" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":806_9" to="-TW.278" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":806_10" to="-S_TW.36" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":806_11" to="-TW.210" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -29396,13 +29550,12 @@
     <connection from=":865_1" to="-Route.50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":869_0" to="TW.301" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":869_1" to="-TW.102" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":869_2" to="-TW.104" fromLane="0" toLane="0" via=":869_7_0" dir="L" state="m"/>
-    <connection from=":869_7" to="-TW.104" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":869_2" to="-TW.104" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":869_3" to="TW.300" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":869_4" to="TW.301" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":869_5" to="TW.300" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":869_6" to="TW.301" fromLane="0" toLane="0" via=":869_8_0" dir="l" state="m"/>
-    <connection from=":869_8" to="TW.301" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":869_6" to="TW.301" fromLane="0" toLane="0" via=":869_7_0" dir="l" state="m"/>
+    <connection from=":869_7" to="TW.301" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":870_0" to="-TW.105" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":870_1" to="-Route.57" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":870_2" to="-Route.51" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -29417,7 +29570,8 @@
     <connection from=":872_0" to="-Route.287" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":872_1" to="-TW.300" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":872_2" to="-Route.285" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":872_3" to="-Route.287" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":872_3" to="-Route.287" fromLane="0" toLane="0" via=":872_4_0" dir="l" state="m"/>
+    <connection from=":872_4" to="-Route.287" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":875_0" to="-TW.101" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":875_1" to="-TW.101" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":881_0" to="-Route.62" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -29500,13 +29654,13 @@
     <connection from=":898_1" to="-TW.310" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":898_2" to="-TW.182" fromLane="0" toLane="0" via=":898_4_0" dir="L" state="m"/>
     <connection from=":898_4" to="-TW.182" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":898_3" to="-TW.310" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":898_3" to="-TW.310" fromLane="0" toLane="0" via=":898_5_0" dir="l" state="m"/>
+    <connection from=":898_5" to="-TW.310" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":899_0" to="-Route.323" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":899_1" to="-TW.309" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":899_2" to="-Route.323" fromLane="0" toLane="0" via=":899_4_0" dir="L" state="m"/>
     <connection from=":899_4" to="-Route.323" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":899_3" to="-TW.309" fromLane="0" toLane="0" via=":899_5_0" dir="l" state="m"/>
-    <connection from=":899_5" to="-TW.309" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":899_3" to="-TW.309" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":900_0" to="-TW.131" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":900_1" to="TW.312" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":900_2" to="-TW.131" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -29555,23 +29709,20 @@
     <connection from=":916_1" to="-Route.117" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_0" to="-TW.316" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_1" to="RWY18L.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":917_2" to="-TW.318" fromLane="0" toLane="0" via=":917_12_0" dir="l" state="m"/>
-    <connection from=":917_12" to="-TW.318" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":917_2" to="-TW.318" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":917_3" to="RWY36R.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_4" to="-TW.316" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_5" to="RWY18L.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":917_6" to="-TW.318" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_7" to="RWY36R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":917_8" to="-TW.316" fromLane="0" toLane="0" via=":917_13_0" dir="l" state="m"/>
-    <connection from=":917_13" to="-TW.316" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":917_8" to="-TW.316" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":917_9" to="RWY18L.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":917_10" to="-TW.318" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":917_11" to="RWY36R.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":918_0" to="-TW.317" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":918_1" to="RWY18L.7" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":918_2" to="RWY36R.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":918_3" to="-TW.317" fromLane="0" toLane="0" via=":918_6_0" dir="l" state="m"/>
-    <connection from=":918_6" to="-TW.317" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":918_3" to="-TW.317" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":918_4" to="RWY18L.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":918_5" to="RWY36R.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":919_0" to="-TW.314" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -29586,8 +29737,7 @@
     <connection from=":919_8" to="-TW.314" fromLane="0" toLane="0" via=":919_10_0" dir="L" state="m"/>
     <connection from=":919_10" to="-TW.314" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":920_0" to="RWY18R.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":920_1" to="-Route.25" fromLane="0" toLane="0" via=":920_6_0" dir="l" state="m"/>
-    <connection from=":920_6" to="-Route.25" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":920_1" to="-Route.25" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":920_2" to="RWY36L.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":920_3" to="RWY18R.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":920_4" to="-Route.25" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -29638,7 +29788,8 @@
     <connection from=":932_1" to="TW.326" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":932_2" to="-TW.196" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":932_3" to="-TW.199" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":932_4" to="TW.326" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":932_4" to="TW.326" fromLane="0" toLane="0" via=":932_9_0" dir="l" state="m"/>
+    <connection from=":932_9" to="TW.326" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":932_5" to="-TW.196" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":932_6" to="-TW.199" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":932_7" to="TW.326" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -29780,15 +29931,13 @@
     <connection from=":thr24_5" to="-Route.104" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_0" to="-TW.247" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_1" to="RWY18C.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_2" to="-TW.248" fromLane="0" toLane="0" via=":x1_12_0" dir="l" state="m"/>
-    <connection from=":x1_12" to="-TW.248" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_2" to="-TW.248" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_3" to="RWY36C.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_4" to="-TW.247" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_5" to="RWY18C.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_6" to="-TW.248" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_7" to="RWY36C.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_8" to="-TW.247" fromLane="0" toLane="0" via=":x1_13_0" dir="l" state="m"/>
-    <connection from=":x1_13" to="-TW.247" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_8" to="-TW.247" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_9" to="RWY18C.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_10" to="-TW.248" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_11" to="RWY36C.5" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -29797,13 +29946,15 @@
     <connection from=":xr09_18L_2" to="RWY09.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":xr09_18L_3" to="RWY36R.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":xr09_18L_4" to="RWY27.6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":xr09_18L_5" to="RWY18L.4" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_5" to="RWY18L.4" fromLane="0" toLane="0" via=":xr09_18L_12_0" dir="l" state="m"/>
+    <connection from=":xr09_18L_12" to="RWY18L.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":xr09_18L_6" to="RWY09.7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":xr09_18L_7" to="RWY36R.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":xr09_18L_8" to="RWY27.6" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":xr09_18L_9" to="RWY18L.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":xr09_18L_10" to="RWY09.7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":xr09_18L_11" to="RWY36R.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":xr09_18L_11" to="RWY36R.3" fromLane="0" toLane="0" via=":xr09_18L_13_0" dir="l" state="m"/>
+    <connection from=":xr09_18L_13" to="RWY36R.3" fromLane="0" toLane="0" dir="l" state="M"/>
 
     <roundabout nodes="272 273 481 539 564 928" edges="-TW.122 -TW.185 Route.109 Route.111 Route.298 TW.204"/>
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T13:04:41.947136+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T15:58:27.939305+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -28,6 +28,7 @@
         <no-turnarounds value="true"/>
         <junctions.join value="false"/>
         <junctions.corner-detail value="5"/>
+        <internal-junctions.vehicle-width value="36.00"/>
     </junctions>
 
     <report>
@@ -39,7 +40,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" internalJunctionsVehicleWidth="36.00" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-837.17,-1720.41,711.03,1552.19" origBoundary="-15.393859,27.916031,-15.378365,27.945508" projParameter="+proj=tmerc +lat_0=27.9315400 +lon_0=-15.3855900 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"/>
 
@@ -50,28 +51,16 @@
         <lane id=":102_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-446.07,-1422.85 -454.59,-1444.57"/>
     </edge>
     <edge id=":102_2" function="internal">
-        <lane id=":102_2_0" index="0" allow="aircraft" speed="13.31" length="4.54" width="15.00" shape="-446.07,-1422.85 -447.17,-1427.25"/>
+        <lane id=":102_2_0" index="0" allow="aircraft" speed="13.31" length="20.40" width="15.00" shape="-446.07,-1422.85 -447.38,-1428.08 -447.06,-1432.89 -445.10,-1437.29 -441.51,-1441.28"/>
     </edge>
     <edge id=":102_3" function="internal">
-        <lane id=":102_3_0" index="0" allow="aircraft" speed="13.25" length="4.53" width="15.00" shape="-446.07,-1422.85 -447.17,-1427.25"/>
+        <lane id=":102_3_0" index="0" allow="aircraft" speed="13.25" length="20.36" width="15.00" shape="-446.07,-1422.85 -447.38,-1428.07 -447.04,-1432.87 -445.05,-1437.24 -441.42,-1441.19"/>
     </edge>
     <edge id=":102_4" function="internal">
-        <lane id=":102_4_0" index="0" allow="aircraft" speed="11.92" length="4.50" width="15.00" shape="-446.07,-1422.85 -447.10,-1427.23"/>
+        <lane id=":102_4_0" index="0" allow="aircraft" speed="11.92" length="18.89" width="15.00" shape="-446.07,-1422.85 -447.26,-1427.88 -446.56,-1432.10 -443.98,-1435.51 -439.51,-1438.11"/>
     </edge>
     <edge id=":102_5" function="internal">
-        <lane id=":102_5_0" index="0" allow="aircraft" speed="10.58" length="4.37" width="15.00" shape="-446.07,-1422.85 -446.21,-1426.37 -445.86,-1427.14"/>
-    </edge>
-    <edge id=":102_46" function="internal">
-        <lane id=":102_46_0" index="0" allow="aircraft" speed="13.31" length="15.86" width="15.00" shape="-447.17,-1427.25 -447.38,-1428.08 -447.06,-1432.89 -445.10,-1437.29 -441.51,-1441.28"/>
-    </edge>
-    <edge id=":102_47" function="internal">
-        <lane id=":102_47_0" index="0" allow="aircraft" speed="13.25" length="15.82" width="15.00" shape="-447.17,-1427.25 -447.38,-1428.07 -447.04,-1432.87 -445.05,-1437.24 -441.42,-1441.19"/>
-    </edge>
-    <edge id=":102_48" function="internal">
-        <lane id=":102_48_0" index="0" allow="aircraft" speed="11.92" length="14.39" width="15.00" shape="-447.10,-1427.23 -447.26,-1427.88 -446.56,-1432.10 -443.98,-1435.51 -439.51,-1438.11"/>
-    </edge>
-    <edge id=":102_49" function="internal">
-        <lane id=":102_49_0" index="0" allow="aircraft" speed="10.58" length="10.70" width="15.00" shape="-445.86,-1427.14 -444.57,-1430.00 -441.77,-1432.86 -438.43,-1434.09"/>
+        <lane id=":102_5_0" index="0" allow="aircraft" speed="10.58" length="15.06" width="15.00" shape="-446.07,-1422.85 -446.21,-1426.37 -444.57,-1430.00 -441.77,-1432.86 -438.43,-1434.09"/>
     </edge>
     <edge id=":102_6" function="internal">
         <lane id=":102_6_0" index="0" allow="aircraft" speed="8.81" length="17.12" width="45.00" shape="-438.43,-1434.09 -443.37,-1433.24 -446.29,-1431.09 -447.19,-1427.63 -446.07,-1422.85"/>
@@ -173,10 +162,7 @@
         <lane id=":102_38_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-454.59,-1444.57 -446.07,-1422.85"/>
     </edge>
     <edge id=":102_39" function="internal">
-        <lane id=":102_39_0" index="0" allow="aircraft" speed="10.21" length="2.02" width="15.00" shape="-454.59,-1444.57 -454.09,-1442.61"/>
-    </edge>
-    <edge id=":102_50" function="internal">
-        <lane id=":102_50_0" index="0" allow="aircraft" speed="10.21" length="13.10" width="15.00" shape="-454.09,-1442.61 -453.42,-1440.02 -454.18,-1437.23 -456.86,-1436.20 -461.46,-1436.94"/>
+        <lane id=":102_39_0" index="0" allow="aircraft" speed="10.21" length="15.12" width="15.00" shape="-454.59,-1444.57 -453.42,-1440.02 -454.18,-1437.23 -456.86,-1436.20 -461.46,-1436.94"/>
     </edge>
     <edge id=":102_40" function="internal">
         <lane id=":102_40_0" index="0" allow="aircraft" speed="7.93" length="15.12" width="45.00" shape="-461.46,-1436.94 -456.86,-1436.20 -454.18,-1437.23 -453.42,-1440.02 -454.59,-1444.57"/>
@@ -230,10 +216,7 @@
         <lane id=":106_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="446.80,1426.53 455.32,1448.25"/>
     </edge>
     <edge id=":106_3" function="internal">
-        <lane id=":106_3_0" index="0" allow="aircraft" speed="15.20" length="8.94" width="15.00" shape="446.80,1426.53 448.25,1431.90 448.31,1435.28"/>
-    </edge>
-    <edge id=":106_6" function="internal">
-        <lane id=":106_6_0" index="0" allow="aircraft" speed="15.20" length="12.71" width="15.00" shape="448.31,1435.28 448.35,1437.13 447.09,1442.23 444.47,1447.19"/>
+        <lane id=":106_3_0" index="0" allow="aircraft" speed="15.20" length="21.65" width="15.00" shape="446.80,1426.53 448.25,1431.90 448.35,1437.13 447.09,1442.23 444.47,1447.19"/>
     </edge>
     <edge id=":106_4" function="internal">
         <lane id=":106_4_0" index="0" allow="aircraft" speed="13.78" length="21.65" width="45.00" shape="444.47,1447.19 447.09,1442.23 448.35,1437.13 448.25,1431.90 446.80,1426.53"/>
@@ -263,10 +246,10 @@
         <lane id=":108_4_0" index="0" allow="aircraft" speed="12.86" length="22.82" width="15.00" shape="-793.39,-1376.72 -789.50,-1379.81 -784.60,-1383.99 -779.80,-1388.29 -776.22,-1391.74"/>
     </edge>
     <edge id=":108_5" function="internal">
-        <lane id=":108_5_0" index="0" allow="aircraft" speed="12.86" length="7.89" width="15.00" shape="-793.39,-1376.72 -789.18,-1379.23 -786.48,-1380.50"/>
+        <lane id=":108_5_0" index="0" allow="aircraft" speed="12.86" length="12.13" width="15.00" shape="-793.39,-1376.72 -789.18,-1379.23 -783.47,-1381.92 -782.62,-1382.26"/>
     </edge>
     <edge id=":108_6" function="internal">
-        <lane id=":108_6_0" index="0" allow="aircraft" speed="12.86" length="14.53" width="15.00" shape="-786.48,-1380.50 -783.47,-1381.92 -777.60,-1384.22 -772.88,-1385.55"/>
+        <lane id=":108_6_0" index="0" allow="aircraft" speed="12.86" length="10.29" width="15.00" shape="-782.62,-1382.26 -777.60,-1384.22 -772.88,-1385.55"/>
     </edge>
     <edge id=":110_0" function="internal">
         <lane id=":110_0_0" index="0" allow="aircraft" speed="15.45" length="21.57" width="15.00" shape="-644.52,-1353.25 -647.08,-1358.19 -650.51,-1362.15 -654.81,-1365.14 -659.97,-1367.14"/>
@@ -278,10 +261,7 @@
         <lane id=":110_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-653.04,-1374.97 -644.52,-1353.25"/>
     </edge>
     <edge id=":110_3" function="internal">
-        <lane id=":110_3_0" index="0" allow="aircraft" speed="10.24" length="2.19" width="15.00" shape="-653.04,-1374.97 -652.50,-1372.85"/>
-    </edge>
-    <edge id=":110_6" function="internal">
-        <lane id=":110_6_0" index="0" allow="aircraft" speed="10.24" length="13.03" width="15.00" shape="-652.50,-1372.85 -651.88,-1370.41 -652.64,-1367.58 -655.34,-1366.49 -659.97,-1367.14"/>
+        <lane id=":110_3_0" index="0" allow="aircraft" speed="10.24" length="15.22" width="15.00" shape="-653.04,-1374.97 -651.88,-1370.41 -652.64,-1367.58 -655.34,-1366.49 -659.97,-1367.14"/>
     </edge>
     <edge id=":110_4" function="internal">
         <lane id=":110_4_0" index="0" allow="aircraft" speed="7.98" length="15.22" width="45.00" shape="-659.97,-1367.14 -655.34,-1366.49 -652.64,-1367.58 -651.88,-1370.41 -653.04,-1374.97"/>
@@ -299,10 +279,10 @@
         <lane id=":116_2_0" index="0" allow="aircraft" speed="12.86" length="19.93" width="15.00" shape="-282.41,50.66 -275.27,69.26"/>
     </edge>
     <edge id=":116_3" function="internal">
-        <lane id=":116_3_0" index="0" allow="aircraft" speed="9.77" length="4.88" width="15.00" shape="-282.41,50.66 -281.44,55.01 -281.51,55.43"/>
+        <lane id=":116_3_0" index="0" allow="aircraft" speed="9.77" length="9.56" width="15.00" shape="-282.41,50.66 -281.44,55.01 -282.04,58.75 -282.79,59.83"/>
     </edge>
     <edge id=":116_6" function="internal">
-        <lane id=":116_6_0" index="0" allow="aircraft" speed="9.77" length="11.68" width="15.00" shape="-281.51,55.43 -282.04,58.75 -284.21,61.87 -287.96,64.39"/>
+        <lane id=":116_6_0" index="0" allow="aircraft" speed="9.77" length="7.00" width="15.00" shape="-282.79,59.83 -284.21,61.87 -287.96,64.39"/>
     </edge>
     <edge id=":116_4" function="internal">
         <lane id=":116_4_0" index="0" allow="aircraft" speed="9.77" length="16.56" width="15.00" shape="-287.96,64.39 -284.21,61.87 -282.04,58.75 -281.44,55.01 -282.41,50.66"/>
@@ -320,10 +300,10 @@
         <lane id=":117_2_0" index="0" allow="aircraft" speed="12.86" length="21.55" width="15.00" shape="-241.26,156.46 -233.40,176.53"/>
     </edge>
     <edge id=":117_3" function="internal">
-        <lane id=":117_3_0" index="0" allow="aircraft" speed="9.63" length="5.38" width="15.00" shape="-241.26,156.46 -240.18,161.09 -240.29,161.71"/>
+        <lane id=":117_3_0" index="0" allow="aircraft" speed="9.63" length="10.33" width="15.00" shape="-241.26,156.46 -240.18,161.09 -240.84,164.94 -241.87,166.25"/>
     </edge>
     <edge id=":117_6" function="internal">
-        <lane id=":117_6_0" index="0" allow="aircraft" speed="9.63" length="11.93" width="15.00" shape="-240.29,161.71 -240.84,164.94 -243.26,168.01 -247.41,170.30"/>
+        <lane id=":117_6_0" index="0" allow="aircraft" speed="9.63" length="6.98" width="15.00" shape="-241.87,166.25 -243.26,168.01 -247.41,170.30"/>
     </edge>
     <edge id=":117_4" function="internal">
         <lane id=":117_4_0" index="0" allow="aircraft" speed="9.63" length="17.31" width="15.00" shape="-247.41,170.30 -243.26,168.01 -240.84,164.94 -240.18,161.09 -241.26,156.46"/>
@@ -341,10 +321,10 @@
         <lane id=":118_2_0" index="0" allow="aircraft" speed="12.86" length="21.15" width="15.00" shape="-151.14,385.49 -143.42,405.18"/>
     </edge>
     <edge id=":118_3" function="internal">
-        <lane id=":118_3_0" index="0" allow="aircraft" speed="9.40" length="4.92" width="15.00" shape="-151.14,385.49 -150.07,390.00 -150.12,390.28"/>
+        <lane id=":118_3_0" index="0" allow="aircraft" speed="9.40" length="10.05" width="15.00" shape="-151.14,385.49 -150.07,390.00 -150.73,393.70 -151.79,394.98"/>
     </edge>
     <edge id=":118_6" function="internal">
-        <lane id=":118_6_0" index="0" allow="aircraft" speed="9.40" length="11.85" width="15.00" shape="-150.12,390.28 -150.73,393.70 -153.13,396.59 -157.25,398.67"/>
+        <lane id=":118_6_0" index="0" allow="aircraft" speed="9.40" length="6.71" width="15.00" shape="-151.79,394.98 -153.13,396.59 -157.25,398.67"/>
     </edge>
     <edge id=":118_4" function="internal">
         <lane id=":118_4_0" index="0" allow="aircraft" speed="9.40" length="16.77" width="15.00" shape="-157.25,398.67 -153.13,396.59 -150.73,393.70 -150.07,390.00 -151.14,385.49"/>
@@ -362,10 +342,10 @@
         <lane id=":119_2_0" index="0" allow="aircraft" speed="12.86" length="22.45" width="15.00" shape="-118.53,468.86 -110.30,489.75"/>
     </edge>
     <edge id=":119_3" function="internal">
-        <lane id=":119_3_0" index="0" allow="aircraft" speed="9.76" length="5.90" width="15.00" shape="-118.53,468.86 -117.39,473.68 -117.56,474.61"/>
+        <lane id=":119_3_0" index="0" allow="aircraft" speed="9.76" length="10.80" width="15.00" shape="-118.53,468.86 -117.39,473.68 -118.09,477.67 -119.20,479.08"/>
     </edge>
     <edge id=":119_6" function="internal">
-        <lane id=":119_6_0" index="0" allow="aircraft" speed="9.76" length="12.10" width="15.00" shape="-117.56,474.61 -118.09,477.67 -120.60,480.85 -124.94,483.21"/>
+        <lane id=":119_6_0" index="0" allow="aircraft" speed="9.76" length="7.20" width="15.00" shape="-119.20,479.08 -120.60,480.85 -124.94,483.21"/>
     </edge>
     <edge id=":119_4" function="internal">
         <lane id=":119_4_0" index="0" allow="aircraft" speed="9.76" length="17.99" width="15.00" shape="-124.94,483.21 -120.60,480.85 -118.09,477.67 -117.39,473.68 -118.53,468.86"/>
@@ -380,10 +360,10 @@
         <lane id=":120_1_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="-76.06,576.12 -84.65,554.42"/>
     </edge>
     <edge id=":120_2" function="internal">
-        <lane id=":120_2_0" index="0" allow="aircraft" speed="8.77" length="4.37" width="15.00" shape="-76.06,576.12 -77.07,571.87"/>
+        <lane id=":120_2_0" index="0" allow="aircraft" speed="8.77" length="1.92" width="15.00" shape="-76.06,576.12 -76.51,574.26"/>
     </edge>
     <edge id=":120_13" function="internal">
-        <lane id=":120_13_0" index="0" allow="aircraft" speed="8.77" length="12.68" width="15.00" shape="-77.07,571.87 -77.19,571.36 -76.29,567.93 -73.36,565.84 -68.40,565.07"/>
+        <lane id=":120_13_0" index="0" allow="aircraft" speed="8.77" length="15.14" width="15.00" shape="-76.51,574.26 -77.19,571.36 -76.29,567.93 -73.36,565.84 -68.40,565.07"/>
     </edge>
     <edge id=":120_3" function="internal">
         <lane id=":120_3_0" index="0" allow="aircraft" speed="8.77" length="17.06" width="15.00" shape="-68.40,565.07 -73.36,565.84 -76.29,567.93 -77.19,571.36 -76.06,576.12"/>
@@ -404,10 +384,10 @@
         <lane id=":120_8_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="-84.65,554.42 -76.06,576.12"/>
     </edge>
     <edge id=":120_9" function="internal">
-        <lane id=":120_9_0" index="0" allow="aircraft" speed="9.76" length="6.24" width="15.00" shape="-84.65,554.42 -83.46,559.40 -83.65,560.50"/>
+        <lane id=":120_9_0" index="0" allow="aircraft" speed="9.76" length="11.23" width="15.00" shape="-84.65,554.42 -83.46,559.40 -84.18,563.48 -85.43,565.00"/>
     </edge>
     <edge id=":120_14" function="internal">
-        <lane id=":120_14_0" index="0" allow="aircraft" speed="9.76" length="12.26" width="15.00" shape="-83.65,560.50 -84.18,563.48 -86.81,566.67 -91.36,568.97"/>
+        <lane id=":120_14_0" index="0" allow="aircraft" speed="9.76" length="7.26" width="15.00" shape="-85.43,565.00 -86.81,566.67 -91.36,568.97"/>
     </edge>
     <edge id=":120_10" function="internal">
         <lane id=":120_10_0" index="0" allow="aircraft" speed="9.76" length="18.50" width="15.00" shape="-91.36,568.97 -86.81,566.67 -84.18,563.48 -83.46,559.40 -84.65,554.42"/>
@@ -428,10 +408,10 @@
         <lane id=":121_2_0" index="0" allow="aircraft" speed="12.86" length="22.77" width="15.00" shape="-49.96,642.21 -41.57,663.38"/>
     </edge>
     <edge id=":121_3" function="internal">
-        <lane id=":121_3_0" index="0" allow="aircraft" speed="9.81" length="6.09" width="15.00" shape="-49.96,642.21 -48.80,647.09 -48.98,648.15"/>
+        <lane id=":121_3_0" index="0" allow="aircraft" speed="9.81" length="10.98" width="15.00" shape="-49.96,642.21 -48.80,647.09 -49.49,651.15 -50.63,652.60"/>
     </edge>
     <edge id=":121_6" function="internal">
-        <lane id=":121_6_0" index="0" allow="aircraft" speed="9.81" length="12.16" width="15.00" shape="-48.98,648.15 -49.49,651.15 -52.03,654.37 -56.43,656.77"/>
+        <lane id=":121_6_0" index="0" allow="aircraft" speed="9.81" length="7.26" width="15.00" shape="-50.63,652.60 -52.03,654.37 -56.43,656.77"/>
     </edge>
     <edge id=":121_4" function="internal">
         <lane id=":121_4_0" index="0" allow="aircraft" speed="9.81" length="18.24" width="15.00" shape="-56.43,656.77 -52.03,654.37 -49.49,651.15 -48.80,647.09 -49.96,642.21"/>
@@ -449,10 +429,10 @@
         <lane id=":122_2_0" index="0" allow="aircraft" speed="12.86" length="23.34" width="15.00" shape="-17.14,724.86 -8.52,746.54"/>
     </edge>
     <edge id=":122_3" function="internal">
-        <lane id=":122_3_0" index="0" allow="aircraft" speed="9.85" length="6.36" width="15.00" shape="-17.14,724.86 -15.94,729.85 -16.14,731.06"/>
+        <lane id=":122_3_0" index="0" allow="aircraft" speed="9.85" length="11.27" width="15.00" shape="-17.14,724.86 -15.94,729.85 -16.64,733.97 -17.86,735.50"/>
     </edge>
     <edge id=":122_6" function="internal">
-        <lane id=":122_6_0" index="0" allow="aircraft" speed="9.85" length="12.26" width="15.00" shape="-16.14,731.06 -16.64,733.97 -19.25,737.24 -23.77,739.64"/>
+        <lane id=":122_6_0" index="0" allow="aircraft" speed="9.85" length="7.35" width="15.00" shape="-17.86,735.50 -19.25,737.24 -23.77,739.64"/>
     </edge>
     <edge id=":122_4" function="internal">
         <lane id=":122_4_0" index="0" allow="aircraft" speed="9.85" length="18.62" width="15.00" shape="-23.77,739.64 -19.25,737.24 -16.64,733.97 -15.94,729.85 -17.14,724.86"/>
@@ -470,10 +450,10 @@
         <lane id=":123_2_0" index="0" allow="aircraft" speed="12.86" length="23.32" width="15.00" shape="17.89,812.95 26.36,834.67"/>
     </edge>
     <edge id=":123_3" function="internal">
-        <lane id=":123_3_0" index="0" allow="aircraft" speed="9.59" length="5.99" width="15.00" shape="17.89,812.95 19.08,817.89 18.91,818.78"/>
+        <lane id=":123_3_0" index="0" allow="aircraft" speed="9.59" length="11.18" width="15.00" shape="17.89,812.95 19.08,817.89 18.34,821.89 17.00,823.41"/>
     </edge>
     <edge id=":123_6" function="internal">
-        <lane id=":123_6_0" index="0" allow="aircraft" speed="9.59" length="12.26" width="15.00" shape="18.91,818.78 18.34,821.89 15.67,824.93 11.07,827.02"/>
+        <lane id=":123_6_0" index="0" allow="aircraft" speed="9.59" length="7.07" width="15.00" shape="17.00,823.41 15.67,824.93 11.07,827.02"/>
     </edge>
     <edge id=":123_4" function="internal">
         <lane id=":123_4_0" index="0" allow="aircraft" speed="9.59" length="18.25" width="15.00" shape="11.07,827.02 15.67,824.93 18.34,821.89 19.08,817.89 17.89,812.95"/>
@@ -491,10 +471,10 @@
         <lane id=":124_2_0" index="0" allow="aircraft" speed="12.86" length="23.29" width="15.00" shape="50.84,898.78 58.99,920.59"/>
     </edge>
     <edge id=":124_3" function="internal">
-        <lane id=":124_3_0" index="0" allow="aircraft" speed="9.71" length="6.16" width="15.00" shape="50.84,898.78 51.97,903.75 51.77,904.79"/>
+        <lane id=":124_3_0" index="0" allow="aircraft" speed="9.71" length="11.23" width="15.00" shape="50.84,898.78 51.97,903.75 51.19,907.80 49.88,909.32"/>
     </edge>
     <edge id=":124_6" function="internal">
-        <lane id=":124_6_0" index="0" allow="aircraft" speed="9.71" length="12.25" width="15.00" shape="51.77,904.79 51.19,907.80 48.51,910.91 43.92,913.09"/>
+        <lane id=":124_6_0" index="0" allow="aircraft" speed="9.71" length="7.18" width="15.00" shape="49.88,909.32 48.51,910.91 43.92,913.09"/>
     </edge>
     <edge id=":124_4" function="internal">
         <lane id=":124_4_0" index="0" allow="aircraft" speed="9.71" length="18.41" width="15.00" shape="43.92,913.09 48.51,910.91 51.19,907.80 51.97,903.75 50.84,898.78"/>
@@ -509,10 +489,10 @@
         <lane id=":127_1_0" index="0" allow="aircraft" speed="12.86" length="14.64" width="15.00" shape="-599.77,-736.12 -605.07,-749.77"/>
     </edge>
     <edge id=":127_2" function="internal">
-        <lane id=":127_2_0" index="0" allow="aircraft" speed="7.57" length="0.20" width="15.00" shape="-599.77,-736.12 -599.79,-736.32"/>
+        <lane id=":127_2_0" index="0" allow="aircraft" speed="7.57" length="0.43" width="15.00" shape="-599.77,-736.12 -599.81,-736.55"/>
     </edge>
     <edge id=":127_13" function="internal">
-        <lane id=":127_13_0" index="0" allow="aircraft" speed="7.57" length="9.91" width="15.00" shape="-599.79,-736.32 -599.95,-738.51 -599.04,-741.01 -597.36,-743.07 -595.21,-744.12"/>
+        <lane id=":127_13_0" index="0" allow="aircraft" speed="7.57" length="9.68" width="15.00" shape="-599.81,-736.55 -599.95,-738.51 -599.04,-741.01 -597.36,-743.07 -595.21,-744.12"/>
     </edge>
     <edge id=":127_3" function="internal">
         <lane id=":127_3_0" index="0" allow="aircraft" speed="7.80" length="11.09" width="15.00" shape="-595.21,-744.12 -598.20,-743.18 -599.95,-741.53 -600.48,-739.18 -599.77,-736.12"/>
@@ -533,10 +513,10 @@
         <lane id=":127_8_0" index="0" allow="aircraft" speed="12.86" length="14.64" width="15.00" shape="-605.07,-749.77 -599.77,-736.12"/>
     </edge>
     <edge id=":127_9" function="internal">
-        <lane id=":127_9_0" index="0" allow="aircraft" speed="8.48" length="1.34" width="15.00" shape="-605.07,-749.77 -604.89,-748.43"/>
+        <lane id=":127_9_0" index="0" allow="aircraft" speed="8.48" length="1.62" width="15.00" shape="-605.07,-749.77 -604.86,-748.16"/>
     </edge>
     <edge id=":127_14" function="internal">
-        <lane id=":127_14_0" index="0" allow="aircraft" speed="8.48" length="10.21" width="15.00" shape="-604.89,-748.43 -604.70,-747.01 -605.39,-744.10 -606.93,-741.53 -609.12,-739.80"/>
+        <lane id=":127_14_0" index="0" allow="aircraft" speed="8.48" length="9.94" width="15.00" shape="-604.86,-748.16 -604.70,-747.01 -605.39,-744.10 -606.93,-741.53 -609.12,-739.80"/>
     </edge>
     <edge id=":127_10" function="internal">
         <lane id=":127_10_0" index="0" allow="aircraft" speed="8.61" length="12.09" width="15.00" shape="-609.12,-739.80 -606.35,-741.60 -604.76,-743.86 -604.33,-746.58 -605.07,-749.77"/>
@@ -557,10 +537,10 @@
         <lane id=":128_2_0" index="0" allow="aircraft" speed="12.86" length="15.43" width="15.00" shape="-576.84,-677.05 -571.24,-662.67"/>
     </edge>
     <edge id=":128_3" function="internal">
-        <lane id=":128_3_0" index="0" allow="aircraft" speed="8.60" length="1.61" width="15.00" shape="-576.84,-677.05 -576.47,-675.48"/>
+        <lane id=":128_3_0" index="0" allow="aircraft" speed="8.60" length="2.30" width="15.00" shape="-576.84,-677.05 -576.32,-674.81"/>
     </edge>
     <edge id=":128_6" function="internal">
-        <lane id=":128_6_0" index="0" allow="aircraft" speed="8.60" length="10.90" width="15.00" shape="-576.47,-675.48 -576.07,-673.72 -576.54,-670.93 -578.25,-668.66 -581.20,-666.94"/>
+        <lane id=":128_6_0" index="0" allow="aircraft" speed="8.60" length="10.21" width="15.00" shape="-576.32,-674.81 -576.07,-673.72 -576.54,-670.93 -578.25,-668.66 -581.20,-666.94"/>
     </edge>
     <edge id=":128_4" function="internal">
         <lane id=":128_4_0" index="0" allow="aircraft" speed="8.60" length="12.51" width="15.00" shape="-581.20,-666.94 -578.25,-668.66 -576.54,-670.93 -576.07,-673.72 -576.84,-677.05"/>
@@ -578,10 +558,10 @@
         <lane id=":129_2_0" index="0" allow="aircraft" speed="12.86" length="16.81" width="15.00" shape="-550.71,-610.15 -544.61,-594.49"/>
     </edge>
     <edge id=":129_3" function="internal">
-        <lane id=":129_3_0" index="0" allow="aircraft" speed="9.08" length="2.78" width="15.00" shape="-550.71,-610.15 -550.07,-607.44"/>
+        <lane id=":129_3_0" index="0" allow="aircraft" speed="9.08" length="7.83" width="15.00" shape="-550.71,-610.15 -549.85,-606.50 -550.33,-603.36 -550.85,-602.61"/>
     </edge>
     <edge id=":129_6" function="internal">
-        <lane id=":129_6_0" index="0" allow="aircraft" speed="9.08" length="11.10" width="15.00" shape="-550.07,-607.44 -549.85,-606.50 -550.33,-603.36 -552.15,-600.76 -555.31,-598.67"/>
+        <lane id=":129_6_0" index="0" allow="aircraft" speed="9.08" length="6.05" width="15.00" shape="-550.85,-602.61 -552.15,-600.76 -555.31,-598.67"/>
     </edge>
     <edge id=":129_4" function="internal">
         <lane id=":129_4_0" index="0" allow="aircraft" speed="9.08" length="13.89" width="15.00" shape="-555.31,-598.67 -552.15,-600.76 -550.33,-603.36 -549.85,-606.50 -550.71,-610.15"/>
@@ -602,16 +582,16 @@
         <lane id=":130_3_0" index="0" allow="aircraft" speed="12.86" length="17.89" width="15.00" shape="-523.50,-540.19 -517.01,-523.52"/>
     </edge>
     <edge id=":130_4" function="internal">
-        <lane id=":130_4_0" index="0" allow="aircraft" speed="9.00" length="1.80" width="15.00" shape="-523.50,-540.19 -522.96,-538.47"/>
+        <lane id=":130_4_0" index="0" allow="aircraft" speed="9.00" length="10.26" width="15.00" shape="-523.50,-540.19 -522.25,-536.19 -521.26,-531.57 -521.08,-530.23"/>
     </edge>
     <edge id=":130_5" function="internal">
-        <lane id=":130_5_0" index="0" allow="aircraft" speed="8.57" length="2.77" width="15.00" shape="-523.50,-540.19 -523.20,-537.43"/>
+        <lane id=":130_5_0" index="0" allow="aircraft" speed="8.57" length="2.80" width="15.00" shape="-523.50,-540.19 -523.19,-537.40"/>
     </edge>
     <edge id=":130_12" function="internal">
-        <lane id=":130_12_0" index="0" allow="aircraft" speed="9.00" length="16.03" width="15.00" shape="-522.96,-538.47 -522.25,-536.19 -521.26,-531.57 -520.64,-526.88 -520.46,-522.69"/>
+        <lane id=":130_12_0" index="0" allow="aircraft" speed="9.00" length="7.57" width="15.00" shape="-521.08,-530.23 -520.64,-526.88 -520.46,-522.69"/>
     </edge>
     <edge id=":130_13" function="internal">
-        <lane id=":130_13_0" index="0" allow="aircraft" speed="8.57" length="10.45" width="15.00" shape="-523.20,-537.43 -523.16,-537.04 -524.12,-533.73 -526.09,-530.90 -528.75,-529.20"/>
+        <lane id=":130_13_0" index="0" allow="aircraft" speed="8.57" length="10.41" width="15.00" shape="-523.19,-537.40 -523.16,-537.04 -524.12,-533.73 -526.09,-530.90 -528.75,-529.20"/>
     </edge>
     <edge id=":130_6" function="internal">
         <lane id=":130_6_0" index="0" allow="aircraft" speed="8.77" length="14.11" width="15.00" shape="-528.75,-529.20 -525.24,-530.88 -523.19,-533.27 -522.61,-536.37 -523.50,-540.19"/>
@@ -647,22 +627,22 @@
         <lane id=":131_4_0" index="0" allow="aircraft" speed="12.86" length="21.67" width="15.00" shape="-495.14,-467.50 -487.26,-447.31"/>
     </edge>
     <edge id=":131_5" function="internal">
-        <lane id=":131_5_0" index="0" allow="aircraft" speed="9.00" length="3.70" width="15.00" shape="-495.14,-467.50 -494.10,-463.95"/>
+        <lane id=":131_5_0" index="0" allow="aircraft" speed="9.00" length="4.15" width="15.00" shape="-495.14,-467.50 -493.97,-463.52"/>
     </edge>
     <edge id=":131_6" function="internal">
-        <lane id=":131_6_0" index="0" allow="aircraft" speed="9.40" length="3.60" width="15.00" shape="-495.14,-467.50 -494.71,-463.93"/>
+        <lane id=":131_6_0" index="0" allow="aircraft" speed="9.40" length="9.96" width="15.00" shape="-495.14,-467.50 -494.67,-463.61 -495.79,-459.49 -496.76,-458.01"/>
     </edge>
     <edge id=":131_7" function="internal">
-        <lane id=":131_7_0" index="0" allow="aircraft" speed="8.26" length="3.59" width="15.00" shape="-495.14,-467.50 -495.00,-464.20 -495.11,-463.93"/>
+        <lane id=":131_7_0" index="0" allow="aircraft" speed="8.26" length="3.30" width="15.00" shape="-495.14,-467.50 -495.00,-464.20"/>
     </edge>
     <edge id=":131_18" function="internal">
-        <lane id=":131_18_0" index="0" allow="aircraft" speed="9.00" length="17.79" width="15.00" shape="-494.10,-463.95 -493.80,-462.94 -492.64,-457.06 -491.86,-451.13 -491.65,-446.37"/>
+        <lane id=":131_18_0" index="0" allow="aircraft" speed="9.00" length="17.34" width="15.00" shape="-493.97,-463.52 -493.80,-462.94 -492.64,-457.06 -491.86,-451.13 -491.65,-446.37"/>
     </edge>
     <edge id=":131_19" function="internal">
-        <lane id=":131_19_0" index="0" allow="aircraft" speed="9.40" length="12.78" width="15.00" shape="-494.71,-463.93 -494.67,-463.61 -495.79,-459.49 -498.13,-455.93 -501.36,-453.70"/>
+        <lane id=":131_19_0" index="0" allow="aircraft" speed="9.40" length="6.42" width="15.00" shape="-496.76,-458.01 -498.13,-455.93 -501.36,-453.70"/>
     </edge>
     <edge id=":131_20" function="internal">
-        <lane id=":131_20_0" index="0" allow="aircraft" speed="8.26" length="10.53" width="15.00" shape="-495.11,-463.93 -496.51,-460.79 -499.10,-458.08 -502.22,-456.89"/>
+        <lane id=":131_20_0" index="0" allow="aircraft" speed="8.26" length="10.82" width="15.00" shape="-495.00,-464.20 -496.51,-460.79 -499.10,-458.08 -502.22,-456.89"/>
     </edge>
     <edge id=":131_8" function="internal">
         <lane id=":131_8_0" index="0" allow="aircraft" speed="8.63" length="15.97" width="15.00" shape="-502.22,-456.89 -497.65,-457.75 -494.94,-459.80 -494.10,-463.05 -495.14,-467.50"/>
@@ -719,22 +699,22 @@
         <lane id=":132_7_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="-466.63,-394.45 -458.17,-372.71"/>
     </edge>
     <edge id=":132_8" function="internal">
-        <lane id=":132_8_0" index="0" allow="aircraft" speed="9.00" length="0.15" width="15.00" shape="-466.63,-394.45 -466.58,-394.31"/>
+        <lane id=":132_8_0" index="0" allow="aircraft" speed="9.00" length="1.82" width="15.00" shape="-466.63,-394.45 -466.05,-392.72"/>
     </edge>
     <edge id=":132_9" function="internal">
-        <lane id=":132_9_0" index="0" allow="aircraft" speed="9.60" length="0.71" width="15.00" shape="-466.63,-394.45 -466.55,-393.75"/>
+        <lane id=":132_9_0" index="0" allow="aircraft" speed="9.60" length="8.62" width="15.00" shape="-466.63,-394.45 -466.14,-390.29 -467.32,-386.02"/>
     </edge>
     <edge id=":132_10" function="internal">
-        <lane id=":132_10_0" index="0" allow="aircraft" speed="6.86" length="0.78" width="15.00" shape="-466.63,-394.45 -466.69,-393.67"/>
+        <lane id=":132_10_0" index="0" allow="aircraft" speed="6.86" length="6.20" width="15.00" shape="-466.63,-394.45 -466.81,-392.17 -468.45,-389.94 -469.42,-389.32"/>
     </edge>
     <edge id=":132_18" function="internal">
-        <lane id=":132_18_0" index="0" allow="aircraft" speed="9.00" length="23.06" width="15.00" shape="-466.58,-394.31 -465.04,-389.68 -463.26,-383.35 -461.68,-376.97 -460.70,-372.03"/>
+        <lane id=":132_18_0" index="0" allow="aircraft" speed="9.00" length="21.39" width="15.00" shape="-466.05,-392.72 -465.04,-389.68 -463.26,-383.35 -461.68,-376.97 -460.70,-372.03"/>
     </edge>
     <edge id=":132_19" function="internal">
-        <lane id=":132_19_0" index="0" allow="aircraft" speed="9.60" length="16.80" width="15.00" shape="-466.55,-393.75 -466.14,-390.29 -467.36,-385.89 -469.89,-382.09 -473.36,-379.76"/>
+        <lane id=":132_19_0" index="0" allow="aircraft" speed="9.60" length="8.89" width="15.00" shape="-467.32,-386.02 -467.36,-385.89 -469.89,-382.09 -473.36,-379.76"/>
     </edge>
     <edge id=":132_20" function="internal">
-        <lane id=":132_20_0" index="0" allow="aircraft" speed="6.86" length="9.36" width="15.00" shape="-466.69,-393.67 -466.81,-392.17 -468.45,-389.94 -470.80,-388.44 -473.10,-388.40"/>
+        <lane id=":132_20_0" index="0" allow="aircraft" speed="6.86" length="3.93" width="15.00" shape="-469.42,-389.32 -470.80,-388.44 -473.10,-388.40"/>
     </edge>
     <edge id=":132_11" function="internal">
         <lane id=":132_11_0" index="0" allow="aircraft" speed="7.64" length="14.44" width="15.00" shape="-473.10,-388.40 -468.68,-386.97 -466.13,-387.50 -465.44,-389.99 -466.63,-394.45"/>
@@ -782,22 +762,22 @@
         <lane id=":133_7_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="-437.36,-319.11 -428.82,-297.40"/>
     </edge>
     <edge id=":133_8" function="internal">
-        <lane id=":133_8_0" index="0" allow="aircraft" speed="9.00" length="0.83" width="15.00" shape="-437.36,-319.11 -437.12,-318.32"/>
+        <lane id=":133_8_0" index="0" allow="aircraft" speed="9.00" length="1.90" width="15.00" shape="-437.36,-319.11 -436.81,-317.29"/>
     </edge>
     <edge id=":133_9" function="internal">
-        <lane id=":133_9_0" index="0" allow="aircraft" speed="9.55" length="0.84" width="15.00" shape="-437.36,-319.11 -437.26,-318.27"/>
+        <lane id=":133_9_0" index="0" allow="aircraft" speed="9.55" length="8.58" width="15.00" shape="-437.36,-319.11 -436.89,-314.97 -438.09,-310.72"/>
     </edge>
     <edge id=":133_10" function="internal">
-        <lane id=":133_10_0" index="0" allow="aircraft" speed="6.90" length="0.82" width="15.00" shape="-437.36,-319.11 -437.42,-318.29"/>
+        <lane id=":133_10_0" index="0" allow="aircraft" speed="6.90" length="3.01" width="15.00" shape="-437.36,-319.11 -437.54,-316.80 -437.94,-316.24"/>
     </edge>
     <edge id=":133_18" function="internal">
-        <lane id=":133_18_0" index="0" allow="aircraft" speed="9.00" length="22.44" width="15.00" shape="-437.12,-318.32 -435.89,-314.29 -434.42,-307.86 -433.26,-301.36 -432.71,-296.36"/>
+        <lane id=":133_18_0" index="0" allow="aircraft" speed="9.00" length="21.37" width="15.00" shape="-436.81,-317.29 -435.89,-314.29 -434.42,-307.86 -433.26,-301.36 -432.71,-296.36"/>
     </edge>
     <edge id=":133_19" function="internal">
-        <lane id=":133_19_0" index="0" allow="aircraft" speed="9.55" length="16.56" width="15.00" shape="-437.26,-318.27 -436.89,-314.97 -438.13,-310.60 -440.68,-306.85 -444.15,-304.56"/>
+        <lane id=":133_19_0" index="0" allow="aircraft" speed="9.55" length="8.82" width="15.00" shape="-438.09,-310.72 -438.13,-310.60 -440.68,-306.85 -444.15,-304.56"/>
     </edge>
     <edge id=":133_20" function="internal">
-        <lane id=":133_20_0" index="0" allow="aircraft" speed="6.90" length="9.43" width="15.00" shape="-437.42,-318.29 -437.54,-316.80 -439.19,-314.53 -441.55,-313.01 -443.88,-312.95"/>
+        <lane id=":133_20_0" index="0" allow="aircraft" speed="6.90" length="7.25" width="15.00" shape="-437.94,-316.24 -439.19,-314.53 -441.55,-313.01 -443.88,-312.95"/>
     </edge>
     <edge id=":133_11" function="internal">
         <lane id=":133_11_0" index="0" allow="aircraft" speed="7.66" length="14.49" width="15.00" shape="-443.88,-312.95 -439.44,-311.57 -436.88,-312.13 -436.18,-314.65 -437.36,-319.11"/>
@@ -845,22 +825,22 @@
         <lane id=":134_7_0" index="0" allow="aircraft" speed="12.86" length="23.33" width="15.00" shape="-407.77,-244.61 -399.25,-222.89"/>
     </edge>
     <edge id=":134_8" function="internal">
-        <lane id=":134_8_0" index="0" allow="aircraft" speed="9.00" length="0.41" width="15.00" shape="-407.77,-244.61 -407.65,-244.22"/>
+        <lane id=":134_8_0" index="0" allow="aircraft" speed="9.00" length="1.52" width="15.00" shape="-407.77,-244.61 -407.33,-243.15"/>
     </edge>
     <edge id=":134_9" function="internal">
-        <lane id=":134_9_0" index="0" allow="aircraft" speed="9.78" length="0.44" width="15.00" shape="-407.77,-244.61 -407.67,-244.19"/>
+        <lane id=":134_9_0" index="0" allow="aircraft" speed="9.78" length="10.46" width="15.00" shape="-407.77,-244.61 -406.57,-239.63 -407.28,-235.54 -408.03,-234.62"/>
     </edge>
     <edge id=":134_10" function="internal">
-        <lane id=":134_10_0" index="0" allow="aircraft" speed="6.81" length="0.42" width="15.00" shape="-407.77,-244.61 -407.80,-244.19"/>
+        <lane id=":134_10_0" index="0" allow="aircraft" speed="6.81" length="2.96" width="15.00" shape="-407.77,-244.61 -407.94,-242.38 -408.37,-241.80"/>
     </edge>
     <edge id=":134_18" function="internal">
-        <lane id=":134_18_0" index="0" allow="aircraft" speed="9.00" length="22.89" width="15.00" shape="-407.65,-244.22 -406.31,-239.79 -404.89,-233.33 -403.82,-226.81 -403.38,-221.79"/>
+        <lane id=":134_18_0" index="0" allow="aircraft" speed="9.00" length="21.78" width="15.00" shape="-407.33,-243.15 -406.31,-239.79 -404.89,-233.33 -403.82,-226.81 -403.38,-221.79"/>
     </edge>
     <edge id=":134_19" function="internal">
-        <lane id=":134_19_0" index="0" allow="aircraft" speed="9.78" length="18.09" width="15.00" shape="-407.67,-244.19 -406.57,-239.63 -407.28,-235.54 -409.90,-232.33 -414.44,-230.00"/>
+        <lane id=":134_19_0" index="0" allow="aircraft" speed="9.78" length="8.06" width="15.00" shape="-408.03,-234.62 -409.90,-232.33 -414.44,-230.00"/>
     </edge>
     <edge id=":134_20" function="internal">
-        <lane id=":134_20_0" index="0" allow="aircraft" speed="6.81" length="9.52" width="15.00" shape="-407.80,-244.19 -407.94,-242.38 -409.56,-240.19 -411.88,-238.73 -414.13,-238.70"/>
+        <lane id=":134_20_0" index="0" allow="aircraft" speed="6.81" length="6.99" width="15.00" shape="-408.37,-241.80 -409.56,-240.19 -411.88,-238.73 -414.13,-238.70"/>
     </edge>
     <edge id=":134_11" function="internal">
         <lane id=":134_11_0" index="0" allow="aircraft" speed="7.61" length="14.37" width="15.00" shape="-414.13,-238.70 -409.73,-237.22 -407.20,-237.71 -406.55,-240.18 -407.77,-244.61"/>
@@ -899,22 +879,22 @@
         <lane id=":135_4_0" index="0" allow="aircraft" speed="12.86" length="23.32" width="15.00" shape="-379.49,-171.68 -370.98,-149.97"/>
     </edge>
     <edge id=":135_5" function="internal">
-        <lane id=":135_5_0" index="0" allow="aircraft" speed="9.00" length="1.34" width="15.00" shape="-379.49,-171.68 -379.12,-170.39"/>
+        <lane id=":135_5_0" index="0" allow="aircraft" speed="9.00" length="2.15" width="15.00" shape="-379.49,-171.68 -378.89,-169.62"/>
     </edge>
     <edge id=":135_6" function="internal">
-        <lane id=":135_6_0" index="0" allow="aircraft" speed="9.87" length="1.33" width="15.00" shape="-379.49,-171.68 -379.19,-170.39"/>
+        <lane id=":135_6_0" index="0" allow="aircraft" speed="9.87" length="9.65" width="15.00" shape="-379.49,-171.68 -378.34,-166.68 -379.08,-162.55 -379.28,-162.30"/>
     </edge>
     <edge id=":135_7" function="internal">
-        <lane id=":135_7_0" index="0" allow="aircraft" speed="7.09" length="1.34" width="15.00" shape="-379.49,-171.68 -379.56,-170.35"/>
+        <lane id=":135_7_0" index="0" allow="aircraft" speed="7.09" length="3.09" width="15.00" shape="-379.49,-171.68 -379.63,-169.20 -379.96,-168.70"/>
     </edge>
     <edge id=":135_18" function="internal">
-        <lane id=":135_18_0" index="0" allow="aircraft" speed="9.00" length="21.86" width="15.00" shape="-379.12,-170.39 -378.10,-166.86 -376.80,-160.41 -375.86,-153.89 -375.55,-148.88"/>
+        <lane id=":135_18_0" index="0" allow="aircraft" speed="9.00" length="21.06" width="15.00" shape="-378.89,-169.62 -378.10,-166.86 -376.80,-160.41 -375.86,-153.89 -375.55,-148.88"/>
     </edge>
     <edge id=":135_19" function="internal">
-        <lane id=":135_19_0" index="0" allow="aircraft" speed="9.87" length="17.30" width="15.00" shape="-379.19,-170.39 -378.34,-166.68 -379.08,-162.55 -381.71,-159.30 -386.24,-156.91"/>
+        <lane id=":135_19_0" index="0" allow="aircraft" speed="9.87" length="8.99" width="15.00" shape="-379.28,-162.30 -381.71,-159.30 -386.24,-156.91"/>
     </edge>
     <edge id=":135_20" function="internal">
-        <lane id=":135_20_0" index="0" allow="aircraft" speed="7.09" length="9.61" width="15.00" shape="-379.56,-170.35 -379.63,-169.20 -381.29,-166.72 -383.73,-165.01 -386.21,-164.82"/>
+        <lane id=":135_20_0" index="0" allow="aircraft" speed="7.09" length="7.85" width="15.00" shape="-379.96,-168.70 -381.29,-166.72 -383.73,-165.01 -386.21,-164.82"/>
     </edge>
     <edge id=":135_8" function="internal">
         <lane id=":135_8_0" index="0" allow="aircraft" speed="7.79" length="14.78" width="15.00" shape="-386.21,-164.82 -381.70,-163.75 -379.07,-164.53 -378.33,-167.18 -379.49,-171.68"/>
@@ -959,16 +939,16 @@
         <lane id=":136_3_0" index="0" allow="aircraft" speed="12.86" length="23.35" width="15.00" shape="-348.82,-94.14 -340.10,-72.48"/>
     </edge>
     <edge id=":136_4" function="internal">
-        <lane id=":136_4_0" index="0" allow="aircraft" speed="9.84" length="0.76" width="15.00" shape="-348.82,-94.14 -348.64,-93.41"/>
+        <lane id=":136_4_0" index="0" allow="aircraft" speed="9.84" length="10.46" width="15.00" shape="-348.82,-94.14 -347.62,-89.16 -348.33,-85.03 -349.04,-84.14"/>
     </edge>
     <edge id=":136_5" function="internal">
-        <lane id=":136_5_0" index="0" allow="aircraft" speed="6.88" length="0.76" width="15.00" shape="-348.82,-94.14 -348.87,-93.39"/>
+        <lane id=":136_5_0" index="0" allow="aircraft" speed="6.88" length="1.34" width="15.00" shape="-348.82,-94.14 -348.91,-92.81"/>
     </edge>
     <edge id=":136_12" function="internal">
-        <lane id=":136_12_0" index="0" allow="aircraft" speed="9.84" length="17.85" width="15.00" shape="-348.64,-93.41 -347.62,-89.16 -348.33,-85.03 -350.94,-81.77 -355.47,-79.38"/>
+        <lane id=":136_12_0" index="0" allow="aircraft" speed="9.84" length="8.15" width="15.00" shape="-349.04,-84.14 -350.94,-81.77 -355.47,-79.38"/>
     </edge>
     <edge id=":136_13" function="internal">
-        <lane id=":136_13_0" index="0" allow="aircraft" speed="6.88" length="9.45" width="15.00" shape="-348.87,-93.39 -348.98,-91.85 -350.61,-89.58 -352.95,-88.06 -355.26,-87.98"/>
+        <lane id=":136_13_0" index="0" allow="aircraft" speed="6.88" length="8.86" width="15.00" shape="-348.91,-92.81 -348.98,-91.85 -350.61,-89.58 -352.95,-88.06 -355.26,-87.98"/>
     </edge>
     <edge id=":136_6" function="internal">
         <lane id=":136_6_0" index="0" allow="aircraft" speed="7.65" length="14.47" width="15.00" shape="-355.26,-87.98 -350.83,-86.61 -348.27,-87.18 -347.60,-89.69 -348.82,-94.14"/>
@@ -1217,10 +1197,7 @@
         <lane id=":150_5_0" index="0" allow="aircraft" speed="9.00" length="20.11" width="15.00" shape="-163.09,400.61 -167.53,401.48 -173.05,401.72 -178.56,401.34 -182.98,400.37"/>
     </edge>
     <edge id=":150_6" function="internal">
-        <lane id=":150_6_0" index="0" allow="aircraft" speed="9.00" length="14.78" width="15.00" shape="-163.09,400.61 -167.87,401.56 -172.25,401.08 -176.23,399.16 -177.01,398.42"/>
-    </edge>
-    <edge id=":150_12" function="internal">
-        <lane id=":150_12_0" index="0" allow="aircraft" speed="9.00" length="3.82" width="15.00" shape="-177.01,398.42 -179.79,395.80"/>
+        <lane id=":150_6_0" index="0" allow="aircraft" speed="9.00" length="18.60" width="15.00" shape="-163.09,400.61 -167.87,401.56 -172.25,401.08 -176.23,399.16 -179.79,395.80"/>
     </edge>
     <edge id=":150_7" function="internal">
         <lane id=":150_7_0" index="0" allow="aircraft" speed="9.00" length="18.60" width="15.00" shape="-179.79,395.80 -176.23,399.16 -172.25,401.08 -167.87,401.56 -163.09,400.61"/>
@@ -1370,7 +1347,7 @@
         <lane id=":91_1_0" index="0" allow="aircraft" speed="34.13" length="23.29" width="15.00" shape="644.79,1356.93 643.36,1352.10 641.99,1345.63 640.97,1339.11 640.58,1334.08"/>
     </edge>
     <edge id=":91_2" function="internal">
-        <lane id=":91_2_0" index="0" allow="aircraft" speed="32.28" length="5.68" width="15.00" shape="644.79,1356.93 643.38,1352.10 643.24,1351.46"/>
+        <lane id=":91_2_0" index="0" allow="aircraft" speed="32.28" length="23.22" width="15.00" shape="644.79,1356.93 643.38,1352.10 642.05,1345.66 641.08,1339.14 640.75,1334.13"/>
     </edge>
     <edge id=":91_3" function="internal">
         <lane id=":91_3_0" index="0" allow="aircraft" speed="29.18" length="23.08" width="15.00" shape="644.79,1356.93 643.41,1352.12 642.17,1345.70 641.32,1339.22 641.10,1334.22"/>
@@ -1380,9 +1357,6 @@
     </edge>
     <edge id=":91_5" function="internal">
         <lane id=":91_5_0" index="0" allow="aircraft" speed="26.00" length="22.88" width="15.00" shape="644.79,1356.93 643.46,1352.14 642.35,1345.76 641.66,1339.33 641.62,1334.36"/>
-    </edge>
-    <edge id=":91_47" function="internal">
-        <lane id=":91_47_0" index="0" allow="aircraft" speed="32.28" length="17.54" width="15.00" shape="643.24,1351.46 642.05,1345.66 641.08,1339.14 640.75,1334.13"/>
     </edge>
     <edge id=":91_6" function="internal">
         <lane id=":91_6_0" index="0" allow="aircraft" speed="25.20" length="22.88" width="45.00" shape="641.62,1334.36 641.66,1339.33 642.35,1345.76 643.46,1352.14 644.79,1356.93"/>
@@ -1511,37 +1485,22 @@
         <lane id=":92_0_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-425.75,-1371.07 -434.27,-1392.79"/>
     </edge>
     <edge id=":92_1" function="internal">
-        <lane id=":92_1_0" index="0" allow="aircraft" speed="10.52" length="0.94" width="15.00" shape="-425.75,-1371.07 -425.78,-1372.01"/>
+        <lane id=":92_1_0" index="0" allow="aircraft" speed="10.52" length="14.87" width="15.00" shape="-425.75,-1371.07 -425.86,-1374.52 -424.17,-1378.08 -421.35,-1380.87 -418.03,-1382.01"/>
     </edge>
     <edge id=":92_2" function="internal">
-        <lane id=":92_2_0" index="0" allow="aircraft" speed="10.20" length="0.91" width="15.00" shape="-425.75,-1371.07 -425.76,-1371.98"/>
+        <lane id=":92_2_0" index="0" allow="aircraft" speed="10.20" length="13.69" width="15.00" shape="-425.75,-1371.07 -425.78,-1374.24 -424.11,-1377.49 -421.40,-1379.96 -418.32,-1380.78"/>
     </edge>
     <edge id=":92_3" function="internal">
-        <lane id=":92_3_0" index="0" allow="aircraft" speed="9.69" length="0.84" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.91"/>
+        <lane id=":92_3_0" index="0" allow="aircraft" speed="9.69" length="11.53" width="15.00" shape="-425.75,-1371.07 -425.66,-1373.71 -424.01,-1376.37 -421.52,-1378.26 -418.90,-1378.57"/>
     </edge>
     <edge id=":92_4" function="internal">
-        <lane id=":92_4_0" index="0" allow="aircraft" speed="9.67" length="0.83" width="15.00" shape="-425.75,-1371.07 -425.72,-1371.90"/>
+        <lane id=":92_4_0" index="0" allow="aircraft" speed="9.67" length="11.43" width="15.00" shape="-425.75,-1371.07 -425.65,-1373.68 -424.00,-1376.31 -421.52,-1378.17 -418.93,-1378.47"/>
     </edge>
     <edge id=":92_5" function="internal">
-        <lane id=":92_5_0" index="0" allow="aircraft" speed="9.19" length="0.72" width="15.00" shape="-425.75,-1371.07 -425.66,-1371.78"/>
+        <lane id=":92_5_0" index="0" allow="aircraft" speed="9.19" length="9.06" width="15.00" shape="-425.75,-1371.07 -425.51,-1373.05 -423.89,-1374.92 -421.65,-1376.10 -419.60,-1375.97"/>
     </edge>
     <edge id=":92_6" function="internal">
         <lane id=":92_6_0" index="0" allow="aircraft" speed="8.93" length="7.52" width="15.00" shape="-425.75,-1371.07 -425.52,-1372.71 -424.11,-1374.26 -422.22,-1375.19 -420.57,-1374.97"/>
-    </edge>
-    <edge id=":92_62" function="internal">
-        <lane id=":92_62_0" index="0" allow="aircraft" speed="10.52" length="13.93" width="15.00" shape="-425.78,-1372.01 -425.86,-1374.52 -424.17,-1378.08 -421.35,-1380.87 -418.03,-1382.01"/>
-    </edge>
-    <edge id=":92_63" function="internal">
-        <lane id=":92_63_0" index="0" allow="aircraft" speed="10.20" length="12.78" width="15.00" shape="-425.76,-1371.98 -425.78,-1374.24 -424.11,-1377.49 -421.40,-1379.96 -418.32,-1380.78"/>
-    </edge>
-    <edge id=":92_64" function="internal">
-        <lane id=":92_64_0" index="0" allow="aircraft" speed="9.69" length="10.69" width="15.00" shape="-425.72,-1371.91 -425.66,-1373.71 -424.01,-1376.37 -421.52,-1378.26 -418.90,-1378.57"/>
-    </edge>
-    <edge id=":92_65" function="internal">
-        <lane id=":92_65_0" index="0" allow="aircraft" speed="9.67" length="10.59" width="15.00" shape="-425.72,-1371.90 -425.65,-1373.68 -424.00,-1376.31 -421.52,-1378.17 -418.93,-1378.47"/>
-    </edge>
-    <edge id=":92_66" function="internal">
-        <lane id=":92_66_0" index="0" allow="aircraft" speed="9.19" length="8.34" width="15.00" shape="-425.66,-1371.78 -425.51,-1373.05 -423.89,-1374.92 -421.65,-1376.10 -419.60,-1375.97"/>
     </edge>
     <edge id=":92_7" function="internal">
         <lane id=":92_7_0" index="0" allow="aircraft" speed="7.23" length="13.33" width="45.00" shape="-420.57,-1374.97 -424.43,-1377.34 -426.58,-1377.48 -427.02,-1375.38 -425.75,-1371.07"/>
@@ -1718,10 +1677,7 @@
         <lane id=":96_2_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="647.38,1363.51 655.90,1385.23"/>
     </edge>
     <edge id=":96_3" function="internal">
-        <lane id=":96_3_0" index="0" allow="aircraft" speed="14.00" length="8.59" width="15.00" shape="647.38,1363.51 648.75,1368.80 648.66,1371.93"/>
-    </edge>
-    <edge id=":96_6" function="internal">
-        <lane id=":96_6_0" index="0" allow="aircraft" speed="14.00" length="12.28" width="15.00" shape="648.66,1371.93 648.61,1373.79 646.96,1378.50 643.79,1382.91"/>
+        <lane id=":96_3_0" index="0" allow="aircraft" speed="14.00" length="20.88" width="15.00" shape="647.38,1363.51 648.75,1368.80 648.61,1373.79 646.96,1378.50 643.79,1382.91"/>
     </edge>
     <edge id=":96_4" function="internal">
         <lane id=":96_4_0" index="0" allow="aircraft" speed="12.44" length="20.88" width="45.00" shape="643.79,1382.91 646.96,1378.50 648.61,1373.79 648.75,1368.80 647.38,1363.51"/>
@@ -1916,10 +1872,7 @@
         <lane id=":x1_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="111.70,572.97 103.18,551.25"/>
     </edge>
     <edge id=":x1_2" function="internal">
-        <lane id=":x1_2_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="111.70,572.97 110.70,568.70"/>
-    </edge>
-    <edge id=":x1_12" function="internal">
-        <lane id=":x1_12_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="110.70,568.70 110.59,568.21 111.49,564.78 114.43,562.68 119.39,561.91"/>
+        <lane id=":x1_2_0" index="0" allow="aircraft" speed="10.87" length="17.07" width="15.00" shape="111.70,572.97 110.59,568.21 111.49,564.78 114.43,562.68 119.39,561.91"/>
     </edge>
     <edge id=":x1_3" function="internal">
         <lane id=":x1_3_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="119.39,561.91 114.43,562.68 111.49,564.78 110.59,568.21 111.70,572.97"/>
@@ -1937,10 +1890,7 @@
         <lane id=":x1_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="103.18,551.25 111.70,572.97"/>
     </edge>
     <edge id=":x1_8" function="internal">
-        <lane id=":x1_8_0" index="0" allow="aircraft" speed="10.87" length="4.39" width="15.00" shape="103.18,551.25 104.18,555.53"/>
-    </edge>
-    <edge id=":x1_13" function="internal">
-        <lane id=":x1_13_0" index="0" allow="aircraft" speed="10.87" length="12.68" width="15.00" shape="104.18,555.53 104.30,556.02 103.39,559.45 100.45,561.54 95.49,562.31"/>
+        <lane id=":x1_8_0" index="0" allow="aircraft" speed="10.87" length="17.07" width="15.00" shape="103.18,551.25 104.30,556.02 103.39,559.45 100.45,561.54 95.49,562.31"/>
     </edge>
     <edge id=":x1_9" function="internal">
         <lane id=":x1_9_0" index="0" allow="aircraft" speed="8.77" length="17.07" width="45.00" shape="95.49,562.31 100.45,561.54 103.39,559.45 104.30,556.02 103.18,551.25"/>
@@ -1958,10 +1908,7 @@
         <lane id=":x2_1_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-412.60,-762.51 -421.12,-784.23"/>
     </edge>
     <edge id=":x2_2" function="internal">
-        <lane id=":x2_2_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-412.60,-762.51 -413.74,-767.38 -413.68,-767.68"/>
-    </edge>
-    <edge id=":x2_12" function="internal">
-        <lane id=":x2_12_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-413.68,-767.68 -412.92,-771.13 -410.13,-773.75 -405.37,-775.26"/>
+        <lane id=":x2_2_0" index="0" allow="aircraft" speed="11.21" length="17.66" width="15.00" shape="-412.60,-762.51 -413.74,-767.38 -412.92,-771.13 -410.13,-773.75 -405.37,-775.26"/>
     </edge>
     <edge id=":x2_3" function="internal">
         <lane id=":x2_3_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-405.37,-775.26 -410.13,-773.75 -412.92,-771.13 -413.74,-767.38 -412.60,-762.51"/>
@@ -1979,10 +1926,7 @@
         <lane id=":x2_7_0" index="0" allow="aircraft" speed="80.00" length="23.33" width="45.00" shape="-421.12,-784.23 -412.60,-762.51"/>
     </edge>
     <edge id=":x2_8" function="internal">
-        <lane id=":x2_8_0" index="0" allow="aircraft" speed="11.21" length="5.31" width="15.00" shape="-421.12,-784.23 -419.98,-779.36 -420.04,-779.06"/>
-    </edge>
-    <edge id=":x2_13" function="internal">
-        <lane id=":x2_13_0" index="0" allow="aircraft" speed="11.21" length="12.36" width="15.00" shape="-420.04,-779.06 -420.80,-775.61 -423.59,-772.99 -428.36,-771.48"/>
+        <lane id=":x2_8_0" index="0" allow="aircraft" speed="11.21" length="17.66" width="15.00" shape="-421.12,-784.23 -419.98,-779.36 -420.80,-775.61 -423.59,-772.99 -428.36,-771.48"/>
     </edge>
     <edge id=":x2_9" function="internal">
         <lane id=":x2_9_0" index="0" allow="aircraft" speed="9.19" length="17.66" width="45.00" shape="-428.36,-771.48 -423.59,-772.99 -420.80,-775.61 -419.98,-779.36 -421.12,-784.23"/>
@@ -3108,39 +3052,39 @@
     <junction id="0" type="dead_end" x="-612.64" y="-496.96" incLanes="-S_L-1.1_0" intLanes="" shape="-605.55,-499.41 -619.73,-494.51 -605.55,-499.41 -619.73,-494.51"/>
     <junction id="1" type="dead_end" x="-578.28" y="-508.32" incLanes="-S_L-2.1_0" intLanes="" shape="-571.19,-510.77 -585.37,-505.87 -571.19,-510.77 -585.37,-505.87"/>
     <junction id="10" type="dead_end" x="-45.28" y="897.43" incLanes="-S_P-02.1_0" intLanes="" shape="-42.27,904.30 -48.29,890.56 -42.27,904.30 -48.29,890.56"/>
-    <junction id="102" type="priority" x="-450.33" y="-1433.71" incLanes="RWY21L.2_0 S_New_Ramp_Start_9.1h_0 S_New_Ramp_Start_10.1h_0 S_New_Ramp_Start_11.1h_0 S_New_Ramp_Start_12.1h_0 RWY03R.1_0 -RW_03R_21L.2h_0" intLanes=":102_0_0 :102_1_0 :102_46_0 :102_47_0 :102_48_0 :102_49_0 :102_6_0 :102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_20_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_31_0 :102_32_0 :102_33_0 :102_34_0 :102_35_0 :102_36_0 :102_37_0 :102_38_0 :102_50_0 :102_40_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0" shape="-438.33,-1433.71 -439.94,-1427.71 -444.33,-1423.32 -450.33,-1421.71 -456.33,-1423.32 -460.72,-1427.71 -462.33,-1433.71 -460.72,-1439.71 -456.33,-1444.11 -450.33,-1445.71 -444.33,-1444.11 -439.94,-1439.71" customShape="1">
+    <junction id="102" type="priority" x="-450.33" y="-1433.71" incLanes="RWY21L.2_0 S_New_Ramp_Start_9.1h_0 S_New_Ramp_Start_10.1h_0 S_New_Ramp_Start_11.1h_0 S_New_Ramp_Start_12.1h_0 RWY03R.1_0 -RW_03R_21L.2h_0" intLanes=":102_0_0 :102_1_0 :102_2_0 :102_3_0 :102_4_0 :102_5_0 :102_6_0 :102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_20_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_31_0 :102_32_0 :102_33_0 :102_34_0 :102_35_0 :102_36_0 :102_37_0 :102_38_0 :102_39_0 :102_40_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0" shape="-438.33,-1433.71 -439.94,-1427.71 -444.33,-1423.32 -450.33,-1421.71 -456.33,-1423.32 -460.72,-1427.71 -462.33,-1433.71 -460.72,-1439.71 -456.33,-1444.11 -450.33,-1445.71 -444.33,-1444.11 -439.94,-1439.71" customShape="1">
         <request index="0"  response="0000000000000000000000000000000000000000000000" foes="0000001000000001000001000000001000000010000000" cont="0"/>
         <request index="1"  response="0000000000000000000000000000000000000000000000" foes="1111111000000011000011000000011000000110000000" cont="0"/>
-        <request index="2"  response="0000000111010001000000000000000000100000000000" foes="1110101111010101111111000101111000111110000000" cont="1"/>
-        <request index="3"  response="0000000111110000000000000000100000101000000000" foes="1111101111111011000011000101111000111110000000" cont="1"/>
-        <request index="4"  response="0000000111000001000001000000000000000000000000" foes="1110000111000001111001111011111000111110000000" cont="1"/>
-        <request index="5"  response="0000000110000001000001000001100000000000000000" foes="1100000110000001110001110001100111111110000000" cont="1"/>
+        <request index="2"  response="0000000111010010000000000000000000000000000000" foes="1110100111010110111111000101111000011110000000" cont="0"/>
+        <request index="3"  response="0000000111110000000000000000000000000000000000" foes="1111100111111011000011000101011000010110000000" cont="0"/>
+        <request index="4"  response="0000000111000010000010000000000000000000000000" foes="1110000111000010111010111011111000111110000000" cont="0"/>
+        <request index="5"  response="0000000110000010000010000000000000000000000000" foes="1100000110000010110010110000000111111110000000" cont="0"/>
         <request index="6"  response="0000000100000000000000000000000000000000000000" foes="1000000100000000100000100000000100000000000000" cont="0"/>
         <request index="7"  response="0000001100000000000000000000000000000000111111" foes="1000001100000001100001100000001100000000111111" cont="0"/>
-        <request index="8"  response="0111111100000000000000000000001000000000111110" foes="0111111100000011100011100001111100000000111110" cont="0"/>
-        <request index="9"  response="0110100011010100011000000000001000000000110100" foes="0110100011010101011111100101111100000000110100" cont="0"/>
-        <request index="10" response="0111100011110000000000000000001000000000111100" foes="0111100011111011100011100101011100000000111100" cont="0"/>
+        <request index="8"  response="0111111100000000000000000000001000000000111110" foes="0111111100000011100011100001011100000000111110" cont="0"/>
+        <request index="9"  response="0110100011010100011000000000001000000000110100" foes="0110101011010101011111100101111100000000110100" cont="0"/>
+        <request index="10" response="0111100011110000000000000000001000000000111100" foes="0111101011111011100011100101011100000000111100" cont="0"/>
         <request index="11" response="0110000011000000011000011000001000000000110000" foes="0110000011000001011001011011111100000000110000" cont="0"/>
         <request index="12" response="0100000010000000010000010000000010000000100000" foes="0100000010000000010000010000000010000000100000" cont="0"/>
         <request index="13" response="0100000010000000000000000000000000000000100000" foes="0100000010000000010000010000000001000000100000" cont="0"/>
         <request index="14" response="0100000110000000000000000000000000111111100000" foes="1100000110000000110000110000000000111111100000" cont="0"/>
         <request index="15" response="0000001110000000000000000000000000000010011111" foes="1100001110000001110001110000000000111110011111" cont="0"/>
         <request index="16" response="0011111110000000000000000000000000111100011110" foes="0011111110000011110011110000000000111100111110" cont="0"/>
-        <request index="17" response="0010100001010100001000000000000000101000010100" foes="0010100001010100001111110100000000101000010100" cont="0"/>
-        <request index="18" response="0011100001110100000000000000000000111000011100" foes="0011101001111111110011110100000000111000011100" cont="0"/>
+        <request index="17" response="0010100001010101001000000000000000101000010100" foes="0010100001010101001111110100000000101000010100" cont="0"/>
+        <request index="18" response="0011100001110000000000000000000000111000011100" foes="0011100001111011110011110100000000111000011100" cont="0"/>
         <request index="19" response="0010000001000000001000001000000000100000010000" foes="0010000001000000001000001000000000100000010000" cont="0"/>
         <request index="20" response="0001100000110000000000000001100000011000001100" foes="0001100000111011111000000001100000011000001100" cont="0"/>
         <request index="21" response="0000000001000000000000000000000000000000010000" foes="0010000001000000001000000010000000100000010000" cont="0"/>
         <request index="22" response="0100000011000000000000000001111110000000110000" foes="0110000011000000011000000001111111100000110000" cont="0"/>
         <request index="23" response="0100000111000000000000000001111100011111110000" foes="1110000111000000111000000001111100011111110000" cont="0"/>
         <request index="24" response="0100001111000000000000000001111000111110001111" foes="1110001111000001111000000001111000111110111111" cont="0"/>
-        <request index="25" response="0001111111000000000000000001110000111100001110" foes="0001111111000011111000000001110000111100111110" cont="0"/>
+        <request index="25" response="0001111111000000000000000001110000111100001110" foes="0001111111000011111000000001110000111100101110" cont="0"/>
         <request index="26" response="0000100000010100000000000000100000001000000100" foes="0000100000010100000000000000100000001000000100" cont="0"/>
         <request index="27" response="0000000001010000000011111100000000000000010100" foes="0010100001010000000011111110100000101000010100" cont="0"/>
         <request index="28" response="0100000011010000000011110101011110000000110100" foes="0110100011010000000011110101011111101000110100" cont="0"/>
         <request index="29" response="0100000111010000000011100101011100010111110100" foes="1110100111010000000011100101011100010111110100" cont="0"/>
         <request index="30" response="0100001111010000000011000101011000111110001011" foes="1110101111010000000011000101111000111110111111" cont="0"/>
-        <request index="31" response="0001011111010000000010000101010000111100001010" foes="0001011111010000000011000101110000111100111110" cont="0"/>
+        <request index="31" response="0001011111010000000010000101010000111100001010" foes="0001011111010000000010000101110000111100101010" cont="0"/>
         <request index="32" response="0000000000010000000000000000000000000000000100" foes="0000100000010000000100000000100000001000000100" cont="0"/>
         <request index="33" response="0001000000100000000000000101000000010000001000" foes="0001000000100000000000000101000000010000001000" cont="0"/>
         <request index="34" response="0000000000000000000000000000000000000000000000" foes="0001100000000111111100000101100000011000001100" cont="0"/>
@@ -3148,13 +3092,13 @@
         <request index="36" response="0000000000000000000000000000000000000000000000" foes="0011100000000011111011111011100000111000011100" cont="0"/>
         <request index="37" response="0000000000000000000000000000000000000000000000" foes="0111100000000011110011110000011111111000111100" cont="0"/>
         <request index="38" response="0000000000000000000000000000000000000000000000" foes="1111100000000011100011100000011100000111111100" cont="0"/>
-        <request index="39" response="0000000000000000000000000001000000000000001111" foes="1111100000000011000011000001011000000110001111" cont="1"/>
+        <request index="39" response="0000000000000000000000000001100000001000000011" foes="1111100000000011000011000001111000001110000011" cont="0"/>
         <request index="40" response="0000000000000000000000000000000000000000000010" foes="0000000000000010000010000000010000000100000010" cont="0"/>
         <request index="41" response="0000001111010101111000000000000000000000001110" foes="0000001111010101111110000101110000011100001110" cont="0"/>
         <request index="42" response="0000001111110000000000000000000000000000001010" foes="0000001111111010000010000101010000010100001010" cont="0"/>
         <request index="43" response="0000001111000001111001111000000000000000011110" foes="0000001111000001111001111011110000111100011110" cont="0"/>
         <request index="44" response="0000001110000000000000000000001000000000111110" foes="0000001110000001110001110000001111111100111110" cont="0"/>
-        <request index="45" response="0000001100000001100001100001001100010011111110" foes="0000001100000001100001100001001100010011111110" cont="0"/>
+        <request index="45" response="0000001100000001100001100001101100111011111110" foes="0000001100000001100001100001101100111011111110" cont="0"/>
     </junction>
     <junction id="103" type="priority" x="434.01" y="1393.94" incLanes="RWY21R.6_0 RWY03L.5_0" intLanes=":103_0_0 :103_1_0" shape="446.01,1393.94 444.40,1399.94 440.01,1404.33 434.01,1405.94 428.01,1404.33 423.61,1399.94 422.01,1393.94 423.61,1387.94 428.01,1383.55 434.01,1381.94 440.01,1383.55 444.40,1387.94" customShape="1">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -3170,11 +3114,11 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="106" type="priority" x="451.06" y="1437.39" incLanes="RWY21R.7_0 RWY03L.6_0 TS.2h_0" intLanes=":106_0_0 :106_1_0 :106_2_0 :106_6_0 :106_4_0 :106_5_0" shape="463.06,1437.39 461.46,1443.39 457.06,1447.78 451.06,1449.39 445.06,1447.78 440.67,1443.39 439.06,1437.39 440.67,1431.39 445.06,1427.00 451.06,1425.39 457.06,1427.00 461.46,1431.39" customShape="1">
+    <junction id="106" type="priority" x="451.06" y="1437.39" incLanes="RWY21R.7_0 RWY03L.6_0 TS.2h_0" intLanes=":106_0_0 :106_1_0 :106_2_0 :106_3_0 :106_4_0 :106_5_0" shape="463.06,1437.39 461.46,1443.39 457.06,1447.78 451.06,1449.39 445.06,1447.78 440.67,1443.39 439.06,1437.39 440.67,1431.39 445.06,1427.00 451.06,1425.39 457.06,1427.00 461.46,1431.39" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -3191,11 +3135,11 @@
         <request index="5" response="001100" foes="001110" cont="1"/>
     </junction>
     <junction id="11" type="dead_end" x="-60.33" y="853.11" incLanes="-S_P-04.1_0" intLanes="" shape="-57.32,859.98 -63.34,846.24 -57.32,859.98 -63.34,846.24"/>
-    <junction id="110" type="priority" x="-648.78" y="-1364.11" incLanes="RWY21R.2_0 RWY03L.1_0 TS.3h_0" intLanes=":110_0_0 :110_1_0 :110_2_0 :110_6_0 :110_4_0 :110_5_0" shape="-636.78,-1364.11 -638.39,-1358.11 -642.78,-1353.72 -648.78,-1352.11 -654.78,-1353.72 -659.18,-1358.11 -660.78,-1364.11 -659.18,-1370.11 -654.78,-1374.50 -648.78,-1376.11 -642.78,-1374.50 -638.39,-1370.11" customShape="1">
+    <junction id="110" type="priority" x="-648.78" y="-1364.11" incLanes="RWY21R.2_0 RWY03L.1_0 TS.3h_0" intLanes=":110_0_0 :110_1_0 :110_2_0 :110_3_0 :110_4_0 :110_5_0" shape="-636.78,-1364.11 -638.39,-1358.11 -642.78,-1353.72 -648.78,-1352.11 -654.78,-1353.72 -659.18,-1358.11 -660.78,-1364.11 -659.18,-1370.11 -654.78,-1374.50 -648.78,-1376.11 -642.78,-1374.50 -638.39,-1370.11" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -3235,17 +3179,17 @@
     <junction id="120" type="priority" x="-80.35" y="565.27" incLanes="-TW.8_0 -S_New_Ramp_Start_20.2h_0 TW.7_0 -RA.5_0" intLanes=":120_0_0 :120_1_0 :120_13_0 :120_3_0 :120_4_0 :120_5_0 :120_6_0 :120_7_0 :120_8_0 :120_14_0 :120_10_0 :120_11_0 :120_12_0" shape="-68.35,565.27 -69.95,571.27 -74.35,575.66 -80.35,577.27 -86.35,575.66 -90.74,571.27 -92.35,565.27 -90.74,559.27 -86.35,554.87 -80.35,553.27 -74.35,554.87 -69.95,559.27" customShape="1">
         <request index="0"  response="0000000000000" foes="0001000010000" cont="0"/>
         <request index="1"  response="0000000000000" foes="1111000110000" cont="0"/>
-        <request index="2"  response="0000110000000" foes="1100111110000" cont="1"/>
+        <request index="2"  response="0001110000000" foes="1101111110000" cont="1"/>
         <request index="3"  response="0000100000000" foes="1000100000000" cont="0"/>
         <request index="4"  response="0001100000111" foes="1001100000111" cont="0"/>
         <request index="5"  response="0111100000110" foes="0111100000110" cont="0"/>
         <request index="6"  response="0100010000100" foes="0100010000100" cont="0"/>
         <request index="7"  response="0000000000000" foes="0100001000100" cont="0"/>
         <request index="8"  response="0000000000000" foes="1100000111100" cont="0"/>
-        <request index="9"  response="0000000000011" foes="1100000110011" cont="1"/>
+        <request index="9"  response="0000000000011" foes="1100000110111" cont="1"/>
         <request index="10" response="0000000000010" foes="0000000100010" cont="0"/>
         <request index="11" response="0001110000110" foes="0001111100110" cont="0"/>
-        <request index="12" response="0001100011110" foes="0001100011110" cont="0"/>
+        <request index="12" response="0001100111110" foes="0001100111110" cont="0"/>
     </junction>
     <junction id="121" type="priority" x="-45.78" y="652.80" incLanes="-TW.9_0 TW.8_0 -RA.6_0" intLanes=":121_0_0 :121_1_0 :121_2_0 :121_6_0 :121_4_0 :121_5_0" shape="-34.07,652.80 -35.64,658.66 -39.92,662.94 -45.78,664.51 -51.63,662.94 -55.92,658.66 -57.49,652.80 -55.92,646.94 -51.63,642.66 -45.78,641.09 -39.92,642.66 -35.64,646.94" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -3282,17 +3226,17 @@
     <junction id="127" type="priority" x="-602.42" y="-742.94" incLanes="-TW.12_0 -S_New_Ramp_Start_16.2h_0 TW.2_0 -RA.10_0" intLanes=":127_0_0 :127_1_0 :127_13_0 :127_3_0 :127_4_0 :127_5_0 :127_6_0 :127_7_0 :127_8_0 :127_14_0 :127_10_0 :127_11_0 :127_12_0" shape="-594.89,-742.94 -595.90,-739.17 -598.66,-736.42 -602.42,-735.41 -606.19,-736.42 -608.95,-739.17 -609.96,-742.94 -608.95,-746.71 -606.19,-749.47 -602.42,-750.47 -598.66,-749.47 -595.90,-746.71" customShape="1">
         <request index="0"  response="0000000000000" foes="0001000010000" cont="0"/>
         <request index="1"  response="0000000000000" foes="1111000110000" cont="0"/>
-        <request index="2"  response="0001110000000" foes="1101111110000" cont="1"/>
+        <request index="2"  response="0000110000000" foes="1100111110000" cont="1"/>
         <request index="3"  response="0000100000000" foes="1000100000000" cont="0"/>
         <request index="4"  response="0001100000111" foes="1001100000111" cont="0"/>
-        <request index="5"  response="0111100000110" foes="1111100000110" cont="0"/>
+        <request index="5"  response="0111100000110" foes="0111100000110" cont="0"/>
         <request index="6"  response="0100010000100" foes="0100010000100" cont="0"/>
         <request index="7"  response="0000000000000" foes="0100001000100" cont="0"/>
         <request index="8"  response="0000000000000" foes="1100000111100" cont="0"/>
-        <request index="9"  response="0000000000011" foes="1100000110111" cont="1"/>
+        <request index="9"  response="0000000000011" foes="1100000110011" cont="1"/>
         <request index="10" response="0000000000010" foes="0000000100010" cont="0"/>
         <request index="11" response="0001110000110" foes="0001111100110" cont="0"/>
-        <request index="12" response="0001100111110" foes="0001100111110" cont="0"/>
+        <request index="12" response="0001100011110" foes="0001100011110" cont="0"/>
     </junction>
     <junction id="128" type="priority" x="-574.05" y="-669.86" incLanes="-TW.13_0 TW.12_0 -RA.11_0" intLanes=":128_0_0 :128_1_0 :128_2_0 :128_6_0 :128_4_0 :128_5_0" shape="-566.11,-669.86 -567.18,-665.89 -570.08,-662.98 -574.05,-661.92 -578.02,-662.98 -580.92,-665.89 -581.99,-669.86 -580.92,-673.83 -578.02,-676.73 -574.05,-677.79 -570.08,-676.73 -567.18,-673.83" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
@@ -3317,7 +3261,7 @@
         <request index="2"  response="000000000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000000000111" foes="100110000111" cont="1"/>
-        <request index="5"  response="000000000110" foes="011110000110" cont="1"/>
+        <request index="5"  response="000000000110" foes="111110000110" cont="1"/>
         <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
         <request index="7"  response="010000111100" foes="110000111100" cont="0"/>
         <request index="8"  response="010000110011" foes="110000110011" cont="0"/>
@@ -3331,9 +3275,9 @@
         <request index="2"  response="000000000000000000" foes="110011110011100000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="110011001111100000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="100010001000000000" cont="0"/>
-        <request index="5"  response="000000000000001111" foes="100110011000001111" cont="1"/>
-        <request index="6"  response="000000000000001110" foes="011110011000001110" cont="1"/>
-        <request index="7"  response="000000000000001100" foes="010111111000001100" cont="1"/>
+        <request index="5"  response="000000000000001111" foes="100110001000001111" cont="1"/>
+        <request index="6"  response="000000000000001110" foes="111110011000001110" cont="1"/>
+        <request index="7"  response="000000000000001100" foes="110111111000001100" cont="1"/>
         <request index="8"  response="010000000000001000" foes="010001000000001000" cont="0"/>
         <request index="9"  response="010000000011111000" foes="110011000011111000" cont="0"/>
         <request index="10" response="001000000011000110" foes="001111000011000110" cont="0"/>
@@ -3348,62 +3292,62 @@
     <junction id="132" type="priority" x="-462.39" y="-383.58" incLanes="S_P-50.1_0 -TW.17_0 TW.16_0 S_P-52.1_0 -RA.15_0" intLanes=":132_0_0 :132_1_0 :132_2_0 :132_3_0 :132_4_0 :132_5_0 :132_6_0 :132_7_0 :132_18_0 :132_19_0 :132_20_0 :132_11_0 :132_12_0 :132_13_0 :132_14_0 :132_15_0 :132_16_0 :132_17_0" shape="-450.39,-383.58 -452.00,-377.58 -456.39,-373.19 -462.39,-371.58 -468.39,-373.19 -472.78,-377.58 -474.39,-383.58 -472.78,-389.58 -468.39,-393.98 -462.39,-395.58 -456.39,-393.98 -452.00,-389.58" customShape="1">
         <request index="0"  response="000000001000010000" foes="000010001000010000" cont="0"/>
         <request index="1"  response="000000011001110000" foes="111001111001110000" cont="0"/>
-        <request index="2"  response="110001000111110000" foes="110001000111110000" cont="0"/>
+        <request index="2"  response="110001011111110000" foes="110001011111110000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100000000100000000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="100010001100000111" cont="0"/>
         <request index="5"  response="000000000000000000" foes="011110011100000110" cont="0"/>
         <request index="6"  response="000000000000000000" foes="011001111100000110" cont="0"/>
         <request index="7"  response="000000000000000000" foes="010001000000000100" cont="0"/>
-        <request index="8"  response="000000000001111000" foes="110011000001111100" cont="1"/>
-        <request index="9"  response="000000000001110000" foes="110011000001110011" cont="1"/>
-        <request index="10" response="000000000001100000" foes="011111000001100110" cont="1"/>
+        <request index="8"  response="000000000001111000" foes="110001000001111100" cont="1"/>
+        <request index="9"  response="000000000001110000" foes="110011000001110111" cont="1"/>
+        <request index="10" response="000000000001100000" foes="111111000001100110" cont="1"/>
         <request index="11" response="000000000001000010" foes="001000000001000010" cont="0"/>
-        <request index="12" response="000000011111000010" foes="111000011111000110" cont="0"/>
-        <request index="13" response="000000011100110001" foes="111000011100110001" cont="0"/>
+        <request index="12" response="000000011111000010" foes="011000011111000110" cont="0"/>
+        <request index="13" response="000000011000110001" foes="111000011000110101" cont="0"/>
         <request index="14" response="000000010000100000" foes="000000010000100000" cont="0"/>
         <request index="15" response="000011110001100010" foes="000011110001100010" cont="0"/>
         <request index="16" response="000011011111100010" foes="000011011111100110" cont="0"/>
-        <request index="17" response="000011001100011010" foes="000011001100011110" cont="0"/>
+        <request index="17" response="000010011100011010" foes="000010011100011110" cont="0"/>
     </junction>
     <junction id="133" type="priority" x="-433.14" y="-308.24" incLanes="S_P-46.1_0 -TW.18_0 TW.17_0 S_P-48.1_0 -RA.16_0" intLanes=":133_0_0 :133_1_0 :133_2_0 :133_3_0 :133_4_0 :133_5_0 :133_6_0 :133_7_0 :133_18_0 :133_19_0 :133_20_0 :133_11_0 :133_12_0 :133_13_0 :133_14_0 :133_15_0 :133_16_0 :133_17_0" shape="-421.14,-308.24 -422.75,-302.24 -427.14,-297.85 -433.14,-296.24 -439.14,-297.85 -443.53,-302.24 -445.14,-308.24 -443.53,-314.24 -439.14,-318.63 -433.14,-320.24 -427.14,-318.63 -422.75,-314.24" customShape="1">
         <request index="0"  response="000000001000010000" foes="000010001000010000" cont="0"/>
         <request index="1"  response="000000011001110000" foes="111001111001110000" cont="0"/>
-        <request index="2"  response="110001000111110000" foes="110001000111110000" cont="0"/>
+        <request index="2"  response="110001010111110000" foes="110001010111110000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100000000100000000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="100010001100000111" cont="0"/>
         <request index="5"  response="000000000000000000" foes="011110011100000110" cont="0"/>
         <request index="6"  response="000000000000000000" foes="011001111100000110" cont="0"/>
         <request index="7"  response="000000000000000000" foes="010001000000000100" cont="0"/>
-        <request index="8"  response="000000000001111000" foes="110011000001111100" cont="1"/>
-        <request index="9"  response="000000000001110000" foes="110011000001110011" cont="1"/>
-        <request index="10" response="000000000001100000" foes="011111000001100010" cont="1"/>
+        <request index="8"  response="000000000001111000" foes="110001000001111100" cont="1"/>
+        <request index="9"  response="000000000001110000" foes="110011000001110111" cont="1"/>
+        <request index="10" response="000000000001100000" foes="111111000001100110" cont="1"/>
         <request index="11" response="000000000001000010" foes="001000000001000010" cont="0"/>
-        <request index="12" response="000000011111000010" foes="111000011111000110" cont="0"/>
-        <request index="13" response="000000011100110001" foes="111000011100110001" cont="0"/>
+        <request index="12" response="000000011111000010" foes="011000011111000110" cont="0"/>
+        <request index="13" response="000000011000110001" foes="111000011000110101" cont="0"/>
         <request index="14" response="000000010000100000" foes="000000010000100000" cont="0"/>
         <request index="15" response="000011110001100010" foes="000011110001100010" cont="0"/>
         <request index="16" response="000011011111100010" foes="000011011111100110" cont="0"/>
-        <request index="17" response="000011011100011010" foes="000011011100011110" cont="0"/>
+        <request index="17" response="000010011100011010" foes="000010011100011110" cont="0"/>
     </junction>
     <junction id="134" type="priority" x="-403.45" y="-233.77" incLanes="S_P-42.1_0 -TW.19_0 TW.18_0 S_P-44.1_0 -RA.17_0" intLanes=":134_0_0 :134_1_0 :134_2_0 :134_3_0 :134_4_0 :134_5_0 :134_6_0 :134_7_0 :134_18_0 :134_19_0 :134_20_0 :134_11_0 :134_12_0 :134_13_0 :134_14_0 :134_15_0 :134_16_0 :134_17_0" shape="-391.45,-233.77 -393.06,-227.77 -397.45,-223.37 -403.45,-221.77 -409.45,-223.37 -413.84,-227.77 -415.45,-233.77 -413.84,-239.77 -409.45,-244.16 -403.45,-245.77 -397.45,-244.16 -393.06,-239.77" customShape="1">
         <request index="0"  response="000000001000010000" foes="000010001000010000" cont="0"/>
         <request index="1"  response="000000011001110000" foes="111001111001110000" cont="0"/>
-        <request index="2"  response="110001001111110000" foes="110001001111110000" cont="0"/>
+        <request index="2"  response="110001011111110000" foes="110001011111110000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="100000000100000000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="100010001100000111" cont="0"/>
         <request index="5"  response="000000000000000000" foes="011110011100000110" cont="0"/>
         <request index="6"  response="000000000000000000" foes="011001111100000110" cont="0"/>
         <request index="7"  response="000000000000000000" foes="010001000000000100" cont="0"/>
-        <request index="8"  response="000000000001111000" foes="110011000001111100" cont="1"/>
+        <request index="8"  response="000000000001111000" foes="110001000001111100" cont="1"/>
         <request index="9"  response="000000000001110000" foes="110011000001110111" cont="1"/>
-        <request index="10" response="000000000001100000" foes="011111000001100010" cont="1"/>
+        <request index="10" response="000000000001100000" foes="011111000001100110" cont="1"/>
         <request index="11" response="000000000001000010" foes="001000000001000010" cont="0"/>
-        <request index="12" response="000000011111000010" foes="111000011111000110" cont="0"/>
-        <request index="13" response="000000011100110001" foes="111000011100110001" cont="0"/>
+        <request index="12" response="000000011111000010" foes="011000011111000110" cont="0"/>
+        <request index="13" response="000000011000110001" foes="111000011000110101" cont="0"/>
         <request index="14" response="000000010000100000" foes="000000010000100000" cont="0"/>
         <request index="15" response="000011110001100010" foes="000011110001100010" cont="0"/>
         <request index="16" response="000011011111100010" foes="000011011111100110" cont="0"/>
-        <request index="17" response="000011001100011010" foes="000011001100011110" cont="0"/>
+        <request index="17" response="000010011100011010" foes="000010011100011110" cont="0"/>
     </junction>
     <junction id="135" type="priority" x="-375.29" y="-160.81" incLanes="-TW.20_0 TW.19_0 S_P-40.1_0 -RA.18_0 S_P-38.1_0" intLanes=":135_0_0 :135_1_0 :135_2_0 :135_3_0 :135_4_0 :135_18_0 :135_19_0 :135_20_0 :135_8_0 :135_9_0 :135_10_0 :135_11_0 :135_12_0 :135_13_0 :135_14_0 :135_15_0 :135_16_0 :135_17_0" shape="-363.29,-160.81 -364.90,-154.81 -369.29,-150.42 -375.29,-148.81 -381.29,-150.42 -385.68,-154.81 -387.29,-160.81 -385.68,-166.81 -381.29,-171.20 -375.29,-172.81 -369.29,-171.20 -364.90,-166.81" customShape="1">
         <request index="0"  response="000000000000000000" foes="000100000000100000" cont="0"/>
@@ -3411,19 +3355,19 @@
         <request index="2"  response="000000000000000000" foes="110011110011100000" cont="0"/>
         <request index="3"  response="000000000000000000" foes="110011001111100000" cont="0"/>
         <request index="4"  response="000000000000000000" foes="100010001000000000" cont="0"/>
-        <request index="5"  response="000000000000001111" foes="100110011000001111" cont="1"/>
+        <request index="5"  response="000000000000001111" foes="100110001000001111" cont="1"/>
         <request index="6"  response="000000000000001110" foes="111110011000001110" cont="1"/>
-        <request index="7"  response="000000000000001100" foes="010111111000001100" cont="1"/>
+        <request index="7"  response="000000000000001100" foes="110111111000001100" cont="1"/>
         <request index="8"  response="010000000000001000" foes="010001000000001000" cont="0"/>
-        <request index="9"  response="010000000011111000" foes="110111000011111000" cont="0"/>
-        <request index="10" response="001000000011100110" foes="001111000011100110" cont="0"/>
+        <request index="9"  response="010000000011111000" foes="110011000011111000" cont="0"/>
+        <request index="10" response="001000000011000110" foes="101111000011000110" cont="0"/>
         <request index="11" response="000000000010000100" foes="000000000010000100" cont="0"/>
         <request index="12" response="010000011110001100" foes="010000011110001100" cont="0"/>
         <request index="13" response="010000011011111100" foes="110000011011111100" cont="0"/>
-        <request index="14" response="010000011011100011" foes="110000011011100011" cont="0"/>
+        <request index="14" response="010000010011100011" foes="110000010011100011" cont="0"/>
         <request index="15" response="000000000001000010" foes="000000010001000010" cont="0"/>
         <request index="16" response="000000000011001110" foes="000111001111001110" cont="0"/>
-        <request index="17" response="000110001001111110" foes="000110001001111110" cont="0"/>
+        <request index="17" response="000110001010111110" foes="000110001010111110" cont="0"/>
     </junction>
     <junction id="136" type="priority" x="-344.51" y="-83.30" incLanes="TW.3_0 TW.20_0 S_P-36.1_0 -RA.19_0" intLanes=":136_0_0 :136_1_0 :136_2_0 :136_3_0 :136_12_0 :136_13_0 :136_6_0 :136_7_0 :136_8_0 :136_9_0 :136_10_0 :136_11_0" shape="-332.51,-83.30 -334.12,-77.30 -338.51,-72.91 -344.51,-71.30 -350.51,-72.91 -354.91,-77.30 -356.51,-83.30 -354.91,-89.30 -350.51,-93.69 -344.51,-95.30 -338.51,-93.69 -334.12,-89.30" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
@@ -3535,14 +3479,14 @@
         <request index="9" response="0111111000" foes="0111111001" cont="0"/>
     </junction>
     <junction id="15" type="dead_end" x="-127.92" y="682.58" incLanes="-S_P-12.1_0" intLanes="" shape="-124.91,689.45 -130.93,675.71 -124.91,689.45 -130.93,675.71"/>
-    <junction id="150" type="priority" x="-173.07" y="403.95" incLanes="S_P-22.1_0 RA.3_0 S_P-26.1_0 S_T-12A.1_0 S_T-12.1_0 S_P-24.1_0 S_T-11.1_0" intLanes=":150_0_0 :150_1_0 :150_2_0 :150_3_0 :150_4_0 :150_5_0 :150_12_0 :150_7_0 :150_8_0 :150_9_0 :150_10_0 :150_11_0" shape="-162.19,403.95 -163.65,409.38 -167.63,413.37 -173.07,414.82 -178.51,413.37 -182.49,409.38 -183.94,403.95 -182.49,398.51 -178.51,394.52 -173.07,393.07 -167.63,394.52 -163.65,398.51" customShape="1">
+    <junction id="150" type="priority" x="-173.07" y="403.95" incLanes="S_P-22.1_0 RA.3_0 S_P-26.1_0 S_T-12A.1_0 S_T-12.1_0 S_P-24.1_0 S_T-11.1_0" intLanes=":150_0_0 :150_1_0 :150_2_0 :150_3_0 :150_4_0 :150_5_0 :150_6_0 :150_7_0 :150_8_0 :150_9_0 :150_10_0 :150_11_0" shape="-162.19,403.95 -163.65,409.38 -167.63,413.37 -173.07,414.82 -178.51,413.37 -182.49,409.38 -183.94,403.95 -182.49,398.51 -178.51,394.52 -173.07,393.07 -167.63,394.52 -163.65,398.51" customShape="1">
         <request index="0"  response="111111111100" foes="111111111100" cont="0"/>
         <request index="1"  response="000000000000" foes="000000000000" cont="0"/>
         <request index="2"  response="100000000000" foes="100000000001" cont="0"/>
         <request index="3"  response="000000000000" foes="000000000001" cont="0"/>
         <request index="4"  response="100000000000" foes="110000000001" cont="0"/>
         <request index="5"  response="100000000000" foes="111000000001" cont="0"/>
-        <request index="6"  response="100000000000" foes="111100000001" cont="1"/>
+        <request index="6"  response="100000000000" foes="111100000001" cont="0"/>
         <request index="7"  response="100000000000" foes="111100000001" cont="0"/>
         <request index="8"  response="100011000000" foes="111011000001" cont="0"/>
         <request index="9"  response="100111100000" foes="110111100001" cont="0"/>
@@ -3686,46 +3630,46 @@
     <junction id="89" type="dead_end" x="15.89" y="-1216.50" incLanes="-S_New_Ramp_Start_13.1h_0" intLanes="" shape="18.90,-1209.63 12.88,-1223.37 18.90,-1209.63 12.88,-1223.37"/>
     <junction id="9" type="dead_end" x="-28.54" y="939.87" incLanes="-S_P-00.1_0" intLanes="" shape="-25.52,946.74 -31.56,933.00 -25.52,946.74 -31.56,933.00"/>
     <junction id="90" type="dead_end" x="-99.79" y="-1259.51" incLanes="-S_New_Ramp_Start_6.1h_0" intLanes="" shape="-98.88,-1252.07 -100.70,-1266.95 -98.88,-1252.07 -100.70,-1266.95"/>
-    <junction id="91" type="priority" x="640.53" y="1346.07" incLanes="RWY21L.4_0 S_New_Ramp_Start_17.1h_0 S_New_Ramp_Start_18.1h_0 S_New_Ramp_Start_22.1h_0 S_New_Ramp_Start_19.1h_0 S_New_Ramp_Start_21.1h_0 RWY03R.3_0" intLanes=":91_0_0 :91_1_0 :91_47_0 :91_3_0 :91_4_0 :91_5_0 :91_6_0 :91_7_0 :91_8_0 :91_9_0 :91_10_0 :91_11_0 :91_12_0 :91_13_0 :91_14_0 :91_15_0 :91_16_0 :91_17_0 :91_18_0 :91_19_0 :91_20_0 :91_21_0 :91_22_0 :91_23_0 :91_24_0 :91_25_0 :91_26_0 :91_27_0 :91_28_0 :91_29_0 :91_30_0 :91_31_0 :91_32_0 :91_33_0 :91_34_0 :91_35_0 :91_36_0 :91_37_0 :91_38_0 :91_39_0 :91_40_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0" shape="652.53,1346.07 650.93,1352.07 646.53,1356.46 640.53,1358.07 634.53,1356.46 630.14,1352.07 628.53,1346.07 630.14,1340.07 634.53,1335.67 640.53,1334.07 646.53,1335.67 650.93,1340.07" customShape="1">
+    <junction id="91" type="priority" x="640.53" y="1346.07" incLanes="RWY21L.4_0 S_New_Ramp_Start_17.1h_0 S_New_Ramp_Start_18.1h_0 S_New_Ramp_Start_22.1h_0 S_New_Ramp_Start_19.1h_0 S_New_Ramp_Start_21.1h_0 RWY03R.3_0" intLanes=":91_0_0 :91_1_0 :91_2_0 :91_3_0 :91_4_0 :91_5_0 :91_6_0 :91_7_0 :91_8_0 :91_9_0 :91_10_0 :91_11_0 :91_12_0 :91_13_0 :91_14_0 :91_15_0 :91_16_0 :91_17_0 :91_18_0 :91_19_0 :91_20_0 :91_21_0 :91_22_0 :91_23_0 :91_24_0 :91_25_0 :91_26_0 :91_27_0 :91_28_0 :91_29_0 :91_30_0 :91_31_0 :91_32_0 :91_33_0 :91_34_0 :91_35_0 :91_36_0 :91_37_0 :91_38_0 :91_39_0 :91_40_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0" shape="652.53,1346.07 650.93,1352.07 646.53,1356.46 640.53,1358.07 634.53,1356.46 630.14,1352.07 628.53,1346.07 630.14,1340.07 634.53,1335.67 640.53,1334.07 646.53,1335.67 650.93,1340.07" customShape="1">
         <request index="0"  response="00000000000000000000000000000000000000000000000" foes="00000000100000100000000010000010000000010000000" cont="0"/>
         <request index="1"  response="10000000000000000000000000000000000000000000000" foes="11110110011111100001010110011010000001110000000" cont="0"/>
-        <request index="2"  response="11111100000000000000000100001000001100100000000" foes="11111101100000100001010110011010001101110000000" cont="1"/>
+        <request index="2"  response="11111100000000000000000000000000000000000000000" foes="11111101100000100001010010010010000001010000000" cont="0"/>
         <request index="3"  response="10000000000000000000000000000000000000000000000" foes="11010000011010011010100001111110011101110000000" cont="0"/>
         <request index="4"  response="10000000000000000000000000000000000000000000000" foes="11110000011110011110011110011010011001110000000" cont="0"/>
         <request index="5"  response="10000000000000000000000000000000000000000000000" foes="11000000011000011000000001100001101111110000000" cont="0"/>
         <request index="6"  response="10000000000000000000000000000000000000000000000" foes="10000000010000010000000001000001000000000000000" cont="0"/>
-        <request index="7"  response="10000000010000010000000101001001000000000111111" foes="10000000110000110000000111001011000000000111111" cont="0"/>
-        <request index="8"  response="01110110001110010000000001000001000000000111010" foes="01110110001111110001010111011011000000000111010" cont="0"/>
-        <request index="9"  response="01111100010000010000000001000001000000000111110" foes="01111101110000110001010011010011000000000111110" cont="0"/>
+        <request index="7"  response="10000000010000010000010001000001000000000111111" foes="10000000110000110000010011000011000000000111111" cont="0"/>
+        <request index="8"  response="01110110001110010000000001000001000000000111010" foes="01110110001111110001010111011011000000000111110" cont="0"/>
+        <request index="9"  response="01111100010000010000000101001001000000000111110" foes="01111101110000110001010111011011000000000111110" cont="0"/>
         <request index="10" response="01000000001000001000000000100000100000000100000" foes="01000000001000001000000000100000100000000100000" cont="0"/>
-        <request index="11" response="01010000001010001010100000100001000000000101000" foes="01010000001010001010100000111111010000000101000" cont="0"/>
-        <request index="12" response="01110000001110001110000001000001000000000111000" foes="01110000001110001110011111011011010000000111000" cont="0"/>
+        <request index="11" response="01010000001010001010110100100001000000000101000" foes="01010000001010001010110100111111010000000101100" cont="0"/>
+        <request index="12" response="01110000001110001110000001000001000000000111000" foes="01110000001110001110011111011011010000000111100" cont="0"/>
         <request index="13" response="00110000000110000110000001000000001100000011000" foes="00110000000110000110011111100000001100000011000" cont="0"/>
         <request index="14" response="01000000000000000000000000000000000000000100000" foes="01000000001000001000000000100000000010000100000" cont="0"/>
         <request index="15" response="11000000000000000000000000000000000000001100000" foes="11000000011000011000000001100000001101111100000" cont="0"/>
-        <request index="16" response="11000000010000010000000101000000001101110011111" foes="11000000111000111000000111100000001101110011111" cont="0"/>
+        <request index="16" response="11000000010000010000010001000000001101110011111" foes="11000000111000111000010011100000001101110011111" cont="0"/>
         <request index="17" response="00010000000010000010100000000000000100000001000" foes="00010000000010000010100000000000000100000001000" cont="0"/>
-        <request index="18" response="00110110000110010000000001000000001100100011010" foes="00110110000111111001010111100000001100100011010" cont="0"/>
-        <request index="19" response="00111100010000010000000001000000001101100011110" foes="00111101111000111001010011100000001101100011110" cont="0"/>
+        <request index="18" response="00110110000110010000000001000000001100100011010" foes="00110110000111111001010111100000001101100011110" cont="0"/>
+        <request index="19" response="00111100010000010000000101000000001101100011110" foes="00111101111000111001010111100000001101100011110" cont="0"/>
         <request index="20" response="01010000000000000000000000011011110000000101000" foes="01010000001010001010000000011011110110000101000" cont="0"/>
         <request index="21" response="11010000000000000000000000000001000000001101000" foes="11010000011010011010000000011011011001111101000" cont="0"/>
         <request index="22" response="11010000010000010000000000011010011001110010111" foes="11010000111010111010000000011010011001110010111" cont="0"/>
-        <request index="23" response="00100110000100010000000000001000011000100010010" foes="00100110000101111011000000001000011000100010010" cont="0"/>
+        <request index="23" response="00100110000100010000000000001000011000100010010" foes="00100110000101111011000000001000011101100010110" cont="0"/>
         <request index="24" response="00100000000100000100000000000000011000000010000" foes="00100000000100000100000000000000011000000010000" cont="0"/>
-        <request index="25" response="00101100010000010000000000011000011001100010110" foes="00101101111010111011000000011000011001100010110" cont="0"/>
+        <request index="25" response="00101100010000010000000000011000011001100010110" foes="00101101111010111011000000011000011101100010110" cont="0"/>
         <request index="26" response="00010000000000000000000000000000000000000001000" foes="00010000000010000010000000000100000100000001000" cont="0"/>
         <request index="27" response="00001100010000000000010100011000000001100000110" foes="00001101111110000000010100011000000001100000110" cont="0"/>
         <request index="28" response="00110000000000000000110111100000000000000011000" foes="00110000000110000000110111100100011100000011000" cont="0"/>
         <request index="29" response="00100000000000000000000000000000000000000010000" foes="00100000000100000000001000000000011000000010000" cont="0"/>
         <request index="30" response="01110000000000000000010111111011100000000111000" foes="01110000001110000000010111111011101110000111000" cont="0"/>
         <request index="31" response="11110000000000000000000001000001000000001111000" foes="11110000011110000000010111011011000001111111000" cont="0"/>
-        <request index="32" response="11110000010000000000010110011010000001110000111" foes="11110000111110000000010110011010000001110000111" cont="0"/>
+        <request index="32" response="11110000010000000000010110011010000001110000111" foes="11110000111110000000010110011010001001110000111" cont="0"/>
         <request index="33" response="00000110000000000000000100001000000000100000010" foes="00000110000000000000000100001000000000100000010" cont="0"/>
         <request index="34" response="00110100000000111011110011100000000000000011010" foes="00110100000000111011110011101100011100100011010" cont="0"/>
         <request index="35" response="00100100000000111111000000000000000000000010010" foes="00100100000000111111001100001000011000100010010" cont="0"/>
         <request index="36" response="01110100000000111001010011110011100000000111010" foes="01110100000000111001010011110011101110100111010" cont="0"/>
         <request index="37" response="11110100000000010000000001000001000000001111010" foes="11110100000000110001010011010011000001011111010" cont="0"/>
-        <request index="38" response="11110100000000100001010110010010000001010000101" foes="11110100000000100001010110011010000101010000101" cont="0"/>
+        <request index="38" response="11110100000000100001010010010010000001010000101" foes="11110100000000100001010010010010001001010000101" cont="0"/>
         <request index="39" response="00001000000000000001010000010000000001000000100" foes="00001000000000000001010000010000000001000000100" cont="0"/>
         <request index="40" response="00000100000000000000000000000000000000000000010" foes="00000100000001000000000100001000000000100000010" cont="0"/>
         <request index="41" response="00000000000000000000000000000000000000000000010" foes="00000010111111000001010100011000000001100000110" cont="0"/>
@@ -3735,44 +3679,44 @@
         <request index="45" response="00000000000000000000000000000000000000000111010" foes="00000000111000111000000011100011101111100111110" cont="0"/>
         <request index="46" response="00000000000000000000000000000000000000000000000" foes="00000000110000110000000011000011000000011111110" cont="0"/>
     </junction>
-    <junction id="92" type="priority" x="-430.01" y="-1381.93" incLanes="RWY21L.3_0 S_New_Ramp_Start_15.1h_0 S_New_Ramp_Start_14.1h_0 S_New_Ramp_Start_13.1h_0 S_New_Ramp_Start_6.1h_0 S_New_Ramp_Start_7.1h_0 S_New_Ramp_Start_8.1h_0 RWY03R.2_0" intLanes=":92_0_0 :92_62_0 :92_63_0 :92_64_0 :92_65_0 :92_66_0 :92_6_0 :92_7_0 :92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_15_0 :92_16_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_25_0 :92_26_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0" shape="-418.01,-1381.93 -419.61,-1375.93 -424.01,-1371.53 -430.01,-1369.93 -436.01,-1371.53 -440.40,-1375.93 -442.01,-1381.93 -440.40,-1387.93 -436.01,-1392.32 -430.01,-1393.93 -424.01,-1392.32 -419.61,-1387.93" customShape="1">
+    <junction id="92" type="priority" x="-430.01" y="-1381.93" incLanes="RWY21L.3_0 S_New_Ramp_Start_15.1h_0 S_New_Ramp_Start_14.1h_0 S_New_Ramp_Start_13.1h_0 S_New_Ramp_Start_6.1h_0 S_New_Ramp_Start_7.1h_0 S_New_Ramp_Start_8.1h_0 RWY03R.2_0" intLanes=":92_0_0 :92_1_0 :92_2_0 :92_3_0 :92_4_0 :92_5_0 :92_6_0 :92_7_0 :92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_14_0 :92_15_0 :92_16_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_23_0 :92_24_0 :92_25_0 :92_26_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_38_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0" shape="-418.01,-1381.93 -419.61,-1375.93 -424.01,-1371.53 -430.01,-1369.93 -436.01,-1371.53 -440.40,-1375.93 -442.01,-1381.93 -440.40,-1387.93 -436.01,-1392.32 -430.01,-1393.93 -424.01,-1392.32 -419.61,-1387.93" customShape="1">
         <request index="0"  response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000100000000100000000010000001000000000100000000100000000" cont="0"/>
-        <request index="1"  response="11111110000000000000000001000000100000001110000000000000000000" foes="11111111100000001100000001110000111000001111100000001100000000" cont="1"/>
-        <request index="2"  response="11111100000000000000000000000000000000001100000000000000000000" foes="11111100011111111100000001110000111000001111100000011100000000" cont="1"/>
-        <request index="3"  response="11101000000000001000000001100000000000000000000000000000000000" foes="11101000011101001011101101101111111000101111100001111100000000" cont="1"/>
-        <request index="4"  response="11111000000000001000000000000000000000000100000000000000000000" foes="11111000011111001011111011110000111000101111100001011100000000" cont="1"/>
-        <request index="5"  response="11100000000000001000000001100000110000000000000000000000000000" foes="11100000011100001011100001101110110111011111100011111100000000" cont="1"/>
-        <request index="6"  response="11000000000000000000000001100000110000001111000000000000000000" foes="11000000011000000011000001101100110110001111011111111100000000" cont="0"/>
+        <request index="1"  response="11111110000000000000000000000000000000000000000000000000000000" foes="11111111100000001100000000110000011000000001100000001100000000" cont="0"/>
+        <request index="2"  response="11111100000000000000000000000000000000000000000000000000000000" foes="11111100011111111100000001110000111000000011100000011100000000" cont="0"/>
+        <request index="3"  response="11101000000000000000000000000000000000000000000000000000000000" foes="11101000011101000011101100001111111000101111100001111100000000" cont="0"/>
+        <request index="4"  response="11111000000000000000000000000000000000000000000000000000000000" foes="11111000011111000011111011110000111000101011100001011100000000" cont="0"/>
+        <request index="5"  response="11100000000000000000000000000000000000000000000000000000000000" foes="11100000011100000011100000001110000111011111100011111100000000" cont="0"/>
+        <request index="6"  response="11000000000000000000000000000000000000000000000000000000000000" foes="11000000011000000011000000001100000110000000011111111100000000" cont="0"/>
         <request index="7"  response="10000000000000000000000000000000000000000000000000000000000000" foes="10000000010000000010000000001000000100000000010000000000000000" cont="0"/>
         <request index="8"  response="10000000000000000000000000000000000000000000000000000001111111" foes="10000000110000000110000000011000001100000000110000000001111111" cont="0"/>
-        <request index="9"  response="01111110000000000000000000000000000000000000100000000001111110" foes="01111111110000001110000000111000011100000001110000000001111110" cont="0"/>
-        <request index="10" response="01111100001111100000000000000000000000000000100000000001111100" foes="01111100001111111110000001111000111100000011110000000001111100" cont="0"/>
-        <request index="11" response="01101000001101000001101100000110000000000000100000000001101000" foes="01101000001101000001101100000111111100101111110000000001101000" cont="0"/>
-        <request index="12" response="01111000001111000001111000000000000000000000100000000001111000" foes="01111000001111000001111011111000111100101011110000000001111000" cont="0"/>
-        <request index="13" response="01100000001100000001100000000110000011000000100000000001100000" foes="01100000001100000001100000000110000011011111110000000001100000" cont="0"/>
+        <request index="9"  response="01111110000000000000000000000000000000000000100000000001111110" foes="01111111110000001110000000111000011100000011110000000001111110" cont="0"/>
+        <request index="10" response="01111100001111100000000000000000000000000000100000000001111100" foes="01111100001111111110000001111000111100000011110000000001111110" cont="0"/>
+        <request index="11" response="01101000001101001001101101100110000000000000100000000001101000" foes="01101000001101001001101101100111111100101111110000000001101000" cont="0"/>
+        <request index="12" response="01111000001111001001111000000000000000000000100000000001111000" foes="01111000001111001001111011111000111100101011110000000001111000" cont="0"/>
+        <request index="13" response="01100000001100001001100001100110000011000000100000000001100000" foes="01100000001100001001100001100110110011011111110000000001100000" cont="0"/>
         <request index="14" response="01000000001000000001000000000100000010000000001000000001000000" foes="01000000001000000001000000000100000010000000001000000001000000" cont="0"/>
         <request index="15" response="01000000000000000000000000000000000000000000000000000001000000" foes="01000000001000000001000000000100000010000000000100000001000000" cont="0"/>
         <request index="16" response="11000000000000000000000000000000000000000000000011111111000000" foes="11000000011000000011000000001100000110000000000011111111000000" cont="0"/>
         <request index="17" response="11000000000000000000000000000000000000000000000000000100111111" foes="11000000111000000111000000011100001110000000000011111100111111" cont="0"/>
         <request index="18" response="00111110000000000000000000000000000000000000000011111000111110" foes="00111111111000001111000000111100011110000000000011111001111110" cont="0"/>
-        <request index="19" response="00111100000111100000000000000000000000000000000011110000111100" foes="00111100000111111111000001111100111110000000000011110000111100" cont="0"/>
-        <request index="20" response="00101000000101000000101100000010000000000000000010100000101000" foes="00101000000101000000101100000011111110100000000010100000101000" cont="0"/>
+        <request index="19" response="00111100000111100000000000000000000000000000000011111000111100" foes="00111100000111111111000001111100111110000000000011111001111110" cont="0"/>
+        <request index="20" response="00101000000101001000101100100010000000000000000010100000101000" foes="00101000000101001000101100100011111110100000000010100000101000" cont="0"/>
         <request index="21" response="00111000000111000000111000000000000000000000000011100000111000" foes="00111000000111000000111011111100111110100000000011100000111000" cont="0"/>
         <request index="22" response="00100000000100000000100000000010000001000000000010000000100000" foes="00100000000100000000100000000010000001000000000010000000100000" cont="0"/>
         <request index="23" response="00011000000011000000011000000000000000001100000001100000011000" foes="00011000000011000000011011111110000000001100000001100000011000" cont="0"/>
         <request index="24" response="00100000000000000000000000000000000000000000000000000000100000" foes="00100000000100000000100000000010000000010000000010000000100000" cont="0"/>
         <request index="25" response="01100000000000000000000000000000000000001111111000000001100000" foes="01100000001100000001100000000110000000001111111110000001100000" cont="0"/>
         <request index="26" response="11100000000000000000000000000000000000001111110001111111100000" foes="11100000011100000011100000001110000000001111110001111111100000" cont="0"/>
-        <request index="27" response="11100000000000001000000001100000000000001111100011111100011111" foes="11100000111100001111100001111110000000001111100011111101111111" cont="0"/>
-        <request index="28" response="00011110000000000000000000000000000000001111000001111000011110" foes="00011111111100001111100000111110000000001111000001111000011110" cont="0"/>
+        <request index="27" response="11100000000000000000000000000000000000001111100011111100011111" foes="11100000111100000111100000011110000000001111100011111101111111" cont="0"/>
+        <request index="28" response="00011110000000000000000001000000000000001111000001111000011110" foes="00011111111100001111100001111110000000001111000001111000011110" cont="0"/>
         <request index="29" response="00011100000011100000000000000000000000001110000001110000011100" foes="00011100000011111111100001111110000000001110000001110000011100" cont="0"/>
         <request index="30" response="00001000000001000000001100000000000000000100000000100000001000" foes="00001000000001000000001100000000000000000100000000100000001000" cont="0"/>
         <request index="31" response="00101000000000000000000000000000111111100000000000000000101000" foes="00101000000101000000101000000000111111110100000010100000101000" cont="0"/>
         <request index="32" response="01101000000000000000000000000000111110101011111000000001101000" foes="01101000001101000001101000000000111110101011111110100001101000" cont="0"/>
         <request index="33" response="11101000000000000000000000000000111100101011110001011111101000" foes="11101000011101000011101000000000111100101011110001011111101000" cont="0"/>
-        <request index="34" response="11101000000000001000000000000000111000101011100001011100010111" foes="11101000111101001111101000000000111000101111100011111101111111" cont="0"/>
+        <request index="34" response="11101000000000000000000000000000111000101011100001011100010111" foes="11101000111101000111101000000000111000101111100011111101111111" cont="0"/>
         <request index="35" response="00010110000000000000000000000000110000101011000001011000010110" foes="00010111111101001111101000000000110000101011000001011000010110" cont="0"/>
-        <request index="36" response="00010100000010100000000000000000100000101010000001010000010100" foes="00010100000010111111101000000000100000101010000001010000010100" cont="0"/>
+        <request index="36" response="00010100000010100000000000000000100000101010000001010000010100" foes="00010100000010111111101000000000110000101010000001010000010100" cont="0"/>
         <request index="37" response="00010000000010000000010000000000000000101000000001000000010000" foes="00010000000010000000010000000000000000101000000001000000010000" cont="0"/>
         <request index="38" response="00001000000000000000000000000000000000000000000000000000001000" foes="00001000000001000000001000000001000000000100000000100000001000" cont="0"/>
         <request index="39" response="00011000000000000000000101111110000000000000000000000000011000" foes="00011000000011000000000101111111000000101100000001100000011000" cont="0"/>
@@ -3799,11 +3743,11 @@
         <request index="60" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000111000000111000000011100001110000000111111111001111110" cont="0"/>
         <request index="61" response="00000000000000000000000000000000000000000000000000000000000000" foes="00000000110000000110000000011000001100000000110000000111111110" cont="0"/>
     </junction>
-    <junction id="96" type="priority" x="651.64" y="1374.37" incLanes="RWY21L.5_0 RWY03R.4_0 -RW_03R_21L.1h_0" intLanes=":96_0_0 :96_1_0 :96_2_0 :96_6_0 :96_4_0 :96_5_0" shape="663.64,1374.37 662.03,1380.37 657.64,1384.76 651.64,1386.37 645.64,1384.76 641.25,1380.37 639.64,1374.37 641.25,1368.37 645.64,1363.98 651.64,1362.37 657.64,1363.98 662.03,1368.37" customShape="1">
+    <junction id="96" type="priority" x="651.64" y="1374.37" incLanes="RWY21L.5_0 RWY03R.4_0 -RW_03R_21L.1h_0" intLanes=":96_0_0 :96_1_0 :96_2_0 :96_3_0 :96_4_0 :96_5_0" shape="663.64,1374.37 662.03,1380.37 657.64,1384.76 651.64,1386.37 645.64,1384.76 641.25,1380.37 639.64,1374.37 641.25,1368.37 645.64,1363.98 651.64,1362.37 657.64,1363.98 662.03,1368.37" customShape="1">
         <request index="0" response="000000" foes="001000" cont="0"/>
         <request index="1" response="000000" foes="111000" cont="0"/>
         <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
+        <request index="3" response="000011" foes="100011" cont="0"/>
         <request index="4" response="000010" foes="000010" cont="0"/>
         <request index="5" response="001110" foes="001110" cont="0"/>
     </junction>
@@ -3926,30 +3870,30 @@
     <junction id="thr03R" type="dead_end" x="-468.65" y="-1480.41" incLanes="RWY21L.1_0" intLanes="" shape="-489.60,-1472.19 -447.70,-1488.63 -489.60,-1472.19 -447.70,-1488.63"/>
     <junction id="thr21L" type="dead_end" x="663.69" y="1405.09" incLanes="RWY03R.5_0" intLanes="" shape="684.64,1396.87 642.74,1413.31 684.64,1396.87 642.74,1413.31"/>
     <junction id="thr21R" type="dead_end" x="468.44" y="1481.65" incLanes="RWY03L.8_0" intLanes="" shape="489.39,1473.43 447.49,1489.87 489.39,1473.43 447.49,1489.87"/>
-    <junction id="x1" type="priority" x="107.44" y="562.11" incLanes="RWY21R.5_0 S_New_Ramp_Start_20.1h_0 RWY03L.4_0 S_New_Ramp_Start_20.2h_0" intLanes=":x1_0_0 :x1_1_0 :x1_12_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_13_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="119.44,562.11 117.83,568.11 113.44,572.51 107.44,574.11 101.44,572.51 97.04,568.11 95.44,562.11 97.04,556.11 101.44,551.72 107.44,550.11 113.44,551.72 117.83,556.11" customShape="1">
+    <junction id="x1" type="priority" x="107.44" y="562.11" incLanes="RWY21R.5_0 S_New_Ramp_Start_20.1h_0 RWY03L.4_0 S_New_Ramp_Start_20.2h_0" intLanes=":x1_0_0 :x1_1_0 :x1_2_0 :x1_3_0 :x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_8_0 :x1_9_0 :x1_10_0 :x1_11_0" shape="119.44,562.11 117.83,568.11 113.44,572.51 107.44,574.11 101.44,572.51 97.04,568.11 95.44,562.11 97.04,556.11 101.44,551.72 107.44,550.11 113.44,551.72 117.83,556.11" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
-    <junction id="x2" type="priority" x="-416.86" y="-773.37" incLanes="RWY21R.4_0 S_New_Ramp_Start_16.1h_0 RWY03L.3_0 S_New_Ramp_Start_16.2h_0" intLanes=":x2_0_0 :x2_1_0 :x2_12_0 :x2_3_0 :x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_13_0 :x2_9_0 :x2_10_0 :x2_11_0" shape="-404.86,-773.37 -406.47,-767.37 -410.86,-762.98 -416.86,-761.37 -422.86,-762.98 -427.26,-767.37 -428.86,-773.37 -427.26,-779.37 -422.86,-783.76 -416.86,-785.37 -410.86,-783.76 -406.47,-779.37" customShape="1">
+    <junction id="x2" type="priority" x="-416.86" y="-773.37" incLanes="RWY21R.4_0 S_New_Ramp_Start_16.1h_0 RWY03L.3_0 S_New_Ramp_Start_16.2h_0" intLanes=":x2_0_0 :x2_1_0 :x2_2_0 :x2_3_0 :x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_8_0 :x2_9_0 :x2_10_0 :x2_11_0" shape="-404.86,-773.37 -406.47,-767.37 -410.86,-762.98 -416.86,-761.37 -422.86,-762.98 -427.26,-767.37 -428.86,-773.37 -427.26,-779.37 -422.86,-783.76 -416.86,-785.37 -410.86,-783.76 -406.47,-779.37" customShape="1">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110011110000" cont="1"/>
+        <request index="2"  response="000011000000" foes="110011110000" cont="0"/>
         <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
         <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
         <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
         <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
         <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000011" foes="110000110011" cont="1"/>
+        <request index="8"  response="000000000011" foes="110000110011" cont="0"/>
         <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
@@ -3969,59 +3913,40 @@
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
 
-    <junction id=":102_46_0" type="internal" x="-447.17" y="-1427.25" incLanes=":102_2_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_20_0 :102_24_0 :102_25_0 :102_26_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_32_0 :102_34_0 :102_36_0 :102_37_0 :102_38_0 :102_41_0 :102_43_0 :102_44_0 :102_45_0"/>
-    <junction id=":102_47_0" type="internal" x="-447.17" y="-1427.25" incLanes=":102_3_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_20_0 :102_24_0 :102_25_0 :102_30_0 :102_31_0 :102_33_0 :102_34_0 :102_35_0 :102_36_0 :102_37_0 :102_38_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0"/>
-    <junction id=":102_48_0" type="internal" x="-447.10" y="-1427.23" incLanes=":102_4_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_15_0 :102_16_0 :102_17_0 :102_18_0 :102_19_0 :102_21_0 :102_22_0 :102_23_0 :102_24_0 :102_27_0 :102_28_0 :102_29_0 :102_30_0 :102_36_0 :102_37_0 :102_38_0 :102_43_0 :102_44_0 :102_45_0"/>
-    <junction id=":102_49_0" type="internal" x="-445.86" y="-1427.14" incLanes=":102_5_0 RWY03R.1_0" intLanes=":102_7_0 :102_8_0 :102_9_0 :102_10_0 :102_11_0 :102_12_0 :102_13_0 :102_14_0 :102_17_0 :102_18_0 :102_22_0 :102_23_0 :102_24_0 :102_28_0 :102_29_0 :102_30_0 :102_37_0 :102_38_0 :102_44_0 :102_45_0"/>
-    <junction id=":102_50_0" type="internal" x="-454.09" y="-1442.61" incLanes=":102_39_0 RWY21L.2_0" intLanes=":102_0_0 :102_1_0 :102_7_0 :102_8_0 :102_15_0 :102_16_0 :102_24_0 :102_25_0 :102_30_0 :102_31_0 :102_41_0 :102_42_0 :102_43_0 :102_44_0 :102_45_0"/>
-    <junction id=":106_6_0" type="internal" x="448.31" y="1435.28" incLanes=":106_3_0 RWY21R.7_0" intLanes=":106_0_0 :106_1_0 :106_5_0"/>
-    <junction id=":108_6_0" type="internal" x="-786.48" y="-1380.50" incLanes=":108_5_0 -RW_03R_21L.4h_0" intLanes=":108_1_0 :108_2_0 :108_3_0"/>
-    <junction id=":110_6_0" type="internal" x="-652.50" y="-1372.85" incLanes=":110_3_0 RWY21R.2_0" intLanes=":110_0_0 :110_1_0 :110_5_0"/>
-    <junction id=":116_6_0" type="internal" x="-281.51" y="55.43" incLanes=":116_3_0 -TW.4_0" intLanes=":116_0_0 :116_1_0 :116_5_0"/>
-    <junction id=":117_6_0" type="internal" x="-240.29" y="161.71" incLanes=":117_3_0 -TW.5_0" intLanes=":117_0_0 :117_1_0 :117_5_0"/>
-    <junction id=":118_6_0" type="internal" x="-150.12" y="390.28" incLanes=":118_3_0 -TW.6_0" intLanes=":118_0_0 :118_1_0 :118_5_0"/>
-    <junction id=":119_6_0" type="internal" x="-117.56" y="474.61" incLanes=":119_3_0 -TW.7_0" intLanes=":119_0_0 :119_1_0 :119_5_0"/>
-    <junction id=":120_13_0" type="internal" x="-77.07" y="571.87" incLanes=":120_2_0 TW.7_0" intLanes=":120_4_0 :120_5_0 :120_6_0 :120_7_0 :120_8_0 :120_11_0 :120_12_0"/>
-    <junction id=":120_14_0" type="internal" x="-83.65" y="560.50" incLanes=":120_9_0 -TW.8_0" intLanes=":120_0_0 :120_1_0 :120_4_0 :120_5_0 :120_11_0 :120_12_0"/>
-    <junction id=":121_6_0" type="internal" x="-48.98" y="648.15" incLanes=":121_3_0 -TW.9_0" intLanes=":121_0_0 :121_1_0 :121_5_0"/>
-    <junction id=":122_6_0" type="internal" x="-16.14" y="731.06" incLanes=":122_3_0 -TW.10_0" intLanes=":122_0_0 :122_1_0 :122_5_0"/>
-    <junction id=":123_6_0" type="internal" x="18.91" y="818.78" incLanes=":123_3_0 -TW.11_0" intLanes=":123_0_0 :123_1_0 :123_5_0"/>
-    <junction id=":124_6_0" type="internal" x="51.77" y="904.79" incLanes=":124_3_0 TW.1_0" intLanes=":124_0_0 :124_1_0 :124_5_0"/>
-    <junction id=":127_13_0" type="internal" x="-599.79" y="-736.32" incLanes=":127_2_0 :127_9_0 TW.2_0" intLanes=":127_14_0 :127_4_0 :127_5_0 :127_6_0 :127_7_0 :127_8_0 :127_9_0 :127_11_0 :127_12_0"/>
-    <junction id=":127_14_0" type="internal" x="-604.89" y="-748.43" incLanes=":127_9_0 -TW.12_0" intLanes=":127_0_0 :127_1_0 :127_2_0 :127_4_0 :127_5_0 :127_11_0 :127_12_0"/>
-    <junction id=":128_6_0" type="internal" x="-576.47" y="-675.48" incLanes=":128_3_0 -TW.13_0" intLanes=":128_0_0 :128_1_0 :128_5_0"/>
-    <junction id=":129_6_0" type="internal" x="-550.07" y="-607.44" incLanes=":129_3_0 -TW.14_0" intLanes=":129_0_0 :129_1_0 :129_5_0"/>
-    <junction id=":130_12_0" type="internal" x="-522.96" y="-538.47" incLanes=":130_4_0 -TW.15_0" intLanes=":130_0_0 :130_1_0 :130_2_0 :130_7_0 :130_8_0 :130_11_0"/>
-    <junction id=":130_13_0" type="internal" x="-523.20" y="-537.43" incLanes=":130_5_0 -TW.15_0" intLanes=":130_1_0 :130_2_0 :130_7_0 :130_8_0 :130_9_0 :130_10_0"/>
-    <junction id=":131_18_0" type="internal" x="-494.10" y="-463.95" incLanes=":131_5_0 -TW.16_0" intLanes=":131_0_0 :131_1_0 :131_2_0 :131_3_0 :131_9_0 :131_13_0 :131_14_0 :131_17_0"/>
-    <junction id=":131_19_0" type="internal" x="-494.71" y="-463.93" incLanes=":131_6_0 -TW.16_0" intLanes=":131_1_0 :131_2_0 :131_3_0 :131_9_0 :131_10_0 :131_13_0 :131_14_0 :131_15_0 :131_16_0"/>
-    <junction id=":131_20_0" type="internal" x="-495.11" y="-463.93" incLanes=":131_7_0 -TW.16_0" intLanes=":131_2_0 :131_3_0 :131_9_0 :131_10_0 :131_11_0 :131_12_0 :131_13_0 :131_14_0 :131_16_0"/>
-    <junction id=":132_18_0" type="internal" x="-466.58" y="-394.31" incLanes=":132_8_0 -TW.17_0" intLanes=":132_2_0 :132_3_0 :132_4_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_16_0 :132_17_0"/>
-    <junction id=":132_19_0" type="internal" x="-466.55" y="-393.75" incLanes=":132_9_0 -TW.17_0" intLanes=":132_0_0 :132_1_0 :132_4_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_16_0 :132_17_0"/>
-    <junction id=":132_20_0" type="internal" x="-466.69" y="-393.67" incLanes=":132_10_0 -TW.17_0" intLanes=":132_1_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_14_0 :132_15_0"/>
-    <junction id=":133_18_0" type="internal" x="-437.12" y="-318.32" incLanes=":133_8_0 -TW.18_0" intLanes=":133_2_0 :133_3_0 :133_4_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_16_0 :133_17_0"/>
-    <junction id=":133_19_0" type="internal" x="-437.26" y="-318.27" incLanes=":133_9_0 -TW.18_0" intLanes=":133_0_0 :133_1_0 :133_4_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_16_0 :133_17_0"/>
-    <junction id=":133_20_0" type="internal" x="-437.42" y="-318.29" incLanes=":133_10_0 -TW.18_0" intLanes=":133_1_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_14_0 :133_15_0"/>
-    <junction id=":134_18_0" type="internal" x="-407.65" y="-244.22" incLanes=":134_8_0 -TW.19_0" intLanes=":134_2_0 :134_3_0 :134_4_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_16_0 :134_17_0"/>
-    <junction id=":134_19_0" type="internal" x="-407.67" y="-244.19" incLanes=":134_9_0 -TW.19_0" intLanes=":134_0_0 :134_1_0 :134_4_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_16_0 :134_17_0"/>
-    <junction id=":134_20_0" type="internal" x="-407.80" y="-244.19" incLanes=":134_10_0 -TW.19_0" intLanes=":134_1_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_14_0 :134_15_0"/>
-    <junction id=":135_18_0" type="internal" x="-379.12" y="-170.39" incLanes=":135_5_0 -TW.20_0" intLanes=":135_0_0 :135_1_0 :135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_13_0 :135_14_0 :135_17_0"/>
-    <junction id=":135_19_0" type="internal" x="-379.19" y="-170.39" incLanes=":135_6_0 -TW.20_0" intLanes=":135_1_0 :135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_13_0 :135_14_0 :135_15_0 :135_16_0"/>
-    <junction id=":135_20_0" type="internal" x="-379.56" y="-170.35" incLanes=":135_7_0 -TW.20_0" intLanes=":135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_11_0 :135_12_0 :135_13_0 :135_16_0"/>
-    <junction id=":136_12_0" type="internal" x="-348.64" y="-93.41" incLanes=":136_4_0 TW.3_0" intLanes=":136_0_0 :136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_11_0"/>
-    <junction id=":136_13_0" type="internal" x="-348.87" y="-93.39" incLanes=":136_5_0 TW.3_0" intLanes=":136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_9_0 :136_10_0"/>
-    <junction id=":150_12_0" type="internal" x="-177.01" y="398.42" incLanes=":150_6_0 S_T-11.1_0" intLanes=":150_0_0 :150_8_0 :150_9_0 :150_10_0 :150_11_0"/>
-    <junction id=":91_47_0" type="internal" x="643.24" y="1351.46" incLanes=":91_2_0 RWY03R.3_0" intLanes=":91_7_0 :91_8_0 :91_9_0 :91_11_0 :91_12_0 :91_16_0 :91_18_0 :91_19_0 :91_22_0 :91_23_0 :91_25_0 :91_27_0 :91_32_0 :91_38_0 :91_39_0 :91_41_0 :91_42_0 :91_43_0 :91_44_0 :91_45_0 :91_46_0"/>
-    <junction id=":92_62_0" type="internal" x="-425.78" y="-1372.01" incLanes=":92_1_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_17_0 :92_18_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_44_0 :92_45_0 :92_53_0 :92_54_0 :92_55_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
-    <junction id=":92_63_0" type="internal" x="-425.76" y="-1371.98" incLanes=":92_2_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_17_0 :92_18_0 :92_19_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_44_0 :92_45_0 :92_46_0 :92_47_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_56_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
-    <junction id=":92_64_0" type="internal" x="-425.72" y="-1371.91" incLanes=":92_3_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_23_0 :92_27_0 :92_28_0 :92_29_0 :92_30_0 :92_31_0 :92_32_0 :92_33_0 :92_35_0 :92_36_0 :92_38_0 :92_39_0 :92_41_0 :92_42_0 :92_43_0 :92_45_0 :92_48_0 :92_50_0 :92_51_0 :92_52_0 :92_57_0 :92_59_0 :92_60_0 :92_61_0"/>
-    <junction id=":92_65_0" type="internal" x="-425.72" y="-1371.90" incLanes=":92_4_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_12_0 :92_17_0 :92_18_0 :92_19_0 :92_21_0 :92_23_0 :92_27_0 :92_28_0 :92_29_0 :92_34_0 :92_35_0 :92_36_0 :92_37_0 :92_39_0 :92_40_0 :92_41_0 :92_42_0 :92_43_0 :92_45_0 :92_48_0 :92_49_0 :92_50_0 :92_51_0 :92_52_0 :92_57_0 :92_58_0 :92_59_0 :92_60_0 :92_61_0"/>
-    <junction id=":92_66_0" type="internal" x="-425.66" y="-1371.78" incLanes=":92_5_0 RWY03R.2_0" intLanes=":92_8_0 :92_9_0 :92_10_0 :92_11_0 :92_12_0 :92_13_0 :92_17_0 :92_18_0 :92_19_0 :92_20_0 :92_21_0 :92_22_0 :92_24_0 :92_25_0 :92_26_0 :92_31_0 :92_32_0 :92_33_0 :92_41_0 :92_42_0 :92_43_0 :92_50_0 :92_51_0 :92_52_0 :92_59_0 :92_60_0 :92_61_0"/>
-    <junction id=":96_6_0" type="internal" x="648.66" y="1371.93" incLanes=":96_3_0 RWY21L.5_0" intLanes=":96_0_0 :96_1_0 :96_5_0"/>
-    <junction id=":x1_12_0" type="internal" x="110.70" y="568.70" incLanes=":x1_2_0 RWY03L.4_0" intLanes=":x1_4_0 :x1_5_0 :x1_6_0 :x1_7_0 :x1_10_0 :x1_11_0"/>
-    <junction id=":x1_13_0" type="internal" x="104.18" y="555.53" incLanes=":x1_8_0 RWY21R.5_0" intLanes=":x1_0_0 :x1_1_0 :x1_4_0 :x1_5_0 :x1_10_0 :x1_11_0"/>
-    <junction id=":x2_12_0" type="internal" x="-413.68" y="-767.68" incLanes=":x2_2_0 RWY03L.3_0" intLanes=":x2_4_0 :x2_5_0 :x2_6_0 :x2_7_0 :x2_10_0 :x2_11_0"/>
-    <junction id=":x2_13_0" type="internal" x="-420.04" y="-779.06" incLanes=":x2_8_0 RWY21R.4_0" intLanes=":x2_0_0 :x2_1_0 :x2_4_0 :x2_5_0 :x2_10_0 :x2_11_0"/>
+    <junction id=":108_6_0" type="internal" x="-782.62" y="-1382.26" incLanes=":108_5_0 -RW_03R_21L.4h_0" intLanes=":108_1_0 :108_2_0 :108_3_0"/>
+    <junction id=":116_6_0" type="internal" x="-282.79" y="59.83" incLanes=":116_3_0 -TW.4_0" intLanes=":116_0_0 :116_1_0 :116_5_0"/>
+    <junction id=":117_6_0" type="internal" x="-241.87" y="166.25" incLanes=":117_3_0 -TW.5_0" intLanes=":117_0_0 :117_1_0 :117_5_0"/>
+    <junction id=":118_6_0" type="internal" x="-151.79" y="394.98" incLanes=":118_3_0 -TW.6_0" intLanes=":118_0_0 :118_1_0 :118_5_0"/>
+    <junction id=":119_6_0" type="internal" x="-119.20" y="479.08" incLanes=":119_3_0 -TW.7_0" intLanes=":119_0_0 :119_1_0 :119_5_0"/>
+    <junction id=":120_13_0" type="internal" x="-76.51" y="574.26" incLanes=":120_2_0 TW.7_0" intLanes=":120_4_0 :120_5_0 :120_6_0 :120_7_0 :120_8_0 :120_11_0 :120_12_0"/>
+    <junction id=":120_14_0" type="internal" x="-85.43" y="565.00" incLanes=":120_9_0 -TW.8_0" intLanes=":120_0_0 :120_1_0 :120_4_0 :120_5_0 :120_11_0 :120_12_0"/>
+    <junction id=":121_6_0" type="internal" x="-50.63" y="652.60" incLanes=":121_3_0 -TW.9_0" intLanes=":121_0_0 :121_1_0 :121_5_0"/>
+    <junction id=":122_6_0" type="internal" x="-17.86" y="735.50" incLanes=":122_3_0 -TW.10_0" intLanes=":122_0_0 :122_1_0 :122_5_0"/>
+    <junction id=":123_6_0" type="internal" x="17.00" y="823.41" incLanes=":123_3_0 -TW.11_0" intLanes=":123_0_0 :123_1_0 :123_5_0"/>
+    <junction id=":124_6_0" type="internal" x="49.88" y="909.32" incLanes=":124_3_0 TW.1_0" intLanes=":124_0_0 :124_1_0 :124_5_0"/>
+    <junction id=":127_13_0" type="internal" x="-599.81" y="-736.55" incLanes=":127_2_0 :127_9_0 TW.2_0" intLanes=":127_14_0 :127_4_0 :127_5_0 :127_6_0 :127_7_0 :127_8_0 :127_9_0 :127_11_0 :127_12_0"/>
+    <junction id=":127_14_0" type="internal" x="-604.86" y="-748.16" incLanes=":127_9_0 -TW.12_0" intLanes=":127_0_0 :127_1_0 :127_2_0 :127_4_0 :127_5_0 :127_11_0 :127_12_0"/>
+    <junction id=":128_6_0" type="internal" x="-576.32" y="-674.81" incLanes=":128_3_0 -TW.13_0" intLanes=":128_0_0 :128_1_0 :128_5_0"/>
+    <junction id=":129_6_0" type="internal" x="-550.85" y="-602.61" incLanes=":129_3_0 -TW.14_0" intLanes=":129_0_0 :129_1_0 :129_5_0"/>
+    <junction id=":130_12_0" type="internal" x="-521.08" y="-530.23" incLanes=":130_4_0 -TW.15_0" intLanes=":130_0_0 :130_1_0 :130_2_0 :130_7_0 :130_8_0 :130_11_0"/>
+    <junction id=":130_13_0" type="internal" x="-523.19" y="-537.40" incLanes=":130_5_0 -TW.15_0" intLanes=":130_1_0 :130_2_0 :130_7_0 :130_8_0 :130_9_0 :130_10_0"/>
+    <junction id=":131_18_0" type="internal" x="-493.97" y="-463.52" incLanes=":131_5_0 -TW.16_0" intLanes=":131_0_0 :131_1_0 :131_2_0 :131_3_0 :131_9_0 :131_13_0 :131_14_0 :131_17_0"/>
+    <junction id=":131_19_0" type="internal" x="-496.76" y="-458.01" incLanes=":131_6_0 -TW.16_0" intLanes=":131_1_0 :131_2_0 :131_3_0 :131_9_0 :131_10_0 :131_13_0 :131_14_0 :131_15_0 :131_16_0"/>
+    <junction id=":131_20_0" type="internal" x="-495.00" y="-464.20" incLanes=":131_7_0 -TW.16_0" intLanes=":131_2_0 :131_3_0 :131_9_0 :131_10_0 :131_11_0 :131_12_0 :131_13_0 :131_14_0 :131_16_0"/>
+    <junction id=":132_18_0" type="internal" x="-466.05" y="-392.72" incLanes=":132_8_0 -TW.17_0" intLanes=":132_2_0 :132_3_0 :132_4_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_16_0 :132_17_0"/>
+    <junction id=":132_19_0" type="internal" x="-467.32" y="-386.02" incLanes=":132_9_0 -TW.17_0" intLanes=":132_0_0 :132_1_0 :132_4_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_16_0 :132_17_0"/>
+    <junction id=":132_20_0" type="internal" x="-469.42" y="-389.32" incLanes=":132_10_0 -TW.17_0" intLanes=":132_1_0 :132_5_0 :132_6_0 :132_12_0 :132_13_0 :132_14_0 :132_15_0"/>
+    <junction id=":133_18_0" type="internal" x="-436.81" y="-317.29" incLanes=":133_8_0 -TW.18_0" intLanes=":133_2_0 :133_3_0 :133_4_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_16_0 :133_17_0"/>
+    <junction id=":133_19_0" type="internal" x="-438.09" y="-310.72" incLanes=":133_9_0 -TW.18_0" intLanes=":133_0_0 :133_1_0 :133_4_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_16_0 :133_17_0"/>
+    <junction id=":133_20_0" type="internal" x="-437.94" y="-316.24" incLanes=":133_10_0 -TW.18_0" intLanes=":133_1_0 :133_5_0 :133_6_0 :133_12_0 :133_13_0 :133_14_0 :133_15_0"/>
+    <junction id=":134_18_0" type="internal" x="-407.33" y="-243.15" incLanes=":134_8_0 -TW.19_0" intLanes=":134_2_0 :134_3_0 :134_4_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_16_0 :134_17_0"/>
+    <junction id=":134_19_0" type="internal" x="-408.03" y="-234.62" incLanes=":134_9_0 -TW.19_0" intLanes=":134_0_0 :134_1_0 :134_4_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_16_0 :134_17_0"/>
+    <junction id=":134_20_0" type="internal" x="-408.37" y="-241.80" incLanes=":134_10_0 -TW.19_0" intLanes=":134_1_0 :134_5_0 :134_6_0 :134_12_0 :134_13_0 :134_14_0 :134_15_0"/>
+    <junction id=":135_18_0" type="internal" x="-378.89" y="-169.62" incLanes=":135_5_0 -TW.20_0" intLanes=":135_0_0 :135_1_0 :135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_13_0 :135_14_0 :135_17_0"/>
+    <junction id=":135_19_0" type="internal" x="-379.28" y="-162.30" incLanes=":135_6_0 -TW.20_0" intLanes=":135_1_0 :135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_13_0 :135_14_0 :135_15_0 :135_16_0"/>
+    <junction id=":135_20_0" type="internal" x="-379.96" y="-168.70" incLanes=":135_7_0 -TW.20_0" intLanes=":135_2_0 :135_3_0 :135_9_0 :135_10_0 :135_11_0 :135_12_0 :135_13_0 :135_16_0"/>
+    <junction id=":136_12_0" type="internal" x="-349.04" y="-84.14" incLanes=":136_4_0 TW.3_0" intLanes=":136_0_0 :136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_11_0"/>
+    <junction id=":136_13_0" type="internal" x="-348.91" y="-92.81" incLanes=":136_5_0 TW.3_0" intLanes=":136_1_0 :136_2_0 :136_7_0 :136_8_0 :136_9_0 :136_10_0"/>
 
     <connection from="-RA.1" to="TW.3" fromLane="0" toLane="0" via=":116_4_0" dir="r" state="m"/>
     <connection from="-RA.1" to="TW.4" fromLane="0" toLane="0" via=":116_5_0" dir="l" state="m"/>
@@ -4635,14 +4560,10 @@
 
     <connection from=":102_0" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":102_1" to="RWY21L.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":102_2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" via=":102_46_0" dir="L" state="m"/>
-    <connection from=":102_46" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_3" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" via=":102_47_0" dir="L" state="m"/>
-    <connection from=":102_47" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_4" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" via=":102_48_0" dir="L" state="m"/>
-    <connection from=":102_48" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":102_5" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" via=":102_49_0" dir="l" state="m"/>
-    <connection from=":102_49" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_2" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_3" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_4" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":102_5" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":102_6" to="RWY03R.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":102_7" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":102_8" to="RWY21L.1" fromLane="0" toLane="0" dir="L" state="M"/>
@@ -4676,8 +4597,7 @@
     <connection from=":102_36" to="-S_New_Ramp_Start_10.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":102_37" to="-S_New_Ramp_Start_9.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":102_38" to="RWY03R.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":102_39" to="RW_03R_21L.2" fromLane="0" toLane="0" via=":102_50_0" dir="l" state="m"/>
-    <connection from=":102_50" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":102_39" to="RW_03R_21L.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":102_40" to="RWY21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":102_41" to="-S_New_Ramp_Start_11.1" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":102_42" to="-S_New_Ramp_Start_12.1" fromLane="0" toLane="0" dir="R" state="M"/>
@@ -4695,8 +4615,7 @@
     <connection from=":106_0" to="-TS.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":106_1" to="RWY21R.6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":106_2" to="RWY03L.7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":106_3" to="-TS.2" fromLane="0" toLane="0" via=":106_6_0" dir="l" state="m"/>
-    <connection from=":106_6" to="-TS.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":106_3" to="-TS.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":106_4" to="RWY21R.6" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":106_5" to="RWY03L.7" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":107_0" to="RWY21R.2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -4711,8 +4630,7 @@
     <connection from=":110_0" to="-TS.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":110_1" to="RWY21R.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":110_2" to="RWY03L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":110_3" to="-TS.3" fromLane="0" toLane="0" via=":110_6_0" dir="l" state="m"/>
-    <connection from=":110_6" to="-TS.3" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":110_3" to="-TS.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":110_4" to="RWY21R.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":110_5" to="RWY03L.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":116_0" to="RA.1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -5024,8 +4942,7 @@
     <connection from=":150_3" to="-S_T-11.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":150_4" to="-S_T-12.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":150_5" to="-S_T-12A.1" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":150_6" to="-S_P-26.1" fromLane="0" toLane="0" via=":150_12_0" dir="l" state="m"/>
-    <connection from=":150_12" to="-S_P-26.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":150_6" to="-S_P-26.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":150_7" to="-RA.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":150_8" to="-RA.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":150_9" to="-RA.3" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -5075,8 +4992,7 @@
     <connection from=":156_1" to="-RA.9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_0" to="RWY21L.3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_1" to="-S_New_Ramp_Start_19.1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":91_2" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" via=":91_47_0" dir="L" state="m"/>
-    <connection from=":91_47" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":91_2" to="-S_New_Ramp_Start_21.1" fromLane="0" toLane="0" dir="L" state="M"/>
     <connection from=":91_3" to="-S_New_Ramp_Start_18.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_4" to="-S_New_Ramp_Start_22.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":91_5" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -5122,16 +5038,11 @@
     <connection from=":91_45" to="-S_New_Ramp_Start_17.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":91_46" to="RWY03R.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":92_0" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":92_1" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" via=":92_62_0" dir="l" state="m"/>
-    <connection from=":92_62" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_2" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" via=":92_63_0" dir="l" state="m"/>
-    <connection from=":92_63" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_3" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" via=":92_64_0" dir="l" state="m"/>
-    <connection from=":92_64" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_4" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" via=":92_65_0" dir="l" state="m"/>
-    <connection from=":92_65" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":92_5" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" via=":92_66_0" dir="l" state="m"/>
-    <connection from=":92_66" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_1" to="-S_New_Ramp_Start_8.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_2" to="-S_New_Ramp_Start_7.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_3" to="-S_New_Ramp_Start_13.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_4" to="-S_New_Ramp_Start_6.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":92_5" to="-S_New_Ramp_Start_14.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":92_6" to="-S_New_Ramp_Start_15.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":92_7" to="RWY03R.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":92_8" to="RWY21L.2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -5191,8 +5102,7 @@
     <connection from=":96_0" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":96_1" to="RWY21L.4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":96_2" to="RWY03R.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":96_3" to="RW_03R_21L.1" fromLane="0" toLane="0" via=":96_6_0" dir="l" state="m"/>
-    <connection from=":96_6" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":96_3" to="RW_03R_21L.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":96_4" to="RWY21L.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":96_5" to="RWY03R.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":hp1_0" to="RW_03R_21L.1h" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -5257,29 +5167,25 @@
     <connection from=":thr03L_5" to="RWY03L.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_0" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_1" to="RWY21R.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_2" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" via=":x1_12_0" dir="l" state="m"/>
-    <connection from=":x1_12" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_2" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_3" to="RWY03L.5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_4" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_5" to="RWY21R.4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_6" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_7" to="RWY03L.5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_8" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" via=":x1_13_0" dir="l" state="m"/>
-    <connection from=":x1_13" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x1_8" to="-S_New_Ramp_Start_20.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x1_9" to="RWY21R.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x1_10" to="-S_New_Ramp_Start_20.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_11" to="RWY03L.5" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x2_0" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x2_1" to="RWY21R.3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_2" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" via=":x2_12_0" dir="l" state="m"/>
-    <connection from=":x2_12" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_2" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x2_3" to="RWY03L.4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x2_4" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x2_5" to="RWY21R.3" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x2_6" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x2_7" to="RWY03L.4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x2_8" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" via=":x2_13_0" dir="l" state="m"/>
-    <connection from=":x2_13" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":x2_8" to="-S_New_Ramp_Start_16.2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":x2_9" to="RWY21R.3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":x2_10" to="-S_New_Ramp_Start_16.1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x2_11" to="RWY03L.4" fromLane="0" toLane="0" dir="l" state="M"/>

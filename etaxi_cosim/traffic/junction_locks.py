@@ -1,0 +1,116 @@
+"""Exclusive use of taxiway junctions by one aircraft (or one file of aircraft) at a time.
+
+SUMO's junction model treats vehicles as thin tubes along their lanes: it keeps crossing and
+merging links apart at their conflict points, but an aircraft's 34-36 m wingspan overlaps a
+crossing or a neighbouring branch long before that point, and an aircraft that turns off
+onto one branch is no longer seen by the one behind it taking the other. Ground control
+solves this by clearing one aircraft through an intersection at a time; so does this book.
+
+A *passage* is an aircraft's way through one junction: the junction's node, the junction
+(internal) lanes it drives, and the stretch of its path from ``pad`` before the junction to
+``pad`` after it. An aircraft must hold the node before its nose enters that stretch and
+keeps it until its tail has left it. Several aircraft may hold a node at once only if they
+take the same passage (one file, one after the other: SUMO keeps their gaps).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Passage:
+    """One junction on an aircraft's path.
+
+    Attributes
+    ----------
+    node : str
+        SUMO junction id.
+    lanes : tuple of str
+        The junction lanes driven through it (equal tuples: the same way through).
+    s_in_m, s_out_m : float
+        Path positions [m] where the junction lanes begin and end.
+    """
+
+    node: str
+    lanes: tuple[str, ...]
+    s_in_m: float
+    s_out_m: float
+
+
+def passages(lanes, lane_start_m, lane_length_m) -> list[Passage]:
+    """The junction passages of a lane sequence.
+
+    Parameters
+    ----------
+    lanes : sequence of str
+        SUMO lanes in driving order; junction lanes are named ``:<node>_<link>_<lane>``.
+    lane_start_m : sequence of float
+        Path position of the start of each lane [m].
+    lane_length_m : sequence of float
+        Length of each lane [m].
+    """
+    out: list[Passage] = []
+    run: list[int] = []
+    for k, lane in enumerate([*lanes, ""]):
+        if lane.startswith(":"):
+            run.append(k)
+            continue
+        if run:
+            node = lanes[run[0]][1:].rsplit("_", 2)[0]
+            s_in = float(lane_start_m[run[0]])
+            s_out = float(lane_start_m[run[-1]] + lane_length_m[run[-1]])
+            out.append(Passage(node, tuple(lanes[i] for i in run), s_in, s_out))
+            run = []
+    return out
+
+
+@dataclass
+class JunctionLocks:
+    """Who holds which junction, and by which passage."""
+
+    _held: dict[str, dict[str, tuple[str, ...]]] = field(default_factory=dict)
+    _by_holder: dict[str, set[str]] = field(default_factory=dict)
+
+    def may_enter(self, holder: str, node: str, lanes: tuple[str, ...]) -> bool:
+        """Whether ``holder`` may take ``node`` by ``lanes`` now (free, or one file)."""
+        others = {h: ln for h, ln in self._held.get(node, {}).items() if h != holder}
+        return all(ln == lanes for ln in others.values())
+
+    def take(self, holder: str, node: str, lanes: tuple[str, ...]) -> bool:
+        """Take ``node`` if :meth:`may_enter`; return whether ``holder`` now holds it."""
+        if not self.may_enter(holder, node, lanes):
+            return False
+        self._held.setdefault(node, {})[holder] = lanes
+        self._by_holder.setdefault(holder, set()).add(node)
+        return True
+
+    def force(self, holder: str, node: str, lanes: tuple[str, ...]) -> None:
+        """Record ``holder`` in ``node`` although another passage holds it (an aircraft
+        that could not stop in time; counted by the caller)."""
+        self._held.setdefault(node, {})[holder] = lanes
+        self._by_holder.setdefault(holder, set()).add(node)
+
+    def holds(self, holder: str, node: str) -> bool:
+        return holder in self._held.get(node, {})
+
+    def release(self, holder: str, node: str) -> None:
+        h = self._held.get(node)
+        if h is not None:
+            h.pop(holder, None)
+            if not h:
+                del self._held[node]
+        nodes = self._by_holder.get(holder)
+        if nodes is not None:
+            nodes.discard(node)
+
+    def release_all(self, holder: str) -> None:
+        for node in list(self._by_holder.pop(holder, ())):
+            self.release(holder, node)
+
+    def holders(self, node: str) -> dict[str, tuple[str, ...]]:
+        return dict(self._held.get(node, {}))
+
+    def conflicts(self) -> list[str]:
+        """Nodes held by different passages at once (must always be empty)."""
+        return [n for n, h in self._held.items() if len(set(h.values())) > 1]
