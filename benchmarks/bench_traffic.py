@@ -62,6 +62,12 @@ def main() -> None:
         f"({1e3 * step_time[0] / max(step_time[1], 1):.3f} ms per call)"
     )
     print(f"simulated {simulated:.0f} s -> {simulated / wall:.0f} simulated s per wall s")
+    print(
+        f"taxi time median {s['taxi_time_median_s']:.0f} s, p95 {s['taxi_time_p95_s']:.0f} s; "
+        f"holding-point delay mean {s['hold_delay_mean_s']:.0f} s; "
+        f"gate hold mean {s['gate_hold_mean_s']:.0f} s; "
+        f"proximity conflicts {s['proximity_conflicts']}"
+    )
     print(f"load average before/after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores, shared)")
 
 

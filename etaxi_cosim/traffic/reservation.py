@@ -91,6 +91,7 @@ class DirectionalReservation:
     _pending: list[_Request] = field(default_factory=list, init=False)
     _route_uses: dict[str, list[tuple[int, SegmentUse]]] = field(default_factory=dict, init=False)
     _dirty: bool = field(default=False, init=False)
+    _pending_segments: set[str] = field(default_factory=set, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -138,6 +139,7 @@ class DirectionalReservation:
             uses = [(i, u) for i, u in uses if span[0] <= i <= span[1]]
         uses = sorted([*uses, *extra], key=lambda iu: iu[0])
         self._route_uses[holder] = uses
+        self._pending_segments.update(u.segment for _, u in uses)
         self._pending.append(
             _Request(
                 holder,
@@ -212,6 +214,7 @@ class DirectionalReservation:
                         claimed.setdefault(u.segment, set()).add(u.direction)
                 still.append(r)
         self._pending = still
+        self._pending_segments = {u.segment for r in still for u in r.uses}
         return granted
 
     def passed(self, holder: str, route_index: int) -> None:
@@ -222,13 +225,11 @@ class DirectionalReservation:
         while uses and uses[0][0] < route_index:
             _, u = uses.pop(0)
             self._release(holder, u)
-            self._dirty = True
 
     def release_all(self, holder: str) -> None:
         """``holder`` left the network: release what it still holds."""
         for _, u in self._route_uses.pop(holder, []):
             self._release(holder, u)
-        self._dirty = True
 
     def _release(self, holder: str, u: SegmentUse) -> None:
         d = self._held.get(u.segment, {}).get(u.direction)
@@ -236,6 +237,9 @@ class DirectionalReservation:
             d[holder] -= 1
             if d[holder] <= 0:
                 del d[holder]
+                # only a waiting request on this segment can be granted because of it
+                if u.segment in self._pending_segments:
+                    self._dirty = True
 
     def holders(self, segment: str) -> dict[int, set[str]]:
         """Current holders of a segment by direction."""

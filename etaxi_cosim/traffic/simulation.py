@@ -14,8 +14,10 @@ Arrival
     SUMO at the exit, beyond the holding line -> **taxi-in** to the stand (crossings as
     above).
 
-Segments used in both directions are reserved per direction before a movement starts
-(:mod:`.reservation`); holding points are SUMO stops released by :mod:`.runway`. A movement
+Segments used in both directions are reserved per direction (:mod:`.reservation`): a
+departure before its pushback, an arrival on its way in, before the first of them; junctions
+are taken by one aircraft (or one file of aircraft on the same way through) at a time
+(:mod:`.junction_locks`); holding points are SUMO stops released by :mod:`.runway`. A movement
 that fails (no route, SUMO error, standstill past the watchdog) is reported, removed, and the
 day goes on; every completed movement is handed to ``on_trace`` as soon as it ends, so nothing
 simulated is lost when a later one fails. The run is deterministic for a schedule and seed.
@@ -140,7 +142,6 @@ class SimulationOptions:
     claim_after_s: float = 180.0
     reservation: str = "deferred"
     orient_rounds: int = 4
-    split_departures: bool = False
     orient_detour: float = 4.0
 
 
@@ -441,6 +442,7 @@ class _Day:
         # stand readiness changes only when a movement starts, ends or begins to wait
         self._stands_dirty = False
         self.jlocks = JunctionLocks()
+        self._triu: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.junction_forced = 0  # entries into a junction another passage held
 
     # -- helpers -------------------------------------------------------------------------
@@ -869,12 +871,6 @@ class _Day:
         itself, so it does not starve.
         """
         edges = move.edges
-        if move.m.kind == "departure" and self.opt.split_departures:
-            self._chunks(move, segs)
-            ch = move.chunks
-            if len(ch) > 2:
-                move.chunks = [ch[0], (ch[1][0], ch[-1][1], ch[1][2], ch[1][3])]
-            return
         first = next((i for i, e in enumerate(edges) if e in segs), None)
         whole = [(0, len(edges) - 1, -1, 0.0)]
         if first is None or move.m.kind == "departure" or first == 0:
@@ -1110,7 +1106,9 @@ class _Day:
 
     def check_proximity(self, t: float, ids: list[str], x: np.ndarray, y: np.ndarray) -> None:
         d = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
-        iu = np.triu_indices(len(ids), 1)
+        iu = self._triu.get(len(ids))
+        if iu is None:
+            iu = self._triu[len(ids)] = np.triu_indices(len(ids), 1)
         close = np.flatnonzero(d[iu] < self.opt.proximity_m)
         for k in close:
             a, b = ids[iu[0][k]], ids[iu[1][k]]

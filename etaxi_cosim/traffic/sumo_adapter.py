@@ -452,21 +452,25 @@ class Sumo:
         with _sumo_errors("vehicle states"):
             raw = self.ls.vehicle.getAllSubscriptionResults()
         c = self.ls.constants
+        road, pos, lane_pos, speed = c.VAR_ROAD_ID, c.VAR_POSITION, c.VAR_LANEPOSITION, c.VAR_SPEED
+        dist, angle, stop, index = c.VAR_DISTANCE, c.VAR_ANGLE, c.VAR_STOPSTATE, c.VAR_ROUTE_INDEX
+        rad = math.pi / 180.0
         out = {}
         for vid, r in raw.items():
-            if not r.get(c.VAR_ROAD_ID):
+            edge = r.get(road)
+            if not edge:
                 continue  # added but not yet inserted: no valid state
-            x, y = r[c.VAR_POSITION]
+            x, y = r[pos]
             out[vid] = VehicleState(
-                edge=r[c.VAR_ROAD_ID],
-                lane_pos_m=float(r[c.VAR_LANEPOSITION]),
-                speed_mps=float(r[c.VAR_SPEED]),
-                distance_m=float(r[c.VAR_DISTANCE]),
-                x_m=float(x),
-                y_m=float(y),
-                heading_rad=sumo_angle_to_heading_rad(float(r[c.VAR_ANGLE])),
-                stopped=bool(int(r[c.VAR_STOPSTATE]) & 1),
-                route_index=int(r[c.VAR_ROUTE_INDEX]),
+                edge,
+                float(r[lane_pos]),
+                float(r[speed]),
+                float(r[dist]),
+                float(x),
+                float(y),
+                (90.0 - float(r[angle])) * rad,  # sumo_angle_to_heading_rad
+                bool(int(r[stop]) & 1),
+                int(r[index]),
             )
         return out
 
