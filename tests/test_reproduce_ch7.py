@@ -15,9 +15,16 @@ def tables():
     return r7.compute()
 
 
-def test_run_writes_only_into_out_dir(tmp_path):
-    out = tmp_path / "ch7"
-    r7.run(out)
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro") / "ch7"
+    r7.run(out)  # with the taxi legs on the EDDF, EGLL and GCLP networks (real SUMO runs)
+    return out
+
+
+@pytest.mark.slow
+def test_run_writes_only_into_out_dir(written):
+    out = written
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(
         [
@@ -25,12 +32,34 @@ def test_run_writes_only_into_out_dir(tmp_path):
             "summary.json",
             "table_7_4.csv",
             "table_7_8.csv",
+            "table_7_8_networks.csv",
             "table_7_9.csv",
             "table_7_10.csv",
         ]
     )
     assert "Table 7.10" in (out / "ch7.md").read_text()
     assert len(json.loads((out / "summary.json").read_text())["table_7_9"]) == 6
+
+
+@pytest.mark.slow
+def test_network_taxi_legs_follow_the_thesis_trends(written):
+    import pandas as pd
+
+    t = pd.read_csv(written / "table_7_8_networks.csv")
+    assert len(t) == 8 and set(t["flight"]) == {"LH908", "X32259"}
+    assert {"EGLL", "GCLP", "EDDF"} <= {s.split()[0] for s in [*t["taxi_out"], *t["taxi_in"]]}
+    for flight, g in t.groupby("flight"):
+        conv = g[g["configuration"] == "conventional"].iloc[0]
+        ets = g[g["configuration"] != "conventional"]
+        # every ETS size burns less ground fuel than engine taxi on the same legs (7.5)
+        assert (ets["taxi_out_kg (network)"] < conv["taxi_out_kg (network)"]).all()
+        assert (ets["taxi_in_kg (network)"] < conv["taxi_in_kg (network)"]).all()
+        # the heavier the ETS, the more flight fuel and the worse the block balance (Table 7.8)
+        assert np.all(np.diff(ets["flight_kg (ours, fit)"].to_numpy()) > 0)
+        assert np.all(np.diff(ets["difference_pct (network)"].to_numpy()) > 0)
+    # the short flight gains from the ETS over the whole mission (thesis: -1.3 to -1.8 %)
+    lh = t[(t["flight"] == "LH908") & (t["configuration"] != "conventional")]
+    assert (lh["difference_pct (network)"] < 0).all()
 
 
 def test_fit_and_direct_openap_agree_on_both_flights(tables):

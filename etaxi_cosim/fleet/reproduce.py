@@ -16,6 +16,12 @@ What is the project's own and what is taken from the thesis
   engines; ETS: engines for the last 3 min of taxi-out and the first 3 min of taxi-in, APU
   otherwise). Ground NOx follows from those fuels with the ICAO idle EI (openap) and the APU EI
   of Table 4.5.
+- **Taxi phases on the networks: ours**, beside Table 7.8 (``table_7_8_networks``): the four
+  taxi legs (LH908 out of EDDF A16 to 18 and into EGLL 27R to Terminal 2; X32259 out of GCLP to
+  03L and into EDDF 25L to V166, ``fleets/routes/ch7_legs.toml``) taxied in SUMO on the shipped
+  networks and simulated by the day run's own tasks: the ETS on its optimal profile, the
+  conventional aircraft at engine idle thrust along its SUMO trace
+  (:mod:`etaxi_cosim.fleet.network_taxi`). No other traffic.
 - **Economics: ours** (``fleets/economics.toml``, Table 7.7 prices), both payload cases.
 - **ETS mass: ours**, Table 4.6 (540/600/690 kg for lambda_A = 0.8/1/1.3). Table 7.10 of the
   thesis used lambda_A x 600 kg (480/600/780 kg); its payload column is reproduced with that rule
@@ -335,11 +341,19 @@ def _md_table(df: pd.DataFrame) -> str:
     return "\n".join(out)
 
 
-def run(out_dir: Path) -> None:
-    """Write the section 7.5 reproduction into ``out_dir`` (tables, ch7.md, summary.json)."""
+def run(out_dir: Path, networks: bool = True) -> None:
+    """Write the section 7.5 reproduction into ``out_dir`` (tables, ch7.md, summary.json).
+
+    ``networks``: also taxi the four legs on the EDDF, EGLL and GCLP networks (SUMO, profile
+    and onboard runs, about 10 s).
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     tables = compute()
+    if networks:
+        from .network_taxi import network_table
+
+        tables["table_7_8_networks"] = network_table(FLIGHTS)
     for name, df in tables.items():
         df.to_csv(out_dir / f"{name}.csv", index=False, float_format="%.4g")
     prices = ec.load_prices()
@@ -375,6 +389,19 @@ def run(out_dir: Path) -> None:
         "",
         _md_table(tables["table_7_10"]),
         "",
+        *(
+            [
+                "## Table 7.8 with the taxi phases on the networks [kg]",
+                "",
+                "The taxi legs taxied in SUMO on the shipped networks (stands and runways in "
+                "`fleets/routes/ch7_legs.toml`), without other traffic; flight fuel from the fit.",
+                "",
+                _md_table(tables["table_7_8_networks"]),
+                "",
+            ]
+            if "table_7_8_networks" in tables
+            else []
+        ),
         "## Table 7.4: break-even flight length of the thermal methods [NM]",
         "",
         _md_table(tables["table_7_4"]),
@@ -397,7 +424,8 @@ def run(out_dir: Path) -> None:
     (out_dir / "ch7.md").write_text("\n".join(text), encoding="utf-8")
     summary = {name: json.loads(df.to_json(orient="records")) for name, df in tables.items()}
     summary["basis"] = {
-        "taxi": "thesis Table 7.8 taxi fuel; times recovered with ICAO idle fuel flow and Table 4.5",
+        "taxi": "thesis Table 7.8 taxi fuel; times recovered with ICAO idle fuel flow and Table 4.5"
+        + ("; table_7_8_networks: legs taxied on the networks" if networks else ""),
         "flight": "OpenAP generic mission fit fleets/flight_penalty/A320.toml",
         "prices": prices.path,
         "ets_mass": "Table 4.6: 300 + 300 lambda_A kg",
