@@ -48,7 +48,7 @@ def test_network_taxi_legs_follow_the_thesis_trends(written):
     t = pd.read_csv(written / "table_7_8_networks.csv")
     assert len(t) == 8 and set(t["flight"]) == {"LH908", "X32259"}
     assert {"EGLL", "GCLP", "EDDF"} <= {s.split()[0] for s in [*t["taxi_out"], *t["taxi_in"]]}
-    for flight, g in t.groupby("flight"):
+    for _, g in t.groupby("flight"):
         conv = g[g["configuration"] == "conventional"].iloc[0]
         ets = g[g["configuration"] != "conventional"]
         # every ETS size burns less ground fuel than engine taxi on the same legs (7.5)
