@@ -243,57 +243,33 @@ def run_traffic_round(
 # ---------------------------------------------------------------------------------------
 # per-movement tasks (top-level functions: they run in worker processes or on Dask)
 # ---------------------------------------------------------------------------------------
-#: largest change of direction of a path polyline within :data:`TURNAROUND_WINDOW_M` [deg] that
-#: is still a turn; beyond it the route turns back on itself (a turnaround)
-TURNAROUND_DEG = 150.0
-#: chord length over which a turnaround is looked for [m]
-TURNAROUND_WINDOW_M = 10.0
-
-
 def _check_no_turnaround(x, y, rev, source: str, s_m=None) -> None:
     """Refuse a polyline that turns back on itself while driven one way (a turnaround).
 
-    SUMO's routes may turn round at a lane's end (a U-turn within a few metres); no aircraft can
-    follow that on a taxiway (turn pads need radii of some 20 m), and smoothing would only hide
-    it behind a curve of a metre or two. Changes of direction at cusps (pushback ends) are
-    legitimate and not counted. A turnaround is a chain of short segments (SUMO's internal
-    junction lanes) whose directions reverse within :data:`TURNAROUND_WINDOW_M`; a single sharp
-    vertex between long segments (e.g. where the traffic hands a pushback over to the taxiway)
-    is left to the smoothing, like any corner.
+    The criterion is the traffic layer's (:func:`etaxi_cosim.traffic.turnaround.find_turnaround`),
+    whose planner avoids such routes; smoothing would only hide one behind a curve of a metre
+    or two.
 
     Raises
     ------
     InputError
         Naming the position along the SUMO path and the angle.
     """
-    dx, dy = np.diff(x), np.diff(y)
-    seg = np.hypot(dx, dy)
-    keep = seg > 1e-6
-    if keep.sum() < 2:
+    from .traffic.turnaround import find_turnaround
+
+    hit = find_turnaround(x, y, rev)
+    if hit is None:
         return
-    idx = np.flatnonzero(keep)
-    head = np.arctan2(dy[idx], dx[idx])
-    seg_rev = np.asarray(rev, dtype=bool)[idx]
-    chord = np.concatenate([[0.0], np.cumsum(seg)])
-    start = chord[idx]
-    turn = np.angle(np.exp(1j * np.diff(head)))
-    turn[seg_rev[1:] != seg_rev[:-1]] = 0.0  # cusps
-    cum = np.concatenate([[0.0], np.cumsum(turn)])  # direction of each segment from the first
-    for k in range(idx.size):
-        # segments starting within the window after segment k's start: a turnaround is a chain
-        # of short segments (SUMO's internal junction lanes) whose directions reverse
-        j = int(np.searchsorted(start, start[k] + TURNAROUND_WINDOW_M, side="right"))
-        window = np.abs(cum[k:j] - cum[k])
-        if window.size and window.max() > math.radians(TURNAROUND_DEG):
-            m = k + int(np.argmax(window))
-            within = float(start[m] - start[min(k + 1, m)])
-            at = float(start[m]) if s_m is None else float(np.asarray(s_m)[idx[m]])
-            raise InputError(
-                f"the SUMO route turns back by {math.degrees(window.max()):.0f} deg within "
-                f"{within:.0f} m at s = {at:.0f} m (a turnaround, which no aircraft can follow on "
-                "a taxiway; the traffic routing must avoid it)",
-                source=source,
-            )
+    vertex, angle, within = hit
+    at = float(np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])[vertex])
+    if s_m is not None:
+        at = float(np.asarray(s_m)[vertex])
+    raise InputError(
+        f"the SUMO route turns back by {angle:.0f} deg within {within:.0f} m at s = {at:.0f} m "
+        "(a turnaround, which no aircraft can follow on a taxiway; the traffic routing must "
+        "avoid it)",
+        source=source,
+    )
 
 
 def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
