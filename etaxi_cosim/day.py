@@ -527,17 +527,26 @@ class StageError(EtaxiError):
 # ---------------------------------------------------------------------------------------
 # feedback
 # ---------------------------------------------------------------------------------------
-def release_times(traces: Mapping) -> dict[str, float]:
+def release_times(traces: Mapping, *, relative: bool = False) -> dict[str, float]:
     """``"<movement key>|<holding point>|<k>"`` -> release time [s of day] of every hold.
 
     The release time is what the profiles respect as minimum passing time: the traffic's
-    clearance of the hold where the trace records it, else the actual release.
+    clearance of the hold where the trace records it, else the actual release. ``relative``:
+    measured from the movement's own start instead (what its profile sees: a later gate
+    release shifts every absolute time of a movement but none of its relative ones).
     """
     out: dict[str, float] = {}
     for key, tr in traces.items():
+        t0 = float(tr.start_s) if relative else 0.0
         for k, h in enumerate(tr.holding_points):
-            out[f"{key}|{h.name}|{k}"] = float(getattr(h, "clearance_s", h.release_s))
+            out[f"{key}|{h.name}|{k}"] = float(getattr(h, "clearance_s", h.release_s)) - t0
     return out
+
+
+def feedback_changes_s(previous: Mapping[str, float], current: Mapping[str, float]) -> np.ndarray:
+    """Absolute changes of the release times two rounds share [s]."""
+    common = sorted(set(previous) & set(current))
+    return np.array([abs(current[k] - previous[k]) for k in common], dtype=float)
 
 
 def feedback_residual_s(previous: Mapping[str, float], current: Mapping[str, float]) -> float:
@@ -690,6 +699,8 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
     imposed: dict = {}
     previous_release: dict[str, float] | None = None
+    previous_release_rel: dict[str, float] = {}
+    feedback_stats: dict[str, float] = {}
     residual = math.inf
     ets_results: dict[str, dict] = {}
     traces: dict = {}
@@ -742,16 +753,38 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         rounds_run = rnd + 1
 
         release = release_times(traces)
+        release_rel = release_times(traces, relative=True)
         if previous_release is not None:
             residual = feedback_residual_s(previous_release, release)
-            store.log.info("feedback round %d: residual %.2f s", rnd, residual)
+            changes = feedback_changes_s(previous_release, release)
+            changes_rel = feedback_changes_s(previous_release_rel, release_rel)
+            feedback_stats = {
+                "feedback_residual_p95_s": float(np.percentile(changes, 95))
+                if changes.size
+                else 0.0,
+                "feedback_residual_relative_s": float(changes_rel.max())
+                if changes_rel.size
+                else 0.0,
+                "feedback_residual_relative_p95_s": float(np.percentile(changes_rel, 95))
+                if changes_rel.size
+                else 0.0,
+            }
+            store.log.info(
+                "feedback round %d: residual %.2f s (p95 %.2f s; relative to each movement's "
+                "start: max %.2f s, p95 %.2f s)",
+                rnd,
+                residual,
+                feedback_stats["feedback_residual_p95_s"],
+                feedback_stats["feedback_residual_relative_s"],
+                feedback_stats["feedback_residual_relative_p95_s"],
+            )
             if residual < config.feedback_tol_s:
                 # the ETS results of the previous round were computed from release times within
                 # tolerance of these: the loop has converged (and their failures stand)
                 for f in ets_failures:
                     store.record_failure(f["stage"], f["flight"], f["reason"])
                 break
-        previous_release = release
+        previous_release, previous_release_rel = release, release_rel
 
         t0 = time.perf_counter()
         ets_traces = {k: tr for k, tr in traces.items() if tr.ets}
@@ -790,6 +823,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
 
     # -- report ----------------------------------------------------------------------------
     t0 = time.perf_counter()
+    counters["feedback"] = feedback_stats
     summary = _summary(
         config,
         movements,
@@ -911,6 +945,8 @@ def _summary(
         "feedback_rounds": rounds,
         "feedback_residual_s": None if not math.isfinite(residual) else residual,
         "feedback_converged": bool(math.isfinite(residual) and residual < config.feedback_tol_s),
+        # the spread of the changes: absolute (p95), and relative to each movement's start
+        **counters.get("feedback", {}),
         "overheat_events": fleet["overheat_events"],
         "max_coil_temp_c": fleet["max_coil_temp_c"],
         "inventory_files": {k: str(Path(v).relative_to(store.root)) for k, v in files.items()},

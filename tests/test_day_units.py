@@ -4,7 +4,14 @@ import math
 
 import pytest
 
-from etaxi_cosim.day import DayConfig, assign_ets, feedback_residual_s, taxi_mass_kg
+from etaxi_cosim.day import (
+    DayConfig,
+    assign_ets,
+    feedback_changes_s,
+    feedback_residual_s,
+    release_times,
+    taxi_mass_kg,
+)
 from etaxi_cosim.errors import InputError
 from etaxi_cosim.traffic.schedule import Movement
 
@@ -52,6 +59,21 @@ def test_feedback_residual():
     assert feedback_residual_s({"a": 10.0, "b": 20.0}, {"a": 11.5, "b": 19.0}) == 1.5
     assert feedback_residual_s({}, {}) == 0.0
     assert math.isinf(feedback_residual_s({"a": 1.0}, {"b": 1.0}))  # holds changed
+    assert sorted(feedback_changes_s({"a": 1.0, "b": 5.0}, {"a": 4.0, "c": 0.0})) == [3.0]
+
+
+def test_release_times_relative_to_the_movements_start():
+    from types import SimpleNamespace as NS
+
+    def trace(start, releases):
+        holds = [NS(name=f"h{k}", clearance_s=r, release_s=r + 1) for k, r in enumerate(releases)]
+        return NS(start_s=start, holding_points=holds)
+
+    a = {"X": trace(100.0, [400.0, 700.0])}
+    b = {"X": trace(1100.0, [1400.0, 1700.0])}  # a gate hold 1,000 s longer, same taxi
+    assert feedback_residual_s(release_times(a), release_times(b)) == 1000.0
+    rel_a, rel_b = release_times(a, relative=True), release_times(b, relative=True)
+    assert rel_a == rel_b == {"X|h0|0": 300.0, "X|h1|1": 600.0}
 
 
 def test_taxi_mass_between_oew_and_mtow_and_departures_heavier():

@@ -267,6 +267,7 @@ class DayResult:
     path_deviation_max_m: float
     sim_end_s: float
     wall_time_s: float
+    junction_forced: int = 0  # entries into a junction another way through held
 
     @property
     def completed(self) -> int:
@@ -298,6 +299,7 @@ class DayResult:
             "teleports": self.teleports,
             "collisions": len(self.collisions),
             "proximity_conflicts": len(self.proximity_conflicts),
+            "junction_forced_entries": self.junction_forced,
             "standstills": len(self.standstills),
             "taxi_time_median_s": stat(taxi, np.median),
             "taxi_time_p95_s": stat(taxi, lambda a: np.percentile(a, 95)),
@@ -781,6 +783,7 @@ class _Day:
             path_deviation_max_m=float(dev),
             sim_end_s=float(end),
             wall_time_s=_time.perf_counter() - wall0,
+            junction_forced=self.junction_forced,
         )
 
     def orient(self) -> None:
