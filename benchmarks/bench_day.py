@@ -58,7 +58,9 @@ def _print(label: str, s: dict) -> None:
     print(
         f"  movements {s['movements']} (ETS {s['ets_movements']}), completed {s['completed']}, "
         f"failed {len(s['failed'])}, feedback rounds {s['feedback_rounds']} "
-        f"(residual {s['feedback_residual_s']} s)"
+        f"(residual {s['feedback_residual_s']} s, p95 {s.get('feedback_residual_p95_s')} s; "
+        f"relative to each movement's start: max {s.get('feedback_residual_relative_s')} s, "
+        f"p95 {s.get('feedback_residual_relative_p95_s')} s)"
     )
     print(
         f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "
