@@ -168,17 +168,23 @@ class DirectionalReservation:
         return any(r.holder == holder for r in self._pending)
 
     def _others(self, seg: str, direction: int, holder: str) -> bool:
-        h = self._held.get(seg, {}).get(direction, {})
-        return any(k != holder for k in h)
+        h = self._held.get(seg)
+        if h is None:
+            return False
+        h = h.get(direction)
+        return bool(h) and (len(h) > 1 or holder not in h)
 
     def _blocked(self, u: SegmentUse, holder: str, claimed: dict[str, set[int]]) -> bool:
         """Whether ``u`` conflicts with what others hold or earlier requests claim.
 
         Direction 0 is exclusive: it conflicts with any other use of the segment.
         """
-        foes = (1, -1, 0) if u.direction == 0 else (-u.direction, 0)
-        c = claimed.get(u.segment, ())
-        return any(self._others(u.segment, d, holder) or d in c for d in foes)
+        seg = u.segment
+        c = claimed.get(seg, ())
+        for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
+            if d in c or self._others(seg, d, holder):
+                return True
+        return False
 
     def grant(self, time_s: float | None = None) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.

@@ -29,6 +29,7 @@ it wherever traffic and holding points let them (SUMO keeps the safe gaps and th
 
 from __future__ import annotations
 
+import functools
 import heapq
 import math
 import time as _time
@@ -390,8 +391,9 @@ class _Move:
     def key(self) -> str:
         return self.m.key
 
-    @property
+    @functools.cached_property
     def edges(self) -> list[str]:
+        # the legs are fixed once planned
         return [e for leg in self.legs for e in leg.edges]
 
     @property
