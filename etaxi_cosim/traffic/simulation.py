@@ -688,6 +688,12 @@ class _Day:
                 [x0 + a for a in leg.lane_s0],
                 [self.length(lane) for lane in leg.lanes],
             )
+            if leg.reverse:
+                # the pushback ends at a node through traffic passes: the aircraft holds it
+                # from the last metres of the push to the end of its disconnect stop
+                node = self.sumo.edge_nodes(leg.edges[-1])[1]
+                end = s + acc - leg.depart_pos_m
+                leg.passages.append(Passage(node, ("pushback", move.key), end, end))
             if leg.arrival_pos_m is not None:
                 leg.length_m -= self.length(leg.lanes[-1]) - leg.arrival_pos_m
             s += leg.length_m
