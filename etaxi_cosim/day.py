@@ -549,6 +549,11 @@ def feedback_changes_s(previous: Mapping[str, float], current: Mapping[str, floa
     return np.array([abs(current[k] - previous[k]) for k in common], dtype=float)
 
 
+def _percentile(a: np.ndarray, q: float) -> float:
+    """``q``-th percentile of ``a`` (0 for no values: nothing changed)."""
+    return float(np.percentile(a, q)) if a.size else 0.0
+
+
 def feedback_residual_s(previous: Mapping[str, float], current: Mapping[str, float]) -> float:
     """Largest change of a release time between two rounds [s] (inf if holds appear/vanish)."""
     if set(previous) != set(current):
@@ -759,15 +764,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             changes = feedback_changes_s(previous_release, release)
             changes_rel = feedback_changes_s(previous_release_rel, release_rel)
             feedback_stats = {
-                "feedback_residual_p95_s": float(np.percentile(changes, 95))
-                if changes.size
-                else 0.0,
-                "feedback_residual_relative_s": float(changes_rel.max())
-                if changes_rel.size
-                else 0.0,
-                "feedback_residual_relative_p95_s": float(np.percentile(changes_rel, 95))
-                if changes_rel.size
-                else 0.0,
+                "feedback_residual_p95_s": _percentile(changes, 95),
+                "feedback_residual_relative_s": _percentile(changes_rel, 100),
+                "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
             }
             store.log.info(
                 "feedback round %d: residual %.2f s (p95 %.2f s; relative to each movement's "
@@ -823,7 +822,6 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
 
     # -- report ----------------------------------------------------------------------------
     t0 = time.perf_counter()
-    counters["feedback"] = feedback_stats
     summary = _summary(
         config,
         movements,
@@ -835,6 +833,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         rounds_run,
         residual,
         clock,
+        feedback_stats,
     )
     if config.report:
         try:
@@ -907,7 +906,17 @@ def build_inventory(traces, by_key, ets_results, twin_results, store, config):
 
 
 def _summary(
-    config, movements, schedule, traffic, inventory, store, counters, rounds, residual, clock
+    config,
+    movements,
+    schedule,
+    traffic,
+    inventory,
+    store,
+    counters,
+    rounds,
+    residual,
+    clock,
+    feedback_stats,
 ):
     from .fleet.inventory import day_summary, to_frame, write_inventory
 
@@ -946,7 +955,7 @@ def _summary(
         "feedback_residual_s": None if not math.isfinite(residual) else residual,
         "feedback_converged": bool(math.isfinite(residual) and residual < config.feedback_tol_s),
         # the spread of the changes: absolute (p95), and relative to each movement's start
-        **counters.get("feedback", {}),
+        **feedback_stats,
         "overheat_events": fleet["overheat_events"],
         "max_coil_temp_c": fleet["max_coil_temp_c"],
         "inventory_files": {k: str(Path(v).relative_to(store.root)) for k, v in files.items()},

@@ -96,9 +96,13 @@ def _run(
     t0: float = 0,
     t1: float = 1e9,
 ):
-    args = [icao, schedule, str(n), str(t0), str(t1), str(tmp_path)]
-    cmd = [sys.executable, "-c", _RUN, *args]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    return _script_result(_RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path))
+
+
+def _script_result(script: str, *args: str, timeout_s: float = 900) -> dict:
+    """Run ``script`` in a fresh interpreter (its own libsumo) and return its RESULT line."""
+    cmd = [sys.executable, "-c", script, *args]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
     line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
     assert line is not None, proc.stderr[-3000:]
     return json.loads(line[len("RESULT") :])
@@ -213,15 +217,7 @@ _IMPOSE = textwrap.dedent(
 
 
 def test_imposed_motion_hook_slows_one_movement():
-    proc = subprocess.run(
-        [sys.executable, "-c", _IMPOSE, str(FLEETS_DIR / "schedules" / "EDDF-small.csv")],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
-    assert line is not None, proc.stderr[-3000:]
-    s = json.loads(line[len("RESULT") :])
+    s = _script_result(_IMPOSE, str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), timeout_s=600)
     assert s["same_len"]  # same path, only the speed changed
     assert s["slow_vmax"] <= 4.0 + 0.05  # SUMO follows the imposed speed where traffic allows
     assert s["slow_time"] > s["base_time"] + 60.0
@@ -295,15 +291,9 @@ def test_feedback_reproduces_own_motion_and_clearance_ignores_own_delay():
     """The day loop's fixed point: an ETS movement fed its own s(t) passes its holds when
     the imposed motion says; the minimum passing time (clearance) does not follow the
     aircraft's own lateness."""
-    proc = subprocess.run(
-        [sys.executable, "-c", _FEEDBACK, str(REPO_ROOT / "tests" / "data" / "day_small.csv")],
-        capture_output=True,
-        text=True,
-        timeout=600,
+    s = _script_result(
+        _FEEDBACK, str(REPO_ROOT / "tests" / "data" / "day_small.csv"), timeout_s=600
     )
-    line = next((x for x in proc.stdout.splitlines() if x.startswith("RESULT")), None)
-    assert line is not None, proc.stderr[-3000:]
-    s = json.loads(line[len("RESULT") :])
     assert s["n_fed"] >= 2 and s["n_holds"] >= 2
     # within 2 s: one SUMO step of insertion plus one of speed lag
     assert max(abs(e) for e in s["err"]) <= 2.0, s["err"]

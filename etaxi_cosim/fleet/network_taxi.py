@@ -131,12 +131,13 @@ def network_table(flights):
         if set(res) != {"departure", "arrival"}:
             raise InputError(f"flight {f.name} needs a departure and an arrival leg")
         out, inn = res["departure"], res["arrival"]
-        conv_total = None
-        for config in ("conventional", *VARIANTS):
+        conv_total = 0.0
+        for config in ("conventional", *VARIANTS):  # the conventional aircraft first
             mass = 0.0 if config == "conventional" else float(fp.ets_mass_kg(np.array([config]))[0])
             flight = float(fit.block_fuel_kg(f.flight_length_nm, FULL_PAYLOAD_AW_KG + mass))
             total = out[config]["fuel_kg"] + flight + inn[config]["fuel_kg"]
-            conv_total = total if conv_total is None else conv_total
+            if config == "conventional":
+                conv_total = total
             thesis = THESIS_7_8[f.name][config]
             rows.append(
                 {

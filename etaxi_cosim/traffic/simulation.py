@@ -385,7 +385,6 @@ class _Move:
     next_chunk: int = 0
     waiting_chunk: int | None = None
     junction_wait: str | None = None  # node it stops before until the junction is free
-    junction_capped: bool = False
 
     @property
     def key(self) -> str:
@@ -1031,14 +1030,13 @@ class _Day:
                 self.sumo.set_speed(veh, min(v, cap))
             elif cap < math.inf:
                 self.sumo.set_speed(veh, cap)
-            elif move.junction_wait is not None or move.junction_capped:
+            elif move.junction_wait is not None:
                 # the junction is free again: back to the leg's own speed
                 if leg.reverse:
                     back = TOW_SPEED_MPS if move.towing else PUSHBACK_SPEED_MPS
                 else:
                     back = -1.0
                 self.sumo.set_speed(veh, back)
-            move.junction_capped = cap < math.inf
             if cap == math.inf:
                 move.junction_wait = None
             # pushback leg: the disconnect stop
@@ -1088,10 +1086,7 @@ class _Day:
             h.arrival_s = t
             self.ctl.arrive(move.key, h.meta.id, h.meta.runway, h.purpose, t)
             return
-        dt = self.opt.step_length_s
-        v = st.speed_mps
-        reach_m = v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * dt + ADVANCE_MARGIN_M
-        if h.s_m - s > reach_m or st.stopped:
+        if h.s_m - s > self._reach_m(move, st.speed_mps, ADVANCE_MARGIN_M) or st.stopped:
             return
         if not self.ctl.clear_ahead(move.key, h.meta.runway, h.purpose, t):
             return
@@ -1131,6 +1126,12 @@ class _Day:
                 self._prox_pairs.add(pair)
                 self.proximity.append((t, pair[0], pair[1], float(d[iu][k])))
 
+    def _reach_m(self, move: _Move, v_mps: float, margin_m: float) -> float:
+        """How far ahead an aircraft at ``v_mps`` must decide to stop [m]: its braking
+        distance, two steps of travel (SUMO applies a command a step late) and a margin."""
+        v = v_mps
+        return v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * self.opt.step_length_s + margin_m
+
     def _stop_speed(self, move: _Move, gap_m: float) -> float:
         """Speed command that stops ``gap_m`` ahead (half the service deceleration and half
         the gap per step: SUMO applies a commanded speed a step late)."""
@@ -1168,9 +1169,7 @@ class _Day:
                 break
             self.jlocks.release(veh, p.node)
             leg.passed_j += 1
-        v = st.speed_mps
-        dt = self.opt.step_length_s
-        reach = v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * dt + JUNCTION_LOOKAHEAD_M
+        reach = self._reach_m(move, st.speed_mps, JUNCTION_LOOKAHEAD_M)
         for p in leg.passages[leg.passed_j :]:
             start = p.s_in_m - pad
             if s < start - reach:

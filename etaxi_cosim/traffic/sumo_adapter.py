@@ -454,7 +454,6 @@ class Sumo:
         c = self.ls.constants
         road, pos, lane_pos, speed = c.VAR_ROAD_ID, c.VAR_POSITION, c.VAR_LANEPOSITION, c.VAR_SPEED
         dist, angle, stop, index = c.VAR_DISTANCE, c.VAR_ANGLE, c.VAR_STOPSTATE, c.VAR_ROUTE_INDEX
-        rad = math.pi / 180.0
         out = {}
         for vid, r in raw.items():
             edge = r.get(road)
@@ -468,7 +467,7 @@ class Sumo:
                 float(r[dist]),
                 float(x),
                 float(y),
-                (90.0 - float(r[angle])) * rad,  # sumo_angle_to_heading_rad
+                sumo_angle_to_heading_rad(float(r[angle])),
                 bool(int(r[stop]) & 1),
                 int(r[index]),
             )
