@@ -94,6 +94,12 @@ class DayConfig:
         Convergence: largest change of a holding-point release time between rounds [s].
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
+    profile_step_m : float
+        Node spacing the profile is solved on [m], a multiple of :data:`PATH_STEP_M` (the
+        onboard simulation follows the finer path; the profile is carried onto it with ``b``
+        linear in s, :func:`etaxi_cosim.profile.result.resampled`). The default 10 m keeps each
+        profile's fuel within 0.5 % of the 5 m solve (``tests/test_day_units.py``) at about half
+        the solver time.
     warmup_s, cooldown_s : float
         Engine warm-up before take-off and cool-down after landing on ETS aircraft [s]
         (thesis 7.2.4 and Table 7.7: 3 min).
@@ -120,6 +126,7 @@ class DayConfig:
     min_time_method: str = "exact"
     backend: str = "fast"
     formulation: str = "sideslip"
+    profile_step_m: float = 10.0
     warmup_s: float = 180.0
     cooldown_s: float = 180.0
     prices: str | None = None
@@ -134,6 +141,13 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
+        every = self.profile_step_m / PATH_STEP_M
+        if not (every >= 1 and abs(every - round(every)) < 1e-9):
+            raise InputError(
+                f"must be a multiple of the path step {PATH_STEP_M:g} m, got "
+                f"{self.profile_step_m:g}",
+                field="profile_step_m",
+            )
 
     def movement_settings(self) -> dict:
         """The options every per-movement task sees (part of each result's input key)."""
@@ -143,6 +157,7 @@ class DayConfig:
             "min_time_method": self.min_time_method,
             "backend": self.backend,
             "formulation": self.formulation,
+            "profile_node_every": round(self.profile_step_m / PATH_STEP_M),
             "warmup_s": self.warmup_s,
             "cooldown_s": self.cooldown_s,
         }
@@ -385,12 +400,15 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     from .fleet.flight_penalty import load_ets_mass_kg
     from .onboard.inputs import Movement
     from .onboard.simulate import simulate
+    from .profile.result import resampled
     from .profile.solve import optimise
     from .profile.vehicle import load_vehicle
 
     s_mt, t_mt = trace.min_times()
     min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
     path = movement_path(trace, min_times=min_times)
+    # the profile is solved on a coarser grid of the same track, then carried onto the path
+    solve_path = path.thinned(int(settings.get("profile_node_every", 1)))
     # the optimiser flies the same mass as the onboard model: taxi mass + ETS (Table 4.6)
     ets_mass = load_ets_mass_kg(trace.ets)[1]
     veh = dataclasses.replace(
@@ -405,7 +423,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     backend_used = settings["backend"]
     try:
         try:
-            profile = optimise(path, veh, backend=backend_used, **options)
+            profile = optimise(solve_path, veh, backend=backend_used, **options)
         except SolverError as exc:
             # the fast path's Clarabel ended "AlmostSolved" (reduced accuracy, even with
             # iterative refinement; seen on a few SUMO paths): the cvxpy model of the same
@@ -413,7 +431,9 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
             if backend_used != "fast" or str(getattr(exc, "status", "")) != "inaccurate":
                 raise
             backend_used = "cvxpy"
-            profile = optimise(path, veh, backend=backend_used, **options)
+            profile = optimise(solve_path, veh, backend=backend_used, **options)
+        if solve_path is not path:
+            profile = resampled(profile, path)
     except EtaxiError as exc:
         raise StageError("profile", str(exc)) from exc
     phase = "out" if trace.kind == "departure" else "in"

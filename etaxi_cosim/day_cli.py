@@ -100,6 +100,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
         help="profile solver backend: fast (direct Clarabel) or cvxpy (reference model)",
     )
     parser.add_argument(
+        "--profile-step-m",
+        type=float,
+        default=10.0,
+        help="node spacing the profiles are solved on [m], a multiple of the 5 m path step "
+        "(the onboard simulation follows the 5 m path; default 10)",
+    )
+    parser.add_argument(
         "--warmup-s",
         type=float,
         default=180.0,
@@ -141,6 +148,7 @@ def run(args: argparse.Namespace) -> int:
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,
         backend=args.backend,
+        profile_step_m=args.profile_step_m,
         warmup_s=args.warmup_s,
         cooldown_s=args.cooldown_s,
         prices=args.prices,

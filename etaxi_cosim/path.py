@@ -296,6 +296,58 @@ class Path:
             source=self.source + " (forward equivalent)",
         )
 
+    def thinned(self, every: int) -> Path:
+        """A coarser discretisation of the same track: every ``every``-th node, and all that matter.
+
+        Kept besides every ``every``-th node: the first and last node, stops, minimum-time
+        nodes, named waypoints on nodes, and both nodes of every change of direction (cusp), so
+        that stops, minimum times and pushback legs are where they were. Geometry arrays are the
+        kept nodes' own values (the track is the same); the speed limit of a kept node is the
+        least over the dropped nodes of its two adjacent segments, so that a profile whose ``b``
+        is linear between kept nodes (eq. 5.41) also respects the limits of the dropped nodes.
+
+        Used to solve a profile on a coarser grid than the one the onboard simulation follows
+        (:func:`etaxi_cosim.profile.result.resampled`).
+        """
+        if every < 1:
+            raise InputError(f"every must be >= 1, got {every}", source=self.source)
+        n = self.n_nodes
+        if every == 1 or n <= 2:
+            return self
+        keep = np.zeros(n, dtype=bool)
+        keep[::every] = True
+        keep[[0, -1]] = True
+        keep |= self.stop_flags
+        for s, _ in self.min_times:
+            keep[self.node_index(s)] = True
+        for _, s in self.waypoints:
+            k = int(np.searchsorted(self.s_m, s))
+            if k < n and abs(self.s_m[k] - s) <= _NODE_TOL_M:
+                keep[k] = True
+        cusp = np.flatnonzero(self.reverse[:-1] != self.reverse[1:])
+        keep[cusp] = True
+        keep[cusp + 1] = True
+        idx = np.flatnonzero(keep)
+        # least limit of each kept node and the dropped nodes of its two adjacent segments
+        dropped = np.where(keep, np.inf, self.speed_limit_mps)
+        seg_min = np.minimum.reduceat(dropped, idx)  # dropped nodes after each kept node
+        lim = np.minimum(self.speed_limit_mps[idx], seg_min)
+        lim[1:] = np.minimum(lim[1:], seg_min[:-1])
+        return Path(
+            s_m=self.s_m[idx],
+            x_m=self.x_m[idx],
+            y_m=self.y_m[idx],
+            heading_rad=self.heading_rad[idx],
+            curvature_1pm=self.curvature_1pm[idx],
+            dcurvature_1pm2=self.dcurvature_1pm2[idx],
+            speed_limit_mps=lim,
+            reverse=self.reverse[idx],
+            stops=self.stops,
+            min_times=self.min_times,
+            waypoints=self.waypoints,
+            source=self.source,
+        )
+
     def with_min_times(self, min_times: Sequence[tuple[float, float]]) -> Path:
         """A copy with other minimum passing times ``(s_m, t_min_s)`` (e.g. from traffic)."""
         return _replace(self, min_times=tuple(min_times))

@@ -78,7 +78,10 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
     tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_LH164-D.parquet")
     tr = dataclasses.replace(tr, ets="ETS-1.0")
     mass = 63906.965603807745  # taxi_mass_kg of its schedule row (the status is that sensitive)
-    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
+    settings = DayConfig(
+        airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT, profile_step_m=5.0
+    ).movement_settings()
     s_mt, t_mt = tr.min_times()
     path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
     veh = dataclasses.replace(

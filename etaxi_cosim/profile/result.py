@@ -49,6 +49,7 @@ The speed is exact at the nodes and b = v^2 is linear in s between them (constan
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import asdict, dataclass, field
@@ -206,3 +207,56 @@ def _clean(x):
     if isinstance(x, np.generic):
         return _clean(x.item())
     return x
+
+
+def resampled(profile: Profile, path) -> Profile:
+    """``profile`` carried onto the nodes of a finer discretisation ``path`` of the same track.
+
+    A profile solved on a coarse grid (e.g. :meth:`etaxi_cosim.path.Path.thinned`) is exact
+    in the optimiser's own terms between its nodes: ``b = v^2`` is linear in s (constant
+    acceleration, eq. 5.41) and the controls are constant over each segment. Resampling keeps
+    exactly that: speeds from the interpolated ``b`` (signed by the finer path's direction),
+    arrival times from the segment time formula (5.41) counted back from the next coarse node,
+    torques of the segment each new node lies in, steering and forces interpolated; geometry,
+    reverse flags and speed limits are the finer path's own, and stop flags stay on their nodes.
+    Scalars (fuel, passing times, solver figures) are those of the solve.
+
+    Raises
+    ------
+    InputError
+        The two discretisations do not span the same length.
+    """
+    s_c = np.asarray(profile.s_m, dtype=float)
+    s_f = np.asarray(path.s_m, dtype=float)
+    if abs(s_c[-1] - s_f[-1]) > 1e-6 or abs(s_c[0] - s_f[0]) > 1e-6:
+        raise InputError(
+            f"cannot resample a profile of {s_c[-1]:.3f} m onto a path of {s_f[-1]:.3f} m",
+            source=path.source,
+        )
+    a = profile.arrays
+    speed_c = np.abs(a["v_mps"])
+    speed_f = np.sqrt(np.interp(s_f, s_c, speed_c**2))
+    nxt = np.clip(np.searchsorted(s_c, s_f, side="left"), 0, s_c.size - 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        back = 2.0 * (s_c[nxt] - s_f) / np.maximum(speed_f + speed_c[nxt], 1e-9)
+    t_f = a["t_s"][nxt] - back
+    seg = np.clip(np.searchsorted(s_c, s_f, side="right") - 1, 0, s_c.size - 1)
+    reverse = np.asarray(path.reverse, dtype=bool)
+    arrays = {
+        "s_m": s_f,
+        "t_s": t_f,
+        "v_mps": np.where(reverse, -speed_f, speed_f),
+        "torque_left_nm": a["torque_left_nm"][seg],
+        "torque_right_nm": a["torque_right_nm"][seg],
+        "x_m": path.x_m,
+        "y_m": path.y_m,
+        "curvature_1pm": path.curvature_1pm,
+        "stop": a["stop"][nxt] & (np.abs(s_c[nxt] - s_f) <= 1e-6),
+        "reverse": reverse,
+        "speed_limit_mps": path.speed_limit_mps,
+    }
+    for name in ("steer_rad", "course_rad", "yaw_rad", "nose_force_n", "main_force_n"):
+        arrays[name] = np.interp(s_f, s_c, a[name])
+    arrays["sideslip_rad"] = np.interp(s_f, s_c, a["sideslip_rad"])
+    note = f"solved on {s_c.size} nodes, resampled onto {s_f.size} (b linear in s, eq. 5.41)"
+    return dataclasses.replace(profile, arrays=arrays, notes=(*profile.notes, note))
