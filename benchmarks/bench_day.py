@@ -66,7 +66,13 @@ def _print(label: str, s: dict) -> None:
         f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "
         f"(this process and its workers; load average after {s.get('load_average_after', 0):.2f})"
     )
-    print(f"  movements computed {s.get('computed_movements')}, reused {s.get('reused_movements')}")
+    print(
+        f"  movements computed {s.get('computed_movements')}, reused {s.get('reused_movements')}"
+        f"; ETS results kept in the last feedback round (within tolerance) "
+        f"{s.get('feedback_kept_movements')}"
+    )
+    print("  stage wall times (tasks start while a traffic round runs: a stage's time is what it")
+    print("  added after the stage before it ended)")
     for stage, t in s["stage_wall_time_s"].items():
         print(f"    {stage:16s} {t:8.1f} s")
     print(
@@ -93,10 +99,17 @@ def main() -> None:
         help="seed of every day of the Dask comparison (the same day each time, in its own "
         "folder: equal work, so that the speed-up measures the parallelism, not the traffic)",
     )
+    ap.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="keep the day's output folder here (default: a temporary folder, removed after)",
+    )
     args = ap.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     with tempfile.TemporaryDirectory() as tmp:
-        s = _day(Path(tmp) / "day", args, workers=args.workers, seed=args.seed)
+        out = args.out or Path(tmp) / "day"
+        s = _day(out, args, workers=args.workers, seed=args.seed)
         _print(f"EDDF day, {args.workers} local worker processes", s)
         if args.dask:
             _dask_comparison(Path(tmp), args)
@@ -107,8 +120,7 @@ def _dask_comparison(tmp: Path, args) -> None:
 
     The clusters are started before the clock starts (a sweep keeps its cluster); every day is
     the same day (same seed, own folder), so both sides do equal work per day. The traffic
-    rounds run in child processes of the submitting process, the per-movement tasks on the
-    cluster's workers.
+    rounds and the per-movement tasks all run on the cluster's workers.
     """
     from concurrent.futures import ThreadPoolExecutor
 

@@ -7,13 +7,15 @@ options; :func:`run_day` composes the layers, each of which can also be run alon
    every movement its path, SUMO trace and holding-point release times;
 2. **profile** -- every ETS movement gets its optimal profile along its own path
    (:func:`etaxi_cosim.profile.solve.optimise`) with the holding-point release times as minimum
-   passing times (thesis 5.5, method 3b of 7.3), pushback legs mirrored;
+   passing times (thesis 5.5, method 3b of 7.3), pushback legs mirrored; it is solved on every
+   second node of the 5 m path (``profile_step_m``) and carried onto the 5 m path;
 3. **onboard** -- every ETS movement is simulated on its profile
    (:func:`etaxi_cosim.onboard.simulate.simulate`), engines warmed up before take-off and cooled
    down after landing, overheating handled by method 1;
 4. **feedback** -- the ETS movements' simulated motion s(t) goes back into SUMO and the day is
    re-run, until the release times move by less than ``feedback_tol_s`` or ``feedback_rounds``
-   rounds are done; the rounds and the residual are reported;
+   rounds are done; the rounds and the residual are reported. A movement whose minimum times
+   all moved by less than ``feedback_tol_s`` keeps its result of the round before;
 5. **twins** -- every movement is simulated conventionally on its final SUMO trace (engines at
    idle, tug pushback); an ETS movement's twin uses the same path and schedule slot, so every
    balance is a like-for-like difference;
@@ -24,6 +26,10 @@ Everything is written into the output folder the user names (see :mod:`etaxi_cos
 per-movement results as they finish, keyed by their inputs, so that an interrupted run restarted
 with the same arguments recomputes nothing already done. A movement that fails at any stage is
 recorded (flight, stage, reason) and the day goes on.
+
+The per-movement tasks of a round start while its SUMO run still goes on, as the traces of
+finished movements appear (the traffic runs in its own process, the tasks in the workers); the
+twins start with the last round allowed.
 """
 
 from __future__ import annotations
@@ -32,9 +38,11 @@ import dataclasses
 import json
 import math
 import multiprocessing
+import os
 import random
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
+from concurrent import futures as cf
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -229,22 +237,69 @@ def _traffic_round_worker(
     meta = load_metadata(airport)
 
     def keep(trace) -> None:
-        trace.to_parquet(traces_dir / f"{trace.key}.parquet")
+        # written whole, then renamed: the day run reads traces while the round still runs
+        part = traces_dir / f"{trace.key}.parquet.part"
+        trace.to_parquet(part)
+        os.replace(part, traces_dir / f"{trace.key}.parquet")
 
     options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz")
     result = simulate_day(meta, movements, options, imposed=imposed, on_trace=keep)
     return result.summary()
 
 
+def _traffic_round_task(airport: str, movements: list, seed: int, imposed: dict) -> dict:
+    """A traffic round on a cluster worker, in a scratch folder: its summary and files' bytes
+    (the worker need not share the submitting machine's file system)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="etaxi-traffic-") as tmp:
+        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp)
+        files = {
+            p.relative_to(tmp).as_posix(): p.read_bytes()
+            for p in sorted(Path(tmp).rglob("*"))
+            if p.is_file()
+        }
+    return {"summary": summary, "files": files}
+
+
 def run_traffic_round(
-    airport: str, movements: Sequence, seed: int, imposed: Mapping, folder: Path
+    airport: str,
+    movements: Sequence,
+    seed: int,
+    imposed: Mapping,
+    folder: Path,
+    *,
+    scheduler: str | None = None,
+    workers: int = 1,
 ) -> dict:
     """One day in SUMO in a fresh child process; traces land in ``folder/traces``.
 
     libsumo is a process-wide singleton, so each round gets its own process. Inside a daemonic
     process (a Dask or pool worker running a whole day of a sweep), which may not have children,
-    the round runs in that process instead: it runs one task at a time.
+    the round runs in that process instead: it runs one task at a time. With a Dask
+    ``scheduler`` the round runs as a task on the cluster (like the per-movement tasks), and its
+    files come back to ``folder`` when it is done.
     """
+    if scheduler:
+        outcome = next(
+            iter(
+                run_tasks(
+                    _traffic_round_task,
+                    [("traffic", (airport, list(movements), seed, dict(imposed)))],
+                    workers=workers,
+                    scheduler=scheduler,
+                )
+            )
+        )
+        if not outcome.ok:
+            raise EtaxiError(f"the traffic round failed on the cluster: {outcome.error}")
+        for rel, data in outcome.result["files"].items():
+            target = Path(folder) / rel
+            target.parent.mkdir(parents=True, exist_ok=True)
+            part = target.with_name(target.name + ".part")
+            part.write_bytes(data)
+            os.replace(part, target)
+        return outcome.result["summary"]
     if multiprocessing.current_process().daemon:
         return _traffic_round_worker(airport, list(movements), seed, dict(imposed), str(folder))
     ctx = multiprocessing.get_context("spawn")
@@ -641,45 +696,149 @@ def _progress(total: int, desc: str, enabled: bool):
     return tqdm(total=total, desc=desc, unit="mvt", disable=not enabled, leave=False)
 
 
-def _run_movement_stage(
+def _movement_task(stage: str, *args) -> dict:
+    """The per-movement task of ``stage``: the ETS run, or the conventional run (twin)."""
+    return (ets_movement_task if stage == "ets" else conventional_task)(*args)
+
+
+def _arriving_traces(traces_dir: Path, traffic: cf.Future | None, poll_s: float = 0.5):
+    """The traces of a traffic round as its child process writes them (longest first in each
+    batch); ends when ``traffic`` is done (all at once for a finished round, ``None``)."""
+    from .traffic.trace import read_trace
+
+    seen: set[str] = set()
+    while True:
+        finished = traffic is None or traffic.done()
+        batch = []
+        if traces_dir.is_dir():
+            for p in sorted(traces_dir.glob("*.parquet")):
+                if p.stem not in seen:
+                    seen.add(p.stem)
+                    batch.append(read_trace(p))
+        batch.sort(key=lambda tr: (-float(getattr(tr, "length_m", 0.0)), tr.key))
+        yield from batch
+        if finished:
+            return
+        time.sleep(poll_s)
+
+
+def _within_tolerance(previous: Mapping | None, current: Mapping, tol_s: float) -> bool:
+    """Whether an ETS result computed from trace digest ``previous`` stands for ``current``.
+
+    Same movement, aircraft, ETS, path geometry and holding points, and no minimum passing
+    time moved by more than ``tol_s`` -- the feedback loop's own convergence tolerance: a
+    result within it is what the converged loop would keep.
+    """
+    if previous is None or any(
+        previous[k] != current[k] for k in ("key", "type", "ets", "geometry")
+    ):
+        return False
+    a, b = previous["min_times"], current["min_times"]
+    return len(a) == len(b) and all(
+        sa == sb and abs(ta - tb) <= tol_s for (sa, ta), (sb, tb) in zip(a, b, strict=True)
+    )
+
+
+def _run_movements(
     store: RunStore,
-    stage: str,
-    fn: Callable,
-    items: Mapping[str, tuple],
-    keys: Mapping[str, str],
+    jobs: Iterable[tuple[str, str, tuple, str, dict | None]],
+    totals: Mapping[str, int],
     config: DayConfig,
     progress: bool,
     counters: dict,
-) -> dict[str, dict]:
-    """Run ``fn`` for every item not stored under its key; store results as they arrive."""
-    results: dict[str, dict] = {}
-    todo = {}
-    for item_id, args in items.items():
-        got = store.get(stage, item_id, keys[item_id])
-        if got is not None:
-            results[item_id] = got
-            counters["reused"].add(item_id)
-        else:
-            todo[item_id] = args
-    bar = _progress(len(todo), stage, progress)
-    # longest movements first, so that two workers do not wait on one long straggler at the end
-    order = sorted(todo, key=lambda k: (-float(getattr(todo[k][0], "length_m", 0.0)), k))
+) -> tuple[dict[str, dict[str, dict]], dict[str, float]]:
+    """Run the per-movement jobs not stored yet; store every result as it arrives.
+
+    ``jobs`` yields ``(stage, item_id, args, key, ready)`` and may block while a traffic round
+    still writes traces (:func:`_arriving_traces`): tasks start as their traces appear.
+    ``ready`` is a result that stands for this job (an ETS result within the feedback
+    tolerance): it is stored under ``key`` without computing. Returns the results by stage and
+    the time (``time.perf_counter``) the last task of each stage finished.
+    """
+    results: dict[str, dict[str, dict]] = {stage: {} for stage in totals}
+    keys: dict[tuple[str, str], str] = {}
+    finished: dict[str, float] = {}
+    bars = {stage: _progress(n, stage, progress) for stage, n in totals.items()}
+
+    def todo():  # runs in the executor's feeder thread; the consumer reads keys only after
+        for stage, item_id, args, key, ready in jobs:
+            if ready is None:
+                ready = store.get(stage, item_id, key)
+                if ready is not None:
+                    counters["reused"].add(item_id)
+            else:
+                store.put(stage, item_id, key, ready)
+                counters["within_tolerance"].add(item_id)
+            if ready is not None:
+                results[stage][item_id] = ready
+                bars[stage].update(1)
+                continue
+            keys[(stage, item_id)] = key
+            yield f"{stage}:{item_id}", (stage, *args)
+
     for outcome in run_tasks(
-        fn, [(k, todo[k]) for k in order], workers=config.workers, scheduler=config.scheduler
+        _movement_task, todo(), workers=config.workers, scheduler=config.scheduler
     ):
-        bar.update(1)
-        counters["computed"].add(outcome.task_id)  # attempted in this run (ok or failed)
-        store.log.info("%s %s: %s", stage, outcome.task_id, "done" if outcome.ok else "failed")
+        stage, item_id = outcome.task_id.split(":", 1)
+        bars[stage].update(1)
+        finished[stage] = time.perf_counter()
+        counters["computed"].add(item_id)  # attempted in this run (ok or failed)
+        store.log.info("%s %s: %s", stage, item_id, "done" if outcome.ok else "failed")
         if outcome.ok:
-            store.put(stage, outcome.task_id, keys[outcome.task_id], outcome.result)
-            results[outcome.task_id] = outcome.result
+            store.put(stage, item_id, keys[(stage, item_id)], outcome.result)
+            results[stage][item_id] = outcome.result
         else:
             err = outcome.error
             where = getattr(err, "stage", None) or stage
             reason = err.reason if err.stage else str(err)
-            store.record_failure(where, outcome.task_id, reason)
-    bar.close()
-    return results
+            store.record_failure(where, item_id, reason)
+    for bar in bars.values():
+        bar.close()
+    return results, finished
+
+
+def _ets_key(digest: Mapping, settings: Mapping, mass_kg: float) -> str:
+    return input_key({"trace": digest, "settings": settings, "mass": mass_kg})
+
+
+def _twin_key(trace, mass_kg: float) -> str:
+    return input_key({"twin": _twin_digest(trace), "mass": mass_kg})
+
+
+def _round_jobs(
+    arriving: Iterable,
+    settings: Mapping,
+    masses: Mapping[str, float],
+    previous_results: Mapping[str, dict],
+    previous_digest: Mapping[str, dict],
+    digest_out: dict[str, dict],
+    tol_s: float,
+    *,
+    twins: bool,
+):
+    """The per-movement jobs of one feedback round, as its traces arrive.
+
+    ETS movements get an ETS job; a movement whose previous result was computed from minimum
+    times within ``tol_s`` of its new ones keeps that result (``ready``: the feedback's
+    convergence tolerance, applied per movement). With ``twins`` every movement also gets its
+    conventional run. ``digest_out`` receives the trace digest each ETS result stands for.
+    """
+    for tr in arriving:
+        k = tr.key
+        if k not in masses:
+            continue
+        if tr.ets:
+            digest = _trace_digest(tr)
+            ready = None
+            if k in previous_results and _within_tolerance(previous_digest.get(k), digest, tol_s):
+                ready = previous_results[k]
+            # the new digest even where the result is kept: a resumed run, which finds the
+            # result stored under the new key, then decides the next round alike (a kept result
+            # may so stand for minimum times up to rounds x tol_s from its own)
+            digest_out[k] = digest
+            yield "ets", k, (tr, settings, masses[k]), _ets_key(digest, settings, masses[k]), ready
+        if twins:
+            yield "conventional", k, (tr, settings, masses[k]), _twin_key(tr, masses[k]), None
 
 
 def run_day(config: DayConfig, *, progress: bool = True) -> dict:
@@ -719,121 +878,156 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     movements = [m for m in movements if m.key in masses]
     clock.add("schedule", time.perf_counter() - t0)
     settings = config.movement_settings()
-    counters = {"reused": set(), "computed": set()}
+    counters = {"reused": set(), "computed": set(), "within_tolerance": set()}
 
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
+    # Each round's per-movement tasks start while its SUMO run still goes on, as the traces of
+    # finished movements appear: the ETS movements' profiles and simulations in every round,
+    # and in the last round allowed also every movement's conventional run (the twins).
     imposed: dict = {}
     previous_release: dict[str, float] | None = None
     previous_release_rel: dict[str, float] = {}
     feedback_stats: dict[str, float] = {}
     residual = math.inf
     ets_results: dict[str, dict] = {}
+    twin_results: dict[str, dict] | None = None
+    ets_digest: dict[str, dict] = {}  # the trace digest each ETS result was computed from
     traces: dict = {}
     rounds_run = 0
     traffic_summary: dict = {}
-    ets_failures: list[dict] = []
-    for rnd in range(config.feedback_rounds + 1):
-        t0 = time.perf_counter()
-        # each round's traffic, profiles and onboard runs replace the previous round's: so do
-        # their failures (a movement stuck in round 0 may complete in round 1, and vice versa)
-        store.clear_failures(keep_stages=("schedule",))
-        folder = store.path("traffic", f"round_{rnd}")
-        round_key = input_key(
-            {
-                "airport": config.airport,
-                "seed": config.seed,
-                "movements": [dataclasses.asdict(m) for m in movements],
-                "imposed": {
-                    k: [np.round(v.s_m, 2).tolist(), np.round(v.v_mps, 3).tolist()]
-                    for k, v in sorted(imposed.items())
-                },
-            }
-        )
-        done_file = folder / "summary.json"
-        cached = None
-        if done_file.is_file():
-            try:
-                cached = json.loads(done_file.read_text())
-            except json.JSONDecodeError:
-                cached = None
-        if cached is not None and cached.get("key") == round_key:
-            traffic_summary = cached["summary"]
-            store.log.info("traffic round %d reused", rnd)
-        else:
-            if folder.exists():
-                for p in (folder / "traces").glob("*.parquet"):
-                    p.unlink()
-            if progress:
-                print(f"traffic round {rnd}: {len(movements)} movements in SUMO ...", flush=True)
-            traffic_summary = run_traffic_round(
-                config.airport, movements, config.seed, imposed, folder
+    with cf.ThreadPoolExecutor(1) as traffic_thread:
+        for rnd in range(config.feedback_rounds + 1):
+            t0 = time.perf_counter()
+            # each round's traffic, profiles and onboard runs replace the previous round's: so
+            # do their failures (a movement stuck in round 0 may complete in round 1, and back)
+            store.clear_failures(keep_stages=("schedule",))
+            folder = store.path("traffic", f"round_{rnd}")
+            round_key = input_key(
+                {
+                    "airport": config.airport,
+                    "seed": config.seed,
+                    "movements": [dataclasses.asdict(m) for m in movements],
+                    "imposed": {
+                        k: [np.round(v.s_m, 2).tolist(), np.round(v.v_mps, 3).tolist()]
+                        for k, v in sorted(imposed.items())
+                    },
+                }
             )
-            atomic_write_text(
-                done_file, json.dumps({"key": round_key, "summary": traffic_summary}, indent=1)
+            done_file = folder / "summary.json"
+            cached = None
+            if done_file.is_file():
+                try:
+                    cached = json.loads(done_file.read_text())
+                except json.JSONDecodeError:
+                    cached = None
+            traffic: cf.Future | None = None
+            traffic_done = [t0]
+            if cached is not None and cached.get("key") == round_key:
+                traffic_summary = cached["summary"]
+                store.log.info("traffic round %d reused", rnd)
+            else:
+                if folder.exists():
+                    for p in (folder / "traces").glob("*.parquet"):
+                        p.unlink()
+                if progress:
+                    print(
+                        f"traffic round {rnd}: {len(movements)} movements in SUMO ...", flush=True
+                    )
+                traffic = traffic_thread.submit(
+                    run_traffic_round,
+                    config.airport,
+                    movements,
+                    config.seed,
+                    imposed,
+                    folder,
+                    scheduler=config.scheduler,
+                    workers=config.workers,
+                )
+                traffic.add_done_callback(
+                    lambda _f, done=traffic_done: done.append(time.perf_counter())
+                )
+            last_round = rnd == config.feedback_rounds
+            counters["within_tolerance"] = set()
+            previous_results, previous_digest = ets_results, dict(ets_digest)
+            jobs = _round_jobs(
+                _arriving_traces(folder / "traces", traffic),
+                settings,
+                masses,
+                previous_results,
+                previous_digest,
+                ets_digest,
+                config.feedback_tol_s,
+                twins=last_round,
             )
-        traces = read_traces(folder / "traces")
-        for f in traffic_summary.get("failed", []):
-            store.record_failure("traffic", f.get("key") or f["flight"], f["reason"])
-        clock.add("traffic", time.perf_counter() - t0)
-        rounds_run = rnd + 1
+            n_ets = sum(1 for m in movements if m.ets)
+            totals = (
+                {"ets": n_ets, "conventional": len(movements)} if last_round else {"ets": n_ets}
+            )
+            results, finished = _run_movements(store, jobs, totals, config, progress, counters)
+            if traffic is not None:
+                traffic_summary = traffic.result()
+                atomic_write_text(
+                    done_file, json.dumps({"key": round_key, "summary": traffic_summary}, indent=1)
+                )
+            traces = read_traces(folder / "traces")
+            for f in traffic_summary.get("failed", []):
+                store.record_failure("traffic", f.get("key") or f["flight"], f["reason"])
+            t_traffic = traffic_done[-1]
+            clock.add("traffic", t_traffic - t0)
+            t_ets = max(finished.get("ets", t_traffic), t_traffic)
+            clock.add("profile_onboard", t_ets - t_traffic)
+            ets_results = results["ets"]
+            if last_round:
+                twin_results = results["conventional"]
+                clock.add("twins", max(finished.get("conventional", t_ets), t_ets) - t_ets)
+            rounds_run = rnd + 1
 
-        release = release_times(traces)
-        release_rel = release_times(traces, relative=True)
-        if previous_release is not None:
-            residual = feedback_residual_s(previous_release, release)
-            changes = feedback_changes_s(previous_release, release)
-            changes_rel = feedback_changes_s(previous_release_rel, release_rel)
-            feedback_stats = {
-                "feedback_residual_p95_s": _percentile(changes, 95),
-                "feedback_residual_relative_s": _percentile(changes_rel, 100),
-                "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
-            }
-            store.log.info(
-                "feedback round %d: residual %.2f s (p95 %.2f s; relative to each movement's "
-                "start: max %.2f s, p95 %.2f s)",
-                rnd,
-                residual,
-                feedback_stats["feedback_residual_p95_s"],
-                feedback_stats["feedback_residual_relative_s"],
-                feedback_stats["feedback_residual_relative_p95_s"],
-            )
-            if residual < config.feedback_tol_s:
-                # the ETS results of the previous round were computed from release times within
-                # tolerance of these: the loop has converged (and their failures stand)
-                for f in ets_failures:
-                    store.record_failure(f["stage"], f["flight"], f["reason"])
+            release = release_times(traces)
+            release_rel = release_times(traces, relative=True)
+            if previous_release is not None:
+                residual = feedback_residual_s(previous_release, release)
+                changes = feedback_changes_s(previous_release, release)
+                changes_rel = feedback_changes_s(previous_release_rel, release_rel)
+                feedback_stats = {
+                    "feedback_residual_p95_s": _percentile(changes, 95),
+                    "feedback_residual_relative_s": _percentile(changes_rel, 100),
+                    "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
+                }
+                store.log.info(
+                    "feedback round %d: residual %.2f s (p95 %.2f s; relative to each "
+                    "movement's start: max %.2f s, p95 %.2f s)",
+                    rnd,
+                    residual,
+                    feedback_stats["feedback_residual_p95_s"],
+                    feedback_stats["feedback_residual_relative_s"],
+                    feedback_stats["feedback_residual_relative_p95_s"],
+                )
+                if residual < config.feedback_tol_s:
+                    break  # converged: this round's traces and ETS results stand
+            previous_release, previous_release_rel = release, release_rel
+            if last_round:
                 break
-        previous_release, previous_release_rel = release, release_rel
+            imposed = {}
+            for k, rec in ets_results.items():
+                try:
+                    imposed[k] = imposed_motion(rec)
+                except EtaxiError as exc:
+                    store.log.warning("no feedback motion for %s: %s", k, exc)
 
+    # -- conventional runs and twins on the final traces (unless run with the last round) --
+    if twin_results is None:
         t0 = time.perf_counter()
-        ets_traces = {k: tr for k, tr in traces.items() if tr.ets}
-        items = {k: (tr, settings, masses[k]) for k, tr in ets_traces.items()}
-        keys = {
-            k: input_key({"trace": _trace_digest(tr), "settings": settings, "mass": masses[k]})
-            for k, tr in ets_traces.items()
-        }
-        ets_results = _run_movement_stage(
-            store, "ets", ets_movement_task, items, keys, config, progress, counters
+        jobs = (
+            ("conventional", k, (tr, settings, masses[k]), _twin_key(tr, masses[k]), None)
+            for k, tr in sorted(
+                traces.items(), key=lambda kv: (-float(getattr(kv[1], "length_m", 0.0)), kv[0])
+            )
         )
-        ets_failures = [f for f in store.failures() if f["stage"] not in ("schedule", "traffic")]
-        clock.add("profile_onboard", time.perf_counter() - t0)
-        if rnd == config.feedback_rounds:
-            break
-        imposed = {}
-        for k, rec in ets_results.items():
-            try:
-                imposed[k] = imposed_motion(rec)
-            except EtaxiError as exc:
-                store.log.warning("no feedback motion for %s: %s", k, exc)
-
-    # -- conventional runs and twins on the final traces -----------------------------------
-    t0 = time.perf_counter()
-    items = {k: (tr, settings, masses[k]) for k, tr in traces.items()}
-    keys = {k: input_key({"twin": _twin_digest(tr), "mass": masses[k]}) for k, tr in traces.items()}
-    twin_results = _run_movement_stage(
-        store, "conventional", conventional_task, items, keys, config, progress, counters
-    )
-    clock.add("twins", time.perf_counter() - t0)
+        results, _ = _run_movements(
+            store, jobs, {"conventional": len(traces)}, config, progress, counters
+        )
+        twin_results = results["conventional"]
+        clock.add("twins", time.perf_counter() - t0)
 
     # -- fleet: inventory, penalty, costs --------------------------------------------------
     t0 = time.perf_counter()
@@ -952,6 +1146,9 @@ def _summary(
         "completed": len(inventory),
         "reused_movements": len(counters["reused"] - counters["computed"]),
         "computed_movements": len(counters["computed"]),
+        # ETS results of the last round kept from the round before (minimum times within
+        # the feedback tolerance)
+        "feedback_kept_movements": len(counters["within_tolerance"]),
         "traffic": {
             k: traffic.get(k)
             for k in (

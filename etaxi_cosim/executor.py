@@ -23,9 +23,11 @@ from __future__ import annotations
 import atexit
 import concurrent.futures as cf
 import os
+import queue
 import threading
+import time
 import uuid
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
@@ -90,6 +92,11 @@ def run_tasks(
 ) -> Iterator[Outcome]:
     """Run ``fn(*args)`` for each ``(task_id, args)``; yield :class:`Outcome` as they finish.
 
+    ``tasks`` may be a lazy iterable that blocks while it waits for work to appear (e.g. the
+    traces of a traffic round still running): it is consumed in a feeder thread, and each task
+    is submitted as soon as it is produced, so workers start before the iterable is exhausted.
+    An exception raised by the iterable itself is re-raised here.
+
     Parameters
     ----------
     fn : callable
@@ -101,25 +108,119 @@ def run_tasks(
     scheduler : str, optional
         Dask scheduler address, or ``"local"`` for a local Dask cluster.
     """
-    tasks = list(tasks)
     if scheduler:
-        yield from _run_dask(fn, tasks, workers, scheduler)
-    elif workers <= 1 or len(tasks) <= 1:
+        yield from _run_streaming(fn, tasks, _DaskBackend(workers, scheduler))
+    elif workers <= 1:
         for task_id, args in tasks:
             yield _call(fn, task_id, args)
     else:
-        pool = _local_pool(workers)
-        futures = {pool.submit(_call, fn, tid, args): tid for tid, args in tasks}
-        try:
-            for fut in cf.as_completed(futures):
+        yield from _run_streaming(fn, tasks, _PoolBackend(workers))
+
+
+class _Raised:
+    """An exception of the task iterable, passed from the feeder thread to the consumer."""
+
+    def __init__(self, exc: BaseException) -> None:
+        self.exc = exc
+
+
+_END = object()
+
+
+def _feed(tasks: Iterable[tuple[str, tuple]], q: queue.Queue, stop: threading.Event) -> None:
+    try:
+        for item in tasks:
+            if stop.is_set():
+                return
+            q.put(item)
+    except BaseException as exc:  # re-raised in the consuming thread
+        q.put(_Raised(exc))
+    finally:
+        q.put(_END)
+
+
+def _run_streaming(fn: Callable[..., Any], tasks, backend) -> Iterator[Outcome]:
+    q: queue.Queue = queue.Queue()
+    stop = threading.Event()
+    feeder = threading.Thread(target=_feed, args=(tasks, q, stop), daemon=True)
+    feeder.start()
+    running: dict[Any, str] = {}
+    feeding = True
+    try:
+        while feeding or running:
+            while feeding:
                 try:
-                    yield fut.result()
-                except BrokenProcessPool as exc:  # a worker died (killed, out of memory)
-                    _POOLS.pop(workers, None)
-                    yield Outcome(futures[fut], error=TaskError(type(exc).__name__, str(exc)))
-        finally:
-            for fut in futures:
-                fut.cancel()
+                    item = q.get(timeout=0.05) if not running else q.get_nowait()
+                except queue.Empty:
+                    break
+                if item is _END:
+                    feeding = False
+                elif isinstance(item, _Raised):
+                    raise item.exc
+                else:
+                    task_id, args = item
+                    running[backend.submit(fn, task_id, args)] = task_id
+            if running:
+                for fut in backend.wait(list(running), timeout=0.05):
+                    yield backend.outcome(fut, running.pop(fut))
+    finally:
+        stop.set()
+        backend.close(running)
+
+
+class _PoolBackend:
+    def __init__(self, workers: int) -> None:
+        self.workers = workers
+        self.pool = _local_pool(workers)
+
+    def submit(self, fn, task_id: str, args: tuple):
+        return self.pool.submit(_call, fn, task_id, args)
+
+    def wait(self, futures: list, timeout: float) -> set:
+        return cf.wait(futures, timeout=timeout, return_when=cf.FIRST_COMPLETED)[0]
+
+    def outcome(self, fut, task_id: str) -> Outcome:
+        try:
+            return fut.result()
+        except BrokenProcessPool as exc:  # a worker died (killed, out of memory)
+            _POOLS.pop(self.workers, None)
+            return Outcome(task_id, error=TaskError(type(exc).__name__, str(exc)))
+
+    def close(self, running: Mapping) -> None:
+        for fut in running:
+            fut.cancel()
+
+
+class _DaskBackend:
+    def __init__(self, workers: int, scheduler: str) -> None:
+        from distributed import Client
+
+        address = _local_cluster(workers).scheduler_address if scheduler == "local" else scheduler
+        self.client = Client(address)
+        # task keys unique to this call: runs sharing a cluster (a sweep's scenarios, concurrent
+        # days) have movements of the same id with other inputs, which Dask must not merge
+        self.token = uuid.uuid4().hex[:12]
+
+    def submit(self, fn, task_id: str, args: tuple):
+        return self.client.submit(
+            _call, fn, task_id, args, key=f"etaxi-{task_id}-{self.token}", pure=False
+        )
+
+    def wait(self, futures: list, timeout: float) -> list:
+        # the futures' own done state (polled): distributed.wait binds to one event loop, and
+        # a day submits from two threads (the traffic round's and the movements')
+        done = [f for f in futures if f.done()]
+        if not done:
+            time.sleep(timeout)
+        return done
+
+    def outcome(self, fut, task_id: str) -> Outcome:
+        return fut.result()
+
+    def close(self, running: Mapping) -> None:
+        for fut in running:
+            fut.cancel()
+        self.client.close()
 
 
 #: local process pools kept for the life of the process, one per worker count: the stages of a
@@ -128,10 +229,23 @@ def run_tasks(
 _POOLS: dict[int, cf.ProcessPoolExecutor] = {}
 
 
+#: scheduling priority of local pool workers, below that of the submitting process and its
+#: traffic round (``os.nice`` increment): a day's SUMO round runs on one core while the workers
+#: already compute the movements it has finished, and the round is the day's critical path
+WORKER_NICE = 5
+
+
+def _lower_priority() -> None:
+    try:
+        os.nice(WORKER_NICE)
+    except OSError:  # not permitted here: run at the normal priority
+        pass
+
+
 def _local_pool(workers: int) -> cf.ProcessPoolExecutor:
     pool = _POOLS.get(workers)
     if pool is None or getattr(pool, "_broken", False):
-        pool = cf.ProcessPoolExecutor(max_workers=workers)
+        pool = cf.ProcessPoolExecutor(max_workers=workers, initializer=_lower_priority)
         _POOLS[workers] = pool
     return pool
 
@@ -177,24 +291,3 @@ def shutdown_clusters() -> None:
 
 
 atexit.register(shutdown_clusters)
-
-
-def _run_dask(
-    fn: Callable[..., Any], tasks: list[tuple[str, tuple]], workers: int, scheduler: str
-) -> Iterator[Outcome]:
-    from distributed import Client, as_completed
-
-    address = _local_cluster(workers).scheduler_address if scheduler == "local" else scheduler
-    client = Client(address)
-    # task keys unique to this call: runs sharing a cluster (a sweep's scenarios, concurrent
-    # days) have movements of the same id with other inputs, which Dask must not merge
-    token = uuid.uuid4().hex[:12]
-    try:
-        futures = [
-            client.submit(_call, fn, tid, args, key=f"etaxi-{tid}-{token}", pure=False)
-            for tid, args in tasks
-        ]
-        for fut in as_completed(futures):
-            yield fut.result()
-    finally:
-        client.close()

@@ -143,3 +143,18 @@ def test_report_names_units(day):
     html = (out / "index.html").read_text()
     assert "kg" in html and "US$" in html and "data:image/png;base64" in html
     assert "http://" not in html and "https://" not in html  # works offline
+
+
+def test_a_dask_cluster_gives_the_same_day(day, tmp_path):
+    """The same day on a local Dask cluster -- its traffic rounds run on the cluster too, and
+    come back as files -- gives the same traffic and the same numbers as the process pool."""
+    cfg, summary, _ = day
+    on_dask = run_day(
+        DayConfig(**{**cfg.__dict__, "out_dir": tmp_path / "dask", "scheduler": "local"}),
+        progress=False,
+    )
+    assert on_dask["traffic"] == summary["traffic"]
+    assert on_dask["feedback_rounds"] == summary["feedback_rounds"]
+    assert on_dask["completed"] == summary["completed"]
+    assert on_dask["block_fuel_balance_kg"] == pytest.approx(summary["block_fuel_balance_kg"])
+    assert (tmp_path / "dask" / "traffic" / "round_0" / "fcd.xml.gz").is_file()

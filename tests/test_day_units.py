@@ -123,3 +123,24 @@ def test_clear_failures_keeps_the_named_stages(tmp_path):
     assert {f["stage"] for f in store.failures()} == {"schedule", "traffic"}
     store.clear_failures()
     assert store.failures() == []
+
+
+def test_ets_result_is_kept_only_within_the_feedback_tolerance():
+    from etaxi_cosim.day import _within_tolerance
+
+    base = {
+        "key": "LH1-D",
+        "type": "A320",
+        "ets": "ETS-1.0",
+        "geometry": "g1",
+        "min_times": [[120.0, 300.0], [900.0, 610.0]],
+    }
+    moved = dict(base, min_times=[[120.0, 301.5], [900.0, 608.1]])
+    assert _within_tolerance(base, moved, 2.0)
+    assert not _within_tolerance(base, moved, 1.0)  # 1.9 s > 1 s
+    assert not _within_tolerance(None, moved, 2.0)  # nothing computed before
+    assert not _within_tolerance(base, dict(base, geometry="g2"), 2.0)  # another path
+    assert not _within_tolerance(base, dict(base, ets="ETS-1.2"), 2.0)
+    assert not _within_tolerance(base, dict(base, min_times=[[120.0, 300.0]]), 2.0)
+    # a holding point at another position is another problem, whatever the times
+    assert not _within_tolerance(base, dict(base, min_times=[[125.0, 300.0], [900.0, 610.0]]), 2.0)

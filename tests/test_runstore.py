@@ -83,3 +83,37 @@ def test_local_dask_cluster_gives_the_same_outcomes():
         )
     }
     assert outcomes["4"].result == 16 and not outcomes["3"].ok
+
+
+def _blocking_tasks(seen: list, timeout_s: float = 20.0):
+    """Yields task "a", then waits until its outcome has arrived before it yields "b": only an
+    executor that starts tasks while their iterable still runs gets past it."""
+    import time
+
+    yield "a", (2,)
+    t0 = time.monotonic()
+    while "a" not in seen:
+        if time.monotonic() - t0 > timeout_s:
+            raise RuntimeError("task a was not run while its iterable was still open")
+        time.sleep(0.02)
+    yield "b", (4,)
+
+
+@pytest.mark.parametrize("scheduler", [None, pytest.param("local", marks=pytest.mark.slow)])
+def test_tasks_start_while_their_iterable_still_produces(scheduler):
+    seen: list[str] = []
+    got = {}
+    for o in run_tasks(_square_or_fail, _blocking_tasks(seen), workers=2, scheduler=scheduler):
+        seen.append(o.task_id)
+        got[o.task_id] = o.result
+    assert seen == ["a", "b"] and got == {"a": 4, "b": 16}
+
+
+def _broken_tasks():
+    yield "a", (2,)
+    raise OSError("trace file unreadable")
+
+
+def test_an_error_of_the_task_iterable_is_raised_not_swallowed():
+    with pytest.raises(OSError, match="trace file unreadable"):
+        list(run_tasks(_square_or_fail, _broken_tasks(), workers=2))
