@@ -4,6 +4,11 @@ Runs the Table 5.1 route (5,457 m) with a fuel-optimal profile from the real opt
 one ETS movement, one conventional movement, and a batch of 100 mixed movements through the
 parallel batch loop. Goal: >= 10,000x real time, i.e. a 10-minute taxi in under 60 ms.
 
+Stop-heavy case: a SUMO-like trace along the EDDF standard taxi-out (tug pushback, then two
+holds of 600 s and 500 s, a runway queue; about 1,750 s with 1,100 s standing), conventional
+and ETS, with the full integration through every standstill (``stiction=False``) and with the
+stuck state. Goal: >= 2x faster with the stuck state.
+
 The machine is shared with other engineers' jobs: figures vary with their load (the load
 average is printed). Compilation happens once (numba cache) and is excluded; the first call is
 timed separately.
@@ -11,14 +16,78 @@ timed separately.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
+
+import numpy as np
 
 from etaxi_cosim.onboard.inputs import Movement
 from etaxi_cosim.onboard.simulate import simulate, simulate_batch
 from etaxi_cosim.params import FLEETS_DIR
 from etaxi_cosim.path import path_from_route_table
 from etaxi_cosim.profile.solve import optimise
+
+
+def stop_heavy_trace(path, holds=((0.4, 600.0), (0.8, 500.0))):
+    """Trace (t, s, v) along ``path``: pushback at 1 m/s to the first stop (the cusp), a 20 s
+    disconnect stop, then about 6 m/s with the ``holds`` (fraction of the way on, duration)."""
+    dt = 0.5
+    t, s, v = [0.0], [0.0], [0.0]
+
+    def go(v_max, until, accel=0.4, decel=0.5):
+        while s[-1] < until - 1e-9:
+            vn = min(v_max, v[-1] + accel * dt, np.sqrt(max(2.0 * decel * (until - s[-1]), 0.0)))
+            vn = max(vn, 0.3)
+            sn = min(s[-1] + 0.5 * (v[-1] + vn) * dt, until)
+            t.append(t[-1] + dt)
+            s.append(sn)
+            v.append(vn if sn < until else 0.0)
+
+    def stand(duration):
+        for _ in range(int(duration / dt)):
+            t.append(t[-1] + dt)
+            s.append(s[-1])
+            v.append(0.0)
+
+    s_cusp = path.stops[0][0]
+    go(1.0, s_cusp)
+    stand(20.0)
+    for frac, duration in holds:
+        go(6.0, s_cusp + frac * (path.length_m - s_cusp))
+        stand(duration)
+    go(6.0, path.length_m)
+    return np.asarray(t), np.asarray(s), np.asarray(v)
+
+
+def stop_heavy() -> None:
+    """Full integration through the standstills against the stuck state (best of 5)."""
+    path = path_from_route_table(FLEETS_DIR / "routes" / "eddf_taxi_out_standard.csv")
+    trace = stop_heavy_trace(path)
+    print(
+        f"stop-heavy trace: {trace[0][-1]:.0f} s, {np.sum(np.diff(trace[0])[trace[2][:-1] == 0.0]):.0f} s standing"
+    )
+    for mode in ("conventional", "ets"):
+        mv = Movement(path=path, trace=trace, mode=mode, phase="out")
+        out = {}
+        for stiction in (False, True):
+            m = dataclasses.replace(mv, stiction=stiction)
+            simulate(m)  # compilation or cache load
+            best = float("inf")
+            for _ in range(5):
+                r = simulate(m)
+                best = min(best, r.wall_time_s)
+            out[stiction] = (r, best)
+        (rf, wf), (rs, ws) = out[False], out[True]
+        print(
+            f"{mode:12s} full {wf * 1e3:6.1f} ms, stuck {ws * 1e3:6.1f} ms ({wf / ws:.2f}x; "
+            f"{rs.stuck_time_s:.0f} s stuck); fuel {rf.fuel_kg:.3f} -> {rs.fuel_kg:.3f} kg "
+            f"({100.0 * (rs.fuel_kg / rf.fuel_kg - 1.0):+.3f} %), coil max "
+            f"{max(rf.coil_temp_max_c):.2f} -> {max(rs.coil_temp_max_c):.2f} C, taxi time "
+            f"{rf.taxi_time_s:.2f} -> {rs.taxi_time_s:.2f} s, energy balance "
+            f"{rf.energy_balance_error:.1e} -> {rs.energy_balance_error:.1e}"
+        )
+    print(f"goal: stuck >= 2x faster; load average now {os.getloadavg()[0]:.2f}")
 
 
 def main() -> None:
@@ -54,6 +123,7 @@ def main() -> None:
         f"wall (setup and result assembly included): {sim_s / wall:8.0f}x real time"
     )
     print(f"goal: >= 10000x real time; load average now {os.getloadavg()[0]:.2f}")
+    stop_heavy()
 
 
 if __name__ == "__main__":

@@ -462,3 +462,158 @@ def test_trace_reference_within_speed_limit_and_arrival_at_path_end():
     assert f.s_m.iloc[-1] > path.length_m - 3.0
     # 600 m within the 8 m/s limit take at least 75 s; the trace says 50
     assert 75.0 < r.taxi_time_s < 120.0
+
+
+# ---- stuck state (static friction of the brakes at standstill)
+
+
+def _hold_trace(path, hold_s, s_hold, v_mps=6.0, accel=0.4, decel=0.5):
+    """A SUMO-like trace (t, s, v) along ``path``: to ``s_hold``, a stop of ``hold_s``, to the end."""
+    dt = 0.5
+    t, s, v = [0.0], [0.0], [0.0]
+
+    def go(until):
+        while s[-1] < until - 1e-9:
+            vn = min(v_mps, v[-1] + accel * dt, np.sqrt(max(2.0 * decel * (until - s[-1]), 0.0)))
+            vn = max(vn, 0.3)
+            sn = min(s[-1] + 0.5 * (v[-1] + vn) * dt, until)
+            t.append(t[-1] + dt)
+            s.append(sn)
+            v.append(vn if sn < until else 0.0)
+
+    go(s_hold)
+    t_stop = t[-1]
+    for _ in range(int(hold_s / dt)):
+        t.append(t[-1] + dt)
+        s.append(s[-1])
+        v.append(0.0)
+    t_go = t[-1]
+    go(path.length_m)
+    return (np.asarray(t), np.asarray(s), np.asarray(v)), t_stop, t_go
+
+
+@pytest.fixture(scope="module")
+def l_path():
+    from etaxi_cosim.path import path_from_polyline
+
+    # 700 m east, a 90 degree bend, 500 m north
+    return path_from_polyline([0.0, 700.0, 700.0], [0.0, 0.0, 500.0], 8.0, step_m=5.0, source="L")
+
+
+def _run_with_brake_smoothing(movement, factor):
+    """Simulate with the brake-force direction smoothing speed (``v_eps`` of 3.15-3.16 in
+    :mod:`.brakes`) scaled by ``factor``: the smoothed law tends to static friction as it
+    shrinks (the stiffer viscous hold needs more substeps, which the kernel takes)."""
+    from etaxi_cosim.onboard import brakes as br
+    from etaxi_cosim.onboard import dynamics as dy
+    from etaxi_cosim.onboard import simulate as sim
+    from etaxi_cosim.onboard.inputs import prepare
+    from etaxi_cosim.onboard.summary import build_result
+
+    pr = prepare(movement)
+    pr.P[pl.OFF_DYN + dy.OFF_BRAKE + br.BR_V_EPS_MPS] *= factor
+    args, (log, events, x_final, summary) = sim._args_one(pr)
+    sim.run_one(*args)
+    return build_result(pr, log, events, x_final, summary, 0.0, True)
+
+
+def test_long_hold_stuck_agrees_with_full_integration(l_path):
+    """A 600 s hold mid-route (ETS taxi-out along a trace): the stuck state -- velocities held
+    at zero, only the slow states integrated -- gives the fuel, coil temperatures and arrival
+    time of the fully integrated model. The reference integrates the body through the hold
+    with a 20x stiffer smoothed brake law, the static-friction limit the smoothing stands for
+    (with the default smoothing a standing aircraft creeps under any drive force held by the
+    brakes, by about 1 cm/s at idle thrust)."""
+    trace, t_stop, t_go = _hold_trace(l_path, 600.0, 0.45 * l_path.length_m)
+    mv = Movement(path=l_path, trace=trace, mode="ets", phase="out", warmup_s=60.0)
+    stuck = simulate(mv)
+    full = _run_with_brake_smoothing(dataclasses.replace(mv, stiction=False), 0.05)
+    assert stuck.status == full.status == "arrived"
+    # the hold is spent in the stuck state (this test must not pass on a kernel without it)
+    assert 590.0 <= stuck.stuck_time_s <= 600.0 + 10.0
+    assert full.stuck_time_s == 0.0
+    # the motors cool through the hold while the APU runs: fuel (APU and engine warm-up),
+    # coil temperatures and arrival as with the full integration
+    assert stuck.fuel_kg == pytest.approx(full.fuel_kg, rel=1e-3)
+    for a, b in zip(stuck.coil_temp_max_c, full.coil_temp_max_c, strict=True):
+        assert abs(a - b) < 0.5
+    assert abs(stuck.taxi_time_s - full.taxi_time_s) <= mv.dt_s + 1e-9
+    # the ledgers stay closed: nothing does work while stuck
+    assert stuck.energy_balance_error < max(2.0 * full.energy_balance_error, 1e-6)
+    assert stuck.heat_balance_error < 1e-9
+    # the aircraft stands exactly still through the hold
+    f = stuck.to_frame()
+    held = f[(f.t_s > t_stop + 30.0) & (f.t_s < t_go - 1.0)]
+    assert len(held) > 1000
+    assert (held.vx_mps == 0.0).all() and np.ptp(held.x_m) == 0.0 and np.ptp(held.y_m) == 0.0
+
+
+def test_idle_thrust_held_by_brakes_and_released(l_path):
+    """Conventional taxi with a 600 s hold: idle thrust of both engines (about 11.8 kN) is held
+    by the holding brake torque (about 23.7 kN at the wheels), so the aircraft is stuck; once the
+    trace moves on and the brakes are released, the idle thrust sets it in motion at once (it
+    must not stick), and it arrives with the full integration."""
+    trace, t_stop, t_go = _hold_trace(l_path, 600.0, 0.45 * l_path.length_m)
+    mv = Movement(path=l_path, trace=trace, mode="conventional", phase="in")
+    stuck = simulate(mv)
+    full = simulate(dataclasses.replace(mv, stiction=False))
+    assert stuck.status == "arrived"
+    assert 590.0 <= stuck.stuck_time_s <= 600.0 + 10.0
+    assert abs(stuck.taxi_time_s - full.taxi_time_s) <= mv.dt_s + 1e-9
+    assert stuck.energy_balance_error < max(2.0 * full.energy_balance_error, 1e-6)
+    f = stuck.to_frame()
+    held = f[(f.t_s > t_stop + 30.0) & (f.t_s < t_go - 1.0)]
+    assert (held.vx_mps == 0.0).all() and (held.thrust_n > 10e3).all()
+    assert (held.brake_nm > 0.0).all()
+    # moving again within 2 s of the trace's restart
+    after = f[(f.t_s > t_go) & (f.t_s < t_go + 2.0)]
+    assert after.vx_mps.max() > 0.05
+
+
+def test_holds_still_is_the_static_friction_of_the_brakes():
+    """The stuck condition at standstill: the brakes hold a force up to their torque over the
+    wheel radius; released brakes hold nothing (the rolling resistance keeps its regularised
+    law, 3.11); a moving aircraft is never stuck."""
+    from etaxi_cosim.onboard.brakes import load_brakes
+    from etaxi_cosim.onboard.inputs import prepare
+
+    path = path_from_route_table(ROUTES / "thesis_table_5_1.csv")
+    t = np.array([0.0, 100.0])
+    pr = prepare(
+        Movement(path=path, trace=(t, np.array([0.0, 500.0]), np.array([5.0, 5.0])),
+                 mode="conventional")
+    )  # fmt: skip
+    P = pr.P
+    rad = P[pl.OFF_DYN + 5]
+    hold = load_brakes("A320").hold_torque_nm
+    x = np.zeros(pl.N_X)
+    u = np.zeros(pl.N_U)
+    u[pl.U_BRAKE_L] = u[pl.U_BRAKE_R] = 0.5 * hold
+    idle = load_engine("A320").idle_thrust_n
+    x[pl.X_THRUST] = x[pl.X_THRUST + 1] = idle
+    assert 2.0 * idle < hold / rad  # idle thrust of both engines below the holding force
+    assert pl.holds_still(x, u, P)
+    # brakes released: idle thrust is not held
+    u0 = u.copy()
+    u0[pl.U_BRAKE_L] = u0[pl.U_BRAKE_R] = 0.0
+    assert not pl.holds_still(x, u0, P)
+    # thrust just above / below what the brakes hold
+    x2 = x.copy()
+    x2[pl.X_THRUST] = x2[pl.X_THRUST + 1] = 0.5 * hold / rad * 1.01
+    assert not pl.holds_still(x2, u, P)
+    x2[pl.X_THRUST] = x2[pl.X_THRUST + 1] = 0.5 * hold / rad * 0.99
+    assert pl.holds_still(x2, u, P)
+    # a tug pulling 150 kN is not held; a slowly rolling aircraft is not standing
+    u2 = u.copy()
+    u2[pl.U_EXT] = -150e3
+    assert not pl.holds_still(x, u2, P)
+    x3 = x.copy()
+    x3[pl.X_BODY + 3] = 0.1
+    assert not pl.holds_still(x3, u, P)
+    # entering the stuck state: the kinetic energy left goes to the brakes
+    x4 = x.copy()
+    x4[pl.X_BODY + 3] = 0.01
+    x5 = x4.copy()
+    pl.stick(x5, u, P)
+    assert x5[pl.X_BODY + 3] == 0.0
+    assert x5[pl.X_E_BRAKE] == pytest.approx(0.5 * pr.mass_kg * 0.01**2, rel=0.05)

@@ -263,3 +263,34 @@ def braked_wheel_force(
         s = s_new
     q = antiskid_factor(1.0 - s, b)
     return -longitudinal_force(s, normal_force_n, tyre) * direction, s, q
+
+
+@njit(cache=True)
+def static_brake_force(
+    torque_cmd_nm: float,
+    normal_force_n: float,
+    wheel_radius_m: float,
+    tyre: np.ndarray,
+) -> float:
+    """Largest force braked wheels at standstill hold without sliding [N], >= 0.
+
+    The standing limit of :func:`braked_wheel_force` (the anti-skid is inactive at zero speed):
+    ``min(T / R, F_x(1))``, the brake torque over the radius up to the locked-tyre friction force
+    ``mu f_n tanh(C_x / mu)``. Friction of the brakes is static here: an applied force below it
+    is held, one above it turns (or slides) the wheels.
+
+    Parameters
+    ----------
+    torque_cmd_nm : float
+        Brake torque commanded on these wheels [N m].
+    normal_force_n : float
+        Vertical load on these wheels [N].
+    wheel_radius_m : float
+        Wheel radius [m].
+    tyre : ndarray
+        Tyre parameter array (``TY_*``).
+    """
+    t_cmd = max(torque_cmd_nm, 0.0)
+    if t_cmd == 0.0 or normal_force_n <= 0.0:
+        return 0.0
+    return min(t_cmd / wheel_radius_m, longitudinal_force(1.0, normal_force_n, tyre))

@@ -91,6 +91,11 @@ class Movement:
         Time limit [s] (default: generous multiple of the planned time).
     flight : str, optional
         Flight identifier (error messages).
+    stiction : bool
+        Hold a standing aircraft in the stuck state while its brakes hold the applied forces
+        (static friction, :func:`.plant.holds_still`): velocities exactly zero, only the slow
+        states integrated. ``False`` integrates the full
+        smoothed-friction model through every standstill (the reference of the stuck state).
     """
 
     path: Path
@@ -112,6 +117,7 @@ class Movement:
     log_dt_s: float = 0.5
     t_max_s: float | None = None
     flight: str | None = None
+    stiction: bool = True
 
 
 @dataclass(frozen=True)
@@ -520,7 +526,10 @@ def prepare(m: Movement) -> Prepared:
     if t_max is None:
         t_max = 2.0 * planned + float(st_d.sum()) + (float(mt_t.max()) if mt_t.size else 0.0)
         t_max += 900.0
-    OPT = np.array([m.dt_s, t_max, max(1, round(m.log_dt_s / m.dt_s))], dtype=float)
+    OPT = np.array(
+        [m.dt_s, t_max, max(1, round(m.log_dt_s / m.dt_s)), 1.0 if m.stiction else 0.0],
+        dtype=float,
+    )
     n_log = int(t_max / (OPT[2] * m.dt_s)) + 8
     # ---- initial state
     x0 = np.zeros(_pl.N_X)

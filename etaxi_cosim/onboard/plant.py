@@ -90,42 +90,21 @@ def pack_plant(
     return out
 
 
-@njit(cache=True)
-def plant_rhs(x, u, P, dx, aux, y, udyn):
-    """Time derivative of the plant state (writes ``dx``, dynamics ``aux`` and outputs ``y``).
+@njit(cache=True, inline="always")
+def _drive_and_slow_rhs(x, u, P, dx, y, om_l, om_r):
+    """Motors, converters, engines, thermal network, APU and their accumulators.
 
-    Parameters
-    ----------
-    x : ndarray (N_X,)
-        Plant state.
-    u : ndarray (N_U,)
-        Held inputs.
-    P : ndarray (N_P,)
-        Parameters (:func:`pack_plant`).
-    dx, aux, y : ndarray
-        Outputs: derivative (N_X), dynamics forces (``dynamics.N_AUX``), algebraic outputs (N_Y).
-    udyn : ndarray (dynamics.N_INPUTS,)
-        Work array.
-
-    Notes
-    -----
-    Motors (4.2-4.9, quasi-static current loop: ``di_q/dt = 0``), converters (4.30, 4.31),
-    thermal network (4.16-4.29), APU (Table 4.5), engines (ICAO idle, first-order thrust); the
-    body is :func:`etaxi_cosim.onboard.dynamics.rhs_into`. With the ETS switched off the motors
-    carry no current and the converters draw nothing.
+    The part of :func:`plant_rhs` that does not depend on the body forces, at the rotor speeds
+    ``om_l``, ``om_r``: motors (4.2-4.9), converters (4.30, 4.31), thermal network
+    (4.16-4.29), APU (Table 4.5) and engines. Writes ``dx`` of the thrust, temperature, fuel,
+    emission and electrical / thermal energy states and every output ``y``; returns the
+    delivered motor torques and the total engine thrust ``(T_l, T_r, F_thrust)``.
     """
-    pd = P[OFF_DYN : OFF_DYN + _dy.N_PARAMS]
     mo = P[OFF_MO : OFF_MO + _mo.MO_N]
     cv = P[OFF_CV : OFF_CV + _cv.CV_N]
     th = P[OFF_TH : OFF_TH + _th.TH_N]
     ap = P[OFF_AP : OFF_AP + _ap.AP_N]
     en = P[OFF_EN : OFF_EN + _en.EN_N]
-    rad = pd[_dy.DY_RADIUS]
-    a_r = pd[_dy.DY_HALF_TRACK]
-    vx = x[_dy.VX]
-    r = x[_dy.R]
-    om_l = (vx - a_r * r) / rad
-    om_r = (vx + a_r * r) / rad
     ets_on = u[U_ETS_ON] > 0.5
     if ets_on:
         tl, iql, _, _, pel, _, pcul = _mo.operating_point(u[U_TCMD_L], om_l, 0.0, mo)
@@ -157,16 +136,6 @@ def plant_rhs(x, u, P, dx, aux, y, udyn):
             e_nox += n1
         else:
             dx[X_THRUST + k] = 0.0
-    # body
-    udyn[_dy.U_TORQUE_L] = tl
-    udyn[_dy.U_TORQUE_R] = tr
-    udyn[_dy.U_BRAKE_L] = u[U_BRAKE_L]
-    udyn[_dy.U_BRAKE_R] = u[U_BRAKE_R]
-    udyn[_dy.U_THRUST] = thrust
-    udyn[_dy.U_EXT_FORCE] = u[U_EXT]
-    udyn[_dy.U_STEER] = u[U_STEER]
-    udyn[_dy.U_STANDING] = u[U_STANDING]
-    _dy.rhs_into(0.0, x[0:6], udyn, pd, dx[0:6], aux)
     # thermal network of both motors
     dcl, dsl = _th.thermal_rhs(x[X_COIL_L], x[X_STATOR_L], pcul, om_l, th)
     dcr, dsr = _th.thermal_rhs(x[X_COIL_R], x[X_STATOR_R], pcur, om_r, th)
@@ -190,18 +159,12 @@ def plant_rhs(x, u, P, dx, aux, y, udyn):
     dx[X_ENG_CO] = e_co
     dx[X_ENG_HC] = e_hc
     dx[X_ENG_NOX] = e_nox
-    # energy accumulators
+    # energy accumulators of the drive and the motors' heat
     dx[X_E_SUPPLY] = p_supply
     dx[X_E_MECH] = tl * om_l + tr * om_r
     dx[X_E_CU] = pcul + pcur
     dx[X_E_CONV] = loss_l + loss_r
     dx[X_E_DISS] = diss_l + diss_r
-    dx[X_E_THRUST] = thrust * vx
-    dx[X_E_EXT] = u[U_EXT] * vx
-    dx[X_E_TYRE] = aux[_dy.A_P_TYRE]
-    dx[X_E_BRAKE] = aux[_dy.A_P_BRAKE]
-    dx[X_E_RESIST] = aux[_dy.A_P_RESIST]
-    dx[X_E_GRADE] = aux[_dy.A_P_GRADE]
     dx[X_E_HEAT_OUT] = qcl + qrl + qal + qcr + qrr + qar
     # outputs
     y[Y_TORQUE_L] = tl
@@ -223,6 +186,80 @@ def plant_rhs(x, u, P, dx, aux, y, udyn):
     y[Y_P_DISS] = diss_l + diss_r
     y[Y_TLIM_L] = _mo.torque_limit_nm(om_l, mo)
     y[Y_TLIM_R] = _mo.torque_limit_nm(om_r, mo)
+    return tl, tr, thrust
+
+
+@njit(cache=True)
+def plant_rhs(x, u, P, dx, aux, y, udyn):
+    """Time derivative of the plant state (writes ``dx``, dynamics ``aux`` and outputs ``y``).
+
+    Parameters
+    ----------
+    x : ndarray (N_X,)
+        Plant state.
+    u : ndarray (N_U,)
+        Held inputs.
+    P : ndarray (N_P,)
+        Parameters (:func:`pack_plant`).
+    dx, aux, y : ndarray
+        Outputs: derivative (N_X), dynamics forces (``dynamics.N_AUX``), algebraic outputs (N_Y).
+    udyn : ndarray (dynamics.N_INPUTS,)
+        Work array.
+
+    Notes
+    -----
+    Motors (4.2-4.9, quasi-static current loop: ``di_q/dt = 0``), converters (4.30, 4.31),
+    thermal network (4.16-4.29), APU (Table 4.5), engines (ICAO idle, first-order thrust); the
+    body is :func:`etaxi_cosim.onboard.dynamics.rhs_into`. With the ETS switched off the motors
+    carry no current and the converters draw nothing.
+    """
+    pd = P[OFF_DYN : OFF_DYN + _dy.N_PARAMS]
+    rad = pd[_dy.DY_RADIUS]
+    a_r = pd[_dy.DY_HALF_TRACK]
+    vx = x[_dy.VX]
+    r = x[_dy.R]
+    om_l = (vx - a_r * r) / rad
+    om_r = (vx + a_r * r) / rad
+    tl, tr, thrust = _drive_and_slow_rhs(x, u, P, dx, y, om_l, om_r)
+    # body
+    udyn[_dy.U_TORQUE_L] = tl
+    udyn[_dy.U_TORQUE_R] = tr
+    udyn[_dy.U_BRAKE_L] = u[U_BRAKE_L]
+    udyn[_dy.U_BRAKE_R] = u[U_BRAKE_R]
+    udyn[_dy.U_THRUST] = thrust
+    udyn[_dy.U_EXT_FORCE] = u[U_EXT]
+    udyn[_dy.U_STEER] = u[U_STEER]
+    udyn[_dy.U_STANDING] = u[U_STANDING]
+    _dy.rhs_into(0.0, x[0:6], udyn, pd, dx[0:6], aux)
+    # energy accumulators of the body
+    dx[X_E_THRUST] = thrust * vx
+    dx[X_E_EXT] = u[U_EXT] * vx
+    dx[X_E_TYRE] = aux[_dy.A_P_TYRE]
+    dx[X_E_BRAKE] = aux[_dy.A_P_BRAKE]
+    dx[X_E_RESIST] = aux[_dy.A_P_RESIST]
+    dx[X_E_GRADE] = aux[_dy.A_P_GRADE]
+
+
+@njit(cache=True)
+def plant_rhs_stuck(x, u, P, dx, y):
+    """Time derivative of the plant state while the aircraft is stuck (:func:`holds_still`).
+
+    The body stands: its velocities are held at exactly zero, so positions, heading and
+    velocities do not change, the wheels and rotors do not turn (``omega = 0``) and no force
+    does work -- thrust, tug, tyre, brake, rolling-resistance and slope power are all zero.
+    Only the slow states evolve: engine thrust lag, motor currents at standstill and their
+    copper losses, the thermal network (4.16-4.29), APU, fuel, emissions and the electrical
+    energy integrals, as in :func:`plant_rhs` at ``omega = 0``.
+    """
+    _drive_and_slow_rhs(x, u, P, dx, y, 0.0, 0.0)
+    for i in range(6):
+        dx[i] = 0.0
+    dx[X_E_THRUST] = 0.0
+    dx[X_E_EXT] = 0.0
+    dx[X_E_TYRE] = 0.0
+    dx[X_E_BRAKE] = 0.0
+    dx[X_E_RESIST] = 0.0
+    dx[X_E_GRADE] = 0.0
 
 
 @njit(cache=True)
@@ -290,3 +327,103 @@ def substeps(x, u, P, dt):
     """Number of RK4 substeps for a control step ``dt`` (1 ... 16)."""
     n = int(stiffness_estimate(x, u, P) * dt / RK4_STABLE_LAMBDA_H) + 1
     return min(n, 16)
+
+
+# --------------------------------------------------------------------------------------------
+# stuck state (static friction at standstill)
+# --------------------------------------------------------------------------------------------
+
+#: the aircraft counts as standing when every wheel contact moves slower than this fraction of
+#: the brake-force smoothing speed ``BR_V_EPS_MPS`` (within that band the smoothed brake law of
+#: :mod:`.brakes` is a viscous stand-in for static friction: it lets a held aircraft creep)
+STICK_SPEED_FRACTION = 0.5
+
+
+@njit(cache=True)
+def holds_still(x, u, P):
+    """True when the aircraft stands and its brakes hold the applied forces (stuck state).
+
+    The stuck condition of a Karnopp friction model for the brakes, checked at the start of a
+    control step with the held inputs ``u``:
+
+    * standing: the wheel contacts move slower than ``STICK_SPEED_FRACTION * BR_V_EPS_MPS``
+      (``|v_x| + a_r |r|`` longitudinally, ``|v_y| + max(b_f, b_r) |r|`` laterally);
+    * braked and held: on each main gear the brakes are applied and the applied longitudinal
+      force -- its motor torque over the wheel radius (4.9 at standstill) plus half of the
+      engine thrust, the tug force and the slope force (5.1) -- does not exceed what they hold
+      (:func:`.brakes.static_brake_force`).
+
+    Released brakes never hold: the rolling resistance keeps its regularised law (3.11), with
+    which the full model sets a standing aircraft in motion. The lateral tyre forces and the
+    nose-wheel force vanish at standstill (slip angles 5.5 of a body at rest are zero).
+    """
+    pd = P[OFF_DYN : OFF_DYN + _dy.N_PARAMS]
+    br = pd[_dy.OFF_BRAKE : _dy.OFF_BRAKE + _br.BR_N]
+    if u[U_BRAKE_L] <= 0.0 or u[U_BRAKE_R] <= 0.0:
+        return False
+    v_stick = STICK_SPEED_FRACTION * br[_br.BR_V_EPS_MPS]
+    a_r = pd[_dy.DY_HALF_TRACK]
+    b_r = pd[_dy.DY_B_R]
+    b_f = pd[_dy.DY_B_F]
+    r = abs(x[_dy.R])
+    if abs(x[_dy.VX]) + a_r * r >= v_stick:
+        return False
+    if abs(x[_dy.VY]) + max(b_f, b_r) * r >= v_stick:
+        return False
+    ty = pd[_dy.OFF_TYRE : _dy.OFF_TYRE + _ty.TY_N]
+    mo = P[OFF_MO : OFF_MO + _mo.MO_N]
+    en = P[OFF_EN : OFF_EN + _en.EN_N]
+    m = pd[_dy.DY_MASS]
+    rad = pd[_dy.DY_RADIUS]
+    tl = 0.0
+    tr = 0.0
+    if u[U_ETS_ON] > 0.5:
+        tl = _mo.operating_point(u[U_TCMD_L], 0.0, 0.0, mo)[0]
+        tr = _mo.operating_point(u[U_TCMD_R], 0.0, 0.0, mo)[0]
+    thrust = 0.0
+    for k in range(int(en[_en.EN_COUNT])):
+        thrust += x[X_THRUST + k]
+    f_common = 0.5 * (thrust + u[U_EXT] - _ro.grade_force(m, pd[_dy.DY_GRADE]))
+    _, f_main = _ty.static_normal_loads(m, b_r, b_f)
+    cap_l = _br.static_brake_force(u[U_BRAKE_L], f_main, rad, ty)
+    cap_r = _br.static_brake_force(u[U_BRAKE_R], f_main, rad, ty)
+    return abs(tl / rad + f_common) <= cap_l and abs(tr / rad + f_common) <= cap_r
+
+
+@njit(cache=True)
+def stick(x, u, P):
+    """Enter the stuck state: the body velocities become exactly zero.
+
+    The little kinetic energy left (the aircraft moved slower than the stick speed of
+    :func:`holds_still`) is booked as dissipated in the brakes that hold it, so that the energy
+    balance stays closed.
+    """
+    pd = P[OFF_DYN : OFF_DYN + _dy.N_PARAMS]
+    ke = _dy.kinetic_energy(x[0:6], pd)
+    x[_dy.VX] = 0.0
+    x[_dy.VY] = 0.0
+    x[_dy.R] = 0.0
+    x[X_E_BRAKE] += ke
+
+
+@njit(cache=True)
+def rk4_step_stuck(x, u, P, dt, k1, k2, k3, k4, xt, y, y2):
+    """One RK4 step of :func:`plant_rhs_stuck` (the slow states of a stuck aircraft, in place).
+
+    No substeps: the stiff modes of :func:`stiffness_estimate` are those of the body, which
+    stands still; the slow states (thermal network, engine thrust lag, integrators) have time
+    constants far above ``dt``. ``y`` holds the outputs at the step start on return.
+    """
+    n = x.size
+    plant_rhs_stuck(x, u, P, k1, y)
+    for i in range(n):
+        xt[i] = x[i] + 0.5 * dt * k1[i]
+    plant_rhs_stuck(xt, u, P, k2, y2)
+    for i in range(n):
+        xt[i] = x[i] + 0.5 * dt * k2[i]
+    plant_rhs_stuck(xt, u, P, k3, y2)
+    for i in range(n):
+        xt[i] = x[i] + dt * k3[i]
+    plant_rhs_stuck(xt, u, P, k4, y2)
+    for i in range(n):
+        x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])

@@ -5,7 +5,9 @@ at every control instant ``t_k = k dt`` the same :func:`~.simulate.step_logic` a
 computes the held inputs from the state; between the instants the plant
 (:func:`~.plant.plant_rhs`) is integrated by ``solve_ivp`` (DOP853, tight tolerances) instead of
 the fixed-step RK4 of :func:`~.simulate.run_one`. The two therefore differ only by the RK4
-discretisation error; agreement tests the fast integrator (and its substep selection).
+discretisation error; agreement tests the fast integrator (and its substep selection). The
+reference integrates the full body through every standstill (no stuck state): compare it with
+a movement of ``stiction=False``, or one that never stands.
 
 This is slow (one ``solve_ivp`` call per control step); use it on short movements.
 """

@@ -18,6 +18,7 @@ JSON keys (``OnboardResult.to_dict``; units in the names)::
     heat_balance_error       (heat stored + heat out - copper losses) / copper losses [-]
     events                   [{t_s, event, value}]
     mode, phase, aircraft, ets, lambda_a, mass_kg, status, dt_s, wall_time_s
+    stuck_time_s             time the aircraft stood in the stuck state (static friction) [s]
 
 The time series (``to_frame()``, CSV) has one row per logged step with the columns of
 :data:`etaxi_cosim.onboard.simulate.LOG_CHANNELS`.
@@ -69,6 +70,9 @@ class OnboardResult:
         Relative residual of the motors' heat balance [-].
     events : tuple of dict
         ``{"t_s", "event", "value"}`` in time order.
+    stuck_time_s : float
+        Time in the stuck state [s]: standing, held by the brakes
+        (:func:`etaxi_cosim.onboard.plant.holds_still`).
     series : dict of ndarray
         Time series, one array per column.
     """
@@ -98,6 +102,7 @@ class OnboardResult:
     status: str
     dt_s: float
     wall_time_s: float
+    stuck_time_s: float = 0.0
     series: dict = field(repr=False, default_factory=dict)
 
     def to_frame(self):

@@ -27,6 +27,15 @@ Stiffness and step size: the lateral tyre damping near standstill is ``sum(c) / 
 similarly; while rolling at taxi speeds the fastest mode is about 10 1/s. RK4 is stable for
 ``|lambda| h < 2.78``; :func:`.plant.substeps` picks ``h = dt / n`` with ``|lambda| h <= 2``
 from the current state, so one substep suffices at speed and two to four near standstill.
+
+Stuck state (``Movement.stiction``, on by default): while the aircraft stands and its brakes
+hold the applied forces (:func:`.plant.holds_still`, static friction in the manner of Karnopp's
+friction model), step 5 holds the body velocities at exactly zero and integrates only the
+slow states -- engine thrust lag, thermal network, APU, fuel, emission and energy integrals --
+in one RK4 step (:func:`.plant.rk4_step_stuck`): the stiff modes above belong to the moving
+body. The smoothed brake law alone lets a braked aircraft creep under a held drive force
+(about 1 cm/s at idle thrust); the stuck state is its static-friction limit. The step after
+the brakes are released, or the drive exceeds what they hold, is integrated in full again.
 """
 
 from __future__ import annotations
@@ -124,9 +133,9 @@ TRACE_LEAD_MAX_M = 5.0
 #: smallest yaw difference at the end of a tug pushback that the tug turns out [rad]
 TUG_TURN_MIN_RAD = 0.02
 
-# ---- options of a run
-OPT_DT, OPT_T_MAX, OPT_LOG_EVERY = 0, 1, 2
-OPT_N = 3
+# ---- options of a run (OPT_STICTION: 1 holds a standing aircraft in the stuck state)
+OPT_DT, OPT_T_MAX, OPT_LOG_EVERY, OPT_STICTION = 0, 1, 2, 3
+OPT_N = 4
 
 # ---- log channels
 LOG_CHANNELS = (
@@ -169,7 +178,8 @@ N_LOG = len(LOG_CHANNELS)
 
 # ---- run summary
 SM_STATUS, SM_T_END, SM_MAX_ELAT, SM_MAX_ELONG, SM_COIL_MAX_L, SM_COIL_MAX_R, SM_N_LOG = range(7)
-SM_N = 7
+SM_T_STUCK = 7  #: time spent in the stuck state [s]
+SM_N = 8
 STATUS_OK, STATUS_TIMEOUT, STATUS_DIVERGED = 0, 1, 2
 
 
@@ -778,10 +788,17 @@ def run_one(
 
     Writes the time series into ``log`` (rows every ``OPT_LOG_EVERY`` steps), events into
     ``events``, the final plant state into ``x_final`` and the ``SM_*`` summary.
+
+    With ``OPT_STICTION`` set, a control step at which the aircraft stands and static friction
+    holds the applied forces (:func:`.plant.holds_still`) is a step of the stuck state: the
+    body velocities are set to exactly zero (:func:`.plant.stick`) and only the slow states
+    are integrated, in one RK4 step (:func:`.plant.rk4_step_stuck`); the next step whose
+    forces exceed the hold is integrated in full again, from rest.
     """
     dt = OPT[OPT_DT]
     t_max = OPT[OPT_T_MAX]
     every = int(OPT[OPT_LOG_EVERY])
+    stiction = OPT[OPT_STICTION] > 0.5
     en = P[_pl.OFF_EN : _pl.OFF_EN + _en.EN_N]
     cs = np.zeros(CS_N)
     os = np.zeros(_op.OS_N)
@@ -812,6 +829,7 @@ def run_one(
     coil_l = x[_pl.X_COIL_L]
     coil_r = x[_pl.X_COIL_R]
     status = STATUS_TIMEOUT
+    n_stuck = 0
     n_steps = int(math.ceil(t_max / dt))
     t = 0.0
     for step in range(n_steps + 1):
@@ -835,15 +853,26 @@ def run_one(
             if done:
                 status = STATUS_OK
             break
-        n_sub = _pl.substeps(x, u, P, dt)
-        h = dt / n_sub
-        _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn)
-        # y now holds the outputs at the step start; the log row is the state at t
-        if step % every == 0 and n_log < log.shape[0]:
-            write_log(log[n_log], t, xt0, cs, os, u, y, en)
-            n_log += 1
-        for _ in range(n_sub - 1):
-            _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux2, y2, aux2, y2, udyn)
+        if stiction and _pl.holds_still(x, u, P):
+            # stuck: the body stands still, the slow states run on
+            if x[_dy.VX] != 0.0 or x[_dy.VY] != 0.0 or x[_dy.R] != 0.0:
+                _pl.stick(x, u, P)
+                xt0[:] = x
+            _pl.rk4_step_stuck(x, u, P, dt, k1, k2, k3, k4, xt, y, y2)
+            n_stuck += 1
+            if step % every == 0 and n_log < log.shape[0]:
+                write_log(log[n_log], t, xt0, cs, os, u, y, en)
+                n_log += 1
+        else:
+            n_sub = _pl.substeps(x, u, P, dt)
+            h = dt / n_sub
+            _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn)
+            # y now holds the outputs at the step start; the log row is the state at t
+            if step % every == 0 and n_log < log.shape[0]:
+                write_log(log[n_log], t, xt0, cs, os, u, y, en)
+                n_log += 1
+            for _ in range(n_sub - 1):
+                _pl.rk4_step(x, u, P, h, k1, k2, k3, k4, xt, aux2, y2, aux2, y2, udyn)
         post_step(x, cs, P, dt)
         if x[_pl.X_COIL_L] > coil_l:
             coil_l = x[_pl.X_COIL_L]
@@ -862,6 +891,7 @@ def run_one(
     summary[SM_COIL_MAX_L] = coil_l
     summary[SM_COIL_MAX_R] = coil_r
     summary[SM_N_LOG] = n_log
+    summary[SM_T_STUCK] = n_stuck * dt
 
 
 def _run_batch_py(

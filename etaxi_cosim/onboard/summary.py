@@ -163,5 +163,6 @@ def build_result(pr, log, events, x_final, summary, wall_s, raise_on_failure) ->
         status=status_name,
         dt_s=float(m.dt_s),
         wall_time_s=float(wall_s),
+        stuck_time_s=float(summary[_sim.SM_T_STUCK]),
         series=series,
     )
