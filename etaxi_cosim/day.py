@@ -342,6 +342,37 @@ def _check_no_turnaround(x, y, rev, source: str, s_m=None) -> None:
     )
 
 
+#: longest forward segment after a pushback leg that is taken as part of the push when it
+#: goes on in the push's own direction [m] (assumed: SUMO's connector from the end of a stand's
+#: pushback lane to the taxiway node, seen up to ~16 m on the EDDF network)
+PUSH_CONNECTOR_M = 20.0
+
+
+def pushback_flags(trace) -> np.ndarray:
+    """The trace's pushback-vertex flags, each pushback leg extended over its connector.
+
+    SUMO's pushback lane may end a few metres before the taxiway node; the trace then "drives
+    forward" that connector in the direction the aircraft was pushed -- a reversal of the body
+    by 180 deg that no aircraft makes. While the first forward segment after a pushback leg is
+    shorter than :data:`PUSH_CONNECTOR_M` and goes on within 90 deg of the push's direction of
+    travel, it is taken as pushed: the cusp moves to the taxiway node.
+    """
+    on_leg = np.array(trace.path_reverse, dtype=bool)
+    x = np.asarray(trace.path_x_m, dtype=float)
+    y = np.asarray(trace.path_y_m, dtype=float)
+    for e in np.flatnonzero(on_leg[:-1] & ~on_leg[1:]):
+        k = int(e)
+        while 0 < k < x.size - 1 and on_leg[k] and not on_leg[k + 1]:
+            seg = np.array([x[k + 1] - x[k], y[k + 1] - y[k]])
+            push = np.array([x[k] - x[k - 1], y[k] - y[k - 1]])
+            length = float(np.hypot(*seg))
+            if length > PUSH_CONNECTOR_M or float(seg @ push) <= 0.0:
+                break
+            on_leg[k + 1] = True
+            k += 1
+    return on_leg
+
+
 def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     """The optimiser's :class:`~etaxi_cosim.path.Path` along a SUMO movement's path geometry.
 
@@ -370,7 +401,7 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     # the trace flags the vertices of the pushback leg, its end included; path_from_polyline
     # reads a flag as the direction of the segment leaving the vertex: a segment is driven
     # backwards when both its ends lie on the pushback leg
-    on_leg = np.asarray(trace.path_reverse, dtype=bool)
+    on_leg = pushback_flags(trace)
     rev = np.zeros_like(on_leg)
     rev[:-1] = on_leg[:-1] & on_leg[1:]
     _check_no_turnaround(x, y, rev, f"movement {trace.key}", np.asarray(trace.path_s_m))
@@ -544,7 +575,7 @@ def trace_on_path(trace, path) -> tuple[np.ndarray, np.ndarray]:
     trace's stop at a cusp is a stop at the path's cusp.
     """
     s_tr = np.asarray(trace.s_m, dtype=float)
-    on_leg = np.asarray(trace.path_reverse, dtype=bool)
+    on_leg = pushback_flags(trace)
     geo = np.asarray(trace.path_s_m, dtype=float)
     ends = np.flatnonzero(on_leg[:-1] & ~on_leg[1:])  # last vertex of each pushback leg
     knots_tr = np.concatenate([[0.0], geo[ends], [geo[-1]]])

@@ -67,17 +67,19 @@ def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
 
 
 def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
-    """A stored SUMO departure (EDDF, B738 at its taxi mass) on which the fast path's Clarabel
-    ends "AlmostSolved": the ETS task solves the cvxpy model of the same problem instead."""
+    """A stored SUMO departure (EDDF DE108-D, at 70 t) on which the fast path's Clarabel ends
+    "AlmostSolved" on the 5 m path: the ETS task solves the cvxpy model of the same problem
+    instead. (The status is that sensitive: the case is found anew when the path or the solver
+    changes.)"""
     from etaxi_cosim.day import DayConfig, ets_movement_task, movement_path
     from etaxi_cosim.errors import SolverError
     from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
     from etaxi_cosim.params import REPO_ROOT
     from etaxi_cosim.traffic.trace import read_trace
 
-    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_LH164-D.parquet")
+    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_DE108-D.parquet")
     tr = dataclasses.replace(tr, ets="ETS-1.0")
-    mass = 63906.965603807745  # taxi_mass_kg of its schedule row (the status is that sensitive)
+    mass = 70000.0
     # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
     settings = DayConfig(
         airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT, profile_step_m=5.0
@@ -100,3 +102,32 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
     ref = optimise(path, veh, backend="cvxpy", **opts)
     assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
     assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
+
+
+def test_departure_whose_pushback_lane_ends_short_of_the_taxiway_completes():
+    """A stored SUMO departure (EDDF SN102-D, A321) whose pushback lane ends 16 m short of the
+    taxiway node: before the connector was taken as pushed, its twin failed on a 175 deg body
+    yaw jump and its profile on a 1.5 m curve. Both tasks now complete, the cusp is a stop at
+    the taxiway end of the connector, and the ETS burns less than its twin."""
+    from etaxi_cosim.day import (
+        DayConfig,
+        conventional_task,
+        ets_movement_task,
+        movement_path,
+        pushback_flags,
+    )
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_SN102-D.parquet")
+    tr = dataclasses.replace(tr, ets="ETS-1.0")
+    flags = pushback_flags(tr)
+    assert flags.sum() == np.asarray(tr.path_reverse).sum() + 1  # the connector joined the push
+    path = movement_path(tr)
+    assert path.stops and path.reverse[0]
+    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    ets = ets_movement_task(tr, settings, 70000.0)
+    twin = conventional_task(tr, settings, 70000.0)
+    assert ets["onboard"]["summary"]["status"] == "arrived"
+    assert twin["summary"]["status"] == "arrived"
+    assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]

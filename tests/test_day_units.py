@@ -144,3 +144,34 @@ def test_ets_result_is_kept_only_within_the_feedback_tolerance():
     assert not _within_tolerance(base, dict(base, min_times=[[120.0, 300.0]]), 2.0)
     # a holding point at another position is another problem, whatever the times
     assert not _within_tolerance(base, dict(base, min_times=[[125.0, 300.0], [900.0, 610.0]]), 2.0)
+
+
+def test_a_pushback_connector_in_the_push_direction_is_pushed():
+    """SUMO's pushback lane may end short of the taxiway node (a zero-length connector that
+    goes on in the push's direction): the connector joins the push, so the cusp is at the
+    taxiway; a proper cusp (the aircraft drives off the way it came) is left alone."""
+    from types import SimpleNamespace as NS
+
+    from etaxi_cosim.day import pushback_flags
+
+    # pushed 30 m south, 7 m gap further south, then driven west
+    gap = NS(
+        path_x_m=[0.0, 0.0, 0.3, -90.0],
+        path_y_m=[30.0, 0.0, -7.0, -40.0],
+        path_reverse=[True, True, False, False],
+    )
+    assert pushback_flags(gap).tolist() == [True, True, True, False]
+    # pushed 30 m south, then driven east and north-east: the travel direction turns > 90 deg
+    cusp = NS(
+        path_x_m=[0.0, 0.0, 10.0, 100.0],
+        path_y_m=[30.0, 0.0, 5.0, 60.0],
+        path_reverse=[True, True, False, False],
+    )
+    assert pushback_flags(cusp).tolist() == [True, True, False, False]
+    # a long first forward segment in the push direction is a route, not a connector
+    long = NS(
+        path_x_m=[0.0, 0.0, 0.0, -90.0],
+        path_y_m=[30.0, 0.0, -60.0, -90.0],
+        path_reverse=[True, True, False, False],
+    )
+    assert pushback_flags(long).tolist() == [True, True, False, False]
