@@ -105,9 +105,10 @@ class DayConfig:
     profile_step_m : float
         Node spacing the profile is solved on [m], a multiple of :data:`PATH_STEP_M` (the
         onboard simulation follows the finer path; the profile is carried onto it with ``b``
-        linear in s, :func:`etaxi_cosim.profile.result.resampled`). The default 10 m keeps each
-        profile's fuel within 0.5 % of the 5 m solve (``tests/test_day_units.py``) at about half
-        the solver time.
+        linear in s, :func:`etaxi_cosim.profile.result.resampled`). The default 10 m: on 40 SUMO
+        movements of the EDDF day each profile's fuel stayed within 0.75 % of the 5 m solve
+        (+0.1 % in sum), the onboard fuel within 0.11 % in sum, at a third of the solver time
+        (``tests/test_profile_grid.py`` checks 1 % per movement, 0.5 % in sum).
     warmup_s, cooldown_s : float
         Engine warm-up before take-off and cool-down after landing on ETS aircraft [s]
         (thesis 7.2.4 and Table 7.7: 3 min).
