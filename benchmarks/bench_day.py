@@ -73,8 +73,10 @@ def _print(label: str, s: dict) -> None:
     )
     print("  stage wall times (tasks start while a traffic round runs: a stage's time is what it")
     print("  added after the stage before it ended)")
+    tasks = s.get("task_time_s", {})
     for stage, t in s["stage_wall_time_s"].items():
-        print(f"    {stage:16s} {t:8.1f} s")
+        own = f"   (its tasks' own time {tasks[stage]:.1f} s, summed over workers and rounds)"
+        print(f"    {stage:16s} {t:8.1f} s" + (own if stage in tasks else ""))
     print(
         f"  profile solver's own time {s['profile_solver_time_s']:.1f} s "
         f"({s['profile_solves']} solves); onboard simulations' own time "

@@ -729,8 +729,13 @@ def _progress(total: int, desc: str, enabled: bool):
 
 
 def _movement_task(stage: str, *args) -> dict:
-    """The per-movement task of ``stage``: the ETS run, or the conventional run (twin)."""
-    return (ets_movement_task if stage == "ets" else conventional_task)(*args)
+    """The per-movement task of ``stage``: the ETS run, or the conventional run (twin).
+
+    The result carries ``task_wall_s``, the task's own wall time in its worker [s].
+    """
+    t0 = time.perf_counter()
+    result = (ets_movement_task if stage == "ets" else conventional_task)(*args)
+    return {**result, "task_wall_s": time.perf_counter() - t0}
 
 
 def _arriving_traces(traces_dir: Path, traffic: cf.Future | None, poll_s: float = 0.5):
@@ -819,6 +824,9 @@ def _run_movements(
         if outcome.ok:
             store.put(stage, item_id, keys[(stage, item_id)], outcome.result)
             results[stage][item_id] = outcome.result
+            counters["task_s"][stage] = counters["task_s"].get(stage, 0.0) + float(
+                outcome.result.get("task_wall_s", 0.0)
+            )
         else:
             err = outcome.error
             where = getattr(err, "stage", None) or stage
@@ -910,7 +918,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     movements = [m for m in movements if m.key in masses]
     clock.add("schedule", time.perf_counter() - t0)
     settings = config.movement_settings()
-    counters = {"reused": set(), "computed": set(), "within_tolerance": set()}
+    counters = {"reused": set(), "computed": set(), "within_tolerance": set(), "task_s": {}}
 
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
     # Each round's per-movement tasks start while its SUMO run still goes on, as the traces of
@@ -1099,6 +1107,12 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     )
     summary["failed"] = store.failures()
     summary["stage_wall_time_s"] = {k: clock.stages.get(k, 0.0) for k in STAGES}
+    # the stages overlap (tasks run while SUMO does): their tasks' own time, summed over the
+    # workers, over every round of this run [s]
+    summary["task_time_s"] = {
+        "profile_onboard": counters["task_s"].get("ets", 0.0),
+        "twins": counters["task_s"].get("conventional", 0.0),
+    }
     summary["wall_time_s"] = time.perf_counter() - t_start
     atomic_write_text(store.path("summary.json"), json.dumps(summary, indent=2, default=str))
     store.log.info("day run finished in %.1f s", summary["wall_time_s"])

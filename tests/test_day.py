@@ -105,6 +105,10 @@ def test_outputs_are_written(day):
     ):
         assert key in doc, key
     assert json.loads((out / "inputs.json").read_text())["versions"]["eclipse-sumo"]
+    # the tasks' own time contains the onboard simulations they ran (a fresh run: none reused)
+    tasks = doc["task_time_s"]
+    assert tasks["profile_onboard"] > 0.0 and tasks["twins"] > 0.0
+    assert tasks["profile_onboard"] + tasks["twins"] >= doc["onboard_sim_wall_time_s"]
 
 
 def test_resume_recomputes_nothing(day, tmp_path):
