@@ -51,6 +51,7 @@ import numpy as np
 
 from .errors import EtaxiError, InputError, SolverError
 from .executor import run_tasks
+from .provenance import folder_digest, model_digest
 from .runstore import RunStore, atomic_write_text, input_key
 
 #: stages in the order they run; ``stage_wall_time_s`` of the summary uses these names
@@ -837,12 +838,20 @@ def _run_movements(
     return results, finished
 
 
+def _network_digest(airport: str) -> str:
+    """Digest of the airport's network folder (a rebuilt network re-runs the traffic)."""
+    from .params import SUMO_NETS_DIR
+
+    folder = Path(airport) if Path(airport).is_dir() else SUMO_NETS_DIR / airport
+    return folder_digest(folder) if folder.is_dir() else airport
+
+
 def _ets_key(digest: Mapping, settings: Mapping, mass_kg: float) -> str:
     return input_key({"trace": digest, "settings": settings, "mass": mass_kg})
 
 
 def _twin_key(trace, mass_kg: float) -> str:
-    return input_key({"twin": _twin_digest(trace), "mass": mass_kg})
+    return input_key({"twin": _twin_digest(trace), "mass": mass_kg, "model": model_digest()})
 
 
 def _round_jobs(
@@ -917,7 +926,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             store.record_failure("schedule", m.key, str(exc))
     movements = [m for m in movements if m.key in masses]
     clock.add("schedule", time.perf_counter() - t0)
-    settings = config.movement_settings()
+    # the code and parameter files are part of every key: a run resumed after either changed
+    # recomputes instead of mixing two models' results
+    settings = {**config.movement_settings(), "model": model_digest()}
     counters = {"reused": set(), "computed": set(), "within_tolerance": set(), "task_s": {}}
 
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
@@ -935,6 +946,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     traces: dict = {}
     rounds_run = 0
     traffic_summary: dict = {}
+    network_digest = _network_digest(config.airport)
     with cf.ThreadPoolExecutor(1) as traffic_thread:
         for rnd in range(config.feedback_rounds + 1):
             t0 = time.perf_counter()
@@ -945,6 +957,8 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             round_key = input_key(
                 {
                     "airport": config.airport,
+                    "network": network_digest,
+                    "model": model_digest(),
                     "seed": config.seed,
                     "movements": [dataclasses.asdict(m) for m in movements],
                     "imposed": {

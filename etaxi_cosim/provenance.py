@@ -5,6 +5,7 @@ Written into every run folder (``inputs.json``) so that a result can be traced a
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import platform
 import sys
@@ -71,6 +72,44 @@ def describe_inputs(
         "arguments": {k: (str(v) if isinstance(v, Path) else v) for k, v in arguments.items()},
         "files": hashed,
         "versions": package_versions(),
+        "model_digest": model_digest(),
         "python": sys.version.split()[0],
         "platform": platform.platform(),
     }
+
+
+#: what of the repository a result is computed from: the package's code and the parameter files
+_MODEL_GLOBS = (
+    ("etaxi_cosim", ("*.py",)),
+    ("fleets", ("*.toml", "*.yaml", "*.yml", "*.csv")),
+)
+
+
+@functools.cache
+def model_digest() -> str:
+    """SHA-256 (first 16 hex digits) of the code and parameter files results depend on.
+
+    Part of every stored result's input key, with the key packages' versions: a run resumed
+    after the code, a parameter file or a solver changed recomputes instead of mixing results
+    of two models.
+    """
+    from .params import REPO_ROOT
+
+    h = hashlib.sha256(repr(sorted(package_versions().items())).encode())
+    for folder, patterns in _MODEL_GLOBS:
+        root = REPO_ROOT / folder
+        files = sorted({p for pat in patterns for p in root.rglob(pat) if p.is_file()})
+        for p in files:
+            h.update(p.relative_to(REPO_ROOT).as_posix().encode())
+            h.update(file_sha256(p).encode())
+    return h.hexdigest()[:16]
+
+
+def folder_digest(folder: str | Path) -> str:
+    """SHA-256 (first 16 hex digits) of a folder's files (names and bytes), e.g. a network."""
+    h = hashlib.sha256()
+    root = Path(folder)
+    for p in sorted(q for q in root.rglob("*") if q.is_file()):
+        h.update(p.relative_to(root).as_posix().encode())
+        h.update(file_sha256(p).encode())
+    return h.hexdigest()[:16]

@@ -117,3 +117,27 @@ def _broken_tasks():
 def test_an_error_of_the_task_iterable_is_raised_not_swallowed():
     with pytest.raises(OSError, match="trace file unreadable"):
         list(run_tasks(_square_or_fail, _broken_tasks(), workers=2))
+
+
+def test_model_digest_changes_with_a_parameter_file(tmp_path, monkeypatch):
+    """Stored results are keyed by the code and parameter files too: editing a fleet file
+    changes the digest, so a resumed run recomputes instead of mixing two models."""
+    import shutil
+
+    from etaxi_cosim import params, provenance
+
+    repo = tmp_path / "repo"
+    shutil.copytree(params.REPO_ROOT / "fleets" / "ets", repo / "fleets" / "ets")
+    (repo / "etaxi_cosim").mkdir()
+    (repo / "etaxi_cosim" / "a.py").write_text("x = 1\n")
+    monkeypatch.setattr(params, "REPO_ROOT", repo)
+    provenance.model_digest.cache_clear()
+    try:
+        before = provenance.model_digest()
+        assert provenance.model_digest() == before  # deterministic
+        ets = sorted((repo / "fleets" / "ets").glob("*.toml"))[0]
+        ets.write_text(ets.read_text() + "\n# edited\n")
+        provenance.model_digest.cache_clear()
+        assert provenance.model_digest() != before
+    finally:
+        provenance.model_digest.cache_clear()
