@@ -27,7 +27,9 @@ Example
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import functools
 import tomllib
 import types
 import typing
@@ -47,15 +49,28 @@ _META_KEYS = {"source", "sources"}
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:
-    """Read a TOML file, turning syntax errors into :class:`InputError`."""
+    """Read a TOML file, turning syntax errors into :class:`InputError`.
+
+    Parsed documents are kept per file (by path, size and modification time: an edited file
+    is read again), and each call returns its own deep copy: a day's worker reads the same
+    fleet files for every movement.
+    """
     path = Path(path)
     try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
+        st = path.stat()
+        doc = _parse_toml(str(path.resolve()), st.st_size, st.st_mtime_ns)
     except FileNotFoundError as exc:
         raise InputError("file not found", source=str(path)) from exc
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"invalid TOML: {exc}", source=str(path)) from exc
+    return copy.deepcopy(doc)
+
+
+@functools.lru_cache(maxsize=256)
+def _parse_toml(path: str, size: int, mtime_ns: int) -> dict[str, Any]:
+    """The parsed document of ``path`` at this size and modification time (kept)."""
+    with open(path, "rb") as fh:
+        return tomllib.load(fh)
 
 
 def _coerce(value: Any, annotation: Any, where: str, key: str) -> Any:
