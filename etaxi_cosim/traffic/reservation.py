@@ -70,6 +70,7 @@ class _Request:
     yields: bool = True  # respects claims
     priority: int = 1  # lower first (0: arrivals vacating a runway)
     claims: bool = True  # makes claims once held up by a holder
+    hint: int = 0  # the use that held it up last time: checked first
 
 
 @dataclass
@@ -186,6 +187,21 @@ class DirectionalReservation:
                 return True
         return False
 
+    def _held_up(self, r: _Request) -> bool:
+        """Whether a use of ``r`` conflicts with what others hold (claims aside).
+
+        The same answer as checking every use in order; the check starts at the use that held
+        the request up last time, which mostly still does (a request waits at its stand for
+        many grant rounds while one segment of its route stays taken).
+        """
+        uses, n, none = r.uses, len(r.uses), {}
+        for j in range(n):
+            k = (r.hint + j) % n
+            if self._blocked(uses[k], r.holder, none):
+                r.hint = k
+                return True
+        return False
+
     def grant(self, time_s: float | None = None) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.
 
@@ -202,7 +218,7 @@ class DirectionalReservation:
         claimed: dict[str, set[int]] = {}
         still = []
         for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
-            by_holder = any(self._blocked(u, r.holder, {}) for u in r.uses)
+            by_holder = self._held_up(r)
             ok = not by_holder and (
                 not r.yields or not any(self._blocked(u, r.holder, claimed) for u in r.uses)
             )
