@@ -75,8 +75,10 @@ def _print(label: str, s: dict) -> None:
     print("  added after the stage before it ended)")
     tasks = s.get("task_time_s", {})
     for stage, t in s["stage_wall_time_s"].items():
-        own = f"   (its tasks' own time {tasks[stage]:.1f} s, summed over workers and rounds)"
-        print(f"    {stage:16s} {t:8.1f} s" + (own if stage in tasks else ""))
+        own = ""
+        if stage in tasks:
+            own = f"   (its tasks' own time {tasks[stage]:.1f} s, summed over workers and rounds)"
+        print(f"    {stage:16s} {t:8.1f} s{own}")
     print(
         f"  profile solver's own time {s['profile_solver_time_s']:.1f} s "
         f"({s['profile_solves']} solves); onboard simulations' own time "
