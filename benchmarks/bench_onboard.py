@@ -24,6 +24,7 @@ import numpy as np
 
 from etaxi_cosim.onboard.inputs import Movement
 from etaxi_cosim.onboard.simulate import simulate, simulate_batch
+from etaxi_cosim.onboard.traces import stop_and_go_trace
 from etaxi_cosim.params import FLEETS_DIR
 from etaxi_cosim.path import path_from_route_table
 from etaxi_cosim.profile.solve import optimise
@@ -32,32 +33,11 @@ from etaxi_cosim.profile.solve import optimise
 def stop_heavy_trace(path, holds=((0.4, 600.0), (0.8, 500.0))):
     """Trace (t, s, v) along ``path``: pushback at 1 m/s to the first stop (the cusp), a 20 s
     disconnect stop, then about 6 m/s with the ``holds`` (fraction of the way on, duration)."""
-    dt = 0.5
-    t, s, v = [0.0], [0.0], [0.0]
-
-    def go(v_max, until, accel=0.4, decel=0.5):
-        while s[-1] < until - 1e-9:
-            vn = min(v_max, v[-1] + accel * dt, np.sqrt(max(2.0 * decel * (until - s[-1]), 0.0)))
-            vn = max(vn, 0.3)
-            sn = min(s[-1] + 0.5 * (v[-1] + vn) * dt, until)
-            t.append(t[-1] + dt)
-            s.append(sn)
-            v.append(vn if sn < until else 0.0)
-
-    def stand(duration):
-        for _ in range(int(duration / dt)):
-            t.append(t[-1] + dt)
-            s.append(s[-1])
-            v.append(0.0)
-
     s_cusp = path.stops[0][0]
-    go(1.0, s_cusp)
-    stand(20.0)
-    for frac, duration in holds:
-        go(6.0, s_cusp + frac * (path.length_m - s_cusp))
-        stand(duration)
-    go(6.0, path.length_m)
-    return np.asarray(t), np.asarray(s), np.asarray(v)
+    legs = [(s_cusp, 1.0, 20.0)]
+    legs += [(s_cusp + frac * (path.length_m - s_cusp), 6.0, d) for frac, d in holds]
+    legs.append((path.length_m, 6.0, 0.0))
+    return stop_and_go_trace(legs)[0]
 
 
 def stop_heavy() -> None:

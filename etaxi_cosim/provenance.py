@@ -97,19 +97,20 @@ def model_digest() -> str:
 
     h = hashlib.sha256(repr(sorted(package_versions().items())).encode())
     for folder, patterns in _MODEL_GLOBS:
-        root = REPO_ROOT / folder
-        files = sorted({p for pat in patterns for p in root.rglob(pat) if p.is_file()})
-        for p in files:
-            h.update(p.relative_to(REPO_ROOT).as_posix().encode())
-            h.update(file_sha256(p).encode())
+        files = {p for pat in patterns for p in (REPO_ROOT / folder).rglob(pat)}
+        _hash_files(h, files, REPO_ROOT)
     return h.hexdigest()[:16]
 
 
 def folder_digest(folder: str | Path) -> str:
     """SHA-256 (first 16 hex digits) of a folder's files (names and bytes), e.g. a network."""
     h = hashlib.sha256()
-    root = Path(folder)
-    for p in sorted(q for q in root.rglob("*") if q.is_file()):
+    _hash_files(h, Path(folder).rglob("*"), Path(folder))
+    return h.hexdigest()[:16]
+
+
+def _hash_files(h, paths: Iterable[Path], root: Path) -> None:
+    """Feed each file's path below ``root`` and its SHA-256 into ``h``, in sorted order."""
+    for p in sorted(q for q in paths if q.is_file()):
         h.update(p.relative_to(root).as_posix().encode())
         h.update(file_sha256(p).encode())
-    return h.hexdigest()[:16]

@@ -46,9 +46,12 @@ def test_thinned_path_keeps_stops_min_times_cusps_and_the_limits_in_between():
     for s, _ in (*path.min_times, *path.stops):
         thin.node_index(s)  # still on a node
     # both nodes of each change of direction are kept: the legs are the same
-    rev_f = np.interp(thin.s_m, path.s_m, path.reverse.astype(float))
-    assert np.array_equal(rev_f.astype(bool), thin.reverse)
-    assert np.array_equal(np.flatnonzero(np.diff(path.reverse)).size, np.diff(thin.reverse).sum())
+    kept_idx = np.searchsorted(path.s_m, thin.s_m)
+    np.testing.assert_array_equal(path.s_m[kept_idx], thin.s_m)  # kept nodes are path nodes
+    np.testing.assert_array_equal(path.reverse[kept_idx], thin.reverse)
+    assert np.diff(thin.reverse.astype(int)).nonzero()[0].size == (
+        np.diff(path.reverse.astype(int)).nonzero()[0].size
+    )
     # a kept node's limit is no higher than that of any dropped node next to it, so a speed
     # between two kept nodes (b linear) never exceeds a dropped node's limit
     kept = np.isin(path.s_m, thin.s_m)

@@ -14,6 +14,7 @@ from etaxi_cosim.onboard.engine import load_engine
 from etaxi_cosim.onboard.inputs import Movement
 from etaxi_cosim.onboard.reference import reference_run
 from etaxi_cosim.onboard.simulate import simulate, simulate_batch
+from etaxi_cosim.onboard.traces import stop_and_go_trace
 from etaxi_cosim.params import FLEETS_DIR
 from etaxi_cosim.path import path_from_route_table
 from etaxi_cosim.profile.solve import optimise
@@ -467,29 +468,11 @@ def test_trace_reference_within_speed_limit_and_arrival_at_path_end():
 # ---- stuck state (static friction of the brakes at standstill)
 
 
-def _hold_trace(path, hold_s, s_hold, v_mps=6.0, accel=0.4, decel=0.5):
+def _hold_trace(path, hold_s, s_hold, v_mps=6.0):
     """A SUMO-like trace (t, s, v) along ``path``: to ``s_hold``, a stop of ``hold_s``, to the end."""
-    dt = 0.5
-    t, s, v = [0.0], [0.0], [0.0]
-
-    def go(until):
-        while s[-1] < until - 1e-9:
-            vn = min(v_mps, v[-1] + accel * dt, np.sqrt(max(2.0 * decel * (until - s[-1]), 0.0)))
-            vn = max(vn, 0.3)
-            sn = min(s[-1] + 0.5 * (v[-1] + vn) * dt, until)
-            t.append(t[-1] + dt)
-            s.append(sn)
-            v.append(vn if sn < until else 0.0)
-
-    go(s_hold)
-    t_stop = t[-1]
-    for _ in range(int(hold_s / dt)):
-        t.append(t[-1] + dt)
-        s.append(s[-1])
-        v.append(0.0)
-    t_go = t[-1]
-    go(path.length_m)
-    return (np.asarray(t), np.asarray(s), np.asarray(v)), t_stop, t_go
+    trace, stops = stop_and_go_trace([(s_hold, v_mps, hold_s), (path.length_m, v_mps, 0.0)])
+    t_stop, t_go = stops[0]
+    return trace, t_stop, t_go
 
 
 @pytest.fixture(scope="module")

@@ -255,8 +255,14 @@ def resampled(profile: Profile, path) -> Profile:
         "reverse": reverse,
         "speed_limit_mps": path.speed_limit_mps,
     }
-    for name in ("steer_rad", "course_rad", "yaw_rad", "nose_force_n", "main_force_n"):
+    for name in (
+        "steer_rad",
+        "course_rad",
+        "yaw_rad",
+        "nose_force_n",
+        "main_force_n",
+        "sideslip_rad",
+    ):
         arrays[name] = np.interp(s_f, s_c, a[name])
-    arrays["sideslip_rad"] = np.interp(s_f, s_c, a["sideslip_rad"])
     note = f"solved on {s_c.size} nodes, resampled onto {s_f.size} (b linear in s, eq. 5.41)"
     return dataclasses.replace(profile, arrays=arrays, notes=(*profile.notes, note))
