@@ -10,8 +10,11 @@ package (``etaxi_cosim/onboard/__init__.py``), before any kernel is dispatched.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 from pathlib import Path
+
+import numba
 
 _HERE = Path(__file__).resolve().parent
 
@@ -42,3 +45,11 @@ def invalidate_if_sources_changed() -> bool:
     except OSError:  # read-only install: numba then uses its own cache directory
         return False
     return True
+
+
+#: The compile options of every onboard kernel: numba's on-disk cache, and numpy's error model
+#: for arithmetic (a float division by zero gives inf or nan instead of raising): the Python
+#: model puts a zero test in front of every division of the hot loop. The results of finite
+#: arithmetic are the same bit for bit; a non-finite state ends a run as diverged.
+#: ``@kernel`` or ``@kernel(inline="always")``, ``kernel(parallel=True)(fn)``.
+kernel = functools.partial(numba.njit, cache=True, error_model="numpy")

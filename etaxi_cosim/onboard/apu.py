@@ -20,10 +20,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 
 AP_C0_KGPH = 0  #: constant term [kg/h]
 AP_C1_KGPH_PER_KW = 1  #: linear term [kg/h per kW]
@@ -104,7 +104,7 @@ def load_apu(name: str = "APU-131-9A") -> Apu:
     return Apu(fuel=fuel, emissions=emissions)
 
 
-@njit(cache=True)
+@kernel
 def apu_power_w(p_ets_w: float, engine_starts_active: float, a: np.ndarray) -> float:
     """Total power requested from the APU [W] (section 4.7).
 
@@ -125,7 +125,7 @@ def apu_power_w(p_ets_w: float, engine_starts_active: float, a: np.ndarray) -> f
     return p_ets_w + a[AP_SYSTEMS_W] + engine_starts_active * a[AP_START_W]
 
 
-@njit(cache=True)
+@kernel
 def fuel_flow_kgps(p_apu_w: float, a: np.ndarray) -> float:
     """APU fuel flow at total delivered power ``p_apu_w`` [kg/s] (Table 4.5).
 
@@ -145,7 +145,7 @@ def fuel_flow_kgps(p_apu_w: float, a: np.ndarray) -> float:
     return (a[AP_C0_KGPH] + c1 * p_kw + c2 * p_kw * p_kw) / 3600.0
 
 
-@njit(cache=True)
+@kernel
 def emission_rates_kgps(fuel_flow: float, a: np.ndarray) -> tuple[float, float, float, float]:
     """Emission mass flows ``(co2, co, hc, nox)`` [kg/s] for an APU fuel flow [kg/s]."""
     return (

@@ -28,10 +28,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 from .tyre import TY_CX_PER_LOAD, TY_MU, longitudinal_force
 
 BR_HOLD_TORQUE_NM = 0  #: preset holding torque, total over all braked wheels [N m]
@@ -109,7 +109,7 @@ def load_brakes(aircraft: str = "A320") -> BrakesSection:
     return b
 
 
-@njit(cache=True)
+@kernel
 def motion_direction(speed_mps: float, target_speed_mps: float) -> float:
     """+1 or -1: sign of the speed, of the target speed when standing, else forward."""
     if speed_mps != 0.0:
@@ -119,7 +119,7 @@ def motion_direction(speed_mps: float, target_speed_mps: float) -> float:
     return 1.0
 
 
-@njit(cache=True)
+@kernel
 def brake_torque_ets(
     torque_cmd_nm: float, speed_mps: float, target_speed_mps: float, motor_torque_max_nm: float
 ) -> float:
@@ -138,13 +138,13 @@ def brake_torque_ets(
     return max(braking - motor_torque_max_nm, 0.0)
 
 
-@njit(cache=True)
+@kernel
 def brake_torque_engines(torque_cmd_nm: float, speed_mps: float, target_speed_mps: float) -> float:
     """Strategy 2 (engines active): the whole braking moment [N m], >= 0."""
     return max(-torque_cmd_nm * motion_direction(speed_mps, target_speed_mps), 0.0)
 
 
-@njit(cache=True)
+@kernel
 def hold_torque(speed_mps: float, target_speed_mps: float, b: np.ndarray) -> float:
     """Strategy 3: preset holding torque when the target is a stop and the aircraft stands [N m]."""
     if abs(target_speed_mps) < b[BR_TARGET_ZERO_MPS] and abs(speed_mps) < b[BR_HOLD_SPEED_MPS]:
@@ -152,7 +152,7 @@ def hold_torque(speed_mps: float, target_speed_mps: float, b: np.ndarray) -> flo
     return 0.0
 
 
-@njit(cache=True)
+@kernel
 def brake_command(
     torque_cmd_nm: float,
     speed_mps: float,
@@ -173,13 +173,13 @@ def brake_command(
     return min(t, b[BR_MAX_TORQUE_NM])
 
 
-@njit(cache=True)
+@kernel
 def antiskid_factor(skid_coefficient: float, b: np.ndarray) -> float:
     """Brake torque factor ``q = 1/2 + atan(500 (k_x - 0.85)) / pi`` (eq. 3.16)."""
     return 0.5 + math.atan(b[BR_ANTISKID_GAIN] * (skid_coefficient - b[BR_ANTISKID_KX0])) / math.pi
 
 
-@njit(cache=True)
+@kernel
 def skid_coefficient(slip_speed_mps: float, ground_speed_mps: float) -> float:
     """``k_x = 1 - v_slip,Long / v_G`` (eq. 3.15): 1 rolling freely, 0 locked."""
     if ground_speed_mps == 0.0:
@@ -187,7 +187,7 @@ def skid_coefficient(slip_speed_mps: float, ground_speed_mps: float) -> float:
     return 1.0 - slip_speed_mps / ground_speed_mps
 
 
-@njit(cache=True)
+@kernel
 def braked_wheel_force(
     torque_cmd_nm: float,
     speed_mps: float,
@@ -265,7 +265,7 @@ def braked_wheel_force(
     return -longitudinal_force(s, normal_force_n, tyre) * direction, s, q
 
 
-@njit(cache=True)
+@kernel
 def static_brake_force(
     torque_cmd_nm: float,
     normal_force_n: float,

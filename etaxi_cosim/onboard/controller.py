@@ -44,10 +44,10 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
+from ._jitcache import kernel
 
 # --------------------------------------------------------------------------------------------
 # Parameters
@@ -538,7 +538,7 @@ def design_controller(
 # --------------------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@kernel
 def interp_index(xs, x, hint):
     """Index ``i`` with ``xs[i] <= x < xs[i+1]`` (clamped to ``[0, n-2]``).
 
@@ -555,7 +555,7 @@ def interp_index(xs, x, hint):
     return min(max(i, 0), n - 2)
 
 
-@njit(cache=True)
+@kernel
 def interp_at(xs, ys, x, i):
     """Linear interpolation of ``ys`` at ``x`` in the interval ``i`` (clamped at the ends)."""
     x0 = xs[i]
@@ -568,7 +568,7 @@ def interp_at(xs, ys, x, i):
     return ys[i] + w * (ys[i + 1] - ys[i])
 
 
-@njit(cache=True)
+@kernel
 def lateral_gain(grid, gains, speed, out):
     """Interpolated gain vector ``K(v_x)`` of eq. (6.25), clamped outside the grid.
 
@@ -604,7 +604,7 @@ def lateral_gain(grid, gains, speed, out):
         out[j] = gains[i, j] + w * (gains[i + 1, j] - gains[i, j])
 
 
-@njit(cache=True)
+@kernel
 def min_time_speed_limit(s_m, t_s, wp_s, wp_t, threshold_m, stop_m):
     """Speed limit of the minimum-time enforcing block (section 6.3.1).
 
@@ -631,7 +631,7 @@ def min_time_speed_limit(s_m, t_s, wp_s, wp_t, threshold_m, stop_m):
     return lim
 
 
-@njit(cache=True)
+@kernel
 def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     """Foot of the perpendicular from ``(x_m, y_m)`` onto the path polyline (section 6.3.2).
 
@@ -678,13 +678,13 @@ def project_on_path(px, py, ps, x_m, y_m, hint, s_lo, s_hi):
     return best_i, best_s, best_left
 
 
-@njit(cache=True)
+@kernel
 def wrap_angle(a):
     """Angle wrapped to ``(-pi, pi]`` [rad]."""
     return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
 
 
-@njit(cache=True)
+@kernel
 def pid_update(e_m, de_mps, integral, dt_s, kp, ki, kd, kw, t_sat_minus_cmd):
     """Longitudinal PID (6.6) with back-calculation anti-windup (section 6.3.3).
 
@@ -709,7 +709,7 @@ def pid_update(e_m, de_mps, integral, dt_s, kp, ki, kd, kw, t_sat_minus_cmd):
     return -(kp * e_m + kd * de_mps + ki * integral), integral
 
 
-@njit(cache=True)
+@kernel
 def lateral_errors(x_m, y_m, psi, vx, vy, r, path_x, path_y, body_yaw_des, yaw_rate_des, sigma):
     """Error state ``[de_lat, e_lat, de_psi, e_psi, sigma_lat]`` of (6.22) (section 6.3.2).
 

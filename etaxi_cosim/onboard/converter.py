@@ -22,10 +22,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 
 CV_P0_W = 0  #: constant losses P_loss,0 per converter [W] (Table 4.4)
 CV_GAMMA1 = 1  #: linear loss coefficient gamma_1 [-]
@@ -68,7 +68,7 @@ def load_converter(variant: str = "ETS-1.0") -> ConverterSection:
     return c
 
 
-@njit(cache=True)
+@kernel
 def converter_power(p_e_w: float, c: np.ndarray) -> tuple[float, float, float]:
     """Supply power of one motor converter (eqs. 4.30, 4.31, regeneration dissipated).
 

@@ -51,18 +51,18 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from . import brakes as _br
 from . import rolling as _ro
 from . import tyre as _ty
+from ._jitcache import kernel
 
 
-def _inline(kernel):
+def _inline(compiled):
     """The same kernel source compiled for inlining into the callers of this module (numba
     ``inline="always"``): the component models stay in their modules, the hot loop avoids the
     call and reference-count overhead of passing parameter arrays between compiled functions."""
-    return njit(inline="always", cache=True)(kernel.py_func)
+    return kernel(inline="always")(compiled.py_func)
 
 
 _slip_angles = _inline(_ty.slip_angles)
@@ -179,7 +179,7 @@ def pack_parameters(
     return p
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def forces(x, u, p, aux):
     """Tyre, resistance and brake forces of the state ``x`` under inputs ``u``.
 
@@ -242,7 +242,7 @@ def forces(x, u, p, aux):
     aux[A_P_GRADE] = f_grade * vx
 
 
-@njit(cache=True)
+@kernel
 def rhs_into(t, x, u, p, dx, aux):
     """Right-hand side of (5.1)-(5.3) plus kinematics, written into ``dx`` (and ``aux``).
 
@@ -292,7 +292,7 @@ def rhs_into(t, x, u, p, dx, aux):
     dx[R] = mz / j_z
 
 
-@njit(cache=True)
+@kernel
 def rhs(t, x, u, p):
     """``dx/dt = f(t, x, u, p)`` of the 3-DOF model (python-control ``NonlinearIOSystem`` style).
 
@@ -305,7 +305,7 @@ def rhs(t, x, u, p):
     return dx
 
 
-@njit(cache=True)
+@kernel
 def kinetic_energy(x, p):
     """Kinetic energy [J] of body and rotors: ``m_x v_x^2/2 + m v_y^2/2 + J_z' r^2/2``."""
     m = p[DY_MASS]

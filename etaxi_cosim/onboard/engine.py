@@ -29,11 +29,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..errors import InputError, UnknownNameError
 from ..params import load_section
 from ._fleetdata import borrow, check_numbers
+from ._jitcache import kernel
 
 #: Engine modes (float-coded in the simulation state).
 ENGINE_OFF = 0
@@ -186,7 +186,7 @@ def load_engine(aircraft: str = "A320", engine_type: str | None = None) -> Engin
     return Engine(icao=icao_engine(name), ground=ground, count=int(ident["engine_count"]))
 
 
-@njit(cache=True)
+@kernel
 def _segment(frac: float, e: np.ndarray) -> tuple[int, float]:
     """Node ``k`` and weight ``w`` of thrust fraction ``frac`` in the 4 thrust nodes: the value
     is ``v[k] + w (v[k+1] - v[k])``; ``w = 0`` below the first and at/after the last node."""
@@ -200,7 +200,7 @@ def _segment(frac: float, e: np.ndarray) -> tuple[int, float]:
     return 3, 0.0
 
 
-@njit(cache=True)
+@kernel
 def _at(k: int, w: float, e: np.ndarray, base: int) -> float:
     """Interpolated node value of the block ``e[base:base+4]`` (see :func:`_segment`)."""
     if w == 0.0:
@@ -208,7 +208,7 @@ def _at(k: int, w: float, e: np.ndarray, base: int) -> float:
     return e[base + k] + w * (e[base + k + 1] - e[base + k])
 
 
-@njit(cache=True)
+@kernel
 def _interp4(frac: float, e: np.ndarray, base: int) -> float:
     """Piecewise-linear value at thrust fraction ``frac`` of the 4 nodes at ``e[base:base+4]``,
     held constant outside the node range."""
@@ -216,20 +216,20 @@ def _interp4(frac: float, e: np.ndarray, base: int) -> float:
     return _at(k, w, e, base)
 
 
-@njit(cache=True)
+@kernel
 def idle_thrust_n(e: np.ndarray) -> float:
     """Ground idle thrust of one engine [N]."""
     return e[EN_FRAC] * e[EN_MAX_THRUST_N]
 
 
-@njit(cache=True)
+@kernel
 def start_progress(time_in_mode_s: float, e: np.ndarray) -> float:
     """Fraction 0..1 of idle fuel flow (and thrust) reached ``time_in_mode_s`` into a start."""
     t_on = e[EN_FUEL_ON_S]
     return min(max((time_in_mode_s - t_on) / (e[EN_START_S] - t_on), 0.0), 1.0)
 
 
-@njit(cache=True)
+@kernel
 def mode_update(
     mode: int, time_in_mode_s: float, dt_s: float, start_cmd: bool, stop_cmd: bool, e: np.ndarray
 ) -> tuple[int, float]:
@@ -250,7 +250,7 @@ def mode_update(
     return mode, t
 
 
-@njit(cache=True)
+@kernel
 def thrust_target_n(mode: int, time_in_mode_s: float, thrust_cmd_n: float, e: np.ndarray) -> float:
     """Thrust the engine is heading for [N]: 0 off, ramp to idle while starting, else the
     command clipped to [idle, max]."""
@@ -262,13 +262,13 @@ def thrust_target_n(mode: int, time_in_mode_s: float, thrust_cmd_n: float, e: np
     return min(max(thrust_cmd_n, t_idle), e[EN_MAX_THRUST_N])
 
 
-@njit(cache=True)
+@kernel
 def thrust_rate_nps(thrust_n: float, target_n: float, e: np.ndarray) -> float:
     """First-order thrust response ``(target - thrust) / tau`` [N/s]."""
     return (target_n - thrust_n) / e[EN_TAU_S]
 
 
-@njit(cache=True)
+@kernel
 def fuel_flow_kgps(mode: int, time_in_mode_s: float, thrust_n: float, e: np.ndarray) -> float:
     """Fuel flow of one engine [kg/s].
 
@@ -282,7 +282,7 @@ def fuel_flow_kgps(mode: int, time_in_mode_s: float, thrust_n: float, e: np.ndar
     return _interp4(thrust_n / e[EN_MAX_THRUST_N], e, EN_FF)
 
 
-@njit(cache=True)
+@kernel
 def emission_rates_kgps(
     fuel_flow: float, thrust_n: float, e: np.ndarray
 ) -> tuple[float, float, float, float]:

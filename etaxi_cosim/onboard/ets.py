@@ -19,10 +19,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 from .converter import ConverterSection, converter_power, load_converter
 from .motor import Motor, load_motor, operating_point
 from .thermal import Thermal, load_thermal
@@ -130,7 +130,7 @@ ED_P_SUPPLY, ED_P_LOSS, ED_P_DISSIPATED = 8, 9, 10
 ED_N = 11
 
 
-@njit(cache=True)
+@kernel
 def ets_drive(
     torque_cmd_left_nm: float,
     torque_cmd_right_nm: float,

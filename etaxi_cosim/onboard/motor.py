@@ -21,11 +21,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 
 # Index constants of the flat (scaled) motor parameter array.
 MO_TORQUE_MAX_NM = 0  #: rated torque T_hat = lambda_A T_hat0 [N m] (4.14)
@@ -155,13 +155,13 @@ def load_motor(variant: str = "ETS-1.0", lambda_a: float | None = None) -> Motor
     return Motor(reference=ref, lambda_a=lam if lambda_a is None else float(lambda_a))
 
 
-@njit(cache=True)
+@kernel
 def torque_constant_nm_per_a(p: np.ndarray) -> float:
     """``dT/di_q = 3/2 p psi_PM`` [N m/A] (eq. 4.2)."""
     return p[MO_KT]
 
 
-@njit(cache=True)
+@kernel
 def current_limit_a(omega_radps: float, p: np.ndarray) -> float:
     """Admissible ``|i_q|`` at rotor speed omega [A] (eq. 4.9).
 
@@ -173,13 +173,13 @@ def current_limit_a(omega_radps: float, p: np.ndarray) -> float:
     return p[MO_POWER_MAX_W] / (w * torque_constant_nm_per_a(p))
 
 
-@njit(cache=True)
+@kernel
 def torque_limit_nm(omega_radps: float, p: np.ndarray) -> float:
     """Maximum torque magnitude at rotor speed omega [N m]: T_hat, then P_hat/|omega|."""
     return torque_constant_nm_per_a(p) * current_limit_a(omega_radps, p)
 
 
-@njit(cache=True)
+@kernel
 def quadrature_current_a(torque_cmd_nm: float, omega_radps: float, p: np.ndarray) -> float:
     """Quadrature current for a torque command, clipped to the limit (4.2, 4.9) [A]."""
     i_cmd = torque_cmd_nm * p[MO_INV_KT]
@@ -187,7 +187,7 @@ def quadrature_current_a(torque_cmd_nm: float, omega_radps: float, p: np.ndarray
     return min(max(i_cmd, -i_lim), i_lim)
 
 
-@njit(cache=True)
+@kernel
 def dq_voltages(
     i_q_a: float, omega_radps: float, di_q_dt_aps: float, p: np.ndarray
 ) -> tuple[float, float]:
@@ -202,13 +202,13 @@ def dq_voltages(
     return v_d, v_q
 
 
-@njit(cache=True)
+@kernel
 def copper_loss_w(i_q_a: float, p: np.ndarray) -> float:
     """Resistive (copper) losses ``3/2 R_s i_q^2`` [W] = ``3 R_s I_rms^2`` (eq. 4.16)."""
     return 1.5 * p[MO_R_OHM] * i_q_a * i_q_a
 
 
-@njit(cache=True)
+@kernel
 def operating_point(
     torque_cmd_nm: float, omega_radps: float, di_q_dt_aps: float, p: np.ndarray
 ) -> tuple[float, float, float, float, float, float, float]:
@@ -241,7 +241,7 @@ def operating_point(
     return torque, i_q, v_d, v_q, p_e, p_m, copper_loss_w(i_q, p)
 
 
-@njit(cache=True)
+@kernel
 def peak_voltage_v(v_d_v: float, v_q_v: float) -> float:
     """Peak phase voltage ``sqrt(v_d^2 + v_q^2)`` [V] (eq. 4.8)."""
     return math.sqrt(v_d_v * v_d_v + v_q_v * v_q_v)

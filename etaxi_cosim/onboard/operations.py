@@ -30,10 +30,10 @@ simulation loop calls it once per step.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from . import apu as _ap
 from . import engine as _en
+from ._jitcache import kernel
 
 OP_ETS_OUT, OP_ETS_IN, OP_CONV_OUT, OP_CONV_IN = 0, 1, 2, 3
 OPERATION_NAMES = {
@@ -100,7 +100,7 @@ OPS_COIL_LIMIT_C = 4  #: coil limit [deg C]
 OPS_N = 5
 
 
-@njit(cache=True)
+@kernel
 def log_event(os, events, t, code, value):
     """Append an event ``(t, code, value)``; silently keeps the first ``N_EVENTS_MAX``."""
     k = int(os[OS_N_EVENTS])
@@ -111,7 +111,7 @@ def log_event(os, events, t, code, value):
         os[OS_N_EVENTS] = k + 1
 
 
-@njit(cache=True)
+@kernel
 def init_state(os, settings, en, has_reverse):
     """Initial operations state for the scenario ``settings[OPS_MODE]``."""
     os[:] = 0.0
@@ -147,7 +147,7 @@ def init_state(os, settings, en, has_reverse):
         os[OS_PUSHBACK_DONE] = 1.0
 
 
-@njit(cache=True)
+@kernel
 def engines_running(os, en):
     """True when every engine of the aircraft runs."""
     for k in range(int(en[_en.EN_COUNT])):
@@ -156,7 +156,7 @@ def engines_running(os, en):
     return True
 
 
-@njit(cache=True)
+@kernel
 def bleed_starts(os, en, ap):
     """Number of engines currently drawing APU bleed for their start (section 4.7)."""
     n = 0
@@ -169,7 +169,7 @@ def bleed_starts(os, en, ap):
     return n
 
 
-@njit(cache=True)
+@kernel
 def update(os, events, t, dt, settings, en, ap, time_to_go_s, coil_max_c, on_reverse_leg, s_m):
     """Advance the operations state by one step of ``dt`` at time ``t``.
 

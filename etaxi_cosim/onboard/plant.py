@@ -19,7 +19,6 @@ engine starts drawing bleed air, thrust command per engine, engine modes and tim
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from . import apu as _ap
 from . import brakes as _br
@@ -30,6 +29,7 @@ from . import motor as _mo
 from . import rolling as _ro
 from . import thermal as _th
 from . import tyre as _ty
+from ._jitcache import kernel
 
 N_ENG_MAX = 4
 
@@ -90,7 +90,7 @@ def pack_plant(
     return out
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _drive_and_slow_rhs(x, u, P, dx, y, om_l, om_r):
     """Motors, converters, engines, thermal network, APU and their accumulators.
 
@@ -189,7 +189,7 @@ def _drive_and_slow_rhs(x, u, P, dx, y, om_l, om_r):
     return tl, tr, thrust
 
 
-@njit(cache=True)
+@kernel
 def plant_rhs(x, u, P, dx, aux, y, udyn):
     """Time derivative of the plant state (writes ``dx``, dynamics ``aux`` and outputs ``y``).
 
@@ -240,7 +240,7 @@ def plant_rhs(x, u, P, dx, aux, y, udyn):
     dx[X_E_GRADE] = aux[_dy.A_P_GRADE]
 
 
-@njit(cache=True)
+@kernel
 def plant_rhs_stuck(x, u, P, dx, y):
     """Time derivative of the plant state while the aircraft is stuck (:func:`holds_still`).
 
@@ -262,7 +262,7 @@ def plant_rhs_stuck(x, u, P, dx, y):
     dx[X_E_GRADE] = 0.0
 
 
-@njit(cache=True)
+@kernel
 def rk4_step(x, u, P, dt, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn):
     """One classical Runge-Kutta step of :func:`plant_rhs` with the inputs held (in place).
 
@@ -288,7 +288,7 @@ def rk4_step(x, u, P, dt, k1, k2, k3, k4, xt, aux, y, aux2, y2, udyn):
 RK4_STABLE_LAMBDA_H = 2.0
 
 
-@njit(cache=True)
+@kernel
 def stiffness_estimate(x, u, P):
     """Largest decay rate of the fast plant modes at the current state [1/s].
 
@@ -322,7 +322,7 @@ def stiffness_estimate(x, u, P):
     return lam
 
 
-@njit(cache=True)
+@kernel
 def substeps(x, u, P, dt):
     """Number of RK4 substeps for a control step ``dt`` (1 ... 16)."""
     n = int(stiffness_estimate(x, u, P) * dt / RK4_STABLE_LAMBDA_H) + 1
@@ -339,7 +339,7 @@ def substeps(x, u, P, dt):
 STICK_SPEED_FRACTION = 0.5
 
 
-@njit(cache=True)
+@kernel
 def holds_still(x, u, P):
     """True when the aircraft stands and its brakes hold the applied forces (stuck state).
 
@@ -390,7 +390,7 @@ def holds_still(x, u, P):
     return abs(tl / rad + f_common) <= cap_l and abs(tr / rad + f_common) <= cap_r
 
 
-@njit(cache=True)
+@kernel
 def stick(x, u, P):
     """Enter the stuck state: the body velocities become exactly zero.
 
@@ -406,7 +406,7 @@ def stick(x, u, P):
     x[X_E_BRAKE] += ke
 
 
-@njit(cache=True)
+@kernel
 def rk4_step_stuck(x, u, P, dt, k1, k2, k3, k4, xt, y, y2):
     """One RK4 step of :func:`plant_rhs_stuck` (the slow states of a stuck aircraft, in place).
 

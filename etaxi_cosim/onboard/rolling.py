@@ -21,11 +21,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
 from ._fleetdata import borrow_float, check_numbers
+from ._jitcache import kernel
 from .tyre import G0_MPS2
 
 # Index constants of the flat rolling-resistance parameter array.
@@ -153,7 +153,7 @@ def load_rolling(aircraft: str = "A320") -> Rolling:
     return out
 
 
-@njit(cache=True)
+@kernel
 def breakaway_coefficient(standing_time_s: float, p: np.ndarray) -> float:
     """Breakaway resistance coefficient after standing ``standing_time_s`` (eq. 3.9).
 
@@ -178,7 +178,7 @@ def breakaway_coefficient(standing_time_s: float, p: np.ndarray) -> float:
     return p[RO_MU_B_MIN] + (p[RO_MU_B_MAX] - p[RO_MU_B_MIN]) / (1.0 + math.exp(x))
 
 
-@njit(cache=True)
+@kernel
 def rolling_coefficient(wheel_speed_radps: float, mu_b: float, p: np.ndarray) -> float:
     """Rolling resistance coefficient at wheel speed ``omega`` (eq. 3.10).
 
@@ -199,7 +199,7 @@ def rolling_coefficient(wheel_speed_radps: float, mu_b: float, p: np.ndarray) ->
     return p[RO_MU_R_MIN] + (mu_b - p[RO_MU_R_MIN]) / (1.0 + math.exp(x))
 
 
-@njit(cache=True)
+@kernel
 def rolling_force(
     speed_mps: float, standing_time_s: float, normal_force_n: float, p: np.ndarray
 ) -> float:
@@ -232,13 +232,13 @@ def rolling_force(
     return mu_r * normal_force_n * math.copysign(1.0, omega)
 
 
-@njit(cache=True)
+@kernel
 def aero_drag_force(speed_mps: float, p: np.ndarray) -> float:
     """Quadratic motion resistance ``k_aero v |v|`` [N] (eq. 6.5, Table 6.1), sign of the speed."""
     return p[RO_K_AERO] * speed_mps * abs(speed_mps)
 
 
-@njit(cache=True)
+@kernel
 def grade_force(mass_kg: float, grade: float) -> float:
     """Weight component along a constant slope [N]: ``m g sin(atan(grade))``.
 
@@ -248,7 +248,7 @@ def grade_force(mass_kg: float, grade: float) -> float:
     return mass_kg * G0_MPS2 * grade / math.sqrt(1.0 + grade * grade)
 
 
-@njit(cache=True)
+@kernel
 def resistance_force(
     speed_mps: float, standing_time_s: float, mass_kg: float, grade: float, p: np.ndarray
 ) -> float:
@@ -281,7 +281,7 @@ def resistance_force(
     )
 
 
-@njit(cache=True)
+@kernel
 def standing_time_update(
     standing_time_s: float, speed_mps: float, dt_s: float, p: np.ndarray
 ) -> float:

@@ -43,7 +43,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
 from . import apu as _ap
 from . import brakes as _br
@@ -54,6 +54,7 @@ from . import motor as _mo
 from . import operations as _op
 from . import plant as _pl
 from . import rolling as _ro
+from ._jitcache import kernel
 
 # ---- controller state
 CS_S_DES, CS_V_CMD, CS_PID_Z, CS_SIGMA, CS_SEG, CS_S, CS_E_LONG, CS_E_LAT = range(8)
@@ -183,13 +184,13 @@ SM_N = 8
 STATUS_OK, STATUS_TIMEOUT, STATUS_DIVERGED = 0, 1, 2
 
 
-@njit(cache=True)
+@kernel
 def _interp_seg(xs, ys, x, i):
     """Interpolate ``ys`` at ``x`` within segment ``i`` (clamped)."""
     return _ct.interp_at(xs, ys, x, i)
 
 
-@njit(cache=True)
+@kernel
 def _interp_speed(xs, vs, x, i):
     """Profile speed at ``x``: ``b = v^2`` is linear in s within a segment (constant acceleration)."""
     x0 = xs[i]
@@ -199,7 +200,7 @@ def _interp_speed(xs, vs, x, i):
     return math.sqrt(max(b, 0.0))
 
 
-@njit(cache=True)
+@kernel
 def _curve_speed_ahead(ps, pkb, seg, s_now, look_m):
     """Lowest ``sqrt(a_lat / |kappa|)`` over the path from ``s_now`` to ``s_now + look_m``."""
     v = np.inf
@@ -215,7 +216,7 @@ def _curve_speed_ahead(ps, pkb, seg, s_now, look_m):
     return v
 
 
-@njit(cache=True)
+@kernel
 def _recovery_speed(e_lat, e_psi, steer, steer_lim):
     """Commanded-speed limit while the lateral errors are large or the steering saturates [m/s].
 
@@ -231,7 +232,7 @@ def _recovery_speed(e_lat, e_psi, steer, steer_lim):
     return v
 
 
-@njit(cache=True)
+@kernel
 def _remaining_stop_time(st_s, st_d, s_from, k0, held_s):
     """Planned stop time at stops ``k >= k0`` beyond ``s_from`` minus what is already held [s]."""
     tot = 0.0
@@ -241,7 +242,7 @@ def _remaining_stop_time(st_s, st_d, s_from, k0, held_s):
     return max(tot - held_s, 0.0)
 
 
-@njit(cache=True)
+@kernel
 def _realign(x, cs, os, events, t, ps, pyaw, s_cusp):
     """End of a pushback leg without a reversal of the travelled direction (a SUMO stand edge):
     the tug turns the standing aircraft onto the forward heading (an instantaneous pivot at
@@ -257,7 +258,7 @@ def _realign(x, cs, os, events, t, ps, pyaw, s_cusp):
     _op.log_event(os, events, t, _op.EV_REALIGN, s_cusp)
 
 
-@njit(cache=True)
+@kernel
 def _tug_turns(x, prop, ps, pyaw, s_cusp):
     """True when a tug pushes and the standing aircraft's yaw differs from the forward leg's.
 
@@ -272,7 +273,7 @@ def _tug_turns(x, prop, ps, pyaw, s_cusp):
     return abs(_ct.wrap_angle(pyaw[j] - x[_dy.PSI])) > TUG_TURN_MIN_RAD
 
 
-@njit(cache=True)
+@kernel
 def step_logic(
     t,
     x,
@@ -681,14 +682,14 @@ def step_logic(
         u[_pl.U_ENG_TIME + j] = os[_op.OS_ENG_TIME + j]
 
 
-@njit(cache=True)
+@kernel
 def post_step(x, cs, P, dt):
     """Discrete updates after a step: the standing-time counter of the breakaway model (3.9)."""
     ro = P[_pl.OFF_DYN + _dy.OFF_ROLL : _pl.OFF_DYN + _dy.OFF_ROLL + _ro.RO_N]
     cs[CS_STANDING] = _ro.standing_time_update(cs[CS_STANDING], x[_dy.VX], dt, ro)
 
 
-@njit(cache=True)
+@kernel
 def write_log(row, t, x, cs, os, u, y, en):
     """Fill one row of the time series (``LOG_CHANNELS``)."""
     row[0] = t
@@ -734,7 +735,7 @@ def write_log(row, t, x, cs, os, u, y, en):
     row[33] = x[_dy.PSI] + (math.atan2(vy, vx) if vx * vx + vy * vy > 1e-6 else 0.0)
 
 
-@njit(cache=True)
+@kernel
 def init_controller(cs, x, ps, px, py):
     """Initial controller state: projection of the start position, nothing held."""
     cs[:] = 0.0
@@ -748,7 +749,7 @@ def init_controller(cs, x, ps, px, py):
     cs[CS_T_DONE] = -1.0
 
 
-@njit(cache=True)
+@kernel
 def run_one(
     x,
     P,
@@ -974,8 +975,8 @@ def _run_batch_py(
 
 
 #: the batch loop, parallel over movements (``prange``) and serial
-run_batch = njit(cache=True, parallel=True)(_run_batch_py)
-run_batch_serial = njit(cache=True)(_run_batch_py)
+run_batch = kernel(parallel=True)(_run_batch_py)
+run_batch_serial = kernel(_run_batch_py)
 
 
 # --------------------------------------------------------------------------------------------

@@ -45,11 +45,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..errors import InputError
 from ..params import load_section
 from ._fleetdata import check_numbers
+from ._jitcache import kernel
 
 #: Stefan-Boltzmann constant [W/(m^2 K^4)].
 STEFAN_BOLTZMANN = 5.670374419e-8
@@ -263,7 +263,7 @@ def load_thermal(variant: str = "ETS-1.0", lambda_a: float | None = None) -> The
     return thermal_from_geometry(g, motor.lambda_a, motor.reference.axial_length_m)
 
 
-@njit(cache=True)
+@kernel
 def radiation_conductance_wpk(theta_stator_c: float, p: np.ndarray) -> float:
     """``G_se,r = S_so eps C_s (T_s^4 - T_a^4) / (T_s - T_a)`` [W/K] (4.20), kelvin inside.
 
@@ -274,7 +274,7 @@ def radiation_conductance_wpk(theta_stator_c: float, p: np.ndarray) -> float:
     return p[TH_RAD] * (ts * ts + ta * ta) * (ts + ta)
 
 
-@njit(cache=True)
+@kernel
 def heat_flows(
     theta_coil_c: float, theta_stator_c: float, p: np.ndarray
 ) -> tuple[float, float, float, float, float]:
@@ -305,7 +305,7 @@ def heat_flows(
     return q_cs, q_conv, q_rad, q_sa, t_amb + q_sa / w
 
 
-@njit(cache=True)
+@kernel
 def thermal_rhs(
     theta_coil_c: float, theta_stator_c: float, p_copper_w: float, omega_radps: float, p: np.ndarray
 ) -> tuple[float, float]:

@@ -27,10 +27,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..params import load_section
 from ._fleetdata import borrow, check_numbers
+from ._jitcache import kernel
 
 #: Standard gravity [m/s^2].
 G0_MPS2 = 9.80665
@@ -123,7 +123,7 @@ def load_tyre(aircraft: str = "A320") -> Tyre:
     return out
 
 
-@njit(cache=True)
+@kernel
 def lateral_force(alpha_rad: float, cornering_stiffness_npr: float, force_limit_n: float) -> float:
     """Smooth saturating lateral tyre force.
 
@@ -155,7 +155,7 @@ def lateral_force(alpha_rad: float, cornering_stiffness_npr: float, force_limit_
     return force_limit_n * math.tanh(cornering_stiffness_npr * alpha_rad / force_limit_n)
 
 
-@njit(cache=True)
+@kernel
 def slip_angle(v_lon_mps: float, v_lat_mps: float, v_eps_mps: float) -> float:
     """Sideslip angle of a wheel from its velocity in the wheel frame.
 
@@ -176,7 +176,7 @@ def slip_angle(v_lon_mps: float, v_lat_mps: float, v_eps_mps: float) -> float:
     return -math.atan(v_lat_mps / math.sqrt(v_lon_mps * v_lon_mps + v_eps_mps * v_eps_mps))
 
 
-@njit(cache=True)
+@kernel
 def slip_angles(
     vx_mps: float,
     vy_mps: float,
@@ -224,7 +224,7 @@ def slip_angles(
     return alpha_f, alpha_l, alpha_r
 
 
-@njit(cache=True)
+@kernel
 def static_normal_loads(
     mass_kg: float, main_behind_cg_m: float, nose_ahead_cg_m: float
 ) -> tuple[float, float]:
@@ -248,7 +248,7 @@ def static_normal_loads(
     return w * main_behind_cg_m / base, 0.5 * w * nose_ahead_cg_m / base
 
 
-@njit(cache=True)
+@kernel
 def longitudinal_force(slip_ratio: float, normal_force_n: float, tyre: np.ndarray) -> float:
     """Longitudinal force of a braked wheel as function of its slip ratio.
 
@@ -274,7 +274,7 @@ def longitudinal_force(slip_ratio: float, normal_force_n: float, tyre: np.ndarra
     return mu * normal_force_n * math.tanh(tyre[TY_CX_PER_LOAD] * slip_ratio / mu)
 
 
-@njit(cache=True)
+@kernel
 def lateral_force_limit(normal_force_n: float, longitudinal_force_n: float, mu: float) -> float:
     """Lateral friction limit left beside a longitudinal force (friction circle) [N].
 
