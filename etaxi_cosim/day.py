@@ -8,7 +8,8 @@ options; :func:`run_day` composes the layers, each of which can also be run alon
 2. **profile** -- every ETS movement gets its optimal profile along its own path
    (:func:`etaxi_cosim.profile.solve.optimise`) with the holding-point release times as minimum
    passing times (thesis 5.5, method 3b of 7.3), pushback legs mirrored; it is solved on every
-   second node of the 5 m path (``profile_step_m``) and carried onto the 5 m path;
+   second node of the 5 m path (``profile_step_m``), every fourth on straights
+   (``profile_straight_step_m``), and carried onto the 5 m path;
 3. **onboard** -- every ETS movement is simulated on its profile
    (:func:`etaxi_cosim.onboard.simulate.simulate`), engines warmed up before take-off and cooled
    down after landing, overheating handled by method 1;
@@ -110,6 +111,13 @@ class DayConfig:
         movements of the EDDF day each profile's fuel stayed within 0.75 % of the 5 m solve
         (+0.1 % in sum), the onboard fuel within 0.11 % in sum, at a third of the solver time
         (``tests/test_profile_grid.py`` checks 1 % per movement, 0.5 % in sum).
+    profile_straight_step_m : float
+        Node spacing on straights [m], a multiple of ``profile_step_m``: curves, their
+        transitions and the 100 m around starts, stops and minimum-time nodes keep
+        ``profile_step_m`` (:meth:`etaxi_cosim.path.Path.thinned`), as the thesis discretises
+        straights at 20 m and corners finer (Table 5.1). The default 20 m: on 43 SUMO movements
+        of the EDDF day each profile's fuel stayed within 0.60 % of the 5 m solve (+0.12 % in
+        sum; the uniform 10 m grid: 0.59 %, +0.11 %) at two thirds of its solver time.
     warmup_s, cooldown_s : float
         Engine warm-up before take-off and cool-down after landing on ETS aircraft [s]
         (thesis 7.2.4 and Table 7.7: 3 min).
@@ -137,6 +145,7 @@ class DayConfig:
     backend: str = "fast"
     formulation: str = "sideslip"
     profile_step_m: float = 10.0
+    profile_straight_step_m: float = 20.0
     warmup_s: float = 180.0
     cooldown_s: float = 180.0
     prices: str | None = None
@@ -158,6 +167,13 @@ class DayConfig:
                 f"{self.profile_step_m:g}",
                 field="profile_step_m",
             )
+        ratio = self.profile_straight_step_m / self.profile_step_m
+        if not (ratio >= 1 and abs(ratio - round(ratio)) < 1e-9):
+            raise InputError(
+                f"must be a multiple of profile_step_m ({self.profile_step_m:g} m), got "
+                f"{self.profile_straight_step_m:g}",
+                field="profile_straight_step_m",
+            )
 
     def movement_settings(self) -> dict:
         """The options every per-movement task sees (part of each result's input key)."""
@@ -168,6 +184,7 @@ class DayConfig:
             "backend": self.backend,
             "formulation": self.formulation,
             "profile_node_every": round(self.profile_step_m / PATH_STEP_M),
+            "profile_straight_every": round(self.profile_straight_step_m / PATH_STEP_M),
             "warmup_s": self.warmup_s,
             "cooldown_s": self.cooldown_s,
         }
@@ -496,7 +513,8 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
     path = movement_path(trace, min_times=min_times)
     # the profile is solved on a coarser grid of the same track, then carried onto the path
-    solve_path = path.thinned(int(settings.get("profile_node_every", 1)))
+    every = int(settings.get("profile_node_every", 1))
+    solve_path = path.thinned(every, int(settings.get("profile_straight_every", every)))
     # the optimiser flies the same mass as the onboard model: taxi mass + ETS (Table 4.6)
     ets_mass = load_ets_mass_kg(trace.ets)[1]
     veh = dataclasses.replace(

@@ -107,6 +107,14 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "(the onboard simulation follows the 5 m path; default 10)",
     )
     parser.add_argument(
+        "--profile-straight-step-m",
+        type=float,
+        default=20.0,
+        help="node spacing of the profiles on straights [m], a multiple of --profile-step-m; "
+        "curves, their transitions and the 100 m around starts, stops and minimum-time nodes "
+        "keep --profile-step-m (thesis Table 5.1: 20 m straights; default 20)",
+    )
+    parser.add_argument(
         "--warmup-s",
         type=float,
         default=180.0,
@@ -149,6 +157,7 @@ def run(args: argparse.Namespace) -> int:
         min_time_method=args.min_time_method,
         backend=args.backend,
         profile_step_m=args.profile_step_m,
+        profile_straight_step_m=args.profile_straight_step_m,
         warmup_s=args.warmup_s,
         cooldown_s=args.cooldown_s,
         prices=args.prices,

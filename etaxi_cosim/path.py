@@ -52,6 +52,13 @@ from .errors import InputError
 STOP_SPEED_MPS = 0.1
 #: tolerance for placing a position on a node [m]
 _NODE_TOL_M = 1e-6
+#: Curvature below which :meth:`Path.thinned` counts a node as on a straight [1/m] (radius
+#: above 2 km; assumed: the thesis discretises straights coarser than corners and their
+#: transitions, 20 m against 2 m in Table 5.1)
+STRAIGHT_CURVATURE_1PM = 5e-4
+#: :meth:`Path.thinned` keeps the finer grid this close to starts, stops and minimum-time nodes
+#: [m] (assumed: an A320 accelerates from rest to taxi speed within about 100 m)
+FINE_NEAR_M = 100.0
 
 _ARRAY_FIELDS = (
     "s_m",
@@ -296,7 +303,13 @@ class Path:
             source=self.source + " (forward equivalent)",
         )
 
-    def thinned(self, every: int) -> Path:
+    def thinned(
+        self,
+        every: int,
+        straight_every: int | None = None,
+        straight_curvature_1pm: float = STRAIGHT_CURVATURE_1PM,
+        fine_near_m: float = FINE_NEAR_M,
+    ) -> Path:
         """A coarser discretisation of the same track: every ``every``-th node, and all that matter.
 
         Kept besides every ``every``-th node: the first and last node, stops, minimum-time
@@ -306,27 +319,54 @@ class Path:
         least over the dropped nodes of its two adjacent segments, so that a profile whose ``b``
         is linear between kept nodes (eq. 5.41) also respects the limits of the dropped nodes.
 
+        With ``straight_every`` (a multiple of ``every``), straights keep only every
+        ``straight_every``-th node; curves (``|curvature| > straight_curvature_1pm``), their
+        transitions (``straight_every`` nodes either side) and the nodes within ``fine_near_m``
+        of the kept ones named above (where the speed changes most: starting, stopping) keep
+        every ``every``-th node. The thesis discretises its test track alike: 20 m on
+        straights, 2 m in corners and transitions (Table 5.1).
+
         Used to solve a profile on a coarser grid than the one the onboard simulation follows
         (:func:`etaxi_cosim.profile.result.resampled`).
         """
         if every < 1:
             raise InputError(f"every must be >= 1, got {every}", source=self.source)
         n = self.n_nodes
-        if every == 1 or n <= 2:
+        step = every if straight_every is None else straight_every
+        if step < every or step % every:
+            raise InputError(
+                f"straight_every ({step}) must be a multiple of every ({every})", source=self.source
+            )
+        if step == 1 or n <= 2:
             return self
-        keep = np.zeros(n, dtype=bool)
-        keep[::every] = True
-        keep[[0, -1]] = True
-        keep |= self.stop_flags
+        # nodes that must stay: both ends, stops, minimum-time nodes, waypoints, cusps
+        must = np.zeros(n, dtype=bool)
+        must[[0, -1]] = True
+        must |= self.stop_flags
         for s, _ in self.min_times:
-            keep[self.node_index(s)] = True
+            must[self.node_index(s)] = True
         for _, s in self.waypoints:
             k = int(np.searchsorted(self.s_m, s))
             if k < n and abs(self.s_m[k] - s) <= _NODE_TOL_M:
-                keep[k] = True
+                must[k] = True
         cusp = np.flatnonzero(self.reverse[:-1] != self.reverse[1:])
-        keep[cusp] = True
-        keep[cusp + 1] = True
+        must[cusp] = True
+        must[cusp + 1] = True
+        keep = must.copy()
+        keep[::step] = True
+        if step > every:
+            # the finer grid in curves and their transitions (nodes within ``step`` nodes of
+            # one whose curvature exceeds the straight threshold), and where the speed changes
+            # most: within ``fine_near_m`` of the nodes that must stay (starts and stops)
+            curved = np.abs(self.curvature_1pm) > straight_curvature_1pm
+            near = np.convolve(curved.astype(float), np.ones(2 * step + 1), mode="same") > 0.0
+            marks = self.s_m[must]
+            pos = np.searchsorted(marks, self.s_m)
+            lo = marks[np.clip(pos - 1, 0, marks.size - 1)]
+            hi = marks[np.clip(pos, 0, marks.size - 1)]
+            gap = np.minimum(np.abs(self.s_m - lo), np.abs(hi - self.s_m))
+            near |= gap <= fine_near_m
+            keep[::every] |= near[::every]
         idx = np.flatnonzero(keep)
         # least limit of each kept node and the dropped nodes of its two adjacent segments
         dropped = np.where(keep, np.inf, self.speed_limit_mps)

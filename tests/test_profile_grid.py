@@ -7,7 +7,8 @@ physics (b = v^2 linear in s between solve nodes, eq. 5.41; controls constant pe
 finer path's limits respected) and that the coarse solve changes the results little on stored
 SUMO movements of the EDDF day: each profile's fuel within 1 %, the onboard fuel within 1.5 %
 (the onboard's own sensitivity to small profile changes: engine thrust against the brakes in
-the warm-up phase), and their sum over the movements within 0.5 %.
+the warm-up phase), and their sum over the movements within 0.5 %; the same for the default
+grid, which thins the straights to 20 m (``profile_straight_step_m``, as thesis Table 5.1).
 """
 
 from __future__ import annotations
@@ -17,8 +18,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from etaxi_cosim.day import DayConfig, ets_movement_task, movement_path
+from etaxi_cosim.day import PATH_STEP_M, DayConfig, ets_movement_task, movement_path
+from etaxi_cosim.errors import InputError
 from etaxi_cosim.params import REPO_ROOT
+from etaxi_cosim.path import FINE_NEAR_M, STRAIGHT_CURVATURE_1PM
 from etaxi_cosim.profile.result import resampled
 from etaxi_cosim.profile.solve import optimise
 from etaxi_cosim.profile.vehicle import load_vehicle
@@ -92,24 +95,65 @@ def test_resampled_profile_is_the_coarse_profile_between_its_nodes():
     assert np.all(np.asarray(fine.v_mps)[path.reverse] <= 0.0)
 
 
+def test_straights_thinned_further_curves_and_starts_stops_keep_the_finer_grid():
+    path = _path(_trace("EW120-D"))
+    thin = path.thinned(2, 4)
+    assert thin.n_nodes < path.thinned(2).n_nodes
+    kept = np.searchsorted(path.s_m, thin.s_m)
+    np.testing.assert_array_equal(path.s_m[kept], thin.s_m)
+    for s, _ in (*path.min_times, *path.stops):
+        thin.node_index(s)
+    gaps = np.diff(thin.s_m)
+    assert gaps.max() <= 4 * PATH_STEP_M + 1e-6
+    # a 20 m gap only on a straight, away from starts and stops
+    mid = 0.5 * (thin.s_m[:-1] + thin.s_m[1:])
+    curv = np.abs(np.interp(mid, path.s_m, path.curvature_1pm))
+    wide = gaps > 2 * PATH_STEP_M + 1e-6
+    assert wide.any() and (~wide).any()
+    assert np.all(curv[wide] <= STRAIGHT_CURVATURE_1PM)
+    marks = np.array([0.0, path.length_m, *(s for s, _ in (*path.stops, *path.min_times))])
+    near = np.min(np.abs(mid[wide, None] - marks[None, :]), axis=1)
+    assert np.all(near > FINE_NEAR_M - 2 * PATH_STEP_M)
+    # every corner node of the path (curvature well above the threshold) is still a node
+    corner = np.abs(path.curvature_1pm) > 4 * STRAIGHT_CURVATURE_1PM
+    on_fine = np.zeros(path.n_nodes, dtype=bool)
+    on_fine[::2] = True
+    assert np.isin(path.s_m[corner & on_fine], thin.s_m).all()
+    # the limits of dropped nodes are kept as in the uniform thinning
+    dropped = ~np.isin(path.s_m, thin.s_m)
+    left = np.searchsorted(thin.s_m, path.s_m[dropped]) - 1
+    bound = np.maximum(thin.speed_limit_mps[left], thin.speed_limit_mps[left + 1])
+    assert np.all(bound <= path.speed_limit_mps[dropped] + 1e-12)
+    with pytest.raises(InputError):
+        path.thinned(2, 3)
+
+
 def test_coarse_profile_grid_changes_fuel_little_on_sumo_movements():
-    fine_cfg = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT, profile_step_m=5.0)
-    coarse_cfg = dataclasses.replace(fine_cfg, profile_step_m=10.0)
-    assert DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).profile_step_m == 10.0
-    totals = np.zeros((2, 2))
+    fine_cfg = DayConfig(
+        airport="EDDF",
+        schedule=REPO_ROOT,
+        out_dir=REPO_ROOT,
+        profile_step_m=5.0,
+        profile_straight_step_m=5.0,
+    )
+    uniform_cfg = dataclasses.replace(fine_cfg, profile_step_m=10.0, profile_straight_step_m=10.0)
+    default_cfg = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
+    assert (default_cfg.profile_step_m, default_cfg.profile_straight_step_m) == (10.0, 20.0)
+    cfgs = (fine_cfg, uniform_cfg, default_cfg)
+    totals = np.zeros((2, len(cfgs)))
     for key in TRACES:
         tr = _trace(key)
-        recs = [
-            ets_movement_task(tr, c.movement_settings(), 66000.0) for c in (fine_cfg, coarse_cfg)
-        ]
+        recs = [ets_movement_task(tr, c.movement_settings(), 66000.0) for c in cfgs]
         prof = np.array([r["profile"]["fuel_kg"] for r in recs])
         onb = np.array([r["onboard"]["summary"]["fuel_kg"] for r in recs])
-        assert prof[1] == pytest.approx(prof[0], rel=0.01), key
-        assert onb[1] == pytest.approx(onb[0], rel=0.015), key
-        # the coarse grid can only lose freedom: never cheaper than the fine optimum (its
-        # solution is a feasible fine profile), up to the minimum-time sequence's tolerance
-        # (COST_RTOL of the exact method)
-        assert prof[1] >= prof[0] * (1 - 1e-3), key
+        for j in (1, 2):
+            assert prof[j] == pytest.approx(prof[0], rel=0.01), (key, j)
+            assert onb[j] == pytest.approx(onb[0], rel=0.015), (key, j)
+            # a coarser grid can only lose freedom: never cheaper than the fine optimum (its
+            # solution is a feasible fine profile), up to the minimum-time sequence's
+            # tolerance (COST_RTOL of the exact method)
+            assert prof[j] >= prof[0] * (1 - 1e-3), (key, j)
         totals += np.stack([prof, onb])
-    assert totals[0, 1] == pytest.approx(totals[0, 0], rel=0.005)
-    assert totals[1, 1] == pytest.approx(totals[1, 0], rel=0.005)
+    for j in (1, 2):
+        assert totals[0, j] == pytest.approx(totals[0, 0], rel=0.005)
+        assert totals[1, j] == pytest.approx(totals[1, 0], rel=0.005)
