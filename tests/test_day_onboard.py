@@ -82,7 +82,11 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
     mass = 70000.0
     # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
     settings = DayConfig(
-        airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT, profile_step_m=5.0
+        airport="EDDF",
+        schedule=REPO_ROOT,
+        out_dir=REPO_ROOT,
+        profile_step_m=5.0,
+        profile_straight_step_m=5.0,
     ).movement_settings()
     s_mt, t_mt = tr.min_times()
     path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
