@@ -68,6 +68,11 @@ def main() -> None:
         f"gate hold mean {s['gate_hold_mean_s']:.0f} s; "
         f"proximity conflicts {s['proximity_conflicts']}"
     )
+    top = list(s["reservation_wait_top_s"].items())[:5]
+    print(
+        f"waiting for segment reservations: {s['reservation_wait_total_s']:.0f} s in all; most "
+        "behind: " + ", ".join(f"{k} {v:.0f} s" for k, v in top)
+    )
     print(f"load average before/after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores, shared)")
 
 

@@ -70,6 +70,31 @@ def test_fifo_claims_stop_a_stream_from_starving_the_other_direction():
     assert r.grant() == ["e2"]
 
 
+def test_waits_are_counted_by_what_held_them_up():
+    r = DirectionalReservation(two_way_segments(NODES), claim_after_s=5.0)
+    r.request("e1", ["ab", "bc"], 0.0)
+    assert r.grant(0.0) == ["e1"]
+    r.request("w1", ["cb", "ba"], 1.0)  # held up by e1 on bc (checked first) ...
+    r.request("e2", ["ab"], 2.0)
+    assert r.grant(2.0) == ["e2"]  # w1 has not waited claim_after_s: e2 overtakes
+    r.passed("e1", 1)  # e1 leaves ab: w1 now waits on bc (and on ab behind e2)
+    assert r.grant(7.0) == []
+    r.release_all("e1")
+    r.request("e3", ["ab"], 8.0)  # w1 is now held up by e2 on ab and claims it
+    assert r.grant(9.0) == []
+    r.release_all("e2")
+    assert r.grant(12.0) == ["w1"]  # w1 goes first; e3 waits behind it on ab
+    r.release_all("w1")
+    assert r.grant(20.0) == ["e3"]
+    w = r.wait_by_cause_s
+    seg_ab, seg_bc = two_way_segments(NODES)["ab"].segment, two_way_segments(NODES)["bc"].segment
+    # w1: 2..9 s on bc (e1), 9..12 s on ab (e2); e3: 9..12 s behind w1's claim, 12..20 s on ab
+    assert w[seg_bc] == pytest.approx(7.0)
+    assert w[seg_ab] == pytest.approx(3.0 + 8.0)
+    assert w["claims"] == pytest.approx(3.0)
+    assert sum(w.values()) == pytest.approx((12.0 - 2.0) + (20.0 - 9.0))
+
+
 def test_exclusive_lock_conflicts_with_everything():
     r = _book()
     lock = [(0, SegmentUse("node:P", 0))]

@@ -93,6 +93,11 @@ class DirectionalReservation:
     _route_uses: dict[str, list[tuple[int, SegmentUse]]] = field(default_factory=dict, init=False)
     _dirty: bool = field(default=False, init=False)
     _pending_segments: set[str] = field(default_factory=set, init=False)
+    #: waiting time of the requests by what held them up [s]: a segment (or exclusive lock)
+    #: another aircraft held, or ``"claims"`` (earlier requests waiting for it); counted
+    #: between the timed :meth:`grant` calls
+    wait_by_cause_s: dict[str, float] = field(default_factory=dict, init=False)
+    _cause: dict[str, tuple[str, float]] = field(default_factory=dict, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -156,6 +161,7 @@ class DirectionalReservation:
     def cancel(self, holder: str) -> None:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
+        self._cause.pop(holder, None)
         for seg in list(self._held):
             for d in (1, -1, 0):
                 self._held[seg][d].pop(holder, None)
@@ -222,6 +228,9 @@ class DirectionalReservation:
             ok = not by_holder and (
                 not r.yields or not any(self._blocked(u, r.holder, claimed) for u in r.uses)
             )
+            if time_s is not None:
+                cause = None if ok else (r.uses[r.hint].segment if by_holder else "claims")
+                self._account(r.holder, cause, time_s)
             if ok:
                 for u in r.uses:
                     d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
@@ -238,6 +247,25 @@ class DirectionalReservation:
         self._pending = still
         self._pending_segments = {u.segment for r in still for u in r.uses}
         return granted
+
+    def _account(self, holder: str, cause: str | None, time_s: float) -> None:
+        """Close the waiting spell of ``holder`` under its previous cause, open one under
+        ``cause`` (``None``: it no longer waits)."""
+        prev = self._cause.get(holder)
+        if prev is not None and prev[0] == cause:
+            return
+        if prev is not None:
+            w = self.wait_by_cause_s
+            w[prev[0]] = w.get(prev[0], 0.0) + time_s - prev[1]
+        if cause is None:
+            self._cause.pop(holder, None)
+        else:
+            self._cause[holder] = (cause, time_s)
+
+    def close_waits(self, time_s: float) -> None:
+        """End of the run: count the waits still open up to ``time_s``."""
+        for holder in list(self._cause):
+            self._account(holder, None, time_s)
 
     def passed(self, holder: str, route_index: int) -> None:
         """``holder`` is on route edge ``route_index``: release every segment behind it."""

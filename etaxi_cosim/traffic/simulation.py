@@ -252,6 +252,12 @@ class DayResult:
     path_deviation_max_m : float
         Largest distance between SUMO's position and the path geometry at the same ``s``.
     sim_end_s, wall_time_s : float
+    reservation_wait_s : dict
+        Time the movements waited for their segment reservations, by what held them up: a
+        two-way segment (``"-S.2|S.2"``: SUMO edges ``-S.2`` and ``S.2``) or a pushback-end
+        lock (``"node:209"``) that aircraft the other way held, or ``"claims"`` (earlier
+        requests waiting for it) [s]. The summary names the ten largest: where the day's
+        gate and exit holds come from.
     """
 
     airport: str
@@ -269,6 +275,9 @@ class DayResult:
     sim_end_s: float
     wall_time_s: float
     junction_forced: int = 0  # entries into a junction another way through held
+    #: waiting time for segment reservations by cause (a segment or lock someone held, or
+    #: "claims"), summed over the requests [s]: where the network's capacity goes
+    reservation_wait_s: dict[str, float] = field(default_factory=dict)
 
     @property
     def completed(self) -> int:
@@ -315,6 +324,10 @@ class DayResult:
             "by_kind": by_kind,
             "runway_uses": len(self.runway_uses),
             "path_deviation_max_m": self.path_deviation_max_m,
+            "reservation_wait_total_s": float(sum(self.reservation_wait_s.values())),
+            "reservation_wait_top_s": dict(
+                sorted(self.reservation_wait_s.items(), key=lambda kv: (-kv[1], kv[0]))[:10]
+            ),
             "sim_end_s": self.sim_end_s,
             "wall_time_s": self.wall_time_s,
         }
@@ -772,6 +785,7 @@ class _Day:
             self.loop()
             self.ctl.close(sumo.time_s)
             end = sumo.time_s
+            self.res.close_waits(end)
             teleports = sumo.teleports
             collisions = tuple(sumo.collisions)
         dev = max((m.deviation_m for m in self.moves.values()), default=0.0)
@@ -791,6 +805,7 @@ class _Day:
             sim_end_s=float(end),
             wall_time_s=_time.perf_counter() - wall0,
             junction_forced=self.junction_forced,
+            reservation_wait_s=dict(self.res.wait_by_cause_s),
         )
 
     def orient(self) -> None:
