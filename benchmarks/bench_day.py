@@ -21,18 +21,20 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from etaxi_cosim.day import DayConfig, run_day
 from etaxi_cosim.params import FLEETS_DIR
 
 
-def _cpu_s() -> float:
-    """CPU time of this process and its reaped children (worker pools shut down first) [s]."""
+def _cpu_s() -> np.ndarray:
+    """CPU time of this process and of its reaped children (worker pools shut down first) [s]."""
     from etaxi_cosim.executor import shutdown_pools
 
     shutdown_pools()
     own = resource.getrusage(resource.RUSAGE_SELF)
     kids = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+    return np.array([own.ru_utime + own.ru_stime, kids.ru_utime + kids.ru_stime])
 
 
 def _day(out: Path, args, **kw) -> dict:
@@ -48,7 +50,9 @@ def _day(out: Path, args, **kw) -> dict:
         **kw,
     )
     s = run_day(cfg, progress=False)
-    s["cpu_time_s"] = _cpu_s() - cpu0
+    own, kids = _cpu_s() - cpu0
+    s["cpu_time_s"] = own + kids
+    s["cpu_time_own_s"] = own
     s["load_average_after"] = os.getloadavg()[0]
     return s
 
@@ -64,7 +68,8 @@ def _print(label: str, s: dict) -> None:
     )
     print(
         f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "
-        f"(this process and its workers; load average after {s.get('load_average_after', 0):.2f})"
+        f"(this process {s.get('cpu_time_own_s', float('nan')):.1f} s, its workers and SUMO "
+        f"rounds the rest; load average after {s.get('load_average_after', 0):.2f})"
     )
     print(
         f"  movements computed {s.get('computed_movements')}, reused {s.get('reused_movements')}"
