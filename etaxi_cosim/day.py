@@ -757,9 +757,12 @@ def _movement_task(stage: str, *args) -> dict:
     return {**result, "task_wall_s": time.perf_counter() - t0}
 
 
-def _arriving_traces(traces_dir: Path, traffic: cf.Future | None, poll_s: float = 0.5):
+def _arriving_traces(
+    traces_dir: Path, traffic: cf.Future | None, poll_s: float = 0.5, read: dict | None = None
+):
     """The traces of a traffic round as its child process writes them (longest first in each
-    batch); ends when ``traffic`` is done (all at once for a finished round, ``None``)."""
+    batch); ends when ``traffic`` is done (all at once for a finished round, ``None``).
+    ``read`` (file name -> trace) receives every trace read, for use after the round."""
     from .traffic.trace import read_trace
 
     seen: set[str] = set()
@@ -771,11 +774,24 @@ def _arriving_traces(traces_dir: Path, traffic: cf.Future | None, poll_s: float 
                 if p.stem not in seen:
                     seen.add(p.stem)
                     batch.append(read_trace(p))
+                    if read is not None:
+                        read[p.name] = batch[-1]
         batch.sort(key=lambda tr: (-float(getattr(tr, "length_m", 0.0)), tr.key))
         yield from batch
         if finished:
             return
         time.sleep(poll_s)
+
+
+def _round_traces(traces_dir: Path, arrived: Mapping) -> dict:
+    """The traces of a finished round by movement key, as :func:`read_traces` gives them:
+    those read while the round ran (``arrived``: file name -> trace) where they are all."""
+    from .traffic.trace import read_traces
+
+    names = sorted(p.name for p in traces_dir.glob("*.parquet"))
+    if set(names) != set(arrived):
+        return read_traces(traces_dir)
+    return {name.removesuffix(".parquet"): arrived[name] for name in names}
 
 
 def _within_tolerance(previous: Mapping | None, current: Mapping, tol_s: float) -> bool:
@@ -911,7 +927,6 @@ def _round_jobs(
 def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     """Run the airport day of ``config``; returns the ``summary.json`` document."""
     from .traffic.schedule import read_schedule
-    from .traffic.trace import read_traces
 
     t_start = time.perf_counter()
     clock = _Clock()
@@ -1021,8 +1036,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             last_round = rnd == config.feedback_rounds
             counters["within_tolerance"] = set()
             previous_results, previous_digest = ets_results, dict(ets_digest)
+            arrived: dict = {}
             jobs = _round_jobs(
-                _arriving_traces(folder / "traces", traffic),
+                _arriving_traces(folder / "traces", traffic, read=arrived),
                 settings,
                 masses,
                 previous_results,
@@ -1041,7 +1057,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 atomic_write_text(
                     done_file, json.dumps({"key": round_key, "summary": traffic_summary}, indent=1)
                 )
-            traces = read_traces(folder / "traces")
+            traces = _round_traces(folder / "traces", arrived)
             for f in traffic_summary.get("failed", []):
                 store.record_failure("traffic", f.get("key") or f["flight"], f["reason"])
             t_traffic = traffic_done[-1]

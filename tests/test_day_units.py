@@ -175,3 +175,29 @@ def test_a_pushback_connector_in_the_push_direction_is_pushed():
         path_reverse=[True, True, False, False],
     )
     assert pushback_flags(long).tolist() == [True, True, False, False]
+
+
+def test_round_traces_are_those_read_during_the_round_or_read_again(tmp_path):
+    import dataclasses
+
+    import numpy as np
+
+    from etaxi_cosim.day import _arriving_traces, _round_traces
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace, read_traces
+
+    base = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_DE103-A.parquet")
+    for key in ("X1-A", "X1-A-2", "X10-D"):
+        dataclasses.replace(base, key=key).to_parquet(tmp_path / f"{key}.parquet")
+    arrived: dict = {}
+    got = list(_arriving_traces(tmp_path, None, read=arrived))
+    assert sorted(t.key for t in got) == ["X1-A", "X1-A-2", "X10-D"]
+    ref = read_traces(tmp_path)
+    out = _round_traces(tmp_path, arrived)
+    assert list(out) == list(ref)  # same keys in the same order
+    assert all(out[k] is arrived[f"{k}.parquet"] for k in out)
+    np.testing.assert_array_equal(out["X10-D"].t_s, ref["X10-D"].t_s)
+    # a trace not seen during the round: everything is read again
+    dataclasses.replace(base, key="X2-A").to_parquet(tmp_path / "X2-A.parquet")
+    again = _round_traces(tmp_path, arrived)
+    assert list(again) == list(read_traces(tmp_path)) and "X2-A" in again

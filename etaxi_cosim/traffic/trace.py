@@ -235,14 +235,23 @@ def read_trace(path: str | Path) -> MovementTrace:
 
     path = Path(path)
     try:
-        table = pq.read_table(path)
+        table = pq.ParquetFile(path).read()
     except FileNotFoundError as exc:
         raise InputError("trace file not found", source=str(path)) from exc
     except Exception as exc:  # noqa: BLE001 - pyarrow raises many kinds for a corrupt file
         raise InputError(f"not a movement trace Parquet file: {exc}", source=str(path)) from None
     if table.num_rows != 1:
         raise InputError("a trace file holds exactly one movement", source=str(path))
-    r = {k: v[0] for k, v in table.to_pydict().items()}
+    arrays = {f"path_{n}" for n in _ARRAYS_PATH} | set(_ARRAYS_TRACE)
+    # the numeric list columns straight to numpy (no Python list of floats in between)
+    r = {
+        k: (
+            table.column(k).combine_chunks().flatten().to_numpy(zero_copy_only=False)
+            if k in arrays
+            else table.column(k)[0].as_py()
+        )
+        for k in table.column_names
+    }
     try:
         return MovementTrace(
             flight_id=r["flight_id"],
