@@ -358,8 +358,11 @@ class Path:
             # the finer grid in curves and their transitions (nodes within ``step`` nodes of
             # one whose curvature exceeds the straight threshold), and where the speed changes
             # most: within ``fine_near_m`` of the nodes that must stay (starts and stops)
-            curved = np.abs(self.curvature_1pm) > straight_curvature_1pm
-            near = np.convolve(curved.astype(float), np.ones(2 * step + 1), mode="same") > 0.0
+            n_curved = np.concatenate(  # curved nodes before each node
+                [[0], np.cumsum(np.abs(self.curvature_1pm) > straight_curvature_1pm)]
+            )
+            k = np.arange(n)
+            near = n_curved[np.minimum(k + step + 1, n)] > n_curved[np.maximum(k - step, 0)]
             marks = self.s_m[must]
             pos = np.searchsorted(marks, self.s_m)
             lo = marks[np.clip(pos - 1, 0, marks.size - 1)]

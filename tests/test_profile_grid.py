@@ -21,7 +21,7 @@ import pytest
 from etaxi_cosim.day import PATH_STEP_M, DayConfig, ets_movement_task, movement_path
 from etaxi_cosim.errors import InputError
 from etaxi_cosim.params import REPO_ROOT
-from etaxi_cosim.path import FINE_NEAR_M, STRAIGHT_CURVATURE_1PM
+from etaxi_cosim.path import FINE_NEAR_M, STRAIGHT_CURVATURE_1PM, path_from_polyline
 from etaxi_cosim.profile.result import resampled
 from etaxi_cosim.profile.solve import optimise
 from etaxi_cosim.profile.vehicle import load_vehicle
@@ -126,6 +126,9 @@ def test_straights_thinned_further_curves_and_starts_stops_keep_the_finer_grid()
     assert np.all(bound <= path.speed_limit_mps[dropped] + 1e-12)
     with pytest.raises(InputError):
         path.thinned(2, 3)
+    # a path shorter than the straight step keeps its ends
+    short = path_from_polyline(np.array([0.0, 30.0]), np.zeros(2), 10.0, step_m=PATH_STEP_M)
+    assert short.thinned(2, 4).s_m[[0, -1]].tolist() == [0.0, short.length_m]
 
 
 def test_coarse_profile_grid_changes_fuel_little_on_sumo_movements():
