@@ -1253,6 +1253,9 @@ def _summary(
                 "taxi_time_median_s",
                 "taxi_time_p95_s",
                 "hold_delay_mean_s",
+                "gate_hold_mean_s",
+                "reservation_wait_total_s",
+                "reservation_wait_top_s",
             )
         },
         "ground_fuel_kg": fleet["ground_fuel_kg"],

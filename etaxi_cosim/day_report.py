@@ -119,6 +119,12 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
             f"{summary['traffic'].get('taxi_time_p95_s')}"
         ),
         "mean holding delay [s]": summary["traffic"].get("hold_delay_mean_s"),
+        "mean gate hold of the departures held [s]": summary["traffic"].get("gate_hold_mean_s"),
+        "waiting for taxiway reservations, largest causes [s]": ", ".join(
+            f"{k} {v:.0f}"
+            for k, v in list((summary["traffic"].get("reservation_wait_top_s") or {}).items())[:5]
+        )
+        or None,
         "overheat events (method 1 of 7.3)": summary.get("overheat_events"),
     }
     inputs = ReportInputs(

@@ -105,6 +105,17 @@ def test_outputs_are_written(day):
     ):
         assert key in doc, key
     assert json.loads((out / "inputs.json").read_text())["versions"]["eclipse-sumo"]
+    # where the traffic waited: the largest causes are part of the total, and the report
+    # names them beside the mean gate hold
+    traffic = doc["traffic"]
+    top = traffic["reservation_wait_top_s"]
+    assert traffic["gate_hold_mean_s"] >= 0.0
+    assert 0.0 <= sum(top.values()) <= traffic["reservation_wait_total_s"] + 1e-6
+    assert top and all(v > 0.0 for v in top.values())
+    html = (out / "index.html").read_text()
+    assert "mean gate hold of the departures held" in html
+    for cause in list(top)[:5]:
+        assert cause in html
     # the tasks' own time contains the onboard simulations they ran (a fresh run: none reused)
     tasks = doc["task_time_s"]
     assert tasks["profile_onboard"] > 0.0 and tasks["twins"] > 0.0
