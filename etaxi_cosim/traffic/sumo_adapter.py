@@ -15,6 +15,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -77,9 +78,10 @@ class SumoOptions:
     extra: tuple[str, ...] = ()
 
 
-@dataclass(frozen=True)
-class VehicleState:
-    """State of one vehicle after a step (SI units; angle as math heading [rad], x east)."""
+class VehicleState(NamedTuple):
+    """State of one vehicle after a step (SI units; angle as math heading [rad], x east).
+
+    A named tuple: one is built per vehicle and step, and a tuple builds fastest."""
 
     edge: str
     lane_pos_m: float
@@ -467,7 +469,7 @@ class Sumo:
                 float(r[dist]),
                 float(x),
                 float(y),
-                sumo_angle_to_heading_rad(float(r[angle])),
+                math.radians(90.0 - float(r[angle])),  # sumo_angle_to_heading_rad, inlined
                 bool(int(r[stop]) & 1),
                 int(r[index]),
             )
