@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import csv
 import datetime as dt
+import functools
 import io
 import math
 from collections.abc import Collection, Iterable
@@ -83,9 +84,10 @@ class Movement:
     payload_kg: float
     line: int = 0
 
-    @property
+    @functools.cached_property
     def key(self) -> str:
-        """Identifier unique within a schedule: ``<flight_id>-<D|A>``."""
+        """Identifier unique within a schedule: ``<flight_id>-<D|A>`` (computed once: the
+        traffic loop asks for it for every aircraft at every step)."""
         return f"{self.flight_id}-{'D' if self.kind == 'departure' else 'A'}"
 
 
