@@ -275,8 +275,6 @@ class DayResult:
     sim_end_s: float
     wall_time_s: float
     junction_forced: int = 0  # entries into a junction another way through held
-    #: waiting time for segment reservations by cause (a segment or lock someone held, or
-    #: "claims"), summed over the requests [s]: where the network's capacity goes
     reservation_wait_s: dict[str, float] = field(default_factory=dict)
 
     @property

@@ -469,17 +469,10 @@ class Sumo:
                 float(r[dist]),
                 float(x),
                 float(y),
-                math.radians(90.0 - float(r[angle])),  # sumo_angle_to_heading_rad, inlined
+                # SUMO's angle is in degrees clockwise from north; the heading in radians
+                # counter-clockwise from east
+                math.radians(90.0 - float(r[angle])),
                 bool(int(r[stop]) & 1),
                 int(r[index]),
             )
         return out
-
-
-def sumo_angle_to_heading_rad(angle_deg: float) -> float:
-    """SUMO angle (degrees clockwise from north) to a math heading (radians from east, CCW).
-
-    >>> round(sumo_angle_to_heading_rad(90.0), 6)
-    0.0
-    """
-    return math.radians(90.0 - angle_deg)
