@@ -757,25 +757,20 @@ def _movement_task(stage: str, *args) -> dict:
     return {**result, "task_wall_s": time.perf_counter() - t0}
 
 
-def _arriving_traces(
-    traces_dir: Path, traffic: cf.Future | None, poll_s: float = 0.5, read: dict | None = None
-):
+def _arriving_traces(traces_dir: Path, traffic: cf.Future | None, read: dict, poll_s: float = 0.5):
     """The traces of a traffic round as its child process writes them (longest first in each
     batch); ends when ``traffic`` is done (all at once for a finished round, ``None``).
     ``read`` (file name -> trace) receives every trace read, for use after the round."""
     from .traffic.trace import read_trace
 
-    seen: set[str] = set()
     while True:
         finished = traffic is None or traffic.done()
         batch = []
         if traces_dir.is_dir():
             for p in sorted(traces_dir.glob("*.parquet")):
-                if p.stem not in seen:
-                    seen.add(p.stem)
-                    batch.append(read_trace(p))
-                    if read is not None:
-                        read[p.name] = batch[-1]
+                if p.name not in read:
+                    read[p.name] = read_trace(p)
+                    batch.append(read[p.name])
         batch.sort(key=lambda tr: (-float(getattr(tr, "length_m", 0.0)), tr.key))
         yield from batch
         if finished:
@@ -1038,7 +1033,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             previous_results, previous_digest = ets_results, dict(ets_digest)
             arrived: dict = {}
             jobs = _round_jobs(
-                _arriving_traces(folder / "traces", traffic, read=arrived),
+                _arriving_traces(folder / "traces", traffic, arrived),
                 settings,
                 masses,
                 previous_results,

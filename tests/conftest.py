@@ -31,3 +31,18 @@ def shared_data() -> Path:
     if path is None:
         pytest.skip("shared airport data (FlightGear groundnets) not found beside the repository")
     return path
+
+
+@pytest.fixture
+def path_grid_day():
+    """A day configuration whose profiles are solved on the 5 m movement path itself (no
+    coarser grid, straights included): the reference the profile grids are compared with."""
+    from etaxi_cosim.day import PATH_STEP_M, DayConfig
+
+    return DayConfig(
+        airport="EDDF",
+        schedule=REPO_ROOT,
+        out_dir=REPO_ROOT,
+        profile_step_m=PATH_STEP_M,
+        profile_straight_step_m=PATH_STEP_M,
+    )

@@ -66,12 +66,12 @@ def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
     assert res.fuel_by_source_kg["engines"] > 0.0  # the warm-up is burnt on the engines
 
 
-def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
+def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day):
     """A stored SUMO departure (EDDF DE108-D, at 70 t) on which the fast path's Clarabel ends
     "AlmostSolved" on the 5 m path: the ETS task solves the cvxpy model of the same problem
     instead. (The status is that sensitive: the case is found anew when the path or the solver
     changes.)"""
-    from etaxi_cosim.day import DayConfig, ets_movement_task, movement_path
+    from etaxi_cosim.day import ets_movement_task, movement_path
     from etaxi_cosim.errors import SolverError
     from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
     from etaxi_cosim.params import REPO_ROOT
@@ -81,13 +81,7 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate():
     tr = dataclasses.replace(tr, ets="ETS-1.0")
     mass = 70000.0
     # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
-    settings = DayConfig(
-        airport="EDDF",
-        schedule=REPO_ROOT,
-        out_dir=REPO_ROOT,
-        profile_step_m=5.0,
-        profile_straight_step_m=5.0,
-    ).movement_settings()
+    settings = path_grid_day.movement_settings()
     s_mt, t_mt = tr.min_times()
     path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
     veh = dataclasses.replace(

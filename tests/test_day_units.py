@@ -190,7 +190,7 @@ def test_round_traces_are_those_read_during_the_round_or_read_again(tmp_path):
     for key in ("X1-A", "X1-A-2", "X10-D"):
         dataclasses.replace(base, key=key).to_parquet(tmp_path / f"{key}.parquet")
     arrived: dict = {}
-    got = list(_arriving_traces(tmp_path, None, read=arrived))
+    got = list(_arriving_traces(tmp_path, None, arrived))
     assert sorted(t.key for t in got) == ["X1-A", "X1-A-2", "X10-D"]
     ref = read_traces(tmp_path)
     out = _round_traces(tmp_path, arrived)

@@ -131,14 +131,8 @@ def test_straights_thinned_further_curves_and_starts_stops_keep_the_finer_grid()
     assert short.thinned(2, 4).s_m[[0, -1]].tolist() == [0.0, short.length_m]
 
 
-def test_coarse_profile_grid_changes_fuel_little_on_sumo_movements():
-    fine_cfg = DayConfig(
-        airport="EDDF",
-        schedule=REPO_ROOT,
-        out_dir=REPO_ROOT,
-        profile_step_m=5.0,
-        profile_straight_step_m=5.0,
-    )
+def test_coarse_profile_grid_changes_fuel_little_on_sumo_movements(path_grid_day):
+    fine_cfg = path_grid_day
     uniform_cfg = dataclasses.replace(fine_cfg, profile_step_m=10.0, profile_straight_step_m=10.0)
     default_cfg = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
     assert (default_cfg.profile_step_m, default_cfg.profile_straight_step_m) == (10.0, 20.0)
