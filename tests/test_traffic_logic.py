@@ -10,6 +10,7 @@ from etaxi_cosim.traffic.reservation import (
     SegmentUse,
     Watchdog,
     two_way_segments,
+    wait_explained,
 )
 from etaxi_cosim.traffic.runway import (
     RunwayController,
@@ -127,6 +128,106 @@ def test_no_two_opposite_holders_under_random_traffic():
                     r.passed(name, i + 1)
                     active[name] = (route, i + 1)
         assert r.conflicts() == []
+
+
+def _always(*_):
+    return True
+
+
+def test_follow_grants_behind_an_opposite_holder_and_gates_until_it_has_left():
+    r = _book()
+    seg = two_way_segments(NODES)
+    r.request("west", ["cb", "ba"], 0.0)
+    assert r.grant(0.0) == ["west"]
+    r.request("east", ["ab", "bc", "cd"], 1.0, follows=True)
+    assert r.grant(1.0, lambda *_: False) == []  # not in time: it waits at its stand
+    r.request("spur", ["cd"], 1.5)  # a one-way request: the book is looked at again
+    assert r.grant(1.5, _always) == ["east", "spur"]
+    assert r.gated("east", seg["ab"].segment) and r.gated("east", seg["bc"].segment)
+    assert r.conflicts() == []
+    r.request("west2", ["cb"], 2.0)
+    assert r.grant(2.0, _always) == []  # the gated use blocks the other way like a held one
+    r.passed("west", 1)  # west has left b-c
+    assert not r.gated("east", seg["bc"].segment) and r.gated("east", seg["ab"].segment)
+    assert r.holders(seg["bc"].segment)[1] == {"east"}
+    r.release_all("west")
+    assert r.gates("east") == {}
+    assert r.holders(seg["ab"].segment)[1] == {"east"}
+    assert r.conflicts() == [] and r.followed == 1 and r.gate_overrun == 0
+
+
+def test_follow_never_behind_an_aircraft_that_waits_itself():
+    r = _book()
+    r.request("west", ["cb", "ba"], 0.0)
+    r.grant(0.0)
+    r.request("east", ["ab", "bc"], 1.0, follows=True)
+    assert r.grant(1.0, _always) == ["east"]  # gated behind west
+    r.request("west2", ["cb", "ba"], 2.0, follows=True)
+    assert r.grant(2.0, _always) == []  # would wait for east, which waits for west
+    assert r.blockers("west2") == {"east"}
+    r.release_all("west")
+    r.release_all("east")
+    assert r.grant(3.0, _always) == ["west2"]
+    assert r.gates("west2") == {}
+
+
+def test_a_route_using_a_segment_both_ways_opens_its_own_gate():
+    r = _book()
+    seg = two_way_segments(NODES)["ab"].segment
+    r.request("w", ["ba"], 0.0)
+    r.grant(0.0)
+    r.request("u", ["ab", "ba"], 1.0, follows=True)  # out along a-b and back
+    assert r.grant(1.0, _always) == ["u"] and r.gated("u", seg)
+    r.release_all("w")  # only u's own way back is left the other way
+    assert not r.gated("u", seg)
+
+
+def test_no_two_opposite_holders_under_random_traffic_with_follow():
+    rng = np.random.default_rng(1)
+    r = _book()
+    seg = two_way_segments(NODES)
+    routes = [["ab", "bc", "cd"], ["cb", "ba"], ["ab"], ["ba"], ["bc", "cd"], ["cb"]]
+    active: dict[str, tuple[list[str], int]] = {}
+    followed = 0
+    for k in range(600):
+        if rng.random() < 0.5:
+            name = f"v{k}"
+            route = routes[rng.integers(len(routes))]
+            r.request(name, route, float(k), follows=True)
+            active[name] = (route, -1)
+        # as in the day's traffic: never gated on the first edge (it waits at its stand)
+        for name in r.grant(float(k), lambda h, i, s, o: i > 0):
+            active[name] = (active[name][0], 0)
+            followed += bool(r.gates(name))
+        for name, (route, i) in list(active.items()):
+            if i < 0 or rng.random() >= 0.5:
+                continue
+            if i + 1 >= len(route):
+                r.release_all(name)
+                del active[name]
+            elif route[i + 1] in seg and r.gated(name, seg[route[i + 1]].segment):
+                continue  # stops before a gated segment
+            else:
+                r.passed(name, i + 1)
+                active[name] = (route, i + 1)
+        assert r.conflicts() == []
+    assert followed > 10 and r.gate_overrun == 0
+
+
+def test_a_cycle_of_waits_is_a_deadlock_not_a_hold():
+    # a waits on its way for a stretch that b holds; b queues behind c, c behind a
+    waits = {"a": ["b"], "b": ["c"], "c": ["a"]}
+    assert not any(wait_explained(v, waits.get) for v in waits)
+    # the same, but b also waits for d, which is at a holding point: the chain goes on
+    waits = {"a": ["b"], "b": ["c", "d"], "c": ["a"], "d": True}
+    assert all(wait_explained(v, waits.get) for v in waits)
+    # two ways to the same unexplained vehicle (a diamond) are not a cycle, and not a hold
+    waits = {"a": ["b", "c"], "b": ["d"], "c": ["d"], "d": False}
+    assert not wait_explained("a", waits.get)
+    # a long queue counts as explained
+    waits = {f"q{i}": [f"q{i + 1}"] for i in range(100)} | {"q100": False}
+    assert wait_explained("q0", waits.get, max_depth=60)
+    assert not wait_explained("q50", waits.get, max_depth=60)
 
 
 def test_watchdog_reports_only_unexplained_standstill():

@@ -16,13 +16,23 @@ one long taxi cannot stall the airport through a chain of claims), and only once
 ``claim_after_s``. A waiting request holds nothing, so there is no hold-and-wait cycle and no
 deadlock among reservations; the claims keep a stream of one direction from starving the other.
 
+A request may also be granted *behind* the aircraft that hold some of its segments the other
+way (:meth:`DirectionalReservation.grant` with ``may_follow``): when they will have cleared those
+segments before it gets there, the request need not wait for them at its stand. Such a use is
+*gated*: it blocks later opposite requests like a held one, and the aircraft must stop before
+the segment until the gate opens (:meth:`DirectionalReservation.gated`), which it does when the
+last aircraft the other way has left the segment. A request is only granted behind holders that
+have no gates themselves, so a gated aircraft waits only for aircraft that wait for nobody: the
+waits cannot form a cycle. It is how a controller clears a departure out while an arrival is
+still coming in the other way on the far side of the apron.
+
 Optional one-way standard flows (``one_way``: segment -> allowed direction) reject routes
 against the flow before they start.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from ..errors import InputError
@@ -71,6 +81,14 @@ class _Request:
     priority: int = 1  # lower first (0: arrivals vacating a runway)
     claims: bool = True  # makes claims once held up by a holder
     hint: int = 0  # the use that held it up last time: checked first
+    index: list[int] = field(default_factory=list)  # route index of each use
+    follows: bool = False  # may be granted behind opposite holders (gated uses)
+
+
+#: ``may_follow(holder, route_index, segment, opposite_holders) -> bool``: whether ``holder``
+#: may be granted the segment at ``route_index`` of its route behind ``opposite_holders``
+#: (they will have left it before it gets there).
+FollowRule = Callable[[str, int, str, frozenset[str]], bool]
 
 
 @dataclass
@@ -98,6 +116,13 @@ class DirectionalReservation:
     #: between the timed :meth:`grant` calls
     wait_by_cause_s: dict[str, float] = field(default_factory=dict, init=False)
     _cause: dict[str, tuple[str, float]] = field(default_factory=dict, init=False)
+    #: gated uses: segment -> direction -> holders granted behind the other way
+    _gated: dict[str, dict[int, set[str]]] = field(default_factory=dict, init=False)
+    _gates: dict[str, dict[str, int]] = field(default_factory=dict, init=False)
+    #: requests granted behind opposite holders (gated), for the day's figures
+    followed: int = field(default=0, init=False)
+    #: gated uses passed before their gate opened (must stay 0)
+    gate_overrun: int = field(default=0, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -122,6 +147,7 @@ class DirectionalReservation:
         yields: bool = True,
         priority: int = 1,
         claims: bool | None = None,
+        follows: bool = False,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
@@ -135,7 +161,8 @@ class DirectionalReservation:
         requests on the way, standing on a taxiway, must neither wait on a claim (those who
         claim may be held up by aircraft queued behind it) nor starve. ``priority`` 0 requests
         (aircraft that must clear a runway exit) are considered before priority 1 ones
-        (aircraft that can wait at their stand) and claim at once.
+        (aircraft that can wait at their stand) and claim at once. ``follows``: a yielding
+        request that may be granted behind opposite holders (see :meth:`grant`).
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
@@ -154,6 +181,8 @@ class DirectionalReservation:
                 yields,
                 priority,
                 yields if claims is None else claims,
+                index=[i for i, _ in uses],
+                follows=follows and yields,
             )
         )
         self._dirty = True
@@ -162,9 +191,13 @@ class DirectionalReservation:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
         self._cause.pop(holder, None)
+        for seg in self._gates.pop(holder, {}):
+            for g in self._gated.get(seg, {}).values():
+                g.discard(holder)
         for seg in list(self._held):
             for d in (1, -1, 0):
                 self._held[seg][d].pop(holder, None)
+            self._open_gates(seg)
         self._route_uses.pop(holder, None)
         self._dirty = True
 
@@ -175,11 +208,97 @@ class DirectionalReservation:
         return any(r.holder == holder for r in self._pending)
 
     def _others(self, seg: str, direction: int, holder: str) -> bool:
+        """Whether others hold (or hold gated) ``seg`` in ``direction``."""
         h = self._held.get(seg)
-        if h is None:
+        if h is not None:
+            h = h.get(direction)
+            if h and (len(h) > 1 or holder not in h):
+                return True
+        g = self._gated.get(seg)
+        if g is not None:
+            g = g.get(direction)
+            return bool(g) and (len(g) > 1 or holder not in g)
+        return False
+
+    def gated(self, holder: str, segment: str) -> bool:
+        """Whether ``holder``'s use of ``segment`` still waits behind opposite holders."""
+        return segment in self._gates.get(holder, ())
+
+    def use_index(self, holder: str, segment: str) -> int | None:
+        """Route index of ``holder``'s (first remaining) use of ``segment``."""
+        for i, u in self._route_uses.get(holder, ()):
+            if u.segment == segment:
+                return i
+        return None
+
+    def blockers(self, holder: str) -> set[str]:
+        """Who holds a segment (or lock) of ``holder``'s waiting request against it."""
+        r = next((r for r in self._pending if r.holder == holder), None)
+        if r is None:
+            return set()
+        out: set[str] = set()
+        for u in r.uses:
+            h = self._held.get(u.segment, {})
+            for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
+                out.update(h.get(d, {}))
+            g = self._gated.get(u.segment, {})
+            for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
+                out.update(g.get(d, ()))
+        out.discard(holder)
+        return out
+
+    def opposite_holders(self, holder: str, segment: str) -> set[str]:
+        """Who holds ``segment`` against ``holder``'s gated use of it."""
+        d = self._gates.get(holder, {}).get(segment)
+        if d is None:
+            return set()
+        return set(self._held.get(segment, {}).get(-d, {})) - {holder}
+
+    def gates(self, holder: str) -> dict[str, int]:
+        """``holder``'s gated segments (segment -> direction)."""
+        return dict(self._gates.get(holder, {}))
+
+    def _followable(self, r: _Request, k: int, may_follow: FollowRule | None) -> bool:
+        """Whether use ``k`` of ``r``, held up by holders, may be granted behind them: only
+        by holders that wait for nobody (no gates of their own), on a segment with no gated
+        or exclusive use the other way, where ``may_follow`` says they will be gone in time."""
+        if may_follow is None:
             return False
-        h = h.get(direction)
-        return bool(h) and (len(h) > 1 or holder not in h)
+        u = r.uses[k]
+        if u.direction == 0:
+            return False
+        seg = u.segment
+        g = self._gated.get(seg)
+        if g is not None and (g.get(-u.direction) or g.get(0)):
+            return False
+        h = self._held.get(seg, {})
+        if h.get(0):
+            return False
+        opp = frozenset(x for x in h.get(-u.direction, {}) if x != r.holder)
+        if not opp or any(x in self._gates for x in opp):
+            return False
+        return may_follow(r.holder, r.index[k], seg, opp)
+
+    def _open_gates(self, seg: str) -> None:
+        """Open the gates on ``seg`` whose opposite holders have all left it."""
+        g = self._gated.get(seg)
+        if not g:
+            return
+        h = self._held.get(seg, {})
+        for d in (1, -1):
+            opp = h.get(-d, {})
+            # a route may use the segment both ways: its own other use does not count
+            opened = [x for x in g.get(d, ()) if not opp or (len(opp) == 1 and x in opp)]
+            for holder in opened:
+                g[d].discard(holder)
+                gates = self._gates.get(holder)
+                if gates is None:
+                    continue
+                gates.pop(seg, None)
+                if not gates:
+                    del self._gates[holder]
+                held = self._held.setdefault(seg, {1: {}, -1: {}, 0: {}})[d]
+                held[holder] = held.get(holder, 0) + 1
 
     def _blocked(self, u: SegmentUse, holder: str, claimed: dict[str, set[int]]) -> bool:
         """Whether ``u`` conflicts with what others hold or earlier requests claim.
@@ -192,6 +311,12 @@ class DirectionalReservation:
             if d in c or self._others(seg, d, holder):
                 return True
         return False
+
+    @staticmethod
+    def _claimed(u: SegmentUse, claimed: dict[str, set[int]]) -> bool:
+        """Whether earlier requests claim ``u``'s segment the other way (or exclusively)."""
+        c = claimed.get(u.segment, ())
+        return -u.direction in c or 0 in c
 
     def _held_up(self, r: _Request) -> bool:
         """Whether a use of ``r`` conflicts with what others hold (claims aside).
@@ -208,7 +333,7 @@ class DirectionalReservation:
                 return True
         return False
 
-    def grant(self, time_s: float | None = None) -> list[str]:
+    def grant(self, time_s: float | None = None, may_follow: FollowRule | None = None) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.
 
         A blocked request claims its segments against later requests once it has waited
@@ -216,6 +341,9 @@ class DirectionalReservation:
         requests may overtake it. Nothing changes between two calls unless a request, a
         release or a cancellation happened (a claim coming of age only ever blocks more), so
         the call is then free.
+
+        With ``may_follow``, a ``follows`` request held up only by holders it may follow
+        (:meth:`_followable`) is granted with those uses gated (:meth:`gated`).
         """
         if not self._dirty:
             return []
@@ -225,16 +353,37 @@ class DirectionalReservation:
         still = []
         for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
             by_holder = self._held_up(r)
+            follow: list[int] = []
+            if by_holder and r.follows:
+                none: dict[str, set[int]] = {}
+                blocked = [k for k, u in enumerate(r.uses) if self._blocked(u, r.holder, none)]
+                if all(self._followable(r, k, may_follow) for k in blocked):
+                    follow, by_holder = blocked, False
             ok = not by_holder and (
-                not r.yields or not any(self._blocked(u, r.holder, claimed) for u in r.uses)
+                not r.yields
+                or not any(
+                    self._claimed(u, claimed)
+                    if k in follow
+                    else self._blocked(u, r.holder, claimed)
+                    for k, u in enumerate(r.uses)
+                )
             )
             if time_s is not None:
                 cause = None if ok else (r.uses[r.hint].segment if by_holder else "claims")
                 self._account(r.holder, cause, time_s)
             if ok:
-                for u in r.uses:
+                gated = set(follow)
+                for k, u in enumerate(r.uses):
+                    if k in gated:
+                        self._gated.setdefault(u.segment, {1: set(), -1: set(), 0: set()})[
+                            u.direction
+                        ].add(r.holder)
+                        self._gates.setdefault(r.holder, {})[u.segment] = u.direction
+                        continue
                     d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
                     d[r.holder] = d.get(r.holder, 0) + 1
+                if follow:
+                    self.followed += 1
                 granted.append(r.holder)
             else:
                 # only a request held up by a holder claims (no chains of claims); it does so
@@ -282,11 +431,21 @@ class DirectionalReservation:
             self._release(holder, u)
 
     def _release(self, holder: str, u: SegmentUse) -> None:
+        gates = self._gates.get(holder)
+        if gates is not None and u.segment in gates:
+            # passed while still gated (it could not stop): the gate goes with the use
+            del gates[u.segment]
+            if not gates:
+                del self._gates[holder]
+            self._gated[u.segment][u.direction].discard(holder)
+            self.gate_overrun += 1
+            return
         d = self._held.get(u.segment, {}).get(u.direction)
         if d and holder in d:
             d[holder] -= 1
             if d[holder] <= 0:
                 del d[holder]
+                self._open_gates(u.segment)
                 # only a waiting request on this segment can be granted because of it
                 if u.segment in self._pending_segments:
                     self._dirty = True
@@ -304,6 +463,41 @@ class DirectionalReservation:
             if any(x != y for x in a for y in b) or len(x0) > 1 or (x0 and (a | b) - x0):
                 bad.append(seg)
         return bad
+
+
+#: What a stopped vehicle waits for (:func:`wait_explained`): ``True`` (a hold explains it, or
+#: it moves), ``False`` (nothing does), or the vehicles it waits for (any one going will do).
+WaitStep = Callable[[str], "bool | Sequence[str]"]
+
+
+def wait_explained(vehicle: str, step: WaitStep, max_depth: int = 60) -> bool:
+    """Whether ``vehicle``'s stop is explained: following what each vehicle waits for, some
+    chain ends at a vehicle on the move or at a hold.
+
+    A chain that comes back to a vehicle already on it is a deadlock (e.g. an aircraft waiting
+    on its way for a stretch that an aircraft queued behind it holds): not explained. Chains
+    longer than ``max_depth`` count as explained (a long queue).
+
+    >>> waits = {"a": ["b"], "b": ["a"], "c": ["d"], "d": True}
+    >>> wait_explained("a", waits.get), wait_explained("c", waits.get)
+    (False, True)
+    """
+    seen: set[str] = set()
+
+    def go(v: str, depth: int) -> bool:
+        if v in seen:
+            # on the current chain: a cycle; done before: it was not explained either (an
+            # explained vehicle ends the whole search)
+            return False
+        if depth > max_depth:
+            return True
+        seen.add(v)
+        w = step(v)
+        if isinstance(w, bool):
+            return w
+        return any(go(x, depth + 1) for x in w)
+
+    return go(vehicle, 0)
 
 
 @dataclass(frozen=True)

@@ -42,7 +42,13 @@ import numpy as np
 from ..errors import EtaxiError, SimulationError
 from .junction_locks import JunctionLocks, Passage, passages
 from .metadata import AirportMeta, HoldMeta
-from .reservation import DirectionalReservation, SegmentUse, Standstill, Watchdog
+from .reservation import (
+    DirectionalReservation,
+    SegmentUse,
+    Standstill,
+    Watchdog,
+    wait_explained,
+)
 from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
 from .schedule import Movement
 from .speed_limits import lane_speed_limit_mps
@@ -73,6 +79,14 @@ JUNCTION_PAD_M = 12.0
 JUNCTION_LOOKAHEAD_M = 10.0
 #: An aircraft waiting for a reserved stretch stops this far before its junction [m].
 _CHUNK_STOP_M = JUNCTION_PAD_M + 3.0
+#: An aircraft is cleared out behind one coming the other way (a *gated* segment,
+#: :mod:`.reservation`) only if that one has this much less way to go to clear the segment
+#: than it has to reach it [m] (assumed: a minute of taxi at walking pace to spare, so that
+#: it rarely has to stop at the gate).
+FOLLOW_MARGIN_M = 150.0
+#: ... and only where it can wait for the gate on its taxi leg with this much taxiway behind
+#: its tail (not on the pushback, not across the stand's exit) [m].
+FOLLOW_MIN_TAXI_M = 50.0
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -129,6 +143,11 @@ class SimulationOptions:
     orient_detour : float
         Router weight factor of an edge against its day's orientation (a route accepts a
         detour up to this many times the length it avoids).
+    follow : bool
+        Clear an aircraft out of its stand or runway exit behind aircraft still coming the
+        other way on some of its two-way segments when they will have left them before it gets
+        there (:data:`FOLLOW_MARGIN_M`); it stops before such a segment if they have not
+        (:meth:`_Day.may_follow`). False: it waits until they have left.
     """
 
     seed: int = 0
@@ -144,6 +163,7 @@ class SimulationOptions:
     reservation: str = "deferred"
     orient_rounds: int = 4
     orient_detour: float = 4.0
+    follow: bool = True
 
 
 @dataclass(frozen=True)
@@ -258,6 +278,11 @@ class DayResult:
         lock (``"node:209"``) that aircraft the other way held, or ``"claims"`` (earlier
         requests waiting for it) [s]. The summary names the ten largest: where the day's
         gate and exit holds come from.
+    followed : int
+        Movements cleared out behind aircraft still coming the other way on some of their
+        two-way segments (``SimulationOptions.follow``).
+    gate_overruns : int
+        Of those, segments entered before the aircraft the other way had left (must be 0).
     """
 
     airport: str
@@ -276,6 +301,8 @@ class DayResult:
     wall_time_s: float
     junction_forced: int = 0  # entries into a junction another way through held
     reservation_wait_s: dict[str, float] = field(default_factory=dict)
+    followed: int = 0
+    gate_overruns: int = 0
 
     @property
     def completed(self) -> int:
@@ -308,6 +335,8 @@ class DayResult:
             "collisions": len(self.collisions),
             "proximity_conflicts": len(self.proximity_conflicts),
             "junction_forced_entries": self.junction_forced,
+            "followed": self.followed,
+            "gate_overruns": self.gate_overruns,
             "standstills": len(self.standstills),
             "taxi_time_median_s": stat(taxi, np.median),
             "taxi_time_p95_s": stat(taxi, lambda a: np.percentile(a, 95)),
@@ -396,6 +425,10 @@ class _Move:
     next_chunk: int = 0
     waiting_chunk: int | None = None
     junction_wait: str | None = None  # node it stops before until the junction is free
+    #: gated segments ahead: (stop position [m], holder, segment), in route order
+    gates: list[tuple[float, str, str]] = field(default_factory=list)
+    gate_wait: bool = False  # braking for a gate
+    edge_s: list[float] | None = None  # path position of each route edge's start [m]
 
     @property
     def key(self) -> str:
@@ -804,6 +837,8 @@ class _Day:
             wall_time_s=_time.perf_counter() - wall0,
             junction_forced=self.junction_forced,
             reservation_wait_s=dict(self.res.wait_by_cause_s),
+            followed=self.res.followed,
+            gate_overruns=self.res.gate_overrun,
         )
 
     def orient(self) -> None:
@@ -992,7 +1027,7 @@ class _Day:
                 self.released(veh, hold_id, t)
             self.fire_events(t)
             self.check_waits(t)
-            for holder in self.res.grant(t):
+            for holder in self.res.grant(t, self.may_follow if self.opt.follow else None):
                 self.chunk_granted(holder, t)
             self.check_watchdog(states, t)
             if self.progress is not None and t >= next_progress:
@@ -1029,6 +1064,8 @@ class _Day:
                     if move.m.key in self.done_keys:
                         break
             cap = self._junction_cap(move, veh, st, s)
+            if move.gates and not leg.reverse:
+                cap = min(cap, self._gate_cap(move, s))
             if move.waiting_chunk is not None:
                 # brake to stop clear of the junction into the chunk until it is granted
                 v = self._stop_speed(move, move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - s)
@@ -1043,8 +1080,8 @@ class _Day:
                 self.sumo.set_speed(veh, min(v, cap))
             elif cap < math.inf:
                 self.sumo.set_speed(veh, cap)
-            elif move.junction_wait is not None:
-                # the junction is free again: back to the leg's own speed
+            elif move.junction_wait is not None or move.gate_wait:
+                # the junction or gate is free again: back to the leg's own speed
                 if leg.reverse:
                     back = TOW_SPEED_MPS if move.towing else PUSHBACK_SPEED_MPS
                 else:
@@ -1052,6 +1089,7 @@ class _Day:
                 self.sumo.set_speed(veh, back)
             if cap == math.inf:
                 move.junction_wait = None
+                move.gate_wait = False
             # pushback leg: the disconnect stop
             if leg.reverse:
                 if st.stopped and move.stopped_since is None:
@@ -1151,6 +1189,19 @@ class _Day:
         gap = max(gap_m, 0.0)
         return min(math.sqrt(move.vtype.decel_mps2 * gap), 0.5 * gap / self.opt.step_length_s)
 
+    def _gate_cap(self, move: _Move, s: float) -> float:
+        """The speed that stops before the first gated segment ahead (``inf``: none, or
+        far enough ahead not to matter yet)."""
+        while move.gates and not self.res.gated(move.gates[0][1], move.gates[0][2]):
+            move.gates.pop(0)
+        if not move.gates:
+            return math.inf
+        stop = move.gates[0][0]
+        if stop - s > self._reach_m(move, move.vtype.max_speed_mps, JUNCTION_LOOKAHEAD_M):
+            return math.inf
+        move.gate_wait = True
+        return self._stop_speed(move, stop - s)
+
     def _held_back(self, move: _Move, s_in_m: float) -> bool:
         """Whether the aircraft will stop before a junction at ``s_in_m`` anyway (holding
         point not yet released, reserved stretch not yet granted): it asks for the junction
@@ -1161,6 +1212,8 @@ class _Day:
                 return True
         if move.waiting_chunk is not None:
             return move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M <= s_in_m + 1.0
+        if move.gates:
+            return move.gates[0][0] <= s_in_m + 1.0
         return False
 
     def _junction_cap(self, move: _Move, veh: str, st, s: float) -> float:
@@ -1338,15 +1391,66 @@ class _Day:
                 # others queued behind) never waits on a claim, but claims itself
                 yields=req_at_start,
                 claims=True,
+                follows=req_at_start,
             )
         except EtaxiError as exc:
             self.fail(move, str(exc))
+
+    def edge_starts(self, move: _Move) -> list[float]:
+        """Path position [m] of the start of every route edge, and the path's end."""
+        if move.edge_s is None:
+            n = len(move.edges)
+            move.edge_s = [self._edge_start_s(move, i) for i in range(n)]
+            move.edge_s.append(sum(leg.length_m for leg in move.legs))
+        return move.edge_s
+
+    def may_follow(self, holder: str, index: int, segment: str, others: frozenset[str]) -> bool:
+        """Whether ``holder`` (not started yet) may be cleared out behind ``others`` on the
+        segment at its route ``index``: it can wait for them on its taxi leg, and each of them
+        has :data:`FOLLOW_MARGIN_M` less way to go to clear the segment than it has to
+        reach it."""
+        move = self.moves.get(holder.rsplit("#", 1)[0])
+        if move is None or move.start_s is not None:
+            return False
+        if index == 0:
+            return False
+        stop = self._gate_stop_s(move, index)
+        if stop < move.legs[-1].s0_m + move.vtype.length_m + FOLLOW_MIN_TAXI_M:
+            return False
+        # it waits on the edge before the segment, clear of the junction behind it
+        if stop - move.vtype.length_m - JUNCTION_PAD_M < self.edge_starts(move)[index - 1]:
+            return False
+        for other in others:
+            om = self.moves.get(other.rsplit("#", 1)[0])
+            j = self.res.use_index(other, segment)
+            if om is None or om.start_s is None or j is None:
+                return False
+            s_now = om.s[-1] if om.s else 0.0
+            clear = self.edge_starts(om)[j + 1] + om.vtype.length_m - s_now
+            if clear + FOLLOW_MARGIN_M > stop:
+                return False
+        return True
+
+    def _gate_stop_s(self, move: _Move, index: int) -> float:
+        """Where an aircraft waits for the gated segment at route ``index``: clear of the
+        junction into it, as for a reserved stretch."""
+        return (
+            self.edge_starts(move)[index - 1]
+            + self.length(f"{move.edges[index - 1]}_0")
+            - _CHUNK_STOP_M
+        )
 
     def chunk_granted(self, holder: str, t: float) -> None:
         key, k = holder.rsplit("#", 1)
         move = self.moves.get(key)
         if move is None or move.key in self.done_keys:
             return
+        gates = self.res.gates(holder)
+        if gates:
+            move.gates = sorted(
+                (self._gate_stop_s(move, self.res.use_index(holder, seg)), holder, seg)
+                for seg in gates
+            )
         if int(k) == 0 and move.start_s is None:
             self.granted(move, t)
         elif move.waiting_chunk == int(k):
@@ -1408,7 +1512,9 @@ class _Day:
         moving, stopped = [], []
         for veh, st in states.items():
             (stopped if st.speed_mps < 0.05 else moving).append(veh)
-        for veh in self.watch.update(t, moving, stopped, lambda v: self._legit(v, t, 0)):
+        for veh in self.watch.update(
+            t, moving, stopped, lambda v: wait_explained(v, self._waits_for)
+        ):
             move = self.by_veh.get(veh)
             if move is None:
                 continue
@@ -1419,31 +1525,46 @@ class _Day:
             )
             self.fail(move, f"standstill on {st.edge} for {self.opt.watchdog_s:.0f} s")
 
-    def _legit(self, veh: str, t: float, depth: int) -> bool:
-        """A stop explained by a hold: at a holding point or disconnect stop, or queueing
-        behind a vehicle that moves or is itself held."""
+    def _waits_for(self, veh: str) -> bool | list[str]:
+        """What a stopped vehicle waits for (:func:`.reservation.wait_explained`): a hold
+        (holding point, disconnect stop: ``True``), the vehicles that hold the reservation
+        or junction it waits for, or the vehicle ahead in its queue; ``False``: nothing.
+        Vehicles on the move, or not on the network, count as going (``True``)."""
         move = self.by_veh.get(veh)
-        if move is None or depth > 60:
+        if move is None or self.sumo.speed_mps(veh) > 0.05:
             return True
         if move.leg.reverse and move.stopped_since is not None:
             return True  # tug disconnect stop
         if move.waiting_chunk is not None:
-            return True  # waiting for a reserved stretch ahead
+            # waiting for a reserved stretch ahead: as long as those who hold it go on
+            return self._vehicles_of(self.res.blockers(f"{move.key}#{move.waiting_chunk}"))
+        if move.gate_wait and move.gates:
+            # waiting for aircraft the other way to leave a segment: as long as they go on
+            _, holder, seg = move.gates[0]
+            return self._vehicles_of(self.res.opposite_holders(holder, seg))
+        out: list[str] = []
         if move.junction_wait is not None:  # waiting for a junction to clear
-            for other in self.jlocks.holders(move.junction_wait):
-                if other not in self.by_veh or other == veh:
-                    continue
-                if self.sumo.speed_mps(other) > 0.05 or self._legit(other, t, depth + 1):
-                    return True
-            # else: waiting for room behind the aircraft ahead (below)
+            out = [o for o in self.jlocks.holders(move.junction_wait) if o != veh]
+            out = [o for o in out if o in self.by_veh]
+            # (none on the network: waiting for room behind the aircraft ahead, below)
         if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
             return True  # waiting for the runway
         lead = self.sumo.leader(veh, 300.0)
-        if lead is None:
-            return False
-        if self.sumo.speed_mps(lead[0]) > 0.05:
-            return True  # a moving queue
-        return self._legit(lead[0], t, depth + 1)
+        if lead is not None:
+            out.append(lead[0])
+        return out or False
+
+    def _vehicles_of(self, holders: set[str]) -> bool | list[str]:
+        """The vehicles of reservation ``holders`` (``True``: one of them is not on the
+        network, or none is left: it goes on)."""
+        vehs = []
+        for other in sorted(holders):
+            om = self.moves.get(other.rsplit("#", 1)[0])
+            veh = om.leg.veh if om is not None else None
+            if veh not in self.by_veh:
+                return True
+            vehs.append(veh)
+        return vehs or True
 
     # -- end of a movement ---------------------------------------------------------------
     def finish(self, move: _Move, t: float) -> None:
