@@ -17,6 +17,7 @@ from etaxi_cosim.traffic.runway import (
     RunwayParams,
     landing_roll_s,
     overlapping_uses,
+    separation_violations,
 )
 from etaxi_cosim.traffic.speed_limits import lane_speed_limit_mps, min_radius_m
 from etaxi_cosim.traffic.standard_flows import against_flow, load_flows
@@ -240,7 +241,12 @@ def test_watchdog_reports_only_unexplained_standstill():
 
 
 def test_runway_crossing_waits_for_landing_and_departures_keep_separation():
-    p = RunwayParams(takeoff_roll_s=40.0, departure_separation_s=90.0, approach_lock_s=60.0)
+    p = RunwayParams(
+        takeoff_roll_s=40.0,
+        departure_separation_s=90.0,
+        approach_lock_s=60.0,
+        line_up_and_wait=False,  # released only once the runway may be used at once
+    )
     c = RunwayController({"07/25": ("07", "25")}, p)
     c.announce_landing("arr", "25", 100.0)
     c.arrive("dep1", "hpA", "07/25", "line_up", 0.0)
@@ -263,6 +269,53 @@ def test_runway_crossing_waits_for_landing_and_departures_keep_separation():
     assert overlapping_uses(c.uses) == []
     kinds = [u.kind for u in c.uses]
     assert kinds.count("takeoff") == 2 and "landing" in kinds and "crossing" in kinds
+
+
+def test_line_up_and_wait_behind_a_departing_aircraft():
+    p = RunwayParams(takeoff_roll_s=40.0, departure_separation_s=90.0, approach_lock_s=60.0)
+    rw = "07/25"
+    c = RunwayController({rw: ("07", "25")}, p)
+    c.arrive("dep1", "hpA", rw, "line_up", 0.0)
+    assert c.release(0.0) == [("dep1", "hpA")] and c.may_roll(rw, 10.0)
+    c.took_off("dep1", rw, 10.0)
+    c.arrive("dep2", "hpA", rw, "line_up", 11.0)
+    c.arrive("x1", "hpX", rw, "crossing", 12.0)
+    assert c.release(12.0) == [("dep2", "hpA")]  # lines up behind dep1's roll
+    assert c.release(30.0) == []  # the crossing waits: runway taken
+    assert not c.may_roll(rw, 49.0)  # dep1 still over the runway (until 50)
+    assert not c.may_roll(rw, 99.0)  # separation (until 100)
+    assert c.may_roll(rw, 100.0)
+    c.took_off("dep2", rw, 100.0)
+    assert c.release(139.0) == []  # dep2 rolling
+    assert c.release(140.0) == [("x1", "hpX")]
+    c.vacated("x1", rw, 160.0)
+    c.announce_landing("arr", "25", 300.0)
+    c.arrive("dep3", "hpA", rw, "line_up", 201.0)
+    assert c.release(201.0) == []  # the landing is due within the approach lock and roll
+    c.land("arr", "25", 300.0, roll_s=50.0)
+    assert c.release(349.0) == []  # not behind a landing roll
+    c.vacated("arr", rw, 350.0)
+    assert c.release(350.0) == [("dep3", "hpA")]
+    c.took_off("dep3", rw, 380.0)
+    c.close(500.0)
+    assert overlapping_uses(c.uses) == []
+    assert separation_violations(c.uses, p.departure_separation_s) == []
+    kinds = [u.kind for u in c.uses]
+    assert kinds.count("takeoff") == 3 and kinds.count("line_up") == 3  # release to roll start
+
+
+def test_runway_log_checks_find_two_line_ups_and_close_rolls():
+    from etaxi_cosim.traffic.runway import RunwayUse
+
+    two_line_ups = [RunwayUse("r", "line_up", "a", 0, 30), RunwayUse("r", "line_up", "b", 10, 40)]
+    assert len(overlapping_uses(two_line_ups)) == 1
+    behind = [RunwayUse("r", "takeoff", "a", 0, 40), RunwayUse("r", "line_up", "b", 5, 60)]
+    assert overlapping_uses(behind) == []
+    ahead = [RunwayUse("r", "line_up", "b", 0, 60), RunwayUse("r", "takeoff", "a", 5, 40)]
+    assert len(overlapping_uses(ahead)) == 1  # a rolled past an aircraft lined up before it
+    rolls = [RunwayUse("r", "takeoff", "a", 0, 40), RunwayUse("r", "takeoff", "b", 50, 90)]
+    assert separation_violations(rolls, 60.0) == [rolls[1]]
+    assert separation_violations(rolls, 50.0) == []
 
 
 def test_overlap_check_finds_a_conflict():
@@ -355,8 +408,14 @@ def test_trace_round_trip(tmp_path):
 
 
 def _lineup_clearance(arrival_s: float) -> tuple[float, float]:
-    """(release, clearance) of a line-up behind a take-off at 100 s (roll 40 s, sep. 90 s)."""
-    p = RunwayParams(takeoff_roll_s=40.0, departure_separation_s=90.0, approach_lock_s=60.0)
+    """(release, clearance) of a line-up behind a take-off at 100 s (roll 40 s, sep. 90 s),
+    released only once it may roll at once (no line up and wait)."""
+    p = RunwayParams(
+        takeoff_roll_s=40.0,
+        departure_separation_s=90.0,
+        approach_lock_s=60.0,
+        line_up_and_wait=False,
+    )
     c = RunwayController({"07/25": ("07", "25")}, p)
     c.arrive("dep1", "hpA", "07/25", "line_up", 90.0)
     released = None

@@ -27,7 +27,7 @@ _RUN = textwrap.dedent(
     from etaxi_cosim.traffic.metadata import load_metadata
     from etaxi_cosim.traffic.schedule import read_schedule
     from etaxi_cosim.traffic.generator import generate_day, runway_config
-    from etaxi_cosim.traffic.runway import overlapping_uses
+    from etaxi_cosim.traffic.runway import overlapping_uses, separation_violations
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
     from etaxi_cosim.traffic.trace import read_trace
 
@@ -69,6 +69,10 @@ _RUN = textwrap.dedent(
         + sum(f.key.endswith("-D") for f in r.failures),
         n_out=len(r.traces) + len(r.failures),
         overlaps=len(overlapping_uses(list(r.runway_uses))),
+        separation_violations=len(
+            separation_violations(list(r.runway_uses), opts.runway.departure_separation_s)
+        ),
+        takeoffs=sum(u.kind == "takeoff" for u in r.runway_uses),
         crossings=sum(u.kind == "crossing" for u in r.runway_uses),
         release_ok=all(ok_rel),
         clearance_ok=all(ok_clear),
@@ -134,6 +138,10 @@ def _assert_clean(s: dict) -> None:
     assert s["collisions"] == 0
     assert s["standstills"] == 0
     assert s["overlaps"] == 0  # no two aircraft used one runway at once (crossings together ok)
+    # roll starts kept their separation (the next one lines up behind a departure rolling)
+    assert (
+        s["separation_violations"] == 0 and s["takeoffs"] == s["by_kind"]["departure"]["completed"]
+    )
     assert s["release_ok"]  # no holding point released before it was reached
     assert s["clearance_ok"]  # clearance between the movement's start and the release
     assert s["s_monotone"] and s["min_times_ok"]

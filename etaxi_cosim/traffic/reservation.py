@@ -89,6 +89,9 @@ class _Request:
 #: may be granted the segment at ``route_index`` of its route behind ``opposite_holders``
 #: (they will have left it before it gets there).
 FollowRule = Callable[[str, int, str, frozenset[str]], bool]
+#: ``queued(holder) -> bool``: whether a request made on the way stands queued behind an
+#: aircraft that waits itself; it is not granted before that one (:meth:`grant`).
+QueueRule = Callable[[str], bool]
 
 
 @dataclass
@@ -333,7 +336,12 @@ class DirectionalReservation:
                 return True
         return False
 
-    def grant(self, time_s: float | None = None, may_follow: FollowRule | None = None) -> list[str]:
+    def grant(
+        self,
+        time_s: float | None = None,
+        may_follow: FollowRule | None = None,
+        queued: QueueRule | None = None,
+    ) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.
 
         A blocked request claims its segments against later requests once it has waited
@@ -344,6 +352,11 @@ class DirectionalReservation:
 
         With ``may_follow``, a ``follows`` request held up only by holders it may follow
         (:meth:`_followable`) is granted with those uses gated (:meth:`gated`).
+
+        With ``queued``, a request made on the way (not ``yields``) whose aircraft stands
+        queued behind one that waits itself is not granted before that one: granted, it
+        could not move anyway, and the stretch it holds could be what the one ahead waits
+        for (a deadlock). Such requests are looked at again at the next call.
         """
         if not self._dirty:
             return []
@@ -351,7 +364,14 @@ class DirectionalReservation:
         granted = []
         claimed: dict[str, set[int]] = {}
         still = []
+        deferred = False
         for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
+            if queued is not None and not r.yields and queued(r.holder):
+                if time_s is not None:
+                    self._account(r.holder, "queue", time_s)
+                deferred = True
+                still.append(r)
+                continue
             by_holder = self._held_up(r)
             follow: list[int] = []
             if by_holder and r.follows:
@@ -395,6 +415,7 @@ class DirectionalReservation:
                 still.append(r)
         self._pending = still
         self._pending_segments = {u.segment for r in still for u in r.uses}
+        self._dirty = self._dirty or deferred
         return granted
 
     def _account(self, holder: str, cause: str | None, time_s: float) -> None:

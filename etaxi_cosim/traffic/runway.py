@@ -9,7 +9,13 @@ The runway logic owns the holding points. An aircraft that reaches a holding poi
   the runway is in use waits (airborne holding) and is recorded as such.
 * **Take-off**: a departure released from its line-up holding point occupies the runway from
   its release until its take-off roll has ended; departures on one runway keep
-  :attr:`RunwayParams.departure_separation_s` between roll starts.
+  :attr:`RunwayParams.departure_separation_s` between roll starts. With
+  :attr:`RunwayParams.line_up_and_wait` (default), the next departure is released to line up
+  as soon as the one before has started its roll (ICAO Doc 4444 7.9.3, "line up and wait"),
+  waits on the runway, and starts its roll once the separation has passed and the one before
+  has left the runway (:meth:`RunwayController.may_roll`); without it, it is released only
+  once the roll before has ended and the separation has passed, and then still has to taxi
+  from the holding point onto the runway.
 * **Crossing**: released only when the runway is free (no roll in progress, no line-up, no
   landing due); several aircraft may cross at once; each occupies the runway until it has left
   the runway strip on the far side.
@@ -23,7 +29,9 @@ clear may be cleared in advance and roll through (:meth:`RunwayController.clear_
 
 Every use is logged as an interval (:class:`RunwayUse`), so that a test can check -- from the
 log, independently of the release rule -- that no two uses of different aircraft overlapped on
-a runway, except simultaneous crossings.
+a runway, except simultaneous crossings and a line-up behind a departure already rolling
+(:func:`overlapping_uses`), and that roll starts kept their separation
+(:func:`separation_violations`).
 """
 
 from __future__ import annotations
@@ -70,12 +78,16 @@ class RunwayParams:
         ~ 3 NM final).
     landing_interval_s : float
         Minimum interval between landings on one runway (~ 2.5 NM at 140 kt).
+    line_up_and_wait : bool
+        Release the next departure to line up while the one before rolls (ICAO Doc 4444
+        7.9.3); it starts its roll when :meth:`RunwayController.may_roll` says so.
     """
 
     takeoff_roll_s: float = 45.0
     departure_separation_s: float = 60.0
     approach_lock_s: float = 90.0
     landing_interval_s: float = 90.0
+    line_up_and_wait: bool = True
 
 
 @dataclass(frozen=True)
@@ -83,7 +95,7 @@ class RunwayUse:
     """One use of a runway by one aircraft [s of day]."""
 
     runway: str
-    kind: str  # "landing" | "takeoff" | "crossing"
+    kind: str  # "landing" | "line_up" (released, not rolling yet) | "takeoff" | "crossing"
     vehicle: str
     start_s: float
     end_s: float
@@ -103,6 +115,8 @@ class _Runway:
     name: str
     occupants: dict[str, str] = field(default_factory=dict)  # vehicle -> kind
     busy_until_s: float = -1e9  # time-based occupancy (rolls)
+    landing_until_s: float = -1e9  # landing roll
+    roll_until_s: float = -1e9  # take-off roll (until the aircraft has left the runway)
     last_takeoff_s: float = -1e9
     last_landing_s: float = -1e9
     due_landings: dict[str, float] = field(default_factory=dict)  # vehicle -> landing time
@@ -174,6 +188,7 @@ class RunwayController:
         r.due_landings.pop(vehicle, None)
         r.last_landing_s = time_s
         r.busy_until_s = max(r.busy_until_s, time_s + roll_s)
+        r.landing_until_s = max(r.landing_until_s, time_s + roll_s)
         self._begin(r.name, vehicle, "landing", time_s)
 
     def vacated(self, vehicle: str, runway: str, time_s: float) -> None:
@@ -206,11 +221,30 @@ class RunwayController:
                 and all(k == "crossing" for k in r.occupants.values())
                 and not self._landing_soon(r, time_s, p.approach_lock_s)
             )
+        if p.line_up_and_wait:
+            # behind a departure that has started its roll, not behind a landing; clear of
+            # the next landing with the wait for the separation included
+            wait = max(r.last_takeoff_s + p.departure_separation_s, r.roll_until_s) - time_s
+            window = p.approach_lock_s + p.takeoff_roll_s + max(wait, 0.0)
+            return (
+                not r.occupants
+                and time_s >= r.landing_until_s
+                and not self._landing_soon(r, time_s, window)
+            )
         return (
             not rolling
             and not r.occupants
             and time_s - r.last_takeoff_s >= p.departure_separation_s
             and not self._landing_soon(r, time_s, p.approach_lock_s + p.takeoff_roll_s)
+        )
+
+    def may_roll(self, runway: str, time_s: float) -> bool:
+        """Whether a departure lined up on ``runway`` may start its roll now: the separation
+        since the last roll start has passed and that aircraft has left the runway."""
+        r = self._rw[runway]
+        return (
+            time_s - r.last_takeoff_s >= self.params.departure_separation_s
+            and time_s >= r.roll_until_s
         )
 
     def update(self, time_s: float) -> None:
@@ -275,13 +309,18 @@ class RunwayController:
     def took_off(self, vehicle: str, runway: str, time_s: float) -> None:
         """The released departure has lined up and starts its roll now."""
         r = self._rw[runway]
+        roll_end = time_s + self.params.takeoff_roll_s
         r.last_takeoff_s = time_s
-        r.busy_until_s = max(r.busy_until_s, time_s + self.params.takeoff_roll_s)
+        r.busy_until_s = max(r.busy_until_s, roll_end)
+        r.roll_until_s = roll_end
         r.occupants.pop(vehicle, None)
         kind, start = self._open.pop((runway, vehicle), ("takeoff", time_s))
-        self.uses.append(
-            RunwayUse(runway, kind, vehicle, start, time_s + self.params.takeoff_roll_s)
-        )
+        if self.params.line_up_and_wait:
+            if time_s > start:
+                self.uses.append(RunwayUse(runway, "line_up", vehicle, start, time_s))
+            self.uses.append(RunwayUse(runway, "takeoff", vehicle, time_s, roll_end))
+        else:
+            self.uses.append(RunwayUse(runway, kind, vehicle, start, roll_end))
 
     def close(self, time_s: float) -> None:
         """End of the run: close open uses at ``time_s``."""
@@ -292,7 +331,8 @@ class RunwayController:
 def overlapping_uses(uses: list[RunwayUse]) -> list[tuple[RunwayUse, RunwayUse]]:
     """Pairs of uses of one runway by different aircraft that overlap in time.
 
-    Simultaneous crossings are allowed and not returned.
+    Simultaneous crossings are allowed and not returned, and so is a line-up that begins
+    while an earlier departure rolls (line up and wait behind it).
     """
     bad = []
     by_rw: dict[str, list[RunwayUse]] = {}
@@ -304,6 +344,27 @@ def overlapping_uses(uses: list[RunwayUse]) -> list[tuple[RunwayUse, RunwayUse]]
             for b in us[i + 1 :]:
                 if b.start_s >= a.end_s:
                     break
-                if a.vehicle != b.vehicle and not (a.kind == b.kind == "crossing"):
-                    bad.append((a, b))
+                if a.vehicle == b.vehicle or a.kind == b.kind == "crossing":
+                    continue
+                if a.kind == "takeoff" and b.kind == "line_up":
+                    continue  # sorted by start: b lined up behind a's roll
+                bad.append((a, b))
+    return bad
+
+
+def separation_violations(uses: list[RunwayUse], separation_s: float) -> list[RunwayUse]:
+    """Take-offs that started their roll less than ``separation_s`` after the one before on
+    the same runway."""
+    bad = []
+    by_rw: dict[str, list[RunwayUse]] = {}
+    for u in uses:
+        if u.kind == "takeoff":
+            by_rw.setdefault(u.runway, []).append(u)
+    for us in by_rw.values():
+        us.sort(key=lambda u: u.start_s)
+        bad += [
+            b
+            for a, b in zip(us[:-1], us[1:], strict=True)
+            if b.start_s - a.start_s < separation_s - 1e-9
+        ]
     return bad

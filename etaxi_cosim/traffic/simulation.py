@@ -87,6 +87,11 @@ FOLLOW_MARGIN_M = 150.0
 #: ... and only where it can wait for the gate on its taxi leg with this much taxiway behind
 #: its tail (not on the pushback, not across the stand's exit) [m].
 FOLLOW_MIN_TAXI_M = 50.0
+#: An aircraft requesting its next stretch on the way is *queued* behind one that waits if
+#: that one is among the next :data:`QUEUE_LOOKAHEAD_N` vehicles ahead, each within
+#: :data:`QUEUE_LOOKAHEAD_M` of the one behind [m] (a queue of standing or closing aircraft).
+QUEUE_LOOKAHEAD_M = 150.0
+QUEUE_LOOKAHEAD_N = 8
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -428,6 +433,7 @@ class _Move:
     #: gated segments ahead: (stop position [m], holder, segment), in route order
     gates: list[tuple[float, str, str]] = field(default_factory=list)
     gate_wait: bool = False  # braking for a gate
+    lined_up: bool = False  # on the runway, waiting to start its roll
     edge_s: list[float] | None = None  # path position of each route edge's start [m]
 
     @property
@@ -1027,7 +1033,9 @@ class _Day:
                 self.released(veh, hold_id, t)
             self.fire_events(t)
             self.check_waits(t)
-            for holder in self.res.grant(t, self.may_follow if self.opt.follow else None):
+            for holder in self.res.grant(
+                t, self.may_follow if self.opt.follow else None, self.queued_behind_waiting
+            ):
                 self.chunk_granted(holder, t)
             self.check_watchdog(states, t)
             if self.progress is not None and t >= next_progress:
@@ -1104,8 +1112,12 @@ class _Day:
             for h in [h for h in move.vacate_pending if s >= h.s_vacate_m]:
                 self.ctl.vacated(move.key, h.meta.runway, t)
                 move.vacate_pending.remove(h)
-            # departure enters the runway: take-off
+            # departure enters the runway: take-off (lined up, it waits for its roll)
             if move.m.kind == "departure" and index == len(move.edges) - 1:
+                if not self.ctl.may_roll(move.runway_name, t):
+                    move.lined_up = True
+                    self.sumo.set_speed(veh, 0.0)  # over any speed command of this step
+                    continue
                 self.ctl.took_off(move.key, move.runway_name, t)
                 self.sumo.remove(veh)
                 self.by_veh.pop(veh, None)
@@ -1431,6 +1443,24 @@ class _Day:
                 return False
         return True
 
+    def queued_behind_waiting(self, holder: str) -> bool:
+        """Whether the aircraft of an on-the-way request stands in a queue (within
+        :data:`QUEUE_LOOKAHEAD_M` of each other) behind one waiting for its own reserved
+        stretch or gate."""
+        move = self.moves.get(holder.rsplit("#", 1)[0])
+        veh = move.leg.veh if move is not None else None
+        for _ in range(QUEUE_LOOKAHEAD_N):
+            if veh not in self.by_veh:
+                return False
+            lead = self.sumo.leader(veh, QUEUE_LOOKAHEAD_M)
+            if lead is None:
+                return False
+            veh = lead[0]
+            ahead = self.by_veh.get(veh)
+            if ahead is not None and (ahead.waiting_chunk is not None or ahead.gate_wait):
+                return True
+        return False
+
     def _gate_stop_s(self, move: _Move, index: int) -> float:
         """Where an aircraft waits for the gated segment at route ``index``: clear of the
         junction into it, as for a reserved stretch."""
@@ -1535,6 +1565,8 @@ class _Day:
             return True
         if move.leg.reverse and move.stopped_since is not None:
             return True  # tug disconnect stop
+        if move.lined_up:
+            return True  # on the runway, waiting for the separation
         if move.waiting_chunk is not None:
             # waiting for a reserved stretch ahead: as long as those who hold it go on
             return self._vehicles_of(self.res.blockers(f"{move.key}#{move.waiting_chunk}"))
