@@ -137,6 +137,7 @@ def _assert_clean(s: dict) -> None:
     assert s["teleports"] == 0
     assert s["collisions"] == 0
     assert s["standstills"] == 0
+    assert s["gate_overruns"] == 0  # nobody entered a gated segment before it was clear
     assert s["overlaps"] == 0  # no two aircraft used one runway at once (crossings together ok)
     # roll starts kept their separation (the next one lines up behind a departure rolling)
     assert (

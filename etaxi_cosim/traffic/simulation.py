@@ -267,7 +267,8 @@ class DayResult:
     runway_uses : tuple of RunwayUse
     standstills : tuple of Standstill
     collisions : tuple of Collision
-        As detected by SUMO.
+        As detected by SUMO, one per step and pair while they overlap (the summary counts
+        each pair once).
     proximity_conflicts : tuple of (t_s, vehicle_a, vehicle_b, distance_m)
     teleports : int
     airborne_hold_s : dict
@@ -337,7 +338,7 @@ class DayResult:
                 {"flight": f.flight_id, "key": f.key, "reason": f.reason} for f in self.failures
             ],
             "teleports": self.teleports,
-            "collisions": len(self.collisions),
+            "collisions": len({frozenset((c.collider, c.victim)) for c in self.collisions}),
             "proximity_conflicts": len(self.proximity_conflicts),
             "junction_forced_entries": self.junction_forced,
             "followed": self.followed,
