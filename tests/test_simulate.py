@@ -439,6 +439,27 @@ def test_kinked_pushback_ets(kinked_path):
     assert r.energy_balance_error < 0.01
 
 
+def test_overheating_during_the_pushback_hands_it_to_a_tug(kinked_path):
+    """Method 1 of section 7.3 when the coil reaches its limit while the ETS pushes back:
+    engine thrust cannot push back, so a tug finishes the pushback (regression: SUMO day,
+    U2121-D, which stood at the end of its pushback until the time limit)."""
+    path = kinked_path
+    s_cusp = path.stops[0][0]
+    r = simulate(Movement(path=path, profile=optimise(path), start_temp_c=149.5))
+    assert r.overheated and r.status == "arrived"
+    ev = {e["event"]: (e["t_s"], e["value"]) for e in r.events}
+    t_hot = ev["ETS coil temperature limit reached"][0]
+    t_end, s_end = ev["pushback ended"]
+    assert t_hot < t_end and s_end == pytest.approx(s_cusp, abs=2.0)
+    f = r.to_frame()
+    pushing = f[(f.t_s > t_hot + 1.0) & (f.t_s < t_end - 1.0) & (f.vx_mps < -0.05)]
+    assert len(pushing) > 5 and (pushing.tug_force_n < 0.0).any()  # the tug pushes back
+    assert (pushing.p_ets_w == 0.0).all()
+    forward = f[f.s_m > s_cusp + 5.0]
+    assert (forward.tug_force_n == 0.0).all() and (forward.fuel_flow_engines_kgps > 0).all()
+    assert r.energy_balance_error < 0.01
+
+
 def test_trace_reference_within_speed_limit_and_arrival_at_path_end():
     """Trace mode: a trace faster than the path's speed limit and ending beyond the path (the
     SUMO lane polyline is longer than the smoothed track) -- the commanded speed stays within

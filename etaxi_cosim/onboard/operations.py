@@ -21,7 +21,9 @@ Scenarios (``OP_*``), thesis sections 2.1.3, 2.1.4, 7.2 and 7.3:
 Overheating (method 1 of section 7.3): when a motor coil reaches its limit while the ETS
 drives, the ETS is switched off (it cools down), the engines are started and the taxi continues
 conventionally; the event is logged. Until the engines run nothing drives: the aircraft rolls
-on and the brakes follow the controller.
+on and the brakes follow the controller. If it overheats during the pushback, which engine
+thrust cannot do, a tug finishes the pushback (assumed: the stand's pushback tug stands by and
+takes over at once, as a ground crew would) and disconnects at its end.
 
 Everything is a ``numba.njit`` kernel over a flat state array (``OS_*``) so that the compiled
 simulation loop calls it once per step.
@@ -209,7 +211,7 @@ def update(os, events, t, dt, settings, en, ap, time_to_go_s, coil_max_c, on_rev
         os[OS_T_OVERHEAT] = t
         log_event(os, events, t, EV_OVERHEAT, coil_max_c)
         if settings[OPS_OVERHEAT_METHOD] > 0.5:
-            os[OS_PROP] = PROP_NONE
+            os[OS_PROP] = PROP_TUG if on_reverse_leg else PROP_NONE
             os[OS_T_ETS_OFF] = t
             log_event(os, events, t, EV_ETS_OFF, s_m)
             os[OS_STOP_REQ] = 0.0
@@ -231,6 +233,10 @@ def update(os, events, t, dt, settings, en, ap, time_to_go_s, coil_max_c, on_rev
         log_event(os, events, t, EV_ETS_ON, s_m)
     if mode == OP_CONV_OUT and os[OS_PUSHBACK_DONE] < 0.5 and not on_reverse_leg:
         os[OS_PUSHBACK_DONE] = 1.0
+        log_event(os, events, t, EV_PUSHBACK_END, s_m)
+        os[OS_PROP] = PROP_NONE
+    if mode == OP_ETS_OUT and int(os[OS_PROP]) == PROP_TUG and not on_reverse_leg:
+        # the tug that finished an overheated ETS pushback disconnects
         log_event(os, events, t, EV_PUSHBACK_END, s_m)
         os[OS_PROP] = PROP_NONE
     # --- engines: one start at a time
