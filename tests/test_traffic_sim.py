@@ -185,6 +185,9 @@ def test_full_synthetic_eddf_day(tmp_path):
     _report("EDDF synthetic day", s)
     assert s["movements"] >= 1300
     _assert_clean(s)
+    # departures were cleared out behind aircraft coming the other way (gated segments), and
+    # none of them entered such a segment early (in _assert_clean)
+    assert s["followed"] > 50
 
 
 @pytest.mark.slow
