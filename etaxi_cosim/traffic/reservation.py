@@ -241,12 +241,11 @@ class DirectionalReservation:
             return set()
         out: set[str] = set()
         for u in r.uses:
-            h = self._held.get(u.segment, {})
-            for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
-                out.update(h.get(d, {}))
-            g = self._gated.get(u.segment, {})
-            for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
-                out.update(g.get(d, ()))
+            against = (1, -1, 0) if u.direction == 0 else (-u.direction, 0)
+            for book in (self._held, self._gated):
+                h = book.get(u.segment, {})
+                for d in against:
+                    out.update(h.get(d, ()))
         out.discard(holder)
         return out
 
@@ -356,7 +355,8 @@ class DirectionalReservation:
         With ``queued``, a request made on the way (not ``yields``) whose aircraft stands
         queued behind one that waits itself is not granted before that one: granted, it
         could not move anyway, and the stretch it holds could be what the one ahead waits
-        for (a deadlock). Such requests are looked at again at the next call.
+        for (a deadlock). While such a request waits, the whole book is looked at again at
+        every call (and with it ``may_follow``, whose answer changes as aircraft move).
         """
         if not self._dirty:
             return []

@@ -11,7 +11,7 @@ The runway logic owns the holding points. An aircraft that reaches a holding poi
   its release until its take-off roll has ended; departures on one runway keep
   :attr:`RunwayParams.departure_separation_s` between roll starts. With
   :attr:`RunwayParams.line_up_and_wait` (default), the next departure is released to line up
-  as soon as the one before has started its roll (ICAO Doc 4444 7.9.3, "line up and wait"),
+  as soon as the one before has started its roll (ICAO Doc 4444 chapter 7, "line up and wait"),
   waits on the runway, and starts its roll once the separation has passed and the one before
   has left the runway (:meth:`RunwayController.may_roll`); without it, it is released only
   once the roll before has ended and the separation has passed, and then still has to taxi
@@ -80,7 +80,8 @@ class RunwayParams:
         Minimum interval between landings on one runway (~ 2.5 NM at 140 kt).
     line_up_and_wait : bool
         Release the next departure to line up while the one before rolls (ICAO Doc 4444
-        7.9.3); it starts its roll when :meth:`RunwayController.may_roll` says so.
+        chapter 7, "line up and wait"); it starts its roll when
+        :meth:`RunwayController.may_roll` says so.
     """
 
     takeoff_roll_s: float = 45.0
