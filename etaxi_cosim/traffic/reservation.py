@@ -374,10 +374,11 @@ class DirectionalReservation:
                 continue
             by_holder = self._held_up(r)
             follow: list[int] = []
-            if by_holder and r.follows:
+            # the use that held it up (r.hint) decides most cases: look at it first
+            if by_holder and r.follows and self._followable(r, r.hint, may_follow):
                 none: dict[str, set[int]] = {}
                 blocked = [k for k, u in enumerate(r.uses) if self._blocked(u, r.holder, none)]
-                if all(self._followable(r, k, may_follow) for k in blocked):
+                if all(self._followable(r, k, may_follow) for k in blocked if k != r.hint):
                     follow, by_holder = blocked, False
             ok = not by_holder and (
                 not r.yields
