@@ -115,12 +115,16 @@ class _Hold:
 class _Runway:
     name: str
     occupants: dict[str, str] = field(default_factory=dict)  # vehicle -> kind
-    busy_until_s: float = -1e9  # time-based occupancy (rolls)
     landing_until_s: float = -1e9  # landing roll
     roll_until_s: float = -1e9  # take-off roll (until the aircraft has left the runway)
     last_takeoff_s: float = -1e9
     last_landing_s: float = -1e9
     due_landings: dict[str, float] = field(default_factory=dict)  # vehicle -> landing time
+
+    @property
+    def busy_until_s(self) -> float:
+        """End of the time-based occupancy (the last landing or take-off roll)."""
+        return max(self.landing_until_s, self.roll_until_s)
 
 
 class RunwayController:
@@ -188,7 +192,6 @@ class RunwayController:
         r = self._rw[self.runway_name(designator)]
         r.due_landings.pop(vehicle, None)
         r.last_landing_s = time_s
-        r.busy_until_s = max(r.busy_until_s, time_s + roll_s)
         r.landing_until_s = max(r.landing_until_s, time_s + roll_s)
         self._begin(r.name, vehicle, "landing", time_s)
 
@@ -225,7 +228,7 @@ class RunwayController:
         if p.line_up_and_wait:
             # behind a departure that has started its roll, not behind a landing; clear of
             # the next landing with the wait for the separation included
-            wait = max(r.last_takeoff_s + p.departure_separation_s, r.roll_until_s) - time_s
+            wait = self._earliest_roll_s(r) - time_s
             window = p.approach_lock_s + p.takeoff_roll_s + max(wait, 0.0)
             return (
                 not r.occupants
@@ -242,11 +245,12 @@ class RunwayController:
     def may_roll(self, runway: str, time_s: float) -> bool:
         """Whether a departure lined up on ``runway`` may start its roll now: the separation
         since the last roll start has passed and that aircraft has left the runway."""
-        r = self._rw[runway]
-        return (
-            time_s - r.last_takeoff_s >= self.params.departure_separation_s
-            and time_s >= r.roll_until_s
-        )
+        return time_s >= self._earliest_roll_s(self._rw[runway])
+
+    def _earliest_roll_s(self, r: _Runway) -> float:
+        """When the next roll on ``r`` may start: the separation after the last roll start,
+        and that aircraft off the runway."""
+        return max(r.last_takeoff_s + self.params.departure_separation_s, r.roll_until_s)
 
     def update(self, time_s: float) -> None:
         """Note since when each runway allows a line-up and a crossing (call once a step,
@@ -312,7 +316,6 @@ class RunwayController:
         r = self._rw[runway]
         roll_end = time_s + self.params.takeoff_roll_s
         r.last_takeoff_s = time_s
-        r.busy_until_s = max(r.busy_until_s, roll_end)
         r.roll_until_s = roll_end
         r.occupants.pop(vehicle, None)
         kind, start = self._open.pop((runway, vehicle), ("takeoff", time_s))

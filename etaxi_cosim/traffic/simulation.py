@@ -1422,7 +1422,7 @@ class _Day:
         segment at its route ``index``: it can wait for them on its taxi leg, and each of them
         has :data:`FOLLOW_MARGIN_M` less way to go to clear the segment than it has to
         reach it."""
-        move = self.moves.get(holder.rsplit("#", 1)[0])
+        move = self._move_of(holder)
         if move is None or move.start_s is not None:
             return False
         if index == 0:
@@ -1434,7 +1434,7 @@ class _Day:
         if stop - move.vtype.length_m - JUNCTION_PAD_M < self.edge_starts(move)[index - 1]:
             return False
         for other in others:
-            om = self.moves.get(other.rsplit("#", 1)[0])
+            om = self._move_of(other)
             j = self.res.use_index(other, segment)
             if om is None or om.start_s is None or j is None:
                 return False
@@ -1444,11 +1444,15 @@ class _Day:
                 return False
         return True
 
+    def _move_of(self, holder: str) -> _Move | None:
+        """The movement of a reservation holder (``"<key>#<chunk>"``)."""
+        return self.moves.get(holder.rsplit("#", 1)[0])
+
     def queued_behind_waiting(self, holder: str) -> bool:
         """Whether the aircraft of an on-the-way request stands in a queue (within
         :data:`QUEUE_LOOKAHEAD_M` of each other) behind one waiting for its own reserved
         stretch or gate."""
-        move = self.moves.get(holder.rsplit("#", 1)[0])
+        move = self._move_of(holder)
         veh = move.leg.veh if move is not None else None
         for _ in range(QUEUE_LOOKAHEAD_N):
             if veh not in self.by_veh:
@@ -1577,8 +1581,9 @@ class _Day:
             return self._vehicles_of(self.res.opposite_holders(holder, seg))
         out: list[str] = []
         if move.junction_wait is not None:  # waiting for a junction to clear
-            out = [o for o in self.jlocks.holders(move.junction_wait) if o != veh]
-            out = [o for o in out if o in self.by_veh]
+            out = [
+                o for o in self.jlocks.holders(move.junction_wait) if o != veh and o in self.by_veh
+            ]
             # (none on the network: waiting for room behind the aircraft ahead, below)
         if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
             return True  # waiting for the runway
@@ -1592,7 +1597,7 @@ class _Day:
         network, or none is left: it goes on)."""
         vehs = []
         for other in sorted(holders):
-            om = self.moves.get(other.rsplit("#", 1)[0])
+            om = self._move_of(other)
             veh = om.leg.veh if om is not None else None
             if veh not in self.by_veh:
                 return True
