@@ -8,8 +8,8 @@ simulations' own time beside the totals so that the orchestration overhead is vi
 cluster against one day on a 1-worker cluster (goal: the two days at least 1.7x faster than two
 single-worker days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
 
-    python benchmarks/bench_day.py [--movements N] [--ets-share X] [--feedback-rounds R] [--dask]
-                                   [--seed S]
+    python benchmarks/bench_day.py [--movements N] [--ets-share X] [--feedback-rounds R]
+                                   [--feedback-replan] [--dask] [--seed S]
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ def _day(out: Path, args, **kw) -> dict:
         ets_share=args.ets_share,
         limit=args.movements,
         feedback_rounds=args.feedback_rounds,
+        feedback_keep_plan=not args.feedback_replan,
         report=False,
         **kw,
     )
@@ -66,6 +67,19 @@ def _print(label: str, s: dict) -> None:
         f"relative to each movement's start: max {s.get('feedback_residual_relative_s')} s, "
         f"p95 {s.get('feedback_residual_relative_p95_s')} s)"
     )
+    for h in s.get("feedback_history", []):
+
+        def f(x, fmt=".0f"):
+            return "-" if x is None else format(x, fmt)
+
+        print(
+            f"    round {h['round']}: traffic completed {h['traffic_completed']}, mean gate hold "
+            f"{f(h['gate_hold_mean_s'])} s; ETS completed {h['ets_completed']}, their ground "
+            f"fuel {f(h['ets_ground_fuel_kg'], '.1f')} kg; residual {f(h.get('residual_s'))} s "
+            f"(over the holds both rounds have {f(h.get('residual_common_s'))} s, p95 "
+            f"{f(h.get('residual_p95_s'))} s; holds that came or went "
+            f"{h.get('holds_changed', '-')})"
+        )
     print(
         f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "
         f"(this process {s.get('cpu_time_own_s', float('nan')):.1f} s, its workers and SUMO "
@@ -99,6 +113,11 @@ def main() -> None:
     ap.add_argument("--movements", type=int, default=None, help="first N movements only")
     ap.add_argument("--ets-share", type=float, default=0.5)
     ap.add_argument("--feedback-rounds", type=int, default=1)
+    ap.add_argument(
+        "--feedback-replan",
+        action="store_true",
+        help="feedback rounds re-decide the off-block times (etaxi day --feedback-replan)",
+    )
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--dask", action="store_true", help="also run the 2-worker Dask comparison")
     ap.add_argument(

@@ -102,6 +102,15 @@ class DayConfig:
         Maximum number of traffic re-runs with the ETS motion imposed (0: no feedback).
     feedback_tol_s : float
         Convergence: largest change of a holding-point release time between rounds [s].
+    feedback_keep_plan : bool
+        The feedback rounds re-time the day around the ETS motion instead of re-deciding it
+        from scratch: every departure keeps the off-block time it got in the round before as
+        its earliest (its planned start, as A-CDM issues a target start-up approval time from
+        a departure sequence; it may still be held longer), and an ETS aircraft follows its
+        simulated motion at the planned times of day (if held longer, it catches up within
+        its speed limits, as an aircraft given a target time at the runway would). False:
+        every round starts each departure at its scheduled time, and an ETS aircraft's motion
+        counts from its actual start.
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
     profile_step_m : float
@@ -139,6 +148,7 @@ class DayConfig:
     scheduler: str | None = None
     feedback_rounds: int = 2
     feedback_tol_s: float = 2.0
+    feedback_keep_plan: bool = True
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"
@@ -246,7 +256,7 @@ def taxi_mass_kg(movement, *, fit=None) -> float:
 # traffic rounds (one SUMO session per child process: libsumo is a process-wide singleton)
 # ---------------------------------------------------------------------------------------
 def _traffic_round_worker(
-    airport: str, movements: list, seed: int, imposed: dict, folder: str
+    airport: str, movements: list, seed: int, imposed: dict, folder: str, not_before: dict
 ) -> dict:
     from .traffic.metadata import load_metadata
     from .traffic.simulation import SimulationOptions, simulate_day
@@ -262,17 +272,21 @@ def _traffic_round_worker(
         os.replace(part, traces_dir / f"{trace.key}.parquet")
 
     options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz")
-    result = simulate_day(meta, movements, options, imposed=imposed, on_trace=keep)
+    result = simulate_day(
+        meta, movements, options, imposed=imposed, not_before=not_before, on_trace=keep
+    )
     return result.summary()
 
 
-def _traffic_round_task(airport: str, movements: list, seed: int, imposed: dict) -> dict:
+def _traffic_round_task(
+    airport: str, movements: list, seed: int, imposed: dict, not_before: dict
+) -> dict:
     """A traffic round on a cluster worker, in a scratch folder: its summary and files' bytes
     (the worker need not share the submitting machine's file system)."""
     import tempfile
 
     with tempfile.TemporaryDirectory(prefix="etaxi-traffic-") as tmp:
-        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp)
+        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp, not_before)
         files = {
             p.relative_to(tmp).as_posix(): p.read_bytes()
             for p in sorted(Path(tmp).rglob("*"))
@@ -288,6 +302,7 @@ def run_traffic_round(
     imposed: Mapping,
     folder: Path,
     *,
+    not_before: Mapping[str, float] | None = None,
     scheduler: str | None = None,
     workers: int = 1,
 ) -> dict:
@@ -297,14 +312,17 @@ def run_traffic_round(
     process (a Dask or pool worker running a whole day of a sweep), which may not have children,
     the round runs in that process instead: it runs one task at a time. With a Dask
     ``scheduler`` the round runs as a task on the cluster (like the per-movement tasks), and its
-    files come back to ``folder`` when it is done.
+    files come back to ``folder`` when it is done. ``not_before``: planned off-block times of
+    departures (:func:`etaxi_cosim.traffic.simulation.simulate_day`).
     """
+    args = (airport, list(movements), seed, dict(imposed))
+    not_before = dict(not_before or {})
     if scheduler:
         outcome = next(
             iter(
                 run_tasks(
                     _traffic_round_task,
-                    [("traffic", (airport, list(movements), seed, dict(imposed)))],
+                    [("traffic", (*args, not_before))],
                     workers=workers,
                     scheduler=scheduler,
                 )
@@ -320,12 +338,10 @@ def run_traffic_round(
             os.replace(part, target)
         return outcome.result["summary"]
     if multiprocessing.current_process().daemon:
-        return _traffic_round_worker(airport, list(movements), seed, dict(imposed), str(folder))
+        return _traffic_round_worker(*args, str(folder), not_before)
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
-        fut = pool.submit(
-            _traffic_round_worker, airport, list(movements), seed, dict(imposed), str(folder)
-        )
+        fut = pool.submit(_traffic_round_worker, *args, str(folder), not_before)
         return fut.result()
 
 
@@ -689,12 +705,35 @@ def feedback_residual_s(previous: Mapping[str, float], current: Mapping[str, flo
     return float(max(abs(current[k] - previous[k]) for k in current))
 
 
-def imposed_motion(record: Mapping) -> object:
-    """The :class:`~etaxi_cosim.traffic.simulation.ImposedMotion` of a simulated ETS movement."""
+def _round_record(rnd: int, traffic: Mapping, ets_results: Mapping) -> dict:
+    """What a feedback round gave: its traffic's completions, gate holds and waits for
+    reservations (total and largest causes [s]; in the rounds after the first, the waits
+    beyond the planned off-block times), and the ETS movements' count and ground fuel [kg]
+    (engines and APU), to see the day converge."""
+    fuel = [
+        r["onboard"]["ground_run"]["fuel_engine_kg"] + r["onboard"]["ground_run"]["fuel_apu_kg"]
+        for r in ets_results.values()
+    ]
+    return {
+        "round": rnd,
+        "traffic_completed": traffic.get("completed"),
+        "gate_hold_mean_s": traffic.get("gate_hold_mean_s"),
+        "reservation_wait_total_s": traffic.get("reservation_wait_total_s"),
+        "reservation_wait_top_s": traffic.get("reservation_wait_top_s"),
+        "ets_completed": len(fuel),
+        "ets_ground_fuel_kg": float(sum(fuel)),
+    }
+
+
+def imposed_motion(record: Mapping, planned_start_s: float | None = None) -> object:
+    """The :class:`~etaxi_cosim.traffic.simulation.ImposedMotion` of a simulated ETS movement;
+    ``planned_start_s``: the time of day its motion is planned to start at (see there)."""
     from .traffic.simulation import ImposedMotion
 
     series = record["onboard"]["series"]
-    return ImposedMotion.from_time_trace(np.asarray(series["t_s"]), np.asarray(series["s_m"]))
+    return ImposedMotion.from_time_trace(
+        np.asarray(series["t_s"]), np.asarray(series["s_m"]), planned_start_s=planned_start_s
+    )
 
 
 # ---------------------------------------------------------------------------------------
@@ -964,9 +1003,11 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     # finished movements appear: the ETS movements' profiles and simulations in every round,
     # and in the last round allowed also every movement's conventional run (the twins).
     imposed: dict = {}
+    not_before: dict[str, float] = {}
     previous_release: dict[str, float] | None = None
     previous_release_rel: dict[str, float] = {}
     feedback_stats: dict[str, float] = {}
+    history: list[dict] = []  # per round: what the traffic and the ETS movements gave
     residual = math.inf
     ets_results: dict[str, dict] = {}
     twin_results: dict[str, dict] | None = None
@@ -990,9 +1031,14 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     "seed": config.seed,
                     "movements": [dataclasses.asdict(m) for m in movements],
                     "imposed": {
-                        k: [np.round(v.s_m, 2).tolist(), np.round(v.v_mps, 3).tolist()]
+                        k: [
+                            np.round(v.s_m, 2).tolist(),
+                            np.round(v.v_mps, 3).tolist(),
+                            v.planned_start_s,
+                        ]
                         for k, v in sorted(imposed.items())
                     },
+                    "not_before": sorted(not_before.items()),
                 }
             )
             done_file = folder / "summary.json"
@@ -1022,6 +1068,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     config.seed,
                     imposed,
                     folder,
+                    not_before=not_before,
                     scheduler=config.scheduler,
                     workers=config.workers,
                 )
@@ -1050,7 +1097,11 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             if traffic is not None:
                 traffic_summary = traffic.result()
                 atomic_write_text(
-                    done_file, json.dumps({"key": round_key, "summary": traffic_summary}, indent=1)
+                    done_file,
+                    json.dumps(
+                        {"key": round_key, "summary": traffic_summary, "not_before": not_before},
+                        indent=1,
+                    ),
                 )
             traces = _round_traces(folder / "traces", arrived)
             for f in traffic_summary.get("failed", []):
@@ -1067,15 +1118,24 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
 
             release = release_times(traces)
             release_rel = release_times(traces, relative=True)
+            history.append(_round_record(rnd, traffic_summary, ets_results))
             if previous_release is not None:
                 residual = feedback_residual_s(previous_release, release)
                 changes = feedback_changes_s(previous_release, release)
                 changes_rel = feedback_changes_s(previous_release_rel, release_rel)
                 feedback_stats = {
+                    # over the holds both rounds have (the residual is infinite when a
+                    # movement completes in one round and not in the other)
+                    "feedback_residual_common_s": _percentile(changes, 100),
+                    "feedback_holds_changed": len(set(previous_release) ^ set(release)),
                     "feedback_residual_p95_s": _percentile(changes, 95),
                     "feedback_residual_relative_s": _percentile(changes_rel, 100),
                     "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
                 }
+                history[-1].update(
+                    residual_s=residual if math.isfinite(residual) else None,
+                    **{k[len("feedback_") :]: v for k, v in feedback_stats.items()},
+                )
                 store.log.info(
                     "feedback round %d: residual %.2f s (p95 %.2f s; relative to each "
                     "movement's start: max %.2f s, p95 %.2f s)",
@@ -1090,10 +1150,16 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             previous_release, previous_release_rel = release, release_rel
             if last_round:
                 break
+            if config.feedback_keep_plan:
+                not_before = {
+                    k: float(tr.start_s) for k, tr in traces.items() if tr.kind == "departure"
+                }
             imposed = {}
             for k, rec in ets_results.items():
+                # planned: this round's start of the movement (the traffic it met)
+                keep = config.feedback_keep_plan and k in traces
                 try:
-                    imposed[k] = imposed_motion(rec)
+                    imposed[k] = imposed_motion(rec, traces[k].start_s if keep else None)
                 except EtaxiError as exc:
                     store.log.warning("no feedback motion for %s: %s", k, exc)
 
@@ -1130,7 +1196,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
         rounds_run,
         residual,
         clock,
-        feedback_stats,
+        {**feedback_stats, "feedback_history": history},
     )
     if config.report:
         try:
@@ -1261,6 +1327,7 @@ def _summary(
         "cost_balance_usd": fleet["cost_balance_usd"],
         "cost_balance_payload_reduction_usd": fleet["cost_balance_payload_reduction_usd"],
         "feedback_rounds": rounds,
+        "feedback_keep_plan": config.feedback_keep_plan,
         "feedback_residual_s": None if not math.isfinite(residual) else residual,
         "feedback_converged": bool(math.isfinite(residual) and residual < config.feedback_tol_s),
         # the spread of the changes: absolute (p95), and relative to each movement's start

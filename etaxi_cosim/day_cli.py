@@ -78,6 +78,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "seconds between rounds (default 2)",
     )
     parser.add_argument(
+        "--feedback-replan",
+        action="store_true",
+        help="let every feedback round decide each departure's off-block time afresh from its "
+        "scheduled time (default: a departure keeps the off-block time of the round before "
+        "as its earliest, like an A-CDM start-up approval time, and may be held longer)",
+    )
+    parser.add_argument(
         "--cost",
         default="fuel",
         help="profile cost: fuel, time or an epsilon in [0, 1] (thesis eq. 5.36)",
@@ -152,6 +159,7 @@ def run(args: argparse.Namespace) -> int:
         scheduler=args.scheduler,
         feedback_rounds=args.feedback_rounds,
         feedback_tol_s=args.feedback_tol,
+        feedback_keep_plan=not args.feedback_replan,
         cost=args.cost,
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,

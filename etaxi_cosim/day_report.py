@@ -80,6 +80,25 @@ def _airport_map(traces: dict):
     )
 
 
+def _causes_text(top: dict | None) -> str | None:
+    """The five largest causes of waiting for reservations in one line."""
+    return ", ".join(f"{k} {v:.0f}" for k, v in list((top or {}).items())[:5]) or None
+
+
+def _rounds_text(history: list) -> str | None:
+    """The feedback rounds in one line: ETS ground fuel, mean gate hold, residual."""
+
+    def num(x) -> str:
+        return "-" if x is None else f"{x:.0f}"
+
+    parts = [
+        f"round {h['round']}: {num(h['ets_ground_fuel_kg'])} / {num(h['gate_hold_mean_s'])} / "
+        f"{num(h.get('residual_s'))}"
+        for h in history
+    ]
+    return "; ".join(parts) or None
+
+
 def write_day_report(root: Path, inventory, traces, ets_results, twin_results, summary) -> Path:
     """Write ``root/index.html``; returns its path."""
     from .fleet.economics import load_prices
@@ -102,6 +121,7 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
             bmap, be = thesis_style_inputs(sub, fit=load_fit(actype), prices=prices)
             maps.append(bmap)
             break_even = break_even or be
+    first = (summary.get("feedback_history") or [{}])[0]
     facts = {
         "airport": summary.get("airport"),
         "schedule": summary.get("schedule"),
@@ -110,6 +130,9 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
         "completed (ETS + twin, or conventional)": summary.get("completed"),
         "feedback rounds (traffic re-runs)": summary.get("feedback_rounds"),
         "feedback residual: largest release-time change [s]": summary.get("feedback_residual_s"),
+        "per feedback round: ETS ground fuel [kg] / mean gate hold [s] / residual [s]": (
+            _rounds_text(summary.get("feedback_history", []))
+        ),
         "movements reused from an earlier run": summary.get("reused_movements"),
         "SUMO teleports / collisions": (
             f"{summary['traffic'].get('teleports')} / {summary['traffic'].get('collisions')}"
@@ -120,11 +143,16 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
         ),
         "mean holding delay [s]": summary["traffic"].get("hold_delay_mean_s"),
         "mean gate hold of the departures held [s]": summary["traffic"].get("gate_hold_mean_s"),
-        "waiting for taxiway reservations, largest causes [s]": ", ".join(
-            f"{k} {v:.0f}"
-            for k, v in list((summary["traffic"].get("reservation_wait_top_s") or {}).items())[:5]
-        )
-        or None,
+        # the first round decides where the day waits; the feedback rounds keep its
+        # off-block times as their plan and wait only beyond it
+        "waiting for taxiway reservations in the first traffic round, largest causes [s]": (
+            _causes_text(first.get("reservation_wait_top_s"))
+        ),
+        (
+            "... in the last round, beyond the planned off-block times [s]"
+            if summary.get("feedback_keep_plan")
+            else "... in the last round [s]"
+        ): _causes_text(summary["traffic"].get("reservation_wait_top_s")),
         "overheat events (method 1 of 7.3)": summary.get("overheat_events"),
     }
     inputs = ReportInputs(

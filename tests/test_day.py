@@ -79,6 +79,30 @@ def test_feedback_loop_converges(day):
     assert summary["feedback_rounds"] >= 2  # the traffic was re-run with the ETS motion imposed
     assert summary["feedback_converged"], summary["feedback_residual_s"]
     assert summary["feedback_residual_s"] < cfg.feedback_tol_s
+    # every round is recorded; the last one's residual is the day's
+    hist = summary["feedback_history"]
+    assert [h["round"] for h in hist] == list(range(summary["feedback_rounds"]))
+    assert "residual_s" not in hist[0]  # round 0 has nothing to compare with
+    assert hist[-1]["residual_s"] == summary["feedback_residual_s"]
+    assert all(h["ets_completed"] >= 2 and h["ets_ground_fuel_kg"] > 0 for h in hist)
+
+
+def test_feedback_keeps_the_off_block_plan(day):
+    """A feedback round is given the off-block times of the round before as the departures'
+    earliest (``tests/test_traffic_sim.py`` checks that the traffic keeps them)."""
+    cfg, summary, out = day
+    from etaxi_cosim.traffic.trace import read_traces
+
+    assert cfg.feedback_keep_plan
+    starts = {
+        k: tr.start_s
+        for k, tr in read_traces(out / "traffic" / "round_0" / "traces").items()
+        if tr.kind == "departure"
+    }
+    plan = json.loads((out / "traffic" / "round_1" / "summary.json").read_text())["not_before"]
+    assert len(starts) >= 2 and plan == starts
+    round_0 = json.loads((out / "traffic" / "round_0" / "summary.json").read_text())
+    assert round_0["not_before"] == {}  # round 0 starts every departure at its scheduled time
 
 
 def test_outputs_are_written(day):
@@ -106,15 +130,19 @@ def test_outputs_are_written(day):
         assert key in doc, key
     assert json.loads((out / "inputs.json").read_text())["versions"]["eclipse-sumo"]
     # where the traffic waited: the largest causes are part of the total, and the report
-    # names them beside the mean gate hold
-    traffic = doc["traffic"]
-    top = traffic["reservation_wait_top_s"]
+    # names them beside the mean gate hold; the first round decides where the day waits (the
+    # feedback rounds keep its off-block times and wait only beyond them)
+    traffic, first = doc["traffic"], doc["feedback_history"][0]
     assert traffic["gate_hold_mean_s"] >= 0.0
-    assert 0.0 <= sum(top.values()) <= traffic["reservation_wait_total_s"] + 1e-6
-    assert top and all(v > 0.0 for v in top.values())
+    for rnd in (traffic, first):
+        top = rnd["reservation_wait_top_s"]
+        assert 0.0 <= sum(top.values()) <= rnd["reservation_wait_total_s"] + 1e-6
+        assert all(v > 0.0 for v in top.values())
+    assert first["reservation_wait_top_s"]
     html = (out / "index.html").read_text()
     assert "mean gate hold of the departures held" in html
-    for cause in list(top)[:5]:
+    assert "in the first traffic round, largest causes" in html
+    for cause in list(first["reservation_wait_top_s"])[:5]:
         assert cause in html
     # the tasks' own time contains the onboard simulations they ran (a fresh run: none reused)
     tasks = doc["task_time_s"]

@@ -312,3 +312,66 @@ def test_feedback_reproduces_own_motion_and_clearance_ignores_own_delay():
     assert abs(s["start_moved"]) < 1e-6
     assert s["release_moved"] >= 50.0  # the aircraft really got there ~60 s later ...
     assert s["clearance_moved"] < 10.0  # ... but its clearance did not move with it
+
+
+_PLANNED = textwrap.dedent(
+    """
+    import json, sys
+    import numpy as np
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.schedule import read_schedule
+    from etaxi_cosim.traffic.simulation import ImposedMotion, SimulationOptions, simulate_day
+
+    meta = load_metadata("EDDF")
+    mv = list(read_schedule(sys.argv[1]).movements)
+    opt = SimulationOptions(seed=1)
+    base = {t.key: t for t in simulate_day(meta, mv, opt).traces}
+    plan = {k: t.start_s for k, t in base.items() if t.kind == "departure"}
+    same = {t.key: t for t in simulate_day(meta, mv, opt, not_before=plan).traces}
+    key = min((t for t in base.values() if t.kind == "departure"), key=lambda t: t.start_s).key
+    later = {**plan, key: plan[key] + 300.0}
+    r = simulate_day(meta, mv, opt, not_before=later)
+    late = {t.key: t for t in r.traces}
+    def holds(tr):
+        return [(h.name, h.clearance_s, h.release_s) for h in tr.holding_points]
+    # a long taxi-out imposed at 4 m/s, held 120 s past its plan: with the planned start it
+    # catches up (reaches its first hold when planned), without it it is 120 s late there
+    k2 = max((t for t in base.values() if t.kind == "departure" and t.holding_points),
+             key=lambda t: t.holding_points[0].s_m).key
+    s_h = base[k2].holding_points[0].s_m
+    t4 = np.linspace(0.0, base[k2].length_m / 4.0, 200)
+    held = {**plan, k2: plan[k2] + 120.0}
+    first = {}
+    for name, start in (("planned", plan[k2]), ("own", None)):
+        im = ImposedMotion.from_time_trace(t4, 4.0 * t4, 0.0, planned_start_s=start)
+        tr = {t.key: t for t in simulate_day(meta, mv, opt, imposed={k2: im},
+                                              not_before=held).traces}[k2]
+        first[name] = tr.holding_points[0].arrival_s - (plan[k2] + s_h / 4.0)
+    print("RESULT" + json.dumps(dict(
+        hold_s=s_h, first_late=first,
+        n=len(mv), n_dep=len(plan), n_same=len(same), n_late=len(late),
+        same_starts=all(same[k].start_s == base[k].start_s for k in base),
+        same_holds=all(holds(same[k]) == holds(base[k]) for k in base),
+        floors_kept=all(late[k].start_s >= later[k] for k in later),
+        key_start=late[key].start_s, key_floor=later[key], key_sched=late[key].scheduled_s,
+        key_hold=r.gate_hold_s.get(key),
+        key_stop=[[s.start_s, s.end_s] for s in late[key].stops if s.kind == "gate_hold"])))
+    """
+)
+
+
+def test_planned_off_block_times():
+    """Earliest off-block times (the feedback rounds' planned starts): a day run with its own
+    starts as the plan is the same day; a departure planned later starts no earlier than
+    planned, and its gate hold counts from its scheduled time. An imposed motion with a
+    planned start is followed at the planned times of day by an aircraft held longer."""
+    s = _script_result(_PLANNED, str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), timeout_s=600)
+    assert s["n"] == s["n_same"] == s["n_late"] and s["n_dep"] > 20
+    assert s["same_starts"] and s["same_holds"]  # its own plan is a fixed point
+    assert s["floors_kept"]
+    assert s["key_start"] >= s["key_floor"] >= s["key_sched"] + 300.0
+    assert s["key_hold"] == pytest.approx(s["key_start"] - s["key_sched"])
+    assert s["key_stop"] == [[s["key_sched"], s["key_start"]]]
+    assert s["hold_s"] > 1000.0  # room to catch up 120 s at 4 m/s against up to 20 kt
+    assert abs(s["first_late"]["planned"]) <= 10.0, s["first_late"]
+    assert s["first_late"]["own"] >= 110.0, s["first_late"]

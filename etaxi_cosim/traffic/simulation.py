@@ -189,12 +189,19 @@ class ImposedMotion:
         (:meth:`speed_command`): it is where the trace says at the trace's time unless
         traffic or a holding point keeps it back, and the delay SUMO's speed lag would add
         is corrected. Without it, ``v(s)`` is imposed as a speed-vs-path law.
+    planned_start_s : float, optional
+        Time of day [s] the motion was planned to start at (with ``t_s``). An aircraft that
+        starts later follows the planned times of day instead of shifting them all by its
+        lateness: it catches up within its speed limits, as an aircraft given a target time
+        at the runway would (it does not wait for the plan when it starts earlier). Without
+        it, ``t_s`` counts from the aircraft's actual start.
     """
 
     s_m: np.ndarray
     v_mps: np.ndarray
     min_speed_mps: float = 0.5
     t_s: np.ndarray | None = None
+    planned_start_s: float | None = None
 
     #: Time constant of the position correction of :meth:`speed_command` [s].
     CORRECTION_S = 3.0
@@ -202,6 +209,12 @@ class ImposedMotion:
     def speed_at(self, s_m: float) -> float:
         """Speed-vs-path law [m/s] at path position ``s_m``."""
         return max(float(np.interp(s_m, self.s_m, self.v_mps)), self.min_speed_mps)
+
+    def time_origin_s(self, start_s: float) -> float:
+        """The time of day ``t_s`` counts from for an aircraft that started at ``start_s``."""
+        if self.planned_start_s is None:
+            return start_s
+        return min(start_s, self.planned_start_s)
 
     def speed_command(self, t_rel_s: float, s_m: float, v_max_mps: float) -> float:
         """Speed to command now [m/s], ``t_rel_s`` after the movement's start at ``s_m``.
@@ -222,7 +235,12 @@ class ImposedMotion:
 
     @classmethod
     def from_time_trace(
-        cls, t_s: np.ndarray, s_m: np.ndarray, t0_s: float | None = None
+        cls,
+        t_s: np.ndarray,
+        s_m: np.ndarray,
+        t0_s: float | None = None,
+        *,
+        planned_start_s: float | None = None,
     ) -> ImposedMotion:
         """From a position-over-time trace ``s(t)`` (e.g. a simulated ETS movement).
 
@@ -240,7 +258,9 @@ class ImposedMotion:
             raise SimulationError("an imposed motion needs strictly increasing times")
         s = np.maximum.accumulate(s)
         v = np.maximum(np.gradient(s, t), 0.0)
-        return cls(s, v, t_s=t - (t[0] if t0_s is None else float(t0_s)))
+        return cls(
+            s, v, t_s=t - (t[0] if t0_s is None else float(t0_s)), planned_start_s=planned_start_s
+        )
 
 
 @dataclass(frozen=True)
@@ -460,12 +480,14 @@ class _Day:
         imposed: Mapping[str, ImposedMotion],
         on_trace: Callable[[MovementTrace], None] | None,
         progress: Callable[[float, int, int], None] | None,
+        not_before: Mapping[str, float] | None = None,
     ) -> None:
         self.meta = meta
         self.movements = sorted(movements, key=lambda m: (m.time_s, m.key))
         self.opt = options
         self.flows = options.flows if options.flows is not None else load_flows(meta.icao)
         self.imposed = dict(imposed)
+        self.not_before = dict(not_before or {})
         self.on_trace = on_trace
         self.progress = progress
         self.moves: dict[str, _Move] = {}
@@ -815,7 +837,9 @@ class _Day:
                     continue
                 if m.kind == "arrival":
                     self.push(max(m.time_s - ANNOUNCE_S, 0.0), m.key, "announce")
-                self.push(m.time_s, m.key, "due")
+                    self.push(m.time_s, m.key, "due")
+                else:
+                    self.push(max(m.time_s, self.not_before.get(m.key, m.time_s)), m.key, "due")
             self.setup_reservation()
             t0 = max(math.floor(first - ANNOUNCE_S) - 1.0, 0.0)
             if t0 > 0:
@@ -1085,7 +1109,8 @@ class _Day:
                 if move.imposed.t_s is None:
                     v = min(move.imposed.speed_at(s + st.speed_mps * dt), v_max)
                 else:  # s(t) in time; SUMO applies the command in the next step
-                    v = move.imposed.speed_command(t + dt - move.start_s, s, v_max)
+                    t0 = move.imposed.time_origin_s(move.start_s)
+                    v = move.imposed.speed_command(t + dt - t0, s, v_max)
                 self.sumo.set_speed(veh, min(v, cap))
             elif cap < math.inf:
                 self.sumo.set_speed(veh, cap)
@@ -1332,7 +1357,8 @@ class _Day:
                 self.ctl.announce_landing(key, move.m.runway, move.m.time_s)
             elif action == "due" and move.m.kind == "departure":
                 move.phase = "waiting_stand"
-                move.wait_from_s = t
+                # at the stand since its off-block time, also when held to a planned one
+                move.wait_from_s = move.m.time_s
                 self.waiting_stand.append(move)
                 self._stands_dirty = True
             elif action == "due":
@@ -1745,6 +1771,7 @@ def simulate_day(
     options: SimulationOptions | None = None,
     *,
     imposed: Mapping[str, ImposedMotion] | None = None,
+    not_before: Mapping[str, float] | None = None,
     on_trace: Callable[[MovementTrace], None] | None = None,
     progress: Callable[[float, int, int], None] | None = None,
 ) -> DayResult:
@@ -1759,6 +1786,11 @@ def simulate_day(
     options : SimulationOptions
     imposed : mapping movement key -> ImposedMotion, optional
         Speed-vs-path profiles to impose (the day co-simulation's feedback loop).
+    not_before : mapping movement key -> time [s of day], optional
+        Earliest off-block time of a departure, later than its scheduled one: a planned
+        start (in A-CDM terms a target start-up approval time, TSAT), e.g. the start the
+        departure got in the feedback loop's round before. It may still be held longer; its
+        gate hold is counted from its scheduled time.
     on_trace : callable, optional
         Called with each movement's trace as soon as it completes.
     progress : callable, optional
@@ -1772,5 +1804,13 @@ def simulate_day(
     -----
     One SUMO session per process (libsumo); run days in parallel in separate processes.
     """
-    day = _Day(meta, movements, options or SimulationOptions(), imposed or {}, on_trace, progress)
+    day = _Day(
+        meta,
+        movements,
+        options or SimulationOptions(),
+        imposed or {},
+        on_trace,
+        progress,
+        not_before,
+    )
     return day.run()
