@@ -83,6 +83,28 @@ class _Request:
     hint: int = 0  # the use that held it up last time: checked first
     index: list[int] = field(default_factory=list)  # route index of each use
     follows: bool = False  # may be granted behind opposite holders (gated uses)
+    #: (segment, directions it conflicts with) of each use (see _against)
+    against: list[tuple[str, tuple[int, ...]]] = field(default_factory=list)
+    #: the book's removal count when a holder last held it up (see _held_up)
+    blocked_at: int = -1
+
+    #: (segment, direction) of each use, and of every use it conflicts with: claims are
+    #: made and checked as sets of these
+    keys: frozenset[tuple[str, int]] = frozenset()
+    conflict_keys: frozenset[tuple[str, int]] = frozenset()
+    segments: frozenset[str] = frozenset()
+
+    def __post_init__(self) -> None:
+        self.against = [(u.segment, _against(u.direction)) for u in self.uses]
+        self.keys = frozenset((u.segment, u.direction) for u in self.uses)
+        self.conflict_keys = frozenset((seg, d) for seg, dirs in self.against for d in dirs)
+        self.segments = frozenset(u.segment for u in self.uses)
+
+
+def _against(direction: int) -> tuple[int, ...]:
+    """The directions a use of a segment conflicts with: the other one and exclusive use
+    (0); an exclusive use conflicts with every use."""
+    return (1, -1, 0) if direction == 0 else (-direction, 0)
 
 
 #: ``may_follow(holder, route_index, segment, opposite_holders) -> bool``: whether ``holder``
@@ -126,6 +148,8 @@ class DirectionalReservation:
     followed: int = field(default=0, init=False)
     #: gated uses passed before their gate opened (must stay 0)
     gate_overrun: int = field(default=0, init=False)
+    #: how often a holder left a segment (or a gate): only that can end a hold-up
+    _removals: int = field(default=0, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -194,6 +218,7 @@ class DirectionalReservation:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
         self._cause.pop(holder, None)
+        self._removals += 1
         for seg in self._gates.pop(holder, {}):
             for g in self._gated.get(seg, {}).values():
                 g.discard(holder)
@@ -292,6 +317,7 @@ class DirectionalReservation:
             # a route may use the segment both ways: its own other use does not count
             opened = [x for x in g.get(d, ()) if not opp or (len(opp) == 1 and x in opp)]
             for holder in opened:
+                self._removals += 1
                 g[d].discard(holder)
                 gates = self._gates.get(holder)
                 if gates is None:
@@ -302,37 +328,34 @@ class DirectionalReservation:
                 held = self._held.setdefault(seg, {1: {}, -1: {}, 0: {}})[d]
                 held[holder] = held.get(holder, 0) + 1
 
-    def _blocked(self, u: SegmentUse, holder: str, claimed: dict[str, set[int]]) -> bool:
-        """Whether ``u`` conflicts with what others hold or earlier requests claim.
-
-        Direction 0 is exclusive: it conflicts with any other use of the segment.
-        """
-        seg = u.segment
-        c = claimed.get(seg, ())
-        for d in (1, -1, 0) if u.direction == 0 else (-u.direction, 0):
-            if d in c or self._others(seg, d, holder):
-                return True
-        return False
-
-    @staticmethod
-    def _claimed(u: SegmentUse, claimed: dict[str, set[int]]) -> bool:
-        """Whether earlier requests claim ``u``'s segment the other way (or exclusively)."""
-        c = claimed.get(u.segment, ())
-        return -u.direction in c or 0 in c
+    def _use_held_up(self, u: SegmentUse, holder: str) -> bool:
+        """Whether others hold ``u``'s segment in a way it conflicts with (direction 0 is
+        exclusive: it conflicts with any other use of the segment)."""
+        return any(self._others(u.segment, d, holder) for d in _against(u.direction))
 
     def _held_up(self, r: _Request) -> bool:
         """Whether a use of ``r`` conflicts with what others hold (claims aside).
 
         The same answer as checking every use in order; the check starts at the use that held
         the request up last time, which mostly still does (a request waits at its stand for
-        many grant rounds while one segment of its route stays taken).
+        many grant rounds while one segment of its route stays taken). It records when it
+        found the request held up (:attr:`_Request.blocked_at`).
         """
-        uses, n, none = r.uses, len(r.uses), {}
+        # _use_held_up written out: this runs for every waiting request at every grant round
+        # (the day's hottest loop)
+        held, gated, holder = self._held, self._gated, r.holder
+        against, n = r.against, len(r.against)
         for j in range(n):
             k = (r.hint + j) % n
-            if self._blocked(uses[k], r.holder, none):
-                r.hint = k
-                return True
+            seg, dirs = against[k]
+            for book in (held.get(seg), gated.get(seg)):
+                if book is None:
+                    continue
+                for d in dirs:
+                    x = book.get(d)
+                    if x and (len(x) > 1 or holder not in x):
+                        r.hint, r.blocked_at = k, self._removals
+                        return True
         return False
 
     def grant(
@@ -362,7 +385,7 @@ class DirectionalReservation:
             return []
         self._dirty = False
         granted = []
-        claimed: dict[str, set[int]] = {}
+        claimed: set[tuple[str, int]] = set()  # (segment, direction) claimed
         still = []
         deferred = False
         for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
@@ -372,23 +395,17 @@ class DirectionalReservation:
                 deferred = True
                 still.append(r)
                 continue
-            by_holder = self._held_up(r)
+            # holders only ever block more until one leaves: a request held up since the last
+            # time a holder left a segment still is, without a look
+            by_holder = r.blocked_at == self._removals or self._held_up(r)
             follow: list[int] = []
             # the use that held it up (r.hint) decides most cases: look at it first
             if by_holder and r.follows and self._followable(r, r.hint, may_follow):
-                none: dict[str, set[int]] = {}
-                blocked = [k for k, u in enumerate(r.uses) if self._blocked(u, r.holder, none)]
+                blocked = [k for k, u in enumerate(r.uses) if self._use_held_up(u, r.holder)]
                 if all(self._followable(r, k, may_follow) for k in blocked if k != r.hint):
                     follow, by_holder = blocked, False
-            ok = not by_holder and (
-                not r.yields
-                or not any(
-                    self._claimed(u, claimed)
-                    if k in follow
-                    else self._blocked(u, r.holder, claimed)
-                    for k, u in enumerate(r.uses)
-                )
-            )
+            # not held up by a holder (or only where it follows): only claims may stop it
+            ok = not by_holder and (not r.yields or claimed.isdisjoint(r.conflict_keys))
             if time_s is not None:
                 cause = None if ok else (r.uses[r.hint].segment if by_holder else "claims")
                 self._account(r.holder, cause, time_s)
@@ -411,11 +428,10 @@ class DirectionalReservation:
                 # once it has waited claim_after_s
                 old = time_s is None or r.priority == 0 or time_s - r.time_s >= self.claim_after_s
                 if by_holder and r.claims and old:
-                    for u in r.uses:
-                        claimed.setdefault(u.segment, set()).add(u.direction)
+                    claimed.update(r.keys)
                 still.append(r)
         self._pending = still
-        self._pending_segments = {u.segment for r in still for u in r.uses}
+        self._pending_segments = set().union(*(r.segments for r in still))
         self._dirty = self._dirty or deferred
         return granted
 
@@ -461,12 +477,14 @@ class DirectionalReservation:
                 del self._gates[holder]
             self._gated[u.segment][u.direction].discard(holder)
             self.gate_overrun += 1
+            self._removals += 1
             return
         d = self._held.get(u.segment, {}).get(u.direction)
         if d and holder in d:
             d[holder] -= 1
             if d[holder] <= 0:
                 del d[holder]
+                self._removals += 1
                 self._open_gates(u.segment)
                 # only a waiting request on this segment can be granted because of it
                 if u.segment in self._pending_segments:
