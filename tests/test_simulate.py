@@ -621,3 +621,53 @@ def test_holds_still_is_the_static_friction_of_the_brakes():
     pl.stick(x5, u, P)
     assert x5[pl.X_BODY + 3] == 0.0
     assert x5[pl.X_E_BRAKE] == pytest.approx(0.5 * pr.mass_kg * 0.01**2, rel=0.05)
+
+
+# ---------------------------------------------------------------------------------------
+# compiled once per machine: the first dispatch waits for a process compiling
+# ---------------------------------------------------------------------------------------
+def test_first_dispatch_waits_for_the_process_that_compiles():
+    """While another process holds the compile lock, a process's first dispatch waits for it
+    (it then loads the cache instead of compiling the loop a second time); a later dispatch
+    in a process that has dispatched once does not take the lock."""
+    fcntl = pytest.importorskip("fcntl")
+    import subprocess
+    import sys
+    import threading
+    import time
+
+    from etaxi_cosim.onboard import _jitcache
+
+    with _jitcache.first_dispatch("test-entry"):
+        pass  # dispatched once in this process
+    child_code = (
+        "import sys, time\n"
+        "from etaxi_cosim.onboard._jitcache import first_dispatch\n"
+        "print('ready', flush=True)\n"
+        "with first_dispatch('test-entry'):\n"
+        "    print(time.time(), flush=True)\n"
+    )
+    with open(_jitcache._HERE / "__pycache__" / "compile.lock", "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # as a process compiling would
+        child = subprocess.Popen(
+            [sys.executable, "-c", child_code], stdout=subprocess.PIPE, text=True
+        )
+        try:
+            assert child.stdout.readline().strip() == "ready"
+
+            # this process has dispatched once: it does not wait for the lock it holds itself
+            def dispatch_again():
+                with _jitcache.first_dispatch("test-entry"):
+                    pass
+
+            later = threading.Thread(target=dispatch_again)
+            later.start()
+            later.join(timeout=10)
+            assert not later.is_alive()
+            time.sleep(1.0)
+            released = time.time()
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+        entered = float(child.stdout.readline())
+        assert child.wait(timeout=60) == 0
+    assert entered >= released

@@ -10,8 +10,10 @@ package (``etaxi_cosim/onboard/__init__.py``), before any kernel is dispatched.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
+from collections.abc import Iterator
 from pathlib import Path
 
 import numba
@@ -45,6 +47,41 @@ def invalidate_if_sources_changed() -> bool:
     except OSError:  # read-only install: numba then uses its own cache directory
         return False
     return True
+
+
+#: the compiled entry points this process has dispatched once (their code is loaded)
+_DISPATCHED: set[str] = set()
+
+
+@contextlib.contextmanager
+def first_dispatch(name: str) -> Iterator[None]:
+    """Run the first call of the compiled entry point ``name`` in this process alone on the
+    machine.
+
+    A day's worker processes all start with a cold cache after an install or an edit; without
+    this each would compile the same loop at once (about 25 CPU-s each), on the cores the traffic
+    round needs. Under an exclusive lock on a file beside the cache, the first process compiles
+    and writes the cache; the others wait, then load it. Later calls, and installs where the
+    lock file cannot be opened (read-only; not POSIX), do not lock.
+    """
+    if name in _DISPATCHED:
+        yield
+        return
+    try:
+        import fcntl
+
+        lock = open(_HERE / "__pycache__" / "compile.lock", "a")  # noqa: SIM115
+    except (ImportError, OSError):
+        yield
+        _DISPATCHED.add(name)
+        return
+    with lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+            _DISPATCHED.add(name)
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 #: The compile options of every onboard kernel: numba's on-disk cache, and numpy's error model

@@ -54,7 +54,7 @@ from . import motor as _mo
 from . import operations as _op
 from . import plant as _pl
 from . import rolling as _ro
-from ._jitcache import kernel
+from ._jitcache import first_dispatch, kernel
 
 # ---- controller state
 CS_S_DES, CS_V_CMD, CS_PID_Z, CS_SIGMA, CS_SEG, CS_S, CS_E_LONG, CS_E_LAT = range(8)
@@ -1032,10 +1032,11 @@ def simulate(movement, *, raise_on_failure: bool = True):
     from .summary import build_result
 
     pr = prepare(movement)
-    t0 = time.perf_counter()
     args, (log, events, x_final, summary) = _args_one(pr)
-    run_one(*args)
-    wall = time.perf_counter() - t0
+    with first_dispatch("run_one"):  # compiled once on the machine, not in every worker
+        t0 = time.perf_counter()
+        run_one(*args)
+        wall = time.perf_counter() - t0
     return build_result(pr, log, events, x_final, summary, wall, raise_on_failure)
 
 
@@ -1097,35 +1098,37 @@ def simulate_batch(movements, *, parallel: bool = True):
     events = np.zeros((len(prs), _op.N_EVENTS_MAX, 3))
     x_final = np.zeros((len(prs), _pl.N_X))
     summaries = np.zeros((len(prs), SM_N))
-    t0 = time.perf_counter()
-    fn = run_batch if parallel else run_batch_serial
-    fn(
-        np.stack([p.x0 for p in prs]),
-        np.stack([p.P for p in prs]),
-        np.stack([p.CP for p in prs]),
-        np.stack([p.OPS for p in prs]),
-        np.stack([p.OPT for p in prs]),
-        path_off,
-        *path_a,
-        prof_off,
-        *prof_a,
-        tr_off,
-        *tr_a,
-        st_off,
-        *st_a,
-        mt_off,
-        *mt_a,
-        cu_off,
-        *cu_a,
-        prs[0].grid,
-        gains,
-        log_off,
-        logs,
-        events,
-        x_final,
-        summaries,
-    )
-    wall = (time.perf_counter() - t0) / len(prs)
+    name = "run_batch" if parallel else "run_batch_serial"
+    with first_dispatch(name):  # compiled once on the machine, not in every worker
+        fn = run_batch if parallel else run_batch_serial
+        t0 = time.perf_counter()
+        fn(
+            np.stack([p.x0 for p in prs]),
+            np.stack([p.P for p in prs]),
+            np.stack([p.CP for p in prs]),
+            np.stack([p.OPS for p in prs]),
+            np.stack([p.OPT for p in prs]),
+            path_off,
+            *path_a,
+            prof_off,
+            *prof_a,
+            tr_off,
+            *tr_a,
+            st_off,
+            *st_a,
+            mt_off,
+            *mt_a,
+            cu_off,
+            *cu_a,
+            prs[0].grid,
+            gains,
+            log_off,
+            logs,
+            events,
+            x_final,
+            summaries,
+        )
+        wall = (time.perf_counter() - t0) / len(prs)
     for j, (i, p) in enumerate(prepared):
         log = logs[log_off[j] : log_off[j + 1]]
         try:
