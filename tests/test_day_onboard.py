@@ -66,15 +66,20 @@ def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
     assert res.fuel_by_source_kg["engines"] > 0.0  # the warm-up is burnt on the engines
 
 
-def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day):
-    """A stored SUMO departure (EDDF DE108-D, at 70 t) on which the fast path's Clarabel ends
-    "AlmostSolved" on the 5 m path: the ETS task solves the cvxpy model of the same problem
-    instead. (The status is that sensitive: the case is found anew when the path or the solver
-    changes.)"""
+def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day, monkeypatch):
+    """Where the fast path's Clarabel ends "AlmostSolved" (reduced accuracy, even with
+    iterative refinement), the ETS task solves the cvxpy model of the same problem instead.
+
+    A stored SUMO departure (EDDF DE108-D, at 70 t) on its 5 m path. With an earlier install
+    of the same Clarabel (0.11) it ended that way by itself; so sensitive a status does not
+    stay put across numpy/scipy builds, so the fast path's Clarabel is here stopped after 6
+    interior-point iterations with its reduced tolerances loosened: the real solver then
+    reports "AlmostSolved" on every attempt. The cvxpy model keeps its own settings."""
     from etaxi_cosim.day import ets_movement_task, movement_path
     from etaxi_cosim.errors import SolverError
     from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
     from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.profile import fast
     from etaxi_cosim.traffic.trace import read_trace
 
     tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_DE108-D.parquet")
@@ -88,16 +93,15 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day):
         load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass + load_ets_mass_kg(tr.ets)[1]
     )
     opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
-    try:
-        optimise(path, veh, backend="fast", **opts)
-        fast_failed = False
-    except SolverError as exc:
-        assert str(exc.status) == "inaccurate"
-        fast_failed = True
-    rec = ets_movement_task(tr, settings, mass)
-    assert fast_failed  # the case of the regression (Clarabel 0.11)
-    assert rec["profile"]["backend"] == "cvxpy"
     ref = optimise(path, veh, backend="cvxpy", **opts)
+    monkeypatch.setitem(fast.SETTINGS, "max_iter", 6)
+    for tol in ("gap_abs", "gap_rel", "feas", "ktratio"):
+        monkeypatch.setitem(fast.SETTINGS, f"reduced_tol_{tol}", 1e3)
+    with pytest.raises(SolverError) as exc:
+        optimise(path, veh, backend="fast", **opts)
+    assert str(exc.value.status) == "inaccurate"
+    rec = ets_movement_task(tr, settings, mass)
+    assert rec["profile"]["backend"] == "cvxpy"
     assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
     assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
 
