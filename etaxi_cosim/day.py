@@ -709,7 +709,8 @@ def _round_record(rnd: int, traffic: Mapping, ets_results: Mapping) -> dict:
     """What a feedback round gave: its traffic's completions, gate holds and waits for
     reservations (total and largest causes [s]; in the rounds after the first, the waits
     beyond the planned off-block times), and the ETS movements' count and ground fuel [kg]
-    (engines and APU), to see the day converge."""
+    (engines and APU), to see the day converge. The same figures whichever order the
+    workers finished in."""
     fuel = [
         r["onboard"]["ground_run"]["fuel_engine_kg"] + r["onboard"]["ground_run"]["fuel_apu_kg"]
         for r in ets_results.values()
@@ -721,7 +722,7 @@ def _round_record(rnd: int, traffic: Mapping, ets_results: Mapping) -> dict:
         "reservation_wait_total_s": traffic.get("reservation_wait_total_s"),
         "reservation_wait_top_s": traffic.get("reservation_wait_top_s"),
         "ets_completed": len(fuel),
-        "ets_ground_fuel_kg": float(sum(fuel)),
+        "ets_ground_fuel_kg": math.fsum(fuel),  # exactly rounded: the same in any order
     }
 
 

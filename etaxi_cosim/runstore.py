@@ -151,7 +151,8 @@ class RunStore:
         self.log.warning("failed %s at %s: %s", item_id, stage, reason)
 
     def failures(self) -> list[dict[str, str]]:
-        """All failures recorded so far, the last one per (flight, stage)."""
+        """All failures recorded so far, the last one per (flight, stage), in (flight, stage)
+        order: the same list whichever worker recorded its failure first."""
         p = self.path("failures.jsonl")
         if not p.is_file():
             return []
@@ -160,7 +161,7 @@ class RunStore:
             if line.strip():
                 d = json.loads(line)
                 last[(d["flight"], d["stage"])] = d
-        return list(last.values())
+        return [last[k] for k in sorted(last)]
 
     def clear_failures(self, *, keep_stages: tuple[str, ...] = ()) -> None:
         """Forget earlier failures (a restarted run tries failed movements again).

@@ -42,6 +42,22 @@ def test_failures_are_recorded_per_flight_and_stage(tmp_path):
     assert (tmp_path / "failures.jsonl").read_text().count("\n") == 3
 
 
+def test_failures_are_listed_in_the_same_order_whatever_order_they_came_in(tmp_path):
+    rows = [("onboard", "CD34", "NaN"), ("profile", "AB12", "infeasible"), ("traffic", "AB12", "x")]
+    lists = []
+    for order, name in ((rows, "a"), (rows[::-1], "b")):
+        store = RunStore(tmp_path / name)
+        for stage, flight, reason in order:
+            store.record_failure(stage, flight, reason)
+        lists.append(store.failures())
+    assert lists[0] == lists[1]
+    assert [(d["flight"], d["stage"]) for d in lists[0]] == [
+        ("AB12", "profile"),
+        ("AB12", "traffic"),
+        ("CD34", "onboard"),
+    ]
+
+
 def test_store_refuses_paths_outside_its_folder(tmp_path):
     store = RunStore(tmp_path / "out")
     with pytest.raises(ValueError):
