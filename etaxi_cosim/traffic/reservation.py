@@ -85,8 +85,11 @@ class _Request:
     follows: bool = False  # may be granted behind opposite holders (gated uses)
     #: (segment, directions it conflicts with) of each use (see _against)
     against: list[tuple[str, tuple[int, ...]]] = field(default_factory=list)
-    #: the book's removal count when a holder last held it up (see _held_up)
-    blocked_at: int = -1
+    #: when a holder last held it up (see _held_up): the book's count of cancellations and
+    #: of removals from the segment that held it up
+    blocked_at: tuple[int, int] = (-1, -1)
+    #: the book's count of additions when no holder held it up (see _held_up)
+    free_at: int = -1
 
     #: (segment, direction) of each use, and of every use it conflicts with: claims are
     #: made and checked as sets of these
@@ -148,8 +151,12 @@ class DirectionalReservation:
     followed: int = field(default=0, init=False)
     #: gated uses passed before their gate opened (must stay 0)
     gate_overrun: int = field(default=0, init=False)
-    #: how often a holder left a segment (or a gate): only that can end a hold-up
-    _removals: int = field(default=0, init=False)
+    #: how often a holder left each segment (or its gate), and how often a movement was
+    #: cancelled (it leaves every segment): only that can end a hold-up on the segment
+    _removed_on: dict[str, int] = field(default_factory=dict, init=False)
+    _cancels: int = field(default=0, init=False)
+    #: how often holders were added to the book: only that can hold up a request anew
+    _adds: int = field(default=0, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -218,7 +225,7 @@ class DirectionalReservation:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
         self._cause.pop(holder, None)
-        self._removals += 1
+        self._cancels += 1
         for seg in self._gates.pop(holder, {}):
             for g in self._gated.get(seg, {}).values():
                 g.discard(holder)
@@ -317,7 +324,8 @@ class DirectionalReservation:
             # a route may use the segment both ways: its own other use does not count
             opened = [x for x in g.get(d, ()) if not opp or (len(opp) == 1 and x in opp)]
             for holder in opened:
-                self._removals += 1
+                self._removed(seg)
+                self._adds += 1  # the gated use becomes a held one
                 g[d].discard(holder)
                 gates = self._gates.get(holder)
                 if gates is None:
@@ -333,13 +341,30 @@ class DirectionalReservation:
         exclusive: it conflicts with any other use of the segment)."""
         return any(self._others(u.segment, d, holder) for d in _against(u.direction))
 
+    def _removed(self, seg: str) -> None:
+        self._removed_on[seg] = self._removed_on.get(seg, 0) + 1
+
+    def _still_held_up(self, r: _Request) -> bool:
+        """Whether the segment that held ``r`` up last time still does: no holder has left
+        it since, nor was any movement cancelled (holders only block more until one leaves)."""
+        if r.blocked_at[0] != self._cancels:
+            return False
+        return r.blocked_at[1] == self._removed_on.get(r.against[r.hint][0], 0)
+
+    def _still_free(self, r: _Request) -> bool:
+        """Whether no holder held ``r`` up last time and none was added since (a holder
+        leaving never holds a request up)."""
+        return r.free_at == self._adds
+
     def _held_up(self, r: _Request) -> bool:
         """Whether a use of ``r`` conflicts with what others hold (claims aside).
 
         The same answer as checking every use in order; the check starts at the use that held
         the request up last time, which mostly still does (a request waits at its stand for
         many grant rounds while one segment of its route stays taken). It records when it
-        found the request held up (:attr:`_Request.blocked_at`).
+        found the request held up (:attr:`_Request.blocked_at`) or free
+        (:attr:`_Request.free_at`): until a holder leaves that segment, or one is added
+        anywhere, the answer stands (:meth:`_still_held_up`, :meth:`_still_free`).
         """
         # _use_held_up written out: this runs for every waiting request at every grant round
         # (the day's hottest loop)
@@ -354,8 +379,10 @@ class DirectionalReservation:
                 for d in dirs:
                     x = book.get(d)
                     if x and (len(x) > 1 or holder not in x):
-                        r.hint, r.blocked_at = k, self._removals
+                        r.hint = k
+                        r.blocked_at = (self._cancels, self._removed_on.get(seg, 0))
                         return True
+        r.free_at = self._adds
         return False
 
     def grant(
@@ -395,15 +422,20 @@ class DirectionalReservation:
                 deferred = True
                 still.append(r)
                 continue
-            # holders only ever block more until one leaves: a request held up since the last
-            # time a holder left a segment still is, without a look
-            by_holder = r.blocked_at == self._removals or self._held_up(r)
+            # the last answer while it stands, else a look at the book
+            by_holder = self._still_held_up(r) or (not self._still_free(r) and self._held_up(r))
             follow: list[int] = []
             # the use that held it up (r.hint) decides most cases: look at it first
             if by_holder and r.follows and self._followable(r, r.hint, may_follow):
-                blocked = [k for k, u in enumerate(r.uses) if self._use_held_up(u, r.holder)]
-                if all(self._followable(r, k, may_follow) for k in blocked if k != r.hint):
-                    follow, by_holder = blocked, False
+                # every other use held up must be followable too: stop at the first that is not
+                others = (
+                    k
+                    for k, u in enumerate(r.uses)
+                    if k != r.hint and self._use_held_up(u, r.holder)
+                )
+                if all(self._followable(r, k, may_follow) for k in others):
+                    follow = [k for k, u in enumerate(r.uses) if self._use_held_up(u, r.holder)]
+                    by_holder = False
             # not held up by a holder (or only where it follows): only claims may stop it
             ok = not by_holder and (not r.yields or claimed.isdisjoint(r.conflict_keys))
             if time_s is not None:
@@ -420,6 +452,7 @@ class DirectionalReservation:
                         continue
                     d = self._held.setdefault(u.segment, {1: {}, -1: {}, 0: {}})[u.direction]
                     d[r.holder] = d.get(r.holder, 0) + 1
+                self._adds += 1
                 if follow:
                     self.followed += 1
                 granted.append(r.holder)
@@ -477,14 +510,14 @@ class DirectionalReservation:
                 del self._gates[holder]
             self._gated[u.segment][u.direction].discard(holder)
             self.gate_overrun += 1
-            self._removals += 1
+            self._removed(u.segment)
             return
         d = self._held.get(u.segment, {}).get(u.direction)
         if d and holder in d:
             d[holder] -= 1
             if d[holder] <= 0:
                 del d[holder]
-                self._removals += 1
+                self._removed(u.segment)
                 self._open_gates(u.segment)
                 # only a waiting request on this segment can be granted because of it
                 if u.segment in self._pending_segments:

@@ -456,6 +456,8 @@ class _Move:
     gate_wait: bool = False  # braking for a gate
     lined_up: bool = False  # on the runway, waiting to start its roll
     edge_s: list[float] | None = None  # path position of each route edge's start [m]
+    #: route index -> where it would wait for a gated segment there [m] (None: it may not)
+    follow_stop: dict[int, float | None] = field(default_factory=dict)
 
     @property
     def key(self) -> str:
@@ -504,6 +506,7 @@ class _Day:
         self.gate: dict[str, float] = {}
         self.lane_len: dict[str, float] = {}
         self.lane_shape: dict[str, np.ndarray] = {}
+        self.lane_geo: dict[str, np.ndarray] = {}
         self.route_cache: dict[tuple[str, str], tuple[str, ...]] = {}
         self.waiting_stand: list[_Move] = []
         self.landing_wait: list[_Move] = []
@@ -535,6 +538,12 @@ class _Day:
         if lane not in self.lane_shape:
             self.lane_shape[lane] = self.sumo.lane_shape(lane)
         return self.lane_shape[lane]
+
+    def lane_point(self, lane: str, frac: float) -> tuple[float, float]:
+        """:func:`_point_along` the lane's shape, its arc lengths computed once."""
+        if lane not in self.lane_geo:
+            self.lane_geo[lane] = _arc_length(self.shape(lane))
+        return _point_along(self.lane_shape[lane], frac, self.lane_geo[lane])
 
     def route(self, a: str, b: str, vtype: str) -> tuple[str, ...]:
         k = (a, b)
@@ -1193,9 +1202,8 @@ class _Day:
             if s <= leg.s0_m + leg.length_m + 1e-6 or leg is move.legs[-1]:
                 x = s - leg.s0_m + leg.depart_pos_m
                 k = max(int(np.searchsorted(leg.lane_s0, x, side="right")) - 1, 0)
-                shape = self.shape(leg.lanes[k])
-                return _point_along(
-                    shape, (x - leg.lane_s0[k]) / max(self.length(leg.lanes[k]), 1e-9)
+                return self.lane_point(
+                    leg.lanes[k], (x - leg.lane_s0[k]) / max(self.length(leg.lanes[k]), 1e-9)
                 )
         raise IndexError(s)
 
@@ -1451,13 +1459,10 @@ class _Day:
         move = self._move_of(holder)
         if move is None or move.start_s is not None:
             return False
-        if index == 0:
-            return False
-        stop = self._gate_stop_s(move, index)
-        if stop < move.legs[-1].s0_m + move.vtype.length_m + FOLLOW_MIN_TAXI_M:
-            return False
-        # it waits on the edge before the segment, clear of the junction behind it
-        if stop - move.vtype.length_m - JUNCTION_PAD_M < self.edge_starts(move)[index - 1]:
+        stop = move.follow_stop.get(index, math.nan)
+        if stop is not None and math.isnan(stop):  # not looked at yet (the route is fixed)
+            stop = move.follow_stop[index] = self._follow_stop(move, index)
+        if stop is None:
             return False
         for other in others:
             om = self._move_of(other)
@@ -1469,6 +1474,19 @@ class _Day:
             if clear + FOLLOW_MARGIN_M > stop:
                 return False
         return True
+
+    def _follow_stop(self, move: _Move, index: int) -> float | None:
+        """Where ``move`` would wait on its taxi leg for a gated segment at route ``index``
+        (:meth:`may_follow`), or ``None`` if it may not wait for it there."""
+        if index == 0:
+            return None
+        stop = self._gate_stop_s(move, index)
+        if stop < move.legs[-1].s0_m + move.vtype.length_m + FOLLOW_MIN_TAXI_M:
+            return None
+        # it waits on the edge before the segment, clear of the junction behind it
+        if stop - move.vtype.length_m - JUNCTION_PAD_M < self.edge_starts(move)[index - 1]:
+            return None
+        return stop
 
     def _move_of(self, holder: str) -> _Move | None:
         """The movement of a reservation holder (``"<key>#<chunk>"``)."""
@@ -1757,10 +1775,16 @@ def _end_direction(shape: np.ndarray, at_start: bool, length_m: float = 15.0) ->
     return d / max(float(np.hypot(*d)), 1e-9)
 
 
-def _point_along(shape: np.ndarray, frac: float) -> tuple[float, float]:
-    """Point at fraction ``frac`` of a polyline's length."""
-    seg = np.hypot(*np.diff(shape, axis=0).T)
-    geo = np.concatenate([[0.0], np.cumsum(seg)])
+def _arc_length(shape: np.ndarray) -> np.ndarray:
+    """Arc length [m] of a polyline at each of its points."""
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+
+
+def _point_along(
+    shape: np.ndarray, frac: float, geo: np.ndarray | None = None
+) -> tuple[float, float]:
+    """Point at fraction ``frac`` of a polyline's length (``geo``: its :func:`_arc_length`)."""
+    geo = _arc_length(shape) if geo is None else geo
     target = min(max(frac, 0.0), 1.0) * geo[-1]
     return float(np.interp(target, geo, shape[:, 0])), float(np.interp(target, geo, shape[:, 1]))
 
