@@ -1208,11 +1208,11 @@ class _Day:
         raise IndexError(s)
 
     def check_proximity(self, t: float, ids: list[str], x: np.ndarray, y: np.ndarray) -> None:
-        d = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
         iu = self._triu.get(len(ids))
         if iu is None:
             iu = self._triu[len(ids)] = np.triu_indices(len(ids), 1)
-        close = np.flatnonzero(d[iu] < self.opt.proximity_m)
+        d = np.hypot(x[iu[0]] - x[iu[1]], y[iu[0]] - y[iu[1]])  # every pair once
+        close = np.flatnonzero(d < self.opt.proximity_m)
         for k in close:
             a, b = ids[iu[0][k]], ids[iu[1][k]]
             ma, mb = self.by_veh.get(a), self.by_veh.get(b)
@@ -1221,7 +1221,7 @@ class _Day:
             pair = (min(a, b), max(a, b))
             if pair not in self._prox_pairs:
                 self._prox_pairs.add(pair)
-                self.proximity.append((t, pair[0], pair[1], float(d[iu][k])))
+                self.proximity.append((t, pair[0], pair[1], float(d[k])))
 
     def _reach_m(self, move: _Move, v_mps: float, margin_m: float) -> float:
         """How far ahead an aircraft at ``v_mps`` must decide to stop [m]: its braking
