@@ -245,7 +245,7 @@ def test_traffic_cli_writes_outputs(tmp_path):
     sched.write_text("\n".join([*rows[:16], "BAD1,A320,,departure,07:40,NOPE,18,500,1000"]) + "\n")
     proc = subprocess.run(
         [sys.executable, "-m", "etaxi_cosim.cli", "traffic", "--schedule", str(sched)]
-        + ["--out", str(out), "--quiet"],
+        + ["--out", str(out), "--quiet", "--no-follow", "--claim-after", "60"],
         capture_output=True,
         text=True,
         timeout=600,
@@ -260,6 +260,9 @@ def test_traffic_cli_writes_outputs(tmp_path):
     assert len(list((out / "movements").glob("*.parquet"))) == s["completed"]
     assert (out / "fcd.xml.gz").stat().st_size > 1000
     assert (out / "traffic_map.png").read_bytes()[:4] == b"\x89PNG"
+    # the traffic rules asked for are the ones the day ran with
+    assert s["options"]["follow"] is False and s["options"]["claim_after_s"] == 60.0
+    assert s["options"]["reservation"] == "deferred" and s["followed"] == 0
 
 
 _FEEDBACK = textwrap.dedent(

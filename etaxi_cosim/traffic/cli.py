@@ -27,6 +27,31 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "--fcd-period", type=float, default=5.0, help="sampling period of fcd.xml.gz [s]"
     )
     parser.add_argument("--no-fcd", action="store_true", help="do not write SUMO fcd output")
+    parser.add_argument(
+        "--claim-after",
+        type=float,
+        default=180.0,
+        metavar="S",
+        help="a departure or arrival waiting S seconds for a two-way taxiway segment blocks "
+        "later requests the other way (before, they may overtake it; 0: strict first come, "
+        "first served; default 180)",
+    )
+    parser.add_argument(
+        "--no-follow",
+        action="store_true",
+        help="do not clear an aircraft out of its stand or runway exit behind aircraft still "
+        "coming the other way on its route (default: cleared when they will have left before "
+        "it gets there; it stops short if they have not)",
+    )
+    parser.add_argument(
+        "--reservation",
+        choices=("deferred", "route", "progressive"),
+        default="deferred",
+        help="when an aircraft reserves its route's two-way segments: 'deferred' (default) "
+        "all at once, on the last one-way stretch before the first of them; 'route' all "
+        "before it starts; 'progressive' stretch by stretch on the way (experimental: can "
+        "gridlock on schematic networks)",
+    )
     parser.add_argument("--no-map", action="store_true", help="do not draw traffic_map.png")
     parser.add_argument("--quiet", action="store_true", help="no progress bar (summary line only)")
 
@@ -48,7 +73,13 @@ def run(args: argparse.Namespace) -> int:
     (out / "movements").mkdir(parents=True, exist_ok=True)
     fcd = None if args.no_fcd else out / "fcd.xml.gz"
     opts = SimulationOptions(
-        seed=args.seed, step_length_s=args.step_length, fcd_file=fcd, fcd_period_s=args.fcd_period
+        seed=args.seed,
+        step_length_s=args.step_length,
+        fcd_file=fcd,
+        fcd_period_s=args.fcd_period,
+        claim_after_s=args.claim_after,
+        follow=not args.no_follow,
+        reservation=args.reservation,
     )
 
     def save(trace) -> None:
@@ -74,6 +105,12 @@ def run(args: argparse.Namespace) -> int:
     summary = result.summary()
     summary["schedule"] = str(args.schedule)
     summary["seed"] = args.seed
+    summary["options"] = {
+        "step_length_s": opts.step_length_s,
+        "claim_after_s": opts.claim_after_s,
+        "follow": opts.follow,
+        "reservation": opts.reservation,
+    }
     summary["skipped_rows"] = [str(e) for e in schedule.errors]
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n", encoding="utf-8")
     if not args.no_map:
