@@ -102,6 +102,10 @@ class DayConfig:
         Maximum number of traffic re-runs with the ETS motion imposed (0: no feedback).
     feedback_tol_s : float
         Convergence: largest change of a holding-point release time between rounds [s].
+    traffic_rules : mapping, optional
+        Taxiway rules of the traffic rounds: fields of
+        :class:`~etaxi_cosim.traffic.simulation.SimulationOptions` (``claim_after_s``,
+        ``follow``, ``reservation``); the rest keep the traffic layer's defaults.
     feedback_keep_plan : bool
         The feedback rounds re-time the day around the ETS motion instead of re-deciding it
         from scratch: every departure keeps the off-block time it got in the round before as
@@ -149,6 +153,7 @@ class DayConfig:
     feedback_rounds: int = 2
     feedback_tol_s: float = 2.0
     feedback_keep_plan: bool = True
+    traffic_rules: Mapping[str, object] = dataclasses.field(default_factory=dict)
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"
@@ -170,6 +175,12 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
+        unknown = set(self.traffic_rules) - set(TRAFFIC_RULES)
+        if unknown:
+            raise InputError(
+                f"unknown rule(s) {sorted(unknown)}; known: {list(TRAFFIC_RULES)}",
+                field="traffic_rules",
+            )
         every = self.profile_step_m / PATH_STEP_M
         if not (every >= 1 and abs(every - round(every)) < 1e-9):
             raise InputError(
@@ -255,8 +266,18 @@ def taxi_mass_kg(movement, *, fit=None) -> float:
 # ---------------------------------------------------------------------------------------
 # traffic rounds (one SUMO session per child process: libsumo is a process-wide singleton)
 # ---------------------------------------------------------------------------------------
+#: The traffic options a day may set (:attr:`DayConfig.traffic_rules`).
+TRAFFIC_RULES = ("claim_after_s", "follow", "reservation")
+
+
 def _traffic_round_worker(
-    airport: str, movements: list, seed: int, imposed: dict, folder: str, not_before: dict
+    airport: str,
+    movements: list,
+    seed: int,
+    imposed: dict,
+    folder: str,
+    not_before: dict,
+    rules: dict,
 ) -> dict:
     from .traffic.metadata import load_metadata
     from .traffic.simulation import SimulationOptions, simulate_day
@@ -271,7 +292,7 @@ def _traffic_round_worker(
         trace.to_parquet(part)
         os.replace(part, traces_dir / f"{trace.key}.parquet")
 
-    options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz")
+    options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz", **rules)
     result = simulate_day(
         meta, movements, options, imposed=imposed, not_before=not_before, on_trace=keep
     )
@@ -279,14 +300,14 @@ def _traffic_round_worker(
 
 
 def _traffic_round_task(
-    airport: str, movements: list, seed: int, imposed: dict, not_before: dict
+    airport: str, movements: list, seed: int, imposed: dict, not_before: dict, rules: dict
 ) -> dict:
     """A traffic round on a cluster worker, in a scratch folder: its summary and files' bytes
     (the worker need not share the submitting machine's file system)."""
     import tempfile
 
     with tempfile.TemporaryDirectory(prefix="etaxi-traffic-") as tmp:
-        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp, not_before)
+        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp, not_before, rules)
         files = {
             p.relative_to(tmp).as_posix(): p.read_bytes()
             for p in sorted(Path(tmp).rglob("*"))
@@ -303,6 +324,7 @@ def run_traffic_round(
     folder: Path,
     *,
     not_before: Mapping[str, float] | None = None,
+    rules: Mapping[str, object] | None = None,
     scheduler: str | None = None,
     workers: int = 1,
 ) -> dict:
@@ -313,16 +335,18 @@ def run_traffic_round(
     the round runs in that process instead: it runs one task at a time. With a Dask
     ``scheduler`` the round runs as a task on the cluster (like the per-movement tasks), and its
     files come back to ``folder`` when it is done. ``not_before``: planned off-block times of
-    departures (:func:`etaxi_cosim.traffic.simulation.simulate_day`).
+    departures (:func:`etaxi_cosim.traffic.simulation.simulate_day`); ``rules``: taxiway
+    rules (:attr:`DayConfig.traffic_rules`).
     """
     args = (airport, list(movements), seed, dict(imposed))
     not_before = dict(not_before or {})
+    rules = dict(rules or {})
     if scheduler:
         outcome = next(
             iter(
                 run_tasks(
                     _traffic_round_task,
-                    [("traffic", (*args, not_before))],
+                    [("traffic", (*args, not_before, rules))],
                     workers=workers,
                     scheduler=scheduler,
                 )
@@ -338,10 +362,10 @@ def run_traffic_round(
             os.replace(part, target)
         return outcome.result["summary"]
     if multiprocessing.current_process().daemon:
-        return _traffic_round_worker(*args, str(folder), not_before)
+        return _traffic_round_worker(*args, str(folder), not_before, rules)
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
-        fut = pool.submit(_traffic_round_worker, *args, str(folder), not_before)
+        fut = pool.submit(_traffic_round_worker, *args, str(folder), not_before, rules)
         return fut.result()
 
 
@@ -1040,6 +1064,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                         for k, v in sorted(imposed.items())
                     },
                     "not_before": sorted(not_before.items()),
+                    "rules": sorted(config.traffic_rules.items()),
                 }
             )
             done_file = folder / "summary.json"
@@ -1070,6 +1095,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     imposed,
                     folder,
                     not_before=not_before,
+                    rules=config.traffic_rules,
                     scheduler=config.scheduler,
                     workers=config.workers,
                 )
@@ -1329,6 +1355,7 @@ def _summary(
         "cost_balance_payload_reduction_usd": fleet["cost_balance_payload_reduction_usd"],
         "feedback_rounds": rounds,
         "feedback_keep_plan": config.feedback_keep_plan,
+        "traffic_rules": dict(config.traffic_rules),  # beyond the traffic layer's defaults
         "feedback_residual_s": None if not math.isfinite(residual) else residual,
         "feedback_converged": bool(math.isfinite(residual) and residual < config.feedback_tol_s),
         # the spread of the changes: absolute (p95), and relative to each movement's start

@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from .params import FLEETS_DIR
+from .traffic.cli import add_rule_options, rule_options
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -77,6 +78,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
         help="stop the feedback when no holding-point release time moves by more than S "
         "seconds between rounds (default 2)",
     )
+    add_rule_options(parser)
     parser.add_argument(
         "--feedback-replan",
         action="store_true",
@@ -160,6 +162,7 @@ def run(args: argparse.Namespace) -> int:
         feedback_rounds=args.feedback_rounds,
         feedback_tol_s=args.feedback_tol,
         feedback_keep_plan=not args.feedback_replan,
+        traffic_rules=rule_options(args),
         cost=args.cost,
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,

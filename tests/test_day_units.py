@@ -90,6 +90,28 @@ def test_bad_config_is_an_input_error(tmp_path):
         _cfg(tmp_path, ets_share=1.5)
     with pytest.raises(InputError, match="workers"):
         _cfg(tmp_path, workers=0)
+    with pytest.raises(InputError, match="traffic_rules"):
+        _cfg(tmp_path, traffic_rules={"follow": False, "max_speed": 9.0})
+
+
+def test_traffic_rules_reach_the_traffic_round(tmp_path):
+    """A day's taxiway rules are the rules its SUMO rounds run with: on the first 15 movements
+    of the small EDDF day, aircraft are cleared out behind opposite traffic by default, and
+    none with ``follow`` off."""
+    from etaxi_cosim.day import run_traffic_round
+    from etaxi_cosim.params import FLEETS_DIR
+    from etaxi_cosim.traffic.schedule import read_schedule
+
+    movements = sorted(
+        read_schedule(FLEETS_DIR / "schedules" / "EDDF-small.csv").movements,
+        key=lambda m: m.time_s,
+    )[:15]
+    followed = {}
+    for name, rules in (("default", {}), ("no follow", {"follow": False})):
+        s = run_traffic_round("EDDF", movements, 1, {}, tmp_path / name, rules=rules)
+        assert s["completed"] == 15, s["failed"]
+        followed[name] = s["followed"]
+    assert followed["default"] > 0 and followed["no follow"] == 0, followed
 
 
 def test_turnaround_is_refused_but_cusps_and_corners_are_not():

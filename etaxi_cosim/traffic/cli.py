@@ -17,24 +17,20 @@ import json
 from pathlib import Path
 
 
-def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--airport", default="EDDF", help="ICAO code of a network in sumo_nets/")
-    parser.add_argument("--schedule", required=True, help="schedule CSV (see 'etaxi schedule')")
-    parser.add_argument("--out", required=True, help="output folder (created)")
-    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (same seed, same day)")
-    parser.add_argument("--step-length", type=float, default=1.0, help="SUMO step [s]")
-    parser.add_argument(
-        "--fcd-period", type=float, default=5.0, help="sampling period of fcd.xml.gz [s]"
-    )
-    parser.add_argument("--no-fcd", action="store_true", help="do not write SUMO fcd output")
+def add_rule_options(parser: argparse.ArgumentParser) -> None:
+    """The taxiway rules of the traffic (also options of ``etaxi day``); see
+    :func:`rule_options`."""
+    from .simulation import SimulationOptions
+
+    default = SimulationOptions()
     parser.add_argument(
         "--claim-after",
         type=float,
-        default=180.0,
+        default=None,
         metavar="S",
         help="a departure or arrival waiting S seconds for a two-way taxiway segment blocks "
         "later requests the other way (before, they may overtake it; 0: strict first come, "
-        "first served; default 180)",
+        f"first served; default {default.claim_after_s:g})",
     )
     parser.add_argument(
         "--no-follow",
@@ -46,12 +42,42 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--reservation",
         choices=("deferred", "route", "progressive"),
-        default="deferred",
-        help="when an aircraft reserves its route's two-way segments: 'deferred' (default) "
-        "all at once, on the last one-way stretch before the first of them; 'route' all "
-        "before it starts; 'progressive' stretch by stretch on the way (experimental: can "
-        "gridlock on schematic networks)",
+        default=None,
+        help="when an aircraft reserves its route's two-way segments: 'deferred' all at once, "
+        "on the last one-way stretch before the first of them; 'route' all before it starts; "
+        "'progressive' stretch by stretch on the way (experimental: can gridlock on "
+        f"schematic networks); default '{default.reservation}'",
     )
+
+
+def rule_options(args: argparse.Namespace) -> dict:
+    """The :class:`~.simulation.SimulationOptions` fields the rule options set (only those
+    given: the rest keep the traffic layer's defaults)."""
+    rules: dict = {}
+    if args.claim_after is not None:
+        if not args.claim_after >= 0.0:
+            from ..errors import InputError
+
+            raise InputError(f"must be >= 0 s, got {args.claim_after:g}", field="--claim-after")
+        rules["claim_after_s"] = float(args.claim_after)
+    if args.no_follow:
+        rules["follow"] = False
+    if args.reservation is not None:
+        rules["reservation"] = args.reservation
+    return rules
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--airport", default="EDDF", help="ICAO code of a network in sumo_nets/")
+    parser.add_argument("--schedule", required=True, help="schedule CSV (see 'etaxi schedule')")
+    parser.add_argument("--out", required=True, help="output folder (created)")
+    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (same seed, same day)")
+    parser.add_argument("--step-length", type=float, default=1.0, help="SUMO step [s]")
+    parser.add_argument(
+        "--fcd-period", type=float, default=5.0, help="sampling period of fcd.xml.gz [s]"
+    )
+    parser.add_argument("--no-fcd", action="store_true", help="do not write SUMO fcd output")
+    add_rule_options(parser)
     parser.add_argument("--no-map", action="store_true", help="do not draw traffic_map.png")
     parser.add_argument("--quiet", action="store_true", help="no progress bar (summary line only)")
 
@@ -77,9 +103,7 @@ def run(args: argparse.Namespace) -> int:
         step_length_s=args.step_length,
         fcd_file=fcd,
         fcd_period_s=args.fcd_period,
-        claim_after_s=args.claim_after,
-        follow=not args.no_follow,
-        reservation=args.reservation,
+        **rule_options(args),
     )
 
     def save(trace) -> None:
