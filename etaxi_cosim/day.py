@@ -175,10 +175,12 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
-        unknown = set(self.traffic_rules) - set(TRAFFIC_RULES)
+        from .traffic.simulation import RULE_OPTIONS
+
+        unknown = set(self.traffic_rules) - set(RULE_OPTIONS)
         if unknown:
             raise InputError(
-                f"unknown rule(s) {sorted(unknown)}; known: {list(TRAFFIC_RULES)}",
+                f"unknown rule(s) {sorted(unknown)}; known: {list(RULE_OPTIONS)}",
                 field="traffic_rules",
             )
         every = self.profile_step_m / PATH_STEP_M
@@ -266,10 +268,6 @@ def taxi_mass_kg(movement, *, fit=None) -> float:
 # ---------------------------------------------------------------------------------------
 # traffic rounds (one SUMO session per child process: libsumo is a process-wide singleton)
 # ---------------------------------------------------------------------------------------
-#: The traffic options a day may set (:attr:`DayConfig.traffic_rules`).
-TRAFFIC_RULES = ("claim_after_s", "follow", "reservation")
-
-
 def _traffic_round_worker(
     airport: str,
     movements: list,

@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from .metadata import load_metadata
     from .schedule import read_schedule
-    from .simulation import SimulationOptions, simulate_day
+    from .simulation import RULE_OPTIONS, SimulationOptions, simulate_day
 
     meta = load_metadata(args.airport)
     runways = [d for r in meta.runways.values() for d in r.designators]
@@ -131,9 +131,7 @@ def run(args: argparse.Namespace) -> int:
     summary["seed"] = args.seed
     summary["options"] = {
         "step_length_s": opts.step_length_s,
-        "claim_after_s": opts.claim_after_s,
-        "follow": opts.follow,
-        "reservation": opts.reservation,
+        **{name: getattr(opts, name) for name in RULE_OPTIONS},
     }
     summary["skipped_rows"] = [str(e) for e in schedule.errors]
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n", encoding="utf-8")

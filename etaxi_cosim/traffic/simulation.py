@@ -106,6 +106,11 @@ _AGAINST_FLOW_PENALTY_S = 2e4
 _PUSH_EXTENSION_WEIGHT = 10.0
 
 
+#: The :class:`SimulationOptions` fields that are taxiway rules (``etaxi traffic`` and
+#: ``etaxi day`` options; :attr:`etaxi_cosim.day.DayConfig.traffic_rules`).
+RULE_OPTIONS = ("claim_after_s", "follow", "reservation")
+
+
 @dataclass(frozen=True)
 class SimulationOptions:
     """Options of a day run.
@@ -1459,9 +1464,9 @@ class _Day:
         move = self._move_of(holder)
         if move is None or move.start_s is not None:
             return False
-        stop = move.follow_stop.get(index, math.nan)
-        if stop is not None and math.isnan(stop):  # not looked at yet (the route is fixed)
-            stop = move.follow_stop[index] = self._follow_stop(move, index)
+        if index not in move.follow_stop:  # the route is fixed: looked at once
+            move.follow_stop[index] = self._follow_stop(move, index)
+        stop = move.follow_stop[index]
         if stop is None:
             return False
         for other in others:
