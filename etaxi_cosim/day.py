@@ -449,7 +449,7 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
     the profile and SUMO share the same limits; pushback legs keep their reverse flag.
     """
-    from .path import path_from_polyline
+    from .path import smoothest_path
     from .traffic.speed_limits import LATERAL_ACCEL_MPS2, MIN_TURN_SPEED_MPS
     from .traffic.vehicle_types import PUSHBACK_SPEED_MPS, STRAIGHT_SPEED_MPS
 
@@ -462,20 +462,18 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     rev = np.zeros_like(on_leg)
     rev[:-1] = on_leg[:-1] & on_leg[1:]
     _check_no_turnaround(x, y, rev, f"movement {trace.key}", np.asarray(trace.path_s_m))
-    for smoothing_m in SMOOTHING_LADDER_M:
-        path = path_from_polyline(
-            x,
-            y,
-            STRAIGHT_SPEED_MPS,
-            step_m=PATH_STEP_M,
-            reverse=rev,
-            min_times=tuple(min_times),
-            smoothing_m=smoothing_m,
-            smooth_cusps=True,
-            source=f"movement {trace.key}",
-        )
-        if np.max(np.abs(path.curvature_1pm)) <= 1.0 / MIN_PATH_RADIUS_M:
-            break
+    path = smoothest_path(
+        x,
+        y,
+        STRAIGHT_SPEED_MPS,
+        smoothing_ladder_m=SMOOTHING_LADDER_M,
+        max_curvature_1pm=1.0 / MIN_PATH_RADIUS_M,
+        step_m=PATH_STEP_M,
+        reverse=rev,
+        min_times=tuple(min_times),
+        smooth_cusps=True,
+        source=f"movement {trace.key}",
+    )
     # curvature-based limit, taken as the minimum over +-20 m (anticipates the bend)
     kappa = np.abs(path.curvature_1pm)
     half = max(1, int(round(20.0 / PATH_STEP_M)))

@@ -801,6 +801,38 @@ def path_from_polyline(
     finite differences would put curvature spikes of size (turn angle)/(vertex spacing) at each
     vertex; the smoothing spline spreads a turn over the bandwidth instead.
     """
+    return _path_from_polyline(
+        x_m,
+        y_m,
+        speed_limit_mps,
+        step_m=step_m,
+        reverse=reverse,
+        waypoints=waypoints,
+        stops=stops,
+        min_times=min_times,
+        smoothing_m=smoothing_m,
+        smooth_cusps=smooth_cusps,
+        source=source,
+    )
+
+
+def _path_from_polyline(
+    x_m: Sequence[float] | np.ndarray,
+    y_m: Sequence[float] | np.ndarray,
+    speed_limit_mps: float | Sequence[float] | np.ndarray,
+    *,
+    step_m: float,
+    reverse: Sequence[bool] | np.ndarray | None = None,
+    waypoints: Sequence[tuple[str, float]] = (),
+    stops: Sequence[tuple[float, float]] = (),
+    min_times: Sequence[tuple[float, float]] = (),
+    smoothing_m: float = 6.0,
+    smooth_cusps: bool = False,
+    source: str = "polyline",
+    reject_above_1pm: float | None = None,
+) -> Path | None:
+    """:func:`path_from_polyline`; None where ``reject_above_1pm`` rejects the smoothed track
+    (:func:`_smooth_chain`)."""
     x = np.asarray(x_m, dtype=float)
     y = np.asarray(y_m, dtype=float)
     if x.shape != y.shape or x.ndim != 1:
@@ -840,10 +872,15 @@ def path_from_polyline(
     s_off = 0.0
     psi_prev_end: float | None = None
     if smooth_cusps:
-        fitted = _smooth_chain(x, y, legs, step_m, smoothing_m, source)
+        fitted = _smooth_chain(
+            x, y, legs, step_m, smoothing_m, source, reject_above_1pm=reject_above_1pm
+        )
+        if fitted is None:
+            return None
     else:
-        fitted = [
-            _smooth_leg(
+        fitted = []
+        for leg_no, (a, b) in enumerate(legs):
+            leg = _smooth_leg(
                 x[a : b + 1],
                 y[a : b + 1],
                 step_m,
@@ -851,9 +888,11 @@ def path_from_polyline(
                 source,
                 pin_start=leg_no > 0,
                 pin_end=leg_no < len(legs) - 1,
+                reject_above_1pm=reject_above_1pm,
             )
-            for leg_no, (a, b) in enumerate(legs)
-        ]
+            if leg is None:
+                return None
+            fitted.append(leg)
     for leg_no, (a, b) in enumerate(legs):
         leg_rev = bool(rev[a + 1]) if b > a else bool(rev[a])
         sl, xl, yl, psil, kl, dkl, cl = fitted[leg_no]
@@ -926,6 +965,49 @@ def path_from_polyline(
     )
 
 
+#: relative margin of the early rejection in :func:`smoothest_path`: a smoothed track whose
+#: nodes' curvature, linearly interpolated, exceeds the limit by more than this is given up
+#: before it is finished (the nodes' cubic interpolant differs from it by orders of magnitude
+#: less); tracks within the margin are finished and checked exactly
+REJECT_MARGIN = 0.01
+
+
+def smoothest_path(
+    x_m: Sequence[float] | np.ndarray,
+    y_m: Sequence[float] | np.ndarray,
+    speed_limit_mps: float | Sequence[float] | np.ndarray,
+    *,
+    smoothing_ladder_m: Sequence[float],
+    max_curvature_1pm: float,
+    **kwargs,
+) -> Path:
+    """The path of the first smoothing length in ``smoothing_ladder_m`` whose nodes turn no
+    tighter than ``max_curvature_1pm``, or that of the last one.
+
+    The same path as calling :func:`path_from_polyline` with each length in turn until
+    ``max |curvature_1pm| <= max_curvature_1pm``; a length whose track turns too tight by more
+    than :data:`REJECT_MARGIN` is given up as soon as the curvature of a leg is known, before
+    the heading, positions and dκ/ds are computed (most SUMO polylines need two or three
+    lengths). ``kwargs`` are those of :func:`path_from_polyline`.
+    """
+    ladder = [float(v) for v in smoothing_ladder_m]
+    if not ladder:
+        raise InputError("the smoothing ladder is empty", field="smoothing_ladder_m")
+    for k, smoothing_m in enumerate(ladder):
+        last = k == len(ladder) - 1
+        path = _path_from_polyline(
+            x_m,
+            y_m,
+            speed_limit_mps,
+            smoothing_m=smoothing_m,
+            reject_above_1pm=None if last else max_curvature_1pm,
+            **kwargs,
+        )
+        if path is not None and (last or np.max(np.abs(path.curvature_1pm)) <= max_curvature_1pm):
+            return path
+    raise AssertionError("unreachable: the last length is never rejected")  # pragma: no cover
+
+
 def smoothing_spline(u: np.ndarray, y: np.ndarray, w: np.ndarray, lam: float):
     """Natural cubic smoothing spline of samples ``y(u)``, fitted in O(n) (Reinsch's algorithm).
 
@@ -996,21 +1078,45 @@ def smoothing_spline(u: np.ndarray, y: np.ndarray, w: np.ndarray, lam: float):
     return PPoly(c[:, :, 0] if one_d else c, u)
 
 
-def _smooth_leg(x, y, step_m, smoothing_m, source, pin_start=False, pin_end=False):
+def _smooth_leg(
+    x, y, step_m, smoothing_m, source, pin_start=False, pin_end=False, reject_above_1pm=None
+):
     """Smoothed, equally stepped track of one polyline leg (see :func:`_smooth_chain`).
 
     ``pin_start``/``pin_end`` hold the leg's first/last vertex exactly (cusps shared with the
     neighbouring leg); free ends are smoothed like any vertex.
 
-    Returns s, x, y, heading, curvature, dcurvature, chord position of each node.
+    Returns s, x, y, heading, curvature, dcurvature, chord position of each node (None where
+    ``reject_above_1pm`` rejects it).
     """
     n = x.size
-    return _smooth_chain(
-        x, y, [(0, n - 1)], step_m, smoothing_m, source, pin_start=pin_start, pin_end=pin_end
-    )[0]
+    out = _smooth_chain(
+        x,
+        y,
+        [(0, n - 1)],
+        step_m,
+        smoothing_m,
+        source,
+        pin_start=pin_start,
+        pin_end=pin_end,
+        reject_above_1pm=reject_above_1pm,
+        end_replaced=pin_end,  # a pinned end is a cusp: the next leg's first node replaces it
+    )
+    return None if out is None else out[0]
 
 
-def _smooth_chain(x, y, legs, step_m, smoothing_m, source, pin_start=False, pin_end=False):
+def _smooth_chain(
+    x,
+    y,
+    legs,
+    step_m,
+    smoothing_m,
+    source,
+    pin_start=False,
+    pin_end=False,
+    reject_above_1pm=None,
+    end_replaced=False,
+):
     """Smoothed, equally stepped tracks of consecutive legs joined at cusps, fitted as one curve.
 
     Legs meet at cusps (a change of direction of travel). Each leg before the last is mapped by
@@ -1032,10 +1138,15 @@ def _smooth_chain(x, y, legs, step_m, smoothing_m, source, pin_start=False, pin_
         As :func:`path_from_polyline`.
     pin_start, pin_end : bool
         Also pin the chain's first/last vertex.
+    reject_above_1pm : float, optional
+        Give up (return None) as soon as a leg's nodes turn tighter than this by more than
+        :data:`REJECT_MARGIN` (see :func:`smoothest_path`). The last node of a leg before the
+        last is not looked at (the next leg's first node replaces it in the path), nor, with
+        ``end_replaced``, the chain's own last node.
 
     Returns
     -------
-    list of tuples
+    list of tuples or None
         Per leg: s, x, y, heading, curvature, dcurvature, chord position of each node (s and
         chord measured from the leg's start).
     """
@@ -1098,10 +1209,17 @@ def _smooth_chain(x, y, legs, step_m, smoothing_m, source, pin_start=False, pin_
         arc = np.concatenate([[0.0], np.cumsum(0.5 * (speed[:-1] + speed[1:]) * np.diff(uf))])
         w = max(1, math.ceil(arc[-1] / step_m - 1e-9))
         s_nodes = np.linspace(0.0, arc[-1], w + 1)
+        kappa_f = (x1 * y2 - y1 * x2) / speed**3
+        if reject_above_1pm is not None:
+            # the nodes' curvature is the cubic interpolant of kappa_f (below); its linear
+            # interpolant differs from it by orders of magnitude less than the margin
+            seen = s_nodes if i == k_last and not end_replaced else s_nodes[:-1]
+            k_nodes = np.abs(np.interp(seen, arc, kappa_f))
+            if k_nodes.size and k_nodes.max() > reject_above_1pm * (1.0 + REJECT_MARGIN):
+                return None
         u_nodes = np.interp(s_nodes, arc, uf)
         xy = sign[i] * (spl(u_nodes) - off[i])
         psi_f = np.unwrap(np.arctan2(y1, x1))
-        kappa_f = (x1 * y2 - y1 * x2) / speed**3
         # d(kappa)/ds from a cubic spline of kappa over arc length on the fine grid
         kspline = CubicSpline(arc, kappa_f)
         out.append(

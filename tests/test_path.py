@@ -9,7 +9,13 @@ import pytest
 
 from etaxi_cosim.errors import InputError
 from etaxi_cosim.params import FLEETS_DIR
-from etaxi_cosim.path import STOP_SPEED_MPS, path_from_polyline, path_from_route_table
+from etaxi_cosim.path import (
+    STOP_SPEED_MPS,
+    _path_from_polyline,
+    path_from_polyline,
+    path_from_route_table,
+    smoothest_path,
+)
 
 TABLE_5_1 = FLEETS_DIR / "routes" / "thesis_table_5_1.csv"
 
@@ -294,3 +300,49 @@ def test_smooth_cusps_leave_single_legs_alone():
     b = path_from_polyline(x, y, 8.0, step_m=2.0, smoothing_m=15.0, smooth_cusps=True)
     np.testing.assert_allclose(a.x_m, b.x_m, atol=1e-9)
     np.testing.assert_allclose(a.curvature_1pm, b.curvature_1pm, atol=1e-12)
+
+
+def _ladder_by_hand(x, y, ladder, max_kappa, **kw):
+    """The first length of ``ladder`` whose full path turns no tighter than ``max_kappa``."""
+    for k, sm in enumerate(ladder):
+        path = path_from_polyline(x, y, 8.0, smoothing_m=sm, **kw)
+        if k == len(ladder) - 1 or np.abs(path.curvature_1pm).max() <= max_kappa:
+            return path, sm
+
+
+@pytest.mark.parametrize("smooth_cusps", [True, False])
+@pytest.mark.parametrize("corner_deg", [30.0, 60.0, 90.0, 120.0])
+def test_smoothest_path_is_the_ladder_of_full_paths(smooth_cusps, corner_deg):
+    """The early rejection of too-tight tracks gives the path the ladder of full paths gives:
+    the same smoothing length and the same arrays, bit for bit (pushback cusp included)."""
+    a = math.radians(corner_deg)
+    # pushback 60 m north to a cusp at the origin, 150 m east, then a corner, 200 m on
+    x = np.array([0.0, 0.0, 0.0, 50.0, 150.0, 150.0 + 200.0 * math.cos(a)])
+    y = np.array([60.0, 30.0, 0.0, 0.0, 0.0, 200.0 * math.sin(a)])
+    rev = [True, True, False, False, False, False]
+    ladder = (2.0, 5.0, 15.0, 25.0, 40.0, 60.0)
+    kw = dict(step_m=5.0, reverse=rev, smooth_cusps=smooth_cusps, source="test")
+    max_kappa = 1.0 / 25.0
+    want, length = _ladder_by_hand(x, y, ladder, max_kappa, **kw)
+    assert length > ladder[0]  # the first lengths are rejected
+    got = smoothest_path(x, y, 8.0, smoothing_ladder_m=ladder, max_curvature_1pm=max_kappa, **kw)
+    for name in ("s_m", "x_m", "y_m", "heading_rad", "curvature_1pm", "dcurvature_1pm2"):
+        np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
+    np.testing.assert_array_equal(got.reverse, want.reverse)
+    assert got.stops == want.stops
+    # and the rejection does happen early: the shortest length is given up unfinished
+    assert _path_from_polyline(x, y, 8.0, smoothing_m=2.0, reject_above_1pm=max_kappa, **kw) is None
+
+
+def test_smoothest_path_falls_back_to_the_last_length():
+    """A corner no length in the ladder smooths enough: the last length's path."""
+    x = np.array([0.0, 100.0, 100.0])
+    y = np.array([0.0, 0.0, 100.0])
+    got = smoothest_path(
+        x, y, 8.0, smoothing_ladder_m=(5.0, 10.0), max_curvature_1pm=1e-4, step_m=2.0
+    )
+    want = path_from_polyline(x, y, 8.0, step_m=2.0, smoothing_m=10.0)
+    np.testing.assert_array_equal(got.curvature_1pm, want.curvature_1pm)
+    assert np.abs(got.curvature_1pm).max() > 1e-4
+    with pytest.raises(InputError, match="ladder is empty"):
+        smoothest_path(x, y, 8.0, smoothing_ladder_m=(), max_curvature_1pm=0.1, step_m=2.0)
