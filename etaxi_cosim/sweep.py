@@ -12,6 +12,11 @@ A sweep file (TOML) names a base day and a grid::
     ets_share = [0.25, 0.5]
     ets_variant = ["ETS-1.0", "ETS-1.3"]
     seed = [0, 1]
+    "traffic_rules.claim_after_s" = [60.0, 180.0]   # one taxiway rule (DayConfig.traffic_rules)
+
+A taxiway rule of the traffic layer (``RULE_OPTIONS``: ``claim_after_s``, ``follow``,
+``reservation``) is set as ``traffic_rules.<rule>`` in ``[base]`` or ``[grid]``, or all at once
+as a ``[base.traffic_rules]`` table; a grid value overrides the base's.
 
 Every combination runs as one task -- serially, on a local process pool, or on a Dask cluster
 (``--scheduler``) -- with its own output folder ``OUT/<scenario>/`` (resumable like any day run)
@@ -32,6 +37,8 @@ from .params import REPO_ROOT, read_toml
 
 #: DayConfig fields a sweep may not set (they belong to the sweep itself)
 _RESERVED = {"out_dir", "workers", "scheduler"}
+#: prefix of the keys that set one taxiway rule (``traffic_rules.claim_after_s``)
+_RULE_PREFIX = "traffic_rules."
 #: summary figures copied into sweep.csv
 COLUMNS = (
     "movements",
@@ -66,15 +73,28 @@ def load_sweep(path: str | Path) -> list[tuple[str, dict[str, Any]]]:
     unknown = sorted(set(doc) - {"sweep", "base", "grid"})
     if unknown:
         raise InputError(f"unknown table(s) {', '.join(unknown)}", source=where)
+    from .traffic.simulation import RULE_OPTIONS
+
     fields = {f.name for f in dataclasses.fields(DayConfig)} - _RESERVED
     base = dict(doc.get("base", {}))
     grid = dict(doc.get("grid", {}))
     for table, keys in (("base", base), ("grid", grid)):
-        bad = sorted(set(keys) - fields)
+        rules = {k for k in keys if k.startswith(_RULE_PREFIX)}
+        bad = sorted(set(keys) - fields - rules)
         if bad:
             raise InputError(
                 f"unknown DayConfig option(s) {', '.join(bad)}", source=where, field=table
             )
+        bad = sorted(k for k in rules if k[len(_RULE_PREFIX) :] not in RULE_OPTIONS)
+        if bad:
+            raise InputError(
+                f"unknown taxiway rule(s) {', '.join(bad)} (known: "
+                f"{', '.join(_RULE_PREFIX + r for r in RULE_OPTIONS)})",
+                source=where,
+                field=table,
+            )
+    if not isinstance(base.get("traffic_rules", {}), dict):
+        raise InputError("traffic_rules must be a table", source=where, field="traffic_rules")
     for k, v in grid.items():
         if not isinstance(v, list) or not v:
             raise InputError("grid values must be non-empty lists", source=where, field=k)
@@ -85,6 +105,11 @@ def load_sweep(path: str | Path) -> list[tuple[str, dict[str, Any]]]:
     for combo in itertools.product(*(grid[n] for n in names)):
         values = dict(zip(names, combo, strict=True))
         kwargs = {**base, **values}
+        rules = dict(kwargs.pop("traffic_rules", {}))
+        for k in [k for k in kwargs if k.startswith(_RULE_PREFIX)]:
+            rules[k[len(_RULE_PREFIX) :]] = kwargs.pop(k)
+        if rules:
+            kwargs["traffic_rules"] = rules
         sched = Path(kwargs["schedule"])
         kwargs["schedule"] = sched if sched.is_absolute() else REPO_ROOT / sched
         out.append((scenario_name(values), kwargs))
