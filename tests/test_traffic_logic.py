@@ -157,6 +157,41 @@ def test_follow_grants_behind_an_opposite_holder_and_gates_until_it_has_left():
     assert r.conflicts() == [] and r.followed == 1 and r.gate_overrun == 0
 
 
+def test_a_use_without_a_place_to_wait_is_never_followed_and_asked_once():
+    """``may_wait`` false: the use is not followable whatever ``may_follow`` says (it is not
+    asked); the answer is kept per use, so ``may_wait`` is asked once."""
+    r = _book()
+    r.request("west", ["cb", "ba"], 0.0)
+    assert r.grant(0.0) == ["west"]
+    r.request("east", ["ab", "bc", "cd"], 1.0, follows=True)
+    asked: list[tuple[str, int]] = []
+    followed: list[int] = []
+
+    def may_wait(holder, index):
+        asked.append((holder, index))
+        return False
+
+    def may_follow(holder, index, segment, others):
+        followed.append(index)
+        return True
+
+    for k in range(3):
+        r.request(f"spur{k}", ["cd"], 1.5 + k)  # keep the book dirty: east is looked at again
+        assert r.grant(1.5 + k, may_follow, None, may_wait) == [f"spur{k}"]
+        r.release_all(f"spur{k}")
+    assert followed == [] and asked == [("east", 0)]  # its hint use (a-b), once
+    assert r.waiting() == ["east"]
+    # the answer is kept for the request's life; a request with a place to wait follows
+    r.request("spur9", ["cd"], 9.0)
+    assert r.grant(9.0, may_follow, None, lambda *_: True) == ["spur9"]  # the answer is kept
+    assert r.waiting() == ["east"]
+    r2 = _book()
+    r2.request("west", ["cb", "ba"], 0.0)
+    r2.grant(0.0)
+    r2.request("east", ["ab", "bc", "cd"], 1.0, follows=True)
+    assert r2.grant(1.0, may_follow, None, lambda *_: True) == ["east"]
+
+
 def test_follow_never_behind_an_aircraft_that_waits_itself():
     r = _book()
     r.request("west", ["cb", "ba"], 0.0)

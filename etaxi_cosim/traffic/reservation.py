@@ -90,6 +90,8 @@ class _Request:
     blocked_at: tuple[int, int] = (-1, -1)
     #: the book's count of additions when no holder held it up (see _held_up)
     free_at: int = -1
+    #: use -> whether its aircraft has a place to wait for it gated (see WaitRule)
+    can_wait: dict[int, bool] = field(default_factory=dict)
 
     #: (segment, direction) of each use, and of every use it conflicts with: claims are
     #: made and checked as sets of these
@@ -114,6 +116,10 @@ def _against(direction: int) -> tuple[int, ...]:
 #: may be granted the segment at ``route_index`` of its route behind ``opposite_holders``
 #: (they will have left it before it gets there).
 FollowRule = Callable[[str, int, str, frozenset[str]], bool]
+#: ``may_wait(holder, route_index) -> bool``: whether ``holder`` has a place to wait for a gated
+#: segment at ``route_index`` of its route at all (a property of its route alone, asked once per
+#: use): where it has none, ``FollowRule`` is not asked.
+WaitRule = Callable[[str, int], bool]
 #: ``queued(holder) -> bool``: whether a request made on the way stands queued behind an
 #: aircraft that waits itself; it is not granted before that one (:meth:`grant`).
 QueueRule = Callable[[str], bool]
@@ -292,15 +298,29 @@ class DirectionalReservation:
         """``holder``'s gated segments (segment -> direction)."""
         return dict(self._gates.get(holder, {}))
 
-    def _followable(self, r: _Request, k: int, may_follow: FollowRule | None) -> bool:
+    def _followable(
+        self,
+        r: _Request,
+        k: int,
+        may_follow: FollowRule | None,
+        may_wait: WaitRule | None = None,
+    ) -> bool:
         """Whether use ``k`` of ``r``, held up by holders, may be granted behind them: only
         by holders that wait for nobody (no gates of their own), on a segment with no gated
-        or exclusive use the other way, where ``may_follow`` says they will be gone in time."""
+        or exclusive use the other way, where ``may_follow`` says they will be gone in time
+        (and ``may_wait``, if given, that the aircraft has a place to wait for it: asked
+        once, a use without one is never followable)."""
         if may_follow is None:
             return False
         u = r.uses[k]
         if u.direction == 0:
             return False
+        if may_wait is not None:
+            ok = r.can_wait.get(k)
+            if ok is None:
+                ok = r.can_wait[k] = may_wait(r.holder, r.index[k])
+            if not ok:
+                return False
         seg = u.segment
         g = self._gated.get(seg)
         if g is not None and (g.get(-u.direction) or g.get(0)):
@@ -390,6 +410,7 @@ class DirectionalReservation:
         time_s: float | None = None,
         may_follow: FollowRule | None = None,
         queued: QueueRule | None = None,
+        may_wait: WaitRule | None = None,
     ) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.
 
@@ -400,7 +421,9 @@ class DirectionalReservation:
         the call is then free.
 
         With ``may_follow``, a ``follows`` request held up only by holders it may follow
-        (:meth:`_followable`) is granted with those uses gated (:meth:`gated`).
+        (:meth:`_followable`) is granted with those uses gated (:meth:`gated`); ``may_wait``
+        answers the part of ``may_follow`` that never changes, once per use (a use where
+        ``may_wait`` is false must be one where ``may_follow`` is false).
 
         With ``queued``, a request made on the way (not ``yields``) whose aircraft stands
         queued behind one that waits itself is not granted before that one: granted, it
@@ -426,14 +449,14 @@ class DirectionalReservation:
             by_holder = self._still_held_up(r) or (not self._still_free(r) and self._held_up(r))
             follow: list[int] = []
             # the use that held it up (r.hint) decides most cases: look at it first
-            if by_holder and r.follows and self._followable(r, r.hint, may_follow):
+            if by_holder and r.follows and self._followable(r, r.hint, may_follow, may_wait):
                 # every other use held up must be followable too: stop at the first that is not
                 others = (
                     k
                     for k, u in enumerate(r.uses)
                     if k != r.hint and self._use_held_up(u, r.holder)
                 )
-                if all(self._followable(r, k, may_follow) for k in others):
+                if all(self._followable(r, k, may_follow, may_wait) for k in others):
                     follow = [k for k, u in enumerate(r.uses) if self._use_held_up(u, r.holder)]
                     by_holder = False
             # not held up by a holder (or only where it follows): only claims may stop it

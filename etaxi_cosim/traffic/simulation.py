@@ -512,6 +512,7 @@ class _Day:
         self.lane_len: dict[str, float] = {}
         self.lane_shape: dict[str, np.ndarray] = {}
         self.lane_geo: dict[str, np.ndarray] = {}
+        self.lane_scaled: dict[str, np.ndarray] = {}
         self.route_cache: dict[tuple[str, str], tuple[str, ...]] = {}
         self.waiting_stand: list[_Move] = []
         self.landing_wait: list[_Move] = []
@@ -543,6 +544,15 @@ class _Day:
         if lane not in self.lane_shape:
             self.lane_shape[lane] = self.sumo.lane_shape(lane)
         return self.lane_shape[lane]
+
+    def lane_s(self, lane: str) -> np.ndarray:
+        """Position [m] of each point of the lane's shape from its start, its arc lengths
+        scaled to SUMO's lane length (computed once per lane)."""
+        if lane not in self.lane_scaled:
+            geo = _arc_length(self.shape(lane))
+            scale = self.length(lane) / geo[-1] if geo[-1] > 0 else 0.0
+            self.lane_scaled[lane] = geo * scale
+        return self.lane_scaled[lane]
 
     def lane_point(self, lane: str, frac: float) -> tuple[float, float]:
         """:func:`_point_along` the lane's shape, its arc lengths computed once."""
@@ -1073,7 +1083,10 @@ class _Day:
             self.fire_events(t)
             self.check_waits(t)
             for holder in self.res.grant(
-                t, self.may_follow if self.opt.follow else None, self.queued_behind_waiting
+                t,
+                self.may_follow if self.opt.follow else None,
+                self.queued_behind_waiting,
+                self.may_wait_for_gate,
             ):
                 self.chunk_granted(holder, t)
             self.check_watchdog(states, t)
@@ -1464,9 +1477,7 @@ class _Day:
         move = self._move_of(holder)
         if move is None or move.start_s is not None:
             return False
-        if index not in move.follow_stop:  # the route is fixed: looked at once
-            move.follow_stop[index] = self._follow_stop(move, index)
-        stop = move.follow_stop[index]
+        stop = self._cached_follow_stop(move, index)
         if stop is None:
             return False
         for other in others:
@@ -1479,6 +1490,18 @@ class _Day:
             if clear + FOLLOW_MARGIN_M > stop:
                 return False
         return True
+
+    def may_wait_for_gate(self, holder: str, index: int) -> bool:
+        """The part of :meth:`may_follow` that never changes: whether ``holder`` has a place on
+        its taxi leg to wait for a gated segment at route ``index`` (the reservation asks it
+        once per use)."""
+        move = self._move_of(holder)
+        return move is not None and self._cached_follow_stop(move, index) is not None
+
+    def _cached_follow_stop(self, move: _Move, index: int) -> float | None:
+        if index not in move.follow_stop:  # the route is fixed: looked at once
+            move.follow_stop[index] = self._follow_stop(move, index)
+        return move.follow_stop[index]
 
     def _follow_stop(self, move: _Move, index: int) -> float | None:
         """Where ``move`` would wait on its taxi leg for a gated segment at route ``index``
@@ -1693,19 +1716,23 @@ class _Day:
     def build_trace(self, move: _Move) -> MovementTrace:
         xs, ys, ss, rev, legi = [], [], [], [], []
         for i_leg, leg in enumerate(move.legs):
-            for k, lane in enumerate(leg.lanes):
-                shape = self.shape(lane)
-                seg = np.hypot(*np.diff(shape, axis=0).T)
-                geo = np.concatenate([[0.0], np.cumsum(seg)])
-                scale = self.length(lane) / geo[-1] if geo[-1] > 0 else 0.0
-                s_lane = leg.s0_m - leg.depart_pos_m + leg.lane_s0[k] + geo * scale
-                # each leg's points within its own stretch of s (leg ends meet exactly)
-                own = (s_lane >= leg.s0_m - 1e-6) & (s_lane <= leg.s0_m + leg.length_m + 1e-6)
-                xs.append(shape[own, 0])
-                ys.append(shape[own, 1])
-                ss.append(np.clip(s_lane[own], leg.s0_m, leg.s0_m + leg.length_m))
-                rev.append(np.full(int(own.sum()), leg.reverse))
-                legi.append(np.full(int(own.sum()), i_leg))
+            if not leg.lanes:
+                continue
+            # the leg's lane shapes end to end, each point at its position s along the path
+            shapes = [self.shape(lane) for lane in leg.lanes]
+            base = leg.s0_m - leg.depart_pos_m
+            s_lane = np.concatenate(
+                [base + leg.lane_s0[k] + self.lane_s(lane) for k, lane in enumerate(leg.lanes)]
+            )
+            shape = np.concatenate(shapes)
+            # each leg's points within its own stretch of s (leg ends meet exactly)
+            own = (s_lane >= leg.s0_m - 1e-6) & (s_lane <= leg.s0_m + leg.length_m + 1e-6)
+            n_own = int(own.sum())
+            xs.append(shape[own, 0])
+            ys.append(shape[own, 1])
+            ss.append(np.clip(s_lane[own], leg.s0_m, leg.s0_m + leg.length_m))
+            rev.append(np.full(n_own, leg.reverse))
+            legi.append(np.full(n_own, i_leg))
         s = np.concatenate(ss)
         x, y, r = np.concatenate(xs), np.concatenate(ys), np.concatenate(rev)
         li = np.concatenate(legi)
