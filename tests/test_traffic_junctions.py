@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from etaxi_cosim.traffic.junction_locks import JunctionLocks, passages
+from etaxi_cosim.traffic.junction_locks import (
+    PUSHBACK_PASSAGE,
+    TAIL_PASSAGE,
+    JunctionLocks,
+    passages,
+)
 from etaxi_cosim.traffic.reservation import DirectionalReservation, Watchdog, two_way_segments
 
 NODES = {"ab": ("a", "b"), "ba": ("b", "a"), "bc": ("b", "c"), "cb": ("c", "b")}
@@ -34,6 +39,29 @@ def test_one_way_through_a_junction_at_a_time_but_a_file_may_follow():
     assert j.take("c", "n", turn)
     assert j.conflicts() == []
     j.force("d", "n", straight)  # could not stop: recorded, and seen as a conflict
+    assert j.conflicts() == ["n"]
+
+
+def test_a_tail_on_the_node_keeps_through_traffic_out_but_not_a_pushback():
+    """An aircraft driven off from the node where its push ended holds it until its tail has
+    left: through traffic waits (its wingspan would sweep the tail), another pushback ending
+    on the node may come (neither crosses it), and then through traffic waits for both."""
+    j = JunctionLocks()
+    tail, push, through = (TAIL_PASSAGE, "A-D"), (PUSHBACK_PASSAGE, "B-D"), (":n_0_0",)
+    assert j.take("A", "n", tail)
+    assert not j.may_enter("C", "n", through)
+    assert j.take("B", "n", push)
+    assert not j.take("C", "n", through)
+    assert not j.take(
+        "D", "n", (PUSHBACK_PASSAGE, "D-D")
+    )  # two pushbacks ending on it: one at a time
+    assert j.conflicts() == []
+    j.release_all("A")
+    assert not j.may_enter("C", "n", through)  # the pushback still ends there
+    j.release_all("B")
+    assert j.take("C", "n", through)
+    assert not j.may_enter("A", "n", tail) and not j.may_enter("B", "n", push)
+    j.force("A", "n", tail)
     assert j.conflicts() == ["n"]
 
 

@@ -11,6 +11,11 @@ A *passage* is an aircraft's way through one junction: the junction's node, the 
 ``pad`` after it. An aircraft must hold the node before its nose enters that stretch and
 keeps it until its tail has left it. Several aircraft may hold a node at once only if they
 take the same passage (one file, one after the other: SUMO keeps their gaps).
+
+Pushbacks have passages of their own (``("pushback", key)``, ``(TAIL_PASSAGE, key)``): an
+aircraft pushed back onto a node holds it from the last metres of the push, and driven off
+from there keeps through traffic out until its tail has left it; a tail and another pushback
+ending on the node may hold it together (neither crosses it).
 """
 
 from __future__ import annotations
@@ -65,6 +70,21 @@ def passages(lanes, lane_start_m, lane_length_m) -> list[Passage]:
     return out
 
 
+#: first element of the passage of an aircraft driven off from the node where its pushback
+#: ended, held until its tail has left the node: it keeps through traffic out, not other
+#: pushbacks ending there (``("pushback", key)`` passages; see :meth:`JunctionLocks.may_enter`)
+TAIL_PASSAGE = "tail"
+PUSHBACK_PASSAGE = "pushback"
+
+
+def _compatible(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
+    """Whether two passages may hold a node at once: the same way through (one file), or a
+    tail leaving the node and a pushback ending there (neither crosses the node)."""
+    if a == b:
+        return True
+    return bool(a and b) and {a[0], b[0]} == {TAIL_PASSAGE, PUSHBACK_PASSAGE}
+
+
 @dataclass
 class JunctionLocks:
     """Who holds which junction, and by which passage."""
@@ -73,9 +93,10 @@ class JunctionLocks:
     _by_holder: dict[str, set[str]] = field(default_factory=dict)
 
     def may_enter(self, holder: str, node: str, lanes: tuple[str, ...]) -> bool:
-        """Whether ``holder`` may take ``node`` by ``lanes`` now (free, or one file)."""
+        """Whether ``holder`` may take ``node`` by ``lanes`` now (free, one file, or a tail
+        and a pushback, :func:`_compatible`)."""
         others = {h: ln for h, ln in self._held.get(node, {}).items() if h != holder}
-        return all(ln == lanes for ln in others.values())
+        return all(_compatible(ln, lanes) for ln in others.values())
 
     def take(self, holder: str, node: str, lanes: tuple[str, ...]) -> bool:
         """Take ``node`` if :meth:`may_enter`; return whether ``holder`` now holds it."""
@@ -112,5 +133,10 @@ class JunctionLocks:
         return dict(self._held.get(node, {}))
 
     def conflicts(self) -> list[str]:
-        """Nodes held by different passages at once (must always be empty)."""
-        return [n for n, h in self._held.items() if len(set(h.values())) > 1]
+        """Nodes held by passages that may not hold them at once (must always be empty)."""
+        out = []
+        for n, h in self._held.items():
+            ways = list(set(h.values()))
+            if any(not _compatible(a, b) for i, a in enumerate(ways) for b in ways[i + 1 :]):
+                out.append(n)
+        return out

@@ -40,7 +40,13 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import EtaxiError, SimulationError
-from .junction_locks import JunctionLocks, Passage, passages
+from .junction_locks import (
+    PUSHBACK_PASSAGE,
+    TAIL_PASSAGE,
+    JunctionLocks,
+    Passage,
+    passages,
+)
 from .metadata import AirportMeta, HoldMeta
 from .reservation import (
     DirectionalReservation,
@@ -769,6 +775,7 @@ class _Day:
 
     def _geometry(self, move: _Move) -> None:
         s = 0.0
+        cusp: tuple[str, float] | None = None  # node and path position where a push ended
         for leg in move.legs:
             leg.lanes = self.sumo.route_lanes(leg.edges)
             leg.s0_m = s
@@ -786,10 +793,17 @@ class _Day:
             )
             if leg.reverse:
                 # the pushback ends at a node through traffic passes: the aircraft holds it
-                # from the last metres of the push to the end of its disconnect stop
+                # from the last metres of the push to the end of its disconnect stop ...
                 node = self.sumo.edge_nodes(leg.edges[-1])[1]
                 end = s + acc - leg.depart_pos_m
-                leg.passages.append(Passage(node, ("pushback", move.key), end, end))
+                leg.passages.append(Passage(node, (PUSHBACK_PASSAGE, move.key), end, end))
+                cusp = (node, end)
+            elif cusp is not None:
+                # ... and, driven off from there, keeps through traffic out of it until its
+                # tail has left it (:meth:`_junction_cap`)
+                node, end = cusp
+                leg.passages.insert(0, Passage(node, (TAIL_PASSAGE, move.key), end, end))
+                cusp = None
             if leg.arrival_pos_m is not None:
                 leg.length_m -= self.length(leg.lanes[-1]) - leg.arrival_pos_m
             s += leg.length_m
@@ -1306,6 +1320,11 @@ class _Day:
                 break
             if self.jlocks.holds(veh, p.node):
                 continue
+            if p.lanes[0] == TAIL_PASSAGE:
+                # standing on the node where its push ended: taken once the vehicle is on the
+                # network (SUMO may hold back its insertion), if no one came through meanwhile
+                self.jlocks.take(veh, p.node, p.lanes)
+                continue
             if self._held_back(move, p.s_in_m):
                 break  # it stops before the junction anyway; asks once it may go on
             if s >= start:  # inside already (could not stop): take it even if held
@@ -1480,16 +1499,30 @@ class _Day:
         stop = self._cached_follow_stop(move, index)
         if stop is None:
             return False
+        t_now = self.sumo.time_s
         for other in others:
             om = self._move_of(other)
             j = self.res.use_index(other, segment)
             if om is None or om.start_s is None or j is None:
+                return False
+            if (om.leg.reverse or not om.t or om.t[-1] < t_now) and self._push_end_node(
+                om
+            ) == self.sumo.edge_nodes(move.edges[index])[0]:
+                # it still pushes back (or its taxi leg is not yet on the network) to the node
+                # where this one would wait for it: SUMO could not set it down there
                 return False
             s_now = om.s[-1] if om.s else 0.0
             clear = self.edge_starts(om)[j + 1] + om.vtype.length_m - s_now
             if clear + FOLLOW_MARGIN_M > stop:
                 return False
         return True
+
+    def _push_end_node(self, move: _Move) -> str | None:
+        """The node where the movement's pushback ends (None: no pushback)."""
+        for leg in move.legs:
+            if leg.reverse:
+                return self.sumo.edge_nodes(leg.edges[-1])[1]
+        return None
 
     def may_wait_for_gate(self, holder: str, index: int) -> bool:
         """The part of :meth:`may_follow` that never changes: whether ``holder`` has a place on
