@@ -163,7 +163,8 @@ class SimulationOptions:
         Clear an aircraft out of its stand or runway exit behind aircraft still coming the
         other way on some of its two-way segments when they will have left them before it gets
         there (:data:`FOLLOW_MARGIN_M`); it stops before such a segment if they have not
-        (:meth:`_Day.may_follow`). False: it waits until they have left.
+        (:meth:`_Day.may_follow`), and is never cleared out behind an aircraft still pushing
+        back to the node where it would wait. False: it waits until they have left.
     """
 
     seed: int = 0
@@ -1490,9 +1491,9 @@ class _Day:
 
     def may_follow(self, holder: str, index: int, segment: str, others: frozenset[str]) -> bool:
         """Whether ``holder`` (not started yet) may be cleared out behind ``others`` on the
-        segment at its route ``index``: it can wait for them on its taxi leg, and each of them
-        has :data:`FOLLOW_MARGIN_M` less way to go to clear the segment than it has to
-        reach it."""
+        segment at its route ``index``: it can wait for them on its taxi leg, none of them
+        still pushes back to the node where it would wait, and each of them has
+        :data:`FOLLOW_MARGIN_M` less way to go to clear the segment than it has to reach it."""
         move = self._move_of(holder)
         if move is None or move.start_s is not None:
             return False
@@ -1500,16 +1501,16 @@ class _Day:
         if stop is None:
             return False
         t_now = self.sumo.time_s
+        wait_node = self.sumo.edge_nodes(move.edges[index])[0]
         for other in others:
             om = self._move_of(other)
             j = self.res.use_index(other, segment)
             if om is None or om.start_s is None or j is None:
                 return False
-            if (om.leg.reverse or not om.t or om.t[-1] < t_now) and self._push_end_node(
-                om
-            ) == self.sumo.edge_nodes(move.edges[index])[0]:
-                # it still pushes back (or its taxi leg is not yet on the network) to the node
-                # where this one would wait for it: SUMO could not set it down there
+            pushing = om.leg.reverse or not om.t or om.t[-1] < t_now  # or not yet set down
+            if pushing and self._push_end_node(om) == wait_node:
+                # it still pushes back to the node where this one would wait for it: SUMO
+                # could not set its taxi leg down there
                 return False
             s_now = om.s[-1] if om.s else 0.0
             clear = self.edge_starts(om)[j + 1] + om.vtype.length_m - s_now
