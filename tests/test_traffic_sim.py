@@ -31,9 +31,16 @@ _RUN = textwrap.dedent(
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
     from etaxi_cosim.traffic.trace import read_trace
 
-    icao, schedule, n, t0, t1, out = sys.argv[1:7]
+    icao, schedule, n, t0, t1, out, ets_share, seed = sys.argv[1:9]
     meta = load_metadata(icao)
-    if schedule != "-":
+    if schedule != "-" and float(ets_share) > 0:
+        # half of the day on ETS, drawn as a day run draws it (DayConfig.ets_share)
+        from pathlib import Path
+        from etaxi_cosim.day import DayConfig, assign_ets
+        cfg = DayConfig(airport=icao, schedule=Path(schedule), out_dir=Path(out),
+                        ets_share=float(ets_share), seed=int(seed))
+        mv = assign_ets(read_schedule(schedule).sorted(), cfg)
+    elif schedule != "-":
         mv = list(read_schedule(schedule).movements)
     else:
         rws = [d for r in meta.runways.values() for d in r.designators]
@@ -43,7 +50,7 @@ _RUN = textwrap.dedent(
     def keep(tr):
         if len(saved) < 3:
             tr.to_parquet(f"{out}/{tr.key}.parquet"); saved.append(tr.key)
-    opts = SimulationOptions(seed=1)
+    opts = SimulationOptions(seed=int(seed))
     r = simulate_day(meta, mv, opts, on_trace=keep)
     s = r.summary()
     ok_rel, ok_clear = [], []
@@ -99,8 +106,12 @@ def _run(
     n: int = 0,
     t0: float = 0,
     t1: float = 1e9,
+    ets_share: float = 0.0,
+    seed: int = 1,
 ):
-    return _script_result(_RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path))
+    return _script_result(
+        _RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path), str(ets_share), str(seed)
+    )
 
 
 def _script_result(script: str, *args: str, timeout_s: float = 900) -> dict:
@@ -180,9 +191,20 @@ def test_small_day_is_deterministic(tmp_path):
 
 
 @pytest.mark.slow
-def test_full_synthetic_eddf_day(tmp_path):
-    s = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"))
-    _report("EDDF synthetic day", s)
+def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path):
+    """The full synthetic day as a day run's first round drives it: half of the aircraft on
+    ETS (drawn with seed 0), the other half conventional. Pushbacks that end on junction 326
+    used to leave a tail in it when the next aircraft came through (a collision per round);
+    the tail passage and the clear-out rule keep the day clean. (The same day without ETS is
+    measured by ``benchmarks/bench_traffic.py``.)"""
+    s = _run(
+        tmp_path,
+        "EDDF",
+        str(FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"),
+        ets_share=0.5,
+        seed=0,
+    )
+    _report("EDDF synthetic day, half ETS", s)
     assert s["movements"] >= 1300
     _assert_clean(s)
     # departures were cleared out behind aircraft coming the other way (gated segments), and
