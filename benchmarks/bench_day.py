@@ -15,6 +15,7 @@ single-worker days one after the other, i.e. ``2 * t_one / t_two >= 1.7``).
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import resource
 import tempfile
@@ -52,6 +53,13 @@ def _day(out: Path, args, **kw) -> dict:
     )
     s = run_day(cfg, progress=False)
     own, kids = _cpu_s() - cpu0
+    # each traffic round's own record: its wall time and SUMO's own stepping in it
+    s["traffic_round_timing"] = []
+    for f in sorted((out / "traffic").glob("round_*/summary.json")):
+        t = json.loads(f.read_text()).get("summary", {})
+        s["traffic_round_timing"].append(
+            (f.parent.name, t.get("wall_time_s"), t.get("sumo_step_time_s"), t.get("sumo_steps"))
+        )
     s["cpu_time_s"] = own + kids
     s["cpu_time_own_s"] = own
     s["load_average_after"] = os.getloadavg()[0]
@@ -103,6 +111,13 @@ def _print(label: str, s: dict) -> None:
         f"({s['profile_solves']} solves); onboard simulations' own time "
         f"{s['onboard_sim_wall_time_s']:.1f} s (summed over workers)"
     )
+    for name, wall, step, n in s.get("traffic_round_timing", []):
+        if wall is None or step is None or not n:
+            continue  # a round run before SUMO's stepping was recorded
+        print(
+            f"  traffic {name}: {wall:.1f} s, of which SUMO's own stepping {step:.1f} s "
+            f"({1e3 * step / n:.3f} ms per step; the machine's speed, to compare runs)"
+        )
 
 
 def main() -> None:

@@ -175,6 +175,8 @@ def test_small_eddf_day(tmp_path):
     assert s["holding_point_passes"] > 20 and max(s["holds"]) > 0  # the runways were busy
     # the path geometry built from SUMO's lane shapes agrees with SUMO's own positions
     assert s["path_deviation_max_m"] < 30.0  # front vs. path point at the same s; junction lanes
+    # SUMO's own stepping is recorded beside the wall time (the rest is this layer's work)
+    assert s["sumo_steps"] > 0 and 0.0 < s["sumo_step_time_s"] < s["wall_time_s"]
 
 
 def test_small_day_has_no_close_encounters(tmp_path):

@@ -310,6 +310,9 @@ class DayResult:
     path_deviation_max_m : float
         Largest distance between SUMO's position and the path geometry at the same ``s``.
     sim_end_s, wall_time_s : float
+    sumo_step_time_s, sumo_steps :
+        Wall time of SUMO's own stepping (``simulationStep``) and its number of calls: the rest
+        of ``wall_time_s`` is this layer's own work.
     reservation_wait_s : dict
         Time the movements waited for their segment reservations, by what held them up: a
         two-way segment (``"-S.2|S.2"``: SUMO edges ``-S.2`` and ``S.2``) or a pushback-end
@@ -341,6 +344,8 @@ class DayResult:
     reservation_wait_s: dict[str, float] = field(default_factory=dict)
     followed: int = 0
     gate_overruns: int = 0
+    sumo_step_time_s: float = 0.0
+    sumo_steps: int = 0
 
     @property
     def completed(self) -> int:
@@ -395,6 +400,8 @@ class DayResult:
             ),
             "sim_end_s": self.sim_end_s,
             "wall_time_s": self.wall_time_s,
+            "sumo_step_time_s": self.sumo_step_time_s,
+            "sumo_steps": self.sumo_steps,
         }
 
 
@@ -909,6 +916,8 @@ class _Day:
             reservation_wait_s=dict(self.res.wait_by_cause_s),
             followed=self.res.followed,
             gate_overruns=self.res.gate_overrun,
+            sumo_step_time_s=sumo.step_time_s,
+            sumo_steps=sumo.steps,
         )
 
     def orient(self) -> None:

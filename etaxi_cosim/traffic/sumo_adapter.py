@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -147,6 +148,9 @@ class Sumo:
         self._vars: tuple[int, ...] = ()
         self.teleports = 0
         self.collisions: list[Collision] = []
+        #: SUMO's own stepping: calls of ``simulationStep`` and their wall time [s]
+        self.steps = 0
+        self.step_time_s = 0.0
 
     # -- session -------------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -253,7 +257,10 @@ class Sumo:
         """
         ls = self.ls
         with _sumo_errors("simulation step"):
+            t0 = time.perf_counter()
             ls.simulationStep(0.0 if until_s is None else float(until_s))
+            self.step_time_s += time.perf_counter() - t0
+            self.steps += 1
             ev = StepEvents(
                 departed=list(ls.simulation.getDepartedIDList()),
                 arrived=list(ls.simulation.getArrivedIDList()),
