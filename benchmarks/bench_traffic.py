@@ -1,8 +1,9 @@
 """Wall time of the full synthetic EDDF day in SUMO (libsumo), and simulated s per wall s.
 
 Goal (issue 4): the whole day under 60 s on a 2-core machine. The figure includes network
-set-up, route planning and trace building; SUMO's own stepping is timed separately by
-profiling ``simulationStep``. The machine may be shared: the load average is printed beside.
+set-up, route planning and trace building; SUMO's own stepping is timed separately (the
+adapter times every ``simulationStep``: ``DayResult.sumo_step_time_s``). The machine may be
+shared: the load average is printed beside.
 
     python benchmarks/bench_traffic.py [SCHEDULE] [--airport ICAO]
 """
@@ -24,26 +25,12 @@ def main() -> None:
     ap.add_argument("--airport", default="EDDF")
     args = ap.parse_args()
 
-    import libsumo
-
     from etaxi_cosim.traffic.metadata import load_metadata
     from etaxi_cosim.traffic.schedule import read_schedule
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
 
     meta = load_metadata(args.airport)
     schedule = read_schedule(args.schedule)
-    step_time = [0.0, 0]
-    orig = libsumo.simulationStep
-
-    def timed(*a):
-        t = time.perf_counter()
-        try:
-            return orig(*a)
-        finally:
-            step_time[0] += time.perf_counter() - t
-            step_time[1] += 1
-
-    libsumo.simulationStep = timed
     load0 = os.getloadavg()[0]
     t0 = time.perf_counter()
     r = simulate_day(meta, schedule.movements, SimulationOptions(seed=1))
@@ -58,8 +45,8 @@ def main() -> None:
     )
     print(f"wall time of the day: {wall:.1f} s (goal < 60 s)")
     print(
-        f"  of which SUMO simulationStep: {step_time[0]:.1f} s in {step_time[1]} calls "
-        f"({1e3 * step_time[0] / max(step_time[1], 1):.3f} ms per call)"
+        f"  of which SUMO simulationStep: {r.sumo_step_time_s:.1f} s in {r.sumo_steps} calls "
+        f"({1e3 * r.sumo_step_time_s / max(r.sumo_steps, 1):.3f} ms per call)"
     )
     print(f"simulated {simulated:.0f} s -> {simulated / wall:.0f} simulated s per wall s")
     print(

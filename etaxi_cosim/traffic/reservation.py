@@ -451,14 +451,15 @@ class DirectionalReservation:
             # the use that held it up (r.hint) decides most cases: look at it first
             if by_holder and r.follows and self._followable(r, r.hint, may_follow, may_wait):
                 # every other use held up must be followable too: stop at the first that is not
-                others = (
-                    k
-                    for k, u in enumerate(r.uses)
-                    if k != r.hint and self._use_held_up(u, r.holder)
-                )
-                if all(self._followable(r, k, may_follow, may_wait) for k in others):
-                    follow = [k for k, u in enumerate(r.uses) if self._use_held_up(u, r.holder)]
-                    by_holder = False
+                follow = [r.hint]
+                for k, u in enumerate(r.uses):
+                    if k == r.hint or not self._use_held_up(u, r.holder):
+                        continue
+                    if not self._followable(r, k, may_follow, may_wait):
+                        follow = []
+                        break
+                    follow.append(k)
+                by_holder = not follow
             # not held up by a holder (or only where it follows): only claims may stop it
             ok = not by_holder and (not r.yields or claimed.isdisjoint(r.conflict_keys))
             if time_s is not None:

@@ -559,20 +559,24 @@ class _Day:
             self.lane_shape[lane] = self.sumo.lane_shape(lane)
         return self.lane_shape[lane]
 
+    def lane_arc(self, lane: str) -> np.ndarray:
+        """:func:`_arc_length` of the lane's shape (computed once per lane)."""
+        if lane not in self.lane_geo:
+            self.lane_geo[lane] = _arc_length(self.shape(lane))
+        return self.lane_geo[lane]
+
     def lane_s(self, lane: str) -> np.ndarray:
-        """Position [m] of each point of the lane's shape from its start, its arc lengths
+        """Position [m] of each point of the lane's shape from its start: its arc lengths
         scaled to SUMO's lane length (computed once per lane)."""
         if lane not in self.lane_scaled:
-            geo = _arc_length(self.shape(lane))
+            geo = self.lane_arc(lane)
             scale = self.length(lane) / geo[-1] if geo[-1] > 0 else 0.0
             self.lane_scaled[lane] = geo * scale
         return self.lane_scaled[lane]
 
     def lane_point(self, lane: str, frac: float) -> tuple[float, float]:
         """:func:`_point_along` the lane's shape, its arc lengths computed once."""
-        if lane not in self.lane_geo:
-            self.lane_geo[lane] = _arc_length(self.shape(lane))
-        return _point_along(self.lane_shape[lane], frac, self.lane_geo[lane])
+        return _point_along(self.shape(lane), frac, self.lane_arc(lane))
 
     def route(self, a: str, b: str, vtype: str) -> tuple[str, ...]:
         k = (a, b)
