@@ -31,7 +31,7 @@ _RUN = textwrap.dedent(
     from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
     from etaxi_cosim.traffic.trace import read_trace
 
-    icao, schedule, n, t0, t1, out, ets_share, seed = sys.argv[1:9]
+    icao, schedule, n, t0, t1, out, ets_share, seed, rules = sys.argv[1:10]
     meta = load_metadata(icao)
     if schedule != "-" and float(ets_share) > 0:
         # half of the day on ETS, drawn as a day run draws it (DayConfig.ets_share)
@@ -50,7 +50,7 @@ _RUN = textwrap.dedent(
     def keep(tr):
         if len(saved) < 3:
             tr.to_parquet(f"{out}/{tr.key}.parquet"); saved.append(tr.key)
-    opts = SimulationOptions(seed=int(seed))
+    opts = SimulationOptions(seed=int(seed), **json.loads(rules))
     r = simulate_day(meta, mv, opts, on_trace=keep)
     s = r.summary()
     ok_rel, ok_clear = [], []
@@ -108,10 +108,10 @@ def _run(
     t1: float = 1e9,
     ets_share: float = 0.0,
     seed: int = 1,
+    rules: dict | None = None,
 ):
-    return _script_result(
-        _RUN, icao, schedule, str(n), str(t0), str(t1), str(tmp_path), str(ets_share), str(seed)
-    )
+    args = (str(n), str(t0), str(t1), str(tmp_path), str(ets_share), str(seed))
+    return _script_result(_RUN, icao, schedule, *args, json.dumps(rules or {}))
 
 
 def _script_result(script: str, *args: str, timeout_s: float = 900) -> dict:
@@ -193,11 +193,16 @@ def test_small_day_is_deterministic(tmp_path):
 
 
 @pytest.mark.slow
-def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path):
+@pytest.mark.parametrize("reservation", ["progressive", "deferred"])
+def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation):
     """The full synthetic day as a day run's first round drives it: half of the aircraft on
-    ETS (drawn with seed 0), the other half conventional. Pushbacks that end on junction 326
-    used to leave a tail in it when the next aircraft came through (a collision per round);
-    the tail passage and the clear-out rule keep the day clean. (The same day without ETS is
+    ETS (drawn with seed 0), the other half conventional, with either reservation rule.
+
+    Pushbacks that end on junction 326 used to leave a tail in it when the next aircraft came
+    through (a collision per round); the tail passage and the clear-out rule keep the day
+    clean. Reserving stretch by stretch (the default), arrivals that waited for their next
+    stretch right at a node where pushbacks end kept the pushed aircraft's taxi leg from being
+    set down (17 standstills); they now wait a length back. (The same day without ETS is
     measured by ``benchmarks/bench_traffic.py``.)"""
     s = _run(
         tmp_path,
@@ -205,13 +210,21 @@ def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path):
         str(FLEETS_DIR / "schedules" / "EDDF-synthetic-day.csv"),
         ets_share=0.5,
         seed=0,
+        rules={"reservation": reservation},
     )
-    _report("EDDF synthetic day, half ETS", s)
+    _report(f"EDDF synthetic day, half ETS, {reservation} reservation", s)
     assert s["movements"] >= 1300
     _assert_clean(s)
-    # departures were cleared out behind aircraft coming the other way (gated segments), and
-    # none of them entered such a segment early (in _assert_clean)
-    assert s["followed"] > 50
+    if reservation == "deferred":
+        # departures were cleared out behind aircraft coming the other way (gated segments),
+        # and none of them entered such a segment early (in _assert_clean)
+        assert s["followed"] > 50
+    else:
+        # stretch by stretch, departures leave their stands within the hour on average (the
+        # whole-route rule held them 2.1 h); fewer need to be cleared out behind opposite
+        # traffic, but some are, none early
+        assert s["gate_hold_mean_s"] < 3600.0
+        assert s["followed"] > 20
 
 
 @pytest.mark.slow
@@ -269,7 +282,8 @@ def test_traffic_cli_writes_outputs(tmp_path):
     sched.write_text("\n".join([*rows[:16], "BAD1,A320,,departure,07:40,NOPE,18,500,1000"]) + "\n")
     proc = subprocess.run(
         [sys.executable, "-m", "etaxi_cosim.cli", "traffic", "--schedule", str(sched)]
-        + ["--out", str(out), "--quiet", "--no-follow", "--claim-after", "60"],
+        + ["--out", str(out), "--quiet", "--no-follow", "--claim-after", "60"]
+        + ["--reservation", "deferred"],
         capture_output=True,
         text=True,
         timeout=600,

@@ -13,9 +13,10 @@ keeps it until its tail has left it. Several aircraft may hold a node at once on
 take the same passage (one file, one after the other: SUMO keeps their gaps).
 
 Pushbacks have passages of their own (``("pushback", key)``, ``(TAIL_PASSAGE, key)``): an
-aircraft pushed back onto a node holds it from the last metres of the push, and driven off
-from there keeps through traffic out until its tail has left it; a tail and another pushback
-ending on the node may hold it together (neither crosses it).
+aircraft pushed back onto a node holds it from its own length before the end of the push
+(held up, it must not stand beside passing traffic: stand links may run alongside the
+taxiway), and driven off from there keeps through traffic out until its tail has left it; a
+tail and another pushback ending on the node may hold it together (neither crosses it).
 """
 
 from __future__ import annotations

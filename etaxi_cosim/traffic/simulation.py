@@ -85,6 +85,10 @@ JUNCTION_PAD_M = 12.0
 JUNCTION_LOOKAHEAD_M = 10.0
 #: An aircraft waiting for a reserved stretch stops this far before its junction [m].
 _CHUNK_STOP_M = JUNCTION_PAD_M + 3.0
+#: The keep-clear check before a junction follows the queue ahead this many aircraft and
+#: this far beyond what it needs [m] (:meth:`_Day._room_after`).
+_QUEUE_LOOKAHEAD = 6
+_QUEUE_LOOKAHEAD_M = 50.0
 #: An aircraft is cleared out behind one coming the other way (a *gated* segment,
 #: :mod:`.reservation`) only if that one has this much less way to go to clear the segment
 #: than it has to reach it [m] (assumed: a minute of taxi at walking pace to spare, so that
@@ -144,12 +148,14 @@ class SimulationOptions:
         (before, they may overtake it): throughput first, no starvation.
     reservation : str
         When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
-        ``"deferred"`` (default) all of them in one request, made when the aircraft enters
-        the last one-way stretch before the first of them (at the stand or runway exit if
-        there is none long enough to wait in); ``"route"`` all of them before it starts;
-        ``"progressive"`` stretch by stretch on the way (frees taxiways soonest but lets an
-        aircraft wait while it holds a stretch: on schematic networks this can gridlock;
-        experimental).
+        ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
+        segments is requested when the aircraft enters the one-way stretch before it, where
+        it waits for it holding nothing the other way needs (clear of a node where pushbacks
+        end, :meth:`_Day._chunk_wait_s`); ``"deferred"`` all of them in one request, made
+        when the aircraft enters the last one-way stretch before the first of them (at the
+        stand or runway exit if there is none long enough to wait in): a departure then
+        holds its whole route from its pushback, which on the full EDDF day keeps
+        departures at their stands for hours; ``"route"`` all of them before it starts.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     orient_rounds : int
@@ -177,7 +183,7 @@ class SimulationOptions:
     max_day_s: float = 2 * 86400.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
-    reservation: str = "deferred"
+    reservation: str = "progressive"
     orient_rounds: int = 4
     orient_detour: float = 4.0
     follow: bool = True
@@ -543,6 +549,10 @@ class _Day:
         self.jlocks = JunctionLocks()
         self._triu: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.junction_forced = 0  # entries into a junction another passage held
+        #: node -> room a taxi leg starting there after a pushback needs behind it [m]
+        self._push_room: dict[str, float] = {}
+        #: node -> the edges (internal ones too) that lead into it (:meth:`_insertion_blockers`)
+        self._into_node: dict[str, list[str]] = {}
 
     # -- helpers -------------------------------------------------------------------------
     def push(self, t: float, key: str, action: str) -> None:
@@ -805,10 +815,14 @@ class _Day:
             )
             if leg.reverse:
                 # the pushback ends at a node through traffic passes: the aircraft holds it
-                # from the last metres of the push to the end of its disconnect stop ...
+                # from its own length before the end of the push to the end of its
+                # disconnect stop (stand links may run alongside the taxiway: one halted
+                # for the node must stand a length back from passing traffic) ...
                 node = self.sumo.edge_nodes(leg.edges[-1])[1]
                 end = s + acc - leg.depart_pos_m
-                leg.passages.append(Passage(node, (PUSHBACK_PASSAGE, move.key), end, end))
+                ask = max(end - move.vtype.length_m, s + JUNCTION_PAD_M + 1.0)
+                ask = min(ask, end)
+                leg.passages.append(Passage(node, (PUSHBACK_PASSAGE, move.key), ask, end))
                 cusp = (node, end)
             elif cusp is not None:
                 # ... and, driven off from there, keeps through traffic out of it until its
@@ -987,6 +1001,11 @@ class _Day:
                     dirs.setdefault(u.segment, set()).add(u.direction)
         segs = {e: u for e, u in segs_all.items() if len(dirs.get(u.segment, ())) > 1}
         self.res = DirectionalReservation(segs, claim_after_s=self.opt.claim_after_s)
+        for move in self.moves.values():
+            node = self._push_end_node(move)
+            if node is not None:
+                room = move.vtype.length_m + move.vtype.min_gap_m
+                self._push_room[node] = max(self._push_room.get(node, 0.0), room)
         mode = self.opt.reservation
         if mode not in ("deferred", "route", "progressive"):
             raise ValueError(f"unknown reservation mode {mode!r}")
@@ -1024,10 +1043,58 @@ class _Day:
         if s_first - self._edge_start_s(move, j) < MIN_WAIT_STRETCH_M:
             move.chunks = whole
             return
-        s_wait = self._edge_start_s(move, first - 1) + self.length(f"{edges[first - 1]}_0")
+        s_wait = self._chunk_wait_s(move, first - 1, self._edge_start_s(move, j))
         move.chunks = [(first, len(edges) - 1, j, s_wait)]
 
+    def _chunk_wait_s(self, move: _Move, index: int, s_floor_m: float) -> float:
+        """Where ``move`` waits for the chunk after route edge ``index`` (path position of
+        its stop line plus :data:`_CHUNK_STOP_M`).
+
+        At the end of the edge, but
+
+        - where pushbacks end at the node there, the length and gap of the longest aircraft
+          pushed there before it: the taxi leg of a pushed aircraft starts at that node, and
+          SUMO sets it down only with that room free behind it on the lanes leading there
+          (an aircraft waiting at the node would keep it off the network for good while it
+          holds what the waiting one needs);
+        - not with its tail in a junction it has just passed (within :data:`JUNCTION_PAD_M`
+          of its lanes): it waits before that junction instead, so that the aircraft
+          crossing there, which may be what it waits for, can pass.
+
+        Never so far back that the aircraft would not stand wholly in its stretch, which
+        starts at ``s_floor_m``.
+        """
+        edge = move.edges[index]
+        length = move.vtype.length_m
+        s_end = self._edge_start_s(move, index) + self.length(f"{edge}_0")
+        lowest = min(s_floor_m + length, s_end) - _CHUNK_STOP_M  # stop line, furthest back
+        room = self._push_room.get(self.sumo.edge_nodes(edge)[1], 0.0)
+        stop = max(s_end - room - _CHUNK_STOP_M, lowest)
+        zones = sorted(
+            (p.s_in_m - JUNCTION_PAD_M, p.s_out_m + JUNCTION_PAD_M)
+            for leg in move.legs
+            for p in leg.passages
+            if p.lanes[0] not in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+        )
+        for z_in, z_out in reversed(zones):
+            if z_in >= stop:
+                continue  # the junction into the chunk, or one beyond it
+            if stop - length >= z_out:
+                break  # wholly past the last junction behind it
+            if z_in - 1.0 < lowest:
+                break  # no room before it within the stretch: it waits where it is
+            stop = z_in - 1.0
+        return stop + _CHUNK_STOP_M
+
     def _chunks(self, move: _Move, segs) -> None:
+        """The route's runs of two-way segments, each requested on its own ("progressive").
+
+        Runs whose one-way gap is too short to wait in (:data:`MIN_WAIT_STRETCH_M`) are
+        merged; a departure's first chunk takes everything up to the first such gap after
+        its pushback and is requested at off-block. Every later chunk is requested when the
+        aircraft enters the one-way stretch before it, and it brakes to stop at the end of
+        that stretch (:meth:`_chunk_wait_s`) until the chunk is granted.
+        """
         edges = move.edges
         two = [e in segs for e in edges]
         runs = []
@@ -1072,8 +1139,7 @@ class _Day:
         for a, b in chunks:
             req = prev_end + 1  # entering the one-way stretch before the chunk
             # wait before the junction that leads into the chunk, not inside it
-            e_prev = a - 1
-            s_wait = s_start(e_prev) + self.length(f"{edges[e_prev]}_0")
+            s_wait = self._chunk_wait_s(move, a - 1, s_start(req))
             out.append((a, b, req, s_wait))
             prev_end = b
         move.chunks = out
@@ -1328,11 +1394,24 @@ class _Day:
             self.jlocks.release(veh, p.node)
             leg.passed_j += 1
         reach = self._reach_m(move, st.speed_mps, JUNCTION_LOOKAHEAD_M)
+        brake = self._reach_m(move, st.speed_mps, 0.0)
         for p in leg.passages[leg.passed_j :]:
             start = p.s_in_m - pad
             if s < start - reach:
                 break
             if self.jlocks.holds(veh, p.node):
+                if (
+                    s < start - brake
+                    and p.lanes[0] not in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+                    and not self._room_after(veh, p, s, length)
+                ):
+                    # the queue ahead closed up: it could not clear the junction now, and
+                    # can still stop before it: it gives the junction back until it can (a
+                    # junction held by an aircraft standing short of it stops all crossing
+                    # traffic, which may be what the queue ahead waits for)
+                    self.jlocks.release(veh, p.node)
+                    move.junction_wait = p.node
+                    return self._stop_speed(move, start - 1.0 - s)
                 continue
             if p.lanes[0] == TAIL_PASSAGE:
                 # standing on the node where its push ended: taken once the vehicle is on the
@@ -1353,12 +1432,33 @@ class _Day:
         return math.inf
 
     def _room_after(self, veh: str, p: Passage, s: float, length_m: float) -> bool:
-        """Whether a standing aircraft ahead leaves room to clear the junction."""
-        ahead = p.s_out_m + JUNCTION_PAD_M + length_m - s
-        lead = self.sumo.leader(veh, ahead)
-        if lead is None or self.sumo.speed_mps(lead[0]) > 0.5:
-            return True
-        return s + lead[1] - length_m >= p.s_out_m + JUNCTION_PAD_M
+        """Whether the queue ahead leaves room to clear the junction ("keep the junction
+        clear"). Following the aircraft ahead to the first that stands, or that brakes for a
+        stretch not yet granted, a junction or a gate: once they have all closed up behind
+        it, this one must still get clear of the junction. (An aircraft ahead that moves with
+        nothing to stop for within reach counts as leaving room.)"""
+        need = p.s_out_m + JUNCTION_PAD_M + length_m - s  # advance that clears the junction
+        free = 0.0  # advance left to it once the queue ahead has closed up (the gaps between)
+        v = veh
+        for _ in range(_QUEUE_LOOKAHEAD):
+            lead = self.sumo.leader(v, max(need - free, 0.0) + _QUEUE_LOOKAHEAD_M)
+            if lead is None:
+                return True
+            other, gap = lead
+            free += gap
+            if free >= need:
+                return True
+            move = self.by_veh.get(other)
+            speed = self.sumo.speed_mps(other)
+            if speed <= 0.5 or move is None:
+                return False
+            if move.waiting_chunk is not None:
+                stop = move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - move.s[-1]
+                return free + max(stop, 0.0) >= need
+            if move.junction_wait is not None or move.gate_wait:
+                return free + speed * speed / (2.0 * move.vtype.decel_mps2) >= need
+            v = other
+        return True
 
     def leg_arrived(self, move: _Move, t: float) -> None:
         """SUMO says the vehicle of the current leg reached its route end."""
@@ -1645,6 +1745,9 @@ class _Day:
                 arrival_pos_m=leg.arrival_pos_m
                 if leg.arrival_pos_m is not None
                 else (self.length(leg.lanes[-1]) if leg.reverse else None),
+                # the junction locks clear it through junctions: SUMO's priorities would
+                # have it yield to an aircraft that waits for the junction it holds
+                right_of_way=False,
             )
             if leg.reverse:
                 end_lane = leg.lanes[-1]
@@ -1685,7 +1788,12 @@ class _Day:
         or junction it waits for, or the vehicle ahead in its queue; ``False``: nothing.
         Vehicles on the move, or not on the network, count as going (``True``)."""
         move = self.by_veh.get(veh)
-        if move is None or self.sumo.speed_mps(veh) > 0.05:
+        if move is None:
+            return True
+        if veh in self.sumo.pending_ids():
+            # a leg not set down yet (SUMO waits for room): waits for those in its place
+            return self._insertion_blockers(move) or True
+        if self.sumo.speed_mps(veh) > 0.05:
             return True
         if move.leg.reverse and move.stopped_since is not None:
             return True  # tug disconnect stop
@@ -1710,6 +1818,27 @@ class _Day:
         if lead is not None:
             out.append(lead[0])
         return out or False
+
+    def _insertion_blockers(self, move: _Move) -> list[str]:
+        """The vehicles in the place of ``move``'s leg that SUMO has not set down yet: it
+        inserts a vehicle only with the vehicle's length and gap free behind its front (on
+        the lanes into the node the leg starts from) and its gap free ahead."""
+        leg = move.leg
+        first = leg.edges[0]
+        node = self.sumo.edge_nodes(first)[0]
+        room = move.vtype.length_m + move.vtype.min_gap_m + JUNCTION_PAD_M
+        out = [v for v, pos in self.sumo.vehicles_on(first) if pos - leg.depart_pos_m < 2 * room]
+        into = self._into_node.get(node)
+        if into is None:
+            into = self._into_node[node] = [
+                e
+                for e in self.sumo.edge_ids(internal=True)
+                if e.startswith(f":{node}_") or (e[0] != ":" and self.sumo.edge_nodes(e)[1] == node)
+            ]
+        for e in into:
+            end = self.length(f"{e}_0")
+            out += [v for v, pos in self.sumo.vehicles_on(e) if e[0] == ":" or pos > end - room]
+        return [v for v in out if v != leg.veh and v in self.by_veh]
 
     def _vehicles_of(self, holders: set[str]) -> bool | list[str]:
         """The vehicles of reservation ``holders`` (``True``: one of them is not on the

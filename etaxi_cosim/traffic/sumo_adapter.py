@@ -47,6 +47,11 @@ def _sumo_errors(what: str) -> Iterator[None]:
         raise SimulationError(f"SUMO fatal error: {what}: {exc}") from None
 
 
+#: SUMO speed mode with every check on (31) except yielding to foes approaching a junction
+#: on a link of higher priority (bit 3)
+_SPEED_MODE_NO_YIELD = 31 & ~8
+
+
 @dataclass(frozen=True)
 class SumoOptions:
     """Options of a SUMO session.
@@ -275,10 +280,10 @@ class Sumo:
         return ev
 
     # -- network -------------------------------------------------------------------------
-    def edge_ids(self) -> list[str]:
-        """Normal (non-internal) edges."""
+    def edge_ids(self, internal: bool = False) -> list[str]:
+        """Normal edges (with ``internal``: the junctions' internal edges, ``:node_i``, too)."""
         with _sumo_errors("edge list"):
-            return [e for e in self.ls.edge.getIDList() if not e.startswith(":")]
+            return [e for e in self.ls.edge.getIDList() if internal or not e.startswith(":")]
 
     def lane_ids(self) -> list[str]:
         with _sumo_errors("lane list"):
@@ -342,8 +347,14 @@ class Sumo:
         depart_pos_m: float = 0.0,
         depart_speed_mps: float | str = 0.0,
         arrival_pos_m: float | None = None,
+        right_of_way: bool = True,
     ) -> None:
-        """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position)."""
+        """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position).
+
+        ``right_of_way=False``: it does not yield to vehicles approaching a junction on a
+        link of higher priority (speed mode 23, bit 3 cleared): for traffic whose junctions
+        are cleared by other means (:mod:`.junction_locks`).
+        """
         kw = {}
         if arrival_pos_m is not None:
             kw["arrivalPos"] = f"{arrival_pos_m:.2f}"
@@ -360,6 +371,8 @@ class Sumo:
                 else f"{depart_speed_mps:.2f}",
                 **kw,
             )
+            if not right_of_way:
+                self.ls.vehicle.setSpeedMode(veh_id, _SPEED_MODE_NO_YIELD)
             self.ls.vehicle.subscribe(veh_id, self._vars)
 
     def set_hold(
@@ -450,6 +463,12 @@ class Sumo:
     def vehicle_ids(self) -> list[str]:
         with _sumo_errors("vehicle list"):
             return list(self.ls.vehicle.getIDList())
+
+    def vehicles_on(self, edge: str) -> list[tuple[str, float]]:
+        """(vehicle, front position on its lane [m]) of the vehicles on ``edge`` now."""
+        with _sumo_errors(f"vehicles on {edge}"):
+            ids = self.ls.edge.getLastStepVehicleIDs(edge)
+            return [(v, float(self.ls.vehicle.getLanePosition(v))) for v in ids]
 
     def pending_ids(self) -> list[str]:
         """Vehicles added but not yet inserted (their place was not free)."""
