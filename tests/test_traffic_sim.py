@@ -200,7 +200,7 @@ def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation):
 
     Pushbacks that end on junction 326 used to leave a tail in it when the next aircraft came
     through (a collision per round); the tail passage and the clear-out rule keep the day
-    clean. Reserving stretch by stretch (the default), arrivals that waited for their next
+    clean. Reserving stretch by stretch ("progressive"), arrivals that waited for their next
     stretch right at a node where pushbacks end kept the pushed aircraft's taxi leg from being
     set down (17 standstills); they now wait a length back. (The same day without ETS is
     measured by ``benchmarks/bench_traffic.py``.)"""
@@ -221,19 +221,23 @@ def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation):
         assert s["followed"] > 50
     else:
         # stretch by stretch, departures leave their stands within the hour on average (the
-        # whole-route rule held them 2.1 h); fewer need to be cleared out behind opposite
+        # whole-route rule holds them 1.8 h); fewer need to be cleared out behind opposite
         # traffic, but some are, none early
         assert s["gate_hold_mean_s"] < 3600.0
         assert s["followed"] > 20
 
 
 @pytest.mark.slow
-def test_busy_eham_period_crosses_runways(tmp_path):
+@pytest.mark.parametrize("reservation", ["deferred", "progressive"])
+def test_busy_eham_period_crosses_runways(tmp_path, reservation):
+    """The first morning bank of a generated EHAM day (06:00-08:00). Reserved stretch by
+    stretch, it had 8 standstills: aircraft waiting for their next stretch with their tails
+    in a junction crossing traffic needed, or holding a junction they stood short of."""
     if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
         pytest.skip("EHAM network not built")
-    # the first morning bank of a generated EHAM day (06:00-08:00)
-    s = _run(tmp_path, "EHAM", "-", n=1300, t0=6 * 3600, t1=8 * 3600)
-    _report("EHAM 06-08", s)
+    rules = {"reservation": reservation}
+    s = _run(tmp_path, "EHAM", "-", n=1300, t0=6 * 3600, t1=8 * 3600, rules=rules)
+    _report(f"EHAM 06-08, {reservation} reservation", s)
     assert s["movements"] > 100
     assert s["crossings"] > 0  # EHAM's routes cross active runways
     assert s["overlaps"] == 0 and s["release_ok"]  # crossings only on a free runway

@@ -43,10 +43,11 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         "--reservation",
         choices=("deferred", "route", "progressive"),
         default=None,
-        help="when an aircraft reserves its route's two-way segments: 'progressive' stretch "
-        "by stretch on the way, each on the one-way stretch before it; 'deferred' all at once, "
+        help="when an aircraft reserves its route's two-way segments: 'deferred' all at once, "
         "on the last one-way stretch before the first of them (a departure: before its "
-        "pushback); 'route' all before it starts; "
+        "pushback); 'progressive' stretch by stretch on the way, each on the one-way stretch "
+        "before it (far shorter gate holds on busy days, but its taxiway queues can still "
+        "gridlock in feedback rounds); 'route' all before it starts; "
         f"default '{default.reservation}'",
     )
 

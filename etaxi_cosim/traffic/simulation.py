@@ -148,14 +148,16 @@ class SimulationOptions:
         (before, they may overtake it): throughput first, no starvation.
     reservation : str
         When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
-        ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
-        segments is requested when the aircraft enters the one-way stretch before it, where
-        it waits for it holding nothing the other way needs (clear of a node where pushbacks
-        end, :meth:`_Day._chunk_wait_s`); ``"deferred"`` all of them in one request, made
-        when the aircraft enters the last one-way stretch before the first of them (at the
-        stand or runway exit if there is none long enough to wait in): a departure then
-        holds its whole route from its pushback, which on the full EDDF day keeps
-        departures at their stands for hours; ``"route"`` all of them before it starts.
+        ``"deferred"`` (default) all of them in one request, made when the aircraft enters
+        the last one-way stretch before the first of them (at the stand or runway exit if
+        there is none long enough to wait in): a departure holds its whole route from its
+        pushback, which on the full EDDF day keeps departures at their stands for hours;
+        ``"progressive"`` stretch by stretch on the way: each run of two-way segments is
+        requested when the aircraft enters the one-way stretch before it, where it waits
+        for it clear of junctions and of nodes where pushbacks end
+        (:meth:`_Day._chunk_wait_s`); it quarters the gate holds of the full EDDF day and
+        keeps its first round clean, but its queues on the taxiways can still gridlock in a
+        feedback round (not yet the default); ``"route"`` all of them before it starts.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     orient_rounds : int
@@ -183,7 +185,7 @@ class SimulationOptions:
     max_day_s: float = 2 * 86400.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
-    reservation: str = "progressive"
+    reservation: str = "deferred"
     orient_rounds: int = 4
     orient_detour: float = 4.0
     follow: bool = True
