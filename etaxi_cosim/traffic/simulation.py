@@ -1747,9 +1747,6 @@ class _Day:
                 arrival_pos_m=leg.arrival_pos_m
                 if leg.arrival_pos_m is not None
                 else (self.length(leg.lanes[-1]) if leg.reverse else None),
-                # the junction locks clear it through junctions: SUMO's priorities would
-                # have it yield to an aircraft that waits for the junction it holds
-                right_of_way=False,
             )
             if leg.reverse:
                 end_lane = leg.lanes[-1]

@@ -47,11 +47,6 @@ def _sumo_errors(what: str) -> Iterator[None]:
         raise SimulationError(f"SUMO fatal error: {what}: {exc}") from None
 
 
-#: SUMO speed mode with every check on (31) except yielding to foes approaching a junction
-#: on a link of higher priority (bit 3)
-_SPEED_MODE_NO_YIELD = 31 & ~8
-
-
 @dataclass(frozen=True)
 class SumoOptions:
     """Options of a SUMO session.
@@ -347,14 +342,8 @@ class Sumo:
         depart_pos_m: float = 0.0,
         depart_speed_mps: float | str = 0.0,
         arrival_pos_m: float | None = None,
-        right_of_way: bool = True,
     ) -> None:
-        """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position).
-
-        ``right_of_way=False``: it does not yield to vehicles approaching a junction on a
-        link of higher priority (speed mode 23, bit 3 cleared): for traffic whose junctions
-        are cleared by other means (:mod:`.junction_locks`).
-        """
+        """Insert a vehicle now at ``depart_pos_m`` of its route's first edge (front position)."""
         kw = {}
         if arrival_pos_m is not None:
             kw["arrivalPos"] = f"{arrival_pos_m:.2f}"
@@ -371,8 +360,6 @@ class Sumo:
                 else f"{depart_speed_mps:.2f}",
                 **kw,
             )
-            if not right_of_way:
-                self.ls.vehicle.setSpeedMode(veh_id, _SPEED_MODE_NO_YIELD)
             self.ls.vehicle.subscribe(veh_id, self._vars)
 
     def set_hold(
