@@ -78,6 +78,11 @@ TAIL_PASSAGE = "tail"
 PUSHBACK_PASSAGE = "pushback"
 
 
+def is_pushback_passage(p: Passage) -> bool:
+    """Whether ``p`` is a pushback's own passage (its push end, or its tail leaving it)."""
+    return bool(p.lanes) and p.lanes[0] in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+
+
 def _compatible(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
     """Whether two passages may hold a node at once: the same way through (one file), or a
     tail leaving the node and a pushback ending there (neither crosses the node)."""

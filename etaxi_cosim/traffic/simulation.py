@@ -45,6 +45,7 @@ from .junction_locks import (
     TAIL_PASSAGE,
     JunctionLocks,
     Passage,
+    is_pushback_passage,
     passages,
 )
 from .metadata import AirportMeta, HoldMeta
@@ -553,8 +554,6 @@ class _Day:
         self.junction_forced = 0  # entries into a junction another passage held
         #: node -> room a taxi leg starting there after a pushback needs behind it [m]
         self._push_room: dict[str, float] = {}
-        #: node -> the edges (internal ones too) that lead into it (:meth:`_insertion_blockers`)
-        self._into_node: dict[str, list[str]] = {}
 
     # -- helpers -------------------------------------------------------------------------
     def push(self, t: float, key: str, action: str) -> None:
@@ -734,12 +733,23 @@ class _Day:
         move.imposed = self.imposed.get(m.key)
         return move
 
+    @functools.cached_property
+    def _node_edges(self) -> tuple[dict[str, list[str]], dict[str, list[str]]]:
+        """(node -> the edges leaving it, node -> the edges leading into it, its own junction
+        lanes' internal edges ``:node_i`` among them), looked at once per day."""
+        out: dict[str, list[str]] = {}
+        into: dict[str, list[str]] = {}
+        for e in self.meta.edges:
+            a, b = self.sumo.edge_nodes(e)
+            out.setdefault(a, []).append(e)
+            into.setdefault(b, []).append(e)
+        for e in self.sumo.edge_ids(internal=True):
+            if e.startswith(":"):
+                into.setdefault(e[1:].rsplit("_", 1)[0], []).append(e)
+        return out, into
+
     def _edges_from(self, node: str) -> list[str]:
-        if not hasattr(self, "_from_node"):
-            self._from_node: dict[str, list[str]] = {}
-            for e in self.meta.edges:
-                self._from_node.setdefault(self.sumo.edge_nodes(e)[0], []).append(e)
-        return self._from_node.get(node, [])
+        return self._node_edges[0].get(node, [])
 
     def _forward_starts(self, push_edges: Sequence[str]) -> list[str]:
         """Edges leaving the end of ``push_edges`` against the push's travel direction."""
@@ -1076,7 +1086,7 @@ class _Day:
             (p.s_in_m - JUNCTION_PAD_M, p.s_out_m + JUNCTION_PAD_M)
             for leg in move.legs
             for p in leg.passages
-            if p.lanes[0] not in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+            if not is_pushback_passage(p)
         )
         for z_in, z_out in reversed(zones):
             if z_in >= stop:
@@ -1404,7 +1414,7 @@ class _Day:
             if self.jlocks.holds(veh, p.node):
                 if (
                     s < start - brake
-                    and p.lanes[0] not in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+                    and not is_pushback_passage(p)
                     and not self._room_after(veh, p, s, length)
                 ):
                     # the queue ahead closed up: it could not clear the junction now, and
@@ -1827,14 +1837,7 @@ class _Day:
         node = self.sumo.edge_nodes(first)[0]
         room = move.vtype.length_m + move.vtype.min_gap_m + JUNCTION_PAD_M
         out = [v for v, pos in self.sumo.vehicles_on(first) if pos - leg.depart_pos_m < 2 * room]
-        into = self._into_node.get(node)
-        if into is None:
-            into = self._into_node[node] = [
-                e
-                for e in self.sumo.edge_ids(internal=True)
-                if e.startswith(f":{node}_") or (e[0] != ":" and self.sumo.edge_nodes(e)[1] == node)
-            ]
-        for e in into:
+        for e in self._node_edges[1].get(node, []):
             end = self.length(f"{e}_0")
             out += [v for v, pos in self.sumo.vehicles_on(e) if e[0] == ":" or pos > end - room]
         return [v for v in out if v != leg.veh and v in self.by_veh]
