@@ -370,35 +370,6 @@ def run_traffic_round(
 # ---------------------------------------------------------------------------------------
 # per-movement tasks (top-level functions: they run in worker processes or on Dask)
 # ---------------------------------------------------------------------------------------
-def _check_no_turnaround(x, y, rev, source: str, s_m=None) -> None:
-    """Refuse a polyline that turns back on itself while driven one way (a turnaround).
-
-    The criterion is the traffic layer's (:func:`etaxi_cosim.traffic.turnaround.find_turnaround`),
-    whose planner avoids such routes; smoothing would only hide one behind a curve of a metre
-    or two.
-
-    Raises
-    ------
-    InputError
-        Naming the position along the SUMO path and the angle.
-    """
-    from .traffic.turnaround import find_turnaround
-
-    hit = find_turnaround(x, y, rev)
-    if hit is None:
-        return
-    vertex, angle, within = hit
-    at = float(np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])[vertex])
-    if s_m is not None:
-        at = float(np.asarray(s_m)[vertex])
-    raise InputError(
-        f"the SUMO route turns back by {angle:.0f} deg within {within:.0f} m at s = {at:.0f} m "
-        "(a turnaround, which no aircraft can follow on a taxiway; the traffic routing must "
-        "avoid it)",
-        source=source,
-    )
-
-
 #: longest forward segment after a pushback leg that is taken as part of the push when it
 #: goes on in the push's own direction [m] (assumed: SUMO's connector from the end of a stand's
 #: pushback lane to the taxiway node, seen up to ~16 m on the EDDF network)
@@ -430,6 +401,46 @@ def pushback_flags(trace) -> np.ndarray:
     return on_leg
 
 
+def route_geometry(trace):
+    """The polyline a movement drives along its SUMO route: pushback legs over their
+    connectors (:func:`pushback_flags`) and a turn-round loop in place of each forward
+    turnaround (:func:`etaxi_cosim.traffic.turnaround.turn_round_loops`).
+
+    SUMO turns some routes back within a few metres (on the EDDF network: where a stand link
+    joins its taxiway node at a hairpin, 5 % of a day's movements), which no aircraft can
+    follow; such a movement turns round on a balloon loop of
+    :data:`~etaxi_cosim.traffic.turnaround.LOOP_RADIUS_M` arcs at the tip of the U-turn
+    (assumed: the aircraft turns round on the apron there; the schematic network has no
+    pavement for it). The loop is the movement's own: SUMO's traffic did not see it.
+
+    Returns
+    -------
+    etaxi_cosim.traffic.turnaround.TurnRounds
+        Its ``reverse`` flags the segment leaving each vertex as driven backwards; its
+        ``s_m`` is SUMO's route position plus the loops before.
+
+    Raises
+    ------
+    InputError
+        A turnaround within a pushback leg, naming the movement, the position and the angle.
+    """
+    from .traffic.turnaround import turn_round_loops
+
+    # the trace flags the vertices of the pushback leg, its end included; path_from_polyline
+    # reads a flag as the direction of the segment leaving the vertex: a segment is driven
+    # backwards when both its ends lie on the pushback leg
+    on_leg = pushback_flags(trace)
+    rev = np.zeros_like(on_leg)
+    rev[:-1] = on_leg[:-1] & on_leg[1:]
+    return turn_round_loops(
+        np.asarray(trace.path_x_m, dtype=float),
+        np.asarray(trace.path_y_m, dtype=float),
+        rev,
+        np.asarray(trace.path_s_m, dtype=float),
+        source=f"movement {trace.key}",
+    )
+
+
 def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     """The optimiser's :class:`~etaxi_cosim.path.Path` along a SUMO movement's path geometry.
 
@@ -445,33 +456,38 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     (thesis 5.6.1) instead of with a yaw kink that the profile's forward equivalent sees as a
     curve of a few metres radius.
 
+    Where the SUMO route turns back on itself (a U-turn within a few metres, see
+    :func:`route_geometry`) the path drives a turn-round loop instead; ``min_times`` are given
+    along SUMO's route (:meth:`MovementTrace.min_times`) and moved past the loops before them.
+
     Speed limits follow the traffic layer's rule (straights faster than turns,
     :mod:`etaxi_cosim.traffic.speed_limits`) applied to the smoothed path's curvature, so that
     the profile and SUMO share the same limits; pushback legs keep their reverse flag.
     """
     from .path import smoothest_path
     from .traffic.speed_limits import LATERAL_ACCEL_MPS2, MIN_TURN_SPEED_MPS
+    from .traffic.turnaround import LOOP_SMOOTHING_M
     from .traffic.vehicle_types import PUSHBACK_SPEED_MPS, STRAIGHT_SPEED_MPS
 
-    x = np.asarray(trace.path_x_m, dtype=float)
-    y = np.asarray(trace.path_y_m, dtype=float)
-    # the trace flags the vertices of the pushback leg, its end included; path_from_polyline
-    # reads a flag as the direction of the segment leaving the vertex: a segment is driven
-    # backwards when both its ends lie on the pushback leg
-    on_leg = pushback_flags(trace)
-    rev = np.zeros_like(on_leg)
-    rev[:-1] = on_leg[:-1] & on_leg[1:]
-    _check_no_turnaround(x, y, rev, f"movement {trace.key}", np.asarray(trace.path_s_m))
+    geo = route_geometry(trace)
+    # the loops keep their curves: a short smoothing length over each (chord positions)
+    chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(geo.x_m), np.diff(geo.y_m)))])
+    spans, before = [], 0.0
+    for at, length in geo.loops:
+        a, b = np.interp([at + before, at + before + length], geo.s_m, chord)
+        spans.append((float(a), float(b), LOOP_SMOOTHING_M))
+        before += length
     path = smoothest_path(
-        x,
-        y,
+        geo.x_m,
+        geo.y_m,
         STRAIGHT_SPEED_MPS,
         smoothing_ladder_m=SMOOTHING_LADDER_M,
         max_curvature_1pm=1.0 / MIN_PATH_RADIUS_M,
         step_m=PATH_STEP_M,
-        reverse=rev,
-        min_times=tuple(min_times),
+        reverse=geo.reverse,
+        min_times=tuple((float(geo.looped_s(s)), t) for s, t in min_times),
         smooth_cusps=True,
+        smoothing_spans=spans,
         source=f"movement {trace.key}",
     )
     # curvature-based limit, taken as the minimum over +-20 m (anticipates the bend)
@@ -619,33 +635,70 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
         :: max(1, len(profile.s_m) // 400)
     ].tolist()
-    return {"profile": keep, "onboard": _onboard_record(result, trace, tug=False)}
+    return {
+        "profile": keep,
+        "onboard": _onboard_record(result, trace, tug=False),
+        # where the path turns round on a loop SUMO's route does not have: (place along
+        # SUMO's route, loop length) [m], to carry the motion back onto the route
+        "turn_round_loops": [list(loop) for loop in route_geometry(trace).loops],
+    }
 
 
-def trace_on_path(trace, path) -> tuple[np.ndarray, np.ndarray]:
-    """SUMO trace positions and speeds ``(s_m, v_mps)`` measured along the smoothed ``path``.
+def _through_loops(t_s, s_m, v_mps, geo) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A SUMO trace ``(t, s, v)`` carried onto the looped route ``geo``
+    (:func:`route_geometry`): positions in its measure, and each turn-round loop driven where
+    SUMO turned back, at SUMO's speed there (at least the traffic layer's slowest turn speed),
+    the rest of the trace later by the loop's time."""
+    from .traffic.speed_limits import MIN_TURN_SPEED_MPS
+
+    t = np.asarray(t_s, dtype=float)
+    s_route = np.asarray(s_m, dtype=float)
+    v = np.asarray(v_mps, dtype=float)
+    s = geo.looped_s(s_route)
+    before = 0.0  # length of the loops already passed
+    for at, length in geo.loops:
+        i = int(np.searchsorted(s_route, at, side="right"))  # first sample past the place
+        if 0 < i < s_route.size:
+            frac = (at - s_route[i - 1]) / (s_route[i] - s_route[i - 1])
+            t_at = t[i - 1] + frac * (t[i] - t[i - 1])
+            v_loop = max(float(v[i - 1] + frac * (v[i] - v[i - 1])), MIN_TURN_SPEED_MPS)
+            dur = length / v_loop
+            start = at + before
+            t = np.concatenate([t[:i], [t_at, t_at + dur], t[i:] + dur])
+            s = np.concatenate([s[:i], [start, start + length], s[i:]])
+            v = np.concatenate([v[:i], [v_loop, v_loop], v[i:]])
+            s_route = np.concatenate([s_route[:i], [at, at], s_route[i:]])
+        before += length
+    return t, s, v
+
+
+def trace_on_path(trace, path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """SUMO trace times, positions and speeds ``(t_s, s_m, v_mps)`` along the smoothed ``path``.
 
     SUMO measures along its lane polylines; the smoothed path cuts their corners and is a little
     shorter. Positions are mapped piecewise linearly between matching knots -- start, every
     cusp (end of a pushback leg) and end -- and speeds scaled by the same ratio, so that a
-    trace's stop at a cusp is a stop at the path's cusp.
+    trace's stop at a cusp is a stop at the path's cusp. Where the path has a turn-round loop
+    (:func:`route_geometry`), the trace drives it (:func:`_through_loops`): times after it are
+    later than SUMO's.
     """
-    s_tr = np.asarray(trace.s_m, dtype=float)
-    on_leg = pushback_flags(trace)
-    geo = np.asarray(trace.path_s_m, dtype=float)
-    ends = np.flatnonzero(on_leg[:-1] & ~on_leg[1:])  # last vertex of each pushback leg
-    knots_tr = np.concatenate([[0.0], geo[ends], [geo[-1]]])
+    geo = route_geometry(trace)
+    t, s_tr, v = _through_loops(trace.t_s, trace.s_m, trace.v_mps, geo)
+    rev_geo = np.asarray(geo.reverse, dtype=bool)
+    ends = np.flatnonzero(rev_geo[:-1] & ~rev_geo[1:]) + 1  # last vertex of each pushback leg
+    geo_s = np.asarray(geo.s_m, dtype=float)
+    knots_tr = np.concatenate([[0.0], geo_s[ends], [geo_s[-1]]])
     rev = np.asarray(path.reverse, dtype=bool)
     cusp_nodes = np.flatnonzero(rev[:-1] != rev[1:]) + 1
     knots_path = np.concatenate([[0.0], np.asarray(path.s_m)[cusp_nodes], [path.length_m]])
     if knots_tr.size != knots_path.size or np.any(np.diff(knots_tr) <= 0):
         # legs do not match one to one: scale the whole trace
-        knots_tr = np.array([0.0, geo[-1]])
+        knots_tr = np.array([0.0, geo_s[-1]])
         knots_path = np.array([0.0, path.length_m])
     s_new = np.interp(s_tr, knots_tr, knots_path)
     k = np.clip(np.searchsorted(knots_tr, s_tr, side="right") - 1, 0, knots_tr.size - 2)
     ratio = np.diff(knots_path)[k] / np.diff(knots_tr)[k]
-    return s_new, np.asarray(trace.v_mps, dtype=float) * ratio
+    return t, s_new, v * ratio
 
 
 def conventional_task(trace, settings: dict, mass_kg: float) -> dict:
@@ -654,8 +707,8 @@ def conventional_task(trace, settings: dict, mass_kg: float) -> dict:
     from .onboard.simulate import simulate
 
     path = movement_path(trace)
-    t = np.asarray(trace.t_s, dtype=float) - float(trace.start_s)
-    s_path, v_path = trace_on_path(trace, path)
+    t, s_path, v_path = trace_on_path(trace, path)
+    t = t - float(trace.start_s)
     phase = "out" if trace.kind == "departure" else "in"
     try:
         result = simulate(
@@ -750,10 +803,14 @@ def imposed_motion(record: Mapping, planned_start_s: float | None = None) -> obj
     """The :class:`~etaxi_cosim.traffic.simulation.ImposedMotion` of a simulated ETS movement;
     ``planned_start_s``: the time of day its motion is planned to start at (see there)."""
     from .traffic.simulation import ImposedMotion
+    from .traffic.turnaround import route_position
 
     series = record["onboard"]["series"]
+    # the path's turn-round loops are not on SUMO's route: the aircraft waits at the place
+    # of a loop while it drives it
+    s = route_position(np.asarray(series["s_m"]), record.get("turn_round_loops", ()))
     return ImposedMotion.from_time_trace(
-        np.asarray(series["t_s"]), np.asarray(series["s_m"]), planned_start_s=planned_start_s
+        np.asarray(series["t_s"]), s, planned_start_s=planned_start_s
     )
 
 

@@ -757,6 +757,7 @@ def path_from_polyline(
     min_times: Sequence[tuple[float, float]] = (),
     smoothing_m: float = 6.0,
     smooth_cusps: bool = False,
+    smoothing_spans: Sequence[tuple[float, float, float]] = (),
     source: str = "polyline",
 ) -> Path:
     """Build a :class:`Path` from a polyline (e.g. a SUMO lane shape).
@@ -793,6 +794,10 @@ def path_from_polyline(
         cusp in exactly the opposite direction of the one it arrived in -- a pushback that ends
         aligned with the taxiway it is driven off on, as a tug leaves it -- and the polyline's
         corner at the cusp is spread over both legs like any other corner.
+    smoothing_spans : sequence of (from_m, to_m, smoothing_m)
+        Stretches of the polyline (chord positions) smoothed with their own, shorter length:
+        their samples weigh ``(smoothing_m / span_smoothing_m)**4`` in the fit, which gives them
+        that bandwidth (e.g. a loop whose curves the path's length would flatten).
 
     Notes
     -----
@@ -812,6 +817,7 @@ def path_from_polyline(
         min_times=min_times,
         smoothing_m=smoothing_m,
         smooth_cusps=smooth_cusps,
+        smoothing_spans=smoothing_spans,
         source=source,
     )
 
@@ -828,6 +834,7 @@ def _path_from_polyline(
     min_times: Sequence[tuple[float, float]] = (),
     smoothing_m: float = 6.0,
     smooth_cusps: bool = False,
+    smoothing_spans: Sequence[tuple[float, float, float]] = (),
     source: str = "polyline",
     reject_above_1pm: float | None = None,
 ) -> Path | None:
@@ -873,7 +880,14 @@ def _path_from_polyline(
     psi_prev_end: float | None = None
     if smooth_cusps:
         fitted = _smooth_chain(
-            x, y, legs, step_m, smoothing_m, source, reject_above_1pm=reject_above_1pm
+            x,
+            y,
+            legs,
+            step_m,
+            smoothing_m,
+            source,
+            reject_above_1pm=reject_above_1pm,
+            spans=smoothing_spans,
         )
         if fitted is None:
             return None
@@ -889,6 +903,7 @@ def _path_from_polyline(
                 pin_start=leg_no > 0,
                 pin_end=leg_no < len(legs) - 1,
                 reject_above_1pm=reject_above_1pm,
+                spans=[(a0 - chord[a], b0 - chord[a], sm) for a0, b0, sm in smoothing_spans],
             )
             if leg is None:
                 return None
@@ -1079,7 +1094,15 @@ def smoothing_spline(u: np.ndarray, y: np.ndarray, w: np.ndarray, lam: float):
 
 
 def _smooth_leg(
-    x, y, step_m, smoothing_m, source, pin_start=False, pin_end=False, reject_above_1pm=None
+    x,
+    y,
+    step_m,
+    smoothing_m,
+    source,
+    pin_start=False,
+    pin_end=False,
+    reject_above_1pm=None,
+    spans=(),
 ):
     """Smoothed, equally stepped track of one polyline leg (see :func:`_smooth_chain`).
 
@@ -1101,6 +1124,7 @@ def _smooth_leg(
         pin_end=pin_end,
         reject_above_1pm=reject_above_1pm,
         end_replaced=pin_end,  # a pinned end is a cusp: the next leg's first node replaces it
+        spans=spans,
     )
     return None if out is None else out[0]
 
@@ -1116,6 +1140,7 @@ def _smooth_chain(
     pin_end=False,
     reject_above_1pm=None,
     end_replaced=False,
+    spans=(),
 ):
     """Smoothed, equally stepped tracks of consecutive legs joined at cusps, fitted as one curve.
 
@@ -1143,6 +1168,9 @@ def _smooth_chain(
         :data:`REJECT_MARGIN` (see :func:`smoothest_path`). The last node of a leg before the
         last is not looked at (the next leg's first node replaces it in the path), nor, with
         ``end_replaced``, the chain's own last node.
+    spans : sequence of (from_m, to_m, smoothing_m)
+        Chord-position stretches fitted with their own, shorter smoothing length (see
+        :func:`path_from_polyline`).
 
     Returns
     -------
@@ -1185,6 +1213,10 @@ def _smooth_chain(
     # cusp vertices (and pinned ends) get a heavy weight: the legs meet exactly there, whatever
     # the smoothing length
     wts = np.ones(u.size)
+    for a, b, span_m in spans:
+        if 0.0 < span_m < smoothing_m:
+            inside = (u >= a) & (u <= b)
+            wts[inside] = np.maximum(wts[inside], (smoothing_m / span_m) ** 4)
     pinned = np.cumsum([p.shape[0] for p in p_parts])[:-1] - 1
     wts[pinned] = 1e6 * max(1.0, lam)
     if pin_start:

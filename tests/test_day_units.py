@@ -114,24 +114,6 @@ def test_traffic_rules_reach_the_traffic_round(tmp_path):
     assert followed["default"] > 0 and followed["no follow"] == 0, followed
 
 
-def test_turnaround_is_refused_but_cusps_and_corners_are_not():
-    import numpy as np
-
-    from etaxi_cosim.day import _check_no_turnaround
-
-    # SUMO-like turnaround at a lane end: 170 deg within 3 m, then back along the lane
-    x = np.array([0.0, 100.0, 104.2, 105.6, 105.5, 101.0, 0.0])
-    y = np.array([0.0, 0.0, 1.3, 2.0, 3.6, 5.0, 6.0])
-    flags = np.zeros(7, dtype=bool)
-    with pytest.raises(InputError, match=r"turns back by 1[5-8]\d deg within \d m at s = 1\d\d m"):
-        _check_no_turnaround(x, y, flags, "movement X")
-    # a 90 deg junction corner and a pushback cusp (push 60 m, drive back over it) are fine
-    _check_no_turnaround(np.array([0.0, 100.0, 100.0]), np.array([0.0, 0.0, 100.0]), flags[:3], "c")
-    x = np.array([0.0, 0.0, 0.0, 0.0])
-    y = np.array([60.0, 0.0, 30.0, 200.0])
-    _check_no_turnaround(x, y, np.array([True, False, False, False]), "cusp")
-
-
 def test_clear_failures_keeps_the_named_stages(tmp_path):
     from etaxi_cosim.runstore import RunStore
 

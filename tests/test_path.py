@@ -346,3 +346,31 @@ def test_smoothest_path_falls_back_to_the_last_length():
     assert np.abs(got.curvature_1pm).max() > 1e-4
     with pytest.raises(InputError, match="ladder is empty"):
         smoothest_path(x, y, 8.0, smoothing_ladder_m=(), max_curvature_1pm=0.1, step_m=2.0)
+
+
+def test_smoothing_span_keeps_a_loop_that_the_path_length_would_flatten():
+    """A balloon loop of 30 m arcs on a straight route, smoothed at 60 m: the loop alone
+    shrinks to a fraction of its radius (a smoothing spline damps a circle of radius R by
+    1 / (1 + (length / R)^4)); with a 10 m span over it, it keeps its radius and length and
+    the straight route beside it is smoothed as before."""
+    from etaxi_cosim.traffic.turnaround import balloon_loop
+
+    lx, ly = balloon_loop(200.0, 0.0, 0.0, 1.0, 30.0)
+    x = np.concatenate([np.linspace(0.0, 200.0, 11), lx, np.linspace(200.0, 0.0, 11)[1:]])
+    y = np.concatenate([np.zeros(11), ly, np.zeros(10)])
+    chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+    a, b = 200.0, 200.0 + 7.0 * math.pi * 30.0 / 3.0
+    plain = path_from_polyline(x, y, 8.0, step_m=2.0, smoothing_m=60.0)
+    kept = path_from_polyline(
+        x, y, 8.0, step_m=2.0, smoothing_m=60.0, smoothing_spans=[(a, b, 10.0)]
+    )
+    assert chord[-1] == pytest.approx(400.0 + b - a, rel=1e-3)
+    assert kept.length_m == pytest.approx(chord[-1], rel=0.01)
+    assert plain.length_m < chord[-1] - 50.0  # the loop flattened
+    loop = (np.asarray(kept.s_m) > a + 40.0) & (np.asarray(kept.s_m) < b - 40.0)
+    # the long arc: 1/R to within a few per cent
+    k = np.asarray(kept.curvature_1pm)[loop]
+    assert np.median(np.abs(k)) == pytest.approx(1.0 / 30.0, rel=0.03)
+    assert np.max(np.abs(plain.curvature_1pm)) > 1.5 / 30.0
+    # it reaches 2.73 R ahead of the tip, as drawn
+    assert np.max(kept.x_m) == pytest.approx(200.0 + 2.732 * 30.0, abs=1.0)
