@@ -66,6 +66,8 @@ def test_fifo_claims_stop_a_stream_from_starving_the_other_direction():
     r.request("w1", ["ba"], 1.0)  # must wait for e1
     r.request("e2", ["ab"], 2.0)  # same direction as e1, but w1 asked first
     assert r.grant() == []
+    # e2 is held up by w1's claim alone: the book names w1 (whom the watchdog follows)
+    assert r.blockers("w1") == {"e1"} and r.blockers("e2") == {"w1"}
     r.release_all("e1")
     assert r.grant() == ["w1"]
     r.release_all("w1")

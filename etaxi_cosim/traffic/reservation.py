@@ -150,6 +150,8 @@ class DirectionalReservation:
     #: between the timed :meth:`grant` calls
     wait_by_cause_s: dict[str, float] = field(default_factory=dict, init=False)
     _cause: dict[str, tuple[str, float]] = field(default_factory=dict, init=False)
+    #: requests held up by claims only: the earlier requests whose claims hold them up
+    _claimants: dict[str, set[str]] = field(default_factory=dict, init=False)
     #: gated uses: segment -> direction -> holders granted behind the other way
     _gated: dict[str, dict[int, set[str]]] = field(default_factory=dict, init=False)
     _gates: dict[str, dict[str, int]] = field(default_factory=dict, init=False)
@@ -231,6 +233,7 @@ class DirectionalReservation:
         """Drop a holder's request and everything it holds (a movement that failed)."""
         self._pending = [r for r in self._pending if r.holder != holder]
         self._cause.pop(holder, None)
+        self._claimants.pop(holder, None)
         self._cancels += 1
         for seg in self._gates.pop(holder, {}):
             for g in self._gated.get(seg, {}).values():
@@ -273,11 +276,13 @@ class DirectionalReservation:
         return None
 
     def blockers(self, holder: str) -> set[str]:
-        """Who holds a segment (or lock) of ``holder``'s waiting request against it."""
+        """Who holds a segment (or lock) of ``holder``'s waiting request against it, and,
+        where only claims hold it up, the earlier waiting requests that claimed them (as of
+        the last :meth:`grant`)."""
         r = next((r for r in self._pending if r.holder == holder), None)
         if r is None:
             return set()
-        out: set[str] = set()
+        out: set[str] = set(self._claimants.get(holder, ()))
         for u in r.uses:
             against = (1, -1, 0) if u.direction == 0 else (-u.direction, 0)
             for book in (self._held, self._gated):
@@ -435,7 +440,8 @@ class DirectionalReservation:
             return []
         self._dirty = False
         granted = []
-        claimed: set[tuple[str, int]] = set()  # (segment, direction) claimed
+        claimed: dict[tuple[str, int], str] = {}  # (segment, direction) -> first claimant
+        self._claimants = {}
         still = []
         deferred = False
         for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
@@ -461,7 +467,9 @@ class DirectionalReservation:
                     follow.append(k)
                 by_holder = not follow
             # not held up by a holder (or only where it follows): only claims may stop it
-            ok = not by_holder and (not r.yields or claimed.isdisjoint(r.conflict_keys))
+            ok = not by_holder and (not r.yields or claimed.keys().isdisjoint(r.conflict_keys))
+            if not ok and not by_holder:
+                self._claimants[r.holder] = {claimed[k] for k in r.conflict_keys if k in claimed}
             if time_s is not None:
                 cause = None if ok else (r.uses[r.hint].segment if by_holder else "claims")
                 self._account(r.holder, cause, time_s)
@@ -485,7 +493,8 @@ class DirectionalReservation:
                 # once it has waited claim_after_s
                 old = time_s is None or r.priority == 0 or time_s - r.time_s >= self.claim_after_s
                 if by_holder and r.claims and old:
-                    claimed.update(r.keys)
+                    for k in r.keys:
+                        claimed.setdefault(k, r.holder)
                 still.append(r)
         self._pending = still
         self._pending_segments = set().union(*(r.segments for r in still))

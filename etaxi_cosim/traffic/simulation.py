@@ -448,6 +448,10 @@ class _Leg:
     passed_j: int = 0  # passages before this one are left behind
 
 
+#: prefix of a waiting request in the watchdog's chains (its aircraft is not on the network)
+_REQUEST = "request:"
+
+
 @dataclass
 class _Move:
     m: Movement
@@ -1796,6 +1800,10 @@ class _Day:
         (holding point, disconnect stop: ``True``), the vehicles that hold the reservation
         or junction it waits for, or the vehicle ahead in its queue; ``False``: nothing.
         Vehicles on the move, or not on the network, count as going (``True``)."""
+        if veh.startswith(_REQUEST):
+            # a request whose aircraft is not on the network (at its stand): as long as
+            # those who hold it up go on
+            return self._vehicles_of(self.res.blockers(veh[len(_REQUEST) :]))
         move = self.by_veh.get(veh)
         if move is None:
             return True
@@ -1809,8 +1817,14 @@ class _Day:
         if move.lined_up:
             return True  # on the runway, waiting for the separation
         if move.waiting_chunk is not None:
-            # waiting for a reserved stretch ahead: as long as those who hold it go on
-            return self._vehicles_of(self.res.blockers(f"{move.key}#{move.waiting_chunk}"))
+            # waiting for a reserved stretch ahead: as long as those who hold it (or whose
+            # earlier claims hold it up) go on; a request deferred because the aircraft
+            # queues behind one that waits: as long as that one goes on
+            blockers = self.res.blockers(f"{move.key}#{move.waiting_chunk}")
+            if blockers:
+                return self._vehicles_of(blockers)
+            lead = self.sumo.leader(veh, 300.0)
+            return [lead[0]] if lead is not None else True
         if move.gate_wait and move.gates:
             # waiting for aircraft the other way to leave a segment: as long as they go on
             _, holder, seg = move.gates[0]
@@ -1843,15 +1857,20 @@ class _Day:
         return [v for v in out if v != leg.veh and v in self.by_veh]
 
     def _vehicles_of(self, holders: set[str]) -> bool | list[str]:
-        """The vehicles of reservation ``holders`` (``True``: one of them is not on the
-        network, or none is left: it goes on)."""
+        """The vehicles of reservation ``holders``; a holder whose aircraft is not on the
+        network but whose request waits in the book stands for that request (its own
+        blockers, see :meth:`_waits_for`). ``True``: one of them is neither (it goes on), or
+        none is left."""
         vehs = []
         for other in sorted(holders):
             om = self._move_of(other)
             veh = om.leg.veh if om is not None else None
-            if veh not in self.by_veh:
+            if veh in self.by_veh:
+                vehs.append(veh)
+            elif self.res.is_waiting(other):
+                vehs.append(f"{_REQUEST}{other}")
+            else:
                 return True
-            vehs.append(veh)
         return vehs or True
 
     # -- end of a movement ---------------------------------------------------------------
