@@ -1449,32 +1449,50 @@ class _Day:
 
     def _room_after(self, veh: str, p: Passage, s: float, length_m: float) -> bool:
         """Whether the queue ahead leaves room to clear the junction ("keep the junction
-        clear"). Following the aircraft ahead to the first that stands, or that brakes for a
-        stretch not yet granted, a junction or a gate: once they have all closed up behind
-        it, this one must still get clear of the junction. (An aircraft ahead that moves with
-        nothing to stop for within reach counts as leaving room.)"""
+        clear").
+
+        Each aircraft ahead (up to :data:`_QUEUE_LOOKAHEAD` of them) advances until it stops
+        behind the one ahead of it or for a reason of its own: it stands already, brakes for
+        a stretch not yet granted, a junction or a gate, or would wait for its next stretch,
+        which it has not asked for yet. Once they have all closed up, this one must still get
+        clear of the junction; an aircraft ahead with nothing to stop for within reach
+        leaves room. (The aircraft behind a braking one advance no further than it does:
+        counting only the first one's own stop would let a queue that closes up from its
+        head be joined through a junction, the tail then standing in it.)
+        """
         need = p.s_out_m + JUNCTION_PAD_M + length_m - s  # advance that clears the junction
-        free = 0.0  # advance left to it once the queue ahead has closed up (the gaps between)
+        gaps: list[float] = []  # the gap behind each aircraft ahead
+        bounds: list[float] = []  # how far each may advance for a reason of its own
+        free = 0.0
         v = veh
         for _ in range(_QUEUE_LOOKAHEAD):
             lead = self.sumo.leader(v, max(need - free, 0.0) + _QUEUE_LOOKAHEAD_M)
             if lead is None:
-                return True
+                break
             other, gap = lead
             free += gap
             if free >= need:
-                return True
+                return True  # room even if all ahead stopped now
+            gaps.append(gap)
             move = self.by_veh.get(other)
             speed = self.sumo.speed_mps(other)
             if speed <= 0.5 or move is None:
-                return False
+                bounds.append(0.0)
+                break
             if move.waiting_chunk is not None:
-                stop = move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - move.s[-1]
-                return free + max(stop, 0.0) >= need
-            if move.junction_wait is not None or move.gate_wait:
-                return free + speed * speed / (2.0 * move.vtype.decel_mps2) >= need
+                bound = move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - move.s[-1]
+            elif move.junction_wait is not None or move.gate_wait:
+                bound = speed * speed / (2.0 * move.vtype.decel_mps2)
+            elif move.next_chunk < len(move.chunks) and move.s:
+                bound = move.chunks[move.next_chunk][3] - _CHUNK_STOP_M - move.s[-1]
+            else:
+                bound = math.inf
+            bounds.append(max(bound, 0.0))
             v = other
-        return True
+        advance = math.inf  # of the last one looked at: only its own reason stops it
+        for gap, bound in zip(reversed(gaps), reversed(bounds), strict=True):
+            advance = gap + min(bound, advance)
+        return advance >= need
 
     def leg_arrived(self, move: _Move, t: float) -> None:
         """SUMO says the vehicle of the current leg reached its route end."""
