@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+import pytest
 
 from etaxi_cosim.traffic.junction_locks import (
     PUSHBACK_PASSAGE,
@@ -117,3 +120,19 @@ def test_watchdog_waits_a_grace_period_before_it_reports():
     for t in range(300, 400):
         flagged += w.update(float(t), [], ["x"], lambda v: False)
     assert flagged == ["x"]
+
+
+def test_queue_closing_up_from_its_head_leaves_only_the_room_its_head_allows():
+    """Keep the junction clear: three aircraft ahead roll nose to tail (gaps of 2.5-2.8 m)
+    towards the stop line of a stretch 100 m ahead of the first two, but the third, at the
+    head, stops after 20 m. The one behind can advance 27.9 m, not the 102.5 m the first
+    one's own stop line would allow (it then entered junction 281 on the full EDDF day's
+    stretch-by-stretch feedback round, stood in it, and the day gridlocked)."""
+    from etaxi_cosim.traffic.junction_locks import queue_advance_m
+
+    assert queue_advance_m([2.5, 2.6, 2.8], [100.0, 100.0, 20.0]) == pytest.approx(27.9)
+    assert queue_advance_m([2.5], [100.0]) == pytest.approx(102.5)
+    # one standing ahead: only the gaps; nobody ahead, or none with a reason to stop: free
+    assert queue_advance_m([3.0, 4.0, 5.0], [50.0, 0.0, 80.0]) == pytest.approx(7.0)
+    assert queue_advance_m([], []) == math.inf
+    assert queue_advance_m([3.0, 4.0], [math.inf, math.inf]) == math.inf

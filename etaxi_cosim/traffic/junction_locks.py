@@ -21,6 +21,7 @@ tail and another pushback ending on the node may hold it together (neither cross
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 
@@ -81,6 +82,26 @@ PUSHBACK_PASSAGE = "pushback"
 def is_pushback_passage(p: Passage) -> bool:
     """Whether ``p`` is a pushback's own passage (its push end, or its tail leaving it)."""
     return bool(p.lanes) and p.lanes[0] in (TAIL_PASSAGE, PUSHBACK_PASSAGE)
+
+
+def queue_advance_m(gaps_m, bounds_m) -> float:
+    """How far an aircraft can advance once the queue ahead of it has closed up [m].
+
+    ``gaps_m[i]`` is the gap behind the i-th aircraft ahead (the first: the one right ahead),
+    ``bounds_m[i]`` how far that one advances at most for a reason of its own (0: it stands;
+    ``inf``: nothing to stop for). Each advances no further than the one ahead of it lets
+    it; the last one given only by its own bound ("keep the junction clear": an aircraft
+    enters a junction only if this is enough to clear it).
+
+    >>> queue_advance_m([2.5, 2.5, 3.0], [100.0, 100.0, 20.0])  # closes up from the head
+    28.0
+    >>> queue_advance_m([], [])  # nobody ahead
+    inf
+    """
+    advance = math.inf
+    for gap, bound in zip(reversed(list(gaps_m)), reversed(list(bounds_m)), strict=True):
+        advance = gap + min(bound, advance)
+    return advance
 
 
 def _compatible(a: tuple[str, ...], b: tuple[str, ...]) -> bool:

@@ -47,6 +47,7 @@ from .junction_locks import (
     Passage,
     is_pushback_passage,
     passages,
+    queue_advance_m,
 )
 from .metadata import AirportMeta, HoldMeta
 from .reservation import (
@@ -1489,10 +1490,7 @@ class _Day:
                 bound = math.inf
             bounds.append(max(bound, 0.0))
             v = other
-        advance = math.inf  # of the last one looked at: only its own reason stops it
-        for gap, bound in zip(reversed(gaps), reversed(bounds), strict=True):
-            advance = gap + min(bound, advance)
-        return advance >= need
+        return queue_advance_m(gaps, bounds) >= need
 
     def leg_arrived(self, move: _Move, t: float) -> None:
         """SUMO says the vehicle of the current leg reached its route end."""
