@@ -47,7 +47,8 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         "on the last one-way stretch before the first of them (a departure: before its "
         "pushback); 'progressive' stretch by stretch on the way, each on the one-way stretch "
         "before it (far shorter gate holds on busy days, but its taxiway queues can still "
-        "gridlock in feedback rounds); 'route' all before it starts; "
+        "stand still in later feedback rounds: the watchdog fails those movements); 'route' "
+        "all before it starts; "
         f"default '{default.reservation}'",
     )
 

@@ -157,9 +157,10 @@ class SimulationOptions:
         ``"progressive"`` stretch by stretch on the way: each run of two-way segments is
         requested when the aircraft enters the one-way stretch before it, where it waits
         for it clear of junctions and of nodes where pushbacks end
-        (:meth:`_Day._chunk_wait_s`); it quarters the gate holds of the full EDDF day and
-        keeps its first round clean, but its queues on the taxiways can still gridlock in a
-        feedback round (not yet the default); ``"route"`` all of them before it starts.
+        (:meth:`_Day._chunk_wait_s`); it more than halves the gate holds of the full EDDF
+        day and keeps its first round and first feedback round clean, but its queues on the
+        taxiways can still stand still in a later feedback round (the watchdog fails those
+        movements; not yet the default); ``"route"`` all of them before it starts.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     orient_rounds : int
