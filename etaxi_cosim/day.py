@@ -664,10 +664,18 @@ def _through_loops(t_s, s_m, v_mps, geo) -> tuple[np.ndarray, np.ndarray, np.nda
             v_loop = max(float(v[i - 1] + frac * (v[i] - v[i - 1])), MIN_TURN_SPEED_MPS)
             dur = length / v_loop
             start = at + before
-            t = np.concatenate([t[:i], [t_at, t_at + dur], t[i:] + dur])
-            s = np.concatenate([s[:i], [start, start + length], s[i:]])
-            v = np.concatenate([v[:i], [v_loop, v_loop], v[i:]])
-            s_route = np.concatenate([s_route[:i], [at, at], s_route[i:]])
+            if t_at > t[i - 1]:
+                t = np.concatenate([t[:i], [t_at], t[i:]])
+                s = np.concatenate([s[:i], [start], s[i:]])
+                v = np.concatenate([v[:i], [v_loop], v[i:]])
+                s_route = np.concatenate([s_route[:i], [at], s_route[i:]])
+                i += 1
+            else:  # a sample right at the place (e.g. it stood there): the loop starts there
+                v[i - 1] = v_loop
+            t = np.concatenate([t[:i], [t[i - 1] + dur], t[i:] + dur])
+            s = np.concatenate([s[:i], [start + length], s[i:]])
+            v = np.concatenate([v[:i], [v_loop], v[i:]])
+            s_route = np.concatenate([s_route[:i], [at], s_route[i:]])
         before += length
     return t, s, v
 

@@ -161,3 +161,40 @@ def test_arrival_whose_route_turns_back_at_its_stand_link_completes_on_a_loop():
     on_loop = (s_ets > at + 1.0) & (s_ets < at + length - 1.0)
     assert on_loop.sum() > 10
     assert np.allclose(motion.s_m[on_loop], at)
+
+
+@pytest.mark.parametrize(
+    ("t", "s", "v"),
+    [
+        # passes the place between two samples
+        ([0.0, 10.0, 20.0, 30.0], [0.0, 90.0, 110.0, 200.0], [9.0, 2.0, 2.0, 9.0]),
+        # stands right at it for 10 s first
+        (
+            [0.0, 10.0, 20.0, 30.0, 40.0],
+            [0.0, 100.0, 100.0, 150.0, 200.0],
+            [10.0, 0.0, 0.0, 5.0, 5.0],
+        ),
+    ],
+)
+def test_trace_drives_the_loop_and_the_rest_comes_later(t, s, v):
+    """The conventional twin's SUMO trace on a looped route: the loop driven where SUMO
+    turned back, at SUMO's speed there but never below the slowest turn speed, every later
+    sample later by the loop's time, positions past it longer by its length."""
+    from etaxi_cosim.day import _through_loops
+    from etaxi_cosim.traffic.speed_limits import MIN_TURN_SPEED_MPS
+    from etaxi_cosim.traffic.turnaround import TurnRounds
+
+    at, length = 100.0, 220.0
+    geo = TurnRounds(np.zeros(2), np.zeros(2), np.zeros(2, bool), np.zeros(2), ((at, length),))
+    t2, s2, v2 = _through_loops(np.array(t), np.array(s), np.array(v), geo)
+    assert np.all(np.diff(t2) > 0.0) and np.all(np.diff(s2) >= 0.0)
+    start = int(np.flatnonzero(s2 == at)[-1])
+    end = start + 1
+    assert s2[end] == at + length
+    v_loop = max(np.interp(at, s, v) if s[1] != at else v[1], MIN_TURN_SPEED_MPS)
+    assert t2[end] - t2[start] == pytest.approx(length / v_loop)
+    assert np.allclose(v2[start : end + 1], v_loop)
+    # the rest of the trace: as SUMO's, later by the loop's time and further by its length
+    after = np.asarray(s) > at
+    assert np.allclose(t2[end + 1 :], np.asarray(t)[after] + length / v_loop)
+    assert np.allclose(s2[end + 1 :], np.asarray(s)[after] + length)
