@@ -472,11 +472,9 @@ def movement_path(trace, *, min_times: Sequence[tuple[float, float]] = ()):
     geo = route_geometry(trace)
     # the loops keep their curves: a short smoothing length over each (chord positions)
     chord = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(geo.x_m), np.diff(geo.y_m)))])
-    spans, before = [], 0.0
-    for at, length in geo.loops:
-        a, b = np.interp([at + before, at + before + length], geo.s_m, chord)
-        spans.append((float(a), float(b), LOOP_SMOOTHING_M))
-        before += length
+    spans = [
+        (*np.interp(span, geo.s_m, chord).tolist(), LOOP_SMOOTHING_M) for span in geo.loop_spans()
+    ]
     path = smoothest_path(
         geo.x_m,
         geo.y_m,
@@ -655,15 +653,13 @@ def _through_loops(t_s, s_m, v_mps, geo) -> tuple[np.ndarray, np.ndarray, np.nda
     s_route = np.asarray(s_m, dtype=float)
     v = np.asarray(v_mps, dtype=float)
     s = geo.looped_s(s_route)
-    before = 0.0  # length of the loops already passed
-    for at, length in geo.loops:
+    for (at, length), (start, _) in zip(geo.loops, geo.loop_spans(), strict=True):
         i = int(np.searchsorted(s_route, at, side="right"))  # first sample past the place
         if 0 < i < s_route.size:
             frac = (at - s_route[i - 1]) / (s_route[i] - s_route[i - 1])
             t_at = t[i - 1] + frac * (t[i] - t[i - 1])
             v_loop = max(float(v[i - 1] + frac * (v[i] - v[i - 1])), MIN_TURN_SPEED_MPS)
             dur = length / v_loop
-            start = at + before
             if t_at > t[i - 1]:
                 t = np.concatenate([t[:i], [t_at], t[i:]])
                 s = np.concatenate([s[:i], [start], s[i:]])
@@ -676,7 +672,6 @@ def _through_loops(t_s, s_m, v_mps, geo) -> tuple[np.ndarray, np.ndarray, np.nda
             s = np.concatenate([s[:i], [start + length], s[i:]])
             v = np.concatenate([v[:i], [v_loop], v[i:]])
             s_route = np.concatenate([s_route[:i], [at], s_route[i:]])
-        before += length
     return t, s, v
 
 

@@ -1240,7 +1240,7 @@ class _Day:
                 cap = min(cap, self._gate_cap(move, s))
             if move.waiting_chunk is not None:
                 # brake to stop clear of the junction into the chunk until it is granted
-                v = self._stop_speed(move, move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - s)
+                v = self._stop_speed(move, self._stop_line_m(move, move.waiting_chunk) - s)
                 self.sumo.set_speed(veh, min(v, move.vtype.max_speed_mps, cap))
             elif move.imposed is not None:
                 dt = self.opt.step_length_s
@@ -1359,6 +1359,11 @@ class _Day:
         v = v_mps
         return v * v / (2.0 * move.vtype.decel_mps2) + 2.0 * v * self.opt.step_length_s + margin_m
 
+    @staticmethod
+    def _stop_line_m(move: _Move, k: int) -> float:
+        """Path position where ``move``'s front stops while it waits for its chunk ``k``."""
+        return move.chunks[k][3] - _CHUNK_STOP_M
+
     def _stop_speed(self, move: _Move, gap_m: float) -> float:
         """Speed command that stops ``gap_m`` ahead (half the service deceleration and half
         the gap per step: SUMO applies a commanded speed a step late)."""
@@ -1387,7 +1392,7 @@ class _Day:
             if not h.cleared_ahead and h.release_s is None and h.s_m <= s_in_m + 1.0:
                 return True
         if move.waiting_chunk is not None:
-            return move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M <= s_in_m + 1.0
+            return self._stop_line_m(move, move.waiting_chunk) <= s_in_m + 1.0
         if move.gates:
             return move.gates[0][0] <= s_in_m + 1.0
         return False
@@ -1482,11 +1487,11 @@ class _Day:
                 bounds.append(0.0)
                 break
             if move.waiting_chunk is not None:
-                bound = move.chunks[move.waiting_chunk][3] - _CHUNK_STOP_M - move.s[-1]
+                bound = self._stop_line_m(move, move.waiting_chunk) - move.s[-1]
             elif move.junction_wait is not None or move.gate_wait:
                 bound = speed * speed / (2.0 * move.vtype.decel_mps2)
             elif move.next_chunk < len(move.chunks) and move.s:
-                bound = move.chunks[move.next_chunk][3] - _CHUNK_STOP_M - move.s[-1]
+                bound = self._stop_line_m(move, move.next_chunk) - move.s[-1]
             else:
                 bound = math.inf
             bounds.append(max(bound, 0.0))

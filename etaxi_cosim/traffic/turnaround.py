@@ -113,9 +113,13 @@ class TurnRounds:
         """Positions ``s_m`` of the given measure on the looped polyline (:func:`looped_position`)."""
         return looped_position(s_m, self.loops)
 
-    def route_s(self, s_looped_m) -> np.ndarray:
-        """Positions on the looped polyline in the given measure (:func:`route_position`)."""
-        return route_position(s_looped_m, self.loops)
+    def loop_spans(self) -> list[tuple[float, float]]:
+        """Where each loop starts and ends on the looped polyline (its measure) [m]."""
+        out, before = [], 0.0
+        for at, length in self.loops:
+            out.append((at + before, at + before + length))
+            before += length
+        return out
 
 
 def looped_position(s_m, loops) -> np.ndarray:
