@@ -221,7 +221,7 @@ def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation):
         assert s["followed"] > 50
     else:
         # stretch by stretch, departures leave their stands within the hour on average (the
-        # whole-route rule holds them about 2 h); fewer need to be cleared out behind opposite
+        # whole-route rule holds them about 1.6 h); fewer need to be cleared out behind opposite
         # traffic, but some are, none early
         assert s["gate_hold_mean_s"] < 3600.0
         assert s["followed"] > 20
