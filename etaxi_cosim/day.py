@@ -105,7 +105,7 @@ class DayConfig:
     traffic_rules : mapping, optional
         Taxiway rules of the traffic rounds: fields of
         :class:`~etaxi_cosim.traffic.simulation.SimulationOptions` (``claim_after_s``,
-        ``follow``, ``reservation``); the rest keep the traffic layer's defaults.
+        ``follow``, ``reservation``, ``departure_limit``); the rest keep the traffic layer's defaults.
     feedback_keep_plan : bool
         The feedback rounds re-time the day around the ETS motion instead of re-deciding it
         from scratch: every departure keeps the off-block time it got in the round before as
@@ -797,6 +797,7 @@ def _round_record(rnd: int, traffic: Mapping, ets_results: Mapping) -> dict:
         "gate_hold_mean_s": traffic.get("gate_hold_mean_s"),
         "reservation_wait_total_s": traffic.get("reservation_wait_total_s"),
         "reservation_wait_top_s": traffic.get("reservation_wait_top_s"),
+        "metering_wait_total_s": traffic.get("metering_wait_total_s"),
         "ets_completed": len(fuel),
         "ets_ground_fuel_kg": math.fsum(fuel),  # exactly rounded: the same in any order
     }
@@ -1400,6 +1401,8 @@ def _summary(
                 "gate_hold_mean_s",
                 "reservation_wait_total_s",
                 "reservation_wait_top_s",
+                "metered_departures",
+                "metering_wait_total_s",
             )
         },
         "ground_fuel_kg": fleet["ground_fuel_kg"],

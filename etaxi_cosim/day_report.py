@@ -143,6 +143,10 @@ def write_day_report(root: Path, inventory, traces, ets_results, twin_results, s
         ),
         "mean holding delay [s]": summary["traffic"].get("hold_delay_mean_s"),
         "mean gate hold of the departures held [s]": summary["traffic"].get("gate_hold_mean_s"),
+        "departures held by departure metering / their wait at the stands [s]": (
+            f"{summary['traffic'].get('metered_departures')} / "
+            f"{summary['traffic'].get('metering_wait_total_s')}"
+        ),
         # the first round decides where the day waits; the feedback rounds keep its
         # off-block times as their plan and wait only beyond it
         "waiting for taxiway reservations in the first traffic round, largest causes [s]": (

@@ -490,3 +490,12 @@ def test_advance_clearance_lets_an_approaching_aircraft_roll_through_in_turn():
     c.close(300.0)
     assert overlapping_uses(c.uses) == []
     assert c.clearance_s("dep1") == 10.0 and c.clearance_s("dep2") is None
+
+
+@pytest.mark.parametrize("limit", [-1, 2.5, True])
+def test_departure_limit_must_be_a_count(limit):
+    from etaxi_cosim.errors import InputError
+    from etaxi_cosim.traffic.simulation import SimulationOptions
+
+    with pytest.raises(InputError, match="departure_limit"):
+        SimulationOptions(departure_limit=limit)

@@ -6,6 +6,7 @@ of one run must not take the test session with it.
 
 from __future__ import annotations
 
+import itertools
 import json
 import subprocess
 import sys
@@ -93,6 +94,7 @@ _RUN = textwrap.dedent(
         min_times_ok=all(bool(np.all(t.min_times()[1] >= 0)) for t in r.traces),
         reread=back == saved,
         keys=[t.key for t in r.traces],
+        dep_spans=[[t.runway, t.start_s, t.end_s] for t in r.traces if t.kind == "departure"],
     )
     print("RESULT" + json.dumps(s))
     """
@@ -190,6 +192,27 @@ def test_small_day_is_deterministic(tmp_path):
     a = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
     b = _run(tmp_path, "EDDF", str(FLEETS_DIR / "schedules" / "EDDF-small.csv"))
     assert a["taxi"] == b["taxi"] and a["holds"] == b["holds"] and a["keys"] == b["keys"]
+
+
+def test_departure_metering_keeps_one_departure_per_runway_out(tmp_path):
+    """Departure metering with a limit of one: a departure leaves its stand only after the
+    one before it to the same runway has taken off, the waits show as gate holds and as
+    metering waits, and the day stays clean."""
+    small = str(FLEETS_DIR / "schedules" / "EDDF-small.csv")
+    free = _run(tmp_path, "EDDF", small, rules={"departure_limit": 0})
+    s = _run(tmp_path, "EDDF", small, rules={"departure_limit": 1})
+    _assert_clean(s)
+    assert free["metered_departures"] == 0 and free["metering_wait_total_s"] == 0.0
+    assert s["metered_departures"] > 5 and s["metering_wait_total_s"] > 0.0
+    by_rwy: dict[str, list[tuple[float, float]]] = {}
+    for rwy, t0, t1 in s["dep_spans"]:
+        by_rwy.setdefault(rwy, []).append((t0, t1))
+    assert sum(len(v) for v in by_rwy.values()) == s["by_kind"]["departure"]["completed"] > 20
+    for rwy, spans in by_rwy.items():
+        spans.sort()
+        overlap = [(a, b) for a, b in itertools.pairwise(spans) if b[0] < a[1]]
+        assert not overlap, f"runway {rwy}: pushback before the one ahead took off: {overlap}"
+    assert s["gate_hold_mean_s"] > free["gate_hold_mean_s"]
 
 
 @pytest.mark.slow

@@ -43,13 +43,20 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         "--reservation",
         choices=("deferred", "route", "progressive"),
         default=None,
-        help="when an aircraft reserves its route's two-way segments: 'deferred' all at once, "
-        "on the last one-way stretch before the first of them (a departure: before its "
-        "pushback); 'progressive' stretch by stretch on the way, each on the one-way stretch "
-        "before it (far shorter gate holds on busy days, but its taxiway queues can still "
-        "stand still in later feedback rounds: the watchdog fails those movements); 'route' "
-        "all before it starts; "
+        help="when an aircraft reserves its route's two-way segments: 'progressive' stretch "
+        "by stretch on the way, each on the one-way stretch before it; 'deferred' all at "
+        "once, on the last one-way stretch before the first of them (a departure: before its "
+        "pushback; gate holds of hours on busy days); 'route' all before it starts; "
         f"default '{default.reservation}'",
+    )
+    parser.add_argument(
+        "--departure-limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="departure metering: at most N departures per runway between their release from "
+        "the stand and take-off; later ones wait at their stands, engines off, first scheduled "
+        f"first released (0: no metering; default {default.departure_limit})",
     )
 
 
@@ -67,6 +74,15 @@ def rule_options(args: argparse.Namespace) -> dict:
         rules["follow"] = False
     if args.reservation is not None:
         rules["reservation"] = args.reservation
+    if args.departure_limit is not None:
+        if args.departure_limit < 0:
+            from ..errors import InputError
+
+            raise InputError(
+                f"must be >= 0 (0: no metering), got {args.departure_limit}",
+                field="--departure-limit",
+            )
+        rules["departure_limit"] = args.departure_limit
     return rules
 
 

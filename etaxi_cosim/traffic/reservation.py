@@ -32,6 +32,7 @@ against the flow before they start.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -92,6 +93,8 @@ class _Request:
     free_at: int = -1
     #: use -> whether its aircraft has a place to wait for it gated (see WaitRule)
     can_wait: dict[int, bool] = field(default_factory=dict)
+    #: not granted before this time [s] (a planned start), though it claims as any other
+    not_before_s: float = -math.inf
 
     #: (segment, direction) of each use, and of every use it conflicts with: claims are
     #: made and checked as sets of these
@@ -190,6 +193,7 @@ class DirectionalReservation:
         priority: int = 1,
         claims: bool | None = None,
         follows: bool = False,
+        not_before_s: float = -math.inf,
     ) -> None:
         """Queue ``holder``'s request for all two-way segments of ``edges`` (a route).
 
@@ -205,6 +209,9 @@ class DirectionalReservation:
         (aircraft that must clear a runway exit) are considered before priority 1 ones
         (aircraft that can wait at their stand) and claim at once. ``follows``: a yielding
         request that may be granted behind opposite holders (see :meth:`grant`).
+        ``not_before_s``: the request is not granted before this time (a planned start) but
+        is otherwise looked at, claims and is held up as any other; whoever makes it calls
+        :meth:`wake` at that time.
         """
         if holder in self._route_uses or any(r.holder == holder for r in self._pending):
             raise ValueError(f"{holder} already has a reservation or request")
@@ -225,8 +232,14 @@ class DirectionalReservation:
                 yields if claims is None else claims,
                 index=[i for i, _ in uses],
                 follows=follows and yields,
+                not_before_s=not_before_s,
             )
         )
+        self._dirty = True
+
+    def wake(self) -> None:
+        """Look at the book again at the next :meth:`grant` (a request's ``not_before_s``
+        has come)."""
         self._dirty = True
 
     def cancel(self, holder: str) -> None:
@@ -470,9 +483,12 @@ class DirectionalReservation:
             ok = not by_holder and (not r.yields or claimed.keys().isdisjoint(r.conflict_keys))
             if not ok and not by_holder:
                 self._claimants[r.holder] = {claimed[k] for k in r.conflict_keys if k in claimed}
+            early = time_s is not None and time_s < r.not_before_s
             if time_s is not None:
-                cause = None if ok else (r.uses[r.hint].segment if by_holder else "claims")
+                # before its planned start a request does not wait for the book
+                cause = None if ok or early else (r.uses[r.hint].segment if by_holder else "claims")
                 self._account(r.holder, cause, time_s)
+            ok = ok and not early
             if ok:
                 gated = set(follow)
                 for k, u in enumerate(r.uses):

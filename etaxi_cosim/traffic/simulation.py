@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import EtaxiError, SimulationError
+from ..errors import EtaxiError, InputError, SimulationError
 from .junction_locks import (
     PUSHBACK_PASSAGE,
     TAIL_PASSAGE,
@@ -104,6 +104,14 @@ FOLLOW_MIN_TAXI_M = 50.0
 #: :data:`QUEUE_LOOKAHEAD_M` of the one behind [m] (a queue of standing or closing aircraft).
 QUEUE_LOOKAHEAD_M = 150.0
 QUEUE_LOOKAHEAD_N = 8
+#: Departure metering: departures per runway between their release from the stand and their
+#: take-off (:attr:`SimulationOptions.departure_limit`). Assumed: a runway takes a departure
+#: a minute (60 s between roll starts) after an unimpeded taxi-out of about 15 minutes (the
+#: full EDDF day's median), so about 15 are on their way at the runway's rate; 5 more keep
+#: its queue from running dry. On the full EDDF day, half on ETS, the first round's gate
+#: holds summed 0.55 million aircraft-seconds with 20, 1.8 with 16, 6.1 with 8 (the runway
+#: then waits for departures) and 0.82 without metering.
+DEPARTURE_LIMIT = 20
 #: Landing announced to the runway logic this long before touchdown [s].
 ANNOUNCE_S = 240.0
 #: Preferred minimum distance of the landing exit from the threshold [m] (assumed: A320
@@ -120,7 +128,7 @@ _PUSH_EXTENSION_WEIGHT = 10.0
 
 #: The :class:`SimulationOptions` fields that are taxiway rules (``etaxi traffic`` and
 #: ``etaxi day`` options; :attr:`etaxi_cosim.day.DayConfig.traffic_rules`).
-RULE_OPTIONS = ("claim_after_s", "follow", "reservation")
+RULE_OPTIONS = ("claim_after_s", "follow", "reservation", "departure_limit")
 
 
 @dataclass(frozen=True)
@@ -150,17 +158,16 @@ class SimulationOptions:
         (before, they may overtake it): throughput first, no starvation.
     reservation : str
         When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
-        ``"deferred"`` (default) all of them in one request, made when the aircraft enters
-        the last one-way stretch before the first of them (at the stand or runway exit if
-        there is none long enough to wait in): a departure holds its whole route from its
-        pushback, which on the full EDDF day keeps departures at their stands for hours;
-        ``"progressive"`` stretch by stretch on the way: each run of two-way segments is
-        requested when the aircraft enters the one-way stretch before it, where it waits
-        for it clear of junctions and of nodes where pushbacks end
-        (:meth:`_Day._chunk_wait_s`); it more than halves the gate holds of the full EDDF
-        day and keeps its first round and first feedback round clean, but its queues on the
-        taxiways can still stand still in a later feedback round (the watchdog fails those
-        movements; not yet the default); ``"route"`` all of them before it starts.
+        ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
+        segments is requested when the aircraft enters the one-way stretch before it, where
+        it waits for it clear of junctions and of nodes where pushbacks end
+        (:meth:`_Day._chunk_wait_s`); with departure metering (``departure_limit``) the full
+        EDDF day stays clean over its feedback rounds, with a quarter of the gate holds of
+        ``"deferred"``; ``"deferred"`` all of them in one request, made when the aircraft
+        enters the last one-way stretch before the first of them (at the stand or runway
+        exit if there is none long enough to wait in): a departure holds its whole route
+        from its pushback, which on the full EDDF day keeps departures at their stands for
+        hours; ``"route"`` all of them before it starts.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     orient_rounds : int
@@ -176,6 +183,15 @@ class SimulationOptions:
         there (:data:`FOLLOW_MARGIN_M`); it stops before such a segment if they have not
         (:meth:`_Day.may_follow`), and is never cleared out behind an aircraft still pushing
         back to the node where it would wait. False: it waits until they have left.
+    departure_limit : int
+        Departure metering (*N-control*, as airports sequence off-block times from the
+        departure queue): at most this many departures per runway between their release
+        from the stand and their take-off; a departure beyond it waits at its stand with its
+        engines off, first scheduled first released (the wait counts in its gate hold and
+        in the summary's ``metering_wait_total_s``). 0: no metering. Default
+        :data:`DEPARTURE_LIMIT`. Without it, the stretch-by-stretch rule let so many
+        departures out at the banks that queues on the one-way loops closed into a ring
+        (three standstills in the full EDDF day's second feedback round).
     """
 
     seed: int = 0
@@ -188,10 +204,19 @@ class SimulationOptions:
     max_day_s: float = 2 * 86400.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
-    reservation: str = "deferred"
+    reservation: str = "progressive"
     orient_rounds: int = 4
     orient_detour: float = 4.0
     follow: bool = True
+    departure_limit: int = DEPARTURE_LIMIT
+
+    def __post_init__(self) -> None:
+        limit = self.departure_limit
+        if isinstance(limit, bool) or not isinstance(limit, int) or limit < 0:
+            raise InputError(
+                f"must be >= 0 (0: no metering), got {self.departure_limit}",
+                field="departure_limit",
+            )
 
 
 @dataclass(frozen=True)
@@ -335,6 +360,9 @@ class DayResult:
         two-way segments (``SimulationOptions.follow``).
     gate_overruns : int
         Of those, segments entered before the aircraft the other way had left (must be 0).
+    metering_wait_s : dict
+        Time each departure waited at its stand for departure metering
+        (``SimulationOptions.departure_limit``), ready to go otherwise [s].
     """
 
     airport: str
@@ -357,6 +385,7 @@ class DayResult:
     gate_overruns: int = 0
     sumo_step_time_s: float = 0.0
     sumo_steps: int = 0
+    metering_wait_s: dict[str, float] = field(default_factory=dict)
 
     @property
     def completed(self) -> int:
@@ -409,6 +438,8 @@ class DayResult:
             "reservation_wait_top_s": dict(
                 sorted(self.reservation_wait_s.items(), key=lambda kv: (-kv[1], kv[0]))[:10]
             ),
+            "metered_departures": len(self.metering_wait_s),
+            "metering_wait_total_s": float(sum(self.metering_wait_s.values())),
             "sim_end_s": self.sim_end_s,
             "wall_time_s": self.wall_time_s,
             "sumo_step_time_s": self.sumo_step_time_s,
@@ -560,6 +591,11 @@ class _Day:
         self.junction_forced = 0  # entries into a junction another passage held
         #: node -> room a taxi leg starting there after a pushback needs behind it [m]
         self._push_room: dict[str, float] = {}
+        #: departure metering: runway -> departures released from their stands that have
+        #: not taken off; departure -> since when metering holds it at its stand [s]
+        self.metered: dict[str, set[str]] = {}
+        self._metered_since: dict[str, float] = {}
+        self.metering_wait: dict[str, float] = {}
 
     # -- helpers -------------------------------------------------------------------------
     def push(self, t: float, key: str, action: str) -> None:
@@ -921,7 +957,9 @@ class _Day:
                     self.push(max(m.time_s - ANNOUNCE_S, 0.0), m.key, "announce")
                     self.push(m.time_s, m.key, "due")
                 else:
-                    self.push(max(m.time_s, self.not_before.get(m.key, m.time_s)), m.key, "due")
+                    # in the departure sequence from its scheduled time, also when planned
+                    # later (:meth:`request`)
+                    self.push(m.time_s, m.key, "due")
             self.setup_reservation()
             t0 = max(math.floor(first - ANNOUNCE_S) - 1.0, 0.0)
             if t0 > 0:
@@ -954,6 +992,7 @@ class _Day:
             gate_overruns=self.res.gate_overrun,
             sumo_step_time_s=sumo.step_time_s,
             sumo_steps=sumo.steps,
+            metering_wait_s=dict(self.metering_wait),
         )
 
     def orient(self) -> None:
@@ -1558,6 +1597,10 @@ class _Day:
                 move.wait_from_s = move.m.time_s
                 self.waiting_stand.append(move)
                 self._stands_dirty = True
+            elif action == "planned":
+                self.res.wake()  # its stand request may be granted from now on
+            elif action == "go" and move.start_s is None:
+                self.granted(move, t)  # nothing to reserve, its planned start reached
             elif action == "due":
                 move.phase = "landing"
                 self.landing_wait.append(move)
@@ -1586,7 +1629,7 @@ class _Day:
         stands = self._stands_dirty
         self._stands_dirty = False
         for move in list(self.waiting_stand) if stands else ():
-            if self.stand_ready(move):
+            if self.stand_ready(move) and self._metering_lets_go(move, t):
                 self.waiting_stand.remove(move)
                 self.request(move, t)
         for move in list(self.landing_wait):
@@ -1602,15 +1645,57 @@ class _Day:
                 self.exit_wait.remove(move)
                 self.request(move, t)
 
+    def _metering_lets_go(self, move: _Move, t: float) -> bool:
+        """Departure metering (``SimulationOptions.departure_limit``): whether ``move``, ready
+        at its stand, may be released now; if so it takes its runway's place until take-off
+        (:meth:`_unmeter`). Asked in schedule order, so the first scheduled goes first."""
+        limit = self.opt.departure_limit
+        if limit <= 0:
+            return True
+        out = self.metered.setdefault(move.m.runway, set())
+        if len(out) >= limit:
+            self._metered_since.setdefault(move.key, t)
+            return False
+        out.add(move.key)
+        since = self._metered_since.pop(move.key, None)
+        if since is not None:
+            self.metering_wait[move.key] = t - since
+        return True
+
+    def _unmeter(self, move: _Move) -> None:
+        """``move`` took off or failed: its runway's metering place is free."""
+        out = self.metered.get(move.m.runway)
+        if out is not None and move.key in out:
+            out.discard(move.key)
+            self._stands_dirty = True
+        self._metered_since.pop(move.key, None)
+
     def request(self, move: _Move, t: float) -> None:
+        """``move``, ready to go, requests what it reserves before it starts (or starts).
+
+        A departure with a planned start (``not_before``) requests from its scheduled time,
+        as in the round that planned it, but is not granted before the planned time: its
+        request claims and yields exactly as it did there, so a day given its own starts as
+        the plan is the same day (an A-CDM departure keeps its place in the sequence until
+        its start-up approval time)."""
         move.phase = "reserving"
+        planned = (
+            self.not_before.get(move.key, -math.inf) if move.m.kind == "departure" else -math.inf
+        )
         if not move.chunks or move.chunks[0][2] != -1:
-            self.granted(move, t)  # nothing to reserve before starting
+            if planned > t:
+                self.push(planned, move.key, "go")
+            else:
+                self.granted(move, t)  # nothing to reserve before starting
             return
         move.next_chunk = 1
-        self._request_chunk(move, 0, t)
+        self._request_chunk(move, 0, t, planned)
+        if planned > t:
+            self.push(planned, move.key, "planned")
 
-    def _request_chunk(self, move: _Move, k: int, t: float) -> None:
+    def _request_chunk(
+        self, move: _Move, k: int, t: float, not_before_s: float = -math.inf
+    ) -> None:
         a, b, req_index, _ = move.chunks[k]
         req_at_start = req_index == -1
         locks = move.extra_locks if k == 0 else []
@@ -1628,6 +1713,7 @@ class _Day:
                 yields=req_at_start,
                 claims=True,
                 follows=req_at_start,
+                not_before_s=not_before_s,
             )
         except EtaxiError as exc:
             self.fail(move, str(exc))
@@ -1901,6 +1987,7 @@ class _Day:
         move.phase = "done"
         self.done_keys.add(move.key)
         self._stands_dirty = True
+        self._unmeter(move)
         for holder in self.holders_of(move):
             self.res.release_all(holder)
         for leg in move.legs:
@@ -1930,6 +2017,7 @@ class _Day:
         move.phase = "failed"
         self.done_keys.add(move.key)
         self._stands_dirty = True
+        self._unmeter(move)
         self.failures.append(Failure(move.m.flight_id, move.key, reason, t))
 
     def build_trace(self, move: _Move) -> MovementTrace:
