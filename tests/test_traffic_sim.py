@@ -415,7 +415,17 @@ _PLANNED = textwrap.dedent(
         tr = {t.key: t for t in simulate_day(meta, mv, opt, imposed={k2: im},
                                               not_before=held).traces}[k2]
         first[name] = tr.holding_points[0].arrival_s - (plan[k2] + s_h / 4.0)
+    # the same with departure metering that holds departures back (a limit of 2 per runway)
+    opt2 = SimulationOptions(seed=1, departure_limit=2)
+    r2 = simulate_day(meta, mv, opt2)
+    base2 = {t.key: t for t in r2.traces}
+    plan2 = {k: t.start_s for k, t in base2.items() if t.kind == "departure"}
+    same2 = {t.key: t for t in simulate_day(meta, mv, opt2, not_before=plan2).traces}
     print("RESULT" + json.dumps(dict(
+        n_metered=r2.summary()["metered_departures"],
+        metered_same=set(same2) == set(base2)
+        and all(same2[k].start_s == base2[k].start_s for k in base2)
+        and all(holds(same2[k]) == holds(base2[k]) for k in base2),
         hold_s=s_h, first_late=first,
         n=len(mv), n_dep=len(plan), n_same=len(same), n_late=len(late),
         same_starts=all(same[k].start_s == base[k].start_s for k in base),
@@ -430,12 +440,15 @@ _PLANNED = textwrap.dedent(
 
 def test_planned_off_block_times():
     """Earliest off-block times (the feedback rounds' planned starts): a day run with its own
-    starts as the plan is the same day; a departure planned later starts no earlier than
+    starts as the plan is the same day, with departure metering holding departures back or
+    not (under the stretch-by-stretch rule it was not while a planned departure entered the
+    sequence only at its planned start: 4 movements started 29-44 s later); a departure planned later starts no earlier than
     planned, and its gate hold counts from its scheduled time. An imposed motion with a
     planned start is followed at the planned times of day by an aircraft held longer."""
     s = _script_result(_PLANNED, str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), timeout_s=600)
     assert s["n"] == s["n_same"] == s["n_late"] and s["n_dep"] > 20
     assert s["same_starts"] and s["same_holds"]  # its own plan is a fixed point
+    assert s["n_metered"] > 5 and s["metered_same"]  # also where metering holds departures
     assert s["floors_kept"]
     assert s["key_start"] >= s["key_floor"] >= s["key_sched"] + 300.0
     assert s["key_hold"] == pytest.approx(s["key_start"] - s["key_sched"])
