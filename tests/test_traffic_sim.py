@@ -442,9 +442,10 @@ def test_planned_off_block_times():
     """Earliest off-block times (the feedback rounds' planned starts): a day run with its own
     starts as the plan is the same day, with departure metering holding departures back or
     not (under the stretch-by-stretch rule it was not while a planned departure entered the
-    sequence only at its planned start: 4 movements started 29-44 s later); a departure planned later starts no earlier than
-    planned, and its gate hold counts from its scheduled time. An imposed motion with a
-    planned start is followed at the planned times of day by an aircraft held longer."""
+    sequence only at its planned start: 4 movements started 29-44 s later); a departure
+    planned later starts no earlier than planned, and its gate hold counts from its
+    scheduled time. An imposed motion with a planned start is followed at the planned times
+    of day by an aircraft held longer."""
     s = _script_result(_PLANNED, str(FLEETS_DIR / "schedules" / "EDDF-small.csv"), timeout_s=600)
     assert s["n"] == s["n_same"] == s["n_late"] and s["n_dep"] > 20
     assert s["same_starts"] and s["same_holds"]  # its own plan is a fixed point
