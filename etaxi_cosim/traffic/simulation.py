@@ -1648,25 +1648,16 @@ class _Day:
     def _metering_lets_go(self, move: _Move, t: float) -> bool:
         """Departure metering (``SimulationOptions.departure_limit``): whether ``move``, ready
         at its stand, may be released now; if so it takes its runway's place until take-off
-        (:meth:`_unmeter`). Asked in schedule order, so the first scheduled goes first.
-
-        A departure with a planned start (a feedback round's ``not_before``) is metered by
-        that plan, which kept the limit in the round that made it (as A-CDM meters start-ups
-        by their TSAT): released before its planned start, it enters the book at once (its
-        request is not granted before the plan, :meth:`request`) and counts against the
-        limit from its planned start on. Counted from its release, it held a place while it
-        waited for its plan, and the departures behind it waited for places (on the full
-        EDDF day the first feedback round's metering waits grew from 0.04 to 0.66 million
-        aircraft-seconds)."""
+        (:meth:`_unmeter`). Asked in schedule order, so the first scheduled goes first, in
+        every round: a departure with a planned start (a feedback round) is released as in
+        the round that planned it and waits for its plan in the book. Counted only from its
+        planned start instead, the metering hardly held anyone back in the full EDDF day's
+        first feedback round (12 departures), and its queues stood still (4 movements)."""
         limit = self.opt.departure_limit
         if limit <= 0:
             return True
         out = self.metered.setdefault(move.m.runway, set())
-        plan = self.not_before
-        if plan.get(move.key, -math.inf) > t:
-            out.add(move.key)
-            return True
-        if sum(1 for k in out if plan.get(k, -math.inf) <= t) >= limit:
+        if len(out) >= limit:
             self._metered_since.setdefault(move.key, t)
             return False
         out.add(move.key)
