@@ -162,8 +162,8 @@ class SimulationOptions:
         segments is requested when the aircraft enters the one-way stretch before it, where
         it waits for it clear of junctions and of nodes where pushbacks end
         (:meth:`_Day._chunk_wait_s`); with departure metering (``departure_limit``) the full
-        EDDF day stays clean over its feedback rounds, with a quarter of the gate holds of
-        ``"deferred"``; ``"deferred"`` all of them in one request, made when the aircraft
+        EDDF day stayed clean over two feedback rounds, its first round with a quarter of the
+        gate holds of ``"deferred"``; ``"deferred"`` all of them in one request, made when the aircraft
         enters the last one-way stretch before the first of them (at the stand or runway
         exit if there is none long enough to wait in): a departure holds its whole route
         from its pushback, which on the full EDDF day keeps departures at their stands for
