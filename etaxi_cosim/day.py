@@ -105,12 +105,14 @@ class DayConfig:
     traffic_rules : mapping, optional
         Taxiway rules of the traffic rounds: fields of
         :class:`~etaxi_cosim.traffic.simulation.SimulationOptions` (``claim_after_s``,
-        ``follow``, ``reservation``, ``departure_limit``); the rest keep the traffic layer's defaults.
+        ``follow``, ``reservation``, ``departure_limit``); the rest keep the traffic layer's
+        defaults.
     feedback_keep_plan : bool
         The feedback rounds re-time the day around the ETS motion instead of re-deciding it
         from scratch: every departure keeps the off-block time it got in the round before as
         its earliest (its planned start, as A-CDM issues a target start-up approval time from
-        a departure sequence; it may still be held longer), and an ETS aircraft follows its
+        a departure sequence; it may still be held longer; it keeps its place in the
+        sequence from its scheduled time, so a round given its own starts is the same), and an ETS aircraft follows its
         simulated motion at the planned times of day (if held longer, it catches up within
         its speed limits, as an aircraft given a target time at the runway would). False:
         every round starts each departure at its scheduled time, and an ETS aircraft's motion

@@ -163,11 +163,11 @@ class SimulationOptions:
         it waits for it clear of junctions and of nodes where pushbacks end
         (:meth:`_Day._chunk_wait_s`); with departure metering (``departure_limit``) the full
         EDDF day stayed clean over two feedback rounds, its first round with a quarter of the
-        gate holds of ``"deferred"``; ``"deferred"`` all of them in one request, made when the aircraft
-        enters the last one-way stretch before the first of them (at the stand or runway
-        exit if there is none long enough to wait in): a departure holds its whole route
-        from its pushback, which on the full EDDF day keeps departures at their stands for
-        hours; ``"route"`` all of them before it starts.
+        gate holds of ``"deferred"``; ``"deferred"`` all of them in one request, made when
+        the aircraft enters the last one-way stretch before the first of them (at the stand
+        or runway exit if there is none long enough to wait in): a departure holds its whole
+        route from its pushback, which on the full EDDF day keeps departures at their stands
+        for hours; ``"route"`` all of them before it starts.
     flows : tuple of Flow, optional
         One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
     orient_rounds : int
