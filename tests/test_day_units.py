@@ -96,8 +96,10 @@ def test_bad_config_is_an_input_error(tmp_path):
 
 def test_traffic_rules_reach_the_traffic_round(tmp_path):
     """A day's taxiway rules are the rules its SUMO rounds run with: on the first 15 movements
-    of the small EDDF day, aircraft are cleared out behind opposite traffic by default, and
-    none with ``follow`` off."""
+    of the small EDDF day, reserving whole routes, aircraft are cleared out behind opposite
+    traffic by default, and none with ``follow`` off (stretch by stretch, the default rule,
+    none needs to be); with a departure limit of 1 departures wait for metering, with the
+    default limit none does."""
     from etaxi_cosim.day import run_traffic_round
     from etaxi_cosim.params import FLEETS_DIR
     from etaxi_cosim.traffic.schedule import read_schedule
@@ -106,12 +108,20 @@ def test_traffic_rules_reach_the_traffic_round(tmp_path):
         read_schedule(FLEETS_DIR / "schedules" / "EDDF-small.csv").movements,
         key=lambda m: m.time_s,
     )[:15]
-    followed = {}
-    for name, rules in (("default", {}), ("no follow", {"follow": False})):
+    followed, metered = {}, {}
+    whole = {"reservation": "deferred"}
+    cases = (
+        ("default", {}),
+        ("whole-routes", whole),
+        ("whole-routes-no-follow", {**whole, "follow": False}),
+        ("limit-1", {"departure_limit": 1}),
+    )
+    for name, rules in cases:
         s = run_traffic_round("EDDF", movements, 1, {}, tmp_path / name, rules=rules)
         assert s["completed"] == 15, s["failed"]
-        followed[name] = s["followed"]
-    assert followed["default"] > 0 and followed["no follow"] == 0, followed
+        followed[name], metered[name] = s["followed"], s["metered_departures"]
+    assert followed["whole-routes"] > 0 and followed["whole-routes-no-follow"] == 0, followed
+    assert metered["limit-1"] > 0 and metered["default"] == 0, metered
 
 
 def test_clear_failures_keeps_the_named_stages(tmp_path):
