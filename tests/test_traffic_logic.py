@@ -499,3 +499,17 @@ def test_departure_limit_must_be_a_count(limit):
 
     with pytest.raises(InputError, match="departure_limit"):
         SimulationOptions(departure_limit=limit)
+
+
+def test_sumo_paths_with_a_comma_are_refused(tmp_path):
+    """SUMO reads a file option as a comma-separated list: an output folder with a comma in
+    its name made it fail to open ``fcd.xml.gz`` deep in a day run; it is refused first."""
+    from etaxi_cosim.errors import InputError
+    from etaxi_cosim.traffic.sumo_adapter import Sumo, SumoOptions
+
+    net = tmp_path / "net.net.xml"
+    assert (
+        "--fcd-output" in Sumo(net, SumoOptions(fcd_file=tmp_path / "a" / "fcd.xml.gz")).command()
+    )
+    with pytest.raises(InputError, match="comma"):
+        Sumo(net, SumoOptions(fcd_file=tmp_path / "a,b" / "fcd.xml.gz")).command()

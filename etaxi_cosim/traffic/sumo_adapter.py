@@ -20,7 +20,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import SimulationError
+from ..errors import InputError, SimulationError
 from .vehicle_types import AircraftVehicle
 
 _LOCK = threading.Lock()
@@ -193,6 +193,14 @@ class Sumo:
         ]
         if o.fcd_file is not None:
             cmd += ["--fcd-output", str(o.fcd_file), "--device.fcd.period", f"{o.fcd_period_s:g}"]
+        for name, path in (("network file", self.net_file), ("fcd output file", o.fcd_file)):
+            if path is not None and "," in str(path):
+                # SUMO reads a file option as a comma-separated list
+                raise InputError(
+                    f"SUMO cannot use a path with a comma as its {name}: {path} "
+                    "(choose an output folder without a comma)",
+                    field=name,
+                )
         return cmd + list(o.extra)
 
     def start(self) -> Sumo:
