@@ -112,8 +112,8 @@ class DayConfig:
         from scratch: every departure keeps the off-block time it got in the round before as
         its earliest (its planned start, as A-CDM issues a target start-up approval time from
         a departure sequence; it may still be held longer; it keeps its place in the
-        sequence from its scheduled time, so a round given its own starts is the same), and an ETS aircraft follows its
-        simulated motion at the planned times of day (if held longer, it catches up within
+        sequence from its scheduled time, so a round given its own starts is the same), and
+        an ETS aircraft follows its simulated motion at the planned times of day (if held longer, it catches up within
         its speed limits, as an aircraft given a target time at the runway would). False:
         every round starts each departure at its scheduled time, and an ETS aircraft's motion
         counts from its actual start.
@@ -177,7 +177,7 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
-        from .traffic.simulation import RULE_OPTIONS
+        from .traffic.simulation import RULE_OPTIONS, SimulationOptions
 
         unknown = set(self.traffic_rules) - set(RULE_OPTIONS)
         if unknown:
@@ -185,6 +185,7 @@ class DayConfig:
                 f"unknown rule(s) {sorted(unknown)}; known: {list(RULE_OPTIONS)}",
                 field="traffic_rules",
             )
+        SimulationOptions(**self.traffic_rules)  # a bad value fails here, not in a round
         every = self.profile_step_m / PATH_STEP_M
         if not (every >= 1 and abs(every - round(every)) < 1e-9):
             raise InputError(

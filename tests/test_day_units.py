@@ -92,6 +92,9 @@ def test_bad_config_is_an_input_error(tmp_path):
         _cfg(tmp_path, workers=0)
     with pytest.raises(InputError, match="traffic_rules"):
         _cfg(tmp_path, traffic_rules={"follow": False, "max_speed": 9.0})
+    # a bad rule value is refused with the config, not in a traffic round
+    with pytest.raises(InputError, match="departure_limit"):
+        _cfg(tmp_path, traffic_rules={"departure_limit": -1})
 
 
 def test_traffic_rules_reach_the_traffic_round(tmp_path):

@@ -75,14 +75,7 @@ def rule_options(args: argparse.Namespace) -> dict:
     if args.reservation is not None:
         rules["reservation"] = args.reservation
     if args.departure_limit is not None:
-        if args.departure_limit < 0:
-            from ..errors import InputError
-
-            raise InputError(
-                f"must be >= 0 (0: no metering), got {args.departure_limit}",
-                field="--departure-limit",
-            )
-        rules["departure_limit"] = args.departure_limit
+        rules["departure_limit"] = args.departure_limit  # checked by SimulationOptions
     return rules
 
 
@@ -115,7 +108,6 @@ def run(args: argparse.Namespace) -> int:
     if not schedule.movements:
         raise InputError("no valid movement in the schedule", source=args.schedule)
     out = Path(args.out)
-    (out / "movements").mkdir(parents=True, exist_ok=True)
     fcd = None if args.no_fcd else out / "fcd.xml.gz"
     opts = SimulationOptions(
         seed=args.seed,
@@ -123,7 +115,8 @@ def run(args: argparse.Namespace) -> int:
         fcd_file=fcd,
         fcd_period_s=args.fcd_period,
         **rule_options(args),
-    )
+    )  # a bad rule fails here, before anything is written
+    (out / "movements").mkdir(parents=True, exist_ok=True)
 
     def save(trace) -> None:
         trace.to_parquet(out / "movements" / f"{trace.key}.parquet")

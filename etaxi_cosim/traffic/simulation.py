@@ -1667,11 +1667,9 @@ class _Day:
         return True
 
     def _unmeter(self, move: _Move) -> None:
-        """``move`` took off or failed: its runway's metering place is free."""
-        out = self.metered.get(move.m.runway)
-        if out is not None and move.key in out:
-            out.discard(move.key)
-            self._stands_dirty = True
+        """``move`` took off or failed: its runway's metering place is free (the caller marks
+        the stands for a look, :meth:`check_waits`)."""
+        self.metered.get(move.m.runway, set()).discard(move.key)
         self._metered_since.pop(move.key, None)
 
     def request(self, move: _Move, t: float) -> None:
