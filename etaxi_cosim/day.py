@@ -105,16 +105,18 @@ class DayConfig:
     traffic_rules : mapping, optional
         Taxiway rules of the traffic rounds: fields of
         :class:`~etaxi_cosim.traffic.simulation.SimulationOptions` (``claim_after_s``,
-        ``follow``, ``reservation``, ``departure_limit``); the rest keep the traffic layer's
-        defaults.
+        ``follow``, ``reservation``, ``departure_limit``, ``departure_sequencing``); the rest
+        keep the traffic layer's defaults.
     feedback_keep_plan : bool
         The feedback rounds re-time the day around the ETS motion instead of re-deciding it
         from scratch: every departure keeps the off-block time it got in the round before as
         its earliest (its planned start, as A-CDM issues a target start-up approval time from
         a departure sequence; it may still be held longer; it keeps its place in the
-        sequence from its scheduled time, so a round given its own starts is the same), and
-        an ETS aircraft follows its simulated motion at the planned times of day (if held longer, it catches up within
-        its speed limits, as an aircraft given a target time at the runway would). False:
+        sequence from its scheduled time, so a round given its own starts is the same, but
+        does not request its start before it did in that round), and an ETS aircraft
+        follows its simulated motion at the planned times of day (if held longer, it catches
+        up within its speed limits, as an aircraft given a target time at the runway would).
+        False:
         every round starts each departure at its scheduled time, and an ETS aircraft's motion
         counts from its actual start.
     cost, heat_limit, min_time_method, backend, formulation :
@@ -279,6 +281,7 @@ def _traffic_round_worker(
     folder: str,
     not_before: dict,
     rules: dict,
+    request_from: dict | None = None,
 ) -> dict:
     from .traffic.metadata import load_metadata
     from .traffic.simulation import SimulationOptions, simulate_day
@@ -295,20 +298,34 @@ def _traffic_round_worker(
 
     options = SimulationOptions(seed=seed, fcd_file=Path(folder) / "fcd.xml.gz", **rules)
     result = simulate_day(
-        meta, movements, options, imposed=imposed, not_before=not_before, on_trace=keep
+        meta,
+        movements,
+        options,
+        imposed=imposed,
+        not_before=not_before,
+        request_from=request_from,
+        on_trace=keep,
     )
     return result.summary()
 
 
 def _traffic_round_task(
-    airport: str, movements: list, seed: int, imposed: dict, not_before: dict, rules: dict
+    airport: str,
+    movements: list,
+    seed: int,
+    imposed: dict,
+    not_before: dict,
+    rules: dict,
+    request_from: dict | None = None,
 ) -> dict:
     """A traffic round on a cluster worker, in a scratch folder: its summary and files' bytes
     (the worker need not share the submitting machine's file system)."""
     import tempfile
 
     with tempfile.TemporaryDirectory(prefix="etaxi-traffic-") as tmp:
-        summary = _traffic_round_worker(airport, movements, seed, imposed, tmp, not_before, rules)
+        summary = _traffic_round_worker(
+            airport, movements, seed, imposed, tmp, not_before, rules, request_from
+        )
         files = {
             p.relative_to(tmp).as_posix(): p.read_bytes()
             for p in sorted(Path(tmp).rglob("*"))
@@ -325,6 +342,7 @@ def run_traffic_round(
     folder: Path,
     *,
     not_before: Mapping[str, float] | None = None,
+    request_from: Mapping[str, float] | None = None,
     rules: Mapping[str, object] | None = None,
     scheduler: str | None = None,
     workers: int = 1,
@@ -336,18 +354,20 @@ def run_traffic_round(
     the round runs in that process instead: it runs one task at a time. With a Dask
     ``scheduler`` the round runs as a task on the cluster (like the per-movement tasks), and its
     files come back to ``folder`` when it is done. ``not_before``: planned off-block times of
-    departures (:func:`etaxi_cosim.traffic.simulation.simulate_day`); ``rules``: taxiway
-    rules (:attr:`DayConfig.traffic_rules`).
+    departures and ``request_from`` the times they requested them
+    (:func:`etaxi_cosim.traffic.simulation.simulate_day`); ``rules``: taxiway rules
+    (:attr:`DayConfig.traffic_rules`).
     """
     args = (airport, list(movements), seed, dict(imposed))
     not_before = dict(not_before or {})
+    request_from = dict(request_from or {})
     rules = dict(rules or {})
     if scheduler:
         outcome = next(
             iter(
                 run_tasks(
                     _traffic_round_task,
-                    [("traffic", (*args, not_before, rules))],
+                    [("traffic", (*args, not_before, rules, request_from))],
                     workers=workers,
                     scheduler=scheduler,
                 )
@@ -363,10 +383,12 @@ def run_traffic_round(
             os.replace(part, target)
         return outcome.result["summary"]
     if multiprocessing.current_process().daemon:
-        return _traffic_round_worker(*args, str(folder), not_before, rules)
+        return _traffic_round_worker(*args, str(folder), not_before, rules, request_from)
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
-        fut = pool.submit(_traffic_round_worker, *args, str(folder), not_before, rules)
+        fut = pool.submit(
+            _traffic_round_worker, *args, str(folder), not_before, rules, request_from
+        )
         return fut.result()
 
 
@@ -1089,6 +1111,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     # and in the last round allowed also every movement's conventional run (the twins).
     imposed: dict = {}
     not_before: dict[str, float] = {}
+    request_from: dict[str, float] = {}
     previous_release: dict[str, float] | None = None
     previous_release_rel: dict[str, float] = {}
     feedback_stats: dict[str, float] = {}
@@ -1124,6 +1147,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                         for k, v in sorted(imposed.items())
                     },
                     "not_before": sorted(not_before.items()),
+                    "request_from": sorted(request_from.items()),
                     "rules": sorted(config.traffic_rules.items()),
                 }
             )
@@ -1155,6 +1179,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     imposed,
                     folder,
                     not_before=not_before,
+                    request_from=request_from,
                     rules=config.traffic_rules,
                     scheduler=config.scheduler,
                     workers=config.workers,
@@ -1186,7 +1211,12 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 atomic_write_text(
                     done_file,
                     json.dumps(
-                        {"key": round_key, "summary": traffic_summary, "not_before": not_before},
+                        {
+                            "key": round_key,
+                            "summary": traffic_summary,
+                            "not_before": not_before,
+                            "request_from": request_from,
+                        },
                         indent=1,
                     ),
                 )
@@ -1240,6 +1270,11 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             if config.feedback_keep_plan:
                 not_before = {
                     k: float(tr.start_s) for k, tr in traces.items() if tr.kind == "departure"
+                }
+                request_from = {
+                    k: float(tr.requested_s)
+                    for k, tr in traces.items()
+                    if tr.kind == "departure" and tr.requested_s is not None
                 }
             imposed = {}
             for k, rec in ets_results.items():

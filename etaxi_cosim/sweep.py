@@ -15,9 +15,9 @@ A sweep file (TOML) names a base day and a grid::
     "traffic_rules.claim_after_s" = [60.0, 180.0]   # one taxiway rule (DayConfig.traffic_rules)
 
 A taxiway rule of the traffic layer (``RULE_OPTIONS``: ``claim_after_s``, ``follow``,
-``reservation``, ``departure_limit``) is set as ``traffic_rules.<rule>`` in ``[base]`` or
-``[grid]``, or all at once as a ``[base.traffic_rules]`` table; a grid value overrides the
-base's.
+``reservation``, ``departure_limit``, ``departure_sequencing``) is set as
+``traffic_rules.<rule>`` in ``[base]`` or ``[grid]``, or all at once as a
+``[base.traffic_rules]`` table; a grid value overrides the base's.
 
 Every combination runs as one task -- serially, on a local process pool, or on a Dask cluster
 (``--scheduler``) -- with its own output folder ``OUT/<scenario>/`` (resumable like any day run)

@@ -99,8 +99,14 @@ def test_feedback_keeps_the_off_block_plan(day):
         for k, tr in read_traces(out / "traffic" / "round_0" / "traces").items()
         if tr.kind == "departure"
     }
-    plan = json.loads((out / "traffic" / "round_1" / "summary.json").read_text())["not_before"]
-    assert len(starts) >= 2 and plan == starts
+    round_1 = json.loads((out / "traffic" / "round_1" / "summary.json").read_text())
+    assert len(starts) >= 2 and round_1["not_before"] == starts
+    requested = {
+        k: tr.requested_s
+        for k, tr in read_traces(out / "traffic" / "round_0" / "traces").items()
+        if tr.kind == "departure"
+    }
+    assert round_1["request_from"] == requested  # ... and the times they requested them
     round_0 = json.loads((out / "traffic" / "round_0" / "summary.json").read_text())
     assert round_0["not_before"] == {}  # round 0 starts every departure at its scheduled time
 

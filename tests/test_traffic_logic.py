@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -157,6 +159,53 @@ def test_follow_grants_behind_an_opposite_holder_and_gates_until_it_has_left():
     assert r.gates("east") == {}
     assert r.holders(seg["ab"].segment)[1] == {"east"}
     assert r.conflicts() == [] and r.followed == 1 and r.gate_overrun == 0
+
+
+def test_an_aircraft_that_gives_way_at_its_gate_lets_the_other_way_through():
+    """The deadlock seen on the full EDDF day: ``east`` is gated behind ``west``; ``west2``,
+    the same way as ``west``, waits for ``east``'s gated use (and, on the day, ``west`` waited
+    for ``west2`` to move). Giving way, ``east`` turns its gated use into a new request:
+    ``west2`` goes, ``east`` keeps waiting at its gate until the segment is free its way."""
+    r = _book()
+    seg = two_way_segments(NODES)
+    bc = seg["bc"].segment
+    r.request("west", ["cb", "ba"], 0.0)
+    assert r.grant(0.0) == ["west"]
+    r.request("east", ["ab", "bc", "cd"], 1.0, follows=True)
+    assert r.grant(1.0, _always) == ["east"] and r.gated("east", bc)
+    r.request("west2", ["cb"], 2.0)
+    assert r.grant(2.0, _always) == []  # held up by east's gated use
+    with pytest.raises(ValueError, match="no gated use"):
+        r.give_way("west", bc, 3.0)
+    r.give_way("east", bc, 3.0)
+    assert r.gave_way("east", bc) and r.gated("east", bc)  # it still waits at its gate
+    assert r.grant(3.0, _always) == ["west2"]
+    assert r.blockers("east") == {"west", "west2"} and r.conflicts() == []
+    r.passed("west", 1)  # west has left b-c
+    assert r.grant(4.0, _always) == []  # west2 is still on it
+    r.release_all("west2")
+    assert r.grant(5.0, _always) == ["east"]
+    assert not r.gated("east", bc) and not r.gave_way("east", bc)
+    assert r.holders(bc)[1] == {"east"} and r.gates("east") == {seg["ab"].segment: 1}
+    r.release_all("west")
+    assert r.gates("east") == {} and r.conflicts() == []
+    assert r.give_ways == 1 and r.gate_overrun == 0
+
+
+def test_a_use_given_way_and_passed_anyway_takes_its_request_with_it():
+    r = _book()
+    seg = two_way_segments(NODES)
+    r.request("west", ["cb", "ba"], 0.0)
+    r.grant(0.0)
+    r.request("east", ["ab", "bc", "cd"], 1.0, follows=True)
+    r.grant(1.0, _always)
+    r.give_way("east", seg["bc"].segment, 2.0)
+    r.passed("east", 2)  # ran through both gates (it could not stop)
+    assert not r.is_waiting("east") and r.gate_overrun == 2
+    r.release_all("west")
+    r.request("west3", ["cb", "ba"], 3.0)
+    assert r.grant(3.0) == ["west3"]  # nothing of east's is left on b-c or a-b
+    assert r.conflicts() == []
 
 
 def test_a_use_without_a_place_to_wait_is_never_followed_and_asked_once():
@@ -434,9 +483,13 @@ def test_trace_round_trip(tmp_path):
         stops=(Stop("tug disconnect", "disconnect", 20.0, 130.0, 220.0),),
         holding_points=(HoldingPoint("hp6", "18/36", "line_up", 90.0, 250.0, 280.0),),
         edges=("a", "b"),
+        requested_s=105.0,
     )
     back = read_trace(tr.to_parquet(tmp_path / "LH1-D.parquet"))
     assert back.key == "LH1-D" and back.ets is None and back.stops == tr.stops
+    assert back.requested_s == 105.0
+    arrival = dataclasses.replace(tr, key="LH2-A", kind="arrival", requested_s=None)
+    assert read_trace(arrival.to_parquet(tmp_path / "LH2-A.parquet")).requested_s is None
     assert back.holding_points == tr.holding_points and back.edges == ("a", "b")
     np.testing.assert_array_equal(back.path_reverse, tr.path_reverse)
     np.testing.assert_allclose(back.v_mps, tr.v_mps)

@@ -58,6 +58,16 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         "the stand and take-off; later ones wait at their stands, engines off, first scheduled "
         f"first released (0: no metering; default {default.departure_limit})",
     )
+    parser.add_argument(
+        "--departure-sequencing",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="pre-departure sequencing (A-CDM): plan each runway's take-offs first come first "
+        "served on off-block time plus expected taxi-out time, one departure separation "
+        "apart and clear of the scheduled landings, and hold each departure at its stand "
+        "until its target start-up approval time instead of in the runway queue (default "
+        f"{'on' if default.departure_sequencing else 'off'})",
+    )
 
 
 def rule_options(args: argparse.Namespace) -> dict:
@@ -76,6 +86,8 @@ def rule_options(args: argparse.Namespace) -> dict:
         rules["reservation"] = args.reservation
     if args.departure_limit is not None:
         rules["departure_limit"] = args.departure_limit  # checked by SimulationOptions
+    if args.departure_sequencing is not None:
+        rules["departure_sequencing"] = bool(args.departure_sequencing)
     return rules
 
 

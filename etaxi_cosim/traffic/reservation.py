@@ -168,6 +168,11 @@ class DirectionalReservation:
     _cancels: int = field(default=0, init=False)
     #: how often holders were added to the book: only that can hold up a request anew
     _adds: int = field(default=0, init=False)
+    #: gated uses given up to break a deadlock (:meth:`give_way`): holder -> segment ->
+    #: direction, requested anew
+    _given_way: dict[str, dict[str, int]] = field(default_factory=dict, init=False)
+    #: how often a gated use was given up so (:meth:`give_way`)
+    give_ways: int = field(default=0, init=False)
 
     def uses(self, edges: Sequence[str]) -> list[tuple[int, SegmentUse]]:
         """(route index, segment use) of every two-way edge of a route."""
@@ -242,8 +247,49 @@ class DirectionalReservation:
         has come)."""
         self._dirty = True
 
+    def give_way(self, holder: str, segment: str, time_s: float) -> None:
+        """``holder`` gives up its gated use of ``segment`` and requests it anew.
+
+        A gated use (granted behind opposite holders, :meth:`_followable`) blocks requests in
+        the direction of those it waits for. Where one of them cannot move until such a
+        request is granted -- e.g. it waits to be set down where an aircraft that requests
+        the segment the same way stands queued -- the wait is a cycle; the aircraft at the
+        gate then gives way, as a controller would tell it to: the use becomes a request
+        made on the way (it waits only for holders and claims against later requests, so it
+        is granted once the segment is free its way, and does not starve). Until then
+        :meth:`gated` stays true, so the aircraft keeps waiting at its gate.
+        """
+        direction = self._gates.get(holder, {}).get(segment)
+        if direction is None:
+            raise ValueError(f"{holder} has no gated use of {segment}")
+        del self._gates[holder][segment]
+        if not self._gates[holder]:
+            del self._gates[holder]
+        self._gated[segment][direction].discard(holder)
+        self._removed(segment)
+        self._given_way.setdefault(holder, {})[segment] = direction
+        index = self.use_index(holder, segment)
+        self._pending_segments.add(segment)
+        self._pending.append(
+            _Request(
+                holder,
+                [SegmentUse(segment, direction)],
+                time_s,
+                yields=False,
+                claims=True,
+                index=[-1 if index is None else index],
+            )
+        )
+        self.give_ways += 1
+        self._dirty = True
+
+    def gave_way(self, holder: str, segment: str) -> bool:
+        """Whether ``holder`` gave up its gated use of ``segment`` and waits for it anew."""
+        return segment in self._given_way.get(holder, ())
+
     def cancel(self, holder: str) -> None:
         """Drop a holder's request and everything it holds (a movement that failed)."""
+        self._given_way.pop(holder, None)
         self._pending = [r for r in self._pending if r.holder != holder]
         self._cause.pop(holder, None)
         self._claimants.pop(holder, None)
@@ -278,8 +324,9 @@ class DirectionalReservation:
         return False
 
     def gated(self, holder: str, segment: str) -> bool:
-        """Whether ``holder``'s use of ``segment`` still waits behind opposite holders."""
-        return segment in self._gates.get(holder, ())
+        """Whether ``holder``'s use of ``segment`` still waits behind opposite holders (or,
+        given up, :meth:`give_way`, for its new request)."""
+        return segment in self._gates.get(holder, ()) or self.gave_way(holder, segment)
 
     def use_index(self, holder: str, segment: str) -> int | None:
         """Route index of ``holder``'s (first remaining) use of ``segment``."""
@@ -503,6 +550,12 @@ class DirectionalReservation:
                 self._adds += 1
                 if follow:
                     self.followed += 1
+                given = self._given_way.get(r.holder)
+                if given is not None:
+                    for u in r.uses:
+                        given.pop(u.segment, None)
+                    if not given:
+                        del self._given_way[r.holder]
                 granted.append(r.holder)
             else:
                 # only a request held up by a holder claims (no chains of claims); it does so
@@ -551,6 +604,19 @@ class DirectionalReservation:
             self._release(holder, u)
 
     def _release(self, holder: str, u: SegmentUse) -> None:
+        if self.gave_way(holder, u.segment):
+            # passed while its new request still waited (it could not stop): the request
+            # goes with the use
+            del self._given_way[holder][u.segment]
+            if not self._given_way[holder]:
+                del self._given_way[holder]
+            self._pending = [
+                r
+                for r in self._pending
+                if not (r.holder == holder and [x.segment for x in r.uses] == [u.segment])
+            ]
+            self.gate_overrun += 1
+            return
         gates = self._gates.get(holder)
         if gates is not None and u.segment in gates:
             # passed while still gated (it could not stop): the gate goes with the use
@@ -680,6 +746,10 @@ class Watchdog:
                 self._flagged.add(v)
                 new.append(v)
         return new
+
+    def stopped_since(self, vehicle: str) -> float | None:
+        """Since when ``vehicle`` stands still [s] (None: it moves, or is not watched)."""
+        return self._since.get(vehicle)
 
     def forget(self, vehicle: str) -> None:
         self._since.pop(vehicle, None)

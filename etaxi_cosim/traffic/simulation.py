@@ -59,12 +59,19 @@ from .reservation import (
 )
 from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
 from .schedule import Movement
+from .sequence import SequencedDeparture, departure_sequence
 from .speed_limits import lane_speed_limit_mps
 from .standard_flows import Flow, edges_against_flows, load_flows
 from .sumo_adapter import Collision, Sumo, SumoOptions
 from .trace import HoldingPoint, MovementTrace, Stop
 from .vehicle_types import PUSHBACK_SPEED_MPS, AircraftVehicle, aircraft_vehicle
 
+#: An aircraft waiting this long at a gate in a cycle of waits gives way
+#: (:meth:`_Day.give_way`) [s] (assumed: a controller resolves a standoff within half a
+#: minute; less than the watchdog's grace, as the others in the cycle may have stood for
+#: long already); looked for every GIVE_WAY_CHECK_S.
+GIVE_WAY_AFTER_S = 30.0
+GIVE_WAY_CHECK_S = 10.0
 #: Tug disconnect stop at the end of the pushback [s] (assumed: tug: disconnect, bypass pin
 #: and hand signals, engines started during the pushback; ETS: no tug, only the check that the
 #: area is clear).
@@ -128,7 +135,13 @@ _PUSH_EXTENSION_WEIGHT = 10.0
 
 #: The :class:`SimulationOptions` fields that are taxiway rules (``etaxi traffic`` and
 #: ``etaxi day`` options; :attr:`etaxi_cosim.day.DayConfig.traffic_rules`).
-RULE_OPTIONS = ("claim_after_s", "follow", "reservation", "departure_limit")
+RULE_OPTIONS = (
+    "claim_after_s",
+    "follow",
+    "reservation",
+    "departure_limit",
+    "departure_sequencing",
+)
 
 
 @dataclass(frozen=True)
@@ -192,6 +205,17 @@ class SimulationOptions:
         :data:`DEPARTURE_LIMIT`. Without it, the stretch-by-stretch rule let so many
         departures out at the banks that queues on the one-way loops closed into a ring
         (three standstills in the full EDDF day's second feedback round).
+    departure_sequencing : bool
+        Pre-departure sequencing (A-CDM, :mod:`etaxi_cosim.traffic.sequence`): before the
+        day starts, each runway's take-offs are planned first come first served on each
+        departure's off-block time plus its expected taxi-out time (its route at its
+        vehicle's free taxi speed, :meth:`_Day.expected_taxi_out_s`), one
+        ``runway.departure_separation_s`` apart and clear of the scheduled landings; a
+        departure does not request its start before its target start-up approval time
+        (TSAT): it waits at its stand, engines off, instead of in the runway queue (counted
+        in its gate hold and in the summary's ``sequence_wait_total_s``). The plan depends
+        on the schedule and the aircraft only, so every round of the feedback loop gets the
+        same TSATs. Default True.
     """
 
     seed: int = 0
@@ -209,8 +233,14 @@ class SimulationOptions:
     orient_detour: float = 4.0
     follow: bool = True
     departure_limit: int = DEPARTURE_LIMIT
+    departure_sequencing: bool = True
 
     def __post_init__(self) -> None:
+        if not isinstance(self.departure_sequencing, bool):
+            raise InputError(
+                f"must be true or false, got {self.departure_sequencing!r}",
+                field="departure_sequencing",
+            )
         limit = self.departure_limit
         if isinstance(limit, bool) or not isinstance(limit, int) or limit < 0:
             raise InputError(
@@ -360,9 +390,17 @@ class DayResult:
         two-way segments (``SimulationOptions.follow``).
     gate_overruns : int
         Of those, segments entered before the aircraft the other way had left (must be 0).
+    give_ways : tuple of (t_s, movement key, segment)
+        Deadlocks broken at a gate: the aircraft waiting there gave up its grant behind the
+        aircraft coming the other way and requested the segment anew
+        (:meth:`_Day.give_way`).
     metering_wait_s : dict
         Time each departure waited at its stand for departure metering
         (``SimulationOptions.departure_limit``), ready to go otherwise [s].
+    sequence_wait_s : dict
+        Target start-up approval time minus scheduled off-block time of each departure the
+        pre-departure sequence holds at its stand (``SimulationOptions.departure_sequencing``)
+        [s].
     """
 
     airport: str
@@ -386,6 +424,8 @@ class DayResult:
     sumo_step_time_s: float = 0.0
     sumo_steps: int = 0
     metering_wait_s: dict[str, float] = field(default_factory=dict)
+    sequence_wait_s: dict[str, float] = field(default_factory=dict)
+    give_ways: tuple[tuple[float, str, str], ...] = ()
 
     @property
     def completed(self) -> int:
@@ -420,6 +460,7 @@ class DayResult:
             "junction_forced_entries": self.junction_forced,
             "followed": self.followed,
             "gate_overruns": self.gate_overruns,
+            "give_ways": len(self.give_ways),
             "standstills": len(self.standstills),
             "taxi_time_median_s": stat(taxi, np.median),
             "taxi_time_p95_s": stat(taxi, lambda a: np.percentile(a, 95)),
@@ -440,6 +481,8 @@ class DayResult:
             ),
             "metered_departures": len(self.metering_wait_s),
             "metering_wait_total_s": float(sum(self.metering_wait_s.values())),
+            "sequenced_departures": len(self.sequence_wait_s),
+            "sequence_wait_total_s": float(sum(self.sequence_wait_s.values())),
             "sim_end_s": self.sim_end_s,
             "wall_time_s": self.wall_time_s,
             "sumo_step_time_s": self.sumo_step_time_s,
@@ -499,6 +542,7 @@ class _Move:
     leg_i: int = 0
     next_hold: int = 0
     start_s: float | None = None
+    requested_s: float | None = None  # departure: released from its stand's queue to request
     end_s: float | None = None
     t: list[float] = field(default_factory=list)
     s: list[float] = field(default_factory=list)
@@ -548,6 +592,7 @@ class _Day:
         on_trace: Callable[[MovementTrace], None] | None,
         progress: Callable[[float, int, int], None] | None,
         not_before: Mapping[str, float] | None = None,
+        request_from: Mapping[str, float] | None = None,
     ) -> None:
         self.meta = meta
         self.movements = sorted(movements, key=lambda m: (m.time_s, m.key))
@@ -555,6 +600,7 @@ class _Day:
         self.flows = options.flows if options.flows is not None else load_flows(meta.icao)
         self.imposed = dict(imposed)
         self.not_before = dict(not_before or {})
+        self.request_from = dict(request_from or {})
         self.on_trace = on_trace
         self.progress = progress
         self.moves: dict[str, _Move] = {}
@@ -574,6 +620,7 @@ class _Day:
         self.lane_geo: dict[str, np.ndarray] = {}
         self.lane_scaled: dict[str, np.ndarray] = {}
         self.route_cache: dict[tuple[str, str], tuple[str, ...]] = {}
+        self._limits: dict[str, float] = {}  # lane -> its speed limit [m/s]
         self.waiting_stand: list[_Move] = []
         self.landing_wait: list[_Move] = []
         self.exit_wait: list[_Move] = []
@@ -596,6 +643,11 @@ class _Day:
         self.metered: dict[str, set[str]] = {}
         self._metered_since: dict[str, float] = {}
         self.metering_wait: dict[str, float] = {}
+        #: deadlocks broken at gates (:meth:`give_way`): (time, movement, segment)
+        self.gave_way: list[tuple[float, str, str]] = []
+        self._next_give_way_s = -math.inf
+        #: pre-departure sequence: departure -> TSAT minus its scheduled off-block time [s]
+        self.sequence_wait: dict[str, float] = {}
 
     # -- helpers -------------------------------------------------------------------------
     def push(self, t: float, key: str, action: str) -> None:
@@ -950,6 +1002,8 @@ class _Day:
                     continue
                 self.moves[m.key] = move
             self.orient()
+            if self.opt.departure_sequencing:
+                self.sequence_departures()
             for m in self.movements:
                 if m.key not in self.moves:
                     continue
@@ -990,10 +1044,75 @@ class _Day:
             reservation_wait_s=dict(self.res.wait_by_cause_s),
             followed=self.res.followed,
             gate_overruns=self.res.gate_overrun,
+            give_ways=tuple(self.gave_way),
             sumo_step_time_s=sumo.step_time_s,
             sumo_steps=sumo.steps,
             metering_wait_s=dict(self.metering_wait),
+            sequence_wait_s=dict(self.sequence_wait),
         )
+
+    def expected_taxi_out_s(self, move: _Move) -> float:
+        """Expected taxi-out time (A-CDM EXOT) of a planned departure [s]: off-block to its
+        line-up holding point with nobody in the way -- its pushback at the pushback speed,
+        the disconnect stop, a start from standstill, and the route at the lower of its
+        vehicle's top speed and each lane's speed limit."""
+        vt = move.vtype
+        line_up = [h for h in move.holds if h.purpose == "line_up"]
+        end_s = line_up[-1].s_m if line_up else math.inf
+        t = move.disconnect_s
+        started = False
+        for leg in move.legs:
+            if leg.reverse:
+                t += leg.length_m / PUSHBACK_SPEED_MPS
+                continue
+            if not started:
+                t += vt.max_speed_mps / (2.0 * vt.accel_mps2)  # the start, at full drive
+                started = True
+            for lane, a in zip(leg.lanes, leg.lane_s0, strict=True):
+                lo = leg.s0_m + a - leg.depart_pos_m
+                hi = min(lo + self.length(lane), leg.s0_m + leg.length_m, end_s)
+                lo = max(lo, leg.s0_m)
+                if hi > lo:
+                    v = min(vt.max_speed_mps, self._lane_limit(lane))
+                    t += (hi - lo) / v
+        return t
+
+    def _lane_limit(self, lane: str) -> float:
+        if lane not in self._limits:
+            self._limits[lane] = lane_speed_limit_mps(self.shape(lane))
+        return self._limits[lane]
+
+    def sequence_departures(self) -> None:
+        """Pre-departure sequencing (``SimulationOptions.departure_sequencing``): every planned
+        departure's target start-up approval time from :func:`departure_sequence`, kept as
+        the earliest time it requests and starts (:attr:`not_before`, :attr:`request_from`:
+        a plan given from outside that is later stays)."""
+        rw_name = {d: r.name for r in self.meta.runways.values() for d in r.designators}
+        deps, landings = [], {}
+        for m in self.movements:
+            move = self.moves.get(m.key)
+            if move is None:
+                continue
+            name = rw_name.get(m.runway, m.runway)
+            if m.kind == "arrival":
+                landings.setdefault(name, []).append((m.time_s, move.roll_s))
+            else:
+                deps.append(
+                    SequencedDeparture(m.key, name, m.time_s, self.expected_taxi_out_s(move))
+                )
+        rp = self.opt.runway
+        slots = departure_sequence(
+            deps,
+            landings,
+            separation_s=rp.departure_separation_s,
+            approach_lock_s=rp.approach_lock_s,
+        )
+        for key, slot in slots.items():
+            wait = slot.tsat_s - self.moves[key].m.time_s
+            if wait > 0.5:
+                self.sequence_wait[key] = wait
+                for plan in (self.not_before, self.request_from):
+                    plan[key] = max(plan.get(key, -math.inf), slot.tsat_s)
 
     def orient(self) -> None:
         """Orient the day's two-way taxiway segments by their use (a day's standard flows).
@@ -1597,6 +1716,10 @@ class _Day:
                 move.wait_from_s = move.m.time_s
                 self.waiting_stand.append(move)
                 self._stands_dirty = True
+                if self.request_from.get(key, -math.inf) > t:
+                    self.push(self.request_from[key], key, "requestable")
+            elif action == "requestable":
+                self._stands_dirty = True  # its stand queue may release it from now on
             elif action == "planned":
                 self.res.wake()  # its stand request may be granted from now on
             elif action == "go" and move.start_s is None:
@@ -1629,6 +1752,8 @@ class _Day:
         stands = self._stands_dirty
         self._stands_dirty = False
         for move in list(self.waiting_stand) if stands else ():
+            if self.request_from.get(move.key, -math.inf) > t:
+                continue  # planned: not before the time it requested in the planning round
             if self.stand_ready(move) and self._metering_lets_go(move, t):
                 self.waiting_stand.remove(move)
                 self.request(move, t)
@@ -1681,6 +1806,8 @@ class _Day:
         the plan is the same day (an A-CDM departure keeps its place in the sequence until
         its start-up approval time)."""
         move.phase = "reserving"
+        if move.requested_s is None:
+            move.requested_s = t
         planned = (
             self.not_before.get(move.key, -math.inf) if move.m.kind == "departure" else -math.inf
         )
@@ -1892,6 +2019,9 @@ class _Day:
         moving, stopped = [], []
         for veh, st in states.items():
             (stopped if st.speed_mps < 0.05 else moving).append(veh)
+        if t >= self._next_give_way_s:
+            self._next_give_way_s = t + GIVE_WAY_CHECK_S
+            self.give_way(stopped, t)
         for veh in self.watch.update(
             t, moving, stopped, lambda v: wait_explained(v, self._waits_for)
         ):
@@ -1904,6 +2034,29 @@ class _Day:
                 Standstill(veh, st.edge, t - self.opt.watchdog_s, t, blocker[0] if blocker else "")
             )
             self.fail(move, f"standstill on {st.edge} for {self.opt.watchdog_s:.0f} s")
+
+    def give_way(self, stopped: Sequence[str], t: float) -> None:
+        """Break deadlocks at gates: an aircraft stopped :data:`GIVE_WAY_AFTER_S` at the gate
+        of a segment it was granted behind aircraft coming the other way, whose wait comes
+        back to itself (:func:`.reservation.wait_explained`), gives up that grant and
+        requests the segment anew (:meth:`.reservation.DirectionalReservation.give_way`).
+        Seen on the full EDDF day: a departure gated on N11.2 behind one that could not be
+        set down at the end of its pushback, where the queue stood whose head waited for N11.2
+        the other way."""
+        for veh in stopped:
+            move = self.by_veh.get(veh)
+            if move is None or not (move.gate_wait and move.gates):
+                continue
+            since = self.watch.stopped_since(veh)
+            if since is None or t - since < GIVE_WAY_AFTER_S:
+                continue
+            _, holder, seg = move.gates[0]
+            if self.res.gave_way(holder, seg) or not self.res.gated(holder, seg):
+                continue
+            if wait_explained(veh, self._waits_for):
+                continue
+            self.res.give_way(holder, seg, t)
+            self.gave_way.append((t, move.key, seg))
 
     def _waits_for(self, veh: str) -> bool | list[str]:
         """What a stopped vehicle waits for (:func:`.reservation.wait_explained`): a hold
@@ -1937,7 +2090,10 @@ class _Day:
             return [lead[0]] if lead is not None else True
         if move.gate_wait and move.gates:
             # waiting for aircraft the other way to leave a segment: as long as they go on
+            # (having given way: as long as those who hold up its new request go on)
             _, holder, seg = move.gates[0]
+            if self.res.gave_way(holder, seg):
+                return self._vehicles_of(self.res.blockers(holder))
             return self._vehicles_of(self.res.opposite_holders(holder, seg))
         out: list[str] = []
         if move.junction_wait is not None:  # waiting for a junction to clear
@@ -2100,6 +2256,7 @@ class _Day:
             stops=tuple(sorted(move.stops, key=lambda st: st.start_s)),
             holding_points=holds,
             edges=tuple(move.edges),
+            requested_s=move.requested_s if move.m.kind == "departure" else None,
         )
 
 
@@ -2137,6 +2294,7 @@ def simulate_day(
     *,
     imposed: Mapping[str, ImposedMotion] | None = None,
     not_before: Mapping[str, float] | None = None,
+    request_from: Mapping[str, float] | None = None,
     on_trace: Callable[[MovementTrace], None] | None = None,
     progress: Callable[[float, int, int], None] | None = None,
 ) -> DayResult:
@@ -2156,6 +2314,14 @@ def simulate_day(
         start (in A-CDM terms a target start-up approval time, TSAT), e.g. the start the
         departure got in the feedback loop's round before. It may still be held longer; its
         gate hold is counted from its scheduled time.
+    request_from : mapping movement key -> time [s of day], optional
+        Earliest time a planned departure leaves its stand's queue to take its place in the
+        departure metering and request its start: the time it did so in the round that
+        planned it (:attr:`MovementTrace.requested_s`). Without it a planned departure that
+        was metered there would take its metering place earlier and hold it while it waits
+        for its plan, so each round would meter the others more (on the full EDDF day the
+        second feedback round's mean gate hold was 10 % longer so). A day given its own
+        starts and request times is the same day.
     on_trace : callable, optional
         Called with each movement's trace as soon as it completes.
     progress : callable, optional
@@ -2177,5 +2343,6 @@ def simulate_day(
         on_trace,
         progress,
         not_before,
+        request_from,
     )
     return day.run()

@@ -106,6 +106,9 @@ class MovementTrace:
         SUMO trace: time [s of day], path position [m], speed [m/s].
     stops : tuple of Stop
     holding_points : tuple of HoldingPoint
+    requested_s : float, optional
+        Departure: when it left its stand's queue (its aircraft there, its departure metering
+        place taken) and requested its start [s of day]; None for arrivals and old traces.
     """
 
     flight_id: str
@@ -129,6 +132,7 @@ class MovementTrace:
     stops: tuple[Stop, ...] = ()
     holding_points: tuple[HoldingPoint, ...] = ()
     edges: tuple[str, ...] = field(default=(), compare=False)
+    requested_s: float | None = None
 
     @property
     def taxi_time_s(self) -> float:
@@ -189,6 +193,7 @@ class MovementTrace:
             "scheduled_s": [float(self.scheduled_s)],
             "start_s": [float(self.start_s)],
             "end_s": [float(self.end_s)],
+            "requested_s": [None if self.requested_s is None else float(self.requested_s)],
             "edges": [list(self.edges)],
         }
         for name in _ARRAYS_PATH:
@@ -212,7 +217,7 @@ class MovementTrace:
                 (k, pa.string())
                 for k in ("flight_id", "key", "kind", "aircraft_type", "ets", "stand", "runway")
             ]
-            + [(k, pa.float64()) for k in ("scheduled_s", "start_s", "end_s")]
+            + [(k, pa.float64()) for k in ("scheduled_s", "start_s", "end_s", "requested_s")]
             + [("edges", pa.list_(pa.string()))]
             + [
                 (f"path_{n}", pa.list_(pa.bool_() if n == "reverse" else pa.float64()))
@@ -265,6 +270,7 @@ def read_trace(path: str | Path) -> MovementTrace:
             start_s=r["start_s"],
             end_s=r["end_s"],
             edges=tuple(r["edges"]),
+            requested_s=r.get("requested_s"),
             **{
                 f"path_{n}": np.asarray(r[f"path_{n}"], dtype=bool if n == "reverse" else float)
                 for n in _ARRAYS_PATH
