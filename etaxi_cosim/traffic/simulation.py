@@ -707,8 +707,7 @@ class _Day:
             em = self.meta.edges.get(edge)
             if em is not None and em.kind == "runway":
                 continue  # rolls are not driven in SUMO
-            v = lane_speed_limit_mps(self.shape(lane))
-            sumo.set_lane_max_speed(lane, v)
+            sumo.set_lane_max_speed(lane, self._lane_limit(lane))
 
     def vtype(self, m: Movement) -> AircraftVehicle:
         k = f"{m.aircraft_type}+{m.ets}" if m.ets else m.aircraft_type
@@ -1078,6 +1077,7 @@ class _Day:
         return t
 
     def _lane_limit(self, lane: str) -> float:
+        """The lane's speed limit [m/s] (:func:`lane_speed_limit_mps`, computed once)."""
         if lane not in self._limits:
             self._limits[lane] = lane_speed_limit_mps(self.shape(lane))
         return self._limits[lane]
@@ -1085,8 +1085,8 @@ class _Day:
     def sequence_departures(self) -> None:
         """Pre-departure sequencing (``SimulationOptions.departure_sequencing``): every planned
         departure's target start-up approval time from :func:`departure_sequence`, kept as
-        the earliest time it requests and starts (:attr:`not_before`, :attr:`request_from`:
-        a plan given from outside that is later stays)."""
+        the earliest time it requests its start (:attr:`request_from`; a later one given from
+        outside stays): a request is never granted before it is made."""
         rw_name = {d: r.name for r in self.meta.runways.values() for d in r.designators}
         deps, landings = [], {}
         for m in self.movements:
@@ -1111,8 +1111,7 @@ class _Day:
             wait = slot.tsat_s - self.moves[key].m.time_s
             if wait > 0.5:
                 self.sequence_wait[key] = wait
-                for plan in (self.not_before, self.request_from):
-                    plan[key] = max(plan.get(key, -math.inf), slot.tsat_s)
+                self.request_from[key] = max(self.request_from.get(key, -math.inf), slot.tsat_s)
 
     def orient(self) -> None:
         """Orient the day's two-way taxiway segments by their use (a day's standard flows).
