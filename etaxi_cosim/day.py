@@ -399,30 +399,82 @@ def run_traffic_round(
 #: goes on in the push's own direction [m] (assumed: SUMO's connector from the end of a stand's
 #: pushback lane to the taxiway node, seen up to ~16 m on the EDDF network)
 PUSH_CONNECTOR_M = 20.0
+#: Largest advance of SUMO's route position over a connector, per metre of its chord [-]
+CONNECTOR_ADVANCE = 0.1
+#: A push end whose forward route goes on within this angle of the push's direction of travel
+#: is no cusp an aircraft can make (its body would yaw by more than 180 deg minus this at a
+#: standstill) [deg] (assumed: the smoothing through a cusp absorbs a yaw kink of some 100 deg,
+#: EDDF stand V268, and not one of 174 deg, stand C2)
+PUSH_END_SAME_WAY_DEG = 30.0
+#: A corner of a pushback leg that turns the direction of travel by more than this is where
+#: the push may end and the tow or drive forward begin [deg] (assumed: a push-and-pull stand)
+PUSH_CORNER_DEG = 90.0
+
+
+def _angle_deg(u: np.ndarray, v: np.ndarray) -> float:
+    """Angle between two plane vectors [deg] (0 where either has no length)."""
+    nu, nv = float(np.hypot(*u)), float(np.hypot(*v))
+    if nu < 1e-9 or nv < 1e-9:
+        return 0.0
+    return math.degrees(math.acos(max(-1.0, min(1.0, float(u @ v) / (nu * nv)))))
 
 
 def pushback_flags(trace) -> np.ndarray:
-    """The trace's pushback-vertex flags, each pushback leg extended over its connector.
+    """The trace's pushback-vertex flags, each pushback leg extended over its connector and
+    ended early where its end is no cusp an aircraft can make.
 
     SUMO's pushback lane may end a few metres before the taxiway node; the trace then "drives
     forward" that connector in the direction the aircraft was pushed -- a reversal of the body
-    by 180 deg that no aircraft makes. While the first forward segment after a pushback leg is
-    shorter than :data:`PUSH_CONNECTOR_M` and goes on within 90 deg of the push's direction of
-    travel, it is taken as pushed: the cusp moves to the taxiway node.
+    by 180 deg that no aircraft makes. While the forward segments after a pushback leg are
+    such gaps (SUMO's route position does not advance over them), shorter than
+    :data:`PUSH_CONNECTOR_M`, and go on within 90 deg of the push's direction of travel on its
+    last segment, they are taken as pushed: the cusp moves to the taxiway node. (Junction
+    lanes after the gap are driven: EDDF stand V268's turn 76 deg further, 152 deg from the
+    push's direction.)
+
+    Some stands' pushback routes turn back at a corner and run on the way the aircraft then
+    taxis (EDDF stand C2: pushed 33 m west, then 73 m south-east, then driven south-east):
+    the forward route leaves the push end within :data:`PUSH_END_SAME_WAY_DEG` of the push's
+    direction of travel. Such a push ends at its last corner that turns the direction of
+    travel by more than :data:`PUSH_CORNER_DEG` (assumed: pushed to the corner, then towed
+    or driven forward from it, as on a push-and-pull stand); without such a corner the flags
+    stay and the profile reports the curve.
     """
     on_leg = np.array(trace.path_reverse, dtype=bool)
     x = np.asarray(trace.path_x_m, dtype=float)
     y = np.asarray(trace.path_y_m, dtype=float)
+    seg = np.stack([np.diff(x), np.diff(y)], axis=1)
+    length = np.hypot(seg[:, 0], seg[:, 1])
+    # a connector is a gap between two lanes' shapes: SUMO's route position does not advance
+    # over it (it does over the junction lanes that follow)
+    gap = np.diff(np.asarray(trace.path_s_m, dtype=float)) <= CONNECTOR_ADVANCE * length
     for e in np.flatnonzero(on_leg[:-1] & ~on_leg[1:]):
         k = int(e)
-        while 0 < k < x.size - 1 and on_leg[k] and not on_leg[k + 1]:
-            seg = np.array([x[k + 1] - x[k], y[k + 1] - y[k]])
-            push = np.array([x[k] - x[k - 1], y[k] - y[k - 1]])
-            length = float(np.hypot(*seg))
-            if length > PUSH_CONNECTOR_M or float(seg @ push) <= 0.0:
+        if k == 0:
+            continue
+        push = seg[k - 1]
+        while k < x.size - 1 and on_leg[k] and not on_leg[k + 1]:
+            if not gap[k] or length[k] > PUSH_CONNECTOR_M or float(seg[k] @ push) <= 0.0:
                 break
             on_leg[k + 1] = True
             k += 1
+        if k >= x.size - 1 or on_leg[k + 1]:
+            continue
+        # the push ends at vertex k; the route goes on forward along seg[k]
+        ahead = next((seg[j] for j in range(k, x.size - 1) if np.hypot(*seg[j]) > 1e-6), None)
+        last = next((seg[j] for j in range(k - 1, -1, -1) if np.hypot(*seg[j]) > 1e-6), None)
+        if ahead is None or last is None or _angle_deg(ahead, last) >= PUSH_END_SAME_WAY_DEG:
+            continue
+        a = k
+        while a > 0 and on_leg[a - 1]:
+            a -= 1
+        corners = [
+            j
+            for j in range(a + 1, k)
+            if _angle_deg(seg[j - 1], seg[j]) > PUSH_CORNER_DEG and np.hypot(*seg[j]) > 1e-6
+        ]
+        if corners:
+            on_leg[corners[-1] + 1 : k + 1] = False
     return on_leg
 
 

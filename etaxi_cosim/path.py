@@ -909,7 +909,7 @@ def _path_from_polyline(
                 return None
             fitted.append(leg)
     for leg_no, (a, b) in enumerate(legs):
-        leg_rev = bool(rev[a + 1]) if b > a else bool(rev[a])
+        leg_rev = bool(rev[a])  # the flag of the segment leaving the leg's first vertex
         sl, xl, yl, psil, kl, dkl, cl = fitted[leg_no]
         # unwrap the heading against the previous leg (a cusp turns the travel direction by pi)
         if psi_prev_end is not None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -104,6 +105,49 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day, m
     assert rec["profile"]["backend"] == "cvxpy"
     assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
     assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
+
+
+@pytest.mark.parametrize(
+    ("key", "cusp_vertex"),
+    [("TK102-D", 1), ("LH407-D", 3)],
+    ids=["stand-C2-push-and-pull", "stand-V268-connector"],
+)
+def test_departures_from_push_and_pull_stands_complete(key, cusp_vertex):
+    """Stored SUMO departures from the two EDDF stands whose movements all failed before:
+    C2 (pushed 33 m west, then 73 m south-east, then driven south-east: the push now ends at
+    its corner) and V268 (two connector segments turning 152 deg in all were both taken as
+    pushed). Their paths turn no tighter than the movement paths' 25 m, both tasks arrive,
+    and the ETS burns less than its twin."""
+    from etaxi_cosim.day import (
+        MIN_PATH_RADIUS_M,
+        DayConfig,
+        conventional_task,
+        ets_movement_task,
+        movement_path,
+        pushback_flags,
+    )
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = read_trace(REPO_ROOT / "tests" / "data" / f"trace_eddf_{key}.parquet")
+    tr = dataclasses.replace(tr, ets="ETS-1.0")
+    path = movement_path(tr)
+    back = path.reverse
+    assert back[0]
+    k = int(np.flatnonzero(~back)[0])
+    assert path.stop_flags[k]
+    # the push ends where the rule puts it: at the corner of C2's pushback route, and at the
+    # end of V268's connector (the cusp vertex is pinned by the smoothing)
+    assert np.asarray(pushback_flags(tr)).sum() == cusp_vertex + 1
+    cx, cy = tr.path_x_m[cusp_vertex], tr.path_y_m[cusp_vertex]
+    assert math.hypot(path.x_m[k] - cx, path.y_m[k] - cy) < 0.5
+    assert 1.0 / np.abs(path.curvature_1pm).max() > 0.9 * MIN_PATH_RADIUS_M
+    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    ets = ets_movement_task(tr, settings, 70000.0)
+    twin = conventional_task(tr, settings, 70000.0)
+    assert ets["onboard"]["summary"]["status"] == "arrived"
+    assert twin["summary"]["status"] == "arrived"
+    assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
 
 
 def test_departure_whose_pushback_lane_ends_short_of_the_taxiway_completes():

@@ -175,6 +175,7 @@ def test_a_pushback_connector_in_the_push_direction_is_pushed():
     gap = NS(
         path_x_m=[0.0, 0.0, 0.3, -90.0],
         path_y_m=[30.0, 0.0, -7.0, -40.0],
+        path_s_m=[0.0, 30.0, 30.0, 126.0],
         path_reverse=[True, True, False, False],
     )
     assert pushback_flags(gap).tolist() == [True, True, True, False]
@@ -182,6 +183,7 @@ def test_a_pushback_connector_in_the_push_direction_is_pushed():
     cusp = NS(
         path_x_m=[0.0, 0.0, 10.0, 100.0],
         path_y_m=[30.0, 0.0, 5.0, 60.0],
+        path_s_m=[0.0, 30.0, 30.0, 135.0],
         path_reverse=[True, True, False, False],
     )
     assert pushback_flags(cusp).tolist() == [True, True, False, False]
@@ -189,9 +191,74 @@ def test_a_pushback_connector_in_the_push_direction_is_pushed():
     long = NS(
         path_x_m=[0.0, 0.0, 0.0, -90.0],
         path_y_m=[30.0, 0.0, -60.0, -90.0],
+        path_s_m=[0.0, 30.0, 30.0, 125.0],
         path_reverse=[True, True, False, False],
     )
     assert pushback_flags(long).tolist() == [True, True, False, False]
+    # a short forward segment in the push direction that SUMO drives (its route position
+    # advances) is a lane of the route, not a connector
+    lane = NS(
+        path_x_m=gap.path_x_m,
+        path_y_m=gap.path_y_m,
+        path_s_m=[0.0, 30.0, 37.0, 133.0],
+        path_reverse=gap.path_reverse,
+    )
+    assert pushback_flags(lane).tolist() == [True, True, False, False]
+
+
+def test_a_connector_is_pushed_only_while_it_goes_the_push_way():
+    """The connector rule compares each connector segment with the push's own direction of
+    travel (EDDF stand V268: two short segments turning 76 deg each were both taken as pushed,
+    a 152 deg reversal within the push)."""
+    from types import SimpleNamespace as NS
+
+    from etaxi_cosim.day import pushback_flags
+
+    # pushed 40 m south and 2.6 m east, a 5.4 m connector south (SUMO's position does not
+    # advance), then a 6.4 m junction lane west-south-west and on west: the junction lane goes
+    # on within 90 deg of the connector but not of the push; it is driven
+    tr = NS(
+        path_x_m=[0.0, 0.0, 2.6, 3.4, -2.5, -80.0],
+        path_y_m=[40.0, 0.0, -0.3, -5.6, -8.0, -8.0],
+        path_s_m=[0.0, 40.0, 42.6, 42.6, 49.0, 126.5],
+        path_reverse=[True, True, True, False, False, False],
+    )
+    assert pushback_flags(tr).tolist() == [True, True, True, True, False, False]
+
+
+def test_a_push_that_ends_the_way_the_aircraft_taxis_on_ends_at_its_corner():
+    """A pushback route that turns back at a corner and runs on the way the aircraft then
+    taxis (EDDF stand C2) would need a body reversal at its end: the push ends at the corner,
+    and the rest is driven forward. Without such a corner the flags stay."""
+    from types import SimpleNamespace as NS
+
+    from etaxi_cosim.day import pushback_flags
+
+    # pushed 33 m west, then 70 m south-east (a 130 deg corner), then driven on south-east
+    pull = NS(
+        path_x_m=[0.0, -33.0, 12.0, 120.0],
+        path_y_m=[0.0, 0.0, -53.6, -182.0],
+        path_s_m=[0.0, 33.0, 103.0, 271.0],
+        path_reverse=[True, True, True, False],
+    )
+    assert pushback_flags(pull).tolist() == [True, True, False, False]
+    # the same route without the corner (pushed 70 m south-east, driven on south-east): nothing
+    # to end the push at
+    straight = NS(
+        path_x_m=[0.0, 45.0, 153.0],
+        path_y_m=[0.0, -53.6, -182.0],
+        path_s_m=[0.0, 70.0, 238.0],
+        path_reverse=[True, True, False],
+    )
+    assert pushback_flags(straight).tolist() == [True, True, False]
+    # a corner of the push whose end is a proper cusp (driven off north-west) is kept
+    cusp = NS(
+        path_x_m=[0.0, -33.0, 12.0, -100.0],
+        path_y_m=[0.0, 0.0, -53.6, 80.0],
+        path_s_m=[0.0, 33.0, 103.0, 277.0],
+        path_reverse=[True, True, True, False],
+    )
+    assert pushback_flags(cusp).tolist() == [True, True, True, False]
 
 
 def test_round_traces_are_those_read_during_the_round_or_read_again(tmp_path):

@@ -172,6 +172,24 @@ def test_polyline_pushback_flags_and_cusp_stop():
     assert path.s_m[k] == pytest.approx(40.0, abs=1.0)
 
 
+@pytest.mark.parametrize("smooth_cusps", [False, True])
+def test_a_pushback_of_one_polyline_segment_is_driven_backwards(smooth_cusps):
+    """A pushback leg of a single polyline segment (pushed 35 m south, then driven east): the
+    leg keeps its flag (it once took the next leg's), so the path has a cusp stop at 35 m."""
+    x = np.array([0.0, 0.0, 60.0, 120.0])
+    y = np.array([35.0, 0.0, 0.0, 0.0])
+    rev = [True, False, False, False]
+    path = path_from_polyline(
+        x, y, 5.0, step_m=2.0, reverse=rev, smoothing_m=2.0, smooth_cusps=smooth_cusps
+    )
+    back = path.reverse
+    assert back[0] and not back[-1]
+    k = int(np.flatnonzero(~back)[0])
+    assert path.s_m[k] == pytest.approx(35.0, abs=2.0)
+    assert path.stop_flags[k]
+    assert path.length_m == pytest.approx(155.0, abs=2.0)
+
+
 def test_to_frame_columns():
     df = path_from_route_table(TABLE_5_1).to_frame()
     for col in (
