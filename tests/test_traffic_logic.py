@@ -269,6 +269,31 @@ def test_a_route_using_a_segment_both_ways_opens_its_own_gate():
     assert not r.gated("u", seg)
 
 
+def test_a_gate_on_the_way_back_is_that_use_and_survives_the_way_out():
+    """A route out along a segment and back (b-c, then c-b), gated on the way back behind an
+    aircraft going out: the gate is the use the other way (its route index, where the
+    aircraft waits), and passing the way out does not take the gate with it. (On the full
+    EDDF day a departure waited for such a gate at the first use, in the place where a
+    pushed aircraft's taxi leg was to be set down: both stood still for good.)"""
+    r = _book()
+    bc = two_way_segments(NODES)["bc"].segment
+    r.request("out", ["ab", "bc"], 0.0)
+    assert r.grant(0.0) == ["out"]
+    r.request("u", ["bc", "cb", "ba"], 1.0, follows=True)
+    assert r.grant(1.0, _always) == ["u"]
+    assert r.gates("u")[bc] == -1
+    assert r.use_index("u", bc) == 0 and r.use_index("u", bc, -1) == 1
+    r.passed("u", 1)  # on its way back: its way out is behind it
+    assert r.gated("u", bc) and r.gate_overrun == 0
+    assert r.opposite_holders("u", bc) == {"out"}
+    r.give_way("u", bc, 2.0)
+    r.passed("u", 1)
+    assert r.gave_way("u", bc) and r.is_waiting("u") and r.gate_overrun == 0
+    r.release_all("out")
+    assert r.grant(3.0, _always) == ["u"] and not r.gated("u", bc)
+    assert r.conflicts() == []
+
+
 def test_no_two_opposite_holders_under_random_traffic_with_follow():
     rng = np.random.default_rng(1)
     r = _book()

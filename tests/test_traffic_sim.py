@@ -218,26 +218,15 @@ def test_departure_metering_keeps_one_departure_per_runway_out(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize(
     ("reservation", "sequencing"),
-    [
-        ("progressive", True),
-        ("deferred", False),
-        pytest.param(
-            "deferred",
-            True,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="known: with the pre-departure sequence the whole-route rule stands "
-                "still twice at 70,700 s: a departure gated on N.17 behind one whose taxi leg "
-                "cannot be set down waits in that leg's place (giving way does not move it)",
-            ),
-        ),
-    ],
+    [("progressive", True), ("deferred", False), ("deferred", True)],
 )
 def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation, sequencing):
     """The full synthetic day as a day run's first round drives it: half of the aircraft on
     ETS (drawn with seed 0), the other half conventional, with either reservation rule (the
-    whole-route rule, no longer the default, without the pre-departure sequence; with it, it
-    stands still twice: that case is expected to fail).
+    whole-route rule, no longer the default, with and without the pre-departure sequence).
+    With the sequence, the whole-route rule stood still twice: a departure whose route runs
+    out along N.17 and back waited for its gate on the way back at the way out, where a
+    pushed aircraft's taxi leg was to be set down; a gate is now the use in its direction.
 
     Pushbacks that end on junction 326 used to leave a tail in it when the next aircraft came
     through (a collision per round); the tail passage and the clear-out rule keep the day

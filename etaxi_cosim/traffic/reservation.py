@@ -268,7 +268,7 @@ class DirectionalReservation:
         self._gated[segment][direction].discard(holder)
         self._removed(segment)
         self._given_way.setdefault(holder, {})[segment] = direction
-        index = self.use_index(holder, segment)
+        index = self.use_index(holder, segment, direction)
         self._pending_segments.add(segment)
         self._pending.append(
             _Request(
@@ -328,10 +328,11 @@ class DirectionalReservation:
         given up, :meth:`give_way`, for its new request)."""
         return segment in self._gates.get(holder, ()) or self.gave_way(holder, segment)
 
-    def use_index(self, holder: str, segment: str) -> int | None:
-        """Route index of ``holder``'s (first remaining) use of ``segment``."""
+    def use_index(self, holder: str, segment: str, direction: int | None = None) -> int | None:
+        """Route index of ``holder``'s first remaining use of ``segment`` (in ``direction``, if
+        given: a route may use a segment out and back, and a gate is one of those uses)."""
         for i, u in self._route_uses.get(holder, ()):
-            if u.segment == segment:
+            if u.segment == segment and (direction is None or u.direction == direction):
                 return i
         return None
 
@@ -604,7 +605,9 @@ class DirectionalReservation:
             self._release(holder, u)
 
     def _release(self, holder: str, u: SegmentUse) -> None:
-        if self.gave_way(holder, u.segment):
+        # (a gate, given up or not, is the use in its own direction: a route that uses the
+        # segment out and back passes the other use first)
+        if self._given_way.get(holder, {}).get(u.segment) == u.direction:
             # passed while its new request still waited (it could not stop): the request
             # goes with the use
             del self._given_way[holder][u.segment]
@@ -618,7 +621,7 @@ class DirectionalReservation:
             self.gate_overrun += 1
             return
         gates = self._gates.get(holder)
-        if gates is not None and u.segment in gates:
+        if gates is not None and gates.get(u.segment) == u.direction:
             # passed while still gated (it could not stop): the gate goes with the use
             del gates[u.segment]
             if not gates:

@@ -1867,9 +1867,10 @@ class _Day:
             return False
         t_now = self.sumo.time_s
         wait_node = self.sumo.edge_nodes(move.edges[index])[0]
+        against = -self.res.segment_of[move.edges[index]].direction
         for other in others:
             om = self._move_of(other)
-            j = self.res.use_index(other, segment)
+            j = self.res.use_index(other, segment, against)
             if om is None or om.start_s is None or j is None:
                 return False
             pushing = om.leg.reverse or not om.t or om.t[-1] < t_now  # or not yet set down
@@ -1954,8 +1955,8 @@ class _Day:
         gates = self.res.gates(holder)
         if gates:
             move.gates = sorted(
-                (self._gate_stop_s(move, self.res.use_index(holder, seg)), holder, seg)
-                for seg in gates
+                (self._gate_stop_s(move, self.res.use_index(holder, seg, d)), holder, seg)
+                for seg, d in gates.items()
             )
         if int(k) == 0 and move.start_s is None:
             self.granted(move, t)
