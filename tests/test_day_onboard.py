@@ -107,6 +107,29 @@ def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day, m
     assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
 
 
+def _stored_departure(key: str):
+    """A stored SUMO departure trace of the EDDF day, on ETS-1.0."""
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = read_trace(REPO_ROOT / "tests" / "data" / f"trace_eddf_{key}.parquet")
+    return dataclasses.replace(tr, ets="ETS-1.0")
+
+
+def _assert_both_arrive_and_ets_burns_less(tr) -> None:
+    """The day run's ETS task and conventional twin on ``tr`` (70 t): both arrive, and the
+    ETS burns less ground fuel."""
+    from etaxi_cosim.day import DayConfig, conventional_task, ets_movement_task
+    from etaxi_cosim.params import REPO_ROOT
+
+    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    ets = ets_movement_task(tr, settings, 70000.0)
+    twin = conventional_task(tr, settings, 70000.0)
+    assert ets["onboard"]["summary"]["status"] == "arrived"
+    assert twin["summary"]["status"] == "arrived"
+    assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
+
+
 @pytest.mark.parametrize(
     ("key", "cusp_vertex"),
     [("TK102-D", 1), ("LH407-D", 3)],
@@ -118,19 +141,9 @@ def test_departures_from_push_and_pull_stands_complete(key, cusp_vertex):
     its corner) and V268 (two connector segments turning 152 deg in all were both taken as
     pushed). Their paths turn no tighter than the movement paths' 25 m, both tasks arrive,
     and the ETS burns less than its twin."""
-    from etaxi_cosim.day import (
-        MIN_PATH_RADIUS_M,
-        DayConfig,
-        conventional_task,
-        ets_movement_task,
-        movement_path,
-        pushback_flags,
-    )
-    from etaxi_cosim.params import REPO_ROOT
-    from etaxi_cosim.traffic.trace import read_trace
+    from etaxi_cosim.day import MIN_PATH_RADIUS_M, movement_path, pushback_flags
 
-    tr = read_trace(REPO_ROOT / "tests" / "data" / f"trace_eddf_{key}.parquet")
-    tr = dataclasses.replace(tr, ets="ETS-1.0")
+    tr = _stored_departure(key)
     path = movement_path(tr)
     back = path.reverse
     assert back[0]
@@ -142,12 +155,7 @@ def test_departures_from_push_and_pull_stands_complete(key, cusp_vertex):
     cx, cy = tr.path_x_m[cusp_vertex], tr.path_y_m[cusp_vertex]
     assert math.hypot(path.x_m[k] - cx, path.y_m[k] - cy) < 0.5
     assert 1.0 / np.abs(path.curvature_1pm).max() > 0.9 * MIN_PATH_RADIUS_M
-    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
-    ets = ets_movement_task(tr, settings, 70000.0)
-    twin = conventional_task(tr, settings, 70000.0)
-    assert ets["onboard"]["summary"]["status"] == "arrived"
-    assert twin["summary"]["status"] == "arrived"
-    assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
+    _assert_both_arrive_and_ets_burns_less(tr)
 
 
 def test_departure_whose_pushback_lane_ends_short_of_the_taxiway_completes():
@@ -155,25 +163,11 @@ def test_departure_whose_pushback_lane_ends_short_of_the_taxiway_completes():
     taxiway node: before the connector was taken as pushed, its twin failed on a 175 deg body
     yaw jump and its profile on a 1.5 m curve. Both tasks now complete, the cusp is a stop at
     the taxiway end of the connector, and the ETS burns less than its twin."""
-    from etaxi_cosim.day import (
-        DayConfig,
-        conventional_task,
-        ets_movement_task,
-        movement_path,
-        pushback_flags,
-    )
-    from etaxi_cosim.params import REPO_ROOT
-    from etaxi_cosim.traffic.trace import read_trace
+    from etaxi_cosim.day import movement_path, pushback_flags
 
-    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_SN102-D.parquet")
-    tr = dataclasses.replace(tr, ets="ETS-1.0")
+    tr = _stored_departure("SN102-D")
     flags = pushback_flags(tr)
     assert flags.sum() == np.asarray(tr.path_reverse).sum() + 1  # the connector joined the push
     path = movement_path(tr)
     assert path.stops and path.reverse[0]
-    settings = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
-    ets = ets_movement_task(tr, settings, 70000.0)
-    twin = conventional_task(tr, settings, 70000.0)
-    assert ets["onboard"]["summary"]["status"] == "arrived"
-    assert twin["summary"]["status"] == "arrived"
-    assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
+    _assert_both_arrive_and_ets_burns_less(tr)
