@@ -591,3 +591,22 @@ def test_sumo_paths_with_a_comma_are_refused(tmp_path):
     )
     with pytest.raises(InputError, match="comma"):
         Sumo(net, SumoOptions(fcd_file=tmp_path / "a,b" / "fcd.xml.gz")).command()
+
+
+def test_sumo_errors_name_what_failed_and_let_other_errors_through():
+    """libsumo's exceptions become :class:`SimulationError` naming the call; others pass."""
+    libsumo = pytest.importorskip("libsumo")
+    from etaxi_cosim.errors import SimulationError
+    from etaxi_cosim.traffic.sumo_adapter import _sumo_errors
+
+    with pytest.raises(SimulationError, match=r"^SUMO: speed of LH1-D: boom"):
+        with _sumo_errors("speed of LH1-D"):
+            raise libsumo.TraCIException("boom")
+    with pytest.raises(SimulationError, match=r"^SUMO fatal error: step: gone"):
+        with _sumo_errors("step"):
+            raise libsumo.FatalTraCIError("gone")
+    with pytest.raises(KeyError):
+        with _sumo_errors("step"):
+            raise KeyError("not SUMO's")
+    with _sumo_errors("step"):
+        pass

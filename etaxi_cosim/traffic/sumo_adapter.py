@@ -12,8 +12,7 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -35,16 +34,29 @@ def _libsumo():
     return libsumo
 
 
-@contextmanager
-def _sumo_errors(what: str) -> Iterator[None]:
-    """Turn libsumo's exceptions into :class:`SimulationError` naming ``what``."""
-    ls = _libsumo()
-    try:
-        yield
-    except ls.TraCIException as exc:
-        raise SimulationError(f"SUMO: {what}: {exc}") from None
-    except ls.FatalTraCIError as exc:
-        raise SimulationError(f"SUMO fatal error: {what}: {exc}") from None
+class _sumo_errors:  # noqa: N801 - used like a function: ``with _sumo_errors(what):``
+    """Turn libsumo's exceptions into :class:`SimulationError` naming ``what``.
+
+    A class rather than a generator context manager: the traffic loop enters it about twenty
+    times per aircraft and second, where contextlib's machinery cost some 5 % of a round."""
+
+    __slots__ = ("what",)
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind, exc, tb) -> bool:
+        if kind is None:
+            return False
+        ls = _libsumo()
+        if isinstance(exc, ls.TraCIException):
+            raise SimulationError(f"SUMO: {self.what}: {exc}") from None
+        if isinstance(exc, ls.FatalTraCIError):
+            raise SimulationError(f"SUMO fatal error: {self.what}: {exc}") from None
+        return False
 
 
 @dataclass(frozen=True)
