@@ -257,6 +257,33 @@ def test_full_eddf_day_with_half_the_aircraft_on_ets(tmp_path, reservation, sequ
         assert s["followed"] > 20
 
 
+def test_gclp_day_keeps_its_holds_and_breaks_its_runway_deadlocks(tmp_path):
+    """A generated GCLP day (300 movements). Its routes hold at runway crossings on pushback
+    legs and cross one runway on the way to the other's line-up. An advance clearance used to
+    cancel the aircraft's next SUMO stop whatever it was: a hold on a pushback leg (no stop
+    is set there) took the next hold's stop, and so on, until a clearance found none left (23
+    departures failed; the others drove through holds they had no stop for). Cancelling the
+    stop of that hold, the day then stood still for good: an aircraft crossing one runway
+    waited for a junction held by a departure waiting at its hold to line up on that runway
+    for the crossing aircraft to leave it (waiting for a runway counted as explained; 261
+    movements "did not finish"). A runway wait now waits for the aircraft on the runway: the
+    watchdog sees the cycle, reports it and fails one movement."""
+    if not (SUMO_NETS_DIR / "GCLP" / "GCLP.meta.json").is_file():
+        pytest.skip("GCLP network not built")
+    s = _run(tmp_path, "GCLP", "-", n=300)
+    _report("GCLP generated day, 300 movements", s)
+    assert s["n_in"] == s["movements"] == s["n_out"] == 300
+    assert s["completed"] >= 0.95 * s["movements"]
+    # every failure is a reported standstill; no hold lost its stop
+    reasons = [f["reason"] for f in s["failed"]]
+    assert all(r.startswith("standstill on ") for r in reasons), reasons
+    assert s["standstills"] == len(reasons)
+    assert s["overlaps"] == 0 and s["separation_violations"] == 0
+    assert s["release_ok"] and s["clearance_ok"]
+    assert s["crossings"] > 50 and s["holding_point_passes"] > 300
+    assert s["teleports"] == 0 and s["collisions"] == 0
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("reservation", ["deferred", "progressive"])
 def test_busy_eham_period_crosses_runways(tmp_path, reservation):

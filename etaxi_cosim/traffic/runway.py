@@ -160,6 +160,10 @@ class RunwayController:
         r = self._rw[runway]
         return not r.occupants and time_s >= r.busy_until_s
 
+    def occupants(self, runway: str) -> dict[str, str]:
+        """Who is on ``runway`` now (vehicle -> landing | crossing | takeoff)."""
+        return dict(self._rw[runway].occupants)
+
     def _landing_soon(self, r: _Runway, time_s: float, window_s: float) -> bool:
         return any(t - time_s < window_s for t in r.due_landings.values())
 

@@ -1480,7 +1480,7 @@ class _Day:
         if h.purpose == "crossing":
             move.vacate_pending.append(h)
         try:
-            self.sumo.cancel_next_stop(move.leg.veh)
+            self.sumo.cancel_stop_on(move.leg.veh, h.meta.edge)
         except SimulationError as exc:
             self.fail(move, f"advance clearance at {h.meta.id}: {exc}")
 
@@ -2102,7 +2102,15 @@ class _Day:
             ]
             # (none on the network: waiting for room behind the aircraft ahead, below)
         if move.next_hold < len(move.holds) and move.holds[move.next_hold].arrival_s is not None:
-            return True  # waiting for the runway
+            # waiting for the runway: as long as the aircraft on it go on (a landing, a roll
+            # or the approach lock ends by itself; an aircraft crossing may stand still on it,
+            # waiting in turn -- on GCLP, for a junction held by this aircraft at its hold)
+            on_it = [
+                self.moves[k].leg.veh
+                for k in self.ctl.occupants(move.holds[move.next_hold].meta.runway)
+                if k != move.key and k in self.moves and self.moves[k].leg.veh in self.by_veh
+            ]
+            return on_it or True
         lead = self.sumo.leader(veh, 300.0)
         if lead is not None:
             out.append(lead[0])

@@ -395,10 +395,16 @@ class Sumo:
         with _sumo_errors(f"resume {veh_id}"):
             self.ls.vehicle.resume(veh_id)
 
-    def cancel_next_stop(self, veh_id: str) -> None:
-        """Drop the vehicle's next stop (it has not reached it): it drives on through."""
-        with _sumo_errors(f"cancel next stop of {veh_id}"):
-            self.ls.vehicle.replaceStop(veh_id, 0, "")
+    def cancel_stop_on(self, veh_id: str, edge: str) -> bool:
+        """Drop the vehicle's next stop on ``edge`` (it has not reached it): it drives on
+        through. False: it has no stop there (none was set, e.g. a hold on a pushback leg,
+        where no stop is set; the next stop elsewhere is left alone)."""
+        with _sumo_errors(f"cancel the stop of {veh_id} on {edge}"):
+            for k, stop in enumerate(self.ls.vehicle.getStops(veh_id, 16)):
+                if stop.lane.rsplit("_", 1)[0] == edge:
+                    self.ls.vehicle.replaceStop(veh_id, k, "")
+                    return True
+        return False
 
     def set_speed(self, veh_id: str, speed_mps: float) -> None:
         """Impose a speed (keeps SUMO's safe-gap checks); a negative value hands back control."""
