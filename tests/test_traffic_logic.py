@@ -522,6 +522,51 @@ def test_trace_round_trip(tmp_path):
     assert s_min.tolist() == [90.0] and t_min.tolist() == [280.0 - 110.0]
 
 
+def test_min_times_leave_out_holds_that_cannot_bind():
+    """Minimum passing times along a route must increase: a hold whose clearance is not later
+    than an earlier hold's (before the start: 0) binds nothing and is left out (on GCLP the
+    profiles of such movements failed)."""
+    s = np.array([0.0, 500.0, 1000.0, 1500.0, 2000.0])
+    holds = tuple(
+        HoldingPoint(f"hp{k}", "03L/21R", "crossing", s_m, arr, rel, clearance_s=clr)
+        for k, (s_m, arr, rel, clr) in enumerate(
+            [
+                (300.0, 150.0, 150.0, 50.0),  # clear before the start: 0
+                (600.0, 200.0, 200.0, 80.0),  # 0 again: left out
+                (900.0, 400.0, 500.0, 500.0),
+                (1200.0, 600.0, 600.0, 350.0),  # clear before the last: left out
+                (1800.0, 900.0, 950.0, 940.0),
+            ]
+        )
+    )
+    tr = MovementTrace(
+        flight_id="LH3",
+        key="LH3-D",
+        kind="departure",
+        aircraft_type="A320",
+        ets=None,
+        stand="A1",
+        runway="21R",
+        scheduled_s=100.0,
+        start_s=100.0,
+        end_s=1000.0,
+        path_s_m=s,
+        path_x_m=s,
+        path_y_m=0 * s,
+        path_heading_rad=np.zeros_like(s),
+        path_reverse=s < 20,
+        t_s=np.array([100.0, 1000.0]),
+        s_m=np.array([0.0, 2000.0]),
+        v_mps=np.array([0.0, 0.0]),
+        holding_points=holds,
+    )
+    s_min, t_min = tr.min_times()
+    assert s_min.tolist() == [300.0, 900.0, 1800.0]
+    assert t_min.tolist() == [0.0, 400.0, 840.0]
+    # what a profile path accepts: both increase along the route
+    assert np.all(np.diff(s_min) > 0) and np.all(np.diff(t_min) > 0)
+
+
 def _lineup_clearance(arrival_s: float) -> tuple[float, float]:
     """(release, clearance) of a line-up behind a take-off at 100 s (roll 40 s, sep. 90 s),
     released only once it may roll at once (no line up and wait)."""

@@ -103,6 +103,33 @@ def test_two_hairpins_two_loops_and_a_plain_route_is_left_alone():
     assert cusp.loops == ()
 
 
+def _arc_polyline(turn_deg: float, arc_m: float, step_m: float = 4.0):
+    """100 m east, an arc turning left by ``turn_deg`` over ``arc_m`` in ``step_m`` chords,
+    then 100 m straight on."""
+    n = max(int(round(arc_m / step_m)), 1)
+    heads = np.radians(np.linspace(0.0, turn_deg, n + 1))
+    x, y = [0.0, 100.0], [0.0, 0.0]
+    for h in heads[1:]:
+        x.append(x[-1] + step_m * math.cos(h))
+        y.append(y[-1] + step_m * math.sin(h))
+    x.append(x[-1] + 100.0 * math.cos(heads[-1]))
+    y.append(y[-1] + 100.0 * math.sin(heads[-1]))
+    return np.array(x), np.array(y)
+
+
+def test_a_turn_through_more_than_a_half_circle_within_50_m_is_a_turnaround():
+    """A chain of short lanes turning 215 deg within 44 m (GCLP): no corner of the movement
+    paths' 25 m radius follows it, so it turns round on a loop; 170 deg over the same length,
+    or 215 deg over 120 m, are turns the smoothing can take."""
+    x, y = _arc_polyline(215.0, 44.0)
+    hit = find_turnaround(x, y)
+    assert hit is not None and 180.0 < hit[1] <= 215.0 + 1e-9 and hit[2] <= 50.0
+    r = turn_round_loops(x, y)
+    assert len(r.loops) == 1 and find_turnaround(r.x_m, r.y_m) is None
+    for turn, arc in ((170.0, 44.0), (215.0, 120.0)):
+        assert find_turnaround(*_arc_polyline(turn, arc)) is None
+
+
 def test_reversal_within_a_pushback_leg_is_refused_with_its_place():
     rev = np.array([True] * 6 + [False])
     with pytest.raises(

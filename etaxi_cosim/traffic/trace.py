@@ -154,11 +154,19 @@ class MovementTrace:
         The times are the holding points' clearance times (:attr:`HoldingPoint.clearance_s`),
         not the actual releases: an aircraft that arrives late at a hold that was already
         clear must not push its own minimum time later (the feedback loop would drift).
-        Clearances before the movement's start are given as 0 (they do not bind).
+        Clearances before the movement's start are given as 0 (they do not bind). A hold
+        whose time is not later than an earlier hold's is left out: the aircraft passes it
+        after the earlier one anyway, so it does not bind either (on GCLP a runway crossed
+        after a line-up hold of the other runway may have been clear since long before).
         """
         s = np.array([h.s_m for h in self.holding_points], dtype=float)
         t = np.array([h.min_time_s - self.start_s for h in self.holding_points], dtype=float)
-        return s, np.maximum(t, 0.0)
+        t = np.maximum(t, 0.0)
+        if t.size > 1:
+            before = np.maximum.accumulate(np.concatenate([[-np.inf], t[:-1]]))
+            binding = t > before
+            s, t = s[binding], t[binding]
+        return s, t
 
     def position_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(x, y) [m] at path positions ``s_m`` (linear interpolation)."""

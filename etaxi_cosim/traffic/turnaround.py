@@ -22,6 +22,10 @@ from ..errors import InputError
 MAX_TURN_DEG = 150.0
 #: Chord length over which a turnaround is looked for [m].
 WINDOW_M = 10.0
+#: A turn through more than a half circle within this chord length is a turnaround too [m]
+#: (assumed: a 180 deg turn at the movement paths' smallest radius, 25 m, takes 79 m of
+#: arc; GCLP's routes turn through 215 deg within 44 m, which the smoothing cannot follow)
+LONG_WINDOW_M = 50.0
 #: Radius of the arcs of a turn-round loop [m] (assumed: above the movement paths' smallest
 #: radius, 25 m, with room for the smoothing, which tightens a circle a little; an A320 turns
 #: round on about 23 m of pavement width, so the loop is a generous stand-in for a turn pad)
@@ -40,8 +44,8 @@ def find_turnaround(x, y, reverse=None) -> tuple[int, float, float] | None:
 
     Changes of direction at cusps (where ``reverse`` flips: pushback ends) are legitimate and
     not counted. A turnaround is a chain of short segments whose directions reverse within
-    :data:`WINDOW_M`; a single sharp vertex between long segments is left to the smoothing,
-    like any corner.
+    :data:`WINDOW_M`, or turn through more than a half circle within :data:`LONG_WINDOW_M`;
+    a single sharp vertex between long segments is left to the smoothing, like any corner.
 
     Returns
     -------
@@ -75,14 +79,14 @@ def _first_turnaround(x, y, reverse=None) -> tuple[int, int, float, float] | Non
     turn = np.angle(np.exp(1j * np.diff(head)))
     turn[seg_rev[1:] != seg_rev[:-1]] = 0.0  # cusps
     cum = np.concatenate([[0.0], np.cumsum(turn)])  # direction of each segment from the first
-    limit = math.radians(MAX_TURN_DEG)
     for k in range(idx.size):
-        j = int(np.searchsorted(start, start[k] + WINDOW_M, side="right"))
-        window = np.abs(cum[k:j] - cum[k])
-        if window.size and window.max() > limit:
-            m = k + int(np.argmax(window))
-            within = float(start[m] - start[min(k + 1, m)])
-            return int(idx[k]), int(idx[m]), float(cum[m] - cum[k]), within
+        for length, limit in ((WINDOW_M, math.radians(MAX_TURN_DEG)), (LONG_WINDOW_M, math.pi)):
+            j = int(np.searchsorted(start, start[k] + length, side="right"))
+            window = np.abs(cum[k:j] - cum[k])
+            if window.size and window.max() > limit:
+                m = k + int(np.argmax(window))
+                within = float(start[m] - start[min(k + 1, m)])
+                return int(idx[k]), int(idx[m]), float(cum[m] - cum[k]), within
     return None
 
 
