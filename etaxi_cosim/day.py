@@ -461,8 +461,8 @@ def pushback_flags(trace) -> np.ndarray:
         if k >= x.size - 1 or on_leg[k + 1]:
             continue
         # the push ends at vertex k; the route goes on forward along seg[k]
-        ahead = next((seg[j] for j in range(k, x.size - 1) if np.hypot(*seg[j]) > 1e-6), None)
-        last = next((seg[j] for j in range(k - 1, -1, -1) if np.hypot(*seg[j]) > 1e-6), None)
+        ahead = next((seg[j] for j in range(k, x.size - 1) if length[j] > 1e-6), None)
+        last = next((seg[j] for j in range(k - 1, -1, -1) if length[j] > 1e-6), None)
         if ahead is None or last is None or _angle_deg(ahead, last) >= PUSH_END_SAME_WAY_DEG:
             continue
         a = k
@@ -471,7 +471,7 @@ def pushback_flags(trace) -> np.ndarray:
         corners = [
             j
             for j in range(a + 1, k)
-            if _angle_deg(seg[j - 1], seg[j]) > PUSH_CORNER_DEG and np.hypot(*seg[j]) > 1e-6
+            if length[j] > 1e-6 and _angle_deg(seg[j - 1], seg[j]) > PUSH_CORNER_DEG
         ]
         if corners:
             on_leg[corners[-1] + 1 : k + 1] = False
