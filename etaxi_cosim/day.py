@@ -659,9 +659,12 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
             profile = optimise(solve_path, veh, backend=backend_used, **options)
         except SolverError as exc:
             # the fast path's Clarabel ended "AlmostSolved" (reduced accuracy, even with
-            # iterative refinement; seen on a few SUMO paths): the cvxpy model of the same
-            # problem is solved instead -- same optimum, slower
-            if backend_used != "fast" or str(getattr(exc, "status", "")) != "inaccurate":
+            # iterative refinement; seen on a few SUMO paths), or its minimum-time sequence
+            # did not settle within its solves (8 GCLP movements; the cvxpy sequence, with
+            # more solves allowed, met their minimum times in 3 to 13): the cvxpy model of the
+            # same problem is solved instead -- same optimum, slower
+            status = str(getattr(exc, "status", ""))
+            if backend_used != "fast" or status not in ("inaccurate", "not_converged"):
                 raise
             backend_used = "cvxpy"
             profile = optimise(solve_path, veh, backend=backend_used, **options)

@@ -130,6 +130,39 @@ def _assert_both_arrive_and_ets_burns_less(tr) -> None:
     assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
 
 
+def test_ets_task_completes_where_the_fast_minimum_time_sequence_does_not_settle(
+    path_grid_day, monkeypatch
+):
+    """Where the fast path's minimum-time sequence does not settle within its solves (8 GCLP
+    movements; the cvxpy sequence met their minimum times in 3 to 13 solves), the ETS task
+    solves the cvxpy model's sequence instead. Here the fast sequence is allowed no solve
+    (it raises "not_converged" at once); the task's profile is then the cvxpy one."""
+    from etaxi_cosim.day import ets_movement_task, movement_path
+    from etaxi_cosim.errors import SolverError
+    from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
+    from etaxi_cosim.profile import mintime_fast
+
+    tr = _stored_departure("DE108-D")
+    mass = 70000.0
+    settings = path_grid_day.movement_settings()
+    s_mt, t_mt = tr.min_times()
+    assert s_mt.size > 0
+    path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
+    veh = dataclasses.replace(
+        load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass + load_ets_mass_kg(tr.ets)[1]
+    )
+    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
+    ref = optimise(path, veh, backend="cvxpy", **opts)
+    monkeypatch.setattr(mintime_fast, "MAX_SOLVES", 0)
+    with pytest.raises(SolverError) as exc:
+        optimise(path, veh, backend="fast", **opts)
+    assert str(exc.value.status) == "not_converged"
+    rec = ets_movement_task(tr, settings, mass)
+    assert rec["profile"]["backend"] == "cvxpy"
+    assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
+    assert rec["onboard"]["summary"]["status"] == "arrived"
+
+
 @pytest.mark.parametrize(
     ("key", "cusp_vertex"),
     [("TK102-D", 1), ("LH407-D", 3)],
