@@ -67,46 +67,6 @@ def test_short_ets_departure_pushes_back_on_the_ets_while_the_engines_warm_up():
     assert res.fuel_by_source_kg["engines"] > 0.0  # the warm-up is burnt on the engines
 
 
-def test_ets_task_completes_where_the_fast_solver_is_inaccurate(path_grid_day, monkeypatch):
-    """Where the fast path's Clarabel ends "AlmostSolved" (reduced accuracy, even with
-    iterative refinement), the ETS task solves the cvxpy model of the same problem instead.
-
-    A stored SUMO departure (EDDF DE108-D, at 70 t) on its 5 m path. With an earlier install
-    of the same Clarabel (0.11) it ended that way by itself; so sensitive a status does not
-    stay put across numpy/scipy builds, so the fast path's Clarabel is here stopped after 6
-    interior-point iterations with its reduced tolerances loosened: the real solver then
-    reports "AlmostSolved" on every attempt. The cvxpy model keeps its own settings."""
-    from etaxi_cosim.day import ets_movement_task, movement_path
-    from etaxi_cosim.errors import SolverError
-    from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
-    from etaxi_cosim.params import REPO_ROOT
-    from etaxi_cosim.profile import fast
-    from etaxi_cosim.traffic.trace import read_trace
-
-    tr = read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_DE108-D.parquet")
-    tr = dataclasses.replace(tr, ets="ETS-1.0")
-    mass = 70000.0
-    # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
-    settings = path_grid_day.movement_settings()
-    s_mt, t_mt = tr.min_times()
-    path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
-    veh = dataclasses.replace(
-        load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass + load_ets_mass_kg(tr.ets)[1]
-    )
-    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
-    ref = optimise(path, veh, backend="cvxpy", **opts)
-    monkeypatch.setitem(fast.SETTINGS, "max_iter", 6)
-    for tol in ("gap_abs", "gap_rel", "feas", "ktratio"):
-        monkeypatch.setitem(fast.SETTINGS, f"reduced_tol_{tol}", 1e3)
-    with pytest.raises(SolverError) as exc:
-        optimise(path, veh, backend="fast", **opts)
-    assert str(exc.value.status) == "inaccurate"
-    rec = ets_movement_task(tr, settings, mass)
-    assert rec["profile"]["backend"] == "cvxpy"
-    assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
-    assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
-
-
 def _stored_departure(key: str):
     """A stored SUMO departure trace of the EDDF day, on ETS-1.0."""
     from etaxi_cosim.params import REPO_ROOT
@@ -114,6 +74,21 @@ def _stored_departure(key: str):
 
     tr = read_trace(REPO_ROOT / "tests" / "data" / f"trace_eddf_{key}.parquet")
     return dataclasses.replace(tr, ets="ETS-1.0")
+
+
+def _profile_problem(tr, settings: dict, mass_kg: float):
+    """The ETS task's profile problem on ``tr``'s movement path itself: (path, vehicle at
+    taxi mass plus ETS, optimiser options)."""
+    from etaxi_cosim.day import movement_path
+    from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
+
+    s_mt, t_mt = tr.min_times()
+    path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
+    veh = dataclasses.replace(
+        load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass_kg + load_ets_mass_kg(tr.ets)[1]
+    )
+    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
+    return path, veh, opts
 
 
 def _assert_both_arrive_and_ets_burns_less(tr) -> None:
@@ -130,37 +105,59 @@ def _assert_both_arrive_and_ets_burns_less(tr) -> None:
     assert ets["onboard"]["summary"]["fuel_kg"] < twin["summary"]["fuel_kg"]
 
 
-def test_ets_task_completes_where_the_fast_minimum_time_sequence_does_not_settle(
-    path_grid_day, monkeypatch
-):
-    """Where the fast path's minimum-time sequence does not settle within its solves (8 GCLP
-    movements; the cvxpy sequence met their minimum times in 3 to 13 solves), the ETS task
-    solves the cvxpy model's sequence instead. Here the fast sequence is allowed no solve
-    (it raises "not_converged" at once); the task's profile is then the cvxpy one."""
-    from etaxi_cosim.day import ets_movement_task, movement_path
-    from etaxi_cosim.errors import SolverError
-    from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
+def _fast_inaccurate(monkeypatch) -> None:
+    """The fast path's Clarabel stopped after 6 interior-point iterations with its reduced
+    tolerances loosened: the real solver then reports "AlmostSolved" on every attempt."""
+    from etaxi_cosim.profile import fast
+
+    monkeypatch.setitem(fast.SETTINGS, "max_iter", 6)
+    for tol in ("gap_abs", "gap_rel", "feas", "ktratio"):
+        monkeypatch.setitem(fast.SETTINGS, f"reduced_tol_{tol}", 1e3)
+
+
+def _fast_sequence_unsettled(monkeypatch) -> None:
+    """The fast minimum-time sequence allowed no solve: it raises "not_converged" at once."""
     from etaxi_cosim.profile import mintime_fast
+
+    monkeypatch.setattr(mintime_fast, "MAX_SOLVES", 0)
+
+
+@pytest.mark.parametrize(
+    ("break_fast", "status"),
+    [(_fast_inaccurate, "inaccurate"), (_fast_sequence_unsettled, "not_converged")],
+    ids=["inaccurate", "sequence-unsettled"],
+)
+def test_ets_task_solves_the_cvxpy_model_where_the_fast_path_fails(
+    path_grid_day, monkeypatch, break_fast, status
+):
+    """Where the fast path's Clarabel ends "AlmostSolved" (reduced accuracy, even with
+    iterative refinement), or its minimum-time sequence does not settle within its solves
+    (8 GCLP movements; the cvxpy sequence met their minimum times in 3 to 13 solves), the
+    ETS task solves the cvxpy model of the same problem instead.
+
+    A stored SUMO departure (EDDF DE108-D, at 70 t) on its 5 m path. With an earlier install
+    of the same Clarabel (0.11) it ended "AlmostSolved" by itself; so sensitive a status does
+    not stay put across numpy/scipy builds, so the fast path is broken on purpose here. The
+    cvxpy model keeps its own settings."""
+    from etaxi_cosim.day import ets_movement_task
+    from etaxi_cosim.errors import SolverError
 
     tr = _stored_departure("DE108-D")
     mass = 70000.0
+    # the case is the 5 m problem: solved on the movement path itself (no coarser grid)
     settings = path_grid_day.movement_settings()
-    s_mt, t_mt = tr.min_times()
-    assert s_mt.size > 0
-    path = movement_path(tr, min_times=list(zip(s_mt, t_mt, strict=True)))
-    veh = dataclasses.replace(
-        load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass + load_ets_mass_kg(tr.ets)[1]
-    )
-    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
+    assert tr.min_times()[0].size > 0
+    path, veh, opts = _profile_problem(tr, settings, mass)
     ref = optimise(path, veh, backend="cvxpy", **opts)
-    monkeypatch.setattr(mintime_fast, "MAX_SOLVES", 0)
+    break_fast(monkeypatch)
     with pytest.raises(SolverError) as exc:
         optimise(path, veh, backend="fast", **opts)
-    assert str(exc.value.status) == "not_converged"
+    assert str(exc.value.status) == status
     rec = ets_movement_task(tr, settings, mass)
     assert rec["profile"]["backend"] == "cvxpy"
     assert rec["profile"]["fuel_kg"] == pytest.approx(ref.fuel_kg, rel=1e-6)
     assert rec["onboard"]["summary"]["status"] == "arrived"
+    assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
 
 
 @pytest.mark.parametrize(
