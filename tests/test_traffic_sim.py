@@ -69,6 +69,12 @@ _RUN = textwrap.dedent(
         return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
     turns = {tr.key: push_turn_deg(tr) for tr in r.traces
              if tr.kind == "departure" and tr.path_reverse.any()}
+    def u_turn(tr):
+        # an edge followed by its twin in a forward leg (the push's own end, and a push
+        # extended by one edge, excepted)
+        pb = len(meta.stand(tr.stand).pushback_edges) if tr.kind == "departure" else 0
+        pairs = list(zip(tr.edges, tr.edges[1:]))[pb + 1 :]
+        return any(meta.edges[a].twin == b for a, b in pairs)
     back = [read_trace(f"{out}/{k}.parquet").key for k in saved]
     s.update(
         n_in=len(mv),
@@ -85,6 +91,7 @@ _RUN = textwrap.dedent(
         release_ok=all(ok_rel),
         clearance_ok=all(ok_clear),
         push_turns=turns,
+        u_turns=[t.key for t in r.traces if u_turn(t)],
         taxi=[t.taxi_time_s for t in r.traces],
         holds=[h.delay_s for t in r.traces for h in t.holding_points],
         s_monotone=all(bool(np.all(np.diff(t.s_m) >= -1e-6)) for t in r.traces),
@@ -282,6 +289,22 @@ def test_gclp_day_keeps_its_holds_and_breaks_its_runway_deadlocks(tmp_path):
     assert s["release_ok"] and s["clearance_ok"]
     assert s["crossings"] > 50 and s["holding_point_passes"] > 300
     assert s["teleports"] == 0 and s["collisions"] == 0
+    assert s["u_turns"] == []
+
+
+def test_eham_day_routes_make_no_u_turns(tmp_path):
+    """A generated EHAM day (300 movements). Its S stands' pushbacks end in stubs beyond a
+    junction, and the router turned arrivals round in such stubs (connections that exist for
+    the pushback's cusp): 105 of 150 arrivals made a U-turn no forward-taxiing aircraft can
+    make, and the profile and twin of 72 failed on it. Routes now avoid dead ends and drop
+    any route that turns back onto the segment it came by; an arrival turns into its stand
+    where the stand's taxi-in edges are first reached without one."""
+    if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
+        pytest.skip("EHAM network not built")
+    s = _run(tmp_path, "EHAM", "-", n=300)
+    _report("EHAM generated day, 300 movements", s)
+    assert s["u_turns"] == []
+    _assert_clean(s)  # every movement completes
 
 
 @pytest.mark.slow

@@ -128,6 +128,10 @@ MIN_EXIT_DISTANCE_M = 1500.0
 _RUNWAY_PENALTY_S = 1e6
 _STAND_PENALTY_S = 1e5
 _AGAINST_FLOW_PENALTY_S = 2e4
+#: ... and to an edge into a dead end (a pushback stub, a stand): a route goes on from it only
+#: by turning back onto its twin, a U-turn no aircraft taxiing forward makes (on EHAM the
+#: router otherwise turned 105 of 150 arrivals round in another stand's pushback stub).
+_DEAD_END_PENALTY_S = 1e7
 #: Router weight of a pushback extended along a taxiway edge, per metre (pushing is slow
 #: and blocks the taxiway: the stand's own pushback is preferred where the route fits it).
 _PUSH_EXTENSION_WEIGHT = 10.0
@@ -689,6 +693,20 @@ class _Day:
             self.route_cache[k] = self.sumo.find_route(a, b, vtype)
         return self.route_cache[k]
 
+    def _dead_end(self, node: str, twin: str | None) -> bool:
+        """Whether no edge but ``twin`` leaves ``node``: an edge ending there is left only by
+        a U-turn onto its twin."""
+        return all(e == twin for e in self._node_edges[0].get(node, []))
+
+    def _u_turn(self, edges: Sequence[str]) -> str | None:
+        """The first edge of a forward route after which it turns back onto the same
+        segment (its twin), or ``None``: a U-turn no aircraft taxiing forward makes (the
+        cusp at a pushback's end lies between two legs, never inside one)."""
+        for a, b in zip(edges, edges[1:], strict=False):
+            if self.meta.edges[a].twin == b:
+                return a
+        return None
+
     # -- set-up --------------------------------------------------------------------------
     def setup_network(self) -> None:
         sumo = self.sumo
@@ -700,6 +718,8 @@ class _Day:
             penalty = {"runway": _RUNWAY_PENALTY_S, "stand": _STAND_PENALTY_S}.get(em.kind, 0.0)
             if e in self.against:
                 penalty += _AGAINST_FLOW_PENALTY_S
+            if self._dead_end(sumo.edge_nodes(e)[1], em.twin):
+                penalty += _DEAD_END_PENALTY_S
             self.base_weight[e] = em.length_m / 10.0 + penalty
             sumo.set_travel_time(e, self.base_weight[e])
         for lane in sumo.lane_ids():
@@ -751,6 +771,12 @@ class _Day:
                         except SimulationError as exc:
                             last_err = exc
                             continue
+                        turn = self._u_turn(taxi)
+                        if turn is not None:
+                            last_err = SimulationError(
+                                f"the route makes a U-turn at the end of {turn}"
+                            )
+                            continue
                         cost = sum(self.meta.edges[e].length_m for e in taxi[:-1])
                         cost += sum(_AGAINST_FLOW_PENALTY_S for e in taxi if e in self.against)
                         cost += sum(self.minority.get(e, 0.0) for e in taxi)
@@ -771,6 +797,10 @@ class _Day:
                         taxi += list(self.route(h.edge, h.runway_edges[m.runway], vt.type_id)[1:])
                     except SimulationError as exc:
                         last_err = exc
+                        continue
+                    turn = self._u_turn(taxi)
+                    if turn is not None:
+                        last_err = SimulationError(f"the route makes a U-turn at the end of {turn}")
                         continue
                     options.append((sum(self.meta.edges[e].length_m for e in taxi), h.id, pb, taxi))
             if not options:
@@ -800,15 +830,28 @@ class _Day:
                 (e for e in exits if e.distance_m < MIN_EXIT_DISTANCE_M),
                 key=lambda e: -e.distance_m,
             )
-            target = stand.taxi_in_edges[0] if stand.taxi_in_edges else stand.arrival_edge
-            tail = list(stand.taxi_in_edges[1:]) if stand.taxi_in_edges else []
+            # into the stand along its taxi-in edges (its pushback's twins) from the first of
+            # them the route reaches without a U-turn: where the pushback went on through a
+            # junction into a stub (EHAM's S stands), the arrival turns in at that junction
+            # instead of driving into the stub to turn round
+            taxi_in = list(stand.taxi_in_edges) or [stand.arrival_edge]
             last_err = None
             for ex in order:
-                try:
-                    route = list(self.route(ex.edge, target, vt.type_id)) + tail
-                    break
-                except SimulationError as exc:
-                    last_err = exc
+                for k, target in enumerate(taxi_in):
+                    try:
+                        route = list(self.route(ex.edge, target, vt.type_id)) + taxi_in[k + 1 :]
+                    except SimulationError as exc:
+                        last_err = exc
+                        continue
+                    turn = self._u_turn(route)
+                    if turn is None:
+                        break
+                    last_err = SimulationError(
+                        f"the route from exit {ex.edge} makes a U-turn at the end of {turn}"
+                    )
+                else:
+                    continue
+                break
             else:
                 raise SimulationError(
                     f"no route from runway {m.runway} to stand {m.stand}: {last_err}"
