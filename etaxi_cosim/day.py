@@ -623,6 +623,25 @@ def _plain(x):
     return x
 
 
+def _optimise(path, vehicle, backend: str, options: Mapping) -> tuple[object, str]:
+    """The profile of ``path`` and the backend that solved it.
+
+    The fast path's Clarabel may end "AlmostSolved" (reduced accuracy, even with iterative
+    refinement; seen on a few SUMO paths), or its minimum-time sequence may not settle within
+    its solves (8 GCLP movements; the cvxpy sequence, with more solves allowed, met their
+    minimum times in 3 to 13): the cvxpy model of the same problem is solved instead -- same
+    optimum, slower."""
+    from .profile.solve import optimise
+
+    try:
+        return optimise(path, vehicle, backend=backend, **options), backend
+    except SolverError as exc:
+        status = str(getattr(exc, "status", ""))
+        if backend != "fast" or status not in ("inaccurate", "not_converged"):
+            raise
+    return optimise(path, vehicle, backend="cvxpy", **options), "cvxpy"
+
+
 def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     """Profile and onboard simulation of one ETS movement along its SUMO path.
 
@@ -633,7 +652,6 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     from .onboard.inputs import Movement
     from .onboard.simulate import simulate
     from .profile.result import resampled
-    from .profile.solve import optimise
     from .profile.vehicle import load_vehicle
 
     s_mt, t_mt = trace.min_times()
@@ -641,7 +659,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     path = movement_path(trace, min_times=min_times)
     # the profile is solved on a coarser grid of the same track, then carried onto the path
     every = int(settings.get("profile_node_every", 1))
-    solve_path = path.thinned(every, int(settings.get("profile_straight_every", every)))
+    straight = int(settings.get("profile_straight_every", every))
     # the optimiser flies the same mass as the onboard model: taxi mass + ETS (Table 4.6)
     ets_mass = load_ets_mass_kg(trace.ets)[1]
     veh = dataclasses.replace(
@@ -653,21 +671,21 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
         "formulation": settings["formulation"],
         "min_time_method": settings["min_time_method"],
     }
+    # where Clarabel solves a grid only inaccurately with either model, a finer grid of the
+    # same track is solved instead: first uniform at the curves' spacing, then the path's own
+    # (a GCLP arrival's default grid ended "AlmostSolved" with both; its uniform 10 m grid
+    # solved, 0.13 % off the 5 m grid's fuel)
+    grids = list(dict.fromkeys([(every, straight), (every, every), (1, 1)]))
     backend_used = settings["backend"]
     try:
-        try:
-            profile = optimise(solve_path, veh, backend=backend_used, **options)
-        except SolverError as exc:
-            # the fast path's Clarabel ended "AlmostSolved" (reduced accuracy, even with
-            # iterative refinement; seen on a few SUMO paths), or its minimum-time sequence
-            # did not settle within its solves (8 GCLP movements; the cvxpy sequence, with
-            # more solves allowed, met their minimum times in 3 to 13): the cvxpy model of the
-            # same problem is solved instead -- same optimum, slower
-            status = str(getattr(exc, "status", ""))
-            if backend_used != "fast" or status not in ("inaccurate", "not_converged"):
-                raise
-            backend_used = "cvxpy"
-            profile = optimise(solve_path, veh, backend=backend_used, **options)
+        for i, (node_every, straight_every) in enumerate(grids):
+            solve_path = path.thinned(node_every, straight_every)
+            try:
+                profile, backend_used = _optimise(solve_path, veh, settings["backend"], options)
+                break
+            except SolverError as exc:
+                if i == len(grids) - 1 or str(getattr(exc, "status", "")) != "inaccurate":
+                    raise
         if solve_path is not path:
             profile = resampled(profile, path)
     except EtaxiError as exc:
@@ -709,6 +727,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
         )
     }
     keep["backend"] = backend_used
+    keep["grid_m"] = [node_every * PATH_STEP_M, straight_every * PATH_STEP_M]
     keep["profile_s_m"] = np.asarray(profile.s_m)[:: max(1, len(profile.s_m) // 400)].tolist()
     keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
         :: max(1, len(profile.s_m) // 400)

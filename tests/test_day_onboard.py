@@ -160,6 +160,105 @@ def test_ets_task_solves_the_cvxpy_model_where_the_fast_path_fails(
     assert rec["onboard"]["summary"]["fuel_kg"] > 0.0
 
 
+def _gclp_arrival():
+    """A stored SUMO arrival of a generated GCLP day (LH157-A, B737-800 on ETS-1.0, 4.2 km,
+    three minimum times) and its taxi mass [kg] as the day run computed it."""
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    return read_trace(
+        REPO_ROOT / "tests" / "data" / "trace_gclp_LH157-A.parquet"
+    ), 55511.439260131614
+
+
+def test_ets_task_completes_a_profile_clarabel_solved_inaccurately_on_its_grid():
+    """On its default grid (10 m in curves, 20 m on straights) Clarabel solved this arrival
+    only "AlmostSolved", with the fast path and the cvxpy model alike, and the movement
+    failed; its uniform 10 m grid solves. The task completes, within 1 % of the profile
+    fuel solved on the 5 m path itself (the grid tolerance of ``test_profile_grid.py``)."""
+    from etaxi_cosim.day import DayConfig, _optimise, ets_movement_task
+    from etaxi_cosim.errors import SolverError
+    from etaxi_cosim.params import REPO_ROOT
+
+    tr, mass = _gclp_arrival()
+    settings = DayConfig(airport="GCLP", schedule=REPO_ROOT, out_dir=REPO_ROOT).movement_settings()
+    path, veh, opts = _profile_problem(tr, settings, mass)
+    coarse = path.thinned(settings["profile_node_every"], settings["profile_straight_every"])
+    try:  # the fast path, then the cvxpy model (as the task tries them)
+        _optimise(coarse, veh, settings["backend"], opts)
+    except SolverError as exc:
+        assert str(exc.status) == "inaccurate"
+    else:  # so sensitive a status may not stay put across solver builds
+        pytest.skip("this solver build solves the default grid of the case accurately")
+    rec = ets_movement_task(tr, settings, mass)
+    fine = DayConfig(
+        airport="GCLP",
+        schedule=REPO_ROOT,
+        out_dir=REPO_ROOT,
+        profile_step_m=5.0,
+        profile_straight_step_m=5.0,
+    ).movement_settings()
+    ref = ets_movement_task(tr, fine, mass)
+    assert ref["profile"]["grid_m"] == [5.0, 5.0]
+    assert rec["profile"]["status"] == "optimal"
+    assert rec["profile"]["fuel_kg"] == pytest.approx(ref["profile"]["fuel_kg"], rel=0.01)
+    assert rec["onboard"]["summary"]["status"] == "arrived"
+
+
+@pytest.mark.parametrize(
+    ("fails_on", "grid_m"),
+    [({(2, 4)}, [10.0, 10.0]), ({(2, 4), (2, 2)}, [5.0, 5.0])],
+    ids=["default-grid", "default-and-uniform-grid"],
+)
+def test_ets_task_solves_a_finer_grid_where_a_grid_solves_only_inaccurately(
+    monkeypatch, fails_on, grid_m
+):
+    """Where both models solve a grid only inaccurately, the task solves the next finer grid
+    of the same track: uniform at the curves' spacing, then the path's own 5 m. Here the
+    chosen grids are made to fail (an "inaccurate" SolverError before any solve); the grid
+    that follows is solved by the real solver."""
+    from etaxi_cosim import day
+    from etaxi_cosim.errors import SolverError
+    from etaxi_cosim.params import REPO_ROOT
+
+    tr, mass = _gclp_arrival()
+    settings = day.DayConfig(
+        airport="GCLP", schedule=REPO_ROOT, out_dir=REPO_ROOT
+    ).movement_settings()
+    assert (settings["profile_node_every"], settings["profile_straight_every"]) == (2, 4)
+    real = day._optimise
+    tried = []
+
+    def flaky(path, vehicle, backend, options):
+        # which grid: the thinned paths' node counts of the task's three grids
+        grid = next(g for g in ((2, 4), (2, 2), (1, 1)) if path.n_nodes == counts[g])
+        tried.append(grid)
+        if grid in fails_on:
+            err = SolverError("Clarabel returned status 'optimal_inaccurate' (not optimal)")
+            err.status = "inaccurate"
+            raise err
+        return real(path, vehicle, backend, options)
+
+    p = day.movement_path(tr, min_times=list(zip(*tr.min_times(), strict=True)))
+    counts = {g: p.thinned(*g).n_nodes for g in ((2, 4), (2, 2), (1, 1))}
+    assert counts[(1, 1)] == p.n_nodes and len(set(counts.values())) == 3
+    monkeypatch.setattr(day, "_optimise", flaky)
+    rec = day.ets_movement_task(tr, settings, mass)
+    assert tried == [(2, 4), (2, 2), (1, 1)][: len(fails_on) + 1]
+    assert rec["profile"]["grid_m"] == grid_m
+    assert rec["onboard"]["summary"]["status"] == "arrived"
+
+    # any other solver failure is the profile's failure, not retried
+    def broken(path, vehicle, backend, options):
+        err = SolverError("Clarabel failed: numerical error")
+        err.status = "solver_error"
+        raise err
+
+    monkeypatch.setattr(day, "_optimise", broken)
+    with pytest.raises(day.StageError, match="numerical error"):
+        day.ets_movement_task(tr, settings, mass)
+
+
 @pytest.mark.parametrize(
     ("key", "cusp_vertex"),
     [("TK102-D", 1), ("LH407-D", 3)],
