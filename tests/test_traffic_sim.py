@@ -324,6 +324,18 @@ def test_busy_eham_period_crosses_runways(tmp_path, reservation):
     _assert_clean(s)
 
 
+def test_egll_day_lines_up_on_short_runway_edges(tmp_path):
+    """A generated EGLL day (300 movements). Some of its line-up holds lead onto runway edges
+    of a few metres (4 m at 27R): a departure told there to stop for its roll ran off its
+    route's end within the step and failed as having left the network. It now stands lined
+    up at the route's end until it may roll; the roll keeps its separation."""
+    if not (SUMO_NETS_DIR / "EGLL" / "EGLL.meta.json").is_file():
+        pytest.skip("EGLL network not built")
+    s = _run(tmp_path, "EGLL", "-", n=300)
+    _report("EGLL generated day, 300 movements", s)
+    _assert_clean(s)
+
+
 _IMPOSE = textwrap.dedent(
     """
     import json, sys

@@ -628,6 +628,9 @@ class _Day:
         self.waiting_stand: list[_Move] = []
         self.landing_wait: list[_Move] = []
         self.exit_wait: list[_Move] = []
+        #: departures lined up at the end of their route, off SUMO's network (see
+        #: :meth:`leg_arrived`), until they may roll
+        self.roll_wait: list[_Move] = []
         # stand sequencing: the aircraft of a departure must have arrived; an arrival's stand
         # must have been left by every departure scheduled before it
         self.stand_seq: dict[str, list[Movement]] = {}
@@ -1379,6 +1382,7 @@ class _Day:
                 break
             idle = not self.by_veh and not self.waiting_stand and not self.landing_wait
             idle = idle and not self.exit_wait and not self.res.waiting() and not self.ctl.waiting()
+            idle = idle and not self.roll_wait
             if idle and self.events and self.events[0][0] > t_now + dt:
                 sumo.step(math.floor(self.events[0][0] / dt) * dt)  # jump over an empty sky
             ev = sumo.step()
@@ -1394,6 +1398,8 @@ class _Day:
                 self.released(veh, hold_id, t)
             self.fire_events(t)
             self.check_waits(t)
+            if self.roll_wait:
+                self.check_rolls(t)
             for holder in self.res.grant(
                 t,
                 self.may_follow if self.opt.follow else None,
@@ -1717,8 +1723,25 @@ class _Day:
             self.start_leg(move, t)
         elif move.m.kind == "arrival":
             self.finish(move, t)
+        elif move.next_hold == len(move.holds) and (
+            self.meta.edges[move.edges[-1]].kind == "runway"
+        ):
+            # on its runway: where the edge after the line-up hold is only a few metres long
+            # (EGLL: 4 m), SUMO's vehicle, told to stop for its roll, ran off the route's end
+            # within the step; it stands lined up there, off the network, until it may roll
+            move.lined_up = True
+            self.roll_wait.append(move)
+            self.check_rolls(t)
         else:
             self.fail(move, "departure left the network before reaching its runway")
+
+    def check_rolls(self, t: float) -> None:
+        """Departures lined up off the network (:attr:`roll_wait`) roll when they may."""
+        for move in list(self.roll_wait):
+            if self.ctl.may_roll(move.runway_name, t):
+                self.roll_wait.remove(move)
+                self.ctl.took_off(move.key, move.runway_name, t)
+                self.finish(move, t)
 
     def released(self, veh: str, hold_id: str, t: float) -> None:
         move = self.moves.get(veh)
@@ -2217,7 +2240,7 @@ class _Day:
                 except SimulationError:
                     pass
             self.watch.forget(leg.veh)
-        for lst in (self.waiting_stand, self.landing_wait, self.exit_wait):
+        for lst in (self.waiting_stand, self.landing_wait, self.exit_wait, self.roll_wait):
             if move in lst:
                 lst.remove(move)
         for holder in self.holders_of(move):
