@@ -336,6 +336,55 @@ def test_egll_day_lines_up_on_short_runway_edges(tmp_path):
     _assert_clean(s)
 
 
+_WATCH = textwrap.dedent(
+    """
+    import json, sys
+    import etaxi_cosim.traffic.simulation as sim
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.reservation import wait_explained
+    from etaxi_cosim.traffic.schedule import read_schedule
+
+    reports = []
+    fail = sim._Day.fail
+    def watched_fail(self, move, reason):
+        # at each standstill report: the aircraft ahead within 1 km, and whether it waits
+        # for something the watchdog understands
+        if reason.startswith("standstill"):
+            lead = self.sumo.leader(move.leg.veh, 1000.0)
+            reports.append([move.key, lead and lead[0], lead and lead[1],
+                            lead is not None and wait_explained(lead[0], self._waits_for)])
+        return fail(self, move, reason)
+    sim._Day.fail = watched_fail
+    mv = list(read_schedule(sys.argv[1]).movements)
+    r = sim.simulate_day(load_metadata("EHAM"), mv, sim.SimulationOptions(seed=1))
+    print("RESULT" + json.dumps(dict(completed=r.completed, movements=r.movements,
+                                     reports=reports)))
+    """
+)
+
+
+@pytest.mark.slow
+def test_full_eham_day_reports_no_wait_behind_a_queue_as_a_standstill(tmp_path):
+    """A generated full EHAM day (1,300 movements, the schedule generator's seed 1). SUMO lets
+    no vehicle stop inside a junction; where the lanes between junctions are shorter than
+    the aircraft (chains of 16-25 m edges against 38 m), an aircraft stays short of the
+    first junction behind a queue standing some hundred metres ahead. With the leader looked
+    for within 300 m, LH482-D, 331 m behind a queue waiting for runway 24, was reported as an
+    unexplained standstill and failed. No standstill is now reported whose leader within 1 km
+    waits for something understood (a hold, a runway, a reservation)."""
+    if not (SUMO_NETS_DIR / "EHAM" / "EHAM.meta.json").is_file():
+        pytest.skip("EHAM network not built")
+    schedule = tmp_path / "eham.csv"
+    gen = [sys.executable, "-m", "etaxi_cosim.cli", "schedule", "generate", "--airport"]
+    gen += ["EHAM", "--seed", "1", "--movements", "1300", "--out", str(schedule)]
+    subprocess.run(gen, check=True, capture_output=True, timeout=300)
+    s = _script_result(_WATCH, str(schedule), timeout_s=900)
+    assert s["movements"] == 1300
+    explained = [r for r in s["reports"] if r[3]]
+    assert explained == [], f"reported though the aircraft ahead waits explainedly: {explained}"
+    assert s["completed"] >= 0.99 * s["movements"]
+
+
 _IMPOSE = textwrap.dedent(
     """
     import json, sys

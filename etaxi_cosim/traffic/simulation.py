@@ -132,6 +132,12 @@ _AGAINST_FLOW_PENALTY_S = 2e4
 #: by turning back onto its twin, a U-turn no aircraft taxiing forward makes (on EHAM the
 #: router otherwise turned 105 of 150 arrivals round in another stand's pushback stub).
 _DEAD_END_PENALTY_S = 1e7
+#: How far ahead a stopped aircraft's leader may stand and still explain its wait [m].
+#: SUMO lets no vehicle stop inside a junction: where the lanes between junctions are
+#: shorter than the aircraft (EHAM's chains of 16-25 m edges, against 38 m), it stays short
+#: of the first junction behind a queue that stands some hundred metres ahead (331 m seen on
+#: EHAM, reported as an unexplained standstill with 300 m).
+WAIT_LEADER_LOOKAHEAD_M = 1000.0
 #: Router weight of a pushback extended along a taxiway edge, per metre (pushing is slow
 #: and blocks the taxiway: the stand's own pushback is preferred where the route fits it).
 _PUSH_EXTENSION_WEIGHT = 10.0
@@ -2177,7 +2183,7 @@ class _Day:
                 if k != move.key and k in self.moves and self.moves[k].leg.veh in self.by_veh
             ]
             return on_it or True
-        lead = self.sumo.leader(veh, 300.0)
+        lead = self.sumo.leader(veh, WAIT_LEADER_LOOKAHEAD_M)
         if lead is not None:
             out.append(lead[0])
         return out or False
