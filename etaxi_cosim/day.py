@@ -119,6 +119,15 @@ class DayConfig:
         False:
         every round starts each departure at its scheduled time, and an ETS aircraft's motion
         counts from its actual start.
+    final_waits : bool
+        The final round's ETS profiles also wait where the traffic kept the aircraft waiting
+        (queues, reserved stretches, junctions:
+        :meth:`~etaxi_cosim.traffic.trace.MovementTrace.traffic_waits`), not only at the
+        holding points (thesis 5.5), so that an ETS movement and its twin, which taxis on
+        the SUMO trace, take the same time; a profile these minimum times make infeasible
+        falls back to the holds alone. The feedback rounds before plan with the holds only
+        (their slack keeps the loop steadier: with the waits in every round the bank's
+        release-time changes did not settle).
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
     profile_step_m : float
@@ -158,6 +167,7 @@ class DayConfig:
     feedback_tol_s: float = 2.0
     feedback_keep_plan: bool = True
     traffic_rules: Mapping[str, object] = dataclasses.field(default_factory=dict)
+    final_waits: bool = True
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"
@@ -216,6 +226,11 @@ class DayConfig:
             "warmup_s": self.warmup_s,
             "cooldown_s": self.cooldown_s,
         }
+
+    def final_settings(self) -> dict:
+        """The per-movement options of the final round's ETS tasks (:attr:`final_waits`)."""
+        settings = self.movement_settings()
+        return {**settings, "traffic_waits": True} if self.final_waits else settings
 
 
 # ---------------------------------------------------------------------------------------
@@ -642,19 +657,13 @@ def _optimise(path, vehicle, backend: str, options: Mapping) -> tuple[object, st
     return optimise(path, vehicle, backend="cvxpy", **options), "cvxpy"
 
 
-def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
-    """Profile and onboard simulation of one ETS movement along its SUMO path.
-
-    Returns a JSON-ready dict: ``profile`` (scalars of the Profile), ``onboard`` (summary,
-    ground run, sampled series) and ``min_times`` used.
-    """
+def _movement_profile(trace, settings: Mapping, mass_kg: float, traffic_waits: bool):
+    """The ETS task's path and profile: ``(path, profile, backend used, grid)``."""
     from .fleet.flight_penalty import load_ets_mass_kg
-    from .onboard.inputs import Movement
-    from .onboard.simulate import simulate
     from .profile.result import resampled
     from .profile.vehicle import load_vehicle
 
-    s_mt, t_mt = trace.min_times()
+    s_mt, t_mt = trace.min_times(traffic_waits=traffic_waits)
     min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
     path = movement_path(trace, min_times=min_times)
     # the profile is solved on a coarser grid of the same track, then carried onto the path
@@ -676,10 +685,9 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     # (a GCLP arrival's default grid ended "AlmostSolved" with both; its uniform 10 m grid
     # solved, 0.13 % off the 5 m grid's fuel)
     grids = list(dict.fromkeys([(every, straight), (every, every), (1, 1)]))
-    backend_used = settings["backend"]
     try:
-        for i, (node_every, straight_every) in enumerate(grids):
-            solve_path = path.thinned(node_every, straight_every)
+        for i, grid in enumerate(grids):
+            solve_path = path.thinned(*grid)
             try:
                 profile, backend_used = _optimise(solve_path, veh, settings["backend"], options)
                 break
@@ -690,6 +698,31 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
             profile = resampled(profile, path)
     except EtaxiError as exc:
         raise StageError("profile", str(exc)) from exc
+    return path, profile, backend_used, grid
+
+
+def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
+    """Profile and onboard simulation of one ETS movement along its SUMO path.
+
+    With ``settings["traffic_waits"]`` the profile also waits where the traffic kept the
+    aircraft waiting (:meth:`~etaxi_cosim.traffic.trace.MovementTrace.min_times`); where that
+    makes it infeasible (or the solver fails), the holds alone are its minimum times.
+    Returns a JSON-ready dict: ``profile`` (scalars of the Profile), ``onboard`` (summary,
+    ground run, sampled series) and ``min_times`` used.
+    """
+    from .onboard.inputs import Movement
+    from .onboard.simulate import simulate
+
+    waits = bool(settings.get("traffic_waits"))
+    try:
+        path, profile, backend_used, grid = _movement_profile(trace, settings, mass_kg, waits)
+    except EtaxiError:
+        if not waits:
+            raise
+        # e.g. a wait too long for the minimum speeds on its stretch, or two waits on one
+        # node of the path
+        waits = False
+        path, profile, backend_used, grid = _movement_profile(trace, settings, mass_kg, waits)
     phase = "out" if trace.kind == "departure" else "in"
     try:
         result = simulate(
@@ -727,7 +760,8 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
         )
     }
     keep["backend"] = backend_used
-    keep["grid_m"] = [node_every * PATH_STEP_M, straight_every * PATH_STEP_M]
+    keep["grid_m"] = [grid[0] * PATH_STEP_M, grid[1] * PATH_STEP_M]
+    keep["traffic_waits"] = waits
     keep["profile_s_m"] = np.asarray(profile.s_m)[:: max(1, len(profile.s_m) // 400)].tolist()
     keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
         :: max(1, len(profile.s_m) // 400)
@@ -928,9 +962,9 @@ class _Clock:
         self.stages[stage] = self.stages.get(stage, 0.0) + seconds
 
 
-def _trace_digest(trace) -> dict:
-    """What of a trace an ETS task depends on (geometry, holds relative to start)."""
-    s_mt, t_mt = trace.min_times()
+def _trace_digest(trace, traffic_waits: bool = False) -> dict:
+    """What of a trace an ETS task depends on (geometry, minimum times relative to start)."""
+    s_mt, t_mt = trace.min_times(traffic_waits=traffic_waits)
     return {
         "key": trace.key,
         "type": trace.aircraft_type,
@@ -1126,7 +1160,7 @@ def _round_jobs(
         if k not in masses:
             continue
         if tr.ets:
-            digest = _trace_digest(tr)
+            digest = _trace_digest(tr, bool(settings.get("traffic_waits")))
             ready = None
             if k in previous_results and _within_tolerance(previous_digest.get(k), digest, tol_s):
                 ready = previous_results[k]
@@ -1177,6 +1211,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     # the code and parameter files are part of every key: a run resumed after either changed
     # recomputes instead of mixing two models' results
     settings = {**config.movement_settings(), "model": model_digest()}
+    # the final round's ETS tasks (the balances): with the traffic's waits (final_waits)
+    final = {**config.final_settings(), "model": model_digest()}
+    ets_settings: Mapping = settings  # what the ETS results at hand were computed with
     counters = {"reused": set(), "computed": set(), "within_tolerance": set(), "task_s": {}}
 
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
@@ -1262,12 +1299,15 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     lambda _f, done=traffic_done: done.append(time.perf_counter())
                 )
             last_round = rnd == config.feedback_rounds
+            round_settings = final if last_round else settings
             counters["within_tolerance"] = set()
+            # (a result of the holds alone stands for one with the traffic's waits where the
+            # movement has none: the digests compare the minimum times themselves)
             previous_results, previous_digest = ets_results, dict(ets_digest)
             arrived: dict = {}
             jobs = _round_jobs(
                 _arriving_traces(folder / "traces", traffic, arrived),
-                settings,
+                round_settings,
                 masses,
                 previous_results,
                 previous_digest,
@@ -1302,6 +1342,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             t_ets = max(finished.get("ets", t_traffic), t_traffic)
             clock.add("profile_onboard", t_ets - t_traffic)
             ets_results = results["ets"]
+            ets_settings = round_settings
             if last_round:
                 twin_results = results["conventional"]
                 clock.add("twins", max(finished.get("conventional", t_ets), t_ets) - t_ets)
@@ -1358,6 +1399,25 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     imposed[k] = imposed_motion(rec, traces[k].start_s if keep else None)
                 except EtaxiError as exc:
                     store.log.warning("no feedback motion for %s: %s", k, exc)
+
+    # -- the final ETS runs, where the round that converged planned with the holds only ----
+    if ets_settings != final:
+        t0 = time.perf_counter()
+        jobs = (
+            (
+                "ets",
+                k,
+                (tr, final, masses[k]),
+                _ets_key(_trace_digest(tr, True), final, masses[k]),
+                None,
+            )
+            for k, tr in sorted(traces.items())
+            if tr.ets and k in masses
+        )
+        n_ets = sum(1 for tr in traces.values() if tr.ets)
+        results, _ = _run_movements(store, jobs, {"ets": n_ets}, config, progress, counters)
+        ets_results, ets_settings = results["ets"], final
+        clock.add("profile_onboard", time.perf_counter() - t0)
 
     # -- conventional runs and twins on the final traces (unless run with the last round) --
     if twin_results is None:

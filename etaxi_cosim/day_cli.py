@@ -87,6 +87,14 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "as its earliest, like an A-CDM start-up approval time, and may be held longer)",
     )
     parser.add_argument(
+        "--holds-only",
+        action="store_true",
+        help="give the final round's ETS profiles minimum passing times at the holding points "
+        "only (thesis 5.5); default: also where the traffic kept the aircraft waiting "
+        "(queues, reserved stretches, junctions), so that an ETS movement takes as long as "
+        "its conventional twin on the same trace",
+    )
+    parser.add_argument(
         "--cost",
         default="fuel",
         help="profile cost: fuel, time or an epsilon in [0, 1] (thesis eq. 5.36)",
@@ -163,6 +171,7 @@ def run(args: argparse.Namespace) -> int:
         feedback_tol_s=args.feedback_tol,
         feedback_keep_plan=not args.feedback_replan,
         traffic_rules=rule_options(args),
+        final_waits=not args.holds_only,
         cost=args.cost,
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,

@@ -259,6 +259,48 @@ def test_ets_task_solves_a_finer_grid_where_a_grid_solves_only_inaccurately(
         day.ets_movement_task(tr, settings, mass)
 
 
+def test_final_ets_profile_waits_where_the_traffic_kept_the_aircraft_waiting(monkeypatch):
+    """A stored EDDF arrival (LH831-A) stood 10 s or more in its SUMO trace at 737 m, no hold
+    there, and moved off 158 s after its start. With the traffic's waits (the final round's
+    setting) its profile passes there no earlier, and the ETS movement takes longer than with
+    the holds alone, closer to its twin on the trace. Where the waits make the profile fail,
+    the holds alone are its minimum times."""
+    from etaxi_cosim import day
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = dataclasses.replace(
+        read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_LH831-A.parquet"), ets="ETS-1.0"
+    )
+    s_w, t_w = tr.traffic_waits()
+    assert tr.min_times()[0].size == 0 and s_w.size == 1 and t_w[0] > 100.0
+    cfg = day.DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
+    holds = day.ets_movement_task(tr, cfg.movement_settings(), 60000.0)
+    waits = day.ets_movement_task(tr, cfg.final_settings(), 60000.0)
+    assert holds["profile"]["traffic_waits"] is False
+    assert waits["profile"]["traffic_waits"] is True
+    assert waits["profile"]["min_times_s"] == pytest.approx([t_w[0]])
+    assert min(waits["profile"]["passing_time_errors_s"]) > -1.0  # not passed early
+    t_holds = holds["onboard"]["summary"]["taxi_time_s"]
+    t_waits = waits["onboard"]["summary"]["taxi_time_s"]
+    assert t_holds < t_waits <= tr.taxi_time_s + 60.0
+    assert waits["onboard"]["summary"]["status"] == "arrived"
+
+    real = day._movement_profile
+
+    def infeasible_with_waits(trace, settings, mass_kg, traffic_waits):
+        if traffic_waits:
+            raise day.StageError("profile", "no admissible profile (sideslip formulation)")
+        return real(trace, settings, mass_kg, traffic_waits)
+
+    monkeypatch.setattr(day, "_movement_profile", infeasible_with_waits)
+    back = day.ets_movement_task(tr, cfg.final_settings(), 60000.0)
+    assert back["profile"]["traffic_waits"] is False
+    assert back["onboard"]["summary"]["fuel_kg"] == pytest.approx(
+        holds["onboard"]["summary"]["fuel_kg"]
+    )
+
+
 @pytest.mark.parametrize(
     ("key", "cusp_vertex"),
     [("TK102-D", 1), ("LH407-D", 3)],

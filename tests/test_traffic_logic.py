@@ -567,6 +567,61 @@ def test_min_times_leave_out_holds_that_cannot_bind():
     assert np.all(np.diff(s_min) > 0) and np.all(np.diff(t_min) > 0)
 
 
+def test_traffic_waits_are_where_the_trace_stood_for_the_traffic():
+    """Where the SUMO trace stood still 10 s or more, away from the pushback (its end is the
+    tug's disconnect) and from the 30 m before a holding point, the aircraft may pass no
+    earlier than it moved off there; merged with the holds' clearances, the minimum times
+    stay increasing along the route."""
+    t = np.arange(100.0, 701.0, 1.0)
+    s = np.interp(
+        t,
+        [100, 130, 150, 200, 260, 300, 305, 400, 460, 500, 560, 700],
+        [0, 60, 60, 400, 400, 600, 600, 900, 900, 1170, 1170, 2000],
+    )
+    v = np.gradient(s, t)
+    v[np.abs(v) < 1e-9] = 0.0
+    hold = HoldingPoint("hp1", "18", "line_up", 1180.0, 500.0, 560.0, clearance_s=555.0)
+    path_s = np.linspace(0.0, 2000.0, 401)
+    tr = MovementTrace(
+        flight_id="LH4",
+        key="LH4-D",
+        kind="departure",
+        aircraft_type="A320",
+        ets="ETS-1.0",
+        stand="A1",
+        runway="18",
+        scheduled_s=100.0,
+        start_s=100.0,
+        end_s=700.0,
+        path_s_m=path_s,
+        path_x_m=path_s,
+        path_y_m=0 * path_s,
+        path_heading_rad=np.zeros_like(path_s),
+        path_reverse=path_s <= 60.0,
+        t_s=t,
+        s_m=s,
+        v_mps=v,
+        holding_points=(hold,),
+    )
+    s_w, t_w = tr.traffic_waits()
+    # 130-150 s at the push's end: the disconnect; 300-305 s: too short; 460 s at 900 m: a
+    # queue; 500-560 s at 1,170 m: the hold's own wait
+    assert s_w.tolist() == [400.0, 900.0] and t_w.tolist() == [159.0, 359.0]  # last standing
+    s_min, t_min = tr.min_times(traffic_waits=True)
+    assert s_min.tolist() == [400.0, 900.0, 1180.0]
+    assert t_min.tolist() == [159.0, 359.0, 455.0]
+    assert tr.min_times()[0].tolist() == [1180.0]  # the holds alone, as before
+    # a queue closing up stop by stop (400 m, then 420 m): one wait, the last
+    s2 = np.interp(
+        t, [100, 130, 150, 200, 260, 270, 330, 700], [0, 60, 60, 400, 400, 420, 420, 2000]
+    )
+    v2 = np.gradient(s2, t)
+    v2[np.abs(v2) < 1e-9] = 0.0
+    queue = dataclasses.replace(tr, s_m=s2, v_mps=v2, holding_points=())
+    s_q, t_q = queue.traffic_waits()
+    assert s_q.tolist() == [420.0] and t_q.tolist() == [229.0]
+
+
 def _lineup_clearance(arrival_s: float) -> tuple[float, float]:
     """(release, clearance) of a line-up behind a take-off at 100 s (roll 40 s, sep. 90 s),
     released only once it may roll at once (no line up and wait)."""

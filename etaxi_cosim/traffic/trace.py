@@ -18,6 +18,20 @@ import numpy as np
 
 from ..errors import InputError
 
+#: A standstill of a SUMO trace at least this long, away from holding points and the
+#: pushback, is a wait the traffic imposed (a queue, a reserved stretch, a junction) [s]
+#: (assumed: longer than SUMO's stop-and-go in a closing queue).
+TRAFFIC_WAIT_MIN_S = 10.0
+#: ... not counted within this distance before a holding point (the hold's clearance is the
+#: minimum time there) [m].
+HOLD_WAIT_ZONE_M = 30.0
+#: Standstill speed [m/s].
+STANDSTILL_MPS = 0.1
+#: Waits less than this far apart are one (a queue closing up stop by stop): the last of
+#: them counts, where and when the aircraft moved off for good [m] (also keeps the minimum
+#: times apart on the profile's grid, and few: each is a constraint of the profile).
+WAIT_MERGE_M = 50.0
+
 _ARRAYS_PATH = ("s_m", "x_m", "y_m", "heading_rad", "reverse")
 _ARRAYS_TRACE = ("t_s", "s_m", "v_mps")
 
@@ -148,7 +162,7 @@ class MovementTrace:
         """Total time waited at holding points [s]."""
         return float(sum(h.delay_s for h in self.holding_points))
 
-    def min_times(self) -> tuple[np.ndarray, np.ndarray]:
+    def min_times(self, traffic_waits: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Minimum passing times ``(s_m, t_min_s)`` from the movement's start (thesis 5.5.1).
 
         The times are the holding points' clearance times (:attr:`HoldingPoint.clearance_s`),
@@ -158,15 +172,52 @@ class MovementTrace:
         whose time is not later than an earlier hold's is left out: the aircraft passes it
         after the earlier one anyway, so it does not bind either (on GCLP a runway crossed
         after a line-up hold of the other runway may have been clear since long before).
+
+        With ``traffic_waits`` the waits the other traffic imposed elsewhere count too
+        (:meth:`traffic_waits`): the aircraft passes where it stood no earlier than it moved
+        off there.
         """
         s = np.array([h.s_m for h in self.holding_points], dtype=float)
         t = np.array([h.min_time_s - self.start_s for h in self.holding_points], dtype=float)
+        if traffic_waits:
+            s_w, t_w = self.traffic_waits()
+            s, t = np.concatenate([s, s_w]), np.concatenate([t, t_w])
+            order = np.lexsort((-t, s))  # along the path; at one place the latest first
+            s, t = s[order], t[order]
         t = np.maximum(t, 0.0)
         if t.size > 1:
             before = np.maximum.accumulate(np.concatenate([[-np.inf], t[:-1]]))
             binding = t > before
             s, t = s[binding], t[binding]
         return s, t
+
+    def traffic_waits(self) -> tuple[np.ndarray, np.ndarray]:
+        """Where the SUMO trace stood still for the traffic, and when it moved off there:
+        ``(s_m, t_s)``, the time from the movement's start.
+
+        Standstills of at least :data:`TRAFFIC_WAIT_MIN_S` count, except on the pushback leg
+        and at its end (the tug's disconnect) and within :data:`HOLD_WAIT_ZONE_M` before a
+        holding point (its clearance is the minimum time there); of waits closer together
+        than :data:`WAIT_MERGE_M`, the last. The end of a wait behind other traffic is set by
+        that traffic, not by when this aircraft got there.
+        """
+        t, s_tr, v = self.t_s, self.s_m, self.v_mps
+        still = np.concatenate([[False], v <= STANDSTILL_MPS, [False]])
+        starts = np.flatnonzero(~still[:-1] & still[1:])
+        ends = np.flatnonzero(still[:-1] & ~still[1:]) - 1  # the last sample standing
+        long_enough = (t[ends] - t[starts]) >= TRAFFIC_WAIT_MIN_S
+        s_w, t_w = s_tr[ends[long_enough]], t[ends[long_enough]]
+        if self.path_reverse.any():  # the pushback and its end (the disconnect)
+            s_push = float(self.path_s_m[np.flatnonzero(self.path_reverse)[-1]])
+            after = s_w > s_push + 1.0
+            s_w, t_w = s_w[after], t_w[after]
+        for h in self.holding_points:
+            away = (s_w < h.s_m - HOLD_WAIT_ZONE_M) | (s_w > h.s_m + 1.0)
+            s_w, t_w = s_w[away], t_w[away]
+        if s_w.size > 1:  # of waits closer than WAIT_MERGE_M, the last one
+            last = np.concatenate([np.diff(s_w) >= WAIT_MERGE_M, [True]])
+            s_w, t_w = s_w[last], t_w[last]
+        return s_w.astype(float), (t_w - self.start_s).astype(float)
 
     def position_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(x, y) [m] at path positions ``s_m`` (linear interpolation)."""
