@@ -522,6 +522,32 @@ def test_trace_round_trip(tmp_path):
     assert s_min.tolist() == [90.0] and t_min.tolist() == [280.0 - 110.0]
 
 
+def _straight_departure(path_s, t_s, s_m, v_mps, holds, *, push_m: float, ets=None):
+    """A departure along a straight path on the x axis, pushed back over its first
+    ``push_m``, starting at 100 s."""
+    return MovementTrace(
+        flight_id="LH3",
+        key="LH3-D",
+        kind="departure",
+        aircraft_type="A320",
+        ets=ets,
+        stand="A1",
+        runway="21R",
+        scheduled_s=100.0,
+        start_s=100.0,
+        end_s=float(t_s[-1]),
+        path_s_m=path_s,
+        path_x_m=path_s,
+        path_y_m=0 * path_s,
+        path_heading_rad=np.zeros_like(path_s),
+        path_reverse=path_s <= push_m,
+        t_s=t_s,
+        s_m=s_m,
+        v_mps=v_mps,
+        holding_points=holds,
+    )
+
+
 def test_min_times_leave_out_holds_that_cannot_bind():
     """Minimum passing times along a route must increase: a hold whose clearance is not later
     than an earlier hold's (before the start: 0) binds nothing and is left out (on GCLP the
@@ -539,26 +565,8 @@ def test_min_times_leave_out_holds_that_cannot_bind():
             ]
         )
     )
-    tr = MovementTrace(
-        flight_id="LH3",
-        key="LH3-D",
-        kind="departure",
-        aircraft_type="A320",
-        ets=None,
-        stand="A1",
-        runway="21R",
-        scheduled_s=100.0,
-        start_s=100.0,
-        end_s=1000.0,
-        path_s_m=s,
-        path_x_m=s,
-        path_y_m=0 * s,
-        path_heading_rad=np.zeros_like(s),
-        path_reverse=s < 20,
-        t_s=np.array([100.0, 1000.0]),
-        s_m=np.array([0.0, 2000.0]),
-        v_mps=np.array([0.0, 0.0]),
-        holding_points=holds,
+    tr = _straight_departure(
+        s, np.array([100.0, 1000.0]), np.array([0.0, 2000.0]), np.zeros(2), holds, push_m=0.0
     )
     s_min, t_min = tr.min_times()
     assert s_min.tolist() == [300.0, 900.0, 1800.0]
@@ -582,27 +590,7 @@ def test_traffic_waits_are_where_the_trace_stood_for_the_traffic():
     v[np.abs(v) < 1e-9] = 0.0
     hold = HoldingPoint("hp1", "18", "line_up", 1180.0, 500.0, 560.0, clearance_s=555.0)
     path_s = np.linspace(0.0, 2000.0, 401)
-    tr = MovementTrace(
-        flight_id="LH4",
-        key="LH4-D",
-        kind="departure",
-        aircraft_type="A320",
-        ets="ETS-1.0",
-        stand="A1",
-        runway="18",
-        scheduled_s=100.0,
-        start_s=100.0,
-        end_s=700.0,
-        path_s_m=path_s,
-        path_x_m=path_s,
-        path_y_m=0 * path_s,
-        path_heading_rad=np.zeros_like(path_s),
-        path_reverse=path_s <= 60.0,
-        t_s=t,
-        s_m=s,
-        v_mps=v,
-        holding_points=(hold,),
-    )
+    tr = _straight_departure(path_s, t, s, v, (hold,), push_m=60.0, ets="ETS-1.0")
     s_w, t_w = tr.traffic_waits()
     # 130-150 s at the push's end: the disconnect; 300-305 s: too short; 460 s at 900 m: a
     # queue; 500-560 s at 1,170 m: the hold's own wait
