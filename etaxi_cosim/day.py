@@ -130,6 +130,13 @@ class DayConfig:
         release-time changes did not settle).
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
+    min_time_tol_s : float
+        How late a profile may pass a binding minimum time (a hold's release, the end of a
+        traffic wait) when its minimum-time sequence stops [s]; never early. The default
+        0.5 s is half the SUMO step (1 s), to which those times are known. On 60 waiting
+        movements of the full EDDF day's final round, against the optimiser's own 0.1 s:
+        half the solver time and no fallback to the cvxpy model, the profiles' fuel
+        +0.03 % in sum.
     profile_step_m : float
         Node spacing the profile is solved on [m], a multiple of :data:`PATH_STEP_M` (the
         onboard simulation follows the finer path; the profile is carried onto it with ``b``
@@ -171,6 +178,7 @@ class DayConfig:
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"
+    min_time_tol_s: float = 0.5
     backend: str = "fast"
     formulation: str = "sideslip"
     profile_step_m: float = 10.0
@@ -189,6 +197,8 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
+        if not (math.isfinite(self.min_time_tol_s) and self.min_time_tol_s > 0):
+            raise InputError("must be a positive number of seconds", field="min_time_tol_s")
         from .traffic.simulation import RULE_OPTIONS, SimulationOptions
 
         unknown = set(self.traffic_rules) - set(RULE_OPTIONS)
@@ -219,6 +229,7 @@ class DayConfig:
             "cost": self.cost,
             "heat_limit": self.heat_limit,
             "min_time_method": self.min_time_method,
+            "min_time_tol_s": self.min_time_tol_s,
             "backend": self.backend,
             "formulation": self.formulation,
             "profile_node_every": round(self.profile_step_m / PATH_STEP_M),
@@ -679,6 +690,7 @@ def _movement_profile(trace, settings: Mapping, mass_kg: float, traffic_waits: b
         "heat_limit": settings["heat_limit"],
         "formulation": settings["formulation"],
         "min_time_method": settings["min_time_method"],
+        "min_time_tol_s": settings["min_time_tol_s"],
     }
     # where Clarabel solves a grid only inaccurately with either model, a finer grid of the
     # same track is solved instead: first uniform at the curves' spacing, then the path's own

@@ -112,6 +112,15 @@ def configure(parser: argparse.ArgumentParser) -> None:
         help="how the profiles meet the holding-point release times (default exact)",
     )
     parser.add_argument(
+        "--min-time-tol",
+        type=float,
+        default=0.5,
+        metavar="S",
+        help="how late [s] a profile may pass a binding minimum passing time (a hold's "
+        "release, the end of a traffic wait) when its minimum-time sequence stops; never "
+        "early (default 0.5 s, half the SUMO step those times are known to)",
+    )
+    parser.add_argument(
         "--backend",
         default="fast",
         help="profile solver backend: fast (direct Clarabel) or cvxpy (reference model)",
@@ -175,6 +184,7 @@ def run(args: argparse.Namespace) -> int:
         cost=args.cost,
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,
+        min_time_tol_s=args.min_time_tol,
         backend=args.backend,
         profile_step_m=args.profile_step_m,
         profile_straight_step_m=args.profile_straight_step_m,

@@ -342,3 +342,30 @@ def test_departure_whose_pushback_lane_ends_short_of_the_taxiway_completes():
     path = movement_path(tr)
     assert path.stops and path.reverse[0]
     _assert_both_arrive_and_ets_burns_less(tr)
+
+
+@pytest.mark.parametrize("key", ["EW120-D", "TK102-D"])
+def test_day_min_time_tolerance_of_half_a_sumo_step_saves_solves_not_fuel(key):
+    """The day's minimum times (holds' releases, the ends of traffic waits) come from SUMO at a
+    1 s step. With the day's tolerance (half a step) the fast minimum-time sequence of these
+    two stored EDDF departures stops where, held to the optimiser's own 0.1 s, it did not
+    settle within its solves and the cvxpy model was solved instead. Every minimum time is
+    still passed no earlier, the binding one at most the tolerance late, and the profile's fuel
+    stays within 0.5 % of the tight solve's."""
+    from etaxi_cosim import day
+    from etaxi_cosim.params import REPO_ROOT
+
+    tr = _stored_departure(key)
+    cfg = day.DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
+    assert cfg.min_time_tol_s == 0.5
+    tight_cfg = dataclasses.replace(cfg, min_time_tol_s=0.1)
+    _, tight, tight_backend, _ = day._movement_profile(tr, tight_cfg.final_settings(), 60e3, True)
+    _, loose, loose_backend, _ = day._movement_profile(tr, cfg.final_settings(), 60e3, True)
+    assert tight_backend == "cvxpy" and loose_backend == "fast"
+    assert loose.solves < tight.solves
+    err = np.asarray(loose.passing_time_errors_s)
+    assert err.size >= 2 and np.all(err >= -1e-3)
+    assert err.min() <= cfg.min_time_tol_s  # the binding one
+    assert loose.fuel_kg == pytest.approx(tight.fuel_kg, rel=5e-3)
+    with pytest.raises(day.InputError, match="positive"):
+        dataclasses.replace(cfg, min_time_tol_s=0.0)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from etaxi_cosim.errors import InputError
 from etaxi_cosim.params import FLEETS_DIR
 from etaxi_cosim.path import path_from_route_table
 from etaxi_cosim.profile.mintime import EXACT_TOLERANCE_S, THESIS_WINDOW_S, passing_time_tangents
@@ -113,3 +114,25 @@ def test_exact_stopping_rule_is_within_0_1_percent_of_converged(two_points, vehi
     # issue 2 goal: the default stopping rule costs at most 0.1 % against the converged optimum
     assert two_points["exact"].fuel_kg <= converged.fuel_kg * (1 + 1e-3)
     assert np.all(np.array(converged.passing_time_errors_s) >= -1e-3)
+
+
+@pytest.mark.parametrize("backend", ["cvxpy", "fast"])
+def test_min_time_tolerance_is_how_late_a_binding_time_may_be_passed(two_points, vehicle, backend):
+    """``min_time_tol_s`` replaces the exact sequences' 0.1 s: a finer one iterates longer
+    and meets the binding time within it, a coarser one stops sooner within it; none passes a
+    minimum time early, and stopping sooner costs less than 0.1 % fuel here."""
+    path = two_points["path"]
+
+    def run(tol):
+        return optimise(path, vehicle, min_time_method="exact", backend=backend, min_time_tol_s=tol)
+
+    default, fine, loose = run(None), run(1e-3), run(0.5)
+    assert loose.solves <= default.solves <= fine.solves
+    assert loose.solves < fine.solves
+    for prof, tol in ((fine, 1e-3), (default, 0.1), (loose, 0.5)):
+        err = np.array(prof.passing_time_errors_s)
+        assert np.all(err >= -1e-3)
+        assert err.min() <= tol  # the binding one
+    assert loose.fuel_kg == pytest.approx(fine.fuel_kg, rel=1e-3)
+    with pytest.raises(InputError, match="minimum-time tolerance"):
+        run(-1.0)

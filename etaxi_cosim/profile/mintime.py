@@ -135,7 +135,9 @@ class _Run:
 
 
 def solve_exact(data: ProblemData) -> SolveOutcome:
-    """Minimum times met within 0.1 s by sequential conservative linearisation (module notes)."""
+    """Minimum times met within 0.1 s (or the problem's ``min_time_tol_s``) by sequential
+    conservative linearisation (module notes)."""
+    tol_s = EXACT_TOLERANCE_S if data.min_time_tol_s is None else data.min_time_tol_s
     model = CvxpyModel(data.with_min_times([], []))
     run = _Run(model, "exact", data)
     sol = run.solve()
@@ -158,11 +160,11 @@ def solve_exact(data: ProblemData) -> SolveOutcome:
         slack = grad @ sol.b - rhs
         binding = slack <= 1e-6 * np.maximum(1.0, np.abs(rhs))
         met = np.all(err >= -1e-3)
-        tight = np.all((err <= EXACT_TOLERANCE_S) | ~binding)
+        tight = np.all((err <= tol_s) | ~binding)
         cost_ok = prev_obj is not None and abs(sol.objective - prev_obj) <= COST_RTOL * abs(
             sol.objective
         )
-        if met and tight and (cost_ok or np.all(err <= EXACT_TOLERANCE_S)):
+        if met and tight and (cost_ok or np.all(err <= tol_s)):
             return run.outcome(sol)
         prev_obj = sol.objective
         point = sol.b

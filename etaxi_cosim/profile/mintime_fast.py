@@ -192,7 +192,8 @@ def _errors(data: ProblemData, b: np.ndarray) -> np.ndarray:
 
 
 def solve_exact_fast(data: ProblemData) -> tuple[SolveOutcome, MinTimeReport]:
-    """Minimum passing times met within :data:`TOLERANCE_S` by relaxation + selective tangents.
+    """Minimum passing times met within :data:`TOLERANCE_S` (or the problem's
+    ``min_time_tol_s``) by relaxation + selective tangents.
 
     Returns
     -------
@@ -206,6 +207,7 @@ def solve_exact_fast(data: ProblemData) -> tuple[SolveOutcome, MinTimeReport]:
         As :meth:`FastModel.solve`; ``SolverError`` with status ``NOT_CONVERGED`` after
         :data:`MAX_SOLVES` solves.
     """
+    tol_s = TOLERANCE_S if data.min_time_tol_s is None else data.min_time_tol_s
     model = FastModel(data, min_time_mode="relaxed")
     run = _Sequence(model, "exact")
     sol = run.solve()
@@ -226,11 +228,11 @@ def solve_exact_fast(data: ProblemData) -> tuple[SolveOutcome, MinTimeReport]:
             mask[: min(last_early, nch)] = True
         else:
             binding = _binding(model, data, sol.b)
-            tight = np.all((err <= TOLERANCE_S) | ~binding)
+            tight = np.all((err <= tol_s) | ~binding)
             settled = prev_obj is not None and abs(sol.objective - prev_obj) <= COST_RTOL * abs(
                 sol.objective
             )
-            if met and tight and (settled or np.all(err <= TOLERANCE_S)):
+            if met and tight and (settled or np.all(err <= tol_s)):
                 break
             early = err < -EARLY_TOLERANCE_S
             if early.any():

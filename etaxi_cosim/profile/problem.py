@@ -274,6 +274,10 @@ class ProblemData:
         All planned stop time [s].
     min_time_nodes : ndarray of int, min_time_s : ndarray [s]
         Minimum passing times (5.41) at nodes, in route order.
+    min_time_tol_s : float or None
+        How late a binding minimum time may be passed for the minimum-time sequences to stop
+        [s] (never early); None: each method's own default (0.1 s). Minimum times known only
+        to a coarser precision (a SUMO step) need not be met finer than that.
     """
 
     path: Path
@@ -305,6 +309,7 @@ class ProblemData:
     min_time_nodes: np.ndarray
     min_time_s: np.ndarray
     notes: tuple[str, ...] = field(default=())
+    min_time_tol_s: float | None = None
 
     @property
     def n_nodes(self) -> int:

@@ -13,6 +13,7 @@ Failures are never passed off as results: a non-optimal solver status raises
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -91,6 +92,7 @@ def optimise(
     formulation: str = "sideslip",
     min_time_method: str = "exact",
     backend: str = "cvxpy",
+    min_time_tol_s: float | None = None,
 ) -> Profile:
     """Energetically optimal way of following ``path`` (thesis chapter 5).
 
@@ -110,6 +112,10 @@ def optimise(
         How minimum passing times are met (:mod:`.mintime`).
     backend : str
         Name in :data:`BACKENDS`.
+    min_time_tol_s : float, optional
+        How late a binding minimum time may be passed when the exact method stops [s]
+        (default: the method's 0.1 s). Minimum times from a SUMO run are known to its step
+        only: meeting them to a tenth of a second costs solves and buys nothing.
 
     Returns
     -------
@@ -129,10 +135,17 @@ def optimise(
             f"unknown minimum-time method {min_time_method!r}; expected exact or thesis",
             field="min_time_method",
         )
+    if min_time_tol_s is not None and not (math.isfinite(min_time_tol_s) and min_time_tol_s > 0):
+        raise InputError(
+            f"minimum-time tolerance must be a positive number of seconds, got {min_time_tol_s!r}",
+            field="min_time_tol_s",
+        )
     veh = vehicle if vehicle is not None else load_vehicle()
     data = build_problem(
         path, veh, epsilon=epsilon_of(cost), heat_limit=heat_limit, formulation=formulation
     )
+    if min_time_tol_s is not None:
+        data = dataclasses.replace(data, min_time_tol_s=float(min_time_tol_s))
     outcome = solve_backend(data, min_time_method)
     return make_profile(path, data, outcome, wall_time_s=time.perf_counter() - t0)
 
