@@ -668,6 +668,13 @@ def _optimise(path, vehicle, backend: str, options: Mapping) -> tuple[object, st
     return optimise(path, vehicle, backend="cvxpy", **options), "cvxpy"
 
 
+def optimiser_options(settings: Mapping) -> dict:
+    """The keyword options of :func:`~etaxi_cosim.profile.solve.optimise` among a day's
+    per-movement ``settings`` (:meth:`DayConfig.movement_settings`)."""
+    keys = ("cost", "heat_limit", "formulation", "min_time_method", "min_time_tol_s")
+    return {k: settings[k] for k in keys}
+
+
 def _movement_profile(trace, settings: Mapping, mass_kg: float, traffic_waits: bool):
     """The ETS task's path and profile: ``(path, profile, backend used, grid)``."""
     from .fleet.flight_penalty import load_ets_mass_kg
@@ -685,13 +692,7 @@ def _movement_profile(trace, settings: Mapping, mass_kg: float, traffic_waits: b
     veh = dataclasses.replace(
         load_vehicle(trace.aircraft_type, trace.ets), mass_kg=mass_kg + ets_mass
     )
-    options = {
-        "cost": settings["cost"],
-        "heat_limit": settings["heat_limit"],
-        "formulation": settings["formulation"],
-        "min_time_method": settings["min_time_method"],
-        "min_time_tol_s": settings["min_time_tol_s"],
-    }
+    options = optimiser_options(settings)
     # where Clarabel solves a grid only inaccurately with either model, a finer grid of the
     # same track is solved instead: first uniform at the curves' spacing, then the path's own
     # (a GCLP arrival's default grid ended "AlmostSolved" with both; its uniform 10 m grid

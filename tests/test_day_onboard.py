@@ -79,7 +79,7 @@ def _stored_departure(key: str):
 def _profile_problem(tr, settings: dict, mass_kg: float):
     """The ETS task's profile problem on ``tr``'s movement path itself: (path, vehicle at
     taxi mass plus ETS, optimiser options)."""
-    from etaxi_cosim.day import movement_path
+    from etaxi_cosim.day import movement_path, optimiser_options
     from etaxi_cosim.fleet.flight_penalty import load_ets_mass_kg
 
     s_mt, t_mt = tr.min_times()
@@ -87,8 +87,7 @@ def _profile_problem(tr, settings: dict, mass_kg: float):
     veh = dataclasses.replace(
         load_vehicle(tr.aircraft_type, tr.ets), mass_kg=mass_kg + load_ets_mass_kg(tr.ets)[1]
     )
-    opts = {k: settings[k] for k in ("cost", "heat_limit", "formulation", "min_time_method")}
-    return path, veh, opts
+    return path, veh, optimiser_options(settings)
 
 
 def _assert_both_arrive_and_ets_burns_less(tr) -> None:
@@ -369,3 +368,21 @@ def test_day_min_time_tolerance_of_half_a_sumo_step_saves_solves_not_fuel(key):
     assert loose.fuel_kg == pytest.approx(tight.fuel_kg, rel=5e-3)
     with pytest.raises(day.InputError, match="positive"):
         dataclasses.replace(cfg, min_time_tol_s=0.0)
+
+
+def test_ets_and_conventional_day_tasks_share_one_compiled_loop():
+    """numba compiles the onboard loop once per argument types, and a read-only array is a
+    type of its own: a day's ETS profile (solved on a coarser grid and carried onto the path)
+    came with read-only torques, a conventional run's stand-in profile with writable ones,
+    so every worker of a fresh install compiled the same loop twice (about 15 CPU-s more).
+    Both tasks now dispatch one specialisation."""
+    from etaxi_cosim import day
+    from etaxi_cosim.onboard.simulate import run_one
+    from etaxi_cosim.params import REPO_ROOT
+
+    tr = _stored_departure("TK102-D")
+    settings = day.DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
+    ets = day.ets_movement_task(tr, settings.final_settings(), 60e3)
+    twin = day.conventional_task(tr, settings.movement_settings(), 60e3)
+    assert ets["onboard"]["summary"]["status"] == twin["summary"]["status"] == "arrived"
+    assert len(run_one.signatures) == 1

@@ -990,8 +990,7 @@ def _args_one(pr):
     events = np.zeros((_op.N_EVENTS_MAX, 3))
     x_final = np.zeros(_pl.N_X)
     summary = np.zeros(SM_N)
-    return (
-        pr.x0.copy(),
+    inputs = (
         pr.P,
         pr.CP,
         pr.OPS,
@@ -1005,11 +1004,12 @@ def _args_one(pr):
         pr.cusp_flag,
         pr.grid,
         pr.gains,
-        log,
-        events,
-        x_final,
-        summary,
-    ), (log, events, x_final, summary)
+    )
+    # numba compiles one loop per argument type, and a read-only array is a type of its own:
+    # an optimiser's profile comes read-only, a conventional run's stand-in profile does not
+    # (two compilations of the same loop, about 15 CPU-s each). All inputs go in writable.
+    inputs = tuple(a if a.flags.writeable else a.copy() for a in inputs)
+    return (pr.x0.copy(), *inputs, log, events, x_final, summary), (log, events, x_final, summary)
 
 
 def simulate(movement, *, raise_on_failure: bool = True):
