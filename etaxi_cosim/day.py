@@ -109,11 +109,12 @@ class DayConfig:
         keep the traffic layer's defaults.
     feedback_keep_plan : bool
         The feedback rounds re-time the day around the ETS motion instead of re-deciding it
-        from scratch: every departure keeps the off-block time it got in the round before as
-        its earliest (its planned start, as A-CDM issues a target start-up approval time from
-        a departure sequence; it may still be held longer; it keeps its place in the
-        sequence from its scheduled time, so a round given its own starts is the same, but
-        does not request its start before it did in that round), and an ETS aircraft
+        from scratch: every departure keeps the off-block time it got in round 0 (SUMO's own
+        day) as its earliest in every feedback round (its planned start, as A-CDM issues a
+        target start-up approval time from a departure sequence; it may still be held longer;
+        it keeps its place in the sequence from its scheduled time, so a round given its own
+        starts is the same, but does not request its start before it did in round 0), and an
+        ETS aircraft
         follows its simulated motion at the planned times of day (if held longer, it catches
         up within its speed limits, as an aircraft given a target time at the runway would).
         False:
@@ -1395,7 +1396,11 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
             previous_release, previous_release_rel = release, release_rel
             if last_round:
                 break
-            if config.feedback_keep_plan:
+            if config.feedback_keep_plan and rnd == 0:
+                # the plan is round 0's, SUMO's own day, in every feedback round: a plan taken
+                # from the round before only ever moves starts later, and each round's delays
+                # carried into the next (the full day's second round: mean gate hold 5,143 s
+                # instead of 3,586 s, residual 18,923 s instead of 15,455 s)
                 not_before = {
                     k: float(tr.start_s) for k, tr in traces.items() if tr.kind == "departure"
                 }

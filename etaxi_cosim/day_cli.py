@@ -83,8 +83,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "--feedback-replan",
         action="store_true",
         help="let every feedback round decide each departure's off-block time afresh from its "
-        "scheduled time (default: a departure keeps the off-block time of the round before "
-        "as its earliest, like an A-CDM start-up approval time, and may be held longer)",
+        "scheduled time (default: a departure keeps the off-block time of round 0 as its "
+        "earliest in every feedback round, like an A-CDM start-up approval time, and may be "
+        "held longer)",
     )
     parser.add_argument(
         "--holds-only",

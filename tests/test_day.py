@@ -111,6 +111,42 @@ def test_feedback_keeps_the_off_block_plan(day):
     assert round_0["not_before"] == {}  # round 0 starts every departure at its scheduled time
 
 
+def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
+    """The shipped 57-movement bank (``make demo``'s day) through two feedback rounds (a
+    tolerance no round meets, so both run): the first feedback round starts some departures
+    later than round 0 did, and the second is given round 0's starts and request times
+    again, not the first feedback round's (a plan taken from the round before only ever
+    moves starts later: each round's delays were carried into the next)."""
+    from etaxi_cosim.params import FLEETS_DIR
+    from etaxi_cosim.traffic.trace import read_traces
+
+    cfg = DayConfig(
+        airport="EDDF",
+        schedule=FLEETS_DIR / "schedules" / "EDDF-small.csv",
+        fleet="HubAir",
+        out_dir=tmp_path,
+        workers=2,
+        feedback_rounds=2,
+        feedback_tol_s=1e-6,
+        report=False,
+    )
+    summary = run_day(cfg, progress=False)
+    assert summary["feedback_rounds"] == 3
+    traces = [read_traces(tmp_path / "traffic" / f"round_{r}" / "traces") for r in range(2)]
+    deps = [k for k, tr in traces[0].items() if tr.kind == "departure"]
+    later = [k for k in deps if traces[1][k].start_s > traces[0][k].start_s + 1.0]
+    assert later  # the first feedback round moved starts: the two plans differ
+    plans = [
+        json.loads((tmp_path / "traffic" / f"round_{r}" / "summary.json").read_text())
+        for r in (1, 2)
+    ]
+    for plan in plans:
+        assert plan["not_before"] == {k: traces[0][k].start_s for k in deps}
+        assert plan["request_from"] == {
+            k: traces[0][k].requested_s for k in deps if traces[0][k].requested_s is not None
+        }
+
+
 def test_outputs_are_written(day):
     _, summary, out = day
     for name in ("summary.json", "inputs.json", "run.log", "index.html"):
