@@ -114,9 +114,9 @@ class DayConfig:
         target start-up approval time from a departure sequence; it may still be held longer;
         it keeps its place in the sequence from its scheduled time, so a round given its own
         starts is the same, but does not request its start before it did in round 0), and an
-        ETS aircraft
-        follows its simulated motion at the planned times of day (if held longer, it catches
-        up within its speed limits, as an aircraft given a target time at the runway would).
+        ETS aircraft follows its simulated motion at the planned times of day (if held
+        longer, it catches up within its speed limits, as an aircraft given a target time at
+        the runway would).
         False:
         every round starts each departure at its scheduled time, and an ETS aircraft's motion
         counts from its actual start.
@@ -1398,9 +1398,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 break
             if config.feedback_keep_plan and rnd == 0:
                 # the plan is round 0's, SUMO's own day, in every feedback round: a plan taken
-                # from the round before only ever moves starts later, and each round's delays
-                # carried into the next (the full day's second round: mean gate hold 5,143 s
-                # instead of 3,586 s, residual 18,923 s instead of 15,455 s)
+                # from the round before only ever moved starts later, each round's delays
+                # carried into the next (the full day's second feedback round: mean gate hold
+                # 5,143 s against 3,586 s with round 0's, residual 18,923 s against 15,455 s)
                 not_before = {
                     k: float(tr.start_s) for k, tr in traces.items() if tr.kind == "departure"
                 }

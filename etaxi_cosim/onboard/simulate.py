@@ -1006,8 +1006,9 @@ def _args_one(pr):
         pr.gains,
     )
     # numba compiles one loop per argument type, and a read-only array is a type of its own:
-    # an optimiser's profile comes read-only, a conventional run's stand-in profile does not
-    # (two compilations of the same loop, about 15 CPU-s each). All inputs go in writable.
+    # a day's ETS profile (carried onto the path from the grid it was solved on) came with
+    # read-only torques, a conventional run's stand-in profile with writable ones: two
+    # compilations of the same loop, the second about 15 CPU-s. All inputs go in writable.
     inputs = tuple(a if a.flags.writeable else a.copy() for a in inputs)
     return (pr.x0.copy(), *inputs, log, events, x_final, summary), (log, events, x_final, summary)
 
