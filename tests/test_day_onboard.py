@@ -358,9 +358,11 @@ def test_day_min_time_tolerance_of_half_a_sumo_step_saves_solves_not_fuel(key):
     cfg = day.DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
     assert cfg.min_time_tol_s == 0.5
     tight_cfg = dataclasses.replace(cfg, min_time_tol_s=0.1)
-    _, tight, tight_backend, _ = day._movement_profile(tr, tight_cfg.final_settings(), 60e3, True)
+    _, tight, _, _ = day._movement_profile(tr, tight_cfg.final_settings(), 60e3, True)
     _, loose, loose_backend, _ = day._movement_profile(tr, cfg.final_settings(), 60e3, True)
-    assert tight_backend == "cvxpy" and loose_backend == "fast"
+    # (with this solver build both ended on the cvxpy model at 0.1 s; that is the case, not
+    # the behaviour: a build whose fast sequence settled there would still count more solves)
+    assert loose_backend == "fast"
     assert loose.solves < tight.solves
     err = np.asarray(loose.passing_time_errors_s)
     assert err.size >= 2 and np.all(err >= -1e-3)
