@@ -57,6 +57,8 @@ from .runstore import RunStore, atomic_write_text, input_key
 
 #: stages in the order they run; ``stage_wall_time_s`` of the summary uses these names
 STAGES = ("schedule", "traffic", "profile_onboard", "twins", "fleet", "report")
+#: what the ETS aircraft fly in the feedback rounds' traffic (:attr:`DayConfig.feedback_motion`)
+FEEDBACK_MOTIONS = ("own", "planned")
 
 #: step of the discretised path handed to the optimiser [m]
 PATH_STEP_M = 5.0
@@ -129,6 +131,22 @@ class DayConfig:
         falls back to the holds alone. The feedback rounds before plan with the holds only
         (their slack keeps the loop steadier: with the waits in every round the bank's
         release-time changes did not settle).
+    feedback_motion : {"planned", "own"}
+        What an ETS aircraft flies in the feedback rounds' traffic. ``"planned"`` (default):
+        the profile planned to pass each hold at the round before's release time, never
+        earlier (thesis 7.3 method 3b), so a release that moved later is carried into the
+        next round. ``"own"``: its own driving, the optimal profile along its path without
+        minimum passing times (the ETS's speeds and accelerations; SUMO holds it at the
+        holding points and behind the traffic as it holds any aircraft), so the rounds
+        iterate on how ETS aircraft move and a round's release times are not carried into
+        the next round's motion. On the 57-movement bank the largest release-time change was
+        404, 474, 366, 34, 21, 3 s over six rounds with ``"planned"``, and 428, 269, 0 s
+        with ``"own"`` (converged in three). On the full EDDF day (two feedback rounds) it
+        was 9,948 and 8,289 s (p95 3,038 and 1,844 s) against 14,037 and 15,455 s (p95 5,028
+        and 5,956 s), the mean gate hold 1,503 and 1,637 s against 2,294 and 3,586 s, but
+        two movements stood still in SUMO (1,398 of 1,400 completed): not yet the default.
+        Either way the final round's profiles plan with the holds (and the waits,
+        :attr:`final_waits`).
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
     min_time_tol_s : float
@@ -176,6 +194,7 @@ class DayConfig:
     feedback_keep_plan: bool = True
     traffic_rules: Mapping[str, object] = dataclasses.field(default_factory=dict)
     final_waits: bool = True
+    feedback_motion: str = "planned"
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"
@@ -198,6 +217,11 @@ class DayConfig:
             raise InputError("must be > 0", field="feedback_tol_s")
         if self.workers < 1:
             raise InputError("must be >= 1", field="workers")
+        if self.feedback_motion not in FEEDBACK_MOTIONS:
+            raise InputError(
+                f"must be one of {', '.join(FEEDBACK_MOTIONS)}, got {self.feedback_motion!r}",
+                field="feedback_motion",
+            )
         if not (math.isfinite(self.min_time_tol_s) and self.min_time_tol_s > 0):
             raise InputError("must be a positive number of seconds", field="min_time_tol_s")
         from .traffic.simulation import RULE_OPTIONS, SimulationOptions
@@ -669,6 +693,16 @@ def _optimise(path, vehicle, backend: str, options: Mapping) -> tuple[object, st
     return optimise(path, vehicle, backend="cvxpy", **options), "cvxpy"
 
 
+def task_min_times(trace, settings: Mapping, traffic_waits: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The minimum passing times ``(s_m, t_s)`` an ETS task's profile plans with: none where
+    ``settings["own_driving"]`` (a feedback round's ETS aircraft flies its own optimal
+    driving, :attr:`DayConfig.feedback_motion`), else the trace's holds and, with
+    ``traffic_waits``, its waits (:meth:`~etaxi_cosim.traffic.trace.MovementTrace.min_times`)."""
+    if settings.get("own_driving"):
+        return np.zeros(0), np.zeros(0)
+    return trace.min_times(traffic_waits=traffic_waits)
+
+
 def optimiser_options(settings: Mapping) -> dict:
     """The keyword options of :func:`~etaxi_cosim.profile.solve.optimise` among a day's
     per-movement ``settings`` (:meth:`DayConfig.movement_settings`)."""
@@ -682,7 +716,7 @@ def _movement_profile(trace, settings: Mapping, mass_kg: float, traffic_waits: b
     from .profile.result import resampled
     from .profile.vehicle import load_vehicle
 
-    s_mt, t_mt = trace.min_times(traffic_waits=traffic_waits)
+    s_mt, t_mt = task_min_times(trace, settings, traffic_waits)
     min_times = [(float(s), float(t)) for s, t in zip(s_mt, t_mt, strict=True)]
     path = movement_path(trace, min_times=min_times)
     # the profile is solved on a coarser grid of the same track, then carried onto the path
@@ -776,6 +810,7 @@ def ets_movement_task(trace, settings: dict, mass_kg: float) -> dict:
     keep["backend"] = backend_used
     keep["grid_m"] = [grid[0] * PATH_STEP_M, grid[1] * PATH_STEP_M]
     keep["traffic_waits"] = waits
+    keep["own_driving"] = bool(settings.get("own_driving"))
     keep["profile_s_m"] = np.asarray(profile.s_m)[:: max(1, len(profile.s_m) // 400)].tolist()
     keep["profile_v_mps"] = np.abs(np.asarray(profile.v_mps))[
         :: max(1, len(profile.s_m) // 400)
@@ -976,9 +1011,11 @@ class _Clock:
         self.stages[stage] = self.stages.get(stage, 0.0) + seconds
 
 
-def _trace_digest(trace, traffic_waits: bool = False) -> dict:
-    """What of a trace an ETS task depends on (geometry, minimum times relative to start)."""
-    s_mt, t_mt = trace.min_times(traffic_waits=traffic_waits)
+def _trace_digest(trace, settings: Mapping | None = None) -> dict:
+    """What of a trace an ETS task with ``settings`` depends on (geometry, the minimum times
+    relative to start it plans with, :func:`task_min_times`)."""
+    settings = settings or {}
+    s_mt, t_mt = task_min_times(trace, settings, bool(settings.get("traffic_waits")))
     return {
         "key": trace.key,
         "type": trace.aircraft_type,
@@ -1174,7 +1211,7 @@ def _round_jobs(
         if k not in masses:
             continue
         if tr.ets:
-            digest = _trace_digest(tr, bool(settings.get("traffic_waits")))
+            digest = _trace_digest(tr, settings)
             ready = None
             if k in previous_results and _within_tolerance(previous_digest.get(k), digest, tol_s):
                 ready = previous_results[k]
@@ -1227,7 +1264,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
     settings = {**config.movement_settings(), "model": model_digest()}
     # the final round's ETS tasks (the balances): with the traffic's waits (final_waits)
     final = {**config.final_settings(), "model": model_digest()}
-    ets_settings: Mapping = settings  # what the ETS results at hand were computed with
+    # the feedback rounds' ETS tasks: the aircraft's own driving, or planned with the holds
+    feedback = {**settings, "own_driving": True} if config.feedback_motion == "own" else settings
+    ets_settings: Mapping = feedback  # what the ETS results at hand were computed with
     counters = {"reused": set(), "computed": set(), "within_tolerance": set(), "task_s": {}}
 
     # -- traffic + profiles + onboard, with feedback ---------------------------------------
@@ -1313,7 +1352,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     lambda _f, done=traffic_done: done.append(time.perf_counter())
                 )
             last_round = rnd == config.feedback_rounds
-            round_settings = final if last_round else settings
+            round_settings = final if last_round else feedback
             counters["within_tolerance"] = set()
             # (a result of the holds alone stands for one with the traffic's waits where the
             # movement has none: the digests compare the minimum times themselves)
@@ -1426,7 +1465,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 "ets",
                 k,
                 (tr, final, masses[k]),
-                _ets_key(_trace_digest(tr, True), final, masses[k]),
+                _ets_key(_trace_digest(tr, final), final, masses[k]),
                 None,
             )
             for k, tr in sorted(traces.items())

@@ -88,6 +88,16 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "held longer)",
     )
     parser.add_argument(
+        "--feedback-motion",
+        choices=("planned", "own"),
+        default="planned",
+        help="what the ETS aircraft fly in the feedback rounds' traffic: planned = the "
+        "profile planned to pass each hold at the round before's release time (default); "
+        "own = their optimal driving without minimum passing times, held by SUMO at the "
+        "holds and behind traffic like any aircraft (converges faster; the final round "
+        "always plans with the holds)",
+    )
+    parser.add_argument(
         "--holds-only",
         action="store_true",
         help="give the final round's ETS profiles minimum passing times at the holding points "
@@ -182,6 +192,7 @@ def run(args: argparse.Namespace) -> int:
         feedback_keep_plan=not args.feedback_replan,
         traffic_rules=rule_options(args),
         final_waits=not args.holds_only,
+        feedback_motion=args.feedback_motion,
         cost=args.cost,
         heat_limit=args.heat_limit,
         min_time_method=args.min_time_method,

@@ -147,6 +147,39 @@ def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
         }
 
 
+def test_bank_feedback_converges_with_the_ets_aircrafts_own_driving(tmp_path):
+    """The 57-movement bank with ``feedback_motion="own"``: in the feedback rounds each ETS
+    aircraft flies its own optimal driving (no minimum passing times; SUMO holds it where it
+    holds any aircraft), so a round's release times are not carried into the next round's
+    motion, and the loop reaches the 2 s tolerance within four feedback rounds (with the
+    default, planned to each round before's release times, it still moved them by 21 s in
+    the fifth and 3 s in the sixth). The final round's profiles plan with the holds."""
+    from etaxi_cosim.params import FLEETS_DIR
+
+    cfg = DayConfig(
+        airport="EDDF",
+        schedule=FLEETS_DIR / "schedules" / "EDDF-small.csv",
+        fleet="HubAir",
+        out_dir=tmp_path,
+        workers=2,
+        feedback_rounds=4,
+        feedback_motion="own",
+        report=False,
+    )
+    summary = run_day(cfg, progress=False)
+    assert summary["completed"] == summary["movements"] == 57
+    assert summary["feedback_converged"], summary["feedback_residual_s"]
+    assert summary["feedback_residual_s"] < cfg.feedback_tol_s
+    assert summary["feedback_rounds"] <= 5
+    records = [
+        json.loads(p.read_text())["result"] for p in (tmp_path / "results" / "ets").glob("*")
+    ]
+    own = [r for r in records if r["profile"]["own_driving"]]
+    final = [r for r in records if not r["profile"]["own_driving"]]
+    assert own and all(r["profile"]["min_times_s"] == [] for r in own)
+    assert any(r["profile"]["min_times_s"] for r in final)
+
+
 def test_outputs_are_written(day):
     _, summary, out = day
     for name in ("summary.json", "inputs.json", "run.log", "index.html"):

@@ -285,3 +285,31 @@ def test_round_traces_are_those_read_during_the_round_or_read_again(tmp_path):
     dataclasses.replace(base, key="X2-A").to_parquet(tmp_path / "X2-A.parquet")
     again = _round_traces(tmp_path, arrived)
     assert list(again) == list(read_traces(tmp_path)) and "X2-A" in again
+
+
+def test_own_driving_results_stand_only_for_movements_without_minimum_times():
+    """With ``feedback_motion="own"`` a feedback round's ETS task plans without minimum
+    passing times, and its digest says so: it is kept in the next feedback round whatever the
+    release times did, but in the final round (holds and waits) only where the movement has
+    no minimum time at all. The default plans with the holds."""
+    import dataclasses
+
+    from etaxi_cosim.day import _trace_digest, _within_tolerance, task_min_times
+    from etaxi_cosim.params import REPO_ROOT
+    from etaxi_cosim.traffic.trace import read_trace
+
+    tr = dataclasses.replace(
+        read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_TK102-D.parquet"), ets="ETS-1.0"
+    )
+    cfg = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
+    assert cfg.feedback_motion == "planned"
+    holds = cfg.movement_settings()
+    own = {**holds, "own_driving": True}
+    assert task_min_times(tr, own, True)[0].size == 0
+    assert task_min_times(tr, holds, False)[0].size == tr.min_times()[0].size > 0
+    d_own, d_final = _trace_digest(tr, own), _trace_digest(tr, cfg.final_settings())
+    assert d_own["min_times"] == [] and d_final["min_times"]
+    assert _within_tolerance(d_own, _trace_digest(tr, own), 2.0)
+    assert not _within_tolerance(d_own, d_final, 2.0)
+    with pytest.raises(InputError, match="feedback_motion"):
+        dataclasses.replace(cfg, feedback_motion="fastest")
