@@ -128,9 +128,9 @@ class DayConfig:
         :meth:`~etaxi_cosim.traffic.trace.MovementTrace.traffic_waits`), not only at the
         holding points (thesis 5.5), so that an ETS movement and its twin, which taxis on
         the SUMO trace, take the same time; a profile these minimum times make infeasible
-        falls back to the holds alone. The feedback rounds before plan with the holds only
-        (their slack keeps the loop steadier: with the waits in every round the bank's
-        release-time changes did not settle).
+        falls back to the holds alone. The feedback rounds before plan with the holds only,
+        or with no minimum times (:attr:`feedback_motion`): with the waits in every round the
+        bank's release-time changes did not settle.
     feedback_motion : {"planned", "own"}
         What an ETS aircraft flies in the feedback rounds' traffic. ``"planned"`` (default):
         the profile planned to pass each hold at the round before's release time, never
