@@ -111,25 +111,30 @@ def test_feedback_keeps_the_off_block_plan(day):
     assert round_0["not_before"] == {}  # round 0 starts every departure at its scheduled time
 
 
+def _bank(out, **options) -> DayConfig:
+    """The shipped 57-movement bank (``make demo``'s day) into ``out``, without the report."""
+    from etaxi_cosim.params import FLEETS_DIR
+
+    return DayConfig(
+        airport="EDDF",
+        schedule=FLEETS_DIR / "schedules" / "EDDF-small.csv",
+        fleet="HubAir",
+        out_dir=out,
+        workers=2,
+        report=False,
+        **options,
+    )
+
+
 def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
     """The shipped 57-movement bank (``make demo``'s day) through two feedback rounds (a
     tolerance no round meets, so both run): the first feedback round starts some departures
     later than round 0 did, and the second is given round 0's starts and request times
     again, not the first feedback round's (a plan taken from the round before only ever
     moves starts later: each round's delays were carried into the next)."""
-    from etaxi_cosim.params import FLEETS_DIR
     from etaxi_cosim.traffic.trace import read_traces
 
-    cfg = DayConfig(
-        airport="EDDF",
-        schedule=FLEETS_DIR / "schedules" / "EDDF-small.csv",
-        fleet="HubAir",
-        out_dir=tmp_path,
-        workers=2,
-        feedback_rounds=2,
-        feedback_tol_s=1e-6,
-        report=False,
-    )
+    cfg = _bank(tmp_path, feedback_rounds=2, feedback_tol_s=1e-6)
     summary = run_day(cfg, progress=False)
     assert summary["feedback_rounds"] == 3
     traces = [read_traces(tmp_path / "traffic" / f"round_{r}" / "traces") for r in range(2)]
@@ -154,18 +159,7 @@ def test_bank_feedback_converges_with_the_ets_aircrafts_own_driving(tmp_path):
     motion, and the loop reaches the 2 s tolerance within four feedback rounds (with the
     default, planned to each round before's release times, it still moved them by 21 s in
     the fifth and 3 s in the sixth). The final round's profiles plan with the holds."""
-    from etaxi_cosim.params import FLEETS_DIR
-
-    cfg = DayConfig(
-        airport="EDDF",
-        schedule=FLEETS_DIR / "schedules" / "EDDF-small.csv",
-        fleet="HubAir",
-        out_dir=tmp_path,
-        workers=2,
-        feedback_rounds=4,
-        feedback_motion="own",
-        report=False,
-    )
+    cfg = _bank(tmp_path, feedback_rounds=4, feedback_motion="own")
     summary = run_day(cfg, progress=False)
     assert summary["completed"] == summary["movements"] == 57
     assert summary["feedback_converged"], summary["feedback_residual_s"]
