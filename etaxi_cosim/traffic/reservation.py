@@ -283,6 +283,42 @@ class DirectionalReservation:
         self.give_ways += 1
         self._dirty = True
 
+    def give_way_ahead(self, holder: str, from_index: int, time_s: float) -> list[str]:
+        """``holder`` gives up the two-way segments it holds from route index ``from_index``
+        on and requests each anew, as :meth:`give_way` does a gated use; returns them.
+
+        For an aircraft that holds stretches ahead it cannot reach: one pushed back whose taxi
+        leg SUMO cannot set down behind aircraft queued in its place, those aircraft waiting
+        (through others) for one of those stretches. Each becomes a request made on the way
+        (waiting only for holders, claiming against later requests), and :meth:`gated` stays
+        true for it until it is granted, so the aircraft waits before it. Left alone: locks
+        (direction 0), gated uses, segments the route uses more than once from its current
+        position on."""
+        uses = self._route_uses.get(holder, [])
+        count: dict[str, int] = {}
+        for _, u in uses:
+            count[u.segment] = count.get(u.segment, 0) + 1
+        given = []
+        for i, u in uses:
+            if i < from_index or u.direction == 0 or count[u.segment] > 1:
+                continue
+            d = self._held.get(u.segment, {}).get(u.direction)
+            if not d or d.get(holder) != 1:
+                continue  # gated (not held yet) or given up already
+            del d[holder]
+            self._removed(u.segment)
+            self._open_gates(u.segment)
+            self._given_way.setdefault(holder, {})[u.segment] = u.direction
+            self._pending_segments.add(u.segment)
+            self._pending.append(
+                _Request(holder, [u], time_s, yields=False, priority=1, claims=True, index=[i])
+            )
+            given.append(u.segment)
+        if given:
+            self.give_ways += 1
+            self._dirty = True
+        return given
+
     def gave_way(self, holder: str, segment: str) -> bool:
         """Whether ``holder`` gave up its gated use of ``segment`` and waits for it anew."""
         return segment in self._given_way.get(holder, ())
@@ -687,6 +723,34 @@ def wait_explained(vehicle: str, step: WaitStep, max_depth: int = 60) -> bool:
         if isinstance(w, bool):
             return w
         return any(go(x, depth + 1) for x in w)
+
+    return go(vehicle, 0)
+
+
+def waits_on_itself(vehicle: str, step: WaitStep, max_depth: int = 60) -> bool:
+    """Whether some chain of what ``vehicle`` waits for (:func:`wait_explained`'s steps)
+    comes back to ``vehicle`` itself: it is part of a cycle, not only stuck behind one.
+
+    >>> waits = {"a": ["b"], "b": ["c", "a"], "c": False, "d": ["b"]}
+    >>> waits_on_itself("a", waits.get), waits_on_itself("d", waits.get)
+    (True, False)
+    """
+    seen: set[str] = set()
+
+    def go(v: str, depth: int) -> bool:
+        if depth > max_depth:
+            return False
+        w = step(v)
+        if isinstance(w, bool):
+            return False
+        for x in w:
+            if x == vehicle:
+                return True
+            if x not in seen:
+                seen.add(x)
+                if go(x, depth + 1):
+                    return True
+        return False
 
     return go(vehicle, 0)
 

@@ -56,6 +56,7 @@ from .reservation import (
     Standstill,
     Watchdog,
     wait_explained,
+    waits_on_itself,
 )
 from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
 from .schedule import Movement
@@ -659,6 +660,8 @@ class _Day:
         #: deadlocks broken at gates (:meth:`give_way`): (time, movement, segment)
         self.gave_way: list[tuple[float, str, str]] = []
         self._next_give_way_s = -math.inf
+        #: legs SUMO has not set down yet: vehicle -> since when [s] (:meth:`give_way_ahead`)
+        self._pending_since: dict[str, float] = {}
         #: pre-departure sequence: departure -> TSAT minus its scheduled off-block time [s]
         self.sequence_wait: dict[str, float] = {}
 
@@ -2026,9 +2029,15 @@ class _Day:
             return
         gates = self.res.gates(holder)
         if gates:
+            # (with the gates of its other stretches still closed: given way, :meth:`give_way`)
             move.gates = sorted(
-                (self._gate_stop_s(move, self.res.use_index(holder, seg, d)), holder, seg)
-                for seg, d in gates.items()
+                {
+                    *(g for g in move.gates if g[1] != holder and self.res.gated(g[1], g[2])),
+                    *(
+                        (self._gate_stop_s(move, self.res.use_index(holder, seg, d)), holder, seg)
+                        for seg, d in gates.items()
+                    ),
+                }
             )
         if int(k) == 0 and move.start_s is None:
             self.granted(move, t)
@@ -2094,6 +2103,7 @@ class _Day:
         if t >= self._next_give_way_s:
             self._next_give_way_s = t + GIVE_WAY_CHECK_S
             self.give_way(stopped, t)
+            self.give_way_ahead(t)
         for veh in self.watch.update(
             t, moving, stopped, lambda v: wait_explained(v, self._waits_for)
         ):
@@ -2129,6 +2139,33 @@ class _Day:
                 continue
             self.res.give_way(holder, seg, t)
             self.gave_way.append((t, move.key, seg))
+
+    def give_way_ahead(self, t: float) -> None:
+        """Break deadlocks through a leg SUMO cannot set down: a taxi leg not on the network
+        :data:`GIVE_WAY_AFTER_S` after it was added (aircraft stand queued where its pushback
+        ended), whose wait comes back to itself, gives up the stretches it holds ahead
+        (:meth:`.reservation.DirectionalReservation.give_way_ahead`) and waits before each
+        until it is granted again. Seen on the full EDDF day: a departure pushed back onto
+        L.4 behind arrivals queued there; it held N11.2, which a departure coming the other
+        way waited for, on N11.1, which the head of the arrivals' queue waited for."""
+        pending = {v for v in self.sumo.pending_ids() if v in self.by_veh}
+        for veh in list(self._pending_since):
+            if veh not in pending:
+                del self._pending_since[veh]
+        for veh in sorted(pending):
+            since = self._pending_since.setdefault(veh, t)
+            move = self.by_veh[veh]
+            if t - since < GIVE_WAY_AFTER_S or move.leg.reverse:
+                continue
+            if wait_explained(veh, self._waits_for) or not waits_on_itself(veh, self._waits_for):
+                continue
+            for holder in self.holders_of(move):
+                given = self.res.give_way_ahead(holder, move.leg.offset + 1, t)
+                for seg in given:
+                    stop = self._gate_stop_s(move, self.res.use_index(holder, seg))
+                    move.gates.append((stop, holder, seg))
+                    self.gave_way.append((t, move.key, seg))
+                move.gates.sort()
 
     def _waits_for(self, veh: str) -> bool | list[str]:
         """What a stopped vehicle waits for (:func:`.reservation.wait_explained`): a hold
