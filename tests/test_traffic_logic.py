@@ -13,6 +13,7 @@ from etaxi_cosim.traffic.reservation import (
     Watchdog,
     two_way_segments,
     wait_explained,
+    waits_on_itself,
 )
 from etaxi_cosim.traffic.runway import (
     RunwayController,
@@ -190,6 +191,54 @@ def test_an_aircraft_that_gives_way_at_its_gate_lets_the_other_way_through():
     r.release_all("west")
     assert r.gates("east") == {} and r.conflicts() == []
     assert r.give_ways == 1 and r.gate_overrun == 0
+
+
+def test_an_aircraft_that_cannot_move_gives_way_of_the_stretches_ahead():
+    """The deadlock seen on the full EDDF day (feedback round, ETS aircraft on their own
+    driving): ``east`` pushed back and holds its taxi route, but SUMO cannot set its taxi leg
+    down (aircraft queue in its place, waiting for ``west``); ``west`` waits on the way for
+    b-c, which ``east`` holds. Giving way ahead of its position (route index 1 on), ``east``
+    keeps a-b, where it stands, and the lock, turns b-c into a new request and waits before
+    it; ``west`` goes, and ``east`` gets b-c back once ``west`` has left it."""
+    r = _book()
+    seg = two_way_segments(NODES)
+    ab, bc = seg["ab"].segment, seg["bc"].segment
+    lock = (0, SegmentUse("node:B", 0))
+    r.request("east", ["ab", "bc", "cd"], 0.0, extra=[lock])
+    assert r.grant(0.0) == ["east"]
+    r.request("west", ["cb"], 1.0, yields=False)
+    assert r.grant(1.0) == [] and r.blockers("west") == {"east"}
+    assert r.give_way_ahead("east", 1, 2.0) == [bc]
+    assert r.gated("east", bc) and r.gave_way("east", bc) and not r.gated("east", ab)
+    assert r.holders(ab)[1] == {"east"} and r.holders("node:B")[0] == {"east"}
+    assert r.grant(2.0) == ["west"]
+    assert r.blockers("east") == {"west"} and r.conflicts() == []
+    assert r.give_way_ahead("east", 1, 3.0) == []  # nothing held ahead any more
+    r.release_all("west")
+    assert r.grant(4.0) == ["east"]
+    assert not r.gated("east", bc) and not r.gave_way("east", bc)
+    assert r.holders(bc)[1] == {"east"} and r.conflicts() == []
+    assert r.give_ways == 1 and r.gate_overrun == 0
+
+
+def test_giving_way_ahead_keeps_a_segment_the_route_uses_again():
+    """A route out along b-c and back: its way out and back are one segment held twice, so
+    giving way ahead keeps it (the aircraft could not give up one use of it)."""
+    r = _book()
+    bc = two_way_segments(NODES)["bc"].segment
+    r.request("u", ["ab", "bc", "cb"], 0.0)
+    assert r.grant(0.0) == ["u"]
+    assert r.give_way_ahead("u", 1, 1.0) == []
+    assert r.holders(bc)[1] == {"u"} and r.holders(bc)[-1] == {"u"}
+    assert not r.is_waiting("u")
+
+
+def test_a_wait_that_comes_back_to_itself_is_told_from_one_behind_a_cycle():
+    waits = {"a": ["b"], "b": ["c", "a"], "c": False, "d": ["b"], "e": ["f"], "f": True}
+    assert waits_on_itself("a", waits.get) and waits_on_itself("b", waits.get)
+    assert not waits_on_itself("d", waits.get)  # behind the cycle, not in it
+    assert not waits_on_itself("e", waits.get) and not waits_on_itself("c", waits.get)
+    assert not wait_explained("d", waits.get) and wait_explained("e", waits.get)
 
 
 def test_a_use_given_way_and_passed_anyway_takes_its_request_with_it():
