@@ -131,21 +131,21 @@ class DayConfig:
         falls back to the holds alone. The feedback rounds before plan with the holds only,
         or with no minimum times (:attr:`feedback_motion`): with the waits in every round the
         bank's release-time changes did not settle.
-    feedback_motion : {"planned", "own"}
-        What an ETS aircraft flies in the feedback rounds' traffic. ``"planned"`` (default):
-        the profile planned to pass each hold at the round before's release time, never
-        earlier (thesis 7.3 method 3b), so a release that moved later is carried into the
-        next round. ``"own"``: its own driving, the optimal profile along its path without
-        minimum passing times (the ETS's speeds and accelerations; SUMO holds it at the
-        holding points and behind the traffic as it holds any aircraft), so the rounds
-        iterate on how ETS aircraft move and a round's release times are not carried into
-        the next round's motion. On the 57-movement bank the largest release-time change was
-        404, 474, 366, 34, 21, 3 s over six rounds with ``"planned"``, and 428, 269, 0 s
-        with ``"own"`` (converged in three). On the full EDDF day (two feedback rounds) it
-        was 9,948 and 8,289 s (p95 3,038 and 1,844 s) against 14,037 and 15,455 s (p95 5,028
-        and 5,956 s), the mean gate hold 1,503 and 1,637 s against 2,294 and 3,586 s, but
-        two movements stood still in SUMO (1,398 of 1,400 completed): not yet the default.
-        Either way the final round's profiles plan with the holds (and the waits,
+    feedback_motion : {"own", "planned"}
+        What an ETS aircraft flies in the feedback rounds' traffic. ``"own"`` (default): its
+        own driving, the optimal profile along its path without minimum passing times (the
+        ETS's speeds and accelerations; SUMO holds it at the holding points and behind the
+        traffic as it holds any aircraft), so the rounds iterate on how ETS aircraft move and
+        a round's release times are not carried into the next round's motion.
+        ``"planned"``: the profile planned to pass each hold at the round before's release
+        time, never earlier (thesis 7.3 method 3b), so a release that moved later is carried
+        into the next round. On the 57-movement bank the largest release-time change was
+        428, 269, 0 s with ``"own"`` (converged in three rounds) and 404, 474, 366, 34, 21,
+        3 s over six rounds with ``"planned"``. On the full EDDF day (two feedback rounds) it
+        was 16,363 and 13,361 s (p95 3,958 and 3,862 s) with ``"own"`` against 24,225 and
+        22,131 s (p95 7,621 and 5,935 s), the mean gate hold 1,831 and 1,579 s against 2,738
+        and 2,883 s (round 0: 1,135 s), all 1,400 movements completing in every round either
+        way. Either way the final round's profiles plan with the holds (and the waits,
         :attr:`final_waits`).
     cost, heat_limit, min_time_method, backend, formulation :
         Options of the profile optimiser (:func:`etaxi_cosim.profile.solve.optimise`).
@@ -194,7 +194,7 @@ class DayConfig:
     feedback_keep_plan: bool = True
     traffic_rules: Mapping[str, object] = dataclasses.field(default_factory=dict)
     final_waits: bool = True
-    feedback_motion: str = "planned"
+    feedback_motion: str = "own"
     cost: str = "fuel"
     heat_limit: float | None = None
     min_time_method: str = "exact"

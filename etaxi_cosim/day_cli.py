@@ -89,13 +89,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--feedback-motion",
-        choices=("planned", "own"),
-        default="planned",
-        help="what the ETS aircraft fly in the feedback rounds' traffic: planned = the "
-        "profile planned to pass each hold at the round before's release time (default); "
-        "own = their optimal driving without minimum passing times, held by SUMO at the "
-        "holds and behind traffic like any aircraft (converges faster; the final round "
-        "always plans with the holds)",
+        choices=("own", "planned"),
+        default="own",
+        help="what the ETS aircraft fly in the feedback rounds' traffic: own = their optimal "
+        "driving without minimum passing times, held by SUMO at the holds and behind traffic "
+        "like any aircraft (default; converges faster); planned = the profile planned to pass "
+        "each hold at the round before's release time (the final round always plans with "
+        "the holds)",
     )
     parser.add_argument(
         "--holds-only",

@@ -131,10 +131,12 @@ def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
     tolerance no round meets, so both run): the first feedback round starts some departures
     later than round 0 did, and the second is given round 0's starts and request times
     again, not the first feedback round's (a plan taken from the round before only ever
-    moves starts later: each round's delays were carried into the next)."""
+    moves starts later: each round's delays were carried into the next). With the ETS
+    aircraft on their planned profiles (``feedback_motion="planned"``; the default, their own
+    driving, runs in the convergence test below)."""
     from etaxi_cosim.traffic.trace import read_traces
 
-    cfg = _bank(tmp_path, feedback_rounds=2, feedback_tol_s=1e-6)
+    cfg = _bank(tmp_path, feedback_rounds=2, feedback_tol_s=1e-6, feedback_motion="planned")
     summary = run_day(cfg, progress=False)
     assert summary["feedback_rounds"] == 3
     traces = [read_traces(tmp_path / "traffic" / f"round_{r}" / "traces") for r in range(2)]
@@ -153,12 +155,12 @@ def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
 
 
 def test_bank_feedback_converges_with_the_ets_aircrafts_own_driving(tmp_path):
-    """The 57-movement bank with ``feedback_motion="own"``: in the feedback rounds each ETS
+    """The 57-movement bank with ``feedback_motion="own"`` (the default): in the feedback rounds each ETS
     aircraft flies its own optimal driving (no minimum passing times; SUMO holds it where it
     holds any aircraft), so a round's release times are not carried into the next round's
-    motion, and the loop reaches the 2 s tolerance within four feedback rounds (with the
-    default, planned to each round before's release times, it still moved them by 21 s in
-    the fifth and 3 s in the sixth). The final round's profiles plan with the holds."""
+    motion, and the loop reaches the 2 s tolerance within four feedback rounds (with
+    ``"planned"``, planned to each round before's release times, it still moved them by 21 s
+    in the fifth and 3 s in the sixth). The final round's profiles plan with the holds."""
     cfg = _bank(tmp_path, feedback_rounds=4, feedback_motion="own")
     summary = run_day(cfg, progress=False)
     assert summary["completed"] == summary["movements"] == 57

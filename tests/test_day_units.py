@@ -291,7 +291,7 @@ def test_own_driving_results_stand_only_for_movements_without_minimum_times():
     """With ``feedback_motion="own"`` a feedback round's ETS task plans without minimum
     passing times, and its digest says so: it is kept in the next feedback round whatever the
     release times did, but in the final round (holds and waits) only where the movement has
-    no minimum time at all. The default plans with the holds."""
+    no minimum time at all (it is the default; ``"planned"`` plans with the holds)."""
     import dataclasses
 
     from etaxi_cosim.day import _trace_digest, _within_tolerance, task_min_times
@@ -302,7 +302,7 @@ def test_own_driving_results_stand_only_for_movements_without_minimum_times():
         read_trace(REPO_ROOT / "tests" / "data" / "trace_eddf_TK102-D.parquet"), ets="ETS-1.0"
     )
     cfg = DayConfig(airport="EDDF", schedule=REPO_ROOT, out_dir=REPO_ROOT)
-    assert cfg.feedback_motion == "planned"
+    assert cfg.feedback_motion == "own"
     holds = cfg.movement_settings()
     own = {**holds, "own_driving": True}
     assert task_min_times(tr, own, True)[0].size == 0
