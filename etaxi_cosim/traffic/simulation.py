@@ -402,9 +402,10 @@ class DayResult:
     gate_overruns : int
         Of those, segments entered before the aircraft the other way had left (must be 0).
     give_ways : tuple of (t_s, movement key, segment)
-        Deadlocks broken at a gate: the aircraft waiting there gave up its grant behind the
-        aircraft coming the other way and requested the segment anew
-        (:meth:`_Day.give_way`).
+        Deadlocks broken by giving way: at a gate, the aircraft waiting there gave up its
+        grant behind the aircraft coming the other way and requested the segment anew
+        (:meth:`_Day.give_way`); or a taxi leg SUMO could not set down gave up a stretch it
+        held ahead (:meth:`_Day.give_way_ahead`), one entry per segment.
     metering_wait_s : dict
         Time each departure waited at its stand for departure metering
         (``SimulationOptions.departure_limit``), ready to go otherwise [s].
@@ -657,7 +658,8 @@ class _Day:
         self.metered: dict[str, set[str]] = {}
         self._metered_since: dict[str, float] = {}
         self.metering_wait: dict[str, float] = {}
-        #: deadlocks broken at gates (:meth:`give_way`): (time, movement, segment)
+        #: deadlocks broken by giving way (:meth:`give_way`, :meth:`give_way_ahead`):
+        #: (time, movement, segment)
         self.gave_way: list[tuple[float, str, str]] = []
         self._next_give_way_s = -math.inf
         #: legs SUMO has not set down yet: vehicle -> since when [s] (:meth:`give_way_ahead`)
@@ -2029,10 +2031,11 @@ class _Day:
             return
         gates = self.res.gates(holder)
         if gates:
-            # (with the gates of its other stretches still closed: given way, :meth:`give_way`)
+            # (keeping its other chunks' gates still closed, e.g. stretches it gave way of
+            # ahead, :meth:`give_way_ahead`)
             move.gates = sorted(
                 {
-                    *(g for g in move.gates if g[1] != holder and self.res.gated(g[1], g[2])),
+                    *(g for g in move.gates if self.res.gated(g[1], g[2])),
                     *(
                         (self._gate_stop_s(move, self.res.use_index(holder, seg, d)), holder, seg)
                         for seg, d in gates.items()
