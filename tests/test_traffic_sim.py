@@ -274,17 +274,18 @@ def test_gclp_day_keeps_its_holds_and_breaks_its_runway_deadlocks(tmp_path):
     waited for a junction held by a departure waiting at its hold to line up on that runway
     for the crossing aircraft to leave it (waiting for a runway counted as explained; 261
     movements "did not finish"). A runway wait now waits for the aircraft on the runway: the
-    watchdog sees the cycle, reports it and fails one movement."""
+    watchdog sees the cycle, reports it and fails one movement. Five such cycles were left
+    (295 of 300): a departure crossing 03L/21R stopped on it for the reserved stretch beyond,
+    held by a departure waiting to line up on 03L/21R. A crossing is now asked for only with
+    every stretch the aircraft would stop for before it has vacated the runway granted: the
+    whole day completes."""
     if not (SUMO_NETS_DIR / "GCLP" / "GCLP.meta.json").is_file():
         pytest.skip("GCLP network not built")
     s = _run(tmp_path, "GCLP", "-", n=300)
     _report("GCLP generated day, 300 movements", s)
     assert s["n_in"] == s["movements"] == s["n_out"] == 300
-    assert s["completed"] >= 0.95 * s["movements"]
-    # every failure is a reported standstill; no hold lost its stop
-    reasons = [f["reason"] for f in s["failed"]]
-    assert all(r.startswith("standstill on ") for r in reasons), reasons
-    assert s["standstills"] == len(reasons)
+    assert s["completed"] == s["movements"], s["failed"]
+    assert s["standstills"] == 0
     assert s["overlaps"] == 0 and s["separation_violations"] == 0
     assert s["release_ok"] and s["clearance_ok"]
     assert s["crossings"] > 50 and s["holding_point_passes"] > 300

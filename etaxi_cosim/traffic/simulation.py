@@ -1528,10 +1528,14 @@ class _Day:
         if h.arrival_s is not None:
             return
         if st.stopped and index == h.index:
+            if not self._may_cross(move, h, t):
+                return  # it waits at the hold for the stretch beyond the runway
             h.arrival_s = t
             self.ctl.arrive(move.key, h.meta.id, h.meta.runway, h.purpose, t)
             return
         if h.s_m - s > self._reach_m(move, st.speed_mps, ADVANCE_MARGIN_M) or st.stopped:
+            return
+        if not self._may_cross(move, h, t):
             return
         if not self.ctl.clear_ahead(move.key, h.meta.runway, h.purpose, t):
             return
@@ -1543,6 +1547,27 @@ class _Day:
             self.sumo.cancel_stop_on(move.leg.veh, h.meta.edge)
         except SimulationError as exc:
             self.fail(move, f"advance clearance at {h.meta.id}: {exc}")
+
+    def _may_cross(self, move: _Move, h: _Hold, t: float) -> bool:
+        """Whether ``move`` may ask to cross the runway at its hold ``h``: it holds every
+        reserved stretch it would otherwise stop for before it is wholly off the runway (a
+        crossing is cleared only when the aircraft can vacate). The first such stretch not
+        requested yet is requested now, from the hold; until it is granted the aircraft waits
+        there. (On a GCLP day a departure crossing 03L/21R stopped on it for the stretch
+        beyond, which a departure waiting to line up on 03L/21R held: both stood still.)
+        Line-up holds and crossings with nothing to stop for beyond go on at once."""
+        if h.purpose != "crossing":
+            return True
+        if move.waiting_chunk is not None:
+            return False
+        clear_m = h.s_vacate_m + move.vtype.length_m
+        k = move.next_chunk
+        if k < len(move.chunks) and h.s_m < self._stop_line_m(move, k) < clear_m:
+            move.next_chunk += 1
+            move.waiting_chunk = k
+            self._request_chunk(move, k, t)
+            return False
+        return True
 
     def _path_xy(self, move: _Move, s: float) -> tuple[float, float]:
         for leg in move.legs:
