@@ -155,12 +155,13 @@ def test_every_feedback_round_keeps_round_0s_plan(tmp_path):
 
 
 def test_bank_feedback_converges_with_the_ets_aircrafts_own_driving(tmp_path):
-    """The 57-movement bank with ``feedback_motion="own"`` (the default): in the feedback rounds each ETS
-    aircraft flies its own optimal driving (no minimum passing times; SUMO holds it where it
-    holds any aircraft), so a round's release times are not carried into the next round's
-    motion, and the loop reaches the 2 s tolerance within four feedback rounds (with
-    ``"planned"``, planned to each round before's release times, it still moved them by 21 s
-    in the fifth and 3 s in the sixth). The final round's profiles plan with the holds."""
+    """The 57-movement bank with ``feedback_motion="own"`` (the default): in the feedback
+    rounds each ETS aircraft flies its own optimal driving (no minimum passing times; SUMO
+    holds it where it holds any aircraft), so a round's release times are not carried into
+    the next round's motion, and the loop reaches the 2 s tolerance within four feedback
+    rounds (with ``"planned"``, planned to each round before's release times, it still moved
+    them by 21 s in the fifth and 3 s in the sixth). The final round's profiles plan with the
+    holds."""
     cfg = _bank(tmp_path, feedback_rounds=4, feedback_motion="own")
     summary = run_day(cfg, progress=False)
     assert summary["completed"] == summary["movements"] == 57
