@@ -267,21 +267,22 @@ class DirectionalReservation:
             del self._gates[holder]
         self._gated[segment][direction].discard(holder)
         self._removed(segment)
-        self._given_way.setdefault(holder, {})[segment] = direction
         index = self.use_index(holder, segment, direction)
-        self._pending_segments.add(segment)
-        self._pending.append(
-            _Request(
-                holder,
-                [SegmentUse(segment, direction)],
-                time_s,
-                yields=False,
-                claims=True,
-                index=[-1 if index is None else index],
-            )
+        self._request_anew(
+            holder, SegmentUse(segment, direction), -1 if index is None else index, time_s
         )
         self.give_ways += 1
         self._dirty = True
+
+    def _request_anew(self, holder: str, u: SegmentUse, index: int, time_s: float) -> None:
+        """``holder`` gave up its use ``u`` (route ``index``) to break a deadlock: it is
+        requested anew as a request made on the way (it waits only for holders and claims
+        against later requests), and :meth:`gated` stays true for it until granted."""
+        self._given_way.setdefault(holder, {})[u.segment] = u.direction
+        self._pending_segments.add(u.segment)
+        self._pending.append(
+            _Request(holder, [u], time_s, yields=False, claims=True, index=[index])
+        )
 
     def give_way_ahead(self, holder: str, from_index: int, time_s: float) -> list[str]:
         """``holder`` gives up the two-way segments it holds from route index ``from_index``
@@ -308,11 +309,7 @@ class DirectionalReservation:
             del d[holder]
             self._removed(u.segment)
             self._open_gates(u.segment)
-            self._given_way.setdefault(holder, {})[u.segment] = u.direction
-            self._pending_segments.add(u.segment)
-            self._pending.append(
-                _Request(holder, [u], time_s, yields=False, priority=1, claims=True, index=[i])
-            )
+            self._request_anew(holder, u, i, time_s)
             given.append(u.segment)
         if given:
             self.give_ways += 1
