@@ -1624,6 +1624,7 @@ def _summary(
                 "teleports",
                 "collisions",
                 "standstills",
+                "gridlock_at_s",
                 "taxi_time_median_s",
                 "taxi_time_p95_s",
                 "hold_delay_mean_s",

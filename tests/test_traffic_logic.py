@@ -400,6 +400,21 @@ def test_watchdog_reports_only_unexplained_standstill():
     assert flagged == ["stuck"]
 
 
+def test_watchdog_keeps_since_when_a_vehicle_stands_through_explained_waits():
+    # the standstill check re-arms every limit for a wait at a hold; how long a vehicle has
+    # stood (what the gridlock check asks) does not restart with it
+    w = Watchdog(limit_s=100.0)
+    for t in range(0, 401, 10):
+        w.update(float(t), [], ["held"], lambda v: True)
+    assert w.stopped_since("held") >= 300.0  # re-armed
+    assert w.still_since("held", 400.0) == 0.0
+    w.update(410.0, ["held"], [], lambda v: True)
+    assert w.still_since("held", 410.0) == 410.0  # it moved
+    w.update(420.0, [], ["held"], lambda v: True)
+    w.forget("held")
+    assert w.still_since("held", 430.0) == 430.0
+
+
 def test_runway_crossing_waits_for_landing_and_departures_keep_separation():
     p = RunwayParams(
         takeoff_roll_s=40.0,

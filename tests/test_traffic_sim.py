@@ -222,6 +222,56 @@ def test_departure_metering_keeps_one_departure_per_runway_out(tmp_path):
     assert s["gate_hold_mean_s"] > free["gate_hold_mean_s"]
 
 
+_GRIDLOCK = textwrap.dedent(
+    """
+    import json, sys
+    from etaxi_cosim.traffic.metadata import load_metadata
+    from etaxi_cosim.traffic.schedule import read_schedule
+    from etaxi_cosim.traffic.runway import RunwayParams
+    from etaxi_cosim.traffic.simulation import SimulationOptions, simulate_day
+
+    schedule, gridlock_s = sys.argv[1], float(sys.argv[2])
+    mv = list(read_schedule(schedule).movements)
+    last = max(m.time_s for m in mv)
+    # one take-off per runway, then none: the departures behind it queue at the holds
+    opts = SimulationOptions(seed=1, runway=RunwayParams(departure_separation_s=1e6),
+                             departure_sequencing=False, gridlock_s=gridlock_s,
+                             max_day_s=last + 6 * 3600.0)
+    r = simulate_day(load_metadata("EDDF"), mv, opts)
+    s = r.summary()
+    s.update(n_in=len(mv), last_s=last, max_day_s=opts.max_day_s,
+             # (the next departure lines up and waits on the runway for ever)
+             takeoffs=sum(u.kind == "takeoff" and u.end_s < r.sim_end_s for u in r.runway_uses),
+             arrivals_in=sum(m.kind == "arrival" for m in mv))
+    print("RESULT" + json.dumps(s))
+    """
+)
+
+
+def test_a_gridlocked_day_ends_when_nothing_has_moved_for_the_gridlock_time():
+    """A runway that never lets a second departure go: once the arrivals are in, the
+    departures stand in their queues at the holds (a wait the standstill watchdog accepts).
+    The round ends ``gridlock_s`` after the last aircraft stopped, every unfinished movement
+    failing with the gridlock named, instead of standing on until ``max_day_s``."""
+    small = str(FLEETS_DIR / "schedules" / "EDDF-small.csv")
+    s = _script_result(_GRIDLOCK, small, "900")
+    assert s["completed"] + len(s["failed"]) == s["n_in"]  # movements in = out
+    # (an arrival to a runway a departure lined up on, or to a stand a departure standing in
+    # a queue has not left, fails too)
+    assert s["by_kind"]["arrival"]["completed"] >= s["arrivals_in"] - 3
+    assert s["by_kind"]["departure"]["completed"] == s["takeoffs"] > 0
+    assert len(s["failed"]) > 10 and s["standstills"] == 0
+    assert all(f["reason"].startswith("gridlock: ") for f in s["failed"])
+    t = s["gridlock_at_s"]
+    assert t is not None and s["sim_end_s"] == t and t < s["last_s"] + 3600.0
+    # the same day with the check off stands until the day's end
+    off = _script_result(_GRIDLOCK, small, "0")
+    assert off["gridlock_at_s"] is None and off["sim_end_s"] > s["max_day_s"]
+    assert [f["reason"] for f in off["failed"]] == [
+        f"did not finish by {s['max_day_s']:.0f} s"
+    ] * len(s["failed"])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     ("reservation", "sequencing"),

@@ -68,6 +68,15 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         "until its target start-up approval time instead of in the runway queue (default "
         f"{'on' if default.departure_sequencing else 'off'})",
     )
+    parser.add_argument(
+        "--gridlock",
+        type=float,
+        default=None,
+        metavar="S",
+        help="end a traffic round in which no aircraft on the taxiways has moved for S "
+        "seconds (a gridlock): its unfinished movements fail, saying so (0: off, they stand "
+        f"until the day's end; default {default.gridlock_s:g})",
+    )
 
 
 def rule_options(args: argparse.Namespace) -> dict:
@@ -88,6 +97,8 @@ def rule_options(args: argparse.Namespace) -> dict:
         rules["departure_limit"] = args.departure_limit  # checked by SimulationOptions
     if args.departure_sequencing is not None:
         rules["departure_sequencing"] = bool(args.departure_sequencing)
+    if args.gridlock is not None:
+        rules["gridlock_s"] = float(args.gridlock)  # checked by SimulationOptions
     return rules
 
 

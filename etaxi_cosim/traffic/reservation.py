@@ -777,6 +777,8 @@ class Watchdog:
     grace_s: float = 60.0
     _since: dict[str, float] = field(default_factory=dict, init=False)
     _suspect: dict[str, float] = field(default_factory=dict, init=False)
+    #: since when each vehicle stands, not re-armed by an explained wait
+    _still: dict[str, float] = field(default_factory=dict, init=False)
     reported: list[Standstill] = field(default_factory=list, init=False)
     _flagged: set[str] = field(default_factory=set, init=False)
 
@@ -795,8 +797,10 @@ class Watchdog:
         for v in moving:
             self._since.pop(v, None)
             self._suspect.pop(v, None)
+            self._still.pop(v, None)
         new = []
         for v in stopped:
+            self._still.setdefault(v, time_s)
             t0 = self._since.setdefault(v, time_s)
             if time_s - t0 >= self.limit_s and v not in self._flagged:
                 if legitimate(v):
@@ -815,7 +819,13 @@ class Watchdog:
         """Since when ``vehicle`` stands still [s] (None: it moves, or is not watched)."""
         return self._since.get(vehicle)
 
+    def still_since(self, vehicle: str, time_s: float) -> float:
+        """Since when ``vehicle`` has stood still, explained waits included [s]
+        (``time_s``: it moves, or is not watched)."""
+        return self._still.get(vehicle, time_s)
+
     def forget(self, vehicle: str) -> None:
+        self._still.pop(vehicle, None)
         self._since.pop(vehicle, None)
         self._suspect.pop(vehicle, None)
         self._flagged.discard(vehicle)

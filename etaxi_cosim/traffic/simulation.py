@@ -152,6 +152,7 @@ RULE_OPTIONS = (
     "reservation",
     "departure_limit",
     "departure_sequencing",
+    "gridlock_s",
 )
 
 
@@ -177,6 +178,13 @@ class SimulationOptions:
     fcd_period_s : float
     max_day_s : float
         Movements not finished by then fail ("did not finish").
+    gridlock_s : float
+        A day on which no aircraft on the taxiways has moved for this long, with aircraft
+        on them, is gridlocked: the round ends there and every unfinished movement fails
+        (``"gridlock: ..."``, the time in :attr:`DayResult.gridlock_at_s`) instead of
+        standing on to ``max_day_s``. Waits the standstill watchdog accepts (at holds, in
+        a queue behind one) count as standing: nothing at an airport waits an hour with
+        nothing else moving. 0: off. Default 3600 s.
     claim_after_s : float
         A waiting segment request blocks later opposite requests once it has waited this long
         (before, they may overtake it): throughput first, no starvation.
@@ -237,6 +245,7 @@ class SimulationOptions:
     fcd_file: Path | None = None
     fcd_period_s: float = 5.0
     max_day_s: float = 2 * 86400.0
+    gridlock_s: float = 3600.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
     reservation: str = "progressive"
@@ -252,6 +261,8 @@ class SimulationOptions:
                 f"must be true or false, got {self.departure_sequencing!r}",
                 field="departure_sequencing",
             )
+        if not self.gridlock_s >= 0.0:
+            raise InputError(f"must be >= 0 s (0: off), got {self.gridlock_s}", field="gridlock_s")
         limit = self.departure_limit
         if isinstance(limit, bool) or not isinstance(limit, int) or limit < 0:
             raise InputError(
@@ -387,6 +398,9 @@ class DayResult:
     path_deviation_max_m : float
         Largest distance between SUMO's position and the path geometry at the same ``s``.
     sim_end_s, wall_time_s : float
+    gridlock_at_s : float or None
+        When the day was found gridlocked (``SimulationOptions.gridlock_s``) and ended;
+        None: it was not.
     sumo_step_time_s, sumo_steps :
         Wall time of SUMO's own stepping (``simulationStep``) and its number of calls: the rest
         of ``wall_time_s`` is this layer's own work.
@@ -438,6 +452,7 @@ class DayResult:
     metering_wait_s: dict[str, float] = field(default_factory=dict)
     sequence_wait_s: dict[str, float] = field(default_factory=dict)
     give_ways: tuple[tuple[float, str, str], ...] = ()
+    gridlock_at_s: float | None = None
 
     @property
     def completed(self) -> int:
@@ -474,6 +489,7 @@ class DayResult:
             "gate_overruns": self.gate_overruns,
             "give_ways": len(self.give_ways),
             "standstills": len(self.standstills),
+            "gridlock_at_s": self.gridlock_at_s,
             "taxi_time_median_s": stat(taxi, np.median),
             "taxi_time_p95_s": stat(taxi, lambda a: np.percentile(a, 95)),
             "hold_delay_mean_s": float(np.mean(holds)) if holds else 0.0,
@@ -662,6 +678,8 @@ class _Day:
         #: (time, movement, segment)
         self.gave_way: list[tuple[float, str, str]] = []
         self._next_give_way_s = -math.inf
+        #: when the day was found gridlocked (:meth:`check_gridlock`)
+        self.gridlock_at: float | None = None
         #: legs SUMO has not set down yet: vehicle -> since when [s] (:meth:`give_way_ahead`)
         self._pending_since: dict[str, float] = {}
         #: pre-departure sequence: departure -> TSAT minus its scheduled off-block time [s]
@@ -1101,6 +1119,7 @@ class _Day:
             followed=self.res.followed,
             gate_overruns=self.res.gate_overrun,
             give_ways=tuple(self.gave_way),
+            gridlock_at_s=self.gridlock_at,
             sumo_step_time_s=sumo.step_time_s,
             sumo_steps=sumo.steps,
             metering_wait_s=dict(self.metering_wait),
@@ -1390,6 +1409,9 @@ class _Day:
                 for move in list(self.moves.values()):
                     if move.key not in self.done_keys:
                         self.fail(move, f"did not finish by {self.opt.max_day_s:.0f} s")
+                break
+            if self.gridlock_at is not None:
+                self.end_gridlocked()
                 break
             idle = not self.by_veh and not self.waiting_stand and not self.landing_wait
             idle = idle and not self.exit_wait and not self.res.waiting() and not self.ctl.waiting()
@@ -2132,6 +2154,8 @@ class _Day:
             self._next_give_way_s = t + GIVE_WAY_CHECK_S
             self.give_way(stopped, t)
             self.give_way_ahead(t)
+        if not moving and self.opt.gridlock_s > 0.0:
+            self.check_gridlock(stopped, t)
         for veh in self.watch.update(
             t, moving, stopped, lambda v: wait_explained(v, self._waits_for)
         ):
@@ -2144,6 +2168,31 @@ class _Day:
                 Standstill(veh, st.edge, t - self.opt.watchdog_s, t, blocker[0] if blocker else "")
             )
             self.fail(move, f"standstill on {st.edge} for {self.opt.watchdog_s:.0f} s")
+
+    def check_gridlock(self, stopped: Sequence[str], t: float) -> None:
+        """No aircraft moves this step: the day is gridlocked if every aircraft on the
+        taxiways has stood still for ``SimulationOptions.gridlock_s`` (explained waits
+        included, :meth:`.reservation.Watchdog.still_since`). Seen on the EHAM day's
+        feedback round: 692 movements "did not finish by 172800 s", simulated for a day
+        after nothing had moved, no cycle of waits to see."""
+        ours = [v for v in stopped if v in self.by_veh]
+        if not ours:
+            return
+        latest = max(self.watch.still_since(v, t) for v in ours)
+        if t - latest >= self.opt.gridlock_s:
+            self.gridlock_at = t
+
+    def end_gridlocked(self) -> None:
+        """End the gridlocked day: every unfinished movement fails, naming since when
+        nothing has moved."""
+        t = self.gridlock_at
+        reason = (
+            f"gridlock: no aircraft on the taxiways moved from {t - self.opt.gridlock_s:.0f} "
+            f"to {t:.0f} s of day; the traffic round ended there"
+        )
+        for move in list(self.moves.values()):
+            if move.key not in self.done_keys:
+                self.fail(move, reason)
 
     def give_way(self, stopped: Sequence[str], t: float) -> None:
         """Break deadlocks at gates: an aircraft stopped :data:`GIVE_WAY_AFTER_S` at the gate
