@@ -949,6 +949,18 @@ def feedback_changes_s(previous: Mapping[str, float], current: Mapping[str, floa
     return np.array([abs(current[k] - previous[k]) for k in common], dtype=float)
 
 
+def feedback_moved(
+    previous: Mapping[str, float], current: Mapping[str, float], tol_s: float
+) -> tuple[int, int]:
+    """Holds (of those two rounds share) whose release time moved by ``tol_s`` or more, and
+    the movements they belong to: a residual from a few movements whose order flipped is not
+    the same as a day whose every release drifts."""
+    moved = [
+        k for k in sorted(set(previous) & set(current)) if abs(current[k] - previous[k]) >= tol_s
+    ]
+    return len(moved), len({k.rsplit("|", 2)[0] for k in moved})
+
+
 def _percentile(a: np.ndarray, q: float) -> float:
     """``q``-th percentile of ``a`` (0 for no values: nothing changed)."""
     return float(np.percentile(a, q)) if a.size else 0.0
@@ -1408,6 +1420,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 residual = feedback_residual_s(previous_release, release)
                 changes = feedback_changes_s(previous_release, release)
                 changes_rel = feedback_changes_s(previous_release_rel, release_rel)
+                moved_holds, moved_movements = feedback_moved(
+                    previous_release, release, config.feedback_tol_s
+                )
                 feedback_stats = {
                     # over the holds both rounds have (the residual is infinite when a
                     # movement completes in one round and not in the other)
@@ -1416,6 +1431,9 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     "feedback_residual_p95_s": _percentile(changes, 95),
                     "feedback_residual_relative_s": _percentile(changes_rel, 100),
                     "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
+                    # holds (and their movements) that moved by the tolerance or more
+                    "feedback_holds_moved": moved_holds,
+                    "feedback_movements_moved": moved_movements,
                 }
                 history[-1].update(
                     residual_s=residual if math.isfinite(residual) else None,
@@ -1423,12 +1441,16 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 )
                 store.log.info(
                     "feedback round %d: residual %.2f s (p95 %.2f s; relative to each "
-                    "movement's start: max %.2f s, p95 %.2f s)",
+                    "movement's start: max %.2f s, p95 %.2f s); %d holds of %d movements "
+                    "moved by %.2f s or more",
                     rnd,
                     residual,
                     feedback_stats["feedback_residual_p95_s"],
                     feedback_stats["feedback_residual_relative_s"],
                     feedback_stats["feedback_residual_relative_p95_s"],
+                    moved_holds,
+                    moved_movements,
+                    config.feedback_tol_s,
                 )
                 if residual < config.feedback_tol_s:
                     break  # converged: this round's traces and ETS results stand

@@ -85,6 +85,10 @@ def test_feedback_loop_converges(day):
     assert "residual_s" not in hist[0]  # round 0 has nothing to compare with
     assert hist[-1]["residual_s"] == summary["feedback_residual_s"]
     assert all(h["ets_completed"] >= 2 and h["ets_ground_fuel_kg"] > 0 for h in hist)
+    # converged: no hold moved by the tolerance
+    assert summary["feedback_holds_moved"] == summary["feedback_movements_moved"] == 0
+    assert hist[-1]["holds_moved"] == 0
+    assert all(h["movements_moved"] <= h["holds_moved"] for h in hist[1:])
 
 
 def test_feedback_keeps_the_off_block_plan(day):

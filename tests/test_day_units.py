@@ -8,6 +8,7 @@ from etaxi_cosim.day import (
     DayConfig,
     assign_ets,
     feedback_changes_s,
+    feedback_moved,
     feedback_residual_s,
     release_times,
     taxi_mass_kg,
@@ -60,6 +61,13 @@ def test_feedback_residual():
     assert feedback_residual_s({}, {}) == 0.0
     assert math.isinf(feedback_residual_s({"a": 1.0}, {"b": 1.0}))  # holds changed
     assert sorted(feedback_changes_s({"a": 1.0, "b": 5.0}, {"a": 4.0, "c": 0.0})) == [3.0]
+    # moved by the tolerance or more: two holds of one movement, not the one within it, nor
+    # holds only one round has
+    prev = {"LH1-D|A|0": 10.0, "LH1-D|B|1": 50.0, "LH2-A|C|0": 30.0, "LH3-D|A|0": 5.0}
+    cur = {"LH1-D|A|0": 12.0, "LH1-D|B|1": 40.0, "LH2-A|C|0": 31.9, "LH4-D|A|0": 99.0}
+    assert feedback_moved(prev, cur, 2.0) == (2, 1)
+    assert feedback_moved(prev, cur, 1.0) == (3, 2)
+    assert feedback_moved(prev, prev, 0.0) == (4, 3)  # 4 holds of 3 movements
 
 
 def test_release_times_relative_to_the_movements_start():
