@@ -77,6 +77,57 @@ def test_fifo_claims_stop_a_stream_from_starving_the_other_direction():
     assert r.grant() == ["e2"]
 
 
+def _stream_against_one_waiting(
+    first_after_s, holds_back=None, until_s=1200.0, at_stand=False, stand_first_after_s=np.inf
+):
+    """Eastbound aircraft requesting ab on their way every 60 s, each on it for 90 s (the
+    stretch is never free), and one westbound aircraft asking for ba at 5 s, on its way
+    (or ``at_stand``). Returns the time west was granted (None: not by ``until_s``) and the
+    grants."""
+    r = DirectionalReservation(
+        two_way_segments(NODES),
+        claim_after_s=180.0,
+        first_after_s=first_after_s,
+        stand_first_after_s=stand_first_after_s,
+    )
+    on_until: dict[str, float] = {}
+    granted: dict[str, float] = {}
+    for t in np.arange(0.0, until_s, 1.0):
+        if t % 60 == 0:
+            r.request(f"e{int(t)}", ["ab"], t, yields=False, claims=True)
+        if t == 5.0:
+            r.request("west", ["ba"], t, yields=at_stand, claims=True)
+        for h, t_off in list(on_until.items()):
+            if t >= t_off:
+                r.release_all(h)
+                del on_until[h]
+        for h in r.grant(t, holds_back=holds_back):
+            granted[h] = t
+            on_until[h] = t + 90.0
+        assert r.conflicts() == []
+    return granted.get("west"), granted
+
+
+def test_a_stream_of_requests_on_the_way_does_not_starve_one_the_other_way():
+    # requests made on the way ignore claims: west waits as long as the stream goes on
+    never, _ = _stream_against_one_waiting(first_after_s=np.inf)
+    assert never is None
+    # once west has waited first_after_s its claim holds the stream back: the eastbound
+    # aircraft on ab leave it (90 s) and west goes; the stream resumes behind it
+    t_west, granted = _stream_against_one_waiting(first_after_s=300.0)
+    assert t_west is not None and 305.0 <= t_west <= 305.0 + 60.0 + 90.0
+    held = [h for h, t in granted.items() if h != "west" and int(h[1:]) >= 305]
+    assert held and all(granted[h] >= t_west + 90.0 for h in held)
+    # where holding one back would close a cycle (an aircraft west waits for queues behind
+    # it), it is not held back: the stream goes on as before
+    t_cycle, _ = _stream_against_one_waiting(300.0, holds_back=lambda holder, claimant: False)
+    assert t_cycle is None
+    # a request at the stand: first_after_s does not apply, stand_first_after_s does
+    assert _stream_against_one_waiting(300.0, at_stand=True)[0] is None
+    t_stand, _ = _stream_against_one_waiting(300.0, at_stand=True, stand_first_after_s=600.0)
+    assert t_stand is not None and 605.0 <= t_stand <= 605.0 + 60.0 + 90.0
+
+
 def test_waits_are_counted_by_what_held_them_up():
     r = DirectionalReservation(two_way_segments(NODES), claim_after_s=5.0)
     r.request("e1", ["ab", "bc"], 0.0)

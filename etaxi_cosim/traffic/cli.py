@@ -69,6 +69,24 @@ def add_rule_options(parser: argparse.ArgumentParser) -> None:
         f"{'on' if default.departure_sequencing else 'off'})",
     )
     parser.add_argument(
+        "--first-after",
+        type=float,
+        default=None,
+        metavar="S",
+        help="an aircraft that has waited S seconds on its way for a two-way taxiway segment "
+        "holds back every later request the other way, also from aircraft on their way "
+        "(unless that would close a cycle of waits), so that a stream one way cannot starve "
+        f"it ('inf': never; default {default.first_after_s:g})",
+    )
+    parser.add_argument(
+        "--stand-first-after",
+        type=float,
+        default=None,
+        metavar="S",
+        help="the same for a departure waiting S seconds at its stand (or an arrival at its "
+        f"runway exit) for its first two-way segments (default {default.stand_first_after_s:g})",
+    )
+    parser.add_argument(
         "--gridlock",
         type=float,
         default=None,
@@ -97,6 +115,10 @@ def rule_options(args: argparse.Namespace) -> dict:
         rules["departure_limit"] = args.departure_limit  # checked by SimulationOptions
     if args.departure_sequencing is not None:
         rules["departure_sequencing"] = bool(args.departure_sequencing)
+    if args.first_after is not None:
+        rules["first_after_s"] = float(args.first_after)  # checked by SimulationOptions
+    if args.stand_first_after is not None:
+        rules["stand_first_after_s"] = float(args.stand_first_after)
     if args.gridlock is not None:
         rules["gridlock_s"] = float(args.gridlock)  # checked by SimulationOptions
     return rules

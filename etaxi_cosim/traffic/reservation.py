@@ -126,6 +126,10 @@ WaitRule = Callable[[str, int], bool]
 #: ``queued(holder) -> bool``: whether a request made on the way stands queued behind an
 #: aircraft that waits itself; it is not granted before that one (:meth:`grant`).
 QueueRule = Callable[[str], bool]
+#: ``holds_back(holder, claimant) -> bool``: whether the claim of ``claimant``, a request made
+#: on the way that has waited ``first_after_s``, may hold back ``holder``'s request: not where
+#: an aircraft that holds ``claimant`` up waits on ``holder``'s aircraft (a cycle).
+HoldBackRule = Callable[[str, str], bool]
 
 
 @dataclass
@@ -143,6 +147,11 @@ class DirectionalReservation:
     segment_of: Mapping[str, SegmentUse]
     one_way: Mapping[str, int] = field(default_factory=dict)
     claim_after_s: float = 0.0
+    #: a request made on the way that has waited this long is looked at with the priority-0
+    #: ones, in request order, and its claim holds back every later request (:meth:`grant`)
+    first_after_s: float = math.inf
+    #: ... and so a request made at the stand (or runway exit) that has waited this long
+    stand_first_after_s: float = math.inf
     _held: dict[str, dict[int, dict[str, int]]] = field(default_factory=dict, init=False)
     _pending: list[_Request] = field(default_factory=list, init=False)
     _route_uses: dict[str, list[tuple[int, SegmentUse]]] = field(default_factory=dict, init=False)
@@ -510,6 +519,7 @@ class DirectionalReservation:
         may_follow: FollowRule | None = None,
         queued: QueueRule | None = None,
         may_wait: WaitRule | None = None,
+        holds_back: HoldBackRule | None = None,
     ) -> list[str]:
         """Grant every waiting request that may go now (FIFO with overtaking); return holders.
 
@@ -529,16 +539,36 @@ class DirectionalReservation:
         could not move anyway, and the stretch it holds could be what the one ahead waits
         for (a deadlock). While such a request waits, the whole book is looked at again at
         every call (and with it ``may_follow``, whose answer changes as aircraft move).
+
+        A request made on the way ignores claims (those who claim may be held up by
+        aircraft queued behind it), so a stream of them one way could starve a request the
+        other way for ever (on the full EDDF day, an arrival stood 89 minutes on L for the
+        arrivals coming off the runways over N11): one that has waited ``first_after_s``
+        (a request made at the stand or runway exit: ``stand_first_after_s``) is looked at
+        first, with the arrivals clearing a runway exit, and its claim holds back every
+        later request, also those made on the way, except where ``holds_back`` says that
+        would close a cycle (an aircraft holding it up queues behind the one held back).
         """
         if not self._dirty:
             return []
         self._dirty = False
         granted = []
         claimed: dict[tuple[str, int], str] = {}  # (segment, direction) -> first claimant
+        # ... of requests waiting first_after_s or longer: these hold back every later
+        # request, also one made on the way
+        starving: dict[tuple[str, int], str] = {}
         self._claimants = {}
         still = []
         deferred = False
-        for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
+
+        def late(r: _Request) -> bool:
+            limit = self.stand_first_after_s if r.yields else self.first_after_s
+            return time_s is not None and time_s - r.time_s >= limit
+
+        def rank(r: _Request) -> int:
+            return 0 if late(r) else r.priority
+
+        for r in sorted(self._pending, key=rank):  # stable: FIFO within
             if queued is not None and not r.yields and queued(r.holder):
                 if time_s is not None:
                     self._account(r.holder, "queue", time_s)
@@ -561,9 +591,18 @@ class DirectionalReservation:
                     follow.append(k)
                 by_holder = not follow
             # not held up by a holder (or only where it follows): only claims may stop it
-            ok = not by_holder and (not r.yields or claimed.keys().isdisjoint(r.conflict_keys))
-            if not ok and not by_holder:
-                self._claimants[r.holder] = {claimed[k] for k in r.conflict_keys if k in claimed}
+            stop: set[str] = set()
+            if not by_holder:
+                keys = r.conflict_keys
+                if r.yields:
+                    stop = {claimed[k] for k in keys if k in claimed and k not in starving}
+                hard = {starving[k] for k in keys if k in starving}
+                if hard and holds_back is not None:
+                    hard = {c for c in hard if holds_back(r.holder, c)}
+                stop |= hard
+            ok = not by_holder and not stop
+            if stop:
+                self._claimants[r.holder] = stop
             early = time_s is not None and time_s < r.not_before_s
             if time_s is not None:
                 # before its planned start a request does not wait for the book
@@ -598,6 +637,9 @@ class DirectionalReservation:
                 if by_holder and r.claims and old:
                     for k in r.keys:
                         claimed.setdefault(k, r.holder)
+                    if late(r):
+                        for k in r.keys:
+                            starving.setdefault(k, r.holder)
                 still.append(r)
         self._pending = still
         self._pending_segments = set().union(*(r.segments for r in still))
@@ -732,6 +774,17 @@ def waits_on_itself(vehicle: str, step: WaitStep, max_depth: int = 60) -> bool:
     >>> waits_on_itself("a", waits.get), waits_on_itself("d", waits.get)
     (True, False)
     """
+    return waits_on(vehicle, vehicle, step, max_depth)
+
+
+def waits_on(vehicle: str, target: str, step: WaitStep, max_depth: int = 60) -> bool:
+    """Whether some chain of what ``vehicle`` waits for (:func:`wait_explained`'s steps)
+    reaches ``target``.
+
+    >>> waits = {"a": ["b"], "b": ["c"], "c": True, "d": ["a"]}
+    >>> waits_on("d", "c", waits.get), waits_on("a", "d", waits.get)
+    (True, False)
+    """
     seen: set[str] = set()
 
     def go(v: str, depth: int) -> bool:
@@ -741,7 +794,7 @@ def waits_on_itself(vehicle: str, step: WaitStep, max_depth: int = 60) -> bool:
         if isinstance(w, bool):
             return False
         for x in w:
-            if x == vehicle:
+            if x == target:
                 return True
             if x not in seen:
                 seen.add(x)

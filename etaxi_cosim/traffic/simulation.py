@@ -56,6 +56,7 @@ from .reservation import (
     Standstill,
     Watchdog,
     wait_explained,
+    waits_on,
     waits_on_itself,
 )
 from .runway import RunwayController, RunwayParams, RunwayUse, landing_roll_s
@@ -153,6 +154,8 @@ RULE_OPTIONS = (
     "departure_limit",
     "departure_sequencing",
     "gridlock_s",
+    "first_after_s",
+    "stand_first_after_s",
 )
 
 
@@ -188,6 +191,24 @@ class SimulationOptions:
     claim_after_s : float
         A waiting segment request blocks later opposite requests once it has waited this long
         (before, they may overtake it): throughput first, no starvation.
+    first_after_s : float
+        A request made on the way (its aircraft stands on a taxiway) ignores claims, so
+        that it never waits on aircraft queued behind it; one that has waited this long
+        holds back every later request the other way, those made on the way too, unless
+        holding one back would close a cycle of waits
+        (:meth:`.reservation.DirectionalReservation.grant`, :meth:`_Day.may_hold_back`).
+        Without it, streams of arrivals coming off the runways starved aircraft waiting
+        the other way: on the full EDDF day's first round 228 stops of more than 15
+        minutes (up to 89), 0.46 million aircraft-seconds; with 300 s, 10 stops, 10,544 s.
+        ``inf``: off.
+    stand_first_after_s : float
+        The same for a departure's request at its stand (and an arrival's at its runway
+        exit). Default ``inf`` (off): with 900 s no departure of the full EDDF day's first
+        round waited more than an hour at its stand for a gap in the arrivals' stream (35
+        did without, up to 3.3 h), but the waits moved onto the taxiways (arrivals' taxi
+        time p95 2,114 -> 2,735 s), more departures were out at once, and the feedback
+        rounds closed a ring of queues on the loop N.17-N.21 (4 standstills; conventional
+        twins 230.0 t against 189.0 t).
     reservation : str
         When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
         ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
@@ -248,6 +269,8 @@ class SimulationOptions:
     gridlock_s: float = 3600.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
+    first_after_s: float = 300.0
+    stand_first_after_s: float = math.inf
     reservation: str = "progressive"
     orient_rounds: int = 4
     orient_detour: float = 4.0
@@ -261,6 +284,11 @@ class SimulationOptions:
                 f"must be true or false, got {self.departure_sequencing!r}",
                 field="departure_sequencing",
             )
+        for name in ("first_after_s", "stand_first_after_s"):
+            if not getattr(self, name) >= 0.0:
+                raise InputError(
+                    f"must be >= 0 s (inf: off), got {getattr(self, name)}", field=name
+                )
         if not self.gridlock_s >= 0.0:
             raise InputError(f"must be >= 0 s (0: off), got {self.gridlock_s}", field="gridlock_s")
         limit = self.departure_limit
@@ -1251,7 +1279,12 @@ class _Day:
                 if u is not None:
                     dirs.setdefault(u.segment, set()).add(u.direction)
         segs = {e: u for e, u in segs_all.items() if len(dirs.get(u.segment, ())) > 1}
-        self.res = DirectionalReservation(segs, claim_after_s=self.opt.claim_after_s)
+        self.res = DirectionalReservation(
+            segs,
+            claim_after_s=self.opt.claim_after_s,
+            first_after_s=self.opt.first_after_s,
+            stand_first_after_s=self.opt.stand_first_after_s,
+        )
         for move in self.moves.values():
             node = self._push_end_node(move)
             if node is not None:
@@ -1438,6 +1471,7 @@ class _Day:
                 self.may_follow if self.opt.follow else None,
                 self.queued_behind_waiting,
                 self.may_wait_for_gate,
+                self.may_hold_back,
             ):
                 self.chunk_granted(holder, t)
             self.check_watchdog(states, t)
@@ -2193,6 +2227,21 @@ class _Day:
         for move in list(self.moves.values()):
             if move.key not in self.done_keys:
                 self.fail(move, reason)
+
+    def may_hold_back(self, holder: str, claimant: str) -> bool:
+        """Whether the claim of ``claimant``, an aircraft that has waited
+        ``SimulationOptions.first_after_s`` on its way, may hold back ``holder``'s request
+        (:meth:`.reservation.DirectionalReservation.grant`): not if an aircraft holding the
+        claimant up waits, through any chain, on ``holder``'s aircraft (e.g. it queues
+        behind it): holding that one back would close a cycle."""
+        move = self._move_of(holder)
+        if move is None or move.leg.veh not in self.by_veh:
+            return True  # at its stand: nothing waits on it
+        target = move.leg.veh
+        vehicles = self._vehicles_of(self.res.blockers(claimant))
+        if isinstance(vehicles, bool):
+            return True  # held up by aircraft that go on
+        return not any(b == target or waits_on(b, target, self._waits_for) for b in vehicles)
 
     def give_way(self, stopped: Sequence[str], t: float) -> None:
         """Break deadlocks at gates: an aircraft stopped :data:`GIVE_WAY_AFTER_S` at the gate
