@@ -594,12 +594,13 @@ class DirectionalReservation:
             stop: set[str] = set()
             if not by_holder:
                 keys = r.conflict_keys
-                if r.yields:
-                    stop = {claimed[k] for k in keys if k in claimed and k not in starving}
+                soft = {claimed[k] for k in keys if k in claimed} if r.yields else set()
                 hard = {starving[k] for k in keys if k in starving}
                 if hard and holds_back is not None:
-                    hard = {c for c in hard if holds_back(r.holder, c)}
-                stop |= hard
+                    cycle = {c for c in hard if not holds_back(r.holder, c)}
+                    soft -= cycle
+                    hard -= cycle
+                stop = soft | hard
             ok = not by_holder and not stop
             if stop:
                 self._claimants[r.holder] = stop
