@@ -86,7 +86,8 @@ def _print(label: str, s: dict) -> None:
             f"fuel {f(h['ets_ground_fuel_kg'], '.1f')} kg; residual {f(h.get('residual_s'))} s "
             f"(over the holds both rounds have {f(h.get('residual_common_s'))} s, p95 "
             f"{f(h.get('residual_p95_s'))} s; holds that came or went "
-            f"{h.get('holds_changed', '-')})"
+            f"{h.get('holds_changed', '-')}; moved by the tolerance or more "
+            f"{h.get('holds_moved', '-')} of {h.get('holds_compared', '-')})"
         )
     print(
         f"  wall time {s['wall_time_s']:.1f} s; CPU time {s.get('cpu_time_s', float('nan')):.1f} s "

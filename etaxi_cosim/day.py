@@ -1431,8 +1431,10 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     "feedback_residual_p95_s": _percentile(changes, 95),
                     "feedback_residual_relative_s": _percentile(changes_rel, 100),
                     "feedback_residual_relative_p95_s": _percentile(changes_rel, 95),
-                    # holds (and their movements) that moved by the tolerance or more
+                    # holds (and their movements) that moved by the tolerance or more, of the
+                    # holds both rounds have
                     "feedback_holds_moved": moved_holds,
+                    "feedback_holds_compared": len(set(previous_release) & set(release)),
                     "feedback_movements_moved": moved_movements,
                 }
                 history[-1].update(
@@ -1441,14 +1443,15 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                 )
                 store.log.info(
                     "feedback round %d: residual %.2f s (p95 %.2f s; relative to each "
-                    "movement's start: max %.2f s, p95 %.2f s); %d holds of %d movements "
-                    "moved by %.2f s or more",
+                    "movement's start: max %.2f s, p95 %.2f s); %d of %d holds (of %d "
+                    "movements) moved by %.2f s or more",
                     rnd,
                     residual,
                     feedback_stats["feedback_residual_p95_s"],
                     feedback_stats["feedback_residual_relative_s"],
                     feedback_stats["feedback_residual_relative_p95_s"],
                     moved_holds,
+                    feedback_stats["feedback_holds_compared"],
                     moved_movements,
                     config.feedback_tol_s,
                 )

@@ -87,7 +87,7 @@ def test_feedback_loop_converges(day):
     assert all(h["ets_completed"] >= 2 and h["ets_ground_fuel_kg"] > 0 for h in hist)
     # converged: no hold moved by the tolerance
     assert summary["feedback_holds_moved"] == summary["feedback_movements_moved"] == 0
-    assert hist[-1]["holds_moved"] == 0
+    assert hist[-1]["holds_moved"] == 0 < hist[-1]["holds_compared"]
     assert all(h["movements_moved"] <= h["holds_moved"] for h in hist[1:])
 
 
