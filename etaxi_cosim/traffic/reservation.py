@@ -147,8 +147,8 @@ class DirectionalReservation:
     segment_of: Mapping[str, SegmentUse]
     one_way: Mapping[str, int] = field(default_factory=dict)
     claim_after_s: float = 0.0
-    #: a request made on the way that has waited this long is looked at with the priority-0
-    #: ones, in request order, and its claim holds back every later request (:meth:`grant`)
+    #: a request made on the way that has waited this long holds back every later request
+    #: with its claim, also those made on the way (:meth:`grant`)
     first_after_s: float = math.inf
     #: ... and so a request made at the stand (or runway exit) that has waited this long
     stand_first_after_s: float = math.inf
@@ -544,10 +544,11 @@ class DirectionalReservation:
         aircraft queued behind it), so a stream of them one way could starve a request the
         other way for ever (on the full EDDF day, an arrival stood 89 minutes on L for the
         arrivals coming off the runways over N11): one that has waited ``first_after_s``
-        (a request made at the stand or runway exit: ``stand_first_after_s``) is looked at
-        first, with the arrivals clearing a runway exit, and its claim holds back every
-        later request, also those made on the way, except where ``holds_back`` says that
-        would close a cycle (an aircraft holding it up queues behind the one held back).
+        (a request made at the stand or runway exit: ``stand_first_after_s``) claims so
+        that it holds back every later request, also those made on the way, except where
+        ``holds_back`` says that would close a cycle (an aircraft holding it up queues
+        behind the one held back). Requests of priority 0 (arrivals clearing a runway exit)
+        are looked at first and are not held back: they must leave the runway free.
         """
         if not self._dirty:
             return []
@@ -565,10 +566,7 @@ class DirectionalReservation:
             limit = self.stand_first_after_s if r.yields else self.first_after_s
             return time_s is not None and time_s - r.time_s >= limit
 
-        def rank(r: _Request) -> int:
-            return 0 if late(r) else r.priority
-
-        for r in sorted(self._pending, key=rank):  # stable: FIFO within
+        for r in sorted(self._pending, key=lambda r: r.priority):  # stable: FIFO within
             if queued is not None and not r.yields and queued(r.holder):
                 if time_s is not None:
                     self._account(r.holder, "queue", time_s)

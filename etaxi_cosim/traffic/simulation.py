@@ -198,44 +198,21 @@ class SimulationOptions:
         holding one back would close a cycle of waits
         (:meth:`.reservation.DirectionalReservation.grant`, :meth:`_Day.may_hold_back`).
         Without it, streams of arrivals coming off the runways starved aircraft waiting
-        the other way: on the full EDDF day's first round 228 stops of more than 15
-        minutes (up to 89), 0.46 million aircraft-seconds; with 300 s, 10 stops, 10,544 s.
-        ``inf``: off.
+        the other way. First rounds (``inf`` against the default 900 s): full EDDF day,
+        stops longer than 15 minutes 228 -> 95 (0.46 million -> 0.11 million
+        aircraft-seconds, the longest 89 -> 28 minutes), the day's taxi times 515 -> 421 h;
+        EHAM's 1,300 movements (generator seed 1) 334 -> 213 stops (0.77 -> 0.33 million
+        aircraft-seconds, the longest 128 -> 49 minutes), taxi times 652 -> 486 h, two
+        standstills -> none. At 300 s EDDF did as well, but EHAM's queues grew into the
+        day (metering waits 1.5 million aircraft-seconds); 600 and 1,200 s did about as
+        well as 900 s there. ``inf``: off.
     stand_first_after_s : float
         The same for a departure's request at its stand (and an arrival's at its runway
-        exit). Default ``inf`` (off): with 900 s no departure of the full EDDF day's first
-        round waited more than an hour at its stand for a gap in the arrivals' stream (35
-        did without, up to 3.3 h), but the waits moved onto the taxiways (arrivals' taxi
-        time p95 2,114 -> 2,735 s), more departures were out at once, and the feedback
-        rounds closed a ring of queues on the loop N.17-N.21 (4 standstills; conventional
-        twins 230.0 t against 189.0 t).
-    reservation : str
-        When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
-        ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
-        segments is requested when the aircraft enters the one-way stretch before it, where
-        it waits for it clear of junctions and of nodes where pushbacks end
-        (:meth:`_Day._chunk_wait_s`); with departure metering (``departure_limit``) the full
-        EDDF day stayed clean over two feedback rounds, its first round with a quarter of the
-        gate holds of ``"deferred"``; ``"deferred"`` all of them in one request, made when
-        the aircraft enters the last one-way stretch before the first of them (at the stand
-        or runway exit if there is none long enough to wait in): a departure holds its whole
-        route from its pushback, which on the full EDDF day keeps departures at their stands
-        for hours; ``"route"`` all of them before it starts.
-    flows : tuple of Flow, optional
-        One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
-    orient_rounds : int
-        Rounds of the day's flow orientation (:meth:`_Day.orient`): taxiway segments the
-        planned routes use in both directions get the direction most routes use, and routes
-        against it are re-planned where a way within ``orient_detour`` exists. 0: off.
-    orient_detour : float
-        Router weight factor of an edge against its day's orientation (a route accepts a
-        detour up to this many times the length it avoids).
-    follow : bool
-        Clear an aircraft out of its stand or runway exit behind aircraft still coming the
-        other way on some of its two-way segments when they will have left them before it gets
-        there (:data:`FOLLOW_MARGIN_M`); it stops before such a segment if they have not
-        (:meth:`_Day.may_follow`), and is never cleared out behind an aircraft still pushing
-        back to the node where it would wait. False: it waits until they have left.
+        exit). Default ``inf`` (off): tried at 900 s (with ``first_after_s`` 300 s), no
+        departure of the full EDDF day's first round waited more than an hour at its stand
+        for a gap in the arrivals' stream, but the waits moved onto the taxiways
+        (arrivals' taxi-time p95 2,114 -> 2,735 s), more departures were out at once, and
+        the feedback rounds closed a ring of queues on the loop N.17-N.21 (4 standstills).
     departure_limit : int
         Departure metering (*N-control*, as airports sequence off-block times from the
         departure queue): at most this many departures per runway between their release
@@ -269,7 +246,7 @@ class SimulationOptions:
     gridlock_s: float = 3600.0
     flows: tuple[Flow, ...] | None = None
     claim_after_s: float = 180.0
-    first_after_s: float = 300.0
+    first_after_s: float = 900.0
     stand_first_after_s: float = math.inf
     reservation: str = "progressive"
     orient_rounds: int = 4
