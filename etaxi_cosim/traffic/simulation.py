@@ -213,6 +213,33 @@ class SimulationOptions:
         for a gap in the arrivals' stream, but the waits moved onto the taxiways
         (arrivals' taxi-time p95 2,114 -> 2,735 s), more departures were out at once, and
         the feedback rounds closed a ring of queues on the loop N.17-N.21 (4 standstills).
+    reservation : str
+        When a movement reserves its two-way segments (:meth:`_Day.setup_reservation`):
+        ``"progressive"`` (default) stretch by stretch on the way: each run of two-way
+        segments is requested when the aircraft enters the one-way stretch before it, where
+        it waits for it clear of junctions and of nodes where pushbacks end
+        (:meth:`_Day._chunk_wait_s`); with departure metering (``departure_limit``) the full
+        EDDF day stayed clean over two feedback rounds, its first round with a quarter of the
+        gate holds of ``"deferred"``; ``"deferred"`` all of them in one request, made when
+        the aircraft enters the last one-way stretch before the first of them (at the stand
+        or runway exit if there is none long enough to wait in): a departure holds its whole
+        route from its pushback, which on the full EDDF day keeps departures at their stands
+        for hours; ``"route"`` all of them before it starts.
+    flows : tuple of Flow, optional
+        One-way standard flows; default: ``fleets/flows/<ICAO>.toml`` if it exists.
+    orient_rounds : int
+        Rounds of the day's flow orientation (:meth:`_Day.orient`): taxiway segments the
+        planned routes use in both directions get the direction most routes use, and routes
+        against it are re-planned where a way within ``orient_detour`` exists. 0: off.
+    orient_detour : float
+        Router weight factor of an edge against its day's orientation (a route accepts a
+        detour up to this many times the length it avoids).
+    follow : bool
+        Clear an aircraft out of its stand or runway exit behind aircraft still coming the
+        other way on some of its two-way segments when they will have left them before it gets
+        there (:data:`FOLLOW_MARGIN_M`); it stops before such a segment if they have not
+        (:meth:`_Day.may_follow`), and is never cleared out behind an aircraft still pushing
+        back to the node where it would wait. False: it waits until they have left.
     departure_limit : int
         Departure metering (*N-control*, as airports sequence off-block times from the
         departure queue): at most this many departures per runway between their release
@@ -2207,7 +2234,8 @@ class _Day:
 
     def may_hold_back(self, holder: str, claimant: str) -> bool:
         """Whether the claim of ``claimant``, an aircraft that has waited
-        ``SimulationOptions.first_after_s`` on its way, may hold back ``holder``'s request
+        ``SimulationOptions.first_after_s`` on its way (or ``stand_first_after_s`` at its
+        stand), may hold back ``holder``'s request
         (:meth:`.reservation.DirectionalReservation.grant`): not if an aircraft holding the
         claimant up waits, through any chain, on ``holder``'s aircraft (e.g. it queues
         behind it): holding that one back would close a cycle."""
