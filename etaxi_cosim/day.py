@@ -1434,7 +1434,7 @@ def run_day(config: DayConfig, *, progress: bool = True) -> dict:
                     # holds (and their movements) that moved by the tolerance or more, of the
                     # holds both rounds have
                     "feedback_holds_moved": moved_holds,
-                    "feedback_holds_compared": len(set(previous_release) & set(release)),
+                    "feedback_holds_compared": int(changes.size),
                     "feedback_movements_moved": moved_movements,
                 }
                 history[-1].update(

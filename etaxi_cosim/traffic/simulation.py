@@ -1443,12 +1443,15 @@ class _Day:
         while self.unfinished() > 0:
             t_now = sumo.time_s
             if t_now > self.opt.max_day_s:
-                for move in list(self.moves.values()):
-                    if move.key not in self.done_keys:
-                        self.fail(move, f"did not finish by {self.opt.max_day_s:.0f} s")
+                self.fail_unfinished(f"did not finish by {self.opt.max_day_s:.0f} s")
                 break
             if self.gridlock_at is not None:
-                self.end_gridlocked()
+                t = self.gridlock_at
+                self.fail_unfinished(
+                    f"gridlock: no aircraft on the taxiways moved from "
+                    f"{t - self.opt.gridlock_s:.0f} to {t:.0f} s of day; the traffic round "
+                    "ended there"
+                )
                 break
             idle = not self.by_veh and not self.waiting_stand and not self.landing_wait
             idle = idle and not self.exit_wait and not self.res.waiting() and not self.ctl.waiting()
@@ -2220,14 +2223,8 @@ class _Day:
         if t - latest >= self.opt.gridlock_s:
             self.gridlock_at = t
 
-    def end_gridlocked(self) -> None:
-        """End the gridlocked day: every unfinished movement fails, naming since when
-        nothing has moved."""
-        t = self.gridlock_at
-        reason = (
-            f"gridlock: no aircraft on the taxiways moved from {t - self.opt.gridlock_s:.0f} "
-            f"to {t:.0f} s of day; the traffic round ended there"
-        )
+    def fail_unfinished(self, reason: str) -> None:
+        """End the day: every movement not finished yet fails with ``reason``."""
         for move in list(self.moves.values()):
             if move.key not in self.done_keys:
                 self.fail(move, reason)
